@@ -1,0 +1,190 @@
+"""The one error tree of ``acdm``.
+
+Every error that ``acdm`` raises on purpose derives from :class:`AcdmError`, so a
+caller can catch bad input with a single ``except``. Errors about text carry the
+1-based ``line`` and ``column`` of the fault and render a caret under it; errors
+about files carry the file name and the key path inside the file.
+
+>>> err = ParseError("unexpected ')'", source="R1 · R2)", line=1, column=8,
+...                  expected=("'·'", "'×'", "end of input"))
+>>> print(err)
+1:8: unexpected ')'
+  R1 · R2)
+         ^
+expected one of: '·', '×', end of input
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+__all__ = [
+    "AcdmError",
+    "CatalogError",
+    "ExpressionError",
+    "FileError",
+    "ModelError",
+    "NestingDepthError",
+    "NotSupportedError",
+    "ParseError",
+    "RobotFileError",
+]
+
+
+class AcdmError(Exception):
+    """Root of every error ``acdm`` raises on purpose."""
+
+
+def caret_excerpt(source: str, line: int, column: int) -> str:
+    """Return the source line ``line`` and a caret under ``column`` (both 1-based).
+
+    Control characters are shown as ``\\xNN`` escapes so that the caret stays aligned.
+
+    >>> print(caret_excerpt("a\\nbc d", 2, 4))
+      bc d
+         ^
+    """
+    lines = source.splitlines() or [""]
+    if not 1 <= line <= len(lines):
+        return ""
+    text = lines[line - 1]
+    shown: list[str] = []
+    caret_at = 0
+    for i, ch in enumerate(text):
+        if i == column - 1:
+            caret_at = sum(len(s) for s in shown)
+        shown.append(ch if ch.isprintable() else f"\\x{ord(ch):02x}" if ord(ch) < 256 else ch)
+    if column - 1 >= len(text):
+        caret_at = sum(len(s) for s in shown)
+    return f"  {''.join(shown)}\n  {' ' * caret_at}^"
+
+
+class ParseError(AcdmError, ValueError):
+    """A configuration expression (or an angle expression) that cannot be read.
+
+    Attributes:
+        message: What is wrong, in words.
+        source: The whole text that was being parsed.
+        line: 1-based line of the fault (``None`` when the error has no source text,
+            e.g. for an expression tree built in code).
+        column: 1-based column of the fault (``None`` likewise).
+        text: The offending text (a token or character), ``""`` at end of input.
+        expected: What would have been valid at that place.
+    """
+
+    def __init__(
+        self,
+        message: str,
+        *,
+        source: str = "",
+        line: int | None = None,
+        column: int | None = None,
+        text: str = "",
+        expected: Sequence[str] = (),
+    ) -> None:
+        self.message = message
+        self.source = source
+        self.line = line
+        self.column = column
+        self.text = text
+        self.expected = tuple(expected)
+        super().__init__(self._render())
+
+    def _render(self) -> str:
+        if self.line is None:
+            parts = [self.message]
+        else:
+            parts = [f"{self.line}:{self.column or 1}: {self.message}"]
+        excerpt = ""
+        if self.source and self.line is not None:
+            excerpt = caret_excerpt(self.source, self.line, self.column or 1)
+        if excerpt:
+            parts.append(excerpt)
+        if self.expected:
+            parts.append("expected one of: " + ", ".join(self.expected))
+        return "\n".join(parts)
+
+    def __reduce__(self):  # type: ignore[no-untyped-def]
+        # Keep errors picklable (Dask, multiprocessing) despite keyword-only init.
+        return (_rebuild_parse_error, (type(self), self.message, self.source, self.line,
+                                       self.column, self.text, self.expected))
+
+
+def _rebuild_parse_error(cls, message, source, line, column, text, expected):  # type: ignore[no-untyped-def]
+    return cls(message, source=source, line=line, column=column, text=text, expected=expected)
+
+
+class NestingDepthError(ParseError):
+    """An expression nested deeper than :data:`acdm.algebra.MAX_DEPTH` levels."""
+
+
+class ExpressionError(ParseError):
+    """An expression that parses but means nothing: duplicate position numbers,
+    ``×`` with a link operand, an undefined or recursive name, and so on."""
+
+
+class FileError(AcdmError, ValueError):
+    """A robot or catalog file (or mapping) with invalid content.
+
+    Attributes:
+        message: What is wrong and what would be valid.
+        path: File name, or ``"<mapping>"`` for in-memory data.
+        key_path: Keys from the document root to the fault, e.g.
+            ``("modules", "Type4", "surfaces", "2", "rpy")``.
+        line: 1-based line in the file where known (YAML), else ``None``.
+        column: 1-based column where known, else ``None``.
+    """
+
+    def __init__(
+        self,
+        message: str,
+        *,
+        path: str = "<mapping>",
+        key_path: Sequence[str | int] = (),
+        line: int | None = None,
+        column: int | None = None,
+    ) -> None:
+        self.message = message
+        self.path = path
+        self.key_path = tuple(key_path)
+        self.line = line
+        self.column = column
+        super().__init__(self._render())
+
+    @property
+    def dotted(self) -> str:
+        """The key path as ``modules.R1.type`` (``<root>`` for the whole document)."""
+        return ".".join(str(k) for k in self.key_path) or "<root>"
+
+    def _render(self) -> str:
+        where = self.path
+        if self.line is not None:
+            where += f":{self.line}"
+            if self.column is not None:
+                where += f":{self.column}"
+        return f"{where}: {self.dotted}: {self.message}"
+
+    def __reduce__(self):  # type: ignore[no-untyped-def]
+        return (_rebuild_file_error, (type(self), self.message, self.path, self.key_path,
+                                      self.line, self.column))
+
+
+def _rebuild_file_error(cls, message, path, key_path, line, column):  # type: ignore[no-untyped-def]
+    return cls(message, path=path, key_path=key_path, line=line, column=column)
+
+
+class CatalogError(FileError):
+    """A module catalog (file or mapping) that is not valid."""
+
+
+class RobotFileError(FileError):
+    """A robot description (file or mapping) that is not valid."""
+
+
+class ModelError(AcdmError):
+    """A robot that cannot be turned into a kinematic model, or a computation on it
+    that was given inputs of the wrong shape or kind."""
+
+
+class NotSupportedError(ModelError):
+    """A valid description whose model this version of ``acdm`` cannot build yet."""
