@@ -20,6 +20,7 @@ from collections.abc import Sequence
 
 __all__ = [
     "AcdmError",
+    "AcdmWarning",
     "CatalogError",
     "ExpressionError",
     "FileError",
@@ -188,3 +189,8 @@ class ModelError(AcdmError):
 
 class NotSupportedError(ModelError):
     """A valid description whose model this version of ``acdm`` cannot build yet."""
+
+
+class AcdmWarning(UserWarning):
+    """Input that ``acdm`` accepted after correcting it (e.g. a joint axis that was not
+    a unit vector and was normalised); the message says what was changed and where."""

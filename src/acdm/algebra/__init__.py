@@ -14,6 +14,9 @@ from acdm.algebra.ast import (
     parallel,
     serial,
 )
+from acdm.algebra.checks import check_expression, positions
+from acdm.algebra.parser import parse
+from acdm.algebra.printers import format_tree, to_ascii, to_latex, to_unicode
 
 __all__ = [
     "MAX_DEPTH",
@@ -24,8 +27,15 @@ __all__ = [
     "Serial",
     "Span",
     "Term",
+    "check_expression",
     "cross",
+    "format_tree",
     "iter_nodes",
     "parallel",
+    "parse",
+    "positions",
     "serial",
+    "to_ascii",
+    "to_latex",
+    "to_unicode",
 ]

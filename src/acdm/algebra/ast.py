@@ -23,7 +23,7 @@ from __future__ import annotations
 from collections.abc import Iterator
 from dataclasses import dataclass, field
 from enum import StrEnum
-from typing import TypeAlias
+from typing import TypeAlias, cast
 
 from acdm.errors import ExpressionError, NestingDepthError
 
@@ -155,7 +155,7 @@ class _Group:
 
     def terms(self) -> tuple[Term, ...]:
         """The module instances, in the order the expression gives them."""
-        return tuple(node for node in iter_nodes(self) if isinstance(node, Term))
+        return tuple(node for node in iter_nodes(cast("Expr", self)) if isinstance(node, Term))
 
     @property
     def dof(self) -> int | None:
@@ -175,7 +175,7 @@ class _Group:
     def __str__(self) -> str:
         from acdm.algebra.printers import to_unicode
 
-        return to_unicode(self)
+        return to_unicode(cast("Expr", self))
 
 
 @dataclass(frozen=True)

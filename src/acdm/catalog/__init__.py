@@ -1,0 +1,23 @@
+"""Module types as data: the built-in catalog and user catalog files.
+
+>>> from acdm.catalog import builtin_catalog
+>>> t1 = builtin_catalog()["Type1"]
+>>> t1.kind.value, t1.envelope, t1.joint.rated_effort, t1.surface_codes
+('R', (146.0, 146.0, 293.0), 580.0, (1, 2, 3, 4, 5))
+"""
+
+from __future__ import annotations
+
+from acdm.catalog.builtin import builtin_catalog
+from acdm.catalog.loader import load_catalog
+from acdm.catalog.types import Catalog, Joint, MassProperties, ModuleType, Pose
+
+__all__ = [
+    "Catalog",
+    "Joint",
+    "MassProperties",
+    "ModuleType",
+    "Pose",
+    "builtin_catalog",
+    "load_catalog",
+]

@@ -1,0 +1,161 @@
+"""Read catalog files (YAML, JSON or a mapping) into a :class:`~acdm.catalog.types.Catalog`.
+
+The file format is described in :mod:`acdm.catalog.schema`. Every problem is a
+:class:`~acdm.errors.CatalogError` naming the file, the key path (e.g.
+``modules.Type4.surfaces.2.rpy``) and the line.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import warnings
+from collections.abc import Mapping
+from fractions import Fraction
+from math import isqrt
+from typing import Any
+
+import pydantic
+
+from acdm.algebra.ast import Kind
+from acdm.catalog.layout import box_layout
+from acdm.catalog.schema import (
+    CatalogFileSpec,
+    LinearModuleSpec,
+    LinkModuleSpec,
+    RotaryModuleSpec,
+)
+from acdm.catalog.types import Catalog, Joint, MassProperties, ModuleType, Pose, Vec3
+from acdm.errors import AcdmWarning, CatalogError
+from acdm.exact import Real
+from acdm.io.validation import raise_validation_error
+from acdm.io.yamlsource import Document, load_document
+
+__all__ = ["catalog_from_document", "load_catalog"]
+
+_Spec = RotaryModuleSpec | LinearModuleSpec | LinkModuleSpec
+
+
+def _exact_sqrt(value: Fraction) -> Fraction | None:
+    num, den = isqrt(value.numerator), isqrt(value.denominator)
+    if num * num == value.numerator and den * den == value.denominator:
+        return Fraction(num, den)
+    return None
+
+
+def _unit_axis(axis: Vec3, doc: Document, key_path: tuple[str | int, ...]) -> Vec3:
+    """``axis`` divided by its norm (exactly when the norm is rational), with a warning."""
+    norm2 = sum((c.rational**2 for c in axis), Fraction(0))
+    if norm2 == 1:
+        return axis
+    root = _exact_sqrt(norm2)
+    if root is not None:
+        unit = tuple(Real(c.rational / root) for c in axis)
+    else:
+        length = math.sqrt(norm2)
+        unit = tuple(Real.of(float(c.rational) / length) for c in axis)
+    line, _ = doc.locate(key_path)
+    where = f"{doc.path}{'' if line is None else f':{line}'}: {'.'.join(map(str, key_path))}"
+    shown = ", ".join(str(c) for c in axis)
+    new = ", ".join(f"{float(c):.6g}" for c in unit)
+    warnings.warn(f"{where}: joint axis [{shown}] is not a unit vector; normalised to "
+                  f"[{new}]" + ("" if root is not None else " (rounded to float)"),
+                  AcdmWarning, stacklevel=4)
+    return unit[0], unit[1], unit[2]
+
+
+def _joint(spec: _Spec, doc: Document, key_path: tuple[str | int, ...], unit: str
+           ) -> Joint | None:
+    if isinstance(spec, LinkModuleSpec):
+        return None
+    j = spec.joint
+    axis = _unit_axis(j.axis, doc, (*key_path, "joint", "axis"))
+    lower, upper = j.range
+    if isinstance(spec, RotaryModuleSpec):
+        rj = spec.joint
+        return Joint(axis, j.point, lower, upper, rj.max_speed, rj.rated_torque, rj.peak_torque)
+    lj = spec.joint
+    return Joint(axis, j.point, lower, upper, lj.max_speed.per_second(unit), lj.rated_force,
+                 lj.peak_force)
+
+
+def _degrees(angle: Real) -> float:
+    return float(angle.rational) * 180 / math.pi + float(angle.pi) * 180
+
+
+def _module_type(name: str, spec: _Spec, unit: str, doc: Document) -> ModuleType:
+    key_path: tuple[str | int, ...] = ("modules", name)
+    surfaces: dict[int, Pose] = dict(box_layout(spec.envelope)) if spec.layout == "box" else {}
+    surfaces.update({code: pose.to_pose() for code, pose in (spec.surfaces or {}).items()})
+    envelope = (float(spec.envelope[0]), float(spec.envelope[1]), float(spec.envelope[2]))
+    mass = MassProperties.uniform_box(spec.mass, envelope, unit)
+    if spec.com is not None or spec.inertia is not None:
+        com = mass.com if spec.com is None else (
+            float(spec.com[0]), float(spec.com[1]), float(spec.com[2]))
+        mass = MassProperties(spec.mass, com, spec.inertia or mass.inertia_kgm2)
+    try:
+        return ModuleType(
+            name=name, kind=Kind(spec.kind), length_unit=unit, envelope=envelope,
+            joint=_joint(spec, doc, key_path, unit), surfaces=tuple(surfaces.items()),
+            default_surface=spec.default_surface, mass=mass,
+            reduction_ratios=spec.reduction_ratios, voltage_v=spec.voltage,
+            interfaces=spec.interfaces,
+            repeatability_deg=None if spec.repeatability is None
+            else _degrees(spec.repeatability),
+            description=spec.description,
+            source=spec.source if spec.source is not None else f"user catalog {doc.path}")
+    except CatalogError as exc:  # pragma: no cover - the schema checks all of these first
+        line, column = doc.locate(key_path)
+        raise CatalogError(exc.message, path=doc.path, key_path=key_path, line=line,
+                           column=column) from None
+
+
+def catalog_from_document(doc: Document) -> Catalog:
+    """Validate ``doc`` against the catalog schema and build its (unmerged) catalog.
+
+    Raises:
+        CatalogError: With the key path and line of the first problem.
+    """
+    try:
+        spec = CatalogFileSpec.model_validate(doc.data)
+    except pydantic.ValidationError as exc:
+        raise_validation_error(doc, exc, CatalogError, model=CatalogFileSpec)
+    unit = spec.units.length
+    return Catalog(tuple(_module_type(name, module, unit, doc)
+                         for name, module in spec.modules.items()))
+
+
+def load_catalog(
+    source: str | os.PathLike[str] | Mapping[str, Any],
+    *,
+    base: Catalog | None = None,
+    name: str | None = None,
+) -> Catalog:
+    """Read a user catalog and merge it over ``base``.
+
+    Args:
+        source: A ``.yaml``/``.yml``/``.json`` path, YAML text, or a mapping (see
+            :func:`acdm.io.yamlsource.load_document`).
+        base: The catalog the file's types override or extend (see
+            :meth:`Catalog.merged_over`); ``None`` means the built-in catalog. Pass
+            ``Catalog()`` to get the file's types alone.
+        name: What to call the source in messages.
+
+    Returns:
+        The merged catalog.
+
+    Raises:
+        CatalogError: With file, key path and line, for any invalid content.
+
+    >>> cat = load_catalog({"modules": {"Tiny": {"kind": "L", "envelope": [40, 40, 50],
+    ...                     "layout": "box", "mass": 0.2}}})
+    >>> cat["Tiny"].surface().xyz, "Type1" in cat
+    ((Real('0'), Real('0'), Real('50')), True)
+    """
+    doc = load_document(source, error=CatalogError, name=name)
+    catalog = catalog_from_document(doc)
+    if base is None:
+        from acdm.catalog.builtin import builtin_catalog
+
+        base = builtin_catalog()
+    return catalog.merged_over(base)

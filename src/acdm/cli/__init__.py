@@ -1,0 +1,1 @@
+"""The ``acdm`` command line: one thin command per library function."""

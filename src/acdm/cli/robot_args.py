@@ -1,0 +1,49 @@
+"""Arguments shared by the commands that take a robot file."""
+
+from __future__ import annotations
+
+import argparse
+import math
+
+import numpy as np
+from numpy.typing import NDArray
+
+from acdm.errors import ModelError
+from acdm.exact import parse_real
+from acdm.io.robot_file import load_description
+from acdm.robot import Robot
+
+
+def add_robot_argument(p: argparse.ArgumentParser) -> None:
+    """The positional robot file."""
+    p.add_argument("file", help="robot file (.yaml, .yml or .json)")
+
+
+def add_end_effector_option(p: argparse.ArgumentParser) -> None:
+    """``--ee`` for trees."""
+    p.add_argument("--ee", metavar="NAME", default=None,
+                   help="end effector of a tree (its last instance's name, e.g. R7)")
+
+
+def load_robot(args: argparse.Namespace) -> Robot:
+    """The robot named by ``args.file``."""
+    return Robot(load_description(args.file))
+
+
+def parse_q(text: str, dof: int, *, degrees: bool, kinds: tuple[str, ...]) -> NDArray[np.float64]:
+    """Joint values from ``"0.1, 0.2, pi/2"`` (commas or spaces); ``--deg`` converts the
+    rotary ones from degrees. Each value is read by the safe number reader."""
+    items = [t for t in text.replace(",", " ").split() if t]
+    if len(items) != dof:
+        raise ModelError(f"--q needs {dof} joint values (one per joint), got {len(items)}: "
+                         f"{text!r}")
+    values = []
+    for i, item in enumerate(items):
+        try:
+            v = float(parse_real(item, angle=kinds[i] == "R"))
+        except Exception as exc:  # ParseError: report which value
+            raise ModelError(f"--q value {i + 1} ({item!r}) is not a number: {exc}") from None
+        if degrees and kinds[i] == "R" and not item.endswith(("deg", "°", "rad")):
+            v = math.radians(v)
+        values.append(v)
+    return np.array(values, dtype=np.float64)

@@ -1,0 +1,272 @@
+"""A robot as data: its expression, the module bound to every instance, units, base
+and tool. No kinematics here — :mod:`acdm.kinematics` builds the model from this.
+
+Semantics of a binding (documented in the README, "Robot files"):
+
+- ``type`` names a module type of the catalog; it gives the module's geometry
+  (surfaces, joint axis), mass and ratings.
+- ``dh`` gives explicit modified (Craig) D-H parameters ``alpha_{i-1}, a_{i-1}, d_i,
+  theta_i``; they replace the type's geometry for kinematics (the type, if given,
+  still provides mass and ratings). ``theta`` is the joint offset of an R instance,
+  ``d`` the offset of a D instance's variable.
+- ``kind`` is needed only for an ``N`` instance bound with ``dh`` and no type.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+
+from acdm.algebra.ast import Cross, Expr, Kind, Parallel, Serial, Term, iter_nodes
+from acdm.catalog.types import Catalog, ModuleType, Pose
+from acdm.errors import CatalogError, RobotFileError
+from acdm.exact import Real
+
+__all__ = ["Binding", "DHParams", "Instance", "RobotDescription", "Units", "describe"]
+
+LENGTH_UNITS = ("mm", "cm", "m")
+ANGLE_UNITS = ("rad", "deg")
+
+
+@dataclass(frozen=True)
+class Units:
+    """Units a robot computes in.
+
+    Attributes:
+        length: Length unit of every length the robot reports and accepts (``mm``,
+            ``cm`` or ``m``); the paper uses mm.
+        angle: How bare numbers for angles in the robot file are read (``rad`` or
+            ``deg``). Computations always use radians.
+    """
+
+    length: str = "mm"
+    angle: str = "rad"
+
+
+@dataclass(frozen=True)
+class DHParams:
+    """Explicit modified D-H parameters of one instance (exact values).
+
+    Attributes:
+        alpha: ``alpha_{i-1}``, rad.
+        a: ``a_{i-1}``, robot length unit.
+        d: ``d_i``, robot length unit (offset of the variable for a D instance).
+        theta: ``theta_i``, rad (offset of the variable for an R instance).
+    """
+
+    alpha: Real
+    a: Real
+    d: Real
+    theta: Real
+
+
+@dataclass(frozen=True)
+class Binding:
+    """What a robot file says about one instance, before it is checked."""
+
+    type: str | None = None
+    kind: Kind | None = None
+    dh: DHParams | None = None
+
+
+@dataclass(frozen=True)
+class Instance:
+    """One module instance of a robot, bound and checked.
+
+    Attributes:
+        term: The term in the expression (``R^1_2``).
+        kind: Resolved kind: R, D or L (an N term takes its kind from the binding).
+        module_type: The catalog type, or ``None`` for a kinematics-only instance.
+        dh: Explicit modified D-H parameters, or ``None`` to use the type's geometry.
+    """
+
+    term: Term
+    kind: Kind
+    module_type: ModuleType | None
+    dh: DHParams | None
+
+    @property
+    def name(self) -> str:
+        """Instance name as written in the robot file's ``modules`` (``R1``)."""
+        return self.term.name
+
+    @property
+    def is_joint(self) -> bool:
+        """True for R and D instances."""
+        return self.kind in (Kind.R, Kind.D)
+
+
+@dataclass(frozen=True)
+class RobotDescription:
+    """A robot: expression + bound instances + units + base and tool poses."""
+
+    name: str
+    expression: Expr
+    instances: tuple[Instance, ...]
+    units: Units = field(default_factory=Units)
+    base: Pose | None = None
+    tool: Pose | None = None
+    attachments: tuple[tuple[str, int], ...] = ()
+    catalog: Catalog | None = field(default=None, compare=False, repr=False)
+
+    @property
+    def dof(self) -> int:
+        """Number of joint variables (R and D instances)."""
+        return sum(1 for inst in self.instances if inst.is_joint)
+
+    @property
+    def joint_names(self) -> tuple[str, ...]:
+        """Names of the joint instances, in expression order (``("R1", "R2", ...)``)."""
+        return tuple(inst.name for inst in self.instances if inst.is_joint)
+
+    def instance(self, name: str) -> Instance:
+        """The instance called ``name``; a clear error listing the valid names."""
+        for inst in self.instances:
+            if inst.name == name:
+                return inst
+        valid = ", ".join(inst.name for inst in self.instances)
+        raise RobotFileError(f"no instance {name!r} in this robot; instances: {valid}",
+                             key_path=("modules",))
+
+
+def _resolve(term: Term, binding: Binding, catalog: Catalog, path: str) -> Instance:
+    where = ("modules", term.name)
+    module_type = None
+    if binding.type is not None:
+        try:
+            module_type = catalog[binding.type]
+        except CatalogError as exc:
+            raise RobotFileError(exc.message, path=path, key_path=(*where, "type")) from None
+    if module_type is None and binding.dh is None:
+        raise RobotFileError(
+            f"instance {term.name} needs a module 'type' (one of: {', '.join(catalog.names)}) "
+            "or explicit 'dh' parameters", path=path, key_path=where)
+    kind = term.kind
+    if kind is Kind.N:
+        if module_type is not None:
+            kind = module_type.kind
+            if binding.kind is not None and binding.kind is not kind:
+                raise RobotFileError(
+                    f"instance {term.name} says kind {binding.kind.value} but its type "
+                    f"{module_type.name} is kind {kind.value}", path=path,
+                    key_path=(*where, "kind"))
+        elif binding.kind is None:
+            raise RobotFileError(
+                f"generic instance {term.name} has no type; give its 'kind' (R, D or L)",
+                path=path, key_path=where)
+        else:
+            kind = binding.kind
+    else:
+        if module_type is not None and module_type.kind is not kind:
+            raise RobotFileError(
+                f"{term.name} is a {_KIND_WORD[kind]} ({kind.value}) but type "
+                f"{module_type.name} is a {_KIND_WORD[module_type.kind]} "
+                f"({module_type.kind.value}); bind it to a {kind.value} type, e.g. "
+                f"{_example(catalog, kind)}", path=path, key_path=(*where, "type"))
+        if binding.kind is not None and binding.kind is not kind:
+            raise RobotFileError(
+                f"{term.name} is written as kind {kind.value} in the expression but its "
+                f"binding says kind {binding.kind.value}", path=path, key_path=(*where, "kind"))
+    if binding.dh is not None and term.surface is not None:
+        raise RobotFileError(
+            f"{term.name} has explicit 'dh' parameters, so its surface code "
+            f"{term.surface} in the expression has no meaning; remove one of them",
+            path=path, key_path=(*where, "dh"))
+    if module_type is not None and binding.dh is None and term.surface is not None:
+        try:
+            module_type.surface(term.surface)
+        except CatalogError as exc:
+            raise RobotFileError(f"{term.name}_{term.surface}: {exc.message}", path=path,
+                                 key_path=("expression",)) from None
+    return Instance(term=term, kind=kind, module_type=module_type, dh=binding.dh)
+
+
+_KIND_WORD = {Kind.R: "rotary joint", Kind.D: "displacement joint", Kind.L: "link",
+              Kind.N: "generic module"}
+
+
+def _example(catalog: Catalog, kind: Kind) -> str:
+    names = [t.name for t in catalog if t.kind is kind]
+    return ", ".join(names[:4]) if names else "(no such type in the catalog)"
+
+
+def describe(
+    name: str,
+    expression: Expr,
+    bindings: Mapping[str, Binding],
+    catalog: Catalog,
+    *,
+    units: Units | None = None,
+    base: Pose | None = None,
+    tool: Pose | None = None,
+    attachments: Mapping[str, int] | None = None,
+    path: str = "<mapping>",
+) -> RobotDescription:
+    """Bind every instance of ``expression`` and check the bindings.
+
+    Errors (:class:`~acdm.errors.RobotFileError`, with the key path): an instance
+    with no binding, a binding the expression does not use, a kind mismatch (a D
+    instance bound to an R type), an unknown type or surface code, a multi-DOF joint
+    (``×``) whose generic operand turned out to be a link, an attachment that does not
+    name the first instance of a branch or names a surface its carrier does not have.
+
+    ``attachments`` maps the first instance of a branch of a sum (``B · (C1 + C2)``)
+    to the surface code of B that the branch is mounted on (default: B's own code).
+    """
+    terms = expression.terms()
+    names = [t.name for t in terms]
+    missing = [n for n in names if n not in bindings]
+    if missing:
+        raise RobotFileError(
+            f"instance(s) {', '.join(missing)} of the expression have no binding under "
+            f"'modules'; add e.g. '{missing[0]}: {{type: ...}}'", path=path,
+            key_path=("modules",))
+    unused = [n for n in bindings if n not in names]
+    if unused:
+        raise RobotFileError(
+            f"binding {unused[0]!r} is not an instance of the expression "
+            f"(instances: {', '.join(names)})", path=path, key_path=("modules", unused[0]))
+    instances = tuple(_resolve(t, bindings[t.name], catalog, path) for t in terms)
+    by_name = {inst.name: inst for inst in instances}
+    for node in iter_nodes(expression):
+        if isinstance(node, Cross):
+            for item in node.items:
+                if isinstance(item, Term) and by_name[item.name].kind is Kind.L:
+                    raise RobotFileError(
+                        f"{item.name} is bound to a link, but it is an operand of '×' "
+                        "(a multi-DOF joint is made of joints)", path=path,
+                        key_path=("modules", item.name))
+    attach = dict(attachments or {})
+    _check_attachments(expression, by_name, attach, path)
+    return RobotDescription(name=name, expression=expression, instances=instances,
+                            units=units or Units(), base=base, tool=tool,
+                            attachments=tuple(sorted(attach.items())), catalog=catalog)
+
+
+def _check_attachments(expression: Expr, by_name: Mapping[str, Instance],
+                       attach: Mapping[str, int], path: str) -> None:
+    carriers: dict[str, Instance | None] = {}  # first instance of a branch -> carrier
+    if isinstance(expression, Parallel):
+        carriers.update({b.terms()[0].name: None for b in expression.items})
+    for node in iter_nodes(expression):
+        if isinstance(node, Serial) and isinstance(node.items[-1], Parallel):
+            carrier = by_name[node.items[-2].terms()[-1].name]
+            carriers.update({b.terms()[0].name: carrier for b in node.items[-1].items})
+    for name, code in attach.items():
+        where = ("attach", name)
+        if name not in carriers:
+            valid = ", ".join(carriers) or "none (the expression has no sum)"
+            raise RobotFileError(
+                f"{name!r} does not start a branch of a sum; instances that do: {valid}",
+                path=path, key_path=where)
+        carrier = carriers[name]
+        if carrier is None or carrier.module_type is None or carrier.dh is not None:
+            mount = ("the base" if carrier is None
+                     else f"{carrier.name}, which has no catalog geometry")
+            raise RobotFileError(
+                f"branch {name} is mounted on {mount}; only a module with catalog surfaces "
+                "can carry branches on chosen surfaces", path=path, key_path=where)
+        try:
+            carrier.module_type.surface(code)
+        except CatalogError as exc:
+            raise RobotFileError(exc.message, path=path, key_path=where) from None

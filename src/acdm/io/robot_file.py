@@ -1,0 +1,184 @@
+"""Robot description files (YAML or JSON) → :class:`~acdm.description.RobotDescription`.
+
+A robot file::
+
+    name: paper-6dof
+    units: {length: mm, angle: rad}      # optional; default mm and rad
+    catalogs: [my-modules.yaml]          # optional user catalogs, relative to this file
+    expression: "R1 · R2 · R3 · R4 · R5 · R6"
+    modules:
+      R1: {type: Type1, dh: {alpha: 0, a: 0, d: 420, theta: 0}}
+      R2: {type: Type1, dh: {alpha: pi/2, a: 0, d: 0, theta: pi/2}}
+      ...
+    base: {xyz: [0, 0, 0], rpy: [0, 0, 0]}   # optional, robot length unit and angles
+    tool: {xyz: [0, 0, 50], rpy: [0, 0, 0]}  # optional
+    attach: {R7: 3}                          # optional, for trees: branch R7 mounts on
+                                             # surface 3 of the module before the sum
+
+Angles are read by the safe reader (``pi/2``, ``-pi/4``, ``90 deg``) and kept exact;
+a bare number is in ``units.angle``. Nothing in the file is evaluated as code.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Mapping
+from fractions import Fraction
+from pathlib import Path
+from typing import Annotated, Literal
+
+from pydantic import BaseModel, ConfigDict, Field, StrictFloat, StrictInt, StrictStr
+from pydantic import ValidationError as PydanticValidationError
+
+from acdm.algebra.ast import Kind
+from acdm.algebra.parser import parse
+from acdm.catalog import Catalog, Pose, builtin_catalog, load_catalog
+from acdm.description import Binding, DHParams, RobotDescription, Units, describe
+from acdm.errors import AcdmError, ParseError, RobotFileError
+from acdm.exact import Real, parse_real
+from acdm.io.validation import raise_validation_error
+from acdm.io.yamlsource import Document, load_document
+
+__all__ = ["load_description"]
+
+Number = StrictInt | StrictFloat | StrictStr
+Triple = Annotated[list[Number], Field(min_length=3, max_length=3)]
+
+
+class _Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+class _DHSpec(_Strict):
+    alpha: Number = 0
+    a: Number = 0
+    d: Number = 0
+    theta: Number = 0
+
+
+class _BindingSpec(_Strict):
+    type: StrictStr | None = None
+    kind: Literal["R", "D", "L"] | None = None
+    dh: _DHSpec | None = None
+
+
+class _PoseSpec(_Strict):
+    xyz: Triple = Field(default_factory=lambda: [0, 0, 0])
+    rpy: Triple = Field(default_factory=lambda: [0, 0, 0])
+
+
+class _UnitsSpec(_Strict):
+    length: Literal["mm", "cm", "m"] = "mm"
+    angle: Literal["rad", "deg"] = "rad"
+
+
+class _RobotSpec(_Strict):
+    name: StrictStr = Field(min_length=1)
+    description: StrictStr = ""
+    units: _UnitsSpec = Field(default_factory=_UnitsSpec)
+    catalogs: list[StrictStr] = Field(default_factory=list)
+    expression: StrictStr
+    modules: dict[StrictStr, _BindingSpec]
+    base: _PoseSpec | None = None
+    tool: _PoseSpec | None = None
+    attach: dict[StrictStr, StrictInt] = Field(default_factory=dict)
+
+
+class _Reader:
+    """Converts validated specs to exact values, reporting faults at their key path."""
+
+    def __init__(self, doc: Document, units: Units) -> None:
+        self.doc = doc
+        self.units = units
+
+    def fail(self, message: str, key_path: tuple[str | int, ...]) -> RobotFileError:
+        line, column = self.doc.locate(key_path)
+        return RobotFileError(message, path=self.doc.path, key_path=key_path, line=line,
+                              column=column)
+
+    def real(self, value: Number, key_path: tuple[str | int, ...], *, angle: bool) -> Real:
+        try:
+            if isinstance(value, str):
+                text = value.strip()
+                result = parse_real(text, angle=angle)
+                explicit_unit = angle and text.endswith(("deg", "°", "rad"))
+            else:
+                result = Real.of(value)
+                explicit_unit = False
+        except (ParseError, ValueError) as exc:
+            what = "an angle such as 0, pi/2, -pi/4 or 90 deg" if angle else "a number"
+            detail = exc.message if isinstance(exc, ParseError) else str(exc)
+            raise self.fail(f"{detail}; expected {what}", key_path) from None
+        if angle and not explicit_unit and self.units.angle == "deg" and not result.pi:
+            result = result * Real(pi=Fraction(1, 180))
+        return result
+
+    def pose(self, spec: _PoseSpec | None, key: str) -> Pose | None:
+        if spec is None:
+            return None
+        xyz = tuple(self.real(v, (key, "xyz", i), angle=False) for i, v in enumerate(spec.xyz))
+        rpy = tuple(self.real(v, (key, "rpy", i), angle=True) for i, v in enumerate(spec.rpy))
+        return Pose(xyz=(xyz[0], xyz[1], xyz[2]), rpy=(rpy[0], rpy[1], rpy[2]))
+
+    def binding(self, name: str, spec: _BindingSpec) -> Binding:
+        dh = None
+        if spec.dh is not None:
+            where = ("modules", name, "dh")
+            dh = DHParams(
+                alpha=self.real(spec.dh.alpha, (*where, "alpha"), angle=True),
+                a=self.real(spec.dh.a, (*where, "a"), angle=False),
+                d=self.real(spec.dh.d, (*where, "d"), angle=False),
+                theta=self.real(spec.dh.theta, (*where, "theta"), angle=True),
+            )
+        kind = Kind(spec.kind) if spec.kind is not None else None
+        return Binding(type=spec.type, kind=kind, dh=dh)
+
+
+def _catalog(spec: _RobotSpec, doc: Document) -> Catalog:
+    catalog = builtin_catalog()
+    base_dir = Path(doc.path).parent if doc.path not in ("<mapping>", "<string>") else Path()
+    for i, name in enumerate(spec.catalogs):
+        file = Path(name) if os.path.isabs(name) else base_dir / name
+        if not file.is_file():
+            line, column = doc.locate(("catalogs", i))
+            raise RobotFileError(f"catalog file {str(file)!r} does not exist", path=doc.path,
+                                 key_path=("catalogs", i), line=line, column=column)
+        catalog = load_catalog(file, base=catalog)
+    return catalog
+
+
+def load_description(source: str | os.PathLike[str] | Mapping[str, object]) -> RobotDescription:
+    """Read a robot file (path, YAML text or mapping) into a checked description.
+
+    Raises:
+        RobotFileError: for anything invalid, with the key path and (YAML) line.
+        CatalogError: for an invalid user catalog the file names.
+    """
+    doc = load_document(source, error=RobotFileError)
+    if not isinstance(doc.data, Mapping) or "expression" not in doc.data:
+        raise RobotFileError(
+            "a robot file needs 'expression' and 'modules' keys (did you mean a catalog file?)",
+            path=doc.path)
+    try:
+        spec = _RobotSpec.model_validate(doc.data)
+    except PydanticValidationError as exc:
+        raise_validation_error(doc, exc, RobotFileError)
+    units = Units(length=spec.units.length, angle=spec.units.angle)
+    reader = _Reader(doc, units)
+    try:
+        expression = parse(spec.expression)
+    except ParseError as exc:
+        raise reader.fail(f"invalid expression:\n{exc}", ("expression",)) from None
+    catalog = _catalog(spec, doc)
+    bindings = {name: reader.binding(name, b) for name, b in spec.modules.items()}
+    try:
+        return describe(spec.name, expression, bindings, catalog, units=units,
+                        base=reader.pose(spec.base, "base"), tool=reader.pose(spec.tool, "tool"),
+                        attachments=spec.attach, path=doc.path)
+    except RobotFileError as exc:
+        if exc.line is None:
+            raise reader.fail(exc.message, exc.key_path) from None
+        raise
+    except AcdmError as exc:  # e.g. an unknown type or surface, reported by the catalog
+        key = exc.key_path if isinstance(exc, RobotFileError) else ("modules",)
+        raise reader.fail(str(exc), key) from None

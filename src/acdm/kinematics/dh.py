@@ -1,0 +1,266 @@
+"""Modified (Craig) D-H tables, and their derivation from any serial chain.
+
+A table's FK is ``base · A_1(q_1) · … · A_n(q_n) · tool`` with
+``A_i = RotX(alpha_{i-1}) · TransX(a_{i-1}) · RotZ(theta_i) · TransZ(d_i)`` (the paper's
+Equation 2); for an R row ``q_i`` adds to ``theta_i``, for a D row to ``d_i``.
+``base`` is the pose of frame 0 in the chain's base frame, ``tool`` the pose of the
+chain's end frame in frame n.
+
+>>> from acdm.kinematics.steps import Fixed, Revolute
+>>> from acdm.kinematics.chain import Chain
+>>> table = derive_mdh(Chain((Revolute(), Fixed(xyz=(0, 0, 100)), Revolute((0, 1, 0)))))
+>>> [(r.alpha, r.a, r.theta, r.d) for r in table.rows]
+[(0.0, 0.0, 0.0, 100.0), (-1.5707963267948966, 0.0, 0.0, 0.0)]
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from acdm.errors import ModelError
+from acdm.kinematics import dh_format
+from acdm.kinematics.chain import Chain, fk
+from acdm.kinematics.steps import MDH, FixedMatrix, JointKind, Step
+from acdm.kinematics.transforms import inv_transform
+
+__all__ = ["PARALLEL_TOL", "SNAP_TOL", "MDHRow", "MDHTable", "derive_mdh"]
+
+SNAP_TOL = 1e-12
+"""Angles within this of 0, ±π/2, ±π and lengths within ``SNAP_TOL·max(1, |v|)`` of an
+integer are snapped to it (also the entries of ``base`` and ``tool``)."""
+PARALLEL_TOL = 1e-12
+"""Consecutive axes with ``|z_i × z_{i+1}| < PARALLEL_TOL`` are parallel."""
+LINE_TOL = 1e-12
+"""Lines closer than ``LINE_TOL·scale`` intersect (scale: the chain's size, at least 1)."""
+FRAME_TOL = 1e-9
+"""A step's own frame is reused as a joint frame if its z is the axis and its origin on
+the axis line within this (times scale for the origin)."""
+CHECK_TOL = 1e-12
+"""After deriving, FK of the table must match the chain's within ``min(1e-9, CHECK_TOL·scale)``
+(length unit) and ``10·CHECK_TOL`` (rotation entries), else :class:`ModelError`."""
+
+
+def _rigid(value: ArrayLike, what: str) -> NDArray[np.float64]:
+    try:
+        M = np.array(FixedMatrix.from_array(value).matrix)
+    except ModelError as exc:
+        raise ModelError(f"MDHTable.{what}: {exc}") from None
+    M.setflags(write=False)
+    return M
+
+
+@dataclass(frozen=True)
+class MDHRow:
+    """One modified D-H row. Angles rad, lengths in the table's length unit.
+
+    Attributes:
+        alpha: ``alpha_{i-1}``.
+        a: ``a_{i-1}``.
+        theta: ``theta_i`` (the joint offset for an R row).
+        d: ``d_i`` (the joint offset for a D row).
+        kind: ``"R"`` or ``"D"``.
+    """
+
+    alpha: float
+    a: float
+    theta: float
+    d: float
+    kind: JointKind = "R"
+
+    def __post_init__(self) -> None:
+        for name in ("alpha", "a", "theta", "d"):
+            value = getattr(self, name)
+            if isinstance(value, bool) or not isinstance(value, int | float):
+                raise ModelError(f"MDHRow.{name} must be a float, got {value!r}")
+            if not math.isfinite(value):
+                raise ModelError(f"MDHRow.{name} must be finite, got {value!r}")
+            object.__setattr__(self, name, float(value))
+        if self.kind not in ("R", "D"):
+            raise ModelError(f"MDHRow.kind must be 'R' or 'D', got {self.kind!r}")
+
+    def to_step(self) -> MDH:
+        """The row as a chain step."""
+        return MDH(self.alpha, self.a, self.theta, self.d, joint=self.kind)
+
+
+@dataclass(frozen=True, eq=False)
+class MDHTable:
+    """A modified D-H table with base and tool transforms.
+
+    Attributes:
+        rows: One row per joint, in joint order.
+        base: 4×4 pose of frame 0 in the chain's base (world) frame (read-only array).
+        tool: 4×4 pose of the tool (chain end) frame in frame n (read-only array).
+        length_unit: Unit of ``a``, ``d`` and the translations of ``base`` and ``tool``.
+    """
+
+    rows: tuple[MDHRow, ...]
+    base: NDArray[np.float64]
+    tool: NDArray[np.float64]
+    length_unit: str = "mm"
+
+    def __post_init__(self) -> None:
+        rows = tuple(self.rows)
+        if not all(isinstance(r, MDHRow) for r in rows):
+            raise ModelError("MDHTable.rows must be MDHRow values")
+        object.__setattr__(self, "rows", rows)
+        object.__setattr__(self, "base", _rigid(self.base, "base"))
+        object.__setattr__(self, "tool", _rigid(self.tool, "tool"))
+
+    def __eq__(self, other: object) -> bool:
+        if not isinstance(other, MDHTable):
+            return NotImplemented
+        return (self.rows == other.rows and self.length_unit == other.length_unit
+                and np.array_equal(self.base, other.base)
+                and np.array_equal(self.tool, other.tool))
+
+    def __hash__(self) -> int:
+        return hash((self.rows, self.base.tobytes(), self.tool.tobytes(), self.length_unit))
+
+    def to_chain(self) -> Chain:
+        """``FixedMatrix(base) · MDH rows · FixedMatrix(tool)`` (identities left out)."""
+        steps: list[Step] = [row.to_step() for row in self.rows]
+        if not np.array_equal(self.base, np.eye(4)):
+            steps.insert(0, FixedMatrix.from_array(self.base))
+        if not np.array_equal(self.tool, np.eye(4)):
+            steps.append(FixedMatrix.from_array(self.tool))
+        return Chain(tuple(steps))
+
+    def to_dict(self) -> dict[str, Any]:
+        """Plain data (JSON-ready): convention, units, rows, base and tool."""
+        return dh_format.to_dict(self)
+
+    def to_text(self) -> str:
+        """Aligned plain-text table, then base and tool."""
+        return dh_format.to_text(self)
+
+    def to_markdown(self) -> str:
+        """A Markdown table, then base and tool."""
+        return dh_format.to_markdown(self)
+
+    def to_csv(self) -> str:
+        """CSV of the rows (full float precision); base and tool are not included."""
+        return dh_format.to_csv(self)
+
+    def to_latex(self) -> str:
+        """A LaTeX ``tabular`` of the rows."""
+        return dh_format.to_latex(self)
+
+    def to_json(self) -> str:
+        """:meth:`to_dict` as JSON text."""
+        return dh_format.to_json(self)
+
+
+def _snap_angle(v: float) -> float:
+    for target in (0.0, math.pi / 2, -math.pi / 2, math.pi, -math.pi):
+        if abs(v - target) <= SNAP_TOL:
+            return abs(target) if abs(target) == math.pi else target + 0.0
+    return v
+
+
+def _snap_length(v: float) -> float:
+    r = float(round(v))
+    return r + 0.0 if abs(v - r) <= SNAP_TOL * max(1.0, abs(v)) else v
+
+
+def _snap_matrix(M: NDArray[np.float64]) -> NDArray[np.float64]:
+    out = M.copy()
+    for i in range(3):
+        for j in range(3):
+            for target in (0.0, 1.0, -1.0):
+                if abs(out[i, j] - target) <= SNAP_TOL:
+                    out[i, j] = target + 0.0
+        out[i, 3] = _snap_length(float(out[i, 3]))
+    return out
+
+
+def _params(M: NDArray[np.float64]) -> tuple[float, float, float, float]:
+    alpha = math.atan2(-M[1, 2], M[2, 2])
+    theta = math.atan2(-M[0, 1], M[0, 0])
+    d = M[2, 3] * math.cos(alpha) - M[1, 3] * math.sin(alpha)
+    return alpha, float(M[0, 3]), theta, float(d)
+
+
+def derive_mdh(chain: Chain, length_unit: str = "mm") -> MDHTable:
+    """Derive the modified (Craig) D-H table of any serial chain from its axes at q = 0.
+
+    Frame i (1 ≤ i ≤ n) has z along joint i's axis (sign kept, so ``q`` keeps its sign)
+    and x along the common normal to axis i+1, from axis i to axis i+1, with origin at
+    the normal's foot on axis i. The frame right after joint i's step is kept as frame
+    i whenever it already is such a frame (so an MDH chain gives its own table back).
+    Where the rule leaves a choice (intersecting axes: the sign of x; parallel axes: the
+    origin along the axis; coincident axes and the last frame: everything), that step
+    frame decides if its z is the axis and its origin on it; otherwise
+    ``theta_i = 0`` (x_i = x_{i-1}) and ``d_i = 0`` (origin where x_{i-1} meets axis i),
+    as Craig does. The line of a prismatic joint is the one its step gives (through
+    the step's origin). Frame 0: the chain's base frame if its z is along axis 1 with
+    origin on it, else the frame just before joint 1 if that is, else frame 1 at q = 0
+    (always ``alpha_0 = a_0 = 0``). ``base`` and ``tool`` take the rest.
+
+    Tolerances: axes are parallel if ``|z_i × z_{i+1}| <`` :data:`PARALLEL_TOL`; lines
+    meet if closer than ``LINE_TOL·scale`` (scale: largest coordinate of the chain's
+    axis points and frames at q = 0, at least 1); values are snapped (:data:`SNAP_TOL`);
+    the result is checked against the chain's FK (:data:`CHECK_TOL`).
+
+    Args:
+        chain: Any chain of :mod:`~acdm.kinematics.steps`.
+        length_unit: Unit of the chain's lengths, recorded in the table.
+
+    Raises:
+        ModelError: Two consecutive axes are so close to parallel (but not parallel)
+            that no D-H table reproduces the chain to the checked accuracy.
+    """
+    from acdm.kinematics.dh_frames import joint_axes, joint_frames, nearest_parallel
+
+    frames, end, scale = joint_frames(chain, parallel_tol=PARALLEL_TOL,
+                                      line_tol=LINE_TOL, frame_tol=FRAME_TOL)
+    params: list[tuple[float, float, float, float]] = []
+    for i in range(1, len(frames)):
+        if frames[i - 1] is frames[i]:  # frame 0 chosen to coincide with frame 1
+            params.append((0.0, 0.0, 0.0, 0.0))
+            continue
+        M = inv_transform(frames[i - 1]) @ frames[i]
+        params.append(_params(M))
+    worst = 0.0
+    for snap in (True, False):  # snapping is cosmetic: drop it if it costs accuracy
+        table = _table(params, frames[0], inv_transform(frames[-1]) @ end, chain.kinds,
+                       length_unit, snap)
+        pos_err, rot_err = _fk_error(chain, table, scale)
+        if pos_err <= min(1e-9, CHECK_TOL * scale) and rot_err <= 10 * CHECK_TOL:
+            return table
+        worst = max(pos_err, rot_err)
+    where = nearest_parallel(joint_axes(chain)[0])
+    hint = (f"joint axes {where[0]} and {where[0] + 1} are nearly but not exactly parallel "
+            f"(angle {where[1]:.3g} rad); make them exactly parallel or give them a clear "
+            "angle" if where is not None else "the chain is numerically ill-conditioned")
+    raise ModelError(f"no accurate D-H table for this chain (its FK would be off by "
+                     f"{worst:.3g}): {hint}")
+
+
+def _table(
+    params: list[tuple[float, float, float, float]], base: NDArray[np.float64],
+    tool: NDArray[np.float64], kinds: tuple[JointKind, ...], unit: str, snap: bool,
+) -> MDHTable:
+    if not snap:
+        rows = [MDHRow(*p, kinds[i]) for i, p in enumerate(params)]
+        return MDHTable(tuple(rows), base, tool, unit)
+    rows = [MDHRow(_snap_angle(al), _snap_length(a), _snap_angle(th), _snap_length(d), kinds[i])
+            for i, (al, a, th, d) in enumerate(params)]
+    return MDHTable(tuple(rows), _snap_matrix(base), _snap_matrix(tool), unit)
+
+
+def _fk_error(chain: Chain, table: MDHTable, scale: float) -> tuple[float, float]:
+    """Largest FK difference (position, rotation entries) at q = 0 and 4 fixed random q."""
+    rng = np.random.default_rng(20240613)
+    q = rng.uniform(-math.pi, math.pi, (4, chain.dof))
+    for j, kind in enumerate(chain.kinds):
+        if kind == "D":
+            q[:, j] *= scale / math.pi
+    q = np.vstack([np.zeros(chain.dof), q])
+    err = np.abs(fk(table.to_chain(), q) - fk(chain, q))
+    return float(err[..., :3, 3].max()), float(err[..., :3, :3].max())

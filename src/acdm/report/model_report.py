@@ -1,0 +1,165 @@
+"""The model report: configuration, modules, D-H table, ``A_i``, ``T`` and home pose.
+
+This is what ``acdm model`` prints (text), writes (``--markdown``/``--latex``) or
+emits (``--format json``). Everything comes from the library's public API.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import numpy as np
+
+from acdm.algebra.printers import to_ascii, to_latex, to_unicode
+from acdm.report.formatting import pose_text, symbolic_matrix_text, symbolic_text, table
+from acdm.robot import Robot
+from acdm.symbolic.latex import matrix_latex
+from acdm.symbolic.model import SymbolicModel
+
+__all__ = ["model_data", "model_report"]
+
+
+def _module_rows(robot: Robot) -> list[list[str]]:
+    rows = []
+    limits = {lim.name: lim for lim in robot.limits}
+    for inst in robot.instances:
+        mt = inst.module_type
+        lim = limits.get(inst.name)
+        rated = peak = speed = rng = "-"
+        if lim is not None and lim.known:
+            unit = "N·m" if lim.kind == "R" else "N"
+            rated, peak = f"{lim.rated_effort:g} {unit}", f"{lim.peak_effort:g} {unit}"
+            if lim.kind == "R":
+                speed = f"{(lim.max_speed or 0) * 60 / (2 * math.pi):g} rpm"
+                rng = f"{math.degrees(lim.lower):g}..{math.degrees(lim.upper):g}°"
+            else:
+                speed = f"{lim.max_speed:g} {robot.units.length}/s"
+                rng = f"{lim.lower:g}..{lim.upper:g} {robot.units.length}"
+        mass = f"{mt.mass.mass_kg:g}" if mt is not None else "-"
+        source = "explicit D-H" if inst.dh is not None else "catalog geometry"
+        rows.append([inst.name, inst.kind.value, mt.name if mt else "(none)", mass, rated, peak,
+                     speed, rng, source])
+    return rows
+
+
+_MODULE_HEAD = ["instance", "kind", "type", "mass kg", "rated", "peak", "max speed", "range",
+                "kinematics"]
+
+
+def _symbolic(robot: Robot, ee: int) -> SymbolicModel:
+    return robot.symbolic(end_effector=ee if len(robot.end_effectors) > 1 else None)
+
+
+def model_data(robot: Robot) -> dict[str, Any]:
+    """Everything :func:`model_report` shows, as JSON-ready data."""
+    data: dict[str, Any] = {
+        "name": robot.name,
+        "expression": {"unicode": to_unicode(robot.expression),
+                       "ascii": to_ascii(robot.expression),
+                       "latex": to_latex(robot.expression)},
+        "dof": robot.dof, "units": {"length": robot.units.length, "angle": "rad"},
+        "joints": list(robot.joint_names),
+        "modules": [dict(zip(_MODULE_HEAD, row, strict=True)) for row in _module_rows(robot)],
+        "end_effectors": [],
+    }
+    for ee, name in enumerate(robot.end_effectors):
+        key = ee if len(robot.end_effectors) > 1 else None
+        sym = _symbolic(robot, ee)
+        home = robot.fkine(np.zeros(robot.dof), key)
+        data["end_effectors"].append({
+            "name": name,
+            "dh_table": robot.dh_table(key).to_dict(),
+            "A": {f"A_{i}": {"instance": n, "matrix": [[str(v) for v in A.row(r)]
+                                                       for r in range(4)]}
+                  for i, (n, A) in enumerate(zip(sym.names, sym.A, strict=True), start=1)},
+            "T": [[str(v) for v in sym.T.row(r)] for r in range(4)],
+            "symbols": [str(s) for s in sym.symbols],
+            "offsets": [str(o) for o in sym.offsets],
+            "home_pose": home.tolist(),
+        })
+    return data
+
+
+def _text(robot: Robot) -> str:
+    out = [f"robot {robot.name}: {robot.dof} DOF, lengths in {robot.units.length}, angles in rad",
+           "", "configuration (ACDM):", f"  {to_unicode(robot.expression)}",
+           f"  {to_ascii(robot.expression)}", "", "modules:",
+           table(_MODULE_HEAD, _module_rows(robot))]
+    for ee, name in enumerate(robot.end_effectors):
+        key = ee if len(robot.end_effectors) > 1 else None
+        sym = _symbolic(robot, ee)
+        title = f" (end effector {name})" if key is not None else ""
+        out += ["", f"modified D-H table{title}:", robot.dh_table(key).to_text()]
+        out += ["", f"transforms A_i (θ_i: joint angle with its D-H offset){title}:"]
+        for i, (n, A) in enumerate(zip(sym.names, sym.A, strict=True), start=1):
+            out += [f"A_{i} ({n}) =", symbolic_matrix_text(A)]
+        out += ["", f"T = A_1 ⋯ A_{len(sym.A)}{title}, entry by entry:"]
+        for r in range(3):
+            for c in range(4):
+                out.append(f"  T[{r + 1},{c + 1}] = {symbolic_text(sym.T[r, c])}")
+        out += ["", f"home pose (q = 0){title}:", pose_text(robot.fkine(np.zeros(robot.dof), key))]
+    return "\n".join(out) + "\n"
+
+
+def _equations(robot: Robot, ee: int, display: tuple[str, str]) -> list[str]:
+    sym = _symbolic(robot, ee)
+    lo, hi = display
+    lines = []
+    for i, A in enumerate(sym.A, start=1):
+        lines += [lo, f"A_{{{i}}} = {matrix_latex(A)}", hi]
+    product = " ".join(f"A_{{{i}}}" for i in range(1, len(sym.A) + 1))
+    lines += [lo, f"T = {product}", hi]
+    for r in range(3):
+        for c in range(4):
+            lines += [lo, f"T_{{{r + 1}{c + 1}}} = {_latex(sym.T[r, c])}", hi]
+    return lines
+
+
+def _latex(expr: Any) -> str:
+    import sympy
+
+    return str(sympy.latex(expr))
+
+
+def _markdown(robot: Robot) -> str:
+    out = [f"# {robot.name}", "",
+           f"{robot.dof} DOF; lengths in {robot.units.length}, angles in rad.",
+           "", "## Configuration", "", f"$$ {to_latex(robot.expression)} $$", "",
+           f"`{to_ascii(robot.expression)}`", "", "## Modules", ""]
+    out += ["| " + " | ".join(_MODULE_HEAD) + " |", "|" + "---|" * len(_MODULE_HEAD)]
+    out += ["| " + " | ".join(row) + " |" for row in _module_rows(robot)]
+    for ee, name in enumerate(robot.end_effectors):
+        key = ee if len(robot.end_effectors) > 1 else None
+        suffix = f" — end effector {name}" if key is not None else ""
+        out += ["", f"## Modified D-H table{suffix}", "", robot.dh_table(key).to_markdown(), "",
+                f"## Transforms{suffix}", "", "θ_i is the joint angle with its D-H offset.", ""]
+        out += _equations(robot, ee, ("$$", "$$"))
+        out += ["", f"## Home pose (q = 0){suffix}", "", "```",
+                pose_text(robot.fkine(np.zeros(robot.dof), key)), "```"]
+    return "\n".join(out) + "\n"
+
+
+def _latex_document(robot: Robot) -> str:
+    out = [r"\documentclass{article}", r"\usepackage{amsmath}",
+           r"\usepackage[margin=2cm]{geometry}",
+           r"\begin{document}", rf"\section*{{{robot.name}}}",
+           rf"{robot.dof} DOF; lengths in {robot.units.length}, angles in rad.",
+           r"\subsection*{Configuration}", rf"\[ {to_latex(robot.expression)} \]"]
+    for ee, name in enumerate(robot.end_effectors):
+        key = ee if len(robot.end_effectors) > 1 else None
+        suffix = f" (end effector {name})" if key is not None else ""
+        out += [rf"\subsection*{{Modified D-H table{suffix}}}", robot.dh_table(key).to_latex(),
+                rf"\subsection*{{Transforms{suffix}}}"]
+        out += _equations(robot, ee, (r"\begin{equation}", r"\end{equation}"))
+    out.append(r"\end{document}")
+    return "\n".join(out) + "\n"
+
+
+def model_report(robot: Robot, fmt: str = "text") -> str:
+    """The model report as ``"text"``, ``"markdown"`` or ``"latex"``."""
+    if fmt == "markdown":
+        return _markdown(robot)
+    if fmt == "latex":
+        return _latex_document(robot)
+    return _text(robot)

@@ -1,0 +1,1 @@
+"""The symbolic model (sympy): per-module matrices, their product, LaTeX, code."""
