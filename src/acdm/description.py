@@ -250,8 +250,8 @@ def _check_attachments(expression: Expr, by_name: Mapping[str, Instance],
         carriers.update({b.terms()[0].name: None for b in expression.items})
     for node in iter_nodes(expression):
         if isinstance(node, Serial) and isinstance(node.items[-1], Parallel):
-            carrier = by_name[node.items[-2].terms()[-1].name]
-            carriers.update({b.terms()[0].name: carrier for b in node.items[-1].items})
+            before = by_name[node.items[-2].terms()[-1].name]
+            carriers.update({b.terms()[0].name: before for b in node.items[-1].items})
     for name, code in attach.items():
         where = ("attach", name)
         if name not in carriers:

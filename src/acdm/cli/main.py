@@ -8,6 +8,7 @@ failed, 2 bad input or usage.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import importlib
 import sys
 from collections.abc import Sequence
@@ -50,7 +51,9 @@ def main(argv: Sequence[str] | None = None, *, stdin: TextIO | None = None,
     stderr = stderr or sys.stderr
     parser = build_parser()
     try:
-        args = parser.parse_args(list(sys.argv[1:] if argv is None else argv))
+        # argparse writes help and usage errors to sys.stdout/sys.stderr itself.
+        with contextlib.redirect_stdout(stdout), contextlib.redirect_stderr(stderr):
+            args = parser.parse_args(list(sys.argv[1:] if argv is None else argv))
     except SystemExit as exit_:  # argparse reports usage errors by exiting
         return exit_.code if isinstance(exit_.code, int) else EXIT_USAGE
     args.stdin = stdin or sys.stdin

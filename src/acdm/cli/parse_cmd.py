@@ -12,7 +12,8 @@ from acdm.cli.common import EXIT_OK, Output
 def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser],
                common: argparse.ArgumentParser) -> None:
     """Register the ``parse`` command."""
-    p = sub.add_parser("parse", parents=[common], help="parse a configuration expression and show its structure",
+    p = sub.add_parser("parse", parents=[common],
+                       help="parse a configuration expression and show its structure",
                        description="Parse an ACDM expression and print its canonical form "
                        "(Unicode, ASCII, LaTeX), the operator tree, the DOF and the instances.")
     p.add_argument("expression", help='the expression, e.g. "R1·(R2×R3)·L4 + D5" '

@@ -62,9 +62,13 @@ class _BindingSpec(_Strict):
     dh: _DHSpec | None = None
 
 
+def _zeros() -> list[Number]:
+    return [0, 0, 0]
+
+
 class _PoseSpec(_Strict):
-    xyz: Triple = Field(default_factory=lambda: [0, 0, 0])
-    rpy: Triple = Field(default_factory=lambda: [0, 0, 0])
+    xyz: Triple = Field(default_factory=_zeros)
+    rpy: Triple = Field(default_factory=_zeros)
 
 
 class _UnitsSpec(_Strict):

@@ -376,11 +376,11 @@ def load_document(
         return Document(source, name or "<mapping>", {})
     is_path = isinstance(source, os.PathLike)
     if is_path:
-        source = os.fspath(source)  # type: ignore[arg-type]
+        source = os.fspath(source)
     if not isinstance(source, str):
         raise TypeError(f"expected a path, YAML text or a mapping, got {type(source).__name__}")
-    is_path = is_path or "\n" not in source and (
-        source.lower().endswith(_SUFFIXES) or os.path.exists(source))
+    is_path = is_path or ("\n" not in source and (
+        source.lower().endswith(_SUFFIXES) or os.path.exists(source)))
     if is_path:
         path = name or source
         text = _read(source, error)

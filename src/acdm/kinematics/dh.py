@@ -32,7 +32,8 @@ __all__ = ["PARALLEL_TOL", "SNAP_TOL", "MDHRow", "MDHTable", "derive_mdh"]
 
 SNAP_TOL = 1e-12
 """Angles within this of 0, ±π/2, ±π and lengths within ``SNAP_TOL·max(1, |v|)`` of an
-integer are snapped to it (also the entries of ``base`` and ``tool``)."""
+integer are snapped to it (also the entries of ``base`` and ``tool``). If that moves FK
+by more than :data:`CHECK_TOL` allows, 1e-15 is used instead, then no snapping."""
 PARALLEL_TOL = 1e-12
 """Consecutive axes with ``|z_i × z_{i+1}| < PARALLEL_TOL`` are parallel."""
 LINE_TOL = 1e-12
@@ -156,26 +157,27 @@ class MDHTable:
         return dh_format.to_json(self)
 
 
-def _snap_angle(v: float) -> float:
+def _snap_angle(v: float, tol: float) -> float:
     for target in (0.0, math.pi / 2, -math.pi / 2, math.pi, -math.pi):
-        if abs(v - target) <= SNAP_TOL:
+        if abs(v - target) <= tol:
             return abs(target) if abs(target) == math.pi else target + 0.0
-    return v
+    return v + 0.0  # no -0.0
 
 
-def _snap_length(v: float) -> float:
+def _snap_length(v: float, tol: float) -> float:
     r = float(round(v))
-    return r + 0.0 if abs(v - r) <= SNAP_TOL * max(1.0, abs(v)) else v
+    return r + 0.0 if abs(v - r) <= tol * max(1.0, abs(v)) else v + 0.0
 
 
-def _snap_matrix(M: NDArray[np.float64]) -> NDArray[np.float64]:
+def _snap_matrix(M: NDArray[np.float64], tol: float) -> NDArray[np.float64]:
     out = M.copy()
     for i in range(3):
         for j in range(3):
             for target in (0.0, 1.0, -1.0):
-                if abs(out[i, j] - target) <= SNAP_TOL:
-                    out[i, j] = target + 0.0
-        out[i, 3] = _snap_length(float(out[i, 3]))
+                if abs(out[i, j] - target) <= tol:
+                    out[i, j] = target
+            out[i, j] += 0.0
+        out[i, 3] = _snap_length(float(out[i, 3]), tol)
     return out
 
 
@@ -224,12 +226,12 @@ def derive_mdh(chain: Chain, length_unit: str = "mm") -> MDHTable:
         if frames[i - 1] is frames[i]:  # frame 0 chosen to coincide with frame 1
             params.append((0.0, 0.0, 0.0, 0.0))
             continue
-        M = inv_transform(frames[i - 1]) @ frames[i]
-        params.append(_params(M))
+        alpha, a, theta, d = _params(inv_transform(frames[i - 1]) @ frames[i])
+        params.append((0.0, 0.0, theta, d) if i == 1 else (alpha, a, theta, d))  # frame 0 ∥ 1
     worst = 0.0
-    for snap in (True, False):  # snapping is cosmetic: drop it if it costs accuracy
+    for tol in (SNAP_TOL, 1e-15, 0.0):  # snapping is cosmetic: reduce it if it costs accuracy
         table = _table(params, frames[0], inv_transform(frames[-1]) @ end, chain.kinds,
-                       length_unit, snap)
+                       length_unit, tol)
         pos_err, rot_err = _fk_error(chain, table, scale)
         if pos_err <= min(1e-9, CHECK_TOL * scale) and rot_err <= 10 * CHECK_TOL:
             return table
@@ -244,14 +246,11 @@ def derive_mdh(chain: Chain, length_unit: str = "mm") -> MDHTable:
 
 def _table(
     params: list[tuple[float, float, float, float]], base: NDArray[np.float64],
-    tool: NDArray[np.float64], kinds: tuple[JointKind, ...], unit: str, snap: bool,
+    tool: NDArray[np.float64], kinds: tuple[JointKind, ...], unit: str, tol: float,
 ) -> MDHTable:
-    if not snap:
-        rows = [MDHRow(*p, kinds[i]) for i, p in enumerate(params)]
-        return MDHTable(tuple(rows), base, tool, unit)
-    rows = [MDHRow(_snap_angle(al), _snap_length(a), _snap_angle(th), _snap_length(d), kinds[i])
-            for i, (al, a, th, d) in enumerate(params)]
-    return MDHTable(tuple(rows), _snap_matrix(base), _snap_matrix(tool), unit)
+    rows = [MDHRow(_snap_angle(al, tol), _snap_length(a, tol), _snap_angle(th, tol),
+                   _snap_length(d, tol), kinds[i]) for i, (al, a, th, d) in enumerate(params)]
+    return MDHTable(tuple(rows), _snap_matrix(base, tol), _snap_matrix(tool, tol), unit)
 
 
 def _fk_error(chain: Chain, table: MDHTable, scale: float) -> tuple[float, float]:

@@ -11,10 +11,11 @@ How an expression becomes transforms (README, "From expression to model"):
   surface ``y`` (``R^x_y``; the type's default surface when ``y`` is omitted). The
   next module's mount frame is that surface frame.
 - ``A · B``: B is mounted on A's output surface.
-- ``A × B`` (multi-DOF joint): B is mounted with the orientation of A's output
-  surface but at the point of A's joint axis nearest to that surface (its foot on
-  the axis), so that the two axes intersect there; B's own axis is moved onto that
-  point. The group's output is its last member's output surface.
+- ``A × B × C`` (multi-DOF joint): the group's centre is the foot, on A's joint
+  axis, of A's output surface. B is mounted with the orientation of A's output
+  surface and its axis through the centre; C likewise with B's surface orientation.
+  All the axes meet at the centre. The group's output is the last member's output
+  surface.
 - ``B · (C1 + C2)`` with nothing after the sum: a tree; each branch starts on B's
   output. A sum followed by more modules closes loops (a parallel mechanism), which
   this version reports as not supported.
@@ -53,12 +54,16 @@ class Segment:
         steps: Steps from the frame the instance is mounted on to its output frame.
         joint: Index of its joint variable in ``q``, or ``None`` for a link.
         parent: Index of the segment it is mounted on, ``None`` for the base.
+        lead: How many of the first steps take the parent's output frame to this
+            module's mount frame (the carrier's surface, for the first module of a
+            branch of a sum); the module frame is the frame after them.
     """
 
     instance: str
     steps: tuple[Step, ...]
     joint: int | None
     parent: int | None
+    lead: int = 0
 
 
 @dataclass(frozen=True)
@@ -182,13 +187,19 @@ class _Builder:
         assert mt is not None
         return [_pose_step(mt.surface(inst.term.surface if code is None else code))]
 
-    def cross_steps(self, inst: Instance, following: Instance) -> list[Step]:
-        """From ``inst``'s moving frame to the mount frame of the next × member."""
+    def cross_steps(self, inst: Instance, following: Instance, first: bool) -> list[Step]:
+        """From ``inst``'s moving frame to the mount frame of the next × member.
+
+        The group's centre is the foot, on the first member's axis, of that member's
+        output surface; every later member is mounted with its axis through the centre,
+        so all the group's axes meet there.
+        """
         steps: list[Step] = []
         mt = self.module_type(inst)
         if inst.dh is None and mt is not None and mt.joint is not None:
             surface = mt.surface(inst.term.surface)
-            steps.append(Fixed(xyz=_foot_on_axis(surface.xyz, mt), rpy=surface.rpy))
+            origin = surface.xyz if first else (Real(0), Real(0), Real(0))
+            steps.append(Fixed(xyz=_foot_on_axis(origin, mt), rpy=surface.rpy))
         nxt = self.module_type(following)
         if following.dh is None and nxt is not None and nxt.joint is not None:
             own = _foot_on_axis((Real(0), Real(0), Real(0)), nxt)
@@ -201,7 +212,8 @@ class _Builder:
         if inst.is_joint:
             joint = self.next_joint
             self.next_joint += 1
-        self.segments.append(Segment(inst.name, (*self.lead, *steps), joint, parent))
+        self.segments.append(Segment(inst.name, (*self.lead, *steps), joint, parent,
+                                     lead=len(self.lead)))
         self.lead = []
         return len(self.segments) - 1
 
@@ -225,7 +237,7 @@ class _Builder:
             members = [self.instances[t.name] for t in expr.terms()]
             for k, inst in enumerate(members):
                 tail = (self.last_output(inst, open_end) if k == len(members) - 1
-                        else self.cross_steps(inst, members[k + 1]))
+                        else self.cross_steps(inst, members[k + 1], first=k == 0))
                 parent = self.add(inst, self.joint_steps(inst) + tail, parent)
             return parent
         if isinstance(expr, Serial):

@@ -32,8 +32,7 @@ def matrix_latex(M: Any, *, compact: bool = True) -> str:
     """
     import sympy
 
-    body = sympy.latex(_compact(M) if compact else M, mat_delim="", mat_str="bmatrix")
-    return body
+    return str(sympy.latex(_compact(M) if compact else M, mat_delim="", mat_str="bmatrix"))
 
 
 def model_equations(model: SymbolicModel, *, compact: bool = True) -> list[tuple[str, str]]:
