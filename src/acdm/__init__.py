@@ -1,5 +1,42 @@
-"""acdm: Algebraic Configuration Description Method for modular reconfigurable robots."""
+"""acdm: Algebraic Configuration Description Method for modular reconfigurable robots.
+
+>>> import acdm
+>>> acdm.parse("R1 · (R2 × R3) · L4").dof
+3
+>>> robot = acdm.load("examples/paper-6dof.yaml")  # doctest: +SKIP
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Mapping
+from typing import TYPE_CHECKING, Any
 
 from acdm.algebra.parser import parse
 
-__all__ = ["parse"]
+if TYPE_CHECKING:
+    from acdm.robot import Robot
+
+__all__ = ["Robot", "load", "parse"]
+
+
+def load(source: str | os.PathLike[str] | Mapping[str, Any]) -> Robot:
+    """Load a robot from a robot file (YAML/JSON path, YAML text) or a mapping.
+
+    Raises:
+        RobotFileError: invalid content, with the key path and line.
+        CatalogError: an invalid user catalog named by the file.
+    """
+    from acdm.io.robot_file import load_description
+    from acdm.robot import Robot
+
+    return Robot(load_description(source))
+
+
+def __getattr__(name: str) -> Any:
+    # Lazy: ``import acdm`` stays fast; numpy, pydantic and sympy load on first use.
+    if name == "Robot":
+        from acdm.robot import Robot
+
+        return Robot
+    raise AttributeError(f"module 'acdm' has no attribute {name!r}")

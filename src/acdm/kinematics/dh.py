@@ -32,8 +32,9 @@ __all__ = ["PARALLEL_TOL", "SNAP_TOL", "MDHRow", "MDHTable", "derive_mdh"]
 
 SNAP_TOL = 1e-12
 """Angles within this of 0, ±π/2, ±π and lengths within ``SNAP_TOL·max(1, |v|)`` of an
-integer are snapped to it (also the entries of ``base`` and ``tool``). If that moves FK
-by more than :data:`CHECK_TOL` allows, 1e-15 is used instead, then no snapping."""
+integer are snapped to it (also the entries of ``base`` and ``tool``), unless that makes
+the table's FK error (sampled) more than 4 times larger and above ``1e-13·scale``; then
+1e-15 is tried, then no snapping."""
 PARALLEL_TOL = 1e-12
 """Consecutive axes with ``|z_i × z_{i+1}| < PARALLEL_TOL`` are parallel."""
 LINE_TOL = 1e-12
@@ -228,20 +229,22 @@ def derive_mdh(chain: Chain, length_unit: str = "mm") -> MDHTable:
             continue
         alpha, a, theta, d = _params(inv_transform(frames[i - 1]) @ frames[i])
         params.append((0.0, 0.0, theta, d) if i == 1 else (alpha, a, theta, d))  # frame 0 ∥ 1
-    worst = 0.0
-    for tol in (SNAP_TOL, 1e-15, 0.0):  # snapping is cosmetic: reduce it if it costs accuracy
-        table = _table(params, frames[0], inv_transform(frames[-1]) @ end, chain.kinds,
-                       length_unit, tol)
-        pos_err, rot_err = _fk_error(chain, table, scale)
-        if pos_err <= min(1e-9, CHECK_TOL * scale) and rot_err <= 10 * CHECK_TOL:
+    raw = _table(params, frames[0], inv_transform(frames[-1]) @ end, chain.kinds,
+                 length_unit, 0.0)
+    pos0, rot0 = _fk_error(chain, raw, scale)
+    if pos0 > min(1e-9, CHECK_TOL * scale) or rot0 > 10 * CHECK_TOL:
+        where = nearest_parallel(joint_axes(chain)[0])
+        hint = (f"joint axes {where[0]} and {where[0] + 1} are nearly but not exactly parallel "
+                f"(angle {where[1]:.3g} rad); make them exactly parallel or give them a clear "
+                "angle" if where is not None else "the chain is numerically ill-conditioned")
+        raise ModelError(f"no accurate D-H table for this chain (its FK would be off by "
+                         f"{max(pos0, rot0):.3g}): {hint}")
+    for tol in (SNAP_TOL, 1e-15):  # snapping is cosmetic: only if it costs no accuracy
+        table = _table(params, raw.base, raw.tool, chain.kinds, length_unit, tol)
+        pos, rot = _fk_error(chain, table, scale)
+        if pos <= max(4 * pos0, 1e-13 * scale) and rot <= max(4 * rot0, 1e-13):
             return table
-        worst = max(pos_err, rot_err)
-    where = nearest_parallel(joint_axes(chain)[0])
-    hint = (f"joint axes {where[0]} and {where[0] + 1} are nearly but not exactly parallel "
-            f"(angle {where[1]:.3g} rad); make them exactly parallel or give them a clear "
-            "angle" if where is not None else "the chain is numerically ill-conditioned")
-    raise ModelError(f"no accurate D-H table for this chain (its FK would be off by "
-                     f"{worst:.3g}): {hint}")
+    return raw
 
 
 def _table(

@@ -18,8 +18,10 @@ from acdm.kinematics.transforms import rotx, trans
 __all__ = ["Axis", "joint_axes", "joint_frames", "nearest_parallel"]
 
 LINE_TOL = 1e-12
+"""Must equal :data:`acdm.kinematics.dh.LINE_TOL` (``line_tol`` is ``LINE_TOL·scale``)."""
+NORMAL_TOL = 1e-14
 """A step's own frame is kept as a D-H frame if its x is ⟂ the next axis within this
-(and meets it within this times the chain's scale)."""
+(and meets it within this times the chain's scale): rounding error only."""
 
 Vec = NDArray[np.float64]
 
@@ -84,8 +86,8 @@ def _fits(F: Vec, axis: Axis, tol: float, scale: float) -> bool:
 def _is_normal(F: Vec, nxt: Axis, line_tol: float) -> bool:
     """True if F's x axis already is a common normal to the next axis (⟂ it and meeting it)."""
     x, o = F[:3, 0], F[:3, 3]
-    return bool(abs(x @ nxt.z) <= LINE_TOL
-                and abs((nxt.point - o) @ np.cross(x, nxt.z)) <= line_tol)
+    return bool(abs(x @ nxt.z) <= NORMAL_TOL
+                and abs((nxt.point - o) @ np.cross(x, nxt.z)) <= NORMAL_TOL / LINE_TOL * line_tol)
 
 
 def _free_x(F: Vec, z: Vec) -> Vec:
@@ -126,10 +128,11 @@ def _next_frame(
     else:
         default_origin = _project(axis.before[:3, 3], axis)
         default_x = _free_x(axis.before, z)
-    if natural is not None:
-        default_origin, default_x = _project(natural[:3, 3], axis), natural[:3, 0]
-        if nxt is None or _is_normal(natural, nxt, line_tol):
-            return _frame(default_x, z, default_origin)
+    if natural is not None:  # the step's own frame, made exact on this axis
+        own = _frame(natural[:3, 0], z, _project(natural[:3, 3], axis))
+        default_origin, default_x = own[:3, 3], own[:3, 0]
+        if nxt is None or _is_normal(own, nxt, line_tol):
+            return own
     if nxt is None:
         return _frame(default_x, z, default_origin)
     cross = _cross(z, nxt.z)
