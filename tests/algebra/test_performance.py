@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import gc
 import time
 
 from acdm.algebra import Serial, parse
@@ -18,11 +19,18 @@ def padded_chain(count: int) -> str:
 
 
 def best_time(text: str, runs: int) -> tuple[float, Serial]:
+    """Best CPU time of this process (not wall time: other jobs on a shared CI machine
+    must not make the linearity check flaky), with the garbage collector paused."""
     best = float("inf")
     for _ in range(runs):
-        start = time.perf_counter()
-        expr = parse(text)
-        best = min(best, time.perf_counter() - start)
+        gc.collect()
+        gc.disable()
+        try:
+            start = time.process_time()
+            expr = parse(text)
+            best = min(best, time.process_time() - start)
+        finally:
+            gc.enable()
     assert isinstance(expr, Serial)
     return best, expr
 
@@ -40,8 +48,8 @@ def test_one_megabyte_chain_parses_in_linear_time() -> None:
 
 def test_unpadded_chain_of_50000_terms() -> None:
     text = " · ".join(f"R{i}" for i in range(1, 50_001))
-    start = time.perf_counter()
+    start = time.process_time()
     expr = parse(text)
-    assert time.perf_counter() - start < 8.0
+    assert time.process_time() - start < 8.0
     assert len(expr.terms()) == 50_000
     assert parse(str(expr)) == expr
