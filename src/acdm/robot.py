@@ -22,7 +22,16 @@ from acdm.kinematics.limits import JointLimit, joint_limits
 from acdm.kinematics.model import KinematicModel, build_model
 
 if TYPE_CHECKING:
+    from acdm.dynamics.bodies import BodyModel, Payloads
+    from acdm.dynamics.payload import MaxPayload
+    from acdm.dynamics.ratings import RatingReport
+    from acdm.dynamics.speed import Profile, ToolSpeedBound
+    from acdm.ik.result import IKBatchResult, IKResult
     from acdm.kinematics.dh import MDHTable
+    from acdm.kinematics.singularity import SingularityReport
+    from acdm.motion.cartesian import CartesianPath
+    from acdm.motion.simulate import SimulationResult
+    from acdm.motion.trajectory import JointTrajectory
     from acdm.symbolic.model import SymbolicModel
 
 __all__ = ["Robot"]
@@ -132,6 +141,164 @@ class Robot:
     def home(self) -> NDArray[np.float64]:
         """The tool pose at ``q = 0`` (with the joint offsets of the D-H table)."""
         return self.fkine(np.zeros(self.dof), None if self.model.is_serial else 0)
+
+    # Joint-level calculations and motion (acdm.dynamics, acdm.motion). SI inside:
+    # torques N·m (R) / forces N (D), masses kg, gravity m/s² in the base frame.
+
+    @cached_property
+    def bodies(self) -> BodyModel:
+        """The rigid bodies (module masses and inertias) and joint axes, built once."""
+        from acdm.dynamics.bodies import body_model
+
+        return body_model(self.description, self.model)
+
+    def gravload(self, q: ArrayLike, *, payload: Payloads = None,
+                 gravity: ArrayLike | None = None) -> NDArray[np.float64]:
+        """Static gravity torque (N·m; N for D) at every joint, ``(dof,)`` or ``(N, dof)``."""
+        from acdm.dynamics.gravity import gravload
+
+        return gravload(self.bodies, q, payload=payload, gravity=gravity)
+
+    def rne(self, q: ArrayLike, qd: ArrayLike, qdd: ArrayLike, *, payload: Payloads = None,
+            gravity: ArrayLike | None = None) -> NDArray[np.float64]:
+        """Inverse dynamics (recursive Newton–Euler): joint torques for ``(q, q̇, q̈)``."""
+        from acdm.dynamics.rnea import rne
+
+        return rne(self.bodies, q, qd, qdd, payload=payload, gravity=gravity)
+
+    def torque_report(self, q: ArrayLike, *, payload: Payloads = None,
+                      gravity: ArrayLike | None = None) -> RatingReport:
+        """Gravity torques of one pose against the rated and peak torques."""
+        from acdm.dynamics.ratings import check_ratings
+
+        return check_ratings(self.gravload(q, payload=payload, gravity=gravity), self.limits)
+
+    def max_payload(self, q: ArrayLike, com: ArrayLike = (0.0, 0.0, 0.0), *,
+                    end_effector: str | int | None = None,
+                    gravity: ArrayLike | None = None) -> MaxPayload:
+        """Largest payload (kg) at ``com`` (tool frame, length unit) within the rated and
+        the peak torques, at a pose ``(dof,)`` or the worst of poses ``(N, dof)``."""
+        from acdm.dynamics.payload import max_payload
+
+        return max_payload(self.bodies, self.limits, q, tuple(np.ravel(com)),
+                           end_effector=end_effector, gravity=gravity)
+
+    def fastest_time(self, q0: ArrayLike, q1: ArrayLike, profile: Profile = "quintic",
+                     accel: ArrayLike | None = None) -> float:
+        """Fastest feasible duration (s) of a point-to-point move (the slowest joint's)."""
+        from acdm.dynamics.speed import fastest_time
+
+        return fastest_time(self.limits, q0, q1, profile, accel)
+
+    def tool_speed_bound(self, q: ArrayLike,
+                         end_effector: str | int | None = None) -> ToolSpeedBound:
+        """Upper bounds on the tool's linear (m/s) and angular (rad/s) speed."""
+        from acdm.dynamics.speed import tool_speed_bound
+
+        return tool_speed_bound(self.model, self.limits, q, end_effector)
+
+    def jtraj(self, q0: ArrayLike, q1: ArrayLike, *, profile: Profile = "quintic",
+              rate: float = 100.0, duration: float | None = None,
+              accel: ArrayLike | None = None) -> JointTrajectory:
+        """Joint-space trajectory (quintic or trapezoidal), fastest within the speeds."""
+        from acdm.motion.trajectory import jtraj
+
+        return jtraj(self.limits, q0, q1, profile=profile, rate=rate, duration=duration,
+                     accel=accel)
+
+    def ctraj(self, T0: ArrayLike, T1: ArrayLike, seed: ArrayLike, *,
+              profile: Profile = "quintic", rate: float = 100.0,
+              duration: float | None = None, end_effector: str | int | None = None,
+              progress: bool = False) -> CartesianPath:
+        """Straight-line tool motion ``T0 → T1`` solved by IK sample by sample from
+        ``seed`` (each sample seeded with the previous solution)."""
+        from acdm.motion.cartesian import ctraj
+
+        def solve(T: NDArray[np.float64], q: NDArray[np.float64]) -> Any:
+            return self.ikine(T, q0=q, end_effector=end_effector, restarts=0)
+
+        return ctraj(solve, self.limits, T0, T1, seed, profile=profile, rate=rate,
+                     duration=duration, progress=progress)
+
+    def simulate(self, trajectory: JointTrajectory, *, payload: Payloads = None,
+                 gravity: ArrayLike | None = None, torque_limit: str = "rated",
+                 end_effector: str | int | None = None) -> SimulationResult:
+        """Torques (RNEA with the payload) and range/speed/torque checks of every sample."""
+        from acdm.motion.simulate import simulate
+
+        return simulate(self, trajectory, payload=payload, gravity=gravity,
+                        torque_limit=torque_limit,  # type: ignore[arg-type]
+                        end_effector=end_effector)
+
+    # -- differential kinematics and IK (acdm.kinematics.jacobian, singularity, acdm.ik) --
+
+    def jacob0(self, q: ArrayLike, end_effector: str | int | None = None) -> NDArray[np.float64]:
+        """Geometric Jacobian in the base frame, ``(6, dof)`` or ``(N, 6, dof)``: rows
+        ``v`` (tool origin, length unit) then ``ω`` (rad); for a tree, columns of joints
+        off the end effector's branch are zero."""
+        from acdm.kinematics.jacobian import jacob0
+
+        return jacob0(self.model, q, end_effector)
+
+    def jacobe(self, q: ArrayLike, end_effector: str | int | None = None) -> NDArray[np.float64]:
+        """Geometric Jacobian in the tool frame (as :meth:`jacob0`, tool-frame axes)."""
+        from acdm.kinematics.jacobian import jacobe
+
+        return jacobe(self.model, q, end_effector)
+
+    def manipulability(self, q: ArrayLike,
+                       end_effector: str | int | None = None) -> NDArray[np.float64] | float:
+        """Yoshikawa manipulability at ``q`` (float, or ``(N,)``), linear rows divided by
+        the reach (see :mod:`acdm.kinematics.singularity`)."""
+        from acdm.ik.context import branch_context
+        from acdm.kinematics.singularity import manipulability
+
+        ctx = branch_context(self, end_effector)
+        return manipulability(self.jacob0(q, end_effector)[..., list(ctx.joints)],
+                              ctx.length_scale)
+
+    def singularities(self, q: ArrayLike,
+                      end_effector: str | int | None = None) -> SingularityReport:
+        """Rank, manipulability, condition, null motions and lost directions at ``q``
+        (the branch's joints only; linear rows divided by the reach)."""
+        from acdm.ik.context import branch_context
+        from acdm.kinematics.singularity import singularity_report
+
+        ctx = branch_context(self, end_effector)
+        J = self.jacob0(q, end_effector)
+        if J.ndim != 2:
+            from acdm.errors import ModelError
+
+            raise ModelError(f"singularities() takes one q of shape ({self.dof},)")
+        return singularity_report(J[:, list(ctx.joints)], ctx.length_scale)
+
+    def ikine(self, T: ArrayLike, q0: ArrayLike | None = None, *,
+              mask: ArrayLike | None = None, restarts: int = 20, seed: int | None = 0,
+              tol: float | tuple[float, float] = 1e-6, end_effector: str | int | None = None,
+              max_iterations: int = 100, method: str = "lm") -> IKResult:
+        """Inverse kinematics of one ``(4, 4)`` target (see :func:`acdm.ik.api.ikine`)."""
+        from acdm.ik.api import ikine
+
+        return ikine(self, T, q0, mask=mask, restarts=restarts, seed=seed, tol=tol,
+                     end_effector=end_effector, max_iterations=max_iterations, method=method)
+
+    def ikine_batch(self, targets: ArrayLike, q0: ArrayLike | None = None, *,
+                    mask: ArrayLike | None = None, restarts: int = 20, seed: int | None = 0,
+                    tol: float | tuple[float, float] = 1e-6,
+                    end_effector: str | int | None = None, max_iterations: int = 100,
+                    method: str = "lm", workers: int | None = None) -> IKBatchResult:
+        """Inverse kinematics of ``(N, 4, 4)`` targets, vectorised and on several cores
+        for large batches (see :func:`acdm.ik.api.ikine_batch`)."""
+        from acdm.ik.api import ikine_batch
+
+        return ikine_batch(self, targets, q0, mask=mask, restarts=restarts, seed=seed, tol=tol,
+                           end_effector=end_effector, max_iterations=max_iterations,
+                           method=method, workers=workers)
+
+    @cached_property
+    def _ik_cache(self) -> dict[str, Any]:
+        """Compiled chains per end effector (acdm.ik.context); not pickled."""
+        return {}
 
     def __getstate__(self) -> dict[str, Any]:
         return {"description": self.description}

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import csv
 import io
+import itertools
 import json
 import math
 
@@ -53,8 +54,8 @@ def _world_axes(chain: Chain) -> list[np.ndarray]:
 
 def _has_nearly_parallel_axes(chain: Chain) -> bool:
     z = _world_axes(chain)
-    angles = [np.linalg.norm(np.cross(a, b)) for a, b in zip(z, z[1:], strict=False)]
-    return any(1e-15 < s < 1e-3 for s in angles)
+    angles = [np.linalg.norm(np.cross(a, b)) for a, b in itertools.pairwise(z)]
+    return any(1e-15 < s < 1e-2 for s in angles)
 
 
 @settings(max_examples=1000, deadline=None)
@@ -152,11 +153,11 @@ def test_nearly_parallel_axes_never_silently_wrong(eps: float) -> None:
 
 
 def test_table_validation_and_equality() -> None:
-    with pytest.raises(ModelError, match="MDHTable.base"):
+    with pytest.raises(ModelError, match=r"MDHTable\.base"):
         MDHTable((), np.ones((4, 4)), np.eye(4))
-    with pytest.raises(ModelError, match="MDHRow.kind"):
+    with pytest.raises(ModelError, match=r"MDHRow\.kind"):
         MDHRow(0, 0, 0, 0, "X")  # type: ignore[arg-type]
-    with pytest.raises(ModelError, match="MDHRow.d must be finite"):
+    with pytest.raises(ModelError, match=r"MDHRow\.d must be finite"):
         MDHRow(0, 0, 0, math.inf)
     t1, t2 = derive_mdh(paper.chain()), derive_mdh(paper.chain())
     assert t1 == t2 and hash(t1) == hash(t2) and t1 != MDHTable((), np.eye(4), np.eye(4))

@@ -186,10 +186,10 @@ def _joint_axis(step: Step, metres: float) -> tuple[tuple[float, ...], tuple[flo
     """Axis and point (m) of a joint step, in the frame after the step (the rotation
     about / translation along the axis leaves both unchanged)."""
     if isinstance(step, Revolute):
-        axis = np.array([float(v) for v in step.axis])  # type: ignore[arg-type]
-        point = tuple(float(v) * metres for v in step.point)  # type: ignore[arg-type]
+        axis = np.array([float(v) for v in step.axis])
+        point = tuple(float(v) * metres for v in step.point)
     elif isinstance(step, Prismatic):
-        axis = np.array([float(v) for v in step.axis])  # type: ignore[arg-type]
+        axis = np.array([float(v) for v in step.axis])
         point = (0.0, 0.0, 0.0)
     else:
         assert isinstance(step, MDH) and step.joint is not None

@@ -49,11 +49,15 @@ def gravload(bm: BodyModel, q: ArrayLike, *, payload: Payloads = None,
         payload: Payload(s) at the tool frame.
         gravity: Gravity in the base frame, m/s² (default ``(0, 0, −9.80665)``).
 
+    A horizontal joint axis (the base turned by 90° about x) with a 0.8 kg link whose
+    centre is 95 mm from the axis:
+
     >>> import acdm
     >>> robot = acdm.load({"name": "pendulum", "expression": "R1_2 · L2",
+    ...     "base": {"rpy": ["pi/2", 0, 0]},
     ...     "modules": {"R1": {"type": "Type3"}, "L2": {"type": "Link100"}}})
-    >>> float(gravload(robot.bodies, [0.0])[0]) == 0.0  # the link hangs on the axis line
-    False
+    >>> round(float(gravload(robot.bodies, [0.0])[0]), 6), round(0.8 * 9.80665 * 0.095, 6)
+    (0.745305, 0.745305)
     """
     return body_gravload(bm, bm.with_payload(payload), q, gravity)
 

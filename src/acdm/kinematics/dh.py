@@ -42,6 +42,9 @@ LINE_TOL = 1e-12
 FRAME_TOL = 1e-9
 """A step's own frame is reused as a joint frame if its z is the axis and its origin on
 the axis line within this (times scale for the origin)."""
+MAX_REACH = 1e3
+"""A table whose lengths exceed ``MAX_REACH·scale`` (common normals far away, from nearly
+parallel axes) is rejected: its FK would lose accuracy to rounding."""
 CHECK_TOL = 1e-12
 """After deriving, FK of the table must match the chain's within ``min(1e-9, CHECK_TOL·scale)``
 (length unit) and ``10·CHECK_TOL`` (rotation entries), else :class:`ModelError`."""
@@ -218,7 +221,7 @@ def derive_mdh(chain: Chain, length_unit: str = "mm") -> MDHTable:
         ModelError: Two consecutive axes are so close to parallel (but not parallel)
             that no D-H table reproduces the chain to the checked accuracy.
     """
-    from acdm.kinematics.dh_frames import joint_axes, joint_frames, nearest_parallel
+    from acdm.kinematics.dh_frames import joint_frames
 
     frames, end, scale = joint_frames(chain, parallel_tol=PARALLEL_TOL,
                                       line_tol=LINE_TOL, frame_tol=FRAME_TOL)
@@ -231,20 +234,29 @@ def derive_mdh(chain: Chain, length_unit: str = "mm") -> MDHTable:
         params.append((0.0, 0.0, theta, d) if i == 1 else (alpha, a, theta, d))  # frame 0 ∥ 1
     raw = _table(params, frames[0], inv_transform(frames[-1]) @ end, chain.kinds,
                  length_unit, 0.0)
+    reach = max([float(np.abs(raw.base[:3, 3]).max()), float(np.abs(raw.tool[:3, 3]).max()),
+                 *(max(abs(r.a), abs(r.d)) for r in raw.rows)])
+    if reach > MAX_REACH * scale:
+        raise _ill_conditioned(chain, f"it would need lengths of {reach:.3g} {length_unit}")
     pos0, rot0 = _fk_error(chain, raw, scale)
     if pos0 > min(1e-9, CHECK_TOL * scale) or rot0 > 10 * CHECK_TOL:
-        where = nearest_parallel(joint_axes(chain)[0])
-        hint = (f"joint axes {where[0]} and {where[0] + 1} are nearly but not exactly parallel "
-                f"(angle {where[1]:.3g} rad); make them exactly parallel or give them a clear "
-                "angle" if where is not None else "the chain is numerically ill-conditioned")
-        raise ModelError(f"no accurate D-H table for this chain (its FK would be off by "
-                         f"{max(pos0, rot0):.3g}): {hint}")
+        raise _ill_conditioned(chain, f"its FK would be off by {max(pos0, rot0):.3g}")
     for tol in (SNAP_TOL, 1e-15):  # snapping is cosmetic: only if it costs no accuracy
         table = _table(params, raw.base, raw.tool, chain.kinds, length_unit, tol)
         pos, rot = _fk_error(chain, table, scale)
         if pos <= max(4 * pos0, 1e-13 * scale) and rot <= max(4 * rot0, 1e-13):
             return table
     return raw
+
+
+def _ill_conditioned(chain: Chain, detail: str) -> ModelError:
+    from acdm.kinematics.dh_frames import joint_axes, nearest_parallel
+
+    where = nearest_parallel(joint_axes(chain)[0])
+    hint = (f"joint axes {where[0]} and {where[0] + 1} are nearly but not exactly parallel "
+            f"(angle {where[1]:.3g} rad); make them exactly parallel or give them a clear "
+            "angle" if where is not None else "the chain is numerically ill-conditioned")
+    return ModelError(f"no accurate D-H table for this chain ({detail}): {hint}")
 
 
 def _table(

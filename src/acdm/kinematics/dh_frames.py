@@ -107,11 +107,11 @@ def _cross(z1: Vec, z2: Vec) -> Vec:
 
 def nearest_parallel(axes: list[Axis]) -> tuple[int, float] | None:
     """``(i, angle)`` for the consecutive axes i, i+1 (1-based) closest to, but not,
-    parallel (``1e-15 < |z_i × z_{i+1}| < 1e-3``), else ``None``."""
+    parallel (``1e-15 < |z_i × z_{i+1}| < 1e-2``), else ``None``."""
     best: tuple[int, float] | None = None
     for i in range(len(axes) - 1):
         s = float(np.linalg.norm(_cross(axes[i].z, axes[i + 1].z)))
-        if 1e-15 < s < 1e-3 and (best is None or s < best[1]):
+        if 1e-15 < s < 1e-2 and (best is None or s < best[1]):
             best = (i + 1, s)
     return best
 

@@ -1,0 +1,192 @@
+"""Inverse kinematics of a robot: one target or a batch, serial or on several cores.
+
+The solvers run on the compiled chain of one end effector (see :mod:`acdm.ik.solver`).
+Whatever they report, the result's ``success`` is decided here, on the ``q`` returned,
+by the reference forward kinematics :meth:`acdm.robot.Robot.fkine`.
+
+Large batches are split into chunks solved by a
+:class:`concurrent.futures.ProcessPoolExecutor` (the robot is pickled by its
+description). Random draws depend only on ``seed``, the target's index and the
+attempt, so a batch gives the same answers however it is split.
+"""
+
+from __future__ import annotations
+
+import os
+from concurrent.futures import ProcessPoolExecutor
+from concurrent.futures.process import BrokenProcessPool
+from typing import TYPE_CHECKING
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from acdm.errors import ModelError
+from acdm.ik.context import BranchContext, branch_context
+from acdm.ik.error import masked_errors, pose_error
+from acdm.ik.lm import DampedLeastSquares, LevenbergMarquardt
+from acdm.ik.options import IKOptions, check_targets
+from acdm.ik.result import IKBatchResult
+from acdm.ik.solver import IKProblem, IKSolver, RawSolution
+
+if TYPE_CHECKING:
+    from acdm.robot import Robot
+
+__all__ = ["PARALLEL_MIN", "available_workers", "solve"]
+
+Array = NDArray[np.float64]
+
+#: Batches smaller than this are solved in this process.
+PARALLEL_MIN = 400
+SOLVERS: dict[str, type[IKSolver]] = {"lm": LevenbergMarquardt, "dls": DampedLeastSquares}
+
+
+def available_workers() -> int:
+    """CPU cores this process may use."""
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except AttributeError:  # pragma: no cover - not Linux
+        return max(1, os.cpu_count() or 1)
+
+
+def _problem(ctx: BranchContext, options: IKOptions) -> IKProblem:
+    return IKProblem(kernel=ctx.kernel, lower=ctx.lower, upper=ctx.upper,
+                     weights=np.array(options.weights), length_scale=ctx.length_scale,
+                     tol_pos=options.tol_pos, tol_rot=options.tol_rot,
+                     max_iterations=options.max_iterations, restarts=options.restarts,
+                     seed=options.seed)
+
+
+def _start_points(ctx: BranchContext, q0: Array | None, indices: NDArray[np.int64],
+                  seed: int) -> Array:
+    """Start of the first attempt: the branch's part of ``q0``, or a random draw."""
+    if q0 is not None:
+        return q0[:, list(ctx.joints)]
+    out = np.empty((len(indices), len(ctx.joints)))
+    for row, i in enumerate(indices):
+        out[row] = np.random.default_rng([seed, int(i), 0]).uniform(ctx.lower, ctx.upper)
+    return out
+
+
+def _solve_chunk(robot: Robot, end_effector: str, targets: Array, q0: Array | None,
+                 indices: NDArray[np.int64], options: IKOptions) -> RawSolution:
+    """Run the solver on one chunk (in this process or a worker)."""
+    ctx = branch_context(robot, end_effector)
+    solver = SOLVERS[options.method](_problem(ctx, options))
+    return solver.solve(targets, _start_points(ctx, q0, indices, options.seed), indices)
+
+
+def _run(robot: Robot, ctx: BranchContext, targets: Array, q0: Array | None,
+         options: IKOptions, workers: int) -> RawSolution:
+    N = targets.shape[0]
+    indices = np.arange(N, dtype=np.int64)
+    if workers <= 1 or N < PARALLEL_MIN:
+        return _solve_chunk(robot, ctx.end_effector, targets, q0, indices, options)
+    bounds = np.linspace(0, N, 4 * workers + 1).astype(int)
+    parts = [slice(a, b) for a, b in zip(bounds[:-1], bounds[1:], strict=True) if b > a]
+    try:
+        with ProcessPoolExecutor(max_workers=workers) as pool:
+            futures = [pool.submit(_solve_chunk, robot, ctx.end_effector, targets[s],
+                                   None if q0 is None else q0[s], indices[s], options)
+                       for s in parts]
+            results = [f.result() for f in futures]
+    except (BrokenProcessPool, OSError, PermissionError):  # no processes here: go serial
+        return _solve_chunk(robot, ctx.end_effector, targets, q0, indices, options)
+    return RawSolution(np.concatenate([r.q for r in results]),
+                       np.concatenate([r.converged for r in results]),
+                       np.concatenate([r.iterations for r in results]),
+                       np.concatenate([r.restarts for r in results]))
+
+
+def _check_q0(robot: Robot, q0: ArrayLike | None, n: int) -> Array | None:
+    """``q0`` as ``(n, dof)`` clipped into the limits, or ``None``."""
+    if q0 is None:
+        return None
+    from acdm.kinematics.forward import check_q
+
+    arr = check_q(robot.model, q0)
+    if arr.ndim == 1:
+        arr = np.broadcast_to(arr, (n, arr.shape[0]))
+    elif arr.shape[0] != n:
+        raise ModelError(f"q0 must have shape ({robot.dof},) or ({n}, {robot.dof}), got "
+                         f"shape {arr.shape}")
+    out: Array = np.clip(arr, robot.qlim[0], robot.qlim[1])
+    return out
+
+
+def solve(robot: Robot, targets: ArrayLike, q0: ArrayLike | None, options: IKOptions, *,
+          end_effector: str | int | None = None, batch: bool = True,
+          workers: int | None = None) -> IKBatchResult:
+    """Solve IK for ``targets`` and check every answer by forward kinematics.
+
+    Args:
+        robot: The robot.
+        targets: ``(N, 4, 4)`` (``batch``) or ``(4, 4)`` poses in the base frame.
+        q0: Start ``(dof,)`` or ``(N, dof)``, clipped into the limits; ``None``: random.
+            For a tree, the joints off the end effector's branch keep their ``q0``
+            value (0 clipped into the limits when ``q0`` is ``None``).
+        options: Checked options (:func:`acdm.ik.options.make_options`).
+        end_effector: For a tree, which end effector.
+        batch: Whether ``targets`` is a batch.
+        workers: Processes for a large batch (default: the cores available).
+
+    Raises:
+        ModelError: malformed targets or ``q0``.
+    """
+    arr, reasons = check_targets(targets, batch=batch)
+    N = arr.shape[0]
+    ctx = branch_context(robot, end_effector)
+    q0_full = _check_q0(robot, q0, N)
+    base = (q0_full.copy() if q0_full is not None
+            else np.tile(np.clip(np.zeros(robot.dof), robot.qlim[0], robot.qlim[1]), (N, 1)))
+    valid = np.array([not r for r in reasons], dtype=bool)
+    q = base.copy()
+    converged = np.zeros(N, dtype=bool)
+    iterations = np.zeros(N, dtype=np.int64)
+    restarts = np.zeros(N, dtype=np.int64)
+    if valid.any():
+        sub = None if q0_full is None else q0_full[valid]
+        raw = _run(robot, ctx, arr[valid], sub, options,
+                   available_workers() if workers is None else workers)
+        cols = list(ctx.joints)
+        qv = q[valid]
+        qv[:, cols] = raw.q
+        q[valid] = qv
+        converged[valid], iterations[valid], restarts[valid] = (raw.converged, raw.iterations,
+                                                                raw.restarts)
+    return _verify(robot, ctx, arr, q, valid, converged, iterations, restarts, reasons, options)
+
+
+def _verify(robot: Robot, ctx: BranchContext, targets: Array, q: Array, valid: NDArray[np.bool_],
+            converged: NDArray[np.bool_], iterations: NDArray[np.int64],
+            restarts: NDArray[np.int64], reasons: list[str], options: IKOptions
+            ) -> IKBatchResult:
+    """Decide success on the returned ``q``: inside the limits and within tolerance by
+    the reference forward kinematics."""
+    N = targets.shape[0]
+    err_pos = np.full(N, np.inf)
+    err_rot = np.full(N, np.inf)
+    success = np.zeros(N, dtype=bool)
+    unit = robot.units.length
+    if valid.any():
+        T = robot.fkine(q[valid], ctx.end_effector).reshape(-1, 4, 4)
+        ep, er = masked_errors(pose_error(T, targets[valid]), np.array(options.weights))
+        err_pos[valid], err_rot[valid] = ep, er
+        inside = np.all((q >= robot.qlim[0]) & (q <= robot.qlim[1]), axis=1)
+        success = valid & inside & (err_pos <= options.tol_pos) & (err_rot <= options.tol_rot)
+    attempts = options.restarts + 1
+    for i in range(N):
+        if reasons[i]:
+            continue
+        if success[i]:
+            reasons[i] = "converged"
+        elif converged[i]:
+            reasons[i] = (f"the solver converged but forward kinematics of the returned q "
+                          f"gives err_pos = {err_pos[i]:.3g} {unit}, err_rot = {err_rot[i]:.3g}"
+                          " rad, above tolerance")
+        else:
+            reasons[i] = (f"no solution within tolerance (err_pos ≤ {options.tol_pos:g} {unit}, "
+                          f"err_rot ≤ {options.tol_rot:g} rad) in {attempts} attempt(s); best: "
+                          f"err_pos = {err_pos[i]:.3g} {unit}, err_rot = {err_rot[i]:.3g} rad "
+                          "(the target may be out of reach)")
+    return IKBatchResult(q=q, success=success, iterations=iterations, restarts=restarts,
+                         err_pos=err_pos, err_rot=err_rot, reasons=tuple(reasons))

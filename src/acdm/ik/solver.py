@@ -1,0 +1,234 @@
+"""The numerical IK solver: a base class whose loop calls :meth:`IKSolver.step`.
+
+The loop solves a whole batch of targets at once (numpy over the targets, no Python
+loop over them). Each target runs attempts: from its start ``q0``, then from random
+restarts drawn within the joint limits, until its error is within tolerance, its
+attempt stalls or runs out of iterations, or its restarts are used up. A method is a
+small subclass that implements :meth:`IKSolver.step` (see :mod:`acdm.ik.lm`).
+
+Units: the error and the Jacobian are made dimensionless before they meet — position
+rows are divided by ``problem.length_scale`` (the robot's reach), so that 1 mm and
+1 mrad weigh alike on a 1 m arm. Tolerances are in the robot's own units.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+from numpy.typing import NDArray
+
+from acdm.ik.error import masked_errors, pose_error
+from acdm.ik.kernel import CompiledChain
+
+__all__ = ["IKProblem", "IKSolver", "IKState", "RawSolution"]
+
+Array = NDArray[np.float64]
+IntArray = NDArray[np.int64]
+BoolArray = NDArray[np.bool_]
+
+#: An attempt has stalled when its cost fell by less than this fraction over
+#: :data:`STALL_WINDOW` iterations.
+STALL_DECREASE = 1e-3
+STALL_WINDOW = 10
+#: An attempt has reached a stationary point (a local minimum that is no solution)
+#: when ``|J̃ᵀẽ| ≤ STATIONARY · |ẽ|`` on the scaled, weighted Jacobian and error.
+STATIONARY = 1e-8
+#: The loop stops a target when its errors are below this fraction of the tolerance, so
+#: that the final check by the reference forward kinematics has a margin.
+MARGIN = 0.5
+
+
+@dataclass(frozen=True, eq=False)
+class IKProblem:
+    """What the solver needs, already checked and in the solver's form.
+
+    Attributes:
+        kernel: The compiled chain of the end effector's branch.
+        lower: ``(n,)`` lower joint limits of the branch's joints.
+        upper: ``(n,)`` upper joint limits.
+        weights: ``(6,)`` error weights (the mask), ``≥ 0``, not all zero.
+        length_scale: Characteristic length (length unit), > 0.
+        tol_pos: Position tolerance (length unit).
+        tol_rot: Rotation tolerance (rad).
+        max_iterations: Iterations per attempt.
+        restarts: Random restarts after the first attempt.
+        seed: Seed of the restart draws (``default_rng([seed, target index, attempt])``).
+    """
+
+    kernel: CompiledChain
+    lower: Array
+    upper: Array
+    weights: Array
+    length_scale: float
+    tol_pos: float
+    tol_rot: float
+    max_iterations: int
+    restarts: int
+    seed: int
+
+    @property
+    def row_scale(self) -> Array:
+        """``(6,)`` factors giving the weighted, dimensionless error rows."""
+        units = np.array([1.0 / self.length_scale] * 3 + [1.0] * 3)
+        return units * np.sqrt(self.weights)
+
+
+@dataclass
+class IKState:
+    """The mutable state of a batch solve (arrays over the ``N`` targets).
+
+    ``indices`` are the targets' global indices (for the restart draws);
+    ``q, T, J, e, E`` are the current point (joint values, pose, Jacobian, error and
+    cost ``½|ẽ|²`` of the scaled, weighted error ``ẽ``); ``lam`` a method's damping.
+    A method's :meth:`IKSolver.step` updates them for the targets it is given and
+    sets ``stalled`` for an attempt that cannot go on.
+    """
+
+    targets: Array
+    indices: IntArray
+    q: Array
+    T: Array
+    J: Array
+    e: Array
+    E: Array
+    lam: Array
+    stalled: BoolArray
+    extra: dict[str, Array] = field(default_factory=dict)
+
+
+@dataclass(frozen=True, eq=False)
+class RawSolution:
+    """What the loop found, per target (before the final check by forward kinematics)."""
+
+    q: Array
+    converged: BoolArray
+    iterations: IntArray
+    restarts: IntArray
+
+
+class IKSolver:
+    """Base class: the batch loop with restarts. Subclasses implement :meth:`step`.
+
+    Attributes:
+        name: Short name of the method.
+        problem: The problem being solved.
+    """
+
+    name = "base"
+
+    def __init__(self, problem: IKProblem) -> None:
+        self.problem = problem
+        self.scale = problem.row_scale
+
+    # -- what a method provides ------------------------------------------------------
+
+    def initial_damping(self) -> float:
+        """Damping of a fresh attempt."""
+        return 1e-3
+
+    def step(self, state: IKState, idx: IntArray) -> None:
+        """Advance the targets ``idx`` by one iteration (update ``state`` in place)."""
+        raise NotImplementedError
+
+    # -- shared helpers ----------------------------------------------------------------
+
+    def evaluate(self, q: Array, targets: Array) -> tuple[Array, Array, Array, Array]:
+        """``(T, J, e, E)`` at ``q`` for ``targets`` (both batched)."""
+        T, J = self.problem.kernel.fk_jacobian(q)
+        e = pose_error(T, targets)
+        E = 0.5 * np.sum((e * self.scale) ** 2, axis=-1)
+        return T, J, e, E
+
+    def clip(self, q: Array) -> Array:
+        """``q`` projected into the joint limits."""
+        return np.clip(q, self.problem.lower, self.problem.upper)
+
+    def converged(self, e: Array) -> BoolArray:
+        """Whether errors ``e`` (``(M, 6)``) are within the tolerances, with margin."""
+        p = self.problem
+        ep, er = masked_errors(e, p.weights)
+        ok: BoolArray = (ep <= MARGIN * p.tol_pos) & (er <= MARGIN * p.tol_rot)
+        return ok
+
+    def mark_stationary(self, state: IKState, idx: IntArray) -> None:
+        """Flag as stalled the targets ``idx`` whose gradient has vanished."""
+        ew = state.e[idx] * self.scale
+        g = np.einsum("mij,mi->mj", state.J[idx] * self.scale[:, None], ew)
+        flat = np.linalg.norm(g, axis=-1) <= STATIONARY * np.linalg.norm(ew, axis=-1)
+        state.stalled[idx[flat]] = True
+
+    def random_q(self, index: int, attempt: int) -> Array:
+        """Restart point of target ``index`` (global), attempt ``attempt``: uniform in
+        the limits, reproducible whatever the batch is split into."""
+        p = self.problem
+        rng = np.random.default_rng([p.seed, index, attempt])
+        out: Array = rng.uniform(p.lower, p.upper)
+        return out
+
+    # -- the loop ----------------------------------------------------------------------
+
+    def solve(self, targets: Array, q0: Array, indices: IntArray) -> RawSolution:
+        """Solve ``targets`` ``(N, 4, 4)`` from ``q0`` ``(N, n)``.
+
+        Args:
+            targets: Valid rigid transforms (checked by the caller).
+            q0: Start points (clipped into the limits here).
+            indices: ``(N,)`` global index of each target (for the restart draws).
+        """
+        p = self.problem
+        N = targets.shape[0]
+        q = self.clip(np.asarray(q0, dtype=np.float64).reshape(N, p.kernel.dof))
+        T, J, e, E = self.evaluate(q, targets)
+        state = IKState(targets, np.asarray(indices, dtype=np.int64), q, T, J, e, E, np.full(N, self.initial_damping()),
+                        np.zeros(N, dtype=bool))
+        best_q, best_E = q.copy(), E.copy()
+        done = self.converged(e)
+        iterations = np.zeros(N, dtype=np.int64)
+        attempt = np.zeros(N, dtype=np.int64)
+        in_attempt = np.zeros(N, dtype=np.int64)
+        window_E = E.copy()
+        active = ~done
+        while np.any(active):
+            idx = np.flatnonzero(active)
+            self.step(state, idx)
+            iterations[idx] += 1
+            in_attempt[idx] += 1
+            better = state.E[idx] < best_E[idx]
+            best_E[idx[better]] = state.E[idx[better]]
+            best_q[idx[better]] = state.q[idx[better]]
+            ok = self.converged(state.e[idx])
+            conv = idx[ok]
+            done[conv] = True
+            best_q[conv] = state.q[conv]
+            self.mark_stationary(state, idx[~ok])
+            check = idx[~ok & (in_attempt[idx] % STALL_WINDOW == 0)]
+            slow = check[state.E[check] > (1.0 - STALL_DECREASE) * window_E[check]]
+            state.stalled[slow] = True
+            window_E[check] = state.E[check]
+            ended = idx[~ok & (state.stalled[idx] | (in_attempt[idx] >= p.max_iterations))]
+            again = ended[attempt[ended] < p.restarts]
+            active[conv] = False
+            active[ended[attempt[ended] >= p.restarts]] = False
+            if again.size:
+                attempt[again] += 1
+                self.restart(state, again, attempt[again])
+                in_attempt[again] = 0
+                window_E[again] = state.E[again]
+                better = state.E[again] < best_E[again]
+                best_E[again[better]] = state.E[again[better]]
+                best_q[again[better]] = state.q[again[better]]
+                ok = self.converged(state.e[again])
+                done[again[ok]] = True
+                best_q[again[ok]] = state.q[again[ok]]
+                active[again[ok]] = False
+        return RawSolution(best_q, done, iterations, attempt)
+
+    def restart(self, state: IKState, idx: IntArray, attempts: IntArray) -> None:
+        """Move targets ``idx`` to fresh random start points (their next attempt)."""
+        q = np.array([self.random_q(int(i), int(a))
+                      for i, a in zip(state.indices[idx], attempts, strict=True)])
+        T, J, e, E = self.evaluate(q, state.targets[idx])
+        state.q[idx], state.T[idx], state.J[idx], state.e[idx], state.E[idx] = q, T, J, e, E
+        state.lam[idx] = self.initial_damping()
+        state.stalled[idx] = False
