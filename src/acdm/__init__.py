@@ -15,22 +15,33 @@ from typing import TYPE_CHECKING, Any
 from acdm.algebra.parser import parse
 
 if TYPE_CHECKING:
+    from acdm.parallel.robot import ParallelRobot
     from acdm.robot import Robot
 
-__all__ = ["Robot", "load", "parse"]
+__all__ = ["ParallelRobot", "Robot", "load", "parse"]
 
 
-def load(source: str | os.PathLike[str] | Mapping[str, Any]) -> Robot:
+def load(source: str | os.PathLike[str] | Mapping[str, Any]) -> Robot | ParallelRobot:
     """Load a robot from a robot file (YAML/JSON path, YAML text) or a mapping.
+
+    Returns a :class:`~acdm.robot.Robot` (serial or tree), or a
+    :class:`~acdm.parallel.robot.ParallelRobot` when the expression closes loops
+    (``B · (C1 + … + Ck) · P``).
 
     Raises:
         RobotFileError: invalid content, with the key path and line.
         CatalogError: an invalid user catalog named by the file.
     """
     from acdm.io.robot_file import load_description
+    from acdm.parallel.structure import closes_loops
     from acdm.robot import Robot
 
-    return Robot(load_description(source))
+    description = load_description(source)
+    if closes_loops(description.expression):
+        from acdm.parallel.robot import ParallelRobot
+
+        return ParallelRobot(description)
+    return Robot(description)
 
 
 def __getattr__(name: str) -> Any:
@@ -39,4 +50,8 @@ def __getattr__(name: str) -> Any:
         from acdm.robot import Robot
 
         return Robot
+    if name == "ParallelRobot":
+        from acdm.parallel.robot import ParallelRobot
+
+        return ParallelRobot
     raise AttributeError(f"module 'acdm' has no attribute {name!r}")

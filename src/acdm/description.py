@@ -10,6 +10,10 @@ Semantics of a binding (documented in the README, "Robot files"):
   still provides mass and ratings). ``theta`` is the joint offset of an R instance,
   ``d`` the offset of a D instance's variable.
 - ``kind`` is needed only for an ``N`` instance bound with ``dh`` and no type.
+
+Closed chains (``B · (C1 + … + Ck) · P``, see :mod:`acdm.parallel`) add
+:class:`BranchAnchors` (where each leg attaches on the base and on the platform),
+the actuated joints and an optional nominal platform pose.
 """
 
 from __future__ import annotations
@@ -22,7 +26,8 @@ from acdm.catalog.types import Catalog, ModuleType, Pose
 from acdm.errors import CatalogError, RobotFileError
 from acdm.exact import Real
 
-__all__ = ["Binding", "DHParams", "Instance", "RobotDescription", "Units", "describe"]
+__all__ = ["Binding", "BranchAnchors", "DHParams", "Instance", "RobotDescription", "Units",
+           "describe"]
 
 LENGTH_UNITS = ("mm", "cm", "m")
 ANGLE_UNITS = ("rad", "deg")
@@ -97,6 +102,26 @@ class Instance:
 
 
 @dataclass(frozen=True)
+class BranchAnchors:
+    """Where one leg of a closed sum ``B · (C1 + … + Ck) · P`` attaches.
+
+    Attributes:
+        name: The leg's first instance (``R1``), which names the leg.
+        base: Surface code of ``B`` the leg is mounted on, or the pose of the leg's
+            mount frame in ``B``'s output frame (in the robot's base frame when the
+            sum starts the expression); ``None``: ``B``'s output frame.
+        platform: Surface code of the platform (a link with catalog surfaces; the
+            leg's end frame faces the surface: a half turn about its x axis), or the
+            pose of the leg's end frame in the platform's frame (its mount frame);
+            ``None``: the platform's frame itself.
+    """
+
+    name: str
+    base: Pose | int | None = None
+    platform: Pose | int | None = None
+
+
+@dataclass(frozen=True)
 class RobotDescription:
     """A robot: expression + bound instances + units + base and tool poses."""
 
@@ -108,6 +133,9 @@ class RobotDescription:
     tool: Pose | None = None
     attachments: tuple[tuple[str, int], ...] = ()
     catalog: Catalog | None = field(default=None, compare=False, repr=False)
+    branches: tuple[BranchAnchors, ...] = ()
+    actuated: tuple[str, ...] = ()
+    platform_home: Pose | None = None
 
     @property
     def dof(self) -> int:
@@ -200,6 +228,9 @@ def describe(
     base: Pose | None = None,
     tool: Pose | None = None,
     attachments: Mapping[str, int] | None = None,
+    branches: Mapping[str, BranchAnchors] | None = None,
+    actuated: tuple[str, ...] = (),
+    platform_home: Pose | None = None,
     path: str = "<mapping>",
 ) -> RobotDescription:
     """Bind every instance of ``expression`` and check the bindings.
@@ -212,6 +243,8 @@ def describe(
 
     ``attachments`` maps the first instance of a branch of a sum (``B · (C1 + C2)``)
     to the surface code of B that the branch is mounted on (default: B's own code).
+    ``branches``, ``actuated`` and ``platform_home`` describe a closed chain; they are
+    checked by :func:`acdm.parallel.spec.check_closed_chain`.
     """
     terms = expression.terms()
     names = [t.name for t in terms]
@@ -238,9 +271,15 @@ def describe(
                         key_path=("modules", item.name))
     attach = dict(attachments or {})
     _check_attachments(expression, by_name, attach, path)
+    from acdm.parallel.spec import check_closed_chain
+
+    anchors = dict(branches or {})
+    check_closed_chain(expression, by_name, anchors, actuated, platform_home, attach, path)
     return RobotDescription(name=name, expression=expression, instances=instances,
                             units=units or Units(), base=base, tool=tool,
-                            attachments=tuple(sorted(attach.items())), catalog=catalog)
+                            attachments=tuple(sorted(attach.items())), catalog=catalog,
+                            branches=tuple(anchors[k] for k in sorted(anchors)),
+                            actuated=tuple(actuated), platform_home=platform_home)
 
 
 def _check_attachments(expression: Expr, by_name: Mapping[str, Instance],
@@ -249,9 +288,12 @@ def _check_attachments(expression: Expr, by_name: Mapping[str, Instance],
     if isinstance(expression, Parallel):
         carriers.update({b.terms()[0].name: None for b in expression.items})
     for node in iter_nodes(expression):
-        if isinstance(node, Serial) and isinstance(node.items[-1], Parallel):
-            before = by_name[node.items[-2].terms()[-1].name]
-            carriers.update({b.terms()[0].name: before for b in node.items[-1].items})
+        if not isinstance(node, Serial):
+            continue
+        for k, item in enumerate(node.items):  # a tree's sum, or a closed sum
+            if isinstance(item, Parallel):
+                before = by_name[node.items[k - 1].terms()[-1].name] if k else None
+                carriers.update({b.terms()[0].name: before for b in item.items})
     for name, code in attach.items():
         where = ("attach", name)
         if name not in carriers:

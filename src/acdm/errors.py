@@ -194,3 +194,16 @@ class NotSupportedError(ModelError):
 class AcdmWarning(UserWarning):
     """Input that ``acdm`` accepted after correcting it (e.g. a joint axis that was not
     a unit vector and was normalised); the message says what was changed and where."""
+
+
+class UrdfError(FileError):
+    """A URDF or MJCF file (XML) that cannot be read: malformed XML, a missing or
+    duplicate element, a cyclic tree, a zero axis, a value that is not a finite
+    number. The key path names the element (``joint[elbow].axis.xyz``)."""
+
+
+class TableError(FileError):
+    """A D-H table file (CSV or YAML) that cannot be read."""
+
+
+__all__ += ["TableError", "UrdfError"]

@@ -17,6 +17,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from acdm.algebra.ast import Expr
 from acdm.description import Instance, RobotDescription, Units
+from acdm.fast import api as _fast
 from acdm.kinematics import forward
 from acdm.kinematics.limits import JointLimit, joint_limits
 from acdm.kinematics.model import KinematicModel, build_model
@@ -220,7 +221,7 @@ class Robot:
         return ctraj(solve, self.limits, T0, T1, seed, profile=profile, rate=rate,
                      duration=duration, progress=progress)
 
-    def simulate(self, trajectory: JointTrajectory, *, payload: Payloads = None,
+    def simulate(self, trajectory: JointTrajectory | CartesianPath, *, payload: Payloads = None,
                  gravity: ArrayLike | None = None, torque_limit: str = "rated",
                  end_effector: str | int | None = None) -> SimulationResult:
         """Torques (RNEA with the payload) and range/speed/torque checks of every sample."""
@@ -236,9 +237,7 @@ class Robot:
         """Geometric Jacobian in the base frame, ``(6, dof)`` or ``(N, 6, dof)``: rows
         ``v`` (tool origin, length unit) then ``ω`` (rad); for a tree, columns of joints
         off the end effector's branch are zero."""
-        from acdm.kinematics.jacobian import jacob0
-
-        return jacob0(self.model, q, end_effector)
+        return _fast.jacob0(self.model, q, end_effector)  # compiled kernels
 
     def jacobe(self, q: ArrayLike, end_effector: str | int | None = None) -> NDArray[np.float64]:
         """Geometric Jacobian in the tool frame (as :meth:`jacob0`, tool-frame axes)."""
@@ -299,6 +298,21 @@ class Robot:
     def _ik_cache(self) -> dict[str, Any]:
         """Compiled chains per end effector (acdm.ik.context); not pickled."""
         return {}
+
+    # -- interoperability (acdm.io.urdf_export, mjcf_export) --
+
+    def to_urdf(self) -> str:
+        """The robot as URDF text: SI units, a link per module with its mass, centre of
+        mass, inertia and envelope box, limits from the ratings (trees only)."""
+        from acdm.io.urdf_export import to_urdf
+
+        return to_urdf(self)
+
+    def to_mjcf(self) -> str:
+        """The robot as MJCF (MuJoCo) text, SI units (see :mod:`acdm.io.mjcf_export`)."""
+        from acdm.io.mjcf_export import to_mjcf
+
+        return to_mjcf(self)
 
     def __getstate__(self) -> dict[str, Any]:
         return {"description": self.description}

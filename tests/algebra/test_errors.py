@@ -258,6 +258,7 @@ def test_non_text_input() -> None:
 
 def test_errors_pickle() -> None:
     err = error_of("R1 · · R2")
+    assert err.__context__ is None  # no parser internals travel with the error
     again = pickle.loads(pickle.dumps(err))
     assert type(again) is type(err)
     assert str(again) == str(err)

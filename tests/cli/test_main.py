@@ -68,7 +68,9 @@ def test_check_paper_robot() -> None:
 
 
 def test_check_every_example_robot() -> None:
-    files = sorted(EXAMPLES.glob("*.yaml"))
+    files = sorted(f for f in EXAMPLES.glob("*.yaml")
+                   if "expression:" in f.read_text(encoding="utf-8")
+                   or f.name.startswith("catalog"))
     assert len([f for f in files if not f.name.startswith("catalog")]) >= 5
     for file in files:
         result = run_cli("check", str(file))

@@ -21,7 +21,8 @@ _ENTRY = re.compile(r"^(-?)(cos|sin)\(theta([1-6])\)$")
 @cache
 def data() -> dict[str, Any]:
     """The JSON document."""
-    return json.loads(DATA.read_text(encoding="utf-8"))
+    doc: dict[str, Any] = json.loads(DATA.read_text(encoding="utf-8"))
+    return doc
 
 
 def table2() -> list[tuple[Real, Real, Real, Real]]:

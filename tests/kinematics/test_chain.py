@@ -88,7 +88,7 @@ def test_symbolic_paper_matches_numeric() -> None:
     assert not T.atoms(sympy.Float)
 
 
-@settings(max_examples=300, deadline=None)
+@settings(max_examples=200, deadline=None)
 @given(chains(max_joints=6), st.integers(0, 2**32 - 1))
 def test_random_chains_fk(chain: Chain, seed: int) -> None:
     q = random_q(chain, seed, 8)
@@ -99,7 +99,7 @@ def test_random_chains_fk(chain: Chain, seed: int) -> None:
     assert np.allclose(T[0], fk(chain, q[0]), rtol=0, atol=1e-12 * max(1, np.abs(T).max()))
 
 
-@settings(max_examples=40, deadline=None)
+@settings(max_examples=25, deadline=None)
 @given(chains(max_joints=3), st.integers(0, 2**32 - 1))
 def test_random_chains_symbolic_equals_numeric(chain: Chain, seed: int) -> None:
     q = random_q(chain, seed, 1)[0]

@@ -11,6 +11,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+from acdm.errors import NotSupportedError
 from acdm.io.robot_file import load_description
 from acdm.kinematics.chain import fk
 from acdm.kinematics.transforms import is_rotation
@@ -19,7 +20,21 @@ from tests.kinematics.pin_model import fk_pin
 from tests.kinematics.robots import robot, robot_mappings
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
-ROBOTS = sorted(p.stem for p in EXAMPLES.glob("*.yaml") if not p.stem.startswith("catalog"))
+
+
+def _open_chain(path: Path) -> bool:
+    """True for serial and tree examples (closed chains have their own tests)."""
+    text = path.read_text(encoding="utf-8")
+    if "expression:" not in text:
+        return False  # a catalog, inventory or task file
+    try:
+        Robot(load_description(path)).model  # noqa: B018 - builds the model
+    except NotSupportedError:
+        return False
+    return True
+
+
+ROBOTS = sorted(p.stem for p in EXAMPLES.glob("*.yaml") if _open_chain(p))
 
 
 def _scale(T: np.ndarray) -> float:

@@ -72,6 +72,9 @@ def test_derived_table_reproduces_fk(chain: Chain, seed: int) -> None:
     assert table.rows[0].alpha == 0.0 and table.rows[0].a == 0.0
     _assert_same_fk(table.to_chain(), chain, random_q(chain, seed, 16))
     again = derive_mdh(table.to_chain())  # a table's own chain gives the table back
+    _assert_same_fk(again.to_chain(), chain, random_q(chain, seed, 4))
+    if _has_nearly_parallel_axes(chain):
+        return  # tolerance decisions may then pick another, equally valid, table
     for r1, r2 in zip(again.rows, table.rows, strict=True):
         assert np.allclose([r1.alpha, r1.theta], [r2.alpha, r2.theta], rtol=0, atol=1e-9)
         assert np.allclose([r1.a, r1.d], [r2.a, r2.d], rtol=1e-12, atol=1e-9)

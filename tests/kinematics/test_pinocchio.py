@@ -12,7 +12,7 @@ from tests.kinematics import paper
 from tests.kinematics.strategies import chains, random_q
 
 pytest.importorskip("pinocchio")
-from tests.kinematics.pin_model import fk_pin  # noqa: E402
+from tests.kinematics.pin_model import fk_pin
 
 
 def _assert_matches(ours: np.ndarray, ref: np.ndarray) -> None:

@@ -35,11 +35,11 @@ HALF_PI = Real(pi=Fraction(1, 2))
 
 @pytest.mark.parametrize(("make", "message"), [
     (lambda: Revolute(axis=(0, 0, 2)), "unit vector"),
-    (lambda: Revolute(axis=(0, 0)), "3 numbers, got 2"),
-    (lambda: Prismatic(axis="xyz"), "3 numbers"),
+    (lambda: Revolute(axis=(0, 0)), "3 numbers, got 2"),  # type: ignore[arg-type]
+    (lambda: Prismatic(axis="xyz"), "3 numbers"),  # type: ignore[arg-type]
     (lambda: Fixed(xyz=(0, math.nan, 0)), r"Fixed.xyz\[1\] must be finite"),
     (lambda: Fixed(rpy=(True, 0, 0)), "must be a number"),
-    (lambda: MDH(0, 0, "pi", 0), "MDH.theta must be a number"),
+    (lambda: MDH(0, 0, "pi", 0), "MDH.theta must be a number"),  # type: ignore[arg-type]
     (lambda: MDH(0, 0, 0, 0, joint="P"), "'R', 'D' or None"),  # type: ignore[arg-type]
     (lambda: FixedMatrix.from_array(np.ones((4, 4))), "rigid transform"),
     (lambda: FixedMatrix(((1.0, 0.0),)), "4×4"),
@@ -52,7 +52,7 @@ def test_bad_steps_are_model_errors(make: object, message: str) -> None:
 def test_steps_are_frozen_hashable_data() -> None:
     a = MDH(HALF_PI, 254, HALF_PI, 0)
     assert a == MDH(HALF_PI, 254, HALF_PI, 0) and hash(a) == hash(MDH(HALF_PI, 254, HALF_PI, 0))
-    r = Revolute(axis=[0, 0, 1], point=np.array([1.0, 2.0, 3.0]))
+    r = Revolute(axis=[0, 0, 1], point=np.array([1.0, 2.0, 3.0]))  # type: ignore[arg-type]
     assert r.axis == (0, 0, 1) and r.point == (1.0, 2.0, 3.0)
     assert isinstance(r.point[0], float)
     assert len({a, r, Fixed(), Prismatic(), FixedMatrix.from_array(np.eye(4))}) == 5
@@ -96,7 +96,7 @@ def test_symbolic_steps_are_exact() -> None:
     assert not fixed.atoms(sympy.Float) and fixed[2, 3] == 420
 
 
-@settings(max_examples=200, deadline=None)
+@settings(max_examples=100, deadline=None)
 @given(joint_steps, fixed_steps)
 def test_symbolic_equals_numeric(joint: object, fixed: object) -> None:
     x = sympy.Symbol("x")

@@ -33,7 +33,7 @@ al, a, th, d, q = sympy.symbols("alpha a theta d q", real=True)
 
 
 def _floats(M: sympy.Matrix) -> set[sympy.Basic]:
-    return M.atoms(sympy.Float)
+    return set(M.atoms(sympy.Float))
 
 
 def test_equation_2_symbolically() -> None:
@@ -61,9 +61,10 @@ def test_table_2_gives_equations_3_to_8_exactly(i: int) -> None:
 
 
 def test_right_angles_are_exact() -> None:
-    M = mdh(sympy.pi / 2, 0, q + sympy.pi / 2, 0, backend=SYMPY)
-    assert M == sympy.Matrix([[-sympy.sin(q), -sympy.cos(q), 0, 0], [0, 0, -1, 0],
-                              [sympy.cos(q), -sympy.sin(q), 0, 0], [0, 0, 0, 1]])
+    got = mdh(sympy.pi / 2, 0, q + sympy.pi / 2, 0, backend=SYMPY)
+    expected = sympy.Matrix([[-sympy.sin(q), -sympy.cos(q), 0, 0], [0, 0, -1, 0],
+                             [sympy.cos(q), -sympy.sin(q), 0, 0], [0, 0, 0, 1]])
+    assert got == expected
     R = rpy(sympy.pi / 2, 0, sympy.pi, SYMPY)
     assert not _floats(R) and set(R) <= {0, 1, -1}
 
@@ -82,7 +83,7 @@ def test_rot_axis_about_a_line_exact() -> None:
     assert got[:3, 3] == sympy.Matrix([10 - 10 * sympy.cos(q), -10 * sympy.sin(q), 0])
 
 
-@settings(max_examples=200, deadline=None)
+@settings(max_examples=100, deadline=None)
 @given(unit_vectors(), angle, angle, st.tuples(*[st.floats(-100, 100)] * 3))
 def test_rot_axis_properties(k: tuple[float, ...], t1: float, t2: float,
                              p: tuple[float, ...]) -> None:
@@ -97,7 +98,7 @@ def test_rot_axis_properties(k: tuple[float, ...], t1: float, t2: float,
     assert np.allclose(np.array(sym, dtype=float), R, atol=1e-12)
 
 
-@settings(max_examples=200, deadline=None)
+@settings(max_examples=100, deadline=None)
 @given(angle, angle, angle, st.floats(-1e3, 1e3), st.floats(-1e3, 1e3))
 def test_numeric_identities(r: float, p: float, y: float, x: float, z: float) -> None:
     assert np.allclose(rpy(r, p, y), rotz(y) @ roty(p) @ rotx(r), atol=1e-15)

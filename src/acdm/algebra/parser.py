@@ -131,19 +131,24 @@ def parse(text: str) -> Expr:
                          "decode bytes first")
     lines = LineMap(text)
     scan = _prescan(text, lines)
+    # The ParseError is raised after the ``except`` blocks, not inside them, so that it
+    # carries no ``__context__``: lark's exceptions hold parser state that must not
+    # travel with our errors (pickling for Dask or multiprocessing would fail on it).
+    failure: ParseError | None = None
     try:
         statements = cast("list[RawDef | Raw]", _lark().parse(text))
     except AcdmError:
         raise
     except Located as problem:
         line, column = lines.locate(problem.offset)
-        raise ParseError(problem.message, source=text, line=line, column=column,
-                         text=problem.text) from None
+        failure = ParseError(problem.message, source=text, line=line, column=column,
+                             text=problem.text)
     except UnexpectedInput as error:
-        raise diagnose(error, text, lines, scan) from None
+        failure = diagnose(error, text, lines, scan)
     except (LarkError, RecursionError) as error:  # pragma: no cover - defensive
-        raise ParseError(f"cannot parse this text ({type(error).__name__})",
-                         source=text) from None
+        failure = ParseError(f"cannot parse this text ({type(error).__name__})", source=text)
+    if failure is not None:
+        raise failure
     return resolve(statements, text, lines)
 
 

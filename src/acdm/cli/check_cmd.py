@@ -7,9 +7,11 @@ from collections.abc import Mapping
 
 from acdm.catalog import builtin_catalog, load_catalog
 from acdm.cli.common import EXIT_OK, Output
+from acdm.cli.parallel_dispatch import check_data
 from acdm.errors import FileError
 from acdm.io.robot_file import load_description
 from acdm.io.yamlsource import load_document
+from acdm.parallel.structure import closes_loops
 
 
 def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser],
@@ -39,10 +41,14 @@ def run(args: argparse.Namespace, out: Output) -> int:
             ],
             "units": {"length": robot.units.length, "angle": robot.units.angle},
         }
+        extra = ""
+        if closes_loops(robot.expression):  # closed chains: acdm.cli.parallel_dispatch
+            closed, extra = check_data(robot)
+            data.update(closed)
         out.emit(data, lambda: (
             f"ok: robot {robot.name!r}: {robot.expression}\n"
-            f"  {robot.dof} DOF, {len(robot.instances)} instances, lengths in "
-            f"{robot.units.length}"))
+            f"  {robot.dof} {'joints' if extra else 'DOF'}, {len(robot.instances)} instances, "
+            f"lengths in {robot.units.length}" + (f"\n{extra}" if extra else "")))
         return EXIT_OK
     catalog = load_catalog(args.file)
     builtin = set(builtin_catalog().names)

@@ -5,7 +5,9 @@ from __future__ import annotations
 import argparse
 
 from acdm.cli.common import EXIT_OK, Output
-from acdm.cli.robot_args import add_end_effector_option, add_robot_argument, load_robot, parse_q
+from acdm.cli.parallel_dispatch import load_any, run_fk
+from acdm.cli.robot_args import add_end_effector_option, add_robot_argument, parse_q
+from acdm.parallel.robot import ParallelRobot
 from acdm.report.formatting import pose_text
 
 
@@ -26,7 +28,9 @@ def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser],
 
 def run(args: argparse.Namespace, out: Output) -> int:
     """Compute and print the pose(s)."""
-    robot = load_robot(args)
+    robot = load_any(args)
+    if isinstance(robot, ParallelRobot):  # closed chains: acdm.cli.parallel_dispatch
+        return run_fk(robot, args, out)
     kinds = tuple(lim.kind for lim in robot.limits)
     q = parse_q(args.q, robot.dof, degrees=args.deg, kinds=kinds)
     ees = [args.ee] if args.ee is not None else (

@@ -25,7 +25,9 @@ from acdm.cli.common import (
 from acdm.errors import AcdmError
 
 #: Command modules, imported lazily so that ``acdm --help`` stays fast.
-COMMANDS = ("parse_cmd", "check_cmd", "catalog_cmd", "model_cmd", "fk_cmd", "dh_cmd")
+COMMANDS = ("parse_cmd", "check_cmd", "catalog_cmd", "model_cmd", "fk_cmd", "dh_cmd",
+            "torque_cmd", "simulate_cmd", "ik_cmd", "export_cmd", "import_cmd", "plot_cmd",
+            "workspace_cmd", "animate_cmd", "design_cmd", "serve_cmd")
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -6,7 +6,9 @@ import argparse
 from pathlib import Path
 
 from acdm.cli.common import EXIT_OK, Output
-from acdm.cli.robot_args import add_robot_argument, load_robot
+from acdm.cli.parallel_dispatch import load_any, open_mobility, run_model
+from acdm.cli.robot_args import add_robot_argument
+from acdm.parallel.robot import ParallelRobot
 from acdm.report import model_data, model_report
 
 
@@ -25,9 +27,13 @@ def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser],
 
 def run(args: argparse.Namespace, out: Output) -> int:
     """Build the robot's model and print it."""
-    robot = load_robot(args)
+    robot = load_any(args)
+    if isinstance(robot, ParallelRobot):  # closed chains: acdm.cli.parallel_dispatch
+        return run_model(robot, args, out)
+    mobility, mobility_text = open_mobility(robot)
     for fmt, target in (("markdown", args.markdown), ("latex", args.latex)):
         if target:
             Path(target).write_text(model_report(robot, fmt), encoding="utf-8")
-    out.emit(model_data(robot) if out.format == "json" else {}, lambda: model_report(robot))
+    out.emit({**model_data(robot), "mobility": mobility} if out.format == "json" else {},
+             lambda: model_report(robot) + "\n" + mobility_text)
     return EXIT_OK

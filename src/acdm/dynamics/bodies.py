@@ -138,7 +138,6 @@ class BodyModel:
         bodies: The module bodies (instances with a module type), expression order.
         joints: One placement per joint, in ``q`` order.
         metres: Metres per robot length unit.
-        names: Joint names in ``q`` order.
     """
 
     model: KinematicModel

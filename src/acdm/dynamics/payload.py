@@ -7,7 +7,8 @@ found exactly, joint by joint: the masses with ``|τ₀ + m·τ₁| ≤ limit`` 
 interval, the answer is the end of the intersection of these intervals that contains
 ``m = 0`` (the payload *capacity*: every mass from 0 up to it is fine). When the robot
 exceeds a rating already without payload the capacity is ``None``; when no joint's
-torque depends on the payload (e.g. a payload on a vertical axis line) it is ``inf``.
+torque depends on the payload (e.g. a payload on a vertical axis line; torques below
+:data:`ZERO_PER_KG` per kg count as zero) it is ``inf``.
 Joints with unknown ratings do not limit the result and are listed.
 """
 
@@ -27,7 +28,11 @@ from acdm.dynamics.gravity import gravload, payload_gravload
 from acdm.errors import ModelError
 from acdm.kinematics.limits import JointLimit
 
-__all__ = ["MaxPayload", "capacity", "max_payload", "parse_mass"]
+__all__ = ["ZERO_PER_KG", "MaxPayload", "capacity", "max_payload", "parse_mass"]
+
+#: A payload torque below this (N·m or N per kg; a lever of about 1e-11 m) is rounding
+#: error of a payload on a joint axis, and counts as zero.
+ZERO_PER_KG = 1e-10
 
 _MASS = re.compile(r"^\s*(\d+(?:\.\d*)?|\.\d+)(?:[eE]([+-]?\d{1,3}))?\s*(kg|g)?\s*$")
 
@@ -79,7 +84,7 @@ def capacity(tau0: ArrayLike, tau1: ArrayLike,
             continue
         if abs(a[j]) > limit:
             return None, None
-        if b[j] == 0:
+        if abs(b[j]) <= ZERO_PER_KG:
             continue
         m = ((limit if b[j] > 0 else -limit) - a[j]) / b[j]  # where τ reaches ±limit
         if m < best:

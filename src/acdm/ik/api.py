@@ -6,6 +6,7 @@ from typing import TYPE_CHECKING
 
 from numpy.typing import ArrayLike
 
+from acdm.fast.ik_single import cached_options, ikine_fast
 from acdm.ik.batch import solve
 from acdm.ik.options import DEFAULT_MAX_ITERATIONS, DEFAULT_RESTARTS, DEFAULT_TOL, make_options
 from acdm.ik.result import IKBatchResult, IKResult
@@ -56,8 +57,11 @@ def ikine(robot: Robot, T: ArrayLike, q0: ArrayLike | None = None, *,
     >>> r.success, bool(np.allclose(robot.fkine(r.q)[:3, 3], T[:3, 3]))
     (True, True)
     """
-    options = make_options(mask=mask, tol=tol, restarts=restarts, max_iterations=max_iterations,
-                           seed=seed, method=method)
+    options = cached_options(mask=mask, tol=tol, restarts=restarts,
+                             max_iterations=max_iterations, seed=seed, method=method)
+    fast = ikine_fast(robot, T, q0, options, end_effector)  # one compiled call, same result
+    if fast is not None:
+        return fast
     return solve(robot, T, q0, options, end_effector=end_effector, batch=False, workers=1)[0]
 
 

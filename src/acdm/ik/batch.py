@@ -12,15 +12,18 @@ attempt, so a batch gives the same answers however it is split.
 
 from __future__ import annotations
 
+import itertools
 import os
 from concurrent.futures import ProcessPoolExecutor
 from concurrent.futures.process import BrokenProcessPool
+from dataclasses import replace
 from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from acdm.errors import ModelError
+from acdm.fast.ik import can_compile, compiled_solve
 from acdm.ik.context import BranchContext, branch_context
 from acdm.ik.error import masked_errors, pose_error
 from acdm.ik.lm import DampedLeastSquares, LevenbergMarquardt
@@ -68,21 +71,29 @@ def _start_points(ctx: BranchContext, q0: Array | None, indices: NDArray[np.int6
 
 
 def _solve_chunk(robot: Robot, end_effector: str, targets: Array, q0: Array | None,
-                 indices: NDArray[np.int64], options: IKOptions) -> RawSolution:
-    """Run the solver on one chunk (in this process or a worker)."""
+                 indices: NDArray[np.int64], options: IKOptions,
+                 threads: int = 1) -> RawSolution:
+    """Run the solver on one chunk (in this process or a worker): compiled, on
+    ``threads`` cores, when :mod:`acdm.fast.ik` can (the same answers), else its loop."""
     ctx = branch_context(robot, end_effector)
     solver = SOLVERS[options.method](_problem(ctx, options))
+    raw = compiled_solve(solver, targets, None if q0 is None else q0[:, list(ctx.joints)],
+                         indices, threads)
+    if raw is not None:
+        return raw
     return solver.solve(targets, _start_points(ctx, q0, indices, options.seed), indices)
 
 
 def _run(robot: Robot, ctx: BranchContext, targets: Array, q0: Array | None,
-         options: IKOptions, workers: int) -> RawSolution:
+         indices: NDArray[np.int64], options: IKOptions, workers: int) -> RawSolution:
+    """Solve ``targets`` (whose indices in the caller's batch are ``indices``)."""
     N = targets.shape[0]
-    indices = np.arange(N, dtype=np.int64)
-    if workers <= 1 or N < PARALLEL_MIN:
-        return _solve_chunk(robot, ctx.end_effector, targets, q0, indices, options)
-    bounds = np.linspace(0, N, 4 * workers + 1).astype(int)
-    parts = [slice(a, b) for a, b in zip(bounds[:-1], bounds[1:], strict=True) if b > a]
+    if workers <= 1 or N < PARALLEL_MIN or can_compile(SOLVERS[options.method]):
+        return _solve_chunk(robot, ctx.end_effector, targets, q0, indices, options, workers)
+    # One chunk per worker: the loop's cost per iteration is mostly fixed overhead, so
+    # fewer, larger chunks are faster.
+    bounds = np.linspace(0, N, workers + 1).astype(int)
+    parts = [slice(a, b) for a, b in itertools.pairwise(bounds) if b > a]
     try:
         with ProcessPoolExecutor(max_workers=workers) as pool:
             futures = [pool.submit(_solve_chunk, robot, ctx.end_effector, targets[s],
@@ -115,7 +126,7 @@ def _check_q0(robot: Robot, q0: ArrayLike | None, n: int) -> Array | None:
 
 def solve(robot: Robot, targets: ArrayLike, q0: ArrayLike | None, options: IKOptions, *,
           end_effector: str | int | None = None, batch: bool = True,
-          workers: int | None = None) -> IKBatchResult:
+          workers: int | None = None, reach_check: bool = True) -> IKBatchResult:
     """Solve IK for ``targets`` and check every answer by forward kinematics.
 
     Args:
@@ -128,6 +139,8 @@ def solve(robot: Robot, targets: ArrayLike, q0: ArrayLike | None, options: IKOpt
         end_effector: For a tree, which end effector.
         batch: Whether ``targets`` is a batch.
         workers: Processes for a large batch (default: the cores available).
+        reach_check: Report targets whose position is provably out of reach (farther
+            from the first joint axis than the reach bound) without iterating.
 
     Raises:
         ModelError: malformed targets or ``q0``.
@@ -139,21 +152,58 @@ def solve(robot: Robot, targets: ArrayLike, q0: ArrayLike | None, options: IKOpt
     base = (q0_full.copy() if q0_full is not None
             else np.tile(np.clip(np.zeros(robot.dof), robot.qlim[0], robot.qlim[1]), (N, 1)))
     valid = np.array([not r for r in reasons], dtype=bool)
+    beyond = _beyond_reach(ctx, arr, valid, options) if reach_check else np.zeros(N, bool)
+    run = valid & ~beyond
     q = base.copy()
     converged = np.zeros(N, dtype=bool)
     iterations = np.zeros(N, dtype=np.int64)
     restarts = np.zeros(N, dtype=np.int64)
-    if valid.any():
-        sub = None if q0_full is None else q0_full[valid]
-        raw = _run(robot, ctx, arr[valid], sub, options,
+    if run.any():
+        sub = None if q0_full is None else q0_full[run]
+        raw = _run(robot, ctx, arr[run], sub, np.flatnonzero(run).astype(np.int64), options,
                    available_workers() if workers is None else workers)
-        cols = list(ctx.joints)
-        qv = q[valid]
-        qv[:, cols] = raw.q
-        q[valid] = qv
-        converged[valid], iterations[valid], restarts[valid] = (raw.converged, raw.iterations,
-                                                                raw.restarts)
-    return _verify(robot, ctx, arr, q, valid, converged, iterations, restarts, reasons, options)
+        qv = q[run]
+        qv[:, list(ctx.joints)] = _near(raw.q, ctx, None if sub is None else
+                                        sub[:, list(ctx.joints)])
+        q[run] = qv
+        converged[run], iterations[run], restarts[run] = (raw.converged, raw.iterations,
+                                                          raw.restarts)
+    result = _verify(robot, ctx, arr, q, valid, converged, iterations, restarts, reasons,
+                     options)
+    if not beyond.any():
+        return result
+    why = list(result.reasons)
+    dist = np.linalg.norm(arr[:, :3, 3] - ctx.origin, axis=1)
+    for i in np.flatnonzero(beyond & ~result.success):
+        why[i] = (f"target position is out of reach: {dist[i]:.6g} {robot.units.length} from "
+                  f"the first joint axis, farther than the reach bound {ctx.reach:.6g} "
+                  f"{robot.units.length}")
+    return replace(result, reasons=tuple(why))
+
+
+def _near(q: Array, ctx: BranchContext, ref: Array | None) -> Array:
+    """Rotary joint values moved by whole turns (within the limits) to the value
+    nearest ``ref`` (the start; the middle of the range when there is none): the same
+    pose, but ``0.1`` rather than ``0.1 − 2π``."""
+    centre = 0.5 * (ctx.lower + ctx.upper) if ref is None else ref
+    turn = 2 * np.pi
+    k = np.round((centre - q) / turn)
+    moved = q + k * turn
+    ok = ctx.kernel.revolute & (moved >= ctx.lower) & (moved <= ctx.upper)
+    out: Array = np.where(ok, moved, q)
+    return out
+
+
+def _beyond_reach(ctx: BranchContext, targets: Array, valid: NDArray[np.bool_],
+                  options: IKOptions) -> NDArray[np.bool_]:
+    """Valid targets whose position no configuration reaches (when every position
+    axis is weighted): farther than ``ctx.reach`` (plus tolerance) from ``ctx.origin``."""
+    if not all(w > 0 for w in options.weights[:3]):
+        return np.zeros(targets.shape[0], dtype=bool)
+    dist = np.linalg.norm(targets[:, :3, 3] - ctx.origin, axis=1)
+    with np.errstate(invalid="ignore"):
+        far: NDArray[np.bool_] = valid & (dist > ctx.reach * (1 + 1e-9) + options.tol_pos)
+    return far
 
 
 def _verify(robot: Robot, ctx: BranchContext, targets: Array, q: Array, valid: NDArray[np.bool_],

@@ -27,9 +27,13 @@ class BranchContext:
         joints: Indices into the full ``q`` of the branch's joints (chain order).
         lower: Lower limits of those joints.
         upper: Upper limits.
-        length_scale: Characteristic length (length unit, > 0): the reach bound of
-            :attr:`CompiledChain.reach` plus the largest travel of each D joint; 1 when
-            that is 0 (a robot of pure rotations about one point).
+        reach: An upper bound on the distance of the tool origin from :attr:`origin`
+            (length unit): :attr:`CompiledChain.reach` plus the largest travel of each
+            D joint.
+        origin: ``(3,)`` a point on the first joint's axis (base frame): no tool
+            position farther than :attr:`reach` from it can be reached.
+        length_scale: Characteristic length (length unit, > 0): :attr:`reach`, or 1
+            when that is 0 (a robot of pure rotations about one point).
     """
 
     end_effector: str
@@ -37,6 +41,8 @@ class BranchContext:
     joints: tuple[int, ...]
     lower: NDArray[np.float64]
     upper: NDArray[np.float64]
+    reach: float
+    origin: NDArray[np.float64]
     length_scale: float
 
 
@@ -58,8 +64,9 @@ def branch_context(robot: Robot, end_effector: str | int | None = None) -> Branc
     lower, upper = qlim[0, list(joints)].copy(), qlim[1, list(joints)].copy()
     travel = sum(max(abs(lo), abs(hi)) for lo, hi, rev
                  in zip(lower, upper, kernel.revolute, strict=True) if not rev)
-    scale = kernel.reach + float(travel)
-    ctx = BranchContext(branch.name, kernel, joints, lower, upper,
-                        scale if scale > 0 and np.isfinite(scale) else 1.0)
+    reach = kernel.reach + float(travel)
+    ctx = BranchContext(branch.name, kernel, joints, lower, upper, reach,
+                        kernel.consts[0, :3, 3].copy(),
+                        reach if reach > 0 and np.isfinite(reach) else 1.0)
     cache[branch.name] = ctx
     return ctx

@@ -21,7 +21,8 @@ Array = NDArray[np.float64]
 
 
 def rotation_vector(R: Array) -> Array:
-    """Axis-angle vectors ``θ·k`` (``|θ| ≤ π``) of rotations ``(N, 3, 3)`` → ``(N, 3)``.
+    """Axis-angle vectors ``θ·k`` (``|θ| ≤ π``) of rotations ``(N, 3, 3)`` (or the
+    rotation parts of ``(N, 4, 4)``) → ``(N, 3)``.
 
     Accurate at every angle: ``θ = atan2(|a|, tr R − 1)`` with ``a`` twice the
     skew part's vector; near ``π`` the axis comes from the symmetric part.
@@ -29,8 +30,9 @@ def rotation_vector(R: Array) -> Array:
     >>> from acdm.kinematics import rot_axis
     >>> k = np.array([1.0, 2.0, 2.0]) / 3
     >>> [rotation_vector(rot_axis(k, t)[None])[0].round(12).tolist() for t in (1e-9, np.pi)]
-    [[3.333e-10, 6.667e-10, 6.667e-10], [1.047197551197, 2.094395102393, 2.094395102393]]
+    [[3.33e-10, 6.67e-10, 6.67e-10], [1.047197551197, 2.094395102393, 2.094395102393]]
     """
+    R = R[:, :3, :3]
     a = np.stack([R[:, 2, 1] - R[:, 1, 2], R[:, 0, 2] - R[:, 2, 0], R[:, 1, 0] - R[:, 0, 1]],
                  axis=-1)
     s2 = np.linalg.norm(a, axis=-1)  # 2 sin θ

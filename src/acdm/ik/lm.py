@@ -23,7 +23,16 @@ from numpy.typing import NDArray
 
 from acdm.ik.solver import IKSolver, IKState
 
-__all__ = ["LAMBDA_DOWN", "LAMBDA_MAX", "LAMBDA_MIN", "LAMBDA_START", "LAMBDA_UP", "DampedLeastSquares", "LevenbergMarquardt", "dls_step"]
+__all__ = [
+    "LAMBDA_DOWN",
+    "LAMBDA_MAX",
+    "LAMBDA_MIN",
+    "LAMBDA_START",
+    "LAMBDA_UP",
+    "DampedLeastSquares",
+    "LevenbergMarquardt",
+    "dls_step",
+]
 
 Array = NDArray[np.float64]
 IntArray = NDArray[np.int64]
@@ -40,11 +49,11 @@ def _solve(Jw: Array, ew: Array, lam: Array) -> Array:
     Jt = np.swapaxes(Jw, 1, 2)
     if n <= 6:
         H = Jt @ Jw + lam[:, None, None] * np.eye(n)
-        out: Array = np.linalg.solve(H, (Jt @ ew[:, :, None]))[:, :, 0]
+        out: Array = np.linalg.solve(H, Jt @ ew[:, :, None])[:, :, 0].astype(np.float64)
         return out
     A = Jw @ Jt + lam[:, None, None] * np.eye(6)
-    out = (Jt @ np.linalg.solve(A, ew[:, :, None]))[:, :, 0]
-    return out
+    task: Array = (Jt @ np.linalg.solve(A, ew[:, :, None]))[:, :, 0]
+    return task
 
 
 def dls_step(J: Array, e: Array, lam: Array, q: Array, lower: Array, upper: Array,
@@ -89,7 +98,7 @@ class LevenbergMarquardt(IKSolver):
                      self.scale)
         T, J, e, E = self.evaluate(q, state.targets[idx])
         with np.errstate(invalid="ignore"):
-            accept = np.isfinite(E) & (E < state.E[idx])
+            accept = np.isfinite(E) & (state.E[idx] > E)
         good = idx[accept]
         state.q[good], state.T[good], state.J[good] = q[accept], T[accept], J[accept]
         state.e[good], state.E[good] = e[accept], E[accept]

@@ -29,8 +29,8 @@ BoolArray = NDArray[np.bool_]
 
 #: An attempt has stalled when its cost fell by less than this fraction over
 #: :data:`STALL_WINDOW` iterations.
-STALL_DECREASE = 1e-3
-STALL_WINDOW = 10
+STALL_DECREASE = 1e-2
+STALL_WINDOW = 5
 #: An attempt has reached a stationary point (a local minimum that is no solution)
 #: when ``|J̃ᵀẽ| ≤ STATIONARY · |ẽ|`` on the scaled, weighted Jacobian and error.
 STATIONARY = 1e-8
@@ -107,6 +107,24 @@ class RawSolution:
     restarts: IntArray
 
 
+@dataclass
+class _Book:
+    """Per target: the best point so far (lowest cost; the solution once converged)."""
+
+    q: Array
+    E: Array
+    done: BoolArray
+    active: BoolArray
+
+    def record(self, state: IKState, idx: IntArray, converged: BoolArray) -> None:
+        better = idx[state.E[idx] < self.E[idx]]
+        self.E[better], self.q[better] = state.E[better], state.q[better]
+        conv = idx[converged]
+        self.q[conv] = state.q[conv]
+        self.done[conv] = True
+        self.active[conv] = False
+
+
 class IKSolver:
     """Base class: the batch loop with restarts. Subclasses implement :meth:`step`.
 
@@ -180,49 +198,36 @@ class IKSolver:
         N = targets.shape[0]
         q = self.clip(np.asarray(q0, dtype=np.float64).reshape(N, p.kernel.dof))
         T, J, e, E = self.evaluate(q, targets)
-        state = IKState(targets, np.asarray(indices, dtype=np.int64), q, T, J, e, E, np.full(N, self.initial_damping()),
-                        np.zeros(N, dtype=bool))
-        best_q, best_E = q.copy(), E.copy()
-        done = self.converged(e)
+        state = IKState(targets, np.asarray(indices, dtype=np.int64), q, T, J, e, E,
+                        np.full(N, self.initial_damping()), np.zeros(N, dtype=bool))
+        book = _Book(q.copy(), E.copy(), np.zeros(N, dtype=bool), np.ones(N, dtype=bool))
+        book.record(state, np.arange(N), self.converged(e))
         iterations = np.zeros(N, dtype=np.int64)
         attempt = np.zeros(N, dtype=np.int64)
         in_attempt = np.zeros(N, dtype=np.int64)
         window_E = E.copy()
-        active = ~done
-        while np.any(active):
-            idx = np.flatnonzero(active)
+        while np.any(book.active):
+            idx = np.flatnonzero(book.active)
             self.step(state, idx)
             iterations[idx] += 1
             in_attempt[idx] += 1
-            better = state.E[idx] < best_E[idx]
-            best_E[idx[better]] = state.E[idx[better]]
-            best_q[idx[better]] = state.q[idx[better]]
             ok = self.converged(state.e[idx])
-            conv = idx[ok]
-            done[conv] = True
-            best_q[conv] = state.q[conv]
+            book.record(state, idx, ok)
+            # stalled: a vanished gradient, or too little progress over a window
             self.mark_stationary(state, idx[~ok])
             check = idx[~ok & (in_attempt[idx] % STALL_WINDOW == 0)]
-            slow = check[state.E[check] > (1.0 - STALL_DECREASE) * window_E[check]]
-            state.stalled[slow] = True
+            state.stalled[check[state.E[check] > (1.0 - STALL_DECREASE) * window_E[check]]] = True
             window_E[check] = state.E[check]
             ended = idx[~ok & (state.stalled[idx] | (in_attempt[idx] >= p.max_iterations))]
+            book.active[ended[attempt[ended] >= p.restarts]] = False
             again = ended[attempt[ended] < p.restarts]
-            active[conv] = False
-            active[ended[attempt[ended] >= p.restarts]] = False
             if again.size:
                 attempt[again] += 1
                 self.restart(state, again, attempt[again])
                 in_attempt[again] = 0
                 window_E[again] = state.E[again]
-                better = state.E[again] < best_E[again]
-                best_E[again[better]] = state.E[again[better]]
-                best_q[again[better]] = state.q[again[better]]
-                ok = self.converged(state.e[again])
-                done[again[ok]] = True
-                best_q[again[ok]] = state.q[again[ok]]
-                active[again[ok]] = False
-        return RawSolution(best_q, done, iterations, attempt)
+                book.record(state, again, self.converged(state.e[again]))
+        return RawSolution(book.q, book.done, iterations, attempt)
 
     def restart(self, state: IKState, idx: IntArray, attempts: IntArray) -> None:
         """Move targets ``idx`` to fresh random start points (their next attempt)."""

@@ -15,6 +15,10 @@ A robot file::
     attach: {R7: 3}                          # optional, for trees: branch R7 mounts on
                                              # surface 3 of the module before the sum
 
+A closed chain (``B · (C1 + … + Ck) · P``) adds ``actuated: [D2, ...]``,
+``branches: {R1: {base: 3 | {xyz, rpy}, platform: 2 | {xyz, rpy}}}`` and
+``platform_home: {xyz, rpy}`` (see :mod:`acdm.parallel.spec`).
+
 Angles are read by the safe reader (``pi/2``, ``-pi/4``, ``90 deg``) and kept exact;
 a bare number is in ``units.angle``. Nothing in the file is evaluated as code.
 """
@@ -27,13 +31,30 @@ from fractions import Fraction
 from pathlib import Path
 from typing import Annotated, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, StrictFloat, StrictInt, StrictStr
+from pydantic import (
+    BaseModel,
+    BeforeValidator,
+    ConfigDict,
+    Discriminator,
+    Field,
+    StrictFloat,
+    StrictInt,
+    StrictStr,
+    Tag,
+)
 from pydantic import ValidationError as PydanticValidationError
 
 from acdm.algebra.ast import Kind
 from acdm.algebra.parser import parse
 from acdm.catalog import Catalog, Pose, builtin_catalog, load_catalog
-from acdm.description import Binding, DHParams, RobotDescription, Units, describe
+from acdm.description import (
+    Binding,
+    BranchAnchors,
+    DHParams,
+    RobotDescription,
+    Units,
+    describe,
+)
 from acdm.errors import AcdmError, ParseError, RobotFileError
 from acdm.exact import Real, parse_real
 from acdm.io.validation import raise_validation_error
@@ -71,6 +92,28 @@ class _PoseSpec(_Strict):
     rpy: Triple = Field(default_factory=_zeros)
 
 
+def _anchor_kind(value: object) -> str:
+    return "pose" if isinstance(value, Mapping) else "code"
+
+
+def _anchor_value(value: object) -> object:
+    if value is None or isinstance(value, Mapping) or (isinstance(value, int)
+                                                       and not isinstance(value, bool)):
+        return value
+    raise ValueError(f"expected a surface code (an integer) or an anchor pose "
+                     f"{{xyz: [x, y, z], rpy: [r, p, y]}}, got {value!r}")
+
+
+_Anchor = Annotated[
+    Annotated[StrictInt, Tag("code")] | Annotated[_PoseSpec, Tag("pose")],
+    Discriminator(_anchor_kind), BeforeValidator(_anchor_value)]
+
+
+class _BranchSpec(_Strict):
+    base: _Anchor | None = None
+    platform: _Anchor | None = None
+
+
 class _UnitsSpec(_Strict):
     length: Literal["mm", "cm", "m"] = "mm"
     angle: Literal["rad", "deg"] = "rad"
@@ -86,6 +129,9 @@ class _RobotSpec(_Strict):
     base: _PoseSpec | None = None
     tool: _PoseSpec | None = None
     attach: dict[StrictStr, StrictInt] = Field(default_factory=dict)
+    branches: dict[StrictStr, _BranchSpec] = Field(default_factory=dict)
+    actuated: list[StrictStr] = Field(default_factory=list)
+    platform_home: _PoseSpec | None = None
 
 
 class _Reader:
@@ -117,11 +163,12 @@ class _Reader:
             result = result * Real(pi=Fraction(1, 180))
         return result
 
-    def pose(self, spec: _PoseSpec | None, key: str) -> Pose | None:
+    def pose(self, spec: _PoseSpec | None, key: str | tuple[str | int, ...]) -> Pose | None:
         if spec is None:
             return None
-        xyz = tuple(self.real(v, (key, "xyz", i), angle=False) for i, v in enumerate(spec.xyz))
-        rpy = tuple(self.real(v, (key, "rpy", i), angle=True) for i, v in enumerate(spec.rpy))
+        at = (key,) if isinstance(key, str) else key
+        xyz = tuple(self.real(v, (*at, "xyz", i), angle=False) for i, v in enumerate(spec.xyz))
+        rpy = tuple(self.real(v, (*at, "rpy", i), angle=True) for i, v in enumerate(spec.rpy))
         return Pose(xyz=(xyz[0], xyz[1], xyz[2]), rpy=(rpy[0], rpy[1], rpy[2]))
 
     def binding(self, name: str, spec: _BindingSpec) -> Binding:
@@ -136,6 +183,14 @@ class _Reader:
             )
         kind = Kind(spec.kind) if spec.kind is not None else None
         return Binding(type=spec.type, kind=kind, dh=dh)
+
+    def anchors(self, name: str, spec: _BranchSpec) -> BranchAnchors:
+        """A leg's anchors: surface codes stay ints, poses become exact poses."""
+        ends: list[Pose | int | None] = []
+        for key, value in (("base", spec.base), ("platform", spec.platform)):
+            ends.append(value if value is None or isinstance(value, int)
+                        else self.pose(value, ("branches", name, key)))
+        return BranchAnchors(name=name, base=ends[0], platform=ends[1])
 
 
 def _catalog(spec: _RobotSpec, doc: Document) -> Catalog:
@@ -178,7 +233,11 @@ def load_description(source: str | os.PathLike[str] | Mapping[str, object]) -> R
     try:
         return describe(spec.name, expression, bindings, catalog, units=units,
                         base=reader.pose(spec.base, "base"), tool=reader.pose(spec.tool, "tool"),
-                        attachments=spec.attach, path=doc.path)
+                        attachments=spec.attach,
+                        branches={n: reader.anchors(n, b) for n, b in spec.branches.items()},
+                        actuated=tuple(spec.actuated),
+                        platform_home=reader.pose(spec.platform_home, "platform_home"),
+                        path=doc.path)
     except RobotFileError as exc:
         if exc.line is None:
             raise reader.fail(exc.message, exc.key_path) from None

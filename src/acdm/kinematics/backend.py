@@ -93,6 +93,11 @@ class NumpyBackend:
         >>> NUMPY.const(Fraction(1, 4))
         0.25
         """
+        t = type(x)
+        if t is float:
+            return x
+        if t is int or t is np.float64:
+            return float(x)
         if isinstance(x, np.ndarray | list | tuple):
             return np.asarray(x, dtype=np.float64)
         if isinstance(x, np.floating | np.integer):
@@ -111,6 +116,8 @@ class NumpyBackend:
     def matrix(self, rows: Sequence[Sequence[Any]]) -> Any:
         """Broadcast scalar and array entries into one ``(..., len(rows), len(rows[0]))`` array."""
         values = [[self.const(v) for v in row] for row in rows]
+        if all(isinstance(v, float) for row in values for v in row):
+            return np.array(values, dtype=np.float64)
         batch = np.broadcast_shapes(*(np.shape(v) for row in values for v in row))
         out = np.empty((*batch, len(values), len(values[0])), dtype=np.float64)
         for i, row in enumerate(values):

@@ -25,6 +25,7 @@ from numpy.typing import ArrayLike, NDArray
 from acdm.errors import ModelError
 from acdm.kinematics import dh_format
 from acdm.kinematics.chain import Chain, fk
+from acdm.kinematics.dh_frames import joint_axes, joint_frames, nearest_parallel
 from acdm.kinematics.steps import MDH, FixedMatrix, JointKind, Step
 from acdm.kinematics.transforms import inv_transform
 
@@ -219,10 +220,9 @@ def derive_mdh(chain: Chain, length_unit: str = "mm") -> MDHTable:
 
     Raises:
         ModelError: Two consecutive axes are so close to parallel (but not parallel)
-            that no D-H table reproduces the chain to the checked accuracy.
+            that the table would need lengths beyond ``MAX_REACH·scale`` or would not
+            reproduce the chain's FK to the checked accuracy; the message names them.
     """
-    from acdm.kinematics.dh_frames import joint_frames
-
     frames, end, scale = joint_frames(chain, parallel_tol=PARALLEL_TOL,
                                       line_tol=LINE_TOL, frame_tol=FRAME_TOL)
     params: list[tuple[float, float, float, float]] = []
@@ -238,20 +238,20 @@ def derive_mdh(chain: Chain, length_unit: str = "mm") -> MDHTable:
                  *(max(abs(r.a), abs(r.d)) for r in raw.rows)])
     if reach > MAX_REACH * scale:
         raise _ill_conditioned(chain, f"it would need lengths of {reach:.3g} {length_unit}")
-    pos0, rot0 = _fk_error(chain, raw, scale)
+    q = _check_q(chain, scale)
+    expected = fk(chain, q)
+    pos0, rot0 = _fk_error(raw, q, expected)
     if pos0 > min(1e-9, CHECK_TOL * scale) or rot0 > 10 * CHECK_TOL:
         raise _ill_conditioned(chain, f"its FK would be off by {max(pos0, rot0):.3g}")
     for tol in (SNAP_TOL, 1e-15):  # snapping is cosmetic: only if it costs no accuracy
         table = _table(params, raw.base, raw.tool, chain.kinds, length_unit, tol)
-        pos, rot = _fk_error(chain, table, scale)
+        pos, rot = _fk_error(table, q, expected)
         if pos <= max(4 * pos0, 1e-13 * scale) and rot <= max(4 * rot0, 1e-13):
             return table
     return raw
 
 
 def _ill_conditioned(chain: Chain, detail: str) -> ModelError:
-    from acdm.kinematics.dh_frames import joint_axes, nearest_parallel
-
     where = nearest_parallel(joint_axes(chain)[0])
     hint = (f"joint axes {where[0]} and {where[0] + 1} are nearly but not exactly parallel "
             f"(angle {where[1]:.3g} rad); make them exactly parallel or give them a clear "
@@ -268,13 +268,18 @@ def _table(
     return MDHTable(tuple(rows), _snap_matrix(base, tol), _snap_matrix(tool, tol), unit)
 
 
-def _fk_error(chain: Chain, table: MDHTable, scale: float) -> tuple[float, float]:
-    """Largest FK difference (position, rotation entries) at q = 0 and 4 fixed random q."""
+def _check_q(chain: Chain, scale: float) -> NDArray[np.float64]:
+    """q = 0 and 4 fixed pseudo-random joint vectors (rad; D joints within ±scale)."""
     rng = np.random.default_rng(20240613)
     q = rng.uniform(-math.pi, math.pi, (4, chain.dof))
     for j, kind in enumerate(chain.kinds):
         if kind == "D":
             q[:, j] *= scale / math.pi
-    q = np.vstack([np.zeros(chain.dof), q])
-    err = np.abs(fk(table.to_chain(), q) - fk(chain, q))
+    return np.vstack([np.zeros(chain.dof), q])
+
+
+def _fk_error(table: MDHTable, q: NDArray[np.float64],
+              expected: NDArray[np.float64]) -> tuple[float, float]:
+    """Largest FK difference to ``expected`` at ``q``: (position, rotation entries)."""
+    err = np.abs(fk(table.to_chain(), q) - expected)
     return float(err[..., :3, 3].max()), float(err[..., :3, :3].max())

@@ -19,7 +19,7 @@ __all__ = ["Axis", "joint_axes", "joint_frames", "nearest_parallel"]
 
 LINE_TOL = 1e-12
 """Must equal :data:`acdm.kinematics.dh.LINE_TOL` (``line_tol`` is ``LINE_TOL·scale``)."""
-NORMAL_TOL = 1e-14
+NORMAL_TOL = 1e-13
 """A step's own frame is kept as a D-H frame if its x is ⟂ the next axis within this
 (and meets it within this times the chain's scale): rounding error only."""
 

@@ -37,7 +37,8 @@ Array = NDArray[np.float64]
 
 def _unit(values: tuple[Any, Any, Any]) -> Array:
     v = np.array([float(x) for x in values])
-    return v / np.linalg.norm(v)
+    out: Array = v / np.linalg.norm(v)
+    return out
 
 
 def chain_axes(chain: Chain, frames: Array) -> tuple[Array, Array]:

@@ -17,8 +17,9 @@ How an expression becomes transforms (README, "From expression to model"):
   All the axes meet at the centre. The group's output is the last member's output
   surface.
 - ``B · (C1 + C2)`` with nothing after the sum: a tree; each branch starts on B's
-  output. A sum followed by more modules closes loops (a parallel mechanism), which
-  this version reports as not supported.
+  output. A sum followed by more modules closes loops (a parallel mechanism): that is
+  :mod:`acdm.parallel`'s model (``acdm.load`` returns a ``ParallelRobot`` for it); this
+  module reports it as not supported.
 """
 
 from __future__ import annotations
@@ -246,8 +247,9 @@ class _Builder:
                 if isinstance(item, Parallel) and not is_last:
                     raise NotSupportedError(
                         f"'{item}' is followed by more modules, which closes kinematic loops "
-                        "(a parallel mechanism); closed chains are not supported yet — only "
-                        "trees, where a sum ends the expression")
+                        "(a parallel mechanism); this serial/tree model cannot hold it: load "
+                        "the robot with acdm.load(), which returns an "
+                        "acdm.parallel.ParallelRobot for closed chains")
                 before_sum = k == len(expr.items) - 2 and isinstance(expr.items[-1], Parallel)
                 parent = self.place(item, parent, open_end=before_sum)
             return parent

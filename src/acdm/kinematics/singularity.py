@@ -11,9 +11,10 @@ values ``σ_1 ≥ … ≥ σ_k`` of ``Js``:
   for ``dof ≥ 6`` and ``sqrt(det(Jsᵀ Js))`` for ``dof < 6``; 0 exactly for a zero
   Jacobian, otherwise tiny (not 0) at a singular pose, as rounding leaves it.
 - ``rank``: the number of ``σ_i > tol · σ_1`` (``tol`` default :data:`RANK_TOL`).
-- ``condition``: ``σ_1 / max(σ_k, tol·σ_1)``, so it lies in ``[1, 1/tol]``: the true
-  condition number away from singularities, capped at ``1/tol`` at and near them
-  (``1/tol`` also for a zero Jacobian); never ``inf`` or NaN.
+- ``condition``: ``σ_1 / σ_k`` when ``σ_k > tol · σ_1`` (full rank), else ``1/tol``:
+  the true condition number at regular poses, ``1/tol`` at singular ones (and for a
+  zero Jacobian), so it lies in ``[1, 1/tol]``, never ``inf`` or NaN; ``is_singular``
+  tells the two cases apart.
 - ``is_singular``: ``rank < k``.
 - ``null_space``: orthonormal joint-space motions that move the tool by less than the
   rank threshold: the right singular vectors beyond the rank (rows, ``dof − rank`` of
@@ -136,11 +137,9 @@ def singularity_report(J: ArrayLike, length_scale: float = 1.0,
     s = s_all[:k]
     top = float(s[0]) if k else 0.0
     rank = int(np.sum(s > tol * top)) if top > 0 else 0
-    if top > 0:
-        condition = top / max(float(s[-1]), tol * top)
-        w = float(np.prod(s))
-    else:
-        condition, w = 1.0 / tol, 0.0
+    low = float(s[-1]) if k else 0.0
+    condition = top / low if top > 0 and low > tol * top else 1.0 / tol
+    w = float(np.prod(s)) if top > 0 else 0.0
     return SingularityReport(rank=rank, max_rank=k, manipulability=w, condition=condition,
                              singular_values=s.copy(), null_space=Vt[rank:].copy(),
                              lost_directions=U[:, rank:].T.copy(), is_singular=rank < k,

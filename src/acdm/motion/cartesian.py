@@ -164,14 +164,21 @@ class CartesianPath:
         trajectory: The joint trajectory of the solved samples (all of them when
             :attr:`failed_at` is ``None``).
         targets: ``(N, 4, 4)`` target tool poses of *all* samples (robot length unit).
+        times: ``(N,)`` times of all samples, s.
         failed_at: Index of the first sample whose IK failed, or ``None``.
         reason: Why it failed (the IK's reason), ``""`` when it did not.
     """
 
     trajectory: JointTrajectory
     targets: F64
+    times: F64
     failed_at: int | None
     reason: str
+
+    @property
+    def failed_time(self) -> float | None:
+        """Time (s) of the first failing sample, ``None`` when every sample was solved."""
+        return None if self.failed_at is None else float(self.times[self.failed_at])
 
     @property
     def ok(self) -> bool:
@@ -255,7 +262,7 @@ def ctraj(solve: IKSolve, limits: Sequence[JointLimit], T0: ArrayLike, T1: Array
         if RETIME_LOW <= ratio <= 1.0 or ratio == 0:
             break
         T = T * ratio / RETIME_TARGET
-    return CartesianPath(traj, targets, failed, reason)
+    return CartesianPath(traj, targets, t, failed, reason)
 
 
 def _differentiate(t: F64, qs: list[F64], dof: int, profile: str) -> JointTrajectory:

@@ -25,6 +25,7 @@ from acdm.dynamics.bodies import Payloads
 from acdm.dynamics.ratings import RATING_RTOL, effort_limits
 from acdm.dynamics.speed import speed_limits
 from acdm.errors import ModelError
+from acdm.motion.cartesian import CartesianPath
 from acdm.motion.trajectory import JointTrajectory
 
 if TYPE_CHECKING:
@@ -181,21 +182,29 @@ class SimulationResult:
         }
 
 
-def simulate(robot: Robot, trajectory: JointTrajectory, *, payload: Payloads = None,
+def simulate(robot: Robot, trajectory: JointTrajectory | CartesianPath, *,
+             payload: Payloads = None,
              gravity: ArrayLike | None = None, torque_limit: Literal["rated", "peak"] = "rated",
              end_effector: str | int | None = None) -> SimulationResult:
     """Inverse dynamics and checks of every sample of ``trajectory``.
 
     Args:
         robot: The robot.
-        trajectory: The motion (e.g. from :func:`~acdm.motion.trajectory.jtraj`).
+        trajectory: The motion (e.g. from :func:`~acdm.motion.trajectory.jtraj`), or a
+            Cartesian path (its solved samples are simulated and an IK failure is
+            recorded).
         payload: Payload(s) at the tool frame.
         gravity: Gravity in the base frame, m/s² (default ``(0, 0, −9.80665)``).
         torque_limit: ``"rated"`` (continuous duty, the default) or ``"peak"``.
-        end_effector: For a tree, the end effector whose tool poses are recorded.
+        end_effector: For a tree, the end effector whose tool poses are recorded
+            (default: the first).
     """
     from acdm.dynamics.rnea import rne
 
+    path = trajectory if isinstance(trajectory, CartesianPath) else None
+    if path is not None:
+        trajectory = path.trajectory
+    assert isinstance(trajectory, JointTrajectory)
     if torque_limit not in ("rated", "peak"):
         raise ModelError(f"torque_limit must be 'rated' or 'peak', got {torque_limit!r}")
     limits = robot.limits
@@ -203,7 +212,8 @@ def simulate(robot: Robot, trajectory: JointTrajectory, *, payload: Payloads = N
     if len(trajectory):
         tau = rne(robot.bodies, trajectory.q, trajectory.qd, trajectory.qdd, payload=payload,
                   gravity=gravity)
-        tool = robot.fkine(trajectory.q, end_effector)
+        ee = end_effector if end_effector is not None or robot.model.is_serial else 0
+        tool = robot.fkine(trajectory.q, ee)
     else:
         tau, tool = np.zeros((0, n)), np.zeros((0, 4, 4))
     return SimulationResult(
@@ -213,4 +223,7 @@ def simulate(robot: Robot, trajectory: JointTrajectory, *, payload: Payloads = N
         upper=np.array([lim.upper for lim in limits]),
         max_speed=speed_limits(limits),
         rated=effort_limits(limits, "rated"), peak=effort_limits(limits, "peak"),
-        torque_limit=torque_limit, length_unit=robot.units.length)
+        torque_limit=torque_limit, length_unit=robot.units.length,
+        ik_failed_at=None if path is None else path.failed_at,
+        ik_reason="" if path is None else path.reason,
+        ik_time=None if path is None else path.failed_time)

@@ -99,7 +99,7 @@ def quintic(t: F64, duration: float) -> tuple[F64, F64, F64]:
     x = np.clip(t / duration, 0.0, 1.0)
     s = x**3 * (10 - 15 * x + 6 * x**2)
     sd = 30 * x**2 * (1 - x) ** 2 / duration
-    sdd = 60 * x * (1 - x) * (1 - 2 * x) / duration**2
+    sdd = 60 * x * (1 - x) * (1 - 2 * x) / duration / duration
     return s, sd, sdd
 
 
@@ -136,8 +136,8 @@ def _blend(distance: float, duration: float, accel: float) -> float:
     disc = accel**2 * duration**2 - 4 * accel * d
     if disc <= 0:
         return duration / 2
-    cruise = (accel * duration - math.sqrt(disc)) / 2
-    return min(cruise / accel, duration / 2)
+    blend = 2 * d / (accel * duration + math.sqrt(disc))  # = cruise speed / accel, stably
+    return min(max(blend, duration * 1e-12), duration / 2)
 
 
 def unit_profile(profile: Profile, t: F64, duration: float) -> tuple[F64, F64, F64]:

@@ -36,7 +36,7 @@ def frame_indices(samples: int, max_frames: int = MAX_FRAMES) -> list[int]:
         raise ModelError(f"max_frames must be at least 1, got {max_frames}")
     if samples <= max_frames:
         return list(range(samples))
-    return sorted({int(round(v)) for v in np.linspace(0, samples - 1, max_frames)})
+    return sorted({round(float(v)) for v in np.linspace(0, samples - 1, max_frames)})
 
 
 def animate(robot: Robot, t: ArrayLike, q: ArrayLike, path: str | Path, *,
@@ -78,7 +78,7 @@ def animate(robot: Robot, t: ArrayLike, q: ArrayLike, path: str | Path, *,
     FigureCanvasAgg(fig)
     ax = fig.add_subplot(projection="3d")
     duration = float(times[-1] - times[0])
-    fps = float(np.clip(len(picks) / duration, 2, 25)) if duration > 0 else 2.0
+    fps = round(float(np.clip(len(picks) / duration, 2, 25))) if duration > 0 else 2
     target = Path(path)
     target.parent.mkdir(parents=True, exist_ok=True)
     writer = PillowWriter(fps=fps)

@@ -18,9 +18,9 @@ from acdm.motion.simulate import SimulationResult
 
 __all__ = ["plot_joints"]
 
-_LIMIT = {"color": "0.35", "linestyle": "--", "linewidth": 1.0}
-_PEAK = {"color": "0.55", "linestyle": ":", "linewidth": 1.0}
-_FAIL = {"color": "red", "marker": "x", "linestyle": "none", "markersize": 5}
+_LIMIT: dict[str, Any] = {"color": "0.35", "linestyle": "--", "linewidth": 1.0}
+_PEAK: dict[str, Any] = {"color": "0.55", "linestyle": ":", "linewidth": 1.0}
+_FAIL: dict[str, Any] = {"color": "red", "marker": "x", "linestyle": "none", "markersize": 5}
 
 
 def _units(kind: str, length: str) -> tuple[str, str, str]:

@@ -1,0 +1,119 @@
+"""Benchmark of ``acdm design``: throughput, scaling from 1 to 2 workers, a big search.
+
+    python benchmarks/design_bench.py            # scaling + a search of > 100,000
+                                                 # candidates; writes DESIGN_RESULTS.md
+    python benchmarks/design_bench.py --quick    # scaling on a small space only
+
+Both parts use the embedded Dask cluster (one single-threaded worker process per core)
+and the example task (``examples/design-task.yaml``: five points, 5 kg, 20 % margin).
+
+1. Scaling: the same search (the paper's six joints, no link, base module fixed: 960
+   candidates) with 1 and with 2 workers; candidates evaluated per second in each
+   phase, the ratio, and the scheduling overhead (1 − worker compute time / (workers ×
+   wall time)).
+2. Big search: 5- and 6-DOF arms from the six joints and one link, every surface code:
+   about 135,000 candidates (from about 11.9 million assemblies), on 2 workers.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import platform
+import sys
+import tempfile
+import time
+from pathlib import Path
+from typing import Any
+
+HERE = Path(__file__).resolve().parent
+EXAMPLES = HERE.parent / "examples"
+
+from acdm.design.inventory import load_inventory  # noqa: E402
+from acdm.design.runner import RunSummary, run_search  # noqa: E402
+from acdm.design.task import load_task  # noqa: E402
+
+SCALING = {"name": "six-joints", "modules": {"Type1": 2, "Type2": 2, "Type3": 2}, "dof": 6,
+           "base": {"type": "Type1"}, "tool": {"xyz": [0, 0, 50]}}
+BIG = {"name": "six-joints-one-link", "modules": {"Type1": 2, "Type2": 2, "Type3": 2,
+                                                  "Link100": 1},
+       "dof": {"min": 5, "max": 6}, "tool": {"xyz": [0, 0, 50]}}
+
+
+def search(spec: dict[str, Any], workers: int, folder: Path, label: str) -> RunSummary:
+    inv = load_inventory(spec)
+    task = load_task(EXAMPLES / "design-task.yaml")
+    db = folder / f"{label}.db"
+    lines: list[str] = []
+    summary = run_search(inv, task, db, workers=workers, progress=sys.stderr.isatty(),
+                         report=lines.append)
+    for line in lines:
+        print(f"  [{label}] {line}", flush=True)
+    return summary
+
+
+def phase_line(summary: RunSummary, name: str) -> str:
+    p = summary.phases[name]
+    return (f"{name}: {p.candidates} candidates, {p.seconds:.1f} s, {p.rate:.1f}/s, "
+            f"{p.batches} batches, overhead {p.overhead:.1%}")
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--quick", action="store_true", help="scaling on a small space only")
+    ap.add_argument("--skip-big", action="store_true", help="do not run the big search")
+    args = ap.parse_args()
+    out: list[str] = ["# acdm design benchmark", "",
+                      f"Machine: {platform.processor() or platform.machine()}, "
+                      f"{os.cpu_count()} cores, Python {platform.python_version()}.", ""]
+    with tempfile.TemporaryDirectory() as tmp:
+        folder = Path(tmp)
+        spec = dict(SCALING)
+        if args.quick:
+            spec["surfaces"] = [1, 2]
+            spec["base"] = {"type": "Type1", "surface": 2}
+        print("scaling: the same search with 1 and 2 workers", flush=True)
+        runs = {}
+        for workers in (1, 2):
+            t0 = time.perf_counter()
+            runs[workers] = search(spec, workers, folder, f"scaling-{workers}")
+            print(f"  {workers} worker(s): {time.perf_counter() - t0:.1f} s; "
+                  f"{phase_line(runs[workers], 'census')}; "
+                  f"{phase_line(runs[workers], 'evaluate')}", flush=True)
+        one, two = runs[1].phases["evaluate"], runs[2].phases["evaluate"]
+        ratio = two.rate / one.rate if one.rate else float("nan")
+        c1, c2 = runs[1].phases["census"], runs[2].phases["census"]
+        print(f"  evaluation: {one.rate:.1f}/s → {two.rate:.1f}/s, scaling ratio {ratio:.2f}; "
+              f"census ratio {c2.rate / c1.rate:.2f}", flush=True)
+        out += ["## Scaling (1 → 2 workers)", "",
+                f"Inventory: {SCALING['modules']}, 6 DOF, base Type1; "
+                f"{runs[1].space.enumerated} candidates, {runs[1].space.distinct} distinct.",
+                "", "| workers | census /s | evaluate /s | overhead (evaluate) | wall s |",
+                "|---|---|---|---|---|"]
+        for w, s in runs.items():
+            out.append(f"| {w} | {s.phases['census'].rate:.1f} | "
+                       f"{s.phases['evaluate'].rate:.1f} | "
+                       f"{s.phases['evaluate'].overhead:.1%} | {s.seconds:.1f} |")
+        out += ["", f"Scaling ratio (evaluate, 2 workers / 1 worker): **{ratio:.2f}**", ""]
+        if not (args.quick or args.skip_big):
+            print("big search on 2 workers", flush=True)
+            t0 = time.perf_counter()
+            big = search(BIG, 2, folder, "big")
+            wall = time.perf_counter() - t0
+            print(f"  {wall:.0f} s; {phase_line(big, 'census')}; "
+                  f"{phase_line(big, 'evaluate')}; feasible {big.feasible}", flush=True)
+            out += ["## A search of more than 100,000 candidates on 2 cores", "",
+                    f"Inventory: {BIG['modules']}, 5 or 6 DOF, every surface code.", "",
+                    f"- assemblies: {big.space.raw:,}; enumerated (symmetric surfaces "
+                    f"merged): {big.space.enumerated:,}; distinct mechanisms: "
+                    f"{big.space.distinct:,}",
+                    f"- {phase_line(big, 'census')}", f"- {phase_line(big, 'evaluate')}",
+                    f"- feasible: {big.feasible:,}; wall time {wall:.0f} s", ""]
+    if not args.quick:
+        (HERE / "DESIGN_RESULTS.md").write_text("\n".join(out), "utf-8")
+        print(f"wrote {HERE / 'DESIGN_RESULTS.md'}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,55 @@
+"""``acdm export FILE --urdf out.urdf --mjcf out.xml``: URDF and MJCF (MuJoCo) files."""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+from acdm.cli.common import EXIT_OK, Output
+from acdm.cli.robot_args import add_robot_argument, load_robot
+from acdm.errors import ModelError
+
+
+def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser],
+               common: argparse.ArgumentParser) -> None:
+    """Register the ``export`` command."""
+    p = sub.add_parser("export", parents=[common], help="write URDF and/or MJCF (MuJoCo) files",
+                       description="Write the robot as URDF and/or MJCF in SI units (lengths "
+                       "converted to metres): a link per module with its mass, centre of mass, "
+                       "inertia and envelope box, joint limits from the module ratings. Closed "
+                       "chains are refused for URDF. Give '-' to write to standard output.")
+    add_robot_argument(p)
+    p.add_argument("--urdf", metavar="OUT", help="URDF file to write (.urdf)")
+    p.add_argument("--mjcf", metavar="OUT", help="MJCF file to write (.xml)")
+    p.set_defaults(run=run)
+
+
+def _write(target: str, text: str, out: Output) -> str:
+    if target == "-":
+        out.stdout.write(text)
+        return "-"
+    path = Path(target)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(text, encoding="utf-8")
+    return str(path)
+
+
+def run(args: argparse.Namespace, out: Output) -> int:
+    """Export the robot."""
+    if not args.urdf and not args.mjcf:
+        raise ModelError("give --urdf OUT and/or --mjcf OUT (the files to write)")
+    if args.urdf == "-" and args.mjcf == "-":
+        raise ModelError("only one of --urdf and --mjcf can write to standard output ('-')")
+    robot = load_robot(args)
+    written: dict[str, str] = {}
+    if args.urdf:
+        written["urdf"] = _write(args.urdf, robot.to_urdf(), out)
+    if args.mjcf:
+        written["mjcf"] = _write(args.mjcf, robot.to_mjcf(), out)
+    if "-" in written.values():
+        return EXIT_OK
+    data = {"robot": robot.name, "files": written, "length_unit": "m",
+            "converted_from": robot.units.length, "dof": robot.dof}
+    out.emit(data, lambda: "\n".join(f"wrote {kind.upper()}: {path}"
+                                     for kind, path in written.items()))
+    return EXIT_OK

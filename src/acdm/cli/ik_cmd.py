@@ -1,0 +1,116 @@
+"""``acdm ik FILE --xyz ... --rpy ...``: inverse kinematics of one target pose.
+
+Exit codes: 0 solved, 1 no solution found (the computation failed), 2 bad input.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import re
+from typing import Any
+
+from acdm.cli.common import EXIT_FAILED, EXIT_OK, Output
+from acdm.cli.parallel_dispatch import load_any, run_ik
+from acdm.cli.robot_args import add_end_effector_option, add_robot_argument, parse_q
+from acdm.errors import ModelError
+from acdm.io.pose_input import QUAT_ORDERS, parse_numbers, pose_from_text
+from acdm.parallel.robot import ParallelRobot
+from acdm.report.formatting import numeric, pose_text, table
+
+POSITION_ONLY = (1.0, 1.0, 1.0, 0.0, 0.0, 0.0)
+
+
+def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser],
+               common: argparse.ArgumentParser) -> None:
+    """Register the ``ik`` command."""
+    p = sub.add_parser(
+        "ik", parents=[common], help="inverse kinematics: q for a tool pose",
+        description="Find joint values that put the tool at a target pose (numerical "
+        "Levenberg–Marquardt with random restarts within the joint limits). Give the pose "
+        "as --xyz with --rpy or --quat, or as --matrix. --xyz alone solves for the position "
+        "only. Exit code 1 when no solution is found.")
+    add_robot_argument(p)
+    p.add_argument("--xyz", metavar="X Y Z", help='target position (length unit), e.g. '
+                   '"0 -111 1394"')
+    p.add_argument("--rpy", metavar="R P Y", help="fixed-axis roll, pitch, yaw "
+                   "(R = Rz(yaw)·Ry(pitch)·Rx(roll)); rad, or degrees with --deg")
+    p.add_argument("--quat", metavar="Q", help="quaternion, 4 numbers in --quat-order")
+    p.add_argument("--quat-order", choices=QUAT_ORDERS, default="wxyz",
+                   help="order of --quat: scalar first (wxyz, default) or last (xyzw)")
+    p.add_argument("--matrix", metavar="M", help="4×4 pose, 16 numbers row by row")
+    p.add_argument("--q0", metavar="VALUES", help="start joint values (default: random)")
+    p.add_argument("--seed", type=int, default=0, help="seed of the random starts (default 0)")
+    p.add_argument("--restarts", type=int, default=20,
+                   help="random restarts after the first attempt (default 20)")
+    p.add_argument("--max-iterations", type=int, default=100,
+                   help="iterations per attempt (default 100)")
+    p.add_argument("--tol", metavar="POS[,ROT]", default="1e-6",
+                   help="tolerance: position (length unit) and rotation (rad); default 1e-6")
+    p.add_argument("--mask", metavar="W", help='6 weights for x y z ωx ωy ωz (base frame), '
+                   'e.g. "1 1 1 0 0 0" for position only')
+    p.add_argument("--deg", action="store_true",
+                   help="--rpy angles and rotary --q0 values are in degrees")
+    add_end_effector_option(p)
+    p.add_argument("--platform", action="store_true", help="closed-chain robots: the pose is "
+                   "the platform's frame, not the tool's")
+    p.set_defaults(run=run)
+
+
+def _tolerance(text: str) -> tuple[float, float]:
+    count = len(re.findall(r"[^\s,;]+", text))
+    if count not in (1, 2):
+        raise ModelError(f"--tol needs 1 or 2 numbers (position, rotation), got {text!r}")
+    values = parse_numbers(text, count, "--tol")
+    return (values[0], values[-1])
+
+
+def _finite(x: float) -> float | None:
+    return x if math.isfinite(x) else None
+
+
+def run(args: argparse.Namespace, out: Output) -> int:
+    """Solve and print the result."""
+    robot = load_any(args)
+    kinds = tuple(lim.kind for lim in robot.limits)
+    T = pose_from_text(xyz=args.xyz, rpy=args.rpy, quat=args.quat, quat_order=args.quat_order,
+                       matrix=args.matrix, degrees=args.deg)
+    rotation_given = args.rpy is not None or args.quat is not None or args.matrix is not None
+    if args.mask is not None:
+        mask = tuple(parse_numbers(args.mask, 6, "--mask"))
+        if not rotation_given and any(w > 0 for w in mask[3:]):
+            raise ModelError("--mask weights rotation but no rotation is given (--rpy, --quat "
+                             "or --matrix)")
+    else:
+        mask = (1.0,) * 6 if rotation_given else POSITION_ONLY
+    if isinstance(robot, ParallelRobot):  # closed chains: acdm.cli.parallel_dispatch
+        return run_ik(robot, args, out, T, mask, min(_tolerance(args.tol)))
+    q0 = None if args.q0 is None else parse_q(args.q0, robot.dof, degrees=args.deg, kinds=kinds)
+    result = robot.ikine(T, q0, mask=mask, restarts=args.restarts, seed=args.seed,
+                         tol=_tolerance(args.tol), end_effector=args.ee,
+                         max_iterations=args.max_iterations)
+    unit = robot.units.length
+    shown = [math.degrees(v) if k == "R" else v for v, k in zip(result.q, kinds, strict=True)]
+    data: dict[str, Any] = {
+        "success": result.success, "reason": result.reason,
+        "q": result.q.tolist(), "q_deg": shown, "joint_names": list(robot.joint_names),
+        "joint_kinds": list(kinds), "err_pos": _finite(result.err_pos),
+        "err_rot": _finite(result.err_rot), "iterations": result.iterations,
+        "restarts": result.restarts, "mask": list(mask), "length_unit": unit,
+        "end_effector": args.ee or robot.end_effectors[0], "target": T.tolist(),
+        "pose": robot.fkine(result.q, args.ee).tolist(),
+    }
+
+    def text() -> str:
+        rows = [[n, k, numeric(v, 9), numeric(d, 6) + (" °" if k == "R" else f" {unit}")]
+                for n, k, v, d in zip(robot.joint_names, kinds, result.q, shown, strict=True)]
+        lines = [f"IK {'solved' if result.success else 'FAILED'}: {result.reason}",
+                 table(["joint", "kind", f"q (rad / {unit})", "q (deg / unit)"], rows),
+                 f"err_pos = {result.err_pos:.3g} {unit}, err_rot = {result.err_rot:.3g} rad "
+                 f"(mask {' '.join(numeric(w) for w in mask)})",
+                 f"iterations = {result.iterations}, restarts = {result.restarts}",
+                 f"target pose ({unit}):", pose_text(T)]
+        return "\n".join(lines)
+
+    out.emit(data, text)
+    return EXIT_OK if result.success else EXIT_FAILED

@@ -1,0 +1,353 @@
+"""The module inventory of a design search: which modules there are, and how many.
+
+An inventory file (YAML or JSON)::
+
+    name: paper-modules
+    units: {length: mm}              # the robots' length unit (default mm)
+    catalogs: [my-modules.yaml]      # optional user catalogs, relative to this file
+    modules:                         # type: count, or type: {count, surfaces}
+      Type1: 2
+      Type2: {count: 2, surfaces: [1, 2]}
+      Link100: 1
+    surfaces: [1, 2, 4]              # surface codes any module may use (default: all)
+    base: {type: Type1, surface: 2}  # optional fixed first module (surface optional)
+    dof: {min: 6, max: 6}            # or dof: 6
+    module_count: {min: 6, max: 7}   # or module_count: 6
+    tool_surface: default            # last module: its default surface, or "any"
+    tool: {xyz: [0, 0, 50]}          # optional tool frame on the last module
+
+Each module of the inventory can be used at most ``count`` times; the base module is
+one of them. A surface code is the surface of a module the *next* module is joined to
+(``R^x_y``); the last module's is where the tool is (its default surface unless
+``tool_surface: any``).
+
+Surface symmetry. For a rotary type whose range covers a full turn and whose centre of
+mass lies on its axis, two output surfaces related by a rotation about the joint axis
+give the same mechanism (the joint variable absorbs the rotation). Such surfaces form
+one *symmetry class*; the enumeration uses the smallest code of each class
+(:attr:`Stock.classes`). The search still deduplicates by the kinematic signature
+(:mod:`acdm.design.signature`), which this shortcut never contradicts.
+
+>>> inv = load_inventory({"modules": {"Type1": 2, "Type3": 1}, "dof": 3})
+>>> [(s.type, s.count, s.classes) for s in inv.stock]
+[('Type1', 2, ((1,), (2, 3, 4, 5))), ('Type3', 1, ((1,), (2, 3, 4, 5)))]
+"""
+
+from __future__ import annotations
+
+import hashlib
+import math
+import os
+from collections.abc import Mapping
+from dataclasses import dataclass, field, replace
+from pathlib import Path
+from typing import Any, Literal
+
+import numpy as np
+from pydantic import Field, StrictInt, StrictStr
+
+from acdm.catalog import Catalog, ModuleType, builtin_catalog, load_catalog
+from acdm.design._files import Number, Reader, Strict, read_document
+from acdm.errors import AcdmError
+
+__all__ = ["CatalogText", "Inventory", "Stock", "load_inventory", "surface_classes"]
+
+_FULL_TURN = 2 * math.pi * (1 - 1e-12)
+
+
+class _Range(Strict):
+    min: StrictInt = Field(ge=0)
+    max: StrictInt = Field(ge=0)
+
+
+class _StockSpec(Strict):
+    count: StrictInt = Field(ge=0)
+    surfaces: list[StrictInt] | None = None
+
+
+class _BaseSpec(Strict):
+    type: StrictStr
+    surface: StrictInt | None = None
+
+
+def _zeros() -> list[Number]:
+    return [0, 0, 0]
+
+
+class _PoseSpec(Strict):
+    xyz: list[Number] = Field(default_factory=_zeros, min_length=3, max_length=3)
+    rpy: list[Number] = Field(default_factory=_zeros, min_length=3, max_length=3)
+
+
+class _UnitsSpec(Strict):
+    length: Literal["mm", "cm", "m"] = "mm"
+
+
+class _InventorySpec(Strict):
+    name: StrictStr = "inventory"
+    description: StrictStr = ""
+    units: _UnitsSpec = Field(default_factory=_UnitsSpec)
+    catalogs: list[StrictStr] = Field(default_factory=list)
+    modules: dict[StrictStr, StrictInt | _StockSpec] = Field(min_length=1)
+    surfaces: list[StrictInt] | None = None
+    base: StrictStr | _BaseSpec | None = None
+    dof: StrictInt | _Range | None = None
+    module_count: StrictInt | _Range | None = None
+    tool_surface: Literal["default", "any"] = "default"
+    tool: _PoseSpec | None = None
+
+
+@dataclass(frozen=True)
+class Stock:
+    """One module type of the inventory.
+
+    Attributes:
+        type: Module type name (catalog).
+        kind: ``"R"``, ``"D"`` or ``"L"``.
+        count: How many modules of this type there are.
+        surfaces: Output surface codes this type may use, ascending.
+        default_surface: The type's default surface (the tool flange when last).
+        classes: The symmetry classes of :attr:`surfaces` (each ascending, the first
+            code represents the class), in order of their first code.
+        mass: Mass of one module, kg.
+    """
+
+    type: str
+    kind: str
+    count: int
+    surfaces: tuple[int, ...]
+    default_surface: int
+    classes: tuple[tuple[int, ...], ...]
+    mass: float
+
+    @property
+    def representatives(self) -> tuple[int, ...]:
+        """The first code of each symmetry class."""
+        return tuple(c[0] for c in self.classes)
+
+    @property
+    def is_joint(self) -> bool:
+        """Whether the module has a joint (R or D)."""
+        return self.kind != "L"
+
+
+@dataclass(frozen=True)
+class CatalogText:
+    """A user catalog file, carried with the inventory so that workers on other
+    machines can read it.
+
+    Attributes:
+        path: Absolute path on the machine that read the inventory.
+        text: The file's content.
+        digest: SHA-256 of the content (hex).
+        suffix: ``.yaml``, ``.yml`` or ``.json``.
+    """
+
+    path: str
+    text: str
+    digest: str
+    suffix: str
+
+
+@dataclass(frozen=True)
+class Inventory:
+    """A checked inventory (see the module docstring for the file format).
+
+    Attributes:
+        name: Name of the inventory.
+        path: File it was read from (``"<mapping>"`` for data).
+        length_unit: Length unit of the robots built from it.
+        stock: The module types, in file order.
+        base: ``(stock index, surface or None)`` of the fixed first module, or ``None``.
+        dof: Allowed number of joints ``(min, max)``.
+        modules: Allowed number of modules ``(min, max)``.
+        tool_surface: ``"default"`` or ``"any"`` (the last module's surface).
+        tool: The tool pose on the last module as robot-file data, or ``None``.
+        catalogs: User catalog files, in order.
+    """
+
+    name: str
+    path: str
+    length_unit: str
+    stock: tuple[Stock, ...]
+    base: tuple[int, int | None] | None
+    dof: tuple[int, int]
+    modules: tuple[int, int]
+    tool_surface: str
+    tool: Mapping[str, Any] | None
+    catalogs: tuple[CatalogText, ...] = ()
+    digest: str = field(default="", compare=False)
+
+    def index(self, type_name: str) -> int:
+        """Position of ``type_name`` in :attr:`stock`."""
+        for i, s in enumerate(self.stock):
+            if s.type == type_name:
+                return i
+        raise KeyError(type_name)
+
+
+def _on_axis(mt: ModuleType) -> bool:
+    assert mt.joint is not None
+    axis = np.array([float(v) for v in mt.joint.axis])
+    point = np.array([float(v) for v in mt.joint.point])
+    com = np.array(mt.mass.com)
+    size = max(1.0, *mt.envelope)
+    return bool(np.linalg.norm(np.cross(com - point, axis)) <= 1e-9 * size)
+
+
+def _about_axis(mt: ModuleType, a: int, b: int) -> bool:
+    """Whether surface ``b`` is surface ``a`` turned about the joint axis."""
+    assert mt.joint is not None
+    axis = np.array([float(v) for v in mt.joint.axis])
+    point = np.array([float(v) for v in mt.joint.point])
+    X = mt.surface(b).as_matrix() @ np.linalg.inv(mt.surface(a).as_matrix())
+    R, t = X[:3, :3], X[:3, 3]
+    size = max(1.0, *mt.envelope)
+    return bool(np.linalg.norm(R @ axis - axis) <= 1e-9
+                and np.linalg.norm(R @ point + t - point) <= 1e-9 * size)
+
+
+def surface_classes(mt: ModuleType, codes: tuple[int, ...]) -> tuple[tuple[int, ...], ...]:
+    """The symmetry classes of ``codes`` on module type ``mt`` (see the module docstring).
+
+    >>> t = builtin_catalog()["Type2"]
+    >>> surface_classes(t, (1, 2, 4)), surface_classes(builtin_catalog()["Link100"], (1, 2))
+    (((1,), (2, 4)), ((1,), (2,)))
+    """
+    joint = mt.joint
+    symmetric = (mt.kind.value == "R" and joint is not None
+                 and float(joint.upper) - float(joint.lower) >= _FULL_TURN and _on_axis(mt))
+    classes: list[list[int]] = []
+    for code in sorted(codes):
+        for cls in classes:
+            if symmetric and _about_axis(mt, cls[0], code):
+                cls.append(code)
+                break
+        else:
+            classes.append([code])
+    return tuple(tuple(c) for c in classes)
+
+
+def _range(reader: Reader, value: int | _Range | None, key: str, default: tuple[int, int]
+           ) -> tuple[int, int]:
+    if value is None:
+        return default
+    if isinstance(value, int):
+        if value < 0:
+            reader.fail(f"{key} must be ≥ 0, got {value}", (key,))
+        return value, value
+    if value.min > value.max:
+        reader.fail(f"{key}: min {value.min} is greater than max {value.max}", (key,))
+    return value.min, value.max
+
+
+def _catalogs(reader: Reader, names: list[str]) -> tuple[Catalog, tuple[CatalogText, ...]]:
+    doc = reader.doc
+    base_dir = Path(doc.path).parent if doc.path not in ("<mapping>", "<string>") else Path()
+    catalog = builtin_catalog()
+    texts = []
+    for i, name in enumerate(names):
+        file = Path(name) if os.path.isabs(name) else base_dir / name
+        if not file.is_file():
+            reader.fail(f"catalog file {str(file)!r} does not exist", ("catalogs", i))
+        catalog = load_catalog(file, base=catalog)
+        text = file.read_text("utf-8")
+        texts.append(CatalogText(str(file.resolve()), text,
+                                 hashlib.sha256(text.encode()).hexdigest(),
+                                 file.suffix.lower() or ".yaml"))
+    return catalog, tuple(texts)
+
+
+def _module_type(reader: Reader, catalog: Catalog, name: str, key_path: tuple[str | int, ...]
+                 ) -> ModuleType:
+    try:
+        return catalog[name]
+    except AcdmError as exc:
+        message = getattr(exc, "message", str(exc))
+        reader.fail(message, key_path)
+
+
+def _stock(reader: Reader, catalog: Catalog, spec: _InventorySpec, unit: str
+           ) -> tuple[Stock, ...]:
+    out = []
+    for name, value in spec.modules.items():
+        mt = _module_type(reader, catalog, name, ("modules", name)).in_length_unit(unit)
+        if isinstance(value, int) and value < 0:
+            reader.fail(f"count must be ≥ 0, got {value}", ("modules", name))
+        item = _StockSpec(count=value) if isinstance(value, int) else value
+        wanted = item.surfaces if item.surfaces is not None else spec.surfaces
+        key = ("modules", name, "surfaces") if item.surfaces is not None else ("surfaces",)
+        valid = mt.surface_codes
+        if wanted is None:
+            codes = valid
+        else:
+            bad = [c for c in wanted if c not in valid]
+            if bad and item.surfaces is not None:
+                reader.fail(f"module type {name!r} has no surface {bad[0]}; valid codes: "
+                            f"{', '.join(map(str, valid))}", key)
+            codes = tuple(sorted({c for c in wanted if c in valid}))
+            if not codes:
+                reader.fail(f"none of the surface codes {sorted(wanted)} exists on module "
+                            f"type {name!r} (valid codes: {', '.join(map(str, valid))})", key)
+        out.append(Stock(type=name, kind=mt.kind.value, count=item.count, surfaces=codes,
+                         default_surface=mt.default_surface,
+                         classes=surface_classes(mt, codes), mass=mt.mass.mass_kg))
+    return tuple(out)
+
+
+def _base(reader: Reader, spec: _InventorySpec, stock: tuple[Stock, ...]
+          ) -> tuple[int, int | None] | None:
+    if spec.base is None:
+        return None
+    base = _BaseSpec(type=spec.base) if isinstance(spec.base, str) else spec.base
+    key: tuple[str | int, ...] = ("base",) if isinstance(spec.base, str) else ("base", "type")
+    names = [s.type for s in stock]
+    if base.type not in names:
+        reader.fail(f"base module {base.type!r} is not in the inventory's modules "
+                    f"({', '.join(names)})", key)
+    index = names.index(base.type)
+    if stock[index].count < 1:
+        reader.fail(f"base module {base.type!r} has count 0 in the inventory", key)
+    if base.surface is not None and base.surface not in stock[index].surfaces:
+        reader.fail(f"base surface {base.surface} is not allowed for {base.type!r}; "
+                    f"allowed: {', '.join(map(str, stock[index].surfaces))}",
+                    ("base", "surface"))
+    return index, base.surface
+
+
+def load_inventory(source: str | os.PathLike[str] | Mapping[str, Any]) -> Inventory:
+    """Read and check an inventory file (path, YAML text or mapping).
+
+    Raises:
+        FileError: Anything invalid, with the file, key path and line.
+        CatalogError: An invalid user catalog the inventory names.
+    """
+    doc, spec = read_document(source, _InventorySpec, "inventory", "modules")
+    reader = Reader(doc)
+    unit = spec.units.length
+    catalog, texts = _catalogs(reader, spec.catalogs)
+    stock = _stock(reader, catalog, spec, unit)
+    total = sum(s.count for s in stock)
+    joints = sum(s.count for s in stock if s.is_joint)
+    dof = _range(reader, spec.dof, "dof", (1, joints))
+    modules = _range(reader, spec.module_count, "module_count", (max(1, dof[0]), total))
+    if modules[0] < 1:
+        reader.fail("module_count must allow at least 1 module", ("module_count",))
+    if dof[0] > joints:
+        reader.fail(f"the inventory has {joints} joint modules but dof asks for at least "
+                    f"{dof[0]}", ("dof",))
+    if modules[0] > total:
+        reader.fail(f"the inventory has {total} modules but module_count asks for at least "
+                    f"{modules[0]}", ("module_count",))
+    tool = None
+    if spec.tool is not None:
+        reader.vector(spec.tool.xyz, ("tool", "xyz"))
+        reader.vector(spec.tool.rpy, ("tool", "rpy"), angle=True)
+        tool = {"xyz": list(spec.tool.xyz), "rpy": list(spec.tool.rpy)}
+    inv = Inventory(name=spec.name, path=doc.path, length_unit=unit, stock=stock,
+                    base=_base(reader, spec, stock), dof=dof, modules=modules,
+                    tool_surface=spec.tool_surface, tool=tool, catalogs=texts)
+    digest = hashlib.sha256(repr((inv.stock, inv.base, inv.dof, inv.modules,
+                                  inv.tool_surface, inv.tool, inv.length_unit,
+                                  [c.digest for c in texts])).encode()).hexdigest()
+    return replace(inv, digest=digest)

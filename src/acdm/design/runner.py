@@ -1,0 +1,351 @@
+"""Run a design search: enumerate, deduplicate, evaluate, store, on a Dask cluster.
+
+Two phases, both sent to the workers in batches:
+
+1. *Census*: every enumerated candidate is built and its kinematic signature computed
+   (:func:`acdm.design.signature.mechanism_signature`); the store keeps one row per
+   candidate. When it is complete, the size of the space (all assemblies, enumerated,
+   distinct mechanisms) is known and reported.
+2. *Evaluation*: the representative of each mechanism (its lowest-index candidate) is
+   evaluated (:func:`acdm.design.evaluate.evaluate`) and stored as its batch arrives.
+
+By default an embedded :class:`distributed.LocalCluster` on 127.0.0.1 runs one
+single-threaded worker process per core; ``scheduler="tcp://HOST:PORT"`` uses an
+existing cluster instead (its workers need ``acdm`` installed); ``single_process=True``
+runs everything in this process (the reference for tests). Batches are sized from the
+measured time per candidate to take about ``batch_seconds`` each, so that scheduling
+overhead stays small; a batch lost with its worker is recomputed by Dask (and tasks
+that raise are retried), so a lost worker changes nothing in the results. ``resume``
+continues a file whose run was interrupted, re-evaluating nothing it holds.
+"""
+
+from __future__ import annotations
+
+import importlib
+import logging
+import math
+import os
+import time
+from collections.abc import Callable, Iterator, Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+from acdm.design.enumerate import Candidate, candidate_from_key, count_space, enumerate_candidates
+from acdm.design.evaluate import Evaluation, Problem, build_robot, evaluate
+from acdm.design.inventory import Inventory
+from acdm.design.report import template_json
+from acdm.design.signature import mechanism_signature
+from acdm.design.store import Store
+from acdm.design.task import Task
+from acdm.errors import AcdmError, FileError
+
+__all__ = ["PhaseStats", "RunSummary", "SpaceSize", "census_batch", "evaluate_batch",
+           "run_search"]
+
+#: Environment of the embedded cluster's workers: one thread each, no nested pools.
+WORKER_ENV = {"OMP_NUM_THREADS": "1", "OPENBLAS_NUM_THREADS": "1", "MKL_NUM_THREADS": "1",
+              "NUMBA_NUM_THREADS": "1"}
+
+
+@dataclass(frozen=True)
+class SpaceSize:
+    """Size of the design space.
+
+    Attributes:
+        raw: Every assembly the inventory allows (all types and surface codes).
+        enumerated: After merging symmetric surfaces (what the census builds).
+        distinct: Distinct mechanisms (after the kinematic signature), ``None`` until
+            the census is complete.
+    """
+
+    raw: int
+    enumerated: int
+    distinct: int | None = None
+
+
+@dataclass
+class PhaseStats:
+    """Timing of one phase: ``efficiency`` is worker compute time over
+    ``workers × wall time``; ``overhead = 1 − efficiency`` (scheduling, transfer,
+    the driver, idle workers at the end)."""
+
+    name: str
+    candidates: int = 0
+    batches: int = 0
+    seconds: float = 0.0
+    compute_seconds: float = 0.0
+    workers: int = 1
+
+    @property
+    def rate(self) -> float:
+        """Candidates per second."""
+        return self.candidates / self.seconds if self.seconds > 0 else 0.0
+
+    @property
+    def efficiency(self) -> float:
+        """Compute time over available worker time (0 to 1)."""
+        wall = self.seconds * self.workers
+        return min(1.0, self.compute_seconds / wall) if wall > 0 else 0.0
+
+    @property
+    def overhead(self) -> float:
+        """``1 − efficiency``."""
+        return 1.0 - self.efficiency if self.candidates else 0.0
+
+
+@dataclass
+class RunSummary:
+    """What a run did."""
+
+    space: SpaceSize
+    stored: int
+    feasible: int
+    workers: int
+    seconds: float
+    phases: dict[str, PhaseStats] = field(default_factory=dict)
+
+    @property
+    def evaluated(self) -> int:
+        """Candidates evaluated by this run (not counting those already stored)."""
+        return self.phases["evaluate"].candidates if "evaluate" in self.phases else 0
+
+
+def census_batch(problem: Problem, batch: Sequence[Candidate]
+                 ) -> tuple[list[tuple[int, str, str]], float]:
+    """Signatures of a batch: ``[(index, key, signature)]`` and the seconds it took. A
+    candidate whose robot cannot be built gets a signature of its own (its evaluation
+    then records why)."""
+    t0 = time.perf_counter()
+    rows = []
+    for c in batch:
+        try:
+            sig = mechanism_signature(build_robot(problem.inventory, c))
+        except AcdmError:
+            sig = "unbuildable:" + c.key
+        rows.append((c.index, c.key, sig))
+    return rows, time.perf_counter() - t0
+
+
+def evaluate_batch(problem: Problem, batch: Sequence[Candidate]
+                   ) -> tuple[list[Evaluation], float]:
+    """Evaluations of a batch and the seconds it took."""
+    t0 = time.perf_counter()
+    out = [evaluate(problem, c) for c in batch]
+    return out, time.perf_counter() - t0
+
+
+class _Sizer:
+    """Batch sizes that make a batch take about ``target`` seconds."""
+
+    def __init__(self, target: float, workers: int, first: int = 4) -> None:
+        self.target, self.workers, self.first = target, workers, first
+        self.per_item: float | None = None
+
+    def update(self, count: int, seconds: float) -> None:
+        if count <= 0:
+            return
+        x = max(seconds / count, 1e-6)
+        self.per_item = x if self.per_item is None else 0.7 * self.per_item + 0.3 * x
+
+    def size(self, remaining: int) -> int:
+        if self.per_item is None:
+            return self.first
+        n = int(self.target / self.per_item)
+        n = min(n, math.ceil(remaining / (2 * self.workers)))  # even out the tail
+        return max(1, min(n, 50_000))
+
+
+def _batches(items: Iterator[Candidate], sizer: _Sizer, total: int) -> Iterator[list[Candidate]]:
+    sent = 0
+    while True:
+        batch = []
+        for c in items:
+            batch.append(c)
+            if len(batch) >= sizer.size(total - sent):
+                break
+        if not batch:
+            return
+        sent += len(batch)
+        yield batch
+
+
+class _Pool:
+    """Runs batch functions in this process, or on a Dask client."""
+
+    def __init__(self, client: Any | None, workers: int) -> None:
+        self.client, self.workers = client, workers
+
+    def run(self, fn: Callable[[Problem, Sequence[Candidate]], tuple[list[Any], float]],
+            problem: Problem, batches: Iterator[list[Candidate]],
+            on_result: Callable[[list[Any], float], None]) -> None:
+        if self.client is None:
+            for batch in batches:
+                on_result(*fn(problem, batch))
+            return
+        client = self.client
+        as_completed = _distributed().as_completed
+
+        def submit(batch: list[Candidate]) -> Any:
+            return client.submit(fn, problem, batch, pure=False, retries=3)
+
+        first = [submit(b) for _, b in zip(range(3 * self.workers), batches, strict=False)]
+        queue = as_completed(first)
+        for future in queue:
+            result, seconds = future.result()
+            future.release()
+            on_result(result, seconds)
+            nxt = next(batches, None)
+            if nxt is not None:
+                queue.add(submit(nxt))
+
+
+def _open(db: str | os.PathLike[str], problem: Problem, resume: bool, space: SpaceSize
+          ) -> Store:
+    existed = os.path.exists(db) and os.path.getsize(db) > 0
+    store = Store(db)
+    if existed and not store.is_empty():
+        if not resume:
+            store.close()
+            raise FileError("the results file already holds a search; pass --resume to "
+                            "continue it, or choose another file", path=os.fspath(db))
+        if store.meta("problem") != problem.digest:
+            other = f"{store.meta('inventory')!r} × {store.meta('task')!r}"
+            store.close()
+            raise FileError(f"the results file belongs to another inventory or task (its "
+                            f"search is {other}); choose another file", path=os.fspath(db))
+    else:
+        store.set_meta(problem=problem.digest, inventory=problem.inventory.name,
+                       task=problem.task.name, raw=space.raw, enumerated=space.enumerated,
+                       objectives=",".join(problem.task.objectives),
+                       length_unit=problem.inventory.length_unit, census_complete=0,
+                       robot_template=template_json(
+                           problem.inventory.length_unit, problem.inventory.tool,
+                           [c.path for c in problem.inventory.catalogs]))
+    return store
+
+
+def _pending_census(inv: Inventory, store: Store) -> Iterator[Candidate]:
+    done = store.census_indices()
+    nxt = next(done, None)
+    for c in enumerate_candidates(inv):
+        while nxt is not None and nxt < c.index:
+            nxt = next(done, None)
+        if nxt == c.index:
+            continue
+        yield c
+
+
+def _pending_evaluations(store: Store) -> Iterator[Candidate]:
+    after = -1
+    while True:
+        page = store.representatives(after, 5000)
+        if not page:
+            return
+        for idx, key in page:
+            yield candidate_from_key(key, idx)
+        after = page[-1][0]
+
+
+def _distributed() -> Any:
+    """The ``distributed`` package (imported only when a cluster is used)."""
+    return importlib.import_module("distributed")
+
+
+def _client(scheduler: str | None, workers: int | None) -> tuple[Any, Any, int]:
+    dd = _distributed()
+    if scheduler:
+        client = dd.Client(scheduler, timeout="30s")
+        return client, None, max(1, sum(client.nthreads().values()))
+    n = workers or os.cpu_count() or 1
+    cluster = dd.LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
+                           host="127.0.0.1", dashboard_address=None,
+                           silence_logs=logging.ERROR, env=WORKER_ENV)
+    return dd.Client(cluster), cluster, n
+
+
+def _phase(name: str, pool: _Pool, fn: Any, problem: Problem, items: Iterator[Candidate],
+           total: int, batch_seconds: float, progress: bool,
+           store_fn: Callable[[list[Any]], None]) -> PhaseStats:
+    from tqdm import tqdm
+
+    stats = PhaseStats(name, workers=pool.workers)
+    sizer = _Sizer(batch_seconds, pool.workers)
+    bar = tqdm(total=total, desc=name, unit="cand", disable=not progress, smoothing=0.1,
+               dynamic_ncols=True)
+    t0 = time.perf_counter()
+
+    def on_result(result: list[Any], seconds: float) -> None:
+        store_fn(result)
+        sizer.update(len(result), seconds)
+        stats.candidates += len(result)
+        stats.batches += 1
+        stats.compute_seconds += seconds
+        bar.update(len(result))
+
+    try:
+        pool.run(fn, problem, _batches(items, sizer, total), on_result)
+    finally:
+        bar.close()
+    stats.seconds = time.perf_counter() - t0
+    return stats
+
+
+def run_search(inventory: Inventory, task: Task, db: str | os.PathLike[str], *,
+               scheduler: str | None = None, workers: int | None = None,
+               single_process: bool = False, resume: bool = False,
+               batch_seconds: float = 1.0, progress: bool = False,
+               report: Callable[[str], None] | None = None) -> RunSummary:
+    """Search the configurations of ``inventory`` for ``task``; results go to ``db``.
+
+    Args:
+        inventory: The modules.
+        task: The task.
+        db: The SQLite results file.
+        scheduler: Address of an existing Dask scheduler (``tcp://HOST:PORT``).
+        workers: Worker processes of the embedded cluster (default: every core).
+        single_process: Evaluate in this process, without Dask.
+        resume: Continue an interrupted run stored in ``db``.
+        batch_seconds: Aimed-for duration of one batch on a worker.
+        progress: Show progress bars (candidates done, rate, ETA) on standard error.
+        report: Called with one line of text for each stage (e.g. the space size).
+
+    Raises:
+        FileError: ``db`` holds another search, or holds one and ``resume`` is False.
+    """
+    say = report or (lambda _line: None)
+    t0 = time.perf_counter()
+    problem = Problem.of(inventory, task)
+    space = SpaceSize(count_space(inventory, prune=False), count_space(inventory))
+    store = _open(db, problem, resume, space)
+    client = cluster = None
+    try:
+        say(f"design space: {space.raw} assemblies, {space.enumerated} after merging "
+            "symmetric surfaces")
+        n = 1
+        if not single_process:
+            client, cluster, n = _client(scheduler, workers)
+        pool = _Pool(client, n)
+        phases = {}
+        if store.meta("census_complete") != "1":
+            todo = space.enumerated - store.census_count()
+            phases["census"] = _phase("census", pool, census_batch, problem,
+                                      _pending_census(inventory, store), todo,
+                                      batch_seconds, progress, store.add_census)
+            store.set_meta(census_complete=1)
+        distinct = store.distinct_count()
+        space = SpaceSize(space.raw, space.enumerated, distinct)
+        done = store.result_count()
+        say(f"distinct mechanisms: {distinct} (duplicates removed: "
+            f"{space.enumerated - distinct}); already evaluated: {done}; workers: {n}")
+        phases["evaluate"] = _phase("evaluate", pool, evaluate_batch, problem,
+                                    _pending_evaluations(store), distinct - done,
+                                    batch_seconds, progress, store.add_results)
+        store.set_meta(complete=1)
+        return RunSummary(space, store.result_count(), store.result_count(feasible=True), n,
+                          time.perf_counter() - t0, phases)
+    finally:
+        store.close()
+        if client is not None:
+            client.close()
+        if cluster is not None:
+            cluster.close()

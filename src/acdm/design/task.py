@@ -1,0 +1,260 @@
+"""The task of a design search: what the robot must do, and what "best" means.
+
+A task file (YAML or JSON)::
+
+    name: five-points
+    units: {length: mm, angle: rad}       # of this file (converted to the robots' unit)
+    targets:                              # poses (xyz + rpy) or positions (xyz only)
+      - {xyz: [600, 0, 800]}
+      - {xyz: [400, 400, 600], rpy: [pi, 0, 0]}
+      - {xyz: [500, -300, 300], tolerance: {position: 2}}
+    tolerance: {position: 0.5, rotation: 0.01}   # defaults (length unit, rad)
+    payload: {mass: 5, com: [0, 0, 0]}    # kg; centre in the tool frame
+    torque_margin: 0.2                    # keep 20 % of every rated torque in reserve
+    workspace: {min: [-1500, -1500, 0], max: [1500, 1500, 2000]}  # optional free box
+    objectives: [modules, mass, manipulability, torque_margin]
+    ik: {restarts: 10, seed: 0, max_iterations: 100, attempts: 3}
+    gravity: [0, 0, -9.80665]             # m/s², base frame (optional)
+
+Objectives (:data:`OBJECTIVES`): ``modules`` (fewest), ``dof`` (fewest), ``mass``
+(lowest, kg), ``manipulability`` (highest worst case over the targets) and
+``torque_margin`` (largest worst case, ``1 − |τ|/rated`` over joints and targets).
+
+>>> task = load_task({"targets": [{"xyz": [500, 0, 600]}], "payload": {"mass": 5}})
+>>> task.targets[0].position_only, task.payload_kg, task.objectives[0]
+(True, 5.0, 'modules')
+"""
+
+from __future__ import annotations
+
+import hashlib
+import os
+from collections.abc import Mapping
+from dataclasses import dataclass, field, replace
+from typing import Any, Literal
+
+import numpy as np
+from numpy.typing import NDArray
+from pydantic import Field, StrictFloat, StrictInt, StrictStr
+
+from acdm.catalog.types import metres_per
+from acdm.design._files import Number, Reader, Strict, read_document
+from acdm.kinematics.transforms import rpy as rpy_matrix
+
+__all__ = ["OBJECTIVES", "IKSettings", "Target", "Task", "load_task"]
+
+#: Objective name → ``"min"`` or ``"max"``.
+OBJECTIVES: dict[str, str] = {"modules": "min", "dof": "min", "mass": "min",
+                              "manipulability": "max", "torque_margin": "max"}
+
+Triple = list[Number]
+Objective = Literal["modules", "dof", "mass", "manipulability", "torque_margin"]
+
+
+def _zeros() -> list[Number]:
+    return [0, 0, 0]
+
+
+def _default_objectives() -> list[Objective]:
+    return ["modules", "mass", "manipulability", "torque_margin"]
+
+
+class _Tolerance(Strict):
+    position: StrictInt | StrictFloat | None = Field(default=None, gt=0)
+    rotation: Number | None = None
+
+
+class _TargetSpec(Strict):
+    xyz: Triple = Field(min_length=3, max_length=3)
+    rpy: Triple | None = Field(default=None, min_length=3, max_length=3)
+    tolerance: _Tolerance | None = None
+    name: StrictStr | None = None
+
+
+class _Payload(Strict):
+    mass: StrictInt | StrictFloat = Field(ge=0)
+    com: Triple = Field(default_factory=_zeros, min_length=3, max_length=3)
+
+
+class _Box(Strict):
+    min: Triple = Field(min_length=3, max_length=3)
+    max: Triple = Field(min_length=3, max_length=3)
+
+
+class _IK(Strict):
+    restarts: StrictInt = Field(default=10, ge=0, le=1000)
+    seed: StrictInt = Field(default=0, ge=0)
+    max_iterations: StrictInt = Field(default=100, ge=1, le=10_000)
+    attempts: StrictInt = Field(default=3, ge=1, le=100)
+
+
+class _Units(Strict):
+    length: Literal["mm", "cm", "m"] = "mm"
+    angle: Literal["rad", "deg"] = "rad"
+
+
+class _TaskSpec(Strict):
+    name: StrictStr = "task"
+    description: StrictStr = ""
+    units: _Units = Field(default_factory=_Units)
+    targets: list[_TargetSpec] = Field(min_length=1)
+    tolerance: _Tolerance = Field(default_factory=_Tolerance)
+    payload: _Payload | None = None
+    torque_margin: StrictInt | StrictFloat = Field(default=0.0, ge=0, lt=1)
+    workspace: _Box | None = None
+    objectives: list[Objective] = Field(default_factory=_default_objectives, min_length=1)
+    ik: _IK = Field(default_factory=_IK)
+    gravity: Triple | None = Field(default=None, min_length=3, max_length=3)
+
+
+@dataclass(frozen=True)
+class Target:
+    """One target, in the task file's length unit (converted by :meth:`Task.in_unit`).
+
+    Attributes:
+        name: Label (``"target 1"`` unless named).
+        pose: ``(4, 4)`` pose of the tool in the robot's base frame.
+        position_only: Only the position must be reached (no ``rpy`` given).
+        tol_position: Position tolerance (length unit).
+        tol_rotation: Rotation tolerance (rad).
+    """
+
+    name: str
+    pose: NDArray[np.float64]
+    position_only: bool
+    tol_position: float
+    tol_rotation: float
+
+    @property
+    def mask(self) -> tuple[int, ...]:
+        """The IK mask: position only, or the whole pose."""
+        return (1, 1, 1, 0, 0, 0) if self.position_only else (1, 1, 1, 1, 1, 1)
+
+
+@dataclass(frozen=True)
+class IKSettings:
+    """IK options of the search: ``restarts`` and ``max_iterations`` per solve, the
+    ``seed``, and how many solves (``attempts``, with different seeds) may be tried per
+    target to find a solution that also meets the torque and workspace checks."""
+
+    restarts: int = 10
+    seed: int = 0
+    max_iterations: int = 100
+    attempts: int = 3
+
+
+@dataclass(frozen=True)
+class Task:
+    """A checked task (see the module docstring). Lengths in :attr:`length_unit`.
+
+    Attributes:
+        name: Name of the task.
+        path: File it was read from.
+        length_unit: Unit of every length below.
+        targets: The targets.
+        payload_kg: Payload mass (kg).
+        payload_com: Payload centre in the tool frame (length unit).
+        torque_margin: Fraction of each rated torque kept in reserve (0 ≤ m < 1).
+        workspace: ``(min, max)`` corners of the obstacle-free box, or ``None``.
+        objectives: Objective names, in priority order (ranking ties).
+        ik: IK settings.
+        gravity: Gravity in the base frame (m/s²), or ``None`` for standard gravity.
+        digest: Hash of the task's content (for ``--resume`` checks).
+    """
+
+    name: str
+    path: str
+    length_unit: str
+    targets: tuple[Target, ...]
+    payload_kg: float
+    payload_com: tuple[float, float, float]
+    torque_margin: float
+    workspace: tuple[tuple[float, ...], tuple[float, ...]] | None
+    objectives: tuple[str, ...]
+    ik: IKSettings
+    gravity: tuple[float, float, float] | None
+    digest: str = field(default="", compare=False)
+
+    def in_unit(self, unit: str) -> Task:
+        """The same task with lengths in ``unit`` (the robots' length unit)."""
+        f = float(metres_per(self.length_unit) / metres_per(unit))
+        if f == 1.0:
+            return self
+        targets = []
+        for t in self.targets:
+            pose = t.pose.copy()
+            pose[:3, 3] *= f
+            targets.append(replace(t, pose=pose, tol_position=t.tol_position * f))
+        box = None if self.workspace is None else (
+            tuple(v * f for v in self.workspace[0]), tuple(v * f for v in self.workspace[1]))
+        com = (self.payload_com[0] * f, self.payload_com[1] * f, self.payload_com[2] * f)
+        return replace(self, length_unit=unit, targets=tuple(targets), workspace=box,
+                       payload_com=com)
+
+
+def _targets(reader: Reader, spec: _TaskSpec) -> tuple[Target, ...]:
+    degrees = spec.units.angle == "deg"
+    default_pos = float(spec.tolerance.position) if spec.tolerance.position else 0.5
+    default_rot = 0.01 if spec.tolerance.rotation is None else reader.number(
+        spec.tolerance.rotation, ("tolerance", "rotation"), angle=True, degrees=degrees)
+    if default_rot <= 0:
+        reader.fail("the rotation tolerance must be > 0", ("tolerance", "rotation"))
+    out = []
+    for i, t in enumerate(spec.targets):
+        at = ("targets", i)
+        xyz = reader.vector(t.xyz, (*at, "xyz"))
+        pose = np.eye(4)
+        pose[:3, 3] = xyz
+        if t.rpy is not None:
+            r = reader.vector(t.rpy, (*at, "rpy"), angle=True, degrees=degrees)
+            pose[:3, :3] = np.asarray(rpy_matrix(r[0], r[1], r[2]), dtype=np.float64)[:3, :3]
+        tol = t.tolerance or _Tolerance()
+        tp = float(tol.position) if tol.position is not None else default_pos
+        tr = default_rot if tol.rotation is None else reader.number(
+            tol.rotation, (*at, "tolerance", "rotation"), angle=True, degrees=degrees)
+        if tr <= 0:
+            reader.fail("the rotation tolerance must be > 0", (*at, "tolerance", "rotation"))
+        out.append(Target(t.name or f"target {i + 1}", pose, t.rpy is None, tp, tr))
+    return tuple(out)
+
+
+def load_task(source: str | os.PathLike[str] | Mapping[str, Any]) -> Task:
+    """Read and check a task file (path, YAML text or mapping).
+
+    Raises:
+        FileError: Anything invalid, with the file, key path and line.
+    """
+    doc, spec = read_document(source, _TaskSpec, "task", "targets")
+    reader = Reader(doc)
+    com = (0.0, 0.0, 0.0)
+    if spec.payload is not None:
+        c = reader.vector(spec.payload.com, ("payload", "com"))
+        com = (c[0], c[1], c[2])
+    box = None
+    if spec.workspace is not None:
+        lo = reader.vector(spec.workspace.min, ("workspace", "min"))
+        hi = reader.vector(spec.workspace.max, ("workspace", "max"))
+        for axis in range(3):
+            if lo[axis] >= hi[axis]:
+                reader.fail(f"workspace min {lo[axis]} is not below max {hi[axis]} on axis "
+                            f"{'xyz'[axis]}", ("workspace", "min", axis))
+        box = (lo, hi)
+    gravity = None
+    if spec.gravity is not None:
+        g = reader.vector(spec.gravity, ("gravity",))
+        gravity = (g[0], g[1], g[2])
+    if len(set(spec.objectives)) != len(spec.objectives):
+        reader.fail("an objective is listed twice", ("objectives",))
+    task = Task(name=spec.name, path=doc.path, length_unit=spec.units.length,
+                targets=_targets(reader, spec),
+                payload_kg=float(spec.payload.mass) if spec.payload else 0.0,
+                payload_com=com, torque_margin=float(spec.torque_margin), workspace=box,
+                objectives=tuple(spec.objectives),
+                ik=IKSettings(spec.ik.restarts, spec.ik.seed, spec.ik.max_iterations,
+                              spec.ik.attempts),
+                gravity=gravity)
+    content = repr((task.length_unit, [(t.name, t.pose.round(12).tolist(), t.position_only,
+                                        t.tol_position, t.tol_rotation) for t in task.targets],
+                    task.payload_kg, task.payload_com, task.torque_margin, task.workspace,
+                    task.objectives, task.ik, task.gravity))
+    return replace(task, digest=hashlib.sha256(content.encode()).hexdigest())

@@ -1,0 +1,133 @@
+"""Forward kinematics and Jacobians of a model through the active kernels.
+
+These are what :func:`acdm.kinematics.forward.fkine` and :meth:`acdm.robot.Robot.jacob0`
+run. A call looks the model's parameter arrays up (built once per model), allocates the
+output and calls one kernel: a C-contiguous float64 ``q`` goes straight to it; anything
+else is checked and converted first. Bad input (wrong shape, a non-finite value, an
+unknown end effector) raises the same clear :class:`~acdm.errors.ModelError` or
+:class:`~acdm.errors.NotSupportedError` as the reference implementation.
+
+>>> import acdm
+>>> robot = acdm.load("examples/paper-6dof.yaml")  # doctest: +SKIP
+>>> fkine(robot.model, np.zeros(6)).shape  # doctest: +SKIP
+(4, 4)
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from acdm.fast import backend
+from acdm.fast.arrays import CACHE, ChainArrays, model_arrays
+from acdm.fast.threads import available_threads, run_chunks
+from acdm.kinematics.model import KinematicModel
+
+__all__ = ["fkine", "jacob0"]
+
+Array = NDArray[np.float64]
+_ACTIVE = backend.ACTIVE
+
+
+def _branch(model: KinematicModel, end_effector: str | int | None) -> ChainArrays:
+    arrays = CACHE.get(id(model)) or model_arrays(model)
+    b = arrays.default if end_effector is None else arrays.branch(end_effector)
+    if b is None:
+        model.branch(end_effector)  # raises the error that names the valid choices
+        raise AssertionError(f"internal: no arrays for end effector {end_effector!r}")
+    return b
+
+
+def _checked(model: KinematicModel, q: ArrayLike) -> Array:
+    """``q`` checked by the reference rules (clear errors) as C-contiguous float64."""
+    from acdm.kinematics.forward import check_q
+
+    return np.ascontiguousarray(check_q(model, q))
+
+
+def _batch(kernel: backend.Kernel, params: Array, q: Array, out: Array) -> bool:
+    """``kernel`` on a batch, shared by threads when it is large."""
+    N = q.shape[0]
+    if N < backend.PARALLEL_MIN:
+        return kernel(params, q, out)
+    kernel(params, q[:0], out[:0])  # a wrong dtype or layout raises TypeError here
+    threads = available_threads()
+    chunk = max(256, -(-N // (256 * threads)) * 256)
+    return run_chunks(lambda a, b: kernel(params, q[a:b], out[a:b]), N, chunk, threads)
+
+
+def _fk(K: backend.Kernels, b: ChainArrays, q: Array) -> Array | None:
+    if q.ndim == 1:
+        out = np.empty((4, 4))
+        if K.fk_one(b.params, q, out):
+            return out
+    elif q.ndim == 2:
+        out = np.empty((q.shape[0], 4, 4))
+        if _batch(K.fk_batch, b.params, q, out):
+            return out
+    return None
+
+
+def _jac(K: backend.Kernels, b: ChainArrays, q: Array) -> Array | None:
+    if q.ndim == 1:
+        J = np.empty((6, b.dof))
+        if K.jac_one(b.params, q, J):
+            return J
+    elif q.ndim == 2:
+        J = np.empty((q.shape[0], 6, b.dof))
+        if _batch(K.jac_batch, b.params, q, J):
+            return J
+    return None
+
+
+def fkine(model: KinematicModel, q: ArrayLike,
+          end_effector: str | int | None = None) -> Array:
+    """Tool pose(s): ``(4, 4)`` for ``q`` ``(dof,)``, ``(N, 4, 4)`` for ``(N, dof)``.
+
+    Same contract as :func:`acdm.kinematics.forward.fkine` (lengths in the model's unit,
+    base frame). Batches of at least :data:`~acdm.fast.backend.PARALLEL_MIN` rows use
+    every core; the output is the only large allocation.
+
+    Raises:
+        ModelError: ``q`` of the wrong shape or not finite.
+        NotSupportedError: an unknown end effector, or none named on a tree.
+    """
+    b = _branch(model, end_effector)
+    K = _ACTIVE[0] if _ACTIVE else backend.active()
+    if type(q) is np.ndarray:
+        try:
+            out = _fk(K, b, q)
+        except TypeError:  # another dtype or layout: converted below
+            out = None
+        if out is not None:
+            return out
+    out = _fk(K, b, _checked(model, q))
+    if out is None:  # pragma: no cover - the check raises first
+        raise AssertionError("internal: checked joint values rejected by the kernel")
+    return out
+
+
+def jacob0(model: KinematicModel, q: ArrayLike,
+           end_effector: str | int | None = None) -> Array:
+    """Geometric Jacobian(s) in base-frame axes: ``(6, dof)`` or ``(N, 6, dof)``.
+
+    Same contract as :func:`acdm.kinematics.jacobian.jacob0` for a model: rows ``v``
+    (tool origin, length unit) then ``ω``; columns of joints off the branch are zero.
+
+    Raises:
+        ModelError: ``q`` of the wrong shape or not finite.
+        NotSupportedError: an unknown end effector, or none named on a tree.
+    """
+    b = _branch(model, end_effector)
+    K = _ACTIVE[0] if _ACTIVE else backend.active()
+    if type(q) is np.ndarray:
+        try:
+            J = _jac(K, b, q)
+        except TypeError:
+            J = None
+        if J is not None:
+            return J
+    J = _jac(K, b, _checked(model, q))
+    if J is None:  # pragma: no cover - the check raises first
+        raise AssertionError("internal: checked joint values rejected by the kernel")
+    return J

@@ -1,0 +1,191 @@
+"""``Robot.ikine`` for one target in one compiled call (:mod:`acdm.fast.ik_pose_kernel`).
+
+A single solve on the paper's robot takes a few dozen microseconds compiled; the
+general path (:func:`acdm.ik.batch.solve`, made for batches) spends far more than that
+in numpy calls on one ``4×4``. :func:`ikine_fast` gives the same
+:class:`~acdm.ik.result.IKResult` as ``solve(..., batch=False)[0]`` (same answer, same
+checks, same reasons) or ``None`` when it does not apply, and the caller then takes the
+general path: numba not active, a solver class replaced (tests), a target that is not a
+float ``4×4`` rigid transform or lies beyond the reach bound (the general path words
+those reasons), joint limits that are not finite.
+"""
+
+from __future__ import annotations
+
+import functools
+import weakref
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from acdm.fast import ik as fast_ik
+from acdm.fast.arrays import model_arrays
+from acdm.kinematics.forward import check_q
+
+if TYPE_CHECKING:
+    from acdm.ik.context import BranchContext
+    from acdm.ik.options import IKOptions
+    from acdm.ik.result import IKResult
+    from acdm.ik.solver import IKSolver
+    from acdm.robot import Robot
+
+__all__ = ["cached_options", "ikine_fast"]
+
+
+class _Lazy:
+    """The pieces of :mod:`acdm.ik` used here, imported on first use (``acdm.ik``
+    imports this module)."""
+
+    def __getattr__(self, name: str) -> Any:
+        from acdm.ik import batch, context, options, result
+
+        self.__dict__.update(SOLVERS=batch.SOLVERS, verify=batch._verify,
+                             branch_context=context.branch_context,
+                             ROTATION_TOL=options.ROTATION_TOL,
+                             make_options=options.make_options, IKResult=result.IKResult)
+        return self.__dict__[name]
+
+
+_ik = _Lazy()
+
+Array = NDArray[np.float64]
+_F64 = np.dtype(np.float64)
+
+
+def cached_options(*, mask: ArrayLike | None, tol: float | tuple[float, float],
+                   restarts: int, max_iterations: int, seed: int | None,
+                   method: str) -> IKOptions:
+    """:func:`acdm.ik.options.make_options`, remembered for the common plain arguments
+    (no mask, one float tolerance, a given seed): checking them again costs more than a
+    whole compiled solve."""
+    if (mask is None and type(tol) is float and type(restarts) is int
+            and type(max_iterations) is int and type(seed) is int and type(method) is str):
+        return _options(tol, restarts, max_iterations, seed, method)
+    options: IKOptions = _ik.make_options(mask=mask, tol=tol, restarts=restarts,
+                                          max_iterations=max_iterations, seed=seed,
+                                          method=method)
+    return options
+
+
+@functools.lru_cache(maxsize=256)
+def _options(tol: float, restarts: int, max_iterations: int, seed: int,
+             method: str) -> IKOptions:
+    options: IKOptions = _ik.make_options(tol=tol, restarts=restarts,
+                                          max_iterations=max_iterations, seed=seed,
+                                          method=method)
+    return options
+
+
+@dataclass(frozen=True, eq=False)
+class _Prepared:
+    """What one end effector's solves share (built once per robot and end effector)."""
+
+    ctx: BranchContext
+    ikp: Array
+    fparams: Array
+    blob: Array
+    dof: int
+
+
+#: ``(id(robot), end_effector)`` → its :class:`_Prepared`, or ``None`` where the
+#: one-call path does not apply (limits that are not finite); dropped with the robot.
+_PREPARED: dict[tuple[int, object], _Prepared | None] = {}
+
+
+def _prepare(robot: Robot, end_effector: str | int | None) -> _Prepared | None:
+    ctx = _ik.branch_context(robot, end_effector)
+    qlim = robot.qlim
+    prep = None
+    if np.all(np.isfinite(qlim)):
+        branch = model_arrays(robot.model).branch(ctx.end_effector)
+        assert branch is not None
+        blob = np.concatenate([ctx.lower, ctx.upper, qlim[0], qlim[1],
+                               np.array(ctx.joints, dtype=np.float64),
+                               [ctx.length_scale, ctx.reach, *ctx.origin, _ik.ROTATION_TOL]])
+        prep = _Prepared(ctx, fast_ik.params_of(ctx.kernel), branch.params,
+                         np.ascontiguousarray(blob, dtype=np.float64), qlim.shape[1])
+    key = (id(robot), end_effector)
+    if key not in _PREPARED:
+        weakref.finalize(robot, _PREPARED.pop, key, None)
+    _PREPARED[key] = prep
+    return prep
+
+
+_CFG: dict[tuple[int, bool], tuple[IKOptions, tuple[Any, ...], Array, NDArray[np.int64]]] = {}
+
+
+def _settings(solver_class: type[IKSolver], options: IKOptions,
+              has_q0: bool) -> tuple[Array, NDArray[np.int64]]:
+    """``cfg`` (settings and weights) and ``icfg`` for ``options``, remembered while
+    the options object and the solver constants stay the same."""
+    key = (id(options), has_q0)
+    hit = _CFG.get(key)
+    consts = (solver_class, fast_ik.constants())
+    if hit is not None and hit[0] is options and hit[1] == consts:
+        return hit[2], hit[3]
+    cfg, icfg = fast_ik.settings(solver_class, options.tol_pos, options.tol_rot,
+                                 options.max_iterations, options.restarts, has_q0)
+    full = np.concatenate([cfg, np.array(options.weights, dtype=np.float64)])
+    if len(_CFG) > 256:
+        _CFG.clear()
+    _CFG[key] = (options, consts, full, icfg)
+    return full, icfg
+
+
+def ikine_fast(robot: Robot, T: ArrayLike, q0: ArrayLike | None, options: IKOptions,
+               end_effector: str | int | None = None) -> IKResult | None:
+    """The result of ``acdm.ik.batch.solve(robot, T, q0, options, batch=False)[0]``, or
+    ``None`` (see the module docstring).
+
+    Raises:
+        ModelError: a malformed ``q0`` (the same error as the general path).
+    """
+    solver_class = _ik.SOLVERS.get(options.method)
+    if solver_class is None or not fast_ik.can_compile(solver_class):
+        return None
+    if not (type(T) is np.ndarray and T.dtype is _F64 and T.shape == (4, 4)
+            and T.flags.c_contiguous):
+        return None
+    key = (id(robot), end_effector)
+    prep = _PREPARED[key] if key in _PREPARED else _prepare(robot, end_effector)
+    if prep is None:
+        return None
+    if q0 is None:
+        start = prep.blob  # not read
+    else:
+        start = np.ascontiguousarray(check_q(robot.model, q0))
+        if start.ndim != 1:
+            return None
+    cfg, icfg = _settings(solver_class, options, q0 is not None)
+    dof = prep.dof
+    out = np.empty(dof + 6)
+    _kernel()(prep.blob, prep.ikp, prep.fparams, cfg, icfg, fast_ik.seed_words(options.seed),
+              T, start, out)
+    status = int(out[dof + 2])
+    if status >= 2:
+        return None
+    q = out[:dof]
+    if status == 0:
+        solved: IKResult = _ik.IKResult(q=q, success=True, iterations=int(out[dof + 4]),
+                                        restarts=int(out[dof + 5]), err_pos=float(out[dof]),
+                                        err_rot=float(out[dof + 1]), reason="converged")
+        return solved
+    # a failure: the general path's check words the reason
+    stats = out[dof + 3:dof + 6].astype(np.int64)
+    result: IKResult = _ik.verify(robot, prep.ctx, T[None], q[None], np.ones(1, dtype=bool),
+                                  stats[:1].astype(bool), stats[1:2], stats[2:3], [""],
+                                  options)[0]
+    return result
+
+
+_KERNEL: list[Any] = []
+
+
+def _kernel() -> Any:
+    if not _KERNEL:
+        from acdm.fast import ik_pose_kernel
+
+        _KERNEL.append(ik_pose_kernel.solve_pose)
+    return _KERNEL[0]

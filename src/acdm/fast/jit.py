@@ -1,0 +1,50 @@
+"""Typed wrappers of numba's decorators (imported only when the compiled kernels load).
+
+Every kernel is compiled with ``cache=True``: the machine code is written next to the
+source (``__pycache__``) or, where that folder is read-only (a system-wide install),
+to numba's user-wide cache (``$NUMBA_CACHE_DIR`` if set, else ``~/.cache/numba``), so
+later processes load it instead of compiling. Entry points carry explicit signatures
+(float64/int64, C order): they compile once, for every robot, and an argument of
+another type raises ``TypeError`` instead of compiling a new version.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from typing import Any, TypeVar, cast
+
+import numba
+from numba import types
+
+__all__ = ["BOOL", "F1", "F2", "F3", "I1", "I2", "U1", "jit", "jit_inline"]
+
+F = TypeVar("F", bound=Callable[..., Any])
+
+#: Argument types of the entry points: bool, float64 arrays of 1–3 dimensions, int64
+#: arrays of 1–2 and a uint64 array, all in C order.
+BOOL: Any = types.boolean
+F1: Any = types.float64[::1]
+F2: Any = types.float64[:, ::1]
+F3: Any = types.float64[:, :, ::1]
+I1: Any = types.int64[::1]
+I2: Any = types.int64[:, ::1]
+U1: Any = types.uint64[::1]
+
+_OPTIONS: dict[str, Any] = {"cache": True, "nogil": True, "error_model": "numpy"}
+
+
+def jit(signature: Any) -> Callable[[F], F]:
+    """``numba.njit`` with the options above; ``signature`` ``None`` compiles lazily (for
+    helpers called only from other kernels)."""
+    def wrap(fn: F) -> F:
+        if signature is None:
+            return cast(F, numba.njit(**_OPTIONS)(fn))
+        return cast(F, numba.njit(signature, **_OPTIONS)(fn))
+
+    return wrap
+
+
+def jit_inline(fn: F) -> F:
+    """:func:`jit` inlined into its callers at numba's level (so that loops calling it
+    can be vectorised)."""
+    return cast(F, numba.njit(inline="always", **_OPTIONS)(fn))

@@ -1,0 +1,242 @@
+"""A robot as a tree of rigid links and one-axis joints, in SI units: what URDF and
+MJCF exports write.
+
+How a module instance becomes a link (README, "Export"):
+
+- Every instance is one link, named after it (``R1`` → link ``R1_link``, joint ``R1``);
+  the tree's root is the link ``base_link``, the robot's base frame (the world frame
+  before the robot file's ``base`` transform, which goes into the first joints).
+- A joint instance's link frame is its moving module frame, moved to the joint
+  axis: for a catalog module, the frame after the joint step translated to the axis
+  point (``joint.point``; the built-in modules have it at the origin); for an explicit
+  D-H instance, the paper's frame ``i`` (on joint axis ``i``). A link instance's frame
+  is its module (mount) frame. The joint's origin is the transform from the parent
+  link's frame to this frame at ``q = 0``; its axis is the joint axis in this frame.
+- Mass, centre of mass and inertia come from the module type (the same bodies as
+  :mod:`acdm.dynamics.bodies`: a joint module's body moves with its joint, an explicit
+  D-H instance's mass sits at the origin of frame ``i``). An instance without a module
+  type has no inertial.
+- Geometry: one box per module with the type's envelope, the whole box in the link's
+  frame, standing on the mount face (centre ``(0, 0, H/2)`` of the module frame); for an
+  explicit D-H instance, whose module placement is unknown, centred on frame ``i``.
+- Joint limits: range and speed from the module ratings; effort is the **peak** torque
+  (force), the most the joint can give; an instance without a module type has unknown
+  ratings (written as 0, with a comment).
+- Each end effector gets a fixed ``tool`` link (``tool_R4`` for a tree) at its tool frame.
+- A closed chain has no tree of links: exports refuse it (:class:`NotSupportedError`).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, replace
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from acdm.description import Instance
+from acdm.kinematics.limits import JointLimit
+from acdm.kinematics.model import KinematicModel, length_factor
+from acdm.kinematics.steps import MDH, Prismatic, Revolute, Step, joint_kind, step_matrix
+from acdm.kinematics.transforms import trans
+
+__all__ = ["ExportBox", "ExportLink", "ExportTree", "export_tree", "matrix_to_rpy"]
+
+ROOT = "base_link"
+
+
+@dataclass(frozen=True)
+class ExportBox:
+    """A box: full sizes (m) and its pose (4×4, m) in the link frame."""
+
+    size: tuple[float, float, float]
+    pose: NDArray[np.float64]
+
+
+@dataclass(frozen=True)
+class ExportLink:
+    """One link and the joint that carries it (SI units: m, rad, kg, N, N·m).
+
+    Attributes:
+        name: Link name (``R1_link``, ``tool``).
+        joint: Joint name (the instance name, ``R1``; ``tool_joint`` for a tool).
+        parent: Index of the parent link in :attr:`ExportTree.links`, ``None`` for the root.
+        origin: Parent link frame → this link frame at ``q = 0`` (4×4, m).
+        kind: ``"revolute"``, ``"prismatic"`` or ``"fixed"``.
+        axis: Unit joint axis in this link's frame.
+        lower, upper: Joint range (rad or m).
+        velocity: Maximum speed (rad/s or m/s), 0 when unknown.
+        effort: Peak torque (N·m) or force (N), 0 when unknown.
+        rated: Rated torque / force, 0 when unknown.
+        known: Whether the ratings come from a module type.
+        mass: kg (0: no inertial).
+        com: Centre of mass in the link frame, m.
+        inertia: 3×3 about the centre of mass, link axes, kg·m².
+        boxes: Visual/collision boxes.
+        module_type: Name of the module type, "" when none.
+        joint_index: Index of the joint in the robot's ``q`` (``None`` for fixed joints).
+    """
+
+    name: str
+    joint: str
+    parent: int | None
+    origin: NDArray[np.float64]
+    kind: str = "fixed"
+    axis: tuple[float, float, float] = (0.0, 0.0, 1.0)
+    lower: float = 0.0
+    upper: float = 0.0
+    velocity: float = 0.0
+    effort: float = 0.0
+    rated: float = 0.0
+    known: bool = True
+    mass: float = 0.0
+    com: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    inertia: tuple[tuple[float, float, float], ...] = ((0.0,) * 3,) * 3
+    boxes: tuple[ExportBox, ...] = ()
+    module_type: str = ""
+    joint_index: int | None = None
+
+
+@dataclass(frozen=True)
+class ExportTree:
+    """The links of a robot in parent-before-child order (index 0 is the root)."""
+
+    name: str
+    links: tuple[ExportLink, ...]
+    tools: tuple[str, ...]
+
+
+def _m(step: Step, q: float | None, metres: float) -> NDArray[np.float64]:
+    M = np.array(step_matrix(step, q), dtype=np.float64)
+    M[:3, 3] *= metres
+    return M
+
+
+def _chain(steps: tuple[Step, ...], metres: float) -> NDArray[np.float64]:
+    out = np.eye(4)
+    for step in steps:
+        out = out @ _m(step, None, metres)
+    return out
+
+
+def _split(steps: tuple[Step, ...]) -> int | None:
+    for k, step in enumerate(steps):
+        if joint_kind(step) is not None:
+            return k
+    return None
+
+
+def _inertia(values: tuple[float, ...]) -> tuple[tuple[float, float, float], ...]:
+    ixx, iyy, izz, ixy, ixz, iyz = values
+    return ((ixx, ixy, ixz), (ixy, iyy, iyz), (ixz, iyz, izz))
+
+
+def _joint_frame(step: Step, metres: float) -> tuple[NDArray[np.float64], NDArray[np.float64],
+                                                    tuple[float, float, float]]:
+    """(frame before the joint → link frame at q=0, link frame → moving module frame, axis)."""
+    if isinstance(step, Revolute):
+        p = [float(v) * metres for v in step.point]
+        axis = np.array([float(v) for v in step.axis])
+        return trans(p[0], p[1], p[2]), trans(-p[0], -p[1], -p[2]), _unit(axis)
+    if isinstance(step, Prismatic):
+        return np.eye(4), np.eye(4), _unit(np.array([float(v) for v in step.axis]))
+    assert isinstance(step, MDH)
+    return _m(step, 0.0, metres), np.eye(4), (0.0, 0.0, 1.0)
+
+
+def _unit(axis: NDArray[np.float64]) -> tuple[float, float, float]:
+    axis = axis / np.linalg.norm(axis)
+    return (float(axis[0]), float(axis[1]), float(axis[2]))
+
+
+def export_tree(name: str, model: KinematicModel, instances: tuple[Instance, ...],
+                limits: tuple[JointLimit, ...]) -> ExportTree:
+    """The link tree of a robot (see the module docstring).
+
+    Args:
+        name: Robot name.
+        model: Its kinematic model (trees and serial chains).
+        instances: Its instances (module types give masses and envelopes).
+        limits: Its :class:`~acdm.kinematics.limits.JointLimit` per joint, in ``q`` order.
+    """
+    metres = float(length_factor(model.length_unit, "m"))
+    by_name = {inst.name: inst for inst in instances}
+    links: list[ExportLink] = [ExportLink(ROOT, "", None, np.eye(4))]
+    after: dict[int | None, NDArray[np.float64]] = {None: _chain(model.base, metres)}
+    link_of: dict[int | None, int] = {None: 0}
+    for index, seg in enumerate(model.segments):
+        inst = by_name[seg.instance]
+        pending = after[seg.parent]
+        k = _split(seg.steps)
+        mt = inst.module_type
+        if k is None:  # a link: its frame is the module frame (after the lead steps)
+            cut = len(seg.steps) if inst.dh is not None else seg.lead
+            origin = pending @ _chain(seg.steps[:cut], metres)
+            rest, to_module, axis = seg.steps[cut:], np.eye(4), (0.0, 0.0, 1.0)
+        else:
+            into, to_module, axis = _joint_frame(seg.steps[k], metres)
+            origin = pending @ _chain(seg.steps[:k], metres) @ into
+            rest = seg.steps[k + 1:]
+        after[index] = to_module @ _chain(rest, metres)
+        body = _body(inst, to_module)
+        kind = "fixed" if k is None else (
+            "revolute" if joint_kind(seg.steps[k]) == "R" else "prismatic")
+        link = ExportLink(f"{seg.instance}_link", seg.instance, link_of[seg.parent], origin,
+                          kind, axis, module_type="" if mt is None else mt.name, **body)
+        if seg.joint is not None:
+            lim = limits[seg.joint]
+            scale = 1.0 if kind == "revolute" else metres
+            link = replace(link, lower=lim.lower * scale, upper=lim.upper * scale,
+                           velocity=(lim.max_speed or 0.0) * scale,
+                           effort=lim.peak_effort or 0.0, rated=lim.rated_effort or 0.0,
+                           known=lim.known, joint_index=seg.joint)
+        links.append(link)
+        link_of[index] = len(links) - 1
+    tools = []
+    tool = _chain(model.tool, metres)
+    for branch in model.branches:
+        last = branch.segments[-1]
+        tool_name = "tool" if model.is_serial else f"tool_{branch.name}"
+        links.append(ExportLink(tool_name, f"{tool_name}_joint", link_of[last],
+                                after[last] @ tool))
+        tools.append(tool_name)
+    return ExportTree(name=name, links=tuple(links), tools=tuple(tools))
+
+
+def _body(inst: Instance, to_module: NDArray[np.float64]) -> dict[str, Any]:
+    """Mass, centre of mass, inertia and boxes of an instance, in its link frame."""
+    mt = inst.module_type
+    if mt is None:
+        return {}
+    f = float(length_factor(mt.length_unit, "m"))
+    sx, sy, sz = (s * f for s in mt.envelope)
+    if inst.dh is not None:
+        com = np.zeros(3)
+        box = ExportBox((sx, sy, sz), np.eye(4))
+    else:
+        com = to_module[:3, :3] @ (np.array(mt.mass.com) * f) + to_module[:3, 3]
+        box = ExportBox((sx, sy, sz), to_module @ trans(0.0, 0.0, sz / 2))
+    return dict(mass=mt.mass.mass_kg, com=(float(com[0]), float(com[1]), float(com[2])),
+                inertia=_inertia(mt.mass.inertia_kgm2), boxes=(box,))
+
+
+def matrix_to_rpy(R: NDArray[np.float64]) -> tuple[float, float, float]:
+    """Fixed-axis roll, pitch, yaw of a rotation (``R = Rz(y)·Ry(p)·Rx(r)``), accurate
+    also at and near gimbal lock (roll is taken from the rotation left after yaw and
+    pitch, so the three angles rebuild ``R`` to rounding).
+
+    >>> import numpy as np
+    >>> from acdm.kinematics.transforms import rpy
+    >>> R = rpy(0.3, math.pi / 2, -1.0)[:3, :3]
+    >>> bool(np.allclose(rpy(*matrix_to_rpy(R))[:3, :3], R, atol=1e-15))
+    True
+    """
+    cp = math.hypot(float(R[0, 0]), float(R[1, 0]))
+    pitch = math.atan2(-float(R[2, 0]), cp)
+    yaw = math.atan2(float(R[1, 0]), float(R[0, 0])) if cp > 1e-300 else 0.0
+    cy, sy, c, s = math.cos(yaw), math.sin(yaw), math.cos(pitch), math.sin(pitch)
+    Rzy = np.array([[cy * c, -sy, cy * s], [sy * c, cy, sy * s], [-s, 0.0, c]])
+    M = Rzy.T @ R
+    roll = math.atan2(float(M[2, 1]), float(M[1, 1]))
+    return roll, pitch, yaw

@@ -1,0 +1,190 @@
+"""Writing robots and catalogs as YAML files that :mod:`acdm.io.robot_file` reads back.
+
+Exact values stay exact: a rational length or angle with a finite decimal is written
+as that decimal (a float from a URDF comes back as the same float), any other exact
+value as text the safe reader parses (``pi/2``, ``1/3``). Output is deterministic.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Mapping, Sequence
+from dataclasses import dataclass
+from fractions import Fraction
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import yaml
+
+from acdm.algebra.ast import Kind
+from acdm.catalog.types import ModuleType, Pose
+from acdm.description import RobotDescription
+from acdm.exact import Real
+
+__all__ = ["WrittenFiles", "catalog_mapping", "dump_yaml", "exact_value", "physical_inertia",
+           "robot_mapping", "write_robot_files"]
+
+
+def exact_value(value: Real | Fraction | int | float) -> float | int | str:
+    """A value for YAML: an int, a float that is exactly the value, or exact text.
+
+    >>> exact_value(Real(Fraction(1, 10))), exact_value(Real(pi=Fraction(1, 2))), exact_value(3)
+    (0.1, 'pi/2', 3)
+    """
+    if isinstance(value, float):
+        return value
+    real = Real.of(value)
+    if not real.is_rational:
+        return str(real)
+    r = real.rational
+    if r.denominator == 1:
+        return int(r)
+    f = float(r)
+    return f if Fraction(repr(f)) == r else str(real)
+
+
+def physical_inertia(values: Sequence[float]) -> tuple[float, ...] | None:
+    """The nearest inertia a catalog file accepts (positive definite, principal moments
+    obeying the triangle inequality), or ``None`` when ``values`` already is one.
+
+    Eigenvalues below a floor (1e-9 of the largest, at least 1e-12 kg·m²) are raised to
+    it and the two smaller moments raised equally until their sum reaches the largest;
+    the principal axes are kept.
+
+    >>> physical_inertia((1.0, 1.0, 1.0, 0.0, 0.0, 0.0)) is None
+    True
+    >>> [float(f"{v:.3g}") for v in physical_inertia((0.0, 0.0, 0.0, 0.0, 0.0, 0.0))]
+    [1e-12, 1e-12, 1e-12, 0.0, 0.0, 0.0]
+    """
+    ixx, iyy, izz, ixy, ixz, iyz = (float(v) for v in values)
+    M = np.array([[ixx, ixy, ixz], [ixy, iyy, iyz], [ixz, iyz, izz]])
+    lam, V = np.linalg.eigh(M)
+    tol = 1e-9 * max(1.0, float(np.abs(lam).max()))
+    if lam[0] > 0 and lam[0] + lam[1] >= lam[2] - tol:
+        return None
+    floor = max(1e-12, 1e-9 * float(abs(lam[2])))
+    lam = np.maximum(lam, floor)
+    lam.sort()
+    gap = lam[2] - lam[0] - lam[1]
+    if gap > 0:
+        lam[0] += gap / 2 * (1 + 1e-6)
+        lam[1] += gap / 2 * (1 + 1e-6)
+    R = V @ np.diag(lam) @ V.T
+    return (float(R[0, 0]), float(R[1, 1]), float(R[2, 2]), float(R[0, 1]), float(R[0, 2]),
+            float(R[1, 2]))
+
+
+def _vec(values: Iterable[Real | float]) -> list[float | int | str]:
+    return [exact_value(v) for v in values]
+
+
+def _pose(pose: Pose) -> dict[str, Any]:
+    return {"xyz": _vec(pose.xyz), "rpy": _vec(pose.rpy)}
+
+
+def _module(mt: ModuleType, notes: list[str]) -> dict[str, Any]:
+    out: dict[str, Any] = {"kind": mt.kind.value}
+    if mt.description:
+        out["description"] = mt.description
+    if mt.source:
+        out["source"] = mt.source
+    out["envelope"] = [float(v) for v in mt.envelope]
+    out["surfaces"] = {code: _pose(pose) for code, pose in mt.surfaces}
+    out["default_surface"] = mt.default_surface
+    if mt.joint is not None:
+        j = mt.joint
+        joint: dict[str, Any] = {"axis": _vec(j.axis), "point": _vec(j.point),
+                                 "range": [exact_value(j.lower), exact_value(j.upper)],
+                                 "max_speed": float(j.max_speed)}
+        word = "torque" if mt.kind is Kind.R else "force"
+        joint[f"rated_{word}"] = float(j.rated_effort)
+        joint[f"peak_{word}"] = float(j.peak_effort)
+        out["joint"] = joint
+    out["mass"] = float(mt.mass.mass_kg)
+    out["com"] = [float(v) for v in mt.mass.com]
+    inertia = tuple(float(v) for v in mt.mass.inertia_kgm2)
+    fixed = physical_inertia(inertia)
+    if fixed is not None:
+        notes.append(f"module type {mt.name}: inertia {list(inertia)} is not that of a body; "
+                     f"written to the catalog file as the nearest physical one {list(fixed)}")
+        inertia = fixed
+    out["inertia"] = list(inertia)
+    if mt.reduction_ratios:
+        out["reduction_ratios"] = list(mt.reduction_ratios)
+    if mt.voltage_v is not None:
+        out["voltage"] = mt.voltage_v
+    if mt.interfaces:
+        out["interfaces"] = list(mt.interfaces)
+    return out
+
+
+def catalog_mapping(types: Sequence[ModuleType], length_unit: str,
+                    notes: list[str] | None = None) -> dict[str, Any]:
+    """A catalog file's content for ``types`` (all in ``length_unit``); inertias a
+    catalog file cannot hold are replaced by :func:`physical_inertia` and reported in
+    ``notes``."""
+    sink: list[str] = [] if notes is None else notes
+    return {"units": {"length": length_unit},
+            "modules": {mt.name: _module(mt.in_length_unit(length_unit), sink) for mt in types}}
+
+
+def robot_mapping(description: RobotDescription, catalogs: Sequence[str] = ()) -> dict[str, Any]:
+    """A robot file's content for ``description`` (bindings by type name or D-H)."""
+    out: dict[str, Any] = {"name": description.name,
+                           "units": {"length": description.units.length, "angle": "rad"}}
+    if catalogs:
+        out["catalogs"] = list(catalogs)
+    out["expression"] = str(description.expression)
+    modules: dict[str, Any] = {}
+    for inst in description.instances:
+        binding: dict[str, Any] = {}
+        if inst.module_type is not None:
+            binding["type"] = inst.module_type.name
+        if inst.module_type is None:
+            binding["kind"] = inst.kind.value
+        if inst.dh is not None:
+            binding["dh"] = {"alpha": exact_value(inst.dh.alpha), "a": exact_value(inst.dh.a),
+                             "d": exact_value(inst.dh.d), "theta": exact_value(inst.dh.theta)}
+        modules[inst.name] = binding
+    out["modules"] = modules
+    for key, pose in (("base", description.base), ("tool", description.tool)):
+        if pose is not None:
+            out[key] = _pose(pose)
+    if description.attachments:
+        out["attach"] = dict(description.attachments)
+    return out
+
+
+def dump_yaml(data: Mapping[str, Any], header: Sequence[str] = ()) -> str:
+    """YAML text with ``#`` header lines (deterministic; keys in the given order)."""
+    lines = [f"# {line}".rstrip() for line in header]
+    body = yaml.safe_dump(dict(data), sort_keys=False, allow_unicode=True, width=100,
+                          default_flow_style=None)
+    return "\n".join([*lines, body]) if lines else body
+
+
+@dataclass(frozen=True)
+class WrittenFiles:
+    """Files written by :func:`write_robot_files` and what had to change on the way."""
+
+    robot: Path
+    catalog: Path
+    notes: tuple[str, ...]
+
+
+def write_robot_files(description: RobotDescription, types: Sequence[ModuleType],
+                      out_dir: str | Path, *, header: Sequence[str] = ()) -> WrittenFiles:
+    """Write ``<name>.yaml`` (robot) and ``<name>-catalog.yaml`` (its module types) into
+    ``out_dir`` (created if needed); the robot file names the catalog relatively."""
+    folder = Path(out_dir)
+    folder.mkdir(parents=True, exist_ok=True)
+    stem = "".join(c if c.isalnum() or c in "-_" else "_" for c in description.name) or "robot"
+    catalog_file = folder / f"{stem}-catalog.yaml"
+    robot_file = folder / f"{stem}.yaml"
+    unit = description.units.length
+    notes: list[str] = []
+    catalog = catalog_mapping(types, unit, notes)
+    catalog_file.write_text(dump_yaml(catalog, header), encoding="utf-8")
+    robot_file.write_text(dump_yaml(robot_mapping(description, [catalog_file.name]), header),
+                          encoding="utf-8")
+    return WrittenFiles(robot_file, catalog_file, tuple(notes))

@@ -1,0 +1,139 @@
+"""URDF export: a robot as a URDF tree in SI units (see :mod:`acdm.io.export_tree`).
+
+The output is deterministic (same robot, same bytes): links and joints in expression
+order, numbers as the shortest decimal that reads back to the same float.
+
+Closed chains are **refused** (:class:`~acdm.errors.NotSupportedError`): URDF holds
+trees only, and a spanning tree without its loop closures would be a different,
+wrong mechanism; export closed chains to MJCF instead (equality constraints).
+"""
+
+from __future__ import annotations
+
+import xml.etree.ElementTree as ET
+from collections.abc import Iterable
+from typing import TYPE_CHECKING
+
+import numpy as np
+from numpy.typing import NDArray
+
+from acdm.algebra.ast import Parallel, Serial, iter_nodes
+from acdm.errors import NotSupportedError
+from acdm.io.export_tree import ExportLink, ExportTree, export_tree, matrix_to_rpy
+from acdm.viz.boxes import type_colours
+
+if TYPE_CHECKING:
+    from acdm.robot import Robot
+
+__all__ = ["check_tree_shaped", "fmt", "robot_tree", "to_urdf"]
+
+
+def fmt(value: float) -> str:
+    """A float as the shortest decimal that reads back to it; ``-0`` and values below
+    1e-15 in size are written ``0``.
+
+    >>> fmt(0.1), fmt(-0.0), fmt(3e-17), fmt(2.0)
+    ('0.1', '0', '0', '2')
+    """
+    v = float(value)
+    if abs(v) < 1e-15:
+        return "0"
+    text = repr(v)
+    return text[:-2] if text.endswith(".0") else text
+
+
+def fmts(values: Iterable[float] | NDArray[np.float64]) -> str:
+    """Space-separated :func:`fmt` values."""
+    return " ".join(fmt(v) for v in values)
+
+
+def check_tree_shaped(robot: Robot, fmt_name: str) -> None:
+    """Refuse a closed-chain robot with a clear :class:`NotSupportedError`."""
+    for node in iter_nodes(robot.expression):
+        if isinstance(node, Serial) and any(isinstance(i, Parallel) for i in node.items[:-1]):
+            raise NotSupportedError(
+                f"{robot.name} is a closed chain ('{node}': a sum followed by more modules); "
+                f"{fmt_name} holds kinematic trees only, and acdm does not write a spanning "
+                "tree that silently drops the loop closures"
+                + ("; export it to MJCF instead, which closes loops with equality constraints"
+                   if fmt_name == "URDF" else ""))
+
+
+def robot_tree(robot: Robot) -> ExportTree:
+    """The robot's :class:`~acdm.io.export_tree.ExportTree`."""
+    return export_tree(robot.name, robot.model, robot.instances, robot.limits)
+
+
+def _origin(parent: ET.Element, T: NDArray[np.float64]) -> None:
+    ET.SubElement(parent, "origin", xyz=fmts(T[:3, 3]), rpy=fmts(matrix_to_rpy(T[:3, :3])))
+
+
+def _link(root: ET.Element, link: ExportLink) -> None:
+    el = ET.SubElement(root, "link", name=link.name)
+    if link.mass > 0:
+        inertial = ET.SubElement(el, "inertial")
+        ET.SubElement(inertial, "origin", xyz=fmts(link.com), rpy="0 0 0")
+        ET.SubElement(inertial, "mass", value=fmt(link.mass))
+        (ixx, ixy, ixz), (_, iyy, iyz), (_, _, izz) = link.inertia
+        ET.SubElement(inertial, "inertia", ixx=fmt(ixx), ixy=fmt(ixy), ixz=fmt(ixz),
+                      iyy=fmt(iyy), iyz=fmt(iyz), izz=fmt(izz))
+    for tag in ("visual", "collision"):
+        for box in link.boxes:
+            shape = ET.SubElement(el, tag)
+            _origin(shape, box.pose)
+            geometry = ET.SubElement(shape, "geometry")
+            ET.SubElement(geometry, "box", size=fmts(box.size))
+            if tag == "visual" and link.module_type:
+                ET.SubElement(shape, "material", name=link.module_type)
+
+
+def _joint(root: ET.Element, link: ExportLink, parent: ExportLink) -> None:
+    el = ET.SubElement(root, "joint", name=link.joint, type=link.kind)
+    if link.kind != "fixed" and not link.known:
+        el.append(ET.Comment(" no module type: speed and effort unknown (written as 0) "))
+    ET.SubElement(el, "parent", link=parent.name)
+    ET.SubElement(el, "child", link=link.name)
+    _origin(el, link.origin)
+    if link.kind != "fixed":
+        ET.SubElement(el, "axis", xyz=fmts(link.axis))
+        ET.SubElement(el, "limit", lower=fmt(link.lower), upper=fmt(link.upper),
+                      effort=fmt(link.effort), velocity=fmt(link.velocity))
+
+
+def _comment(text: str) -> ET.Comment:  # type: ignore[valid-type]
+    return ET.Comment(" " + text.replace("--", "- -") + " ")
+
+
+def to_urdf(robot: Robot) -> str:
+    """The robot as URDF text (metres, kg, rad; see :mod:`acdm.io.export_tree`).
+
+    Raises:
+        NotSupportedError: the robot is a closed chain (URDF holds trees only).
+
+    >>> import acdm
+    >>> robot = acdm.load({"name": "r", "expression": "R1 · L2",
+    ...                    "modules": {"R1": {"type": "Type3"}, "L2": {"type": "Link100"}}})
+    >>> text = to_urdf(robot)
+    >>> '<joint name="R1" type="revolute">' in text, '<box size="0.09 0.09 0.1" />' in text
+    (True, True)
+    """
+    check_tree_shaped(robot, "URDF")
+    tree = robot_tree(robot)
+    root = ET.Element("robot", name=robot.name)
+    unit = robot.units.length
+    root.append(_comment(f"generated by acdm from {robot.name}: {robot.expression}"))
+    root.append(_comment(f"SI units: lengths converted from {unit} to m; effort is the "
+                         "peak torque (N m) or force (N) of the module"))
+    names = [link.module_type for link in tree.links if link.module_type]
+    for name, rgb in type_colours(names).items():
+        material = ET.SubElement(root, "material", name=name)
+        ET.SubElement(material, "color", rgba=fmts((*rgb, 1.0)))
+    for link in tree.links:
+        _link(root, link)
+    for link in tree.links:
+        if link.parent is not None:
+            _joint(root, link, tree.links[link.parent])
+    ET.indent(root, space="  ")
+    body = ET.tostring(root, encoding="unicode", short_empty_elements=True)
+    return '<?xml version="1.0" encoding="utf-8"?>\n' + body + "\n"
+

@@ -1,0 +1,238 @@
+"""URDF import: a URDF tree becomes an acdm robot with explicit-geometry modules.
+
+How (README, "Import"):
+
+- **Every URDF link is one module instance**, numbered in depth-first order from the
+  root: the root link is ``L0``; a link carried by a revolute or continuous joint is an
+  ``R`` instance, by a prismatic joint a ``D`` instance, by a fixed joint an ``L``
+  instance. So every URDF frame stays a frame of the acdm model, and leaves of the tree
+  are the robot's end effectors.
+- Each instance gets its own module type (an in-memory catalog), named after the URDF
+  joint (the root's after the root link). Its module frame is the URDF link frame at
+  ``q = 0`` (the joint origin); the joint axis is the URDF axis, through the origin; its
+  output surfaces are the origins of the link's child joints (codes 1, 2, …, in file
+  order; a leaf has surface 1 = its own frame); its mass, centre of mass and inertia are
+  the link's inertial (rotated into link axes).
+- The expression is serial where a link has one child and a sum where it has several
+  (``B · (C1 + C2)``, a tree), with ``attach`` mounting each branch on its surface; the
+  robot is then built through the normal path (:func:`acdm.description.describe` and
+  :class:`~acdm.robot.Robot`), so every algorithm works on it.
+- Lengths are metres (the robot's length unit is ``m``).
+- What acdm needs but a URDF may lack is filled in and reported in
+  :attr:`UrdfImport.notes`: a continuous joint gets the range ±2π; an effort or
+  velocity of 0 (or none) becomes :data:`UNRATED` (unknown, effectively unlimited); a
+  link without mass gets :data:`MASSLESS_KG` with the inertia of a uniform box of its
+  size; a link without geometry the envelope :data:`DEFAULT_SIZE_M`.
+- Refused with a clear error: mimic joints (acdm has no coupled joints), floating and
+  planar joints (:class:`~acdm.errors.NotSupportedError`); malformed or cyclic files
+  (:class:`~acdm.errors.UrdfError`).
+"""
+
+from __future__ import annotations
+
+import os
+import re
+from dataclasses import dataclass
+
+from acdm.algebra.ast import Expr, Kind, Term, parallel, serial
+from acdm.catalog.types import Catalog, Joint, MassProperties, ModuleType, Pose
+from acdm.description import Binding, Units, describe
+from acdm.errors import ModelError, NotSupportedError
+from acdm.exact import Real
+from acdm.io.urdf_read import UrdfJoint, UrdfLink, UrdfModel, read_urdf
+from acdm.robot import Robot
+
+__all__ = ["DEFAULT_SIZE_M", "MASSLESS_KG", "UNRATED", "UrdfImport", "import_urdf",
+           "urdf_to_robot"]
+
+#: Effort (N·m or N) and speed (rad/s or m/s) recorded when the URDF gives none or 0.
+UNRATED = 1e12
+#: Mass given to a link that has none in the URDF (acdm module types need a mass), kg.
+MASSLESS_KG = 1e-9
+#: Envelope of a link without box, cylinder or sphere geometry, m.
+DEFAULT_SIZE_M = (0.02, 0.02, 0.02)
+
+_KIND = {"revolute": Kind.R, "continuous": Kind.R, "prismatic": Kind.D, "fixed": Kind.L}
+_BAD = re.compile(r"[^A-Za-z0-9_\-]")
+
+
+@dataclass(frozen=True)
+class UrdfImport:
+    """The result of a URDF import.
+
+    Attributes:
+        robot: The acdm robot (lengths in m).
+        catalog: Its module types (one per instance).
+        links: Instance name → URDF link name.
+        joints: Instance name → URDF joint name (``""`` for the root ``L0``).
+        notes: What was filled in or changed, one sentence each.
+    """
+
+    robot: Robot
+    catalog: Catalog
+    links: dict[str, str]
+    joints: dict[str, str]
+    notes: tuple[str, ...]
+
+    def instance_of_link(self, link: str) -> str:
+        """The instance name of a URDF link."""
+        for inst, name in self.links.items():
+            if name == link:
+                return inst
+        raise KeyError(link)
+
+
+def _type_name(raw: str, taken: set[str]) -> str:
+    name = _BAD.sub("_", raw)[:56] or "module"
+    if not name[0].isalpha():
+        name = "J" + name[:55]
+    base, k = name, 2
+    while name in taken:
+        name, k = f"{base}_{k}", k + 1
+    taken.add(name)
+    return name
+
+
+def _real3(values: tuple[float, ...]) -> tuple[Real, Real, Real]:
+    return (Real.of(values[0]), Real.of(values[1]), Real.of(values[2]))
+
+
+class _Converter:
+    def __init__(self, model: UrdfModel, mimic: str) -> None:
+        self.model = model
+        self.mimic = mimic
+        self.links = {link.name: link for link in model.links}
+        self.children: dict[str, list[UrdfJoint]] = {}
+        for j in model.joints:
+            self.children.setdefault(j.parent, []).append(j)
+        self.notes: list[str] = []
+        self.types: list[ModuleType] = []
+        self.taken: set[str] = set()
+        self.bindings: dict[str, Binding] = {}
+        self.attach: dict[str, int] = {}
+        self.link_of: dict[str, str] = {}
+        self.joint_of: dict[str, str] = {}
+        self.next = 0
+
+    def mass(self, link: UrdfLink, size: tuple[float, float, float]) -> MassProperties:
+        if link.mass > 0:
+            return MassProperties(link.mass, link.com, link.inertia)
+        self.notes.append(f"link {link.name!r} has no mass; acdm module types need one: "
+                          f"{MASSLESS_KG} kg used")
+        box = MassProperties.uniform_box(MASSLESS_KG, size, "m")
+        return MassProperties(MASSLESS_KG, (0.0, 0.0, 0.0), box.inertia_kgm2)
+
+    def joint(self, j: UrdfJoint) -> Joint | None:
+        if j.type == "fixed":
+            return None
+        if j.type == "continuous":
+            lo, hi = Real(pi=-2), Real(pi=2)
+            self.notes.append(f"continuous joint {j.name!r}: range taken as -2*pi .. 2*pi")
+        else:
+            lo, hi = Real.of(j.lower or 0.0), Real.of(j.upper or 0.0)
+        ratings = []
+        for what, value in (("effort", j.effort), ("velocity", j.velocity)):
+            if value is None or value <= 0:
+                self.notes.append(f"joint {j.name!r} has no {what} limit; recorded as "
+                                  f"{UNRATED:g} (unknown)")
+                value = UNRATED
+            ratings.append(value)
+        effort, speed = ratings
+        return Joint(_real3(j.axis), (Real(0), Real(0), Real(0)), lo, hi, speed, effort, effort)
+
+    def place(self, link_name: str, via: UrdfJoint | None) -> Expr:
+        """The expression of the subtree at ``link_name`` (reached through ``via``)."""
+        link = self.links[link_name]
+        kind = Kind.L if via is None else _KIND[via.type]
+        if via is not None and via.mimic is not None and self.mimic == "free":
+            self.notes.append(f"joint {via.name!r} mimics joint {via.mimic!r}: imported as an "
+                              "independent joint (acdm has no coupled joints)")
+        elif via is not None and via.mimic is not None:
+            raise NotSupportedError(
+                f"{self.model.path}:{via.line}: joint {via.name!r} mimics joint {via.mimic!r}; "
+                "acdm has no coupled (mimic) joints, so this URDF cannot be imported as is "
+                "(import with mimic='free', CLI --mimic free, to make it an independent joint)")
+        term = Term(kind, self.next)
+        self.next += 1
+        name = term.name
+        self.link_of[name] = link_name
+        self.joint_of[name] = "" if via is None else via.name
+        kids = self.children.get(link_name, [])
+        if kids:
+            surfaces = tuple((k + 1, Pose(_real3(j.xyz), _real3(j.rpy)))
+                             for k, j in enumerate(kids))
+        else:
+            surfaces = ((1, Pose()),)
+        size = link.size or DEFAULT_SIZE_M
+        what = "root link" if via is None else f"{via.type} joint {via.name!r}"
+        mt = ModuleType(
+            name=_type_name(link_name if via is None else via.name, self.taken), kind=kind,
+            length_unit="m", envelope=size, joint=None if via is None else self.joint(via),
+            surfaces=surfaces, default_surface=1, mass=self.mass(link, size),
+            description=f"URDF {what} -> link {link_name!r}",
+            source=f"imported from {os.path.basename(self.model.path)}")
+        self.types.append(mt)
+        self.bindings[name] = Binding(type=mt.name)
+        branches = []
+        for k, j in enumerate(kids):
+            first = self.next
+            branches.append(self.place(j.child, j))
+            if len(kids) > 1:
+                self.attach[f"{_KIND[j.type].value}{first}"] = k + 1
+        if not branches:
+            return term
+        if len(branches) == 1:
+            return serial(term, branches[0])
+        return serial(term, parallel(*branches))
+
+
+def urdf_to_robot(model: UrdfModel, *, mimic: str = "error") -> UrdfImport:
+    """Convert a read URDF into an acdm robot (see the module docstring).
+
+    Args:
+        model: The URDF as read by :func:`~acdm.io.urdf_read.read_urdf`.
+        mimic: ``"error"`` refuses mimic joints; ``"free"`` imports each as an
+            independent joint (and says so in the notes).
+    """
+    if mimic not in ("error", "free"):
+        raise ModelError(f"mimic must be 'error' or 'free', got {mimic!r}")
+    conv = _Converter(model, mimic)
+    expression = conv.place(model.root, None)
+    catalog = Catalog(tuple(conv.types))
+    description = describe(model.name, expression, conv.bindings, catalog,
+                           units=Units(length="m", angle="rad"), attachments=conv.attach,
+                           path=model.path)
+    if not conv.notes:
+        notes: tuple[str, ...] = ()
+    else:
+        notes = tuple(dict.fromkeys(conv.notes))
+    return UrdfImport(robot=Robot(description), catalog=catalog, links=conv.link_of,
+                      joints=conv.joint_of, notes=notes)
+
+
+def import_urdf(source: str | os.PathLike[str], *, text: str | None = None,
+                mimic: str = "error") -> UrdfImport:
+    """Read a URDF file (or ``text``) and convert it to an acdm robot.
+
+    Raises:
+        UrdfError: malformed or cyclic file, zero axis, a value that is not finite, a
+            missing link (with the element's line and key path).
+        NotSupportedError: mimic joints (unless ``mimic="free"``), floating or planar
+            joints.
+
+    >>> text = '''<robot name="pendulum">
+    ...   <link name="base"/>
+    ...   <link name="arm"><inertial><mass value="1"/><origin xyz="0 0 -0.5"/>
+    ...     <inertia ixx="0.1" iyy="0.1" izz="0.01"/></inertial></link>
+    ...   <joint name="swing" type="revolute"><parent link="base"/><child link="arm"/>
+    ...     <origin xyz="0 0 1"/><axis xyz="0 1 0"/>
+    ...     <limit lower="-1" upper="1" effort="10" velocity="2"/></joint>
+    ... </robot>'''
+    >>> result = import_urdf("pendulum.urdf", text=text)
+    >>> str(result.robot.expression), result.joints["R1"]
+    ('L⁰ · R¹', 'swing')
+    >>> result.robot.fkine([0.0])[:3, 3].tolist()
+    [0.0, 0.0, 1.0]
+    """
+    return urdf_to_robot(read_urdf(source, text=text), mimic=mimic)
+

@@ -1,0 +1,166 @@
+"""The model report of a closed-chain robot (``acdm model`` on a parallel or hybrid
+robot): structure, legs and their joints, modules, mobility (both counts), the
+reference assembly, its singularities, and (Markdown/LaTeX) the loop-closure
+equations.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from acdm.algebra.printers import to_ascii, to_latex, to_unicode
+from acdm.parallel.mobility import Mobility
+from acdm.parallel.robot import ParallelRobot
+from acdm.report.formatting import numeric, pose_text, table
+
+__all__ = ["mobility_data", "mobility_lines", "parallel_model_data", "parallel_model_report"]
+
+
+def mobility_data(mob: Mobility) -> dict[str, Any]:
+    """Both counts as JSON-ready data."""
+    g, r = mob.grubler, mob.rank
+    data: dict[str, Any] = {
+        "mobility": mob.mobility, "note": mob.note,
+        "grubler": {"mobility": g.mobility, "joint_dof": g.joint_dof, "loops": g.loops,
+                    "lambda": g.lam, "space": g.space, "formula": g.formula()},
+        "rank": None,
+    }
+    if r is not None:
+        data["rank"] = {"mobility": r.mobility, "rank": r.rank, "unknowns": r.unknowns,
+                        "platform_dof": r.platform_dof, "idle": r.idle, "locked": r.locked,
+                        "actuated": r.actuated, "serial_dof": r.serial_dof}
+    return data
+
+
+def mobility_lines(mob: Mobility) -> list[str]:
+    """Both counts as text lines."""
+    lines = ["mobility:", f"  Grübler–Kutzbach: {mob.grubler.formula()}"]
+    r = mob.rank
+    if r is not None:
+        serial = (f" + {r.serial_dof} serial joint(s) = {r.mobility}" if r.serial_dof else "")
+        lines.append(f"  rank of the loop-closure Jacobian: {r.rank} of {r.unknowns} unknowns → "
+                     f"{r.unknowns - r.rank}{serial} DOF (platform {r.platform_dof} DOF, "
+                     f"idle {r.idle})")
+    elif mob.grubler.loops:
+        lines.append("  rank of the loop-closure Jacobian: unknown (no assembly found)")
+    lines.append(f"  {mob.note}")
+    return lines
+
+
+def _legs(robot: ParallelRobot) -> list[list[str]]:
+    rows = []
+    s = robot.model.structure
+    for leg, expr, closed in zip(robot.model.legs, s.legs, robot.closed_forms, strict=True):
+        joints = " ".join(g.label for g in leg.groups) or "(rigid)"
+        act = [robot.joint_names[j] for j, a in zip(leg.joints, leg.actuated, strict=True) if a]
+        rows.append([leg.name, to_unicode(expr), joints, str(sum(g.dof for g in leg.groups)),
+                     ", ".join(act) or "-", "closed form" if closed is not None else "numeric"])
+    return rows
+
+
+_LEG_HEAD = ["leg", "expression", "joints", "DOF", "actuated", "IK"]
+
+
+def _modules(robot: ParallelRobot) -> list[list[str]]:
+    m = robot.model
+    role = {n: "prefix" for item in m.structure.prefix for t in item.terms() for n in [t.name]}
+    for leg in m.legs:
+        role.update({n: f"leg {leg.name}" for n in leg.instances})
+    role.update({t.name: "tail" for item in m.structure.tail for t in item.terms()})
+    role[m.platform] = "platform"
+    passive = set(robot.passive)
+    rows = []
+    for inst in robot.instances:
+        state = "-" if not inst.is_joint else ("passive" if inst.name in passive else "actuated")
+        rows.append([inst.name, inst.kind.value, inst.module_type.name if inst.module_type else
+                     "(none)", "explicit D-H" if inst.dh is not None else "catalog geometry",
+                     role[inst.name], state])
+    return rows
+
+
+_MODULE_HEAD = ["instance", "kind", "type", "kinematics", "role", "joint"]
+
+
+def parallel_model_data(robot: ParallelRobot) -> dict[str, Any]:
+    """Everything the text report shows, as JSON-ready data (no symbolic equations:
+    :meth:`ParallelRobot.symbolic` gives them)."""
+    home = robot.home()
+    sing = robot.singularities() if home.success else None
+    return {
+        "name": robot.name, "kind": "closed-chain",
+        "expression": {"unicode": to_unicode(robot.expression),
+                       "ascii": to_ascii(robot.expression), "latex": to_latex(robot.expression)},
+        "units": {"length": robot.units.length, "angle": "rad"},
+        "dof": robot.dof, "joints": list(robot.joint_names), "actuated": list(robot.actuated),
+        "passive": list(robot.passive), "platform": robot.platform,
+        "end_effectors": list(robot.end_effectors),
+        "legs": [dict(zip(_LEG_HEAD, row, strict=True)) for row in _legs(robot)],
+        "modules": [dict(zip(_MODULE_HEAD, row, strict=True)) for row in _modules(robot)],
+        "mobility": mobility_data(robot.mobility()),
+        "reference": {"assembled": home.success, "q": home.q.tolist(),
+                      "q_actuated": home.q_actuated.tolist(), "platform": home.platform.tolist(),
+                      "tool": {k: v.tolist() for k, v in home.tool.items()},
+                      "residual": home.residual},
+        "singularities": None if sing is None else {
+            "type_i": sing.type_i, "type_ii": sing.type_ii, "measure_i": sing.measure_i,
+            "measure_ii": sing.measure_ii, "rank": sing.rank, "summary": sing.summary()},
+    }
+
+
+def _text(robot: ParallelRobot) -> str:
+    home = robot.home()
+    m = robot.model
+    prefix = " · ".join(str(i) for i in m.structure.prefix) or "(none: the legs start on the base)"
+    out = [f"robot {robot.name}: closed chain, {len(m.legs)} legs on platform {robot.platform}, "
+           f"{robot.dof} actuated joints; lengths in {robot.units.length}, angles in rad",
+           "", "configuration (ACDM):", f"  {to_unicode(robot.expression)}",
+           f"  {to_ascii(robot.expression)}", "",
+           f"structure: B · (C1 + … + C{len(m.legs)}) · P · S", f"  prefix B: {prefix}",
+           f"  platform P: {robot.platform}",
+           f"  tail P · S: {' · '.join(str(i) for i in m.structure.tail)} (end effector(s): "
+           f"{', '.join(robot.end_effectors)})", "", "legs:", table(_LEG_HEAD, _legs(robot)),
+           "", "modules:", table(_MODULE_HEAD, _modules(robot)), ""]
+    out += mobility_lines(robot.mobility())
+    out += ["", "reference assembly" + ("" if home.success else " (NOT FOUND)") +
+            f": residual {home.residual:.3g}"]
+    out += ["  actuated: " + ", ".join(f"{n} = {numeric(v, 9)}" for n, v in
+                                      zip(robot.actuated, home.q_actuated, strict=True))]
+    out += [f"  platform pose ({robot.units.length}):", pose_text(home.platform, "    ")]
+    if home.success:
+        out += [f"  {robot.singularities().summary()}"]
+    out += ["", "loop-closure equations: E_i(q_i) = X · A_i for each leg i (carrier frame); "
+            "exact sympy in ParallelRobot.symbolic(), written out by --markdown/--latex"]
+    return "\n".join(out) + "\n"
+
+
+def _equations(robot: ParallelRobot, lo: str, hi: str) -> list[str]:
+    import sympy
+
+    sym = robot.symbolic()
+    lines = []
+    for eq, leg in zip(sym.equations, sym.equation_legs, strict=True):
+        lines += [lo, f"{sympy.latex(eq)} = 0 \\quad (\\text{{leg {sym.legs[leg]}}})", hi]
+    return lines
+
+
+def parallel_model_report(robot: ParallelRobot, fmt: str = "text") -> str:
+    """The report as ``"text"``, ``"markdown"`` or ``"latex"``."""
+    if fmt == "text":
+        return _text(robot)
+    body = _text(robot)
+    if fmt == "markdown":
+        out = [f"# {robot.name}", "", "```", body.rstrip(), "```", "",
+               "## Loop-closure equations", "",
+               "Platform pose $X = T(x_P, y_P, z_P) R_z(\\gamma_P) R_y(\\beta_P) R_x(\\alpha_P)$.",
+               ""]
+        out += _equations(robot, "$$", "$$")
+        return "\n".join(out) + "\n"
+    out = [r"\documentclass{article}", r"\usepackage{amsmath}",
+           r"\usepackage[margin=2cm]{geometry}", r"\begin{document}",
+           rf"\section*{{{robot.name}}}", rf"\[ {to_latex(robot.expression)} \]",
+           r"\begin{verbatim}", *mobility_lines(robot.mobility()), r"\end{verbatim}",
+           r"\subsection*{Loop-closure equations}"]
+    out += _equations(robot, r"\begin{equation}", r"\end{equation}")
+    out.append(r"\end{document}")
+    return "\n".join(out) + "\n"
+

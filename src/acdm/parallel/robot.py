@@ -1,0 +1,368 @@
+"""The user-facing closed-chain (parallel or hybrid) robot.
+
+:class:`ParallelRobot` is what :func:`acdm.load` returns for an expression that closes
+loops, ``B · (C1 + … + Ck) · P · S``. Like :class:`acdm.robot.Robot` it is a thin
+facade over functions in their own modules:
+
+- ``q`` is the full joint vector (every R and D instance in expression order,
+  :attr:`ParallelRobot.joint_names`); ``q_actuated`` the actuated ones
+  (:attr:`ParallelRobot.actuated`, same order), of which there are :attr:`dof`.
+- Poses are in the base frame (the robot file's ``base`` pose applied), lengths in
+  the robot's length unit, angles in rad. The *platform* pose is the platform
+  module's mount frame; the *tool* pose is the end of the tail (``P · S``) with the
+  robot file's ``tool``.
+- Functions that take a configuration (``mobility``, ``jacobians``,
+  ``singularities``) use the reference assembly by default, or a full ``q`` that
+  closes the loops (an FK or IK result is accepted as well).
+
+>>> import acdm
+>>> robot = acdm.load("examples/five-bar.yaml")  # doctest: +SKIP
+>>> robot.mobility().mobility, robot.fkine([1.2, 1.9]).success  # doctest: +SKIP
+(2, True)
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+from functools import cached_property
+from typing import Any
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from acdm.algebra.ast import Expr
+from acdm.description import Instance, RobotDescription, Units
+from acdm.errors import ModelError
+from acdm.kinematics import forward
+from acdm.kinematics.chain import fk_all
+from acdm.kinematics.limits import JointLimit, joint_limits
+from acdm.parallel import fk as pfk
+from acdm.parallel.ik import PrismaticLeg, prismatic_leg
+from acdm.parallel.jacobian import ParallelJacobians, ParallelSingularities
+from acdm.parallel.mobility import Mobility, closed_mobility
+from acdm.parallel.model import ClosedChainModel, build_closed_model
+from acdm.parallel.results import AssemblyMode, ParallelFKResult, ParallelIKResult
+from acdm.parallel.symbolic import SymbolicLoops
+
+__all__ = ["ParallelRobot"]
+
+Array = NDArray[np.float64]
+
+
+def _vector(values: ArrayLike, n: int, what: str) -> Array:
+    try:
+        arr = np.asarray(values, dtype=np.float64)
+    except (TypeError, ValueError):
+        raise ModelError(f"{what} must be {n} real numbers, got {values!r}") from None
+    if arr.shape != (n,) or not np.all(np.isfinite(arr)):
+        raise ModelError(f"{what} must be {n} finite numbers (shape ({n},)), got shape "
+                         f"{arr.shape}" + ("" if arr.shape != (n,) else " with non-finite values"))
+    return arr
+
+
+def _pose(T: ArrayLike, what: str) -> Array:
+    try:
+        M = np.asarray(T, dtype=np.float64)
+    except (TypeError, ValueError):
+        raise ModelError(f"{what} must be a 4×4 pose, got {T!r}") from None
+    if M.shape != (4, 4) or not np.all(np.isfinite(M)):
+        raise ModelError(f"{what} must be a finite 4×4 pose, got shape {M.shape}")
+    return M
+
+
+@dataclass(frozen=True)
+class ParallelRobot:
+    """A closed-chain robot described by an ACDM expression.
+
+    Attributes:
+        description: The checked description (expression, bindings, anchors, actuation).
+    """
+
+    description: RobotDescription
+
+    @property
+    def name(self) -> str:
+        """The robot's name."""
+        return self.description.name
+
+    @property
+    def expression(self) -> Expr:
+        """The configuration expression, canonical."""
+        return self.description.expression
+
+    @property
+    def units(self) -> Units:
+        """Units (length unit of every length in and out)."""
+        return self.description.units
+
+    @property
+    def instances(self) -> tuple[Instance, ...]:
+        """The module instances in expression order."""
+        return self.description.instances
+
+    @property
+    def joint_names(self) -> tuple[str, ...]:
+        """Every joint (the order of the full ``q``)."""
+        return self.description.joint_names
+
+    @cached_property
+    def model(self) -> ClosedChainModel:
+        """The closed-chain model (prefix, legs, platform, tail), built once."""
+        return build_closed_model(self.description)
+
+    @property
+    def actuated(self) -> tuple[str, ...]:
+        """Actuated joints, in ``q`` order (the order of ``q_actuated``)."""
+        return tuple(self.joint_names[j] for j in self.model.actuated_joints)
+
+    @property
+    def passive(self) -> tuple[str, ...]:
+        """Passive joints, in ``q`` order."""
+        return tuple(self.joint_names[j] for j in self.model.passive_joints)
+
+    @property
+    def dof(self) -> int:
+        """Number of actuated joints (the length of ``q_actuated``)."""
+        return len(self.model.actuated_joints)
+
+    @property
+    def platform(self) -> str:
+        """Name of the platform instance."""
+        return self.model.platform
+
+    @property
+    def legs(self) -> tuple[str, ...]:
+        """Leg names (their first instances), canonical order."""
+        return tuple(leg.name for leg in self.model.legs)
+
+    @property
+    def end_effectors(self) -> tuple[str, ...]:
+        """End effectors of the tail (one unless a tree is mounted on the platform)."""
+        return tuple(b.name for b in self.model.tail.branches)
+
+    @cached_property
+    def limits(self) -> tuple[JointLimit, ...]:
+        """Limits of every joint (module types; defaults for kinematics-only ones)."""
+        return joint_limits(self.description)
+
+    @cached_property
+    def closed_forms(self) -> tuple[PrismaticLeg | None, ...]:
+        """Per leg, its closed-form IK data (``None``: not a prismatic leg)."""
+        return tuple(prismatic_leg(self.model, i) for i in range(len(self.model.legs)))
+
+    @cached_property
+    def reference(self) -> pfk.Assembly:
+        """The reference assembly (carrier frame; see :mod:`acdm.parallel.fk`)."""
+        home = self.description.platform_home
+        X = None
+        if home is not None:
+            C0 = self.model.carrier(np.zeros(self.model.n_joints))
+            X = np.linalg.inv(C0) @ home.as_matrix()
+        return pfk.reference_assembly(self.model, X, closed=self.closed_forms)
+
+    # -- configurations -----------------------------------------------------------
+
+    def _require_actuation(self) -> None:
+        if not self.model.has_actuation:
+            legs = ", ".join(self.legs)
+            raise ModelError(
+                f"{self.name}: no leg joint is declared actuated; add 'actuated: [...]' to the "
+                f"robot file naming the driven joints of the legs ({legs})")
+
+    def _assembly(self, q: ArrayLike | ParallelFKResult | ParallelIKResult | None) -> pfk.Assembly:
+        if q is None:
+            return self.reference
+        values = q.q if isinstance(q, ParallelFKResult | ParallelIKResult) else q
+        arr = _vector(values, self.model.n_joints, "q (every joint)")
+        leg = self.model.legs[0]
+        X = leg.compiled.end(arr[list(leg.joints)]) @ np.linalg.inv(leg.anchor_matrix)
+        from acdm.parallel.constraints import loop_equations
+
+        eq = loop_equations(self.model, arr, X)
+        if max(eq.err_pos / self.model.scale, eq.err_rot) > 1e-6:
+            raise ModelError(
+                f"q does not close the loops (errors {eq.err_pos:.3g} {self.units.length}, "
+                f"{eq.err_rot:.3g} rad); pass an assembled configuration, e.g. fkine(...).q")
+        return pfk.Assembly(arr, X, eq.err_pos, eq.err_rot, True, 0)
+
+    def _poses(self, a: pfk.Assembly) -> tuple[Array, dict[str, Array]]:
+        platform = self.model.carrier(a.q) @ a.X
+        q_tail = a.q[list(self.model.tail_joints)]
+        tool = {b.name: platform @ forward.fkine(self.model.tail, q_tail, b.name)
+                for b in self.model.tail.branches}
+        return platform, tool
+
+    def _mode(self, a: pfk.Assembly) -> AssemblyMode:
+        return AssemblyMode(a.q, self._poses(a)[0], a.error)
+
+    # -- kinematics -------------------------------------------------------------
+
+    def fkine(self, q_actuated: ArrayLike, *, seeds: int | Sequence[ArrayLike] = 8,
+              q0: ArrayLike | None = None, tol: float = 1e-9, max_iterations: int = 100,
+              seed: int = 0) -> ParallelFKResult:
+        """Forward kinematics: actuated joint values → platform pose and passive joints.
+
+        Args:
+            q_actuated: ``(dof,)`` values of :attr:`actuated` (rad for R, length unit for D).
+            seeds: Number of random starts, or platform poses ``(4, 4)`` (base frame)
+                to start from (then no random starts).
+            q0: A full joint vector to start from first (e.g. the previous solution
+                along a trajectory).
+            tol: Largest loop-closure error accepted (length unit and rad).
+            max_iterations: Newton steps per start.
+            seed: Seed of the random starts.
+
+        Returns:
+            A :class:`~acdm.parallel.results.ParallelFKResult`; ``success`` False with a
+            reason when no start closes the loops (never an exception for that).
+
+        Raises:
+            ModelError: ``q_actuated`` of the wrong shape, no declared actuators.
+        """
+        self._require_actuation()
+        m = self.model
+        q_act = _vector(q_actuated, self.dof, "q_actuated")
+        q = np.zeros(m.n_joints)
+        q[list(m.actuated_joints)] = q_act
+        rng = np.random.default_rng(seed)
+        C_inv = np.linalg.inv(m.carrier(q))
+        poses = [] if isinstance(seeds, int) else [C_inv @ _pose(T, "seed") for T in seeds]
+        n_random = seeds if isinstance(seeds, int) else 0
+        starts = pfk.fk_starts(m, q, self.reference, poses, max(0, n_random),
+                               closed=self.closed_forms, rng=rng)
+        if q0 is not None:
+            start = self._assembly_start(_vector(q0, m.n_joints, "q0"))
+            starts.insert(0, start)
+        solutions = pfk.forward(m, q, starts, tol=tol, max_iterations=max_iterations)
+        modes = pfk.distinct(solutions, m)
+        best = modes[0] if modes else min(solutions, key=lambda s: s.error)
+        platform, tool = self._poses(best)
+        if modes:
+            reason = "converged"
+        else:
+            reason = (f"cannot be assembled: no start of {len(starts)} closes the loops; the "
+                      f"smallest residual is {best.err_pos:.3g} {self.units.length} and "
+                      f"{best.err_rot:.3g} rad, so these actuated values are most likely "
+                      "outside the workspace")
+        return ParallelFKResult(
+            success=bool(modes), q_actuated=q_act, q=best.q,
+            passive={self.joint_names[j]: float(best.q[j]) for j in m.passive_joints},
+            platform=platform, tool=tool, residual=best.error, residual_position=best.err_pos,
+            residual_rotation=best.err_rot, iterations=sum(s.iterations for s in solutions),
+            starts=len(starts), modes=tuple(self._mode(a) for a in modes), reason=reason)
+
+    def _assembly_start(self, q: Array) -> tuple[Array, Array]:
+        leg = self.model.legs[0]
+        return q, leg.compiled.end(q[list(leg.joints)]) @ np.linalg.inv(leg.anchor_matrix)
+
+    def ikine(self, T: ArrayLike, *, frame: str = "tool", end_effector: str | None = None,
+              q0: ArrayLike | None = None, mask: ArrayLike | None = None, tol: float = 1e-9,
+              restarts: int = 8, seed: int = 0) -> ParallelIKResult:
+        """Inverse kinematics: a pose → actuated and passive joints (per leg).
+
+        Args:
+            T: Target ``(4, 4)``, base frame.
+            frame: ``"platform"``: ``T`` is the platform pose; ``"tool"`` (default): the
+                tool pose of ``end_effector``. A tail without joints makes the two the
+                same problem; with joints (a hybrid) all joints are solved together
+                (:mod:`acdm.parallel.hybrid`).
+            end_effector: For a tree on the platform, which end effector.
+            q0: Full joint vector to start from (default: the reference assembly); its
+                prefix joints place the carrier.
+            mask: Six weights of the tool error ``x y z ωx ωy ωz`` (hybrid tool IK only).
+            tol: Tolerance (length unit and rad).
+            restarts: Random restarts per leg (or of the hybrid solve).
+            seed: Seed of the random restarts.
+
+        Returns:
+            A :class:`~acdm.parallel.results.ParallelIKResult`; ``success`` False with the
+            reason (e.g. which leg cannot reach) when the pose is out of reach.
+        """
+        from acdm.parallel.solve_ik import ikine
+
+        if frame not in ("tool", "platform"):
+            raise ModelError(f"frame must be 'tool' or 'platform', got {frame!r}")
+        target = _pose(T, "T")
+        start = self.reference.q if q0 is None else _vector(q0, self.model.n_joints, "q0")
+        return ikine(self, target, frame, end_effector, start, mask, tol, restarts,
+                              np.random.default_rng(seed))
+
+    def fkine_all(self, q: ArrayLike) -> Array:
+        """Base frame and the output frame of every instance, ``(n + 1, 4, 4)``, for an
+        assembled full ``q`` (as :meth:`acdm.robot.Robot.fkine_all`)."""
+        a = self._assembly(q)
+        m = self.model
+        names = [i.name for i in self.instances]
+        out = np.empty((len(names) + 1, 4, 4))
+        pre = fk_all(m.prefix, a.q[list(m.prefix_joints)])
+        out[0] = pre[1 if self.description.base is not None else 0]
+        for name, end in zip((t.name for item in m.structure.prefix for t in item.terms()),
+                             m.prefix_ends, strict=True):
+            out[names.index(name) + 1] = pre[end]
+        C = pre[-1]
+        for leg in m.legs:
+            frames = fk_all(leg.chain, a.q[list(leg.joints)])
+            for name, end in zip(leg.instances, leg.ends, strict=True):
+                out[names.index(name) + 1] = C @ frames[end]
+        platform = C @ a.X
+        tail = forward.fkine_all(m.tail, a.q[list(m.tail_joints)])
+        for k, seg in enumerate(m.tail.segments):
+            out[names.index(seg.instance) + 1] = platform @ tail[k + 1]
+        return out
+
+    # -- analysis -----------------------------------------------------------------
+
+    def mobility(self, q: ArrayLike | ParallelFKResult | ParallelIKResult | None = None
+                 ) -> Mobility:
+        """Grübler–Kutzbach count and rank-based mobility (at the reference assembly,
+        or at an assembled ``q``)."""
+        return closed_mobility(self.model, self._assembly(q))
+
+    def jacobians(self, q: ArrayLike | ParallelFKResult | ParallelIKResult | None = None
+                  ) -> ParallelJacobians:
+        """Constraint, platform and inverse Jacobians at a configuration."""
+        from acdm.parallel.jacobian import jacobians
+
+        return jacobians(self.model, self._assembly(q))
+
+    def singularities(self, q: ArrayLike | ParallelFKResult | ParallelIKResult | None = None
+                      ) -> ParallelSingularities:
+        """Type I, type II and constraint singularities at a configuration."""
+        from acdm.parallel.constraints import null_space, scaled_jacobian
+        from acdm.parallel.jacobian import singularities
+
+        ref = self.reference
+        rank = null_space(scaled_jacobian(self.model, ref.q, ref.X))[0] if ref.converged \
+            else None
+        return singularities(self.model, self._assembly(q), rank)
+
+    def symbolic(self, *, simplify: bool = True) -> SymbolicLoops:
+        """The loop-closure equations as exact sympy expressions."""
+        from acdm.parallel.symbolic import symbolic_loops
+
+        return symbolic_loops(self.description, self.model, simplify=simplify)
+
+    def home(self) -> ParallelFKResult:
+        """The reference assembly as an FK result (platform and tool poses)."""
+        a = self.reference
+        platform, tool = self._poses(a)
+        m = self.model
+        return ParallelFKResult(
+            success=a.converged, q_actuated=a.q[list(m.actuated_joints)], q=a.q,
+            passive={self.joint_names[j]: float(a.q[j]) for j in m.passive_joints},
+            platform=platform, tool=tool, residual=a.error, residual_position=a.err_pos,
+            residual_rotation=a.err_rot, iterations=a.iterations, starts=1,
+            modes=(self._mode(a),) if a.converged else (),
+            reason="reference assembly" if a.converged else "the legs cannot be assembled")
+
+    def __getstate__(self) -> dict[str, Any]:
+        return {"description": self.description}
+
+    def __setstate__(self, state: dict[str, Any]) -> None:
+        object.__setattr__(self, "description", state["description"])
+
+    def __str__(self) -> str:
+        return (f"{self.name}: {self.expression} (closed chain, {len(self.legs)} legs, "
+                f"{self.dof} actuated, lengths in {self.units.length})")
+

@@ -1,0 +1,326 @@
+"""What the web configurator computes: plain functions over the library's public API.
+
+Each function takes checked request data (:mod:`acdm.web.schemas`) and returns
+JSON-ready data; the HTTP layer (:mod:`acdm.web.server`) only routes, bounds and
+serialises. Lengths are in the robot's length unit, angles in rad, torques in N·m
+(forces in N), masses in kg, unless a key says otherwise.
+"""
+
+from __future__ import annotations
+
+import json
+import re
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from functools import lru_cache
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from acdm.algebra import parse, to_latex, to_unicode
+from acdm.algebra.ast import Term, iter_nodes
+from acdm.catalog import builtin_catalog, load_catalog
+from acdm.catalog.types import Catalog
+from acdm.cli.catalog_cmd import type_record
+from acdm.dynamics.bodies import Payload
+from acdm.errors import AcdmError, ModelError, ParseError, RobotFileError
+from acdm.io.export_tree import matrix_to_rpy
+from acdm.io.robot_file import load_description
+from acdm.io.robot_writer import dump_yaml, robot_mapping
+from acdm.kinematics.transforms import pose
+from acdm.parallel.structure import closes_loops
+from acdm.report import model_report
+from acdm.robot import Robot
+from acdm.symbolic.latex import matrix_latex
+from acdm.viz.robot_plot import robot_scene
+
+__all__ = [
+    "DEFAULT_ROBOT",
+    "Limits",
+    "WebConfig",
+    "catalog_data",
+    "error_data",
+    "export",
+    "fk_data",
+    "ik_data",
+    "model_data",
+    "parse_data",
+    "robot_from",
+    "scene_data",
+    "symbolic_data",
+    "torque_data",
+    "warm_up",
+]
+
+
+@dataclass(frozen=True)
+class Limits:
+    """Bounds on what one request may ask for (DoS protection).
+
+    Attributes:
+        body_bytes: Largest request body.
+        expression_chars: Longest expression text.
+        modules: Most module bindings in a robot.
+        dof: Most joints of a robot.
+        symbolic_dof: Most joints for the symbolic model (sympy grows fast).
+        seconds: Longest computation of one request.
+    """
+
+    body_bytes: int = 64 * 1024
+    expression_chars: int = 2000
+    modules: int = 64
+    dof: int = 32
+    symbolic_dof: int = 12
+    seconds: float = 20.0
+
+
+@dataclass(frozen=True)
+class WebConfig:
+    """What ``acdm serve`` was started with.
+
+    Attributes:
+        catalogs: User catalog files (absolute), merged over the built-in catalog.
+        initial: The robot file content shown first (a robot-file mapping).
+        limits: Request bounds.
+    """
+
+    catalogs: tuple[Path, ...] = ()
+    initial: Mapping[str, Any] = field(default_factory=dict)
+    limits: Limits = field(default_factory=Limits)
+
+
+def error_data(error: AcdmError) -> dict[str, Any]:
+    """An acdm error as JSON: type, message, and where (line/column/expected, key path)."""
+    data: dict[str, Any] = {"type": type(error).__name__, "message": str(error)}
+    if isinstance(error, ParseError):
+        data.update(message=error.message, detail=str(error), line=error.line,
+                    column=error.column, text=error.text, expected=list(error.expected))
+    for key in ("key_path", "line", "column"):
+        value = getattr(error, key, None)
+        if value is not None and key not in data:
+            data[key] = list(value) if isinstance(value, tuple) else value
+    return data
+
+
+def parse_data(expression: str) -> dict[str, Any]:
+    """Parse an expression: canonical forms and DOF, or the error with line and column.
+
+    >>> parse_data("R1 · (R2 × R3)")["dof"]
+    3
+    >>> err = parse_data("R1 · R2)")["error"]
+    >>> err["line"], err["column"], err["message"]
+    (1, 8, "unmatched ')': no '(' is open here")
+    """
+    try:
+        expr = parse(expression)
+    except ParseError as error:
+        return {"ok": False, "error": error_data(error)}
+    terms = [{"name": n.name, "kind": n.kind.value} for n in iter_nodes(expr)
+             if isinstance(n, Term)]
+    return {"ok": True, "canonical": to_unicode(expr), "latex": to_latex(expr),
+            "dof": expr.dof, "terms": terms}
+
+
+def user_catalog(config: WebConfig) -> Catalog:
+    """The built-in catalog with the user's catalogs merged over it."""
+    catalog = builtin_catalog()
+    for file in config.catalogs:
+        catalog = load_catalog(file, base=catalog)
+    return catalog
+
+
+def catalog_data(config: WebConfig) -> dict[str, Any]:
+    """Every module type (built-in and the user's) as :func:`type_record` dicts."""
+    builtin = {t.name: t for t in builtin_catalog().types}
+    types = []
+    for mt in user_catalog(config).types:
+        record = type_record(mt)
+        record["builtin"] = builtin.get(mt.name) == mt
+        types.append(record)
+    return {"types": types, "catalogs": [str(f) for f in config.catalogs]}
+
+
+@lru_cache(maxsize=32)
+def _robot(key: str) -> Robot:
+    return Robot(load_description(json.loads(key)))
+
+
+def robot_from(mapping: Mapping[str, Any], config: WebConfig) -> Robot:
+    """Build (or reuse) the robot of a robot-file mapping sent by the page.
+
+    The page cannot name files: ``catalogs`` is set here to the server's own list.
+
+    Raises:
+        RobotFileError: For a bad mapping (with the key path), a closed-chain robot or
+            one over the request limits.
+    """
+    if "catalogs" in mapping:
+        raise RobotFileError("the page cannot name catalog files; start the server with "
+                             "'acdm serve --catalog FILE' instead", key_path=("catalogs",))
+    text = mapping.get("expression")
+    if isinstance(text, str) and len(text) > config.limits.expression_chars:
+        raise RobotFileError(f"the expression is {len(text)} characters long; at most "
+                             f"{config.limits.expression_chars} are accepted",
+                             key_path=("expression",))
+    modules = mapping.get("modules")
+    if isinstance(modules, Mapping) and len(modules) > config.limits.modules:
+        raise RobotFileError(f"{len(modules)} module bindings; at most "
+                             f"{config.limits.modules} are accepted", key_path=("modules",))
+    full = dict(mapping)
+    if config.catalogs:
+        full["catalogs"] = [str(f) for f in config.catalogs]
+    robot = _robot(json.dumps(full, sort_keys=True))
+    if closes_loops(robot.expression):
+        raise RobotFileError("closed-chain (parallel) robots are not shown by the web "
+                             "configurator yet; use the command line (acdm fk, acdm ik)",
+                             key_path=("expression",))
+    if robot.dof > config.limits.dof:
+        raise RobotFileError(f"{robot.dof} joints; the web configurator takes at most "
+                             f"{config.limits.dof}", key_path=("expression",))
+    return robot
+
+
+def _q(robot: Robot, q: Sequence[float] | None) -> NDArray[np.float64]:
+    if q is None:
+        return np.zeros(robot.dof)
+    if len(q) != robot.dof:
+        raise ModelError(f"q has {len(q)} values; this robot has {robot.dof} joints "
+                         f"({', '.join(robot.joint_names)})")
+    return np.asarray(q, dtype=np.float64)
+
+
+def _ees(robot: Robot) -> list[str | None]:
+    return [None] if len(robot.end_effectors) == 1 else list(robot.end_effectors)
+
+
+def _pose(T: NDArray[np.float64]) -> dict[str, Any]:
+    return {"matrix": T.tolist(), "xyz": T[:3, 3].tolist(),
+            "rpy": [float(v) for v in matrix_to_rpy(T[:3, :3])]}
+
+
+def _tools(robot: Robot, q: NDArray[np.float64]) -> dict[str, dict[str, Any]]:
+    """Tool pose of every end effector: matrix, position and roll-pitch-yaw (rad)."""
+    return {ee or robot.end_effectors[0]: _pose(robot.fkine(q, ee)) for ee in _ees(robot)}
+
+
+def model_data(robot: Robot) -> dict[str, Any]:
+    """DOF, joints with their ranges, instances with their types, and the D-H tables."""
+    limits = [{"name": n, "kind": lim.kind, "lower": lim.lower, "upper": lim.upper,
+               "known": lim.known} for n, lim in zip(robot.joint_names, robot.limits,
+                                                      strict=True)]
+    instances = [{"name": i.name, "kind": i.kind.value,
+                  "type": i.module_type.name if i.module_type is not None else None,
+                  "dh": i.dh is not None} for i in robot.instances]
+    dh = {ee or robot.end_effectors[0]: robot.dh_table(ee).to_dict() for ee in _ees(robot)}
+    return {"name": robot.name, "dof": robot.dof, "canonical": to_unicode(robot.expression),
+            "latex": to_latex(robot.expression), "length_unit": robot.units.length,
+            "joints": limits, "instances": instances, "end_effectors": list(robot.end_effectors),
+            "dh": dh}
+
+
+def fk_data(robot: Robot, q: Sequence[float] | None) -> dict[str, Any]:
+    """Tool pose of every end effector at ``q`` (4×4, length unit)."""
+    qa = _q(robot, q)
+    return {"q": qa.tolist(), "length_unit": robot.units.length, "tool": _tools(robot, qa)}
+
+
+def _rgb(colour: Sequence[float]) -> list[float]:
+    return [float(c) for c in colour]
+
+
+def scene_data(robot: Robot, q: Sequence[float] | None) -> dict[str, Any]:
+    """The 3D scene of :func:`acdm.viz.robot_plot.robot_scene` (the same geometry as the
+    pictures) plus the tool poses, at ``q``."""
+    qa = _q(robot, q)
+    s = robot_scene(robot, qa)
+    return {
+        "length_unit": robot.units.length, "scale": s.scale,
+        "polygons": [{"corners": p.tolist(), "colour": _rgb(c)} for p, c in s.polygons],
+        "sticks": [{"points": p.tolist(), "colour": _rgb(c)} for p, c in s.sticks],
+        "cylinders": [{"centre": c.tolist(), "axis": a.tolist(), "radius": r,
+                       "half_length": h, "colour": _rgb(col), "square": sq}
+                      for c, a, r, h, col, sq in s.cylinders],
+        "axes": [a.tolist() for a in s.axes], "frames": [f.tolist() for f in s.frames],
+        "labels": [{"position": p.tolist(), "text": t} for p, t in s.labels],
+        "tools": [t.tolist() for t in s.tools], "q": qa.tolist(), "tool": _tools(robot, qa),
+    }
+
+
+def symbolic_data(robot: Robot, end_effector: str | None, limits: Limits) -> dict[str, Any]:
+    """The symbolic ``A_i`` and ``T`` of one end effector as LaTeX matrices."""
+    if robot.dof > limits.symbolic_dof:
+        raise ModelError(f"the symbolic model is offered up to {limits.symbolic_dof} joints; "
+                         f"this robot has {robot.dof}")
+    ee = end_effector if len(robot.end_effectors) > 1 else None
+    model = robot.symbolic(end_effector=ee)
+    eqs: list[dict[str, Any]] = [{"name": f"A_{{{i}}}", "instance": name, "latex": matrix_latex(A)}
+           for i, (name, A) in enumerate(zip(model.names, model.A, strict=True), start=1)]
+    eqs.append({"name": "T", "instance": None, "latex": matrix_latex(model.T)})
+    return {"end_effector": ee or robot.end_effectors[0], "equations": eqs,
+            "symbols": [str(s) for s in model.symbols]}
+
+
+def torque_data(robot: Robot, q: Sequence[float] | None, mass: float,
+                com: Sequence[float], end_effector: str | None) -> dict[str, Any]:
+    """Gravity torques at ``q`` with a payload against the rated and peak torques."""
+    qa = _q(robot, q)
+    payload = Payload(mass, (float(com[0]), float(com[1]), float(com[2])), end_effector)
+    report = robot.torque_report(qa, payload=payload)
+    return {"q": qa.tolist(), "payload": {"mass_kg": mass, "com": list(com)},
+            **report.to_dict()}
+
+
+def ik_data(robot: Robot, xyz: Sequence[float], rpy: Sequence[float],
+            q0: Sequence[float] | None, end_effector: str | None) -> dict[str, Any]:
+    """IK of a target pose (position in length unit, roll-pitch-yaw in rad), with the
+    solver's own verdict and the pose actually reached."""
+    T = np.asarray(pose(list(xyz), list(rpy)), dtype=np.float64)
+    ee = end_effector if len(robot.end_effectors) > 1 else None
+    result = robot.ikine(T, q0=_q(robot, q0), end_effector=ee)
+    q = np.asarray(result.q, dtype=np.float64)
+    return {"success": bool(result.success), "q": q.tolist(),
+            "err_pos": float(result.err_pos), "err_rot": float(result.err_rot),
+            "iterations": int(result.iterations), "restarts": int(result.restarts),
+            "reason": result.reason, "target": T.tolist(),
+            "reached": _pose(robot.fkine(q, ee)), "summary": str(result)}
+
+
+#: The robot shown when ``acdm serve`` is given no file: six catalog modules.
+DEFAULT_ROBOT: dict[str, Any] = {
+    "name": "my-robot", "units": {"length": "mm", "angle": "rad"},
+    "expression": "R1 · R2 · R3 · R4 · R5 · R6",
+    "modules": {"R1": {"type": "Type1"}, "R2": {"type": "Type1"}, "R3": {"type": "Type2"},
+                "R4": {"type": "Type2"}, "R5": {"type": "Type3"}, "R6": {"type": "Type3"}},
+}
+
+
+def warm_up() -> None:
+    """Run FK and IK once so that the library's compiled kernels are built (numba
+    compiles them on first use, which can take a minute when its cache is cold)."""
+    robot = Robot(load_description(DEFAULT_ROBOT))
+    q = np.full(robot.dof, 0.1)
+    robot.ikine(robot.fkine(q), q0=np.zeros(robot.dof), restarts=0)
+
+
+EXPORTS = {"robot": ("robot.yaml", "application/yaml"), "urdf": ("robot.urdf", "application/xml"),
+           "mjcf": ("robot.xml", "application/xml"), "report": ("report.md", "text/markdown")}
+
+
+def export(robot: Robot, fmt: str, config: WebConfig) -> tuple[str, str, str]:
+    """``(text, file name, media type)`` of the robot file, URDF, MJCF or the report."""
+    name, media = EXPORTS[fmt]
+    stem = re.sub(r"[^A-Za-z0-9._-]+", "_", robot.name)[:80].strip("._") or "robot"
+    filename = name.replace("robot", stem, 1) if name.startswith("robot") else f"{stem}-{name}"
+    if fmt == "robot":
+        text = dump_yaml(robot_mapping(robot.description,
+                                       [str(f) for f in config.catalogs]),
+                         header=("Written by the acdm web configurator",))
+    elif fmt == "urdf":
+        text = robot.to_urdf()
+    elif fmt == "mjcf":
+        text = robot.to_mjcf()
+    else:
+        text = model_report(robot, "markdown")
+    return text, filename, media

@@ -1,0 +1,70 @@
+"""Request bodies of the web configurator's JSON endpoints (pydantic; they make the
+OpenAPI schema). Every number must be finite: NaN and ±inf are refused with 422."""
+
+from __future__ import annotations
+
+from typing import Annotated, Any
+
+from pydantic import BaseModel, ConfigDict, Field
+
+__all__ = ["IKRequest", "ParseRequest", "PoseRequest", "RobotRequest", "SymbolicRequest",
+           "Target", "TorqueRequest"]
+
+#: A finite float (NaN and ±inf are refused).
+Finite = Annotated[float, Field(allow_inf_nan=False)]
+#: A joint vector (rad for R joints, the robot's length unit for D joints).
+JointVector = Annotated[list[Finite], Field(max_length=64)]
+Vec3 = Annotated[list[Finite], Field(min_length=3, max_length=3)]
+
+
+class _Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid", allow_inf_nan=False)
+
+
+class ParseRequest(_Strict):
+    """An expression to parse (up to 2000 characters)."""
+
+    expression: Annotated[str, Field(max_length=2000)]
+
+
+class RobotRequest(_Strict):
+    """A robot as the content of a robot file (``name``, ``units``, ``expression``,
+    ``modules``, optional ``base``/``tool``); the server chooses the catalogs."""
+
+    robot: dict[str, Any]
+
+
+class PoseRequest(RobotRequest):
+    """A robot and joint values (``q``; zeros when omitted)."""
+
+    q: JointVector | None = None
+
+
+class SymbolicRequest(RobotRequest):
+    """A robot and, for a tree, the end effector whose ``A_i`` and ``T`` to give."""
+
+    end_effector: Annotated[str, Field(max_length=100)] | None = None
+
+
+class TorqueRequest(PoseRequest):
+    """Joint-level check at ``q`` with a payload at the tool (``com`` in the tool frame,
+    length unit)."""
+
+    payload_kg: Annotated[float, Field(ge=0, le=1e5, allow_inf_nan=False)] = 0.0
+    com: Vec3 = Field(default_factory=lambda: [0.0, 0.0, 0.0])
+    end_effector: Annotated[str, Field(max_length=100)] | None = None
+
+
+class Target(_Strict):
+    """A tool pose: position (length unit) and roll-pitch-yaw (rad, ``RotZ·RotY·RotX``)."""
+
+    xyz: Vec3
+    rpy: Vec3 = Field(default_factory=lambda: [0.0, 0.0, 0.0])
+
+
+class IKRequest(RobotRequest):
+    """A robot, a target tool pose and the start ``q0`` (zeros when omitted)."""
+
+    target: Target
+    q0: JointVector | None = None
+    end_effector: Annotated[str, Field(max_length=100)] | None = None

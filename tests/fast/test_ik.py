@@ -1,0 +1,137 @@
+"""The compiled IK gives the reference solver's answers, and Robot.ikine's one-call path
+gives the general path's results."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+pytest.importorskip("numba")
+
+import acdm.ik.batch as batch_module
+from acdm.fast import backend
+from acdm.fast.ik import compiled_solve
+from acdm.fast.ik_single import ikine_fast
+from acdm.ik.context import branch_context
+from acdm.ik.options import make_options
+from acdm.kinematics.transforms import trans
+from acdm.robot import Robot
+from tests.fast.conftest import ROBOTS
+
+BY_NAME = dict(ROBOTS)
+SERIAL = ["paper-6dof", "redundant-7dof", "scara-4dof", "cylindrical-5dof"]
+
+
+def reference(robot: Robot, targets: np.ndarray, method: str, seed: int,
+              **kw: int) -> tuple[object, object]:
+    """(reference RawSolution, compiled RawSolution) from random starts."""
+    options = make_options(method=method, seed=seed, **kw)  # type: ignore[arg-type]
+    ctx = branch_context(robot)
+    solver = batch_module.SOLVERS[method](batch_module._problem(ctx, options))
+    idx = np.arange(len(targets), dtype=np.int64)
+    start = batch_module._start_points(ctx, None, idx, options.seed)
+    return solver.solve(targets, start, idx), compiled_solve(solver, targets, None, idx)
+
+
+@pytest.mark.parametrize("name", SERIAL)
+@pytest.mark.parametrize("method", ["lm", "dls"])
+def test_compiled_solver_follows_the_reference(name: str, method: str) -> None:
+    robot = BY_NAME[name]
+    rng = np.random.default_rng(11)
+    targets = robot.fkine(rng.uniform(robot.qlim[0], robot.qlim[1], (25, robot.dof)))
+    kw = {"max_iterations": 60, "restarts": 3}
+    ref, fast = reference(robot, targets, method, seed=5, **kw)
+    assert fast is not None
+    # the same algorithm and draws: identical bookkeeping, q equal to rounding, except
+    # where rounding tipped a borderline test (allowed for a few targets)
+    same = (ref.iterations == fast.iterations) & (ref.restarts == fast.restarts)  # type: ignore[attr-defined]
+    assert same.mean() >= 0.9
+    np.testing.assert_array_equal(ref.converged[same], fast.converged[same])  # type: ignore[attr-defined]
+    both = same & ref.converged  # type: ignore[attr-defined]
+    np.testing.assert_allclose(fast.q[both], ref.q[both], atol=1e-6)  # type: ignore[attr-defined]
+
+
+def test_not_compiled_for_other_solvers_or_kernels() -> None:
+    robot = BY_NAME["paper-6dof"]
+
+    class Other(batch_module.LevenbergMarquardt):
+        pass
+
+    ctx = branch_context(robot)
+    targets = robot.fkine(np.zeros((1, 6)))
+    solver = Other(batch_module._problem(ctx, make_options()))
+    assert compiled_solve(solver, targets, None, np.zeros(1, dtype=np.int64)) is None
+    backend.select("numpy")
+    try:
+        solver = batch_module.LevenbergMarquardt(batch_module._problem(ctx, make_options()))
+        assert compiled_solve(solver, targets, None, np.zeros(1, dtype=np.int64)) is None
+    finally:
+        backend.select("auto")
+
+
+def general(robot: Robot, T: np.ndarray, q0: np.ndarray | None, end_effector: object = None,
+            **kw: object) -> object:
+    options = make_options(**kw)  # type: ignore[arg-type]
+    return batch_module.solve(robot, T, q0, options, end_effector=end_effector,  # type: ignore[arg-type]
+                              batch=False, workers=1)[0]
+
+
+def assert_same_result(a: object, b: object) -> None:
+    assert a is not None and b is not None
+    for field in ("success", "iterations", "restarts", "reason"):
+        assert getattr(a, field) == getattr(b, field), field
+    np.testing.assert_allclose(a.q, b.q, atol=1e-9)  # type: ignore[attr-defined]
+    for field in ("err_pos", "err_rot"):
+        assert abs(getattr(a, field) - getattr(b, field)) <= 1e-12, field
+
+
+@pytest.mark.parametrize("name", ["paper-6dof", "redundant-7dof", "scara-4dof"])
+def test_one_call_path_equals_the_general_path(name: str) -> None:
+    robot = BY_NAME[name]
+    rng = np.random.default_rng(3)
+    q_true = rng.uniform(robot.qlim[0], robot.qlim[1], (12, robot.dof))
+    for i, T in enumerate(robot.fkine(q_true)):
+        q0 = None if i % 2 else q_true[i] + 0.05
+        options = make_options(seed=i)
+        fast = ikine_fast(robot, T, q0, options)
+        assert_same_result(fast, general(robot, T, q0, seed=i))
+
+
+def test_one_call_path_on_failures_masks_and_trees() -> None:
+    paper = BY_NAME["paper-6dof"]
+    T = trans(0, 0, -1200)  # unreachable, inside the reach bound
+    options = make_options(restarts=2)
+    assert_same_result(ikine_fast(paper, T, None, options), general(paper, T, None, restarts=2))
+    T = paper.fkine(np.full(6, 0.3))
+    mask = [1, 1, 1, 0, 0, 0]
+    assert_same_result(ikine_fast(paper, T, None, make_options(mask=mask)),
+                       general(paper, T, None, mask=mask))
+    tree = next(r for _, r in ROBOTS if len(r.end_effectors) > 1)
+    ee = tree.end_effectors[1]
+    q0 = np.full(tree.dof, 0.2)
+    T = tree.fkine(np.full(tree.dof, 0.5), ee)
+    assert_same_result(ikine_fast(tree, T, q0, make_options(), ee),
+                       general(tree, T, q0, ee))
+
+
+def test_one_call_path_leaves_unusual_input_to_the_general_path() -> None:
+    paper = BY_NAME["paper-6dof"]
+    options = make_options()
+    assert ikine_fast(paper, np.eye(4).tolist(), None, options) is None  # type: ignore[arg-type]
+    assert ikine_fast(paper, np.diag([1.0, 1.0, -1.0, 1.0]), None, options) is None
+    assert ikine_fast(paper, trans(1e5, 0, 0), None, options) is None  # beyond reach
+    r = paper.ikine(trans(1e5, 0, 0))
+    assert not r.success and "out of reach" in r.reason
+
+
+def test_batches_on_threads_equal_one_thread() -> None:
+    paper = BY_NAME["paper-6dof"]
+    rng = np.random.default_rng(5)
+    T = paper.fkine(rng.uniform(paper.qlim[0], paper.qlim[1], (300, 6)))
+    one = paper.ikine_batch(T, workers=1)
+    two = paper.ikine_batch(T, workers=2)
+    np.testing.assert_array_equal(one.q, two.q)
+    np.testing.assert_array_equal(one.iterations, two.iterations)
+    assert one.success.all()
+    r = paper.ikine(T[0])  # target 0 draws as a single target does
+    np.testing.assert_allclose(r.q, one.q[0], atol=1e-9)

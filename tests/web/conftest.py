@@ -1,0 +1,77 @@
+"""Fixtures of the web configurator's tests: the app in-process and a live server."""
+
+from __future__ import annotations
+
+import socket
+import threading
+import time
+from collections.abc import Iterator
+from contextlib import contextmanager
+from pathlib import Path
+from typing import Any
+
+import pytest
+
+pytest.importorskip("fastapi", reason="the web extra (fastapi, uvicorn) is not installed")
+
+import uvicorn
+import yaml
+from starlette.testclient import TestClient
+
+from acdm.cli.serve_cmd import initial_state
+from acdm.web.api import Limits, WebConfig, warm_up
+from acdm.web.server import create_app
+
+EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
+PAPER = EXAMPLES / "paper-6dof.yaml"
+
+
+def paper_mapping() -> dict[str, Any]:
+    data: dict[str, Any] = yaml.safe_load(PAPER.read_text(encoding="utf-8"))
+    return data
+
+
+@pytest.fixture(scope="session")
+def warmed() -> None:
+    """The compiled FK/IK kernels are built once (a minute with a cold numba cache)."""
+    warm_up()
+
+
+@pytest.fixture(scope="session")
+def client(warmed: None) -> Iterator[TestClient]:
+    robot, catalogs = initial_state(str(PAPER), [str(EXAMPLES / "catalog-user.yaml")])
+    app = create_app(WebConfig(catalogs=tuple(catalogs), initial=robot,
+                               limits=Limits(seconds=60.0)))
+    with TestClient(app) as c:
+        yield c
+
+
+@contextmanager
+def serving(file: Path) -> Iterator[str]:
+    """A real uvicorn server of ``file`` on 127.0.0.1 and a free port, stopped at the end."""
+    robot, catalogs = initial_state(str(file), [])
+    app = create_app(WebConfig(catalogs=tuple(catalogs), initial=robot,
+                               limits=Limits(seconds=60.0)))
+    sock = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
+    sock.bind(("127.0.0.1", 0))
+    port = sock.getsockname()[1]
+    server = uvicorn.Server(uvicorn.Config(app, log_level="warning"))
+    thread = threading.Thread(target=server.run, kwargs={"sockets": [sock]}, daemon=True)
+    thread.start()
+    deadline = time.monotonic() + 30
+    while not server.started:
+        assert thread.is_alive() and time.monotonic() < deadline, "the server did not start"
+        time.sleep(0.05)
+    try:
+        yield f"http://127.0.0.1:{port}"
+    finally:
+        server.should_exit = True
+        thread.join(timeout=10)
+        sock.close()
+
+
+@pytest.fixture(scope="session")
+def live_server(warmed: None) -> Iterator[str]:
+    """The page of the paper's robot on a live server."""
+    with serving(PAPER) as url:
+        yield url
