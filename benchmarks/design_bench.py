@@ -4,15 +4,15 @@
                                                  # candidates; writes DESIGN_RESULTS.md
     python benchmarks/design_bench.py --quick    # scaling on a small space only
 
-Both parts use the embedded Dask cluster (one single-threaded worker process per core)
-and the example task (``examples/design-task.yaml``: five points, 5 kg, 20 % margin).
+Both parts use the embedded Dask cluster (one single-threaded worker process per core).
 
 1. Scaling: the same search (the paper's six joints, no link, base module fixed: 960
-   candidates) with 1 and with 2 workers; candidates evaluated per second in each
-   phase, the ratio, and the scheduling overhead (1 − worker compute time / (workers ×
-   wall time)).
+   candidates; the example task ``examples/design-task.yaml``) with 1 and 2 workers;
+   candidates evaluated per second in each phase, the ratio, and the scheduling
+   overhead (1 − worker compute time / (workers × wall time)).
 2. Big search: 5- and 6-DOF arms from the six joints and one link, every surface code:
-   about 135,000 candidates (from about 11.9 million assemblies), on 2 workers.
+   about 135,000 candidates (from about 11.9 million assemblies), on 2 workers, for
+   three points of the example task with a lighter IK effort.
 """
 
 from __future__ import annotations
@@ -35,14 +35,22 @@ from acdm.design.task import load_task  # noqa: E402
 
 SCALING = {"name": "six-joints", "modules": {"Type1": 2, "Type2": 2, "Type3": 2}, "dof": 6,
            "base": {"type": "Type1"}, "tool": {"xyz": [0, 0, 50]}}
+#: The big search's task: three points of the example task, 5 kg, 20 % margin, a
+#: lighter IK effort (4 restarts) so that about 135,000 candidates fit in a benchmark.
+BIG_TASK = {"name": "three-points-5kg",
+            "targets": [{"xyz": [500, 0, 450]}, {"xyz": [0, 480, 500]},
+                        {"xyz": [380, -380, 150]}],
+            "payload": {"mass": 5, "com": [0, 0, 30]}, "torque_margin": 0.2,
+            "ik": {"restarts": 4}}
 BIG = {"name": "six-joints-one-link", "modules": {"Type1": 2, "Type2": 2, "Type3": 2,
                                                   "Link100": 1},
        "dof": {"min": 5, "max": 6}, "tool": {"xyz": [0, 0, 50]}}
 
 
-def search(spec: dict[str, Any], workers: int, folder: Path, label: str) -> RunSummary:
+def search(spec: dict[str, Any], workers: int, folder: Path, label: str,
+           task_spec: dict[str, Any] | None = None) -> RunSummary:
     inv = load_inventory(spec)
-    task = load_task(EXAMPLES / "design-task.yaml")
+    task = load_task(task_spec if task_spec is not None else EXAMPLES / "design-task.yaml")
     db = folder / f"{label}.db"
     lines: list[str] = []
     summary = run_search(inv, task, db, workers=workers, progress=sys.stderr.isatty(),
@@ -98,12 +106,13 @@ def main() -> int:
         if not (args.quick or args.skip_big):
             print("big search on 2 workers", flush=True)
             t0 = time.perf_counter()
-            big = search(BIG, 2, folder, "big")
+            big = search(BIG, 2, folder, "big", BIG_TASK)
             wall = time.perf_counter() - t0
             print(f"  {wall:.0f} s; {phase_line(big, 'census')}; "
                   f"{phase_line(big, 'evaluate')}; feasible {big.feasible}", flush=True)
             out += ["## A search of more than 100,000 candidates on 2 cores", "",
-                    f"Inventory: {BIG['modules']}, 5 or 6 DOF, every surface code.", "",
+                    f"Inventory: {BIG['modules']}, 5 or 6 DOF, every surface code; task: "
+                    "three points of the example task, 5 kg, 20 % margin, 4 IK restarts.", "",
                     f"- assemblies: {big.space.raw:,}; enumerated (symmetric surfaces "
                     f"merged): {big.space.enumerated:,}; distinct mechanisms: "
                     f"{big.space.distinct:,}",

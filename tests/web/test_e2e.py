@@ -1,7 +1,8 @@
 """The page in a real headless Chromium (Debian's), driven by Playwright, as a user would.
 
 Skipped with the reason when /usr/bin/chromium or the playwright package is missing
-(.ci/run installs both). Also writes the README screenshot, docs/images/web.png.
+(.ci/run installs both). ``ACDM_UPDATE_SCREENSHOT=1`` also writes the README screenshot,
+docs/images/web.png.
 """
 
 from __future__ import annotations
@@ -84,6 +85,9 @@ def tool_xyz(page: Any) -> list[float]:
 
 
 def test_typed_paper_expression_shows_6_dof_and_table_2(page: Any) -> None:
+    type_expression(page, "R1 · R2 · R3 · R4")  # R5, R6 gone for a while: their
+    assert page.locator("#dof").inner_text() == "4 DOF"  # bindings must come back
+    assert page.locator("table.dh tr").count() == 5
     type_expression(page, "R1 · R2 · R3 · R4 · R5 · R6")
     assert page.locator("#dof").inner_text() == "6 DOF"
     assert page.locator("#parse-error").is_hidden()
@@ -180,8 +184,11 @@ def test_symbolic_equations_and_downloads(page: Any) -> None:
             fmt == "report" and info.value.suggested_filename == "paper-6dof-report.md")
 
 
-def test_screenshot_of_a_boxed_robot(browser: Any, warmed: None) -> None:
-    """The README picture: the catalog robot with its module boxes (docs/images/web.png)."""
+def test_screenshot_of_a_boxed_robot(browser: Any, warmed: None, tmp_path: Path) -> None:
+    """The README picture: the catalog robot with its module boxes. Written to
+    docs/images/web.png when ACDM_UPDATE_SCREENSHOT=1, else to a temporary folder."""
+    shot = SCREENSHOT if os.environ.get("ACDM_UPDATE_SCREENSHOT") == "1" else (
+        tmp_path / "web.png")
     with serving(ARM) as url:
         pg = browser.new_page()
         try:
@@ -193,8 +200,9 @@ def test_screenshot_of_a_boxed_robot(browser: Any, warmed: None) -> None:
             pg.locator("#payload").fill("5")
             idle(pg)
             pg.wait_for_timeout(500)
-            SCREENSHOT.parent.mkdir(parents=True, exist_ok=True)
-            pg.screenshot(path=str(SCREENSHOT), full_page=True)
+            shot.parent.mkdir(parents=True, exist_ok=True)
+            pg.screenshot(path=str(shot), full_page=True)
+            assert pg.locator("#view canvas").count() == 1
         finally:
             pg.close()
-    assert SCREENSHOT.stat().st_size > 10_000
+    assert shot.stat().st_size > 10_000

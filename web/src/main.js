@@ -8,7 +8,9 @@ import "katex/dist/katex.min.css";
 import "./style.css";
 
 const $ = (id) => document.getElementById(id);
-const state = { robot: null, types: [], model: null, q: [], unit: "mm", scale: 1000 };
+// bindings: every binding seen (the file's and the user's choices), by instance name, so
+// that an instance dropped while editing the expression gets its binding back.
+const state = { robot: null, bindings: {}, types: [], model: null, q: [], unit: "mm", scale: 1000 };
 
 // Requests and debounce timers in flight (tests wait for 0 before reading the page).
 let pending = 0;
@@ -113,13 +115,15 @@ function typesOfKind(kind) {
   return state.types.filter((t) => kind === "N" || t.kind === kind);
 }
 function applyTerms(text, terms) {
-  const old = state.robot.modules || {};
   const modules = {};
   for (const t of terms) {
-    if (old[t.name] !== undefined) modules[t.name] = old[t.name];
+    const known = state.bindings[t.name];
+    const kindOf = known && known.type ? state.types.find((mt) => mt.name === known.type) : null;
+    if (known && (!kindOf || t.kind === "N" || kindOf.kind === t.kind)) modules[t.name] = known;
     else {
       const choices = typesOfKind(t.kind);
       modules[t.name] = choices.length ? { type: choices[0].name } : { kind: t.kind };
+      state.bindings[t.name] = modules[t.name];
     }
   }
   state.robot = { ...state.robot, expression: text, modules };
@@ -142,6 +146,7 @@ function renderBindings(terms) {
     select.value = b.type || "";
     select.addEventListener("change", () => {
       state.robot.modules[t.name] = { ...state.robot.modules[t.name], type: select.value };
+      state.bindings[t.name] = state.robot.modules[t.name];
       refreshModel();
     });
     tr.innerHTML = `<td>${escapeHtml(t.name)}</td><td></td><td>${b.dh ? "explicit D-H" : ""}</td>`;
@@ -480,6 +485,7 @@ async function start() {
   initView();
   const [init, cat] = await Promise.all([call("/api/initial"), call("/api/catalog")]);
   state.robot = init.robot;
+  state.bindings = { ...(init.robot.modules || {}) };
   state.types = cat.types;
   renderCatalog();
   $("expr").value = state.robot.expression || "";
