@@ -70,6 +70,9 @@ def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true", help="scaling on a small space only")
     ap.add_argument("--skip-big", action="store_true", help="do not run the big search")
+    ap.add_argument("--repeats", type=int, default=2,
+                    help="runs of each scaling search (1 and 2 workers take turns; the best "
+                    "of each is kept, the least disturbed by other load); default 2")
     args = ap.parse_args()
     out: list[str] = ["# acdm design benchmark", "",
                       f"Machine: {platform.processor() or platform.machine()}, "
@@ -80,14 +83,18 @@ def main() -> int:
         if args.quick:
             spec["surfaces"] = [1, 2]
             spec["base"] = {"type": "Type1", "surface": 2}
-        print("scaling: the same search with 1 and 2 workers", flush=True)
-        runs = {}
-        for workers in (1, 2):
-            t0 = time.perf_counter()
-            runs[workers] = search(spec, workers, folder, f"scaling-{workers}")
-            print(f"  {workers} worker(s): {time.perf_counter() - t0:.1f} s; "
-                  f"{phase_line(runs[workers], 'census')}; "
-                  f"{phase_line(runs[workers], 'evaluate')}", flush=True)
+        print("scaling: the same search with 1 and 2 workers, taking turns", flush=True)
+        runs: dict[int, RunSummary] = {}
+        for repeat in range(args.repeats):
+            for workers in (1, 2):
+                t0 = time.perf_counter()
+                got = search(spec, workers, folder, f"scaling-{workers}-{repeat}")
+                print(f"  {workers} worker(s): {time.perf_counter() - t0:.1f} s; "
+                      f"{phase_line(got, 'census')}; {phase_line(got, 'evaluate')}",
+                      flush=True)
+                best = runs.get(workers)
+                if best is None or got.phases["evaluate"].rate > best.phases["evaluate"].rate:
+                    runs[workers] = got  # the best of the repeats: least disturbed
         one, two = runs[1].phases["evaluate"], runs[2].phases["evaluate"]
         ratio = two.rate / one.rate if one.rate else float("nan")
         c1, c2 = runs[1].phases["census"], runs[2].phases["census"]
@@ -95,7 +102,8 @@ def main() -> int:
               f"census ratio {c2.rate / c1.rate:.2f}", flush=True)
         out += ["## Scaling (1 → 2 workers)", "",
                 f"Inventory: {SCALING['modules']}, 6 DOF, base Type1; "
-                f"{runs[1].space.enumerated} candidates, {runs[1].space.distinct} distinct.",
+                f"{runs[1].space.enumerated} candidates, {runs[1].space.distinct} distinct; "
+                f"best of {args.repeats} runs each, 1 and 2 workers taking turns.",
                 "", "| workers | census /s | evaluate /s | overhead (evaluate) | wall s |",
                 "|---|---|---|---|---|"]
         for w, s in runs.items():

@@ -120,7 +120,7 @@ def results_markdown(rows: list[Row], info: dict[str, str], command: str,
     lines += [f"- {k}: {v}" for k, v in info.items()]
     if notes:
         lines += ["", "## Notes", ""] + [f"- {n}" for n in notes]
-    details = [r for r in rows if r.note]
+    details = [r for r in rows if r.note and r.passed]
     if details:
         lines += ["", "## Per target", ""] + [f"- **{r.target}**: {r.note}" for r in details]
     short = [r for r in rows if not r.passed]

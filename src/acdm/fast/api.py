@@ -52,7 +52,9 @@ def _batch(kernel: backend.Kernel, params: Array, q: Array, out: Array) -> bool:
         return kernel(params, q, out)
     kernel(params, q[:0], out[:0])  # a wrong dtype or layout raises TypeError here
     threads = available_threads()
-    chunk = max(256, -(-N // (256 * threads)) * 256)
+    # several chunks a thread, taken in turn: a thread that loses its core to another
+    # process leaves its share to the others instead of holding everyone up
+    chunk = max(4096, -(-N // (2048 * threads)) * 256)
     return run_chunks(lambda a, b: kernel(params, q[a:b], out[a:b]), N, chunk, threads)
 
 

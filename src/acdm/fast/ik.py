@@ -78,10 +78,14 @@ class _Lazy:
     """:mod:`acdm.ik`'s modules, imported on first use (they import this module)."""
 
     def __getattr__(self, name: str) -> Any:
+        if name.startswith("__"):
+            raise AttributeError(name)
         from acdm.ik import lm, solver
 
         self.__dict__.update(lm=lm, solver=solver, LM=lm.LevenbergMarquardt,
                              DLS=lm.DampedLeastSquares)
+        if name not in self.__dict__:
+            raise AttributeError(name)
         return self.__dict__[name]
 
 

@@ -39,12 +39,16 @@ class _Lazy:
     imports this module)."""
 
     def __getattr__(self, name: str) -> Any:
+        if name.startswith("__"):
+            raise AttributeError(name)
         from acdm.ik import batch, context, options, result
 
         self.__dict__.update(SOLVERS=batch.SOLVERS, verify=batch._verify,
                              branch_context=context.branch_context,
                              ROTATION_TOL=options.ROTATION_TOL,
                              make_options=options.make_options, IKResult=result.IKResult)
+        if name not in self.__dict__:
+            raise AttributeError(name)
         return self.__dict__[name]
 
 
