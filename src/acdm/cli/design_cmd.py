@@ -11,7 +11,8 @@ Two forms::
 Dask cluster using every core, or on the cluster ``--scheduler`` names) and stores the
 results in the SQLite file as they arrive; ``--resume`` continues an interrupted run.
 ``show`` reads a results file. Exit codes: 0 done (some configuration is feasible),
-1 done but no configuration is feasible, 2 bad input or usage.
+1 done but no configuration is feasible, 2 bad input or usage, 130 interrupted (Ctrl-C;
+what was stored is kept).
 """
 
 from __future__ import annotations
@@ -25,6 +26,9 @@ from acdm.cli.common import EXIT_FAILED, EXIT_OK, EXIT_USAGE, Output
 from acdm.errors import FileError
 
 __all__ = ["add_parser", "run"]
+
+#: Exit code after Ctrl-C (128 + SIGINT), as shells report it.
+EXIT_INTERRUPTED = 130
 
 _USAGE = ("usage: acdm design [run] INVENTORY TASK -o RESULTS.db [options]\n"
           "       acdm design show RESULTS.db [--top N] [--pareto PNG] [--robots DIR]\n")
@@ -111,10 +115,15 @@ def _run(args: argparse.Namespace, out: Output, inventory_file: str, task_file: 
         out.stderr.write(f"acdm design: {line}\n")
         out.stderr.flush()
 
-    summary = run_search(inventory, task, args.output, scheduler=args.scheduler,
-                         workers=args.workers, single_process=args.single_process,
-                         resume=args.resume, batch_seconds=args.batch_seconds,
-                         progress=not args.no_progress, report=say)
+    try:
+        summary = run_search(inventory, task, args.output, scheduler=args.scheduler,
+                             workers=args.workers, single_process=args.single_process,
+                             resume=args.resume, batch_seconds=args.batch_seconds,
+                             progress=not args.no_progress, report=say)
+    except KeyboardInterrupt:
+        say(f"interrupted; the results stored so far are kept in {args.output} (continue "
+            "with --resume)")
+        return EXIT_INTERRUPTED
     for phase in summary.phases.values():
         if phase.candidates:
             say(f"{phase.name}: {phase.candidates} candidates in {phase.seconds:.1f} s "
