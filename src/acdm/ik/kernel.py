@@ -31,37 +31,12 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
+from acdm.fast.arrays import KIND_R, chain_arrays, frame_to_z
 from acdm.kinematics.chain import Chain
-from acdm.kinematics.steps import MDH, Prismatic, Revolute, joint_kind, step_matrix
-from acdm.kinematics.transforms import mdh, rotx, trans
 
 __all__ = ["CompiledChain", "frame_to_z"]
 
 Array = NDArray[np.float64]
-
-
-def frame_to_z(axis: Array) -> Array:
-    """A rotation ``A`` (4×4) whose z column is the unit vector ``axis``.
-
-    >>> A = frame_to_z(np.array([0.0, 1.0, 0.0]))
-    >>> A[:3, 2].tolist()
-    [0.0, 1.0, 0.0]
-    """
-    u = axis / np.linalg.norm(axis)
-    helper = np.eye(3)[int(np.argmin(np.abs(u)))]
-    x = np.cross(helper, u)
-    x /= np.linalg.norm(x)
-    y = np.cross(u, x)
-    A = np.eye(4)
-    A[:3, 0], A[:3, 1], A[:3, 2] = x, y, u
-    return A
-
-
-def _inv(T: Array) -> Array:
-    out = np.eye(4)
-    out[:3, :3] = T[:3, :3].T
-    out[:3, 3] = -T[:3, :3].T @ T[:3, 3]
-    return out
 
 
 @dataclass(frozen=True, eq=False)
@@ -79,35 +54,8 @@ class CompiledChain:
     @classmethod
     def from_chain(cls, chain: Chain) -> CompiledChain:
         """Fold the constant steps of ``chain`` (evaluated in float64)."""
-        consts: list[Array] = []
-        kinds: list[bool] = []
-        pending = np.eye(4)
-        for step in chain.steps:
-            kind = joint_kind(step)
-            if kind is None:
-                pending = pending @ np.asarray(step_matrix(step, None), dtype=np.float64)
-                continue
-            if isinstance(step, Revolute):
-                point = np.array([float(v) for v in step.point])
-                A = frame_to_z(np.array([float(v) for v in step.axis]))
-                before, after = trans(*point) @ A, _inv(A) @ trans(*(-point))
-            elif isinstance(step, Prismatic):
-                A = frame_to_z(np.array([float(v) for v in step.axis]))
-                before, after = A, _inv(A)
-            else:
-                assert isinstance(step, MDH)
-                alpha, a = float(step.alpha), float(step.a)
-                theta, d = float(step.theta), float(step.d)
-                if kind == "R":
-                    before, after = mdh(alpha, a, 0.0, 0.0), mdh(0.0, 0.0, theta, d)
-                else:
-                    before = rotx(alpha) @ trans(a, 0, 0) @ mdh(0.0, 0.0, theta, 0.0)
-                    after = trans(0, 0, d)
-            consts.append(pending @ before)
-            kinds.append(kind == "R")
-            pending = np.asarray(after, dtype=np.float64)
-        consts.append(pending)
-        return cls(np.array(consts), np.array(kinds, dtype=bool))
+        arrays = chain_arrays(chain)  # the one folding of a chain, shared with acdm.fast
+        return cls(np.array(arrays.consts), arrays.kinds == KIND_R)
 
     @property
     def dof(self) -> int:
