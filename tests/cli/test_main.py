@@ -117,3 +117,25 @@ def test_catalog_with_user_file() -> None:
     assert result.code == 0, result.err
     names = {t["name"] for t in json.loads(result.out)["types"]}
     assert {"Type1", "Link100"} <= names and len(names) > 6
+
+
+def test_every_command_module_registers_its_command() -> None:
+    import argparse
+
+    from acdm.cli.main import COMMAND_SUMMARIES, build_parser
+
+    parser = build_parser()  # every command in full
+    sub = next(a for a in parser._actions if isinstance(a, argparse._SubParsersAction))
+    assert set(sub.choices) == set(COMMAND_SUMMARIES)
+
+
+def test_help_imports_no_command_module() -> None:
+    import subprocess
+    import sys
+
+    code = ("import io, sys, contextlib\nfrom acdm.cli.main import main\n"
+            "main(['--help'], stdout=io.StringIO())\n"
+            "print(sorted(m for m in sys.modules if m.endswith('_cmd') or m == 'pydantic'))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         check=True, timeout=120).stdout
+    assert out.strip() == "[]"

@@ -24,14 +24,46 @@ from acdm.cli.common import (
 )
 from acdm.errors import AcdmError
 
-#: Command modules, imported lazily so that ``acdm --help`` stays fast.
-COMMANDS = ("parse_cmd", "check_cmd", "catalog_cmd", "model_cmd", "fk_cmd", "dh_cmd",
-            "torque_cmd", "simulate_cmd", "ik_cmd", "export_cmd", "import_cmd", "plot_cmd",
-            "workspace_cmd", "animate_cmd", "design_cmd", "serve_cmd")
+#: Every command: name → one-line summary for ``acdm --help``. The command's module is
+#: ``acdm.cli.<name>_cmd``; only the module of the command being run is imported, so
+#: ``acdm --help`` and small commands start fast.
+COMMAND_SUMMARIES = {
+    "parse": "parse a configuration expression and show its structure",
+    "check": "validate a robot or catalog file",
+    "catalog": "list the module types",
+    "model": "derive and print the kinematic model (the main job)",
+    "fk": "forward kinematics: tool pose for q",
+    "dh": "the modified D-H table",
+    "ik": "inverse kinematics: joint values for a tool pose",
+    "torque": "gravity torques against the module ratings, maximum payload",
+    "simulate": "simulate a motion and check it against the ratings",
+    "export": "write URDF and/or MJCF (MuJoCo) files",
+    "import": "URDF or D-H table → acdm robot file",
+    "plot": "a 3D picture of the robot (PNG, SVG)",
+    "workspace": "sampled reachable workspace, volume and manipulability",
+    "animate": "animated GIF through joint waypoints",
+    "design": "search the best configurations of a module inventory for a task",
+    "serve": "web configurator on a local port",
+}
+COMMANDS = tuple(f"{name}_cmd" for name in COMMAND_SUMMARIES)
 
 
-def build_parser() -> argparse.ArgumentParser:
-    """The argument parser with every command registered."""
+def _chosen_command(argv: Sequence[str]) -> str | None:
+    """The command named in ``argv`` (skipping global options), if any."""
+    skip = False
+    for token in argv:
+        if skip:
+            skip = False
+        elif token == "--format":
+            skip = True
+        elif not token.startswith("-"):
+            return token if token in COMMAND_SUMMARIES else None
+    return None
+
+
+def build_parser(argv: Sequence[str] | None = None) -> argparse.ArgumentParser:
+    """The argument parser; the command named in ``argv`` is registered in full, the
+    others by name and summary (every command in full when ``argv`` is ``None``)."""
     common = argparse.ArgumentParser(add_help=False)
     common.add_argument("--format", choices=("text", "json"), default="text",
                         help="output format (default: text)")
@@ -41,8 +73,12 @@ def build_parser() -> argparse.ArgumentParser:
         description="Algebraic Configuration Description Method for modular robots: write "
         "a robot as an expression over modules, get its kinematic model.")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
-    for name in COMMANDS:
-        importlib.import_module(f"acdm.cli.{name}").add_parser(sub, command_options())
+    chosen = None if argv is None else _chosen_command(argv)
+    for name, summary in COMMAND_SUMMARIES.items():
+        if argv is None or name == chosen:
+            importlib.import_module(f"acdm.cli.{name}_cmd").add_parser(sub, command_options())
+        else:
+            sub.add_parser(name, help=summary)
     return parser
 
 
@@ -51,11 +87,12 @@ def main(argv: Sequence[str] | None = None, *, stdin: TextIO | None = None,
     """Run the command line with ``argv``; return the exit code (never raises)."""
     stdout = stdout or sys.stdout
     stderr = stderr or sys.stderr
-    parser = build_parser()
+    arguments = list(sys.argv[1:] if argv is None else argv)
+    parser = build_parser(arguments)
     try:
         # argparse writes help and usage errors to sys.stdout/sys.stderr itself.
         with contextlib.redirect_stdout(stdout), contextlib.redirect_stderr(stderr):
-            args = parser.parse_args(list(sys.argv[1:] if argv is None else argv))
+            args = parser.parse_args(arguments)
     except SystemExit as exit_:  # argparse reports usage errors by exiting
         return exit_.code if isinstance(exit_.code, int) else EXIT_USAGE
     args.stdin = stdin or sys.stdin
