@@ -8,6 +8,8 @@ from pathlib import Path
 from acdm.cli.common import EXIT_OK, Output
 from acdm.cli.robot_args import add_robot_argument, load_robot
 from acdm.errors import ModelError
+from acdm.parallel.robot import ParallelRobot
+from acdm.parallel.structure import closes_loops
 
 
 def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser],
@@ -17,7 +19,9 @@ def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser],
                        description="Write the robot as URDF and/or MJCF in SI units (lengths "
                        "converted to metres): a link per module with its mass, centre of mass, "
                        "inertia and envelope box, joint limits from the module ratings. Closed "
-                       "chains are refused for URDF. Give '-' to write to standard output.")
+                       "chains are written to MJCF as a spanning tree with equality (weld) "
+                       "constraints closing the loops and motors on the actuated joints; URDF "
+                       "refuses them. Give '-' to write to standard output.")
     add_robot_argument(p)
     p.add_argument("--urdf", metavar="OUT", help="URDF file to write (.urdf)")
     p.add_argument("--mjcf", metavar="OUT", help="MJCF file to write (.xml)")
@@ -41,15 +45,18 @@ def run(args: argparse.Namespace, out: Output) -> int:
     if args.urdf == "-" and args.mjcf == "-":
         raise ModelError("only one of --urdf and --mjcf can write to standard output ('-')")
     robot = load_robot(args)
-    written: dict[str, str] = {}
+    closed = ParallelRobot(robot.description) if closes_loops(robot.expression) else None
+    texts: dict[str, str] = {}
     if args.urdf:
-        written["urdf"] = _write(args.urdf, robot.to_urdf(), out)
+        texts["urdf"] = robot.to_urdf()  # refuses a closed chain, with the reason
     if args.mjcf:
-        written["mjcf"] = _write(args.mjcf, robot.to_mjcf(), out)
+        texts["mjcf"] = robot.to_mjcf() if closed is None else closed.to_mjcf()
+    written = {kind: _write(getattr(args, kind), text, out) for kind, text in texts.items()}
     if "-" in written.values():
         return EXIT_OK
     data = {"robot": robot.name, "files": written, "length_unit": "m",
-            "converted_from": robot.units.length, "dof": robot.dof}
+            "converted_from": robot.units.length,
+            "dof": robot.dof if closed is None else closed.dof}
     out.emit(data, lambda: "\n".join(f"wrote {kind.upper()}: {path}"
                                      for kind, path in written.items()))
     return EXIT_OK

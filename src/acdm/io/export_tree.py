@@ -23,7 +23,8 @@ How a module instance becomes a link (README, "Export"):
   (force), the most the joint can give; an instance without a module type has unknown
   ratings (written as 0, with a comment).
 - Each end effector gets a fixed ``tool`` link (``tool_R4`` for a tree) at its tool frame.
-- A closed chain has no tree of links: exports refuse it (:class:`NotSupportedError`).
+- A closed chain has no tree of links: URDF refuses it (:class:`NotSupportedError`);
+  MJCF writes a spanning tree with weld constraints (:mod:`acdm.io.mjcf_closed`).
 """
 
 from __future__ import annotations

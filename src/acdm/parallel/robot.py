@@ -356,6 +356,14 @@ class ParallelRobot:
             modes=(self._mode(a),) if a.converged else (),
             reason="reference assembly" if a.converged else "the legs cannot be assembled")
 
+    def to_mjcf(self) -> str:
+        """MJCF text for MuJoCo: a spanning tree of bodies with the loops closed by
+        ``<equality><weld>`` constraints, motors on the actuated joints (metres, kg,
+        rad; see :mod:`acdm.io.mjcf_closed`)."""
+        from acdm.io.mjcf_closed import closed_to_mjcf
+
+        return closed_to_mjcf(self)
+
     def __getstate__(self) -> dict[str, Any]:
         return {"description": self.description}
 
