@@ -15,6 +15,8 @@ unknown end effector) raises the same clear :class:`~acdm.errors.ModelError` or
 
 from __future__ import annotations
 
+from typing import Any, cast
+
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
@@ -82,6 +84,25 @@ def _jac(K: backend.Kernels, b: ChainArrays, q: Array) -> Array | None:
     return None
 
 
+def _evaluate(kernel: Any, model: KinematicModel, q: ArrayLike,
+              end_effector: str | int | None) -> Array:
+    """Run ``kernel(K, branch, q)``: on ``q`` as given when it is already a float64
+    array the kernel accepts (the fast path), else on the checked, converted ``q``."""
+    b = _branch(model, end_effector)
+    K = _ACTIVE[0] if _ACTIVE else backend.active()
+    if type(q) is np.ndarray:
+        try:
+            out = kernel(K, b, q)
+        except TypeError:  # another dtype or layout: converted below
+            out = None
+        if out is not None:
+            return cast(Array, out)
+    out = kernel(K, b, _checked(model, q))
+    if out is None:  # pragma: no cover - the check raises first
+        raise AssertionError("internal: checked joint values rejected by the kernel")
+    return cast(Array, out)
+
+
 def fkine(model: KinematicModel, q: ArrayLike,
           end_effector: str | int | None = None) -> Array:
     """Tool pose(s): ``(4, 4)`` for ``q`` ``(dof,)``, ``(N, 4, 4)`` for ``(N, dof)``.
@@ -94,19 +115,7 @@ def fkine(model: KinematicModel, q: ArrayLike,
         ModelError: ``q`` of the wrong shape or not finite.
         NotSupportedError: an unknown end effector, or none named on a tree.
     """
-    b = _branch(model, end_effector)
-    K = _ACTIVE[0] if _ACTIVE else backend.active()
-    if type(q) is np.ndarray:
-        try:
-            out = _fk(K, b, q)
-        except TypeError:  # another dtype or layout: converted below
-            out = None
-        if out is not None:
-            return out
-    out = _fk(K, b, _checked(model, q))
-    if out is None:  # pragma: no cover - the check raises first
-        raise AssertionError("internal: checked joint values rejected by the kernel")
-    return out
+    return _evaluate(_fk, model, q, end_effector)
 
 
 def jacob0(model: KinematicModel, q: ArrayLike,
@@ -120,16 +129,4 @@ def jacob0(model: KinematicModel, q: ArrayLike,
         ModelError: ``q`` of the wrong shape or not finite.
         NotSupportedError: an unknown end effector, or none named on a tree.
     """
-    b = _branch(model, end_effector)
-    K = _ACTIVE[0] if _ACTIVE else backend.active()
-    if type(q) is np.ndarray:
-        try:
-            J = _jac(K, b, q)
-        except TypeError:
-            J = None
-        if J is not None:
-            return J
-    J = _jac(K, b, _checked(model, q))
-    if J is None:  # pragma: no cover - the check raises first
-        raise AssertionError("internal: checked joint values rejected by the kernel")
-    return J
+    return _evaluate(_jac, model, q, end_effector)
