@@ -58,14 +58,52 @@ def _has_nearly_parallel_axes(chain: Chain) -> bool:
     return any(1e-15 < s < 1e-2 for s in angles)
 
 
+def _axis_points(chain: Chain) -> list[np.ndarray]:
+    """A point on each joint's line at q = 0 (independent of the derivation)."""
+    frames = fk_all(chain, np.zeros(chain.dof))
+    out = []
+    for k in chain.joint_steps:
+        step, F = chain.steps[k], frames[k]
+        if isinstance(step, MDH):
+            out.append((F @ rotx(float(step.alpha)) @ np.array([[1, 0, 0, float(step.a)],
+                                                                 [0, 1, 0, 0], [0, 0, 1, 0],
+                                                                 [0, 0, 0, 1.0]]))[:3, 3])
+        elif isinstance(step, Revolute):
+            out.append(F[:3, :3] @ np.array([float(v) for v in step.point]) + F[:3, 3])
+        else:
+            out.append(F[:3, 3].copy())
+    return out
+
+
+def _has_nearly_coincident_axes(chain: Chain) -> bool:
+    """Two consecutive parallel R axes whose lines are apart by a hair (0 < d < 1e-6 of
+    the chain's size): the common normal is then numerical noise."""
+    z, p = _world_axes(chain), _axis_points(chain)
+    kinds = chain.kinds
+    scale = max(1.0, max((float(np.linalg.norm(v)) for v in p), default=1.0))
+    for i in range(len(z) - 1):
+        if kinds[i] != "R" or kinds[i + 1] != "R":
+            continue
+        if np.linalg.norm(np.cross(z[i], z[i + 1])) > 1e-12:
+            continue
+        gap = p[i + 1] - p[i]
+        d = float(np.linalg.norm(gap - (gap @ z[i]) * z[i]))
+        if 0.0 < d < 1e-6 * scale:
+            return True
+    return False
+
+
 @settings(max_examples=1000, deadline=None)
 @given(chains(), st.integers(0, 2**32 - 1))
 def test_derived_table_reproduces_fk(chain: Chain, seed: int) -> None:
     try:
         table = derive_mdh(chain)
     except ModelError as exc:  # only for ill-conditioned chains, and it says why
-        assert "nearly but not exactly parallel" in str(exc)
-        assert _has_nearly_parallel_axes(chain)
+        if "nearly but not exactly parallel" in str(exc):
+            assert _has_nearly_parallel_axes(chain)
+        else:  # parallel axes a hair apart: FK off by more than 1e-12 of the size
+            assert "numerically ill-conditioned" in str(exc)
+            assert _has_nearly_coincident_axes(chain)
         return
     assert len(table.rows) == chain.dof
     assert tuple(r.kind for r in table.rows) == chain.kinds
