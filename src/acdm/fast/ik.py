@@ -96,7 +96,7 @@ def constants() -> tuple[Any, ...]:
     """The solver constants the kernels take (:mod:`acdm.ik.solver`, :mod:`acdm.ik.lm`)."""
     base, lm = _ik.solver, _ik.lm
     return (base.MARGIN, base.STATIONARY, base.STALL_DECREASE, base.STALL_WINDOW,
-            lm.LAMBDA_DOWN, lm.LAMBDA_UP, lm.LAMBDA_MIN, lm.LAMBDA_MAX)
+            lm.LAMBDA_ERROR, lm.DLS_DAMPING, lm.LAMBDA_MIN, lm.LAMBDA_MAX)
 
 
 def settings(solver_class: type[IKSolver], tol_pos: float, tol_rot: float, max_iterations: int,
@@ -106,15 +106,14 @@ def settings(solver_class: type[IKSolver], tol_pos: float, tol_rot: float, max_i
     base, lm = _ik.solver, _ik.lm
     method = _method(solver_class)
     assert method is not None
-    damping = solver_class.initial_damping(solver_class.__new__(solver_class))
+    damping = lm.LAMBDA_ERROR if method == 0 else lm.DLS_DAMPING
     consts = (base.MARGIN, base.STATIONARY, base.STALL_DECREASE, base.STALL_WINDOW, damping,
-              lm.LAMBDA_DOWN, lm.LAMBDA_UP, lm.LAMBDA_MIN, lm.LAMBDA_MAX)
+              lm.LAMBDA_MIN, lm.LAMBDA_MAX)
     key = (method, tol_pos, tol_rot, max_iterations, restarts, has_q0, consts)
     hit = _SETTINGS.get(key)
     if hit is None:
         cfg = np.array([tol_pos, tol_rot, base.MARGIN, base.STATIONARY, base.STALL_DECREASE,
-                        damping, lm.LAMBDA_DOWN, lm.LAMBDA_UP, lm.LAMBDA_MIN, lm.LAMBDA_MAX],
-                       dtype=np.float64)
+                        damping, lm.LAMBDA_MIN, lm.LAMBDA_MAX], dtype=np.float64)
         icfg = np.array([method, max_iterations, restarts, base.STALL_WINDOW, int(has_q0)],
                         dtype=np.int64)
         hit = (cfg, icfg)
@@ -175,6 +174,7 @@ def compiled_solve(solver: IKSolver, targets: Array, q0: Array | None, indices: 
     q = np.empty((N, n))
     stats = np.empty((N, 3), dtype=np.int64)
     args = (params_of(p.kernel), lower, upper, np.ascontiguousarray(solver.scale, dtype=float),
+            np.ascontiguousarray(solver.joint_scale, dtype=float),
             np.ascontiguousarray(p.weights, dtype=np.float64), cfg, icfg,
             seed_words(int(p.seed)), np.ascontiguousarray(targets, dtype=np.float64), start,
             np.ascontiguousarray(indices, dtype=np.int64), q, stats)
@@ -184,10 +184,10 @@ def compiled_solve(solver: IKSolver, targets: Array, q0: Array | None, indices: 
         chunk = max(4, N // (16 * threads))
 
         def part(a: int, b: int) -> bool:
-            solve(*args[:8], args[8][a:b], args[9][a:b], args[10][a:b], q[a:b], stats[a:b])
+            solve(*args[:9], args[9][a:b], args[10][a:b], args[11][a:b], q[a:b], stats[a:b])
             return True
 
-        solve(*args[:8], args[8][:0], args[9][:0], args[10][:0], q[:0], stats[:0])
+        solve(*args[:9], args[9][:0], args[10][:0], args[11][:0], q[:0], stats[:0])
         run_chunks(part, N, chunk, threads)
     else:
         solve(*args)

@@ -9,9 +9,11 @@ schedule, stall and stationarity tests, restart draws (bit for bit, see
 each call (:mod:`acdm.fast.ik`). Only rounding differs (a small LU solve instead of
 LAPACK's).
 
-``cfg`` holds ``tol_pos, tol_rot, margin, stationary, stall_decrease, λ₀, λ_down,
-λ_up, λ_min, λ_max``; ``icfg`` ``method (0 LM, 1 DLS), max_iterations, restarts,
-stall_window, has_q0``.
+``cfg`` holds ``tol_pos, tol_rot, margin, stationary, stall_decrease, damping (LM:
+λ per unit cost; DLS: λ), λ_min, λ_max``; ``icfg`` ``method (0 LM, 1 DLS),
+max_iterations, restarts, stall_window, has_q0``. ``scale`` are the task-space row
+factors, ``jscale`` the joint-space column factors
+(:attr:`acdm.ik.solver.IKProblem.joint_scale`).
 """
 
 from __future__ import annotations
@@ -153,16 +155,16 @@ def _lu_solve6(A: Array, b: Array) -> None:
 
 
 @jit(None)
-def _damped(J: Array, e: Array, scale: Array, lam: float, free: Array, dq: Array,
-            W: Array, w: Array, H: Array) -> None:
-    """``dq = (J̃ᵀJ̃ + λI)⁻¹J̃ᵀẽ`` (task space ``J̃ᵀ(J̃J̃ᵀ + λI)⁻¹ẽ`` for n > 6) on the
+def _damped(J: Array, e: Array, scale: Array, js: Array, lam: float, free: Array,
+            dq: Array, W: Array, w: Array, H: Array) -> None:
+    """``dq = S(J̃ᵀJ̃ + λI)⁻¹J̃ᵀẽ`` (task space ``SJ̃ᵀ(J̃J̃ᵀ + λI)⁻¹ẽ`` for n > 6) on the
     scaled Jacobian with the columns of ``free == 0`` removed (``W``, ``w``, ``H``:
     scratch of shapes ``(6, n)``, ``(6,)``, ``(min(n, 6),) * 2``)."""
     n = J.shape[1]
     for k in range(6):
         w[k] = e[k] * scale[k]
         for a in range(n):
-            W[k, a] = J[k, a] * scale[k] * free[a]
+            W[k, a] = J[k, a] * scale[k] * js[a] * free[a]
     if n <= 6:
         for a in range(n):
             g = 0.0
@@ -177,6 +179,8 @@ def _damped(J: Array, e: Array, scale: Array, lam: float, free: Array, dq: Array
                 H[b, a] = h
             H[a, a] += lam
         _lu_solve(H, dq)
+        for a in range(n):
+            dq[a] *= js[a]
         return
     for r in range(6):
         for c in range(r, 6):
@@ -191,11 +195,11 @@ def _damped(J: Array, e: Array, scale: Array, lam: float, free: Array, dq: Array
         g = 0.0
         for k in range(6):
             g += W[k, a] * w[k]
-        dq[a] = g
+        dq[a] = g * js[a]
 
 
 @jit(None)
-def _normal(J: Array, e: Array, scale: Array, W: Array, w: Array, N: Array,
+def _normal(J: Array, e: Array, scale: Array, js: Array, W: Array, w: Array, N: Array,
             g: Array) -> None:
     """The current point's normal equations, 6×6 whatever n: ``W = J̃`` (zero columns
     past n for n < 6), ``w = ẽ``, ``g = J̃ᵀẽ`` and ``N = J̃ᵀJ̃`` (``J̃J̃ᵀ`` for n > 6);
@@ -204,7 +208,7 @@ def _normal(J: Array, e: Array, scale: Array, W: Array, w: Array, N: Array,
     for k in range(6):
         w[k] = e[k] * scale[k]
         for a in range(n):
-            W[k, a] = J[k, a] * scale[k]
+            W[k, a] = J[k, a] * scale[k] * js[a]
     if n <= 6:
         for a in range(6):
             t = 0.0
@@ -233,9 +237,10 @@ def _normal(J: Array, e: Array, scale: Array, W: Array, w: Array, N: Array,
 
 
 @jit(None)
-def _dls_step(J: Array, e: Array, scale: Array, lam: float, q: Array, lower: Array,
-              upper: Array, free: Array, dq: Array, out: Array, W: Array, w: Array,
-              N: Array, g: Array, H: Array, Wb: Array, wb: Array, Hb: Array) -> None:
+def _dls_step(J: Array, e: Array, scale: Array, js: Array, lam: float, q: Array,
+              lower: Array, upper: Array, free: Array, dq: Array, out: Array, W: Array,
+              w: Array, N: Array, g: Array, H: Array, Wb: Array, wb: Array,
+              Hb: Array) -> None:
     """:func:`acdm.ik.lm.dls_step` for one target: the next ``q`` into ``out``, from the
     normal equations of :func:`_normal` (``H``, ``Wb``, ``wb``, ``Hb``: scratch)."""
     n = q.shape[0]
@@ -248,13 +253,13 @@ def _dls_step(J: Array, e: Array, scale: Array, lam: float, q: Array, lower: Arr
     _lu_solve6(H, wb)
     if n <= 6:
         for a in range(n):
-            dq[a] = wb[a]
+            dq[a] = wb[a] * js[a]
     else:
         for a in range(n):
             t = 0.0
             for k in range(6):
                 t += W[k, a] * wb[k]
-            dq[a] = t
+            dq[a] = t * js[a]
     blocked = False
     for j in range(n):
         free[j] = 1.0
@@ -262,7 +267,7 @@ def _dls_step(J: Array, e: Array, scale: Array, lam: float, q: Array, lower: Arr
             free[j] = 0.0
             blocked = True
     if blocked:
-        _damped(J, e, scale, lam, free, dq, Wb, wb, Hb)
+        _damped(J, e, scale, js, lam, free, dq, Wb, wb, Hb)
     for j in range(n):
         out[j] = min(max(q[j] + dq[j], lower[j]), upper[j])
 
@@ -274,9 +279,20 @@ def _copy(dst: Array, src: Array) -> None:
 
 
 @jit(None)
-def solve_target(params: Array, lower: Array, upper: Array, scale: Array, weights: Array,
-                 cfg: Array, icfg: IntArray, words: UArray, target: Array, q0: Array,
-                 index: int, q_out: Array, stats: IntArray) -> None:
+def _damping(method: int, f: float, cfg: Array) -> float:
+    """λ at cost ``f``: :func:`acdm.ik.lm.error_damping` for LM, the fixed λ for DLS."""
+    if method != 0:
+        return float(cfg[5])
+    lam = cfg[5] * f
+    if not math.isfinite(lam):
+        return float(cfg[7])
+    return float(min(max(lam, cfg[6]), cfg[7]))
+
+
+@jit(None)
+def solve_target(params: Array, lower: Array, upper: Array, scale: Array, jscale: Array,
+                 weights: Array, cfg: Array, icfg: IntArray, words: UArray, target: Array,
+                 q0: Array, index: int, q_out: Array, stats: IntArray) -> None:
     """Solve one target; ``q_out`` gets the answer (or the best point), ``stats``
     ``[converged, iterations, restarts used]``."""
     n = q0.shape[0]
@@ -300,32 +316,29 @@ def solve_target(params: Array, lower: Array, upper: Array, scale: Array, weight
         ent[-1] = np.uint64(0)
         uniform_into(ent, lower, upper, q)
     f = _evaluate(params, target, scale, q, T, J, e, M)
-    _normal(J, e, scale, W, w, N, g)
-    lam = cfg[5]
+    _normal(J, e, scale, jscale, W, w, N, g)
+    lam = _damping(method, f, cfg)
     _copy(best, q)
     best_f = f
     done = _converged(e, weights, cfg)
     iterations, attempt, in_attempt = 0, 0, 0
     window_f = f
     while not done:
-        stalled = False
-        _dls_step(J, e, scale, lam, q, lower, upper, free, dq, qn, W, w, N, g, H, Wb,
-                  wb, Hb)
+        _dls_step(J, e, scale, jscale, lam, q, lower, upper, free, dq, qn, W, w, N, g, H,
+                  Wb, wb, Hb)
         fn = _evaluate(params, target, scale, qn, Tn, Jn, en, M)
-        if method == 0:
-            accept = math.isfinite(fn) and f > fn
-            new_lam = max(lam / cfg[6], cfg[8]) if accept else lam * cfg[7]
-            stalled = new_lam > cfg[9]
-            lam = min(new_lam, cfg[9])
-        else:
-            accept = True
+        # LM takes every finite step (a step that is not finite ends the attempt);
+        # DLS every step
+        accept = method != 0 or math.isfinite(fn)
+        stalled = not accept
         if accept:
             q, qn = qn, q
             T, Tn = Tn, T
             J, Jn = Jn, J
             e, en = en, e
             f = fn
-            _normal(J, e, scale, W, w, N, g)
+            _normal(J, e, scale, jscale, W, w, N, g)
+            lam = _damping(method, f, cfg)
         iterations += 1
         in_attempt += 1
         if f < best_f:
@@ -349,8 +362,8 @@ def solve_target(params: Array, lower: Array, upper: Array, scale: Array, weight
         ent[-1] = np.uint64(attempt)
         uniform_into(ent, lower, upper, q)
         f = _evaluate(params, target, scale, q, T, J, e, M)
-        _normal(J, e, scale, W, w, N, g)
-        lam = cfg[5]
+        _normal(J, e, scale, jscale, W, w, N, g)
+        lam = _damping(method, f, cfg)
         in_attempt = 0
         window_f = f
         if f < best_f:
@@ -363,11 +376,11 @@ def solve_target(params: Array, lower: Array, upper: Array, scale: Array, weight
     stats[0], stats[1], stats[2] = (1 if done else 0), iterations, attempt
 
 
-@jit((F1, F1, F1, F1, F1, F1, I1, U1, F3, F2, I1, F2, I2))
-def solve_batch(params: Array, lower: Array, upper: Array, scale: Array, weights: Array,
-                cfg: Array, icfg: IntArray, words: UArray, targets: Array, q0: Array,
-                indices: IntArray, q_out: Array, stats: IntArray) -> None:
+@jit((F1, F1, F1, F1, F1, F1, F1, I1, U1, F3, F2, I1, F2, I2))
+def solve_batch(params: Array, lower: Array, upper: Array, scale: Array, jscale: Array,
+                weights: Array, cfg: Array, icfg: IntArray, words: UArray, targets: Array,
+                q0: Array, indices: IntArray, q_out: Array, stats: IntArray) -> None:
     """Every target in turn (``q0`` ``(N, n)``, read only when ``icfg[4]``)."""
     for i in range(targets.shape[0]):
-        solve_target(params, lower, upper, scale, weights, cfg, icfg, words, targets[i],
-                     q0[i], indices[i], q_out[i], stats[i])
+        solve_target(params, lower, upper, scale, jscale, weights, cfg, icfg, words,
+                     targets[i], q0[i], indices[i], q_out[i], stats[i])

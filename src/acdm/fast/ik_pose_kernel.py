@@ -74,12 +74,14 @@ def _solve(ikp: Array, lower: Array, upper: Array, weights: Array, cfg: Array,
     for j in range(n):
         start[j] = q_out[int(joints[j])]
         centre[j] = start[j] if icfg[4] else 0.5 * (lower[j] + upper[j])
-    scale = np.empty(6)
+    scale, jscale = np.empty(6), np.empty(n)
     for k in range(6):
         scale[k] = (1.0 / extra[0] if k < 3 else 1.0) * math.sqrt(weights[k])
+    for j in range(n):
+        jscale[j] = 1.0 if ikp[2 + j] == 0.0 else extra[0]
     qb = np.empty(n)
-    solve_target(ikp, lower, upper, scale, weights, cfg, icfg, words, target, start, 0, qb,
-                 stats[1:])
+    solve_target(ikp, lower, upper, scale, jscale, weights, cfg, icfg, words, target, start,
+                 0, qb, stats[1:])
     turn = 2 * np.pi
     for j in range(n):
         moved = qb[j] + np.rint((centre[j] - qb[j]) / turn) * turn
@@ -118,7 +120,7 @@ def solve_pose(blob: Array, ikp: Array, fparams: Array, cfg: Array, icfg: IntArr
             limits, the branch's columns in the full q, and the reach bound.
         ikp: Packed parameters of the branch alone (columns 0…n−1).
         fparams: Packed parameters of the branch in the full model (FK of the full q).
-        cfg: The 10 settings of :func:`acdm.fast.ik_kernel.solve_target`, then the 6
+        cfg: The 8 settings of :func:`acdm.fast.ik_kernel.solve_target`, then the 6
             mask weights.
         icfg: As for :func:`acdm.fast.ik_kernel.solve_target` (``icfg[4]``: q0 given).
         words: The seed as 32-bit words.
@@ -132,7 +134,7 @@ def solve_pose(blob: Array, ikp: Array, fparams: Array, cfg: Array, icfg: IntArr
     qlo, qhi = blob[2 * n:2 * n + dof], blob[2 * n + dof:2 * n + 2 * dof]
     joints = blob[2 * n + 2 * dof:3 * n + 2 * dof]
     extra = blob[3 * n + 2 * dof:]
-    weights = cfg[10:16]
+    weights = cfg[8:14]
     q_out, res = out[:dof], out[dof:dof + 2]
     stats = np.zeros(4, dtype=np.int64)
     _solve(ikp, lower, upper, weights, cfg, icfg, words, target, q0, fparams, qlo, qhi,

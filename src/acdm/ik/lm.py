@@ -1,19 +1,26 @@
 """IK methods: Levenberg–Marquardt and damped least squares (small :class:`IKSolver`
 subclasses).
 
-Both take the step ``dq = (J̃ᵀJ̃ + λI)⁻¹ J̃ᵀ ẽ`` on the scaled, weighted Jacobian
-``J̃`` and error ``ẽ`` (solved in task space, ``J̃ᵀ(J̃J̃ᵀ + λI)⁻¹ẽ``, for redundant
-robots), keep joint limits by projection (a joint at a limit whose step points out of
-the range is frozen for that step, the others re-solved; the result is clipped), and
-differ in how ``λ`` moves:
+Both take the step ``dq = S (J̃ᵀJ̃ + λI)⁻¹ J̃ᵀ ẽ`` on the scaled, weighted Jacobian
+``J̃ = diag(row_scale) J S`` and error ``ẽ`` (solved in task space,
+``S J̃ᵀ(J̃J̃ᵀ + λI)⁻¹ẽ``, for redundant robots), where ``S = diag(joint_scale)`` makes the
+joint variables dimensionless (:mod:`acdm.ik.solver`); they keep joint limits by
+projection (a joint at a limit whose step points out of the range is frozen for that
+step, the others re-solved; the result is clipped), and differ in how ``λ`` moves:
 
-- :class:`LevenbergMarquardt` accepts a step only if it lowers the cost, dividing
-  ``λ`` (from :data:`LAMBDA_START`) by :data:`LAMBDA_DOWN` after a success and
-  multiplying it by :data:`LAMBDA_UP` after a failure, within
-  ``[LAMBDA_MIN, LAMBDA_MAX]``; an attempt whose ``λ`` would exceed :data:`LAMBDA_MAX`
-  has stalled. (The start and factors were tuned on the example robots for the
-  fraction of random starts that converge.)
-- :class:`DampedLeastSquares` keeps ``λ`` fixed and always steps (Nakamura's DLS).
+- :class:`LevenbergMarquardt` damps by the error: ``λ = LAMBDA_ERROR · E`` with the
+  current cost ``E = ½|ẽ|²``, within ``[LAMBDA_MIN, LAMBDA_MAX]``, and takes every step
+  whose cost is finite (an attempt whose step is not finite has stalled). The damping
+  vanishes with the error, so the last iterations are Gauss–Newton's and converge
+  quadratically, while far from a solution it is large and the steps short; a step may
+  raise the cost, which lets an attempt leave a shallow basin (the best point of each
+  target is kept, see :mod:`acdm.ik.solver`). This is the error-damped LM of Chan and
+  Lawrence (1988) and Sugihara (2011, without the bias term, which would hold the final
+  convergence to a linear rate), the ``method="chan"`` of the Robotics Toolbox's
+  ``ik_LM``. (:data:`LAMBDA_ERROR` was chosen on the example robots: 0.05–0.1 gave the
+  fewest iterations per solve, 1 and 0.01 more; 0.1 is the more damped end.)
+- :class:`DampedLeastSquares` keeps ``λ`` fixed (:data:`DLS_DAMPING`) and always steps
+  (Nakamura's DLS).
 """
 
 from __future__ import annotations
@@ -24,24 +31,25 @@ from numpy.typing import NDArray
 from acdm.ik.solver import IKSolver, IKState
 
 __all__ = [
-    "LAMBDA_DOWN",
+    "DLS_DAMPING",
+    "LAMBDA_ERROR",
     "LAMBDA_MAX",
     "LAMBDA_MIN",
-    "LAMBDA_START",
-    "LAMBDA_UP",
     "DampedLeastSquares",
     "LevenbergMarquardt",
     "dls_step",
+    "error_damping",
 ]
 
 Array = NDArray[np.float64]
 IntArray = NDArray[np.int64]
 
-LAMBDA_START = 0.1
-LAMBDA_DOWN = 3.0
-LAMBDA_UP = 3.0
+#: LM damping per unit cost: ``λ = LAMBDA_ERROR · E``.
+LAMBDA_ERROR = 0.1
 LAMBDA_MIN = 1e-12
 LAMBDA_MAX = 1e8
+#: The fixed damping of :class:`DampedLeastSquares`.
+DLS_DAMPING = 1e-4
 
 
 def _solve(Jw: Array, ew: Array, lam: Array) -> Array:
@@ -57,7 +65,7 @@ def _solve(Jw: Array, ew: Array, lam: Array) -> Array:
 
 
 def dls_step(J: Array, e: Array, lam: Array, q: Array, lower: Array, upper: Array,
-             scale: Array) -> Array:
+             scale: Array, joint_scale: Array) -> Array:
     """The damped least-squares step with joint limits, clipped: the next ``q``.
 
     Args:
@@ -68,58 +76,71 @@ def dls_step(J: Array, e: Array, lam: Array, q: Array, lower: Array, upper: Arra
         lower: ``(n,)`` lower limits.
         upper: ``(n,)`` upper limits.
         scale: ``(6,)`` row factors (:attr:`~acdm.ik.solver.IKProblem.row_scale`).
+        joint_scale: ``(n,)`` column factors
+            (:attr:`~acdm.ik.solver.IKProblem.joint_scale`).
     """
-    Jw = J * scale[:, None]
+    Jw = J * scale[:, None] * joint_scale
     ew = e * scale
-    dq = _solve(Jw, ew, lam)
+    dq = _solve(Jw, ew, lam) * joint_scale
     blocked = ((q <= lower) & (dq < 0)) | ((q >= upper) & (dq > 0))
     rows = np.flatnonzero(blocked.any(axis=1))
     if rows.size:
         Jb = Jw[rows] * ~blocked[rows][:, None, :]
-        dq[rows] = _solve(Jb, ew[rows], lam[rows])
+        dq[rows] = _solve(Jb, ew[rows], lam[rows]) * joint_scale
     out: Array = np.clip(q + dq, lower, upper)
     return out
 
 
+def error_damping(E: Array) -> Array:
+    """The LM damping at costs ``E``: ``LAMBDA_ERROR · E`` within
+    ``[LAMBDA_MIN, LAMBDA_MAX]`` (a cost that is not finite gets ``LAMBDA_MAX``).
+
+    >>> error_damping(np.array([1.0, 1e-20, np.inf])).tolist()
+    [0.1, 1e-12, 100000000.0]
+    """
+    with np.errstate(invalid="ignore"):
+        lam = np.clip(LAMBDA_ERROR * E, LAMBDA_MIN, LAMBDA_MAX)
+    out: Array = np.where(np.isfinite(lam), lam, LAMBDA_MAX)
+    return out
+
+
 class LevenbergMarquardt(IKSolver):
-    """Levenberg–Marquardt: damped Gauss–Newton steps, accepted only when they help."""
+    """Levenberg–Marquardt damped by the error (see the module docstring)."""
 
     name = "lm"
 
-    def initial_damping(self) -> float:
-        """``λ`` of a fresh attempt: :data:`LAMBDA_START`."""
-        return LAMBDA_START
+    def initial_damping(self, E: Array) -> Array:
+        """``λ`` of fresh attempts: :func:`error_damping` of their costs."""
+        return error_damping(E)
 
     def step(self, state: IKState, idx: IntArray) -> None:
-        """One LM iteration for targets ``idx``."""
+        """One LM iteration for targets ``idx``: every finite step is taken."""
         p = self.problem
-        lam = state.lam[idx]
-        q = dls_step(state.J[idx], state.e[idx], lam, state.q[idx], p.lower, p.upper,
-                     self.scale)
+        q = dls_step(state.J[idx], state.e[idx], state.lam[idx], state.q[idx], p.lower,
+                     p.upper, self.scale, self.joint_scale)
         T, J, e, E = self.evaluate(q, state.targets[idx])
-        with np.errstate(invalid="ignore"):
-            accept = np.isfinite(E) & (state.E[idx] > E)
+        accept = np.isfinite(E)
         good = idx[accept]
         state.q[good], state.T[good], state.J[good] = q[accept], T[accept], J[accept]
         state.e[good], state.E[good] = e[accept], E[accept]
-        new_lam = np.where(accept, np.maximum(lam / LAMBDA_DOWN, LAMBDA_MIN), lam * LAMBDA_UP)
-        state.stalled[idx] = new_lam > LAMBDA_MAX
-        state.lam[idx] = np.minimum(new_lam, LAMBDA_MAX)
+        state.lam[good] = error_damping(E[accept])
+        state.stalled[idx[~accept]] = True
 
 
 class DampedLeastSquares(IKSolver):
-    """Damped least squares with a fixed damping (``1e-4``); every step is taken."""
+    """Damped least squares with a fixed damping (:data:`DLS_DAMPING`); every step is
+    taken."""
 
     name = "dls"
 
-    def initial_damping(self) -> float:
+    def initial_damping(self, E: Array) -> Array:
         """The fixed damping."""
-        return 1e-4
+        return np.full(E.shape, DLS_DAMPING)
 
     def step(self, state: IKState, idx: IntArray) -> None:
         """One DLS iteration for targets ``idx``."""
         p = self.problem
         q = dls_step(state.J[idx], state.e[idx], state.lam[idx], state.q[idx], p.lower,
-                     p.upper, self.scale)
+                     p.upper, self.scale, self.joint_scale)
         T, J, e, E = self.evaluate(q, state.targets[idx])
         state.q[idx], state.T[idx], state.J[idx], state.e[idx], state.E[idx] = q, T, J, e, E

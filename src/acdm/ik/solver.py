@@ -8,7 +8,12 @@ small subclass that implements :meth:`IKSolver.step` (see :mod:`acdm.ik.lm`).
 
 Units: the error and the Jacobian are made dimensionless before they meet — position
 rows are divided by ``problem.length_scale`` (the robot's reach), so that 1 mm and
-1 mrad weigh alike on a 1 m arm. Tolerances are in the robot's own units.
+1 mrad weigh alike on a 1 m arm, and the steps are taken in dimensionless joint
+variables — a prismatic joint's column is multiplied by the same length
+(:attr:`IKProblem.joint_scale`), so that a damping ``λ`` acts alike on a rotary and a
+prismatic joint (without it a prismatic column is ~1/reach of a rotary one and any
+``λ`` large enough for the rotary joints freezes the prismatic ones). Tolerances are in
+the robot's own units.
 """
 
 from __future__ import annotations
@@ -73,6 +78,13 @@ class IKProblem:
         units = np.array([1.0 / self.length_scale] * 3 + [1.0] * 3)
         return units * np.sqrt(self.weights)
 
+    @property
+    def joint_scale(self) -> Array:
+        """``(n,)`` joint variable units: 1 (rad) for a rotary joint, ``length_scale``
+        for a prismatic one; ``dq = joint_scale · dq̃`` for a dimensionless step ``dq̃``."""
+        return np.where(np.asarray(self.kernel.revolute, dtype=bool), 1.0,
+                        self.length_scale).astype(np.float64)
+
 
 @dataclass
 class IKState:
@@ -131,6 +143,8 @@ class IKSolver:
     Attributes:
         name: Short name of the method.
         problem: The problem being solved.
+        scale: ``(6,)`` task-space row factors (:attr:`IKProblem.row_scale`).
+        joint_scale: ``(n,)`` joint-space column factors (:attr:`IKProblem.joint_scale`).
     """
 
     name = "base"
@@ -138,12 +152,13 @@ class IKSolver:
     def __init__(self, problem: IKProblem) -> None:
         self.problem = problem
         self.scale = problem.row_scale
+        self.joint_scale = problem.joint_scale
 
     # -- what a method provides ------------------------------------------------------
 
-    def initial_damping(self) -> float:
-        """Damping of a fresh attempt."""
-        return 1e-3
+    def initial_damping(self, E: Array) -> Array:
+        """Damping of fresh attempts whose starts have costs ``E`` ``(M,)``."""
+        return np.full(E.shape, 1e-3)
 
     def step(self, state: IKState, idx: IntArray) -> None:
         """Advance the targets ``idx`` by one iteration (update ``state`` in place)."""
@@ -172,7 +187,8 @@ class IKSolver:
     def mark_stationary(self, state: IKState, idx: IntArray) -> None:
         """Flag as stalled the targets ``idx`` whose gradient has vanished."""
         ew = state.e[idx] * self.scale
-        g = np.einsum("mij,mi->mj", state.J[idx] * self.scale[:, None], ew)
+        Jw = state.J[idx] * self.scale[:, None] * self.joint_scale
+        g = np.einsum("mij,mi->mj", Jw, ew)
         flat = np.linalg.norm(g, axis=-1) <= STATIONARY * np.linalg.norm(ew, axis=-1)
         state.stalled[idx[flat]] = True
 
@@ -199,7 +215,7 @@ class IKSolver:
         q = self.clip(np.asarray(q0, dtype=np.float64).reshape(N, p.kernel.dof))
         T, J, e, E = self.evaluate(q, targets)
         state = IKState(targets, np.asarray(indices, dtype=np.int64), q, T, J, e, E,
-                        np.full(N, self.initial_damping()), np.zeros(N, dtype=bool))
+                        self.initial_damping(E), np.zeros(N, dtype=bool))
         book = _Book(q.copy(), E.copy(), np.zeros(N, dtype=bool), np.ones(N, dtype=bool))
         book.record(state, np.arange(N), self.converged(e))
         iterations = np.zeros(N, dtype=np.int64)
@@ -235,5 +251,5 @@ class IKSolver:
                       for i, a in zip(state.indices[idx], attempts, strict=True)])
         T, J, e, E = self.evaluate(q, state.targets[idx])
         state.q[idx], state.T[idx], state.J[idx], state.e[idx], state.E[idx] = q, T, J, e, E
-        state.lam[idx] = self.initial_damping()
+        state.lam[idx] = self.initial_damping(E)
         state.stalled[idx] = False
