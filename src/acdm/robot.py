@@ -37,6 +37,18 @@ if TYPE_CHECKING:
 
 __all__ = ["Robot"]
 
+_IK_API: list[Any] = []
+
+
+def _ik_api() -> Any:
+    """:mod:`acdm.ik.api`, imported on first use (``import acdm`` stays light; a
+    function-level import would cost more than half a microsecond on every IK call)."""
+    if not _IK_API:
+        from acdm.ik import api
+
+        _IK_API.append(api)
+    return _IK_API[0]
+
 
 @dataclass(frozen=True)
 class Robot:
@@ -276,10 +288,10 @@ class Robot:
               tol: float | tuple[float, float] = 1e-6, end_effector: str | int | None = None,
               max_iterations: int = 100, method: str = "lm") -> IKResult:
         """Inverse kinematics of one ``(4, 4)`` target (see :func:`acdm.ik.api.ikine`)."""
-        from acdm.ik.api import ikine
-
-        return ikine(self, T, q0, mask=mask, restarts=restarts, seed=seed, tol=tol,
-                     end_effector=end_effector, max_iterations=max_iterations, method=method)
+        result: IKResult = _ik_api().ikine(
+            self, T, q0, mask=mask, restarts=restarts, seed=seed, tol=tol,
+            end_effector=end_effector, max_iterations=max_iterations, method=method)
+        return result
 
     def ikine_batch(self, targets: ArrayLike, q0: ArrayLike | None = None, *,
                     mask: ArrayLike | None = None, restarts: int = 20, seed: int | None = 0,
@@ -288,11 +300,11 @@ class Robot:
                     method: str = "lm", workers: int | None = None) -> IKBatchResult:
         """Inverse kinematics of ``(N, 4, 4)`` targets, vectorised and on several cores
         for large batches (see :func:`acdm.ik.api.ikine_batch`)."""
-        from acdm.ik.api import ikine_batch
-
-        return ikine_batch(self, targets, q0, mask=mask, restarts=restarts, seed=seed, tol=tol,
-                           end_effector=end_effector, max_iterations=max_iterations,
-                           method=method, workers=workers)
+        result: IKBatchResult = _ik_api().ikine_batch(
+            self, targets, q0, mask=mask, restarts=restarts, seed=seed, tol=tol,
+            end_effector=end_effector, max_iterations=max_iterations, method=method,
+            workers=workers)
+        return result
 
     @cached_property
     def _ik_cache(self) -> dict[str, Any]:

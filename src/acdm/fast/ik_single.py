@@ -20,6 +20,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from acdm.fast import backend
 from acdm.fast import ik as fast_ik
 from acdm.fast.arrays import model_arrays
 from acdm.kinematics.forward import check_q
@@ -117,25 +118,41 @@ def _prepare(robot: Robot, end_effector: str | int | None) -> _Prepared | None:
     return prep
 
 
-_CFG: dict[tuple[int, bool], tuple[IKOptions, tuple[Any, ...], Array, NDArray[np.int64]]] = {}
+@dataclass(frozen=True, eq=False)
+class _Plan:
+    """What every solve with one options object shares: the kernel's settings (``cfg``
+    with the mask weights, ``icfg``), the seed's words, and the solver class, kernels
+    and solver constants they were built with (a plan is rebuilt when the solver class
+    of the method or the active kernels change)."""
+
+    options: IKOptions
+    solver_class: type[IKSolver]
+    kernels: object
+    consts: tuple[Any, ...]
+    cfg: Array
+    icfg: NDArray[np.int64]
+    words: NDArray[np.uint64]
 
 
-def _settings(solver_class: type[IKSolver], options: IKOptions,
-              has_q0: bool) -> tuple[Array, NDArray[np.int64]]:
-    """``cfg`` (settings and weights) and ``icfg`` for ``options``, remembered while
-    the options object and the solver constants stay the same."""
-    key = (id(options), has_q0)
-    hit = _CFG.get(key)
+#: ``(id(options), q0 given)`` → its :class:`_Plan`.
+_PLANS: dict[tuple[int, bool], _Plan] = {}
+
+
+def _plan(options: IKOptions, has_q0: bool) -> _Plan | None:
+    """The plan of ``options`` (``None``: the compiled path does not apply)."""
+    solver_class = _ik.SOLVERS.get(options.method)
+    if solver_class is None or not fast_ik.can_compile(solver_class):
+        return None
     consts = (solver_class, fast_ik.constants())
-    if hit is not None and hit[0] is options and hit[1] == consts:
-        return hit[2], hit[3]
     cfg, icfg = fast_ik.settings(solver_class, options.tol_pos, options.tol_rot,
                                  options.max_iterations, options.restarts, has_q0)
-    full = np.concatenate([cfg, np.array(options.weights, dtype=np.float64)])
-    if len(_CFG) > 256:
-        _CFG.clear()
-    _CFG[key] = (options, consts, full, icfg)
-    return full, icfg
+    plan = _Plan(options, solver_class, backend.ACTIVE[0], consts,
+                 np.concatenate([cfg, np.array(options.weights, dtype=np.float64)]), icfg,
+                 fast_ik.seed_words(options.seed))
+    if len(_PLANS) > 256:
+        _PLANS.clear()
+    _PLANS[(id(options), has_q0)] = plan
+    return plan
 
 
 def ikine_fast(robot: Robot, T: ArrayLike, q0: ArrayLike | None, options: IKOptions,
@@ -143,15 +160,24 @@ def ikine_fast(robot: Robot, T: ArrayLike, q0: ArrayLike | None, options: IKOpti
     """The result of ``acdm.ik.batch.solve(robot, T, q0, options, batch=False)[0]``, or
     ``None`` (see the module docstring).
 
+    The per-call work outside the compiled solve is kept to dictionary lookups: a few
+    microseconds of Python on a solve of some twenty (settings and seed words are looked
+    up once per options object; the solver constants are read when that plan is built,
+    and a plan is rebuilt when the kernels or the method's solver class change).
+
     Raises:
         ModelError: a malformed ``q0`` (the same error as the general path).
     """
-    solver_class = _ik.SOLVERS.get(options.method)
-    if solver_class is None or not fast_ik.can_compile(solver_class):
-        return None
     if not (type(T) is np.ndarray and T.dtype is _F64 and T.shape == (4, 4)
             and T.flags.c_contiguous):
         return None
+    has_q0 = q0 is not None
+    plan = _PLANS.get((id(options), has_q0))
+    if (plan is None or plan.options is not options or plan.kernels is not backend.ACTIVE[0]
+            or plan.solver_class is not _ik.SOLVERS.get(options.method)):
+        plan = _plan(options, has_q0)
+        if plan is None:
+            return None
     key = (id(robot), end_effector)
     prep = _PREPARED[key] if key in _PREPARED else _prepare(robot, end_effector)
     if prep is None:
@@ -162,22 +188,20 @@ def ikine_fast(robot: Robot, T: ArrayLike, q0: ArrayLike | None, options: IKOpti
         start = np.ascontiguousarray(check_q(robot.model, q0))
         if start.ndim != 1:
             return None
-    cfg, icfg = _settings(solver_class, options, q0 is not None)
     dof = prep.dof
     out = np.empty(dof + 6)
-    _kernel()(prep.blob, prep.ikp, prep.fparams, cfg, icfg, fast_ik.seed_words(options.seed),
-              T, start, out)
-    status = int(out[dof + 2])
+    _kernel()(prep.blob, prep.ikp, prep.fparams, plan.cfg, plan.icfg, plan.words, T, start,
+              out)
+    err_pos, err_rot, status, converged, iterations, restarts = out[dof:].tolist()
     if status >= 2:
         return None
     q = out[:dof]
     if status == 0:
-        solved: IKResult = _ik.IKResult(q=q, success=True, iterations=int(out[dof + 4]),
-                                        restarts=int(out[dof + 5]), err_pos=float(out[dof]),
-                                        err_rot=float(out[dof + 1]), reason="converged")
+        solved: IKResult = _ik.IKResult.trusted(q, True, int(iterations), int(restarts),
+                                                err_pos, err_rot, "converged")
         return solved
     # a failure: the general path's check words the reason
-    stats = out[dof + 3:dof + 6].astype(np.int64)
+    stats = np.array([converged, iterations, restarts], dtype=np.int64)
     result: IKResult = _ik.verify(robot, prep.ctx, T[None], q[None], np.ones(1, dtype=bool),
                                   stats[:1].astype(bool), stats[1:2], stats[2:3], [""],
                                   options)[0]

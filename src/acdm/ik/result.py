@@ -40,6 +40,26 @@ class IKResult:
     err_rot: float
     reason: str
 
+    @classmethod
+    def trusted(cls, q: NDArray[np.float64], success: bool, iterations: int, restarts: int,
+                err_pos: float, err_rot: float, reason: str) -> IKResult:
+        """An :class:`IKResult` of values of the right types, built without the frozen
+        dataclass ``__init__`` (its seven ``object.__setattr__`` calls are about a
+        microsecond, a twentieth of a whole compiled solve); the result is the same.
+
+        >>> r = IKResult.trusted(np.zeros(2), True, 3, 0, 0.0, 0.0, "converged")
+        >>> r.iterations, r.reason
+        (3, 'converged')
+        >>> r.success = False
+        Traceback (most recent call last):
+        ...
+        dataclasses.FrozenInstanceError: cannot assign to field 'success'
+        """
+        self = object.__new__(cls)
+        self.__dict__.update(q=q, success=success, iterations=iterations, restarts=restarts,
+                             err_pos=err_pos, err_rot=err_rot, reason=reason)
+        return self
+
     def __str__(self) -> str:
         state = "solved" if self.success else "FAILED"
         return (f"IK {state}: q = {np.round(self.q, 9).tolist()}, err_pos = {self.err_pos:.3g}, "
