@@ -371,7 +371,12 @@ def main(argv: list[str] | None = None) -> int:
     ]
     if args.only:
         quick = True  # a partial run never replaces RESULTS.md
-        steps = [(n, f) for n, f in steps if n.replace(" ", "-") in args.only]
+        known = {n.lower().replace(" ", "-") for n, _ in steps}
+        unknown = sorted(set(args.only) - known)
+        if unknown:
+            ap.error(f"unknown step(s) {', '.join(unknown)}; choose from "
+                     f"{', '.join(sorted(known))}")
+        steps = [(n, f) for n, f in steps if n.lower().replace(" ", "-") in args.only]
     for name, step in steps:
         print(f"measuring {name} …", file=sys.stderr, flush=True)
         rows += step()
