@@ -44,9 +44,10 @@ NOTES = (
     "Batched FK: acdm's robot.fkine on the (N, 6) batch (compiled kernel over the "
     "model's parameter arrays, threads on every core for N ≥ 32,768); pinocchio in a "
     "Python loop writing each pose into an (N, 4, 4) array; RTB's ETS.eval on the batch.",
-    "IK: robot.ikine(T) per target (defaults: Levenberg–Marquardt, 20 restarts, "
-    "tol 1e-6 mm and rad, seed 0) against ets.ik_LM(T, tol) per target (defaults: "
-    "30 iterations × 100 searches, method 'chan'); both timed with the same loop.",
+    "IK: robot.ikine(T) per target (defaults: Levenberg–Marquardt damped by the error, "
+    "λ = 0.1·E, random start, 20 restarts, tol 1e-6 mm and rad, seed 0) against "
+    "ets.ik_LM(T, tol) per target (defaults: random start, 30 iterations × 100 searches, "
+    "method 'chan', λ = 1·E); both timed with the same loop.",
     "Kernels compile once (numba, cache=True) and are loaded from the disk cache later; "
     "the first run after installing acdm spends several seconds compiling, outside "
     "every timed region (each step warms up first).",
@@ -245,11 +246,11 @@ def ik(robot: acdm.Robot, ets_mm: Any, ets_m: Any, n: int, repeats: int) -> list
     passed = ratio <= 0.5 and rate >= rate_p
     profile = "" if passed else profile_text(lambda: [robot.ikine(T) for T in targets[:200]], 1)
     if not passed:
-        note += ("; what limits it: nearly all of acdm's time is the one compiled call "
+        note += ("; what limits it: most of acdm's time is the one compiled call "
                  "(solve_pose in the profile below: the solver's iterations, about a "
-                 "microsecond each), the rest the Python call path (options, result); the "
-                 "solver is acdm.ik's Levenberg–Marquardt, reproduced exactly, which takes "
-                 "more iterations than RTB's on these targets")
+                 "microsecond each, and the restarts' draws), the rest the Python call "
+                 "path (options, result: about 6 µs on a quiet machine); compare the "
+                 "median iterations above")
     return [Row(f"IK, {n:,} reachable targets, one at a time: median time per solve vs "
                 "roboticstoolbox ik_LM", us(t), us(tp), ratio, "≤ 0.5×, success ≥ peer's",
                 passed, note, profile)]
