@@ -20,10 +20,11 @@ import math
 import numpy as np
 from numpy.typing import NDArray
 
-from acdm.fast.jit import BOOL, F1, F2, F3, jit
+from acdm.fast.jit import BOOL, F1, F2, F3, jit, jit_inline
 from acdm.fast.trig import cos_sin, cos_sin_into
 
-__all__ = ["BLOCK", "fk_batch", "fk_one", "fk_pose", "fk_rows", "pose_cs", "q_ok"]
+__all__ = ["BLOCK", "compose", "fk_batch", "fk_one", "fk_pose", "fk_rows", "pose_cs", "q_ok",
+           "turn"]
 
 #: Rows per block of a batch (their cosines and sines are computed together).
 BLOCK = 256
@@ -42,6 +43,38 @@ def q_ok(params: Array, q: Array) -> bool:
     return True
 
 
+@jit_inline
+def compose(r00: float, r01: float, r02: float, px: float, r10: float, r11: float,
+            r12: float, py: float, r20: float, r21: float, r22: float, pz: float,
+            k: Array) -> tuple[float, float, float, float, float, float, float, float,
+                               float, float, float, float]:
+    """The pose ``[R | p]`` (twelve scalars, rows then origin) times the constant
+    transform whose top 3×4 rows are ``k`` (12 values, row-major): ``[R·K | p + R·k]``.
+    Inlined, so the pose stays in registers."""
+    px += r00 * k[3] + r01 * k[7] + r02 * k[11]
+    py += r10 * k[3] + r11 * k[7] + r12 * k[11]
+    pz += r20 * k[3] + r21 * k[7] + r22 * k[11]
+    a0 = r00 * k[0] + r01 * k[4] + r02 * k[8]
+    a1 = r00 * k[1] + r01 * k[5] + r02 * k[9]
+    r02 = r00 * k[2] + r01 * k[6] + r02 * k[10]
+    a3 = r10 * k[0] + r11 * k[4] + r12 * k[8]
+    a4 = r10 * k[1] + r11 * k[5] + r12 * k[9]
+    r12 = r10 * k[2] + r11 * k[6] + r12 * k[10]
+    a6 = r20 * k[0] + r21 * k[4] + r22 * k[8]
+    a7 = r20 * k[1] + r21 * k[5] + r22 * k[9]
+    r22 = r20 * k[2] + r21 * k[6] + r22 * k[10]
+    return a0, a1, r02, px, a3, a4, r12, py, a6, a7, r22, pz
+
+
+@jit_inline
+def turn(r00: float, r01: float, r10: float, r11: float, r20: float, r21: float,
+         cs: float, sn: float) -> tuple[float, float, float, float, float, float]:
+    """The first two columns of ``R`` after a turn by ``θ`` about its own z axis
+    (``R · Rz(θ)``, with ``cs, sn = cos θ, sin θ``)."""
+    return (cs * r00 + sn * r01, cs * r01 - sn * r00, cs * r10 + sn * r11,
+            cs * r11 - sn * r10, cs * r20 + sn * r21, cs * r21 - sn * r20)
+
+
 @jit(None)
 def pose_cs(params: Array, q: Array, c: Array, s: Array, out: Array) -> None:
     """The end pose for one joint vector ``q`` ``(dof,)`` into ``out`` ``(4, 4)``, with
@@ -53,31 +86,12 @@ def pose_cs(params: Array, q: Array, c: Array, s: Array, out: Array) -> None:
     r20, r21, r22, pz = params[o + 8], params[o + 9], params[o + 10], params[o + 11]
     for j in range(n + 1):
         if j > 0:
-            k = params[o + 16 * j: o + 16 * j + 12]
-            px += r00 * k[3] + r01 * k[7] + r02 * k[11]
-            py += r10 * k[3] + r11 * k[7] + r12 * k[11]
-            pz += r20 * k[3] + r21 * k[7] + r22 * k[11]
-            a0 = r00 * k[0] + r01 * k[4] + r02 * k[8]
-            a1 = r00 * k[1] + r01 * k[5] + r02 * k[9]
-            r02 = r00 * k[2] + r01 * k[6] + r02 * k[10]
-            r00, r01 = a0, a1
-            a0 = r10 * k[0] + r11 * k[4] + r12 * k[8]
-            a1 = r10 * k[1] + r11 * k[5] + r12 * k[9]
-            r12 = r10 * k[2] + r11 * k[6] + r12 * k[10]
-            r10, r11 = a0, a1
-            a0 = r20 * k[0] + r21 * k[4] + r22 * k[8]
-            a1 = r20 * k[1] + r21 * k[5] + r22 * k[9]
-            r22 = r20 * k[2] + r21 * k[6] + r22 * k[10]
-            r20, r21 = a0, a1
+            r00, r01, r02, px, r10, r11, r12, py, r20, r21, r22, pz = compose(
+                r00, r01, r02, px, r10, r11, r12, py, r20, r21, r22, pz,
+                params[o + 16 * j: o + 16 * j + 12])
         if j < n:
             if params[2 + j] == 0.0:
-                cs, sn = c[j], s[j]
-                a0 = r00
-                r00, r01 = cs * a0 + sn * r01, cs * r01 - sn * a0
-                a0 = r10
-                r10, r11 = cs * a0 + sn * r11, cs * r11 - sn * a0
-                a0 = r20
-                r20, r21 = cs * a0 + sn * r21, cs * r21 - sn * a0
+                r00, r01, r10, r11, r20, r21 = turn(r00, r01, r10, r11, r20, r21, c[j], s[j])
             else:
                 v = q[int(params[2 + n + j])]
                 px += v * r02

@@ -12,7 +12,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
-from acdm.fast.fk_kernel import q_ok
+from acdm.fast.fk_kernel import compose, q_ok, turn
 from acdm.fast.jit import BOOL, F1, F2, F3, jit
 from acdm.fast.trig import cos_sin
 
@@ -33,22 +33,9 @@ def fk_jacobian(params: Array, q: Array, T: Array, J: Array) -> None:
     r20, r21, r22, pz = params[o + 8], params[o + 9], params[o + 10], params[o + 11]
     for j in range(n + 1):
         if j > 0:
-            c = params[o + 16 * j: o + 16 * j + 12]
-            px += r00 * c[3] + r01 * c[7] + r02 * c[11]
-            py += r10 * c[3] + r11 * c[7] + r12 * c[11]
-            pz += r20 * c[3] + r21 * c[7] + r22 * c[11]
-            a0 = r00 * c[0] + r01 * c[4] + r02 * c[8]
-            a1 = r00 * c[1] + r01 * c[5] + r02 * c[9]
-            r02 = r00 * c[2] + r01 * c[6] + r02 * c[10]
-            r00, r01 = a0, a1
-            a0 = r10 * c[0] + r11 * c[4] + r12 * c[8]
-            a1 = r10 * c[1] + r11 * c[5] + r12 * c[9]
-            r12 = r10 * c[2] + r11 * c[6] + r12 * c[10]
-            r10, r11 = a0, a1
-            a0 = r20 * c[0] + r21 * c[4] + r22 * c[8]
-            a1 = r20 * c[1] + r21 * c[5] + r22 * c[9]
-            r22 = r20 * c[2] + r21 * c[6] + r22 * c[10]
-            r20, r21 = a0, a1
+            r00, r01, r02, px, r10, r11, r12, py, r20, r21, r22, pz = compose(
+                r00, r01, r02, px, r10, r11, r12, py, r20, r21, r22, pz,
+                params[o + 16 * j: o + 16 * j + 12])
         if j < n:
             k = int(params[2 + n + j])
             # Park the axis and its point in the column; finished once p_e is known.
@@ -57,12 +44,7 @@ def fk_jacobian(params: Array, q: Array, T: Array, J: Array) -> None:
             v = q[k]
             if params[2 + j] == 0.0:
                 cs, sn = cos_sin(v)
-                a0 = r00
-                r00, r01 = cs * a0 + sn * r01, cs * r01 - sn * a0
-                a0 = r10
-                r10, r11 = cs * a0 + sn * r11, cs * r11 - sn * a0
-                a0 = r20
-                r20, r21 = cs * a0 + sn * r21, cs * r21 - sn * a0
+                r00, r01, r10, r11, r20, r21 = turn(r00, r01, r10, r11, r20, r21, cs, sn)
             else:
                 px += v * r02
                 py += v * r12
