@@ -67,3 +67,32 @@ def test_matmul_and_identity() -> None:
     assert NUMPY.matmul(A, batch).shape == (2, 4, 4)
     S = SYMPY.matrix([[sympy.Symbol("x")] * 4] * 4)
     assert SYMPY.matmul(SYMPY.identity(), S) == S
+
+
+class _OtherExact:
+    """An exact constant of another library: only the ExactLike protocol."""
+
+    def __float__(self) -> float:
+        return 0.125
+
+    def to_sympy(self) -> object:
+        return sympy.Rational(1, 8)
+
+
+@pytest.mark.parametrize(("value", "ok"), [
+    (3, True), (2.5, True), (Fraction(1, 3), True), (Real(pi=Fraction(1, 2)), True),
+    (np.float64(1.0), True), (_OtherExact(), True), (_OtherExact(), True),
+    (True, False), (np.bool_(True), False), ("1", False), (None, False), (object(), False),
+])
+def test_is_scalar(value: object, ok: bool) -> None:
+    """The fast type checks agree with the protocol check, the second time too (the
+    remembered classes)."""
+    from acdm.kinematics.backend import is_scalar
+
+    assert is_scalar(value) is ok
+    assert is_scalar(value) is ok
+    if ok:
+        assert NUMPY.const(value) == float(value)  # type: ignore[arg-type]
+    else:
+        with pytest.raises(ModelError, match="expected a number"):
+            NUMPY.const(value)

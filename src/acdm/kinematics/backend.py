@@ -24,13 +24,14 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from fractions import Fraction
-from typing import Any, Protocol, runtime_checkable
+from typing import Any, Protocol, TypeGuard, runtime_checkable
 
 import numpy as np
 
 from acdm.errors import ModelError
 
-__all__ = ["NUMPY", "SYMPY", "Backend", "ExactLike", "NumpyBackend", "Scalar", "SympyBackend"]
+__all__ = ["NUMPY", "SYMPY", "Backend", "ExactLike", "NumpyBackend", "Scalar", "SympyBackend",
+           "is_scalar"]
 
 
 @runtime_checkable
@@ -76,8 +77,35 @@ class Backend(Protocol):
         """The 4×4 identity."""
 
 
+_EXACT_CLASSES: set[type] = set()
+
+
+def is_scalar(x: object) -> TypeGuard[Scalar]:
+    """Whether ``x`` is a constant: an ``int`` (not a ``bool``), ``float``, ``Fraction``
+    or :class:`ExactLike` value.
+
+    ``isinstance`` against a runtime-checkable Protocol inspects the class's attributes
+    at every call (several µs: a quarter of the design search's census time went there),
+    so the classes found to be :class:`ExactLike` are remembered.
+
+    >>> is_scalar(Fraction(1, 3)), is_scalar(True), is_scalar("1")
+    (True, False, False)
+    """
+    t = type(x)
+    if t is float or t is int or t is Fraction or t in _EXACT_CLASSES:
+        return True
+    if t is bool:
+        return False
+    if isinstance(x, int | float | Fraction):
+        return not isinstance(x, bool)
+    if isinstance(x, ExactLike):
+        _EXACT_CLASSES.add(t)
+        return True
+    return False
+
+
 def _check_number(x: object) -> None:
-    if isinstance(x, bool) or not isinstance(x, int | float | Fraction | ExactLike):
+    if not is_scalar(x):
         raise ModelError(f"expected a number (int, Fraction, float or exact value), got {x!r}")
 
 

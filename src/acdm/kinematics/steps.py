@@ -15,14 +15,13 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
-from fractions import Fraction
 from typing import Any, Literal, TypeAlias
 
 import numpy as np
 from numpy.typing import ArrayLike
 
 from acdm.errors import ModelError
-from acdm.kinematics.backend import NUMPY, Backend, ExactLike, Scalar
+from acdm.kinematics.backend import NUMPY, Backend, Scalar, is_scalar
 from acdm.kinematics.transforms import is_rotation, mdh, pose, rot_axis, trans
 
 __all__ = [
@@ -47,7 +46,7 @@ AXIS_TOL = 1e-9
 def _scalar(value: object, what: str) -> Scalar:
     if isinstance(value, np.floating | np.integer):
         value = value.item()
-    if isinstance(value, bool) or not isinstance(value, int | float | Fraction | ExactLike):
+    if not is_scalar(value):
         raise ModelError(f"{what} must be a number, got {value!r}")
     if not math.isfinite(float(value)):
         raise ModelError(f"{what} must be finite, got {value!r}")
