@@ -121,14 +121,12 @@ def _prepare(robot: Robot, end_effector: str | int | None) -> _Prepared | None:
 @dataclass(frozen=True, eq=False)
 class _Plan:
     """What every solve with one options object shares: the kernel's settings (``cfg``
-    with the mask weights, ``icfg``), the seed's words, and the solver class, kernels
-    and solver constants they were built with (a plan is rebuilt when the solver class
-    of the method or the active kernels change)."""
+    with the mask weights, ``icfg``) and the seed's words, with the solver class and the
+    kernels they were built for (a plan is rebuilt when either changes)."""
 
     options: IKOptions
     solver_class: type[IKSolver]
     kernels: object
-    consts: tuple[Any, ...]
     cfg: Array
     icfg: NDArray[np.int64]
     words: NDArray[np.uint64]
@@ -143,10 +141,9 @@ def _plan(options: IKOptions, has_q0: bool) -> _Plan | None:
     solver_class = _ik.SOLVERS.get(options.method)
     if solver_class is None or not fast_ik.can_compile(solver_class):
         return None
-    consts = (solver_class, fast_ik.constants())
     cfg, icfg = fast_ik.settings(solver_class, options.tol_pos, options.tol_rot,
                                  options.max_iterations, options.restarts, has_q0)
-    plan = _Plan(options, solver_class, backend.ACTIVE[0], consts,
+    plan = _Plan(options, solver_class, backend.active(),
                  np.concatenate([cfg, np.array(options.weights, dtype=np.float64)]), icfg,
                  fast_ik.seed_words(options.seed))
     if len(_PLANS) > 256:
