@@ -22,6 +22,7 @@ from acdm.cli.common import (
     exit_code_for,
     report_error,
 )
+from acdm.cli.number_words import join_number_words
 from acdm.errors import AcdmError
 
 #: Every command: name → one-line summary for ``acdm --help``. The command's module is
@@ -87,7 +88,7 @@ def main(argv: Sequence[str] | None = None, *, stdin: TextIO | None = None,
     """Run the command line with ``argv``; return the exit code (never raises)."""
     stdout = stdout or sys.stdout
     stderr = stderr or sys.stderr
-    arguments = list(sys.argv[1:] if argv is None else argv)
+    arguments = join_number_words(sys.argv[1:] if argv is None else argv)
     parser = build_parser(arguments)
     try:
         # argparse writes help and usage errors to sys.stdout/sys.stderr itself.
