@@ -63,3 +63,11 @@ def test_joined_words_read_back_as_the_same_numbers(option: str, values: list[fl
     out = join_number_words(["cmd", option, *words, "robot.yaml"])
     assert out[:2] == ["cmd", option] and out[-1] == "robot.yaml" and len(out) == 4
     assert parse_numbers(out[2], len(values), option) == values
+
+
+def test_the_equals_form_joins_too() -> None:
+    quoted = run_cli("fk", PAPER, "--q", "0 0.5 1 0 0 0", "--format", "json")
+    words = run_cli("fk", PAPER, "--q=0", "0.5", "1", "0", "0", "0", "--format", "json")
+    assert quoted.code == 0 and words.code == 0, words.err
+    assert json.loads(quoted.out)["q"] == json.loads(words.out)["q"]
+    assert join_number_words(["--q=robot.yaml", "1"]) == ["--q=robot.yaml", "1"]

@@ -42,13 +42,51 @@ def test_compiled_solver_follows_the_reference(name: str, method: str) -> None:
     kw = {"max_iterations": 60, "restarts": 3}
     ref, fast = reference(robot, targets, method, seed=5, **kw)
     assert fast is not None
-    # the same algorithm and draws: identical bookkeeping, q equal to rounding, except
-    # where rounding tipped a borderline test (allowed for a few targets)
+    # the same algorithm and draws: identical bookkeeping, q equal to rounding. LM
+    # matches exactly; DLS, which never rejects a step, may let rounding tip a
+    # borderline test for a few targets
     same = (ref.iterations == fast.iterations) & (ref.restarts == fast.restarts)  # type: ignore[attr-defined]
-    assert same.mean() >= 0.9
+    assert same.all() if method == "lm" else same.mean() >= 0.9
     np.testing.assert_array_equal(ref.converged[same], fast.converged[same])  # type: ignore[attr-defined]
     both = same & ref.converged  # type: ignore[attr-defined]
     np.testing.assert_allclose(fast.q[both], ref.q[both], atol=1e-6)  # type: ignore[attr-defined]
+
+
+@pytest.mark.parametrize("name", ["scara-4dof", "cylindrical-5dof", "redundant-7dof"])
+@pytest.mark.parametrize("method", ["lm", "dls"])
+def test_compiled_solver_follows_the_reference_from_the_limits(name: str, method: str) -> None:
+    """Starts on the joint limits: steps that point out of the range freeze those joints
+    and re-solve for the others (the prismatic columns scaled, as in the free step)."""
+    robot = BY_NAME[name]
+    rng = np.random.default_rng(12)
+    n = 40
+    targets = robot.fkine(rng.uniform(robot.qlim[0], robot.qlim[1], (n, robot.dof)))
+    q0 = np.where(rng.random((n, robot.dof)) < 0.5, robot.qlim[0], robot.qlim[1])
+    options = make_options(method=method, seed=2, max_iterations=60, restarts=3)
+    ctx = branch_context(robot)
+    solver = batch_module.SOLVERS[method](batch_module._problem(ctx, options))
+    idx = np.arange(n, dtype=np.int64)
+    ref = solver.solve(targets, q0, idx)
+    fast = compiled_solve(solver, targets, q0, idx)
+    assert fast is not None
+    same = (ref.iterations == fast.iterations) & (ref.restarts == fast.restarts)
+    assert same.all() if method == "lm" else same.mean() >= 0.9
+    both = same & ref.converged
+    assert both.mean() >= 0.5  # most of them solved: the comparison means something
+    np.testing.assert_allclose(fast.q[both], ref.q[both], atol=1e-6)
+
+
+def test_one_call_path_follows_a_change_of_the_solver_constants(monkeypatch) -> None:  # type: ignore[no-untyped-def]
+    """The per-options plan of Robot.ikine is rebuilt when a constant changes."""
+    from acdm.ik import lm
+
+    paper = BY_NAME["paper-6dof"]
+    T = paper.fkine(np.full(6, 0.4))
+    before = paper.ikine(T)
+    monkeypatch.setattr(lm, "LAMBDA_ERROR", 50.0)
+    after = paper.ikine(T)
+    assert after.iterations != before.iterations
+    assert_same_result(after, general(paper, T, None))
 
 
 def test_not_compiled_for_other_solvers_or_kernels() -> None:

@@ -7,7 +7,9 @@ reads ``-1e-3`` as an unknown option. :func:`join_number_words` joins the words 
 follow such an option into its one value first, as long as each word is a number for
 the safe reader (:func:`acdm.exact.parse_real`, angle units allowed), so ``pi/2``,
 ``-3*pi/4`` and ``90deg`` join too. The first word that is not a number ends the list,
-so a robot file written after the numbers stays where argparse expects it. (argparse
+so a robot file written after the numbers stays where argparse expects it; the form
+``--xyz=300 200 900`` joins as well. Options are matched by their full names only (an
+abbreviation that argparse would accept, ``--grav``, is left to argparse). (argparse
 has no option of its own for "a list of numbers that may start with a minus sign";
 ``nargs="+"`` would also swallow that robot file.)
 """
@@ -54,6 +56,8 @@ def join_number_words(argv: Sequence[str]) -> list[str]:
     ['ik', '--xyz', '300 -200 1e3', 'robot.yaml', '--deg']
     >>> join_number_words(["fk", "robot.yaml", "--q", "0 0.5 1"])
     ['fk', 'robot.yaml', '--q', '0 0.5 1']
+    >>> join_number_words(["ik", "--xyz=300", "200", "900", "robot.yaml"])
+    ['ik', '--xyz=300 200 900', 'robot.yaml']
     """
     out: list[str] = []
     i = 0
@@ -64,11 +68,16 @@ def join_number_words(argv: Sequence[str]) -> list[str]:
         if word == "--":
             out.extend(argv[i:])
             break
-        if word in NUMBER_OPTIONS:
-            j = i
-            while j < len(argv) and is_number_word(argv[j]):
-                j += 1
-            if j > i:
+        option, eq, value = word.partition("=")
+        if option not in NUMBER_OPTIONS or (eq and not is_number_word(value)):
+            continue
+        j = i
+        while j < len(argv) and is_number_word(argv[j]):
+            j += 1
+        if j > i:
+            if eq:  # --xyz=300 200 900
+                out[-1] = " ".join([word, *argv[i:j]])
+            else:
                 out.append(" ".join(argv[i:j]))
-                i = j
+            i = j
     return out

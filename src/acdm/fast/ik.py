@@ -24,7 +24,7 @@ if TYPE_CHECKING:
     from acdm.ik.kernel import CompiledChain
     from acdm.ik.solver import IKSolver, RawSolution
 
-__all__ = ["PARALLEL_MIN", "can_compile", "compiled_solve", "params_of",
+__all__ = ["PARALLEL_MIN", "can_compile", "compiled_solve", "constants", "params_of",
            "seed_words", "settings"]
 
 Array = NDArray[np.float64]
@@ -90,6 +90,14 @@ class _Lazy:
 
 
 _ik = _Lazy()
+
+
+def constants() -> tuple[Any, ...]:
+    """The solver constants the kernels take, as they are now (:mod:`acdm.ik.solver`,
+    :mod:`acdm.ik.lm`)."""
+    base, lm = _ik.solver, _ik.lm
+    return (base.MARGIN, base.STATIONARY, base.STALL_DECREASE, base.STALL_WINDOW,
+            lm.LAMBDA_ERROR, lm.DLS_DAMPING, lm.LAMBDA_MIN, lm.LAMBDA_MAX)
 
 
 def settings(solver_class: type[IKSolver], tol_pos: float, tol_rot: float, max_iterations: int,

@@ -203,7 +203,7 @@ def _normal(J: Array, e: Array, scale: Array, js: Array, W: Array, w: Array, N: 
             g: Array) -> None:
     """The current point's normal equations, 6×6 whatever n: ``W = J̃`` (zero columns
     past n for n < 6), ``w = ẽ``, ``g = J̃ᵀẽ`` and ``N = J̃ᵀJ̃`` (``J̃J̃ᵀ`` for n > 6);
-    kept while the point stays (a rejected LM step only raises λ)."""
+    computed again whenever the point moves (a step that is not finite leaves it)."""
     n = J.shape[1]
     for k in range(6):
         w[k] = e[k] * scale[k]

@@ -121,12 +121,13 @@ def _prepare(robot: Robot, end_effector: str | int | None) -> _Prepared | None:
 @dataclass(frozen=True, eq=False)
 class _Plan:
     """What every solve with one options object shares: the kernel's settings (``cfg``
-    with the mask weights, ``icfg``) and the seed's words, with the solver class and the
-    kernels they were built for (a plan is rebuilt when either changes)."""
+    with the mask weights, ``icfg``) and the seed's words, with the solver class, kernels
+    and solver constants they were built for (a plan is rebuilt when any changes)."""
 
     options: IKOptions
     solver_class: type[IKSolver]
     kernels: object
+    consts: tuple[Any, ...]
     cfg: Array
     icfg: NDArray[np.int64]
     words: NDArray[np.uint64]
@@ -143,7 +144,7 @@ def _plan(options: IKOptions, has_q0: bool) -> _Plan | None:
         return None
     cfg, icfg = fast_ik.settings(solver_class, options.tol_pos, options.tol_rot,
                                  options.max_iterations, options.restarts, has_q0)
-    plan = _Plan(options, solver_class, backend.active(),
+    plan = _Plan(options, solver_class, backend.active(), fast_ik.constants(),
                  np.concatenate([cfg, np.array(options.weights, dtype=np.float64)]), icfg,
                  fast_ik.seed_words(options.seed))
     if len(_PLANS) > 256:
@@ -159,8 +160,8 @@ def ikine_fast(robot: Robot, T: ArrayLike, q0: ArrayLike | None, options: IKOpti
 
     The per-call work outside the compiled solve is kept to dictionary lookups: a few
     microseconds of Python on a solve of some twenty (settings and seed words are looked
-    up once per options object; the solver constants are read when that plan is built,
-    and a plan is rebuilt when the kernels or the method's solver class change).
+    up once per options object; a plan is rebuilt when the kernels, the method's solver
+    class or the solver constants change).
 
     Raises:
         ModelError: a malformed ``q0`` (the same error as the general path).
@@ -171,7 +172,8 @@ def ikine_fast(robot: Robot, T: ArrayLike, q0: ArrayLike | None, options: IKOpti
     has_q0 = q0 is not None
     plan = _PLANS.get((id(options), has_q0))
     if (plan is None or plan.options is not options or plan.kernels is not backend.ACTIVE[0]
-            or plan.solver_class is not _ik.SOLVERS.get(options.method)):
+            or plan.solver_class is not _ik.SOLVERS.get(options.method)
+            or plan.consts != fast_ik.constants()):
         plan = _plan(options, has_q0)
         if plan is None:
             return None
