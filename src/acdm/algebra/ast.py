@@ -25,6 +25,7 @@ from dataclasses import dataclass, field
 from enum import StrEnum
 from typing import TypeAlias, cast
 
+from acdm.algebra.notation import UNICODE, Style
 from acdm.errors import ExpressionError, NestingDepthError
 
 __all__ = [
@@ -39,6 +40,7 @@ __all__ = [
     "cross",
     "iter_nodes",
     "parallel",
+    "render",
     "serial",
     "sort_key",
 ]
@@ -125,9 +127,7 @@ class Term:
         return (self,)
 
     def __str__(self) -> str:
-        from acdm.algebra.printers import to_unicode
-
-        return to_unicode(self)
+        return render(self, UNICODE)
 
 
 _TERM_DOF: dict[Kind, int | None] = {Kind.R: 1, Kind.D: 1, Kind.L: 0, Kind.N: None}
@@ -173,9 +173,7 @@ class _Group:
         return total
 
     def __str__(self) -> str:
-        from acdm.algebra.printers import to_unicode
-
-        return to_unicode(cast("Expr", self))
+        return render(cast("Expr", self), UNICODE)
 
 
 @dataclass(frozen=True)
@@ -291,3 +289,21 @@ def parallel(*operands: Expr) -> Parallel:
         span = flat[0].terms()[0].span if flat else None
         raise _fail("a parallel group (+) needs at least two branches", span)
     return Parallel(tuple(sorted(flat, key=sort_key)))
+
+
+def render(expr: Expr, style: Style) -> str:
+    """``expr`` written in ``style`` (:mod:`acdm.algebra.notation`); parentheses go around
+    a parallel group or a multi-DOF joint inside a serial chain, nowhere else."""
+    # Recursion is bounded by MAX_DEPTH (the constructors refuse deeper trees).
+    if isinstance(expr, Term):
+        return style.term(expr)
+    if isinstance(expr, Serial):
+        parts = []
+        for item in expr.items:
+            text = render(item, style)
+            if isinstance(item, Parallel | Cross):
+                text = f"{style.open}{text}{style.close}"
+            parts.append(text)
+        return style.serial.join(parts)
+    joiner = style.cross if isinstance(expr, Cross) else style.parallel
+    return joiner.join(render(item, style) for item in expr.items)

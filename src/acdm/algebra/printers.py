@@ -18,66 +18,10 @@ needs them (``×`` binds tighter than ``·``, which binds tighter than ``+``).
 
 from __future__ import annotations
 
-from collections.abc import Callable
-from dataclasses import dataclass
-
-from acdm.algebra.ast import Cross, Expr, Parallel, Serial, Term
+from acdm.algebra.ast import Cross, Expr, Parallel, Serial, Term, render
+from acdm.algebra.notation import ASCII, LATEX, UNICODE
 
 __all__ = ["format_tree", "to_ascii", "to_latex", "to_unicode"]
-
-_SUPERSCRIPT = str.maketrans("0123456789", "⁰¹²³⁴⁵⁶⁷⁸⁹")
-_SUBSCRIPT = str.maketrans("0123456789", "₀₁₂₃₄₅₆₇₈₉")
-
-
-@dataclass(frozen=True, slots=True)
-class _Style:
-    term: Callable[[Term], str]
-    serial: str
-    cross: str
-    parallel: str
-    open: str = "("
-    close: str = ")"
-
-
-def _unicode_term(term: Term) -> str:
-    position = "" if term.position is None else str(term.position).translate(_SUPERSCRIPT)
-    surface = "" if term.surface is None else str(term.surface).translate(_SUBSCRIPT)
-    return f"{term.kind.value}{position}{surface}"
-
-
-def _ascii_term(term: Term) -> str:
-    if term.position is None:
-        return term.kind.value + ("" if term.surface is None else f"_{term.surface}")
-    return f"{term.kind.value}{term.position}" + (
-        "" if term.surface is None else f"_{term.surface}")
-
-
-def _latex_term(term: Term) -> str:
-    position = "" if term.position is None else f"^{{{term.position}}}"
-    surface = "" if term.surface is None else f"_{{{term.surface}}}"
-    return f"{term.kind.value}{position}{surface}"
-
-
-_UNICODE = _Style(_unicode_term, " · ", " × ", " + ")
-_ASCII = _Style(_ascii_term, " * ", " x ", " + ")
-_LATEX = _Style(_latex_term, r" \cdot ", r" \times ", " + ")
-
-
-def _render(expr: Expr, style: _Style) -> str:
-    # Recursion is bounded by MAX_DEPTH (the constructors refuse deeper trees).
-    if isinstance(expr, Term):
-        return style.term(expr)
-    if isinstance(expr, Serial):
-        parts = []
-        for item in expr.items:
-            text = _render(item, style)
-            if isinstance(item, Parallel | Cross):
-                text = f"{style.open}{text}{style.close}"
-            parts.append(text)
-        return style.serial.join(parts)
-    joiner = style.cross if isinstance(expr, Cross) else style.parallel
-    return joiner.join(_render(item, style) for item in expr.items)
-
 
 def to_unicode(expr: Expr) -> str:
     """The canonical text of ``expr`` (what ``str(expr)`` returns).
@@ -89,7 +33,7 @@ def to_unicode(expr: Expr) -> str:
     >>> to_unicode(parallel(Term(Kind.R, 2), Term(Kind.D, 1, 3)))
     'D¹₃ + R²'
     """
-    return _render(expr, _UNICODE)
+    return render(expr, UNICODE)
 
 
 def to_ascii(expr: Expr) -> str:
@@ -99,7 +43,7 @@ def to_ascii(expr: Expr) -> str:
     >>> to_ascii(cross(Term(Kind.R, 1, 2), Term(Kind.D, 3)))
     'R1_2 x D3'
     """
-    return _render(expr, _ASCII)
+    return render(expr, ASCII)
 
 
 def to_latex(expr: Expr) -> str:
@@ -109,7 +53,7 @@ def to_latex(expr: Expr) -> str:
     >>> print(to_latex(serial(Term(Kind.R, 1), Term(Kind.L, 2, 1))))
     R^{1} \\cdot L^{2}_{1}
     """
-    return _render(expr, _LATEX)
+    return render(expr, LATEX)
 
 
 _LABELS = {Serial: "serial (·)", Cross: "cross (×)", Parallel: "parallel (+)"}
@@ -128,7 +72,7 @@ def format_tree(expr: Expr) -> str:
     """
 
     def label(node: Expr) -> str:
-        return _unicode_term(node) if isinstance(node, Term) else _LABELS[type(node)]
+        return UNICODE.term(node) if isinstance(node, Term) else _LABELS[type(node)]
 
     lines = [label(expr)]
     stack: list[tuple[Expr, str, bool]] = []

@@ -9,8 +9,8 @@
 from __future__ import annotations
 
 from acdm.catalog.builtin import builtin_catalog
-from acdm.catalog.loader import load_catalog
 from acdm.catalog.types import Catalog, Joint, MassProperties, ModuleType, Pose
+from acdm.catalog.user import load_catalog
 
 __all__ = [
     "Catalog",

@@ -17,8 +17,8 @@ from importlib import resources
 
 from acdm.catalog.loader import catalog_from_document
 from acdm.catalog.types import Catalog
+from acdm.documents.yamlsource import load_document
 from acdm.errors import CatalogError
-from acdm.io.yamlsource import load_document
 
 __all__ = ["builtin_catalog"]
 

@@ -1,4 +1,4 @@
-"""Read catalog files (YAML, JSON or a mapping) into a :class:`~acdm.catalog.types.Catalog`.
+"""A catalog document (already read) into a :class:`~acdm.catalog.types.Catalog`.
 
 The file format is described in :mod:`acdm.catalog.schema`. Every problem is a
 :class:`~acdm.errors.CatalogError` naming the file, the key path (e.g.
@@ -8,12 +8,9 @@ The file format is described in :mod:`acdm.catalog.schema`. Every problem is a
 from __future__ import annotations
 
 import math
-import os
 import warnings
-from collections.abc import Mapping
 from fractions import Fraction
 from math import isqrt
-from typing import Any
 
 import pydantic
 
@@ -26,12 +23,12 @@ from acdm.catalog.schema import (
     RotaryModuleSpec,
 )
 from acdm.catalog.types import Catalog, Joint, MassProperties, ModuleType, Pose, Vec3
+from acdm.documents.validation import raise_validation_error
+from acdm.documents.yamlsource import Document
 from acdm.errors import AcdmWarning, CatalogError
 from acdm.exact import Real
-from acdm.io.validation import raise_validation_error
-from acdm.io.yamlsource import Document, load_document
 
-__all__ = ["catalog_from_document", "load_catalog"]
+__all__ = ["catalog_from_document"]
 
 _Spec = RotaryModuleSpec | LinearModuleSpec | LinkModuleSpec
 
@@ -123,39 +120,3 @@ def catalog_from_document(doc: Document) -> Catalog:
     unit = spec.units.length
     return Catalog(tuple(_module_type(name, module, unit, doc)
                          for name, module in spec.modules.items()))
-
-
-def load_catalog(
-    source: str | os.PathLike[str] | Mapping[str, Any],
-    *,
-    base: Catalog | None = None,
-    name: str | None = None,
-) -> Catalog:
-    """Read a user catalog and merge it over ``base``.
-
-    Args:
-        source: A ``.yaml``/``.yml``/``.json`` path, YAML text, or a mapping (see
-            :func:`acdm.io.yamlsource.load_document`).
-        base: The catalog the file's types override or extend (see
-            :meth:`Catalog.merged_over`); ``None`` means the built-in catalog. Pass
-            ``Catalog()`` to get the file's types alone.
-        name: What to call the source in messages.
-
-    Returns:
-        The merged catalog.
-
-    Raises:
-        CatalogError: With file, key path and line, for any invalid content.
-
-    >>> cat = load_catalog({"modules": {"Tiny": {"kind": "L", "envelope": [40, 40, 50],
-    ...                     "layout": "box", "mass": 0.2}}})
-    >>> cat["Tiny"].surface().xyz, "Type1" in cat
-    ((Real('0'), Real('0'), Real('50')), True)
-    """
-    doc = load_document(source, error=CatalogError, name=name)
-    catalog = catalog_from_document(doc)
-    if base is None:
-        from acdm.catalog.builtin import builtin_catalog
-
-        base = builtin_catalog()
-    return catalog.merged_over(base)

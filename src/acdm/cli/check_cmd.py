@@ -10,7 +10,7 @@ from acdm.cli.common import EXIT_OK, Output
 from acdm.cli.parallel_dispatch import check_data
 from acdm.errors import FileError
 from acdm.io.robot_file import load_description
-from acdm.io.yamlsource import load_document
+from acdm.documents.yamlsource import load_document
 from acdm.parallel.structure import closes_loops
 
 

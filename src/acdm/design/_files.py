@@ -17,8 +17,8 @@ from pydantic import ValidationError as PydanticValidationError
 
 from acdm.errors import FileError, ParseError
 from acdm.exact import parse_real
-from acdm.io.validation import raise_validation_error
-from acdm.io.yamlsource import Document, load_document
+from acdm.documents.validation import raise_validation_error
+from acdm.documents.yamlsource import Document, load_document
 
 __all__ = ["Number", "Reader", "Strict", "read_document"]
 

@@ -1,13 +1,11 @@
-"""Reading user files: YAML/JSON documents with locations, and validation errors.
+"""File formats: robot files, URDF and MJCF export, URDF and D-H import.
 
-Robot and catalog readers build on :func:`load_document` (data plus the line of
-every key) and :func:`raise_validation_error` (pydantic errors to one
-:class:`~acdm.errors.FileError` with key path and line).
+The document layer these readers build on is :mod:`acdm.documents`; its names are
+re-exported here for compatibility.
 """
 
 from __future__ import annotations
 
-from acdm.io.validation import raise_validation_error
-from acdm.io.yamlsource import Document, load_document
+from acdm.documents import Document, load_document, raise_validation_error
 
 __all__ = ["Document", "load_document", "raise_validation_error"]

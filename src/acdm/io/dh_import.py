@@ -40,9 +40,9 @@ from typing import Any
 from acdm.algebra.ast import Kind, Term, serial
 from acdm.catalog import Catalog, Pose, builtin_catalog
 from acdm.description import Binding, DHParams, RobotDescription, Units, describe
+from acdm.documents.yamlsource import load_document
 from acdm.errors import AcdmError, ParseError, TableError
 from acdm.exact import Real, parse_real
-from acdm.io.yamlsource import load_document
 
 __all__ = ["CONVENTIONS", "DHRow", "dh_description", "import_dh_table", "read_dh_table",
            "standard_to_modified"]

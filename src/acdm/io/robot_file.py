@@ -55,10 +55,10 @@ from acdm.description import (
     Units,
     describe,
 )
+from acdm.documents.validation import raise_validation_error
+from acdm.documents.yamlsource import Document, load_document
 from acdm.errors import AcdmError, ParseError, RobotFileError
 from acdm.exact import Real, parse_real
-from acdm.io.validation import raise_validation_error
-from acdm.io.yamlsource import Document, load_document
 
 __all__ = ["load_description"]
 

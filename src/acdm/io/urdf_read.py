@@ -16,8 +16,8 @@ from pathlib import Path
 
 import numpy as np
 
+from acdm.documents.xml_safe import XmlDocument, parse_xml
 from acdm.errors import NotSupportedError, UrdfError
-from acdm.io.xml_safe import XmlDocument, parse_xml
 
 __all__ = ["UrdfJoint", "UrdfLink", "UrdfModel", "read_urdf"]
 

@@ -1,4 +1,4 @@
-"""The safe reader behind :func:`acdm.exact.parse_real` (private; use ``parse_real``).
+"""The safe reader of exact reals: :func:`parse_real`.
 
 Hand-written rather than a lark grammar: the language is five token kinds and four
 precedence levels, and a small recursive-descent reader gives exact columns, a hard
@@ -14,9 +14,13 @@ from dataclasses import dataclass
 from fractions import Fraction
 
 from acdm.errors import ParseError
-from acdm.exact import MAX_DEPTH, Real
+from acdm.exact.real import MAX_DEPTH, Real
 
-__all__ = ["read"]
+__all__ = ["MAX_LENGTH", "parse_real"]
+
+#: Longest text :func:`parse_real` reads (characters); long enough for ``str()`` of
+#: any value it returns, so that every result re-parses.
+MAX_LENGTH = 4096
 
 #: Largest magnitude of a literal's exponent (so ``1e999`` is refused), and of each
 #: part of a result and of its denominator (10**300: every result is a finite float
@@ -237,6 +241,42 @@ class _Reader:
         return Real(Fraction(tok.text))
 
 
-def read(text: str, angle: bool) -> Real:
-    """Read ``text`` (see :func:`acdm.exact.parse_real`)."""
+def parse_real(text: str, *, angle: bool = False) -> Real:
+    """Read an exact real from ``text``; never evaluates code.
+
+    Accepted: decimal numbers (``12``, ``0.5``, ``1e-3``), ``pi`` or ``π``, ``+ - * /``,
+    parentheses, unary signs, implicit products (``2pi``, ``3(pi/4)``; they bind
+    tighter than ``*`` and ``/``). With ``angle=True`` a trailing unit ``deg``, ``°`` or
+    ``rad`` may follow (no unit means radians); degrees convert exactly.
+
+    Args:
+        text: The expression, at most :data:`MAX_LENGTH` characters.
+        angle: Whether ``text`` is an angle (allows the unit); the result is in rad.
+
+    Returns:
+        The exact value.
+
+    Raises:
+        ParseError: With line, column and what would be valid, for anything else:
+            names other than ``pi``, ``**``, calls, division by zero, a result not of
+            the form ``a + b·π`` (``pi*pi``, ``1/pi``), a magnitude or a denominator
+            above 1e300.
+
+    >>> parse_real("pi/2"), parse_real("-3*pi/4"), parse_real("1e-3")
+    (Real('pi/2'), Real('-3*pi/4'), Real('1/1000'))
+    >>> parse_real("45.5°", angle=True)
+    Real('91*pi/360')
+    >>> parse_real("cos(1)")
+    Traceback (most recent call last):
+    ...
+    acdm.errors.ParseError: 1:1: unknown name 'cos': the only names allowed are 'pi'
+      cos(1)
+      ^
+    expected one of: a number, 'pi', '(', '-', '+'
+    """
+    if not isinstance(text, str):
+        raise TypeError(f"parse_real() needs a str, got {type(text).__name__}")
+    if len(text) > MAX_LENGTH:
+        raise ParseError(f"expression too long ({len(text)} characters; at most {MAX_LENGTH})",
+                         source=text[:MAX_LENGTH], line=1, column=MAX_LENGTH)
     return _Reader(text, angle).parse()

@@ -16,8 +16,8 @@ from typing import Annotated, Any, Literal, NoReturn, Union, get_args, get_origi
 
 import pydantic
 
+from acdm.documents.yamlsource import Document
 from acdm.errors import FileError
-from acdm.io.yamlsource import Document
 
 __all__ = ["clean_loc", "raise_validation_error"]
 

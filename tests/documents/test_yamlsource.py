@@ -1,4 +1,4 @@
-"""Reading YAML/JSON as data with locations (acdm.io.yamlsource) and validation errors."""
+"""Reading YAML/JSON as data with locations (acdm.documents.yamlsource) and validation errors."""
 
 from __future__ import annotations
 
@@ -12,8 +12,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from acdm.errors import CatalogError, FileError
-from acdm.io import Document, load_document, raise_validation_error, yamlsource
-from acdm.io.validation import clean_loc
+from acdm.documents import Document, load_document, raise_validation_error, yamlsource
+from acdm.documents.validation import clean_loc
 
 TEXT = """\
 name: demo

@@ -1,16 +1,10 @@
-"""Exact reals of the form ``a + b·π`` and a safe reader for them.
+"""Exact reals of the form ``a + b·π``: a rational part plus a rational multiple of π,
+so that a symbolic model built from them stays exact (``cos(pi/2)`` is ``0``, not
+``6.1e-17``). :func:`acdm.exact.parse_real` reads them from text.
 
-User files write angles and lengths as short expressions: ``pi/2``, ``-3*pi/4``,
-``90 deg``, ``420``, ``0.5``. :func:`parse_real` reads them into a :class:`Real`, a
-rational part plus a rational multiple of π, so that a symbolic model built from
-them stays exact (``cos(pi/2)`` is ``0``, not ``6.1e-17``). Nothing is evaluated
-as code.
-
->>> parse_real("90 deg", angle=True) == Real(pi=Fraction(1, 2))
-True
->>> str(parse_real("1/2 + 2pi/6"))
-'1/2 + pi/3'
->>> float(parse_real("-pi/4 rad", angle=True))
+>>> Real(Fraction(1, 2), Fraction(1, 3))
+Real('1/2 + pi/3')
+>>> float(Real(pi=Fraction(-1, 4)))
 -0.7853981633974483
 """
 
@@ -22,16 +16,11 @@ from fractions import Fraction
 from functools import cache
 from typing import TYPE_CHECKING, TypeAlias
 
-from acdm.errors import ParseError
-
 if TYPE_CHECKING:
     import sympy
 
-__all__ = ["MAX_DEPTH", "MAX_LENGTH", "Real", "RealLike", "parse_real"]
+__all__ = ["MAX_DEPTH", "Real", "RealLike"]
 
-#: Longest text :func:`parse_real` reads (characters); long enough for ``str()`` of
-#: any value it returns, so that every result re-parses.
-MAX_LENGTH = 4096
 #: Deepest nesting of parentheses and unary signs :func:`parse_real` accepts.
 MAX_DEPTH = 32
 def _frac(x: int | Fraction) -> Fraction:
@@ -273,46 +262,3 @@ def _sign(a: Fraction, b: Fraction) -> int:
         if lo < 0 and hi < 0:
             return -1
         digits *= 2
-
-
-def parse_real(text: str, *, angle: bool = False) -> Real:
-    """Read an exact real from ``text``; never evaluates code.
-
-    Accepted: decimal numbers (``12``, ``0.5``, ``1e-3``), ``pi`` or ``π``, ``+ - * /``,
-    parentheses, unary signs, implicit products (``2pi``, ``3(pi/4)``; they bind
-    tighter than ``*`` and ``/``). With ``angle=True`` a trailing unit ``deg``, ``°`` or
-    ``rad`` may follow (no unit means radians); degrees convert exactly.
-
-    Args:
-        text: The expression, at most :data:`MAX_LENGTH` characters.
-        angle: Whether ``text`` is an angle (allows the unit); the result is in rad.
-
-    Returns:
-        The exact value.
-
-    Raises:
-        ParseError: With line, column and what would be valid, for anything else:
-            names other than ``pi``, ``**``, calls, division by zero, a result not of
-            the form ``a + b·π`` (``pi*pi``, ``1/pi``), a magnitude or a denominator
-            above 1e300.
-
-    >>> parse_real("pi/2"), parse_real("-3*pi/4"), parse_real("1e-3")
-    (Real('pi/2'), Real('-3*pi/4'), Real('1/1000'))
-    >>> parse_real("45.5°", angle=True)
-    Real('91*pi/360')
-    >>> parse_real("cos(1)")
-    Traceback (most recent call last):
-    ...
-    acdm.errors.ParseError: 1:1: unknown name 'cos': the only names allowed are 'pi'
-      cos(1)
-      ^
-    expected one of: a number, 'pi', '(', '-', '+'
-    """
-    if not isinstance(text, str):
-        raise TypeError(f"parse_real() needs a str, got {type(text).__name__}")
-    if len(text) > MAX_LENGTH:
-        raise ParseError(f"expression too long ({len(text)} characters; at most {MAX_LENGTH})",
-                         source=text[:MAX_LENGTH], line=1, column=MAX_LENGTH)
-    from acdm._exact_reader import read
-
-    return read(text, angle)

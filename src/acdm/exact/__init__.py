@@ -1,0 +1,24 @@
+"""Exact numbers: reals of the form ``a + b·π`` and a safe reader for them.
+
+User files write angles and lengths as short expressions: ``pi/2``, ``-3*pi/4``,
+``90 deg``, ``420``, ``0.5``. :func:`parse_real` reads them into a :class:`Real`, a
+rational part plus a rational multiple of π, so that a symbolic model built from
+them stays exact (``cos(pi/2)`` is ``0``, not ``6.1e-17``). Nothing is evaluated
+as code.
+
+>>> parse_real("90 deg", angle=True) == Real(pi=Fraction(1, 2))
+True
+>>> str(parse_real("1/2 + 2pi/6"))
+'1/2 + pi/3'
+>>> float(parse_real("-pi/4 rad", angle=True))
+-0.7853981633974483
+"""
+
+from __future__ import annotations
+
+from fractions import Fraction  # noqa: F401 - the doctests above use it
+
+from acdm.exact.reader import MAX_LENGTH, parse_real
+from acdm.exact.real import MAX_DEPTH, Real, RealLike
+
+__all__ = ["MAX_DEPTH", "MAX_LENGTH", "Real", "RealLike", "parse_real"]
