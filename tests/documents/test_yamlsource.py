@@ -11,9 +11,9 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from acdm.errors import CatalogError, FileError
 from acdm.documents import Document, load_document, raise_validation_error, yamlsource
 from acdm.documents.validation import clean_loc
+from acdm.errors import CatalogError, FileError
 
 TEXT = """\
 name: demo

@@ -8,9 +8,9 @@ from collections.abc import Mapping
 from acdm.catalog import builtin_catalog, load_catalog
 from acdm.cli.common import EXIT_OK, Output
 from acdm.cli.parallel_dispatch import check_data
+from acdm.documents.yamlsource import load_document
 from acdm.errors import FileError
 from acdm.io.robot_file import load_description
-from acdm.documents.yamlsource import load_document
 from acdm.parallel.structure import closes_loops
 
 

@@ -15,10 +15,10 @@ from typing import Any, NoReturn
 from pydantic import BaseModel, ConfigDict, StrictFloat, StrictInt, StrictStr
 from pydantic import ValidationError as PydanticValidationError
 
-from acdm.errors import FileError, ParseError
-from acdm.exact import parse_real
 from acdm.documents.validation import raise_validation_error
 from acdm.documents.yamlsource import Document, load_document
+from acdm.errors import FileError, ParseError
+from acdm.exact import parse_real
 
 __all__ = ["Number", "Reader", "Strict", "read_document"]
 
