@@ -32,8 +32,8 @@ def load(source: str | os.PathLike[str] | Mapping[str, Any]) -> Robot | Parallel
         RobotFileError: invalid content, with the key path and line.
         CatalogError: an invalid user catalog named by the file.
     """
+    from acdm.algebra.structure import closes_loops
     from acdm.io.robot_file import load_description
-    from acdm.parallel.structure import closes_loops
     from acdm.robot import Robot
 
     description = load_description(source)

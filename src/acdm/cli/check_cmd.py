@@ -5,13 +5,13 @@ from __future__ import annotations
 import argparse
 from collections.abc import Mapping
 
+from acdm.algebra.structure import closes_loops
 from acdm.catalog import builtin_catalog, load_catalog
 from acdm.cli.common import EXIT_OK, Output
 from acdm.cli.parallel_dispatch import check_data
 from acdm.documents.yamlsource import load_document
 from acdm.errors import FileError
 from acdm.io.robot_file import load_description
-from acdm.parallel.structure import closes_loops
 
 
 def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser],

@@ -5,11 +5,11 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from acdm.algebra.structure import closes_loops
 from acdm.cli.common import EXIT_OK, Output
 from acdm.cli.robot_args import add_robot_argument, load_robot
 from acdm.errors import ModelError
 from acdm.parallel.robot import ParallelRobot
-from acdm.parallel.structure import closes_loops
 
 
 def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser],

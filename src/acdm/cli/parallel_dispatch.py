@@ -21,12 +21,12 @@ from typing import Any
 
 import numpy as np
 
+from acdm.algebra.structure import closes_loops
 from acdm.cli.common import EXIT_FAILED, EXIT_OK, Output
 from acdm.cli.robot_args import parse_q
 from acdm.description import RobotDescription
 from acdm.io.robot_file import load_description
 from acdm.parallel.robot import ParallelRobot
-from acdm.parallel.structure import closes_loops
 from acdm.report.formatting import numeric, pose_text, table
 from acdm.robot import Robot
 

@@ -17,7 +17,7 @@ A robot file::
 
 A closed chain (``B · (C1 + … + Ck) · P``) adds ``actuated: [D2, ...]``,
 ``branches: {R1: {base: 3 | {xyz, rpy}, platform: 2 | {xyz, rpy}}}`` and
-``platform_home: {xyz, rpy}`` (see :mod:`acdm.parallel.spec`).
+``platform_home: {xyz, rpy}`` (see :mod:`acdm.description.closed_chain`).
 
 Angles are read by the safe reader (``pi/2``, ``-pi/4``, ``90 deg``) and kept exact;
 a bare number is in ``units.angle``. Nothing in the file is evaluated as code.

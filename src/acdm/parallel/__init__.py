@@ -13,7 +13,7 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING, Any
 
-from acdm.parallel.structure import closed_structure, closes_loops
+from acdm.algebra.structure import closed_structure, closes_loops
 
 if TYPE_CHECKING:
     from acdm.parallel.robot import ParallelRobot

@@ -30,6 +30,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from acdm.algebra.ast import Expr, Kind, parallel, serial
+from acdm.algebra.structure import ClosedStructure, closed_structure, leg_groups
 from acdm.catalog.types import Pose
 from acdm.description import Instance, RobotDescription
 from acdm.errors import ModelError
@@ -38,7 +39,6 @@ from acdm.kinematics.chain import Chain, fk
 from acdm.kinematics.model import KinematicModel, build_model
 from acdm.kinematics.steps import Fixed, Step
 from acdm.parallel.compiled import CompiledChain
-from acdm.parallel.structure import ClosedStructure, closed_structure, leg_groups
 
 __all__ = ["ClosedChainModel", "JointGroup", "Leg", "build_closed_model"]
 
@@ -193,7 +193,7 @@ def _platform_anchor(platform: Instance, end: Pose | int | None, unit: str) -> t
         return ()
     if isinstance(end, Pose):
         return _pose_steps(end)
-    assert platform.module_type is not None  # checked by acdm.parallel.spec
+    assert platform.module_type is not None  # checked by acdm.description.closed_chain
     surface = platform.module_type.in_length_unit(unit).surface(end)
     facing = Fixed(rpy=(Real(pi=1), Real(0), Real(0)))  # z against the surface's z
     return (*_pose_steps(surface), facing)
@@ -221,7 +221,7 @@ def build_closed_model(description: RobotDescription) -> ClosedChainModel:
     Raises:
         ModelError: the expression closes no loops.
         NotSupportedError: loops this version cannot model (see
-            :func:`~acdm.parallel.structure.closed_structure`).
+            :func:`~acdm.algebra.structure.closed_structure`).
     """
     s = closed_structure(description.expression)
     if s is None:

@@ -21,6 +21,7 @@ from numpy.typing import NDArray
 
 from acdm.algebra import parse, to_latex, to_unicode
 from acdm.algebra.ast import Term, iter_nodes
+from acdm.algebra.structure import closes_loops
 from acdm.catalog import builtin_catalog, load_catalog
 from acdm.catalog.types import Catalog
 from acdm.cli.catalog_cmd import type_record
@@ -30,7 +31,6 @@ from acdm.io.export_tree import matrix_to_rpy
 from acdm.io.robot_file import load_description
 from acdm.io.robot_writer import dump_yaml, robot_mapping
 from acdm.kinematics.transforms import pose
-from acdm.parallel.structure import closes_loops
 from acdm.report import model_report
 from acdm.robot import Robot
 from acdm.symbolic.latex import matrix_latex

@@ -1,160 +1,24 @@
-"""A robot as data: its expression, the module bound to every instance, units, base
-and tool. No kinematics here — :mod:`acdm.kinematics` builds the model from this.
-
-Semantics of a binding (documented in the README, "Robot files"):
-
-- ``type`` names a module type of the catalog; it gives the module's geometry
-  (surfaces, joint axis), mass and ratings.
-- ``dh`` gives explicit modified (Craig) D-H parameters ``alpha_{i-1}, a_{i-1}, d_i,
-  theta_i``; they replace the type's geometry for kinematics (the type, if given,
-  still provides mass and ratings). ``theta`` is the joint offset of an R instance,
-  ``d`` the offset of a D instance's variable.
-- ``kind`` is needed only for an ``N`` instance bound with ``dh`` and no type.
-
-Closed chains (``B · (C1 + … + Ck) · P``, see :mod:`acdm.parallel`) add
-:class:`BranchAnchors` (where each leg attaches on the base and on the platform),
-the actuated joints and an optional nominal platform pose.
+"""Binding an expression to modules: :func:`describe` checks every binding and builds the
+:class:`~acdm.description.types.RobotDescription`.
 """
 
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import dataclass, field
 
 from acdm.algebra.ast import Cross, Expr, Kind, Parallel, Serial, Term, iter_nodes
-from acdm.catalog.types import Catalog, ModuleType, Pose
+from acdm.catalog.types import Catalog, Pose
+from acdm.description.closed_chain import check_closed_chain
+from acdm.description.types import (
+    Binding,
+    BranchAnchors,
+    Instance,
+    RobotDescription,
+    Units,
+)
 from acdm.errors import CatalogError, RobotFileError
-from acdm.exact import Real
 
-__all__ = ["Binding", "BranchAnchors", "DHParams", "Instance", "RobotDescription", "Units",
-           "describe"]
-
-LENGTH_UNITS = ("mm", "cm", "m")
-ANGLE_UNITS = ("rad", "deg")
-
-
-@dataclass(frozen=True)
-class Units:
-    """Units a robot computes in.
-
-    Attributes:
-        length: Length unit of every length the robot reports and accepts (``mm``,
-            ``cm`` or ``m``); the paper uses mm.
-        angle: How bare numbers for angles in the robot file are read (``rad`` or
-            ``deg``). Computations always use radians.
-    """
-
-    length: str = "mm"
-    angle: str = "rad"
-
-
-@dataclass(frozen=True)
-class DHParams:
-    """Explicit modified D-H parameters of one instance (exact values).
-
-    Attributes:
-        alpha: ``alpha_{i-1}``, rad.
-        a: ``a_{i-1}``, robot length unit.
-        d: ``d_i``, robot length unit (offset of the variable for a D instance).
-        theta: ``theta_i``, rad (offset of the variable for an R instance).
-    """
-
-    alpha: Real
-    a: Real
-    d: Real
-    theta: Real
-
-
-@dataclass(frozen=True)
-class Binding:
-    """What a robot file says about one instance, before it is checked."""
-
-    type: str | None = None
-    kind: Kind | None = None
-    dh: DHParams | None = None
-
-
-@dataclass(frozen=True)
-class Instance:
-    """One module instance of a robot, bound and checked.
-
-    Attributes:
-        term: The term in the expression (``R^1_2``).
-        kind: Resolved kind: R, D or L (an N term takes its kind from the binding).
-        module_type: The catalog type, or ``None`` for a kinematics-only instance.
-        dh: Explicit modified D-H parameters, or ``None`` to use the type's geometry.
-    """
-
-    term: Term
-    kind: Kind
-    module_type: ModuleType | None
-    dh: DHParams | None
-
-    @property
-    def name(self) -> str:
-        """Instance name as written in the robot file's ``modules`` (``R1``)."""
-        return self.term.name
-
-    @property
-    def is_joint(self) -> bool:
-        """True for R and D instances."""
-        return self.kind in (Kind.R, Kind.D)
-
-
-@dataclass(frozen=True)
-class BranchAnchors:
-    """Where one leg of a closed sum ``B · (C1 + … + Ck) · P`` attaches.
-
-    Attributes:
-        name: The leg's first instance (``R1``), which names the leg.
-        base: Surface code of ``B`` the leg is mounted on, or the pose of the leg's
-            mount frame in ``B``'s output frame (in the robot's base frame when the
-            sum starts the expression); ``None``: ``B``'s output frame.
-        platform: Surface code of the platform (a link with catalog surfaces; the
-            leg's end frame faces the surface: a half turn about its x axis), or the
-            pose of the leg's end frame in the platform's frame (its mount frame);
-            ``None``: the platform's frame itself.
-    """
-
-    name: str
-    base: Pose | int | None = None
-    platform: Pose | int | None = None
-
-
-@dataclass(frozen=True)
-class RobotDescription:
-    """A robot: expression + bound instances + units + base and tool poses."""
-
-    name: str
-    expression: Expr
-    instances: tuple[Instance, ...]
-    units: Units = field(default_factory=Units)
-    base: Pose | None = None
-    tool: Pose | None = None
-    attachments: tuple[tuple[str, int], ...] = ()
-    catalog: Catalog | None = field(default=None, compare=False, repr=False)
-    branches: tuple[BranchAnchors, ...] = ()
-    actuated: tuple[str, ...] = ()
-    platform_home: Pose | None = None
-
-    @property
-    def dof(self) -> int:
-        """Number of joint variables (R and D instances)."""
-        return sum(1 for inst in self.instances if inst.is_joint)
-
-    @property
-    def joint_names(self) -> tuple[str, ...]:
-        """Names of the joint instances, in expression order (``("R1", "R2", ...)``)."""
-        return tuple(inst.name for inst in self.instances if inst.is_joint)
-
-    def instance(self, name: str) -> Instance:
-        """The instance called ``name``; a clear error listing the valid names."""
-        for inst in self.instances:
-            if inst.name == name:
-                return inst
-        valid = ", ".join(inst.name for inst in self.instances)
-        raise RobotFileError(f"no instance {name!r} in this robot; instances: {valid}",
-                             key_path=("modules",))
+__all__ = ["describe"]
 
 
 def _resolve(term: Term, binding: Binding, catalog: Catalog, path: str) -> Instance:
@@ -244,7 +108,7 @@ def describe(
     ``attachments`` maps the first instance of a branch of a sum (``B · (C1 + C2)``)
     to the surface code of B that the branch is mounted on (default: B's own code).
     ``branches``, ``actuated`` and ``platform_home`` describe a closed chain; they are
-    checked by :func:`acdm.parallel.spec.check_closed_chain`.
+    checked by :func:`acdm.description.closed_chain.check_closed_chain`.
     """
     terms = expression.terms()
     names = [t.name for t in terms]
@@ -271,8 +135,6 @@ def describe(
                         key_path=("modules", item.name))
     attach = dict(attachments or {})
     _check_attachments(expression, by_name, attach, path)
-    from acdm.parallel.spec import check_closed_chain
-
     anchors = dict(branches or {})
     check_closed_chain(expression, by_name, anchors, actuated, platform_home, attach, path)
     return RobotDescription(name=name, expression=expression, instances=instances,

@@ -22,12 +22,12 @@ from collections.abc import Mapping, Sequence
 from typing import TYPE_CHECKING
 
 from acdm.algebra.ast import Expr, Kind
+from acdm.algebra.structure import ClosedStructure, closed_structure
 from acdm.errors import CatalogError, NotSupportedError, RobotFileError
-from acdm.parallel.structure import ClosedStructure, closed_structure
 
 if TYPE_CHECKING:
     from acdm.catalog.types import Pose
-    from acdm.description import BranchAnchors, Instance
+    from acdm.description.types import BranchAnchors, Instance
 
 __all__ = ["check_closed_chain"]
 

@@ -7,8 +7,8 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from acdm.algebra.parser import parse
+from acdm.algebra.structure import closed_structure, closes_loops, leg_groups
 from acdm.errors import NotSupportedError
-from acdm.parallel.structure import closed_structure, closes_loops, leg_groups
 
 
 def test_prefix_legs_platform_and_tail() -> None:
