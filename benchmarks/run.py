@@ -356,7 +356,7 @@ def main(argv: list[str] | None = None) -> int:
     info = machine()
     robot = acdm.load(ROBOT_FILE)
     pin_parts, ets_mm, ets_m = load_peers(robot, notes)
-    from acdm.fast import backend
+    from acdm.kinematics.kernels import backend
 
     info["acdm kernels"] = backend.active().name
     rows: list[Row] = []

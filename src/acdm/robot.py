@@ -17,8 +17,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from acdm.algebra.ast import Expr
 from acdm.description import Instance, RobotDescription, Units
-from acdm.fast import api as _fast
-from acdm.kinematics import forward
+from acdm.kinematics import evaluate, forward
 from acdm.kinematics.limits import JointLimit, joint_limits
 from acdm.kinematics.model import KinematicModel, build_model
 
@@ -27,6 +26,7 @@ if TYPE_CHECKING:
     from acdm.dynamics.payload import MaxPayload
     from acdm.dynamics.ratings import RatingReport
     from acdm.dynamics.speed import Profile, ToolSpeedBound
+    from acdm.ik.context import IKContext
     from acdm.ik.result import IKBatchResult, IKResult
     from acdm.kinematics.dh import MDHTable
     from acdm.kinematics.singularity import SingularityReport
@@ -249,7 +249,7 @@ class Robot:
         """Geometric Jacobian in the base frame, ``(6, dof)`` or ``(N, 6, dof)``: rows
         ``v`` (tool origin, length unit) then ``ω`` (rad); for a tree, columns of joints
         off the end effector's branch are zero."""
-        return _fast.jacob0(self.model, q, end_effector)  # compiled kernels
+        return evaluate.jacob0(self.model, q, end_effector)  # compiled kernels
 
     def jacobe(self, q: ArrayLike, end_effector: str | int | None = None) -> NDArray[np.float64]:
         """Geometric Jacobian in the tool frame (as :meth:`jacob0`, tool-frame axes)."""
@@ -261,10 +261,9 @@ class Robot:
                        end_effector: str | int | None = None) -> NDArray[np.float64] | float:
         """Yoshikawa manipulability at ``q`` (float, or ``(N,)``), linear rows divided by
         the reach (see :mod:`acdm.kinematics.singularity`)."""
-        from acdm.ik.context import branch_context
         from acdm.kinematics.singularity import manipulability
 
-        ctx = branch_context(self, end_effector)
+        ctx = self.ik_context.branch(end_effector)
         return manipulability(self.jacob0(q, end_effector)[..., list(ctx.joints)],
                               ctx.length_scale)
 
@@ -272,10 +271,9 @@ class Robot:
                       end_effector: str | int | None = None) -> SingularityReport:
         """Rank, manipulability, condition, null motions and lost directions at ``q``
         (the branch's joints only; linear rows divided by the reach)."""
-        from acdm.ik.context import branch_context
         from acdm.kinematics.singularity import singularity_report
 
-        ctx = branch_context(self, end_effector)
+        ctx = self.ik_context.branch(end_effector)
         J = self.jacob0(q, end_effector)
         if J.ndim != 2:
             from acdm.errors import ModelError
@@ -289,7 +287,7 @@ class Robot:
               max_iterations: int = 100, method: str = "lm") -> IKResult:
         """Inverse kinematics of one ``(4, 4)`` target (see :func:`acdm.ik.api.ikine`)."""
         result: IKResult = _ik_api().ikine(
-            self, T, q0, mask=mask, restarts=restarts, seed=seed, tol=tol,
+            self.ik_context, T, q0, mask=mask, restarts=restarts, seed=seed, tol=tol,
             end_effector=end_effector, max_iterations=max_iterations, method=method)
         return result
 
@@ -301,15 +299,19 @@ class Robot:
         """Inverse kinematics of ``(N, 4, 4)`` targets, vectorised and on several cores
         for large batches (see :func:`acdm.ik.api.ikine_batch`)."""
         result: IKBatchResult = _ik_api().ikine_batch(
-            self, targets, q0, mask=mask, restarts=restarts, seed=seed, tol=tol,
+            self.ik_context, targets, q0, mask=mask, restarts=restarts, seed=seed, tol=tol,
             end_effector=end_effector, max_iterations=max_iterations, method=method,
             workers=workers)
         return result
 
     @cached_property
-    def _ik_cache(self) -> dict[str, Any]:
-        """Compiled chains per end effector (acdm.ik.context); not pickled."""
-        return {}
+    def ik_context(self) -> IKContext:
+        """What inverse kinematics needs of this robot (model, joint ranges) with its
+        per-end-effector caches (:class:`~acdm.ik.context.IKContext`); built once, not
+        pickled. Pass it to :mod:`acdm.ik`'s functions directly to skip the facade."""
+        from acdm.ik.context import IKContext
+
+        return IKContext(self.model, self.qlim)
 
     # -- interoperability (acdm.io.urdf_export, mjcf_export) --
 

@@ -9,8 +9,8 @@ import numpy as np
 import pytest
 
 from acdm.ik.context import branch_context
-from acdm.ik.kernel import CompiledChain
 from acdm.kinematics.chain import fk_all
+from acdm.kinematics.compiled import CompiledChain
 from acdm.kinematics.jacobian import chain_axes
 from acdm.robot import Robot
 from tests.kinematics.test_jacobian import load
@@ -89,7 +89,7 @@ def _second_axis_bound(robot: Robot) -> tuple[np.ndarray, float]:
     s, t = (b * e - c_ * d) / (a * c_ - b * b), (a * e - b * d) / (a * c_ - b * b)
     p1, p2 = o[0] + s * z[0], o[1] + t * z[1]
     assert np.linalg.norm(p1 - p2) < 1e-9, "axes 1 and 2 must intersect for this test"
-    kernel = CompiledChain.from_chain(chain)
+    kernel = CompiledChain.of(chain)
     frame2 = np.eye(4)
     for k in range(2):
         frame2 = frame2 @ kernel.consts[k]

@@ -1,13 +1,14 @@
-"""Fast kinematics: compiled kernels over a model's parameter arrays.
+"""The backend switch: which kernels compute kinematics (numba or numpy).
 
-- :mod:`acdm.fast.arrays`: a model's branches as constant transforms between z-axis
-  joints (built once per model, the same array shapes for every configuration);
-- :mod:`acdm.fast.fk_kernel`, :mod:`acdm.fast.jacobian_kernel`: numba kernels (compiled
-  once, cached on disk), serial and multi-core;
-- :mod:`acdm.fast.numpy_kernels`: the same in numpy, when numba is not installed;
-- :mod:`acdm.fast.backend`: which of the two runs (``ACDM_KERNELS``, :func:`select`);
-- :mod:`acdm.fast.api`: ``fkine`` and ``jacob0`` of a model, behind
-  :meth:`acdm.robot.Robot.fkine` and :meth:`acdm.robot.Robot.jacob0`.
-
-Importing this package imports neither numba nor the kernels.
+Kept for compatibility: the switch itself is :mod:`acdm.kinematics.kernels.backend`
+(``from acdm.fast import backend`` and ``from acdm.kinematics.kernels import backend``
+name the same module). The compiled chain is :mod:`acdm.kinematics.compiled`, the
+kinematics kernels live in :mod:`acdm.kinematics.kernels`, the compiled inverse
+kinematics in :mod:`acdm.ik`.
 """
+
+from __future__ import annotations
+
+from acdm.kinematics.kernels import backend
+
+__all__ = ["backend"]

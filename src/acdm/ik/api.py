@@ -2,22 +2,20 @@
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
+from typing import Any
 
 from numpy.typing import ArrayLike
 
-from acdm.fast.ik_single import cached_options, ikine_fast
 from acdm.ik.batch import solve
+from acdm.ik.context import IKContext, as_context
 from acdm.ik.options import DEFAULT_MAX_ITERATIONS, DEFAULT_RESTARTS, DEFAULT_TOL, make_options
 from acdm.ik.result import IKBatchResult, IKResult
-
-if TYPE_CHECKING:
-    from acdm.robot import Robot
+from acdm.ik.single import cached_options, ikine_fast
 
 __all__ = ["ikine", "ikine_batch"]
 
 
-def ikine(robot: Robot, T: ArrayLike, q0: ArrayLike | None = None, *,
+def ikine(robot: IKContext | Any, T: ArrayLike, q0: ArrayLike | None = None, *,
           mask: ArrayLike | None = None, restarts: int = DEFAULT_RESTARTS,
           seed: int | None = 0, tol: float | tuple[float, float] = DEFAULT_TOL,
           end_effector: str | int | None = None,
@@ -25,7 +23,8 @@ def ikine(robot: Robot, T: ArrayLike, q0: ArrayLike | None = None, *,
     """Joint values that put the tool at pose ``T`` (numerical IK with restarts).
 
     Args:
-        robot: The robot.
+        robot: An :class:`~acdm.ik.context.IKContext`, or a robot (anything with one as
+            ``ik_context``).
         T: ``(4, 4)`` target pose of the tool in the base frame (length unit).
         q0: Start ``(dof,)`` (clipped into the limits); ``None``: a random start.
         mask: 6 weights or booleans for ``x y z ωx ωy ωz`` in base-frame axes, e.g.
@@ -59,13 +58,14 @@ def ikine(robot: Robot, T: ArrayLike, q0: ArrayLike | None = None, *,
     """
     options = cached_options(mask=mask, tol=tol, restarts=restarts,
                              max_iterations=max_iterations, seed=seed, method=method)
-    fast = ikine_fast(robot, T, q0, options, end_effector)  # one compiled call, same result
+    ik = as_context(robot)
+    fast = ikine_fast(ik, T, q0, options, end_effector)  # one compiled call, same result
     if fast is not None:
         return fast
-    return solve(robot, T, q0, options, end_effector=end_effector, batch=False, workers=1)[0]
+    return solve(ik, T, q0, options, end_effector=end_effector, batch=False, workers=1)[0]
 
 
-def ikine_batch(robot: Robot, targets: ArrayLike, q0: ArrayLike | None = None, *,
+def ikine_batch(robot: IKContext | Any, targets: ArrayLike, q0: ArrayLike | None = None, *,
                 mask: ArrayLike | None = None, restarts: int = DEFAULT_RESTARTS,
                 seed: int | None = 0, tol: float | tuple[float, float] = DEFAULT_TOL,
                 end_effector: str | int | None = None,
@@ -84,5 +84,5 @@ def ikine_batch(robot: Robot, targets: ArrayLike, q0: ArrayLike | None = None, *
     """
     options = make_options(mask=mask, tol=tol, restarts=restarts, max_iterations=max_iterations,
                            seed=seed, method=method)
-    return solve(robot, targets, q0, options, end_effector=end_effector, batch=True,
-                 workers=workers)
+    return solve(as_context(robot), targets, q0, options,
+                 end_effector=end_effector, batch=True, workers=workers)

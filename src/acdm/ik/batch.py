@@ -2,12 +2,13 @@
 
 The solvers run on the compiled chain of one end effector (see :mod:`acdm.ik.solver`).
 Whatever they report, the result's ``success`` is decided here, on the ``q`` returned,
-by the reference forward kinematics :meth:`acdm.robot.Robot.fkine`.
+by the reference forward kinematics (:func:`acdm.kinematics.forward.fkine`).
 
 Large batches are split into chunks solved by a
-:class:`concurrent.futures.ProcessPoolExecutor` (the robot is pickled by its
-description). Random draws depend only on ``seed``, the target's index and the
-attempt, so a batch gives the same answers however it is split.
+:class:`concurrent.futures.ProcessPoolExecutor` (the
+:class:`~acdm.ik.context.IKContext` is pickled by its model and joint ranges). Random
+draws depend only on ``seed``, the target's index and the attempt, so a batch gives the
+same answers however it is split.
 """
 
 from __future__ import annotations
@@ -17,24 +18,22 @@ import os
 from concurrent.futures import ProcessPoolExecutor
 from concurrent.futures.process import BrokenProcessPool
 from dataclasses import replace
-from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from acdm.errors import ModelError
-from acdm.fast.ik import can_compile, compiled_solve
-from acdm.ik.context import BranchContext, branch_context
+from acdm.ik.compiled import can_compile, compiled_solve
+from acdm.ik.context import BranchContext, IKContext
 from acdm.ik.error import masked_errors, pose_error
 from acdm.ik.lm import DampedLeastSquares, LevenbergMarquardt
 from acdm.ik.options import IKOptions, check_targets
 from acdm.ik.result import IKBatchResult
 from acdm.ik.solver import IKProblem, IKSolver, RawSolution
+from acdm.kinematics.forward import fkine
+from acdm.kinematics.joint_values import check_q
 
-if TYPE_CHECKING:
-    from acdm.robot import Robot
-
-__all__ = ["PARALLEL_MIN", "available_workers", "solve"]
+__all__ = ["PARALLEL_MIN", "SOLVERS", "available_workers", "solve", "verify"]
 
 Array = NDArray[np.float64]
 
@@ -70,12 +69,12 @@ def _start_points(ctx: BranchContext, q0: Array | None, indices: NDArray[np.int6
     return out
 
 
-def _solve_chunk(robot: Robot, end_effector: str, targets: Array, q0: Array | None,
+def _solve_chunk(ik: IKContext, end_effector: str, targets: Array, q0: Array | None,
                  indices: NDArray[np.int64], options: IKOptions,
                  threads: int = 1) -> RawSolution:
     """Run the solver on one chunk (in this process or a worker): compiled, on
-    ``threads`` cores, when :mod:`acdm.fast.ik` can (the same answers), else its loop."""
-    ctx = branch_context(robot, end_effector)
+    ``threads`` cores, when :mod:`acdm.ik.compiled` can (the same answers), else its loop."""
+    ctx = ik.branch(end_effector)
     solver = SOLVERS[options.method](_problem(ctx, options))
     raw = compiled_solve(solver, targets, None if q0 is None else q0[:, list(ctx.joints)],
                          indices, threads)
@@ -84,53 +83,51 @@ def _solve_chunk(robot: Robot, end_effector: str, targets: Array, q0: Array | No
     return solver.solve(targets, _start_points(ctx, q0, indices, options.seed), indices)
 
 
-def _run(robot: Robot, ctx: BranchContext, targets: Array, q0: Array | None,
+def _run(ik: IKContext, ctx: BranchContext, targets: Array, q0: Array | None,
          indices: NDArray[np.int64], options: IKOptions, workers: int) -> RawSolution:
     """Solve ``targets`` (whose indices in the caller's batch are ``indices``)."""
     N = targets.shape[0]
     if workers <= 1 or N < PARALLEL_MIN or can_compile(SOLVERS[options.method]):
-        return _solve_chunk(robot, ctx.end_effector, targets, q0, indices, options, workers)
+        return _solve_chunk(ik, ctx.end_effector, targets, q0, indices, options, workers)
     # One chunk per worker: the loop's cost per iteration is mostly fixed overhead, so
     # fewer, larger chunks are faster.
     bounds = np.linspace(0, N, workers + 1).astype(int)
     parts = [slice(a, b) for a, b in itertools.pairwise(bounds) if b > a]
     try:
         with ProcessPoolExecutor(max_workers=workers) as pool:
-            futures = [pool.submit(_solve_chunk, robot, ctx.end_effector, targets[s],
+            futures = [pool.submit(_solve_chunk, ik, ctx.end_effector, targets[s],
                                    None if q0 is None else q0[s], indices[s], options)
                        for s in parts]
             results = [f.result() for f in futures]
     except (BrokenProcessPool, OSError, PermissionError):  # no processes here: go serial
-        return _solve_chunk(robot, ctx.end_effector, targets, q0, indices, options)
+        return _solve_chunk(ik, ctx.end_effector, targets, q0, indices, options)
     return RawSolution(np.concatenate([r.q for r in results]),
                        np.concatenate([r.converged for r in results]),
                        np.concatenate([r.iterations for r in results]),
                        np.concatenate([r.restarts for r in results]))
 
 
-def _check_q0(robot: Robot, q0: ArrayLike | None, n: int) -> Array | None:
+def _check_q0(ik: IKContext, q0: ArrayLike | None, n: int) -> Array | None:
     """``q0`` as ``(n, dof)`` clipped into the limits, or ``None``."""
     if q0 is None:
         return None
-    from acdm.kinematics.forward import check_q
-
-    arr = check_q(robot.model, q0)
+    arr = check_q(ik.model, q0)
     if arr.ndim == 1:
         arr = np.broadcast_to(arr, (n, arr.shape[0]))
     elif arr.shape[0] != n:
-        raise ModelError(f"q0 must have shape ({robot.dof},) or ({n}, {robot.dof}), got "
+        raise ModelError(f"q0 must have shape ({ik.dof},) or ({n}, {ik.dof}), got "
                          f"shape {arr.shape}")
-    out: Array = np.clip(arr, robot.qlim[0], robot.qlim[1])
+    out: Array = np.clip(arr, ik.qlim[0], ik.qlim[1])
     return out
 
 
-def solve(robot: Robot, targets: ArrayLike, q0: ArrayLike | None, options: IKOptions, *,
+def solve(ik: IKContext, targets: ArrayLike, q0: ArrayLike | None, options: IKOptions, *,
           end_effector: str | int | None = None, batch: bool = True,
           workers: int | None = None, reach_check: bool = True) -> IKBatchResult:
     """Solve IK for ``targets`` and check every answer by forward kinematics.
 
     Args:
-        robot: The robot.
+        ik: The robot's model and joint ranges (``Robot.ik_context``).
         targets: ``(N, 4, 4)`` (``batch``) or ``(4, 4)`` poses in the base frame.
         q0: Start ``(dof,)`` or ``(N, dof)``, clipped into the limits; ``None``: random.
             For a tree, the joints off the end effector's branch keep their ``q0``
@@ -147,10 +144,10 @@ def solve(robot: Robot, targets: ArrayLike, q0: ArrayLike | None, options: IKOpt
     """
     arr, reasons = check_targets(targets, batch=batch)
     N = arr.shape[0]
-    ctx = branch_context(robot, end_effector)
-    q0_full = _check_q0(robot, q0, N)
+    ctx = ik.branch(end_effector)
+    q0_full = _check_q0(ik, q0, N)
     base = (q0_full.copy() if q0_full is not None
-            else np.tile(np.clip(np.zeros(robot.dof), robot.qlim[0], robot.qlim[1]), (N, 1)))
+            else np.tile(np.clip(np.zeros(ik.dof), ik.qlim[0], ik.qlim[1]), (N, 1)))
     valid = np.array([not r for r in reasons], dtype=bool)
     beyond = _beyond_reach(ctx, arr, valid, options) if reach_check else np.zeros(N, bool)
     run = valid & ~beyond
@@ -160,7 +157,7 @@ def solve(robot: Robot, targets: ArrayLike, q0: ArrayLike | None, options: IKOpt
     restarts = np.zeros(N, dtype=np.int64)
     if run.any():
         sub = None if q0_full is None else q0_full[run]
-        raw = _run(robot, ctx, arr[run], sub, np.flatnonzero(run).astype(np.int64), options,
+        raw = _run(ik, ctx, arr[run], sub, np.flatnonzero(run).astype(np.int64), options,
                    available_workers() if workers is None else workers)
         qv = q[run]
         qv[:, list(ctx.joints)] = _near(raw.q, ctx, None if sub is None else
@@ -168,16 +165,16 @@ def solve(robot: Robot, targets: ArrayLike, q0: ArrayLike | None, options: IKOpt
         q[run] = qv
         converged[run], iterations[run], restarts[run] = (raw.converged, raw.iterations,
                                                           raw.restarts)
-    result = _verify(robot, ctx, arr, q, valid, converged, iterations, restarts, reasons,
+    result = verify(ik, ctx, arr, q, valid, converged, iterations, restarts, reasons,
                      options)
     if not beyond.any():
         return result
     why = list(result.reasons)
     dist = np.linalg.norm(arr[:, :3, 3] - ctx.origin, axis=1)
     for i in np.flatnonzero(beyond & ~result.success):
-        why[i] = (f"target position is out of reach: {dist[i]:.6g} {robot.units.length} from "
+        why[i] = (f"target position is out of reach: {dist[i]:.6g} {ik.length_unit} from "
                   f"the first joint axis, farther than the reach bound {ctx.reach:.6g} "
-                  f"{robot.units.length}")
+                  f"{ik.length_unit}")
     return replace(result, reasons=tuple(why))
 
 
@@ -206,7 +203,7 @@ def _beyond_reach(ctx: BranchContext, targets: Array, valid: NDArray[np.bool_],
     return far
 
 
-def _verify(robot: Robot, ctx: BranchContext, targets: Array, q: Array, valid: NDArray[np.bool_],
+def verify(ik: IKContext, ctx: BranchContext, targets: Array, q: Array, valid: NDArray[np.bool_],
             converged: NDArray[np.bool_], iterations: NDArray[np.int64],
             restarts: NDArray[np.int64], reasons: list[str], options: IKOptions
             ) -> IKBatchResult:
@@ -216,12 +213,12 @@ def _verify(robot: Robot, ctx: BranchContext, targets: Array, q: Array, valid: N
     err_pos = np.full(N, np.inf)
     err_rot = np.full(N, np.inf)
     success = np.zeros(N, dtype=bool)
-    unit = robot.units.length
+    unit = ik.length_unit
     if valid.any():
-        T = robot.fkine(q[valid], ctx.end_effector).reshape(-1, 4, 4)
+        T = fkine(ik.model, q[valid], ctx.end_effector).reshape(-1, 4, 4)
         ep, er = masked_errors(pose_error(T, targets[valid]), np.array(options.weights))
         err_pos[valid], err_rot[valid] = ep, er
-        inside = np.all((q >= robot.qlim[0]) & (q <= robot.qlim[1]), axis=1)
+        inside = np.all((q >= ik.qlim[0]) & (q <= ik.qlim[1]), axis=1)
         success = valid & inside & (err_pos <= options.tol_pos) & (err_rot <= options.tol_rot)
     attempts = options.restarts + 1
     for i in range(N):

@@ -24,7 +24,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from acdm.ik.error import masked_errors, pose_error
-from acdm.ik.kernel import CompiledChain
+from acdm.kinematics.compiled import CompiledChain
 
 __all__ = ["IKProblem", "IKSolver", "IKState", "RawSolution"]
 

@@ -9,14 +9,29 @@ from __future__ import annotations
 
 import json
 import math
-from typing import TYPE_CHECKING, Any
+from collections.abc import Sequence
+from typing import Any, Protocol
 
 import numpy as np
+from numpy.typing import NDArray
 
-if TYPE_CHECKING:
-    from acdm.kinematics.dh import MDHTable
+__all__ = ["MDHTable", "to_csv", "to_dict", "to_json", "to_latex", "to_markdown", "to_text"]
 
-__all__ = ["to_csv", "to_dict", "to_json", "to_latex", "to_markdown", "to_text"]
+
+class MDHTable(Protocol):
+    """What the formats read of a table (:class:`acdm.kinematics.dh_table.MDHTable`)."""
+
+    @property
+    def rows(self) -> Sequence[Any]: ...
+
+    @property
+    def base(self) -> NDArray[np.float64]: ...
+
+    @property
+    def tool(self) -> NDArray[np.float64]: ...
+
+    @property
+    def length_unit(self) -> str: ...
 
 CONVENTION = ("modified (Craig) D-H: A_i = RotX(alpha_{i-1}) TransX(a_{i-1}) RotZ(theta_i) "
               "TransZ(d_i); q_i adds to theta_i (R) or d_i (D); T = base A_1 ... A_n tool")

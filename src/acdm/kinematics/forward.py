@@ -6,36 +6,16 @@ before the robot file's ``base`` transform), lengths in the robot's length unit.
 
 from __future__ import annotations
 
-import functools
-
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from acdm.errors import ModelError
-from acdm.fast import api as _fast
-from acdm.fast.arrays import model_arrays
-from acdm.kinematics.chain import Chain, check_joint_values, fk_all
+from acdm.kinematics import evaluate
+from acdm.kinematics.chain import fk_all
+from acdm.kinematics.joint_values import check_q
 from acdm.kinematics.model import KinematicModel
 
 __all__ = ["check_q", "fkine", "fkine_all"]
-
-
-def check_q(model: KinematicModel, q: ArrayLike) -> NDArray[np.float64]:
-    """``q`` for the whole robot as a new float64 array ``(dof,)`` or ``(N, dof)``;
-    clear errors."""
-    dof = model_arrays(model).dof
-    if (type(q) is np.ndarray and q.dtype == np.float64 and q.ndim in (1, 2)
-            and q.shape[-1] == dof and bool(np.isfinite(q).all())):
-        return q.copy()  # the common case, without building a chain
-    return check_joint_values(_joint_chain(dof), q)
-
-
-@functools.lru_cache(maxsize=64)
-def _joint_chain(dof: int) -> Chain:
-    """A chain of ``dof`` joints: what :func:`check_joint_values` checks ``q`` against."""
-    from acdm.kinematics.steps import Revolute
-
-    return Chain((Revolute(),) * dof)
 
 
 def fkine(model: KinematicModel, q: ArrayLike,
@@ -51,9 +31,9 @@ def fkine(model: KinematicModel, q: ArrayLike,
     Returns:
         ``(4, 4)``, or ``(N, 4, 4)`` for a batch.
     """
-    # Compiled kernels over the model's parameter arrays (acdm.fast); the generic
-    # reference is fk(model.chain(end_effector), q[..., model.joints(end_effector)]).
-    return _fast.fkine(model, q, end_effector)
+    # Compiled kernels over the model's compiled chains (acdm.kinematics.evaluate); the
+    # generic reference is fk(model.chain(end_effector), q[..., model.joints(end_effector)]).
+    return evaluate.fkine(model, q, end_effector)
 
 
 def fkine_all(model: KinematicModel, q: ArrayLike) -> NDArray[np.float64]:

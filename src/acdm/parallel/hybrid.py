@@ -19,7 +19,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from numpy.typing import NDArray
 
-from acdm.parallel.compiled import CompiledChain
+from acdm.kinematics.compiled import CompiledChain
 from acdm.parallel.constraints import LoopProblem, LoopState
 from acdm.parallel.geometry import pose_error, skew
 from acdm.parallel.model import ClosedChainModel

@@ -88,7 +88,7 @@ def prismatic_leg(model: ClosedChainModel, leg: int) -> PrismaticLeg | None:
     random configuration.
     """
     chain = model.legs[leg].compiled
-    kinds = chain.kinds
+    kinds = chain.joint_kinds
     if kinds.count("D") != 1:
         return None
     m = kinds.index("D")

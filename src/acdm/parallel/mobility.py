@@ -30,7 +30,6 @@ import numpy as np
 from numpy.typing import NDArray
 
 from acdm.description import RobotDescription
-from acdm.parallel.compiled import cross_rows
 from acdm.parallel.constraints import null_space, scaled_jacobian
 from acdm.parallel.fk import Assembly
 from acdm.parallel.model import ClosedChainModel, JointGroup
@@ -125,7 +124,7 @@ def space_of(model: ClosedChainModel, q: Array) -> tuple[str, int]:
     z_d: list[Array] = []
     for leg in model.legs:
         z, o = leg.compiled.axis_lines(q[list(leg.joints)])
-        for k, kind in enumerate(leg.compiled.kinds):
+        for k, kind in enumerate(leg.compiled.joint_kinds):
             (z_r if kind == "R" else z_d).append(z[k])
             if kind == "R":
                 o_r.append(o[k])
@@ -141,7 +140,7 @@ def space_of(model: ClosedChainModel, q: Array) -> tuple[str, int]:
         A = P.sum(axis=0)
         if np.linalg.matrix_rank(A) == 3:
             c = np.linalg.solve(A, np.einsum("nij,nj->i", P, pts))
-            if np.max(np.linalg.norm(cross_rows(Z, c - pts), axis=1)) < 1e-9 * model.scale:
+            if np.max(np.linalg.norm(np.cross(Z, c - pts), axis=1)) < 1e-9 * model.scale:
                 return ("spherical", 3)
     return ("spatial", 6)
 

@@ -36,9 +36,9 @@ from acdm.description import Instance, RobotDescription
 from acdm.errors import ModelError
 from acdm.exact import Real
 from acdm.kinematics.chain import Chain, fk
+from acdm.kinematics.compiled import CompiledChain
 from acdm.kinematics.model import KinematicModel, build_model
 from acdm.kinematics.steps import Fixed, Step
-from acdm.parallel.compiled import CompiledChain
 
 __all__ = ["ClosedChainModel", "JointGroup", "Leg", "build_closed_model"]
 

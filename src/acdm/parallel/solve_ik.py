@@ -21,7 +21,7 @@ from numpy.typing import ArrayLike, NDArray
 from acdm.errors import ModelError
 from acdm.kinematics import forward
 from acdm.kinematics.chain import Chain
-from acdm.parallel.compiled import CompiledChain
+from acdm.kinematics.compiled import CompiledChain
 from acdm.parallel.constraints import LoopState, loop_equations
 from acdm.parallel.hybrid import ToolProblem
 from acdm.parallel.ik import LegSolution, platform_ik

@@ -9,14 +9,14 @@ import pytest
 pytest.importorskip("numba")
 
 import acdm.ik.batch as batch_module
-from acdm.fast import backend
-from acdm.fast.ik import compiled_solve
-from acdm.fast.ik_single import ikine_fast
+from acdm.ik.compiled import compiled_solve
 from acdm.ik.context import branch_context
 from acdm.ik.options import make_options
+from acdm.ik.single import ikine_fast
+from acdm.kinematics.kernels import backend
 from acdm.kinematics.transforms import trans
 from acdm.robot import Robot
-from tests.fast.conftest import ROBOTS
+from tests.kinematics.kernels.conftest import ROBOTS
 
 BY_NAME = dict(ROBOTS)
 SERIAL = ["paper-6dof", "redundant-7dof", "scara-4dof", "cylindrical-5dof"]
@@ -110,7 +110,7 @@ def test_not_compiled_for_other_solvers_or_kernels() -> None:
 def general(robot: Robot, T: np.ndarray, q0: np.ndarray | None, end_effector: object = None,
             **kw: object) -> object:
     options = make_options(**kw)  # type: ignore[arg-type]
-    return batch_module.solve(robot, T, q0, options, end_effector=end_effector,  # type: ignore[arg-type]
+    return batch_module.solve(robot.ik_context, T, q0, options, end_effector=end_effector,  # type: ignore[arg-type]
                               batch=False, workers=1)[0]
 
 
@@ -131,7 +131,7 @@ def test_one_call_path_equals_the_general_path(name: str) -> None:
     for i, T in enumerate(robot.fkine(q_true)):
         q0 = None if i % 2 else q_true[i] + 0.05
         options = make_options(seed=i)
-        fast = ikine_fast(robot, T, q0, options)
+        fast = ikine_fast(robot.ik_context, T, q0, options)
         assert_same_result(fast, general(robot, T, q0, seed=i))
 
 
@@ -139,25 +139,26 @@ def test_one_call_path_on_failures_masks_and_trees() -> None:
     paper = BY_NAME["paper-6dof"]
     T = trans(0, 0, -1200)  # unreachable, inside the reach bound
     options = make_options(restarts=2)
-    assert_same_result(ikine_fast(paper, T, None, options), general(paper, T, None, restarts=2))
+    assert_same_result(ikine_fast(paper.ik_context, T, None, options),
+                       general(paper, T, None, restarts=2))
     T = paper.fkine(np.full(6, 0.3))
     mask = [1, 1, 1, 0, 0, 0]
-    assert_same_result(ikine_fast(paper, T, None, make_options(mask=mask)),
+    assert_same_result(ikine_fast(paper.ik_context, T, None, make_options(mask=mask)),
                        general(paper, T, None, mask=mask))
     tree = next(r for _, r in ROBOTS if len(r.end_effectors) > 1)
     ee = tree.end_effectors[1]
     q0 = np.full(tree.dof, 0.2)
     T = tree.fkine(np.full(tree.dof, 0.5), ee)
-    assert_same_result(ikine_fast(tree, T, q0, make_options(), ee),
+    assert_same_result(ikine_fast(tree.ik_context, T, q0, make_options(), ee),
                        general(tree, T, q0, ee))
 
 
 def test_one_call_path_leaves_unusual_input_to_the_general_path() -> None:
     paper = BY_NAME["paper-6dof"]
     options = make_options()
-    assert ikine_fast(paper, np.eye(4).tolist(), None, options) is None  # type: ignore[arg-type]
-    assert ikine_fast(paper, np.diag([1.0, 1.0, -1.0, 1.0]), None, options) is None
-    assert ikine_fast(paper, trans(1e5, 0, 0), None, options) is None  # beyond reach
+    assert ikine_fast(paper.ik_context, np.eye(4).tolist(), None, options) is None  # type: ignore[arg-type]
+    assert ikine_fast(paper.ik_context, np.diag([1.0, 1.0, -1.0, 1.0]), None, options) is None
+    assert ikine_fast(paper.ik_context, trans(1e5, 0, 0), None, options) is None  # beyond reach
     r = paper.ikine(trans(1e5, 0, 0))
     assert not r.success and "out of reach" in r.reason
 

@@ -1,12 +1,12 @@
 """The IK solver of :mod:`acdm.ik` (Levenberg–Marquardt or damped least squares, with
 random restarts), compiled: one target after the other (threads share a large batch,
-see :mod:`acdm.fast.ik`).
+see :mod:`acdm.ik.compiled`).
 
 It is a transcription of :meth:`acdm.ik.solver.IKSolver.solve` with
 :func:`acdm.ik.lm.dls_step` and the two methods' ``step``: the same cost, steps, damping
 schedule, stall and stationarity tests, restart draws (bit for bit, see
-:mod:`acdm.fast.rng_kernel`) and bookkeeping; the constants come from those modules at
-each call (:mod:`acdm.fast.ik`). Only rounding differs (a small LU solve instead of
+:mod:`acdm.ik.kernels.rng_kernel`) and bookkeeping; the constants come from those modules at
+each call (:mod:`acdm.ik.compiled`). Only rounding differs (a small LU solve instead of
 LAPACK's).
 
 ``cfg`` holds ``tol_pos, tol_rot, margin, stationary, stall_decrease, damping (LM:
@@ -23,9 +23,9 @@ import math
 import numpy as np
 from numpy.typing import NDArray
 
-from acdm.fast.jacobian_kernel import fk_jacobian
-from acdm.fast.jit import F1, F2, F3, I1, I2, U1, jit
-from acdm.fast.rng_kernel import uniform_into
+from acdm.ik.kernels.rng_kernel import uniform_into
+from acdm.kinematics.kernels.jacobian_kernel import fk_jacobian
+from acdm.kinematics.kernels.jit import F1, F2, F3, I1, I2, U1, jit
 
 __all__ = ["solve_batch", "solve_target"]
 

@@ -9,11 +9,11 @@ import numpy as np
 import pytest
 
 from acdm.errors import NotSupportedError
-from acdm.fast import backend
 from acdm.io.robot_file import load_description
+from acdm.kinematics.kernels import backend
 from acdm.robot import Robot
 
-EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
+EXAMPLES = Path(__file__).resolve().parents[3] / "examples"
 
 
 def example_robots() -> list[tuple[str, Robot]]:

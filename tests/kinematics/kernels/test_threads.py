@@ -6,7 +6,7 @@ import threading
 
 import pytest
 
-from acdm.fast.threads import available_threads, run_chunks
+from acdm.kinematics.kernels.threads import available_threads, run_chunks
 
 
 def test_every_chunk_once_on_several_threads() -> None:

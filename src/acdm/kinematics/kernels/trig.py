@@ -17,7 +17,7 @@ import math
 import numpy as np
 from numpy.typing import NDArray
 
-from acdm.fast.jit import jit, jit_inline
+from acdm.kinematics.kernels.jit import jit, jit_inline
 
 __all__ = ["REDUCED_MAX", "cos_sin", "cos_sin_into"]
 

@@ -1,10 +1,11 @@
-"""The kernels of :mod:`acdm.fast.fk_kernel` and :mod:`acdm.fast.jacobian_kernel` in
-plain numpy (vectorised over the batch): used when numba cannot be imported, or when
-chosen with :func:`acdm.fast.backend.select`. Same arguments, same results to rounding.
+"""The kernels of :mod:`~acdm.kinematics.kernels.fk_kernel` and
+:mod:`~acdm.kinematics.kernels.jacobian_kernel` in plain numpy (vectorised over the
+batch): used when numba cannot be imported, or when chosen with
+:func:`acdm.kinematics.kernels.backend.select`. Same arguments, same results to rounding.
 
->>> from acdm.fast.arrays import chain_arrays
+>>> from acdm.kinematics.compiled import compile_chain
 >>> from acdm.kinematics import Chain, Fixed, Revolute
->>> a = chain_arrays(Chain((Revolute(), Fixed(xyz=(100, 0, 0)))))
+>>> a = compile_chain(Chain((Revolute(), Fixed(xyz=(100, 0, 0)))))
 >>> J = np.empty((6, 1))
 >>> jac_one(a.params, np.array([np.pi / 2]), J)
 True
@@ -17,7 +18,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
-from acdm.fast.arrays import unpack
+from acdm.kinematics.kernels.layout import unpack
 
 __all__ = ["fk_batch", "fk_jacobian_batch", "fk_one", "jac_batch", "jac_one"]
 
@@ -71,7 +72,7 @@ def _accept(params: Array, q: Array, ndim: int) -> bool:
 
 
 def fk_one(params: Array, q: Array, out: Array) -> bool:
-    """One pose (see :func:`acdm.fast.fk_kernel.fk_one`)."""
+    """One pose (see :func:`acdm.kinematics.kernels.fk_kernel.fk_one`)."""
     if not _accept(params, q, 1):
         return False
     C, kinds, qindex, _ = unpack(params)
@@ -80,7 +81,7 @@ def fk_one(params: Array, q: Array, out: Array) -> bool:
 
 
 def fk_batch(params: Array, q: Array, out: Array) -> bool:
-    """A batch of poses (see :func:`acdm.fast.fk_kernel.fk_batch`)."""
+    """A batch of poses (see :func:`acdm.kinematics.kernels.fk_kernel.fk_batch`)."""
     if not _accept(params, q, 2):
         return False
     C, kinds, qindex, _ = unpack(params)
@@ -91,7 +92,7 @@ def fk_batch(params: Array, q: Array, out: Array) -> bool:
 
 
 def jac_one(params: Array, q: Array, J: Array) -> bool:
-    """One Jacobian (see :func:`acdm.fast.jacobian_kernel.jac_one`)."""
+    """One Jacobian (see :func:`acdm.kinematics.kernels.jacobian_kernel.jac_one`)."""
     if not _accept(params, q, 1):
         return False
     C, kinds, qindex, _ = unpack(params)
@@ -102,7 +103,7 @@ def jac_one(params: Array, q: Array, J: Array) -> bool:
 
 
 def jac_batch(params: Array, q: Array, J: Array) -> bool:
-    """A batch of Jacobians (see :func:`acdm.fast.jacobian_kernel.jac_batch`)."""
+    """A batch of Jacobians (see :func:`acdm.kinematics.kernels.jacobian_kernel.jac_batch`)."""
     if not _accept(params, q, 2):
         return False
     C, kinds, qindex, _ = unpack(params)

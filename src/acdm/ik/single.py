@@ -1,4 +1,4 @@
-"""``Robot.ikine`` for one target in one compiled call (:mod:`acdm.fast.ik_pose_kernel`).
+"""``Robot.ikine`` for one target in one compiled call (:mod:`acdm.ik.kernels.pose_kernel`).
 
 A single solve on the paper's robot takes a few dozen microseconds compiled; the
 general path (:func:`acdm.ik.batch.solve`, made for batches) spends far more than that
@@ -13,47 +13,23 @@ those reasons), joint limits that are not finite.
 from __future__ import annotations
 
 import functools
-import weakref
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from acdm.fast import backend
-from acdm.fast import ik as fast_ik
-from acdm.fast.arrays import model_arrays
-from acdm.kinematics.forward import check_q
-
-if TYPE_CHECKING:
-    from acdm.ik.context import BranchContext
-    from acdm.ik.options import IKOptions
-    from acdm.ik.result import IKResult
-    from acdm.ik.solver import IKSolver
-    from acdm.robot import Robot
+from acdm.ik import compiled as fast_ik
+from acdm.ik.batch import SOLVERS, verify
+from acdm.ik.context import BranchContext, IKContext
+from acdm.ik.options import ROTATION_TOL, IKOptions, make_options
+from acdm.ik.result import IKResult
+from acdm.ik.solver import IKSolver
+from acdm.kinematics.compiled import compiled_model
+from acdm.kinematics.joint_values import check_q
+from acdm.kinematics.kernels import backend
 
 __all__ = ["cached_options", "ikine_fast"]
-
-
-class _Lazy:
-    """The pieces of :mod:`acdm.ik` used here, imported on first use (``acdm.ik``
-    imports this module)."""
-
-    def __getattr__(self, name: str) -> Any:
-        if name.startswith("__"):
-            raise AttributeError(name)
-        from acdm.ik import batch, context, options, result
-
-        self.__dict__.update(SOLVERS=batch.SOLVERS, verify=batch._verify,
-                             branch_context=context.branch_context,
-                             ROTATION_TOL=options.ROTATION_TOL,
-                             make_options=options.make_options, IKResult=result.IKResult)
-        if name not in self.__dict__:
-            raise AttributeError(name)
-        return self.__dict__[name]
-
-
-_ik = _Lazy()
 
 Array = NDArray[np.float64]
 _F64 = np.dtype(np.float64)
@@ -68,7 +44,7 @@ def cached_options(*, mask: ArrayLike | None, tol: float | tuple[float, float],
     if (mask is None and type(tol) is float and type(restarts) is int
             and type(max_iterations) is int and type(seed) is int and type(method) is str):
         return _options(tol, restarts, max_iterations, seed, method)
-    options: IKOptions = _ik.make_options(mask=mask, tol=tol, restarts=restarts,
+    options: IKOptions = make_options(mask=mask, tol=tol, restarts=restarts,
                                           max_iterations=max_iterations, seed=seed,
                                           method=method)
     return options
@@ -77,7 +53,7 @@ def cached_options(*, mask: ArrayLike | None, tol: float | tuple[float, float],
 @functools.lru_cache(maxsize=256)
 def _options(tol: float, restarts: int, max_iterations: int, seed: int,
              method: str) -> IKOptions:
-    options: IKOptions = _ik.make_options(tol=tol, restarts=restarts,
+    options: IKOptions = make_options(tol=tol, restarts=restarts,
                                           max_iterations=max_iterations, seed=seed,
                                           method=method)
     return options
@@ -94,27 +70,21 @@ class _Prepared:
     dof: int
 
 
-#: ``(id(robot), end_effector)`` → its :class:`_Prepared`, or ``None`` where the
-#: one-call path does not apply (limits that are not finite); dropped with the robot.
-_PREPARED: dict[tuple[int, object], _Prepared | None] = {}
-
-
-def _prepare(robot: Robot, end_effector: str | int | None) -> _Prepared | None:
-    ctx = _ik.branch_context(robot, end_effector)
-    qlim = robot.qlim
+def _prepare(ik: IKContext, end_effector: str | int | None) -> _Prepared | None:
+    """The prepared arrays of ``end_effector``, kept in ``ik.prepared`` (``None`` where
+    the one-call path does not apply: limits that are not finite)."""
+    ctx = ik.branch(end_effector)
+    qlim = ik.qlim
     prep = None
     if np.all(np.isfinite(qlim)):
-        branch = model_arrays(robot.model).branch(ctx.end_effector)
+        branch = compiled_model(ik.model).branch(ctx.end_effector)
         assert branch is not None
         blob = np.concatenate([ctx.lower, ctx.upper, qlim[0], qlim[1],
                                np.array(ctx.joints, dtype=np.float64),
-                               [ctx.length_scale, ctx.reach, *ctx.origin, _ik.ROTATION_TOL]])
-        prep = _Prepared(ctx, fast_ik.params_of(ctx.kernel), branch.params,
+                               [ctx.length_scale, ctx.reach, *ctx.origin, ROTATION_TOL]])
+        prep = _Prepared(ctx, ctx.kernel.params, branch.params,
                          np.ascontiguousarray(blob, dtype=np.float64), qlim.shape[1])
-    key = (id(robot), end_effector)
-    if key not in _PREPARED:
-        weakref.finalize(robot, _PREPARED.pop, key, None)
-    _PREPARED[key] = prep
+    ik.prepared[end_effector] = prep
     return prep
 
 
@@ -139,7 +109,7 @@ _PLANS: dict[tuple[int, bool], _Plan] = {}
 
 def _plan(options: IKOptions, has_q0: bool) -> _Plan | None:
     """The plan of ``options`` (``None``: the compiled path does not apply)."""
-    solver_class = _ik.SOLVERS.get(options.method)
+    solver_class = SOLVERS.get(options.method)
     if solver_class is None or not fast_ik.can_compile(solver_class):
         return None
     cfg, icfg = fast_ik.settings(solver_class, options.tol_pos, options.tol_rot,
@@ -153,9 +123,9 @@ def _plan(options: IKOptions, has_q0: bool) -> _Plan | None:
     return plan
 
 
-def ikine_fast(robot: Robot, T: ArrayLike, q0: ArrayLike | None, options: IKOptions,
+def ikine_fast(ik: IKContext, T: ArrayLike, q0: ArrayLike | None, options: IKOptions,
                end_effector: str | int | None = None) -> IKResult | None:
-    """The result of ``acdm.ik.batch.solve(robot, T, q0, options, batch=False)[0]``, or
+    """The result of ``acdm.ik.batch.solve(ik, T, q0, options, batch=False)[0]``, or
     ``None`` (see the module docstring).
 
     The per-call work outside the compiled solve is kept to dictionary lookups: a few
@@ -172,19 +142,19 @@ def ikine_fast(robot: Robot, T: ArrayLike, q0: ArrayLike | None, options: IKOpti
     has_q0 = q0 is not None
     plan = _PLANS.get((id(options), has_q0))
     if (plan is None or plan.options is not options or plan.kernels is not backend.ACTIVE[0]
-            or plan.solver_class is not _ik.SOLVERS.get(options.method)
+            or plan.solver_class is not SOLVERS.get(options.method)
             or plan.consts != fast_ik.constants()):
         plan = _plan(options, has_q0)
         if plan is None:
             return None
-    key = (id(robot), end_effector)
-    prep = _PREPARED[key] if key in _PREPARED else _prepare(robot, end_effector)
+    cache = ik.prepared
+    prep = cache[end_effector] if end_effector in cache else _prepare(ik, end_effector)
     if prep is None:
         return None
     if q0 is None:
         start = prep.blob  # not read
     else:
-        start = np.ascontiguousarray(check_q(robot.model, q0))
+        start = np.ascontiguousarray(check_q(ik.model, q0))
         if start.ndim != 1:
             return None
     dof = prep.dof
@@ -196,12 +166,12 @@ def ikine_fast(robot: Robot, T: ArrayLike, q0: ArrayLike | None, options: IKOpti
         return None
     q = out[:dof]
     if status == 0:
-        solved: IKResult = _ik.IKResult.trusted(q, True, int(iterations), int(restarts),
+        solved: IKResult = IKResult.trusted(q, True, int(iterations), int(restarts),
                                                 err_pos, err_rot, "converged")
         return solved
     # a failure: the general path's check words the reason
     stats = np.array([converged, iterations, restarts], dtype=np.int64)
-    result: IKResult = _ik.verify(robot, prep.ctx, T[None], q[None], np.ones(1, dtype=bool),
+    result: IKResult = verify(ik, prep.ctx, T[None], q[None], np.ones(1, dtype=bool),
                                   stats[:1].astype(bool), stats[1:2], stats[2:3], [""],
                                   options)[0]
     return result
@@ -212,7 +182,7 @@ _KERNEL: list[Any] = []
 
 def _kernel() -> Any:
     if not _KERNEL:
-        from acdm.fast import ik_pose_kernel
+        from acdm.ik.kernels import pose_kernel as ik_pose_kernel
 
         _KERNEL.append(ik_pose_kernel.solve_pose)
     return _KERNEL[0]

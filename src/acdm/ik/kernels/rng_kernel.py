@@ -15,7 +15,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
-from acdm.fast.jit import jit
+from acdm.kinematics.kernels.jit import jit
 
 __all__ = ["pcg64_seed", "uniform_into"]
 

@@ -1,4 +1,4 @@
-"""Running :mod:`acdm.ik`'s solvers as compiled code (:mod:`acdm.fast.ik_kernel`).
+"""Running :mod:`acdm.ik`'s solvers as compiled code (:mod:`acdm.ik.kernels.lm_kernel`).
 
 :func:`compiled_solve` takes the solver object :mod:`acdm.ik.batch` built and returns
 the same :class:`~acdm.ik.solver.RawSolution` as its ``solve`` method would (the same
@@ -10,44 +10,25 @@ limits that are not finite. The caller then runs the solver itself.
 
 from __future__ import annotations
 
-import weakref
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
 
-from acdm.fast import backend
-from acdm.fast.arrays import pack
-from acdm.fast.threads import run_chunks
+from acdm.ik import lm
+from acdm.ik import solver as base
+from acdm.ik.solver import IKSolver, RawSolution
+from acdm.kinematics.kernels import backend
+from acdm.kinematics.kernels.threads import run_chunks
 
-if TYPE_CHECKING:
-    from acdm.ik.kernel import CompiledChain
-    from acdm.ik.solver import IKSolver, RawSolution
-
-__all__ = ["PARALLEL_MIN", "can_compile", "compiled_solve", "constants", "params_of",
-           "seed_words", "settings"]
+__all__ = ["PARALLEL_MIN", "can_compile", "compiled_solve", "constants", "seed_words",
+           "settings"]
 
 Array = NDArray[np.float64]
 IntArray = NDArray[np.int64]
 
 #: Batches of at least this many targets are shared by threads on the cores.
 PARALLEL_MIN = 64
-
-_PARAMS: dict[int, Array] = {}
-
-
-def params_of(kernel: CompiledChain) -> Array:
-    """The packed parameters of the IK chain (its own joints as columns 0…n−1)."""
-    key = id(kernel)
-    hit = _PARAMS.get(key)
-    if hit is None:
-        n = kernel.dof
-        kinds = np.where(kernel.revolute, 0, 1).astype(np.int64)
-        hit = pack(np.asarray(kernel.consts, dtype=np.float64), kinds,
-                   np.arange(n, dtype=np.int64), n)
-        _PARAMS[key] = hit
-        weakref.finalize(kernel, _PARAMS.pop, key, None)
-    return hit
 
 
 def seed_words(seed: int) -> NDArray[np.uint64]:
@@ -74,37 +55,17 @@ _WORDS: dict[int, NDArray[np.uint64]] = {}
 _SETTINGS: dict[tuple[Any, ...], tuple[Array, IntArray]] = {}
 
 
-class _Lazy:
-    """:mod:`acdm.ik`'s modules, imported on first use (they import this module)."""
-
-    def __getattr__(self, name: str) -> Any:
-        if name.startswith("__"):
-            raise AttributeError(name)
-        from acdm.ik import lm, solver
-
-        self.__dict__.update(lm=lm, solver=solver, LM=lm.LevenbergMarquardt,
-                             DLS=lm.DampedLeastSquares)
-        if name not in self.__dict__:
-            raise AttributeError(name)
-        return self.__dict__[name]
-
-
-_ik = _Lazy()
-
-
 def constants() -> tuple[Any, ...]:
     """The solver constants the kernels take, as they are now (:mod:`acdm.ik.solver`,
     :mod:`acdm.ik.lm`)."""
-    base, lm = _ik.solver, _ik.lm
     return (base.MARGIN, base.STATIONARY, base.STALL_DECREASE, base.STALL_WINDOW,
             lm.LAMBDA_ERROR, lm.DLS_DAMPING, lm.LAMBDA_MIN, lm.LAMBDA_MAX)
 
 
 def settings(solver_class: type[IKSolver], tol_pos: float, tol_rot: float, max_iterations: int,
              restarts: int, has_q0: bool) -> tuple[Array, IntArray]:
-    """The kernels' ``cfg`` and ``icfg`` (see :mod:`acdm.fast.ik_kernel`), with the
+    """The kernels' ``cfg`` and ``icfg`` (see :mod:`acdm.ik.kernels.lm_kernel`), with the
     constants of :mod:`acdm.ik.solver` and :mod:`acdm.ik.lm` as they are now."""
-    base, lm = _ik.solver, _ik.lm
     method = _method(solver_class)
     assert method is not None
     damping = lm.LAMBDA_ERROR if method == 0 else lm.DLS_DAMPING
@@ -124,9 +85,9 @@ def settings(solver_class: type[IKSolver], tol_pos: float, tol_rot: float, max_i
 
 
 def _method(solver_class: type[IKSolver]) -> int | None:
-    if solver_class is _ik.LM:
+    if solver_class is lm.LevenbergMarquardt:
         return 0
-    if solver_class is _ik.DLS:
+    if solver_class is lm.DampedLeastSquares:
         return 1
     return None
 
@@ -139,7 +100,7 @@ def can_compile(solver_class: type[IKSolver]) -> bool:
 
 
 def _kernels() -> Any:
-    from acdm.fast import ik_kernel
+    from acdm.ik.kernels import lm_kernel as ik_kernel
 
     return ik_kernel
 
@@ -164,9 +125,7 @@ def compiled_solve(solver: IKSolver, targets: Array, q0: Array | None, indices: 
     upper = np.ascontiguousarray(p.upper, dtype=np.float64)
     if not (np.all(np.isfinite(lower)) and np.all(np.isfinite(upper))):
         return None
-    from acdm.ik.solver import RawSolution
-
-    n = p.kernel.dof
+    n = p.kernel.n
     N = targets.shape[0]
     cfg, icfg = settings(type(solver), p.tol_pos, p.tol_rot, p.max_iterations, p.restarts,
                          q0 is not None)
@@ -174,7 +133,7 @@ def compiled_solve(solver: IKSolver, targets: Array, q0: Array | None, indices: 
              else np.ascontiguousarray(np.asarray(q0, dtype=np.float64).reshape(N, n)))
     q = np.empty((N, n))
     stats = np.empty((N, 3), dtype=np.int64)
-    args = (params_of(p.kernel), lower, upper, np.ascontiguousarray(solver.scale, dtype=float),
+    args = (p.kernel.params, lower, upper, np.ascontiguousarray(solver.scale, dtype=float),
             np.ascontiguousarray(solver.joint_scale, dtype=float),
             np.ascontiguousarray(p.weights, dtype=np.float64), cfg, icfg,
             seed_words(int(p.seed)), np.ascontiguousarray(targets, dtype=np.float64), start,

@@ -20,9 +20,10 @@ from typing import Any, cast
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from acdm.fast import backend
-from acdm.fast.arrays import CACHE, ChainArrays, model_arrays
-from acdm.fast.threads import available_threads, run_chunks
+from acdm.kinematics.compiled import CACHE, CompiledChain, compiled_model
+from acdm.kinematics.joint_values import check_q
+from acdm.kinematics.kernels import backend
+from acdm.kinematics.kernels.threads import available_threads, run_chunks
 from acdm.kinematics.model import KinematicModel
 
 __all__ = ["fkine", "jacob0"]
@@ -31,8 +32,8 @@ Array = NDArray[np.float64]
 _ACTIVE = backend.ACTIVE
 
 
-def _branch(model: KinematicModel, end_effector: str | int | None) -> ChainArrays:
-    arrays = CACHE.get(id(model)) or model_arrays(model)
+def _branch(model: KinematicModel, end_effector: str | int | None) -> CompiledChain:
+    arrays = CACHE.get(id(model)) or compiled_model(model)
     b = arrays.default if end_effector is None else arrays.branch(end_effector)
     if b is None:
         model.branch(end_effector)  # raises the error that names the valid choices
@@ -42,8 +43,6 @@ def _branch(model: KinematicModel, end_effector: str | int | None) -> ChainArray
 
 def _checked(model: KinematicModel, q: ArrayLike) -> Array:
     """``q`` checked by the reference rules (clear errors) as C-contiguous float64."""
-    from acdm.kinematics.forward import check_q
-
     return np.ascontiguousarray(check_q(model, q))
 
 
@@ -60,7 +59,7 @@ def _batch(kernel: backend.Kernel, params: Array, q: Array, out: Array) -> bool:
     return run_chunks(lambda a, b: kernel(params, q[a:b], out[a:b]), N, chunk, threads)
 
 
-def _fk(K: backend.Kernels, b: ChainArrays, q: Array) -> Array | None:
+def _fk(K: backend.Kernels, b: CompiledChain, q: Array) -> Array | None:
     if q.ndim == 1:
         out = np.empty((4, 4))
         if K.fk_one(b.params, q, out):
@@ -72,7 +71,7 @@ def _fk(K: backend.Kernels, b: ChainArrays, q: Array) -> Array | None:
     return None
 
 
-def _jac(K: backend.Kernels, b: ChainArrays, q: Array) -> Array | None:
+def _jac(K: backend.Kernels, b: CompiledChain, q: Array) -> Array | None:
     if q.ndim == 1:
         J = np.empty((6, b.dof))
         if K.jac_one(b.params, q, J):
@@ -108,7 +107,7 @@ def fkine(model: KinematicModel, q: ArrayLike,
     """Tool pose(s): ``(4, 4)`` for ``q`` ``(dof,)``, ``(N, 4, 4)`` for ``(N, dof)``.
 
     Same contract as :func:`acdm.kinematics.forward.fkine` (lengths in the model's unit,
-    base frame). Batches of at least :data:`~acdm.fast.backend.PARALLEL_MIN` rows use
+    base frame). Batches of at least :data:`~acdm.kinematics.kernels.backend.PARALLEL_MIN` rows use
     every core; the output is the only large allocation.
 
     Raises:

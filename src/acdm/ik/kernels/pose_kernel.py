@@ -1,11 +1,11 @@
 """One IK call end to end in compiled code: the checks, the solve and the final check by
 forward kinematics that :func:`acdm.ik.batch.solve` does around the solver, for a single
-target (:func:`acdm.fast.ik_single.ikine_fast`).
+target (:func:`acdm.ik.single.ikine_fast`).
 
 Stages, as in :mod:`acdm.ik.batch`: the target must be a rigid transform
 (:func:`acdm.ik.options.check_targets`), within the reach bound (``_beyond_reach``);
 the start is ``q0`` clipped into the limits or a draw; the solver runs
-(:func:`acdm.fast.ik_kernel.solve_target`); rotary answers move by whole turns next to
+(:func:`acdm.ik.kernels.lm_kernel.solve_target`); rotary answers move by whole turns next to
 the start (``_near``); success is decided on the returned ``q`` by the model's forward
 kinematics (the kernel behind :meth:`acdm.robot.Robot.fkine`) and the joint limits.
 
@@ -22,9 +22,9 @@ import math
 import numpy as np
 from numpy.typing import NDArray
 
-from acdm.fast.fk_kernel import fk_pose
-from acdm.fast.ik_kernel import _rotation_vector, solve_target
-from acdm.fast.jit import F1, F2, I1, U1, jit
+from acdm.ik.kernels.lm_kernel import _rotation_vector, solve_target
+from acdm.kinematics.kernels.fk_kernel import fk_pose
+from acdm.kinematics.kernels.jit import F1, F2, I1, U1, jit
 
 __all__ = ["solve_pose"]
 
@@ -120,9 +120,9 @@ def solve_pose(blob: Array, ikp: Array, fparams: Array, cfg: Array, icfg: IntArr
             limits, the branch's columns in the full q, and the reach bound.
         ikp: Packed parameters of the branch alone (columns 0…n−1).
         fparams: Packed parameters of the branch in the full model (FK of the full q).
-        cfg: The 8 settings of :func:`acdm.fast.ik_kernel.solve_target`, then the 6
+        cfg: The 8 settings of :func:`acdm.ik.kernels.lm_kernel.solve_target`, then the 6
             mask weights.
-        icfg: As for :func:`acdm.fast.ik_kernel.solve_target` (``icfg[4]``: q0 given).
+        icfg: As for :func:`acdm.ik.kernels.lm_kernel.solve_target` (``icfg[4]``: q0 given).
         words: The seed as 32-bit words.
         target: ``(4, 4)``.
         q0: ``(dof,)`` the full start (read when ``icfg[4]``).

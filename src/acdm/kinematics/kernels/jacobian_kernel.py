@@ -1,6 +1,6 @@
 """Compiled geometric Jacobians (base-frame axes) over a chain's packed parameters.
 
-Arguments and return value as in :mod:`acdm.fast.fk_kernel`. Joint ``j`` fills the
+Arguments and return value as in :mod:`acdm.kinematics.kernels.fk_kernel`. Joint ``j`` fills the
 column of ``J`` that is its column in ``q`` (so a tree's joints off the branch give zero
 columns). Rows are ``v`` (tool-origin velocity, length unit) then ``ω``:
 ``[z × (p_e − o); z]`` for an R joint and ``[z; 0]`` for a D joint, with ``z`` and ``o``
@@ -12,9 +12,9 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
-from acdm.fast.fk_kernel import compose, q_ok, turn
-from acdm.fast.jit import BOOL, F1, F2, F3, jit
-from acdm.fast.trig import cos_sin
+from acdm.kinematics.kernels.fk_kernel import compose, q_ok, turn
+from acdm.kinematics.kernels.jit import BOOL, F1, F2, F3, jit
+from acdm.kinematics.kernels.trig import cos_sin
 
 __all__ = ["fk_jacobian", "jac_batch", "jac_one"]
 

@@ -10,11 +10,11 @@ import numpy as np
 import pytest
 
 from acdm.errors import AcdmError, ModelError, NotSupportedError
-from acdm.fast import backend
-from acdm.fast.arrays import CACHE, model_arrays
 from acdm.kinematics.chain import fk
+from acdm.kinematics.compiled import CACHE, compiled_model
+from acdm.kinematics.kernels import backend
 from acdm.robot import Robot
-from tests.fast.conftest import ROBOTS, assert_close, random_q
+from tests.kinematics.kernels.conftest import ROBOTS, assert_close, random_q
 
 SERIAL = next(r for _, r in ROBOTS if len(r.end_effectors) == 1 and r.dof == 6)
 TREE = next(r for _, r in ROBOTS if len(r.end_effectors) > 1)
@@ -77,7 +77,7 @@ def test_end_effectors_of_a_tree() -> None:
 
 
 def test_no_compilation_per_call_or_per_robot() -> None:
-    from acdm.fast import fk_kernel, jacobian_kernel
+    from acdm.kinematics.kernels import fk_kernel, jacobian_kernel
 
     kernels = [fk_kernel.fk_one, fk_kernel.fk_batch, jacobian_kernel.jac_one,
                jacobian_kernel.jac_batch]
@@ -90,16 +90,16 @@ def test_no_compilation_per_call_or_per_robot() -> None:
             r.fkine(q.astype(np.float32), ee), r.jacob0(q.tolist(), ee)
     assert [len(k.signatures) for k in kernels] == before  # type: ignore[attr-defined]
     with pytest.raises(TypeError):  # another type is refused, not compiled
-        fk_kernel.fk_one(model_arrays(SERIAL.model).branches[0].params,
+        fk_kernel.fk_one(compiled_model(SERIAL.model).branches[0].params,
                          np.zeros(6, dtype=np.float32), np.empty((4, 4)))
 
 
 def test_arrays_are_built_once_and_released_with_the_model() -> None:
     r = Robot(SERIAL.description)
     model = r.model
-    first = model_arrays(model)
+    first = compiled_model(model)
     r.fkine(np.zeros(6))
-    assert model_arrays(model) is first and CACHE[id(model)] is first
+    assert compiled_model(model) is first and CACHE[id(model)] is first
     assert not first.branches[0].consts.flags.writeable
     key = id(model)
     del r, model, first
@@ -127,13 +127,13 @@ def run_python(code: str, **env: str) -> str:
 
 
 def test_import_acdm_imports_no_numba() -> None:
-    code = ("import sys, acdm, acdm.robot, acdm.kinematics.forward, acdm.fast.api; "
+    code = ("import sys, acdm, acdm.robot, acdm.kinematics.forward, acdm.kinematics.evaluate; "
             "print('numba' in sys.modules)")
     assert run_python(code) == "False"
 
 
 def test_environment_variable_forces_the_fallback() -> None:
     code = ("import numpy as np, acdm, sys; r = acdm.load('examples/paper-6dof.yaml'); "
-            "r.fkine(np.zeros(6)); from acdm.fast import backend; "
+            "r.fkine(np.zeros(6)); from acdm.kinematics.kernels import backend; "
             "print(backend.active().name, 'numba' in sys.modules)")
     assert run_python(code, ACDM_KERNELS="numpy") == "numpy False"

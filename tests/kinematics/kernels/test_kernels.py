@@ -8,11 +8,12 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from acdm.errors import ModelError
-from acdm.fast import api, backend
+from acdm.kinematics import evaluate as api
 from acdm.kinematics.chain import fk
 from acdm.kinematics.jacobian import jacob0 as generic_jacob0
+from acdm.kinematics.kernels import backend
 from acdm.robot import Robot
-from tests.fast.conftest import ROBOTS, assert_close, random_q
+from tests.kinematics.kernels.conftest import ROBOTS, assert_close, random_q
 from tests.kinematics.robots import robot, robot_mappings
 
 IDS = [name for name, _ in ROBOTS]

@@ -11,9 +11,9 @@ from hypothesis import strategies as st
 
 pytest.importorskip("numba")
 
-from acdm.fast.ik import seed_words
-from acdm.fast.rng_kernel import uniform_into
-from acdm.fast.trig import REDUCED_MAX, cos_sin_into
+from acdm.ik.compiled import seed_words
+from acdm.ik.kernels.rng_kernel import uniform_into
+from acdm.kinematics.kernels.trig import REDUCED_MAX, cos_sin_into
 
 
 def ulps(a: np.ndarray, b: np.ndarray) -> np.ndarray:

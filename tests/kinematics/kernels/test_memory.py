@@ -6,8 +6,8 @@ import tracemalloc
 
 import numpy as np
 
-from acdm.fast import backend
-from tests.fast.conftest import ROBOTS, random_q
+from acdm.kinematics.kernels import backend
+from tests.kinematics.kernels.conftest import ROBOTS, random_q
 
 
 def test_batched_fk_of_a_million_poses_peaks_below_twice_its_output(

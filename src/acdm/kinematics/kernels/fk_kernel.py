@@ -1,13 +1,13 @@
 """Compiled forward kinematics over a chain's packed parameters.
 
-Every kernel takes ``params`` (:attr:`acdm.fast.arrays.ChainArrays.params`: joint
+Every kernel takes ``params`` (:attr:`acdm.kinematics.compiled.CompiledChain.params`: joint
 count, DOF, kinds, q columns and the constants ``C_0 … C_n``), the full joint
 vector(s) ``q`` and a preallocated output, and returns whether ``q`` has the expected
 length and finite entries (when it returns False the output is meaningless and the
 caller reports the bad input). Kernels release the GIL, so that threads can share a
-batch (:mod:`acdm.fast.threads`). The signatures are fixed (float64, C order), so nothing
-is ever compiled per call or per robot; another dtype or layout raises ``TypeError``
-(the caller converts and retries).
+batch (:mod:`acdm.kinematics.kernels.threads`). The signatures are fixed (float64, C
+order), so nothing is ever compiled per call or per robot; another dtype or layout
+raises ``TypeError`` (the caller converts and retries).
 
 The pose is carried as twelve scalars (rotation rows and origin): a step costs a 3×4
 affine product and, for an R joint, a rotation of two columns.
@@ -20,8 +20,8 @@ import math
 import numpy as np
 from numpy.typing import NDArray
 
-from acdm.fast.jit import BOOL, F1, F2, F3, jit, jit_inline
-from acdm.fast.trig import cos_sin, cos_sin_into
+from acdm.kinematics.kernels.jit import BOOL, F1, F2, F3, jit, jit_inline
+from acdm.kinematics.kernels.trig import cos_sin, cos_sin_into
 
 __all__ = ["BLOCK", "compose", "fk_batch", "fk_one", "fk_pose", "fk_rows", "pose_cs", "q_ok",
            "turn"]
@@ -117,7 +117,7 @@ def fk_pose(params: Array, q: Array, out: Array) -> None:
 def fk_rows(params: Array, q: Array, out: Array, start: int, stop: int) -> None:
     """Poses of rows ``start…stop−1``, the block's poses side by side (one array per
     pose entry) so that every step runs as one vectorised loop over the block, the
-    cosines and sines included (:func:`acdm.fast.trig.cos_sin_into`)."""
+    cosines and sines included (:func:`acdm.kinematics.kernels.trig.cos_sin_into`)."""
     n = int(params[0])
     o = 2 + 2 * n
     m = stop - start

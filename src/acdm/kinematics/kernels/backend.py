@@ -24,7 +24,7 @@ from acdm.errors import AcdmError
 __all__ = ["ACTIVE", "PARALLEL_MIN", "Kernels", "active", "numba_available", "select"]
 
 #: Batches of at least this many rows are shared by threads on every core
-#: (:mod:`acdm.fast.threads`); smaller ones stay on one, where starting threads would
+#: (:mod:`acdm.kinematics.kernels.threads`); smaller ones stay on one, where starting threads would
 #: cost more than they save. Set it very large to stay on one core.
 PARALLEL_MIN = 32768
 
@@ -33,7 +33,7 @@ Kernel = Callable[..., bool]
 
 @dataclass(frozen=True)
 class Kernels:
-    """One set of kernels (see :mod:`acdm.fast.fk_kernel` for their arguments).
+    """One set of kernels (see :mod:`acdm.kinematics.kernels.fk_kernel` for their arguments).
 
     Attributes:
         name: ``"numba"`` or ``"numpy"``.
@@ -55,13 +55,13 @@ def _from(name: str, fk: Any, jac: Any) -> Kernels:
 
 
 def _numpy() -> Kernels:
-    from acdm.fast import numpy_kernels
+    from acdm.kinematics.kernels import numpy_kernels
 
     return _from("numpy", numpy_kernels, numpy_kernels)
 
 
 def _numba() -> Kernels:
-    from acdm.fast import fk_kernel, jacobian_kernel
+    from acdm.kinematics.kernels import fk_kernel, jacobian_kernel
 
     return _from("numba", fk_kernel, jacobian_kernel)
 
