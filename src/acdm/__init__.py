@@ -15,43 +15,37 @@ from typing import TYPE_CHECKING, Any
 from acdm.algebra.parser import parse
 
 if TYPE_CHECKING:
-    from acdm.parallel.robot import ParallelRobot
-    from acdm.robot import Robot
+    from acdm.robots.closed import ParallelRobot
+    from acdm.robots.serial import Robot
 
 __all__ = ["ParallelRobot", "Robot", "load", "parse"]
 
 
 def load(source: str | os.PathLike[str] | Mapping[str, Any]) -> Robot | ParallelRobot:
-    """Load a robot from a robot file (YAML/JSON path, YAML text) or a mapping.
+    """Load a robot from a robot file (YAML/JSON path, YAML text), a mapping, or a URDF
+    file (see :func:`acdm.robots.dispatch.load`, the one place that decides).
 
-    Returns a :class:`~acdm.robot.Robot` (serial or tree), or a
-    :class:`~acdm.parallel.robot.ParallelRobot` when the expression closes loops
+    Returns a :class:`~acdm.robots.serial.Robot` (serial or tree), or a
+    :class:`~acdm.robots.closed.ParallelRobot` when the expression closes loops
     (``B · (C1 + … + Ck) · P``).
 
     Raises:
         RobotFileError: invalid content, with the key path and line.
         CatalogError: an invalid user catalog named by the file.
     """
-    from acdm.algebra.structure import closes_loops
-    from acdm.io.robot_file import load_description
-    from acdm.robot import Robot
+    from acdm.robots.dispatch import load as load_robot
 
-    description = load_description(source)
-    if closes_loops(description.expression):
-        from acdm.parallel.robot import ParallelRobot
-
-        return ParallelRobot(description)
-    return Robot(description)
+    return load_robot(source)
 
 
 def __getattr__(name: str) -> Any:
     # Lazy: ``import acdm`` stays fast; numpy, pydantic and sympy load on first use.
     if name == "Robot":
-        from acdm.robot import Robot
+        from acdm.robots.serial import Robot
 
         return Robot
     if name == "ParallelRobot":
-        from acdm.parallel.robot import ParallelRobot
+        from acdm.robots.closed import ParallelRobot
 
         return ParallelRobot
     raise AttributeError(f"module 'acdm' has no attribute {name!r}")

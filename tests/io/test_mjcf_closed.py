@@ -9,7 +9,7 @@ import pytest
 
 import acdm
 from acdm.kinematics.model import length_factor
-from acdm.parallel.robot import ParallelRobot
+from acdm.robots.closed import ParallelRobot
 from tests.cli.conftest import run_cli
 
 mujoco = pytest.importorskip("mujoco")

@@ -73,13 +73,17 @@ def test_mjcf_is_deterministic_and_in_metres() -> None:
                                       if i.module_type is not None), rel=1e-12)
 
 
-def test_closed_chains_are_refused_until_modelled() -> None:
-    robot = acdm.Robot(load_description(
+def test_the_tree_writer_refuses_a_closed_chain() -> None:
+    """A closed chain reaches MJCF through its own writer (acdm.io.mjcf_closed); the tree
+    writer refuses one rather than dropping its loop closures."""
+    from acdm.io.mjcf_export import to_mjcf
+
+    description = load_description(
         {"name": "loop", "expression": "L1 · (R2 · R3 + R4 · R5) · L6",
          "modules": {n: {"type": "Type3"} for n in ("R2", "R3", "R4", "R5")}
-         | {"L1": {"type": "Link100"}, "L6": {"type": "Link100"}}}))
-    with pytest.raises(NotSupportedError, match=r"closed chain.*MJCF"):
-        robot.to_mjcf()
+         | {"L1": {"type": "Link100"}, "L6": {"type": "Link100"}}})
+    with pytest.raises(NotSupportedError, match=r"closed chain.*MJCF holds kinematic trees"):
+        to_mjcf(description)
 
 
 def test_moving_body_without_mass_is_refused() -> None:

@@ -9,7 +9,6 @@ import pytest
 
 import acdm
 from acdm.errors import NotSupportedError
-from acdm.io.robot_file import load_description
 from tests.io.interop import ROBOT_FILES, metres, random_q, si_scale, tools
 
 pin = pytest.importorskip("pinocchio")
@@ -118,9 +117,13 @@ def test_export_is_deterministic() -> None:
 
 
 def test_closed_chain_is_refused_with_a_clear_error() -> None:
-    robot = acdm.Robot(load_description(
+    robot = acdm.load(
         {"name": "loop", "expression": "L1 · (R2 · R3 + R4 · R5) · L6",
+         "actuated": ["R2", "R4"],
          "modules": {n: {"type": "Type3"} for n in ("R2", "R3", "R4", "R5")}
-         | {"L1": {"type": "Link100"}, "L6": {"type": "Link100"}}}))
-    with pytest.raises(NotSupportedError, match=r"closed chain.*URDF holds kinematic trees"):
+         | {"L1": {"type": "Link100"}, "L6": {"type": "Link100"}}})
+    assert isinstance(robot, acdm.ParallelRobot)
+    with pytest.raises(NotSupportedError, match=r"closed chain.*URDF holds kinematic trees"
+                       r".*export it to MJCF instead"):
         robot.to_urdf()
+    assert "<equality>" in robot.to_mjcf()

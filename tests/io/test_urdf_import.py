@@ -13,6 +13,7 @@ import acdm
 from acdm.errors import NotSupportedError, UrdfError
 from acdm.io.robot_writer import write_robot_files
 from acdm.io.urdf_import import import_urdf
+from acdm.robot import Robot
 from tests.io.interop import ROBOT_FILES, link_frames, random_q, robot_data_urdfs, si_scale
 
 pin = pytest.importorskip("pinocchio")
@@ -34,7 +35,7 @@ def _pin_q(model, names: list[str], q: np.ndarray) -> np.ndarray:  # type: ignor
 
 def _compare(result, model, n: int = 40) -> float:  # type: ignore[no-untyped-def]
     """Largest difference of every link frame, acdm vs pinocchio, at n random q."""
-    robot = result.robot
+    robot = Robot(result.description)
     data = model.createData()
     Q = random_q(robot, n, seed=5)
     F = link_frames(robot, Q)
@@ -66,7 +67,7 @@ def test_example_robot_data_fk_equals_pinocchio(path: Path) -> None:
     else:
         result = import_urdf(path)
         model = pin.buildModelFromUrdf(str(path))
-    assert result.robot.dof == model.njoints - 1
+    assert Robot(result.description).dof == model.njoints - 1
     assert _compare(result, model) <= 1e-12
 
 
@@ -80,7 +81,7 @@ def _ur5() -> Path:
 def test_urdf_to_acdm_to_urdf_round_trip() -> None:
     path = _ur5()
     result = import_urdf(path)
-    robot = result.robot
+    robot = Robot(result.description)
     # world, base_link, then base_link carries the arm and a fixed frame: a tree
     text = str(robot.expression)
     assert text.startswith("L⁰ · L¹ · (") and "R² · R³ · R⁴" in text
@@ -103,8 +104,9 @@ def test_urdf_to_acdm_to_urdf_round_trip() -> None:
 def test_acdm_to_urdf_to_acdm_round_trip(path: Path) -> None:
     robot = acdm.load(path)
     back = import_urdf(f"{robot.name}.urdf", text=robot.to_urdf())
-    assert back.robot.dof == robot.dof
-    order = [back.robot.joint_names.index(back.instance_of_link(f"{n}_link"))
+    back_robot = Robot(back.description)
+    assert back_robot.dof == robot.dof
+    order = [back_robot.joint_names.index(back.instance_of_link(f"{n}_link"))
              for n in robot.joint_names]
     Q = random_q(robot, 300, seed=7)
     Qb = np.empty_like(Q)
@@ -113,21 +115,21 @@ def test_acdm_to_urdf_to_acdm_round_trip(path: Path) -> None:
     ends = ["tool"] if robot.model.is_serial else [f"tool_{e}" for e in robot.end_effectors]
     for k, end in enumerate(ends):
         T = robot.fkine(Q, None if robot.model.is_serial else k)
-        Tb = back.robot.fkine(Qb, back.instance_of_link(end))
+        Tb = back_robot.fkine(Qb, back.instance_of_link(end))
         assert np.abs(Tb[:, :3, 3] - T[:, :3, 3] * m).max() <= 1e-12
         assert np.abs(Tb[:, :3, :3] - T[:, :3, :3]).max() <= 1e-12
 
 
 def test_written_robot_and_catalog_files_load_back(tmp_path: Path) -> None:
     result = import_urdf(_ur5())
-    files = write_robot_files(result.robot.description, result.catalog.types, tmp_path)
+    files = write_robot_files(result.description, result.catalog.types, tmp_path)
     with warnings.catch_warnings():
         warnings.simplefilter("error")
         loaded = acdm.load(files.robot)
-    assert loaded.expression == result.robot.expression
+    assert loaded.expression == Robot(result.description).expression
     Q = random_q(loaded, 50, seed=8)
-    assert np.abs(loaded.fkine_all(Q) - result.robot.fkine_all(Q)).max() == 0.0
-    assert loaded.limits == result.robot.limits
+    assert np.abs(loaded.fkine_all(Q) - Robot(result.description).fkine_all(Q)).max() == 0.0
+    assert loaded.limits == Robot(result.description).limits
 
 
 BASE = """<robot name="r">
@@ -165,3 +167,19 @@ def test_error_names_the_line() -> None:
     with pytest.raises(UrdfError) as info:
         import_urdf("bad.urdf", text=text)
     assert info.value.line == 4 and info.value.path == "bad.urdf"   # the <axis> element
+
+
+def test_acdm_load_reads_a_urdf_file_and_the_old_robot_field_warns(tmp_path: Path) -> None:
+    text = ('<robot name="p"><link name="base"/><link name="arm"/>'
+            '<joint name="swing" type="revolute"><parent link="base"/><child link="arm"/>'
+            '<origin xyz="0 0 1"/><axis xyz="0 1 0"/>'
+            '<limit lower="-1" upper="1" effort="10" velocity="2"/></joint></robot>')
+    path = tmp_path / "p.urdf"
+    path.write_text(text, encoding="utf-8")
+    robot = acdm.load(path)
+    assert isinstance(robot, Robot) and robot.joint_names == ("R1",)
+    assert robot.fkine([0.3])[:3, 3].tolist() == pytest.approx([0.0, 0.0, 1.0])
+    result = import_urdf(path)
+    with pytest.warns(DeprecationWarning, match=r"acdm\.load"):
+        old = result.robot
+    assert old.description == robot.description

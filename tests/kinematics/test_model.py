@@ -12,6 +12,7 @@ import sympy
 from acdm.errors import NotSupportedError, RobotFileError
 from acdm.io.robot_file import load_description
 from acdm.kinematics.chain import fk
+from acdm.kinematics.model import build_model
 from acdm.kinematics.transforms import is_rotation
 from acdm.robot import Robot
 from tests.kinematics.robots import robot
@@ -169,12 +170,16 @@ def test_attach_must_name_a_branch() -> None:
         load_description(data)
 
 
-def test_closed_chain_is_not_supported_yet() -> None:
-    r = robot({"name": "t", "expression": "R1 · (R2 + R3) · L4", "modules": {
+def test_a_closed_chain_is_not_a_serial_model() -> None:
+    """Robot refuses a closed chain at construction (acdm.load makes it a ParallelRobot);
+    the serial model builder refuses one too."""
+    mapping = {"name": "t", "expression": "R1 · (R2 + R3) · L4", "modules": {
         "R1": {"type": "Type1"}, "R2": {"type": "Type2"}, "R3": {"type": "Type2"},
-        "L4": {"type": "Link100"}}})
+        "L4": {"type": "Link100"}}}
+    with pytest.raises(NotSupportedError, match=r"t is a closed chain .*acdm\.load"):
+        robot(mapping)
     with pytest.raises(NotSupportedError, match="closes kinematic loops"):
-        r.fkine(np.zeros(3))
+        build_model(load_description(mapping))
 
 
 def test_length_unit_scales_lengths_not_angles() -> None:

@@ -15,7 +15,7 @@ import numpy as np
 import yaml
 
 from acdm.io.robot_file import load_description
-from acdm.parallel.robot import ParallelRobot
+from acdm.robots.closed import ParallelRobot
 
 ROOT = Path(__file__).resolve().parents[2]
 EXAMPLES = ROOT / "examples"

@@ -10,8 +10,8 @@ import pytest
 import acdm
 from acdm.errors import ModelError, NotSupportedError, RobotFileError
 from acdm.io.robot_file import load_description
-from acdm.parallel.robot import ParallelRobot
 from acdm.robot import Robot
+from acdm.robots.closed import ParallelRobot
 from tests.parallel.helpers import EXAMPLES, make, raw
 
 RPR = """name: t

@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 
 import acdm
+from acdm.catalog.boxes import box_corners, has_box_layout, module_parts
 from acdm.errors import ModelError
-from acdm.viz.boxes import box_corners, has_box_layout, module_parts
 from acdm.viz.robot_plot import plot_robot, robot_scene, save_robot_gif, save_robot_plot
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples"

@@ -8,7 +8,7 @@ from itertools import pairwise
 import numpy as np
 
 from acdm.cli.common import EXIT_OK, Output
-from acdm.cli.robot_args import add_robot_argument, load_robot, parse_q
+from acdm.cli.robot_args import add_robot_argument, load_serial, parse_q
 from acdm.errors import ModelError
 
 
@@ -36,7 +36,7 @@ def run(args: argparse.Namespace, out: Output) -> int:
     """Interpolate the waypoints and write the GIF."""
     from acdm.viz.robot_plot import save_robot_gif
 
-    robot = load_robot(args)
+    robot = load_serial(args)
     kinds = tuple(lim.kind for lim in robot.limits)
     parts = [p for p in args.path.split(";") if p.strip()]
     if len(parts) < 2:

@@ -5,13 +5,13 @@ from __future__ import annotations
 import argparse
 from collections.abc import Mapping
 
-from acdm.algebra.structure import closes_loops
 from acdm.catalog import builtin_catalog, load_catalog
+from acdm.cli.closed_chain import check_data
 from acdm.cli.common import EXIT_OK, Output
-from acdm.cli.parallel_dispatch import check_data
 from acdm.documents.yamlsource import load_document
 from acdm.errors import FileError
-from acdm.io.robot_file import load_description
+from acdm.robots.closed import ParallelRobot
+from acdm.robots.dispatch import load
 
 
 def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser],
@@ -29,10 +29,10 @@ def run(args: argparse.Namespace, out: Output) -> int:
     """Check ``args.file`` and print what it holds."""
     doc = load_document(args.file, error=FileError)
     if isinstance(doc.data, Mapping) and "expression" in doc.data:
-        robot = load_description(args.file)
+        robot = load(args.file)
         data = {
             "valid": True, "kind": "robot", "name": robot.name,
-            "expression": str(robot.expression), "dof": robot.dof,
+            "expression": str(robot.expression), "dof": robot.description.dof,
             "instances": [
                 {"name": i.name, "kind": i.kind.value,
                  "type": i.module_type.name if i.module_type else None,
@@ -42,12 +42,13 @@ def run(args: argparse.Namespace, out: Output) -> int:
             "units": {"length": robot.units.length, "angle": robot.units.angle},
         }
         extra = ""
-        if closes_loops(robot.expression):  # closed chains: acdm.cli.parallel_dispatch
+        if isinstance(robot, ParallelRobot):  # closed chains: acdm.cli.closed_chain
             closed, extra = check_data(robot)
             data.update(closed)
         out.emit(data, lambda: (
             f"ok: robot {robot.name!r}: {robot.expression}\n"
-            f"  {robot.dof} {'joints' if extra else 'DOF'}, {len(robot.instances)} instances, "
+            f"  {robot.description.dof} {'joints' if extra else 'DOF'}, "
+            f"{len(robot.instances)} instances, "
             f"lengths in {robot.units.length}" + (f"\n{extra}" if extra else "")))
         return EXIT_OK
     catalog = load_catalog(args.file)

@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 
 from acdm.cli.common import EXIT_OK, Output
-from acdm.cli.robot_args import add_end_effector_option, add_robot_argument, load_robot
+from acdm.cli.robot_args import add_end_effector_option, add_robot_argument, load_serial
 
 
 def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser],
@@ -23,7 +23,7 @@ def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser],
 
 def run(args: argparse.Namespace, out: Output) -> int:
     """Derive and print the table."""
-    robot = load_robot(args)
+    robot = load_serial(args)
     table = robot.dh_table(args.ee)
     render = {"text": table.to_text, "markdown": table.to_markdown, "csv": table.to_csv,
               "latex": table.to_latex}[args.style]

@@ -5,11 +5,9 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from acdm.algebra.structure import closes_loops
 from acdm.cli.common import EXIT_OK, Output
 from acdm.cli.robot_args import add_robot_argument, load_robot
 from acdm.errors import ModelError
-from acdm.parallel.robot import ParallelRobot
 
 
 def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser],
@@ -45,18 +43,17 @@ def run(args: argparse.Namespace, out: Output) -> int:
     if args.urdf == "-" and args.mjcf == "-":
         raise ModelError("only one of --urdf and --mjcf can write to standard output ('-')")
     robot = load_robot(args)
-    closed = ParallelRobot(robot.description) if closes_loops(robot.expression) else None
     texts: dict[str, str] = {}
     if args.urdf:
         texts["urdf"] = robot.to_urdf()  # refuses a closed chain, with the reason
     if args.mjcf:
-        texts["mjcf"] = robot.to_mjcf() if closed is None else closed.to_mjcf()
+        texts["mjcf"] = robot.to_mjcf()
     written = {kind: _write(getattr(args, kind), text, out) for kind, text in texts.items()}
     if "-" in written.values():
         return EXIT_OK
     data = {"robot": robot.name, "files": written, "length_unit": "m",
             "converted_from": robot.units.length,
-            "dof": robot.dof if closed is None else closed.dof}
+            "dof": robot.dof}
     out.emit(data, lambda: "\n".join(f"wrote {kind.upper()}: {path}"
                                      for kind, path in written.items()))
     return EXIT_OK

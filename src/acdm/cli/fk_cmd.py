@@ -4,11 +4,11 @@ from __future__ import annotations
 
 import argparse
 
+from acdm.cli.closed_chain import run_fk
 from acdm.cli.common import EXIT_OK, Output
-from acdm.cli.parallel_dispatch import load_any, run_fk
-from acdm.cli.robot_args import add_end_effector_option, add_robot_argument, parse_q
-from acdm.parallel.robot import ParallelRobot
+from acdm.cli.robot_args import add_end_effector_option, add_robot_argument, load_robot, parse_q
 from acdm.report.formatting import pose_text
+from acdm.robots.closed import ParallelRobot
 
 
 def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser],
@@ -28,8 +28,8 @@ def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser],
 
 def run(args: argparse.Namespace, out: Output) -> int:
     """Compute and print the pose(s)."""
-    robot = load_any(args)
-    if isinstance(robot, ParallelRobot):  # closed chains: acdm.cli.parallel_dispatch
+    robot = load_robot(args)
+    if isinstance(robot, ParallelRobot):  # closed chains: acdm.cli.closed_chain
         return run_fk(robot, args, out)
     kinds = tuple(lim.kind for lim in robot.limits)
     q = parse_q(args.q, robot.dof, degrees=args.deg, kinds=kinds)

@@ -10,13 +10,13 @@ import math
 import re
 from typing import Any
 
+from acdm.cli.closed_chain import run_ik
 from acdm.cli.common import EXIT_FAILED, EXIT_OK, Output
-from acdm.cli.parallel_dispatch import load_any, run_ik
-from acdm.cli.robot_args import add_end_effector_option, add_robot_argument, parse_q
+from acdm.cli.robot_args import add_end_effector_option, add_robot_argument, load_robot, parse_q
 from acdm.errors import ModelError
 from acdm.io.pose_input import QUAT_ORDERS, parse_numbers, pose_from_text
-from acdm.parallel.robot import ParallelRobot
 from acdm.report.formatting import numeric, pose_text, table
+from acdm.robots.closed import ParallelRobot
 
 POSITION_ONLY = (1.0, 1.0, 1.0, 0.0, 0.0, 0.0)
 
@@ -71,7 +71,7 @@ def _finite(x: float) -> float | None:
 
 def run(args: argparse.Namespace, out: Output) -> int:
     """Solve and print the result."""
-    robot = load_any(args)
+    robot = load_robot(args)
     kinds = tuple(lim.kind for lim in robot.limits)
     T = pose_from_text(xyz=args.xyz, rpy=args.rpy, quat=args.quat, quat_order=args.quat_order,
                        matrix=args.matrix, degrees=args.deg)
@@ -83,7 +83,7 @@ def run(args: argparse.Namespace, out: Output) -> int:
                              "or --matrix)")
     else:
         mask = (1.0,) * 6 if rotation_given else POSITION_ONLY
-    if isinstance(robot, ParallelRobot):  # closed chains: acdm.cli.parallel_dispatch
+    if isinstance(robot, ParallelRobot):  # closed chains: acdm.cli.closed_chain
         return run_ik(robot, args, out, T, mask, min(_tolerance(args.tol)))
     q0 = None if args.q0 is None else parse_q(args.q0, robot.dof, degrees=args.deg, kinds=kinds)
     result = robot.ikine(T, q0, mask=mask, restarts=args.restarts, seed=args.seed,

@@ -45,7 +45,7 @@ def _urdf(args: argparse.Namespace) -> dict[str, Any]:
     from acdm.io.urdf_import import import_urdf
 
     result = import_urdf(args.source, mimic=args.mimic)
-    description = result.robot.description
+    description = result.description
     if args.name:
         description = replace(description, name=args.name)
     header = [f"Imported by acdm from {Path(args.source).name}; lengths in m.",

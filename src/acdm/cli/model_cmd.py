@@ -5,11 +5,11 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from acdm.cli.closed_chain import open_mobility, run_model
 from acdm.cli.common import EXIT_OK, Output
-from acdm.cli.parallel_dispatch import load_any, open_mobility, run_model
-from acdm.cli.robot_args import add_robot_argument
-from acdm.parallel.robot import ParallelRobot
+from acdm.cli.robot_args import add_robot_argument, load_robot
 from acdm.report import model_data, model_report
+from acdm.robots.closed import ParallelRobot
 
 
 def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser],
@@ -27,8 +27,8 @@ def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser],
 
 def run(args: argparse.Namespace, out: Output) -> int:
     """Build the robot's model and print it."""
-    robot = load_any(args)
-    if isinstance(robot, ParallelRobot):  # closed chains: acdm.cli.parallel_dispatch
+    robot = load_robot(args)
+    if isinstance(robot, ParallelRobot):  # closed chains: acdm.cli.closed_chain
         return run_model(robot, args, out)
     mobility, mobility_text = open_mobility(robot)
     for fmt, target in (("markdown", args.markdown), ("latex", args.latex)):

@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 
 from acdm.cli.common import EXIT_OK, Output
-from acdm.cli.robot_args import add_robot_argument, load_robot, parse_q
+from acdm.cli.robot_args import add_robot_argument, load_serial, parse_q
 
 
 def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser],
@@ -34,7 +34,7 @@ def run(args: argparse.Namespace, out: Output) -> int:
     """Draw and save the picture."""
     from acdm.viz.robot_plot import save_robot_plot
 
-    robot = load_robot(args)
+    robot = load_serial(args)
     kinds = tuple(lim.kind for lim in robot.limits)
     q = (parse_q(args.q, robot.dof, degrees=args.deg, kinds=kinds) if args.q is not None
          else None)

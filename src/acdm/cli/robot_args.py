@@ -8,10 +8,11 @@ import math
 import numpy as np
 from numpy.typing import NDArray
 
-from acdm.errors import ModelError
+from acdm.errors import ModelError, NotSupportedError
 from acdm.exact import parse_real
-from acdm.io.robot_file import load_description
-from acdm.robot import Robot
+from acdm.robots.closed import ParallelRobot
+from acdm.robots.dispatch import load
+from acdm.robots.serial import Robot
 
 
 def add_robot_argument(p: argparse.ArgumentParser) -> None:
@@ -25,9 +26,26 @@ def add_end_effector_option(p: argparse.ArgumentParser) -> None:
                    help="end effector of a tree (its last instance's name, e.g. R7)")
 
 
-def load_robot(args: argparse.Namespace) -> Robot:
-    """The robot named by ``args.file``."""
-    return Robot(load_description(args.file))
+def load_robot(args: argparse.Namespace) -> Robot | ParallelRobot:
+    """The robot named by ``args.file``, as :func:`acdm.load` decides: a
+    :class:`~acdm.robots.closed.ParallelRobot` when it closes loops."""
+    return load(args.file)
+
+
+def load_serial(args: argparse.Namespace) -> Robot:
+    """The robot named by ``args.file`` for a command that models serial chains and
+    trees only.
+
+    Raises:
+        NotSupportedError: a closed chain, naming the commands that take one.
+    """
+    robot = load_robot(args)
+    if isinstance(robot, ParallelRobot):
+        raise NotSupportedError(
+            f"acdm {args.command} works on serial robots and trees; {robot.name} is a closed "
+            f"chain ({robot.expression}). For closed chains use acdm model, check, fk, ik or "
+            "export --mjcf")
+    return robot
 
 
 def parse_q(text: str, dof: int, *, degrees: bool, kinds: tuple[str, ...]) -> NDArray[np.float64]:

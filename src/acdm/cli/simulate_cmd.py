@@ -27,7 +27,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from acdm.cli.common import EXIT_FAILED, EXIT_OK, Output
-from acdm.cli.robot_args import add_end_effector_option, add_robot_argument, load_robot, parse_q
+from acdm.cli.robot_args import add_end_effector_option, add_robot_argument, load_serial, parse_q
 from acdm.cli.torque_cmd import add_payload_options, gravity_from_args, payload_from_args
 from acdm.errors import ModelError
 from acdm.exact import parse_real
@@ -156,7 +156,7 @@ def run(args: argparse.Namespace, out: Output) -> int:
 
     if not 1 <= args.frames <= MAX_FRAMES:
         raise ModelError(f"--frames must be between 1 and {MAX_FRAMES}, got {args.frames}")
-    robot = load_robot(args)
+    robot = load_serial(args)
     payload = payload_from_args(args, robot)
     gravity = gravity_from_args(args)
     stream = out.stderr

@@ -12,7 +12,7 @@ import math
 from typing import Any
 
 from acdm.cli.common import EXIT_FAILED, EXIT_OK, Output
-from acdm.cli.robot_args import add_end_effector_option, add_robot_argument, load_robot, parse_q
+from acdm.cli.robot_args import add_end_effector_option, add_robot_argument, load_serial, parse_q
 from acdm.dynamics.bodies import GRAVITY, Payload
 from acdm.dynamics.payload import MaxPayload, parse_mass
 from acdm.dynamics.ratings import RatingReport
@@ -128,7 +128,7 @@ def _report_text(robot: Robot, report: RatingReport, caps: dict[str, MaxPayload]
 
 def run(args: argparse.Namespace, out: Output) -> int:
     """Compute and print the torques."""
-    robot = load_robot(args)
+    robot = load_serial(args)
     kinds = tuple(lim.kind for lim in robot.limits)
     q = parse_q(args.q, robot.dof, degrees=args.deg, kinds=kinds)
     payload = payload_from_args(args, robot)

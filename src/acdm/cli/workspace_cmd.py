@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 
 from acdm.cli.common import EXIT_OK, Output
-from acdm.cli.robot_args import add_end_effector_option, add_robot_argument, load_robot
+from acdm.cli.robot_args import add_end_effector_option, add_robot_argument, load_serial
 from acdm.errors import ModelError
 
 
@@ -37,7 +37,7 @@ def run(args: argparse.Namespace, out: Output) -> int:
 
     if args.samples < 100:
         raise ModelError(f"--samples must be at least 100, got {args.samples}")
-    robot = load_robot(args)
+    robot = load_serial(args)
     ws = sample_workspace(robot, args.samples, end_effector=args.ee, seed=args.seed,
                           progress=args.progress)
     data = ws.summary()

@@ -5,6 +5,7 @@ closed-chain anchors and the description itself (frozen; built by
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 
 from acdm.algebra.ast import Expr, Kind, Term
@@ -132,6 +133,19 @@ class RobotDescription:
     def joint_names(self) -> tuple[str, ...]:
         """Names of the joint instances, in expression order (``("R1", "R2", ...)``)."""
         return tuple(inst.name for inst in self.instances if inst.is_joint)
+
+    def part(self, expression: Expr, *, base: Pose | None, tool: Pose | None,
+             attachments: Mapping[str, int]) -> RobotDescription:
+        """The description of a part of this robot: the instances of ``expression`` (a
+        sub-expression, e.g. one leg of a closed chain) with their bindings, this
+        robot's units and catalog, and the given ``base``, ``tool`` and branch
+        ``attachments``."""
+        names = {t.name for t in expression.terms()}
+        return RobotDescription(
+            name=self.name, expression=expression,
+            instances=tuple(i for i in self.instances if i.name in names),
+            units=self.units, base=base, tool=tool,
+            attachments=tuple(sorted(attachments.items())), catalog=self.catalog)
 
     def instance(self, name: str) -> Instance:
         """The instance called ``name``; a clear error listing the valid names."""

@@ -18,8 +18,8 @@ written as:
   coincide in every assembled configuration.)
 - A site ``platform`` at the platform frame (the platform module's mount frame, the
   pose :meth:`ParallelRobot.fkine` reports).
-- Motors only on the actuated joints (:attr:`ParallelRobot.actuated`); passive joints
-  are free.
+- Motors only on the actuated joints
+  (:attr:`~acdm.parallel.mechanism.ClosedChain.actuated`); passive joints are free.
 - Instances without a module type have no mass; MuJoCo needs one for moving bodies,
   so such a model is written kinematics-only: ``<compiler boundmass="1e-06"
   boundinertia="1e-12">`` with a comment saying so.
@@ -43,12 +43,13 @@ from acdm.errors import ModelError
 from acdm.io.export_tree import ExportTree, export_tree
 from acdm.io.mjcf_export import _place, mjcf_document, mjcf_text
 from acdm.kinematics.chain import fk
+from acdm.kinematics.limits import joint_limits
 from acdm.kinematics.model import Branch, KinematicModel, Segment, build_model, length_factor
 from acdm.kinematics.steps import Fixed, FixedMatrix, Step
-from acdm.parallel.model import _sub
+from acdm.parallel.model import ClosedChainModel, build_closed_model
 
 if TYPE_CHECKING:
-    from acdm.parallel.robot import ParallelRobot
+    from acdm.description import RobotDescription
 
 __all__ = ["closed_to_mjcf", "closed_tree", "spanning_model"]
 
@@ -59,15 +60,14 @@ def _matrix_step(M: Array) -> FixedMatrix:
     return FixedMatrix(tuple(tuple(float(v) for v in row) for row in M))
 
 
-def spanning_model(robot: ParallelRobot) -> KinematicModel:
+def spanning_model(desc: RobotDescription, m: ClosedChainModel) -> KinematicModel:
     """The spanning tree as one :class:`KinematicModel` (joints index the robot's ``q``):
     prefix and legs from the base, the tail hung on the first leg's end."""
-    desc, m = robot.description, robot.model
     s = m.structure
     codes = dict(desc.attachments)
     codes.update({a.name: a.base for a in desc.branches if isinstance(a.base, int)})
     total = parallel(*s.legs)
-    km = build_model(_sub(desc, serial(*s.prefix, total) if s.prefix else total,
+    km = build_model(desc.part(serial(*s.prefix, total) if s.prefix else total,
                           base=desc.base, tool=None, attachments=codes))
     index = {name: j for j, name in enumerate(desc.joint_names)}
     anchors = {a.name: a for a in desc.branches}
@@ -103,9 +103,9 @@ def spanning_model(robot: ParallelRobot) -> KinematicModel:
                           tool=m.tail.tool, length_unit=km.length_unit)
 
 
-def closed_tree(robot: ParallelRobot) -> ExportTree:
+def closed_tree(desc: RobotDescription, m: ClosedChainModel) -> ExportTree:
     """The spanning tree's links (SI units), see the module docstring."""
-    return export_tree(robot.name, spanning_model(robot), robot.instances, robot.limits)
+    return export_tree(desc.name, spanning_model(desc, m), desc.instances, joint_limits(desc))
 
 
 def _si(M: Array, metres: float) -> Array:
@@ -114,8 +114,12 @@ def _si(M: Array, metres: float) -> Array:
     return out
 
 
-def closed_to_mjcf(robot: ParallelRobot) -> str:
+def closed_to_mjcf(desc: RobotDescription, m: ClosedChainModel | None = None) -> str:
     """A closed-chain robot as MJCF text (metres, kg, rad), loops closed by welds.
+
+    Args:
+        desc: The robot.
+        m: Its closed-chain model (built from ``desc`` when not given).
 
     Raises:
         ModelError: the model cannot be built.
@@ -125,13 +129,14 @@ def closed_to_mjcf(robot: ParallelRobot) -> str:
     ...     "actuated": ["R1"], "branches": {"R3": {"base": {"xyz": [0, 0, 0]}}},
     ...     "modules": {"R1": {"dh": {}}, "L2": {"dh": {"a": 100}}, "R3": {"dh": {}},
     ...                 "L4": {"dh": {"a": 100}}, "L5": {"dh": {}}}})
-    >>> text = closed_to_mjcf(robot)
+    >>> text = closed_to_mjcf(robot.description)
     >>> '<weld name="loop_R3" site1="leg_end_R3" site2="anchor_R3" />' in text
     True
     """
-    m = robot.model
+    if m is None:
+        m = build_closed_model(desc)
     metres = float(length_factor(m.length_unit, "m"))
-    tree = closed_tree(robot)
+    tree = closed_tree(desc, m)
     world: list[Array] = []
     for link in tree.links:
         world.append(link.origin if link.parent is None else world[link.parent] @ link.origin)
@@ -163,8 +168,9 @@ def closed_to_mjcf(robot: ParallelRobot) -> str:
                 ET.SubElement(eq, "weld", name=f"loop_{leg.name}", site1=f"leg_end_{leg.name}",
                               site2=f"anchor_{leg.name}")
 
-    root = mjcf_document(tree, f"{robot.name}: {robot.expression} (closed chain)",
-                         m.length_unit, actuated=frozenset(robot.actuated), massless=True,
+    actuated = frozenset(desc.joint_names[j] for j in m.actuated_joints)
+    root = mjcf_document(tree, f"{desc.name}: {desc.expression} (closed chain)",
+                         m.length_unit, actuated=actuated, massless=True,
                          extra=equality)
     return mjcf_text(root)
 

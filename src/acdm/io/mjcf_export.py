@@ -29,14 +29,15 @@ from typing import TYPE_CHECKING
 import numpy as np
 from numpy.typing import NDArray
 
+from acdm.catalog.boxes import type_colours
 from acdm.dynamics.bodies import GRAVITY
 from acdm.errors import NotSupportedError
 from acdm.io.export_tree import ExportTree
 from acdm.io.urdf_export import check_tree_shaped, fmt, fmts, robot_tree
-from acdm.viz.boxes import type_colours
 
 if TYPE_CHECKING:
-    from acdm.robot import Robot
+    from acdm.description import RobotDescription
+    from acdm.kinematics.model import KinematicModel
 
 __all__ = ["matrix_to_quat", "mjcf_document", "to_mjcf"]
 
@@ -113,8 +114,13 @@ def _body(parent: ET.Element, tree: ExportTree, index: int,
         _body(body, tree, child, children, massless)
 
 
-def to_mjcf(robot: Robot) -> str:
-    """The robot as MJCF text for MuJoCo (metres, kg, rad).
+def to_mjcf(description: RobotDescription, model: KinematicModel | None = None) -> str:
+    """A serial or tree robot as MJCF text for MuJoCo (metres, kg, rad); closed chains
+    are written by :func:`acdm.io.mjcf_closed.closed_to_mjcf`.
+
+    Args:
+        description: The robot.
+        model: Its kinematic model (built from ``description`` when not given).
 
     Raises:
         NotSupportedError: a closed chain, or a moving instance without a module type.
@@ -122,12 +128,13 @@ def to_mjcf(robot: Robot) -> str:
     >>> import acdm
     >>> robot = acdm.load({"name": "r", "expression": "R1 · L2",
     ...                    "modules": {"R1": {"type": "Type3"}, "L2": {"type": "Link100"}}})
-    >>> '<joint name="R1" type="hinge"' in to_mjcf(robot)
+    >>> '<joint name="R1" type="hinge"' in to_mjcf(robot.description)
     True
     """
-    check_tree_shaped(robot, "MJCF")
-    tree = robot_tree(robot)
-    root = mjcf_document(tree, f"{robot.name}: {robot.expression}", robot.units.length)
+    check_tree_shaped(description, "MJCF")
+    tree = robot_tree(description, model)
+    root = mjcf_document(tree, f"{description.name}: {description.expression}",
+                         description.units.length)
     return mjcf_text(root)
 
 

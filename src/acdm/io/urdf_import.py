@@ -30,17 +30,19 @@ How (README, "Import"):
 
 from __future__ import annotations
 
+import importlib
 import os
 import re
+import warnings
 from dataclasses import dataclass
+from typing import Any
 
 from acdm.algebra.ast import Expr, Kind, Term, parallel, serial
 from acdm.catalog.types import Catalog, Joint, MassProperties, ModuleType, Pose
-from acdm.description import Binding, Units, describe
+from acdm.description import Binding, RobotDescription, Units, describe
 from acdm.errors import ModelError, NotSupportedError
 from acdm.exact import Real
 from acdm.io.urdf_read import UrdfJoint, UrdfLink, UrdfModel, read_urdf
-from acdm.robot import Robot
 
 __all__ = ["DEFAULT_SIZE_M", "MASSLESS_KG", "UNRATED", "UrdfImport", "import_urdf",
            "urdf_to_robot"]
@@ -61,18 +63,28 @@ class UrdfImport:
     """The result of a URDF import.
 
     Attributes:
-        robot: The acdm robot (lengths in m).
+        description: The robot's description (lengths in m); ``acdm.load(path)`` of a
+            ``.urdf`` file gives the robot itself, or ``acdm.Robot(result.description)``.
         catalog: Its module types (one per instance).
         links: Instance name → URDF link name.
         joints: Instance name → URDF joint name (``""`` for the root ``L0``).
         notes: What was filled in or changed, one sentence each.
     """
 
-    robot: Robot
+    description: RobotDescription
     catalog: Catalog
     links: dict[str, str]
     joints: dict[str, str]
     notes: tuple[str, ...]
+
+    @property
+    def robot(self) -> Any:
+        """The robot (:class:`acdm.robots.serial.Robot`). Deprecated: a format reader gives
+        the description; use ``acdm.load(path)`` or ``acdm.Robot(result.description)``."""
+        warnings.warn("UrdfImport.robot is deprecated: use acdm.load('file.urdf') or "
+                      "acdm.Robot(result.description)", DeprecationWarning, stacklevel=2)
+        # the facade sits above the formats layer: reached by name, not imported here
+        return importlib.import_module("acdm.robots.serial").Robot(self.description)
 
     def instance_of_link(self, link: str) -> str:
         """The instance name of a URDF link."""
@@ -206,7 +218,7 @@ def urdf_to_robot(model: UrdfModel, *, mimic: str = "error") -> UrdfImport:
         notes: tuple[str, ...] = ()
     else:
         notes = tuple(dict.fromkeys(conv.notes))
-    return UrdfImport(robot=Robot(description), catalog=catalog, links=conv.link_of,
+    return UrdfImport(description=description, catalog=catalog, links=conv.link_of,
                       joints=conv.joint_of, notes=notes)
 
 
@@ -229,9 +241,10 @@ def import_urdf(source: str | os.PathLike[str], *, text: str | None = None,
     ...     <limit lower="-1" upper="1" effort="10" velocity="2"/></joint>
     ... </robot>'''
     >>> result = import_urdf("pendulum.urdf", text=text)
-    >>> str(result.robot.expression), result.joints["R1"]
+    >>> str(result.description.expression), result.joints["R1"]
     ('L⁰ · R¹', 'swing')
-    >>> result.robot.fkine([0.0])[:3, 3].tolist()
+    >>> import acdm
+    >>> acdm.Robot(result.description).fkine([0.0])[:3, 3].tolist()
     [0.0, 0.0, 1.0]
     """
     return urdf_to_robot(read_urdf(source, text=text), mimic=mimic)

@@ -29,7 +29,9 @@ from acdm.motion.cartesian import CartesianPath
 from acdm.motion.trajectory import JointTrajectory
 
 if TYPE_CHECKING:
-    from acdm.robot import Robot
+    from acdm.dynamics.bodies import BodyModel
+    from acdm.kinematics.limits import JointLimit
+    from acdm.kinematics.model import KinematicModel
 
 __all__ = ["SimulationResult", "simulate"]
 
@@ -182,14 +184,18 @@ class SimulationResult:
         }
 
 
-def simulate(robot: Robot, trajectory: JointTrajectory | CartesianPath, *,
+def simulate(model: KinematicModel, bodies: BodyModel, limits: tuple[JointLimit, ...],
+             joint_names: tuple[str, ...], trajectory: JointTrajectory | CartesianPath, *,
              payload: Payloads = None,
              gravity: ArrayLike | None = None, torque_limit: Literal["rated", "peak"] = "rated",
              end_effector: str | int | None = None) -> SimulationResult:
     """Inverse dynamics and checks of every sample of ``trajectory``.
 
     Args:
-        robot: The robot.
+        model: The robot's kinematic model (lengths in its unit).
+        bodies: Its rigid bodies (:func:`acdm.dynamics.bodies.body_model`).
+        limits: Its joint limits (:func:`acdm.kinematics.limits.joint_limits`).
+        joint_names: Its joint names, in ``q`` order.
         trajectory: The motion (e.g. from :func:`~acdm.motion.trajectory.jtraj`), or a
             Cartesian path (its solved samples are simulated and an IK failure is
             recorded).
@@ -200,6 +206,7 @@ def simulate(robot: Robot, trajectory: JointTrajectory | CartesianPath, *,
             (default: the first).
     """
     from acdm.dynamics.rnea import rne
+    from acdm.kinematics.forward import fkine
 
     path = trajectory if isinstance(trajectory, CartesianPath) else None
     if path is not None:
@@ -207,23 +214,22 @@ def simulate(robot: Robot, trajectory: JointTrajectory | CartesianPath, *,
     assert isinstance(trajectory, JointTrajectory)
     if torque_limit not in ("rated", "peak"):
         raise ModelError(f"torque_limit must be 'rated' or 'peak', got {torque_limit!r}")
-    limits = robot.limits
-    n = robot.dof
+    n = len(limits)
     if len(trajectory):
-        tau = rne(robot.bodies, trajectory.q, trajectory.qd, trajectory.qdd, payload=payload,
+        tau = rne(bodies, trajectory.q, trajectory.qd, trajectory.qdd, payload=payload,
                   gravity=gravity)
-        ee = end_effector if end_effector is not None or robot.model.is_serial else 0
-        tool = robot.fkine(trajectory.q, ee)
+        ee = end_effector if end_effector is not None or model.is_serial else 0
+        tool = fkine(model, trajectory.q, ee)
     else:
         tau, tool = np.zeros((0, n)), np.zeros((0, 4, 4))
     return SimulationResult(
-        trajectory=trajectory, tau=tau, tool=tool, names=robot.joint_names,
+        trajectory=trajectory, tau=tau, tool=tool, names=joint_names,
         kinds=tuple(lim.kind for lim in limits),
         lower=np.array([lim.lower for lim in limits]),
         upper=np.array([lim.upper for lim in limits]),
         max_speed=speed_limits(limits),
         rated=effort_limits(limits, "rated"), peak=effort_limits(limits, "peak"),
-        torque_limit=torque_limit, length_unit=robot.units.length,
+        torque_limit=torque_limit, length_unit=model.length_unit,
         ik_failed_at=None if path is None else path.failed_at,
         ik_reason="" if path is None else path.reason,
         ik_time=None if path is None else path.failed_time)

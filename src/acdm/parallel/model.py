@@ -29,7 +29,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from acdm.algebra.ast import Expr, Kind, parallel, serial
+from acdm.algebra.ast import Kind, parallel, serial
 from acdm.algebra.structure import ClosedStructure, closed_structure, leg_groups
 from acdm.catalog.types import Pose
 from acdm.description import Instance, RobotDescription
@@ -174,16 +174,6 @@ class ClosedChainModel:
         return fk(self.prefix, q[list(self.prefix_joints)])
 
 
-def _sub(description: RobotDescription, expression: Expr, *, base: Pose | None,
-         tool: Pose | None, attachments: dict[str, int]) -> RobotDescription:
-    names = {t.name for t in expression.terms()}
-    return RobotDescription(
-        name=description.name, expression=expression,
-        instances=tuple(i for i in description.instances if i.name in names),
-        units=description.units, base=base, tool=tool,
-        attachments=tuple(sorted(attachments.items())), catalog=description.catalog)
-
-
 def _pose_steps(pose: Pose) -> tuple[Step, ...]:
     return (Fixed(xyz=pose.xyz, rpy=pose.rpy),)
 
@@ -235,7 +225,7 @@ def build_closed_model(description: RobotDescription) -> ClosedChainModel:
     codes = dict(description.attachments)
     codes.update({a.name: a.base for a in description.branches if isinstance(a.base, int)})
     total = parallel(*s.legs)
-    tree = _sub(description, serial(*s.prefix, total) if s.prefix else total,
+    tree = description.part(serial(*s.prefix, total) if s.prefix else total,
                 base=description.base, tool=None, attachments=codes)
     km = build_model(tree)
     prefix_names = {t.name for item in s.prefix for t in item.terms()}
@@ -271,7 +261,7 @@ def build_closed_model(description: RobotDescription) -> ClosedChainModel:
             actuated=tuple(description.joint_names[j] in actuated for j in joints),
             anchor=anchor_steps, groups=tuple(g for g in groups if g.names), ends=tuple(ends),
             compiled=CompiledChain.of(chain), anchor_matrix=fk(Chain(anchor_steps), [])))
-    tail_desc = _sub(description, serial(*s.tail), base=None, tool=description.tool,
+    tail_desc = description.part(serial(*s.tail), base=None, tool=description.tool,
                      attachments=dict(description.attachments))
     tail = build_model(tail_desc)
     legs_t = tuple(legs)

@@ -1,4 +1,4 @@
-"""The inverse kinematics behind :meth:`acdm.parallel.robot.ParallelRobot.ikine`.
+"""The inverse kinematics behind :meth:`acdm.parallel.mechanism.ClosedChain.ikine`.
 
 - Platform target (or a tool target on a tail without joints, which fixes the
   platform pose): the per-leg IK of :mod:`acdm.parallel.ik` (closed form for
@@ -13,8 +13,6 @@ stay at ``q0`` and place the carrier frame.
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
-
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
@@ -24,12 +22,10 @@ from acdm.kinematics.chain import Chain
 from acdm.kinematics.compiled import CompiledChain
 from acdm.parallel.constraints import LoopState, loop_equations
 from acdm.parallel.hybrid import ToolProblem
-from acdm.parallel.ik import LegSolution, platform_ik
+from acdm.parallel.ik import LegSolution, PrismaticLeg, platform_ik
+from acdm.parallel.model import ClosedChainModel
 from acdm.parallel.newton import levenberg_marquardt
 from acdm.parallel.results import ParallelIKResult
-
-if TYPE_CHECKING:
-    from acdm.parallel.robot import ParallelRobot
 
 __all__ = ["ikine"]
 
@@ -48,19 +44,17 @@ def _mask(mask: ArrayLike | None) -> Array:
     return w
 
 
-def _result(robot: ParallelRobot, q: Array, X: Array, C: Array, legs: tuple[LegSolution, ...],
+def _result(m: ClosedChainModel, q: Array, X: Array, C: Array, legs: tuple[LegSolution, ...],
             residual: float, reason: str, success: bool) -> ParallelIKResult:
-    m = robot.model
     return ParallelIKResult(
         success=success, q=q, q_actuated=q[list(m.actuated_joints)],
         passive={m.joint_names[j]: float(q[j]) for j in m.passive_joints}, platform=C @ X,
         legs=legs, residual=residual, reason=reason)
 
 
-def _coupled(robot: ParallelRobot, target: Array, chain: Chain, tail_joints: tuple[int, ...],
+def _coupled(m: ClosedChainModel, target: Array, chain: Chain, tail_joints: tuple[int, ...],
              q0: Array, mask: Array, tol: float, restarts: int,
              rng: np.random.Generator) -> ParallelIKResult:
-    m = robot.model
     C = m.carrier(q0)
     problem = ToolProblem(m, CompiledChain.of(chain), tail_joints, np.linalg.inv(C) @ target,
                           mask)
@@ -94,31 +88,31 @@ def _coupled(robot: ParallelRobot, target: Array, chain: Chain, tail_joints: tup
     else:
         reason = (f"the tool target is out of reach: the best of {restarts + 1} starts leaves "
                   f"{best.err_pos:.3g} {m.length_unit} and {best.err_rot:.3g} rad")
-    return _result(robot, state.q, state.X, C, tuple(legs), best.error, reason, best.converged)
+    return _result(m, state.q, state.X, C, tuple(legs), best.error, reason, best.converged)
 
 
-def ikine(robot: ParallelRobot, target: Array, frame: str, end_effector: str | None, q0: Array,
-          mask: ArrayLike | None, tol: float, restarts: int,
-          rng: np.random.Generator) -> ParallelIKResult:
-    """See :meth:`acdm.parallel.robot.ParallelRobot.ikine` (arguments already checked)."""
-    m = robot.model
+def ikine(m: ClosedChainModel, closed: tuple[PrismaticLeg | None, ...], target: Array,
+          frame: str, end_effector: str | None, q0: Array, mask: ArrayLike | None, tol: float,
+          restarts: int, rng: np.random.Generator) -> ParallelIKResult:
+    """See :meth:`acdm.parallel.mechanism.ClosedChain.ikine` (arguments already checked;
+    ``closed``: each leg's closed-form data)."""
     weights = _mask(mask)
     ee = m.tail.branch(end_effector).name
     C = m.carrier(q0)
     tail_q = q0[list(m.tail_joints)]
     if frame == "tool" and m.tail.joints(ee):
         tail_joints = tuple(m.tail_joints[k] for k in m.tail.joints(ee))
-        return _coupled(robot, target, m.tail.chain(ee), tail_joints, q0, weights, tol,
+        return _coupled(m, target, m.tail.chain(ee), tail_joints, q0, weights, tol,
                         restarts, rng)
     if not np.all(weights > 0):
         chain = Chain(()) if frame == "platform" else m.tail.chain(ee)
-        return _coupled(robot, target, chain, (), q0, weights, tol, restarts, rng)
+        return _coupled(m, target, chain, (), q0, weights, tol, restarts, rng)
     X = np.linalg.inv(C) @ target
     if frame == "tool":
         X = X @ np.linalg.inv(forward.fkine(m.tail, tail_q, ee))
-    q, legs = platform_ik(m, X, q0, closed=robot.closed_forms, rng=rng, tol=tol,
+    q, legs = platform_ik(m, X, q0, closed=closed, rng=rng, tol=tol,
                           restarts=restarts)
     success = all(s.success for s in legs)
     residual = max((max(s.err_pos, s.err_rot) for s in legs), default=0.0)
     reason = "solved" if success else "; ".join(s.reason for s in legs if not s.success)
-    return _result(robot, q, X, C, legs, residual, reason, success)
+    return _result(m, q, X, C, legs, residual, reason, success)

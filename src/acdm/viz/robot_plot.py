@@ -4,7 +4,7 @@ What is drawn (README, "Pictures"):
 
 - Each catalog module whose surfaces are the box layout of its envelope is drawn as
   boxes placed in its module frame (the frame after the ``lead`` steps of its segment):
-  a joint module as its fixed housing plus its moving head (see :mod:`acdm.viz.boxes`),
+  a joint module as its fixed housing plus its moving head (see :mod:`acdm.catalog.boxes`),
   a link as one box; coloured by module type.
 - Explicit-D-H instances and explicit-geometry modules (e.g. imported from URDF), whose
   bodies are unknown, are drawn as sticks between consecutive frame origins plus a
@@ -26,10 +26,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from acdm.errors import ModelError
-from acdm.kinematics.chain import fk_all
-from acdm.kinematics.steps import MDH, Prismatic, Revolute, joint_kind
-from acdm.viz.boxes import (
+from acdm.catalog.boxes import (
     KIND_COLOURS,
     box_corners,
     box_faces,
@@ -37,6 +34,9 @@ from acdm.viz.boxes import (
     module_parts,
     type_colours,
 )
+from acdm.errors import ModelError
+from acdm.kinematics.chain import fk_all
+from acdm.kinematics.steps import MDH, Prismatic, Revolute, joint_kind
 
 if TYPE_CHECKING:
     from matplotlib.figure import Figure

@@ -21,18 +21,18 @@ from numpy.typing import NDArray
 
 from acdm.algebra import parse, to_latex, to_unicode
 from acdm.algebra.ast import Term, iter_nodes
-from acdm.algebra.structure import closes_loops
 from acdm.catalog import builtin_catalog, load_catalog
+from acdm.catalog.records import type_record
 from acdm.catalog.types import Catalog
-from acdm.cli.catalog_cmd import type_record
 from acdm.dynamics.bodies import Payload
 from acdm.errors import AcdmError, ModelError, ParseError, RobotFileError
 from acdm.io.export_tree import matrix_to_rpy
-from acdm.io.robot_file import load_description
 from acdm.io.robot_writer import dump_yaml, robot_mapping
 from acdm.kinematics.transforms import pose
 from acdm.report import model_report
-from acdm.robot import Robot
+from acdm.robots.closed import ParallelRobot
+from acdm.robots.dispatch import load
+from acdm.robots.serial import Robot
 from acdm.symbolic.latex import matrix_latex
 from acdm.viz.robot_plot import robot_scene
 
@@ -143,8 +143,8 @@ def catalog_data(config: WebConfig) -> dict[str, Any]:
 
 
 @lru_cache(maxsize=32)
-def _robot(key: str) -> Robot:
-    return Robot(load_description(json.loads(key)))
+def _robot(key: str) -> Robot | ParallelRobot:
+    return load(json.loads(key))
 
 
 def robot_from(mapping: Mapping[str, Any], config: WebConfig) -> Robot:
@@ -172,7 +172,7 @@ def robot_from(mapping: Mapping[str, Any], config: WebConfig) -> Robot:
     if config.catalogs:
         full["catalogs"] = [str(f) for f in config.catalogs]
     robot = _robot(json.dumps(full, sort_keys=True))
-    if closes_loops(robot.expression):
+    if isinstance(robot, ParallelRobot):
         raise RobotFileError("closed-chain (parallel) robots are not shown by the web "
                              "configurator yet; use the command line (acdm fk, acdm ik)",
                              key_path=("expression",))
@@ -299,7 +299,8 @@ DEFAULT_ROBOT: dict[str, Any] = {
 def warm_up() -> None:
     """Run FK and IK once so that the library's compiled kernels are built (numba
     compiles them on first use, which can take a minute when its cache is cold)."""
-    robot = Robot(load_description(DEFAULT_ROBOT))
+    robot = load(DEFAULT_ROBOT)
+    assert isinstance(robot, Robot)
     q = np.full(robot.dof, 0.1)
     robot.ikine(robot.fkine(q), q0=np.zeros(robot.dof), restarts=0)
 

@@ -8,8 +8,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from acdm.errors import NotSupportedError
-from acdm.io.robot_file import load_description
+from acdm import load
 from acdm.kinematics.kernels import backend
 from acdm.robot import Robot
 
@@ -24,12 +23,9 @@ def example_robots() -> list[tuple[str, Robot]]:
         text = path.read_text(encoding="utf-8")
         if "expression:" not in text:
             continue
-        robot = Robot(load_description(path))
-        try:
-            robot.model  # noqa: B018 - builds the model
-        except NotSupportedError:
-            continue
-        out.append((path.stem, robot))
+        robot = load(path)
+        if isinstance(robot, Robot):
+            out.append((path.stem, robot))
     return out
 
 

@@ -1,7 +1,8 @@
 """The closed-chain side of ``acdm fk``, ``ik``, ``model`` and ``check``.
 
-Each command loads its robot with :func:`load_any`; when the expression closes loops
-it hands over to the function here. For a closed-chain robot:
+Each command loads its robot with :func:`acdm.cli.robot_args.load_robot` (that is,
+:func:`acdm.load`, the one place that decides); when it is a
+:class:`~acdm.robots.closed.ParallelRobot` the command hands over to the function here:
 
 - ``fk --q`` takes the *actuated* joint values (``ParallelRobot.actuated`` order) and
   prints the platform and tool poses, the passive joints, the loop-closure residual and
@@ -21,25 +22,13 @@ from typing import Any
 
 import numpy as np
 
-from acdm.algebra.structure import closes_loops
 from acdm.cli.common import EXIT_FAILED, EXIT_OK, Output
 from acdm.cli.robot_args import parse_q
-from acdm.description import RobotDescription
-from acdm.io.robot_file import load_description
-from acdm.parallel.robot import ParallelRobot
 from acdm.report.formatting import numeric, pose_text, table
-from acdm.robot import Robot
+from acdm.robots.closed import ParallelRobot
+from acdm.robots.serial import Robot
 
-__all__ = ["check_data", "load_any", "open_mobility", "run_fk", "run_ik",
-           "run_model"]
-
-
-def load_any(args: argparse.Namespace) -> Robot | ParallelRobot:
-    """The robot of ``args.file``: a :class:`ParallelRobot` when it closes loops."""
-    description = load_description(args.file)
-    if closes_loops(description.expression):
-        return ParallelRobot(description)
-    return Robot(description)
+__all__ = ["check_data", "open_mobility", "run_fk", "run_ik", "run_model"]
 
 
 def _kinds(robot: ParallelRobot, names: tuple[str, ...]) -> tuple[str, ...]:
@@ -155,7 +144,7 @@ def run_model(robot: ParallelRobot, args: argparse.Namespace, out: Output) -> in
     """``acdm model`` on a closed-chain robot."""
     from pathlib import Path
 
-    from acdm.parallel.report import parallel_model_data, parallel_model_report
+    from acdm.report.parallel_report import parallel_model_data, parallel_model_report
 
     for fmt, target in (("markdown", args.markdown), ("latex", args.latex)):
         if target:
@@ -168,17 +157,16 @@ def run_model(robot: ParallelRobot, args: argparse.Namespace, out: Output) -> in
 def open_mobility(robot: Robot) -> tuple[dict[str, Any], str]:
     """Mobility of a serial robot or tree (no loops), as data and text."""
     from acdm.parallel.mobility import open_chain_mobility
-    from acdm.parallel.report import mobility_data, mobility_lines
+    from acdm.report.parallel_report import mobility_data, mobility_lines
 
     mob = open_chain_mobility(robot.description)
     return mobility_data(mob), "\n".join(mobility_lines(mob))
 
 
-def check_data(description: RobotDescription) -> tuple[dict[str, Any], str]:
+def check_data(robot: ParallelRobot) -> tuple[dict[str, Any], str]:
     """What ``acdm check`` adds for a closed chain: legs, actuation, both counts."""
-    from acdm.parallel.report import mobility_data
+    from acdm.report.parallel_report import mobility_data
 
-    robot = ParallelRobot(description)
     mob = robot.mobility()
     data = {"closed_chain": {"legs": list(robot.legs), "platform": robot.platform,
                              "actuated": list(robot.actuated), "passive": list(robot.passive),

@@ -1,12 +1,13 @@
-"""The user-facing closed-chain (parallel or hybrid) robot.
+"""A closed-chain (parallel or hybrid) mechanism: its model, reference assembly, forward
+and inverse kinematics, mobility, Jacobians and singularities.
 
-:class:`ParallelRobot` is what :func:`acdm.load` returns for an expression that closes
-loops, ``B · (C1 + … + Ck) · P · S``. Like :class:`acdm.robot.Robot` it is a thin
-facade over functions in their own modules:
+:class:`ClosedChain` holds what is computed once per mechanism (the model, each leg's
+closed-form data, the reference assembly) and runs the algorithms of this package on it;
+:class:`acdm.robots.closed.ParallelRobot` is the user-facing robot built on it.
 
-- ``q`` is the full joint vector (every R and D instance in expression order,
-  :attr:`ParallelRobot.joint_names`); ``q_actuated`` the actuated ones
-  (:attr:`ParallelRobot.actuated`, same order), of which there are :attr:`dof`.
+- ``q`` is the full joint vector (every R and D instance in expression order);
+  ``q_actuated`` the actuated ones (:attr:`ClosedChain.actuated`, same order), of which
+  there are :attr:`ClosedChain.dof`.
 - Poses are in the base frame (the robot file's ``base`` pose applied), lengths in
   the robot's length unit, angles in rad. The *platform* pose is the platform
   module's mount frame; the *tool* pose is the end of the tail (``P · S``) with the
@@ -14,11 +15,6 @@ facade over functions in their own modules:
 - Functions that take a configuration (``mobility``, ``jacobians``,
   ``singularities``) use the reference assembly by default, or a full ``q`` that
   closes the loops (an FK or IK result is accepted as well).
-
->>> import acdm
->>> robot = acdm.load("examples/five-bar.yaml")  # doctest: +SKIP
->>> robot.mobility().mobility, robot.fkine([1.2, 1.9]).success  # doctest: +SKIP
-(2, True)
 """
 
 from __future__ import annotations
@@ -26,17 +22,14 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass
 from functools import cached_property
-from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from acdm.algebra.ast import Expr
-from acdm.description import Instance, RobotDescription, Units
+from acdm.description import RobotDescription
 from acdm.errors import ModelError
 from acdm.kinematics import forward
 from acdm.kinematics.chain import fk_all
-from acdm.kinematics.limits import JointLimit, joint_limits
 from acdm.parallel import fk as pfk
 from acdm.parallel.ik import PrismaticLeg, prismatic_leg
 from acdm.parallel.jacobian import ParallelJacobians, ParallelSingularities
@@ -45,7 +38,7 @@ from acdm.parallel.model import ClosedChainModel, build_closed_model
 from acdm.parallel.results import AssemblyMode, ParallelFKResult, ParallelIKResult
 from acdm.parallel.symbolic import SymbolicLoops
 
-__all__ = ["ParallelRobot"]
+__all__ = ["ClosedChain", "Configuration"]
 
 Array = NDArray[np.float64]
 
@@ -71,40 +64,20 @@ def _pose(T: ArrayLike, what: str) -> Array:
     return M
 
 
+#: A configuration argument: a full ``q`` that closes the loops, an FK or IK result, or
+#: ``None`` for the reference assembly.
+Configuration = ArrayLike | ParallelFKResult | ParallelIKResult | None
+
+
 @dataclass(frozen=True)
-class ParallelRobot:
-    """A closed-chain robot described by an ACDM expression.
+class ClosedChain:
+    """A closed-chain mechanism described by an ACDM expression.
 
     Attributes:
         description: The checked description (expression, bindings, anchors, actuation).
     """
 
     description: RobotDescription
-
-    @property
-    def name(self) -> str:
-        """The robot's name."""
-        return self.description.name
-
-    @property
-    def expression(self) -> Expr:
-        """The configuration expression, canonical."""
-        return self.description.expression
-
-    @property
-    def units(self) -> Units:
-        """Units (length unit of every length in and out)."""
-        return self.description.units
-
-    @property
-    def instances(self) -> tuple[Instance, ...]:
-        """The module instances in expression order."""
-        return self.description.instances
-
-    @property
-    def joint_names(self) -> tuple[str, ...]:
-        """Every joint (the order of the full ``q``)."""
-        return self.description.joint_names
 
     @cached_property
     def model(self) -> ClosedChainModel:
@@ -114,12 +87,12 @@ class ParallelRobot:
     @property
     def actuated(self) -> tuple[str, ...]:
         """Actuated joints, in ``q`` order (the order of ``q_actuated``)."""
-        return tuple(self.joint_names[j] for j in self.model.actuated_joints)
+        return tuple(self.description.joint_names[j] for j in self.model.actuated_joints)
 
     @property
     def passive(self) -> tuple[str, ...]:
         """Passive joints, in ``q`` order."""
-        return tuple(self.joint_names[j] for j in self.model.passive_joints)
+        return tuple(self.description.joint_names[j] for j in self.model.passive_joints)
 
     @property
     def dof(self) -> int:
@@ -142,11 +115,6 @@ class ParallelRobot:
         return tuple(b.name for b in self.model.tail.branches)
 
     @cached_property
-    def limits(self) -> tuple[JointLimit, ...]:
-        """Limits of every joint (module types; defaults for kinematics-only ones)."""
-        return joint_limits(self.description)
-
-    @cached_property
     def closed_forms(self) -> tuple[PrismaticLeg | None, ...]:
         """Per leg, its closed-form IK data (``None``: not a prismatic leg)."""
         return tuple(prismatic_leg(self.model, i) for i in range(len(self.model.legs)))
@@ -167,10 +135,16 @@ class ParallelRobot:
         if not self.model.has_actuation:
             legs = ", ".join(self.legs)
             raise ModelError(
-                f"{self.name}: no leg joint is declared actuated; add 'actuated: [...]' to the "
-                f"robot file naming the driven joints of the legs ({legs})")
+                f"{self.description.name}: no leg joint is declared actuated; add "
+                "'actuated: [...]' to the robot file naming the driven joints of the legs "
+                f"({legs})")
 
-    def _assembly(self, q: ArrayLike | ParallelFKResult | ParallelIKResult | None) -> pfk.Assembly:
+    def assembly(self, q: Configuration) -> pfk.Assembly:
+        """The assembly of a configuration (see :data:`Configuration`).
+
+        Raises:
+            ModelError: ``q`` of the wrong shape, or not closing the loops.
+        """
         if q is None:
             return self.reference
         values = q.q if isinstance(q, ParallelFKResult | ParallelIKResult) else q
@@ -182,11 +156,12 @@ class ParallelRobot:
         eq = loop_equations(self.model, arr, X)
         if max(eq.err_pos / self.model.scale, eq.err_rot) > 1e-6:
             raise ModelError(
-                f"q does not close the loops (errors {eq.err_pos:.3g} {self.units.length}, "
-                f"{eq.err_rot:.3g} rad); pass an assembled configuration, e.g. fkine(...).q")
+                f"q does not close the loops (errors {eq.err_pos:.3g} "
+                f"{self.description.units.length}, {eq.err_rot:.3g} rad); pass an assembled "
+                "configuration, e.g. fkine(...).q")
         return pfk.Assembly(arr, X, eq.err_pos, eq.err_rot, True, 0)
 
-    def _poses(self, a: pfk.Assembly) -> tuple[Array, dict[str, Array]]:
+    def poses(self, a: pfk.Assembly) -> tuple[Array, dict[str, Array]]:
         platform = self.model.carrier(a.q) @ a.X
         q_tail = a.q[list(self.model.tail_joints)]
         tool = {b.name: platform @ forward.fkine(self.model.tail, q_tail, b.name)
@@ -194,7 +169,7 @@ class ParallelRobot:
         return platform, tool
 
     def _mode(self, a: pfk.Assembly) -> AssemblyMode:
-        return AssemblyMode(a.q, self._poses(a)[0], a.error)
+        return AssemblyMode(a.q, self.poses(a)[0], a.error)
 
     # -- kinematics -------------------------------------------------------------
 
@@ -237,17 +212,18 @@ class ParallelRobot:
         solutions = pfk.forward(m, q, starts, tol=tol, max_iterations=max_iterations)
         modes = pfk.distinct(solutions, m)
         best = modes[0] if modes else min(solutions, key=lambda s: s.error)
-        platform, tool = self._poses(best)
+        platform, tool = self.poses(best)
         if modes:
             reason = "converged"
         else:
+            unit = self.description.units.length
             reason = (f"cannot be assembled: no start of {len(starts)} closes the loops; the "
-                      f"smallest residual is {best.err_pos:.3g} {self.units.length} and "
+                      f"smallest residual is {best.err_pos:.3g} {unit} and "
                       f"{best.err_rot:.3g} rad, so these actuated values are most likely "
                       "outside the workspace")
         return ParallelFKResult(
             success=bool(modes), q_actuated=q_act, q=best.q,
-            passive={self.joint_names[j]: float(best.q[j]) for j in m.passive_joints},
+            passive={self.description.joint_names[j]: float(best.q[j]) for j in m.passive_joints},
             platform=platform, tool=tool, residual=best.error, residual_position=best.err_pos,
             residual_rotation=best.err_rot, iterations=sum(s.iterations for s in solutions),
             starts=len(starts), modes=tuple(self._mode(a) for a in modes), reason=reason)
@@ -285,15 +261,15 @@ class ParallelRobot:
             raise ModelError(f"frame must be 'tool' or 'platform', got {frame!r}")
         target = _pose(T, "T")
         start = self.reference.q if q0 is None else _vector(q0, self.model.n_joints, "q0")
-        return ikine(self, target, frame, end_effector, start, mask, tol, restarts,
-                              np.random.default_rng(seed))
+        return ikine(self.model, self.closed_forms, target, frame, end_effector, start, mask,
+                     tol, restarts, np.random.default_rng(seed))
 
     def fkine_all(self, q: ArrayLike) -> Array:
         """Base frame and the output frame of every instance, ``(n + 1, 4, 4)``, for an
-        assembled full ``q`` (as :meth:`acdm.robot.Robot.fkine_all`)."""
-        a = self._assembly(q)
+        assembled full ``q`` (as :meth:`acdm.robots.serial.Robot.fkine_all`)."""
+        a = self.assembly(q)
         m = self.model
-        names = [i.name for i in self.instances]
+        names = [i.name for i in self.description.instances]
         out = np.empty((len(names) + 1, 4, 4))
         pre = fk_all(m.prefix, a.q[list(m.prefix_joints)])
         out[0] = pre[1 if self.description.base is not None else 0]
@@ -313,21 +289,18 @@ class ParallelRobot:
 
     # -- analysis -----------------------------------------------------------------
 
-    def mobility(self, q: ArrayLike | ParallelFKResult | ParallelIKResult | None = None
-                 ) -> Mobility:
+    def mobility(self, q: Configuration = None) -> Mobility:
         """Grübler–Kutzbach count and rank-based mobility (at the reference assembly,
         or at an assembled ``q``)."""
-        return closed_mobility(self.model, self._assembly(q))
+        return closed_mobility(self.model, self.assembly(q))
 
-    def jacobians(self, q: ArrayLike | ParallelFKResult | ParallelIKResult | None = None
-                  ) -> ParallelJacobians:
+    def jacobians(self, q: Configuration = None) -> ParallelJacobians:
         """Constraint, platform and inverse Jacobians at a configuration."""
         from acdm.parallel.jacobian import jacobians
 
-        return jacobians(self.model, self._assembly(q))
+        return jacobians(self.model, self.assembly(q))
 
-    def singularities(self, q: ArrayLike | ParallelFKResult | ParallelIKResult | None = None
-                      ) -> ParallelSingularities:
+    def singularities(self, q: Configuration = None) -> ParallelSingularities:
         """Type I, type II and constraint singularities at a configuration."""
         from acdm.parallel.constraints import null_space, scaled_jacobian
         from acdm.parallel.jacobian import singularities
@@ -335,7 +308,7 @@ class ParallelRobot:
         ref = self.reference
         rank = null_space(scaled_jacobian(self.model, ref.q, ref.X))[0] if ref.converged \
             else None
-        return singularities(self.model, self._assembly(q), rank)
+        return singularities(self.model, self.assembly(q), rank)
 
     def symbolic(self, *, simplify: bool = True) -> SymbolicLoops:
         """The loop-closure equations as exact sympy expressions."""
@@ -346,31 +319,12 @@ class ParallelRobot:
     def home(self) -> ParallelFKResult:
         """The reference assembly as an FK result (platform and tool poses)."""
         a = self.reference
-        platform, tool = self._poses(a)
+        platform, tool = self.poses(a)
         m = self.model
         return ParallelFKResult(
             success=a.converged, q_actuated=a.q[list(m.actuated_joints)], q=a.q,
-            passive={self.joint_names[j]: float(a.q[j]) for j in m.passive_joints},
+            passive={self.description.joint_names[j]: float(a.q[j]) for j in m.passive_joints},
             platform=platform, tool=tool, residual=a.error, residual_position=a.err_pos,
             residual_rotation=a.err_rot, iterations=a.iterations, starts=1,
             modes=(self._mode(a),) if a.converged else (),
             reason="reference assembly" if a.converged else "the legs cannot be assembled")
-
-    def to_mjcf(self) -> str:
-        """MJCF text for MuJoCo: a spanning tree of bodies with the loops closed by
-        ``<equality><weld>`` constraints, motors on the actuated joints (metres, kg,
-        rad; see :mod:`acdm.io.mjcf_closed`)."""
-        from acdm.io.mjcf_closed import closed_to_mjcf
-
-        return closed_to_mjcf(self)
-
-    def __getstate__(self) -> dict[str, Any]:
-        return {"description": self.description}
-
-    def __setstate__(self, state: dict[str, Any]) -> None:
-        object.__setattr__(self, "description", state["description"])
-
-    def __str__(self) -> str:
-        return (f"{self.name}: {self.expression} (closed chain, {len(self.legs)} legs, "
-                f"{self.dof} actuated, lengths in {self.units.length})")
-

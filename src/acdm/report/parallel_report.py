@@ -10,8 +10,8 @@ from typing import Any
 
 from acdm.algebra.printers import to_ascii, to_latex, to_unicode
 from acdm.parallel.mobility import Mobility
-from acdm.parallel.robot import ParallelRobot
 from acdm.report.formatting import numeric, pose_text, table
+from acdm.robots.closed import ParallelRobot
 
 __all__ = ["mobility_data", "mobility_lines", "parallel_model_data", "parallel_model_report"]
 
@@ -50,7 +50,8 @@ def mobility_lines(mob: Mobility) -> list[str]:
 def _legs(robot: ParallelRobot) -> list[list[str]]:
     rows = []
     s = robot.model.structure
-    for leg, expr, closed in zip(robot.model.legs, s.legs, robot.closed_forms, strict=True):
+    forms = robot.mechanism.closed_forms
+    for leg, expr, closed in zip(robot.model.legs, s.legs, forms, strict=True):
         joints = " ".join(g.label for g in leg.groups) or "(rigid)"
         act = [robot.joint_names[j] for j, a in zip(leg.joints, leg.actuated, strict=True) if a]
         rows.append([leg.name, to_unicode(expr), joints, str(sum(g.dof for g in leg.groups)),

@@ -1,0 +1,166 @@
+"""The user-facing closed-chain (parallel or hybrid) robot.
+
+:class:`ParallelRobot` is what :func:`acdm.load` returns for an expression that closes
+loops, ``B · (C1 + … + Ck) · P · S``. Like :class:`~acdm.robots.serial.Robot` it is a
+thin facade: the mechanism's algorithms run in :class:`acdm.parallel.mechanism.ClosedChain`
+(see there for ``q``, ``q_actuated``, frames and units); the exports in :mod:`acdm.io`.
+The contract it shares with :class:`~acdm.robots.serial.Robot`, and where it differs:
+:mod:`acdm.robots.base`.
+
+>>> import acdm
+>>> robot = acdm.load("examples/five-bar.yaml")  # doctest: +SKIP
+>>> robot.mobility().mobility, robot.fkine([1.2, 1.9]).success  # doctest: +SKIP
+(2, True)
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+from functools import cached_property
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from acdm.algebra.structure import closes_loops
+from acdm.errors import NotSupportedError
+from acdm.parallel.jacobian import ParallelJacobians, ParallelSingularities
+from acdm.parallel.mechanism import ClosedChain, Configuration
+from acdm.parallel.mobility import Mobility
+from acdm.parallel.model import ClosedChainModel
+from acdm.parallel.results import ParallelFKResult, ParallelIKResult
+from acdm.parallel.symbolic import SymbolicLoops
+from acdm.robots.base import RobotBase
+
+__all__ = ["ParallelRobot"]
+
+
+@dataclass(frozen=True)
+class ParallelRobot(RobotBase):
+    """A closed-chain robot described by an ACDM expression.
+
+    Attributes:
+        description: The checked description (expression, bindings, anchors, actuation).
+
+    Raises:
+        NotSupportedError: the description closes no loop (a serial chain or a tree:
+            :class:`~acdm.robots.serial.Robot`).
+    """
+
+    def __post_init__(self) -> None:
+        if not closes_loops(self.description.expression):
+            raise NotSupportedError(
+                f"{self.description.name} closes no loop ({self.description.expression}); "
+                "ParallelRobot models closed chains: load it with acdm.load(...), which "
+                "returns a Robot for serial chains and trees")
+
+    @cached_property
+    def mechanism(self) -> ClosedChain:
+        """The mechanism's model and algorithms (built once)."""
+        return ClosedChain(self.description)
+
+    @property
+    def kind(self) -> str:
+        """``"closed chain"``."""
+        return "closed chain"
+
+    @property
+    def model(self) -> ClosedChainModel:
+        """The closed-chain model (prefix, legs, platform, tail), built once."""
+        return self.mechanism.model
+
+    @property
+    def actuated(self) -> tuple[str, ...]:
+        """Actuated joints, in ``q`` order (the order of ``q_actuated``)."""
+        return self.mechanism.actuated
+
+    @property
+    def passive(self) -> tuple[str, ...]:
+        """Passive joints, in ``q`` order."""
+        return self.mechanism.passive
+
+    @property
+    def dof(self) -> int:
+        """Number of actuated joints (the length of ``q_actuated``)."""
+        return self.mechanism.dof
+
+    @property
+    def platform(self) -> str:
+        """Name of the platform instance."""
+        return self.mechanism.platform
+
+    @property
+    def legs(self) -> tuple[str, ...]:
+        """Leg names (their first instances), canonical order."""
+        return self.mechanism.legs
+
+    @property
+    def end_effectors(self) -> tuple[str, ...]:
+        """End effectors of the tail (one unless a tree is mounted on the platform)."""
+        return self.mechanism.end_effectors
+
+    def fkine(self, q_actuated: ArrayLike, *, seeds: int | Sequence[ArrayLike] = 8,
+              q0: ArrayLike | None = None, tol: float = 1e-9, max_iterations: int = 100,
+              seed: int = 0) -> ParallelFKResult:
+        """Forward kinematics: actuated joint values → platform pose, passive joints and
+        every assembly mode found (see :meth:`acdm.parallel.mechanism.ClosedChain.fkine`)."""
+        return self.mechanism.fkine(q_actuated, seeds=seeds, q0=q0, tol=tol,
+                                    max_iterations=max_iterations, seed=seed)
+
+    def ikine(self, T: ArrayLike, *, frame: str = "tool", end_effector: str | None = None,
+              q0: ArrayLike | None = None, mask: ArrayLike | None = None, tol: float = 1e-9,
+              restarts: int = 8, seed: int = 0) -> ParallelIKResult:
+        """Inverse kinematics: a pose → actuated and passive joints, per leg (see
+        :meth:`acdm.parallel.mechanism.ClosedChain.ikine`)."""
+        return self.mechanism.ikine(T, frame=frame, end_effector=end_effector, q0=q0,
+                                    mask=mask, tol=tol, restarts=restarts, seed=seed)
+
+    def fkine_all(self, q: ArrayLike) -> NDArray[np.float64]:
+        """Base frame and the output frame of every instance, ``(n + 1, 4, 4)``, for an
+        assembled full ``q``."""
+        return self.mechanism.fkine_all(q)
+
+    def home(self) -> ParallelFKResult:
+        """The reference assembly as an FK result (platform and tool poses)."""
+        return self.mechanism.home()
+
+    def mobility(self, q: Configuration = None) -> Mobility:
+        """Grübler–Kutzbach count and rank-based mobility (at the reference assembly,
+        or at an assembled ``q``)."""
+        return self.mechanism.mobility(q)
+
+    def jacobians(self, q: Configuration = None) -> ParallelJacobians:
+        """Constraint, platform and inverse Jacobians at a configuration."""
+        return self.mechanism.jacobians(q)
+
+    def singularities(self, q: Configuration = None) -> ParallelSingularities:
+        """Type I, type II and constraint singularities at a configuration."""
+        return self.mechanism.singularities(q)
+
+    def symbolic(self, *, simplify: bool = True) -> SymbolicLoops:
+        """The loop-closure equations as exact sympy expressions."""
+        return self.mechanism.symbolic(simplify=simplify)
+
+    def to_urdf(self) -> str:
+        """Refused: URDF holds kinematic trees only, and a spanning tree without its
+        loop closures would be a different mechanism; use :meth:`to_mjcf`.
+
+        Raises:
+            NotSupportedError: always, with that reason.
+        """
+        from acdm.io.urdf_export import check_tree_shaped
+
+        check_tree_shaped(self.description, "URDF")
+        raise AssertionError("internal: a closed chain passed the tree check")
+
+    def to_mjcf(self) -> str:
+        """MJCF text for MuJoCo: a spanning tree of bodies with the loops closed by
+        ``<equality><weld>`` constraints, motors on the actuated joints (metres, kg,
+        rad; see :mod:`acdm.io.mjcf_closed`)."""
+        from acdm.io.mjcf_closed import closed_to_mjcf
+
+        return closed_to_mjcf(self.description, self.model)
+
+    def __str__(self) -> str:
+        return (f"{self.name}: {self.expression} (closed chain, {len(self.legs)} legs, "
+                f"{self.dof} actuated, lengths in {self.units.length})")

@@ -1,0 +1,314 @@
+"""The user-facing serial or tree robot: a description plus everything derived from it.
+
+:class:`Robot` is a thin facade. It holds a checked
+:class:`~acdm.description.RobotDescription` of a serial chain or a tree; every
+computation lives in its own module and is reached through a method here with the
+Robotics Toolbox's names. Closed chains are :class:`~acdm.robots.closed.ParallelRobot`;
+:func:`acdm.load` returns the right one (the contract both share, and where they
+differ: :mod:`acdm.robots.base`).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+from functools import cached_property
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from acdm.algebra.structure import closes_loops
+from acdm.errors import NotSupportedError
+from acdm.kinematics import evaluate, forward
+from acdm.kinematics.model import KinematicModel, build_model
+from acdm.robots.base import RobotBase
+
+if TYPE_CHECKING:
+    from acdm.dynamics.bodies import BodyModel, Payloads
+    from acdm.dynamics.payload import MaxPayload
+    from acdm.dynamics.ratings import RatingReport
+    from acdm.dynamics.speed import Profile, ToolSpeedBound
+    from acdm.ik.context import IKContext
+    from acdm.ik.result import IKBatchResult, IKResult
+    from acdm.kinematics.dh import MDHTable
+    from acdm.kinematics.singularity import SingularityReport
+    from acdm.motion.cartesian import CartesianPath
+    from acdm.motion.simulate import SimulationResult
+    from acdm.motion.trajectory import JointTrajectory
+    from acdm.symbolic.model import SymbolicModel
+
+__all__ = ["Robot"]
+
+_IK_API: list[Any] = []
+
+
+def _ik_api() -> Any:
+    """:mod:`acdm.ik.api`, imported on first use (``import acdm`` stays light; a
+    function-level import would cost more than half a microsecond on every IK call)."""
+    if not _IK_API:
+        from acdm.ik import api
+
+        _IK_API.append(api)
+    return _IK_API[0]
+
+
+@dataclass(frozen=True)
+class Robot(RobotBase):
+    """A serial or tree modular robot described by an ACDM expression.
+
+    Attributes:
+        description: The checked description (expression, bindings, units, base, tool).
+
+    Raises:
+        NotSupportedError: the description is a closed chain (``B · (C1 + … + Ck) · P``);
+            :func:`acdm.load` makes it a :class:`~acdm.robots.closed.ParallelRobot`.
+    """
+
+    def __post_init__(self) -> None:
+        if closes_loops(self.description.expression):
+            raise NotSupportedError(
+                f"{self.description.name} is a closed chain ({self.description.expression}); "
+                "Robot models serial chains and trees: load it with acdm.load(...), which "
+                "returns a ParallelRobot, or build acdm.ParallelRobot(description)")
+
+    @property
+    def kind(self) -> str:
+        """``"serial"`` (one end effector) or ``"tree"`` (several)."""
+        return "serial" if self.model.is_serial else "tree"
+
+    @property
+    def dof(self) -> int:
+        """Number of joint variables."""
+        return self.description.dof
+
+    @cached_property
+    def model(self) -> KinematicModel:
+        """The kinematic model (segments, branches, base, tool), built once."""
+        return build_model(self.description)
+
+    @property
+    def end_effectors(self) -> tuple[str, ...]:
+        """Names of the end effectors (one for a serial robot; several for a tree)."""
+        return tuple(b.name for b in self.model.branches)
+
+    def fkine(self, q: ArrayLike, end_effector: str | int | None = None) -> NDArray[np.float64]:
+        """Tool pose in the base frame: ``(4, 4)`` for ``q`` of shape ``(dof,)``,
+        ``(N, 4, 4)`` for ``(N, dof)``. Lengths in :attr:`units`; q in rad (R) and
+        the length unit (D)."""
+        return forward.fkine(self.model, q, end_effector)
+
+    def fkine_all(self, q: ArrayLike) -> NDArray[np.float64]:
+        """Base frame and the output frame of every instance: ``(n + 1, 4, 4)``."""
+        return forward.fkine_all(self.model, q)
+
+    def dh_table(self, end_effector: str | int | None = None) -> MDHTable:
+        """The modified (Craig) D-H table, with base and tool transforms.
+
+        Derived from the joint axes at ``q = 0`` (common normals); for a robot entered
+        with explicit D-H parameters this gives that table back.
+        """
+        from acdm.kinematics.dh import derive_mdh
+
+        return derive_mdh(self.model.chain(end_effector), self.units.length)
+
+    def symbolic(self, *, simplify: bool = True,
+                 end_effector: str | int | None = None) -> SymbolicModel:
+        """Exact sympy matrices ``A_1 … A_n`` and ``T`` (for a tree: of one end effector).
+
+        Joint symbols are the paper's ``θ_i`` (R) and ``d_i`` (D); for explicit D-H
+        instances they include the offset (``θ_i = q_i + θ_offset_i``).
+        """
+        from acdm.symbolic.model import symbolic_model
+
+        return symbolic_model(self.description, self.model, simplify=simplify,
+                              end_effector=end_effector)
+
+    def fk_function(self, end_effector: str | int | None = None
+                    ) -> Callable[[ArrayLike], NDArray[np.float64]]:
+        """A fast FK function generated from the symbolic model (CSE, numpy); it takes
+        ``q`` of shape ``(dof_branch,)`` or ``(N, dof_branch)`` for the branch's joints."""
+        from acdm.symbolic.codegen import generate_fk
+
+        return generate_fk(self.symbolic(end_effector=end_effector))
+
+    def home(self) -> NDArray[np.float64]:
+        """The tool pose at ``q = 0`` (with the joint offsets of the D-H table)."""
+        return self.fkine(np.zeros(self.dof), None if self.model.is_serial else 0)
+
+    # Joint-level calculations and motion (acdm.dynamics, acdm.motion). SI inside:
+    # torques N·m (R) / forces N (D), masses kg, gravity m/s² in the base frame.
+
+    @cached_property
+    def bodies(self) -> BodyModel:
+        """The rigid bodies (module masses and inertias) and joint axes, built once."""
+        from acdm.dynamics.bodies import body_model
+
+        return body_model(self.description, self.model)
+
+    def gravload(self, q: ArrayLike, *, payload: Payloads = None,
+                 gravity: ArrayLike | None = None) -> NDArray[np.float64]:
+        """Static gravity torque (N·m; N for D) at every joint, ``(dof,)`` or ``(N, dof)``."""
+        from acdm.dynamics.gravity import gravload
+
+        return gravload(self.bodies, q, payload=payload, gravity=gravity)
+
+    def rne(self, q: ArrayLike, qd: ArrayLike, qdd: ArrayLike, *, payload: Payloads = None,
+            gravity: ArrayLike | None = None) -> NDArray[np.float64]:
+        """Inverse dynamics (recursive Newton–Euler): joint torques for ``(q, q̇, q̈)``."""
+        from acdm.dynamics.rnea import rne
+
+        return rne(self.bodies, q, qd, qdd, payload=payload, gravity=gravity)
+
+    def torque_report(self, q: ArrayLike, *, payload: Payloads = None,
+                      gravity: ArrayLike | None = None) -> RatingReport:
+        """Gravity torques of one pose against the rated and peak torques."""
+        from acdm.dynamics.ratings import check_ratings
+
+        return check_ratings(self.gravload(q, payload=payload, gravity=gravity), self.limits)
+
+    def max_payload(self, q: ArrayLike, com: ArrayLike = (0.0, 0.0, 0.0), *,
+                    end_effector: str | int | None = None,
+                    gravity: ArrayLike | None = None) -> MaxPayload:
+        """Largest payload (kg) at ``com`` (tool frame, length unit) within the rated and
+        the peak torques, at a pose ``(dof,)`` or the worst of poses ``(N, dof)``."""
+        from acdm.dynamics.payload import max_payload
+
+        return max_payload(self.bodies, self.limits, q, tuple(np.ravel(com)),
+                           end_effector=end_effector, gravity=gravity)
+
+    def fastest_time(self, q0: ArrayLike, q1: ArrayLike, profile: Profile = "quintic",
+                     accel: ArrayLike | None = None) -> float:
+        """Fastest feasible duration (s) of a point-to-point move (the slowest joint's)."""
+        from acdm.dynamics.speed import fastest_time
+
+        return fastest_time(self.limits, q0, q1, profile, accel)
+
+    def tool_speed_bound(self, q: ArrayLike,
+                         end_effector: str | int | None = None) -> ToolSpeedBound:
+        """Upper bounds on the tool's linear (m/s) and angular (rad/s) speed."""
+        from acdm.dynamics.speed import tool_speed_bound
+
+        return tool_speed_bound(self.model, self.limits, q, end_effector)
+
+    def jtraj(self, q0: ArrayLike, q1: ArrayLike, *, profile: Profile = "quintic",
+              rate: float = 100.0, duration: float | None = None,
+              accel: ArrayLike | None = None) -> JointTrajectory:
+        """Joint-space trajectory (quintic or trapezoidal), fastest within the speeds."""
+        from acdm.motion.trajectory import jtraj
+
+        return jtraj(self.limits, q0, q1, profile=profile, rate=rate, duration=duration,
+                     accel=accel)
+
+    def ctraj(self, T0: ArrayLike, T1: ArrayLike, seed: ArrayLike, *,
+              profile: Profile = "quintic", rate: float = 100.0,
+              duration: float | None = None, end_effector: str | int | None = None,
+              progress: bool = False) -> CartesianPath:
+        """Straight-line tool motion ``T0 → T1`` solved by IK sample by sample from
+        ``seed`` (each sample seeded with the previous solution)."""
+        from acdm.motion.cartesian import ctraj
+
+        def solve(T: NDArray[np.float64], q: NDArray[np.float64]) -> Any:
+            return self.ikine(T, q0=q, end_effector=end_effector, restarts=0)
+
+        return ctraj(solve, self.limits, T0, T1, seed, profile=profile, rate=rate,
+                     duration=duration, progress=progress)
+
+    def simulate(self, trajectory: JointTrajectory | CartesianPath, *, payload: Payloads = None,
+                 gravity: ArrayLike | None = None, torque_limit: str = "rated",
+                 end_effector: str | int | None = None) -> SimulationResult:
+        """Torques (RNEA with the payload) and range/speed/torque checks of every sample."""
+        from acdm.motion.simulate import simulate
+
+        return simulate(self.model, self.bodies, self.limits, self.joint_names, trajectory,
+                        payload=payload, gravity=gravity,
+                        torque_limit=torque_limit,  # type: ignore[arg-type]
+                        end_effector=end_effector)
+
+    # -- differential kinematics and IK (acdm.kinematics.jacobian, singularity, acdm.ik) --
+
+    def jacob0(self, q: ArrayLike, end_effector: str | int | None = None) -> NDArray[np.float64]:
+        """Geometric Jacobian in the base frame, ``(6, dof)`` or ``(N, 6, dof)``: rows
+        ``v`` (tool origin, length unit) then ``ω`` (rad); for a tree, columns of joints
+        off the end effector's branch are zero."""
+        return evaluate.jacob0(self.model, q, end_effector)  # compiled kernels
+
+    def jacobe(self, q: ArrayLike, end_effector: str | int | None = None) -> NDArray[np.float64]:
+        """Geometric Jacobian in the tool frame (as :meth:`jacob0`, tool-frame axes)."""
+        from acdm.kinematics.jacobian import jacobe
+
+        return jacobe(self.model, q, end_effector)
+
+    def manipulability(self, q: ArrayLike,
+                       end_effector: str | int | None = None) -> NDArray[np.float64] | float:
+        """Yoshikawa manipulability at ``q`` (float, or ``(N,)``), linear rows divided by
+        the reach (see :mod:`acdm.kinematics.singularity`)."""
+        from acdm.kinematics.singularity import manipulability
+
+        ctx = self.ik_context.branch(end_effector)
+        return manipulability(self.jacob0(q, end_effector)[..., list(ctx.joints)],
+                              ctx.length_scale)
+
+    def singularities(self, q: ArrayLike,
+                      end_effector: str | int | None = None) -> SingularityReport:
+        """Rank, manipulability, condition, null motions and lost directions at ``q``
+        (the branch's joints only; linear rows divided by the reach)."""
+        from acdm.kinematics.singularity import singularity_report
+
+        ctx = self.ik_context.branch(end_effector)
+        J = self.jacob0(q, end_effector)
+        if J.ndim != 2:
+            from acdm.errors import ModelError
+
+            raise ModelError(f"singularities() takes one q of shape ({self.dof},)")
+        return singularity_report(J[:, list(ctx.joints)], ctx.length_scale)
+
+    def ikine(self, T: ArrayLike, q0: ArrayLike | None = None, *,
+              mask: ArrayLike | None = None, restarts: int = 20, seed: int | None = 0,
+              tol: float | tuple[float, float] = 1e-6, end_effector: str | int | None = None,
+              max_iterations: int = 100, method: str = "lm") -> IKResult:
+        """Inverse kinematics of one ``(4, 4)`` target (see :func:`acdm.ik.api.ikine`)."""
+        result: IKResult = _ik_api().ikine(
+            self.ik_context, T, q0, mask=mask, restarts=restarts, seed=seed, tol=tol,
+            end_effector=end_effector, max_iterations=max_iterations, method=method)
+        return result
+
+    def ikine_batch(self, targets: ArrayLike, q0: ArrayLike | None = None, *,
+                    mask: ArrayLike | None = None, restarts: int = 20, seed: int | None = 0,
+                    tol: float | tuple[float, float] = 1e-6,
+                    end_effector: str | int | None = None, max_iterations: int = 100,
+                    method: str = "lm", workers: int | None = None) -> IKBatchResult:
+        """Inverse kinematics of ``(N, 4, 4)`` targets, vectorised and on several cores
+        for large batches (see :func:`acdm.ik.api.ikine_batch`)."""
+        result: IKBatchResult = _ik_api().ikine_batch(
+            self.ik_context, targets, q0, mask=mask, restarts=restarts, seed=seed, tol=tol,
+            end_effector=end_effector, max_iterations=max_iterations, method=method,
+            workers=workers)
+        return result
+
+    @cached_property
+    def ik_context(self) -> IKContext:
+        """What inverse kinematics needs of this robot (model, joint ranges) with its
+        per-end-effector caches (:class:`~acdm.ik.context.IKContext`); built once, not
+        pickled. Pass it to :mod:`acdm.ik`'s functions directly to skip the facade."""
+        from acdm.ik.context import IKContext
+
+        return IKContext(self.model, self.qlim)
+
+    # -- interoperability (acdm.io.urdf_export, mjcf_export) --
+
+    def to_urdf(self) -> str:
+        """The robot as URDF text: SI units, a link per module with its mass, centre of
+        mass, inertia and envelope box, limits from the ratings (trees only)."""
+        from acdm.io.urdf_export import to_urdf
+
+        return to_urdf(self.description, self.model)
+
+    def to_mjcf(self) -> str:
+        """The robot as MJCF (MuJoCo) text, SI units (see :mod:`acdm.io.mjcf_export`)."""
+        from acdm.io.mjcf_export import to_mjcf
+
+        return to_mjcf(self.description, self.model)
+
+    def __str__(self) -> str:
+        return f"{self.name}: {self.expression} ({self.dof} DOF, lengths in {self.units.length})"
