@@ -19,7 +19,8 @@ __all__ = ["Row", "machine", "markdown_table", "profile_text", "results_markdown
 class Row:
     """One target: what was measured, the figures, the ratio and the verdict.
 
-    ``ratio`` is oriented so that ``higher_is_better`` says which way passes.
+    ``ratio`` is oriented so that ``higher_is_better`` says which way passes;
+    ``passed`` is ``None`` for a figure measured without a target.
     """
 
     target: str
@@ -27,13 +28,13 @@ class Row:
     peer: str
     ratio: float | None
     threshold: str
-    passed: bool
+    passed: bool | None
     note: str = ""
     profile: str = ""
 
     @property
     def verdict(self) -> str:
-        return "pass" if self.passed else "falls short"
+        return "—" if self.passed is None else "pass" if self.passed else "falls short"
 
 
 def _cpu_model() -> str:
@@ -123,7 +124,7 @@ def results_markdown(rows: list[Row], info: dict[str, str], command: str,
     details = [r for r in rows if r.note and r.passed]
     if details:
         lines += ["", "## Per target", ""] + [f"- **{r.target}**: {r.note}" for r in details]
-    short = [r for r in rows if not r.passed]
+    short = [r for r in rows if r.passed is False]
     if short:
         lines += ["", "## Targets that fall short", ""]
         for r in short:

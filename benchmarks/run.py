@@ -29,6 +29,7 @@ sys.path.insert(0, str(HERE))
 
 import peers  # noqa: E402
 from report import Row, machine, markdown_table, profile_text, results_markdown  # noqa: E402
+from symbolic_bench import symbolic_rows  # noqa: E402
 
 import acdm  # noqa: E402
 from acdm.ik.error import rotation_vector  # noqa: E402
@@ -344,14 +345,13 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--quick", action="store_true", help="small sizes; write nothing")
     ap.add_argument("--output", type=Path, default=HERE / "RESULTS.md")
-    ap.add_argument("--only", nargs="+", metavar="STEP", help="run only these steps "
-                    "(batched-fk single-calls ik batch-ik start-up memory); writes nothing")
+    ap.add_argument("--only", nargs="+", metavar="STEP", help="run only these steps (batched-fk "
+                    "single-calls ik batch-ik start-up memory symbolic); writes nothing")
     args = ap.parse_args(argv)
     if os.environ.get("OPENBLAS_CORETYPE"):
         print("note: OPENBLAS_CORETYPE is set; numpy's BLAS may run a slow kernel")
-    quick = args.quick
+    quick = small = args.quick
     repeats = 5
-    small = args.quick
     notes: list[str] = list(NOTES)
     info = machine()
     robot = acdm.load(ROBOT_FILE)
@@ -369,6 +369,7 @@ def main(argv: list[str] | None = None) -> int:
         ("batch IK", lambda: batch_ik(robot, 1_000 if small else 10_000, repeats)),
         ("start-up", lambda: startup(repeats)),
         ("memory", lambda: memory(robot, 100_000 if small else 1_000_000)),
+        ("symbolic", lambda: symbolic_rows(3 if small else repeats)),
     ]
     if args.only:
         quick = True  # a partial run never replaces RESULTS.md

@@ -137,11 +137,23 @@ class Robot:
 
         Joint symbols are the paper's ``θ_i`` (R) and ``d_i`` (D); for explicit D-H
         instances they include the offset (``θ_i = q_i + θ_offset_i``).
+
+        The model is lazy and kept: the ``A_i`` are built at once, ``T`` when first asked
+        for (:attr:`SymbolicModel.factors`, a product of simplified factors at a cost
+        about linear in the number of modules; :attr:`SymbolicModel.T`, written out in
+        one matrix). Calling this again returns the same model, with what it computed.
         """
         from acdm.symbolic.model import symbolic_model
 
-        return symbolic_model(self.description, self.model, simplify=simplify,
-                              end_effector=end_effector)
+        key = (simplify, self.model.branch(end_effector).name)
+        if key not in self._symbolic_models:
+            self._symbolic_models[key] = symbolic_model(
+                self.description, self.model, simplify=simplify, end_effector=end_effector)
+        return self._symbolic_models[key]
+
+    @cached_property
+    def _symbolic_models(self) -> dict[tuple[bool, str], SymbolicModel]:
+        return {}
 
     def fk_function(self, end_effector: str | int | None = None
                     ) -> Callable[[ArrayLike], NDArray[np.float64]]:

@@ -97,3 +97,41 @@ def test_dh_styles() -> None:
     assert "tabular" in latex
     data = json.loads(run_cli("dh", PAPER, "--format", "json").out)
     assert len(data["rows"]) == 6
+
+
+def _chain_file(tmp_path: Path, family: str, n: int) -> str:
+    import yaml
+
+    from tests.symbolic.chains import chain_mapping
+
+    path = tmp_path / f"{family}-{n}.yaml"
+    path.write_text(yaml.safe_dump(chain_mapping(family, n), allow_unicode=True),
+                    encoding="utf-8")
+    return str(path)
+
+
+def test_model_of_a_long_chain_gives_T_as_factors(tmp_path: Path) -> None:
+    result = run_cli("model", _chain_file(tmp_path, "side", 24), "--no-progress")
+    assert result.code == 0, result.err
+    out = result.out
+    assert out.index("A_24 (R24) =") < out.index("T = A_1 ⋯ A_24 = F_1 · F_2 · F_3 · F_4")
+    assert "F_1 = A_1 · ⋯ · A_7, entry by entry:" in out and "F_4[3,4] = " in out
+    assert "home pose (q = 0):" in out
+
+
+def test_model_expanded_refuses_a_T_too_big_to_write_out(tmp_path: Path) -> None:
+    result = run_cli("model", _chain_file(tmp_path, "side", 24), "--expanded")
+    assert result.code == 2 and "terms" in result.err and "factored form" in result.err
+    result = run_cli("model", _chain_file(tmp_path, "side", 9), "--expanded", "--progress")
+    assert result.code == 0, result.err
+    assert "T = A_1 ⋯ A_9, entry by entry:" in result.out
+
+
+def test_model_json_gives_T_or_its_factors(tmp_path: Path) -> None:
+    paper = json.loads(run_cli("model", PAPER, "--format", "json").out)["end_effectors"][0]
+    assert len(paper["T_factors"]) == 1 and paper["T_factors"][0]["matrix"] == paper["T"]
+    data = json.loads(run_cli("model", _chain_file(tmp_path, "side", 24), "--format",
+                              "json").out)["end_effectors"][0]
+    assert data["T"] is None
+    assert [(f["first"], f["last"]) for f in data["T_factors"]] == [(1, 7), (8, 14), (15, 21),
+                                                                    (22, 24)]

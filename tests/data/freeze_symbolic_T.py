@@ -50,7 +50,7 @@ def main() -> None:
         robot = load(ROOT / "examples" / f"{name}.yaml")
         assert isinstance(robot, Robot)
         doc["robots"][name] = frozen(robot)  # type: ignore[index]
-    for family in FAMILIES:
+    for family in FAMILIES[:3] + FAMILIES[4:]:  # "spatial" came after the freeze
         doc["chains"][f"{family}-6"] = frozen(chain(family, 6))  # type: ignore[index]
     path = ROOT / "tests" / "data" / "symbolic_T.json"
     path.write_text(json.dumps(doc, indent=1, ensure_ascii=False) + "\n", encoding="utf-8")

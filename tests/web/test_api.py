@@ -18,6 +18,7 @@ from acdm.viz.robot_plot import robot_scene
 from acdm.web.api import Limits, WebConfig
 from acdm.web.server import create_app
 from tests.kinematics.paper import table2
+from tests.symbolic.chains import chain_mapping
 from tests.web.conftest import EXAMPLES, paper_mapping
 
 
@@ -126,6 +127,21 @@ def test_symbolic_is_the_library_latex(client: TestClient) -> None:
     model = paper_robot().symbolic()
     assert [e["name"] for e in data["equations"]] == [f"A_{{{i}}}" for i in range(1, 7)] + ["T"]
     assert data["equations"][-1]["latex"] == matrix_latex(model.T)
+    assert data["form"] == "matrix" and len(data["factors"]) == 1
+
+
+def test_symbolic_of_a_long_chain_is_factored_and_parts_come_apart(client: TestClient) -> None:
+    mapping = chain_mapping("side", 24)
+    first = post(client, "/api/symbolic", {"robot": mapping, "part": "A"}).json()
+    assert [e["name"] for e in first["equations"]] == [f"A_{{{i}}}" for i in range(1, 25)]
+    assert "factors" not in first
+    then = post(client, "/api/symbolic", {"robot": mapping, "part": "T"}).json()
+    model = Robot(load_description(mapping)).symbolic()
+    assert [e["name"] for e in then["equations"]] == ["T"] and then["form"] == "factored"
+    assert [f["latex"] for f in then["factors"]] == [matrix_latex(f.matrix)
+                                                     for f in model.factors]
+    assert then["equations"][0]["latex"] == " ".join(f["latex"] for f in then["factors"])
+    assert then["factors"][0]["product"] == r"A_{1} \cdots A_{7}"
 
 
 def test_torque_marks_failing_joints(client: TestClient) -> None:
@@ -264,7 +280,7 @@ def test_wrong_q_length_is_422(client: TestClient) -> None:
 
 def test_computation_time_is_bounded(warmed: None) -> None:
     app = create_app(WebConfig(limits=Limits(seconds=0.05)))
-    mapping = yaml.safe_load((EXAMPLES / "redundant-7dof.yaml").read_text(encoding="utf-8"))
+    mapping = chain_mapping("side", 32)  # about a second: T of 32 joints and its LaTeX
     with TestClient(app) as c:
         err = error_of(post(c, "/api/symbolic", {"robot": mapping}), 503)
     assert "longer than 0.05 s" in err["message"]

@@ -1,4 +1,8 @@
-"""``acdm model FILE``: the main job — configuration, modules, D-H table, A_i, T, home pose."""
+"""``acdm model FILE``: the main job — configuration, modules, D-H table, A_i, T, home pose.
+
+The text report is written piece by piece: the ``A_i`` at once, ``T`` when it is ready
+(with a progress bar on standard error while it is computed, on a terminal).
+"""
 
 from __future__ import annotations
 
@@ -10,6 +14,7 @@ from acdm.cli.parallel_dispatch import load_any, open_mobility, run_model
 from acdm.cli.robot_args import add_robot_argument
 from acdm.parallel.robot import ParallelRobot
 from acdm.report import model_data, model_report
+from acdm.report.model_report import model_report_parts
 
 
 def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser],
@@ -22,6 +27,13 @@ def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser],
     add_robot_argument(p)
     p.add_argument("--markdown", metavar="OUT", help="also write a Markdown report to OUT")
     p.add_argument("--latex", metavar="OUT", help="also write a LaTeX report to OUT")
+    p.add_argument("--expanded", action="store_true",
+                   help="write T multiplied out in one matrix (default: a product of "
+                   "simplified factors when that is smaller; the size of T in one matrix "
+                   "grows geometrically with the number of joints)")
+    p.add_argument("--progress", action=argparse.BooleanOptionalAction, default=None,
+                   help="progress bar on standard error while T is computed (default: when "
+                   "it is a terminal)")
     p.set_defaults(run=run)
 
 
@@ -31,9 +43,19 @@ def run(args: argparse.Namespace, out: Output) -> int:
     if isinstance(robot, ParallelRobot):  # closed chains: acdm.cli.parallel_dispatch
         return run_model(robot, args, out)
     mobility, mobility_text = open_mobility(robot)
+    if out.format == "json":
+        for ee in range(len(robot.end_effectors)):  # T first, with the progress bar
+            robot.symbolic(end_effector=ee if len(robot.end_effectors) > 1 else None
+                           ).factored(progress=args.progress)
+        out.emit({**model_data(robot, expanded=args.expanded), "mobility": mobility},
+                 lambda: "")
+    else:
+        for part in model_report_parts(robot, expanded=args.expanded, progress=args.progress):
+            out.stdout.write(part)
+            out.stdout.flush()
+        out.stdout.write("\n" + mobility_text.rstrip("\n") + "\n")
     for fmt, target in (("markdown", args.markdown), ("latex", args.latex)):
         if target:
-            Path(target).write_text(model_report(robot, fmt), encoding="utf-8")
-    out.emit({**model_data(robot), "mobility": mobility} if out.format == "json" else {},
-             lambda: model_report(robot) + "\n" + mobility_text)
+            Path(target).write_text(model_report(robot, fmt, expanded=args.expanded),
+                                    encoding="utf-8")
     return EXIT_OK

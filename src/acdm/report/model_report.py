@@ -2,11 +2,16 @@
 
 This is what ``acdm model`` prints (text), writes (``--markdown``/``--latex``) or
 emits (``--format json``). Everything comes from the library's public API.
+
+``T`` is shown as the symbolic model gives it (:attr:`SymbolicModel.factors`): one
+matrix for an arm of up to about 7 joints, else a product ``F_1 ⋯ F_m`` of simplified
+factors; ``expanded=True`` writes it in one matrix (:attr:`SymbolicModel.T`).
 """
 
 from __future__ import annotations
 
 import math
+from collections.abc import Iterator
 from typing import Any
 
 import numpy as np
@@ -14,10 +19,11 @@ import numpy as np
 from acdm.algebra.printers import to_ascii, to_latex, to_unicode
 from acdm.report.formatting import pose_text, symbolic_matrix_text, symbolic_text, table
 from acdm.robot import Robot
+from acdm.symbolic.factored import Factor
 from acdm.symbolic.latex import matrix_latex
 from acdm.symbolic.model import SymbolicModel
 
-__all__ = ["model_data", "model_report"]
+__all__ = ["model_data", "model_report", "model_report_parts"]
 
 
 def _module_rows(robot: Robot) -> list[list[str]]:
@@ -51,8 +57,26 @@ def _symbolic(robot: Robot, ee: int) -> SymbolicModel:
     return robot.symbolic(end_effector=ee if len(robot.end_effectors) > 1 else None)
 
 
-def model_data(robot: Robot) -> dict[str, Any]:
-    """Everything :func:`model_report` shows, as JSON-ready data."""
+def _factors(sym: SymbolicModel, expanded: bool, progress: bool | None = False
+             ) -> tuple[Factor, ...]:
+    """The factors of ``T`` to show: the model's, or ``T`` in one matrix."""
+    factors = sym.factored(progress=progress)
+    if expanded and len(factors) > 1:
+        return (Factor(1, len(sym.A), sym.expanded(progress=progress),
+                       base=factors[0].base, tool=factors[-1].tool),)
+    return factors
+
+
+def _rows(M: Any) -> list[list[str]]:
+    return [[str(v) for v in M.row(r)] for r in range(4)]
+
+
+def model_data(robot: Robot, *, expanded: bool = False) -> dict[str, Any]:
+    """Everything :func:`model_report` shows, as JSON-ready data.
+
+    Per end effector, ``T`` is the 4×4 matrix when it is one factor (or ``expanded``),
+    else ``None``; ``T_factors`` always lists the factors whose product it is.
+    """
     data: dict[str, Any] = {
         "name": robot.name,
         "expression": {"unicode": to_unicode(robot.expression),
@@ -66,14 +90,17 @@ def model_data(robot: Robot) -> dict[str, Any]:
     for ee, name in enumerate(robot.end_effectors):
         key = ee if len(robot.end_effectors) > 1 else None
         sym = _symbolic(robot, ee)
+        factors = _factors(sym, expanded)
         home = robot.fkine(np.zeros(robot.dof), key)
         data["end_effectors"].append({
             "name": name,
             "dh_table": robot.dh_table(key).to_dict(),
-            "A": {f"A_{i}": {"instance": n, "matrix": [[str(v) for v in A.row(r)]
-                                                       for r in range(4)]}
+            "A": {f"A_{i}": {"instance": n, "matrix": _rows(A)}
                   for i, (n, A) in enumerate(zip(sym.names, sym.A, strict=True), start=1)},
-            "T": [[str(v) for v in sym.T.row(r)] for r in range(4)],
+            "T": _rows(factors[0].matrix) if len(factors) == 1 else None,
+            "T_factors": [{"product": f.text, "first": f.first, "last": f.last,
+                           "base": f.base, "tool": f.tool, "matrix": _rows(f.matrix)}
+                          for f in factors],
             "symbols": [str(s) for s in sym.symbols],
             "offsets": [str(o) for o in sym.offsets],
             "home_pose": home.tolist(),
@@ -81,38 +108,70 @@ def model_data(robot: Robot) -> dict[str, Any]:
     return data
 
 
-def _text(robot: Robot) -> str:
-    out = [f"robot {robot.name}: {robot.dof} DOF, lengths in {robot.units.length}, angles in rad",
-           "", "configuration (ACDM):", f"  {to_unicode(robot.expression)}",
-           f"  {to_ascii(robot.expression)}", "", "modules:",
-           table(_MODULE_HEAD, _module_rows(robot))]
+def _entries(name: str, M: Any) -> list[str]:
+    return [f"  {name}[{r + 1},{c + 1}] = {symbolic_text(M[r, c])}"
+            for r in range(3) for c in range(4)]
+
+
+def _t_text(sym: SymbolicModel, title: str, expanded: bool, progress: bool | None
+            ) -> list[str]:
+    factors = _factors(sym, expanded, progress)
+    product = f"A_1 ⋯ A_{len(sym.A)}"
+    if len(factors) == 1:
+        return ["", f"T = {product}{title}, entry by entry:", *_entries("T", factors[0].matrix)]
+    names = " · ".join(f"F_{k}" for k in range(1, len(factors) + 1))
+    out = ["", f"T = {product} = {names}{title}: a product of {len(factors)} factors, each "
+           "multiplied out and simplified (--expanded writes T in one matrix)"]
+    for k, f in enumerate(factors, start=1):
+        out += ["", f"F_{k} = {f.text}, entry by entry:", *_entries(f"F_{k}", f.matrix)]
+    return out
+
+
+def model_report_parts(robot: Robot, *, expanded: bool = False,
+                       progress: bool | None = False) -> Iterator[str]:
+    """The text report in pieces, each as soon as it is computed: the configuration,
+    modules, D-H table and ``A_i`` first, then ``T`` (the part that takes time, with a
+    progress bar on standard error when ``progress``) and the home pose."""
+    yield "\n".join([
+        f"robot {robot.name}: {robot.dof} DOF, lengths in {robot.units.length}, angles in rad",
+        "", "configuration (ACDM):", f"  {to_unicode(robot.expression)}",
+        f"  {to_ascii(robot.expression)}", "", "modules:",
+        table(_MODULE_HEAD, _module_rows(robot))]) + "\n"
     for ee, name in enumerate(robot.end_effectors):
         key = ee if len(robot.end_effectors) > 1 else None
         sym = _symbolic(robot, ee)
         title = f" (end effector {name})" if key is not None else ""
-        out += ["", f"modified D-H table{title}:", robot.dh_table(key).to_text()]
+        out = ["", f"modified D-H table{title}:", robot.dh_table(key).to_text()]
         out += ["", f"transforms A_i (θ_i: joint angle with its D-H offset){title}:"]
         for i, (n, A) in enumerate(zip(sym.names, sym.A, strict=True), start=1):
             out += [f"A_{i} ({n}) =", symbolic_matrix_text(A)]
-        out += ["", f"T = A_1 ⋯ A_{len(sym.A)}{title}, entry by entry:"]
-        for r in range(3):
-            for c in range(4):
-                out.append(f"  T[{r + 1},{c + 1}] = {symbolic_text(sym.T[r, c])}")
-        out += ["", f"home pose (q = 0){title}:", pose_text(robot.fkine(np.zeros(robot.dof), key))]
-    return "\n".join(out) + "\n"
+        yield "\n".join(out) + "\n"
+        out = _t_text(sym, title, expanded, progress)
+        out += ["", f"home pose (q = 0){title}:",
+                pose_text(robot.fkine(np.zeros(robot.dof), key))]
+        yield "\n".join(out) + "\n"
 
 
-def _equations(robot: Robot, ee: int, display: tuple[str, str]) -> list[str]:
+def _equations(robot: Robot, ee: int, display: tuple[str, str], expanded: bool) -> list[str]:
     sym = _symbolic(robot, ee)
     lo, hi = display
     lines = []
     for i, A in enumerate(sym.A, start=1):
         lines += [lo, f"A_{{{i}}} = {matrix_latex(A)}", hi]
     product = " ".join(f"A_{{{i}}}" for i in range(1, len(sym.A) + 1))
-    lines += [lo, f"T = {product}", hi]
-    for r in range(3):
-        for c in range(4):
-            lines += [lo, f"T_{{{r + 1}{c + 1}}} = {_latex(sym.T[r, c])}", hi]
+    factors = _factors(sym, expanded)
+    if len(factors) == 1:
+        named = [("T", factors[0])]
+        lines += [lo, f"T = {product}", hi]
+    else:
+        named = [(f"F_{{{k}}}", f) for k, f in enumerate(factors, start=1)]
+        lines += [lo, f"T = {product} = " + " ".join(n for n, _ in named), hi]
+    for name, f in named:
+        if name != "T":
+            lines += [lo, f"{name} = {f.latex}", hi]
+        for r in range(3):
+            for c in range(4):
+                lines += [lo, f"{name}_{{{r + 1}{c + 1}}} = {_latex(f.matrix[r, c])}", hi]
     return lines
 
 
@@ -122,7 +181,7 @@ def _latex(expr: Any) -> str:
     return str(sympy.latex(expr))
 
 
-def _markdown(robot: Robot) -> str:
+def _markdown(robot: Robot, expanded: bool) -> str:
     out = [f"# {robot.name}", "",
            f"{robot.dof} DOF; lengths in {robot.units.length}, angles in rad.",
            "", "## Configuration", "", f"$$ {to_latex(robot.expression)} $$", "",
@@ -134,13 +193,13 @@ def _markdown(robot: Robot) -> str:
         suffix = f" — end effector {name}" if key is not None else ""
         out += ["", f"## Modified D-H table{suffix}", "", robot.dh_table(key).to_markdown(), "",
                 f"## Transforms{suffix}", "", "θ_i is the joint angle with its D-H offset.", ""]
-        out += _equations(robot, ee, ("$$", "$$"))
+        out += _equations(robot, ee, ("$$", "$$"), expanded)
         out += ["", f"## Home pose (q = 0){suffix}", "", "```",
                 pose_text(robot.fkine(np.zeros(robot.dof), key)), "```"]
     return "\n".join(out) + "\n"
 
 
-def _latex_document(robot: Robot) -> str:
+def _latex_document(robot: Robot, expanded: bool) -> str:
     out = [r"\documentclass{article}", r"\usepackage{amsmath}",
            r"\usepackage[margin=2cm]{geometry}",
            r"\begin{document}", rf"\section*{{{robot.name}}}",
@@ -151,15 +210,16 @@ def _latex_document(robot: Robot) -> str:
         suffix = f" (end effector {name})" if key is not None else ""
         out += [rf"\subsection*{{Modified D-H table{suffix}}}", robot.dh_table(key).to_latex(),
                 rf"\subsection*{{Transforms{suffix}}}"]
-        out += _equations(robot, ee, (r"\begin{equation}", r"\end{equation}"))
+        out += _equations(robot, ee, (r"\begin{equation}", r"\end{equation}"), expanded)
     out.append(r"\end{document}")
     return "\n".join(out) + "\n"
 
 
-def model_report(robot: Robot, fmt: str = "text") -> str:
-    """The model report as ``"text"``, ``"markdown"`` or ``"latex"``."""
+def model_report(robot: Robot, fmt: str = "text", *, expanded: bool = False) -> str:
+    """The model report as ``"text"``, ``"markdown"`` or ``"latex"`` (``expanded``: ``T``
+    in one matrix, see :attr:`SymbolicModel.T`)."""
     if fmt == "markdown":
-        return _markdown(robot)
+        return _markdown(robot, expanded)
     if fmt == "latex":
-        return _latex_document(robot)
-    return _text(robot)
+        return _latex_document(robot, expanded)
+    return "".join(model_report_parts(robot, expanded=expanded))

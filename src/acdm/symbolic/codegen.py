@@ -1,5 +1,12 @@
 """Fast numeric FK generated from the symbolic model, with common-subexpression
-elimination.
+elimination, at any size.
+
+The code evaluates the factors of ``T`` (:meth:`SymbolicModel.factored`; by default
+the runs of parallel axes, each simplified with its sum angles) and multiplies them
+as 4×4 matrices, entry by entry; exact zeros and ones of the factors are folded in
+when the code is written, so nothing is computed for them. Its size grows linearly
+with the number of modules, where the code of ``T`` written out in one matrix would
+grow geometrically.
 
 The generated source is made by ``acdm`` from its own symbolic model (sympy
 expressions of numbers and joint symbols); no user text reaches it, so compiling it
@@ -8,7 +15,7 @@ is safe. The function works on a ``(dof,)`` vector or an ``(N, dof)`` batch.
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from typing import Any
 
 import numpy as np
@@ -19,33 +26,88 @@ from acdm.symbolic.model import SymbolicModel
 __all__ = ["generate_fk", "generate_fk_source"]
 
 
-def generate_fk_source(model: SymbolicModel, name: str = "fk_generated") -> str:
-    """Python source of a numpy FK function for ``model`` (joint values ``q``)."""
+def _names(prefix: str) -> Iterator[Any]:
+    import sympy
+
+    k = 0
+    while True:
+        yield sympy.Symbol(f"{prefix}{k}", real=True)
+        k += 1
+
+
+def _emit(entries: list[Any], names: Iterator[Any], printer: Any,
+          lines: list[str]) -> list[Any]:
+    """Write CSE'd assignments for ``entries``; return, for each, a symbol holding it or
+    the exact constant it is."""
+    import sympy
+
+    subexprs, reduced = sympy.cse(entries, symbols=names)
+    lines += [f"    {sym} = {printer.doprint(expr)}" for sym, expr in subexprs]
+    out = []
+    for expr in reduced:
+        if expr.free_symbols and not isinstance(expr, sympy.Symbol):
+            sym = next(names)
+            lines.append(f"    {sym} = {printer.doprint(expr)}")
+            expr = sym
+        out.append(expr)
+    return out
+
+
+def generate_fk_source(model: SymbolicModel, name: str = "fk_generated", *,
+                       max_terms: int | None = 0) -> str:
+    """Python source of a numpy FK function for ``model`` (joint values ``q``).
+
+    Args:
+        model: The symbolic model.
+        name: Name of the function.
+        max_terms: Which factors of ``T`` the code evaluates (:meth:`SymbolicModel.factored`):
+            ``0`` the runs of parallel axes (least work), ``None`` ``T`` in one matrix.
+    """
     import sympy
     from sympy.printing.numpy import NumPyPrinter
 
     printer = NumPyPrinter({"fully_qualified_modules": False})
-    q = sympy.MatrixSymbol("q", 1, len(model.symbols))
     qs = [sympy.Symbol(f"q_{j}", real=True) for j in range(len(model.symbols))]
     values = {s: qj + off for s, qj, off in zip(model.symbols, qs, model.offsets, strict=True)}
-    entries = [model.T[i, j].xreplace(values) for i in range(3) for j in range(4)]
-    subexprs, reduced = sympy.cse(entries, symbols=sympy.numbered_symbols("x"))
     lines = [f"def {name}(q):",
              "    q = asarray(q, dtype=float64)",
              "    shape = q.shape[:-1]"]
     lines += [f"    q_{j} = q[..., {j}]" for j in range(len(qs))]
-    lines += [f"    {sym} = {printer.doprint(expr)}" for sym, expr in subexprs]
+    names = _names("x")
+    product: Any = None
+    for factor in model.factored(max_terms=max_terms):
+        entries = [factor.matrix[r, c].xreplace(values) for r in range(3) for c in range(4)]
+        held = sympy.Matrix(3, 4, _emit(entries, names, printer, lines))
+        F = held.col_join(sympy.Matrix([[0, 0, 0, 1]]))
+        if product is None:
+            product = F
+            continue
+        joined = product * F
+        product = sympy.Matrix(3, 4, _emit([joined[r, c] for r in range(3) for c in range(4)],
+                                           names, printer, lines)
+                               ).col_join(sympy.Matrix([[0, 0, 0, 1]]))
     lines += ["    out = zeros(shape + (4, 4))", "    out[..., 3, 3] = 1.0"]
-    for k, expr in enumerate(reduced):
-        lines.append(f"    out[..., {k // 4}, {k % 4}] = {printer.doprint(expr)}")
+    for r in range(3):
+        for c in range(4):
+            if product[r, c] != 0:
+                lines.append(f"    out[..., {r}, {c}] = {printer.doprint(product[r, c])}")
     lines.append("    return out")
-    del q
     return "\n".join(lines) + "\n"
 
 
-def generate_fk(model: SymbolicModel) -> Callable[[ArrayLike], NDArray[np.float64]]:
-    """Compile :func:`generate_fk_source` into a function ``q -> T`` (numpy)."""
-    source = generate_fk_source(model)
+def generate_fk(model: SymbolicModel, *, max_terms: int | None = 0
+                ) -> Callable[[ArrayLike], NDArray[np.float64]]:
+    """Compile :func:`generate_fk_source` into a function ``q -> T`` (numpy).
+
+    >>> import acdm
+    >>> arm = acdm.load({"name": "arm", "expression": "R1_2 · R2 · R3_2",
+    ...                  "modules": {"R1": {"type": "Type3"}, "R2": {"type": "Type3"},
+    ...                              "R3": {"type": "Type3"}}})
+    >>> fk, q = generate_fk(arm.symbolic()), np.array([0.1, -0.7, 2.0])
+    >>> bool(np.abs(fk(q) - arm.fkine(q)).max() < 1e-12)
+    True
+    """
+    source = generate_fk_source(model, max_terms=max_terms)
     namespace: dict[str, Any] = {
         "asarray": np.asarray, "float64": np.float64, "zeros": np.zeros,
         "cos": np.cos, "sin": np.sin, "sqrt": np.sqrt, "pi": np.pi,

@@ -6,7 +6,7 @@ from typing import Any
 
 from acdm.symbolic.model import SymbolicModel
 
-__all__ = ["matrix_latex", "model_equations"]
+__all__ = ["factors_latex", "matrix_latex", "model_equations"]
 
 
 def _compact(M: Any) -> Any:
@@ -35,10 +35,24 @@ def matrix_latex(M: Any, *, compact: bool = True) -> str:
     return str(sympy.latex(_compact(M) if compact else M, mat_delim="", mat_str="bmatrix"))
 
 
+def factors_latex(model: SymbolicModel, *, compact: bool = True) -> str:
+    """``T`` as LaTeX: one matrix, or the product of its factors' matrices side by side
+    when it is factored (:attr:`SymbolicModel.factors`)."""
+    return " ".join(matrix_latex(f.matrix, compact=compact) for f in model.factors)
+
+
 def model_equations(model: SymbolicModel, *, compact: bool = True) -> list[tuple[str, str]]:
-    """``(name, LaTeX)`` pairs: ``A_1 = …`` for every instance, then ``T = …``."""
+    """``(name, LaTeX)`` pairs: ``A_1 = …`` for every instance, then ``T = …``; a factored
+    ``T`` is ``T = F_1 ⋯ F_m`` followed by ``F_k = A_i ⋯ A_j = …`` for every factor."""
     out = []
     for i, (name, A) in enumerate(zip(model.names, model.A, strict=True), start=1):
         out.append((f"A_{i}", f"A_{{{i}}} = {matrix_latex(A, compact=compact)}  % {name}"))
-    out.append(("T", f"T = {matrix_latex(model.T, compact=compact)}"))
+    factors = model.factors
+    if len(factors) == 1:
+        out.append(("T", f"T = {matrix_latex(factors[0].matrix, compact=compact)}"))
+        return out
+    out.append(("T", "T = " + " ".join(f"F_{{{k}}}" for k in range(1, len(factors) + 1))))
+    for k, f in enumerate(factors, start=1):
+        out.append((f"F_{k}", f"F_{{{k}}} = {f.latex} = "
+                    f"{matrix_latex(f.matrix, compact=compact)}"))
     return out

@@ -5,11 +5,15 @@ instance ``D^i`` the displacement ``d_i``. For an instance with explicit D-H
 parameters the symbol is the *whole* D-H variable, offset included
 (``θ_i = q_i + θ_offset_i``), which is how Equations (3)–(8) are written; the
 relation to ``q`` is kept in :attr:`SymbolicModel.offsets`.
+
+The model is lazy: :func:`symbolic_model` builds the ``A_i`` (cheap, linear in the
+number of modules); ``T`` is computed on first use, as a product of simplified
+factors (:mod:`acdm.symbolic.factored`) or written out in one matrix.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
 from acdm.description import RobotDescription
@@ -17,13 +21,24 @@ from acdm.kinematics.backend import SYMPY
 from acdm.kinematics.chain import Chain, symbolic_fk
 from acdm.kinematics.model import KinematicModel
 from acdm.kinematics.steps import MDH
+from acdm.symbolic.factored import DEFAULT_MAX_TERMS, Factor, factor_product, multiply_out
+from acdm.symbolic.simplify import simplify_entry
 
-__all__ = ["SymbolicModel", "symbolic_model"]
+__all__ = ["EXPANDED_MAX_TERMS", "SymbolicModel", "simplify_entry", "symbolic_model"]
+
+EXPANDED_MAX_TERMS = 20_000
+"""Largest ``T`` (estimated terms) that :attr:`SymbolicModel.T` writes out in one matrix
+unless asked to with ``expanded(max_terms=None)``."""
 
 
 @dataclass(frozen=True)
 class SymbolicModel:
-    """Exact sympy matrices of a serial robot.
+    """Exact sympy matrices of a serial robot; ``T`` is computed when first asked for.
+
+    The ``A_i`` are built at once. ``T`` comes in two forms, each computed on first use
+    and kept: :attr:`factors`, a product of simplified factors whose cost grows about
+    linearly with the number of modules, and :attr:`T`, the same product written out
+    in one matrix. For an arm of up to about 7 joints they are the same matrix.
 
     Attributes:
         names: Instance names, one per ``A_i`` (``R1`` …).
@@ -32,8 +47,8 @@ class SymbolicModel:
         A: One 4×4 ``sympy.Matrix`` per instance, in expression order.
         base: Constant base transform (identity when the file gives none).
         tool: Constant tool transform (identity when the file gives none).
-        T: ``base · A_1 ⋯ A_n · tool``, simplified.
         length_unit: Unit of the translation entries.
+        simplify: Whether ``T`` is contracted into sum-angle terms (else only expanded).
     """
 
     names: tuple[str, ...]
@@ -42,48 +57,74 @@ class SymbolicModel:
     A: tuple[Any, ...]
     base: Any
     tool: Any
-    T: Any
     length_unit: str
+    simplify: bool = True
+    _cache: dict[Any, Any] = field(default_factory=dict, compare=False, repr=False)
+
+    def factored(self, *, max_terms: int | None = DEFAULT_MAX_TERMS,
+                 progress: bool | None = False) -> tuple[Factor, ...]:
+        """``T = F_1 ⋯ F_m``: runs of parallel axes, neighbours multiplied out while a
+        factor stays within ``max_terms`` terms (``None``: one factor, ``0``: the runs
+        apart); see :func:`acdm.symbolic.factored.factor_product`. Kept once computed.
+
+        Args:
+            max_terms: Budget of a factor, in terms of its 12 entries.
+            progress: Progress bar on standard error (``None``: when it is a terminal).
+        """
+        key = ("factors", max_terms)
+        if key not in self._cache:
+            self._cache[key] = factor_product(self.A, self.symbols, self.base, self.tool,
+                                              simplify=self.simplify, max_terms=max_terms,
+                                              progress=progress)
+        factors: tuple[Factor, ...] = self._cache[key]
+        return factors
+
+    @property
+    def factors(self) -> tuple[Factor, ...]:
+        """``T`` as a product of simplified factors (:meth:`factored`, default budget)."""
+        return self.factored()
+
+    def expanded(self, *, max_terms: int | None = EXPANDED_MAX_TERMS,
+                 progress: bool | None = False) -> Any:
+        """``base · A_1 ⋯ A_n · tool`` written out in one matrix, simplified.
+
+        Args:
+            max_terms: Refuse a matrix of more (estimated) terms; ``None``: no limit
+                (the size grows geometrically with the number of turning joints).
+            progress: Progress bar on standard error (``None``: when it is a terminal).
+
+        Raises:
+            ModelError: It would have more than ``max_terms`` terms.
+        """
+        factors = self.factored(progress=progress)
+        if len(factors) == 1:
+            return factors[0].matrix
+        if "expanded" not in self._cache:
+            self._cache["expanded"] = multiply_out(factors, max_terms=max_terms)
+        return self._cache["expanded"]
+
+    @property
+    def T(self) -> Any:
+        """``base · A_1 ⋯ A_n · tool``, simplified, in one matrix (:meth:`expanded`)."""
+        return self.expanded()
 
     def substitute(self, q: Any) -> Any:
-        """``T`` with joint values ``q`` (in the joint order), as a sympy Matrix."""
+        """``T`` with joint values ``q`` (in the joint order), as a sympy Matrix: the
+        factors substituted, then multiplied."""
         values = {s: qi + off for s, qi, off in zip(self.symbols, q, self.offsets, strict=True)}
-        return self.T.subs(values)
-
-
-def simplify_entry(e: Any) -> Any:
-    """Expand, then contract sums of products into sum-angle terms
-    (``cos a cos b + sin a sin b → cos(a - b)``, sympy's ``fu.TR10i``), to a fixed
-    point. Exact, and about 50× faster than ``trigsimp`` on a 6-DOF product with the
-    same result on serial chains, whose products only need this rule.
-
-    >>> import sympy
-    >>> a, b = sympy.symbols("a b")
-    >>> simplify_entry(sympy.cos(a) * sympy.cos(b) - sympy.sin(a) * sympy.sin(b))
-    cos(a + b)
-    """
-    import sympy
-    from sympy.simplify.fu import TR10i
-
-    if not getattr(e, "free_symbols", None):
-        return e
-    e = sympy.expand(e)
-    for _ in range(8):
-        contracted = TR10i(e)
-        if contracted == e:
-            break
-        e = contracted
-    return e
-
-
-def _simplify(M: Any) -> Any:
-    return M.applyfunc(simplify_entry)
+        factors = self.factors
+        M = factors[0].matrix.subs(values)
+        for f in factors[1:]:
+            M = M * f.matrix.subs(values)
+        return M
 
 
 def symbolic_model(description: RobotDescription, model: KinematicModel, *,
                    simplify: bool = True,
                    end_effector: str | int | None = None) -> SymbolicModel:
     """The symbolic model of the chain from the base to one end effector.
+
+    Only the ``A_i`` are built here; ``T`` is computed when first asked for.
 
     Args:
         description: The robot description (for instance names and positions).
@@ -115,10 +156,6 @@ def symbolic_model(description: RobotDescription, model: KinematicModel, *,
         A.append(symbolic_fk(Chain(seg.steps), values))
     base = symbolic_fk(Chain(model.base), [])
     tool = symbolic_fk(Chain(model.tool), [])
-    T = base
-    for M in A:
-        T = T * M
-    T = T * tool
-    T = _simplify(T) if simplify else T.applyfunc(sympy.expand)
     return SymbolicModel(names=tuple(names), symbols=tuple(symbols), offsets=tuple(offsets),
-                         A=tuple(A), base=base, tool=tool, T=T, length_unit=model.length_unit)
+                         A=tuple(A), base=base, tool=tool, length_unit=model.length_unit,
+                         simplify=simplify)

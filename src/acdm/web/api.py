@@ -33,7 +33,7 @@ from acdm.kinematics.transforms import pose
 from acdm.parallel.structure import closes_loops
 from acdm.report import model_report
 from acdm.robot import Robot
-from acdm.symbolic.latex import matrix_latex
+from acdm.symbolic.latex import factors_latex, matrix_latex
 from acdm.viz.robot_plot import robot_scene
 
 __all__ = [
@@ -64,7 +64,8 @@ class Limits:
         expression_chars: Longest expression text.
         modules: Most module bindings in a robot.
         dof: Most joints of a robot.
-        symbolic_dof: Most joints for the symbolic model (sympy grows fast).
+        symbolic_dof: Most joints for the symbolic model (``T`` is factored, at a cost
+            about linear in the joints: any robot within ``dof``; ``seconds`` bounds it).
         seconds: Longest computation of one request.
     """
 
@@ -72,7 +73,7 @@ class Limits:
     expression_chars: int = 2000
     modules: int = 64
     dof: int = 32
-    symbolic_dof: int = 12
+    symbolic_dof: int = 32
     seconds: float = 20.0
 
 
@@ -248,18 +249,32 @@ def scene_data(robot: Robot, q: Sequence[float] | None) -> dict[str, Any]:
     }
 
 
-def symbolic_data(robot: Robot, end_effector: str | None, limits: Limits) -> dict[str, Any]:
-    """The symbolic ``A_i`` and ``T`` of one end effector as LaTeX matrices."""
+def symbolic_data(robot: Robot, end_effector: str | None, limits: Limits,
+                  part: str = "all") -> dict[str, Any]:
+    """The symbolic ``A_i`` and ``T`` of one end effector as LaTeX matrices.
+
+    ``part`` ``"A"`` gives the ``A_i`` alone (at once), ``"T"`` only ``T``, ``"all"``
+    both. ``T`` is one matrix, or for a long chain the product of its factors' matrices
+    (``form`` ``"factored"``; each factor is listed under ``factors``).
+    """
     if robot.dof > limits.symbolic_dof:
         raise ModelError(f"the symbolic model is offered up to {limits.symbolic_dof} joints; "
                          f"this robot has {robot.dof}")
     ee = end_effector if len(robot.end_effectors) > 1 else None
     model = robot.symbolic(end_effector=ee)
-    eqs: list[dict[str, Any]] = [{"name": f"A_{{{i}}}", "instance": name, "latex": matrix_latex(A)}
-           for i, (name, A) in enumerate(zip(model.names, model.A, strict=True), start=1)]
-    eqs.append({"name": "T", "instance": None, "latex": matrix_latex(model.T)})
-    return {"end_effector": ee or robot.end_effectors[0], "equations": eqs,
-            "symbols": [str(s) for s in model.symbols]}
+    eqs: list[dict[str, Any]] = []
+    out: dict[str, Any] = {"end_effector": ee or robot.end_effectors[0], "equations": eqs,
+                           "symbols": [str(s) for s in model.symbols]}
+    if part != "T":
+        eqs += [{"name": f"A_{{{i}}}", "instance": name, "latex": matrix_latex(A)}
+                for i, (name, A) in enumerate(zip(model.names, model.A, strict=True), start=1)]
+    if part != "A":
+        eqs.append({"name": "T", "instance": None, "latex": factors_latex(model)})
+        out["form"] = "matrix" if len(model.factors) == 1 else "factored"
+        out["factors"] = [{"name": f"F_{{{k}}}", "product": f.latex,
+                           "latex": matrix_latex(f.matrix)}
+                          for k, f in enumerate(model.factors, start=1)]
+    return out
 
 
 def torque_data(robot: Robot, q: Sequence[float] | None, mass: float,

@@ -3,7 +3,7 @@ OpenAPI schema). Every number must be finite: NaN and ±inf are refused with 422
 
 from __future__ import annotations
 
-from typing import Annotated, Any
+from typing import Annotated, Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field
 
@@ -41,9 +41,12 @@ class PoseRequest(RobotRequest):
 
 
 class SymbolicRequest(RobotRequest):
-    """A robot and, for a tree, the end effector whose ``A_i`` and ``T`` to give."""
+    """A robot and, for a tree, the end effector whose ``A_i`` and ``T`` to give;
+    ``part`` ``"A"`` asks for the ``A_i`` alone (answered at once), ``"T"`` for ``T``
+    alone, ``"all"`` (the default) for both."""
 
     end_effector: Annotated[str, Field(max_length=100)] | None = None
+    part: Literal["all", "A", "T"] = "all"
 
 
 class TorqueRequest(PoseRequest):

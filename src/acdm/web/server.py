@@ -193,7 +193,7 @@ def create_app(config: api.WebConfig | None = None) -> Any:
     @app.post("/api/symbolic", summary="Symbolic A_i and T as LaTeX")
     async def symbolic(req: SymbolicRequest) -> dict[str, Any]:
         return await run(lambda: api.symbolic_data(api.robot_from(req.robot, cfg),
-                                                   req.end_effector, cfg.limits))
+                                                   req.end_effector, cfg.limits, req.part))
 
     @app.post("/api/torque", summary="Joint-level check: gravity torques vs ratings")
     async def torque(req: TorqueRequest) -> dict[str, Any]:
