@@ -4,9 +4,9 @@ Chains of Type3 joints each on the previous one's side surface 2 (``R1_2 · … 
 consecutive axes perpendicular: the worst case, no sum angles to contract) of 6, 12
 and 24 joints, timed side by side in one run: ``robot.symbolic()`` and its ``T`` (the
 model's form, :attr:`SymbolicModel.factors`) on a fresh robot each repeat, the sizes
-taking turns. Also measured, not targets: the same with ``T`` written out in one
-matrix (:attr:`SymbolicModel.T`, whose size grows geometrically) and the LaTeX and
-generated FK code of the 24-joint model.
+taking turns, sympy's cache cleared before each. Also measured, not targets: the same
+with ``T`` written out in one matrix (:attr:`SymbolicModel.T`, whose size grows
+geometrically) and the LaTeX and generated FK code of the 24-joint model.
 """
 
 from __future__ import annotations
@@ -18,6 +18,7 @@ from pathlib import Path
 
 import numpy as np
 from report import Row
+from sympy.core.cache import clear_cache
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
@@ -35,6 +36,7 @@ TARGETS = {12: 10.0, 24: 60.0}
 def _once(n: int, what: Callable[[SymbolicModel], object]) -> float:
     robot = chain("side", n)  # built outside the timed region (file, catalog, model)
     robot.model  # noqa: B018
+    clear_cache()  # sympy's: each repeat computes from scratch
     t0 = time.perf_counter()
     what(robot.symbolic())
     return time.perf_counter() - t0

@@ -128,3 +128,16 @@ def test_substitute_multiplies_the_substituted_factors() -> None:
     q = [0.1 * (j + 1) for j in range(12)]
     T = np.array(sym.substitute(q).evalf(), dtype=float)
     assert np.abs(T - robot.fkine(q)).max() <= 1e-12 * max(1.0, np.abs(T[:3, 3]).max())
+
+
+def test_base_and_tool_turning_about_the_end_axes_give_sum_angles() -> None:
+    robot = load({"name": "tilted", "expression": "R1 · R2_2 · R3",
+                  "base": {"xyz": [0, 0, 100], "rpy": [0, 0, "pi/6"]},
+                  "tool": {"rpy": [0, 0, "pi/3"]},
+                  "modules": {f"R{i}": {"type": "Type3"} for i in (1, 2, 3)}})
+    assert isinstance(robot, Robot)
+    sym = robot.symbolic()
+    t1, t2, t3 = sym.symbols
+    assert [f.text for f in sym.factored(max_terms=0)] == ["base · A_1 · A_2", "A_3 · tool"]
+    assert sym.T[0, 0] == -sympy.sin(t3 + sympy.pi / 3) * sympy.sin(t1 + t2 + sympy.pi / 6)
+    _check(robot, np.random.default_rng(5).uniform(-np.pi, np.pi, (N, 3)), expanded=True)

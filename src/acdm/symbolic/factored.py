@@ -16,8 +16,8 @@ simplification of it can be linear. Its exact form stays small as a *product*:
 3. **Composition.** Neighbouring factors are multiplied out (expanded, without the
    costly contraction: across non-parallel axes it finds nothing on the modules'
    axis-aligned geometry) as long as the product stays within ``max_terms`` terms.
-   The base transform is folded into the first factor and the tool transform into
-   the last.
+   The base transform is folded into the first run and the tool transform into the
+   last (contracted with them: a base turned about the first axis gives a sum angle).
 
 The product of the factors is ``T`` exactly. With the default budget a 6- or 7-joint
 arm is one factor, ``T`` written out as before (the paper's robot: Equations 3–9 with
@@ -35,7 +35,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from acdm.errors import ModelError
-from acdm.symbolic.simplify import contract_with, count_terms, simplify_entry
+from acdm.symbolic.simplify import contract_with, count_terms
 
 __all__ = ["DEFAULT_MAX_TERMS", "Factor", "estimate_terms", "factor_product", "multiply_out",
            "parallel_runs", "size"]
@@ -159,22 +159,22 @@ def parallel_runs(A: Sequence[Any], symbols: Sequence[Any]) -> list[range]:
     return [r for r in runs if len(r)] or [range(0)]
 
 
-def _planar(A: Sequence[Any], symbols: set[Any], run: range, simplify: bool,
-            tick: Tick) -> Any:
+def _planar(A: Sequence[Any], symbols: set[Any], run: range, simplify: bool, tick: Tick, *,
+            left: Any = None, right: Any = None) -> Any:
+    """The product of a run, contracted step by step; ``left`` and ``right`` are constant
+    transforms (the base, the tool) multiplied in at its ends and contracted too."""
     import sympy
 
-    P = sympy.eye(4) if not len(run) else A[run[0]].applyfunc(
-        simplify_entry if simplify else sympy.expand)
-    tick(1)
-    for i in run[1:]:
+    def step(P: Any, M: Any, symbol: Any) -> Any:
+        return (P * M).applyfunc(lambda e: contract_with(e, symbol) if simplify
+                                 else sympy.expand(e))
+
+    P = sympy.eye(4) if left is None else left
+    for i in run:
         mine = A[i].free_symbols & symbols
-        if simplify and mine:
-            (symbol,) = mine
-            P = (P * A[i]).applyfunc(lambda e, s=symbol: contract_with(e, s))
-        else:
-            P = (P * A[i]).applyfunc(sympy.expand)
+        P = step(P, A[i], next(iter(mine)) if mine else None)
         tick(1)
-    return P
+    return P if right is None else step(P, right, None)
 
 
 def _multiply(left: Any, right: Any) -> Any:
@@ -211,9 +211,10 @@ def factor_product(A: Sequence[Any], symbols: Sequence[Any], base: Any, tool: An
     runs = parallel_runs(A, symbols)
     with tqdm(total=len(A) + len(runs), desc="symbolic T", unit="step", leave=False,
               disable=None if progress is None else not progress) as bar:
-        pieces = [_planar(A, set(symbols), run, simplify, bar.update) for run in runs]
-        pieces[0] = _multiply(base, pieces[0])
-        pieces[-1] = _multiply(pieces[-1], tool)
+        pieces = [_planar(A, set(symbols), run, simplify, bar.update,
+                          left=base if k == 0 else None,
+                          right=tool if k == len(runs) - 1 else None)
+                  for k, run in enumerate(runs)]
         factors: list[Factor] = []
         current, counts = pieces[0], _counts(pieces[0])
         lo, hi = runs[0].start, runs[0].stop
@@ -241,13 +242,21 @@ def _eye() -> Any:
     return sympy.eye(4)
 
 
-def multiply_out(factors: Sequence[Factor], *, max_terms: int | None) -> Any:
+def multiply_out(factors: Sequence[Factor], *, max_terms: int | None,
+                 progress: bool | None = False) -> Any:
     """The product of ``factors`` in one expanded matrix.
+
+    Args:
+        factors: The factors, in order.
+        max_terms: Refuse a product of more (estimated) terms; ``None``: no limit.
+        progress: Progress bar on standard error (``None``: when it is a terminal).
 
     Raises:
         ModelError: The product would have more than ``max_terms`` terms (estimated
             from the factors before any work is done).
     """
+    from tqdm import tqdm
+
     counts = _counts(factors[0].matrix)
     for f in factors[1:]:
         counts = estimate_terms(counts, _counts(f.matrix))
@@ -256,9 +265,11 @@ def multiply_out(factors: Sequence[Factor], *, max_terms: int | None) -> Any:
         raise ModelError(
             f"T written out in one matrix would have about {estimate:,.0f} terms (more than "
             f"max_terms={max_terms:,}); use the factored form (SymbolicModel.factors, "
-            f"{len(factors)} factors), the generated code (Robot.fk_function), or "
-            "SymbolicModel.expanded(max_terms=None) to multiply it out anyway")
+            f"{len(factors)} factors; what acdm model shows without --expanded), the "
+            "generated code (Robot.fk_function), or SymbolicModel.expanded(max_terms=None) "
+            "to multiply it out anyway")
     M = factors[0].matrix
-    for f in factors[1:]:
+    for f in tqdm(factors[1:], desc="T in one matrix", unit="factor", leave=False,
+                  disable=None if progress is None else not progress):
         M = _multiply(M, f.matrix)
     return M

@@ -100,7 +100,8 @@ class SymbolicModel:
         if len(factors) == 1:
             return factors[0].matrix
         if "expanded" not in self._cache:
-            self._cache["expanded"] = multiply_out(factors, max_terms=max_terms)
+            self._cache["expanded"] = multiply_out(factors, max_terms=max_terms,
+                                                   progress=progress)
         return self._cache["expanded"]
 
     @property

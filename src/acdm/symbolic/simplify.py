@@ -32,10 +32,11 @@ def simplify_entry(e: Any) -> Any:
     return e
 
 
-def contract_with(e: Any, symbol: Any) -> Any:
-    """Expand ``e`` and contract into sum angles the terms in which ``symbol`` occurs,
-    leaving the others as they are: one step of a planar product ``P · A(symbol)``,
-    where ``P`` is contracted already and only the new joint can combine with it.
+def contract_with(e: Any, symbol: Any = None) -> Any:
+    """Expand ``e`` and contract into sum angles the terms in which ``symbol`` occurs
+    (every term when ``symbol`` is ``None``), leaving the others as they are: one step
+    of a planar product ``P · A(symbol)``, where ``P`` is contracted already and only
+    the new joint can combine with it.
 
     The arguments of the sum angles already there are hidden from ``fu.TR10i`` behind
     placeholders while it works (it would otherwise pair up the symbols inside
@@ -50,12 +51,12 @@ def contract_with(e: Any, symbol: Any) -> Any:
     import sympy
 
     e = sympy.expand(e)
-    if not e.has(symbol):
+    if symbol is not None and not e.has(symbol):
         return e
     new: list[Any] = []
     old: list[Any] = []
     for term in sympy.Add.make_args(e):
-        (new if term.has(symbol) else old).append(term)
+        (new if symbol is None or term.has(symbol) else old).append(term)
     part = sympy.Add(*new)
     trig = part.atoms(sympy.cos, sympy.sin)
     hidden = {arg: sympy.Dummy() for f in trig for arg in f.args if arg.is_Add}
