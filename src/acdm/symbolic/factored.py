@@ -161,20 +161,29 @@ def parallel_runs(A: Sequence[Any], symbols: Sequence[Any]) -> list[range]:
 
 def _planar(A: Sequence[Any], symbols: set[Any], run: range, simplify: bool, tick: Tick, *,
             left: Any = None, right: Any = None) -> Any:
-    """The product of a run, contracted step by step; ``left`` and ``right`` are constant
-    transforms (the base, the tool) multiplied in at its ends and contracted too."""
+    """The product of a run, contracted step by step (a joint's step: the terms with its
+    angle; a linear axis or a link adds no angle). ``left`` and ``right`` are constant
+    transforms (base, tool) multiplied in at its ends; one that turns is contracted
+    with the run's angles too."""
     import sympy
 
     def step(P: Any, M: Any, symbol: Any) -> Any:
-        return (P * M).applyfunc(lambda e: contract_with(e, symbol) if simplify
-                                 else sympy.expand(e))
+        return (P * M).applyfunc(lambda e: contract_with(e, symbol))
 
     P = sympy.eye(4) if left is None else left
+    turned = left is not None and left[:3, :3] != sympy.eye(3)
     for i in run:
-        mine = A[i].free_symbols & symbols
-        P = step(P, A[i], next(iter(mine)) if mine else None)
+        mine = [s for s in A[i].free_symbols & symbols if A[i][:3, :3].has(s)]
+        if simplify and (mine or (turned and i == run[0])):
+            P = step(P, A[i], mine[0] if mine else None)
+        else:
+            P = _multiply(P, A[i])
         tick(1)
-    return P if right is None else step(P, right, None)
+    if right is None:
+        return P
+    if simplify and right[:3, :3] != sympy.eye(3):
+        return step(P, right, None)
+    return _multiply(P, right)
 
 
 def _multiply(left: Any, right: Any) -> Any:
@@ -211,9 +220,10 @@ def factor_product(A: Sequence[Any], symbols: Sequence[Any], base: Any, tool: An
     runs = parallel_runs(A, symbols)
     with tqdm(total=len(A) + len(runs), desc="symbolic T", unit="step", leave=False,
               disable=None if progress is None else not progress) as bar:
+        ends = (None if base == _eye() else base, None if tool == _eye() else tool)
         pieces = [_planar(A, set(symbols), run, simplify, bar.update,
-                          left=base if k == 0 else None,
-                          right=tool if k == len(runs) - 1 else None)
+                          left=ends[0] if k == 0 else None,
+                          right=ends[1] if k == len(runs) - 1 else None)
                   for k, run in enumerate(runs)]
         factors: list[Factor] = []
         current, counts = pieces[0], _counts(pieces[0])

@@ -19,11 +19,16 @@ def simplify_entry(e: Any) -> Any:
     cos(a + b)
     """
     import sympy
-    from sympy.simplify.fu import TR10i
 
     if not getattr(e, "free_symbols", None):
         return e
-    e = sympy.expand(e)
+    return _contract(sympy.expand(e))
+
+
+def _contract(e: Any) -> Any:
+    """``fu.TR10i`` to a fixed point on an expanded expression."""
+    from sympy.simplify.fu import TR10i
+
     for _ in range(8):
         contracted = TR10i(e)
         if contracted == e:
@@ -60,8 +65,8 @@ def contract_with(e: Any, symbol: Any = None) -> Any:
     part = sympy.Add(*new)
     trig = part.atoms(sympy.cos, sympy.sin)
     hidden = {arg: sympy.Dummy() for f in trig for arg in f.args if arg.is_Add}
-    part = simplify_entry(part.xreplace({f: f.func(hidden[f.args[0]]) for f in trig
-                                         if f.args[0] in hidden}))
+    part = _contract(part.xreplace({f: f.func(hidden[f.args[0]]) for f in trig
+                                    if f.args[0] in hidden}))
     return sympy.Add(*old) + part.xreplace({d: arg for arg, d in hidden.items()})
 
 
