@@ -6,7 +6,8 @@ and 24 joints, timed side by side in one run: ``robot.symbolic()`` and its ``T``
 model's form, :attr:`SymbolicModel.factors`) on a fresh robot each repeat, the sizes
 taking turns, sympy's cache cleared before each. Also measured, not targets: the same
 with ``T`` written out in one matrix (:attr:`SymbolicModel.T`, whose size grows
-geometrically) and the LaTeX and generated FK code of the 24-joint model.
+geometrically), the other chain families of tests/symbolic/chains.py at 24 joints, and
+the LaTeX and generated FK code of the 24-joint model.
 """
 
 from __future__ import annotations
@@ -33,8 +34,8 @@ TARGETS = {12: 10.0, 24: 60.0}
 """Most time for n joints, as a multiple of the time for 6."""
 
 
-def _once(n: int, what: Callable[[SymbolicModel], object]) -> float:
-    robot = chain("side", n)  # built outside the timed region (file, catalog, model)
+def _once(n: int, what: Callable[[SymbolicModel], object], family: str = "side") -> float:
+    robot = chain(family, n)  # built outside the timed region (file, catalog, model)
     robot.model  # noqa: B018
     clear_cache()  # sympy's: each repeat computes from scratch
     t0 = time.perf_counter()
@@ -75,6 +76,12 @@ def symbolic_rows(repeats: int) -> list[Row]:
                         "one matrix (SymbolicModel.T, fully expanded), time vs 6 joints",
                         f"{whole[n]:.3f} s", f"6 joints: {whole[6]:.3f} s", whole[n] / whole[6],
                         "measured, no target", None))
+    others = {f: float(np.median([_once(24, _factors, f) for _ in range(3)]))
+              for f in ("top", "prismatic", "spatial", "mixed")}
+    rows.append(Row("symbolic model, 24 joints of the other chains of tests/symbolic/chains.py: "
+                    "symbolic() + T (factored)", "; ".join(f"{f} {t:.3f} s"
+                                                           for f, t in others.items()),
+                    "—", None, "measured, no target", None))
     sym = chain("side", 24).symbolic()
     sym.factors  # noqa: B018
     t0 = time.perf_counter()
