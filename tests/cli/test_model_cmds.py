@@ -4,8 +4,10 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
+from typing import Any
 
 import numpy as np
+import pytest
 
 from tests.cli.conftest import EXAMPLES, run_cli
 
@@ -135,3 +137,24 @@ def test_model_json_gives_T_or_its_factors(tmp_path: Path) -> None:
     assert data["T"] is None
     assert [(f["first"], f["last"]) for f in data["T_factors"]] == [(1, 7), (8, 14), (15, 21),
                                                                     (22, 24)]
+
+
+def test_model_writes_the_A_i_before_T_is_computed(monkeypatch: pytest.MonkeyPatch) -> None:
+    import io
+
+    from acdm.cli.main import main
+    from acdm.symbolic import model as model_module
+
+    out = io.StringIO()
+    seen: list[str] = []
+    real = model_module.factor_product
+
+    def spy(*args: Any, **kwargs: Any) -> Any:
+        seen.append(out.getvalue())
+        return real(*args, **kwargs)
+
+    monkeypatch.setattr(model_module, "factor_product", spy)
+    code = main(["model", PAPER], stdin=io.StringIO(), stdout=out, stderr=io.StringIO())
+    assert code == 0 and len(seen) == 1
+    assert "A_6 (R6) =" in seen[0] and "T = A_1" not in seen[0]
+    assert "T = A_1 ⋯ A_6, entry by entry:" in out.getvalue()
