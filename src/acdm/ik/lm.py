@@ -28,6 +28,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
+from acdm.ik.damped import damped_solve
 from acdm.ik.solver import IKSolver, IKState
 
 __all__ = [
@@ -52,18 +53,6 @@ LAMBDA_MAX = 1e8
 DLS_DAMPING = 1e-4
 
 
-def _solve(Jw: Array, ew: Array, lam: Array) -> Array:
-    n = Jw.shape[-1]
-    Jt = np.swapaxes(Jw, 1, 2)
-    if n <= 6:
-        H = Jt @ Jw + lam[:, None, None] * np.eye(n)
-        out: Array = np.linalg.solve(H, Jt @ ew[:, :, None])[:, :, 0].astype(np.float64)
-        return out
-    A = Jw @ Jt + lam[:, None, None] * np.eye(6)
-    task: Array = (Jt @ np.linalg.solve(A, ew[:, :, None]))[:, :, 0]
-    return task
-
-
 def dls_step(J: Array, e: Array, lam: Array, q: Array, lower: Array, upper: Array,
              scale: Array, joint_scale: Array) -> Array:
     """The damped least-squares step with joint limits, clipped: the next ``q``.
@@ -81,12 +70,12 @@ def dls_step(J: Array, e: Array, lam: Array, q: Array, lower: Array, upper: Arra
     """
     Jw = J * scale[:, None] * joint_scale
     ew = e * scale
-    dq = _solve(Jw, ew, lam) * joint_scale
+    dq = damped_solve(Jw, ew, lam) * joint_scale
     blocked = ((q <= lower) & (dq < 0)) | ((q >= upper) & (dq > 0))
     rows = np.flatnonzero(blocked.any(axis=1))
     if rows.size:
         Jb = Jw[rows] * ~blocked[rows][:, None, :]
-        dq[rows] = _solve(Jb, ew[rows], lam[rows]) * joint_scale
+        dq[rows] = damped_solve(Jb, ew[rows], lam[rows]) * joint_scale
     out: Array = np.clip(q + dq, lower, upper)
     return out
 

@@ -24,9 +24,9 @@ from dataclasses import dataclass, field
 import numpy as np
 from numpy.typing import NDArray
 
+from acdm.ik.newton import Evaluation
 from acdm.parallel.geometry import pose_error, retract_pose, skew
 from acdm.parallel.model import ClosedChainModel
-from acdm.parallel.newton import Evaluation
 
 __all__ = ["RANK_TOL", "LoopEquations", "LoopProblem", "LoopState", "leg_problem", "loop_equations",
            "null_space", "scaled_jacobian"]
@@ -105,7 +105,7 @@ def loop_equations(model: ClosedChainModel, q: Array, X: Array,
 
 @dataclass(frozen=True, eq=False)
 class LoopProblem:
-    """The loop equations as a problem for :func:`~acdm.parallel.newton.levenberg_marquardt`.
+    """The loop equations as a problem for :func:`~acdm.ik.newton.levenberg_marquardt`.
 
     Attributes:
         model: The closed-chain model.

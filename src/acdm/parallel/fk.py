@@ -31,6 +31,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
+from acdm.ik.newton import levenberg_marquardt
 from acdm.parallel.constraints import (
     RANK_TOL,
     LoopProblem,
@@ -42,7 +43,6 @@ from acdm.parallel.constraints import (
 from acdm.parallel.geometry import log_so3
 from acdm.parallel.ik import PrismaticLeg, platform_ik
 from acdm.parallel.model import ClosedChainModel
-from acdm.parallel.newton import levenberg_marquardt
 
 __all__ = [
     "Assembly",

@@ -19,11 +19,11 @@ from dataclasses import dataclass, field
 import numpy as np
 from numpy.typing import NDArray
 
+from acdm.ik.newton import Evaluation
 from acdm.kinematics.compiled import CompiledChain
 from acdm.parallel.constraints import LoopProblem, LoopState
 from acdm.parallel.geometry import pose_error, skew
 from acdm.parallel.model import ClosedChainModel
-from acdm.parallel.newton import Evaluation
 
 __all__ = ["ToolProblem"]
 
@@ -32,7 +32,7 @@ Array = NDArray[np.float64]
 
 @dataclass(frozen=True, eq=False)
 class ToolProblem:
-    """Loops plus a tool target, for :func:`~acdm.parallel.newton.levenberg_marquardt`.
+    """Loops plus a tool target, for :func:`~acdm.ik.newton.levenberg_marquardt`.
 
     Attributes:
         model: The closed-chain model.

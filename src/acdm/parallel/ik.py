@@ -27,9 +27,9 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
+from acdm.ik.newton import levenberg_marquardt
 from acdm.parallel.constraints import LoopState, leg_problem
 from acdm.parallel.model import ClosedChainModel
-from acdm.parallel.newton import levenberg_marquardt
 
 __all__ = ["LegSolution", "PrismaticLeg", "platform_ik", "prismatic_leg", "solve_leg"]
 

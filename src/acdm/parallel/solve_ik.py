@@ -17,6 +17,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from acdm.errors import ModelError
+from acdm.ik.newton import levenberg_marquardt
 from acdm.kinematics import forward
 from acdm.kinematics.chain import Chain
 from acdm.kinematics.compiled import CompiledChain
@@ -24,7 +25,6 @@ from acdm.parallel.constraints import LoopState, loop_equations
 from acdm.parallel.hybrid import ToolProblem
 from acdm.parallel.ik import LegSolution, PrismaticLeg, platform_ik
 from acdm.parallel.model import ClosedChainModel
-from acdm.parallel.newton import levenberg_marquardt
 from acdm.parallel.results import ParallelIKResult
 
 __all__ = ["ikine"]

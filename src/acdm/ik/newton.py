@@ -31,6 +31,8 @@ from typing import Generic, TypeVar
 import numpy as np
 from numpy.typing import NDArray
 
+from acdm.ik.damped import damped_solve
+
 __all__ = ["Evaluation", "Outcome", "levenberg_marquardt"]
 
 S = TypeVar("S")
@@ -87,14 +89,9 @@ class Outcome(Generic[S]):
 
 
 def _step(ev: Evaluation, mu: float) -> Array:
-    A = ev.J.T @ ev.J
-    g = ev.J.T @ ev.r
-    n = A.shape[0]
-    try:
-        return np.asarray(-np.linalg.solve(A + mu * np.eye(n), g), dtype=np.float64)
-    except np.linalg.LinAlgError:
-        return np.asarray(-np.linalg.lstsq(A + mu * np.eye(n), g, rcond=None)[0],
-                          dtype=np.float64)
+    """The damped step on the residual (shared with serial IK, :mod:`acdm.ik.damped`)."""
+    step: Array = -damped_solve(ev.J[None], ev.r[None], np.array([mu]))[0]
+    return step
 
 
 def levenberg_marquardt(evaluate: Callable[[S], Evaluation], retract: Callable[[S, Array], S],
