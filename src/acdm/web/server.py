@@ -214,6 +214,6 @@ def create_app(config: api.WebConfig | None = None) -> Any:
         return Response(text, media_type=media,
                         headers={"content-disposition": f'attachment; filename="{name}"'})
 
-    static = resources.files("acdm.web") / "static"
+    static = resources.files("acdm.web") / "dist"  # built by web/build.mjs
     app.mount("/", StaticFiles(directory=str(static), html=True), name="static")
     return body_guard(app, cfg.limits.body_bytes)
