@@ -45,7 +45,7 @@ from numpy.typing import NDArray
 
 from acdm.kinematics.chain import Chain
 from acdm.kinematics.kernels.layout import KIND_D, KIND_R, pack
-from acdm.kinematics.kernels.numpy_kernels import fk_jacobian_batch
+from acdm.kinematics.kernels.numpy_kernels import chain_walk, fk_jacobian_batch
 from acdm.kinematics.model import KinematicModel
 from acdm.kinematics.steps import MDH, Prismatic, Revolute, joint_kind, step_matrix
 from acdm.kinematics.transforms import mdh, rotx, trans
@@ -169,21 +169,13 @@ class CompiledChain:
     def frames(self, q: Array) -> tuple[Array, Array]:
         """The frames just before each joint's motion ``(n, 4, 4)`` (z along the joint
         axis, origin on it) and the end frame ``(4, 4)``, for one ``q`` ``(dof,)``."""
-        values = np.asarray(q, dtype=np.float64)[self.qindex]
-        F = self.consts[0].copy()
-        before = np.empty((self.n, 4, 4))
-        for j in range(self.n):
-            before[j] = F
-            v = float(values[j])
-            if self.kinds[j] == KIND_R:
-                c, s = np.cos(v), np.sin(v)
-                x = F[:3, 0].copy()
-                F[:3, 0] = c * x + s * F[:3, 1]
-                F[:3, 1] = c * F[:3, 1] - s * x
-            else:
-                F[:3, 3] += v * F[:3, 2]
-            F = F @ self.consts[j + 1]
-        return before, F
+        values = np.asarray(q, dtype=np.float64).reshape(1, self.dof)
+        R, p, _, _, before = chain_walk(self.consts, self.kinds, self.qindex, values,
+                                        frames=True)
+        assert before is not None
+        end = np.eye(4)
+        end[:3, :3], end[:3, 3] = R[0], p[0]
+        return before[0], end
 
     def end(self, q: Array) -> Array:
         """The end frame ``(4, 4)`` at joint values ``q`` ``(dof,)``."""
@@ -191,8 +183,9 @@ class CompiledChain:
 
     def axis_lines(self, q: Array) -> tuple[Array, Array]:
         """Each joint's axis direction and a point on it, ``(n, 3)`` each, base frame."""
-        before, _ = self.frames(q)
-        return before[:, :3, 2].copy(), before[:, :3, 3].copy()
+        values = np.asarray(q, dtype=np.float64).reshape(1, self.dof)
+        _, _, z, o, _ = chain_walk(self.consts, self.kinds, self.qindex, values)
+        return z[0], o[0]
 
     def jacobian(self, q: Array) -> tuple[Array, Array]:
         """End frame ``(4, 4)`` and geometric Jacobian ``(6, dof)`` of its origin for one

@@ -20,21 +20,35 @@ from numpy.typing import NDArray
 
 from acdm.kinematics.kernels.layout import unpack
 
-__all__ = ["fk_batch", "fk_jacobian_batch", "fk_one", "jac_batch", "jac_one"]
+__all__ = ["chain_walk", "fk_batch", "fk_jacobian_batch", "fk_one", "jac_batch", "jac_one"]
 
 Array = NDArray[np.float64]
 IntArray = NDArray[np.int64]
 
 
-def fk_jacobian_batch(consts: Array, kinds: IntArray, qindex: IntArray, q: Array,
-                      jacobian: bool) -> tuple[Array, Array | None]:
-    """Poses ``(N, 4, 4)`` and, if asked, Jacobians ``(N, 6, dof)`` for ``q`` ``(N, dof)``."""
+def chain_walk(consts: Array, kinds: IntArray, qindex: IntArray, q: Array, *,
+               frames: bool = False) -> tuple[Array, Array, Array, Array, Array | None]:
+    """Walk a compiled chain for a batch: the one numpy evaluation of a chain.
+
+    Args:
+        consts: ``(n + 1, 4, 4)`` constant transforms.
+        kinds: ``(n,)`` joint kinds (``0``: R, ``1``: D).
+        qindex: ``(n,)`` column of each joint in ``q``.
+        q: ``(N, dof)`` joint values.
+        frames: Whether to keep the frame before each joint.
+
+    Returns:
+        ``(R, p, z, o, before)``: the end rotations ``(N, 3, 3)`` and positions
+        ``(N, 3)``, each joint's axis ``z`` and origin ``o`` ``(N, n, 3)`` (base frame),
+        and the frames before each joint ``(N, n, 4, 4)`` (``None`` unless asked for).
+    """
     N = q.shape[0]
     n = kinds.shape[0]
     R = np.broadcast_to(consts[0, :3, :3], (N, 3, 3)).copy()
     p = np.broadcast_to(consts[0, :3, 3], (N, 3)).copy()
     z = np.empty((N, n, 3))
     o = np.empty((N, n, 3))
+    before = np.zeros((N, n, 4, 4)) if frames else None
     for j in range(n + 1):
         if j:
             p = p + R @ consts[j, :3, 3]
@@ -42,6 +56,8 @@ def fk_jacobian_batch(consts: Array, kinds: IntArray, qindex: IntArray, q: Array
         if j == n:
             break
         z[:, j], o[:, j] = R[:, :, 2], p
+        if before is not None:
+            before[:, j, :3, :3], before[:, j, :3, 3], before[:, j, 3, 3] = R, p, 1.0
         v = q[:, qindex[j]]
         if kinds[j] == 0:
             c, s = np.cos(v)[:, None], np.sin(v)[:, None]
@@ -50,6 +66,14 @@ def fk_jacobian_batch(consts: Array, kinds: IntArray, qindex: IntArray, q: Array
             R[:, :, 1] = c * R[:, :, 1] - s * x
         else:
             p = p + v[:, None] * R[:, :, 2]
+    return R, p, z, o, before
+
+
+def fk_jacobian_batch(consts: Array, kinds: IntArray, qindex: IntArray, q: Array,
+                      jacobian: bool) -> tuple[Array, Array | None]:
+    """Poses ``(N, 4, 4)`` and, if asked, Jacobians ``(N, 6, dof)`` for ``q`` ``(N, dof)``."""
+    N = q.shape[0]
+    R, p, z, o, _ = chain_walk(consts, kinds, qindex, q)
     T = np.zeros((N, 4, 4))
     T[:, :3, :3], T[:, :3, 3], T[:, 3, 3] = R, p, 1.0
     if not jacobian:
