@@ -3,9 +3,10 @@
 :class:`RobotBase` is the shared contract of :class:`~acdm.robots.serial.Robot` (serial
 chains and trees) and :class:`~acdm.robots.closed.ParallelRobot` (closed chains): the
 description and what is read off it (name, expression, units, instances, joint names,
-joint limits), the output frame of every instance (:meth:`fkine_all`), the exports
-(:meth:`to_urdf`, :meth:`to_mjcf`) and what pictures and reports need. Pictures
-(:mod:`acdm.viz`) and reports (:mod:`acdm.report`) take any robot of this contract.
+joint limits), the output frame of every instance (:meth:`fkine_all`) and the exports
+(:meth:`to_urdf`, :meth:`to_mjcf`). Reports (:mod:`acdm.report`) take either kind;
+the pictures of :mod:`acdm.viz` draw serial robots and trees (a closed chain is drawn
+from :meth:`fkine_all` of an assembly, which is what the contract provides).
 
 Where the two contracts differ, and why:
 
