@@ -5,8 +5,8 @@ chains and trees) and :class:`~acdm.robots.closed.ParallelRobot` (closed chains)
 description and what is read off it (name, expression, units, instances, joint names,
 joint limits), the output frame of every instance (:meth:`fkine_all`) and the exports
 (:meth:`to_urdf`, :meth:`to_mjcf`). Reports (:mod:`acdm.report`) take either kind;
-the pictures of :mod:`acdm.viz` draw serial robots and trees (a closed chain is drawn
-from :meth:`fkine_all` of an assembly, which is what the contract provides).
+the pictures of :mod:`acdm.viz` draw serial robots and trees only so far (a picture of
+a closed chain would be drawn from :meth:`fkine_all` of an assembly).
 
 Where the two contracts differ, and why:
 
