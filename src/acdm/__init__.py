@@ -16,9 +16,10 @@ from acdm.algebra.parser import parse
 
 if TYPE_CHECKING:
     from acdm.robots.closed import ParallelRobot
+    from acdm.robots.dispatch import UrdfRobot
     from acdm.robots.serial import Robot
 
-__all__ = ["ParallelRobot", "Robot", "load", "parse"]
+__all__ = ["ParallelRobot", "Robot", "import_urdf", "load", "parse"]
 
 
 def load(source: str | os.PathLike[str] | Mapping[str, Any]) -> Robot | ParallelRobot:
@@ -36,6 +37,15 @@ def load(source: str | os.PathLike[str] | Mapping[str, Any]) -> Robot | Parallel
     from acdm.robots.dispatch import load as load_robot
 
     return load_robot(source)
+
+
+def import_urdf(source: str | os.PathLike[str], *, text: str | None = None,
+                mimic: str = "error") -> UrdfRobot:
+    """Read a URDF file into an acdm robot, with the link and joint maps and the notes of
+    the import (see :func:`acdm.robots.dispatch.import_urdf`)."""
+    from acdm.robots.dispatch import import_urdf as import_robot
+
+    return import_robot(source, text=text, mimic=mimic)
 
 
 def __getattr__(name: str) -> Any:

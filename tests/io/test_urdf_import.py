@@ -169,7 +169,7 @@ def test_error_names_the_line() -> None:
     assert info.value.line == 4 and info.value.path == "bad.urdf"   # the <axis> element
 
 
-def test_acdm_load_reads_a_urdf_file_and_the_old_robot_field_warns(tmp_path: Path) -> None:
+def test_acdm_load_and_import_urdf_give_the_robot(tmp_path: Path) -> None:
     text = ('<robot name="p"><link name="base"/><link name="arm"/>'
             '<joint name="swing" type="revolute"><parent link="base"/><child link="arm"/>'
             '<origin xyz="0 0 1"/><axis xyz="0 1 0"/>'
@@ -179,7 +179,10 @@ def test_acdm_load_reads_a_urdf_file_and_the_old_robot_field_warns(tmp_path: Pat
     robot = acdm.load(path)
     assert isinstance(robot, Robot) and robot.joint_names == ("R1",)
     assert robot.fkine([0.3])[:3, 3].tolist() == pytest.approx([0.0, 0.0, 1.0])
-    result = import_urdf(path)
-    with pytest.warns(DeprecationWarning, match=r"acdm\.load"):
-        old = result.robot
-    assert old.description == robot.description
+    result = import_urdf(path)  # the format reader: a description, no robot
+    assert result.description == robot.description
+    with pytest.raises(AttributeError, match=r"acdm\.import_urdf\(path\) \(\.robot\)"):
+        result.robot  # noqa: B018 - the field of earlier versions says where it went
+    imported = acdm.import_urdf(path)
+    assert imported.robot is not None and imported.robot.description == robot.description
+    assert imported.joints == result.joints and imported.notes == result.notes

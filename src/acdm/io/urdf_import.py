@@ -30,10 +30,8 @@ How (README, "Import"):
 
 from __future__ import annotations
 
-import importlib
 import os
 import re
-import warnings
 from dataclasses import dataclass
 from typing import Any
 
@@ -63,8 +61,8 @@ class UrdfImport:
     """The result of a URDF import.
 
     Attributes:
-        description: The robot's description (lengths in m); ``acdm.load(path)`` of a
-            ``.urdf`` file gives the robot itself, or ``acdm.Robot(result.description)``.
+        description: The robot's description (lengths in m); :func:`acdm.import_urdf`
+            returns this with the robot itself, ``acdm.load(path)`` the robot alone.
         catalog: Its module types (one per instance).
         links: Instance name → URDF link name.
         joints: Instance name → URDF joint name (``""`` for the root ``L0``).
@@ -77,14 +75,12 @@ class UrdfImport:
     joints: dict[str, str]
     notes: tuple[str, ...]
 
-    @property
-    def robot(self) -> Any:
-        """The robot (:class:`acdm.robots.serial.Robot`). Deprecated: a format reader gives
-        the description; use ``acdm.load(path)`` or ``acdm.Robot(result.description)``."""
-        warnings.warn("UrdfImport.robot is deprecated: use acdm.load('file.urdf') or "
-                      "acdm.Robot(result.description)", DeprecationWarning, stacklevel=2)
-        # the facade sits above the formats layer: reached by name, not imported here
-        return importlib.import_module("acdm.robots.serial").Robot(self.description)
+    def __getattr__(self, name: str) -> Any:
+        if name == "robot":  # the field of earlier versions
+            raise AttributeError(
+                "UrdfImport holds the robot's description (.description); for the robot "
+                "itself use acdm.import_urdf(path) (.robot) or acdm.load('file.urdf')")
+        raise AttributeError(f"'UrdfImport' object has no attribute {name!r}")
 
     def instance_of_link(self, link: str) -> str:
         """The instance name of a URDF link."""
