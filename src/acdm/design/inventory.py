@@ -36,24 +36,20 @@ one *symmetry class*; the enumeration uses the smallest code of each class
 from __future__ import annotations
 
 import hashlib
-import math
 import os
 from collections.abc import Mapping
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any, Literal
 
-import numpy as np
 from pydantic import Field, StrictInt, StrictStr
 
 from acdm.catalog import Catalog, ModuleType, builtin_catalog, load_catalog
+from acdm.catalog.symmetry import surface_classes
 from acdm.design._files import Number, Reader, Strict, read_document
 from acdm.errors import AcdmError
 
 __all__ = ["CatalogText", "Inventory", "Stock", "load_inventory", "surface_classes"]
-
-_FULL_TURN = 2 * math.pi * (1 - 1e-12)
-
 
 class _Range(Strict):
     min: StrictInt = Field(ge=0)
@@ -184,48 +180,6 @@ class Inventory:
             if s.type == type_name:
                 return i
         raise KeyError(type_name)
-
-
-def _on_axis(mt: ModuleType) -> bool:
-    assert mt.joint is not None
-    axis = np.array([float(v) for v in mt.joint.axis])
-    point = np.array([float(v) for v in mt.joint.point])
-    com = np.array(mt.mass.com)
-    size = max(1.0, *mt.envelope)
-    return bool(np.linalg.norm(np.cross(com - point, axis)) <= 1e-9 * size)
-
-
-def _about_axis(mt: ModuleType, a: int, b: int) -> bool:
-    """Whether surface ``b`` is surface ``a`` turned about the joint axis."""
-    assert mt.joint is not None
-    axis = np.array([float(v) for v in mt.joint.axis])
-    point = np.array([float(v) for v in mt.joint.point])
-    X = mt.surface(b).as_matrix() @ np.linalg.inv(mt.surface(a).as_matrix())
-    R, t = X[:3, :3], X[:3, 3]
-    size = max(1.0, *mt.envelope)
-    return bool(np.linalg.norm(R @ axis - axis) <= 1e-9
-                and np.linalg.norm(R @ point + t - point) <= 1e-9 * size)
-
-
-def surface_classes(mt: ModuleType, codes: tuple[int, ...]) -> tuple[tuple[int, ...], ...]:
-    """The symmetry classes of ``codes`` on module type ``mt`` (see the module docstring).
-
-    >>> t = builtin_catalog()["Type2"]
-    >>> surface_classes(t, (1, 2, 4)), surface_classes(builtin_catalog()["Link100"], (1, 2))
-    (((1,), (2, 4)), ((1,), (2,)))
-    """
-    joint = mt.joint
-    symmetric = (mt.kind.value == "R" and joint is not None
-                 and float(joint.upper) - float(joint.lower) >= _FULL_TURN and _on_axis(mt))
-    classes: list[list[int]] = []
-    for code in sorted(codes):
-        for cls in classes:
-            if symmetric and _about_axis(mt, cls[0], code):
-                cls.append(code)
-                break
-        else:
-            classes.append([code])
-    return tuple(tuple(c) for c in classes)
 
 
 def _range(reader: Reader, value: int | _Range | None, key: str, default: tuple[int, int]
