@@ -1,0 +1,144 @@
+"""Which modules and connectors of assembly A can stay as they are in assembly B.
+
+The cost of turning A into B (docs/reconfiguration.md) is fixed by three choices:
+which module of A plays which module of B (a module of another type costs a *swap*),
+which joins of A are *kept* (both modules keep playing their parts and stay joined:
+free when the join is the same, a *turn* when it moves to another surface), and
+hence which joins are undone (every other join of A: a *detach* each, leftovers
+included, so that spare modules go back to the shelf one by one) and made (every
+other join of B: an *attach* each)::
+
+    cost = detach · (|joins A| − kept) + attach · (|joins B| − kept) + Σ turns + Σ swaps
+
+The kept joins form sub-assemblies common to A and B, anywhere in either robot (a
+wrist may move to another arm as one piece). Finding the cheapest choice is a
+maximum common sub-forest problem — NP-hard in general, and not an ordered tree edit
+distance: an edit distance deletes a node by promoting its children for free and
+keeps ancestors in order, which no connector operation does. It is solved exactly
+as a small integer program (HiGHS, through :func:`scipy.optimize.milp`), a few
+milliseconds for robots of tens of modules. The robot never leaves its base: at
+least one module on the base stays there (the base module is swapped, never lifted).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.optimize import Bounds, LinearConstraint, milp
+from scipy.sparse import lil_matrix
+
+from acdm.catalog.symmetry import same_class
+from acdm.catalog.types import Catalog
+from acdm.errors import ModelError
+from acdm.reconfig.assembly import Assembly, Join, Module
+from acdm.reconfig.costs import Costs
+
+__all__ = ["Matching", "join_cost", "match"]
+
+_TIE = 1e-7  # prefers, among equal plans, modules that keep their names
+
+
+@dataclass(frozen=True)
+class Matching:
+    """The cheapest choice (module docstring).
+
+    Attributes:
+        modules: ``(name in A, name in B)`` of every module that stays.
+        kept: ``(join of A, join of B, turned)`` of every kept join.
+        cost: The total cost.
+    """
+
+    modules: tuple[tuple[str, str], ...]
+    kept: tuple[tuple[Join, Join, bool], ...]
+    cost: float
+
+
+def _same_place(ja: Join, jb: Join, a: Assembly, b: Assembly) -> bool:
+    """Whether two joins are the same connector up to the algebra (symmetric surfaces)."""
+    if (ja.style, ja.onto) != (jb.style, jb.onto):
+        return False
+    if a.module(ja.child).dh != b.module(jb.child).dh:
+        return False
+    if ja.at == jb.at:
+        return True
+    if not (isinstance(ja.at, int) and isinstance(jb.at, int)) or ja.parent is None:
+        return False
+    pa, pb = a.module(ja.parent), b.module(jb.parent or "")
+    if pa.identity != pb.identity or pa.type is None or pa.dh is not None:
+        return False
+    return same_class(_catalog(a, b)[pa.type], ja.at, jb.at)
+
+
+def _catalog(a: Assembly, b: Assembly) -> Catalog:
+    catalog = a.catalog or b.catalog
+    if catalog is None:
+        raise ModelError("the assemblies carry no catalog")
+    return catalog
+
+
+def join_cost(ja: Join, jb: Join, a: Assembly, b: Assembly, costs: Costs) -> float | None:
+    """Cost of keeping ``ja`` as ``jb`` (0, or a turn), or ``None`` when undoing and
+    redoing it is cheaper."""
+    if (ja.parent is None) != (jb.parent is None):
+        return None
+    if _same_place(ja, jb, a, b):
+        return 0.0
+    return costs.turn if costs.turn <= costs.detach + costs.attach else None
+
+
+def _swap(ma: Module, mb: Module, costs: Costs) -> float:
+    return 0.0 if ma.identity == mb.identity else costs.swap
+
+
+def match(a: Assembly, b: Assembly, costs: Costs) -> Matching:
+    """The cheapest way to keep parts of ``a`` in ``b`` (module docstring)."""
+    na, nb = len(a.modules), len(b.modules)
+    ia = {m.name: k for k, m in enumerate(a.modules)}
+    ib = {m.name: k for k, m in enumerate(b.modules)}
+    nx = na * nb
+    weights = [_swap(ma, mb, costs) - (_TIE if ma.name == mb.name else 0.0)
+               for ma in a.modules for mb in b.modules]
+    pairs: list[tuple[int, int, float]] = []  # (join of A, join of B, keep cost)
+    for s, ja in enumerate(a.joins):
+        for t, jb in enumerate(b.joins):
+            c = join_cost(ja, jb, a, b, costs)
+            if c is not None:
+                pairs.append((s, t, c))
+    n = nx + len(pairs)
+    objective = np.array(weights + [c - costs.detach - costs.attach for _, _, c in pairs])
+    rows: list[tuple[dict[int, float], float, float]] = []
+    for i in range(na):
+        rows.append(({i * nb + j: 1.0 for j in range(nb)}, -np.inf, 1.0))
+    for j in range(nb):
+        rows.append(({i * nb + j: 1.0 for i in range(na)}, -np.inf, 1.0))
+    ground: dict[int, float] = {}
+    for k, (s, t, _) in enumerate(pairs):
+        ja, jb, var = a.joins[s], b.joins[t], nx + k
+        rows.append(({var: 1.0, ia[ja.child] * nb + ib[jb.child]: -1.0}, -np.inf, 0.0))
+        if ja.parent is None:
+            ground[var] = 1.0
+        else:
+            assert jb.parent is not None
+            rows.append(({var: 1.0, ia[ja.parent] * nb + ib[jb.parent]: -1.0}, -np.inf, 0.0))
+    if ground:
+        rows.append((ground, 1.0, np.inf))
+    A = lil_matrix((len(rows), n))
+    for r, (coefs, _, _) in enumerate(rows):
+        for col, v in coefs.items():
+            A[r, col] = v
+    res = milp(objective, integrality=np.ones(n), bounds=Bounds(0, 1),
+               constraints=LinearConstraint(A.tocsr(), [lo for _, lo, _ in rows],
+                                            [hi for _, _, hi in rows]),
+               options={"mip_rel_gap": 0.0, "presolve": True})
+    if res.x is None:  # pragma: no cover - the empty choice is always feasible
+        raise ModelError(f"the matching could not be solved: {res.message}")
+    x = np.rint(res.x).astype(bool)
+    modules = tuple((a.modules[i].name, b.modules[j].name)
+                    for i in range(na) for j in range(nb) if x[i * nb + j])
+    kept = tuple((a.joins[s], b.joins[t], c > 0) for k, (s, t, c) in enumerate(pairs)
+                 if x[nx + k])
+    cost = (costs.detach * (len(a.joins) - len(kept)) + costs.attach * (len(b.joins) - len(kept))
+            + sum(c for k, (_, _, c) in enumerate(pairs) if x[nx + k])
+            + sum(_swap(a.modules[ia[p]], b.modules[ib[q]], costs) for p, q in modules))
+    return Matching(modules, kept, cost)

@@ -1,0 +1,308 @@
+"""The operations of a reconfiguration, in an order a technician can follow.
+
+From a :class:`~acdm.reconfig.matching.Matching` the operations follow: every join of
+A that is not kept is undone (*detach*), every kept join that moves is *turned*,
+every module played by one of another type is *swapped*, every join of B that is not
+kept is made (*attach*). They are done in that order — detaches proximal first (a
+piece comes off whole, then spare modules are taken apart on the bench), then turns
+and swaps, then attaches proximal first (each piece goes onto the robot) — and after
+every step the robot (what stands on the base) is checked
+(:func:`acdm.reconfig.check.is_robot`). When one operation would leave a robot the
+algebra cannot write (a closed chain's leg hanging from its platform), the following
+operations join the same step: the technician holds the loose part until the robot
+is whole again.
+
+A module of B that A lacks comes from A's leftovers when a spare one of its type is
+there, else from the inventory.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Hashable
+from dataclasses import dataclass, replace
+
+from acdm.catalog.types import Catalog, Pose
+from acdm.description import RobotDescription
+from acdm.errors import ModelError
+from acdm.reconfig.assembly import CROSS, LOOP, SERIAL, Assembly, Join, Module
+from acdm.reconfig.check import is_robot
+from acdm.reconfig.costs import Costs
+from acdm.reconfig.matching import Matching
+from acdm.reconfig.rebuild import term_name
+
+__all__ = ["Operation", "Step", "order_operations"]
+
+
+@dataclass(frozen=True)
+class Operation:
+    """One physical operation.
+
+    Attributes:
+        kind: ``detach``, ``turn``, ``swap`` or ``attach``.
+        module: The module that comes off, turns, is swapped in, or goes on.
+        parent: The module it is (or was) mounted on; ``None``: the robot's base.
+        cost: What it costs (:class:`~acdm.reconfig.costs.Costs`).
+        text: The operation in words.
+        on_robot: Done on the robot (``False``: on the bench).
+        piece: Modules that come off or go on together (detach, attach).
+        old: Module swapped out (swap).
+        source: Where an attached module comes from: ``inventory``, ``leftovers`` or
+            ``bench`` (a piece set aside by an earlier detach).
+    """
+
+    kind: str
+    module: str
+    parent: str | None
+    cost: float
+    text: str
+    on_robot: bool = True
+    piece: tuple[str, ...] = ()
+    old: str | None = None
+    source: str | None = None
+
+
+@dataclass(frozen=True)
+class Step:
+    """Operations done together, and the robot after them (checked)."""
+
+    operations: tuple[Operation, ...]
+    robot: RobotDescription
+
+
+def _place(at: int | Pose | None, style: str, onto: int | Pose | None, parent: str | None
+           ) -> str:
+    where = ("the base" if parent is None else parent) if at is None else (
+        f"surface {at} of {parent or 'the base'}" if isinstance(at, int)
+        else f"an anchor pose on {parent or 'the base'}")
+    how = {SERIAL: "", CROSS: " (× : axes through one point)", LOOP: " (platform"}[style]
+    if style == LOOP:
+        how += "" if onto is None else (f" surface {onto}" if isinstance(onto, int)
+                                        else " anchor pose")
+        how += ")"
+    return where + how
+
+
+class _State:
+    """The modules on the robot and on the bench, and the joins between them."""
+
+    def __init__(self, a: Assembly, b: Assembly) -> None:
+        self.modules = {m.name: m for m in a.modules}
+        self.joins = list(a.joins)
+        self.tool = dict(a.tool)
+        self.a, self.b = a, b
+        self.catalog = _merged(a.catalog, b.catalog)
+
+    def on_robot(self) -> set[str]:
+        seen: set[str] = set()
+        frontier = [j.child for j in self.joins if j.parent is None]
+        while frontier:
+            name = frontier.pop()
+            if name in seen:
+                continue
+            seen.add(name)
+            frontier += [j.child for j in self.joins if j.parent == name]
+            frontier += [j.parent for j in self.joins if j.child == name and j.parent]
+        return seen
+
+    def piece(self, name: str) -> tuple[str, ...]:
+        seen, frontier = set(), [name]
+        while frontier:
+            n = frontier.pop()
+            if n in seen:
+                continue
+            seen.add(n)
+            frontier += [j.child for j in self.joins if j.parent == n]
+            frontier += [j.parent for j in self.joins if j.child == n and j.parent]
+        return tuple(m for m in self.modules if m in seen)
+
+    def robot(self, name: str, final: bool) -> Assembly:
+        names = self.on_robot()
+        closed = self.b if any(j.style == LOOP for j in self.b.joins) else self.a
+        return Assembly(
+            name=name, modules=tuple(m for n, m in self.modules.items() if n in names),
+            joins=tuple(j for j in self.joins if j.child in names),
+            tool=tuple((n, c) for n, c in self.tool.items() if n in names),
+            units=self.a.units, base=(self.b if final else self.a).base,
+            tool_pose=(self.b if final else self.a).tool_pose,
+            actuated=self.actuated, platform_home=closed.platform_home, catalog=self.catalog)
+
+    actuated: tuple[str, ...] = ()
+
+
+def _merged(a: Catalog | None, b: Catalog | None) -> Catalog | None:
+    if a is None or b is None:
+        return a or b
+    names = set(b.names)
+    return Catalog((*b.types, *(t for t in a.types if t.name not in names)))
+
+
+class _Planner:
+    def __init__(self, a: Assembly, b: Assembly, m: Matching, costs: Costs) -> None:
+        self.a, self.b, self.m, self.costs = a, b, m, costs
+        self.state = _State(a, b)
+        self.names: dict[str, str] = {}      # B name -> working name
+        self.sources: dict[str, str] = {}    # working name -> inventory / leftovers
+        self._name_modules()
+        self.state.actuated = tuple(dict.fromkeys(
+            [*a.actuated, *(self.names[n] for n in b.actuated if n in self.names)]))
+
+    def _name_modules(self) -> None:
+        a, b = self.a, self.b
+        used = {term_name(m.name)[1] for m in a.modules}
+        matched_a = {p for p, _ in self.m.modules}
+        spare = [m for m in a.modules if m.name not in matched_a]
+        for pa, pb in self.m.modules:
+            ma, mb = a.module(pa), b.module(pb)
+            if ma.identity == mb.identity:
+                self.names[pb] = pa
+        for mb in b.modules:
+            if mb.name in self.names:
+                continue
+            swapped = any(q == mb.name for _, q in self.m.modules)
+            reuse = None if swapped else next(
+                (s for s in spare if s.identity == mb.identity), None)
+            if reuse is not None:
+                spare.remove(reuse)
+                self.names[mb.name] = reuse.name
+                self.sources[reuse.name] = "leftovers"
+                continue
+            kind, position = term_name(mb.name)
+            if position in used:
+                position = max(used) + 1
+            used.add(position)
+            name = f"{kind.value}{position}"
+            self.names[mb.name] = name
+            self.sources[name] = "inventory"
+
+    # -- the operations, applied to the state --------------------------------------------
+
+    def detach(self, j: Join) -> Operation:
+        s = self.state
+        robot = s.on_robot()
+        s.joins.remove(j)
+        piece = s.piece(j.child)
+        on = j.child in robot
+        what = " · ".join(piece) if len(piece) > 1 else j.child
+        where = _place(j.at, j.style, j.onto, j.parent)
+        text = (f"detach {what} from {where}" if on
+                else f"on the bench, separate {j.child} from {j.parent}")
+        return Operation("detach", j.child, j.parent, self.costs.detach, text, on, piece)
+
+    def turn(self, ja: Join, jb: Join) -> Operation:
+        s = self.state
+        new = Join(ja.parent, ja.child, jb.at, jb.style, jb.onto)
+        s.joins[s.joins.index(ja)] = new
+        child = s.modules[ja.child]
+        dh = self.b.module(jb.child).dh
+        on = ja.child in s.on_robot()
+        if child.dh != dh:
+            s.modules[ja.child] = replace(child, dh=dh)
+            how = "its new D-H parameters" if dh is not None else "its catalog geometry"
+            text = f"re-mount {ja.child} on {ja.parent or 'the base'} as {how} say"
+        else:
+            text = (f"turn {ja.child} from {_place(ja.at, ja.style, ja.onto, ja.parent)} to "
+                    f"{_place(jb.at, jb.style, jb.onto, ja.parent)}")
+        return Operation("turn", ja.child, ja.parent, self.costs.turn,
+                         text if on else f"on the bench, {text}", on)
+
+    def swap(self, old: str, mb: Module) -> Operation:
+        s = self.state
+        new_name = self.names[mb.name]
+        on = old in s.on_robot()
+        s.modules = {(new_name if k == old else k): (
+            replace(mb, name=new_name, dh=v.dh) if k == old else v) for k, v in s.modules.items()}
+        s.joins = [Join(new_name if j.parent == old else j.parent,
+                        new_name if j.child == old else j.child, j.at, j.style, j.onto)
+                   for j in s.joins]
+        if old in s.tool:
+            s.tool[new_name] = s.tool.pop(old)
+        parent = next((j.parent for j in s.joins if j.child == new_name), None)
+        text = (f"swap {s.a.module(old).describe()} for {mb.type or mb.kind.value} "
+                f"(now {new_name}, from the inventory)")
+        return Operation("swap", new_name, parent, self.costs.swap, text, on, old=old,
+                         source="inventory")
+
+    def attach(self, jb: Join) -> Operation:
+        s = self.state
+        parent = None if jb.parent is None else self.names[jb.parent]
+        child = self.names[jb.child]
+        mb = self.b.module(jb.child)
+        source = "bench"
+        if child not in s.modules:
+            s.modules[child] = replace(mb, name=child)
+            source = self.sources.get(child, "inventory")
+            if jb.child in dict(self.b.tool):
+                s.tool[child] = dict(self.b.tool)[jb.child]
+        else:
+            if self.sources.get(child) == "leftovers":
+                source = "leftovers"
+            s.modules[child] = replace(s.modules[child], dh=mb.dh)
+        piece = s.piece(child)
+        s.joins.append(Join(parent, child, jb.at, jb.style, jb.onto))
+        what = " · ".join(piece) if len(piece) > 1 else child
+        label = f"{what} ({mb.type or mb.kind.value}, from the {source})" if source != "bench" \
+            else f"{what} (set aside)"
+        text = f"attach {label} to {_place(jb.at, jb.style, jb.onto, parent)}"
+        return Operation("attach", child, parent, self.costs.attach, text,
+                         parent is None or parent in s.on_robot(), piece, source=source)
+
+    # -- the order ------------------------------------------------------------------------
+
+    def operations(self) -> list[tuple[str, tuple[Hashable, ...]]]:
+        kept_a = {ja for ja, _, _ in self.m.kept}
+        kept_b = {jb for _, jb, _ in self.m.kept}
+        ops: list[tuple[str, tuple[Hashable, ...]]] = []
+        ops += [("detach", (j,)) for j in self.a.joins if j not in kept_a]
+        ops += [("turn", (ja, jb)) for ja, jb, turned in self.m.kept if turned]
+        ops += [("swap", (pa, self.b.module(pb))) for pa, pb in self.m.modules
+                if self.a.module(pa).identity != self.b.module(pb).identity]
+        ops += [("attach", (j,)) for j in self.b.joins if j not in kept_b]
+        return ops
+
+    def run(self) -> list[Step]:
+        steps: list[Step] = []
+        held: list[Operation] = []
+        ops = self.operations()
+        for k, (kind, args) in enumerate(ops):
+            if kind == "turn":
+                ja, jb = args
+                assert isinstance(ja, Join) and isinstance(jb, Join)
+                # joins renamed by earlier swaps are looked up by their modules
+                ja = self._current(ja)
+                op = self.turn(ja, jb)
+            elif kind == "detach":
+                assert isinstance(args[0], Join)
+                op = self.detach(self._current(args[0]))
+            elif kind == "swap":
+                old, mb = args
+                assert isinstance(old, str) and isinstance(mb, Module)
+                op = self.swap(old, mb)
+            else:
+                assert isinstance(args[0], Join)
+                op = self.attach(args[0])
+            held.append(op)
+            last = k == len(ops) - 1
+            if last:
+                self.state.tool = {self.names[n]: c for n, c in self.b.tool}
+            robot = is_robot(self.state.robot(f"{self.b.name}-step-{len(steps) + 1}", last))
+            if robot is not None:
+                steps.append(Step(tuple(held), robot))
+                held = []
+        if held:
+            raise ModelError("the plan ends with a robot that is not valid; this is a bug "
+                             f"(last operations: {'; '.join(o.text for o in held)})")
+        return steps
+
+    def _current(self, j: Join) -> Join:
+        for cur in self.state.joins:
+            if (cur.parent, cur.child) == (j.parent, j.child):
+                return cur
+        raise ModelError(f"join {j.parent} → {j.child} is not in the assembly")  # pragma: no cover
+
+
+def order_operations(a: Assembly, b: Assembly, m: Matching, costs: Costs
+                     ) -> tuple[list[Step], dict[str, str]]:
+    """The steps that turn ``a`` into ``b`` (module docstring) and the working name of
+    each module of ``b``."""
+    planner = _Planner(a, b, m, costs)
+    return planner.run(), planner.names
