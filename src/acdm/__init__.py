@@ -16,9 +16,10 @@ from acdm.algebra.parser import parse
 
 if TYPE_CHECKING:
     from acdm.parallel.robot import ParallelRobot
+    from acdm.reconfig.api import Reconfiguration
     from acdm.robot import Robot
 
-__all__ = ["ParallelRobot", "Robot", "load", "parse"]
+__all__ = ["ParallelRobot", "Robot", "load", "parse", "reconfiguration"]
 
 
 def load(source: str | os.PathLike[str] | Mapping[str, Any]) -> Robot | ParallelRobot:
@@ -42,6 +43,14 @@ def load(source: str | os.PathLike[str] | Mapping[str, Any]) -> Robot | Parallel
 
         return ParallelRobot(description)
     return Robot(description)
+
+
+def reconfiguration(a: Any, b: Any, *, costs: Any = None) -> Reconfiguration:
+    """The cheapest build plan from robot ``a`` to robot ``b``: see
+    :func:`acdm.reconfig.api.reconfiguration` and docs/reconfiguration.md."""
+    from acdm.reconfig.api import reconfiguration as _plan
+
+    return _plan(a, b, costs=costs)
 
 
 def __getattr__(name: str) -> Any:

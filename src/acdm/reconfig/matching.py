@@ -16,8 +16,7 @@ maximum common sub-forest problem — NP-hard in general, and not an ordered tre
 distance: an edit distance deletes a node by promoting its children for free and
 keeps ancestors in order, which no connector operation does. It is solved exactly
 as a small integer program (HiGHS, through :func:`scipy.optimize.milp`), a few
-milliseconds for robots of tens of modules. The robot never leaves its base: at
-least one module on the base stays there (the base module is swapped, never lifted).
+milliseconds for robots of tens of modules.
 """
 
 from __future__ import annotations
@@ -29,12 +28,11 @@ from scipy.optimize import Bounds, LinearConstraint, milp
 from scipy.sparse import lil_matrix
 
 from acdm.catalog.symmetry import same_class
-from acdm.catalog.types import Catalog
 from acdm.errors import ModelError
 from acdm.reconfig.assembly import Assembly, Join, Module
 from acdm.reconfig.costs import Costs
 
-__all__ = ["Matching", "join_cost", "match"]
+__all__ = ["Matching", "join_cost", "match", "surface_class"]
 
 _TIE = 1e-7  # prefers, among equal plans, modules that keep their names
 
@@ -55,7 +53,9 @@ class Matching:
 
 
 def _same_place(ja: Join, jb: Join, a: Assembly, b: Assembly) -> bool:
-    """Whether two joins are the same connector up to the algebra (symmetric surfaces)."""
+    """Whether two joins are the same connector up to the algebra: equal, or on surfaces
+    of one symmetry class (turning between them changes nothing; when the parent is
+    swapped, a surface of its class before and one of its class after may meet)."""
     if (ja.style, ja.onto) != (jb.style, jb.onto):
         return False
     if a.module(ja.child).dh != b.module(jb.child).dh:
@@ -64,17 +64,16 @@ def _same_place(ja: Join, jb: Join, a: Assembly, b: Assembly) -> bool:
         return True
     if not (isinstance(ja.at, int) and isinstance(jb.at, int)) or ja.parent is None:
         return False
-    pa, pb = a.module(ja.parent), b.module(jb.parent or "")
-    if pa.identity != pb.identity or pa.type is None or pa.dh is not None:
-        return False
-    return same_class(_catalog(a, b)[pa.type], ja.at, jb.at)
+    assert jb.parent is not None
+    return bool(surface_class(a, a.module(ja.parent), ja.at) & surface_class(b, b.module(jb.parent), jb.at))
 
 
-def _catalog(a: Assembly, b: Assembly) -> Catalog:
-    catalog = a.catalog or b.catalog
-    if catalog is None:
-        raise ModelError("the assemblies carry no catalog")
-    return catalog
+def surface_class(x: Assembly, parent: Module, code: int) -> set[int]:
+    """The surfaces of ``parent`` that give the same mechanism as ``code``."""
+    if parent.type is None or parent.dh is not None or x.catalog is None:
+        return {code}
+    mt = x.catalog[parent.type]
+    return {c for c in mt.surface_codes if same_class(mt, code, c)}
 
 
 def join_cost(ja: Join, jb: Join, a: Assembly, b: Assembly, costs: Costs) -> float | None:
@@ -112,17 +111,12 @@ def match(a: Assembly, b: Assembly, costs: Costs) -> Matching:
         rows.append(({i * nb + j: 1.0 for j in range(nb)}, -np.inf, 1.0))
     for j in range(nb):
         rows.append(({i * nb + j: 1.0 for i in range(na)}, -np.inf, 1.0))
-    ground: dict[int, float] = {}
     for k, (s, t, _) in enumerate(pairs):
         ja, jb, var = a.joins[s], b.joins[t], nx + k
         rows.append(({var: 1.0, ia[ja.child] * nb + ib[jb.child]: -1.0}, -np.inf, 0.0))
-        if ja.parent is None:
-            ground[var] = 1.0
-        else:
+        if ja.parent is not None:
             assert jb.parent is not None
             rows.append(({var: 1.0, ia[ja.parent] * nb + ib[jb.parent]: -1.0}, -np.inf, 0.0))
-    if ground:
-        rows.append((ground, 1.0, np.inf))
     A = lil_matrix((len(rows), n))
     for r, (coefs, _, _) in enumerate(rows):
         for col, v in coefs.items():

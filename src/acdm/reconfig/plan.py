@@ -27,7 +27,7 @@ from acdm.errors import ModelError
 from acdm.reconfig.assembly import CROSS, LOOP, SERIAL, Assembly, Join, Module
 from acdm.reconfig.check import is_robot
 from acdm.reconfig.costs import Costs
-from acdm.reconfig.matching import Matching
+from acdm.reconfig.matching import Matching, surface_class
 from acdm.reconfig.rebuild import term_name
 
 __all__ = ["Operation", "Step", "order_operations"]
@@ -73,13 +73,20 @@ def _place(at: int | Pose | None, style: str, onto: int | Pose | None, parent: s
            ) -> str:
     where = ("the base" if parent is None else parent) if at is None else (
         f"surface {at} of {parent or 'the base'}" if isinstance(at, int)
-        else f"an anchor pose on {parent or 'the base'}")
+        else f"the anchor {_pose(at)} on {parent or 'the base'}")
     how = {SERIAL: "", CROSS: " (× : axes through one point)", LOOP: " (platform"}[style]
     if style == LOOP:
         how += "" if onto is None else (f" surface {onto}" if isinstance(onto, int)
-                                        else " anchor pose")
+                                        else f" anchor {_pose(onto)}")
         how += ")"
     return where + how
+
+
+def _pose(p: Pose) -> str:
+    xyz = ", ".join(f"{float(v):g}" for v in p.xyz)
+    if all(float(v) == 0 for v in p.rpy):
+        return f"({xyz})"
+    return f"({xyz}; rpy " + ", ".join(f"{float(v):.4g}" for v in p.rpy) + ")"
 
 
 class _State:
@@ -142,6 +149,7 @@ class _Planner:
         self.state = _State(a, b)
         self.names: dict[str, str] = {}      # B name -> working name
         self.sources: dict[str, str] = {}    # working name -> inventory / leftovers
+        self.renamed: dict[str, str] = {}    # module swapped out -> the one swapped in
         self._name_modules()
         self.state.actuated = tuple(dict.fromkeys(
             [*a.actuated, *(self.names[n] for n in b.actuated if n in self.names)]))
@@ -180,12 +188,17 @@ class _Planner:
         s = self.state
         robot = s.on_robot()
         s.joins.remove(j)
-        piece = s.piece(j.child)
+        after = s.on_robot()
         on = j.child in robot
+        piece = tuple(n for n in s.modules if n in robot and n not in after) if on \
+            else s.piece(j.child)
         what = " · ".join(piece) if len(piece) > 1 else j.child
         where = _place(j.at, j.style, j.onto, j.parent)
-        text = (f"detach {what} from {where}" if on
-                else f"on the bench, separate {j.child} from {j.parent}")
+        if on and not piece:
+            text = f"open the loop: undo the connector of {j.child} on {where} (hold it)"
+        else:
+            text = (f"detach {what} from {where}" if on
+                    else f"on the bench, separate {j.child} from {j.parent}")
         return Operation("detach", j.child, j.parent, self.costs.detach, text, on, piece)
 
     def turn(self, ja: Join, jb: Join) -> Operation:
@@ -197,8 +210,8 @@ class _Planner:
         on = ja.child in s.on_robot()
         if child.dh != dh:
             s.modules[ja.child] = replace(child, dh=dh)
-            how = "its new D-H parameters" if dh is not None else "its catalog geometry"
-            text = f"re-mount {ja.child} on {ja.parent or 'the base'} as {how} say"
+            how = "its new D-H parameters" if dh is not None else "its catalog surfaces"
+            text = f"re-mount {ja.child} on {ja.parent or 'the base'} by {how}"
         else:
             text = (f"turn {ja.child} from {_place(ja.at, ja.style, ja.onto, ja.parent)} to "
                     f"{_place(jb.at, jb.style, jb.onto, ja.parent)}")
@@ -208,6 +221,7 @@ class _Planner:
     def swap(self, old: str, mb: Module) -> Operation:
         s = self.state
         new_name = self.names[mb.name]
+        self.renamed[old] = new_name
         on = old in s.on_robot()
         s.modules = {(new_name if k == old else k): (
             replace(mb, name=new_name, dh=v.dh) if k == old else v) for k, v in s.modules.items()}
@@ -237,8 +251,13 @@ class _Planner:
             if self.sources.get(child) == "leftovers":
                 source = "leftovers"
             s.modules[child] = replace(s.modules[child], dh=mb.dh)
-        piece = s.piece(child)
+        closing = child in s.on_robot()
+        piece = () if closing else s.piece(child)
         s.joins.append(Join(parent, child, jb.at, jb.style, jb.onto))
+        if closing:
+            return Operation("attach", child, parent, self.costs.attach,
+                             f"close the loop: join {child} to "
+                             f"{_place(jb.at, jb.style, jb.onto, parent)}", True, ())
         what = " · ".join(piece) if len(piece) > 1 else child
         label = f"{what} ({mb.type or mb.kind.value}, from the {source})" if source != "bench" \
             else f"{what} (set aside)"
@@ -251,18 +270,43 @@ class _Planner:
     def operations(self) -> list[tuple[str, tuple[Hashable, ...]]]:
         kept_a = {ja for ja, _, _ in self.m.kept}
         kept_b = {jb for _, jb, _ in self.m.kept}
+        # a module leaves the base only once another stands there: the robot stays whole
+        gone = [j for j in self.a.joins if j not in kept_a]
+        new = [j for j in self.b.joins if j not in kept_b]
         ops: list[tuple[str, tuple[Hashable, ...]]] = []
-        ops += [("detach", (j,)) for j in self.a.joins if j not in kept_a]
+        ops += [("detach", (j,)) for j in gone if j.parent is not None]
         ops += [("turn", (ja, jb)) for ja, jb, turned in self.m.kept if turned]
         ops += [("swap", (pa, self.b.module(pb))) for pa, pb in self.m.modules
                 if self.a.module(pa).identity != self.b.module(pb).identity]
-        ops += [("attach", (j,)) for j in self.b.joins if j not in kept_b]
+        ops += [("attach", (j,)) for j in new if j.parent is None]
+        ops += [("detach", (j,)) for j in gone if j.parent is None]
+        ops += [("attach", (j,)) for j in new if j.parent is not None]
         return ops
+
+    def _free_turns(self, final: bool) -> None:
+        """Kept joins on surfaces of one symmetry class: re-seated at no cost (the joint
+        absorbs it) — first onto a surface both classes share (before a swap of the
+        parent), at the end onto B's own code."""
+        s = self.state
+        for ja, jb, turned in self.m.kept:
+            if turned or ja.at == jb.at or not isinstance(jb.at, int):
+                continue
+            cur = self._current(ja)
+            code = jb.at
+            if not final and isinstance(ja.at, int) and ja.parent is not None:
+                assert jb.parent is not None
+                both = surface_class(self.a, self.a.module(ja.parent), ja.at) & \
+                    surface_class(self.b, self.b.module(jb.parent), jb.at)
+                code = jb.at if jb.at in both else min(both)
+            s.joins[s.joins.index(cur)] = replace(cur, at=code)
 
     def run(self) -> list[Step]:
         steps: list[Step] = []
         held: list[Operation] = []
         ops = self.operations()
+        self._free_turns(final=False)
+        if not ops:
+            self._free_turns(final=True)
         for k, (kind, args) in enumerate(ops):
             if kind == "turn":
                 ja, jb = args
@@ -284,6 +328,7 @@ class _Planner:
             last = k == len(ops) - 1
             if last:
                 self.state.tool = {self.names[n]: c for n, c in self.b.tool}
+                self._free_turns(final=True)
             robot = is_robot(self.state.robot(f"{self.b.name}-step-{len(steps) + 1}", last))
             if robot is not None:
                 steps.append(Step(tuple(held), robot))
@@ -294,8 +339,9 @@ class _Planner:
         return steps
 
     def _current(self, j: Join) -> Join:
+        ends = tuple(None if n is None else self.renamed.get(n, n) for n in (j.parent, j.child))
         for cur in self.state.joins:
-            if (cur.parent, cur.child) == (j.parent, j.child):
+            if (cur.parent, cur.child) == ends:
                 return cur
         raise ModelError(f"join {j.parent} → {j.child} is not in the assembly")  # pragma: no cover
 

@@ -8,8 +8,9 @@ chain hanging from the platform, a module carrying a ``×`` group and a branch).
 
 >>> import acdm
 >>> d = acdm.load("examples/torso-two-arms.yaml").description
->>> str(describe_assembly(assembly_of(d)).expression) == str(d.expression)
-True
+>>> r = describe_assembly(assembly_of(d))
+>>> str(r.expression), r.attachments
+('R¹₁ · L⁸₃ · (R²₂ · R³₂ · R⁴₁ + R⁵₂ · R⁶₂ · R⁷₁)', (('R5', 5),))
 """
 
 from __future__ import annotations
