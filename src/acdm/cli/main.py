@@ -44,6 +44,7 @@ COMMAND_SUMMARIES = {
     "workspace": "sampled reachable workspace, volume and manipulability",
     "animate": "animated GIF through joint waypoints",
     "design": "search the best configurations of a module inventory for a task",
+    "diff": "the build plan from robot A to robot B (reconfiguration)",
     "serve": "web configurator on a local port",
 }
 COMMANDS = tuple(f"{name}_cmd" for name in COMMAND_SUMMARIES)

@@ -208,13 +208,13 @@ class _Planner:
         child = s.modules[ja.child]
         dh = self.b.module(jb.child).dh
         on = ja.child in s.on_robot()
+        old = _place(ja.at, ja.style, ja.onto, ja.parent)
+        now = _place(jb.at, jb.style, jb.onto, ja.parent)
         if child.dh != dh:
             s.modules[ja.child] = replace(child, dh=dh)
-            how = "its new D-H parameters" if dh is not None else "its catalog surfaces"
-            text = f"re-mount {ja.child} on {ja.parent or 'the base'} by {how}"
-        else:
-            text = (f"turn {ja.child} from {_place(ja.at, ja.style, ja.onto, ja.parent)} to "
-                    f"{_place(jb.at, jb.style, jb.onto, ja.parent)}")
+            old += " (by its D-H parameters)" if child.dh is not None else ""
+            now += " (by its D-H parameters)" if dh is not None else ""
+        text = f"turn {ja.child} from {old} to {now}"
         return Operation("turn", ja.child, ja.parent, self.costs.turn,
                          text if on else f"on the bench, {text}", on)
 

@@ -1,0 +1,74 @@
+"""A reconfiguration plan as a strip of pictures: before, the robot after each step,
+after (the wanted robot), all at q = 0 in one common box so that sizes compare.
+
+Closed chains are not drawn by :mod:`acdm.viz.robot_plot`; their panels say so.
+"""
+
+from __future__ import annotations
+
+import textwrap
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from acdm.errors import AcdmError, ModelError
+from acdm.robot import Robot
+from acdm.viz.robot_plot import RobotScene, draw_scene, robot_scene
+
+if TYPE_CHECKING:
+    from acdm.description import RobotDescription
+    from acdm.reconfig.api import Reconfiguration
+
+__all__ = ["save_plan_strip"]
+
+
+def _scene(description: RobotDescription) -> RobotScene | None:
+    try:
+        return robot_scene(Robot(description))
+    except AcdmError:  # a closed chain (or a model the picture cannot draw)
+        return None
+
+
+def save_plan_strip(plan: Reconfiguration, path: str | Path, *, columns: int = 4,
+                    dpi: int = 110) -> Path:
+    """Write the strip of ``plan`` to ``path`` (PNG or SVG); return the path."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    target = Path(path)
+    if target.suffix.lower() not in (".png", ".svg"):
+        raise ModelError(f"picture file {str(target)!r} must end in .png or .svg")
+    panels: list[tuple[str, RobotDescription]] = [("before: " + plan.source.name, plan.source)]
+    for k, step in enumerate(plan.steps, start=1):
+        what = "; ".join(op.text for op in step.operations)
+        panels.append((f"{k}. {what}", step.robot))
+    panels.append(("after: " + plan.target.name, plan.target))
+    scenes = [_scene(d) for _, d in panels]
+    drawn = [s for s in scenes if s is not None]
+    bounds = None
+    if drawn:
+        pts = np.concatenate([s.points() for s in drawn])
+        bounds = np.stack([pts.min(axis=0), pts.max(axis=0)])
+    cols = max(1, min(columns, len(panels)))
+    rows = (len(panels) + cols - 1) // cols
+    fig = Figure(figsize=(3.4 * cols, 3.9 * rows + 0.5), dpi=dpi)
+    FigureCanvasAgg(fig)
+    unit = plan.source.units.length
+    for i, ((title, d), scene) in enumerate(zip(panels, scenes, strict=True)):
+        ax = fig.add_subplot(rows, cols, i + 1, projection="3d")
+        if scene is None:
+            ax.set_axis_off()
+            ax.text2D(0.5, 0.5, "closed chain\n(not drawn)", ha="center", va="center",
+                      transform=ax.transAxes)
+        else:
+            draw_scene(ax, scene, frames=False, labels=True, unit=unit, bounds=bounds)
+        ax.set_title("\n".join(textwrap.wrap(title, 38)[:4]) + f"\n{d.expression}",
+                     fontsize=7)
+    counts = ", ".join(f"{n} {k}" for k, n in plan.counts().items() if n) or "no operation"
+    fig.suptitle(f"{plan.source.name} → {plan.target.name}: {counts}, cost {plan.cost:g}",
+                 fontsize=10)
+    fig.subplots_adjust(left=0.02, right=0.98, bottom=0.03, top=0.9, wspace=0.1, hspace=0.45)
+    target.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(target, dpi=dpi)
+    return target
