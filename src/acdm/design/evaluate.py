@@ -12,6 +12,9 @@ records its stage and a reason in words. Robots are built through the normal pat
 the candidate's robot file data → :func:`acdm.io.robot_file.load_description` →
 :class:`acdm.robot.Robot`.
 
+A feasible candidate of a task with a ``current`` robot also gets ``changes``: the cost of
+the cheapest build plan from that robot (:func:`acdm.reconfiguration`).
+
 Stages: ``model`` (the robot cannot be built), ``ratings`` (a joint's ratings are
 unknown), ``reach`` (a target beyond the reach bound), ``ik`` (not reached), ``limits``,
 ``torque``, ``workspace``; ``ok`` for a feasible candidate.
@@ -82,6 +85,8 @@ class Evaluation:
         torque_margin: Worst ``1 − |τ|/rated`` over joints and targets, or ``None``.
         solutions: The joint values used at each target (feasible candidates).
         seconds: Time the evaluation took.
+        changes: Cost of the build plan from the task's current robot (feasible
+            candidates, when the task has one), or ``None``.
     """
 
     key: str
@@ -98,12 +103,14 @@ class Evaluation:
     torque_margin: float | None = None
     solutions: tuple[tuple[float, ...], ...] = ()
     seconds: float = 0.0
+    changes: float | None = None
 
     def objective(self, name: str) -> float | None:
         """The value of objective ``name`` (see :data:`acdm.design.task.OBJECTIVES`)."""
         value: float | None = {"modules": float(self.modules), "dof": float(self.dof),
                                "mass": self.mass, "manipulability": self.manipulability,
-                               "torque_margin": self.torque_margin}[name]
+                               "torque_margin": self.torque_margin,
+                               "changes": self.changes}[name]
         return value
 
     def identical(self, other: Evaluation) -> bool:
@@ -277,10 +284,15 @@ def evaluate(problem: Problem, candidate: Candidate) -> Evaluation:
             reason += f" (and {len(missing) - 1} more target(s) failed)"
         return _reject(base, stage, reason, t0)
     Q = np.stack([solution[i] for i in range(n)])
+    changes = None
+    if task.current is not None:
+        from acdm.reconfig.api import reconfiguration
+
+        changes = reconfiguration(task.current, robot.description).cost
     manip = np.atleast_1d(robot.manipulability(Q))
     margin = 1.0 - float(np.max(np.stack([ratios[i] for i in range(n)])))
     return Evaluation(**base, feasible=True, stage="ok", reason="",
                       manipulability=round(float(np.min(manip)), 12),
                       torque_margin=round(margin, 12),
                       solutions=tuple(tuple(round(float(v), 12) for v in q) for q in Q),
-                      seconds=time.perf_counter() - t0)
+                      seconds=time.perf_counter() - t0, changes=changes)

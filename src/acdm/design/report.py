@@ -22,7 +22,8 @@ __all__ = ["UNITS", "plot_pareto", "ranked_rows", "ranked_table", "template_json
            "write_robots"]
 
 #: Display unit of each objective.
-UNITS = {"modules": "", "dof": "", "mass": "kg", "manipulability": "", "torque_margin": ""}
+UNITS = {"modules": "", "dof": "", "mass": "kg", "manipulability": "", "torque_margin": "",
+         "changes": ""}
 
 Ranked = Sequence[tuple[int, Evaluation]]
 
@@ -32,6 +33,8 @@ def _fmt(name: str, value: float | None) -> str:
         return "-"
     if name in ("modules", "dof"):
         return str(int(value))
+    if name == "changes":
+        return f"{value:g}"
     if name == "torque_margin":
         return f"{value:.1%}"
     if name == "mass":

@@ -43,18 +43,19 @@ CREATE TABLE IF NOT EXISTS results (
     types TEXT NOT NULL, modules INTEGER NOT NULL, dof INTEGER NOT NULL,
     mass REAL NOT NULL, feasible INTEGER NOT NULL, stage TEXT NOT NULL,
     reason TEXT NOT NULL, manipulability REAL, torque_margin REAL,
-    solutions TEXT NOT NULL, seconds REAL NOT NULL);
+    solutions TEXT NOT NULL, seconds REAL NOT NULL, changes REAL);
 CREATE INDEX IF NOT EXISTS results_feasible ON results (feasible, idx);
 """
 
 _COLUMNS = ("key", "idx", "expression", "types", "modules", "dof", "mass", "feasible",
-            "stage", "reason", "manipulability", "torque_margin", "solutions", "seconds")
+            "stage", "reason", "manipulability", "torque_margin", "solutions", "seconds",
+            "changes")
 
 
 def _row(e: Evaluation) -> tuple[object, ...]:
     return (e.key, e.index, e.expression, json.dumps(list(e.types)), e.modules, e.dof,
             e.mass, int(e.feasible), e.stage, e.reason, e.manipulability, e.torque_margin,
-            json.dumps([list(q) for q in e.solutions]), e.seconds)
+            json.dumps([list(q) for q in e.solutions]), e.seconds, e.changes)
 
 
 def _evaluation(row: Sequence[Any]) -> Evaluation:
@@ -67,7 +68,8 @@ def _evaluation(row: Sequence[Any]) -> Evaluation:
         manipulability=None if d["manipulability"] is None else float(d["manipulability"]),
         torque_margin=None if d["torque_margin"] is None else float(d["torque_margin"]),
         solutions=tuple(tuple(q) for q in json.loads(d["solutions"])),
-        seconds=float(d["seconds"]))
+        seconds=float(d["seconds"]),
+        changes=None if d["changes"] is None else float(d["changes"]))
 
 
 class Store:
@@ -88,6 +90,9 @@ class Store:
             self.conn.execute("PRAGMA synchronous=NORMAL")
             with self.conn:
                 self.conn.executescript(_SCHEMA)
+                columns = {r[1] for r in self.conn.execute("PRAGMA table_info(results)")}
+                if "changes" not in columns:  # a file written before 'changes' existed
+                    self.conn.execute("ALTER TABLE results ADD COLUMN changes REAL")
 
     def __enter__(self) -> Store:
         return self
@@ -183,7 +188,9 @@ class Store:
     def results(self, *, feasible: bool | None = None) -> list[Evaluation]:
         """Stored evaluations, by enumeration index."""
         where = "" if feasible is None else f" WHERE feasible = {int(feasible)}"
-        rows = self.conn.execute(f"SELECT {', '.join(_COLUMNS)} FROM results{where} "
+        have = {r[1] for r in self.conn.execute("PRAGMA table_info(results)")}
+        select = ", ".join(c if c in have else f"NULL AS {c}" for c in _COLUMNS)
+        rows = self.conn.execute(f"SELECT {select} FROM results{where} "
                                  "ORDER BY idx").fetchall()
         return [_evaluation(r) for r in rows]
 

@@ -13,12 +13,15 @@ A task file (YAML or JSON)::
     torque_margin: 0.2                    # keep 20 % of every rated torque in reserve
     workspace: {min: [-1500, -1500, 0], max: [1500, 1500, 2000]}  # optional free box
     objectives: [modules, mass, manipulability, torque_margin]
+    current: robot.yaml                   # the robot assembled now (for ``changes``)
     ik: {restarts: 10, seed: 0, max_iterations: 100, attempts: 3}
     gravity: [0, 0, -9.80665]             # m/s², base frame (optional)
 
 Objectives (:data:`OBJECTIVES`): ``modules`` (fewest), ``dof`` (fewest), ``mass``
 (lowest, kg), ``manipulability`` (highest worst case over the targets) and
-``torque_margin`` (largest worst case, ``1 − |τ|/rated`` over joints and targets).
+``torque_margin`` (largest worst case, ``1 − |τ|/rated`` over joints and targets) and
+``changes`` (lowest cost of the build plan from the ``current`` robot, a robot file
+relative to the task file: :func:`acdm.reconfiguration`, default costs).
 
 >>> task = load_task({"targets": [{"xyz": [500, 0, 600]}], "payload": {"mass": 5}})
 >>> task.targets[0].position_only, task.payload_kg, task.objectives[0]
@@ -30,6 +33,7 @@ from __future__ import annotations
 import hashlib
 import os
 from collections.abc import Mapping
+from pathlib import Path
 from dataclasses import dataclass, field, replace
 from typing import Any, Literal
 
@@ -38,17 +42,20 @@ from numpy.typing import NDArray
 from pydantic import Field, StrictFloat, StrictInt, StrictStr
 
 from acdm.catalog.types import metres_per
+from acdm.description import RobotDescription
 from acdm.design._files import Number, Reader, Strict, read_document
+from acdm.errors import AcdmError
 from acdm.kinematics.transforms import rpy as rpy_matrix
 
 __all__ = ["OBJECTIVES", "IKSettings", "Target", "Task", "load_task"]
 
 #: Objective name → ``"min"`` or ``"max"``.
 OBJECTIVES: dict[str, str] = {"modules": "min", "dof": "min", "mass": "min",
-                              "manipulability": "max", "torque_margin": "max"}
+                              "manipulability": "max", "torque_margin": "max",
+                              "changes": "min"}
 
 Triple = list[Number]
-Objective = Literal["modules", "dof", "mass", "manipulability", "torque_margin"]
+Objective = Literal["modules", "dof", "mass", "manipulability", "torque_margin", "changes"]
 
 
 def _zeros() -> list[Number]:
@@ -105,6 +112,7 @@ class _TaskSpec(Strict):
     objectives: list[Objective] = Field(default_factory=_default_objectives, min_length=1)
     ik: _IK = Field(default_factory=_IK)
     gravity: Triple | None = Field(default=None, min_length=3, max_length=3)
+    current: StrictStr | None = None
 
 
 @dataclass(frozen=True)
@@ -159,6 +167,8 @@ class Task:
         objectives: Objective names, in priority order (ranking ties).
         ik: IK settings.
         gravity: Gravity in the base frame (m/s²), or ``None`` for standard gravity.
+        current: The robot assembled now (``changes`` counts the plan from it), or
+            ``None``.
         digest: Hash of the task's content (for ``--resume`` checks).
     """
 
@@ -173,6 +183,7 @@ class Task:
     objectives: tuple[str, ...]
     ik: IKSettings
     gravity: tuple[float, float, float] | None
+    current: RobotDescription | None = field(default=None, compare=False)
     digest: str = field(default="", compare=False)
 
     def in_unit(self, unit: str) -> Task:
@@ -218,6 +229,26 @@ def _targets(reader: Reader, spec: _TaskSpec) -> tuple[Target, ...]:
     return tuple(out)
 
 
+def _current(reader: Reader, spec: _TaskSpec) -> RobotDescription | None:
+    """The ``current`` robot (a robot file relative to the task file)."""
+    if spec.current is None:
+        if "changes" in spec.objectives:
+            reader.fail("the objective 'changes' needs the robot assembled now: add "
+                        "'current: robot.yaml' (a robot file)", ("objectives",))
+        return None
+    from acdm.io.robot_file import load_description
+
+    doc = reader.doc
+    base_dir = Path(doc.path).parent if doc.path not in ("<mapping>", "<string>") else Path()
+    file = Path(spec.current) if os.path.isabs(spec.current) else base_dir / spec.current
+    if not file.is_file():
+        reader.fail(f"robot file {str(file)!r} does not exist", ("current",))
+    try:
+        return load_description(file)
+    except AcdmError as exc:
+        reader.fail(f"the current robot is not valid: {exc}", ("current",))
+
+
 def load_task(source: str | os.PathLike[str] | Mapping[str, Any]) -> Task:
     """Read and check a task file (path, YAML text or mapping).
 
@@ -245,6 +276,7 @@ def load_task(source: str | os.PathLike[str] | Mapping[str, Any]) -> Task:
         gravity = (g[0], g[1], g[2])
     if len(set(spec.objectives)) != len(spec.objectives):
         reader.fail("an objective is listed twice", ("objectives",))
+    current = _current(reader, spec)
     task = Task(name=spec.name, path=doc.path, length_unit=spec.units.length,
                 targets=_targets(reader, spec),
                 payload_kg=float(spec.payload.mass) if spec.payload else 0.0,
@@ -252,8 +284,10 @@ def load_task(source: str | os.PathLike[str] | Mapping[str, Any]) -> Task:
                 objectives=tuple(spec.objectives),
                 ik=IKSettings(spec.ik.restarts, spec.ik.seed, spec.ik.max_iterations,
                               spec.ik.attempts),
-                gravity=gravity)
-    content = repr((task.length_unit, [(t.name, t.pose.round(12).tolist(), t.position_only,
+                gravity=gravity, current=current)
+    from acdm.io.robot_writer import robot_mapping
+
+    content = repr((None if current is None else robot_mapping(current), task.length_unit, [(t.name, t.pose.round(12).tolist(), t.position_only,
                                         t.tol_position, t.tol_rotation) for t in task.targets],
                     task.payload_kg, task.payload_com, task.torque_margin, task.workspace,
                     task.objectives, task.ik, task.gravity))
