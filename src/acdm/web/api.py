@@ -41,6 +41,7 @@ __all__ = [
     "Limits",
     "WebConfig",
     "catalog_data",
+    "diff_data",
     "error_data",
     "export",
     "fk_data",
@@ -203,6 +204,15 @@ def _pose(T: NDArray[np.float64]) -> dict[str, Any]:
 def _tools(robot: Robot, q: NDArray[np.float64]) -> dict[str, dict[str, Any]]:
     """Tool pose of every end effector: matrix, position and roll-pitch-yaw (rad)."""
     return {ee or robot.end_effectors[0]: _pose(robot.fkine(q, ee)) for ee in _ees(robot)}
+
+
+def diff_data(robot: Robot, target: Robot, costs: Mapping[str, float] | None = None
+              ) -> dict[str, Any]:
+    """The build plan from ``robot`` to ``target`` (:func:`acdm.reconfiguration`): cost,
+    operation counts and the steps, each with its operations and the robot after it."""
+    from acdm.reconfig.api import reconfiguration
+
+    return reconfiguration(robot, target, costs=costs).to_data()
 
 
 def model_data(robot: Robot) -> dict[str, Any]:

@@ -7,7 +7,7 @@ from typing import Annotated, Any
 
 from pydantic import BaseModel, ConfigDict, Field
 
-__all__ = ["IKRequest", "ParseRequest", "PoseRequest", "RobotRequest", "SymbolicRequest",
+__all__ = ["DiffRequest", "IKRequest", "ParseRequest", "PoseRequest", "RobotRequest", "SymbolicRequest",
            "Target", "TorqueRequest"]
 
 #: A finite float (NaN and ±inf are refused).
@@ -68,3 +68,12 @@ class IKRequest(RobotRequest):
     target: Target
     q0: JointVector | None = None
     end_effector: Annotated[str, Field(max_length=100)] | None = None
+
+
+class DiffRequest(RobotRequest):
+    """Two robots: ``robot`` (assembled now) and ``target`` (wanted), both as robot-file
+    content, and optional operation ``costs`` (``detach``, ``attach``, ``turn``,
+    ``swap``; docs/reconfiguration.md)."""
+
+    target: dict[str, Any]
+    costs: dict[str, Annotated[float, Field(ge=0, le=1e6, allow_inf_nan=False)]] | None = None

@@ -31,6 +31,7 @@ from fastapi.staticfiles import StaticFiles
 from acdm.errors import AcdmError
 from acdm.web import api
 from acdm.web.schemas import (
+    DiffRequest,
     IKRequest,
     ParseRequest,
     PoseRequest,
@@ -177,6 +178,11 @@ def create_app(config: api.WebConfig | None = None) -> Any:
     @app.post("/api/parse", summary="Parse an expression: canonical form, DOF or the error")
     async def parse(req: ParseRequest) -> dict[str, Any]:
         return await run(lambda: api.parse_data(req.expression))
+
+    @app.post("/api/diff", summary="Build plan from the robot to the target robot")
+    async def diff(req: DiffRequest) -> dict[str, Any]:
+        return await run(lambda: api.diff_data(api.robot_from(req.robot, cfg),
+                                               api.robot_from(req.target, cfg), req.costs))
 
     @app.post("/api/model", summary="DOF, joint ranges, bindings and the D-H tables")
     async def model(req: RobotRequest) -> dict[str, Any]:
