@@ -39,7 +39,7 @@ def searched(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, list[objec
 
 
 def test_changes_is_the_plan_cost_from_the_current_robot(searched: tuple[Path, list]) -> None:
-    task_file, results = searched
+    _, results = searched
     inv, _ = search_problem()
     feasible = [e for e in results if e.feasible]
     assert feasible and all(e.changes is not None for e in feasible)

@@ -18,8 +18,8 @@ The search ends when the robot is B and the bench is empty (leftovers taken apar
 from __future__ import annotations
 
 import heapq
-import re
 import itertools
+import re
 from collections.abc import Iterator
 
 # A node: (type, surface of the parent it is on (0 for a piece's root), children).

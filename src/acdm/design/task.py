@@ -33,8 +33,8 @@ from __future__ import annotations
 import hashlib
 import os
 from collections.abc import Mapping
-from pathlib import Path
 from dataclasses import dataclass, field, replace
+from pathlib import Path
 from typing import Any, Literal
 
 import numpy as np
@@ -287,8 +287,12 @@ def load_task(source: str | os.PathLike[str] | Mapping[str, Any]) -> Task:
                 gravity=gravity, current=current)
     from acdm.io.robot_writer import robot_mapping
 
-    content = repr((None if current is None else robot_mapping(current), task.length_unit, [(t.name, t.pose.round(12).tolist(), t.position_only,
-                                        t.tol_position, t.tol_rotation) for t in task.targets],
-                    task.payload_kg, task.payload_com, task.torque_margin, task.workspace,
-                    task.objectives, task.ik, task.gravity))
+    parts: tuple[object, ...] = (
+        task.length_unit, [(t.name, t.pose.round(12).tolist(), t.position_only,
+                            t.tol_position, t.tol_rotation) for t in task.targets],
+        task.payload_kg, task.payload_com, task.torque_margin, task.workspace,
+        task.objectives, task.ik, task.gravity)
+    if current is not None:  # (tasks without one keep the digest they always had)
+        parts = (*parts, robot_mapping(current))
+    content = repr(parts)
     return replace(task, digest=hashlib.sha256(content.encode()).hexdigest())

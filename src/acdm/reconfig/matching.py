@@ -65,7 +65,8 @@ def _same_place(ja: Join, jb: Join, a: Assembly, b: Assembly) -> bool:
     if not (isinstance(ja.at, int) and isinstance(jb.at, int)) or ja.parent is None:
         return False
     assert jb.parent is not None
-    return bool(surface_class(a, a.module(ja.parent), ja.at) & surface_class(b, b.module(jb.parent), jb.at))
+    return bool(surface_class(a, a.module(ja.parent), ja.at)
+                & surface_class(b, b.module(jb.parent), jb.at))
 
 
 def surface_class(x: Assembly, parent: Module, code: int) -> set[int]:

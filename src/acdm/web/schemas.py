@@ -7,8 +7,8 @@ from typing import Annotated, Any
 
 from pydantic import BaseModel, ConfigDict, Field
 
-__all__ = ["DiffRequest", "IKRequest", "ParseRequest", "PoseRequest", "RobotRequest", "SymbolicRequest",
-           "Target", "TorqueRequest"]
+__all__ = ["DiffRequest", "IKRequest", "ParseRequest", "PoseRequest", "RobotRequest",
+           "SymbolicRequest", "Target", "TorqueRequest"]
 
 #: A finite float (NaN and ±inf are refused).
 Finite = Annotated[float, Field(allow_inf_nan=False)]
