@@ -15,34 +15,38 @@ from typing import TYPE_CHECKING, Any
 from acdm.algebra.parser import parse
 
 if TYPE_CHECKING:
-    from acdm.parallel.robot import ParallelRobot
     from acdm.reconfig.api import Reconfiguration
-    from acdm.robot import Robot
+    from acdm.robots.closed import ParallelRobot
+    from acdm.robots.dispatch import UrdfRobot
+    from acdm.robots.serial import Robot
 
-__all__ = ["ParallelRobot", "Robot", "load", "parse", "reconfiguration"]
+__all__ = ["ParallelRobot", "Robot", "import_urdf", "load", "parse", "reconfiguration"]
 
 
 def load(source: str | os.PathLike[str] | Mapping[str, Any]) -> Robot | ParallelRobot:
-    """Load a robot from a robot file (YAML/JSON path, YAML text) or a mapping.
+    """Load a robot from a robot file (YAML/JSON path, YAML text), a mapping, or a URDF
+    file (see :func:`acdm.robots.dispatch.load`, the one place that decides).
 
-    Returns a :class:`~acdm.robot.Robot` (serial or tree), or a
-    :class:`~acdm.parallel.robot.ParallelRobot` when the expression closes loops
+    Returns a :class:`~acdm.robots.serial.Robot` (serial or tree), or a
+    :class:`~acdm.robots.closed.ParallelRobot` when the expression closes loops
     (``B · (C1 + … + Ck) · P``).
 
     Raises:
         RobotFileError: invalid content, with the key path and line.
         CatalogError: an invalid user catalog named by the file.
     """
-    from acdm.io.robot_file import load_description
-    from acdm.parallel.structure import closes_loops
-    from acdm.robot import Robot
+    from acdm.robots.dispatch import load as load_robot
 
-    description = load_description(source)
-    if closes_loops(description.expression):
-        from acdm.parallel.robot import ParallelRobot
+    return load_robot(source)
 
-        return ParallelRobot(description)
-    return Robot(description)
+
+def import_urdf(source: str | os.PathLike[str], *, text: str | None = None,
+                mimic: str = "error") -> UrdfRobot:
+    """Read a URDF file into an acdm robot, with the link and joint maps and the notes of
+    the import (see :func:`acdm.robots.dispatch.import_urdf`)."""
+    from acdm.robots.dispatch import import_urdf as import_robot
+
+    return import_robot(source, text=text, mimic=mimic)
 
 
 def reconfiguration(a: Any, b: Any, *, costs: Any = None) -> Reconfiguration:
@@ -56,11 +60,11 @@ def reconfiguration(a: Any, b: Any, *, costs: Any = None) -> Reconfiguration:
 def __getattr__(name: str) -> Any:
     # Lazy: ``import acdm`` stays fast; numpy, pydantic and sympy load on first use.
     if name == "Robot":
-        from acdm.robot import Robot
+        from acdm.robots.serial import Robot
 
         return Robot
     if name == "ParallelRobot":
-        from acdm.parallel.robot import ParallelRobot
+        from acdm.robots.closed import ParallelRobot
 
         return ParallelRobot
     raise AttributeError(f"module 'acdm' has no attribute {name!r}")

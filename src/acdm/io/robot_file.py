@@ -17,7 +17,7 @@ A robot file::
 
 A closed chain (``B · (C1 + … + Ck) · P``) adds ``actuated: [D2, ...]``,
 ``branches: {R1: {base: 3 | {xyz, rpy}, platform: 2 | {xyz, rpy}}}`` and
-``platform_home: {xyz, rpy}`` (see :mod:`acdm.parallel.spec`).
+``platform_home: {xyz, rpy}`` (see :mod:`acdm.description.closed_chain`).
 
 Angles are read by the safe reader (``pi/2``, ``-pi/4``, ``90 deg``) and kept exact;
 a bare number is in ``units.angle``. Nothing in the file is evaluated as code.
@@ -55,10 +55,10 @@ from acdm.description import (
     Units,
     describe,
 )
+from acdm.documents.validation import raise_validation_error
+from acdm.documents.yamlsource import Document, load_document
 from acdm.errors import AcdmError, ParseError, RobotFileError
 from acdm.exact import Real, parse_real
-from acdm.io.validation import raise_validation_error
-from acdm.io.yamlsource import Document, load_document
 
 __all__ = ["load_description"]
 

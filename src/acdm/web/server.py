@@ -199,7 +199,7 @@ def create_app(config: api.WebConfig | None = None) -> Any:
     @app.post("/api/symbolic", summary="Symbolic A_i and T as LaTeX")
     async def symbolic(req: SymbolicRequest) -> dict[str, Any]:
         return await run(lambda: api.symbolic_data(api.robot_from(req.robot, cfg),
-                                                   req.end_effector, cfg.limits))
+                                                   req.end_effector, cfg.limits, req.part))
 
     @app.post("/api/torque", summary="Joint-level check: gravity torques vs ratings")
     async def torque(req: TorqueRequest) -> dict[str, Any]:
@@ -220,6 +220,6 @@ def create_app(config: api.WebConfig | None = None) -> Any:
         return Response(text, media_type=media,
                         headers={"content-disposition": f'attachment; filename="{name}"'})
 
-    static = resources.files("acdm.web") / "static"
+    static = resources.files("acdm.web") / "dist"  # built by web/build.mjs
     app.mount("/", StaticFiles(directory=str(static), html=True), name="static")
     return body_guard(app, cfg.limits.body_bytes)

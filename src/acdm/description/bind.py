@@ -1,0 +1,176 @@
+"""Binding an expression to modules: :func:`describe` checks every binding and builds the
+:class:`~acdm.description.types.RobotDescription`.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+
+from acdm.algebra.ast import Cross, Expr, Kind, Parallel, Serial, Term, iter_nodes
+from acdm.catalog.types import Catalog, Pose
+from acdm.description.closed_chain import check_closed_chain
+from acdm.description.types import (
+    Binding,
+    BranchAnchors,
+    Instance,
+    RobotDescription,
+    Units,
+)
+from acdm.errors import CatalogError, RobotFileError
+
+__all__ = ["describe"]
+
+
+def _resolve(term: Term, binding: Binding, catalog: Catalog, path: str) -> Instance:
+    where = ("modules", term.name)
+    module_type = None
+    if binding.type is not None:
+        try:
+            module_type = catalog[binding.type]
+        except CatalogError as exc:
+            raise RobotFileError(exc.message, path=path, key_path=(*where, "type")) from None
+    if module_type is None and binding.dh is None:
+        raise RobotFileError(
+            f"instance {term.name} needs a module 'type' (one of: {', '.join(catalog.names)}) "
+            "or explicit 'dh' parameters", path=path, key_path=where)
+    kind = term.kind
+    if kind is Kind.N:
+        if module_type is not None:
+            kind = module_type.kind
+            if binding.kind is not None and binding.kind is not kind:
+                raise RobotFileError(
+                    f"instance {term.name} says kind {binding.kind.value} but its type "
+                    f"{module_type.name} is kind {kind.value}", path=path,
+                    key_path=(*where, "kind"))
+        elif binding.kind is None:
+            raise RobotFileError(
+                f"generic instance {term.name} has no type; give its 'kind' (R, D or L)",
+                path=path, key_path=where)
+        else:
+            kind = binding.kind
+    else:
+        if module_type is not None and module_type.kind is not kind:
+            raise RobotFileError(
+                f"{term.name} is a {_KIND_WORD[kind]} ({kind.value}) but type "
+                f"{module_type.name} is a {_KIND_WORD[module_type.kind]} "
+                f"({module_type.kind.value}); bind it to a {kind.value} type, e.g. "
+                f"{_example(catalog, kind)}", path=path, key_path=(*where, "type"))
+        if binding.kind is not None and binding.kind is not kind:
+            raise RobotFileError(
+                f"{term.name} is written as kind {kind.value} in the expression but its "
+                f"binding says kind {binding.kind.value}", path=path, key_path=(*where, "kind"))
+    if binding.dh is not None and term.surface is not None:
+        raise RobotFileError(
+            f"{term.name} has explicit 'dh' parameters, so its surface code "
+            f"{term.surface} in the expression has no meaning; remove one of them",
+            path=path, key_path=(*where, "dh"))
+    if module_type is not None and binding.dh is None and term.surface is not None:
+        try:
+            module_type.surface(term.surface)
+        except CatalogError as exc:
+            raise RobotFileError(f"{term.name}_{term.surface}: {exc.message}", path=path,
+                                 key_path=("expression",)) from None
+    return Instance(term=term, kind=kind, module_type=module_type, dh=binding.dh)
+
+
+_KIND_WORD = {Kind.R: "rotary joint", Kind.D: "displacement joint", Kind.L: "link",
+              Kind.N: "generic module"}
+
+
+def _example(catalog: Catalog, kind: Kind) -> str:
+    names = [t.name for t in catalog if t.kind is kind]
+    return ", ".join(names[:4]) if names else "(no such type in the catalog)"
+
+
+def describe(
+    name: str,
+    expression: Expr,
+    bindings: Mapping[str, Binding],
+    catalog: Catalog,
+    *,
+    units: Units | None = None,
+    base: Pose | None = None,
+    tool: Pose | None = None,
+    attachments: Mapping[str, int] | None = None,
+    branches: Mapping[str, BranchAnchors] | None = None,
+    actuated: tuple[str, ...] = (),
+    platform_home: Pose | None = None,
+    path: str = "<mapping>",
+) -> RobotDescription:
+    """Bind every instance of ``expression`` and check the bindings.
+
+    Errors (:class:`~acdm.errors.RobotFileError`, with the key path): an instance
+    with no binding, a binding the expression does not use, a kind mismatch (a D
+    instance bound to an R type), an unknown type or surface code, a multi-DOF joint
+    (``×``) whose generic operand turned out to be a link, an attachment that does not
+    name the first instance of a branch or names a surface its carrier does not have.
+
+    ``attachments`` maps the first instance of a branch of a sum (``B · (C1 + C2)``)
+    to the surface code of B that the branch is mounted on (default: B's own code).
+    ``branches``, ``actuated`` and ``platform_home`` describe a closed chain; they are
+    checked by :func:`acdm.description.closed_chain.check_closed_chain`.
+    """
+    terms = expression.terms()
+    names = [t.name for t in terms]
+    missing = [n for n in names if n not in bindings]
+    if missing:
+        raise RobotFileError(
+            f"instance(s) {', '.join(missing)} of the expression have no binding under "
+            f"'modules'; add e.g. '{missing[0]}: {{type: ...}}'", path=path,
+            key_path=("modules",))
+    unused = [n for n in bindings if n not in names]
+    if unused:
+        raise RobotFileError(
+            f"binding {unused[0]!r} is not an instance of the expression "
+            f"(instances: {', '.join(names)})", path=path, key_path=("modules", unused[0]))
+    instances = tuple(_resolve(t, bindings[t.name], catalog, path) for t in terms)
+    by_name = {inst.name: inst for inst in instances}
+    for node in iter_nodes(expression):
+        if isinstance(node, Cross):
+            for item in node.items:
+                if isinstance(item, Term) and by_name[item.name].kind is Kind.L:
+                    raise RobotFileError(
+                        f"{item.name} is bound to a link, but it is an operand of '×' "
+                        "(a multi-DOF joint is made of joints)", path=path,
+                        key_path=("modules", item.name))
+    attach = dict(attachments or {})
+    _check_attachments(expression, by_name, attach, path)
+    anchors = dict(branches or {})
+    check_closed_chain(expression, by_name, anchors, actuated, platform_home, attach, path)
+    return RobotDescription(name=name, expression=expression, instances=instances,
+                            units=units or Units(), base=base, tool=tool,
+                            attachments=tuple(sorted(attach.items())), catalog=catalog,
+                            branches=tuple(anchors[k] for k in sorted(anchors)),
+                            actuated=tuple(actuated), platform_home=platform_home)
+
+
+def _check_attachments(expression: Expr, by_name: Mapping[str, Instance],
+                       attach: Mapping[str, int], path: str) -> None:
+    carriers: dict[str, Instance | None] = {}  # first instance of a branch -> carrier
+    if isinstance(expression, Parallel):
+        carriers.update({b.terms()[0].name: None for b in expression.items})
+    for node in iter_nodes(expression):
+        if not isinstance(node, Serial):
+            continue
+        for k, item in enumerate(node.items):  # a tree's sum, or a closed sum
+            if isinstance(item, Parallel):
+                before = by_name[node.items[k - 1].terms()[-1].name] if k else None
+                carriers.update({b.terms()[0].name: before for b in item.items})
+    for name, code in attach.items():
+        where = ("attach", name)
+        if name not in carriers:
+            valid = ", ".join(carriers) or "none (the expression has no sum)"
+            raise RobotFileError(
+                f"{name!r} does not start a branch of a sum; instances that do: {valid}",
+                path=path, key_path=where)
+        carrier = carriers[name]
+        if carrier is None or carrier.module_type is None or carrier.dh is not None:
+            mount = ("the base" if carrier is None
+                     else f"{carrier.name}, which has no catalog geometry")
+            raise RobotFileError(
+                f"branch {name} is mounted on {mount}; only a module with catalog surfaces "
+                "can carry branches on chosen surfaces", path=path, key_path=where)
+        try:
+            carrier.module_type.surface(code)
+        except CatalogError as exc:
+            raise RobotFileError(exc.message, path=path, key_path=where) from None
