@@ -50,11 +50,21 @@ def import_urdf(source: str | os.PathLike[str], *, text: str | None = None,
 
 
 def reconfiguration(a: Any, b: Any, *, costs: Any = None) -> Reconfiguration:
-    """The cheapest build plan from robot ``a`` to robot ``b``: see
-    :func:`acdm.reconfig.api.reconfiguration` and docs/reconfiguration.md."""
+    """The cheapest build plan from robot ``a`` to robot ``b`` (robots, descriptions, robot
+    files, YAML text or mappings): see :func:`acdm.reconfig.api.reconfiguration` and
+    docs/reconfiguration.md.
+
+    Raises:
+        RobotFileError: A robot file is invalid (with the key path and line).
+        ModelError: A bad cost.
+    """
+    from acdm.io.robot_file import load_description
     from acdm.reconfig.api import reconfiguration as _plan
 
-    return _plan(a, b, costs=costs)
+    def read(x: Any) -> Any:
+        return load_description(x) if isinstance(x, str | os.PathLike | Mapping) else x
+
+    return _plan(read(a), read(b), costs=costs)
 
 
 def __getattr__(name: str) -> Any:

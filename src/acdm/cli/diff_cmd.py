@@ -51,9 +51,11 @@ def _costs(items: list[str]) -> dict[str, float]:
 
 def run(args: argparse.Namespace, out: Output) -> int:
     """Compute and print the plan."""
+    from acdm.io.robot_file import load_description
     from acdm.reconfig.api import reconfiguration
 
-    plan = reconfiguration(args.a, args.b, costs=_costs(args.cost))
+    costs = _costs(args.cost)
+    plan = reconfiguration(load_description(args.a), load_description(args.b), costs=costs)
     data = plan.to_data()
     if args.png:
         from acdm.viz.plan_strip import save_plan_strip

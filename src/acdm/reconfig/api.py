@@ -11,7 +11,6 @@
 
 from __future__ import annotations
 
-import os
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Any, Protocol
@@ -32,19 +31,15 @@ class _HasDescription(Protocol):
         """The checked description."""
 
 
-#: What :func:`reconfiguration` takes: a robot (``acdm.load``), a description, a robot
-#: file path, YAML text or a mapping.
-RobotLike = _HasDescription | RobotDescription | str | os.PathLike[str] | Mapping[str, Any]
+#: What :func:`reconfiguration` takes: a robot (``acdm.load``) or a description (files,
+#: YAML text and mappings are read by :func:`acdm.reconfiguration`, a layer up).
+RobotLike = _HasDescription | RobotDescription
 
 
 def robot_description(robot: RobotLike) -> RobotDescription:
-    """The description of ``robot`` (a file is read with the robot-file reader)."""
+    """The description of ``robot``."""
     if isinstance(robot, RobotDescription):
         return robot
-    if isinstance(robot, str | os.PathLike | Mapping):
-        from acdm.io.robot_file import load_description
-
-        return load_description(robot)
     return robot.description
 
 
@@ -119,7 +114,7 @@ class Reconfiguration:
 
 
 def _same_signature(a: RobotDescription, b: RobotDescription) -> bool:
-    from acdm.parallel.structure import closes_loops
+    from acdm.algebra.structure import closes_loops
     from acdm.reconfig.signature import mechanism_signature
 
     if closes_loops(a.expression) or closes_loops(b.expression):
@@ -153,8 +148,8 @@ def reconfiguration(a: RobotLike, b: RobotLike, *, costs: Costs | Mapping[str, f
     """The cheapest plan that turns robot ``a`` into robot ``b`` (docs/reconfiguration.md).
 
     Args:
-        a: The robot assembled now (a robot, a description, a robot file, YAML text or
-            a mapping).
+        a: The robot assembled now (a robot or a description; :func:`acdm.reconfiguration`
+            also takes robot files, YAML text and mappings).
         b: The robot wanted.
         costs: Cost of each operation (:class:`~acdm.reconfig.costs.Costs` or a mapping
             such as ``{"swap": 3}``; defaults detach 1, attach 1, turn 1, swap 2).
@@ -163,7 +158,6 @@ def reconfiguration(a: RobotLike, b: RobotLike, *, costs: Costs | Mapping[str, f
         The plan; every intermediate robot is checked.
 
     Raises:
-        RobotFileError: A robot file is invalid.
         ModelError: A bad cost.
     """
     c = costs if isinstance(costs, Costs) else Costs.of(costs)

@@ -25,7 +25,7 @@ __all__ = ["check_assembly", "check_description", "is_robot"]
 
 def check_description(description: RobotDescription) -> RobotDescription:
     """Build the kinematic model of ``description`` (raises what building raises)."""
-    from acdm.parallel.structure import closes_loops
+    from acdm.algebra.structure import closes_loops
 
     if closes_loops(description.expression):
         from acdm.parallel.model import build_closed_model

@@ -13,7 +13,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from acdm.errors import AcdmError, ModelError
-from acdm.robot import Robot
+from acdm.robots.serial import Robot
 from acdm.viz.robot_plot import RobotScene, draw_scene, robot_scene
 
 if TYPE_CHECKING:
