@@ -99,9 +99,9 @@ class _State:
         self.a, self.b = a, b
         self.catalog = _merged(a.catalog, b.catalog)
 
-    def on_robot(self) -> set[str]:
+    def _reach(self, frontier: list[str]) -> set[str]:
+        """Modules connected to ``frontier`` (through any join, not through the base)."""
         seen: set[str] = set()
-        frontier = [j.child for j in self.joins if j.parent is None]
         while frontier:
             name = frontier.pop()
             if name in seen:
@@ -111,15 +111,13 @@ class _State:
             frontier += [j.parent for j in self.joins if j.child == name and j.parent]
         return seen
 
+    def on_robot(self) -> set[str]:
+        """The modules of the robot: those connected to the base."""
+        return self._reach([j.child for j in self.joins if j.parent is None])
+
     def piece(self, name: str) -> tuple[str, ...]:
-        seen, frontier = set(), [name]
-        while frontier:
-            n = frontier.pop()
-            if n in seen:
-                continue
-            seen.add(n)
-            frontier += [j.child for j in self.joins if j.parent == n]
-            frontier += [j.parent for j in self.joins if j.child == n and j.parent]
+        """The modules connected to ``name``, in module order."""
+        seen = self._reach([name])
         return tuple(m for m in self.modules if m in seen)
 
     def robot(self, name: str, final: bool) -> Assembly:
