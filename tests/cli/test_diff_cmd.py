@@ -21,12 +21,15 @@ def test_text_is_the_library_plan() -> None:
 
 
 def test_json_png_and_costs(tmp_path: Path) -> None:
-    png = tmp_path / "plan.png"
-    r = run_cli("diff", PAPER, WRIST, "--format", "json", "--png", str(png), "--cost",
-                "turn=3")
+    r = run_cli("diff", PAPER, WRIST, "--format", "json", "--cost", "turn=3")
     assert r.code == 0, r.err
     data = json.loads(r.out)
     assert data["costs"]["turn"] == 3 and data["operations"]["turn"] == 0
+    png = tmp_path / "plan.png"  # a short plan: two turns, four pictures
+    r = run_cli("diff", str(EXAMPLES / "arm-6dof.yaml"), WRIST, "--format", "json", "--png",
+                str(png))
+    data = json.loads(r.out)
+    assert data["operations"]["turn"] == 2
     assert data["picture"] == str(png) and png.read_bytes()[:4] == b"\x89PNG"
     bad = run_cli("diff", PAPER, WRIST, "--cost", "turn")
     assert bad.code == 2 and "OP=VALUE" in bad.err
