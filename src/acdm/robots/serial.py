@@ -96,7 +96,7 @@ class Robot(RobotBase):
         """Tool pose in the base frame: ``(4, 4)`` for ``q`` of shape ``(dof,)``,
         ``(N, 4, 4)`` for ``(N, dof)``. Lengths in :attr:`units`; q in rad (R) and
         the length unit (D)."""
-        return forward.fkine(self.model, q, end_effector)
+        return evaluate.fkine(self.model, q, end_effector)  # compiled kernels
 
     def fkine_all(self, q: ArrayLike) -> NDArray[np.float64]:
         """Base frame and the output frame of every instance: ``(n + 1, 4, 4)``."""
