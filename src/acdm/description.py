@@ -23,6 +23,7 @@ from dataclasses import dataclass, field
 
 from acdm.algebra.ast import Cross, Expr, Kind, Parallel, Serial, Term, iter_nodes
 from acdm.catalog.types import Catalog, ModuleType, Pose
+from acdm.connections import check_joins
 from acdm.errors import CatalogError, RobotFileError
 from acdm.exact import Real
 
@@ -97,8 +98,33 @@ class Instance:
 
     @property
     def is_joint(self) -> bool:
-        """True for R and D instances."""
-        return self.kind in (Kind.R, Kind.D)
+        """True for instances with joints (R, D, and N bound to a module with several)."""
+        return self.kind in (Kind.R, Kind.D) or self.kind is Kind.N
+
+    @property
+    def dof(self) -> int:
+        """Joint variables of this instance: 1 for R and D, 0 for L, the module's joint
+        count for an N term bound to a module with several joints."""
+        if self.kind is Kind.N:
+            assert self.module_type is not None
+            return self.module_type.dof
+        return 0 if self.kind is Kind.L else 1
+
+    @property
+    def joint_kinds(self) -> tuple[Kind, ...]:
+        """``Kind.R`` or ``Kind.D`` for each of its joints, in order."""
+        if self.kind is Kind.N:
+            assert self.module_type is not None
+            return tuple(j.kind for j in self.module_type.joints if j.kind is not None)
+        return () if self.kind is Kind.L else (self.kind,)
+
+    @property
+    def joint_names(self) -> tuple[str, ...]:
+        """The names of its joint variables: ``("R1",)``; ``("N2.1", "N2.2")`` for a
+        module with several joints; ``()`` for a link."""
+        if self.kind is Kind.N:
+            return tuple(f"{self.name}.{k}" for k in range(1, self.dof + 1))
+        return () if self.kind is Kind.L else (self.name,)
 
 
 @dataclass(frozen=True)
@@ -139,13 +165,15 @@ class RobotDescription:
 
     @property
     def dof(self) -> int:
-        """Number of joint variables (R and D instances)."""
-        return sum(1 for inst in self.instances if inst.is_joint)
+        """Number of joint variables (one per R and D instance, the joint count of a
+        module with several joints)."""
+        return sum(inst.dof for inst in self.instances)
 
     @property
     def joint_names(self) -> tuple[str, ...]:
-        """Names of the joint instances, in expression order (``("R1", "R2", ...)``)."""
-        return tuple(inst.name for inst in self.instances if inst.is_joint)
+        """Names of the joint variables, in expression order (``("R1", "R2", ...)``;
+        ``N2.1``, ``N2.2`` for the joints of a module with several)."""
+        return tuple(name for inst in self.instances for name in inst.joint_names)
 
     def instance(self, name: str) -> Instance:
         """The instance called ``name``; a clear error listing the valid names."""
@@ -169,7 +197,13 @@ def _resolve(term: Term, binding: Binding, catalog: Catalog, path: str) -> Insta
         raise RobotFileError(
             f"instance {term.name} needs a module 'type' (one of: {', '.join(catalog.names)}) "
             "or explicit 'dh' parameters", path=path, key_path=where)
+    if module_type is not None and module_type.defect:
+        raise RobotFileError(f"module type {module_type.name!r} cannot be used: "
+                             f"{module_type.defect}", path=path, key_path=(*where, "type"))
     kind = term.kind
+    if module_type is not None and module_type.kind is Kind.N:
+        _check_multi_joint(term, binding, module_type, path)
+        return Instance(term=term, kind=Kind.N, module_type=module_type, dh=None)
     if kind is Kind.N:
         if module_type is not None:
             kind = module_type.kind
@@ -211,6 +245,36 @@ def _resolve(term: Term, binding: Binding, catalog: Catalog, path: str) -> Insta
 
 _KIND_WORD = {Kind.R: "rotary joint", Kind.D: "displacement joint", Kind.L: "link",
               Kind.N: "generic module"}
+
+
+def _check_multi_joint(term: Term, binding: Binding, module_type: ModuleType,
+                       path: str) -> None:
+    """A module with several joints is one term: a generic ``N`` term, no ``dh``."""
+    where = ("modules", term.name)
+    joints = module_type.dof
+    if term.kind is not Kind.N:
+        raise RobotFileError(
+            f"{term.name} is a {_KIND_WORD[term.kind]} ({term.kind.value}) but type "
+            f"{module_type.name} is one module with {joints} joints; write it as a "
+            f"generic term, N{'' if term.position is None else term.position}, whose "
+            f"{joints} joint variables are named "
+            f"{', '.join(f'N{term.position}.{k}' for k in range(1, joints + 1))}",
+            path=path, key_path=(*where, "type"))
+    if binding.kind is not None:
+        raise RobotFileError(
+            f"{term.name}: type {module_type.name} has {joints} joints, so it has no single "
+            f"kind; remove 'kind: {binding.kind.value}'", path=path, key_path=(*where, "kind"))
+    if binding.dh is not None:
+        raise RobotFileError(
+            f"{term.name}: type {module_type.name} has {joints} joints; explicit 'dh' "
+            "parameters describe one joint, so the module's own geometry is used: remove "
+            "'dh'", path=path, key_path=(*where, "dh"))
+    if term.surface is not None:
+        try:
+            module_type.surface(term.surface)
+        except CatalogError as exc:
+            raise RobotFileError(f"{term.name}_{term.surface}: {exc.message}", path=path,
+                                 key_path=("expression",)) from None
 
 
 def _example(catalog: Catalog, kind: Kind) -> str:
@@ -269,9 +333,24 @@ def describe(
                         f"{item.name} is bound to a link, but it is an operand of '×' "
                         "(a multi-DOF joint is made of joints)", path=path,
                         key_path=("modules", item.name))
+                if isinstance(item, Term) and by_name[item.name].dof > 1:
+                    raise RobotFileError(
+                        f"{item.name} is one module with several joints (type "
+                        f"{by_name[item.name].module_type.name}), which already is a multi-DOF "  # type: ignore[union-attr]
+                        "joint; it cannot be an operand of '×': join it with '·'",
+                        path=path, key_path=("modules", item.name))
     attach = dict(attachments or {})
     _check_attachments(expression, by_name, attach, path)
+    check_joins(expression, by_name, attach, path)
     from acdm.parallel.spec import check_closed_chain
+    from acdm.parallel.structure import closes_loops
+
+    multi = [inst.name for inst in instances if inst.dof > 1]
+    if multi and closes_loops(expression):
+        raise RobotFileError(
+            f"{multi[0]} is a module with several joints; closed chains of such modules "
+            "are not supported (write its joints as single-joint modules)", path=path,
+            key_path=("modules", multi[0]))
 
     anchors = dict(branches or {})
     check_closed_chain(expression, by_name, anchors, actuated, platform_home, attach, path)

@@ -79,7 +79,10 @@ def test_uniform_box_mass_properties() -> None:
     assert MassProperties.uniform_box(12.0, (0.1, 0.2, 0.3), "m").inertia_kgm2[0] == \
         pytest.approx(ixx, rel=1e-12)
     with pytest.raises(CatalogError, match="mass"):
-        MassProperties(0.0, (0, 0, 0), (1, 1, 1, 0, 0, 0))
+        MassProperties(-1.0, (0, 0, 0), (1, 1, 1, 0, 0, 0))
+    # A massless body is valid (a CoBRA base plate); catalog files still need mass > 0
+    # (their schema, tests/catalog/test_loader.py).
+    assert MassProperties(0.0, (0, 0, 0), (0, 0, 0, 0, 0, 0)).mass_kg == 0.0
 
 
 def module(**changes: object) -> ModuleType:
@@ -92,7 +95,7 @@ def module(**changes: object) -> ModuleType:
 
 
 def test_module_type_invariants() -> None:
-    with pytest.raises(CatalogError, match="R, D or L"):
+    with pytest.raises(CatalogError, match="kind N has several joints"):
         module(kind=Kind.N)
     with pytest.raises(CatalogError, match="no joint"):
         module(kind=Kind.L)

@@ -25,10 +25,12 @@ from __future__ import annotations
 
 from fractions import Fraction
 
+from acdm.algebra.ast import Kind
+from acdm.catalog.parts import ModuleBody, Shape, translation
 from acdm.catalog.types import Pose
 from acdm.exact import Real, RealLike
 
-__all__ = ["BOX_SURFACE_CODES", "DEFAULT_SURFACE", "box_layout"]
+__all__ = ["BOX_SURFACE_CODES", "DEFAULT_SURFACE", "box_layout", "envelope_bodies"]
 
 #: The surface codes :func:`box_layout` produces.
 BOX_SURFACE_CODES = (1, 2, 3, 4, 5)
@@ -61,3 +63,28 @@ def box_layout(envelope: tuple[RealLike, RealLike, RealLike]) -> tuple[tuple[int
         (4, Pose((-x * half, zero, mid), (zero, quarter, Real(pi=1)))),
         (5, Pose((zero, -y * half, mid), (zero, quarter, -quarter))),
     )
+
+
+def envelope_bodies(kind: Kind, envelope: tuple[float, float, float]) -> tuple[ModuleBody, ...]:
+    """The shapes of a module of ``envelope`` made of boxes (what the built-in catalog
+    and a catalog file's type without ``geometry`` get).
+
+    A joint module (R or D) is its fixed **housing** (the box of height ``H − h`` on the
+    mount face, body ``joint 0``) and its moving **head** (the top block of height
+    ``h = min(X, H)``, which carries the output surfaces, body ``joint 1``); a link is
+    one box of the whole envelope. Each box is both the visual and the collision shape.
+
+    >>> [(b.name, b.joint, b.collision[0].dims) for b in envelope_bodies(Kind.R, (90, 90, 181))]
+    [('housing', 0, (90.0, 90.0, 91.0)), ('head', 1, (90.0, 90.0, 90.0))]
+    """
+    x, y, height = (float(v) for v in envelope)
+
+    def body(name: str, joint: int, bottom: float, top: float) -> ModuleBody:
+        box = Shape("box", (x, y, top - bottom), translation(0.0, 0.0, (bottom + top) / 2))
+        return ModuleBody(name, joint, (box,), (box,))
+
+    if kind is Kind.L:
+        return (body("link", 0, 0.0, height),)
+    head = min(x, height)
+    parts = [body("housing", 0, 0.0, height - head)] if height - head > 0 else []
+    return (*parts, body("head", 1, height - head, height))

@@ -13,12 +13,16 @@ import warnings
 from collections.abc import Mapping
 from fractions import Fraction
 from math import isqrt
+from pathlib import Path
 from typing import Any
 
 import pydantic
 
 from acdm.algebra.ast import Kind
-from acdm.catalog.layout import box_layout
+from acdm.catalog.geometry_schema import BoxShapeSpec, CylinderShapeSpec, SphereShapeSpec
+from acdm.catalog.layout import box_layout, envelope_bodies
+from acdm.catalog.meshes import mesh_path
+from acdm.catalog.parts import ModuleBody, Shape, as_matrix4
 from acdm.catalog.schema import (
     CatalogFileSpec,
     LinearModuleSpec,
@@ -83,7 +87,42 @@ def _degrees(angle: Real) -> float:
     return float(angle.rational) * 180 / math.pi + float(angle.pi) * 180
 
 
-def _module_type(name: str, spec: _Spec, unit: str, doc: Document) -> ModuleType:
+def _bodies(spec: _Spec, envelope: tuple[float, float, float], folder: Path, doc: Document,
+            key_path: tuple[str | int, ...]) -> tuple[ModuleBody, ...]:
+    """The shapes of a type: its ``geometry``, or boxes of its envelope."""
+    kind = Kind(spec.kind)
+    if spec.geometry is None:
+        return envelope_bodies(kind, envelope)
+    parts: dict[bool, tuple[list[Shape], list[Shape]]] = {False: ([], []), True: ([], [])}
+    for k, g in enumerate(spec.geometry):
+        pose = as_matrix4(g.pose.to_pose().as_matrix())
+        if isinstance(g, BoxShapeSpec):
+            shape = Shape("box", tuple(float(v) for v in g.size), pose)
+        elif isinstance(g, CylinderShapeSpec):
+            shape = Shape("cylinder", (float(g.radius), float(g.length)), pose)
+        elif isinstance(g, SphereShapeSpec):
+            shape = Shape("sphere", (float(g.radius),), pose)
+        else:
+            where = (*key_path, "geometry", k, "file")
+            try:
+                file = mesh_path(folder, g.file, where, source=doc.path)
+            except CatalogError as exc:
+                line, column = doc.locate(where)
+                raise CatalogError(exc.message, path=doc.path, key_path=where, line=line,
+                                   column=column) from None
+            scale = g.scale if isinstance(g.scale, tuple) else (g.scale,) * 3
+            shape = Shape("mesh", scale, pose, mesh=file)
+        visual, collision = parts[g.moving]
+        if g.use in ("both", "visual"):
+            visual.append(shape)
+        if g.use in ("both", "collision"):
+            collision.append(shape)
+    return tuple(ModuleBody("head" if moving else ("link" if kind is Kind.L else "housing"),
+                            int(moving), tuple(v), tuple(c))
+                 for moving, (v, c) in parts.items() if v or c)
+
+
+def _module_type(name: str, spec: _Spec, unit: str, doc: Document, folder: Path) -> ModuleType:
     key_path: tuple[str | int, ...] = ("modules", name)
     surfaces: dict[int, Pose] = dict(box_layout(spec.envelope)) if spec.layout == "box" else {}
     surfaces.update({code: pose.to_pose() for code, pose in (spec.surfaces or {}).items()})
@@ -103,25 +142,64 @@ def _module_type(name: str, spec: _Spec, unit: str, doc: Document) -> ModuleType
             repeatability_deg=None if spec.repeatability is None
             else _degrees(spec.repeatability),
             description=spec.description,
-            source=spec.source if spec.source is not None else f"user catalog {doc.path}")
+            source=spec.source if spec.source is not None else f"user catalog {doc.path}",
+            bodies=_bodies(spec, envelope, folder, doc, key_path))
     except CatalogError as exc:  # pragma: no cover - the schema checks all of these first
         line, column = doc.locate(key_path)
         raise CatalogError(exc.message, path=doc.path, key_path=key_path, line=line,
                            column=column) from None
 
 
-def catalog_from_document(doc: Document) -> Catalog:
-    """Validate ``doc`` against the catalog schema and build its (unmerged) catalog.
+def is_cobra(data: object) -> bool:
+    """Whether ``data`` is a CoBRA / Timor module database (its ``modules`` is a list of
+    modules with a ``header``) rather than an acdm catalog (``modules`` is a mapping).
+
+    >>> is_cobra({"modules": [{"header": {"ID": "1", "name": "base"}}]})
+    True
+    >>> is_cobra({"modules": {"Type4": {"kind": "R"}}})
+    False
+    """
+    if not isinstance(data, Mapping):
+        return False
+    modules = data.get("modules")
+    return isinstance(modules, list) and any(
+        isinstance(m, Mapping) and "header" in m for m in modules)
+
+
+def _folder(source: object) -> Path:
+    """The folder of a catalog file (mesh files are relative to it); for a mapping or
+    text, the current directory."""
+    if isinstance(source, os.PathLike) or (isinstance(source, str) and "\n" not in source
+                                           and os.path.isfile(source)):
+        return Path(os.fspath(source)).resolve().parent
+    return Path.cwd()
+
+
+def catalog_from_document(doc: Document, *, folder: Path | None = None) -> Catalog:
+    """Validate ``doc`` against the catalog schema (acdm's own, or a CoBRA module
+    database, told apart by content) and build its (unmerged) catalog.
+
+    Args:
+        doc: The document.
+        folder: Where its mesh files are (and the only place files are read from);
+            default: the document's folder, or the current directory.
 
     Raises:
         CatalogError: With the key path and line of the first problem.
     """
+    if folder is None:
+        folder = _folder(doc.path)
+    if is_cobra(doc.data):
+        from acdm.catalog.cobra import catalog_from_cobra
+
+        assert isinstance(doc.data, Mapping)
+        return catalog_from_cobra(doc.data, folder=folder, source=doc.path, locate=doc.locate)
     try:
         spec = CatalogFileSpec.model_validate(doc.data)
     except pydantic.ValidationError as exc:
         raise_validation_error(doc, exc, CatalogError, model=CatalogFileSpec)
     unit = spec.units.length
-    return Catalog(tuple(_module_type(name, module, unit, doc)
+    return Catalog(tuple(_module_type(name, module, unit, doc, folder)
                          for name, module in spec.modules.items()))
 
 
@@ -135,7 +213,8 @@ def load_catalog(
 
     Args:
         source: A ``.yaml``/``.yml``/``.json`` path, YAML text, or a mapping (see
-            :func:`acdm.io.yamlsource.load_document`).
+            :func:`acdm.io.yamlsource.load_document`): an acdm catalog or a CoBRA /
+            Timor module database (``modules.json``, :mod:`acdm.catalog.cobra`).
         base: The catalog the file's types override or extend (see
             :meth:`Catalog.merged_over`); ``None`` means the built-in catalog. Pass
             ``Catalog()`` to get the file's types alone.
@@ -152,8 +231,10 @@ def load_catalog(
     >>> cat["Tiny"].surface().xyz, "Type1" in cat
     ((Real('0'), Real('0'), Real('50')), True)
     """
-    doc = load_document(source, error=CatalogError, name=name)
-    catalog = catalog_from_document(doc)
+    from acdm.catalog.cobra_schema import INFINITE_KEYS
+
+    doc = load_document(source, error=CatalogError, name=name, infinite_keys=INFINITE_KEYS)
+    catalog = catalog_from_document(doc, folder=_folder(source))
     if base is None:
         from acdm.catalog.builtin import builtin_catalog
 

@@ -29,6 +29,8 @@ A catalog file::
         repeatability: 0.002 deg     # optional angle (bare number = rad)
         description: "..."           # optional
         source: "..."                # optional: where the numbers come from
+        geometry: [...]              # optional visual/collision shapes (default: boxes
+                                     # of the envelope), see acdm.catalog.geometry_schema
 """
 
 from __future__ import annotations
@@ -56,6 +58,7 @@ from acdm.catalog.fields import (
     SurfaceCodeField,
     field_error,
 )
+from acdm.catalog.geometry_schema import ShapeSpec
 from acdm.catalog.layout import BOX_SURFACE_CODES
 from acdm.exact import Real
 
@@ -145,6 +148,7 @@ class _ModuleSpec(StrictModel):
     repeatability: AngleField | None = None
     description: Annotated[str, Field(strict=True)] = ""
     source: Annotated[str, Field(strict=True)] | None = None
+    geometry: list[ShapeSpec] | None = None
 
     @field_validator("default_surface")
     @classmethod
@@ -204,6 +208,14 @@ class LinkModuleSpec(_ModuleSpec):
     """A connecting rod / link module (kind L): no joint."""
 
     kind: Literal["L"]
+
+    @field_validator("geometry")
+    @classmethod
+    def _fixed(cls, shapes: list[ShapeSpec] | None) -> list[ShapeSpec] | None:
+        if shapes and any(s.moving for s in shapes):
+            raise field_error("a link has no joint, so none of its shapes can be "
+                              "'moving: true'")
+        return shapes
 
 
 ModuleSpec = Annotated[RotaryModuleSpec | LinearModuleSpec | LinkModuleSpec,

@@ -21,6 +21,7 @@ from fractions import Fraction
 from typing import TYPE_CHECKING
 
 from acdm.algebra.ast import Kind
+from acdm.catalog.parts import Connector, MassProperties, ModuleBody
 from acdm.errors import CatalogError
 from acdm.exact import Real, RealLike
 
@@ -36,6 +37,7 @@ __all__ = [
     "ModuleType",
     "Pose",
     "Vec3",
+    "matrix_to_rpy",
     "metres_per",
 ]
 
@@ -76,6 +78,38 @@ def _vec3(values: Sequence[RealLike], what: str) -> Vec3:
 _ZERO3: Vec3 = (Real(0), Real(0), Real(0))
 
 
+def matrix_to_rpy(R: npt.NDArray[np.float64]) -> tuple[float, float, float]:
+    """Fixed-axis roll, pitch, yaw of a rotation (``R = Rz(y)·Ry(p)·Rx(r)``), accurate
+    also at and near gimbal lock (roll is taken from the rotation left after yaw and
+    pitch, so the three angles rebuild ``R`` to rounding).
+
+    >>> import numpy as np
+    >>> R = Pose((0, 0, 0), (0.3, 1.5707963267948966, -1.0)).as_matrix()[:3, :3]
+    >>> r, p, y = matrix_to_rpy(R)
+    >>> bool(np.allclose(Pose((0, 0, 0), (r, p, y)).as_matrix()[:3, :3], R, atol=1e-15))
+    True
+    """
+    import numpy as np
+
+    cp = math.hypot(float(R[0, 0]), float(R[1, 0]))
+    pitch = math.atan2(-float(R[2, 0]), cp)
+    yaw = math.atan2(float(R[1, 0]), float(R[0, 0])) if cp > 1e-300 else 0.0
+    cy, sy, c, s = math.cos(yaw), math.sin(yaw), math.cos(pitch), math.sin(pitch)
+    Rzy = np.array([[cy * c, -sy, cy * s], [sy * c, cy, sy * s], [-s, 0.0, c]])
+    M = Rzy.T @ R
+    roll = math.atan2(float(M[2, 1]), float(M[1, 1]))
+    return roll, pitch, yaw
+
+
+def _angle(value: float) -> Real:
+    """An angle (rad) as an exact value; within 1e-15 of a multiple of π/2 it is taken
+    as that multiple (the float a quarter turn is written as)."""
+    quarter = round(value / (math.pi / 2))
+    if abs(value - quarter * math.pi / 2) < 1e-15:
+        return Real(pi=Fraction(quarter, 2))
+    return Real.of(value)
+
+
 @dataclass(frozen=True)
 class Pose:
     """A rigid placement: translation ``xyz``, then fixed-axis roll-pitch-yaw ``rpy``.
@@ -112,6 +146,23 @@ class Pose:
         out[:3, 3] = [float(v) for v in self.xyz]
         return out
 
+    @classmethod
+    def from_matrix(cls, T: npt.ArrayLike) -> Pose:
+        """The pose of a 4×4 rigid transform (floats, taken as the decimals they print as).
+
+        >>> import numpy as np
+        >>> p = Pose.from_matrix(Pose((1, 2, 3), (0.1, 1.5707963267948966, -0.4)).as_matrix())
+        >>> bool(np.allclose(p.as_matrix()[:3, :3], Pose((0, 0, 0), (0.1, np.pi / 2, -0.4))
+        ...      .as_matrix()[:3, :3], atol=1e-15)), [float(v) for v in p.xyz]
+        (True, [1.0, 2.0, 3.0])
+        """
+        import numpy as np
+
+        M = np.asarray(T, dtype=np.float64)
+        r, p, y = matrix_to_rpy(M[:3, :3])
+        return cls(tuple(Real.of(float(v)) for v in M[:3, 3]),  # type: ignore[arg-type]
+                   (_angle(r), _angle(p), _angle(y)))
+
     def scaled(self, factor: Fraction) -> Pose:
         """The same pose with the translation multiplied by ``factor`` (unit change)."""
         x, y, z = self.xyz
@@ -120,25 +171,42 @@ class Pose:
 
 @dataclass(frozen=True)
 class Joint:
-    """The joint of an R or D module, in the module frame, at joint value zero.
+    """A joint of a module, in the module frame, at joint values zero.
 
     Attributes:
         axis: Unit vector of the joint axis (module frame).
         point: A point on the axis (length unit, module frame).
         lower: Lower joint limit (rad for R, length unit for D).
         upper: Upper joint limit (rad for R, length unit for D).
-        max_speed: Maximum joint speed (rad/s for R, length unit/s for D).
-        rated_effort: Rated (continuous) torque in N·m (R) or force in N (D).
-        peak_effort: Peak torque in N·m (R) or force in N (D).
+        max_speed: Maximum joint speed (rad/s for R, length unit/s for D); ``None``
+            when unknown or unlimited.
+        rated_effort: Rated (continuous) torque in N·m (R) or force in N (D);
+            ``None`` when unknown (a CoBRA database gives the peak torque only).
+        peak_effort: Peak torque in N·m (R) or force in N (D); ``None`` when unknown.
+        kind: ``Kind.R`` or ``Kind.D``; filled in from an R or D module type's kind,
+            given for each joint of a module with several joints.
+        name: The joint's name in its source (a CoBRA joint ID), ``""`` if none.
+        max_acceleration: rad/s² (R) or length unit/s² (D), ``None`` when unknown.
+        gear_ratio: Input speed over output speed of the joint's gear, if known.
+        motor_inertia_kgm2: Rotor inertia of the motor (kg·m²), if known.
+        friction_coulomb: Coulomb friction (N·m or N), if known.
+        friction_viscous: Viscous friction (N·m·s/rad or N·s/m), if known.
     """
 
     axis: Vec3
     point: Vec3
     lower: Real
     upper: Real
-    max_speed: float
-    rated_effort: float
-    peak_effort: float
+    max_speed: float | None
+    rated_effort: float | None
+    peak_effort: float | None
+    kind: Kind | None = None
+    name: str = ""
+    max_acceleration: float | None = None
+    gear_ratio: float | None = None
+    motor_inertia_kgm2: float | None = None
+    friction_coulomb: float | None = None
+    friction_viscous: float | None = None
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "axis", _vec3(self.axis, "joint axis"))
@@ -150,11 +218,19 @@ class Joint:
             raise _fail(f"joint axis must be a unit vector, got norm {norm}")
         if self.lower > self.upper:
             raise _fail(f"joint range lower limit {self.lower} > upper limit {self.upper}")
-        for what in ("max_speed", "rated_effort", "peak_effort"):
+        if self.kind is not None and self.kind not in (Kind.R, Kind.D):
+            raise _fail(f"a joint is R or D, got kind {self.kind!r}")
+        for what in ("max_speed", "rated_effort", "peak_effort", "max_acceleration",
+                     "gear_ratio"):
             value = getattr(self, what)
-            if not (math.isfinite(value) and value > 0):
+            if value is not None and not (math.isfinite(value) and value > 0):
                 raise _fail(f"joint {what} must be a positive number, got {value!r}")
-        if self.peak_effort < self.rated_effort:
+        for what in ("motor_inertia_kgm2", "friction_coulomb", "friction_viscous"):
+            value = getattr(self, what)
+            if value is not None and not (math.isfinite(value) and value >= 0):
+                raise _fail(f"joint {what} must be a number >= 0, got {value!r}")
+        if (self.peak_effort is not None and self.rated_effort is not None
+                and self.peak_effort < self.rated_effort):
             raise _fail("joint peak effort is below the rated effort")
 
     def scaled(self, factor: Fraction, linear: bool) -> Joint:
@@ -163,45 +239,12 @@ class Joint:
         point = (x * factor, y * factor, z * factor)
         if not linear:
             return replace(self, point=point)
+        f = float(factor)
         return replace(self, point=point, lower=self.lower * factor,
-                       upper=self.upper * factor, max_speed=self.max_speed * float(factor))
-
-
-@dataclass(frozen=True)
-class MassProperties:
-    """Mass, centre of mass and inertia of a module.
-
-    Attributes:
-        mass_kg: Mass (kg).
-        com: Centre of mass (length unit, module frame).
-        inertia_kgm2: ``(ixx, iyy, izz, ixy, ixz, iyz)`` about the COM, module axes
-            (kg·m²).
-    """
-
-    mass_kg: float
-    com: tuple[float, float, float]
-    inertia_kgm2: tuple[float, float, float, float, float, float]
-
-    def __post_init__(self) -> None:
-        if not (math.isfinite(self.mass_kg) and self.mass_kg > 0):
-            raise _fail(f"mass must be a positive number of kg, got {self.mass_kg!r}")
-        if len(self.com) != 3 or len(self.inertia_kgm2) != 6 or not all(
-                math.isfinite(v) for v in (*self.com, *self.inertia_kgm2)):
-            raise _fail("com needs 3 finite numbers and inertia 6 (ixx iyy izz ixy ixz iyz)")
-
-    @classmethod
-    def uniform_box(cls, mass_kg: float, envelope: tuple[float, float, float],
-                    length_unit: str) -> MassProperties:
-        """A uniform solid box of ``envelope`` (x, y, z sizes in ``length_unit``) standing
-        on the mount face: COM at the geometric centre ``(0, 0, z/2)``.
-
-        >>> MassProperties.uniform_box(12.0, (1000, 1000, 1000), "mm").inertia_kgm2[:3]
-        (2.0, 2.0, 2.0)
-        """
-        sx, sy, sz = (float(s * metres_per(length_unit)) for s in envelope)
-        k = mass_kg / 12
-        return cls(mass_kg, (0.0, 0.0, envelope[2] / 2),
-                   (k * (sy**2 + sz**2), k * (sx**2 + sz**2), k * (sx**2 + sy**2), 0.0, 0.0, 0.0))
+                       upper=self.upper * factor,
+                       max_speed=None if self.max_speed is None else self.max_speed * f,
+                       max_acceleration=None if self.max_acceleration is None
+                       else self.max_acceleration * f)
 
 
 @dataclass(frozen=True)
@@ -210,20 +253,36 @@ class ModuleType:
 
     Attributes:
         name: The type's name, e.g. ``"Type1"``.
-        kind: ``Kind.R``, ``Kind.D`` or ``Kind.L``.
+        kind: ``Kind.R``, ``Kind.D`` or ``Kind.L`` for a module with one rotary, one
+            displacement or no joint; ``Kind.N`` for a module with several joints
+            (a CoBRA "PowerBall": bound to a generic ``N`` term).
         length_unit: ``"mm"``, ``"cm"`` or ``"m"``.
         envelope: Outer box sizes (x, y, z) in the length unit; z along the module.
-        joint: The joint; ``None`` exactly for links (kind L).
+        joint: The joint of an R or D module; ``None`` for links and for modules with
+            several joints (see :attr:`joints`).
         surfaces: ``(code, pose)`` of each output surface in the module frame, sorted by
             code; the pose is the next module's mount frame.
         default_surface: The code used when an expression omits it.
-        mass: Mass properties.
+        mass: Mass properties of the whole module (at ``q = 0``).
         reduction_ratios: Available gear reduction ratios (e.g. ``(160, 120)``).
         voltage_v: Nominal supply voltage (V DC), if known.
         interfaces: Electrical interfaces.
         repeatability_deg: Joint repeatability (degrees), if known.
         description: Free text.
         source: Where the numbers come from.
+        joints: Every joint, in order from the mount outwards (``(joint,)`` for an R or
+            D module, ``()`` for a link). The joints compose as a product of
+            exponentials: each is given at ``q = 0`` in the module frame and moves what
+            comes after it.
+        bodies: The rigid bodies with their shapes (and, for CoBRA modules, their own
+            masses); see :mod:`acdm.catalog.parts`.
+        connectors: The connectors of a CoBRA module (the mount first, with code
+            ``None``), for the join checks; ``()`` for acdm's own types.
+        notes: What the source says that acdm keeps but does not use, and choices made
+            while reading it.
+        defect: Why the type cannot be used (``""``: it can): a module database may
+            hold a module with a non-physical inertia; the rest of the database stays
+            usable, and a robot that uses this type is refused with this message.
     """
 
     name: str
@@ -240,17 +299,22 @@ class ModuleType:
     repeatability_deg: float | None = None
     description: str = ""
     source: str = ""
+    joints: tuple[Joint, ...] = ()
+    bodies: tuple[ModuleBody, ...] = ()
+    connectors: tuple[Connector, ...] = ()
+    notes: tuple[str, ...] = ()
+    defect: str = ""
     _by_code: dict[int, Pose] = field(init=False, repr=False, compare=False)
+    _in_unit: dict[str, ModuleType] = field(init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
         name = self.name
-        if not isinstance(self.kind, Kind) or self.kind is Kind.N:
-            raise _fail(f"module kind must be R, D or L, got {self.kind!r}", name)
+        if not isinstance(self.kind, Kind):
+            raise _fail(f"module kind must be R, D, L or N, got {self.kind!r}", name)
         metres_per(self.length_unit)
         if len(self.envelope) != 3 or not all(math.isfinite(s) and s > 0 for s in self.envelope):
             raise _fail(f"envelope needs 3 positive sizes, got {self.envelope!r}", name)
-        if (self.joint is None) != (self.kind is Kind.L):
-            raise _fail("a link (L) has no joint; an R or D module needs one", name)
+        object.__setattr__(self, "joints", self._checked_joints())
         surfaces = tuple(sorted(self.surfaces, key=lambda item: item[0]))
         codes = [code for code, _ in surfaces]
         if not codes or len(set(codes)) != len(codes) or any(
@@ -259,8 +323,44 @@ class ModuleType:
         if self.default_surface not in codes:
             raise _fail(f"default surface {self.default_surface} is not one of the surface "
                         f"codes {', '.join(map(str, codes))}", name)
+        for body in self.bodies:
+            if body.joint > len(self.joints):
+                raise _fail(f"body {body.name!r} is after joint {body.joint}, but the module "
+                            f"has {len(self.joints)} joint(s)", name)
         object.__setattr__(self, "surfaces", surfaces)
         object.__setattr__(self, "_by_code", dict(surfaces))
+        object.__setattr__(self, "_in_unit", {})
+
+    def _checked_joints(self) -> tuple[Joint, ...]:
+        name, joints = self.name, tuple(self.joints)
+        if self.kind is Kind.L:
+            if self.joint is not None or joints:
+                raise _fail("a link (L) has no joint; an R or D module needs one", name)
+            return ()
+        if self.kind is Kind.N:
+            if self.joint is not None or len(joints) < 2:
+                raise _fail("a module of kind N has several joints (in 'joints'), and no "
+                            "single 'joint'", name)
+            if any(j.kind is None for j in joints):
+                raise _fail("each joint of a module with several joints needs its kind "
+                            "(R or D)", name)
+            return joints
+        if self.joint is None:
+            raise _fail("a link (L) has no joint; an R or D module needs one", name)
+        if self.joint.kind not in (None, self.kind):
+            raise _fail(f"the joint of a {self.kind.value} module has kind "
+                        f"{self.joint.kind.value}", name)
+        if self.joint.kind is None:
+            object.__setattr__(self, "joint", replace(self.joint, kind=self.kind))
+        if joints not in ((), (self.joint,)):
+            raise _fail("'joints' of an R or D module is its one 'joint'", name)
+        assert self.joint is not None
+        return (self.joint,)
+
+    @property
+    def dof(self) -> int:
+        """Number of joints (1 for R and D, 0 for L, the joint count for N)."""
+        return len(self.joints)
 
     @property
     def surface_codes(self) -> tuple[int, ...]:
@@ -283,6 +383,13 @@ class ModuleType:
                 f"{', '.join(map(str, self.surface_codes))}",
                 path="<catalog>", key_path=("modules", self.name, "surfaces")) from None
 
+    def connector(self, code: int | None) -> Connector | None:
+        """The connector of surface ``code`` (``None``: the mount connector), or
+        ``None`` for a type without connector data (acdm's own catalogs)."""
+        if code is None and self.connectors:
+            return self.connectors[0]
+        return next((c for c in self.connectors if c.code == code), None)
+
     def in_length_unit(self, unit: str) -> ModuleType:
         """The same type with lengths (and D limits and speed) expressed in ``unit``.
 
@@ -293,14 +400,19 @@ class ModuleType:
         factor = metres_per(self.length_unit) / metres_per(unit)
         if factor == 1:
             return self
+        hit = self._in_unit.get(unit)
+        if hit is not None:
+            return hit
         f = float(factor)
-        mass = MassProperties(self.mass.mass_kg, (self.mass.com[0] * f, self.mass.com[1] * f,
-                                                  self.mass.com[2] * f), self.mass.inertia_kgm2)
-        return replace(
-            self, length_unit=unit, mass=mass,
+        joints = tuple(j.scaled(factor, j.kind is Kind.D) for j in self.joints)
+        out = replace(
+            self, length_unit=unit, mass=self.mass.scaled(f),
             envelope=(self.envelope[0] * f, self.envelope[1] * f, self.envelope[2] * f),
             surfaces=tuple((c, p.scaled(factor)) for c, p in self.surfaces),
-            joint=None if self.joint is None else self.joint.scaled(factor, self.kind is Kind.D))
+            joint=joints[0] if self.joint is not None else None,
+            joints=joints, bodies=tuple(b.scaled(f) for b in self.bodies))
+        self._in_unit[unit] = out
+        return out
 
 
 @dataclass(frozen=True)

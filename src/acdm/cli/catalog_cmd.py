@@ -7,7 +7,8 @@ import math
 from typing import Any
 
 from acdm.algebra.ast import Kind
-from acdm.catalog import Catalog, ModuleType, builtin_catalog, load_catalog
+from acdm.catalog import Catalog, Joint, ModuleType, builtin_catalog, load_catalog
+from acdm.catalog.parts import Shape
 from acdm.cli.common import EXIT_OK, Output
 
 
@@ -18,8 +19,39 @@ def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser],
                        description="List the module types: the built-in catalog (the paper's "
                        "Types 1-3, the 100 mm link, linear axes), merged with a user catalog "
                        "file if given.")
-    p.add_argument("--catalog", metavar="FILE", help="a user catalog (YAML or JSON)")
+    p.add_argument("--catalog", metavar="FILE", help="a user catalog (YAML or JSON) or a "
+                   "CoBRA / Timor module database (modules.json)")
+    p.add_argument("--show", metavar="TYPE", help="one type in full: joints, bodies and "
+                   "shapes, connectors, and what acdm keeps but does not use")
     p.set_defaults(run=run)
+
+
+def _joint_record(j: Joint, unit: str) -> dict[str, Any]:
+    linear = j.kind is Kind.D
+    effort = "force_N" if linear else "torque_Nm"
+    speed = f"max_speed_{unit}_s" if linear else "max_speed_rad_s"
+    record: dict[str, Any] = {
+        "kind": None if j.kind is None else j.kind.value,
+        "axis": [str(v) for v in j.axis], "point": [str(v) for v in j.point],
+        "range": [float(j.lower), float(j.upper)], speed: j.max_speed,
+        f"rated_{effort}": j.rated_effort, f"peak_{effort}": j.peak_effort}
+    if j.name:
+        record["name"] = j.name
+    for key, value in (("gear_ratio", j.gear_ratio), ("max_acceleration", j.max_acceleration),
+                       ("motor_inertia_kgm2", j.motor_inertia_kgm2),
+                       ("friction_coulomb", j.friction_coulomb),
+                       ("friction_viscous", j.friction_viscous)):
+        if value is not None:
+            record[key] = value
+    return record
+
+
+def _shape_record(shape: Shape) -> dict[str, Any]:
+    record: dict[str, Any] = {"shape": shape.kind, "dims": list(shape.dims),
+                              "pose": [list(r) for r in shape.pose]}
+    if shape.mesh is not None:
+        record["file"] = shape.mesh
+    return record
 
 
 def type_record(mt: ModuleType) -> dict[str, Any]:
@@ -38,34 +70,92 @@ def type_record(mt: ModuleType) -> dict[str, Any]:
     }
     j = mt.joint
     if j is not None:
-        effort = "torque_Nm" if mt.kind is Kind.R else "force_N"
-        speed = "max_speed_rad_s" if mt.kind is Kind.R else f"max_speed_{mt.length_unit}_s"
-        record.update({
-            "axis": [str(v) for v in j.axis], "range": [float(j.lower), float(j.upper)],
-            speed: j.max_speed, f"rated_{effort}": j.rated_effort,
-            f"peak_{effort}": j.peak_effort,
-        })
+        joint = _joint_record(j, mt.length_unit)
+        record.update({k: v for k, v in joint.items() if k not in ("kind", "point", "name")})
+    if mt.dof > 1:
+        record["joints"] = [_joint_record(jt, mt.length_unit) for jt in mt.joints]
+    record["bodies"] = [{"name": b.name, "after_joint": b.joint,
+                         "visual": [_shape_record(s) for s in b.visual],
+                         "collision": [_shape_record(s) for s in b.collision],
+                         "mass_kg": None if b.mass is None else b.mass.mass_kg}
+                        for b in mt.bodies]
+    if mt.connectors:
+        record["connectors"] = [{"id": c.id, "code": c.code, "gender": c.gender,
+                                 "type": c.type, "size": list(c.size), "body": c.body}
+                                for c in mt.connectors]
+    if mt.notes:
+        record["notes"] = list(mt.notes)
+    if mt.defect:
+        record["defect"] = mt.defect
     return record
 
 
+def _num(value: float | None, unit: str = "") -> str:
+    return "-" if value is None else f"{value:g}{unit}"
+
+
+def _joint_cells(j: Joint, unit: str) -> tuple[str, str, str]:
+    if j.kind is Kind.D:
+        return (f"{float(j.lower):g}..{float(j.upper):g} {unit}",
+                _num(j.max_speed, f" {unit}/s"),
+                f"{_num(j.rated_effort)} / {_num(j.peak_effort)} N")
+    rng = f"±{math.degrees(float(j.upper)):g}°" if j.lower == -j.upper else (
+        f"{math.degrees(float(j.lower)):g}..{math.degrees(float(j.upper)):g}°")
+    speed = "-" if j.max_speed is None else f"{j.max_speed * 60 / (2 * math.pi):g} rpm"
+    return rng, speed, f"{_num(j.rated_effort)} / {_num(j.peak_effort)} N·m"
+
+
 def _row(mt: ModuleType) -> list[str]:
-    j = mt.joint
     size = "×".join(f"{v:g}" for v in mt.envelope) + f" {mt.length_unit}"
-    if j is None:
-        return [mt.name, mt.kind.value, size, f"{mt.mass.mass_kg:g}", "-", "-", "-", "-",
-                ",".join(map(str, mt.surface_codes))]
-    if mt.kind is Kind.R:
-        rng = f"±{math.degrees(float(j.upper)):g}°" if j.lower == -j.upper else (
-            f"{math.degrees(float(j.lower)):g}..{math.degrees(float(j.upper)):g}°")
-        speed = f"{j.max_speed * 60 / (2 * math.pi):g} rpm"
-        effort = f"{j.rated_effort:g} / {j.peak_effort:g} N·m"
-    else:
-        rng = f"{float(j.lower):g}..{float(j.upper):g} {mt.length_unit}"
-        speed = f"{j.max_speed:g} {mt.length_unit}/s"
-        effort = f"{j.rated_effort:g} / {j.peak_effort:g} N"
-    ratios = "/".join(map(str, mt.reduction_ratios)) or "-"
-    return [mt.name, mt.kind.value, size, f"{mt.mass.mass_kg:g}", effort, speed, rng, ratios,
-            ",".join(map(str, mt.surface_codes))]
+    surfaces = ",".join(map(str, mt.surface_codes))
+    name = mt.name + (" (unusable)" if mt.defect else "")
+    if not mt.joints:
+        return [name, mt.kind.value, size, f"{mt.mass.mass_kg:g}", "-", "-", "-", "-",
+                surfaces]
+    cells = [_joint_cells(j, mt.length_unit) for j in mt.joints]
+    rng, speed, effort = (" | ".join(dict.fromkeys(c[i] for c in cells)) for i in range(3))
+    ratios = "/".join(map(str, mt.reduction_ratios)) or "/".join(dict.fromkeys(
+        f"{j.gear_ratio:g}" for j in mt.joints if j.gear_ratio is not None)) or "-"
+    kind = mt.kind.value + (f" ({mt.dof} joints)" if mt.dof > 1 else "")
+    return [name, kind, size, f"{mt.mass.mass_kg:g}",
+            effort, speed, rng, ratios, surfaces]
+
+
+def format_type(mt: ModuleType) -> str:
+    """One module type in full: joints, bodies and shapes, connectors, notes."""
+    lines = [f"{mt.name}: kind {mt.kind.value}, {mt.dof} joint(s), lengths in "
+             f"{mt.length_unit}, mass {mt.mass.mass_kg:g} kg",
+             f"  {mt.description}" if mt.description else "",
+             f"  source: {mt.source}" if mt.source else ""]
+    if mt.defect:
+        lines.append(f"  UNUSABLE: {mt.defect}")
+    for k, j in enumerate(mt.joints, start=1):
+        rng, speed, effort = _joint_cells(j, mt.length_unit)
+        axis = ", ".join(f"{float(v):.6g}" for v in j.axis)
+        point = ", ".join(f"{float(v):.6g}" for v in j.point)
+        extra = ", ".join(f"{name} {value:g}" for name, value in (
+            ("gear ratio", j.gear_ratio), ("max acceleration", j.max_acceleration),
+            ("motor inertia kg·m²", j.motor_inertia_kgm2),
+            ("Coulomb friction", j.friction_coulomb), ("viscous friction", j.friction_viscous))
+            if value is not None)
+        lines.append(f"  joint {k}{f' ({j.name})' if j.name else ''}: "
+                     f"{'R' if j.kind is not Kind.D else 'D'} axis [{axis}] through [{point}], "
+                     f"range {rng}, speed {speed}, rated / peak {effort}"
+                     + (f"; {extra}" if extra else ""))
+    for b in mt.bodies:
+        where = "fixed to the mount" if b.joint == 0 else f"after joint {b.joint}"
+        mass = "" if b.mass is None else f", {b.mass.mass_kg:g} kg"
+        shapes = "; ".join(f"{role} {s.kind} {'×'.join(f'{v:g}' for v in s.dims)}"
+                           + (f" ({s.mesh})" if s.mesh else "")
+                           for role, items in (("visual", b.visual), ("collision", b.collision))
+                           for s in items) or "no shapes"
+        lines.append(f"  body {b.name} ({where}{mass}): {shapes}")
+    for c in mt.connectors:
+        use = "mount" if c.code is None else f"surface {c.code}" + (
+            " (default)" if c.code == mt.default_surface else "")
+        lines.append(f"  connector {c.describe()} on body {c.body}: {use}")
+    lines.extend(f"  note: {n}" for n in mt.notes)
+    return "\n".join(line for line in lines if line)
 
 
 def format_catalog(catalog: Catalog) -> str:
@@ -82,5 +172,9 @@ def format_catalog(catalog: Catalog) -> str:
 def run(args: argparse.Namespace, out: Output) -> int:
     """Print the catalog."""
     catalog = load_catalog(args.catalog) if args.catalog else builtin_catalog()
+    if args.show is not None:
+        mt = catalog[args.show]
+        out.emit(type_record(mt), lambda: format_type(mt))
+        return EXIT_OK
     out.emit({"types": [type_record(mt) for mt in catalog]}, lambda: format_catalog(catalog))
     return EXIT_OK

@@ -29,13 +29,13 @@ How a module instance becomes a link (README, "Export"):
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, replace
 from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
 
+from acdm.catalog.types import matrix_to_rpy
 from acdm.description import Instance
 from acdm.kinematics.limits import JointLimit
 from acdm.kinematics.model import KinematicModel, length_factor
@@ -220,24 +220,3 @@ def _body(inst: Instance, to_module: NDArray[np.float64]) -> dict[str, Any]:
         box = ExportBox((sx, sy, sz), to_module @ trans(0.0, 0.0, sz / 2))
     return dict(mass=mt.mass.mass_kg, com=(float(com[0]), float(com[1]), float(com[2])),
                 inertia=_inertia(mt.mass.inertia_kgm2), boxes=(box,))
-
-
-def matrix_to_rpy(R: NDArray[np.float64]) -> tuple[float, float, float]:
-    """Fixed-axis roll, pitch, yaw of a rotation (``R = Rz(y)·Ry(p)·Rx(r)``), accurate
-    also at and near gimbal lock (roll is taken from the rotation left after yaw and
-    pitch, so the three angles rebuild ``R`` to rounding).
-
-    >>> import numpy as np
-    >>> from acdm.kinematics.transforms import rpy
-    >>> R = rpy(0.3, math.pi / 2, -1.0)[:3, :3]
-    >>> bool(np.allclose(rpy(*matrix_to_rpy(R))[:3, :3], R, atol=1e-15))
-    True
-    """
-    cp = math.hypot(float(R[0, 0]), float(R[1, 0]))
-    pitch = math.atan2(-float(R[2, 0]), cp)
-    yaw = math.atan2(float(R[1, 0]), float(R[0, 0])) if cp > 1e-300 else 0.0
-    cy, sy, c, s = math.cos(yaw), math.sin(yaw), math.cos(pitch), math.sin(pitch)
-    Rzy = np.array([[cy * c, -sy, cy * s], [sy * c, cy, sy * s], [-s, 0.0, c]])
-    M = Rzy.T @ R
-    roll = math.atan2(float(M[2, 1]), float(M[1, 1]))
-    return roll, pitch, yaw

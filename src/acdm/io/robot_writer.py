@@ -19,6 +19,7 @@ import yaml
 from acdm.algebra.ast import Kind
 from acdm.catalog.types import ModuleType, Pose
 from acdm.description import RobotDescription
+from acdm.errors import NotSupportedError
 from acdm.exact import Real
 
 __all__ = ["WrittenFiles", "catalog_mapping", "dump_yaml", "exact_value", "physical_inertia",
@@ -83,6 +84,10 @@ def _pose(pose: Pose) -> dict[str, Any]:
 
 
 def _module(mt: ModuleType, notes: list[str]) -> dict[str, Any]:
+    if mt.kind is Kind.N or mt.connectors:
+        raise NotSupportedError(
+            f"module type {mt.name} comes from a CoBRA module database; name that database "
+            "under 'catalogs:' instead of writing the type to an acdm catalog file")
     out: dict[str, Any] = {"kind": mt.kind.value}
     if mt.description:
         out["description"] = mt.description
@@ -93,6 +98,10 @@ def _module(mt: ModuleType, notes: list[str]) -> dict[str, Any]:
     out["default_surface"] = mt.default_surface
     if mt.joint is not None:
         j = mt.joint
+        if j.max_speed is None or j.rated_effort is None or j.peak_effort is None:
+            raise NotSupportedError(
+                f"module type {mt.name} has unknown joint ratings (speed, rated or peak "
+                "effort), which an acdm catalog file cannot hold")
         joint: dict[str, Any] = {"axis": _vec(j.axis), "point": _vec(j.point),
                                  "range": [exact_value(j.lower), exact_value(j.upper)],
                                  "max_speed": float(j.max_speed)}

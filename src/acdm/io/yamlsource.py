@@ -135,9 +135,11 @@ def _mark(node_or_mark: Any) -> tuple[int, int]:
 class _Converter:
     """Nodes to data; records locations; enforces the limits (depth bounded)."""
 
-    def __init__(self, path: str, error: type[FileError], json_mode: bool) -> None:
+    def __init__(self, path: str, error: type[FileError], json_mode: bool,
+                 infinite_keys: frozenset[str] = frozenset()) -> None:
         self.path = path
         self.error = error
+        self.infinite_keys = infinite_keys
         self.json_mode = json_mode
         self.locations: dict[KeyPath, tuple[int, int]] = {}
         self.nodes = 0
@@ -202,6 +204,8 @@ class _Converter:
         tag, text = node.tag, node.value
         if tag == _TAG + "str":
             if self.json_mode and not node.style and text in ("NaN", "Infinity", "-Infinity"):
+                if text != "NaN" and key_path and key_path[-1] in self.infinite_keys:
+                    return -math.inf if text.startswith("-") else math.inf
                 self.fail(f"non-finite number {text} is not allowed", key_path, node)
             return text
         if tag == _TAG + "null":
@@ -227,7 +231,8 @@ class _Converter:
         self.fail(problem, key_path, node)
 
 
-def _compose(text: str, path: str, error: type[FileError], json_mode: bool) -> Document:
+def _compose(text: str, path: str, error: type[FileError], json_mode: bool,
+             infinite_keys: frozenset[str] = frozenset()) -> Document:
     loader: _Loader | None = None
     try:
         loader = _Loader(text)
@@ -252,7 +257,7 @@ def _compose(text: str, path: str, error: type[FileError], json_mode: bool) -> D
             loader.dispose()
     if root is None:
         raise error("the file is empty; expected a mapping of keys to values", path=path)
-    converter = _Converter(path, error, json_mode)
+    converter = _Converter(path, error, json_mode, infinite_keys)
     data = converter.convert(root, (), 0)
     if not isinstance(data, dict):
         raise error(f"the top level must be a mapping of keys to values, got a "
@@ -273,7 +278,8 @@ def _position(text: str, offset: int) -> tuple[int, int]:
     return before.count("\n") + 1, offset - (before.rfind("\n") + 1) + 1
 
 
-def _load_json(text: str, path: str, error: type[FileError]) -> Document:
+def _load_json(text: str, path: str, error: type[FileError],
+               infinite_keys: frozenset[str] = frozenset()) -> Document:
     problems: list[str] = []
 
     def pairs(items: list[tuple[str, Any]]) -> dict[str, Any]:
@@ -285,6 +291,8 @@ def _load_json(text: str, path: str, error: type[FileError]) -> Document:
         return result
 
     def constant(name: str) -> float:
+        if name != "NaN" and infinite_keys:  # where it may be: checked by _compose below
+            return -math.inf if name.startswith("-") else math.inf
         problems.append(f"non-finite number {name} is not allowed")
         return 0.0
 
@@ -307,18 +315,35 @@ def _load_json(text: str, path: str, error: type[FileError]) -> Document:
     # Locations (and located duplicate / non-finite errors) from the YAML composer:
     # valid JSON with tabs as blanks is YAML, and a tab is one column either way.
     try:
-        located = _compose(text.replace("\t", " "), path, error, json_mode=True)
+        located = _compose(text.replace("\t", " "), path, error, json_mode=True,
+                           infinite_keys=infinite_keys)
         locations = located.locations
     except FileError as exc:
         if not exc.message.startswith("invalid JSON"):
             raise  # a limit, or a duplicate / non-finite value, now with its line
         locations = {}  # the YAML reader disagrees with the JSON one: no locations
+        if infinite_keys and _misplaced_infinity(data, infinite_keys):
+            problems.append("non-finite number Infinity is not allowed here")
     if problems:
         raise error(problems[0], path=path)
     if not isinstance(data, dict):
         raise error(f"the top level must be a mapping of keys to values, got a "
                     f"{_kind(data)}", path=path, line=1, column=1)
     return Document(data, path, locations)
+
+
+def _misplaced_infinity(data: object, keys: frozenset[str], key: object = None) -> bool:
+    """Whether an infinite number sits under a key not in ``keys`` (iterative walk)."""
+    stack = [(data, key)]
+    while stack:
+        value, where = stack.pop()
+        if isinstance(value, dict):
+            stack.extend((v, k) for k, v in value.items())
+        elif isinstance(value, list):
+            stack.extend((v, where) for v in value)
+        elif isinstance(value, float) and math.isinf(value) and where not in keys:
+            return True
+    return False
 
 
 def _read(path: str, error: type[FileError]) -> str:
@@ -346,6 +371,7 @@ def load_document(
     *,
     error: type[FileError] = FileError,
     name: str | None = None,
+    infinite_keys: frozenset[str] = frozenset(),
 ) -> Document:
     """Read ``source`` as data.
 
@@ -358,6 +384,9 @@ def load_document(
         error: The :class:`~acdm.errors.FileError` subclass to raise.
         name: What to call the source in messages (default: the path, ``"<string>"``
             or ``"<mapping>"``).
+        infinite_keys: For JSON files: keys whose value may be ``Infinity`` or
+            ``-Infinity`` (read as ``±math.inf``; a CoBRA database's unlimited joint
+            limits). ``NaN`` is refused everywhere.
 
     Returns:
         The document; its data is a ``dict`` (or the given mapping).
@@ -385,7 +414,7 @@ def load_document(
         path = name or source
         text = _read(source, error)
         if source.lower().endswith(".json"):
-            return _load_json(text, path, error)
+            return _load_json(text, path, error, infinite_keys)
         return _compose(text, path, error, json_mode=False)
     if "\n" in source or ":" in source or not source.strip():
         return _compose(source, name or "<string>", error, json_mode=False)

@@ -51,7 +51,7 @@ def joint_limits(description: RobotDescription) -> tuple[JointLimit, ...]:
         if not inst.is_joint:
             continue
         mt = inst.module_type
-        if mt is None or mt.joint is None:
+        if mt is None or not mt.joints:
             if inst.kind is Kind.R:
                 lo, hi = DEFAULT_RANGE_R
             else:
@@ -59,8 +59,9 @@ def joint_limits(description: RobotDescription) -> tuple[JointLimit, ...]:
                 lo, hi = DEFAULT_RANGE_D_M[0] * f, DEFAULT_RANGE_D_M[1] * f
             out.append(JointLimit(inst.name, inst.kind.value, lo, hi, None, None, None, False))
             continue
-        j = mt.in_length_unit(unit).joint
-        assert j is not None
-        out.append(JointLimit(inst.name, inst.kind.value, float(j.lower), float(j.upper),
-                              j.max_speed, j.rated_effort, j.peak_effort, True))
+        joints = mt.in_length_unit(unit).joints
+        for name, j in zip(inst.joint_names, joints, strict=True):
+            assert j.kind is not None
+            out.append(JointLimit(name, j.kind.value, float(j.lower), float(j.upper),
+                                  j.max_speed, j.rated_effort, j.peak_effort, True))
     return tuple(out)

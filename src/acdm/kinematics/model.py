@@ -10,6 +10,10 @@ How an expression becomes transforms (README, "From expression to model"):
   along the type's axis, in the module frame) followed by the pose of its output
   surface ``y`` (``R^x_y``; the type's default surface when ``y`` is omitted). The
   next module's mount frame is that surface frame.
+- An ``N`` instance bound to a module with several joints (a CoBRA "PowerBall") is
+  one segment per joint (``part`` 1, 2, …; named ``N2.1``, ``N2.2``): each joint at
+  ``q = 0`` in the module frame (a product of exponentials), the last part ending
+  with the output surface.
 - ``A · B``: B is mounted on A's output surface.
 - ``A × B × C`` (multi-DOF joint): the group's centre is the foot, on A's joint
   axis, of A's output surface. B is mounted with the orientation of A's output
@@ -58,6 +62,9 @@ class Segment:
         lead: How many of the first steps take the parent's output frame to this
             module's mount frame (the carrier's surface, for the first module of a
             branch of a sum); the module frame is the frame after them.
+        part: ``0`` for a module with at most one joint; ``k`` for the segment of the
+            ``k``-th joint of a module with several (its output frame is the module
+            frame moved by joints ``1 … k``; the last part ends on the output surface).
     """
 
     instance: str
@@ -65,6 +72,13 @@ class Segment:
     joint: int | None
     parent: int | None
     lead: int = 0
+    part: int = 0
+
+    @property
+    def name(self) -> str:
+        """The instance name, or ``N2.1`` for part 1 of a module with several joints
+        (the name of the part's joint variable)."""
+        return self.instance if self.part == 0 else f"{self.instance}.{self.part}"
 
 
 @dataclass(frozen=True)
@@ -208,15 +222,27 @@ class _Builder:
                 steps.append(Fixed(xyz=(-own[0], -own[1], -own[2])))
         return steps
 
-    def add(self, inst: Instance, steps: list[Step], parent: int | None) -> int:
+    def add(self, inst: Instance, steps: list[Step], parent: int | None, part: int = 0) -> int:
         joint = None
         if inst.is_joint:
             joint = self.next_joint
             self.next_joint += 1
         self.segments.append(Segment(inst.name, (*self.lead, *steps), joint, parent,
-                                     lead=len(self.lead)))
+                                     lead=len(self.lead), part=part))
         self.lead = []
         return len(self.segments) - 1
+
+    def add_parts(self, inst: Instance, tail: list[Step], parent: int | None) -> int:
+        """The segments of a module with several joints, one per joint; ``tail`` (the
+        output surface, or nothing) ends the last."""
+        mt = self.module_type(inst)
+        assert mt is not None
+        for k, joint in enumerate(mt.joints, start=1):
+            step: Step = (Revolute(axis=joint.axis, point=joint.point)
+                          if joint.kind is Kind.R else Prismatic(axis=joint.axis))
+            parent = self.add(inst, [step, *(tail if k == mt.dof else [])], parent, part=k)
+        assert parent is not None
+        return parent
 
     def last_output(self, inst: Instance, open_end: bool) -> list[Step]:
         """Output steps of the last instance placed; deferred when a sum follows, so
@@ -232,6 +258,8 @@ class _Builder:
         With ``open_end`` the last instance's output surface is left to the branches."""
         if isinstance(expr, Term):
             inst = self.instances[expr.name]
+            if inst.dof > 1:
+                return self.add_parts(inst, self.last_output(inst, open_end), parent)
             return self.add(inst, self.joint_steps(inst) + self.last_output(inst, open_end),
                             parent)
         if isinstance(expr, Cross):
