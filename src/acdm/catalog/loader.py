@@ -7,6 +7,7 @@ The file format is described in :mod:`acdm.catalog.schema`. Every problem is a
 
 from __future__ import annotations
 
+import functools
 import math
 import os
 import warnings
@@ -203,6 +204,25 @@ def catalog_from_document(doc: Document, *, folder: Path | None = None) -> Catal
                          for name, module in spec.modules.items()))
 
 
+def _read(source: str | os.PathLike[str] | Mapping[str, Any], name: str | None) -> Catalog:
+    from acdm.catalog.cobra_schema import INFINITE_KEYS
+
+    doc = load_document(source, error=CatalogError, name=name, infinite_keys=INFINITE_KEYS)
+    return catalog_from_document(doc, folder=_folder(source))
+
+
+@functools.lru_cache(maxsize=32)
+def _read_file(path: str, name: str | None, mtime: int, size: int
+               ) -> tuple[Catalog, tuple[Warning | str, ...]]:
+    """A catalog file read once per content version (the pure-Python YAML composer that
+    locates keys takes about a second for a 50 kB module database)."""
+    del mtime, size  # part of the cache key only
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", AcdmWarning)
+        catalog = _read(path, name)
+    return catalog, tuple(w.message for w in caught)
+
+
 def load_catalog(
     source: str | os.PathLike[str] | Mapping[str, Any],
     *,
@@ -231,10 +251,16 @@ def load_catalog(
     >>> cat["Tiny"].surface().xyz, "Type1" in cat
     ((Real('0'), Real('0'), Real('50')), True)
     """
-    from acdm.catalog.cobra_schema import INFINITE_KEYS
-
-    doc = load_document(source, error=CatalogError, name=name, infinite_keys=INFINITE_KEYS)
-    catalog = catalog_from_document(doc, folder=_folder(source))
+    if isinstance(source, os.PathLike) or (isinstance(source, str) and "\n" not in source
+                                           and os.path.isfile(source)):
+        path = os.path.abspath(os.fspath(source))
+        st = os.stat(path)
+        catalog, caught = _read_file(path, name or os.fspath(source), st.st_mtime_ns,
+                                     st.st_size)
+        for message in caught:  # the warnings of the first read, again
+            warnings.warn(message, AcdmWarning, stacklevel=2)
+    else:
+        catalog = _read(source, name)
     if base is None:
         from acdm.catalog.builtin import builtin_catalog
 

@@ -4,7 +4,10 @@ Assumptions (README, "Joint-level calculations"):
 
 - Every module instance is one rigid body with its catalog
   :class:`~acdm.catalog.types.MassProperties` (mass, centre of mass in the module frame,
-  inertia about the centre of mass in module axes).
+  inertia about the centre of mass in module axes) — unless its type gives each of its
+  bodies a mass (a CoBRA module database): then every body with mass is one rigid
+  body, attached after the module's joints that move it (a body fixed to the mount to
+  the mount frame).
 - A joint module's body moves with its joint: it is attached to the frame after the
   joint step (the Revolute/Prismatic step moves the module frame, so the catalog
   coordinates of the centre of mass stay valid there). A link's body is attached to
@@ -31,10 +34,10 @@ from typing import TypeAlias
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from acdm.description import RobotDescription
+from acdm.description import Instance, RobotDescription
 from acdm.errors import ModelError
 from acdm.kinematics.model import KinematicModel, length_factor
-from acdm.kinematics.steps import MDH, Prismatic, Revolute, Step
+from acdm.kinematics.steps import MDH, Prismatic, Revolute, Step, joint_kind
 
 __all__ = ["GRAVITY", "Body", "BodyModel", "JointPlacement", "Payload", "Payloads", "as_gravity",
            "body_model"]
@@ -214,7 +217,8 @@ def body_model(description: RobotDescription, model: KinematicModel) -> BodyMode
     """
     metres = float(length_factor(model.length_unit, "m"))
     by_name = {inst.name: inst for inst in description.instances}
-    bodies: dict[int, Body] = {}
+    bodies: dict[tuple[int, int], Body] = {}
+    done: set[int] = set()  # segments whose bodies are placed (trees share segments)
     joints: dict[int, JointPlacement] = {}
     for b, branch in enumerate(model.branches):
         offset = len(model.base)
@@ -225,15 +229,22 @@ def body_model(description: RobotDescription, model: KinematicModel) -> BodyMode
             start = offset + seg.lead  # fk_all index of the module (mount) frame
             offset += len(seg.steps)
             moving = seg.joint is not None or inst.dh is not None
+            before = tuple(path_joints)
             if seg.joint is not None and seg.joint not in joints:
-                axis, point = _joint_axis(seg.steps[seg.lead], metres)
+                step = seg.steps[seg.lead]
+                axis, point = _joint_axis(step, metres)
                 joints[seg.joint] = JointPlacement(
-                    seg.instance, inst.kind.value, b, start + 1, (axis[0], axis[1], axis[2]),
-                    (point[0], point[1], point[2]), tuple(path_joints))
+                    seg.name, joint_kind(step) or inst.kind.value, b, start + 1,
+                    (axis[0], axis[1], axis[2]), (point[0], point[1], point[2]), before)
             if seg.joint is not None:
                 path_joints.append(seg.joint)
             mt = inst.module_type
-            if mt is None or index in bodies:
+            if mt is None or index in done:
+                continue
+            done.add(index)
+            if inst.dh is None and any(body.mass is not None for body in mt.bodies):
+                bodies.update(_own_bodies(inst, seg.part, (index, b), (start, start + 1),
+                                          (before, tuple(path_joints))))
                 continue
             mass = mt.mass
             if inst.dh is not None:
@@ -241,11 +252,37 @@ def body_model(description: RobotDescription, model: KinematicModel) -> BodyMode
             else:
                 f = float(length_factor(mt.length_unit, "m"))
                 com = (mass.com[0] * f, mass.com[1] * f, mass.com[2] * f)
-            bodies[index] = Body(seg.instance, mass.mass_kg, com,
-                                 _inertia_matrix(mass.inertia_kgm2), b,
-                                 start + 1 if moving else start, tuple(path_joints))
+            bodies[(index, 0)] = Body(seg.instance, mass.mass_kg, com,
+                                      _inertia_matrix(mass.inertia_kgm2), b,
+                                      start + 1 if moving else start, tuple(path_joints))
     return BodyModel(model=model, bodies=tuple(bodies[i] for i in sorted(bodies)),
                      joints=tuple(joints[j] for j in sorted(joints)), metres=metres)
+
+
+def _own_bodies(inst: Instance, part: int, where: tuple[int, int], frames: tuple[int, int],
+                moved_by: tuple[tuple[int, ...], tuple[int, ...]]) -> dict[tuple[int, int], Body]:
+    """The massive bodies of a module that gives each body its mass (CoBRA) that belong
+    to one of its segments: a body after joint ``k`` goes to part ``k`` (the frame after
+    the joint), a body fixed to the mount to the first part's mount frame."""
+    mt = inst.module_type
+    assert mt is not None
+    f = float(length_factor(mt.length_unit, "m"))
+    index, branch = where
+    out = {}
+    for k, body in enumerate(mt.bodies, start=1):
+        if body.mass is None or body.mass.mass_kg == 0:
+            continue
+        if body.joint == 0 and part <= 1:
+            frame, joints = frames[0], moved_by[0]
+        elif body.joint == max(part, 1) and mt.dof:
+            frame, joints = frames[1], moved_by[1]
+        else:
+            continue
+        c = body.mass.com
+        out[(index, k)] = Body(f"{inst.name}:{body.name}", body.mass.mass_kg,
+                               (c[0] * f, c[1] * f, c[2] * f),
+                               _inertia_matrix(body.mass.inertia_kgm2), branch, frame, joints)
+    return out
 
 
 def as_gravity(gravity: ArrayLike | None) -> NDArray[np.float64]:

@@ -1,7 +1,8 @@
 """Symbolic transforms ``A_1 … A_n`` and ``T`` from the same steps as the numeric model.
 
 Joint symbols follow the paper: an R instance ``R^i`` has the angle ``θ_i`` and a D
-instance ``D^i`` the displacement ``d_i``. For an instance with explicit D-H
+instance ``D^i`` the displacement ``d_i``; the joints of a module with several joints
+``N^i`` are ``θ_i.1``, ``θ_i.2``, … (one ``A_i`` for the whole module). For an instance with explicit D-H
 parameters the symbol is the *whole* D-H variable, offset included
 (``θ_i = q_i + θ_offset_i``), which is how Equations (3)–(8) are written; the
 relation to ``q`` is kept in :attr:`SymbolicModel.offsets`.
@@ -16,7 +17,7 @@ from acdm.description import RobotDescription
 from acdm.kinematics.backend import SYMPY
 from acdm.kinematics.chain import Chain, symbolic_fk
 from acdm.kinematics.model import KinematicModel
-from acdm.kinematics.steps import MDH
+from acdm.kinematics.steps import MDH, joint_kind
 
 __all__ = ["SymbolicModel", "symbolic_model"]
 
@@ -102,7 +103,9 @@ def symbolic_model(description: RobotDescription, model: KinematicModel, *,
         values = []
         if seg.joint is not None:
             label = inst.term.position if inst.term.position is not None else seg.joint + 1
-            symbol = sympy.Symbol(f"theta_{label}" if inst.kind.value == "R" else f"d_{label}",
+            kind = next(joint_kind(step) for step in seg.steps if joint_kind(step) is not None)
+            part = "" if seg.part == 0 else f".{seg.part}"
+            symbol = sympy.Symbol(f"theta_{label}{part}" if kind == "R" else f"d_{label}{part}",
                                   real=True)
             offset = sympy.Integer(0)
             for step in seg.steps:
@@ -111,8 +114,12 @@ def symbolic_model(description: RobotDescription, model: KinematicModel, *,
             symbols.append(symbol)
             offsets.append(offset)
             values.append(symbol - offset)
+        M = symbolic_fk(Chain(seg.steps), values)
+        if seg.part > 1:  # one A_i per module: the parts of a module with several joints
+            A[-1] = A[-1] * M
+            continue
         names.append(seg.instance)
-        A.append(symbolic_fk(Chain(seg.steps), values))
+        A.append(M)
     base = symbolic_fk(Chain(model.base), [])
     tool = symbolic_fk(Chain(model.tool), [])
     T = base
