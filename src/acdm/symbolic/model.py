@@ -1,8 +1,8 @@
 """Symbolic transforms ``A_1 … A_n`` and ``T`` from the same steps as the numeric model.
 
 Joint symbols follow the paper: an R instance ``R^i`` has the angle ``θ_i`` and a D
-instance ``D^i`` the displacement ``d_i``; the joints of a module with several joints
-``N^i`` are ``θ_i.1``, ``θ_i.2``, … (one ``A_i`` for the whole module). For an instance with explicit D-H
+instance ``D^i`` the displacement ``d_i``; the joints of a module with several
+joints ``N^i`` are ``θ_i.1``, ``θ_i.2``, … (one ``A_i`` for the whole module). For an instance with explicit D-H
 parameters the symbol is the *whole* D-H variable, offset included
 (``θ_i = q_i + θ_offset_i``), which is how Equations (3)–(8) are written; the
 relation to ``q`` is kept in :attr:`SymbolicModel.offsets`.
@@ -96,7 +96,8 @@ def symbolic_model(description: RobotDescription, model: KinematicModel, *,
     import sympy
 
     branch = model.branch(end_effector)
-    names, symbols, offsets, A = [], [], [], []
+    names, symbols, offsets = [], [], []
+    A: list[Any] = []
     for index in branch.segments:
         seg = model.segments[index]
         inst = description.instance(seg.instance)
