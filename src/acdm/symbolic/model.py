@@ -2,8 +2,8 @@
 
 Joint symbols follow the paper: an R instance ``R^i`` has the angle ``θ_i`` and a D
 instance ``D^i`` the displacement ``d_i``; the joints of a module with several
-joints ``N^i`` are ``θ_i.1``, ``θ_i.2``, … (one ``A_i`` for the whole module). For an instance with explicit D-H
-parameters the symbol is the *whole* D-H variable, offset included
+joints ``N^i`` are ``θ_i.1``, ``θ_i.2``, … (one ``A_i`` for the whole module). For an
+instance with explicit D-H parameters the symbol is the *whole* D-H variable, offset included
 (``θ_i = q_i + θ_offset_i``), which is how Equations (3)–(8) are written; the
 relation to ``q`` is kept in :attr:`SymbolicModel.offsets`.
 """
