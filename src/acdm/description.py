@@ -26,6 +26,7 @@ from acdm.catalog.types import Catalog, ModuleType, Pose
 from acdm.connections import check_joins
 from acdm.errors import CatalogError, RobotFileError
 from acdm.exact import Real
+from acdm.scene import Obstacle
 
 __all__ = ["Binding", "BranchAnchors", "DHParams", "Instance", "RobotDescription", "Units",
            "describe"]
@@ -149,7 +150,8 @@ class BranchAnchors:
 
 @dataclass(frozen=True)
 class RobotDescription:
-    """A robot: expression + bound instances + units + base and tool poses."""
+    """A robot: expression + bound instances + units + base and tool poses (and the
+    obstacles around it, in its base frame and length unit)."""
 
     name: str
     expression: Expr
@@ -162,6 +164,7 @@ class RobotDescription:
     branches: tuple[BranchAnchors, ...] = ()
     actuated: tuple[str, ...] = ()
     platform_home: Pose | None = None
+    obstacles: tuple[Obstacle, ...] = ()
 
     @property
     def dof(self) -> int:
@@ -295,6 +298,7 @@ def describe(
     branches: Mapping[str, BranchAnchors] | None = None,
     actuated: tuple[str, ...] = (),
     platform_home: Pose | None = None,
+    obstacles: tuple[Obstacle, ...] = (),
     path: str = "<mapping>",
 ) -> RobotDescription:
     """Bind every instance of ``expression`` and check the bindings.
@@ -358,7 +362,9 @@ def describe(
                             units=units or Units(), base=base, tool=tool,
                             attachments=tuple(sorted(attach.items())), catalog=catalog,
                             branches=tuple(anchors[k] for k in sorted(anchors)),
-                            actuated=tuple(actuated), platform_home=platform_home)
+                            actuated=tuple(actuated), platform_home=platform_home,
+                            obstacles=tuple(o.in_length_unit((units or Units()).length)
+                                            for o in obstacles))
 
 
 def _check_attachments(expression: Expr, by_name: Mapping[str, Instance],

@@ -7,7 +7,7 @@ module and is reached through a method here with the Robotics Toolbox's names.
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from functools import cached_property
 from typing import TYPE_CHECKING, Any
@@ -23,16 +23,19 @@ from acdm.kinematics.limits import JointLimit, joint_limits
 from acdm.kinematics.model import KinematicModel, build_model
 
 if TYPE_CHECKING:
+    from acdm.collision import CollisionModel, Contact
     from acdm.dynamics.bodies import BodyModel, Payloads
     from acdm.dynamics.payload import MaxPayload
     from acdm.dynamics.ratings import RatingReport
     from acdm.dynamics.speed import Profile, ToolSpeedBound
     from acdm.ik.result import IKBatchResult, IKResult
     from acdm.kinematics.dh import MDHTable
+    from acdm.kinematics.shapes import ShapeModel
     from acdm.kinematics.singularity import SingularityReport
     from acdm.motion.cartesian import CartesianPath
     from acdm.motion.simulate import SimulationResult
     from acdm.motion.trajectory import JointTrajectory
+    from acdm.scene import Obstacle
     from acdm.symbolic.model import SymbolicModel
 
 __all__ = ["Robot"]
@@ -99,6 +102,14 @@ class Robot:
     def end_effectors(self) -> tuple[str, ...]:
         """Names of the end effectors (one for a serial robot; several for a tree)."""
         return tuple(b.name for b in self.model.branches)
+
+    @cached_property
+    def shape_model(self) -> ShapeModel:
+        """Every visual and collision shape and the rigid link carrying it (built once;
+        see :mod:`acdm.kinematics.shapes`)."""
+        from acdm.kinematics.shapes import shape_model
+
+        return shape_model(self.description, self.model)
 
     @cached_property
     def limits(self) -> tuple[JointLimit, ...]:
@@ -309,6 +320,47 @@ class Robot:
     @cached_property
     def _ik_cache(self) -> dict[str, Any]:
         """Compiled chains per end effector (acdm.ik.context); not pickled."""
+        return {}
+
+    # -- collision checks (acdm.collision; coal) --
+
+    def collision_model(self, obstacles: Sequence[Obstacle] = ()) -> CollisionModel:
+        """The collision shapes, checked pairs and coal geometries, with the robot
+        file's obstacles and ``obstacles`` (built once per obstacle set)."""
+        from acdm.collision import collision_model
+
+        key = tuple(obstacles)
+        cache = self._collision_cache
+        if key not in cache:
+            cache[key] = collision_model(self.description, self.model, key)
+        model: CollisionModel = cache[key]
+        return model
+
+    def in_collision(self, q: ArrayLike, *, obstacles: Sequence[Obstacle] = ()
+                     ) -> bool | NDArray[np.bool_]:
+        """Whether the robot hits itself (the adjacent rule, :mod:`acdm.collision`) or an
+        obstacle: a bool for ``q`` of shape ``(dof,)``, an ``(N,)`` bool array for
+        ``(N, dof)`` (compiled broad phase on all cores, coal decides)."""
+        cm = self.collision_model(obstacles)
+        arr = np.asarray(q, dtype=np.float64)
+        hits = cm.collides(cm.q_array(arr))
+        return bool(hits[0]) if arr.ndim == 1 else hits
+
+    def collisions(self, q: ArrayLike, *, obstacles: Sequence[Obstacle] = ()
+                   ) -> tuple[Contact, ...]:
+        """Every checked pair at one configuration ``q`` ``(dof,)``, colliding pairs first,
+        then by distance (robot length unit; coal's)."""
+        arr = np.asarray(q, dtype=np.float64)
+        if arr.shape != (self.dof,):
+            from acdm.errors import ModelError
+
+            raise ModelError(f"collisions() takes one q of shape ({self.dof},), got shape "
+                             f"{arr.shape}; use in_collision() for a batch")
+        return self.collision_model(obstacles).contacts(arr)
+
+    @cached_property
+    def _collision_cache(self) -> dict[tuple[Obstacle, ...], Any]:
+        """Collision models per obstacle set (not pickled)."""
         return {}
 
     # -- interoperability (acdm.io.urdf_export, mjcf_export) --

@@ -2,11 +2,15 @@
 
 from __future__ import annotations
 
+import tempfile
+from pathlib import Path
+
 import numpy as np
 import pytest
 
 import acdm
 from acdm.errors import NotSupportedError
+from acdm.io.mjcf_export import write_mjcf
 from acdm.io.robot_file import load_description
 from tests.io.interop import ROBOT_FILES, metres, random_q, si_scale, tools
 
@@ -16,7 +20,10 @@ ROBOTS = [pytest.param(p, id=p.stem) for p in ROBOT_FILES]
 
 
 def _model(robot: acdm.Robot):  # type: ignore[no-untyped-def]
-    model = mujoco.MjModel.from_xml_string(robot.to_mjcf())
+    with tempfile.TemporaryDirectory() as folder:  # the MJCF and its meshes
+        path = Path(folder) / f"{robot.name}.xml"
+        write_mjcf(robot, path)
+        model = mujoco.MjModel.from_xml_path(str(path))
     adr = [int(model.jnt_qposadr[mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, n)])
            for n in robot.joint_names]
     return model, adr
@@ -60,7 +67,9 @@ def test_mujoco_gravity_and_limits_match(path) -> None:  # type: ignore[no-untyp
         s = si_scale(robot)[k]
         np.testing.assert_allclose(model.jnt_range[j], [lim.lower * s, lim.upper * s],
                                    rtol=1e-15)
-        assert model.jnt_actfrcrange[j][1] == lim.peak_effort
+        # No force range when the peak effort is unknown (a CoBRA database's Infinity).
+        assert model.jnt_actfrcrange[j][1] == (0.0 if lim.peak_effort is None
+                                               else lim.peak_effort)
 
 
 def test_mjcf_is_deterministic_and_in_metres() -> None:
@@ -88,3 +97,43 @@ def test_moving_body_without_mass_is_refused() -> None:
                                    "R2": {"type": "Type3", "dh": {"a": 100}}}})
     with pytest.raises(NotSupportedError, match="R1 has no module type"):
         robot.to_mjcf()
+
+
+def test_meshes_are_written_beside_the_mjcf_and_placed_as_in_acdm(tmp_path: Path) -> None:
+    """MuJoCo loads the IMPROV arm's MJCF with its mesh files (relative paths, meshes/),
+    and every mesh's vertices are where acdm puts them (bounds of the world vertices,
+    MuJoCo's re-centred mesh frames included), at random q."""
+    from acdm.catalog.meshes import read_mesh
+    from tests.io.interop import EXAMPLES
+
+    robot = acdm.load(EXAMPLES / "improv-6dof.yaml")
+    written = write_mjcf(robot, tmp_path / "arm.xml")
+    assert any(Path(f).parent.name == "meshes" and f.endswith(".stl") for f in written)
+    model = mujoco.MjModel.from_xml_path(str(tmp_path / "arm.xml"))
+    data = mujoco.MjData(model)
+    adr = [int(model.jnt_qposadr[mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, n)])
+           for n in robot.joint_names]
+    sm = robot.shape_model
+    meshes = [(k, s) for k, s in enumerate(sm.shapes) if s.shape.kind == "mesh"]
+    assert len(meshes) >= 6
+    geoms = {}
+    for g in range(model.ngeom):
+        name = mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_GEOM, g)
+        role, shape_name = name.split(":", 1)[0], name.split(":", 1)[1].rsplit(":", 1)[0]
+        geoms[(role, shape_name)] = g
+    for q in random_q(robot, 3, seed=5):
+        data.qpos[adr] = q * si_scale(robot)
+        mujoco.mj_kinematics(model, data)
+        poses = sm.world_poses(robot.model, q)
+        for k, s in meshes:
+            g = geoms[(s.role, s.name)]
+            mesh = model.geom_dataid[g]
+            v0, n = model.mesh_vertadr[mesh], model.mesh_vertnum[mesh]
+            theirs = (data.geom_xpos[g] + model.mesh_vert[v0:v0 + n]
+                      @ data.geom_xmat[g].reshape(3, 3).T)
+            local = read_mesh(s.shape.mesh).vertices * np.array(s.shape.dims) * 1e-3
+            T = poses[k]
+            ours = local @ T[:3, :3].T + T[:3, 3] * 1e-3
+            # MuJoCo keeps re-centred mesh vertices in single precision (~1e-8 m here).
+            np.testing.assert_allclose(theirs.min(axis=0), ours.min(axis=0), atol=1e-6)
+            np.testing.assert_allclose(theirs.max(axis=0), ours.max(axis=0), atol=1e-6)

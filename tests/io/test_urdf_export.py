@@ -81,7 +81,7 @@ def test_yourdfpy_loads_and_fk_matches(path) -> None:  # type: ignore[no-untyped
     assert worst <= 1e-12
 
 
-def test_links_carry_catalog_mass_limits_and_envelopes() -> None:
+def test_links_carry_catalog_mass_limits_and_shapes() -> None:
     robot = acdm.load(ROBOT_FILES[0].parent / "scara-4dof.yaml")
     urdf = yourdfpy.URDF.load(io.BytesIO(robot.to_urdf().encode()), load_meshes=False,
                               build_scene_graph=False, load_collision_meshes=False)
@@ -90,16 +90,74 @@ def test_links_carry_catalog_mass_limits_and_envelopes() -> None:
         assert mt is not None
         link = urdf.link_map[f"{inst.name}_link"]
         assert link.inertial.mass == mt.mass.mass_kg
-        np.testing.assert_allclose(link.visuals[0].geometry.box.size,
-                                   np.array(mt.envelope) / 1000, rtol=0, atol=1e-15)
+        X, Y, H = np.array(mt.envelope) / 1000
+        for shapes in (link.visuals, link.collisions):
+            own = {v.name: v.geometry.box.size for v in shapes}
+            if inst.kind.value == "L":  # a link: one box of its envelope, on its own link
+                np.testing.assert_allclose(own[f"{inst.name}:link"], [X, Y, H], rtol=0,
+                                           atol=1e-15)
+                continue
+            h = min(X, H)  # the moving head on the module's link, the housing on its parent
+            np.testing.assert_allclose(own[f"{inst.name}:head"], [X, Y, h], rtol=0, atol=1e-15)
+            parent = urdf.link_map[urdf.joint_map[inst.name].parent]
+            theirs = {v.name: v.geometry.box.size for v in (
+                parent.visuals if shapes is link.visuals else parent.collisions)}
+            np.testing.assert_allclose(theirs[f"{inst.name}:housing"], [X, Y, H - h], rtol=0,
+                                       atol=1e-15)
     r1 = urdf.joint_map["R1"]
     assert r1.type == "revolute" and r1.limit.effort == 1300.0     # Type1 peak torque
     assert r1.limit.velocity == pytest.approx(35 * 2 * np.pi / 60, rel=1e-15)
     d3 = urdf.joint_map["D3"]
     assert d3.type == "prismatic" and (d3.limit.lower, d3.limit.upper) == (0.0, 0.15)
     assert d3.limit.velocity == pytest.approx(0.5) and d3.limit.effort == 1000.0
-    assert urdf.link_map["R1_link"].visuals[0].geometry.box.size.tolist() == [0.146, 0.146,
-                                                                              0.293]
+    heads = {v.name: v for v in urdf.link_map["R1_link"].visuals}
+    assert heads["R1:head"].geometry.box.size.tolist() == [0.146, 0.146, 0.146]
+    housing = {v.name: v for v in urdf.link_map["base_link"].visuals}["R1:housing"]
+    assert housing.geometry.box.size.tolist() == [0.146, 0.146, 0.147]
+    np.testing.assert_allclose(housing.origin, np.array([[1, 0, 0, 0], [0, 1, 0, 0],
+                                                         [0, 0, 1, 0.0735], [0, 0, 0, 1.0]]),
+                               rtol=0, atol=1e-15)
+
+
+@pytest.mark.parametrize("path", ROBOTS)
+def test_every_shape_is_where_acdm_puts_it(path) -> None:  # type: ignore[no-untyped-def]
+    """World pose of every URDF visual and collision shape (yourdfpy) equals acdm's, at
+    random q, for every example robot (its size too)."""
+    robot = acdm.load(path)
+    urdf = yourdfpy.URDF.load(io.BytesIO(robot.to_urdf().encode()), load_meshes=False,
+                              build_scene_graph=True, load_collision_meshes=False)
+    order = [urdf.actuated_joint_names.index(n) for n in robot.joint_names]
+    sm = robot.shape_model
+    ours = {(s.role, s.name): s for s in sm.shapes}
+    m = metres(robot)
+    counted = 0
+    for q in random_q(robot, 5, seed=4):
+        cfg = np.zeros(len(order))
+        cfg[order] = q * si_scale(robot)
+        urdf.update_cfg(cfg)
+        poses = dict(zip(((s.role, s.name) for s in sm.shapes),
+                         sm.world_poses(robot.model, q), strict=True))
+        seen = set()
+        for name, link in urdf.link_map.items():
+            F = urdf.get_transform(name, "base_link")
+            for role, items in (("visual", link.visuals), ("collision", link.collisions)):
+                for v in items:
+                    key = (role, v.name)
+                    seen.add(key)
+                    P = F @ v.origin
+                    np.testing.assert_allclose(P[:3, :3], poses[key][:3, :3], rtol=0,
+                                               atol=1e-12)
+                    np.testing.assert_allclose(P[:3, 3], poses[key][:3, 3] * m, rtol=0,
+                                               atol=1e-12)
+                    g = v.geometry
+                    dims = (g.box.size if g.box is not None else [g.cylinder.radius,
+                            g.cylinder.length] if g.cylinder is not None else
+                            [g.sphere.radius] if g.sphere is not None else g.mesh.scale)
+                    np.testing.assert_allclose(dims, np.array(ours[key].shape.dims) * m,
+                                               rtol=1e-15, atol=1e-15)
+                    counted += 1
+        assert seen == set(ours)
+    assert counted > 0
 
 
 def test_trees_export_as_trees() -> None:

@@ -50,7 +50,14 @@ from acdm.catalog.cobra_schema import (
     SphereParameters,
 )
 from acdm.catalog.meshes import mesh_path, read_mesh
-from acdm.catalog.parts import Connector, MassProperties, ModuleBody, Shape, as_matrix4
+from acdm.catalog.parts import (
+    Connector,
+    MassProperties,
+    ModuleBody,
+    Shape,
+    as_matrix4,
+    combine_inertias,
+)
 from acdm.catalog.types import Catalog, Joint, ModuleType, Pose
 from acdm.errors import AcdmWarning, CatalogError
 from acdm.exact import Real
@@ -256,19 +263,14 @@ def _mass(body: BodySpec, inertia: Array, T: Array) -> MassProperties:
 
 def _total(parts: Sequence[MassProperties]) -> MassProperties:
     """The parts as one body (parallel-axis theorem), module frame."""
-    mass = sum(p.mass_kg for p in parts)
-    if mass == 0:
-        return MassProperties(0.0, (0.0, 0.0, 0.0), (0.0, 0.0, 0.0, 0.0, 0.0, 0.0))
-    com = np.sum([np.array(p.com) * p.mass_kg for p in parts], axis=0) / mass
-    total = np.zeros((3, 3))
-    for p in parts:
+    def matrix(p: MassProperties) -> Array:
         ixx, iyy, izz, ixy, ixz, iyz = p.inertia_kgm2
-        d = np.array(p.com) - com
-        total += np.array([[ixx, ixy, ixz], [ixy, iyy, iyz], [ixz, iyz, izz]])
-        total += p.mass_kg * (float(d @ d) * np.eye(3) - np.outer(d, d))
+        return np.array([[ixx, ixy, ixz], [ixy, iyy, iyz], [ixz, iyz, izz]])
+
+    mass, com, I = combine_inertias([(p.mass_kg, p.com, matrix(p)) for p in parts])  # noqa: E741
     return MassProperties(mass, (float(com[0]), float(com[1]), float(com[2])),
-                          (float(total[0, 0]), float(total[1, 1]), float(total[2, 2]),
-                           float(total[0, 1]), float(total[0, 2]), float(total[1, 2])))
+                          (float(I[0, 0]), float(I[1, 1]), float(I[2, 2]), float(I[0, 1]),
+                           float(I[0, 2]), float(I[1, 2])))
 
 
 def _extent(bodies: Sequence[ModuleBody], points: Sequence[Array]) -> tuple[float, ...]:

@@ -20,17 +20,19 @@ head is after joint 1). Each body carries its **visual** and **collision** shape
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass, replace
 from typing import TYPE_CHECKING, Literal
+
+import numpy as np
 
 from acdm.errors import CatalogError
 
 if TYPE_CHECKING:
-    import numpy as np
     import numpy.typing as npt
 
 __all__ = ["SHAPE_KINDS", "Connector", "Gender", "MassProperties", "Matrix4", "ModuleBody",
-           "Shape", "ShapeKind", "as_matrix4", "translation"]
+           "Shape", "ShapeKind", "as_matrix4", "combine_inertias", "translation"]
 
 #: A rigid transform as 4 rows of 4 floats.
 Matrix4 = tuple[tuple[float, float, float, float], ...]
@@ -77,6 +79,30 @@ def as_matrix4(value: object, what: str = "pose") -> Matrix4:
     rows = M.tolist()
     rows[3] = [0.0, 0.0, 0.0, 1.0]
     return tuple((r[0], r[1], r[2], r[3]) for r in rows)
+
+
+def combine_inertias(items: Sequence[tuple[float, npt.ArrayLike, npt.ArrayLike]]
+                     ) -> tuple[float, npt.NDArray[np.float64], npt.NDArray[np.float64]]:
+    """Several bodies as one: ``(mass, com (3,), inertia about the com (3, 3))`` from
+    ``(mass, com, inertia about its com)`` each, all in one frame (parallel-axis theorem).
+
+    >>> m, c, I = combine_inertias([(1.0, (0, 0, 1), np.zeros((3, 3))),
+    ...                             (1.0, (0, 0, -1), np.zeros((3, 3)))])
+    >>> m, c.tolist(), np.diag(I).tolist()
+    (2.0, [0.0, 0.0, 0.0], [2.0, 2.0, 0.0])
+    """
+    import numpy as np
+
+    mass = float(sum(m for m, _, _ in items))
+    if mass == 0:
+        return 0.0, np.zeros(3), np.zeros((3, 3))
+    com = np.sum([np.asarray(c, dtype=np.float64) * m for m, c, _ in items], axis=0) / mass
+    total = np.zeros((3, 3))
+    for m, c, inertia in items:
+        d = np.asarray(c, dtype=np.float64) - com
+        total += np.asarray(inertia, dtype=np.float64) + m * (float(d @ d) * np.eye(3)
+                                                              - np.outer(d, d))
+    return mass, com, total
 
 
 @dataclass(frozen=True)

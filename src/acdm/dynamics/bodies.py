@@ -36,7 +36,8 @@ from numpy.typing import ArrayLike, NDArray
 
 from acdm.description import Instance, RobotDescription
 from acdm.errors import ModelError
-from acdm.kinematics.model import KinematicModel, length_factor
+from acdm.kinematics.model import KinematicModel, Segment, length_factor
+from acdm.kinematics.shapes import segment_bodies
 from acdm.kinematics.steps import MDH, Prismatic, Revolute, Step, joint_kind
 
 __all__ = ["GRAVITY", "Body", "BodyModel", "JointPlacement", "Payload", "Payloads", "as_gravity",
@@ -243,7 +244,7 @@ def body_model(description: RobotDescription, model: KinematicModel) -> BodyMode
                 continue
             done.add(index)
             if inst.dh is None and any(body.mass is not None for body in mt.bodies):
-                bodies.update(_own_bodies(inst, seg.part, (index, b), (start, start + 1),
+                bodies.update(_own_bodies(inst, seg, (index, b), (start, start + 1),
                                           (before, tuple(path_joints))))
                 continue
             mass = mt.mass
@@ -259,29 +260,24 @@ def body_model(description: RobotDescription, model: KinematicModel) -> BodyMode
                      joints=tuple(joints[j] for j in sorted(joints)), metres=metres)
 
 
-def _own_bodies(inst: Instance, part: int, where: tuple[int, int], frames: tuple[int, int],
+def _own_bodies(inst: Instance, seg: Segment, where: tuple[int, int], frames: tuple[int, int],
                 moved_by: tuple[tuple[int, ...], tuple[int, ...]]) -> dict[tuple[int, int], Body]:
-    """The massive bodies of a module that gives each body its mass (CoBRA) that belong
-    to one of its segments: a body after joint ``k`` goes to part ``k`` (the frame after
-    the joint), a body fixed to the mount to the first part's mount frame."""
+    """The massive bodies of a module that gives each body its mass (CoBRA) that the
+    segment carries (:func:`acdm.kinematics.shapes.segment_bodies`)."""
     mt = inst.module_type
     assert mt is not None
     f = float(length_factor(mt.length_unit, "m"))
     index, branch = where
+    order = {body.name: k for k, body in enumerate(mt.bodies, start=1)}
     out = {}
-    for k, body in enumerate(mt.bodies, start=1):
+    for body, moving in segment_bodies(inst, seg):
         if body.mass is None or body.mass.mass_kg == 0:
             continue
-        if body.joint == 0 and part <= 1:
-            frame, joints = frames[0], moved_by[0]
-        elif body.joint == max(part, 1) and mt.dof:
-            frame, joints = frames[1], moved_by[1]
-        else:
-            continue
         c = body.mass.com
-        out[(index, k)] = Body(f"{inst.name}:{body.name}", body.mass.mass_kg,
-                               (c[0] * f, c[1] * f, c[2] * f),
-                               _inertia_matrix(body.mass.inertia_kgm2), branch, frame, joints)
+        out[(index, order[body.name])] = Body(
+            f"{inst.name}:{body.name}", body.mass.mass_kg, (c[0] * f, c[1] * f, c[2] * f),
+            _inertia_matrix(body.mass.inertia_kgm2), branch, frames[int(moving)],
+            moved_by[int(moving)])
     return out
 
 

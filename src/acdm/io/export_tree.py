@@ -12,13 +12,18 @@ How a module instance becomes a link (README, "Export"):
   D-H instance, the paper's frame ``i`` (on joint axis ``i``). A link instance's frame
   is its module (mount) frame. The joint's origin is the transform from the parent
   link's frame to this frame at ``q = 0``; its axis is the joint axis in this frame.
+- A module with several joints is one link per joint (``N2.1_link``, ``N2.2_link``,
+  joints ``N2.1``, ``N2.2``).
 - Mass, centre of mass and inertia come from the module type (the same bodies as
   :mod:`acdm.dynamics.bodies`: a joint module's body moves with its joint, an explicit
-  D-H instance's mass sits at the origin of frame ``i``). An instance without a module
-  type has no inertial.
-- Geometry: one box per module with the type's envelope, the whole box in the link's
-  frame, standing on the mount face (centre ``(0, 0, H/2)`` of the module frame); for an
-  explicit D-H instance, whose module placement is unknown, centred on frame ``i``.
+  D-H instance's mass sits at the origin of frame ``i``; a CoBRA module's bodies each
+  on the link that carries them, several on one link combined). An instance without a
+  module type has no inertial.
+- Geometry: the module types' visual and collision shapes
+  (:mod:`acdm.kinematics.shapes`), each on the link of the rigid body it belongs to:
+  a joint module's housing (fixed to its mount) on the previous link, its moving head
+  on its own link. Meshes keep their source file (:attr:`ExportShape.mesh`); the
+  writers reference them relative to the exported file.
 - Joint limits: range and speed from the module ratings; effort is the **peak** torque
   (force), the most the joint can give; an instance without a module type has unknown
   ratings (written as 0, with a comment).
@@ -35,24 +40,42 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
+from acdm.catalog.parts import combine_inertias
 from acdm.catalog.types import matrix_to_rpy
 from acdm.description import Instance
 from acdm.kinematics.limits import JointLimit
-from acdm.kinematics.model import KinematicModel, length_factor
+from acdm.kinematics.model import KinematicModel, Segment, length_factor
+from acdm.kinematics.shapes import PlacedShape, segment_bodies, shape_model
 from acdm.kinematics.steps import MDH, Prismatic, Revolute, Step, joint_kind, step_matrix
 from acdm.kinematics.transforms import trans
 
-__all__ = ["ExportBox", "ExportLink", "ExportTree", "export_tree", "matrix_to_rpy"]
+__all__ = ["ExportLink", "ExportShape", "ExportTree", "export_tree", "matrix_to_rpy"]
 
 ROOT = "base_link"
 
 
 @dataclass(frozen=True)
-class ExportBox:
-    """A box: full sizes (m) and its pose (4×4, m) in the link frame."""
+class ExportShape:
+    """A visual or collision shape of a link, SI units.
 
-    size: tuple[float, float, float]
+    Attributes:
+        kind: ``"box"``, ``"cylinder"``, ``"sphere"`` or ``"mesh"``.
+        dims: box sizes, ``(radius, length)``, ``(radius,)`` (m), or a mesh's scale from
+            its file's numbers to metres.
+        pose: The shape's frame in the link frame (4×4, m).
+        role: ``"visual"`` or ``"collision"``.
+        name: ``R1:head``: instance and module body.
+        module_type: The module type's name (for the material).
+        mesh: The mesh's source file (absolute path), meshes only.
+    """
+
+    kind: str
+    dims: tuple[float, ...]
     pose: NDArray[np.float64]
+    role: str
+    name: str
+    module_type: str
+    mesh: str | None = None
 
 
 @dataclass(frozen=True)
@@ -74,7 +97,7 @@ class ExportLink:
         mass: kg (0: no inertial).
         com: Centre of mass in the link frame, m.
         inertia: 3×3 about the centre of mass, link axes, kg·m².
-        boxes: Visual/collision boxes.
+        shapes: Visual and collision shapes.
         module_type: Name of the module type, "" when none.
         joint_index: Index of the joint in the robot's ``q`` (``None`` for fixed joints).
     """
@@ -94,7 +117,7 @@ class ExportLink:
     mass: float = 0.0
     com: tuple[float, float, float] = (0.0, 0.0, 0.0)
     inertia: tuple[tuple[float, float, float], ...] = ((0.0,) * 3,) * 3
-    boxes: tuple[ExportBox, ...] = ()
+    shapes: tuple[ExportShape, ...] = ()
     module_type: str = ""
     joint_index: int | None = None
 
@@ -158,14 +181,19 @@ def export_tree(name: str, model: KinematicModel, instances: tuple[Instance, ...
     Args:
         name: Robot name.
         model: Its kinematic model (trees and serial chains).
-        instances: Its instances (module types give masses and envelopes).
+        instances: Its instances (module types give masses and shapes).
         limits: Its :class:`~acdm.kinematics.limits.JointLimit` per joint, in ``q`` order.
     """
     metres = float(length_factor(model.length_unit, "m"))
     by_name = {inst.name: inst for inst in instances}
+    placed: dict[int, list[PlacedShape]] = {}
+    for s in shape_model(instances, model).shapes:
+        placed.setdefault(s.segment, []).append(s)
     links: list[ExportLink] = [ExportLink(ROOT, "", None, np.eye(4))]
     after: dict[int | None, NDArray[np.float64]] = {None: _chain(model.base, metres)}
     link_of: dict[int | None, int] = {None: 0}
+    shapes: dict[int, list[ExportShape]] = {0: []}
+    masses: dict[int, list[tuple[float, NDArray[np.float64], NDArray[np.float64]]]] = {0: []}
     for index, seg in enumerate(model.segments):
         inst = by_name[seg.instance]
         pending = after[seg.parent]
@@ -175,16 +203,17 @@ def export_tree(name: str, model: KinematicModel, instances: tuple[Instance, ...
             cut = len(seg.steps) if inst.dh is not None else seg.lead
             origin = pending @ _chain(seg.steps[:cut], metres)
             rest, to_module, axis = seg.steps[cut:], np.eye(4), (0.0, 0.0, 1.0)
+            mount = to_module
         else:
             into, to_module, axis = _joint_frame(seg.steps[k], metres)
-            origin = pending @ _chain(seg.steps[:k], metres) @ into
+            mount = pending @ _chain(seg.steps[:k], metres)
+            origin = mount @ into
             rest = seg.steps[k + 1:]
         after[index] = to_module @ _chain(rest, metres)
-        body = _body(inst, to_module)
         kind = "fixed" if k is None else (
             "revolute" if joint_kind(seg.steps[k]) == "R" else "prismatic")
-        link = ExportLink(f"{seg.instance}_link", seg.instance, link_of[seg.parent], origin,
-                          kind, axis, module_type="" if mt is None else mt.name, **body)
+        link = ExportLink(f"{seg.name}_link", seg.name, link_of[seg.parent], origin,
+                          kind, axis, module_type="" if mt is None else mt.name)
         if seg.joint is not None:
             lim = limits[seg.joint]
             scale = 1.0 if kind == "revolute" else metres
@@ -193,7 +222,17 @@ def export_tree(name: str, model: KinematicModel, instances: tuple[Instance, ...
                            effort=lim.peak_effort or 0.0, rated=lim.rated_effort or 0.0,
                            known=lim.known, joint_index=seg.joint)
         links.append(link)
-        link_of[index] = len(links) - 1
+        me = link_of[index] = len(links) - 1
+        shapes[me], masses[me] = [], []
+        parent = link_of[seg.parent]
+        fixed_to = (me, to_module) if k is None else (parent, mount)
+        for s in placed.get(index, []):
+            target, T = (me, to_module) if s.moving or k is None else fixed_to
+            shapes[target].append(_shape(s, T, metres))
+        for item, target in _masses(inst, seg, to_module, fixed_to, me):
+            masses[target].append(item)
+    for i, link in enumerate(links):
+        links[i] = replace(link, shapes=tuple(shapes.get(i, ())), **_inertial(masses.get(i, [])))
     tools = []
     tool = _chain(model.tool, metres)
     for branch in model.branches:
@@ -205,18 +244,52 @@ def export_tree(name: str, model: KinematicModel, instances: tuple[Instance, ...
     return ExportTree(name=name, links=tuple(links), tools=tuple(tools))
 
 
-def _body(inst: Instance, to_module: NDArray[np.float64]) -> dict[str, Any]:
-    """Mass, centre of mass, inertia and boxes of an instance, in its link frame."""
+def _shape(s: PlacedShape, T: NDArray[np.float64], metres: float) -> ExportShape:
+    """A placed shape in SI, posed in the link frame (``T``: link frame → attachment)."""
+    pose = np.array(s.shape.matrix(), dtype=np.float64)
+    pose[:3, 3] *= metres
+    return ExportShape(s.shape.kind, tuple(v * metres for v in s.shape.dims), T @ pose,
+                       s.role, s.name, s.module_type, s.shape.mesh)
+
+
+Mass = tuple[float, NDArray[np.float64], NDArray[np.float64]]
+
+
+def _masses(inst: Instance, seg: Segment, to_module: NDArray[np.float64],
+            fixed_to: tuple[int, NDArray[np.float64]], me: int) -> list[tuple[Mass, int]]:
+    """The masses a segment puts on links: ``((mass, com, inertia), link index)``, in the
+    links' frames (m, kg·m²)."""
     mt = inst.module_type
     if mt is None:
-        return {}
+        return []
     f = float(length_factor(mt.length_unit, "m"))
-    sx, sy, sz = (s * f for s in mt.envelope)
-    if inst.dh is not None:
-        com = np.zeros(3)
-        box = ExportBox((sx, sy, sz), np.eye(4))
+    own = [(b, moving) for b, moving in segment_bodies(inst, seg)
+           if b.mass is not None and b.mass.mass_kg > 0]
+    if inst.dh is not None or not any(b.mass is not None for b in mt.bodies):
+        if seg.part > 1:
+            return []
+        com = (np.zeros(3) if inst.dh is not None
+               else to_module[:3, :3] @ (np.array(mt.mass.com) * f) + to_module[:3, 3])
+        return [((mt.mass.mass_kg, com, np.array(_inertia(mt.mass.inertia_kgm2))), me)]
+    out = []
+    for body, moving in own:
+        assert body.mass is not None
+        target, T = (me, to_module) if moving else fixed_to
+        R = T[:3, :3]
+        com = R @ (np.array(body.mass.com) * f) + T[:3, 3]
+        inertia = R @ np.array(_inertia(body.mass.inertia_kgm2)) @ R.T
+        out.append(((body.mass.mass_kg, com, inertia), target))
+    return out
+
+
+def _inertial(items: list[Mass]) -> dict[str, Any]:
+    """Mass, centre of mass and inertia of a link from what is on it."""
+    if not items:
+        return {}
+    if len(items) == 1:  # as it is (no arithmetic: the numbers of the module type)
+        mass, com, inertia = items[0]
     else:
-        com = to_module[:3, :3] @ (np.array(mt.mass.com) * f) + to_module[:3, 3]
-        box = ExportBox((sx, sy, sz), to_module @ trans(0.0, 0.0, sz / 2))
-    return dict(mass=mt.mass.mass_kg, com=(float(com[0]), float(com[1]), float(com[2])),
-                inertia=_inertia(mt.mass.inertia_kgm2), boxes=(box,))
+        mass, com, inertia = combine_inertias(items)
+    I = np.asarray(inertia, dtype=np.float64)  # noqa: E741 - the usual name
+    return dict(mass=float(mass), com=(float(com[0]), float(com[1]), float(com[2])),
+                inertia=tuple(tuple(float(v) for v in row) for row in I))

@@ -9,9 +9,12 @@ See :mod:`acdm.io.export_tree` for frames, masses, boxes and limits. MuJoCo spec
   effort) and a ``<motor>`` actuator limited to ± the peak effort. MuJoCo has no joint
   speed limit: the modules' maximum speeds are kept as ``<custom>`` numerics
   ``max_speed_R1`` (rad/s or m/s).
-- Boxes are ``contype="1" conaffinity="0"``: the modules never collide with each other
-  (adjacent modules touch face to face) but do collide with a scene's geoms of
-  ``conaffinity="1"``.
+- Shapes: the link's visual geoms (``contype="0" conaffinity="0"``, group 1) and
+  collision geoms (``contype="1" conaffinity="0"``, group 3): the modules never collide
+  with each other in MuJoCo (acdm's own checks use the adjacent rule,
+  :mod:`acdm.collision`) but do collide with a scene's geoms of ``conaffinity="1"``.
+  Meshes are ``<asset><mesh>`` files in ``meshes/`` beside the MJCF
+  (:func:`write_mjcf` writes them), scaled to metres.
 - Tool frames are sites (``tool``, or ``tool_R4`` … for a tree).
 - A moving body without a module type gets no inertial; MuJoCo then refuses the model,
   so the export refuses it first, with a clear :class:`~acdm.errors.NotSupportedError`.
@@ -22,8 +25,10 @@ See :mod:`acdm.io.export_tree` for frames, masses, boxes and limits. MuJoCo spec
 from __future__ import annotations
 
 import math
+import os
 import xml.etree.ElementTree as ET
 from collections.abc import Callable
+from pathlib import Path
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -31,14 +36,15 @@ from numpy.typing import NDArray
 
 from acdm.dynamics.bodies import GRAVITY
 from acdm.errors import NotSupportedError
+from acdm.io.colours import type_colours
 from acdm.io.export_tree import ExportTree
-from acdm.io.urdf_export import check_tree_shaped, fmt, fmts, robot_tree
-from acdm.viz.boxes import type_colours
+from acdm.io.mesh_export import MESH_DIR, mesh_name, write_meshes
+from acdm.io.urdf_export import check_tree_shaped, fmt, fmts, mesh_sources, robot_tree
 
 if TYPE_CHECKING:
     from acdm.robot import Robot
 
-__all__ = ["matrix_to_quat", "mjcf_document", "to_mjcf"]
+__all__ = ["matrix_to_quat", "mjcf_document", "to_mjcf", "write_mjcf"]
 
 
 def matrix_to_quat(R: NDArray[np.float64]) -> tuple[float, float, float, float]:
@@ -70,6 +76,11 @@ def matrix_to_quat(R: NDArray[np.float64]) -> tuple[float, float, float, float]:
     return (float(arr[0]), float(arr[1]), float(arr[2]), float(arr[3]))
 
 
+def _mesh_asset(source: str, scale: tuple[float, ...]) -> str:
+    """The asset name of a mesh (file and scale): ``mesh-<file name>-<scale>``."""
+    return f"{mesh_name(source)[:-4]}@{fmts(scale).replace(' ', '_')}"
+
+
 def _place(el: ET.Element, T: NDArray[np.float64]) -> None:
     el.set("pos", fmts(T[:3, 3]))
     w, x, y, z = matrix_to_quat(T[:3, :3])
@@ -97,20 +108,48 @@ def _body(parent: ET.Element, tree: ExportTree, index: int,
         (ixx, ixy, ixz), (_, iyy, iyz), (_, _, izz) = link.inertia
         ET.SubElement(body, "inertial", pos=fmts(link.com), mass=fmt(link.mass),
                       fullinertia=fmts((ixx, iyy, izz, ixy, ixz, iyz)))
-    elif not massless and (link.kind != "fixed"
-                           or any(tree.links[c].kind != "fixed" for c in children[index])):
+    elif not massless and link.kind != "fixed" and _rigid_mass(tree, index, children) == 0:
+        why = ("has no module type, so no mass" if not link.module_type else
+               "has no mass (its module type's bodies here are massless)")
         raise NotSupportedError(
-            f"{link.joint} has no module type, so no mass: MuJoCo needs a mass and inertia "
-            "for every moving body; bind it to a module type (for its mass) to export MJCF")
-    for box in link.boxes:
-        geom = ET.SubElement(body, "geom", type="box",
-                             size=fmts(tuple(s / 2 for s in box.size)), contype="1",
-                             conaffinity="0")
-        _place(geom, box.pose)
-        if link.module_type:
-            geom.set("material", link.module_type)
+            f"{link.joint} {why}: MuJoCo needs a mass and inertia for every moving body; "
+            "bind it to a module type (for its mass) to export MJCF")
+    for item in link.shapes:
+        geom = ET.SubElement(body, "geom", name=f"{item.role}:{item.name}:{len(body)}",
+                             type=item.kind)
+        if item.kind == "box":
+            geom.set("size", fmts(tuple(v / 2 for v in item.dims)))
+        elif item.kind == "cylinder":
+            geom.set("size", fmts((item.dims[0], item.dims[1] / 2)))
+        elif item.kind == "sphere":
+            geom.set("size", fmt(item.dims[0]))
+        else:
+            assert item.mesh is not None
+            geom.set("mesh", _mesh_asset(item.mesh, item.dims))
+        _place(geom, item.pose)
+        if item.role == "collision":  # collide with a scene, not with each other
+            geom.set("contype", "1")
+            geom.set("conaffinity", "0")
+            geom.set("group", "3")
+        else:  # drawn only
+            geom.set("contype", "0")
+            geom.set("conaffinity", "0")
+            geom.set("group", "1")
+        if item.module_type:
+            geom.set("material", item.module_type)
     for child in children[index]:
         _body(body, tree, child, children, massless)
+
+
+def _rigid_mass(tree: ExportTree, index: int, children: dict[int, list[int]]) -> float:
+    """Mass of a link and the links welded to it (fixed joints): MuJoCo refuses a moving
+    body only when this is zero (a massless CoBRA body carrying a link is fine)."""
+    total, stack = 0.0, [index]
+    while stack:
+        k = stack.pop()
+        total += tree.links[k].mass
+        stack.extend(c for c in children[k] if tree.links[c].kind == "fixed")
+    return total
 
 
 def to_mjcf(robot: Robot) -> str:
@@ -139,7 +178,8 @@ def mjcf_text(root: ET.Element) -> str:
 
 def mjcf_document(tree: ExportTree, title: str, unit: str, *,
                   actuated: frozenset[str] | None = None, massless: bool = False,
-                  extra: Callable[[ET.Element], None] | None = None) -> ET.Element:
+                  extra: Callable[[ET.Element], None] | None = None,
+                  mesh_dir: str = MESH_DIR) -> ET.Element:
     """The ``<mujoco>`` element of a link tree.
 
     Args:
@@ -151,6 +191,7 @@ def mjcf_document(tree: ExportTree, title: str, unit: str, *,
             ``boundinertia`` then give them a token mass: a kinematics-only model).
         extra: Called with the root after ``<worldbody>`` is written (equality
             constraints go there, before ``<custom>`` and ``<actuator>``).
+        mesh_dir: Where the meshes are, relative to the MJCF file.
     """
     root = ET.Element("mujoco", model=tree.name)
     note = f" generated by acdm from {title}; lengths converted from {unit} to m "
@@ -162,12 +203,19 @@ def mjcf_document(tree: ExportTree, title: str, unit: str, *,
         compiler.set("boundmass", "1e-06")
         compiler.set("boundinertia", "1e-12")
     ET.SubElement(root, "option", gravity=fmts((GRAVITY[0], GRAVITY[1], GRAVITY[2])))
-    names = [link.module_type for link in tree.links if link.module_type]
+    names = [s.module_type for link in tree.links for s in link.shapes if s.module_type]
     colours = type_colours(names)
-    if colours:
+    meshes = {_mesh_asset(s.mesh, s.dims): (s.mesh, s.dims) for link in tree.links
+              for s in link.shapes if s.mesh is not None}
+    if colours or meshes:
         asset = ET.SubElement(root, "asset")
         for name, rgb in colours.items():
             ET.SubElement(asset, "material", name=name, rgba=fmts((*rgb, 1.0)))
+        for name, (source, scale) in meshes.items():
+            # inertia="shell": the modules' own inertials are used; MuJoCo should not
+            # refuse a mesh that is no closed volume (a convex decomposition's pieces).
+            ET.SubElement(asset, "mesh", name=name, file=f"{mesh_dir}/{mesh_name(source)}",
+                          scale=fmts(scale), inertia="shell")
     children: dict[int, list[int]] = {i: [] for i in range(len(tree.links))}
     for i, link in enumerate(tree.links):
         if link.parent is not None:
@@ -193,3 +241,23 @@ def mjcf_document(tree: ExportTree, title: str, unit: str, *,
                 motor.set("ctrlrange", fmts((-link.effort, link.effort)))
                 motor.set("ctrllimited", "true")
     return root
+
+
+def write_mjcf(robot: Robot, path: str | os.PathLike[str]) -> list[str]:
+    """Write the robot's MJCF to ``path`` and its meshes beside it (``meshes/``);
+    return the files written. A closed chain is written through
+    :mod:`acdm.io.mjcf_closed`."""
+    from acdm.parallel.structure import closes_loops
+
+    target = Path(path)
+    target.parent.mkdir(parents=True, exist_ok=True)
+    if closes_loops(robot.expression):
+        from acdm.io.mjcf_closed import closed_to_mjcf, closed_tree
+        from acdm.parallel.robot import ParallelRobot
+
+        closed = ParallelRobot(robot.description)
+        text, tree = closed_to_mjcf(closed), closed_tree(closed)
+    else:
+        text, tree = to_mjcf(robot), robot_tree(robot)
+    target.write_text(text, encoding="utf-8")
+    return [str(target), *write_meshes(mesh_sources(tree), target.parent / MESH_DIR)]

@@ -14,6 +14,8 @@ A robot file::
     tool: {xyz: [0, 0, 50], rpy: [0, 0, 0]}  # optional
     attach: {R7: 3}                          # optional, for trees: branch R7 mounts on
                                              # surface 3 of the module before the sum
+    obstacles: [{shape: box, size: [800, 800, 20], pose: {xyz: [600, 0, -10]}}]
+                                             # optional (acdm.io.obstacles), base frame
 
 A closed chain (``B · (C1 + … + Ck) · P``) adds ``actuated: [D2, ...]``,
 ``branches: {R1: {base: 3 | {xyz, rpy}, platform: 2 | {xyz, rpy}}}`` and
@@ -27,7 +29,6 @@ from __future__ import annotations
 
 import os
 from collections.abc import Mapping
-from fractions import Fraction
 from pathlib import Path
 from typing import Annotated, Literal
 
@@ -56,7 +57,8 @@ from acdm.description import (
     describe,
 )
 from acdm.errors import AcdmError, ParseError, RobotFileError
-from acdm.exact import Real, parse_real
+from acdm.exact import Real
+from acdm.io.obstacles import ObstacleSpec, read_number, read_obstacles
 from acdm.io.validation import raise_validation_error
 from acdm.io.yamlsource import Document, load_document
 
@@ -132,6 +134,7 @@ class _RobotSpec(_Strict):
     branches: dict[StrictStr, _BranchSpec] = Field(default_factory=dict)
     actuated: list[StrictStr] = Field(default_factory=list)
     platform_home: _PoseSpec | None = None
+    obstacles: list[ObstacleSpec] = Field(default_factory=list)
 
 
 class _Reader:
@@ -147,21 +150,7 @@ class _Reader:
                               column=column)
 
     def real(self, value: Number, key_path: tuple[str | int, ...], *, angle: bool) -> Real:
-        try:
-            if isinstance(value, str):
-                text = value.strip()
-                result = parse_real(text, angle=angle)
-                explicit_unit = angle and text.endswith(("deg", "°", "rad"))
-            else:
-                result = Real.of(value)
-                explicit_unit = False
-        except (ParseError, ValueError) as exc:
-            what = "an angle such as 0, pi/2, -pi/4 or 90 deg" if angle else "a number"
-            detail = exc.message if isinstance(exc, ParseError) else str(exc)
-            raise self.fail(f"{detail}; expected {what}", key_path) from None
-        if angle and not explicit_unit and self.units.angle == "deg" and not result.pi:
-            result = result * Real(pi=Fraction(1, 180))
-        return result
+        return read_number(value, key_path, angle, self.units.angle == "deg", self.fail)
 
     def pose(self, spec: _PoseSpec | None, key: str | tuple[str | int, ...]) -> Pose | None:
         if spec is None:
@@ -191,6 +180,12 @@ class _Reader:
             ends.append(value if value is None or isinstance(value, int)
                         else self.pose(value, ("branches", name, key)))
         return BranchAnchors(name=name, base=ends[0], platform=ends[1])
+
+
+def _folder(doc: Document) -> Path:
+    """The robot file's folder (the current directory for a mapping or text)."""
+    return Path(doc.path).resolve().parent if doc.path not in ("<mapping>", "<string>") \
+        else Path.cwd()
 
 
 def _catalog(spec: _RobotSpec, doc: Document) -> Catalog:
@@ -230,6 +225,9 @@ def load_description(source: str | os.PathLike[str] | Mapping[str, object]) -> R
         raise reader.fail(f"invalid expression:\n{exc}", ("expression",)) from None
     catalog = _catalog(spec, doc)
     bindings = {name: reader.binding(name, b) for name, b in spec.modules.items()}
+    obstacles = read_obstacles(
+        spec.obstacles, real=lambda v, k, a: reader.real(v, k, angle=a), fail=reader.fail,
+        folder=_folder(doc), unit=units.length)
     try:
         return describe(spec.name, expression, bindings, catalog, units=units,
                         base=reader.pose(spec.base, "base"), tool=reader.pose(spec.tool, "tool"),
@@ -237,7 +235,7 @@ def load_description(source: str | os.PathLike[str] | Mapping[str, object]) -> R
                         branches={n: reader.anchors(n, b) for n, b in spec.branches.items()},
                         actuated=tuple(spec.actuated),
                         platform_home=reader.pose(spec.platform_home, "platform_home"),
-                        path=doc.path)
+                        obstacles=obstacles, path=doc.path)
     except RobotFileError as exc:
         if exc.line is None:
             raise reader.fail(exc.message, exc.key_path) from None

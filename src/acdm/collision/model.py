@@ -1,0 +1,293 @@
+"""Collision checks of a robot with itself and its obstacles.
+
+Which pairs are checked (the *adjacent rule*, CoBRA's ``rigid_via_joint``): every
+collision shape belongs to a rigid link (:mod:`acdm.kinematics.shapes`: the last joint
+that moves it, or the base). Two robot shapes are checked only when **at least two
+joints** lie between their links; pairs on one rigid link (a module and the modules
+screwed to it, a joint module's housing and the previous module's head) and pairs one
+joint apart (the two halves of a joint; modules joined at a connector with one joint
+between them) cannot collide by construction and are never checked. Every robot shape
+that is not fixed to the base is checked against every obstacle (shapes fixed to the
+base cannot move relative to the obstacles: a robot standing on its table touches it).
+
+How (coal is the engine of record; ``docs/module-sets.md``):
+
+1. A compiled broad phase (:mod:`acdm.collision.kernel`) computes all shape poses from
+   ``q`` in one pass and drops the pairs whose bounding boxes are provably more than
+   :data:`MARGIN_M` apart (bounding spheres, then the 15-axis OBB test), on all cores
+   for large batches.
+2. Every remaining pair goes to ``coal`` (``ComputeCollision`` with pinocchio's default
+   request: no contacts, security margin 0), in metres; ``in_collision`` stops at a
+   configuration's first collision.
+
+So the answer is coal's, pair for pair, as pinocchio's ``computeCollisions`` on the
+exported URDF (tested at 1,000 configurations of three robots).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from acdm.collision.geometry import bounding_box, coal_geometry
+from acdm.description import RobotDescription
+from acdm.errors import ModelError
+from acdm.fast.arrays import model_arrays
+from acdm.fast.threads import available_threads, run_chunks
+from acdm.kinematics.chain import fk_all
+from acdm.kinematics.model import KinematicModel, length_factor
+from acdm.kinematics.shapes import ShapeModel, shape_model
+from acdm.scene import Obstacle
+
+__all__ = ["MARGIN_M", "CollisionModel", "Contact", "collision_model"]
+
+Array = NDArray[np.float64]
+#: Pairs whose bounding boxes are further apart than this (m) skip coal.
+MARGIN_M = 1e-5
+#: Batches at least this large run on all cores.
+PARALLEL_MIN = 2048
+
+
+@dataclass(frozen=True)
+class Contact:
+    """One checked pair at one configuration.
+
+    Attributes:
+        a: First shape (``R2:head``, a CoBRA body ``N4:22_body_2``).
+        b: Second shape, or an obstacle (``obstacle:table``).
+        colliding: Whether coal finds them in collision.
+        distance: Their distance (robot length unit; coal's signed distance, negative
+            when they penetrate).
+    """
+
+    a: str
+    b: str
+    colliding: bool
+    distance: float
+
+
+def _rows(T: Array) -> Array:
+    """``(…, 4, 4)`` → ``(…, 12)``: the top three rows."""
+    return np.ascontiguousarray(T[..., :3, :].reshape(*T.shape[:-2], 12))
+
+
+def _inverse(T: Array) -> Array:
+    out = np.eye(4)
+    out[:3, :3] = T[:3, :3].T
+    out[:3, 3] = -T[:3, :3].T @ T[:3, 3]
+    return out
+
+
+class CollisionModel:
+    """The collision shapes of a robot (and its obstacles), the pairs to check, the
+    broad-phase arrays and the coal geometries. Built once per robot (and obstacle set)
+    by :func:`collision_model`."""
+
+    def __init__(self, description: RobotDescription, model: KinematicModel,
+                 obstacles: Sequence[Obstacle]) -> None:
+        from acdm.collision.kernel import joint_frames
+
+        self.unit = model.length_unit
+        self.metres = float(length_factor(self.unit, "m"))
+        self.dof = model_arrays(model).dof
+        self.shapes: ShapeModel = shape_model(description, model)
+        robot = self.shapes.collision()
+        extra = tuple(o.in_length_unit(self.unit) for o in obstacles)
+        self.names = tuple(s.name for s in robot) + tuple(f"obstacle:{o.name}" for o in extra)
+        self.parent, self.kind, self.C = self._joint_tree(model)
+        P0 = np.zeros((max(self.dof, 1), 12))
+        joint_frames(self.parent, self.kind, self.C, np.zeros(self.dof), P0)
+        G, link = [], []
+        frames = {b: fk_all(model.chain(b), np.zeros(len(model.joints(b))))
+                  for b in {s.branch for s in robot}}
+        for s in robot:
+            world = frames[s.branch][s.frame] @ s.shape.matrix()
+            if s.link >= 0:
+                F = np.eye(4)
+                F[:3, :] = P0[s.link].reshape(3, 4)
+                world = _inverse(F) @ world
+            G.append(world)
+            link.append(s.link)
+        for o in extra:
+            G.append(o.shape.matrix())
+            link.append(-1)
+        self.link = np.array(link, dtype=np.int64)
+        self.G = _rows(np.array(G, dtype=np.float64).reshape(-1, 4, 4))
+        boxes = [bounding_box(s.shape) for s in robot] + [bounding_box(o.shape) for o in extra]
+        self.c = np.array([b[0] for b in boxes], dtype=np.float64).reshape(-1, 3)
+        self.e = np.array([b[1] for b in boxes], dtype=np.float64).reshape(-1, 3)
+        n_robot = len(robot)
+        pairs = []
+        for i in range(len(self.names)):
+            for j in range(i + 1, len(self.names)):
+                if j >= n_robot:  # an obstacle
+                    if i < n_robot and robot[i].link >= 0:
+                        pairs.append((i, j))
+                elif self.shapes.joints_between(robot[i].link, robot[j].link) >= 2:
+                    pairs.append((i, j))
+        self.pairs = np.array(pairs, dtype=np.int64).reshape(-1, 2)
+        self.pa = np.ascontiguousarray(self.pairs[:, 0])
+        self.pb = np.ascontiguousarray(self.pairs[:, 1])
+        self.margin = np.array([MARGIN_M / self.metres])
+        shapes = [s.shape for s in robot] + [o.shape for o in extra]
+        self._shapes = shapes
+        self._coal: list[Any] | None = None
+
+    @staticmethod
+    def _joint_tree(model: KinematicModel) -> tuple[NDArray[np.int64], NDArray[np.int64],
+                                                     Array]:
+        """Each joint's parent, kind and constant from :mod:`acdm.fast.arrays`' folding
+        of the branches (a joint shared by branches has the same constant in each)."""
+        arrays = model_arrays(model)
+        dof = arrays.dof
+        parent = np.full(dof, -1, dtype=np.int64)
+        kind = np.zeros(dof, dtype=np.int64)
+        C = np.zeros((dof, 12))
+        for branch in arrays.branches:
+            for k in range(branch.n):
+                j = int(branch.qindex[k])
+                parent[j] = int(branch.qindex[k - 1]) if k else -1
+                kind[j] = int(branch.kinds[k])
+                C[j] = branch.consts[k][:3, :].reshape(12)
+        return parent, kind, C
+
+    @property
+    def pair_names(self) -> tuple[tuple[str, str], ...]:
+        """The checked pairs by shape name."""
+        return tuple((self.names[i], self.names[j]) for i, j in self.pairs)
+
+    def _geometry(self) -> list[Any]:
+        if self._coal is None:
+            import coal
+
+            geometries = [coal_geometry(s, self.metres) for s in self._shapes]
+            self._request = coal.CollisionRequest(coal.CollisionRequestFlag.NO_REQUEST, 1)
+            self._result = coal.CollisionResult()
+            self._collide = [coal.ComputeCollision(geometries[i], geometries[j])
+                             for i, j in self.pairs]
+            self._tf = [coal.Transform3s() for _ in geometries]
+            self._coal = geometries
+        return self._coal
+
+    def q_array(self, q: ArrayLike) -> Array:
+        """``q`` as a C-contiguous float64 ``(N, dof)`` batch; a clear error otherwise."""
+        arr = np.asarray(q, dtype=np.float64) if not isinstance(q, np.ndarray) else q
+        if arr.dtype != np.float64:
+            arr = arr.astype(np.float64)
+        if arr.ndim == 1:
+            arr = arr[None, :]
+        if arr.ndim != 2 or arr.shape[1] != self.dof:
+            raise ModelError(f"expected {self.dof} joint values (shape ({self.dof},)) or a "
+                             f"batch of shape (N, {self.dof}), got shape {np.shape(q)}")
+        return np.ascontiguousarray(arr)
+
+    def candidates(self, q: Array) -> NDArray[np.uint8]:
+        """``(N, P)``: 1 where the broad phase cannot rule a pair out."""
+        from acdm.collision.kernel import broad_phase
+
+        out = np.zeros((q.shape[0], self.pairs.shape[0]), dtype=np.uint8)
+
+        def work(a: int, b: int) -> bool:
+            return bool(broad_phase(self.parent, self.kind, self.C, q[a:b], self.link, self.G,
+                                    self.c, self.e, self.pa, self.pb, self.margin, out[a:b]))
+
+        n = q.shape[0]
+        threads = available_threads() if n >= PARALLEL_MIN else 1
+        chunk = max(1024, -(-n // (4 * threads)))
+        if not run_chunks(work, n, chunk, threads):
+            raise ModelError("joint values must be finite")
+        return out
+
+    def poses(self, q: Array) -> Array:
+        """``(N, S, 12)`` shape poses (robot length unit, base frame)."""
+        from acdm.collision.kernel import shape_poses
+
+        out = np.empty((q.shape[0], self.link.shape[0], 12))
+        if not shape_poses(self.parent, self.kind, self.C, q, self.link, self.G, out):
+            raise ModelError("joint values must be finite")
+        return out
+
+    def _set(self, k: int, W: Array) -> Any:
+        T = self._tf[k]
+        T.setRotation(np.asfortranarray(W[:, :3]))
+        T.setTranslation(W[:, 3] * self.metres)
+        return T
+
+    def collides(self, q: Array, flags: NDArray[np.uint8] | None = None) -> NDArray[np.bool_]:
+        """``(N,)``: whether each row of ``q`` has a colliding pair (coal decides the
+        broad phase's candidates; each row stops at its first collision)."""
+        out = self._narrow(q, flags, first=True)
+        return np.asarray(out.any(axis=1) if out.size else np.zeros(q.shape[0], dtype=bool))
+
+    def pair_collisions(self, q: Array) -> NDArray[np.bool_]:
+        """``(N, P)``: coal's answer for every checked pair at every row of ``q``."""
+        return self._narrow(q, None, first=False)
+
+    def _narrow(self, q: Array, flags: NDArray[np.uint8] | None, first: bool
+                ) -> NDArray[np.bool_]:
+        flags = self.candidates(q) if flags is None else flags
+        hit = np.zeros(flags.shape, dtype=bool)
+        rows, pairs = np.nonzero(flags)  # row-major: each row's pairs together
+        if rows.size == 0:
+            return hit
+        self._geometry()
+        unique, position = np.unique(rows, return_inverse=True)
+        W = self.poses(np.ascontiguousarray(q[unique])).reshape(unique.size, -1, 3, 4)
+        # Rotations stored transposed, so that each [r, s].T is a Fortran-ordered 3×3:
+        # the layout coal's bindings take without a copy (a few tenths of a µs a call).
+        Rt = np.ascontiguousarray(W[..., :3].transpose(0, 1, 3, 2))
+        t = np.ascontiguousarray(W[..., 3] * self.metres)
+        request, result, tf = self._request, self._result, self._tf
+        collide, pa, pb = self._collide, self.pa.tolist(), self.pb.tolist()
+        done = -1
+        for row, r, k in zip(rows.tolist(), position.tolist(), pairs.tolist(), strict=True):
+            if row == done:
+                continue
+            i, j = pa[k], pb[k]
+            ti, tj = tf[i], tf[j]
+            ti.setRotation(Rt[r, i].T)
+            ti.setTranslation(t[r, i])
+            tj.setRotation(Rt[r, j].T)
+            tj.setTranslation(t[r, j])
+            result.clear()
+            if collide[k](ti, tj, request, result):
+                hit[row, k] = True
+                if first:
+                    done = row
+        return hit
+
+    def contacts(self, q: Array) -> tuple[Contact, ...]:
+        """Every checked pair at one configuration ``q`` ``(dof,)``, closest first, with
+        coal's collision answer and distance."""
+        import coal
+
+        self._geometry()
+        arr = self.q_array(q)
+        W = self.poses(arr).reshape(-1, 3, 4)
+        request = coal.DistanceRequest()
+        out = []
+        for k, (i, j) in enumerate(self.pairs):
+            ta, tb = self._set(i, W[i]), self._set(j, W[j])
+            result = coal.CollisionResult()
+            colliding = bool(self._collide[k](ta, tb, self._request, result))
+            dist = coal.DistanceResult()
+            coal.distance(self._coal[i], ta, self._coal[j], tb, request, dist)  # type: ignore[index]
+            out.append(Contact(self.names[i], self.names[j], colliding,
+                               float(dist.min_distance) / self.metres))
+        return tuple(sorted(out, key=lambda c: (not c.colliding, c.distance)))
+
+
+def collision_model(description: RobotDescription, model: KinematicModel,
+                    obstacles: Sequence[Obstacle] | None = None) -> CollisionModel:
+    """The collision model of a robot with the description's obstacles (and more).
+
+    Args:
+        description: The robot (module types give the shapes).
+        model: Its kinematic model.
+        obstacles: Obstacles besides those of the robot file (any length unit).
+    """
+    return CollisionModel(description, model, (*description.obstacles, *(obstacles or ())))
