@@ -53,7 +53,7 @@ def joint_distance(parents: list[int], a: int, b: int) -> int:
 def test_colliding_pairs_equal_pinocchio(name: str, tmp_path: Path) -> None:
     robot = load(name)
     urdf = tmp_path / f"{name}.urdf"
-    write_urdf(robot, urdf)
+    write_urdf(robot.description, urdf, robot.model)
     model, geom = pin.buildModelsFromUrdf(str(urdf), package_dirs=[str(tmp_path)],
                                           geometry_types=pin.GeometryType.COLLISION)
     # acdm's name of each pinocchio geometry: pinocchio names the k-th <collision> of

@@ -10,7 +10,7 @@ import pytest
 
 import acdm
 from acdm.errors import NotSupportedError
-from acdm.io.mjcf_export import write_mjcf
+from acdm.io.mjcf_files import write_mjcf
 from acdm.io.robot_file import load_description
 from tests.io.interop import ROBOT_FILES, metres, random_q, si_scale, tools
 
@@ -22,7 +22,7 @@ ROBOTS = [pytest.param(p, id=p.stem) for p in ROBOT_FILES]
 def _model(robot: acdm.Robot):  # type: ignore[no-untyped-def]
     with tempfile.TemporaryDirectory() as folder:  # the MJCF and its meshes
         path = Path(folder) / f"{robot.name}.xml"
-        write_mjcf(robot, path)
+        write_mjcf(robot.description, path, robot.model)
         model = mujoco.MjModel.from_xml_path(str(path))
     adr = [int(model.jnt_qposadr[mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, n)])
            for n in robot.joint_names]
@@ -82,13 +82,17 @@ def test_mjcf_is_deterministic_and_in_metres() -> None:
                                       if i.module_type is not None), rel=1e-12)
 
 
-def test_closed_chains_are_refused_until_modelled() -> None:
-    robot = acdm.Robot(load_description(
+def test_the_tree_writer_refuses_a_closed_chain() -> None:
+    """A closed chain reaches MJCF through its own writer (acdm.io.mjcf_closed); the tree
+    writer refuses one rather than dropping its loop closures."""
+    from acdm.io.mjcf_export import to_mjcf
+
+    description = load_description(
         {"name": "loop", "expression": "L1 · (R2 · R3 + R4 · R5) · L6",
          "modules": {n: {"type": "Type3"} for n in ("R2", "R3", "R4", "R5")}
-         | {"L1": {"type": "Link100"}, "L6": {"type": "Link100"}}}))
-    with pytest.raises(NotSupportedError, match=r"closed chain.*MJCF"):
-        robot.to_mjcf()
+         | {"L1": {"type": "Link100"}, "L6": {"type": "Link100"}}})
+    with pytest.raises(NotSupportedError, match=r"closed chain.*MJCF holds kinematic trees"):
+        to_mjcf(description)
 
 
 def test_moving_body_without_mass_is_refused() -> None:
@@ -107,7 +111,7 @@ def test_meshes_are_written_beside_the_mjcf_and_placed_as_in_acdm(tmp_path: Path
     from tests.io.interop import EXAMPLES
 
     robot = acdm.load(EXAMPLES / "improv-6dof.yaml")
-    written = write_mjcf(robot, tmp_path / "arm.xml")
+    written = write_mjcf(robot.description, tmp_path / "arm.xml", robot.model)
     assert any(Path(f).parent.name == "meshes" and f.endswith(".stl") for f in written)
     model = mujoco.MjModel.from_xml_path(str(tmp_path / "arm.xml"))
     data = mujoco.MjData(model)

@@ -423,8 +423,8 @@ def catalog_from_cobra(data: Mapping[str, object], *, folder: str | Path, source
     """
     import pydantic
 
-    from acdm.io.validation import raise_validation_error
-    from acdm.io.yamlsource import Document
+    from acdm.documents.validation import raise_validation_error
+    from acdm.documents.yamlsource import Document
 
     fail = _Fail(source, locate)
     try:

@@ -1,4 +1,4 @@
-"""Read catalog files (YAML, JSON or a mapping) into a :class:`~acdm.catalog.types.Catalog`.
+"""A catalog document (already read) into a :class:`~acdm.catalog.types.Catalog`.
 
 The file format is described in :mod:`acdm.catalog.schema`. Every problem is a
 :class:`~acdm.errors.CatalogError` naming the file, the key path (e.g.
@@ -7,7 +7,6 @@ The file format is described in :mod:`acdm.catalog.schema`. Every problem is a
 
 from __future__ import annotations
 
-import functools
 import math
 import os
 import warnings
@@ -15,7 +14,6 @@ from collections.abc import Mapping
 from fractions import Fraction
 from math import isqrt
 from pathlib import Path
-from typing import Any
 
 import pydantic
 
@@ -31,12 +29,12 @@ from acdm.catalog.schema import (
     RotaryModuleSpec,
 )
 from acdm.catalog.types import Catalog, Joint, MassProperties, ModuleType, Pose, Vec3
+from acdm.documents.validation import raise_validation_error
+from acdm.documents.yamlsource import Document
 from acdm.errors import AcdmWarning, CatalogError
 from acdm.exact import Real
-from acdm.io.validation import raise_validation_error
-from acdm.io.yamlsource import Document, load_document
 
-__all__ = ["catalog_from_document", "load_catalog"]
+__all__ = ["catalog_from_document", "folder_of", "is_cobra"]
 
 _Spec = RotaryModuleSpec | LinearModuleSpec | LinkModuleSpec
 
@@ -167,7 +165,7 @@ def is_cobra(data: object) -> bool:
         isinstance(m, Mapping) and "header" in m for m in modules)
 
 
-def _folder(source: object) -> Path:
+def folder_of(source: object) -> Path:
     """The folder of a catalog file (mesh files are relative to it); for a mapping or
     text, the current directory."""
     if isinstance(source, os.PathLike) or (isinstance(source, str) and "\n" not in source
@@ -189,7 +187,7 @@ def catalog_from_document(doc: Document, *, folder: Path | None = None) -> Catal
         CatalogError: With the key path and line of the first problem.
     """
     if folder is None:
-        folder = _folder(doc.path)
+        folder = folder_of(doc.path)
     if is_cobra(doc.data):
         from acdm.catalog.cobra import catalog_from_cobra
 
@@ -202,67 +200,3 @@ def catalog_from_document(doc: Document, *, folder: Path | None = None) -> Catal
     unit = spec.units.length
     return Catalog(tuple(_module_type(name, module, unit, doc, folder)
                          for name, module in spec.modules.items()))
-
-
-def _read(source: str | os.PathLike[str] | Mapping[str, Any], name: str | None) -> Catalog:
-    from acdm.catalog.cobra_schema import INFINITE_KEYS
-
-    doc = load_document(source, error=CatalogError, name=name, infinite_keys=INFINITE_KEYS)
-    return catalog_from_document(doc, folder=_folder(source))
-
-
-@functools.lru_cache(maxsize=32)
-def _read_file(path: str, name: str | None, mtime: int, size: int
-               ) -> tuple[Catalog, tuple[Warning | str, ...]]:
-    """A catalog file read once per content version (the pure-Python YAML composer that
-    locates keys takes about a second for a 50 kB module database)."""
-    del mtime, size  # part of the cache key only
-    with warnings.catch_warnings(record=True) as caught:
-        warnings.simplefilter("always", AcdmWarning)
-        catalog = _read(path, name)
-    return catalog, tuple(w.message for w in caught)
-
-
-def load_catalog(
-    source: str | os.PathLike[str] | Mapping[str, Any],
-    *,
-    base: Catalog | None = None,
-    name: str | None = None,
-) -> Catalog:
-    """Read a user catalog and merge it over ``base``.
-
-    Args:
-        source: A ``.yaml``/``.yml``/``.json`` path, YAML text, or a mapping (see
-            :func:`acdm.io.yamlsource.load_document`): an acdm catalog or a CoBRA /
-            Timor module database (``modules.json``, :mod:`acdm.catalog.cobra`).
-        base: The catalog the file's types override or extend (see
-            :meth:`Catalog.merged_over`); ``None`` means the built-in catalog. Pass
-            ``Catalog()`` to get the file's types alone.
-        name: What to call the source in messages.
-
-    Returns:
-        The merged catalog.
-
-    Raises:
-        CatalogError: With file, key path and line, for any invalid content.
-
-    >>> cat = load_catalog({"modules": {"Tiny": {"kind": "L", "envelope": [40, 40, 50],
-    ...                     "layout": "box", "mass": 0.2}}})
-    >>> cat["Tiny"].surface().xyz, "Type1" in cat
-    ((Real('0'), Real('0'), Real('50')), True)
-    """
-    if isinstance(source, os.PathLike) or (isinstance(source, str) and "\n" not in source
-                                           and os.path.isfile(source)):
-        path = os.path.abspath(os.fspath(source))
-        st = os.stat(path)
-        catalog, caught = _read_file(path, name or os.fspath(source), st.st_mtime_ns,
-                                     st.st_size)
-        for message in caught:  # the warnings of the first read, again
-            warnings.warn(message, AcdmWarning, stacklevel=2)
-    else:
-        catalog = _read(source, name)
-    if base is None:
-        from acdm.catalog.builtin import builtin_catalog
-
-        base = builtin_catalog()
-    return catalog.merged_over(base)

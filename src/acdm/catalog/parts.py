@@ -26,6 +26,7 @@ from typing import TYPE_CHECKING, Literal
 
 import numpy as np
 
+from acdm.catalog.units import metres_per
 from acdm.errors import CatalogError
 
 if TYPE_CHECKING:
@@ -137,8 +138,6 @@ class MassProperties:
         >>> MassProperties.uniform_box(12.0, (1000, 1000, 1000), "mm").inertia_kgm2[:3]
         (2.0, 2.0, 2.0)
         """
-        from acdm.catalog.types import metres_per
-
         sx, sy, sz = (float(s * metres_per(length_unit)) for s in envelope)
         k = mass_kg / 12
         return cls(mass_kg, (0.0, 0.0, envelope[2] / 2),

@@ -22,6 +22,7 @@ from typing import TYPE_CHECKING
 
 from acdm.algebra.ast import Kind
 from acdm.catalog.parts import Connector, MassProperties, ModuleBody
+from acdm.catalog.units import LENGTH_UNITS, metres_per
 from acdm.errors import CatalogError
 from acdm.exact import Real, RealLike
 
@@ -42,24 +43,6 @@ __all__ = [
 ]
 
 Vec3 = tuple[Real, Real, Real]
-
-#: Metres per length unit, exactly.
-LENGTH_UNITS: dict[str, Fraction] = {"mm": Fraction(1, 1000), "cm": Fraction(1, 100),
-                                     "m": Fraction(1)}
-
-
-def metres_per(unit: str) -> Fraction:
-    """Metres in one ``unit`` (``mm``, ``cm`` or ``m``), exactly.
-
-    >>> metres_per("mm")
-    Fraction(1, 1000)
-    """
-    try:
-        return LENGTH_UNITS[unit]
-    except KeyError:
-        raise CatalogError(f"unknown length unit {unit!r}; valid units: mm, cm, m",
-                           path="<catalog>") from None
-
 
 def _fail(message: str, name: str = "") -> CatalogError:
     return CatalogError(message, path="<catalog>", key_path=("modules", name) if name else ())

@@ -6,7 +6,7 @@ Data (built by :mod:`acdm.collision.model`, robot length unit):
 - the joint tree: for joint ``j`` its parent joint ``parent[j]`` (``-1``: the base),
   kind (0 R, 1 D) and the constant ``C[j]`` (12 numbers, a 3×4 row-major pose) from
   the frame after the parent joint to the frame before joint ``j``, whose z axis is
-  the joint axis (:mod:`acdm.fast.arrays`' folding). The frame after joint ``j`` is
+  the joint axis (:mod:`acdm.kinematics.compiled`' folding). The frame after joint ``j`` is
   ``P[j] = P[parent[j]] · C[j] · Z_j(q_j)``;
 - per shape: its link (the joint whose frame carries it, ``-1``: the base frame), the
   constant ``G`` (3×4) from that frame to the shape's frame, and its bounding box in
@@ -29,9 +29,9 @@ import numpy as np
 from numba import types
 from numpy.typing import NDArray
 
-from acdm.fast.fk_kernel import compose, turn
-from acdm.fast.jit import BOOL, F1, F2, F3, I1, jit, jit_inline
-from acdm.fast.trig import cos_sin
+from acdm.kinematics.kernels.fk_kernel import compose, turn
+from acdm.kinematics.kernels.jit import BOOL, F1, F2, F3, I1, jit, jit_inline
+from acdm.kinematics.kernels.trig import cos_sin
 
 __all__ = ["broad_phase", "joint_frames", "shape_poses"]
 

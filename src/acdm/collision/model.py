@@ -35,13 +35,13 @@ from numpy.typing import ArrayLike, NDArray
 
 from acdm.collision.geometry import bounding_box, coal_geometry
 from acdm.description import RobotDescription
+from acdm.description.obstacles import Obstacle
 from acdm.errors import ModelError
-from acdm.fast.arrays import model_arrays
-from acdm.fast.threads import available_threads, run_chunks
 from acdm.kinematics.chain import fk_all
+from acdm.kinematics.compiled import compiled_model
+from acdm.kinematics.kernels.threads import available_threads, run_chunks
 from acdm.kinematics.model import KinematicModel, length_factor
 from acdm.kinematics.shapes import ShapeModel, shape_model
-from acdm.scene import Obstacle
 
 __all__ = ["MARGIN_M", "CollisionModel", "Contact", "collision_model"]
 
@@ -93,7 +93,7 @@ class CollisionModel:
 
         self.unit = model.length_unit
         self.metres = float(length_factor(self.unit, "m"))
-        self.dof = model_arrays(model).dof
+        self.dof = compiled_model(model).dof
         self.shapes: ShapeModel = shape_model(description, model)
         robot = self.shapes.collision()
         extra = tuple(o.in_length_unit(self.unit) for o in obstacles)
@@ -140,9 +140,9 @@ class CollisionModel:
     @staticmethod
     def _joint_tree(model: KinematicModel) -> tuple[NDArray[np.int64], NDArray[np.int64],
                                                      Array]:
-        """Each joint's parent, kind and constant from :mod:`acdm.fast.arrays`' folding
+        """Each joint's parent, kind and constant from :mod:`acdm.kinematics.compiled`' folding
         of the branches (a joint shared by branches has the same constant in each)."""
-        arrays = model_arrays(model)
+        arrays = compiled_model(model)
         dof = arrays.dof
         parent = np.full(dof, -1, dtype=np.int64)
         kind = np.zeros(dof, dtype=np.int64)

@@ -14,7 +14,7 @@ See :mod:`acdm.io.export_tree` for frames, masses, boxes and limits. MuJoCo spec
   with each other in MuJoCo (acdm's own checks use the adjacent rule,
   :mod:`acdm.collision`) but do collide with a scene's geoms of ``conaffinity="1"``.
   Meshes are ``<asset><mesh>`` files in ``meshes/`` beside the MJCF
-  (:func:`write_mjcf` writes them), scaled to metres.
+  (:func:`acdm.io.mjcf_files.write_mjcf` writes them), scaled to metres.
 - Tool frames are sites (``tool``, or ``tool_R4`` … for a tree).
 - A moving body without a module type gets no inertial; MuJoCo then refuses the model,
   so the export refuses it first, with a clear :class:`~acdm.errors.NotSupportedError`.
@@ -25,26 +25,25 @@ See :mod:`acdm.io.export_tree` for frames, masses, boxes and limits. MuJoCo spec
 from __future__ import annotations
 
 import math
-import os
 import xml.etree.ElementTree as ET
 from collections.abc import Callable
-from pathlib import Path
 from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import NDArray
 
+from acdm.catalog.boxes import type_colours
 from acdm.dynamics.bodies import GRAVITY
 from acdm.errors import NotSupportedError
-from acdm.io.colours import type_colours
 from acdm.io.export_tree import ExportTree
-from acdm.io.mesh_export import MESH_DIR, mesh_name, write_meshes
-from acdm.io.urdf_export import check_tree_shaped, fmt, fmts, mesh_sources, robot_tree
+from acdm.io.mesh_export import MESH_DIR, mesh_name
+from acdm.io.urdf_export import check_tree_shaped, fmt, fmts, robot_tree
 
 if TYPE_CHECKING:
-    from acdm.robot import Robot
+    from acdm.description import RobotDescription
+    from acdm.kinematics.model import KinematicModel
 
-__all__ = ["matrix_to_quat", "mjcf_document", "to_mjcf", "write_mjcf"]
+__all__ = ["matrix_to_quat", "mjcf_document", "to_mjcf"]
 
 
 def matrix_to_quat(R: NDArray[np.float64]) -> tuple[float, float, float, float]:
@@ -152,8 +151,13 @@ def _rigid_mass(tree: ExportTree, index: int, children: dict[int, list[int]]) ->
     return total
 
 
-def to_mjcf(robot: Robot) -> str:
-    """The robot as MJCF text for MuJoCo (metres, kg, rad).
+def to_mjcf(description: RobotDescription, model: KinematicModel | None = None) -> str:
+    """A serial or tree robot as MJCF text for MuJoCo (metres, kg, rad); closed chains
+    are written by :func:`acdm.io.mjcf_closed.closed_to_mjcf`.
+
+    Args:
+        description: The robot.
+        model: Its kinematic model (built from ``description`` when not given).
 
     Raises:
         NotSupportedError: a closed chain, or a moving instance without a module type.
@@ -161,12 +165,13 @@ def to_mjcf(robot: Robot) -> str:
     >>> import acdm
     >>> robot = acdm.load({"name": "r", "expression": "R1 · L2",
     ...                    "modules": {"R1": {"type": "Type3"}, "L2": {"type": "Link100"}}})
-    >>> '<joint name="R1" type="hinge"' in to_mjcf(robot)
+    >>> '<joint name="R1" type="hinge"' in to_mjcf(robot.description)
     True
     """
-    check_tree_shaped(robot, "MJCF")
-    tree = robot_tree(robot)
-    root = mjcf_document(tree, f"{robot.name}: {robot.expression}", robot.units.length)
+    check_tree_shaped(description, "MJCF")
+    tree = robot_tree(description, model)
+    root = mjcf_document(tree, f"{description.name}: {description.expression}",
+                         description.units.length)
     return mjcf_text(root)
 
 
@@ -241,23 +246,3 @@ def mjcf_document(tree: ExportTree, title: str, unit: str, *,
                 motor.set("ctrlrange", fmts((-link.effort, link.effort)))
                 motor.set("ctrllimited", "true")
     return root
-
-
-def write_mjcf(robot: Robot, path: str | os.PathLike[str]) -> list[str]:
-    """Write the robot's MJCF to ``path`` and its meshes beside it (``meshes/``);
-    return the files written. A closed chain is written through
-    :mod:`acdm.io.mjcf_closed`."""
-    from acdm.parallel.structure import closes_loops
-
-    target = Path(path)
-    target.parent.mkdir(parents=True, exist_ok=True)
-    if closes_loops(robot.expression):
-        from acdm.io.mjcf_closed import closed_to_mjcf, closed_tree
-        from acdm.parallel.robot import ParallelRobot
-
-        closed = ParallelRobot(robot.description)
-        text, tree = closed_to_mjcf(closed), closed_tree(closed)
-    else:
-        text, tree = to_mjcf(robot), robot_tree(robot)
-    target.write_text(text, encoding="utf-8")
-    return [str(target), *write_meshes(mesh_sources(tree), target.parent / MESH_DIR)]

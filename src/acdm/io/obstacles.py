@@ -38,11 +38,11 @@ from pydantic import ValidationError as PydanticValidationError
 from acdm.catalog.meshes import mesh_path
 from acdm.catalog.parts import Shape, as_matrix4
 from acdm.catalog.types import Pose
+from acdm.description.obstacles import Obstacle
+from acdm.documents.validation import raise_validation_error
+from acdm.documents.yamlsource import Document, load_document
 from acdm.errors import CatalogError, FileError, ParseError, RobotFileError
 from acdm.exact import Real, parse_real
-from acdm.io.validation import raise_validation_error
-from acdm.io.yamlsource import Document, load_document
-from acdm.scene import Obstacle
 
 __all__ = ["ObstacleSpec", "load_obstacles", "read_obstacles"]
 

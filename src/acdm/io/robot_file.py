@@ -19,7 +19,7 @@ A robot file::
 
 A closed chain (``B · (C1 + … + Ck) · P``) adds ``actuated: [D2, ...]``,
 ``branches: {R1: {base: 3 | {xyz, rpy}, platform: 2 | {xyz, rpy}}}`` and
-``platform_home: {xyz, rpy}`` (see :mod:`acdm.parallel.spec`).
+``platform_home: {xyz, rpy}`` (see :mod:`acdm.description.closed_chain`).
 
 Angles are read by the safe reader (``pi/2``, ``-pi/4``, ``90 deg``) and kept exact;
 a bare number is in ``units.angle``. Nothing in the file is evaluated as code.
@@ -56,11 +56,11 @@ from acdm.description import (
     Units,
     describe,
 )
+from acdm.documents.validation import raise_validation_error
+from acdm.documents.yamlsource import Document, load_document
 from acdm.errors import AcdmError, ParseError, RobotFileError
 from acdm.exact import Real
 from acdm.io.obstacles import ObstacleSpec, read_number, read_obstacles
-from acdm.io.validation import raise_validation_error
-from acdm.io.yamlsource import Document, load_document
 
 __all__ = ["load_description"]
 
