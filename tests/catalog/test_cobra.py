@@ -7,7 +7,6 @@ import copy
 import json
 import os
 import shutil
-import warnings
 from pathlib import Path
 from typing import Any
 
@@ -17,7 +16,7 @@ import pytest
 import acdm
 from acdm.algebra.ast import Kind
 from acdm.catalog import Catalog, load_catalog
-from acdm.errors import AcdmWarning, CatalogError, RobotFileError
+from acdm.errors import CatalogError, RobotFileError
 
 ROOT = Path(__file__).resolve().parents[2]
 IMPROV = ROOT / "examples" / "modules" / "improv" / "modules.json"
@@ -25,9 +24,7 @@ PRIMITIVES = ROOT / "examples" / "modules" / "geometric-primitives" / "modules.j
 
 
 def improv() -> Catalog:
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", AcdmWarning)  # L5's inertia (test below)
-        return load_catalog(IMPROV, base=Catalog())
+    return load_catalog(IMPROV, base=Catalog())
 
 
 def test_improv_database_is_read() -> None:
@@ -68,10 +65,10 @@ def test_improv_database_is_read() -> None:
 def test_improv_l5_has_a_non_physical_inertia_and_cannot_be_used() -> None:
     # The real database's L5: principal moments 0.000328, 0.000328, 0.000743 break the
     # triangle inequality. The rest of the database stays usable; L5 is refused.
-    with pytest.warns(AcdmWarning, match=r"modules\.14\.bodies\.0\.inertia"):
-        cat = load_catalog(IMPROV, base=Catalog())
+    cat = load_catalog(IMPROV, base=Catalog())
     assert "modules.14.bodies.0.inertia" in cat["L5"].defect
-    with pytest.raises(RobotFileError) as info, pytest.warns(AcdmWarning):
+    assert [t.name for t in cat if t.defect] == ["L5"]
+    with pytest.raises(RobotFileError) as info:
         acdm.load({"name": "x", "catalogs": [str(IMPROV)], "expression": "L1 · L2",
                    "modules": {"L1": {"type": "base"}, "L2": {"type": "L5"}}})
     assert "L5" in info.value.message and "triangle inequality" in info.value.message
@@ -175,10 +172,14 @@ def test_non_physical_inertia(primitives: tuple[Path, dict[str, Any]], inertia: 
                               words: str) -> None:
     folder, data = primitives
     module(data, "I shaped link 0.08-0.08-30")["bodies"][0]["inertia"] = inertia
-    with pytest.warns(AcdmWarning) as record:
-        cat = load_catalog(write(folder, data), base=Catalog())
-    assert words in str(record[0].message)
-    assert "modules.5.bodies.0.inertia" in cat["I shaped link 0.08-0.08-30"].defect
+    cat = load_catalog(write(folder, data), base=Catalog())
+    defect = cat["I shaped link 0.08-0.08-30"].defect
+    assert words in defect and "modules.5.bodies.0.inertia" in defect
+    with pytest.raises(RobotFileError, match=words):
+        acdm.load({"name": "x", "catalogs": [str(folder / "modules.json")],
+                   "expression": "L1 · L2",
+                   "modules": {"L1": {"type": "Base"},
+                               "L2": {"type": "I shaped link 0.08-0.08-30"}}})
 
 
 def test_massless_body_with_inertia(primitives: tuple[Path, dict[str, Any]]) -> None:
@@ -260,11 +261,9 @@ def test_a_good_mesh_inside_the_folder(primitives: tuple[Path, dict[str, Any]]) 
 
 
 def test_cobra_catalog_merges_over_the_builtin_and_robot_files_name_it() -> None:
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", AcdmWarning)
-        cat = load_catalog(IMPROV)
-        robot = acdm.load({"name": "x", "catalogs": [str(IMPROV)], "expression": "L1 · N2",
-                           "modules": {"L1": {"type": "base"}, "N2": {"type": "PB21"}}})
+    cat = load_catalog(IMPROV)
+    robot = acdm.load({"name": "x", "catalogs": [str(IMPROV)], "expression": "L1 · N2",
+                       "modules": {"L1": {"type": "base"}, "N2": {"type": "PB21"}}})
     assert "Type1" in cat and "PB21" in cat
     assert robot.dof == 2 and robot.joint_names == ("N2.1", "N2.2")
     np.testing.assert_allclose(robot.qlim, [[-2.9671] * 2, [2.9671] * 2])

@@ -18,7 +18,6 @@ import numpy as np
 import pytest
 
 import acdm
-from acdm.errors import AcdmWarning
 from acdm.io.urdf_export import write_urdf
 from acdm.robot import Robot
 
@@ -29,9 +28,7 @@ N_Q = 1000
 
 
 def load(name: str) -> Robot:
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", AcdmWarning)
-        robot = acdm.load(EXAMPLES / f"{name}.yaml")
+    robot = acdm.load(EXAMPLES / f"{name}.yaml")
     assert isinstance(robot, Robot)
     return robot
 

@@ -10,14 +10,11 @@ at 100 random q; acdm's tool frame is the last module's free connector.
 
 from __future__ import annotations
 
-import warnings
-
 import numpy as np
 import pinocchio as pin
 import pytest
 
 import acdm
-from acdm.errors import AcdmWarning
 from acdm.robot import Robot
 from tests.catalog.cobra_assemblies import (
     IMPROV,
@@ -33,9 +30,7 @@ N_Q = 100
 
 
 def load(assembly: Assembly, path: object) -> Robot:
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", AcdmWarning)  # IMPROV's L5 (never used here)
-        robot = acdm.load(assembly.robot_mapping(path))  # type: ignore[arg-type]
+    robot = acdm.load(assembly.robot_mapping(path))  # type: ignore[arg-type]
     assert isinstance(robot, Robot)
     return robot
 
@@ -108,10 +103,8 @@ def test_a_powerball_is_the_papers_cross_product() -> None:
         cross = acdm.load({"name": "rxr", "units": {"length": "m"}, "catalogs": [str(cat)],
                            "expression": "R1 × R2", "modules": {"R1": {"type": "Half1"},
                                                               "R2": {"type": "Half2"}}})
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", AcdmWarning)
-        ball = acdm.load({"name": "pb", "units": {"length": "m"}, "catalogs": [str(IMPROV)],
-                          "expression": "N1", "modules": {"N1": {"type": "PB21"}}})
+    ball = acdm.load({"name": "pb", "units": {"length": "m"}, "catalogs": [str(IMPROV)],
+                      "expression": "N1", "modules": {"N1": {"type": "PB21"}}})
     q = np.random.default_rng(3).uniform(-2.9, 2.9, (200, 2))
     np.testing.assert_allclose(cross.fkine(q), ball.fkine(q), rtol=0, atol=1e-12)
     assert cross.dh_table().to_text() == ball.dh_table().to_text()

@@ -29,7 +29,6 @@ module sets"; ``docs/module-sets.md``):
 from __future__ import annotations
 
 import math
-import warnings
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -59,7 +58,7 @@ from acdm.catalog.parts import (
     combine_inertias,
 )
 from acdm.catalog.types import Catalog, Joint, ModuleType, Pose
-from acdm.errors import AcdmWarning, CatalogError
+from acdm.errors import CatalogError
 from acdm.exact import Real
 
 __all__ = ["ROT_X_PI", "catalog_from_cobra"]
@@ -351,10 +350,10 @@ def _module_type(m: _Module) -> ModuleType:
         except CatalogError as exc:
             if "massless" in exc.message or "symmetric" in exc.message:
                 raise
-            # Real databases have such modules (IMPROV's L5): keep the rest usable.
+            # Real databases have such modules (IMPROV's L5): the rest stays usable, a
+            # robot using this one is refused with this message (acdm check and acdm
+            # catalog list it as unusable).
             defect = defect or str(exc)
-            warnings.warn(f"{exc}; module {name!r} cannot be used in a robot",
-                          AcdmWarning, stacklevel=2)
             inertia = np.array(body.inertia, dtype=np.float64)
         T = frames[k]
         bodies.append(ModuleBody(

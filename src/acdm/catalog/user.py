@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import functools
 import os
-import warnings
 from collections.abc import Mapping
 from typing import Any
 
@@ -18,7 +17,7 @@ from acdm.catalog.builtin import builtin_catalog
 from acdm.catalog.loader import catalog_from_document, folder_of
 from acdm.catalog.types import Catalog
 from acdm.documents.yamlsource import load_document
-from acdm.errors import AcdmWarning, CatalogError
+from acdm.errors import CatalogError
 
 __all__ = ["load_catalog"]
 
@@ -56,10 +55,7 @@ def load_catalog(
                                            and os.path.isfile(source)):
         path = os.path.abspath(os.fspath(source))
         st = os.stat(path)
-        catalog, caught = _read_file(path, name or os.fspath(source), st.st_mtime_ns,
-                                     st.st_size)
-        for message in caught:  # the warnings of the first read, again
-            warnings.warn(message, AcdmWarning, stacklevel=2)
+        catalog = _read_file(path, name or os.fspath(source), st.st_mtime_ns, st.st_size)
     else:
         catalog = _read(source, name)
     return catalog.merged_over(builtin_catalog() if base is None else base)
@@ -73,12 +69,9 @@ def _read(source: str | os.PathLike[str] | Mapping[str, Any], name: str | None) 
 
 
 @functools.lru_cache(maxsize=32)
-def _read_file(path: str, name: str | None, mtime: int, size: int
-               ) -> tuple[Catalog, tuple[Warning | str, ...]]:
+def _read_file(path: str, name: str | None, mtime: int, size: int) -> Catalog:
     """A catalog file read once per content version (the pure-Python YAML composer that
-    locates keys takes about a second for a 50 kB module database)."""
+    locates keys takes about a second for a 50 kB module database). A catalog file's
+    warnings (a non-unit joint axis) come on the first read only."""
     del mtime, size  # part of the cache key only
-    with warnings.catch_warnings(record=True) as caught:
-        warnings.simplefilter("always", AcdmWarning)
-        catalog = _read(path, name)
-    return catalog, tuple(w.message for w in caught)
+    return _read(path, name)

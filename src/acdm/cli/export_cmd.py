@@ -8,6 +8,8 @@ from pathlib import Path
 from acdm.cli.common import EXIT_OK, Output
 from acdm.cli.robot_args import add_robot_argument, load_robot
 from acdm.errors import ModelError
+from acdm.io.mjcf_files import write_mjcf
+from acdm.io.urdf_export import write_urdf
 
 
 def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser],
@@ -16,10 +18,12 @@ def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser],
     p = sub.add_parser("export", parents=[common], help="write URDF and/or MJCF (MuJoCo) files",
                        description="Write the robot as URDF and/or MJCF in SI units (lengths "
                        "converted to metres): a link per module with its mass, centre of mass, "
-                       "inertia and envelope box, joint limits from the module ratings. Closed "
+                       "inertia and visual and collision shapes, joint limits from the module "
+                       "ratings. Closed "
                        "chains are written to MJCF as a spanning tree with equality (weld) "
                        "constraints closing the loops and motors on the actuated joints; URDF "
-                       "refuses them. Give '-' to write to standard output.")
+                       "refuses them. Mesh files (STL) are written beside the exported file, "
+                       "in meshes/. Give '-' to write to standard output (no meshes).")
     add_robot_argument(p)
     p.add_argument("--urdf", metavar="OUT", help="URDF file to write (.urdf)")
     p.add_argument("--mjcf", metavar="OUT", help="MJCF file to write (.xml)")
@@ -48,12 +52,20 @@ def run(args: argparse.Namespace, out: Output) -> int:
         texts["urdf"] = robot.to_urdf()  # refuses a closed chain, with the reason
     if args.mjcf:
         texts["mjcf"] = robot.to_mjcf()
-    written = {kind: _write(getattr(args, kind), text, out) for kind, text in texts.items()}
-    if "-" in written.values():
+    if "-" in (args.urdf, args.mjcf):
+        for kind, text in texts.items():
+            _write(getattr(args, kind), text, out)
         return EXIT_OK
-    data = {"robot": robot.name, "files": written, "length_unit": "m",
-            "converted_from": robot.units.length,
-            "dof": robot.dof}
-    out.emit(data, lambda: "\n".join(f"wrote {kind.upper()}: {path}"
-                                     for kind, path in written.items()))
+    written: dict[str, str] = {}
+    meshes: list[str] = []
+    for kind in texts:  # with the mesh files beside each (meshes/)
+        writer = write_urdf if kind == "urdf" else write_mjcf
+        files = writer(robot.description, getattr(args, kind))
+        written[kind] = files[0]
+        meshes += [f for f in files[1:] if f not in meshes]
+    data = {"robot": robot.name, "files": written, "meshes": meshes, "length_unit": "m",
+            "converted_from": robot.units.length, "dof": robot.dof}
+    out.emit(data, lambda: "\n".join(
+        [f"wrote {kind.upper()}: {path}" for kind, path in written.items()]
+        + ([f"wrote {len(meshes)} mesh file(s) in {Path(meshes[0]).parent}"] if meshes else [])))
     return EXIT_OK

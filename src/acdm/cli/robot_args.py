@@ -8,6 +8,7 @@ import math
 import numpy as np
 from numpy.typing import NDArray
 
+from acdm.description.obstacles import Obstacle
 from acdm.errors import ModelError, NotSupportedError
 from acdm.exact import parse_real
 from acdm.robots.closed import ParallelRobot
@@ -65,3 +66,29 @@ def parse_q(text: str, dof: int, *, degrees: bool, kinds: tuple[str, ...]) -> ND
             v = math.radians(v)
         values.append(v)
     return np.array(values, dtype=np.float64)
+
+
+def add_collision_options(p: argparse.ArgumentParser, what: str) -> None:
+    """``--collisions`` and ``--obstacles FILE``."""
+    p.add_argument("--collisions", action="store_true", help=what)
+    p.add_argument("--obstacles", metavar="FILE", default=None,
+                   help="obstacles besides the robot file's: a file with an 'obstacles:' "
+                   "list (a task file may hold it), in its own length unit")
+
+
+def collision_robot(args: argparse.Namespace, robot: Robot | ParallelRobot
+                    ) -> tuple[Robot, tuple[Obstacle, ...]]:
+    """The robot for a collision check and the extra obstacles of ``--obstacles``.
+
+    Raises:
+        NotSupportedError: a closed chain.
+    """
+    if isinstance(robot, ParallelRobot):
+        raise NotSupportedError(
+            f"collision checks work on serial robots and trees; {robot.name} is a closed "
+            f"chain ({robot.expression})")
+    if args.obstacles is None:
+        return robot, ()
+    from acdm.io.obstacles import load_obstacles
+
+    return robot, load_obstacles(args.obstacles, unit=robot.units.length)
