@@ -12,7 +12,14 @@ from typing import Any
 
 from acdm.cli.closed_chain import run_ik
 from acdm.cli.common import EXIT_FAILED, EXIT_OK, Output
-from acdm.cli.robot_args import add_end_effector_option, add_robot_argument, load_robot, parse_q
+from acdm.cli.robot_args import (
+    add_end_effector_option,
+    add_robot_argument,
+    collision_robot,
+    load_robot,
+    parse_q,
+)
+from acdm.description.obstacles import Obstacle
 from acdm.errors import ModelError
 from acdm.io.pose_input import QUAT_ORDERS, parse_numbers, pose_from_text
 from acdm.report.formatting import numeric, pose_text, table
@@ -54,6 +61,11 @@ def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser],
     add_end_effector_option(p)
     p.add_argument("--platform", action="store_true", help="closed-chain robots: the pose is "
                    "the platform's frame, not the tool's")
+    p.add_argument("--collision-free", action="store_true",
+                   help="solve again from new random starts until the solution is free of "
+                   "collisions (self, and the robot file's and --obstacles' obstacles)")
+    p.add_argument("--obstacles", metavar="FILE", default=None,
+                   help="obstacles for --collision-free besides the robot file's")
     p.set_defaults(run=run)
 
 
@@ -72,6 +84,9 @@ def _finite(x: float) -> float | None:
 def run(args: argparse.Namespace, out: Output) -> int:
     """Solve and print the result."""
     robot = load_robot(args)
+    obstacles: tuple[Obstacle, ...] = ()
+    if args.collision_free:  # serial robots and trees (a clear error for a closed chain)
+        robot, obstacles = collision_robot(args, robot)
     kinds = tuple(lim.kind for lim in robot.limits)
     T = pose_from_text(xyz=args.xyz, rpy=args.rpy, quat=args.quat, quat_order=args.quat_order,
                        matrix=args.matrix, degrees=args.deg)
@@ -88,7 +103,8 @@ def run(args: argparse.Namespace, out: Output) -> int:
     q0 = None if args.q0 is None else parse_q(args.q0, robot.dof, degrees=args.deg, kinds=kinds)
     result = robot.ikine(T, q0, mask=mask, restarts=args.restarts, seed=args.seed,
                          tol=_tolerance(args.tol), end_effector=args.ee,
-                         max_iterations=args.max_iterations)
+                         max_iterations=args.max_iterations,
+                         collision_free=args.collision_free, obstacles=obstacles)
     unit = robot.units.length
     shown = [math.degrees(v) if k == "R" else v for v, k in zip(result.q, kinds, strict=True)]
     data: dict[str, Any] = {

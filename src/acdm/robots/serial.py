@@ -281,12 +281,26 @@ class Robot(RobotBase):
     def ikine(self, T: ArrayLike, q0: ArrayLike | None = None, *,
               mask: ArrayLike | None = None, restarts: int = 20, seed: int | None = 0,
               tol: float | tuple[float, float] = 1e-6, end_effector: str | int | None = None,
-              max_iterations: int = 100, method: str = "lm") -> IKResult:
-        """Inverse kinematics of one ``(4, 4)`` target (see :func:`acdm.ik.api.ikine`)."""
-        result: IKResult = _ik_api().ikine(
-            self.ik_context, T, q0, mask=mask, restarts=restarts, seed=seed, tol=tol,
-            end_effector=end_effector, max_iterations=max_iterations, method=method)
-        return result
+              max_iterations: int = 100, method: str = "lm", collision_free: bool = False,
+              obstacles: Sequence[Obstacle] = (), attempts: int = 20) -> IKResult:
+        """Inverse kinematics of one ``(4, 4)`` target (see :func:`acdm.ik.api.ikine`).
+
+        With ``collision_free``, up to ``attempts`` solves from new random starts until a
+        solution is free of collisions with itself and ``obstacles`` (and the robot
+        file's); ``reason`` says when none is (:mod:`acdm.collision.ik`)."""
+        def solve(start: ArrayLike | None, attempt_seed: int | None) -> IKResult:
+            result: IKResult = _ik_api().ikine(
+                self.ik_context, T, start, mask=mask, restarts=restarts, seed=attempt_seed,
+                tol=tol, end_effector=end_effector, max_iterations=max_iterations,
+                method=method)
+            return result
+
+        if not collision_free:
+            return solve(q0, seed)
+        from acdm.collision.ik import collision_free as free
+
+        cm = self.collision_model(obstacles)
+        return free(solve, lambda q: bool(cm.collides(cm.q_array(q))[0]), q0, seed, attempts)
 
     def ikine_batch(self, targets: ArrayLike, q0: ArrayLike | None = None, *,
                     mask: ArrayLike | None = None, restarts: int = 20, seed: int | None = 0,
