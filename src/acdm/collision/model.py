@@ -12,13 +12,15 @@ base cannot move relative to the obstacles: a robot standing on its table touche
 
 How (coal is the engine of record; ``docs/module-sets.md``):
 
-1. A compiled broad phase (:mod:`acdm.collision.kernel`) computes all shape poses from
-   ``q`` in one pass and drops the pairs whose bounding boxes are provably more than
-   :data:`MARGIN_M` apart (bounding spheres, then the 15-axis OBB test), on all cores
-   for large batches.
-2. Every remaining pair goes to ``coal`` (``ComputeCollision`` with pinocchio's default
-   request: no contacts, security margin 0), in metres; ``in_collision`` stops at a
-   configuration's first collision.
+1. A compiled pass (:mod:`acdm.collision.kernel`) computes all shape poses from ``q``
+   and sorts the pairs: those whose bounding boxes are provably more than
+   :data:`MARGIN_M` apart (bounding spheres, then the 15-axis OBB test) are free; two
+   boxes, two spheres or a box and a sphere that overlap by more than the margin by
+   the exact tests of those primitives collide; on all cores for large batches.
+2. Every other pair (near contact, cylinders, meshes) goes to ``coal``
+   (``ComputeCollision`` with pinocchio's default request: no contacts, security margin
+   0; no warm start), in metres; ``in_collision`` stops at a configuration's first
+   collision. :meth:`CollisionModel.contacts` asks coal about every pair.
 
 So the answer is coal's, pair for pair, as pinocchio's ``computeCollisions`` on the
 exported URDF (tested at 1,000 configurations of three robots).
@@ -34,6 +36,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from acdm.collision.geometry import bounding_box, coal_geometry
+from acdm.collision.kernel import KIND_BOX, KIND_OTHER, KIND_SPHERE, pack
 from acdm.description import RobotDescription
 from acdm.description.obstacles import Obstacle
 from acdm.errors import ModelError
@@ -117,7 +120,11 @@ class CollisionModel:
             link.append(-1)
         self.link = np.array(link, dtype=np.int64)
         self.G = _rows(np.array(G, dtype=np.float64).reshape(-1, 4, 4))
-        boxes = [bounding_box(s.shape) for s in robot] + [bounding_box(o.shape) for o in extra]
+        shapes = [s.shape for s in robot] + [o.shape for o in extra]
+        boxes = [bounding_box(shape) for shape in shapes]
+        self.shape_kind = np.array([KIND_BOX if shape.kind == "box" else KIND_SPHERE
+                                    if shape.kind == "sphere" else KIND_OTHER
+                                    for shape in shapes], dtype=np.int64)
         self.c = np.array([b[0] for b in boxes], dtype=np.float64).reshape(-1, 3)
         self.e = np.array([b[1] for b in boxes], dtype=np.float64).reshape(-1, 3)
         n_robot = len(robot)
@@ -132,8 +139,10 @@ class CollisionModel:
         self.pairs = np.array(pairs, dtype=np.int64).reshape(-1, 2)
         self.pa = np.ascontiguousarray(self.pairs[:, 0])
         self.pb = np.ascontiguousarray(self.pairs[:, 1])
-        self.margin = np.array([MARGIN_M / self.metres])
-        shapes = [s.shape for s in robot] + [o.shape for o in extra]
+        self.margin = MARGIN_M / self.metres
+        self.ints, self.floats = pack(self.parent, self.kind, self.C, self.link, self.G,
+                                      self.c, self.e, self.shape_kind, self.pa, self.pb,
+                                      self.margin)
         self._shapes = shapes
         self._coal: list[Any] | None = None
 
@@ -186,14 +195,14 @@ class CollisionModel:
         return np.ascontiguousarray(arr)
 
     def candidates(self, q: Array) -> NDArray[np.uint8]:
-        """``(N, P)``: 1 where the broad phase cannot rule a pair out."""
+        """``(N, P)``: each pair's status (:mod:`acdm.collision.kernel`): 0 certainly
+        apart, 2 certainly colliding, 1 for coal to decide."""
         from acdm.collision.kernel import broad_phase
 
         out = np.zeros((q.shape[0], self.pairs.shape[0]), dtype=np.uint8)
 
         def work(a: int, b: int) -> bool:
-            return bool(broad_phase(self.parent, self.kind, self.C, q[a:b], self.link, self.G,
-                                    self.c, self.e, self.pa, self.pb, self.margin, out[a:b]))
+            return bool(broad_phase(self.ints, self.floats, q[a:b], out[a:b]))
 
         n = q.shape[0]
         threads = available_threads() if n >= PARALLEL_MIN else 1
@@ -207,7 +216,7 @@ class CollisionModel:
         from acdm.collision.kernel import shape_poses
 
         out = np.empty((q.shape[0], self.link.shape[0], 12))
-        if not shape_poses(self.parent, self.kind, self.C, q, self.link, self.G, out):
+        if not shape_poses(self.ints, self.floats, q, out):
             raise ModelError("joint values must be finite")
         return out
 
@@ -218,20 +227,54 @@ class CollisionModel:
         return T
 
     def collides(self, q: Array, flags: NDArray[np.uint8] | None = None) -> NDArray[np.bool_]:
-        """``(N,)``: whether each row of ``q`` has a colliding pair (coal decides the
-        broad phase's candidates; each row stops at its first collision)."""
-        out = self._narrow(q, flags, first=True)
-        return np.asarray(out.any(axis=1) if out.size else np.zeros(q.shape[0], dtype=bool))
+        """``(N,)``: whether each row of ``q`` has a colliding pair (each row stops at its
+        first collision; coal decides what the compiled tests leave open)."""
+        flags = self.candidates(q) if flags is None else flags
+        hit = (flags == 2).any(axis=1)
+        open_rows = ~hit & (flags == 1).any(axis=1)
+        if open_rows.any():
+            hit[open_rows] = self._narrow(q[open_rows], flags[open_rows], first=True).any(axis=1)
+        return np.asarray(hit)
+
+    def collides_one(self, q: Array) -> bool:
+        """:meth:`collides` for one joint vector ``q`` ``(dof,)`` (C-contiguous float64),
+        in one compiled pass."""
+        from acdm.collision.kernel import one_pass
+
+        W = np.empty((self.link.shape[0], 12))
+        todo = np.empty(self.pairs.shape[0], dtype=np.int64)
+        count = one_pass(self.ints, self.floats, q, W, todo)
+        if count < 0:
+            if count == -2:
+                raise ModelError("joint values must be finite")
+            return True
+        if count == 0:
+            return False
+        self._geometry()
+        request, result, tf, collide = self._request, self._result, self._tf, self._collide
+        metres = self.metres
+        for k in todo[:count].tolist():
+            i, j = self.pa[k], self.pb[k]
+            ti, tj = tf[i], tf[j]
+            Wi, Wj = W[i].reshape(3, 4), W[j].reshape(3, 4)
+            ti.setRotation(np.asfortranarray(Wi[:, :3]))
+            ti.setTranslation(Wi[:, 3] * metres)
+            tj.setRotation(np.asfortranarray(Wj[:, :3]))
+            tj.setTranslation(Wj[:, 3] * metres)
+            result.clear()
+            if collide[k](ti, tj, request, result):
+                return True
+        return False
 
     def pair_collisions(self, q: Array) -> NDArray[np.bool_]:
-        """``(N, P)``: coal's answer for every checked pair at every row of ``q``."""
-        return self._narrow(q, None, first=False)
+        """``(N, P)``: whether each checked pair collides at each row of ``q``."""
+        flags = self.candidates(q)
+        return self._narrow(q, flags, first=False) | (flags == 2)
 
-    def _narrow(self, q: Array, flags: NDArray[np.uint8] | None, first: bool
-                ) -> NDArray[np.bool_]:
-        flags = self.candidates(q) if flags is None else flags
+    def _narrow(self, q: Array, flags: NDArray[np.uint8], first: bool) -> NDArray[np.bool_]:
+        """coal's answer for the pairs of status 1 (``first``: stop at a row's first)."""
         hit = np.zeros(flags.shape, dtype=bool)
-        rows, pairs = np.nonzero(flags)  # row-major: each row's pairs together
+        rows, pairs = np.nonzero(flags == 1)  # row-major: each row's pairs together
         if rows.size == 0:
             return hit
         self._geometry()

@@ -351,9 +351,11 @@ class Robot(RobotBase):
         obstacle: a bool for ``q`` of shape ``(dof,)``, an ``(N,)`` bool array for
         ``(N, dof)`` (compiled broad phase on all cores; coal decides)."""
         cm = self.collision_model(obstacles)
+        if type(q) is np.ndarray and q.shape == (cm.dof,) and q.dtype == np.float64 \
+                and q.flags.c_contiguous:
+            return cm.collides_one(q)  # the common single call, without conversions
         arr = cm.q_array(q)
-        hits = cm.collides(arr)
-        return bool(hits[0]) if np.ndim(q) == 1 else hits
+        return cm.collides_one(arr[0]) if np.ndim(q) == 1 else cm.collides(arr)
 
     def collisions(self, q: ArrayLike, *, obstacles: Sequence[Obstacle] = ()
                    ) -> tuple[Contact, ...]:
