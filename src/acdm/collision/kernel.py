@@ -221,7 +221,7 @@ def _status(W: Array, a: int, b: int, c: Array, e: Array, kind: IntArray,
 
 def pack(parent: IntArray, kind: IntArray, C: Array, link: IntArray, G: Array, c: Array,
          e: Array, shape_kind: IntArray, pa: IntArray, pb: IntArray,
-         margin: float) -> tuple[Array, IntArray]:
+         margin: float) -> tuple[IntArray, Array]:
     """The data of a collision model in the two vectors the kernels take (a numba call
     costs a fraction of a microsecond per argument): ``ints = [J, S, P, parent, kind,
     link, shape kind, pa, pb]`` and ``floats = [margin, C (J×12), G (S×12), c (S×3),

@@ -269,7 +269,8 @@ class CollisionModel:
     def pair_collisions(self, q: Array) -> NDArray[np.bool_]:
         """``(N, P)``: whether each checked pair collides at each row of ``q``."""
         flags = self.candidates(q)
-        return self._narrow(q, flags, first=False) | (flags == 2)
+        out: NDArray[np.bool_] = self._narrow(q, flags, first=False) | (flags == 2)
+        return out
 
     def _narrow(self, q: Array, flags: NDArray[np.uint8], first: bool) -> NDArray[np.bool_]:
         """coal's answer for the pairs of status 1 (``first``: stop at a row's first)."""
