@@ -29,6 +29,7 @@ sys.path.insert(0, str(HERE))
 
 import peers  # noqa: E402
 from report import Row, machine, markdown_table, profile_text, results_markdown  # noqa: E402
+from collision_bench import collision_rows  # noqa: E402
 from symbolic_bench import symbolic_rows  # noqa: E402
 
 import acdm  # noqa: E402
@@ -49,6 +50,12 @@ NOTES = (
     "λ = 0.1·E, random start, 20 restarts, tol 1e-6 mm and rad, seed 0) against "
     "ets.ik_LM(T, tol) per target (defaults: random start, 30 iterations × 100 searches, "
     "method 'chan', λ = 1·E); both timed with the same loop.",
+    "Collisions: robot.in_collision on the paper's robot with its envelope shapes (a housing "
+    "and a head box per module, 12 boxes, 41 pairs two joints apart) against pinocchio's "
+    "computeCollisions(stop at the first collision) on the URDF acdm exports, loaded with "
+    "buildModelsFromUrdf, with the same pairs; both agree on 2,000 configurations before "
+    "the timing (benchmarks/collision_bench.py). Single: the mean over 1,000 random q one "
+    "call at a time; batched: one (N, 6) call against a Python loop.",
     "Kernels compile once (numba, cache=True) and are loaded from the disk cache later; "
     "the first run after installing acdm spends several seconds compiling, outside "
     "every timed region (each step warms up first).",
@@ -346,7 +353,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--quick", action="store_true", help="small sizes; write nothing")
     ap.add_argument("--output", type=Path, default=HERE / "RESULTS.md")
     ap.add_argument("--only", nargs="+", metavar="STEP", help="run only these steps (batched-fk "
-                    "single-calls ik batch-ik start-up memory symbolic); writes nothing")
+                    "single-calls ik batch-ik start-up memory symbolic collisions); writes nothing")
     args = ap.parse_args(argv)
     if os.environ.get("OPENBLAS_CORETYPE"):
         print("note: OPENBLAS_CORETYPE is set; numpy's BLAS may run a slow kernel")
@@ -370,6 +377,8 @@ def main(argv: list[str] | None = None) -> int:
         ("start-up", lambda: startup(repeats)),
         ("memory", lambda: memory(robot, 100_000 if small else 1_000_000)),
         ("symbolic", lambda: symbolic_rows(3 if small else repeats)),
+        ("collisions", lambda: collision_rows(robot, repeats, 1_000,
+                                              10_000 if small else 100_000)),
     ]
     if args.only:
         quick = True  # a partial run never replaces RESULTS.md

@@ -28,6 +28,7 @@ exported URDF (tested at 1,000 configurations of three robots).
 
 from __future__ import annotations
 
+import threading
 from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
@@ -37,6 +38,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from acdm.collision.geometry import bounding_box, coal_geometry
 from acdm.collision.kernel import KIND_BOX, KIND_OTHER, KIND_SPHERE, pack
+from acdm.collision.kernel import one_pass as _one_pass
 from acdm.description import RobotDescription
 from acdm.description.obstacles import Obstacle
 from acdm.errors import ModelError
@@ -145,6 +147,7 @@ class CollisionModel:
                                       self.margin)
         self._shapes = shapes
         self._coal: list[Any] | None = None
+        self._buffers = threading.local()  # the single call's work arrays, per thread
 
     @staticmethod
     def _joint_tree(model: KinematicModel) -> tuple[NDArray[np.int64], NDArray[np.int64],
@@ -239,11 +242,13 @@ class CollisionModel:
     def collides_one(self, q: Array) -> bool:
         """:meth:`collides` for one joint vector ``q`` ``(dof,)`` (C-contiguous float64),
         in one compiled pass."""
-        from acdm.collision.kernel import one_pass
-
-        W = np.empty((self.link.shape[0], 12))
-        todo = np.empty(self.pairs.shape[0], dtype=np.int64)
-        count = one_pass(self.ints, self.floats, q, W, todo)
+        buffers = self._buffers
+        try:
+            W, todo = buffers.W, buffers.todo
+        except AttributeError:  # first call on this thread
+            W = buffers.W = np.empty((self.link.shape[0], 12))
+            todo = buffers.todo = np.empty(self.pairs.shape[0], dtype=np.int64)
+        count = _one_pass(self.ints, self.floats, q, W, todo)
         if count < 0:
             if count == -2:
                 raise ModelError("joint values must be finite")

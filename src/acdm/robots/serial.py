@@ -350,7 +350,7 @@ class Robot(RobotBase):
         """Whether the robot hits itself (the adjacent rule, :mod:`acdm.collision`) or an
         obstacle: a bool for ``q`` of shape ``(dof,)``, an ``(N,)`` bool array for
         ``(N, dof)`` (compiled broad phase on all cores; coal decides)."""
-        cm = self.collision_model(obstacles)
+        cm = self._collision_model if not obstacles else self.collision_model(obstacles)
         if type(q) is np.ndarray and q.shape == (cm.dof,) and q.dtype == np.float64 \
                 and q.flags.c_contiguous:
             return cm.collides_one(q)  # the common single call, without conversions
@@ -367,6 +367,11 @@ class Robot(RobotBase):
             raise ModelError(f"collisions() takes one q of shape ({self.dof},), got shape "
                              f"{np.shape(q)}; use in_collision() for a batch")
         return self.collision_model(obstacles).contacts(np.asarray(q, dtype=np.float64))
+
+    @cached_property
+    def _collision_model(self) -> CollisionModel:
+        """The collision model with the robot file's obstacles only (not pickled)."""
+        return self.collision_model()
 
     @cached_property
     def _collision_models(self) -> dict[tuple[Obstacle, ...], Any]:
