@@ -28,8 +28,8 @@ HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 
 import peers  # noqa: E402
-from report import Row, machine, markdown_table, profile_text, results_markdown  # noqa: E402
 from collision_bench import collision_rows  # noqa: E402
+from report import Row, machine, markdown_table, profile_text, results_markdown  # noqa: E402
 from symbolic_bench import symbolic_rows  # noqa: E402
 
 import acdm  # noqa: E402

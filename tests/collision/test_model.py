@@ -134,7 +134,7 @@ def test_the_compiled_decisions_are_coals(seed: int) -> None:
         R = np.linalg.qr(rng.normal(size=(3, 3)))[0]
         R *= np.sign(np.linalg.det(R))
         T = np.eye(4)
-        T[:3, :3], T[:3, 3] = R, rng.uniform(-250, 250, 3) + [0, 0, 150]
+        T[:3, :3], T[:3, 3] = R, rng.uniform(-250, 250, 3) + np.array([0.0, 0.0, 150.0])
         obstacles.append(Obstacle(f"o{k}", Shape(kind, dims, T), "mm"))  # type: ignore[arg-type]
     cm = robot.collision_model(obstacles)
     assert cm.pairs.shape[0] == 2 * 12  # the moving sphere and box against each obstacle
