@@ -49,12 +49,41 @@ def test_displacement_joint_has_a_rail_of_its_stroke() -> None:
     assert rail.size[2] == 120.0 and not rail.moving
 
 
-def test_explicit_dh_instances_are_sticks_with_joint_cylinders() -> None:
+def test_explicit_dh_instances_draw_their_types_shapes() -> None:
+    # The paper's robot: each module's envelope boxes, output face on D-H frame i.
     robot = _robot("paper-6dof")
     scene = robot_scene(robot)
-    assert not scene.polygons and len(scene.sticks) == 6 and len(scene.cylinders) == 6
+    assert len(scene.polygons) == 6 * 2 * 6 and not scene.sticks and not scene.cylinders
     tip = scene.tools[0][1]
     np.testing.assert_allclose(tip, robot.home()[:3, 3], atol=1e-9)   # (0, -111, 1394)
+    top = np.concatenate([p for p, _ in scene.polygons[-6:]])          # R6's head
+    assert top[:, 2].max() == pytest.approx(1394.0)
+
+
+def test_instances_without_shapes_are_sticks_with_joint_cylinders() -> None:
+    robot = acdm.load({"name": "bare", "expression": "R1 · R2",
+                       "modules": {"R1": {"kind": "R", "dh": {"d": 100}},
+                                   "R2": {"kind": "R", "dh": {"a": 100}}}})
+    scene = robot_scene(robot)
+    assert not scene.polygons and len(scene.sticks) == 2 and len(scene.cylinders) == 2
+
+
+def test_module_sets_draw_their_cylinders_spheres_and_meshes() -> None:
+    from acdm.viz.robot_plot import MESH_FACES
+
+    robot = _robot("improv-6dof")
+    scene = robot_scene(robot)
+    sizes = [len(p) for p, _ in scene.polygons]
+    # Meshes as triangles (at most MESH_FACES each), cylinders with 16 sides and two
+    # 16-gon caps, spheres as quads.
+    assert sizes.count(3) <= 3 * MESH_FACES and sizes.count(3) > 1000
+    assert sizes.count(16) == 2 * 6 and sizes.count(4) >= 6 * 16 + 3 * 72
+    # One label per module, the PowerBalls' two parts included.
+    assert [t for _, t in scene.labels] == ["$L^{1}$", "$N^{2}$", "$L^{3}$", "$N^{4}$",
+                                            "$L^{5}$", "$N^{6}$", "$L^{7}$"]
+    points = np.concatenate([p for p, _ in scene.polygons])
+    # The flange's mesh reaches 16 mm past its distal connector (the tool frame).
+    assert points[:, 2].max() == pytest.approx(robot.home()[2, 3] + 16.0, abs=0.5)
 
 
 def test_box_layout_detection() -> None:

@@ -356,9 +356,11 @@ def _module_type(m: _Module) -> ModuleType:
             defect = defect or str(exc)
             inertia = np.array(body.inertia, dtype=np.float64)
         T = frames[k]
-        bodies.append(ModuleBody(
-            body.ID, moved[k], m.shapes(body.visual, T, (*where, "visual")),
-            m.shapes(body.collision, T, (*where, "collision")), _mass(body, inertia, T)))
+        collision = m.shapes(body.collision, T, (*where, "collision"))
+        # A body without visual geometry is drawn as its collision geometry (as Timor).
+        visual = m.shapes(body.visual, T, (*where, "visual")) if body.visual else collision
+        bodies.append(ModuleBody(body.ID, moved[k], visual, collision,
+                                 _mass(body, inertia, T)))
     connectors: list[Connector] = []
     surfaces: list[tuple[int, Pose]] = []
     points: list[Array] = []

@@ -10,7 +10,7 @@ from __future__ import annotations
 import math
 import os
 import warnings
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from fractions import Fraction
 from math import isqrt
 from pathlib import Path
@@ -86,12 +86,18 @@ def _degrees(angle: Real) -> float:
     return float(angle.rational) * 180 / math.pi + float(angle.pi) * 180
 
 
-def _bodies(spec: _Spec, envelope: tuple[float, float, float], folder: Path, doc: Document,
+def _bodies(spec: _Spec, envelope: tuple[float, float, float],
+            surfaces: Sequence[tuple[int, Pose]], folder: Path, doc: Document,
             key_path: tuple[str | int, ...]) -> tuple[ModuleBody, ...]:
-    """The shapes of a type: its ``geometry``, or boxes of its envelope."""
+    """The shapes of a type: its ``geometry``, or boxes of its envelope when its surfaces
+    are the envelope's box layout (otherwise the box would not be where the module is:
+    no shapes)."""
     kind = Kind(spec.kind)
-    if spec.geometry is None:
-        return envelope_bodies(kind, envelope)
+    if spec.geometry is None:  # boxes of the envelope, when the surfaces are its layout
+        layout = dict(box_layout(spec.envelope))
+        if all(layout.get(code) == pose for code, pose in surfaces):
+            return envelope_bodies(kind, envelope)
+        return ()
     parts: dict[bool, tuple[list[Shape], list[Shape]]] = {False: ([], []), True: ([], [])}
     for k, g in enumerate(spec.geometry):
         pose = as_matrix4(g.pose.to_pose().as_matrix())
@@ -142,7 +148,7 @@ def _module_type(name: str, spec: _Spec, unit: str, doc: Document, folder: Path)
             else _degrees(spec.repeatability),
             description=spec.description,
             source=spec.source if spec.source is not None else f"user catalog {doc.path}",
-            bodies=_bodies(spec, envelope, folder, doc, key_path))
+            bodies=_bodies(spec, envelope, tuple(surfaces.items()), folder, doc, key_path))
     except CatalogError as exc:  # pragma: no cover - the schema checks all of these first
         line, column = doc.locate(key_path)
         raise CatalogError(exc.message, path=doc.path, key_path=key_path, line=line,

@@ -42,8 +42,8 @@ from numpy.typing import NDArray
 
 from acdm.errors import CatalogError
 
-__all__ = ["MAX_MESH_BYTES", "MAX_TRIANGLES", "MESH_SUFFIXES", "MeshData", "mesh_path",
-           "read_mesh"]
+__all__ = ["MAX_MESH_BYTES", "MAX_TRIANGLES", "MESH_SUFFIXES", "MeshData", "display_mesh",
+           "mesh_path", "read_mesh"]
 
 #: File endings a mesh may have.
 MESH_SUFFIXES = (".stl", ".obj", ".ply", ".wrl")
@@ -208,3 +208,48 @@ def _read_wrl(path: str) -> tuple[NDArray[np.float64], NDArray[np.int64]]:
         offset += len(pts)
     return np.concatenate(vertices), (np.concatenate(faces) if faces
                                       else np.zeros((0, 3), dtype=np.int64))
+
+
+def display_mesh(path: str, max_faces: int = 1500) -> MeshData:
+    """The mesh of ``path`` with at most ``max_faces`` triangles, for pictures and the web
+    page; collision checks and exports always use every triangle.
+
+    Vertex clustering (Rossignac–Borrel): vertices snapped to a grid are merged (at
+    their mean), triangles that collapse are dropped; the grid is coarsened until the
+    mesh is small enough. Hand-written because quadric decimation
+    (``fast_simplification``) drops whole parts of the IMPROV meshes (L3 loses 8 cm of
+    its 16), while clustering keeps every part to within a grid cell.
+    """
+    st = os.stat(path)
+    return _display(path, st.st_size, st.st_mtime_ns, int(max_faces))
+
+
+@functools.lru_cache(maxsize=256)
+def _display(path: str, size: int, mtime: int, max_faces: int) -> MeshData:
+    del size, mtime  # part of the cache key only
+    mesh = read_mesh(path)
+    v, f = mesh.vertices, mesh.faces
+    if f.shape[0] <= max_faces:
+        return mesh
+    low = v.min(axis=0)
+    extent = max(float(np.ptp(v, axis=0).max()), 1e-300)
+    cells = 256
+    while True:
+        key = np.floor((v - low) / (extent / cells)).astype(np.int64)
+        _, cell = np.unique(key, axis=0, return_inverse=True)
+        cell = cell.reshape(-1)
+        count = np.bincount(cell)
+        merged = np.stack([np.bincount(cell, weights=v[:, k]) / count for k in range(3)],
+                          axis=1)
+        tri = cell[f]
+        tri = tri[(tri[:, 0] != tri[:, 1]) & (tri[:, 1] != tri[:, 2])
+                  & (tri[:, 0] != tri[:, 2])]
+        _, first = np.unique(np.sort(tri, axis=1), axis=0, return_index=True)
+        tri = tri[np.sort(first)]
+        if tri.shape[0] <= max_faces or cells <= 4:
+            break
+        cells //= 2
+    merged.flags.writeable = False
+    tri = np.ascontiguousarray(tri, dtype=np.int64)
+    tri.flags.writeable = False
+    return MeshData(merged, tri, path)

@@ -2,12 +2,15 @@
 
 What is drawn (README, "Pictures"):
 
-- Each catalog module whose surfaces are the box layout of its envelope is drawn as
-  boxes placed in its module frame (the frame after the ``lead`` steps of its segment):
-  a joint module as its fixed housing plus its moving head (see :mod:`acdm.catalog.boxes`),
-  a link as one box; coloured by module type.
-- Explicit-D-H instances and explicit-geometry modules (e.g. imported from URDF), whose
-  bodies are unknown, are drawn as sticks between consecutive frame origins plus a
+- Each module with shapes (its type's visual geometry, :mod:`acdm.kinematics.shapes`)
+  is drawn as those shapes where the model puts them: boxes, cylinders and spheres as
+  polygons, meshes as triangles (decimated to at most :data:`MESH_FACES` for the
+  picture); coloured by module type, what is fixed to a joint module's mount darker.
+  The built-in modules are the boxes of their envelopes (housing and moving head; a
+  displacement joint also gets a thin rail of its stroke, as in
+  :mod:`acdm.catalog.boxes`).
+- Instances without shapes (no module type, or a type whose shapes are unknown, e.g.
+  imported from URDF) are drawn as sticks between consecutive frame origins plus a
   cylinder along each joint axis (a square prism for a displacement joint).
 - Every joint axis as a dash-dotted line; optionally the frames (x red, y green, z blue)
   of the base, every instance's output and the tools; labels with the ACDM names
@@ -34,8 +37,11 @@ from acdm.catalog.boxes import (
     module_parts,
     type_colours,
 )
+from acdm.catalog.meshes import display_mesh
+from acdm.catalog.parts import Shape
 from acdm.errors import ModelError
 from acdm.kinematics.chain import fk_all
+from acdm.kinematics.shapes import PlacedShape
 from acdm.kinematics.steps import MDH, Prismatic, Revolute, joint_kind
 
 if TYPE_CHECKING:
@@ -43,8 +49,11 @@ if TYPE_CHECKING:
 
     from acdm.robot import Robot
 
-__all__ = ["VIEWS", "RobotScene", "draw_scene", "plot_robot", "robot_scene", "save_robot_gif",
-           "save_robot_plot"]
+__all__ = ["MESH_FACES", "VIEWS", "RobotScene", "draw_scene", "plot_robot", "robot_scene",
+           "save_robot_gif", "save_robot_plot", "shape_faces"]
+
+#: Most triangles a mesh is drawn with (its file may have many more).
+MESH_FACES = 1500
 
 #: View name → (elevation, azimuth) in degrees.
 VIEWS = {"iso": (24.0, -52.0), "front": (0.0, -90.0), "side": (0.0, 0.0), "top": (90.0, -90.0)}
@@ -55,7 +64,7 @@ class RobotScene:
     """Everything to draw, in the robot's length unit (base frame).
 
     Attributes:
-        polygons: Box faces ``(4, 3)`` with their RGB colour.
+        polygons: Faces ``(k, 3)`` of the module shapes with their RGB colour.
         sticks: Polylines ``(k, 3)`` with colour (links of explicit-D-H instances).
         cylinders: Joint bodies: (centre, unit axis, radius, half length, colour, square).
         axes: Joint axis segments ``(2, 3)``.
@@ -110,6 +119,10 @@ def robot_scene(robot: Robot, q: ArrayLike | None = None) -> RobotScene:
     origins = np.concatenate([F[:, :3, 3] for F in chains])
     scale = max(float(np.ptp(origins, axis=0).max()), 1e-9)
     scene = RobotScene([], [], [], [], [chains[0][0]], [], [], scale)
+    visual: dict[int, list[PlacedShape]] = {}
+    for placed in robot.shape_model.visual():
+        visual.setdefault(placed.segment, []).append(placed)
+    centres: dict[str, list[NDArray[np.float64]]] = {}
     for index, seg in enumerate(model.segments):
         F, k = frames_of[index]
         inst = by_name[seg.instance]
@@ -118,25 +131,23 @@ def robot_scene(robot: Robot, q: ArrayLike | None = None) -> RobotScene:
         mount, end = F[k + seg.lead], F[k + len(seg.steps)]
         scene.frames.append(end)
         jq = 0.0 if seg.joint is None else float(qa[seg.joint])
-        boxed = mt is not None and inst.dh is None and has_box_layout(mt)
-        centre = mount[:3, 3]
-        if boxed:
-            assert mt is not None
-            moving = F[k + seg.lead + 1] if seg.joint is not None else mount
-            pts = []
-            for part in module_parts(mt, unit, jq):
-                T = moving if part.moving else mount
-                corners = box_corners(part.size, T, part.centre)
-                pts.append(corners)
-                shade = colour if part.role != "rail" else (0.3, 0.3, 0.3)
-                if part.role == "housing":
-                    shade = tuple(0.75 * c for c in colour)  # type: ignore[assignment]
-                scene.polygons += [(face, shade) for face in box_faces(corners)]
-            centre = np.concatenate(pts).mean(axis=0)
-        else:
+        drawn = visual.get(index, [])
+        for placed in drawn:
+            T = chains[placed.branch][placed.frame] @ placed.shape.matrix()
+            shade = colour if placed.moving or not inst.is_joint else _darker(colour)
+            faces = shape_faces(placed.shape, T)
+            scene.polygons += [(face, shade) for face in faces]
+            centres.setdefault(seg.instance, []).append(np.concatenate(faces).mean(axis=0))
+        if drawn and mt is not None and inst.dh is None and mt.kind.value == "D" \
+                and has_box_layout(mt):
+            for part in module_parts(mt, unit, jq):  # the rail of a linear axis
+                if part.role == "rail":
+                    corners = box_corners(part.size, mount, part.centre)
+                    scene.polygons += [(face, (0.3, 0.3, 0.3)) for face in box_faces(corners)]
+        if not drawn:
             path = [F[k][:3, 3]] + [F[k + s + 1][:3, 3] for s in range(len(seg.steps))]
             scene.sticks.append((np.array(path), colour))
-            centre = (path[0] + path[-1]) / 2
+            centres.setdefault(seg.instance, []).append((path[0] + path[-1]) / 2)
         for s, step in enumerate(seg.steps):
             if joint_kind(step) is None:
                 continue
@@ -144,17 +155,52 @@ def robot_scene(robot: Robot, q: ArrayLike | None = None) -> RobotScene:
             point, axis = _axis_in_world(step, before, after)
             half = 0.045 * scale
             scene.axes.append(np.array([point - 2.2 * half * axis, point + 2.2 * half * axis]))
-            if not boxed:
+            if not drawn:
                 scene.cylinders.append((point, axis, 0.022 * scale, half, colour,
                                         joint_kind(step) == "D"))
-                centre = point
-        scene.labels.append((_free_spot(centre, scene), _label(seg.instance, inst.term.surface)))
+                centres[seg.instance][-1] = point
+        if seg.part <= 1:
+            where = np.mean(centres[seg.instance], axis=0)
+            scene.labels.append((_free_spot(where, scene),
+                                 _label(seg.instance, inst.term.surface)))
     for b, branch in enumerate(model.branches):
         F = chains[b]
         last = len(model.base) + sum(len(model.segments[i].steps) for i in branch.segments)
         scene.tools.append(np.array([F[last][:3, 3], F[-1][:3, 3]]))
         scene.frames.append(F[-1])
     return scene
+
+
+def _darker(colour: tuple[float, float, float]) -> tuple[float, float, float]:
+    return (0.75 * colour[0], 0.75 * colour[1], 0.75 * colour[2])
+
+
+def shape_faces(shape: Shape, T: NDArray[np.float64]) -> list[NDArray[np.float64]]:
+    """The faces (each ``(k, 3)``, in the frame ``T`` is given in) of a shape posed at
+    ``T``: a box's six, a cylinder's sides and caps, a sphere's quads, a mesh's
+    triangles (simplified to at most :data:`MESH_FACES`,
+    :func:`acdm.catalog.meshes.display_mesh`)."""
+    d = shape.dims
+    if shape.kind == "box":
+        return box_faces(box_corners((d[0], d[1], d[2]), T, (0.0, 0.0, 0.0)))
+    if shape.kind == "cylinder":
+        a = np.linspace(0.0, 2 * np.pi, 17)
+        ring = np.stack([d[0] * np.cos(a), d[0] * np.sin(a), np.zeros_like(a)], axis=1)
+        bottom, top = ring - [0.0, 0.0, d[1] / 2], ring + [0.0, 0.0, d[1] / 2]
+        local = [np.array([bottom[i], bottom[i + 1], top[i + 1], top[i]]) for i in range(16)]
+        local += [bottom[:-1], top[:-1]]
+    elif shape.kind == "sphere":
+        lat, lon = np.linspace(0, np.pi, 7), np.linspace(0, 2 * np.pi, 13)
+        p = d[0] * np.stack([np.sin(lat)[:, None] * np.cos(lon), np.sin(lat)[:, None]
+                             * np.sin(lon), np.cos(lat)[:, None] * np.ones_like(lon)], axis=-1)
+        local = [np.array([p[i, j], p[i, j + 1], p[i + 1, j + 1], p[i + 1, j]])
+                 for i in range(6) for j in range(12)]
+    else:
+        assert shape.mesh is not None
+        mesh = display_mesh(shape.mesh, MESH_FACES)
+        tris = mesh.vertices[mesh.faces] * np.array(d)
+        return list(tris @ T[:3, :3].T + T[:3, 3])
+    return [face @ T[:3, :3].T + T[:3, 3] for face in local]
 
 
 def _free_spot(pos: NDArray[np.float64], scene: RobotScene) -> NDArray[np.float64]:
