@@ -4,8 +4,9 @@
 acdm's ``robot.in_collision`` against pinocchio + coal ``computeCollisions`` on the same
 model: the robot's URDF as acdm exports it, loaded with its collision geometry by
 ``pinocchio.buildModelsFromUrdf``, with the same pairs (``addAllCollisionPairs`` minus
-the pairs at most one joint apart: the adjacent rule). Both stop at a configuration's
-first collision. Before any timing the two are checked to agree on 2,000 random
+the pairs at most one joint apart: the adjacent rule) and acdm's contact tolerance
+(security margin -1 µm; otherwise pinocchio's default requests, GJK warm start
+included). Both stop at a configuration's first collision. Before any timing the two are checked to agree on 2,000 random
 configurations. Single calls: each side checks the same 1,000 random configurations
 one call at a time (the mean per call). Batched: acdm's one call on an ``(N, 6)``
 batch (all cores) against a Python loop over pinocchio (pinocchio has no batched
@@ -24,6 +25,7 @@ from typing import Any
 import numpy as np
 from report import Row
 
+from acdm.collision.model import CONTACT_TOLERANCE_M
 from acdm.io.urdf_export import write_urdf
 from acdm.robot import Robot
 
@@ -64,6 +66,14 @@ def pinocchio_collisions(robot: Robot, folder: Path) -> tuple[Any, Any, Any, lis
     return model, geom, index, [names[g.name] for g in geom.geometryObjects]
 
 
+def _requests(gdata: Any) -> Any:
+    """pinocchio's requests with acdm's contact tolerance (touching is no collision; the
+    paper robot's shapes are boxes, so every pair takes the negative margin)."""
+    for request in gdata.collisionRequests:
+        request.security_margin = -CONTACT_TOLERANCE_M
+    return gdata
+
+
 def _median(runs: dict[str, Callable[[], float]], repeats: int) -> dict[str, float]:
     got: dict[str, list[float]] = {k: [] for k in runs}
     for _ in range(repeats):
@@ -102,13 +112,14 @@ def collision_rows(robot: Robot, repeats: int, singles: int, batch: int) -> list
     if pin is not None:
         folder = Path(tempfile.mkdtemp(prefix="acdm-collision-bench-"))
         model, geom, index, _ = pinocchio_collisions(robot, folder)
-        data, gdata = model.createData(), pin.GeometryData(geom)
+        data, gdata = model.createData(), _requests(pin.GeometryData(geom))
         qp1 = np.zeros((singles, model.nq))
         qp1[:, index] = Q1
         qpn = np.zeros((batch, model.nq))
         qpn[:, index] = QN
-        theirs = np.array([pin.computeCollisions(model, data, geom, pin.GeometryData(geom),
-                                                 q, True) for q in qpn[:2000]])
+        theirs = np.array([pin.computeCollisions(model, data, geom,
+                                                 _requests(pin.GeometryData(geom)), q, True)
+                           for q in qpn[:2000]])
         ours = robot.in_collision(QN[:2000])
         if not np.array_equal(theirs, ours):
             raise AssertionError(f"acdm and pinocchio disagree on {int((theirs != ours).sum())}"

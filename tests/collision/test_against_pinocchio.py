@@ -18,6 +18,7 @@ import numpy as np
 import pytest
 
 import acdm
+from acdm.collision.model import CONTACT_TOLERANCE_M
 from acdm.io.urdf_export import write_urdf
 from acdm.robot import Robot
 
@@ -74,14 +75,18 @@ def test_colliding_pairs_equal_pinocchio(name: str, tmp_path: Path) -> None:
     assert ours_pairs == theirs_pairs and len(ours_pairs) == cm.pairs.shape[0] > 10
 
     data, gdata = model.createData(), pin.GeometryData(geom)
-    # pinocchio's requests warm-start GJK from the previous call's result; at this seed
-    # that gives one false negative on the paper robot (R1's and R6's housings 30 mm
-    # into each other, found by a fresh GeometryData and by coal itself). The reference
-    # is coal's answer, so the cache is off, as in acdm's requests.
+    # The same requests as acdm's: touching within CONTACT_TOLERANCE_M is no collision;
+    # and no GJK warm start (pinocchio's requests start from the previous call's
+    # result; at this seed that gives one false negative on the paper robot, R1's and
+    # R6's housings 30 mm into each other, found by a fresh GeometryData and by coal).
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", DeprecationWarning)
-        for request in gdata.collisionRequests:
+        for k, request in enumerate(gdata.collisionRequests):
             request.enable_cached_gjk_guess = False
+            pair = geom.collisionPairs[k]
+            if not any(isinstance(geom.geometryObjects[g].geometry, pin.hppfcl.BVHModelBase)
+                       for g in (pair.first, pair.second)):
+                request.security_margin = -CONTACT_TOLERANCE_M  # (none on meshes)
     index = [model.joints[model.getJointId(n)].idx_q for n in robot.joint_names]
     scale = np.array([1.0 if lim.kind == "R" else 1e-3 for lim in robot.limits])
     lo, hi = robot.qlim

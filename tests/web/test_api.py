@@ -300,3 +300,48 @@ def test_page_is_served(client: TestClient) -> None:
     assert page.status_code == 200 and 'src="main.js"' in page.text
     assert client.get("/main.js").status_code == 200
     assert client.get("/api/nothing").status_code == 404
+
+
+def test_scene_gives_the_shapes_and_the_collisions(client: TestClient) -> None:
+    robot = paper_robot()
+    q = [0.1, 0.2, 0.3, 0.4, 0.5, 0.6]
+    data = post(client, "/api/scene", {"robot": paper_mapping(), "q": q}).json()
+    shapes = robot.shape_model.visual()
+    poses = robot.shape_model.world_poses(robot.model, np.array(q), shapes)
+    assert [s["name"] for s in data["shapes"]] == [s.name for s in shapes] and shapes
+    for got, s, T in zip(data["shapes"], shapes, poses, strict=True):
+        assert got["kind"] == s.shape.kind == "box" and got["dims"] == list(s.shape.dims)
+        assert np.allclose(got["pose"], T) and got["mesh"] is None
+    contacts = robot.collisions(np.array(q))
+    assert data["collisions"]["in_collision"] is any(c.colliding for c in contacts) is False
+    assert data["collisions"]["colliding"] == []
+    folded = [0.0, 2.6, 2.8, 0.0, 0.0, 0.0]
+    bad = post(client, "/api/scene", {"robot": paper_mapping(), "q": folded}).json()
+    contacts = robot.collisions(np.array(folded))
+    assert bad["collisions"]["in_collision"] and any(c.colliding for c in contacts)
+    assert sorted(map(sorted, bad["collisions"]["colliding"])) == sorted(
+        sorted((c.a, c.b)) for c in contacts if c.colliding)
+
+
+def test_meshes_of_a_module_set(warmed: None) -> None:
+    from acdm.cli.serve_cmd import initial_state
+
+    robot_file = EXAMPLES / "improv-6dof.yaml"
+    initial, catalogs = initial_state(str(robot_file), [])
+    app = create_app(WebConfig(catalogs=tuple(catalogs), initial=initial,
+                               limits=Limits(seconds=60.0)))
+    mapping = dict(initial)  # the page's robot: the server holds the catalogs
+    with TestClient(app) as c:
+        scene = post(c, "/api/scene", {"robot": mapping}).json()
+        meshes = post(c, "/api/meshes", {"robot": mapping}).json()["meshes"]
+    ids = {s["mesh"] for s in scene["shapes"] if s["mesh"] is not None}
+    assert ids and ids == set(meshes)
+    assert {s["kind"] for s in scene["shapes"]} == {"mesh", "cylinder", "sphere"}
+    for s in scene["shapes"]:
+        if s["mesh"] is None:
+            continue
+        m = meshes[s["mesh"]]
+        assert 0 < len(m["faces"]) <= 1500
+        assert np.asarray(m["faces"]).max() < len(m["vertices"])
+    # No file path reaches the page: meshes are named by their file name and a hash.
+    assert not any("/" in i for i in ids)

@@ -18,12 +18,15 @@ How (coal is the engine of record; ``docs/module-sets.md``):
    boxes, two spheres or a box and a sphere that overlap by more than the margin by
    the exact tests of those primitives collide; on all cores for large batches.
 2. Every other pair (near contact, cylinders, meshes) goes to ``coal``
-   (``ComputeCollision`` with pinocchio's default request: no contacts, security margin
-   0; no warm start), in metres; ``in_collision`` stops at a configuration's first
-   collision. :meth:`CollisionModel.contacts` asks coal about every pair.
+   (``ComputeCollision`` with pinocchio's default request — no contacts, no warm start —
+   but a security margin of ``-CONTACT_TOLERANCE_M``: primitives that touch, or overlap
+   by at most 1 µm, are not in collision; coal takes no negative margin on meshes), in
+   metres; ``in_collision`` stops at a
+   configuration's first collision. :meth:`CollisionModel.contacts` asks coal about
+   every pair.
 
 So the answer is coal's, pair for pair, as pinocchio's ``computeCollisions`` on the
-exported URDF (tested at 1,000 configurations of three robots).
+exported URDF with the same requests (tested at 1,000 configurations of three robots).
 """
 
 from __future__ import annotations
@@ -48,11 +51,17 @@ from acdm.kinematics.kernels.threads import available_threads, run_chunks
 from acdm.kinematics.model import KinematicModel, length_factor
 from acdm.kinematics.shapes import ShapeModel, shape_model
 
-__all__ = ["MARGIN_M", "CollisionModel", "Contact", "collision_model"]
+__all__ = ["CONTACT_TOLERANCE_M", "MARGIN_M", "CollisionModel", "Contact", "collision_model"]
 
 Array = NDArray[np.float64]
-#: Pairs whose bounding boxes are further apart than this (m) skip coal.
+#: Pairs whose bounding boxes are further apart than this (m) skip coal, and so do
+#: boxes and spheres that overlap by more.
 MARGIN_M = 1e-5
+#: Shapes that touch, or overlap by at most this (m), are not in collision: modules
+#: stacked face to face (a box layout does that) touch everywhere (coal's
+#: ``security_margin`` is set to minus this; coal takes no negative margin on meshes, so
+#: a pair with a mesh collides when it touches).
+CONTACT_TOLERANCE_M = 1e-6
 #: Batches at least this large run on all cores.
 PARALLEL_MIN = 2048
 
@@ -64,7 +73,8 @@ class Contact:
     Attributes:
         a: First shape (``R2:head``, a CoBRA body ``N4:22_body_2``).
         b: Second shape, or an obstacle (``obstacle:table``).
-        colliding: Whether coal finds them in collision.
+        colliding: Whether coal finds them in collision (overlapping by more than
+            :data:`CONTACT_TOLERANCE_M`).
         distance: Their distance (robot length unit; coal's signed distance, negative
             when they penetrate).
     """
@@ -177,7 +187,13 @@ class CollisionModel:
             import coal
 
             geometries = [coal_geometry(s, self.metres) for s in self._shapes]
-            self._request = coal.CollisionRequest(coal.CollisionRequestFlag.NO_REQUEST, 1)
+            touching = coal.CollisionRequest(coal.CollisionRequestFlag.NO_REQUEST, 1)
+            touching.security_margin = -CONTACT_TOLERANCE_M
+            plain = coal.CollisionRequest(coal.CollisionRequestFlag.NO_REQUEST, 1)
+            # coal takes no negative margin on a mesh: a pair with one collides on touch.
+            meshes = [s.kind == "mesh" for s in self._shapes]
+            self._requests = [plain if meshes[i] or meshes[j] else touching
+                              for i, j in self.pairs]
             self._result = coal.CollisionResult()
             self._collide = [coal.ComputeCollision(geometries[i], geometries[j])
                              for i, j in self.pairs]
@@ -256,7 +272,7 @@ class CollisionModel:
         if count == 0:
             return False
         self._geometry()
-        request, result, tf, collide = self._request, self._result, self._tf, self._collide
+        requests, result, tf, collide = self._requests, self._result, self._tf, self._collide
         metres = self.metres
         for k in todo[:count].tolist():
             i, j = self.pa[k], self.pb[k]
@@ -267,7 +283,7 @@ class CollisionModel:
             tj.setRotation(np.asfortranarray(Wj[:, :3]))
             tj.setTranslation(Wj[:, 3] * metres)
             result.clear()
-            if collide[k](ti, tj, request, result):
+            if collide[k](ti, tj, requests[k], result):
                 return True
         return False
 
@@ -290,7 +306,7 @@ class CollisionModel:
         # the layout coal's bindings take without a copy (a few tenths of a µs a call).
         Rt = np.ascontiguousarray(W[..., :3].transpose(0, 1, 3, 2))
         t = np.ascontiguousarray(W[..., 3] * self.metres)
-        request, result, tf = self._request, self._result, self._tf
+        requests, result, tf = self._requests, self._result, self._tf
         collide, pa, pb = self._collide, self.pa.tolist(), self.pb.tolist()
         done = -1
         for row, r, k in zip(rows.tolist(), position.tolist(), pairs.tolist(), strict=True):
@@ -303,7 +319,7 @@ class CollisionModel:
             tj.setRotation(Rt[r, j].T)
             tj.setTranslation(t[r, j])
             result.clear()
-            if collide[k](ti, tj, request, result):
+            if collide[k](ti, tj, requests[k], result):
                 hit[row, k] = True
                 if first:
                     done = row
@@ -322,7 +338,7 @@ class CollisionModel:
         for k, (i, j) in enumerate(self.pairs):
             ta, tb = self._set(i, W[i]), self._set(j, W[j])
             result = coal.CollisionResult()
-            colliding = bool(self._collide[k](ta, tb, self._request, result))
+            colliding = bool(self._collide[k](ta, tb, self._requests[k], result))
             dist = coal.DistanceResult()
             coal.distance(self._coal[i], ta, self._coal[j], tb, request, dist)  # type: ignore[index]
             out.append(Contact(self.names[i], self.names[j], colliding,

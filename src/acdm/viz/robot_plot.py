@@ -186,7 +186,8 @@ def shape_faces(shape: Shape, T: NDArray[np.float64]) -> list[NDArray[np.float64
     if shape.kind == "cylinder":
         a = np.linspace(0.0, 2 * np.pi, 17)
         ring = np.stack([d[0] * np.cos(a), d[0] * np.sin(a), np.zeros_like(a)], axis=1)
-        bottom, top = ring - [0.0, 0.0, d[1] / 2], ring + [0.0, 0.0, d[1] / 2]
+        lift = np.array([0.0, 0.0, d[1] / 2])
+        bottom, top = ring - lift, ring + lift
         local = [np.array([bottom[i], bottom[i + 1], top[i + 1], top[i]]) for i in range(16)]
         local += [bottom[:-1], top[:-1]]
     elif shape.kind == "sphere":

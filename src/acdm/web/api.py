@@ -22,11 +22,14 @@ from numpy.typing import NDArray
 from acdm.algebra import parse, to_latex, to_unicode
 from acdm.algebra.ast import Term, iter_nodes
 from acdm.catalog import builtin_catalog, load_catalog
+from acdm.catalog.boxes import type_colours
+from acdm.catalog.meshes import display_mesh
 from acdm.catalog.records import type_record
 from acdm.catalog.types import Catalog
 from acdm.dynamics.bodies import Payload
 from acdm.errors import AcdmError, ModelError, ParseError, RobotFileError
 from acdm.io.export_tree import matrix_to_rpy
+from acdm.io.mesh_export import mesh_name
 from acdm.io.robot_writer import dump_yaml, robot_mapping
 from acdm.kinematics.transforms import pose
 from acdm.report import model_report
@@ -45,6 +48,7 @@ __all__ = [
     "export",
     "fk_data",
     "ik_data",
+    "mesh_data",
     "model_data",
     "parse_data",
     "robot_from",
@@ -233,10 +237,25 @@ def _rgb(colour: Sequence[float]) -> list[float]:
 
 def scene_data(robot: Robot, q: Sequence[float] | None) -> dict[str, Any]:
     """The 3D scene of :func:`acdm.viz.robot_plot.robot_scene` (the same geometry as the
-    pictures) plus the tool poses, at ``q``."""
+    pictures, as polygons) plus the tool poses, at ``q``; and the module shapes
+    themselves (``shapes``: kind, sizes, world pose, the mesh's id in :func:`mesh_data`)
+    with the colliding pairs (``collisions``, :mod:`acdm.collision`)."""
     qa = _q(robot, q)
     s = robot_scene(robot, qa)
+    shapes = robot.shape_model.visual()
+    poses = (robot.shape_model.world_poses(robot.model, qa, shapes) if shapes
+             else np.zeros((0, 4, 4)))
+    colours = type_colours([sh.module_type for sh in shapes])
+    cm = robot.collision_model()
+    hits = cm.pair_collisions(qa[None, :])[0] if cm.pairs.shape[0] else np.zeros(0, bool)
     return {
+        "shapes": [{"name": sh.name, "kind": sh.shape.kind, "dims": list(sh.shape.dims),
+                    "pose": T.tolist(), "moving": sh.moving, "link": sh.link,
+                    "colour": _rgb(colours[sh.module_type]),
+                    "mesh": None if sh.shape.mesh is None else mesh_name(sh.shape.mesh)}
+                   for sh, T in zip(shapes, poses, strict=True)],
+        "collisions": {"in_collision": bool(hits.any()),
+                       "colliding": [list(cm.pair_names[k]) for k in np.flatnonzero(hits)]},
         "length_unit": robot.units.length, "scale": s.scale,
         "polygons": [{"corners": p.tolist(), "colour": _rgb(c)} for p, c in s.polygons],
         "sticks": [{"points": p.tolist(), "colour": _rgb(c)} for p, c in s.sticks],
@@ -247,6 +266,19 @@ def scene_data(robot: Robot, q: Sequence[float] | None) -> dict[str, Any]:
         "labels": [{"position": p.tolist(), "text": t} for p, t in s.labels],
         "tools": [t.tolist() for t in s.tools], "q": qa.tolist(), "tool": _tools(robot, qa),
     }
+
+
+def mesh_data(robot: Robot) -> dict[str, Any]:
+    """The meshes of the robot's visual shapes by the id :func:`scene_data` names them
+    with: vertices (in the mesh file's units; a shape's ``dims`` scale them to the robot's
+    length unit) and triangles, simplified to at most 1,500 for the page."""
+    out: dict[str, Any] = {}
+    for sh in robot.shape_model.visual():
+        if sh.shape.mesh is not None and mesh_name(sh.shape.mesh) not in out:
+            mesh = display_mesh(sh.shape.mesh)
+            out[mesh_name(sh.shape.mesh)] = {"vertices": mesh.vertices.tolist(),
+                                             "faces": mesh.faces.tolist()}
+    return {"meshes": out}
 
 
 def symbolic_data(robot: Robot, end_effector: str | None, limits: Limits,

@@ -186,9 +186,14 @@ def create_app(config: api.WebConfig | None = None) -> Any:
     async def fk(req: PoseRequest) -> dict[str, Any]:
         return await run(lambda: api.fk_data(api.robot_from(req.robot, cfg), req.q))
 
-    @app.post("/api/scene", summary="3D scene (module boxes, axes, frames) and tool pose at q")
+    @app.post("/api/scene", summary="3D scene (module shapes, axes, frames), collisions and "
+              "tool pose at q")
     async def scene(req: PoseRequest) -> dict[str, Any]:
         return await run(lambda: api.scene_data(api.robot_from(req.robot, cfg), req.q))
+
+    @app.post("/api/meshes", summary="The robot's meshes: vertices and triangles by id")
+    async def meshes(req: RobotRequest) -> dict[str, Any]:
+        return await run(lambda: api.mesh_data(api.robot_from(req.robot, cfg)))
 
     @app.post("/api/symbolic", summary="Symbolic A_i and T as LaTeX")
     async def symbolic(req: SymbolicRequest) -> dict[str, Any]:
