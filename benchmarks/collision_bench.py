@@ -7,10 +7,10 @@ model: the robot's URDF as acdm exports it, loaded with its collision geometry b
 the pairs at most one joint apart: the adjacent rule) and acdm's contact tolerance
 (security margin -1 µm; otherwise pinocchio's default requests, GJK warm start
 included). Both stop at a configuration's first collision. Before any timing the two
-are checked to agree on 2,000 random configurations. Single calls: each side checks the same 1,000 random configurations
-one call at a time (the mean per call). Batched: acdm's one call on an ``(N, 6)``
-batch (all cores) against a Python loop over pinocchio (pinocchio has no batched
-collision call on one model).
+are checked to agree on 2,000 random configurations. Single calls: each side checks
+the same 1,000 random configurations one call at a time (the mean per call). Batched:
+acdm's one call on an ``(N, 6)`` batch (all cores) against a Python loop over
+pinocchio (pinocchio has no batched collision call on one model).
 """
 
 from __future__ import annotations
