@@ -89,6 +89,25 @@ def _clean(rows: object) -> Array:
     return T
 
 
+def _tidy(T: Array) -> Array:
+    """A transform computed from the file's (a product of its transforms) without the
+    rounding noise of the products: rotation entries within 1e-14 of 0 or ±1 made exact,
+    translations within 1e-14 m of 0 made 0 and the others rounded to 15 significant
+    digits (0.30120000000000002 → 0.3012; a change below 1e-15 m at a metre), so the
+    derived D-H tables and symbolic matrices show the file's decimals."""
+    out = np.array(T, dtype=np.float64)
+    R = out[:3, :3]
+    R[np.abs(R) < 1e-14] = 0.0
+    ones = np.abs(np.abs(R) - 1.0) < 1e-14
+    R[ones] = np.sign(R[ones])
+    out[:3, 3] = _tidy_values(out[:3, 3])
+    return out
+
+
+def _tidy_values(values: Array) -> list[float]:
+    return [0.0 if abs(v) < 1e-14 else float(f"{v:.15g}") for v in values]
+
+
 def _inverse(T: Array) -> Array:
     out = np.eye(4)
     out[:3, :3] = T[:3, :3].T
@@ -242,6 +261,7 @@ def _joint(spec: JointSpec, frame: Array, reverse: bool, fail: _Fail, at: KeyPat
                         ("acceleration", lim.acceleration)):
         if value <= 0:
             raise fail(f"{what} must be positive, got {value!r}", (*at, "limits", what))
+    frame, axis = _tidy(frame), np.array(_tidy_values(axis))
     return Joint(tuple(Real.of(float(v)) for v in axis),  # type: ignore[arg-type]
                  tuple(Real.of(float(v)) for v in frame[:3, 3]),  # type: ignore[arg-type]
                  Real.of(float(lower)), Real.of(float(upper)), known(lim.velocity), None,
@@ -382,7 +402,7 @@ def _module_type(m: _Module) -> ModuleType:
             notes.append(f"connector {con.ID} (code {code}) is before joint "
                          f"{moved[b] + 1} of the module: acdm cannot mount a module on it")
             continue
-        surfaces.append((code, Pose.from_matrix(pose)))
+        surfaces.append((code, Pose.from_matrix(_tidy(pose))))
     if not surfaces:
         raise fail(f"module {name!r} has no connector after its last joint for the next "
                    "module", (*at, "bodies"))

@@ -17,6 +17,7 @@ from typing import Any
 import numpy as np
 
 from acdm.algebra.printers import to_ascii, to_latex, to_unicode
+from acdm.kinematics.limits import JointLimit
 from acdm.report.formatting import pose_text, symbolic_matrix_text, symbolic_text, table
 from acdm.robot import Robot
 from acdm.symbolic.factored import Factor
@@ -26,22 +27,31 @@ from acdm.symbolic.model import SymbolicModel
 __all__ = ["model_data", "model_report", "model_report_parts"]
 
 
+def _limit_cells(lim: JointLimit, length_unit: str) -> tuple[str, str, str, str]:
+    """Rated, peak, speed and range of one joint ("-" where unknown)."""
+    def num(value: float | None, unit: str, factor: float = 1.0) -> str:
+        return "-" if value is None else f"{value * factor:g} {unit}"
+
+    effort = "N·m" if lim.kind == "R" else "N"
+    if lim.kind == "R":
+        return (num(lim.rated_effort, effort), num(lim.peak_effort, effort),
+                num(lim.max_speed, "rpm", 60 / (2 * math.pi)),
+                f"{math.degrees(lim.lower):g}..{math.degrees(lim.upper):g}°")
+    return (num(lim.rated_effort, effort), num(lim.peak_effort, effort),
+            num(lim.max_speed, f"{length_unit}/s"),
+            f"{lim.lower:g}..{lim.upper:g} {length_unit}")
+
+
 def _module_rows(robot: Robot) -> list[list[str]]:
     rows = []
     limits = {lim.name: lim for lim in robot.limits}
     for inst in robot.instances:
         mt = inst.module_type
-        lim = limits.get(inst.name)
-        rated = peak = speed = rng = "-"
-        if lim is not None and lim.known:
-            unit = "N·m" if lim.kind == "R" else "N"
-            rated, peak = f"{lim.rated_effort:g} {unit}", f"{lim.peak_effort:g} {unit}"
-            if lim.kind == "R":
-                speed = f"{(lim.max_speed or 0) * 60 / (2 * math.pi):g} rpm"
-                rng = f"{math.degrees(lim.lower):g}..{math.degrees(lim.upper):g}°"
-            else:
-                speed = f"{lim.max_speed:g} {robot.units.length}/s"
-                rng = f"{lim.lower:g}..{lim.upper:g} {robot.units.length}"
+        cells = [_limit_cells(limits[n], robot.units.length) for n in inst.joint_names
+                 if n in limits and limits[n].known]
+        # a module with several joints: each value once ("a | b" when they differ)
+        rated, peak, speed, rng = (" | ".join(dict.fromkeys(c[i] for c in cells)) or "-"
+                                   for i in range(4))
         mass = f"{mt.mass.mass_kg:g}" if mt is not None else "-"
         source = "explicit D-H" if inst.dh is not None else "catalog geometry"
         rows.append([inst.name, inst.kind.value, mt.name if mt else "(none)", mass, rated, peak,

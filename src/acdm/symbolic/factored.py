@@ -142,6 +142,14 @@ def parallel_runs(A: Sequence[Any], symbols: Sequence[Any]) -> list[range]:
     for i, M in enumerate(A):
         mine = M.free_symbols & joint_symbols
         axis = None
+        if len(mine) > 1:  # a module with several joints: a run of its own
+            if i > start:
+                runs.append(range(start, i))
+            runs.append(range(i, i + 1))
+            start, run_axis = i + 1, None
+            frame = frame @ np.array(M[:3, :3].subs({x: 0 for x in mine}).evalf(),
+                                     dtype=np.float64)
+            continue
         if mine:
             (symbol,) = mine
             local = _axis(M, symbol)
@@ -173,8 +181,13 @@ def _planar(A: Sequence[Any], symbols: set[Any], run: range, simplify: bool, tic
     P = sympy.eye(4) if left is None else left
     turned = left is not None and left[:3, :3] != sympy.eye(3)
     for i in run:
-        mine = [s for s in A[i].free_symbols & symbols if A[i][:3, :3].has(s)]
-        if simplify and (mine or (turned and i == run[0])):
+        mine = sorted((s for s in A[i].free_symbols & symbols if A[i][:3, :3].has(s)),
+                      key=str)
+        if simplify and len(mine) > 1:  # a module with several joints: each angle
+            P = _multiply(P, A[i])
+            for symbol in mine:
+                P = P.applyfunc(lambda e, x=symbol: contract_with(e, x))
+        elif simplify and (mine or (turned and i == run[0])):
             P = step(P, A[i], mine[0] if mine else None)
         else:
             P = _multiply(P, A[i])

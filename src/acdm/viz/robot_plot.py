@@ -244,7 +244,7 @@ def _cylinder(ax: Any, centre: NDArray[np.float64], axis: NDArray[np.float64], r
              for i in range(len(angles) - 1)]
     ax.add_collection3d(Poly3DCollection([*sides, bottom, top], facecolors=colour,
                                          edgecolors=(0.15, 0.15, 0.15), linewidths=0.3,
-                                         alpha=0.95))
+                                         alpha=0.95), autolim=False)
 
 
 def draw_scene(ax: Any, scene: RobotScene, *, frames: bool = True, labels: bool = True,
@@ -254,10 +254,10 @@ def draw_scene(ax: Any, scene: RobotScene, *, frames: bool = True, labels: bool 
     (``(2, 3)`` lower and upper corner) fixes the limits, e.g. for the frames of a GIF."""
     from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
-    if scene.polygons:
+    if scene.polygons:  # the limits are set below (no autoscaling over ragged faces)
         ax.add_collection3d(Poly3DCollection(
             [p for p, _ in scene.polygons], facecolors=[c for _, c in scene.polygons],
-            edgecolors=(0.1, 0.1, 0.1), linewidths=0.35, alpha=0.92))
+            edgecolors=(0.1, 0.1, 0.1), linewidths=0.35, alpha=0.92), autolim=False)
     for line, colour in scene.sticks:
         ax.plot(line[:, 0], line[:, 1], line[:, 2], color=colour, linewidth=3.0,
                 solid_capstyle="round")
