@@ -15,10 +15,11 @@ from typing import TYPE_CHECKING, Any
 from acdm.algebra.parser import parse
 
 if TYPE_CHECKING:
+    from acdm.catalog.types import Catalog
     from acdm.robots.closed import ParallelRobot
     from acdm.robots.serial import Robot
 
-__all__ = ["ParallelRobot", "Robot", "load", "parse"]
+__all__ = ["ParallelRobot", "Robot", "load", "load_catalog", "parse"]
 
 
 def load(source: str | os.PathLike[str] | Mapping[str, Any]) -> Robot | ParallelRobot:
@@ -36,6 +37,21 @@ def load(source: str | os.PathLike[str] | Mapping[str, Any]) -> Robot | Parallel
     from acdm.robots.dispatch import load as load_robot
 
     return load_robot(source)
+
+
+def load_catalog(source: str | os.PathLike[str] | Mapping[str, Any], *,
+                 base: Catalog | None = None) -> Catalog:
+    """Read a module catalog: an acdm catalog file (YAML or JSON) or a CoBRA / Timor
+    module database (``modules.json``), told apart by content, merged over ``base``
+    (default: the built-in catalog; ``Catalog()`` for the file's types alone). See
+    :func:`acdm.catalog.user.load_catalog`.
+
+    Raises:
+        CatalogError: invalid content, with the key path (and line).
+    """
+    from acdm.catalog.user import load_catalog as load_file
+
+    return load_file(source, base=base)
 
 
 def __getattr__(name: str) -> Any:

@@ -272,6 +272,11 @@ def _stock(reader: Reader, catalog: Catalog, spec: _InventorySpec, unit: str
     out = []
     for name, value in spec.modules.items():
         mt = _module_type(reader, catalog, name, ("modules", name)).in_length_unit(unit)
+        if mt.dof > 1 or mt.defect:
+            reader.fail(f"module type {name!r} " + (
+                f"cannot be used: {mt.defect}" if mt.defect else
+                f"has {mt.dof} joints; the design search enumerates modules with at most "
+                "one joint"), ("modules", name))
         if isinstance(value, int) and value < 0:
             reader.fail(f"count must be ≥ 0, got {value}", ("modules", name))
         item = _StockSpec(count=value) if isinstance(value, int) else value
