@@ -29,6 +29,8 @@ POSES: list[tuple[str, list[float] | None, list[str]]] = [
     ("scara-4dof", [0.6, -1.2, 80.0, 0.0], ["iso", "top"]),
     ("cylindrical-5dof", [0.5, 150.0, 200.0, 0.6, 0.0], ["iso", "front"]),
     ("torso-two-arms", [0.3, 0.6, -0.8, 0.0, -0.6, 0.8, 0.0], ["iso", "front"]),
+    ("improv-6dof", [0.5, 0.8, 0.3, -1.0, 0.2, 0.4], ["iso", "front"]),
+    ("primitives-5dof", [0.3, 30.0, 0.5, -0.6, 0.4], ["iso", "front"]),
 ]
 
 #: (robot file stem, samples) of each workspace picture.
