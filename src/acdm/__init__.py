@@ -17,9 +17,10 @@ from acdm.algebra.parser import parse
 if TYPE_CHECKING:
     from acdm.catalog.types import Catalog
     from acdm.robots.closed import ParallelRobot
+    from acdm.robots.dispatch import UrdfRobot
     from acdm.robots.serial import Robot
 
-__all__ = ["ParallelRobot", "Robot", "load", "load_catalog", "parse"]
+__all__ = ["ParallelRobot", "Robot", "import_urdf", "load", "load_catalog", "parse"]
 
 
 def load(source: str | os.PathLike[str] | Mapping[str, Any]) -> Robot | ParallelRobot:
@@ -52,6 +53,15 @@ def load_catalog(source: str | os.PathLike[str] | Mapping[str, Any], *,
     from acdm.catalog.user import load_catalog as load_file
 
     return load_file(source, base=base)
+
+
+def import_urdf(source: str | os.PathLike[str], *, text: str | None = None,
+                mimic: str = "error") -> UrdfRobot:
+    """Read a URDF file into an acdm robot, with the link and joint maps and the notes of
+    the import (see :func:`acdm.robots.dispatch.import_urdf`)."""
+    from acdm.robots.dispatch import import_urdf as import_robot
+
+    return import_robot(source, text=text, mimic=mimic)
 
 
 def __getattr__(name: str) -> Any:
