@@ -15,6 +15,7 @@ import pinocchio as pin
 import pytest
 
 import acdm
+from acdm.kinematics.forward import fkine_segments
 from acdm.robot import Robot
 from tests.catalog.cobra_assemblies import (
     IMPROV,
@@ -44,12 +45,12 @@ def assemblies(path: object, seed: int) -> list[Assembly]:
     return out
 
 
-def module_outputs(robot: Robot) -> list[int]:
-    """fkine_all index of each module's output frame (its last segment's)."""
+def _last_parts(robot: Robot) -> list[int]:
+    """Index of each module's last segment (its output frame)."""
     last: dict[str, int] = {}
     for index, seg in enumerate(robot.model.segments):
-        last[seg.instance] = index + 1
-    return [last[inst.name] for inst in robot.instances]
+        last[seg.instance] = index
+    return list(last.values())
 
 
 @pytest.mark.parametrize("path, seed", [(IMPROV, 1), (PRIMITIVES, 2)],
@@ -66,7 +67,10 @@ def test_fk_of_every_module_frame_equals_pinocchio(path: object, seed: int) -> N
         rng = np.random.default_rng(robot.dof)
         lo, hi = robot.qlim
         q = rng.uniform(lo, hi, (N_Q, robot.dof))
-        ours = robot.fkine_all(q)[:, module_outputs(robot)]
+        ours = robot.fkine_all(q)[:, 1:]  # each module's output frame
+        parts = fkine_segments(robot.model, q)  # and the frames between a module's joints
+        assert parts.shape[1] == robot.dof + sum(i.dof == 0 for i in robot.instances) + 1
+        np.testing.assert_array_equal(parts[:, 1:][:, _last_parts(robot)], ours)
         tool = robot.fkine(q)
         for n in range(N_Q):
             pin.framesForwardKinematics(model, data, q[n])

@@ -16,6 +16,7 @@ from acdm.cli.robot_args import (
     parse_q,
 )
 from acdm.collision import Contact
+from acdm.kinematics.forward import fkine_segments
 from acdm.report.formatting import pose_text
 from acdm.robots.closed import ParallelRobot
 
@@ -49,7 +50,7 @@ def run(args: argparse.Namespace, out: Output) -> int:
     ees = [args.ee] if args.ee is not None else (
         [None] if len(robot.end_effectors) == 1 else list(robot.end_effectors))
     poses = {str(ee or robot.end_effectors[0]): robot.fkine(q, ee) for ee in ees}
-    frames = robot.fkine_all(q) if args.all else None
+    frames = fkine_segments(robot.model, q) if args.all else None
     data = {"q": q.tolist(), "length_unit": robot.units.length,
             "tool": {k: v.tolist() for k, v in poses.items()}}
     names = ["base", *(seg.name for seg in robot.model.segments)]  # N2.1, N2.2: parts

@@ -15,7 +15,7 @@ from acdm.kinematics.chain import fk_all
 from acdm.kinematics.joint_values import check_q
 from acdm.kinematics.model import KinematicModel
 
-__all__ = ["check_q", "fkine", "fkine_all"]
+__all__ = ["check_q", "fkine", "fkine_all", "fkine_segments", "instance_frames"]
 
 
 def fkine(model: KinematicModel, q: ArrayLike,
@@ -43,7 +43,31 @@ def fkine_all(model: KinematicModel, q: ArrayLike) -> NDArray[np.float64]:
         ``(n + 1, 4, 4)`` (or ``(N, n + 1, 4, 4)``) for ``n`` instances: index 0 is
         the frame the first module is mounted on (the base transform applied), index
         ``i`` the output frame of the ``i``-th instance (for a dh instance, the
-        paper's frame ``i``). The tool transform is not included.
+        paper's frame ``i``; for a module with several joints, the frame after its
+        last joint). The tool transform is not included. The frames between the
+        joints of such a module are in :func:`fkine_segments`.
+    """
+    frames = fkine_segments(model, q)
+    return frames[..., instance_frames(model), :, :]
+
+
+def instance_frames(model: KinematicModel) -> list[int]:
+    """Index in :func:`fkine_segments` of the base and of each instance's output frame
+    (its last segment's), in expression order."""
+    last: dict[str, int] = {}
+    for index, seg in enumerate(model.segments):
+        last[seg.instance] = index + 1
+    return [0, *last.values()]
+
+
+def fkine_segments(model: KinematicModel, q: ArrayLike) -> NDArray[np.float64]:
+    """The output frame of every segment (one per joint of a module with several
+    joints, ``N2.1``, ``N2.2``, …, as :attr:`Segment.name`; one per other instance).
+
+    Returns:
+        ``(s + 1, 4, 4)`` (or ``(N, s + 1, 4, 4)``) for ``s`` segments: index 0 the
+        frame the first module is mounted on, index ``i`` the frame after segment
+        ``i - 1`` of :attr:`KinematicModel.segments`. The tool transform is not included.
     """
     arr = check_q(model, q)
     n = len(model.segments)

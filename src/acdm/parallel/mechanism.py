@@ -282,7 +282,7 @@ class ClosedChain:
             for name, end in zip(leg.instances, leg.ends, strict=True):
                 out[names.index(name) + 1] = C @ frames[end]
         platform = C @ a.X
-        tail = forward.fkine_all(m.tail, a.q[list(m.tail_joints)])
+        tail = forward.fkine_segments(m.tail, a.q[list(m.tail_joints)])
         for k, seg in enumerate(m.tail.segments):
             out[names.index(seg.instance) + 1] = platform @ tail[k + 1]
         return out

@@ -1,7 +1,8 @@
 """An animated stick figure of the robot moving (GIF, matplotlib + Pillow, Agg).
 
-Each frame draws the output frame origins of every module instance
-(:meth:`~acdm.robot.Robot.fkine_all`) joined to the frame they are mounted on, the
+Each frame draws the output frame origins of every module instance (and between the
+joints of a module with several; :func:`~acdm.kinematics.forward.fkine_segments`)
+joined to the frame they are mounted on, the
 tool point of every end effector, and the whole tool path as a faint line. At most
 ``max_frames`` samples are drawn (evenly spread), played back in about real time.
 """
@@ -16,6 +17,7 @@ from numpy.typing import ArrayLike
 from tqdm import tqdm
 
 from acdm.errors import ModelError
+from acdm.kinematics.forward import fkine_segments
 
 if TYPE_CHECKING:
     from acdm.robot import Robot
@@ -65,7 +67,7 @@ def animate(robot: Robot, t: ArrayLike, q: ArrayLike, path: str | Path, *,
         raise ModelError(f"need one time per sample and at least one sample, got {times.shape} "
                          f"times and {qa.shape[0]} samples")
     picks = frame_indices(qa.shape[0], max_frames)
-    origins = robot.fkine_all(qa[picks])[..., :3, 3]           # (F, n + 1, 3)
+    origins = fkine_segments(robot.model, qa[picks])[..., :3, 3]  # (F, segments + 1, 3)
     tools = np.stack([robot.fkine(qa, ee)[..., :3, 3] for ee in range(len(robot.end_effectors))],
                      axis=1) if not robot.model.is_serial else robot.fkine(qa)[:, None, :3, 3]
     parents = [0 if s.parent is None else s.parent + 1 for s in robot.model.segments]
