@@ -4,7 +4,7 @@
 acdm's ``robot.in_collision`` against pinocchio + coal ``computeCollisions`` on the same
 model: the robot's URDF as acdm exports it, loaded with its collision geometry by
 ``pinocchio.buildModelsFromUrdf``, with the same pairs (``addAllCollisionPairs`` minus
-the pairs at most one joint apart: the adjacent rule) and acdm's contact tolerance
+the pairs acdm leaves out by its adjacent rule) and acdm's contact tolerance
 (security margin -1 µm; otherwise pinocchio's default requests, GJK warm start
 included). Both stop at a configuration's first collision. Before any timing the two
 are checked to agree on 2,000 random configurations. Single calls: each side checks
@@ -32,21 +32,10 @@ from acdm.robot import Robot
 __all__ = ["collision_rows", "pinocchio_collisions"]
 
 
-def _joints_apart(parents: list[int], a: int, b: int) -> int:
-    def path(j: int) -> list[int]:
-        out = []
-        while j != 0:
-            out.append(j)
-            j = parents[j]
-        return out
-
-    pa, pb = path(a), path(b)
-    return len(pa) + len(pb) - 2 * len(set(pa) & set(pb))
-
-
 def pinocchio_collisions(robot: Robot, folder: Path) -> tuple[Any, Any, Any, list[str]]:
     """``(model, geometry model, q index, acdm name of each geometry)`` of the robot's
-    exported URDF, with the adjacent rule's pairs."""
+    exported URDF, with acdm's pairs (the adjacent rule; tests/collision shows they are
+    the pairs of pinocchio's joint tree at least two joints apart)."""
     import pinocchio as pin
 
     urdf = folder / f"{robot.name}.urdf"
@@ -56,14 +45,14 @@ def pinocchio_collisions(robot: Robot, folder: Path) -> tuple[Any, Any, Any, lis
     names = {f"{link.get('name')}_{k}": c.get("name")
              for link in ET.parse(urdf).getroot().iter("link")
              for k, c in enumerate(link.iter("collision"))}
+    acdm_name = [names[g.name] for g in geom.geometryObjects]
+    checked = {frozenset(p) for p in robot.collision_model().pair_names}
     geom.addAllCollisionPairs()
-    parents = list(model.parents)
     for a, b in [(int(p.first), int(p.second)) for p in geom.collisionPairs]:
-        ja, jb = geom.geometryObjects[a].parentJoint, geom.geometryObjects[b].parentJoint
-        if _joints_apart(parents, ja, jb) <= 1:
+        if frozenset((acdm_name[a], acdm_name[b])) not in checked:
             geom.removeCollisionPair(pin.CollisionPair(a, b))
     index = [model.joints[model.getJointId(n)].idx_q for n in robot.joint_names]
-    return model, geom, index, [names[g.name] for g in geom.geometryObjects]
+    return model, geom, index, acdm_name
 
 
 def _requests(gdata: Any) -> Any:
