@@ -9,7 +9,10 @@ Each round runs ``run.py --only STEPS`` once with each tree's own ``src`` first 
 during the run slows both alike); every acdm figure is the median over the rounds. A row
 is slower when the after/before figure is worse by more than ``--tolerance`` (5 %), in
 the direction that is better for the figure (poses/s and cores up, times and MiB down).
-With ``--write``, the comparison is appended to benchmarks/RESULTS.md.
+With ``--cpu``, the trees take turns running ``cpu_percall.py`` instead: thread CPU time
+per call of the hot paths (fkine, jacob0, batched FK, ikine), which a busy machine
+moves far less than wall time. With ``--write``, the comparison is appended to
+benchmarks/RESULTS.md.
 """
 
 from __future__ import annotations
@@ -54,6 +57,18 @@ def run_tree(tree: Path, steps: tuple[str, ...]) -> dict[str, tuple[float, str]]
     return figures(done.stdout)
 
 
+def run_cpu(tree: Path) -> dict[str, tuple[float, str]]:
+    """One run of ``cpu_percall.py`` on ``tree``'s sources (one thread)."""
+    env = dict(os.environ, PYTHONPATH=str(tree / "src"), ACDM_THREADS="1")
+    done = subprocess.run([sys.executable, str(HERE / "cpu_percall.py")], cwd=tree, env=env,
+                          capture_output=True, text=True, check=True)
+    out = {}
+    for line in done.stdout.splitlines():
+        name, value = line.split("\t")
+        out[f"{name}: thread CPU time per call"] = (float(value), "µs")
+    return out
+
+
 def compare(before: dict[str, list[float]], after: dict[str, list[float]],
             units: dict[str, str], tolerance: float) -> list[tuple[str, float, float, float, bool]]:
     """Rows ``(target, before, after, change, slower)``; ``change`` > 0 is better."""
@@ -74,6 +89,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--rounds", type=int, default=3)
     ap.add_argument("--steps", nargs="+", default=list(STEPS))
     ap.add_argument("--tolerance", type=float, default=0.05)
+    ap.add_argument("--cpu", action="store_true", help="compare CPU time per call of the "
+                    "hot paths (cpu_percall.py) instead of run.py's wall-clock figures")
     ap.add_argument("--write", action="store_true", help="append to benchmarks/RESULTS.md")
     ap.add_argument("--label", default="", help="what the comparison is of (for RESULTS.md)")
     args = ap.parse_args(argv)
@@ -83,7 +100,9 @@ def main(argv: list[str] | None = None) -> int:
     for k in range(args.rounds):
         for name, tree, into in (("before", args.before, before), ("after", AFTER, after)):
             print(f"round {k + 1}/{args.rounds}: {name} …", file=sys.stderr, flush=True)
-            for target, (value, unit) in run_tree(tree.resolve(), tuple(args.steps)).items():
+            got = run_cpu(tree.resolve()) if args.cpu else run_tree(tree.resolve(),
+                                                                    tuple(args.steps))
+            for target, (value, unit) in got.items():
                 into.setdefault(target, []).append(value)
                 units[target] = unit
     rows = compare(before, after, units, args.tolerance)
@@ -101,10 +120,13 @@ def main(argv: list[str] | None = None) -> int:
           f"{load[0]:.2f} / {load[1]:.2f} / {load[2]:.2f}")
     if args.write:
         text = (f"\n\n## Before and after: {args.label or 'a change'}\n\n"
-                f"`python benchmarks/compare_trees.py --before <tree> --rounds {args.rounds}`: "
-                "each round runs benchmarks/run.py of the tree before and of this tree, "
-                "taking turns on the same machine; figures are medians over the rounds, "
-                "`change` is positive when the figure got better.\n\n" + table +
+                f"`python benchmarks/compare_trees.py --before <tree> --rounds {args.rounds}"
+                f"{' --cpu' if args.cpu else ''}`: each round runs "
+                + ("benchmarks/cpu_percall.py (thread CPU time per call, one thread)"
+                   if args.cpu else "benchmarks/run.py") +
+                " for the tree before and for this tree, taking turns on the same machine; "
+                "figures are medians over the rounds, `change` is positive when the figure "
+                "got better.\n\n" + table +
                 f"\n\nLoad average (1/5/15 min) at the end: {load[0]:.2f} / {load[1]:.2f} / "
                 f"{load[2]:.2f}.\n")
         with (HERE / "RESULTS.md").open("a", encoding="utf-8") as f:

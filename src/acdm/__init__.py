@@ -16,11 +16,13 @@ from acdm.algebra.parser import parse
 
 if TYPE_CHECKING:
     from acdm.catalog.types import Catalog
+    from acdm.reconfig.api import Reconfiguration
     from acdm.robots.closed import ParallelRobot
     from acdm.robots.dispatch import UrdfRobot
     from acdm.robots.serial import Robot
 
-__all__ = ["ParallelRobot", "Robot", "import_urdf", "load", "load_catalog", "parse"]
+__all__ = ["ParallelRobot", "Robot", "import_urdf", "load", "load_catalog", "parse",
+           "reconfiguration"]
 
 
 def load(source: str | os.PathLike[str] | Mapping[str, Any]) -> Robot | ParallelRobot:
@@ -62,6 +64,24 @@ def import_urdf(source: str | os.PathLike[str], *, text: str | None = None,
     from acdm.robots.dispatch import import_urdf as import_robot
 
     return import_robot(source, text=text, mimic=mimic)
+
+
+def reconfiguration(a: Any, b: Any, *, costs: Any = None) -> Reconfiguration:
+    """The cheapest build plan from robot ``a`` to robot ``b`` (robots, descriptions, robot
+    files, YAML text or mappings): see :func:`acdm.reconfig.api.reconfiguration` and
+    docs/reconfiguration.md.
+
+    Raises:
+        RobotFileError: A robot file is invalid (with the key path and line).
+        ModelError: A bad cost.
+    """
+    from acdm.io.robot_file import load_description
+    from acdm.reconfig.api import reconfiguration as _plan
+
+    def read(x: Any) -> Any:
+        return load_description(x) if isinstance(x, str | os.PathLike | Mapping) else x
+
+    return _plan(read(a), read(b), costs=costs)
 
 
 def __getattr__(name: str) -> Any:
