@@ -7,8 +7,10 @@ from __future__ import annotations
 from collections.abc import Mapping
 
 from acdm.algebra.ast import Cross, Expr, Kind, Parallel, Serial, Term, iter_nodes
-from acdm.catalog.types import Catalog, Pose
+from acdm.catalog.types import Catalog, ModuleType, Pose
 from acdm.description.closed_chain import check_closed_chain
+from acdm.description.joins import check_joins
+from acdm.description.obstacles import Obstacle
 from acdm.description.types import (
     Binding,
     BranchAnchors,
@@ -33,7 +35,13 @@ def _resolve(term: Term, binding: Binding, catalog: Catalog, path: str) -> Insta
         raise RobotFileError(
             f"instance {term.name} needs a module 'type' (one of: {', '.join(catalog.names)}) "
             "or explicit 'dh' parameters", path=path, key_path=where)
+    if module_type is not None and module_type.defect:
+        raise RobotFileError(f"module type {module_type.name!r} cannot be used: "
+                             f"{module_type.defect}", path=path, key_path=(*where, "type"))
     kind = term.kind
+    if module_type is not None and module_type.kind is Kind.N:
+        _check_multi_joint(term, binding, module_type, path)
+        return Instance(term=term, kind=Kind.N, module_type=module_type, dh=None)
     if kind is Kind.N:
         if module_type is not None:
             kind = module_type.kind
@@ -77,6 +85,36 @@ _KIND_WORD = {Kind.R: "rotary joint", Kind.D: "displacement joint", Kind.L: "lin
               Kind.N: "generic module"}
 
 
+def _check_multi_joint(term: Term, binding: Binding, module_type: ModuleType,
+                       path: str) -> None:
+    """A module with several joints is one term: a generic ``N`` term, no ``dh``."""
+    where = ("modules", term.name)
+    joints = module_type.dof
+    if term.kind is not Kind.N:
+        raise RobotFileError(
+            f"{term.name} is a {_KIND_WORD[term.kind]} ({term.kind.value}) but type "
+            f"{module_type.name} is one module with {joints} joints; write it as a "
+            f"generic term, N{'' if term.position is None else term.position}, whose "
+            f"{joints} joint variables are named "
+            f"{', '.join(f'N{term.position}.{k}' for k in range(1, joints + 1))}",
+            path=path, key_path=(*where, "type"))
+    if binding.kind is not None:
+        raise RobotFileError(
+            f"{term.name}: type {module_type.name} has {joints} joints, so it has no single "
+            f"kind; remove 'kind: {binding.kind.value}'", path=path, key_path=(*where, "kind"))
+    if binding.dh is not None:
+        raise RobotFileError(
+            f"{term.name}: type {module_type.name} has {joints} joints; explicit 'dh' "
+            "parameters describe one joint, so the module's own geometry is used: remove "
+            "'dh'", path=path, key_path=(*where, "dh"))
+    if term.surface is not None:
+        try:
+            module_type.surface(term.surface)
+        except CatalogError as exc:
+            raise RobotFileError(f"{term.name}_{term.surface}: {exc.message}", path=path,
+                                 key_path=("expression",)) from None
+
+
 def _example(catalog: Catalog, kind: Kind) -> str:
     names = [t.name for t in catalog if t.kind is kind]
     return ", ".join(names[:4]) if names else "(no such type in the catalog)"
@@ -95,6 +133,7 @@ def describe(
     branches: Mapping[str, BranchAnchors] | None = None,
     actuated: tuple[str, ...] = (),
     platform_home: Pose | None = None,
+    obstacles: tuple[Obstacle, ...] = (),
     path: str = "<mapping>",
 ) -> RobotDescription:
     """Bind every instance of ``expression`` and check the bindings.
@@ -133,15 +172,33 @@ def describe(
                         f"{item.name} is bound to a link, but it is an operand of '×' "
                         "(a multi-DOF joint is made of joints)", path=path,
                         key_path=("modules", item.name))
+                if isinstance(item, Term) and by_name[item.name].dof > 1:
+                    raise RobotFileError(
+                        f"{item.name} is one module with several joints (type "
+                        f"{by_name[item.name].module_type.name}), which already is a multi-DOF "  # type: ignore[union-attr]
+                        "joint; it cannot be an operand of '×': join it with '·'",
+                        path=path, key_path=("modules", item.name))
     attach = dict(attachments or {})
     _check_attachments(expression, by_name, attach, path)
+    check_joins(expression, by_name, attach, path)
+    from acdm.algebra.structure import closes_loops
+
+    multi = [inst.name for inst in instances if inst.dof > 1]
+    if multi and closes_loops(expression):
+        raise RobotFileError(
+            f"{multi[0]} is a module with several joints; closed chains of such modules "
+            "are not supported (write its joints as single-joint modules)", path=path,
+            key_path=("modules", multi[0]))
+
     anchors = dict(branches or {})
     check_closed_chain(expression, by_name, anchors, actuated, platform_home, attach, path)
     return RobotDescription(name=name, expression=expression, instances=instances,
                             units=units or Units(), base=base, tool=tool,
                             attachments=tuple(sorted(attach.items())), catalog=catalog,
                             branches=tuple(anchors[k] for k in sorted(anchors)),
-                            actuated=tuple(actuated), platform_home=platform_home)
+                            actuated=tuple(actuated), platform_home=platform_home,
+                            obstacles=tuple(o.in_length_unit((units or Units()).length)
+                                            for o in obstacles))
 
 
 def _check_attachments(expression: Expr, by_name: Mapping[str, Instance],

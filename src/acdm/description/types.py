@@ -10,6 +10,7 @@ from dataclasses import dataclass, field
 
 from acdm.algebra.ast import Expr, Kind, Term
 from acdm.catalog.types import Catalog, ModuleType, Pose
+from acdm.description.obstacles import Obstacle
 from acdm.errors import RobotFileError
 from acdm.exact import Real
 
@@ -84,8 +85,33 @@ class Instance:
 
     @property
     def is_joint(self) -> bool:
-        """True for R and D instances."""
-        return self.kind in (Kind.R, Kind.D)
+        """True for instances with joints (R, D, and N bound to a module with several)."""
+        return self.kind in (Kind.R, Kind.D) or self.kind is Kind.N
+
+    @property
+    def dof(self) -> int:
+        """Joint variables of this instance: 1 for R and D, 0 for L, the module's joint
+        count for an N term bound to a module with several joints."""
+        if self.kind is Kind.N:
+            assert self.module_type is not None
+            return self.module_type.dof
+        return 0 if self.kind is Kind.L else 1
+
+    @property
+    def joint_kinds(self) -> tuple[Kind, ...]:
+        """``Kind.R`` or ``Kind.D`` for each of its joints, in order."""
+        if self.kind is Kind.N:
+            assert self.module_type is not None
+            return tuple(j.kind for j in self.module_type.joints if j.kind is not None)
+        return () if self.kind is Kind.L else (self.kind,)
+
+    @property
+    def joint_names(self) -> tuple[str, ...]:
+        """The names of its joint variables: ``("R1",)``; ``("N2.1", "N2.2")`` for a
+        module with several joints; ``()`` for a link."""
+        if self.kind is Kind.N:
+            return tuple(f"{self.name}.{k}" for k in range(1, self.dof + 1))
+        return () if self.kind is Kind.L else (self.name,)
 
 
 @dataclass(frozen=True)
@@ -110,7 +136,8 @@ class BranchAnchors:
 
 @dataclass(frozen=True)
 class RobotDescription:
-    """A robot: expression + bound instances + units + base and tool poses."""
+    """A robot: expression + bound instances + units + base and tool poses (and the
+    obstacles around it, in its base frame and length unit)."""
 
     name: str
     expression: Expr
@@ -123,16 +150,19 @@ class RobotDescription:
     branches: tuple[BranchAnchors, ...] = ()
     actuated: tuple[str, ...] = ()
     platform_home: Pose | None = None
+    obstacles: tuple[Obstacle, ...] = ()
 
     @property
     def dof(self) -> int:
-        """Number of joint variables (R and D instances)."""
-        return sum(1 for inst in self.instances if inst.is_joint)
+        """Number of joint variables (one per R and D instance, the joint count of a
+        module with several joints)."""
+        return sum(inst.dof for inst in self.instances)
 
     @property
     def joint_names(self) -> tuple[str, ...]:
-        """Names of the joint instances, in expression order (``("R1", "R2", ...)``)."""
-        return tuple(inst.name for inst in self.instances if inst.is_joint)
+        """Names of the joint variables, in expression order (``("R1", "R2", ...)``;
+        ``N2.1``, ``N2.2`` for the joints of a module with several)."""
+        return tuple(name for inst in self.instances for name in inst.joint_names)
 
     def part(self, expression: Expr, *, base: Pose | None, tool: Pose | None,
              attachments: Mapping[str, int]) -> RobotDescription:

@@ -1,0 +1,46 @@
+"""Writing an MJCF file with its meshes (serial robots, trees and closed chains).
+
+>>> import acdm, tempfile, os
+>>> robot = acdm.load({"name": "r", "expression": "R1 · L2",
+...                    "modules": {"R1": {"type": "Type3"}, "L2": {"type": "Link100"}}})
+>>> folder = tempfile.mkdtemp()
+>>> [os.path.basename(f) for f in write_mjcf(robot.description, os.path.join(folder, "r.xml"))]
+['r.xml']
+"""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+from acdm.io.mesh_export import MESH_DIR, write_meshes
+from acdm.io.mjcf_closed import closed_to_mjcf, closed_tree
+from acdm.io.mjcf_export import to_mjcf
+from acdm.io.urdf_export import mesh_sources, robot_tree
+
+if TYPE_CHECKING:
+    from acdm.description import RobotDescription
+    from acdm.kinematics.model import KinematicModel
+
+__all__ = ["write_mjcf"]
+
+
+def write_mjcf(description: RobotDescription, path: str | os.PathLike[str],
+               model: KinematicModel | None = None) -> list[str]:
+    """Write a robot's MJCF to ``path`` and its meshes beside it (``meshes/``); return
+    the files written. A closed chain is written through :mod:`acdm.io.mjcf_closed`
+    (``model`` is then ignored)."""
+    from acdm.algebra.structure import closes_loops
+
+    target = Path(path)
+    target.parent.mkdir(parents=True, exist_ok=True)
+    if closes_loops(description.expression):
+        from acdm.parallel.model import build_closed_model
+
+        closed = build_closed_model(description)
+        text, tree = closed_to_mjcf(description, closed), closed_tree(description, closed)
+    else:
+        text, tree = to_mjcf(description, model), robot_tree(description, model)
+    target.write_text(text, encoding="utf-8")
+    return [str(target), *write_meshes(mesh_sources(tree), target.parent / MESH_DIR)]
