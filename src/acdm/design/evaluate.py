@@ -41,7 +41,7 @@ from acdm.errors import AcdmError
 from acdm.io.robot_file import load_description
 from acdm.robot import Robot
 
-__all__ = ["Evaluation", "Problem", "build_robot", "catalog_paths", "evaluate"]
+__all__ = ["Evaluation", "Problem", "build_robot", "catalog_paths", "evaluate", "evaluate_many"]
 
 Array = NDArray[np.float64]
 _TOL = 1e-9
@@ -296,3 +296,34 @@ def evaluate(problem: Problem, candidate: Candidate) -> Evaluation:
                       torque_margin=round(margin, 12),
                       solutions=tuple(tuple(round(float(v), 12) for v in q) for q in Q),
                       seconds=time.perf_counter() - t0, changes=changes)
+
+
+def _base_fields(problem: Problem, candidate: Candidate) -> dict[str, Any]:
+    inv = problem.inventory
+    mass = sum(inv.stock[inv.index(t)].mass for t in candidate.types)
+    return {"key": candidate.key, "index": candidate.index, "expression": candidate.expression,
+            "types": candidate.types, "modules": candidate.modules, "dof": candidate.dof,
+            "mass": round(mass, 9)}
+
+
+def evaluate_many(problem: Problem, candidates: Sequence[Candidate]) -> list[Evaluation]:
+    """Evaluate a batch: on numeric chains in one compiled IK call
+    (:mod:`acdm.design.fast`) when the inventory's types allow it, else one robot each
+    (:func:`evaluate`). ``seconds`` is the batch's time shared out evenly."""
+    from acdm.design.checks import task_checks
+    from acdm.design.fast import evaluate_chains
+    from acdm.design.numeric import numeric_kit
+
+    if not candidates:
+        return []
+    t0 = time.perf_counter()
+    if numeric_kit(problem.inventory) is None:
+        return [evaluate(problem, c) for c in candidates]
+    records = evaluate_chains(problem, candidates, task_checks(problem))
+    each = (time.perf_counter() - t0) / len(candidates)
+    out = []
+    for c, r in zip(candidates, records, strict=True):
+        feasible = r.get("stage") == "ok"
+        out.append(Evaluation(**_base_fields(problem, c), feasible=feasible,
+                              **{"seconds": each, **r}))
+    return out

@@ -31,7 +31,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from acdm.design.enumerate import Candidate, candidate_from_key, count_space, enumerate_candidates
-from acdm.design.evaluate import Evaluation, Problem, build_robot, evaluate
+from acdm.design.evaluate import Evaluation, Problem, build_robot, evaluate_many
 from acdm.design.inventory import Inventory
 from acdm.design.report import template_json
 from acdm.design.signature import mechanism_signature
@@ -115,11 +115,15 @@ def census_batch(problem: Problem, batch: Sequence[Candidate]
     """Signatures of a batch: ``[(index, key, signature)]`` and the seconds it took. A
     candidate whose robot cannot be built gets a signature of its own (its evaluation
     then records why)."""
+    from acdm.design.numeric import numeric_kit
+
     t0 = time.perf_counter()
+    kit = numeric_kit(problem.inventory)
     rows = []
     for c in batch:
-        try:
-            sig = mechanism_signature(build_robot(problem.inventory, c))
+        try:  # on the numeric chain when the types allow (the same signature)
+            sig = (kit.chain(c).signature if kit is not None
+                   else mechanism_signature(build_robot(problem.inventory, c)))
         except AcdmError:
             sig = "unbuildable:" + c.key
         rows.append((c.index, c.key, sig))
@@ -130,7 +134,7 @@ def evaluate_batch(problem: Problem, batch: Sequence[Candidate]
                    ) -> tuple[list[Evaluation], float]:
     """Evaluations of a batch and the seconds it took."""
     t0 = time.perf_counter()
-    out = [evaluate(problem, c) for c in batch]
+    out = evaluate_many(problem, batch)
     return out, time.perf_counter() - t0
 
 

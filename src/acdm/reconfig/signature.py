@@ -50,7 +50,8 @@ from acdm.kinematics.chain import fk_all
 from acdm.kinematics.limits import JointLimit, joint_limits
 from acdm.kinematics.model import KinematicModel, build_model
 
-__all__ = ["FULL_TURN", "Mechanism", "canonical_q", "mechanism_signature"]
+__all__ = ["FULL_TURN", "ChainFeatures", "Mechanism", "canonical_q", "chain_features",
+           "features_signature", "mechanism_signature"]
 
 Array = NDArray[np.float64]
 
@@ -127,28 +128,72 @@ class _Feature:
     com: Array | None = None
 
 
+@dataclass(frozen=True, eq=False)
+class ChainFeatures:
+    """What the signature reads of a serial chain, as plain numbers (length unit, rad):
+    built from a robot (:func:`chain_features`) or directly by a numeric builder (the
+    design search's, which skips the robot file).
+
+    Attributes:
+        unit: The length unit.
+        instances: Number of module instances.
+        frames: ``(F, 4, 4)`` the chain's step frames at ``q = 0`` (as
+            :func:`acdm.kinematics.chain.fk_all` gives them: the start frame, then one
+            frame after each step; the last is the tool frame).
+        joints: Per joint: the frame after its step, ``"R"``/``"D"``, its axis and a
+            point on it in that frame, and its lower and upper limit, rated and peak
+            effort (``None`` when unknown).
+        bodies: Per body: the frame it is attached to, its mass (kg) and its centre in
+            that frame (length unit).
+        junctions: The frame of each module's output (where the next module joins).
+    """
+
+    unit: str
+    instances: int
+    frames: Array
+    joints: tuple[tuple[int, str, Array, Array, float, float, float | None, float | None], ...]
+    bodies: tuple[tuple[int, float, Array], ...]
+    junctions: tuple[int, ...]
+
+
+def chain_features(robot: Mechanism | RobotDescription) -> ChainFeatures:
+    """The :class:`ChainFeatures` of a serial robot.
+
+    Raises:
+        NotSupportedError: The robot is not a serial chain.
+    """
+    robot = _mechanism(robot)
+    model = robot.model
+    if not model.is_serial:
+        raise NotSupportedError("the kinematic signature is defined for serial robots")
+    chain = model.chain(0)
+    frames = fk_all(chain, np.zeros(chain.dof)).copy()
+    bm = robot.bodies
+    metres = bm.metres
+    joints = tuple((jp.frame, jp.kind, np.array(jp.axis), np.array(jp.point) / metres,
+                    float(lim.lower), float(lim.upper), lim.rated_effort, lim.peak_effort)
+                   for jp, lim in zip(bm.joints, robot.limits, strict=True))
+    bodies = tuple((b.frame, b.mass, np.array(b.com) / metres) for b in bm.bodies)
+    ends, offset = [], len(model.base)
+    for index in model.branches[0].segments:
+        offset += len(model.segments[index].steps)
+        ends.append(offset)
+    return ChainFeatures(robot.description.units.length, len(robot.description.instances),
+                         frames, joints, bodies, tuple(ends))
+
+
 class _Features:
     """The chain's frames at the current pose and the features read from them."""
 
-    def __init__(self, robot: Mechanism) -> None:
-        model = robot.model
-        if not model.is_serial:
-            raise NotSupportedError("the kinematic signature is defined for serial robots")
-        chain = model.chain(0)
-        self.frames: Array = fk_all(chain, np.zeros(chain.dof)).copy()
-        bm = robot.bodies
-        metres = bm.metres
+    def __init__(self, data: ChainFeatures) -> None:
+        self.frames: Array = np.array(data.frames, dtype=np.float64)
         self.scale = max(1.0, float(np.abs(self.frames[:, :3, 3]).max()))
-        self.joints = [
-            _Joint(jp.frame, jp.kind, np.array(jp.axis), np.array(jp.point) / metres,
-                   jp.kind == "R" and lim.upper - lim.lower >= FULL_TURN)
-            for jp, lim in zip(bm.joints, robot.limits, strict=True)]
-        self.bodies = [(b.frame, b.mass, np.array(b.com) / metres) for b in bm.bodies]
-        ends, offset = [], len(model.base)
-        for index in model.branches[0].segments:
-            offset += len(model.segments[index].steps)
-            ends.append(offset)
-        self.junctions = ends
+        self.joints = [_Joint(frame, kind, np.asarray(axis, dtype=np.float64),
+                              np.asarray(point, dtype=np.float64),
+                              kind == "R" and upper - lower >= FULL_TURN)
+                       for frame, kind, axis, point, lower, upper, _, _ in data.joints]
+        self.bodies = [(f, m, np.asarray(c, dtype=np.float64)) for f, m, c in data.bodies]
+        self.junctions = list(data.junctions)
 
     def axis(self, j: _Joint) -> tuple[Array, Array]:
         """World direction and a world point of joint ``j``'s axis."""
@@ -226,7 +271,7 @@ def canonical_q(robot: Mechanism | RobotDescription) -> Array:
     """The joint values of the canonical pose (module docstring): two robots with the
     same signature coincide at ``canonical_q(a) + q`` and ``canonical_q(b) + q`` for
     every ``q``."""
-    return _Features(_mechanism(robot)).canonicalise()
+    return _Features(chain_features(robot)).canonicalise()
 
 
 def mechanism_signature(robot: Mechanism | RobotDescription) -> str:
@@ -235,23 +280,26 @@ def mechanism_signature(robot: Mechanism | RobotDescription) -> str:
     Raises:
         NotSupportedError: The robot is not a serial chain.
     """
-    robot = _mechanism(robot)
-    f = _Features(robot)
+    return features_signature(chain_features(robot))
+
+
+def features_signature(data: ChainFeatures) -> str:
+    """The signature of a chain given by its :class:`ChainFeatures`
+    (:func:`mechanism_signature` of the robot they were read from)."""
+    f = _Features(data)
     f.canonicalise()
-    parts: list[object] = ["acdm-signature-1", robot.description.units.length,
-                           len(robot.description.instances)]
+    parts: list[object] = ["acdm-signature-1", data.unit, data.instances]
     link_of = sorted(j.frame for j in f.joints)
 
     def link(frame: int) -> int:
         return sum(1 for start in link_of if start <= frame)
 
-    for j, lim in zip(f.joints, robot.limits, strict=True):
+    for j, (*_, lower, upper, rated, peak) in zip(f.joints, data.joints, strict=True):
         u, p = f.axis(j)
         u = u / np.linalg.norm(u)
         foot = p - float(p @ u) * u if j.kind == "R" else p
-        limits = "full" if j.full else _q(np.array([lim.lower, lim.upper]), _VALUE_STEP)
-        ratings = tuple(_q(v, 1e-6) if v is not None else None
-                        for v in (lim.rated_effort, lim.peak_effort))
+        limits = "full" if j.full else _q(np.array([lower, upper]), _VALUE_STEP)
+        ratings = tuple(_q(v, 1e-6) if v is not None else None for v in (rated, peak))
         parts.append((j.kind, limits, ratings, _q(u, _DIRECTION_STEP),
                       _q(foot, _LENGTH_STEP)))
     links: dict[int, list[float]] = {}

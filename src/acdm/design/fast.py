@@ -1,0 +1,317 @@
+"""The evaluation of serial candidates in batches, on numeric chains.
+
+The same checks, in the same order and with the same IK as
+:func:`acdm.design.evaluate.evaluate` (which builds a robot per candidate and is kept
+as the reference), on :class:`~acdm.design.numeric.NumericChain` objects: a batch of
+candidates is solved at the task's targets in one compiled call
+(:func:`acdm.design.kernels.solve_chains`, the IK of :mod:`acdm.ik` with the draws
+numbered as :meth:`acdm.robot.Robot.ikine_batch` numbers them), then every check is an
+array operation. The one difference: a candidate's targets are solved in task order
+and the first that cannot be reached ends its evaluation (the robot path solves them
+all), so a rejection names the first unreachable target only.
+
+Checks that need the robot itself — collisions (``collision_free``), motions along
+paths, ``changes`` — build it (:func:`acdm.design.evaluate.build_robot`) for the
+candidates that got that far only.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from acdm.design.enumerate import Candidate
+from acdm.design.kernels import IKBatch, solve_chains
+from acdm.design.numeric import NumericChain, numeric_kit
+from acdm.dynamics.bodies import as_gravity
+from acdm.ik.error import masked_errors, pose_error
+from acdm.kinematics.kernels.numpy_kernels import fk_jacobian_batch
+from acdm.kinematics.singularity import manipulability
+
+__all__ = ["Checks", "evaluate_chains", "task_batch"]
+
+Array = NDArray[np.float64]
+_TOL = 1e-9
+
+
+def _vec(v: Array) -> str:
+    return "(" + ", ".join(f"{x:.4g}" for x in v) + ")"
+
+
+_BATCHES: dict[str, IKBatch] = {}
+
+
+def task_batch(problem: Any) -> IKBatch:
+    """The IK settings of a problem's targets (cached per problem in this process)."""
+    key = problem.digest
+    hit = _BATCHES.get(key)
+    if hit is None:
+        task = problem.task
+        hit = IKBatch(np.stack([t.pose for t in task.targets]),
+                      np.array([t.mask for t in task.targets], dtype=np.float64),
+                      np.array([[t.tol_position, t.tol_rotation] for t in task.targets]),
+                      task.ik.restarts, task.ik.max_iterations)
+        if len(_BATCHES) > 16:
+            _BATCHES.pop(next(iter(_BATCHES)))
+        _BATCHES[key] = hit
+    return hit
+
+
+@dataclass
+class Checks:
+    """Optional checks of a solution that need more than the chain (``None``: not asked).
+
+    Attributes:
+        at_target: ``(candidate, chain, target index, q) → reason or ""`` (collisions).
+        feasible: ``(candidate, chain, Q) → (stage, reason, extra fields)``, run on a
+            candidate that passed every target (motions, ``changes``); an empty stage
+            keeps it feasible.
+    """
+
+    at_target: Callable[[Candidate, NumericChain, int, Array], str] | None = None
+    feasible: Callable[[Candidate, NumericChain, Array],
+                       tuple[str, str, dict[str, Any]]] | None = None
+
+
+class _State:
+    """One candidate's progress through the attempts."""
+
+    def __init__(self, candidate: Candidate, chain: NumericChain, n: int) -> None:
+        self.candidate, self.chain = candidate, chain
+        self.solution: dict[int, Array] = {}
+        self.ratio: dict[int, Array] = {}
+        self.why: dict[int, tuple[str, str]] = {}
+        self.n = n
+        self.done = False
+
+    def pending(self) -> list[int]:
+        """Targets to solve (again); none once one cannot be reached at all."""
+        if any(stage in ("reach", "ik") for stage, _ in self.why.values()):
+            return []
+        return [i for i in range(self.n) if i not in self.solution]
+
+
+def _beyond(chain: NumericChain, problem: Any) -> dict[int, tuple[str, str]]:
+    """Targets provably out of reach (the IK's reach check), with the IK's reason."""
+    out = {}
+    unit = problem.inventory.length_unit
+    for i, t in enumerate(problem.task.targets):
+        dist = float(np.linalg.norm(t.pose[:3, 3] - chain.origin))
+        if dist > chain.reach * (1 + 1e-9) + t.tol_position:
+            out[i] = ("reach", f"{t.name} at {_vec(t.pose[:3, 3])} {unit} was not reached: "
+                      f"target position is out of reach: {dist:.6g} {unit} from the first "
+                      f"joint axis, farther than the reach bound {chain.reach:.6g} {unit}")
+    return out
+
+
+def _reached(chain: NumericChain, targets: Array, weights: Array, tol: Array, Q: Array
+             ) -> tuple[NDArray[np.bool_], Array, Array]:
+    """Whether each ``Q[k]`` puts the tool on ``targets[k]`` (within ``tol[k]``), by the
+    numpy forward kinematics, and the errors."""
+    T = chain.tool(chain.moved_frames(Q))
+    ep, er = np.empty(len(Q)), np.empty(len(Q))
+    for k in range(len(Q)):
+        a, b = masked_errors(pose_error(T[k:k + 1], targets[k:k + 1]), weights[k])
+        ep[k], er[k] = float(a[0]), float(b[0])
+    ok = (ep <= tol[:, 0]) & (er <= tol[:, 1])
+    return ok, ep, er
+
+
+def _outside(chain: NumericChain, problem: Any, q: Array) -> tuple[int, str] | None:
+    """The first point of ``q``'s pose outside the workspace box — ``(−1, where)`` the
+    base, ``(k, where)`` module ``k``'s output frame, ``(M, where)`` the tool — or
+    ``None``."""
+    box = problem.task.workspace
+    if box is None:
+        return None
+    lo, hi = np.array(box[0]), np.array(box[1])
+    F = chain.moved_frames(q[None])
+    mods = chain.points(F, chain.junction_joint, chain.junction_local)[0]
+    points = [np.zeros(3), *mods, chain.tool(F)[0, :3, 3]]
+    slack = _TOL * max(1.0, float(np.abs(np.concatenate([lo, hi])).max()))
+    unit = problem.inventory.length_unit
+    for k, p in enumerate(points):
+        if np.any(p < lo - slack) or np.any(p > hi + slack):
+            return k - 1, f"{_vec(p)} {unit}"
+    return None
+
+
+def evaluate_chains(problem: Any, candidates: Sequence[Candidate],
+                    checks: Checks | None = None) -> list[dict[str, Any]]:
+    """Evaluate serial candidates (module docstring); one dict per candidate with the
+    fields of :class:`acdm.design.evaluate.Evaluation` (without ``seconds``)."""
+    inv, task = problem.inventory, problem.task
+    kit = numeric_kit(inv)
+    assert kit is not None
+    checks = checks or Checks()
+    batch = task_batch(problem)
+    n = len(task.targets)
+    gravity = as_gravity(task.gravity)
+    com = np.array(task.payload_com)
+    allowed = 1.0 - task.torque_margin
+    states = []
+    out: list[dict[str, Any] | None] = [None] * len(candidates)
+    for k, c in enumerate(candidates):
+        chain = kit.chain(c)
+        unknown = [name for name, r in zip(_joint_names(c), chain.rated, strict=True)
+                   if np.isnan(r)]
+        if unknown:
+            out[k] = {"stage": "ratings", "reason": f"the rated torque of "
+                      f"{', '.join(unknown)} is unknown, so the torque check cannot be made"}
+            continue
+        st = _State(c, chain, n)
+        st.why.update(_beyond(chain, problem))
+        if st.why:  # a target out of reach: nothing to solve
+            out[k] = _record(problem, st, checks)
+            continue
+        states.append((k, st))
+    for attempt in range(task.ik.attempts):
+        active = [(k, st) for k, st in states if st.pending()]
+        if not active:
+            break
+        todo = np.zeros((len(active), n), dtype=np.int64)
+        draws = np.zeros((len(active), n), dtype=np.int64)
+        for row, (_, st) in enumerate(active):
+            pending = st.pending()
+            todo[row, pending] = 1
+            draws[row, pending] = _draw_index(task, pending)
+        q, stats = solve_chains(batch, [(st.chain.params, st.chain.lower, st.chain.upper,
+                                         st.chain.kinds == 0, st.chain.length_scale)
+                                        for _, st in active], todo, task.ik.seed + attempt,
+                                stop=True, index=draws)
+        for row, (_, st) in enumerate(active):
+            _check(problem, st, batch, q[row], stats[row], todo[row], gravity, com, allowed,
+                   checks)
+    for k, st in states:
+        out[k] = _record(problem, st, checks)
+    return [o if o is not None else {} for o in out]
+
+
+def _draw_index(task: Any, pending: list[int]) -> list[int]:
+    """The draw index of each pending target: its position among the pending targets of
+    its mask and tolerance (how the robot path groups one attempt's IK calls)."""
+    seen: dict[tuple[Any, ...], int] = {}
+    out = []
+    for i in pending:
+        t = task.targets[i]
+        g = (t.mask, t.tol_position, t.tol_rotation)
+        out.append(seen.get(g, 0))
+        seen[g] = seen.get(g, 0) + 1
+    return out
+
+
+def _joint_names(c: Candidate) -> list[str]:
+    return [name for name, kind in zip(c.names, c.kinds, strict=True) if kind != "L"]
+
+
+def _nearest_turn(Q: Array, chain: NumericChain) -> Array:
+    """Rotary joint values moved by whole turns (within the limits) nearest the middle of
+    their range: the same pose, the value :meth:`acdm.robot.Robot.ikine` reports."""
+    centre = 0.5 * (chain.lower + chain.upper)
+    moved = Q + np.round((centre - Q) / (2 * np.pi)) * (2 * np.pi)
+    ok = (chain.kinds == 0) & (moved >= chain.lower) & (moved <= chain.upper)
+    out: Array = np.where(ok, moved, Q)
+    return out
+
+
+def _check(problem: Any, st: _State, batch: IKBatch, q: Array, stats: NDArray[np.int64],
+           todo: NDArray[np.int64], gravity: Array, com: Array, allowed: float,
+           checks: Checks) -> None:
+    task, chain = problem.task, st.chain
+    unit = problem.inventory.length_unit
+    dof = chain.dof
+    tried = [i for i in range(len(todo)) if todo[i] and stats[i, 0] >= 0]
+    if not tried:
+        return
+    Q = _nearest_turn(q[tried, :dof], chain)
+    ok, ep, er = _reached(chain, batch.targets[tried], batch.weights[tried],
+                          np.array([[task.targets[i].tol_position,
+                                     task.targets[i].tol_rotation] for i in tried]), Q)
+    solved = []
+    for j, i in enumerate(tried):
+        target = task.targets[i]
+        inside = bool(np.all(Q[j] >= chain.lower) and np.all(Q[j] <= chain.upper))
+        if not (ok[j] and inside):
+            if i not in st.why:
+                attempts = task.ik.restarts + 1
+                tp, tr = target.tol_position, target.tol_rotation
+                why = ("the solver converged but forward kinematics of the returned q gives "
+                       f"err_pos = {ep[j]:.3g} {unit}, err_rot = {er[j]:.3g} rad, above "
+                       "tolerance") if stats[i, 0] == 1 else (
+                    f"no solution within tolerance (err_pos ≤ {tp:g} {unit}, err_rot ≤ "
+                    f"{tr:g} rad) in {attempts} attempt(s); best: err_pos = {ep[j]:.3g} "
+                    f"{unit}, err_rot = {er[j]:.3g} rad (the target may be out of reach)")
+                st.why[i] = ("ik", f"{target.name} at {_vec(target.pose[:3, 3])} {unit} was "
+                             f"not reached: {why}")
+            continue
+        if np.any(Q[j] < chain.lower - _TOL) or np.any(Q[j] > chain.upper + _TOL):
+            st.why[i] = ("limits", f"the IK solution for {target.name} leaves the joint ranges")
+            continue
+        solved.append((i, Q[j]))
+    if not solved:
+        return
+    tau = chain.gravload(np.stack([x for _, x in solved]), gravity, task.payload_kg, com)
+    ratio = np.abs(tau) / chain.rated
+    names = _joint_names(st.candidate)
+    for (i, x), row in zip(solved, ratio, strict=True):
+        target = task.targets[i]
+        worst = int(np.argmax(row))
+        if row[worst] > allowed * (1 + 1e-9):
+            r = chain.rated[worst]
+            u = "N·m" if chain.kinds[worst] == 0 else "N"
+            st.why[i] = ("torque", f"at {target.name}, joint {names[worst]} needs "
+                         f"{row[worst] * r:.4g} {u}, more than {allowed * r:.4g} {u} (rated "
+                         f"{r:.4g} {u} less the {task.torque_margin:.0%} margin)")
+            continue
+        box = _outside(chain, problem, x)
+        if box is not None:
+            at, where = box
+            names_all = st.candidate.names
+            what = ("the base" if at < 0 else "the tool" if at == len(names_all) else
+                    f"the output frame of {names_all[at]}")
+            st.why[i] = ("workspace", f"at {target.name}, {what} is at {where}, outside the "
+                         "workspace box")
+            continue
+        if checks.at_target is not None:
+            reason = checks.at_target(st.candidate, chain, i, x)
+            if reason:
+                st.why[i] = ("collision", f"at {target.name}, {reason}")
+                continue
+        st.solution[i], st.ratio[i] = x, row
+
+
+def _record(problem: Any, st: _State, checks: Checks) -> dict[str, Any]:
+    n = st.n
+    missing = [i for i in range(n) if i not in st.solution]
+    if missing:
+        known = [i for i in missing if i in st.why]
+        stage, reason = st.why[known[0]] if known else ("ik", "not reached")
+        if len(known) > 1:
+            reason += f" (and {len(known) - 1} more target(s) failed)"
+        return {"stage": stage, "reason": reason}
+    chain = st.chain
+    Q = np.stack([st.solution[i] for i in range(n)])
+    extra: dict[str, Any] = {}
+    if checks.feasible is not None:
+        stage, reason, extra = checks.feasible(st.candidate, chain, Q)
+        if stage:
+            return {"stage": stage, "reason": reason}
+    _, J = fk_jacobian_batch(chain.consts, chain.kinds, np.arange(chain.dof), Q, True)
+    assert J is not None
+    manip = np.atleast_1d(manipulability(J, chain.length_scale))
+    margin = 1.0 - float(np.max(np.stack([st.ratio[i] for i in range(n)])))
+    return {"stage": "ok", "reason": "", "manipulability": round(float(np.min(manip)), 12),
+            "torque_margin": round(margin, 12),
+            "solutions": tuple(tuple(round(float(v), 12) for v in q) for q in Q), **extra}
+
+
+def timed(fn: Callable[[], list[dict[str, Any]]]) -> tuple[list[dict[str, Any]], float]:
+    """``fn()`` and the seconds it took."""
+    t0 = time.perf_counter()
+    out = fn()
+    return out, time.perf_counter() - t0

@@ -1,0 +1,149 @@
+"""Inverse kinematics of many candidates at many targets in one compiled call.
+
+The design search solves the same few targets on thousands of different chains. One
+call of :func:`solve_many` runs :func:`acdm.ik.kernels.lm_kernel.solve_target` (the IK
+of :mod:`acdm.ik`: Levenberg–Marquardt with random restarts, the same steps, stall tests
+and draws) for every (candidate, target) pair that is asked for; with ``stop`` set, a
+candidate's remaining targets are skipped once one fails (a design must reach them
+all). Chains of any length share the call: their packed parameters and limits are
+concatenated, with offsets.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from typing import Any
+
+import numpy as np
+from numba import types
+from numpy.typing import NDArray
+
+from acdm.ik import lm
+from acdm.ik.compiled import seed_words, settings
+from acdm.ik.kernels.lm_kernel import solve_target
+from acdm.kinematics.kernels.jit import BOOL, F1, F2, F3, I1, I2, U1, jit
+
+#: int64 arrays of 3 dimensions, C order (the per-pair statistics).
+I3: Any = types.int64[:, :, ::1]
+
+__all__ = ["IKBatch", "solve_chains", "solve_many"]
+
+Array = NDArray[np.float64]
+IntArray = NDArray[np.int64]
+
+
+@jit((F1, I1, F1, F1, F1, I1, F1, F2, F2, I1, U1, F3, I2, I2, BOOL, F3, I3))
+def solve_many(params: Array, poff: IntArray, lower: Array, upper: Array, jscale: Array,
+               loff: IntArray, length: Array, weights: Array, cfg: Array, icfg: IntArray,
+               words: NDArray[np.uint64], targets: Array, index: IntArray, todo: IntArray,
+               stop: bool,
+               q_out: Array, stats: IntArray) -> None:
+    """Solve every ``todo[c, t] != 0`` pair.
+
+    Args:
+        params: Concatenated packed chains; chain ``c`` is ``params[poff[c]:poff[c+1]]``.
+        poff: ``(C + 1,)`` offsets into ``params``.
+        lower: Concatenated joint limits (chain ``c``: ``[loff[c]:loff[c+1]]``);
+            ``upper``, ``jscale`` (joint column factors) likewise.
+        loff: ``(C + 1,)`` offsets into those.
+        length: ``(C,)`` each chain's length scale.
+        weights: ``(T, 6)`` the targets' error weights.
+        cfg: ``(T, 8)`` the kernel's float settings per target (tolerances).
+        icfg: The integer settings.
+        words: The seed.
+        targets: ``(T, 4, 4)``.
+        index: ``(C, T)`` each pair's index for the restarts' draws (as
+            :func:`acdm.ik.api.ikine_batch` numbers the targets of one call).
+        todo: ``(C, T)``.
+        stop: Skip a candidate's later targets once one fails.
+        q_out: ``(C, T, n_max)`` solutions (the first ``n_c`` entries).
+        stats: ``(C, T, 3)``: converged, iterations, restarts (``-1`` when not tried).
+    """
+    C = poff.shape[0] - 1
+    T = targets.shape[0]
+    scale = np.empty(6)
+    for c in range(C):
+        a, b = loff[c], loff[c + 1]
+        n = b - a
+        start = np.zeros(n)
+        failed = False
+        for t in range(T):
+            stats[c, t, 0], stats[c, t, 1], stats[c, t, 2] = -1, 0, 0
+            if todo[c, t] == 0 or (stop and failed):
+                continue
+            for k in range(6):
+                unit = 1.0 / length[c] if k < 3 else 1.0
+                scale[k] = unit * math.sqrt(weights[t, k])
+            solve_target(params[poff[c]:poff[c + 1]], lower[a:b], upper[a:b], scale,
+                         jscale[a:b], weights[t], cfg[t], icfg, words, targets[t], start,
+                         index[c, t], q_out[c, t, :n], stats[c, t])
+            if stats[c, t, 0] == 0:
+                failed = True
+
+
+class IKBatch:
+    """The settings of :func:`solve_chains` for one task's targets.
+
+    Args:
+        targets: ``(T, 4, 4)`` target poses.
+        weights: ``(T, 6)`` error weights (masks).
+        tolerances: ``(T, 2)`` position (length unit) and rotation (rad) tolerances.
+        restarts: Random restarts per target.
+        max_iterations: Iterations per attempt.
+    """
+
+    def __init__(self, targets: Array, weights: Array, tolerances: Array, restarts: int,
+                 max_iterations: int) -> None:
+        self.targets = np.ascontiguousarray(targets, dtype=np.float64)
+        self.weights = np.ascontiguousarray(weights, dtype=np.float64)
+        rows = []
+        icfg = np.zeros(5, dtype=np.int64)
+        for tp, tr in tolerances:
+            cfg, icfg = settings(lm.LevenbergMarquardt, float(tp), float(tr),
+                                 max_iterations, restarts, False)
+            rows.append(cfg)
+        self.cfg = np.ascontiguousarray(np.array(rows), dtype=np.float64)
+        self.icfg = np.ascontiguousarray(icfg, dtype=np.int64)
+
+
+def solve_chains(batch: IKBatch, chains: Sequence[tuple[Array, Array, Array, Array, float]],
+                 todo: IntArray, seed: int, stop: bool = True,
+                 index: IntArray | None = None) -> tuple[Array, IntArray]:
+    """IK of every asked-for (chain, target) pair (:func:`solve_many`).
+
+    Args:
+        batch: The targets and settings.
+        chains: Per chain ``(params, lower, upper, revolute mask, length scale)``.
+        todo: ``(C, T)`` which pairs to solve.
+        seed: The seed of the restarts' draws.
+        stop: Skip a chain's later targets after a failure.
+        index: ``(C, T)`` the draw index of each pair (default: the target's position).
+
+    Returns:
+        ``q`` ``(C, T, n_max)`` and ``stats`` ``(C, T, 3)`` (see :func:`solve_many`).
+    """
+    C, T = len(chains), batch.targets.shape[0]
+    sizes = [int(lo.shape[0]) for _, lo, _, _, _ in chains]
+    n_max = max(sizes, default=0)
+    poff = np.zeros(C + 1, dtype=np.int64)
+    loff = np.zeros(C + 1, dtype=np.int64)
+    poff[1:] = np.cumsum([p.shape[0] for p, *_ in chains])
+    loff[1:] = np.cumsum(sizes)
+    cat = np.concatenate
+    params = cat([p for p, *_ in chains]) if C else np.zeros(0)
+    lower = cat([lo for _, lo, _, _, _ in chains]) if C else np.zeros(0)
+    upper = cat([hi for _, _, hi, _, _ in chains]) if C else np.zeros(0)
+    length = np.array([L for *_, L in chains], dtype=np.float64)
+    jscale = cat([np.where(rev, 1.0, L) for _, _, _, rev, L in chains]) if C else np.zeros(0)
+    draws = np.tile(np.arange(T), (C, 1)) if index is None else index
+    q = np.zeros((C, T, max(n_max, 1)))
+    stats = np.zeros((C, T, 3), dtype=np.int64)
+    solve_many(np.ascontiguousarray(params, dtype=np.float64), poff,
+               np.ascontiguousarray(lower, dtype=np.float64),
+               np.ascontiguousarray(upper, dtype=np.float64),
+               np.ascontiguousarray(jscale, dtype=np.float64), loff, length, batch.weights,
+               batch.cfg, batch.icfg, seed_words(int(seed)), batch.targets,
+               np.ascontiguousarray(draws, dtype=np.int64),
+               np.ascontiguousarray(todo, dtype=np.int64), bool(stop), q, stats)
+    return q, stats

@@ -1,0 +1,386 @@
+"""Numeric candidates: a serial candidate's chain, bodies and ratings as float arrays.
+
+Building a :class:`~acdm.robot.Robot` goes through the robot file reader, the
+description checks and exact numbers (:mod:`acdm.exact`) for every fixed step: about
+2 ms a candidate, more than the evaluation itself. Here the module types of an
+inventory are turned into floats once (:class:`Kit`: per type the joint's frame change,
+each surface's transform, mass, centre of mass, limits and ratings), and a candidate is
+folded from them into the same kernel form as :mod:`acdm.kinematics.compiled`
+(``C_0 · Z_1(q_1) · C_1 · … · Z_n(q_n) · C_n``) in a few microseconds per module.
+
+What a chain holds is what the robot path derives, by the same rules
+(:mod:`acdm.kinematics.model`, :mod:`acdm.dynamics.bodies`): a joint module's body moves
+with its joint, a link's is fixed to its mount frame, the tool pose ends the chain. The
+tests compare every quantity with the robot's (forward kinematics, module junctions,
+gravity torques, Jacobians, the kinematic signature). Types the numbers cannot hold
+(several joints, or bodies with their own masses) make :func:`numeric_kit` return
+``None``; the search then builds robots.
+
+>>> from acdm.design.inventory import load_inventory
+>>> from acdm.design.enumerate import enumerate_candidates
+>>> inv = load_inventory({"modules": {"Type2": 1, "Type3": 1}, "dof": 2})
+>>> c = next(iter(enumerate_candidates(inv)))
+>>> chain = numeric_kit(inv).chain(c)
+>>> chain.consts.shape, chain.kinds.tolist(), chain.dof
+((3, 4, 4), [0, 0], 2)
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from functools import cached_property
+from typing import TYPE_CHECKING
+
+import numpy as np
+from numpy.typing import NDArray
+
+from acdm.catalog import Catalog, ModuleType, builtin_catalog, load_catalog
+from acdm.catalog.symmetry import FULL_TURN
+from acdm.catalog.types import Pose
+from acdm.kinematics.compiled import frame_to_z
+from acdm.kinematics.kernels.layout import KIND_D, KIND_R, pack
+from acdm.kinematics.kernels.numpy_kernels import chain_walk
+from acdm.reconfig.signature import ChainFeatures, features_signature
+
+if TYPE_CHECKING:
+    from acdm.design.enumerate import Candidate
+    from acdm.design.inventory import Inventory
+
+__all__ = ["Kit", "NumericChain", "TypeData", "inventory_catalog", "numeric_kit"]
+
+Array = NDArray[np.float64]
+IntArray = NDArray[np.int64]
+
+
+def _trans(p: Array) -> Array:
+    out = np.eye(4)
+    out[:3, 3] = p
+    return out
+
+
+def _inverse(T: Array) -> Array:
+    out = np.eye(4)
+    out[:3, :3] = T[:3, :3].T
+    out[:3, 3] = -T[:3, :3].T @ T[:3, 3]
+    return out
+
+
+@dataclass(frozen=True, eq=False)
+class TypeData:
+    """One module type in floats, lengths in the robots' unit.
+
+    Attributes:
+        name: The type's name.
+        kind: ``"R"``, ``"D"`` or ``"L"``.
+        before: ``(4, 4)`` module frame → the joint's z-axis frame (``Trans(p)·A``).
+        after: ``(4, 4)`` the joint's z-axis frame (moved) → module frame (``Aᵀ·Trans(−p)``).
+        axis: ``(3,)`` the joint axis (module frame); zeros for a link.
+        point: ``(3,)`` a point on it.
+        surfaces: Code → ``(4, 4)`` pose of the surface in the module frame.
+        lower: Lower joint limit (rad or length unit); ``upper`` likewise.
+        rated: Rated torque (N·m) or force (N), NaN when unknown; ``peak`` likewise.
+        max_speed: rad/s or length unit/s, ``inf`` when unknown.
+        mass: kg.
+        com: ``(3,)`` centre of mass, module frame.
+        inertia: ``(3, 3)`` about the centre of mass, module axes, kg·m².
+    """
+
+    name: str
+    kind: str
+    before: Array
+    after: Array
+    axis: Array
+    point: Array
+    surfaces: dict[int, Array]
+    lower: float
+    upper: float
+    rated: float
+    peak: float
+    max_speed: float
+    mass: float
+    com: Array
+    inertia: Array
+
+    @property
+    def is_joint(self) -> bool:
+        """Whether the module has a joint."""
+        return self.kind != "L"
+
+    @property
+    def full_turn(self) -> bool:
+        """A rotary joint whose range covers a full turn."""
+        return self.kind == "R" and self.upper - self.lower >= FULL_TURN
+
+
+def _type_data(mt: ModuleType) -> TypeData:
+    surfaces = {code: Pose.as_matrix(pose) for code, pose in mt.surfaces}
+    m = mt.mass
+    ixx, iyy, izz, ixy, ixz, iyz = m.inertia_kgm2
+    inertia = np.array([[ixx, ixy, ixz], [ixy, iyy, iyz], [ixz, iyz, izz]])
+    if mt.joint is None:
+        eye = np.eye(4)
+        return TypeData(mt.name, "L", eye, eye, np.zeros(3), np.zeros(3), surfaces, 0.0, 0.0,
+                        math.nan, math.nan, math.inf, m.mass_kg, np.array(m.com, dtype=float),
+                        inertia)
+    j = mt.joint
+    axis = np.array([float(v) for v in j.axis])
+    point = np.array([float(v) for v in j.point])
+    A = frame_to_z(axis)
+    if mt.kind.value == "R":
+        before, after = _trans(point) @ A, _inverse(A) @ _trans(-point)
+    else:
+        before, after = A, _inverse(A)
+    return TypeData(mt.name, mt.kind.value, before, after, axis, point, surfaces,
+                    float(j.lower), float(j.upper),
+                    math.nan if j.rated_effort is None else float(j.rated_effort),
+                    math.nan if j.peak_effort is None else float(j.peak_effort),
+                    math.inf if j.max_speed is None else float(j.max_speed), m.mass_kg,
+                    np.array(m.com, dtype=float), inertia)
+
+
+def inventory_catalog(inventory: Inventory) -> Catalog:
+    """The built-in catalog with the inventory's user catalogs merged over it (read from
+    the paths :func:`acdm.design.evaluate.catalog_paths` gives on this machine)."""
+    from acdm.design.evaluate import catalog_paths
+
+    catalog = builtin_catalog()
+    for path in catalog_paths(inventory):
+        catalog = load_catalog(path, base=catalog)
+    return catalog
+
+
+@dataclass(frozen=True, eq=False)
+class NumericChain:
+    """One serial candidate in floats (``n`` joints, ``B`` bodies, ``M`` modules).
+
+    Attributes:
+        consts: ``(n + 1, 4, 4)`` the compiled chain's constant transforms.
+        kinds: ``(n,)`` :data:`~acdm.kinematics.kernels.layout.KIND_R` or ``KIND_D``.
+        lower: ``(n,)`` joint limits; ``upper`` likewise.
+        rated: ``(n,)`` rated efforts (NaN unknown); ``peak`` likewise.
+        max_speed: ``(n,)`` speed limits (``inf`` unknown).
+        body_joint: ``(B,)`` the joint that carries each body (−1: the base).
+        body_local: ``(B, 3)`` its centre in that joint's z-axis frame after the joint's
+            motion (length unit).
+        body_mass: ``(B,)`` kg.
+        body_inertia: ``(B, 3, 3)`` about the centre, in the same frame's axes (kg·m²).
+        junction_joint: ``(M,)`` the joint that carries each module's output frame.
+        junction_local: ``(M, 3)`` its origin in that frame.
+        tool_local: ``(4, 4)`` the tool frame in the last joint's moved frame (the base
+            frame when there is no joint).
+        features: What the kinematic signature reads (:class:`ChainFeatures`).
+        unit: The length unit.
+    """
+
+    consts: Array
+    kinds: IntArray
+    lower: Array
+    upper: Array
+    rated: Array
+    peak: Array
+    max_speed: Array
+    body_joint: IntArray
+    body_local: Array
+    body_mass: Array
+    body_inertia: Array
+    junction_joint: IntArray
+    junction_local: Array
+    tool_local: Array
+    features: ChainFeatures
+    unit: str
+
+    @property
+    def dof(self) -> int:
+        """Number of joints."""
+        return int(self.kinds.shape[0])
+
+    @cached_property
+    def params(self) -> Array:
+        """The packed kernel parameters (:mod:`acdm.kinematics.kernels.layout`)."""
+        n = self.dof
+        return pack(self.consts, self.kinds, np.arange(n, dtype=np.int64), n)
+
+    @cached_property
+    def reach(self) -> float:
+        """Bound on the tool's distance from the first joint's origin (the IK's, with the
+        travel of D joints)."""
+        travel = sum(max(abs(lo), abs(hi)) for lo, hi, k
+                     in zip(self.lower, self.upper, self.kinds, strict=True) if k == KIND_D)
+        return float(np.linalg.norm(self.consts[1:, :3, 3], axis=-1).sum()) + float(travel)
+
+    @property
+    def origin(self) -> Array:
+        """A point on the first joint's axis (base frame)."""
+        return self.consts[0, :3, 3]
+
+    @property
+    def length_scale(self) -> float:
+        """The IK's characteristic length: :attr:`reach`, or 1."""
+        r = self.reach
+        return r if r > 0 and math.isfinite(r) else 1.0
+
+    @cached_property
+    def signature(self) -> str:
+        """The kinematic signature (:func:`acdm.reconfig.signature.mechanism_signature`
+        of the candidate's robot)."""
+        return features_signature(self.features)
+
+    def moved_frames(self, Q: Array) -> Array:
+        """``(N, n + 1, 4, 4)``: the base frame, then each joint's z-axis frame after its
+        motion, for joint values ``Q`` ``(N, n)``."""
+        N, n = Q.shape[0], self.dof
+        _, _, _, _, before = chain_walk(self.consts, self.kinds, np.arange(n), Q, frames=True)
+        assert before is not None
+        out = np.empty((N, n + 1, 4, 4))
+        out[:, 0] = np.eye(4)
+        Z = np.zeros((N, n, 4, 4))
+        Z[..., 3, 3] = 1.0
+        rot = self.kinds == KIND_R
+        c, s = np.cos(Q[:, rot]), np.sin(Q[:, rot])
+        Z[:, rot, 0, 0], Z[:, rot, 0, 1], Z[:, rot, 1, 0], Z[:, rot, 1, 1] = c, -s, s, c
+        Z[:, rot, 2, 2] = 1.0
+        Z[:, ~rot, 0, 0] = Z[:, ~rot, 1, 1] = Z[:, ~rot, 2, 2] = 1.0
+        Z[:, ~rot, 2, 3] = Q[:, ~rot]
+        out[:, 1:] = before @ Z
+        return out
+
+    def points(self, frames: Array, joint: IntArray, local: Array) -> Array:
+        """World positions ``(N, K, 3)`` of points given in moved joint frames."""
+        F = frames[:, joint + 1]                                  # (N, K, 4, 4)
+        out: Array = np.einsum("nkij,kj->nki", F[..., :3, :3], local) + F[..., :3, 3]
+        return out
+
+    def tool(self, frames: Array) -> Array:
+        """``(N, 4, 4)`` tool poses from :meth:`moved_frames`."""
+        out: Array = frames[:, -1] @ self.tool_local if self.dof else np.broadcast_to(
+            self.tool_local, (frames.shape[0], 4, 4)).copy()
+        return out
+
+    def gravload(self, Q: Array, gravity: Array, payload_kg: float = 0.0,
+                 payload_com: Array | None = None) -> Array:
+        """Gravity torques (N·m) / forces (N) ``(N, n)`` at ``Q`` ``(N, n)``: what each
+        joint holds (:func:`acdm.dynamics.gravity.gravload`'s convention)."""
+        frames = self.moved_frames(Q)
+        n = Q.shape[1]
+        metres = _METRES[self.unit]
+        joint, local, mass = self.body_joint, self.body_local, self.body_mass
+        if payload_kg > 0:
+            com = np.zeros(3) if payload_com is None else payload_com
+            tip = self.tool_local[:3, :3] @ com + self.tool_local[:3, 3]
+            joint = np.append(joint, n - 1)
+            local = np.vstack([local, tip])
+            mass = np.append(mass, payload_kg)
+        c = self.points(frames, joint, local) * metres              # (N, B, 3) m
+        weight = -mass[:, None] * gravity                           # (B, 3) N
+        z, o = frames[:, 1:, :3, 2], frames[:, 1:, :3, 3] * metres  # (N, n, 3)
+        moved = joint[None, :] >= np.arange(n)[:, None]             # (n, B)
+        force = moved.astype(float) @ weight                        # (n, 3)
+        moment = np.einsum("jb,nbk->njk", moved.astype(float), np.cross(c, weight))
+        tau = np.einsum("njk,njk->nj", z, moment - np.cross(o, force[None]))
+        prismatic = self.kinds == KIND_D
+        if prismatic.any():
+            tau[:, prismatic] = np.einsum("njk,jk->nj", z[:, prismatic], force[prismatic])
+        out: Array = tau
+        return out
+
+
+_METRES = {"mm": 1e-3, "cm": 1e-2, "m": 1.0}
+
+
+class Kit:
+    """The inventory's module types in floats, and the chains of its candidates.
+
+    Args:
+        inventory: The inventory (its user catalogs are read once).
+        catalog: The catalog to take the types from (default: the inventory's).
+    """
+
+    def __init__(self, inventory: Inventory, catalog: Catalog | None = None) -> None:
+        catalog = catalog or inventory_catalog(inventory)
+        self.unit = inventory.length_unit
+        self.types = {s.type: _type_data(catalog[s.type].in_length_unit(self.unit))
+                      for s in inventory.stock}
+        self.tool = None if inventory.tool is None else Pose.as_matrix(Pose(
+            tuple(float(v) for v in inventory.tool["xyz"]),  # type: ignore[arg-type]
+            tuple(float(v) for v in inventory.tool["rpy"])))  # type: ignore[arg-type]
+
+    def chain(self, candidate: Candidate) -> NumericChain:
+        """The candidate's chain (module docstring)."""
+        consts: list[Array] = []
+        kinds: list[int] = []
+        data = [self.types[t] for t in candidate.types]
+        bj: list[int] = []
+        bl: list[Array] = []
+        bi: list[Array] = []
+        jj: list[int] = []
+        jl: list[Array] = []
+        frames: list[Array] = [np.eye(4)]
+        world = np.eye(4)        # the current frame at q = 0
+        joints_f: list[tuple[int, str, Array, Array, float, float, float | None,
+                             float | None]] = []
+        bodies_f: list[tuple[int, float, Array]] = []
+        ends: list[int] = []
+        pending = np.eye(4)       # from the current moved joint frame (or the base)
+        anchor = -1
+        for td, code in zip(data, candidate.surfaces, strict=True):
+            mount = len(frames) - 1
+            if td.is_joint:
+                consts.append(pending @ td.before)
+                kinds.append(KIND_R if td.kind == "R" else KIND_D)
+                anchor = len(kinds) - 1
+                pending = td.after.copy()
+                frames.append(world.copy())  # the joint step at q = 0 moves nothing
+                joints_f.append((len(frames) - 1, td.kind, td.axis, td.point, td.lower,
+                                 td.upper, None if math.isnan(td.rated) else td.rated,
+                                 None if math.isnan(td.peak) else td.peak))
+                bodies_f.append((len(frames) - 1, td.mass, td.com))
+            else:
+                bodies_f.append((mount, td.mass, td.com))
+            bj.append(anchor)
+            bl.append(pending[:3, :3] @ td.com + pending[:3, 3])
+            bi.append(pending[:3, :3] @ td.inertia @ pending[:3, :3].T)
+            S = td.surfaces[code]
+            pending = pending @ S
+            world = world @ S
+            frames.append(world.copy())
+            ends.append(len(frames) - 1)
+            jj.append(anchor)
+            jl.append(pending[:3, 3].copy())
+        if self.tool is not None:
+            pending = pending @ self.tool
+            world = world @ self.tool
+            frames.append(world.copy())
+        consts.append(pending)
+        col = [d for d in data if d.is_joint]
+        features = ChainFeatures(self.unit, len(data), np.array(frames), tuple(joints_f),
+                                 tuple(bodies_f), tuple(ends))
+        return NumericChain(
+            consts=np.ascontiguousarray(np.array(consts)),
+            kinds=np.array(kinds, dtype=np.int64),
+            lower=np.array([d.lower for d in col]), upper=np.array([d.upper for d in col]),
+            rated=np.array([d.rated for d in col]), peak=np.array([d.peak for d in col]),
+            max_speed=np.array([d.max_speed for d in col]),
+            body_joint=np.array(bj, dtype=np.int64), body_local=np.array(bl).reshape(-1, 3),
+            body_mass=np.array([d.mass for d in data]),
+            body_inertia=np.array(bi).reshape(-1, 3, 3),
+            junction_joint=np.array(jj, dtype=np.int64),
+            junction_local=np.array(jl).reshape(-1, 3),
+            tool_local=pending, features=features, unit=self.unit)
+
+
+_KITS: dict[str, Kit | None] = {}
+
+
+def numeric_kit(inventory: Inventory) -> Kit | None:
+    """The inventory's :class:`Kit` (cached per inventory digest in this process), or
+    ``None`` when a type has several joints or bodies with their own masses."""
+    key = inventory.digest or str(id(inventory))
+    if key not in _KITS:
+        catalog = inventory_catalog(inventory)
+        plain = all(catalog[s.type].dof <= 1 and not any(
+            b.mass is not None for b in catalog[s.type].bodies) for s in inventory.stock)
+        _KITS[key] = Kit(inventory, catalog) if plain else None
+        if len(_KITS) > 64:
+            _KITS.pop(next(iter(_KITS)))
+    return _KITS[key]
