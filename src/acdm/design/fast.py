@@ -122,23 +122,28 @@ def _reached(chain: NumericChain, targets: Array, weights: Array, tol: Array, Q:
     return ok, ep, er
 
 
-def _outside(chain: NumericChain, problem: Any, q: Array) -> tuple[int, str] | None:
-    """The first point of ``q``'s pose outside the workspace box — ``(−1, where)`` the
-    base, ``(k, where)`` module ``k``'s output frame, ``(M, where)`` the tool — or
-    ``None``."""
+def _box_points(chain: NumericChain, F: Array) -> Array:
+    """``(N, M + 2, 3)``: the base origin, every module's output frame and the tool, at
+    the poses of :meth:`NumericChain.moved_frames` ``F``."""
+    mods = chain.points(F, chain.junction_joint, chain.junction_local)
+    N = F.shape[0]
+    out: Array = np.concatenate([np.zeros((N, 1, 3)), mods, chain.tool(F)[:, None, :3, 3]],
+                                axis=1)
+    return out
+
+
+def _outside(problem: Any, points: Array) -> tuple[int, str] | None:
+    """The first of ``points`` (:func:`_box_points` of one pose) outside the workspace
+    box — ``(−1, where)`` the base, ``(k, where)`` module ``k``'s output frame, ``(M,
+    where)`` the tool — or ``None``."""
     box = problem.task.workspace
-    if box is None:
-        return None
     lo, hi = np.array(box[0]), np.array(box[1])
-    F = chain.moved_frames(q[None])
-    mods = chain.points(F, chain.junction_joint, chain.junction_local)[0]
-    points = [np.zeros(3), *mods, chain.tool(F)[0, :3, 3]]
     slack = _TOL * max(1.0, float(np.abs(np.concatenate([lo, hi])).max()))
-    unit = problem.inventory.length_unit
-    for k, p in enumerate(points):
-        if np.any(p < lo - slack) or np.any(p > hi + slack):
-            return k - 1, f"{_vec(p)} {unit}"
-    return None
+    bad = np.any((points < lo - slack) | (points > hi + slack), axis=1)
+    if not bad.any():
+        return None
+    k = int(np.argmax(bad))
+    return k - 1, f"{_vec(points[k])} {problem.inventory.length_unit}"
 
 
 def evaluate_chains(problem: Any, candidates: Sequence[Candidate],
@@ -183,7 +188,7 @@ def evaluate_chains(problem: Any, candidates: Sequence[Candidate],
         q, stats = solve_chains(batch, [(st.chain.params, st.chain.lower, st.chain.upper,
                                          st.chain.kinds == 0, st.chain.length_scale)
                                         for _, st in active], todo, task.ik.seed + attempt,
-                                stop=True, index=draws)
+                                stop=attempt == 0, index=draws)
         for row, (_, st) in enumerate(active):
             _check(problem, st, batch, q[row], stats[row], todo[row], gravity, com, allowed,
                    checks)
@@ -229,14 +234,23 @@ def _check(problem: Any, st: _State, batch: IKBatch, q: Array, stats: NDArray[np
     if not tried:
         return
     Q = _nearest_turn(q[tried, :dof], chain)
-    ok, ep, er = _reached(chain, batch.targets[tried], batch.weights[tried],
-                          np.array([[task.targets[i].tol_position,
-                                     task.targets[i].tol_rotation] for i in tried]), Q)
+    # success is decided on the returned q, as the IK does (the kernel's forward
+    # kinematics on the same compiled chain); the errors of a failure are computed again
+    # for its reason
+    ok = stats[tried, 0] >= 1
+    ep, er = np.zeros(len(tried)), np.zeros(len(tried))
+    rest = np.flatnonzero(~ok)
+    if rest.size:
+        rows = [tried[j] for j in rest]
+        ok_rest, ep[rest], er[rest] = _reached(
+            chain, batch.targets[rows], batch.weights[rows],
+            np.array([[task.targets[i].tol_position, task.targets[i].tol_rotation]
+                      for i in rows]), Q[rest])
+        ok[rest] = ok_rest
     solved = []
     for j, i in enumerate(tried):
         target = task.targets[i]
-        inside = bool(np.all(Q[j] >= chain.lower) and np.all(Q[j] <= chain.upper))
-        if not (ok[j] and inside):
+        if not ok[j]:
             if i not in st.why:
                 attempts = task.ik.restarts + 1
                 tp, tr = target.tol_position, target.tol_rotation
@@ -255,10 +269,13 @@ def _check(problem: Any, st: _State, batch: IKBatch, q: Array, stats: NDArray[np
         solved.append((i, Q[j]))
     if not solved:
         return
-    tau = chain.gravload(np.stack([x for _, x in solved]), gravity, task.payload_kg, com)
+    Qs = np.stack([x for _, x in solved])
+    F = chain.moved_frames(Qs)
+    tau = chain.gravload(Qs, gravity, task.payload_kg, com, frames=F)
     ratio = np.abs(tau) / chain.rated
     names = _joint_names(st.candidate)
-    for (i, x), row in zip(solved, ratio, strict=True):
+    box_points = _box_points(chain, F) if task.workspace is not None else None
+    for k, ((i, x), row) in enumerate(zip(solved, ratio, strict=True)):
         target = task.targets[i]
         worst = int(np.argmax(row))
         if row[worst] > allowed * (1 + 1e-9):
@@ -268,7 +285,7 @@ def _check(problem: Any, st: _State, batch: IKBatch, q: Array, stats: NDArray[np
                          f"{row[worst] * r:.4g} {u}, more than {allowed * r:.4g} {u} (rated "
                          f"{r:.4g} {u} less the {task.torque_margin:.0%} margin)")
             continue
-        box = _outside(chain, problem, x)
+        box = None if box_points is None else _outside(problem, box_points[k])
         if box is not None:
             at, where = box
             names_all = st.candidate.names

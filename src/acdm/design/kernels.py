@@ -21,7 +21,7 @@ from numpy.typing import NDArray
 
 from acdm.ik import lm
 from acdm.ik.compiled import seed_words, settings
-from acdm.ik.kernels.lm_kernel import solve_target
+from acdm.ik.kernels.lm_kernel import _evaluate, solve_target
 from acdm.kinematics.kernels.jit import BOOL, F1, F2, F3, I1, I2, U1, jit
 
 #: int64 arrays of 3 dimensions, C order (the per-pair statistics).
@@ -58,11 +58,15 @@ def solve_many(params: Array, poff: IntArray, lower: Array, upper: Array, jscale
         todo: ``(C, T)``.
         stop: Skip a candidate's later targets once one fails.
         q_out: ``(C, T, n_max)`` solutions (the first ``n_c`` entries).
-        stats: ``(C, T, 3)``: converged, iterations, restarts (``-1`` when not tried).
+        stats: ``(C, T, 3)``: converged (``1``; ``2``: the best point is within the
+            tolerance though the solver's tighter stopping test was not met; ``0`` not
+            reached; ``-1`` not tried), iterations, restarts.
     """
     C = poff.shape[0] - 1
     T = targets.shape[0]
     scale = np.empty(6)
+    n_max = q_out.shape[2]
+    T4, J6, e6, M3 = np.empty((4, 4)), np.empty((6, n_max)), np.empty(6), np.empty((3, 3))
     for c in range(C):
         a, b = loff[c], loff[c + 1]
         n = b - a
@@ -79,7 +83,20 @@ def solve_many(params: Array, poff: IntArray, lower: Array, upper: Array, jscale
                          jscale[a:b], weights[t], cfg[t], icfg, words, targets[t], start,
                          index[c, t], q_out[c, t, :n], stats[c, t])
             if stats[c, t, 0] == 0:
-                failed = True
+                # as acdm.ik decides success on the returned point: within tolerance
+                # (not the solver's tighter stopping test) is reached
+                _evaluate(params[poff[c]:poff[c + 1]], targets[t], scale, q_out[c, t, :n],
+                          T4, J6[:, :n], e6, M3)
+                ep, er = 0.0, 0.0
+                for k in range(3):
+                    if weights[t, k] > 0:
+                        ep += e6[k] * e6[k]
+                    if weights[t, k + 3] > 0:
+                        er += e6[k + 3] * e6[k + 3]
+                if math.sqrt(ep) <= cfg[t, 0] and math.sqrt(er) <= cfg[t, 1]:
+                    stats[c, t, 0] = 2
+                else:
+                    failed = True
 
 
 class IKBatch:

@@ -258,10 +258,11 @@ class NumericChain:
         return out
 
     def gravload(self, Q: Array, gravity: Array, payload_kg: float = 0.0,
-                 payload_com: Array | None = None) -> Array:
+                 payload_com: Array | None = None, frames: Array | None = None) -> Array:
         """Gravity torques (N·m) / forces (N) ``(N, n)`` at ``Q`` ``(N, n)``: what each
-        joint holds (:func:`acdm.dynamics.gravity.gravload`'s convention)."""
-        frames = self.moved_frames(Q)
+        joint holds (:func:`acdm.dynamics.gravity.gravload`'s convention); ``frames``:
+        :meth:`moved_frames` of ``Q`` when already computed."""
+        frames = self.moved_frames(Q) if frames is None else frames
         n = Q.shape[1]
         metres = _METRES[self.unit]
         joint, local, mass = self.body_joint, self.body_local, self.body_mass
