@@ -112,6 +112,11 @@ def _rotation(u: Array, angle: float) -> Array:
     return R
 
 
+def _norm(v: Array) -> float:
+    """``np.linalg.norm`` of a 3-vector (the same number, without its overhead)."""
+    return math.sqrt(float(v @ v))
+
+
 def _perp(v: Array, u: Array) -> Array:
     out: Array = np.asarray(v - float(v @ u) * u, dtype=np.float64)
     return out
@@ -194,6 +199,12 @@ class _Features:
                        for frame, kind, axis, point, lower, upper, _, _ in data.joints]
         self.bodies = [(f, m, np.asarray(c, dtype=np.float64)) for f, m, c in data.bodies]
         self.junctions = list(data.junctions)
+        items = [_Feature(j.frame, 0, joint=j) for j in self.joints]
+        items += [_Feature(f, 1, com=c) for f, _, c in self.bodies]
+        items += [_Feature(f, 2) for f in self.junctions]
+        items.append(_Feature(len(self.frames) - 1, 3))
+        items.sort(key=lambda t: (t.frame, t.rank))
+        self.features = items
 
     def axis(self, j: _Joint) -> tuple[Array, Array]:
         """World direction and a world point of joint ``j``'s axis."""
@@ -202,12 +213,7 @@ class _Features:
 
     def ordered(self, start: int) -> list[_Feature]:
         """Features on frames ``≥ start`` in chain order."""
-        items = [_Feature(j.frame, 0, joint=j) for j in self.joints if j.frame >= start]
-        items += [_Feature(f, 1, com=c) for f, _, c in self.bodies if f >= start]
-        items += [_Feature(f, 2) for f in self.junctions if f >= start]
-        items.append(_Feature(len(self.frames) - 1, 3))
-        items.sort(key=lambda t: (t.frame, t.rank))
-        return items
+        return [item for item in self.features if item.frame >= start]
 
     def direction(self, item: _Feature, u: Array, p: Array) -> Array | None:
         """The feature's direction away from the axis ``(u, p)``, or ``None`` if the
@@ -217,19 +223,19 @@ class _Features:
         if item.joint is not None:
             w, c = self.axis(item.joint)
             d = _perp(w, u)
-            if np.linalg.norm(d) > _ON_AXIS:
+            if _norm(d) > _ON_AXIS:
                 return d
             off = _perp(c - p, u)
-            return off if np.linalg.norm(off) > tol else None
+            return off if _norm(off) > tol else None
         point = F[:3, 3] if item.com is None else F[:3, :3] @ item.com + F[:3, 3]
         off = _perp(point - p, u)
-        if np.linalg.norm(off) > tol:
+        if _norm(off) > tol:
             return off
         if item.rank != 3:
             return None
         for column in (0, 1):  # the tool frame's orientation
             d = _perp(F[:3, column], u)
-            if np.linalg.norm(d) > _ON_AXIS:
+            if _norm(d) > _ON_AXIS:
                 return d
         return None  # pragma: no cover - x and y cannot both lie along u
 
@@ -241,18 +247,20 @@ class _Features:
             if not j.full:
                 continue
             u, p = self.axis(j)
-            u = u / np.linalg.norm(u)
+            u = u / _norm(u)
             ref = _perp(np.array([1.0, 0.0, 0.0]), u)
-            if np.linalg.norm(ref) < 1e-6:
+            if _norm(ref) < 1e-6:
                 ref = _perp(np.array([0.0, 1.0, 0.0]), u)
-            ref /= np.linalg.norm(ref)
+            ref /= _norm(ref)
             for item in self.ordered(j.frame):
                 if item.joint is j:
                     continue
                 d = self.direction(item, u, p)
                 if d is not None:
-                    d = d / np.linalg.norm(d)
-                    angle = math.atan2(float(u @ np.cross(d, ref)), float(d @ ref))
+                    d = d / _norm(d)
+                    cross = (d[1] * ref[2] - d[2] * ref[1], d[2] * ref[0] - d[0] * ref[2],
+                             d[0] * ref[1] - d[1] * ref[0])
+                    angle = math.atan2(float(u @ np.array(cross)), float(d @ ref))
                     R = _rotation(u, angle)
                     X = np.eye(4)
                     X[:3, :3], X[:3, 3] = R, p - R @ p
