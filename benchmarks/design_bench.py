@@ -1,8 +1,14 @@
 """Benchmark of ``acdm design``: throughput, scaling from 1 to 2 workers, a big search.
 
-    python benchmarks/design_bench.py            # scaling + a search of > 100,000
-                                                 # candidates; writes DESIGN_RESULTS.md
+    python benchmarks/design_bench.py            # everything; writes DESIGN_RESULTS.md
     python benchmarks/design_bench.py --quick    # scaling on a small space only
+    python benchmarks/design_bench.py --before /path/to/old/src   # + before/after ratio
+
+0. Before / after (with ``--before SRC``, the ``src`` folder of an older checkout): the
+   README example (6,240 candidates) searched in one process by each version in turn,
+   in subprocesses of this run, three times each; candidates (census + evaluation) per
+   second on one core, the best of each, their ratio, and the load average beside
+   every figure (the machine is shared).
 
 Both parts use the embedded Dask cluster (one single-threaded worker process per core).
 
@@ -35,6 +41,74 @@ from acdm.design.task import load_task  # noqa: E402
 
 SCALING = {"name": "six-joints", "modules": {"Type1": 2, "Type2": 2, "Type3": 2}, "dof": 6,
            "base": {"type": "Type1"}, "tool": {"xyz": [0, 0, 50]}}
+#: A search of more than a million candidates: the paper's six joints and two links
+#: (surfaces 1-4), 6 DOF, the tool on a 50 mm flange; three points with 5 kg.
+MILLION = {"name": "six-joints-two-links", "modules": {
+    "Type1": 2, "Type2": 2, "Type3": 2, "Link100": {"count": 2, "surfaces": [1, 2, 3, 4]}},
+    "dof": 6, "tool": {"xyz": [0, 0, 50]}}
+
+_ONE_PROCESS = """
+import json, sys, time
+from acdm.design.inventory import load_inventory
+from acdm.design.runner import run_search
+from acdm.design.task import load_task
+inv = load_inventory(sys.argv[1]); task = load_task(sys.argv[2])
+t0 = time.perf_counter()
+s = run_search(inv, task, sys.argv[3], single_process=True)
+wall = time.perf_counter() - t0
+print(json.dumps({"wall": wall, "enumerated": s.space.enumerated, "distinct": s.space.distinct,
+                  "feasible": s.feasible}))
+"""
+
+
+def load() -> str:
+    """The 1-, 5- and 15-minute load averages."""
+    a, b, c = os.getloadavg()
+    return f"{a:.2f} / {b:.2f} / {c:.2f}"
+
+
+def before_after(before_src: str, folder: Path, repeats: int = 3) -> list[str]:
+    """Part 0 (module docstring): lines of the results file."""
+    import json
+    import subprocess
+
+    runs: dict[str, list[tuple[float, str]]] = {"before": [], "after": []}
+    info: dict[str, Any] = {}
+    src = {"before": before_src, "after": str(HERE.parent / "src")}
+    env = dict(os.environ, OMP_NUM_THREADS="1", OPENBLAS_NUM_THREADS="1",
+               NUMBA_NUM_THREADS="1")
+    for r in range(repeats):
+        for label in ("before", "after"):
+            db = folder / f"ba-{label}-{r}.db"
+            at = load()
+            out = subprocess.run(
+                [sys.executable, "-c", _ONE_PROCESS, str(EXAMPLES / "design-inventory.yaml"),
+                 str(EXAMPLES / "design-task.yaml"), str(db)],
+                env={**env, "PYTHONPATH": src[label]}, capture_output=True, text=True,
+                check=True)
+            got = json.loads(out.stdout.strip().splitlines()[-1])
+            rate = got["enumerated"] / got["wall"]
+            runs[label].append((rate, at))
+            info[label] = got
+            print(f"  {label}: {got['enumerated']} candidates in {got['wall']:.1f} s, "
+                  f"{rate:.1f}/s (load {at}); feasible {got['feasible']}", flush=True)
+    best = {k: max(v) for k, v in runs.items()}
+    ratio = best["after"][0] / best["before"][0]
+    lines = ["## Before and after, one core (the README example)", "",
+             f"The README example ({info['after']['enumerated']:,} candidates, "
+             f"{info['after']['distinct']:,} distinct) searched in one process "
+             "(census and evaluation), the version before this change and this one taking "
+             f"turns, {repeats} runs each in this run; load average (1 / 5 / 15 min) when "
+             "each run started.", "",
+             "| version | run | candidates/s | load average | feasible |", "|---|---|---|---|---|"]
+    for label in ("before", "after"):
+        for k, (rate, at) in enumerate(runs[label], start=1):
+            lines.append(f"| {label} | {k} | {rate:.1f} | {at} | {info[label]['feasible']} |")
+    lines += ["", f"Ratio (best after / best before): **{ratio:.1f}×** candidates per second "
+              "per core.", ""]
+    return lines
+
+
 #: The big search's task: three points of the example task, 5 kg, 20 % margin, a
 #: lighter IK effort (4 restarts) so that about 135,000 candidates fit in a benchmark.
 BIG_TASK = {"name": "three-points-5kg",
@@ -66,10 +140,32 @@ def phase_line(summary: RunSummary, name: str) -> str:
             f"{p.batches} batches, overhead {p.overhead:.1%}")
 
 
+def million(folder: Path) -> list[str]:
+    """A search of more than 1,000,000 candidates on 2 workers."""
+    print("a search of more than a million candidates on 2 workers", flush=True)
+    at = load()
+    t0 = time.perf_counter()
+    big = search(MILLION, 2, folder, "million", BIG_TASK)
+    wall = time.perf_counter() - t0
+    print(f"  {wall:.0f} s; {phase_line(big, 'census')}; {phase_line(big, 'evaluate')}; "
+          f"feasible {big.feasible}; load {at} → {load()}", flush=True)
+    return ["## A search of more than 1,000,000 candidates on 2 cores", "",
+            f"Inventory: the paper's six joints and two Link100 (surfaces 1–4), 6 DOF; "
+            "task: three points of the example task, 5 kg, 20 % margin, 4 IK restarts.", "",
+            f"- assemblies: {big.space.raw:,}; enumerated (symmetric surfaces merged): "
+            f"{big.space.enumerated:,}; distinct mechanisms: {big.space.distinct:,}",
+            f"- {phase_line(big, 'census')}", f"- {phase_line(big, 'evaluate')}",
+            f"- feasible: {big.feasible:,}; wall time **{wall:.0f} s ({wall / 60:.1f} min)**",
+            f"- load average (1 / 5 / 15 min) at the start: {at}; at the end: {load()}", ""]
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true", help="scaling on a small space only")
     ap.add_argument("--skip-big", action="store_true", help="do not run the big search")
+    ap.add_argument("--before", metavar="SRC", help="src folder of the version to compare")
+    ap.add_argument("--only-million", action="store_true",
+                    help="run only the search of more than a million candidates")
     ap.add_argument("--repeats", type=int, default=2,
                     help="runs of each scaling search (1 and 2 workers take turns; the best "
                     "of each is kept, the least disturbed by other load); default 2")
@@ -79,6 +175,14 @@ def main() -> int:
                       f"{os.cpu_count()} cores, Python {platform.python_version()}.", ""]
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(tmp)
+        if args.before:
+            print("before / after on one core", flush=True)
+            out += before_after(args.before, folder)
+        if args.only_million or not (args.quick or args.skip_big):
+            out += million(folder)
+        if args.only_million:
+            print("\n".join(out))
+            return 0
         spec = dict(SCALING)
         if args.quick:
             spec["surfaces"] = [1, 2]
