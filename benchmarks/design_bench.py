@@ -150,7 +150,7 @@ def million(folder: Path) -> list[str]:
     print(f"  {wall:.0f} s; {phase_line(big, 'census')}; {phase_line(big, 'evaluate')}; "
           f"feasible {big.feasible}; load {at} → {load()}", flush=True)
     return ["## A search of more than 1,000,000 candidates on 2 cores", "",
-            f"Inventory: the paper's six joints and two Link100 (surfaces 1–4), 6 DOF; "
+            "Inventory: the paper's six joints and two Link100 (surfaces 1–4), 6 DOF; "
             "task: three points of the example task, 5 kg, 20 % margin, 4 IK restarts.", "",
             f"- assemblies: {big.space.raw:,}; enumerated (symmetric surfaces merged): "
             f"{big.space.enumerated:,}; distinct mechanisms: {big.space.distinct:,}",

@@ -5,6 +5,7 @@ Two forms::
     acdm design [run] INVENTORY TASK -o results.db [--scheduler tcp://HOST:PORT]
                 [--workers N] [--single-process] [--resume] [--top N]
                 [--pareto plot.png] [--robots DIR] [--best K] [--no-progress]
+                [--search evolve --population N --generations N --evaluations N --seed N]
     acdm design show results.db [--top N] [--pareto plot.png] [--robots DIR] [--best K]
 
 ``run`` enumerates, deduplicates and evaluates every configuration (on an embedded
@@ -65,7 +66,19 @@ def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser],
                    help="continue an interrupted run stored in the results file")
     p.add_argument("--batch-seconds", type=float, default=1.0, metavar="S",
                    help="aimed-for duration of one batch of work on a worker (default 1)")
-    p.add_argument("--no-progress", action="store_true", help="no progress bars")
+    p.add_argument("--progress", action=argparse.BooleanOptionalAction, default=None,
+                   help="progress bars on standard error (default: when it is a terminal)")
+    p.add_argument("--search", choices=("exhaustive", "evolve"), default="exhaustive",
+                   help="every distinct configuration (default), or an evolutionary "
+                   "multi-objective search (NSGA-II) for spaces too large to enumerate")
+    p.add_argument("--population", type=int, default=40, metavar="N",
+                   help="evolve: designs per generation (default 40)")
+    p.add_argument("--generations", type=int, default=100, metavar="N",
+                   help="evolve: most generations (default 100)")
+    p.add_argument("--evaluations", type=int, default=2000, metavar="N",
+                   help="evolve: most designs evaluated (default 2000)")
+    p.add_argument("--seed", type=int, default=0, metavar="N",
+                   help="evolve: seed of the algorithm (default 0)")
     p.add_argument("--top", type=int, default=10, metavar="N",
                    help="rows of the ranked table (default 10; 0: all)")
     p.add_argument("--pareto", metavar="PNG", help="write a plot of the Pareto front")
@@ -100,6 +113,9 @@ def run(args: argparse.Namespace, out: Output) -> int:
         return _usage(out, "--workers must be ≥ 1")
     if args.batch_seconds <= 0:
         return _usage(out, "--batch-seconds must be > 0")
+    if min(args.population, args.generations, args.evaluations) < 1 or args.seed < 0:
+        return _usage(out, "--population, --generations and --evaluations must be ≥ 1 and "
+                      "--seed ≥ 0")
     return _run(args, out, words[0], words[1])
 
 
@@ -115,11 +131,22 @@ def _run(args: argparse.Namespace, out: Output, inventory_file: str, task_file: 
         out.stderr.write(f"acdm design: {line}\n")
         out.stderr.flush()
 
+    progress = out.stderr.isatty() if args.progress is None else args.progress
     try:
-        summary = run_search(inventory, task, args.output, scheduler=args.scheduler,
-                             workers=args.workers, single_process=args.single_process,
-                             resume=args.resume, batch_seconds=args.batch_seconds,
-                             progress=not args.no_progress, report=say)
+        if args.search == "evolve":
+            from acdm.design.evolve import EvolveSettings, run_evolution
+
+            settings = EvolveSettings(args.population, args.generations, args.evaluations,
+                                      args.seed)
+            summary = run_evolution(inventory, task, args.output, settings,
+                                    scheduler=args.scheduler, workers=args.workers,
+                                    single_process=args.single_process, resume=args.resume,
+                                    progress=progress, report=say)
+        else:
+            summary = run_search(inventory, task, args.output, scheduler=args.scheduler,
+                                 workers=args.workers, single_process=args.single_process,
+                                 resume=args.resume, batch_seconds=args.batch_seconds,
+                                 progress=progress, report=say)
     except KeyboardInterrupt:
         say(f"interrupted; the results stored so far are kept in {args.output} (continue "
             "with --resume)")

@@ -26,13 +26,14 @@ from __future__ import annotations
 
 from collections.abc import Iterator, Mapping
 from dataclasses import dataclass
-from functools import cache
+from functools import cache, cached_property
 from typing import Any
 
 from acdm.algebra import Kind, Term, serial, to_ascii
 from acdm.design.inventory import Inventory
 
-__all__ = ["Candidate", "candidate_from_key", "count_space", "enumerate_candidates"]
+__all__ = ["Candidate", "candidate_from_key", "count_space", "enumerate_candidates",
+           "surface_choices"]
 
 
 @dataclass(frozen=True)
@@ -56,14 +57,14 @@ class Candidate:
         """Instance names ``R1``, ``R2``, ``L3``, … (kind and position)."""
         return tuple(f"{k}{i + 1}" for i, k in enumerate(self.kinds))
 
-    @property
+    @cached_property
     def expression(self) -> str:
         """The canonical expression (ASCII), e.g. ``R1_2 * R2_4 * L3_1``."""
         terms = [Term(Kind(k), i + 1, s)
                  for i, (k, s) in enumerate(zip(self.kinds, self.surfaces, strict=True))]
         return to_ascii(serial(*terms))
 
-    @property
+    @cached_property
     def key(self) -> str:
         """The expression plus the module types: the candidate's identity."""
         bound = " ".join(f"{n}={t}" for n, t in zip(self.names, self.types, strict=True))
@@ -120,9 +121,10 @@ def candidate_from_key(key: str, index: int = -1) -> Candidate:
     return Candidate(index, types, kinds, surfaces)
 
 
-def _choices(inv: Inventory, stock: int, position: int, length: int, prune: bool
-             ) -> tuple[int, ...]:
-    """Surface codes of module ``stock`` at ``position`` of a chain of ``length``."""
+def surface_choices(inv: Inventory, stock: int, position: int, length: int, prune: bool = True
+                    ) -> tuple[int, ...]:
+    """Surface codes of module ``stock`` at ``position`` of a chain of ``length`` (one
+    per symmetry class with ``prune``)."""
     item = inv.stock[stock]
     if position == 0 and inv.base is not None and inv.base[1] is not None:
         return (inv.base[1],)
@@ -162,7 +164,7 @@ def _walk(inv: Inventory, length: int, prune: bool) -> Iterator[tuple[tuple[int,
             left[s] -= 1
             d = dof + (1 if inv.stock[s].is_joint else 0)
             if _feasible(inv, tuple(left), d, length - position - 1):
-                for code in _choices(inv, s, position, length, prune):
+                for code in surface_choices(inv, s, position, length, prune):
                     chain.append((s, code))
                     yield from visit(position + 1, d)
                     chain.pop()
@@ -204,7 +206,7 @@ def count_space(inv: Inventory, *, prune: bool = True) -> int:
                 rest = (*left[:s], left[s] - 1, *left[s + 1:])
                 d = dof + (1 if inv.stock[s].is_joint else 0)
                 if _feasible(inv, rest, d, n - position - 1):
-                    count += len(_choices(inv, s, position, n, prune)) * ways(position + 1,
+                    count += len(surface_choices(inv, s, position, n, prune)) * ways(position + 1,
                                                                             rest, d)
             return count
 

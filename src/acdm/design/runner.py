@@ -321,6 +321,11 @@ def run_search(inventory: Inventory, task: Task, db: str | os.PathLike[str], *,
     problem = Problem.of(inventory, task)
     space = SpaceSize(count_space(inventory, prune=False), count_space(inventory))
     store = _open(db, problem, resume, space)
+    if store.meta("search") is not None:
+        other = store.meta("search")
+        store.close()
+        raise FileError(f"the results file holds an evolutionary search ({other}); resume "
+                        "it with --search evolve, or choose another file", path=os.fspath(db))
     client = cluster = None
     try:
         say(f"design space: {space.raw} assemblies, {space.enumerated} after merging "

@@ -142,6 +142,12 @@ class Store:
                 yield int(idx)
             last = int(page[-1][0])
 
+    def census_rows(self) -> Iterator[tuple[int, str, str]]:
+        """Every census row ``(index, key, signature)``, by index."""
+        for idx, key, sig in self.conn.execute(
+                "SELECT idx, key, signature FROM census ORDER BY idx"):
+            yield int(idx), str(key), str(sig)
+
     def census_count(self) -> int:
         """Candidates in the census."""
         return int(self.conn.execute("SELECT COUNT(*) FROM census").fetchone()[0])
