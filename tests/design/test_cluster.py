@@ -62,7 +62,7 @@ def _wait_port(port: int, deadline: float) -> None:
 def cluster(tmp_path: Path) -> Iterator[tuple[str, list[subprocess.Popen[bytes]]]]:
     port = _free_port()
     env = {**os.environ, **WORKER_ENV}
-    logs = [(tmp_path / f"{name}.log").open("wb")  # noqa: SIM115 - closed below
+    logs = [(tmp_path / f"{name}.log").open("wb")
             for name in ("scheduler", "w1", "w2")]
     procs = [subprocess.Popen(_dask("scheduler", "--host", "127.0.0.1", "--port", str(port),
                                     "--no-dashboard"), stdout=logs[0], stderr=logs[0],
