@@ -169,8 +169,8 @@ class NumericChain:
         junction_local: ``(M, 3)`` its origin in that frame.
         tool_local: ``(4, 4)`` the tool frame in the last joint's moved frame (the base
             frame when there is no joint).
-        features: What the kinematic signature reads (:class:`ChainFeatures`).
         unit: The length unit.
+        source: The kit and candidate it was built from (for :attr:`features`).
     """
 
     consts: Array
@@ -187,8 +187,15 @@ class NumericChain:
     junction_joint: IntArray
     junction_local: Array
     tool_local: Array
-    features: ChainFeatures
     unit: str
+    source: tuple[Kit, Candidate]
+
+    @cached_property
+    def features(self) -> ChainFeatures:
+        """What the kinematic signature reads (:class:`ChainFeatures`), built on first
+        use."""
+        kit, candidate = self.source
+        return kit.features(candidate)
 
     @property
     def dof(self) -> int:
@@ -316,46 +323,25 @@ class Kit:
         bi: list[Array] = []
         jj: list[int] = []
         jl: list[Array] = []
-        frames: list[Array] = [np.eye(4)]
-        world = np.eye(4)        # the current frame at q = 0
-        joints_f: list[tuple[int, str, Array, Array, float, float, float | None,
-                             float | None]] = []
-        bodies_f: list[tuple[int, float, Array]] = []
-        ends: list[int] = []
-        pending = np.eye(4)       # from the current moved joint frame (or the base)
+        pending = _EYE      # from the current moved joint frame (or the base)
         anchor = -1
         for td, code in zip(data, candidate.surfaces, strict=True):
-            mount = len(frames) - 1
             if td.is_joint:
                 consts.append(pending @ td.before)
                 kinds.append(KIND_R if td.kind == "R" else KIND_D)
                 anchor = len(kinds) - 1
-                pending = td.after.copy()
-                frames.append(world.copy())  # the joint step at q = 0 moves nothing
-                joints_f.append((len(frames) - 1, td.kind, td.axis, td.point, td.lower,
-                                 td.upper, None if math.isnan(td.rated) else td.rated,
-                                 None if math.isnan(td.peak) else td.peak))
-                bodies_f.append((len(frames) - 1, td.mass, td.com))
-            else:
-                bodies_f.append((mount, td.mass, td.com))
+                pending = td.after
+            R = pending[:3, :3]
             bj.append(anchor)
-            bl.append(pending[:3, :3] @ td.com + pending[:3, 3])
-            bi.append(pending[:3, :3] @ td.inertia @ pending[:3, :3].T)
-            S = td.surfaces[code]
-            pending = pending @ S
-            world = world @ S
-            frames.append(world.copy())
-            ends.append(len(frames) - 1)
+            bl.append(R @ td.com + pending[:3, 3])
+            bi.append(R @ td.inertia @ R.T)
+            pending = pending @ td.surfaces[code]
             jj.append(anchor)
-            jl.append(pending[:3, 3].copy())
+            jl.append(pending[:3, 3])
         if self.tool is not None:
             pending = pending @ self.tool
-            world = world @ self.tool
-            frames.append(world.copy())
         consts.append(pending)
         col = [d for d in data if d.is_joint]
-        features = ChainFeatures(self.unit, len(data), np.array(frames), tuple(joints_f),
-                                 tuple(bodies_f), tuple(ends))
         return NumericChain(
             consts=np.ascontiguousarray(np.array(consts)),
             kinds=np.array(kinds, dtype=np.int64),
@@ -367,9 +353,40 @@ class Kit:
             body_inertia=np.array(bi).reshape(-1, 3, 3),
             junction_joint=np.array(jj, dtype=np.int64),
             junction_local=np.array(jl).reshape(-1, 3),
-            tool_local=pending, features=features, unit=self.unit)
+            tool_local=pending, unit=self.unit, source=(self, candidate))
+
+    def features(self, candidate: Candidate) -> ChainFeatures:
+        """What the kinematic signature reads of the candidate's chain, with the frame
+        numbering of :func:`acdm.kinematics.chain.fk_all` (the start frame, one frame
+        after each step)."""
+        frames: list[Array] = [_EYE]
+        world = _EYE
+        joints: list[tuple[int, str, Array, Array, float, float, float | None,
+                           float | None]] = []
+        bodies: list[tuple[int, float, Array]] = []
+        ends: list[int] = []
+        data = [self.types[t] for t in candidate.types]
+        for td, code in zip(data, candidate.surfaces, strict=True):
+            mount = len(frames) - 1
+            if td.is_joint:
+                frames.append(world)  # the joint step at q = 0 moves nothing
+                joints.append((len(frames) - 1, td.kind, td.axis, td.point, td.lower,
+                               td.upper, None if math.isnan(td.rated) else td.rated,
+                               None if math.isnan(td.peak) else td.peak))
+                bodies.append((len(frames) - 1, td.mass, td.com))
+            else:
+                bodies.append((mount, td.mass, td.com))
+            world = world @ td.surfaces[code]
+            frames.append(world)
+            ends.append(len(frames) - 1)
+        if self.tool is not None:
+            frames.append(world @ self.tool)
+        return ChainFeatures(self.unit, len(data), np.array(frames), tuple(joints),
+                             tuple(bodies), tuple(ends))
 
 
+_EYE = np.eye(4)
+_EYE.flags.writeable = False
 _KITS: dict[str, Kit | None] = {}
 
 

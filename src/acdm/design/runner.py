@@ -116,13 +116,14 @@ def census_batch(problem: Problem, batch: Sequence[Candidate]
     candidate whose robot cannot be built gets a signature of its own (its evaluation
     then records why)."""
     from acdm.design.numeric import numeric_kit
+    from acdm.reconfig.signature import features_signature
 
     t0 = time.perf_counter()
     kit = numeric_kit(problem.inventory)
     rows = []
     for c in batch:
         try:  # on the numeric chain when the types allow (the same signature)
-            sig = (kit.chain(c).signature if kit is not None
+            sig = (features_signature(kit.features(c)) if kit is not None
                    else mechanism_signature(build_robot(problem.inventory, c)))
         except AcdmError:
             sig = "unbuildable:" + c.key

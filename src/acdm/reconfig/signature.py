@@ -271,8 +271,11 @@ class _Features:
 
 
 def _q(values: Array | float, step: float) -> tuple[int, ...]:
-    arr = np.atleast_1d(np.asarray(values, dtype=np.float64))
-    return tuple(int(v) for v in np.rint(arr / step))
+    if isinstance(values, float | int):
+        return (int(np.rint(values / step)),)
+    arr = np.asarray(values, dtype=np.float64).ravel()
+    out: list[int] = np.rint(arr / step).astype(np.int64).tolist()
+    return tuple(out)
 
 
 def canonical_q(robot: Mechanism | RobotDescription) -> Array:
