@@ -17,7 +17,9 @@ the cheapest build plan from that robot (:func:`acdm.reconfiguration`).
 
 Stages: ``model`` (the robot cannot be built), ``ratings`` (a joint's ratings are
 unknown), ``reach`` (a target beyond the reach bound), ``ik`` (not reached), ``limits``,
-``torque``, ``workspace``; ``ok`` for a feasible candidate.
+``torque``, ``workspace``, ``collision`` (with ``collision_free``: a module touches
+another or an obstacle), ``motion`` (a path's speeds or torques); ``ok`` for a feasible
+candidate.
 """
 
 from __future__ import annotations
@@ -276,6 +278,13 @@ def evaluate(problem: Problem, candidate: Candidate) -> Evaluation:
             if box:
                 why[i] = ("workspace", f"at {target.name}, {box}")
                 continue
+            if task.collision_free:
+                from acdm.design.checks import collision_reason
+
+                hit = collision_reason(robot, q, task.obstacles)
+                if hit:
+                    why[i] = ("collision", f"at {target.name}, {hit}")
+                    continue
             solution[i], ratios[i] = q, row
     missing = [i for i in range(n) if i not in solution]
     if missing:

@@ -16,6 +16,14 @@ A task file (YAML or JSON)::
     current: robot.yaml                   # the robot assembled now (for ``changes``)
     ik: {restarts: 10, seed: 0, max_iterations: 100, attempts: 3}
     gravity: [0, 0, -9.80665]             # m/s², base frame (optional)
+    collision_free: true                  # no self-collision, no obstacle touched
+    obstacles:                            # the cell (robot base frame, this file's units)
+      - {name: table, shape: box, size: [800, 800, 20], pose: {xyz: [600, 0, -10]}}
+
+With ``collision_free``, a solution at a target counts only when the modules' collision
+shapes (:mod:`acdm.collision`, coal) touch neither each other (the adjacent rule) nor an
+obstacle; another IK solution is tried otherwise (``ik.attempts``). ``obstacles`` are
+read as in a robot file (:mod:`acdm.io.obstacles`: boxes, cylinders, spheres, meshes).
 
 Objectives (:data:`OBJECTIVES`): ``modules`` (fewest), ``dof`` (fewest), ``mass``
 (lowest, kg), ``manipulability`` (highest worst case over the targets) and
@@ -43,6 +51,7 @@ from pydantic import Field, StrictFloat, StrictInt, StrictStr
 
 from acdm.catalog.types import metres_per
 from acdm.description import RobotDescription
+from acdm.description.obstacles import Obstacle
 from acdm.design._files import Number, Reader, Strict, read_document
 from acdm.errors import AcdmError
 from acdm.kinematics.transforms import rpy as rpy_matrix
@@ -113,6 +122,8 @@ class _TaskSpec(Strict):
     ik: _IK = Field(default_factory=_IK)
     gravity: Triple | None = Field(default=None, min_length=3, max_length=3)
     current: StrictStr | None = None
+    collision_free: bool = False
+    obstacles: list[Any] | None = None
 
 
 @dataclass(frozen=True)
@@ -170,6 +181,8 @@ class Task:
         current: The robot assembled now (``changes`` counts the plan from it), or
             ``None``.
         digest: Hash of the task's content (for ``--resume`` checks).
+        collision_free: Solutions must be free of collisions.
+        obstacles: The cell's obstacles (robot base frame, :attr:`length_unit`).
     """
 
     name: str
@@ -185,6 +198,8 @@ class Task:
     gravity: tuple[float, float, float] | None
     current: RobotDescription | None = field(default=None, compare=False)
     digest: str = field(default="", compare=False)
+    collision_free: bool = False
+    obstacles: tuple[Obstacle, ...] = ()
 
     def in_unit(self, unit: str) -> Task:
         """The same task with lengths in ``unit`` (the robots' length unit)."""
@@ -200,7 +215,8 @@ class Task:
             tuple(v * f for v in self.workspace[0]), tuple(v * f for v in self.workspace[1]))
         com = (self.payload_com[0] * f, self.payload_com[1] * f, self.payload_com[2] * f)
         return replace(self, length_unit=unit, targets=tuple(targets), workspace=box,
-                       payload_com=com)
+                       payload_com=com,
+                       obstacles=tuple(o.in_length_unit(unit) for o in self.obstacles))
 
 
 def _targets(reader: Reader, spec: _TaskSpec) -> tuple[Target, ...]:
@@ -277,6 +293,14 @@ def load_task(source: str | os.PathLike[str] | Mapping[str, Any]) -> Task:
     if len(set(spec.objectives)) != len(spec.objectives):
         reader.fail("an objective is listed twice", ("objectives",))
     current = _current(reader, spec)
+    obstacles: tuple[Obstacle, ...] = ()
+    if spec.obstacles:
+        from acdm.io.obstacles import load_obstacles
+
+        obstacles = load_obstacles(doc.path if doc.path not in ("<mapping>", "<string>")
+                                   else doc.data)
+    if spec.collision_free is False and obstacles:
+        reader.fail("obstacles are only checked with 'collision_free: true'", ("obstacles",))
     task = Task(name=spec.name, path=doc.path, length_unit=spec.units.length,
                 targets=_targets(reader, spec),
                 payload_kg=float(spec.payload.mass) if spec.payload else 0.0,
@@ -284,7 +308,8 @@ def load_task(source: str | os.PathLike[str] | Mapping[str, Any]) -> Task:
                 objectives=tuple(spec.objectives),
                 ik=IKSettings(spec.ik.restarts, spec.ik.seed, spec.ik.max_iterations,
                               spec.ik.attempts),
-                gravity=gravity, current=current)
+                gravity=gravity, current=current, collision_free=spec.collision_free,
+                obstacles=obstacles)
     from acdm.io.robot_writer import robot_mapping
 
     parts: tuple[object, ...] = (
@@ -294,5 +319,7 @@ def load_task(source: str | os.PathLike[str] | Mapping[str, Any]) -> Task:
         task.objectives, task.ik, task.gravity)
     if current is not None:  # (tasks without one keep the digest they always had)
         parts = (*parts, robot_mapping(current))
+    if task.collision_free:
+        parts = (*parts, "collision_free", [repr(o) for o in obstacles])
     content = repr(parts)
     return replace(task, digest=hashlib.sha256(content.encode()).hexdigest())
