@@ -89,6 +89,8 @@ class Evaluation:
         seconds: Time the evaluation took.
         changes: Cost of the build plan from the task's current robot (feasible
             candidates, when the task has one), or ``None``.
+        cycle_time: Total duration of the task's paths (s), or ``None``.
+        energy: Mechanical energy along the paths (J), or ``None``.
     """
 
     key: str
@@ -106,13 +108,16 @@ class Evaluation:
     solutions: tuple[tuple[float, ...], ...] = ()
     seconds: float = 0.0
     changes: float | None = None
+    cycle_time: float | None = None
+    energy: float | None = None
 
     def objective(self, name: str) -> float | None:
         """The value of objective ``name`` (see :data:`acdm.design.task.OBJECTIVES`)."""
         value: float | None = {"modules": float(self.modules), "dof": float(self.dof),
                                "mass": self.mass, "manipulability": self.manipulability,
                                "torque_margin": self.torque_margin,
-                               "changes": self.changes}[name]
+                               "changes": self.changes, "cycle_time": self.cycle_time,
+                               "energy": self.energy}[name]
         return value
 
     def identical(self, other: Evaluation) -> bool:
@@ -293,18 +298,18 @@ def evaluate(problem: Problem, candidate: Candidate) -> Evaluation:
             reason += f" (and {len(missing) - 1} more target(s) failed)"
         return _reject(base, stage, reason, t0)
     Q = np.stack([solution[i] for i in range(n)])
-    changes = None
-    if task.current is not None:
-        from acdm.reconfig.api import reconfiguration
+    from acdm.design.checks import after_targets
 
-        changes = reconfiguration(task.current, robot.description).cost
+    stage, reason, extra = after_targets(problem, robot, Q)
+    if stage:
+        return _reject(base, stage, reason, t0)
     manip = np.atleast_1d(robot.manipulability(Q))
     margin = 1.0 - float(np.max(np.stack([ratios[i] for i in range(n)])))
     return Evaluation(**base, feasible=True, stage="ok", reason="",
                       manipulability=round(float(np.min(manip)), 12),
                       torque_margin=round(margin, 12),
                       solutions=tuple(tuple(round(float(v), 12) for v in q) for q in Q),
-                      seconds=time.perf_counter() - t0, changes=changes)
+                      seconds=time.perf_counter() - t0, **extra)
 
 
 def _base_fields(problem: Problem, candidate: Candidate) -> dict[str, Any]:

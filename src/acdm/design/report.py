@@ -23,7 +23,7 @@ __all__ = ["UNITS", "plot_pareto", "ranked_rows", "ranked_table", "template_json
 
 #: Display unit of each objective.
 UNITS = {"modules": "", "dof": "", "mass": "kg", "manipulability": "", "torque_margin": "",
-         "changes": ""}
+         "changes": "", "cycle_time": "s", "energy": "J"}
 
 Ranked = Sequence[tuple[int, Evaluation]]
 
@@ -37,7 +37,7 @@ def _fmt(name: str, value: float | None) -> str:
         return f"{value:g}"
     if name == "torque_margin":
         return f"{value:.1%}"
-    if name == "mass":
+    if name in ("mass", "cycle_time"):
         return f"{value:.2f}"
     return f"{value:.4g}"
 

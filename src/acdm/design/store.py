@@ -43,19 +43,24 @@ CREATE TABLE IF NOT EXISTS results (
     types TEXT NOT NULL, modules INTEGER NOT NULL, dof INTEGER NOT NULL,
     mass REAL NOT NULL, feasible INTEGER NOT NULL, stage TEXT NOT NULL,
     reason TEXT NOT NULL, manipulability REAL, torque_margin REAL,
-    solutions TEXT NOT NULL, seconds REAL NOT NULL, changes REAL);
+    solutions TEXT NOT NULL, seconds REAL NOT NULL, changes REAL, cycle_time REAL,
+    energy REAL);
 CREATE INDEX IF NOT EXISTS results_feasible ON results (feasible, idx);
 """
 
 _COLUMNS = ("key", "idx", "expression", "types", "modules", "dof", "mass", "feasible",
             "stage", "reason", "manipulability", "torque_margin", "solutions", "seconds",
-            "changes")
+            "changes", "cycle_time", "energy")
+
+#: Columns added after the first version (a file without them gets them, empty).
+_ADDED = ("changes", "cycle_time", "energy")
 
 
 def _row(e: Evaluation) -> tuple[object, ...]:
     return (e.key, e.index, e.expression, json.dumps(list(e.types)), e.modules, e.dof,
             e.mass, int(e.feasible), e.stage, e.reason, e.manipulability, e.torque_margin,
-            json.dumps([list(q) for q in e.solutions]), e.seconds, e.changes)
+            json.dumps([list(q) for q in e.solutions]), e.seconds, e.changes, e.cycle_time,
+            e.energy)
 
 
 def _evaluation(row: Sequence[Any]) -> Evaluation:
@@ -69,7 +74,7 @@ def _evaluation(row: Sequence[Any]) -> Evaluation:
         torque_margin=None if d["torque_margin"] is None else float(d["torque_margin"]),
         solutions=tuple(tuple(q) for q in json.loads(d["solutions"])),
         seconds=float(d["seconds"]),
-        changes=None if d["changes"] is None else float(d["changes"]))
+        **{k: None if d[k] is None else float(d[k]) for k in _ADDED})
 
 
 class Store:
@@ -91,8 +96,9 @@ class Store:
             with self.conn:
                 self.conn.executescript(_SCHEMA)
                 columns = {r[1] for r in self.conn.execute("PRAGMA table_info(results)")}
-                if "changes" not in columns:  # a file written before 'changes' existed
-                    self.conn.execute("ALTER TABLE results ADD COLUMN changes REAL")
+                for name in _ADDED:  # a file written before the column existed
+                    if name not in columns:
+                        self.conn.execute(f"ALTER TABLE results ADD COLUMN {name} REAL")
 
     def __enter__(self) -> Store:
         return self

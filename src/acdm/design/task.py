@@ -20,6 +20,24 @@ A task file (YAML or JSON)::
     obstacles:                            # the cell (robot base frame, this file's units)
       - {name: table, shape: box, size: [800, 800, 20], pose: {xyz: [600, 0, -10]}}
 
+Paths (motion, not only poses)::
+
+    paths:
+      - {name: pick-and-place, through: [front, "pick (tool down)", left], duration: 3}
+      - {through: [high, front], cartesian: true}   # a straight tool line, fastest
+
+A path runs through targets (by name, in order) from the candidate's solution at each.
+Without ``cartesian`` each leg is a joint-space quintic between the solutions; with it
+the tool moves on a straight line (IK sample by sample, :mod:`acdm.motion.cartesian`).
+Its ``duration`` (s) is shared among the legs in proportion to their fastest times;
+without one, each leg takes its fastest time within the joint speed ratings, made up to
+three times 25 % longer while the torques exceed their limit. Along every path the
+speeds must stay within the modules' ratings and the torques from inverse dynamics
+(RNEA, with the payload) within ``(1 − torque_margin) · rated``, or the candidate is
+rejected at stage ``motion``. Objectives ``cycle_time`` (s, the paths' total duration)
+and ``energy`` (J, the mechanical energy: joint power ``|τ · q̇|`` integrated over the
+paths, as in the CoBRA benchmark's cost functions) read them.
+
 With ``collision_free``, a solution at a target counts only when the modules' collision
 shapes (:mod:`acdm.collision`, coal) touch neither each other (the adjacent rule) nor an
 obstacle; another IK solution is tried otherwise (``ik.attempts``). ``obstacles`` are
@@ -56,15 +74,16 @@ from acdm.design._files import Number, Reader, Strict, read_document
 from acdm.errors import AcdmError
 from acdm.kinematics.transforms import rpy as rpy_matrix
 
-__all__ = ["OBJECTIVES", "IKSettings", "Target", "Task", "load_task"]
+__all__ = ["OBJECTIVES", "IKSettings", "PathGoal", "Target", "Task", "load_task"]
 
 #: Objective name → ``"min"`` or ``"max"``.
 OBJECTIVES: dict[str, str] = {"modules": "min", "dof": "min", "mass": "min",
                               "manipulability": "max", "torque_margin": "max",
-                              "changes": "min"}
+                              "changes": "min", "cycle_time": "min", "energy": "min"}
 
 Triple = list[Number]
-Objective = Literal["modules", "dof", "mass", "manipulability", "torque_margin", "changes"]
+Objective = Literal["modules", "dof", "mass", "manipulability", "torque_margin", "changes",
+                    "cycle_time", "energy"]
 
 
 def _zeros() -> list[Number]:
@@ -85,6 +104,13 @@ class _TargetSpec(Strict):
     rpy: Triple | None = Field(default=None, min_length=3, max_length=3)
     tolerance: _Tolerance | None = None
     name: StrictStr | None = None
+
+
+class _PathSpec(Strict):
+    name: StrictStr | None = None
+    through: list[StrictStr] = Field(min_length=2)
+    duration: StrictInt | StrictFloat | None = Field(default=None, gt=0)
+    cartesian: bool = False
 
 
 class _Payload(Strict):
@@ -124,6 +150,7 @@ class _TaskSpec(Strict):
     current: StrictStr | None = None
     collision_free: bool = False
     obstacles: list[Any] | None = None
+    paths: list[_PathSpec] | None = None
 
 
 @dataclass(frozen=True)
@@ -148,6 +175,23 @@ class Target:
     def mask(self) -> tuple[int, ...]:
         """The IK mask: position only, or the whole pose."""
         return (1, 1, 1, 0, 0, 0) if self.position_only else (1, 1, 1, 1, 1, 1)
+
+
+@dataclass(frozen=True)
+class PathGoal:
+    """A motion goal: through targets (indices into :attr:`Task.targets`) in order.
+
+    Attributes:
+        name: Label.
+        through: Target indices.
+        duration: Seconds, or ``None`` for the fastest within the ratings.
+        cartesian: Straight tool lines between the targets (else joint-space moves).
+    """
+
+    name: str
+    through: tuple[int, ...]
+    duration: float | None
+    cartesian: bool
 
 
 @dataclass(frozen=True)
@@ -183,6 +227,7 @@ class Task:
         digest: Hash of the task's content (for ``--resume`` checks).
         collision_free: Solutions must be free of collisions.
         obstacles: The cell's obstacles (robot base frame, :attr:`length_unit`).
+        paths: Motion goals through the targets.
     """
 
     name: str
@@ -200,6 +245,7 @@ class Task:
     digest: str = field(default="", compare=False)
     collision_free: bool = False
     obstacles: tuple[Obstacle, ...] = ()
+    paths: tuple[PathGoal, ...] = ()
 
     def in_unit(self, unit: str) -> Task:
         """The same task with lengths in ``unit`` (the robots' length unit)."""
@@ -242,6 +288,30 @@ def _targets(reader: Reader, spec: _TaskSpec) -> tuple[Target, ...]:
         if tr <= 0:
             reader.fail("the rotation tolerance must be > 0", (*at, "tolerance", "rotation"))
         out.append(Target(t.name or f"target {i + 1}", pose, t.rpy is None, tp, tr))
+    return tuple(out)
+
+
+def _paths(reader: Reader, spec: _TaskSpec, targets: tuple[Target, ...]
+           ) -> tuple[PathGoal, ...]:
+    out = []
+    names = [t.name for t in targets]
+    for i, p in enumerate(spec.paths or []):
+        through = []
+        for k, name in enumerate(p.through):
+            if name not in names:
+                reader.fail(f"path {p.name or i + 1} goes through {name!r}, which is not a "
+                            f"target; targets: {', '.join(names)}", ("paths", i, "through", k))
+            through.append(names.index(name))
+        for k in range(1, len(through)):
+            if through[k] == through[k - 1]:
+                reader.fail("a path goes through the same target twice in a row",
+                            ("paths", i, "through", k))
+        out.append(PathGoal(p.name or f"path {i + 1}", tuple(through),
+                            None if p.duration is None else float(p.duration), p.cartesian))
+    objectives = set(spec.objectives)
+    if not out and objectives & {"cycle_time", "energy"}:
+        reader.fail("the objectives 'cycle_time' and 'energy' need paths: add 'paths: "
+                    "[{through: [target, target, ...]}]'", ("objectives",))
     return tuple(out)
 
 
@@ -297,19 +367,22 @@ def load_task(source: str | os.PathLike[str] | Mapping[str, Any]) -> Task:
     if spec.obstacles:
         from acdm.io.obstacles import load_obstacles
 
+        data: Any = doc.data
         obstacles = load_obstacles(doc.path if doc.path not in ("<mapping>", "<string>")
-                                   else doc.data)
+                                   else data)
+    targets = _targets(reader, spec)
+    paths = _paths(reader, spec, targets)
     if spec.collision_free is False and obstacles:
         reader.fail("obstacles are only checked with 'collision_free: true'", ("obstacles",))
     task = Task(name=spec.name, path=doc.path, length_unit=spec.units.length,
-                targets=_targets(reader, spec),
+                targets=targets,
                 payload_kg=float(spec.payload.mass) if spec.payload else 0.0,
                 payload_com=com, torque_margin=float(spec.torque_margin), workspace=box,
                 objectives=tuple(spec.objectives),
                 ik=IKSettings(spec.ik.restarts, spec.ik.seed, spec.ik.max_iterations,
                               spec.ik.attempts),
                 gravity=gravity, current=current, collision_free=spec.collision_free,
-                obstacles=obstacles)
+                obstacles=obstacles, paths=paths)
     from acdm.io.robot_writer import robot_mapping
 
     parts: tuple[object, ...] = (
@@ -321,5 +394,7 @@ def load_task(source: str | os.PathLike[str] | Mapping[str, Any]) -> Task:
         parts = (*parts, robot_mapping(current))
     if task.collision_free:
         parts = (*parts, "collision_free", [repr(o) for o in obstacles])
+    if task.paths:
+        parts = (*parts, "paths", task.paths)
     content = repr(parts)
     return replace(task, digest=hashlib.sha256(content.encode()).hexdigest())
