@@ -57,6 +57,9 @@ def test_user_catalog_is_carried(tmp_path: Path) -> None:
     ("modules: {Type1: 2}\nmodule_count: 3\n", ":2:", "has 2 modules"),
     ("modules: {Type1: 2}\nextra: 1\n", ":2:", "unknown key 'extra'"),
     ("targets: []\n", "", "modules"),
+    ("modules: {Type1: 3}\ntrunk: 1\n", ":2:", "arms: 2"),
+    ("modules: {Type1: 3}\narms: 9\n", ":2:", "arms"),
+    ("modules: {Type1: 3}\narms: 2\narm_modules: {min: 0, max: 1}\n", ":3:", "arm"),
 ])
 def test_inventory_errors(text: str, where: str, words: str) -> None:
     with pytest.raises(FileError) as info:

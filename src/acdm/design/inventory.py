@@ -15,6 +15,9 @@ An inventory file (YAML or JSON)::
     module_count: {min: 6, max: 7}   # or module_count: 6
     tool_surface: default            # last module: its default surface, or "any"
     tool: {xyz: [0, 0, 50]}          # optional tool frame on the last module
+    arms: 2                          # trees: 2 arms on a common trunk (default 1: serial)
+    trunk: {min: 1, max: 2}          # trees: the trunk's module count
+    arm_modules: {min: 1, max: 3}    # trees: each arm's module count
 
 Each module of the inventory can be used at most ``count`` times; the base module is
 one of them. A surface code is the surface of a module the *next* module is joined to
@@ -91,6 +94,9 @@ class _InventorySpec(Strict):
     module_count: StrictInt | _Range | None = None
     tool_surface: Literal["default", "any"] = "default"
     tool: _PoseSpec | None = None
+    arms: StrictInt = Field(default=1, ge=1, le=4)
+    trunk: StrictInt | _Range | None = None
+    arm_modules: StrictInt | _Range | None = None
 
 
 @dataclass(frozen=True)
@@ -160,6 +166,10 @@ class Inventory:
         tool_surface: ``"default"`` or ``"any"`` (the last module's surface).
         tool: The tool pose on the last module as robot-file data, or ``None``.
         catalogs: User catalog files, in order.
+        arms: ``1`` for serial chains; ``k ≥ 2`` for trees of ``k`` arms on a common
+            trunk (:mod:`acdm.design.trees`).
+        trunk_modules: A tree's trunk module count ``(min, max)``, or ``None``.
+        arm_modules: Each arm's module count ``(min, max)``, or ``None``.
     """
 
     name: str
@@ -173,6 +183,9 @@ class Inventory:
     tool: Mapping[str, Any] | None
     catalogs: tuple[CatalogText, ...] = ()
     digest: str = field(default="", compare=False)
+    arms: int = 1
+    trunk_modules: tuple[int, int] | None = None
+    arm_modules: tuple[int, int] | None = None
 
     def index(self, type_name: str) -> int:
         """Position of ``type_name`` in :attr:`stock`."""
@@ -303,10 +316,23 @@ def load_inventory(source: str | os.PathLike[str] | Mapping[str, Any]) -> Invent
         reader.vector(spec.tool.xyz, ("tool", "xyz"))
         reader.vector(spec.tool.rpy, ("tool", "rpy"), angle=True)
         tool = {"xyz": list(spec.tool.xyz), "rpy": list(spec.tool.rpy)}
+    trunk = arm = None
+    if spec.arms == 1 and (spec.trunk is not None or spec.arm_modules is not None):
+        reader.fail("'trunk' and 'arm_modules' are for trees: add 'arms: 2' (or more)",
+                    ("trunk",) if spec.trunk is not None else ("arm_modules",))
+    if spec.arms > 1:
+        trunk = _range(reader, spec.trunk, "trunk", (1, max(1, modules[1] - spec.arms)))
+        arm = _range(reader, spec.arm_modules, "arm_modules", (1, modules[1]))
+        if trunk[0] < 1 or arm[0] < 1:
+            reader.fail("a tree's trunk and arms have at least one module each",
+                        ("trunk",) if trunk[0] < 1 else ("arm_modules",))
     inv = Inventory(name=spec.name, path=doc.path, length_unit=unit, stock=stock,
                     base=_base(reader, spec, stock), dof=dof, modules=modules,
-                    tool_surface=spec.tool_surface, tool=tool, catalogs=texts)
-    digest = hashlib.sha256(repr((inv.stock, inv.base, inv.dof, inv.modules,
-                                  inv.tool_surface, inv.tool, inv.length_unit,
-                                  [c.digest for c in texts])).encode()).hexdigest()
+                    tool_surface=spec.tool_surface, tool=tool, catalogs=texts,
+                    arms=spec.arms, trunk_modules=trunk, arm_modules=arm)
+    parts: tuple[object, ...] = (inv.stock, inv.base, inv.dof, inv.modules, inv.tool_surface,
+                                 inv.tool, inv.length_unit, [c.digest for c in texts])
+    if inv.arms > 1:  # (serial inventories keep the digest they always had)
+        parts = (*parts, inv.arms, inv.trunk_modules, inv.arm_modules)
+    digest = hashlib.sha256(repr(parts).encode()).hexdigest()
     return replace(inv, digest=digest)

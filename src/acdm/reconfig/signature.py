@@ -103,6 +103,7 @@ class _Joint:
     axis: Array   # in the frame after the joint step
     point: Array  # length unit, same frame
     full: bool
+    end: int = 1 << 62  # frames [frame, end) move with it
 
 
 def _rotation(u: Array, angle: float) -> Array:
@@ -151,6 +152,9 @@ class ChainFeatures:
         bodies: Per body: the frame it is attached to, its mass (kg) and its centre in
             that frame (length unit).
         junctions: The frame of each module's output (where the next module joins).
+        joint_ends: For a tree flattened into one list of frames: per joint, the end
+            (exclusive) of the frames it moves; ``None``: every later frame (a chain).
+        tools: The tool frames (``None``: the last frame).
     """
 
     unit: str
@@ -159,6 +163,8 @@ class ChainFeatures:
     joints: tuple[tuple[int, str, Array, Array, float, float, float | None, float | None], ...]
     bodies: tuple[tuple[int, float, Array], ...]
     junctions: tuple[int, ...]
+    joint_ends: tuple[int, ...] | None = None
+    tools: tuple[int, ...] | None = None
 
 
 def chain_features(robot: Mechanism | RobotDescription) -> ChainFeatures:
@@ -193,16 +199,19 @@ class _Features:
     def __init__(self, data: ChainFeatures) -> None:
         self.frames: Array = np.array(data.frames, dtype=np.float64)
         self.scale = max(1.0, float(np.abs(self.frames[:, :3, 3]).max()))
+        ends = data.joint_ends or (len(self.frames),) * len(data.joints)
         self.joints = [_Joint(frame, kind, np.asarray(axis, dtype=np.float64),
                               np.asarray(point, dtype=np.float64),
-                              kind == "R" and upper - lower >= FULL_TURN)
-                       for frame, kind, axis, point, lower, upper, _, _ in data.joints]
+                              kind == "R" and upper - lower >= FULL_TURN, end)
+                       for (frame, kind, axis, point, lower, upper, _, _), end
+                       in zip(data.joints, ends, strict=True)]
+        self.tools = list(data.tools) if data.tools is not None else [len(self.frames) - 1]
         self.bodies = [(f, m, np.asarray(c, dtype=np.float64)) for f, m, c in data.bodies]
         self.junctions = list(data.junctions)
         items = [_Feature(j.frame, 0, joint=j) for j in self.joints]
         items += [_Feature(f, 1, com=c) for f, _, c in self.bodies]
         items += [_Feature(f, 2) for f in self.junctions]
-        items.append(_Feature(len(self.frames) - 1, 3))
+        items += [_Feature(f, 3) for f in self.tools]
         items.sort(key=lambda t: (t.frame, t.rank))
         self.features = items
 
@@ -211,9 +220,9 @@ class _Features:
         F = self.frames[j.frame]
         return F[:3, :3] @ j.axis, F[:3, :3] @ j.point + F[:3, 3]
 
-    def ordered(self, start: int) -> list[_Feature]:
-        """Features on frames ``≥ start`` in chain order."""
-        return [item for item in self.features if item.frame >= start]
+    def ordered(self, start: int, end: int = 1 << 62) -> list[_Feature]:
+        """Features on frames ``start ≤ frame < end`` in chain order."""
+        return [item for item in self.features if start <= item.frame < end]
 
     def direction(self, item: _Feature, u: Array, p: Array) -> Array | None:
         """The feature's direction away from the axis ``(u, p)``, or ``None`` if the
@@ -239,6 +248,20 @@ class _Features:
                 return d
         return None  # pragma: no cover - x and y cannot both lie along u
 
+    def _coaxial_subtrees(self, j: _Joint, u: Array, p: Array) -> list[tuple[int, int]]:
+        """In a tree: the frames of the branches below ``j`` that a later full-turn joint
+        on ``j``'s own axis turns alone (their features would tie ``j``'s pose to that
+        joint's angle). Empty for a chain (every joint turns every later frame)."""
+        out = []
+        tol = _ON_AXIS * self.scale
+        for k in self.joints:
+            if k is j or not k.full or not (j.frame <= k.frame and k.end < j.end):
+                continue
+            w, c = self.axis(k)
+            if _norm(_perp(w, u)) <= _ON_AXIS * _norm(w) and _norm(_perp(c - p, u)) <= tol:
+                out.append((k.frame, k.end))
+        return out
+
     def canonicalise(self) -> Array:
         """Turn each full-turn rotary joint into the canonical pose (module docstring);
         return the joint values of that pose."""
@@ -252,8 +275,9 @@ class _Features:
             if _norm(ref) < 1e-6:
                 ref = _perp(np.array([0.0, 1.0, 0.0]), u)
             ref /= _norm(ref)
-            for item in self.ordered(j.frame):
-                if item.joint is j:
+            free = self._coaxial_subtrees(j, u, p)
+            for item in self.ordered(j.frame, j.end):
+                if item.joint is j or any(a <= item.frame < b for a, b in free):
                     continue
                 d = self.direction(item, u, p)
                 if d is not None:
@@ -264,7 +288,7 @@ class _Features:
                     R = _rotation(u, angle)
                     X = np.eye(4)
                     X[:3, :3], X[:3, 3] = R, p - R @ p
-                    self.frames[j.frame:] = X @ self.frames[j.frame:]
+                    self.frames[j.frame:j.end] = X @ self.frames[j.frame:j.end]
                     q[k] = angle
                     break
         return q
@@ -328,7 +352,8 @@ def features_signature(data: ChainFeatures) -> str:
         parts.append(("link", k, _q(m, _VALUE_STEP), _q(np.array(moment), _LENGTH_STEP)))
     for frame in f.junctions:
         parts.append(("at", link(frame), _q(f.frames[frame][:3, 3], _LENGTH_STEP)))
-    tool = f.frames[-1]
-    parts.append(("tool", _q(tool[:3, 3], _LENGTH_STEP), _q(tool[:3, :3].ravel(),
-                                                            _DIRECTION_STEP)))
+    for at in f.tools:
+        tool = f.frames[at]
+        parts.append(("tool", _q(tool[:3, 3], _LENGTH_STEP), _q(tool[:3, :3].ravel(),
+                                                                _DIRECTION_STEP)))
     return hashlib.blake2b(repr(parts).encode(), digest_size=16).hexdigest()
