@@ -29,7 +29,7 @@ import os
 import tempfile
 import time
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
@@ -39,6 +39,7 @@ from numpy.typing import NDArray
 from acdm.design.enumerate import Candidate
 from acdm.design.inventory import Inventory
 from acdm.design.task import Task
+from acdm.design.trees import TreeCandidate
 from acdm.errors import AcdmError
 from acdm.io.robot_file import load_description
 from acdm.robot import Robot
@@ -149,7 +150,7 @@ def catalog_paths(inventory: Inventory) -> tuple[str, ...]:
     return tuple(out)
 
 
-def build_robot(inventory: Inventory, candidate: Candidate) -> Robot:
+def build_robot(inventory: Inventory, candidate: Candidate | TreeCandidate) -> Robot:
     """The candidate as a :class:`~acdm.robot.Robot`, built from its robot file data."""
     data = candidate.robot_mapping(inventory.length_unit, tool=inventory.tool,
                                    catalogs=catalog_paths(inventory))
@@ -171,26 +172,45 @@ class _Checker:
         self.rated = np.array([lim.rated_effort or np.nan for lim in robot.limits])
         self.payload = Payload(task.payload_kg, task.payload_com) if task.payload_kg else None
         self.unit = robot.units.length
+        ends = robot.end_effectors
+        self.arms: tuple[str | None, ...] = (None,) if len(ends) == 1 else tuple(ends)
+        self.arm: dict[int, str | None] = {}  # the arm that reached each target
 
     def solve(self, indices: Sequence[int], seed: int) -> list[Any]:
         """IK of the given targets (grouped by mask and tolerance), one result each."""
-        task, out = self.task, {}
+        task = self.task
+        out: dict[int, Any] = {}
         groups: dict[tuple[Any, ...], list[int]] = {}
         for i in indices:
             t = task.targets[i]
             groups.setdefault((t.mask, t.tol_position, t.tol_rotation), []).append(i)
         for (mask, tp, tr), members in groups.items():
             poses = np.stack([task.targets[i].pose for i in members])
-            res = self.robot.ikine_batch(poses, mask=list(mask), restarts=task.ik.restarts,
-                                         seed=seed, tol=(tp, tr),
-                                         max_iterations=task.ik.max_iterations, workers=1)
-            out.update({i: res[k] for k, i in enumerate(members)})
+            for arm in self.arms:  # a tree: the first arm that reaches the target
+                left = [k for k, i in enumerate(members) if not (i in out and out[i].success)]
+                if not left:
+                    break
+                res = self.robot.ikine_batch(poses[left], mask=list(mask),
+                                             restarts=task.ik.restarts, seed=seed, tol=(tp, tr),
+                                             end_effector=arm,
+                                             max_iterations=task.ik.max_iterations, workers=1)
+                for k, r in zip(left, res, strict=True):
+                    if members[k] not in out or r.success:
+                        out[members[k]] = r
+                        self.arm[members[k]] = arm
         return [out[i] for i in indices]
 
-    def torque(self, Q: Array) -> Array:
-        """``|τ| / rated`` per target and joint, ``(N, dof)``."""
-        tau = np.atleast_2d(self.robot.gravload(Q, payload=self.payload,
-                                                gravity=self.task.gravity))
+    def torque(self, Q: Array, arms: Sequence[str | None] | None = None) -> Array:
+        """``|τ| / rated`` per target and joint, ``(N, dof)``; on a tree the payload
+        hangs on the arm that reached the target (``arms``, one per row of ``Q``)."""
+        if arms is None or self.payload is None or len(self.arms) == 1:
+            tau = np.atleast_2d(self.robot.gravload(Q, payload=self.payload,
+                                                    gravity=self.task.gravity))
+        else:
+            tau = np.stack([self.robot.gravload(q, payload=replace(self.payload,
+                                                                    end_effector=arm),
+                                                gravity=self.task.gravity)
+                            for q, arm in zip(Q, arms, strict=True)])
         ratio: Array = np.abs(tau) / self.rated
         return ratio
 
@@ -203,7 +223,7 @@ class _Checker:
         frames = self.robot.fkine_all(q)
         names = ["base", *(i.name for i in self.robot.instances)]
         points = [*zip(names, frames[:, :3, 3], strict=True),
-                  ("tool", self.robot.fkine(q)[:3, 3])]
+                  *(("tool", self.robot.fkine(q, arm)[:3, 3]) for arm in self.arms)]
         slack = _TOL * max(1.0, float(np.abs(np.concatenate([lo, hi])).max()))
         for name, p in points:
             if np.any(p < lo - slack) or np.any(p > hi + slack):
@@ -219,7 +239,7 @@ def _reject(base: dict[str, Any], stage: str, reason: str, t0: float) -> Evaluat
                       seconds=time.perf_counter() - t0)
 
 
-def evaluate(problem: Problem, candidate: Candidate) -> Evaluation:
+def evaluate(problem: Problem, candidate: Candidate | TreeCandidate) -> Evaluation:
     """Evaluate ``candidate`` (see the module docstring). Never raises for a bad
     candidate: every failure is a rejected record with its reason."""
     t0 = time.perf_counter()
@@ -266,7 +286,8 @@ def evaluate(problem: Problem, candidate: Candidate) -> Evaluation:
             solved.append((i, r.q))
         if not solved:
             continue
-        ratio = checker.torque(np.stack([q for _, q in solved]))
+        ratio = checker.torque(np.stack([q for _, q in solved]),
+                               [checker.arm.get(i) for i, _ in solved])
         for (i, q), row in zip(solved, ratio, strict=True):
             target = task.targets[i]
             worst = int(np.argmax(row))
@@ -303,7 +324,7 @@ def evaluate(problem: Problem, candidate: Candidate) -> Evaluation:
     stage, reason, extra = after_targets(problem, robot, Q)
     if stage:
         return _reject(base, stage, reason, t0)
-    manip = np.atleast_1d(robot.manipulability(Q))
+    manip = np.array([robot.manipulability(Q[i], checker.arm.get(i)) for i in range(n)])
     margin = 1.0 - float(np.max(np.stack([ratios[i] for i in range(n)])))
     return Evaluation(**base, feasible=True, stage="ok", reason="",
                       manipulability=round(float(np.min(manip)), 12),
@@ -312,7 +333,7 @@ def evaluate(problem: Problem, candidate: Candidate) -> Evaluation:
                       seconds=time.perf_counter() - t0, **extra)
 
 
-def _base_fields(problem: Problem, candidate: Candidate) -> dict[str, Any]:
+def _base_fields(problem: Problem, candidate: Candidate | TreeCandidate) -> dict[str, Any]:
     inv = problem.inventory
     mass = sum(inv.stock[inv.index(t)].mass for t in candidate.types)
     return {"key": candidate.key, "index": candidate.index, "expression": candidate.expression,
@@ -320,7 +341,8 @@ def _base_fields(problem: Problem, candidate: Candidate) -> dict[str, Any]:
             "mass": round(mass, 9)}
 
 
-def evaluate_many(problem: Problem, candidates: Sequence[Candidate]) -> list[Evaluation]:
+def evaluate_many(problem: Problem, candidates: Sequence[Candidate | TreeCandidate]
+                  ) -> list[Evaluation]:
     """Evaluate a batch: on numeric chains in one compiled IK call
     (:mod:`acdm.design.fast`) when the inventory's types allow it, else one robot each
     (:func:`evaluate`). ``seconds`` is the batch's time shared out evenly."""
@@ -331,12 +353,13 @@ def evaluate_many(problem: Problem, candidates: Sequence[Candidate]) -> list[Eva
     if not candidates:
         return []
     t0 = time.perf_counter()
-    if numeric_kit(problem.inventory) is None:
+    if problem.inventory.arms > 1 or numeric_kit(problem.inventory) is None:
         return [evaluate(problem, c) for c in candidates]
-    records = evaluate_chains(problem, candidates, task_checks(problem))
+    serial = [c for c in candidates if isinstance(c, Candidate)]
+    records = evaluate_chains(problem, serial, task_checks(problem))
     each = (time.perf_counter() - t0) / len(candidates)
     out = []
-    for c, r in zip(candidates, records, strict=True):
+    for c, r in zip(serial, records, strict=True):
         feasible = r.get("stage") == "ok"
         out.append(Evaluation(**_base_fields(problem, c), feasible=feasible,
                               **{"seconds": each, **r}))

@@ -52,9 +52,10 @@ from acdm.design.runner import (
     evaluate_batch,
 )
 from acdm.design.signature import mechanism_signature
+from acdm.design.space import AnyCandidate
 from acdm.design.store import Store
 from acdm.design.task import Task
-from acdm.errors import FileError
+from acdm.errors import FileError, NotSupportedError
 
 __all__ = ["EvolveSettings", "run_evolution"]
 
@@ -168,7 +169,8 @@ class _Evaluator:
             keys.append(key)
         if todo:
             t0 = time.perf_counter()
-            chunks = [todo[i:i + self.batch] for i in range(0, len(todo), self.batch)]
+            chunks: list[list[AnyCandidate]] = [list(todo[i:i + self.batch])
+                                                 for i in range(0, len(todo), self.batch)]
 
             def on_result(result: list[Evaluation], seconds: float) -> None:
                 self.store.add_census([(e.index, e.key, self.signature_of[e.key])
@@ -217,6 +219,9 @@ def run_evolution(inventory: Inventory, task: Task, db: str | os.PathLike[str],
 
     say = report or (lambda _line: None)
     t0 = time.perf_counter()
+    if inventory.arms > 1:
+        raise NotSupportedError("the evolutionary search's genome is a serial chain; search "
+                                "trees ('arms' in the inventory) exhaustively")
     problem = Problem.of(inventory, task)
     space = SpaceSize(count_space(inventory, prune=False), count_space(inventory))
     store = _open(db, problem, resume, space)

@@ -13,8 +13,8 @@ from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
-from acdm.design.enumerate import candidate_from_key
 from acdm.design.evaluate import Evaluation
+from acdm.design.space import from_key
 from acdm.design.task import OBJECTIVES
 from acdm.io.robot_writer import dump_yaml
 
@@ -63,7 +63,7 @@ def ranked_table(ranked: Ranked, objectives: Sequence[str], top: int | None = 10
     rows = []
     for r, (layer, e) in enumerate(ranked[:top] if top else ranked, start=1):
         types = ", ".join(f"{n}={t}" for n, t in zip(
-            candidate_from_key(e.key).names, e.types, strict=True))
+            from_key(e.key).names, e.types, strict=True))
         rows.append([str(r), "*" if layer == 0 else str(layer),
                      *(_fmt(n, e.objective(n)) for n in objectives),
                      f"{e.expression}   [{types}]"])
@@ -157,7 +157,7 @@ def write_robots(ranked: Ranked, folder: str | os.PathLike[str], count: int,
     for r, (layer, e) in enumerate(ranked[:count], start=1):
         values = ", ".join(f"{n} = {_fmt(n, e.objective(n))}" for n in objectives)
         where = "Pareto front" if layer == 0 else f"Pareto layer {layer}"
-        data = candidate_from_key(e.key, e.index).robot_mapping(
+        data = from_key(e.key, e.index).robot_mapping(
             str(template.get("length_unit", "mm")), tool=template.get("tool"),
             catalogs=tuple(catalogs), name=f"design-{r:02d}",
             description=f"acdm design rank {r} ({where}): {values}")

@@ -30,14 +30,14 @@ from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
-from acdm.design.enumerate import Candidate, candidate_from_key, count_space, enumerate_candidates
 from acdm.design.evaluate import Evaluation, Problem, build_robot, evaluate_many
 from acdm.design.inventory import Inventory
 from acdm.design.report import template_json
 from acdm.design.signature import mechanism_signature
+from acdm.design.space import AnyCandidate, count, from_key, stream
 from acdm.design.store import Store
 from acdm.design.task import Task
-from acdm.errors import AcdmError, FileError
+from acdm.errors import AcdmError, FileError, NotSupportedError
 
 __all__ = ["PhaseStats", "RunSummary", "SpaceSize", "census_batch", "evaluate_batch",
            "run_search"]
@@ -110,12 +110,13 @@ class RunSummary:
         return self.phases["evaluate"].candidates if "evaluate" in self.phases else 0
 
 
-def census_batch(problem: Problem, batch: Sequence[Candidate]
+def census_batch(problem: Problem, batch: Sequence[AnyCandidate]
                  ) -> tuple[list[tuple[int, str, str]], float]:
     """Signatures of a batch: ``[(index, key, signature)]`` and the seconds it took. A
     candidate whose robot cannot be built gets a signature of its own (its evaluation
     then records why)."""
     from acdm.design.numeric import numeric_kit
+    from acdm.design.trees import TreeCandidate, tree_signature
     from acdm.reconfig.signature import features_signature
 
     t0 = time.perf_counter()
@@ -123,15 +124,19 @@ def census_batch(problem: Problem, batch: Sequence[Candidate]
     rows = []
     for c in batch:
         try:  # on the numeric chain when the types allow (the same signature)
-            sig = (features_signature(kit.features(c)) if kit is not None
-                   else mechanism_signature(build_robot(problem.inventory, c)))
+            if isinstance(c, TreeCandidate):
+                sig = tree_signature(build_robot(problem.inventory, c))
+            elif kit is not None:
+                sig = features_signature(kit.features(c))
+            else:
+                sig = mechanism_signature(build_robot(problem.inventory, c))
         except AcdmError:
             sig = "unbuildable:" + c.key
         rows.append((c.index, c.key, sig))
     return rows, time.perf_counter() - t0
 
 
-def evaluate_batch(problem: Problem, batch: Sequence[Candidate]
+def evaluate_batch(problem: Problem, batch: Sequence[AnyCandidate]
                    ) -> tuple[list[Evaluation], float]:
     """Evaluations of a batch and the seconds it took."""
     t0 = time.perf_counter()
@@ -160,7 +165,8 @@ class _Sizer:
         return max(1, min(n, 50_000))
 
 
-def _batches(items: Iterator[Candidate], sizer: _Sizer, total: int) -> Iterator[list[Candidate]]:
+def _batches(items: Iterator[AnyCandidate], sizer: _Sizer, total: int
+             ) -> Iterator[list[AnyCandidate]]:
     sent = 0
     while True:
         batch = []
@@ -180,8 +186,8 @@ class _Pool:
     def __init__(self, client: Any | None, workers: int) -> None:
         self.client, self.workers = client, workers
 
-    def run(self, fn: Callable[[Problem, Sequence[Candidate]], tuple[list[Any], float]],
-            problem: Problem, batches: Iterator[list[Candidate]],
+    def run(self, fn: Callable[[Problem, Sequence[AnyCandidate]], tuple[list[Any], float]],
+            problem: Problem, batches: Iterator[list[AnyCandidate]],
             on_result: Callable[[list[Any], float], None]) -> None:
         if self.client is None:
             for batch in batches:
@@ -190,7 +196,7 @@ class _Pool:
         client = self.client
         as_completed = _distributed().as_completed
 
-        def submit(batch: list[Candidate]) -> Any:
+        def submit(batch: list[AnyCandidate]) -> Any:
             return client.submit(fn, problem, batch, pure=False, retries=3)
 
         first = [submit(b) for _, b in zip(range(3 * self.workers), batches, strict=False)]
@@ -229,10 +235,10 @@ def _open(db: str | os.PathLike[str], problem: Problem, resume: bool, space: Spa
     return store
 
 
-def _pending_census(inv: Inventory, store: Store) -> Iterator[Candidate]:
+def _pending_census(inv: Inventory, store: Store) -> Iterator[AnyCandidate]:
     done = store.census_indices()
     nxt = next(done, None)
-    for c in enumerate_candidates(inv):
+    for c in stream(inv):
         while nxt is not None and nxt < c.index:
             nxt = next(done, None)
         if nxt == c.index:
@@ -240,14 +246,14 @@ def _pending_census(inv: Inventory, store: Store) -> Iterator[Candidate]:
         yield c
 
 
-def _pending_evaluations(store: Store) -> Iterator[Candidate]:
+def _pending_evaluations(store: Store) -> Iterator[AnyCandidate]:
     after = -1
     while True:
         page = store.representatives(after, 5000)
         if not page:
             return
         for idx, key in page:
-            yield candidate_from_key(key, idx)
+            yield from_key(key, idx)
         after = page[-1][0]
 
 
@@ -268,7 +274,7 @@ def _client(scheduler: str | None, workers: int | None) -> tuple[Any, Any, int]:
     return dd.Client(cluster), cluster, n
 
 
-def _phase(name: str, pool: _Pool, fn: Any, problem: Problem, items: Iterator[Candidate],
+def _phase(name: str, pool: _Pool, fn: Any, problem: Problem, items: Iterator[AnyCandidate],
            total: int, batch_seconds: float, progress: bool,
            store_fn: Callable[[list[Any]], None]) -> PhaseStats:
     from tqdm import tqdm
@@ -320,7 +326,11 @@ def run_search(inventory: Inventory, task: Task, db: str | os.PathLike[str], *,
     say = report or (lambda _line: None)
     t0 = time.perf_counter()
     problem = Problem.of(inventory, task)
-    space = SpaceSize(count_space(inventory, prune=False), count_space(inventory))
+    if inventory.arms > 1 and task.paths:
+        raise NotSupportedError("paths are checked on serial chains only; a tree's targets "
+                                "are points (drop 'paths' from the task or 'arms' from the "
+                                "inventory)")
+    space = SpaceSize(count(inventory, prune=False), count(inventory))
     store = _open(db, problem, resume, space)
     if store.meta("search") is not None:
         other = store.meta("search")

@@ -186,7 +186,8 @@ def _range(value: tuple[int, int] | None, default: tuple[int, int]) -> tuple[int
 
 
 def _chains(inv: Inventory, left: list[int], lengths: tuple[int, int], *, arm: bool,
-            first: int | None = None) -> Iterator[tuple[tuple[int, int], ...]]:
+            first: int | None = None, prune: bool = True
+            ) -> Iterator[tuple[tuple[int, int], ...]]:
     """Chains ``((stock, surface), …)`` of the given lengths within the ``left`` counts.
     An arm's last module sits on its tool surface; a trunk's last module keeps its
     default one (the arms' attach surfaces replace it); ``first`` fixes the first
@@ -201,13 +202,13 @@ def _chains(inv: Inventory, left: list[int], lengths: tuple[int, int], *, arm: b
             if left[s] == 0:
                 continue
             item = inv.stock[s]
+            free = item.representatives if prune else item.surfaces
             if p == n - 1:
-                codes = (item.representatives if arm and inv.tool_surface == "any"
-                         else (item.default_surface,))
+                codes = free if arm and inv.tool_surface == "any" else (item.default_surface,)
             elif p == 0 and not arm and inv.base is not None and inv.base[1] is not None:
                 codes = (inv.base[1],)
             else:
-                codes = item.representatives
+                codes = free
             left[s] -= 1
             for code in codes:
                 chain.append((s, code))
@@ -219,10 +220,11 @@ def _chains(inv: Inventory, left: list[int], lengths: tuple[int, int], *, arm: b
         yield from visit(0, n)
 
 
-def enumerate_trees(inv: Inventory) -> Iterator[TreeCandidate]:
+def enumerate_trees(inv: Inventory, *, prune: bool = True) -> Iterator[TreeCandidate]:
     """Every tree of the inventory (module docstring), one at a time: trunks by length,
     then sets of arms (in increasing ``(attach surface, arm)`` order) within the counts,
-    the module budget and the degrees of freedom."""
+    the module budget and the degrees of freedom; ``prune=False``: every allowed surface
+    instead of one per symmetry class."""
     k = inv.arms
     lo, hi = inv.dof
     index = 0
@@ -236,13 +238,14 @@ def enumerate_trees(inv: Inventory) -> Iterator[TreeCandidate]:
     def joints(chain: tuple[tuple[int, int], ...]) -> int:
         return sum(1 for s, _ in chain if inv.stock[s].is_joint)
 
-    for trunk in _chains(inv, [s.count for s in inv.stock], trunk_len, arm=False, first=base):
+    for trunk in _chains(inv, [s.count for s in inv.stock], trunk_len, arm=False, first=base,
+                         prune=prune):
         left = [s.count for s in inv.stock]
         for s, _ in trunk:
             left[s] -= 1
         budget = inv.modules[1] - len(trunk)
         top = min(arm_len[1], budget - (k - 1) * arm_len[0])
-        arms = [a for a in _chains(inv, left, (arm_len[0], top), arm=True)] \
+        arms = [a for a in _chains(inv, left, (arm_len[0], top), arm=True, prune=prune)] \
             if top >= arm_len[0] else []
         pairs = [(code, a) for code in inv.stock[trunk[-1][0]].surfaces for a in arms]
         for picked in _arm_sets(pairs, k, left, budget):
@@ -285,9 +288,9 @@ def _arm_sets(pairs: list[tuple[int, Chain]], k: int, left: list[int], budget: i
     yield from choose(0, 0)
 
 
-def count_trees(inv: Inventory) -> int:
+def count_trees(inv: Inventory, *, prune: bool = True) -> int:
     """How many trees :func:`enumerate_trees` yields (by enumerating them)."""
-    return sum(1 for _ in enumerate_trees(inv))
+    return sum(1 for _ in enumerate_trees(inv, prune=prune))
 
 
 def tree_features(robot: Any, order: tuple[int, ...]) -> ChainFeatures:

@@ -1,0 +1,45 @@
+"""The design space of an inventory: serial chains or trees, whichever it asks for.
+
+One place decides (``Inventory.arms``), so the exhaustive and the evolutionary searches,
+the store and the report treat both alike: :func:`stream` enumerates, :func:`from_key`
+rebuilds a stored candidate, :func:`count` sizes the space.
+
+>>> from acdm.design.inventory import load_inventory
+>>> inv = load_inventory({"modules": {"Type1": 1, "Type3": 3}, "dof": 4, "arms": 2,
+...                       "surfaces": [1, 2, 3]})
+>>> count(inv, prune=False), count(inv)
+(108, 72)
+>>> c = next(iter(stream(inv)))
+>>> from_key(c.key, c.index) == c
+True
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+
+from acdm.design.enumerate import Candidate, candidate_from_key, count_space, enumerate_candidates
+from acdm.design.inventory import Inventory
+from acdm.design.trees import TreeCandidate, count_trees, enumerate_trees, tree_from_key
+
+__all__ = ["AnyCandidate", "count", "from_key", "stream"]
+
+AnyCandidate = Candidate | TreeCandidate
+
+
+def stream(inv: Inventory) -> Iterator[AnyCandidate]:
+    """Every candidate of the inventory, one at a time, in a fixed order."""
+    if inv.arms > 1:
+        yield from enumerate_trees(inv)
+    else:
+        yield from enumerate_candidates(inv)
+
+
+def from_key(key: str, index: int = -1) -> AnyCandidate:
+    """The candidate of a stored key (a tree's key names its attach surfaces)."""
+    return tree_from_key(key, index) if " | attach " in key else candidate_from_key(key, index)
+
+
+def count(inv: Inventory, *, prune: bool = True) -> int:
+    """How many candidates :func:`stream` yields (``prune=False``: every surface)."""
+    return count_trees(inv, prune=prune) if inv.arms > 1 else count_space(inv, prune=prune)

@@ -1,0 +1,84 @@
+"""A search over trees: the space as counted, every stored solution checked by forward
+kinematics on the arm that reached it, the written designs loadable trees, the refused
+combinations (paths, the evolutionary search) with their reasons."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+from acdm.design.evaluate import build_robot
+from acdm.design.evolve import EvolveSettings, run_evolution
+from acdm.design.inventory import load_inventory
+from acdm.design.runner import run_search
+from acdm.design.space import count, from_key
+from acdm.design.store import Store
+from acdm.design.task import load_task
+from acdm.errors import NotSupportedError
+from tests.cli.conftest import run_cli
+
+INVENTORY = {"name": "two-arms", "modules": {"Type1": 1, "Type3": 2, "Link100": 1}, "dof": 3,
+             "arms": 2, "surfaces": [1, 2, 4], "arm_modules": {"min": 1, "max": 2},
+             "module_count": {"min": 3, "max": 4}}
+#: The two tool points of R1 * (R2_1 * L3_1 + R4_1) (Type1; Type3 with Link100 on
+#: surface 2, Type3 on surface 4) at q = (0.3, 0.6, -0.8), rounded to mm: one on each side.
+TASK = {"name": "both-sides", "targets": [{"xyz": [338, 105, 220]}, {"xyz": [-243, -75, 220]}],
+        "payload": {"mass": 0.5}, "torque_margin": 0.1, "ik": {"restarts": 3}}
+
+
+@pytest.fixture(scope="module")
+def search(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    db = tmp_path_factory.mktemp("trees") / "trees.db"
+    inv, task = load_inventory(INVENTORY), load_task(TASK)
+    summary = run_search(inv, task, db, single_process=True)
+    assert (summary.space.raw, summary.space.enumerated) == (count(inv, prune=False),
+                                                             count(inv))
+    assert summary.space.raw > summary.space.enumerated > (summary.space.distinct or 0) > 0
+    assert summary.stored == summary.space.distinct
+    return db
+
+
+def test_feasible_trees_reach_every_target_with_an_arm(search: Path) -> None:
+    inv, task = load_inventory(INVENTORY), load_task(TASK)
+    with Store(search, readonly=True) as store:
+        results = store.results()
+    feasible = [e for e in results if e.feasible]
+    assert feasible and len(feasible) < len(results)
+    both = 0
+    for e in feasible:
+        robot = build_robot(inv, from_key(e.key))
+        assert len(robot.end_effectors) == 2
+        used = []
+        for target, q in zip(task.targets, e.solutions, strict=True):
+            errors = {arm: float(np.linalg.norm(robot.fkine(np.array(q), arm)[:3, 3]
+                                                - target.pose[:3, 3]))
+                      for arm in robot.end_effectors}
+            arm = min(errors, key=errors.__getitem__)
+            assert errors[arm] <= target.tol_position
+            used.append(arm)
+        both += len(set(used)) == 2
+    assert both > 0  # one arm for each side
+
+
+def test_written_designs_are_trees(search: Path, tmp_path: Path) -> None:
+    r = run_cli("design", "show", str(search), "--robots", str(tmp_path / "best"),
+                "--best", "1")
+    assert r.code == 0, r.err
+    path = tmp_path / "best" / "design-01.yaml"
+    data = yaml.safe_load(path.read_text())
+    assert "+" in data["expression"] and len(data["attach"]) == 2
+    model = run_cli("model", str(path))
+    assert model.code == 0, model.err
+
+
+def test_paths_and_evolve_are_refused_for_trees(tmp_path: Path) -> None:
+    inv = load_inventory(INVENTORY)
+    task = load_task({**TASK, "paths": [{"through": ["target 1", "target 2"], "duration": 2}]})
+    with pytest.raises(NotSupportedError, match="serial chains only"):
+        run_search(inv, task, tmp_path / "a.db", single_process=True)
+    with pytest.raises(NotSupportedError, match="genome is a serial chain"):
+        run_evolution(inv, load_task(TASK), tmp_path / "b.db", EvolveSettings(),
+                   single_process=True)
