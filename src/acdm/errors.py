@@ -29,6 +29,8 @@ __all__ = [
     "NotSupportedError",
     "ParseError",
     "RobotFileError",
+    "quote",
+    "shorten",
 ]
 
 
@@ -36,27 +38,62 @@ class AcdmError(Exception):
     """Root of every error ``acdm`` raises on purpose."""
 
 
+#: Longest piece of user text that an error message quotes (characters): a line's worth.
+EXCERPT_WIDTH = 60
+#: Longest message an error renders; user text inside is already cut to EXCERPT_WIDTH,
+#: so this only guards against a message that quotes many pieces.
+MESSAGE_WIDTH = 1000
+_CARET_WINDOW = 40
+
+
+def shorten(text: str, width: int = EXCERPT_WIDTH) -> str:
+    """``text`` cut to at most ``width`` characters, ``…`` marking the cut.
+
+    >>> shorten("R1 · R2", 10), shorten("x" * 100, 10)
+    ('R1 · R2', 'xxxxxxxxx…')
+    """
+    return text if len(text) <= width else text[:width - 1] + "…"
+
+
+def quote(value: object, width: int = EXCERPT_WIDTH) -> str:
+    """``repr(value)`` cut to ``width`` characters: how messages quote user text.
+
+    >>> quote("wrist"), quote("9" * 300, 12)
+    ("'wrist'", "'9999999999…")
+    """
+    return shorten(repr(value), width)
+
+
 def caret_excerpt(source: str, line: int, column: int) -> str:
     """Return the source line ``line`` and a caret under ``column`` (both 1-based).
 
     Control characters are shown as ``\\xNN`` escapes so that the caret stays aligned.
+    A line longer than a line's worth is cut to the part around ``column``.
 
     >>> print(caret_excerpt("a\\nbc d", 2, 4))
       bc d
          ^
+    >>> print(caret_excerpt("R1 · " * 1000 + ")", 1, 5001))
+      …R1 · R1 · R1 · R1 · R1 · R1 · R1 · R1 · )
+                                               ^
     """
     lines = source.splitlines() or [""]
     if not 1 <= line <= len(lines):
         return ""
     text = lines[line - 1]
-    shown: list[str] = []
-    caret_at = 0
-    for i, ch in enumerate(text):
+    start = max(0, column - 1 - _CARET_WINDOW)
+    end = min(len(text), column - 1 + _CARET_WINDOW)
+    shown: list[str] = ["…"] if start > 0 else []
+    caret_at = len(shown)
+    for i in range(start, end):
+        ch = text[i]
         if i == column - 1:
             caret_at = sum(len(s) for s in shown)
         shown.append(ch if ch.isprintable() else f"\\x{ord(ch):02x}" if ord(ch) < 256 else ch)
-    if column - 1 >= len(text):
+    if column - 1 >= end:
         caret_at = sum(len(s) for s in shown)
+    if end < len(text):
+        shown.append("…")
     return f"  {''.join(shown)}\n  {' ' * caret_at}^"
 
 
@@ -92,17 +129,16 @@ class ParseError(AcdmError, ValueError):
         super().__init__(self._render())
 
     def _render(self) -> str:
-        if self.line is None:
-            parts = [self.message]
-        else:
-            parts = [f"{self.line}:{self.column or 1}: {self.message}"]
+        message = shorten(self.message, MESSAGE_WIDTH)
+        parts = [message if self.line is None else f"{self.line}:{self.column or 1}: {message}"]
         excerpt = ""
         if self.source and self.line is not None:
             excerpt = caret_excerpt(self.source, self.line, self.column or 1)
         if excerpt:
             parts.append(excerpt)
         if self.expected:
-            parts.append("expected one of: " + ", ".join(self.expected))
+            parts.append(shorten("expected one of: " + ", ".join(self.expected),
+                                 MESSAGE_WIDTH))
         return "\n".join(parts)
 
     def __reduce__(self):  # type: ignore[no-untyped-def]
@@ -154,16 +190,20 @@ class FileError(AcdmError, ValueError):
 
     @property
     def dotted(self) -> str:
-        """The key path as ``modules.R1.type`` (``<root>`` for the whole document)."""
-        return ".".join(str(k) for k in self.key_path) or "<root>"
+        """The key path as ``modules.R1.type`` (``<root>`` for the whole document); a
+        long key is cut to a line's worth, a deep path keeps its first and last keys."""
+        keys = [shorten(str(k), EXCERPT_WIDTH) for k in self.key_path]
+        if len(keys) > 12:
+            keys = [*keys[:4], f"…({len(keys) - 8} keys)…", *keys[-4:]]
+        return ".".join(keys) or "<root>"
 
     def _render(self) -> str:
-        where = self.path
+        where = shorten(self.path, 200)
         if self.line is not None:
             where += f":{self.line}"
             if self.column is not None:
                 where += f":{self.column}"
-        return f"{where}: {self.dotted}: {self.message}"
+        return f"{where}: {self.dotted}: {shorten(self.message, MESSAGE_WIDTH)}"
 
     def __reduce__(self):  # type: ignore[no-untyped-def]
         return (_rebuild_file_error, (type(self), self.message, self.path, self.key_path,
@@ -187,6 +227,12 @@ class ModelError(AcdmError):
     that was given inputs of the wrong shape or kind."""
 
 
+class JointLimitError(ModelError):
+    """Joint values outside the ranges of their modules (with ``check_limits="error"``,
+    or ``--strict`` on the command line); the message names each joint, its value and
+    its range."""
+
+
 class NotSupportedError(ModelError):
     """A valid description whose model this version of ``acdm`` cannot build yet."""
 
@@ -194,6 +240,11 @@ class NotSupportedError(ModelError):
 class AcdmWarning(UserWarning):
     """Input that ``acdm`` accepted after correcting it (e.g. a joint axis that was not
     a unit vector and was normalised); the message says what was changed and where."""
+
+
+class JointLimitWarning(AcdmWarning):
+    """Joint values outside the ranges of their modules (``check_limits="warn"``, the
+    default): the result is computed, and the message says which joints and by how much."""
 
 
 class UrdfError(FileError):
@@ -206,4 +257,4 @@ class TableError(FileError):
     """A D-H table file (CSV or YAML) that cannot be read."""
 
 
-__all__ += ["TableError", "UrdfError"]
+__all__ += ["JointLimitError", "JointLimitWarning", "TableError", "UrdfError"]

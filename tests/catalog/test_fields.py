@@ -127,7 +127,7 @@ def test_pose_spec() -> None:
         PoseSpec.model_validate({"xyz": [0, 0, 0], "quat": [1, 0, 0, 0]})
 
 
-@given(st.fractions(max_denominator=1000), st.integers(-720, 720))
+@given(st.fractions(-10**6, 10**6, max_denominator=1000), st.integers(-720, 720))
 def test_angle_values_are_exact(f: Fraction, degrees: int) -> None:
     a = adapter(AngleField)
     assert a.validate_python(f"{f}*pi") == Real(pi=f)

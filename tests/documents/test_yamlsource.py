@@ -110,14 +110,14 @@ def test_yaml_12_core_scalars() -> None:
     ("[1]: 2\n", 1, 1, "a key must be a plain string or integer"),
     ("true: 2\n", 1, 1, "a key must be a string or an integer"),
     ("1.5: 2\n", 1, 1, "a key must be a string or an integer"),
-    ("a: &x [*x]\n", 1, 4, "recursive YAML alias"),
+    ("a: &x [*x]\n", 1, 8, "recursive YAML alias"),
     ("- 1\n- 2\n", 1, 1, "top level must be a mapping"),
     ("just text\n", 1, 1, "top level must be a mapping"),
     ("a: [1, 2\n", 2, 1, "invalid YAML"),
-    ("a: b: c\n", 1, 5, "invalid YAML: mapping values are not allowed here"),
+    ("a: b: c\n", 1, 5, "invalid YAML: mapping values are not allowed"),
     ("a: 1\n---\nb: 2\n", 2, 1, "single document"),
     ("a: *nope\n", 1, 4, "undefined alias"),
-    ("a: 1\tb\n", 1, 5, "invalid YAML"),
+    ("a:\n\tb: 1\n", 2, 1, "invalid YAML"),
     ("x: \x07\n", 1, 4, "not allowed in YAML"),
 ])
 def test_yaml_errors(text: str, line: int, column: int, fragment: str) -> None:
@@ -221,7 +221,7 @@ def test_json_errors(tmp_path: Path, text: str, line: int, fragment: str) -> Non
 def test_json_nesting_limits(tmp_path: Path) -> None:
     with pytest.raises(FileError, match="nested"):
         load_document(write(tmp_path, '{"a": ' + "[" * 100 + "]" * 100 + "}"))
-    with pytest.raises(FileError, match="nested too deeply"):
+    with pytest.raises(FileError, match="nested more than 64"):
         load_document(write(tmp_path, '{"a": ' + "[" * 100_000 + "]" * 100_000 + "}"))
 
 

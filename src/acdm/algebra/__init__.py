@@ -15,11 +15,12 @@ from acdm.algebra.ast import (
     serial,
 )
 from acdm.algebra.checks import check_expression, positions
-from acdm.algebra.parser import parse
+from acdm.algebra.parser import MAX_TERMS, parse
 from acdm.algebra.printers import format_tree, to_ascii, to_latex, to_unicode
 
 __all__ = [
     "MAX_DEPTH",
+    "MAX_TERMS",
     "Cross",
     "Expr",
     "Kind",

@@ -17,7 +17,11 @@ from acdm.algebra.ast import Expr, Kind, Parallel, Serial, Term, cross, parallel
 from acdm.algebra.checks import check_expression
 from acdm.errors import ExpressionError, NestingDepthError, ParseError
 
-__all__ = ["resolve", "x_hint"]
+__all__ = ["MAX_EXPANSION", "resolve", "x_hint"]
+
+#: Most module terms the robot expression and the unused definitions may expand to in
+#: all: each is built once with its names inlined, so this bounds the work of a text.
+MAX_EXPANSION = 200_000
 
 _TERMISH = re.compile(r"[RDLN][0-9]*(?:_[0-9]+)?")
 
@@ -37,9 +41,10 @@ def x_hint(name: str) -> str | None:
 
 
 class _Resolver:
-    def __init__(self, source: str, lines: LineMap) -> None:
+    def __init__(self, source: str, lines: LineMap, defs: dict[str, RawDef]) -> None:
         self.source = source
         self.lines = lines
+        self.defs = defs
 
     def fail(self, message: str, offset: int, text: str = "",
              cls: type[ParseError] = ExpressionError) -> ParseError:
@@ -102,28 +107,51 @@ class _Resolver:
         return order
 
     # ------------------------------------------------------------------ building
-    def build(self, root: Raw, built: dict[str, Expr]) -> Expr:
-        """Bottom-up construction with an explicit stack (post-order)."""
-        todo: list[tuple[Raw, bool]] = [(root, False)]
+    def deref(self, node: Raw) -> Raw:
+        """``node``, or for a name the body it stands for (through names of names)."""
+        while isinstance(node, RawRef):
+            node = self.defs[node.name].body
+        return node
+
+    def operands(self, node: RawOp) -> list[Raw]:
+        """The operands of ``node`` with operands of the same operator spliced in, also
+        through names: ``a = R1 · R2`` in ``a · R3`` gives R1, R2, R3. So a chain of
+        definitions is flattened once, not copied at every level (linear, not quadratic)."""
+        out: list[Raw] = []
+        stack = list(reversed(node.items))
+        while stack:
+            item = stack.pop()
+            target = self.deref(item)
+            if isinstance(target, RawOp) and target.op == node.op:
+                stack.extend(reversed(target.items))
+            else:
+                out.append(item)  # as written: errors point at the name, not its body
+        return out
+
+    def build(self, root: Raw) -> Expr:
+        """Bottom-up construction with an explicit stack (post-order), names inlined."""
+        todo: list[tuple[Raw, list[Raw] | None]] = [(root, None)]
         values: list[Expr] = []
         while todo:
-            node, ready = todo.pop()
+            node, items = todo.pop()
+            node = self.deref(node)
             if isinstance(node, RawTerm):
                 values.append(Term(Kind(node.kind), node.position, node.surface,
                                    span=self.lines.span(node.start, node.end)))
-            elif isinstance(node, RawRef):
-                values.append(built[node.name])
-            elif not ready:
-                todo.append((node, True))
-                todo.extend((item, False) for item in reversed(node.items))
+            elif not isinstance(node, RawOp):  # pragma: no cover - deref removes names
+                raise AssertionError(node)
+            elif items is None:
+                items = self.operands(node)
+                todo.append((node, items))
+                todo.extend((item, None) for item in reversed(items))
             else:
-                count = len(node.items)
+                count = len(items)
                 operands = values[-count:]
                 del values[-count:]
-                values.append(self.combine(node, operands))
+                values.append(self.combine(node, items, operands))
         return values[0]
 
-    def combine(self, node: RawOp, operands: list[Expr]) -> Expr:
+    def combine(self, node: RawOp, items: list[Raw], operands: list[Expr]) -> Expr:
         try:
             if node.op == "serial":
                 return serial(*operands)
@@ -134,7 +162,7 @@ class _Resolver:
             raise self.fail(error.message, node.start, cls=NestingDepthError) from None
         except ExpressionError as error:
             offset = node.start
-            for raw, value in zip(node.items, operands, strict=True):
+            for raw, value in zip(items, operands, strict=True):
                 if isinstance(value, Serial | Parallel) or (
                         isinstance(value, Term) and value.kind is Kind.L):
                     offset = raw.start
@@ -154,8 +182,8 @@ def resolve(statements: list[RawDef | Raw], source: str, lines: LineMap) -> Expr
             an undefined or recursive name, a name used twice in one expression, or a
             failed :func:`~acdm.algebra.checks.check_expression`.
     """
-    resolver = _Resolver(source, lines)
     defs: dict[str, RawDef] = {}
+    resolver = _Resolver(source, lines, defs)
     robots: list[Raw] = []
     for statement in statements:
         if isinstance(statement, RawDef):
@@ -191,10 +219,7 @@ def resolve(statements: list[RawDef | Raw], source: str, lines: LineMap) -> Expr
     # count above the number of term tokens proves a repeat (and stops blow-up).
     budget = sum(1 for s in statements for n in iter_raw(s.body if isinstance(s, RawDef) else s)
                  if isinstance(n, RawTerm))
-    # A definition used elsewhere is checked as part of its users; check only the others.
-    used = {r.name for group in refs.values() for r in group} | {r.name for r in robot_refs}
-    counts: dict[str, int] = {}
-    built: dict[str, Expr] = {}
+    counts: dict[str | None, int] = {}
     for name in [*order, None]:
         body = robot if name is None else defs[name].body
         uses = robot_refs if name is None else refs[name]
@@ -206,14 +231,21 @@ def resolve(statements: list[RawDef | Raw], source: str, lines: LineMap) -> Expr
             raise resolver.fail(
                 "this expression repeats module instances: a name is used more than once "
                 "through other names; each module instance may appear only once", where)
-        expr = resolver.build(body, built)
-        if name is None:
-            return check_expression(expr, source)
-        if name not in used:
-            check_expression(expr, source)
         counts[name] = count
-        built[name] = expr
-    raise AssertionError("unreachable")  # pragma: no cover
+    # A definition used elsewhere is checked as part of its users; build and check the
+    # others (unused definitions, then the robot), each once with its names inlined.
+    used = {r.name for group in refs.values() for r in group} | {r.name for r in robot_refs}
+    roots: list[str | None] = [name for name in order if name not in used]
+    roots.append(None)
+    if sum(counts[name] for name in roots) > MAX_EXPANSION:
+        raise resolver.fail(
+            f"the definitions expand to more than {MAX_EXPANSION} module terms in all "
+            "(the robot and every unused definition are built and checked); remove unused "
+            "definitions", robot.start)
+    for name in roots:
+        expr = resolver.build(robot if name is None else defs[name].body)
+        check_expression(expr, source)
+    return expr
 
 
 def _no_repeated_use(resolver: _Resolver, uses: list[RawRef]) -> None:

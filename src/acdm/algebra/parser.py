@@ -42,6 +42,11 @@ space on purpose, as does a byte-order mark.
 ``∙`` (U+2219) → ``·``; ``✕`` (U+2715), Cyrillic ``х``/``Х`` (U+0445/U+0425) → ``×``;
 full-width ``＋ （ ）`` and the like. Control characters (NUL included) are rejected.
 
+**Size cap.** A text may hold at most :data:`MAX_TERMS` module terms, counted as it is
+read, and its definitions may expand to at most
+:data:`~acdm.algebra.names.MAX_EXPANSION` terms in all; chains of definitions resolve in
+linear time.
+
 **Depth cap.** Parentheses nested deeper than :data:`~acdm.algebra.ast.MAX_DEPTH`
 levels raise :class:`~acdm.errors.NestingDepthError` at the parenthesis that crossed
 the cap; the text is pre-scanned linearly, so even 100,000 levels fail at once. Long
@@ -70,8 +75,11 @@ from acdm.algebra.ast import MAX_DEPTH, Expr, Kind
 from acdm.algebra.names import resolve
 from acdm.errors import AcdmError, NestingDepthError, ParseError
 
-__all__ = ["parse"]
+__all__ = ["MAX_TERMS", "parse"]
 
+#: Most module terms one text may hold (a robot has a few dozen): counted while the text
+#: is read, so that a hostile text fails within bounded time.
+MAX_TERMS = 50_000
 _MAX_DIGITS = 9
 _SUPERSCRIPTS = "⁰¹²³⁴⁵⁶⁷⁸⁹"
 _SUBSCRIPTS = "₀₁₂₃₄₅₆₇₈₉"
@@ -201,8 +209,15 @@ class _Continuation:
         previous: str | None = None
         pending: Token | None = None
         pending_semicolon = False
+        terms = 0
         for token in stream:
             kind = token.type
+            if kind == "TERM":
+                terms += 1
+                if terms > MAX_TERMS:
+                    raise Located(f"more than {MAX_TERMS} module terms; at most {MAX_TERMS} "
+                                  "are allowed in one text (acdm.algebra.MAX_TERMS)",
+                                  token.start_pos or 0, str(token))
             if kind in ("_NL", "_SEMI"):
                 if kind == "_NL" and (depth > 0 or previous in _CONTINUE_AFTER):
                     continue

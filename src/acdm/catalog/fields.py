@@ -27,7 +27,7 @@ from pydantic_core import PydanticCustomError
 
 from acdm.catalog.types import LENGTH_UNITS, Pose, Vec3, metres_per
 from acdm.errors import ParseError
-from acdm.exact import Real, parse_real
+from acdm.exact import Real, input_problem, parse_input
 
 __all__ = [
     "AngleField",
@@ -86,15 +86,16 @@ def read_exact(value: object, *, angle: bool = False, what: str = "a number") ->
     """
     if isinstance(value, Real):
         return value
-    if isinstance(value, int | Fraction) and not isinstance(value, bool):
-        return Real(value)
-    if isinstance(value, float):
-        if not math.isfinite(value):
-            raise field_error(f"expected {what}, got the non-finite {value!r}")
-        return Real.of(value)
+    if isinstance(value, float) and not math.isfinite(value):
+        raise field_error(f"expected {what}, got the non-finite {value!r}")
+    if isinstance(value, int | Fraction | float) and not isinstance(value, bool):
+        problem = input_problem(value)
+        if problem is not None:
+            raise field_error(f"expected {what}, {problem}")
+        return Real(value) if not isinstance(value, float) else Real.of(value)
     if isinstance(value, str):
         try:
-            return parse_real(value, angle=angle)
+            return parse_input(value, angle=angle)
         except ParseError as exc:
             units = "; a unit deg, ° or rad may follow (no unit: rad)" if angle else ""
             raise field_error(f"cannot read {value[:60]!r} as {what}: {exc.message} "
@@ -105,10 +106,12 @@ def read_exact(value: object, *, angle: bool = False, what: str = "a number") ->
 def read_float(value: object, *, what: str = "a number") -> float:
     """Read a YAML/JSON number (not a string, not true/false) as a finite float."""
     if isinstance(value, int | float) and not isinstance(value, bool):
-        number = float(value)
-        if math.isfinite(number):
-            return number
-        raise field_error(f"expected {what}, got the non-finite {value!r}")
+        problem = input_problem(value)
+        if problem is None:
+            return float(value)
+        if isinstance(value, float) and not math.isfinite(value):
+            problem = f"got the non-finite {value!r}"
+        raise field_error(f"expected {what}, {problem}")
     raise field_error(f"expected {what}, got {_shown(value)}")
 
 

@@ -53,7 +53,7 @@ def _unit_axis(axis: Vec3, doc: Document, key_path: tuple[str | int, ...]) -> Ve
         unit = tuple(Real.of(float(c.rational) / length) for c in axis)
     line, _ = doc.locate(key_path)
     where = f"{doc.path}{'' if line is None else f':{line}'}: {'.'.join(map(str, key_path))}"
-    shown = ", ".join(str(c) for c in axis)
+    shown = ", ".join(str(c) if len(str(c)) <= 12 else f"{float(c):.6g}" for c in axis)
     new = ", ".join(f"{float(c):.6g}" for c in unit)
     warnings.warn(f"{where}: joint axis [{shown}] is not a unit vector; normalised to "
                   f"[{new}]" + ("" if root is not None else " (rounded to float)"),

@@ -9,7 +9,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from acdm.errors import ModelError, NotSupportedError
-from acdm.exact import parse_real
+from acdm.exact import parse_input
 from acdm.robots.closed import ParallelRobot
 from acdm.robots.dispatch import load
 from acdm.robots.serial import Robot
@@ -58,7 +58,7 @@ def parse_q(text: str, dof: int, *, degrees: bool, kinds: tuple[str, ...]) -> ND
     values = []
     for i, item in enumerate(items):
         try:
-            v = float(parse_real(item, angle=kinds[i] == "R"))
+            v = float(parse_input(item, angle=kinds[i] == "R"))
         except Exception as exc:  # ParseError: report which value
             raise ModelError(f"--q value {i + 1} ({item!r}) is not a number: {exc}") from None
         if degrees and kinds[i] == "R" and not item.endswith(("deg", "°", "rad")):

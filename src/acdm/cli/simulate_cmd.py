@@ -30,7 +30,7 @@ from acdm.cli.common import EXIT_FAILED, EXIT_OK, Output
 from acdm.cli.robot_args import add_end_effector_option, add_robot_argument, load_serial, parse_q
 from acdm.cli.torque_cmd import add_payload_options, gravity_from_args, payload_from_args
 from acdm.errors import ModelError
-from acdm.exact import parse_real
+from acdm.exact import parse_input
 from acdm.kinematics.transforms import pose
 from acdm.motion.simulate import SimulationResult
 from acdm.report.formatting import numeric, table
@@ -90,7 +90,7 @@ def _target(text: str, robot: Robot, args: argparse.Namespace,
             raise ModelError(f"{what}: a pose needs 6 numbers 'pose: x y z roll pitch yaw', "
                              f"got {len(items)}")
         try:
-            values = [float(parse_real(v, angle=i >= 3)) for i, v in enumerate(items)]
+            values = [float(parse_input(v, angle=i >= 3)) for i, v in enumerate(items)]
         except Exception as exc:  # ParseError: report the option
             raise ModelError(f"{what}: {exc}") from None
         if args.deg:

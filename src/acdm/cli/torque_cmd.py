@@ -17,7 +17,7 @@ from acdm.dynamics.bodies import GRAVITY, Payload
 from acdm.dynamics.payload import MaxPayload, parse_mass
 from acdm.dynamics.ratings import RatingReport
 from acdm.errors import ModelError
-from acdm.exact import parse_real
+from acdm.exact import parse_input
 from acdm.report.formatting import numeric, table
 from acdm.robot import Robot
 
@@ -42,7 +42,7 @@ def vector3(text: str, what: str) -> tuple[float, float, float]:
     values = []
     for i, item in enumerate(items):
         try:
-            values.append(float(parse_real(item)))
+            values.append(float(parse_input(item)))
         except Exception as exc:  # ParseError: say which value
             raise ModelError(f"{what} value {i + 1} ({item!r}) is not a number: {exc}") from None
     return values[0], values[1], values[2]

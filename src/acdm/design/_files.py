@@ -18,7 +18,7 @@ from pydantic import ValidationError as PydanticValidationError
 from acdm.documents.validation import raise_validation_error
 from acdm.documents.yamlsource import Document, load_document
 from acdm.errors import FileError, ParseError
-from acdm.exact import parse_real
+from acdm.exact import input_problem, parse_input
 
 __all__ = ["Number", "Reader", "Strict", "read_document"]
 
@@ -59,12 +59,15 @@ class Reader:
         try:
             if isinstance(value, str):
                 text = value.strip()
-                real = parse_real(text, angle=angle)
+                real = parse_input(text, angle=angle)
                 explicit = angle and text.endswith(("deg", "°", "rad"))
                 result = float(real)
                 if angle and degrees and not explicit and not real.pi:
                     result = math.radians(result)
                 return result
+            problem = input_problem(value) if isinstance(value, int | float) else None
+            if problem is not None:
+                raise ValueError(problem)
             result = math.radians(float(value)) if angle and degrees else float(value)
         except (ParseError, ValueError, OverflowError) as exc:
             what = "an angle such as 0, pi/2 or 90 deg" if angle else "a number such as 12.5"

@@ -17,7 +17,7 @@ from typing import Annotated, Any, Literal, NoReturn, Union, get_args, get_origi
 import pydantic
 
 from acdm.documents.yamlsource import Document
-from acdm.errors import FileError
+from acdm.errors import FileError, quote, shorten
 
 __all__ = ["clean_loc", "raise_validation_error"]
 
@@ -121,8 +121,7 @@ def _shown(value: object) -> str:
         return "a list"
     if isinstance(value, bool) or value is None:
         return "true/false" if value is not None else "null"
-    text = repr(value)
-    return text if len(text) <= 60 else text[:57] + "..."
+    return quote(value)
 
 
 def _describe(err: Mapping[str, Any], model: type[pydantic.BaseModel] | None,
@@ -133,7 +132,7 @@ def _describe(err: Mapping[str, Any], model: type[pydantic.BaseModel] | None,
         loc = err["loc"]
         valid = _model_keys(model, loc[:-1])
         key = key_path[-1] if key_path else loc[-1]
-        text = f"unknown key {key!r}"
+        text = f"unknown key {quote(key)}"
         close = difflib.get_close_matches(str(key), valid, n=1)
         if close:
             text += f"; did you mean {close[0]!r}?"
@@ -148,7 +147,7 @@ def _describe(err: Mapping[str, Any], model: type[pydantic.BaseModel] | None,
         disc = str(ctx.get("discriminator", "")).strip("'")
         if kind == "union_tag_not_found":
             return f"required key {disc!r} is missing" + (f" (one of {tags})" if tags else "")
-        return f"{disc} must be one of {tags}, got {ctx.get('tag')!r}"
+        return f"{disc} must be one of {tags}, got {quote(ctx.get('tag'))}"
     value = err.get("input")
     if kind in _TYPE_WORDS:
         return f"expected {_TYPE_WORDS[kind]}, got {_shown(value)}"
@@ -197,7 +196,7 @@ def raise_validation_error(
         raise error(str(exc), path=doc.path)
     key_path, first = located[0]
     message = _describe(first, model, key_path)
-    others = [".".join(str(k) for k in kp) or "<root>" for kp, _ in located[1:]]
+    others = [shorten(".".join(str(k) for k in kp), 80) or "<root>" for kp, _ in located[1:]]
     if others:
         listed = ", ".join(others[:_MAX_LISTED]) + (", ..." if len(others) > _MAX_LISTED else "")
         message += f" (and {len(others)} more: {listed})"

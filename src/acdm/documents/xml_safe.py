@@ -24,7 +24,8 @@ from typing import Any
 from defusedxml import DefusedXmlException
 from defusedxml.ElementTree import DefusedXMLParser
 
-from acdm.errors import UrdfError
+from acdm.errors import UrdfError, quote
+from acdm.exact import input_problem
 
 __all__ = ["MAX_XML_BYTES", "XmlDocument", "parse_xml"]
 
@@ -92,7 +93,7 @@ class XmlDocument:
             return tuple(default)
         items = text.split()
         if len(items) != count:
-            raise self.fail(f"{attr}={text!r} needs {count} numbers, got {len(items)}",
+            raise self.fail(f"{attr}={quote(text)} needs {count} numbers, got {len(items)}",
                             key_path, element)
         return tuple(self.to_float(item, key_path, element) for item in items)
 
@@ -101,9 +102,12 @@ class XmlDocument:
         try:
             value = float(text)
         except ValueError:
-            raise self.fail(f"{text!r} is not a number", key_path, element) from None
+            raise self.fail(f"{quote(text)} is not a number", key_path, element) from None
         if not math.isfinite(value):
-            raise self.fail(f"{text!r} is not a finite number", key_path, element)
+            raise self.fail(f"{quote(text)} is not a finite number", key_path, element)
+        problem = input_problem(value)
+        if problem is not None:
+            raise self.fail(problem, key_path, element)
         return value
 
 

@@ -1,10 +1,12 @@
 """Read user files (YAML or JSON) as plain data, remembering where every key was.
 
-Files are read as *data*: the YAML is composed into nodes with PyYAML's safe
-composer and the nodes are converted here, so no tag can construct an object, and
-every key and list item gets its line and column for error messages. Plain scalars
-are resolved with the YAML 1.2 core schema (``yes``/``on`` stay strings, ``1e-3`` is
-a number, dates stay strings).
+Files are read as *data*: the values are built straight from the YAML parser's events
+(:mod:`acdm.documents.compose`), so no tag can construct an object, every limit is
+checked while the file is read (a hostile file is refused at the first value over a
+limit, not after it was read whole), and every key and list item gets its line and
+column for error messages. Plain scalars are resolved with the YAML 1.2 core schema
+(``yes``/``on`` stay strings, ``1e-3`` is a number, dates stay strings). The size of a
+file is checked before it is parsed.
 
 Refused, each with the file name, key path and line: malformed YAML or JSON,
 duplicate keys, non-finite numbers (``.inf``, ``.nan``, ``1e999``), tags other than
@@ -25,30 +27,20 @@ from __future__ import annotations
 import json
 import math
 import os
-import re
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
-from typing import Any, NoReturn
+from typing import Any
 
-import yaml
-from yaml.nodes import MappingNode, Node, ScalarNode, SequenceNode
-
-from acdm.errors import FileError
+from acdm.documents.compose import MAX_ALIASES, MAX_DEPTH, MAX_NODES, compose_text
+from acdm.errors import FileError, quote
 
 __all__ = ["MAX_ALIASES", "MAX_BYTES", "MAX_DEPTH", "MAX_NODES", "Document", "load_document"]
 
-#: Deepest nesting of mappings and lists in a file.
-MAX_DEPTH = 64
-#: Most alias uses (``*name``) a YAML file may contain.
-MAX_ALIASES = 100
-#: Most values (scalars, lists, mappings, counting alias expansions) in one file.
-MAX_NODES = 100_000
-#: Largest file read (bytes).
+#: Largest file read (bytes); checked before anything is parsed.
 MAX_BYTES = 10 * 2**20
 
 KeyPath = tuple[str | int, ...]
 
-_TAG = "tag:yaml.org,2002:"
 _SUFFIXES = (".yaml", ".yml", ".json")
 
 
@@ -83,185 +75,9 @@ class Document:
         return None, None
 
 
-class _Limit(Exception):
-    def __init__(self, message: str, mark: Any) -> None:
-        super().__init__(message)
-        self.message = message
-        self.mark = mark
-
-
-class _Loader(yaml.SafeLoader):
-    """The safe composer with YAML 1.2 core-schema scalars and limits."""
-
-    yaml_implicit_resolvers: dict[Any, Any] = {}  # noqa: RUF012 - PyYAML's class registry
-
-    def __init__(self, stream: str) -> None:
-        super().__init__(stream)
-        self._depth = 0
-        self._aliases = 0
-
-    def _next_mark(self) -> Any:
-        return self.peek_event().start_mark  # type: ignore[no-untyped-call]
-
-    def compose_node(self, parent: Node | None, index: Any) -> Node | None:
-        if self.check_event(yaml.AliasEvent):
-            self._aliases += 1
-            if self._aliases > MAX_ALIASES:
-                raise _Limit(f"more than {MAX_ALIASES} YAML aliases", self._next_mark())
-        self._depth += 1
-        try:
-            if self._depth > MAX_DEPTH:
-                raise _Limit(f"nested more than {MAX_DEPTH} levels deep", self._next_mark())
-            return super().compose_node(parent, index)
-        finally:
-            self._depth -= 1
-
-
-for _tag, _regexp, _first in (
-    ("null", r"^(?:~|null|Null|NULL|)$", ["~", "n", "N", ""]),
-    ("bool", r"^(?:true|True|TRUE|false|False|FALSE)$", list("tTfF")),
-    ("int", r"^(?:[-+]?[0-9]+|0o[0-7]+|0x[0-9a-fA-F]+)$", list("-+0123456789")),
-    ("float", r"^(?:[-+]?(?:\.[0-9]+|[0-9]+(?:\.[0-9]*)?)(?:[eE][-+]?[0-9]+)?"
-              r"|[-+]?\.(?:inf|Inf|INF)|\.(?:nan|NaN|NAN))$", list("-+0123456789.")),
-):
-    _Loader.add_implicit_resolver(_TAG + _tag, re.compile(_regexp), _first)
-
-
-def _mark(node_or_mark: Any) -> tuple[int, int]:
-    mark = getattr(node_or_mark, "start_mark", node_or_mark)
-    return mark.line + 1, mark.column + 1
-
-
-class _Converter:
-    """Nodes to data; records locations; enforces the limits (depth bounded)."""
-
-    def __init__(self, path: str, error: type[FileError], json_mode: bool) -> None:
-        self.path = path
-        self.error = error
-        self.json_mode = json_mode
-        self.locations: dict[KeyPath, tuple[int, int]] = {}
-        self.nodes = 0
-        self.active: set[int] = set()
-
-    def fail(self, message: str, key_path: KeyPath, node: Any) -> NoReturn:
-        line, column = _mark(node)
-        raise self.error(message, path=self.path, key_path=key_path, line=line, column=column)
-
-    def convert(self, node: Node, key_path: KeyPath, depth: int) -> object:
-        self.nodes += 1
-        if self.nodes > MAX_NODES:
-            self.fail(f"more than {MAX_NODES} values (aliases count as copies)", key_path, node)
-        if depth > MAX_DEPTH:
-            self.fail(f"nested more than {MAX_DEPTH} levels deep", key_path, node)
-        if isinstance(node, ScalarNode):
-            return self.scalar(node, key_path)
-        if id(node) in self.active:
-            self.fail("recursive YAML alias (a value that contains itself)", key_path, node)
-        self.active.add(id(node))
-        try:
-            if isinstance(node, SequenceNode) and node.tag == _TAG + "seq":
-                items = []
-                for i, item in enumerate(node.value):
-                    self.locations.setdefault((*key_path, i), _mark(item))
-                    items.append(self.convert(item, (*key_path, i), depth + 1))
-                return items
-            if isinstance(node, MappingNode) and node.tag == _TAG + "map":
-                return self.mapping(node, key_path, depth)
-            self.fail(f"YAML tag {_short(node.tag)!r} is not allowed; use plain lists and mappings",
-                      key_path, node)
-        finally:
-            self.active.discard(id(node))
-
-    def mapping(self, node: MappingNode, key_path: KeyPath, depth: int) -> dict[object, object]:
-        result: dict[object, object] = {}
-        seen: dict[str, tuple[int, int]] = {}
-        for key_node, value_node in node.value:
-            if not isinstance(key_node, ScalarNode):
-                self.fail("a key must be a plain string or integer, not a list or mapping",
-                          key_path, key_node)
-            if key_node.tag == _TAG + "merge" or (key_node.value == "<<" and not key_node.style):
-                self.fail("YAML merge keys ('<<') are not supported; write the keys out",
-                          key_path, key_node)
-            key = self.scalar(key_node, key_path)
-            if isinstance(key, bool) or not isinstance(key, str | int):
-                self.fail(f"a key must be a string or an integer, got {key_node.value!r}",
-                          key_path, key_node)
-            here = _mark(key_node)
-            if str(key) in seen:
-                first = seen[str(key)]
-                where = (f"line {first[0]}, again at line {here[0]}" if first[0] != here[0] else
-                         f"line {first[0]} column {first[1]}, again at column {here[1]}")
-                self.fail(f"duplicate key {key!r} (first at {where})", (*key_path, key),
-                          key_node)
-            seen[str(key)] = here
-            self.locations.setdefault((*key_path, key), _mark(key_node))
-            result[key] = self.convert(value_node, (*key_path, key), depth + 1)
-        return result
-
-    def scalar(self, node: ScalarNode, key_path: KeyPath) -> object:
-        tag, text = node.tag, node.value
-        if tag == _TAG + "str":
-            if self.json_mode and not node.style and text in ("NaN", "Infinity", "-Infinity"):
-                self.fail(f"non-finite number {text} is not allowed", key_path, node)
-            return text
-        if tag == _TAG + "null":
-            return None
-        if tag == _TAG + "bool" and text.lower() in ("true", "false"):
-            return text.lower() == "true"
-        if tag not in (_TAG + "int", _TAG + "float"):
-            self.fail(f"YAML tag {_short(tag)!r} is not allowed here; valid scalars are "
-                      "strings, numbers, true/false and null", key_path, node)
-        body = text.lstrip("+-")
-        try:
-            if tag == _TAG + "int":
-                base = {"0x": 16, "0o": 8}.get(body[:2].lower(), 10)
-                value = int(body[2:] if base != 10 else body, base)
-                return -value if text.startswith("-") else value
-            number = math.nan if body.lower() in (".inf", ".nan") else float(text)
-        except ValueError as exc:
-            problem = f"cannot read {text[:40]!r} as {_short(tag)}: {exc}"
-        else:
-            if math.isfinite(number):
-                return number
-            problem = f"non-finite number {text!r} is not allowed; write a finite number"
-        self.fail(problem, key_path, node)
-
-
 def _compose(text: str, path: str, error: type[FileError], json_mode: bool) -> Document:
-    loader: _Loader | None = None
-    try:
-        loader = _Loader(text)
-        root = loader.get_single_node()
-    except _Limit as exc:
-        line, column = _mark(exc.mark)
-        raise error(exc.message, path=path, line=line, column=column) from None
-    except yaml.MarkedYAMLError as exc:
-        mark = exc.problem_mark or exc.context_mark
-        line, column = _mark(mark) if mark is not None else (1, 1)
-        problem = " ".join(p for p in (exc.context, exc.problem) if p)
-        raise error(f"invalid {'JSON' if json_mode else 'YAML'}: {problem}", path=path,
-                    line=line, column=column) from None
-    except yaml.reader.ReaderError as exc:
-        line, column = _position(text, exc.position)
-        raise error(f"character {chr(exc.character)!r} is not allowed in YAML", path=path,
-                    line=line, column=column) from None
-    except yaml.YAMLError as exc:  # pragma: no cover - every PyYAML error is one of the above
-        raise error(f"invalid YAML: {exc}", path=path) from None
-    finally:
-        if loader is not None:
-            loader.dispose()
-    if root is None:
-        raise error("the file is empty; expected a mapping of keys to values", path=path)
-    converter = _Converter(path, error, json_mode)
-    data = converter.convert(root, (), 0)
-    if not isinstance(data, dict):
-        raise error(f"the top level must be a mapping of keys to values, got a "
-                    f"{_kind(data)}", path=path, line=_mark(root)[0], column=1)
-    return Document(data, path, converter.locations)
-
-
-def _short(tag: str) -> str:
-    return "!!" + tag.removeprefix(_TAG) if tag.startswith(_TAG) else tag
+    data, locations = compose_text(text, path, error, json_mode)
+    return Document(data, path, locations)
 
 
 def _kind(value: object) -> str:
@@ -274,13 +90,23 @@ def _position(text: str, offset: int) -> tuple[int, int]:
 
 
 def _load_json(text: str, path: str, error: type[FileError]) -> Document:
+    # Limits and locations (and located duplicate / non-finite errors) first, from the
+    # streaming YAML composer: valid JSON with tabs as blanks is YAML, and a tab is one
+    # column either way. Then the JSON reader decides what the data is.
+    try:
+        located = _compose(text.replace("\t", " "), path, error, json_mode=True)
+        locations = located.locations
+    except FileError as exc:
+        if not exc.message.startswith("invalid JSON"):
+            raise  # a limit, or a duplicate / non-finite value, with its line
+        locations = {}  # the YAML reader disagrees with the JSON one: no locations
     problems: list[str] = []
 
     def pairs(items: list[tuple[str, Any]]) -> dict[str, Any]:
         result: dict[str, Any] = {}
         for key, value in items:
             if key in result:
-                problems.append(f"duplicate key {key!r}")
+                problems.append(f"duplicate key {quote(key)}")
             result[key] = value
         return result
 
@@ -291,7 +117,7 @@ def _load_json(text: str, path: str, error: type[FileError]) -> Document:
     def number(literal: str) -> float:
         value = float(literal)
         if not math.isfinite(value):
-            problems.append(f"non-finite number {literal!r} is not allowed")
+            problems.append(f"non-finite number {quote(literal)} is not allowed")
         return value
 
     try:
@@ -303,22 +129,33 @@ def _load_json(text: str, path: str, error: type[FileError]) -> Document:
     except RecursionError:
         raise error("invalid JSON: nested too deeply", path=path) from None
     except ValueError as exc:  # e.g. an integer with too many digits
-        raise error(f"invalid JSON: {exc}", path=path) from None
-    # Locations (and located duplicate / non-finite errors) from the YAML composer:
-    # valid JSON with tabs as blanks is YAML, and a tab is one column either way.
-    try:
-        located = _compose(text.replace("\t", " "), path, error, json_mode=True)
-        locations = located.locations
-    except FileError as exc:
-        if not exc.message.startswith("invalid JSON"):
-            raise  # a limit, or a duplicate / non-finite value, now with its line
-        locations = {}  # the YAML reader disagrees with the JSON one: no locations
+        raise error(f"invalid JSON: {str(exc)[:80]}", path=path) from None
     if problems:
         raise error(problems[0], path=path)
     if not isinstance(data, dict):
         raise error(f"the top level must be a mapping of keys to values, got a "
                     f"{_kind(data)}", path=path, line=1, column=1)
+    if not locations:
+        _check_size(data, path, error)
     return Document(data, path, locations)
+
+
+def _check_size(data: object, path: str, error: type[FileError]) -> None:
+    """Apply the value and depth limits to data that the YAML composer could not read."""
+    stack: list[tuple[object, int]] = [(data, 1)]
+    nodes = 0
+    while stack:
+        value, depth = stack.pop()
+        nodes += 1
+        if nodes > MAX_NODES:
+            raise error(f"more than {MAX_NODES} values", path=path)
+        if depth > MAX_DEPTH:
+            raise error(f"nested more than {MAX_DEPTH} levels deep", path=path)
+        if isinstance(value, dict):
+            nodes += len(value)  # the keys
+            stack.extend((item, depth + 1) for item in value.values())
+        elif isinstance(value, list):
+            stack.extend((item, depth + 1) for item in value)
 
 
 def _read(path: str, error: type[FileError]) -> str:
@@ -389,5 +226,5 @@ def load_document(
         return _compose(text, path, error, json_mode=False)
     if "\n" in source or ":" in source or not source.strip():
         return _compose(source, name or "<string>", error, json_mode=False)
-    raise error(f"file not found: {source!r} (give a .yaml, .yml or .json path, YAML "
+    raise error(f"file not found: {quote(source)} (give a .yaml, .yml or .json path, YAML "
                 "text, or a mapping)", path=source[:200])

@@ -18,7 +18,9 @@ from __future__ import annotations
 
 from fractions import Fraction  # noqa: F401 - the doctests above use it
 
+from acdm.exact.bounds import MAX_INPUT, input_problem, parse_input
 from acdm.exact.reader import MAX_LENGTH, parse_real
 from acdm.exact.real import MAX_DEPTH, Real, RealLike
 
-__all__ = ["MAX_DEPTH", "MAX_LENGTH", "Real", "RealLike", "parse_real"]
+__all__ = ["MAX_DEPTH", "MAX_INPUT", "MAX_LENGTH", "Real", "RealLike", "input_problem",
+           "parse_input", "parse_real"]

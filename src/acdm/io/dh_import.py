@@ -42,7 +42,7 @@ from acdm.catalog import Catalog, Pose, builtin_catalog
 from acdm.description import Binding, DHParams, RobotDescription, Units, describe
 from acdm.documents.yamlsource import load_document
 from acdm.errors import AcdmError, ParseError, TableError
-from acdm.exact import Real, parse_real
+from acdm.exact import Real, input_problem, parse_input
 
 __all__ = ["CONVENTIONS", "DHRow", "dh_description", "import_dh_table", "read_dh_table",
            "standard_to_modified"]
@@ -86,11 +86,14 @@ def _real(text: object, where: tuple[str | int, ...], path: str, line: int | Non
         raise TableError(f"{text!r} is not a number", path=path, key_path=where, line=line)
     try:
         if isinstance(text, int | float):
+            problem = input_problem(text)
+            if problem is not None:
+                raise ValueError(problem)
             value = Real.of(text)
             explicit = False
         else:
             s = str(text).strip() or "0"
-            value = parse_real(s, angle=angle)
+            value = parse_input(s, angle=angle)
             explicit = s.endswith(("deg", "°", "rad"))
     except (ParseError, ValueError, TypeError) as exc:
         detail = exc.message if isinstance(exc, ParseError) else str(exc)

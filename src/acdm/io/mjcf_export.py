@@ -34,6 +34,7 @@ from acdm.dynamics.bodies import GRAVITY
 from acdm.errors import NotSupportedError
 from acdm.io.export_tree import ExportTree
 from acdm.io.urdf_export import check_tree_shaped, fmt, fmts, robot_tree
+from acdm.io.xml_text import xml_text
 
 if TYPE_CHECKING:
     from acdm.description import RobotDescription
@@ -78,13 +79,26 @@ def _place(el: ET.Element, T: NDArray[np.float64]) -> None:
         el.set("quat", fmts((w, x, y, z)))
 
 
+def _bodies(world: ET.Element, tree: ExportTree, children: dict[int, list[int]],
+            massless: bool) -> None:
+    """The ``<body>`` elements of every link under ``world`` (an explicit stack: chains
+    of any length)."""
+    stack = [(world, child) for child in reversed(children[0])]
+    while stack:
+        parent, index = stack.pop()
+        body = _body(parent, tree, index, children, massless)
+        if body is not None:
+            stack.extend((body, child) for child in reversed(children[index]))
+
+
 def _body(parent: ET.Element, tree: ExportTree, index: int,
-          children: dict[int, list[int]], massless: bool) -> None:
+          children: dict[int, list[int]], massless: bool) -> ET.Element | None:
+    """The element of one link (a ``<site>`` for a tool, else a ``<body>``, returned)."""
     link = tree.links[index]
     if link.name in tree.tools:
         site = ET.SubElement(parent, "site", name=link.name, size="0.005")
         _place(site, link.origin)
-        return
+        return None
     body = ET.SubElement(parent, "body", name=link.name)
     _place(body, link.origin)
     if link.kind != "fixed":
@@ -110,8 +124,7 @@ def _body(parent: ET.Element, tree: ExportTree, index: int,
         _place(geom, box.pose)
         if link.module_type:
             geom.set("material", link.module_type)
-    for child in children[index]:
-        _body(body, tree, child, children, massless)
+    return body
 
 
 def to_mjcf(description: RobotDescription, model: KinematicModel | None = None) -> str:
@@ -140,8 +153,7 @@ def to_mjcf(description: RobotDescription, model: KinematicModel | None = None) 
 
 def mjcf_text(root: ET.Element) -> str:
     """The document as indented MJCF text (deterministic)."""
-    ET.indent(root, space="  ")
-    return ET.tostring(root, encoding="unicode") + "\n"
+    return xml_text(root) + "\n"
 
 
 def mjcf_document(tree: ExportTree, title: str, unit: str, *,
@@ -180,8 +192,7 @@ def mjcf_document(tree: ExportTree, title: str, unit: str, *,
         if link.parent is not None:
             children[link.parent].append(i)
     world = ET.SubElement(root, "worldbody")
-    for child in children[0]:
-        _body(world, tree, child, children, massless)
+    _bodies(world, tree, children, massless)
     if extra is not None:
         extra(root)
     moving = [link for link in tree.links if link.kind != "fixed"]

@@ -34,7 +34,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from acdm.errors import AcdmWarning, ModelError, ParseError
-from acdm.exact import parse_real
+from acdm.exact import parse_input
 from acdm.kinematics.transforms import rpy as rpy_matrix
 
 __all__ = [
@@ -87,7 +87,7 @@ def parse_numbers(text: str, count: int, what: str, *, angle: bool = False,
     for k, m in enumerate(tokens):
         item = m.group(0)
         try:
-            v = float(parse_real(item, angle=angle))
+            v = float(parse_input(item, angle=angle))
         except ParseError as exc:
             raise ParseError(f"{what} value {k + 1} ({item!r}) is not a number: {exc.message}",
                              source=text, line=1, column=m.start() + 1 + (exc.column or 1) - 1,

@@ -58,7 +58,7 @@ from acdm.description import (
 from acdm.documents.validation import raise_validation_error
 from acdm.documents.yamlsource import Document, load_document
 from acdm.errors import AcdmError, ParseError, RobotFileError
-from acdm.exact import Real, parse_real
+from acdm.exact import Real, input_problem, parse_input
 
 __all__ = ["load_description"]
 
@@ -150,9 +150,12 @@ class _Reader:
         try:
             if isinstance(value, str):
                 text = value.strip()
-                result = parse_real(text, angle=angle)
+                result = parse_input(text, angle=angle)
                 explicit_unit = angle and text.endswith(("deg", "°", "rad"))
             else:
+                problem = input_problem(value)
+                if problem is not None:
+                    raise ValueError(problem)
                 result = Real.of(value)
                 explicit_unit = False
         except (ParseError, ValueError) as exc:

@@ -20,7 +20,8 @@ How (README, "Import"):
 - Lengths are metres (the robot's length unit is ``m``).
 - What acdm needs but a URDF may lack is filled in and reported in
   :attr:`UrdfImport.notes`: a continuous joint gets the range ±2π; an effort or
-  velocity of 0 (or none) becomes :data:`UNRATED` (unknown, effectively unlimited); a
+  velocity of 0 (or none) becomes :data:`UNRATED` (unknown, effectively unlimited; a
+  negative one is an error: URDF limits are magnitudes); a
   link without mass gets :data:`MASSLESS_KG` with the inertia of a uniform box of its
   size; a link without geometry the envelope :data:`DEFAULT_SIZE_M`.
 - Refused with a clear error: mimic joints (acdm has no coupled joints), floating and
@@ -37,10 +38,10 @@ import warnings
 from dataclasses import dataclass
 from typing import Any
 
-from acdm.algebra.ast import Expr, Kind, Term, parallel, serial
+from acdm.algebra.ast import MAX_DEPTH, Expr, Kind, Term, parallel, serial
 from acdm.catalog.types import Catalog, Joint, MassProperties, ModuleType, Pose
 from acdm.description import Binding, RobotDescription, Units, describe
-from acdm.errors import ModelError, NotSupportedError
+from acdm.errors import ModelError, NestingDepthError, NotSupportedError, UrdfError, quote
 from acdm.exact import Real
 from acdm.io.urdf_read import UrdfJoint, UrdfLink, UrdfModel, read_urdf
 
@@ -142,28 +143,23 @@ class _Converter:
             self.notes.append(f"continuous joint {j.name!r}: range taken as -2*pi .. 2*pi")
         else:
             lo, hi = Real.of(j.lower or 0.0), Real.of(j.upper or 0.0)
-        ratings = []
-        for what, value in (("effort", j.effort), ("velocity", j.velocity)):
-            if value is None or value <= 0:
-                self.notes.append(f"joint {j.name!r} has no {what} limit; recorded as "
-                                  f"{UNRATED:g} (unknown)")
-                value = UNRATED
-            ratings.append(value)
-        effort, speed = ratings
+        effort, speed = self.joint_ratings(j)
         return Joint(_real3(j.axis), (Real(0), Real(0), Real(0)), lo, hi, speed, effort, effort)
 
-    def place(self, link_name: str, via: UrdfJoint | None) -> Expr:
-        """The expression of the subtree at ``link_name`` (reached through ``via``)."""
+    def enter(self, link_name: str, via: UrdfJoint | None) -> tuple[Term, list[UrdfJoint]]:
+        """The instance of the link ``link_name`` (reached through ``via``): its term,
+        numbered in depth-first order, its module type, and the link's child joints."""
         link = self.links[link_name]
         kind = Kind.L if via is None else _KIND[via.type]
         if via is not None and via.mimic is not None and self.mimic == "free":
-            self.notes.append(f"joint {via.name!r} mimics joint {via.mimic!r}: imported as an "
-                              "independent joint (acdm has no coupled joints)")
+            self.notes.append(f"joint {quote(via.name)} mimics joint {quote(via.mimic)}: "
+                              "imported as an independent joint (acdm has no coupled joints)")
         elif via is not None and via.mimic is not None:
             raise NotSupportedError(
-                f"{self.model.path}:{via.line}: joint {via.name!r} mimics joint {via.mimic!r}; "
-                "acdm has no coupled (mimic) joints, so this URDF cannot be imported as is "
-                "(import with mimic='free', CLI --mimic free, to make it an independent joint)")
+                f"{self.model.path}:{via.line}: joint {quote(via.name)} mimics joint "
+                f"{quote(via.mimic)}; acdm has no coupled (mimic) joints, so this URDF cannot "
+                "be imported as is (import with mimic='free', CLI --mimic free, to make it an "
+                "independent joint)")
         term = Term(kind, self.next)
         self.next += 1
         name = term.name
@@ -176,26 +172,68 @@ class _Converter:
         else:
             surfaces = ((1, Pose()),)
         size = link.size or DEFAULT_SIZE_M
-        what = "root link" if via is None else f"{via.type} joint {via.name!r}"
+        what = "root link" if via is None else f"{via.type} joint {quote(via.name)}"
         mt = ModuleType(
             name=_type_name(link_name if via is None else via.name, self.taken), kind=kind,
             length_unit="m", envelope=size, joint=None if via is None else self.joint(via),
             surfaces=surfaces, default_surface=1, mass=self.mass(link, size),
-            description=f"URDF {what} -> link {link_name!r}",
+            description=f"URDF {what} -> link {quote(link_name)}",
             source=f"imported from {os.path.basename(self.model.path)}")
         self.types.append(mt)
         self.bindings[name] = Binding(type=mt.name)
-        branches = []
-        for k, j in enumerate(kids):
-            first = self.next
-            branches.append(self.place(j.child, j))
-            if len(kids) > 1:
-                self.attach[f"{_KIND[j.type].value}{first}"] = k + 1
-        if not branches:
-            return term
-        if len(branches) == 1:
-            return serial(term, branches[0])
-        return serial(term, parallel(*branches))
+        return term, kids
+
+    def place(self, root: str) -> Expr:
+        """The expression of the tree at the link ``root``: serial where a link has one
+        child, a sum where it has several. Iterative (a chain of any length), and linear:
+        each serial run is built once, not copied at every link."""
+        entered: list[tuple[Term, list[int]]] = []
+        stack: list[tuple[str, UrdfJoint | None, int, int, int]] = [(root, None, -1, 0, 1)]
+        while stack:  # depth-first, children in file order: the numbering of the docstring
+            link_name, via, parent, k, siblings = stack.pop()
+            term, kids = self.enter(link_name, via)
+            if parent >= 0:
+                entered[parent][1].append(len(entered))
+            if siblings > 1:
+                self.attach[term.name] = k + 1  # the branch mounts on its parent's surface
+            entered.append((term, []))
+            index = len(entered) - 1
+            stack.extend((j.child, j, index, n, len(kids))
+                         for n, j in reversed(list(enumerate(kids))))
+        runs: list[list[Expr]] = [[] for _ in entered]  # each subtree's serial run, reversed
+        for index in range(len(entered) - 1, -1, -1):  # children before their parents
+            term, below = entered[index]
+            if len(below) == 1:
+                run = runs[below[0]]
+            elif below:
+                try:
+                    run = [parallel(*(serial(*reversed(runs[c])) for c in below))]
+                except NestingDepthError:
+                    raise UrdfError(f"the URDF tree branches more than {MAX_DEPTH} levels "
+                                    "deep; acdm expressions nest at most that deep",
+                                    path=self.model.path, key_path=(f"link[{root}]",)
+                                    ) from None
+            else:
+                run = []
+            run.append(term)
+            runs[index] = run
+        return serial(*reversed(runs[0]))
+
+    def joint_ratings(self, j: UrdfJoint) -> tuple[float, float]:
+        """The effort and speed of a moving joint; none or 0 is "unknown" (a note)."""
+        ratings = []
+        for what, value in (("effort", j.effort), ("velocity", j.velocity)):
+            if value is not None and value < 0:
+                raise UrdfError(f"joint {quote(j.name)}: {what} {value:g} is negative; a URDF "
+                                f"<limit {what}=...> is a magnitude (0 or more)",
+                                path=self.model.path, key_path=(f"joint[{j.name}]", "limit"),
+                                line=j.line)
+            if value is None or value == 0:
+                self.notes.append(f"joint {quote(j.name)} has no {what} limit; recorded as "
+                                  f"{UNRATED:g} (unknown)")
+                value = UNRATED
+            ratings.append(value)
+        return ratings[0], ratings[1]
 
 
 def urdf_to_robot(model: UrdfModel, *, mimic: str = "error") -> UrdfImport:
@@ -209,7 +247,7 @@ def urdf_to_robot(model: UrdfModel, *, mimic: str = "error") -> UrdfImport:
     if mimic not in ("error", "free"):
         raise ModelError(f"mimic must be 'error' or 'free', got {mimic!r}")
     conv = _Converter(model, mimic)
-    expression = conv.place(model.root, None)
+    expression = conv.place(model.root)
     catalog = Catalog(tuple(conv.types))
     description = describe(model.name, expression, conv.bindings, catalog,
                            units=Units(length="m", angle="rad"), attachments=conv.attach,

@@ -17,7 +17,7 @@ from pathlib import Path
 import numpy as np
 
 from acdm.documents.xml_safe import XmlDocument, parse_xml
-from acdm.errors import NotSupportedError, UrdfError
+from acdm.errors import NotSupportedError, UrdfError, quote, shorten
 
 __all__ = ["UrdfJoint", "UrdfLink", "UrdfModel", "read_urdf"]
 
@@ -168,17 +168,17 @@ def _joint(doc: XmlDocument, el: ET.Element, name: str) -> UrdfJoint:
     kind = el.get("type", "")
     if kind in UNSUPPORTED_TYPES:
         raise NotSupportedError(
-            f"{doc.path}:{doc.line(el)}: joint {name!r} is a {kind} joint; acdm models "
+            f"{doc.path}:{doc.line(el)}: joint {quote(name)} is a {kind} joint; acdm models "
             "one-axis joints only (revolute, continuous, prismatic) and fixed joints")
     if kind not in JOINT_TYPES:
-        raise doc.fail(f"joint type {kind!r} is not a URDF joint type (valid: "
+        raise doc.fail(f"joint type {quote(kind)} is not a URDF joint type (valid: "
                        f"{', '.join(JOINT_TYPES + UNSUPPORTED_TYPES)})", (*where, "type"), el)
     ends = []
     for tag in ("parent", "child"):
         sub = el.find(tag)
         link = None if sub is None else sub.get("link")
         if not link:
-            raise doc.fail(f"joint {name!r} has no <{tag} link=...>", (*where, tag), el)
+            raise doc.fail(f"joint {quote(name)} has no <{tag} link=...>", (*where, tag), el)
         ends.append(link)
     xyz, rpy = _origin(doc, el.find("origin"), where)
     axis_el = el.find("axis")
@@ -186,7 +186,7 @@ def _joint(doc: XmlDocument, el: ET.Element, name: str) -> UrdfJoint:
         axis_el, "xyz", 3, (*where, "axis"), (1.0, 0.0, 0.0))
     norm = float(np.linalg.norm(axis))
     if kind != "fixed" and norm < 1e-12:
-        raise doc.fail(f"joint {name!r} has the zero axis {list(axis)}; give a direction such "
+        raise doc.fail(f"joint {quote(name)} has the zero axis {list(axis)}; give a direction such "
                        "as '0 0 1'", (*where, "axis"), axis_el)
     if norm > 0 and abs(norm - 1.0) > 0:
         axis = tuple(a / norm for a in axis)
@@ -197,11 +197,11 @@ def _joint(doc: XmlDocument, el: ET.Element, name: str) -> UrdfJoint:
             if limit.get(k) is not None:
                 values[k] = doc.number(limit, k, (*where, "limit"))
     elif kind in ("revolute", "prismatic"):
-        raise doc.fail(f"{kind} joint {name!r} has no <limit> (URDF requires lower, upper, "
+        raise doc.fail(f"{kind} joint {quote(name)} has no <limit> (URDF requires lower, upper, "
                        "effort and velocity for it)", (*where, "limit"), el)
     lo, hi = values["lower"], values["upper"]
     if kind in ("revolute", "prismatic") and lo is not None and hi is not None and lo > hi:
-        raise doc.fail(f"joint {name!r}: lower limit {lo} is above upper limit {hi}",
+        raise doc.fail(f"joint {quote(name)}: lower limit {lo} is above upper limit {hi}",
                        (*where, "limit"), limit)
     mimic = el.find("mimic")
     return UrdfJoint(name, kind, ends[0], ends[1], (xyz[0], xyz[1], xyz[2]),
@@ -215,13 +215,13 @@ def _root(doc: XmlDocument, links: dict[str, UrdfLink], joints: list[UrdfJoint])
     for j in joints:
         for end in (j.parent, j.child):
             if end not in links:
-                raise UrdfError(f"joint {j.name!r} names link {end!r}, which is not defined "
-                                "(no <link name=...> with that name)", path=doc.path,
+                raise UrdfError(f"joint {quote(j.name)} names link {quote(end)}, which is not "
+                                "defined (no <link name=...> with that name)", path=doc.path,
                                 key_path=(f"joint[{j.name}]",), line=j.line)
         if j.child in parent_of:
-            raise UrdfError(f"link {j.child!r} is the child of two joints, "
-                            f"{parent_of[j.child].name!r} and {j.name!r}: a URDF is a tree "
-                            "(closed loops cannot be written in URDF)", path=doc.path,
+            raise UrdfError(f"link {quote(j.child)} is the child of two joints, "
+                            f"{quote(parent_of[j.child].name)} and {quote(j.name)}: a URDF is "
+                            "a tree (closed loops cannot be written in URDF)", path=doc.path,
                             key_path=(f"joint[{j.name}]", "child"), line=j.line)
         parent_of[j.child] = j
     roots = [name for name in links if name not in parent_of]
@@ -229,8 +229,9 @@ def _root(doc: XmlDocument, links: dict[str, UrdfLink], joints: list[UrdfJoint])
         if not roots:
             raise UrdfError("the joints form a cycle: every link is some joint's child, so "
                             "there is no root link", path=doc.path, key_path=("robot",))
-        raise UrdfError(f"the URDF has {len(roots)} root links ({', '.join(roots[:6])}); it "
-                        "must be one tree with one root", path=doc.path, key_path=("robot",))
+        shown = ", ".join(map(quote, roots[:6]))
+        raise UrdfError(f"the URDF has {len(roots)} root links ({shown}); it must be one tree "
+                        "with one root", path=doc.path, key_path=("robot",))
     reached = {roots[0]}
     frontier = [roots[0]]
     children: dict[str, list[str]] = {}
@@ -243,8 +244,9 @@ def _root(doc: XmlDocument, links: dict[str, UrdfLink], joints: list[UrdfJoint])
                 frontier.append(child)
     lost = [name for name in links if name not in reached]
     if lost:
-        raise UrdfError(f"the joints form a cycle: links {', '.join(lost[:6])} cannot be "
-                        f"reached from the root link {roots[0]!r}", path=doc.path,
+        shown = ", ".join(map(quote, lost[:6]))
+        raise UrdfError(f"the joints form a cycle: links {shown} cannot be reached from the "
+                        f"root link {quote(roots[0])}", path=doc.path,
                         key_path=(f"link[{lost[0]}]",))
     return roots[0]
 
@@ -268,19 +270,19 @@ def read_urdf(source: str | os.PathLike[str], *, text: str | None = None) -> Urd
         doc = parse_xml(text, path)
     root = doc.root
     if root.tag != "robot":
-        raise doc.fail(f"the root element is <{root.tag}>, not <robot>", (root.tag,), root)
+        raise doc.fail(f"the root element is <{shorten(root.tag)}>, not <robot>", (root.tag,), root)
     links: dict[str, UrdfLink] = {}
     for i, el in enumerate(root.findall("link")):
         name = _name(doc, el, "link", i)
         if name in links:
-            raise doc.fail(f"link {name!r} is defined twice", (f"link[{name}]",), el)
+            raise doc.fail(f"link {quote(name)} is defined twice", (f"link[{name}]",), el)
         links[name] = _link(doc, el, name)
     joints: list[UrdfJoint] = []
     seen: set[str] = set()
     for i, el in enumerate(root.findall("joint")):
         name = _name(doc, el, "joint", i)
         if name in seen:
-            raise doc.fail(f"joint {name!r} is defined twice", (f"joint[{name}]",), el)
+            raise doc.fail(f"joint {quote(name)} is defined twice", (f"joint[{name}]",), el)
         seen.add(name)
         joints.append(_joint(doc, el, name))
     if not links:

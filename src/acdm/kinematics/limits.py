@@ -1,15 +1,43 @@
-"""Joint limits from the module types, in the robot's units."""
+"""Joint limits from the module types, in the robot's units, and the check of joint
+values against their ranges (``check_limits=`` of ``fkine`` and friends).
+
+>>> limits = (JointLimit("R1", "R", -3.0, 3.0, None, None, None, True),)
+>>> try:
+...     check_ranges(RangeCheck.of(limits, "mm"), [100.0], "error")
+... except JointLimitError as error:
+...     print(error)
+joint values outside the modules' ranges: R1 = 100 rad (range -3 to 3 rad); pass \
+check_limits="ignore" to compute anyway
+"""
 
 from __future__ import annotations
 
 import math
+import warnings
 from dataclasses import dataclass
+from typing import Literal
+
+import numpy as np
+from numpy.typing import ArrayLike
 
 from acdm.algebra.ast import Kind
 from acdm.description import RobotDescription
+from acdm.errors import JointLimitError, JointLimitWarning, ModelError, quote
+from acdm.exact import MAX_INPUT
 from acdm.kinematics.model import length_factor
 
-__all__ = ["DEFAULT_RANGE_R", "JointLimit", "joint_limits"]
+__all__ = ["CHECK_LIMITS", "DEFAULT_RANGE_R", "CheckLimits", "JointLimit", "RangeCheck",
+           "check_ranges", "joint_limits"]
+
+#: What ``check_limits=`` does with joint values outside a module's range: ``"warn"``
+#: (the library's default: compute, and warn once per call with a
+#: :class:`~acdm.errors.JointLimitWarning`), ``"error"`` (raise
+#: :class:`~acdm.errors.JointLimitError`) or ``"ignore"``.
+CheckLimits = Literal["warn", "error", "ignore"]
+CHECK_LIMITS: tuple[str, ...] = ("warn", "error", "ignore")
+#: Rounding allowed past a range end (relative to the range's size, at least 1e-9).
+_SLACK = 1e-9
+_SHOWN = 3
 
 #: Range assumed for a rotary joint whose module type is unknown (kinematics-only
 #: instance), rad: one full turn either way, the built-in modules' range.
@@ -64,3 +92,112 @@ def joint_limits(description: RobotDescription) -> tuple[JointLimit, ...]:
         out.append(JointLimit(inst.name, inst.kind.value, float(j.lower), float(j.upper),
                               j.max_speed, j.rated_effort, j.peak_effort, True))
     return tuple(out)
+
+
+@dataclass(frozen=True)
+class RangeCheck:
+    """The joint ranges of a robot, ready to check joint vectors against.
+
+    A joint whose module type is unknown (a kinematics-only instance) has an assumed
+    range and is not checked against it; every joint value is checked against
+    :data:`acdm.exact.MAX_INPUT` in every mode: with the inputs bounded, every result
+    (poses, Jacobians, torques) is a finite number, so no result needs checking.
+
+    Attributes:
+        limits: The joint limits, in joint order.
+        unit: The robot's length unit (for the message about D joints).
+        lower, upper: The ranges with a little slack for rounding
+            (``±MAX_INPUT`` where the range is unknown).
+        bound_lower, bound_upper: ``±MAX_INPUT`` for every joint (what
+            ``check_limits="ignore"`` checks).
+    """
+
+    limits: tuple[JointLimit, ...]
+    unit: str
+    lower: tuple[float, ...]
+    upper: tuple[float, ...]
+    bound_lower: tuple[float, ...]
+    bound_upper: tuple[float, ...]
+
+    @classmethod
+    def of(cls, limits: tuple[JointLimit, ...], unit: str) -> RangeCheck:
+        """The check of ``limits`` (from :func:`joint_limits`)."""
+        lower, upper = [], []
+        for lim in limits:
+            slack = _SLACK * max(1.0, lim.upper - lim.lower)
+            lower.append(max(lim.lower - slack, -MAX_INPUT) if lim.known else -MAX_INPUT)
+            upper.append(min(lim.upper + slack, MAX_INPUT) if lim.known else MAX_INPUT)
+        n = len(limits)
+        return cls(limits, unit, tuple(lower), tuple(upper), (-MAX_INPUT,) * n,
+                   (MAX_INPUT,) * n)
+
+def _describe(check: RangeCheck, q: np.ndarray, mask: np.ndarray) -> str:
+    """Which joints are out of range, by how much, and (for a batch) how often."""
+    flat_mask = mask.reshape(-1, mask.shape[-1])
+    rows = np.nonzero(flat_mask.any(axis=1))[0]
+    flat = q.reshape(-1, q.shape[-1])
+    first = flat[rows[0]]
+    bad = np.nonzero(flat_mask[rows[0]])[0]
+    parts = []
+    for j in bad[:_SHOWN]:
+        lim = check.limits[j]
+        unit = "rad" if lim.kind == "R" else check.unit
+        parts.append(f"{lim.name} = {first[j]:.6g} {unit} (range {lim.lower:.6g} to "
+                     f"{lim.upper:.6g} {unit})")
+    text = ", ".join(parts)
+    if len(bad) > _SHOWN:
+        text += f" and {len(bad) - _SHOWN} more joints"
+    if q.ndim > 1:
+        text += f" in {len(rows)} of {flat.shape[0]} joint vectors (first: row {rows[0]})"
+    return text
+
+
+def check_ranges(check: RangeCheck, q: ArrayLike, mode: CheckLimits) -> None:
+    """Compare ``q`` with the ranges: warn once, raise, or nothing (``mode``); and refuse,
+    in every mode, a value above :data:`acdm.exact.MAX_INPUT` in magnitude.
+
+    Args:
+        check: The robot's :class:`RangeCheck`.
+        q: Joint values ``(dof,)`` or ``(N, dof)`` (rad for R, length unit for D).
+            Anything else (a wrong shape, text) is left to the computation to report.
+        mode: See :data:`CheckLimits`.
+
+    Raises:
+        JointLimitError: With ``mode="error"``, when a value is outside its range.
+        ModelError: A value above ``MAX_INPUT``, or an unknown ``mode``.
+    """
+    if mode == "warn" or mode == "error":
+        lower, upper = check.lower, check.upper
+    elif mode == "ignore":
+        lower, upper = check.bound_lower, check.bound_upper
+    else:
+        raise ModelError(f"check_limits must be one of {', '.join(map(repr, CHECK_LIMITS))}, "
+                         f"got {quote(mode)}")
+    if type(q) is np.ndarray and q.ndim == 1:  # the common case: a short loop, no arrays
+        values = q.tolist()
+        if len(values) == len(lower):
+            for v, lo, hi in zip(values, lower, upper):  # noqa: B905 - lengths checked
+                if not lo <= v <= hi:
+                    break
+            else:
+                return
+    try:
+        arr = np.asarray(q, dtype=np.float64)
+    except (TypeError, ValueError):
+        return  # text, ragged lists: the computation reports them
+    if arr.ndim not in (1, 2) or arr.shape[-1] != len(lower) or not np.isfinite(arr).all():
+        return  # the computation reports a wrong shape or a value that is not finite
+    mask = (arr < np.asarray(lower)) | (arr > np.asarray(upper))
+    if not bool(mask.any()):
+        return
+    huge = np.abs(arr) > MAX_INPUT
+    if bool(huge.any()):
+        raise ModelError("joint values too large: " + _describe(check, arr, huge)
+                         + f"; acdm takes joint values up to {MAX_INPUT:.0e} in magnitude")
+    if mode == "ignore":
+        return
+    message = "joint values outside the modules' ranges: " + _describe(check, arr, mask)
+    if mode == "error":
+        raise JointLimitError(message + '; pass check_limits="ignore" to compute anyway')
+    warnings.warn(message + "; the result is computed anyway (check_limits=\"error\" "
+                  "refuses, \"ignore\" is silent)", JointLimitWarning, stacklevel=3)

@@ -32,7 +32,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from acdm.algebra.ast import Expr
 from acdm.description import Instance, RobotDescription, Units
-from acdm.kinematics.limits import JointLimit, joint_limits
+from acdm.kinematics.limits import JointLimit, RangeCheck, joint_limits
 
 __all__ = ["RobotBase"]
 
@@ -81,6 +81,11 @@ class RobotBase:
     def limits(self) -> tuple[JointLimit, ...]:
         """Range, speed and effort limits of each joint (from the module types)."""
         return joint_limits(self.description)
+
+    @cached_property
+    def range_check(self) -> RangeCheck:
+        """The joint ranges ready to check joint values against (``check_limits=``)."""
+        return RangeCheck.of(self.limits, self.units.length)
 
     @property
     def qlim(self) -> NDArray[np.float64]:

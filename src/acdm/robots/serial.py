@@ -21,6 +21,7 @@ from numpy.typing import ArrayLike, NDArray
 from acdm.algebra.structure import closes_loops
 from acdm.errors import NotSupportedError
 from acdm.kinematics import evaluate, forward
+from acdm.kinematics.limits import CheckLimits, check_ranges
 from acdm.kinematics.model import KinematicModel, build_model
 from acdm.robots.base import RobotBase
 
@@ -92,15 +93,29 @@ class Robot(RobotBase):
         """Names of the end effectors (one for a serial robot; several for a tree)."""
         return tuple(b.name for b in self.model.branches)
 
-    def fkine(self, q: ArrayLike, end_effector: str | int | None = None) -> NDArray[np.float64]:
+    def fkine(self, q: ArrayLike, end_effector: str | int | None = None, *,
+              check_limits: CheckLimits = "warn") -> NDArray[np.float64]:
         """Tool pose in the base frame: ``(4, 4)`` for ``q`` of shape ``(dof,)``,
         ``(N, 4, 4)`` for ``(N, dof)``. Lengths in :attr:`units`; q in rad (R) and
-        the length unit (D)."""
-        return forward.fkine(self.model, q, end_effector)
+        the length unit (D).
 
-    def fkine_all(self, q: ArrayLike) -> NDArray[np.float64]:
+        ``check_limits`` (here and in :meth:`fkine_all`, :meth:`jacob0`, :meth:`jacobe`,
+        :meth:`gravload`, :meth:`rne`, :meth:`torque_report`): joint values outside a
+        module's range give a :class:`~acdm.errors.JointLimitWarning` once per call
+        (``"warn"``, the default), a :class:`~acdm.errors.JointLimitError`
+        (``"error"``), or nothing (``"ignore"``); a value above
+        :data:`acdm.exact.MAX_INPUT` is a :class:`~acdm.errors.ModelError` in every mode
+        (so that every result is finite)."""
+        check_ranges(self.range_check, q, check_limits)
+        T = forward.fkine(self.model, q, end_effector)
+        return T
+
+    def fkine_all(self, q: ArrayLike, *, check_limits: CheckLimits = "warn"
+                  ) -> NDArray[np.float64]:
         """Base frame and the output frame of every instance: ``(n + 1, 4, 4)``."""
-        return forward.fkine_all(self.model, q)
+        check_ranges(self.range_check, q, check_limits)
+        frames = forward.fkine_all(self.model, q)
+        return frames
 
     def dh_table(self, end_effector: str | int | None = None) -> MDHTable:
         """The modified (Craig) D-H table, with base and tool transforms.
@@ -159,25 +174,33 @@ class Robot(RobotBase):
         return body_model(self.description, self.model)
 
     def gravload(self, q: ArrayLike, *, payload: Payloads = None,
-                 gravity: ArrayLike | None = None) -> NDArray[np.float64]:
+                 gravity: ArrayLike | None = None, check_limits: CheckLimits = "warn"
+                 ) -> NDArray[np.float64]:
         """Static gravity torque (N·m; N for D) at every joint, ``(dof,)`` or ``(N, dof)``."""
         from acdm.dynamics.gravity import gravload
 
-        return gravload(self.bodies, q, payload=payload, gravity=gravity)
+        check_ranges(self.range_check, q, check_limits)
+        tau = gravload(self.bodies, q, payload=payload, gravity=gravity)
+        return tau
 
     def rne(self, q: ArrayLike, qd: ArrayLike, qdd: ArrayLike, *, payload: Payloads = None,
-            gravity: ArrayLike | None = None) -> NDArray[np.float64]:
+            gravity: ArrayLike | None = None, check_limits: CheckLimits = "warn"
+            ) -> NDArray[np.float64]:
         """Inverse dynamics (recursive Newton–Euler): joint torques for ``(q, q̇, q̈)``."""
         from acdm.dynamics.rnea import rne
 
-        return rne(self.bodies, q, qd, qdd, payload=payload, gravity=gravity)
+        check_ranges(self.range_check, q, check_limits)
+        tau = rne(self.bodies, q, qd, qdd, payload=payload, gravity=gravity)
+        return tau
 
     def torque_report(self, q: ArrayLike, *, payload: Payloads = None,
-                      gravity: ArrayLike | None = None) -> RatingReport:
+                      gravity: ArrayLike | None = None, check_limits: CheckLimits = "warn"
+                      ) -> RatingReport:
         """Gravity torques of one pose against the rated and peak torques."""
         from acdm.dynamics.ratings import check_ratings
 
-        return check_ratings(self.gravload(q, payload=payload, gravity=gravity), self.limits)
+        tau = self.gravload(q, payload=payload, gravity=gravity, check_limits=check_limits)
+        return check_ratings(tau, self.limits)
 
     def max_payload(self, q: ArrayLike, com: ArrayLike = (0.0, 0.0, 0.0), *,
                     end_effector: str | int | None = None,
@@ -239,17 +262,23 @@ class Robot(RobotBase):
 
     # -- differential kinematics and IK (acdm.kinematics.jacobian, singularity, acdm.ik) --
 
-    def jacob0(self, q: ArrayLike, end_effector: str | int | None = None) -> NDArray[np.float64]:
+    def jacob0(self, q: ArrayLike, end_effector: str | int | None = None, *,
+               check_limits: CheckLimits = "warn") -> NDArray[np.float64]:
         """Geometric Jacobian in the base frame, ``(6, dof)`` or ``(N, 6, dof)``: rows
         ``v`` (tool origin, length unit) then ``ω`` (rad); for a tree, columns of joints
         off the end effector's branch are zero."""
-        return evaluate.jacob0(self.model, q, end_effector)  # compiled kernels
+        check_ranges(self.range_check, q, check_limits)
+        J = evaluate.jacob0(self.model, q, end_effector)  # compiled kernels
+        return J
 
-    def jacobe(self, q: ArrayLike, end_effector: str | int | None = None) -> NDArray[np.float64]:
+    def jacobe(self, q: ArrayLike, end_effector: str | int | None = None, *,
+               check_limits: CheckLimits = "warn") -> NDArray[np.float64]:
         """Geometric Jacobian in the tool frame (as :meth:`jacob0`, tool-frame axes)."""
         from acdm.kinematics.jacobian import jacobe
 
-        return jacobe(self.model, q, end_effector)
+        check_ranges(self.range_check, q, check_limits)
+        J = jacobe(self.model, q, end_effector)
+        return J
 
     def manipulability(self, q: ArrayLike,
                        end_effector: str | int | None = None) -> NDArray[np.float64] | float:
