@@ -9,7 +9,7 @@
 from __future__ import annotations
 
 import os
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from typing import TYPE_CHECKING, Any
 
 from acdm.algebra.parser import parse
@@ -21,9 +21,13 @@ if TYPE_CHECKING:
 __all__ = ["ParallelRobot", "Robot", "load", "parse"]
 
 
-def load(source: str | os.PathLike[str] | Mapping[str, Any]) -> Robot | ParallelRobot:
+def load(source: str | os.PathLike[str] | Mapping[str, Any], *,
+         allow_paths: Sequence[str | os.PathLike[str]] = ()) -> Robot | ParallelRobot:
     """Load a robot from a robot file (YAML/JSON path, YAML text), a mapping, or a URDF
     file (see :func:`acdm.robots.dispatch.load`, the one place that decides).
+
+    The catalogs a robot file names must be in its folder or below, or in a folder of
+    ``allow_paths`` (the command line's ``--allow-path DIR``).
 
     Returns a :class:`~acdm.robots.serial.Robot` (serial or tree), or a
     :class:`~acdm.robots.closed.ParallelRobot` when the expression closes loops
@@ -35,7 +39,7 @@ def load(source: str | os.PathLike[str] | Mapping[str, Any]) -> Robot | Parallel
     """
     from acdm.robots.dispatch import load as load_robot
 
-    return load_robot(source)
+    return load_robot(source, allow_paths=allow_paths)
 
 
 def __getattr__(name: str) -> Any:

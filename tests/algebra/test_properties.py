@@ -33,8 +33,8 @@ def group(e: Expr) -> str:
 
 
 @given(expressions)
-def test_round_trip_unicode_and_ascii(e: Expr) -> None:
-    for text in (to_unicode(e), to_ascii(e)):
+def test_round_trip_unicode_ascii_and_latex(e: Expr) -> None:
+    for text in (to_unicode(e), to_ascii(e), to_latex(e)):
         again = parse(text)
         assert again == e
         assert hash(again) == hash(e)

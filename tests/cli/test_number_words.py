@@ -53,8 +53,8 @@ def test_other_options_and_the_quoted_form_are_left_alone() -> None:
     assert join_number_words(argv) == argv
 
 
-#: Within the safe reader's range (magnitudes and denominators up to 1e300).
-READABLE = st.floats(min_value=-1e250, max_value=1e250).filter(lambda v: v == 0 or abs(v) > 1e-250)
+#: Within the range of numbers acdm reads (magnitudes up to 1e30, acdm.exact.MAX_INPUT).
+READABLE = st.floats(min_value=-1e30, max_value=1e30).filter(lambda v: v == 0 or abs(v) > 1e-250)
 
 
 @given(st.sampled_from(sorted(NUMBER_OPTIONS)), st.lists(READABLE, min_size=1, max_size=16))

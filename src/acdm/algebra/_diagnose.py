@@ -245,8 +245,8 @@ class _Diagnosis:
             return self.error(f"{describe_char(char)} is not allowed: names use ASCII letters, "
                               "digits and '_'", offset, char)
         return self.error(f"unexpected character {describe_char(char)}; the operators are '·' "
-                          "(or '*', '.'), '×' (or ' x ') and '+', grouped with '(' and ')'",
-                          offset, char)
+                          "(or '*', '.', '\\cdot'), '×' (or ' x ', '\\times') and '+', "
+                          "grouped with '(' and ')'", offset, char)
 
     def word(self, offset: int) -> ParseError:
         end = offset

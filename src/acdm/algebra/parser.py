@@ -19,9 +19,11 @@ a following identifier character: ``Rwrist``, ``N0x`` and ``R1xR2`` are names. A
 upper-case letter other than R, D, L, N with numbers (``Q9``) is an error that lists the
 valid kinds.
 
-**Operators**, tightest first: cross ``×`` (U+00D7) or a lower-case ``x`` standing alone
-between white space or parentheses (``R1 x R2``, ``(R1)x(R2)``) — a multi-DOF joint;
-serial ``·`` (U+00B7), ``⋅`` (U+22C5), ``*`` or ``.``; parallel ``+``. Parentheses
+**Operators**, tightest first: cross ``×`` (U+00D7), ``\\times`` or a lower-case ``x``
+standing alone between white space or parentheses (``R1 x R2``, ``(R1)x(R2)``) — a
+multi-DOF joint; serial ``·`` (U+00B7), ``⋅`` (U+22C5), ``*``, ``.`` or ``\\cdot``;
+parallel ``+``. So the LaTeX that :func:`~acdm.algebra.printers.to_latex` writes
+(``R^{1} \\cdot (R^{2} \\times R^{3})``) reads back as the same expression. Parentheses
 group. ``·`` and ``×`` are associative, ``+`` is associative and commutative; the
 result is canonical (see :mod:`acdm.algebra.ast`).
 

@@ -9,16 +9,22 @@
 from __future__ import annotations
 
 import os
-from collections.abc import Mapping
+import re
+from collections.abc import Mapping, Sequence
+from pathlib import Path
 from typing import Any
 
 from acdm.catalog.builtin import builtin_catalog
 from acdm.catalog.loader import catalog_from_document
 from acdm.catalog.types import Catalog
-from acdm.documents.yamlsource import load_document
-from acdm.errors import CatalogError
+from acdm.documents.paths import AllowPaths, named_file
+from acdm.documents.yamlsource import MAX_BYTES, load_document
+from acdm.errors import CatalogError, FileError, quote
 
-__all__ = ["load_catalog"]
+__all__ = ["load_catalog", "load_named_catalogs"]
+
+#: A top-level ``modules`` key, in YAML (at the start of a line) or JSON.
+_MODULES_KEY = re.compile(r'^["\']?modules["\']?[ \t]*:|"modules"\s*:', re.MULTILINE)
 
 
 def load_catalog(
@@ -51,3 +57,48 @@ def load_catalog(
     doc = load_document(source, error=CatalogError, name=name)
     catalog = catalog_from_document(doc)
     return catalog.merged_over(builtin_catalog() if base is None else base)
+
+
+def load_named_catalogs(names: Sequence[str], naming_file: str | None, allow_paths: AllowPaths,
+                        *, locate: Any, error: type[FileError], confine: bool = True
+                        ) -> tuple[Catalog, list[tuple[Path, str]]]:
+    """The catalogs a robot file or design inventory names (``catalogs: [...]``), merged
+    in order over the built-in catalog, and each file's resolved path and text.
+
+    Each name must be a file in the naming file's folder or below, or in ``allow_paths``
+    (:func:`acdm.documents.paths.named_file`). A file without a top-level ``modules``
+    key is not a catalog and is refused without showing anything of its content (it
+    could be any file: a password file, an environment).
+
+    Args:
+        names: The names as written.
+        naming_file: The naming file's path (``None`` for text or a mapping).
+        allow_paths: Further folders allowed.
+        locate: ``key_path -> (line, column)`` in the naming file.
+        error: The error class of the naming file.
+        confine: ``False`` when the names come from a mapping built in code (see
+            :func:`~acdm.documents.paths.named_file`).
+
+    Raises:
+        FileError: (``error``) a name outside the allowed folders, missing, or not a
+            catalog.
+        CatalogError: An invalid catalog.
+    """
+    catalog = builtin_catalog()
+    texts = []
+    for i, name in enumerate(names):
+        key_path = ("catalogs", i)
+        line, column = locate(key_path)
+        file = named_file(name, naming_file, allow_paths, key_path=key_path, error=error,
+                          line=line, column=column, confine=confine)
+        with open(file, "rb") as stream:
+            raw = stream.read(MAX_BYTES + 1)
+        text = raw.decode("utf-8", errors="replace")
+        if not _MODULES_KEY.search(text):
+            raise error(f"{quote(name)} is not a catalog file: a catalog has a top-level "
+                        "'modules' key (nothing of the file is shown)",
+                        path=naming_file or "<mapping>", key_path=key_path, line=line,
+                        column=column)
+        catalog = load_catalog(file, base=catalog)
+        texts.append((file, text))
+    return catalog, texts

@@ -20,7 +20,7 @@ import re
 from collections.abc import Sequence
 
 from acdm.errors import ParseError
-from acdm.exact import parse_input
+from acdm.exact import parse_real
 
 __all__ = ["NUMBER_OPTIONS", "is_number_word", "join_number_words"]
 
@@ -42,7 +42,7 @@ def is_number_word(word: str) -> bool:
         return False
     for part in parts:
         try:
-            parse_input(part, angle=True)
+            parse_real(part, angle=True)
         except ParseError:
             return False
     return True

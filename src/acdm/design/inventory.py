@@ -40,15 +40,16 @@ import math
 import os
 from collections.abc import Mapping
 from dataclasses import dataclass, field, replace
-from pathlib import Path
 from typing import Any, Literal
 
 import numpy as np
 from pydantic import Field, StrictInt, StrictStr
 
-from acdm.catalog import Catalog, ModuleType, builtin_catalog, load_catalog
+from acdm.catalog import Catalog, ModuleType, builtin_catalog  # noqa: F401 - doctests
+from acdm.catalog.user import load_named_catalogs
 from acdm.design._files import Number, Reader, Strict, read_document
-from acdm.errors import AcdmError
+from acdm.documents.paths import AllowPaths
+from acdm.errors import AcdmError, FileError
 
 __all__ = ["CatalogText", "Inventory", "Stock", "load_inventory", "surface_classes"]
 
@@ -241,20 +242,14 @@ def _range(reader: Reader, value: int | _Range | None, key: str, default: tuple[
     return value.min, value.max
 
 
-def _catalogs(reader: Reader, names: list[str]) -> tuple[Catalog, tuple[CatalogText, ...]]:
+def _catalogs(reader: Reader, names: list[str], allow_paths: AllowPaths
+              ) -> tuple[Catalog, tuple[CatalogText, ...]]:
     doc = reader.doc
-    base_dir = Path(doc.path).parent if doc.path not in ("<mapping>", "<string>") else Path()
-    catalog = builtin_catalog()
-    texts = []
-    for i, name in enumerate(names):
-        file = Path(name) if os.path.isabs(name) else base_dir / name
-        if not file.is_file():
-            reader.fail(f"catalog file {str(file)!r} does not exist", ("catalogs", i))
-        catalog = load_catalog(file, base=catalog)
-        text = file.read_text("utf-8")
-        texts.append(CatalogText(str(file.resolve()), text,
-                                 hashlib.sha256(text.encode()).hexdigest(),
-                                 file.suffix.lower() or ".yaml"))
+    named_by = doc.path if doc.path not in ("<mapping>", "<string>") else None
+    catalog, files = load_named_catalogs(names, named_by, allow_paths, locate=doc.locate,
+                                         error=FileError, confine=doc.path != "<mapping>")
+    texts = [CatalogText(str(file), text, hashlib.sha256(text.encode()).hexdigest(),
+                         file.suffix.lower() or ".yaml") for file, text in files]
     return catalog, tuple(texts)
 
 
@@ -315,8 +310,12 @@ def _base(reader: Reader, spec: _InventorySpec, stock: tuple[Stock, ...]
     return index, base.surface
 
 
-def load_inventory(source: str | os.PathLike[str] | Mapping[str, Any]) -> Inventory:
+def load_inventory(source: str | os.PathLike[str] | Mapping[str, Any], *,
+                   allow_paths: AllowPaths = ()) -> Inventory:
     """Read and check an inventory file (path, YAML text or mapping).
+
+    ``allow_paths``: folders besides the inventory's own (and below) where the catalogs
+    it names may be (:mod:`acdm.documents.paths`).
 
     Raises:
         FileError: Anything invalid, with the file, key path and line.
@@ -325,7 +324,7 @@ def load_inventory(source: str | os.PathLike[str] | Mapping[str, Any]) -> Invent
     doc, spec = read_document(source, _InventorySpec, "inventory", "modules")
     reader = Reader(doc)
     unit = spec.units.length
-    catalog, texts = _catalogs(reader, spec.catalogs)
+    catalog, texts = _catalogs(reader, spec.catalogs, allow_paths)
     stock = _stock(reader, catalog, spec, unit)
     total = sum(s.count for s in stock)
     joints = sum(s.count for s in stock if s.is_joint)

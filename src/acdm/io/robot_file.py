@@ -28,7 +28,6 @@ from __future__ import annotations
 import os
 from collections.abc import Mapping
 from fractions import Fraction
-from pathlib import Path
 from typing import Annotated, Literal
 
 from pydantic import (
@@ -46,7 +45,8 @@ from pydantic import ValidationError as PydanticValidationError
 
 from acdm.algebra.ast import Kind
 from acdm.algebra.parser import parse
-from acdm.catalog import Catalog, Pose, builtin_catalog, load_catalog
+from acdm.catalog import Catalog, Pose
+from acdm.catalog.user import load_named_catalogs
 from acdm.description import (
     Binding,
     BranchAnchors,
@@ -55,6 +55,7 @@ from acdm.description import (
     Units,
     describe,
 )
+from acdm.documents.paths import AllowPaths
 from acdm.documents.validation import raise_validation_error
 from acdm.documents.yamlsource import Document, load_document
 from acdm.errors import AcdmError, ParseError, RobotFileError
@@ -196,21 +197,23 @@ class _Reader:
         return BranchAnchors(name=name, base=ends[0], platform=ends[1])
 
 
-def _catalog(spec: _RobotSpec, doc: Document) -> Catalog:
-    catalog = builtin_catalog()
-    base_dir = Path(doc.path).parent if doc.path not in ("<mapping>", "<string>") else Path()
-    for i, name in enumerate(spec.catalogs):
-        file = Path(name) if os.path.isabs(name) else base_dir / name
-        if not file.is_file():
-            line, column = doc.locate(("catalogs", i))
-            raise RobotFileError(f"catalog file {str(file)!r} does not exist", path=doc.path,
-                                 key_path=("catalogs", i), line=line, column=column)
-        catalog = load_catalog(file, base=catalog)
+def _catalog(spec: _RobotSpec, doc: Document, allow_paths: AllowPaths) -> Catalog:
+    named_by = doc.path if doc.path not in ("<mapping>", "<string>") else None
+    catalog, _ = load_named_catalogs(spec.catalogs, named_by, allow_paths, locate=doc.locate,
+                                     error=RobotFileError, confine=doc.path != "<mapping>")
     return catalog
 
 
-def load_description(source: str | os.PathLike[str] | Mapping[str, object]) -> RobotDescription:
+def load_description(source: str | os.PathLike[str] | Mapping[str, object], *,
+                     allow_paths: AllowPaths = ()) -> RobotDescription:
     """Read a robot file (path, YAML text or mapping) into a checked description.
+
+    Args:
+        source: The robot file's path, YAML text, or a mapping.
+        allow_paths: Folders (besides the robot file's own folder and below) where the
+            catalogs it names may be (:mod:`acdm.documents.paths`); for YAML text the
+            current folder takes the robot file's place; a mapping (built by a program)
+            may name any file.
 
     Raises:
         RobotFileError: for anything invalid, with the key path and (YAML) line.
@@ -231,7 +234,7 @@ def load_description(source: str | os.PathLike[str] | Mapping[str, object]) -> R
         expression = parse(spec.expression)
     except ParseError as exc:
         raise reader.fail(f"invalid expression:\n{exc}", ("expression",)) from None
-    catalog = _catalog(spec, doc)
+    catalog = _catalog(spec, doc, allow_paths)
     bindings = {name: reader.binding(name, b) for name, b in spec.modules.items()}
     try:
         return describe(spec.name, expression, bindings, catalog, units=units,

@@ -9,7 +9,7 @@ line, the web page and the design search all go through it.
 from __future__ import annotations
 
 import os
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -29,9 +29,13 @@ def robot_of(description: RobotDescription) -> Robot | ParallelRobot:
     return Robot(description)
 
 
-def load(source: str | os.PathLike[str] | Mapping[str, Any]) -> Robot | ParallelRobot:
+def load(source: str | os.PathLike[str] | Mapping[str, Any], *,
+         allow_paths: Sequence[str | os.PathLike[str]] = ()) -> Robot | ParallelRobot:
     """Load a robot from a robot file (YAML/JSON path, YAML text), a mapping, or a URDF
     file (a path ending in ``.urdf``; see :mod:`acdm.io.urdf_import`).
+
+    Files the robot file names (``catalogs:``) must be in its folder or below, or in one
+    of ``allow_paths`` (see :mod:`acdm.documents.paths`).
 
     Returns:
         A :class:`Robot` (serial or tree), or a :class:`ParallelRobot` when the expression
@@ -48,4 +52,4 @@ def load(source: str | os.PathLike[str] | Mapping[str, Any]) -> Robot | Parallel
         return Robot(import_urdf(source).description)
     from acdm.io.robot_file import load_description
 
-    return robot_of(load_description(source))
+    return robot_of(load_description(source, allow_paths=allow_paths))
