@@ -15,10 +15,12 @@ from typing import TYPE_CHECKING, Any
 from acdm.algebra.parser import parse
 
 if TYPE_CHECKING:
+    from acdm.reconfig.api import Reconfiguration
     from acdm.robots.closed import ParallelRobot
+    from acdm.robots.dispatch import UrdfRobot
     from acdm.robots.serial import Robot
 
-__all__ = ["ParallelRobot", "Robot", "load", "parse"]
+__all__ = ["ParallelRobot", "Robot", "import_urdf", "load", "parse", "reconfiguration"]
 
 
 def load(source: str | os.PathLike[str] | Mapping[str, Any], *,
@@ -40,6 +42,33 @@ def load(source: str | os.PathLike[str] | Mapping[str, Any], *,
     from acdm.robots.dispatch import load as load_robot
 
     return load_robot(source, allow_paths=allow_paths)
+
+
+def import_urdf(source: str | os.PathLike[str], *, text: str | None = None,
+                mimic: str = "error") -> UrdfRobot:
+    """Read a URDF file into an acdm robot, with the link and joint maps and the notes of
+    the import (see :func:`acdm.robots.dispatch.import_urdf`)."""
+    from acdm.robots.dispatch import import_urdf as import_robot
+
+    return import_robot(source, text=text, mimic=mimic)
+
+
+def reconfiguration(a: Any, b: Any, *, costs: Any = None) -> Reconfiguration:
+    """The cheapest build plan from robot ``a`` to robot ``b`` (robots, descriptions, robot
+    files, YAML text or mappings): see :func:`acdm.reconfig.api.reconfiguration` and
+    docs/reconfiguration.md.
+
+    Raises:
+        RobotFileError: A robot file is invalid (with the key path and line).
+        ModelError: A bad cost.
+    """
+    from acdm.io.robot_file import load_description
+    from acdm.reconfig.api import reconfiguration as _plan
+
+    def read(x: Any) -> Any:
+        return load_description(x) if isinstance(x, str | os.PathLike | Mapping) else x
+
+    return _plan(read(a), read(b), costs=costs)
 
 
 def __getattr__(name: str) -> Any:
