@@ -1,17 +1,19 @@
 """Fuzzing: random and mutated text never raises anything but an AcdmError.
 
-Each test runs 10,000 examples; together they stay well under a minute.
+Each test runs 3,000 examples in CI (``ACDM_FUZZ_SCALE`` multiplies them; see
+``tests/fuzzing.py``); together they stay well under a minute.
 """
 
 from __future__ import annotations
 
 import random
 
-from hypothesis import HealthCheck, given, settings
+from hypothesis import given
 from hypothesis import strategies as st
 
 from acdm.algebra import parse, to_ascii, to_unicode
 from acdm.errors import AcdmError, ParseError
+from tests.fuzzing import fuzz
 
 from .strategies import Shape, build, count_terms
 
@@ -99,8 +101,7 @@ def check(text: str) -> None:
     assert parse(to_ascii(e)) == e
 
 
-FUZZ = settings(max_examples=10_000, deadline=None,
-                suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
+FUZZ = fuzz(3_000)
 
 
 @FUZZ

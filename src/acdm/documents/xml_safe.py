@@ -138,5 +138,8 @@ def parse_xml(text: str | bytes, path: str = "<string>") -> XmlDocument:
         raise UrdfError(f"refused: the XML has a document type declaration or entities "
                         f"({type(exc).__name__}); robot descriptions need neither",
                         path=path) from None
+    except (LookupError, UnicodeError) as exc:  # an unknown or wrong encoding declared
+        raise UrdfError(f"the XML text cannot be decoded: {quote(str(exc), 120)}; write it "
+                        "in UTF-8 (encoding=\"utf-8\")", path=path, line=1) from None
     return XmlDocument(root=root, path=path, lines=builder.lines,
                        _keep=tuple(root.iter()))
