@@ -244,7 +244,16 @@ class AcdmWarning(UserWarning):
 
 class JointLimitWarning(AcdmWarning):
     """Joint values outside the ranges of their modules (``check_limits="warn"``, the
-    default): the result is computed, and the message says which joints and by how much."""
+    default): the result is computed, and the message says which joints and by how much.
+
+    Attributes:
+        detail: Which joints, their values and ranges (the message without the advice
+            on what to do, which differs between the library and the command line).
+    """
+
+    def __init__(self, detail: str, advice: str = "") -> None:
+        super().__init__(detail + advice)
+        self.detail = detail
 
 
 class UrdfError(FileError):

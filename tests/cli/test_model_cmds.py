@@ -21,7 +21,7 @@ def test_model_prints_the_papers_model() -> None:
     assert "R¹ · R² · R³ · R⁴ · R⁵ · R⁶" in out
     assert "580 N·m" in out and "Type3" in out
     # Table 2 rows and Equation (4)'s rows, as printed
-    assert "3  R      pi                 254           pi/2           0" in out
+    assert "3  R      pi                 254           0         pi/2" in out  # alpha a d theta
     assert "[  0     0  -1  -469]" in out
     assert "home pose (q = 0):" in out and "1394" in out
 

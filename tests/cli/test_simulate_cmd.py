@@ -55,7 +55,7 @@ def test_too_fast_exit_1_with_first_failure(tmp_path: Path) -> None:
 def test_cartesian_line(tmp_path: Path) -> None:
     result = run_cli("simulate", PAPER, "--from", "0 0.3 0.4 0 0.5 0",
                      "--to", "0.3 0.5 0.3 0.1 0.3 0.2", "--cartesian", "--rate", "20",
-                     "--payload", "2 kg", "-o", str(tmp_path), "--frames", "2", "--quiet")
+                     "--payload", "2 kg", "-o", str(tmp_path), "--frames", "2", "--no-progress")
     assert result.code in (0, 1), result.err
     assert "Cartesian (straight tool line)" in result.out
     with (tmp_path / "trajectory.csv").open(encoding="utf-8") as fh:

@@ -224,7 +224,7 @@ def test_json_round_trip() -> None:
 def test_csv_has_full_precision() -> None:
     table = _geometric_table()
     rows = list(csv.DictReader(io.StringIO(table.to_csv())))
-    assert list(rows[0]) == ["i", "joint", "alpha_prev_rad", "a_prev_m", "theta_rad", "d_m"]
+    assert list(rows[0]) == ["i", "joint", "alpha_prev_rad", "a_prev_m", "d_m", "theta_rad"]
     assert [float(r["alpha_prev_rad"]) for r in rows] == [r.alpha for r in table.rows]
     assert [float(r["d_m"]) for r in rows] == [r.d for r in table.rows]
 
@@ -232,13 +232,13 @@ def test_csv_has_full_precision() -> None:
 def test_human_formats() -> None:
     table = derive_mdh(paper.chain())
     text = table.to_text()
-    assert text.splitlines()[3].split() == ["3", "R", "pi", "254", "pi/2", "0"]
+    assert text.splitlines()[3].split() == ["3", "R", "pi", "254", "0", "pi/2"]  # a, d, theta
     assert "base (frame 0 in the base frame): identity" in text
     md = table.to_markdown().splitlines()
     assert md[0].startswith("| i | joint |") and md[1].count("---") == 6
-    assert md[2 + 5] == "| 6 | R | -pi/2 | 0 | 0 | 251 |"
+    assert md[2 + 5] == "| 6 | R | -pi/2 | 0 | 251 | 0 |"
     tex = table.to_latex()
-    assert r"2 & R & $\frac{\pi}{2}$ & $0$ & $\frac{\pi}{2}$ & $0$ \\" in tex
+    assert r"2 & R & $\frac{\pi}{2}$ & $0$ & $0$ & $\frac{\pi}{2}$ \\" in tex
     assert tex.startswith(r"\begin{tabular}") and tex.rstrip().endswith(r"\end{tabular}")
     geo = _geometric_table().to_text()
     assert "(m)" in geo and "tool (tool frame in frame n):" in geo

@@ -96,8 +96,8 @@ def test_typed_paper_expression_shows_6_dof_and_table_2(page: Any) -> None:
     for row, (alpha, a, theta, d) in zip(rows, table2(), strict=True):
         cells = [c.inner_text() for c in row.locator("td").all()]
         shown = [float(v) for v in cells[2:6]]
-        assert shown == pytest.approx([float(alpha), float(a), float(theta), float(d)],
-                                      abs=1e-3)
+        assert shown == pytest.approx([float(alpha), float(a), float(d), float(theta)],
+                                      abs=1e-3)  # the paper's order: alpha, a, d, theta
 
 
 def test_slider_moves_the_tool_to_the_fk_value(page: Any) -> None:

@@ -233,10 +233,10 @@ function renderDH() {
     t.className = "dh";
     t.dataset.endEffector = ee;
     let html = `<caption>${escapeHtml(ee)} (α, θ rad; a, d ${table.length_unit})</caption>` +
-      "<tr><th>i</th><th>joint</th><th>α<sub>i−1</sub></th><th>a<sub>i−1</sub></th><th>θ<sub>i</sub></th><th>d<sub>i</sub></th></tr>";
+      "<tr><th>i</th><th>joint</th><th>α<sub>i−1</sub></th><th>a<sub>i−1</sub></th><th>d<sub>i</sub></th><th>θ<sub>i</sub></th></tr>";
     for (const r of table.rows) {
       html += `<tr><td>${r.i}</td><td>${r.joint ?? ""}</td><td>${fmt(r.alpha, 4)}</td><td>${fmt(r.a, 3)}</td>` +
-        `<td>${fmt(r.theta, 4)}</td><td>${fmt(r.d, 3)}</td></tr>`;
+        `<td>${fmt(r.d, 3)}</td><td>${fmt(r.theta, 4)}</td></tr>`;
     }
     t.innerHTML = html;
     box.appendChild(t);

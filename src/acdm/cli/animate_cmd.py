@@ -7,7 +7,7 @@ from itertools import pairwise
 
 import numpy as np
 
-from acdm.cli.common import EXIT_OK, Output
+from acdm.cli.common import EXIT_OK, Output, add_progress_option, show_progress
 from acdm.cli.robot_args import add_robot_argument, load_serial, parse_q
 from acdm.errors import ModelError
 
@@ -29,6 +29,7 @@ def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser],
                    help="view (default: iso)")
     p.add_argument("--duration", type=float, default=None,
                    help="seconds per segment (default: the fastest the speed limits allow)")
+    add_progress_option(p)
     p.set_defaults(run=run)
 
 
@@ -51,7 +52,8 @@ def run(args: argparse.Namespace, out: Output) -> int:
         times.append(times[-1][-1] + tr.t[1:])
         qs.append(tr.q[1:])
     t, q = np.concatenate(times), np.concatenate(qs)
-    path = save_robot_gif(robot, t, q, args.output, max_frames=args.frames, view=args.view)
+    path = save_robot_gif(robot, t, q, args.output, max_frames=args.frames, view=args.view,
+                          progress=show_progress(args, out))
     data = {"robot": robot.name, "file": str(path), "waypoints": len(waypoints),
             "duration_s": float(t[-1]), "samples": len(t)}
     out.emit(data, lambda: f"wrote {path} ({len(waypoints)} waypoints, {t[-1]:.2f} s)")

@@ -1,62 +1,167 @@
-"""``acdm check FILE``: validate a robot file or a module catalog file."""
+"""``acdm check FILE``: validate any file acdm reads, each against its own schema.
+
+The kind is told by the file: a ``.urdf`` (or ``.xml``) file is a URDF; a ``.csv`` file
+a D-H table; a YAML/JSON file is a robot file when it has ``expression``, a design task
+when it has ``targets``, a D-H table when it has ``joints``, a design inventory when its
+``modules`` are counts (or it has ``dof``/``module_count``), and a module catalog when
+its ``modules`` are module types.
+"""
 
 from __future__ import annotations
 
 import argparse
 from collections.abc import Mapping
+from pathlib import Path
+from typing import Any
 
 from acdm.catalog import builtin_catalog, load_catalog
 from acdm.cli.closed_chain import check_data
 from acdm.cli.common import EXIT_OK, Output
+from acdm.cli.robot_args import load_robot
 from acdm.documents.yamlsource import load_document
 from acdm.errors import FileError
 from acdm.robots.closed import ParallelRobot
-from acdm.robots.dispatch import load
+
+KINDS = ("robot", "catalog", "inventory", "task", "dh-table", "urdf")
+_INVENTORY_KEYS = ("dof", "module_count", "tool_surface", "base")
 
 
 def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser],
                common: argparse.ArgumentParser) -> None:
     """Register the ``check`` command."""
-    p = sub.add_parser("check", parents=[common], help="validate a robot or catalog file",
-                       description="Validate a robot file (it has an 'expression') or a "
-                       "module catalog file (it has only 'modules'). Exit 0 when valid, 2 "
-                       "with the key path and line of the first fault otherwise.")
-    p.add_argument("file", help="robot or catalog file (.yaml, .yml or .json)")
+    p = sub.add_parser("check", parents=[common], help="validate any file acdm reads",
+                       description="Validate a robot file, a module catalog, a design "
+                       "inventory or task, a D-H table or a URDF file, each against its "
+                       "own schema (the kind is told by the file; --kind names it). Exit 0 "
+                       "when valid, 2 with the key path and line of the first fault.")
+    p.add_argument("file", help="the file (.yaml, .yml, .json, .csv or .urdf)")
+    p.add_argument("--kind", choices=KINDS, default=None,
+                   help="what the file is (default: told by its suffix and keys)")
+    p.add_argument("--convention", choices=("standard", "modified"), default=None,
+                   help="D-H tables: the convention, when the table does not say")
     p.set_defaults(run=run)
+
+
+def file_kind(path: str) -> str:
+    """What ``path`` holds (one of :data:`KINDS`), from its suffix and top-level keys.
+
+    Raises:
+        FileError: a YAML/JSON file that is none of them (with what each kind has).
+    """
+    suffix = Path(path).suffix.lower()
+    if suffix in (".urdf", ".xml"):
+        return "urdf"
+    if suffix == ".csv":
+        return "dh-table"
+    doc = load_document(path, error=FileError)
+    data = doc.data if isinstance(doc.data, Mapping) else {}
+    if "expression" in data:
+        return "robot"
+    if "targets" in data:
+        return "task"
+    if "joints" in data:
+        return "dh-table"
+    modules = data.get("modules")
+    if isinstance(modules, Mapping):
+        counts = all(isinstance(v, int) or (isinstance(v, Mapping) and "count" in v)
+                     for v in modules.values())
+        if any(k in data for k in _INVENTORY_KEYS) or (modules and counts):
+            return "inventory"
+        return "catalog"
+    raise FileError("not a file acdm reads: a robot file has 'expression', a module "
+                    "catalog or a design inventory has 'modules', a design task has "
+                    "'targets', a D-H table has 'joints' (or is a .csv file), a URDF is a "
+                    ".urdf file", path=doc.path)
 
 
 def run(args: argparse.Namespace, out: Output) -> int:
     """Check ``args.file`` and print what it holds."""
-    doc = load_document(args.file, error=FileError)
-    if isinstance(doc.data, Mapping) and "expression" in doc.data:
-        robot = load(args.file)
-        data = {
-            "valid": True, "kind": "robot", "name": robot.name,
-            "expression": str(robot.expression), "dof": robot.description.dof,
-            "instances": [
-                {"name": i.name, "kind": i.kind.value,
-                 "type": i.module_type.name if i.module_type else None,
-                 "explicit_dh": i.dh is not None}
-                for i in robot.instances
-            ],
-            "units": {"length": robot.units.length, "angle": robot.units.angle},
-        }
-        extra = ""
-        if isinstance(robot, ParallelRobot):  # closed chains: acdm.cli.closed_chain
-            closed, extra = check_data(robot)
-            data.update(closed)
-        out.emit(data, lambda: (
-            f"ok: robot {robot.name!r}: {robot.expression}\n"
-            f"  {robot.description.dof} {'joints' if extra else 'DOF'}, "
-            f"{len(robot.instances)} instances, "
-            f"lengths in {robot.units.length}" + (f"\n{extra}" if extra else "")))
-        return EXIT_OK
-    catalog = load_catalog(args.file)
-    builtin = set(builtin_catalog().names)
-    user = [name for name in catalog.names if name not in builtin or
-            catalog[name] != builtin_catalog()[name]]
-    data = {"valid": True, "kind": "catalog", "types": list(catalog.names), "user_types": user}
-    out.emit(data, lambda: (
-        f"ok: catalog {args.file}: {len(user)} user module type(s): {', '.join(user)}\n"
-        f"  merged over the built-in catalog: {len(catalog.names)} types in all"))
+    kind = args.kind or file_kind(args.file)
+    data, text = _CHECKS[kind](args)
+    out.emit({"valid": True, "kind": kind, **data}, lambda: text)
     return EXIT_OK
+
+
+def _robot(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
+    robot = load_robot(args)
+    data: dict[str, Any] = {
+        "name": robot.name, "expression": str(robot.expression), "dof": robot.description.dof,
+        "instances": [
+            {"name": i.name, "kind": i.kind.value,
+             "type": i.module_type.name if i.module_type else None,
+             "explicit_dh": i.dh is not None}
+            for i in robot.instances
+        ],
+        "units": {"length": robot.units.length, "angle": robot.units.angle},
+    }
+    extra = ""
+    if isinstance(robot, ParallelRobot):  # closed chains: acdm.cli.closed_chain
+        closed, extra = check_data(robot)
+        data.update(closed)
+    text = (f"ok: robot {robot.name!r}: {robot.expression}\n"
+            f"  {robot.description.dof} {'joints' if extra else 'DOF'}, "
+            f"{len(robot.instances)} instances, lengths in {robot.units.length}"
+            + (f"\n{extra}" if extra else ""))
+    return data, text
+
+
+def _catalog(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
+    catalog = load_catalog(args.file)
+    builtin = builtin_catalog()
+    user = [name for name in catalog.names if name not in builtin.names or
+            catalog[name] != builtin[name]]
+    text = (f"ok: catalog {args.file}: {len(user)} user module type(s): {', '.join(user)}\n"
+            f"  merged over the built-in catalog: {len(catalog.names)} types in all")
+    return {"types": list(catalog.names), "user_types": user}, text
+
+
+def _inventory(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
+    from acdm.design.inventory import load_inventory
+
+    inv = load_inventory(args.file, allow_paths=getattr(args, "allow_path", None) or ())
+    stock = [{"type": s.type, "kind": s.kind, "count": s.count, "surfaces": list(s.surfaces)}
+             for s in inv.stock]
+    text = (f"ok: design inventory {inv.name!r}: {sum(s.count for s in inv.stock)} modules "
+            f"of {len(inv.stock)} types ({', '.join(f'{s.count}× {s.type}' for s in inv.stock)})"
+            f"\n  dof {inv.dof[0]}..{inv.dof[1]}, modules {inv.modules[0]}..{inv.modules[1]}, "
+            f"lengths in {inv.length_unit}")
+    return {"name": inv.name, "stock": stock, "dof": list(inv.dof),
+            "module_count": list(inv.modules), "length_unit": inv.length_unit}, text
+
+
+def _task(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
+    from acdm.design.task import load_task
+
+    task = load_task(args.file, allow_paths=getattr(args, "allow_path", None) or ())
+    text = (f"ok: design task {task.name!r}: {len(task.targets)} targets, objectives "
+            f"{', '.join(task.objectives)}\n  payload {task.payload_kg:g} kg, lengths in "
+            f"{task.length_unit}")
+    return {"name": task.name, "targets": [t.name for t in task.targets],
+            "objectives": list(task.objectives), "payload_kg": task.payload_kg,
+            "length_unit": task.length_unit}, text
+
+
+def _dh_table(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
+    from acdm.io.dh_import import import_dh_table
+
+    description = import_dh_table(args.file, convention=args.convention)
+    text = (f"ok: D-H table {args.file}: {description.dof} joints, robot "
+            f"{description.name!r}: {description.expression}")
+    return {"name": description.name, "dof": description.dof,
+            "expression": str(description.expression)}, text
+
+
+def _urdf(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
+    from acdm.io.urdf_import import import_urdf
+
+    result = import_urdf(args.file, mimic="free")
+    d = result.description
+    notes = "".join(f"\n  note: {n}" for n in result.notes)
+    text = (f"ok: URDF {args.file}: robot {d.name!r}, {d.dof} joints, "
+            f"{len(result.links)} links{notes}")
+    return {"name": d.name, "dof": d.dof, "links": len(result.links),
+            "expression": str(d.expression), "notes": list(result.notes)}, text
+
+
+_CHECKS = {"robot": _robot, "catalog": _catalog, "inventory": _inventory, "task": _task,
+           "dh-table": _dh_table, "urdf": _urdf}

@@ -1,12 +1,20 @@
-"""What every command shares: output format, error reporting, exit codes.
+"""What every command shares: output format, error reporting, exit codes, options.
 
 Exit codes: 0 success, 1 a computation that failed, 2 bad input or usage.
+
+Errors and warnings go to standard error: as ``acdm: error: TYPE: message`` lines, or,
+with ``--format json``, as one JSON object per line, ``{"error": {...}}`` or
+``{"warning": {...}}`` (standard output then holds nothing, or the result). The error
+object has ``type``, ``message``, ``exit_code`` and, where known, ``path``,
+``key_path``, ``line`` and ``column``; a usage error has ``type`` ``"UsageError"`` and
+the command's ``usage``.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import re
 import sys
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -45,10 +53,85 @@ def exit_code_for(error: AcdmError) -> int:
     return EXIT_FAILED
 
 
-def report_error(error: BaseException, stderr: TextIO = sys.stderr) -> None:
-    """Write an error message (never a traceback) to ``stderr``."""
+#: Python spellings in library messages and what the command line calls them.
+_CLI_WORDS = (
+    (re.compile(r"end effectors (\w+)(.*?)name one \(end_effector=\.\.\.\)"),
+     r"end effectors \1\2name one with --ee \1"),
+    (re.compile(r"\(end_effector=\.\.\.\)"), "(--ee NAME)"),
+    (re.compile(r'; pass check_limits="ignore" to compute anyway'),
+     " (--strict; without it this is a warning)"),
+    (re.compile(r"\(acdm\.load\(\.\.\., allow_paths=\[DIR\]\); command line: "
+                r"--allow-path DIR\)"), "(--allow-path DIR)"),
+    (re.compile(r"\(import with mimic='free', CLI --mimic free, "), "(import with --mimic free, "),
+)
+
+
+def cli_message(text: str) -> str:
+    """``text`` with the library's Python argument names replaced by the options of the
+    command line (``end_effector=...`` → ``--ee R4``).
+
+    >>> cli_message("this robot is a tree with end effectors R4, R7; name one "
+    ...             "(end_effector=...)")
+    'this robot is a tree with end effectors R4, R7; name one with --ee R4'
+    """
+    for pattern, replacement in _CLI_WORDS:
+        text = pattern.sub(replacement, text)
+    return text
+
+
+def error_record(error: BaseException, code: int) -> dict[str, Any]:
+    """The JSON object of an error (``--format json``)."""
+    record: dict[str, Any] = {"type": type(error).__name__, "message": cli_message(
+        getattr(error, "message", None) or str(error)), "exit_code": code}
+    if isinstance(error, FileError):
+        record.update(path=error.path, key_path=list(error.key_path))
+    for key in ("line", "column"):
+        value = getattr(error, key, None)
+        if value is not None:
+            record[key] = value
+    if isinstance(error, ParseError) and error.expected:
+        record["expected"] = list(error.expected)
+    return record
+
+
+def report_error(error: BaseException, stderr: TextIO = sys.stderr, *, fmt: str = "text",
+                 code: int = EXIT_USAGE) -> None:
+    """Write an error (never a traceback) to ``stderr``: a text line, or a JSON object
+    with ``fmt="json"``."""
+    if fmt == "json":
+        stderr.write(json.dumps({"error": error_record(error, code)}, ensure_ascii=False)
+                     + "\n")
+        return
     name = type(error).__name__
-    stderr.write(f"acdm: error: {name}: {error}\n")
+    stderr.write(f"acdm: error: {name}: {cli_message(str(error))}\n")
+
+
+def report_warning(message: str, stderr: TextIO, *, fmt: str = "text", kind: str = "warning"
+                   ) -> None:
+    """Write a warning to ``stderr`` (text line, or a JSON object with ``fmt="json"``)."""
+    text = cli_message(message)
+    if fmt == "json":
+        stderr.write(json.dumps({"warning": {"type": kind, "message": text}},
+                                ensure_ascii=False) + "\n")
+    else:
+        stderr.write(f"acdm: warning: {text}\n")
+
+
+def add_progress_option(p: argparse.ArgumentParser) -> None:
+    """``--progress/--no-progress``: the one progress option of every long command."""
+    p.add_argument("--progress", action=argparse.BooleanOptionalAction, default=None,
+                   help="progress bars on standard error (default: only when it is a "
+                   "terminal)")
+
+
+def show_progress(args: argparse.Namespace, out: Output) -> bool:
+    """Whether to draw progress bars: ``--progress``/``--no-progress`` if given, else
+    whether standard error is a terminal (bars never go into a file or a pipe)."""
+    chosen = getattr(args, "progress", None)
+    if chosen is not None:
+        return bool(chosen)
+    stream = out.stderr
+    return stream is sys.stderr and bool(getattr(stream, "isatty", lambda: False)())
 
 
 def command_options() -> argparse.ArgumentParser:
@@ -62,4 +145,17 @@ def command_options() -> argparse.ArgumentParser:
                         help="output format (default: text)")
     common.add_argument("--debug", action="store_true", default=argparse.SUPPRESS,
                         help="show tracebacks on errors")
+    add_global_options(common, suppress=True)
     return common
+
+
+def add_global_options(p: argparse.ArgumentParser, *, suppress: bool = False) -> None:
+    """``--strict`` and ``--allow-path``, taken before or after the command name."""
+    default: Any = argparse.SUPPRESS if suppress else None
+    p.add_argument("--strict", action="store_true",
+                   default=argparse.SUPPRESS if suppress else False,
+                   help="refuse joint values outside the modules' ranges (default: warn "
+                   "once and compute)")
+    p.add_argument("--allow-path", metavar="DIR", action="append", default=default,
+                   help="a folder (besides the robot file's own) where files it names "
+                   "(catalogs) may be; repeat for several")

@@ -22,7 +22,14 @@ import json
 from pathlib import Path
 from typing import Any
 
-from acdm.cli.common import EXIT_FAILED, EXIT_OK, EXIT_USAGE, Output
+from acdm.cli.common import (
+    EXIT_FAILED,
+    EXIT_OK,
+    EXIT_USAGE,
+    Output,
+    add_progress_option,
+    show_progress,
+)
 from acdm.errors import FileError
 
 __all__ = ["add_parser", "run"]
@@ -65,7 +72,7 @@ def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser],
                    help="continue an interrupted run stored in the results file")
     p.add_argument("--batch-seconds", type=float, default=1.0, metavar="S",
                    help="aimed-for duration of one batch of work on a worker (default 1)")
-    p.add_argument("--no-progress", action="store_true", help="no progress bars")
+    add_progress_option(p)
     p.add_argument("--top", type=int, default=10, metavar="N",
                    help="rows of the ranked table (default 10; 0: all)")
     p.add_argument("--pareto", metavar="PNG", help="write a plot of the Pareto front")
@@ -108,8 +115,9 @@ def _run(args: argparse.Namespace, out: Output, inventory_file: str, task_file: 
     from acdm.design.runner import run_search
     from acdm.design.task import load_task
 
-    inventory = load_inventory(inventory_file)
-    task = load_task(task_file)
+    allowed = getattr(args, "allow_path", None) or ()
+    inventory = load_inventory(inventory_file, allow_paths=allowed)
+    task = load_task(task_file, allow_paths=allowed)
 
     def say(line: str) -> None:
         out.stderr.write(f"acdm design: {line}\n")
@@ -119,7 +127,7 @@ def _run(args: argparse.Namespace, out: Output, inventory_file: str, task_file: 
         summary = run_search(inventory, task, args.output, scheduler=args.scheduler,
                              workers=args.workers, single_process=args.single_process,
                              resume=args.resume, batch_seconds=args.batch_seconds,
-                             progress=not args.no_progress, report=say)
+                             progress=show_progress(args, out), report=say)
     except KeyboardInterrupt:
         say(f"interrupted; the results stored so far are kept in {args.output} (continue "
             "with --resume)")

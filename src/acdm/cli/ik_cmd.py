@@ -97,20 +97,29 @@ def run(args: argparse.Namespace, out: Output) -> int:
         "joint_kinds": list(kinds), "err_pos": _finite(result.err_pos),
         "err_rot": _finite(result.err_rot), "iterations": result.iterations,
         "restarts": result.restarts, "mask": list(mask), "length_unit": unit,
-        "end_effector": args.ee or robot.end_effectors[0], "target": T.tolist(),
-        "pose": robot.fkine(result.q, args.ee).tolist(),
+        "end_effector": args.ee or robot.end_effectors[0],
+        "target": T.tolist() if rotation_given else None, "target_xyz": T[:3, 3].tolist(),
+        "pose": robot.fkine(result.q, args.ee, check_limits="ignore").tolist(),
     }
 
     def text() -> str:
+        errors = (f"err_pos = {result.err_pos:.3g} {unit}, err_rot = {result.err_rot:.3g} rad "
+                  f"(mask {' '.join(numeric(w) for w in mask)})" if any(mask[3:]) else
+                  f"err_pos = {result.err_pos:.3g} {unit}")
+        effort = f"iterations = {result.iterations}, restarts = {result.restarts}"
+        if rotation_given:
+            target = [f"target pose ({unit}):", pose_text(T)]
+        else:
+            target = [f"target position ({unit}): "
+                      + " ".join(numeric(v, 6) for v in T[:3, 3]) + " (position only)"]
+        if not result.success:  # no table: the joint values of a failure are no result
+            return "\n".join([f"IK FAILED: {result.reason}", f"best attempt: {errors}",
+                              effort, *target])
         rows = [[n, k, numeric(v, 9), numeric(d, 6) + (" °" if k == "R" else f" {unit}")]
                 for n, k, v, d in zip(robot.joint_names, kinds, result.q, shown, strict=True)]
-        lines = [f"IK {'solved' if result.success else 'FAILED'}: {result.reason}",
-                 table(["joint", "kind", f"q (rad / {unit})", "q (deg / unit)"], rows),
-                 f"err_pos = {result.err_pos:.3g} {unit}, err_rot = {result.err_rot:.3g} rad "
-                 f"(mask {' '.join(numeric(w) for w in mask)})",
-                 f"iterations = {result.iterations}, restarts = {result.restarts}",
-                 f"target pose ({unit}):", pose_text(T)]
-        return "\n".join(lines)
+        return "\n".join([f"IK solved: {result.reason}",
+                          table(["joint", "kind", f"q (rad / {unit})", "q (deg / unit)"], rows),
+                          errors, effort, *target])
 
     out.emit(data, text)
     return EXIT_OK if result.success else EXIT_FAILED

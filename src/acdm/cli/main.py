@@ -1,7 +1,10 @@
 """Entry point of the ``acdm`` command.
 
-Every command takes ``--format text|json``; errors go to standard error without a
-traceback unless ``--debug`` is given. Exit codes: 0 success, 1 a computation that
+Every command takes ``--format text|json``, ``--strict`` (joint values outside the
+modules' ranges are an error, not a warning said once) and ``--allow-path DIR``; errors
+and warnings go to standard error, without a traceback unless ``--debug`` is given, as
+JSON objects with ``--format json`` (see :mod:`acdm.cli.common`). A bad option prints
+the usage of the command it was given to. Exit codes: 0 success, 1 a computation that
 failed, 2 bad input or usage.
 """
 
@@ -10,20 +13,26 @@ from __future__ import annotations
 import argparse
 import contextlib
 import importlib
+import json
+import os
 import sys
+import warnings
 from collections.abc import Sequence
-from typing import TextIO
+from typing import NoReturn, TextIO
 
 from acdm.cli.common import (
     EXIT_FAILED,
+    EXIT_OK,
     EXIT_USAGE,
     Output,
+    add_global_options,
     command_options,
     exit_code_for,
     report_error,
+    report_warning,
 )
 from acdm.cli.number_words import join_number_words
-from acdm.errors import AcdmError
+from acdm.errors import AcdmError, AcdmWarning, JointLimitError, JointLimitWarning
 
 #: Every command: name → one-line summary for ``acdm --help``. The command's module is
 #: ``acdm.cli.<name>_cmd``; only the module of the command being run is imported, so
@@ -56,11 +65,38 @@ def _chosen_command(argv: Sequence[str]) -> str | None:
     for token in argv:
         if skip:
             skip = False
-        elif token == "--format":
+        elif token in ("--format", "--allow-path"):
             skip = True
         elif not token.startswith("-"):
             return token if token in COMMAND_SUMMARIES else None
     return None
+
+
+def _wants_json(argv: Sequence[str]) -> bool:
+    """Whether ``--format json`` is among ``argv`` (known before the arguments parse, so
+    that usage errors can be JSON too)."""
+    for i, token in enumerate(argv):
+        if token == "--format=json" or (token == "--format" and argv[i + 1:i + 2] == ["json"]):
+            return True
+        if token == "--":
+            break
+    return False
+
+
+class UsageError(Exception):
+    """A usage error of the command line, with the usage of the (sub)command."""
+
+    def __init__(self, usage: str, message: str) -> None:
+        super().__init__(message)
+        self.usage = usage
+        self.message = message
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse, with usage errors raised (so that they can be reported as JSON)."""
+
+    def error(self, message: str) -> NoReturn:  # argparse's hook for usage errors
+        raise UsageError(self.format_usage(), f"{self.prog}: error: {message}")
 
 
 def build_parser(argv: Sequence[str] | None = None) -> argparse.ArgumentParser:
@@ -68,9 +104,11 @@ def build_parser(argv: Sequence[str] | None = None) -> argparse.ArgumentParser:
     others by name and summary (every command in full when ``argv`` is ``None``)."""
     common = argparse.ArgumentParser(add_help=False)
     common.add_argument("--format", choices=("text", "json"), default="text",
-                        help="output format (default: text)")
+                        help="output format (default: text); errors and warnings go to "
+                        "standard error, as JSON objects with --format json")
     common.add_argument("--debug", action="store_true", help="show tracebacks on errors")
-    parser = argparse.ArgumentParser(
+    add_global_options(common)
+    parser = _Parser(
         prog="acdm", parents=[common],
         description="Algebraic Configuration Description Method for modular robots: write "
         "a robot as an expression over modules, get its kinematic model.")
@@ -84,42 +122,128 @@ def build_parser(argv: Sequence[str] | None = None) -> argparse.ArgumentParser:
     return parser
 
 
+def _command_parser(parser: argparse.ArgumentParser, name: str | None
+                    ) -> argparse.ArgumentParser:
+    """The parser of the command ``name`` (the top-level parser if there is none)."""
+    for action in parser._actions:  # argparse keeps its subcommands there
+        if isinstance(action, argparse._SubParsersAction) and name in action.choices:
+            return action.choices[name]  # type: ignore[no-any-return]
+    return parser
+
+
+def _parse(parser: argparse.ArgumentParser, arguments: list[str]) -> argparse.Namespace:
+    """Parse; an option the command does not have is reported with that command's usage."""
+    args, extras = parser.parse_known_args(arguments)
+    if extras:
+        _command_parser(parser, getattr(args, "command", None)).error(
+            f"unrecognized arguments: {' '.join(extras)}")
+    return args
+
+
+class _Warnings:
+    """The warnings of one command run: each kind said once, with how often it recurred."""
+
+    def __init__(self, stderr: TextIO, fmt: str) -> None:
+        self.stderr = stderr
+        self.fmt = fmt
+        self.counts: dict[str, int] = {}
+
+    def show(self, message: Warning | str, category: type[Warning], *_: object,
+             **__: object) -> None:
+        if not issubclass(category, AcdmWarning):
+            return  # other libraries' notes are not the user's business (see --debug)
+        key = category.__name__
+        self.counts[key] = self.counts.get(key, 0) + 1
+        if self.counts[key] > 1:
+            return
+        if isinstance(message, JointLimitWarning):
+            text = message.detail + "; shown anyway (--strict refuses)"
+        else:
+            text = str(message)
+        report_warning(text, self.stderr, fmt=self.fmt, kind=key)
+
+    def finish(self) -> None:
+        for key, count in self.counts.items():
+            if count > 1:
+                report_warning(f"({count - 1} more {key} in this run)", self.stderr,
+                               fmt=self.fmt, kind=key)
+
+
+def _run(args: argparse.Namespace, out: Output, stderr: TextIO) -> int:
+    """Run the command with warnings said once; ``--strict`` makes joint values outside
+    their ranges an error."""
+    said = _Warnings(stderr, args.format)
+    with warnings.catch_warnings():
+        warnings.simplefilter("always", AcdmWarning)
+        if getattr(args, "strict", False):
+            warnings.simplefilter("error", JointLimitWarning)
+        if not getattr(args, "debug", False):
+            warnings.showwarning = said.show
+        try:
+            code: int = args.run(args, out)
+        except JointLimitWarning as strict:
+            raise JointLimitError(strict.detail + " (--strict)") from None
+        finally:
+            said.finish()
+    return code
+
+
 def main(argv: Sequence[str] | None = None, *, stdin: TextIO | None = None,
          stdout: TextIO | None = None, stderr: TextIO | None = None) -> int:
     """Run the command line with ``argv``; return the exit code (never raises)."""
     stdout = stdout or sys.stdout
     stderr = stderr or sys.stderr
     arguments = join_number_words(sys.argv[1:] if argv is None else argv)
+    fmt = "json" if _wants_json(arguments) else "text"
     parser = build_parser(arguments)
     try:
-        # argparse writes help and usage errors to sys.stdout/sys.stderr itself.
+        # argparse writes help to sys.stdout itself.
         with contextlib.redirect_stdout(stdout), contextlib.redirect_stderr(stderr):
-            args = parser.parse_args(arguments)
-    except SystemExit as exit_:  # argparse reports usage errors by exiting
+            args = _parse(parser, arguments)
+    except UsageError as error:
+        if fmt == "json":
+            stderr.write(json.dumps({"error": {
+                "type": "UsageError", "message": error.message, "usage": error.usage.strip(),
+                "exit_code": EXIT_USAGE}}, ensure_ascii=False) + "\n")
+        else:
+            stderr.write(error.usage + error.message + "\n")
+        return EXIT_USAGE
+    except SystemExit as exit_:  # --help and --version exit through argparse
         return exit_.code if isinstance(exit_.code, int) else EXIT_USAGE
     args.stdin = stdin or sys.stdin
     out = Output(format=args.format, stdout=stdout, stderr=stderr)
     try:
-        code: int = args.run(args, out)
-        return code
+        return _run(args, out, stderr)
+    except BrokenPipeError:  # the reader went away (``acdm model ... | head``): say nothing
+        with contextlib.suppress(OSError, ValueError):  # Python's advice: stdout to devnull
+            os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return EXIT_OK
     except AcdmError as error:
         if args.debug:
             raise
-        report_error(error, stderr)
-        return exit_code_for(error)
+        code = exit_code_for(error)
+        report_error(error, stderr, fmt=args.format, code=code)
+        return code
     except (OSError, UnicodeDecodeError) as error:
         if args.debug:
             raise
-        report_error(error, stderr)
+        report_error(error, stderr, fmt=args.format, code=EXIT_USAGE)
         return EXIT_USAGE
     except Exception as error:  # last resort: a bug in acdm, still no bare traceback
         if args.debug:
             raise
-        stderr.write(f"acdm: internal error: {type(error).__name__}: {error}\n"
-                     "run again with --debug for a traceback, and please report it\n")
+        if args.format == "json":
+            report_error(error, stderr, fmt="json", code=EXIT_FAILED)
+        else:
+            stderr.write(f"acdm: internal error: {type(error).__name__}: {error}\n"
+                         "run again with --debug for a traceback, and please report it\n")
         return EXIT_FAILED
 
 
 def entry() -> None:
     """Console-script entry point."""
     sys.exit(main())
+
+
+if __name__ == "__main__":  # python -m acdm.cli.main
+    entry()

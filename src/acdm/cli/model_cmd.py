@@ -10,7 +10,7 @@ import argparse
 from pathlib import Path
 
 from acdm.cli.closed_chain import open_mobility, run_model
-from acdm.cli.common import EXIT_OK, Output
+from acdm.cli.common import EXIT_OK, Output, add_progress_option, show_progress
 from acdm.cli.robot_args import add_robot_argument, load_robot
 from acdm.report import model_data, model_report
 from acdm.report.model_report import model_report_parts
@@ -31,9 +31,7 @@ def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser],
                    help="write T multiplied out in one matrix (default: a product of "
                    "simplified factors when that is smaller; the size of T in one matrix "
                    "grows geometrically with the number of joints)")
-    p.add_argument("--progress", action=argparse.BooleanOptionalAction, default=None,
-                   help="progress bar on standard error while T is computed (default: when "
-                   "it is a terminal)")
+    add_progress_option(p)
     p.set_defaults(run=run)
 
 
@@ -43,14 +41,15 @@ def run(args: argparse.Namespace, out: Output) -> int:
     if isinstance(robot, ParallelRobot):  # closed chains: acdm.cli.closed_chain
         return run_model(robot, args, out)
     mobility, mobility_text = open_mobility(robot)
+    progress = show_progress(args, out)
     if out.format == "json":
         for ee in range(len(robot.end_effectors)):  # T first, with the progress bar
             robot.symbolic(end_effector=ee if len(robot.end_effectors) > 1 else None
-                           ).factored(progress=args.progress)
+                           ).factored(progress=progress)
         out.emit({**model_data(robot, expanded=args.expanded), "mobility": mobility},
                  lambda: "")
     else:
-        for part in model_report_parts(robot, expanded=args.expanded, progress=args.progress):
+        for part in model_report_parts(robot, expanded=args.expanded, progress=progress):
             out.stdout.write(part)
             out.stdout.flush()
         out.stdout.write("\n" + mobility_text.rstrip("\n") + "\n")

@@ -28,8 +28,9 @@ def add_end_effector_option(p: argparse.ArgumentParser) -> None:
 
 def load_robot(args: argparse.Namespace) -> Robot | ParallelRobot:
     """The robot named by ``args.file``, as :func:`acdm.load` decides: a
-    :class:`~acdm.robots.closed.ParallelRobot` when it closes loops."""
-    return load(args.file)
+    :class:`~acdm.robots.closed.ParallelRobot` when it closes loops; the catalogs it names
+    may also be in the folders of ``--allow-path``."""
+    return load(args.file, allow_paths=getattr(args, "allow_path", None) or ())
 
 
 def load_serial(args: argparse.Namespace) -> Robot:

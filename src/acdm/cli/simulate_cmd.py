@@ -19,14 +19,13 @@ from __future__ import annotations
 
 import argparse
 import math
-import sys
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
 
-from acdm.cli.common import EXIT_FAILED, EXIT_OK, Output
+from acdm.cli.common import EXIT_FAILED, EXIT_OK, Output, add_progress_option, show_progress
 from acdm.cli.robot_args import add_end_effector_option, add_robot_argument, load_serial, parse_q
 from acdm.cli.torque_cmd import add_payload_options, gravity_from_args, payload_from_args
 from acdm.errors import ModelError
@@ -75,7 +74,7 @@ def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser],
     p.add_argument("-o", "--output", required=True, metavar="DIR", help="output directory")
     p.add_argument("--frames", type=int, default=MAX_FRAMES, metavar="N",
                    help=f"most GIF frames, 1..{MAX_FRAMES} (default: {MAX_FRAMES})")
-    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    add_progress_option(p)
     p.set_defaults(run=run)
 
 
@@ -159,9 +158,7 @@ def run(args: argparse.Namespace, out: Output) -> int:
     robot = load_serial(args)
     payload = payload_from_args(args, robot)
     gravity = gravity_from_args(args)
-    stream = out.stderr
-    progress = not args.quiet and bool(getattr(stream, "isatty", lambda: False)()) \
-        and stream is sys.stderr
+    progress = show_progress(args, out)
     extra: dict[str, Any] = {}
     if args.cartesian:
         T0, q_start = _target(args.start, robot, args, "--from")

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import argparse
 
-from acdm.cli.common import EXIT_OK, Output
+from acdm.cli.common import EXIT_OK, Output, add_progress_option, show_progress
 from acdm.cli.robot_args import add_end_effector_option, add_robot_argument, load_serial
 from acdm.errors import ModelError
 
@@ -25,8 +25,7 @@ def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser],
     p.add_argument("--samples", type=int, default=1_000_000,
                    help="number of samples (default: 1000000)")
     p.add_argument("--seed", type=int, default=0, help="random seed (default: 0)")
-    p.add_argument("--progress", action=argparse.BooleanOptionalAction, default=None,
-                   help="progress bar on standard error (default: when it is a terminal)")
+    add_progress_option(p)
     add_end_effector_option(p)
     p.set_defaults(run=run)
 
@@ -39,7 +38,7 @@ def run(args: argparse.Namespace, out: Output) -> int:
         raise ModelError(f"--samples must be at least 100, got {args.samples}")
     robot = load_serial(args)
     ws = sample_workspace(robot, args.samples, end_effector=args.ee, seed=args.seed,
-                          progress=args.progress)
+                          progress=show_progress(args, out))
     data = ws.summary()
     if args.output:
         data["file"] = str(save_workspace_plot(robot, ws, args.output))

@@ -34,7 +34,6 @@ import hashlib
 import os
 from collections.abc import Mapping
 from dataclasses import dataclass, field, replace
-from pathlib import Path
 from typing import Any, Literal
 
 import numpy as np
@@ -44,7 +43,8 @@ from pydantic import Field, StrictFloat, StrictInt, StrictStr
 from acdm.catalog.types import metres_per
 from acdm.description import RobotDescription
 from acdm.design._files import Number, Reader, Strict, read_document
-from acdm.errors import AcdmError
+from acdm.documents.paths import AllowPaths, named_file
+from acdm.errors import AcdmError, FileError
 from acdm.kinematics.transforms import rpy as rpy_matrix
 
 __all__ = ["OBJECTIVES", "IKSettings", "Target", "Task", "load_task"]
@@ -229,8 +229,10 @@ def _targets(reader: Reader, spec: _TaskSpec) -> tuple[Target, ...]:
     return tuple(out)
 
 
-def _current(reader: Reader, spec: _TaskSpec) -> RobotDescription | None:
-    """The ``current`` robot (a robot file relative to the task file)."""
+def _current(reader: Reader, spec: _TaskSpec, allow_paths: AllowPaths
+             ) -> RobotDescription | None:
+    """The ``current`` robot (a robot file in the task file's folder or below, or in
+    ``allow_paths``: :mod:`acdm.documents.paths`)."""
     if spec.current is None:
         if "changes" in spec.objectives:
             reader.fail("the objective 'changes' needs the robot assembled now: add "
@@ -239,18 +241,20 @@ def _current(reader: Reader, spec: _TaskSpec) -> RobotDescription | None:
     from acdm.io.robot_file import load_description
 
     doc = reader.doc
-    base_dir = Path(doc.path).parent if doc.path not in ("<mapping>", "<string>") else Path()
-    file = Path(spec.current) if os.path.isabs(spec.current) else base_dir / spec.current
-    if not file.is_file():
-        reader.fail(f"robot file {str(file)!r} does not exist", ("current",))
+    line, column = doc.locate(("current",))
+    file = named_file(spec.current, doc.path if doc.path not in ("<mapping>", "<string>")
+                      else None, allow_paths, key_path=("current",), error=FileError,
+                      line=line, column=column, confine=doc.path != "<mapping>")
     try:
-        return load_description(file)
+        return load_description(file, allow_paths=allow_paths)
     except AcdmError as exc:
         reader.fail(f"the current robot is not valid: {exc}", ("current",))
 
 
-def load_task(source: str | os.PathLike[str] | Mapping[str, Any]) -> Task:
-    """Read and check a task file (path, YAML text or mapping).
+def load_task(source: str | os.PathLike[str] | Mapping[str, Any], *,
+              allow_paths: AllowPaths = ()) -> Task:
+    """Read and check a task file (path, YAML text or mapping); the ``current`` robot
+    file it names must be in its folder or below, or in ``allow_paths``.
 
     Raises:
         FileError: Anything invalid, with the file, key path and line.
@@ -276,7 +280,7 @@ def load_task(source: str | os.PathLike[str] | Mapping[str, Any]) -> Task:
         gravity = (g[0], g[1], g[2])
     if len(set(spec.objectives)) != len(spec.objectives):
         reader.fail("an objective is listed twice", ("objectives",))
-    current = _current(reader, spec)
+    current = _current(reader, spec, allow_paths)
     task = Task(name=spec.name, path=doc.path, length_unit=spec.units.length,
                 targets=_targets(reader, spec),
                 payload_kg=float(spec.payload.mass) if spec.payload else 0.0,

@@ -54,11 +54,11 @@ def _angle(v: float, latex: bool = False) -> str:
 
 def _header(table: MDHTable) -> list[str]:
     u = table.length_unit
-    return ["i", "joint", "alpha_{i-1} (rad)", f"a_{{i-1}} ({u})", "theta_i (rad)", f"d_i ({u})"]
+    return ["i", "joint", "alpha_{i-1} (rad)", f"a_{{i-1}} ({u})", f"d_i ({u})", "theta_i (rad)"]
 
 
 def _cells(table: MDHTable, latex: bool = False) -> list[list[str]]:
-    return [[str(i), r.kind, _angle(r.alpha, latex), _num(r.a), _angle(r.theta, latex), _num(r.d)]
+    return [[str(i), r.kind, _angle(r.alpha, latex), _num(r.a), _num(r.d), _angle(r.theta, latex)]
             for i, r in enumerate(table.rows, start=1)]
 
 
@@ -93,10 +93,11 @@ def to_markdown(table: MDHTable) -> str:
 
 
 def to_csv(table: MDHTable) -> str:
-    """One line per row: ``i,joint,alpha_prev_rad,a_prev_<unit>,theta_rad,d_<unit>``."""
+    """One line per row: ``i,joint,alpha_prev_rad,a_prev_<unit>,d_<unit>,theta_rad`` (the
+    paper's order of Table 2: alpha, a, d, theta)."""
     u = table.length_unit
-    lines = [f"i,joint,alpha_prev_rad,a_prev_{u},theta_rad,d_{u}"]
-    lines += [f"{i},{r.kind},{r.alpha!r},{r.a!r},{r.theta!r},{r.d!r}"
+    lines = [f"i,joint,alpha_prev_rad,a_prev_{u},d_{u},theta_rad"]
+    lines += [f"{i},{r.kind},{r.alpha!r},{r.a!r},{r.d!r},{r.theta!r}"
               for i, r in enumerate(table.rows, start=1)]
     return "\n".join(lines) + "\n"
 
@@ -105,7 +106,7 @@ def to_latex(table: MDHTable) -> str:
     r"""A ``tabular`` with columns :math:`i`, joint, :math:`\alpha_{i-1}`, ..."""
     u = table.length_unit
     head = (rf"$i$ & joint & $\alpha_{{i-1}}$ (rad) & $a_{{i-1}}$ ({u}) & "
-            rf"$\theta_i$ (rad) & $d_i$ ({u}) \\")
+            rf"$d_i$ ({u}) & $\theta_i$ (rad) \\")
     body = [" & ".join(f"${c}$" if k >= 2 else c for k, c in enumerate(cells)) + r" \\"
             for cells in _cells(table, latex=True)]
     return "\n".join([r"\begin{tabular}{clrrrr}", r"\hline", head, r"\hline", *body,
@@ -113,13 +114,13 @@ def to_latex(table: MDHTable) -> str:
 
 
 def to_dict(table: MDHTable) -> dict[str, Any]:
-    """Convention, units, rows (``alpha``, ``a``, ``theta``, ``d``, ``joint``), base, tool."""
+    """Convention, units, rows (``alpha``, ``a``, ``d``, ``theta``, ``joint``), base, tool."""
     return {
         "convention": CONVENTION,
         "length_unit": table.length_unit,
         "angle_unit": "rad",
-        "rows": [{"i": i, "joint": r.kind, "alpha": r.alpha, "a": r.a, "theta": r.theta,
-                  "d": r.d} for i, r in enumerate(table.rows, start=1)],
+        "rows": [{"i": i, "joint": r.kind, "alpha": r.alpha, "a": r.a, "d": r.d,
+                  "theta": r.theta} for i, r in enumerate(table.rows, start=1)],
         "base": table.base.tolist(),
         "tool": table.tool.tolist(),
     }

@@ -199,5 +199,6 @@ def check_ranges(check: RangeCheck, q: ArrayLike, mode: CheckLimits) -> None:
     message = "joint values outside the modules' ranges: " + _describe(check, arr, mask)
     if mode == "error":
         raise JointLimitError(message + '; pass check_limits="ignore" to compute anyway')
-    warnings.warn(message + "; the result is computed anyway (check_limits=\"error\" "
-                  "refuses, \"ignore\" is silent)", JointLimitWarning, stacklevel=3)
+    warnings.warn(JointLimitWarning(message, '; the result is computed anyway '
+                                    '(check_limits="error" refuses, "ignore" is silent)'),
+                  stacklevel=3)

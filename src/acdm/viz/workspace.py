@@ -129,17 +129,22 @@ class Workspace:
         m = self.manipulability["cloud"]
         e, h = self.estimate, self.half_estimate
         u = self.unit
+        m3 = _CUBIC_METRES[u]  # one unit for the volume, in text and JSON alike: m³
         return {
             "end_effector": self.end_effector, "samples": self.samples, "length_unit": u,
-            "volume": {"value": e.volume, "uncertainty": e.uncertainty, "unit": f"{u}^3",
+            "volume": {"value": e.volume * m3, "uncertainty": e.uncertainty * m3, "unit": "m^3",
                        "method": "voxel occupancy, midpoint of [interior, occupied] voxels",
                        "voxel": e.voxel, "occupied_voxels": e.occupied,
-                       "boundary_voxels": e.boundary, "half_samples_value": h.volume},
+                       "boundary_voxels": e.boundary, "half_samples_value": h.volume * m3},
             "bounding_box": {"min": p.min(axis=0).tolist(), "max": p.max(axis=0).tolist()},
             "reach": reach,
             "manipulability": {"samples": int(m.size), "min": float(m.min()),
                                "median": float(np.median(m)), "max": float(m.max())},
         }
+
+
+#: Cubic metres per cubic length unit.
+_CUBIC_METRES = {"mm": 1e-9, "cm": 1e-6, "m": 1.0}
 
 
 def _joint_values(lo: NDArray[np.float64], hi: NDArray[np.float64], seed: int, batch: int,
@@ -204,7 +209,7 @@ def summary_text(ws: Workspace) -> str:
     s = ws.summary()
     v = s["volume"]
     u = ws.unit
-    scale, cu = (1e-9, "m³") if u == "mm" else ((1e-6, "m³") if u == "cm" else (1.0, "m³"))
+    scale, cu = 1.0, "m³"  # the summary's volumes are in m³ already
     lo, hi = s["bounding_box"]["min"], s["bounding_box"]["max"]
     m = s["manipulability"]
     return "\n".join([
