@@ -15,12 +15,14 @@ from typing import TYPE_CHECKING, Any
 from acdm.algebra.parser import parse
 
 if TYPE_CHECKING:
+    from acdm.catalog.types import Catalog
     from acdm.reconfig.api import Reconfiguration
     from acdm.robots.closed import ParallelRobot
     from acdm.robots.dispatch import UrdfRobot
     from acdm.robots.serial import Robot
 
-__all__ = ["ParallelRobot", "Robot", "import_urdf", "load", "parse", "reconfiguration"]
+__all__ = ["ParallelRobot", "Robot", "import_urdf", "load", "load_catalog", "parse",
+           "reconfiguration"]
 
 
 def load(source: str | os.PathLike[str] | Mapping[str, Any], *,
@@ -42,6 +44,21 @@ def load(source: str | os.PathLike[str] | Mapping[str, Any], *,
     from acdm.robots.dispatch import load as load_robot
 
     return load_robot(source, allow_paths=allow_paths)
+
+
+def load_catalog(source: str | os.PathLike[str] | Mapping[str, Any], *,
+                 base: Catalog | None = None) -> Catalog:
+    """Read a module catalog: an acdm catalog file (YAML or JSON) or a CoBRA / Timor
+    module database (``modules.json``), told apart by content, merged over ``base``
+    (default: the built-in catalog; ``Catalog()`` for the file's types alone). See
+    :func:`acdm.catalog.user.load_catalog`.
+
+    Raises:
+        CatalogError: invalid content, with the key path (and line).
+    """
+    from acdm.catalog.user import load_catalog as load_file
+
+    return load_file(source, base=base)
 
 
 def import_urdf(source: str | os.PathLike[str], *, text: str | None = None,

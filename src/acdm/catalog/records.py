@@ -12,9 +12,38 @@ from __future__ import annotations
 from typing import Any
 
 from acdm.algebra.ast import Kind
-from acdm.catalog.types import ModuleType
+from acdm.catalog.parts import Shape
+from acdm.catalog.types import Joint, ModuleType
 
 __all__ = ["type_record"]
+
+
+def _joint_record(j: Joint, unit: str) -> dict[str, Any]:
+    linear = j.kind is Kind.D
+    effort = "force_N" if linear else "torque_Nm"
+    speed = f"max_speed_{unit}_s" if linear else "max_speed_rad_s"
+    record: dict[str, Any] = {
+        "kind": None if j.kind is None else j.kind.value,
+        "axis": [str(v) for v in j.axis], "point": [str(v) for v in j.point],
+        "range": [float(j.lower), float(j.upper)], speed: j.max_speed,
+        f"rated_{effort}": j.rated_effort, f"peak_{effort}": j.peak_effort}
+    if j.name:
+        record["name"] = j.name
+    for key, value in (("gear_ratio", j.gear_ratio), ("max_acceleration", j.max_acceleration),
+                       ("motor_inertia_kgm2", j.motor_inertia_kgm2),
+                       ("friction_coulomb", j.friction_coulomb),
+                       ("friction_viscous", j.friction_viscous)):
+        if value is not None:
+            record[key] = value
+    return record
+
+
+def _shape_record(shape: Shape) -> dict[str, Any]:
+    record: dict[str, Any] = {"shape": shape.kind, "dims": list(shape.dims),
+                              "pose": [list(r) for r in shape.pose]}
+    if shape.mesh is not None:
+        record["file"] = shape.mesh
+    return record
 
 
 def type_record(mt: ModuleType) -> dict[str, Any]:
@@ -33,11 +62,21 @@ def type_record(mt: ModuleType) -> dict[str, Any]:
     }
     j = mt.joint
     if j is not None:
-        effort = "torque_Nm" if mt.kind is Kind.R else "force_N"
-        speed = "max_speed_rad_s" if mt.kind is Kind.R else f"max_speed_{mt.length_unit}_s"
-        record.update({
-            "axis": [str(v) for v in j.axis], "range": [float(j.lower), float(j.upper)],
-            speed: j.max_speed, f"rated_{effort}": j.rated_effort,
-            f"peak_{effort}": j.peak_effort,
-        })
+        joint = _joint_record(j, mt.length_unit)
+        record.update({k: v for k, v in joint.items() if k not in ("kind", "point", "name")})
+    if mt.dof > 1:
+        record["joints"] = [_joint_record(jt, mt.length_unit) for jt in mt.joints]
+    record["bodies"] = [{"name": b.name, "after_joint": b.joint,
+                         "visual": [_shape_record(s) for s in b.visual],
+                         "collision": [_shape_record(s) for s in b.collision],
+                         "mass_kg": None if b.mass is None else b.mass.mass_kg}
+                        for b in mt.bodies]
+    if mt.connectors:
+        record["connectors"] = [{"id": c.id, "code": c.code, "gender": c.gender,
+                                 "type": c.type, "size": list(c.size), "body": c.body}
+                                for c in mt.connectors]
+    if mt.notes:
+        record["notes"] = list(mt.notes)
+    if mt.defect:
+        record["defect"] = mt.defect
     return record

@@ -8,6 +8,7 @@
 
 from __future__ import annotations
 
+import functools
 import os
 import re
 from collections.abc import Mapping, Sequence
@@ -15,7 +16,7 @@ from pathlib import Path
 from typing import Any
 
 from acdm.catalog.builtin import builtin_catalog
-from acdm.catalog.loader import catalog_from_document
+from acdm.catalog.loader import catalog_from_document, folder_of
 from acdm.catalog.types import Catalog
 from acdm.documents.paths import AllowPaths, named_file
 from acdm.documents.yamlsource import MAX_BYTES, load_document
@@ -37,7 +38,9 @@ def load_catalog(
 
     Args:
         source: A ``.yaml``/``.yml``/``.json`` path, YAML text, or a mapping (see
-            :func:`acdm.documents.yamlsource.load_document`).
+            :func:`acdm.documents.yamlsource.load_document`): an acdm catalog or a CoBRA /
+            Timor module database (``modules.json``, :mod:`acdm.catalog.cobra`),
+            told apart by content.
         base: The catalog the file's types override or extend (see
             :meth:`Catalog.merged_over`); ``None`` means the built-in catalog. Pass
             ``Catalog()`` to get the file's types alone.
@@ -54,8 +57,13 @@ def load_catalog(
     >>> cat["Tiny"].surface().xyz, "Type1" in cat
     ((Real('0'), Real('0'), Real('50')), True)
     """
-    doc = load_document(source, error=CatalogError, name=name)
-    catalog = catalog_from_document(doc)
+    if isinstance(source, os.PathLike) or (isinstance(source, str) and "\n" not in source
+                                           and os.path.isfile(source)):
+        path = os.path.abspath(os.fspath(source))
+        st = os.stat(path)
+        catalog = _read_file(path, name or os.fspath(source), st.st_mtime_ns, st.st_size)
+    else:
+        catalog = _read(source, name)
     return catalog.merged_over(builtin_catalog() if base is None else base)
 
 
@@ -102,3 +110,19 @@ def load_named_catalogs(names: Sequence[str], naming_file: str | None, allow_pat
         catalog = load_catalog(file, base=catalog)
         texts.append((file, text))
     return catalog, texts
+
+
+def _read(source: str | os.PathLike[str] | Mapping[str, Any], name: str | None) -> Catalog:
+    from acdm.catalog.cobra_schema import INFINITE_KEYS
+
+    doc = load_document(source, error=CatalogError, name=name, infinite_keys=INFINITE_KEYS)
+    return catalog_from_document(doc, folder=folder_of(source))
+
+
+@functools.lru_cache(maxsize=32)
+def _read_file(path: str, name: str | None, mtime: int, size: int) -> Catalog:
+    """A catalog file read once per content version (the pure-Python YAML composer that
+    locates keys takes about a second for a 50 kB module database). A catalog file's
+    warnings (a non-unit joint axis) come on the first read only."""
+    del mtime, size  # part of the cache key only
+    return _read(path, name)

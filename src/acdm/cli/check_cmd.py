@@ -14,10 +14,14 @@ from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
 from acdm.catalog import builtin_catalog, load_catalog
+from acdm.catalog.cobra_schema import INFINITE_KEYS
 from acdm.cli.closed_chain import check_data
-from acdm.cli.common import EXIT_OK, Output
-from acdm.cli.robot_args import load_robot
+from acdm.cli.common import EXIT_OK, Output, add_progress_option, show_progress
+from acdm.cli.robot_args import add_collision_options, collision_robot, load_robot
+from acdm.collision.survey import CollisionSurvey, survey
 from acdm.documents.yamlsource import load_document
 from acdm.errors import FileError
 from acdm.robots.closed import ParallelRobot
@@ -39,6 +43,12 @@ def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser],
                    help="what the file is (default: told by its suffix and keys)")
     p.add_argument("--convention", choices=("standard", "modified"), default=None,
                    help="D-H tables: the convention, when the table does not say")
+    add_collision_options(p, "robot files: also sample the joint space and report the share "
+                          "of configurations in collision (itself, or an obstacle)")
+    p.add_argument("--samples", type=int, default=100_000, metavar="N",
+                   help="configurations to sample with --collisions (default 100000)")
+    p.add_argument("--seed", type=int, default=0, help="random seed of the samples")
+    add_progress_option(p)
     p.set_defaults(run=run)
 
 
@@ -53,7 +63,7 @@ def file_kind(path: str) -> str:
         return "urdf"
     if suffix == ".csv":
         return "dh-table"
-    doc = load_document(path, error=FileError)
+    doc = load_document(path, error=FileError, infinite_keys=INFINITE_KEYS)
     data = doc.data if isinstance(doc.data, Mapping) else {}
     if "expression" in data:
         return "robot"
@@ -77,12 +87,12 @@ def file_kind(path: str) -> str:
 def run(args: argparse.Namespace, out: Output) -> int:
     """Check ``args.file`` and print what it holds."""
     kind = args.kind or file_kind(args.file)
-    data, text = _CHECKS[kind](args)
+    data, text = _CHECKS[kind](args, out)
     out.emit({"valid": True, "kind": kind, **data}, lambda: text)
     return EXIT_OK
 
 
-def _robot(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
+def _robot(args: argparse.Namespace, out: Output) -> tuple[dict[str, Any], str]:
     robot = load_robot(args)
     data: dict[str, Any] = {
         "name": robot.name, "expression": str(robot.expression), "dof": robot.description.dof,
@@ -95,27 +105,49 @@ def _robot(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
         "units": {"length": robot.units.length, "angle": robot.units.angle},
     }
     extra = ""
+    if getattr(args, "collisions", False):
+        serial, obstacles = collision_robot(args, robot)
+        found = survey(serial.collision_model(obstacles), serial.qlim, samples=args.samples,
+                       seed=args.seed, progress=show_progress(args, out))
+        home = bool(serial.in_collision(np.zeros(serial.dof), obstacles=obstacles))
+        data["collisions"] = {
+            "samples": found.samples, "colliding": found.colliding, "share": found.share,
+            "seed": found.seed, "home_in_collision": home,
+            "pairs": [{"a": a, "b": b, "count": n} for (a, b), n in found.pairs]}
+        extra = _survey_text(found, home)
     if isinstance(robot, ParallelRobot):  # closed chains: acdm.cli.closed_chain
         closed, extra = check_data(robot)
         data.update(closed)
+    closed_chain = isinstance(robot, ParallelRobot)
     text = (f"ok: robot {robot.name!r}: {robot.expression}\n"
-            f"  {robot.description.dof} {'joints' if extra else 'DOF'}, "
+            f"  {robot.description.dof} {'joints' if closed_chain else 'DOF'}, "
             f"{len(robot.instances)} instances, lengths in {robot.units.length}"
             + (f"\n{extra}" if extra else ""))
     return data, text
 
 
-def _catalog(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
+def _survey_text(found: CollisionSurvey, home: bool) -> str:
+    lines = [f"  collisions: {found.share:.1%} of {found.samples} sampled configurations "
+             f"(seed {found.seed}) collide; q = 0 {'collides' if home else 'is free'}"]
+    for (a, b), n in found.pairs[:5]:
+        lines.append(f"    {a} – {b}: in {n / found.samples:.1%} of the samples")
+    return "\n".join(lines)
+
+
+def _catalog(args: argparse.Namespace, out: Output) -> tuple[dict[str, Any], str]:
     catalog = load_catalog(args.file)
     builtin = builtin_catalog()
     user = [name for name in catalog.names if name not in builtin.names or
             catalog[name] != builtin[name]]
-    text = (f"ok: catalog {args.file}: {len(user)} user module type(s): {', '.join(user)}\n"
-            f"  merged over the built-in catalog: {len(catalog.names)} types in all")
-    return {"types": list(catalog.names), "user_types": user}, text
+    unusable = {t.name: t.defect for t in catalog if t.defect}
+    text = "\n".join([
+        f"ok: catalog {args.file}: {len(user)} user module type(s): {', '.join(user)}",
+        f"  merged over the built-in catalog: {len(catalog.names)} types in all",
+        *(f"  unusable: {name}: {why}" for name, why in unusable.items())])
+    return {"types": list(catalog.names), "user_types": user, "unusable": unusable}, text
 
 
-def _inventory(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
+def _inventory(args: argparse.Namespace, _: Output) -> tuple[dict[str, Any], str]:
     from acdm.design.inventory import load_inventory
 
     inv = load_inventory(args.file, allow_paths=getattr(args, "allow_path", None) or ())
@@ -129,7 +161,7 @@ def _inventory(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
             "module_count": list(inv.modules), "length_unit": inv.length_unit}, text
 
 
-def _task(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
+def _task(args: argparse.Namespace, _: Output) -> tuple[dict[str, Any], str]:
     from acdm.design.task import load_task
 
     task = load_task(args.file, allow_paths=getattr(args, "allow_path", None) or ())
@@ -141,7 +173,7 @@ def _task(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
             "length_unit": task.length_unit}, text
 
 
-def _dh_table(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
+def _dh_table(args: argparse.Namespace, _: Output) -> tuple[dict[str, Any], str]:
     from acdm.io.dh_import import import_dh_table
 
     description = import_dh_table(args.file, convention=args.convention)
@@ -151,7 +183,7 @@ def _dh_table(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
             "expression": str(description.expression)}, text
 
 
-def _urdf(args: argparse.Namespace) -> tuple[dict[str, Any], str]:
+def _urdf(args: argparse.Namespace, _: Output) -> tuple[dict[str, Any], str]:
     from acdm.io.urdf_import import import_urdf
 
     result = import_urdf(args.file, mimic="free")

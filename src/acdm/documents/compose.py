@@ -111,10 +111,12 @@ class _Anchored:
 
 
 class _Composer:
-    def __init__(self, path: str, error: type[FileError], json_mode: bool) -> None:
+    def __init__(self, path: str, error: type[FileError], json_mode: bool,
+                 infinite_keys: frozenset[str] = frozenset()) -> None:
         self.path = path
         self.error = error
         self.json_mode = json_mode
+        self.infinite_keys = infinite_keys
         self.located: list[tuple[KeyPath, tuple[int, int]]] = []
         self.nodes = 0
         self.aliases = 0
@@ -304,9 +306,11 @@ class _Composer:
             problem = f"non-finite number {quote(text)} is not allowed; write a finite number"
         self.fail(problem, key_path, event)
 
-    def plain_string(self, text: str, event: Any, key_path: KeyPath) -> str:
+    def plain_string(self, text: str, event: Any, key_path: KeyPath) -> str | float:
         if self.json_mode and event.style in (None, "") and text in (
                 "NaN", "Infinity", "-Infinity"):
+            if text != "NaN" and key_path and key_path[-1] in self.infinite_keys:
+                return -math.inf if text.startswith("-") else math.inf
             self.fail(f"non-finite number {text} is not allowed", key_path, event)
         return text
 
@@ -323,8 +327,9 @@ def _position(text: str, offset: int) -> tuple[int, int]:
     return before.count("\n") + 1, offset - (before.rfind("\n") + 1) + 1
 
 
-def compose_text(text: str, path: str, error: type[FileError],
-                 json_mode: bool = False) -> tuple[dict[object, object], Locations]:
+def compose_text(text: str, path: str, error: type[FileError], json_mode: bool = False,
+                 infinite_keys: frozenset[str] = frozenset()
+                 ) -> tuple[dict[object, object], Locations]:
     """Read the YAML ``text`` as data and the 1-based (line, column) of every key and list
     item by key path.
 
@@ -333,7 +338,9 @@ def compose_text(text: str, path: str, error: type[FileError],
         path: What to call the source in messages.
         error: The :class:`~acdm.errors.FileError` subclass to raise.
         json_mode: Refuse the bare words ``NaN``, ``Infinity`` and ``-Infinity`` (the
-            text is JSON read for its locations).
+            text is JSON read for its locations), except ``±Infinity`` as the value of a
+            key in ``infinite_keys``.
+        infinite_keys: See ``json_mode``.
 
     Returns:
         The top-level mapping and the locations.
@@ -342,7 +349,7 @@ def compose_text(text: str, path: str, error: type[FileError],
         FileError: (of class ``error``) with key path, line and column, for malformed
             YAML and for each refusal listed in the module docstring.
     """
-    composer = _Composer(path, error, json_mode)
+    composer = _Composer(path, error, json_mode, infinite_keys)
     parser: Any = None
     try:
         parser = _EVENTS(text)

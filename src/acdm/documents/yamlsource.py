@@ -75,8 +75,9 @@ class Document:
         return None, None
 
 
-def _compose(text: str, path: str, error: type[FileError], json_mode: bool) -> Document:
-    data, locations = compose_text(text, path, error, json_mode)
+def _compose(text: str, path: str, error: type[FileError], json_mode: bool,
+             infinite_keys: frozenset[str] = frozenset()) -> Document:
+    data, locations = compose_text(text, path, error, json_mode, infinite_keys)
     return Document(data, path, locations)
 
 
@@ -89,17 +90,21 @@ def _position(text: str, offset: int) -> tuple[int, int]:
     return before.count("\n") + 1, offset - (before.rfind("\n") + 1) + 1
 
 
-def _load_json(text: str, path: str, error: type[FileError]) -> Document:
+def _load_json(text: str, path: str, error: type[FileError],
+               infinite_keys: frozenset[str] = frozenset()) -> Document:
     # Limits and locations (and located duplicate / non-finite errors) first, from the
     # streaming YAML composer: valid JSON with tabs as blanks is YAML, and a tab is one
     # column either way. Then the JSON reader decides what the data is.
     try:
-        located = _compose(text.replace("\t", " "), path, error, json_mode=True)
+        located = _compose(text.replace("\t", " "), path, error, json_mode=True,
+                           infinite_keys=infinite_keys)
         locations = located.locations
+        misplaced = False
     except FileError as exc:
         if not exc.message.startswith("invalid JSON"):
             raise  # a limit, or a duplicate / non-finite value, with its line
         locations = {}  # the YAML reader disagrees with the JSON one: no locations
+        misplaced = bool(infinite_keys)
     problems: list[str] = []
 
     def pairs(items: list[tuple[str, Any]]) -> dict[str, Any]:
@@ -111,6 +116,8 @@ def _load_json(text: str, path: str, error: type[FileError]) -> Document:
         return result
 
     def constant(name: str) -> float:
+        if name != "NaN" and infinite_keys:  # where it may be: checked by _compose above
+            return -math.inf if name.startswith("-") else math.inf
         problems.append(f"non-finite number {name} is not allowed")
         return 0.0
 
@@ -130,6 +137,8 @@ def _load_json(text: str, path: str, error: type[FileError]) -> Document:
         raise error("invalid JSON: nested too deeply", path=path) from None
     except ValueError as exc:  # e.g. an integer with too many digits
         raise error(f"invalid JSON: {str(exc)[:80]}", path=path) from None
+    if misplaced and _misplaced_infinity(data, infinite_keys):
+        problems.append("non-finite number Infinity is not allowed here")
     if problems:
         raise error(problems[0], path=path)
     if not isinstance(data, dict):
@@ -138,6 +147,20 @@ def _load_json(text: str, path: str, error: type[FileError]) -> Document:
     if not locations:
         _check_size(data, path, error)
     return Document(data, path, locations)
+
+
+def _misplaced_infinity(data: object, keys: frozenset[str], key: object = None) -> bool:
+    """Whether an infinite number sits under a key not in ``keys`` (iterative walk)."""
+    stack = [(data, key)]
+    while stack:
+        value, where = stack.pop()
+        if isinstance(value, dict):
+            stack.extend((v, k) for k, v in value.items())
+        elif isinstance(value, list):
+            stack.extend((v, where) for v in value)
+        elif isinstance(value, float) and math.isinf(value) and where not in keys:
+            return True
+    return False
 
 
 def _check_size(data: object, path: str, error: type[FileError]) -> None:
@@ -183,6 +206,7 @@ def load_document(
     *,
     error: type[FileError] = FileError,
     name: str | None = None,
+    infinite_keys: frozenset[str] = frozenset(),
 ) -> Document:
     """Read ``source`` as data.
 
@@ -195,6 +219,9 @@ def load_document(
         error: The :class:`~acdm.errors.FileError` subclass to raise.
         name: What to call the source in messages (default: the path, ``"<string>"``
             or ``"<mapping>"``).
+        infinite_keys: For JSON files: keys whose value may be ``Infinity`` or
+            ``-Infinity`` (read as ``±math.inf``; a CoBRA database's unlimited joint
+            limits). ``NaN`` is refused everywhere.
 
     Returns:
         The document; its data is a ``dict`` (or the given mapping).
@@ -222,7 +249,7 @@ def load_document(
         path = name or source
         text = _read(source, error)
         if source.lower().endswith(".json"):
-            return _load_json(text, path, error)
+            return _load_json(text, path, error, infinite_keys)
         return _compose(text, path, error, json_mode=False)
     if "\n" in source or ":" in source or not source.strip():
         return _compose(source, name or "<string>", error, json_mode=False)

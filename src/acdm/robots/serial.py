@@ -10,7 +10,7 @@ differ: :mod:`acdm.robots.base`).
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from functools import cached_property
 from typing import TYPE_CHECKING, Any
@@ -26,6 +26,8 @@ from acdm.kinematics.model import KinematicModel, build_model
 from acdm.robots.base import RobotBase
 
 if TYPE_CHECKING:
+    from acdm.collision import CollisionModel, Contact
+    from acdm.description.obstacles import Obstacle
     from acdm.dynamics.bodies import BodyModel, Payloads
     from acdm.dynamics.payload import MaxPayload
     from acdm.dynamics.ratings import RatingReport
@@ -33,6 +35,7 @@ if TYPE_CHECKING:
     from acdm.ik.context import IKContext
     from acdm.ik.result import IKBatchResult, IKResult
     from acdm.kinematics.dh import MDHTable
+    from acdm.kinematics.shapes import ShapeModel
     from acdm.kinematics.singularity import SingularityReport
     from acdm.motion.cartesian import CartesianPath
     from acdm.motion.simulate import SimulationResult
@@ -107,8 +110,7 @@ class Robot(RobotBase):
         :data:`acdm.exact.MAX_INPUT` is a :class:`~acdm.errors.ModelError` in every mode
         (so that every result is finite)."""
         check_ranges(self.range_check, q, check_limits)
-        T = forward.fkine(self.model, q, end_effector)
-        return T
+        return evaluate.fkine(self.model, q, end_effector)  # compiled kernels
 
     def fkine_all(self, q: ArrayLike, *, check_limits: CheckLimits = "warn"
                   ) -> NDArray[np.float64]:
@@ -307,12 +309,26 @@ class Robot(RobotBase):
     def ikine(self, T: ArrayLike, q0: ArrayLike | None = None, *,
               mask: ArrayLike | None = None, restarts: int = 20, seed: int | None = 0,
               tol: float | tuple[float, float] = 1e-6, end_effector: str | int | None = None,
-              max_iterations: int = 100, method: str = "lm") -> IKResult:
-        """Inverse kinematics of one ``(4, 4)`` target (see :func:`acdm.ik.api.ikine`)."""
-        result: IKResult = _ik_api().ikine(
-            self.ik_context, T, q0, mask=mask, restarts=restarts, seed=seed, tol=tol,
-            end_effector=end_effector, max_iterations=max_iterations, method=method)
-        return result
+              max_iterations: int = 100, method: str = "lm", collision_free: bool = False,
+              obstacles: Sequence[Obstacle] = (), attempts: int = 20) -> IKResult:
+        """Inverse kinematics of one ``(4, 4)`` target (see :func:`acdm.ik.api.ikine`).
+
+        With ``collision_free``, up to ``attempts`` solves from new random starts until a
+        solution is free of collisions with itself and ``obstacles`` (and the robot
+        file's); ``reason`` says when none is (:mod:`acdm.collision.ik`)."""
+        def solve(start: ArrayLike | None, attempt_seed: int | None) -> IKResult:
+            result: IKResult = _ik_api().ikine(
+                self.ik_context, T, start, mask=mask, restarts=restarts, seed=attempt_seed,
+                tol=tol, end_effector=end_effector, max_iterations=max_iterations,
+                method=method)
+            return result
+
+        if not collision_free:
+            return solve(q0, seed)
+        from acdm.collision.ik import collision_free as free
+
+        cm = self.collision_model(obstacles)
+        return free(solve, lambda q: bool(cm.collides(cm.q_array(q))[0]), q0, seed, attempts)
 
     def ikine_batch(self, targets: ArrayLike, q0: ArrayLike | None = None, *,
                     mask: ArrayLike | None = None, restarts: int = 20, seed: int | None = 0,
@@ -336,11 +352,66 @@ class Robot(RobotBase):
 
         return IKContext(self.model, self.qlim)
 
+    # -- shapes and collision checks (acdm.kinematics.shapes, acdm.collision; coal) --
+
+    @cached_property
+    def shape_model(self) -> ShapeModel:
+        """Every visual and collision shape and the rigid link carrying it (built once;
+        see :mod:`acdm.kinematics.shapes`)."""
+        from acdm.kinematics.shapes import shape_model
+
+        return shape_model(self.description, self.model)
+
+    def collision_model(self, obstacles: Sequence[Obstacle] = ()) -> CollisionModel:
+        """The collision shapes, checked pairs and coal geometries, with the robot
+        file's obstacles and ``obstacles`` (built once per obstacle set)."""
+        key = tuple(obstacles)
+        if key not in self._collision_models:
+            from acdm.collision import collision_model
+
+            self._collision_models[key] = collision_model(self.description, self.model, key)
+        model: CollisionModel = self._collision_models[key]
+        return model
+
+    def in_collision(self, q: ArrayLike, *, obstacles: Sequence[Obstacle] = ()
+                     ) -> bool | NDArray[np.bool_]:
+        """Whether the robot hits itself (the adjacent rule, :mod:`acdm.collision`) or an
+        obstacle: a bool for ``q`` of shape ``(dof,)``, an ``(N,)`` bool array for
+        ``(N, dof)`` (compiled broad phase on all cores; coal decides)."""
+        cm = self._collision_model if not obstacles else self.collision_model(obstacles)
+        if type(q) is np.ndarray and q.shape == (cm.dof,) and q.dtype == np.float64 \
+                and q.flags.c_contiguous:
+            return cm.collides_one(q)  # the common single call, without conversions
+        arr = cm.q_array(q)
+        return cm.collides_one(arr[0]) if np.ndim(q) == 1 else cm.collides(arr)
+
+    def collisions(self, q: ArrayLike, *, obstacles: Sequence[Obstacle] = ()
+                   ) -> tuple[Contact, ...]:
+        """Every checked pair at one configuration ``q`` ``(dof,)``: colliding pairs
+        first, then by distance (robot length unit; coal's)."""
+        if np.shape(q) != (self.dof,):
+            from acdm.errors import ModelError
+
+            raise ModelError(f"collisions() takes one q of shape ({self.dof},), got shape "
+                             f"{np.shape(q)}; use in_collision() for a batch")
+        return self.collision_model(obstacles).contacts(np.asarray(q, dtype=np.float64))
+
+    @cached_property
+    def _collision_model(self) -> CollisionModel:
+        """The collision model with the robot file's obstacles only (not pickled)."""
+        return self.collision_model()
+
+    @cached_property
+    def _collision_models(self) -> dict[tuple[Obstacle, ...], Any]:
+        """Collision models per obstacle set (not pickled)."""
+        return {}
+
     # -- interoperability (acdm.io.urdf_export, mjcf_export) --
 
     def to_urdf(self) -> str:
         """The robot as URDF text: SI units, a link per module with its mass, centre of
-        mass, inertia and envelope box, limits from the ratings (trees only)."""
+        mass, inertia and visual and collision shapes, limits from the ratings (trees
+        only); :func:`acdm.io.urdf_export.write_urdf` also writes its meshes."""
         from acdm.io.urdf_export import to_urdf
 
         return to_urdf(self.description, self.model)
