@@ -119,7 +119,7 @@ def test_pictures_motion_workspace(example: tuple[str, acdm.Robot], tmp_path: Pa
     start = " ".join(f"{v:.4f}" for v in (lo + hi) / 2)
     end = " ".join(f"{v:.4f}" for v in (lo + hi) / 2 + (hi - lo) * 0.05)
     ok("simulate", path, "--from", start, "--to", end, "-o", str(tmp_path / "sim"),
-       "--frames", "3", "--quiet")
+       "--frames", "3", "--no-progress")
     assert any((tmp_path / "sim").iterdir())
     ok("animate", path, "--path", f"{start}; {end}", "-o", str(tmp_path / "arm.gif"),
        "--frames", "3")

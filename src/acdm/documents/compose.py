@@ -19,8 +19,8 @@ counts as that many values.
 >>> data, where = compose_text("a: &x [1, 2]\\nb: *x\\n", "<string>", FileError)
 >>> data
 {'a': [1, 2], 'b': [1, 2]}
->>> where[("b", 1)]
-(1, 8)
+>>> where[("b",)], where[("b", 1)]  # the alias's copy is located at the anchored value
+((2, 1), (1, 11))
 """
 
 from __future__ import annotations
