@@ -1,7 +1,7 @@
 """CoBRA / Timor module databases as acdm catalogs (the format: :mod:`.cobra_schema`).
 
-How a CoBRA module becomes a :class:`~acdm.catalog.types.ModuleType` (README, "Real
-module sets"; ``docs/module-sets.md``):
+How a CoBRA module becomes a :class:`~acdm.catalog.types.ModuleType`
+(``docs/module-sets.md``):
 
 - **Name.** The type is named after the module's ``header.name``; two modules of one
   name make the database ambiguous (an error that lists their IDs).

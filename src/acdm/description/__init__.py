@@ -1,7 +1,7 @@
 """A robot as data: its expression, the module bound to every instance, units, base
 and tool. No kinematics here — :mod:`acdm.kinematics` builds the model from this.
 
-Semantics of a binding (documented in the README, "Robot files"):
+Semantics of a binding (documented in docs/robot-files.md):
 
 - ``type`` names a module type of the catalog; it gives the module's geometry
   (surfaces, joint axis), mass and ratings.

@@ -1,7 +1,7 @@
 """Checks of the closed-chain parts of a robot file: ``branches``, ``actuated`` and
 ``platform_home`` (called by :func:`acdm.description.describe`).
 
-Robot-file keys (all optional; README "Parallel and hybrid robots")::
+Robot-file keys (all optional; docs/closed-chains.md)::
 
     expression: "(R1 · D2 · R3 + R4 · D5 · R6 + R7 · D8 · R9) · L10"
     actuated: [D2, D5, D8]          # the driven joints; the other leg joints are passive

@@ -48,7 +48,9 @@ def named_file(name: str, naming_file: str | os.PathLike[str] | None, allow_path
         naming_file: The file that names it; ``None`` for text or a mapping (then names
             are relative to, and confined to, the current folder).
         allow_paths: Further folders (or single files) a named file may be in.
-        key_path, line, column: Where the name is, for the error.
+        key_path: Where the name is in the naming file, for the error.
+        line: Its line, where known.
+        column: Its column, where known.
         error: The :class:`~acdm.errors.FileError` subclass to raise.
         confine: ``False`` for names that come from code (a mapping built by a
             program), not from a file: then any existing file is accepted.

@@ -1,6 +1,6 @@
 """The rigid bodies of a robot, from the module types' mass properties.
 
-Assumptions (README, "Joint-level calculations"):
+Assumptions (docs/dynamics.md):
 
 - Every module instance is one rigid body with its catalog
   :class:`~acdm.catalog.types.MassProperties` (mass, centre of mass in the module frame,

@@ -226,7 +226,8 @@ def import_dh_table(source: str | os.PathLike[str], *, convention: str | None = 
             must agree with the file when both say.
         text: The file's content, if already read.
         name: Robot name (default: the file's stem).
-        length_unit, angle_unit: Units of a CSV table.
+        length_unit: Length unit of a CSV table.
+        angle_unit: Angle unit of a CSV table.
         catalog: Where ``module`` names are looked up (default: the built-in catalog).
 
     >>> table = "type,alpha,a,d,theta\\nR,0,0,420,0\\nR,pi/2,0,0,pi/2\\n"

@@ -1,7 +1,7 @@
 """A robot as a tree of rigid links and one-axis joints, in SI units: what URDF and
 MJCF exports write.
 
-How a module instance becomes a link (README, "Export"):
+How a module instance becomes a link (docs/interop.md, "Export"):
 
 - Every instance is one link, named after it (``R1`` → link ``R1_link``, joint ``R1``);
   the tree's root is the link ``base_link``, the robot's base frame (the world frame

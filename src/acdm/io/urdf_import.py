@@ -1,6 +1,6 @@
 """URDF import: a URDF tree becomes an acdm robot with explicit-geometry modules.
 
-How (README, "Import"):
+How (docs/interop.md, "Import"):
 
 - **Every URDF link is one module instance**, numbered in depth-first order from the
   root: the root link is ``L0``; a link carried by a revolute or continuous joint is an

@@ -1,7 +1,7 @@
 """The kinematic model of a robot description: one transform ``A_i(q_i)`` per module
 instance, arranged as a serial chain or a tree of chains.
 
-How an expression becomes transforms (README, "From expression to model"):
+How an expression becomes transforms (docs/model.md):
 
 - An instance with explicit ``dh`` is one modified D-H step
   ``RotX(alpha)·TransX(a)·RotZ(theta + q)·TransZ(d)`` (``d + q`` for D); the frame

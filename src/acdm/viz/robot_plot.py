@@ -1,6 +1,6 @@
 """A 3D picture of a robot at a pose (matplotlib, Agg): module boxes, joint axes, frames.
 
-What is drawn (README, "Pictures"):
+What is drawn (docs/pictures.md):
 
 - Each module with shapes (its type's visual geometry, :mod:`acdm.kinematics.shapes`)
   is drawn as those shapes where the model puts them: boxes, cylinders and spheres as
