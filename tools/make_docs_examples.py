@@ -5,7 +5,8 @@ with ``$ acdm`` are commands (a trailing ``\\`` continues one), the lines after 
 command are its output. This script runs each command (``acdm`` is this checkout's
 command line, run as ``python -m acdm.cli.main``) in a scratch folder where
 ``examples/`` is the repository's, and writes what it printed (standard output, then
-standard error) below it. ``tests/docs/test_console_examples.py`` runs the same
+standard error) below it; the commands of one block share a scratch folder, each block
+has its own. ``tests/docs/test_console_examples.py`` runs the same
 commands and compares, with the parts that change from run to run masked
 (:func:`mask`), so an example cannot go stale.
 
@@ -26,10 +27,12 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 PAGES = [ROOT / "README.md", *sorted((ROOT / "docs").glob("*.md"))]
 BLOCK = re.compile(r"^```console\n(.*?)^```", re.MULTILINE | re.DOTALL)
-#: What changes between runs of the same command: durations, rates, overheads.
+#: What changes between runs of the same command: durations, rates, overheads, and the
+#: number of workers (the machine's cores).
 _VOLATILE = re.compile(r"\b\d+(?:\.\d+)?(?:e[-+]?\d+)? ?(?:s|ms|µs|min)\b"
                        r"|\b\d+(?:\.\d+)?(?:/s|cand/s)"
-                       r"|overhead \d+(?:\.\d+)?%|\b\d+:\d\d(?::\d\d)?\b")
+                       r"|overhead \d+(?:\.\d+)?%|\b\d+:\d\d(?::\d\d)?\b"
+                       r"|workers: \d+|on \d+ worker\(s\)")
 
 
 def mask(text: str) -> str:
@@ -84,18 +87,22 @@ def scratch() -> tempfile.TemporaryDirectory[str]:
     return folder
 
 
+def fresh(block: str) -> str:
+    """:func:`render` in a scratch folder of its own (the commands of one block share it)."""
+    with scratch() as name:
+        return render(block, Path(name))
+
+
 def main(argv: list[str]) -> int:
     check = "--check" in argv
     stale = []
-    with scratch() as name:
-        for page in PAGES:
-            text = page.read_text(encoding="utf-8")
-            new = BLOCK.sub(lambda m: "```console\n" + render(m.group(1), Path(name)) + "```",
-                            text)
-            if mask(new) != mask(text):
-                stale.append(page.relative_to(ROOT).as_posix())
-                if not check:
-                    page.write_text(new, encoding="utf-8")
+    for page in PAGES:
+        text = page.read_text(encoding="utf-8")
+        new = BLOCK.sub(lambda m: "```console\n" + fresh(m.group(1)) + "```", text)
+        if mask(new) != mask(text):
+            stale.append(page.relative_to(ROOT).as_posix())
+            if not check:
+                page.write_text(new, encoding="utf-8")
     for page in stale:
         print(f"{'out of date' if check else 'rewrote'}: {page}")
     return 1 if check and stale else 0

@@ -1,12 +1,14 @@
 """Regenerate the pictures in docs/images/ (python tools/make_pictures.py).
 
 Every picture is drawn with the library (acdm.viz) from the example robot files, so it
-shows what ``acdm plot`` and ``acdm workspace`` give. Each PNG is kept below 300 KB.
+shows what ``acdm plot`` and ``acdm workspace`` give; the Pareto front is that of the
+design search of docs/design.md. Each PNG is kept below 300 KB.
 """
 
 from __future__ import annotations
 
 import sys
+import tempfile
 from pathlib import Path
 
 import numpy as np
@@ -54,6 +56,21 @@ def main() -> None:
         robot = acdm.load(EXAMPLES / f"{stem}.yaml")
         ws = sample_workspace(robot, samples, colour_samples=5_000, progress=True)
         _check(save_workspace_plot(robot, ws, OUT / f"workspace-{stem}.png", dpi=70))
+    _check(design_pareto(OUT / "design-pareto.png"))
+
+
+def design_pareto(target: Path) -> Path:
+    """The Pareto front of docs/design.md's example search (about a minute on 2 cores):
+    the same search, so the picture and the page's table agree."""
+    from acdm.cli.main import main as acdm_main
+
+    with tempfile.TemporaryDirectory() as folder:
+        code = acdm_main(["design", str(EXAMPLES / "design-inventory.yaml"),
+                          str(EXAMPLES / "design-task.yaml"), "-o", f"{folder}/results.db",
+                          "--pareto", str(target)])
+    if code != 0:
+        sys.exit(f"the design search for {target.name} failed ({code})")
+    return target
 
 
 if __name__ == "__main__":
