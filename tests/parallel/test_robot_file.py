@@ -113,16 +113,36 @@ def test_platform_surfaces_need_a_link_platform() -> None:
         load_description(data)
 
 
-def test_unsupported_loops_say_why() -> None:
-    data = {"name": "t", "expression": "(R1 + R2) · L3 · (R4 + R5) · L6",
-            "modules": {n: {"dh": {}} for n in ("R1", "R2", "L3", "R4", "R5", "L6")}}
+def test_a_sum_right_after_a_sum_says_why() -> None:
+    data = {"name": "t", "expression": "(R1 + R2) · (R4 + R5) · L6",
+            "modules": {n: {"dh": {}} for n in ("R1", "R2", "R4", "R5", "L6")}}
     r = make(data)
-    with pytest.raises(NotSupportedError, match="one closed sum"):
+    with pytest.raises(NotSupportedError, match="platform module to end on"):
         r.model  # noqa: B018
     data["actuated"] = ["R1"]
-    with pytest.raises(RobotFileError, match="one closed sum") as info:
+    with pytest.raises(RobotFileError, match="platform module to end on") as info:
         load_description(data)
     assert info.value.key_path == ("expression",)
+
+
+def test_keys_of_nested_and_stacked_sums() -> None:
+    data = {"name": "t", "expression": "(R1 · L2 · (R3 · L4 + R5 · L6) + R7 · L8) · L9 · "
+                                       "(R10 · L11 + R12 · L13) · L14",
+            "actuated": ["R1"],
+            "branches": {"R3": {"base": {"xyz": [0, 10, 0]}, "platform": {"xyz": [0, 10, 0]}},
+                         "R10": {"platform": {"xyz": [5, 0, 0]}}},
+            "platform_home": {"L9": {"xyz": [0, 0, 100]}},
+            "modules": {n: {"dh": {}} for n in ("R1", "L2", "R3", "L4", "R5", "L6", "R7", "L8",
+                                                "L9", "R10", "L11", "R12", "L13", "L14")}}
+    d = load_description(data)
+    assert dict(d.platform_homes)["L9"].xyz[2] == 100
+    bad = {**data, "branches": {"R1": {"platform": {"xyz": [0, 0, 0]}}}}
+    with pytest.raises(RobotFileError, match="ends in a sum") as info:
+        load_description(bad)
+    assert info.value.key_path == ("branches", "R1", "platform")
+    with pytest.raises(RobotFileError, match="not a platform") as info:
+        load_description({**data, "platform_home": {"L8": {"xyz": [0, 0, 0]}}})
+    assert info.value.key_path == ("platform_home", "L8")
 
 
 def test_kinematics_needs_actuators_and_shapes() -> None:

@@ -20,10 +20,12 @@ def _on_arm() -> dict[str, object]:
     modules = {"R1": {"type": "Type1"}, "L2": {"type": "Link100"}, "L12": {"dh": {}}}
     for base, d, top in (("R3", "D4", "R5"), ("R6", "D7", "R8"), ("R9", "D10", "R11")):
         modules.update({base: dh["R"], d: dh["D"], top: dh["P"]})
+    home = {**src["platform_home"], "xyz": [*src["platform_home"]["xyz"][:2], 393]}
     return {"name": "rpr-on-arm", "expression": f"R1 · L2 · ({LEGS}) · L12",
             "actuated": ["D4", "D7", "D10"],
             "branches": {rename[k]: v for k, v in src["branches"].items()},
-            "platform_home": src["platform_home"], "modules": modules}
+            "platform_home": home,  # base frame: on the arm, 393 mm up
+            "modules": modules}
 
 
 def test_platform_rides_on_the_serial_arm() -> None:

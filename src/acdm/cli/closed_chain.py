@@ -43,7 +43,7 @@ def run_fk(robot: ParallelRobot, args: argparse.Namespace, out: Output) -> int:
     unit = robot.units.length
     tool = {k: v for k, v in res.tool.items() if args.ee is None or k == args.ee}
     if args.ee is not None and not tool:
-        robot.model.tail.branch(args.ee)  # raises with the valid names
+        robot.model.end_effector(args.ee)  # raises with the valid names
     data: dict[str, Any] = {
         "success": res.success, "reason": res.reason, "actuated": list(robot.actuated),
         "q_actuated": q.tolist(), "joint_names": list(robot.joint_names), "q": res.q.tolist(),

@@ -10,6 +10,9 @@ Semantics of a binding (documented in the README, "Robot files"):
   still provides mass and ratings). ``theta`` is the joint offset of an R instance,
   ``d`` the offset of a D instance's variable.
 - ``kind`` is needed only for an ``N`` instance bound with ``dh`` and no type.
+- ``range`` gives a joint's range (overriding the type's; the only one a
+  kinematics-only joint has), ``cone`` the cone limit of the universal or spherical
+  joint (``×`` group) a rotary joint starts.
 
 Closed chains (``B · (C1 + … + Ck) · P``, see :mod:`acdm.parallel`) add
 :class:`BranchAnchors` (where each leg attaches on the base and on the platform),
@@ -24,11 +27,12 @@ from acdm.description.types import (
     LENGTH_UNITS,
     Binding,
     BranchAnchors,
+    ConeLimit,
     DHParams,
     Instance,
     RobotDescription,
     Units,
 )
 
-__all__ = ["ANGLE_UNITS", "LENGTH_UNITS", "Binding", "BranchAnchors", "DHParams", "Instance",
-           "RobotDescription", "Units", "describe"]
+__all__ = ["ANGLE_UNITS", "LENGTH_UNITS", "Binding", "BranchAnchors", "ConeLimit", "DHParams",
+           "Instance", "RobotDescription", "Units", "describe"]

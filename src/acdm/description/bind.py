@@ -4,6 +4,7 @@
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping
 
 from acdm.algebra.ast import Cross, Expr, Kind, Parallel, Serial, Term, iter_nodes
@@ -70,7 +71,33 @@ def _resolve(term: Term, binding: Binding, catalog: Catalog, path: str) -> Insta
         except CatalogError as exc:
             raise RobotFileError(f"{term.name}_{term.surface}: {exc.message}", path=path,
                                  key_path=("expression",)) from None
-    return Instance(term=term, kind=kind, module_type=module_type, dh=binding.dh)
+    _check_limits(term, kind, binding, path)
+    return Instance(term=term, kind=kind, module_type=module_type, dh=binding.dh,
+                    range=binding.range, cone=binding.cone)
+
+
+def _check_limits(term: Term, kind: Kind, binding: Binding, path: str) -> None:
+    where = ("modules", term.name)
+    if binding.range is not None:
+        if kind not in (Kind.R, Kind.D):
+            raise RobotFileError(f"{term.name} is a link; only joints (R, D) have a 'range'",
+                                 path=path, key_path=(*where, "range"))
+        if binding.range[0] > binding.range[1]:
+            raise RobotFileError(f"{term.name}: range lower limit {binding.range[0]} is above "
+                                 f"the upper limit {binding.range[1]}", path=path,
+                                 key_path=(*where, "range"))
+    if binding.cone is not None:
+        if kind is not Kind.R:
+            raise RobotFileError(f"{term.name}: a 'cone' limit belongs to the first rotary joint "
+                                 "of a universal or spherical joint (R × R …)", path=path,
+                                 key_path=(*where, "cone"))
+        if not 0 < float(binding.cone.half_angle) <= math.pi:
+            raise RobotFileError(f"{term.name}: the cone half-angle must be in (0, pi], got "
+                                 f"{binding.cone.half_angle}", path=path,
+                                 key_path=(*where, "cone"))
+        if sum(float(v) ** 2 for v in binding.cone.axis) < 1e-18:
+            raise RobotFileError(f"{term.name}: the cone axis must not be zero", path=path,
+                                 key_path=(*where, "cone", "axis"))
 
 
 _KIND_WORD = {Kind.R: "rotary joint", Kind.D: "displacement joint", Kind.L: "link",
@@ -95,6 +122,7 @@ def describe(
     branches: Mapping[str, BranchAnchors] | None = None,
     actuated: tuple[str, ...] = (),
     platform_home: Pose | None = None,
+    platform_homes: Mapping[str, Pose] | None = None,
     path: str = "<mapping>",
 ) -> RobotDescription:
     """Bind every instance of ``expression`` and check the bindings.
@@ -107,8 +135,10 @@ def describe(
 
     ``attachments`` maps the first instance of a branch of a sum (``B · (C1 + C2)``)
     to the surface code of B that the branch is mounted on (default: B's own code).
-    ``branches``, ``actuated`` and ``platform_home`` describe a closed chain; they are
-    checked by :func:`acdm.description.closed_chain.check_closed_chain`.
+    ``branches``, ``actuated``, ``platform_home`` and ``platform_homes`` describe a
+    closed chain; they are checked by
+    :func:`acdm.description.closed_chain.check_closed_chain`. A ``cone`` limit must
+    start a ``×`` group.
     """
     terms = expression.terms()
     names = [t.name for t in terms]
@@ -135,13 +165,28 @@ def describe(
                         key_path=("modules", item.name))
     attach = dict(attachments or {})
     _check_attachments(expression, by_name, attach, path)
+    _check_cones(expression, by_name, path)
     anchors = dict(branches or {})
-    check_closed_chain(expression, by_name, anchors, actuated, platform_home, attach, path)
+    homes = dict(platform_homes or {})
+    check_closed_chain(expression, by_name, anchors, actuated, platform_home, attach, path,
+                       homes)
     return RobotDescription(name=name, expression=expression, instances=instances,
                             units=units or Units(), base=base, tool=tool,
                             attachments=tuple(sorted(attach.items())), catalog=catalog,
                             branches=tuple(anchors[k] for k in sorted(anchors)),
-                            actuated=tuple(actuated), platform_home=platform_home)
+                            actuated=tuple(actuated), platform_home=platform_home,
+                            platform_homes=tuple(sorted(homes.items())))
+
+
+def _check_cones(expression: Expr, by_name: Mapping[str, Instance], path: str) -> None:
+    firsts = {node.items[0].terms()[0].name for node in iter_nodes(expression)
+              if isinstance(node, Cross)}
+    for inst in by_name.values():
+        if inst.cone is not None and inst.name not in firsts:
+            raise RobotFileError(
+                f"{inst.name} has a 'cone' limit but does not start a universal or spherical "
+                f"joint (a × group such as {inst.name} × R…); give the range of a single joint "
+                "with 'range'", path=path, key_path=("modules", inst.name, "cone"))
 
 
 def _check_attachments(expression: Expr, by_name: Mapping[str, Instance],

@@ -13,8 +13,8 @@ from acdm.catalog.types import Catalog, ModuleType, Pose
 from acdm.errors import RobotFileError
 from acdm.exact import Real
 
-__all__ = ["ANGLE_UNITS", "LENGTH_UNITS", "Binding", "BranchAnchors", "DHParams", "Instance",
-           "RobotDescription", "Units"]
+__all__ = ["ANGLE_UNITS", "LENGTH_UNITS", "Binding", "BranchAnchors", "ConeLimit", "DHParams",
+           "Instance", "RobotDescription", "Units"]
 
 LENGTH_UNITS = ("mm", "cm", "m")
 ANGLE_UNITS = ("rad", "deg")
@@ -53,12 +53,38 @@ class DHParams:
 
 
 @dataclass(frozen=True)
+class ConeLimit:
+    """The cone limit of a universal or spherical joint (a ``×`` group), given on its
+    first member.
+
+    Attributes:
+        half_angle: Largest tilt (rad) of the group's axis from its rest direction.
+        axis: The axis, in the group's mount frame (the first member's module frame),
+            at all joints zero; the group's output carries it along (unit vector).
+    """
+
+    half_angle: Real
+    axis: tuple[Real, Real, Real] = (Real(0), Real(0), Real(1))
+
+
+@dataclass(frozen=True)
 class Binding:
-    """What a robot file says about one instance, before it is checked."""
+    """What a robot file says about one instance, before it is checked.
+
+    Attributes:
+        type: Module type name.
+        kind: Kind of an N term without type.
+        dh: Explicit modified D-H parameters.
+        range: Joint range ``(lower, upper)`` (rad for R, length unit for D), overriding
+            the type's; for a kinematics-only joint the only range there is.
+        cone: Cone limit of the ``×`` group this joint starts.
+    """
 
     type: str | None = None
     kind: Kind | None = None
     dh: DHParams | None = None
+    range: tuple[Real, Real] | None = None
+    cone: ConeLimit | None = None
 
 
 @dataclass(frozen=True)
@@ -70,12 +96,16 @@ class Instance:
         kind: Resolved kind: R, D or L (an N term takes its kind from the binding).
         module_type: The catalog type, or ``None`` for a kinematics-only instance.
         dh: Explicit modified D-H parameters, or ``None`` to use the type's geometry.
+        range: Joint range given in the robot file (``None``: the type's, if any).
+        cone: Cone limit of the ``×`` group this joint starts, if given.
     """
 
     term: Term
     kind: Kind
     module_type: ModuleType | None
     dh: DHParams | None
+    range: tuple[Real, Real] | None = None
+    cone: ConeLimit | None = None
 
     @property
     def name(self) -> str:
@@ -110,7 +140,12 @@ class BranchAnchors:
 
 @dataclass(frozen=True)
 class RobotDescription:
-    """A robot: expression + bound instances + units + base and tool poses."""
+    """A robot: expression + bound instances + units + base and tool poses.
+
+    Closed chains add ``branches`` (leg anchors), ``actuated`` (driven joints),
+    ``platform_home`` (nominal pose of the main platform) and ``platform_homes``
+    (nominal poses of named platforms), see :mod:`acdm.description.closed_chain`.
+    """
 
     name: str
     expression: Expr
@@ -123,6 +158,7 @@ class RobotDescription:
     branches: tuple[BranchAnchors, ...] = ()
     actuated: tuple[str, ...] = ()
     platform_home: Pose | None = None
+    platform_homes: tuple[tuple[str, Pose], ...] = ()
 
     @property
     def dof(self) -> int:

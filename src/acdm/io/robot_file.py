@@ -50,6 +50,7 @@ from acdm.catalog import Catalog, Pose, builtin_catalog, load_catalog
 from acdm.description import (
     Binding,
     BranchAnchors,
+    ConeLimit,
     DHParams,
     RobotDescription,
     Units,
@@ -77,10 +78,21 @@ class _DHSpec(_Strict):
     theta: Number = 0
 
 
+def _z_axis() -> list[Number]:
+    return [0, 0, 1]
+
+
+class _ConeSpec(_Strict):
+    angle: Number
+    axis: Triple = Field(default_factory=_z_axis)
+
+
 class _BindingSpec(_Strict):
     type: StrictStr | None = None
     kind: Literal["R", "D", "L"] | None = None
     dh: _DHSpec | None = None
+    range: Annotated[list[Number], Field(min_length=2, max_length=2)] | None = None
+    cone: Number | _ConeSpec | None = None
 
 
 def _zeros() -> list[Number]:
@@ -131,7 +143,11 @@ class _RobotSpec(_Strict):
     attach: dict[StrictStr, StrictInt] = Field(default_factory=dict)
     branches: dict[StrictStr, _BranchSpec] = Field(default_factory=dict)
     actuated: list[StrictStr] = Field(default_factory=list)
-    platform_home: _PoseSpec | None = None
+    platform_home: _PoseSpec | dict[StrictStr, _PoseSpec] | None = None
+
+
+def _is_pose(value: object) -> bool:
+    return isinstance(value, Mapping) and set(value) <= {"xyz", "rpy"}
 
 
 class _Reader:
@@ -171,6 +187,42 @@ class _Reader:
         rpy = tuple(self.real(v, (*at, "rpy", i), angle=True) for i, v in enumerate(spec.rpy))
         return Pose(xyz=(xyz[0], xyz[1], xyz[2]), rpy=(rpy[0], rpy[1], rpy[2]))
 
+    def limits(self, name: str, spec: _BindingSpec, catalog: Catalog
+               ) -> tuple[tuple[Real, Real] | None, ConeLimit | None]:
+        """The binding's ``range`` (angles for an R joint, lengths for a D joint) and
+        ``cone``."""
+        where = ("modules", name)
+        kind = spec.kind or name[:1]
+        if kind == "N" and spec.type is not None and spec.type in catalog.names:
+            kind = catalog[spec.type].kind.value
+        pair = None
+        if spec.range is not None:
+            lo, hi = (self.real(v, (*where, "range", i), angle=kind == "R")
+                      for i, v in enumerate(spec.range))
+            pair = (lo, hi)
+        cone = None
+        if spec.cone is not None:
+            full = isinstance(spec.cone, _ConeSpec)
+            c = spec.cone if isinstance(spec.cone, _ConeSpec) else _ConeSpec(angle=spec.cone)
+            at = (*where, "cone")
+            angle = self.real(c.angle, (*at, "angle") if full else at, angle=True)
+            axis = tuple(self.real(v, (*at, "axis", i), angle=False)
+                         for i, v in enumerate(c.axis))
+            cone = ConeLimit(angle, (axis[0], axis[1], axis[2]))
+        return pair, cone
+
+    def homes(self, spec: _PoseSpec | dict[str, _PoseSpec] | None
+              ) -> tuple[Pose | None, dict[str, Pose]]:
+        """``platform_home``: one pose (the main platform) or poses by platform name."""
+        if spec is None or isinstance(spec, _PoseSpec):
+            return self.pose(spec, "platform_home"), {}
+        out = {}
+        for name, pose in spec.items():
+            value = self.pose(pose, ("platform_home", name))
+            assert value is not None
+            out[name] = value
+        return None, out
+
     def binding(self, name: str, spec: _BindingSpec) -> Binding:
         dh = None
         if spec.dh is not None:
@@ -183,6 +235,12 @@ class _Reader:
             )
         kind = Kind(spec.kind) if spec.kind is not None else None
         return Binding(type=spec.type, kind=kind, dh=dh)
+
+    def full_binding(self, name: str, spec: _BindingSpec, catalog: Catalog) -> Binding:
+        """:meth:`binding` with the limits."""
+        b = self.binding(name, spec)
+        pair, cone = self.limits(name, spec, catalog)
+        return Binding(type=b.type, kind=b.kind, dh=b.dh, range=pair, cone=cone)
 
     def anchors(self, name: str, spec: _BranchSpec) -> BranchAnchors:
         """A leg's anchors: surface codes stay ints, poses become exact poses."""
@@ -229,15 +287,15 @@ def load_description(source: str | os.PathLike[str] | Mapping[str, object]) -> R
     except ParseError as exc:
         raise reader.fail(f"invalid expression:\n{exc}", ("expression",)) from None
     catalog = _catalog(spec, doc)
-    bindings = {name: reader.binding(name, b) for name, b in spec.modules.items()}
+    bindings = {name: reader.full_binding(name, b, catalog) for name, b in spec.modules.items()}
+    home, homes = reader.homes(spec.platform_home)
     try:
         return describe(spec.name, expression, bindings, catalog, units=units,
                         base=reader.pose(spec.base, "base"), tool=reader.pose(spec.tool, "tool"),
                         attachments=spec.attach,
                         branches={n: reader.anchors(n, b) for n, b in spec.branches.items()},
                         actuated=tuple(spec.actuated),
-                        platform_home=reader.pose(spec.platform_home, "platform_home"),
-                        path=doc.path)
+                        platform_home=home, platform_homes=homes, path=doc.path)
     except RobotFileError as exc:
         if exc.line is None:
             raise reader.fail(exc.message, exc.key_path) from None

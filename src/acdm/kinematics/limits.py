@@ -31,6 +31,8 @@ class JointLimit:
         rated_effort: Rated torque (N·m) or force (N), ``None`` when unknown.
         peak_effort: Peak torque (N·m) or force (N), ``None`` when unknown.
         known: False when the instance has no module type and defaults were used.
+        range_known: The range comes from the module type or the robot file (not a
+            default): closed-chain FK and IK enforce it on passive joints.
     """
 
     name: str
@@ -41,6 +43,7 @@ class JointLimit:
     rated_effort: float | None
     peak_effort: float | None
     known: bool
+    range_known: bool = False
 
 
 def joint_limits(description: RobotDescription) -> tuple[JointLimit, ...]:
@@ -51,16 +54,20 @@ def joint_limits(description: RobotDescription) -> tuple[JointLimit, ...]:
         if not inst.is_joint:
             continue
         mt = inst.module_type
+        given = None if inst.range is None else (float(inst.range[0]), float(inst.range[1]))
         if mt is None or mt.joint is None:
             if inst.kind is Kind.R:
                 lo, hi = DEFAULT_RANGE_R
             else:
                 f = float(length_factor("m", unit))
                 lo, hi = DEFAULT_RANGE_D_M[0] * f, DEFAULT_RANGE_D_M[1] * f
-            out.append(JointLimit(inst.name, inst.kind.value, lo, hi, None, None, None, False))
+            lo, hi = given or (lo, hi)
+            out.append(JointLimit(inst.name, inst.kind.value, lo, hi, None, None, None, False,
+                                  given is not None))
             continue
         j = mt.in_length_unit(unit).joint
         assert j is not None
-        out.append(JointLimit(inst.name, inst.kind.value, float(j.lower), float(j.upper),
-                              j.max_speed, j.rated_effort, j.peak_effort, True))
+        lo, hi = given or (float(j.lower), float(j.upper))
+        out.append(JointLimit(inst.name, inst.kind.value, lo, hi, j.max_speed,
+                              j.rated_effort, j.peak_effort, True, True))
     return tuple(out)

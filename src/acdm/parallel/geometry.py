@@ -17,7 +17,8 @@ import math
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-__all__ = ["exp_so3", "log_so3", "pose_error", "retract_pose", "skew"]
+__all__ = ["exp_so3", "exp_so3_batch", "log_so3", "log_so3_batch", "pose_error",
+           "pose_error_batch", "retract_pose", "skew", "skew_batch"]
 
 Array = NDArray[np.float64]
 
@@ -46,6 +47,25 @@ def exp_so3(w: ArrayLike) -> Array:
     return np.eye(3) + (math.sin(theta) / theta) * K + ((1 - math.cos(theta)) / theta**2) * K @ K
 
 
+def exp_so3_batch(w: ArrayLike) -> Array:
+    """:func:`exp_so3` of ``(N, 3)`` rotation vectors, ``(N, 3, 3)``.
+
+    >>> bool(np.allclose(exp_so3_batch([[0, 0, 0.5]])[0], exp_so3([0, 0, 0.5])))
+    True
+    """
+    vec = np.asarray(w, dtype=np.float64).reshape(-1, 3)
+    theta = np.linalg.norm(vec, axis=1)
+    K = np.zeros((len(vec), 3, 3))
+    K[:, 0, 1], K[:, 0, 2], K[:, 1, 2] = -vec[:, 2], vec[:, 1], -vec[:, 0]
+    K -= np.swapaxes(K, 1, 2)
+    small = theta < 1e-12
+    safe = np.where(small, 1.0, theta)
+    a = np.where(small, 1.0, np.sin(safe) / safe)
+    b = np.where(small, 0.5, (1 - np.cos(safe)) / safe**2)
+    out: Array = np.eye(3)[None] + a[:, None, None] * K + b[:, None, None] * (K @ K)
+    return out
+
+
 def log_so3(R: ArrayLike) -> Array:
     """Rotation vector (axis · angle, angle in [0, π]) of a rotation matrix; robust
     near 0 and near π.
@@ -66,6 +86,44 @@ def log_so3(R: ArrayLike) -> Array:
     if float(axis @ w) < 0.0:
         axis = -axis
     return axis * theta
+
+
+def log_so3_batch(R: ArrayLike) -> Array:
+    """:func:`log_so3` of ``(N, 3, 3)`` rotations, ``(N, 3)`` (the same cases).
+
+    >>> Rs = np.stack([exp_so3([0.0, 0.3, 0.0]), np.diag([1.0, -1.0, -1.0])])
+    >>> np.round(log_so3_batch(Rs), 12).tolist()
+    [[0.0, 0.3, 0.0], [3.141592653590, 0.0, 0.0]]
+    """
+    M = np.asarray(R, dtype=np.float64).reshape(-1, 3, 3)
+    c = np.clip((np.trace(M, axis1=1, axis2=2) - 1.0) / 2.0, -1.0, 1.0)
+    w = 0.5 * np.stack([M[:, 2, 1] - M[:, 1, 2], M[:, 0, 2] - M[:, 2, 0],
+                        M[:, 1, 0] - M[:, 0, 1]], axis=1)
+    s = np.linalg.norm(w, axis=1)
+    theta = np.arctan2(s, c)
+    factor = np.where(s < 1e-12, 1.0, theta / np.where(s < 1e-12, 1.0, s))
+    out: Array = w * factor[:, None]
+    near = ~((c > 0.0) | (s > 1e-6))
+    for k in np.nonzero(near)[0]:
+        out[k] = log_so3(M[k])
+    return out
+
+
+def skew_batch(v: ArrayLike) -> Array:
+    """:func:`skew` of ``(N, 3)`` vectors, ``(N, 3, 3)``."""
+    a = np.asarray(v, dtype=np.float64).reshape(-1, 3)
+    out = np.zeros((len(a), 3, 3))
+    out[:, 0, 1], out[:, 0, 2], out[:, 1, 2] = -a[:, 2], a[:, 1], -a[:, 0]
+    out[:, 1, 0], out[:, 2, 0], out[:, 2, 1] = a[:, 2], -a[:, 1], a[:, 0]
+    return out
+
+
+def pose_error_batch(T: ArrayLike, target: ArrayLike) -> Array:
+    """:func:`pose_error` of ``(N, 4, 4)`` pairs, ``(N, 6)``."""
+    A = np.asarray(T, dtype=np.float64)
+    B = np.asarray(target, dtype=np.float64)
+    rot = log_so3_batch(A[:, :3, :3] @ np.swapaxes(B[:, :3, :3], 1, 2))
+    return np.concatenate([A[:, :3, 3] - B[:, :3, 3], rot], axis=1)
 
 
 def pose_error(T: ArrayLike, target: ArrayLike) -> Array:

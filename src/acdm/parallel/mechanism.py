@@ -9,9 +9,10 @@ closed-form data, the reference assembly) and runs the algorithms of this packag
   ``q_actuated`` the actuated ones (:attr:`ClosedChain.actuated`, same order), of which
   there are :attr:`ClosedChain.dof`.
 - Poses are in the base frame (the robot file's ``base`` pose applied), lengths in
-  the robot's length unit, angles in rad. The *platform* pose is the platform
-  module's mount frame; the *tool* pose is the end of the tail (``P · S``) with the
-  robot file's ``tool``.
+  the robot's length unit, angles in rad. The *platform* pose is the main platform
+  module's mount frame (:attr:`ClosedChain.platform`; every platform's pose is in
+  ``platforms``); a *tool* pose is the end of an open chain with the robot file's
+  ``tool``.
 - Functions that take a configuration (``mobility``, ``jacobians``,
   ``singularities``) use the reference assembly by default, or a full ``q`` that
   closes the loops (an FK or IK result is accepted as well).
@@ -28,11 +29,11 @@ from numpy.typing import ArrayLike, NDArray
 
 from acdm.description import RobotDescription
 from acdm.errors import ModelError
-from acdm.kinematics import forward
-from acdm.kinematics.chain import fk_all
+from acdm.kinematics.chain import Chain, fk, fk_all
 from acdm.parallel import fk as pfk
 from acdm.parallel.ik import PrismaticLeg, prismatic_leg
 from acdm.parallel.jacobian import ParallelJacobians, ParallelSingularities
+from acdm.parallel.limits import Limits, model_limits
 from acdm.parallel.mobility import Mobility, closed_mobility
 from acdm.parallel.model import ClosedChainModel, build_closed_model
 from acdm.parallel.results import AssemblyMode, ParallelFKResult, ParallelIKResult
@@ -101,33 +102,42 @@ class ClosedChain:
 
     @property
     def platform(self) -> str:
-        """Name of the platform instance."""
+        """Name of the main platform instance (the one FK and IK report)."""
         return self.model.platform
 
     @property
     def legs(self) -> tuple[str, ...]:
-        """Leg names (their first instances), canonical order."""
-        return tuple(leg.name for leg in self.model.legs)
+        """Leg names, one per arc (a leg's end on its platform), piece by piece."""
+        return tuple(arc.name for arc in self.model.arcs)
+
+    @property
+    def platforms(self) -> tuple[str, ...]:
+        """Every platform (the module after each closed sum), the main one included."""
+        return self.model.platforms
 
     @property
     def end_effectors(self) -> tuple[str, ...]:
-        """End effectors of the tail (one unless a tree is mounted on the platform)."""
-        return tuple(b.name for b in self.model.tail.branches)
+        """End effectors: the open ends that close no loop."""
+        return tuple(ee.name for ee in self.model.end_effectors)
+
+    @cached_property
+    def limits(self) -> Limits:
+        """The joint ranges and cone limits FK and IK enforce."""
+        return model_limits(self.description, self.model)
 
     @cached_property
     def closed_forms(self) -> tuple[PrismaticLeg | None, ...]:
-        """Per leg, its closed-form IK data (``None``: not a prismatic leg)."""
-        return tuple(prismatic_leg(self.model, i) for i in range(len(self.model.legs)))
+        """Per arc, its leg's closed-form IK data (``None``: not a prismatic leg)."""
+        return tuple(prismatic_leg(self.model, i) for i in range(len(self.model.arcs)))
 
     @cached_property
     def reference(self) -> pfk.Assembly:
-        """The reference assembly (carrier frame; see :mod:`acdm.parallel.fk`)."""
-        home = self.description.platform_home
-        X = None
-        if home is not None:
-            C0 = self.model.carrier(np.zeros(self.model.n_joints))
-            X = np.linalg.inv(C0) @ home.as_matrix()
-        return pfk.reference_assembly(self.model, X, closed=self.closed_forms)
+        """The reference assembly (see :mod:`acdm.parallel.fk`)."""
+        m = self.model
+        homes = {m.platforms.index(n): p.as_matrix() for n, p in self.description.platform_homes}
+        if self.description.platform_home is not None:
+            homes[m.main] = self.description.platform_home.as_matrix()
+        return pfk.reference_assembly(m, homes, closed=self.closed_forms)
 
     # -- configurations -----------------------------------------------------------
 
@@ -147,10 +157,13 @@ class ClosedChain:
         """
         if q is None:
             return self.reference
-        values = q.q if isinstance(q, ParallelFKResult | ParallelIKResult) else q
-        arr = _vector(values, self.model.n_joints, "q (every joint)")
-        leg = self.model.legs[0]
-        X = leg.compiled.end(arr[list(leg.joints)]) @ np.linalg.inv(leg.anchor_matrix)
+        if isinstance(q, ParallelFKResult | ParallelIKResult) and q.platforms:
+            arr = _vector(q.q, self.model.n_joints, "q (every joint)")
+            X = np.array([q.platforms[n] for n in self.model.platforms])
+        else:
+            values = q.q if isinstance(q, ParallelFKResult | ParallelIKResult) else q
+            arr = _vector(values, self.model.n_joints, "q (every joint)")
+            X = self.model.platform_poses(arr)
         from acdm.parallel.constraints import loop_equations
 
         eq = loop_equations(self.model, arr, X)
@@ -162,75 +175,105 @@ class ClosedChain:
         return pfk.Assembly(arr, X, eq.err_pos, eq.err_rot, True, 0)
 
     def poses(self, a: pfk.Assembly) -> tuple[Array, dict[str, Array]]:
-        platform = self.model.carrier(a.q) @ a.X
-        q_tail = a.q[list(self.model.tail_joints)]
-        tool = {b.name: platform @ forward.fkine(self.model.tail, q_tail, b.name)
-                for b in self.model.tail.branches}
-        return platform, tool
+        """The main platform pose and every end effector's tool pose (base frame)."""
+        m = self.model
+        tool = {ee.name: m.tool_pose(a.q, a.X, ee) for ee in m.end_effectors}
+        return a.X[m.main].copy(), tool
 
     def _mode(self, a: pfk.Assembly) -> AssemblyMode:
-        return AssemblyMode(a.q, self.poses(a)[0], a.error)
+        return AssemblyMode(a.q, a.X[self.model.main].copy(), a.error, self._platforms(a),
+                            a.violations)
+
+    def _platforms(self, a: pfk.Assembly) -> dict[str, Array]:
+        return {n: a.X[p].copy() for p, n in enumerate(self.model.platforms)}
 
     # -- kinematics -------------------------------------------------------------
 
     def fkine(self, q_actuated: ArrayLike, *, seeds: int | Sequence[ArrayLike] = 8,
               q0: ArrayLike | None = None, tol: float = 1e-9, max_iterations: int = 100,
-              seed: int = 0) -> ParallelFKResult:
+              seed: int = 0, modes: str = "nearest") -> ParallelFKResult:
         """Forward kinematics: actuated joint values → platform pose and passive joints.
 
         Args:
             q_actuated: ``(dof,)`` values of :attr:`actuated` (rad for R, length unit for D).
-            seeds: Number of random starts, or platform poses ``(4, 4)`` (base frame)
-                to start from (then no random starts).
+            seeds: Number of random starts, or main-platform poses ``(4, 4)`` (base
+                frame) to start from (then no random starts).
             q0: A full joint vector to start from first (e.g. the previous solution
                 along a trajectory).
             tol: Largest loop-closure error accepted (length unit and rad).
             max_iterations: Newton steps per start.
             seed: Seed of the random starts.
+            modes: ``"nearest"`` (default): the answer is the mode reached from ``q0``
+                (else the reference assembly) first, with the other modes the starts
+                met. ``"all"``: every real assembly mode (:mod:`acdm.parallel.modes`:
+                the exact polynomial of a planar 3-RPR, else random starts until no
+                new mode appears); the answer is still the one nearest ``q0`` or the
+                reference.
 
         Returns:
             A :class:`~acdm.parallel.results.ParallelFKResult`; ``success`` False with a
-            reason when no start closes the loops (never an exception for that).
+            reason when no start closes the loops within the joint limits (never an
+            exception for that). Modes that break a limit are in ``rejected``.
 
         Raises:
-            ModelError: ``q_actuated`` of the wrong shape, no declared actuators.
+            ModelError: ``q_actuated`` of the wrong shape, no declared actuators, an
+                unknown ``modes``.
         """
         self._require_actuation()
+        if modes not in ("nearest", "all"):
+            raise ModelError(f"modes must be 'nearest' or 'all', got {modes!r}")
         m = self.model
         q_act = _vector(q_actuated, self.dof, "q_actuated")
         q = np.zeros(m.n_joints)
         q[list(m.actuated_joints)] = q_act
         rng = np.random.default_rng(seed)
-        C_inv = np.linalg.inv(m.carrier(q))
-        poses = [] if isinstance(seeds, int) else [C_inv @ _pose(T, "seed") for T in seeds]
+        poses = [] if isinstance(seeds, int) else [_pose(T, "seed") for T in seeds]
         n_random = seeds if isinstance(seeds, int) else 0
         starts = pfk.fk_starts(m, q, self.reference, poses, max(0, n_random),
                                closed=self.closed_forms, rng=rng)
         if q0 is not None:
-            start = self._assembly_start(_vector(q0, m.n_joints, "q0"))
-            starts.insert(0, start)
-        solutions = pfk.forward(m, q, starts, tol=tol, max_iterations=max_iterations)
-        modes = pfk.distinct(solutions, m)
-        best = modes[0] if modes else min(solutions, key=lambda s: s.error)
+            start = _vector(q0, m.n_joints, "q0")
+            starts.insert(0, (start, m.platform_poses(start)))
+        solutions = pfk.forward(m, q, starts, tol=tol, max_iterations=max_iterations,
+                                limits=self.limits)
+        search = "starts"
+        if modes == "all":
+            from acdm.parallel.modes import all_modes
+
+            extra, search = all_modes(m, self.closed_forms, self.reference, self.limits, q,
+                                      tol=tol, rng=rng)
+            solutions.extend(extra)
+        found = pfk.distinct(solutions, m)
+        return self._fk_result(q_act, found, solutions, len(starts), search)
+
+    def _fk_result(self, q_act: Array, found: tuple[pfk.Assembly, ...],
+                   solutions: list[pfk.Assembly], n_starts: int,
+                   search: str) -> ParallelFKResult:
+        m = self.model
+        valid = tuple(a for a in found if not a.violations)
+        rejected = tuple(a for a in found if a.violations)
+        best = valid[0] if valid else (rejected[0] if rejected else
+                                       min(solutions, key=lambda s: s.error))
         platform, tool = self.poses(best)
-        if modes:
+        unit = self.description.units.length
+        if valid:
             reason = "converged"
+        elif rejected:
+            reason = (f"assembled only outside the joint limits: {len(rejected)} mode(s) "
+                      f"found, each breaking a limit (first: {'; '.join(rejected[0].violations)})")
         else:
-            unit = self.description.units.length
-            reason = (f"cannot be assembled: no start of {len(starts)} closes the loops; the "
+            reason = (f"cannot be assembled: no start of {n_starts} closes the loops; the "
                       f"smallest residual is {best.err_pos:.3g} {unit} and "
                       f"{best.err_rot:.3g} rad, so these actuated values are most likely "
                       "outside the workspace")
         return ParallelFKResult(
-            success=bool(modes), q_actuated=q_act, q=best.q,
+            success=bool(valid), q_actuated=q_act, q=best.q,
             passive={self.description.joint_names[j]: float(best.q[j]) for j in m.passive_joints},
             platform=platform, tool=tool, residual=best.error, residual_position=best.err_pos,
             residual_rotation=best.err_rot, iterations=sum(s.iterations for s in solutions),
-            starts=len(starts), modes=tuple(self._mode(a) for a in modes), reason=reason)
-
-    def _assembly_start(self, q: Array) -> tuple[Array, Array]:
-        leg = self.model.legs[0]
-        return q, leg.compiled.end(q[list(leg.joints)]) @ np.linalg.inv(leg.anchor_matrix)
+            starts=n_starts, modes=tuple(self._mode(a) for a in valid), reason=reason,
+            rejected=tuple(self._mode(a) for a in rejected), platforms=self._platforms(best),
+            search=search)
 
     def ikine(self, T: ArrayLike, *, frame: str = "tool", end_effector: str | None = None,
               q0: ArrayLike | None = None, mask: ArrayLike | None = None, tol: float = 1e-9,
@@ -239,21 +282,23 @@ class ClosedChain:
 
         Args:
             T: Target ``(4, 4)``, base frame.
-            frame: ``"platform"``: ``T`` is the platform pose; ``"tool"`` (default): the
-                tool pose of ``end_effector``. A tail without joints makes the two the
-                same problem; with joints (a hybrid) all joints are solved together
-                (:mod:`acdm.parallel.hybrid`).
-            end_effector: For a tree on the platform, which end effector.
+            frame: ``"platform"``: ``T`` is the main platform's pose; ``"tool"``
+                (default): the tool pose of ``end_effector``. A tool chain without
+                joints from the main platform makes the two the same problem; with
+                joints (a hybrid), nested or stacked loops, every joint is solved
+                together (:mod:`acdm.parallel.hybrid`).
+            end_effector: For several end effectors, which one.
             q0: Full joint vector to start from (default: the reference assembly); its
-                prefix joints place the carrier.
-            mask: Six weights of the tool error ``x y z ωx ωy ωz`` (hybrid tool IK only).
+                serial joints that carry a closed sum stay as they are.
+            mask: Six weights of the tool error ``x y z ωx ωy ωz``.
             tol: Tolerance (length unit and rad).
-            restarts: Random restarts per leg (or of the hybrid solve).
+            restarts: Random restarts per leg (or of the coupled solve).
             seed: Seed of the random restarts.
 
         Returns:
             A :class:`~acdm.parallel.results.ParallelIKResult`; ``success`` False with the
-            reason (e.g. which leg cannot reach) when the pose is out of reach.
+            reason (e.g. which leg cannot reach, or a joint limit) when the pose is out
+            of reach.
         """
         from acdm.parallel.solve_ik import ikine
 
@@ -262,7 +307,7 @@ class ClosedChain:
         target = _pose(T, "T")
         start = self.reference.q if q0 is None else _vector(q0, self.model.n_joints, "q0")
         return ikine(self.model, self.closed_forms, target, frame, end_effector, start, mask,
-                     tol, restarts, np.random.default_rng(seed))
+                     tol, restarts, np.random.default_rng(seed), self.limits)
 
     def fkine_all(self, q: ArrayLike) -> Array:
         """Base frame and the output frame of every instance, ``(n + 1, 4, 4)``, for an
@@ -271,20 +316,16 @@ class ClosedChain:
         m = self.model
         names = [i.name for i in self.description.instances]
         out = np.empty((len(names) + 1, 4, 4))
-        pre = fk_all(m.prefix, a.q[list(m.prefix_joints)])
-        out[0] = pre[1 if self.description.base is not None else 0]
-        for name, end in zip((t.name for item in m.structure.prefix for t in item.terms()),
-                             m.prefix_ends, strict=True):
-            out[names.index(name) + 1] = pre[end]
-        C = pre[-1]
-        for leg in m.legs:
-            frames = fk_all(leg.chain, a.q[list(leg.joints)])
-            for name, end in zip(leg.instances, leg.ends, strict=True):
-                out[names.index(name) + 1] = C @ frames[end]
-        platform = C @ a.X
-        tail = forward.fkine_all(m.tail, a.q[list(m.tail_joints)])
-        for k, seg in enumerate(m.tail.segments):
-            out[names.index(seg.instance) + 1] = platform @ tail[k + 1]
+        out[0] = fk(Chain(m.pieces[0].model.base), [])
+        for pm in m.pieces:
+            Xr = m.root_pose(a.X, pm.root)
+            km = pm.model
+            for b, branch in enumerate(km.branches):
+                frames = fk_all(km.chain(b, with_tool=False), a.q[list(pm.joints(b))])
+                k = len(km.base)
+                for index in branch.segments:
+                    k += len(km.segments[index].steps)
+                    out[names.index(km.segments[index].instance) + 1] = Xr @ frames[k]
         return out
 
     # -- analysis -----------------------------------------------------------------
@@ -327,4 +368,5 @@ class ClosedChain:
             platform=platform, tool=tool, residual=a.error, residual_position=a.err_pos,
             residual_rotation=a.err_rot, iterations=a.iterations, starts=1,
             modes=(self._mode(a),) if a.converged else (),
-            reason="reference assembly" if a.converged else "the legs cannot be assembled")
+            reason="reference assembly" if a.converged else "the legs cannot be assembled",
+            platforms=self._platforms(a))

@@ -1,135 +1,222 @@
-"""The closed-chain model of ``B · (C1 + … + Ck) · P · S``.
+"""The closed-chain model: a kinematic graph of pieces, free platforms and loops.
 
-Built from the same steps as serial and tree robots (:mod:`acdm.kinematics.model`),
-so a leg's modules mean exactly what they mean in a serial chain:
+Built from the cut of the expression (:func:`acdm.algebra.structure.loop_structure`)
+with the same steps as serial and tree robots (:mod:`acdm.kinematics.model`), so a
+module means in a leg exactly what it means in an arm:
 
-- The prefix ``B`` and the legs are built as the tree ``B · (C1 + … + Ck)``: each
-  leg is mounted on ``B``'s output surface, or on the surface its ``branches.<leg>.base``
-  code (or ``attach``) names; a base *pose* is applied after that surface. The leg
-  chain runs from the carrier frame (``B``'s moving frame, or the robot's base frame
-  when the sum starts the expression) to the leg's end frame: the output frame of
-  its last module.
-- The platform ``P`` is a free body with pose ``X`` in the carrier frame (its mount
-  frame). Leg ``i`` closes its loop when its end frame equals ``X · A_i``, ``A_i`` the
-  platform anchor (identity, a pose, or a surface of ``P`` faced by the leg).
-- The tail ``P · S`` (the platform module and what is mounted on it, serial or a
-  tree) is an ordinary :class:`~acdm.kinematics.model.KinematicModel` whose base is
-  the platform frame; the robot file's ``tool`` ends it.
+- Every *piece* (a tree expression) is an ordinary
+  :class:`~acdm.kinematics.model.KinematicModel`: the base piece from the robot's base
+  frame (the robot file's ``base`` pose included), each platform's piece from the
+  platform's mount frame. A leg mounts on the carrier's output surface, or on the
+  surface its ``branches.<leg>.base`` code (or ``attach``) names; a base *pose* is
+  applied after that surface.
+- Every platform ``p`` is a free body with pose ``X_p`` (its mount frame, in the base
+  frame). An *arc* is a path of a piece from its root to a leg's end; arc ``a`` closes
+  its loop when ``X_root(a) · E_a(q) = X_p · A_a`` (``X_root = I`` for the base piece;
+  ``A_a`` the platform anchor: identity, a pose, or a surface of ``P`` faced by the
+  leg). A platform with ``k`` arcs closes ``k − 1`` independent loops: its pose follows
+  from one arc (the one it *hangs* on in the spanning tree), the others are loop
+  equations (:mod:`acdm.parallel.constraints`).
+- The other open ends are the end effectors (the robot file's ``tool`` ends them).
 
 The robot's joint vector ``q`` holds every R and D instance in expression order
-(``RobotDescription.joint_names``): prefix, legs and tail. Actuated joints are the
-ones the file lists plus every joint outside the legs; the rest are passive.
+(``RobotDescription.joint_names``). Joints inside some closed sum's legs are *loop
+joints*; the others (*serial joints*: before, between or after the closed parts) are
+always actuated. Of the loop joints, the ones the file lists under ``actuated`` are
+actuated, the rest passive.
 """
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 from numpy.typing import NDArray
 
-from acdm.algebra.ast import Kind, parallel, serial
-from acdm.algebra.structure import ClosedStructure, closed_structure, leg_groups
+from acdm.algebra.ast import Expr, Kind, Parallel, Serial, iter_nodes
+from acdm.algebra.structure import LoopStructure, branch_name, leg_groups, loop_structure
 from acdm.catalog.types import Pose
 from acdm.description import Instance, RobotDescription
-from acdm.errors import ModelError
+from acdm.errors import ModelError, NotSupportedError
 from acdm.exact import Real
 from acdm.kinematics.chain import Chain, fk
 from acdm.kinematics.compiled import CompiledChain
-from acdm.kinematics.model import KinematicModel, build_model
+from acdm.kinematics.model import KinematicModel, Segment, build_model
 from acdm.kinematics.steps import Fixed, Step
 
-__all__ = ["ClosedChainModel", "JointGroup", "Leg", "build_closed_model"]
+__all__ = ["Arc", "ClosedChainModel", "EndEffector", "JointGroup", "PieceModel",
+           "build_closed_model"]
 
 Array = NDArray[np.float64]
 
 _LABELS = {"R": "R", "D": "P", "RR": "U", "RRR": "S", "RD": "C", "DR": "C"}
 
+BASE = -1
+"""The root index of the base piece (platforms are numbered from 0)."""
+
 
 @dataclass(frozen=True)
 class JointGroup:
-    """One joint of a leg as the algebra writes it: a term or a ``×`` group.
+    """One joint of a leg as the algebra writes it: a term, a ``×`` group, or a nested
+    closed sum (a loop inside the leg).
 
     Attributes:
         names: Its joint instances (``("R1", "R2")`` for ``R1 × R2``).
         kinds: Their kinds, ``"RR"``.
+        nested: A nested sum (its joints are those of a sub-mechanism).
     """
 
     names: tuple[str, ...]
     kinds: str
+    nested: bool = False
 
     @property
     def dof(self) -> int:
-        """Degrees of freedom of the joint (one per instance)."""
+        """Joint variables of the group (one per instance)."""
         return len(self.names)
 
     @property
     def label(self) -> str:
-        """Conventional name: R, P (prismatic, the paper's D), U, S, C, or the kinds."""
+        """Conventional name: R, P (prismatic, the paper's D), U, S, C, the kinds, or
+        ``loop(…)`` for a nested sum."""
+        if self.nested:
+            return f"loop({self.kinds})"
         return _LABELS.get(self.kinds, "×".join(self.kinds))
 
 
 @dataclass(frozen=True, eq=False)
-class Leg:
-    """One leg (branch) of the closed sum.
+class PieceModel:
+    """One piece of the spanning forest as a tree model.
 
     Attributes:
-        name: Its first instance.
-        instances: Its instances, in order.
-        chain: Steps from the carrier frame to the leg's end frame.
-        joints: Indices into the robot's ``q`` of the leg's joints, in chain order.
+        root: Index of its platform (:data:`BASE` for the base piece).
+        model: The tree (base pose included for the base piece, tool on every branch);
+            its joints are numbered locally.
+        qmap: For each local joint, its index in the robot's ``q``.
+    """
+
+    root: int
+    model: KinematicModel
+    qmap: tuple[int, ...]
+
+    def joints(self, branch: int) -> tuple[int, ...]:
+        """Indices into ``q`` of a branch's joints, in chain order."""
+        return tuple(self.qmap[j] for j in self.model.joints(branch))
+
+
+@dataclass(frozen=True, eq=False)
+class Arc:
+    """A path of a piece from its root to a leg's end, which closes a loop.
+
+    Attributes:
+        name: The leg it ends (its branch name); ``branches.<name>.platform`` anchors it.
+        end: Its last instance.
+        root: Its piece's root (platform index, :data:`BASE` for the base piece).
+        target: The platform it closes on.
+        chain: Steps from the root frame to the end frame (no tool).
+        joints: Indices into ``q`` of the chain's joints, in chain order.
         actuated: For each of those joints, whether it is actuated.
-        anchor: Steps from the platform frame to where the leg's end frame must be.
-        groups: The leg's joints as written (terms and × groups), for mobility.
-        ends: For each instance, the number of chain steps up to its output frame.
-        compiled: The chain compiled for fast evaluation.
-        anchor_matrix: The platform anchor ``A_i`` as a 4×4 float matrix.
+        anchor: Steps from the target platform's frame to where the end frame must be.
+        anchor_matrix: ``A_a`` as a 4×4 float matrix.
+        compiled: The chain compiled on its own joint vector (``q[joints]``).
+        groups: The leg's joints as written, for mobility.
+        carrier_steps: How many leading steps of ``chain`` lead to the leg's carrier
+            (the frame of the module before its sum).
+        simple: The leg is a serial chain from its sum's carrier to this end, shared
+            with no other arc (each such leg solves alone for a given platform pose).
+        instances: The instances along the leg (from its carrier on).
+        leg: The leg's expression (``None`` outside every leg: cannot happen for an arc
+            but kept optional for hand-built models).
     """
 
     name: str
-    instances: tuple[str, ...]
+    end: str
+    root: int
+    target: int
     chain: Chain
     joints: tuple[int, ...]
     actuated: tuple[bool, ...]
     anchor: tuple[Step, ...]
-    groups: tuple[JointGroup, ...]
-    ends: tuple[int, ...]
-    compiled: CompiledChain
     anchor_matrix: Array
+    compiled: CompiledChain
+    groups: tuple[JointGroup, ...]
+    carrier_steps: int
+    simple: bool
+    instances: tuple[str, ...]
+    leg: Expr | None = None
+
+    @cached_property
+    def local(self) -> CompiledChain:
+        """The leg part (from the carrier frame on) compiled on its own joints."""
+        return CompiledChain.of(Chain(self.chain.steps[self.carrier_steps:]))
+
+    @cached_property
+    def local_joints(self) -> tuple[int, ...]:
+        """Indices into ``q`` of the leg part's joints."""
+        n_carrier = Chain(self.chain.steps[:self.carrier_steps]).dof
+        return self.joints[n_carrier:]
+
+    def carrier_chain(self) -> Chain:
+        """Steps from the root frame to the carrier frame."""
+        return Chain(self.chain.steps[:self.carrier_steps])
+
+
+@dataclass(frozen=True, eq=False)
+class EndEffector:
+    """An open end that closes no loop.
+
+    Attributes:
+        name: Its last instance.
+        root: Its piece's root (platform index, or :data:`BASE`).
+        chain: Steps from the root frame to the tool frame (the robot's ``tool`` included).
+        joints: Indices into ``q`` of the chain's joints.
+    """
+
+    name: str
+    root: int
+    chain: Chain
+    joints: tuple[int, ...]
+
+    @cached_property
+    def compiled(self) -> CompiledChain:
+        """The chain compiled on its own joint vector (``q[joints]``)."""
+        return CompiledChain.of(self.chain)
 
 
 @dataclass(frozen=True, eq=False)
 class ClosedChainModel:
-    """Prefix, legs, platform and tail of a closed-chain robot.
+    """Pieces, platforms, arcs and end effectors of a closed-chain robot.
 
     Attributes:
-        structure: How the expression splits (prefix, legs, tail).
-        prefix: Chain from the robot's base frame (its ``base`` pose included) to the
-            carrier frame.
-        prefix_joints: Indices into ``q`` of the prefix joints, in chain order.
-        prefix_ends: For each prefix instance, chain steps up to its frame.
-        legs: The legs, in canonical order.
-        platform: Name of the platform instance.
-        tail: The model from the platform frame on (tool included).
-        tail_joints: Indices into ``q`` of the tail model's joints, in its order.
+        structure: How the expression is cut.
+        pieces: One tree model per piece (base piece first).
+        platforms: Platform instance names; platform ``p`` is ``platforms[p]``.
+        arcs: Every loop-closing path, piece by piece.
+        hangs: For each platform, the index of the arc it hangs on.
+        end_effectors: The open ends that close no loop.
+        main: Index of the main platform (the one FK and IK report).
         joint_names: Names of every joint (the order of ``q``).
         joint_kinds: ``"R"`` or ``"D"`` for each.
+        loop: For each joint, whether it lies inside some closed sum's legs.
+        actuated_flags: For each joint, whether it is actuated.
         length_unit: The robot's length unit.
         scale: Characteristic length of the mechanism (length unit), used to weigh
             position against rotation errors.
     """
 
-    structure: ClosedStructure
-    prefix: Chain
-    prefix_joints: tuple[int, ...]
-    prefix_ends: tuple[int, ...]
-    legs: tuple[Leg, ...]
-    platform: str
-    tail: KinematicModel
-    tail_joints: tuple[int, ...]
+    structure: LoopStructure
+    pieces: tuple[PieceModel, ...]
+    platforms: tuple[str, ...]
+    arcs: tuple[Arc, ...]
+    hangs: tuple[int, ...]
+    end_effectors: tuple[EndEffector, ...]
+    main: int
     joint_names: tuple[str, ...]
     joint_kinds: tuple[str, ...]
+    loop: tuple[bool, ...]
+    actuated_flags: tuple[bool, ...]
     length_unit: str
     scale: float
 
@@ -139,26 +226,73 @@ class ClosedChainModel:
         return len(self.joint_names)
 
     @property
+    def n_platforms(self) -> int:
+        """Number of platforms (free bodies)."""
+        return len(self.platforms)
+
+    @property
+    def platform(self) -> str:
+        """Name of the main platform."""
+        return self.platforms[self.main]
+
+    @property
+    def legs(self) -> tuple[Arc, ...]:
+        """The arcs (each leg's end), as the legs of a single closed sum were called."""
+        return self.arcs
+
+    @cached_property
     def leg_joints(self) -> tuple[int, ...]:
-        """Indices of every leg joint, leg by leg."""
-        return tuple(j for leg in self.legs for j in leg.joints)
+        """Indices of the loop joints, arc by arc in chain order (first appearance)."""
+        seen: dict[int, None] = {}
+        for arc in self.arcs:
+            for j in arc.joints:
+                if self.loop[j]:
+                    seen.setdefault(j)
+        rest = [j for j in range(self.n_joints) if self.loop[j] and j not in seen]
+        return (*seen, *rest)
+
+    @property
+    def serial_joints(self) -> tuple[int, ...]:
+        """Indices of the joints outside every leg (always actuated), ascending."""
+        return tuple(j for j in range(self.n_joints) if not self.loop[j])
 
     @property
     def actuated_joints(self) -> tuple[int, ...]:
         """Indices of the actuated joints, ascending (the order of ``q_actuated``)."""
-        passive = set(self.passive_joints)
-        return tuple(j for j in range(self.n_joints) if j not in passive)
+        return tuple(j for j in range(self.n_joints) if self.actuated_flags[j])
 
     @property
     def passive_joints(self) -> tuple[int, ...]:
         """Indices of the passive joints, ascending."""
-        return tuple(sorted(j for leg in self.legs
-                            for j, a in zip(leg.joints, leg.actuated, strict=True) if not a))
+        return tuple(j for j in range(self.n_joints) if not self.actuated_flags[j])
 
     @property
     def has_actuation(self) -> bool:
-        """Whether any leg joint is declared actuated."""
-        return any(any(leg.actuated) for leg in self.legs)
+        """Whether any loop joint is declared actuated."""
+        return any(a and lp for a, lp in zip(self.actuated_flags, self.loop, strict=True))
+
+    @cached_property
+    def anchor_stack(self) -> Array:
+        """Every arc's platform anchor ``A_a``, ``(k, 4, 4)``."""
+        return np.array([arc.anchor_matrix for arc in self.arcs]).reshape(-1, 4, 4)
+
+    def end_effector(self, name: str | None = None) -> EndEffector:
+        """The end effector called ``name`` (``None``: the only one); a clear error
+        listing the valid names."""
+        names = ", ".join(e.name for e in self.end_effectors)
+        if name is None:
+            if len(self.end_effectors) != 1:
+                raise NotSupportedError(f"this robot has end effectors {names}; name one "
+                                        "(end_effector=...)")
+            return self.end_effectors[0]
+        for ee in self.end_effectors:
+            if ee.name == name:
+                return ee
+        raise NotSupportedError(f"no end effector {name!r}; end effectors: {names}")
+
+    def arcs_of(self, platform: int) -> tuple[int, ...]:
+        """Indices of the arcs closing on ``platform``."""
+        return tuple(a for a, arc in enumerate(self.arcs) if arc.target == platform)
 
     def wrap_near(self, q: Array, near: Array, joints: tuple[int, ...]) -> Array:
         """``q`` with the rotary ``joints`` moved by whole turns to lie within π of ``near``
@@ -169,9 +303,45 @@ class ClosedChainModel:
                 out[j] = near[j] + math.remainder(out[j] - near[j], 2 * math.pi)
         return out
 
-    def carrier(self, q: Array) -> Array:
-        """The carrier frame in the base frame for joint values ``q`` (full vector)."""
-        return fk(self.prefix, q[list(self.prefix_joints)])
+    def root_pose(self, X: Array, root: int) -> Array:
+        """The frame a piece grows from: identity for the base piece, else ``X[root]``."""
+        return np.eye(4) if root == BASE else np.asarray(X[root], dtype=np.float64)
+
+    def arc_end(self, q: Array, X: Array, a: int) -> Array:
+        """Arc ``a``'s end frame in the base frame."""
+        arc = self.arcs[a]
+        return self.root_pose(X, arc.root) @ arc.compiled.end(q[list(arc.joints)])
+
+    def platform_poses(self, q: Array, choice: tuple[int, ...] | None = None) -> Array:
+        """Every platform's pose ``(P, 4, 4)`` where one of its arcs puts it for joint
+        values ``q`` (its hanging arc, or ``choice[p]``), in piece order."""
+        X = np.tile(np.eye(4), (self.n_platforms, 1, 1))
+        for piece in self.pieces[1:]:
+            p = piece.root
+            a = self.hangs[p] if choice is None else choice[p]
+            X[p] = self.arc_end(q, X, a) @ np.linalg.inv(self.arcs[a].anchor_matrix)
+        return X
+
+    def carrier(self, q: Array, X: Array, a: int) -> Array:
+        """Arc ``a``'s carrier frame (the frame its leg starts from) in the base frame."""
+        arc = self.arcs[a]
+        n = arc.carrier_chain().dof
+        return self.root_pose(X, arc.root) @ fk(arc.carrier_chain(), q[list(arc.joints[:n])])
+
+    def follow(self, q: Array, q_old: Array, X_old: Array) -> Array:
+        """The platform poses ``X_old`` carried along when the joints move from ``q_old``
+        to ``q``: each platform keeps its pose relative to its hanging leg's carrier
+        frame (so a serial arm carrying a closed sum carries its platform)."""
+        X = np.array(X_old, dtype=np.float64)
+        for piece in self.pieces[1:]:
+            p, a = piece.root, self.hangs[piece.root]
+            moved = self.carrier(q, X, a) @ np.linalg.inv(self.carrier(q_old, X_old, a))
+            X[p] = moved @ X_old[p]
+        return X
+
+    def tool_pose(self, q: Array, X: Array, ee: EndEffector) -> Array:
+        """An end effector's tool pose in the base frame."""
+        return self.root_pose(X, ee.root) @ ee.compiled.end(q[list(ee.joints)])
 
 
 def _pose_steps(pose: Pose) -> tuple[Step, ...]:
@@ -189,20 +359,107 @@ def _platform_anchor(platform: Instance, end: Pose | int | None, unit: str) -> t
     return (*_pose_steps(surface), facing)
 
 
-def _scale(legs: tuple[Leg, ...], prefix: Chain) -> float:
-    """Largest distance of a joint point or leg end from the carrier (q = 0), ≥ 1e-9."""
-    from acdm.kinematics.chain import fk_all
-    from acdm.kinematics.jacobian import chain_axes
+def _with_base_poses(km: KinematicModel, poses: dict[str, Pose]) -> KinematicModel:
+    """The model with each leg's base anchor pose after its carrier's surface."""
+    segments = []
+    for g in km.segments:
+        pose = poses.get(g.instance)
+        if pose is None:
+            segments.append(g)
+            continue
+        steps = (*g.steps[:g.lead], *_pose_steps(pose), *g.steps[g.lead:])
+        segments.append(Segment(g.instance, steps, g.joint, g.parent, g.lead + 1))
+    return KinematicModel(tuple(segments), km.branches, km.base, km.tool, km.length_unit)
 
+
+def _groups(leg: Expr, by_name: dict[str, Instance]) -> tuple[JointGroup, ...]:
+    items = leg.items if isinstance(leg, Serial) else (leg,)
+    out = []
+    for item, names in zip(items, leg_groups(leg), strict=True):
+        joints = tuple(n for n in names if by_name[n].is_joint)
+        if joints:
+            out.append(JointGroup(joints, "".join(by_name[n].kind.value for n in joints),
+                                  nested=isinstance(item, Parallel)))
+    return tuple(out)
+
+
+def _scale(arcs: list[Arc]) -> float:
+    """Largest distance of a joint point or leg end from its chain's start (q = 0),
+    ≥ 1e-9."""
     points = [np.zeros(3)]
-    for leg in legs:
-        frames = fk_all(leg.chain, np.zeros(leg.chain.dof))
-        points.append(frames[-1][:3, 3])
-        if leg.chain.dof:
-            points.extend(chain_axes(leg.chain, frames)[1])
-        points.append(leg.anchor_matrix[:3, 3])
+    for arc in arcs:
+        c = arc.compiled
+        if c.dof:
+            points.extend(c.axis_lines(np.zeros(c.dof))[1])
+        points.append(c.end(np.zeros(c.dof))[:3, 3])
+        points.append(arc.anchor_matrix[:3, 3])
     size = max(float(np.linalg.norm(p)) for p in points)
     return size if size > 1e-9 else 1.0
+
+
+class _Builder:
+    def __init__(self, description: RobotDescription, s: LoopStructure) -> None:
+        self.d = description
+        self.s = s
+        self.by_name = {i.name: i for i in description.instances}
+        self.index = {name: j for j, name in enumerate(description.joint_names)}
+        self.anchors = {a.name: a for a in description.branches}
+        self.platforms = s.platforms
+        codes = dict(description.attachments)
+        codes.update({a.name: a.base for a in description.branches if isinstance(a.base, int)})
+        self.codes = codes
+        self.poses = {a.name: a.base for a in description.branches if isinstance(a.base, Pose)}
+        self.leg_of: dict[str, Expr] = {}
+        for cs in s.sums:
+            for leg in cs.legs:
+                for node in iter_nodes(leg):
+                    if isinstance(node, Parallel):
+                        for b in node.items:
+                            self.leg_of.setdefault(branch_name(b), b)
+                self.leg_of[branch_name(leg)] = leg
+
+    def piece(self, k: int) -> PieceModel:
+        piece = self.s.pieces[k]
+        root = BASE if piece.root is None else self.platforms.index(piece.root)
+        part = self.d.part(piece.expression, base=self.d.base if root == BASE else None,
+                           tool=self.d.tool, attachments=self.codes)
+        km = _with_base_poses(build_model(part), self.poses)
+        qmap = tuple(self.index[g.instance] for g in km.segments if g.joint is not None)
+        return PieceModel(root, km, qmap)
+
+    def arc(self, pm: PieceModel, b: int, name: str | None, target: str) -> Arc:
+        km = pm.model
+        branch = km.branches[b]
+        leg_name = name or branch.name
+        cs = self.s.sum_of(target)
+        leg = self.leg_of.get(leg_name)
+        insts = [km.segments[i].instance for i in branch.segments]
+        first = leg.terms()[0].name if leg is not None else None
+        start = insts.index(first) if first in insts else 0
+        carrier_steps = len(km.base) + sum(len(km.segments[i].steps)
+                                           for i in branch.segments[:start])
+        chain = km.chain(b, with_tool=False)
+        joints = pm.joints(b)
+        anchor_spec = self.anchors.get(leg_name)
+        anchor = _platform_anchor(self.by_name[target],
+                                  None if anchor_spec is None else anchor_spec.platform,
+                                  self.d.units.length)
+        simple = (leg is not None and leg_name in cs.leg_names and pm.root == (
+            BASE if cs.piece is None else self.platforms.index(cs.piece))
+            and not any(isinstance(n, Parallel) for n in iter_nodes(leg)))
+        groups = _groups(leg, self.by_name) if leg is not None else ()
+        actuated = set(self.d.actuated)
+        return Arc(name=leg_name, end=branch.name, root=pm.root,
+                  target=self.platforms.index(target), chain=chain, joints=joints,
+                  actuated=tuple(self.d.joint_names[j] in actuated or not self.loop(j)
+                                 for j in joints),
+                  anchor=anchor, anchor_matrix=fk(Chain(anchor), []),
+                  compiled=CompiledChain.of(chain), groups=groups,
+                  carrier_steps=carrier_steps, simple=simple, instances=tuple(insts[start:]),
+                   leg=leg)
+
+    def loop(self, j: int) -> bool:
+        return self.d.joint_names[j] in self.s.loop_terms
 
 
 def build_closed_model(description: RobotDescription) -> ClosedChainModel:
@@ -210,67 +467,34 @@ def build_closed_model(description: RobotDescription) -> ClosedChainModel:
 
     Raises:
         ModelError: the expression closes no loops.
-        NotSupportedError: loops this version cannot model (see
-            :func:`~acdm.algebra.structure.closed_structure`).
+        NotSupportedError: a closed sum followed directly by another sum.
     """
-    s = closed_structure(description.expression)
+    s = loop_structure(description.expression)
     if s is None:
         raise ModelError(f"'{description.expression}' closes no kinematic loops; it is a "
                          "serial robot or a tree (use acdm.Robot)")
-    unit = description.units.length
-    by_name = {i.name: i for i in description.instances}
-    index = {name: j for j, name in enumerate(description.joint_names)}
-    anchors = {a.name: a for a in description.branches}
-    actuated = set(description.actuated)
-    codes = dict(description.attachments)
-    codes.update({a.name: a.base for a in description.branches if isinstance(a.base, int)})
-    total = parallel(*s.legs)
-    tree = description.part(serial(*s.prefix, total) if s.prefix else total,
-                base=description.base, tool=None, attachments=codes)
-    km = build_model(tree)
-    prefix_names = {t.name for item in s.prefix for t in item.terms()}
-    prefix_segments = [g for g in km.segments if g.instance in prefix_names]
-    steps: list[Step] = list(km.base)
-    prefix_ends = []
-    for g in prefix_segments:
-        steps.extend(g.steps)
-        prefix_ends.append(len(steps))
-    prefix = Chain(tuple(steps))
-    legs = []
-    for leg_expr in s.legs:
-        names = tuple(t.name for t in leg_expr.terms())
-        anchor = anchors.get(names[0])
-        leg_steps: list[Step] = []
-        ends = []
-        for g in (g for g in km.segments if g.instance in names):
-            if g.instance == names[0] and anchor is not None and isinstance(anchor.base, Pose):
-                leg_steps.extend((*g.steps[:g.lead], *_pose_steps(anchor.base), *g.steps[g.lead:]))
+    b = _Builder(description, s)
+    pieces = tuple(b.piece(k) for k in range(len(s.pieces)))
+    arcs: list[Arc] = []
+    effectors: list[EndEffector] = []
+    for pm, piece in zip(pieces, s.pieces, strict=True):
+        ends = {e.term: e for e in piece.ends}
+        for k, branch in enumerate(pm.model.branches):
+            end = ends[branch.name]
+            if end.platform is None:
+                effectors.append(EndEffector(branch.name, pm.root, pm.model.chain(k),
+                                             pm.joints(k)))
             else:
-                leg_steps.extend(g.steps)
-            ends.append(len(leg_steps))
-        joints = tuple(index[n] for n in names if by_name[n].is_joint)
-        groups = tuple(JointGroup(tuple(n for n in grp if by_name[n].is_joint),
-                                  "".join(by_name[n].kind.value for n in grp
-                                          if by_name[n].is_joint))
-                       for grp in leg_groups(leg_expr))
-        chain = Chain(tuple(leg_steps))
-        anchor_steps = _platform_anchor(by_name[s.platform.name],
-                                        None if anchor is None else anchor.platform, unit)
-        legs.append(Leg(
-            name=names[0], instances=names, chain=chain, joints=joints,
-            actuated=tuple(description.joint_names[j] in actuated for j in joints),
-            anchor=anchor_steps, groups=tuple(g for g in groups if g.names), ends=tuple(ends),
-            compiled=CompiledChain.of(chain), anchor_matrix=fk(Chain(anchor_steps), [])))
-    tail_desc = description.part(serial(*s.tail), base=None, tool=description.tool,
-                     attachments=dict(description.attachments))
-    tail = build_model(tail_desc)
-    legs_t = tuple(legs)
-    kinds = tuple("R" if by_name[n].kind is Kind.R else "D" for n in description.joint_names)
+                arcs.append(b.arc(pm, k, end.branch, end.platform))
+    names = [a.end for a in arcs]
+    hangs = tuple(names.index(s.hang(p).term) for p in s.platforms)
+    loop = tuple(b.loop(j) for j in range(len(description.joint_names)))
+    actuated = set(description.actuated)
+    flags = tuple(name in actuated or not lp
+                  for name, lp in zip(description.joint_names, loop, strict=True))
+    kinds = tuple("R" if b.by_name[n].kind is Kind.R else "D" for n in description.joint_names)
     return ClosedChainModel(
-        structure=s, prefix=prefix,
-        prefix_joints=tuple(index[g.instance] for g in prefix_segments if g.joint is not None),
-        prefix_ends=tuple(prefix_ends), legs=legs_t, platform=s.platform.name, tail=tail,
-        tail_joints=tuple(index[n] for n in tail_desc.joint_names),
-        joint_names=description.joint_names, joint_kinds=kinds, length_unit=unit,
-        scale=_scale(legs_t, prefix))
-
+        structure=s, pieces=pieces, platforms=s.platforms, arcs=tuple(arcs), hangs=hangs,
+        end_effectors=tuple(effectors), main=s.platforms.index(s.main),
+        joint_names=description.joint_names, joint_kinds=kinds, loop=loop,
+        actuated_flags=flags, length_unit=description.units.length, scale=_scale(arcs))

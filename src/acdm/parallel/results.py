@@ -7,7 +7,7 @@ raises on a pose or actuator values that cannot be assembled.
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 from numpy.typing import NDArray
@@ -26,13 +26,17 @@ class AssemblyMode:
 
     Attributes:
         q: Full joint vector (``robot.joint_names`` order).
-        platform: Platform pose ``(4, 4)`` in the base frame.
+        platform: Main platform pose ``(4, 4)`` in the base frame.
         residual: Its largest loop-closure error (length unit or rad).
+        platforms: Every platform's pose by name (base frame).
+        violations: The joint limits it breaks, in words (empty for a valid mode).
     """
 
     q: Array
     platform: Array
     residual: float
+    platforms: Mapping[str, Array] = field(default_factory=dict)
+    violations: tuple[str, ...] = ()
 
 
 def _single(tool: Mapping[str, Array]) -> Array:
@@ -58,8 +62,16 @@ class ParallelFKResult:
         residual_rotation: Largest rotation error (rad).
         iterations: Newton steps over all starts.
         starts: Starts tried.
-        modes: The distinct assembly modes found (platform poses), the answer first.
+        modes: The distinct assembly modes found within the joint limits (platform
+            poses), the answer first.
         reason: ``"converged"`` or why not, in words.
+        rejected: Assembly modes found that break a joint limit (each with its
+            ``violations``); never the answer.
+        platforms: Every platform's pose by name, base frame (``platform`` is the main
+            one's).
+        search: How the modes were sought: ``"starts"`` (the starts given), or with
+            ``modes="all"`` ``"sextic"`` (every real root of the planar 3-RPR's
+            polynomial) or ``"multi-start"`` (random starts until no new mode appears).
     """
 
     success: bool
@@ -75,6 +87,9 @@ class ParallelFKResult:
     starts: int
     modes: tuple[AssemblyMode, ...]
     reason: str
+    rejected: tuple[AssemblyMode, ...] = ()
+    platforms: Mapping[str, Array] = field(default_factory=dict)
+    search: str = "starts"
 
     @property
     def pose(self) -> Array:
@@ -83,8 +98,9 @@ class ParallelFKResult:
 
     def __str__(self) -> str:
         state = "assembled" if self.success else "FAILED"
-        return (f"FK {state}: residual {self.residual:.3g}, {len(self.modes)} assembly mode(s) "
-                f"from {self.starts} starts ({self.reason})")
+        out = "" if not self.rejected else f", {len(self.rejected)} outside the joint limits"
+        return (f"FK {state}: residual {self.residual:.3g}, {len(self.modes)} assembly mode(s)"
+                f"{out} from {self.starts} starts ({self.reason})")
 
 
 @dataclass(frozen=True, eq=False)
@@ -97,10 +113,11 @@ class ParallelIKResult:
         q: Full joint vector.
         q_actuated: The actuated joint values (``robot.actuated`` order).
         passive: Passive joint values by name.
-        platform: The platform pose ``(4, 4)`` solved for (base frame).
+        platform: The main platform pose ``(4, 4)`` solved for (base frame).
         legs: Each leg's solution (method ``closed-form`` or ``numeric``).
         residual: Largest loop-closure (and tool) error (length unit or rad).
         reason: ``"solved"`` or why not, in words.
+        platforms: Every platform's pose by name (base frame).
     """
 
     success: bool
@@ -111,6 +128,7 @@ class ParallelIKResult:
     legs: tuple[LegSolution, ...]
     residual: float
     reason: str
+    platforms: Mapping[str, Array] = field(default_factory=dict)
 
     def __str__(self) -> str:
         state = "solved" if self.success else "FAILED"

@@ -1,14 +1,17 @@
 """The inverse kinematics behind :meth:`acdm.parallel.mechanism.ClosedChain.ikine`.
 
-- Platform target (or a tool target on a tail without joints, which fixes the
-  platform pose): the per-leg IK of :mod:`acdm.parallel.ik` (closed form for
-  prismatic legs, numeric otherwise).
-- Tool target on a hybrid (joints after the platform), or a target with some
-  directions masked out (e.g. the position only): every joint and the platform pose
-  together (:mod:`acdm.parallel.hybrid`), from ``q0`` then random restarts.
+- A platform target (or a tool target on a chain without joints from the main
+  platform, which fixes the platform pose) of a mechanism with one closed sum of simple
+  legs: the per-leg IK of :mod:`acdm.parallel.ik` (closed form for prismatic legs,
+  numeric otherwise).
+- Anything else — a tool target with joints after the platform (a hybrid), a target
+  with some directions masked out (e.g. the position only), nested or stacked loops:
+  every free joint and every platform pose together (:mod:`acdm.parallel.hybrid`), from
+  ``q0`` then random restarts, until a solution within the joint limits is found.
 
-The prefix joints (a serial arm carrying the closed part) are not solved for: they
-stay at ``q0`` and place the carrier frame.
+The serial joints that carry a closed sum (an arm before it, the joints between two
+stages) are not solved for: they stay at ``q0`` and place the sum's carrier. Serial
+joints on the tool's chain after the platforms are solved for.
 """
 
 from __future__ import annotations
@@ -18,16 +21,16 @@ from numpy.typing import ArrayLike, NDArray
 
 from acdm.errors import ModelError
 from acdm.ik.newton import levenberg_marquardt
-from acdm.kinematics import forward
 from acdm.kinematics.chain import Chain
 from acdm.kinematics.compiled import CompiledChain
 from acdm.parallel.constraints import LoopState, loop_equations
 from acdm.parallel.hybrid import ToolProblem
 from acdm.parallel.ik import LegSolution, PrismaticLeg, platform_ik
+from acdm.parallel.limits import Limits
 from acdm.parallel.model import ClosedChainModel
 from acdm.parallel.results import ParallelIKResult
 
-__all__ = ["ikine"]
+__all__ = ["carrying_joints", "ikine"]
 
 Array = NDArray[np.float64]
 
@@ -44,75 +47,106 @@ def _mask(mask: ArrayLike | None) -> Array:
     return w
 
 
-def _result(m: ClosedChainModel, q: Array, X: Array, C: Array, legs: tuple[LegSolution, ...],
+def carrying_joints(m: ClosedChainModel) -> tuple[int, ...]:
+    """The serial joints that carry a closed sum (on the path to some leg's carrier)."""
+    out: set[int] = set()
+    for arc in m.arcs:
+        n = arc.carrier_chain().dof
+        out.update(j for j in arc.joints[:n] if not m.loop[j])
+    return tuple(sorted(out))
+
+
+def _result(m: ClosedChainModel, q: Array, X: Array, legs: tuple[LegSolution, ...],
             residual: float, reason: str, success: bool) -> ParallelIKResult:
     return ParallelIKResult(
         success=success, q=q, q_actuated=q[list(m.actuated_joints)],
-        passive={m.joint_names[j]: float(q[j]) for j in m.passive_joints}, platform=C @ X,
-        legs=legs, residual=residual, reason=reason)
+        passive={m.joint_names[j]: float(q[j]) for j in m.passive_joints},
+        platform=X[m.main].copy(), legs=legs, residual=residual, reason=reason,
+        platforms={m.platforms[p]: X[p].copy() for p in range(m.n_platforms)})
 
 
-def _coupled(m: ClosedChainModel, target: Array, chain: Chain, tail_joints: tuple[int, ...],
-             q0: Array, mask: Array, tol: float, restarts: int,
-             rng: np.random.Generator) -> ParallelIKResult:
-    C = m.carrier(q0)
-    problem = ToolProblem(m, CompiledChain.of(chain), tail_joints, np.linalg.inv(C) @ target,
-                          mask)
-    leg0 = m.legs[0]
-    free = [*m.leg_joints, *tail_joints]
+def _leg_report(m: ClosedChainModel, state: LoopState, tol: float) -> tuple[LegSolution, ...]:
+    eq = loop_equations(m, state.q, state.X)
+    legs = []
+    for i, arc in enumerate(m.arcs):
+        r = eq.residual[6 * i:6 * i + 6]
+        ep, er = float(np.linalg.norm(r[:3])), float(np.linalg.norm(r[3:]))
+        ok = max(ep, er) <= tol
+        legs.append(LegSolution(arc.name, state.q[list(arc.local_joints)], ok, ep, er,
+                                "numeric", "solved" if ok else f"leg {arc.name} does not close"))
+    return tuple(legs)
+
+
+def _coupled(m: ClosedChainModel, target: Array, root: int, chain: Chain,
+             tail_joints: tuple[int, ...], q0: Array, mask: Array, tol: float, restarts: int,
+             rng: np.random.Generator, limits: Limits | None) -> ParallelIKResult:
+    held = set(carrying_joints(m))
+    free = tuple(dict.fromkeys([*m.leg_joints, *(j for j in tail_joints if j not in held)]))
+    problem = ToolProblem(m, root, CompiledChain.of(chain), tail_joints, free, target, mask)
     best = None
+    out_of_range = ""
     for attempt in range(restarts + 1):
         q = q0.copy()
         if attempt:
             for j in free:
                 q[j] += rng.normal(0.0, 0.5) if m.joint_kinds[j] == "R" \
                     else rng.normal(0.0, 0.1 * m.scale)
-        X = leg0.compiled.end(q[list(leg0.joints)]) @ np.linalg.inv(leg0.anchor_matrix)
-        out = levenberg_marquardt(problem.evaluate, problem.retract, LoopState(q, X), tol=tol)
-        if best is None or out.error < best.error:
-            best = out
+        out = levenberg_marquardt(problem.evaluate, problem.retract,
+                                  LoopState(q, m.platform_poses(q)), tol=tol)
+        state = LoopState(m.wrap_near(out.state.q, q0, free), out.state.X)
+        if limits is not None:
+            state = LoopState(limits.wrap(state.q, free), state.X)
+        bad = limits.violations(state.q) if limits is not None and out.converged else ()
+        if bad:
+            out_of_range = out_of_range or "; ".join(bad)
+            continue
+        if best is None or out.error < best[1].error:
+            best = (state, out)
         if out.converged:
             break
-    assert best is not None
-    state = LoopState(m.wrap_near(best.state.q, q0, tuple(free)), best.state.X)
-    eq = loop_equations(m, state.q, state.X)
-    legs = []
-    for i, leg in enumerate(m.legs):
-        r = eq.residual[6 * i:6 * i + 6]
-        ep, er = float(np.linalg.norm(r[:3])), float(np.linalg.norm(r[3:]))
-        ok = max(ep, er) <= tol
-        legs.append(LegSolution(leg.name, state.q[list(leg.joints)], ok, ep, er, "numeric",
-                                "solved" if ok else f"leg {leg.name} does not close"))
-    if best.converged:
+    if best is None:
+        q = q0.copy()
+        X = m.platform_poses(q)
+        return _result(m, q, X, _leg_report(m, LoopState(q, X), tol), float("inf"),
+                       f"the target is reached only outside the joint limits ({out_of_range})",
+                       False)
+    state, out = best
+    if out.converged:
         reason = "solved"
     else:
-        reason = (f"the tool target is out of reach: the best of {restarts + 1} starts leaves "
-                  f"{best.err_pos:.3g} {m.length_unit} and {best.err_rot:.3g} rad")
-    return _result(m, state.q, state.X, C, tuple(legs), best.error, reason, best.converged)
+        reason = (f"the target is out of reach: the best of {restarts + 1} starts leaves "
+                  f"{out.err_pos:.3g} {m.length_unit} and {out.err_rot:.3g} rad")
+        if out_of_range:
+            reason += f"; it is reached only outside the joint limits ({out_of_range})"
+    return _result(m, state.q, state.X, _leg_report(m, state, tol), out.error, reason,
+                   out.converged)
 
 
 def ikine(m: ClosedChainModel, closed: tuple[PrismaticLeg | None, ...], target: Array,
           frame: str, end_effector: str | None, q0: Array, mask: ArrayLike | None, tol: float,
-          restarts: int, rng: np.random.Generator) -> ParallelIKResult:
+          restarts: int, rng: np.random.Generator,
+          limits: Limits | None = None) -> ParallelIKResult:
     """See :meth:`acdm.parallel.mechanism.ClosedChain.ikine` (arguments already checked;
-    ``closed``: each leg's closed-form data)."""
+    ``closed``: each arc's closed-form data)."""
     weights = _mask(mask)
-    ee = m.tail.branch(end_effector).name
-    C = m.carrier(q0)
-    tail_q = q0[list(m.tail_joints)]
-    if frame == "tool" and m.tail.joints(ee):
-        tail_joints = tuple(m.tail_joints[k] for k in m.tail.joints(ee))
-        return _coupled(m, target, m.tail.chain(ee), tail_joints, q0, weights, tol,
-                        restarts, rng)
-    if not np.all(weights > 0):
-        chain = Chain(()) if frame == "platform" else m.tail.chain(ee)
-        return _coupled(m, target, chain, (), q0, weights, tol, restarts, rng)
-    X = np.linalg.inv(C) @ target
-    if frame == "tool":
-        X = X @ np.linalg.inv(forward.fkine(m.tail, tail_q, ee))
-    q, legs = platform_ik(m, X, q0, closed=closed, rng=rng, tol=tol,
-                          restarts=restarts)
+    tail_joints: tuple[int, ...] = ()
+    if frame == "platform":
+        root, chain = m.main, Chain(())
+    else:
+        ee = m.end_effector(end_effector)
+        root, chain, tail_joints = ee.root, ee.chain, ee.joints
+    held = set(carrying_joints(m))
+    moving = [j for j in tail_joints if j not in held]
+    single = m.n_platforms == 1 and all(a.simple for a in m.arcs)
+    if moving or not np.all(weights > 0) or root != m.main or not single:
+        return _coupled(m, target, root, chain, tail_joints, q0, weights, tol, restarts, rng,
+                        limits)
+    X = m.platform_poses(q0)
+    tail = CompiledChain.of(chain).end(q0[list(tail_joints)])
+    X[m.main] = target @ np.linalg.inv(tail)
+    q, legs = platform_ik(m, X, q0, closed=closed, rng=rng, tol=tol, restarts=restarts,
+                          limits=limits)
     success = all(s.success for s in legs)
     residual = max((max(s.err_pos, s.err_rot) for s in legs), default=0.0)
     reason = "solved" if success else "; ".join(s.reason for s in legs if not s.success)
-    return _result(m, q, X, C, legs, residual, reason, success)
+    return _result(m, q, X, legs, residual, reason, success)

@@ -49,26 +49,29 @@ def mobility_lines(mob: Mobility) -> list[str]:
 
 def _legs(robot: ParallelRobot) -> list[list[str]]:
     rows = []
-    s = robot.model.structure
+    m = robot.model
     forms = robot.mechanism.closed_forms
-    for leg, expr, closed in zip(robot.model.legs, s.legs, forms, strict=True):
-        joints = " ".join(g.label for g in leg.groups) or "(rigid)"
-        act = [robot.joint_names[j] for j, a in zip(leg.joints, leg.actuated, strict=True) if a]
-        rows.append([leg.name, to_unicode(expr), joints, str(sum(g.dof for g in leg.groups)),
+    for arc, closed in zip(m.arcs, forms, strict=True):
+        joints = " ".join(g.label for g in arc.groups) or "(rigid)"
+        act = [robot.joint_names[j] for j in arc.local_joints
+               if m.actuated_flags[j] and m.loop[j]]
+        rows.append([arc.name, "" if arc.leg is None else to_unicode(arc.leg),
+                     m.platforms[arc.target], joints, str(sum(g.dof for g in arc.groups)),
                      ", ".join(act) or "-", "closed form" if closed is not None else "numeric"])
     return rows
 
 
-_LEG_HEAD = ["leg", "expression", "joints", "DOF", "actuated", "IK"]
+_LEG_HEAD = ["leg", "expression", "platform", "joints", "DOF", "actuated", "IK"]
 
 
 def _modules(robot: ParallelRobot) -> list[list[str]]:
     m = robot.model
-    role = {n: "prefix" for item in m.structure.prefix for t in item.terms() for n in [t.name]}
-    for leg in m.legs:
-        role.update({n: f"leg {leg.name}" for n in leg.instances})
-    role.update({t.name: "tail" for item in m.structure.tail for t in item.terms()})
-    role[m.platform] = "platform"
+    role = {i.name: "serial" for i in robot.instances}
+    for cs in sorted(m.structure.sums, key=lambda c: c.depth):  # inner legs win
+        for name, leg in zip(cs.leg_names, cs.legs, strict=True):
+            role.update({t.name: f"leg {name}" for t in leg.terms()})
+    for name in m.platforms:
+        role[name] = "platform" if name == m.platform else "platform (inner)"
     passive = set(robot.passive)
     rows = []
     for inst in robot.instances:
@@ -94,7 +97,7 @@ def parallel_model_data(robot: ParallelRobot) -> dict[str, Any]:
         "units": {"length": robot.units.length, "angle": "rad"},
         "dof": robot.dof, "joints": list(robot.joint_names), "actuated": list(robot.actuated),
         "passive": list(robot.passive), "platform": robot.platform,
-        "end_effectors": list(robot.end_effectors),
+        "platforms": list(robot.platforms), "end_effectors": list(robot.end_effectors),
         "legs": [dict(zip(_LEG_HEAD, row, strict=True)) for row in _legs(robot)],
         "modules": [dict(zip(_MODULE_HEAD, row, strict=True)) for row in _modules(robot)],
         "mobility": mobility_data(robot.mobility()),
@@ -108,18 +111,31 @@ def parallel_model_data(robot: ParallelRobot) -> dict[str, Any]:
     }
 
 
+def _structure(robot: ParallelRobot) -> list[str]:
+    m = robot.model
+    lines = [f"structure: {len(m.structure.sums)} closed sum(s), "
+             f"{sum(len(m.arcs_of(p)) - 1 for p in range(m.n_platforms))} independent loop(s)"]
+    for cs in m.structure.sums:
+        where = "the base" if cs.carrier is None else cs.carrier
+        inner = f", inside a leg (depth {cs.depth})" if cs.depth else ""
+        lines.append(f"  B · ({' + '.join(cs.leg_names)}) · {cs.platform}: legs on {where}"
+                     f"{inner}")
+    lines.append(f"  main platform: {robot.platform}; end effector(s): "
+                 f"{', '.join(robot.end_effectors)}")
+    lines.append("  spanning tree: " + ", ".join(
+        f"{m.platforms[p]} hangs on leg {m.arcs[m.hangs[p]].name}" for p in range(m.n_platforms)))
+    return lines
+
+
 def _text(robot: ParallelRobot) -> str:
     home = robot.home()
     m = robot.model
-    prefix = " · ".join(str(i) for i in m.structure.prefix) or "(none: the legs start on the base)"
-    out = [f"robot {robot.name}: closed chain, {len(m.legs)} legs on platform {robot.platform}, "
-           f"{robot.dof} actuated joints; lengths in {robot.units.length}, angles in rad",
+    out = [f"robot {robot.name}: closed chain, {len(m.legs)} legs on {m.n_platforms} "
+           f"platform(s) (main {robot.platform}), {robot.dof} actuated joints; lengths in "
+           f"{robot.units.length}, angles in rad",
            "", "configuration (ACDM):", f"  {to_unicode(robot.expression)}",
-           f"  {to_ascii(robot.expression)}", "",
-           f"structure: B · (C1 + … + C{len(m.legs)}) · P · S", f"  prefix B: {prefix}",
-           f"  platform P: {robot.platform}",
-           f"  tail P · S: {' · '.join(str(i) for i in m.structure.tail)} (end effector(s): "
-           f"{', '.join(robot.end_effectors)})", "", "legs:", table(_LEG_HEAD, _legs(robot)),
+           f"  {to_ascii(robot.expression)}", "", *_structure(robot), "", "legs:",
+           table(_LEG_HEAD, _legs(robot)),
            "", "modules:", table(_MODULE_HEAD, _modules(robot)), ""]
     out += mobility_lines(robot.mobility())
     out += ["", "reference assembly" + ("" if home.success else " (NOT FOUND)") +
@@ -129,8 +145,8 @@ def _text(robot: ParallelRobot) -> str:
     out += [f"  platform pose ({robot.units.length}):", pose_text(home.platform, "    ")]
     if home.success:
         out += [f"  {robot.singularities().summary()}"]
-    out += ["", "loop-closure equations: E_i(q_i) = X · A_i for each leg i (carrier frame); "
-            "exact sympy in ParallelRobot.symbolic(), written out by --markdown/--latex"]
+    out += ["", "loop-closure equations: X_r · E_i(q) = X_p · A_i for each leg end i (base "
+            "frame); exact sympy in ParallelRobot.symbolic(), written out by --markdown/--latex"]
     return "\n".join(out) + "\n"
 
 

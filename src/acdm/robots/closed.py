@@ -86,26 +86,32 @@ class ParallelRobot(RobotBase):
 
     @property
     def platform(self) -> str:
-        """Name of the platform instance."""
+        """Name of the main platform instance (the one FK and IK report)."""
         return self.mechanism.platform
 
     @property
+    def platforms(self) -> tuple[str, ...]:
+        """Every platform (the module after each closed sum)."""
+        return self.mechanism.platforms
+
+    @property
     def legs(self) -> tuple[str, ...]:
-        """Leg names (their first instances), canonical order."""
+        """Leg names, one per leg end (arc), piece by piece."""
         return self.mechanism.legs
 
     @property
     def end_effectors(self) -> tuple[str, ...]:
-        """End effectors of the tail (one unless a tree is mounted on the platform)."""
+        """End effectors: the open ends that close no loop."""
         return self.mechanism.end_effectors
 
     def fkine(self, q_actuated: ArrayLike, *, seeds: int | Sequence[ArrayLike] = 8,
               q0: ArrayLike | None = None, tol: float = 1e-9, max_iterations: int = 100,
-              seed: int = 0) -> ParallelFKResult:
+              seed: int = 0, modes: str = "nearest") -> ParallelFKResult:
         """Forward kinematics: actuated joint values → platform pose, passive joints and
-        every assembly mode found (see :meth:`acdm.parallel.mechanism.ClosedChain.fkine`)."""
+        the assembly modes found; ``modes="all"`` seeks every real assembly mode (see
+        :meth:`acdm.parallel.mechanism.ClosedChain.fkine`)."""
         return self.mechanism.fkine(q_actuated, seeds=seeds, q0=q0, tol=tol,
-                                    max_iterations=max_iterations, seed=seed)
+                                    max_iterations=max_iterations, seed=seed, modes=modes)
 
     def ikine(self, T: ArrayLike, *, frame: str = "tool", end_effector: str | None = None,
               q0: ArrayLike | None = None, mask: ArrayLike | None = None, tol: float = 1e-9,
