@@ -15,7 +15,8 @@ from tests.cli.conftest import run_cli
 mujoco = pytest.importorskip("mujoco")
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
-CLOSED = ["five-bar", "planar-3rpr", "stewart-6ups", "delta", "hybrid-3rpr-arm"]
+CLOSED = ["five-bar", "planar-3rpr", "stewart-6ups", "delta", "hybrid-3rpr-arm",
+          "delta-parallelograms", "stacked-3rpr", "arm-parallel-wrist"]
 TOL = 1e-12  # m and rad
 
 
@@ -51,7 +52,8 @@ def test_mujoco_closes_the_loops_at_acdm_assemblies(name: str) -> None:
     data = mujoco.MjData(model)
     metres = float(length_factor(robot.units.length, "m"))
     assert model.nq == len(robot.joint_names)
-    assert model.neq == len(robot.legs) - 1
+    welds = [leg for a, leg in enumerate(robot.legs) if a not in m.hangs]
+    assert model.neq == len(welds) == len(m.arcs) - len(m.platforms)  # one per loop
     motors = {mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_JOINT, int(model.actuator_trnid[k, 0]))
               for k in range(model.nu)}
     assert motors == set(robot.actuated)
@@ -62,7 +64,7 @@ def test_mujoco_closes_the_loops_at_acdm_assemblies(name: str) -> None:
     site = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SITE, "platform")
     pairs = [(mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SITE, f"leg_end_{leg}"),
               mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SITE, f"anchor_{leg}"))
-             for leg in robot.legs[1:]]
+             for leg in welds]
     assert min((body, site, *(i for p in pairs for i in p))) >= 0
     home = robot.home()
     rng = np.random.default_rng(7)
@@ -81,6 +83,9 @@ def test_mujoco_closes_the_loops_at_acdm_assemblies(name: str) -> None:
         worst = max(worst, _pose_error(_pose(data, "site", site), platform))
         # every platform module of the examples has its body frame at its mount frame
         worst = max(worst, _pose_error(_pose(data, "body", body), platform))
+        for name, T in fk.platforms.items():  # every platform where acdm has it
+            b = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, f"{name}_link")
+            worst = max(worst, _pose_error(_pose(data, "body", b), _si(T, metres)))
         for a, b in pairs:
             worst = max(worst, _pose_error(_pose(data, "site", a), _pose(data, "site", b)))
         equality = int(mujoco.mjtConstraint.mjCNSTR_EQUALITY)

@@ -19,7 +19,8 @@ from acdm.robots.closed import ParallelRobot
 
 ROOT = Path(__file__).resolve().parents[2]
 EXAMPLES = ROOT / "examples"
-CLOSED_EXAMPLES = ("five-bar", "planar-3rpr", "stewart-6ups", "delta", "hybrid-3rpr-arm")
+CLOSED_EXAMPLES = ("five-bar", "planar-3rpr", "stewart-6ups", "delta", "hybrid-3rpr-arm",
+                   "delta-parallelograms", "stacked-3rpr", "arm-parallel-wrist")
 
 
 @cache
@@ -100,12 +101,15 @@ def five_bar_points(theta1: float, theta2: float) -> list[np.ndarray]:
 DELTA = {"upper": 250.0, "lower": 600.0}
 
 
-def _delta_legs() -> list[tuple[np.ndarray, np.ndarray, np.ndarray]]:
+DELTA_ARMS = {"delta": ("R1", "R8", "R15"), "delta-parallelograms": ("R1", "R12", "R23")}
+
+
+def _delta_legs(example: str = "delta") -> list[tuple[np.ndarray, np.ndarray, np.ndarray]]:
     """Per arm: actuated-axis point a_i, platform joint offset b_i, radial direction e_i
-    (the anchor's x axis, from its yaw), as written in examples/delta.yaml."""
-    data = raw("delta")
+    (the anchor's x axis, from its yaw), as written in the example file."""
+    data = raw(example)
     out = []
-    for name in ("R1", "R8", "R15"):
+    for name in DELTA_ARMS[example]:
         leg = data["branches"][name]
         yaw = str(leg["base"]["rpy"][2]).replace("deg", "").strip()
         phi = math.radians(float(yaw))
@@ -120,13 +124,13 @@ def _elbow(a: np.ndarray, e: np.ndarray, theta: float) -> np.ndarray:
     return a + DELTA["upper"] * (math.cos(theta) * e - math.sin(theta) * np.array([0, 0, 1.0]))
 
 
-def delta_ik(p: np.ndarray) -> list[tuple[float, float]]:
+def delta_ik(p: np.ndarray, example: str = "delta") -> list[tuple[float, float]]:
     """Both actuated-angle roots of each arm for platform position ``p`` (classic form):
     with ``w = p + b_i − a_i``, ``|w − L_a (cos θ e_i − sin θ z)|² = L_b²`` is
     ``E cos θ + F sin θ + G = 0``, solved by the tangent half-angle."""
     la, lb = DELTA["upper"], DELTA["lower"]
     out = []
-    for a, b, e in _delta_legs():
+    for a, b, e in _delta_legs(example):
         w = p + b - a
         E, F = -2 * la * float(w @ e), 2 * la * float(w[2])
         G = float(w @ w) + la**2 - lb**2
@@ -135,10 +139,11 @@ def delta_ik(p: np.ndarray) -> list[tuple[float, float]]:
     return out
 
 
-def delta_fk(theta: np.ndarray) -> list[np.ndarray]:
+def delta_fk(theta: np.ndarray, example: str = "delta") -> list[np.ndarray]:
     """Platform positions: trilateration of the spheres of radius L_b about
     ``elbow_i − b_i``, lower solution first."""
-    centres = [_elbow(a, e, th) - b for (a, b, e), th in zip(_delta_legs(), theta, strict=True)]
+    centres = [_elbow(a, e, th) - b
+               for (a, b, e), th in zip(_delta_legs(example), theta, strict=True)]
     p1, p2, p3 = centres
     d = float(np.linalg.norm(p2 - p1))
     ex = (p2 - p1) / d

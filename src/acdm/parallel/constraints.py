@@ -137,10 +137,10 @@ def loop_equations(model: ClosedChainModel, q: Array, X: Array,
     blocks_t[:, 3:, 3:] = eye
     blocks_t[:, :3, 3:] = -skew_batch(G[:, :3, 3] - Xt[:, :3, 3])
     for i in rows:
-        t = targets[i]
+        t = int(targets[i])
         J_x[6 * i:6 * i + 6, 6 * t:6 * t + 6] -= blocks_t[i]
         if roots[i] != BASE:
-            r = roots[i]
+            r = int(roots[i])
             J_x[6 * i:6 * i + 6, 6 * r:6 * r + 6] += _twist_block(E[i, :3, 3], Xr[i, :3, 3])
     return LoopEquations(residual, J_q, J_x, tuple(E))
 

@@ -212,7 +212,8 @@ def solve_leg(model: ClosedChainModel, arc: int, X: Array, q_seed: Array, *,
                                "its centres are farther apart than any length gives")
         lengths, method = list(roots), "closed-form"
         if length is not None:
-            lengths = [min(roots, key=lambda d: abs(d - length))]
+            keep = float(length)
+            lengths = [min(roots, key=lambda d: abs(d - keep))]
     best: Outcome[LoopState] | None = None
     out_of_range = ""
     for length in lengths:

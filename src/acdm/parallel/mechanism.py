@@ -23,6 +23,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass
 from functools import cached_property
+from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -38,6 +39,9 @@ from acdm.parallel.mobility import Mobility, closed_mobility
 from acdm.parallel.model import ClosedChainModel, build_closed_model
 from acdm.parallel.results import AssemblyMode, ParallelFKResult, ParallelIKResult
 from acdm.parallel.symbolic import SymbolicLoops
+
+if TYPE_CHECKING:
+    from acdm.parallel.dynamics import ClosedDynamics
 
 __all__ = ["ClosedChain", "Configuration"]
 
@@ -119,6 +123,14 @@ class ClosedChain:
     def end_effectors(self) -> tuple[str, ...]:
         """End effectors: the open ends that close no loop."""
         return tuple(ee.name for ee in self.model.end_effectors)
+
+    @cached_property
+    def dynamics(self) -> ClosedDynamics:
+        """Statics and inverse dynamics over the spanning tree
+        (:mod:`acdm.parallel.dynamics`)."""
+        from acdm.parallel.dynamics import ClosedDynamics
+
+        return ClosedDynamics(self.description, self.model)
 
     @cached_property
     def limits(self) -> Limits:

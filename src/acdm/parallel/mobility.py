@@ -15,8 +15,8 @@ loops: ``M = Σ f_i``.
 of the constraint Jacobian ``J_c = ∂e/∂(q_loop, ξ_1 … ξ_P)`` (6 rows per arc, columns
 for the loop joints and every platform's twist). Its dimension
 ``n_loop + 6P − rank J_c``, plus the joints outside the legs, is the instantaneous
-mobility. It is right where the count is wrong: special geometries (a Bennett linkage, parallel cranks) whose loop equations are
-dependent. The main platform's share of it (``platform_dof``) and the motions that
+mobility. It is right where the count is wrong: special geometries (a Bennett linkage,
+parallel cranks, the Delta with parallelograms) whose loop equations are dependent. The main platform's share of it (``platform_dof``) and the motions that
 move neither the main platform nor an actuator (``idle``, e.g. a rod spinning between
 two spherical joints) are reported too.
 

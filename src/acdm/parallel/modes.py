@@ -119,7 +119,8 @@ def sextic(alpha: Array, beta: Array, k: Array) -> tuple[Array, Array, Array, Ar
     octic = P.polysub(P.polyadd(P.polymul(Nx, Nx), P.polymul(Ny, Ny)),
                       float(k[0]) * P.polymul(D, D))
     six, _ = P.polydiv(octic, np.array([1.0, 0.0, 1.0]))
-    return np.asarray(six, dtype=np.float64), Nx, Ny, D
+    return (np.asarray(six, dtype=np.float64), np.asarray(Nx, dtype=np.float64),
+            np.asarray(Ny, dtype=np.float64), np.asarray(D, dtype=np.float64))
 
 
 def _poses(s: PlanarRPR, rho2: Array) -> tuple[Array, list[Array]]:

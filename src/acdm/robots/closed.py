@@ -18,6 +18,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass
 from functools import cached_property
+from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -31,6 +32,11 @@ from acdm.parallel.model import ClosedChainModel
 from acdm.parallel.results import ParallelFKResult, ParallelIKResult
 from acdm.parallel.symbolic import SymbolicLoops
 from acdm.robots.base import RobotBase
+
+if TYPE_CHECKING:
+    from acdm.dynamics.bodies import Payload
+    from acdm.dynamics.ratings import RatingReport
+    from acdm.parallel.dynamics import ClosedDynamics
 
 __all__ = ["ParallelRobot"]
 
@@ -121,6 +127,22 @@ class ParallelRobot(RobotBase):
         return self.mechanism.ikine(T, frame=frame, end_effector=end_effector, q0=q0,
                                     mask=mask, tol=tol, restarts=restarts, seed=seed)
 
+    @property
+    def dynamics(self) -> ClosedDynamics:
+        """Statics and inverse dynamics (spanning-tree Newton–Euler with the loops closed
+        by Lagrange multipliers; :mod:`acdm.parallel.dynamics`)."""
+        return self.mechanism.dynamics
+
+    def torque_report(self, q: ArrayLike, *, payload: Payload | None = None,
+                      gravity: ArrayLike | None = None) -> RatingReport:
+        """Static actuator forces holding an assembled full ``q`` (module masses and the
+        payload) against the module ratings; passive joints carry 0."""
+        from acdm.dynamics.ratings import check_ratings
+
+        a = self.mechanism.assembly(q)
+        forces = self.dynamics.forces(a.q, payload=payload, gravity=gravity)
+        return check_ratings(forces.tau, self.limits)
+
     def fkine_all(self, q: ArrayLike) -> NDArray[np.float64]:
         """Base frame and the output frame of every instance, ``(n + 1, 4, 4)``, for an
         assembled full ``q``."""
@@ -160,9 +182,9 @@ class ParallelRobot(RobotBase):
         raise AssertionError("internal: a closed chain passed the tree check")
 
     def to_mjcf(self) -> str:
-        """MJCF text for MuJoCo: a spanning tree of bodies with the loops closed by
-        ``<equality><weld>`` constraints, motors on the actuated joints (metres, kg,
-        rad; see :mod:`acdm.io.mjcf_closed`)."""
+        """MJCF text for MuJoCo: a spanning tree of bodies with every loop it cuts
+        closed by an ``<equality><weld>`` constraint, motors on the actuated joints
+        (metres, kg, rad; see :mod:`acdm.io.mjcf_closed`)."""
         from acdm.io.mjcf_closed import closed_to_mjcf
 
         return closed_to_mjcf(self.description, self.model)
