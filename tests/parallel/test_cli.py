@@ -13,7 +13,9 @@ from tests.parallel.helpers import CLOSED_EXAMPLES, EXAMPLES, leg_lengths, robot
 
 FK_Q = {"five-bar": "1.2 1.9", "planar-3rpr": "160 200 190",
         "stewart-6ups": "700 700 700 700 700 700", "delta": "0.3 -0.1 0.2",
-        "hybrid-3rpr-arm": "160 200 190 0.4 -0.7"}
+        "hybrid-3rpr-arm": "160 200 190 0.4 -0.7", "delta-parallelograms": "0.3 -0.1 0.2",
+        "stacked-3rpr": "180 175 180 55 50 35", "arm-parallel-wrist": "0.4 -0.6 160 140"}
+OVERCONSTRAINED = {"delta-parallelograms": 0}  # the count of an overconstrained mechanism
 
 
 def _file(name: str) -> str:
@@ -26,7 +28,8 @@ def test_check_reports_the_closed_chain(name: str) -> None:
     assert result.code == 0, result.err
     data = json.loads(result.out)["closed_chain"]
     mob = data["mobility"]
-    assert mob["grubler"]["mobility"] == mob["rank"]["mobility"] == robot(name).dof
+    assert mob["rank"]["mobility"] == robot(name).dof
+    assert mob["grubler"]["mobility"] == OVERCONSTRAINED.get(name, robot(name).dof)
     text = run_cli("check", _file(name)).out
     assert "closed chain:" in text and "Grübler–Kutzbach" in text
 
@@ -35,7 +38,7 @@ def test_check_reports_the_closed_chain(name: str) -> None:
 def test_model_shows_both_mobility_counts(name: str) -> None:
     result = run_cli("model", _file(name))
     assert result.code == 0, result.err
-    assert "Grübler–Kutzbach: M = Σf − λ·L" in result.out
+    assert "Grübler–Kutzbach: M = Σf − " in result.out
     assert "rank of the loop-closure Jacobian" in result.out
     assert "reference assembly: residual" in result.out
 
@@ -75,6 +78,8 @@ def test_fk_that_cannot_assemble_exits_1() -> None:
     ("stewart-6ups", ["--xyz", "30 -20 650", "--rpy", "0.1 -0.05 0.2"]),
     ("delta", ["--xyz", "80 -40 -500", "--rpy", "0 0 0"]),
     ("hybrid-3rpr-arm", ["--xyz", "380 190 0", "--rpy", "0 0 0.6"]),
+    ("delta-parallelograms", ["--xyz", "80 -40 -500", "--rpy", "0 0 0"]),
+    ("stacked-3rpr", ["--xyz", "215 110 0", "--rpy", "0 0 0.5"]),
 ])
 def test_ik_solves_and_roundtrips(name: str, args: list[str]) -> None:
     result = run_cli("ik", _file(name), *args, "--format", "json")
@@ -96,6 +101,66 @@ def test_ik_platform_flag_and_unreachable() -> None:
     assert result.code == 0 and "platform target" in result.out
     far = run_cli("ik", _file("five-bar"), "--xyz", "100 600 0")
     assert far.code == 1 and "IK FAILED" in far.out
+
+
+def _massive_stewart(tmp_path: Path) -> str:
+    """The Stewart platform with module masses and ratings (joints Type3, legs Linear300
+    with a 400..900 mm stroke, platform Link100), as a robot file."""
+    import yaml
+
+    from tests.parallel.helpers import raw
+
+    data = raw("stewart-6ups")
+    types = {"R": {"type": "Type3"}, "D": {"type": "Linear300", "range": [400, 900]},
+             "L": {"type": "Link100"}}
+    data["modules"] = {n: {**b, **types[n[0]]} for n, b in data["modules"].items()}
+    path = tmp_path / "stewart-massive.yaml"
+    path.write_text(yaml.safe_dump(data, allow_unicode=True), encoding="utf-8")
+    return str(path)
+
+
+def test_torque_of_a_closed_chain_against_its_ratings(tmp_path: Path) -> None:
+    file = _massive_stewart(tmp_path)
+    q = "650 650 650 650 650 650"
+    ok = run_cli("torque", file, "--q", q, "--payload", "5kg", "--format", "json")
+    assert ok.code == 0, ok.err
+    data = json.loads(ok.out)
+    r = robot("stewart-6ups")
+    assert data["actuated"] == list(r.actuated) and len(data["q"]) == len(r.joint_names)
+    forces = {j["name"]: j for j in data["joints"]}
+    assert all(forces[n]["torque"] == 0.0 for n in r.passive)  # passive joints carry none
+    legs = [forces[n] for n in r.actuated]
+    from acdm.catalog import builtin_catalog
+
+    rated = builtin_catalog()["Linear300"].joint.rated_effort  # type: ignore[union-attr]
+    assert all(j["rated"] == rated and j["status"] == "ok" and j["torque"] > 0 for j in legs)
+    cap = data["max_payload"]["L37"]
+    assert cap["rated_kg"] > 5 and cap["rated_joint"] in r.actuated
+    heavy = run_cli("torque", file, "--q", q, "--payload", f"{cap['rated_kg'] * 1.01!r}")
+    assert heavy.code == 1 and "verdict: FAIL" in heavy.out and "<-- OVER" in heavy.out
+    text = run_cli("torque", file, "--q", q, "--payload", "5kg").out
+    assert "passive joints carry no torque" in text and "max payload" in text
+
+
+def test_simulate_a_closed_chain(tmp_path: Path) -> None:
+    file = _massive_stewart(tmp_path)
+    out = tmp_path / "sim"
+    result = run_cli("simulate", file, "--from", "600 600 600 600 600 600", "--to",
+                     "680 640 660 700 650 620", "--duration", "1", "--rate", "8", "-o",
+                     str(out), "--quiet", "--frames", "4", "--format", "json")
+    assert result.code == 0, result.err + result.out
+    data = json.loads(result.out)
+    assert data["samples"] == 9 and data["verdict"] == "ok"
+    assert {p.name for p in out.iterdir()} == {"trajectory.csv", "joints.png", "motion.gif"}
+    header = (out / "trajectory.csv").read_text(encoding="utf-8").splitlines()[0]
+    assert "q_R2 [rad]" in header and "tau_D3 [N]" in header
+    refused = run_cli("simulate", file, "--from", "600 600 600 600 600 600", "--to",
+                      "680 640 660 700 650 620", "--cartesian", "-o", str(out))
+    assert refused.code == 2 and "actuated values" in refused.err
+    unreachable = run_cli("simulate", file, "--from", "600 600 600 600 600 600", "--to",
+                          "300 300 300 300 300 300", "--duration", "1", "--rate", "4",
+                          "-o", str(out), "--quiet", "--frames", "2")
+    assert unreachable.code == 1 and "FK FAILED at sample" in unreachable.out
 
 
 def test_tree_example_works_with_every_command() -> None:

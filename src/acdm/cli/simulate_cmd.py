@@ -13,6 +13,10 @@ vectors (converted to tool poses by forward kinematics; the IK starts from the
 ``--to`` vector) or poses written ``"pose: x y z roll pitch yaw"`` (robot length unit;
 rad, or degrees with ``--deg``; fixed-axis roll-pitch-yaw), in which case the IK
 starts from ``q = 0``.
+
+A closed chain (:mod:`acdm.cli.closed_dynamics`) moves its actuated joints: ``--from``
+and ``--to`` are actuated values; every sample is assembled by FK from the previous one
+and the actuator forces come from the closed-chain dynamics.
 """
 
 from __future__ import annotations
@@ -27,14 +31,15 @@ import numpy as np
 from numpy.typing import NDArray
 
 from acdm.cli.common import EXIT_FAILED, EXIT_OK, Output
-from acdm.cli.robot_args import add_end_effector_option, add_robot_argument, load_serial, parse_q
+from acdm.cli.robot_args import add_end_effector_option, add_robot_argument, load_robot, parse_q
 from acdm.cli.torque_cmd import add_payload_options, gravity_from_args, payload_from_args
 from acdm.errors import ModelError
 from acdm.exact import parse_real
 from acdm.kinematics.transforms import pose
 from acdm.motion.simulate import SimulationResult
 from acdm.report.formatting import numeric, table
-from acdm.robot import Robot
+from acdm.robots.closed import ParallelRobot
+from acdm.robots.serial import Robot
 from acdm.viz.animation import MAX_FRAMES
 
 __all__ = ["add_parser", "run"]
@@ -110,7 +115,7 @@ def _joints(text: str, robot: Robot, args: argparse.Namespace, what: str) -> NDA
         raise ModelError(f"{what}: {exc}") from None
 
 
-def _summary_text(robot: Robot, res: SimulationResult, files: list[Path],
+def _summary_text(robot: Robot | ParallelRobot, res: SimulationResult, files: list[Path],
                   payload_kg: float, cartesian: bool, rate: float) -> str:
     s = res.summary()
     kind = "Cartesian (straight tool line)" if cartesian else "joint-space"
@@ -133,7 +138,8 @@ def _summary_text(robot: Robot, res: SimulationResult, files: list[Path],
     if s["unknown"]:
         lines.append(f"not checked (limits unknown): {', '.join(s['unknown'])}")
     if res.ik_failed_at is not None:
-        lines.append(f"IK FAILED at sample {res.ik_failed_at} (t = {res.ik_time or 0.0:.4g} s): "
+        lines.append(f"{res.solver} FAILED at sample {res.ik_failed_at} "
+                     f"(t = {res.ik_time or 0.0:.4g} s): "
                      f"{res.ik_reason}; the {s['samples']} samples before it were simulated")
     if res.ok:
         lines.append(f"verdict: OK, every sample within the ranges, speed limits and "
@@ -156,7 +162,12 @@ def run(args: argparse.Namespace, out: Output) -> int:
 
     if not 1 <= args.frames <= MAX_FRAMES:
         raise ModelError(f"--frames must be between 1 and {MAX_FRAMES}, got {args.frames}")
-    robot = load_serial(args)
+    loaded = load_robot(args)
+    if isinstance(loaded, ParallelRobot):
+        from acdm.cli.closed_dynamics import run_simulate
+
+        return run_simulate(loaded, args, out)
+    robot = loaded
     payload = payload_from_args(args, robot)
     gravity = gravity_from_args(args)
     stream = out.stderr

@@ -3,6 +3,8 @@
 Exit codes: 0 every joint with known ratings is within its rated torque (force for D
 joints); 1 some joint exceeds its rated torque (the table marks it); 2 bad input.
 Joints whose module type is unknown are listed as ``unknown`` and do not fail.
+A closed chain (:mod:`acdm.cli.closed_dynamics`) takes its actuated values: the
+actuators' static forces hold the module masses and the payload.
 """
 
 from __future__ import annotations
@@ -12,14 +14,15 @@ import math
 from typing import Any
 
 from acdm.cli.common import EXIT_FAILED, EXIT_OK, Output
-from acdm.cli.robot_args import add_end_effector_option, add_robot_argument, load_serial, parse_q
+from acdm.cli.robot_args import add_end_effector_option, add_robot_argument, load_robot, parse_q
 from acdm.dynamics.bodies import GRAVITY, Payload
 from acdm.dynamics.payload import MaxPayload, parse_mass
 from acdm.dynamics.ratings import RatingReport
 from acdm.errors import ModelError
 from acdm.exact import parse_real
 from acdm.report.formatting import numeric, table
-from acdm.robot import Robot
+from acdm.robots.closed import ParallelRobot
+from acdm.robots.serial import Robot
 
 __all__ = ["add_parser", "add_payload_options", "payload_from_args", "run", "vector3"]
 
@@ -75,7 +78,8 @@ def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser],
         "within its rated torque, 1 if any exceeds it, 2 on bad input.")
     add_robot_argument(p)
     p.add_argument("--q", required=True, metavar="VALUES",
-                   help='joint values, e.g. "0, 0.2, pi/2, 0, 0, 0"')
+                   help='joint values, e.g. "0, 0.2, pi/2, 0, 0, 0" (a closed chain: its '
+                   'actuated joints, as for acdm fk)')
     p.add_argument("--deg", action="store_true", help="rotary joint values are in degrees")
     add_payload_options(p)
     add_end_effector_option(p)
@@ -99,7 +103,7 @@ def _capacity_text(cap: MaxPayload, unit: str) -> str:
             f"{one(cap.rated, cap.rated_joint, 'rated')}; {one(cap.peak, cap.peak_joint, 'peak')}")
 
 
-def _report_text(robot: Robot, report: RatingReport, caps: dict[str, MaxPayload],
+def _report_text(robot: Robot | ParallelRobot, report: RatingReport, caps: dict[str, MaxPayload],
                  payload: Payload, q: list[float]) -> str:
     unit = robot.units.length
     head = ["joint", "torque", "rated", "peak", "margin", "margin %", "status"]
@@ -128,7 +132,12 @@ def _report_text(robot: Robot, report: RatingReport, caps: dict[str, MaxPayload]
 
 def run(args: argparse.Namespace, out: Output) -> int:
     """Compute and print the torques."""
-    robot = load_serial(args)
+    loaded = load_robot(args)
+    if isinstance(loaded, ParallelRobot):
+        from acdm.cli.closed_dynamics import run_torque
+
+        return run_torque(loaded, args, out)
+    robot = loaded
     kinds = tuple(lim.kind for lim in robot.limits)
     q = parse_q(args.q, robot.dof, degrees=args.deg, kinds=kinds)
     payload = payload_from_args(args, robot)

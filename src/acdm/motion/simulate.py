@@ -15,7 +15,8 @@ samples are still checked).
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from collections.abc import Sequence
+from dataclasses import dataclass, replace
 from typing import TYPE_CHECKING, Any, Literal
 
 import numpy as np
@@ -58,6 +59,8 @@ class SimulationResult:
         ik_reason: The IK's reason for that failure.
         ik_time: Time (s) of the failed sample.
         length_unit: The robot's length unit.
+        solver: What failed there: ``"IK"`` (a Cartesian motion) or ``"FK"`` (a closed
+            chain that cannot be assembled at the sample's actuated values).
     """
 
     trajectory: JointTrajectory
@@ -75,6 +78,19 @@ class SimulationResult:
     ik_reason: str = ""
     ik_time: float | None = None
     length_unit: str = "mm"
+    solver: str = "IK"
+
+    def select(self, joints: Sequence[int]) -> SimulationResult:
+        """The same motion and checks restricted to some joints (e.g. a closed chain's
+        actuated ones, for a plot)."""
+        cols = list(joints)
+        tr = self.trajectory
+        part = JointTrajectory(tr.t, tr.q[:, cols], tr.qd[:, cols], tr.qdd[:, cols], tr.profile)
+        return replace(self, trajectory=part, tau=self.tau[:, cols],
+                       names=tuple(self.names[j] for j in cols),
+                       kinds=tuple(self.kinds[j] for j in cols), lower=self.lower[cols],
+                       upper=self.upper[cols], max_speed=self.max_speed[cols],
+                       rated=self.rated[cols], peak=self.peak[cols])
 
     @property
     def out_of_range(self) -> BOOL:
@@ -141,7 +157,7 @@ class SimulationResult:
             if self.ik_failed_at is None:
                 return None
             return {"sample": self.ik_failed_at, "t": self.ik_time, "joints": [],
-                    "reasons": [f"IK failed: {self.ik_reason}"]}
+                    "reasons": [f"{self.solver} failed: {self.ik_reason}"]}
         k = int(bad[0])
         reasons, joints = [], []
         for j, name in enumerate(self.names):

@@ -131,12 +131,11 @@ def loop_equations(model: ClosedChainModel, q: Array, X: Array,
     G = Xt @ model.anchor_stack[chosen]
     residual = pose_error_batch(E, G).reshape(-1)
     eye = np.eye(3)
-    rows = np.arange(k)
     blocks_t = np.zeros((k, 6, 6))
     blocks_t[:, :3, :3] = eye
     blocks_t[:, 3:, 3:] = eye
     blocks_t[:, :3, 3:] = -skew_batch(G[:, :3, 3] - Xt[:, :3, 3])
-    for i in rows:
+    for i in range(k):
         t = int(targets[i])
         J_x[6 * i:6 * i + 6, 6 * t:6 * t + 6] -= blocks_t[i]
         if roots[i] != BASE:

@@ -29,6 +29,7 @@ N for D joints.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 from functools import cached_property
 
@@ -37,8 +38,10 @@ from numpy.typing import ArrayLike, NDArray
 
 from acdm.description import RobotDescription
 from acdm.dynamics.bodies import BodyModel, Payload, body_model
+from acdm.dynamics.payload import MaxPayload, capacity
 from acdm.dynamics.rnea import rne
 from acdm.errors import ModelError
+from acdm.kinematics.limits import JointLimit
 from acdm.kinematics.compiled import CompiledChain
 from acdm.parallel.constraints import end_jacobian, null_space
 from acdm.parallel.model import ClosedChainModel
@@ -146,6 +149,24 @@ class ClosedDynamics:
         """A payload at an end effector's tool frame (the only one by default)."""
         ee = self.model.end_effector(end_effector).name
         return Payload(mass, com, ee)
+
+    def max_payload(self, q: Array, limits: Sequence[JointLimit],
+                    com: tuple[float, float, float] = (0.0, 0.0, 0.0),
+                    end_effector: str | None = None,
+                    gravity: ArrayLike | None = None) -> MaxPayload:
+        """The largest payload at ``com`` (tool frame, length unit) the actuators hold at
+        an assembled ``q`` within their rated (and peak) values: the forces are linear in
+        the payload's mass (``τ(m) = τ(0) + m · τ(1 kg) − m · τ(0)``)."""
+        empty = self.forces(q, gravity=gravity).tau
+        one = self.forces(q, payload=self.payload(1.0, com, end_effector), gravity=gravity).tau
+        per_kg = one - empty
+        names = [lim.name for lim in limits]
+        rated, rj = capacity(empty, per_kg, [lim.rated_effort for lim in limits])
+        peak, pj = capacity(empty, per_kg, [lim.peak_effort for lim in limits])
+        unknown = tuple(lim.name for lim in limits if lim.rated_effort is None)
+        return MaxPayload(rated, peak, None if rj is None else names[rj],
+                          None if pj is None else names[pj], 0 if rated is not None else None,
+                          0 if peak is not None else None, com, unknown)
 
     def weld_jacobian(self, q: Array) -> Array:
         """``J_w`` ``(6w, n)``: each weld's end twist minus its anchor's (base axes,

@@ -16,9 +16,10 @@ of the constraint Jacobian ``J_c = ∂e/∂(q_loop, ξ_1 … ξ_P)`` (6 rows per
 for the loop joints and every platform's twist). Its dimension
 ``n_loop + 6P − rank J_c``, plus the joints outside the legs, is the instantaneous
 mobility. It is right where the count is wrong: special geometries (a Bennett linkage,
-parallel cranks, the Delta with parallelograms) whose loop equations are dependent. The main platform's share of it (``platform_dof``) and the motions that
-move neither the main platform nor an actuator (``idle``, e.g. a rod spinning between
-two spherical joints) are reported too.
+parallel cranks, the Delta with parallelograms) whose loop equations are dependent. The
+main platform's share of it (``platform_dof``) and the motions that move neither the
+main platform nor an actuator (``idle``, e.g. a rod spinning between two spherical
+joints) are reported too.
 
 Both are computed in a dimensionless form (lengths divided by the mechanism's size),
 with singular values below 1e-8 of the largest counted as zero.

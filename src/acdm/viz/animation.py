@@ -12,10 +12,11 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 import numpy as np
-from numpy.typing import ArrayLike
+from numpy.typing import ArrayLike, NDArray
 from tqdm import tqdm
 
 from acdm.errors import ModelError
+from acdm.robots.closed import ParallelRobot
 
 if TYPE_CHECKING:
     from acdm.robot import Robot
@@ -39,7 +40,38 @@ def frame_indices(samples: int, max_frames: int = MAX_FRAMES) -> list[int]:
     return sorted({round(float(v)) for v in np.linspace(0, samples - 1, max_frames)})
 
 
-def animate(robot: Robot, t: ArrayLike, q: ArrayLike, path: str | Path, *,
+def _skeleton(robot: Robot | ParallelRobot, qa: NDArray[np.float64], picks: list[int]
+              ) -> tuple[NDArray[np.float64], NDArray[np.float64], list[tuple[int, int]],
+                         list[int]]:
+    """Joint points of the picked samples ``(F, n + 1, 3)``, tool points of every sample
+    ``(N, b, 3)``, the point pairs to join and each tool's point. A closed chain draws its
+    spanning tree and a line closing each loop it cuts."""
+    if isinstance(robot, ParallelRobot):
+        from acdm.parallel.spanning import spanning_tree
+
+        mech = robot.mechanism
+        names = [i.name for i in robot.instances]
+        origins = np.stack([mech.fkine_all(qa[k])[:, :3, 3] for k in picks])
+        tools = np.stack([np.stack([T[:3, 3] for T in mech.poses(mech.assembly(q))[1].values()])
+                          for q in qa])
+        tree = spanning_tree(robot.model)
+        segs = tree.model.segments
+        pairs = [(0 if g.parent is None else names.index(segs[g.parent].instance) + 1,
+                  names.index(g.instance) + 1) for g in segs]
+        pairs += [(names.index(segs[w.end].instance) + 1,
+                   names.index(robot.model.platforms[w.platform]) + 1) for w in tree.welds]
+        lasts = [names.index(ee) + 1 for ee in robot.end_effectors]
+        return origins, tools, pairs, lasts
+    origins = robot.fkine_all(qa[picks])[..., :3, 3]           # (F, n + 1, 3)
+    tools = np.stack([robot.fkine(qa, ee)[..., :3, 3] for ee in range(len(robot.end_effectors))],
+                     axis=1) if not robot.model.is_serial else robot.fkine(qa)[:, None, :3, 3]
+    pairs = [(0 if s.parent is None else s.parent + 1, i + 1)
+             for i, s in enumerate(robot.model.segments)]
+    lasts = [b.segments[-1] + 1 for b in robot.model.branches]
+    return origins, tools, pairs, lasts
+
+
+def animate(robot: Robot | ParallelRobot, t: ArrayLike, q: ArrayLike, path: str | Path, *,
             max_frames: int = MAX_FRAMES, size_in: float = 4.0, dpi: int = 80,
             progress: bool = False, title: str = "") -> Path:
     """Write a GIF of the robot at joint values ``q`` ``(N, dof)`` at times ``t`` ``(N,)``.
@@ -65,11 +97,7 @@ def animate(robot: Robot, t: ArrayLike, q: ArrayLike, path: str | Path, *,
         raise ModelError(f"need one time per sample and at least one sample, got {times.shape} "
                          f"times and {qa.shape[0]} samples")
     picks = frame_indices(qa.shape[0], max_frames)
-    origins = robot.fkine_all(qa[picks])[..., :3, 3]           # (F, n + 1, 3)
-    tools = np.stack([robot.fkine(qa, ee)[..., :3, 3] for ee in range(len(robot.end_effectors))],
-                     axis=1) if not robot.model.is_serial else robot.fkine(qa)[:, None, :3, 3]
-    parents = [0 if s.parent is None else s.parent + 1 for s in robot.model.segments]
-    lasts = [b.segments[-1] + 1 for b in robot.model.branches]
+    origins, tools, parents, lasts = _skeleton(robot, qa, picks)
     everything = np.concatenate([origins.reshape(-1, 3), tools.reshape(-1, 3)])
     centre = (everything.max(0) + everything.min(0)) / 2
     half = max(float((everything.max(0) - everything.min(0)).max()) / 2, 1e-9) * 1.1
@@ -100,8 +128,8 @@ def animate(robot: Robot, t: ArrayLike, q: ArrayLike, path: str | Path, *,
         for f, k in enumerate(tqdm(picks, desc="GIF", disable=not progress, leave=False,
                                    unit="frame")):
             pts = origins[f]
-            for line, (i, p) in zip(links, enumerate(parents), strict=True):
-                seg = np.stack([pts[p], pts[i + 1]])
+            for line, (p, i) in zip(links, parents, strict=True):
+                seg = np.stack([pts[p], pts[i]])
                 line.set_data_3d(seg[:, 0], seg[:, 1], seg[:, 2])
             for line, (b, last) in zip(tips, enumerate(lasts), strict=True):
                 tip = np.stack([pts[last], tools[k, b]])
