@@ -111,3 +111,33 @@ def test_cli_writes_mjcf_and_refuses_urdf_of_a_closed_chain(tmp_path: Path) -> N
                       "--mjcf", str(tmp_path / "both.xml"))
     assert refused.code != 0 and "URDF holds kinematic trees only" in refused.err
     assert not urdf.exists() and not (tmp_path / "both.xml").exists()
+
+
+def _robot_files() -> list[Path]:
+    import yaml
+
+    return sorted(p for p in EXAMPLES.glob("*.yaml")
+                  if "expression" in (yaml.safe_load(p.read_text(encoding="utf-8")) or {}))
+
+
+@pytest.mark.parametrize("path", _robot_files(), ids=lambda p: p.stem)
+def test_every_example_exports_and_loads_in_mujoco(path: Path) -> None:
+    robot = acdm.load(path)
+    model = mujoco.MjModel.from_xml_string(robot.to_mjcf())
+    data = mujoco.MjData(model)
+    assert model.nq == len(robot.joint_names)
+    if not isinstance(robot, ParallelRobot):
+        assert model.neq == 0
+        return
+    home = robot.home()
+    assert home.success
+    metres = float(length_factor(robot.units.length, "m"))
+    for name, value in zip(robot.joint_names, home.q, strict=True):
+        j = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, name)
+        kind = robot.model.joint_kinds[robot.joint_names.index(name)]
+        data.qpos[model.jnt_qposadr[j]] = value * (1.0 if kind == "R" else metres)
+    mujoco.mj_fwdPosition(model, data)
+    eq = [i for i in range(data.nefc)
+          if int(data.efc_type[i]) == int(mujoco.mjtConstraint.mjCNSTR_EQUALITY)]
+    assert len(eq) == 6 * model.neq and model.neq == len(robot.model.arcs) - len(robot.platforms)
+    assert float(np.abs(data.efc_pos[eq]).max()) <= 1e-9

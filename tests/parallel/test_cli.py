@@ -157,10 +157,19 @@ def test_simulate_a_closed_chain(tmp_path: Path) -> None:
     refused = run_cli("simulate", file, "--from", "600 600 600 600 600 600", "--to",
                       "680 640 660 700 650 620", "--cartesian", "-o", str(out))
     assert refused.code == 2 and "actuated values" in refused.err
-    unreachable = run_cli("simulate", file, "--from", "600 600 600 600 600 600", "--to",
-                          "300 300 300 300 300 300", "--duration", "1", "--rate", "4",
-                          "-o", str(out), "--quiet", "--frames", "2")
-    assert unreachable.code == 1 and "FK FAILED at sample" in unreachable.out
+
+
+def test_a_motion_leaving_the_workspace_stops_where_it_cannot_be_assembled(tmp_path: Path
+                                                                          ) -> None:
+    import acdm
+    from acdm.motion.closed import actuated_trajectory, simulate_closed
+
+    r = acdm.load(_massive_stewart(tmp_path))
+    traj = actuated_trajectory(r.mechanism, [600.0] * 6, [300.0] * 6, duration=1, rate=10)
+    res = simulate_closed(r.mechanism, traj)
+    assert res.ik_failed_at is not None and 0 < res.ik_failed_at < len(traj)
+    assert len(res.trajectory) == res.ik_failed_at and res.solver == "FK" and not res.ok
+    assert "cannot be assembled" in res.ik_reason
 
 
 def test_tree_example_works_with_every_command() -> None:

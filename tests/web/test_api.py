@@ -194,6 +194,28 @@ def test_exports(client: TestClient) -> None:
     assert "paper-6dof" in report.text
 
 
+@pytest.mark.parametrize("name", ["delta-parallelograms", "arm-parallel-wrist"])
+def test_exports_of_closed_chains(client: TestClient, name: str) -> None:
+    import acdm
+    from acdm.robots.closed import ParallelRobot
+
+    mapping = yaml.safe_load((EXAMPLES / f"{name}.yaml").read_text(encoding="utf-8"))
+    robot = acdm.load(EXAMPLES / f"{name}.yaml")
+    assert isinstance(robot, ParallelRobot)
+    mjcf = post(client, "/api/export/mjcf", {"robot": mapping})
+    assert mjcf.status_code == 200 and mjcf.text == robot.to_mjcf() and "<weld" in mjcf.text
+    again = acdm.load(yaml.safe_load(post(client, "/api/export/robot", {"robot": mapping}).text))
+    assert isinstance(again, ParallelRobot) and again.actuated == robot.actuated
+    assert np.abs(again.home().platform - robot.home().platform).max() <= 1e-9
+    assert again.to_mjcf().split("-->", 1)[1] == robot.to_mjcf().split("-->", 1)[1]
+    report = post(client, "/api/export/report", {"robot": mapping})
+    assert report.status_code == 200 and "closed chain" in report.text
+    urdf = client.post("/api/export/urdf", json={"robot": mapping})
+    assert urdf.status_code == 422 and "URDF holds kinematic trees only" in urdf.text
+    view = client.post("/api/model", json={"robot": mapping})  # the views still refuse
+    assert view.status_code == 422 and "export works" in view.text
+
+
 # -- bad input ------------------------------------------------------------------------------
 
 def raw(client: TestClient, path: str, body: bytes) -> Any:

@@ -145,6 +145,11 @@ def robot_mapping(description: RobotDescription, catalogs: Sequence[str] = ()) -
         if inst.dh is not None:
             binding["dh"] = {"alpha": exact_value(inst.dh.alpha), "a": exact_value(inst.dh.a),
                              "d": exact_value(inst.dh.d), "theta": exact_value(inst.dh.theta)}
+        if inst.range is not None:
+            binding["range"] = _vec(inst.range)
+        if inst.cone is not None:
+            binding["cone"] = {"angle": exact_value(inst.cone.half_angle),
+                               "axis": _vec(inst.cone.axis)}
         modules[inst.name] = binding
     out["modules"] = modules
     for key, pose in (("base", description.base), ("tool", description.tool)):
@@ -152,6 +157,31 @@ def robot_mapping(description: RobotDescription, catalogs: Sequence[str] = ()) -
             out[key] = _pose(pose)
     if description.attachments:
         out["attach"] = dict(description.attachments)
+    out.update(_closed_chain(description))
+    return out
+
+
+def _closed_chain(description: RobotDescription) -> dict[str, Any]:
+    """The closed-chain keys: actuated joints, leg anchors, platform homes."""
+    out: dict[str, Any] = {}
+    if description.actuated:
+        out["actuated"] = list(description.actuated)
+    branches = {}
+    for anchor in description.branches:
+        entry: dict[str, Any] = {}
+        for key, value in (("base", anchor.base), ("platform", anchor.platform)):
+            if value is not None:
+                entry[key] = value if isinstance(value, int) else _pose(value)
+        branches[anchor.name] = entry
+    if branches:
+        out["branches"] = branches
+    if description.platform_homes:
+        homes = {name: _pose(p) for name, p in description.platform_homes}
+        if description.platform_home is not None:
+            raise AssertionError("internal: a main home and named homes together")
+        out["platform_home"] = homes
+    elif description.platform_home is not None:
+        out["platform_home"] = _pose(description.platform_home)
     return out
 
 

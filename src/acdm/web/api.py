@@ -148,14 +148,15 @@ def _robot(key: str) -> Robot | ParallelRobot:
     return load(json.loads(key))
 
 
-def robot_from(mapping: Mapping[str, Any], config: WebConfig) -> Robot:
-    """Build (or reuse) the robot of a robot-file mapping sent by the page.
+def any_robot_from(mapping: Mapping[str, Any], config: WebConfig) -> Robot | ParallelRobot:
+    """Build (or reuse) the robot of a robot-file mapping sent by the page, a closed
+    chain too (the exports take both).
 
     The page cannot name files: ``catalogs`` is set here to the server's own list.
 
     Raises:
-        RobotFileError: For a bad mapping (with the key path), a closed-chain robot or
-            one over the request limits.
+        RobotFileError: For a bad mapping (with the key path) or one over the request
+            limits.
     """
     if "catalogs" in mapping:
         raise RobotFileError("the page cannot name catalog files; start the server with "
@@ -173,13 +174,25 @@ def robot_from(mapping: Mapping[str, Any], config: WebConfig) -> Robot:
     if config.catalogs:
         full["catalogs"] = [str(f) for f in config.catalogs]
     robot = _robot(json.dumps(full, sort_keys=True))
+    joints = len(robot.joint_names)
+    if joints > config.limits.dof:
+        raise RobotFileError(f"{joints} joints; the web configurator takes at most "
+                             f"{config.limits.dof}", key_path=("expression",))
+    return robot
+
+
+def robot_from(mapping: Mapping[str, Any], config: WebConfig) -> Robot:
+    """:func:`any_robot_from` for the views that show serial robots and trees.
+
+    Raises:
+        RobotFileError: As :func:`any_robot_from`, and for a closed-chain robot.
+    """
+    robot = any_robot_from(mapping, config)
     if isinstance(robot, ParallelRobot):
         raise RobotFileError("closed-chain (parallel) robots are not shown by the web "
-                             "configurator yet; use the command line (acdm fk, acdm ik)",
+                             "configurator yet (their MJCF, robot file and report export "
+                             "works); use the command line (acdm fk, acdm ik)",
                              key_path=("expression",))
-    if robot.dof > config.limits.dof:
-        raise RobotFileError(f"{robot.dof} joints; the web configurator takes at most "
-                             f"{config.limits.dof}", key_path=("expression",))
     return robot
 
 
@@ -324,8 +337,12 @@ EXPORTS = {"robot": ("robot.yaml", "application/yaml"), "urdf": ("robot.urdf", "
            "mjcf": ("robot.xml", "application/xml"), "report": ("report.md", "text/markdown")}
 
 
-def export(robot: Robot, fmt: str, config: WebConfig) -> tuple[str, str, str]:
-    """``(text, file name, media type)`` of the robot file, URDF, MJCF or the report."""
+def export(robot: Robot | ParallelRobot, fmt: str, config: WebConfig) -> tuple[str, str, str]:
+    """``(text, file name, media type)`` of the robot file, URDF, MJCF or the report.
+
+    A closed chain exports its robot file, MJCF (welds closing its loops) and report;
+    URDF refuses it with the reason (it holds trees only).
+    """
     name, media = EXPORTS[fmt]
     stem = re.sub(r"[^A-Za-z0-9._-]+", "_", robot.name)[:80].strip("._") or "robot"
     filename = name.replace("robot", stem, 1) if name.startswith("robot") else f"{stem}-{name}"
@@ -337,6 +354,10 @@ def export(robot: Robot, fmt: str, config: WebConfig) -> tuple[str, str, str]:
         text = robot.to_urdf()
     elif fmt == "mjcf":
         text = robot.to_mjcf()
+    elif isinstance(robot, ParallelRobot):
+        from acdm.report.parallel_report import parallel_model_report
+
+        text = parallel_model_report(robot, "markdown")
     else:
         text = model_report(robot, "markdown")
     return text, filename, media

@@ -210,7 +210,7 @@ def create_app(config: api.WebConfig | None = None) -> Any:
     async def export(fmt: Literal["robot", "urdf", "mjcf", "report"],
                      req: RobotRequest) -> Response:
         text, name, media = await run(
-            lambda: api.export(api.robot_from(req.robot, cfg), fmt, cfg))
+            lambda: api.export(api.any_robot_from(req.robot, cfg), fmt, cfg))
         return Response(text, media_type=media,
                         headers={"content-disposition": f'attachment; filename="{name}"'})
 
