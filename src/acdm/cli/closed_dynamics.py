@@ -36,7 +36,7 @@ def _actuated(robot: ParallelRobot, text: str, args: argparse.Namespace, what: s
 
 
 def _payload(robot: ParallelRobot, args: argparse.Namespace) -> Payload:
-    from acdm.cli.torque_cmd import vector3
+    from acdm.cli.loads import vector3
 
     mass = parse_mass(args.payload)
     com = vector3(args.payload_com, "--payload-com")
@@ -48,7 +48,7 @@ def _payload(robot: ParallelRobot, args: argparse.Namespace) -> Payload:
 
 def run_torque(robot: ParallelRobot, args: argparse.Namespace, out: Output) -> int:
     """``acdm torque`` on a closed chain."""
-    from acdm.cli.torque_cmd import _report_text, gravity_from_args
+    from acdm.cli.loads import gravity_from_args, report_text
 
     q_act = _actuated(robot, args.q, args, "--q")
     fk = robot.fkine(q_act)
@@ -69,7 +69,7 @@ def run_torque(robot: ParallelRobot, args: argparse.Namespace, out: Output) -> i
     def text() -> str:
         head = (f"assembled at q_actuated = {q_act.tolist()} ({', '.join(robot.actuated)}); "
                 f"passive joints carry no torque\n")
-        return head + _report_text(robot, report, {ee: cap}, payload, fk.q.tolist())
+        return head + report_text(robot, report, {ee: cap}, payload, fk.q.tolist())
 
     out.emit(data, text)
     return EXIT_OK if report.ok else EXIT_FAILED
@@ -77,8 +77,8 @@ def run_torque(robot: ParallelRobot, args: argparse.Namespace, out: Output) -> i
 
 def run_simulate(robot: ParallelRobot, args: argparse.Namespace, out: Output) -> int:
     """``acdm simulate`` on a closed chain (a joint-space motion of the actuated joints)."""
-    from acdm.cli.simulate_cmd import _plot_title, _summary_text
-    from acdm.cli.torque_cmd import gravity_from_args
+    from acdm.cli.loads import gravity_from_args
+    from acdm.cli.simulate_text import plot_title, summary_text
     from acdm.motion.closed import actuated_trajectory, simulate_closed
     from acdm.motion.csv_out import write_csv
     from acdm.viz.animation import animate
@@ -105,11 +105,11 @@ def run_simulate(robot: ParallelRobot, args: argparse.Namespace, out: Output) ->
     if len(res.trajectory):
         shown = res.select(robot.model.actuated_joints)  # the passive ones are in the CSV
         files.append(plot_joints(shown, outdir / "joints.png",
-                                 title=f"{robot.name} (actuated joints): " + _plot_title(res)))
+                                 title=f"{robot.name} (actuated joints): " + plot_title(res)))
         files.append(animate(robot, res.trajectory.t, res.trajectory.q, outdir / "motion.gif",
                              max_frames=args.frames, progress=progress))
     data = {"robot": robot.name, **res.summary(), "actuated": list(robot.actuated),
             "payload": {"mass_kg": payload.mass, "com": list(payload.com)},
             "files": [str(f) for f in files]}
-    out.emit(data, lambda: _summary_text(robot, res, files, payload.mass, False, args.rate))
+    out.emit(data, lambda: summary_text(robot, res, files, payload.mass, False, args.rate))
     return EXIT_OK if res.ok else EXIT_FAILED

@@ -31,13 +31,12 @@ import numpy as np
 from numpy.typing import NDArray
 
 from acdm.cli.common import EXIT_FAILED, EXIT_OK, Output
+from acdm.cli.loads import add_payload_options, gravity_from_args, payload_from_args
 from acdm.cli.robot_args import add_end_effector_option, add_robot_argument, load_robot, parse_q
-from acdm.cli.torque_cmd import add_payload_options, gravity_from_args, payload_from_args
+from acdm.cli.simulate_text import plot_title, summary_text
 from acdm.errors import ModelError
 from acdm.exact import parse_real
 from acdm.kinematics.transforms import pose
-from acdm.motion.simulate import SimulationResult
-from acdm.report.formatting import numeric, table
 from acdm.robots.closed import ParallelRobot
 from acdm.robots.serial import Robot
 from acdm.viz.animation import MAX_FRAMES
@@ -115,45 +114,6 @@ def _joints(text: str, robot: Robot, args: argparse.Namespace, what: str) -> NDA
         raise ModelError(f"{what}: {exc}") from None
 
 
-def _summary_text(robot: Robot | ParallelRobot, res: SimulationResult, files: list[Path],
-                  payload_kg: float, cartesian: bool, rate: float) -> str:
-    s = res.summary()
-    kind = "Cartesian (straight tool line)" if cartesian else "joint-space"
-    profile = res.trajectory.profile.removeprefix("cartesian/")
-    lines = [f"{robot.name}: {kind} motion, {profile} profile, "
-             f"{numeric(s['duration_s'], 4)} s, {s['samples']} samples at {rate:g} Hz, "
-             f"payload {numeric(payload_kg, 4)} kg", ""]
-    rows = []
-    for j, kind_j in zip(s["joints"], res.kinds, strict=True):
-        unit = "N·m" if kind_j == "R" else "N"
-        def pct(v: float | None) -> str:
-            return "?" if v is None else f"{100 * v:.1f}%"
-        rows.append([j["name"], "?" if j["peak_torque"] is None
-                     else f"{numeric(j['peak_torque'], 4)} {unit}",
-                     pct(j["peak_torque_ratio"]), pct(j["peak_peak_ratio"]),
-                     pct(j["peak_speed_ratio"])])
-    lines.append(table(["joint", "peak |τ|", "of rated", "of peak", "peak speed of limit"],
-                       rows))
-    lines.append("")
-    if s["unknown"]:
-        lines.append(f"not checked (limits unknown): {', '.join(s['unknown'])}")
-    if res.ik_failed_at is not None:
-        lines.append(f"{res.solver} FAILED at sample {res.ik_failed_at} "
-                     f"(t = {res.ik_time or 0.0:.4g} s): "
-                     f"{res.ik_reason}; the {s['samples']} samples before it were simulated")
-    if res.ok:
-        lines.append(f"verdict: OK, every sample within the ranges, speed limits and "
-                     f"{res.torque_limit} torques")
-    else:
-        first = s["first_failure"]
-        t = "?" if first["t"] is None else f"{first['t']:.4g} s"
-        lines.append(f"verdict: FAIL at sample {first['sample']} (t = {t}): "
-                     f"{'; '.join(first['reasons'])} ({s['failing_samples']} of "
-                     f"{s['samples']} samples fail)")
-    lines.append("wrote " + ", ".join(str(f) for f in files))
-    return "\n".join(lines)
-
-
 def run(args: argparse.Namespace, out: Output) -> int:
     """Build, simulate, write and summarise the motion."""
     from acdm.motion.csv_out import write_csv
@@ -197,18 +157,12 @@ def run(args: argparse.Namespace, out: Output) -> int:
     files = [write_csv(res, outdir / "trajectory.csv")]
     if len(traj):
         files.append(plot_joints(res, outdir / "joints.png",
-                                 title=f"{robot.name}: " + _plot_title(res)))
+                                 title=f"{robot.name}: " + plot_title(res)))
         files.append(animate(robot, traj.t, traj.q, outdir / "motion.gif",
                              max_frames=args.frames, progress=progress))
     data = {"robot": robot.name, **res.summary(), **extra,
             "payload": {"mass_kg": payload.mass, "com": list(payload.com)},
             "files": [str(f) for f in files]}
-    out.emit(data, lambda: _summary_text(robot, res, files, payload.mass, args.cartesian,
+    out.emit(data, lambda: summary_text(robot, res, files, payload.mass, args.cartesian,
                                          args.rate))
     return EXIT_OK if res.ok else EXIT_FAILED
-
-
-def _plot_title(res: SimulationResult) -> str:
-    verdict = "OK" if res.ok else "FAIL"
-    return (f"{res.trajectory.profile} motion, {res.trajectory.duration:.3g} s — {verdict} "
-            f"(torque vs {res.torque_limit})")

@@ -22,11 +22,11 @@ from tqdm import tqdm
 
 from acdm.dynamics.bodies import Payload
 from acdm.dynamics.ratings import effort_limits
-from acdm.dynamics.speed import speed_limits
+from acdm.dynamics.speed import Profile, speed_limits
 from acdm.errors import ModelError
 from acdm.kinematics.limits import joint_limits
 from acdm.motion.simulate import SimulationResult
-from acdm.motion.trajectory import JointTrajectory, Profile, jtraj
+from acdm.motion.trajectory import JointTrajectory, jtraj
 from acdm.parallel.mechanism import ClosedChain
 
 __all__ = ["actuated_trajectory", "simulate_closed"]

@@ -41,8 +41,8 @@ from acdm.dynamics.bodies import BodyModel, Payload, body_model
 from acdm.dynamics.payload import MaxPayload, capacity
 from acdm.dynamics.rnea import rne
 from acdm.errors import ModelError
-from acdm.kinematics.limits import JointLimit
 from acdm.kinematics.compiled import CompiledChain
+from acdm.kinematics.limits import JointLimit
 from acdm.parallel.constraints import end_jacobian, null_space
 from acdm.parallel.model import ClosedChainModel
 from acdm.parallel.spanning import SpanningTree, spanning_tree
