@@ -66,6 +66,17 @@ def test_fk_prints_an_assembled_pose(name: str) -> None:
     assert "passive joints:" in text and "platform pose" in text and "frame after" in text
 
 
+def test_fk_all_modes() -> None:
+    q = " ".join(repr(float(v)) for v in leg_lengths("stewart-6ups",
+                                                       robot("stewart-6ups").home().platform))
+    result = run_cli("fk", _file("stewart-6ups"), "--q", q, "--modes", "all", "--format", "json")
+    assert result.code == 0, result.err
+    data = json.loads(result.out)
+    assert data["search"] == "multi-start" and len(data["modes"]) == 8
+    text = run_cli("fk", _file("planar-3rpr"), "--q", FK_Q["planar-3rpr"], "--modes", "all").out
+    assert "every real assembly mode sought (sextic)" in text
+
+
 def test_fk_that_cannot_assemble_exits_1() -> None:
     result = run_cli("fk", _file("five-bar"), "--q", "pi 0")
     assert result.code == 1 and "FK FAILED" in result.out and "cannot be assembled" in result.out

@@ -147,3 +147,54 @@ def test_wrist_limits_reject_assemblies_beyond_them() -> None:
     ok = r.fkine([0.0, 0.0, 120.0, 150.0], seeds=4)  # within: only the modes inside
     assert ok.success and all(_tilt(m.platform) <= 40 for m in ok.modes)
     assert all(_tilt(m.platform) > 40 for m in ok.rejected)
+
+
+def test_wrist_ik_refuses_a_target_reached_only_outside_the_limits() -> None:
+    r = robot(WRIST)
+    outside = r.fkine([0.0, 0.0, 95.0, 150.0], seeds=4).rejected[0]  # D9 below its stroke
+    q0 = r.home().q
+    T = r.mechanism.poses(r.mechanism.assembly(outside.q))[1]["L19"]
+    ik = r.ikine(T, q0=q0)
+    assert not ik.success and "only outside its joint limits" in ik.reason
+    assert "D9 = 95 mm outside [100, 200]" in ik.reason
+
+
+def test_a_closed_sum_inside_a_tree_branch() -> None:
+    from acdm.io.robot_file import load_description
+    from acdm.robots.closed import ParallelRobot
+    from tests.parallel.helpers import leg_lengths, raw
+
+    src = raw("planar-3rpr")
+    data = {**src, "name": "tree-with-a-parallel-branch",
+            "expression": "L20 · ((R1 · D2 · R3 + R4 · D5 · R6 + R7 · D8 · R9) · L10 · R11 · "
+                          "L12 + R13 · L14)",
+            "modules": {**src["modules"], "L20": {"dh": {}}, "R11": {"dh": {}},
+                        "L12": {"dh": {"a": 80}}, "R13": {"dh": {}}, "L14": {"dh": {"a": 60}}}}
+    r = ParallelRobot(load_description(data))
+    assert set(r.end_effectors) == {"L12", "L14"} and r.platforms == ("L10",)
+    flat = robot("planar-3rpr")
+    T = _planar(195, 120, 0.3)
+    values = dict(zip(("D2", "D5", "D8"), leg_lengths("planar-3rpr", T), strict=True))
+    values.update(R11=0.5, R13=-0.4)
+    res = r.fkine([values[n] for n in r.actuated], seeds=0)
+    assert res.success and np.abs(res.platform - T).max() <= 1e-9
+    assert np.abs(res.tool["L14"] - pose(rotz(-0.4), [0, 0, 0]) @ pose(np.eye(3), [60, 0, 0])
+                  ).max() <= 1e-9
+    assert np.abs(res.tool["L12"] - T @ pose(rotz(0.5), [0, 0, 0])
+                  @ pose(np.eye(3), [80, 0, 0])).max() <= 1e-9
+    mob = r.mobility()
+    assert mob.rank is not None and mob.rank.mobility == flat.dof + 2 == mob.grubler.mobility
+
+
+def test_symbolic_loops_of_two_stages_vanish_at_an_assembly() -> None:
+    r = robot("stacked-3rpr")
+    res = r.home()
+    sym = r.symbolic()
+    assert set(sym.platforms) == {"L10", "L20"} and len(sym.legs) == 6
+    values = {s: res.q[j] + float(off)
+              for s, off, j in zip(sym.symbols, sym.offsets, sym.joints, strict=True)}
+    for name, (_, symbols) in sym.platforms.items():
+        T = res.platforms[name]
+        rpy = (math.atan2(T[2, 1], T[2, 2]), -math.asin(T[2, 0]), math.atan2(T[1, 0], T[0, 0]))
+        values.update(zip(symbols, [*T[:3, 3], *rpy], strict=True))
+    assert max(abs(float(e.subs(values))) for e in sym.equations) <= 1e-9

@@ -6,6 +6,7 @@ import math
 
 import numpy as np
 import pytest
+import yaml
 
 import acdm
 from acdm.errors import ModelError, NotSupportedError, RobotFileError
@@ -159,3 +160,32 @@ def test_kinematics_needs_actuators_and_shapes() -> None:
     with pytest.raises(ModelError, match="does not close the loops"):
         five.mobility(np.zeros(5))
     assert math.isfinite(five.fkine([1.2, 1.9], seeds=0).residual)
+
+
+@pytest.mark.parametrize(("binding", "key", "words"), [
+    ({"dh": {}, "range": [2, 1]}, ("modules", "R1", "range"), "above the upper limit"),
+    ({"dh": {}, "cone": "30 deg"}, ("modules", "R1", "cone"), "does not start a universal"),
+    ({"dh": {}, "cone": {"angle": 0}}, ("modules", "R1", "cone"), "half-angle"),
+])
+def test_invalid_joint_limits_are_located(binding: dict[str, object], key: tuple[str, ...],
+                                          words: str) -> None:
+    data = yaml.safe_load(RPR)
+    data["modules"]["R1"] = binding
+    with pytest.raises(RobotFileError, match=words) as info:
+        load_description(data)
+    assert info.value.key_path[:len(key)] == key
+    link = yaml.safe_load(RPR)
+    link["modules"]["L7"] = {"dh": {}, "range": [0, 1]}
+    with pytest.raises(RobotFileError, match="only joints"):
+        load_description(link)
+
+
+@pytest.mark.parametrize("name", ["delta-parallelograms", "stacked-3rpr", "arm-parallel-wrist"])
+def test_robot_files_with_the_new_keys_round_trip(name: str) -> None:
+    from acdm.io.robot_writer import robot_mapping
+
+    d = load_description(EXAMPLES / f"{name}.yaml")
+    again = load_description(robot_mapping(d))
+    for field in ("expression", "instances", "branches", "actuated", "platform_home",
+                  "platform_homes", "tool"):
+        assert getattr(again, field) == getattr(d, field), field

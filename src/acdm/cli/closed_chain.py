@@ -39,7 +39,7 @@ def _kinds(robot: ParallelRobot, names: tuple[str, ...]) -> tuple[str, ...]:
 def run_fk(robot: ParallelRobot, args: argparse.Namespace, out: Output) -> int:
     """``acdm fk`` on a closed-chain robot."""
     q = parse_q(args.q, robot.dof, degrees=args.deg, kinds=_kinds(robot, robot.actuated))
-    res = robot.fkine(q)
+    res = robot.fkine(q, modes=getattr(args, "modes", "nearest"))
     unit = robot.units.length
     tool = {k: v for k, v in res.tool.items() if args.ee is None or k == args.ee}
     if args.ee is not None and not tool:
@@ -50,9 +50,12 @@ def run_fk(robot: ParallelRobot, args: argparse.Namespace, out: Output) -> int:
         "passive": dict(res.passive), "length_unit": unit, "platform": res.platform.tolist(),
         "tool": {k: v.tolist() for k, v in tool.items()}, "residual": res.residual,
         "residual_position": res.residual_position, "residual_rotation": res.residual_rotation,
-        "starts": res.starts,
+        "starts": res.starts, "search": res.search,
         "modes": [{"platform": m.platform.tolist(), "q": m.q.tolist(), "residual": m.residual}
                   for m in res.modes],
+        "rejected": [{"platform": m.platform.tolist(), "q": m.q.tolist(),
+                      "violations": list(m.violations)} for m in res.rejected],
+        "platforms": {k: v.tolist() for k, v in res.platforms.items()},
     }
     sing = robot.singularities(res) if res.success else None
     if sing is not None:
@@ -80,6 +83,12 @@ def run_fk(robot: ParallelRobot, args: argparse.Namespace, out: Output) -> int:
             p = mode.platform[:3, 3]
             lines.append(f"assembly mode {k}: platform at ({', '.join(numeric(v) for v in p)}), "
                          f"rpy ({', '.join(numeric(v) for v in _rpy(mode.platform))}) rad")
+        if res.rejected:
+            lines.append(f"{len(res.rejected)} more assembly mode(s) break a joint limit, e.g. "
+                         f"{'; '.join(res.rejected[0].violations)}")
+        if res.search != "starts":
+            lines.append(f"every real assembly mode sought ({res.search}): {len(res.modes)} "
+                         f"within the limits, {len(res.rejected)} outside")
         if frames is not None:
             names = ["base", *(i.name for i in robot.instances)]
             for n, F in zip(names, frames, strict=True):

@@ -22,6 +22,10 @@ def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser],
                    help='joint values, e.g. "0, 0.2, pi/2, 0, 0, 0"')
     p.add_argument("--deg", action="store_true", help="rotary joint values are in degrees")
     p.add_argument("--all", action="store_true", help="also print every module's output frame")
+    p.add_argument("--modes", choices=("nearest", "all"), default="nearest",
+                   help="closed chains: 'all' seeks every real assembly mode (the exact "
+                   "polynomial of a planar 3-RPR, else random starts until no new one "
+                   "appears); default: the mode nearest the reference assembly")
     add_end_effector_option(p)
     p.set_defaults(run=run)
 

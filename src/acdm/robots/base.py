@@ -19,6 +19,10 @@ Where the two contracts differ, and why:
   platform's tool or platform frame (``frame=``); a serial robot has joint-space
   restarts and batches (``ikine_batch``).
 - ``to_urdf``: URDF holds trees only, so a closed chain refuses it (MJCF closes loops).
+- ``torque_report``, ``jtraj``, ``simulate``: a closed chain's take its assembled full
+  ``q`` (or its actuated joints' motion) and its forces come from the loops
+  (``dynamics``: the spanning tree's Newton–Euler with Lagrange multipliers); passive
+  joints carry none.
 """
 
 from __future__ import annotations

@@ -18,7 +18,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass
 from functools import cached_property
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Literal
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -36,6 +36,9 @@ from acdm.robots.base import RobotBase
 if TYPE_CHECKING:
     from acdm.dynamics.bodies import Payload
     from acdm.dynamics.ratings import RatingReport
+    from acdm.dynamics.speed import Profile
+    from acdm.motion.simulate import SimulationResult
+    from acdm.motion.trajectory import JointTrajectory
     from acdm.parallel.dynamics import ClosedDynamics
 
 __all__ = ["ParallelRobot"]
@@ -142,6 +145,28 @@ class ParallelRobot(RobotBase):
         a = self.mechanism.assembly(q)
         forces = self.dynamics.forces(a.q, payload=payload, gravity=gravity)
         return check_ratings(forces.tau, self.limits)
+
+    def jtraj(self, q0: ArrayLike, q1: ArrayLike, *, profile: Profile = "quintic",
+              rate: float = 100.0, duration: float | None = None,
+              accel: ArrayLike | None = None) -> JointTrajectory:
+        """A point-to-point trajectory of the actuated joints (``actuated`` order), timed
+        by their speed limits (:func:`acdm.motion.closed.actuated_trajectory`)."""
+        from acdm.motion.closed import actuated_trajectory
+
+        return actuated_trajectory(self.mechanism, q0, q1, profile=profile, rate=rate,
+                                   duration=duration, accel=accel)
+
+    def simulate(self, trajectory: JointTrajectory, *, payload: Payload | None = None,
+                 gravity: ArrayLike | None = None,
+                 torque_limit: Literal["rated", "peak"] = "rated",
+                 end_effector: str | None = None) -> SimulationResult:
+        """Assemble every sample of an actuated trajectory (FK by continuity), its rates,
+        accelerations and actuator forces, and check every joint
+        (:func:`acdm.motion.closed.simulate_closed`)."""
+        from acdm.motion.closed import simulate_closed
+
+        return simulate_closed(self.mechanism, trajectory, payload=payload, gravity=gravity,
+                               torque_limit=torque_limit, end_effector=end_effector)
 
     def fkine_all(self, q: ArrayLike) -> NDArray[np.float64]:
         """Base frame and the output frame of every instance, ``(n + 1, 4, 4)``, for an
