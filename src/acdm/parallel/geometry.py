@@ -17,7 +17,7 @@ import math
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-__all__ = ["exp_so3", "exp_so3_batch", "log_so3", "log_so3_batch", "pose_error",
+__all__ = ["exp_so3", "log_so3", "log_so3_batch", "pose_error",
            "pose_error_batch", "retract_pose", "skew", "skew_batch"]
 
 Array = NDArray[np.float64]
@@ -45,25 +45,6 @@ def exp_so3(w: ArrayLike) -> Array:
     if theta < 1e-12:
         return np.eye(3) + K
     return np.eye(3) + (math.sin(theta) / theta) * K + ((1 - math.cos(theta)) / theta**2) * K @ K
-
-
-def exp_so3_batch(w: ArrayLike) -> Array:
-    """:func:`exp_so3` of ``(N, 3)`` rotation vectors, ``(N, 3, 3)``.
-
-    >>> bool(np.allclose(exp_so3_batch([[0, 0, 0.5]])[0], exp_so3([0, 0, 0.5])))
-    True
-    """
-    vec = np.asarray(w, dtype=np.float64).reshape(-1, 3)
-    theta = np.linalg.norm(vec, axis=1)
-    K = np.zeros((len(vec), 3, 3))
-    K[:, 0, 1], K[:, 0, 2], K[:, 1, 2] = -vec[:, 2], vec[:, 1], -vec[:, 0]
-    K -= np.swapaxes(K, 1, 2)
-    small = theta < 1e-12
-    safe = np.where(small, 1.0, theta)
-    a = np.where(small, 1.0, np.sin(safe) / safe)
-    b = np.where(small, 0.5, (1 - np.cos(safe)) / safe**2)
-    out: Array = np.eye(3)[None] + a[:, None, None] * K + b[:, None, None] * (K @ K)
-    return out
 
 
 def log_so3(R: ArrayLike) -> Array:

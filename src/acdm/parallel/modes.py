@@ -36,10 +36,10 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.polynomial import polynomial as P
 from numpy.typing import NDArray
+from scipy.spatial.transform import Rotation
 
 from acdm.ik.damped import damped_solve
 from acdm.parallel.fk import Assembly, distinct, forward, random_start, same_pose
-from acdm.parallel.geometry import exp_so3_batch
 from acdm.parallel.ik import PrismaticLeg, solve_leg
 from acdm.parallel.limits import Limits
 from acdm.parallel.mobility import space_of
@@ -235,23 +235,11 @@ def _pose_newton(model: ClosedChainModel, closed: tuple[PrismaticLeg, ...], C: A
         J = np.concatenate([2 * w, 2 * np.cross(RB, w)], axis=2)
         step = damped_solve(J, f, np.full(len(p), 1e-12 * float(np.max(rho2))))
         p = p - step[:, :3]
-        R = exp_so3_batch(-step[:, 3:]) @ R
+        R = Rotation.from_rotvec(-step[:, 3:]).as_matrix() @ R
     RB = np.einsum("nij,kj->nki", R, B)
     dist = np.linalg.norm(RB + p[:, None, :] - a[None], axis=2)
     ok = np.all(np.abs(dist - rho) <= 1e3 * tol * max(1.0, float(rho.max())), axis=1)
     return p, R, ok
-
-
-def _random_rotations(rng: np.random.Generator, n: int) -> Array:
-    quat = rng.normal(size=(n, 4))
-    quat /= np.linalg.norm(quat, axis=1, keepdims=True)
-    w, x, y, z = quat.T
-    return np.stack([np.stack([1 - 2 * (y * y + z * z), 2 * (x * y - z * w),
-                               2 * (x * z + y * w)], -1),
-                     np.stack([2 * (x * y + z * w), 1 - 2 * (x * x + z * z),
-                               2 * (y * z - x * w)], -1),
-                     np.stack([2 * (x * z - y * w), 2 * (y * z + x * w),
-                               1 - 2 * (x * x + y * y)], -1)], 1)
 
 
 def _saturate(batch: Callable[[list[Assembly]], list[Assembly]],
@@ -288,7 +276,8 @@ def all_modes(model: ClosedChainModel, closed: tuple[PrismaticLeg | None, ...],
         def pose_batch(known: list[Assembly]) -> list[Assembly]:
             n = 512
             p0 = centre + rng.uniform(-1.0, 1.0, (n, 3)) * model.scale
-            p, R, ok = _pose_newton(model, legs, C, rho2, p0, _random_rotations(rng, n), tol)
+            R0 = Rotation.random(n, random_state=rng).as_matrix()  # uniform orientations
+            p, R, ok = _pose_newton(model, legs, C, rho2, p0, R0, tol)
             out: list[Assembly] = []
             for pk, Rk in zip(p[ok], R[ok], strict=True):
                 Y = np.eye(4)
