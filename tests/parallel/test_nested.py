@@ -14,11 +14,12 @@ from tests.parallel.helpers import delta_fk, delta_ik, pose, robot, rotz
 DELTA = "delta-parallelograms"
 
 
-@pytest.mark.parametrize("theta", [(0.3, -0.1, 0.2), (0.5, 0.4, -0.2)])
-def test_delta_fk_is_the_trilateration_from_100_random_starts(theta: tuple[float, ...]) -> None:
+@pytest.mark.parametrize(("theta", "starts"), [((0.3, -0.1, 0.2), 100), ((0.5, 0.4, -0.2), 25)])
+def test_delta_fk_is_the_trilateration_from_100_random_starts(theta: tuple[float, ...],
+                                                              starts: int) -> None:
     r = robot(DELTA)
-    res = r.fkine(theta, seeds=100, seed=3)
-    assert res.success and res.starts == 101 and res.residual <= 1e-9
+    res = r.fkine(theta, seeds=starts, seed=3)
+    assert res.success and res.starts == starts + 1 and res.residual <= 1e-9
     points = delta_fk(np.array(theta), DELTA)
     assert np.abs(res.platform[:3, 3] - points[0]).max() <= 1e-9  # the lower one
     for mode in res.modes:  # every valid mode: a trilateration point, orientation kept

@@ -29,7 +29,7 @@ from numpy.typing import NDArray
 from acdm.ik.newton import Evaluation
 from acdm.kinematics.compiled import CompiledChain
 from acdm.kinematics.kernels import backend
-from acdm.parallel.geometry import pose_error_batch, retract_pose, skew, skew_batch
+from acdm.parallel.geometry import pose_error_batch, retract_pose, skew_batch
 from acdm.parallel.model import BASE, ClosedChainModel
 
 __all__ = ["RANK_TOL", "LoopEquations", "LoopProblem", "LoopState", "end_jacobian",
@@ -84,13 +84,6 @@ class LoopEquations:
         return float(np.max(np.linalg.norm(r[:, 3:], axis=1), initial=0.0))
 
 
-def _twist_block(point: Array, origin: Array) -> Array:
-    """``[I, −[point − origin]×; 0, I]``: a body twist about ``origin`` seen at ``point``."""
-    B = np.eye(6)
-    B[:3, 3:] = -skew(point - origin)
-    return B
-
-
 def end_jacobian(chain: CompiledChain, q: Array) -> tuple[Array, Array]:
     """End frame ``(4, 4)`` and geometric Jacobian ``(6, n)`` of a compiled chain at
     ``q`` ``(n,)``, by the active kinematics kernels (numba when available; the same
@@ -122,25 +115,22 @@ def loop_equations(model: ClosedChainModel, q: Array, X: Array,
     C = np.empty((k, 4, 4))
     for i, a in enumerate(chosen):
         arc = model.arcs[a]
-        C[i], J = end_jacobian(arc.compiled, q[list(arc.joints)])
+        C[i], J = end_jacobian(arc.compiled, q[arc.index])
         R = Xr[i, :3, :3]
-        cols = list(arc.joints)
-        J_q[6 * i:6 * i + 3, cols] += R @ J[:3]
-        J_q[6 * i + 3:6 * i + 6, cols] += R @ J[3:]
+        J_q[6 * i:6 * i + 6, arc.index] += (R @ J.reshape(2, 3, -1)).reshape(6, -1)
     E = Xr @ C
     G = Xt @ model.anchor_stack[chosen]
     residual = pose_error_batch(E, G).reshape(-1)
-    eye = np.eye(3)
-    blocks_t = np.zeros((k, 6, 6))
-    blocks_t[:, :3, :3] = eye
-    blocks_t[:, 3:, 3:] = eye
-    blocks_t[:, :3, 3:] = -skew_batch(G[:, :3, 3] - Xt[:, :3, 3])
+    blocks = np.tile(np.eye(6), (k, 1, 1))
+    blocks[:, :3, 3:] = -skew_batch(G[:, :3, 3] - Xt[:, :3, 3])
+    roots_blocks = np.tile(np.eye(6), (k, 1, 1))
+    roots_blocks[:, :3, 3:] = -skew_batch(E[:, :3, 3] - Xr[:, :3, 3])
     for i in range(k):
         t = int(targets[i])
-        J_x[6 * i:6 * i + 6, 6 * t:6 * t + 6] -= blocks_t[i]
+        J_x[6 * i:6 * i + 6, 6 * t:6 * t + 6] -= blocks[i]
         if roots[i] != BASE:
             r = int(roots[i])
-            J_x[6 * i:6 * i + 6, 6 * r:6 * r + 6] += _twist_block(E[i, :3, 3], Xr[i, :3, 3])
+            J_x[6 * i:6 * i + 6, 6 * r:6 * r + 6] += roots_blocks[i]
     return LoopEquations(residual, J_q, J_x, tuple(E))
 
 

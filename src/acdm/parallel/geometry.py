@@ -74,7 +74,7 @@ def log_so3_batch(R: ArrayLike) -> Array:
 
     >>> Rs = np.stack([exp_so3([0.0, 0.3, 0.0]), np.diag([1.0, -1.0, -1.0])])
     >>> np.round(log_so3_batch(Rs), 12).tolist()
-    [[0.0, 0.3, 0.0], [3.141592653590, 0.0, 0.0]]
+    [[0.0, 0.3, 0.0], [3.14159265359, 0.0, 0.0]]
     """
     M = np.asarray(R, dtype=np.float64).reshape(-1, 3, 3)
     c = np.clip((np.trace(M, axis1=1, axis2=2) - 1.0) / 2.0, -1.0, 1.0)

@@ -148,6 +148,11 @@ class Arc:
     leg: Expr | None = None
 
     @cached_property
+    def index(self) -> NDArray[np.int64]:
+        """:attr:`joints` as an index array."""
+        return np.array(self.joints, dtype=np.int64)
+
+    @cached_property
     def local(self) -> CompiledChain:
         """The leg part (from the carrier frame on) compiled on its own joints."""
         return CompiledChain.of(Chain(self.chain.steps[self.carrier_steps:]))
