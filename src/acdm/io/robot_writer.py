@@ -17,6 +17,7 @@ import numpy as np
 import yaml
 
 from acdm.algebra.ast import Kind
+from acdm.algebra.structure import loop_structure
 from acdm.catalog.types import ModuleType, Pose
 from acdm.description import RobotDescription
 from acdm.exact import Real
@@ -177,8 +178,9 @@ def _closed_chain(description: RobotDescription) -> dict[str, Any]:
         out["branches"] = branches
     if description.platform_homes:
         homes = {name: _pose(p) for name, p in description.platform_homes}
-        if description.platform_home is not None:
-            raise AssertionError("internal: a main home and named homes together")
+        structure = loop_structure(description.expression)
+        if description.platform_home is not None and structure is not None:
+            homes[structure.main] = _pose(description.platform_home)  # the main one's
         out["platform_home"] = homes
     elif description.platform_home is not None:
         out["platform_home"] = _pose(description.platform_home)

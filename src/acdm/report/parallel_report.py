@@ -53,8 +53,9 @@ def _legs(robot: ParallelRobot) -> list[list[str]]:
     forms = robot.mechanism.closed_forms
     for arc, closed in zip(m.arcs, forms, strict=True):
         joints = " ".join(g.label for g in arc.groups) or "(rigid)"
-        act = [robot.joint_names[j] for j in arc.local_joints
-               if m.actuated_flags[j] and m.loop[j]]
+        names = [t.name for t in arc.leg.terms()] if arc.leg is not None else \
+            [robot.joint_names[j] for j in arc.local_joints]
+        act = [n for n in names if n in robot.actuated]
         rows.append([arc.name, "" if arc.leg is None else to_unicode(arc.leg),
                      m.platforms[arc.target], joints, str(sum(g.dof for g in arc.groups)),
                      ", ".join(act) or "-", "closed form" if closed is not None else "numeric"])
