@@ -43,7 +43,8 @@ from acdm.io.mjcf_export import _place, mjcf_document, mjcf_text
 from acdm.kinematics.chain import fk
 from acdm.kinematics.limits import joint_limits
 from acdm.kinematics.model import length_factor
-from acdm.parallel.model import ClosedChainModel, build_closed_model
+from acdm.parallel.build import build_closed_model
+from acdm.parallel.model import ClosedChainModel
 from acdm.parallel.spanning import SpanningTree, spanning_tree
 
 if TYPE_CHECKING:

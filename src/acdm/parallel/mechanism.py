@@ -32,11 +32,12 @@ from acdm.description import RobotDescription
 from acdm.errors import ModelError
 from acdm.kinematics.chain import Chain, fk, fk_all
 from acdm.parallel import fk as pfk
+from acdm.parallel.build import build_closed_model
 from acdm.parallel.ik import PrismaticLeg, prismatic_leg
 from acdm.parallel.jacobian import ParallelJacobians, ParallelSingularities
 from acdm.parallel.limits import Limits, model_limits
 from acdm.parallel.mobility import Mobility, closed_mobility
-from acdm.parallel.model import ClosedChainModel, build_closed_model
+from acdm.parallel.model import ClosedChainModel
 from acdm.parallel.results import AssemblyMode, ParallelFKResult, ParallelIKResult
 from acdm.parallel.symbolic import SymbolicLoops
 

@@ -4,7 +4,7 @@ An assembly passes when the algebra can write it (:func:`describe_assembly`), th
 description is valid (:func:`acdm.description.describe`: types, surfaces, ``×``
 operands, attachments, closed-chain keys) and its kinematic model builds (serial and
 trees: :func:`acdm.kinematics.model.build_model`; closed chains:
-:func:`acdm.parallel.model.build_closed_model`).
+:func:`acdm.parallel.build.build_closed_model`).
 
 >>> import acdm
 >>> from acdm.reconfig.assembly import assembly_of
@@ -28,7 +28,7 @@ def check_description(description: RobotDescription) -> RobotDescription:
     from acdm.algebra.structure import closes_loops
 
     if closes_loops(description.expression):
-        from acdm.parallel.model import build_closed_model
+        from acdm.parallel.build import build_closed_model
 
         build_closed_model(description)
     else:
