@@ -34,6 +34,10 @@ def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser],
     p.add_argument("--all", action="store_true", help="also print every module's output frame")
     add_collision_options(p, "also check self-collision (the adjacent rule) and obstacles "
                           "at q, with coal: colliding pairs and the closest ones")
+    p.add_argument("--modes", choices=("nearest", "all"), default="nearest",
+                   help="closed chains: 'all' seeks every real assembly mode (the exact "
+                   "polynomial of a planar 3-RPR, else random starts until no new one "
+                   "appears); default: the mode nearest the reference assembly")
     add_end_effector_option(p)
     p.set_defaults(run=run)
 
