@@ -37,7 +37,8 @@ nav:
       - From expression to model: model.md
       - The symbolic model: symbolic.md
       - Jacobians, singularities, IK: ik.md
-      - Closed chains: closed-chains.md
+      - Parallel and hybrid robots: parallel.md
+      - Closed chains in depth: closed-chains.md
   - Joint level and motion: dynamics.md
   - Interoperability: interop.md
   - Pictures: pictures.md

@@ -36,10 +36,10 @@ def write_mjcf(description: RobotDescription, path: str | os.PathLike[str],
     target = Path(path)
     target.parent.mkdir(parents=True, exist_ok=True)
     if closes_loops(description.expression):
-        from acdm.parallel.model import build_closed_model
+        from acdm.parallel.build import build_closed_model
 
         closed = build_closed_model(description)
-        text, tree = closed_to_mjcf(description, closed), closed_tree(description, closed)
+        text, tree = closed_to_mjcf(description, closed), closed_tree(description, closed)[0]
     else:
         text, tree = to_mjcf(description, model), robot_tree(description, model)
     target.write_text(text, encoding="utf-8")
