@@ -158,7 +158,7 @@ def test_simulate_a_closed_chain(tmp_path: Path) -> None:
     out = tmp_path / "sim"
     result = run_cli("simulate", file, "--from", "600 600 600 600 600 600", "--to",
                      "680 640 660 700 650 620", "--duration", "1", "--rate", "8", "-o",
-                     str(out), "--quiet", "--frames", "4", "--format", "json")
+                     str(out), "--no-progress", "--frames", "4", "--format", "json")
     assert result.code == 0, result.err + result.out
     data = json.loads(result.out)
     assert data["samples"] == 9 and data["verdict"] == "ok"
