@@ -23,7 +23,14 @@ import json
 from pathlib import Path
 from typing import Any
 
-from acdm.cli.common import EXIT_FAILED, EXIT_OK, EXIT_USAGE, Output
+from acdm.cli.common import (
+    EXIT_FAILED,
+    EXIT_OK,
+    EXIT_USAGE,
+    Output,
+    add_progress_option,
+    show_progress,
+)
 from acdm.errors import FileError
 
 __all__ = ["add_parser", "run"]
@@ -66,8 +73,7 @@ def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser],
                    help="continue an interrupted run stored in the results file")
     p.add_argument("--batch-seconds", type=float, default=1.0, metavar="S",
                    help="aimed-for duration of one batch of work on a worker (default 1)")
-    p.add_argument("--progress", action=argparse.BooleanOptionalAction, default=None,
-                   help="progress bars on standard error (default: when it is a terminal)")
+    add_progress_option(p)
     p.add_argument("--search", choices=("exhaustive", "evolve"), default="exhaustive",
                    help="every distinct configuration (default), or an evolutionary "
                    "multi-objective search (NSGA-II) for spaces too large to enumerate")
@@ -124,14 +130,15 @@ def _run(args: argparse.Namespace, out: Output, inventory_file: str, task_file: 
     from acdm.design.runner import run_search
     from acdm.design.task import load_task
 
-    inventory = load_inventory(inventory_file)
-    task = load_task(task_file)
+    allowed = getattr(args, "allow_path", None) or ()
+    inventory = load_inventory(inventory_file, allow_paths=allowed)
+    task = load_task(task_file, allow_paths=allowed)
 
     def say(line: str) -> None:
         out.stderr.write(f"acdm design: {line}\n")
         out.stderr.flush()
 
-    progress = out.stderr.isatty() if args.progress is None else args.progress
+    progress = show_progress(args, out)
     try:
         if args.search == "evolve":
             from acdm.design.evolve import EvolveSettings, run_evolution

@@ -20,6 +20,10 @@ Where the two contracts differ, and why:
   platform's tool or platform frame (``frame=``); a serial robot has joint-space
   restarts and batches (``ikine_batch``).
 - ``to_urdf``: URDF holds trees only, so a closed chain refuses it (MJCF closes loops).
+- ``torque_report``, ``jtraj``, ``simulate``: a closed chain's take its assembled full
+  ``q`` (or its actuated joints' motion) and its forces come from the loops
+  (``dynamics``: the spanning tree's Newton–Euler with Lagrange multipliers); passive
+  joints carry none.
 """
 
 from __future__ import annotations
@@ -33,7 +37,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from acdm.algebra.ast import Expr
 from acdm.description import Instance, RobotDescription, Units
-from acdm.kinematics.limits import JointLimit, joint_limits
+from acdm.kinematics.limits import JointLimit, RangeCheck, joint_limits
 
 __all__ = ["RobotBase"]
 
@@ -82,6 +86,11 @@ class RobotBase:
     def limits(self) -> tuple[JointLimit, ...]:
         """Range, speed and effort limits of each joint (from the module types)."""
         return joint_limits(self.description)
+
+    @cached_property
+    def range_check(self) -> RangeCheck:
+        """The joint ranges ready to check joint values against (``check_limits=``)."""
+        return RangeCheck.of(self.limits, self.units.length)
 
     @property
     def qlim(self) -> NDArray[np.float64]:
