@@ -29,7 +29,7 @@ class _Robots:
         self.built: dict[str, Any] = {}
 
     def __call__(self, candidate: Candidate) -> Any:
-        from acdm.design.evaluate import build_robot
+        from acdm.design.build import build_robot
 
         robot = self.built.get(candidate.key)
         if robot is None:

@@ -25,30 +25,26 @@ candidate.
 from __future__ import annotations
 
 import hashlib
-import os
-import tempfile
 import time
 from collections.abc import Sequence
 from dataclasses import dataclass, replace
-from pathlib import Path
 from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
 
+from acdm.design.build import build_robot, catalog_paths
 from acdm.design.enumerate import Candidate
 from acdm.design.inventory import Inventory
 from acdm.design.task import Task
 from acdm.design.trees import TreeCandidate
 from acdm.errors import AcdmError
-from acdm.io.robot_file import load_description
 from acdm.robot import Robot
 
 __all__ = ["Evaluation", "Problem", "build_robot", "catalog_paths", "evaluate", "evaluate_many"]
 
 Array = NDArray[np.float64]
 _TOL = 1e-9
-_CATALOG_DIR: dict[str, str] = {}
 
 
 @dataclass(frozen=True)
@@ -124,37 +120,6 @@ class Evaluation:
     def identical(self, other: Evaluation) -> bool:
         """Equal outcome, ignoring the timing."""
         return {**self.__dict__, "seconds": 0} == {**other.__dict__, "seconds": 0}
-
-
-def catalog_paths(inventory: Inventory) -> tuple[str, ...]:
-    """Paths of the inventory's user catalogs on this machine: the original files when
-    they are there unchanged, else copies written once per process to a temporary
-    directory (workers of a remote cluster)."""
-    out = []
-    for cat in inventory.catalogs:
-        found = _CATALOG_DIR.get(cat.digest)
-        if found is None:
-            path = Path(cat.path)
-            try:
-                same = path.is_file() and hashlib.sha256(
-                    path.read_text("utf-8").encode()).hexdigest() == cat.digest
-            except OSError:
-                same = False
-            if not same:
-                folder = Path(tempfile.gettempdir()) / f"acdm-design-{os.getpid()}"
-                folder.mkdir(exist_ok=True)
-                path = folder / f"{cat.digest[:16]}{cat.suffix}"
-                path.write_text(cat.text, "utf-8")
-            found = _CATALOG_DIR[cat.digest] = str(path)
-        out.append(found)
-    return tuple(out)
-
-
-def build_robot(inventory: Inventory, candidate: Candidate | TreeCandidate) -> Robot:
-    """The candidate as a :class:`~acdm.robot.Robot`, built from its robot file data."""
-    data = candidate.robot_mapping(inventory.length_unit, tool=inventory.tool,
-                                   catalogs=catalog_paths(inventory))
-    return Robot(load_description(data))
 
 
 def _vec(v: Array) -> str:

@@ -142,7 +142,7 @@ def _type_data(mt: ModuleType) -> TypeData:
 def inventory_catalog(inventory: Inventory) -> Catalog:
     """The built-in catalog with the inventory's user catalogs merged over it (read from
     the paths :func:`acdm.design.evaluate.catalog_paths` gives on this machine)."""
-    from acdm.design.evaluate import catalog_paths
+    from acdm.design.build import catalog_paths
 
     catalog = builtin_catalog()
     for path in catalog_paths(inventory):
