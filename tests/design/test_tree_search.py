@@ -20,13 +20,9 @@ from acdm.design.task import load_task
 from acdm.errors import NotSupportedError
 from tests.cli.conftest import run_cli
 
-INVENTORY = {"name": "two-arms", "modules": {"Type1": 1, "Type3": 2, "Link100": 1}, "dof": 3,
-             "arms": 2, "surfaces": [1, 2, 4], "arm_modules": {"min": 1, "max": 2},
-             "module_count": {"min": 3, "max": 4}}
-#: The two tool points of R1 * (R2_1 * L3_1 + R4_1) (Type1; Type3 with Link100 on
-#: surface 2, Type3 on surface 4) at q = (0.3, 0.6, -0.8), rounded to mm: one on each side.
-TASK = {"name": "both-sides", "targets": [{"xyz": [338, 105, 220]}, {"xyz": [-243, -75, 220]}],
-        "payload": {"mass": 0.5}, "torque_margin": 0.1, "ik": {"restarts": 3}}
+EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
+INVENTORY = EXAMPLES / "design-tree-inventory.yaml"
+TASK = EXAMPLES / "design-tree-task.yaml"
 
 
 @pytest.fixture(scope="module")
@@ -76,7 +72,8 @@ def test_written_designs_are_trees(search: Path, tmp_path: Path) -> None:
 
 def test_paths_and_evolve_are_refused_for_trees(tmp_path: Path) -> None:
     inv = load_inventory(INVENTORY)
-    task = load_task({**TASK, "paths": [{"through": ["target 1", "target 2"], "duration": 2}]})
+    data = yaml.safe_load(TASK.read_text())
+    task = load_task({**data, "paths": [{"through": ["right", "left"], "duration": 2}]})
     with pytest.raises(NotSupportedError, match="serial chains only"):
         run_search(inv, task, tmp_path / "a.db", single_process=True)
     with pytest.raises(NotSupportedError, match="genome is a serial chain"):

@@ -64,9 +64,10 @@ def ranked_table(ranked: Ranked, objectives: Sequence[str], top: int | None = 10
     for r, (layer, e) in enumerate(ranked[:top] if top else ranked, start=1):
         types = ", ".join(f"{n}={t}" for n, t in zip(
             from_key(e.key).names, e.types, strict=True))
+        attach = e.key.partition(" | attach ")[2]  # a tree's arms: on which surfaces
         rows.append([str(r), "*" if layer == 0 else str(layer),
                      *(_fmt(n, e.objective(n)) for n in objectives),
-                     f"{e.expression}   [{types}]"])
+                     f"{e.expression}   [{types}]" + (f"  attach {attach}" if attach else "")])
     widths = [max(len(h), *(len(row[i]) for row in rows)) for i, h in enumerate(heads)]
     lines = ["  ".join(h.ljust(w) for h, w in zip(heads, widths, strict=True)).rstrip()]
     lines += ["  ".join(c.ljust(w) for c, w in zip(row, widths, strict=True)).rstrip()
