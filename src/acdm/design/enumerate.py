@@ -27,17 +27,66 @@ from __future__ import annotations
 from collections.abc import Iterator, Mapping
 from dataclasses import dataclass
 from functools import cache, cached_property
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from acdm.algebra import Kind, Term, serial, to_ascii
 from acdm.design.inventory import Inventory
 
-__all__ = ["Candidate", "candidate_from_key", "count_space", "enumerate_candidates",
+__all__ = ["Candidate", "Modules", "candidate_from_key", "count_space", "enumerate_candidates",
            "surface_choices"]
 
 
+class Modules:
+    """What serial chains and trees share: instances named by kind and position, and
+    their robot file data. Subclasses give ``index``, ``types``, ``kinds`` and
+    ``expression``."""
+
+    if TYPE_CHECKING:  # given by the subclasses (dataclass fields or properties)
+        index: int
+
+        @property
+        def types(self) -> tuple[str, ...]: ...
+
+        @property
+        def kinds(self) -> tuple[str, ...]: ...
+
+        @property
+        def expression(self) -> str: ...
+
+    @property
+    def names(self) -> tuple[str, ...]:
+        """Instance names ``R1``, ``R2``, ``L3``, … (kind and position)."""
+        return tuple(f"{k}{i + 1}" for i, k in enumerate(self.kinds))
+
+    @property
+    def dof(self) -> int:
+        """Number of joints."""
+        return sum(1 for k in self.kinds if k != "L")
+
+    @property
+    def modules(self) -> int:
+        """Number of modules."""
+        return len(self.types)
+
+    def _robot_data(self, length_unit: str, tool: Mapping[str, Any] | None,
+                    catalogs: tuple[str, ...], name: str | None, description: str,
+                    extra: Mapping[str, Any]) -> dict[str, Any]:
+        data: dict[str, Any] = {"name": name or f"candidate-{self.index}"}
+        if description:
+            data["description"] = description
+        data["units"] = {"length": length_unit}
+        if catalogs:
+            data["catalogs"] = list(catalogs)
+        data["expression"] = self.expression
+        data.update(extra)
+        data["modules"] = {n: {"type": t} for n, t in zip(self.names, self.types, strict=True)}
+        if tool is not None:
+            data["tool"] = {"xyz": list(tool["xyz"]), "rpy": list(tool["rpy"])}
+        return data
+
+
 @dataclass(frozen=True)
-class Candidate:
+class Candidate(Modules):
     """One configuration: modules from the base to the tool.
 
     Attributes:
@@ -52,10 +101,6 @@ class Candidate:
     kinds: tuple[str, ...]
     surfaces: tuple[int, ...]
 
-    @property
-    def names(self) -> tuple[str, ...]:
-        """Instance names ``R1``, ``R2``, ``L3``, … (kind and position)."""
-        return tuple(f"{k}{i + 1}" for i, k in enumerate(self.kinds))
 
     @cached_property
     def expression(self) -> str:
@@ -70,15 +115,6 @@ class Candidate:
         bound = " ".join(f"{n}={t}" for n, t in zip(self.names, self.types, strict=True))
         return f"{self.expression} | {bound}"
 
-    @property
-    def dof(self) -> int:
-        """Number of joints."""
-        return sum(1 for k in self.kinds if k != "L")
-
-    @property
-    def modules(self) -> int:
-        """Number of modules."""
-        return len(self.types)
 
     def robot_mapping(self, length_unit: str = "mm", *, tool: Mapping[str, Any] | None = None,
                       catalogs: tuple[str, ...] = (), name: str | None = None,
@@ -92,17 +128,7 @@ class Candidate:
             name: The robot's name (default ``candidate-<index>``).
             description: The robot's description text.
         """
-        data: dict[str, Any] = {"name": name or f"candidate-{self.index}"}
-        if description:
-            data["description"] = description
-        data["units"] = {"length": length_unit}
-        if catalogs:
-            data["catalogs"] = list(catalogs)
-        data["expression"] = self.expression
-        data["modules"] = {n: {"type": t} for n, t in zip(self.names, self.types, strict=True)}
-        if tool is not None:
-            data["tool"] = {"xyz": list(tool["xyz"]), "rpy": list(tool["rpy"])}
-        return data
+        return self._robot_data(length_unit, tool, catalogs, name, description, {})
 
 
 def candidate_from_key(key: str, index: int = -1) -> Candidate:

@@ -49,6 +49,7 @@ from acdm.design.runner import (
     _client,
     _open,
     _Pool,
+    close_all,
     evaluate_batch,
 )
 from acdm.design.signature import mechanism_signature
@@ -268,8 +269,4 @@ def run_evolution(inventory: Inventory, task: Task, db: str | os.PathLike[str],
                           store.result_count(feasible=True), n, time.perf_counter() - t0,
                           {"evaluate": ev.stats})
     finally:
-        store.close()
-        if client is not None:
-            client.close()
-        if cluster is not None:
-            cluster.close()
+        close_all(store, client, cluster)

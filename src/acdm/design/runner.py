@@ -257,6 +257,15 @@ def _pending_evaluations(store: Store) -> Iterator[AnyCandidate]:
         after = page[-1][0]
 
 
+def close_all(store: Store, client: Any | None, cluster: Any | None) -> None:
+    """Close the results file, then the Dask client and the embedded cluster, if any."""
+    store.close()
+    if client is not None:
+        client.close()
+    if cluster is not None:
+        cluster.close()
+
+
 def _distributed() -> Any:
     """The ``distributed`` package (imported only when a cluster is used)."""
     return importlib.import_module("distributed")
@@ -364,8 +373,4 @@ def run_search(inventory: Inventory, task: Task, db: str | os.PathLike[str], *,
         return RunSummary(space, store.result_count(), store.result_count(feasible=True), n,
                           time.perf_counter() - t0, phases)
     finally:
-        store.close()
-        if client is not None:
-            client.close()
-        if cluster is not None:
-            cluster.close()
+        close_all(store, client, cluster)

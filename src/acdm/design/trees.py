@@ -35,6 +35,7 @@ from typing import Any
 import numpy as np
 
 from acdm.algebra import Kind, Term, parallel, serial, to_ascii
+from acdm.design.enumerate import Modules
 from acdm.design.inventory import Inventory
 from acdm.kinematics.chain import fk_all
 from acdm.reconfig.signature import ChainFeatures, features_signature
@@ -46,7 +47,7 @@ Part = tuple[str, str, int]  # type, kind, surface
 
 
 @dataclass(frozen=True)
-class TreeCandidate:
+class TreeCandidate(Modules):
     """A tree: trunk modules, then arms on the trunk's last module.
 
     Attributes:
@@ -76,21 +77,6 @@ class TreeCandidate:
     def kinds(self) -> tuple[str, ...]:
         """Kinds, in :attr:`parts` order."""
         return tuple(p[1] for p in self.parts)
-
-    @property
-    def names(self) -> tuple[str, ...]:
-        """Instance names, in :attr:`parts` order (numbered 1, 2, …)."""
-        return tuple(f"{k}{i + 1}" for i, k in enumerate(self.kinds))
-
-    @property
-    def dof(self) -> int:
-        """Number of joints."""
-        return sum(1 for k in self.kinds if k != "L")
-
-    @property
-    def modules(self) -> int:
-        """Number of modules."""
-        return len(self.parts)
 
     def _terms(self) -> tuple[list[Term], list[list[Term]]]:
         names, k = self.names, 0
@@ -145,18 +131,8 @@ class TreeCandidate:
                       description: str = "") -> dict[str, Any]:
         """The robot file data (as :meth:`acdm.design.enumerate.Candidate.robot_mapping`);
         the tool pose applies to every arm."""
-        data: dict[str, Any] = {"name": name or f"candidate-{self.index}"}
-        if description:
-            data["description"] = description
-        data["units"] = {"length": length_unit}
-        if catalogs:
-            data["catalogs"] = list(catalogs)
-        data["expression"] = self.expression
-        data["attach"] = dict(zip(self.arm_heads, self.attach, strict=True))
-        data["modules"] = {n: {"type": t} for n, t in zip(self.names, self.types, strict=True)}
-        if tool is not None:
-            data["tool"] = {"xyz": list(tool["xyz"]), "rpy": list(tool["rpy"])}
-        return data
+        return self._robot_data(length_unit, tool, catalogs, name, description,
+                                {"attach": dict(zip(self.arm_heads, self.attach, strict=True))})
 
 
 def tree_from_key(key: str, index: int = -1) -> TreeCandidate:
