@@ -19,6 +19,9 @@ SMALL_TREES = {
     "arms-with-links": {"modules": {"Type2": 1, "Type3": 2, "Link100": 1},
                         "dof": 3, "arms": 2, "module_count": {"min": 3, "max": 4},
                         "surfaces": [1, 2, 3], "trunk": 1, "arm_modules": {"min": 1, "max": 2}},
+    "three-arms-fixed-base": {"modules": {"Type1": 1, "Type2": 1, "Type3": 2}, "dof": 4,
+                              "arms": 3, "surfaces": [1, 2, 3, 4], "arm_modules": 1,
+                              "base": {"type": "Type1"}},
     "link-trunk": {"modules": {"Link100": 1, "Type3": 3}, "dof": 3, "arms": 2,
                    "module_count": {"min": 3, "max": 4}, "surfaces": [1, 2, 3],
                    "trunk": {"min": 1, "max": 2}, "arm_modules": 1,
@@ -52,6 +55,8 @@ def brute_force(inv: Inventory) -> list[TreeCandidate]:
 
     arms = list(chains(arm_len, True))
     for trunk in chains(trunk_len, False):
+        if inv.base is not None and trunk[0][0] != stock[inv.base[0]].type:
+            continue
         carrier = next(s for s in stock if s.type == trunk[-1][0])
         for picked in itertools.product(arms, repeat=inv.arms):
             for attach in itertools.permutations(carrier.surfaces, inv.arms):
