@@ -121,6 +121,12 @@ class CompiledChain:
         return int(self.kinds.shape[0])
 
     @cached_property
+    def free(self) -> Array:
+        """``(2·dof,)`` the kernels' ``bounds`` that bound nothing (``-inf`` then
+        ``inf``): only the length and finiteness of ``q`` are checked."""
+        return np.concatenate([np.full(self.dof, -np.inf), np.full(self.dof, np.inf)])
+
+    @cached_property
     def revolute(self) -> NDArray[np.bool_]:
         """``(n,)`` True for R joints (else D)."""
         return _frozen(self.kinds == KIND_R)

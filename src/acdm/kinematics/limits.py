@@ -15,10 +15,11 @@ from __future__ import annotations
 import math
 import warnings
 from dataclasses import dataclass
+from functools import cached_property
 from typing import Literal
 
 import numpy as np
-from numpy.typing import ArrayLike
+from numpy.typing import ArrayLike, NDArray
 
 from acdm.algebra.ast import Kind
 from acdm.description import RobotDescription
@@ -27,7 +28,7 @@ from acdm.exact import MAX_INPUT
 from acdm.kinematics.model import length_factor
 
 __all__ = ["CHECK_LIMITS", "DEFAULT_RANGE_R", "CheckLimits", "JointLimit", "RangeCheck",
-           "check_ranges", "joint_limits"]
+           "RangeGate", "check_ranges", "joint_limits"]
 
 #: What ``check_limits=`` does with joint values outside a module's range: ``"warn"``
 #: (the library's default: compute, and warn once per call with a
@@ -140,6 +141,52 @@ class RangeCheck:
         return cls(limits, unit, tuple(lower), tuple(upper), (-MAX_INPUT,) * n,
                    (MAX_INPUT,) * n)
 
+    def gate(self, mode: CheckLimits) -> RangeGate:
+        """The check for ``mode`` in the form the kinematics kernels take (kept: one per
+        mode).
+
+        Raises:
+            ModelError: An unknown ``mode``.
+        """
+        gates = self._gates
+        found = gates.get(mode)
+        if found is None:
+            if mode not in CHECK_LIMITS:
+                check_ranges(self, (), mode)  # raises the error that names the modes
+            lower, upper = ((self.bound_lower, self.bound_upper) if mode == "ignore"
+                            else (self.lower, self.upper))
+            found = gates[mode] = RangeGate(self, mode, np.array(lower + upper))
+        return found
+
+    @cached_property
+    def _gates(self) -> dict[str, RangeGate]:
+        return {}
+
+
+@dataclass(frozen=True, eq=False)
+class RangeGate:
+    """A :class:`RangeCheck` in one mode, as the compiled kernels check it.
+
+    The kernels compare every joint value with ``bounds`` as they read it (a comparison
+    a joint, instead of a Python loop before the call); only when one is outside does
+    :meth:`report` run, to warn or raise as :func:`check_ranges` does.
+
+    Attributes:
+        check: The robot's ranges.
+        mode: What to do with a value outside its range (:data:`CheckLimits`).
+        bounds: ``(2·dof,)`` the lowest values of the joints, then the highest (the
+            ranges with their slack, or ``±MAX_INPUT`` with ``"ignore"``).
+    """
+
+    check: RangeCheck
+    mode: CheckLimits
+    bounds: NDArray[np.float64]
+
+    def report(self, q: ArrayLike) -> None:
+        """Warn or raise for ``q`` as :func:`check_ranges` in this mode (called from
+        the kinematics, four frames below the user's call)."""
+        check_ranges(self.check, q, self.mode, stacklevel=6)
+
 def _describe(check: RangeCheck, q: np.ndarray, mask: np.ndarray) -> str:
     """Which joints are out of range, by how much, and (for a batch) how often."""
     flat_mask = mask.reshape(-1, mask.shape[-1])
@@ -161,7 +208,8 @@ def _describe(check: RangeCheck, q: np.ndarray, mask: np.ndarray) -> str:
     return text
 
 
-def check_ranges(check: RangeCheck, q: ArrayLike, mode: CheckLimits) -> None:
+def check_ranges(check: RangeCheck, q: ArrayLike, mode: CheckLimits, *,
+                 stacklevel: int = 3) -> None:
     """Compare ``q`` with the ranges: warn once, raise, or nothing (``mode``); and refuse,
     in every mode, a value above :data:`acdm.exact.MAX_INPUT` in magnitude.
 
@@ -170,6 +218,7 @@ def check_ranges(check: RangeCheck, q: ArrayLike, mode: CheckLimits) -> None:
         q: Joint values ``(dof,)`` or ``(N, dof)`` (rad for R, length unit for D).
             Anything else (a wrong shape, text) is left to the computation to report.
         mode: See :data:`CheckLimits`.
+        stacklevel: Of the warning (3: the caller of the function calling this one).
 
     Raises:
         JointLimitError: With ``mode="error"``, when a value is outside its range.
@@ -210,4 +259,4 @@ def check_ranges(check: RangeCheck, q: ArrayLike, mode: CheckLimits) -> None:
         raise JointLimitError(message + '; pass check_limits="ignore" to compute anyway')
     warnings.warn(JointLimitWarning(message, '; the result is computed anyway '
                                     '(check_limits="error" refuses, "ignore" is silent)'),
-                  stacklevel=3)
+                  stacklevel=stacklevel)

@@ -92,7 +92,7 @@ def end_jacobian(chain: CompiledChain, q: Array) -> tuple[Array, Array]:
     qc = np.ascontiguousarray(q, dtype=np.float64)
     T = np.empty((4, 4))
     J = np.empty((6, chain.dof))
-    if K.fk_one(chain.params, qc, T) and K.jac_one(chain.params, qc, J):
+    if K.fk_one(chain.params, chain.free, qc, T) and K.jac_one(chain.params, chain.free, qc, J):
         return T, J
     return chain.jacobian(qc)  # pragma: no cover - the kernels accept a contiguous q
 

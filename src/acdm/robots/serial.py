@@ -109,8 +109,8 @@ class Robot(RobotBase):
         (``"error"``), or nothing (``"ignore"``); a value above
         :data:`acdm.exact.MAX_INPUT` is a :class:`~acdm.errors.ModelError` in every mode
         (so that every result is finite)."""
-        check_ranges(self.range_check, q, check_limits)
-        return evaluate.fkine(self.model, q, end_effector)  # compiled kernels
+        # the compiled kernels check the ranges as they read q
+        return evaluate.fkine(self.model, q, end_effector, self.range_check.gate(check_limits))
 
     def fkine_all(self, q: ArrayLike, *, check_limits: CheckLimits = "warn"
                   ) -> NDArray[np.float64]:
@@ -269,9 +269,8 @@ class Robot(RobotBase):
         """Geometric Jacobian in the base frame, ``(6, dof)`` or ``(N, 6, dof)``: rows
         ``v`` (tool origin, length unit) then ``ω`` (rad); for a tree, columns of joints
         off the end effector's branch are zero."""
-        check_ranges(self.range_check, q, check_limits)
-        J = evaluate.jacob0(self.model, q, end_effector)  # compiled kernels
-        return J
+        # the compiled kernels check the ranges as they read q
+        return evaluate.jacob0(self.model, q, end_effector, self.range_check.gate(check_limits))
 
     def jacobe(self, q: ArrayLike, end_effector: str | int | None = None, *,
                check_limits: CheckLimits = "warn") -> NDArray[np.float64]:

@@ -90,8 +90,9 @@ def test_no_compilation_per_call_or_per_robot() -> None:
             r.fkine(q.astype(np.float32), ee), r.jacob0(q.tolist(), ee)
     assert [len(k.signatures) for k in kernels] == before  # type: ignore[attr-defined]
     with pytest.raises(TypeError):  # another type is refused, not compiled
-        fk_kernel.fk_one(compiled_model(SERIAL.model).branches[0].params,
-                         np.zeros(6, dtype=np.float32), np.empty((4, 4)))
+        branch = compiled_model(SERIAL.model).branches[0]
+        fk_kernel.fk_one(branch.params, branch.free, np.zeros(6, dtype=np.float32),
+                         np.empty((4, 4)))
 
 
 def test_arrays_are_built_once_and_released_with_the_model() -> None:
@@ -137,3 +138,46 @@ def test_environment_variable_forces_the_fallback() -> None:
             "r.fkine(np.zeros(6)); from acdm.kinematics.kernels import backend; "
             "print(backend.active().name, 'numba' in sys.modules)")
     assert run_python(code, ACDM_KERNELS="numpy") == "numpy False"
+
+
+@pytest.mark.parametrize("name", ["numba", "numpy"])
+def test_the_kernels_check_the_ranges_as_they_read_q(name: str) -> None:
+    import warnings
+
+    from acdm.errors import JointLimitError, JointLimitWarning
+    from acdm.kinematics.kernels.numpy_kernels import fk_batch as np_fk_batch
+
+    if name == "numba" and not backend.numba_available():
+        pytest.skip("numba is not installed")
+    K = backend.select(name)
+    try:
+        branch = compiled_model(SERIAL.model).branches[0]
+        gate = SERIAL.range_check.gate("error")
+        lo, hi = gate.bounds[:SERIAL.dof], gate.bounds[SERIAL.dof:]
+        inside = (lo + hi) / 2
+        out = np.empty((4, 4))
+        assert K.fk_one(branch.params, gate.bounds, inside, out)
+        for j in range(SERIAL.dof):  # each joint just past either end is refused
+            for end, step in ((hi, 1e-6), (lo, -1e-6)):
+                q = inside.copy()
+                q[j] = end[j] + step
+                assert not K.fk_one(branch.params, gate.bounds, q, out)
+                assert K.fk_one(branch.params, branch.free, q, out)  # free: computed
+        Q = np.tile(inside, (50, 1))
+        Q[37, 2] = hi[2] + 1e-3
+        T = np.empty((50, 4, 4))
+        assert not K.fk_batch(branch.params, gate.bounds, Q, T)
+        assert not np_fk_batch(branch.params, gate.bounds, Q, T)
+        # through the robot: one warning for the batch, the same numbers as "ignore"
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            warned = SERIAL.fkine(Q)
+        assert [w.category for w in caught] == [JointLimitWarning]
+        assert "row 37" in str(caught[0].message) and caught[0].filename == __file__
+        assert np.array_equal(warned, SERIAL.fkine(Q, check_limits="ignore"))
+        with pytest.raises(JointLimitError, match="row 37"):
+            SERIAL.jacob0(Q, check_limits="error")
+        with pytest.raises(ModelError, match="too large"):
+            SERIAL.fkine(np.full(SERIAL.dof, 1e31), check_limits="ignore")
+    finally:
+        backend.select("auto")

@@ -1,10 +1,14 @@
 """Compiled forward kinematics over a chain's packed parameters.
 
 Every kernel takes ``params`` (:attr:`acdm.kinematics.compiled.CompiledChain.params`: joint
-count, DOF, kinds, q columns and the constants ``C_0 … C_n``), the full joint
+count, DOF, kinds, q columns and the constants ``C_0 … C_n``), ``bounds`` (``2·dof``
+values: the lowest values of ``q``'s columns, then the highest;
+:attr:`~acdm.kinematics.compiled.CompiledChain.free` for none), the full joint
 vector(s) ``q`` and a preallocated output, and returns whether ``q`` has the expected
-length and finite entries (when it returns False the output is meaningless and the
-caller reports the bad input). Kernels release the GIL, so that threads can share a
+length and only finite entries within the bounds (when it returns False the output is
+meaningless and the caller reports the bad input or the values out of range). Checking
+the ranges here costs a comparison a joint; in Python before the call it cost more than
+the kinematics. Kernels release the GIL, so that threads can share a
 batch (:mod:`acdm.kinematics.kernels.threads`). The signatures are fixed (float64, C
 order), so nothing is ever compiled per call or per robot; another dtype or layout
 raises ``TypeError`` (the caller converts and retries).
@@ -24,6 +28,7 @@ from acdm.kinematics.kernels.jit import BOOL, F1, F2, F3, jit, jit_inline
 from acdm.kinematics.kernels.trig import cos_sin, cos_sin_into
 
 __all__ = ["BLOCK", "compose", "fk_batch", "fk_one", "fk_pose", "fk_rows", "pose_cs", "q_ok",
+           "rows_ok",
            "turn"]
 
 #: Rows per block of a batch (their cosines and sines are computed together).
@@ -32,14 +37,31 @@ BLOCK = 256
 Array = NDArray[np.float64]
 
 
-@jit(BOOL(F1, F1))
-def q_ok(params: Array, q: Array) -> bool:
-    """Whether ``q`` ``(dof,)`` has the chain's DOF and only finite entries."""
-    if q.shape[0] != int(params[1]):
+@jit(BOOL(F1, F1, F1))
+def q_ok(params: Array, bounds: Array, q: Array) -> bool:
+    """Whether ``q`` ``(dof,)`` has the chain's DOF and only finite entries within
+    ``bounds`` (``2·dof``: lowest values, then highest)."""
+    n = q.shape[0]
+    if n != int(params[1]) or bounds.shape[0] != 2 * n:
         return False
-    for k in range(q.shape[0]):  # noqa: SIM110 - a plain loop compiles to the tightest code
-        if not math.isfinite(q[k]):
+    for k in range(n):
+        v = q[k]
+        if not (math.isfinite(v) and bounds[k] <= v <= bounds[n + k]):
             return False
+    return True
+
+
+@jit_inline
+def rows_ok(params: Array, bounds: Array, q: Array) -> bool:
+    """:func:`q_ok` for every row of ``q`` ``(N, dof)``, in one loop over the batch."""
+    n = q.shape[1]
+    if n != int(params[1]) or bounds.shape[0] != 2 * n:
+        return False
+    for i in range(q.shape[0]):
+        for k in range(n):
+            v = q[i, k]
+            if not (math.isfinite(v) and bounds[k] <= v <= bounds[n + k]):
+                return False
     return True
 
 
@@ -162,21 +184,20 @@ def fk_rows(params: Array, q: Array, out: Array, start: int, stop: int) -> None:
         T[3, 0], T[3, 1], T[3, 2], T[3, 3] = 0.0, 0.0, 0.0, 1.0
 
 
-@jit(BOOL(F1, F1, F2))
-def fk_one(params: Array, q: Array, out: Array) -> bool:
+@jit(BOOL(F1, F1, F1, F2))
+def fk_one(params: Array, bounds: Array, q: Array, out: Array) -> bool:
     """One pose: ``q`` ``(dof,)`` → ``out`` ``(4, 4)``."""
-    if not q_ok(params, q):
+    if not q_ok(params, bounds, q):
         return False
     fk_pose(params, q, out)
     return True
 
 
-@jit(BOOL(F1, F2, F3))
-def fk_batch(params: Array, q: Array, out: Array) -> bool:
+@jit(BOOL(F1, F1, F2, F3))
+def fk_batch(params: Array, bounds: Array, q: Array, out: Array) -> bool:
     """A batch on one core: ``q`` ``(N, dof)`` → ``out`` ``(N, 4, 4)``."""
-    for i in range(q.shape[0]):
-        if not q_ok(params, q[i]):
-            return False
+    if not rows_ok(params, bounds, q):
+        return False
     for start in range(0, q.shape[0], BLOCK):
         fk_rows(params, q, out, start, min(start + BLOCK, q.shape[0]))
     return True

@@ -12,7 +12,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
-from acdm.kinematics.kernels.fk_kernel import compose, q_ok, turn
+from acdm.kinematics.kernels.fk_kernel import compose, q_ok, rows_ok, turn
 from acdm.kinematics.kernels.jit import BOOL, F1, F2, F3, jit
 from acdm.kinematics.kernels.trig import cos_sin
 
@@ -66,22 +66,21 @@ def fk_jacobian(params: Array, q: Array, T: Array, J: Array) -> None:
     T[3, 0], T[3, 1], T[3, 2], T[3, 3] = 0.0, 0.0, 0.0, 1.0
 
 
-@jit(BOOL(F1, F1, F2))
-def jac_one(params: Array, q: Array, J: Array) -> bool:
+@jit(BOOL(F1, F1, F1, F2))
+def jac_one(params: Array, bounds: Array, q: Array, J: Array) -> bool:
     """One Jacobian: ``q`` ``(dof,)`` → ``J`` ``(6, dof)``."""
-    if not q_ok(params, q):
+    if not q_ok(params, bounds, q):
         return False
     T = np.empty((4, 4))
     fk_jacobian(params, q, T, J)
     return True
 
 
-@jit(BOOL(F1, F2, F3))
-def jac_batch(params: Array, q: Array, J: Array) -> bool:
+@jit(BOOL(F1, F1, F2, F3))
+def jac_batch(params: Array, bounds: Array, q: Array, J: Array) -> bool:
     """A batch on one core: ``q`` ``(N, dof)`` → ``J`` ``(N, 6, dof)``."""
-    for i in range(q.shape[0]):
-        if not q_ok(params, q[i]):
-            return False
+    if not rows_ok(params, bounds, q):
+        return False
     T = np.empty((4, 4))
     for i in range(q.shape[0]):
         fk_jacobian(params, q[i], T, J[i])

@@ -7,7 +7,7 @@ batch): used when numba cannot be imported, or when chosen with
 >>> from acdm.kinematics import Chain, Fixed, Revolute
 >>> a = compile_chain(Chain((Revolute(), Fixed(xyz=(100, 0, 0)))))
 >>> J = np.empty((6, 1))
->>> jac_one(a.params, np.array([np.pi / 2]), J)
+>>> jac_one(a.params, a.free, np.array([np.pi / 2]), J)
 True
 >>> np.round(J[:, 0], 9).tolist()
 [-100.0, 0.0, 0.0, 0.0, 0.0, 1.0]
@@ -85,28 +85,31 @@ def fk_jacobian_batch(consts: Array, kinds: IntArray, qindex: IntArray, q: Array
     return T, J
 
 
-def _accept(params: Array, q: Array, ndim: int) -> bool:
+def _accept(params: Array, bounds: Array, q: Array, ndim: int) -> bool:
     """numba's contract: ``TypeError`` for another dtype, rank or layout; False for a
-    wrong length or a non-finite entry."""
+    wrong length, a non-finite entry or one outside ``bounds``."""
     if not (isinstance(q, np.ndarray) and q.dtype == np.float64 and q.ndim == ndim
             and q.flags.c_contiguous):
         raise TypeError("expected a C-contiguous float64 array of "
                         f"{ndim} dimension(s), got {type(q).__name__}")
-    return q.shape[-1] == int(params[1]) and bool(np.all(np.isfinite(q)))
+    n = q.shape[-1]
+    if n != int(params[1]) or bounds.shape != (2 * n,) or not np.all(np.isfinite(q)):
+        return False
+    return bool(np.all((q >= bounds[:n]) & (q <= bounds[n:])))
 
 
-def fk_one(params: Array, q: Array, out: Array) -> bool:
+def fk_one(params: Array, bounds: Array, q: Array, out: Array) -> bool:
     """One pose (see :func:`acdm.kinematics.kernels.fk_kernel.fk_one`)."""
-    if not _accept(params, q, 1):
+    if not _accept(params, bounds, q, 1):
         return False
     C, kinds, qindex, _ = unpack(params)
     out[...] = fk_jacobian_batch(C, kinds, qindex, q[None], False)[0][0]
     return True
 
 
-def fk_batch(params: Array, q: Array, out: Array) -> bool:
+def fk_batch(params: Array, bounds: Array, q: Array, out: Array) -> bool:
     """A batch of poses (see :func:`acdm.kinematics.kernels.fk_kernel.fk_batch`)."""
-    if not _accept(params, q, 2):
+    if not _accept(params, bounds, q, 2):
         return False
     C, kinds, qindex, _ = unpack(params)
     for start in range(0, q.shape[0], _CHUNK):  # chunks bound the temporaries
@@ -115,9 +118,9 @@ def fk_batch(params: Array, q: Array, out: Array) -> bool:
     return True
 
 
-def jac_one(params: Array, q: Array, J: Array) -> bool:
+def jac_one(params: Array, bounds: Array, q: Array, J: Array) -> bool:
     """One Jacobian (see :func:`acdm.kinematics.kernels.jacobian_kernel.jac_one`)."""
-    if not _accept(params, q, 1):
+    if not _accept(params, bounds, q, 1):
         return False
     C, kinds, qindex, _ = unpack(params)
     Jb = fk_jacobian_batch(C, kinds, qindex, q[None], True)[1]
@@ -126,9 +129,9 @@ def jac_one(params: Array, q: Array, J: Array) -> bool:
     return True
 
 
-def jac_batch(params: Array, q: Array, J: Array) -> bool:
+def jac_batch(params: Array, bounds: Array, q: Array, J: Array) -> bool:
     """A batch of Jacobians (see :func:`acdm.kinematics.kernels.jacobian_kernel.jac_batch`)."""
-    if not _accept(params, q, 2):
+    if not _accept(params, bounds, q, 2):
         return False
     C, kinds, qindex, _ = unpack(params)
     for start in range(0, q.shape[0], _CHUNK):
