@@ -54,7 +54,9 @@ from acdm.design.runner import run_search
 from acdm.design.task import load_task
 inv = load_inventory(sys.argv[1]); task = load_task(sys.argv[2])
 t0 = time.perf_counter()
-s = run_search(inv, task, sys.argv[3], single_process=True)
+w = int(sys.argv[4]) if len(sys.argv) > 4 else 0
+s = (run_search(inv, task, sys.argv[3], workers=w) if w
+     else run_search(inv, task, sys.argv[3], single_process=True))
 wall = time.perf_counter() - t0
 print(json.dumps({"wall": wall, "enumerated": s.space.enumerated, "distinct": s.space.distinct,
                   "feasible": s.feasible}))
@@ -67,8 +69,10 @@ def load() -> str:
     return f"{a:.2f} / {b:.2f} / {c:.2f}"
 
 
-def before_after(before_src: str, folder: Path, repeats: int = 3) -> list[str]:
-    """Part 0 (module docstring): lines of the results file."""
+def before_after(before_src: str, folder: Path, repeats: int = 3, workers: int = 0
+                 ) -> list[str]:
+    """Part 0 (module docstring): lines of the results file (``workers``: on the embedded
+    cluster of that many workers instead of one process)."""
     import json
     import subprocess
 
@@ -83,7 +87,7 @@ def before_after(before_src: str, folder: Path, repeats: int = 3) -> list[str]:
             at = load()
             out = subprocess.run(
                 [sys.executable, "-c", _ONE_PROCESS, str(EXAMPLES / "design-inventory.yaml"),
-                 str(EXAMPLES / "design-task.yaml"), str(db)],
+                 str(EXAMPLES / "design-task.yaml"), str(db), str(workers)],
                 env={**env, "PYTHONPATH": src[label]}, capture_output=True, text=True,
                 check=True)
             got = json.loads(out.stdout.strip().splitlines()[-1])
@@ -94,9 +98,11 @@ def before_after(before_src: str, folder: Path, repeats: int = 3) -> list[str]:
                   f"{rate:.1f}/s (load {at}); feasible {got['feasible']}", flush=True)
     best = {k: max(v) for k, v in runs.items()}
     ratio = best["after"][0] / best["before"][0]
-    lines = ["## Before and after, one core (the README example)", "",
+    where = f"{workers} workers" if workers else "one core"
+    lines = [f"## Before and after, {where} (the README example)", "",
              f"The README example ({info['after']['enumerated']:,} candidates, "
-             f"{info['after']['distinct']:,} distinct) searched in one process "
+             f"{info['after']['distinct']:,} distinct) searched "
+             f"{f'on {workers} workers' if workers else 'in one process'} "
              "(census and evaluation), the version before this change and this one taking "
              f"turns, {repeats} runs each in this run; load average (1 / 5 / 15 min) when "
              "each run started.", "",
@@ -104,8 +110,8 @@ def before_after(before_src: str, folder: Path, repeats: int = 3) -> list[str]:
     for label in ("before", "after"):
         for k, (rate, at) in enumerate(runs[label], start=1):
             lines.append(f"| {label} | {k} | {rate:.1f} | {at} | {info[label]['feasible']} |")
-    lines += ["", f"Ratio (best after / best before): **{ratio:.1f}×** candidates per second "
-              "per core.", ""]
+    lines += ["", f"Ratio (best after / best before): **{ratio:.1f}×** candidates per second"
+              + (" per core." if not workers else f" on {workers} workers."), ""]
     return lines
 
 
@@ -164,6 +170,9 @@ def main() -> int:
     ap.add_argument("--quick", action="store_true", help="scaling on a small space only")
     ap.add_argument("--skip-big", action="store_true", help="do not run the big search")
     ap.add_argument("--before", metavar="SRC", help="src folder of the version to compare")
+    ap.add_argument("--before-workers", type=int, default=0, metavar="N",
+                    help="before/after on the embedded cluster of N workers (default: one "
+                    "process)")
     ap.add_argument("--only-million", action="store_true",
                     help="run only the search of more than a million candidates")
     ap.add_argument("--repeats", type=int, default=2,
@@ -177,7 +186,7 @@ def main() -> int:
         folder = Path(tmp)
         if args.before:
             print("before / after on one core", flush=True)
-            out += before_after(args.before, folder)
+            out += before_after(args.before, folder, workers=args.before_workers)
         if args.only_million or not (args.quick or args.skip_big):
             out += million(folder)
         if args.only_million:
