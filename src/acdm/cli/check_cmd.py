@@ -156,7 +156,8 @@ def _inventory(args: argparse.Namespace, _: Output) -> tuple[dict[str, Any], str
     text = (f"ok: design inventory {inv.name!r}: {sum(s.count for s in inv.stock)} modules "
             f"of {len(inv.stock)} types ({', '.join(f'{s.count}× {s.type}' for s in inv.stock)})"
             f"\n  dof {inv.dof[0]}..{inv.dof[1]}, modules {inv.modules[0]}..{inv.modules[1]}, "
-            f"lengths in {inv.length_unit}")
+            f"lengths in {inv.length_unit}"
+            + (f"\n  trees of {inv.arms} arms" if inv.arms > 1 else ""))
     return {"name": inv.name, "stock": stock, "dof": list(inv.dof),
             "module_count": list(inv.modules), "length_unit": inv.length_unit}, text
 
