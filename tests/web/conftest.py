@@ -20,6 +20,7 @@ from starlette.testclient import TestClient
 
 from acdm.cli.serve_cmd import initial_state
 from acdm.web.api import Limits, WebConfig, warm_up
+from acdm.web.examples import example_catalogs
 from acdm.web.server import create_app
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
@@ -37,12 +38,19 @@ def warmed() -> None:
     warm_up()
 
 
+def local_client(app: Any) -> TestClient:
+    """A test client whose requests name this machine (``Host: 127.0.0.1``), as a
+    browser on it does; the server refuses other host names."""
+    return TestClient(app, base_url="http://127.0.0.1")
+
+
 @pytest.fixture(scope="session")
 def client(warmed: None) -> Iterator[TestClient]:
     robot, catalogs = initial_state(str(PAPER), [str(EXAMPLES / "catalog-user.yaml")])
     app = create_app(WebConfig(catalogs=tuple(catalogs), initial=robot,
-                               limits=Limits(seconds=60.0)))
-    with TestClient(app) as c:
+                               limits=Limits(seconds=60.0), examples=EXAMPLES,
+                               known_catalogs=example_catalogs(EXAMPLES)))
+    with local_client(app) as c:
         yield c
 
 
@@ -51,7 +59,8 @@ def serving(file: Path) -> Iterator[str]:
     """A real uvicorn server of ``file`` on 127.0.0.1 and a free port, stopped at the end."""
     robot, catalogs = initial_state(str(file), [])
     app = create_app(WebConfig(catalogs=tuple(catalogs), initial=robot,
-                               limits=Limits(seconds=60.0)))
+                               limits=Limits(seconds=60.0), examples=EXAMPLES,
+                               known_catalogs=example_catalogs(EXAMPLES)))
     sock = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
     sock.bind(("127.0.0.1", 0))
     port = sock.getsockname()[1]

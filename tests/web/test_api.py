@@ -19,7 +19,7 @@ from acdm.web.api import Limits, WebConfig
 from acdm.web.server import create_app
 from tests.kinematics.paper import table2
 from tests.symbolic.chains import chain_mapping
-from tests.web.conftest import EXAMPLES, paper_mapping
+from tests.web.conftest import EXAMPLES, local_client, paper_mapping
 
 
 def paper_robot() -> Robot:
@@ -253,18 +253,13 @@ def with_modules(**changes: Any) -> dict[str, Any]:
     (with_modules(expression="R1 · R2)"), "unmatched ')'"),
     (with_modules(modules={"R1": {"type": "Nope"}, "R2": {"type": "Type1"}, "R3": {},
                            "R4": {}, "R5": {}, "R6": {}}), "Nope"),
-    (with_modules(catalogs=["/etc/passwd"]), "cannot name catalog files"),
+    (with_modules(catalogs=["/etc/passwd"]), "cannot name the catalog file '/etc/passwd'"),
+    (with_modules(catalogs="x"), "catalogs must be a list"),
     (with_modules(expression="R1 · " * 450 + "R2"), "at most 2000"),
     ({"modules": {}}, "expression"),
 ])
 def test_bad_robots_are_422(client: TestClient, robot: dict[str, Any], words: str) -> None:
     assert words in error_of(post(client, "/api/model", {"robot": robot}), 422)["message"]
-
-
-def test_closed_chain_robot_is_422(client: TestClient) -> None:
-    mapping = yaml.safe_load((EXAMPLES / "delta.yaml").read_text(encoding="utf-8"))
-    assert "closed-chain" in error_of(post(client, "/api/model", {"robot": mapping}),
-                                      422)["message"]
 
 
 def test_download_name_is_safe(client: TestClient) -> None:
@@ -281,7 +276,7 @@ def test_wrong_q_length_is_422(client: TestClient) -> None:
 def test_computation_time_is_bounded(warmed: None) -> None:
     app = create_app(WebConfig(limits=Limits(seconds=0.05)))
     mapping = chain_mapping("side", 32)  # about a second: T of 32 joints and its LaTeX
-    with TestClient(app) as c:
+    with local_client(app) as c:
         err = error_of(post(c, "/api/symbolic", {"robot": mapping}), 503)
     assert "longer than 0.05 s" in err["message"]
 
@@ -331,7 +326,7 @@ def test_meshes_of_a_module_set(warmed: None) -> None:
     app = create_app(WebConfig(catalogs=tuple(catalogs), initial=initial,
                                limits=Limits(seconds=60.0)))
     mapping = dict(initial)  # the page's robot: the server holds the catalogs
-    with TestClient(app) as c:
+    with local_client(app) as c:
         scene = post(c, "/api/scene", {"robot": mapping}).json()
         meshes = post(c, "/api/meshes", {"robot": mapping}).json()["meshes"]
     ids = {s["mesh"] for s in scene["shapes"] if s["mesh"] is not None}

@@ -22,7 +22,7 @@ What is drawn (README, "Pictures"):
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -49,8 +49,8 @@ if TYPE_CHECKING:
 
     from acdm.robot import Robot
 
-__all__ = ["MESH_FACES", "VIEWS", "RobotScene", "draw_scene", "plot_robot", "robot_scene",
-           "save_robot_gif", "save_robot_plot", "shape_faces"]
+__all__ = ["MESH_FACES", "VIEWS", "RobotScene", "draw_scene", "label_spot", "plot_robot",
+           "robot_scene", "save_robot_gif", "save_robot_plot", "shape_faces", "term_label"]
 
 #: Most triangles a mesh is drawn with (its file may have many more).
 MESH_FACES = 1500
@@ -72,6 +72,9 @@ class RobotScene:
         labels: (position, text).
         tools: Tool segments ``(2, 3)`` from the last module output to the tool frame.
         scale: A length for sizes (the robot's extent).
+        owners: The instance each stick, cylinder and label belongs to (``"sticks"``,
+            ``"cylinders"``, ``"labels"``: one name per item, same order), for views
+            that link a drawn part to its term.
     """
 
     polygons: list[tuple[NDArray[np.float64], tuple[float, float, float]]]
@@ -83,6 +86,8 @@ class RobotScene:
     labels: list[tuple[NDArray[np.float64], str]]
     tools: list[NDArray[np.float64]]
     scale: float
+    owners: dict[str, list[str]] = field(
+        default_factory=lambda: {"sticks": [], "cylinders": [], "labels": []})
 
     def points(self) -> NDArray[np.float64]:
         """All points of the scene (for the view limits)."""
@@ -91,7 +96,8 @@ class RobotScene:
         return np.concatenate(parts) if parts else np.zeros((1, 3))
 
 
-def _label(name: str, surface: int | None) -> str:
+def term_label(name: str, surface: int | None) -> str:
+    """The label of a term in LaTeX: ``R1`` on surface 2 is ``$R^{1}_{2}$``."""
     kind, number = name[0], name[1:]
     sub = f"_{{{surface}}}" if surface is not None else ""
     return f"${kind}^{{{number}}}{sub}$" if number else f"${kind}{sub}$"
@@ -147,6 +153,7 @@ def robot_scene(robot: Robot, q: ArrayLike | None = None) -> RobotScene:
         if not drawn:
             path = [F[k][:3, 3]] + [F[k + s + 1][:3, 3] for s in range(len(seg.steps))]
             scene.sticks.append((np.array(path), colour))
+            scene.owners["sticks"].append(seg.instance)
             centres.setdefault(seg.instance, []).append((path[0] + path[-1]) / 2)
         for s, step in enumerate(seg.steps):
             if joint_kind(step) is None:
@@ -158,11 +165,13 @@ def robot_scene(robot: Robot, q: ArrayLike | None = None) -> RobotScene:
             if not drawn:
                 scene.cylinders.append((point, axis, 0.022 * scale, half, colour,
                                         joint_kind(step) == "D"))
+                scene.owners["cylinders"].append(seg.instance)
                 centres[seg.instance][-1] = point
         if seg.part <= 1:
             where = np.mean(centres[seg.instance], axis=0)
-            scene.labels.append((_free_spot(where, scene),
-                                 _label(seg.instance, inst.term.surface)))
+            scene.labels.append((label_spot(where, scene),
+                                 term_label(seg.instance, inst.term.surface)))
+            scene.owners["labels"].append(seg.instance)
     for b, branch in enumerate(model.branches):
         F = chains[b]
         last = len(model.base) + sum(len(model.segments[i].steps) for i in branch.segments)
@@ -204,7 +213,7 @@ def shape_faces(shape: Shape, T: NDArray[np.float64]) -> list[NDArray[np.float64
     return [face @ T[:3, :3].T + T[:3, 3] for face in local]
 
 
-def _free_spot(pos: NDArray[np.float64], scene: RobotScene) -> NDArray[np.float64]:
+def label_spot(pos: NDArray[np.float64], scene: RobotScene) -> NDArray[np.float64]:
     """``pos`` moved up until no earlier label is closer than 5 % of the robot's size."""
     out = np.array(pos, dtype=np.float64)
     for _ in range(20):

@@ -27,7 +27,7 @@ from acdm.catalog.meshes import display_mesh
 from acdm.catalog.records import type_record
 from acdm.catalog.types import Catalog
 from acdm.dynamics.bodies import Payload
-from acdm.errors import AcdmError, ModelError, ParseError, RobotFileError
+from acdm.errors import ModelError, NotSupportedError, ParseError, RobotFileError
 from acdm.io.export_tree import matrix_to_rpy
 from acdm.io.mesh_export import mesh_name
 from acdm.io.robot_writer import dump_yaml, robot_mapping
@@ -37,15 +37,17 @@ from acdm.robots.closed import ParallelRobot
 from acdm.robots.dispatch import load
 from acdm.robots.serial import Robot
 from acdm.symbolic.latex import factors_latex, matrix_latex
-from acdm.viz.robot_plot import robot_scene
+from acdm.viz.robot_plot import RobotScene, robot_scene
+from acdm.web.workers import error_data
 
 __all__ = [
     "DEFAULT_ROBOT",
     "Limits",
     "WebConfig",
     "catalog_data",
+    "any_robot_from",
+    "catalog_files",
     "diff_data",
-    "error_data",
     "export",
     "fk_data",
     "ik_data",
@@ -54,6 +56,7 @@ __all__ = [
     "parse_data",
     "robot_from",
     "scene_data",
+    "scene_lists",
     "symbolic_data",
     "torque_data",
     "warm_up",
@@ -71,7 +74,9 @@ class Limits:
         dof: Most joints of a robot.
         symbolic_dof: Most joints for the symbolic model (``T`` is factored, at a cost
             about linear in the joints: any robot within ``dof``; ``seconds`` bounds it).
-        seconds: Longest computation of one request.
+        joints: Most joints of a closed chain, passive ones included (a Stewart platform
+            has 36 for its 6 actuated ones).
+        seconds: Longest computation of one request (its worker process is then killed).
     """
 
     body_bytes: int = 64 * 1024
@@ -79,6 +84,7 @@ class Limits:
     modules: int = 64
     dof: int = 32
     symbolic_dof: int = 32
+    joints: int = 64
     seconds: float = 20.0
 
 
@@ -87,27 +93,28 @@ class WebConfig:
     """What ``acdm serve`` was started with.
 
     Attributes:
-        catalogs: User catalog files (absolute), merged over the built-in catalog.
+        catalogs: User catalog files (absolute), merged over the built-in catalog for
+            every robot.
         initial: The robot file content shown first (a robot-file mapping).
         limits: Request bounds.
+        examples: The folder of the example robot files the page offers (``None``: none).
+        known_catalogs: The catalog files a robot sent by the page may name in its
+            ``catalogs`` (name → file): the examples' own catalogs. Any other name is
+            refused (the page cannot make the server read files).
+        initial_q: Joint values to show the first robot at (``None``: zeros).
+        hosts: Host names the server answers to (the ``Host`` header): localhost
+            names and the bound address.
+        workers: Worker processes kept ready for the computations.
     """
 
     catalogs: tuple[Path, ...] = ()
     initial: Mapping[str, Any] = field(default_factory=dict)
     limits: Limits = field(default_factory=Limits)
-
-
-def error_data(error: AcdmError) -> dict[str, Any]:
-    """An acdm error as JSON: type, message, and where (line/column/expected, key path)."""
-    data: dict[str, Any] = {"type": type(error).__name__, "message": str(error)}
-    if isinstance(error, ParseError):
-        data.update(message=error.message, detail=str(error), line=error.line,
-                    column=error.column, text=error.text, expected=list(error.expected))
-    for key in ("key_path", "line", "column"):
-        value = getattr(error, key, None)
-        if value is not None and key not in data:
-            data[key] = list(value) if isinstance(value, tuple) else value
-    return data
+    examples: Path | None = None
+    known_catalogs: Mapping[str, Path] = field(default_factory=dict)
+    initial_q: tuple[float, ...] | None = None
+    hosts: tuple[str, ...] = ("localhost", "127.0.0.1", "::1")
+    workers: int = 2
 
 
 def parse_data(expression: str) -> dict[str, Any]:
@@ -129,23 +136,45 @@ def parse_data(expression: str) -> dict[str, Any]:
             "dof": expr.dof, "terms": terms}
 
 
-def user_catalog(config: WebConfig) -> Catalog:
-    """The built-in catalog with the user's catalogs merged over it."""
+def catalog_files(config: WebConfig, names: Sequence[object] = ()) -> list[Path]:
+    """The server's catalog files, then those of ``names`` (a robot's ``catalogs``),
+    each of which must be one of :attr:`WebConfig.known_catalogs`.
+
+    Raises:
+        RobotFileError: A name the server does not offer (with the key path).
+    """
+    files = list(config.catalogs)
+    for i, name in enumerate(names):
+        if not isinstance(name, str) or name not in config.known_catalogs:
+            known = ", ".join(sorted(config.known_catalogs)) or "none"
+            raise RobotFileError(
+                f"the page cannot name the catalog file {str(name)[:80]!r}; it may name the "
+                f"examples' catalogs ({known}); for another, start the server with "
+                "'acdm serve --catalog FILE'", key_path=("catalogs", i))
+        if config.known_catalogs[name] not in files:
+            files.append(config.known_catalogs[name])
+    return files
+
+
+def user_catalog(config: WebConfig, names: Sequence[object] = ()) -> Catalog:
+    """The built-in catalog with the user's catalogs (and those ``names`` offers)
+    merged over it."""
     catalog = builtin_catalog()
-    for file in config.catalogs:
+    for file in catalog_files(config, names):
         catalog = load_catalog(file, base=catalog)
     return catalog
 
 
-def catalog_data(config: WebConfig) -> dict[str, Any]:
-    """Every module type (built-in and the user's) as :func:`type_record` dicts."""
+def catalog_data(config: WebConfig, names: Sequence[object] = ()) -> dict[str, Any]:
+    """Every module type (built-in, the user's and those of the example catalogs
+    ``names``) as :func:`type_record` dicts."""
     builtin = {t.name: t for t in builtin_catalog().types}
     types = []
-    for mt in user_catalog(config).types:
+    for mt in user_catalog(config, names).types:
         record = type_record(mt)
         record["builtin"] = builtin.get(mt.name) == mt
         types.append(record)
-    return {"types": types, "catalogs": [str(f) for f in config.catalogs]}
+    return {"types": types, "catalogs": [str(f) for f in config.catalogs] + list(names)}
 
 
 @lru_cache(maxsize=32)
@@ -153,18 +182,22 @@ def _robot(key: str) -> Robot | ParallelRobot:
     return load(json.loads(key))
 
 
-def robot_from(mapping: Mapping[str, Any], config: WebConfig) -> Robot:
-    """Build (or reuse) the robot of a robot-file mapping sent by the page.
+def any_robot_from(mapping: Mapping[str, Any], config: WebConfig) -> Robot | ParallelRobot:
+    """Build (or reuse) the robot of a robot-file mapping sent by the page: a serial
+    robot, a tree or a closed chain.
 
-    The page cannot name files: ``catalogs`` is set here to the server's own list.
+    The page cannot name files: ``catalogs`` is set here to the server's own list and
+    the example catalogs the mapping names (:func:`catalog_files`).
 
     Raises:
-        RobotFileError: For a bad mapping (with the key path), a closed-chain robot or
+        RobotFileError: For a bad mapping (with the key path), an unknown catalog or
             one over the request limits.
     """
-    if "catalogs" in mapping:
-        raise RobotFileError("the page cannot name catalog files; start the server with "
-                             "'acdm serve --catalog FILE' instead", key_path=("catalogs",))
+    names = mapping.get("catalogs", [])
+    if not isinstance(names, list):
+        raise RobotFileError("catalogs must be a list of catalog names",
+                             key_path=("catalogs",))
+    files = catalog_files(config, names)
     text = mapping.get("expression")
     if isinstance(text, str) and len(text) > config.limits.expression_chars:
         raise RobotFileError(f"the expression is {len(text)} characters long; at most "
@@ -174,17 +207,31 @@ def robot_from(mapping: Mapping[str, Any], config: WebConfig) -> Robot:
     if isinstance(modules, Mapping) and len(modules) > config.limits.modules:
         raise RobotFileError(f"{len(modules)} module bindings; at most "
                              f"{config.limits.modules} are accepted", key_path=("modules",))
-    full = dict(mapping)
-    if config.catalogs:
-        full["catalogs"] = [str(f) for f in config.catalogs]
+    full = {k: v for k, v in mapping.items() if k != "catalogs"}
+    if files:
+        full["catalogs"] = [str(f) for f in files]
     robot = _robot(json.dumps(full, sort_keys=True))
     if isinstance(robot, ParallelRobot):
-        raise RobotFileError("closed-chain (parallel) robots are not shown by the web "
-                             "configurator yet; use the command line (acdm fk, acdm ik)",
-                             key_path=("expression",))
-    if robot.dof > config.limits.dof:
+        joints = len(robot.joint_names)
+        if joints > config.limits.joints:
+            raise RobotFileError(f"{joints} joints; the web configurator takes closed chains "
+                                 f"of at most {config.limits.joints}", key_path=("expression",))
+    elif robot.dof > config.limits.dof:
         raise RobotFileError(f"{robot.dof} joints; the web configurator takes at most "
                              f"{config.limits.dof}", key_path=("expression",))
+    return robot
+
+
+def robot_from(mapping: Mapping[str, Any], config: WebConfig) -> Robot:
+    """:func:`any_robot_from` for what only serial robots and trees have.
+
+    Raises:
+        RobotFileError: As :func:`any_robot_from`, and for a closed chain.
+    """
+    robot = any_robot_from(mapping, config)
+    if isinstance(robot, ParallelRobot):
+        raise NotSupportedError(f"{robot.name} is a closed chain: this is offered for "
+                                "serial robots and trees only")
     return robot
 
 
@@ -201,6 +248,22 @@ def _ees(robot: Robot) -> list[str | None]:
     return [None] if len(robot.end_effectors) == 1 else list(robot.end_effectors)
 
 
+def end_effector_of(robot: Robot | ParallelRobot, name: str | None) -> str | None:
+    """The end effector a request names (``None``: the first), checked; ``None`` for a
+    robot with one.
+
+    Raises:
+        ModelError: A name that is not one of the robot's end effectors.
+    """
+    ees = robot.end_effectors
+    if name is not None and name not in ees:
+        raise ModelError(f"{name[:40]!r} is not an end effector of {robot.name}; its end "
+                         f"effectors are {', '.join(ees)}")
+    if len(ees) == 1:
+        return None
+    return name or ees[0]
+
+
 def _pose(T: NDArray[np.float64]) -> dict[str, Any]:
     return {"matrix": T.tolist(), "xyz": T[:3, 3].tolist(),
             "rpy": [float(v) for v in matrix_to_rpy(T[:3, :3])]}
@@ -211,13 +274,25 @@ def _tools(robot: Robot, q: NDArray[np.float64]) -> dict[str, dict[str, Any]]:
     return {ee or robot.end_effectors[0]: _pose(robot.fkine(q, ee)) for ee in _ees(robot)}
 
 
-def diff_data(robot: Robot, target: Robot, costs: Mapping[str, float] | None = None
-              ) -> dict[str, Any]:
+def diff_data(robot: Robot | ParallelRobot, target: Robot | ParallelRobot,
+              costs: Mapping[str, float] | None = None) -> dict[str, Any]:
     """The build plan from ``robot`` to ``target`` (:func:`acdm.reconfiguration`): cost,
     operation counts and the steps, each with its operations and the robot after it."""
     from acdm.reconfig.api import reconfiguration
 
     return reconfiguration(robot, target, costs=costs).to_data()
+
+
+def _dh(robot: Robot, ee: str | None) -> dict[str, Any]:
+    """The D-H table of one end effector with each row's joint name and the base and
+    tool transforms as poses (``base_pose``, ``tool_pose``)."""
+    table = robot.dh_table(ee).to_dict()
+    names = [robot.joint_names[j] for j in robot.model.joints(ee)]
+    for row, name in zip(table["rows"], names, strict=False):
+        row["name"] = name
+    table["base_pose"] = _pose(np.asarray(table["base"]))
+    table["tool_pose"] = _pose(np.asarray(table["tool"]))
+    return table
 
 
 def model_data(robot: Robot) -> dict[str, Any]:
@@ -228,8 +303,9 @@ def model_data(robot: Robot) -> dict[str, Any]:
     instances = [{"name": i.name, "kind": i.kind.value,
                   "type": i.module_type.name if i.module_type is not None else None,
                   "dh": i.dh is not None} for i in robot.instances]
-    dh = {ee or robot.end_effectors[0]: robot.dh_table(ee).to_dict() for ee in _ees(robot)}
-    return {"name": robot.name, "dof": robot.dof, "canonical": to_unicode(robot.expression),
+    dh = {ee or robot.end_effectors[0]: _dh(robot, ee) for ee in _ees(robot)}
+    return {"kind": robot.kind, "name": robot.name, "dof": robot.dof,
+            "canonical": to_unicode(robot.expression),
             "latex": to_latex(robot.expression), "length_unit": robot.units.length,
             "joints": limits, "instances": instances, "end_effectors": list(robot.end_effectors),
             "dh": dh}
@@ -245,11 +321,30 @@ def _rgb(colour: Sequence[float]) -> list[float]:
     return [float(c) for c in colour]
 
 
+def scene_lists(s: RobotScene) -> dict[str, Any]:
+    """A :class:`~acdm.viz.robot_plot.RobotScene` as JSON lists (each stick, cylinder
+    and label with the ``instance`` it belongs to)."""
+    return {
+        "scale": s.scale,
+        "polygons": [{"corners": p.tolist(), "colour": _rgb(c)} for p, c in s.polygons],
+        "sticks": [{"points": p.tolist(), "colour": _rgb(c), "instance": n}
+                   for (p, c), n in zip(s.sticks, s.owners["sticks"], strict=True)],
+        "cylinders": [{"centre": c.tolist(), "axis": a.tolist(), "radius": r,
+                       "half_length": h, "colour": _rgb(col), "square": sq, "instance": n}
+                      for (c, a, r, h, col, sq), n in zip(s.cylinders, s.owners["cylinders"],
+                                                          strict=True)],
+        "axes": [a.tolist() for a in s.axes], "frames": [f.tolist() for f in s.frames],
+        "labels": [{"position": p.tolist(), "text": t, "instance": n}
+                   for (p, t), n in zip(s.labels, s.owners["labels"], strict=True)],
+        "tools": [t.tolist() for t in s.tools],
+    }
+
+
 def scene_data(robot: Robot, q: Sequence[float] | None) -> dict[str, Any]:
     """The 3D scene of :func:`acdm.viz.robot_plot.robot_scene` (the same geometry as the
     pictures, as polygons) plus the tool poses, at ``q``; and the module shapes
-    themselves (``shapes``: kind, sizes, world pose, the mesh's id in :func:`mesh_data`)
-    with the colliding pairs (``collisions``, :mod:`acdm.collision`)."""
+    themselves (``shapes``: instance, kind, sizes, world pose, the mesh's id in
+    :func:`mesh_data`) with the colliding pairs (``collisions``, :mod:`acdm.collision`)."""
     qa = _q(robot, q)
     s = robot_scene(robot, qa)
     shapes = robot.shape_model.visual()
@@ -259,22 +354,16 @@ def scene_data(robot: Robot, q: Sequence[float] | None) -> dict[str, Any]:
     cm = robot.collision_model()
     hits = cm.pair_collisions(qa[None, :])[0] if cm.pairs.shape[0] else np.zeros(0, bool)
     return {
-        "shapes": [{"name": sh.name, "kind": sh.shape.kind, "dims": list(sh.shape.dims),
+        "shapes": [{"name": sh.name, "instance": sh.instance, "type": sh.module_type,
+                    "kind": sh.shape.kind, "dims": list(sh.shape.dims),
                     "pose": T.tolist(), "moving": sh.moving, "link": sh.link,
                     "colour": _rgb(colours[sh.module_type]),
                     "mesh": None if sh.shape.mesh is None else mesh_name(sh.shape.mesh)}
                    for sh, T in zip(shapes, poses, strict=True)],
-        "collisions": {"in_collision": bool(hits.any()),
+        "collisions": {"in_collision": bool(hits.any()), "checked": True,
                        "colliding": [list(cm.pair_names[k]) for k in np.flatnonzero(hits)]},
-        "length_unit": robot.units.length, "scale": s.scale,
-        "polygons": [{"corners": p.tolist(), "colour": _rgb(c)} for p, c in s.polygons],
-        "sticks": [{"points": p.tolist(), "colour": _rgb(c)} for p, c in s.sticks],
-        "cylinders": [{"centre": c.tolist(), "axis": a.tolist(), "radius": r,
-                       "half_length": h, "colour": _rgb(col), "square": sq}
-                      for c, a, r, h, col, sq in s.cylinders],
-        "axes": [a.tolist() for a in s.axes], "frames": [f.tolist() for f in s.frames],
-        "labels": [{"position": p.tolist(), "text": t} for p, t in s.labels],
-        "tools": [t.tolist() for t in s.tools], "q": qa.tolist(), "tool": _tools(robot, qa),
+        "length_unit": robot.units.length, **scene_lists(s),
+        "q": qa.tolist(), "tool": _tools(robot, qa),
     }
 
 
@@ -302,7 +391,7 @@ def symbolic_data(robot: Robot, end_effector: str | None, limits: Limits,
     if robot.dof > limits.symbolic_dof:
         raise ModelError(f"the symbolic model is offered up to {limits.symbolic_dof} joints; "
                          f"this robot has {robot.dof}")
-    ee = end_effector if len(robot.end_effectors) > 1 else None
+    ee = end_effector_of(robot, end_effector)
     model = robot.symbolic(end_effector=ee)
     eqs: list[dict[str, Any]] = []
     out: dict[str, Any] = {"end_effector": ee or robot.end_effectors[0], "equations": eqs,
@@ -323,7 +412,8 @@ def torque_data(robot: Robot, q: Sequence[float] | None, mass: float,
                 com: Sequence[float], end_effector: str | None) -> dict[str, Any]:
     """Gravity torques at ``q`` with a payload against the rated and peak torques."""
     qa = _q(robot, q)
-    payload = Payload(mass, (float(com[0]), float(com[1]), float(com[2])), end_effector)
+    payload = Payload(mass, (float(com[0]), float(com[1]), float(com[2])),
+                      end_effector_of(robot, end_effector))
     report = robot.torque_report(qa, payload=payload)
     return {"q": qa.tolist(), "payload": {"mass_kg": mass, "com": list(com)},
             **report.to_dict()}
@@ -334,23 +424,30 @@ def ik_data(robot: Robot, xyz: Sequence[float], rpy: Sequence[float],
     """IK of a target pose (position in length unit, roll-pitch-yaw in rad), with the
     solver's own verdict and the pose actually reached."""
     T = np.asarray(pose(list(xyz), list(rpy)), dtype=np.float64)
-    ee = end_effector if len(robot.end_effectors) > 1 else None
+    ee = end_effector_of(robot, end_effector)
     result = robot.ikine(T, q0=_q(robot, q0), end_effector=ee)
     q = np.asarray(result.q, dtype=np.float64)
     return {"success": bool(result.success), "q": q.tolist(),
             "err_pos": float(result.err_pos), "err_rot": float(result.err_rot),
             "iterations": int(result.iterations), "restarts": int(result.restarts),
-            "reason": result.reason, "target": T.tolist(),
+            "reason": result.reason, "target": T.tolist(), "end_effector": ee,
             "reached": _pose(robot.fkine(q, ee)), "summary": str(result)}
 
 
-#: The robot shown when ``acdm serve`` is given no file: six catalog modules.
+#: The robot shown when ``acdm serve`` is given no file: the six-joint arm of
+#: ``examples/arm-6dof.yaml`` (the paper's modules joined at side surfaces).
 DEFAULT_ROBOT: dict[str, Any] = {
-    "name": "my-robot", "units": {"length": "mm", "angle": "rad"},
-    "expression": "R1 · R2 · R3 · R4 · R5 · R6",
-    "modules": {"R1": {"type": "Type1"}, "R2": {"type": "Type1"}, "R3": {"type": "Type2"},
-                "R4": {"type": "Type2"}, "R5": {"type": "Type3"}, "R6": {"type": "Type3"}},
+    "name": "arm-6dof", "units": {"length": "mm"},
+    "expression": "R1_2 · R2_4 · L7_2 · R3_4 · R4_2 · R5_4 · R6",
+    "modules": {"R1": {"type": "Type1"}, "R2": {"type": "Type1"}, "L7": {"type": "Link100"},
+                "R3": {"type": "Type2"}, "R4": {"type": "Type2"}, "R5": {"type": "Type3"},
+                "R6": {"type": "Type3"}},
+    "tool": {"xyz": [0, 0, 50]},
 }
+
+#: The pose :data:`DEFAULT_ROBOT` is shown at (rad): shoulder forward, elbow bent, wrist
+#: down, so that it reads as an arm (and no module touches another: tested).
+DEFAULT_Q: tuple[float, ...] = (0.5, 0.6, 1.2, 0.0, 0.9, 0.0)
 
 
 def warm_up() -> None:
@@ -366,19 +463,30 @@ EXPORTS = {"robot": ("robot.yaml", "application/yaml"), "urdf": ("robot.urdf", "
            "mjcf": ("robot.xml", "application/xml"), "report": ("report.md", "text/markdown")}
 
 
-def export(robot: Robot, fmt: str, config: WebConfig) -> tuple[str, str, str]:
-    """``(text, file name, media type)`` of the robot file, URDF, MJCF or the report."""
+def export(robot: Robot | ParallelRobot, fmt: str, config: WebConfig,
+           catalogs: Sequence[object] = ()) -> tuple[str, str, str]:
+    """``(text, file name, media type)`` of the robot file, URDF, MJCF or the report.
+
+    The robot file names the catalog files it needs by their full paths (the server's
+    and the example ``catalogs`` the robot named). A closed chain exports its robot
+    file, MJCF (welds closing its loops) and report; URDF refuses it with the reason
+    (it holds trees only).
+    """
     name, media = EXPORTS[fmt]
     stem = re.sub(r"[^A-Za-z0-9._-]+", "_", robot.name)[:80].strip("._") or "robot"
     filename = name.replace("robot", stem, 1) if name.startswith("robot") else f"{stem}-{name}"
     if fmt == "robot":
-        text = dump_yaml(robot_mapping(robot.description,
-                                       [str(f) for f in config.catalogs]),
+        files = [str(f) for f in catalog_files(config, catalogs)]
+        text = dump_yaml(robot_mapping(robot.description, files),
                          header=("Written by the acdm web configurator",))
     elif fmt == "urdf":
         text = robot.to_urdf()
     elif fmt == "mjcf":
         text = robot.to_mjcf()
+    elif isinstance(robot, ParallelRobot):
+        from acdm.report.parallel_report import parallel_model_report
+
+        text = parallel_model_report(robot, "markdown")
     else:
         text = model_report(robot, "markdown")
     return text, filename, media

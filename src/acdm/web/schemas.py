@@ -7,8 +7,8 @@ from typing import Annotated, Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field
 
-__all__ = ["DiffRequest", "IKRequest", "ParseRequest", "PoseRequest", "RobotRequest",
-           "SymbolicRequest", "Target", "TorqueRequest"]
+__all__ = ["DiffRequest", "IKRequest", "OpenRequest", "ParseRequest", "PoseRequest",
+           "RobotRequest", "SceneRequest", "SymbolicRequest", "Target", "TorqueRequest"]
 
 #: A finite float (NaN and ±inf are refused).
 Finite = Annotated[float, Field(allow_inf_nan=False)]
@@ -35,9 +35,27 @@ class RobotRequest(_Strict):
 
 
 class PoseRequest(RobotRequest):
-    """A robot and joint values (``q``; zeros when omitted)."""
+    """A robot and joint values (``q``; zeros when omitted). For a closed chain ``q``
+    holds the actuated joints and ``q_full`` (optional) every joint of the assembly
+    shown, from which the new one is found (the same assembly mode)."""
 
     q: JointVector | None = None
+    q_full: JointVector | None = None
+
+
+class SceneRequest(PoseRequest):
+    """A pose request; for a closed chain also ``search`` (seek every assembly mode
+    with random starts) and ``mode`` (which of the modes found to draw, from 0)."""
+
+    search: bool = False
+    mode: Annotated[int, Field(ge=0, le=1000)] | None = None
+
+
+class OpenRequest(_Strict):
+    """A robot file's text (YAML or JSON) and its file name (for messages)."""
+
+    text: Annotated[str, Field(max_length=60_000)]
+    name: Annotated[str, Field(max_length=200)] = ""
 
 
 class SymbolicRequest(RobotRequest):
@@ -66,10 +84,12 @@ class Target(_Strict):
 
 
 class IKRequest(RobotRequest):
-    """A robot, a target tool pose and the start ``q0`` (zeros when omitted)."""
+    """A robot, a target tool pose and the start ``q0`` (zeros when omitted); for a
+    closed chain the assembly to start from, ``q_full``."""
 
     target: Target
     q0: JointVector | None = None
+    q_full: JointVector | None = None
     end_effector: Annotated[str, Field(max_length=100)] | None = None
 
 

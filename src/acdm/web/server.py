@@ -5,53 +5,52 @@ FastAPI is used because it derives the OpenAPI schema (``/openapi.json``, browsa
 
 - the body is at most :attr:`Limits.body_bytes` (413), valid JSON (400) and free of
   ``NaN``/``Infinity``/overflowing numbers (400), checked before any route runs;
+- the ``Host`` header names this server (:mod:`acdm.web.hosts`; 400 otherwise);
 - fields are validated (422) and acdm errors are 422 with the message, line/column or
-  key path;
-- every library call runs in a small thread pool and is answered with 503 after
-  :attr:`Limits.seconds` (the thread finishes in the background; the pool bounds how
-  many such calls run at once, so the server itself never hangs).
+  key path; numbers that overflow in a computation are 422 too;
+- every computation runs in a worker process (:mod:`acdm.web.workers`) and is answered
+  with 503 after :attr:`Limits.seconds`: the worker is killed then (and when the client
+  goes away, e.g. the page's *cancel*), so a slow request never holds the server.
 """
 
 from __future__ import annotations
 
-import asyncio
 import json
 import math
-from collections.abc import Awaitable, Callable, MutableMapping
-from concurrent.futures import ThreadPoolExecutor
+from collections.abc import AsyncIterator, Awaitable, Callable, MutableMapping
+from contextlib import asynccontextmanager
 from dataclasses import asdict
 from importlib import resources
-from typing import Any, Literal, TypeVar
+from typing import Annotated, Any, Literal
 
-from fastapi import FastAPI, Request
+from fastapi import FastAPI, Query, Request
 from fastapi.exceptions import RequestValidationError
 from fastapi.responses import JSONResponse, Response
 from fastapi.staticfiles import StaticFiles
 
 from acdm.errors import AcdmError
-from acdm.web import api
+from acdm.web import api, jobs
+from acdm.web.hosts import host_guard
 from acdm.web.schemas import (
     DiffRequest,
     IKRequest,
+    OpenRequest,
     ParseRequest,
     PoseRequest,
     RobotRequest,
+    SceneRequest,
     SymbolicRequest,
     TorqueRequest,
 )
+from acdm.web.workers import Failure, Job, TimedOut, WorkerPool, error_data
 
 __all__ = ["create_app"]
 
-T = TypeVar("T")
 Scope = MutableMapping[str, Any]
 Message = MutableMapping[str, Any]
 Receive = Callable[[], Awaitable[Message]]
 Send = Callable[[Message], Awaitable[None]]
 ASGIApp = Callable[[Scope, Receive, Send], Awaitable[None]]
-
-
-class ComputationTimeout(Exception):
-    """A library call that ran past the time limit."""
 
 
 def _no_constants(name: str) -> float:
@@ -129,36 +128,46 @@ def body_guard(app: ASGIApp, limit: int) -> ASGIApp:
 
 
 def create_app(config: api.WebConfig | None = None) -> Any:
-    """The ASGI application (FastAPI wrapped in the body guard)."""
+    """The ASGI application: FastAPI wrapped in the body guard and the host guard.
+
+    The worker processes start with the application (its lifespan) and stop with it.
+    """
     cfg = config or api.WebConfig()
-    pool = ThreadPoolExecutor(max_workers=2, thread_name_prefix="acdm-web")
-    app = FastAPI(title="acdm web configurator", version="1",
+    pool = WorkerPool(cfg, size=cfg.workers, max_size=2 * cfg.workers)
+
+    @asynccontextmanager
+    async def lifespan(_: FastAPI) -> AsyncIterator[None]:
+        pool.start()
+        try:
+            yield
+        finally:
+            pool.close()
+
+    app = FastAPI(title="acdm web configurator", version="1", lifespan=lifespan,
                   description="JSON endpoints over the acdm library. Lengths in the robot's "
                   "length unit, angles in rad, torques in N·m (forces N), masses kg.")
 
-    async def run(fn: Callable[[], T]) -> T:
-        loop = asyncio.get_running_loop()
+    async def run(request: Request, fn: Job, *args: Any) -> Response:
         try:
-            return await asyncio.wait_for(loop.run_in_executor(pool, fn), cfg.limits.seconds)
-        except TimeoutError:
-            raise ComputationTimeout(
-                f"the computation took longer than {cfg.limits.seconds:g} s and was "
-                "abandoned; try a smaller robot") from None
+            text = await pool.run(fn, args, cfg.limits.seconds, request.is_disconnected)
+        except TimedOut:
+            return JSONResponse({"error": {"type": "Timeout", "message":
+                                           f"the computation took longer than "
+                                           f"{cfg.limits.seconds:g} s and was stopped; try a "
+                                           "smaller robot"}}, status_code=503)
+        except Failure as failure:
+            return JSONResponse({"error": failure.error}, status_code=failure.status)
+        return Response(text, media_type="application/json")
 
     @app.exception_handler(AcdmError)
     async def acdm_error(_: Request, error: AcdmError) -> JSONResponse:
-        return JSONResponse({"error": api.error_data(error)}, status_code=422)
-
-    @app.exception_handler(ComputationTimeout)
-    async def timeout(_: Request, error: ComputationTimeout) -> JSONResponse:
-        return JSONResponse({"error": {"type": "Timeout", "message": str(error)}},
-                            status_code=503)
+        return JSONResponse({"error": error_data(error)}, status_code=422)
 
     @app.exception_handler(Exception)
     async def internal(_: Request, error: Exception) -> JSONResponse:  # a bug in acdm
         return JSONResponse({"error": {"type": "InternalError", "message":
-                                       f"internal error: {type(error).__name__}: {error}; "
-                                       "please report it"}}, status_code=500)
+                                       f"internal error ({type(error).__name__}); please "
+                                       "report it"}}, status_code=500)
 
     @app.exception_handler(RequestValidationError)
     async def invalid(_: Request, error: RequestValidationError) -> JSONResponse:
@@ -167,64 +176,86 @@ def create_app(config: api.WebConfig | None = None) -> Any:
         return JSONResponse({"error": {"type": "ValidationError",
                                        "message": "; ".join(problems)}}, status_code=422)
 
-    @app.get("/api/catalog", summary="Module types: built-in and the user's")
-    async def catalog() -> dict[str, Any]:
-        return await run(lambda: api.catalog_data(cfg))
+    @app.get("/api/catalog", summary="Module types: built-in, the user's and those of the "
+             "example catalogs named")
+    async def catalog(request: Request, catalogs: Annotated[list[str] | None, Query(
+            max_length=20)] = None) -> Response:
+        return await run(request, jobs.catalog, catalogs or [])
 
     @app.get("/api/initial", summary="The robot file the server was started with")
     async def initial() -> dict[str, Any]:
-        return {"robot": dict(cfg.initial), "limits": asdict(cfg.limits)}
+        q = None if cfg.initial_q is None else list(cfg.initial_q)
+        return {"robot": dict(cfg.initial), "q": q, "limits": asdict(cfg.limits),
+                "examples": cfg.examples is not None}
+
+    @app.get("/api/examples", summary="The example robots: name and one-line title")
+    async def examples(request: Request) -> Response:
+        return await run(request, jobs.examples)
+
+    @app.get("/api/examples/{name}", summary="An example's robot-file content")
+    async def example(request: Request, name: str) -> Response:
+        return await run(request, jobs.example, name[:100])
+
+    @app.post("/api/open", summary="Read a robot file's text (YAML or JSON) as a robot")
+    async def open_file(request: Request, req: OpenRequest) -> Response:
+        return await run(request, jobs.open_file, req.text, req.name)
 
     @app.post("/api/parse", summary="Parse an expression: canonical form, DOF or the error")
-    async def parse(req: ParseRequest) -> dict[str, Any]:
-        return await run(lambda: api.parse_data(req.expression))
+    async def parse(request: Request, req: ParseRequest) -> Response:
+        return await run(request, jobs.parse, req.expression)
 
     @app.post("/api/diff", summary="Build plan from the robot to the target robot")
-    async def diff(req: DiffRequest) -> dict[str, Any]:
-        return await run(lambda: api.diff_data(api.robot_from(req.robot, cfg),
-                                               api.robot_from(req.target, cfg), req.costs))
+    async def diff(request: Request, req: DiffRequest) -> Response:
+        return await run(request, jobs.diff, req.robot, req.target, req.costs)
 
-    @app.post("/api/model", summary="DOF, joint ranges, bindings and the D-H tables")
-    async def model(req: RobotRequest) -> dict[str, Any]:
-        return await run(lambda: api.model_data(api.robot_from(req.robot, cfg)))
+    @app.post("/api/model", summary="DOF, joint ranges, bindings, D-H tables; for a closed "
+              "chain the actuated joints and the mobility")
+    async def model(request: Request, req: RobotRequest) -> Response:
+        return await run(request, jobs.model, req.robot)
 
     @app.post("/api/fk", summary="Tool pose at q")
-    async def fk(req: PoseRequest) -> dict[str, Any]:
-        return await run(lambda: api.fk_data(api.robot_from(req.robot, cfg), req.q))
+    async def fk(request: Request, req: PoseRequest) -> Response:
+        return await run(request, jobs.fk, req.robot, req.q, req.q_full)
 
     @app.post("/api/scene", summary="3D scene (module shapes, axes, frames), collisions and "
-              "tool pose at q")
-    async def scene(req: PoseRequest) -> dict[str, Any]:
-        return await run(lambda: api.scene_data(api.robot_from(req.robot, cfg), req.q))
+              "tool pose at q; a closed chain's assembly")
+    async def scene(request: Request, req: SceneRequest) -> Response:
+        return await run(request, jobs.scene, req.robot, req.q, req.q_full, req.search,
+                         req.mode)
 
     @app.post("/api/meshes", summary="The robot's meshes: vertices and triangles by id")
-    async def meshes(req: RobotRequest) -> dict[str, Any]:
-        return await run(lambda: api.mesh_data(api.robot_from(req.robot, cfg)))
+    async def meshes(request: Request, req: RobotRequest) -> Response:
+        return await run(request, jobs.meshes, req.robot)
 
     @app.post("/api/symbolic", summary="Symbolic A_i and T as LaTeX")
-    async def symbolic(req: SymbolicRequest) -> dict[str, Any]:
-        return await run(lambda: api.symbolic_data(api.robot_from(req.robot, cfg),
-                                                   req.end_effector, cfg.limits, req.part))
+    async def symbolic(request: Request, req: SymbolicRequest) -> Response:
+        return await run(request, jobs.symbolic, req.robot, req.end_effector, req.part)
 
     @app.post("/api/torque", summary="Joint-level check: gravity torques vs ratings")
-    async def torque(req: TorqueRequest) -> dict[str, Any]:
-        return await run(lambda: api.torque_data(api.robot_from(req.robot, cfg), req.q,
-                                                 req.payload_kg, req.com, req.end_effector))
+    async def torque(request: Request, req: TorqueRequest) -> Response:
+        return await run(request, jobs.torque, req.robot, req.q, req.payload_kg, req.com,
+                         req.end_effector)
 
     @app.post("/api/ik", summary="Inverse kinematics of a target pose")
-    async def ik(req: IKRequest) -> dict[str, Any]:
-        return await run(lambda: api.ik_data(api.robot_from(req.robot, cfg), req.target.xyz,
-                                             req.target.rpy, req.q0, req.end_effector))
+    async def ik(request: Request, req: IKRequest) -> Response:
+        return await run(request, jobs.ik, req.robot, req.target.xyz, req.target.rpy,
+                         req.q0, req.q_full, req.end_effector)
 
     @app.post("/api/export/{fmt}", summary="Download: robot file, URDF, MJCF or report",
               response_class=Response)
-    async def export(fmt: Literal["robot", "urdf", "mjcf", "report"],
+    async def export(request: Request, fmt: Literal["robot", "urdf", "mjcf", "report"],
                      req: RobotRequest) -> Response:
-        text, name, media = await run(
-            lambda: api.export(api.robot_from(req.robot, cfg), fmt, cfg))
-        return Response(text, media_type=media,
-                        headers={"content-disposition": f'attachment; filename="{name}"'})
+        answer = await run(request, jobs.export, req.robot, fmt)
+        if answer.status_code != 200:
+            return answer
+        data = json.loads(bytes(answer.body))
+        return Response(data["text"], media_type=data["media"], headers={
+            "content-disposition": f'attachment; filename="{data["name"]}"'})
+
+    @app.get("/api/status", summary="The worker processes: how many, busy, killed")
+    async def status() -> dict[str, int]:
+        return pool.stats()
 
     static = resources.files("acdm.web") / "dist"  # built by web/build.mjs
     app.mount("/", StaticFiles(directory=str(static), html=True), name="static")
-    return body_guard(app, cfg.limits.body_bytes)
+    return host_guard(body_guard(app, cfg.limits.body_bytes), cfg.hosts)

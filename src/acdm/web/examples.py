@@ -1,0 +1,97 @@
+"""The example robots the web page offers: the robot files of one folder.
+
+A robot file is a YAML file with an ``expression`` key (catalogs, design inventories and
+tasks in the same folder are skipped). An example's ``catalogs`` are kept by name
+(relative to the folder); the server lets a robot name exactly those catalogs
+(:attr:`acdm.web.api.WebConfig.known_catalogs`), never another file.
+"""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+from typing import Any
+
+from acdm.documents.yamlsource import load_document
+from acdm.errors import AcdmError, RobotFileError
+
+__all__ = ["example_catalogs", "list_examples", "read_example"]
+
+
+def _robot_files(folder: Path) -> dict[str, Path]:
+    """Name (file stem) → file of each robot file in ``folder``, sorted by name."""
+    out: dict[str, Path] = {}
+    for file in sorted(folder.glob("*.yaml")):
+        try:
+            data = load_document(file, error=RobotFileError).data
+        except (AcdmError, OSError):
+            continue
+        if isinstance(data, dict) and "expression" in data:
+            out[file.stem] = file
+    return out
+
+
+def _title(file: Path) -> str:
+    """The first comment line of a robot file (its one-line description), or ''."""
+    with file.open(encoding="utf-8") as handle:
+        for line in handle:
+            if line.startswith("#"):
+                return line.lstrip("#").strip()
+            if line.strip():
+                return ""
+    return ""
+
+
+def list_examples(folder: Path | None) -> list[dict[str, Any]]:
+    """Each example: ``name`` (the file stem) and ``title`` (its first comment line).
+
+    >>> [e["name"] for e in list_examples(Path("examples"))][:3]  # doctest: +SKIP
+    ['arm-6dof', 'cylindrical-5dof', 'delta']
+    """
+    if folder is None or not folder.is_dir():
+        return []
+    return [{"name": name, "title": _title(file)}
+            for name, file in _robot_files(folder).items()]
+
+
+def read_example(folder: Path | None, name: str) -> dict[str, Any]:
+    """The robot-file content of the example ``name`` (its ``catalogs`` relative to
+    the folder, as :func:`example_catalogs` names them).
+
+    Raises:
+        RobotFileError: No example of that name.
+    """
+    files = _robot_files(folder) if folder is not None and folder.is_dir() else {}
+    if name not in files:
+        raise RobotFileError(f"there is no example {name[:60]!r}; the examples are "
+                             f"{', '.join(files) or 'none'}")
+    data = load_document(files[name], error=RobotFileError).data
+    assert isinstance(data, dict)
+    if "catalogs" in data:
+        data["catalogs"] = [_name(files[name].parent, c) for c in data["catalogs"]]
+    return data
+
+
+def _name(folder: Path, catalog: str) -> str:
+    path = Path(catalog) if os.path.isabs(catalog) else folder / catalog
+    try:
+        return path.resolve().relative_to(folder.resolve()).as_posix()
+    except ValueError:
+        return path.resolve().as_posix()
+
+
+def example_catalogs(folder: Path | None) -> dict[str, Path]:
+    """Name → file of every catalog an example robot file names (the names robots of
+    the page may use in their ``catalogs``)."""
+    if folder is None or not folder.is_dir():
+        return {}
+    out: dict[str, Path] = {}
+    for file in _robot_files(folder).values():
+        data = load_document(file, error=RobotFileError).data
+        assert isinstance(data, dict)
+        for catalog in data.get("catalogs", []) or []:
+            if isinstance(catalog, str):
+                path = Path(catalog) if os.path.isabs(catalog) else file.parent / catalog
+                if path.is_file():
+                    out[_name(file.parent, catalog)] = path.resolve()
+    return out

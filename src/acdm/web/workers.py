@@ -1,0 +1,281 @@
+"""Killable worker processes: every computation of ``acdm serve`` runs in one, so that a
+request past its time limit (or whose client went away) is really stopped.
+
+A thread cannot be stopped from outside in Python; a process can. The pool keeps
+``size`` worker processes ready and forks more, up to ``max_size``, when all are busy
+(so a slow request does not make a cheap one wait). A worker past the time limit is
+killed and replaced; nothing of its computation goes on.
+
+On Linux the workers are forked from the server process, so that they start at once
+with the library imported and its compiled kernels built (``acdm serve`` warms them up
+before it serves); elsewhere they are spawned (each then imports the library itself).
+
+A job is ``fn(config, *args)`` with ``fn`` a module-level function (picklable by
+name) that returns JSON-ready data. The worker answers with the JSON text (numbers
+must be finite: NaN and ±inf cannot be sent) or with an error as data:
+
+- an :class:`~acdm.errors.AcdmError` becomes its :func:`error_data` (answered 422);
+- arithmetic that overflows (``OverflowError``, ``FloatingPointError``, a non-finite
+  result, a singular matrix) becomes a ``ModelError`` in words (422);
+- anything else is a bug, reported as ``InternalError`` (500, with the class name).
+"""
+
+from __future__ import annotations
+
+import asyncio
+import contextlib
+import json
+import multiprocessing
+import sys
+from collections.abc import Awaitable, Callable
+from concurrent.futures import ThreadPoolExecutor
+from dataclasses import dataclass
+from multiprocessing.connection import Connection
+from multiprocessing.process import BaseProcess
+from typing import Any
+
+__all__ = ["Failure", "Job", "TimedOut", "WorkerPool", "error_data"]
+
+#: A job function: ``fn(config, *args)`` → JSON-ready data.
+Job = Callable[..., Any]
+
+_NUMERIC = (OverflowError, FloatingPointError, ZeroDivisionError)
+
+
+class TimedOut(Exception):
+    """A job that ran past its time limit (its worker was killed)."""
+
+
+@dataclass(frozen=True)
+class Failure(Exception):
+    """A job that failed: ``status`` (422, 500 or 503) and the error as data."""
+
+    status: int
+    error: dict[str, Any]
+
+
+def error_data(error: Exception) -> dict[str, Any]:
+    """An acdm error as JSON: type, message, and where (line/column/expected, key path).
+
+    A file error's message is given without the ``<mapping>`` stand-in for a file name
+    (the page sends data, not a file), its key path in front (``modules.R1.type: …``).
+    """
+    from acdm.errors import FileError, ParseError
+
+    data: dict[str, Any] = {"type": type(error).__name__, "message": str(error)}
+    if isinstance(error, ParseError):
+        data.update(message=error.message, detail=str(error), line=error.line,
+                    column=error.column, text=error.text, expected=list(error.expected))
+    elif isinstance(error, FileError) and error.path in ("<mapping>", "<string>"):
+        where = ".".join(str(k) for k in error.key_path)
+        data["message"] = f"{where}: {error.message}" if where else error.message
+    for key in ("key_path", "line", "column"):
+        value = getattr(error, key, None)
+        if value is not None and key not in data:
+            data[key] = list(value) if isinstance(value, tuple) else value
+    return data
+
+
+def _answer(config: Any, fn: Job, args: tuple[Any, ...]) -> tuple[str, Any]:
+    """Run one job: ``("ok", json text)`` or ``(status, error data)``."""
+    import numpy as np
+
+    from acdm.errors import AcdmError
+
+    try:
+        with np.errstate(over="raise", invalid="raise", divide="raise"):
+            result = fn(config, *args)
+        return "ok", json.dumps(result, allow_nan=False, separators=(",", ":"))
+    except AcdmError as error:
+        return "422", error_data(error)
+    except (*_NUMERIC, ValueError, np.linalg.LinAlgError) as error:
+        # Numbers that overflow float64 (a length of 1e308) or a computation that is
+        # not defined for them; a ValueError here is JSON refusing a non-finite result.
+        return "422", {"type": "ModelError", "message":
+                       "the numbers of this robot are too large (or too degenerate) to "
+                       f"compute with ({_plain(error)}); use lengths and values of a real "
+                       "robot"}
+    except RecursionError:
+        return "422", {"type": "ModelError", "message": "the robot is nested too deeply"}
+    except MemoryError:
+        return "422", {"type": "ModelError", "message": "the robot needs more memory "
+                       "than this server has; try a smaller one"}
+    except Exception as error:  # a bug in acdm: say so, still as JSON
+        return "500", {"type": "InternalError", "message": "internal error "
+                       f"({type(error).__name__}); please report it with the robot file"}
+
+
+def _plain(error: Exception) -> str:
+    text = str(error).split("\n")[0][:120]
+    if "JSON" in text or "Out of range float" in text:
+        return "a result is not a finite number"
+    return text or type(error).__name__
+
+
+def _serve(config: Any, conn: Connection, inherited: list[int]) -> None:
+    """A worker's loop: read a job, send its answer; end when the server goes.
+
+    ``inherited``: the server's ends of the other workers' pipes, which a forked worker
+    holds copies of; closed, so that each worker's pipe closes with its own ends."""
+    import os
+
+    for fd in inherited:
+        with contextlib.suppress(OSError):
+            os.close(fd)
+    while True:
+        try:
+            fn, args = conn.recv()
+        except (EOFError, OSError, KeyboardInterrupt):
+            return
+        try:
+            conn.send(_answer(config, fn, args))
+        except (BrokenPipeError, OSError):
+            return
+
+
+class _Worker:
+    """One worker process and the server's end of its pipe."""
+
+    def __init__(self, context: Any, config: Any, others: list[_Worker]) -> None:
+        mine, theirs = context.Pipe(duplex=True)
+        inherited = [mine.fileno()] + [w.conn.fileno() for w in others] \
+            if context.get_start_method() == "fork" else []
+        self.process: BaseProcess = context.Process(
+            target=_serve, args=(config, theirs, inherited), daemon=True,
+            name="acdm-web-worker")
+        self.process.start()
+        theirs.close()  # the server keeps its end only: a dead worker is then an EOF
+        self.conn: Connection = mine
+
+    def exchange(self, job: tuple[Job, tuple[Any, ...]]) -> tuple[str, Any]:
+        self.conn.send(job)
+        answer: tuple[str, Any] = self.conn.recv()
+        return answer
+
+    def kill(self) -> None:
+        if self.process.is_alive():
+            self.process.kill()
+        self.process.join(timeout=5)
+        self.conn.close()
+
+
+class WorkerPool:
+    """Worker processes for the server's jobs (see the module docstring).
+
+    Args:
+        config: Passed to every job as its first argument.
+        size: Workers kept ready.
+        max_size: Most workers at once (more are forked while all are busy).
+    """
+
+    def __init__(self, config: Any, size: int = 2, max_size: int = 4) -> None:
+        method = "fork" if sys.platform.startswith("linux") else "spawn"
+        self._context = multiprocessing.get_context(method)
+        self._config = config
+        self._size, self._max = size, max(size, max_size)
+        self._idle: list[_Worker] = []
+        self._all: list[_Worker] = []
+        self._freed: asyncio.Condition | None = None
+        self._threads = ThreadPoolExecutor(max_workers=self._max,
+                                           thread_name_prefix="acdm-web-wait")
+        self.killed = 0
+
+    def start(self) -> None:
+        """Start the ready workers (also done on the first job)."""
+        while len(self._all) < self._size:
+            self._add()
+
+    def _add(self) -> _Worker:
+        worker = _Worker(self._context, self._config, self._all)
+        self._all.append(worker)
+        self._idle.append(worker)
+        return worker
+
+    def stats(self) -> dict[str, int]:
+        """Workers, busy workers and workers killed so far."""
+        return {"workers": len(self._all), "busy": len(self._all) - len(self._idle),
+                "killed": self.killed}
+
+    def pids(self) -> list[int]:
+        """Process ids of the current workers."""
+        return [w.process.pid for w in self._all if w.process.pid is not None]
+
+    async def _take(self, seconds: float) -> _Worker:
+        if self._freed is None:
+            self._freed = asyncio.Condition()
+        async with self._freed:
+            if not self._all:
+                self.start()
+            if not self._idle and len(self._all) < self._max:
+                self._add()
+            try:
+                await asyncio.wait_for(self._freed.wait_for(lambda: bool(self._idle)), seconds)
+            except TimeoutError:
+                raise TimedOut("busy") from None
+            return self._idle.pop()
+
+    async def _give_back(self, worker: _Worker, dead: bool) -> None:
+        assert self._freed is not None
+        async with self._freed:
+            if dead:
+                self._all.remove(worker)
+                worker.kill()
+                if len(self._all) < self._size:
+                    self._add()
+            else:
+                self._idle.append(worker)
+            self._freed.notify()
+
+    async def run(self, fn: Job, args: tuple[Any, ...], seconds: float,
+                  gone: Callable[[], Awaitable[bool]] | None = None) -> str:
+        """Run ``fn(config, *args)`` in a worker; its answer as JSON text.
+
+        Args:
+            fn: The job function (module level).
+            args: Its arguments after the config (picklable).
+            seconds: Time limit of the computation (and of the wait for a worker).
+            gone: Polled while the job runs: True when the client went away (the job is
+                then stopped).
+
+        Raises:
+            TimedOut: Past ``seconds`` (the worker was killed), or the client went away.
+            Failure: The job failed (status and error data).
+        """
+        worker = await self._take(seconds)
+        loop = asyncio.get_running_loop()
+        reply = loop.run_in_executor(self._threads, worker.exchange, (fn, args))
+        deadline = loop.time() + seconds
+        dead = True
+        try:
+            while True:
+                left = deadline - loop.time()
+                if left <= 0:
+                    raise TimedOut("limit")
+                done, _ = await asyncio.wait({reply}, timeout=min(left, 0.25))
+                if done:
+                    break
+                if gone is not None and await gone():
+                    raise TimedOut("gone")
+            try:
+                status, data = reply.result()
+            except (EOFError, OSError):
+                raise Failure(503, {"type": "WorkerLost", "message":
+                                    "the computation stopped unexpectedly (the server may be "
+                                    "out of memory); try again or a smaller robot"}) from None
+            dead = False
+        finally:
+            if dead:
+                self.killed += 1
+            await self._give_back(worker, dead)
+        if status != "ok":
+            raise Failure(int(status), data)
+        text: str = data
+        return text
+
+    def close(self) -> None:
+        """Stop every worker."""
+        for worker in self._all:
+            worker.kill()
+        self._all.clear()
+        self._idle.clear()
+        self._threads.shutdown(wait=False, cancel_futures=True)
