@@ -55,11 +55,11 @@ def client(warmed: None) -> Iterator[TestClient]:
 
 
 @contextmanager
-def serving(file: Path) -> Iterator[str]:
+def serving(file: Path, limits: Limits | None = None) -> Iterator[str]:
     """A real uvicorn server of ``file`` on 127.0.0.1 and a free port, stopped at the end."""
     robot, catalogs = initial_state(str(file), [])
     app = create_app(WebConfig(catalogs=tuple(catalogs), initial=robot,
-                               limits=Limits(seconds=60.0), examples=EXAMPLES,
+                               limits=limits or Limits(seconds=60.0), examples=EXAMPLES,
                                known_catalogs=example_catalogs(EXAMPLES)))
     sock = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
     sock.bind(("127.0.0.1", 0))

@@ -49,3 +49,57 @@ def test_serve_reports_a_bad_file() -> None:
 def test_serve_reports_a_missing_catalog() -> None:
     result = run_cli("serve", "--catalog", "no-such-catalog.yaml", "--no-warm-up")
     assert result.code == 2 and "no-such-catalog.yaml" in result.err
+
+
+def test_a_bad_port_is_one_line_and_exit_code_2() -> None:
+    for port in ("99999", "-1"):
+        result = run_cli("serve", "--port", port, "--no-warm-up")
+        assert result.code == 2
+        assert result.err.count("\n") == 1 and f"--port {port} is not a port" in result.err
+        assert "Traceback" not in result.err
+
+
+def test_an_address_in_use_is_one_line_and_exit_code_2() -> None:
+    import socket
+
+    with socket.socket() as taken:
+        taken.bind(("127.0.0.1", 0))
+        taken.listen()
+        port = taken.getsockname()[1]
+        result = run_cli("serve", "--port", str(port), "--no-warm-up")
+    assert result.code == 2 and result.err.count("\n") == 1
+    assert f"cannot listen on 127.0.0.1:{port}" in result.err
+
+
+def test_binding_every_address_warns() -> None:
+    proc = subprocess.Popen([sys.executable, "-c", ENTRY, "serve", "--host", "0.0.0.0",
+                             "--port", "0", "--no-warm-up"], stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True)
+    try:
+        assert proc.stderr is not None
+        warning = proc.stderr.readline()
+        assert warning.startswith("acdm serve: warning: listening on 0.0.0.0")
+        assert "other machines" in warning and "--allow-host" in warning
+    finally:
+        proc.send_signal(signal.SIGINT)
+        proc.wait(timeout=15)
+
+
+def test_without_a_file_the_page_starts_with_the_default_example() -> None:
+    import argparse
+
+    from acdm.cli.serve_cmd import web_config
+    from acdm.web.examples import DEFAULT_EXAMPLE_Q
+    from tests.web.conftest import EXAMPLES
+
+    args = argparse.Namespace(file=None, catalog=[], examples=str(EXAMPLES), host="127.0.0.1",
+                              allow_host=["robots.local"])
+    cfg = web_config(args)
+    assert cfg.initial["name"] == "improv-6dof" and cfg.initial_q == DEFAULT_EXAMPLE_Q
+    assert cfg.examples == EXAMPLES.resolve() and "modules/improv/modules.json" in \
+        cfg.known_catalogs
+    assert cfg.hosts == ("localhost", "127.0.0.1", "::1", "127.0.0.1", "robots.local")
+    started = web_config(argparse.Namespace(file=str(PAPER), catalog=[], examples=None,
+                                            host="0.0.0.0", allow_host=[]))
+    assert started.initial == paper_mapping() and started.initial_q is None
+    assert started.examples == PAPER.resolve().parent and "0.0.0.0" not in started.hosts

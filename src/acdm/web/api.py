@@ -434,8 +434,9 @@ def ik_data(robot: Robot, xyz: Sequence[float], rpy: Sequence[float],
             "reached": _pose(robot.fkine(q, ee)), "summary": str(result)}
 
 
-#: The robot shown when ``acdm serve`` is given no file: the six-joint arm of
-#: ``examples/arm-6dof.yaml`` (the paper's modules joined at side surfaces).
+#: The robot shown when ``acdm serve`` is given no file and finds no example folder (else
+#: it shows :data:`acdm.web.examples.DEFAULT_EXAMPLE`): the six-joint arm of
+#: ``examples/arm-6dof.yaml`` (the paper's modules joined at side surfaces), upright.
 DEFAULT_ROBOT: dict[str, Any] = {
     "name": "arm-6dof", "units": {"length": "mm"},
     "expression": "R1_2 · R2_4 · L7_2 · R3_4 · R4_2 · R5_4 · R6",
@@ -444,10 +445,6 @@ DEFAULT_ROBOT: dict[str, Any] = {
                 "R6": {"type": "Type3"}},
     "tool": {"xyz": [0, 0, 50]},
 }
-
-#: The pose :data:`DEFAULT_ROBOT` is shown at (rad): shoulder forward, elbow bent, wrist
-#: down, so that it reads as an arm (and no module touches another: tested).
-DEFAULT_Q: tuple[float, ...] = (0.5, 0.6, 1.2, 0.0, 0.9, 0.0)
 
 
 def warm_up() -> None:

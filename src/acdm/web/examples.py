@@ -15,13 +15,21 @@ from typing import Any
 from acdm.documents.yamlsource import load_document
 from acdm.errors import AcdmError, RobotFileError
 
-__all__ = ["example_catalogs", "list_examples", "read_example"]
+__all__ = ["DEFAULT_EXAMPLE", "DEFAULT_EXAMPLE_Q", "example_catalogs", "example_pose",
+           "list_examples", "read_example"]
+
+#: The example shown first when ``acdm serve`` is given no file: an arm of real modules
+#: (the IMPROV set, with their meshes).
+DEFAULT_EXAMPLE = "improv-6dof"
+#: Its pose (rad): turned, shoulder and elbow bent, so that it reads as an arm (no module
+#: touches another there: tested).
+DEFAULT_EXAMPLE_Q: tuple[float, ...] = (0.6, 0.7, 0.0, 1.2, 0.0, 0.8)
 
 
 def _robot_files(folder: Path) -> dict[str, Path]:
     """Name (file stem) → file of each robot file in ``folder``, sorted by name."""
     out: dict[str, Path] = {}
-    for file in sorted(folder.glob("*.yaml")):
+    for file in sorted(folder.glob("*.yaml"), key=lambda f: f.stem):
         try:
             data = load_document(file, error=RobotFileError).data
         except (AcdmError, OSError):
@@ -70,6 +78,11 @@ def read_example(folder: Path | None, name: str) -> dict[str, Any]:
     if "catalogs" in data:
         data["catalogs"] = [_name(files[name].parent, c) for c in data["catalogs"]]
     return data
+
+
+def example_pose(name: str) -> list[float] | None:
+    """The joint values an example is first shown at (``None``: zeros)."""
+    return list(DEFAULT_EXAMPLE_Q) if name == DEFAULT_EXAMPLE else None
 
 
 def _name(folder: Path, catalog: str) -> str:

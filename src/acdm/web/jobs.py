@@ -15,7 +15,7 @@ from acdm.errors import NotSupportedError, RobotFileError
 from acdm.robots.closed import ParallelRobot
 from acdm.web import api, closed
 from acdm.web.api import WebConfig, any_robot_from
-from acdm.web.examples import list_examples, read_example
+from acdm.web.examples import example_pose, list_examples, read_example
 
 __all__ = ["catalog", "diff", "example", "examples", "export", "fk", "ik", "meshes", "model",
            "open_file", "parse", "scene", "symbolic", "torque"]
@@ -40,7 +40,7 @@ def examples(cfg: WebConfig) -> dict[str, Any]:
 
 def example(cfg: WebConfig, name: str) -> dict[str, Any]:
     """``GET /api/examples/{name}``: the example's robot-file content."""
-    return {"robot": read_example(cfg.examples, name)}
+    return {"robot": read_example(cfg.examples, name), "q": example_pose(name)}
 
 
 def open_file(cfg: WebConfig, text: str, name: str) -> dict[str, Any]:

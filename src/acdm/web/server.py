@@ -252,8 +252,8 @@ def create_app(config: api.WebConfig | None = None) -> Any:
         return Response(data["text"], media_type=data["media"], headers={
             "content-disposition": f'attachment; filename="{data["name"]}"'})
 
-    @app.get("/api/status", summary="The worker processes: how many, busy, killed")
-    async def status() -> dict[str, int]:
+    @app.get("/api/status", summary="The worker processes: how many, busy, killed, pids")
+    async def status() -> dict[str, Any]:
         return pool.stats()
 
     static = resources.files("acdm.web") / "dist"  # built by web/build.mjs

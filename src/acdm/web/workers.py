@@ -27,6 +27,7 @@ import contextlib
 import json
 import multiprocessing
 import sys
+import warnings
 from collections.abc import Awaitable, Callable
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
@@ -83,7 +84,8 @@ def _answer(config: Any, fn: Job, args: tuple[Any, ...]) -> tuple[str, Any]:
     from acdm.errors import AcdmError
 
     try:
-        with np.errstate(over="raise", invalid="raise", divide="raise"):
+        with warnings.catch_warnings(), np.errstate(all="ignore"):
+            warnings.simplefilter("ignore", RuntimeWarning)  # overflow: checked below
             result = fn(config, *args)
         return "ok", json.dumps(result, allow_nan=False, separators=(",", ":"))
     except AcdmError as error:
@@ -92,9 +94,8 @@ def _answer(config: Any, fn: Job, args: tuple[Any, ...]) -> tuple[str, Any]:
         # Numbers that overflow float64 (a length of 1e308) or a computation that is
         # not defined for them; a ValueError here is JSON refusing a non-finite result.
         return "422", {"type": "ModelError", "message":
-                       "the numbers of this robot are too large (or too degenerate) to "
-                       f"compute with ({_plain(error)}); use lengths and values of a real "
-                       "robot"}
+                       "the numbers of this robot are too large to compute with (a length "
+                       "or a value overflows); use the lengths and values of a real robot"}
     except RecursionError:
         return "422", {"type": "ModelError", "message": "the robot is nested too deeply"}
     except MemoryError:
@@ -103,13 +104,6 @@ def _answer(config: Any, fn: Job, args: tuple[Any, ...]) -> tuple[str, Any]:
     except Exception as error:  # a bug in acdm: say so, still as JSON
         return "500", {"type": "InternalError", "message": "internal error "
                        f"({type(error).__name__}); please report it with the robot file"}
-
-
-def _plain(error: Exception) -> str:
-    text = str(error).split("\n")[0][:120]
-    if "JSON" in text or "Out of range float" in text:
-        return "a result is not a finite number"
-    return text or type(error).__name__
 
 
 def _serve(config: Any, conn: Connection, inherited: list[int]) -> None:
@@ -176,12 +170,14 @@ class WorkerPool:
         self._idle: list[_Worker] = []
         self._all: list[_Worker] = []
         self._freed: asyncio.Condition | None = None
-        self._threads = ThreadPoolExecutor(max_workers=self._max,
-                                           thread_name_prefix="acdm-web-wait")
+        self._threads: ThreadPoolExecutor | None = None
         self.killed = 0
 
     def start(self) -> None:
         """Start the ready workers (also done on the first job)."""
+        if self._threads is None:
+            self._threads = ThreadPoolExecutor(max_workers=self._max,
+                                               thread_name_prefix="acdm-web-wait")
         while len(self._all) < self._size:
             self._add()
 
@@ -191,14 +187,11 @@ class WorkerPool:
         self._idle.append(worker)
         return worker
 
-    def stats(self) -> dict[str, int]:
-        """Workers, busy workers and workers killed so far."""
+    def stats(self) -> dict[str, Any]:
+        """Workers, busy workers, workers killed so far and the workers' process ids."""
         return {"workers": len(self._all), "busy": len(self._all) - len(self._idle),
-                "killed": self.killed}
-
-    def pids(self) -> list[int]:
-        """Process ids of the current workers."""
-        return [w.process.pid for w in self._all if w.process.pid is not None]
+                "killed": self.killed,
+                "pids": [w.process.pid for w in self._all if w.process.pid is not None]}
 
     async def _take(self, seconds: float) -> _Worker:
         if self._freed is None:
@@ -242,6 +235,7 @@ class WorkerPool:
             Failure: The job failed (status and error data).
         """
         worker = await self._take(seconds)
+        assert self._threads is not None
         loop = asyncio.get_running_loop()
         reply = loop.run_in_executor(self._threads, worker.exchange, (fn, args))
         deadline = loop.time() + seconds
@@ -278,4 +272,7 @@ class WorkerPool:
             worker.kill()
         self._all.clear()
         self._idle.clear()
-        self._threads.shutdown(wait=False, cancel_futures=True)
+        self._freed = None  # bound to the event loop that is ending
+        if self._threads is not None:
+            self._threads.shutdown(wait=False, cancel_futures=True)
+            self._threads = None

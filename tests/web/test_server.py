@@ -1,0 +1,150 @@
+"""The server's own guarantees: a computation past its time limit is stopped (its worker
+process killed) and never stalls cheap requests; a client that goes away stops its
+computation; only requests naming this machine are answered; bad numbers are 4xx."""
+
+from __future__ import annotations
+
+import json
+import os
+import socket
+import threading
+import time
+import urllib.error
+import urllib.request
+from typing import Any
+
+import pytest
+from starlette.testclient import TestClient
+
+from acdm.web.api import Limits, WebConfig
+from acdm.web.server import create_app
+from tests.symbolic.chains import chain_mapping
+from tests.web.conftest import PAPER, local_client, paper_mapping, serving
+
+#: ``A_i`` and ``T`` of 32 side-face joints: about 3 s of work, far past the limit.
+SLOW = {"robot": chain_mapping("side", 32), "part": "all"}
+LIMIT = 0.5
+
+
+def post(url: str, path: str, body: Any, timeout: float = 30) -> tuple[int, dict[str, Any]]:
+    request = urllib.request.Request(url + path, data=json.dumps(body).encode(),
+                                     headers={"content-type": "application/json"})
+    try:
+        with urllib.request.urlopen(request, timeout=timeout) as response:
+            return response.status, json.load(response)
+    except urllib.error.HTTPError as error:
+        return error.code, json.load(error)
+
+
+def get(url: str, path: str) -> dict[str, Any]:
+    with urllib.request.urlopen(url + path, timeout=10) as response:
+        data: dict[str, Any] = json.load(response)
+        return data
+
+
+def alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    return True
+
+
+def test_slow_requests_are_stopped_and_cheap_ones_answered(warmed: None) -> None:
+    with serving(PAPER, Limits(seconds=LIMIT)) as url:
+        before = get(url, "/api/status")
+        answers: list[tuple[int, dict[str, Any]]] = []
+        slow = [threading.Thread(target=lambda: answers.append(post(url, "/api/symbolic", SLOW)))
+                for _ in range(2)]
+        for t in slow:
+            t.start()
+        time.sleep(0.1)  # both are computing now
+        busy = get(url, "/api/status")
+        assert busy["busy"] == 2
+        start = time.monotonic()  # a cheap request meanwhile gets a worker of its own
+        status, _ = post(url, "/api/fk", {"robot": paper_mapping(), "q": [0.1] * 6})
+        assert status == 200 and time.monotonic() - start < 2.0
+        for t in slow:
+            t.join(timeout=20)
+        limit_passed = time.monotonic()
+        status, data = post(url, "/api/parse", {"expression": "R1 · R2"})
+        cheap = time.monotonic() - limit_passed
+        assert status == 200 and data["dof"] == 2
+        assert cheap < 2.0, f"the cheap request took {cheap:.2f} s after the limit"
+        assert [s for s, _ in answers] == [503, 503]
+        assert all(f"longer than {LIMIT:g} s" in a["error"]["message"] for _, a in answers)
+        after = get(url, "/api/status")
+        assert after["killed"] - before["killed"] == 2
+        gone = set(busy["pids"]) - set(after["pids"])
+        assert len(gone) == 2 and not any(alive(pid) for pid in gone)
+
+
+def test_a_client_that_leaves_stops_its_computation(warmed: None) -> None:
+    with serving(PAPER, Limits(seconds=30.0)) as url:
+        host, port = url.removeprefix("http://").split(":")
+        body = json.dumps(SLOW).encode()
+        before = get(url, "/api/status")
+        with socket.create_connection((host, int(port))) as sock:
+            sock.sendall(b"POST /api/symbolic HTTP/1.1\r\nHost: 127.0.0.1\r\n"
+                         b"content-type: application/json\r\ncontent-length: "
+                         + str(len(body)).encode() + b"\r\n\r\n" + body)
+            time.sleep(0.3)
+        deadline = time.monotonic() + 5
+        while get(url, "/api/status")["killed"] == before["killed"]:
+            assert time.monotonic() < deadline, "the computation went on after the client left"
+            time.sleep(0.1)
+
+
+@pytest.fixture(scope="module")
+def app() -> Any:
+    return create_app(WebConfig(initial=paper_mapping(), limits=Limits(seconds=60.0)))
+
+
+@pytest.mark.parametrize("host", ["localhost:8765", "127.0.0.1", "[::1]:9000"])
+def test_local_host_names_are_answered(app: Any, host: str) -> None:
+    with TestClient(app, base_url=f"http://{host}") as c:
+        assert c.get("/api/initial").status_code == 200
+
+
+@pytest.mark.parametrize("host", ["example.com", "localhost.example.com", "127.0.0.1.nip.io"])
+def test_other_host_names_are_refused(app: Any, host: str) -> None:
+    with TestClient(app, base_url=f"http://{host}") as c:
+        for response in (c.get("/api/initial"), c.get("/"),
+                         c.post("/api/parse", json={"expression": "R1"})):
+            assert response.status_code == 400
+            assert "answers requests to" in response.json()["error"]["message"]
+
+
+def test_the_bound_address_is_answered() -> None:
+    app = create_app(WebConfig(hosts=("localhost", "192.0.2.7")))
+    with TestClient(app, base_url="http://192.0.2.7:8765") as c:
+        assert c.get("/api/initial").status_code == 200
+
+
+HUGE = {"name": "huge", "units": {"length": "mm"}, "expression": "R1 · R2",
+        "modules": {"R1": {"dh": {"a": 1e308, "d": 1e308}},
+                    "R2": {"dh": {"a": 1e308, "d": 1e308}}}}
+
+
+@pytest.mark.parametrize(("path", "extra"), [
+    ("/api/model", {}), ("/api/scene", {"q": [0.1, 0.2]}), ("/api/fk", {}),
+    ("/api/ik", {"target": {"xyz": [1, 2, 3]}}), ("/api/torque", {}),
+    ("/api/symbolic", {}), ("/api/export/report", {}), ("/api/export/mjcf", {}),
+    ("/api/export/urdf", {}), ("/api/meshes", {})])
+def test_huge_values_are_never_a_server_error(app: Any, path: str, extra: dict[str, Any]
+                                              ) -> None:
+    with local_client(app) as c:
+        response = c.post(path, json={"robot": HUGE, **extra})
+    assert response.status_code < 500, response.text[:300]
+    if response.status_code != 200:
+        assert response.json()["error"]["message"]
+    elif response.headers["content-type"].startswith("application/json"):
+        json.loads(response.text, parse_constant=lambda c: pytest.fail(f"{c} sent"))
+
+
+@pytest.mark.parametrize("value", [b"NaN", b"Infinity", b"-Infinity", b"1e999"])
+def test_non_finite_values_are_400(app: Any, value: bytes) -> None:
+    with local_client(app) as c:
+        response = c.post("/api/fk", content=b'{"robot": {}, "q": [' + value + b"]}",
+                          headers={"content-type": "application/json"})
+    assert response.status_code == 400 and response.json()["error"]["message"]
