@@ -15,7 +15,8 @@ from tests.cli.conftest import run_cli
 mujoco = pytest.importorskip("mujoco")
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
-CLOSED = ["five-bar", "planar-3rpr", "stewart-6ups", "delta", "hybrid-3rpr-arm"]
+CLOSED = ["five-bar", "planar-3rpr", "stewart-6ups", "delta", "hybrid-3rpr-arm",
+          "delta-parallelograms", "stacked-3rpr", "arm-parallel-wrist"]
 TOL = 1e-12  # m and rad
 
 
@@ -51,7 +52,8 @@ def test_mujoco_closes_the_loops_at_acdm_assemblies(name: str) -> None:
     data = mujoco.MjData(model)
     metres = float(length_factor(robot.units.length, "m"))
     assert model.nq == len(robot.joint_names)
-    assert model.neq == len(robot.legs) - 1
+    welds = [leg for a, leg in enumerate(robot.legs) if a not in m.hangs]
+    assert model.neq == len(welds) == len(m.arcs) - len(m.platforms)  # one per loop
     motors = {mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_JOINT, int(model.actuator_trnid[k, 0]))
               for k in range(model.nu)}
     assert motors == set(robot.actuated)
@@ -62,7 +64,7 @@ def test_mujoco_closes_the_loops_at_acdm_assemblies(name: str) -> None:
     site = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SITE, "platform")
     pairs = [(mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SITE, f"leg_end_{leg}"),
               mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SITE, f"anchor_{leg}"))
-             for leg in robot.legs[1:]]
+             for leg in welds]
     assert min((body, site, *(i for p in pairs for i in p))) >= 0
     home = robot.home()
     rng = np.random.default_rng(7)
@@ -81,6 +83,9 @@ def test_mujoco_closes_the_loops_at_acdm_assemblies(name: str) -> None:
         worst = max(worst, _pose_error(_pose(data, "site", site), platform))
         # every platform module of the examples has its body frame at its mount frame
         worst = max(worst, _pose_error(_pose(data, "body", body), platform))
+        for name, T in fk.platforms.items():  # every platform where acdm has it
+            b = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, f"{name}_link")
+            worst = max(worst, _pose_error(_pose(data, "body", b), _si(T, metres)))
         for a, b in pairs:
             worst = max(worst, _pose_error(_pose(data, "site", a), _pose(data, "site", b)))
         equality = int(mujoco.mjtConstraint.mjCNSTR_EQUALITY)
@@ -106,3 +111,38 @@ def test_cli_writes_mjcf_and_refuses_urdf_of_a_closed_chain(tmp_path: Path) -> N
                       "--mjcf", str(tmp_path / "both.xml"))
     assert refused.code != 0 and "URDF holds kinematic trees only" in refused.err
     assert not urdf.exists() and not (tmp_path / "both.xml").exists()
+
+
+def _robot_files() -> list[Path]:
+    import yaml
+
+    return sorted(p for p in EXAMPLES.glob("*.yaml")
+                  if "expression" in (yaml.safe_load(p.read_text(encoding="utf-8")) or {}))
+
+
+@pytest.mark.parametrize("path", _robot_files(), ids=lambda p: p.stem)
+def test_every_example_exports_and_loads_in_mujoco(path: Path, tmp_path: Path) -> None:
+    from acdm.io.mjcf_files import write_mjcf
+
+    robot = acdm.load(path)
+    target = tmp_path / f"{path.stem}.xml"  # with its meshes beside it, when it has any
+    write_mjcf(robot.description, target)
+    assert target.read_text(encoding="utf-8") == robot.to_mjcf()
+    model = mujoco.MjModel.from_xml_path(str(target))
+    data = mujoco.MjData(model)
+    assert model.nq == len(robot.joint_names)
+    if not isinstance(robot, ParallelRobot):
+        assert model.neq == 0
+        return
+    home = robot.home()
+    assert home.success
+    metres = float(length_factor(robot.units.length, "m"))
+    for name, value in zip(robot.joint_names, home.q, strict=True):
+        j = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, name)
+        kind = robot.model.joint_kinds[robot.joint_names.index(name)]
+        data.qpos[model.jnt_qposadr[j]] = value * (1.0 if kind == "R" else metres)
+    mujoco.mj_fwdPosition(model, data)
+    eq = [i for i in range(data.nefc)
+          if int(data.efc_type[i]) == int(mujoco.mjtConstraint.mjCNSTR_EQUALITY)]
+    assert len(eq) == 6 * model.neq and model.neq == len(robot.model.arcs) - len(robot.platforms)
+    assert float(np.abs(data.efc_pos[eq]).max()) <= 1e-9

@@ -51,7 +51,7 @@ def test_closed_scene_follows_the_assembly_shown(client: TestClient) -> None:
     home = ok(client.post("/api/scene", json={"robot": mapping("five-bar")}))
     a = home["assembly"]
     assert a["success"] and np.allclose(a["q"], robot.home().q)
-    q = np.array(home["q"]) + [0.05, -0.05]
+    q = np.array(home["q"]) + np.array([0.05, -0.05])
     moved = ok(client.post("/api/scene", json={"robot": mapping("five-bar"), "q": q.tolist(),
                                                "q_full": a["q"]}))
     b = moved["assembly"]

@@ -68,7 +68,7 @@ def joins(expr: Expr) -> list[tuple[str | None, str]]:
 def _plate(points: list[Array]) -> Array | None:
     """The points as one polygon, in order around their centre (``None``: fewer than
     three distinct points)."""
-    pts = np.unique(np.round(np.array(points), 9), axis=0)
+    pts: Array = np.unique(np.round(np.asarray(points, dtype=np.float64), 9), axis=0)
     if len(pts) < 3:
         return None
     centre = pts.mean(axis=0)
@@ -113,7 +113,7 @@ def closed_scene(robot: ParallelRobot, q: ArrayLike) -> RobotScene:
             ends.setdefault(name, []).append(a)
         if sum(1 for b, _ in pairs if b == before) > 1:  # a branch leaving ``before``
             starts.setdefault(before, []).append(where[name])
-    for owner, points in [*starts.items(), *ends.items()]:
+    for points in [*starts.values(), *ends.values()]:
         poly = _plate(points)
         if poly is not None:
             scene.polygons.append((poly, PLATE))

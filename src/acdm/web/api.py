@@ -31,6 +31,7 @@ from acdm.errors import ModelError, NotSupportedError, ParseError, RobotFileErro
 from acdm.io.export_tree import matrix_to_rpy
 from acdm.io.mesh_export import mesh_name
 from acdm.io.robot_writer import dump_yaml, robot_mapping
+from acdm.kinematics.shapes import PlacedShape
 from acdm.kinematics.transforms import pose
 from acdm.report import model_report
 from acdm.robots.closed import ParallelRobot
@@ -44,19 +45,21 @@ __all__ = [
     "DEFAULT_ROBOT",
     "Limits",
     "WebConfig",
-    "catalog_data",
     "any_robot_from",
+    "catalog_data",
     "catalog_files",
     "diff_data",
     "export",
     "fk_data",
     "ik_data",
     "mesh_data",
+    "meshes_of",
     "model_data",
     "parse_data",
     "robot_from",
     "scene_data",
     "scene_lists",
+    "shape_records",
     "symbolic_data",
     "torque_data",
     "warm_up",
@@ -226,7 +229,8 @@ def robot_from(mapping: Mapping[str, Any], config: WebConfig) -> Robot:
     """:func:`any_robot_from` for what only serial robots and trees have.
 
     Raises:
-        RobotFileError: As :func:`any_robot_from`, and for a closed chain.
+        RobotFileError: As :func:`any_robot_from`.
+        NotSupportedError: For a closed chain.
     """
     robot = any_robot_from(mapping, config)
     if isinstance(robot, ParallelRobot):
@@ -340,6 +344,18 @@ def scene_lists(s: RobotScene) -> dict[str, Any]:
     }
 
 
+def shape_records(shapes: Sequence[PlacedShape], poses: NDArray[np.float64]
+                  ) -> list[dict[str, Any]]:
+    """Module shapes as JSON: name, instance, type, kind, sizes, world pose, colour (by
+    type) and the mesh's id in :func:`mesh_data`."""
+    colours = type_colours([sh.module_type for sh in shapes])
+    return [{"name": sh.name, "instance": sh.instance, "type": sh.module_type,
+             "kind": sh.shape.kind, "dims": list(sh.shape.dims), "pose": T.tolist(),
+             "moving": sh.moving, "link": sh.link, "colour": _rgb(colours[sh.module_type]),
+             "mesh": None if sh.shape.mesh is None else mesh_name(sh.shape.mesh)}
+            for sh, T in zip(shapes, poses, strict=True)]
+
+
 def scene_data(robot: Robot, q: Sequence[float] | None) -> dict[str, Any]:
     """The 3D scene of :func:`acdm.viz.robot_plot.robot_scene` (the same geometry as the
     pictures, as polygons) plus the tool poses, at ``q``; and the module shapes
@@ -350,16 +366,10 @@ def scene_data(robot: Robot, q: Sequence[float] | None) -> dict[str, Any]:
     shapes = robot.shape_model.visual()
     poses = (robot.shape_model.world_poses(robot.model, qa, shapes) if shapes
              else np.zeros((0, 4, 4)))
-    colours = type_colours([sh.module_type for sh in shapes])
     cm = robot.collision_model()
     hits = cm.pair_collisions(qa[None, :])[0] if cm.pairs.shape[0] else np.zeros(0, bool)
     return {
-        "shapes": [{"name": sh.name, "instance": sh.instance, "type": sh.module_type,
-                    "kind": sh.shape.kind, "dims": list(sh.shape.dims),
-                    "pose": T.tolist(), "moving": sh.moving, "link": sh.link,
-                    "colour": _rgb(colours[sh.module_type]),
-                    "mesh": None if sh.shape.mesh is None else mesh_name(sh.shape.mesh)}
-                   for sh, T in zip(shapes, poses, strict=True)],
+        "shapes": shape_records(shapes, poses),
         "collisions": {"in_collision": bool(hits.any()), "checked": True,
                        "colliding": [list(cm.pair_names[k]) for k in np.flatnonzero(hits)]},
         "length_unit": robot.units.length, **scene_lists(s),
@@ -368,11 +378,16 @@ def scene_data(robot: Robot, q: Sequence[float] | None) -> dict[str, Any]:
 
 
 def mesh_data(robot: Robot) -> dict[str, Any]:
-    """The meshes of the robot's visual shapes by the id :func:`scene_data` names them
-    with: vertices (in the mesh file's units; a shape's ``dims`` scale them to the robot's
-    length unit) and triangles, simplified to at most 1,500 for the page."""
+    """The meshes of the robot's visual shapes (:func:`meshes_of`)."""
+    return meshes_of(robot.shape_model.visual())
+
+
+def meshes_of(shapes: Sequence[PlacedShape]) -> dict[str, Any]:
+    """The meshes of ``shapes`` by the id :func:`scene_data` names them with: vertices
+    (in the mesh file's units; a shape's ``dims`` scale them to the robot's length unit)
+    and triangles, simplified to at most 1,500 for the page."""
     out: dict[str, Any] = {}
-    for sh in robot.shape_model.visual():
+    for sh in shapes:
         if sh.shape.mesh is not None and mesh_name(sh.shape.mesh) not in out:
             mesh = display_mesh(sh.shape.mesh)
             out[mesh_name(sh.shape.mesh)] = {"vertices": mesh.vertices.tolist(),

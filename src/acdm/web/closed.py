@@ -19,12 +19,23 @@ from numpy.typing import NDArray
 from acdm.algebra import to_latex, to_unicode
 from acdm.errors import ModelError
 from acdm.io.export_tree import matrix_to_rpy
+from acdm.kinematics.model import KinematicModel
+from acdm.kinematics.shapes import ShapeModel, shape_model
 from acdm.kinematics.transforms import pose
 from acdm.parallel.results import ParallelFKResult
 from acdm.robots.closed import ParallelRobot
 from acdm.viz.closed_scene import closed_scene
+from acdm.web.api import meshes_of, scene_lists, shape_records
 
-__all__ = ["fk_data", "ik_data", "model_data", "scene_data", "symbolic_data"]
+__all__ = [
+    "fk_data",
+    "ik_data",
+    "mesh_data",
+    "mobility_data",
+    "model_data",
+    "scene_data",
+    "symbolic_data",
+]
 
 Array = NDArray[np.float64]
 
@@ -123,12 +134,10 @@ def scene_data(robot: ParallelRobot, q: Sequence[float] | None,
     s = closed_scene(robot, shown)
     mech = robot.mechanism
     platform, tools = mech.poses(mech.assembly(shown))
-    from acdm.web.api import scene_lists
-
     idx = [robot.joint_names.index(n) for n in robot.actuated]
     return {
-        **scene_lists(s), "shapes": [], "collisions": {"in_collision": False, "colliding": [],
-                                                       "checked": False},
+        **scene_lists(s), "shapes": _shapes(robot, shown),
+        "collisions": {"in_collision": False, "colliding": [], "checked": False},
         "length_unit": robot.units.length, "q": shown[idx].tolist(),
         "tool": {ee: _pose(T) for ee, T in tools.items()},
         "assembly": {"success": bool(fk.success), "reason": fk.reason, "q": shown.tolist(),
@@ -139,6 +148,29 @@ def scene_data(robot: ParallelRobot, q: Sequence[float] | None,
                      "modes": [{"platform": _pose(m.platform), "residual": float(m.residual)}
                                for m in modes]},
     }
+
+
+def _shape_tree(robot: ParallelRobot) -> tuple[KinematicModel, ShapeModel]:
+    """The spanning tree (:mod:`acdm.parallel.spanning`) and the module shapes (of
+    instances with module types) placed on it."""
+    from acdm.parallel.spanning import spanning_tree
+
+    tree = spanning_tree(robot.model).model
+    return tree, shape_model(robot.description, tree)
+
+
+def _shapes(robot: ParallelRobot, q: Array) -> list[dict[str, Any]]:
+    """The module shapes at the assembled ``q``."""
+    tree, shapes = _shape_tree(robot)
+    visual = shapes.visual()
+    if not visual:
+        return []
+    return shape_records(visual, shapes.world_poses(tree, q, visual))
+
+
+def mesh_data(robot: ParallelRobot) -> dict[str, Any]:
+    """The meshes of the module shapes (:func:`acdm.web.api.mesh_data`)."""
+    return meshes_of(_shape_tree(robot)[1].visual())
 
 
 def fk_data(robot: ParallelRobot, q: Sequence[float] | None,

@@ -73,9 +73,9 @@ def scene(cfg: WebConfig, robot: Robot, q: Sequence[float] | None,
 
 
 def meshes(cfg: WebConfig, robot: Robot) -> dict[str, Any]:
-    """``POST /api/meshes`` (a closed chain is drawn without meshes: none)."""
+    """``POST /api/meshes``."""
     r = any_robot_from(robot, cfg)
-    return {"meshes": {}} if isinstance(r, ParallelRobot) else api.mesh_data(r)
+    return closed.mesh_data(r) if isinstance(r, ParallelRobot) else api.mesh_data(r)
 
 
 def fk(cfg: WebConfig, robot: Robot, q: Sequence[float] | None,

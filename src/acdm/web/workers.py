@@ -90,7 +90,7 @@ def _answer(config: Any, fn: Job, args: tuple[Any, ...]) -> tuple[str, Any]:
         return "ok", json.dumps(result, allow_nan=False, separators=(",", ":"))
     except AcdmError as error:
         return "422", error_data(error)
-    except (*_NUMERIC, ValueError, np.linalg.LinAlgError) as error:
+    except (*_NUMERIC, ValueError, np.linalg.LinAlgError):
         # Numbers that overflow float64 (a length of 1e308) or a computation that is
         # not defined for them; a ValueError here is JSON refusing a non-finite result.
         return "422", {"type": "ModelError", "message":
