@@ -39,11 +39,12 @@ PLATE = (0.55, 0.62, 0.72)
 
 
 def joins(expr: Expr) -> list[tuple[str | None, str]]:
-    """Every ``(predecessor, module)`` pair the expression joins (``None``: the base).
+    """Every ``(predecessor, module)`` pair the expression joins (``None``: the base),
+    in the canonical order (a sum's branches sorted).
 
     >>> from acdm.algebra import parse
     >>> joins(parse("(R1 · L2 + R3) · L4"))
-    [(None, 'R1'), ('R1', 'L2'), (None, 'R3'), ('L2', 'L4'), ('R3', 'L4')]
+    [(None, 'R3'), (None, 'R1'), ('R1', 'L2'), ('R3', 'L4'), ('L2', 'L4')]
     """
     out: list[tuple[str | None, str]] = []
 
