@@ -1,32 +1,44 @@
-"""The page in a real headless Chromium (Debian's), driven by Playwright, as a user would.
+"""The page in a real headless Chromium (Debian's), driven by Playwright, as a user would,
+at a desktop size (1280×800) and a phone size (390×844).
+
+One browser and one server serve every test. Each flow asserts what the page shows
+against the library, that no request failed and that the console has no error, and
+writes a screenshot to ``tests/web/artifacts/`` (``ACDM_E2E_ARTIFACTS`` to change it;
+gitignored). axe-core (vendored from npm in ``tests/web/vendor/axe-core``) audits the
+page: no serious or critical violation.
 
 Skipped with the reason when /usr/bin/chromium or the playwright package is missing
-(.ci/run installs both). ``ACDM_UPDATE_SCREENSHOT=1`` also writes the README screenshot,
-docs/images/web.png.
+(.ci/run installs both). ``ACDM_UPDATE_SCREENSHOT=1`` also writes the README
+screenshot, docs/images/web.png.
 """
 
 from __future__ import annotations
 
 import json
 import os
+import re
 from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 import pytest
+import yaml
 
-from acdm.io.robot_file import load_description
-from acdm.robot import Robot
+import acdm
+from acdm.io.export_tree import matrix_to_rpy
 from tests.kinematics.paper import table2
-from tests.web.conftest import EXAMPLES, paper_mapping, serving
+from tests.web.conftest import EXAMPLES, PAPER, paper_mapping, serving
 
 CHROMIUM = os.environ.get("ACDM_CHROMIUM", "/usr/bin/chromium")
-ARM = EXAMPLES / "arm-6dof.yaml"
-SCREENSHOT = Path(__file__).resolve().parents[2] / "docs" / "images" / "web.png"
+HERE = Path(__file__).resolve().parent
+ARTIFACTS = Path(os.environ.get("ACDM_E2E_ARTIFACTS", HERE / "artifacts"))
+AXE = HERE / "vendor" / "axe-core" / "axe.min.js"
+SCREENSHOT = HERE.parents[1] / "docs" / "images" / "web.png"
 FLAGS = ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
          "--disable-background-networking", "--disable-component-update", "--disable-sync",
          "--use-gl=swiftshader", "--enable-unsafe-swiftshader"]
+SIZES = {"desktop": (1280, 800), "phone": (390, 844)}
 
 if not (os.path.isfile(CHROMIUM) and os.access(CHROMIUM, os.X_OK)):
     pytest.skip(f"no Chromium at {CHROMIUM} (apt-get install chromium; .ci/run does)",
@@ -36,173 +48,422 @@ sync_api = pytest.importorskip("playwright.sync_api",
 
 
 @pytest.fixture(scope="module")
-def browser(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Any]:
-    """Chromium with a fresh profile, headless, no network of its own."""
-    profile = tmp_path_factory.mktemp("chromium-profile")
+def browser() -> Iterator[Any]:
+    """One headless Chromium for every test, without a network of its own."""
     with sync_api.sync_playwright() as p:
-        context = p.chromium.launch_persistent_context(
-            str(profile), executable_path=CHROMIUM, headless=True, args=FLAGS,
-            viewport={"width": 1600, "height": 1000}, timeout=60_000, accept_downloads=True)
+        b = p.chromium.launch(executable_path=CHROMIUM, headless=True, args=FLAGS,
+                              timeout=60_000)
         try:
-            yield context
+            yield b
         finally:
-            context.close()
+            b.close()
+
+
+@pytest.fixture(scope="module")
+def server(browser: Any, warmed: None) -> Iterator[str]:
+    """The page of the paper's robot, served after the browser started and stopped before
+    it closes: the server's worker processes are forked from this process, so they hold
+    the pipe to Playwright's driver, which would not exit while they live."""
+    with serving(PAPER) as url:
+        yield url
+
+
+class Page:
+    """A fresh page of the live server at one size, with what went wrong recorded."""
+
+    def __init__(self, browser: Any, url: str, size: str) -> None:
+        w, h = SIZES[size]
+        self.size = size
+        self.url = url
+        self.context = browser.new_context(viewport={"width": w, "height": h},
+                                           accept_downloads=True)
+        self.pg = self.context.new_page()
+        self.pg.set_default_timeout(30_000)
+        self.console: list[str] = []
+        self.failed: list[str] = []
+        self.pg.on("console", lambda m: self.console.append(m.text) if m.type == "error"
+                   else None)
+        self.pg.on("pageerror", lambda e: self.console.append(f"exception: {e}"))
+        self.pg.on("requestfailed", lambda r: self.failed.append(f"{r.url} {r.failure}"))
+        self.pg.on("response", lambda r: self.failed.append(f"{r.status} {r.url}")
+                   if r.status >= 400 else None)
+        self.pg.goto(url + "/")
+        self.pg.wait_for_selector("body[data-ready=true]")
+        self.idle()
+
+    def idle(self) -> None:
+        """Wait until no request or debounce timer is in flight."""
+        self.pg.wait_for_function("document.body.dataset.pending === '0'")
+
+    def __getattr__(self, name: str) -> Any:
+        return getattr(self.pg, name)
+
+    def text(self, selector: str) -> str:
+        value: str = self.pg.locator(selector).inner_text()
+        return value
+
+    def example(self, name: str) -> None:
+        self.pg.select_option("#example", name)
+        self.idle()
+
+    def type_expression(self, text: str) -> None:
+        editor = self.pg.locator("#expr")
+        editor.fill("")
+        editor.press_sequentially(text, delay=5)
+        self.idle()
+
+    def slide(self, joint: int, value: float) -> None:
+        self.pg.locator(f"#sliders input[data-joint='{joint}']").evaluate(
+            f"(el) => {{ el.value = '{value}'; el.dispatchEvent(new Event('input')); }}")
+        self.idle()
+
+    def tool(self) -> tuple[np.ndarray, np.ndarray]:
+        el = self.pg.locator("#tool")
+        return (np.array(json.loads(el.get_attribute("data-xyz"))),
+                np.array(json.loads(el.get_attribute("data-q"))))
+
+    def shot(self, flow: str) -> Path:
+        ARTIFACTS.mkdir(parents=True, exist_ok=True)
+        path = ARTIFACTS / f"{flow}-{self.size}.png"
+        self.pg.screenshot(path=str(path))
+        return path
+
+    def fits_the_phone(self) -> None:
+        if self.size == "phone":
+            width = self.pg.evaluate("document.documentElement.scrollWidth")
+            assert width <= SIZES["phone"][0], f"the page is {width} px wide"
+
+    def clean(self, *, expected_failures: int = 0) -> None:
+        """No console error, no failed request (beyond those a flow provokes)."""
+        failures = [f for f in self.failed]
+        assert len(failures) == expected_failures, failures
+        console = [c for c in self.console
+                   if not (expected_failures and "status of 422" in c)]
+        assert not console, console
+
+    def close(self) -> None:
+        self.context.close()
+
+
+@pytest.fixture(params=list(SIZES))
+def page(request: pytest.FixtureRequest, browser: Any, server: str) -> Iterator[Page]:
+    p = Page(browser, server, request.param)
+    try:
+        yield p
+    finally:
+        p.close()
 
 
 @pytest.fixture()
-def page(browser: Any, live_server: str) -> Iterator[Any]:
-    """The page freshly loaded (the robot the server started with, q = 0)."""
-    pg = browser.new_page()
-    pg.set_default_timeout(30_000)
+def desktop(browser: Any, server: str) -> Iterator[Page]:
+    """For the flows that do not depend on the page's size."""
+    p = Page(browser, server, "desktop")
     try:
-        pg.goto(live_server + "/")
-        pg.wait_for_selector("body[data-ready=true]")
-        idle(pg)
-        yield pg
+        yield p
     finally:
-        pg.close()
+        p.close()
 
 
-def robot() -> Robot:
-    return Robot(load_description(paper_mapping()))
+def target_fields(page: Page, T: np.ndarray, degrees: bool = True) -> None:
+    rpy = np.array(matrix_to_rpy(T[:3, :3]))
+    values = [*T[:3, 3], *(np.degrees(rpy) if degrees else rpy)]
+    for key, value in zip(("x", "y", "z", "roll", "pitch", "yaw"), values, strict=True):
+        page.locator(f"#ik-{key}").fill(f"{value:.9f}")
 
 
-def idle(page: Any) -> None:
-    """Wait until the page has no request or debounce timer in flight."""
-    page.wait_for_function("document.body.dataset.pending === '0'")
+def solve(page: Page) -> str:
+    page.locator("#ik-solve").click()
+    page.wait_for_selector("#ik-result[data-success]")
+    page.idle()
+    return page.text("#ik-result")
 
 
-def type_expression(page: Any, text: str) -> None:
-    editor = page.locator("#expr")
-    editor.fill("")
-    editor.press_sequentially(text, delay=10)
-    idle(page)
+def robot_examples() -> list[str]:
+    return sorted(p.stem for p in EXAMPLES.glob("*.yaml")
+                  if "expression" in (yaml.safe_load(p.read_text("utf-8")) or {}))
 
 
-def tool_xyz(page: Any) -> list[float]:
-    value: list[float] = json.loads(page.locator("#tool-xyz").get_attribute("data-xyz"))
-    return value
+# -- flows ----------------------------------------------------------------------------------
+
+def test_every_example_shows(page: Page) -> None:
+    names = [o for o in page.locator("#example option").evaluate_all(
+        "(os) => os.map((o) => o.value)") if o]
+    assert names == robot_examples()
+    for name in names:
+        page.example(name)
+        robot = acdm.load(EXAMPLES / f"{name}.yaml")
+        assert not page.locator("#status.bad").count(), page.text("#status")
+        assert page.locator("#stale").is_hidden()
+        assert page.text("#status").startswith(f"example {name}: {robot.name}")
+        sliders = page.locator("#sliders input[type=range]").count()
+        assert sliders == robot.dof
+        if robot.kind == "closed chain":
+            m = robot.mobility()  # type: ignore[attr-defined]
+            assert page.text("#dof") == f"mobility {m.mobility}"
+        else:
+            assert page.text("#dof") == f"{robot.dof} DOF"
+        assert page.locator("#description").inner_text().startswith(robot.name)
+        page.fits_the_phone()
+        if name in ("improv-6dof", "five-bar", "stewart-6ups", "torso-two-arms"):
+            page.shot(f"example-{name}")
+    page.clean()
 
 
-def test_typed_paper_expression_shows_6_dof_and_table_2(page: Any) -> None:
-    type_expression(page, "R1 · R2 · R3 · R4")  # R5, R6 gone for a while: their
-    assert page.locator("#dof").inner_text() == "4 DOF"  # bindings must come back
-    assert page.locator("table.dh tr").count() == 5
-    type_expression(page, "R1 · R2 · R3 · R4 · R5 · R6")
-    assert page.locator("#dof").inner_text() == "6 DOF"
-    assert page.locator("#parse-error").is_hidden()
-    rows = page.locator("table.dh tr").all()[1:]
-    assert len(rows) == 6
-    for row, (alpha, a, theta, d) in zip(rows, table2(), strict=True):
+def test_edit_slide_solve_export(page: Page) -> None:
+    """The paper's robot: type the expression, move a slider, solve IK, download."""
+    page.type_expression("R1 · R2 · R3 · R4")  # R5, R6 gone for a while: their
+    assert page.text("#dof") == "4 DOF"           # bindings must come back
+    page.type_expression("R1 · R2 · R3 · R4 · R5 · R6")
+    assert page.text("#dof") == "6 DOF" and page.locator("#stale").is_hidden()
+    page.check("input[name=angle-unit][value=rad]")
+    rows = page.locator("table.dh tbody tr:not(.pose-row)").all()
+    assert len(rows) == 6 and page.locator("table.dh tr.pose-row").count() == 2
+    for k, (row, (alpha, a, theta, d)) in enumerate(zip(rows, table2(), strict=True)):
         cells = [c.inner_text() for c in row.locator("td").all()]
-        shown = [float(v) for v in cells[2:6]]
-        assert shown == pytest.approx([float(alpha), float(a), float(theta), float(d)],
-                                      abs=1e-3)
-
-
-def test_slider_moves_the_tool_to_the_fk_value(page: Any) -> None:
-    page.wait_for_selector("#sliders input[data-joint='1']")
-    before = tool_xyz(page)
-    slider = page.locator("#sliders input[data-joint='1']")
-    slider.evaluate("(el) => { el.value = '0.8'; el.dispatchEvent(new Event('input')); }")
-    idle(page)
-    q = np.array(json.loads(page.locator("#tool-xyz").get_attribute("data-q")))
+        assert cells[1] == f"R{k + 1}"  # the joint's name
+        shown = [float(v) for v in cells[2:6]]  # the paper's order: alpha, a, d, theta
+        assert shown == pytest.approx([float(alpha), float(a), float(d), float(theta)],
+                                      abs=1e-4)
+        assert float(row.locator("td").nth(2).get_attribute("title")) == pytest.approx(
+            float(alpha), abs=1e-12)  # full precision on hover
+    page.check("input[name=angle-unit][value=deg]")
+    assert page.locator("table.dh thead").inner_text().count("(°)") == 2
+    before, _ = page.tool()
+    page.slide(1, 0.8)
+    after, q = page.tool()
+    robot = acdm.load(paper_mapping())
     assert q[1] == pytest.approx(0.8, abs=0.01) and np.all(q[[0, 2, 3, 4, 5]] == 0)
-    after = tool_xyz(page)
-    assert np.allclose(after, robot().fkine(q)[:3, 3], atol=1e-6)
-    assert np.linalg.norm(np.subtract(after, before)) > 100  # the tool really moved
-    shown = page.locator("#tool-xyz").inner_text()
-    assert f"{after[2]:.3f}" in shown
+    assert np.allclose(after, robot.fkine(q)[:3, 3], atol=1e-6)
+    assert np.linalg.norm(after - before) > 100
+    assert f"{after[2]:.1f}" in page.text("#tool")  # 0.1 mm
+    T = robot.fkine(np.array([0.3, 0.5, -0.4, 0.2, 0.6, -0.2]))
+    target_fields(page, T)
+    assert solve(page).startswith("solved")
+    assert np.allclose(page.tool()[0], T[:3, 3], atol=1e-3)
+    page.locator("#ik-x").fill("")
+    assert solve(page).startswith("give a number for x")  # an empty field is not 0
+    assert page.locator("#ik-x").get_attribute("aria-invalid") == "true"
+    page.shot("edit-slide-solve")
+    for fmt, suffix in (("robot", ".yaml"), ("urdf", ".urdf"), ("mjcf", ".xml"),
+                        ("report", "-report.md")):
+        with page.expect_download() as info:
+            page.locator(f"#downloads button[data-fmt={fmt}]").click()
+        assert info.value.suggested_filename == f"paper-6dof{suffix}"
+        text = Path(info.value.path()).read_text("utf-8")
+        if fmt == "robot":
+            again = acdm.load(yaml.safe_load(text))
+            assert np.allclose(again.fkine(q), robot.fkine(q))
+    page.fits_the_phone()
+    page.clean()
 
 
-def test_broken_expression_marks_the_column(page: Any) -> None:
-    type_expression(page, "R1 · R2 · (R3 × R4")
-    mark = page.locator("#error-mark")
+@pytest.mark.parametrize(("name", "mobility"), [("five-bar", 2), ("stewart-6ups", 6)])
+def test_closed_chains(page: Page, name: str, mobility: int) -> None:
+    page.example(name)
+    robot = acdm.load(EXAMPLES / f"{name}.yaml")
+    m = robot.mobility()  # type: ignore[attr-defined]
+    text = page.text("#mobility")
+    assert f"Mobility {mobility}" in text and m.grubler.formula() in text
+    assert f"rank of the constraint Jacobian: {m.rank.mobility}" in text
+    assert page.locator("#closed").is_visible() and page.locator("#torque-box").is_hidden()
+    page.slide(0, float(robot.home().q_actuated[0]) + (0.05 if name == "five-bar" else 15))
+    assert page.text("#assembly").startswith("assembled")
+    page.locator("#find-modes").click()
+    page.idle()
+    modes = page.locator("#mode option").count()
+    assert modes >= 2
+    first = page.tool()[0]
+    page.select_option("#mode", "1")
+    page.idle()
+    assert not np.allclose(page.tool()[0], first)  # another assembly of the same values
+    page.select_option("#mode", "0")
+    page.idle()
+    page.locator("#ik-current").click()
+    assert solve(page).startswith("solved")
+    page.shot(f"closed-{name}")
+    assert page.locator("#downloads button[data-fmt=urdf]").is_disabled()
+    with page.expect_download() as info:
+        page.locator("#downloads button[data-fmt=mjcf]").click()
+    assert "<weld" in Path(info.value.path()).read_text("utf-8")
+    page.fits_the_phone()
+    page.clean()
+
+
+def test_tree_ik_for_each_end_effector(page: Page) -> None:
+    page.example("torso-two-arms")
+    robot = acdm.load(EXAMPLES / "torso-two-arms.yaml")
+    options = page.locator("#ee option").evaluate_all("(os) => os.map((o) => o.value)")
+    assert options == list(robot.end_effectors) and len(options) == 2
+    q = np.linspace(0.2, 0.6, robot.dof)
+    for ee in options:
+        page.select_option("#ee", ee)
+        page.idle()
+        assert page.locator("#tool").get_attribute("data-end-effector") == ee
+        T = robot.fkine(q, ee)
+        target_fields(page, T)
+        assert solve(page).startswith("solved")
+        assert np.allclose(page.tool()[0], T[:3, 3], atol=1e-3)
+        page.locator("#sym-show").click()
+        page.wait_for_selector("#sym-status:has-text('done')")
+        assert page.locator("#symbolic .katex-error").count() == 0
+    page.shot("tree-ik")
+    page.clean()
+
+
+def test_errors_keep_the_last_valid_robot(desktop: Page) -> None:
+    desktop.type_expression("R1 · R2 · (R3 × R4")
     from acdm.algebra import parse
     from acdm.errors import ParseError
 
     with pytest.raises(ParseError) as caught:
         parse("R1 · R2 · (R3 × R4")
+    mark = desktop.locator("#error-mark")
     assert mark.get_attribute("data-column") == str(caught.value.column)
-    assert mark.get_attribute("data-line") == "1"
-    message = page.locator("#parse-error").inner_text()
-    assert f"column {caught.value.column}" in message
-    assert page.locator("#dof").inner_text() == ""
-    page.locator("#expr").fill("R1 · R2 · R3 · R4 · R5 · R6")  # back to the paper's robot
-    idle(page)
-    assert page.locator("#dof").inner_text() == "6 DOF"
-    assert page.locator("#error-mark").count() == 0
+    assert f"column {caught.value.column}" in desktop.text("#parse-error")
+    assert desktop.locator("#expr").get_attribute("aria-invalid") == "true"
+    assert desktop.locator("#stale").is_visible() and "Not current" in desktop.text("#stale")
+    assert desktop.text("#dof") == "6 DOF"  # the last valid robot is still shown
+    desktop.type_expression("R1 · R2 · R3 · R4 · R5 · R6_9")  # no surface 9: binding error
+    assert desktop.locator("#stale").is_visible()
+    message = desktop.text("#parse-error")
+    assert "surface" in message and "<mapping>" not in message and "Error" not in message
+    desktop.shot("error-not-current")
+    desktop.type_expression("R1 · R2 · R3 · R4 · R5 · R6")
+    assert desktop.locator("#stale").is_hidden() and desktop.text("#parse-error") == ""
+    desktop.clean(expected_failures=1)  # the server refused the robot with R6_9 (422)
 
 
-def test_ik_solves_a_typed_target(page: Any) -> None:
-    q_goal = np.array([0.3, 0.5, -0.4, 0.2, 0.6, -0.2])
-    T = robot().fkine(q_goal)
-    from acdm.io.export_tree import matrix_to_rpy
-
-    values = [*T[:3, 3], *matrix_to_rpy(T[:3, :3])]
-    for key, value in zip(("x", "y", "z", "roll", "pitch", "yaw"), values, strict=True):
-        page.locator(f"#ik-{key}").fill(f"{value:.9f}")
-    page.locator("#ik-solve").click()
-    page.wait_for_selector("#ik-result[data-success]")
-    idle(page)
-    assert page.locator("#ik-result").get_attribute("data-success") == "true"
-    assert page.locator("#ik-result").inner_text().startswith("solved")
-    assert np.allclose(tool_xyz(page), T[:3, 3], atol=1e-3)
-    # out of reach: the page says so, and the pose stays
-    for key, value in zip(("x", "y", "z"), (5000, 0, 0), strict=True):
-        page.locator(f"#ik-{key}").fill(str(value))
-    page.locator("#ik-solve").click()
-    page.wait_for_selector("#ik-result[data-success=false]")
-    assert page.locator("#ik-result").inner_text().startswith("not solved")
-    assert np.allclose(tool_xyz(page), T[:3, 3], atol=1e-3)
-
-
-def test_torque_table_marks_failing_joints(page: Any) -> None:
-    page.locator("#sliders input[data-joint='1']").evaluate(
-        "(el) => { el.value = String(-Math.PI / 2); el.dispatchEvent(new Event('input')); }")
-    page.locator("#payload").fill("200")
-    idle(page)
-    failing = [r.locator("td").first.inner_text()
-               for r in page.locator("#torque-table tr.fail").all()]
-    from acdm.dynamics.bodies import Payload
-
-    q = np.array(json.loads(page.locator("#tool-xyz").get_attribute("data-q")))
-    assert failing == list(robot().torque_report(q, payload=Payload(200.0)).failing)
-    assert failing and "over rated" in page.locator("#torque").inner_text()
+def test_bindings_undo_reset_and_build_plan(desktop: Page) -> None:
+    desktop.select_option("#bindings select[data-instance=R1]", "Type3")
+    desktop.idle()
+    desktop.example("arm-6dof")
+    desktop.example("paper-6dof")  # bindings start again with each example
+    assert desktop.locator("#bindings select[data-instance=R1]").input_value() == "Type1"
+    desktop.type_expression("R1 · R2 · R3 · R4 · R5")
+    assert desktop.text("#dof") == "5 DOF" and desktop.locator("#reset").is_enabled()
+    desktop.locator("#diff-box summary").click()
+    desktop.locator("#diff-show").click()
+    desktop.idle()
+    edited = paper_mapping()
+    edited["expression"] = "R1 · R2 · R3 · R4 · R5"
+    del edited["modules"]["R6"]
+    plan = acdm.reconfiguration(paper_mapping(), edited)
+    assert f"{len(plan.steps)} steps, cost {plan.cost:g}" in desktop.text("#diff-summary")
+    assert desktop.locator("#diff-steps li").count() == len(plan.steps)
+    desktop.locator("#undo").click()
+    desktop.idle()
+    assert desktop.text("#dof") == "6 DOF" and desktop.locator("#expr").input_value() == \
+        "R1 · R2 · R3 · R4 · R5 · R6"
+    desktop.type_expression("R1 · R2 · R3")
+    desktop.locator("#reset").click()
+    desktop.idle()
+    assert desktop.text("#dof") == "6 DOF" and desktop.locator("#reset").is_disabled()
+    desktop.shot("undo-reset-plan")
+    desktop.clean()
 
 
-def test_symbolic_equations_and_downloads(page: Any) -> None:
-    page.locator("#sym-show").click()
-    page.wait_for_selector("#symbolic .katex")
-    assert page.locator("#symbolic .equation").count() == 7
-    assert page.locator("#symbolic .katex-error").count() == 0
-    for fmt, suffix in (("robot", ".yaml"), ("urdf", ".urdf"), ("mjcf", ".xml"),
-                        ("report", ".md")):
-        with page.expect_download() as info:
-            page.locator(f"#downloads button[data-fmt={fmt}]").click()
-        assert info.value.suggested_filename == f"paper-6dof{suffix}" or (
-            fmt == "report" and info.value.suggested_filename == "paper-6dof-report.md")
+def test_open_and_drop_a_robot_file(desktop: Page) -> None:
+    desktop.set_input_files("#open-file", str(EXAMPLES / "scara-4dof.yaml"))
+    desktop.idle()
+    assert desktop.text("#status").startswith("opened scara-4dof.yaml: scara-4dof")
+    text = (EXAMPLES / "cylindrical-5dof.yaml").read_text("utf-8")
+    desktop.evaluate("""(text) => {
+        const dt = new DataTransfer();
+        dt.items.add(new File([text], "mine.yaml", { type: "text/yaml" }));
+        window.dispatchEvent(new DragEvent("drop", { dataTransfer: dt }));
+    }""", text)
+    desktop.idle()
+    assert desktop.text("#status").startswith("opened mine.yaml: cylindrical-5dof")
+    assert desktop.locator("#drop").is_hidden()
+    desktop.clean()
 
 
-def test_screenshot_of_a_boxed_robot(browser: Any, warmed: None, tmp_path: Path) -> None:
-    """The README picture: the catalog robot with its module boxes. Written to
-    docs/images/web.png when ACDM_UPDATE_SCREENSHOT=1, else to a temporary folder."""
-    shot = SCREENSHOT if os.environ.get("ACDM_UPDATE_SCREENSHOT") == "1" else (
-        tmp_path / "web.png")
-    with serving(ARM) as url:
-        pg = browser.new_page()
-        try:
-            pg.goto(url + "/")
-            pg.wait_for_selector("body[data-ready=true]")
-            for joint, value in ((1, -0.6), (2, 0.9), (4, 0.7)):
-                pg.locator(f"#sliders input[data-joint='{joint}']").evaluate(
-                    f"(el) => {{ el.value = '{value}'; el.dispatchEvent(new Event('input')); }}")
-            pg.locator("#payload").fill("5")
-            idle(pg)
-            pg.wait_for_timeout(500)
-            shot.parent.mkdir(parents=True, exist_ok=True)
-            pg.screenshot(path=str(shot), full_page=True)
-            assert pg.locator("#view canvas").count() == 1
-        finally:
-            pg.close()
-    assert shot.stat().st_size > 10_000
+def test_symbolic_progress_and_cancel(desktop: Page, server: str) -> None:
+    desktop.locator("#sym-show").click()
+    desktop.wait_for_selector("#sym-status:has-text('done')")
+    assert desktop.locator("#symbolic .equation").count() == 7
+    assert desktop.locator("#symbolic .katex-error").count() == 0
+    box = desktop.locator("#symbolic .equation").last.bounding_box()
+    assert box["width"] <= SIZES[desktop.size][0]  # T scrolls inside its box
+    from tests.symbolic.chains import chain_mapping
+
+    long = yaml.safe_dump(chain_mapping("side", 32), allow_unicode=True)
+    desktop.evaluate("""(text) => {
+        const dt = new DataTransfer();
+        dt.items.add(new File([text], "long.yaml", { type: "text/yaml" }));
+        window.dispatchEvent(new DragEvent("drop", { dataTransfer: dt }));
+    }""", long)
+    desktop.idle()
+    killed = desktop.request.get(server + "/api/status").json()["killed"]
+    desktop.locator("#sym-show").click()
+    desktop.wait_for_selector("#sym-cancel:visible")
+    desktop.wait_for_selector("#sym-status:has-text('computing')")
+    assert desktop.locator("#sym-progress").is_visible()
+    desktop.locator("#sym-cancel").click()
+    desktop.wait_for_selector("#sym-status:has-text('cancelled')")
+    deadline = 50
+    while desktop.request.get(server + "/api/status").json()["killed"] == killed:
+        deadline -= 1
+        assert deadline, "the cancelled computation was not stopped"
+        desktop.wait_for_timeout(100)
+    assert desktop.failed == [f"{server}/api/symbolic net::ERR_ABORTED"]  # the cancel
+    desktop.failed.clear()
+    desktop.clean()
+
+
+def test_hover_links_terms_rows_and_the_view(desktop: Page) -> None:
+    desktop.locator("#bindings tr[data-instance=R3]").hover()
+    assert desktop.locator("#canonical .term[data-term=R3].hot").count() == 1
+    assert desktop.locator(".label3d[data-instance=R3].hot").count() == 1
+    desktop.locator("#canonical .term[data-term=R5]").hover()
+    assert desktop.locator("#bindings tr[data-instance=R5].hot").count() == 1
+    assert desktop.locator(".label3d.hot").count() == 1
+    label = desktop.locator(".label3d[data-instance=R2]")
+    assert label.inner_html() == "R<sup>2</sup>"  # the position number raised
+    desktop.clean()
+
+
+def test_the_page_passes_an_accessibility_audit(page: Page) -> None:
+    page.locator("details:not([open]) summary").evaluate_all("(s) => s.forEach((e) => e.click())")
+    page.add_script_tag(content=AXE.read_text("utf-8"))
+    for name in ("paper-6dof", "five-bar"):
+        page.example(name)
+        result = page.evaluate("async () => await axe.run(document, {resultTypes: ['violations']})")
+        bad = [(v["id"], v["impact"], [n["target"] for n in v["nodes"]][:3])
+               for v in result["violations"] if v["impact"] in ("serious", "critical")]
+        assert not bad, bad
+    unlabelled = page.evaluate("""() => [
+        ...document.querySelectorAll('input, select, textarea, button')]
+        .filter((el) => el.type !== 'hidden' && !el.labels?.length && !el.getAttribute('aria-label')
+                && !(el.tagName === 'BUTTON' && el.textContent.trim()))
+        .map((el) => el.id || el.outerHTML.slice(0, 60))""")
+    assert not unlabelled
+    assert page.locator("[aria-live]").count() >= 3
+    assert page.locator("#view").get_attribute("aria-labelledby") == "description"
+    page.fits_the_phone()
+    page.clean()
+
+
+def test_the_vendored_axe_is_the_npm_one() -> None:
+    lock = json.loads((HERE.parents[1] / "web" / "package-lock.json").read_text("utf-8"))
+    version = lock["packages"]["node_modules/axe-core"]["version"]
+    head = AXE.read_text("utf-8")[:200]
+    assert re.search(rf"axe v{re.escape(version)}\b", head), head
+
+
+def test_readme_screenshot(browser: Any, server: str) -> None:
+    """The README picture: the IMPROV arm at its first pose. Written to
+    docs/images/web.png when ACDM_UPDATE_SCREENSHOT=1, else to the artifacts."""
+    p = Page(browser, server, "desktop")
+    try:
+        p.example("improv-6dof")
+        p.locator("#payload").fill("2")
+        p.idle()
+        p.wait_for_timeout(300)
+        shot = p.shot("readme")
+        if os.environ.get("ACDM_UPDATE_SCREENSHOT") == "1":
+            SCREENSHOT.write_bytes(shot.read_bytes())
+        assert shot.stat().st_size > 10_000 and p.locator("#view canvas").count() == 1
+        p.clean()
+    finally:
+        p.close()

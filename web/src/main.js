@@ -1,45 +1,38 @@
 // The acdm web configurator: one page over the JSON endpoints of `acdm serve`.
-// Every number shown comes from the server (the library); this file only draws.
-import * as THREE from "three";
-import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
-import { TransformControls } from "three/examples/jsm/controls/TransformControls.js";
+// Every number shown comes from the server (the library); this file keeps the state
+// (the robot being edited, the last valid one, undo history) and draws.
 import katex from "katex";
 import "katex/dist/katex.min.css";
 import "./style.css";
+import { busy, call, later, Refused } from "./api.js";
+import {
+  angleFromShown, angleText, angleValue, canonicalHtml, escapeHtml, jointFromShown, lengthText, units,
+} from "./format.js";
+import {
+  describe, poseText, renderBindings, renderCatalog, renderDH, renderLegend, renderSliders, renderTorque, setSliders,
+} from "./panels.js";
+import { View } from "./view3d.js";
 
 const $ = (id) => document.getElementById(id);
-// bindings: every binding seen (the file's and the user's choices), by instance name, so
-// that an instance dropped while editing the expression gets its binding back.
-const state = { robot: null, bindings: {}, types: [], model: null, q: [], unit: "mm", scale: 1000 };
+const copy = (x) => JSON.parse(JSON.stringify(x));
 
-// Requests and debounce timers in flight (tests wait for 0 before reading the page).
-let pending = 0;
-function busy(delta) {
-  pending += delta;
-  document.body.dataset.pending = String(pending);
-}
-function later(timer, fn, ms) {
-  if (timer.id !== null) clearTimeout(timer.id);
-  else busy(1);
-  timer.id = setTimeout(() => { timer.id = null; busy(-1); fn(); }, ms);
-}
-
-async function call(path, body) {
-  busy(1);
-  try {
-    return await request(path, body);
-  } finally {
-    busy(-1);
-  }
-}
-async function request(path, body) {
-  const res = await fetch(path, body === undefined ? {} : {
-    method: "POST", headers: { "content-type": "application/json" }, body: JSON.stringify(body),
-  });
-  const data = await res.json().catch(() => ({ error: { message: `HTTP ${res.status}` } }));
-  if (!res.ok) throw new Error(data.error ? data.error.message : `HTTP ${res.status}`);
-  return data;
-}
+const state = {
+  robot: null,      // the robot shown (last valid), a robot-file mapping
+  loaded: null,     // the robot as loaded (example, file, start): reset and the diff
+  history: [],      // robots before each change (undo)
+  bindings: {},     // bindings seen since the robot was loaded, by instance name
+  types: [],
+  model: null,
+  scene: null,
+  meshes: {},
+  q: [],
+  qFull: null,      // a closed chain's full joint vector (its assembly)
+  qStart: null,     // the pose a loaded robot is shown at first
+  ee: null,
+  mode: 0,
+  stale: false,
+};
+let view = null;
 
 function status(text, bad = false) {
   const s = $("status");
@@ -47,17 +40,37 @@ function status(text, bad = false) {
   s.className = bad ? "bad" : "";
 }
 
-function fmt(v, digits = 3) {
-  const x = Math.abs(v) < 1e-9 ? 0 : v;
-  return x.toFixed(digits);
+function message(e) {
+  if (e instanceof Refused) return e.message;
+  return `something went wrong on this page (${e && e.message ? e.message : e})`;
+}
+
+// ---------- not current: a parse or binding error keeps the last valid robot ----------
+function setStale(reason) {
+  state.stale = Boolean(reason);
+  document.body.classList.toggle("stale", state.stale);
+  const banner = $("stale");
+  banner.hidden = !state.stale;
+  if (state.stale) {
+    banner.textContent = `Not current: the view and the tables show the last valid robot ` +
+      `(${state.model ? state.model.canonical : "none"}) because ${reason}.`;
+  }
+}
+
+function showError(text, where = null) {
+  const err = $("parse-error");
+  err.textContent = text;
+  $("expr").setAttribute("aria-invalid", text ? "true" : "false");
+  document.querySelectorAll("#bindings select").forEach((s) => s.removeAttribute("aria-invalid"));
+  if (where) {
+    const sel = document.getElementById(`bind-${where}`);
+    if (sel) sel.setAttribute("aria-invalid", "true");
+  }
 }
 
 // ---------- expression editor with live parsing ----------
 const parseTimer = { id: null };
 let parseSeq = 0;
-function escapeHtml(s) {
-  return s.replace(/&/g, "&amp;").replace(/</g, "&lt;").replace(/>/g, "&gt;");
-}
 function showMarker(text, line, column) {
   const lines = text.split("\n");
   let html = "";
@@ -66,13 +79,13 @@ function showMarker(text, line, column) {
       const c = Math.max(0, column - 1);
       const ch = l.slice(c, c + 1) || " ";
       html += escapeHtml(l.slice(0, c)) +
-        `<mark id="error-mark" data-line="${line}" data-column="${column}">${escapeHtml(ch)}</mark>` +
-        escapeHtml(l.slice(c + 1));
+        `<mark id="error-mark" data-line="${line}" data-column="${column}">${escapeHtml(ch)}</mark>` + escapeHtml(l.slice(c + 1));
     } else html += escapeHtml(l);
     if (i < lines.length - 1) html += "\n";
   });
   $("backdrop").innerHTML = html + "\n";
 }
+
 async function onExpression() {
   const text = $("expr").value;
   const seq = ++parseSeq;
@@ -80,430 +93,548 @@ async function onExpression() {
   try {
     res = await call("/api/parse", { expression: text });
   } catch (e) {
-    status(e.message, true);
+    status(message(e), true);
     return;
   }
   if (seq !== parseSeq) return;
   const err = $("parse-error");
   if (!res.ok) {
     const e = res.error;
-    $("dof").textContent = "";
-    $("canonical").textContent = "";
-    err.hidden = false;
     err.dataset.line = e.line ?? "";
     err.dataset.column = e.column ?? "";
-    err.textContent = e.line != null
-      ? `line ${e.line}, column ${e.column}: ${e.message}` +
-        (e.expected && e.expected.length ? `\nexpected one of: ${e.expected.join(", ")}` : "")
-      : e.message;
-    if (e.line != null) showMarker(text, e.line, e.column);
-    else $("backdrop").textContent = "";
+    showError(e.line != null ? `line ${e.line}, column ${e.column}: ${e.message}` +
+      (e.expected && e.expected.length ? `\nexpected one of: ${e.expected.join(", ")}` : "") : e.message);
+    if (e.line != null) showMarker(text, e.line, e.column); else $("backdrop").textContent = "";
+    setStale("the expression has an error");
     return;
   }
-  err.hidden = true;
   $("backdrop").textContent = "";
-  $("dof").textContent = `${res.dof} DOF`;
-  $("canonical").innerHTML = "";
-  katex.render(res.latex, $("canonical"), { throwOnError: false });
-  $("canonical").dataset.canonical = res.canonical;
-  applyTerms(text, res.terms);
-  await refreshModel();
-}
-
-// ---------- bindings and catalog ----------
-function typesOfKind(kind) {
-  return state.types.filter((t) => kind === "N" || t.kind === kind);
-}
-function applyTerms(text, terms) {
   const modules = {};
-  for (const t of terms) {
+  for (const t of res.terms) {
     const known = state.bindings[t.name];
-    const kindOf = known && known.type ? state.types.find((mt) => mt.name === known.type) : null;
-    if (known && (!kindOf || t.kind === "N" || kindOf.kind === t.kind)) modules[t.name] = known;
+    const type = known && known.type ? state.types.find((mt) => mt.name === known.type) : null;
+    if (known && (!type || t.kind === "N" || type.kind === t.kind)) modules[t.name] = known;
     else {
-      const choices = typesOfKind(t.kind);
+      const choices = state.types.filter((mt) => t.kind === "N" || mt.kind === t.kind);
       modules[t.name] = choices.length ? { type: choices[0].name } : { kind: t.kind };
       state.bindings[t.name] = modules[t.name];
     }
   }
-  state.robot = { ...state.robot, expression: text, modules };
-  renderBindings(terms);
-}
-function renderBindings(terms) {
-  const body = $("bindings").querySelector("tbody");
-  body.innerHTML = "";
-  for (const t of terms) {
-    const b = state.robot.modules[t.name];
-    const tr = document.createElement("tr");
-    const select = document.createElement("select");
-    select.dataset.instance = t.name;
-    for (const mt of typesOfKind(t.kind)) {
-      const o = document.createElement("option");
-      o.value = mt.name;
-      o.textContent = `${mt.name} (${mt.kind})`;
-      select.appendChild(o);
-    }
-    select.value = b.type || "";
-    select.addEventListener("change", () => {
-      state.robot.modules[t.name] = { ...state.robot.modules[t.name], type: select.value };
-      state.bindings[t.name] = state.robot.modules[t.name];
-      refreshModel();
-    });
-    tr.innerHTML = `<td>${escapeHtml(t.name)}</td><td></td><td>${b.dh ? "explicit D-H" : ""}</td>`;
-    tr.children[1].appendChild(select);
-    body.appendChild(tr);
-  }
-}
-function renderCatalog() {
-  const body = $("catalog").querySelector("tbody");
-  body.innerHTML = "";
-  for (const t of state.types) {
-    const rated = t.rated_torque_Nm != null ? `${t.rated_torque_Nm} N·m`
-      : t.rated_force_N != null ? `${t.rated_force_N} N` : "–";
-    const tr = document.createElement("tr");
-    tr.innerHTML = `<td>${escapeHtml(t.name)}</td><td>${t.kind}</td>` +
-      `<td>${t.envelope.join("×")} ${t.length_unit}</td><td>${t.mass_kg}</td><td>${rated}</td>` +
-      `<td>${t.builtin ? "built-in" : "user"}</td>`;
-    body.appendChild(tr);
-  }
+  state.terms = res.terms;
+  await tryRobot({ ...state.robot, expression: text, modules }, { record: true, parsed: res });
 }
 
-// ---------- model: sliders, D-H table ----------
+// ---------- a robot change: checked by the server, then shown (or refused) ----------
 let modelSeq = 0;
-async function refreshModel() {
+async function tryRobot(robot, { record = true, parsed = null, q = null } = {}) {
   const seq = ++modelSeq;
   let model;
   try {
-    model = await call("/api/model", { robot: state.robot });
+    model = await call("/api/model", { robot });
   } catch (e) {
-    if (seq === modelSeq) status(e.message, true);
-    return;
+    if (seq !== modelSeq) return false;
+    const where = e.error && e.error.key_path && e.error.key_path[0] === "modules" ? e.error.key_path[1] : null;
+    showError(message(e), where);
+    setStale("the robot cannot be built");
+    if (parsed) renderBindings(parsed.terms, robot.modules, state.types, onBinding, setHot);
+    return false;
   }
-  if (seq !== modelSeq) return;
-  status(`${model.name}: ${model.canonical}, ${model.dof} DOF, lengths in ${model.length_unit}`);
-  const same = state.model && state.model.joints.map((j) => j.name).join() ===
-    model.joints.map((j) => j.name).join();
+  if (seq !== modelSeq) return false;
+  if (record && state.robot && JSON.stringify(state.robot) !== JSON.stringify(robot)) {
+    state.history.push(copy(state.robot));
+  }
+  state.robot = robot;
+  showError("");
+  setStale("");
+  if (parsed) state.terms = parsed.terms;
+  await showModel(model, q);
+  updateButtons();
+  return true;
+}
+
+function onBinding(name, type) {
+  const modules = { ...state.robot.modules };
+  modules[name] = { ...modules[name], type };
+  if (!type) delete modules[name].type;
+  state.bindings[name] = modules[name];
+  tryRobot({ ...state.robot, modules });
+}
+
+function updateButtons() {
+  $("undo").disabled = state.history.length === 0;
+  $("reset").disabled = !state.loaded || JSON.stringify(state.loaded) === JSON.stringify(state.robot);
+  const edited = state.loaded && JSON.stringify(state.loaded) !== JSON.stringify(state.robot);
+  $("diff-summary").textContent = edited
+    ? "The robot differs from the one loaded: show the build plan to see how to reassemble it."
+    : "This is the robot as loaded. Edit it: the build plan from the loaded robot to the edited one is shown here.";
+  $("diff-show").disabled = !edited;
+  if (!edited) $("diff-steps").innerHTML = "";
+}
+
+// ---------- the model: sliders, tables, closed-chain panel ----------
+async function showModel(model, q) {
+  const previous = state.model;
   state.model = model;
-  state.unit = model.length_unit;
-  if (!same) {
-    state.q = model.joints.map((j) => Math.min(Math.max(0, j.lower), j.upper));
-    framed = false;
+  units.length = model.length_unit;
+  document.querySelectorAll('.unit[data-unit="length"]').forEach((el) => { el.textContent = `(${model.length_unit})`; });
+  const closed = model.kind === "closed chain";
+  status(`${model.name}: ${model.canonical}, ${closed ? `mobility ${model.mobility.mobility}, ${model.dof} actuated`
+    : `${model.dof} DOF`}, lengths in ${model.length_unit}`);
+  $("dof").textContent = closed ? `mobility ${model.mobility.mobility}` : `${model.dof} DOF`;
+  $("canonical").innerHTML = canonicalHtml(model.canonical);
+  $("canonical").dataset.canonical = model.canonical;
+  for (const span of document.querySelectorAll("#canonical .term")) {
+    span.addEventListener("pointerenter", () => setHot(span.dataset.term));
+    span.addEventListener("pointerleave", () => setHot(null));
   }
-  renderSliders();
-  renderDH();
+  const terms = state.terms || model.instances.map((i) => ({ name: i.name, kind: i.kind }));
+  renderBindings(terms, state.robot.modules, state.types, onBinding, setHot);
+  const sameJoints = previous && previous.kind === model.kind &&
+    previous.joints.map((j) => j.name).join() === model.joints.map((j) => j.name).join();
+  if (q && q.length === model.joints.length) state.q = q.slice();
+  else if (!sameJoints) {
+    state.q = closed ? model.home.q_actuated.slice() : model.joints.map((j) => Math.min(Math.max(0, j.lower), j.upper));
+    view.fresh = true;
+  }
+  if (closed && (!sameJoints || !state.qFull || state.qFull.length !== model.all_joints.length)) {
+    state.qFull = model.home.q.slice();
+    state.mode = 0;
+  }
+  if (!closed) state.qFull = null;
+  // end effector menu
+  const ee = $("ee");
+  const ees = model.end_effectors;
+  if (!ees.includes(state.ee)) state.ee = ees[0];
+  ee.innerHTML = ees.map((n) => `<option value="${escapeHtml(n)}">${escapeHtml(n)}</option>`).join("");
+  ee.value = state.ee;
+  ee.disabled = ees.length < 2;
+  $("joints-title").textContent = closed ? "Actuated joints" : "Joints";
+  renderSliders(model.joints, state.q, onSlider, setHot);
+  renderDH(model, null);
+  $("dh-note").hidden = closed;
+  $("closed").hidden = !closed;
+  $("torque-box").hidden = closed;
+  $("downloads").querySelector('[data-fmt="urdf"]').disabled = closed;
+  $("downloads").querySelector('[data-fmt="urdf"]').title = closed ? "URDF holds kinematic trees only; a closed chain exports to MJCF" : "";
+  if (closed) showMobility(model);
   $("symbolic").innerHTML = "";
+  $("sym-status").textContent = "";
+  $("sym-show").innerHTML = closed ? "Show the loop equations" : "Show A<sub>i</sub> and T";
   await refreshScene();
-  refreshTorque();
-}
-function renderSliders() {
-  const box = $("sliders");
-  box.innerHTML = "";
-  state.model.joints.forEach((j, i) => {
-    const row = document.createElement("div");
-    row.className = "slider";
-    const unit = j.kind === "R" ? "rad" : state.unit;
-    row.innerHTML = `<label>${escapeHtml(j.name)}</label>` +
-      `<input type="range" min="${j.lower}" max="${j.upper}" step="any" data-joint="${i}">` +
-      `<span class="value"></span><span class="range">[${fmt(j.lower, 2)}, ${fmt(j.upper, 2)}] ${unit}</span>`;
-    const input = row.querySelector("input");
-    input.step = String((j.upper - j.lower) / 1000);
-    input.value = String(state.q[i]);
-    row.querySelector(".value").textContent = fmt(state.q[i]);
-    input.addEventListener("input", () => {
-      state.q[i] = Number(input.value);
-      row.querySelector(".value").textContent = fmt(state.q[i]);
-      refreshScene();
-      scheduleTorque();
-    });
-    box.appendChild(row);
-  });
-}
-function setSliders(q) {
-  state.q = q.slice();
-  document.querySelectorAll("#sliders input").forEach((input, i) => {
-    input.value = String(q[i]);
-    input.parentElement.querySelector(".value").textContent = fmt(q[i]);
-  });
-}
-function renderDH() {
-  const box = $("dh");
-  box.innerHTML = "";
-  for (const [ee, table] of Object.entries(state.model.dh)) {
-    const t = document.createElement("table");
-    t.className = "dh";
-    t.dataset.endEffector = ee;
-    let html = `<caption>${escapeHtml(ee)} (α, θ rad; a, d ${table.length_unit})</caption>` +
-      "<tr><th>i</th><th>joint</th><th>α<sub>i−1</sub></th><th>a<sub>i−1</sub></th><th>θ<sub>i</sub></th><th>d<sub>i</sub></th></tr>";
-    for (const r of table.rows) {
-      html += `<tr><td>${r.i}</td><td>${r.joint ?? ""}</td><td>${fmt(r.alpha, 4)}</td><td>${fmt(r.a, 3)}</td>` +
-        `<td>${fmt(r.theta, 4)}</td><td>${fmt(r.d, 3)}</td></tr>`;
-    }
-    t.innerHTML = html;
-    box.appendChild(t);
-  }
+  if (!closed) refreshTorque();
 }
 
-// ---------- 3D view ----------
-const renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
-const scene3 = new THREE.Scene();
-scene3.background = new THREE.Color(0xf4f5f7);
-const camera = new THREE.PerspectiveCamera(40, 1, 1, 1e6);
-camera.up.set(0, 0, 1);
-let controls = null;
-let dragger = null;
-const robotGroup = new THREE.Group();
-const target = new THREE.Mesh(new THREE.SphereGeometry(1, 16, 12),
-  new THREE.MeshBasicMaterial({ color: 0xffcc00 }));
-let framed = false;
+function showMobility(model) {
+  const m = model.mobility;
+  const rank = m.rank ? `rank of the constraint Jacobian: ${m.rank.mobility}` : "rank: no assembly found";
+  $("mobility").textContent = `Mobility ${m.mobility} — Grübler–Kutzbach: ${m.grubler.formula}; ${rank}.`;
+  $("mobility").title = m.note;
+}
 
-function initView() {
-  const view = $("view");
-  view.appendChild(renderer.domElement);
-  scene3.add(new THREE.AmbientLight(0xffffff, 0.6));
-  const sun = new THREE.DirectionalLight(0xffffff, 1.2);
-  sun.position.set(1, -2, 3);
-  scene3.add(sun, robotGroup, target);
-  controls = new OrbitControls(camera, renderer.domElement);
-  dragger = new TransformControls(camera, renderer.domElement);
-  dragger.attach(target);
-  dragger.setSize(0.6);
-  dragger.addEventListener("dragging-changed", (e) => { controls.enabled = !e.value; });
-  dragger.addEventListener("objectChange", () => {
-    $("ik-x").value = fmt(target.position.x);
-    $("ik-y").value = fmt(target.position.y);
-    $("ik-z").value = fmt(target.position.z);
-  });
-  scene3.add(dragger.getHelper ? dragger.getHelper() : dragger);
-  const resize = () => {
-    const w = view.clientWidth, h = view.clientHeight;
-    renderer.setSize(w, h);
-    camera.aspect = w / h;
-    camera.updateProjectionMatrix();
-  };
-  new ResizeObserver(resize).observe(view);
-  resize();
-  renderer.setAnimationLoop(() => { controls.update(); renderer.render(scene3, camera); });
-}
-const v3 = (p) => new THREE.Vector3(p[0], p[1], p[2]);
-const colour = (c) => new THREE.Color(c[0], c[1], c[2]);
-function rod(a, b, radius, col) {
-  const dir = new THREE.Vector3().subVectors(b, a);
-  const len = dir.length();
-  if (len < 1e-9) return null;
-  const mesh = new THREE.Mesh(new THREE.CylinderGeometry(radius, radius, len, 12),
-    new THREE.MeshLambertMaterial({ color: col }));
-  mesh.position.copy(a).addScaledVector(dir, 0.5);
-  mesh.quaternion.setFromUnitVectors(new THREE.Vector3(0, 1, 0), dir.normalize());
-  return mesh;
-}
-function line(points, col, dashed = false) {
-  const g = new THREE.BufferGeometry().setFromPoints(points);
-  const m = dashed ? new THREE.LineDashedMaterial({ color: col, dashSize: state.scale * 0.01, gapSize: state.scale * 0.006 })
-    : new THREE.LineBasicMaterial({ color: col });
-  const l = new THREE.Line(g, m);
-  if (dashed) l.computeLineDistances();
-  return l;
-}
-function label(text, at, scale) {
-  const canvas = document.createElement("canvas");
-  canvas.width = 128; canvas.height = 64;
-  const ctx = canvas.getContext("2d");
-  ctx.font = "bold 40px sans-serif";
-  ctx.fillStyle = "#111";
-  ctx.textAlign = "center"; ctx.textBaseline = "middle";
-  ctx.fillText(text, 64, 32);
-  const sprite = new THREE.Sprite(new THREE.SpriteMaterial({
-    map: new THREE.CanvasTexture(canvas), depthTest: false, transparent: true }));
-  sprite.position.copy(at).add(new THREE.Vector3(scale * 0.04, 0, scale * 0.03));
-  sprite.scale.set(scale * 0.08, scale * 0.04, 1);
-  return sprite;
-}
-function drawScene(s) {
-  robotGroup.clear();
-  state.scale = s.scale;
-  // module boxes: the faces (quads) of robot_scene
-  const pos = [], cols = [];
-  for (const p of s.polygons) {
-    const c = p.corners;
-    for (const k of [0, 1, 2, 0, 2, 3]) { pos.push(...c[k]); cols.push(...p.colour); }
-  }
-  if (pos.length) {
-    const g = new THREE.BufferGeometry();
-    g.setAttribute("position", new THREE.Float32BufferAttribute(pos, 3));
-    g.setAttribute("color", new THREE.Float32BufferAttribute(cols, 3));
-    g.computeVertexNormals();
-    robotGroup.add(new THREE.Mesh(g, new THREE.MeshLambertMaterial({ vertexColors: true, side: THREE.DoubleSide })));
-    robotGroup.add(new THREE.LineSegments(new THREE.EdgesGeometry(g), new THREE.LineBasicMaterial({ color: 0x222222 })));
-  }
-  for (const st of s.sticks) {
-    for (let i = 0; i + 1 < st.points.length; i++) {
-      const r = rod(v3(st.points[i]), v3(st.points[i + 1]), s.scale * 0.008, colour(st.colour));
-      if (r) robotGroup.add(r);
-    }
-  }
-  for (const c of s.cylinders) {
-    const centre = v3(c.centre), axis = v3(c.axis);
-    const r = rod(centre.clone().addScaledVector(axis, -c.half_length),
-      centre.clone().addScaledVector(axis, c.half_length), c.radius, colour(c.colour));
-    if (r) robotGroup.add(r);
-  }
-  for (const a of s.axes) robotGroup.add(line([v3(a[0]), v3(a[1])], 0x000000, true));
-  const L = s.scale * 0.07;
-  for (const F of s.frames) {
-    const o = v3([F[0][3], F[1][3], F[2][3]]);
-    [0xd62728, 0x2ca02c, 0x1f77b4].forEach((col, i) => {
-      robotGroup.add(line([o, o.clone().add(v3([F[0][i], F[1][i], F[2][i]]).multiplyScalar(L))], col));
-    });
-  }
-  for (const t of s.tools) robotGroup.add(line([v3(t[0]), v3(t[1])], 0x333333));
-  for (const l of s.labels) robotGroup.add(label(l.text.replace(/[$^{}_]/g, ""), v3(l.position), s.scale));
-  target.scale.setScalar(s.scale * 0.015);
-  if (!framed) {
-    const box = new THREE.Box3().setFromObject(robotGroup);
-    const centre = box.getCenter(new THREE.Vector3());
-    const size = box.getSize(new THREE.Vector3()).length();
-    camera.position.copy(centre).add(new THREE.Vector3(1.1, -1.6, 0.8).multiplyScalar(size * 0.5));
-    camera.near = size / 1000; camera.far = size * 100;
-    camera.updateProjectionMatrix();
-    controls.target.copy(centre);
-    framed = true;
-  }
-}
-let sceneBusy = false, sceneAgain = false;
-async function refreshScene() {
-  if (sceneBusy) { sceneAgain = true; return; }
+// ---------- 3D scene ----------
+let sceneBusy = false, sceneAgain = null;
+async function refreshScene(options = {}) {
+  if (sceneBusy) { sceneAgain = { ...(sceneAgain || {}), ...options }; return; }
   sceneBusy = true;
+  const robot = state.robot;
+  const closed = state.model.kind === "closed chain";
+  const body = { robot, q: state.q };
+  if (closed) Object.assign(body, { q_full: state.qFull, search: Boolean(options.search), mode: options.mode ?? null });
   try {
-    const s = await call("/api/scene", { robot: state.robot, q: state.q });
-    drawScene(s);
-    showTool(s.tool, s.q);
+    const s = await call("/api/scene", body);
+    if (robot !== state.robot) return;
+    const missing = (s.shapes || []).some((sh) => sh.mesh && !state.meshes[sh.mesh]);
+    if (missing) state.meshes = { ...state.meshes, ...(await call("/api/meshes", { robot })).meshes };
+    if (closed) takeAssembly(s);
+    state.scene = s;
+    view.draw(s, state.meshes);
+    showTool(s);
+    renderLegend(s, state.model);
+    const clash = s.collisions && s.collisions.colliding || [];
+    $("collisions").textContent = clash.length ? `In collision: ${clash.map((p) => p.join(" with ")).join("; ")} (drawn in red)` : "";
+    $("collisions").className = clash.length ? "bad" : "";
+    $("description").textContent = describe(state.model, s, state.ee);
   } catch (e) {
-    status(e.message, true);
+    status(message(e), true);
   } finally {
     sceneBusy = false;
-    if (sceneAgain) { sceneAgain = false; refreshScene(); }
+    if (sceneAgain) { const again = sceneAgain; sceneAgain = null; refreshScene(again); }
   }
 }
-function showTool(tools, q) {
-  const [name, tool] = Object.entries(tools)[0];
-  const el = $("tool-xyz");
+
+function takeAssembly(s) {
+  const a = s.assembly;
+  const out = $("assembly");
+  if (!a.success) {
+    out.textContent = `cannot be assembled at these values (${a.reason}); the last assembly is kept`;
+    out.className = "bad";
+    const idx = state.model.actuated.map((n) => state.model.all_joints.indexOf(n));
+    state.q = idx.map((k) => a.q[k]);
+    setSliders(state.model.joints, state.q);
+    return;
+  }
+  state.qFull = a.q;
+  state.q = s.q;
+  out.textContent = `assembled (${a.modes.length} assembly mode${a.modes.length === 1 ? "" : "s"} found)`;
+  out.className = "";
+  const select = $("mode");
+  select.innerHTML = a.modes.map((m, k) => `<option value="${k}">${k + 1}: platform at (${m.platform.xyz.map(lengthText).join(", ")}) ${units.length}</option>`).join("");
+  select.value = String(a.mode ?? 0);
+}
+
+function showTool(s) {
+  const tool = s.tool[state.ee] || Object.values(s.tool)[0];
+  const el = $("tool");
   el.dataset.xyz = JSON.stringify(tool.xyz);
-  el.dataset.q = JSON.stringify(q);
-  el.textContent = `${name} at x ${fmt(tool.xyz[0])}, y ${fmt(tool.xyz[1])}, z ${fmt(tool.xyz[2])} ${state.unit}`;
-  $("tool-rpy").textContent = `rpy ${tool.rpy.map((v) => fmt(v, 4)).join(", ")} rad`;
+  el.dataset.q = JSON.stringify(s.q);
+  el.dataset.endEffector = state.ee;
+  el.textContent = poseText(state.ee, tool);
+  el.title = `x y z ${tool.xyz.join(", ")}; roll pitch yaw (rad) ${tool.rpy.join(", ")}`;
   state.tool = tool;
+}
+
+function onSlider(i, v) {
+  state.q[i] = v;
+  refreshScene();
+  scheduleTorque();
+}
+
+// ---------- hover: a term, its binding row, its slider, its label and its shapes ----------
+function setHot(name) {
+  view.highlight(name);
+  document.querySelectorAll("[data-instance], .term").forEach((el) => {
+    const key = el.dataset.instance ?? el.dataset.term;
+    if (el.tagName === "DIV" && el.classList.contains("label3d")) return;
+    el.classList.toggle("hot", name !== null && key === name);
+  });
 }
 
 // ---------- joint-level check ----------
 const torqueTimer = { id: null };
-function scheduleTorque() { later(torqueTimer, refreshTorque, 150); }
+function scheduleTorque() { if (state.model.kind !== "closed chain") later(torqueTimer, refreshTorque, 150); }
 async function refreshTorque() {
   const mass = Number($("payload").value);
-  let r;
-  try {
-    r = await call("/api/torque", { robot: state.robot, q: state.q, payload_kg: mass });
-  } catch (e) {
-    $("torque").textContent = e.message;
+  const payload = $("payload");
+  if (!Number.isFinite(mass) || mass < 0) {
+    payload.setAttribute("aria-invalid", "true");
+    $("torque").textContent = "the payload must be a mass of 0 kg or more";
     return;
   }
-  let html = `<table id="torque-table"><tr><th>joint</th><th>torque</th><th>rated</th><th>peak</th><th>status</th></tr>`;
-  for (const j of r.joints) {
-    const bad = j.status === "over rated" || j.status === "over peak";
-    html += `<tr class="${bad ? "fail" : ""}" data-status="${j.status}"><td>${escapeHtml(j.name)}</td>` +
-      `<td>${fmt(j.torque, 2)} ${j.unit}</td><td>${j.rated ?? "?"}</td><td>${j.peak ?? "?"}</td><td>${bad ? "✗ " : ""}${j.status}</td></tr>`;
+  payload.removeAttribute("aria-invalid");
+  try {
+    renderTorque(await call("/api/torque", { robot: state.robot, q: state.q, payload_kg: mass, end_effector: state.ee }));
+  } catch (e) {
+    $("torque").textContent = message(e);
   }
-  html += `</table><p>${r.ok ? "all joints within their rated torque" : `over rated: ${r.failing.join(", ")}`}</p>`;
-  $("torque").innerHTML = html;
 }
 
 // ---------- IK ----------
+const IK = ["x", "y", "z", "roll", "pitch", "yaw"];
 function targetFromTool() {
   if (!state.tool) return;
   const t = state.tool;
-  ["x", "y", "z"].forEach((k, i) => { $(`ik-${k}`).value = fmt(t.xyz[i]); });
-  ["roll", "pitch", "yaw"].forEach((k, i) => { $(`ik-${k}`).value = fmt(t.rpy[i], 5); });
+  // The fields show the pose to display precision and keep the exact value (used while
+  // the field is not edited), so that the current pose is a target the robot reaches.
+  ["x", "y", "z"].forEach((k, i) => { exact($(`ik-${k}`), lengthText(t.xyz[i]), t.xyz[i]); });
+  ["roll", "pitch", "yaw"].forEach((k, i) => { exact($(`ik-${k}`), angleText(t.rpy[i]), t.rpy[i]); });
+  IK.forEach((k) => $(`ik-${k}`).removeAttribute("aria-invalid"));
   placeTarget();
 }
+function exact(el, text, value) {
+  el.value = text;
+  el.dataset.exact = String(value);
+  el.dataset.shown = text;
+  el.title = String(value);
+}
+function ikValues() {
+  const bad = [];
+  const values = IK.map((k, i) => {
+    const el = $(`ik-${k}`);
+    const text = el.value.trim();
+    const kept = el.dataset.exact !== undefined && el.dataset.shown === el.value;
+    const v = kept ? (i < 3 ? Number(el.dataset.exact) : angleValue(Number(el.dataset.exact))) : Number(text);
+    const ok = text !== "" && Number.isFinite(v);
+    el.setAttribute("aria-invalid", ok ? "false" : "true");
+    if (!ok) bad.push(k);
+    return v;
+  });
+  return { values, bad };
+}
 function placeTarget() {
-  target.position.set(Number($("ik-x").value), Number($("ik-y").value), Number($("ik-z").value));
+  const xyz = ["x", "y", "z"].map((k) => Number($(`ik-${k}`).value));
+  if (xyz.every(Number.isFinite)) view.placeTarget(xyz);
 }
 async function solveIK() {
-  const xyz = ["x", "y", "z"].map((k) => Number($(`ik-${k}`).value));
-  const rpy = ["roll", "pitch", "yaw"].map((k) => Number($(`ik-${k}`).value));
   const out = $("ik-result");
   delete out.dataset.success;
+  const { values, bad } = ikValues();
+  if (bad.length) {
+    out.dataset.success = "false";
+    out.className = "bad";
+    out.textContent = `give a number for ${bad.join(", ")}`;
+    return;
+  }
+  const xyz = values.slice(0, 3), rpy = values.slice(3).map(angleFromShown);
   out.textContent = "solving…";
   out.className = "";
+  const closed = state.model.kind === "closed chain";
   try {
-    const r = await call("/api/ik", { robot: state.robot, target: { xyz, rpy }, q0: state.q });
+    const r = await call("/api/ik", { robot: state.robot, target: { xyz, rpy }, q0: closed ? null : state.q,
+      q_full: closed ? state.qFull : null, end_effector: state.ee });
     out.dataset.success = String(r.success);
     out.className = r.success ? "ok" : "bad";
-    out.textContent = (r.success ? "solved" : `not solved (${r.reason})`) +
-      `: position error ${r.err_pos.toExponential(2)} ${state.unit}, rotation error ` +
-      `${r.err_rot.toExponential(2)} rad, ${r.iterations} iterations, ${r.restarts} restarts`;
-    if (r.success) { setSliders(r.q); await refreshScene(); refreshTorque(); }
+    if (closed) {
+      out.textContent = r.success ? `solved: loop and tool error ${r.residual.toExponential(2)}` : `not solved (${r.reason})`;
+    } else {
+      out.textContent = (r.success ? "solved" : `not solved (${r.reason})`) +
+        `: position error ${r.err_pos.toExponential(2)} ${units.length}, rotation error ` +
+        `${angleValue(r.err_rot).toExponential(2)} ${units.angle === "deg" ? "°" : "rad"}, ${r.iterations} iterations`;
+    }
+    if (r.success) {
+      state.q = r.q.slice();
+      if (closed) state.qFull = r.q_full.slice();
+      setSliders(state.model.joints, state.q);
+      await refreshScene();
+      if (!closed) refreshTorque();
+    }
   } catch (e) {
     out.dataset.success = "false";
     out.className = "bad";
-    out.textContent = e.message;
+    out.textContent = message(e);
   }
 }
 
-// ---------- symbolic model and downloads ----------
+// ---------- symbolic model: A_i at once, then T with progress and cancel ----------
+let symbolicAbort = null;
+function equation(box, eq) {
+  const div = document.createElement("div");
+  div.className = "equation";
+  div.tabIndex = 0;
+  div.setAttribute("role", "math");
+  div.setAttribute("aria-label", `${eq.name.replace(/[{}_]/g, "")} matrix`);
+  katex.render(`${eq.name} = ${eq.latex}`, div, { displayMode: true, throwOnError: false });
+  box.appendChild(div);
+}
 async function showSymbolic() {
   const box = $("symbolic");
-  box.textContent = "computing…";
+  box.innerHTML = "";
+  symbolicAbort = new AbortController();
+  const signal = symbolicAbort.signal;
+  const started = performance.now();
+  const progress = $("sym-progress"), cancel = $("sym-cancel"), note = $("sym-status");
+  progress.hidden = false; cancel.hidden = false;
+  const tick = setInterval(() => { note.textContent = `computing… ${((performance.now() - started) / 1000).toFixed(1)} s`; }, 250);
+  const body = { robot: state.robot, end_effector: state.ee };
   try {
-    const r = await call("/api/symbolic", { robot: state.robot });
-    box.innerHTML = "";
-    for (const eq of r.equations) {
-      const div = document.createElement("div");
-      div.className = "equation";
-      katex.render(`${eq.name} = ${eq.latex}`, div, { displayMode: true, throwOnError: false });
-      box.appendChild(div);
+    if (state.model.kind === "closed chain") {
+      const r = await call("/api/symbolic", body, { signal });
+      r.equations.forEach((eq) => equation(box, eq));
+    } else {
+      const a = await call("/api/symbolic", { ...body, part: "A" }, { signal });
+      a.equations.forEach((eq) => equation(box, eq));
+      const t = await call("/api/symbolic", { ...body, part: "T" }, { signal });
+      if (t.form === "factored") {
+        t.factors.forEach((f) => equation(box, { name: `${f.name} = ${f.product}`, latex: f.latex }));
+        equation(box, { name: "T", latex: t.factors.map((f) => f.name).join(" ") });
+      } else t.equations.forEach((eq) => equation(box, eq));
     }
+    note.textContent = `done in ${((performance.now() - started) / 1000).toFixed(1)} s`;
   } catch (e) {
-    box.textContent = e.message;
+    note.textContent = e.name === "AbortError" ? "cancelled" : message(e);
+  } finally {
+    clearInterval(tick);
+    progress.hidden = true; cancel.hidden = true;
+    symbolicAbort = null;
   }
 }
+
+// ---------- downloads, open, examples, undo, reset, diff ----------
 async function download(fmtName) {
-  const res = await fetch(`/api/export/${fmtName}`, {
-    method: "POST", headers: { "content-type": "application/json" },
-    body: JSON.stringify({ robot: state.robot }),
-  });
-  if (!res.ok) { status((await res.json()).error.message, true); return; }
-  const name = /filename="([^"]+)"/.exec(res.headers.get("content-disposition") || "")?.[1] || fmtName;
-  const a = document.createElement("a");
-  a.href = URL.createObjectURL(await res.blob());
-  a.download = name;
-  a.click();
-  URL.revokeObjectURL(a.href);
+  try {
+    const r = await call(`/api/export/${fmtName}`, { robot: state.robot });
+    const name = /filename="([^"]+)"/.exec(r.headers.get("content-disposition") || "")?.[1] || fmtName;
+    const a = document.createElement("a");
+    a.href = URL.createObjectURL(new Blob([r.text], { type: r.headers.get("content-type") || "text/plain" }));
+    a.download = name;
+    document.body.appendChild(a);
+    a.click();
+    a.remove();
+    setTimeout(() => URL.revokeObjectURL(a.href), 1000);
+    status(`downloaded ${name}`);
+  } catch (e) {
+    status(message(e), true);
+  }
+}
+
+async function loadRobot(robot, q = null, label = "") {
+  busy(1);
+  try {
+    const [cat, parsed] = await Promise.all([
+      call(`/api/catalog${(robot.catalogs || []).map((c, i) => `${i ? "&" : "?"}catalogs=${encodeURIComponent(c)}`).join("")}`),
+      call("/api/parse", { expression: robot.expression || "" })]);
+    state.types = cat.types;
+    renderCatalog(state.types);
+    state.bindings = copy(robot.modules || {});  // bindings start again with each robot
+    state.terms = null;
+    state.meshes = {};
+    state.ee = null;
+    $("expr").value = robot.expression || "";
+    $("backdrop").textContent = "";
+    view.fresh = true;
+    const ok = await tryRobot(copy(robot), { record: true, parsed: parsed.ok ? parsed : null, q });
+    if (ok) {
+      state.loaded = copy(robot);
+      updateButtons();
+      targetFromTool();
+      if (label) status(`${label}: ${$("status").textContent}`);
+    }
+  } catch (e) {
+    status(message(e), true);
+  } finally {
+    busy(-1);
+  }
+}
+
+async function openFile(file) {
+  if (!file) return;
+  if (file.size > 60000) { status(`${file.name} is ${file.size} bytes; a robot file of at most 60000 is accepted`, true); return; }
+  busy(1);  // from now: reading the file comes before the first request
+  try {
+    const data = await call("/api/open", { text: await file.text(), name: file.name });
+    $("example").value = "";
+    await loadRobot(data.robot, null, `opened ${file.name}`);
+  } catch (e) {
+    status(message(e), true);
+  } finally {
+    busy(-1);
+  }
+}
+
+async function pickExample(name) {
+  if (!name) return;
+  try {
+    const data = await call(`/api/examples/${encodeURIComponent(name)}`);
+    await loadRobot(data.robot, data.q, `example ${name}`);
+  } catch (e) {
+    status(message(e), true);
+  }
+}
+
+async function restore(robot) {
+  $("expr").value = robot.expression;
+  state.bindings = { ...state.bindings, ...copy(robot.modules || {}) };
+  const parsed = await call("/api/parse", { expression: robot.expression });
+  await tryRobot(copy(robot), { record: false, parsed: parsed.ok ? parsed : null });
+}
+
+async function undo() {
+  const robot = state.history.pop();
+  if (robot) await restore(robot);
+  updateButtons();
+}
+
+async function reset() {
+  if (!state.loaded) return;
+  state.history.push(copy(state.robot));
+  await restore(state.loaded);
+  updateButtons();
+}
+
+async function showDiff() {
+  const list = $("diff-steps");
+  list.innerHTML = "";
+  try {
+    const d = await call("/api/diff", { robot: state.loaded, target: state.robot });
+    const ops = Object.entries(d.operations).filter(([, n]) => n).map(([k, n]) => `${n} ${k}`).join(", ");
+    $("diff-summary").textContent = d.same_mechanism
+      ? `The same mechanism as the robot loaded${d.reason ? ` (${d.reason})` : ""}: nothing to rebuild.`
+      : `From ${d.from.expression} to ${d.to.expression}: ${d.steps.length} steps, cost ${d.cost} (${ops}).`;
+    for (const s of d.steps) {
+      const li = document.createElement("li");
+      li.textContent = `${s.operations.map((o) => o.text).join("; ")} → ${s.robot}`;
+      list.appendChild(li);
+    }
+  } catch (e) {
+    $("diff-summary").textContent = message(e);
+  }
+}
+
+function setAngleUnit(unit) {
+  const fields = ["roll", "pitch", "yaw"].map((k) => $(`ik-${k}`));
+  const rad = fields.map((el) => (el.dataset.exact !== undefined && el.dataset.shown === el.value
+    ? Number(el.dataset.exact) : angleFromShown(Number(el.value))));
+  units.angle = unit;
+  document.querySelectorAll('.unit[data-unit="angle"]').forEach((el) => { el.textContent = unit === "deg" ? "(°)" : "(rad)"; });
+  fields.forEach((el, i) => { if (Number.isFinite(rad[i]) && el.value !== "") exact(el, angleText(rad[i]), rad[i]); });
+  if (!state.model) return;
+  renderSliders(state.model.joints, state.q, onSlider, setHot);
+  renderDH(state.model, null);
+  if (state.scene) { showTool(state.scene); $("description").textContent = describe(state.model, state.scene, state.ee); }
 }
 
 // ---------- start ----------
-async function start() {
-  initView();
-  const [init, cat] = await Promise.all([call("/api/initial"), call("/api/catalog")]);
-  state.robot = init.robot;
-  state.bindings = { ...(init.robot.modules || {}) };
-  state.types = cat.types;
-  renderCatalog();
-  $("expr").value = state.robot.expression || "";
-  $("expr").maxLength = init.limits.expression_chars;
-  $("expr").addEventListener("input", () => {
-    $("backdrop").textContent = "";
-    later(parseTimer, onExpression, 120);
-  });
+function wire() {
+  $("expr").addEventListener("input", () => { $("backdrop").textContent = ""; later(parseTimer, onExpression, 250); });
   $("expr").addEventListener("scroll", () => { $("backdrop").scrollTop = $("expr").scrollTop; });
   $("payload").addEventListener("input", scheduleTorque);
   $("ik-current").addEventListener("click", targetFromTool);
   $("ik-solve").addEventListener("click", solveIK);
   ["x", "y", "z"].forEach((k) => $(`ik-${k}`).addEventListener("input", placeTarget));
   $("sym-show").addEventListener("click", showSymbolic);
-  document.querySelectorAll("#downloads button").forEach((b) =>
-    b.addEventListener("click", () => download(b.dataset.fmt)));
-  await onExpression();
-  targetFromTool();
+  $("sym-cancel").addEventListener("click", () => symbolicAbort && symbolicAbort.abort());
+  document.querySelectorAll("#downloads button").forEach((b) => b.addEventListener("click", () => download(b.dataset.fmt)));
+  $("save-robot").addEventListener("click", () => download("robot"));
+  $("example").addEventListener("change", () => pickExample($("example").value));
+  $("open-file").addEventListener("change", () => { openFile($("open-file").files[0]); $("open-file").value = ""; });
+  $("undo").addEventListener("click", undo);
+  $("reset").addEventListener("click", reset);
+  $("diff-show").addEventListener("click", showDiff);
+  $("fit-view").addEventListener("click", () => view.fit());
+  $("reset-view").addEventListener("click", () => view.resetView());
+  $("show-labels").addEventListener("change", (e) => view.setVisible({ labels: e.target.checked }));
+  $("show-frames").addEventListener("change", (e) => view.setVisible({ frames: e.target.checked }));
+  $("show-grid").addEventListener("change", (e) => view.setVisible({ grid: e.target.checked }));
+  $("ee").addEventListener("change", () => {
+    state.ee = $("ee").value;
+    if (state.scene) { showTool(state.scene); $("description").textContent = describe(state.model, state.scene, state.ee); }
+    targetFromTool();
+    $("symbolic").innerHTML = "";
+    if (state.model.kind !== "closed chain") refreshTorque();
+  });
+  $("mode").addEventListener("change", () => refreshScene({ search: true, mode: Number($("mode").value) }));
+  $("find-modes").addEventListener("click", () => refreshScene({ search: true }));
+  document.querySelectorAll('input[name="angle-unit"]').forEach((r) => r.addEventListener("change", () => setAngleUnit(r.value)));
+  let depth = 0;
+  window.addEventListener("dragenter", (e) => { if (e.dataTransfer.types.includes("Files")) { depth++; $("drop").hidden = false; } });
+  window.addEventListener("dragleave", () => { depth = Math.max(0, depth - 1); if (!depth) $("drop").hidden = true; });
+  window.addEventListener("dragover", (e) => e.preventDefault());
+  window.addEventListener("drop", (e) => {
+    e.preventDefault();
+    depth = 0;
+    $("drop").hidden = true;
+    openFile(e.dataTransfer.files[0]);
+  });
+}
+
+async function start() {
+  view = new View($("view"), {
+    onHover: (name) => setHot(name),
+    onTargetMoved: (p) => {
+      exact($("ik-x"), lengthText(p.x), p.x); exact($("ik-y"), lengthText(p.y), p.y); exact($("ik-z"), lengthText(p.z), p.z);
+    },
+  });
+  wire();
+  setAngleUnit("deg");
+  const init = await call("/api/initial");
+  $("expr").maxLength = init.limits.expression_chars;
+  if (init.examples) {
+    const list = await call("/api/examples");
+    $("example").innerHTML = '<option value="">(choose an example)</option>' +
+      list.examples.map((e) => `<option value="${escapeHtml(e.name)}" title="${escapeHtml(e.title)}">${escapeHtml(e.name)}</option>`).join("");
+  }
+  await loadRobot(init.robot, init.q);
+  if ([...$("example").options].some((o) => o.value === init.robot.name)) $("example").value = init.robot.name;
   document.body.dataset.ready = "true";
 }
-start().catch((e) => status(e.message, true));
+start().catch((e) => status(message(e), true));
+window.addEventListener("unhandledrejection", (e) => { status(message(e.reason), true); e.preventDefault(); });

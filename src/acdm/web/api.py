@@ -161,9 +161,15 @@ def catalog_files(config: WebConfig, names: Sequence[object] = ()) -> list[Path]
 
 def user_catalog(config: WebConfig, names: Sequence[object] = ()) -> Catalog:
     """The built-in catalog with the user's catalogs (and those ``names`` offers)
-    merged over it."""
+    merged over it (read again only when a file changed)."""
+    files = tuple(catalog_files(config, names))
+    return _merged(files, tuple(f.stat().st_mtime_ns if f.is_file() else 0 for f in files))
+
+
+@lru_cache(maxsize=8)
+def _merged(files: tuple[Path, ...], stamps: tuple[int, ...]) -> Catalog:
     catalog = builtin_catalog()
-    for file in catalog_files(config, names):
+    for file in files:
         catalog = load_catalog(file, base=catalog)
     return catalog
 

@@ -9,6 +9,7 @@ tasks in the same folder are skipped). An example's ``catalogs`` are kept by nam
 from __future__ import annotations
 
 import os
+from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
@@ -27,16 +28,23 @@ DEFAULT_EXAMPLE_Q: tuple[float, ...] = (0.6, 0.7, 0.0, 1.2, 0.0, 0.8)
 
 
 def _robot_files(folder: Path) -> dict[str, Path]:
-    """Name (file stem) → file of each robot file in ``folder``, sorted by name."""
+    """Name (file stem) → file of each robot file in ``folder``, sorted by name (read
+    again only when a file changed)."""
+    files = sorted(folder.glob("*.yaml"), key=lambda f: f.stem)
+    return dict(_scan(tuple(files), tuple(f.stat().st_mtime_ns for f in files)))
+
+
+@lru_cache(maxsize=8)
+def _scan(files: tuple[Path, ...], stamps: tuple[int, ...]) -> tuple[tuple[str, Path], ...]:
     out: dict[str, Path] = {}
-    for file in sorted(folder.glob("*.yaml"), key=lambda f: f.stem):
+    for file in files:
         try:
             data = load_document(file, error=RobotFileError).data
         except (AcdmError, OSError):
             continue
         if isinstance(data, dict) and "expression" in data:
             out[file.stem] = file
-    return out
+    return tuple(out.items())
 
 
 def _title(file: Path) -> str:

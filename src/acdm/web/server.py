@@ -148,8 +148,10 @@ def create_app(config: api.WebConfig | None = None) -> Any:
                   "length unit, angles in rad, torques in N·m (forces N), masses kg.")
 
     async def run(request: Request, fn: Job, *args: Any) -> Response:
+        robot = args[0] if args and isinstance(args[0], dict) else None
+        key = None if robot is None else json.dumps(robot, sort_keys=True)
         try:
-            text = await pool.run(fn, args, cfg.limits.seconds, request.is_disconnected)
+            text = await pool.run(fn, args, cfg.limits.seconds, request.is_disconnected, key)
         except TimedOut:
             return JSONResponse({"error": {"type": "Timeout", "message":
                                            f"the computation took longer than "

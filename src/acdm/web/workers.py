@@ -140,6 +140,7 @@ class _Worker:
         self.process.start()
         theirs.close()  # the server keeps its end only: a dead worker is then an EOF
         self.conn: Connection = mine
+        self.key: str | None = None  # what the last job was about (its robot)
 
     def exchange(self, job: tuple[Job, tuple[Any, ...]]) -> tuple[str, Any]:
         self.conn.send(job)
@@ -193,7 +194,7 @@ class WorkerPool:
                 "killed": self.killed,
                 "pids": [w.process.pid for w in self._all if w.process.pid is not None]}
 
-    async def _take(self, seconds: float) -> _Worker:
+    async def _take(self, seconds: float, key: str | None) -> _Worker:
         if self._freed is None:
             self._freed = asyncio.Condition()
         async with self._freed:
@@ -205,7 +206,12 @@ class WorkerPool:
                 await asyncio.wait_for(self._freed.wait_for(lambda: bool(self._idle)), seconds)
             except TimeoutError:
                 raise TimedOut("busy") from None
-            return self._idle.pop()
+            # The worker that last served the same robot has it built (and cached).
+            same = [w for w in self._idle if key is not None and w.key == key]
+            worker = same[0] if same else self._idle[-1]
+            self._idle.remove(worker)
+            worker.key = key
+            return worker
 
     async def _give_back(self, worker: _Worker, dead: bool) -> None:
         assert self._freed is not None
@@ -220,7 +226,8 @@ class WorkerPool:
             self._freed.notify()
 
     async def run(self, fn: Job, args: tuple[Any, ...], seconds: float,
-                  gone: Callable[[], Awaitable[bool]] | None = None) -> str:
+                  gone: Callable[[], Awaitable[bool]] | None = None,
+                  key: str | None = None) -> str:
         """Run ``fn(config, *args)`` in a worker; its answer as JSON text.
 
         Args:
@@ -229,12 +236,14 @@ class WorkerPool:
             seconds: Time limit of the computation (and of the wait for a worker).
             gone: Polled while the job runs: True when the client went away (the job is
                 then stopped).
+            key: What the job is about (e.g. its robot): an idle worker that last ran a job
+                of the same key is preferred, since it holds that robot built.
 
         Raises:
             TimedOut: Past ``seconds`` (the worker was killed), or the client went away.
             Failure: The job failed (status and error data).
         """
-        worker = await self._take(seconds)
+        worker = await self._take(seconds, key)
         assert self._threads is not None
         loop = asyncio.get_running_loop()
         reply = loop.run_in_executor(self._threads, worker.exchange, (fn, args))
@@ -260,6 +269,8 @@ class WorkerPool:
         finally:
             if dead:
                 self.killed += 1
+                # the killed worker's pipe ends in EOF: that answer is nobody's
+                reply.add_done_callback(lambda f: f.cancelled() or f.exception())
             await self._give_back(worker, dead)
         if status != "ok":
             raise Failure(int(status), data)
