@@ -128,6 +128,17 @@ class Page:
         self.pg.screenshot(path=str(path))
         return path
 
+    def robot_in_view(self) -> None:
+        """Every module's label is inside the 3D view (the camera fits the robot)."""
+        view = self.pg.locator("#view").bounding_box()
+        labels = self.pg.locator(".label3d").evaluate_all("""(ls) => ls.map((l) => {
+            const r = l.getBoundingClientRect();
+            return [r.x + r.width / 2, r.y + r.height / 2]; })""")
+        assert labels
+        for x, y in labels:
+            assert view["x"] <= x <= view["x"] + view["width"], (x, view)
+            assert view["y"] <= y <= view["y"] + view["height"], (y, view)
+
     def fits_the_phone(self) -> None:
         if self.size == "phone":
             width = self.pg.evaluate("document.documentElement.scrollWidth")
@@ -203,6 +214,7 @@ def test_every_example_shows(page: Page) -> None:
         else:
             assert page.text("#dof") == f"{robot.dof} DOF"
         assert page.locator("#description").inner_text().startswith(robot.name)
+        page.robot_in_view()
         page.fits_the_phone()
         if name in ("improv-6dof", "five-bar", "stewart-6ups", "torso-two-arms"):
             page.shot(f"example-{name}")
@@ -236,6 +248,17 @@ def test_edit_slide_solve_export(page: Page) -> None:
     assert np.allclose(after, robot.fkine(q)[:3, 3], atol=1e-6)
     assert np.linalg.norm(after - before) > 100
     assert f"{after[2]:.1f}" in page.text("#tool")  # 0.1 mm
+    assert page.text("#collisions") == "" and page.get_attribute("#view", "data-clashing") == ""
+    folded = np.array([0.0, 2.6, 2.8, 0.0, 0.0, 0.0])  # the arm folded onto itself
+    for k in (1, 2):
+        page.slide(k, float(folded[k]))
+    pairs = sorted(sorted((c.a, c.b)) for c in robot.collisions(folded) if c.colliding)
+    assert pairs and "In collision" in page.text("#collisions")
+    assert page.get_attribute("#view", "data-clashing").split() == sorted(
+        {name for pair in pairs for name in pair})  # drawn in red
+    page.shot("collision")
+    for k in (1, 2):
+        page.slide(k, 0.0)
     T = robot.fkine(np.array([0.3, 0.5, -0.4, 0.2, 0.6, -0.2]))
     target_fields(page, T)
     assert solve(page).startswith("solved")

@@ -178,7 +178,7 @@ async function showModel(model, q) {
   units.length = model.length_unit;
   document.querySelectorAll('.unit[data-unit="length"]').forEach((el) => { el.textContent = `(${model.length_unit})`; });
   const closed = model.kind === "closed chain";
-  status(`${model.name}: ${model.canonical}, ${closed ? `mobility ${model.mobility.mobility}, ${model.dof} actuated`
+  status(`${model.name}: ${model.instances.length} modules, ${closed ? `mobility ${model.mobility.mobility}, ${model.dof} actuated`
     : `${model.dof} DOF`}, lengths in ${model.length_unit}`);
   $("dof").textContent = closed ? `mobility ${model.mobility.mobility}` : `${model.dof} DOF`;
   $("canonical").innerHTML = canonicalHtml(model.canonical);

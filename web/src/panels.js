@@ -79,7 +79,7 @@ function poseRow(table, label, pose) {
   td.style.textAlign = "left";
   const xyz = pose.xyz.map(lengthText).join(", ");
   const rpy = pose.rpy.map(angleText).join(", ");
-  td.textContent = `x y z (${xyz}) ${units.length}; roll pitch yaw (${rpy}) ${angleUnit()}`;
+  td.innerHTML = `x y z: ${xyz} ${escapeHtml(units.length)}<br>roll pitch yaw: ${rpy} ${angleUnit()}`;
   td.title = `x y z ${pose.xyz.join(", ")}; roll pitch yaw (rad) ${pose.rpy.join(", ")}`;
   tr.appendChild(td);
   table.appendChild(tr);
@@ -114,7 +114,8 @@ export function renderDH(model, only) {
       cell(tr, lengthText(r.a), r.a);
       cell(tr, lengthText(r.d), r.d);
       cell(tr, angleText(r.theta), r.theta);
-      cell(tr, r.joint === "D" ? "displacement" : "rotary");
+      const kind = cell(tr, r.joint === "D" ? "D" : "R");
+      kind.title = r.joint === "D" ? "displacement joint: d is its variable" : "rotary joint: θ is its variable";
       body.appendChild(tr);
     }
     poseRow(body, "tool", table.tool_pose);

@@ -98,6 +98,8 @@ export class View {
     this.scale = s.scale;
     const clash = new Set((s.collisions?.colliding || []).flat());
     for (const sh of s.shapes || []) this.addShape(sh, meshes, clash.has(sh.name));
+    // the shapes drawn in red, for the tests and for assistive tools
+    this.box.dataset.clashing = (s.shapes || []).filter((sh) => clash.has(sh.name)).map((sh) => sh.name).sort().join(" ");
     if (!(s.shapes || []).length) for (const p of s.polygons) this.addPolygon(p);
     for (const st of s.sticks) {
       for (let i = 0; i + 1 < st.points.length; i++) {
@@ -137,7 +139,11 @@ export class View {
   material(colour, clash, opacity = 1) {
     const m = new THREE.MeshLambertMaterial({ color: new THREE.Color(colour[0], colour[1], colour[2]), side: THREE.DoubleSide });
     if (opacity < 1) { m.transparent = true; m.opacity = opacity; }
-    if (clash) { m.emissive = CLASH.clone(); m.userData.base = CLASH.clone(); } else m.userData.base = new THREE.Color(0, 0, 0);
+    if (clash) {  // red whatever the module's colour
+      m.color = CLASH.clone();
+      m.emissive = new THREE.Color(0x500000);
+      m.userData.base = m.emissive.clone();
+    } else m.userData.base = new THREE.Color(0, 0, 0);
     return m;
   }
 
