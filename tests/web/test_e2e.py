@@ -141,6 +141,9 @@ class Page:
 
     def fits_the_phone(self) -> None:
         if self.size == "phone":
+            tops = [self.pg.locator(f"#{p}-panel").bounding_box()["y"]
+                    for p in ("view", "motion", "edit", "analysis")]
+            assert tops == sorted(tops), tops  # one column, the 3D view first
             width = self.pg.evaluate("document.documentElement.scrollWidth")
             assert width <= SIZES["phone"][0], f"the page is {width} px wide"
 
@@ -240,6 +243,8 @@ def test_edit_slide_solve_export(page: Page) -> None:
             float(alpha), abs=1e-12)  # full precision on hover
     page.check("input[name=angle-unit][value=deg]")
     assert page.locator("table.dh thead").inner_text().count("(°)") == 2
+    if page.size == "desktop":  # the paper's table fits its column
+        assert page.locator("#dh").evaluate("(el) => el.scrollWidth <= el.clientWidth")
     before, _ = page.tool()
     page.slide(1, 0.8)
     after, q = page.tool()
@@ -322,6 +327,9 @@ def test_tree_ik_for_each_end_effector(page: Page) -> None:
         page.select_option("#ee", ee)
         page.idle()
         assert page.locator("#tool").get_attribute("data-end-effector") == ee
+        tables = page.locator("table.dh")
+        assert tables.count() == 1 and tables.get_attribute("data-end-effector") == ee
+        assert tables.locator("tbody tr:not(.pose-row)").count() == len(robot.dh_table(ee).rows)
         T = robot.fkine(q, ee)
         target_fields(page, T)
         assert solve(page).startswith("solved")
@@ -407,7 +415,10 @@ def test_symbolic_progress_and_cancel(desktop: Page, server: str) -> None:
     assert desktop.locator("#symbolic .equation").count() == 7
     assert desktop.locator("#symbolic .katex-error").count() == 0
     box = desktop.locator("#symbolic .equation").last.bounding_box()
-    assert box["width"] <= SIZES[desktop.size][0]  # T scrolls inside its box
+    panel = desktop.locator("#symbolic").bounding_box()
+    assert box["width"] <= panel["width"] + 0.5  # T scrolls inside its box
+    assert desktop.locator("#symbolic .equation").last.evaluate(
+        "(el) => el.scrollWidth > el.clientWidth")  # (it is wider than the box)
     from tests.symbolic.chains import chain_mapping
 
     long = yaml.safe_dump(chain_mapping("side", 32), allow_unicode=True)

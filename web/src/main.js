@@ -210,7 +210,7 @@ async function showModel(model, q) {
   ee.disabled = ees.length < 2;
   $("joints-title").textContent = closed ? "Actuated joints" : "Joints";
   renderSliders(model.joints, state.q, onSlider, setHot);
-  renderDH(model, null);
+  renderDH(model, state.ee);
   $("dh-note").hidden = closed;
   $("closed").hidden = !closed;
   $("torque-box").hidden = closed;
@@ -568,7 +568,7 @@ function setAngleUnit(unit) {
   fields.forEach((el, i) => { if (Number.isFinite(rad[i]) && el.value !== "") exact(el, angleText(rad[i]), rad[i]); });
   if (!state.model) return;
   renderSliders(state.model.joints, state.q, onSlider, setHot);
-  renderDH(state.model, null);
+  renderDH(state.model, state.ee);
   if (state.scene) { showTool(state.scene); $("description").textContent = describe(state.model, state.scene, state.ee); }
 }
 
@@ -596,6 +596,7 @@ function wire() {
   $("show-grid").addEventListener("change", (e) => view.setVisible({ grid: e.target.checked }));
   $("ee").addEventListener("change", () => {
     state.ee = $("ee").value;
+    renderDH(state.model, state.ee);
     if (state.scene) { showTool(state.scene); $("description").textContent = describe(state.model, state.scene, state.ee); }
     targetFromTool();
     $("symbolic").innerHTML = "";
