@@ -10,7 +10,7 @@ from numpy.typing import NDArray
 
 from acdm.description.obstacles import Obstacle
 from acdm.errors import ModelError, NotSupportedError
-from acdm.exact import parse_real
+from acdm.exact import parse_input
 from acdm.robots.closed import ParallelRobot
 from acdm.robots.dispatch import load
 from acdm.robots.serial import Robot
@@ -29,8 +29,9 @@ def add_end_effector_option(p: argparse.ArgumentParser) -> None:
 
 def load_robot(args: argparse.Namespace) -> Robot | ParallelRobot:
     """The robot named by ``args.file``, as :func:`acdm.load` decides: a
-    :class:`~acdm.robots.closed.ParallelRobot` when it closes loops."""
-    return load(args.file)
+    :class:`~acdm.robots.closed.ParallelRobot` when it closes loops; the catalogs it names
+    may also be in the folders of ``--allow-path``."""
+    return load(args.file, allow_paths=getattr(args, "allow_path", None) or ())
 
 
 def load_serial(args: argparse.Namespace) -> Robot:
@@ -59,7 +60,7 @@ def parse_q(text: str, dof: int, *, degrees: bool, kinds: tuple[str, ...]) -> ND
     values = []
     for i, item in enumerate(items):
         try:
-            v = float(parse_real(item, angle=kinds[i] == "R"))
+            v = float(parse_input(item, angle=kinds[i] == "R"))
         except Exception as exc:  # ParseError: report which value
             raise ModelError(f"--q value {i + 1} ({item!r}) is not a number: {exc}") from None
         if degrees and kinds[i] == "R" and not item.endswith(("deg", "°", "rad")):

@@ -42,7 +42,7 @@ from acdm.description.obstacles import Obstacle
 from acdm.documents.validation import raise_validation_error
 from acdm.documents.yamlsource import Document, load_document
 from acdm.errors import CatalogError, FileError, ParseError, RobotFileError
-from acdm.exact import Real, parse_real
+from acdm.exact import Real, input_problem, parse_input
 
 __all__ = ["ObstacleSpec", "load_obstacles", "read_obstacles"]
 
@@ -198,9 +198,12 @@ def read_number(value: Number, where: KeyPath, angle: bool, degrees: bool,
     try:
         if isinstance(value, str):
             text = value.strip()
-            result = parse_real(text, angle=angle)
+            result = parse_input(text, angle=angle)
             explicit = angle and text.endswith(("deg", "°", "rad"))
         else:
+            problem = input_problem(value)
+            if problem is not None:
+                raise ValueError(problem)
             result, explicit = Real.of(value), False
     except (ParseError, ValueError) as exc:
         what = "an angle such as 0, pi/2 or 90 deg" if angle else "a number"
