@@ -117,6 +117,15 @@ class Page:
             f"(el) => {{ el.value = '{value}'; el.dispatchEvent(new Event('input')); }}")
         self.idle()
 
+    def drop_file(self, name: str, text: str) -> None:
+        """Drop a file of ``text`` named ``name`` on the page, as a user drags one in."""
+        self.pg.evaluate("""([name, text]) => {
+            const dt = new DataTransfer();
+            dt.items.add(new File([text], name, { type: "text/yaml" }));
+            window.dispatchEvent(new DragEvent("drop", { dataTransfer: dt }));
+        }""", [name, text])
+        self.idle()
+
     def tool(self) -> tuple[np.ndarray, np.ndarray]:
         el = self.pg.locator("#tool")
         return (np.array(json.loads(el.get_attribute("data-xyz"))),
@@ -398,12 +407,7 @@ def test_open_and_drop_a_robot_file(desktop: Page) -> None:
     desktop.idle()
     assert desktop.text("#status").startswith("opened scara-4dof.yaml: scara-4dof")
     text = (EXAMPLES / "cylindrical-5dof.yaml").read_text("utf-8")
-    desktop.evaluate("""(text) => {
-        const dt = new DataTransfer();
-        dt.items.add(new File([text], "mine.yaml", { type: "text/yaml" }));
-        window.dispatchEvent(new DragEvent("drop", { dataTransfer: dt }));
-    }""", text)
-    desktop.idle()
+    desktop.drop_file("mine.yaml", text)
     assert desktop.text("#status").startswith("opened mine.yaml: cylindrical-5dof")
     assert desktop.locator("#drop").is_hidden()
     desktop.clean()
@@ -422,12 +426,7 @@ def test_symbolic_progress_and_cancel(desktop: Page, server: str) -> None:
     from tests.symbolic.chains import chain_mapping
 
     long = yaml.safe_dump(chain_mapping("side", 32), allow_unicode=True)
-    desktop.evaluate("""(text) => {
-        const dt = new DataTransfer();
-        dt.items.add(new File([text], "long.yaml", { type: "text/yaml" }));
-        window.dispatchEvent(new DragEvent("drop", { dataTransfer: dt }));
-    }""", long)
-    desktop.idle()
+    desktop.drop_file("long.yaml", long)
     killed = desktop.request.get(server + "/api/status").json()["killed"]
     desktop.locator("#sym-show").click()
     desktop.wait_for_selector("#sym-cancel:visible")
