@@ -346,6 +346,10 @@ def test_tree_ik_for_each_end_effector(page: Page) -> None:
         page.locator("#sym-show").click()
         page.wait_for_selector("#sym-status:has-text('done')")
         assert page.locator("#symbolic .katex-error").count() == 0
+        # A_i of each module on the way to this end effector, then T
+        shown = page.locator("#symbolic .equation").evaluate_all(
+            "(es) => es.map((e) => e.dataset.instance || 'T')")
+        assert shown == [*robot.symbolic(end_effector=ee).names, "T"]
     page.shot("tree-ik")
     page.clean()
 
@@ -432,6 +436,12 @@ def test_symbolic_progress_and_cancel(desktop: Page, server: str) -> None:
     desktop.wait_for_selector("#sym-cancel:visible")
     desktop.wait_for_selector("#sym-status:has-text('computing')")
     assert desktop.locator("#sym-progress").is_visible()
+    desktop.wait_for_selector("#symbolic .equation")  # the A_i came: T is being computed
+    deadline = 50
+    while desktop.request.get(server + "/api/status").json()["busy"] == 0:
+        deadline -= 1
+        assert deadline, "T was not being computed"
+        desktop.wait_for_timeout(100)
     desktop.locator("#sym-cancel").click()
     desktop.wait_for_selector("#sym-status:has-text('cancelled')")
     deadline = 50

@@ -412,6 +412,7 @@ function equation(box, eq) {
   div.tabIndex = 0;
   div.setAttribute("role", "math");
   div.setAttribute("aria-label", `${eq.name.replace(/[{}_]/g, "")} matrix`);
+  if (eq.instance) div.dataset.instance = eq.instance;  // the module of this A_i
   katex.render(`${eq.name} = ${eq.latex}`, div, { displayMode: true, throwOnError: false });
   box.appendChild(div);
 }
@@ -423,6 +424,7 @@ async function showSymbolic() {
   const started = performance.now();
   const progress = $("sym-progress"), cancel = $("sym-cancel"), note = $("sym-status");
   progress.hidden = false; cancel.hidden = false;
+  note.textContent = "computing…";
   const tick = setInterval(() => { note.textContent = `computing… ${((performance.now() - started) / 1000).toFixed(1)} s`; }, 250);
   const body = { robot: state.robot, end_effector: state.ee };
   try {
@@ -600,6 +602,7 @@ function wire() {
     if (state.scene) { showTool(state.scene); $("description").textContent = describe(state.model, state.scene, state.ee); }
     targetFromTool();
     $("symbolic").innerHTML = "";
+    $("sym-status").textContent = "";
     if (state.model.kind !== "closed chain") refreshTorque();
   });
   $("mode").addEventListener("change", () => refreshScene({ search: true, mode: Number($("mode").value) }));
