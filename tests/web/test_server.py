@@ -148,3 +148,41 @@ def test_non_finite_values_are_400(app: Any, value: bytes) -> None:
         response = c.post("/api/fk", content=b'{"robot": {}, "q": [' + value + b"]}",
                           headers={"content-type": "application/json"})
     assert response.status_code == 400 and response.json()["error"]["message"]
+
+
+@pytest.mark.skipif(not os.path.isdir("/proc/self/fd"), reason="needs Linux's /proc")
+def test_forked_workers_hold_no_socket_of_the_server() -> None:
+    """A worker forked while the server has a listening socket and a client connection
+    holds neither (else a connection the server closes would stay open for its client)."""
+    from acdm.web.workers import WorkerPool
+
+    def sockets(pid: int | str) -> set[str]:
+        out = set()
+        for fd in os.listdir(f"/proc/{pid}/fd"):
+            try:
+                link = os.readlink(f"/proc/{pid}/fd/{fd}")
+            except FileNotFoundError:  # the listing's own descriptor
+                continue
+            if link.startswith("socket:"):
+                out.add(link)
+        return out
+
+    listener = socket.create_server(("127.0.0.1", 0))
+    client = socket.create_connection(listener.getsockname())
+    accepted, _ = listener.accept()
+    pool = WorkerPool(None, size=1, max_size=1)
+    try:
+        pool.start()
+        server_side = {f"socket:[{os.fstat(s.fileno()).st_ino}]"
+                       for s in (listener, accepted)}
+        assert server_side <= sockets("self")
+        (pid,) = pool.stats()["pids"]
+        deadline = time.monotonic() + 10  # (the worker lets go of them as it starts)
+        while sockets(pid) & server_side and time.monotonic() < deadline:
+            time.sleep(0.05)
+        held = sockets(pid)
+        assert held and not held & server_side  # its own pipe only
+    finally:
+        pool.close()
+        for s in (client, accepted, listener):
+            s.close()

@@ -106,6 +106,30 @@ def _answer(config: Any, fn: Job, args: tuple[Any, ...]) -> tuple[str, Any]:
                        f"({type(error).__name__}); please report it with the robot file"}
 
 
+def _drop_inherited_sockets(keep: int) -> None:
+    """Let go of the server's sockets that a forked worker holds copies of (the listening
+    socket, the clients' connections): else a connection the server closes stays open
+    for the client while the worker lives. Each is replaced by ``/dev/null`` rather
+    than closed, so that a stale socket object of the parent that closes its number
+    later cannot close a file the worker opened since."""
+    import os
+    import stat
+
+    if not os.path.isdir("/proc/self/fd"):
+        return
+    null = os.open(os.devnull, os.O_RDWR)
+    try:
+        for name in os.listdir("/proc/self/fd"):
+            fd = int(name)
+            if fd < 3 or fd in (keep, null):
+                continue
+            with contextlib.suppress(OSError):  # (the listing's own descriptor is gone)
+                if stat.S_ISSOCK(os.fstat(fd).st_mode):
+                    os.dup2(null, fd)
+    finally:
+        os.close(null)
+
+
 def _serve(config: Any, conn: Connection, inherited: list[int]) -> None:
     """A worker's loop: read a job, send its answer; end when the server goes.
 
@@ -116,6 +140,8 @@ def _serve(config: Any, conn: Connection, inherited: list[int]) -> None:
     for fd in inherited:
         with contextlib.suppress(OSError):
             os.close(fd)
+    if inherited:  # forked
+        _drop_inherited_sockets(keep=conn.fileno())
     while True:
         try:
             fn, args = conn.recv()
