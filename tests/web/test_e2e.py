@@ -463,6 +463,11 @@ def test_hover_links_terms_rows_and_the_view(desktop: Page) -> None:
     assert desktop.locator(".label3d.hot").count() == 1
     label = desktop.locator(".label3d[data-instance=R2]")
     assert label.inner_html() == "R<sup>2</sup>"  # the position number raised
+    label.hover()  # and from the view: its term, binding row and slider
+    for row in ("#canonical .term[data-term=R2]", "#bindings tr[data-instance=R2]",
+                "#sliders .slider[data-instance=R2]"):
+        assert desktop.locator(f"{row}.hot").count() == 1, row
+    assert desktop.locator("#bindings tr.hot").count() == 1
     desktop.clean()
 
 
