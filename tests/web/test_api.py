@@ -19,7 +19,7 @@ from acdm.web.api import Limits, WebConfig
 from acdm.web.server import create_app
 from tests.kinematics.paper import table2
 from tests.symbolic.chains import chain_mapping
-from tests.web.conftest import EXAMPLES, paper_mapping
+from tests.web.conftest import EXAMPLES, local_client, paper_mapping
 
 
 def paper_robot() -> Robot:
@@ -212,8 +212,8 @@ def test_exports_of_closed_chains(client: TestClient, name: str) -> None:
     assert report.status_code == 200 and "closed chain" in report.text
     urdf = client.post("/api/export/urdf", json={"robot": mapping})
     assert urdf.status_code == 422 and "URDF holds kinematic trees only" in urdf.text
-    view = client.post("/api/model", json={"robot": mapping})  # the views still refuse
-    assert view.status_code == 422 and "export works" in view.text
+    view = client.post("/api/model", json={"robot": mapping})  # and the page shows it
+    assert view.status_code == 200 and view.json()["kind"] == "closed chain"
 
 
 # -- bad input ------------------------------------------------------------------------------
@@ -275,18 +275,13 @@ def with_modules(**changes: Any) -> dict[str, Any]:
     (with_modules(expression="R1 · R2)"), "unmatched ')'"),
     (with_modules(modules={"R1": {"type": "Nope"}, "R2": {"type": "Type1"}, "R3": {},
                            "R4": {}, "R5": {}, "R6": {}}), "Nope"),
-    (with_modules(catalogs=["/etc/passwd"]), "cannot name catalog files"),
+    (with_modules(catalogs=["/etc/passwd"]), "cannot name the catalog file '/etc/passwd'"),
+    (with_modules(catalogs="x"), "catalogs must be a list"),
     (with_modules(expression="R1 · " * 450 + "R2"), "at most 2000"),
     ({"modules": {}}, "expression"),
 ])
 def test_bad_robots_are_422(client: TestClient, robot: dict[str, Any], words: str) -> None:
     assert words in error_of(post(client, "/api/model", {"robot": robot}), 422)["message"]
-
-
-def test_closed_chain_robot_is_422(client: TestClient) -> None:
-    mapping = yaml.safe_load((EXAMPLES / "delta.yaml").read_text(encoding="utf-8"))
-    assert "closed-chain" in error_of(post(client, "/api/model", {"robot": mapping}),
-                                      422)["message"]
 
 
 def test_download_name_is_safe(client: TestClient) -> None:
@@ -303,7 +298,7 @@ def test_wrong_q_length_is_422(client: TestClient) -> None:
 def test_computation_time_is_bounded(warmed: None) -> None:
     app = create_app(WebConfig(limits=Limits(seconds=0.05)))
     mapping = chain_mapping("side", 32)  # about a second: T of 32 joints and its LaTeX
-    with TestClient(app) as c:
+    with local_client(app) as c:
         err = error_of(post(c, "/api/symbolic", {"robot": mapping}), 503)
     assert "longer than 0.05 s" in err["message"]
 
@@ -353,7 +348,7 @@ def test_meshes_of_a_module_set(warmed: None) -> None:
     app = create_app(WebConfig(catalogs=tuple(catalogs), initial=initial,
                                limits=Limits(seconds=60.0)))
     mapping = dict(initial)  # the page's robot: the server holds the catalogs
-    with TestClient(app) as c:
+    with local_client(app) as c:
         scene = post(c, "/api/scene", {"robot": mapping}).json()
         meshes = post(c, "/api/meshes", {"robot": mapping}).json()["meshes"]
     ids = {s["mesh"] for s in scene["shapes"] if s["mesh"] is not None}
