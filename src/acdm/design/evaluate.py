@@ -17,35 +17,34 @@ the cheapest build plan from that robot (:func:`acdm.reconfiguration`).
 
 Stages: ``model`` (the robot cannot be built), ``ratings`` (a joint's ratings are
 unknown), ``reach`` (a target beyond the reach bound), ``ik`` (not reached), ``limits``,
-``torque``, ``workspace``; ``ok`` for a feasible candidate.
+``torque``, ``workspace``, ``collision`` (with ``collision_free``: a module touches
+another or an obstacle), ``motion`` (a path's speeds or torques); ``ok`` for a feasible
+candidate.
 """
 
 from __future__ import annotations
 
 import hashlib
-import os
-import tempfile
 import time
 from collections.abc import Sequence
-from dataclasses import dataclass
-from pathlib import Path
+from dataclasses import dataclass, replace
 from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
 
+from acdm.design.build import build_robot, catalog_paths
 from acdm.design.enumerate import Candidate
 from acdm.design.inventory import Inventory
 from acdm.design.task import Task
+from acdm.design.trees import TreeCandidate
 from acdm.errors import AcdmError
-from acdm.io.robot_file import load_description
 from acdm.robot import Robot
 
-__all__ = ["Evaluation", "Problem", "build_robot", "catalog_paths", "evaluate"]
+__all__ = ["Evaluation", "Problem", "build_robot", "catalog_paths", "evaluate", "evaluate_many"]
 
 Array = NDArray[np.float64]
 _TOL = 1e-9
-_CATALOG_DIR: dict[str, str] = {}
 
 
 @dataclass(frozen=True)
@@ -87,6 +86,8 @@ class Evaluation:
         seconds: Time the evaluation took.
         changes: Cost of the build plan from the task's current robot (feasible
             candidates, when the task has one), or ``None``.
+        cycle_time: Total duration of the task's paths (s), or ``None``.
+        energy: Mechanical energy along the paths (J), or ``None``.
     """
 
     key: str
@@ -104,49 +105,21 @@ class Evaluation:
     solutions: tuple[tuple[float, ...], ...] = ()
     seconds: float = 0.0
     changes: float | None = None
+    cycle_time: float | None = None
+    energy: float | None = None
 
     def objective(self, name: str) -> float | None:
         """The value of objective ``name`` (see :data:`acdm.design.task.OBJECTIVES`)."""
         value: float | None = {"modules": float(self.modules), "dof": float(self.dof),
                                "mass": self.mass, "manipulability": self.manipulability,
                                "torque_margin": self.torque_margin,
-                               "changes": self.changes}[name]
+                               "changes": self.changes, "cycle_time": self.cycle_time,
+                               "energy": self.energy}[name]
         return value
 
     def identical(self, other: Evaluation) -> bool:
         """Equal outcome, ignoring the timing."""
         return {**self.__dict__, "seconds": 0} == {**other.__dict__, "seconds": 0}
-
-
-def catalog_paths(inventory: Inventory) -> tuple[str, ...]:
-    """Paths of the inventory's user catalogs on this machine: the original files when
-    they are there unchanged, else copies written once per process to a temporary
-    directory (workers of a remote cluster)."""
-    out = []
-    for cat in inventory.catalogs:
-        found = _CATALOG_DIR.get(cat.digest)
-        if found is None:
-            path = Path(cat.path)
-            try:
-                same = path.is_file() and hashlib.sha256(
-                    path.read_text("utf-8").encode()).hexdigest() == cat.digest
-            except OSError:
-                same = False
-            if not same:
-                folder = Path(tempfile.gettempdir()) / f"acdm-design-{os.getpid()}"
-                folder.mkdir(exist_ok=True)
-                path = folder / f"{cat.digest[:16]}{cat.suffix}"
-                path.write_text(cat.text, "utf-8")
-            found = _CATALOG_DIR[cat.digest] = str(path)
-        out.append(found)
-    return tuple(out)
-
-
-def build_robot(inventory: Inventory, candidate: Candidate) -> Robot:
-    """The candidate as a :class:`~acdm.robot.Robot`, built from its robot file data."""
-    data = candidate.robot_mapping(inventory.length_unit, tool=inventory.tool,
-                                   catalogs=catalog_paths(inventory))
-    return Robot(load_description(data))
 
 
 def _vec(v: Array) -> str:
@@ -164,26 +137,45 @@ class _Checker:
         self.rated = np.array([lim.rated_effort or np.nan for lim in robot.limits])
         self.payload = Payload(task.payload_kg, task.payload_com) if task.payload_kg else None
         self.unit = robot.units.length
+        ends = robot.end_effectors
+        self.arms: tuple[str | None, ...] = (None,) if len(ends) == 1 else tuple(ends)
+        self.arm: dict[int, str | None] = {}  # the arm that reached each target
 
     def solve(self, indices: Sequence[int], seed: int) -> list[Any]:
         """IK of the given targets (grouped by mask and tolerance), one result each."""
-        task, out = self.task, {}
+        task = self.task
+        out: dict[int, Any] = {}
         groups: dict[tuple[Any, ...], list[int]] = {}
         for i in indices:
             t = task.targets[i]
             groups.setdefault((t.mask, t.tol_position, t.tol_rotation), []).append(i)
         for (mask, tp, tr), members in groups.items():
             poses = np.stack([task.targets[i].pose for i in members])
-            res = self.robot.ikine_batch(poses, mask=list(mask), restarts=task.ik.restarts,
-                                         seed=seed, tol=(tp, tr),
-                                         max_iterations=task.ik.max_iterations, workers=1)
-            out.update({i: res[k] for k, i in enumerate(members)})
+            for arm in self.arms:  # a tree: the first arm that reaches the target
+                left = [k for k, i in enumerate(members) if not (i in out and out[i].success)]
+                if not left:
+                    break
+                res = self.robot.ikine_batch(poses[left], mask=list(mask),
+                                             restarts=task.ik.restarts, seed=seed, tol=(tp, tr),
+                                             end_effector=arm,
+                                             max_iterations=task.ik.max_iterations, workers=1)
+                for k, r in zip(left, res, strict=True):
+                    if members[k] not in out or r.success:
+                        out[members[k]] = r
+                        self.arm[members[k]] = arm
         return [out[i] for i in indices]
 
-    def torque(self, Q: Array) -> Array:
-        """``|τ| / rated`` per target and joint, ``(N, dof)``."""
-        tau = np.atleast_2d(self.robot.gravload(Q, payload=self.payload,
-                                                gravity=self.task.gravity))
+    def torque(self, Q: Array, arms: Sequence[str | None] | None = None) -> Array:
+        """``|τ| / rated`` per target and joint, ``(N, dof)``; on a tree the payload
+        hangs on the arm that reached the target (``arms``, one per row of ``Q``)."""
+        if arms is None or self.payload is None or len(self.arms) == 1:
+            tau = np.atleast_2d(self.robot.gravload(Q, payload=self.payload,
+                                                    gravity=self.task.gravity))
+        else:
+            tau = np.stack([self.robot.gravload(q, payload=replace(self.payload,
+                                                                    end_effector=arm),
+                                                gravity=self.task.gravity)
+                            for q, arm in zip(Q, arms, strict=True)])
         ratio: Array = np.abs(tau) / self.rated
         return ratio
 
@@ -196,7 +188,7 @@ class _Checker:
         frames = self.robot.fkine_all(q)
         names = ["base", *(i.name for i in self.robot.instances)]
         points = [*zip(names, frames[:, :3, 3], strict=True),
-                  ("tool", self.robot.fkine(q)[:3, 3])]
+                  *(("tool", self.robot.fkine(q, arm)[:3, 3]) for arm in self.arms)]
         slack = _TOL * max(1.0, float(np.abs(np.concatenate([lo, hi])).max()))
         for name, p in points:
             if np.any(p < lo - slack) or np.any(p > hi + slack):
@@ -212,7 +204,7 @@ def _reject(base: dict[str, Any], stage: str, reason: str, t0: float) -> Evaluat
                       seconds=time.perf_counter() - t0)
 
 
-def evaluate(problem: Problem, candidate: Candidate) -> Evaluation:
+def evaluate(problem: Problem, candidate: Candidate | TreeCandidate) -> Evaluation:
     """Evaluate ``candidate`` (see the module docstring). Never raises for a bad
     candidate: every failure is a rejected record with its reason."""
     t0 = time.perf_counter()
@@ -259,7 +251,8 @@ def evaluate(problem: Problem, candidate: Candidate) -> Evaluation:
             solved.append((i, r.q))
         if not solved:
             continue
-        ratio = checker.torque(np.stack([q for _, q in solved]))
+        ratio = checker.torque(np.stack([q for _, q in solved]),
+                               [checker.arm.get(i) for i, _ in solved])
         for (i, q), row in zip(solved, ratio, strict=True):
             target = task.targets[i]
             worst = int(np.argmax(row))
@@ -276,6 +269,13 @@ def evaluate(problem: Problem, candidate: Candidate) -> Evaluation:
             if box:
                 why[i] = ("workspace", f"at {target.name}, {box}")
                 continue
+            if task.collision_free:
+                from acdm.design.checks import collision_reason
+
+                hit = collision_reason(robot, q, task.obstacles)
+                if hit:
+                    why[i] = ("collision", f"at {target.name}, {hit}")
+                    continue
             solution[i], ratios[i] = q, row
     missing = [i for i in range(n) if i not in solution]
     if missing:
@@ -284,15 +284,48 @@ def evaluate(problem: Problem, candidate: Candidate) -> Evaluation:
             reason += f" (and {len(missing) - 1} more target(s) failed)"
         return _reject(base, stage, reason, t0)
     Q = np.stack([solution[i] for i in range(n)])
-    changes = None
-    if task.current is not None:
-        from acdm.reconfig.api import reconfiguration
+    from acdm.design.checks import after_targets
 
-        changes = reconfiguration(task.current, robot.description).cost
-    manip = np.atleast_1d(robot.manipulability(Q))
+    stage, reason, extra = after_targets(problem, robot, Q)
+    if stage:
+        return _reject(base, stage, reason, t0)
+    manip = np.array([robot.manipulability(Q[i], checker.arm.get(i)) for i in range(n)])
     margin = 1.0 - float(np.max(np.stack([ratios[i] for i in range(n)])))
     return Evaluation(**base, feasible=True, stage="ok", reason="",
                       manipulability=round(float(np.min(manip)), 12),
                       torque_margin=round(margin, 12),
                       solutions=tuple(tuple(round(float(v), 12) for v in q) for q in Q),
-                      seconds=time.perf_counter() - t0, changes=changes)
+                      seconds=time.perf_counter() - t0, **extra)
+
+
+def _base_fields(problem: Problem, candidate: Candidate | TreeCandidate) -> dict[str, Any]:
+    inv = problem.inventory
+    mass = sum(inv.stock[inv.index(t)].mass for t in candidate.types)
+    return {"key": candidate.key, "index": candidate.index, "expression": candidate.expression,
+            "types": candidate.types, "modules": candidate.modules, "dof": candidate.dof,
+            "mass": round(mass, 9)}
+
+
+def evaluate_many(problem: Problem, candidates: Sequence[Candidate | TreeCandidate]
+                  ) -> list[Evaluation]:
+    """Evaluate a batch: on numeric chains in one compiled IK call
+    (:mod:`acdm.design.fast`) when the inventory's types allow it, else one robot each
+    (:func:`evaluate`). ``seconds`` is the batch's time shared out evenly."""
+    from acdm.design.checks import task_checks
+    from acdm.design.fast import evaluate_chains
+    from acdm.design.numeric import numeric_kit
+
+    if not candidates:
+        return []
+    t0 = time.perf_counter()
+    if problem.inventory.arms > 1 or numeric_kit(problem.inventory) is None:
+        return [evaluate(problem, c) for c in candidates]
+    serial = [c for c in candidates if isinstance(c, Candidate)]
+    records = evaluate_chains(problem, serial, task_checks(problem))
+    each = (time.perf_counter() - t0) / len(candidates)
+    out = []
+    for c, r in zip(serial, records, strict=True):
+        feasible = r.get("stage") == "ok"
+        out.append(Evaluation(**_base_fields(problem, c), feasible=feasible,
+                              **{"seconds": each, **r}))
+    return out

@@ -13,8 +13,8 @@ from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
-from acdm.design.enumerate import candidate_from_key
 from acdm.design.evaluate import Evaluation
+from acdm.design.space import from_key
 from acdm.design.task import OBJECTIVES
 from acdm.io.robot_writer import dump_yaml
 
@@ -23,7 +23,7 @@ __all__ = ["UNITS", "plot_pareto", "ranked_rows", "ranked_table", "template_json
 
 #: Display unit of each objective.
 UNITS = {"modules": "", "dof": "", "mass": "kg", "manipulability": "", "torque_margin": "",
-         "changes": ""}
+         "changes": "", "cycle_time": "s", "energy": "J"}
 
 Ranked = Sequence[tuple[int, Evaluation]]
 
@@ -37,7 +37,7 @@ def _fmt(name: str, value: float | None) -> str:
         return f"{value:g}"
     if name == "torque_margin":
         return f"{value:.1%}"
-    if name == "mass":
+    if name in ("mass", "cycle_time"):
         return f"{value:.2f}"
     return f"{value:.4g}"
 
@@ -63,10 +63,11 @@ def ranked_table(ranked: Ranked, objectives: Sequence[str], top: int | None = 10
     rows = []
     for r, (layer, e) in enumerate(ranked[:top] if top else ranked, start=1):
         types = ", ".join(f"{n}={t}" for n, t in zip(
-            candidate_from_key(e.key).names, e.types, strict=True))
+            from_key(e.key).names, e.types, strict=True))
+        attach = e.key.partition(" | attach ")[2]  # a tree's arms: on which surfaces
         rows.append([str(r), "*" if layer == 0 else str(layer),
                      *(_fmt(n, e.objective(n)) for n in objectives),
-                     f"{e.expression}   [{types}]"])
+                     f"{e.expression}   [{types}]" + (f"  attach {attach}" if attach else "")])
     widths = [max(len(h), *(len(row[i]) for row in rows)) for i, h in enumerate(heads)]
     lines = ["  ".join(h.ljust(w) for h, w in zip(heads, widths, strict=True)).rstrip()]
     lines += ["  ".join(c.ljust(w) for c, w in zip(row, widths, strict=True)).rstrip()
@@ -157,7 +158,7 @@ def write_robots(ranked: Ranked, folder: str | os.PathLike[str], count: int,
     for r, (layer, e) in enumerate(ranked[:count], start=1):
         values = ", ".join(f"{n} = {_fmt(n, e.objective(n))}" for n in objectives)
         where = "Pareto front" if layer == 0 else f"Pareto layer {layer}"
-        data = candidate_from_key(e.key, e.index).robot_mapping(
+        data = from_key(e.key, e.index).robot_mapping(
             str(template.get("length_unit", "mm")), tool=template.get("tool"),
             catalogs=tuple(catalogs), name=f"design-{r:02d}",
             description=f"acdm design rank {r} ({where}): {values}")

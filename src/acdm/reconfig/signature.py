@@ -50,7 +50,8 @@ from acdm.kinematics.chain import fk_all
 from acdm.kinematics.limits import JointLimit, joint_limits
 from acdm.kinematics.model import KinematicModel, build_model
 
-__all__ = ["FULL_TURN", "Mechanism", "canonical_q", "mechanism_signature"]
+__all__ = ["FULL_TURN", "ChainFeatures", "Mechanism", "canonical_q", "chain_features",
+           "features_signature", "mechanism_signature"]
 
 Array = NDArray[np.float64]
 
@@ -102,6 +103,7 @@ class _Joint:
     axis: Array   # in the frame after the joint step
     point: Array  # length unit, same frame
     full: bool
+    end: int = 1 << 62  # frames [frame, end) move with it
 
 
 def _rotation(u: Array, angle: float) -> Array:
@@ -109,6 +111,11 @@ def _rotation(u: Array, angle: float) -> Array:
     K = np.array([[0.0, -u[2], u[1]], [u[2], 0.0, -u[0]], [-u[1], u[0], 0.0]])
     R: Array = np.eye(3) + math.sin(angle) * K + (1 - math.cos(angle)) * (K @ K)
     return R
+
+
+def _norm(v: Array) -> float:
+    """``np.linalg.norm`` of a 3-vector (the same number, without its overhead)."""
+    return math.sqrt(float(v @ v))
 
 
 def _perp(v: Array, u: Array) -> Array:
@@ -127,42 +134,95 @@ class _Feature:
     com: Array | None = None
 
 
+@dataclass(frozen=True, eq=False)
+class ChainFeatures:
+    """What the signature reads of a serial chain, as plain numbers (length unit, rad):
+    built from a robot (:func:`chain_features`) or directly by a numeric builder (the
+    design search's, which skips the robot file).
+
+    Attributes:
+        unit: The length unit.
+        instances: Number of module instances.
+        frames: ``(F, 4, 4)`` the chain's step frames at ``q = 0`` (as
+            :func:`acdm.kinematics.chain.fk_all` gives them: the start frame, then one
+            frame after each step; the last is the tool frame).
+        joints: Per joint: the frame after its step, ``"R"``/``"D"``, its axis and a
+            point on it in that frame, and its lower and upper limit, rated and peak
+            effort (``None`` when unknown).
+        bodies: Per body: the frame it is attached to, its mass (kg) and its centre in
+            that frame (length unit).
+        junctions: The frame of each module's output (where the next module joins).
+        joint_ends: For a tree flattened into one list of frames: per joint, the end
+            (exclusive) of the frames it moves; ``None``: every later frame (a chain).
+        tools: The tool frames (``None``: the last frame).
+    """
+
+    unit: str
+    instances: int
+    frames: Array
+    joints: tuple[tuple[int, str, Array, Array, float, float, float | None, float | None], ...]
+    bodies: tuple[tuple[int, float, Array], ...]
+    junctions: tuple[int, ...]
+    joint_ends: tuple[int, ...] | None = None
+    tools: tuple[int, ...] | None = None
+
+
+def chain_features(robot: Mechanism | RobotDescription) -> ChainFeatures:
+    """The :class:`ChainFeatures` of a serial robot.
+
+    Raises:
+        NotSupportedError: The robot is not a serial chain.
+    """
+    robot = _mechanism(robot)
+    model = robot.model
+    if not model.is_serial:
+        raise NotSupportedError("the kinematic signature is defined for serial robots")
+    chain = model.chain(0)
+    frames = fk_all(chain, np.zeros(chain.dof)).copy()
+    bm = robot.bodies
+    metres = bm.metres
+    joints = tuple((jp.frame, jp.kind, np.array(jp.axis), np.array(jp.point) / metres,
+                    float(lim.lower), float(lim.upper), lim.rated_effort, lim.peak_effort)
+                   for jp, lim in zip(bm.joints, robot.limits, strict=True))
+    bodies = tuple((b.frame, b.mass, np.array(b.com) / metres) for b in bm.bodies)
+    ends, offset = [], len(model.base)
+    for index in model.branches[0].segments:
+        offset += len(model.segments[index].steps)
+        ends.append(offset)
+    return ChainFeatures(robot.description.units.length, len(robot.description.instances),
+                         frames, joints, bodies, tuple(ends))
+
+
 class _Features:
     """The chain's frames at the current pose and the features read from them."""
 
-    def __init__(self, robot: Mechanism) -> None:
-        model = robot.model
-        if not model.is_serial:
-            raise NotSupportedError("the kinematic signature is defined for serial robots")
-        chain = model.chain(0)
-        self.frames: Array = fk_all(chain, np.zeros(chain.dof)).copy()
-        bm = robot.bodies
-        metres = bm.metres
+    def __init__(self, data: ChainFeatures) -> None:
+        self.frames: Array = np.array(data.frames, dtype=np.float64)
         self.scale = max(1.0, float(np.abs(self.frames[:, :3, 3]).max()))
-        self.joints = [
-            _Joint(jp.frame, jp.kind, np.array(jp.axis), np.array(jp.point) / metres,
-                   jp.kind == "R" and lim.upper - lim.lower >= FULL_TURN)
-            for jp, lim in zip(bm.joints, robot.limits, strict=True)]
-        self.bodies = [(b.frame, b.mass, np.array(b.com) / metres) for b in bm.bodies]
-        ends, offset = [], len(model.base)
-        for index in model.branches[0].segments:
-            offset += len(model.segments[index].steps)
-            ends.append(offset)
-        self.junctions = ends
+        ends = data.joint_ends or (len(self.frames),) * len(data.joints)
+        self.joints = [_Joint(frame, kind, np.asarray(axis, dtype=np.float64),
+                              np.asarray(point, dtype=np.float64),
+                              kind == "R" and upper - lower >= FULL_TURN, end)
+                       for (frame, kind, axis, point, lower, upper, _, _), end
+                       in zip(data.joints, ends, strict=True)]
+        self.tools = list(data.tools) if data.tools is not None else [len(self.frames) - 1]
+        self.bodies = [(f, m, np.asarray(c, dtype=np.float64)) for f, m, c in data.bodies]
+        self.junctions = list(data.junctions)
+        items = [_Feature(j.frame, 0, joint=j) for j in self.joints]
+        items += [_Feature(f, 1, com=c) for f, _, c in self.bodies]
+        items += [_Feature(f, 2) for f in self.junctions]
+        items += [_Feature(f, 3) for f in self.tools]
+        items.sort(key=lambda t: (t.frame, t.rank))
+        self.features = items
 
     def axis(self, j: _Joint) -> tuple[Array, Array]:
         """World direction and a world point of joint ``j``'s axis."""
         F = self.frames[j.frame]
         return F[:3, :3] @ j.axis, F[:3, :3] @ j.point + F[:3, 3]
 
-    def ordered(self, start: int) -> list[_Feature]:
-        """Features on frames ``≥ start`` in chain order."""
-        items = [_Feature(j.frame, 0, joint=j) for j in self.joints if j.frame >= start]
-        items += [_Feature(f, 1, com=c) for f, _, c in self.bodies if f >= start]
-        items += [_Feature(f, 2) for f in self.junctions if f >= start]
-        items.append(_Feature(len(self.frames) - 1, 3))
-        items.sort(key=lambda t: (t.frame, t.rank))
-        return items
+    def ordered(self, start: int, end: int = 1 << 62) -> list[_Feature]:
+        """Features on frames ``start ≤ frame < end`` in chain order."""
+        return [item for item in self.features if start <= item.frame < end]
 
     def direction(self, item: _Feature, u: Array, p: Array) -> Array | None:
         """The feature's direction away from the axis ``(u, p)``, or ``None`` if the
@@ -172,21 +232,35 @@ class _Features:
         if item.joint is not None:
             w, c = self.axis(item.joint)
             d = _perp(w, u)
-            if np.linalg.norm(d) > _ON_AXIS:
+            if _norm(d) > _ON_AXIS:
                 return d
             off = _perp(c - p, u)
-            return off if np.linalg.norm(off) > tol else None
+            return off if _norm(off) > tol else None
         point = F[:3, 3] if item.com is None else F[:3, :3] @ item.com + F[:3, 3]
         off = _perp(point - p, u)
-        if np.linalg.norm(off) > tol:
+        if _norm(off) > tol:
             return off
         if item.rank != 3:
             return None
         for column in (0, 1):  # the tool frame's orientation
             d = _perp(F[:3, column], u)
-            if np.linalg.norm(d) > _ON_AXIS:
+            if _norm(d) > _ON_AXIS:
                 return d
         return None  # pragma: no cover - x and y cannot both lie along u
+
+    def _coaxial_subtrees(self, j: _Joint, u: Array, p: Array) -> list[tuple[int, int]]:
+        """In a tree: the frames of the branches below ``j`` that a later full-turn joint
+        on ``j``'s own axis turns alone (their features would tie ``j``'s pose to that
+        joint's angle). Empty for a chain (every joint turns every later frame)."""
+        out = []
+        tol = _ON_AXIS * self.scale
+        for k in self.joints:
+            if k is j or not k.full or not (j.frame <= k.frame and k.end < j.end):
+                continue
+            w, c = self.axis(k)
+            if _norm(_perp(w, u)) <= _ON_AXIS * _norm(w) and _norm(_perp(c - p, u)) <= tol:
+                out.append((k.frame, k.end))
+        return out
 
     def canonicalise(self) -> Array:
         """Turn each full-turn rotary joint into the canonical pose (module docstring);
@@ -196,37 +270,43 @@ class _Features:
             if not j.full:
                 continue
             u, p = self.axis(j)
-            u = u / np.linalg.norm(u)
+            u = u / _norm(u)
             ref = _perp(np.array([1.0, 0.0, 0.0]), u)
-            if np.linalg.norm(ref) < 1e-6:
+            if _norm(ref) < 1e-6:
                 ref = _perp(np.array([0.0, 1.0, 0.0]), u)
-            ref /= np.linalg.norm(ref)
-            for item in self.ordered(j.frame):
-                if item.joint is j:
+            ref /= _norm(ref)
+            free = self._coaxial_subtrees(j, u, p)
+            for item in self.ordered(j.frame, j.end):
+                if item.joint is j or any(a <= item.frame < b for a, b in free):
                     continue
                 d = self.direction(item, u, p)
                 if d is not None:
-                    d = d / np.linalg.norm(d)
-                    angle = math.atan2(float(u @ np.cross(d, ref)), float(d @ ref))
+                    d = d / _norm(d)
+                    cross = (d[1] * ref[2] - d[2] * ref[1], d[2] * ref[0] - d[0] * ref[2],
+                             d[0] * ref[1] - d[1] * ref[0])
+                    angle = math.atan2(float(u @ np.array(cross)), float(d @ ref))
                     R = _rotation(u, angle)
                     X = np.eye(4)
                     X[:3, :3], X[:3, 3] = R, p - R @ p
-                    self.frames[j.frame:] = X @ self.frames[j.frame:]
+                    self.frames[j.frame:j.end] = X @ self.frames[j.frame:j.end]
                     q[k] = angle
                     break
         return q
 
 
 def _q(values: Array | float, step: float) -> tuple[int, ...]:
-    arr = np.atleast_1d(np.asarray(values, dtype=np.float64))
-    return tuple(int(v) for v in np.rint(arr / step))
+    if isinstance(values, float | int):
+        return (int(np.rint(values / step)),)
+    arr = np.asarray(values, dtype=np.float64).ravel()
+    out: list[int] = np.rint(arr / step).astype(np.int64).tolist()
+    return tuple(out)
 
 
 def canonical_q(robot: Mechanism | RobotDescription) -> Array:
     """The joint values of the canonical pose (module docstring): two robots with the
     same signature coincide at ``canonical_q(a) + q`` and ``canonical_q(b) + q`` for
     every ``q``."""
-    return _Features(_mechanism(robot)).canonicalise()
+    return _Features(chain_features(robot)).canonicalise()
 
 
 def mechanism_signature(robot: Mechanism | RobotDescription) -> str:
@@ -235,23 +315,26 @@ def mechanism_signature(robot: Mechanism | RobotDescription) -> str:
     Raises:
         NotSupportedError: The robot is not a serial chain.
     """
-    robot = _mechanism(robot)
-    f = _Features(robot)
+    return features_signature(chain_features(robot))
+
+
+def features_signature(data: ChainFeatures) -> str:
+    """The signature of a chain given by its :class:`ChainFeatures`
+    (:func:`mechanism_signature` of the robot they were read from)."""
+    f = _Features(data)
     f.canonicalise()
-    parts: list[object] = ["acdm-signature-1", robot.description.units.length,
-                           len(robot.description.instances)]
+    parts: list[object] = ["acdm-signature-1", data.unit, data.instances]
     link_of = sorted(j.frame for j in f.joints)
 
     def link(frame: int) -> int:
         return sum(1 for start in link_of if start <= frame)
 
-    for j, lim in zip(f.joints, robot.limits, strict=True):
+    for j, (*_, lower, upper, rated, peak) in zip(f.joints, data.joints, strict=True):
         u, p = f.axis(j)
         u = u / np.linalg.norm(u)
         foot = p - float(p @ u) * u if j.kind == "R" else p
-        limits = "full" if j.full else _q(np.array([lim.lower, lim.upper]), _VALUE_STEP)
-        ratings = tuple(_q(v, 1e-6) if v is not None else None
-                        for v in (lim.rated_effort, lim.peak_effort))
+        limits = "full" if j.full else _q(np.array([lower, upper]), _VALUE_STEP)
+        ratings = tuple(_q(v, 1e-6) if v is not None else None for v in (rated, peak))
         parts.append((j.kind, limits, ratings, _q(u, _DIRECTION_STEP),
                       _q(foot, _LENGTH_STEP)))
     links: dict[int, list[float]] = {}
@@ -269,7 +352,8 @@ def mechanism_signature(robot: Mechanism | RobotDescription) -> str:
         parts.append(("link", k, _q(m, _VALUE_STEP), _q(np.array(moment), _LENGTH_STEP)))
     for frame in f.junctions:
         parts.append(("at", link(frame), _q(f.frames[frame][:3, 3], _LENGTH_STEP)))
-    tool = f.frames[-1]
-    parts.append(("tool", _q(tool[:3, 3], _LENGTH_STEP), _q(tool[:3, :3].ravel(),
-                                                            _DIRECTION_STEP)))
+    for at in f.tools:
+        tool = f.frames[at]
+        parts.append(("tool", _q(tool[:3, 3], _LENGTH_STEP), _q(tool[:3, :3].ravel(),
+                                                                _DIRECTION_STEP)))
     return hashlib.blake2b(repr(parts).encode(), digest_size=16).hexdigest()
