@@ -33,4 +33,5 @@ def test_console_example_is_current(page: str, line: int, block: str) -> None:
     with examples.scratch() as folder:
         fresh = examples.render(block, Path(folder))
     assert examples.mask(fresh) == examples.mask(block), (
-        f"{page}:{line} is out of date: run python tools/make_docs_examples.py")
+        f"{page}:{line} is out of date: run python tools/make_docs_examples.py; this "
+        f"run printed:\n{fresh}")
