@@ -28,6 +28,7 @@ from acdm.ik.context import BranchContext, IKContext
 from acdm.ik.error import masked_errors, pose_error
 from acdm.ik.lm import DampedLeastSquares, LevenbergMarquardt
 from acdm.ik.options import IKOptions, check_targets
+from acdm.ik.ranges import wrap
 from acdm.ik.result import IKBatchResult
 from acdm.ik.solver import IKProblem, IKSolver, RawSolution
 from acdm.kinematics.forward import fkine
@@ -108,7 +109,8 @@ def _run(ik: IKContext, ctx: BranchContext, targets: Array, q0: Array | None,
 
 
 def _check_q0(ik: IKContext, q0: ArrayLike | None, n: int) -> Array | None:
-    """``q0`` as ``(n, dof)`` clipped into the limits, or ``None``."""
+    """``q0`` as ``(n, dof)`` brought into the ranges (rotary values by whole turns where
+    that lands inside, else clipped: :func:`acdm.ik.ranges.wrap`), or ``None``."""
     if q0 is None:
         return None
     arr = check_q(ik.model, q0)
@@ -117,8 +119,7 @@ def _check_q0(ik: IKContext, q0: ArrayLike | None, n: int) -> Array | None:
     elif arr.shape[0] != n:
         raise ModelError(f"q0 must have shape ({ik.dof},) or ({n}, {ik.dof}), got "
                          f"shape {arr.shape}")
-    out: Array = np.clip(arr, ik.qlim[0], ik.qlim[1])
-    return out
+    return wrap(arr, ik.qlim[0], ik.qlim[1], ik.revolute)
 
 
 def solve(ik: IKContext, targets: ArrayLike, q0: ArrayLike | None, options: IKOptions, *,

@@ -15,7 +15,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from acdm.ik import lm
+from acdm.ik import lm, ranges
 from acdm.ik import solver as base
 from acdm.ik.solver import IKSolver, RawSolution
 from acdm.kinematics.kernels import backend
@@ -59,7 +59,8 @@ def constants() -> tuple[Any, ...]:
     """The solver constants the kernels take, as they are now (:mod:`acdm.ik.solver`,
     :mod:`acdm.ik.lm`)."""
     return (base.MARGIN, base.STATIONARY, base.STALL_DECREASE, base.STALL_WINDOW,
-            lm.LAMBDA_ERROR, lm.DLS_DAMPING, lm.LAMBDA_MIN, lm.LAMBDA_MAX)
+            lm.LAMBDA_ERROR, lm.DLS_DAMPING, lm.LAMBDA_MIN, lm.LAMBDA_MAX, ranges.END_SHARE,
+            ranges.END_BAND)
 
 
 def settings(solver_class: type[IKSolver], tol_pos: float, tol_rot: float, max_iterations: int,
@@ -70,12 +71,13 @@ def settings(solver_class: type[IKSolver], tol_pos: float, tol_rot: float, max_i
     assert method is not None
     damping = lm.LAMBDA_ERROR if method == 0 else lm.DLS_DAMPING
     consts = (base.MARGIN, base.STATIONARY, base.STALL_DECREASE, base.STALL_WINDOW, damping,
-              lm.LAMBDA_MIN, lm.LAMBDA_MAX)
+              lm.LAMBDA_MIN, lm.LAMBDA_MAX, ranges.END_SHARE, ranges.END_BAND)
     key = (method, tol_pos, tol_rot, max_iterations, restarts, has_q0, consts)
     hit = _SETTINGS.get(key)
     if hit is None:
         cfg = np.array([tol_pos, tol_rot, base.MARGIN, base.STATIONARY, base.STALL_DECREASE,
-                        damping, lm.LAMBDA_MIN, lm.LAMBDA_MAX], dtype=np.float64)
+                        damping, lm.LAMBDA_MIN, lm.LAMBDA_MAX, ranges.END_SHARE,
+                        ranges.END_BAND], dtype=np.float64)
         icfg = np.array([method, max_iterations, restarts, base.STALL_WINDOW, int(has_q0)],
                         dtype=np.int64)
         hit = (cfg, icfg)

@@ -19,6 +19,7 @@ arrays) live and die with it and are never pickled.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 from typing import Any
 
 import numpy as np
@@ -89,6 +90,15 @@ class IKContext:
     def dof(self) -> int:
         """The robot's DOF."""
         return int(self.qlim.shape[1])
+
+    @cached_property
+    def revolute(self) -> NDArray[np.bool_]:
+        """``(dof,)`` True for a rotary joint, False for a prismatic one (read-only)."""
+        out = np.zeros(self.dof, dtype=bool)
+        for chain in compiled_model(self.model).branches:
+            out[chain.qindex] = chain.revolute
+        out.flags.writeable = False
+        return out
 
     @property
     def length_unit(self) -> str:

@@ -4,9 +4,11 @@ subclasses).
 Both take the step ``dq = S (J̃ᵀJ̃ + λI)⁻¹ J̃ᵀ ẽ`` on the scaled, weighted Jacobian
 ``J̃ = diag(row_scale) J S`` and error ``ẽ`` (solved in task space,
 ``S J̃ᵀ(J̃J̃ᵀ + λI)⁻¹ẽ``, for redundant robots), where ``S = diag(joint_scale)`` makes the
-joint variables dimensionless (:mod:`acdm.ik.solver`); they keep joint limits by
-projection (a joint at a limit whose step points out of the range is frozen for that
-step, the others re-solved; the result is clipped), and differ in how ``λ`` moves:
+joint variables dimensionless (:mod:`acdm.ik.solver`); they treat the joint ranges as
+geometry (:mod:`acdm.ik.ranges`: a rotary value that leaves its range is moved by whole
+turns when that lands inside; a joint on a range end whose step can be neither taken
+nor wrapped is frozen for that step and the others re-solved; what is still outside is
+clipped), and differ in how ``λ`` moves:
 
 - :class:`LevenbergMarquardt` damps by the error: ``λ = LAMBDA_ERROR · E`` with the
   current cost ``E = ½|ẽ|²``, within ``[LAMBDA_MIN, LAMBDA_MAX]``, and takes every step
@@ -29,6 +31,8 @@ import numpy as np
 from numpy.typing import NDArray
 
 from acdm.ik.damped import damped_solve
+from acdm.ik.ranges import blocked as blocked_joints
+from acdm.ik.ranges import wrap
 from acdm.ik.solver import IKSolver, IKState
 
 __all__ = [
@@ -54,8 +58,9 @@ DLS_DAMPING = 1e-4
 
 
 def dls_step(J: Array, e: Array, lam: Array, q: Array, lower: Array, upper: Array,
-             scale: Array, joint_scale: Array) -> Array:
-    """The damped least-squares step with joint limits, clipped: the next ``q``.
+             scale: Array, joint_scale: Array, revolute: NDArray[np.bool_]) -> Array:
+    """The damped least-squares step within the joint ranges (:mod:`acdm.ik.ranges`):
+    the next ``q``.
 
     Args:
         J: ``(M, 6, n)`` Jacobians (robot units).
@@ -67,17 +72,17 @@ def dls_step(J: Array, e: Array, lam: Array, q: Array, lower: Array, upper: Arra
         scale: ``(6,)`` row factors (:attr:`~acdm.ik.solver.IKProblem.row_scale`).
         joint_scale: ``(n,)`` column factors
             (:attr:`~acdm.ik.solver.IKProblem.joint_scale`).
+        revolute: ``(n,)`` True for a rotary joint (wrapped), False for a prismatic one.
     """
     Jw = J * scale[:, None] * joint_scale
     ew = e * scale
     dq = damped_solve(Jw, ew, lam) * joint_scale
-    blocked = ((q <= lower) & (dq < 0)) | ((q >= upper) & (dq > 0))
+    blocked = blocked_joints(q, dq, lower, upper, revolute)
     rows = np.flatnonzero(blocked.any(axis=1))
     if rows.size:
         Jb = Jw[rows] * ~blocked[rows][:, None, :]
         dq[rows] = damped_solve(Jb, ew[rows], lam[rows]) * joint_scale
-    out: Array = np.clip(q + dq, lower, upper)
-    return out
+    return wrap(q + dq, lower, upper, revolute)
 
 
 def error_damping(E: Array) -> Array:
@@ -106,7 +111,7 @@ class LevenbergMarquardt(IKSolver):
         """One LM iteration for targets ``idx``: every finite step is taken."""
         p = self.problem
         q = dls_step(state.J[idx], state.e[idx], state.lam[idx], state.q[idx], p.lower,
-                     p.upper, self.scale, self.joint_scale)
+                     p.upper, self.scale, self.joint_scale, self.revolute)
         T, J, e, E = self.evaluate(q, state.targets[idx])
         accept = np.isfinite(E)
         good = idx[accept]
@@ -130,6 +135,6 @@ class DampedLeastSquares(IKSolver):
         """One DLS iteration for targets ``idx``."""
         p = self.problem
         q = dls_step(state.J[idx], state.e[idx], state.lam[idx], state.q[idx], p.lower,
-                     p.upper, self.scale, self.joint_scale)
+                     p.upper, self.scale, self.joint_scale, self.revolute)
         T, J, e, E = self.evaluate(q, state.targets[idx])
         state.q[idx], state.T[idx], state.J[idx], state.e[idx], state.E[idx] = q, T, J, e, E

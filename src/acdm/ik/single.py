@@ -80,6 +80,7 @@ def _prepare(ik: IKContext, end_effector: str | int | None) -> _Prepared | None:
         branch = compiled_model(ik.model).branch(ctx.end_effector)
         assert branch is not None
         blob = np.concatenate([ctx.lower, ctx.upper, qlim[0], qlim[1],
+                               ik.revolute.astype(np.float64),
                                np.array(ctx.joints, dtype=np.float64),
                                [ctx.length_scale, ctx.reach, *ctx.origin, ROTATION_TOL]])
         prep = _Prepared(ctx, ctx.kernel.params, branch.params,

@@ -2,7 +2,8 @@
 
 The loop solves a whole batch of targets at once (numpy over the targets, no Python
 loop over them). Each target runs attempts: from its start ``q0``, then from random
-restarts drawn within the joint limits, until its error is within tolerance, its
+restarts drawn within the joint ranges (:func:`acdm.ik.ranges.draw`, from the target's
+own stream ``default_rng([seed, index])``), until its error is within tolerance, its
 attempt stalls or runs out of iterations, or its restarts are used up. A method is a
 small subclass that implements :meth:`IKSolver.step` (see :mod:`acdm.ik.lm`).
 
@@ -24,6 +25,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from acdm.ik.error import masked_errors, pose_error
+from acdm.ik.ranges import draw, wrap
 from acdm.kinematics.compiled import CompiledChain
 
 __all__ = ["IKProblem", "IKSolver", "IKState", "RawSolution"]
@@ -58,7 +60,7 @@ class IKProblem:
         tol_rot: Rotation tolerance (rad).
         max_iterations: Iterations per attempt.
         restarts: Random restarts after the first attempt.
-        seed: Seed of the restart draws (``default_rng([seed, target index, attempt])``).
+        seed: Seed of the restart draws (``default_rng([seed, target index])``).
     """
 
     kernel: CompiledChain
@@ -82,15 +84,21 @@ class IKProblem:
     def joint_scale(self) -> Array:
         """``(n,)`` joint variable units: 1 (rad) for a rotary joint, ``length_scale``
         for a prismatic one; ``dq = joint_scale · dq̃`` for a dimensionless step ``dq̃``."""
-        return np.where(np.asarray(self.kernel.revolute, dtype=bool), 1.0,
-                        self.length_scale).astype(np.float64)
+        return np.where(self.revolute, 1.0, self.length_scale).astype(np.float64)
+
+    @property
+    def revolute(self) -> BoolArray:
+        """``(n,)`` True for a rotary joint (its range is wrapped, see
+        :mod:`acdm.ik.ranges`)."""
+        return np.asarray(self.kernel.revolute, dtype=bool)
 
 
 @dataclass
 class IKState:
     """The mutable state of a batch solve (arrays over the ``N`` targets).
 
-    ``indices`` are the targets' global indices (for the restart draws);
+    ``indices`` are the targets' global indices (for the restart draws, ``streams``
+    their random generators, made at the first restart);
     ``q, T, J, e, E`` are the current point (joint values, pose, Jacobian, error and
     cost ``½|ẽ|²`` of the scaled, weighted error ``ẽ``); ``lam`` a method's damping.
     A method's :meth:`IKSolver.step` updates them for the targets it is given and
@@ -107,6 +115,7 @@ class IKState:
     lam: Array
     stalled: BoolArray
     extra: dict[str, Array] = field(default_factory=dict)
+    streams: dict[int, np.random.Generator] = field(default_factory=dict)
 
 
 @dataclass(frozen=True, eq=False)
@@ -153,6 +162,7 @@ class IKSolver:
         self.problem = problem
         self.scale = problem.row_scale
         self.joint_scale = problem.joint_scale
+        self.revolute = problem.revolute
 
     # -- what a method provides ------------------------------------------------------
 
@@ -192,13 +202,14 @@ class IKSolver:
         flat = np.linalg.norm(g, axis=-1) <= STATIONARY * np.linalg.norm(ew, axis=-1)
         state.stalled[idx[flat]] = True
 
-    def random_q(self, index: int, attempt: int) -> Array:
-        """Restart point of target ``index`` (global), attempt ``attempt``: uniform in
-        the limits, reproducible whatever the batch is split into."""
-        p = self.problem
-        rng = np.random.default_rng([p.seed, index, attempt])
-        out: Array = rng.uniform(p.lower, p.upper)
-        return out
+    def random_q(self, state: IKState, index: int) -> Array:
+        """The next restart point of target ``index`` (global): the next draw
+        (:func:`acdm.ik.ranges.draw`) of its stream ``default_rng([seed, index])``, so
+        that it does not depend on how the batch is split."""
+        rng = state.streams.get(index)
+        if rng is None:
+            rng = state.streams[index] = np.random.default_rng([self.problem.seed, index])
+        return draw(rng, self.problem.lower, self.problem.upper)
 
     # -- the loop ----------------------------------------------------------------------
 
@@ -207,7 +218,7 @@ class IKSolver:
 
         Args:
             targets: Valid rigid transforms (checked by the caller).
-            q0: Start points (clipped into the limits here).
+            q0: Start points (brought into the ranges here, :meth:`clip`).
             indices: ``(N,)`` global index of each target (for the restart draws).
         """
         p = self.problem
@@ -239,16 +250,15 @@ class IKSolver:
             again = ended[attempt[ended] < p.restarts]
             if again.size:
                 attempt[again] += 1
-                self.restart(state, again, attempt[again])
+                self.restart(state, again)
                 in_attempt[again] = 0
                 window_E[again] = state.E[again]
                 book.record(state, again, self.converged(state.e[again]))
         return RawSolution(book.q, book.done, iterations, attempt)
 
-    def restart(self, state: IKState, idx: IntArray, attempts: IntArray) -> None:
+    def restart(self, state: IKState, idx: IntArray) -> None:
         """Move targets ``idx`` to fresh random start points (their next attempt)."""
-        q = np.array([self.random_q(int(i), int(a))
-                      for i, a in zip(state.indices[idx], attempts, strict=True)])
+        q = np.array([self.random_q(state, int(i)) for i in state.indices[idx]])
         T, J, e, E = self.evaluate(q, state.targets[idx])
         state.q[idx], state.T[idx], state.J[idx], state.e[idx], state.E[idx] = q, T, J, e, E
         state.lam[idx] = self.initial_damping(E)

@@ -4,16 +4,18 @@ see :mod:`acdm.ik.compiled`).
 
 It is a transcription of :meth:`acdm.ik.solver.IKSolver.solve` with
 :func:`acdm.ik.lm.dls_step` and the two methods' ``step``: the same cost, steps, damping
-schedule, stall and stationarity tests, restart draws (bit for bit, see
-:mod:`acdm.ik.kernels.rng_kernel`) and bookkeeping; the constants come from those modules at
-each call (:mod:`acdm.ik.compiled`). Only rounding differs (a small LU solve instead of
+schedule, ranges (wrapping and blocking, :mod:`acdm.ik.ranges`), stall and
+stationarity tests, restart draws (bit for bit, see :mod:`acdm.ik.kernels.rng_kernel`)
+and bookkeeping; the constants come from those modules at each call
+(:mod:`acdm.ik.compiled`). Only rounding differs (a small LU solve instead of
 LAPACK's).
 
 ``cfg`` holds ``tol_pos, tol_rot, margin, stationary, stall_decrease, damping (LM:
-λ per unit cost; DLS: λ), λ_min, λ_max``; ``icfg`` ``method (0 LM, 1 DLS),
-max_iterations, restarts, stall_window, has_q0``. ``scale`` are the task-space row
-factors, ``jscale`` the joint-space column factors
-(:attr:`acdm.ik.solver.IKProblem.joint_scale`).
+λ per unit cost; DLS: λ), λ_min, λ_max, end_share, end_band``; ``icfg`` ``method (0 LM,
+1 DLS), max_iterations, restarts, stall_window, has_q0``. ``scale`` are the task-space
+row factors, ``jscale`` the joint-space column factors
+(:attr:`acdm.ik.solver.IKProblem.joint_scale`); a joint is rotary where the packed
+``params`` say so (:mod:`acdm.kinematics.kernels.layout`).
 """
 
 from __future__ import annotations
@@ -23,11 +25,15 @@ import math
 import numpy as np
 from numpy.typing import NDArray
 
-from acdm.ik.kernels.rng_kernel import uniform_into
+from acdm.ik.kernels.rng_kernel import doubles_into, pcg64_seed, uniform_into
 from acdm.kinematics.kernels.jacobian_kernel import fk_jacobian
 from acdm.kinematics.kernels.jit import F1, F2, F3, I1, I2, U1, jit
 
-__all__ = ["solve_batch", "solve_target"]
+__all__ = ["CFG_SIZE", "solve_batch", "solve_target"]
+
+#: Entries of ``cfg`` (see the module docstring).
+CFG_SIZE = 10
+TURN = 2 * math.pi
 
 Array = NDArray[np.float64]
 IntArray = NDArray[np.int64]
@@ -237,12 +243,33 @@ def _normal(J: Array, e: Array, scale: Array, js: Array, W: Array, w: Array, N: 
 
 
 @jit(None)
+def _turned(x: float, lo: float, hi: float, rev: bool) -> tuple[float, bool]:
+    """``x`` moved by the fewest whole turns towards ``[lo, hi]``, and whether that
+    brings a value that was outside inside (:func:`acdm.ik.ranges._turned`)."""
+    if x < lo:
+        moved = x + math.ceil((lo - x) / TURN) * TURN
+    elif x > hi:
+        moved = x - math.ceil((x - hi) / TURN) * TURN
+    else:
+        return x, False
+    return moved, bool(rev and lo <= moved <= hi)
+
+
+@jit(None)
+def _wrap(x: float, lo: float, hi: float, rev: bool) -> float:
+    """:func:`acdm.ik.ranges.wrap` of one value."""
+    moved, ok = _turned(x, lo, hi, rev)
+    return moved if ok else min(max(x, lo), hi)
+
+
+@jit(None)
 def _dls_step(J: Array, e: Array, scale: Array, js: Array, lam: float, q: Array,
-              lower: Array, upper: Array, free: Array, dq: Array, out: Array, W: Array,
-              w: Array, N: Array, g: Array, H: Array, Wb: Array, wb: Array,
+              lower: Array, upper: Array, rev: Array, free: Array, dq: Array, out: Array,
+              W: Array, w: Array, N: Array, g: Array, H: Array, Wb: Array, wb: Array,
               Hb: Array) -> None:
     """:func:`acdm.ik.lm.dls_step` for one target: the next ``q`` into ``out``, from the
-    normal equations of :func:`_normal` (``H``, ``Wb``, ``wb``, ``Hb``: scratch)."""
+    normal equations of :func:`_normal` (``H``, ``Wb``, ``wb``, ``Hb``: scratch;
+    ``rev[j]`` 1 for a rotary joint)."""
     n = q.shape[0]
     for a in range(6):
         for b in range(6):
@@ -264,18 +291,37 @@ def _dls_step(J: Array, e: Array, scale: Array, js: Array, lam: float, q: Array,
     for j in range(n):
         free[j] = 1.0
         if (q[j] <= lower[j] and dq[j] < 0) or (q[j] >= upper[j] and dq[j] > 0):
-            free[j] = 0.0
-            blocked = True
+            if not _turned(q[j] + dq[j], lower[j], upper[j], rev[j] > 0)[1]:
+                free[j] = 0.0
+                blocked = True
     if blocked:
         _damped(J, e, scale, js, lam, free, dq, Wb, wb, Hb)
     for j in range(n):
-        out[j] = min(max(q[j] + dq[j], lower[j]), upper[j])
+        out[j] = _wrap(q[j] + dq[j], lower[j], upper[j], rev[j] > 0)
 
 
 @jit(None)
 def _copy(dst: Array, src: Array) -> None:
     for j in range(src.shape[0]):
         dst[j] = src[j]
+
+
+@jit(None)
+def _draw(st: UArray, lower: Array, upper: Array, cfg: Array, d: Array, out: Array) -> None:
+    """The next restart point of the stream ``st`` (:func:`acdm.ik.ranges.draw`; ``d``:
+    scratch of ``2n``)."""
+    n = out.shape[0]
+    doubles_into(st, d)
+    for j in range(n):
+        u, v = d[j], d[n + j]
+        span = upper[j] - lower[j]
+        band = cfg[9] * span
+        if v < 0.5 * cfg[8]:
+            out[j] = lower[j] + band * u
+        elif v < cfg[8]:
+            out[j] = upper[j] - band * u
+        else:
+            out[j] = lower[j] + span * u
 
 
 @jit(None)
@@ -300,6 +346,10 @@ def solve_target(params: Array, lower: Array, upper: Array, scale: Array, jscale
     ent = np.empty(words.shape[0] + 2, dtype=np.uint64)
     ent[:words.shape[0]] = words
     ent[-2] = np.uint64(index)
+    st, d = np.empty(4, dtype=np.uint64), np.empty(2 * n)
+    rev = np.empty(n)
+    for j in range(n):
+        rev[j] = 1.0 if params[2 + j] == 0.0 else 0.0
     q, qn, best = np.empty(n), np.empty(n), np.empty(n)
     free, dq = np.empty(n), np.empty(n)
     T, Tn, M = np.empty((4, 4)), np.empty((4, 4)), np.empty((3, 3))
@@ -311,7 +361,7 @@ def solve_target(params: Array, lower: Array, upper: Array, scale: Array, jscale
                         np.empty((m, m)))
     if icfg[4]:
         for j in range(n):
-            q[j] = min(max(q0[j], lower[j]), upper[j])
+            q[j] = _wrap(q0[j], lower[j], upper[j], rev[j] > 0)
     else:
         ent[-1] = np.uint64(0)
         uniform_into(ent, lower, upper, q)
@@ -324,8 +374,8 @@ def solve_target(params: Array, lower: Array, upper: Array, scale: Array, jscale
     iterations, attempt, in_attempt = 0, 0, 0
     window_f = f
     while not done:
-        _dls_step(J, e, scale, jscale, lam, q, lower, upper, free, dq, qn, W, w, N, g, H,
-                  Wb, wb, Hb)
+        _dls_step(J, e, scale, jscale, lam, q, lower, upper, rev, free, dq, qn, W, w, N, g,
+                  H, Wb, wb, Hb)
         fn = _evaluate(params, target, scale, qn, Tn, Jn, en, M)
         # LM takes every finite step (a step that is not finite ends the attempt);
         # DLS every step
@@ -359,8 +409,9 @@ def solve_target(params: Array, lower: Array, upper: Array, scale: Array, jscale
         if attempt >= restarts:
             break
         attempt += 1
-        ent[-1] = np.uint64(attempt)
-        uniform_into(ent, lower, upper, q)
+        if attempt == 1:  # the target's stream default_rng([seed, index])
+            pcg64_seed(ent[:-1], st)
+        _draw(st, lower, upper, cfg, d, q)
         f = _evaluate(params, target, scale, q, T, J, e, M)
         _normal(J, e, scale, jscale, W, w, N, g)
         lam = _damping(method, f, cfg)

@@ -4,7 +4,7 @@ target (:func:`acdm.ik.single.ikine_fast`).
 
 Stages, as in :mod:`acdm.ik.batch`: the target must be a rigid transform
 (:func:`acdm.ik.options.check_targets`), within the reach bound (``_beyond_reach``);
-the start is ``q0`` clipped into the limits or a draw; the solver runs
+the start is ``q0`` brought into the ranges (:func:`acdm.ik.ranges.wrap`) or a draw; the solver runs
 (:func:`acdm.ik.kernels.lm_kernel.solve_target`); rotary answers move by whole turns next to
 the start (``_near``); success is decided on the returned ``q`` by the model's forward
 kinematics (the kernel behind :meth:`acdm.robot.Robot.fkine`) and the joint limits.
@@ -22,7 +22,7 @@ import math
 import numpy as np
 from numpy.typing import NDArray
 
-from acdm.ik.kernels.lm_kernel import _rotation_vector, solve_target
+from acdm.ik.kernels.lm_kernel import CFG_SIZE, _rotation_vector, _wrap, solve_target
 from acdm.kinematics.kernels.fk_kernel import fk_pose
 from acdm.kinematics.kernels.jit import F1, F2, I1, U1, jit
 
@@ -56,7 +56,7 @@ def _is_rigid(T: Array, tol: float) -> bool:
 @jit(None)
 def _solve(ikp: Array, lower: Array, upper: Array, weights: Array, cfg: Array,
            icfg: IntArray, words: UArray, target: Array, q0: Array, fparams: Array,
-           qlo: Array, qhi: Array, joints: Array, extra: Array, q_out: Array,
+           qlo: Array, qhi: Array, qrev: Array, joints: Array, extra: Array, q_out: Array,
            res: Array, stats: IntArray) -> None:
     n = joints.shape[0]
     if not _is_rigid(target, extra[5]):
@@ -68,8 +68,7 @@ def _solve(ikp: Array, lower: Array, upper: Array, weights: Array, cfg: Array,
             stats[0] = 3
             return
     for j in range(q_out.shape[0]):
-        v = q0[j] if icfg[4] else 0.0
-        q_out[j] = min(max(v, qlo[j]), qhi[j])
+        q_out[j] = _wrap(q0[j] if icfg[4] else 0.0, qlo[j], qhi[j], qrev[j] > 0)
     start, centre = np.empty(n), np.empty(n)
     for j in range(n):
         start[j] = q_out[int(joints[j])]
@@ -115,13 +114,14 @@ def solve_pose(blob: Array, ikp: Array, fparams: Array, cfg: Array, icfg: IntArr
     to pass.
 
     Args:
-        blob: ``[lower (n), upper (n), qlo (dof), qhi (dof), joints (n), length_scale,
-            reach, origin (3), rotation tolerance]``: the branch's limits, the robot's
-            limits, the branch's columns in the full q, and the reach bound.
+        blob: ``[lower (n), upper (n), qlo (dof), qhi (dof), rotary (dof), joints (n),
+            length_scale, reach, origin (3), rotation tolerance]``: the branch's limits,
+            the robot's limits and joint kinds (1 rotary, 0 prismatic), the branch's
+            columns in the full q, and the reach bound.
         ikp: Packed parameters of the branch alone (columns 0…n−1).
         fparams: Packed parameters of the branch in the full model (FK of the full q).
-        cfg: The 8 settings of :func:`acdm.ik.kernels.lm_kernel.solve_target`, then the 6
-            mask weights.
+        cfg: The settings of :func:`acdm.ik.kernels.lm_kernel.solve_target`
+            (:data:`~acdm.ik.kernels.lm_kernel.CFG_SIZE`), then the 6 mask weights.
         icfg: As for :func:`acdm.ik.kernels.lm_kernel.solve_target` (``icfg[4]``: q0 given).
         words: The seed as 32-bit words.
         target: ``(4, 4)``.
@@ -132,12 +132,13 @@ def solve_pose(blob: Array, ikp: Array, fparams: Array, cfg: Array, icfg: IntArr
     n, dof = int(ikp[0]), int(fparams[1])
     lower, upper = blob[:n], blob[n:2 * n]
     qlo, qhi = blob[2 * n:2 * n + dof], blob[2 * n + dof:2 * n + 2 * dof]
-    joints = blob[2 * n + 2 * dof:3 * n + 2 * dof]
-    extra = blob[3 * n + 2 * dof:]
-    weights = cfg[8:14]
+    qrev = blob[2 * n + 2 * dof:2 * n + 3 * dof]
+    joints = blob[2 * n + 3 * dof:3 * n + 3 * dof]
+    extra = blob[3 * n + 3 * dof:]
+    weights = cfg[CFG_SIZE:CFG_SIZE + 6]
     q_out, res = out[:dof], out[dof:dof + 2]
     stats = np.zeros(4, dtype=np.int64)
     _solve(ikp, lower, upper, weights, cfg, icfg, words, target, q0, fparams, qlo, qhi,
-           joints, extra, q_out, res, stats)
+           qrev, joints, extra, q_out, res, stats)
     for k in range(4):
         out[dof + 2 + k] = stats[k]

@@ -17,7 +17,7 @@ from numpy.typing import NDArray
 
 from acdm.kinematics.kernels.jit import jit
 
-__all__ = ["pcg64_seed", "uniform_into"]
+__all__ = ["doubles_into", "pcg64_seed", "uniform_into"]
 
 U64 = np.uint64
 M32 = U64(0xFFFFFFFF)
@@ -120,3 +120,11 @@ def uniform_into(words: NDArray[np.uint64], low: NDArray[np.float64],
     pcg64_seed(words, st)
     for k in range(out.shape[0]):
         out[k] = low[k] + (high[k] - low[k]) * _next_double(st)
+
+
+@jit(None)
+def doubles_into(st: NDArray[np.uint64], out: NDArray[np.float64]) -> None:
+    """``out[:] = rng.random(len(out))`` for the generator whose state is ``st``
+    (:func:`pcg64_seed`), which advances: consecutive calls continue the stream."""
+    for k in range(out.shape[0]):
+        out[k] = _next_double(st)
