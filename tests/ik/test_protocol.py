@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 
 from acdm.ik.context import branch_context
+from acdm.ik.options import DEFAULT_RESTARTS
 from acdm.kinematics.chain import fk_all
 from acdm.kinematics.compiled import CompiledChain
 from acdm.kinematics.jacobian import chain_axes
@@ -116,5 +117,6 @@ def test_unreachable_targets_inside_the_bound_fail(name: str) -> None:
     result = robot.ikine_batch(targets)
     assert not result.success.any()
     assert not any("reach bound" in r for r in result.reasons)  # the solver ran
-    assert all("no solution within tolerance" in r for r in result.reasons)
-    assert result.iterations.min() > 0 and np.all(result.restarts == 20)
+    assert all(r.startswith("no solution found in") and "out of reach" not in r
+               for r in result.reasons)
+    assert result.iterations.min() > 0 and np.all(result.restarts == DEFAULT_RESTARTS)

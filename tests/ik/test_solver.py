@@ -10,7 +10,7 @@ from hypothesis import strategies as st
 import acdm.ik.batch as batch_module
 from acdm.errors import ModelError, NotSupportedError
 from acdm.ik import IKSolver, LevenbergMarquardt
-from acdm.ik.options import make_options
+from acdm.ik.options import DEFAULT_RESTARTS, make_options
 from acdm.ik.solver import RawSolution
 from acdm.kinematics import fk, rotz, trans
 from tests.kinematics.robots import robot as random_robot
@@ -187,7 +187,7 @@ def test_success_is_decided_by_forward_kinematics(monkeypatch, paper) -> None:  
 
 def test_unreachable_single_target(paper) -> None:  # type: ignore[no-untyped-def]
     r = paper.ikine(trans(0, 0, -1200))  # below the base, inside the crude reach bound
-    assert not r.success and r.restarts == 20 and "no solution" in r.reason
+    assert not r.success and r.restarts == DEFAULT_RESTARTS and "no solution" in r.reason
     assert np.all(np.isfinite(r.q)) and r.err_pos > 1.0
 
 

@@ -14,6 +14,7 @@ from acdm.cli.closed_chain import run_ik
 from acdm.cli.common import EXIT_FAILED, EXIT_OK, Output
 from acdm.cli.robot_args import add_end_effector_option, add_robot_argument, load_robot, parse_q
 from acdm.errors import ModelError
+from acdm.ik.options import DEFAULT_MAX_ITERATIONS, DEFAULT_RESTARTS
 from acdm.io.pose_input import QUAT_ORDERS, parse_numbers, pose_from_text
 from acdm.report.formatting import numeric, pose_text, table
 from acdm.robots.closed import ParallelRobot
@@ -27,7 +28,7 @@ def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser],
     p = sub.add_parser(
         "ik", parents=[common], help="inverse kinematics: q for a tool pose",
         description="Find joint values that put the tool at a target pose (numerical "
-        "Levenberg–Marquardt with random restarts within the joint limits). Give the pose "
+        "Levenberg–Marquardt with restarts spread over the joint ranges). Give the pose "
         "as --xyz with --rpy or --quat, or as --matrix. --xyz alone solves for the position "
         "only. Exit code 1 when no solution is found.")
     add_robot_argument(p)
@@ -41,10 +42,11 @@ def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser],
     p.add_argument("--matrix", metavar="M", help="4×4 pose, 16 numbers row by row")
     p.add_argument("--q0", metavar="VALUES", help="start joint values (default: random)")
     p.add_argument("--seed", type=int, default=0, help="seed of the random starts (default 0)")
-    p.add_argument("--restarts", type=int, default=20,
-                   help="random restarts after the first attempt (default 20)")
-    p.add_argument("--max-iterations", type=int, default=100,
-                   help="iterations per attempt (default 100)")
+    p.add_argument("--restarts", type=int, default=DEFAULT_RESTARTS,
+                   help="restarts after the first attempt, spread over the joint ranges "
+                   f"(default {DEFAULT_RESTARTS})")
+    p.add_argument("--max-iterations", type=int, default=DEFAULT_MAX_ITERATIONS,
+                   help=f"iterations per attempt (default {DEFAULT_MAX_ITERATIONS})")
     p.add_argument("--tol", metavar="POS[,ROT]", default="1e-6",
                    help="tolerance: position (length unit) and rotation (rad); default 1e-6")
     p.add_argument("--mask", metavar="W", help='6 weights for x y z ωx ωy ωz (base frame), '

@@ -10,7 +10,7 @@ from acdm.ik.batch import solve
 from acdm.ik.context import IKContext, as_context
 from acdm.ik.options import DEFAULT_MAX_ITERATIONS, DEFAULT_RESTARTS, DEFAULT_TOL, make_options
 from acdm.ik.result import IKBatchResult, IKResult
-from acdm.ik.single import cached_options, ikine_fast
+from acdm.ik.single import cached_options, ikine_fast, ikine_plain
 
 __all__ = ["ikine", "ikine_batch"]
 
@@ -56,10 +56,15 @@ def ikine(robot: IKContext | Any, T: ArrayLike, q0: ArrayLike | None = None, *,
     >>> r.success, bool(np.allclose(robot.fkine(r.q)[:3, 3], T[:3, 3]))
     (True, True)
     """
+    ik = robot if type(robot) is IKContext else as_context(robot)
+    if mask is None:  # one compiled call, the same result as the general path
+        fast = ikine_plain(ik, T, q0, tol, restarts, max_iterations, seed, method,
+                           end_effector)
+        if fast is not None:
+            return fast
     options = cached_options(mask=mask, tol=tol, restarts=restarts,
                              max_iterations=max_iterations, seed=seed, method=method)
-    ik = as_context(robot)
-    fast = ikine_fast(ik, T, q0, options, end_effector)  # one compiled call, same result
+    fast = ikine_fast(ik, T, q0, options, end_effector)
     if fast is not None:
         return fast
     return solve(ik, T, q0, options, end_effector=end_effector, batch=False, workers=1)[0]

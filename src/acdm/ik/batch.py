@@ -23,18 +23,19 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from acdm.errors import ModelError
+from acdm.ik.bounds import out_of_reach
 from acdm.ik.compiled import can_compile, compiled_solve
 from acdm.ik.context import BranchContext, IKContext
 from acdm.ik.error import masked_errors, pose_error
 from acdm.ik.lm import DampedLeastSquares, LevenbergMarquardt
 from acdm.ik.options import IKOptions, check_targets
-from acdm.ik.ranges import wrap
+from acdm.ik.ranges import draw, lattice, offsets, wrap
 from acdm.ik.result import IKBatchResult
 from acdm.ik.solver import IKProblem, IKSolver, RawSolution
 from acdm.kinematics.forward import fkine
 from acdm.kinematics.joint_values import check_q
 
-__all__ = ["PARALLEL_MIN", "SOLVERS", "available_workers", "solve", "verify"]
+__all__ = ["PARALLEL_MIN", "SOLVERS", "available_workers", "no_solution", "solve", "verify"]
 
 Array = NDArray[np.float64]
 
@@ -61,12 +62,15 @@ def _problem(ctx: BranchContext, options: IKOptions) -> IKProblem:
 
 def _start_points(ctx: BranchContext, q0: Array | None, indices: NDArray[np.int64],
                   seed: int) -> Array:
-    """Start of the first attempt: the branch's part of ``q0``, or a random draw."""
+    """Start of the first attempt: the branch's part of ``q0``, or point 0 of each
+    target's sequence (:func:`acdm.ik.ranges.draw`: uniform random in the ranges)."""
     if q0 is not None:
         return q0[:, list(ctx.joints)]
-    out = np.empty((len(indices), len(ctx.joints)))
+    n = len(ctx.joints)
+    out = np.empty((len(indices), n))
+    alpha = lattice(n)
     for row, i in enumerate(indices):
-        out[row] = np.random.default_rng([seed, int(i), 0]).uniform(ctx.lower, ctx.upper)
+        out[row] = draw(offsets(seed, int(i), n), 0, alpha, ctx.lower, ctx.upper)
     return out
 
 
@@ -137,8 +141,8 @@ def solve(ik: IKContext, targets: ArrayLike, q0: ArrayLike | None, options: IKOp
         end_effector: For a tree, which end effector.
         batch: Whether ``targets`` is a batch.
         workers: Processes for a large batch (default: the cores available).
-        reach_check: Report targets whose position is provably out of reach (farther
-            from the first joint axis than the reach bound) without iterating.
+        reach_check: Report targets that a bound proves out of reach
+            (:func:`acdm.ik.bounds.out_of_reach`) without iterating.
 
     Raises:
         ModelError: malformed targets or ``q0``.
@@ -150,7 +154,13 @@ def solve(ik: IKContext, targets: ArrayLike, q0: ArrayLike | None, options: IKOp
     base = (q0_full.copy() if q0_full is not None
             else np.tile(np.clip(np.zeros(ik.dof), ik.qlim[0], ik.qlim[1]), (N, 1)))
     valid = np.array([not r for r in reasons], dtype=bool)
-    beyond = _beyond_reach(ctx, arr, valid, options) if reach_check else np.zeros(N, bool)
+    proofs = [""] * N
+    if reach_check:
+        found = out_of_reach(ctx.bounds, arr[valid], options.weights, options.tol_pos,
+                             options.tol_rot, ik.length_unit)
+        for i, why in zip(np.flatnonzero(valid), found, strict=True):
+            proofs[i] = why
+    beyond = np.array([bool(p) for p in proofs], dtype=bool)
     run = valid & ~beyond
     q = base.copy()
     converged = np.zeros(N, dtype=bool)
@@ -171,11 +181,8 @@ def solve(ik: IKContext, targets: ArrayLike, q0: ArrayLike | None, options: IKOp
     if not beyond.any():
         return result
     why = list(result.reasons)
-    dist = np.linalg.norm(arr[:, :3, 3] - ctx.origin, axis=1)
     for i in np.flatnonzero(beyond & ~result.success):
-        why[i] = (f"target position is out of reach: {dist[i]:.6g} {ik.length_unit} from "
-                  f"the first joint axis, farther than the reach bound {ctx.reach:.6g} "
-                  f"{ik.length_unit}")
+        why[i] = proofs[i]
     return replace(result, reasons=tuple(why))
 
 
@@ -190,18 +197,6 @@ def _near(q: Array, ctx: BranchContext, ref: Array | None) -> Array:
     ok = ctx.kernel.revolute & (moved >= ctx.lower) & (moved <= ctx.upper)
     out: Array = np.where(ok, moved, q)
     return out
-
-
-def _beyond_reach(ctx: BranchContext, targets: Array, valid: NDArray[np.bool_],
-                  options: IKOptions) -> NDArray[np.bool_]:
-    """Valid targets whose position no configuration reaches (when every position
-    axis is weighted): farther than ``ctx.reach`` (plus tolerance) from ``ctx.origin``."""
-    if not all(w > 0 for w in options.weights[:3]):
-        return np.zeros(targets.shape[0], dtype=bool)
-    dist = np.linalg.norm(targets[:, :3, 3] - ctx.origin, axis=1)
-    with np.errstate(invalid="ignore"):
-        far: NDArray[np.bool_] = valid & (dist > ctx.reach * (1 + 1e-9) + options.tol_pos)
-    return far
 
 
 def verify(ik: IKContext, ctx: BranchContext, targets: Array, q: Array, valid: NDArray[np.bool_],
@@ -232,9 +227,22 @@ def verify(ik: IKContext, ctx: BranchContext, targets: Array, q: Array, valid: N
                           f"gives err_pos = {err_pos[i]:.3g} {unit}, err_rot = {err_rot[i]:.3g}"
                           " rad, above tolerance")
         else:
-            reasons[i] = (f"no solution within tolerance (err_pos ≤ {options.tol_pos:g} {unit}, "
-                          f"err_rot ≤ {options.tol_rot:g} rad) in {attempts} attempt(s); best: "
-                          f"err_pos = {err_pos[i]:.3g} {unit}, err_rot = {err_rot[i]:.3g} rad "
-                          "(the target may be out of reach)")
+            reasons[i] = no_solution(attempts, err_pos[i], err_rot[i], options, unit)
     return IKBatchResult(q=q, success=success, iterations=iterations, restarts=restarts,
                          err_pos=err_pos, err_rot=err_rot, reasons=tuple(reasons))
+
+
+def no_solution(attempts: int, err_pos: float, err_rot: float, options: IKOptions,
+                unit: str) -> str:
+    """The reason of a failure that no bound explains: how hard the solver looked, the
+    best it found, and what to try.
+
+    >>> from acdm.ik.options import make_options
+    >>> no_solution(51, 2.5, 0.01, make_options(), "mm")[:62]
+    'no solution found in 51 attempts (best error: err_pos = 2.5 mm'
+    """
+    return (f"no solution found in {attempts} attempt{'s' if attempts != 1 else ''} (best "
+            f"error: err_pos = {err_pos:.3g} {unit}, err_rot = {err_rot:.3g} rad; tolerance "
+            f"{options.tol_pos:g} {unit}, {options.tol_rot:g} rad); no bound excludes the "
+            "target, so it may be reachable: try more restarts (restarts="
+            f"{options.restarts} now), a start q0 near a solution, or a looser tol")

@@ -15,7 +15,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from acdm.ik import lm, ranges
+from acdm.ik import lm
 from acdm.ik import solver as base
 from acdm.ik.solver import IKSolver, RawSolution
 from acdm.kinematics.kernels import backend
@@ -59,8 +59,7 @@ def constants() -> tuple[Any, ...]:
     """The solver constants the kernels take, as they are now (:mod:`acdm.ik.solver`,
     :mod:`acdm.ik.lm`)."""
     return (base.MARGIN, base.STATIONARY, base.STALL_DECREASE, base.STALL_WINDOW,
-            lm.LAMBDA_ERROR, lm.DLS_DAMPING, lm.LAMBDA_MIN, lm.LAMBDA_MAX, ranges.END_SHARE,
-            ranges.END_BAND)
+            lm.LAMBDA_ERROR, lm.DLS_DAMPING, lm.LAMBDA_MIN, lm.LAMBDA_MAX)
 
 
 def settings(solver_class: type[IKSolver], tol_pos: float, tol_rot: float, max_iterations: int,
@@ -71,13 +70,12 @@ def settings(solver_class: type[IKSolver], tol_pos: float, tol_rot: float, max_i
     assert method is not None
     damping = lm.LAMBDA_ERROR if method == 0 else lm.DLS_DAMPING
     consts = (base.MARGIN, base.STATIONARY, base.STALL_DECREASE, base.STALL_WINDOW, damping,
-              lm.LAMBDA_MIN, lm.LAMBDA_MAX, ranges.END_SHARE, ranges.END_BAND)
+              lm.LAMBDA_MIN, lm.LAMBDA_MAX)
     key = (method, tol_pos, tol_rot, max_iterations, restarts, has_q0, consts)
     hit = _SETTINGS.get(key)
     if hit is None:
         cfg = np.array([tol_pos, tol_rot, base.MARGIN, base.STATIONARY, base.STALL_DECREASE,
-                        damping, lm.LAMBDA_MIN, lm.LAMBDA_MAX, ranges.END_SHARE,
-                        ranges.END_BAND], dtype=np.float64)
+                        damping, lm.LAMBDA_MIN, lm.LAMBDA_MAX], dtype=np.float64)
         icfg = np.array([method, max_iterations, restarts, base.STALL_WINDOW, int(has_q0)],
                         dtype=np.int64)
         hit = (cfg, icfg)
@@ -115,7 +113,8 @@ def compiled_solve(solver: IKSolver, targets: Array, q0: Array | None, indices: 
         solver: A solver built on an :class:`~acdm.ik.solver.IKProblem`.
         targets: ``(N, 4, 4)`` valid rigid transforms.
         q0: ``(N, n)`` start points of the branch's joints (clipped into the limits), or
-            ``None`` for draws ``default_rng([seed, index, 0]).uniform(lower, upper)``.
+            ``None`` for point 0 of each target's start sequence
+            (:func:`acdm.ik.ranges.draw`).
         indices: ``(N,)`` global index of each target (for the draws).
         threads: Cores for a batch of at least :data:`PARALLEL_MIN` targets.
     """
@@ -137,7 +136,8 @@ def compiled_solve(solver: IKSolver, targets: Array, q0: Array | None, indices: 
     stats = np.empty((N, 3), dtype=np.int64)
     args = (p.kernel.params, lower, upper, np.ascontiguousarray(solver.scale, dtype=float),
             np.ascontiguousarray(solver.joint_scale, dtype=float),
-            np.ascontiguousarray(p.weights, dtype=np.float64), cfg, icfg,
+            np.ascontiguousarray(p.weights, dtype=np.float64),
+            np.ascontiguousarray(solver.alpha, dtype=np.float64), cfg, icfg,
             seed_words(int(p.seed)), np.ascontiguousarray(targets, dtype=np.float64), start,
             np.ascontiguousarray(indices, dtype=np.int64), q, stats)
     solve = _kernels().solve_batch
@@ -146,10 +146,10 @@ def compiled_solve(solver: IKSolver, targets: Array, q0: Array | None, indices: 
         chunk = max(4, N // (16 * threads))
 
         def part(a: int, b: int) -> bool:
-            solve(*args[:9], args[9][a:b], args[10][a:b], args[11][a:b], q[a:b], stats[a:b])
+            solve(*args[:10], args[10][a:b], args[11][a:b], args[12][a:b], q[a:b], stats[a:b])
             return True
 
-        solve(*args[:9], args[9][:0], args[10][:0], args[11][:0], q[:0], stats[:0])
+        solve(*args[:10], args[10][:0], args[11][:0], args[12][:0], q[:0], stats[:0])
         run_chunks(part, N, chunk, threads)
     else:
         solve(*args)

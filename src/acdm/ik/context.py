@@ -26,6 +26,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from acdm.errors import ModelError
+from acdm.ik.bounds import ChainBounds, chain_bounds
 from acdm.kinematics.compiled import CompiledChain, compiled_model
 from acdm.kinematics.model import KinematicModel
 
@@ -52,6 +53,7 @@ class BranchContext:
             position farther than :attr:`reach` from it can be reached.
         length_scale: Characteristic length (length unit, > 0): :attr:`reach`, or 1
             when that is 0 (a robot of pure rotations about one point).
+        bounds: What provably bounds the tool (:mod:`acdm.ik.bounds`).
     """
 
     end_effector: str
@@ -62,6 +64,7 @@ class BranchContext:
     reach: float
     origin: Array
     length_scale: float
+    bounds: ChainBounds
 
 
 class IKContext:
@@ -120,12 +123,10 @@ class IKContext:
         kernel = compiled.local()
         joints = tuple(int(j) for j in compiled.qindex)
         lower, upper = self.qlim[0, list(joints)].copy(), self.qlim[1, list(joints)].copy()
-        travel = sum(max(abs(lo), abs(hi)) for lo, hi, rev
-                     in zip(lower, upper, kernel.revolute, strict=True) if not rev)
-        reach = kernel.reach + float(travel)
-        ctx = BranchContext(name, kernel, joints, lower, upper, reach,
-                            kernel.consts[0, :3, 3].copy(),
-                            reach if reach > 0 and np.isfinite(reach) else 1.0)
+        bounds = chain_bounds(kernel, lower, upper)
+        reach = bounds.reach
+        ctx = BranchContext(name, kernel, joints, lower, upper, reach, bounds.origin,
+                            reach if reach > 0 and np.isfinite(reach) else 1.0, bounds)
         self._branches[name] = ctx
         return ctx
 

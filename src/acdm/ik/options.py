@@ -32,7 +32,7 @@ __all__ = [
 #: Default position tolerance (robot length unit: 1e-6 mm for a mm robot) and
 #: rotation tolerance (rad).
 DEFAULT_TOL = 1e-6
-DEFAULT_RESTARTS = 20
+DEFAULT_RESTARTS = 100
 DEFAULT_MAX_ITERATIONS = 100
 METHODS = ("lm", "dls")
 #: A target's rotation part must satisfy ``max |RᵀR − I| ≤ ROTATION_TOL`` and

@@ -1,13 +1,22 @@
 """``Robot.ikine`` for one target in one compiled call (:mod:`acdm.ik.kernels.pose_kernel`).
 
-A single solve on the paper's robot takes a few dozen microseconds compiled; the
-general path (:func:`acdm.ik.batch.solve`, made for batches) spends far more than that
-in numpy calls on one ``4×4``. :func:`ikine_fast` gives the same
+A single solve on the paper's robot takes about ten microseconds compiled; the general
+path (:func:`acdm.ik.batch.solve`, made for batches) spends far more than that in numpy
+calls on one ``4×4``. :func:`ikine_fast` gives the same
 :class:`~acdm.ik.result.IKResult` as ``solve(..., batch=False)[0]`` (same answer, same
 checks, same reasons) or ``None`` when it does not apply, and the caller then takes the
 general path: numba not active, a solver class replaced (tests), a target that is not a
-float ``4×4`` rigid transform or lies beyond the reach bound (the general path words
-those reasons), joint limits that are not finite.
+C-ordered float ``4×4`` rigid transform or that a bound proves out of reach
+(:mod:`acdm.ik.bounds`; the reach bound is checked before solving, the others only
+after a failure), a ``q0`` that is not a finite float vector of the robot's DOF (the
+general path words those reasons or raises the error), joint limits that are not
+finite.
+
+What a kind of call shares — the branch's limits and parameters, the options' settings,
+the seed — is packed once into one array (a :class:`_Call`, kept in the context's
+``prepared`` cache), so that a call costs a dictionary lookup, the compiled call with
+four arguments and the result: :func:`ikine_plain` looks the call up by the plain
+arguments themselves, without building an options object.
 """
 
 from __future__ import annotations
@@ -21,18 +30,22 @@ from numpy.typing import ArrayLike, NDArray
 
 from acdm.ik import compiled as fast_ik
 from acdm.ik.batch import SOLVERS, verify
+from acdm.ik.bounds import out_of_reach
 from acdm.ik.context import BranchContext, IKContext
 from acdm.ik.options import ROTATION_TOL, IKOptions, make_options
+from acdm.ik.ranges import lattice
 from acdm.ik.result import IKResult
 from acdm.ik.solver import IKSolver
 from acdm.kinematics.compiled import compiled_model
 from acdm.kinematics.joint_values import check_q
 from acdm.kinematics.kernels import backend
 
-__all__ = ["cached_options", "ikine_fast"]
+__all__ = ["cached_options", "ikine_fast", "ikine_plain"]
 
 Array = NDArray[np.float64]
 _F64 = np.dtype(np.float64)
+#: Calls kept per context before the cache is emptied.
+MAX_CALLS = 256
 
 
 def cached_options(*, mask: ArrayLike | None, tol: float | tuple[float, float],
@@ -45,8 +58,8 @@ def cached_options(*, mask: ArrayLike | None, tol: float | tuple[float, float],
             and type(max_iterations) is int and type(seed) is int and type(method) is str):
         return _options(tol, restarts, max_iterations, seed, method)
     options: IKOptions = make_options(mask=mask, tol=tol, restarts=restarts,
-                                          max_iterations=max_iterations, seed=seed,
-                                          method=method)
+                                      max_iterations=max_iterations, seed=seed,
+                                      method=method)
     return options
 
 
@@ -54,74 +67,67 @@ def cached_options(*, mask: ArrayLike | None, tol: float | tuple[float, float],
 def _options(tol: float, restarts: int, max_iterations: int, seed: int,
              method: str) -> IKOptions:
     options: IKOptions = make_options(tol=tol, restarts=restarts,
-                                          max_iterations=max_iterations, seed=seed,
-                                          method=method)
+                                      max_iterations=max_iterations, seed=seed,
+                                      method=method)
     return options
 
 
 @dataclass(frozen=True, eq=False)
-class _Prepared:
-    """What one end effector's solves share (built once per robot and end effector)."""
-
-    ctx: BranchContext
-    ikp: Array
-    fparams: Array
-    blob: Array
-    dof: int
-
-
-def _prepare(ik: IKContext, end_effector: str | int | None) -> _Prepared | None:
-    """The prepared arrays of ``end_effector``, kept in ``ik.prepared`` (``None`` where
-    the one-call path does not apply: limits that are not finite)."""
-    ctx = ik.branch(end_effector)
-    qlim = ik.qlim
-    prep = None
-    if np.all(np.isfinite(qlim)):
-        branch = compiled_model(ik.model).branch(ctx.end_effector)
-        assert branch is not None
-        blob = np.concatenate([ctx.lower, ctx.upper, qlim[0], qlim[1],
-                               ik.revolute.astype(np.float64),
-                               np.array(ctx.joints, dtype=np.float64),
-                               [ctx.length_scale, ctx.reach, *ctx.origin, ROTATION_TOL]])
-        prep = _Prepared(ctx, ctx.kernel.params, branch.params,
-                         np.ascontiguousarray(blob, dtype=np.float64), qlim.shape[1])
-    ik.prepared[end_effector] = prep
-    return prep
-
-
-@dataclass(frozen=True, eq=False)
-class _Plan:
-    """What every solve with one options object shares: the kernel's settings (``cfg``
-    with the mask weights, ``icfg``) and the seed's words, with the solver class, kernels
-    and solver constants they were built for (a plan is rebuilt when any changes)."""
+class _Call:
+    """One kind of call: the options, the branch, and everything the kernel reads packed
+    in ``data`` (:func:`acdm.ik.kernels.pose_kernel.solve_pose`), with the kernels,
+    solver class and solver constants it was built for (a call is rebuilt when any of
+    them changes)."""
 
     options: IKOptions
-    solver_class: type[IKSolver]
+    ctx: BranchContext
+    dof: int
+    data: Array
+    kernel: Any
     kernels: object
+    solver_class: type[IKSolver]
     consts: tuple[Any, ...]
-    cfg: Array
-    icfg: NDArray[np.int64]
-    words: NDArray[np.uint64]
+
+    def current(self) -> bool:
+        """Whether the kernels, the method's solver class and the constants are still
+        those the call was built for."""
+        return (self.kernels is backend.ACTIVE[0]
+                and self.solver_class is SOLVERS.get(self.options.method)
+                and self.consts == fast_ik.constants())
 
 
-#: ``(id(options), q0 given)`` → its :class:`_Plan`.
-_PLANS: dict[tuple[int, bool], _Plan] = {}
-
-
-def _plan(options: IKOptions, has_q0: bool) -> _Plan | None:
-    """The plan of ``options`` (``None``: the compiled path does not apply)."""
+def _build(ik: IKContext, options: IKOptions, has_q0: bool,
+           end_effector: str | int | None) -> _Call | None:
+    """The call of these options on ``end_effector`` (``None``: the compiled path does
+    not apply)."""
     solver_class = SOLVERS.get(options.method)
     if solver_class is None or not fast_ik.can_compile(solver_class):
         return None
+    qlim = ik.qlim
+    if not np.all(np.isfinite(qlim)):
+        return None
+    ctx = ik.branch(end_effector)
+    branch = compiled_model(ik.model).branch(ctx.end_effector)
+    assert branch is not None
     cfg, icfg = fast_ik.settings(solver_class, options.tol_pos, options.tol_rot,
                                  options.max_iterations, options.restarts, has_q0)
-    plan = _Plan(options, solver_class, backend.active(), fast_ik.constants(),
-                 np.concatenate([cfg, np.array(options.weights, dtype=np.float64)]), icfg,
-                 fast_ik.seed_words(options.seed))
-    if len(_PLANS) > 256:
-        _PLANS.clear()
-    _PLANS[(id(options), has_q0)] = plan
-    return plan
+    words = fast_ik.seed_words(options.seed)
+    ikp, fparams = ctx.kernel.params, branch.params
+    n, dof = len(ctx.joints), qlim.shape[1]
+    data = np.concatenate([
+        [n, dof, len(words), len(ikp), len(fparams)], ctx.lower, ctx.upper, qlim[0], qlim[1],
+        ik.revolute.astype(np.float64), np.array(ctx.joints, dtype=np.float64), lattice(n),
+        [ctx.length_scale, ctx.reach, *ctx.origin, ROTATION_TOL], cfg,
+        np.array(options.weights, dtype=np.float64), icfg.astype(np.float64),
+        words.astype(np.float64), ikp, fparams])
+    return _Call(options, ctx, dof, np.ascontiguousarray(data, dtype=np.float64), _kernel(),
+                 backend.ACTIVE[0], solver_class, fast_ik.constants())
+
+
+def _remember(ik: IKContext, key: tuple[Any, ...], call: _Call) -> None:
+    if len(ik.prepared) >= MAX_CALLS:
+        ik.prepared.clear()
+    ik.prepared[key] = call
 
 
 def ikine_fast(ik: IKContext, T: ArrayLike, q0: ArrayLike | None, options: IKOptions,
@@ -129,52 +135,75 @@ def ikine_fast(ik: IKContext, T: ArrayLike, q0: ArrayLike | None, options: IKOpt
     """The result of ``acdm.ik.batch.solve(ik, T, q0, options, batch=False)[0]``, or
     ``None`` (see the module docstring).
 
-    The per-call work outside the compiled solve is kept to dictionary lookups: a few
-    microseconds of Python on a solve of some twenty (settings and seed words are looked
-    up once per options object; a plan is rebuilt when the kernels, the method's solver
-    class or the solver constants change).
-
     Raises:
         ModelError: a malformed ``q0`` (the same error as the general path).
     """
-    if not (type(T) is np.ndarray and T.dtype is _F64 and T.shape == (4, 4)
-            and T.flags.c_contiguous):
-        return None
-    has_q0 = q0 is not None
-    plan = _PLANS.get((id(options), has_q0))
-    if (plan is None or plan.options is not options or plan.kernels is not backend.ACTIVE[0]
-            or plan.solver_class is not SOLVERS.get(options.method)
-            or plan.consts != fast_ik.constants()):
-        plan = _plan(options, has_q0)
-        if plan is None:
+    key = ("options", id(options), q0 is None, end_effector)
+    call = ik.prepared.get(key)
+    if call is None or call.options is not options or not call.current():
+        call = _build(ik, options, q0 is not None, end_effector)
+        if call is None:
             return None
-    cache = ik.prepared
-    prep = cache[end_effector] if end_effector in cache else _prepare(ik, end_effector)
-    if prep is None:
+        _remember(ik, key, call)
+    return _run(call, ik, T, q0)
+
+
+def ikine_plain(ik: IKContext, T: ArrayLike, q0: ArrayLike | None, tol: object,
+                restarts: object, max_iterations: object, seed: object, method: object,
+                end_effector: str | int | None) -> IKResult | None:
+    """:func:`ikine_fast` for plain arguments without a mask (a float tolerance, integer
+    counts and seed), the call looked up by the arguments themselves; ``None`` also for
+    arguments of other types (the caller checks them)."""
+    if not (type(restarts) is int and type(max_iterations) is int and type(seed) is int
+            and type(tol) is float):
         return None
+    key = (end_effector, tol, restarts, max_iterations, seed, method, q0 is None)
+    call = ik.prepared.get(key)
+    if call is None or not call.current():
+        options = cached_options(mask=None, tol=tol, restarts=restarts,
+                                 max_iterations=max_iterations, seed=seed,
+                                 method=method)  # type: ignore[arg-type]
+        call = _build(ik, options, q0 is not None, end_effector)
+        if call is None:
+            return None
+        _remember(ik, key, call)
+    return _run(call, ik, T, q0)
+
+
+def _run(call: _Call, ik: IKContext, T: ArrayLike, q0: ArrayLike | None) -> IKResult | None:
     if q0 is None:
-        start = prep.blob  # not read
+        start = call.data  # not read
+    elif (type(q0) is np.ndarray and q0.dtype is _F64 and q0.ndim == 1
+          and q0.flags.c_contiguous):
+        start = q0
     else:
         start = np.ascontiguousarray(check_q(ik.model, q0))
         if start.ndim != 1:
             return None
-    dof = prep.dof
+    dof = call.dof
     out = np.empty(dof + 6)
-    _kernel()(prep.blob, prep.ikp, prep.fparams, plan.cfg, plan.icfg, plan.words, T, start,
-              out)
+    try:
+        call.kernel(call.data, T, start, out)
+    except TypeError:  # not a C-ordered float64 2-D array: the general path
+        return None
     err_pos, err_rot, status, converged, iterations, restarts = out[dof:].tolist()
     if status >= 2:
         return None
     q = out[:dof]
     if status == 0:
         solved: IKResult = IKResult.trusted(q, True, int(iterations), int(restarts),
-                                                err_pos, err_rot, "converged")
+                                            err_pos, err_rot, "converged")
         return solved
-    # a failure: the general path's check words the reason
+    # a failure: a bound may prove it (the general path then skips the solver and says
+    # so); else the general path's check words the reason
+    o = call.options
+    targets = np.asarray(T, dtype=np.float64)[None]
+    if out_of_reach(call.ctx.bounds, targets, o.weights, o.tol_pos, o.tol_rot, "")[0]:
+        return None
     stats = np.array([converged, iterations, restarts], dtype=np.int64)
-    result: IKResult = verify(ik, prep.ctx, T[None], q[None], np.ones(1, dtype=bool),
-                                  stats[:1].astype(bool), stats[1:2], stats[2:3], [""],
-                                  options)[0]
+    result: IKResult = verify(ik, call.ctx, targets, q[None], np.ones(1, dtype=bool),
+                              stats[:1].astype(bool), stats[1:2], stats[2:3], [""],
+                              call.options)[0]
     return result
 
 

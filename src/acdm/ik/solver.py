@@ -1,10 +1,10 @@
 """The numerical IK solver: a base class whose loop calls :meth:`IKSolver.step`.
 
 The loop solves a whole batch of targets at once (numpy over the targets, no Python
-loop over them). Each target runs attempts: from its start ``q0``, then from random
-restarts drawn within the joint ranges (:func:`acdm.ik.ranges.draw`, from the target's
-own stream ``default_rng([seed, index])``), until its error is within tolerance, its
-attempt stalls or runs out of iterations, or its restarts are used up. A method is a
+loop over them). Each target runs attempts: from its start ``q0``, then from restarts
+spread over the joint ranges (attempt ``k`` from point ``k`` of the target's own
+quasi-random sequence, :func:`acdm.ik.ranges.draw`), until its error is within
+tolerance, its attempt stalls or runs out of iterations, or its restarts are used up. A method is a
 small subclass that implements :meth:`IKSolver.step` (see :mod:`acdm.ik.lm`).
 
 Units: the error and the Jacobian are made dimensionless before they meet — position
@@ -25,7 +25,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from acdm.ik.error import masked_errors, pose_error
-from acdm.ik.ranges import draw, wrap
+from acdm.ik.ranges import draw, lattice, offsets, wrap
 from acdm.kinematics.compiled import CompiledChain
 
 __all__ = ["IKProblem", "IKSolver", "IKState", "RawSolution"]
@@ -60,7 +60,8 @@ class IKProblem:
         tol_rot: Rotation tolerance (rad).
         max_iterations: Iterations per attempt.
         restarts: Random restarts after the first attempt.
-        seed: Seed of the restart draws (``default_rng([seed, target index])``).
+        seed: Seed of the restart points (each target's offset is drawn from
+            ``default_rng([seed, target index])``, :func:`acdm.ik.ranges.offsets`).
     """
 
     kernel: CompiledChain
@@ -97,8 +98,8 @@ class IKProblem:
 class IKState:
     """The mutable state of a batch solve (arrays over the ``N`` targets).
 
-    ``indices`` are the targets' global indices (for the restart draws, ``streams``
-    their random generators, made at the first restart);
+    ``indices`` are the targets' global indices (for the restart points, ``phi``
+    their offsets, drawn at the first restart);
     ``q, T, J, e, E`` are the current point (joint values, pose, Jacobian, error and
     cost ``½|ẽ|²`` of the scaled, weighted error ``ẽ``); ``lam`` a method's damping.
     A method's :meth:`IKSolver.step` updates them for the targets it is given and
@@ -115,7 +116,7 @@ class IKState:
     lam: Array
     stalled: BoolArray
     extra: dict[str, Array] = field(default_factory=dict)
-    streams: dict[int, np.random.Generator] = field(default_factory=dict)
+    phi: dict[int, Array] = field(default_factory=dict)
 
 
 @dataclass(frozen=True, eq=False)
@@ -163,6 +164,7 @@ class IKSolver:
         self.scale = problem.row_scale
         self.joint_scale = problem.joint_scale
         self.revolute = problem.revolute
+        self.alpha = lattice(problem.kernel.n)
 
     # -- what a method provides ------------------------------------------------------
 
@@ -202,14 +204,15 @@ class IKSolver:
         flat = np.linalg.norm(g, axis=-1) <= STATIONARY * np.linalg.norm(ew, axis=-1)
         state.stalled[idx[flat]] = True
 
-    def random_q(self, state: IKState, index: int) -> Array:
-        """The next restart point of target ``index`` (global): the next draw
-        (:func:`acdm.ik.ranges.draw`) of its stream ``default_rng([seed, index])``, so
-        that it does not depend on how the batch is split."""
-        rng = state.streams.get(index)
-        if rng is None:
-            rng = state.streams[index] = np.random.default_rng([self.problem.seed, index])
-        return draw(rng, self.problem.lower, self.problem.upper)
+    def random_q(self, state: IKState, index: int, attempt: int) -> Array:
+        """The start of attempt ``attempt`` of target ``index`` (global): point
+        ``attempt`` of its sequence (:func:`acdm.ik.ranges.draw`), which depends only on
+        the seed and ``index``, not on how the batch is split."""
+        p = self.problem
+        phi = state.phi.get(index)
+        if phi is None:
+            phi = state.phi[index] = offsets(p.seed, index, p.kernel.n)
+        return draw(phi, attempt, self.alpha, p.lower, p.upper)
 
     # -- the loop ----------------------------------------------------------------------
 
@@ -250,15 +253,16 @@ class IKSolver:
             again = ended[attempt[ended] < p.restarts]
             if again.size:
                 attempt[again] += 1
-                self.restart(state, again)
+                self.restart(state, again, attempt[again])
                 in_attempt[again] = 0
                 window_E[again] = state.E[again]
                 book.record(state, again, self.converged(state.e[again]))
         return RawSolution(book.q, book.done, iterations, attempt)
 
-    def restart(self, state: IKState, idx: IntArray) -> None:
-        """Move targets ``idx`` to fresh random start points (their next attempt)."""
-        q = np.array([self.random_q(state, int(i)) for i in state.indices[idx]])
+    def restart(self, state: IKState, idx: IntArray, attempts: IntArray) -> None:
+        """Move targets ``idx`` to the start points of their attempts ``attempts``."""
+        q = np.array([self.random_q(state, int(i), int(a))
+                      for i, a in zip(state.indices[idx], attempts, strict=True)])
         T, J, e, E = self.evaluate(q, state.targets[idx])
         state.q[idx], state.T[idx], state.J[idx], state.e[idx], state.E[idx] = q, T, J, e, E
         state.lam[idx] = self.initial_damping(E)

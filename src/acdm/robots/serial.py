@@ -276,7 +276,7 @@ class Robot(RobotBase):
         return singularity_report(J[:, list(ctx.joints)], ctx.length_scale)
 
     def ikine(self, T: ArrayLike, q0: ArrayLike | None = None, *,
-              mask: ArrayLike | None = None, restarts: int = 20, seed: int | None = 0,
+              mask: ArrayLike | None = None, restarts: int = 100, seed: int | None = 0,
               tol: float | tuple[float, float] = 1e-6, end_effector: str | int | None = None,
               max_iterations: int = 100, method: str = "lm") -> IKResult:
         """Inverse kinematics of one ``(4, 4)`` target (see :func:`acdm.ik.api.ikine`)."""
@@ -286,7 +286,7 @@ class Robot(RobotBase):
         return result
 
     def ikine_batch(self, targets: ArrayLike, q0: ArrayLike | None = None, *,
-                    mask: ArrayLike | None = None, restarts: int = 20, seed: int | None = 0,
+                    mask: ArrayLike | None = None, restarts: int = 100, seed: int | None = 0,
                     tol: float | tuple[float, float] = 1e-6,
                     end_effector: str | int | None = None, max_iterations: int = 100,
                     method: str = "lm", workers: int | None = None) -> IKBatchResult:

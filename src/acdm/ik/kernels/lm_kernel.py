@@ -1,21 +1,24 @@
 """The IK solver of :mod:`acdm.ik` (Levenberg–Marquardt or damped least squares, with
-random restarts), compiled: one target after the other (threads share a large batch,
-see :mod:`acdm.ik.compiled`).
+restarts), compiled: one target after the other (threads share a large batch, see
+:mod:`acdm.ik.compiled`).
 
 It is a transcription of :meth:`acdm.ik.solver.IKSolver.solve` with
 :func:`acdm.ik.lm.dls_step` and the two methods' ``step``: the same cost, steps, damping
 schedule, ranges (wrapping and blocking, :mod:`acdm.ik.ranges`), stall and
-stationarity tests, restart draws (bit for bit, see :mod:`acdm.ik.kernels.rng_kernel`)
-and bookkeeping; the constants come from those modules at each call
-(:mod:`acdm.ik.compiled`). Only rounding differs (a small LU solve instead of
-LAPACK's).
+stationarity tests, start points (the same offsets, bit for bit, see
+:mod:`acdm.ik.kernels.rng_kernel`) and bookkeeping; the constants come from those
+modules at each call (:mod:`acdm.ik.compiled`). Only rounding differs (a small LU solve
+instead of LAPACK's).
 
 ``cfg`` holds ``tol_pos, tol_rot, margin, stationary, stall_decrease, damping (LM:
-λ per unit cost; DLS: λ), λ_min, λ_max, end_share, end_band``; ``icfg`` ``method (0 LM,
-1 DLS), max_iterations, restarts, stall_window, has_q0``. ``scale`` are the task-space
-row factors, ``jscale`` the joint-space column factors
-(:attr:`acdm.ik.solver.IKProblem.joint_scale`); a joint is rotary where the packed
-``params`` say so (:mod:`acdm.kinematics.kernels.layout`).
+λ per unit cost; DLS: λ), λ_min, λ_max``; ``icfg`` ``method (0 LM, 1 DLS),
+max_iterations, restarts, stall_window, has_q0``. ``scale`` are the task-space row
+factors, ``jscale`` the joint-space column factors
+(:attr:`acdm.ik.solver.IKProblem.joint_scale`), ``alpha`` the increments of the start
+points' sequence (:func:`acdm.ik.ranges.lattice`); a joint is rotary where the packed
+``params`` say so (:mod:`acdm.kinematics.kernels.layout`). A solve allocates nothing
+per target: its scratch is one float64 array of :func:`work_size` entries and one
+uint64 array (the seed's words, the target index, the generator state).
 """
 
 from __future__ import annotations
@@ -25,19 +28,26 @@ import math
 import numpy as np
 from numpy.typing import NDArray
 
-from acdm.ik.kernels.rng_kernel import doubles_into, pcg64_seed, uniform_into
+from acdm.ik.kernels.linalg_kernel import damped, lu_solve6, normal
+from acdm.ik.kernels.ranges_kernel import lattice_point, turned, wrap
+from acdm.ik.kernels.rng_kernel import doubles_into, pcg64_seed
 from acdm.kinematics.kernels.jacobian_kernel import fk_jacobian
 from acdm.kinematics.kernels.jit import F1, F2, F3, I1, I2, U1, jit
 
-__all__ = ["CFG_SIZE", "solve_batch", "solve_target"]
+__all__ = ["CFG_SIZE", "solve_batch", "solve_target", "work_size"]
 
 #: Entries of ``cfg`` (see the module docstring).
-CFG_SIZE = 10
-TURN = 2 * math.pi
+CFG_SIZE = 8
 
 Array = NDArray[np.float64]
 IntArray = NDArray[np.int64]
 UArray = NDArray[np.uint64]
+
+
+@jit(None)
+def work_size(n: int) -> int:
+    """Entries of the float64 scratch of :func:`solve_target` for ``n`` joints."""
+    return 25 * n + 7 * max(n, 6) + 173
 
 
 @jit(None)
@@ -97,7 +107,7 @@ def _converged(e: Array, weights: Array, cfg: Array) -> bool:
 
 @jit(None)
 def _stationary(g: Array, w: Array, cfg: Array) -> bool:
-    """``|J̃ᵀẽ| ≤ STATIONARY·|ẽ|`` (``g = J̃ᵀẽ`` and ``w = ẽ`` from :func:`_normal`)."""
+    """``|J̃ᵀẽ| ≤ STATIONARY·|ẽ|`` (``g = J̃ᵀẽ`` and ``w = ẽ`` from :func:`~acdm.ik.kernels.linalg_kernel.normal`)."""
     g2 = 0.0
     for j in range(g.shape[0]):
         g2 += g[j] * g[j]
@@ -108,168 +118,13 @@ def _stationary(g: Array, w: Array, cfg: Array) -> bool:
 
 
 @jit(None)
-def _lu_solve(A: Array, b: Array) -> None:
-    """Solve ``A x = b`` in place (``b`` becomes ``x``) by LU with partial pivoting."""
-    m = A.shape[0]
-    for c in range(m):
-        p = c
-        for r in range(c + 1, m):
-            if abs(A[r, c]) > abs(A[p, c]):
-                p = r
-        if p != c:
-            for k in range(m):
-                A[c, k], A[p, k] = A[p, k], A[c, k]
-            b[c], b[p] = b[p], b[c]
-        inv = 1.0 / A[c, c]  # as LAPACK's dgetf2: scale by the reciprocal pivot
-        for r in range(c + 1, m):
-            f = A[r, c] * inv
-            for k in range(c + 1, m):
-                A[r, k] -= f * A[c, k]
-            b[r] -= f * b[c]
-    for c in range(m - 1, -1, -1):
-        s = b[c]
-        for k in range(c + 1, m):
-            s -= A[c, k] * b[k]
-        b[c] = s / A[c, c]
-
-
-@jit(None)
-def _lu_solve6(A: Array, b: Array) -> None:
-    """:func:`_lu_solve` for 6×6 (fixed bounds: the compiler unrolls the loops). A smaller
-    system padded with zero rows and columns, λ on the diagonal and 0 on the right gives
-    the same pivots and the same solution, with zeros in the padding."""
-    for c in range(6):
-        p = c
-        for r in range(c + 1, 6):
-            if abs(A[r, c]) > abs(A[p, c]):
-                p = r
-        if p != c:
-            for k in range(6):
-                A[c, k], A[p, k] = A[p, k], A[c, k]
-            b[c], b[p] = b[p], b[c]
-        inv = 1.0 / A[c, c]
-        for r in range(c + 1, 6):
-            f = A[r, c] * inv
-            for k in range(c + 1, 6):
-                A[r, k] -= f * A[c, k]
-            b[r] -= f * b[c]
-    for c in range(5, -1, -1):
-        s = b[c]
-        for k in range(c + 1, 6):
-            s -= A[c, k] * b[k]
-        b[c] = s / A[c, c]
-
-
-@jit(None)
-def _damped(J: Array, e: Array, scale: Array, js: Array, lam: float, free: Array,
-            dq: Array, W: Array, w: Array, H: Array) -> None:
-    """``dq = S(J̃ᵀJ̃ + λI)⁻¹J̃ᵀẽ`` (task space ``SJ̃ᵀ(J̃J̃ᵀ + λI)⁻¹ẽ`` for n > 6) on the
-    scaled Jacobian with the columns of ``free == 0`` removed (``W``, ``w``, ``H``:
-    scratch of shapes ``(6, n)``, ``(6,)``, ``(min(n, 6),) * 2``)."""
-    n = J.shape[1]
-    for k in range(6):
-        w[k] = e[k] * scale[k]
-        for a in range(n):
-            W[k, a] = J[k, a] * scale[k] * js[a] * free[a]
-    if n <= 6:
-        for a in range(n):
-            g = 0.0
-            for k in range(6):
-                g += W[k, a] * w[k]
-            dq[a] = g
-            for b in range(a, n):
-                h = 0.0
-                for k in range(6):
-                    h += W[k, a] * W[k, b]
-                H[a, b] = h
-                H[b, a] = h
-            H[a, a] += lam
-        _lu_solve(H, dq)
-        for a in range(n):
-            dq[a] *= js[a]
-        return
-    for r in range(6):
-        for c in range(r, 6):
-            h = 0.0
-            for k in range(n):
-                h += W[r, k] * W[c, k]
-            H[r, c] = h
-            H[c, r] = h
-        H[r, r] += lam
-    _lu_solve(H, w)
-    for a in range(n):
-        g = 0.0
-        for k in range(6):
-            g += W[k, a] * w[k]
-        dq[a] = g * js[a]
-
-
-@jit(None)
-def _normal(J: Array, e: Array, scale: Array, js: Array, W: Array, w: Array, N: Array,
-            g: Array) -> None:
-    """The current point's normal equations, 6×6 whatever n: ``W = J̃`` (zero columns
-    past n for n < 6), ``w = ẽ``, ``g = J̃ᵀẽ`` and ``N = J̃ᵀJ̃`` (``J̃J̃ᵀ`` for n > 6);
-    computed again whenever the point moves (a step that is not finite leaves it)."""
-    n = J.shape[1]
-    for k in range(6):
-        w[k] = e[k] * scale[k]
-        for a in range(n):
-            W[k, a] = J[k, a] * scale[k] * js[a]
-    if n <= 6:
-        for a in range(6):
-            t = 0.0
-            for k in range(6):
-                t += W[k, a] * w[k]
-            g[a] = t
-            for b in range(a, 6):
-                h = 0.0
-                for k in range(6):
-                    h += W[k, a] * W[k, b]
-                N[a, b] = h
-                N[b, a] = h
-        return
-    for a in range(n):
-        t = 0.0
-        for k in range(6):
-            t += W[k, a] * w[k]
-        g[a] = t
-    for r in range(6):
-        for c in range(r, 6):
-            h = 0.0
-            for k in range(n):
-                h += W[r, k] * W[c, k]
-            N[r, c] = h
-            N[c, r] = h
-
-
-@jit(None)
-def _turned(x: float, lo: float, hi: float, rev: bool) -> tuple[float, bool]:
-    """``x`` moved by the fewest whole turns towards ``[lo, hi]``, and whether that
-    brings a value that was outside inside (:func:`acdm.ik.ranges._turned`)."""
-    if x < lo:
-        moved = x + math.ceil((lo - x) / TURN) * TURN
-    elif x > hi:
-        moved = x - math.ceil((x - hi) / TURN) * TURN
-    else:
-        return x, False
-    return moved, bool(rev and lo <= moved <= hi)
-
-
-@jit(None)
-def _wrap(x: float, lo: float, hi: float, rev: bool) -> float:
-    """:func:`acdm.ik.ranges.wrap` of one value."""
-    moved, ok = _turned(x, lo, hi, rev)
-    return moved if ok else min(max(x, lo), hi)
-
-
-@jit(None)
 def _dls_step(J: Array, e: Array, scale: Array, js: Array, lam: float, q: Array,
               lower: Array, upper: Array, rev: Array, free: Array, dq: Array, out: Array,
               W: Array, w: Array, N: Array, g: Array, H: Array, Wb: Array, wb: Array,
               Hb: Array) -> None:
     """:func:`acdm.ik.lm.dls_step` for one target: the next ``q`` into ``out``, from the
-    normal equations of :func:`_normal` (``H``, ``Wb``, ``wb``, ``Hb``: scratch;
-    ``rev[j]`` 1 for a rotary joint)."""
+    normal equations of :func:`~acdm.ik.kernels.linalg_kernel.normal` (``H``, ``Wb``,
+    ``wb``, ``Hb``: scratch; ``rev[j]`` 1 for a rotary joint)."""
     n = q.shape[0]
     for a in range(6):
         for b in range(6):
@@ -277,7 +132,7 @@ def _dls_step(J: Array, e: Array, scale: Array, js: Array, lam: float, q: Array,
         H[a, a] += lam
     for k in range(6):
         wb[k] = g[k] if n <= 6 else w[k]
-    _lu_solve6(H, wb)
+    lu_solve6(H, wb)
     if n <= 6:
         for a in range(n):
             dq[a] = wb[a] * js[a]
@@ -291,37 +146,19 @@ def _dls_step(J: Array, e: Array, scale: Array, js: Array, lam: float, q: Array,
     for j in range(n):
         free[j] = 1.0
         if (q[j] <= lower[j] and dq[j] < 0) or (q[j] >= upper[j] and dq[j] > 0):
-            if not _turned(q[j] + dq[j], lower[j], upper[j], rev[j] > 0)[1]:
+            if not turned(q[j] + dq[j], lower[j], upper[j], rev[j] > 0)[1]:
                 free[j] = 0.0
                 blocked = True
     if blocked:
-        _damped(J, e, scale, js, lam, free, dq, Wb, wb, Hb)
+        damped(J, e, scale, js, lam, free, dq, Wb, wb, Hb)
     for j in range(n):
-        out[j] = _wrap(q[j] + dq[j], lower[j], upper[j], rev[j] > 0)
+        out[j] = wrap(q[j] + dq[j], lower[j], upper[j], rev[j] > 0)
 
 
 @jit(None)
 def _copy(dst: Array, src: Array) -> None:
     for j in range(src.shape[0]):
         dst[j] = src[j]
-
-
-@jit(None)
-def _draw(st: UArray, lower: Array, upper: Array, cfg: Array, d: Array, out: Array) -> None:
-    """The next restart point of the stream ``st`` (:func:`acdm.ik.ranges.draw`; ``d``:
-    scratch of ``2n``)."""
-    n = out.shape[0]
-    doubles_into(st, d)
-    for j in range(n):
-        u, v = d[j], d[n + j]
-        span = upper[j] - lower[j]
-        band = cfg[9] * span
-        if v < 0.5 * cfg[8]:
-            out[j] = lower[j] + band * u
-        elif v < cfg[8]:
-            out[j] = upper[j] - band * u
-        else:
-            out[j] = lower[j] + span * u
 
 
 @jit(None)
@@ -337,36 +174,53 @@ def _damping(method: int, f: float, cfg: Array) -> float:
 
 @jit(None)
 def solve_target(params: Array, lower: Array, upper: Array, scale: Array, jscale: Array,
-                 weights: Array, cfg: Array, icfg: IntArray, words: UArray, target: Array,
-                 q0: Array, index: int, q_out: Array, stats: IntArray) -> None:
+                 weights: Array, alpha: Array, cfg: Array, icfg: IntArray, ent: UArray,
+                 target: Array, q0: Array, index: int, work: Array, q_out: Array,
+                 stats: IntArray) -> None:
     """Solve one target; ``q_out`` gets the answer (or the best point), ``stats``
-    ``[converged, iterations, restarts used]``."""
+    ``[converged, iterations, restarts used]``.
+
+    ``ent`` holds the seed's 32-bit words, one slot for the target index and four for
+    the generator state; ``work`` at least :func:`work_size` entries.
+    """
     n = q0.shape[0]
     method, max_it, restarts, window = icfg[0], icfg[1], icfg[2], icfg[3]
-    ent = np.empty(words.shape[0] + 2, dtype=np.uint64)
-    ent[:words.shape[0]] = words
-    ent[-2] = np.uint64(index)
-    st, d = np.empty(4, dtype=np.uint64), np.empty(2 * n)
-    rev = np.empty(n)
+    mx, m = max(n, 6), min(n, 6)
+    o = 0
+    q, qn, best = work[o:o + n], work[o + n:o + 2 * n], work[o + 2 * n:o + 3 * n]
+    free, dq = work[o + 3 * n:o + 4 * n], work[o + 4 * n:o + 5 * n]
+    phi, rev = work[o + 5 * n:o + 6 * n], work[o + 6 * n:o + 7 * n]
+    o += 7 * n
+    T, Tn = work[o:o + 16].reshape((4, 4)), work[o + 16:o + 32].reshape((4, 4))
+    M = work[o + 32:o + 41].reshape((3, 3))
+    o += 41
+    J, Jn = work[o:o + 6 * n].reshape((6, n)), work[o + 6 * n:o + 12 * n].reshape((6, n))
+    o += 12 * n
+    e, en, w, wb = work[o:o + 6], work[o + 6:o + 12], work[o + 12:o + 18], work[o + 18:o + 24]
+    o += 24
+    W = work[o:o + 6 * mx].reshape((6, mx))
+    g = work[o + 6 * mx:o + 7 * mx]
+    o += 7 * mx
+    N, H = work[o:o + 36].reshape((6, 6)), work[o + 36:o + 72].reshape((6, 6))
+    Hb = work[o + 72:o + 72 + m * m].reshape((m, m))
+    o += 108
+    Wb = work[o:o + 6 * n].reshape((6, n))
+    W[:, :] = 0.0
+    nw = ent.shape[0] - 5
+    ent[nw] = np.uint64(index)
+    words, st = ent[:nw + 1], ent[nw + 1:]
     for j in range(n):
         rev[j] = 1.0 if params[2 + j] == 0.0 else 0.0
-    q, qn, best = np.empty(n), np.empty(n), np.empty(n)
-    free, dq = np.empty(n), np.empty(n)
-    T, Tn, M = np.empty((4, 4)), np.empty((4, 4)), np.empty((3, 3))
-    J, Jn = np.empty((6, n)), np.empty((6, n))
-    e, en = np.empty(6), np.empty(6)
-    m = min(n, 6)
-    W, w, g = np.zeros((6, max(n, 6))), np.empty(6), np.empty(max(n, 6))
-    N, H, Wb, wb, Hb = (np.empty((6, 6)), np.empty((6, 6)), np.empty((6, n)), np.empty(6),
-                        np.empty((m, m)))
-    if icfg[4]:
-        for j in range(n):
-            q[j] = _wrap(q0[j], lower[j], upper[j], rev[j] > 0)
+    seeded = icfg[4] == 0
+    if seeded:  # point 0 of the target's sequence
+        pcg64_seed(words, st)
+        doubles_into(st, phi)
+        lattice_point(phi, 0, alpha, lower, upper, q)
     else:
-        ent[-1] = np.uint64(0)
-        uniform_into(ent, lower, upper, q)
+        for j in range(n):
+            q[j] = wrap(q0[j], lower[j], upper[j], rev[j] > 0)
     f = _evaluate(params, target, scale, q, T, J, e, M)
-    _normal(J, e, scale, jscale, W, w, N, g)
+    normal(J, e, scale, jscale, W, w, N, g)
     lam = _damping(method, f, cfg)
     _copy(best, q)
     best_f = f
@@ -387,7 +241,7 @@ def solve_target(params: Array, lower: Array, upper: Array, scale: Array, jscale
             J, Jn = Jn, J
             e, en = en, e
             f = fn
-            _normal(J, e, scale, jscale, W, w, N, g)
+            normal(J, e, scale, jscale, W, w, N, g)
             lam = _damping(method, f, cfg)
         iterations += 1
         in_attempt += 1
@@ -409,11 +263,13 @@ def solve_target(params: Array, lower: Array, upper: Array, scale: Array, jscale
         if attempt >= restarts:
             break
         attempt += 1
-        if attempt == 1:  # the target's stream default_rng([seed, index])
-            pcg64_seed(ent[:-1], st)
-        _draw(st, lower, upper, cfg, d, q)
+        if not seeded:
+            pcg64_seed(words, st)
+            doubles_into(st, phi)
+            seeded = True
+        lattice_point(phi, attempt, alpha, lower, upper, q)
         f = _evaluate(params, target, scale, q, T, J, e, M)
-        _normal(J, e, scale, jscale, W, w, N, g)
+        normal(J, e, scale, jscale, W, w, N, g)
         lam = _damping(method, f, cfg)
         in_attempt = 0
         window_f = f
@@ -427,11 +283,16 @@ def solve_target(params: Array, lower: Array, upper: Array, scale: Array, jscale
     stats[0], stats[1], stats[2] = (1 if done else 0), iterations, attempt
 
 
-@jit((F1, F1, F1, F1, F1, F1, F1, I1, U1, F3, F2, I1, F2, I2))
+@jit((F1, F1, F1, F1, F1, F1, F1, F1, I1, U1, F3, F2, I1, F2, I2))
 def solve_batch(params: Array, lower: Array, upper: Array, scale: Array, jscale: Array,
-                weights: Array, cfg: Array, icfg: IntArray, words: UArray, targets: Array,
-                q0: Array, indices: IntArray, q_out: Array, stats: IntArray) -> None:
+                weights: Array, alpha: Array, cfg: Array, icfg: IntArray, words: UArray,
+                targets: Array, q0: Array, indices: IntArray, q_out: Array,
+                stats: IntArray) -> None:
     """Every target in turn (``q0`` ``(N, n)``, read only when ``icfg[4]``)."""
+    n = q0.shape[1]
+    work = np.empty(work_size(n))
+    ent = np.empty(words.shape[0] + 5, dtype=np.uint64)
+    ent[:words.shape[0]] = words
     for i in range(targets.shape[0]):
-        solve_target(params, lower, upper, scale, jscale, weights, cfg, icfg, words,
-                     targets[i], q0[i], indices[i], q_out[i], stats[i])
+        solve_target(params, lower, upper, scale, jscale, weights, alpha, cfg, icfg, ent,
+                     targets[i], q0[i], indices[i], work, q_out[i], stats[i])

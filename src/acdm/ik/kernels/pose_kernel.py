@@ -1,18 +1,19 @@
 """One IK call end to end in compiled code: the checks, the solve and the final check by
 forward kinematics that :func:`acdm.ik.batch.solve` does around the solver, for a single
-target (:func:`acdm.ik.single.ikine_fast`).
+target (:mod:`acdm.ik.single`).
 
 Stages, as in :mod:`acdm.ik.batch`: the target must be a rigid transform
 (:func:`acdm.ik.options.check_targets`), within the reach bound (``_beyond_reach``);
-the start is ``q0`` brought into the ranges (:func:`acdm.ik.ranges.wrap`) or a draw; the solver runs
-(:func:`acdm.ik.kernels.lm_kernel.solve_target`); rotary answers move by whole turns next to
-the start (``_near``); success is decided on the returned ``q`` by the model's forward
-kinematics (the kernel behind :meth:`acdm.robot.Robot.fkine`) and the joint limits.
+the start is ``q0`` brought into the ranges (:func:`acdm.ik.ranges.wrap`) or point 0 of
+the target's sequence; the solver runs (:func:`acdm.ik.kernels.lm_kernel.solve_target`);
+rotary answers move by whole turns next to the start (``_near``); success is decided on
+the returned ``q`` by the model's forward kinematics (the kernel behind
+:meth:`acdm.robot.Robot.fkine`) and the joint limits.
 
-``stats`` gets ``[status, converged, iterations, restarts]`` with status 0 (success),
-1 (a verified failure), 2 (not a rigid transform) or 3 (beyond the reach bound); for
-2 and 3 nothing else is written and the caller takes the general path, which words the
-reason.
+The status (see :func:`solve_pose`) is 0 (success), 1 (a verified failure), 2 (not a
+``4×4`` rigid transform), 3 (beyond the reach bound) or 4 (a ``q0`` of the wrong
+length or with entries that are not finite); for 2–4 nothing else is written and the
+caller takes the general path, which words the reason or raises the error.
 """
 
 from __future__ import annotations
@@ -22,19 +23,26 @@ import math
 import numpy as np
 from numpy.typing import NDArray
 
-from acdm.ik.kernels.lm_kernel import CFG_SIZE, _rotation_vector, _wrap, solve_target
+from acdm.ik.kernels.lm_kernel import CFG_SIZE, _rotation_vector, solve_target, work_size
+from acdm.ik.kernels.ranges_kernel import wrap
 from acdm.kinematics.kernels.fk_kernel import fk_pose
-from acdm.kinematics.kernels.jit import F1, F2, I1, U1, jit
+from acdm.kinematics.kernels.jit import F1, F2, jit
 
-__all__ = ["solve_pose"]
+__all__ = ["HEADER", "solve_pose"]
 
 Array = NDArray[np.float64]
 IntArray = NDArray[np.int64]
 UArray = NDArray[np.uint64]
 
+#: Entries before the data of :func:`solve_pose`: ``n, dof, words, len(ikp),
+#: len(fparams)``.
+HEADER = 5
+
 
 @jit(None)
 def _is_rigid(T: Array, tol: float) -> bool:
+    if T.shape[0] != 4 or T.shape[1] != 4:
+        return False
     for r in range(4):
         for c in range(4):
             if not math.isfinite(T[r, c]):
@@ -54,91 +62,109 @@ def _is_rigid(T: Array, tol: float) -> bool:
 
 
 @jit(None)
-def _solve(ikp: Array, lower: Array, upper: Array, weights: Array, cfg: Array,
-           icfg: IntArray, words: UArray, target: Array, q0: Array, fparams: Array,
-           qlo: Array, qhi: Array, qrev: Array, joints: Array, extra: Array, q_out: Array,
-           res: Array, stats: IntArray) -> None:
-    n = joints.shape[0]
+def _status(target: Array, q0: Array, has_q0: bool, dof: int, extra: Array, cfg: Array,
+            w: Array) -> int:
+    """0 when the call may go on, else the status 2, 3 or 4 of the module docstring."""
     if not _is_rigid(target, extra[5]):
-        stats[0] = 2
-        return
-    if weights[0] > 0 and weights[1] > 0 and weights[2] > 0:
+        return 2
+    if w[0] > 0 and w[1] > 0 and w[2] > 0:
         d0, d1, d2 = target[0, 3] - extra[2], target[1, 3] - extra[3], target[2, 3] - extra[4]
         if math.sqrt(d0 * d0 + d1 * d1 + d2 * d2) > extra[1] * (1 + 1e-9) + cfg[0]:
-            stats[0] = 3
-            return
-    for j in range(q_out.shape[0]):
-        q_out[j] = _wrap(q0[j] if icfg[4] else 0.0, qlo[j], qhi[j], qrev[j] > 0)
-    start, centre = np.empty(n), np.empty(n)
+            return 3
+    if has_q0:
+        if q0.shape[0] != dof:
+            return 4
+        for j in range(dof):
+            if not math.isfinite(q0[j]):
+                return 4
+    return 0
+
+
+@jit((F1, F2, F1, F1))
+def solve_pose(data: Array, target: Array, q0: Array, out: Array) -> None:
+    """Solve one target (see the module docstring); four arguments, as each costs time
+    to pass.
+
+    Args:
+        data: :data:`HEADER`, then the branch's limits ``lower, upper`` (n each), the
+            robot's limits ``qlo, qhi`` and joint kinds (1 rotary, 0 prismatic; dof
+            each), the branch's columns in the full q and the increments of the start
+            sequence (n each), ``length_scale, reach, origin (3), rotation tolerance``,
+            the settings ``cfg`` of :func:`acdm.ik.kernels.lm_kernel.solve_target`, the 6
+            mask weights, ``icfg`` (5), the seed's words, and the packed parameters of
+            the branch alone (``ikp``) and of the branch in the full model
+            (``fparams``).
+        target: ``(4, 4)``.
+        q0: ``(dof,)`` the full start (read when ``icfg[4]``).
+        out: ``(dof + 6,)``: the answer q, then ``err_pos, err_rot``, the status,
+            converged, iterations, restarts.
+    """
+    n, dof, nw = int(data[0]), int(data[1]), int(data[2])
+    o = HEADER
+    lower, upper = data[o:o + n], data[o + n:o + 2 * n]
+    o += 2 * n
+    qlo, qhi, qrev = data[o:o + dof], data[o + dof:o + 2 * dof], data[o + 2 * dof:o + 3 * dof]
+    o += 3 * dof
+    joints, alpha = data[o:o + n], data[o + n:o + 2 * n]
+    o += 2 * n
+    extra = data[o:o + 6]
+    cfg = data[o + 6:o + 6 + CFG_SIZE]
+    weights = data[o + 6 + CFG_SIZE:o + 12 + CFG_SIZE]
+    o += 12 + CFG_SIZE
+    icfg = np.empty(5, dtype=np.int64)
+    for k in range(5):
+        icfg[k] = int(data[o + k])
+    ent = np.empty(nw + 5, dtype=np.uint64)
+    for k in range(nw):
+        ent[k] = np.uint64(data[o + 5 + k])
+    o += 5 + nw
+    ikp = data[o:o + int(data[3])]
+    fparams = data[o + int(data[3]):o + int(data[3]) + int(data[4])]
+    status = _status(target, q0, icfg[4] != 0, dof, extra, cfg, weights)
+    out[dof + 2] = status
+    if status != 0:
+        return
+    q_out = out[:dof]
+    for j in range(dof):
+        q_out[j] = wrap(q0[j] if icfg[4] else 0.0, qlo[j], qhi[j], qrev[j] > 0)
+    size = work_size(n)
+    work = np.empty(size + 4 * n + 37)
+    start, centre = work[size:size + n], work[size + n:size + 2 * n]
+    jscale, qb = work[size + 2 * n:size + 3 * n], work[size + 3 * n:size + 4 * n]
+    o = size + 4 * n
+    scale, e, T = work[o:o + 6], work[o + 6:o + 12], work[o + 12:o + 28]
+    M = work[o + 28:o + 37].reshape((3, 3))
     for j in range(n):
         start[j] = q_out[int(joints[j])]
         centre[j] = start[j] if icfg[4] else 0.5 * (lower[j] + upper[j])
-    scale, jscale = np.empty(6), np.empty(n)
+        jscale[j] = 1.0 if ikp[2 + j] == 0.0 else extra[0]
     for k in range(6):
         scale[k] = (1.0 / extra[0] if k < 3 else 1.0) * math.sqrt(weights[k])
-    for j in range(n):
-        jscale[j] = 1.0 if ikp[2 + j] == 0.0 else extra[0]
-    qb = np.empty(n)
-    solve_target(ikp, lower, upper, scale, jscale, weights, cfg, icfg, words, target, start,
-                 0, qb, stats[1:])
+    stats = np.empty(3, dtype=np.int64)
+    solve_target(ikp, lower, upper, scale, jscale, weights, alpha, cfg, icfg, ent, target,
+                 start, 0, work[:size], qb, stats)
     turn = 2 * np.pi
     for j in range(n):
         moved = qb[j] + np.rint((centre[j] - qb[j]) / turn) * turn
         if ikp[2 + j] == 0.0 and lower[j] <= moved <= upper[j]:
             qb[j] = moved
         q_out[int(joints[j])] = qb[j]
-    T = np.empty((4, 4))
-    fk_pose(fparams, q_out, T)
-    e, M = np.empty(6), np.empty((3, 3))
+    Tm = T.reshape((4, 4))
+    fk_pose(fparams, q_out, Tm)
     for r in range(3):
-        e[r] = target[r, 3] - T[r, 3]
+        e[r] = target[r, 3] - Tm[r, 3]
         for c in range(3):
-            M[r, c] = target[r, 0] * T[c, 0] + target[r, 1] * T[c, 1] + target[r, 2] * T[c, 2]
+            M[r, c] = target[r, 0] * Tm[c, 0] + target[r, 1] * Tm[c, 1] + target[r, 2] * Tm[c, 2]
     _rotation_vector(M, e)
     ep, er = 0.0, 0.0
     for k in range(3):
         ep += e[k] * e[k] if weights[k] > 0 else 0.0
         er += e[k + 3] * e[k + 3] if weights[k + 3] > 0 else 0.0
-    res[0], res[1] = math.sqrt(ep), math.sqrt(er)
+    out[dof], out[dof + 1] = math.sqrt(ep), math.sqrt(er)
     inside = True
-    for j in range(q_out.shape[0]):
+    for j in range(dof):
         if not qlo[j] <= q_out[j] <= qhi[j]:
             inside = False
-    stats[0] = 0 if inside and res[0] <= cfg[0] and res[1] <= cfg[1] else 1
-
-
-@jit((F1, F1, F1, F1, I1, U1, F2, F1, F1))
-def solve_pose(blob: Array, ikp: Array, fparams: Array, cfg: Array, icfg: IntArray,
-               words: UArray, target: Array, q0: Array, out: Array) -> None:
-    """Solve one target (see the module docstring); few arguments, as each costs time
-    to pass.
-
-    Args:
-        blob: ``[lower (n), upper (n), qlo (dof), qhi (dof), rotary (dof), joints (n),
-            length_scale, reach, origin (3), rotation tolerance]``: the branch's limits,
-            the robot's limits and joint kinds (1 rotary, 0 prismatic), the branch's
-            columns in the full q, and the reach bound.
-        ikp: Packed parameters of the branch alone (columns 0…n−1).
-        fparams: Packed parameters of the branch in the full model (FK of the full q).
-        cfg: The settings of :func:`acdm.ik.kernels.lm_kernel.solve_target`
-            (:data:`~acdm.ik.kernels.lm_kernel.CFG_SIZE`), then the 6 mask weights.
-        icfg: As for :func:`acdm.ik.kernels.lm_kernel.solve_target` (``icfg[4]``: q0 given).
-        words: The seed as 32-bit words.
-        target: ``(4, 4)``.
-        q0: ``(dof,)`` the full start (read when ``icfg[4]``).
-        out: ``(dof + 6,)``: the answer q, then ``err_pos, err_rot`` and the four
-            ``stats`` of the module docstring.
-    """
-    n, dof = int(ikp[0]), int(fparams[1])
-    lower, upper = blob[:n], blob[n:2 * n]
-    qlo, qhi = blob[2 * n:2 * n + dof], blob[2 * n + dof:2 * n + 2 * dof]
-    qrev = blob[2 * n + 2 * dof:2 * n + 3 * dof]
-    joints = blob[2 * n + 3 * dof:3 * n + 3 * dof]
-    extra = blob[3 * n + 3 * dof:]
-    weights = cfg[CFG_SIZE:CFG_SIZE + 6]
-    q_out, res = out[:dof], out[dof:dof + 2]
-    stats = np.zeros(4, dtype=np.int64)
-    _solve(ikp, lower, upper, weights, cfg, icfg, words, target, q0, fparams, qlo, qhi,
-           qrev, joints, extra, q_out, res, stats)
-    for k in range(4):
-        out[dof + 2 + k] = stats[k]
+    ok = inside and out[dof] <= cfg[0] and out[dof + 1] <= cfg[1]
+    out[dof + 2] = 0 if ok else 1
+    out[dof + 3], out[dof + 4], out[dof + 5] = stats[0], stats[1], stats[2]
