@@ -29,7 +29,7 @@ def reference(robot: Robot, targets: np.ndarray, method: str, seed: int,
     ctx = branch_context(robot)
     solver = batch_module.SOLVERS[method](batch_module._problem(ctx, options))
     idx = np.arange(len(targets), dtype=np.int64)
-    start = batch_module._start_points(ctx, None, idx, options.seed)
+    start = batch_module._start_points(ctx, None, targets, options)
     return solver.solve(targets, start, idx), compiled_solve(solver, targets, None, idx)
 
 

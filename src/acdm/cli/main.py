@@ -84,8 +84,15 @@ def build_parser(argv: Sequence[str] | None = None) -> argparse.ArgumentParser:
 
 
 def main(argv: Sequence[str] | None = None, *, stdin: TextIO | None = None,
-         stdout: TextIO | None = None, stderr: TextIO | None = None) -> int:
-    """Run the command line with ``argv``; return the exit code (never raises)."""
+         stdout: TextIO | None = None, stderr: TextIO | None = None,
+         first_use: bool = False) -> int:
+    """Run the command line with ``argv``; return the exit code (never raises).
+
+    ``first_use``: before the command, see whether the compiled kernels are ready and,
+    when not, compile them in the background and answer with the numpy kernels
+    (:mod:`acdm.cli.kernel_notice`); what the ``acdm`` command does, not a caller that
+    runs commands in its own process (tests, scripts), which keeps its kernels.
+    """
     stdout = stdout or sys.stdout
     stderr = stderr or sys.stderr
     arguments = join_number_words(sys.argv[1:] if argv is None else argv)
@@ -98,8 +105,15 @@ def main(argv: Sequence[str] | None = None, *, stdin: TextIO | None = None,
         return exit_.code if isinstance(exit_.code, int) else EXIT_USAGE
     args.stdin = stdin or sys.stdin
     out = Output(format=args.format, stdout=stdout, stderr=stderr)
+    finish = None
+    if first_use:
+        from acdm.cli.kernel_notice import prepare
+
+        finish = prepare(args.command, stderr)
     try:
         code: int = args.run(args, out)
+        if finish is not None:
+            finish()
         return code
     except AcdmError as error:
         if args.debug:
@@ -121,4 +135,4 @@ def main(argv: Sequence[str] | None = None, *, stdin: TextIO | None = None,
 
 def entry() -> None:
     """Console-script entry point."""
-    sys.exit(main())
+    sys.exit(main(first_use=True))

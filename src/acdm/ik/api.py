@@ -12,7 +12,7 @@ from acdm.ik.options import DEFAULT_MAX_ITERATIONS, DEFAULT_RESTARTS, DEFAULT_TO
 from acdm.ik.result import IKBatchResult, IKResult
 from acdm.ik.single import cached_options, ikine_fast, ikine_plain
 
-__all__ = ["ikine", "ikine_batch"]
+__all__ = ["ikine", "ikine_args", "ikine_batch"]
 
 
 def ikine(robot: IKContext | Any, T: ArrayLike, q0: ArrayLike | None = None, *,
@@ -56,7 +56,15 @@ def ikine(robot: IKContext | Any, T: ArrayLike, q0: ArrayLike | None = None, *,
     >>> r.success, bool(np.allclose(robot.fkine(r.q)[:3, 3], T[:3, 3]))
     (True, True)
     """
-    ik = robot if type(robot) is IKContext else as_context(robot)
+    return ikine_args(robot if type(robot) is IKContext else as_context(robot), T, q0, mask,
+                      restarts, seed, tol, end_effector, max_iterations, method)
+
+
+def ikine_args(ik: IKContext, T: ArrayLike, q0: ArrayLike | None, mask: ArrayLike | None,
+               restarts: int, seed: int | None, tol: float | tuple[float, float],
+               end_effector: str | int | None, max_iterations: int, method: str) -> IKResult:
+    """:func:`ikine` with every argument given by position (what ``Robot.ikine`` calls:
+    passing them by keyword costs more than a tenth of a solve)."""
     if mask is None:  # one compiled call, the same result as the general path
         fast = ikine_plain(ik, T, q0, tol, restarts, max_iterations, seed, method,
                            end_effector)

@@ -29,7 +29,8 @@ from acdm.ik.context import BranchContext, IKContext
 from acdm.ik.error import masked_errors, pose_error
 from acdm.ik.lm import DampedLeastSquares, LevenbergMarquardt
 from acdm.ik.options import IKOptions, check_targets
-from acdm.ik.ranges import draw, lattice, offsets, wrap
+from acdm.ik.ranges import wrap
+from acdm.ik.seeds import distance_weights, nearest
 from acdm.ik.result import IKBatchResult
 from acdm.ik.solver import IKProblem, IKSolver, RawSolution
 from acdm.kinematics.forward import fkine
@@ -57,20 +58,17 @@ def _problem(ctx: BranchContext, options: IKOptions) -> IKProblem:
                      weights=np.array(options.weights), length_scale=ctx.length_scale,
                      tol_pos=options.tol_pos, tol_rot=options.tol_rot,
                      max_iterations=options.max_iterations, restarts=options.restarts,
-                     seed=options.seed)
+                     seed=options.seed, starts=ctx.starts)
 
 
-def _start_points(ctx: BranchContext, q0: Array | None, indices: NDArray[np.int64],
-                  seed: int) -> Array:
-    """Start of the first attempt: the branch's part of ``q0``, or point 0 of each
-    target's sequence (:func:`acdm.ik.ranges.draw`: uniform random in the ranges)."""
+def _start_points(ctx: BranchContext, q0: Array | None, targets: Array,
+                  options: IKOptions) -> Array:
+    """Start of the first attempt: the branch's part of ``q0``, or the nearest entry of
+    the table of starts (:func:`acdm.ik.seeds.nearest`)."""
     if q0 is not None:
         return q0[:, list(ctx.joints)]
-    n = len(ctx.joints)
-    out = np.empty((len(indices), n))
-    alpha = lattice(n)
-    for row, i in enumerate(indices):
-        out[row] = draw(offsets(seed, int(i), n), 0, alpha, ctx.lower, ctx.upper)
+    index = nearest(ctx.starts, targets, distance_weights(options.weights, ctx.length_scale))
+    out: Array = ctx.starts.q[index]
     return out
 
 
@@ -85,7 +83,7 @@ def _solve_chunk(ik: IKContext, end_effector: str, targets: Array, q0: Array | N
                          indices, threads)
     if raw is not None:
         return raw
-    return solver.solve(targets, _start_points(ctx, q0, indices, options.seed), indices)
+    return solver.solve(targets, _start_points(ctx, q0, targets, options), indices)
 
 
 def _run(ik: IKContext, ctx: BranchContext, targets: Array, q0: Array | None,

@@ -17,6 +17,7 @@ from numpy.typing import NDArray
 
 from acdm.ik import lm
 from acdm.ik import solver as base
+from acdm.ik.seeds import distance_weights, start_table
 from acdm.ik.solver import IKSolver, RawSolution
 from acdm.kinematics.kernels import backend
 from acdm.kinematics.kernels.threads import run_chunks
@@ -99,10 +100,19 @@ def can_compile(solver_class: type[IKSolver]) -> bool:
     return K.name == "numba" and _method(solver_class) is not None
 
 
-def _kernels() -> Any:
-    from acdm.ik.kernels import lm_kernel as ik_kernel
+_LOADED: list[Any] = []
 
-    return ik_kernel
+
+def _kernels() -> Any:
+    if not _LOADED:
+        from acdm.ik.kernels import GROUP
+        from acdm.kinematics.kernels import warm
+
+        warm.load(GROUP)  # compiles once (saying so), else loads from numba's cache
+        from acdm.ik.kernels import lm_kernel as ik_kernel
+
+        _LOADED.append(ik_kernel)
+    return _LOADED[0]
 
 
 def compiled_solve(solver: IKSolver, targets: Array, q0: Array | None, indices: IntArray,
@@ -113,8 +123,8 @@ def compiled_solve(solver: IKSolver, targets: Array, q0: Array | None, indices: 
         solver: A solver built on an :class:`~acdm.ik.solver.IKProblem`.
         targets: ``(N, 4, 4)`` valid rigid transforms.
         q0: ``(N, n)`` start points of the branch's joints (clipped into the limits), or
-            ``None`` for point 0 of each target's start sequence
-            (:func:`acdm.ik.ranges.draw`).
+            ``None`` for the nearest entry of the problem's table of starts
+            (:mod:`acdm.ik.seeds`).
         indices: ``(N,)`` global index of each target (for the draws).
         threads: Cores for a batch of at least :data:`PARALLEL_MIN` targets.
     """
@@ -128,6 +138,7 @@ def compiled_solve(solver: IKSolver, targets: Array, q0: Array | None, indices: 
         return None
     n = p.kernel.n
     N = targets.shape[0]
+    table = p.starts if p.starts is not None else start_table(p.kernel, lower, upper)
     cfg, icfg = settings(type(solver), p.tol_pos, p.tol_rot, p.max_iterations, p.restarts,
                          q0 is not None)
     start = (np.empty((N, n)) if q0 is None
@@ -137,7 +148,8 @@ def compiled_solve(solver: IKSolver, targets: Array, q0: Array | None, indices: 
     args = (p.kernel.params, lower, upper, np.ascontiguousarray(solver.scale, dtype=float),
             np.ascontiguousarray(solver.joint_scale, dtype=float),
             np.ascontiguousarray(p.weights, dtype=np.float64),
-            np.ascontiguousarray(solver.alpha, dtype=np.float64), cfg, icfg,
+            np.ascontiguousarray(solver.alpha, dtype=np.float64), table.q, table.features,
+            distance_weights(p.weights_tuple, p.length_scale), cfg, icfg,
             seed_words(int(p.seed)), np.ascontiguousarray(targets, dtype=np.float64), start,
             np.ascontiguousarray(indices, dtype=np.int64), q, stats)
     solve = _kernels().solve_batch
@@ -146,10 +158,10 @@ def compiled_solve(solver: IKSolver, targets: Array, q0: Array | None, indices: 
         chunk = max(4, N // (16 * threads))
 
         def part(a: int, b: int) -> bool:
-            solve(*args[:10], args[10][a:b], args[11][a:b], args[12][a:b], q[a:b], stats[a:b])
+            solve(*args[:13], args[13][a:b], args[14][a:b], args[15][a:b], q[a:b], stats[a:b])
             return True
 
-        solve(*args[:10], args[10][:0], args[11][:0], args[12][:0], q[:0], stats[:0])
+        solve(*args[:13], args[13][:0], args[14][:0], args[15][:0], q[:0], stats[:0])
         run_chunks(part, N, chunk, threads)
     else:
         solve(*args)

@@ -27,6 +27,7 @@ from numpy.typing import NDArray
 
 from acdm.errors import ModelError
 from acdm.ik.bounds import ChainBounds, chain_bounds
+from acdm.ik.seeds import StartTable, start_table
 from acdm.kinematics.compiled import CompiledChain, compiled_model
 from acdm.kinematics.model import KinematicModel
 
@@ -54,6 +55,7 @@ class BranchContext:
         length_scale: Characteristic length (length unit, > 0): :attr:`reach`, or 1
             when that is 0 (a robot of pure rotations about one point).
         bounds: What provably bounds the tool (:mod:`acdm.ik.bounds`).
+        starts: The table of first starts (:mod:`acdm.ik.seeds`).
     """
 
     end_effector: str
@@ -65,6 +67,7 @@ class BranchContext:
     origin: Array
     length_scale: float
     bounds: ChainBounds
+    starts: StartTable
 
 
 class IKContext:
@@ -126,7 +129,8 @@ class IKContext:
         bounds = chain_bounds(kernel, lower, upper)
         reach = bounds.reach
         ctx = BranchContext(name, kernel, joints, lower, upper, reach, bounds.origin,
-                            reach if reach > 0 and np.isfinite(reach) else 1.0, bounds)
+                            reach if reach > 0 and np.isfinite(reach) else 1.0, bounds,
+                            start_table(kernel, lower, upper))
         self._branches[name] = ctx
         return ctx
 

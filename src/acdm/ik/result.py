@@ -45,7 +45,7 @@ class IKResult:
                 err_pos: float, err_rot: float, reason: str) -> IKResult:
         """An :class:`IKResult` of values of the right types, built without the frozen
         dataclass ``__init__`` (its seven ``object.__setattr__`` calls are about a
-        microsecond, a twentieth of a whole compiled solve); the result is the same.
+        microsecond, a tenth of a whole compiled solve); the result is the same.
 
         >>> r = IKResult.trusted(np.zeros(2), True, 3, 0, 0.0, 0.0, "converged")
         >>> r.iterations, r.reason
@@ -56,8 +56,9 @@ class IKResult:
         dataclasses.FrozenInstanceError: cannot assign to field 'success'
         """
         self = object.__new__(cls)
-        self.__dict__.update(q=q, success=success, iterations=iterations, restarts=restarts,
-                             err_pos=err_pos, err_rot=err_rot, reason=reason)
+        object.__setattr__(self, "__dict__", {
+            "q": q, "success": success, "iterations": iterations, "restarts": restarts,
+            "err_pos": err_pos, "err_rot": err_rot, "reason": reason})
         return self
 
     def __str__(self) -> str:

@@ -34,6 +34,7 @@ from acdm.ik.bounds import out_of_reach
 from acdm.ik.context import BranchContext, IKContext
 from acdm.ik.options import ROTATION_TOL, IKOptions, make_options
 from acdm.ik.ranges import lattice
+from acdm.ik.seeds import distance_weights
 from acdm.ik.result import IKResult
 from acdm.ik.solver import IKSolver
 from acdm.kinematics.compiled import compiled_model
@@ -44,6 +45,9 @@ __all__ = ["cached_options", "ikine_fast", "ikine_plain"]
 
 Array = NDArray[np.float64]
 _F64 = np.dtype(np.float64)
+_ACTIVE = backend.ACTIVE
+_new = object.__new__
+_setattr = object.__setattr__
 #: Calls kept per context before the cache is emptied.
 MAX_CALLS = 256
 
@@ -114,12 +118,16 @@ def _build(ik: IKContext, options: IKOptions, has_q0: bool,
     words = fast_ik.seed_words(options.seed)
     ikp, fparams = ctx.kernel.params, branch.params
     n, dof = len(ctx.joints), qlim.shape[1]
+    table = ctx.starts
     data = np.concatenate([
-        [n, dof, len(words), len(ikp), len(fparams)], ctx.lower, ctx.upper, qlim[0], qlim[1],
-        ik.revolute.astype(np.float64), np.array(ctx.joints, dtype=np.float64), lattice(n),
+        [n, dof, len(words), len(ikp), len(fparams), table.q.shape[0]], ctx.lower, ctx.upper,
+        qlim[0], qlim[1], ik.revolute.astype(np.float64),
+        np.array(ctx.joints, dtype=np.float64), lattice(n),
         [ctx.length_scale, ctx.reach, *ctx.origin, ROTATION_TOL], cfg,
         np.array(options.weights, dtype=np.float64), icfg.astype(np.float64),
-        words.astype(np.float64), ikp, fparams])
+        words.astype(np.float64), ikp, fparams,
+        distance_weights(options.weights, ctx.length_scale), table.q.reshape(-1),
+        table.features.reshape(-1)])
     return _Call(options, ctx, dof, np.ascontiguousarray(data, dtype=np.float64), _kernel(),
                  backend.ACTIVE[0], solver_class, fast_ik.constants())
 
@@ -153,13 +161,15 @@ def ikine_plain(ik: IKContext, T: ArrayLike, q0: ArrayLike | None, tol: object,
                 end_effector: str | int | None) -> IKResult | None:
     """:func:`ikine_fast` for plain arguments without a mask (a float tolerance, integer
     counts and seed), the call looked up by the arguments themselves; ``None`` also for
-    arguments of other types (the caller checks them)."""
-    if not (type(restarts) is int and type(max_iterations) is int and type(seed) is int
-            and type(tol) is float):
+    arguments of other types (the caller checks them). The path of ``Robot.ikine``: a
+    few microseconds of Python around the compiled call."""
+    if not (type(tol) is float and type(restarts) is int and type(max_iterations) is int
+            and type(seed) is int):
         return None
     key = (end_effector, tol, restarts, max_iterations, seed, method, q0 is None)
     call = ik.prepared.get(key)
-    if call is None or not call.current():
+    if (call is None or call.kernels is not _ACTIVE[0] or call.consts != fast_ik.constants()
+            or call.solver_class is not SOLVERS.get(method)):  # type: ignore[call-overload]
         options = cached_options(mask=None, tol=tol, restarts=restarts,
                                  max_iterations=max_iterations, seed=seed,
                                  method=method)  # type: ignore[arg-type]
@@ -187,23 +197,30 @@ def _run(call: _Call, ik: IKContext, T: ArrayLike, q0: ArrayLike | None) -> IKRe
     except TypeError:  # not a C-ordered float64 2-D array: the general path
         return None
     err_pos, err_rot, status, converged, iterations, restarts = out[dof:].tolist()
+    if status == 0.0:
+        result = _new(IKResult)
+        _setattr(result, "__dict__", {
+            "q": out[:dof], "success": True, "iterations": int(iterations),
+            "restarts": int(restarts), "err_pos": err_pos, "err_rot": err_rot,
+            "reason": "converged"})  # IKResult.trusted, inlined
+        return result  # type: ignore[no-any-return]
     if status >= 2:
         return None
-    q = out[:dof]
-    if status == 0:
-        solved: IKResult = IKResult.trusted(q, True, int(iterations), int(restarts),
-                                            err_pos, err_rot, "converged")
-        return solved
-    # a failure: a bound may prove it (the general path then skips the solver and says
-    # so); else the general path's check words the reason
+    return _failure(call, ik, T, out[:dof], converged, iterations, restarts)
+
+
+def _failure(call: _Call, ik: IKContext, T: ArrayLike, q: Array, converged: float,
+             iterations: float, restarts: float) -> IKResult | None:
+    """A failed solve: a bound may prove the target out of reach (``None``: the general
+    path then skips the solver and says so); else the general path's check words the
+    reason."""
     o = call.options
     targets = np.asarray(T, dtype=np.float64)[None]
     if out_of_reach(call.ctx.bounds, targets, o.weights, o.tol_pos, o.tol_rot, "")[0]:
         return None
     stats = np.array([converged, iterations, restarts], dtype=np.int64)
     result: IKResult = verify(ik, call.ctx, targets, q[None], np.ones(1, dtype=bool),
-                              stats[:1].astype(bool), stats[1:2], stats[2:3], [""],
-                              call.options)[0]
+                              stats[:1].astype(bool), stats[1:2], stats[2:3], [""], o)[0]
     return result
 
 
@@ -212,6 +229,10 @@ _KERNEL: list[Any] = []
 
 def _kernel() -> Any:
     if not _KERNEL:
+        from acdm.ik.kernels import GROUP
+        from acdm.kinematics.kernels import warm
+
+        warm.load(GROUP)  # compiles once (saying so), else loads from numba's cache
         from acdm.ik.kernels import pose_kernel as ik_pose_kernel
 
         _KERNEL.append(ik_pose_kernel.solve_pose)

@@ -26,6 +26,7 @@ from numpy.typing import NDArray
 
 from acdm.ik.error import masked_errors, pose_error
 from acdm.ik.ranges import draw, lattice, offsets, wrap
+from acdm.ik.seeds import StartTable
 from acdm.kinematics.compiled import CompiledChain
 
 __all__ = ["IKProblem", "IKSolver", "IKState", "RawSolution"]
@@ -62,6 +63,8 @@ class IKProblem:
         restarts: Random restarts after the first attempt.
         seed: Seed of the restart points (each target's offset is drawn from
             ``default_rng([seed, target index])``, :func:`acdm.ik.ranges.offsets`).
+        starts: The table of first starts (:mod:`acdm.ik.seeds`), for the compiled
+            solver's targets without ``q0`` (``None``: made from the chain when needed).
     """
 
     kernel: CompiledChain
@@ -74,6 +77,12 @@ class IKProblem:
     max_iterations: int
     restarts: int
     seed: int
+    starts: StartTable | None = None
+
+    @property
+    def weights_tuple(self) -> tuple[float, ...]:
+        """:attr:`weights` as a tuple."""
+        return tuple(float(w) for w in self.weights)
 
     @property
     def row_scale(self) -> Array:

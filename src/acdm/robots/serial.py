@@ -280,9 +280,8 @@ class Robot(RobotBase):
               tol: float | tuple[float, float] = 1e-6, end_effector: str | int | None = None,
               max_iterations: int = 100, method: str = "lm") -> IKResult:
         """Inverse kinematics of one ``(4, 4)`` target (see :func:`acdm.ik.api.ikine`)."""
-        result: IKResult = _ik_api().ikine(
-            self.ik_context, T, q0, mask=mask, restarts=restarts, seed=seed, tol=tol,
-            end_effector=end_effector, max_iterations=max_iterations, method=method)
+        result: IKResult = _ik_api().ikine_args(self.ik_context, T, q0, mask, restarts, seed,
+                                                tol, end_effector, max_iterations, method)
         return result
 
     def ikine_batch(self, targets: ArrayLike, q0: ArrayLike | None = None, *,

@@ -11,8 +11,12 @@ from hypothesis import strategies as st
 
 pytest.importorskip("numba")
 
+import numba
+
 from acdm.ik.compiled import seed_words
-from acdm.ik.kernels.rng_kernel import uniform_into
+from acdm.ik.kernels.ranges_kernel import lattice_point
+from acdm.ik.kernels.rng_kernel import random_into
+from acdm.ik.ranges import draw, lattice, offsets
 from acdm.kinematics.kernels.trig import REDUCED_MAX, cos_sin_into
 
 
@@ -35,16 +39,29 @@ def test_cos_sin_within_one_ulp_of_libm() -> None:
     assert np.all((np.abs(s - ref_s) <= 2.3e-16) | (ulps(s, ref_s) <= 1.0))
 
 
+@numba.njit
+def _start_point(words: np.ndarray, k: int, alpha: np.ndarray, low: np.ndarray,
+                 high: np.ndarray, phi: np.ndarray, out: np.ndarray) -> None:
+    random_into(words, phi)
+    lattice_point(phi, k, alpha, low, high, out)
+
+
 @settings(max_examples=60, deadline=None)
 @given(seed=st.integers(0, 2**70), index=st.integers(0, 2**32 - 1),
        attempt=st.integers(0, 200), n=st.integers(1, 9))
-def test_draws_equal_numpy_default_rng_bit_for_bit(seed: int, index: int, attempt: int,
-                                                    n: int) -> None:
+def test_start_points_equal_the_reference_bit_for_bit(seed: int, index: int, attempt: int,
+                                                      n: int) -> None:
+    """The compiled offsets are numpy's ``default_rng([seed, index]).random(n)`` and the
+    compiled start point is :func:`acdm.ik.ranges.draw`'s, to the last bit."""
     rng = np.random.default_rng(n)
     low = rng.uniform(-7, 0, n)
     high = low + rng.uniform(0, 10, n)
-    want = np.random.default_rng([seed, index, attempt]).uniform(low, high)
-    words = np.concatenate([seed_words(seed), seed_words(index), seed_words(attempt)])
-    got = np.empty(n)
-    uniform_into(words, low, high, got)
+    phi_ref = offsets(seed, index, n)
+    np.testing.assert_array_equal(phi_ref, np.random.default_rng([seed, index]).random(n))
+    want = draw(phi_ref, attempt, lattice(n), low, high)
+    words = np.concatenate([seed_words(seed), seed_words(index)])
+    phi, got = np.empty(n), np.empty(n)
+    _start_point(words, attempt, lattice(n), low, high, phi, got)
+    np.testing.assert_array_equal(phi, phi_ref)
     np.testing.assert_array_equal(got, want)
+    assert np.all((got >= low) & (got <= high))

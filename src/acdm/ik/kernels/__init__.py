@@ -3,8 +3,21 @@
 - :mod:`~acdm.ik.kernels.lm_kernel`: the solvers of :mod:`acdm.ik.lm` on a batch of
   targets, with restarts;
 - :mod:`~acdm.ik.kernels.pose_kernel`: one target in one call (behind ``Robot.ikine``);
-- :mod:`~acdm.ik.kernels.rng_kernel`: numpy's PCG64 restart draws, bit for bit.
+- :mod:`~acdm.ik.kernels.linalg_kernel`: the normal equations and small LU solves;
+- :mod:`~acdm.ik.kernels.ranges_kernel`: joint ranges as geometry
+  (:mod:`acdm.ik.ranges`), start points;
+- :mod:`~acdm.ik.kernels.rng_kernel`: numpy's PCG64 draws of the start offsets, bit for
+  bit.
 
 They run on a compiled chain's packed parameters (:mod:`acdm.kinematics.kernels.layout`)
-and reuse the kinematics kernels of :mod:`acdm.kinematics.kernels`.
+and reuse the kinematics kernels of :mod:`acdm.kinematics.kernels`. :data:`GROUP` names
+the modules whose import compiles them (:mod:`acdm.kinematics.kernels.warm`); importing
+this package imports neither numba nor the kernels.
 """
+
+from acdm.kinematics.kernels.warm import Group
+
+__all__ = ["GROUP"]
+
+#: The IK kernels, compiled together (:mod:`acdm.kinematics.kernels.warm`).
+GROUP = Group("ik", ("acdm.ik.kernels.lm_kernel", "acdm.ik.kernels.pose_kernel"), 15.0)

@@ -11,7 +11,7 @@ from __future__ import annotations
 from numpy.typing import NDArray
 import numpy as np
 
-from acdm.kinematics.kernels.jit import jit
+from acdm.kinematics.kernels.jit import jit, jit_inline
 
 __all__ = ["damped", "lu_solve", "lu_solve6", "normal"]
 
@@ -44,7 +44,7 @@ def lu_solve(A: Array, b: Array) -> None:
         b[c] = s / A[c, c]
 
 
-@jit(None)
+@jit_inline
 def lu_solve6(A: Array, b: Array) -> None:
     """:func:`lu_solve` for 6×6 (fixed bounds: the compiler unrolls the loops). A smaller
     system padded with zero rows and columns, λ on the diagonal and 0 on the right gives
@@ -115,7 +115,7 @@ def damped(J: Array, e: Array, scale: Array, js: Array, lam: float, free: Array,
         dq[a] = g * js[a]
 
 
-@jit(None)
+@jit_inline
 def normal(J: Array, e: Array, scale: Array, js: Array, W: Array, w: Array, N: Array,
             g: Array) -> None:
     """The current point's normal equations, 6×6 whatever n: ``W = J̃`` (zero columns

@@ -15,10 +15,12 @@ instead of LAPACK's).
 max_iterations, restarts, stall_window, has_q0``. ``scale`` are the task-space row
 factors, ``jscale`` the joint-space column factors
 (:attr:`acdm.ik.solver.IKProblem.joint_scale`), ``alpha`` the increments of the start
-points' sequence (:func:`acdm.ik.ranges.lattice`); a joint is rotary where the packed
-``params`` say so (:mod:`acdm.kinematics.kernels.layout`). A solve allocates nothing
-per target: its scratch is one float64 array of :func:`work_size` entries and one
-uint64 array (the seed's words, the target index, the generator state).
+points' sequence (:func:`acdm.ik.ranges.lattice`), ``table_q``, ``features`` and
+``factors`` the table of first starts (:mod:`acdm.ik.seeds`); a joint is rotary where the packed
+``params`` say so (:mod:`acdm.kinematics.kernels.layout`). The hot helpers are inlined
+into the solver's loop, which copies arrays rather than swapping them: on the small
+arrays of one target, passing arrays between compiled functions and counting their
+references costs as much as the arithmetic.
 """
 
 from __future__ import annotations
@@ -29,12 +31,12 @@ import numpy as np
 from numpy.typing import NDArray
 
 from acdm.ik.kernels.linalg_kernel import damped, lu_solve6, normal
-from acdm.ik.kernels.ranges_kernel import lattice_point, turned, wrap
-from acdm.ik.kernels.rng_kernel import doubles_into, pcg64_seed
+from acdm.ik.kernels.ranges_kernel import lattice_point, nearest, turned, wrap
+from acdm.ik.kernels.rng_kernel import random_into
 from acdm.kinematics.kernels.jacobian_kernel import fk_jacobian
-from acdm.kinematics.kernels.jit import F1, F2, F3, I1, I2, U1, jit
+from acdm.kinematics.kernels.jit import F1, F2, F3, I1, I2, U1, jit, jit_inline
 
-__all__ = ["CFG_SIZE", "solve_batch", "solve_target", "work_size"]
+__all__ = ["CFG_SIZE", "solve_batch", "solve_target"]
 
 #: Entries of ``cfg`` (see the module docstring).
 CFG_SIZE = 8
@@ -44,13 +46,7 @@ IntArray = NDArray[np.int64]
 UArray = NDArray[np.uint64]
 
 
-@jit(None)
-def work_size(n: int) -> int:
-    """Entries of the float64 scratch of :func:`solve_target` for ``n`` joints."""
-    return 25 * n + 7 * max(n, 6) + 173
-
-
-@jit(None)
+@jit_inline
 def _rotation_vector(M: Array, out: Array) -> None:
     """``out[3:6]`` = rotation vector of the 3×3 ``M``
     (:func:`acdm.ik.error.rotation_vector`)."""
@@ -76,7 +72,7 @@ def _rotation_vector(M: Array, out: Array) -> None:
         out[3], out[4], out[5] = k0 * sign * theta, k1 * sign * theta, k2 * sign * theta
 
 
-@jit(None)
+@jit_inline
 def _evaluate(params: Array, target: Array, scale: Array, q: Array, T: Array, J: Array,
               e: Array, M: Array) -> float:
     """Pose, Jacobian, error ``e`` and cost ``½|e·scale|²`` at ``q``."""
@@ -93,7 +89,7 @@ def _evaluate(params: Array, target: Array, scale: Array, q: Array, T: Array, J:
     return 0.5 * E
 
 
-@jit(None)
+@jit_inline
 def _converged(e: Array, weights: Array, cfg: Array) -> bool:
     ep = 0.0
     er = 0.0
@@ -105,7 +101,7 @@ def _converged(e: Array, weights: Array, cfg: Array) -> bool:
     return bool(math.sqrt(ep) <= cfg[2] * cfg[0] and math.sqrt(er) <= cfg[2] * cfg[1])
 
 
-@jit(None)
+@jit_inline
 def _stationary(g: Array, w: Array, cfg: Array) -> bool:
     """``|J̃ᵀẽ| ≤ STATIONARY·|ẽ|`` (``g = J̃ᵀẽ`` and ``w = ẽ`` from :func:`~acdm.ik.kernels.linalg_kernel.normal`)."""
     g2 = 0.0
@@ -117,7 +113,7 @@ def _stationary(g: Array, w: Array, cfg: Array) -> bool:
     return bool(math.sqrt(g2) <= cfg[3] * math.sqrt(w2))
 
 
-@jit(None)
+@jit_inline
 def _dls_step(J: Array, e: Array, scale: Array, js: Array, lam: float, q: Array,
               lower: Array, upper: Array, rev: Array, free: Array, dq: Array, out: Array,
               W: Array, w: Array, N: Array, g: Array, H: Array, Wb: Array, wb: Array,
@@ -155,13 +151,13 @@ def _dls_step(J: Array, e: Array, scale: Array, js: Array, lam: float, q: Array,
         out[j] = wrap(q[j] + dq[j], lower[j], upper[j], rev[j] > 0)
 
 
-@jit(None)
+@jit_inline
 def _copy(dst: Array, src: Array) -> None:
     for j in range(src.shape[0]):
         dst[j] = src[j]
 
 
-@jit(None)
+@jit_inline
 def _damping(method: int, f: float, cfg: Array) -> float:
     """λ at cost ``f``: :func:`acdm.ik.lm.error_damping` for LM, the fixed λ for DLS."""
     if method != 0:
@@ -174,48 +170,33 @@ def _damping(method: int, f: float, cfg: Array) -> float:
 
 @jit(None)
 def solve_target(params: Array, lower: Array, upper: Array, scale: Array, jscale: Array,
-                 weights: Array, alpha: Array, cfg: Array, icfg: IntArray, ent: UArray,
-                 target: Array, q0: Array, index: int, work: Array, q_out: Array,
-                 stats: IntArray) -> None:
+                 weights: Array, alpha: Array, table_q: Array, features: Array,
+                 factors: Array, cfg: Array, icfg: IntArray, ent: UArray, target: Array,
+                 q0: Array, index: int, q_out: Array, stats: IntArray) -> None:
     """Solve one target; ``q_out`` gets the answer (or the best point), ``stats``
     ``[converged, iterations, restarts used]``.
 
-    ``ent`` holds the seed's 32-bit words, one slot for the target index and four for
-    the generator state; ``work`` at least :func:`work_size` entries.
+    ``ent`` holds the seed's 32-bit words and one slot for the target index.
     """
     n = q0.shape[0]
     method, max_it, restarts, window = icfg[0], icfg[1], icfg[2], icfg[3]
     mx, m = max(n, 6), min(n, 6)
-    o = 0
-    q, qn, best = work[o:o + n], work[o + n:o + 2 * n], work[o + 2 * n:o + 3 * n]
-    free, dq = work[o + 3 * n:o + 4 * n], work[o + 4 * n:o + 5 * n]
-    phi, rev = work[o + 5 * n:o + 6 * n], work[o + 6 * n:o + 7 * n]
-    o += 7 * n
-    T, Tn = work[o:o + 16].reshape((4, 4)), work[o + 16:o + 32].reshape((4, 4))
-    M = work[o + 32:o + 41].reshape((3, 3))
-    o += 41
-    J, Jn = work[o:o + 6 * n].reshape((6, n)), work[o + 6 * n:o + 12 * n].reshape((6, n))
-    o += 12 * n
-    e, en, w, wb = work[o:o + 6], work[o + 6:o + 12], work[o + 12:o + 18], work[o + 18:o + 24]
-    o += 24
-    W = work[o:o + 6 * mx].reshape((6, mx))
-    g = work[o + 6 * mx:o + 7 * mx]
-    o += 7 * mx
-    N, H = work[o:o + 36].reshape((6, 6)), work[o + 36:o + 72].reshape((6, 6))
-    Hb = work[o + 72:o + 72 + m * m].reshape((m, m))
-    o += 108
-    Wb = work[o:o + 6 * n].reshape((6, n))
-    W[:, :] = 0.0
-    nw = ent.shape[0] - 5
-    ent[nw] = np.uint64(index)
-    words, st = ent[:nw + 1], ent[nw + 1:]
+    # separate arrays, not views of one scratch: each view costs reference counting
+    q, qn, best, free, dq = np.empty(n), np.empty(n), np.empty(n), np.empty(n), np.empty(n)
+    phi, rev = np.empty(n), np.empty(n)
+    T, Tn, M = np.empty((4, 4)), np.empty((4, 4)), np.empty((3, 3))
+    J, Jn = np.empty((6, n)), np.empty((6, n))
+    e, en, w, wb, g = np.empty(6), np.empty(6), np.empty(6), np.empty(6), np.empty(mx)
+    W, Wb = np.zeros((6, mx)), np.empty((6, n))
+    N, H, Hb = np.empty((6, 6)), np.empty((6, 6)), np.empty((m, m))
+    dist = np.empty(features.shape[1])
+    ent[ent.shape[0] - 1] = np.uint64(index)
+    iterations, attempt, in_attempt = 0, 0, 0
     for j in range(n):
         rev[j] = 1.0 if params[2 + j] == 0.0 else 0.0
-    seeded = icfg[4] == 0
-    if seeded:  # point 0 of the target's sequence
-        pcg64_seed(words, st)
-        doubles_into(st, phi)
-        lattice_point(phi, 0, alpha, lower, upper, q)
+    seeded = False
+    if icfg[4] == 0:  # the nearest entry of the table of starts
+        _copy(q, table_q[nearest(features, factors, target, dist)])
     else:
         for j in range(n):
             q[j] = wrap(q0[j], lower[j], upper[j], rev[j] > 0)
@@ -225,7 +206,6 @@ def solve_target(params: Array, lower: Array, upper: Array, scale: Array, jscale
     _copy(best, q)
     best_f = f
     done = _converged(e, weights, cfg)
-    iterations, attempt, in_attempt = 0, 0, 0
     window_f = f
     while not done:
         _dls_step(J, e, scale, jscale, lam, q, lower, upper, rev, free, dq, qn, W, w, N, g,
@@ -235,11 +215,15 @@ def solve_target(params: Array, lower: Array, upper: Array, scale: Array, jscale
         # DLS every step
         accept = method != 0 or math.isfinite(fn)
         stalled = not accept
-        if accept:
-            q, qn = qn, q
-            T, Tn = Tn, T
-            J, Jn = Jn, J
-            e, en = en, e
+        if accept:  # copied, not swapped: swapping arrays costs reference counting
+            _copy(q, qn)
+            _copy(e, en)
+            for r in range(4):
+                for c in range(4):
+                    T[r, c] = Tn[r, c]
+            for r in range(6):
+                for c in range(n):
+                    J[r, c] = Jn[r, c]
             f = fn
             normal(J, e, scale, jscale, W, w, N, g)
             lam = _damping(method, f, cfg)
@@ -264,8 +248,7 @@ def solve_target(params: Array, lower: Array, upper: Array, scale: Array, jscale
             break
         attempt += 1
         if not seeded:
-            pcg64_seed(words, st)
-            doubles_into(st, phi)
+            random_into(ent, phi)
             seeded = True
         lattice_point(phi, attempt, alpha, lower, upper, q)
         f = _evaluate(params, target, scale, q, T, J, e, M)
@@ -283,16 +266,14 @@ def solve_target(params: Array, lower: Array, upper: Array, scale: Array, jscale
     stats[0], stats[1], stats[2] = (1 if done else 0), iterations, attempt
 
 
-@jit((F1, F1, F1, F1, F1, F1, F1, F1, I1, U1, F3, F2, I1, F2, I2))
+@jit((F1, F1, F1, F1, F1, F1, F1, F2, F2, F1, F1, I1, U1, F3, F2, I1, F2, I2))
 def solve_batch(params: Array, lower: Array, upper: Array, scale: Array, jscale: Array,
-                weights: Array, alpha: Array, cfg: Array, icfg: IntArray, words: UArray,
-                targets: Array, q0: Array, indices: IntArray, q_out: Array,
-                stats: IntArray) -> None:
+                weights: Array, alpha: Array, table_q: Array, features: Array,
+                factors: Array, cfg: Array, icfg: IntArray, words: UArray, targets: Array,
+                q0: Array, indices: IntArray, q_out: Array, stats: IntArray) -> None:
     """Every target in turn (``q0`` ``(N, n)``, read only when ``icfg[4]``)."""
-    n = q0.shape[1]
-    work = np.empty(work_size(n))
-    ent = np.empty(words.shape[0] + 5, dtype=np.uint64)
+    ent = np.empty(words.shape[0] + 1, dtype=np.uint64)
     ent[:words.shape[0]] = words
     for i in range(targets.shape[0]):
-        solve_target(params, lower, upper, scale, jscale, weights, alpha, cfg, icfg, ent,
-                     targets[i], q0[i], indices[i], work, q_out[i], stats[i])
+        solve_target(params, lower, upper, scale, jscale, weights, alpha, table_q, features,
+                     factors, cfg, icfg, ent, targets[i], q0[i], indices[i], q_out[i], stats[i])

@@ -23,10 +23,11 @@ import math
 import numpy as np
 from numpy.typing import NDArray
 
-from acdm.ik.kernels.lm_kernel import CFG_SIZE, _rotation_vector, solve_target, work_size
+from acdm.ik.kernels.lm_kernel import CFG_SIZE, _rotation_vector, solve_target
 from acdm.ik.kernels.ranges_kernel import wrap
-from acdm.kinematics.kernels.fk_kernel import fk_pose
+from acdm.kinematics.kernels.fk_kernel import pose_cs
 from acdm.kinematics.kernels.jit import F1, F2, jit
+from acdm.kinematics.kernels.trig import cos_sin
 
 __all__ = ["HEADER", "solve_pose"]
 
@@ -35,8 +36,8 @@ IntArray = NDArray[np.int64]
 UArray = NDArray[np.uint64]
 
 #: Entries before the data of :func:`solve_pose`: ``n, dof, words, len(ikp),
-#: len(fparams)``.
-HEADER = 5
+#: len(fparams), table size``.
+HEADER = 6
 
 
 @jit(None)
@@ -91,15 +92,17 @@ def solve_pose(data: Array, target: Array, q0: Array, out: Array) -> None:
             each), the branch's columns in the full q and the increments of the start
             sequence (n each), ``length_scale, reach, origin (3), rotation tolerance``,
             the settings ``cfg`` of :func:`acdm.ik.kernels.lm_kernel.solve_target`, the 6
-            mask weights, ``icfg`` (5), the seed's words, and the packed parameters of
+            mask weights, ``icfg`` (5), the seed's words, the packed parameters of
             the branch alone (``ikp``) and of the branch in the full model
-            (``fparams``).
+            (``fparams``), and the table of first starts (:mod:`acdm.ik.seeds`): the
+            12 distance factors, the joint vectors (``(m, n)``, row-major) and the
+            features (``(12, m)``).
         target: ``(4, 4)``.
         q0: ``(dof,)`` the full start (read when ``icfg[4]``).
         out: ``(dof + 6,)``: the answer q, then ``err_pos, err_rot``, the status,
             converged, iterations, restarts.
     """
-    n, dof, nw = int(data[0]), int(data[1]), int(data[2])
+    n, dof, nw, m = int(data[0]), int(data[1]), int(data[2]), int(data[5])
     o = HEADER
     lower, upper = data[o:o + n], data[o + n:o + 2 * n]
     o += 2 * n
@@ -111,15 +114,20 @@ def solve_pose(data: Array, target: Array, q0: Array, out: Array) -> None:
     cfg = data[o + 6:o + 6 + CFG_SIZE]
     weights = data[o + 6 + CFG_SIZE:o + 12 + CFG_SIZE]
     o += 12 + CFG_SIZE
-    icfg = np.empty(5, dtype=np.int64)
+    ints = np.empty(8, dtype=np.int64)  # icfg, then the solver's stats
+    icfg, stats = ints[:5], ints[5:]
     for k in range(5):
         icfg[k] = int(data[o + k])
-    ent = np.empty(nw + 5, dtype=np.uint64)
+    ent = np.empty(nw + 1, dtype=np.uint64)
     for k in range(nw):
         ent[k] = np.uint64(data[o + 5 + k])
     o += 5 + nw
     ikp = data[o:o + int(data[3])]
     fparams = data[o + int(data[3]):o + int(data[3]) + int(data[4])]
+    o += int(data[3]) + int(data[4])
+    factors = data[o:o + 12]
+    table_q = data[o + 12:o + 12 + m * n].reshape((m, n))
+    features = data[o + 12 + m * n:o + 12 + m * n + 12 * m].reshape((12, m))
     status = _status(target, q0, icfg[4] != 0, dof, extra, cfg, weights)
     out[dof + 2] = status
     if status != 0:
@@ -127,30 +135,27 @@ def solve_pose(data: Array, target: Array, q0: Array, out: Array) -> None:
     q_out = out[:dof]
     for j in range(dof):
         q_out[j] = wrap(q0[j] if icfg[4] else 0.0, qlo[j], qhi[j], qrev[j] > 0)
-    size = work_size(n)
-    work = np.empty(size + 4 * n + 37)
-    start, centre = work[size:size + n], work[size + n:size + 2 * n]
-    jscale, qb = work[size + 2 * n:size + 3 * n], work[size + 3 * n:size + 4 * n]
-    o = size + 4 * n
-    scale, e, T = work[o:o + 6], work[o + 6:o + 12], work[o + 12:o + 28]
-    M = work[o + 28:o + 37].reshape((3, 3))
+    start, centre, jscale, qb = np.empty(n), np.empty(n), np.empty(n), np.empty(n)
+    cs, sn, scale, e = np.empty(n), np.empty(n), np.empty(6), np.empty(6)
+    Tm, M = np.empty((4, 4)), np.empty((3, 3))
     for j in range(n):
         start[j] = q_out[int(joints[j])]
         centre[j] = start[j] if icfg[4] else 0.5 * (lower[j] + upper[j])
         jscale[j] = 1.0 if ikp[2 + j] == 0.0 else extra[0]
     for k in range(6):
         scale[k] = (1.0 / extra[0] if k < 3 else 1.0) * math.sqrt(weights[k])
-    stats = np.empty(3, dtype=np.int64)
-    solve_target(ikp, lower, upper, scale, jscale, weights, alpha, cfg, icfg, ent, target,
-                 start, 0, work[:size], qb, stats)
+    index = icfg[4] * 0  # target 0, as an int64 variable (a literal would compile anew)
+    solve_target(ikp, lower, upper, scale, jscale, weights, alpha, table_q, features,
+                 factors, cfg, icfg, ent, target, start, index, qb, stats)
     turn = 2 * np.pi
     for j in range(n):
         moved = qb[j] + np.rint((centre[j] - qb[j]) / turn) * turn
         if ikp[2 + j] == 0.0 and lower[j] <= moved <= upper[j]:
             qb[j] = moved
         q_out[int(joints[j])] = qb[j]
-    Tm = T.reshape((4, 4))
-    fk_pose(fparams, q_out, Tm)
+    for j in range(n):
+        cs[j], sn[j] = cos_sin(q_out[int(fparams[2 + n + j])])
+    pose_cs(fparams, q_out, cs, sn, Tm)  # fk_pose without its scratch
     for r in range(3):
         e[r] = target[r, 3] - Tm[r, 3]
         for c in range(3):

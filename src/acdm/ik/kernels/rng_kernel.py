@@ -1,9 +1,9 @@
-"""numpy's ``default_rng(entropy).uniform(low, high)`` inside compiled code, bit for bit.
+"""numpy's ``default_rng(entropy).random(n)`` inside compiled code, bit for bit.
 
-The IK restarts draw their start points with ``np.random.default_rng([seed, index,
-attempt])`` (:meth:`acdm.ik.solver.IKSolver.random_q`): a ``SeedSequence`` hashed into a
-``PCG64`` state. Creating a Generator from Python costs tens of microseconds, more than
-a whole compiled IK solve, so the compiled solver reproduces both algorithms (numpy's
+Each IK target's start points are offset by ``default_rng([seed, index]).random(n)``
+(:func:`acdm.ik.ranges.offsets`): a ``SeedSequence`` hashed into a ``PCG64`` state.
+Creating a Generator from Python costs tens of microseconds, more than a whole
+compiled IK solve, so the compiled solver reproduces both algorithms (numpy's
 ``bit_generator.pyx`` and ``pcg64.h``): the same draws, the same answers as the
 reference solver. Tested against numpy.
 
@@ -17,7 +17,7 @@ from numpy.typing import NDArray
 
 from acdm.kinematics.kernels.jit import jit
 
-__all__ = ["doubles_into", "pcg64_seed", "uniform_into"]
+__all__ = ["pcg64_seed", "random_into"]
 
 U64 = np.uint64
 M32 = U64(0xFFFFFFFF)
@@ -113,18 +113,9 @@ def _next_double(st: NDArray[np.uint64]) -> float:
 
 
 @jit(None)
-def uniform_into(words: NDArray[np.uint64], low: NDArray[np.float64],
-                 high: NDArray[np.float64], out: NDArray[np.float64]) -> None:
-    """``out[:] = default_rng(entropy).uniform(low, high)`` (entropy as 32-bit words)."""
+def random_into(words: NDArray[np.uint64], out: NDArray[np.float64]) -> None:
+    """``out[:] = default_rng(entropy).random(len(out))`` (entropy as 32-bit words)."""
     st = np.empty(4, dtype=np.uint64)
     pcg64_seed(words, st)
-    for k in range(out.shape[0]):
-        out[k] = low[k] + (high[k] - low[k]) * _next_double(st)
-
-
-@jit(None)
-def doubles_into(st: NDArray[np.uint64], out: NDArray[np.float64]) -> None:
-    """``out[:] = rng.random(len(out))`` for the generator whose state is ``st``
-    (:func:`pcg64_seed`), which advances: consecutive calls continue the stream."""
     for k in range(out.shape[0]):
         out[k] = _next_double(st)

@@ -7,7 +7,9 @@
   installed (and the reference the numba ones are tested against);
 - :mod:`~acdm.kinematics.kernels.backend`: which of the two runs (``ACDM_KERNELS``,
   :func:`~acdm.kinematics.kernels.backend.select`);
-- :mod:`~acdm.kinematics.kernels.threads`: large batches on every core.
+- :mod:`~acdm.kinematics.kernels.threads`: large batches on every core;
+- :mod:`~acdm.kinematics.kernels.warm`: compiling the kernels once, in background
+  processes, and knowing whether they are compiled.
 
 Importing this package imports neither numba nor the kernels.
 """

@@ -61,6 +61,9 @@ def _numpy() -> Kernels:
 
 
 def _numba() -> Kernels:
+    from acdm.kinematics.kernels import warm
+
+    warm.load(warm.GROUP)  # compiles once (saying so), else loads from numba's cache
     from acdm.kinematics.kernels import fk_kernel, jacobian_kernel
 
     return _from("numba", fk_kernel, jacobian_kernel)

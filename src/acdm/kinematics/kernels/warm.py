@@ -1,0 +1,261 @@
+"""Compiling the kernels once, ahead of their first use, in background processes.
+
+numba compiles a kernel the first time its module is imported after installing acdm
+(``cache=True``, see :mod:`acdm.kinematics.kernels.jit`) and loads it from its cache
+later: about 20 s of compiling for all of acdm's kernels, about 1 s of loading. This
+module keeps track of which *groups* of kernel modules (a layer's kernels: the
+kinematics group here, the IK group in :mod:`acdm.ik.kernels`) are compiled, and
+compiles groups in background processes, one per group, so that a command can answer
+with the numpy kernels meanwhile (:mod:`acdm.cli.kernel_notice`).
+
+What is recorded, per group, in a small JSON file under the cache directory
+(``$NUMBA_CACHE_DIR/acdm``, else ``$XDG_CACHE_HOME/acdm`` or ``~/.cache/acdm``): the
+numba cache index files its entry points were written to. The file's name carries a
+fingerprint of everything that makes numba's cache valid or stale: this installation
+of acdm (its path), the Python and numba versions, ``NUMBA_CACHE_DIR``, and the size and
+time of every kernel source file. A group counts as compiled when its record exists
+for the current fingerprint and every index file it names still exists, so a cleared
+numba cache or an edited kernel is noticed. Nothing here imports numba or a kernel
+module, except :func:`compile_group` (what the background processes run).
+
+>>> GROUP.name, len(fingerprint())
+('kinematics', 16)
+"""
+
+from __future__ import annotations
+
+import contextlib
+import hashlib
+import importlib
+import json
+import os
+import subprocess
+import sys
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass
+from importlib import metadata
+from pathlib import Path
+from typing import TextIO
+
+__all__ = ["GROUP", "Group", "Progress", "compile_group", "is_compiled", "load", "progress",
+           "start"]
+
+ROOT = Path(__file__).resolve().parents[2]  # the acdm package
+
+
+@dataclass(frozen=True)
+class Group:
+    """A group of kernel modules compiled together.
+
+    Attributes:
+        name: Short name (``"kinematics"``, ``"ik"``).
+        modules: Module names; importing them compiles their entry points.
+        seconds: About how long compiling them takes on one core of an idle machine
+            (the figure the notice shows before a first measurement exists).
+    """
+
+    name: str
+    modules: tuple[str, ...]
+    seconds: float
+
+
+#: The kinematics layer's kernels (forward kinematics, Jacobians).
+GROUP = Group("kinematics", ("acdm.kinematics.kernels.fk_kernel",
+                             "acdm.kinematics.kernels.jacobian_kernel"), 5.0)
+
+
+@dataclass(frozen=True)
+class Progress:
+    """Where a background compile stands.
+
+    Attributes:
+        done: Groups compiled.
+        total: Groups asked for.
+        running: Whether a background process is still at work.
+        elapsed: Seconds since it was started (0 when unknown).
+        expected: About how long the whole compile takes, in seconds.
+    """
+
+    done: int
+    total: int
+    running: bool
+    elapsed: float
+    expected: float
+
+
+def _kernel_dirs() -> list[Path]:
+    return [ROOT / "kinematics" / "kernels", ROOT / "ik" / "kernels"]
+
+
+def cache_root() -> Path:
+    """Where the records live (created on first write)."""
+    given = os.environ.get("NUMBA_CACHE_DIR", "").strip()
+    if given:
+        return Path(given) / "acdm"
+    base = os.environ.get("XDG_CACHE_HOME", "").strip()
+    return (Path(base) if base else Path.home() / ".cache") / "acdm"
+
+
+def fingerprint() -> str:
+    """What numba's cache validity depends on, hashed (see the module docstring)."""
+    try:
+        numba_version = metadata.version("numba")
+    except metadata.PackageNotFoundError:
+        numba_version = "-"
+    parts = [str(ROOT), sys.version, numba_version,
+             os.environ.get("NUMBA_CACHE_DIR", "")]
+    for folder in _kernel_dirs():
+        for path in sorted(folder.glob("*.py")):
+            st = path.stat()
+            parts.append(f"{path.name}:{st.st_size}:{st.st_mtime_ns}")
+    return hashlib.sha256("\n".join(parts).encode()).hexdigest()[:16]
+
+
+def _record(group: Group, key: str) -> Path:
+    return cache_root() / f"{key}-{group.name}.json"
+
+
+def _state(key: str) -> Path:
+    return cache_root() / f"{key}-background.json"
+
+
+def _read(path: Path) -> dict[str, object] | None:
+    try:
+        data = json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return None
+    return data if isinstance(data, dict) else None
+
+
+def is_compiled(groups: Sequence[Group], key: str | None = None) -> bool:
+    """Whether every group's kernels are in numba's cache (see the module docstring)."""
+    key = fingerprint() if key is None else key
+    for group in groups:
+        data = _read(_record(group, key))
+        if data is None:
+            return False
+        files = data.get("files")
+        if not isinstance(files, list) or not all(Path(str(f)).exists() for f in files):
+            return False
+    return True
+
+
+def _alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:  # pragma: no cover - someone else's process
+        return True
+    return True
+
+
+def progress(groups: Sequence[Group]) -> Progress:
+    """Where the compile of ``groups`` stands (``running`` False when none is under
+    way: never started, finished, or its processes died)."""
+    key = fingerprint()
+    done = sum(is_compiled([g], key) for g in groups)
+    state = _read(_state(key)) or {}
+    pids = [int(p) for p in state.get("pids", []) if isinstance(p, int)]  # type: ignore[attr-defined]
+    started = state.get("started")
+    elapsed = time.time() - float(started) if isinstance(started, int | float) else 0.0
+    running = done < len(groups) and any(_alive(p) for p in pids)
+    return Progress(done, len(groups), running, max(elapsed, 0.0), expected(groups))
+
+
+def expected(groups: Sequence[Group]) -> float:
+    """About how long compiling ``groups`` in parallel takes: the slowest group's last
+    measured time (its nominal figure before a first measurement)."""
+    times = []
+    for g in groups:
+        seconds = (_read(cache_root() / f"last-{g.name}.json") or {}).get("seconds")
+        times.append(float(seconds) if isinstance(seconds, int | float) else g.seconds)
+    return max(times, default=0.0)
+
+
+def start(groups: Sequence[Group]) -> Progress:
+    """Start one background process per group not compiled yet (none when a compile is
+    already under way) and return the progress. The processes outlive the caller
+    (their own session, output to a log file next to the records)."""
+    now = progress(groups)
+    if now.running or now.done == now.total:
+        return now
+    key = fingerprint()
+    root = cache_root()
+    root.mkdir(parents=True, exist_ok=True)
+    pids = []
+    env = dict(os.environ)
+    env.pop("ACDM_KERNELS", None)
+    with open(root / f"{key}-background.log", "a", encoding="utf-8") as log:
+        for group in groups:
+            if is_compiled([group], key):
+                continue
+            cmd = [sys.executable, "-m", "acdm.kinematics.kernels.warm", group.name,
+                   str(group.seconds), *group.modules]
+            proc = subprocess.Popen(cmd, stdin=subprocess.DEVNULL, stdout=log, stderr=log,
+                                    env=env, start_new_session=True, close_fds=True)
+            pids.append(proc.pid)
+    _write(_state(key), {"pids": pids, "started": time.time()})
+    return progress(groups)
+
+
+def _write(path: Path, data: dict[str, object]) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(f"{path.name}.{os.getpid()}.tmp")
+    tmp.write_text(json.dumps(data), encoding="utf-8")
+    os.replace(tmp, path)  # atomic: a reader sees the old record or the new one
+
+
+def compile_group(group: Group) -> float:
+    """Import the group's modules here (compiling what numba's cache lacks), record the
+    cache files of their entry points, and return the seconds it took (CPU time: what
+    it takes on an idle machine, whatever else runs)."""
+    t0 = time.process_time()
+    files: list[str] = []
+    for name in group.modules:
+        module = importlib.import_module(name)
+        for value in vars(module).values():
+            with contextlib.suppress(AttributeError):  # not a dispatcher, or no cache
+                if value.signatures and value.py_func.__module__ == name:
+                    files.append(value._cache._cache_file._index_path)
+    seconds = time.process_time() - t0
+    _write(_record(group, fingerprint()), {"files": sorted(set(files)), "seconds": seconds})
+    if seconds > 1.0:  # a compile, not a load from the cache: remember how long it took
+        _write(cache_root() / f"last-{group.name}.json", {"seconds": seconds})
+    return seconds
+
+
+def load(group: Group, err: TextIO | None = None) -> None:
+    """Import the group's modules in this process; when they are not known to be
+    compiled, say so first in one line on ``err`` (standard error by default) and
+    record them afterwards (:func:`compile_group`)."""
+    if is_compiled([group]):
+        for name in group.modules:
+            importlib.import_module(name)
+        return
+    stream = sys.stderr if err is None else err
+    with contextlib.suppress(OSError, ValueError):  # a closed or missing stream
+        stream.write(f"acdm: compiling the {group.name} kernels once, about "
+                     f"{max(1, round(expected([group])))} s (later runs load them from "
+                     "numba's cache)\n")
+        stream.flush()
+    try:
+        compile_group(group)
+    except OSError:  # no cache directory we may write: compiled, just not recorded
+        for name in group.modules:
+            importlib.import_module(name)
+
+
+def main(argv: list[str] | None = None) -> int:
+    """``python -m acdm.kinematics.kernels.warm NAME SECONDS MODULE...``: compile one
+    group (what :func:`start` runs)."""
+    args = sys.argv[1:] if argv is None else argv
+    group = Group(args[0], tuple(args[2:]), float(args[1]))
+    seconds = compile_group(group)
+    print(f"compiled the {group.name} kernels in {seconds:.1f} s", flush=True)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
