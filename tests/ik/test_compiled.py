@@ -178,3 +178,25 @@ def test_batches_on_threads_equal_one_thread() -> None:
     assert one.success.all()
     r = paper.ikine(T[0])  # target 0 draws as a single target does
     np.testing.assert_allclose(r.q, one.q[0], atol=1e-9)
+
+
+@pytest.mark.parametrize("name", ["kuka-like", "abb-like", "ur5-like", "stanford-like", "scara"])
+@pytest.mark.parametrize("method", ["lm", "dls"])
+def test_compiled_solver_follows_the_reference_on_tight_ranges(name: str, method: str) -> None:
+    """Ranges shorter than a turn and ±π: steps wrapped by whole turns, steps into a
+    range's gap blocked, restarts from the same sequence — and targets near the ends."""
+    from tests.ik.arms import arms, joint_samples
+
+    arm = arms()[name]
+    q, _ = joint_samples(arm, 40, np.random.default_rng(13), near_end=0.5)
+    targets = arm.robot.fkine(q)
+    options = make_options(method=method, seed=4, max_iterations=60, restarts=6)
+    ctx = branch_context(arm.ik)
+    solver = batch_module.SOLVERS[method](batch_module._problem(ctx, options))
+    idx = np.arange(len(targets), dtype=np.int64)
+    start = batch_module._start_points(ctx, None, targets, options)
+    ref = solver.solve(targets, start, idx)
+    fast = compiled_solve(solver, targets, None, idx)
+    assert fast is not None
+    assert_follows(ref, fast, method, solved=0.5)
+    assert (ref.restarts > 0).any()  # the restart points were compared too

@@ -123,12 +123,12 @@ def out_of_reach(bounds: ChainBounds, targets: Array, weights: tuple[float, ...]
         slack = SLACK * size + tol_pos
         for i in np.flatnonzero((h < lo - slack) | (h > hi + slack)):
             if not reasons[i]:
-                span = (f"at {lo:.6g} {unit}" if hi - lo <= SLACK * size
-                        else f"within {lo:.6g} to {hi:.6g} {unit}")
+                span = (f"is fixed at {lo:.6g} {unit}" if hi - lo <= SLACK * size
+                        else f"stays within {lo:.6g} to {hi:.6g} {unit}, the travel of the "
+                        "prismatic joints")
                 reasons[i] = (f"target position is out of reach: every rotary axis is "
                               f"parallel to ({shown}), so the tool's coordinate along it "
-                              f"stays {span} (the travel of the prismatic joints), and "
-                              f"the target's is {h[i]:.6g} {unit}")
+                              f"{span}, and the target's is {h[i]:.6g} {unit}")
     if rotation:
         moved = targets[:, :3, :3] @ bounds.rotation.T @ a
         tilt = np.arctan2(np.linalg.norm(np.cross(moved, a), axis=1), moved @ a)

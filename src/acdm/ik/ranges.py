@@ -11,10 +11,11 @@ Start points are spread over the ranges, ends included, by a randomised quasi-ra
 (Kronecker) sequence (:func:`draw`): attempt ``k`` of a target starts at
 ``lower + span · frac(φ + k·α)``, with ``φ`` uniform random per target (its stream
 ``default_rng([seed, index])``) and ``α`` the increments of Roberts' ``R_n`` sequence
-(:func:`lattice`). Unlike independent uniform draws, the points of one target never
-cluster and leave no part of the range, near an end or elsewhere, long unvisited: on
-arms with ranges shorter than a turn, where most failed attempts end against a range
-end, this halves the targets that 20 restarts miss.
+(:func:`lattice`). The points of one target fill the joint space, ends included, more
+evenly than independent uniform draws (the largest hole they leave is 0.55–0.9 times
+as wide for 2–7 joints and 21–101 points): on arms with ranges shorter than a turn,
+where most failed attempts end against a range end, this halves the targets that 20
+restarts miss.
 
 The compiled kernels (:mod:`acdm.ik.kernels.lm_kernel`) do the same arithmetic in the
 same order, so that both solvers take the same steps.
@@ -33,12 +34,15 @@ import math
 import numpy as np
 from numpy.typing import NDArray
 
-__all__ = ["TURN", "blocked", "draw", "lattice", "offsets", "wrap"]
+__all__ = ["FULL", "TURN", "blocked", "draw", "lattice", "offsets", "wrap"]
 
 Array = NDArray[np.float64]
 BoolArray = NDArray[np.bool_]
 
 TURN = 2 * math.pi
+#: A range at least this share of a turn counts as a whole turn (±180° converted from
+#: degrees may fall an ulp short of 2π).
+FULL = 1.0 - 1e-12
 
 
 def _turned(x: Array, lower: Array, upper: Array,
@@ -62,11 +66,14 @@ def wrap(x: Array, lower: Array, upper: Array, revolute: BoolArray) -> Array:
 
 
 def blocked(q: Array, dq: Array, lower: Array, upper: Array, revolute: BoolArray) -> BoolArray:
-    """Joints on a range end whose step ``dq`` points out of the range and cannot be
-    wrapped back into it (``(M, n)``, for the current values ``q``)."""
+    """Joints on a range end whose step ``dq`` points out of the range and ends outside
+    it, where whole turns cannot bring it back (``(M, n)``, for the current values
+    ``q``); a rotary joint whose range spans a turn (:data:`FULL` of it) never blocks."""
     out_low, out_high = (q <= lower) & (dq < 0), (q >= upper) & (dq > 0)
-    _, ok = _turned(q + dq, lower, upper, revolute)
-    result: BoolArray = (out_low | out_high) & ~ok
+    x = q + dq
+    _, ok = _turned(x, lower, upper, revolute)
+    full = revolute & (upper - lower >= FULL * TURN)
+    result: BoolArray = (out_low | out_high) & ~ok & ~full & ((x < lower) | (x > upper))
     return result
 
 

@@ -31,7 +31,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from acdm.ik.kernels.linalg_kernel import damped, lu_solve6, normal
-from acdm.ik.kernels.ranges_kernel import lattice_point, nearest, turned, wrap
+from acdm.ik.kernels.ranges_kernel import FULL, TURN, lattice_point, nearest, turned, wrap
 from acdm.ik.kernels.rng_kernel import random_into
 from acdm.kinematics.kernels.jacobian_kernel import fk_jacobian
 from acdm.kinematics.kernels.jit import F1, F2, F3, I1, I2, U1, jit, jit_inline
@@ -142,7 +142,10 @@ def _dls_step(J: Array, e: Array, scale: Array, js: Array, lam: float, q: Array,
     for j in range(n):
         free[j] = 1.0
         if (q[j] <= lower[j] and dq[j] < 0) or (q[j] >= upper[j] and dq[j] > 0):
-            if not turned(q[j] + dq[j], lower[j], upper[j], rev[j] > 0)[1]:
+            x = q[j] + dq[j]
+            full = rev[j] > 0 and upper[j] - lower[j] >= FULL * TURN
+            if (not full and (x < lower[j] or x > upper[j])
+                    and not turned(x, lower[j], upper[j], rev[j] > 0)[1]):
                 free[j] = 0.0
                 blocked = True
     if blocked:

@@ -12,13 +12,13 @@ import math
 import numpy as np
 from numpy.typing import NDArray
 
+from acdm.ik.ranges import FULL, TURN
 from acdm.kinematics.kernels.jit import jit, jit_inline
 
-__all__ = ["TURN", "lattice_point", "nearest", "turned", "wrap"]
+__all__ = ["FULL", "TURN", "lattice_point", "nearest", "turned", "wrap"]
 
 Array = NDArray[np.float64]
 
-TURN = 2 * math.pi
 
 
 @jit_inline

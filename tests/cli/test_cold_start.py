@@ -1,0 +1,77 @@
+"""The first command after installing: the kernels compile in the background, the
+command says so in one line and answers right away with the numpy kernels.
+
+The subprocess gets an empty NUMBA_CACHE_DIR, so nothing compiled is found (numba
+uses that directory, not a cache next to the source: tests/kinematics/kernels/
+test_warm.py checks it). How long the first commands take is a benchmark figure
+(benchmarks/run.py, step cold-start), not asserted here.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+pytest.importorskip("numba")
+
+EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
+ENTRY = "from acdm.cli.main import entry; entry()"
+
+
+def _acdm(env: dict[str, str], *args: str) -> subprocess.CompletedProcess[str]:
+    return subprocess.run([sys.executable, "-c", ENTRY, *args], env=env, capture_output=True,
+                          text=True, timeout=120)
+
+
+def _stop_background(cache: Path) -> None:
+    """End the compile processes the command started (their ids are in its record)."""
+    for state in cache.glob("acdm/*-background.json"):
+        for pid in json.loads(state.read_text()).get("pids", []):
+            try:
+                os.kill(int(pid), signal.SIGTERM)
+            except ProcessLookupError:
+                pass
+
+
+def test_first_ik_says_it_compiles_and_answers_right(tmp_path: Path) -> None:
+    cache = tmp_path / "numba-cache"
+    env = {k: v for k, v in os.environ.items() if k != "ACDM_KERNELS"}
+    env["NUMBA_CACHE_DIR"] = str(cache)
+    try:
+        first = _acdm(env, "ik", str(EXAMPLES / "paper-6dof.yaml"), "--xyz", "300 100 900",
+                      "--rpy", "0 1.2 0.4", "--format", "json")
+        assert first.returncode == 0, first.stderr
+        notice = first.stderr.splitlines()
+        assert notice[0].startswith("compiling the kernels once, about ")
+        assert "background" in notice[0] and "numpy kernels" in notice[0]
+        data = json.loads(first.stdout)
+        assert data["success"] and data["reason"] == "converged"
+        pose, target = np.array(data["pose"]), np.array(data["target"])
+        assert np.linalg.norm(pose[:3, 3] - target[:3, 3]) <= 1e-6
+        assert np.abs(pose[:3, :3] - target[:3, :3]).max() <= 1e-6
+        state = list(cache.glob("acdm/*-background.json"))
+        assert len(state) == 1 and json.loads(state[0].read_text())["pids"]
+        # a second command while the compile runs says how far it is
+        second = _acdm(env, "fk", str(EXAMPLES / "paper-6dof.yaml"), "--q",
+                       "0, 0.2, pi/2, 0, 0, 0")
+        assert second.returncode == 0, second.stderr
+        line = second.stderr.splitlines()[0]
+        assert line.startswith("the kernels are compiling in the background") or \
+            line.startswith("compiling the kernels once"), line  # or it had just finished
+        assert "tool pose" in second.stdout
+    finally:
+        _stop_background(cache)
+
+
+def test_a_chosen_kernel_set_is_used_without_a_notice(tmp_path: Path) -> None:
+    env = dict(os.environ, NUMBA_CACHE_DIR=str(tmp_path), ACDM_KERNELS="numpy")
+    out = _acdm(env, "fk", str(EXAMPLES / "paper-6dof.yaml"), "--q", "0 0 0 0 0 0")
+    assert out.returncode == 0 and out.stderr == ""
+    assert not list(tmp_path.glob("acdm/*-background.json"))

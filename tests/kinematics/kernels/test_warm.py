@@ -1,0 +1,67 @@
+"""Knowing whether the kernels are compiled (acdm.kinematics.kernels.warm), and numba
+writing its cache where NUMBA_CACHE_DIR says (what the cold-start measurements rely
+on: with it set, a cache next to the source is not used)."""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from acdm.kinematics.kernels import warm
+
+
+@pytest.fixture
+def cache(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Path:
+    monkeypatch.setenv("NUMBA_CACHE_DIR", str(tmp_path))
+    return tmp_path
+
+
+def test_a_group_is_compiled_when_its_record_and_cache_files_exist(cache: Path) -> None:
+    group = warm.Group("test", ("acdm.kinematics.kernels.trig",), 1.0)
+    assert warm.cache_root() == cache / "acdm"
+    assert not warm.is_compiled([group])
+    assert warm.progress([group]) == warm.Progress(0, 1, False, 0.0, 1.0)
+    index = cache / "trig.cos_sin-1.py311.nbi"
+    index.write_bytes(b"")
+    record = cache / "acdm" / f"{warm.fingerprint()}-test.json"
+    record.parent.mkdir()
+    record.write_text(json.dumps({"files": [str(index)], "seconds": 0.1}))
+    assert warm.is_compiled([group])
+    index.unlink()  # numba's cache cleared: no longer compiled
+    assert not warm.is_compiled([group])
+
+
+def test_the_fingerprint_follows_the_cache_directory(cache: Path,
+                                                     monkeypatch: pytest.MonkeyPatch) -> None:
+    here = warm.fingerprint()
+    monkeypatch.setenv("NUMBA_CACHE_DIR", str(cache / "other"))
+    assert warm.fingerprint() != here
+
+
+def test_a_dead_background_compile_is_not_running(cache: Path) -> None:
+    group = warm.Group("test", ("acdm.kinematics.kernels.trig",), 1.0)
+    state = cache / "acdm" / f"{warm.fingerprint()}-background.json"
+    state.parent.mkdir()
+    dead = subprocess.run([sys.executable, "-c", "import os; print(os.getpid())"],
+                          capture_output=True, text=True, check=True).stdout.strip()
+    state.write_text(json.dumps({"pids": [int(dead)], "started": 0.0}))
+    assert not warm.progress([group]).running
+
+
+def test_numba_writes_its_cache_under_numba_cache_dir_not_next_to_the_source(
+        tmp_path: Path) -> None:
+    pytest.importorskip("numba")
+    source = tmp_path / "src"
+    source.mkdir()
+    (source / "tiny.py").write_text(
+        "import numba\n\n@numba.njit(cache=True)\ndef f(x):\n    return x + 1\n")
+    env = dict(os.environ, NUMBA_CACHE_DIR=str(tmp_path / "cache"), PYTHONPATH=str(source))
+    subprocess.run([sys.executable, "-c", "import tiny; assert tiny.f(1) == 2"], env=env,
+                   check=True, cwd=source)
+    assert list((tmp_path / "cache").rglob("tiny.f-*.nbi"))
+    assert not list(source.rglob("*.nbi"))
