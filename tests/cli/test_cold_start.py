@@ -9,6 +9,7 @@ test_warm.py checks it). How long the first commands take is a benchmark figure
 
 from __future__ import annotations
 
+import contextlib
 import json
 import os
 import signal
@@ -34,10 +35,8 @@ def _stop_background(cache: Path) -> None:
     """End the compile processes the command started (their ids are in its record)."""
     for state in cache.glob("acdm/*-background.json"):
         for pid in json.loads(state.read_text()).get("pids", []):
-            try:
+            with contextlib.suppress(ProcessLookupError):
                 os.kill(int(pid), signal.SIGTERM)
-            except ProcessLookupError:
-                pass
 
 
 def test_first_ik_says_it_compiles_and_answers_right(tmp_path: Path) -> None:

@@ -26,10 +26,13 @@ def ikine(robot: IKContext | Any, T: ArrayLike, q0: ArrayLike | None = None, *,
         robot: An :class:`~acdm.ik.context.IKContext`, or a robot (anything with one as
             ``ik_context``).
         T: ``(4, 4)`` target pose of the tool in the base frame (length unit).
-        q0: Start ``(dof,)`` (clipped into the limits); ``None``: a random start.
+        q0: Start ``(dof,)``, brought into the ranges (a rotary value by whole turns
+            when that lands inside, else clipped); ``None``: the joint values of the
+            nearest of a table of poses (:mod:`acdm.ik.seeds`).
         mask: 6 weights or booleans for ``x y z ωx ωy ωz`` in base-frame axes, e.g.
             ``[1, 1, 1, 0, 0, 0]`` for position only; ``None``: all 1.
-        restarts: Random restarts (within the joint limits) after the first attempt.
+        restarts: Restarts after the first attempt, spread over the joint ranges
+            (:mod:`acdm.ik.ranges`).
         seed: Seed of the random draws (``None``: fresh entropy, not reproducible).
         tol: Tolerance, or ``(tol_pos, tol_rot)``: position in the robot's length unit
             (the default 1e-6 is 1e-6 mm for a mm robot), rotation in rad.

@@ -30,8 +30,8 @@ from acdm.ik.error import masked_errors, pose_error
 from acdm.ik.lm import DampedLeastSquares, LevenbergMarquardt
 from acdm.ik.options import IKOptions, check_targets
 from acdm.ik.ranges import wrap
-from acdm.ik.seeds import distance_weights, nearest
 from acdm.ik.result import IKBatchResult
+from acdm.ik.seeds import distance_weights, nearest
 from acdm.ik.solver import IKProblem, IKSolver, RawSolution
 from acdm.kinematics.forward import fkine
 from acdm.kinematics.joint_values import check_q
@@ -132,9 +132,11 @@ def solve(ik: IKContext, targets: ArrayLike, q0: ArrayLike | None, options: IKOp
     Args:
         ik: The robot's model and joint ranges (``Robot.ik_context``).
         targets: ``(N, 4, 4)`` (``batch``) or ``(4, 4)`` poses in the base frame.
-        q0: Start ``(dof,)`` or ``(N, dof)``, clipped into the limits; ``None``: random.
+        q0: Start ``(dof,)`` or ``(N, dof)``, brought into the ranges (rotary values
+            by whole turns, :func:`acdm.ik.ranges.wrap`); ``None``: the nearest entry of
+            the table of starts (:mod:`acdm.ik.seeds`).
             For a tree, the joints off the end effector's branch keep their ``q0``
-            value (0 clipped into the limits when ``q0`` is ``None``).
+            value (0 brought into the ranges when ``q0`` is ``None``).
         options: Checked options (:func:`acdm.ik.options.make_options`).
         end_effector: For a tree, which end effector.
         batch: Whether ``targets`` is a batch.
@@ -178,10 +180,10 @@ def solve(ik: IKContext, targets: ArrayLike, q0: ArrayLike | None, options: IKOp
                      options)
     if not beyond.any():
         return result
-    why = list(result.reasons)
+    told = list(result.reasons)
     for i in np.flatnonzero(beyond & ~result.success):
-        why[i] = proofs[i]
-    return replace(result, reasons=tuple(why))
+        told[i] = proofs[i]
+    return replace(result, reasons=tuple(told))
 
 
 def _near(q: Array, ctx: BranchContext, ref: Array | None) -> Array:

@@ -122,7 +122,7 @@ def compiled_solve(solver: IKSolver, targets: Array, q0: Array | None, indices: 
     Args:
         solver: A solver built on an :class:`~acdm.ik.solver.IKProblem`.
         targets: ``(N, 4, 4)`` valid rigid transforms.
-        q0: ``(N, n)`` start points of the branch's joints (clipped into the limits), or
+        q0: ``(N, n)`` start points of the branch's joints (brought into the ranges), or
             ``None`` for the nearest entry of the problem's table of starts
             (:mod:`acdm.ik.seeds`).
         indices: ``(N,)`` global index of each target (for the draws).

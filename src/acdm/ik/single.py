@@ -34,8 +34,8 @@ from acdm.ik.bounds import out_of_reach
 from acdm.ik.context import BranchContext, IKContext
 from acdm.ik.options import ROTATION_TOL, IKOptions, make_options
 from acdm.ik.ranges import lattice
-from acdm.ik.seeds import distance_weights
 from acdm.ik.result import IKResult
+from acdm.ik.seeds import distance_weights
 from acdm.ik.solver import IKSolver
 from acdm.kinematics.compiled import compiled_model
 from acdm.kinematics.joint_values import check_q
@@ -203,7 +203,7 @@ def _run(call: _Call, ik: IKContext, T: ArrayLike, q0: ArrayLike | None) -> IKRe
             "q": out[:dof], "success": True, "iterations": int(iterations),
             "restarts": int(restarts), "err_pos": err_pos, "err_rot": err_rot,
             "reason": "converged"})  # IKResult.trusted, inlined
-        return result  # type: ignore[no-any-return]
+        return result
     if status >= 2:
         return None
     return _failure(call, ik, T, out[:dof], converged, iterations, restarts)

@@ -4,8 +4,9 @@ The loop solves a whole batch of targets at once (numpy over the targets, no Pyt
 loop over them). Each target runs attempts: from its start ``q0``, then from restarts
 spread over the joint ranges (attempt ``k`` from point ``k`` of the target's own
 quasi-random sequence, :func:`acdm.ik.ranges.draw`), until its error is within
-tolerance, its attempt stalls or runs out of iterations, or its restarts are used up. A method is a
-small subclass that implements :meth:`IKSolver.step` (see :mod:`acdm.ik.lm`).
+tolerance, its attempt stalls or runs out of iterations, or its restarts are used up.
+A method is a small subclass that implements :meth:`IKSolver.step` (see
+:mod:`acdm.ik.lm`).
 
 Units: the error and the Jacobian are made dimensionless before they meet — position
 rows are divided by ``problem.length_scale`` (the robot's reach), so that 1 mm and
@@ -195,8 +196,9 @@ class IKSolver:
         return T, J, e, E
 
     def clip(self, q: Array) -> Array:
-        """``q`` projected into the joint limits."""
-        return np.clip(q, self.problem.lower, self.problem.upper)
+        """``q`` brought into the ranges: rotary values by whole turns where that lands
+        inside, else clipped (:func:`acdm.ik.ranges.wrap`)."""
+        return wrap(q, self.problem.lower, self.problem.upper, self.revolute)
 
     def converged(self, e: Array) -> BoolArray:
         """Whether errors ``e`` (``(M, 6)``) are within the tolerances, with margin."""

@@ -8,8 +8,8 @@ larger than the whole 6×6 solve.
 
 from __future__ import annotations
 
-from numpy.typing import NDArray
 import numpy as np
+from numpy.typing import NDArray
 
 from acdm.kinematics.kernels.jit import jit, jit_inline
 

@@ -103,7 +103,8 @@ def _converged(e: Array, weights: Array, cfg: Array) -> bool:
 
 @jit_inline
 def _stationary(g: Array, w: Array, cfg: Array) -> bool:
-    """``|J̃ᵀẽ| ≤ STATIONARY·|ẽ|`` (``g = J̃ᵀẽ`` and ``w = ẽ`` from :func:`~acdm.ik.kernels.linalg_kernel.normal`)."""
+    """``|J̃ᵀẽ| ≤ STATIONARY·|ẽ|`` (``g = J̃ᵀẽ`` and ``w = ẽ`` from
+    :func:`~acdm.ik.kernels.linalg_kernel.normal`)."""
     g2 = 0.0
     for j in range(g.shape[0]):
         g2 += g[j] * g[j]
