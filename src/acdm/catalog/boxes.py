@@ -36,7 +36,8 @@ PALETTE: tuple[tuple[float, float, float], ...] = (
     (0.090, 0.745, 0.812),
 )
 #: Colours of instances without a module type, by kind.
-KIND_COLOURS = {"R": (0.35, 0.35, 0.40), "D": (0.55, 0.45, 0.30), "L": (0.60, 0.60, 0.60)}
+KIND_COLOURS = {"R": (0.35, 0.35, 0.40), "D": (0.55, 0.45, 0.30), "L": (0.60, 0.60, 0.60),
+                "N": (0.45, 0.40, 0.50)}
 
 
 def type_colours(type_names: list[str]) -> dict[str, tuple[float, float, float]]:

@@ -4,11 +4,14 @@
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping
 
 from acdm.algebra.ast import Cross, Expr, Kind, Parallel, Serial, Term, iter_nodes
-from acdm.catalog.types import Catalog, Pose
+from acdm.catalog.types import Catalog, ModuleType, Pose
 from acdm.description.closed_chain import check_closed_chain
+from acdm.description.joins import check_joins
+from acdm.description.obstacles import Obstacle
 from acdm.description.types import (
     Binding,
     BranchAnchors,
@@ -33,7 +36,13 @@ def _resolve(term: Term, binding: Binding, catalog: Catalog, path: str) -> Insta
         raise RobotFileError(
             f"instance {term.name} needs a module 'type' (one of: {', '.join(catalog.names)}) "
             "or explicit 'dh' parameters", path=path, key_path=where)
+    if module_type is not None and module_type.defect:
+        raise RobotFileError(f"module type {module_type.name!r} cannot be used: "
+                             f"{module_type.defect}", path=path, key_path=(*where, "type"))
     kind = term.kind
+    if module_type is not None and module_type.kind is Kind.N:
+        _check_multi_joint(term, binding, module_type, path)
+        return Instance(term=term, kind=Kind.N, module_type=module_type, dh=None)
     if kind is Kind.N:
         if module_type is not None:
             kind = module_type.kind
@@ -70,11 +79,67 @@ def _resolve(term: Term, binding: Binding, catalog: Catalog, path: str) -> Insta
         except CatalogError as exc:
             raise RobotFileError(f"{term.name}_{term.surface}: {exc.message}", path=path,
                                  key_path=("expression",)) from None
-    return Instance(term=term, kind=kind, module_type=module_type, dh=binding.dh)
+    _check_limits(term, kind, binding, path)
+    return Instance(term=term, kind=kind, module_type=module_type, dh=binding.dh,
+                    range=binding.range, cone=binding.cone)
+
+
+def _check_limits(term: Term, kind: Kind, binding: Binding, path: str) -> None:
+    where = ("modules", term.name)
+    if binding.range is not None:
+        if kind not in (Kind.R, Kind.D):
+            raise RobotFileError(f"{term.name} is a link; only joints (R, D) have a 'range'",
+                                 path=path, key_path=(*where, "range"))
+        if binding.range[0] > binding.range[1]:
+            raise RobotFileError(f"{term.name}: range lower limit {binding.range[0]} is above "
+                                 f"the upper limit {binding.range[1]}", path=path,
+                                 key_path=(*where, "range"))
+    if binding.cone is not None:
+        if kind is not Kind.R:
+            raise RobotFileError(f"{term.name}: a 'cone' limit belongs to the first rotary joint "
+                                 "of a universal or spherical joint (R × R …)", path=path,
+                                 key_path=(*where, "cone"))
+        if not 0 < float(binding.cone.half_angle) <= math.pi:
+            raise RobotFileError(f"{term.name}: the cone half-angle must be in (0, pi], got "
+                                 f"{binding.cone.half_angle}", path=path,
+                                 key_path=(*where, "cone"))
+        if sum(float(v) ** 2 for v in binding.cone.axis) < 1e-18:
+            raise RobotFileError(f"{term.name}: the cone axis must not be zero", path=path,
+                                 key_path=(*where, "cone", "axis"))
 
 
 _KIND_WORD = {Kind.R: "rotary joint", Kind.D: "displacement joint", Kind.L: "link",
               Kind.N: "generic module"}
+
+
+def _check_multi_joint(term: Term, binding: Binding, module_type: ModuleType,
+                       path: str) -> None:
+    """A module with several joints is one term: a generic ``N`` term, no ``dh``."""
+    where = ("modules", term.name)
+    joints = module_type.dof
+    if term.kind is not Kind.N:
+        raise RobotFileError(
+            f"{term.name} is a {_KIND_WORD[term.kind]} ({term.kind.value}) but type "
+            f"{module_type.name} is one module with {joints} joints; write it as a "
+            f"generic term, N{'' if term.position is None else term.position}, whose "
+            f"{joints} joint variables are named "
+            f"{', '.join(f'N{term.position}.{k}' for k in range(1, joints + 1))}",
+            path=path, key_path=(*where, "type"))
+    if binding.kind is not None:
+        raise RobotFileError(
+            f"{term.name}: type {module_type.name} has {joints} joints, so it has no single "
+            f"kind; remove 'kind: {binding.kind.value}'", path=path, key_path=(*where, "kind"))
+    if binding.dh is not None:
+        raise RobotFileError(
+            f"{term.name}: type {module_type.name} has {joints} joints; explicit 'dh' "
+            "parameters describe one joint, so the module's own geometry is used: remove "
+            "'dh'", path=path, key_path=(*where, "dh"))
+    if term.surface is not None:
+        try:
+            module_type.surface(term.surface)
+        except CatalogError as exc:
+            raise RobotFileError(f"{term.name}_{term.surface}: {exc.message}", path=path,
+                                 key_path=("expression",)) from None
 
 
 def _example(catalog: Catalog, kind: Kind) -> str:
@@ -95,6 +160,8 @@ def describe(
     branches: Mapping[str, BranchAnchors] | None = None,
     actuated: tuple[str, ...] = (),
     platform_home: Pose | None = None,
+    obstacles: tuple[Obstacle, ...] = (),
+    platform_homes: Mapping[str, Pose] | None = None,
     path: str = "<mapping>",
 ) -> RobotDescription:
     """Bind every instance of ``expression`` and check the bindings.
@@ -107,8 +174,10 @@ def describe(
 
     ``attachments`` maps the first instance of a branch of a sum (``B · (C1 + C2)``)
     to the surface code of B that the branch is mounted on (default: B's own code).
-    ``branches``, ``actuated`` and ``platform_home`` describe a closed chain; they are
-    checked by :func:`acdm.description.closed_chain.check_closed_chain`.
+    ``branches``, ``actuated``, ``platform_home`` and ``platform_homes`` describe a
+    closed chain; they are checked by
+    :func:`acdm.description.closed_chain.check_closed_chain`. A ``cone`` limit must
+    start a ``×`` group.
     """
     terms = expression.terms()
     names = [t.name for t in terms]
@@ -133,15 +202,54 @@ def describe(
                         f"{item.name} is bound to a link, but it is an operand of '×' "
                         "(a multi-DOF joint is made of joints)", path=path,
                         key_path=("modules", item.name))
+                if isinstance(item, Term) and by_name[item.name].dof > 1:
+                    raise RobotFileError(
+                        f"{item.name} is one module with several joints (type "
+                        f"{by_name[item.name].module_type.name}), which already is a multi-DOF "  # type: ignore[union-attr]
+                        "joint; it cannot be an operand of '×': join it with '·'",
+                        path=path, key_path=("modules", item.name))
     attach = dict(attachments or {})
     _check_attachments(expression, by_name, attach, path)
+    check_joins(expression, by_name, attach, path)
+    from acdm.algebra.structure import closes_loops
+
+    multi = [inst.name for inst in instances if inst.dof > 1]
+    ranged = [name for name in multi if by_name[name].range is not None]
+    if ranged:
+        raise RobotFileError(
+            f"{ranged[0]} is a module with several joints; a robot file's 'range' sets the "
+            "range of a single joint (the module type gives each of its joints' ranges)",
+            path=path, key_path=("modules", ranged[0], "range"))
+    if multi and closes_loops(expression):
+        raise RobotFileError(
+            f"{multi[0]} is a module with several joints; closed chains of such modules "
+            "are not supported (write its joints as single-joint modules)", path=path,
+            key_path=("modules", multi[0]))
+
+    _check_cones(expression, by_name, path)
     anchors = dict(branches or {})
-    check_closed_chain(expression, by_name, anchors, actuated, platform_home, attach, path)
+    homes = dict(platform_homes or {})
+    check_closed_chain(expression, by_name, anchors, actuated, platform_home, attach, path,
+                       homes)
     return RobotDescription(name=name, expression=expression, instances=instances,
                             units=units or Units(), base=base, tool=tool,
                             attachments=tuple(sorted(attach.items())), catalog=catalog,
                             branches=tuple(anchors[k] for k in sorted(anchors)),
-                            actuated=tuple(actuated), platform_home=platform_home)
+                            actuated=tuple(actuated), platform_home=platform_home,
+                            obstacles=tuple(o.in_length_unit((units or Units()).length)
+                                            for o in obstacles),
+                            platform_homes=tuple(sorted(homes.items())))
+
+
+def _check_cones(expression: Expr, by_name: Mapping[str, Instance], path: str) -> None:
+    firsts = {node.items[0].terms()[0].name for node in iter_nodes(expression)
+              if isinstance(node, Cross)}
+    for inst in by_name.values():
+        if inst.cone is not None and inst.name not in firsts:
+            raise RobotFileError(
+                f"{inst.name} has a 'cone' limit but does not start a universal or spherical "
+                f"joint (a × group such as {inst.name} × R…); give the range of a single joint "
+                "with 'range'", path=path, key_path=("modules", inst.name, "cone"))
 
 
 def _check_attachments(expression: Expr, by_name: Mapping[str, Instance],

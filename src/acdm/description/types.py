@@ -10,11 +10,12 @@ from dataclasses import dataclass, field
 
 from acdm.algebra.ast import Expr, Kind, Term
 from acdm.catalog.types import Catalog, ModuleType, Pose
+from acdm.description.obstacles import Obstacle
 from acdm.errors import RobotFileError
 from acdm.exact import Real
 
-__all__ = ["ANGLE_UNITS", "LENGTH_UNITS", "Binding", "BranchAnchors", "DHParams", "Instance",
-           "RobotDescription", "Units"]
+__all__ = ["ANGLE_UNITS", "LENGTH_UNITS", "Binding", "BranchAnchors", "ConeLimit", "DHParams",
+           "Instance", "RobotDescription", "Units"]
 
 LENGTH_UNITS = ("mm", "cm", "m")
 ANGLE_UNITS = ("rad", "deg")
@@ -53,12 +54,38 @@ class DHParams:
 
 
 @dataclass(frozen=True)
+class ConeLimit:
+    """The cone limit of a universal or spherical joint (a ``×`` group), given on its
+    first member.
+
+    Attributes:
+        half_angle: Largest tilt (rad) of the group's axis from its rest direction.
+        axis: The axis, in the group's mount frame (the first member's module frame),
+            at all joints zero; the group's output carries it along (unit vector).
+    """
+
+    half_angle: Real
+    axis: tuple[Real, Real, Real] = (Real(0), Real(0), Real(1))
+
+
+@dataclass(frozen=True)
 class Binding:
-    """What a robot file says about one instance, before it is checked."""
+    """What a robot file says about one instance, before it is checked.
+
+    Attributes:
+        type: Module type name.
+        kind: Kind of an N term without type.
+        dh: Explicit modified D-H parameters.
+        range: Joint range ``(lower, upper)`` (rad for R, length unit for D), overriding
+            the type's; for a kinematics-only joint the only range there is.
+        cone: Cone limit of the ``×`` group this joint starts.
+    """
 
     type: str | None = None
     kind: Kind | None = None
     dh: DHParams | None = None
+    range: tuple[Real, Real] | None = None
+    cone: ConeLimit | None = None
 
 
 @dataclass(frozen=True)
@@ -70,12 +97,16 @@ class Instance:
         kind: Resolved kind: R, D or L (an N term takes its kind from the binding).
         module_type: The catalog type, or ``None`` for a kinematics-only instance.
         dh: Explicit modified D-H parameters, or ``None`` to use the type's geometry.
+        range: Joint range given in the robot file (``None``: the type's, if any).
+        cone: Cone limit of the ``×`` group this joint starts, if given.
     """
 
     term: Term
     kind: Kind
     module_type: ModuleType | None
     dh: DHParams | None
+    range: tuple[Real, Real] | None = None
+    cone: ConeLimit | None = None
 
     @property
     def name(self) -> str:
@@ -84,8 +115,33 @@ class Instance:
 
     @property
     def is_joint(self) -> bool:
-        """True for R and D instances."""
-        return self.kind in (Kind.R, Kind.D)
+        """True for instances with joints (R, D, and N bound to a module with several)."""
+        return self.kind in (Kind.R, Kind.D) or self.kind is Kind.N
+
+    @property
+    def dof(self) -> int:
+        """Joint variables of this instance: 1 for R and D, 0 for L, the module's joint
+        count for an N term bound to a module with several joints."""
+        if self.kind is Kind.N:
+            assert self.module_type is not None
+            return self.module_type.dof
+        return 0 if self.kind is Kind.L else 1
+
+    @property
+    def joint_kinds(self) -> tuple[Kind, ...]:
+        """``Kind.R`` or ``Kind.D`` for each of its joints, in order."""
+        if self.kind is Kind.N:
+            assert self.module_type is not None
+            return tuple(j.kind for j in self.module_type.joints if j.kind is not None)
+        return () if self.kind is Kind.L else (self.kind,)
+
+    @property
+    def joint_names(self) -> tuple[str, ...]:
+        """The names of its joint variables: ``("R1",)``; ``("N2.1", "N2.2")`` for a
+        module with several joints; ``()`` for a link."""
+        if self.kind is Kind.N:
+            return tuple(f"{self.name}.{k}" for k in range(1, self.dof + 1))
+        return () if self.kind is Kind.L else (self.name,)
 
 
 @dataclass(frozen=True)
@@ -110,7 +166,13 @@ class BranchAnchors:
 
 @dataclass(frozen=True)
 class RobotDescription:
-    """A robot: expression + bound instances + units + base and tool poses."""
+    """A robot: expression + bound instances + units + base and tool poses (and the
+    obstacles around it, in its base frame and length unit).
+
+    Closed chains add ``branches`` (leg anchors), ``actuated`` (driven joints),
+    ``platform_home`` (nominal pose of the main platform) and ``platform_homes``
+    (nominal poses of named platforms), see :mod:`acdm.description.closed_chain`.
+    """
 
     name: str
     expression: Expr
@@ -123,16 +185,20 @@ class RobotDescription:
     branches: tuple[BranchAnchors, ...] = ()
     actuated: tuple[str, ...] = ()
     platform_home: Pose | None = None
+    obstacles: tuple[Obstacle, ...] = ()
+    platform_homes: tuple[tuple[str, Pose], ...] = ()
 
     @property
     def dof(self) -> int:
-        """Number of joint variables (R and D instances)."""
-        return sum(1 for inst in self.instances if inst.is_joint)
+        """Number of joint variables (one per R and D instance, the joint count of a
+        module with several joints)."""
+        return sum(inst.dof for inst in self.instances)
 
     @property
     def joint_names(self) -> tuple[str, ...]:
-        """Names of the joint instances, in expression order (``("R1", "R2", ...)``)."""
-        return tuple(inst.name for inst in self.instances if inst.is_joint)
+        """Names of the joint variables, in expression order (``("R1", "R2", ...)``;
+        ``N2.1``, ``N2.2`` for the joints of a module with several)."""
+        return tuple(name for inst in self.instances for name in inst.joint_names)
 
     def part(self, expression: Expr, *, base: Pose | None, tool: Pose | None,
              attachments: Mapping[str, int]) -> RobotDescription:

@@ -10,8 +10,10 @@ wrong mechanism; export closed chains to MJCF instead (equality constraints).
 
 from __future__ import annotations
 
+import os
 import xml.etree.ElementTree as ET
 from collections.abc import Iterable
+from pathlib import Path
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -21,6 +23,7 @@ from acdm.algebra.ast import Parallel, Serial, iter_nodes
 from acdm.catalog.boxes import type_colours
 from acdm.errors import NotSupportedError
 from acdm.io.export_tree import ExportLink, ExportTree, export_tree, matrix_to_rpy
+from acdm.io.mesh_export import MESH_DIR, mesh_name, write_meshes
 from acdm.kinematics.limits import joint_limits
 from acdm.kinematics.model import build_model
 
@@ -28,7 +31,7 @@ if TYPE_CHECKING:
     from acdm.description import RobotDescription
     from acdm.kinematics.model import KinematicModel
 
-__all__ = ["check_tree_shaped", "fmt", "robot_tree", "to_urdf"]
+__all__ = ["check_tree_shaped", "fmt", "mesh_sources", "robot_tree", "to_urdf", "write_urdf"]
 
 
 def fmt(value: float) -> str:
@@ -74,7 +77,7 @@ def _origin(parent: ET.Element, T: NDArray[np.float64]) -> None:
     ET.SubElement(parent, "origin", xyz=fmts(T[:3, 3]), rpy=fmts(matrix_to_rpy(T[:3, :3])))
 
 
-def _link(root: ET.Element, link: ExportLink) -> None:
+def _link(root: ET.Element, link: ExportLink, mesh_dir: str) -> None:
     el = ET.SubElement(root, "link", name=link.name)
     if link.mass > 0:
         inertial = ET.SubElement(el, "inertial")
@@ -84,13 +87,23 @@ def _link(root: ET.Element, link: ExportLink) -> None:
         ET.SubElement(inertial, "inertia", ixx=fmt(ixx), ixy=fmt(ixy), ixz=fmt(ixz),
                       iyy=fmt(iyy), iyz=fmt(iyz), izz=fmt(izz))
     for tag in ("visual", "collision"):
-        for box in link.boxes:
-            shape = ET.SubElement(el, tag)
-            _origin(shape, box.pose)
+        for item in (s for s in link.shapes if s.role == tag):
+            shape = ET.SubElement(el, tag, name=item.name)
+            _origin(shape, item.pose)
             geometry = ET.SubElement(shape, "geometry")
-            ET.SubElement(geometry, "box", size=fmts(box.size))
-            if tag == "visual" and link.module_type:
-                ET.SubElement(shape, "material", name=link.module_type)
+            if item.kind == "box":
+                ET.SubElement(geometry, "box", size=fmts(item.dims))
+            elif item.kind == "cylinder":
+                ET.SubElement(geometry, "cylinder", radius=fmt(item.dims[0]),
+                              length=fmt(item.dims[1]))
+            elif item.kind == "sphere":
+                ET.SubElement(geometry, "sphere", radius=fmt(item.dims[0]))
+            else:
+                assert item.mesh is not None
+                ET.SubElement(geometry, "mesh", filename=f"{mesh_dir}/{mesh_name(item.mesh)}",
+                              scale=fmts(item.dims))
+            if tag == "visual" and item.module_type:
+                ET.SubElement(shape, "material", name=item.module_type)
 
 
 def _joint(root: ET.Element, link: ExportLink, parent: ExportLink) -> None:
@@ -110,12 +123,17 @@ def _comment(text: str) -> ET.Comment:  # type: ignore[valid-type]
     return ET.Comment(" " + text.replace("--", "- -") + " ")
 
 
-def to_urdf(description: RobotDescription, model: KinematicModel | None = None) -> str:
+def to_urdf(description: RobotDescription, model: KinematicModel | None = None, *,
+            mesh_dir: str = MESH_DIR) -> str:
     """A robot as URDF text (metres, kg, rad; see :mod:`acdm.io.export_tree`).
 
     Args:
         description: The robot.
         model: Its kinematic model (built from ``description`` when not given).
+        mesh_dir: Where meshes are referenced, relative to the URDF file.
+
+    Meshes are referenced as ``mesh_dir/<name>.stl``, relative to the URDF file;
+    :func:`write_urdf` writes them there.
 
     Raises:
         NotSupportedError: the robot is a closed chain (URDF holds trees only).
@@ -126,6 +144,8 @@ def to_urdf(description: RobotDescription, model: KinematicModel | None = None) 
     >>> text = to_urdf(robot.description, robot.model)
     >>> '<joint name="R1" type="revolute">' in text, '<box size="0.09 0.09 0.1" />' in text
     (True, True)
+    >>> '<box size="0.09 0.09 0.091" />' in text     # Type3's housing, on base_link
+    True
     """
     check_tree_shaped(description, "URDF")
     tree = robot_tree(description, model)
@@ -135,12 +155,12 @@ def to_urdf(description: RobotDescription, model: KinematicModel | None = None) 
                          f"{description.expression}"))
     root.append(_comment(f"SI units: lengths converted from {unit} to m; effort is the "
                          "peak torque (N m) or force (N) of the module"))
-    names = [link.module_type for link in tree.links if link.module_type]
+    names = [s.module_type for link in tree.links for s in link.shapes if s.module_type]
     for name, rgb in type_colours(names).items():
         material = ET.SubElement(root, "material", name=name)
         ET.SubElement(material, "color", rgba=fmts((*rgb, 1.0)))
     for link in tree.links:
-        _link(root, link)
+        _link(root, link, mesh_dir)
     for link in tree.links:
         if link.parent is not None:
             _joint(root, link, tree.links[link.parent])
@@ -148,3 +168,21 @@ def to_urdf(description: RobotDescription, model: KinematicModel | None = None) 
     body = ET.tostring(root, encoding="unicode", short_empty_elements=True)
     return '<?xml version="1.0" encoding="utf-8"?>\n' + body + "\n"
 
+
+
+def mesh_sources(tree: ExportTree) -> list[str]:
+    """The mesh files of an export tree, each once, in order."""
+    return list(dict.fromkeys(s.mesh for link in tree.links for s in link.shapes
+                              if s.mesh is not None))
+
+
+def write_urdf(description: RobotDescription, path: str | os.PathLike[str],
+               model: KinematicModel | None = None) -> list[str]:
+    """Write a robot's URDF to ``path`` and its meshes beside it (``meshes/``); return
+    the files written (``model``: its kinematic model, built when not given)."""
+    model = build_model(description) if model is None else model
+    target = Path(path)
+    target.parent.mkdir(parents=True, exist_ok=True)
+    target.write_text(to_urdf(description, model), encoding="utf-8")
+    return [str(target), *write_meshes(mesh_sources(robot_tree(description, model)),
+                                       target.parent / MESH_DIR)]

@@ -3,9 +3,10 @@
 :class:`RobotBase` is the shared contract of :class:`~acdm.robots.serial.Robot` (serial
 chains and trees) and :class:`~acdm.robots.closed.ParallelRobot` (closed chains): the
 description and what is read off it (name, expression, units, instances, joint names,
-joint limits), the output frame of every instance (:meth:`fkine_all`), the exports
-(:meth:`to_urdf`, :meth:`to_mjcf`) and what pictures and reports need. Pictures
-(:mod:`acdm.viz`) and reports (:mod:`acdm.report`) take any robot of this contract.
+joint limits), the output frame of every instance (:meth:`fkine_all`) and the exports
+(:meth:`to_urdf`, :meth:`to_mjcf`). Reports (:mod:`acdm.report`) take either kind;
+the pictures of :mod:`acdm.viz` draw serial robots and trees only so far (a picture of
+a closed chain would be drawn from :meth:`fkine_all` of an assembly).
 
 Where the two contracts differ, and why:
 
@@ -19,6 +20,10 @@ Where the two contracts differ, and why:
   platform's tool or platform frame (``frame=``); a serial robot has joint-space
   restarts and batches (``ikine_batch``).
 - ``to_urdf``: URDF holds trees only, so a closed chain refuses it (MJCF closes loops).
+- ``torque_report``, ``jtraj``, ``simulate``: a closed chain's take its assembled full
+  ``q`` (or its actuated joints' motion) and its forces come from the loops
+  (``dynamics``: the spanning tree's Newton–Euler with Lagrange multipliers); passive
+  joints carry none.
 """
 
 from __future__ import annotations

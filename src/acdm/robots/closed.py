@@ -18,6 +18,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass
 from functools import cached_property
+from typing import TYPE_CHECKING, Literal
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -31,6 +32,14 @@ from acdm.parallel.model import ClosedChainModel
 from acdm.parallel.results import ParallelFKResult, ParallelIKResult
 from acdm.parallel.symbolic import SymbolicLoops
 from acdm.robots.base import RobotBase
+
+if TYPE_CHECKING:
+    from acdm.dynamics.bodies import Payload
+    from acdm.dynamics.ratings import RatingReport
+    from acdm.dynamics.speed import Profile
+    from acdm.motion.simulate import SimulationResult
+    from acdm.motion.trajectory import JointTrajectory
+    from acdm.parallel.dynamics import ClosedDynamics
 
 __all__ = ["ParallelRobot"]
 
@@ -86,26 +95,32 @@ class ParallelRobot(RobotBase):
 
     @property
     def platform(self) -> str:
-        """Name of the platform instance."""
+        """Name of the main platform instance (the one FK and IK report)."""
         return self.mechanism.platform
 
     @property
+    def platforms(self) -> tuple[str, ...]:
+        """Every platform (the module after each closed sum)."""
+        return self.mechanism.platforms
+
+    @property
     def legs(self) -> tuple[str, ...]:
-        """Leg names (their first instances), canonical order."""
+        """Leg names, one per leg end (arc), piece by piece."""
         return self.mechanism.legs
 
     @property
     def end_effectors(self) -> tuple[str, ...]:
-        """End effectors of the tail (one unless a tree is mounted on the platform)."""
+        """End effectors: the open ends that close no loop."""
         return self.mechanism.end_effectors
 
     def fkine(self, q_actuated: ArrayLike, *, seeds: int | Sequence[ArrayLike] = 8,
               q0: ArrayLike | None = None, tol: float = 1e-9, max_iterations: int = 100,
-              seed: int = 0) -> ParallelFKResult:
+              seed: int = 0, modes: str = "nearest") -> ParallelFKResult:
         """Forward kinematics: actuated joint values → platform pose, passive joints and
-        every assembly mode found (see :meth:`acdm.parallel.mechanism.ClosedChain.fkine`)."""
+        the assembly modes found; ``modes="all"`` seeks every real assembly mode (see
+        :meth:`acdm.parallel.mechanism.ClosedChain.fkine`)."""
         return self.mechanism.fkine(q_actuated, seeds=seeds, q0=q0, tol=tol,
-                                    max_iterations=max_iterations, seed=seed)
+                                    max_iterations=max_iterations, seed=seed, modes=modes)
 
     def ikine(self, T: ArrayLike, *, frame: str = "tool", end_effector: str | None = None,
               q0: ArrayLike | None = None, mask: ArrayLike | None = None, tol: float = 1e-9,
@@ -114,6 +129,44 @@ class ParallelRobot(RobotBase):
         :meth:`acdm.parallel.mechanism.ClosedChain.ikine`)."""
         return self.mechanism.ikine(T, frame=frame, end_effector=end_effector, q0=q0,
                                     mask=mask, tol=tol, restarts=restarts, seed=seed)
+
+    @property
+    def dynamics(self) -> ClosedDynamics:
+        """Statics and inverse dynamics (spanning-tree Newton–Euler with the loops closed
+        by Lagrange multipliers; :mod:`acdm.parallel.dynamics`)."""
+        return self.mechanism.dynamics
+
+    def torque_report(self, q: ArrayLike, *, payload: Payload | None = None,
+                      gravity: ArrayLike | None = None) -> RatingReport:
+        """Static actuator forces holding an assembled full ``q`` (module masses and the
+        payload) against the module ratings; passive joints carry 0."""
+        from acdm.dynamics.ratings import check_ratings
+
+        a = self.mechanism.assembly(q)
+        forces = self.dynamics.forces(a.q, payload=payload, gravity=gravity)
+        return check_ratings(forces.tau, self.limits)
+
+    def jtraj(self, q0: ArrayLike, q1: ArrayLike, *, profile: Profile = "quintic",
+              rate: float = 100.0, duration: float | None = None,
+              accel: ArrayLike | None = None) -> JointTrajectory:
+        """A point-to-point trajectory of the actuated joints (``actuated`` order), timed
+        by their speed limits (:func:`acdm.motion.closed.actuated_trajectory`)."""
+        from acdm.motion.closed import actuated_trajectory
+
+        return actuated_trajectory(self.mechanism, q0, q1, profile=profile, rate=rate,
+                                   duration=duration, accel=accel)
+
+    def simulate(self, trajectory: JointTrajectory, *, payload: Payload | None = None,
+                 gravity: ArrayLike | None = None,
+                 torque_limit: Literal["rated", "peak"] = "rated",
+                 end_effector: str | None = None) -> SimulationResult:
+        """Assemble every sample of an actuated trajectory (FK by continuity), its rates,
+        accelerations and actuator forces, and check every joint
+        (:func:`acdm.motion.closed.simulate_closed`)."""
+        from acdm.motion.closed import simulate_closed
+
+        return simulate_closed(self.mechanism, trajectory, payload=payload, gravity=gravity,
+                               torque_limit=torque_limit, end_effector=end_effector)
 
     def fkine_all(self, q: ArrayLike) -> NDArray[np.float64]:
         """Base frame and the output frame of every instance, ``(n + 1, 4, 4)``, for an
@@ -154,9 +207,9 @@ class ParallelRobot(RobotBase):
         raise AssertionError("internal: a closed chain passed the tree check")
 
     def to_mjcf(self) -> str:
-        """MJCF text for MuJoCo: a spanning tree of bodies with the loops closed by
-        ``<equality><weld>`` constraints, motors on the actuated joints (metres, kg,
-        rad; see :mod:`acdm.io.mjcf_closed`)."""
+        """MJCF text for MuJoCo: a spanning tree of bodies with every loop it cuts
+        closed by an ``<equality><weld>`` constraint, motors on the actuated joints
+        (metres, kg, rad; see :mod:`acdm.io.mjcf_closed`)."""
         from acdm.io.mjcf_closed import closed_to_mjcf
 
         return closed_to_mjcf(self.description, self.model)

@@ -22,11 +22,14 @@ from numpy.typing import NDArray
 from acdm.algebra import parse, to_latex, to_unicode
 from acdm.algebra.ast import Term, iter_nodes
 from acdm.catalog import builtin_catalog, load_catalog
+from acdm.catalog.boxes import type_colours
+from acdm.catalog.meshes import display_mesh
 from acdm.catalog.records import type_record
 from acdm.catalog.types import Catalog
 from acdm.dynamics.bodies import Payload
 from acdm.errors import AcdmError, ModelError, ParseError, RobotFileError
 from acdm.io.export_tree import matrix_to_rpy
+from acdm.io.mesh_export import mesh_name
 from acdm.io.robot_writer import dump_yaml, robot_mapping
 from acdm.kinematics.transforms import pose
 from acdm.report import model_report
@@ -41,10 +44,12 @@ __all__ = [
     "Limits",
     "WebConfig",
     "catalog_data",
+    "diff_data",
     "error_data",
     "export",
     "fk_data",
     "ik_data",
+    "mesh_data",
     "model_data",
     "parse_data",
     "robot_from",
@@ -148,14 +153,15 @@ def _robot(key: str) -> Robot | ParallelRobot:
     return load(json.loads(key))
 
 
-def robot_from(mapping: Mapping[str, Any], config: WebConfig) -> Robot:
-    """Build (or reuse) the robot of a robot-file mapping sent by the page.
+def any_robot_from(mapping: Mapping[str, Any], config: WebConfig) -> Robot | ParallelRobot:
+    """Build (or reuse) the robot of a robot-file mapping sent by the page, a closed
+    chain too (the exports take both).
 
     The page cannot name files: ``catalogs`` is set here to the server's own list.
 
     Raises:
-        RobotFileError: For a bad mapping (with the key path), a closed-chain robot or
-            one over the request limits.
+        RobotFileError: For a bad mapping (with the key path) or one over the request
+            limits.
     """
     if "catalogs" in mapping:
         raise RobotFileError("the page cannot name catalog files; start the server with "
@@ -173,13 +179,25 @@ def robot_from(mapping: Mapping[str, Any], config: WebConfig) -> Robot:
     if config.catalogs:
         full["catalogs"] = [str(f) for f in config.catalogs]
     robot = _robot(json.dumps(full, sort_keys=True))
+    joints = len(robot.joint_names)
+    if joints > config.limits.dof:
+        raise RobotFileError(f"{joints} joints; the web configurator takes at most "
+                             f"{config.limits.dof}", key_path=("expression",))
+    return robot
+
+
+def robot_from(mapping: Mapping[str, Any], config: WebConfig) -> Robot:
+    """:func:`any_robot_from` for the views that show serial robots and trees.
+
+    Raises:
+        RobotFileError: As :func:`any_robot_from`, and for a closed-chain robot.
+    """
+    robot = any_robot_from(mapping, config)
     if isinstance(robot, ParallelRobot):
         raise RobotFileError("closed-chain (parallel) robots are not shown by the web "
-                             "configurator yet; use the command line (acdm fk, acdm ik)",
+                             "configurator yet (their MJCF, robot file and report export "
+                             "works); use the command line (acdm fk, acdm ik)",
                              key_path=("expression",))
-    if robot.dof > config.limits.dof:
-        raise RobotFileError(f"{robot.dof} joints; the web configurator takes at most "
-                             f"{config.limits.dof}", key_path=("expression",))
     return robot
 
 
@@ -204,6 +222,15 @@ def _pose(T: NDArray[np.float64]) -> dict[str, Any]:
 def _tools(robot: Robot, q: NDArray[np.float64]) -> dict[str, dict[str, Any]]:
     """Tool pose of every end effector: matrix, position and roll-pitch-yaw (rad)."""
     return {ee or robot.end_effectors[0]: _pose(robot.fkine(q, ee)) for ee in _ees(robot)}
+
+
+def diff_data(robot: Robot, target: Robot, costs: Mapping[str, float] | None = None
+              ) -> dict[str, Any]:
+    """The build plan from ``robot`` to ``target`` (:func:`acdm.reconfiguration`): cost,
+    operation counts and the steps, each with its operations and the robot after it."""
+    from acdm.reconfig.api import reconfiguration
+
+    return reconfiguration(robot, target, costs=costs).to_data()
 
 
 def model_data(robot: Robot) -> dict[str, Any]:
@@ -233,10 +260,25 @@ def _rgb(colour: Sequence[float]) -> list[float]:
 
 def scene_data(robot: Robot, q: Sequence[float] | None) -> dict[str, Any]:
     """The 3D scene of :func:`acdm.viz.robot_plot.robot_scene` (the same geometry as the
-    pictures) plus the tool poses, at ``q``."""
+    pictures, as polygons) plus the tool poses, at ``q``; and the module shapes
+    themselves (``shapes``: kind, sizes, world pose, the mesh's id in :func:`mesh_data`)
+    with the colliding pairs (``collisions``, :mod:`acdm.collision`)."""
     qa = _q(robot, q)
     s = robot_scene(robot, qa)
+    shapes = robot.shape_model.visual()
+    poses = (robot.shape_model.world_poses(robot.model, qa, shapes) if shapes
+             else np.zeros((0, 4, 4)))
+    colours = type_colours([sh.module_type for sh in shapes])
+    cm = robot.collision_model()
+    hits = cm.pair_collisions(qa[None, :])[0] if cm.pairs.shape[0] else np.zeros(0, bool)
     return {
+        "shapes": [{"name": sh.name, "kind": sh.shape.kind, "dims": list(sh.shape.dims),
+                    "pose": T.tolist(), "moving": sh.moving, "link": sh.link,
+                    "colour": _rgb(colours[sh.module_type]),
+                    "mesh": None if sh.shape.mesh is None else mesh_name(sh.shape.mesh)}
+                   for sh, T in zip(shapes, poses, strict=True)],
+        "collisions": {"in_collision": bool(hits.any()),
+                       "colliding": [list(cm.pair_names[k]) for k in np.flatnonzero(hits)]},
         "length_unit": robot.units.length, "scale": s.scale,
         "polygons": [{"corners": p.tolist(), "colour": _rgb(c)} for p, c in s.polygons],
         "sticks": [{"points": p.tolist(), "colour": _rgb(c)} for p, c in s.sticks],
@@ -247,6 +289,19 @@ def scene_data(robot: Robot, q: Sequence[float] | None) -> dict[str, Any]:
         "labels": [{"position": p.tolist(), "text": t} for p, t in s.labels],
         "tools": [t.tolist() for t in s.tools], "q": qa.tolist(), "tool": _tools(robot, qa),
     }
+
+
+def mesh_data(robot: Robot) -> dict[str, Any]:
+    """The meshes of the robot's visual shapes by the id :func:`scene_data` names them
+    with: vertices (in the mesh file's units; a shape's ``dims`` scale them to the robot's
+    length unit) and triangles, simplified to at most 1,500 for the page."""
+    out: dict[str, Any] = {}
+    for sh in robot.shape_model.visual():
+        if sh.shape.mesh is not None and mesh_name(sh.shape.mesh) not in out:
+            mesh = display_mesh(sh.shape.mesh)
+            out[mesh_name(sh.shape.mesh)] = {"vertices": mesh.vertices.tolist(),
+                                             "faces": mesh.faces.tolist()}
+    return {"meshes": out}
 
 
 def symbolic_data(robot: Robot, end_effector: str | None, limits: Limits,
@@ -324,8 +379,12 @@ EXPORTS = {"robot": ("robot.yaml", "application/yaml"), "urdf": ("robot.urdf", "
            "mjcf": ("robot.xml", "application/xml"), "report": ("report.md", "text/markdown")}
 
 
-def export(robot: Robot, fmt: str, config: WebConfig) -> tuple[str, str, str]:
-    """``(text, file name, media type)`` of the robot file, URDF, MJCF or the report."""
+def export(robot: Robot | ParallelRobot, fmt: str, config: WebConfig) -> tuple[str, str, str]:
+    """``(text, file name, media type)`` of the robot file, URDF, MJCF or the report.
+
+    A closed chain exports its robot file, MJCF (welds closing its loops) and report;
+    URDF refuses it with the reason (it holds trees only).
+    """
     name, media = EXPORTS[fmt]
     stem = re.sub(r"[^A-Za-z0-9._-]+", "_", robot.name)[:80].strip("._") or "robot"
     filename = name.replace("robot", stem, 1) if name.startswith("robot") else f"{stem}-{name}"
@@ -337,6 +396,10 @@ def export(robot: Robot, fmt: str, config: WebConfig) -> tuple[str, str, str]:
         text = robot.to_urdf()
     elif fmt == "mjcf":
         text = robot.to_mjcf()
+    elif isinstance(robot, ParallelRobot):
+        from acdm.report.parallel_report import parallel_model_report
+
+        text = parallel_model_report(robot, "markdown")
     else:
         text = model_report(robot, "markdown")
     return text, filename, media

@@ -31,6 +31,7 @@ from fastapi.staticfiles import StaticFiles
 from acdm.errors import AcdmError
 from acdm.web import api
 from acdm.web.schemas import (
+    DiffRequest,
     IKRequest,
     ParseRequest,
     PoseRequest,
@@ -178,6 +179,11 @@ def create_app(config: api.WebConfig | None = None) -> Any:
     async def parse(req: ParseRequest) -> dict[str, Any]:
         return await run(lambda: api.parse_data(req.expression))
 
+    @app.post("/api/diff", summary="Build plan from the robot to the target robot")
+    async def diff(req: DiffRequest) -> dict[str, Any]:
+        return await run(lambda: api.diff_data(api.robot_from(req.robot, cfg),
+                                               api.robot_from(req.target, cfg), req.costs))
+
     @app.post("/api/model", summary="DOF, joint ranges, bindings and the D-H tables")
     async def model(req: RobotRequest) -> dict[str, Any]:
         return await run(lambda: api.model_data(api.robot_from(req.robot, cfg)))
@@ -186,9 +192,14 @@ def create_app(config: api.WebConfig | None = None) -> Any:
     async def fk(req: PoseRequest) -> dict[str, Any]:
         return await run(lambda: api.fk_data(api.robot_from(req.robot, cfg), req.q))
 
-    @app.post("/api/scene", summary="3D scene (module boxes, axes, frames) and tool pose at q")
+    @app.post("/api/scene", summary="3D scene (module shapes, axes, frames), collisions and "
+              "tool pose at q")
     async def scene(req: PoseRequest) -> dict[str, Any]:
         return await run(lambda: api.scene_data(api.robot_from(req.robot, cfg), req.q))
+
+    @app.post("/api/meshes", summary="The robot's meshes: vertices and triangles by id")
+    async def meshes(req: RobotRequest) -> dict[str, Any]:
+        return await run(lambda: api.mesh_data(api.robot_from(req.robot, cfg)))
 
     @app.post("/api/symbolic", summary="Symbolic A_i and T as LaTeX")
     async def symbolic(req: SymbolicRequest) -> dict[str, Any]:
@@ -210,10 +221,10 @@ def create_app(config: api.WebConfig | None = None) -> Any:
     async def export(fmt: Literal["robot", "urdf", "mjcf", "report"],
                      req: RobotRequest) -> Response:
         text, name, media = await run(
-            lambda: api.export(api.robot_from(req.robot, cfg), fmt, cfg))
+            lambda: api.export(api.any_robot_from(req.robot, cfg), fmt, cfg))
         return Response(text, media_type=media,
                         headers={"content-disposition": f'attachment; filename="{name}"'})
 
-    static = resources.files("acdm.web") / "static"
+    static = resources.files("acdm.web") / "dist"  # built by web/build.mjs
     app.mount("/", StaticFiles(directory=str(static), html=True), name="static")
     return body_guard(app, cfg.limits.body_bytes)
