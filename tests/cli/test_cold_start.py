@@ -57,20 +57,44 @@ def test_first_ik_says_it_compiles_and_answers_right(tmp_path: Path) -> None:
         assert np.abs(pose[:3, :3] - target[:3, :3]).max() <= 1e-6
         state = list(cache.glob("acdm/*-background.json"))
         assert len(state) == 1 and json.loads(state[0].read_text())["pids"]
-        # a second command while the compile runs says how far it is
+        # a second command: it says how far the compile is, or nothing once it is done
+        # (on an idle machine the compile can finish between the two commands)
         second = _acdm(env, "fk", str(EXAMPLES / "paper-6dof.yaml"), "--q",
                        "0, 0.2, pi/2, 0, 0, 0")
         assert second.returncode == 0, second.stderr
-        line = second.stderr.splitlines()[0]
-        assert line.startswith("the kernels are compiling in the background") or \
-            line.startswith("compiling the kernels once"), line  # or it had just finished
         assert "tool pose" in second.stdout
+        if second.stderr:
+            line = second.stderr.splitlines()[0]
+            assert line.startswith("the kernels are compiling in the background"), line
+        else:
+            assert _all_compiled(cache), list(cache.rglob("*.json"))
     finally:
         _stop_background(cache)
+
+
+def _all_compiled(cache: Path) -> bool:
+    """Whether the records of every kernel group exist for this cache directory."""
+    code = ("from acdm.cli.kernel_notice import groups; from acdm.kinematics.kernels import "
+            "warm; print(warm.is_compiled(groups()))")
+    env = dict(os.environ, NUMBA_CACHE_DIR=str(cache))
+    out = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True,
+                         text=True, timeout=60, check=True)
+    return out.stdout.strip() == "True"
+
+
+def test_loading_the_commands_compiles_nothing() -> None:
+    """Loading every command (``fk``'s collision options included) imports no numba: a
+    kernel module imported before the kernels are chosen would compile in the
+    foreground, silently (what made a first ``acdm fk`` take 50 s on a busy machine)."""
+    code = ("import sys; from acdm.cli.main import build_parser; build_parser(None); "
+            "print(sorted(m for m in sys.modules if m.split('.')[0] == 'numba'))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         timeout=60, check=True)
+    assert out.stdout.strip() == "[]", out.stdout
 
 
 def test_a_chosen_kernel_set_is_used_without_a_notice(tmp_path: Path) -> None:
     env = dict(os.environ, NUMBA_CACHE_DIR=str(tmp_path), ACDM_KERNELS="numpy")
     out = _acdm(env, "fk", str(EXAMPLES / "paper-6dof.yaml"), "--q", "0 0 0 0 0 0")
-    assert out.returncode == 0 and out.stderr == ""
+    assert out.returncode == 0 and out.stderr == "", out.stderr
     assert not list(tmp_path.glob("acdm/*-background.json"))

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import argparse
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from acdm.cli.closed_chain import run_fk
 from acdm.cli.common import EXIT_OK, Output
@@ -15,10 +15,12 @@ from acdm.cli.robot_args import (
     load_robot,
     parse_q,
 )
-from acdm.collision import Contact
 from acdm.kinematics.forward import fkine_segments
 from acdm.report.formatting import pose_text
 from acdm.robots.closed import ParallelRobot
+
+if TYPE_CHECKING:  # importing acdm.collision at run time would load its kernels
+    from acdm.collision import Contact
 
 
 def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser],

@@ -31,9 +31,10 @@ POLL = 0.25
 
 def groups() -> tuple[warm.Group, ...]:
     """Every kernel group (compiled in parallel, one process each)."""
+    from acdm.collision.kernel_group import GROUP as COLLISION_GROUP
     from acdm.ik.kernels import GROUP as IK_GROUP
 
-    return (warm.GROUP, IK_GROUP)
+    return (warm.GROUP, IK_GROUP, COLLISION_GROUP)
 
 
 def _seconds(x: float) -> str:

@@ -40,8 +40,6 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from acdm.collision.geometry import bounding_box, coal_geometry
-from acdm.collision.kernel import KIND_BOX, KIND_OTHER, KIND_SPHERE, pack
-from acdm.collision.kernel import one_pass as _one_pass
 from acdm.description import RobotDescription
 from acdm.description.obstacles import Obstacle
 from acdm.errors import ModelError
@@ -97,6 +95,25 @@ def _inverse(T: Array) -> Array:
     return out
 
 
+def _kernel() -> Any:
+    """The compiled broad phase (:mod:`acdm.collision.kernel`), compiled once with a
+    one-line notice when numba's cache lacks it (:mod:`acdm.kinematics.kernels.warm`);
+    imported here, not at the top, so that importing :mod:`acdm.collision` compiles
+    nothing."""
+    if not _KERNEL:
+        from acdm.collision.kernel_group import GROUP
+        from acdm.kinematics.kernels import warm
+
+        warm.load(GROUP)
+        import acdm.collision.kernel as kernel
+
+        _KERNEL.append(kernel)
+    return _KERNEL[0]
+
+
+_KERNEL: list[Any] = []
+
+
 class CollisionModel:
     """The collision shapes of a robot (and its obstacles), the pairs to check, the
     broad-phase arrays and the coal geometries. Built once per robot (and obstacle set)
@@ -104,8 +121,10 @@ class CollisionModel:
 
     def __init__(self, description: RobotDescription, model: KinematicModel,
                  obstacles: Sequence[Obstacle]) -> None:
-        from acdm.collision.kernel import joint_frames
-
+        kernel = _kernel()
+        joint_frames, pack = kernel.joint_frames, kernel.pack
+        box, sphere, other = kernel.KIND_BOX, kernel.KIND_SPHERE, kernel.KIND_OTHER
+        self._one_pass = kernel.one_pass
         self.unit = model.length_unit
         self.metres = float(length_factor(self.unit, "m"))
         self.dof = compiled_model(model).dof
@@ -134,8 +153,8 @@ class CollisionModel:
         self.G = _rows(np.array(G, dtype=np.float64).reshape(-1, 4, 4))
         shapes = [s.shape for s in robot] + [o.shape for o in extra]
         boxes = [bounding_box(shape) for shape in shapes]
-        self.shape_kind = np.array([KIND_BOX if shape.kind == "box" else KIND_SPHERE
-                                    if shape.kind == "sphere" else KIND_OTHER
+        self.shape_kind = np.array([box if shape.kind == "box" else sphere
+                                    if shape.kind == "sphere" else other
                                     for shape in shapes], dtype=np.int64)
         self.c = np.array([b[0] for b in boxes], dtype=np.float64).reshape(-1, 3)
         self.e = np.array([b[1] for b in boxes], dtype=np.float64).reshape(-1, 3)
@@ -216,7 +235,7 @@ class CollisionModel:
     def candidates(self, q: Array) -> NDArray[np.uint8]:
         """``(N, P)``: each pair's status (:mod:`acdm.collision.kernel`): 0 certainly
         apart, 2 certainly colliding, 1 for coal to decide."""
-        from acdm.collision.kernel import broad_phase
+        broad_phase = _kernel().broad_phase
 
         out = np.zeros((q.shape[0], self.pairs.shape[0]), dtype=np.uint8)
 
@@ -232,7 +251,7 @@ class CollisionModel:
 
     def poses(self, q: Array) -> Array:
         """``(N, S, 12)`` shape poses (robot length unit, base frame)."""
-        from acdm.collision.kernel import shape_poses
+        shape_poses = _kernel().shape_poses
 
         out = np.empty((q.shape[0], self.link.shape[0], 12))
         if not shape_poses(self.ints, self.floats, q, out):
@@ -264,7 +283,7 @@ class CollisionModel:
         except AttributeError:  # first call on this thread
             W = buffers.W = np.empty((self.link.shape[0], 12))
             todo = buffers.todo = np.empty(self.pairs.shape[0], dtype=np.int64)
-        count = _one_pass(self.ints, self.floats, q, W, todo)
+        count = self._one_pass(self.ints, self.floats, q, W, todo)
         if count < 0:
             if count == -2:
                 raise ModelError("joint values must be finite")

@@ -4,7 +4,8 @@ numba compiles a kernel the first time its module is imported after installing a
 (``cache=True``, see :mod:`acdm.kinematics.kernels.jit`) and loads it from its cache
 later: about 20 s of compiling for all of acdm's kernels, about 1 s of loading. This
 module keeps track of which *groups* of kernel modules (a layer's kernels: the
-kinematics group here, the IK group in :mod:`acdm.ik.kernels`) are compiled, and
+kinematics group here, the IK group in :mod:`acdm.ik.kernels`, the collision group
+in :mod:`acdm.collision.kernel_group`) are compiled, and
 compiles groups in background processes, one per group, so that a command can answer
 with the numpy kernels meanwhile (:mod:`acdm.cli.kernel_notice`).
 
@@ -84,8 +85,11 @@ class Progress:
     expected: float
 
 
-def _kernel_dirs() -> list[Path]:
-    return [ROOT / "kinematics" / "kernels", ROOT / "ik" / "kernels"]
+def _kernel_files() -> list[Path]:
+    """Every source file of a kernel group (what numba compiles)."""
+    folders = [ROOT / "kinematics" / "kernels", ROOT / "ik" / "kernels"]
+    return [p for f in folders for p in sorted(f.glob("*.py"))] + [
+        ROOT / "collision" / "kernel.py"]
 
 
 def cache_root() -> Path:
@@ -105,10 +109,9 @@ def fingerprint() -> str:
         numba_version = "-"
     parts = [str(ROOT), sys.version, numba_version,
              os.environ.get("NUMBA_CACHE_DIR", "")]
-    for folder in _kernel_dirs():
-        for path in sorted(folder.glob("*.py")):
-            st = path.stat()
-            parts.append(f"{path.name}:{st.st_size}:{st.st_mtime_ns}")
+    for path in _kernel_files():
+        st = path.stat()
+        parts.append(f"{path.name}:{st.st_size}:{st.st_mtime_ns}")
     return hashlib.sha256("\n".join(parts).encode()).hexdigest()[:16]
 
 
