@@ -28,6 +28,7 @@ HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 
 import peers  # noqa: E402
+from cold_start import cold_start_rows  # noqa: E402
 from collision_bench import collision_rows  # noqa: E402
 from report import Row, machine, markdown_table, profile_text, results_markdown  # noqa: E402
 from symbolic_bench import symbolic_rows  # noqa: E402
@@ -47,7 +48,8 @@ NOTES = (
     "model's parameter arrays, threads on every core for N ≥ 32,768); pinocchio in a "
     "Python loop writing each pose into an (N, 4, 4) array; RTB's ETS.eval on the batch.",
     "IK: robot.ikine(T) per target (defaults: Levenberg–Marquardt damped by the error, "
-    "λ = 0.1·E, random start, 20 restarts, tol 1e-6 mm and rad, seed 0) against "
+    "λ = 0.1·E, first start the nearest of a table of 256 poses (acdm.ik.seeds), 100 "
+    "restarts spread over the joint ranges, tol 1e-6 mm and rad, seed 0) against "
     "ets.ik_LM(T, tol) per target (defaults: random start, 30 iterations × 100 searches, "
     "method 'chan', λ = 1·E); both timed with the same loop.",
     "Collisions: robot.in_collision on the paper's robot with its envelope shapes (a housing "
@@ -58,7 +60,8 @@ NOTES = (
     "call at a time; batched: one (N, 6) call against a Python loop.",
     "Kernels compile once (numba, cache=True) and are loaded from the disk cache later; "
     "the first run after installing acdm spends several seconds compiling, outside "
-    "every timed region (each step warms up first).",
+    "every timed region (each step warms up first) except the cold-start step's, which "
+    "measures it (benchmarks/cold_start.py).",
 )
 TOL = 1e-6  # IK: position (mm) and rotation (rad), the acdm default
 
@@ -248,10 +251,10 @@ def ik(robot: acdm.Robot, ets_mm: Any, ets_m: Any, n: int, repeats: int) -> list
             f"defaults (30 iterations × 100 searches), lengths in "
             f"{'m' if key == 'rtb_m' else 'mm'} (its faster choice: m "
             f"{us(med['rtb_m'][0])}, mm {us(med['rtb_mm'][0])}); acdm ikine defaults "
-            "(LM, 20 restarts, tol 1e-6)")
+            "(LM, 100 restarts, tol 1e-6)")
     note += (f"; median iterations per solve: acdm {iterations.get('acdm', 0):g}, RTB "
              f"{iterations.get('rtb 0.001' if key == 'rtb_m' else 'rtb 1', 0):g}")
-    passed = ratio <= 0.5 and rate >= rate_p
+    passed = ratio <= 0.25 and rate >= rate_p
     profile = "" if passed else profile_text(lambda: [robot.ikine(T) for T in targets[:200]], 1)
     if not passed:
         note += ("; what limits it: most of acdm's time is the one compiled call "
@@ -260,8 +263,40 @@ def ik(robot: acdm.Robot, ets_mm: Any, ets_m: Any, n: int, repeats: int) -> list
                  "path (options, result: about 6 µs on a quiet machine); compare the "
                  "median iterations above")
     return [Row(f"IK, {n:,} reachable targets, one at a time: median time per solve vs "
-                "roboticstoolbox ik_LM", us(t), us(tp), ratio, "≤ 0.5×, success ≥ peer's",
-                passed, note, profile)]
+                "roboticstoolbox ik_LM", us(t), us(tp), ratio, "≤ 0.25×, success ≥ peer's",
+                passed, note, profile), fixed_cost(robot, Q, targets, repeats)]
+
+
+def fixed_cost(robot: acdm.Robot, Q: np.ndarray, targets: np.ndarray, repeats: int) -> Row:
+    """What a call costs besides its iterations: ``robot.ikine(T, q0)`` with ``q0``
+    the solution (no iteration needed), the median over the targets; and the compiled
+    call alone (the same arguments straight to the kernel) for the split."""
+    from acdm.ik.single import _KERNEL
+
+    robot.ikine(targets[0], Q[0])
+    ik_ctx = robot.ik_context
+    call = next(c for k, c in ik_ctx.prepared.items() if k[-1] is False)
+    kernel, data, out = _KERNEL[0], call.data, np.empty(robot.dof + 6)
+
+    def timed(fn: Callable[[int], object]) -> float:
+        times = np.empty(len(targets))
+        for i in range(len(targets)):
+            t0 = time.perf_counter()
+            fn(i)
+            times[i] = time.perf_counter() - t0
+        return float(np.median(times))
+
+    t = interleaved({"call": lambda: timed(lambda i: robot.ikine(targets[i], Q[i])),
+                     "kernel": lambda: timed(lambda i: kernel(data, targets[i], Q[i], out)),
+                     "fkine": lambda: timed(lambda i: robot.fkine(Q[i]))}, repeats)
+    its = {robot.ikine(targets[i], Q[i]).iterations for i in range(50)}
+    note = (f"robot.ikine(T, q0) with q0 the solution (iterations: {sorted(its)}): the "
+            f"Python call path and result ({us(t['call'] - t['kernel'])}) plus the "
+            f"compiled call ({us(t['kernel'])}: numba's dispatch, the checks of the "
+            "target and q0, the first evaluation, the check by FK); a single "
+            f"robot.fkine(q) here: {us(t['fkine'])}")
+    return Row("IK fixed cost per call (a call that needs no iteration)", us(t["call"]),
+               f"fkine(q): {us(t['fkine'])}", None, "≤ 3 µs", t["call"] <= 3e-6, note)
 
 
 def batch_ik(robot: acdm.Robot, n: int, repeats: int) -> list[Row]:
@@ -353,7 +388,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--quick", action="store_true", help="small sizes; write nothing")
     ap.add_argument("--output", type=Path, default=HERE / "RESULTS.md")
     ap.add_argument("--only", nargs="+", metavar="STEP", help="run only these steps (batched-fk "
-                    "single-calls ik batch-ik start-up memory symbolic collisions); writes nothing")
+                    "single-calls ik batch-ik start-up memory symbolic collisions "
+                    "cold-start); writes nothing")
     args = ap.parse_args(argv)
     if os.environ.get("OPENBLAS_CORETYPE"):
         print("note: OPENBLAS_CORETYPE is set; numpy's BLAS may run a slow kernel")
@@ -379,6 +415,7 @@ def main(argv: list[str] | None = None) -> int:
         ("symbolic", lambda: symbolic_rows(3 if small else repeats)),
         ("collisions", lambda: collision_rows(robot, repeats, 1_000,
                                               10_000 if small else 100_000)),
+        ("cold start", cold_start_rows),
     ]
     if args.only:
         quick = True  # a partial run never replaces RESULTS.md

@@ -289,9 +289,15 @@ class Robot(RobotBase):
         solution is free of collisions with itself and ``obstacles`` (and the robot
         file's); ``reason`` says when none is (:mod:`acdm.collision.ik`)."""
         if not collision_free:  # the one-call path, arguments by position
-            result: IKResult = _ik_api().ikine_args(self.ik_context, T, q0, mask, restarts,
-                                                    seed, tol, end_effector, max_iterations,
-                                                    method)
+            api = _ik_api()
+            if mask is None:  # ikine_args' first step, one Python frame fewer
+                fast: IKResult | None = api.ikine_plain(self.ik_context, T, q0, tol,
+                                                        restarts, max_iterations, seed,
+                                                        method, end_effector)
+                if fast is not None:
+                    return fast
+            result: IKResult = api.ikine_args(self.ik_context, T, q0, mask, restarts, seed,
+                                              tol, end_effector, max_iterations, method)
             return result
 
         def solve(start: ArrayLike | None, attempt_seed: int | None) -> IKResult:
