@@ -11,11 +11,10 @@ checked along a motion like the actuated joints'.
 from __future__ import annotations
 
 import argparse
-import sys
 from pathlib import Path
 from typing import Any
 
-from acdm.cli.common import EXIT_FAILED, EXIT_OK, Output
+from acdm.cli.common import EXIT_FAILED, EXIT_OK, Output, show_progress
 from acdm.cli.robot_args import parse_q
 from acdm.dynamics.bodies import Payload
 from acdm.dynamics.payload import parse_mass
@@ -90,9 +89,7 @@ def run_simulate(robot: ParallelRobot, args: argparse.Namespace, out: Output) ->
                          f"({', '.join(robot.actuated)})")
     payload = _payload(robot, args)
     gravity = gravity_from_args(args)
-    stream = out.stderr
-    progress = not args.quiet and bool(getattr(stream, "isatty", lambda: False)()) \
-        and stream is sys.stderr
+    progress = show_progress(args, out)
     q0 = _actuated(robot, args.start, args, "--from")
     q1 = _actuated(robot, args.goal, args, "--to")
     traj = actuated_trajectory(robot.mechanism, q0, q1, profile=args.profile, rate=args.rate,
