@@ -7,9 +7,24 @@ loaded machine. Speed is measured in benchmarks/, never by timed unit tests.
 
 from __future__ import annotations
 
+import sys
+
+import pytest
 from hypothesis import HealthCheck, settings
 
 settings.register_profile(
     "acdm", deadline=None, suppress_health_check=[HealthCheck.too_slow],
     print_blob=True)
 settings.load_profile("acdm")
+
+
+def pytest_configure(config: pytest.Config) -> None:
+    """Compile the kernels before the tests start (in the main process, before xdist
+    starts its workers), so that a command a test runs in a subprocess finds them and
+    prints no first-run notice (tests/cli/test_cold_start.py checks the notice, with an
+    empty cache of its own)."""
+    if hasattr(config, "workerinput"):
+        return
+    from acdm.cli.kernel_notice import compile_all
+
+    compile_all(sys.stderr)

@@ -95,6 +95,9 @@ def fresh(block: str) -> str:
 
 def main(argv: list[str]) -> int:
     check = "--check" in argv
+    from acdm.cli.kernel_notice import compile_all
+
+    compile_all(sys.stderr)  # the examples show an installation past its first run
     stale = []
     for page in PAGES:
         text = page.read_text(encoding="utf-8")

@@ -22,7 +22,7 @@ from typing import TextIO
 
 from acdm.kinematics.kernels import backend, warm
 
-__all__ = ["WAITING_COMMANDS", "groups", "prepare"]
+__all__ = ["WAITING_COMMANDS", "compile_all", "groups", "prepare"]
 
 #: Commands that wait for the compile rather than run on the numpy kernels.
 WAITING_COMMANDS = frozenset({"design"})
@@ -85,6 +85,17 @@ def prepare(command: str, err: TextIO) -> Callable[[], None] | None:
                       f"{_seconds(p.elapsed)}; later commands use them once all are)\n")
 
     return finish
+
+
+def compile_all(err: TextIO) -> None:
+    """Compile every kernel group now (in parallel background processes, waited for,
+    progress on ``err``) unless they are compiled: what a test run or a docs build does
+    first, so that the commands it runs print no first-run notice."""
+    every = groups()
+    if importlib.util.find_spec("numba") is None or warm.is_compiled(every):
+        return
+    warm.start(every)
+    _wait(every, err)
 
 
 def _wait(every: tuple[warm.Group, ...], err: TextIO) -> None:
