@@ -78,7 +78,10 @@ def test_not_reached_by_ik() -> None:
 
 
 def test_torque_rejection_names_the_joint() -> None:
-    e = evaluate(_problem(payload={"mass": 20}, targets=[{"xyz": [650, 0, 500]}]),
+    # 100 kg at 650 mm from the base axis: about 500 N·m on the shoulder (Type3, rated
+    # 100 N·m) in every configuration that reaches the point, whichever the IK finds
+    # (with 20 kg it depended on the solution found: some hold it)
+    e = evaluate(_problem(payload={"mass": 100}, targets=[{"xyz": [650, 0, 500]}]),
                  candidate_from_key(WEAK))
     assert not e.feasible and e.stage == "torque"
     assert "joint R2" in e.reason or "joint R1" in e.reason or "joint R3" in e.reason

@@ -174,7 +174,13 @@ class _Checker:
             groups.setdefault((t.mask, t.tol_position, t.tol_rotation), []).append(i)
         for (mask, tp, tr), members in groups.items():
             poses = np.stack([task.targets[i].pose for i in members])
-            res = self.robot.ikine_batch(poses, mask=list(mask), restarts=task.ik.restarts,
+            q0 = None
+            if seed != task.ik.seed:  # a later attempt: new random starts (without q0
+                # every attempt would start from the same table entry, acdm.ik.seeds)
+                lo = np.where(np.isfinite(self.lower), self.lower, -np.pi)
+                hi = np.where(np.isfinite(self.upper), self.upper, np.pi)
+                q0 = np.random.default_rng(seed).uniform(lo, hi, (len(members), lo.shape[0]))
+            res = self.robot.ikine_batch(poses, q0, mask=list(mask), restarts=task.ik.restarts,
                                          seed=seed, tol=(tp, tr),
                                          max_iterations=task.ik.max_iterations, workers=1)
             out.update({i: res[k] for k, i in enumerate(members)})
