@@ -91,7 +91,7 @@ def lattice(n: int) -> Array:
     ``g`` the positive root of ``x^(n+1) = x + 1`` (the golden ratio for n = 1).
 
     >>> round(float(lattice(1)[0]), 12)
-    0.618033988750
+    0.61803398875
     """
     return np.array(_lattice(n), dtype=np.float64)
 
