@@ -152,14 +152,15 @@ class _Checker:
             groups.setdefault((t.mask, t.tol_position, t.tol_rotation), []).append(i)
         for (mask, tp, tr), members in groups.items():
             poses = np.stack([task.targets[i].pose for i in members])
-            # each attempt from new points, the same as the numeric batch's (starts.py)
-            q0 = np.array([start(seed, i, self.lower, self.upper, seed == task.ik.seed)
-                           for i in members])
+            # the first attempt starts as acdm.ik does (the nearest pose of the table of
+            # starts), each later one from new points, as the numeric batch (starts.py)
+            q0 = None if seed == task.ik.seed else np.array(
+                [start(seed, i, self.lower, self.upper) for i in members])
             for arm in self.arms:  # a tree: the first arm that reaches the target
                 left = [k for k, i in enumerate(members) if not (i in out and out[i].success)]
                 if not left:
                     break
-                res = self.robot.ikine_batch(poses[left], q0[left],
+                res = self.robot.ikine_batch(poses[left], None if q0 is None else q0[left],
                                              mask=list(mask), restarts=task.ik.restarts,
                                              seed=seed, tol=(tp, tr), end_effector=arm,
                                              max_iterations=task.ik.max_iterations, workers=1)

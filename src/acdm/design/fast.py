@@ -198,7 +198,7 @@ def evaluate_chains(problem: Any, candidates: Sequence[Candidate],
         q, stats = solve_chains(batch, [(st.chain.params, st.chain.lower, st.chain.upper,
                                          st.chain.kinds == 0, st.chain.length_scale)
                                         for _, st in active], todo, task.ik.seed + attempt,
-                                stop=attempt == 0, index=draws, first=attempt == 0)
+                                stop=attempt == 0, index=draws, table=attempt == 0)
         for row, (_, st) in enumerate(active):
             _check(problem, st, batch, q[row], stats[row], todo[row], gravity, com, allowed,
                    checks)

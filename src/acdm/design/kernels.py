@@ -24,7 +24,10 @@ from acdm.ik import lm
 from acdm.ik.compiled import seed_words, settings
 from acdm.ik.kernels.lm_kernel import _evaluate, solve_target
 from acdm.ik.ranges import lattice
+from acdm.ik.seeds import start_table
+from acdm.kinematics.compiled import CompiledChain
 from acdm.kinematics.kernels.jit import BOOL, F1, F2, F3, I1, I2, U1, jit
+from acdm.kinematics.kernels.layout import unpack
 
 #: int64 arrays of 3 dimensions, C order (the per-pair statistics).
 I3: Any = types.int64[:, :, ::1]
@@ -35,12 +38,13 @@ Array = NDArray[np.float64]
 IntArray = NDArray[np.int64]
 
 
-@jit((F1, I1, F1, F1, F1, F1, I1, F1, F2, F2, I1, U1, F3, F3, I2, I2, BOOL, F3, I3))
+@jit((F1, I1, F1, F1, F1, F1, I1, F1, F2, I1, F2, F2, F2, I1, U1, F3, F3, I2, I2, BOOL, F3,
+      I3))
 def solve_many(params: Array, poff: IntArray, lower: Array, upper: Array, jscale: Array,
-               alpha: Array, loff: IntArray, length: Array, weights: Array, cfg: Array,
-               icfg: IntArray, words: NDArray[np.uint64], targets: Array, q0: Array,
-               index: IntArray, todo: IntArray, stop: bool,
-               q_out: Array, stats: IntArray) -> None:
+               alpha: Array, loff: IntArray, length: Array, tables: Array, toff: IntArray,
+               features: Array, weights: Array, cfg: Array, icfg: IntArray,
+               words: NDArray[np.uint64], targets: Array, q0: Array, index: IntArray,
+               todo: IntArray, stop: bool, q_out: Array, stats: IntArray) -> None:
     """Solve every ``todo[c, t] != 0`` pair.
 
     Args:
@@ -51,12 +55,18 @@ def solve_many(params: Array, poff: IntArray, lower: Array, upper: Array, jscale
             of the restarts' sequence, :func:`acdm.ik.ranges.lattice`) likewise.
         loff: ``(C + 1,)`` offsets into those.
         length: ``(C,)`` each chain's length scale.
+        tables: ``(R, n_max)`` the chains' tables of starts (:mod:`acdm.ik.seeds`): chain
+            ``c``'s rows ``toff[c]:toff[c+1]`` (its first ``n_c`` columns); read when
+            ``icfg[4]`` is 0.
+        toff: ``(C + 1,)`` offsets into ``tables`` and the columns of ``features``.
+        features: ``(12, R)`` the tool poses of the tables' rows.
         weights: ``(T, 6)`` the targets' error weights.
         cfg: ``(T, 8)`` the kernel's float settings per target (tolerances).
         icfg: The integer settings.
         words: The seed.
         targets: ``(T, 4, 4)``.
-        q0: ``(C, T, n_max)`` each pair's start (:func:`acdm.design.starts.start`).
+        q0: ``(C, T, n_max)`` each pair's start (:func:`acdm.design.starts.start`), read
+            when ``icfg[4]`` is 1.
         index: ``(C, T)`` each pair's index for the restarts' draws (as
             :func:`acdm.ik.api.ikine_batch` numbers the targets of one call).
         todo: ``(C, T)``.
@@ -73,22 +83,27 @@ def solve_many(params: Array, poff: IntArray, lower: Array, upper: Array, jscale
     T4, J6, e6, M3 = np.empty((4, 4)), np.empty((6, n_max)), np.empty(6), np.empty((3, 3))
     ent = np.empty(words.shape[0] + 1, dtype=np.uint64)  # the seed and the draw index
     ent[:words.shape[0]] = words
-    # the table of starts is not read: every pair has its start (icfg[4] = 1)
-    features, factors = np.zeros((12, 1)), np.zeros(12)
+    factors = np.empty(12)
     for c in range(C):
         a, b = loff[c], loff[c + 1]
         n = b - a
-        table_q = np.zeros((1, n))
+        table_q = tables[toff[c]:toff[c + 1], :n]
+        feats = features[:, toff[c]:toff[c + 1]]
         failed = False
         for t in range(T):
             stats[c, t, 0], stats[c, t, 1], stats[c, t, 2] = -1, 0, 0
             if todo[c, t] == 0 or (stop and failed):
                 continue
+            rot = 0.0
             for k in range(6):
                 unit = 1.0 / length[c] if k < 3 else 1.0
                 scale[k] = unit * math.sqrt(weights[t, k])
+                if k >= 3:
+                    rot += weights[t, k] / 3.0
+            for k in range(12):  # acdm.ik.seeds.distance_weights
+                factors[k] = weights[t, k] / (length[c] * length[c]) if k < 3 else rot
             solve_target(params[poff[c]:poff[c + 1]], lower[a:b], upper[a:b], scale,
-                         jscale[a:b], weights[t], alpha[a:b], table_q, features,
+                         jscale[a:b], weights[t], alpha[a:b], table_q, feats,
                          factors, cfg[t], icfg, ent, targets[t], q0[c, t, :n],
                          index[c, t], q_out[c, t, :n], stats[c, t])
             if stats[c, t, 0] == 0:
@@ -136,7 +151,7 @@ class IKBatch:
 def solve_chains(batch: IKBatch, chains: Sequence[tuple[Array, Array, Array, Array, float]],
                  todo: IntArray, seed: int, stop: bool = True,
                  index: IntArray | None = None, q0: Array | None = None,
-                 first: bool = False) -> tuple[Array, IntArray]:
+                 table: bool = False) -> tuple[Array, IntArray]:
     """IK of every asked-for (chain, target) pair (:func:`solve_many`).
 
     Args:
@@ -148,7 +163,8 @@ def solve_chains(batch: IKBatch, chains: Sequence[tuple[Array, Array, Array, Arr
         index: ``(C, T)`` the draw index of each pair (default: the target's position).
         q0: ``(C, T, n_max)`` each pair's start (default:
             :func:`acdm.design.starts.start` of ``seed`` and the target's position).
-        first: Whether this is the first attempt (see :func:`~acdm.design.starts.start`).
+        table: Start from the nearest pose of each chain's table of starts, as
+            :mod:`acdm.ik` does without a ``q0`` (the first attempt), instead of ``q0``.
 
     Returns:
         ``q`` ``(C, T, n_max)`` and ``stats`` ``(C, T, 3)`` (see :func:`solve_many`).
@@ -173,22 +189,36 @@ def solve_chains(batch: IKBatch, chains: Sequence[tuple[Array, Array, Array, Arr
         for c, (_, lo, hi, _, _) in enumerate(chains):
             for t in range(T):
                 if todo[c, t]:
-                    q0[c, t, :lo.shape[0]] = start(seed, t, lo, hi, first)
+                    q0[c, t, :lo.shape[0]] = start(seed, t, lo, hi)
+    toff = np.zeros(C + 1, dtype=np.int64)
+    tables, features = np.zeros((0, max(n_max, 1))), np.zeros((12, 0))
+    if table and C:
+        made = [start_table(CompiledChain("", *unpack(p), p), lo, hi)
+                for p, lo, hi, _, _ in chains]
+        toff[1:] = np.cumsum([m.q.shape[0] for m in made])
+        tables = np.zeros((int(toff[-1]), max(n_max, 1)))
+        for c, m in enumerate(made):
+            tables[toff[c]:toff[c + 1], :m.q.shape[1]] = m.q
+        features = np.ascontiguousarray(np.concatenate([m.features for m in made], axis=1))
+    icfg = batch.icfg.copy()
+    icfg[4] = 0 if table else 1
     q = np.zeros((C, T, max(n_max, 1)))
     stats = np.zeros((C, T, 3), dtype=np.int64)
     solve_many(np.ascontiguousarray(params, dtype=np.float64), poff,
                np.ascontiguousarray(lower, dtype=np.float64),
                np.ascontiguousarray(upper, dtype=np.float64),
                np.ascontiguousarray(jscale, dtype=np.float64),
-               np.ascontiguousarray(alpha, dtype=np.float64), loff, length, batch.weights,
-               batch.cfg, batch.icfg, seed_words(int(seed)), batch.targets,
+               np.ascontiguousarray(alpha, dtype=np.float64), loff, length, tables, toff,
+               features, batch.weights, batch.cfg, icfg, seed_words(int(seed)), batch.targets,
                np.ascontiguousarray(q0, dtype=np.float64),
                np.ascontiguousarray(draws, dtype=np.int64),
                np.ascontiguousarray(todo, dtype=np.int64), bool(stop), q, stats)
     for c, (_, lo, hi, rev, _) in enumerate(chains):
-        # rotary values by whole turns nearest the start, as acdm.ik returns them
+        # rotary values by whole turns nearest the start (without one, the middle of the
+        # range), as acdm.ik returns them
         n = lo.shape[0]
-        moved = q[c, :, :n] + np.round((q0[c, :, :n] - q[c, :, :n]) / (2 * np.pi)) * 2 * np.pi
+        ref = 0.5 * (lo + hi) if table else q0[c, :, :n]
+        moved = q[c, :, :n] + np.round((ref - q[c, :, :n]) / (2 * np.pi)) * 2 * np.pi
         ok = np.asarray(rev, dtype=bool) & (moved >= lo) & (moved <= hi)
         q[c, :, :n] = np.where(ok, moved, q[c, :, :n])
     return q, stats
