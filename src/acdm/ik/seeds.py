@@ -24,8 +24,9 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from acdm.ik.ranges import TURN, draw, lattice
+from acdm.ik.ranges import TURN, lattice
 from acdm.kinematics.compiled import CompiledChain
+from acdm.kinematics.kernels import backend
 
 __all__ = ["SIZE", "StartTable", "distance_weights", "nearest", "start_table"]
 
@@ -57,9 +58,15 @@ def start_table(kernel: CompiledChain, lower: Array, upper: Array) -> StartTable
                     upper - lower)
     alpha = lattice(n)
     phi = np.full(n, 0.5)
-    q = np.array([draw(phi, i, alpha, lower, lower + span) for i in range(SIZE)])
+    # draw(phi, i, alpha, lower, lower + span) for every i at once (the same operations,
+    # element by element, so the same numbers)
+    u = phi + np.arange(SIZE)[:, None] * alpha
+    u -= np.floor(u)
+    q = lower + ((lower + span) - lower) * u
     q = np.minimum(q, upper).reshape(SIZE, n)
-    T, _ = kernel.fk_jacobian(q)
+    T = np.empty((SIZE, 4, 4))
+    if not backend.active().fk_batch(kernel.params, kernel.free, np.ascontiguousarray(q), T):
+        T, _ = kernel.fk_jacobian(q)  # pragma: no cover - the kernels take finite q
     features = np.concatenate([T[:, :3, 3], T[:, :3, :3].reshape(SIZE, 9)], axis=1).T
     return StartTable(q, np.ascontiguousarray(features, dtype=np.float64))
 
