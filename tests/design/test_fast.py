@@ -66,7 +66,7 @@ def test_batch_evaluation_is_the_robot_evaluation() -> None:
             assert _same(a, b)
         else:
             assert not a.feasible and a.stage == b.stage
-            assert a.reason == b.reason.split(" (and ")[0]
+            assert a.reason.split(" (and ")[0] == b.reason.split(" (and ")[0]
     assert {e.stage for e in fast} >= {"ok", "ik"}
 
 

@@ -29,7 +29,7 @@ def reference(robot: Robot, targets: np.ndarray, method: str, seed: int,
     ctx = branch_context(robot)
     solver = batch_module.SOLVERS[method](batch_module._problem(ctx, options))
     idx = np.arange(len(targets), dtype=np.int64)
-    start = batch_module._start_points(ctx, None, idx, options.seed)
+    start = batch_module._start_points(ctx, None, targets, options)
     return solver.solve(targets, start, idx), compiled_solve(solver, targets, None, idx)
 
 
@@ -42,14 +42,22 @@ def test_compiled_solver_follows_the_reference(name: str, method: str) -> None:
     kw = {"max_iterations": 60, "restarts": 3}
     ref, fast = reference(robot, targets, method, seed=5, **kw)
     assert fast is not None
-    # the same algorithm and draws: identical bookkeeping, q equal to rounding. LM
-    # matches exactly; DLS, which never rejects a step, may let rounding tip a
-    # borderline test for a few targets
+    assert_follows(ref, fast, method)
+
+
+def assert_follows(ref: object, fast: object, method: str, solved: float = 0.0) -> None:
+    """The same algorithm and draws: identical bookkeeping, q equal to rounding. LM
+    matches exactly; DLS, which never rejects a step and whose fixed small damping lets
+    a step near a singularity be radians long (wrapped into the range, not stopped at
+    its end), may let rounding tip a borderline test, or grow into a different
+    converged point of a redundant arm's null space, for a few targets."""
     same = (ref.iterations == fast.iterations) & (ref.restarts == fast.restarts)  # type: ignore[attr-defined]
     assert same.all() if method == "lm" else same.mean() >= 0.9
     np.testing.assert_array_equal(ref.converged[same], fast.converged[same])  # type: ignore[attr-defined]
     both = same & ref.converged  # type: ignore[attr-defined]
-    np.testing.assert_allclose(fast.q[both], ref.q[both], atol=1e-6)  # type: ignore[attr-defined]
+    assert both.mean() >= solved  # enough of them solved: the comparison means something
+    close = np.all(np.abs(fast.q[both] - ref.q[both]) <= 1e-6, axis=1)  # type: ignore[attr-defined]
+    assert close.all() if method == "lm" else close.mean() >= 0.9
 
 
 @pytest.mark.parametrize("name", ["scara-4dof", "cylindrical-5dof", "redundant-7dof"])
@@ -69,11 +77,7 @@ def test_compiled_solver_follows_the_reference_from_the_limits(name: str, method
     ref = solver.solve(targets, q0, idx)
     fast = compiled_solve(solver, targets, q0, idx)
     assert fast is not None
-    same = (ref.iterations == fast.iterations) & (ref.restarts == fast.restarts)
-    assert same.all() if method == "lm" else same.mean() >= 0.9
-    both = same & ref.converged
-    assert both.mean() >= 0.5  # most of them solved: the comparison means something
-    np.testing.assert_allclose(fast.q[both], ref.q[both], atol=1e-6)
+    assert_follows(ref, fast, method, solved=0.5)
 
 
 def test_one_call_path_follows_a_change_of_the_solver_constants(monkeypatch) -> None:  # type: ignore[no-untyped-def]
@@ -174,3 +178,25 @@ def test_batches_on_threads_equal_one_thread() -> None:
     assert one.success.all()
     r = paper.ikine(T[0])  # target 0 draws as a single target does
     np.testing.assert_allclose(r.q, one.q[0], atol=1e-9)
+
+
+@pytest.mark.parametrize("name", ["kuka-like", "abb-like", "ur5-like", "stanford-like", "scara"])
+@pytest.mark.parametrize("method", ["lm", "dls"])
+def test_compiled_solver_follows_the_reference_on_tight_ranges(name: str, method: str) -> None:
+    """Ranges shorter than a turn and ±π: steps wrapped by whole turns, steps into a
+    range's gap blocked, restarts from the same sequence — and targets near the ends."""
+    from tests.ik.arms import arms, joint_samples
+
+    arm = arms()[name]
+    q, _ = joint_samples(arm, 40, np.random.default_rng(13), near_end=0.5)
+    targets = arm.robot.fkine(q)
+    options = make_options(method=method, seed=4, max_iterations=60, restarts=6)
+    ctx = branch_context(arm.ik)
+    solver = batch_module.SOLVERS[method](batch_module._problem(ctx, options))
+    idx = np.arange(len(targets), dtype=np.int64)
+    start = batch_module._start_points(ctx, None, targets, options)
+    ref = solver.solve(targets, start, idx)
+    fast = compiled_solve(solver, targets, None, idx)
+    assert fast is not None
+    assert_follows(ref, fast, method, solved=0.5)
+    assert (ref.restarts > 0).any()  # the restart points were compared too

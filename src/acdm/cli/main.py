@@ -189,8 +189,15 @@ def _run(args: argparse.Namespace, out: Output, stderr: TextIO) -> int:
 
 
 def main(argv: Sequence[str] | None = None, *, stdin: TextIO | None = None,
-         stdout: TextIO | None = None, stderr: TextIO | None = None) -> int:
-    """Run the command line with ``argv``; return the exit code (never raises)."""
+         stdout: TextIO | None = None, stderr: TextIO | None = None,
+         first_use: bool = False) -> int:
+    """Run the command line with ``argv``; return the exit code (never raises).
+
+    ``first_use``: before the command, see whether the compiled kernels are ready and,
+    when not, compile them in the background and answer with the numpy kernels
+    (:mod:`acdm.cli.kernel_notice`); what the ``acdm`` command does, not a caller that
+    runs commands in its own process (tests, scripts), which keeps its kernels.
+    """
     stdout = stdout or sys.stdout
     stderr = stderr or sys.stderr
     arguments = join_number_words(sys.argv[1:] if argv is None else argv)
@@ -212,8 +219,16 @@ def main(argv: Sequence[str] | None = None, *, stdin: TextIO | None = None,
         return exit_.code if isinstance(exit_.code, int) else EXIT_USAGE
     args.stdin = stdin or sys.stdin
     out = Output(format=args.format, stdout=stdout, stderr=stderr)
+    finish = None
+    if first_use:
+        from acdm.cli.kernel_notice import prepare
+
+        finish = prepare(args.command, stderr)
     try:
-        return _run(args, out, stderr)
+        code = _run(args, out, stderr)
+        if finish is not None:
+            finish()
+        return code
     except BrokenPipeError:  # the reader went away (``acdm model ... | head``): say nothing
         with contextlib.suppress(OSError, ValueError):  # Python's advice: stdout to devnull
             os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
@@ -242,7 +257,7 @@ def main(argv: Sequence[str] | None = None, *, stdin: TextIO | None = None,
 
 def entry() -> None:
     """Console-script entry point."""
-    sys.exit(main())
+    sys.exit(main(first_use=True))
 
 
 if __name__ == "__main__":  # python -m acdm.cli.main

@@ -36,6 +36,7 @@ from numpy.typing import NDArray
 from acdm.design.build import build_robot, catalog_paths
 from acdm.design.enumerate import Candidate
 from acdm.design.inventory import Inventory
+from acdm.design.starts import start
 from acdm.design.task import Task
 from acdm.design.trees import TreeCandidate
 from acdm.errors import AcdmError
@@ -151,13 +152,17 @@ class _Checker:
             groups.setdefault((t.mask, t.tol_position, t.tol_rotation), []).append(i)
         for (mask, tp, tr), members in groups.items():
             poses = np.stack([task.targets[i].pose for i in members])
+            # the first attempt starts as acdm.ik does (the nearest pose of the table of
+            # starts), each later one from new points, as the numeric batch (starts.py)
+            q0 = None if seed == task.ik.seed else np.array(
+                [start(seed, i, self.lower, self.upper) for i in members])
             for arm in self.arms:  # a tree: the first arm that reaches the target
                 left = [k for k, i in enumerate(members) if not (i in out and out[i].success)]
                 if not left:
                     break
-                res = self.robot.ikine_batch(poses[left], mask=list(mask),
-                                             restarts=task.ik.restarts, seed=seed, tol=(tp, tr),
-                                             end_effector=arm,
+                res = self.robot.ikine_batch(poses[left], None if q0 is None else q0[left],
+                                             mask=list(mask), restarts=task.ik.restarts,
+                                             seed=seed, tol=(tp, tr), end_effector=arm,
                                              max_iterations=task.ik.max_iterations, workers=1)
                 for k, r in zip(left, res, strict=True):
                     if members[k] not in out or r.success:

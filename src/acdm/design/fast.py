@@ -29,7 +29,12 @@ from acdm.design.enumerate import Candidate
 from acdm.design.kernels import IKBatch, solve_chains
 from acdm.design.numeric import NumericChain, numeric_kit
 from acdm.dynamics.bodies import as_gravity
+from acdm.ik.batch import no_solution
+from acdm.ik.bounds import chain_bounds, out_of_reach
 from acdm.ik.error import masked_errors, pose_error
+from acdm.ik.options import make_options
+from acdm.kinematics.compiled import CompiledChain
+from acdm.kinematics.kernels.layout import unpack
 from acdm.kinematics.kernels.numpy_kernels import fk_jacobian_batch
 from acdm.kinematics.singularity import manipulability
 
@@ -97,15 +102,20 @@ class _State:
 
 
 def _beyond(chain: NumericChain, problem: Any) -> dict[int, tuple[str, str]]:
-    """Targets provably out of reach (the IK's reach check), with the IK's reason."""
+    """Targets provably out of reach, with the IK's reason (the bounds the IK checks,
+    :func:`acdm.ik.bounds.out_of_reach`, on the chain with its ranges)."""
     out = {}
     unit = problem.inventory.length_unit
+    consts, kinds, qindex, dof = unpack(chain.params)
+    kernel = CompiledChain("", consts, kinds, qindex, dof, chain.params)
+    bounds = chain_bounds(kernel, chain.lower, chain.upper)
     for i, t in enumerate(problem.task.targets):
-        dist = float(np.linalg.norm(t.pose[:3, 3] - chain.origin))
-        if dist > chain.reach * (1 + 1e-9) + t.tol_position:
-            out[i] = ("reach", f"{t.name} at {_vec(t.pose[:3, 3])} {unit} was not reached: "
-                      f"target position is out of reach: {dist:.6g} {unit} from the first "
-                      f"joint axis, farther than the reach bound {chain.reach:.6g} {unit}")
+        why = out_of_reach(bounds, t.pose[None], tuple(float(m) for m in t.mask),
+                           t.tol_position, t.tol_rotation, unit)[0]
+        if why:
+            stage = "reach" if "farther than the reach bound" in why else "ik"
+            out[i] = (stage, f"{t.name} at {_vec(t.pose[:3, 3])} {unit} was not reached: "
+                      f"{why}")
     return out
 
 
@@ -188,7 +198,7 @@ def evaluate_chains(problem: Any, candidates: Sequence[Candidate],
         q, stats = solve_chains(batch, [(st.chain.params, st.chain.lower, st.chain.upper,
                                          st.chain.kinds == 0, st.chain.length_scale)
                                         for _, st in active], todo, task.ik.seed + attempt,
-                                stop=attempt == 0, index=draws)
+                                stop=attempt == 0, index=draws, table=attempt == 0)
         for row, (_, st) in enumerate(active):
             _check(problem, st, batch, q[row], stats[row], todo[row], gravity, com, allowed,
                    checks)
@@ -214,16 +224,6 @@ def _joint_names(c: Candidate) -> list[str]:
     return [name for name, kind in zip(c.names, c.kinds, strict=True) if kind != "L"]
 
 
-def _nearest_turn(Q: Array, chain: NumericChain) -> Array:
-    """Rotary joint values moved by whole turns (within the limits) nearest the middle of
-    their range: the same pose, the value :meth:`acdm.robot.Robot.ikine` reports."""
-    centre = 0.5 * (chain.lower + chain.upper)
-    moved = Q + np.round((centre - Q) / (2 * np.pi)) * (2 * np.pi)
-    ok = (chain.kinds == 0) & (moved >= chain.lower) & (moved <= chain.upper)
-    out: Array = np.where(ok, moved, Q)
-    return out
-
-
 def _check(problem: Any, st: _State, batch: IKBatch, q: Array, stats: NDArray[np.int64],
            todo: NDArray[np.int64], gravity: Array, com: Array, allowed: float,
            checks: Checks) -> None:
@@ -233,7 +233,7 @@ def _check(problem: Any, st: _State, batch: IKBatch, q: Array, stats: NDArray[np
     tried = [i for i in range(len(todo)) if todo[i] and stats[i, 0] >= 0]
     if not tried:
         return
-    Q = _nearest_turn(q[tried, :dof], chain)
+    Q = q[tried, :dof]  # rotary values nearest the start, as the IK reports them
     # success is decided on the returned q, as the IK does (the kernel's forward
     # kinematics on the same compiled chain); the errors of a failure are computed again
     # for its reason
@@ -256,10 +256,9 @@ def _check(problem: Any, st: _State, batch: IKBatch, q: Array, stats: NDArray[np
                 tp, tr = target.tol_position, target.tol_rotation
                 why = ("the solver converged but forward kinematics of the returned q gives "
                        f"err_pos = {ep[j]:.3g} {unit}, err_rot = {er[j]:.3g} rad, above "
-                       "tolerance") if stats[i, 0] == 1 else (
-                    f"no solution within tolerance (err_pos ≤ {tp:g} {unit}, err_rot ≤ "
-                    f"{tr:g} rad) in {attempts} attempt(s); best: err_pos = {ep[j]:.3g} "
-                    f"{unit}, err_rot = {er[j]:.3g} rad (the target may be out of reach)")
+                       "tolerance") if stats[i, 0] == 1 else no_solution(
+                    attempts, float(ep[j]), float(er[j]),
+                    make_options(tol=(tp, tr), restarts=task.ik.restarts), unit)
                 st.why[i] = ("ik", f"{target.name} at {_vec(target.pose[:3, 3])} {unit} was "
                              f"not reached: {why}")
             continue

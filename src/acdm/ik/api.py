@@ -10,9 +10,9 @@ from acdm.ik.batch import solve
 from acdm.ik.context import IKContext, as_context
 from acdm.ik.options import DEFAULT_MAX_ITERATIONS, DEFAULT_RESTARTS, DEFAULT_TOL, make_options
 from acdm.ik.result import IKBatchResult, IKResult
-from acdm.ik.single import cached_options, ikine_fast
+from acdm.ik.single import cached_options, ikine_fast, ikine_plain
 
-__all__ = ["ikine", "ikine_batch"]
+__all__ = ["ikine", "ikine_args", "ikine_batch"]
 
 
 def ikine(robot: IKContext | Any, T: ArrayLike, q0: ArrayLike | None = None, *,
@@ -26,10 +26,13 @@ def ikine(robot: IKContext | Any, T: ArrayLike, q0: ArrayLike | None = None, *,
         robot: An :class:`~acdm.ik.context.IKContext`, or a robot (anything with one as
             ``ik_context``).
         T: ``(4, 4)`` target pose of the tool in the base frame (length unit).
-        q0: Start ``(dof,)`` (clipped into the limits); ``None``: a random start.
+        q0: Start ``(dof,)``, brought into the ranges (a rotary value by whole turns
+            when that lands inside, else clipped); ``None``: the joint values of the
+            nearest of a table of poses (:mod:`acdm.ik.seeds`).
         mask: 6 weights or booleans for ``x y z ωx ωy ωz`` in base-frame axes, e.g.
             ``[1, 1, 1, 0, 0, 0]`` for position only; ``None``: all 1.
-        restarts: Random restarts (within the joint limits) after the first attempt.
+        restarts: Restarts after the first attempt, spread over the joint ranges
+            (:mod:`acdm.ik.ranges`).
         seed: Seed of the random draws (``None``: fresh entropy, not reproducible).
         tol: Tolerance, or ``(tol_pos, tol_rot)``: position in the robot's length unit
             (the default 1e-6 is 1e-6 mm for a mm robot), rotation in rad.
@@ -56,10 +59,23 @@ def ikine(robot: IKContext | Any, T: ArrayLike, q0: ArrayLike | None = None, *,
     >>> r.success, bool(np.allclose(robot.fkine(r.q)[:3, 3], T[:3, 3]))
     (True, True)
     """
+    return ikine_args(robot if type(robot) is IKContext else as_context(robot), T, q0, mask,
+                      restarts, seed, tol, end_effector, max_iterations, method)
+
+
+def ikine_args(ik: IKContext, T: ArrayLike, q0: ArrayLike | None, mask: ArrayLike | None,
+               restarts: int, seed: int | None, tol: float | tuple[float, float],
+               end_effector: str | int | None, max_iterations: int, method: str) -> IKResult:
+    """:func:`ikine` with every argument given by position (what ``Robot.ikine`` calls:
+    passing them by keyword costs more than a tenth of a solve)."""
+    if mask is None:  # one compiled call, the same result as the general path
+        fast = ikine_plain(ik, T, q0, tol, restarts, max_iterations, seed, method,
+                           end_effector)
+        if fast is not None:
+            return fast
     options = cached_options(mask=mask, tol=tol, restarts=restarts,
                              max_iterations=max_iterations, seed=seed, method=method)
-    ik = as_context(robot)
-    fast = ikine_fast(ik, T, q0, options, end_effector)  # one compiled call, same result
+    fast = ikine_fast(ik, T, q0, options, end_effector)
     if fast is not None:
         return fast
     return solve(ik, T, q0, options, end_effector=end_effector, batch=False, workers=1)[0]

@@ -23,17 +23,20 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from acdm.errors import ModelError
+from acdm.ik.bounds import out_of_reach
 from acdm.ik.compiled import can_compile, compiled_solve
 from acdm.ik.context import BranchContext, IKContext
 from acdm.ik.error import masked_errors, pose_error
 from acdm.ik.lm import DampedLeastSquares, LevenbergMarquardt
 from acdm.ik.options import IKOptions, check_targets
+from acdm.ik.ranges import wrap
 from acdm.ik.result import IKBatchResult
+from acdm.ik.seeds import distance_weights, nearest
 from acdm.ik.solver import IKProblem, IKSolver, RawSolution
 from acdm.kinematics.forward import fkine
 from acdm.kinematics.joint_values import check_q
 
-__all__ = ["PARALLEL_MIN", "SOLVERS", "available_workers", "solve", "verify"]
+__all__ = ["PARALLEL_MIN", "SOLVERS", "available_workers", "no_solution", "solve", "verify"]
 
 Array = NDArray[np.float64]
 
@@ -55,17 +58,17 @@ def _problem(ctx: BranchContext, options: IKOptions) -> IKProblem:
                      weights=np.array(options.weights), length_scale=ctx.length_scale,
                      tol_pos=options.tol_pos, tol_rot=options.tol_rot,
                      max_iterations=options.max_iterations, restarts=options.restarts,
-                     seed=options.seed)
+                     seed=options.seed, starts=ctx.starts)
 
 
-def _start_points(ctx: BranchContext, q0: Array | None, indices: NDArray[np.int64],
-                  seed: int) -> Array:
-    """Start of the first attempt: the branch's part of ``q0``, or a random draw."""
+def _start_points(ctx: BranchContext, q0: Array | None, targets: Array,
+                  options: IKOptions) -> Array:
+    """Start of the first attempt: the branch's part of ``q0``, or the nearest entry of
+    the table of starts (:func:`acdm.ik.seeds.nearest`)."""
     if q0 is not None:
         return q0[:, list(ctx.joints)]
-    out = np.empty((len(indices), len(ctx.joints)))
-    for row, i in enumerate(indices):
-        out[row] = np.random.default_rng([seed, int(i), 0]).uniform(ctx.lower, ctx.upper)
+    index = nearest(ctx.starts, targets, distance_weights(options.weights, ctx.length_scale))
+    out: Array = ctx.starts.q[index]
     return out
 
 
@@ -80,7 +83,7 @@ def _solve_chunk(ik: IKContext, end_effector: str, targets: Array, q0: Array | N
                          indices, threads)
     if raw is not None:
         return raw
-    return solver.solve(targets, _start_points(ctx, q0, indices, options.seed), indices)
+    return solver.solve(targets, _start_points(ctx, q0, targets, options), indices)
 
 
 def _run(ik: IKContext, ctx: BranchContext, targets: Array, q0: Array | None,
@@ -108,7 +111,8 @@ def _run(ik: IKContext, ctx: BranchContext, targets: Array, q0: Array | None,
 
 
 def _check_q0(ik: IKContext, q0: ArrayLike | None, n: int) -> Array | None:
-    """``q0`` as ``(n, dof)`` clipped into the limits, or ``None``."""
+    """``q0`` as ``(n, dof)`` brought into the ranges (rotary values by whole turns where
+    that lands inside, else clipped: :func:`acdm.ik.ranges.wrap`), or ``None``."""
     if q0 is None:
         return None
     arr = check_q(ik.model, q0)
@@ -117,8 +121,7 @@ def _check_q0(ik: IKContext, q0: ArrayLike | None, n: int) -> Array | None:
     elif arr.shape[0] != n:
         raise ModelError(f"q0 must have shape ({ik.dof},) or ({n}, {ik.dof}), got "
                          f"shape {arr.shape}")
-    out: Array = np.clip(arr, ik.qlim[0], ik.qlim[1])
-    return out
+    return wrap(arr, ik.qlim[0], ik.qlim[1], ik.revolute)
 
 
 def solve(ik: IKContext, targets: ArrayLike, q0: ArrayLike | None, options: IKOptions, *,
@@ -129,15 +132,17 @@ def solve(ik: IKContext, targets: ArrayLike, q0: ArrayLike | None, options: IKOp
     Args:
         ik: The robot's model and joint ranges (``Robot.ik_context``).
         targets: ``(N, 4, 4)`` (``batch``) or ``(4, 4)`` poses in the base frame.
-        q0: Start ``(dof,)`` or ``(N, dof)``, clipped into the limits; ``None``: random.
+        q0: Start ``(dof,)`` or ``(N, dof)``, brought into the ranges (rotary values
+            by whole turns, :func:`acdm.ik.ranges.wrap`); ``None``: the nearest entry of
+            the table of starts (:mod:`acdm.ik.seeds`).
             For a tree, the joints off the end effector's branch keep their ``q0``
-            value (0 clipped into the limits when ``q0`` is ``None``).
+            value (0 brought into the ranges when ``q0`` is ``None``).
         options: Checked options (:func:`acdm.ik.options.make_options`).
         end_effector: For a tree, which end effector.
         batch: Whether ``targets`` is a batch.
         workers: Processes for a large batch (default: the cores available).
-        reach_check: Report targets whose position is provably out of reach (farther
-            from the first joint axis than the reach bound) without iterating.
+        reach_check: Report targets that a bound proves out of reach
+            (:func:`acdm.ik.bounds.out_of_reach`) without iterating.
 
     Raises:
         ModelError: malformed targets or ``q0``.
@@ -149,7 +154,13 @@ def solve(ik: IKContext, targets: ArrayLike, q0: ArrayLike | None, options: IKOp
     base = (q0_full.copy() if q0_full is not None
             else np.tile(np.clip(np.zeros(ik.dof), ik.qlim[0], ik.qlim[1]), (N, 1)))
     valid = np.array([not r for r in reasons], dtype=bool)
-    beyond = _beyond_reach(ctx, arr, valid, options) if reach_check else np.zeros(N, bool)
+    proofs = [""] * N
+    if reach_check:
+        found = out_of_reach(ctx.bounds, arr[valid], options.weights, options.tol_pos,
+                             options.tol_rot, ik.length_unit)
+        for i, why in zip(np.flatnonzero(valid), found, strict=True):
+            proofs[i] = why
+    beyond = np.array([bool(p) for p in proofs], dtype=bool)
     run = valid & ~beyond
     q = base.copy()
     converged = np.zeros(N, dtype=bool)
@@ -169,13 +180,10 @@ def solve(ik: IKContext, targets: ArrayLike, q0: ArrayLike | None, options: IKOp
                      options)
     if not beyond.any():
         return result
-    why = list(result.reasons)
-    dist = np.linalg.norm(arr[:, :3, 3] - ctx.origin, axis=1)
+    told = list(result.reasons)
     for i in np.flatnonzero(beyond & ~result.success):
-        why[i] = (f"target position is out of reach: {dist[i]:.6g} {ik.length_unit} from "
-                  f"the first joint axis, farther than the reach bound {ctx.reach:.6g} "
-                  f"{ik.length_unit}")
-    return replace(result, reasons=tuple(why))
+        told[i] = proofs[i]
+    return replace(result, reasons=tuple(told))
 
 
 def _near(q: Array, ctx: BranchContext, ref: Array | None) -> Array:
@@ -189,18 +197,6 @@ def _near(q: Array, ctx: BranchContext, ref: Array | None) -> Array:
     ok = ctx.kernel.revolute & (moved >= ctx.lower) & (moved <= ctx.upper)
     out: Array = np.where(ok, moved, q)
     return out
-
-
-def _beyond_reach(ctx: BranchContext, targets: Array, valid: NDArray[np.bool_],
-                  options: IKOptions) -> NDArray[np.bool_]:
-    """Valid targets whose position no configuration reaches (when every position
-    axis is weighted): farther than ``ctx.reach`` (plus tolerance) from ``ctx.origin``."""
-    if not all(w > 0 for w in options.weights[:3]):
-        return np.zeros(targets.shape[0], dtype=bool)
-    dist = np.linalg.norm(targets[:, :3, 3] - ctx.origin, axis=1)
-    with np.errstate(invalid="ignore"):
-        far: NDArray[np.bool_] = valid & (dist > ctx.reach * (1 + 1e-9) + options.tol_pos)
-    return far
 
 
 def verify(ik: IKContext, ctx: BranchContext, targets: Array, q: Array, valid: NDArray[np.bool_],
@@ -231,9 +227,22 @@ def verify(ik: IKContext, ctx: BranchContext, targets: Array, q: Array, valid: N
                           f"gives err_pos = {err_pos[i]:.3g} {unit}, err_rot = {err_rot[i]:.3g}"
                           " rad, above tolerance")
         else:
-            reasons[i] = (f"no solution within tolerance (err_pos ≤ {options.tol_pos:g} {unit}, "
-                          f"err_rot ≤ {options.tol_rot:g} rad) in {attempts} attempt(s); best: "
-                          f"err_pos = {err_pos[i]:.3g} {unit}, err_rot = {err_rot[i]:.3g} rad "
-                          "(the target may be out of reach)")
+            reasons[i] = no_solution(attempts, err_pos[i], err_rot[i], options, unit)
     return IKBatchResult(q=q, success=success, iterations=iterations, restarts=restarts,
                          err_pos=err_pos, err_rot=err_rot, reasons=tuple(reasons))
+
+
+def no_solution(attempts: int, err_pos: float, err_rot: float, options: IKOptions,
+                unit: str) -> str:
+    """The reason of a failure that no bound explains: how hard the solver looked, the
+    best it found, and what to try.
+
+    >>> from acdm.ik.options import make_options
+    >>> no_solution(51, 2.5, 0.01, make_options(), "mm")[:62]
+    'no solution found in 51 attempts (best error: err_pos = 2.5 mm'
+    """
+    return (f"no solution found in {attempts} attempt{'s' if attempts != 1 else ''} (best "
+            f"error: err_pos = {err_pos:.3g} {unit}, err_rot = {err_rot:.3g} rad; tolerance "
+            f"{options.tol_pos:g} {unit}, {options.tol_rot:g} rad); no bound excludes the "
+            "target, so it may be reachable: try more restarts (restarts="
+            f"{options.restarts} now), a start q0 near a solution, or a looser tol")

@@ -19,12 +19,15 @@ arrays) live and die with it and are never pickled.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
 
 from acdm.errors import ModelError
+from acdm.ik.bounds import ChainBounds, chain_bounds
+from acdm.ik.seeds import StartTable, start_table
 from acdm.kinematics.compiled import CompiledChain, compiled_model
 from acdm.kinematics.model import KinematicModel
 
@@ -51,6 +54,8 @@ class BranchContext:
             position farther than :attr:`reach` from it can be reached.
         length_scale: Characteristic length (length unit, > 0): :attr:`reach`, or 1
             when that is 0 (a robot of pure rotations about one point).
+        bounds: What provably bounds the tool (:mod:`acdm.ik.bounds`).
+        starts: The table of first starts (:mod:`acdm.ik.seeds`).
     """
 
     end_effector: str
@@ -61,6 +66,8 @@ class BranchContext:
     reach: float
     origin: Array
     length_scale: float
+    bounds: ChainBounds
+    starts: StartTable
 
 
 class IKContext:
@@ -90,6 +97,15 @@ class IKContext:
         """The robot's DOF."""
         return int(self.qlim.shape[1])
 
+    @cached_property
+    def revolute(self) -> NDArray[np.bool_]:
+        """``(dof,)`` True for a rotary joint, False for a prismatic one (read-only)."""
+        out = np.zeros(self.dof, dtype=bool)
+        for chain in compiled_model(self.model).branches:
+            out[chain.qindex] = chain.revolute
+        out.flags.writeable = False
+        return out
+
     @property
     def length_unit(self) -> str:
         """The model's length unit."""
@@ -110,12 +126,11 @@ class IKContext:
         kernel = compiled.local()
         joints = tuple(int(j) for j in compiled.qindex)
         lower, upper = self.qlim[0, list(joints)].copy(), self.qlim[1, list(joints)].copy()
-        travel = sum(max(abs(lo), abs(hi)) for lo, hi, rev
-                     in zip(lower, upper, kernel.revolute, strict=True) if not rev)
-        reach = kernel.reach + float(travel)
-        ctx = BranchContext(name, kernel, joints, lower, upper, reach,
-                            kernel.consts[0, :3, 3].copy(),
-                            reach if reach > 0 and np.isfinite(reach) else 1.0)
+        bounds = chain_bounds(kernel, lower, upper)
+        reach = bounds.reach
+        ctx = BranchContext(name, kernel, joints, lower, upper, reach, bounds.origin,
+                            reach if reach > 0 and np.isfinite(reach) else 1.0, bounds,
+                            start_table(kernel, lower, upper))
         self._branches[name] = ctx
         return ctx
 

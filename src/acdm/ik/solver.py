@@ -1,10 +1,12 @@
 """The numerical IK solver: a base class whose loop calls :meth:`IKSolver.step`.
 
 The loop solves a whole batch of targets at once (numpy over the targets, no Python
-loop over them). Each target runs attempts: from its start ``q0``, then from random
-restarts drawn within the joint limits, until its error is within tolerance, its
-attempt stalls or runs out of iterations, or its restarts are used up. A method is a
-small subclass that implements :meth:`IKSolver.step` (see :mod:`acdm.ik.lm`).
+loop over them). Each target runs attempts: from its start ``q0``, then from restarts
+spread over the joint ranges (attempt ``k`` from point ``k`` of the target's own
+quasi-random sequence, :func:`acdm.ik.ranges.draw`), until its error is within
+tolerance, its attempt stalls or runs out of iterations, or its restarts are used up.
+A method is a small subclass that implements :meth:`IKSolver.step` (see
+:mod:`acdm.ik.lm`).
 
 Units: the error and the Jacobian are made dimensionless before they meet — position
 rows are divided by ``problem.length_scale`` (the robot's reach), so that 1 mm and
@@ -24,6 +26,8 @@ import numpy as np
 from numpy.typing import NDArray
 
 from acdm.ik.error import masked_errors, pose_error
+from acdm.ik.ranges import draw, lattice, offsets, wrap
+from acdm.ik.seeds import StartTable
 from acdm.kinematics.compiled import CompiledChain
 
 __all__ = ["IKProblem", "IKSolver", "IKState", "RawSolution"]
@@ -58,7 +62,10 @@ class IKProblem:
         tol_rot: Rotation tolerance (rad).
         max_iterations: Iterations per attempt.
         restarts: Random restarts after the first attempt.
-        seed: Seed of the restart draws (``default_rng([seed, target index, attempt])``).
+        seed: Seed of the restart points (each target's offset is drawn from
+            ``default_rng([seed, target index])``, :func:`acdm.ik.ranges.offsets`).
+        starts: The table of first starts (:mod:`acdm.ik.seeds`), for the compiled
+            solver's targets without ``q0`` (``None``: made from the chain when needed).
     """
 
     kernel: CompiledChain
@@ -71,6 +78,12 @@ class IKProblem:
     max_iterations: int
     restarts: int
     seed: int
+    starts: StartTable | None = None
+
+    @property
+    def weights_tuple(self) -> tuple[float, ...]:
+        """:attr:`weights` as a tuple."""
+        return tuple(float(w) for w in self.weights)
 
     @property
     def row_scale(self) -> Array:
@@ -82,15 +95,21 @@ class IKProblem:
     def joint_scale(self) -> Array:
         """``(n,)`` joint variable units: 1 (rad) for a rotary joint, ``length_scale``
         for a prismatic one; ``dq = joint_scale · dq̃`` for a dimensionless step ``dq̃``."""
-        return np.where(np.asarray(self.kernel.revolute, dtype=bool), 1.0,
-                        self.length_scale).astype(np.float64)
+        return np.where(self.revolute, 1.0, self.length_scale).astype(np.float64)
+
+    @property
+    def revolute(self) -> BoolArray:
+        """``(n,)`` True for a rotary joint (its range is wrapped, see
+        :mod:`acdm.ik.ranges`)."""
+        return np.asarray(self.kernel.revolute, dtype=bool)
 
 
 @dataclass
 class IKState:
     """The mutable state of a batch solve (arrays over the ``N`` targets).
 
-    ``indices`` are the targets' global indices (for the restart draws);
+    ``indices`` are the targets' global indices (for the restart points, ``phi``
+    their offsets, drawn at the first restart);
     ``q, T, J, e, E`` are the current point (joint values, pose, Jacobian, error and
     cost ``½|ẽ|²`` of the scaled, weighted error ``ẽ``); ``lam`` a method's damping.
     A method's :meth:`IKSolver.step` updates them for the targets it is given and
@@ -107,6 +126,7 @@ class IKState:
     lam: Array
     stalled: BoolArray
     extra: dict[str, Array] = field(default_factory=dict)
+    phi: dict[int, Array] = field(default_factory=dict)
 
 
 @dataclass(frozen=True, eq=False)
@@ -153,6 +173,8 @@ class IKSolver:
         self.problem = problem
         self.scale = problem.row_scale
         self.joint_scale = problem.joint_scale
+        self.revolute = problem.revolute
+        self.alpha = lattice(problem.kernel.n)
 
     # -- what a method provides ------------------------------------------------------
 
@@ -174,8 +196,9 @@ class IKSolver:
         return T, J, e, E
 
     def clip(self, q: Array) -> Array:
-        """``q`` projected into the joint limits."""
-        return np.clip(q, self.problem.lower, self.problem.upper)
+        """``q`` brought into the ranges: rotary values by whole turns where that lands
+        inside, else clipped (:func:`acdm.ik.ranges.wrap`)."""
+        return wrap(q, self.problem.lower, self.problem.upper, self.revolute)
 
     def converged(self, e: Array) -> BoolArray:
         """Whether errors ``e`` (``(M, 6)``) are within the tolerances, with margin."""
@@ -192,13 +215,15 @@ class IKSolver:
         flat = np.linalg.norm(g, axis=-1) <= STATIONARY * np.linalg.norm(ew, axis=-1)
         state.stalled[idx[flat]] = True
 
-    def random_q(self, index: int, attempt: int) -> Array:
-        """Restart point of target ``index`` (global), attempt ``attempt``: uniform in
-        the limits, reproducible whatever the batch is split into."""
+    def random_q(self, state: IKState, index: int, attempt: int) -> Array:
+        """The start of attempt ``attempt`` of target ``index`` (global): point
+        ``attempt`` of its sequence (:func:`acdm.ik.ranges.draw`), which depends only on
+        the seed and ``index``, not on how the batch is split."""
         p = self.problem
-        rng = np.random.default_rng([p.seed, index, attempt])
-        out: Array = rng.uniform(p.lower, p.upper)
-        return out
+        phi = state.phi.get(index)
+        if phi is None:
+            phi = state.phi[index] = offsets(p.seed, index, p.kernel.n)
+        return draw(phi, attempt, self.alpha, p.lower, p.upper)
 
     # -- the loop ----------------------------------------------------------------------
 
@@ -207,7 +232,7 @@ class IKSolver:
 
         Args:
             targets: Valid rigid transforms (checked by the caller).
-            q0: Start points (clipped into the limits here).
+            q0: Start points (brought into the ranges here, :meth:`clip`).
             indices: ``(N,)`` global index of each target (for the restart draws).
         """
         p = self.problem
@@ -246,8 +271,8 @@ class IKSolver:
         return RawSolution(book.q, book.done, iterations, attempt)
 
     def restart(self, state: IKState, idx: IntArray, attempts: IntArray) -> None:
-        """Move targets ``idx`` to fresh random start points (their next attempt)."""
-        q = np.array([self.random_q(int(i), int(a))
+        """Move targets ``idx`` to the start points of their attempts ``attempts``."""
+        q = np.array([self.random_q(state, int(i), int(a))
                       for i, a in zip(state.indices[idx], attempts, strict=True)])
         T, J, e, E = self.evaluate(q, state.targets[idx])
         state.q[idx], state.T[idx], state.J[idx], state.e[idx], state.E[idx] = q, T, J, e, E

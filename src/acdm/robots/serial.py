@@ -313,7 +313,7 @@ class Robot(RobotBase):
         return singularity_report(J[:, list(ctx.joints)], ctx.length_scale)
 
     def ikine(self, T: ArrayLike, q0: ArrayLike | None = None, *,
-              mask: ArrayLike | None = None, restarts: int = 20, seed: int | None = 0,
+              mask: ArrayLike | None = None, restarts: int = 100, seed: int | None = 0,
               tol: float | tuple[float, float] = 1e-6, end_effector: str | int | None = None,
               max_iterations: int = 100, method: str = "lm", collision_free: bool = False,
               obstacles: Sequence[Obstacle] = (), attempts: int = 20) -> IKResult:
@@ -322,22 +322,35 @@ class Robot(RobotBase):
         With ``collision_free``, up to ``attempts`` solves from new random starts until a
         solution is free of collisions with itself and ``obstacles`` (and the robot
         file's); ``reason`` says when none is (:mod:`acdm.collision.ik`)."""
-        def solve(start: ArrayLike | None, attempt_seed: int | None) -> IKResult:
-            result: IKResult = _ik_api().ikine(
-                self.ik_context, T, start, mask=mask, restarts=restarts, seed=attempt_seed,
-                tol=tol, end_effector=end_effector, max_iterations=max_iterations,
-                method=method)
+        if not collision_free:  # the one-call path, arguments by position
+            api = _ik_api()
+            if mask is None:  # ikine_args' first step, one Python frame fewer
+                fast: IKResult | None = api.ikine_plain(self.ik_context, T, q0, tol,
+                                                        restarts, max_iterations, seed,
+                                                        method, end_effector)
+                if fast is not None:
+                    return fast
+            result: IKResult = api.ikine_args(self.ik_context, T, q0, mask, restarts, seed,
+                                              tol, end_effector, max_iterations, method)
             return result
 
-        if not collision_free:
-            return solve(q0, seed)
+        def solve(start: ArrayLike | None, attempt_seed: int | None) -> IKResult:
+            if start is None and (attempt_seed is None or attempt_seed != seed):
+                # a later attempt: a new random start (without q0 the first attempt
+                # would start from the same table entry, acdm.ik.seeds)
+                start = np.random.default_rng(attempt_seed).uniform(*self.qlim)
+            found: IKResult = _ik_api().ikine_args(self.ik_context, T, start, mask, restarts,
+                                                   attempt_seed, tol, end_effector,
+                                                   max_iterations, method)
+            return found
+
         from acdm.collision.ik import collision_free as free
 
         cm = self.collision_model(obstacles)
         return free(solve, lambda q: bool(cm.collides(cm.q_array(q))[0]), q0, seed, attempts)
 
     def ikine_batch(self, targets: ArrayLike, q0: ArrayLike | None = None, *,
-                    mask: ArrayLike | None = None, restarts: int = 20, seed: int | None = 0,
+                    mask: ArrayLike | None = None, restarts: int = 100, seed: int | None = 0,
                     tol: float | tuple[float, float] = 1e-6,
                     end_effector: str | int | None = None, max_iterations: int = 100,
                     method: str = "lm", workers: int | None = None) -> IKBatchResult:

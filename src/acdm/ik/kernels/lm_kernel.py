@@ -1,19 +1,26 @@
 """The IK solver of :mod:`acdm.ik` (Levenberg–Marquardt or damped least squares, with
-random restarts), compiled: one target after the other (threads share a large batch,
-see :mod:`acdm.ik.compiled`).
+restarts), compiled: one target after the other (threads share a large batch, see
+:mod:`acdm.ik.compiled`).
 
 It is a transcription of :meth:`acdm.ik.solver.IKSolver.solve` with
 :func:`acdm.ik.lm.dls_step` and the two methods' ``step``: the same cost, steps, damping
-schedule, stall and stationarity tests, restart draws (bit for bit, see
-:mod:`acdm.ik.kernels.rng_kernel`) and bookkeeping; the constants come from those modules at
-each call (:mod:`acdm.ik.compiled`). Only rounding differs (a small LU solve instead of
-LAPACK's).
+schedule, ranges (wrapping and blocking, :mod:`acdm.ik.ranges`), stall and
+stationarity tests, start points (the same offsets, bit for bit, see
+:mod:`acdm.ik.kernels.rng_kernel`) and bookkeeping; the constants come from those
+modules at each call (:mod:`acdm.ik.compiled`). Only rounding differs (a small LU solve
+instead of LAPACK's).
 
 ``cfg`` holds ``tol_pos, tol_rot, margin, stationary, stall_decrease, damping (LM:
 λ per unit cost; DLS: λ), λ_min, λ_max``; ``icfg`` ``method (0 LM, 1 DLS),
 max_iterations, restarts, stall_window, has_q0``. ``scale`` are the task-space row
 factors, ``jscale`` the joint-space column factors
-(:attr:`acdm.ik.solver.IKProblem.joint_scale`).
+(:attr:`acdm.ik.solver.IKProblem.joint_scale`), ``alpha`` the increments of the start
+points' sequence (:func:`acdm.ik.ranges.lattice`), ``table_q``, ``features`` and
+``factors`` the table of first starts (:mod:`acdm.ik.seeds`); a joint is rotary where the packed
+``params`` say so (:mod:`acdm.kinematics.kernels.layout`). The hot helpers are inlined
+into the solver's loop, which copies arrays rather than swapping them: on the small
+arrays of one target, passing arrays between compiled functions and counting their
+references costs as much as the arithmetic.
 """
 
 from __future__ import annotations
@@ -23,18 +30,23 @@ import math
 import numpy as np
 from numpy.typing import NDArray
 
-from acdm.ik.kernels.rng_kernel import uniform_into
+from acdm.ik.kernels.linalg_kernel import damped, lu_solve6, normal
+from acdm.ik.kernels.ranges_kernel import FULL, TURN, lattice_point, nearest, turned, wrap
+from acdm.ik.kernels.rng_kernel import random_into
 from acdm.kinematics.kernels.jacobian_kernel import fk_jacobian
-from acdm.kinematics.kernels.jit import F1, F2, F3, I1, I2, U1, jit
+from acdm.kinematics.kernels.jit import F1, F2, F3, I1, I2, U1, jit, jit_inline
 
-__all__ = ["solve_batch", "solve_target"]
+__all__ = ["CFG_SIZE", "solve_batch", "solve_target"]
+
+#: Entries of ``cfg`` (see the module docstring).
+CFG_SIZE = 8
 
 Array = NDArray[np.float64]
 IntArray = NDArray[np.int64]
 UArray = NDArray[np.uint64]
 
 
-@jit(None)
+@jit_inline
 def _rotation_vector(M: Array, out: Array) -> None:
     """``out[3:6]`` = rotation vector of the 3×3 ``M``
     (:func:`acdm.ik.error.rotation_vector`)."""
@@ -60,7 +72,7 @@ def _rotation_vector(M: Array, out: Array) -> None:
         out[3], out[4], out[5] = k0 * sign * theta, k1 * sign * theta, k2 * sign * theta
 
 
-@jit(None)
+@jit_inline
 def _evaluate(params: Array, target: Array, scale: Array, q: Array, T: Array, J: Array,
               e: Array, M: Array) -> float:
     """Pose, Jacobian, error ``e`` and cost ``½|e·scale|²`` at ``q``."""
@@ -77,7 +89,7 @@ def _evaluate(params: Array, target: Array, scale: Array, q: Array, T: Array, J:
     return 0.5 * E
 
 
-@jit(None)
+@jit_inline
 def _converged(e: Array, weights: Array, cfg: Array) -> bool:
     ep = 0.0
     er = 0.0
@@ -89,9 +101,10 @@ def _converged(e: Array, weights: Array, cfg: Array) -> bool:
     return bool(math.sqrt(ep) <= cfg[2] * cfg[0] and math.sqrt(er) <= cfg[2] * cfg[1])
 
 
-@jit(None)
+@jit_inline
 def _stationary(g: Array, w: Array, cfg: Array) -> bool:
-    """``|J̃ᵀẽ| ≤ STATIONARY·|ẽ|`` (``g = J̃ᵀẽ`` and ``w = ẽ`` from :func:`_normal`)."""
+    """``|J̃ᵀẽ| ≤ STATIONARY·|ẽ|`` (``g = J̃ᵀẽ`` and ``w = ẽ`` from
+    :func:`~acdm.ik.kernels.linalg_kernel.normal`)."""
     g2 = 0.0
     for j in range(g.shape[0]):
         g2 += g[j] * g[j]
@@ -101,148 +114,14 @@ def _stationary(g: Array, w: Array, cfg: Array) -> bool:
     return bool(math.sqrt(g2) <= cfg[3] * math.sqrt(w2))
 
 
-@jit(None)
-def _lu_solve(A: Array, b: Array) -> None:
-    """Solve ``A x = b`` in place (``b`` becomes ``x``) by LU with partial pivoting."""
-    m = A.shape[0]
-    for c in range(m):
-        p = c
-        for r in range(c + 1, m):
-            if abs(A[r, c]) > abs(A[p, c]):
-                p = r
-        if p != c:
-            for k in range(m):
-                A[c, k], A[p, k] = A[p, k], A[c, k]
-            b[c], b[p] = b[p], b[c]
-        inv = 1.0 / A[c, c]  # as LAPACK's dgetf2: scale by the reciprocal pivot
-        for r in range(c + 1, m):
-            f = A[r, c] * inv
-            for k in range(c + 1, m):
-                A[r, k] -= f * A[c, k]
-            b[r] -= f * b[c]
-    for c in range(m - 1, -1, -1):
-        s = b[c]
-        for k in range(c + 1, m):
-            s -= A[c, k] * b[k]
-        b[c] = s / A[c, c]
-
-
-@jit(None)
-def _lu_solve6(A: Array, b: Array) -> None:
-    """:func:`_lu_solve` for 6×6 (fixed bounds: the compiler unrolls the loops). A smaller
-    system padded with zero rows and columns, λ on the diagonal and 0 on the right gives
-    the same pivots and the same solution, with zeros in the padding."""
-    for c in range(6):
-        p = c
-        for r in range(c + 1, 6):
-            if abs(A[r, c]) > abs(A[p, c]):
-                p = r
-        if p != c:
-            for k in range(6):
-                A[c, k], A[p, k] = A[p, k], A[c, k]
-            b[c], b[p] = b[p], b[c]
-        inv = 1.0 / A[c, c]
-        for r in range(c + 1, 6):
-            f = A[r, c] * inv
-            for k in range(c + 1, 6):
-                A[r, k] -= f * A[c, k]
-            b[r] -= f * b[c]
-    for c in range(5, -1, -1):
-        s = b[c]
-        for k in range(c + 1, 6):
-            s -= A[c, k] * b[k]
-        b[c] = s / A[c, c]
-
-
-@jit(None)
-def _damped(J: Array, e: Array, scale: Array, js: Array, lam: float, free: Array,
-            dq: Array, W: Array, w: Array, H: Array) -> None:
-    """``dq = S(J̃ᵀJ̃ + λI)⁻¹J̃ᵀẽ`` (task space ``SJ̃ᵀ(J̃J̃ᵀ + λI)⁻¹ẽ`` for n > 6) on the
-    scaled Jacobian with the columns of ``free == 0`` removed (``W``, ``w``, ``H``:
-    scratch of shapes ``(6, n)``, ``(6,)``, ``(min(n, 6),) * 2``)."""
-    n = J.shape[1]
-    for k in range(6):
-        w[k] = e[k] * scale[k]
-        for a in range(n):
-            W[k, a] = J[k, a] * scale[k] * js[a] * free[a]
-    if n <= 6:
-        for a in range(n):
-            g = 0.0
-            for k in range(6):
-                g += W[k, a] * w[k]
-            dq[a] = g
-            for b in range(a, n):
-                h = 0.0
-                for k in range(6):
-                    h += W[k, a] * W[k, b]
-                H[a, b] = h
-                H[b, a] = h
-            H[a, a] += lam
-        _lu_solve(H, dq)
-        for a in range(n):
-            dq[a] *= js[a]
-        return
-    for r in range(6):
-        for c in range(r, 6):
-            h = 0.0
-            for k in range(n):
-                h += W[r, k] * W[c, k]
-            H[r, c] = h
-            H[c, r] = h
-        H[r, r] += lam
-    _lu_solve(H, w)
-    for a in range(n):
-        g = 0.0
-        for k in range(6):
-            g += W[k, a] * w[k]
-        dq[a] = g * js[a]
-
-
-@jit(None)
-def _normal(J: Array, e: Array, scale: Array, js: Array, W: Array, w: Array, N: Array,
-            g: Array) -> None:
-    """The current point's normal equations, 6×6 whatever n: ``W = J̃`` (zero columns
-    past n for n < 6), ``w = ẽ``, ``g = J̃ᵀẽ`` and ``N = J̃ᵀJ̃`` (``J̃J̃ᵀ`` for n > 6);
-    computed again whenever the point moves (a step that is not finite leaves it)."""
-    n = J.shape[1]
-    for k in range(6):
-        w[k] = e[k] * scale[k]
-        for a in range(n):
-            W[k, a] = J[k, a] * scale[k] * js[a]
-    if n <= 6:
-        for a in range(6):
-            t = 0.0
-            for k in range(6):
-                t += W[k, a] * w[k]
-            g[a] = t
-            for b in range(a, 6):
-                h = 0.0
-                for k in range(6):
-                    h += W[k, a] * W[k, b]
-                N[a, b] = h
-                N[b, a] = h
-        return
-    for a in range(n):
-        t = 0.0
-        for k in range(6):
-            t += W[k, a] * w[k]
-        g[a] = t
-    for r in range(6):
-        for c in range(r, 6):
-            h = 0.0
-            for k in range(n):
-                h += W[r, k] * W[c, k]
-            N[r, c] = h
-            N[c, r] = h
-
-
-@jit(None)
+@jit_inline
 def _dls_step(J: Array, e: Array, scale: Array, js: Array, lam: float, q: Array,
-              lower: Array, upper: Array, free: Array, dq: Array, out: Array, W: Array,
-              w: Array, N: Array, g: Array, H: Array, Wb: Array, wb: Array,
+              lower: Array, upper: Array, rev: Array, free: Array, dq: Array, out: Array,
+              W: Array, w: Array, N: Array, g: Array, H: Array, Wb: Array, wb: Array,
               Hb: Array) -> None:
     """:func:`acdm.ik.lm.dls_step` for one target: the next ``q`` into ``out``, from the
-    normal equations of :func:`_normal` (``H``, ``Wb``, ``wb``, ``Hb``: scratch)."""
+    normal equations of :func:`~acdm.ik.kernels.linalg_kernel.normal` (``H``, ``Wb``,
+    ``wb``, ``Hb``: scratch; ``rev[j]`` 1 for a rotary joint)."""
     n = q.shape[0]
     for a in range(6):
         for b in range(6):
@@ -250,7 +129,7 @@ def _dls_step(J: Array, e: Array, scale: Array, js: Array, lam: float, q: Array,
         H[a, a] += lam
     for k in range(6):
         wb[k] = g[k] if n <= 6 else w[k]
-    _lu_solve6(H, wb)
+    lu_solve6(H, wb)
     if n <= 6:
         for a in range(n):
             dq[a] = wb[a] * js[a]
@@ -264,21 +143,25 @@ def _dls_step(J: Array, e: Array, scale: Array, js: Array, lam: float, q: Array,
     for j in range(n):
         free[j] = 1.0
         if (q[j] <= lower[j] and dq[j] < 0) or (q[j] >= upper[j] and dq[j] > 0):
-            free[j] = 0.0
-            blocked = True
+            x = q[j] + dq[j]
+            full = rev[j] > 0 and upper[j] - lower[j] >= FULL * TURN
+            if (not full and (x < lower[j] or x > upper[j])
+                    and not turned(x, lower[j], upper[j], rev[j] > 0)[1]):
+                free[j] = 0.0
+                blocked = True
     if blocked:
-        _damped(J, e, scale, js, lam, free, dq, Wb, wb, Hb)
+        damped(J, e, scale, js, lam, free, dq, Wb, wb, Hb)
     for j in range(n):
-        out[j] = min(max(q[j] + dq[j], lower[j]), upper[j])
+        out[j] = wrap(q[j] + dq[j], lower[j], upper[j], rev[j] > 0)
 
 
-@jit(None)
+@jit_inline
 def _copy(dst: Array, src: Array) -> None:
     for j in range(src.shape[0]):
         dst[j] = src[j]
 
 
-@jit(None)
+@jit_inline
 def _damping(method: int, f: float, cfg: Array) -> float:
     """λ at cost ``f``: :func:`acdm.ik.lm.error_damping` for LM, the fixed λ for DLS."""
     if method != 0:
@@ -291,53 +174,62 @@ def _damping(method: int, f: float, cfg: Array) -> float:
 
 @jit(None)
 def solve_target(params: Array, lower: Array, upper: Array, scale: Array, jscale: Array,
-                 weights: Array, cfg: Array, icfg: IntArray, words: UArray, target: Array,
+                 weights: Array, alpha: Array, table_q: Array, features: Array,
+                 factors: Array, cfg: Array, icfg: IntArray, ent: UArray, target: Array,
                  q0: Array, index: int, q_out: Array, stats: IntArray) -> None:
     """Solve one target; ``q_out`` gets the answer (or the best point), ``stats``
-    ``[converged, iterations, restarts used]``."""
+    ``[converged, iterations, restarts used]``.
+
+    ``ent`` holds the seed's 32-bit words and one slot for the target index.
+    """
     n = q0.shape[0]
     method, max_it, restarts, window = icfg[0], icfg[1], icfg[2], icfg[3]
-    ent = np.empty(words.shape[0] + 2, dtype=np.uint64)
-    ent[:words.shape[0]] = words
-    ent[-2] = np.uint64(index)
-    q, qn, best = np.empty(n), np.empty(n), np.empty(n)
-    free, dq = np.empty(n), np.empty(n)
+    mx, m = max(n, 6), min(n, 6)
+    # separate arrays, not views of one scratch: each view costs reference counting
+    q, qn, best, free, dq = np.empty(n), np.empty(n), np.empty(n), np.empty(n), np.empty(n)
+    phi, rev = np.empty(n), np.empty(n)
     T, Tn, M = np.empty((4, 4)), np.empty((4, 4)), np.empty((3, 3))
     J, Jn = np.empty((6, n)), np.empty((6, n))
-    e, en = np.empty(6), np.empty(6)
-    m = min(n, 6)
-    W, w, g = np.zeros((6, max(n, 6))), np.empty(6), np.empty(max(n, 6))
-    N, H, Wb, wb, Hb = (np.empty((6, 6)), np.empty((6, 6)), np.empty((6, n)), np.empty(6),
-                        np.empty((m, m)))
-    if icfg[4]:
-        for j in range(n):
-            q[j] = min(max(q0[j], lower[j]), upper[j])
+    e, en, w, wb, g = np.empty(6), np.empty(6), np.empty(6), np.empty(6), np.empty(mx)
+    W, Wb = np.zeros((6, mx)), np.empty((6, n))
+    N, H, Hb = np.empty((6, 6)), np.empty((6, 6)), np.empty((m, m))
+    dist = np.empty(features.shape[1])
+    ent[ent.shape[0] - 1] = np.uint64(index)
+    iterations, attempt, in_attempt = 0, 0, 0
+    for j in range(n):
+        rev[j] = 1.0 if params[2 + j] == 0.0 else 0.0
+    seeded = False
+    if icfg[4] == 0:  # the nearest entry of the table of starts
+        _copy(q, table_q[nearest(features, factors, target, dist)])
     else:
-        ent[-1] = np.uint64(0)
-        uniform_into(ent, lower, upper, q)
+        for j in range(n):
+            q[j] = wrap(q0[j], lower[j], upper[j], rev[j] > 0)
     f = _evaluate(params, target, scale, q, T, J, e, M)
-    _normal(J, e, scale, jscale, W, w, N, g)
+    normal(J, e, scale, jscale, W, w, N, g)
     lam = _damping(method, f, cfg)
     _copy(best, q)
     best_f = f
     done = _converged(e, weights, cfg)
-    iterations, attempt, in_attempt = 0, 0, 0
     window_f = f
     while not done:
-        _dls_step(J, e, scale, jscale, lam, q, lower, upper, free, dq, qn, W, w, N, g, H,
-                  Wb, wb, Hb)
+        _dls_step(J, e, scale, jscale, lam, q, lower, upper, rev, free, dq, qn, W, w, N, g,
+                  H, Wb, wb, Hb)
         fn = _evaluate(params, target, scale, qn, Tn, Jn, en, M)
         # LM takes every finite step (a step that is not finite ends the attempt);
         # DLS every step
         accept = method != 0 or math.isfinite(fn)
         stalled = not accept
-        if accept:
-            q, qn = qn, q
-            T, Tn = Tn, T
-            J, Jn = Jn, J
-            e, en = en, e
+        if accept:  # copied, not swapped: swapping arrays costs reference counting
+            _copy(q, qn)
+            _copy(e, en)
+            for r in range(4):
+                for c in range(4):
+                    T[r, c] = Tn[r, c]
+            for r in range(6):
+                for c in range(n):
+                    J[r, c] = Jn[r, c]
             f = fn
-            _normal(J, e, scale, jscale, W, w, N, g)
+            normal(J, e, scale, jscale, W, w, N, g)
             lam = _damping(method, f, cfg)
         iterations += 1
         in_attempt += 1
@@ -359,10 +251,12 @@ def solve_target(params: Array, lower: Array, upper: Array, scale: Array, jscale
         if attempt >= restarts:
             break
         attempt += 1
-        ent[-1] = np.uint64(attempt)
-        uniform_into(ent, lower, upper, q)
+        if not seeded:
+            random_into(ent, phi)
+            seeded = True
+        lattice_point(phi, attempt, alpha, lower, upper, q)
         f = _evaluate(params, target, scale, q, T, J, e, M)
-        _normal(J, e, scale, jscale, W, w, N, g)
+        normal(J, e, scale, jscale, W, w, N, g)
         lam = _damping(method, f, cfg)
         in_attempt = 0
         window_f = f
@@ -376,11 +270,14 @@ def solve_target(params: Array, lower: Array, upper: Array, scale: Array, jscale
     stats[0], stats[1], stats[2] = (1 if done else 0), iterations, attempt
 
 
-@jit((F1, F1, F1, F1, F1, F1, F1, I1, U1, F3, F2, I1, F2, I2))
+@jit((F1, F1, F1, F1, F1, F1, F1, F2, F2, F1, F1, I1, U1, F3, F2, I1, F2, I2))
 def solve_batch(params: Array, lower: Array, upper: Array, scale: Array, jscale: Array,
-                weights: Array, cfg: Array, icfg: IntArray, words: UArray, targets: Array,
+                weights: Array, alpha: Array, table_q: Array, features: Array,
+                factors: Array, cfg: Array, icfg: IntArray, words: UArray, targets: Array,
                 q0: Array, indices: IntArray, q_out: Array, stats: IntArray) -> None:
     """Every target in turn (``q0`` ``(N, n)``, read only when ``icfg[4]``)."""
+    ent = np.empty(words.shape[0] + 1, dtype=np.uint64)
+    ent[:words.shape[0]] = words
     for i in range(targets.shape[0]):
-        solve_target(params, lower, upper, scale, jscale, weights, cfg, icfg, words,
-                     targets[i], q0[i], indices[i], q_out[i], stats[i])
+        solve_target(params, lower, upper, scale, jscale, weights, alpha, table_q, features,
+                     factors, cfg, icfg, ent, targets[i], q0[i], indices[i], q_out[i], stats[i])
