@@ -150,8 +150,8 @@ class IKBatch:
 
 def solve_chains(batch: IKBatch, chains: Sequence[tuple[Array, Array, Array, Array, float]],
                  todo: IntArray, seed: int, stop: bool = True,
-                 index: IntArray | None = None, q0: Array | None = None,
-                 table: bool = False) -> tuple[Array, IntArray]:
+                 index: IntArray | None = None, table: bool = False
+                 ) -> tuple[Array, IntArray]:
     """IK of every asked-for (chain, target) pair (:func:`solve_many`).
 
     Args:
@@ -161,10 +161,9 @@ def solve_chains(batch: IKBatch, chains: Sequence[tuple[Array, Array, Array, Arr
         seed: The seed of the restarts' draws.
         stop: Skip a chain's later targets after a failure.
         index: ``(C, T)`` the draw index of each pair (default: the target's position).
-        q0: ``(C, T, n_max)`` each pair's start (default:
-            :func:`acdm.design.starts.start` of ``seed`` and the target's position).
         table: Start from the nearest pose of each chain's table of starts, as
-            :mod:`acdm.ik` does without a ``q0`` (the first attempt), instead of ``q0``.
+            :mod:`acdm.ik` does without a ``q0`` (the first attempt), instead of
+            :func:`acdm.design.starts.start` of ``seed`` and the target's position.
 
     Returns:
         ``q`` ``(C, T, n_max)`` and ``stats`` ``(C, T, 3)`` (see :func:`solve_many`).
@@ -184,12 +183,11 @@ def solve_chains(batch: IKBatch, chains: Sequence[tuple[Array, Array, Array, Arr
     jscale = cat([np.where(rev, 1.0, L) for _, _, _, rev, L in chains]) if C else np.zeros(0)
     draws = np.tile(np.arange(T), (C, 1)) if index is None else index
     alpha = cat([lattice(n) for n in sizes]) if C else np.zeros(0)
-    if q0 is None:
-        q0 = np.zeros((C, T, max(n_max, 1)))
-        for c, (_, lo, hi, _, _) in enumerate(chains):
-            for t in range(T):
-                if todo[c, t]:
-                    q0[c, t, :lo.shape[0]] = start(seed, t, lo, hi)
+    q0 = np.zeros((C, T, max(n_max, 1)))  # not read when starting from the tables
+    for c, (_, lo, hi, _, _) in enumerate([] if table else chains):
+        for t in range(T):
+            if todo[c, t]:
+                q0[c, t, :lo.shape[0]] = start(seed, t, lo, hi)
     toff = np.zeros(C + 1, dtype=np.int64)
     tables, features = np.zeros((0, max(n_max, 1))), np.zeros((12, 0))
     if table and C:
