@@ -142,25 +142,24 @@ class RangeCheck:
                    (MAX_INPUT,) * n)
 
     def gate(self, mode: CheckLimits) -> RangeGate:
-        """The check for ``mode`` in the form the kinematics kernels take (kept: one per
-        mode).
+        """The check for ``mode`` in the form the kinematics kernels take.
 
         Raises:
             ModelError: An unknown ``mode``.
         """
-        gates = self._gates
-        found = gates.get(mode)
+        found = self.gates.get(mode)
         if found is None:
-            if mode not in CHECK_LIMITS:
-                check_ranges(self, (), mode)  # raises the error that names the modes
-            lower, upper = ((self.bound_lower, self.bound_upper) if mode == "ignore"
-                            else (self.lower, self.upper))
-            found = gates[mode] = RangeGate(self, mode, np.array(lower + upper))
+            check_ranges(self, (), mode)  # raises the error that names the modes
+            raise AssertionError(f"internal: no range gate for {mode!r}")
         return found
 
     @cached_property
-    def _gates(self) -> dict[str, RangeGate]:
-        return {}
+    def gates(self) -> dict[str, RangeGate]:
+        """One :class:`RangeGate` per mode of :data:`CHECK_LIMITS` (made once)."""
+        both = np.array(self.lower + self.upper)
+        free = np.array(self.bound_lower + self.bound_upper)
+        return {"warn": RangeGate(self, "warn", both), "error": RangeGate(self, "error", both),
+                "ignore": RangeGate(self, "ignore", free)}
 
 
 @dataclass(frozen=True, eq=False)

@@ -21,7 +21,7 @@ from numpy.typing import ArrayLike, NDArray
 from acdm.algebra.structure import closes_loops
 from acdm.errors import NotSupportedError
 from acdm.kinematics import evaluate, forward
-from acdm.kinematics.limits import CheckLimits, RangeGate, check_ranges
+from acdm.kinematics.limits import CheckLimits, check_ranges
 from acdm.kinematics.model import KinematicModel, build_model
 from acdm.robots.base import RobotBase
 
@@ -110,8 +110,7 @@ class Robot(RobotBase):
         :data:`acdm.exact.MAX_INPUT` is a :class:`~acdm.errors.ModelError` in every mode
         (so that every result is finite)."""
         # the compiled kernels check the ranges as they read q
-        gate = self._gates.get(check_limits) or self.range_check.gate(check_limits)
-        return evaluate.fkine(self.model, q, end_effector, gate)
+        return evaluate.fkine(self.model, q, end_effector, self.range_check.gate(check_limits))
 
     def fkine_all(self, q: ArrayLike, *, check_limits: CheckLimits = "warn"
                   ) -> NDArray[np.float64]:
@@ -149,11 +148,6 @@ class Robot(RobotBase):
             self._symbolic_models[key] = symbolic_model(
                 self.description, self.model, simplify=simplify, end_effector=end_effector)
         return self._symbolic_models[key]
-
-    @cached_property
-    def _gates(self) -> dict[str, RangeGate]:
-        """The range check in each mode, looked up once per call of fkine and jacob0."""
-        return {mode: self.range_check.gate(mode) for mode in ("warn", "error", "ignore")}
 
     @cached_property
     def _symbolic_models(self) -> dict[tuple[bool, str], SymbolicModel]:
@@ -276,8 +270,7 @@ class Robot(RobotBase):
         ``v`` (tool origin, length unit) then ``ω`` (rad); for a tree, columns of joints
         off the end effector's branch are zero."""
         # the compiled kernels check the ranges as they read q
-        gate = self._gates.get(check_limits) or self.range_check.gate(check_limits)
-        return evaluate.jacob0(self.model, q, end_effector, gate)
+        return evaluate.jacob0(self.model, q, end_effector, self.range_check.gate(check_limits))
 
     def jacobe(self, q: ArrayLike, end_effector: str | int | None = None, *,
                check_limits: CheckLimits = "warn") -> NDArray[np.float64]:
