@@ -31,10 +31,9 @@ from acdm.design.numeric import NumericChain, numeric_kit
 from acdm.dynamics.bodies import as_gravity
 from acdm.ik.batch import no_solution
 from acdm.ik.bounds import chain_bounds, out_of_reach
-from acdm.ik.error import masked_errors, pose_error
 from acdm.ik.options import make_options
 from acdm.kinematics.compiled import CompiledChain
-from acdm.kinematics.kernels.layout import unpack
+from acdm.kinematics.kernels.layout import KIND_R, unpack
 from acdm.kinematics.kernels.numpy_kernels import fk_jacobian_batch
 from acdm.kinematics.singularity import manipulability
 
@@ -119,17 +118,43 @@ def _beyond(chain: NumericChain, problem: Any) -> dict[int, tuple[str, str]]:
     return out
 
 
-def _reached(chain: NumericChain, targets: Array, weights: Array, tol: Array, Q: Array
-             ) -> tuple[NDArray[np.bool_], Array, Array]:
-    """Whether each ``Q[k]`` puts the tool on ``targets[k]`` (within ``tol[k]``), by the
-    numpy forward kinematics, and the errors."""
-    T = chain.tool(chain.moved_frames(Q))
-    ep, er = np.empty(len(Q)), np.empty(len(Q))
-    for k in range(len(Q)):
-        a, b = masked_errors(pose_error(T[k:k + 1], targets[k:k + 1]), weights[k])
-        ep[k], er[k] = float(a[0]), float(b[0])
-    ok = (ep <= tol[:, 0]) & (er <= tol[:, 1])
-    return ok, ep, er
+def _may_be_beyond(chains: Sequence[NumericChain], problem: Any) -> NDArray[np.bool_]:
+    """``(C,)``: whether a bound of :func:`_beyond` may exclude a target of each chain,
+    for all chains at once, with a margin (a chain not marked has no target out of
+    reach; the marked ones go through :func:`_beyond`, the IK's own test).
+
+    The reach bound is tested on the distances with a relative margin of ``1e-7``; the
+    parallel-axes bounds apply only when every rotary axis at ``q = 0`` is parallel to
+    the first (``|cos| ≥ 1 − 1e-6`` here, where the IK asks ``|sin| ≤ 1e-12``)."""
+    targets = problem.task.targets
+    C = len(chains)
+    if not C or not targets:
+        return np.zeros(C, dtype=bool)
+    P = np.stack([t.pose[:3, 3] for t in targets])
+    weighed = np.array([all(m > 0 for m in t.mask[:3]) for t in targets])
+    tol = np.array([t.tol_position for t in targets])
+    origin = np.stack([ch.consts[0, :3, 3] for ch in chains])
+    reach = np.array([ch.reach for ch in chains])
+    dist = np.linalg.norm(P[None] - origin[:, None], axis=-1)
+    limit = reach[:, None] * (1 + 1e-9) + tol[None] - 1e-7 * np.maximum(reach, 1.0)[:, None]
+    out: NDArray[np.bool_] = np.any(weighed[None] & (dist > limit), axis=1)
+    groups: dict[bytes, list[int]] = {}
+    for k, ch in enumerate(chains):
+        groups.setdefault(ch.kinds.tobytes(), []).append(k)
+    for rows in groups.values():
+        kinds = chains[rows[0]].kinds
+        rot = np.flatnonzero(kinds == KIND_R)
+        if rot.size == 0:
+            continue
+        consts = np.stack([chains[k].consts for k in rows])
+        R = consts[:, 0, :3, :3]
+        z = np.empty((len(rows), kinds.shape[0], 3))
+        for j in range(kinds.shape[0]):  # the axes at q = 0 (no joint moves a frame)
+            z[:, j] = R[:, :, 2]
+            R = R @ consts[:, j + 1, :3, :3]
+        cos = np.einsum("ck,cjk->cj", z[:, rot[0]], z[:, rot])
+        out[rows] |= np.all(np.abs(cos) >= 1 - 1e-6, axis=1)
+    return out
 
 
 def _box_points(chain: NumericChain, F: Array) -> Array:
@@ -166,25 +191,25 @@ def evaluate_chains(problem: Any, candidates: Sequence[Candidate],
     checks = checks or Checks()
     batch = task_batch(problem)
     n = len(task.targets)
-    gravity = as_gravity(task.gravity)
-    com = np.array(task.payload_com)
-    allowed = 1.0 - task.torque_margin
     states = []
     out: list[dict[str, Any] | None] = [None] * len(candidates)
-    for k, c in enumerate(candidates):
-        chain = kit.chain(c)
-        unknown = [name for name, r in zip(_joint_names(c), chain.rated, strict=True)
-                   if np.isnan(r)]
-        if unknown:
+    chains = [kit.chain(c) for c in candidates]
+    marked = _may_be_beyond(chains, problem)
+    for k, (c, chain) in enumerate(zip(candidates, chains, strict=True)):
+        if np.isnan(chain.rated).any():
+            unknown = [name for name, r in zip(_joint_names(c), chain.rated, strict=True)
+                       if np.isnan(r)]
             out[k] = {"stage": "ratings", "reason": f"the rated torque of "
                       f"{', '.join(unknown)} is unknown, so the torque check cannot be made"}
             continue
         st = _State(c, chain, n)
-        st.why.update(_beyond(chain, problem))
+        if marked[k]:
+            st.why.update(_beyond(chain, problem))
         if st.why:  # a target out of reach: nothing to solve
             out[k] = _record(problem, st, checks)
             continue
         states.append((k, st))
+    ctx = _Context(problem, batch)
     for attempt in range(task.ik.attempts):
         active = [(k, st) for k, st in states if st.pending()]
         if not active:
@@ -195,16 +220,31 @@ def evaluate_chains(problem: Any, candidates: Sequence[Candidate],
             pending = st.pending()
             todo[row, pending] = 1
             draws[row, pending] = _draw_index(task, pending)
-        q, stats = solve_chains(batch, [(st.chain.params, st.chain.lower, st.chain.upper,
-                                         st.chain.kinds == 0, st.chain.length_scale)
-                                        for _, st in active], todo, task.ik.seed + attempt,
-                                stop=attempt == 0, index=draws, table=attempt == 0)
+        q, stats, errors = solve_chains(
+            batch, [(st.chain.params, st.chain.lower, st.chain.upper, st.chain.kinds == 0,
+                     st.chain.length_scale) for _, st in active], todo,
+            task.ik.seed + attempt, stop=attempt == 0, index=draws, table=attempt == 0)
         for row, (_, st) in enumerate(active):
-            _check(problem, st, batch, q[row], stats[row], todo[row], gravity, com, allowed,
-                   checks)
+            _check(ctx, st, q[row], stats[row], errors[row], todo[row], checks)
     for k, st in states:
         out[k] = _record(problem, st, checks)
     return [o if o is not None else {} for o in out]
+
+
+class _Context:
+    """What :func:`_check` reads of the task, made once per batch."""
+
+    def __init__(self, problem: Any, batch: IKBatch) -> None:
+        task = problem.task
+        self.problem, self.task, self.batch = problem, task, batch
+        self.unit = unit = problem.inventory.length_unit
+        self.gravity = as_gravity(task.gravity)
+        self.com = np.array(task.payload_com)
+        self.allowed = 1.0 - task.torque_margin
+        self.label = [f"{t.name} at {_vec(t.pose[:3, 3])} {unit} was not reached: "
+                      for t in task.targets]
+        self.options = [make_options(tol=(t.tol_position, t.tol_rotation),
+                                     restarts=task.ik.restarts) for t in task.targets]
 
 
 def _draw_index(task: Any, pending: list[int]) -> list[int]:
@@ -224,48 +264,28 @@ def _joint_names(c: Candidate) -> list[str]:
     return [name for name, kind in zip(c.names, c.kinds, strict=True) if kind != "L"]
 
 
-def _check(problem: Any, st: _State, batch: IKBatch, q: Array, stats: NDArray[np.int64],
-           todo: NDArray[np.int64], gravity: Array, com: Array, allowed: float,
-           checks: Checks) -> None:
-    task, chain = problem.task, st.chain
-    unit = problem.inventory.length_unit
+def _check(ctx: _Context, st: _State, q: Array, stats: NDArray[np.int64], errors: Array,
+           todo: NDArray[np.int64], checks: Checks) -> None:
+    task, chain, unit = ctx.task, st.chain, ctx.unit
+    gravity, com, allowed = ctx.gravity, ctx.com, ctx.allowed
     dof = chain.dof
-    tried = [i for i in range(len(todo)) if todo[i] and stats[i, 0] >= 0]
-    if not tried:
-        return
-    Q = q[tried, :dof]  # rotary values nearest the start, as the IK reports them
-    # success is decided on the returned q, as the IK does (the kernel's forward
-    # kinematics on the same compiled chain); the errors of a failure are computed again
-    # for its reason
-    ok = stats[tried, 0] >= 1
-    ep, er = np.zeros(len(tried)), np.zeros(len(tried))
-    rest = np.flatnonzero(~ok)
-    if rest.size:
-        rows = [tried[j] for j in rest]
-        ok_rest, ep[rest], er[rest] = _reached(
-            chain, batch.targets[rows], batch.weights[rows],
-            np.array([[task.targets[i].tol_position, task.targets[i].tol_rotation]
-                      for i in rows]), Q[rest])
-        ok[rest] = ok_rest
     solved = []
-    for j, i in enumerate(tried):
-        target = task.targets[i]
-        if not ok[j]:
+    for i in range(todo.shape[0]):
+        if not todo[i] or stats[i, 0] < 0:
+            continue
+        x = q[i, :dof]  # rotary values nearest the start, as the IK reports them
+        if stats[i, 0] == 0:  # not reached: success is decided on the returned q, by
+            # the kernel's forward kinematics, as the IK does; errors of that point
             if i not in st.why:
-                attempts = task.ik.restarts + 1
-                tp, tr = target.tol_position, target.tol_rotation
-                why = ("the solver converged but forward kinematics of the returned q gives "
-                       f"err_pos = {ep[j]:.3g} {unit}, err_rot = {er[j]:.3g} rad, above "
-                       "tolerance") if stats[i, 0] == 1 else no_solution(
-                    attempts, float(ep[j]), float(er[j]),
-                    make_options(tol=(tp, tr), restarts=task.ik.restarts), unit)
-                st.why[i] = ("ik", f"{target.name} at {_vec(target.pose[:3, 3])} {unit} was "
-                             f"not reached: {why}")
+                ep, er = float(errors[i, 0]), float(errors[i, 1])
+                why = no_solution(task.ik.restarts + 1, ep, er, ctx.options[i], unit)
+                st.why[i] = ("ik", ctx.label[i] + why)
             continue
-        if np.any(Q[j] < chain.lower - _TOL) or np.any(Q[j] > chain.upper + _TOL):
-            st.why[i] = ("limits", f"the IK solution for {target.name} leaves the joint ranges")
+        if np.any(x < chain.lower - _TOL) or np.any(x > chain.upper + _TOL):
+            st.why[i] = ("limits", f"the IK solution for {task.targets[i].name} leaves the "
+                         "joint ranges")
             continue
-        solved.append((i, Q[j]))
+        solved.append((i, x))
     if not solved:
         return
     Qs = np.stack([x for _, x in solved])
@@ -284,7 +304,7 @@ def _check(problem: Any, st: _State, batch: IKBatch, q: Array, stats: NDArray[np
                          f"{row[worst] * r:.4g} {u}, more than {allowed * r:.4g} {u} (rated "
                          f"{r:.4g} {u} less the {task.torque_margin:.0%} margin)")
             continue
-        box = None if box_points is None else _outside(problem, box_points[k])
+        box = None if box_points is None else _outside(ctx.problem, box_points[k])
         if box is not None:
             at, where = box
             names_all = st.candidate.names

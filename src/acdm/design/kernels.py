@@ -39,12 +39,13 @@ IntArray = NDArray[np.int64]
 
 
 @jit((F1, I1, F1, F1, F1, F1, I1, F1, F2, I1, F2, F2, F2, I1, U1, F3, F3, I2, I2, BOOL, F3,
-      I3))
+      I3, F3))
 def solve_many(params: Array, poff: IntArray, lower: Array, upper: Array, jscale: Array,
                alpha: Array, loff: IntArray, length: Array, tables: Array, toff: IntArray,
                features: Array, weights: Array, cfg: Array, icfg: IntArray,
                words: NDArray[np.uint64], targets: Array, q0: Array, index: IntArray,
-               todo: IntArray, stop: bool, q_out: Array, stats: IntArray) -> None:
+               todo: IntArray, stop: bool, q_out: Array, stats: IntArray, errors: Array
+               ) -> None:
     """Solve every ``todo[c, t] != 0`` pair.
 
     Args:
@@ -117,6 +118,7 @@ def solve_many(params: Array, poff: IntArray, lower: Array, upper: Array, jscale
                         ep += e6[k] * e6[k]
                     if weights[t, k + 3] > 0:
                         er += e6[k + 3] * e6[k + 3]
+                errors[c, t, 0], errors[c, t, 1] = math.sqrt(ep), math.sqrt(er)
                 if math.sqrt(ep) <= cfg[t, 0] and math.sqrt(er) <= cfg[t, 1]:
                     stats[c, t, 0] = 2
                 else:
@@ -151,7 +153,7 @@ class IKBatch:
 def solve_chains(batch: IKBatch, chains: Sequence[tuple[Array, Array, Array, Array, float]],
                  todo: IntArray, seed: int, stop: bool = True,
                  index: IntArray | None = None, table: bool = False
-                 ) -> tuple[Array, IntArray]:
+                 ) -> tuple[Array, IntArray, Array]:
     """IK of every asked-for (chain, target) pair (:func:`solve_many`).
 
     Args:
@@ -166,11 +168,13 @@ def solve_chains(batch: IKBatch, chains: Sequence[tuple[Array, Array, Array, Arr
             :func:`acdm.design.starts.start` of ``seed`` and the target's position.
 
     Returns:
-        ``q`` ``(C, T, n_max)`` and ``stats`` ``(C, T, 3)`` (see :func:`solve_many`).
+        ``q`` ``(C, T, n_max)``, ``stats`` ``(C, T, 3)`` and ``errors`` ``(C, T, 2)``
+        (see :func:`solve_many`).
     """
     C, T = len(chains), batch.targets.shape[0]
     sizes = [int(lo.shape[0]) for _, lo, _, _, _ in chains]
     n_max = max(sizes, default=0)
+    width = max(n_max, 1)
     poff = np.zeros(C + 1, dtype=np.int64)
     loff = np.zeros(C + 1, dtype=np.int64)
     poff[1:] = np.cumsum([p.shape[0] for p, *_ in chains])
@@ -179,29 +183,36 @@ def solve_chains(batch: IKBatch, chains: Sequence[tuple[Array, Array, Array, Arr
     params = cat([p for p, *_ in chains]) if C else np.zeros(0)
     lower = cat([lo for _, lo, _, _, _ in chains]) if C else np.zeros(0)
     upper = cat([hi for _, _, hi, _, _ in chains]) if C else np.zeros(0)
+    rev = cat([r for _, _, _, r, _ in chains]).astype(bool) if C else np.zeros(0, dtype=bool)
     length = np.array([L for *_, L in chains], dtype=np.float64)
-    jscale = cat([np.where(rev, 1.0, L) for _, _, _, rev, L in chains]) if C else np.zeros(0)
+    jscale = np.where(rev, 1.0, np.repeat(length, sizes))
     draws = np.tile(np.arange(T), (C, 1)) if index is None else index
     alpha = cat([lattice(n) for n in sizes]) if C else np.zeros(0)
-    q0 = np.zeros((C, T, max(n_max, 1)))  # not read when starting from the tables
+    # the chains' values padded to (C, width): a padding entry is never rotary
+    col = np.arange(width)
+    inside = col[None, :] < np.array(sizes, dtype=np.int64)[:, None]
+    LO, HI, REV = np.zeros((C, width)), np.zeros((C, width)), np.zeros((C, width), bool)
+    LO[inside], HI[inside], REV[inside] = lower, upper, rev
+    q0 = np.zeros((C, T, width))  # not read when starting from the tables
     for c, (_, lo, hi, _, _) in enumerate([] if table else chains):
         for t in range(T):
             if todo[c, t]:
                 q0[c, t, :lo.shape[0]] = start(seed, t, lo, hi)
     toff = np.zeros(C + 1, dtype=np.int64)
-    tables, features = np.zeros((0, max(n_max, 1))), np.zeros((12, 0))
+    tables, features = np.zeros((0, width)), np.zeros((12, 0))
     if table and C:
         made = [start_table(CompiledChain("", *unpack(p), p), lo, hi)
                 for p, lo, hi, _, _ in chains]
         toff[1:] = np.cumsum([m.q.shape[0] for m in made])
-        tables = np.zeros((int(toff[-1]), max(n_max, 1)))
+        tables = np.zeros((int(toff[-1]), width))
         for c, m in enumerate(made):
             tables[toff[c]:toff[c + 1], :m.q.shape[1]] = m.q
         features = np.ascontiguousarray(np.concatenate([m.features for m in made], axis=1))
     icfg = batch.icfg.copy()
     icfg[4] = 0 if table else 1
-    q = np.zeros((C, T, max(n_max, 1)))
+    q = np.zeros((C, T, width))
     stats = np.zeros((C, T, 3), dtype=np.int64)
+    errors = np.zeros((C, T, 2))
     solve_many(np.ascontiguousarray(params, dtype=np.float64), poff,
                np.ascontiguousarray(lower, dtype=np.float64),
                np.ascontiguousarray(upper, dtype=np.float64),
@@ -210,13 +221,11 @@ def solve_chains(batch: IKBatch, chains: Sequence[tuple[Array, Array, Array, Arr
                features, batch.weights, batch.cfg, icfg, seed_words(int(seed)), batch.targets,
                np.ascontiguousarray(q0, dtype=np.float64),
                np.ascontiguousarray(draws, dtype=np.int64),
-               np.ascontiguousarray(todo, dtype=np.int64), bool(stop), q, stats)
-    for c, (_, lo, hi, rev, _) in enumerate(chains):
-        # rotary values by whole turns nearest the start (without one, the middle of the
-        # range), as acdm.ik returns them
-        n = lo.shape[0]
-        ref = 0.5 * (lo + hi) if table else q0[c, :, :n]
-        moved = q[c, :, :n] + np.round((ref - q[c, :, :n]) / (2 * np.pi)) * 2 * np.pi
-        ok = np.asarray(rev, dtype=bool) & (moved >= lo) & (moved <= hi)
-        q[c, :, :n] = np.where(ok, moved, q[c, :, :n])
-    return q, stats
+               np.ascontiguousarray(todo, dtype=np.int64), bool(stop), q, stats, errors)
+    # rotary values by whole turns nearest the start (without one, the middle of the
+    # range), as acdm.ik returns them; every chain at once (padding entries stay)
+    ref = np.broadcast_to((0.5 * (LO + HI))[:, None, :], q.shape) if table else q0
+    moved = q + np.round((ref - q) / (2 * np.pi)) * 2 * np.pi
+    ok = REV[:, None, :] & (moved >= LO[:, None, :]) & (moved <= HI[:, None, :])
+    q = np.where(ok, moved, q)
+    return q, stats, errors
