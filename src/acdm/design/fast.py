@@ -28,6 +28,7 @@ from numpy.typing import NDArray
 from acdm.design.enumerate import Candidate
 from acdm.design.kernels import IKBatch, solve_chains
 from acdm.design.numeric import NumericChain, numeric_kit
+from acdm.design.stacked import Stack, shape_key
 from acdm.dynamics.bodies import as_gravity
 from acdm.ik.batch import no_solution
 from acdm.ik.bounds import chain_bounds, out_of_reach
@@ -157,30 +158,6 @@ def _may_be_beyond(chains: Sequence[NumericChain], problem: Any) -> NDArray[np.b
     return out
 
 
-def _box_points(chain: NumericChain, F: Array) -> Array:
-    """``(N, M + 2, 3)``: the base origin, every module's output frame and the tool, at
-    the poses of :meth:`NumericChain.moved_frames` ``F``."""
-    mods = chain.points(F, chain.junction_joint, chain.junction_local)
-    N = F.shape[0]
-    out: Array = np.concatenate([np.zeros((N, 1, 3)), mods, chain.tool(F)[:, None, :3, 3]],
-                                axis=1)
-    return out
-
-
-def _outside(problem: Any, points: Array) -> tuple[int, str] | None:
-    """The first of ``points`` (:func:`_box_points` of one pose) outside the workspace
-    box — ``(−1, where)`` the base, ``(k, where)`` module ``k``'s output frame, ``(M,
-    where)`` the tool — or ``None``."""
-    box = problem.task.workspace
-    lo, hi = np.array(box[0]), np.array(box[1])
-    slack = _TOL * max(1.0, float(np.abs(np.concatenate([lo, hi])).max()))
-    bad = np.any((points < lo - slack) | (points > hi + slack), axis=1)
-    if not bad.any():
-        return None
-    k = int(np.argmax(bad))
-    return k - 1, f"{_vec(points[k])} {problem.inventory.length_unit}"
-
-
 def evaluate_chains(problem: Any, candidates: Sequence[Candidate],
                     checks: Checks | None = None) -> list[dict[str, Any]]:
     """Evaluate serial candidates (module docstring); one dict per candidate with the
@@ -224,15 +201,16 @@ def evaluate_chains(problem: Any, candidates: Sequence[Candidate],
             batch, [(st.chain.params, st.chain.lower, st.chain.upper, st.chain.kinds == 0,
                      st.chain.length_scale) for _, st in active], todo,
             task.ik.seed + attempt, stop=attempt == 0, index=draws, table=attempt == 0)
-        for row, (_, st) in enumerate(active):
-            _check(ctx, st, q[row], stats[row], errors[row], todo[row], checks)
+        solved = [(st, i, x) for row, (_, st) in enumerate(active)
+                  for i, x in _reached(ctx, st, q[row], stats[row], errors[row], todo[row])]
+        _statics(ctx, solved, checks)
     for k, st in states:
         out[k] = _record(problem, st, checks)
     return [o if o is not None else {} for o in out]
 
 
 class _Context:
-    """What :func:`_check` reads of the task, made once per batch."""
+    """What the checks read of the task, made once per batch."""
 
     def __init__(self, problem: Any, batch: IKBatch) -> None:
         task = problem.task
@@ -245,6 +223,11 @@ class _Context:
                       for t in task.targets]
         self.options = [make_options(tol=(t.tol_position, t.tol_rotation),
                                      restarts=task.ik.restarts) for t in task.targets]
+        self.box = None
+        if task.workspace is not None:
+            lo, hi = np.array(task.workspace[0]), np.array(task.workspace[1])
+            slack = _TOL * max(1.0, float(np.abs(np.concatenate([lo, hi])).max()))
+            self.box = (lo - slack, hi + slack)
 
 
 def _draw_index(task: Any, pending: list[int]) -> list[int]:
@@ -264,10 +247,11 @@ def _joint_names(c: Candidate) -> list[str]:
     return [name for name, kind in zip(c.names, c.kinds, strict=True) if kind != "L"]
 
 
-def _check(ctx: _Context, st: _State, q: Array, stats: NDArray[np.int64], errors: Array,
-           todo: NDArray[np.int64], checks: Checks) -> None:
+def _reached(ctx: _Context, st: _State, q: Array, stats: NDArray[np.int64], errors: Array,
+             todo: NDArray[np.int64]) -> list[tuple[int, Array]]:
+    """The targets of one candidate this attempt reached within the joint ranges, with
+    their solutions; the others' reasons go to ``st.why``."""
     task, chain, unit = ctx.task, st.chain, ctx.unit
-    gravity, com, allowed = ctx.gravity, ctx.com, ctx.allowed
     dof = chain.dof
     solved = []
     for i in range(todo.shape[0]):
@@ -286,39 +270,65 @@ def _check(ctx: _Context, st: _State, q: Array, stats: NDArray[np.int64], errors
                          "joint ranges")
             continue
         solved.append((i, x))
-    if not solved:
+    return solved
+
+
+def _statics(ctx: _Context, solved: list[tuple[_State, int, Array]], checks: Checks
+             ) -> None:
+    """The checks of the solutions ``(candidate, target, q)`` of one attempt: gravity
+    torques within the ratings less the margin, the workspace box, collisions; rows of
+    one chain shape computed together (:class:`~acdm.design.stacked.Stack`)."""
+    groups: dict[tuple[bytes, int, int], list[int]] = {}
+    for r, (st, _, _) in enumerate(solved):
+        groups.setdefault(shape_key(st.chain), []).append(r)
+    task = ctx.task
+    for rows in groups.values():
+        stack = Stack([solved[r][0].chain for r in rows], np.stack([solved[r][2]
+                                                                   for r in rows]))
+        tau = stack.gravload(ctx.gravity, task.payload_kg, ctx.com)
+        ratio = np.abs(tau) / np.stack([solved[r][0].chain.rated for r in rows])
+        outside = None
+        if ctx.box is not None:
+            points = stack.box_points()
+            bad = np.any((points < ctx.box[0]) | (points > ctx.box[1]), axis=2)
+            outside = (points, bad)
+        for k, r in enumerate(rows):
+            st, i, x = solved[r]
+            _decide(ctx, st, i, x, ratio[k], None if outside is None else
+                    (outside[0][k], outside[1][k]), checks)
+
+
+def _decide(ctx: _Context, st: _State, i: int, x: Array, row: Array,
+            box: tuple[Array, NDArray[np.bool_]] | None, checks: Checks) -> None:
+    """Target ``i``'s solution ``x`` kept, or its reason recorded: ``row`` its
+    ``|τ| / rated``; ``box``: the points of the workspace box and which are outside."""
+    task, chain = ctx.task, st.chain
+    target = task.targets[i]
+    worst = int(np.argmax(row))
+    if row[worst] > ctx.allowed * (1 + 1e-9):
+        r = chain.rated[worst]
+        u = "N·m" if chain.kinds[worst] == 0 else "N"
+        names = _joint_names(st.candidate)
+        allowed = ctx.allowed
+        st.why[i] = ("torque", f"at {target.name}, joint {names[worst]} needs "
+                     f"{row[worst] * r:.4g} {u}, more than {allowed * r:.4g} {u} (rated "
+                     f"{r:.4g} {u} less the {task.torque_margin:.0%} margin)")
         return
-    Qs = np.stack([x for _, x in solved])
-    F = chain.moved_frames(Qs)
-    tau = chain.gravload(Qs, gravity, task.payload_kg, com, frames=F)
-    ratio = np.abs(tau) / chain.rated
-    names = _joint_names(st.candidate)
-    box_points = _box_points(chain, F) if task.workspace is not None else None
-    for k, ((i, x), row) in enumerate(zip(solved, ratio, strict=True)):
-        target = task.targets[i]
-        worst = int(np.argmax(row))
-        if row[worst] > allowed * (1 + 1e-9):
-            r = chain.rated[worst]
-            u = "N·m" if chain.kinds[worst] == 0 else "N"
-            st.why[i] = ("torque", f"at {target.name}, joint {names[worst]} needs "
-                         f"{row[worst] * r:.4g} {u}, more than {allowed * r:.4g} {u} (rated "
-                         f"{r:.4g} {u} less the {task.torque_margin:.0%} margin)")
-            continue
-        box = None if box_points is None else _outside(ctx.problem, box_points[k])
-        if box is not None:
-            at, where = box
-            names_all = st.candidate.names
-            what = ("the base" if at < 0 else "the tool" if at == len(names_all) else
-                    f"the output frame of {names_all[at]}")
-            st.why[i] = ("workspace", f"at {target.name}, {what} is at {where}, outside the "
-                         "workspace box")
-            continue
-        if checks.at_target is not None:
-            reason = checks.at_target(st.candidate, chain, i, x)
-            if reason:
-                st.why[i] = ("collision", f"at {target.name}, {reason}")
-                continue
-        st.solution[i], st.ratio[i] = x, row
+    if box is not None and box[1].any():
+        at = int(np.argmax(box[1])) - 1  # -1 the base, k module k's output, M the tool
+        where = f"{_vec(box[0][at + 1])} {ctx.unit}"
+        names_all = st.candidate.names
+        what = ("the base" if at < 0 else "the tool" if at == len(names_all) else
+                f"the output frame of {names_all[at]}")
+        st.why[i] = ("workspace", f"at {target.name}, {what} is at {where}, outside the "
+                     "workspace box")
+        return
+    if checks.at_target is not None:
+        reason = checks.at_target(st.candidate, chain, i, x)
+        if reason:
+            st.why[i] = ("collision", f"at {target.name}, {reason}")
+            return
+    st.solution[i], st.ratio[i] = x, row
 
 
 def _record(problem: Any, st: _State, checks: Checks) -> dict[str, Any]:

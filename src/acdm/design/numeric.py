@@ -271,7 +271,7 @@ class NumericChain:
         :meth:`moved_frames` of ``Q`` when already computed."""
         frames = self.moved_frames(Q) if frames is None else frames
         n = Q.shape[1]
-        metres = _METRES[self.unit]
+        metres = METRES[self.unit]
         joint, local, mass = self.body_joint, self.body_local, self.body_mass
         if payload_kg > 0:
             com = np.zeros(3) if payload_com is None else payload_com
@@ -293,7 +293,7 @@ class NumericChain:
         return out
 
 
-_METRES = {"mm": 1e-3, "cm": 1e-2, "m": 1.0}
+METRES = {"mm": 1e-3, "cm": 1e-2, "m": 1.0}
 
 
 class Kit:
