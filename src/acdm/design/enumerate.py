@@ -144,7 +144,10 @@ def candidate_from_key(key: str, index: int = -1) -> Candidate:
     surfaces = tuple(int(t.split("_", 1)[1]) for t in terms)
     if len(types) != len(terms):
         raise ValueError(f"not a candidate key: {key!r}")
-    return Candidate(index, types, kinds, surfaces)
+    out = Candidate(index, types, kinds, surfaces)
+    if key == f"{' * '.join(terms)} | {' '.join(bound.split())}":  # as the key writes it
+        out.__dict__.update(key=key, expression=expression)
+    return out
 
 
 def surface_choices(inv: Inventory, stock: int, position: int, length: int, prune: bool = True

@@ -164,7 +164,8 @@ class NumericChain:
         body_local: ``(B, 3)`` its centre in that joint's z-axis frame after the joint's
             motion (length unit).
         body_mass: ``(B,)`` kg.
-        body_inertia: ``(B, 3, 3)`` about the centre, in the same frame's axes (kg·m²).
+        body_rotation: ``(B, 3, 3)`` the rotation from each body's module frame to that
+            joint frame (:attr:`body_inertia` turns the inertias with it).
         junction_joint: ``(M,)`` the joint that carries each module's output frame.
         junction_local: ``(M, 3)`` its origin in that frame.
         tool_local: ``(4, 4)`` the tool frame in the last joint's moved frame (the base
@@ -183,12 +184,21 @@ class NumericChain:
     body_joint: IntArray
     body_local: Array
     body_mass: Array
-    body_inertia: Array
+    body_rotation: Array
     junction_joint: IntArray
     junction_local: Array
     tool_local: Array
     unit: str
     source: tuple[Kit, Candidate]
+
+    @cached_property
+    def body_inertia(self) -> Array:
+        """``(B, 3, 3)`` each body's inertia about its centre, in the axes of the joint
+        frame that carries it (kg·m²)."""
+        kit, candidate = self.source
+        local = np.stack([kit.types[t].inertia for t in candidate.types])
+        out: Array = self.body_rotation @ local @ np.swapaxes(self.body_rotation, -1, -2)
+        return out
 
     @cached_property
     def features(self) -> ChainFeatures:
@@ -212,8 +222,9 @@ class NumericChain:
     def reach(self) -> float:
         """Bound on the tool's distance from the first joint's origin (the IK's, with the
         travel of D joints)."""
-        travel = sum(max(abs(lo), abs(hi)) for lo, hi, k
-                     in zip(self.lower, self.upper, self.kinds, strict=True) if k == KIND_D)
+        d = self.kinds == KIND_D
+        travel = sum(max(abs(lo), abs(hi)) for lo, hi
+                     in zip(self.lower[d].tolist(), self.upper[d].tolist(), strict=True))
         return float(np.linalg.norm(self.consts[1:, :3, 3], axis=-1).sum()) + float(travel)
 
     @property
@@ -320,7 +331,7 @@ class Kit:
         data = [self.types[t] for t in candidate.types]
         bj: list[int] = []
         bl: list[Array] = []
-        bi: list[Array] = []
+        br: list[Array] = []
         jj: list[int] = []
         jl: list[Array] = []
         pending = _EYE      # from the current moved joint frame (or the base)
@@ -334,7 +345,7 @@ class Kit:
             R = pending[:3, :3]
             bj.append(anchor)
             bl.append(R @ td.com + pending[:3, 3])
-            bi.append(R @ td.inertia @ R.T)
+            br.append(R)
             pending = pending @ td.surfaces[code]
             jj.append(anchor)
             jl.append(pending[:3, 3])
@@ -350,7 +361,7 @@ class Kit:
             max_speed=np.array([d.max_speed for d in col]),
             body_joint=np.array(bj, dtype=np.int64), body_local=np.array(bl).reshape(-1, 3),
             body_mass=np.array([d.mass for d in data]),
-            body_inertia=np.array(bi).reshape(-1, 3, 3),
+            body_rotation=np.array(br).reshape(-1, 3, 3),
             junction_joint=np.array(jj, dtype=np.int64),
             junction_local=np.array(jl).reshape(-1, 3),
             tool_local=pending, unit=self.unit, source=(self, candidate))
