@@ -143,3 +143,27 @@ def test_trees_are_not_supported() -> None:
                                   "R3": {"type": "Type3"}}, "attach": {"R3": 2}})
     with pytest.raises(NotSupportedError, match="serial"):
         mechanism_signature(tree)
+
+
+@pytest.mark.parametrize("spec", [*SMALL.values(), "examples/design-inventory.yaml"],
+                         ids=[*SMALL, "readme-example"])
+def test_batched_signatures_are_the_reference(spec: object) -> None:
+    """The census's batched signatures (acdm.design.signature.signatures) equal the
+    reference's (features_signature, one chain at a time) on every candidate of the small
+    inventories, with every surface, and on a third of the README example's."""
+    from itertools import islice
+
+    from acdm.design.enumerate import enumerate_candidates
+    from acdm.design.numeric import numeric_kit
+    from acdm.design.signature import features_signature, signatures
+
+    inv = load_inventory(spec)  # type: ignore[arg-type]
+    kit = numeric_kit(inv)
+    assert kit is not None
+    readme = isinstance(spec, str)
+    chosen = (islice(enumerate_candidates(inv), 0, None, 3) if readme
+              else enumerate_candidates(inv, prune=False))
+    data = [kit.features(c) for c in chosen]
+    got = signatures(data)
+    assert got == [features_signature(d) for d in data]
+    assert len(set(got)) > 1

@@ -116,23 +116,27 @@ def census_batch(problem: Problem, batch: Sequence[AnyCandidate]
     candidate whose robot cannot be built gets a signature of its own (its evaluation
     then records why)."""
     from acdm.design.numeric import numeric_kit
+    from acdm.design.signature import signatures
     from acdm.design.trees import TreeCandidate, tree_signature
-    from acdm.reconfig.signature import features_signature
 
     t0 = time.perf_counter()
     kit = numeric_kit(problem.inventory)
-    rows = []
+    rows: list[tuple[int, str, str]] = []
+    numeric = []  # (row, features): signed together, on the numeric chains
     for c in batch:
         try:  # on the numeric chain when the types allow (the same signature)
             if isinstance(c, TreeCandidate):
                 sig = tree_signature(build_robot(problem.inventory, c))
             elif kit is not None:
-                sig = features_signature(kit.features(c))
+                numeric.append((len(rows), kit.features(c)))
+                sig = ""
             else:
                 sig = mechanism_signature(build_robot(problem.inventory, c))
         except AcdmError:
             sig = "unbuildable:" + c.key
         rows.append((c.index, c.key, sig))
+    for (row, _), sig in zip(numeric, signatures([f for _, f in numeric]), strict=True):
+        rows[row] = (rows[row][0], rows[row][1], sig)
     return rows, time.perf_counter() - t0
 
 
