@@ -5,10 +5,11 @@
     python benchmarks/design_bench.py --before /path/to/old/src   # + before/after ratio
 
 0. Before / after (with ``--before SRC``, the ``src`` folder of an older checkout): the
-   README example (6,240 candidates) searched in one process by each version in turn,
-   in subprocesses of this run, three times each; candidates (census + evaluation) per
-   second on one core, the best of each, their ratio, and the load average beside
-   every figure (the machine is shared).
+   README example (6,240 candidates) searched by each version in turn, in subprocesses
+   of this run — in one process (``--repeats`` times each) and on the embedded cluster
+   of 2 workers (once each); candidates (census + evaluation) per second, the best of
+   each, their ratio, and the load average beside every figure (the machine is
+   shared).
 
 Both parts use the embedded Dask cluster (one single-threaded worker process per core).
 
@@ -69,8 +70,8 @@ def load() -> str:
     return f"{a:.2f} / {b:.2f} / {c:.2f}"
 
 
-def before_after(before_src: str, folder: Path, repeats: int = 3, workers: int = 0
-                 ) -> list[str]:
+def before_after(before_src: str, folder: Path, repeats: int = 3, workers: int = 0,
+                 label: str = "") -> list[str]:
     """Part 0 (module docstring): lines of the results file (``workers``: on the embedded
     cluster of that many workers instead of one process)."""
     import json
@@ -111,8 +112,26 @@ def before_after(before_src: str, folder: Path, repeats: int = 3, workers: int =
         for k, (rate, at) in enumerate(runs[label], start=1):
             lines.append(f"| {label} | {k} | {rate:.1f} | {at} | {info[label]['feasible']} |")
     lines += ["", f"Ratio (best after / best before): **{ratio:.1f}×** candidates per second"
-              + (" per core." if not workers else f" on {workers} workers."), ""]
+              + (" per core." if not workers else f" on {workers} workers."), "",
+              f"Before: {label or before_src}; after: this tree ({_commit()}). The wall "
+              "time of each run includes every import and the compiled kernels' loading "
+              "from numba's cache" + (", and starting the embedded cluster." if workers
+                                      else "."), ""]
     return lines
+
+
+def _commit() -> str:
+    """The checkout's commit (and whether it has changes)."""
+    import subprocess
+
+    try:
+        head = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=HERE, check=True,
+                              capture_output=True, text=True).stdout.strip()
+        dirty = subprocess.run(["git", "status", "--porcelain", "--", "src"], cwd=HERE,
+                               check=True, capture_output=True, text=True).stdout.strip()
+    except (OSError, subprocess.CalledProcessError):
+        return "unknown commit"
+    return f"{head}{' with changes' if dirty else ''}"
 
 
 #: The big search's task: three points of the example task, 5 kg, 20 % margin, a
@@ -155,13 +174,16 @@ def million(folder: Path) -> list[str]:
     wall = time.perf_counter() - t0
     print(f"  {wall:.0f} s; {phase_line(big, 'census')}; {phase_line(big, 'evaluate')}; "
           f"feasible {big.feasible}; load {at} → {load()}", flush=True)
+    target = 30 * 60
     return ["## A search of more than 1,000,000 candidates on 2 cores", "",
             "Inventory: the paper's six joints and two Link100 (surfaces 1–4), 6 DOF; "
             "task: three points of the example task, 5 kg, 20 % margin, 4 IK restarts.", "",
             f"- assemblies: {big.space.raw:,}; enumerated (symmetric surfaces merged): "
             f"{big.space.enumerated:,}; distinct mechanisms: {big.space.distinct:,}",
             f"- {phase_line(big, 'census')}", f"- {phase_line(big, 'evaluate')}",
-            f"- feasible: {big.feasible:,}; wall time **{wall:.0f} s ({wall / 60:.1f} min)**",
+            f"- feasible: {big.feasible:,}; wall time **{wall:.0f} s ({wall / 60:.1f} min)** "
+            f"— the target is ≤ {target // 60} min: "
+            f"{'met' if wall <= target else 'not met'}",
             f"- load average (1 / 5 / 15 min) at the start: {at}; at the end: {load()}", ""]
 
 
@@ -170,9 +192,8 @@ def main() -> int:
     ap.add_argument("--quick", action="store_true", help="scaling on a small space only")
     ap.add_argument("--skip-big", action="store_true", help="do not run the big search")
     ap.add_argument("--before", metavar="SRC", help="src folder of the version to compare")
-    ap.add_argument("--before-workers", type=int, default=0, metavar="N",
-                    help="before/after on the embedded cluster of N workers (default: one "
-                    "process)")
+    ap.add_argument("--before-label", default="", metavar="TEXT",
+                    help="what the --before tree is (for the results file)")
     ap.add_argument("--only-million", action="store_true",
                     help="run only the search of more than a million candidates")
     ap.add_argument("--repeats", type=int, default=2,
@@ -181,12 +202,21 @@ def main() -> int:
     args = ap.parse_args()
     out: list[str] = ["# acdm design benchmark", "",
                       f"Machine: {platform.processor() or platform.machine()}, "
-                      f"{os.cpu_count()} cores, Python {platform.python_version()}.", ""]
+                      f"{os.cpu_count()} cores, Python {platform.python_version()}; "
+                      f"written by `benchmarks/design_bench.py` on "
+                      f"{time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())} "
+                      f"(load average at the start {load()}; the machine is shared with "
+                      "other work, so every figure carries the load beside it or is the "
+                      "best of several runs).", ""]
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(tmp)
         if args.before:
             print("before / after on one core", flush=True)
-            out += before_after(args.before, folder, workers=args.before_workers)
+            out += before_after(args.before, folder, repeats=args.repeats,
+                                label=args.before_label)
+            print("before / after on 2 workers", flush=True)
+            out += before_after(args.before, folder, repeats=1, workers=2,
+                                label=args.before_label)
         if args.only_million or not (args.quick or args.skip_big):
             out += million(folder)
         if args.only_million:
