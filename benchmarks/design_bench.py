@@ -84,7 +84,7 @@ def before_after(before_src: str, folder: Path, repeats: int = 3, workers: int =
                NUMBA_NUM_THREADS="1")
     for r in range(repeats):
         for label in ("before", "after"):
-            db = folder / f"ba-{label}-{r}.db"
+            db = folder / f"ba-{label}-{workers}-{r}.db"
             at = load()
             out = subprocess.run(
                 [sys.executable, "-c", _ONE_PROCESS, str(EXAMPLES / "design-inventory.yaml"),
