@@ -59,8 +59,13 @@ w = int(sys.argv[4]) if len(sys.argv) > 4 else 0
 s = (run_search(inv, task, sys.argv[3], workers=w) if w
      else run_search(inv, task, sys.argv[3], single_process=True))
 wall = time.perf_counter() - t0
-print(json.dumps({"wall": wall, "enumerated": s.space.enumerated, "distinct": s.space.distinct,
-                  "feasible": s.feasible}))
+t0 = time.perf_counter()  # the same search again: imports and kernels already loaded
+s2 = (run_search(inv, task, sys.argv[3] + ".2", workers=w) if w
+      else run_search(inv, task, sys.argv[3] + ".2", single_process=True))
+wall2 = time.perf_counter() - t0
+assert s2.feasible == s.feasible
+print(json.dumps({"wall": wall, "wall2": wall2, "enumerated": s.space.enumerated,
+                  "distinct": s.space.distinct, "feasible": s.feasible}))
 """
 
 
@@ -77,7 +82,7 @@ def before_after(before_src: str, folder: Path, repeats: int = 3, workers: int =
     import json
     import subprocess
 
-    runs: dict[str, list[tuple[float, str]]] = {"before": [], "after": []}
+    runs: dict[str, list[tuple[float, str, float]]] = {"before": [], "after": []}
     info: dict[str, Any] = {}
     src = {"before": before_src, "after": str(HERE.parent / "src")}
     env = dict(os.environ, OMP_NUM_THREADS="1", OPENBLAS_NUM_THREADS="1",
@@ -93,12 +98,16 @@ def before_after(before_src: str, folder: Path, repeats: int = 3, workers: int =
                 check=True)
             got = json.loads(out.stdout.strip().splitlines()[-1])
             rate = got["enumerated"] / got["wall"]
-            runs[label].append((rate, at))
+            warm = got["enumerated"] / got["wall2"]
+            runs[label].append((rate, at, warm))
             info[label] = got
             print(f"  {label}: {got['enumerated']} candidates in {got['wall']:.1f} s, "
-                  f"{rate:.1f}/s (load {at}); feasible {got['feasible']}", flush=True)
+                  f"{rate:.1f}/s, again {warm:.1f}/s (load {at}); feasible "
+                  f"{got['feasible']}", flush=True)
     best = {k: max(v) for k, v in runs.items()}
     ratio = best["after"][0] / best["before"][0]
+    best_warm = {k: max(r[2] for r in v) for k, v in runs.items()}
+    ratio_warm = best_warm["after"] / best_warm["before"]
     where = f"{workers} workers" if workers else "one core"
     lines = [f"## Before and after, {where} (the README example)", "",
              f"The README example ({info['after']['enumerated']:,} candidates, "
@@ -106,17 +115,22 @@ def before_after(before_src: str, folder: Path, repeats: int = 3, workers: int =
              f"{f'on {workers} workers' if workers else 'in one process'} "
              "(census and evaluation), the version before this change and this one taking "
              f"turns, {repeats} runs each in this run; load average (1 / 5 / 15 min) when "
-             "each run started.", "",
-             "| version | run | candidates/s | load average | feasible |", "|---|---|---|---|---|"]
+             "each run started. *Whole run*: a fresh Python process, from the search call "
+             "to its end (every import of the search's modules and the compiled kernels' "
+             "loading from numba's cache included); *again*: the same search once more in "
+             "that process (what a longer search runs at).", "",
+             "| version | run | candidates/s, whole run | candidates/s, again | "
+             "load average | feasible |", "|---|---|---|---|---|---|"]
     for label in ("before", "after"):
-        for k, (rate, at) in enumerate(runs[label], start=1):
-            lines.append(f"| {label} | {k} | {rate:.1f} | {at} | {info[label]['feasible']} |")
-    lines += ["", f"Ratio (best after / best before): **{ratio:.1f}×** candidates per second"
-              + (" per core." if not workers else f" on {workers} workers."), "",
-              f"Before: {label or before_src}; after: this tree ({_commit()}). The wall "
-              "time of each run includes every import and the compiled kernels' loading "
-              "from numba's cache" + (", and starting the embedded cluster." if workers
-                                      else "."), ""]
+        for k, (rate, at, warm) in enumerate(runs[label], start=1):
+            lines.append(f"| {label} | {k} | {rate:.1f} | {warm:.1f} | {at} | "
+                         f"{info[label]['feasible']} |")
+    where_ratio = " per core" if not workers else f" on {workers} workers"
+    lines += ["", f"Ratio (best after / best before){where_ratio}: **{ratio:.1f}×** "
+              f"(whole runs), **{ratio_warm:.1f}×** (again).", "",
+              f"Before: {label or before_src}; after: this tree ({_commit()})."
+              + (" The whole runs include starting the embedded cluster and the workers' "
+                 "imports." if workers else ""), ""]
     return lines
 
 
@@ -187,6 +201,17 @@ def million(folder: Path) -> list[str]:
             f"- load average (1 / 5 / 15 min) at the start: {at}; at the end: {load()}", ""]
 
 
+def kept_million() -> list[str]:
+    """The million search's section of the results file as it is."""
+    text = (HERE / "DESIGN_RESULTS.md").read_text("utf-8")
+    head = "## A search of more than 1,000,000 candidates on 2 cores"
+    if head not in text:
+        raise SystemExit("--keep-million: the results file has no million section")
+    part = text[text.index(head):]
+    nxt = part.find("\n## ", 1)
+    return [*(part if nxt < 0 else part[:nxt + 1]).rstrip("\n").splitlines(), ""]
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true", help="scaling on a small space only")
@@ -194,6 +219,9 @@ def main() -> int:
     ap.add_argument("--before", metavar="SRC", help="src folder of the version to compare")
     ap.add_argument("--before-label", default="", metavar="TEXT",
                     help="what the --before tree is (for the results file)")
+    ap.add_argument("--keep-million", action="store_true",
+                    help="do not run the million search: keep its section of the results "
+                    "file (from an earlier run of this script on the same tree)")
     ap.add_argument("--only-million", action="store_true",
                     help="run only the search of more than a million candidates")
     ap.add_argument("--repeats", type=int, default=2,
@@ -217,7 +245,9 @@ def main() -> int:
             print("before / after on 2 workers", flush=True)
             out += before_after(args.before, folder, repeats=1, workers=2,
                                 label=args.before_label)
-        if args.only_million or not (args.quick or args.skip_big):
+        if args.keep_million:
+            out += kept_million()
+        elif args.only_million or not (args.quick or args.skip_big):
             out += million(folder)
         if args.only_million:
             print("\n".join(out))

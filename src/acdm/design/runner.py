@@ -159,7 +159,10 @@ class _Sizer:
         if count <= 0:
             return
         x = max(seconds / count, 1e-6)
-        self.per_item = x if self.per_item is None else 0.7 * self.per_item + 0.3 * x
+        if self.per_item is None or x < 0.25 * self.per_item:
+            self.per_item = x  # the first batches paid once-only costs (imports)
+        else:
+            self.per_item = 0.7 * self.per_item + 0.3 * x
 
     def size(self, remaining: int) -> int:
         if self.per_item is None:
@@ -275,6 +278,14 @@ def _distributed() -> Any:
     return importlib.import_module("distributed")
 
 
+def _warm_up() -> None:
+    """Import what the batch functions import lazily (and the compiled kernels they load),
+    so that the first batches' times measure the work."""
+    importlib.import_module("acdm.design.fast")
+    importlib.import_module("acdm.design.checks")
+    importlib.import_module("acdm.design.signature")
+
+
 def _client(scheduler: str | None, workers: int | None) -> tuple[Any, Any, int]:
     dd = _distributed()
     if scheduler:
@@ -357,6 +368,7 @@ def run_search(inventory: Inventory, task: Task, db: str | os.PathLike[str], *,
         n = 1
         if not single_process:
             client, cluster, n = _client(scheduler, workers)
+            client.run(_warm_up)  # every worker loads what the batches use, at once
         pool = _Pool(client, n)
         phases = {}
         if store.meta("census_complete") != "1":
