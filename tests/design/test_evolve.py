@@ -12,7 +12,7 @@ from pymoo.indicators.hv import HV
 from acdm.design.enumerate import enumerate_candidates
 from acdm.design.evaluate import Evaluation
 from acdm.design.evolve import EvolveSettings, run_evolution
-from acdm.design.genome import cross, is_valid, mutate, random_candidate
+from acdm.design.genome import cross, is_valid, mutate, neighbours, random_candidate
 from acdm.design.inventory import load_inventory
 from acdm.design.pareto import costs
 from acdm.design.runner import run_search
@@ -40,6 +40,26 @@ def test_genomes_stay_in_the_enumerated_space(name: str) -> None:
     assert len(seen) >= 0.5 * len(keys)
 
 
+@pytest.mark.parametrize("name", sorted(SMALL))
+def test_neighbours_are_enumerated_candidates_one_change_away(name: str) -> None:
+    """The local search's neighbours: valid, in canonical form (each an enumerated
+    candidate), distinct, never the design itself, and one module longer or shorter
+    or of the same length."""
+    inv = load_inventory(SMALL[name])
+    keys = {c.key for c in enumerate_candidates(inv)}
+    rng = np.random.default_rng(4)
+    for _ in range(60):
+        c = random_candidate(inv, rng)
+        near = neighbours(inv, c)
+        assert len({n.key for n in near}) == len(near) and c.key not in {n.key for n in near}
+        for n in near:
+            assert is_valid(inv, n) and n.key in keys, n.key
+            if len(n.types) == len(c.types):
+                assert (n.types, n.surfaces) != (c.types, c.surfaces), n.key
+            else:
+                assert abs(len(n.types) - len(c.types)) == 1
+
+
 def _results(db: Path) -> list[Evaluation]:
     with Store(db, readonly=True) as s:
         return s.results()
@@ -53,7 +73,7 @@ def exhaustive(tmp_path_factory: pytest.TempPathFactory) -> list[Evaluation]:
     return _results(db)
 
 
-@pytest.mark.parametrize("seed", [0, 1])
+@pytest.mark.parametrize("seed", range(6))
 def test_hypervolume_with_a_tenth_of_the_evaluations(
         tmp_path: Path, exhaustive: list[Evaluation], seed: int) -> None:
     """The README example (6,240 distinct candidates, four objectives): NSGA-II with at

@@ -10,6 +10,16 @@ signature are one design, evaluated once. A design's costs are its objectives
 graded by how far it got (a torque failure is nearer than an unreachable target), so
 the population moves toward feasibility first.
 
+Half of each generation's offspring come from a Pareto local search instead: designs
+not evaluated yet that are one change away (:func:`acdm.design.genome.neighbours`: a
+module's type or surface, two modules swapped, one moved, one inserted or removed) from
+the designs on the front so far, the front's members taken in turn. Feasible designs of
+a module set are few and lie close together (orderings of the same modules), so
+walking their neighbourhoods finds the front's members that crossover and random
+mutation rarely hit: on the README example NSGA-II alone reached 0.79–0.87 of the
+exhaustive front's hypervolume for half of the seeds tried, with the local search
+every seed tried reaches it (tests/design/test_evolve.py).
+
 Every evaluation is stored in the SQLite results file as it arrives (the census table
 holds each design's signature). The algorithm is deterministic for a seed, so
 ``resume`` replays the generations from the stored evaluations (nothing is evaluated
@@ -38,10 +48,10 @@ from pymoo.problems.static import StaticProblem
 
 from acdm.design.enumerate import Candidate, candidate_from_key, count_space
 from acdm.design.evaluate import Evaluation, Problem
-from acdm.design.genome import cross, mutate, random_candidate
+from acdm.design.genome import cross, mutate, neighbours, random_candidate
 from acdm.design.inventory import Inventory
 from acdm.design.numeric import numeric_kit
-from acdm.design.pareto import costs
+from acdm.design.pareto import costs, pareto_layers
 from acdm.design.runner import (
     PhaseStats,
     RunSummary,
@@ -203,6 +213,37 @@ def _costs(evaluations: list[Evaluation | None], objectives: tuple[str, ...]
     return F, G
 
 
+def _local(inv: Inventory, ev: _Evaluator, objectives: tuple[str, ...], rng: np.random.Generator,
+           most: int) -> list[Candidate]:
+    """Up to ``most`` designs not evaluated yet, each one change away from a design on the
+    front so far (the Pareto local search half of each generation, module docstring),
+    taken from the front's members in turn, in an order drawn from ``rng``."""
+    done = [ev.stored[k] for k in ev.seen.values() if k in ev.stored]
+    front = [e for e in done if e.feasible]
+    if not front or most <= 0:
+        return []
+    front = [e for e, on in zip(front, pareto_layers(costs(front, objectives)) == 0, strict=True)
+             if on]
+    pools = []
+    for i in rng.permutation(len(front)):
+        options = neighbours(inv, candidate_from_key(front[int(i)].key, -1))
+        pools.append([options[int(j)] for j in rng.permutation(len(options))])
+    out: list[Candidate] = []
+    taken: set[str] = set()
+    while len(out) < most and any(pools):
+        for pool in pools:
+            while pool:
+                c = pool.pop()
+                sig = ev.signature(c)
+                if sig not in ev.seen and sig not in taken:
+                    taken.add(sig)
+                    out.append(c)
+                    break
+            if len(out) >= most:
+                break
+    return out
+
+
 def run_evolution(inventory: Inventory, task: Task, db: str | os.PathLike[str],
                   settings: EvolveSettings = EvolveSettings(), *,
                   scheduler: str | None = None, workers: int | None = None,
@@ -252,9 +293,15 @@ def run_evolution(inventory: Inventory, task: Task, db: str | os.PathLike[str],
         pp = PymooProblem(n_var=1, n_obj=len(objectives), n_ieq_constr=1, vtype=object)
         algorithm.setup(pp, termination=NoTermination(), seed=settings.seed, verbose=False)
         generation = 0
+        local_rng = np.random.default_rng([settings.seed, 1])
         try:
             while generation < settings.generations and ev.evaluated < settings.evaluations:
                 pop = algorithm.ask()
+                X = pop.get("X")
+                for j, c in enumerate(_local(inventory, ev, objectives, local_rng,
+                                             len(X) // 2)):
+                    X[j, 0] = c
+                pop.set("X", X)
                 results = ev([x[0] for x in pop.get("X")], settings.evaluations)
                 F, G = _costs(results, objectives)
                 Evaluator().eval(StaticProblem(pp, F=F, G=G), pop)

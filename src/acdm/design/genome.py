@@ -26,7 +26,7 @@ import numpy as np
 from acdm.design.enumerate import Candidate, surface_choices
 from acdm.design.inventory import Inventory
 
-__all__ = ["cross", "is_valid", "make", "mutate", "random_candidate", "repair"]
+__all__ = ["cross", "is_valid", "make", "mutate", "neighbours", "random_candidate", "repair"]
 
 Rng = np.random.Generator
 
@@ -188,7 +188,7 @@ def mutate(inv: Inventory, c: Candidate, rng: Rng) -> Candidate:
     swapped, a module inserted or removed."""
     s, codes = _stocks(inv, c), list(c.surfaces)
     first = 1 if inv.base is not None else 0
-    move = int(rng.integers(5))
+    move = int(rng.integers(6))
     p = int(rng.integers(first, len(s))) if len(s) > first else 0
     if move == 0 and len(s) > first:
         s[p] = int(rng.integers(len(inv.stock)))
@@ -203,8 +203,13 @@ def mutate(inv: Inventory, c: Candidate, rng: Rng) -> Candidate:
         k = int(rng.integers(len(inv.stock)))
         s.insert(at, k)
         codes.insert(at, int(inv.stock[k].surfaces[int(rng.integers(len(inv.stock[k].surfaces)))]))
-    elif len(s) > first + 1:
+    elif move == 4 and len(s) > first + 1:
         del s[p], codes[p]
+    elif move == 5 and len(s) - first >= 2:  # one module moved elsewhere in the chain
+        v, code = s.pop(p), codes.pop(p)
+        at = int(rng.integers(first, len(s) + 1))
+        s.insert(at, v)
+        codes.insert(at, code)
     return repair(inv, s, codes, rng)
 
 
@@ -214,3 +219,67 @@ def cross(inv: Inventory, a: Candidate, b: Candidate, rng: Rng) -> Candidate:
     i = int(rng.integers(0, len(sa) + 1))
     j = int(rng.integers(0, len(sb) + 1))
     return repair(inv, sa[:i] + sb[j:], list(a.surfaces[:i]) + list(b.surfaces[j:]), rng)
+
+
+def neighbours(inv: Inventory, c: Candidate) -> list[Candidate]:
+    """Every valid candidate one change away from ``c``, in a fixed order, without
+    repair: a module given another type or another surface, two modules swapped, one
+    module moved elsewhere, a module inserted or removed. The local search of
+    :mod:`acdm.design.evolve` walks these from the designs on the front.
+
+    >>> from acdm.design.inventory import load_inventory
+    >>> inv = load_inventory({"modules": {"Type1": 2, "Type3": 1}, "dof": 2})
+    >>> [(n.types, n.surfaces) for n in neighbours(inv, make(inv, [0, 1], [1, 1]))]
+    [(('Type1', 'Type3'), (2, 1)), (('Type3', 'Type1'), (1, 1)), (('Type1', 'Type1'), (1, 1))]
+    """
+    s, codes = _stocks(inv, c), list(c.surfaces)
+    first = 1 if inv.base is not None else 0
+    n = len(s)
+    options: list[tuple[list[int], list[int]]] = []
+    for p in range(first, n):
+        for k in range(len(inv.stock)):
+            if k != s[p]:
+                options.append(([*s[:p], k, *s[p + 1:]], codes))
+        for code in inv.stock[s[p]].surfaces:
+            if code != codes[p]:
+                options.append((s, [*codes[:p], int(code), *codes[p + 1:]]))
+        for q in range(p + 1, n):
+            t, u = list(s), list(codes)
+            t[p], t[q], u[p], u[q] = t[q], t[p], u[q], u[p]
+            options += [(t, u), (t, codes)]  # surfaces with the modules, or in place
+        rest, rest_codes = s[:p] + s[p + 1:], codes[:p] + codes[p + 1:]
+        options.append((rest, rest_codes))
+        for q in range(first, n):
+            if q != p:
+                moved = [*rest[:q], s[p], *rest[q:]]
+                options += [(moved, [*rest_codes[:q], codes[p], *rest_codes[q:]]),
+                            (moved, codes)]
+    for p in range(first, n + 1):
+        for k, st in enumerate(inv.stock):
+            for code in st.surfaces:
+                options.append(([*s[:p], k, *s[p:]], [*codes[:p], int(code), *codes[p:]]))
+    out: dict[str, Candidate] = {}
+    for stocks, surfaces in options:
+        m = len(stocks)
+        if not stocks or not inv.modules[0] <= m <= inv.modules[1]:
+            continue
+        fixed = [_first_surface(inv, v, p, m, surfaces[p]) for p, v in enumerate(stocks)]
+        if None in fixed:
+            continue
+        cand = make(inv, stocks, [int(f) for f in fixed if f is not None])
+        if cand.key != c.key and is_valid(inv, cand):
+            out.setdefault(cand.key, cand)
+    return list(out.values())
+
+
+def _first_surface(inv: Inventory, stock: int, position: int, length: int, code: int
+                   ) -> int | None:
+    """``code`` in canonical form (its class's representative) where the position
+    allows it, else ``None``."""
+    allowed = surface_choices(inv, stock, position, length)
+    if code in allowed:
+        return code
+    for cls in inv.stock[stock].classes:
+        if code in cls and cls[0] in allowed:
+            return int(cls[0])
+    return None
