@@ -13,8 +13,9 @@
 
 Both parts use the embedded Dask cluster (one single-threaded worker process per core).
 
-1. Scaling: the same search (the paper's six joints, no link, base module fixed: 960
-   candidates; the example task ``examples/design-task.yaml``) with 1 and 2 workers;
+1. Scaling: the same search (the paper's six joints and one link, 6 DOF, base module
+   fixed: 26,880 candidates; the example task ``examples/design-task.yaml``) with 1 and
+   2 workers;
    candidates evaluated per second in each phase, the ratio, and the scheduling
    overhead (1 − worker compute time / (workers × wall time)).
 2. Big search: 5- and 6-DOF arms from the six joints and one link, every surface code:
@@ -40,8 +41,9 @@ from acdm.design.inventory import load_inventory  # noqa: E402
 from acdm.design.runner import RunSummary, run_search  # noqa: E402
 from acdm.design.task import load_task  # noqa: E402
 
-SCALING = {"name": "six-joints", "modules": {"Type1": 2, "Type2": 2, "Type3": 2}, "dof": 6,
-           "base": {"type": "Type1"}, "tool": {"xyz": [0, 0, 50]}}
+SCALING = {"name": "six-joints-one-link", "modules": {"Type1": 2, "Type2": 2, "Type3": 2,
+                                                     "Link100": 1},
+           "dof": 6, "base": {"type": "Type1"}, "tool": {"xyz": [0, 0, 50]}}
 #: A search of more than a million candidates: the paper's six joints and two links
 #: (surfaces 1-4), 6 DOF, the tool on a 50 mm flange; three points with 5 kg.
 MILLION = {"name": "six-joints-two-links", "modules": {
