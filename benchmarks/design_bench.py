@@ -78,7 +78,7 @@ def load() -> str:
 
 
 def before_after(before_src: str, folder: Path, repeats: int = 3, workers: int = 0,
-                 label: str = "") -> list[str]:
+                 before_label: str = "") -> list[str]:
     """Part 0 (module docstring): lines of the results file (``workers``: on the embedded
     cluster of that many workers instead of one process)."""
     import json
@@ -130,7 +130,7 @@ def before_after(before_src: str, folder: Path, repeats: int = 3, workers: int =
     where_ratio = " per core" if not workers else f" on {workers} workers"
     lines += ["", f"Ratio (best after / best before){where_ratio}: **{ratio:.1f}×** "
               f"(whole runs), **{ratio_warm:.1f}×** (again).", "",
-              f"Before: {label or before_src}; after: this tree ({_commit()})."
+              f"Before: {before_label or before_src}; after: this tree ({_commit()})."
               + (" The whole runs include starting the embedded cluster and the workers' "
                  "imports." if workers else ""), ""]
     return lines
@@ -211,7 +211,9 @@ def kept_million() -> list[str]:
         raise SystemExit("--keep-million: the results file has no million section")
     part = text[text.index(head):]
     nxt = part.find("\n## ", 1)
-    return [*(part if nxt < 0 else part[:nxt + 1]).rstrip("\n").splitlines(), ""]
+    kept = (part if nxt < 0 else part[:nxt + 1]).rstrip("\n").splitlines()
+    return [*kept, "", "(This section is kept from an earlier run of this script "
+            "(`--keep-million`).)", ""]
 
 
 def main() -> int:
@@ -243,10 +245,10 @@ def main() -> int:
         if args.before:
             print("before / after on one core", flush=True)
             out += before_after(args.before, folder, repeats=args.repeats,
-                                label=args.before_label)
+                                before_label=args.before_label)
             print("before / after on 2 workers", flush=True)
             out += before_after(args.before, folder, repeats=1, workers=2,
-                                label=args.before_label)
+                                before_label=args.before_label)
         if args.keep_million:
             out += kept_million()
         elif args.only_million or not (args.quick or args.skip_big):
