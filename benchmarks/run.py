@@ -276,7 +276,7 @@ def fixed_cost(robot: acdm.Robot, Q: np.ndarray, targets: np.ndarray, repeats: i
     robot.ikine(targets[0], Q[0])
     ik_ctx = robot.ik_context
     call = next(c for k, c in ik_ctx.prepared.items() if k[-1] is False)
-    kernel, data, out = _KERNEL[0], call.data, np.empty(robot.dof + 6)
+    kernel, data, out = _KERNEL[0], call.data, np.empty(robot.dof)
 
     def timed(fn: Callable[[int], object]) -> float:
         times = np.empty(len(targets))

@@ -181,36 +181,42 @@ def ikine_plain(ik: IKContext, T: ArrayLike, q0: ArrayLike | None, tol: object,
 
 
 def _run(call: _Call, ik: IKContext, T: ArrayLike, q0: ArrayLike | None) -> IKResult | None:
-    if q0 is None:
-        start = call.data  # not read
-    elif (type(q0) is np.ndarray and q0.dtype is _F64 and q0.ndim == 1
-          and q0.flags.c_contiguous):
-        start = q0
-    else:
-        start = np.ascontiguousarray(check_q(ik.model, q0))
-        if start.ndim != 1:
-            return None
-    dof = call.dof
-    out = np.empty(dof + 6)
-    try:
-        call.kernel(call.data, T, start, out)
-    except TypeError:  # not a C-ordered float64 2-D array: the general path
-        return None
-    err_pos, err_rot, status, converged, iterations, restarts = out[dof:].tolist()
-    if status == 0.0:
+    q = np.empty(call.dof)
+    try:  # the kernel's signature checks the types (a TypeError for others)
+        err_pos, err_rot, status, converged, iterations, restarts = call.kernel(
+            call.data, T, call.data if q0 is None else q0, q)  # q0 None: data, not read
+    except TypeError:
+        return _converted(call, ik, T, q0)
+    if status == 0:
         result = _new(IKResult)
         _setattr(result, "__dict__", {
-            "q": out[:dof], "success": True, "iterations": int(iterations),
-            "restarts": int(restarts), "err_pos": err_pos, "err_rot": err_rot,
+            "q": q, "success": True, "iterations": iterations, "restarts": restarts,
+            "err_pos": err_pos, "err_rot": err_rot,
             "reason": "converged"})  # IKResult.trusted, inlined
         return result
     if status >= 2:
         return None
-    return _failure(call, ik, T, out[:dof], converged, iterations, restarts)
+    return _failure(call, ik, T, q, converged, iterations, restarts)
 
 
-def _failure(call: _Call, ik: IKContext, T: ArrayLike, q: Array, converged: float,
-             iterations: float, restarts: float) -> IKResult | None:
+def _converted(call: _Call, ik: IKContext, T: ArrayLike, q0: ArrayLike | None
+               ) -> IKResult | None:
+    """:func:`_run` once the kernel refused an argument's type: ``q0`` made a new float
+    vector (from a list, integers, a strided or read-only view; a malformed one raises
+    the general path's error); ``None`` (the general path) when the target is not an
+    aligned, writeable, C-ordered float64 array, the type the kernel takes."""
+    if q0 is None or not (type(T) is np.ndarray and T.dtype == _F64 and T.ndim == 2
+                          and T.flags.c_contiguous and T.flags.aligned
+                          and T.flags.writeable):
+        return None
+    start = np.array(check_q(ik.model, q0), dtype=np.float64)  # a new, C-ordered array
+    if start.ndim != 1:
+        return None
+    return _run(call, ik, T, start)  # both of the kernel's types now: no second refusal
+
+
+def _failure(call: _Call, ik: IKContext, T: ArrayLike, q: Array, converged: int,
+             iterations: int, restarts: int) -> IKResult | None:
     """A failed solve: a bound may prove the target out of reach (``None``: the general
     path then skips the solver and says so); else the general path's check words the
     reason."""

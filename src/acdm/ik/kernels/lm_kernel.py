@@ -33,10 +33,11 @@ from numpy.typing import NDArray
 from acdm.ik.kernels.linalg_kernel import damped, lu_solve6, normal
 from acdm.ik.kernels.ranges_kernel import FULL, TURN, lattice_point, nearest, turned, wrap
 from acdm.ik.kernels.rng_kernel import random_into
+from acdm.ik.kernels.scratch import mat, vec
 from acdm.kinematics.kernels.jacobian_kernel import fk_jacobian
 from acdm.kinematics.kernels.jit import F1, F2, F3, I1, I2, U1, jit, jit_inline
 
-__all__ = ["CFG_SIZE", "solve_batch", "solve_target"]
+__all__ = ["CFG_SIZE", "scratch_size", "solve_batch", "solve_in", "solve_target"]
 
 #: Entries of ``cfg`` (see the module docstring).
 CFG_SIZE = 8
@@ -172,6 +173,14 @@ def _damping(method: int, f: float, cfg: Array) -> float:
     return float(min(max(lam, cfg[6]), cfg[7]))
 
 
+@jit_inline
+def scratch_size(n: int, entries: int) -> int:
+    """Entries of the scratch block of :func:`solve_in` for ``n`` joints and a table of
+    ``entries`` starts."""
+    mx, m = max(n, 6), min(n, 6)
+    return 25 * n + 7 * mx + m * m + 137 + entries
+
+
 @jit(None)
 def solve_target(params: Array, lower: Array, upper: Array, scale: Array, jscale: Array,
                  weights: Array, alpha: Array, table_q: Array, features: Array,
@@ -182,18 +191,35 @@ def solve_target(params: Array, lower: Array, upper: Array, scale: Array, jscale
 
     ``ent`` holds the seed's 32-bit words and one slot for the target index.
     """
+    work = np.empty(scratch_size(q0.shape[0], features.shape[1]))
+    solve_in(work, params, lower, upper, scale, jscale, weights, alpha, table_q, features,
+             factors, cfg, icfg, ent, target, q0, index, q_out, stats)
+
+
+@jit(None)
+def solve_in(work: Array, params: Array, lower: Array, upper: Array, scale: Array,
+             jscale: Array, weights: Array, alpha: Array, table_q: Array, features: Array,
+             factors: Array, cfg: Array, icfg: IntArray, ent: UArray, target: Array,
+             q0: Array, index: int, q_out: Array, stats: IntArray) -> None:
+    """:func:`solve_target` with its scratch arrays in ``work`` (at least
+    :func:`scratch_size` entries; views without reference counts,
+    :mod:`acdm.ik.kernels.scratch`)."""
     n = q0.shape[0]
     method, max_it, restarts, window = icfg[0], icfg[1], icfg[2], icfg[3]
     mx, m = max(n, 6), min(n, 6)
-    # separate arrays, not views of one scratch: each view costs reference counting
-    q, qn, best, free, dq = np.empty(n), np.empty(n), np.empty(n), np.empty(n), np.empty(n)
-    phi, rev = np.empty(n), np.empty(n)
-    T, Tn, M = np.empty((4, 4)), np.empty((4, 4)), np.empty((3, 3))
-    J, Jn = np.empty((6, n)), np.empty((6, n))
-    e, en, w, wb, g = np.empty(6), np.empty(6), np.empty(6), np.empty(6), np.empty(mx)
-    W, Wb = np.zeros((6, mx)), np.empty((6, n))
-    N, H, Hb = np.empty((6, 6)), np.empty((6, 6)), np.empty((m, m))
-    dist = np.empty(features.shape[1])
+    q, qn, best, free = vec(work, 0, n), vec(work, n, n), vec(work, 2 * n, n), vec(work, 3 * n, n)
+    dq, phi, rev = vec(work, 4 * n, n), vec(work, 5 * n, n), vec(work, 6 * n, n)
+    o = 7 * n
+    J, Jn, Wb = mat(work, o, 6, n), mat(work, o + 6 * n, 6, n), mat(work, o + 12 * n, 6, n)
+    o += 18 * n
+    T, Tn, M = mat(work, o, 4, 4), mat(work, o + 16, 4, 4), mat(work, o + 32, 3, 3)
+    e, en, w, wb = vec(work, o + 41, 6), vec(work, o + 47, 6), vec(work, o + 53, 6), vec(
+        work, o + 59, 6)
+    N, H = mat(work, o + 65, 6, 6), mat(work, o + 101, 6, 6)
+    o += 137
+    g, W, Hb = vec(work, o, mx), mat(work, o + mx, 6, mx), mat(work, o + 7 * mx, m, m)
+    dist = vec(work, o + 7 * mx + m * m, features.shape[1])
+    W[:, :] = 0.0
     ent[ent.shape[0] - 1] = np.uint64(index)
     iterations, attempt, in_attempt = 0, 0, 0
     for j in range(n):

@@ -14,19 +14,26 @@ The status (see :func:`solve_pose`) is 0 (success), 1 (a verified failure), 2 (n
 ``4×4`` rigid transform), 3 (beyond the reach bound) or 4 (a ``q0`` of the wrong
 length or with entries that are not finite); for 2–4 nothing else is written and the
 caller takes the general path, which words the reason or raises the error.
+
+The scratch arrays are views of one block without reference counts
+(:mod:`acdm.ik.kernels.scratch`): on one target, allocating them one by one and
+counting their references cost more than the solve.
 """
 
 from __future__ import annotations
 
 import math
+from typing import Any
 
+import numba
 import numpy as np
 from numpy.typing import NDArray
 
-from acdm.ik.kernels.lm_kernel import CFG_SIZE, _rotation_vector, solve_target
+from acdm.ik.kernels.lm_kernel import CFG_SIZE, _rotation_vector, scratch_size, solve_in
 from acdm.ik.kernels.ranges_kernel import wrap
+from acdm.ik.kernels.scratch import mat, vec
 from acdm.kinematics.kernels.fk_kernel import pose_cs
-from acdm.kinematics.kernels.jit import F1, F2, jit
+from acdm.kinematics.kernels.jit import F1, F2, jit, jit_inline
 from acdm.kinematics.kernels.trig import cos_sin
 
 __all__ = ["HEADER", "solve_pose"]
@@ -38,12 +45,17 @@ UArray = NDArray[np.uint64]
 #: Entries before the data of :func:`solve_pose`: ``n, dof, words, len(ikp),
 #: len(fparams), table size``.
 HEADER = 6
+_types: Any = numba.types
+_I, _F = _types.int64, _types.float64
+#: What :func:`solve_pose` returns.
+_RESULT = _types.Tuple((_F, _F, _I, _I, _I, _I))
+#: Scratch of :func:`_solve` before the solver's block, besides six n-vectors: ``scale,
+#: e`` (6 each), a 4×4 and a 3×3.
+_SCRATCH = 37
 
 
-@jit(None)
+@jit_inline
 def _is_rigid(T: Array, tol: float) -> bool:
-    if T.shape[0] != 4 or T.shape[1] != 4:
-        return False
     for r in range(4):
         for c in range(4):
             if not math.isfinite(T[r, c]):
@@ -62,10 +74,11 @@ def _is_rigid(T: Array, tol: float) -> bool:
     return bool(det > 0)
 
 
-@jit(None)
+@jit_inline
 def _status(target: Array, q0: Array, has_q0: bool, dof: int, extra: Array, cfg: Array,
             w: Array) -> int:
-    """0 when the call may go on, else the status 2, 3 or 4 of the module docstring."""
+    """0 when the call may go on, else the status 2, 3 or 4 of the module docstring
+    (``target`` is ``4×4``)."""
     if not _is_rigid(target, extra[5]):
         return 2
     if w[0] > 0 and w[1] > 0 and w[2] > 0:
@@ -73,80 +86,67 @@ def _status(target: Array, q0: Array, has_q0: bool, dof: int, extra: Array, cfg:
         if math.sqrt(d0 * d0 + d1 * d1 + d2 * d2) > extra[1] * (1 + 1e-9) + cfg[0]:
             return 3
     if has_q0:
-        if q0.shape[0] != dof:
-            return 4
         for j in range(dof):
             if not math.isfinite(q0[j]):
                 return 4
     return 0
 
 
-@jit((F1, F2, F1, F1))
-def solve_pose(data: Array, target: Array, q0: Array, out: Array) -> None:
-    """Solve one target (see the module docstring); four arguments, as each costs time
-    to pass.
-
-    Args:
-        data: :data:`HEADER`, then the branch's limits ``lower, upper`` (n each), the
-            robot's limits ``qlo, qhi`` and joint kinds (1 rotary, 0 prismatic; dof
-            each), the branch's columns in the full q and the increments of the start
-            sequence (n each), ``length_scale, reach, origin (3), rotation tolerance``,
-            the settings ``cfg`` of :func:`acdm.ik.kernels.lm_kernel.solve_target`, the 6
-            mask weights, ``icfg`` (5), the seed's words, the packed parameters of
-            the branch alone (``ikp``) and of the branch in the full model
-            (``fparams``), and the table of first starts (:mod:`acdm.ik.seeds`): the
-            12 distance factors, the joint vectors (``(m, n)``, row-major) and the
-            features (``(12, m)``).
-        target: ``(4, 4)``.
-        q0: ``(dof,)`` the full start (read when ``icfg[4]``).
-        out: ``(dof + 6,)``: the answer q, then ``err_pos, err_rot``, the status,
-            converged, iterations, restarts.
-    """
+@jit(None)
+def _solve(work: Array, ints: IntArray, ent: UArray, data: Array, target: Array, q0: Array,
+           q: Array) -> tuple[float, float, int, int, int, int]:
+    """:func:`solve_pose` once the shapes are checked, every array but ``ints`` and
+    ``ent`` seen through views without reference counts (:mod:`acdm.ik.kernels.scratch`;
+    the caller holds ``work``, ``data``, ``target``, ``q0`` and ``q``)."""
     n, dof, nw, m = int(data[0]), int(data[1]), int(data[2]), int(data[5])
+    target = mat(target, 0, 4, 4)
     o = HEADER
-    lower, upper = data[o:o + n], data[o + n:o + 2 * n]
+    lower, upper = vec(data, o, n), vec(data, o + n, n)
     o += 2 * n
-    qlo, qhi, qrev = data[o:o + dof], data[o + dof:o + 2 * dof], data[o + 2 * dof:o + 3 * dof]
+    qlo, qhi, qrev = vec(data, o, dof), vec(data, o + dof, dof), vec(data, o + 2 * dof, dof)
     o += 3 * dof
-    joints, alpha = data[o:o + n], data[o + n:o + 2 * n]
+    joints, alpha = vec(data, o, n), vec(data, o + n, n)
     o += 2 * n
-    extra = data[o:o + 6]
-    cfg = data[o + 6:o + 6 + CFG_SIZE]
-    weights = data[o + 6 + CFG_SIZE:o + 12 + CFG_SIZE]
+    extra = vec(data, o, 6)
+    cfg = vec(data, o + 6, CFG_SIZE)
+    weights = vec(data, o + 6 + CFG_SIZE, 6)
     o += 12 + CFG_SIZE
-    ints = np.empty(8, dtype=np.int64)  # icfg, then the solver's stats
     icfg, stats = ints[:5], ints[5:]
     for k in range(5):
         icfg[k] = int(data[o + k])
-    ent = np.empty(nw + 1, dtype=np.uint64)
     for k in range(nw):
         ent[k] = np.uint64(data[o + 5 + k])
     o += 5 + nw
-    ikp = data[o:o + int(data[3])]
-    fparams = data[o + int(data[3]):o + int(data[3]) + int(data[4])]
+    ikp = vec(data, o, int(data[3]))
+    fparams = vec(data, o + int(data[3]), int(data[4]))
     o += int(data[3]) + int(data[4])
-    factors = data[o:o + 12]
-    table_q = data[o + 12:o + 12 + m * n].reshape((m, n))
-    features = data[o + 12 + m * n:o + 12 + m * n + 12 * m].reshape((12, m))
-    status = _status(target, q0, icfg[4] != 0, dof, extra, cfg, weights)
-    out[dof + 2] = status
+    factors = vec(data, o, 12)
+    table_q = mat(data, o + 12, m, n)
+    features = mat(data, o + 12 + m * n, 12, m)
+    has_q0 = icfg[4] != 0
+    if has_q0:
+        q0 = vec(q0, 0, dof)
+    status = _status(target, q0, has_q0, dof, extra, cfg, weights)
     if status != 0:
-        return
-    q_out = out[:dof]
+        return math.inf, math.inf, status, 0, 0, 0
+    q_out = vec(q, 0, dof)
     for j in range(dof):
-        q_out[j] = wrap(q0[j] if icfg[4] else 0.0, qlo[j], qhi[j], qrev[j] > 0)
-    start, centre, jscale, qb = np.empty(n), np.empty(n), np.empty(n), np.empty(n)
-    cs, sn, scale, e = np.empty(n), np.empty(n), np.empty(6), np.empty(6)
-    Tm, M = np.empty((4, 4)), np.empty((3, 3))
+        q_out[j] = wrap(q0[j] if has_q0 else 0.0, qlo[j], qhi[j], qrev[j] > 0)
+    start, centre, jscale = vec(work, 0, n), vec(work, n, n), vec(work, 2 * n, n)
+    qb, cs, sn = vec(work, 3 * n, n), vec(work, 4 * n, n), vec(work, 5 * n, n)
+    scale, e = vec(work, 6 * n, 6), vec(work, 6 * n + 6, 6)
+    Tm, M = mat(work, 6 * n + 12, 4, 4), mat(work, 6 * n + 28, 3, 3)
+    o = 6 * n + _SCRATCH
     for j in range(n):
         start[j] = q_out[int(joints[j])]
-        centre[j] = start[j] if icfg[4] else 0.5 * (lower[j] + upper[j])
+        centre[j] = start[j] if has_q0 else 0.5 * (lower[j] + upper[j])
         jscale[j] = 1.0 if ikp[2 + j] == 0.0 else extra[0]
     for k in range(6):
         scale[k] = (1.0 / extra[0] if k < 3 else 1.0) * math.sqrt(weights[k])
     index = icfg[4] * 0  # target 0, as an int64 variable (a literal would compile anew)
-    solve_target(ikp, lower, upper, scale, jscale, weights, alpha, table_q, features,
-                 factors, cfg, icfg, ent, target, start, index, qb, stats)
+    solve_in(vec(work, o, work.shape[0] - o), ikp, lower, upper, scale, jscale, weights,
+             alpha, table_q, features, factors, cfg, icfg, ent, target, start, index, qb,
+             stats)
     turn = 2 * np.pi
     for j in range(n):
         moved = qb[j] + np.rint((centre[j] - qb[j]) / turn) * turn
@@ -165,11 +165,48 @@ def solve_pose(data: Array, target: Array, q0: Array, out: Array) -> None:
     for k in range(3):
         ep += e[k] * e[k] if weights[k] > 0 else 0.0
         er += e[k + 3] * e[k + 3] if weights[k + 3] > 0 else 0.0
-    out[dof], out[dof + 1] = math.sqrt(ep), math.sqrt(er)
+    err_pos, err_rot = math.sqrt(ep), math.sqrt(er)
     inside = True
     for j in range(dof):
         if not qlo[j] <= q_out[j] <= qhi[j]:
             inside = False
-    ok = inside and out[dof] <= cfg[0] and out[dof + 1] <= cfg[1]
-    out[dof + 2] = 0 if ok else 1
-    out[dof + 3], out[dof + 4], out[dof + 5] = stats[0], stats[1], stats[2]
+    ok = inside and err_pos <= cfg[0] and err_rot <= cfg[1]
+    return err_pos, err_rot, 0 if ok else 1, stats[0], stats[1], stats[2]
+
+
+@jit(_RESULT(F1, F2, F1, F1))
+def solve_pose(data: Array, target: Array, q0: Array, q: Array
+               ) -> tuple[float, float, int, int, int, int]:
+    """Solve one target (see the module docstring); four arguments, as each costs time
+    to pass.
+
+    Args:
+        data: :data:`HEADER`, then the branch's limits ``lower, upper`` (n each), the
+            robot's limits ``qlo, qhi`` and joint kinds (1 rotary, 0 prismatic; dof
+            each), the branch's columns in the full q and the increments of the start
+            sequence (n each), ``length_scale, reach, origin (3), rotation tolerance``,
+            the settings ``cfg`` of :func:`acdm.ik.kernels.lm_kernel.solve_target`, the 6
+            mask weights, ``icfg`` (5), the seed's words, the packed parameters of
+            the branch alone (``ikp``) and of the branch in the full model
+            (``fparams``), and the table of first starts (:mod:`acdm.ik.seeds`): the
+            12 distance factors, the joint vectors (``(m, n)``, row-major) and the
+            features (``(12, m)``).
+        target: ``(4, 4)``.
+        q0: ``(dof,)`` the full start (read when ``icfg[4]``).
+        q: ``(dof,)`` gets the answer (or the best point found).
+
+    Returns:
+        ``err_pos, err_rot``, the status, converged (0/1), iterations, restarts (a
+        tuple costs less to return than the entries of an array to read).
+    """
+    n, dof, nw, m = int(data[0]), int(data[1]), int(data[2]), int(data[5])
+    inf = math.inf
+    if target.shape[0] != 4 or target.shape[1] != 4:
+        return inf, inf, 2, 0, 0, 0
+    if q.shape[0] != dof or (int(data[HEADER + 4 * n + 3 * dof + 16 + CFG_SIZE])
+                             and q0.shape[0] != dof):
+        return inf, inf, 4, 0, 0, 0  # has_q0 (icfg[4]) and a q0 of the wrong length
+    ints = np.empty(8, dtype=np.int64)  # icfg, then the solver's stats
+    ent = np.empty(nw + 1, dtype=np.uint64)
+    work = np.empty(6 * n + _SCRATCH + scratch_size(n, m))
+    return _solve(work, ints, ent, data, target, q0, q)
