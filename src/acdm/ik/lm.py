@@ -33,6 +33,7 @@ from numpy.typing import NDArray
 from acdm.ik.damped import damped_solve
 from acdm.ik.ranges import blocked as blocked_joints
 from acdm.ik.ranges import wrap
+from acdm.ik.revision import count_changes
 from acdm.ik.solver import IKSolver, IKState
 
 __all__ = [
@@ -138,3 +139,6 @@ class DampedLeastSquares(IKSolver):
                      p.upper, self.scale, self.joint_scale, self.revolute)
         T, J, e, E = self.evaluate(q, state.targets[idx])
         state.q[idx], state.T[idx], state.J[idx], state.e[idx], state.E[idx] = q, T, J, e, E
+
+
+count_changes(__name__)  # the constants above, for acdm.ik.single's cached calls

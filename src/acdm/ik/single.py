@@ -35,6 +35,7 @@ from acdm.ik.context import BranchContext, IKContext
 from acdm.ik.options import ROTATION_TOL, IKOptions, make_options
 from acdm.ik.ranges import lattice
 from acdm.ik.result import IKResult
+from acdm.ik.revision import REVISION
 from acdm.ik.seeds import distance_weights
 from acdm.ik.solver import IKSolver
 from acdm.kinematics.compiled import compiled_model
@@ -80,7 +81,8 @@ def _options(tol: float, restarts: int, max_iterations: int, seed: int,
 class _Call:
     """One kind of call: the options, the branch, and everything the kernel reads packed
     in ``data`` (:func:`acdm.ik.kernels.pose_kernel.solve_pose`), with the kernels,
-    solver class and solver constants it was built for (a call is rebuilt when any of
+    solver class and count of changes to the solver constants
+    (:data:`acdm.ik.revision.REVISION`) it was built for (a call is rebuilt when any of
     them changes)."""
 
     options: IKOptions
@@ -90,20 +92,21 @@ class _Call:
     kernel: Any
     kernels: object
     solver_class: type[IKSolver]
-    consts: tuple[Any, ...]
+    revision: int
 
     def current(self) -> bool:
         """Whether the kernels, the method's solver class and the constants are still
         those the call was built for."""
         return (self.kernels is backend.ACTIVE[0]
                 and self.solver_class is SOLVERS.get(self.options.method)
-                and self.consts == fast_ik.constants())
+                and self.revision == REVISION[0])
 
 
 def _build(ik: IKContext, options: IKOptions, has_q0: bool,
            end_effector: str | int | None) -> _Call | None:
     """The call of these options on ``end_effector`` (``None``: the compiled path does
     not apply)."""
+    revision = REVISION[0]  # before the constants are read
     solver_class = SOLVERS.get(options.method)
     if solver_class is None or not fast_ik.can_compile(solver_class):
         return None
@@ -129,7 +132,7 @@ def _build(ik: IKContext, options: IKOptions, has_q0: bool,
         distance_weights(options.weights, ctx.length_scale), table.q.reshape(-1),
         table.features.reshape(-1)])
     return _Call(options, ctx, dof, np.ascontiguousarray(data, dtype=np.float64), _kernel(),
-                 backend.ACTIVE[0], solver_class, fast_ik.constants())
+                 backend.ACTIVE[0], solver_class, revision)
 
 
 def _remember(ik: IKContext, key: tuple[Any, ...], call: _Call) -> None:
@@ -168,7 +171,7 @@ def ikine_plain(ik: IKContext, T: ArrayLike, q0: ArrayLike | None, tol: object,
         return None
     key = (end_effector, tol, restarts, max_iterations, seed, method, q0 is None)
     call = ik.prepared.get(key)
-    if (call is None or call.kernels is not _ACTIVE[0] or call.consts != fast_ik.constants()
+    if (call is None or call.kernels is not _ACTIVE[0] or call.revision != REVISION[0]
             or call.solver_class is not SOLVERS.get(method)):  # type: ignore[call-overload]
         options = cached_options(mask=None, tol=tol, restarts=restarts,
                                  max_iterations=max_iterations, seed=seed,
@@ -177,7 +180,21 @@ def ikine_plain(ik: IKContext, T: ArrayLike, q0: ArrayLike | None, tol: object,
         if call is None:
             return None
         _remember(ik, key, call)
-    return _run(call, ik, T, q0)
+    q = np.empty(call.dof)  # _run, inlined: a Python frame is a tenth of the call
+    try:
+        err_pos, err_rot, status, converged, iterations, used = call.kernel(
+            call.data, T, call.data if q0 is None else q0, q)
+    except TypeError:
+        return _converted(call, ik, T, q0)
+    if status == 0:
+        result = _new(IKResult)
+        _setattr(result, "__dict__", {
+            "q": q, "success": True, "iterations": iterations, "restarts": used,
+            "err_pos": err_pos, "err_rot": err_rot, "reason": "converged"})
+        return result
+    if status >= 2:
+        return None
+    return _failure(call, ik, T, q, converged, iterations, used)
 
 
 def _run(call: _Call, ik: IKContext, T: ArrayLike, q0: ArrayLike | None) -> IKResult | None:

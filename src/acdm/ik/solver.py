@@ -27,6 +27,7 @@ from numpy.typing import NDArray
 
 from acdm.ik.error import masked_errors, pose_error
 from acdm.ik.ranges import draw, lattice, offsets, wrap
+from acdm.ik.revision import count_changes
 from acdm.ik.seeds import StartTable
 from acdm.kinematics.compiled import CompiledChain
 
@@ -278,3 +279,6 @@ class IKSolver:
         state.q[idx], state.T[idx], state.J[idx], state.e[idx], state.E[idx] = q, T, J, e, E
         state.lam[idx] = self.initial_damping(E)
         state.stalled[idx] = False
+
+
+count_changes(__name__)  # the constants above, for acdm.ik.single's cached calls

@@ -57,6 +57,16 @@ def _ik_api() -> Any:
     return _IK_API[0]
 
 
+def _ikine_plain(*args: Any) -> Any:
+    """:func:`acdm.ik.single.ikine_plain`, imported on first use; the name is then bound
+    to it, so that a call costs one global lookup (the hot path of ``Robot.ikine``)."""
+    global _ikine_plain
+    from acdm.ik.single import ikine_plain
+
+    _ikine_plain = ikine_plain
+    return ikine_plain(*args)
+
+
 @dataclass(frozen=True)
 class Robot(RobotBase):
     """A serial or tree modular robot described by an ACDM expression.
@@ -316,15 +326,15 @@ class Robot(RobotBase):
         solution is free of collisions with itself and ``obstacles`` (and the robot
         file's); ``reason`` says when none is (:mod:`acdm.collision.ik`)."""
         if not collision_free:  # the one-call path, arguments by position
-            api = _ik_api()
             if mask is None:  # ikine_args' first step, one Python frame fewer
-                fast: IKResult | None = api.ikine_plain(self.ik_context, T, q0, tol,
-                                                        restarts, max_iterations, seed,
-                                                        method, end_effector)
+                fast: IKResult | None = _ikine_plain(self.ik_context, T, q0, tol,
+                                                     restarts, max_iterations, seed,
+                                                     method, end_effector)
                 if fast is not None:
                     return fast
-            result: IKResult = api.ikine_args(self.ik_context, T, q0, mask, restarts, seed,
-                                              tol, end_effector, max_iterations, method)
+            result: IKResult = _ik_api().ikine_args(self.ik_context, T, q0, mask, restarts,
+                                                    seed, tol, end_effector, max_iterations,
+                                                    method)
             return result
 
         def solve(start: ArrayLike | None, attempt_seed: int | None) -> IKResult:

@@ -31,7 +31,7 @@ from numpy.typing import NDArray
 
 from acdm.ik.kernels.lm_kernel import CFG_SIZE, _rotation_vector, scratch_size, solve_in
 from acdm.ik.kernels.ranges_kernel import wrap
-from acdm.ik.kernels.scratch import mat, vec
+from acdm.ik.kernels.scratch import ivec, mat, uvec, vec
 from acdm.kinematics.kernels.fk_kernel import pose_cs
 from acdm.kinematics.kernels.jit import F1, F2, jit, jit_inline
 from acdm.kinematics.kernels.trig import cos_sin
@@ -93,12 +93,14 @@ def _status(target: Array, q0: Array, has_q0: bool, dof: int, extra: Array, cfg:
 
 
 @jit(None)
-def _solve(work: Array, ints: IntArray, ent: UArray, data: Array, target: Array, q0: Array,
-           q: Array) -> tuple[float, float, int, int, int, int]:
-    """:func:`solve_pose` once the shapes are checked, every array but ``ints`` and
-    ``ent`` seen through views without reference counts (:mod:`acdm.ik.kernels.scratch`;
-    the caller holds ``work``, ``data``, ``target``, ``q0`` and ``q``)."""
+def _solve(block: Array, data: Array, target: Array, q0: Array, q: Array
+           ) -> tuple[float, float, int, int, int, int]:
+    """:func:`solve_pose` once the shapes are checked, every array seen through views
+    without reference counts (:mod:`acdm.ik.kernels.scratch`; the caller holds
+    ``block``, ``data``, ``target``, ``q0`` and ``q``)."""
     n, dof, nw, m = int(data[0]), int(data[1]), int(data[2]), int(data[5])
+    icfg, stats, ent = ivec(block, 0, 5), ivec(block, 5, 3), uvec(block, 8, nw + 1)
+    work = vec(block, 9 + nw, block.shape[0] - 9 - nw)
     target = mat(target, 0, 4, 4)
     o = HEADER
     lower, upper = vec(data, o, n), vec(data, o + n, n)
@@ -111,7 +113,6 @@ def _solve(work: Array, ints: IntArray, ent: UArray, data: Array, target: Array,
     cfg = vec(data, o + 6, CFG_SIZE)
     weights = vec(data, o + 6 + CFG_SIZE, 6)
     o += 12 + CFG_SIZE
-    icfg, stats = ints[:5], ints[5:]
     for k in range(5):
         icfg[k] = int(data[o + k])
     for k in range(nw):
@@ -206,7 +207,7 @@ def solve_pose(data: Array, target: Array, q0: Array, q: Array
     if q.shape[0] != dof or (int(data[HEADER + 4 * n + 3 * dof + 16 + CFG_SIZE])
                              and q0.shape[0] != dof):
         return inf, inf, 4, 0, 0, 0  # has_q0 (icfg[4]) and a q0 of the wrong length
-    ints = np.empty(8, dtype=np.int64)  # icfg, then the solver's stats
-    ent = np.empty(nw + 1, dtype=np.uint64)
-    work = np.empty(6 * n + _SCRATCH + scratch_size(n, m))
-    return _solve(work, ints, ent, data, target, q0, q)
+    # one block: icfg and the solver's stats (8 int64), the seed's words (nw + 1
+    # uint64), then the float scratch
+    work = np.empty(9 + nw + 6 * n + _SCRATCH + scratch_size(n, m))
+    return _solve(work, data, target, q0, q)

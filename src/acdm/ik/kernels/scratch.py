@@ -12,7 +12,8 @@ comes from an ``intrinsic``, numba's documented extension point.
 
 The block must outlive its views: take them of an argument of the function (its caller
 holds it) or of an array that stays in use after the views' last use. Views are
-``float64[::1]`` and ``float64[:, ::1]``, the types of ``np.empty`` arrays, so the
+``float64[::1]`` and ``float64[:, ::1]`` (:func:`ivec`, :func:`uvec`: ``int64[::1]``,
+``uint64[::1]`` of the same 8-byte entries), the types of ``np.empty`` arrays, so the
 kernels they are passed to compile once for both.
 """
 
@@ -27,28 +28,36 @@ from numpy.typing import NDArray
 
 from acdm.kinematics.kernels.jit import jit_inline
 
-__all__ = ["mat", "vec"]
+__all__ = ["ivec", "mat", "uvec", "vec"]
 
 Array = NDArray[np.float64]
 _types: Any = numba.types
 _carray: Any = numba.carray  # type: ignore[attr-defined]
 
 
-def _address_of(typingctx: Any, base: Any, offset: Any) -> Any:
-    """The address of entry ``offset`` of ``base`` (a C-ordered float64 array, read flat)."""
-    if not (isinstance(base, _types.Array) and base.dtype == _types.float64
-            and base.layout == "C"):
-        return None
-    sig = _types.CPointer(_types.float64)(base, _types.intp)
+def _address_intrinsic(dtype: Any) -> Any:
+    """An intrinsic ``(base, offset)`` → the address of entry ``offset`` of ``base`` (a
+    C-ordered float64 array, read flat) as a pointer to ``dtype`` (8 bytes)."""
+    def address_of(typingctx: Any, base: Any, offset: Any) -> Any:
+        if not (isinstance(base, _types.Array) and base.dtype == _types.float64
+                and base.layout == "C"):
+            return None
+        sig = _types.CPointer(dtype)(base, _types.intp)
 
-    def codegen(context: Any, builder: Any, signature: Any, args: Any) -> Any:
-        array = context.make_array(signature.args[0])(context, builder, args[0])
-        return builder.gep(array.data, [args[1]])
+        def codegen(context: Any, builder: Any, signature: Any, args: Any) -> Any:
+            array = context.make_array(signature.args[0])(context, builder, args[0])
+            at = builder.gep(array.data, [args[1]])
+            return builder.bitcast(at, context.get_value_type(signature.return_type))
 
-    return sig, codegen
+        return sig, codegen
+
+    return intrinsic(address_of)
 
 
-_address: Any = intrinsic(_address_of)
+_address: Any = _address_intrinsic(_types.float64)
+_int_address: Any = _address_intrinsic(_types.int64)
+_uint_address: Any = _address_intrinsic(_types.uint64)
+
 
 @jit_inline
 def vec(base: Array, offset: int, n: int) -> Array:
@@ -74,3 +83,24 @@ def mat(base: Array, offset: int, rows: int, cols: int) -> Array:
     [[2.0, 3.0, 4.0], [5.0, 6.0, 7.0]]
     """
     return _carray(_address(base, offset), (rows, cols))  # type: ignore[no-any-return]
+
+
+@jit_inline
+def ivec(base: Array, offset: int, n: int) -> NDArray[np.int64]:
+    """:func:`vec` as int64 (the block's float64 entries reinterpreted).
+
+    >>> import numpy as np
+    >>> from acdm.ik.kernels.scratch import ivec
+    >>> base = np.zeros(4)
+    >>> v = ivec(base, 1, 2)
+    >>> v[:] = 7
+    >>> v.tolist(), float(base[0])
+    ([7, 7], 0.0)
+    """
+    return _carray(_int_address(base, offset), n)  # type: ignore[no-any-return]
+
+
+@jit_inline
+def uvec(base: Array, offset: int, n: int) -> NDArray[np.uint64]:
+    """:func:`vec` as uint64 (the block's float64 entries reinterpreted)."""
+    return _carray(_uint_address(base, offset), n)  # type: ignore[no-any-return]
