@@ -231,11 +231,13 @@ def solve_in(work: Array, params: Array, lower: Array, upper: Array, scale: Arra
         for j in range(n):
             q[j] = wrap(q0[j], lower[j], upper[j], rev[j] > 0)
     f = _evaluate(params, target, scale, q, T, J, e, M)
-    normal(J, e, scale, jscale, W, w, N, g)
-    lam = _damping(method, f, cfg)
     _copy(best, q)
     best_f = f
     done = _converged(e, weights, cfg)
+    lam = 0.0
+    if not done:  # the step's normal equations, not needed when the start is a solution
+        normal(J, e, scale, jscale, W, w, N, g)
+        lam = _damping(method, f, cfg)
     window_f = f
     while not done:
         _dls_step(J, e, scale, jscale, lam, q, lower, upper, rev, free, dq, qn, W, w, N, g,
