@@ -38,16 +38,23 @@ def main() -> None:
     q = rng.uniform(-1, 1, 6)
     Q = rng.uniform(-1, 1, (20_000, 6))
     T = robot.fkine(q)
-    targets = robot.fkine(rng.uniform(-1, 1, (200, 6)))
+    starts = rng.uniform(-1, 1, (200, 6))
+    targets = robot.fkine(starts)
     robot.jacob0(q)
     robot.ikine(T)
     robot.fkine(Q)
     k = iter(range(10**9))
+
+    def at_solution() -> object:
+        i = next(k) % 200
+        return robot.ikine(targets[i], starts[i])
+
     figures = {
         "fkine": per_call(lambda: robot.fkine(q), 20_000),
         "jacob0": per_call(lambda: robot.jacob0(q), 20_000),
         "fkine batch of 20,000 (per pose)": per_call(lambda: robot.fkine(Q), 5) / len(Q),
         "ikine (per target)": per_call(lambda: robot.ikine(targets[next(k) % 200]), 400),
+        "ikine(T, q0), q0 the solution (0 iterations)": per_call(at_solution, 4000),
     }
     for name, seconds in figures.items():
         print(f"{name}\t{seconds:.6e}")

@@ -3,16 +3,16 @@
 
 from __future__ import annotations
 
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import NDArray
 
-__all__ = ["IKBatchResult", "IKResult"]
+__all__ = ["IKBatchResult", "IKResult", "trusted"]
 
 
-@dataclass(frozen=True, eq=False)
+@dataclass(frozen=True, eq=False, slots=True)
 class IKResult:
     """The outcome of solving one target.
 
@@ -45,27 +45,52 @@ class IKResult:
                 err_pos: float, err_rot: float, reason: str) -> IKResult:
         """An :class:`IKResult` of values of the right types, built without the frozen
         dataclass ``__init__`` (its seven ``object.__setattr__`` calls are about a
-        microsecond, a tenth of a whole compiled solve); the result is the same.
+        microsecond, a third of a 0-iteration compiled solve); the result is the same.
+        :func:`trusted` is the same without the method's lookup.
 
         >>> r = IKResult.trusted(np.zeros(2), True, 3, 0, 0.0, 0.0, "converged")
-        >>> r.iterations, r.reason
-        (3, 'converged')
+        >>> r.iterations, r.reason, type(r).__name__
+        (3, 'converged', 'IKResult')
         >>> r.success = False
         Traceback (most recent call last):
         ...
         dataclasses.FrozenInstanceError: cannot assign to field 'success'
         """
-        self = object.__new__(cls)
-        object.__setattr__(self, "__dict__", {
-            "q": q, "success": success, "iterations": iterations, "restarts": restarts,
-            "err_pos": err_pos, "err_rot": err_rot, "reason": reason})
-        return self
+        return trusted(q, success, iterations, restarts, err_pos, err_rot, reason)
 
     def __str__(self) -> str:
         state = "solved" if self.success else "FAILED"
         return (f"IK {state}: q = {np.round(self.q, 9).tolist()}, err_pos = {self.err_pos:.3g}, "
                 f"err_rot = {self.err_rot:.3g} rad, iterations = {self.iterations}, "
                 f"restarts = {self.restarts} ({self.reason})")
+
+
+class _Trusted:
+    """An :class:`IKResult` being built: the same slots without the frozen
+    ``__setattr__``; once they are set the object's class becomes :class:`IKResult`
+    (Python allows it between classes of the same slots), a frozen result like any
+    other. A plain ``__init__`` is the cheapest way to fill seven slots (a tenth of a
+    microsecond less than a dictionary of them, per result)."""
+
+    __slots__ = IKResult.__slots__
+
+    def __init__(self, q: NDArray[np.float64], success: bool, iterations: int,
+                 restarts: int, err_pos: float, err_rot: float, reason: str) -> None:
+        self.q = q
+        self.success = success
+        self.iterations = iterations
+        self.restarts = restarts
+        self.err_pos = err_pos
+        self.err_rot = err_rot
+        self.reason = reason
+        self.__class__ = IKResult  # type: ignore[assignment]
+
+
+#: :meth:`IKResult.trusted` without the method's lookup (values of the right types,
+#: not checked): the constructor of :class:`_Trusted`, whose objects become
+#: :class:`IKResult` objects.
+trusted: Callable[[NDArray[np.float64], bool, int, int, float, float, str], IKResult] = (
+    _Trusted)  # type: ignore[assignment]
 
 
 @dataclass(frozen=True, eq=False)

@@ -35,6 +35,7 @@ from acdm.ik.context import BranchContext, IKContext
 from acdm.ik.options import ROTATION_TOL, IKOptions, make_options
 from acdm.ik.ranges import lattice
 from acdm.ik.result import IKResult
+from acdm.ik.result import trusted as _trusted
 from acdm.ik.revision import REVISION
 from acdm.ik.seeds import distance_weights
 from acdm.ik.solver import IKSolver
@@ -47,8 +48,7 @@ __all__ = ["cached_options", "ikine_fast", "ikine_plain"]
 Array = NDArray[np.float64]
 _F64 = np.dtype(np.float64)
 _ACTIVE = backend.ACTIVE
-_new = object.__new__
-_setattr = object.__setattr__
+_empty = np.empty
 #: Calls kept per context before the cache is emptied.
 MAX_CALLS = 256
 
@@ -180,37 +180,28 @@ def ikine_plain(ik: IKContext, T: ArrayLike, q0: ArrayLike | None, tol: object,
         if call is None:
             return None
         _remember(ik, key, call)
-    q = np.empty(call.dof)  # _run, inlined: a Python frame is a tenth of the call
+    q = _empty(call.dof)  # _run, inlined: a Python frame is a tenth of the call
     try:
         err_pos, err_rot, status, converged, iterations, used = call.kernel(
             call.data, T, call.data if q0 is None else q0, q)
     except TypeError:
         return _converted(call, ik, T, q0)
     if status == 0:
-        result = _new(IKResult)
-        _setattr(result, "__dict__", {
-            "q": q, "success": True, "iterations": iterations, "restarts": used,
-            "err_pos": err_pos, "err_rot": err_rot, "reason": "converged"})
-        return result
+        return _trusted(q, True, iterations, used, err_pos, err_rot, "converged")
     if status >= 2:
         return None
     return _failure(call, ik, T, q, converged, iterations, used)
 
 
 def _run(call: _Call, ik: IKContext, T: ArrayLike, q0: ArrayLike | None) -> IKResult | None:
-    q = np.empty(call.dof)
+    q = _empty(call.dof)
     try:  # the kernel's signature checks the types (a TypeError for others)
         err_pos, err_rot, status, converged, iterations, restarts = call.kernel(
             call.data, T, call.data if q0 is None else q0, q)  # q0 None: data, not read
     except TypeError:
         return _converted(call, ik, T, q0)
     if status == 0:
-        result = _new(IKResult)
-        _setattr(result, "__dict__", {
-            "q": q, "success": True, "iterations": iterations, "restarts": restarts,
-            "err_pos": err_pos, "err_rot": err_rot,
-            "reason": "converged"})  # IKResult.trusted, inlined
-        return result
+        return _trusted(q, True, iterations, restarts, err_pos, err_rot, "converged")
     if status >= 2:
         return None
     return _failure(call, ik, T, q, converged, iterations, restarts)
