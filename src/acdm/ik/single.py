@@ -180,17 +180,7 @@ def ikine_plain(ik: IKContext, T: ArrayLike, q0: ArrayLike | None, tol: object,
         if call is None:
             return None
         _remember(ik, key, call)
-    q = _empty(call.dof)  # _run, inlined: a Python frame is a tenth of the call
-    try:
-        err_pos, err_rot, status, converged, iterations, used = call.kernel(
-            call.data, T, call.data if q0 is None else q0, q)
-    except TypeError:
-        return _converted(call, ik, T, q0)
-    if status == 0:
-        return _trusted(q, True, iterations, used, err_pos, err_rot, "converged")
-    if status >= 2:
-        return None
-    return _failure(call, ik, T, q, converged, iterations, used)
+    return _run(call, ik, T, q0)
 
 
 def _run(call: _Call, ik: IKContext, T: ArrayLike, q0: ArrayLike | None) -> IKResult | None:
