@@ -167,6 +167,35 @@ def test_one_call_path_leaves_unusual_input_to_the_general_path() -> None:
     assert not r.success and "out of reach" in r.reason
 
 
+def test_one_call_path_on_starts_and_targets_the_kernel_does_not_take() -> None:
+    """q0 as a list, integers, a strided or read-only view: converted and solved as
+    q0 itself; a read-only or Fortran-ordered target goes to the general path; both
+    give the general path's answer, and a q0 of the wrong length its error."""
+    from acdm.errors import ModelError
+
+    paper = BY_NAME["paper-6dof"]
+    q = np.full(6, 0.3)
+    T = paper.fkine(q)
+    expected = general(paper, T, q)
+    wide = np.zeros((6, 2))
+    wide[:, 0] = q
+    frozen = q.copy()
+    frozen.flags.writeable = False
+    for start in (q.tolist(), wide[:, 0], frozen):
+        assert_same_result(paper.ikine(T, start), expected)
+    assert_same_result(paper.ikine(T, np.zeros(6, dtype=np.int64)),
+                       general(paper, T, np.zeros(6)))
+    fixed = T.copy()
+    fixed.flags.writeable = False
+    for target in (fixed, np.asfortranarray(T)):
+        assert ikine_fast(paper.ik_context, target, q, make_options()) is None
+        assert_same_result(paper.ikine(target, q), expected)
+    with pytest.raises(ModelError, match="expected 6 joint values, got 5"):
+        paper.ikine(T, np.zeros(5))
+    with pytest.raises(ModelError, match="expected 6 joint values, got 7"):
+        paper.ikine(T, [0.0] * 7)
+
+
 def test_batches_on_threads_equal_one_thread() -> None:
     paper = BY_NAME["paper-6dof"]
     rng = np.random.default_rng(5)
