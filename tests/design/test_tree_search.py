@@ -70,12 +70,41 @@ def test_written_designs_are_trees(search: Path, tmp_path: Path) -> None:
     assert model.code == 0, model.err
 
 
-def test_paths_and_evolve_are_refused_for_trees(tmp_path: Path) -> None:
+def test_paths_are_refused_for_trees(tmp_path: Path) -> None:
     inv = load_inventory(INVENTORY)
     data = yaml.safe_load(TASK.read_text())
     task = load_task({**data, "paths": [{"through": ["right", "left"], "duration": 2}]})
     with pytest.raises(NotSupportedError, match="serial chains only"):
         run_search(inv, task, tmp_path / "a.db", single_process=True)
-    with pytest.raises(NotSupportedError, match="genome is a serial chain"):
-        run_evolution(inv, load_task(TASK), tmp_path / "b.db", EvolveSettings(),
-                   single_process=True)
+
+
+def test_evolution_over_trees_finds_the_front(tmp_path: Path, search: Path) -> None:
+    """The evolutionary search on the tree example (163 distinct trees, 2 feasible,
+    both on the front) with a third of the evaluations: every tree it evaluates is an
+    enumerated one (by the exhaustive census), as feasible and as heavy as that
+    mechanism's exhaustive record, and the whole front is found for at least 5 of 6
+    seeds (in the run that fixed this test: seeds 1-5; seed 0 found none in 54)."""
+    with Store(search, readonly=True) as s:
+        records = {e.key: e for e in s.results()}
+        signature = {key: sig for _, key, sig in s.census_rows()}
+    exhaustive = {signature[k]: e for k, e in records.items()}
+    front = {sig for sig, e in exhaustive.items() if e.feasible}
+    inv, task = load_inventory(INVENTORY), load_task(TASK)
+    budget = len(exhaustive) // 3
+    found_all = 0
+    for seed in range(6):
+        db = tmp_path / f"evolve-{seed}.db"
+        run_evolution(inv, task, db, EvolveSettings(population=10, generations=40,
+                                                    evaluations=budget, seed=seed),
+                      single_process=True)
+        with Store(db, readonly=True) as s:
+            found = s.results()
+        assert len(found) <= budget
+        sigs = set()
+        for e in found:
+            same = exhaustive[signature[e.key]]
+            assert (e.feasible, e.mass, e.dof) == (same.feasible, same.mass, same.dof), e.key
+            sigs.add(signature[e.key])
+        assert len(sigs) == len(found)
+        found_all += front <= sigs
+    assert found_all >= 5

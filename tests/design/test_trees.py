@@ -7,9 +7,18 @@ import itertools
 
 import numpy as np
 import pytest
+from hypothesis import assume, given, settings
+from hypothesis import strategies as st
 
 from acdm.design.inventory import Inventory, load_inventory
-from acdm.design.trees import TreeCandidate, enumerate_trees, tree_from_key, tree_signature
+from acdm.design.trees import (
+    TreeCandidate,
+    count_trees,
+    enumerate_trees,
+    tree_from_key,
+    tree_signature,
+)
+from acdm.errors import FileError
 from acdm.io.robot_file import load_description
 from acdm.robot import Robot
 
@@ -108,3 +117,39 @@ def test_tree_signature_is_the_mechanism() -> None:
     ends = [sorted(np.round(r.fkine(x, e)[:3, 3], 6).tolist() for e in r.end_effectors)
             for r, x in ((a, q), (b, qb))]
     assert ends[0] == ends[1]
+
+
+@st.composite
+def _tree_inventories(draw: st.DrawFn) -> dict[str, object]:
+    types = draw(st.lists(st.sampled_from(["Type1", "Type2", "Type3", "Link100", "Linear150"]),
+                          min_size=1, max_size=3, unique=True))
+    modules = {t: draw(st.integers(1, 3)) for t in types}
+    total = sum(modules.values())
+    arms = draw(st.integers(2, 3))
+    assume(total > arms)
+    lo = draw(st.integers(arms + 1, min(total, 5)))
+    spec: dict[str, object] = {
+        "modules": modules, "arms": arms,
+        "dof": {"min": draw(st.integers(0, 2)), "max": draw(st.integers(2, 5))},
+        "module_count": {"min": lo, "max": draw(st.integers(lo, min(total, 5)))},
+        "surfaces": draw(st.sampled_from([[1, 2, 3], [1, 2, 4], [1, 2, 3, 4, 5]])),
+        "tool_surface": draw(st.sampled_from(["default", "any"])),
+    }
+    if draw(st.booleans()):
+        spec["base"] = {"type": types[0]}
+    if draw(st.booleans()):
+        spec["trunk"] = {"min": 1, "max": draw(st.integers(1, 2))}
+    return spec
+
+
+@settings(max_examples=40, deadline=None)
+@given(_tree_inventories(), st.booleans())
+def test_tree_count_is_the_enumeration(spec: dict[str, object], prune: bool) -> None:
+    """count_trees (dynamic programming) equals the number of trees enumerated."""
+    try:
+        inv = load_inventory(spec)
+    except FileError:
+        assume(False)
+    counted = count_trees(inv, prune=prune)
+    assume(counted <= 3000)  # enumerating is the slow side
+    assert counted == sum(1 for _ in enumerate_trees(inv, prune=prune))

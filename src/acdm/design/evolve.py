@@ -46,7 +46,6 @@ from pymoo.core.sampling import Sampling
 from pymoo.core.termination import NoTermination
 from pymoo.problems.static import StaticProblem
 
-from acdm.design.enumerate import Candidate, candidate_from_key, count_space
 from acdm.design.evaluate import Evaluation, Problem
 from acdm.design.genome import cross, mutate, neighbours, random_candidate
 from acdm.design.inventory import Inventory
@@ -61,12 +60,12 @@ from acdm.design.runner import (
     _Pool,
     close_all,
     evaluate_batch,
+    signature_of,
 )
-from acdm.design.signature import mechanism_signature
-from acdm.design.space import AnyCandidate
+from acdm.design.space import AnyCandidate, count, from_key
 from acdm.design.store import Store
 from acdm.design.task import Task
-from acdm.errors import FileError, NotSupportedError
+from acdm.errors import FileError
 
 __all__ = ["EvolveSettings", "run_evolution"]
 
@@ -97,7 +96,27 @@ class EvolveSettings:
                 f"evaluations={self.evaluations} seed={self.seed}")
 
 
-def _operators(inv: Inventory) -> tuple[Any, Any, Any, Any]:
+@dataclass(frozen=True)
+class Genome:
+    """The variation of one kind of design space: serial chains
+    (:mod:`acdm.design.genome`) or trees (:mod:`acdm.design.tree_genome`)."""
+
+    random: Callable[[Inventory, np.random.Generator], Any]
+    mutate: Callable[[Inventory, Any, np.random.Generator], Any]
+    cross: Callable[[Inventory, Any, Any, np.random.Generator], Any]
+    neighbours: Callable[[Inventory, Any], list[Any]]
+
+    @staticmethod
+    def of(inv: Inventory) -> Genome:
+        """The genome of ``inv``'s space (trees when it asks for arms)."""
+        if inv.arms > 1:
+            from acdm.design import tree_genome as t
+
+            return Genome(t.random_tree, t.mutate_tree, t.cross_trees, t.tree_neighbours)
+        return Genome(random_candidate, mutate, cross, neighbours)
+
+
+def _operators(inv: Inventory, genome: Genome) -> tuple[Any, Any, Any, Any]:
     """pymoo's sampling, crossover, mutation and duplicate elimination over genomes."""
 
     class Sample(Sampling):  # type: ignore[misc]
@@ -105,7 +124,7 @@ def _operators(inv: Inventory) -> tuple[Any, Any, Any, Any]:
                 **kwargs: Any) -> Any:
             X = np.empty((n_samples, 1), dtype=object)
             for i in range(n_samples):
-                X[i, 0] = random_candidate(inv, random_state)
+                X[i, 0] = genome.random(inv, random_state)
             return X
 
     class Cross(Crossover):  # type: ignore[misc]
@@ -118,8 +137,8 @@ def _operators(inv: Inventory) -> tuple[Any, Any, Any, Any]:
             Y = np.empty((2, n_matings, 1), dtype=object)
             for k in range(n_matings):
                 a, b = X[0, k, 0], X[1, k, 0]
-                Y[0, k, 0] = cross(inv, a, b, random_state)
-                Y[1, k, 0] = cross(inv, b, a, random_state)
+                Y[0, k, 0] = genome.cross(inv, a, b, random_state)
+                Y[1, k, 0] = genome.cross(inv, b, a, random_state)
             return Y
 
     class Mutate(Mutation):  # type: ignore[misc]
@@ -127,13 +146,12 @@ def _operators(inv: Inventory) -> tuple[Any, Any, Any, Any]:
                 ) -> Any:
             for i in range(len(X)):
                 if random_state.random() < 0.7:
-                    X[i, 0] = mutate(inv, X[i, 0], random_state)
+                    X[i, 0] = genome.mutate(inv, X[i, 0], random_state)
             return X
 
     class Same(ElementwiseDuplicateElimination):  # type: ignore[misc]
         def is_equal(self, a: Any, b: Any) -> bool:
-            x, y = a.X[0], b.X[0]  # canonical genomes: equal parts, equal keys
-            return bool(x.types == y.types and x.surfaces == y.surfaces)
+            return bool(a.X[0].key == b.X[0].key)  # canonical genomes: equal keys
 
     return Sample(), Cross(), Mutate(), Same()
 
@@ -154,19 +172,15 @@ class _Evaluator:
         self.signature_of: dict[str, str] = {}  # key → signature
         self.stats = PhaseStats("evaluate", workers=pool.workers)
 
-    def signature(self, c: Candidate) -> str:
-        if self.kit is not None:
-            return self.kit.chain(c).signature
-        from acdm.design.evaluate import build_robot
-
-        return mechanism_signature(build_robot(self.problem.inventory, c))
+    def signature(self, c: AnyCandidate) -> str:
+        return signature_of(self.problem, self.kit, c)
 
     @property
     def evaluated(self) -> int:
         """Distinct designs asked for so far (the budget's count)."""
         return len(self.seen)
 
-    def __call__(self, genomes: list[Candidate], budget: int) -> list[Evaluation | None]:
+    def __call__(self, genomes: list[AnyCandidate], budget: int) -> list[Evaluation | None]:
         """The evaluation of each genome (``None`` past the budget)."""
         keys, todo = [], []
         for c in genomes:
@@ -176,7 +190,7 @@ class _Evaluator:
                 key = self.seen[sig] = c.key
                 self.signature_of[key] = sig
                 if key not in self.stored:
-                    todo.append(candidate_from_key(key, len(self.seen) - 1))
+                    todo.append(from_key(key, len(self.seen) - 1))
             keys.append(key)
         if todo:
             t0 = time.perf_counter()
@@ -213,22 +227,27 @@ def _costs(evaluations: list[Evaluation | None], objectives: tuple[str, ...]
     return F, G
 
 
-def _local(inv: Inventory, ev: _Evaluator, objectives: tuple[str, ...], rng: np.random.Generator,
-           most: int) -> list[Candidate]:
+def _local(inv: Inventory, genome: Genome, ev: _Evaluator, objectives: tuple[str, ...],
+           rng: np.random.Generator, most: int) -> list[AnyCandidate]:
     """Up to ``most`` designs not evaluated yet, each one change away from a design on the
-    front so far (the Pareto local search half of each generation, module docstring),
-    taken from the front's members in turn, in an order drawn from ``rng``."""
+    front so far (the Pareto local search half of each generation, module docstring;
+    while none is feasible, from the designs rejected at the latest stage), taken from
+    the front's members in turn, in an order drawn from ``rng``."""
     done = [ev.stored[k] for k in ev.seen.values() if k in ev.stored]
-    front = [e for e in done if e.feasible]
-    if not front or most <= 0:
+    if not done or most <= 0:
         return []
-    front = [e for e, on in zip(front, pareto_layers(costs(front, objectives)) == 0, strict=True)
-             if on]
+    front = [e for e in done if e.feasible]
+    if front:
+        front = [e for e, on in zip(front, pareto_layers(costs(front, objectives)) == 0,
+                                    strict=True) if on]
+    else:  # none feasible yet: the designs that got furthest
+        least = min(VIOLATION.get(e.stage, 10.0) for e in done)
+        front = [e for e in done if VIOLATION.get(e.stage, 10.0) == least]
     pools = []
     for i in rng.permutation(len(front)):
-        options = neighbours(inv, candidate_from_key(front[int(i)].key, -1))
+        options = genome.neighbours(inv, from_key(front[int(i)].key, -1))
         pools.append([options[int(j)] for j in rng.permutation(len(options))])
-    out: list[Candidate] = []
+    out: list[AnyCandidate] = []
     taken: set[str] = set()
     while len(out) < most and any(pools):
         for pool in pools:
@@ -261,11 +280,8 @@ def run_evolution(inventory: Inventory, task: Task, db: str | os.PathLike[str],
 
     say = report or (lambda _line: None)
     t0 = time.perf_counter()
-    if inventory.arms > 1:
-        raise NotSupportedError("the evolutionary search's genome is a serial chain; search "
-                                "trees ('arms' in the inventory) exhaustively")
     problem = Problem.of(inventory, task)
-    space = SpaceSize(count_space(inventory, prune=False), count_space(inventory))
+    space = SpaceSize(count(inventory, prune=False), count(inventory))
     store = _open(db, problem, resume, space)
     if store.meta("search") not in (None, settings.describe()):
         other = store.meta("search")
@@ -286,7 +302,8 @@ def run_evolution(inventory: Inventory, task: Task, db: str | os.PathLike[str],
         bar.update(len(ev.stored))
         if ev.stored:
             say(f"already evaluated: {len(ev.stored)} (replaying the stored generations)")
-        sample, crossover, mutation, dedup = _operators(inventory)
+        genome = Genome.of(inventory)
+        sample, crossover, mutation, dedup = _operators(inventory, genome)
         algorithm = NSGA2(pop_size=settings.population, sampling=sample, crossover=crossover,
                           mutation=mutation, eliminate_duplicates=dedup)
         objectives = task.objectives
@@ -298,7 +315,7 @@ def run_evolution(inventory: Inventory, task: Task, db: str | os.PathLike[str],
             while generation < settings.generations and ev.evaluated < settings.evaluations:
                 pop = algorithm.ask()
                 X = pop.get("X")
-                for j, c in enumerate(_local(inventory, ev, objectives, local_rng,
+                for j, c in enumerate(_local(inventory, genome, ev, objectives, local_rng,
                                              len(X) // 2)):
                     X[j, 0] = c
                 pop.set("X", X)

@@ -28,7 +28,7 @@ import os
 import time
 from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from acdm.design.evaluate import Evaluation, Problem, build_robot, evaluate_many
 from acdm.design.inventory import Inventory
@@ -39,8 +39,11 @@ from acdm.design.store import Store
 from acdm.design.task import Task
 from acdm.errors import AcdmError, FileError, NotSupportedError
 
+if TYPE_CHECKING:
+    from acdm.design.numeric import Kit
+
 __all__ = ["PhaseStats", "RunSummary", "SpaceSize", "census_batch", "evaluate_batch",
-           "run_search"]
+           "run_search", "signature_of"]
 
 #: Environment of the embedded cluster's workers: one thread each, no nested pools.
 WORKER_ENV = {"OMP_NUM_THREADS": "1", "OPENBLAS_NUM_THREADS": "1", "MKL_NUM_THREADS": "1",
@@ -116,24 +119,28 @@ def census_batch(problem: Problem, batch: Sequence[AnyCandidate]
     candidate whose robot cannot be built gets a signature of its own (its evaluation
     then records why)."""
     from acdm.design.numeric import numeric_kit
-    from acdm.design.trees import TreeCandidate, tree_signature
-    from acdm.reconfig.signature import features_signature
 
     t0 = time.perf_counter()
     kit = numeric_kit(problem.inventory)
-    rows = []
-    for c in batch:
-        try:  # on the numeric chain when the types allow (the same signature)
-            if isinstance(c, TreeCandidate):
-                sig = tree_signature(build_robot(problem.inventory, c))
-            elif kit is not None:
-                sig = features_signature(kit.features(c))
-            else:
-                sig = mechanism_signature(build_robot(problem.inventory, c))
-        except AcdmError:
-            sig = "unbuildable:" + c.key
-        rows.append((c.index, c.key, sig))
+    rows = [(c.index, c.key, signature_of(problem, kit, c)) for c in batch]
     return rows, time.perf_counter() - t0
+
+
+def signature_of(problem: Problem, kit: Kit | None, c: AnyCandidate) -> str:
+    """The kinematic signature of ``c`` (on its numeric chain when ``kit``, the
+    inventory's :func:`acdm.design.numeric.numeric_kit`, is not ``None``: the same
+    signature); a candidate whose robot cannot be built gets one of its own."""
+    from acdm.design.trees import TreeCandidate, tree_signature
+    from acdm.reconfig.signature import features_signature
+
+    try:
+        if isinstance(c, TreeCandidate):
+            return tree_signature(build_robot(problem.inventory, c))
+        if kit is not None:
+            return features_signature(kit.features(c))
+        return mechanism_signature(build_robot(problem.inventory, c))
+    except AcdmError:
+        return "unbuildable:" + c.key
 
 
 def evaluate_batch(problem: Problem, batch: Sequence[AnyCandidate]
