@@ -147,3 +147,34 @@ def test_interrupted_evolution_resumes_without_evaluating_again(tmp_path: Path) 
     a = sorted(({**e.__dict__, "seconds": 0} for e in final), key=lambda d: d["key"])
     b = sorted(({**e.__dict__, "seconds": 0} for e in _results(whole)), key=lambda d: d["key"])
     assert a == b
+
+
+@pytest.mark.parametrize("seed", [0, 1])
+def test_a_space_too_large_to_enumerate(tmp_path: Path, seed: int) -> None:
+    """examples/design-large-inventory.yaml (about 1e9 assemblies, 19.5 million after
+    merging surfaces; counted, never listed): 400 evaluations of the evolutionary
+    search against 400 designs drawn at random (its first generation alone, the same
+    budget). It finds over five times as many feasible designs, and a front of at
+    least twice the hypervolume (scaled over both runs' feasible designs; in the run
+    that fixed this test 112-146 against 9-13 feasible, 4-5 times the hypervolume)."""
+    inv = load_inventory(EXAMPLES / "design-large-inventory.yaml")
+    task = load_task(EXAMPLES / "design-task.yaml")
+
+    def feasible(name: str, settings: EvolveSettings) -> list[Evaluation]:
+        summary = run_evolution(inv, task, tmp_path / f"{name}.db", settings,
+                                single_process=True)
+        assert summary.space.raw > 10**8 and summary.stored <= 400
+        return [e for e in _results(tmp_path / f"{name}.db") if e.feasible]
+
+    ours = feasible("evolve", EvolveSettings(population=40, evaluations=400, seed=seed))
+    drawn = feasible("random", EvolveSettings(population=400, generations=1,
+                                              evaluations=400, seed=seed))
+    assert len(ours) > 5 * len(drawn)
+    C = costs(ours + drawn, task.objectives)
+    lo, hi = C.min(axis=0), C.max(axis=0)
+
+    def hypervolume(found: list[Evaluation]) -> float:
+        z = (costs(found, task.objectives) - lo) / np.where(hi > lo, hi - lo, 1.0)
+        return float(HV(ref_point=np.full(z.shape[1], 1.1))(z)) if len(found) else 0.0
+
+    assert hypervolume(ours) >= 2 * hypervolume(drawn)
