@@ -220,9 +220,9 @@ def run_evolution(inventory: Inventory, task: Task, db: str | os.PathLike[str],
 
     say = report or (lambda _line: None)
     t0 = time.perf_counter()
-    if inventory.arms > 1:
+    if inventory.arms > 1 or inventory.parallel is not None:
         raise NotSupportedError("the evolutionary search's genome is a serial chain; search "
-                                "trees ('arms' in the inventory) exhaustively")
+                                "trees and parallel mechanisms exhaustively")
     problem = Problem.of(inventory, task)
     space = SpaceSize(count_space(inventory, prune=False), count_space(inventory))
     store = _open(db, problem, resume, space)

@@ -50,6 +50,7 @@ from acdm.catalog import Catalog, ModuleType
 from acdm.catalog.symmetry import surface_classes
 from acdm.catalog.user import load_named_catalogs
 from acdm.design._files import Number, Reader, Strict, read_document
+from acdm.design.parallel_spec import ParallelSpec, ParallelSpecModel, check_parallel
 from acdm.documents.paths import AllowPaths
 from acdm.errors import AcdmError, FileError
 
@@ -98,6 +99,7 @@ class _InventorySpec(Strict):
     arms: StrictInt = Field(default=1, ge=1, le=4)
     trunk: StrictInt | _Range | None = None
     arm_modules: StrictInt | _Range | None = None
+    parallel: ParallelSpecModel | None = None
 
 
 @dataclass(frozen=True)
@@ -171,6 +173,7 @@ class Inventory:
             trunk (:mod:`acdm.design.trees`).
         trunk_modules: A tree's trunk module count ``(min, max)``, or ``None``.
         arm_modules: Each arm's module count ``(min, max)``, or ``None``.
+        parallel: Parallel mechanisms (:mod:`acdm.design.parallel_spec`), or ``None``.
     """
 
     name: str
@@ -187,6 +190,7 @@ class Inventory:
     arms: int = 1
     trunk_modules: tuple[int, int] | None = None
     arm_modules: tuple[int, int] | None = None
+    parallel: ParallelSpec | None = None
 
     def index(self, type_name: str) -> int:
         """Position of ``type_name`` in :attr:`stock`."""
@@ -325,13 +329,21 @@ def load_inventory(source: str | os.PathLike[str] | Mapping[str, Any], *,
         if trunk[0] < 1 or arm[0] < 1:
             reader.fail("a tree's trunk and arms have at least one module each",
                         ("trunk",) if trunk[0] < 1 else ("arm_modules",))
+    par = None
+    if spec.parallel is not None:
+        if spec.arms > 1:
+            reader.fail("'parallel' and 'arms' cannot be combined: a parallel inventory's "
+                        "arm is 'parallel.arm_modules'", ("parallel",))
+        par = check_parallel(reader, spec.parallel, {s.type: s.kind for s in stock})
     inv = Inventory(name=spec.name, path=doc.path, length_unit=unit, stock=stock,
                     base=_base(reader, spec, stock), dof=dof, modules=modules,
                     tool_surface=spec.tool_surface, tool=tool, catalogs=texts,
-                    arms=spec.arms, trunk_modules=trunk, arm_modules=arm)
+                    arms=spec.arms, trunk_modules=trunk, arm_modules=arm, parallel=par)
     parts: tuple[object, ...] = (inv.stock, inv.base, inv.dof, inv.modules, inv.tool_surface,
                                  inv.tool, inv.length_unit, [c.digest for c in texts])
     if inv.arms > 1:  # (serial inventories keep the digest they always had)
         parts = (*parts, inv.arms, inv.trunk_modules, inv.arm_modules)
+    if par is not None:
+        parts = (*parts, par)
     digest = hashlib.sha256(repr(parts).encode()).hexdigest()
     return replace(inv, digest=digest)

@@ -124,7 +124,9 @@ def census_batch(problem: Problem, batch: Sequence[AnyCandidate]
     rows = []
     for c in batch:
         try:  # on the numeric chain when the types allow (the same signature)
-            if isinstance(c, TreeCandidate):
+            if problem.inventory.parallel is not None:  # deduplicated by construction
+                sig = "parallel:" + c.key
+            elif isinstance(c, TreeCandidate):
                 sig = tree_signature(build_robot(problem.inventory, c))
             elif kit is not None:
                 sig = features_signature(kit.features(c))
@@ -339,6 +341,10 @@ def run_search(inventory: Inventory, task: Task, db: str | os.PathLike[str], *,
         raise NotSupportedError("paths are checked on serial chains only; a tree's targets "
                                 "are points (drop 'paths' from the task or 'arms' from the "
                                 "inventory)")
+    if inventory.parallel is not None and (task.paths or task.workspace is not None
+                                           or task.collision_free):
+        raise NotSupportedError("a parallel inventory's targets are poses only: drop "
+                                "'paths', 'workspace' and 'collision_free' from the task")
     space = SpaceSize(count(inventory, prune=False), count(inventory))
     store = _open(db, problem, resume, space)
     if store.meta("search") is not None:

@@ -1,6 +1,7 @@
-"""The design space of an inventory: serial chains or trees, whichever it asks for.
+"""The design space of an inventory: serial chains, trees or parallel mechanisms,
+whichever it asks for.
 
-One place decides (``Inventory.arms``), so the exhaustive and the evolutionary searches,
+One place decides (``Inventory.parallel``, ``Inventory.arms``), so the exhaustive and the evolutionary searches,
 the store and the report treat both alike: :func:`stream` enumerates, :func:`from_key`
 rebuilds a stored candidate, :func:`count` sizes the space.
 
@@ -20,16 +21,24 @@ from collections.abc import Iterator
 
 from acdm.design.enumerate import Candidate, candidate_from_key, count_space, enumerate_candidates
 from acdm.design.inventory import Inventory
+from acdm.design.parallel_families import (
+    ParallelCandidate,
+    count_parallel,
+    enumerate_parallel,
+    parallel_from_key,
+)
 from acdm.design.trees import TreeCandidate, count_trees, enumerate_trees, tree_from_key
 
 __all__ = ["AnyCandidate", "count", "from_key", "stream"]
 
-AnyCandidate = Candidate | TreeCandidate
+AnyCandidate = Candidate | TreeCandidate | ParallelCandidate
 
 
 def stream(inv: Inventory) -> Iterator[AnyCandidate]:
     """Every candidate of the inventory, one at a time, in a fixed order."""
-    if inv.arms > 1:
+    if inv.parallel is not None:
+        yield from enumerate_parallel(inv)
+    elif inv.arms > 1:
         yield from enumerate_trees(inv)
     else:
         yield from enumerate_candidates(inv)
@@ -37,9 +46,13 @@ def stream(inv: Inventory) -> Iterator[AnyCandidate]:
 
 def from_key(key: str, index: int = -1) -> AnyCandidate:
     """The candidate of a stored key (a tree's key names its attach surfaces)."""
+    if " | parallel " in key:
+        return parallel_from_key(key, index)
     return tree_from_key(key, index) if " | attach " in key else candidate_from_key(key, index)
 
 
 def count(inv: Inventory, *, prune: bool = True) -> int:
     """How many candidates :func:`stream` yields (``prune=False``: every surface)."""
+    if inv.parallel is not None:
+        return count_parallel(inv, prune=prune)
     return count_trees(inv, prune=prune) if inv.arms > 1 else count_space(inv, prune=prune)
