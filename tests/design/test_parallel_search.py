@@ -59,7 +59,7 @@ def search(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, object, obje
 
 
 def test_every_candidate_has_a_verdict_and_the_feasible_one_is_checked(search) -> None:
-    db, inv, task = search
+    db, _, task = search
     with Store(db, readonly=True) as store:
         results = store.results()
     for e in results:

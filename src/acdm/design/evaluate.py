@@ -322,10 +322,6 @@ def evaluate_many(problem: Problem, candidates: Sequence[Candidate | TreeCandida
 
     if not candidates:
         return []
-    if problem.inventory.parallel is not None:  # closed chains: one robot each
-        from acdm.design.parallel_eval import evaluate_parallel
-
-        return [evaluate_parallel(problem, c) for c in candidates]  # type: ignore[arg-type]
     t0 = time.perf_counter()
     if problem.inventory.arms > 1 or numeric_kit(problem.inventory) is None:
         return [evaluate(problem, c) for c in candidates]

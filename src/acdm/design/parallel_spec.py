@@ -42,9 +42,13 @@ class _Range(Strict):
     max: StrictInt = Field(ge=0)
 
 
+def _zeros() -> list[Number]:
+    return [0, 0, 0]
+
+
 class _Pose(Strict):
-    xyz: list[Number] = Field(default_factory=lambda: [0, 0, 0], min_length=3, max_length=3)
-    rpy: list[Number] = Field(default_factory=lambda: [0, 0, 0], min_length=3, max_length=3)
+    xyz: list[Number] = Field(default_factory=_zeros, min_length=3, max_length=3)
+    rpy: list[Number] = Field(default_factory=_zeros, min_length=3, max_length=3)
 
 
 class ParallelSpecModel(Strict):
@@ -60,9 +64,9 @@ class ParallelSpecModel(Strict):
     platform_offset: Number = 0
     base_angles: list[Number] | None = None
     platform_angles: list[Number] | None = None
-    base_rpy: list[Number] = Field(default_factory=lambda: [0, 0, 0], min_length=3,
+    base_rpy: list[Number] = Field(default_factory=_zeros, min_length=3,
                                    max_length=3)
-    platform_rpy: list[Number] = Field(default_factory=lambda: [0, 0, 0], min_length=3,
+    platform_rpy: list[Number] = Field(default_factory=_zeros, min_length=3,
                                        max_length=3)
     actuated: Literal["D", "first"] | StrictInt = "D"
     home: _Pose | None = None

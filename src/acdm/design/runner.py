@@ -116,6 +116,7 @@ def census_batch(problem: Problem, batch: Sequence[AnyCandidate]
     candidate whose robot cannot be built gets a signature of its own (its evaluation
     then records why)."""
     from acdm.design.numeric import numeric_kit
+    from acdm.design.parallel_families import ParallelCandidate
     from acdm.design.trees import TreeCandidate, tree_signature
     from acdm.reconfig.signature import features_signature
 
@@ -124,7 +125,7 @@ def census_batch(problem: Problem, batch: Sequence[AnyCandidate]
     rows = []
     for c in batch:
         try:  # on the numeric chain when the types allow (the same signature)
-            if problem.inventory.parallel is not None:  # deduplicated by construction
+            if isinstance(c, ParallelCandidate):  # deduplicated by construction
                 sig = "parallel:" + c.key
             elif isinstance(c, TreeCandidate):
                 sig = tree_signature(build_robot(problem.inventory, c))
@@ -142,7 +143,12 @@ def evaluate_batch(problem: Problem, batch: Sequence[AnyCandidate]
                    ) -> tuple[list[Evaluation], float]:
     """Evaluations of a batch and the seconds it took."""
     t0 = time.perf_counter()
-    out = evaluate_many(problem, batch)
+    if problem.inventory.parallel is not None:  # closed chains: one robot each
+        from acdm.design.parallel_eval import evaluate_parallel
+
+        out = [evaluate_parallel(problem, c) for c in batch]  # type: ignore[arg-type]
+    else:
+        out = evaluate_many(problem, batch)  # type: ignore[arg-type]
     return out, time.perf_counter() - t0
 
 

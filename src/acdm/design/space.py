@@ -1,9 +1,9 @@
 """The design space of an inventory: serial chains, trees or parallel mechanisms,
 whichever it asks for.
 
-One place decides (``Inventory.parallel``, ``Inventory.arms``), so the exhaustive and the evolutionary searches,
-the store and the report treat both alike: :func:`stream` enumerates, :func:`from_key`
-rebuilds a stored candidate, :func:`count` sizes the space.
+One place decides (``Inventory.parallel``, ``Inventory.arms``), so the exhaustive and
+the evolutionary searches, the store and the report treat them alike: :func:`stream`
+enumerates, :func:`from_key` rebuilds a stored candidate, :func:`count` sizes the space.
 
 >>> from acdm.design.inventory import load_inventory
 >>> inv = load_inventory({"modules": {"Type1": 1, "Type3": 3}, "dof": 4, "arms": 2,
