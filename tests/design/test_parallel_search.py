@@ -111,3 +111,47 @@ def test_paths_and_boxes_are_refused(tmp_path: Path) -> None:
     data["workspace"] = {"min": [-1000, -1000, -1000], "max": [1000, 1000, 1000]}
     with pytest.raises(NotSupportedError, match="poses only"):
         run_search(inv, load_task(data), tmp_path / "x.db", single_process=True)
+
+
+def _ups(**mounts: object):
+    inv = load_inventory({"modules": {"Type3": {"count": 30, "surfaces": [2, 3]},
+                                      "Linear300": {"count": 6, "surfaces": [1]}},
+                          "dof": 6,
+                          "parallel": {"legs": 6, "leg_modules": 6, "cross": [2, 3],
+                                       "base_radius": 500, "platform_radius": 250,
+                                       "identical_legs": True, **mounts}})
+    [ups] = [c for c in enumerate_parallel(inv)
+             if tuple(len(g) for g in c.legs[0]) == (2, 1, 3) and c.legs[0][1][0][1] == "D"]
+    return inv, ups
+
+
+def test_a_6ups_of_catalog_modules() -> None:
+    """U = R × R and S = R × R × R from Type3 modules, a Linear300 between: on the
+    Stewart example's mount angles it assembles, has mobility 6 and holds its weight; on
+    two similar regular hexagons (architecturally singular) it is rejected as singular."""
+    task = load_task({"targets": [{"xyz": [0, 0, 900], "rpy": [0, 0, 0.2]},
+                                  {"xyz": [40, -30, 880], "rpy": [0.05, 0, 0.1]}],
+                      "payload": {"mass": 5.0}, "ik": {"restarts": 2}})
+    inv, ups = _ups(base_angles=[-10, 10, 110, 130, 230, 250],
+                    platform_angles=[-50, 50, 70, 170, 190, 290])
+    assert ups.expression.startswith("((R1_2 x R2_2) * D3_1 * (R4_2 x R5_2 x R6_2) + ")
+    e = evaluate_parallel(Problem.of(inv, task), ups)
+    assert e.feasible, e.reason
+    assert e.dof == 6 and e.modules == 36 and 0 < e.torque_margin < 1
+    inv, ups = _ups(platform_offset=0)
+    e = evaluate_parallel(Problem.of(inv, task), ups)
+    assert e.stage == "singular" and "type II" in e.reason
+
+
+def test_an_under_actuated_family_is_rejected_by_its_mobility() -> None:
+    """Two R·D·R legs: assembled at the target, the planar platform keeps 3 DOF by
+    rank with only 2 actuated joints."""
+    inv = load_inventory({**INVENTORY, "dof": 2,
+                          "parallel": {**INVENTORY["parallel"], "legs": 2}})
+    rdr = next(c for c in enumerate_parallel(inv) if c.legs[0][1][0][1] == "D")
+    fk = acdm.load(rdr.robot_mapping()).fkine([100.0, 100.0])  # one pose of many
+    assert fk.success
+    task = load_task({"targets": [{"xyz": fk.platform[:3, 3].tolist(),
+                                   "rpy": list(matrix_to_rpy(fk.platform[:3, :3]))}]})
+    e = evaluate_parallel(Problem.of(inv, task), rdr)
+    assert e.stage == "mobility" and "mobility by rank is 3, not the 2" in e.reason

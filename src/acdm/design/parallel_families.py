@@ -258,10 +258,16 @@ def _use(inv: Inventory, legs: tuple[Leg, ...]) -> Counter[int]:
     return Counter(inv.index(p[0]) for leg in legs for g in leg for p in g)
 
 
-def _multisets(inv: Inventory, legs: list[Leg], k: int, left: list[int]
-               ) -> Iterator[tuple[int, ...]]:
-    """Non-decreasing ``k``-tuples of indices into ``legs`` within the ``left`` counts."""
+def _multisets(inv: Inventory, legs: list[Leg], k: int, left: list[int],
+               identical: bool = False) -> Iterator[tuple[int, ...]]:
+    """Non-decreasing ``k``-tuples of indices into ``legs`` within the ``left`` counts
+    (``identical``: only ``(i, i, …)``)."""
     need = [_use(inv, (leg,)) for leg in legs]
+    if identical:
+        for i in range(len(legs)):
+            if all(left[s] >= k * c for s, c in need[i].items()):
+                yield (i,) * k
+        return
     picked: list[int] = []
 
     def choose(start: int) -> Iterator[tuple[int, ...]]:
@@ -322,7 +328,7 @@ def enumerate_parallel(inv: Inventory, *, prune: bool = True,
             if act is not None:
                 by_pattern.setdefault((_pattern(leg), act), []).append(leg)
         for (_, act), members in by_pattern.items():
-            for chosen in _multisets(inv, members, k, list(counts)):
+            for chosen in _multisets(inv, members, k, list(counts), spec.identical_legs):
                 orders = arrangements(chosen, spec.regular(k)) if dedup else sorted(
                     set(itertools.permutations(chosen)))
                 left = list(counts)

@@ -13,6 +13,7 @@
       platform_offset: 0 deg         #   base_angles: [0, 120 deg, 240 deg], platform_angles)
       base_rpy: [0, 0, 0]            # extra orientation of every base mount frame
       platform_rpy: [pi, 0, 0]       # ... and of every leg end frame in the platform frame
+      identical_legs: false          # true: every leg the same (types and surfaces)
       actuated: D                    # the driven joint of each leg: D (its first prismatic
                                      #   joint), first (its first joint) or a joint number
       home: {xyz: [0, 0, -105]}      # optional platform_home of the robots
@@ -69,6 +70,7 @@ class ParallelSpecModel(Strict):
     platform_rpy: list[Number] = Field(default_factory=_zeros, min_length=3,
                                        max_length=3)
     actuated: Literal["D", "first"] | StrictInt = "D"
+    identical_legs: bool = False
     home: _Pose | None = None
     arm_modules: StrictInt | _Range = 0
 
@@ -96,6 +98,7 @@ class ParallelSpec:
         actuated: ``"D"``, ``"first"`` or a 1-based joint number within the leg.
         home: The robots' ``platform_home`` (robot-file data), or ``None``.
         arm_modules: Modules of the serial arm on the platform ``(min, max)``.
+        identical_legs: Only candidates whose legs are all the same.
     """
 
     legs: tuple[int, ...]
@@ -113,6 +116,7 @@ class ParallelSpec:
     actuated: str | int
     home: dict[str, Any] | None
     arm_modules: tuple[int, int]
+    identical_legs: bool = False
 
     def regular(self, k: int) -> bool:
         """Whether the mounts of ``k`` legs are regular (cyclic shifts are symmetries)."""
@@ -212,4 +216,5 @@ def check_parallel(reader: Reader, spec: ParallelSpecModel, stock: dict[str, str
         base_rpy=rpy(spec.base_rpy, "base_rpy"), platform_rpy=rpy(spec.platform_rpy,
                                                                   "platform_rpy"),
         actuated=spec.actuated, home=home,
-        arm_modules=_range(reader, spec.arm_modules, (*key, "arm_modules")))
+        arm_modules=_range(reader, spec.arm_modules, (*key, "arm_modules")),
+        identical_legs=spec.identical_legs)
