@@ -155,3 +155,32 @@ def test_an_under_actuated_family_is_rejected_by_its_mobility() -> None:
                                    "rpy": list(matrix_to_rpy(fk.platform[:3, :3]))}]})
     e = evaluate_parallel(Problem.of(inv, task), rdr)
     assert e.stage == "mobility" and "mobility by rank is 3, not the 2" in e.reason
+
+
+def test_a_serial_arm_on_a_platform_module() -> None:
+    """(C1 + C2 + C3) · P · A with P a Link100 and A one Type2: the tool pose of its own
+    forward kinematics is reached (mobility 4 by rank), the arm's joint actuated; legs mixing in the Type2
+    (the stock allows it) cannot close their loops and are rejected at ``ik``."""
+    inv = load_inventory({**INVENTORY, "dof": 4,
+                          "modules": {**INVENTORY["modules"],
+                                      "Type2": {"count": 1, "surfaces": [2]},
+                                      "Link100": {"count": 1, "surfaces": [1]}},
+                          "parallel": {**INVENTORY["parallel"], "platform": "Link100",
+                                       "arm_modules": 1}})
+    rdr = [c for c in enumerate_parallel(inv) if c.legs[0][1][0][1] == "D"]
+    hybrid = next(c for c in rdr if c.arm == (("Type2", "R", 1),))
+    robot = acdm.load(hybrid.robot_mapping())
+    assert robot.actuated == ("D2", "D5", "D8", "R11") and hybrid.modules == 11
+    fk = robot.fkine([100.0, 100.0, 100.0, 0.5])
+    assert fk.success
+    task = load_task({"targets": [{"xyz": fk.pose[:3, 3].tolist(),
+                                   "rpy": list(matrix_to_rpy(fk.pose[:3, :3]))}],
+                      "payload": {"mass": 1.0}, "ik": {"restarts": 2}})
+    e = evaluate_parallel(Problem.of(inv, task), hybrid)
+    assert e.feasible, e.reason
+    # the arm's axis is parallel to the legs' (a redundant turn): any solution will do,
+    # as long as its frames close the loops and put the tool on the target
+    frames = robot.fkine_all(np.array(e.solutions[0]))
+    np.testing.assert_allclose(frames[-1], fk.pose, atol=1e-6)
+    mixed = next(c for c in rdr if c.arm != (("Type2", "R", 1),))
+    assert evaluate_parallel(Problem.of(inv, task), mixed).stage == "ik"
