@@ -157,7 +157,10 @@ def _inventory(args: argparse.Namespace, _: Output) -> tuple[dict[str, Any], str
             f"of {len(inv.stock)} types ({', '.join(f'{s.count}× {s.type}' for s in inv.stock)})"
             f"\n  dof {inv.dof[0]}..{inv.dof[1]}, modules {inv.modules[0]}..{inv.modules[1]}, "
             f"lengths in {inv.length_unit}"
-            + (f"\n  trees of {inv.arms} arms" if inv.arms > 1 else ""))
+            + (f"\n  trees of {inv.arms} arms" if inv.arms > 1 else "")
+            + (f"\n  parallel mechanisms of {', '.join(map(str, inv.parallel.legs))} legs, "
+               f"{inv.parallel.leg_modules[0]}..{inv.parallel.leg_modules[1]} modules each"
+               if inv.parallel is not None else ""))
     return {"name": inv.name, "stock": stock, "dof": list(inv.dof),
             "module_count": list(inv.modules), "length_unit": inv.length_unit}, text
 
