@@ -74,10 +74,44 @@ def _brute_force(inv) -> list[tuple]:
             pattern = {(tuple(tuple(p[1] for p in g) for g in leg), act)
                        for leg, act in assembly}
             use = Counter(p[0] for leg, _ in assembly for g in leg for p in g)
-            if len(pattern) == 1 and all(c <= stock[t] for t, c in use.items()) \
-                    and inv.dof[0] <= k <= inv.dof[1]:
-                out.append(tuple(leg for leg, _ in assembly))
+            if spec.platform is not None:
+                use[spec.platform] += 1
+            if len(pattern) != 1 or any(c > stock[t] for t, c in use.items()):
+                continue
+            if spec.identical_legs and len(set(assembly)) > 1:
+                continue
+            for arm in _naive_arms(inv, use):
+                dof = k + sum(1 for p in arm if p[1] != "L")
+                modules = sum(use.values()) + len(arm)
+                if inv.dof[0] <= dof <= inv.dof[1] \
+                        and inv.modules[0] <= modules <= inv.modules[1]:
+                    out.append((tuple(leg for leg, _ in assembly), arm))
     return out
+
+
+def _naive_arms(inv, used: Counter):
+    """Every arm from the stock left after ``used``: every type and surface, the last
+    module on its default surface (the tool's)."""
+    lo, hi = inv.parallel.arm_modules
+    for n in range(lo, hi + 1):
+        if n == 0:
+            yield ()
+            continue
+        items = [(s.type, s.kind, c) for s in inv.stock for c in s.surfaces]
+        for arm in itertools.product(items, repeat=n):
+            last = inv.stock[inv.index(arm[-1][0])]
+            if arm[-1][2] != last.default_surface:
+                continue
+            use = used + Counter(p[0] for p in arm)
+            if all(c <= inv.stock[inv.index(t)].count for t, c in use.items()):
+                yield arm
+
+
+@cache
+def _arm_signature(arm: tuple) -> str:
+    if not arm:
+        return ""
+    return _leg_signature(tuple((p,) for p in arm))
 
 
 @cache
@@ -99,20 +133,21 @@ def _leg_signature(leg: tuple) -> str:
     return f"{kinds}:{mechanism_signature(robot)}"
 
 
-def _mechanism(legs: tuple, cyclic: bool) -> tuple:
-    """The class of an assembly: its legs' signatures in slot order, the least over the
-    cyclic shifts when the arrangement is regular."""
+def _mechanism(legs: tuple, arm: tuple, cyclic: bool) -> tuple:
+    """The class of an assembly: its legs' signatures in slot order (the least over the
+    cyclic shifts when the arrangement is regular and the platform bare) and its arm's
+    serial signature."""
     sigs = tuple(_leg_signature(leg) for leg in legs)
-    if not cyclic:
-        return sigs
-    return min(sigs[r:] + sigs[:r] for r in range(len(sigs)))
+    if cyclic and not arm:
+        sigs = min(sigs[r:] + sigs[:r] for r in range(len(sigs)))
+    return sigs, _arm_signature(arm)
 
 
 def _check_against_brute_force(inv) -> None:
     cyclic = inv.parallel.base_angles is None
-    found = [_mechanism(c.legs, cyclic) for c in enumerate_parallel(inv)]
+    found = [_mechanism(c.legs, c.arm, cyclic) for c in enumerate_parallel(inv)]
     everything = _brute_force(inv)
-    classes = {_mechanism(a, cyclic) for a in everything}
+    classes = {_mechanism(legs, arm, cyclic) for legs, arm in everything}
     assert len(found) == len(set(found)), "the stream holds the same mechanism twice"
     assert set(found) == classes, "the stream misses mechanisms the brute force has"
     assert count_parallel(inv) == len(found)
@@ -149,6 +184,29 @@ def test_universal_joints_against_brute_force():
                      legs=3, leg_modules=3, cross=[2])
     kinds = {tuple(len(g) for g in c.legs[0]) for c in enumerate_parallel(inv)}
     assert (2, 1) in kinds and (1, 1, 1) in kinds
+    _check_against_brute_force(inv)
+
+
+def test_arms_and_a_platform_module_against_brute_force():
+    # legs R·D / D·R on a Link100, arms of 0 to 2 modules from what the legs leave
+    inv = load_inventory({"modules": {"Type3": {"count": 4, "surfaces": [1, 2, 4]},
+                                      "Type2": {"count": 1, "surfaces": [1, 2]},
+                                      "Linear150": {"count": 3, "surfaces": [1]},
+                                      "Link100": {"count": 2, "surfaces": [1, 2]}},
+                          "dof": {"min": 3, "max": 5},
+                          "parallel": {**MOUNTS, "legs": 3, "leg_modules": 2,
+                                       "platform": "Link100",
+                                       "arm_modules": {"min": 0, "max": 2}}})
+    arms = Counter(len(c.arm) for c in enumerate_parallel(inv))
+    assert arms[0] and arms[1] and arms[2]
+    _check_against_brute_force(inv)
+
+
+def test_identical_legs_against_brute_force():
+    inv = _inventory({"Type3": {"count": 6, "surfaces": [1, 2, 4]},
+                      "Linear150": {"count": 3, "surfaces": [1, 2]}},
+                     legs=3, leg_modules=2, identical_legs=True)
+    assert all(len(set(c.legs)) == 1 for c in enumerate_parallel(inv))
     _check_against_brute_force(inv)
 
 

@@ -12,10 +12,11 @@ ends on platform mount ``i``.
 Duplicates removed by construction:
 
 - legs are a *multiset*: identical legs permuted are one candidate;
-- distinct legs on a regular arrangement (both circles at ``2πi/k + offset``) are
-  listed once per cyclic class: the arrangement turned by ``2π/k`` about the base z
-  axis is the same mechanism turned as a whole (the least rotation of the slot
-  sequence represents the class; explicit angle lists have no such symmetry);
+- distinct legs on a regular arrangement (both circles at ``2πi/k + offset``) of a
+  bare platform are listed once per cyclic class: the arrangement turned by ``2π/k``
+  about the base z axis is the same mechanism turned as a whole (the least rotation of
+  the slot sequence represents the class; explicit angle lists have no such symmetry,
+  and neither has a platform carrying an arm, which does not turn with the legs);
 - surfaces run over their symmetry classes (one code per class) as for serial chains.
 
 ``tests/design/test_parallel_families.py`` checks this stream against a brute force that
@@ -329,8 +330,10 @@ def enumerate_parallel(inv: Inventory, *, prune: bool = True,
                 by_pattern.setdefault((_pattern(leg), act), []).append(leg)
         for (_, act), members in by_pattern.items():
             for chosen in _multisets(inv, members, k, list(counts), spec.identical_legs):
-                orders = arrangements(chosen, spec.regular(k)) if dedup else sorted(
-                    set(itertools.permutations(chosen)))
+                # an arm is fixed to the platform: turning the legs' arrangement under it
+                # makes another mechanism, so only bare platforms merge cyclic shifts
+                cyclic = arrangements(chosen, dedup and spec.regular(k))
+                every = arrangements(chosen, False)
                 left = list(counts)
                 for s, c in _use(inv, tuple(members[i] for i in chosen)).items():
                     left[s] -= c
@@ -341,7 +344,7 @@ def enumerate_parallel(inv: Inventory, *, prune: bool = True,
                         spec.platform is not None)
                     if not (lo <= dof <= hi and inv.modules[0] <= n <= inv.modules[1]):
                         continue
-                    for order in orders:
+                    for order in every if parts else cyclic:
                         yield ParallelCandidate(index, tuple(members[i] for i in order),
                                                 platform, tuple(parts), base, top, act,
                                                 spec.home)
