@@ -159,8 +159,8 @@ def test_an_under_actuated_family_is_rejected_by_its_mobility() -> None:
 
 def test_a_serial_arm_on_a_platform_module() -> None:
     """(C1 + C2 + C3) · P · A with P a Link100 and A one Type2: the tool pose of its own
-    forward kinematics is reached (mobility 4 by rank), the arm's joint actuated; legs mixing in the Type2
-    (the stock allows it) cannot close their loops and are rejected at ``ik``."""
+    forward kinematics is reached (mobility 4 by rank), the arm's joint actuated; legs
+    mixing in the Type2 (the stock allows it) cannot close their loops: ``ik``."""
     inv = load_inventory({**INVENTORY, "dof": 4,
                           "modules": {**INVENTORY["modules"],
                                       "Type2": {"count": 1, "surfaces": [2]},
