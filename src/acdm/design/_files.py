@@ -12,7 +12,7 @@ import os
 from collections.abc import Mapping
 from typing import Any, NoReturn
 
-from pydantic import BaseModel, ConfigDict, StrictFloat, StrictInt, StrictStr
+from pydantic import BaseModel, ConfigDict, Field, StrictFloat, StrictInt, StrictStr
 from pydantic import ValidationError as PydanticValidationError
 
 from acdm.documents.validation import raise_validation_error
@@ -20,7 +20,7 @@ from acdm.documents.yamlsource import Document, load_document
 from acdm.errors import FileError, ParseError
 from acdm.exact import input_problem, parse_input
 
-__all__ = ["Number", "Reader", "Strict", "read_document"]
+__all__ = ["Number", "PoseSpec", "RangeSpec", "Reader", "Strict", "read_document"]
 
 #: A number as a file may write it: an int, a float, or text such as ``pi/2``.
 Number = StrictInt | StrictFloat | StrictStr
@@ -32,6 +32,24 @@ class Strict(BaseModel):
     """Base of the file schemas: unknown keys are errors, values are frozen."""
 
     model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+class RangeSpec(Strict):
+    """``{min, max}`` of a count."""
+
+    min: StrictInt = Field(ge=0)
+    max: StrictInt = Field(ge=0)
+
+
+def _zeros() -> list[Number]:
+    return [0, 0, 0]
+
+
+class PoseSpec(Strict):
+    """``{xyz, rpy}`` of a pose (each defaults to zeros)."""
+
+    xyz: list[Number] = Field(default_factory=_zeros, min_length=3, max_length=3)
+    rpy: list[Number] = Field(default_factory=_zeros, min_length=3, max_length=3)
 
 
 class Reader:

@@ -49,17 +49,14 @@ from pydantic import Field, StrictInt, StrictStr
 from acdm.catalog import Catalog, ModuleType
 from acdm.catalog.symmetry import surface_classes
 from acdm.catalog.user import load_named_catalogs
-from acdm.design._files import Number, Reader, Strict, read_document
+from acdm.design._files import PoseSpec as _PoseSpec
+from acdm.design._files import RangeSpec as _Range
+from acdm.design._files import Reader, Strict, read_document
 from acdm.design.parallel_spec import ParallelSpec, ParallelSpecModel, check_parallel
 from acdm.documents.paths import AllowPaths
 from acdm.errors import AcdmError, FileError
 
 __all__ = ["CatalogText", "Inventory", "Stock", "load_inventory", "surface_classes"]
-
-class _Range(Strict):
-    min: StrictInt = Field(ge=0)
-    max: StrictInt = Field(ge=0)
-
 
 class _StockSpec(Strict):
     count: StrictInt = Field(ge=0)
@@ -69,15 +66,6 @@ class _StockSpec(Strict):
 class _BaseSpec(Strict):
     type: StrictStr
     surface: StrictInt | None = None
-
-
-def _zeros() -> list[Number]:
-    return [0, 0, 0]
-
-
-class _PoseSpec(Strict):
-    xyz: list[Number] = Field(default_factory=_zeros, min_length=3, max_length=3)
-    rpy: list[Number] = Field(default_factory=_zeros, min_length=3, max_length=3)
 
 
 class _UnitsSpec(Strict):

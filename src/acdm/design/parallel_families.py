@@ -44,10 +44,9 @@ from functools import cached_property
 from typing import Any
 
 from acdm.algebra import Kind, Term, cross, parallel, serial, to_ascii
-from acdm.design.enumerate import Modules
 from acdm.design.inventory import Inventory
 from acdm.design.parallel_spec import Pose6
-from acdm.design.trees import _chains
+from acdm.design.trees import PartModules, _chains
 
 __all__ = ["ParallelCandidate", "count_parallel", "enumerate_parallel", "parallel_from_key",
            "single_legs"]
@@ -59,7 +58,7 @@ FRAME = "frame"                   # the type name of a kinematics-only platform
 
 
 @dataclass(frozen=True)
-class ParallelCandidate(Modules):
+class ParallelCandidate(PartModules):
     """A parallel mechanism (module docstring).
 
     Attributes:
@@ -84,19 +83,10 @@ class ParallelCandidate(Modules):
 
     @property
     def parts(self) -> tuple[Part, ...]:
-        """Every module: legs in slot order, the platform, the arm."""
+        """Every module: legs in slot order, the platform (type ``"frame"`` for a
+        frame), the arm."""
         flat = [p for leg in self.legs for g in leg for p in g]
         return (*flat, (self.platform, "L", 0), *self.arm)
-
-    @property
-    def types(self) -> tuple[str, ...]:
-        """Module types in :attr:`parts` order (``"frame"`` for a frame platform)."""
-        return tuple(p[0] for p in self.parts)
-
-    @property
-    def kinds(self) -> tuple[str, ...]:
-        """Kinds in :attr:`parts` order."""
-        return tuple(p[1] for p in self.parts)
 
     @property
     def modules(self) -> int:

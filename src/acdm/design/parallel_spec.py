@@ -34,22 +34,14 @@ from typing import Any, Literal
 from pydantic import Field, StrictInt, StrictStr
 
 from acdm.design._files import Number, Reader, Strict
+from acdm.design._files import PoseSpec as _Pose
+from acdm.design._files import RangeSpec as _Range
 
 __all__ = ["ParallelSpec", "ParallelSpecModel", "check_parallel"]
 
 
-class _Range(Strict):
-    min: StrictInt = Field(ge=0)
-    max: StrictInt = Field(ge=0)
-
-
 def _zeros() -> list[Number]:
     return [0, 0, 0]
-
-
-class _Pose(Strict):
-    xyz: list[Number] = Field(default_factory=_zeros, min_length=3, max_length=3)
-    rpy: list[Number] = Field(default_factory=_zeros, min_length=3, max_length=3)
 
 
 class ParallelSpecModel(Strict):

@@ -40,14 +40,34 @@ from acdm.design.inventory import Inventory
 from acdm.kinematics.chain import fk_all
 from acdm.reconfig.signature import ChainFeatures, features_signature
 
-__all__ = ["TreeCandidate", "count_trees", "enumerate_trees", "tree_features",
+__all__ = ["PartModules", "TreeCandidate", "count_trees", "enumerate_trees", "tree_features",
            "tree_signature"]
 
 Part = tuple[str, str, int]  # type, kind, surface
 
 
+class PartModules(Modules):
+    """Candidates listed as ``(type, kind, surface)`` parts (trees, parallel
+    mechanisms): their types and kinds follow from :attr:`parts`."""
+
+    @property
+    def parts(self) -> tuple[Part, ...]:
+        """Every module, in instance order."""
+        raise NotImplementedError
+
+    @property
+    def types(self) -> tuple[str, ...]:
+        """Module types, in :attr:`parts` order."""
+        return tuple(p[0] for p in self.parts)
+
+    @property
+    def kinds(self) -> tuple[str, ...]:
+        """Kinds, in :attr:`parts` order."""
+        return tuple(p[1] for p in self.parts)
+
+
 @dataclass(frozen=True)
-class TreeCandidate(Modules):
+class TreeCandidate(PartModules):
     """A tree: trunk modules, then arms on the trunk's last module.
 
     Attributes:
@@ -67,16 +87,6 @@ class TreeCandidate(Modules):
     def parts(self) -> tuple[Part, ...]:
         """Every module, trunk first, then arm by arm."""
         return (*self.trunk, *(p for arm in self.arms for p in arm))
-
-    @property
-    def types(self) -> tuple[str, ...]:
-        """Module types, in :attr:`parts` order."""
-        return tuple(p[0] for p in self.parts)
-
-    @property
-    def kinds(self) -> tuple[str, ...]:
-        """Kinds, in :attr:`parts` order."""
-        return tuple(p[1] for p in self.parts)
 
     def _terms(self) -> tuple[list[Term], list[list[Term]]]:
         names, k = self.names, 0
