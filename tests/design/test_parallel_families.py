@@ -279,6 +279,10 @@ def test_arm_on_the_platform():
     ({"legs": 3, "leg_modules": 2, "base_angles": [0, 1]}, "parallel.base_angles",
      "one per leg"),
     ({"legs": 3, "leg_modules": 2, "actuated": "middle"}, "parallel.actuated", ""),
+    ({"legs": 3, "leg_modules": 2, "platform": "Type3"}, "parallel.platform",
+     "is a joint module"),
+    ({"legs": 3, "leg_modules": 2, "platform": "{dh: {a: 5}}"}, "parallel.platform.dh",
+     "no D-H parameters"),
 ])
 def test_inventory_errors(parallel, where, words):
     text = ("modules: {Type3: 3, Linear150: 3}\nparallel:\n  base_radius: 400\n"
@@ -289,3 +293,13 @@ def test_inventory_errors(parallel, where, words):
     message = str(info.value)
     assert where in message and words in message
     assert re.search(r"^<string>:\d+:\d+: ", message)  # the line and column
+
+
+def test_actuated_d_needs_a_prismatic_module_and_dh_frame_platform():
+    with pytest.raises(FileError, match="no prismatic"):
+        load_inventory({"modules": {"Type3": 6},
+                        "parallel": {**MOUNTS, "legs": 3, "leg_modules": 2}})
+    inv = load_inventory({"modules": {"Type3": 6},
+                          "parallel": {**MOUNTS, "legs": 3, "leg_modules": 2,
+                                       "actuated": "first", "platform": {"dh": {}}}})
+    assert inv.parallel.platform is None and count_parallel(inv) > 0

@@ -6,7 +6,8 @@
       legs: 3                        # or a list of leg counts, e.g. [3, 6]
       leg_modules: {min: 3, max: 3}  # modules per leg (or a number)
       cross: [2, 3]                  # optional: × groups of 2 (U = R × R) and 3 (S) R modules
-      platform: frame                # a kinematics-only frame (default), or a module type
+      platform: frame                # a kinematics-only frame (default; {dh: {}} too), or a
+                                     #   link module type of the stock
       base_radius: 400               # legs' base mounts on this circle (length unit) ...
       platform_radius: 120           # ... and their platform mounts on this one
       base_offset: 0 deg             # mount i at 2πi/k + offset (or explicit lists:
@@ -44,13 +45,17 @@ def _zeros() -> list[Number]:
     return [0, 0, 0]
 
 
+class _Frame(Strict):
+    dh: dict[str, Any]
+
+
 class ParallelSpecModel(Strict):
     """The file schema of the ``parallel:`` section (module docstring)."""
 
     legs: StrictInt | list[StrictInt]
     leg_modules: StrictInt | _Range
     cross: list[Literal[2, 3]] = Field(default_factory=list)
-    platform: StrictStr = "frame"
+    platform: StrictStr | _Frame = "frame"
     base_radius: Number
     platform_radius: Number
     base_offset: Number = 0
@@ -167,10 +172,20 @@ def check_parallel(reader: Reader, spec: ParallelSpecModel, stock: dict[str, str
     leg_modules = _range(reader, spec.leg_modules, (*key, "leg_modules"))
     if leg_modules[0] < 1:
         reader.fail("a leg has at least 1 module", (*key, "leg_modules"))
-    platform = None if spec.platform == "frame" else spec.platform
+    if isinstance(spec.platform, _Frame) and spec.platform.dh:
+        reader.fail("a frame platform has no D-H parameters: write {dh: {}} or 'frame' "
+                    "(the mount radii and angles place the legs)", (*key, "platform", "dh"))
+    platform = None if not isinstance(spec.platform, str) or spec.platform == "frame" \
+        else spec.platform
     if platform is not None and platform not in stock:
         reader.fail(f"platform {platform!r} is neither 'frame' nor a module type of the "
                     f"inventory ({', '.join(stock)})", (*key, "platform"))
+    if platform is not None and stock[platform] != "L":
+        reader.fail(f"platform {platform!r} is a joint module ({stock[platform]}); the "
+                    "platform is a link module or 'frame'", (*key, "platform"))
+    if spec.actuated == "D" and "D" not in stock.values():
+        reader.fail("actuated: D drives each leg's prismatic joint, but the inventory has no "
+                    "prismatic (D) module; use 'first' or a joint number", (*key, "actuated"))
 
     def angles(values: list[Number] | None, name: str) -> tuple[float, ...] | None:
         if values is None:
