@@ -20,3 +20,4 @@ parallel:
   base_rpy: [0, 0, pi]             # each base mount faces the centre
   platform_rpy: [pi, 0, 0]         # each leg's end frame, upside down on the platform
   actuated: D                      # the prismatic joint of each leg is driven
+  home: {xyz: [0, 0, -105], rpy: [0, 0, 2.4]}   # the robots' platform_home (reference assembly)

@@ -28,6 +28,7 @@ refuses a task that asks for them).
 from __future__ import annotations
 
 import time
+from dataclasses import replace
 from typing import Any
 
 import numpy as np
@@ -72,8 +73,9 @@ def evaluate_parallel(problem: Problem, candidate: ParallelCandidate) -> Evaluat
         return Evaluation(**base, feasible=False, stage=stage, reason=reason,
                           seconds=time.perf_counter() - t0)
 
-    try:
-        robot = parallel_robot(problem, candidate)
+    try:  # without platform_home: seeking the reference assembly costs more than the
+        # evaluation, which assembles at the targets anyway (the written files keep it)
+        robot = parallel_robot(problem, replace(candidate, home=None))
     except AcdmError as exc:
         return reject("model", f"the robot cannot be built: {exc}")
     limits = {lim.name: lim for lim in robot.limits}
