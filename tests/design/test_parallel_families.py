@@ -168,8 +168,8 @@ def test_regular_three_legs_against_brute_force():
 def test_explicit_angles_and_two_leg_counts_against_brute_force():
     inv = _inventory({"Type3": {"count": 3, "surfaces": [1, 2, 4]},
                       "Linear150": {"count": 3, "surfaces": [1, 2]}},
-                     legs=3, leg_modules=2, base_angles=[0, 100, 250],
-                     platform_angles=[0, 120, 240])
+                     legs=3, leg_modules=2, base_angles=[0, "100 deg", "250 deg"],
+                     platform_angles=[0, "2*pi/3", "4*pi/3"])
     _check_against_brute_force(inv)
     inv = _inventory({"Type3": {"count": 4, "surfaces": [1, 2]},
                       "Linear150": {"count": 4, "surfaces": [2]}},

@@ -132,8 +132,8 @@ def test_a_6ups_of_catalog_modules() -> None:
     task = load_task({"targets": [{"xyz": [0, 0, 900], "rpy": [0, 0, 0.2]},
                                   {"xyz": [40, -30, 880], "rpy": [0.05, 0, 0.1]}],
                       "payload": {"mass": 5.0}, "ik": {"restarts": 2}})
-    inv, ups = _ups(base_angles=[-10, 10, 110, 130, 230, 250],
-                    platform_angles=[-50, 50, 70, 170, 190, 290])
+    inv, ups = _ups(base_angles=[f"{a} deg" for a in (-10, 10, 110, 130, 230, 250)],
+                    platform_angles=[f"{a} deg" for a in (-50, 50, 70, 170, 190, 290)])
     assert ups.expression.startswith("((R1_2 x R2_2) * D3_1 * (R4_2 x R5_2 x R6_2) + ")
     e = evaluate_parallel(Problem.of(inv, task), ups)
     assert e.feasible, e.reason

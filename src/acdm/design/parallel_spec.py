@@ -11,7 +11,8 @@
       base_radius: 400               # legs' base mounts on this circle (length unit) ...
       platform_radius: 120           # ... and their platform mounts on this one
       base_offset: 0 deg             # mount i at 2πi/k + offset (or explicit lists:
-      platform_offset: 0 deg         #   base_angles: [0, 120 deg, 240 deg], platform_angles)
+      platform_offset: 0 deg         #   base_angles: [0, 120 deg, 240 deg], platform_angles;
+                                     #   angles in rad unless written in deg, as rpy)
       base_rpy: [0, 0, 0]            # extra orientation of every base mount frame
       platform_rpy: [pi, 0, 0]       # ... and of every leg end frame in the platform frame
       identical_legs: false          # true: every leg the same (types and surfaces)
@@ -193,7 +194,7 @@ def check_parallel(reader: Reader, spec: ParallelSpecModel, stock: dict[str, str
         if len(legs) != 1 or len(values) != legs[0]:
             reader.fail(f"{name} lists {len(values)} angles; it needs one per leg and a "
                         f"single leg count (legs: {spec.legs})", (*key, name))
-        return reader.vector(values, (*key, name), angle=True, degrees=True)
+        return reader.vector(values, (*key, name), angle=True)
 
     def rpy(values: list[Number], name: str) -> tuple[float, float, float]:
         a, b, c = reader.vector(values, (*key, name), angle=True)
@@ -216,10 +217,9 @@ def check_parallel(reader: Reader, spec: ParallelSpecModel, stock: dict[str, str
         cross=tuple(sorted(set(spec.cross))), platform=platform, base_radius=radius,
         platform_radius=pradius, base_angles=angles(spec.base_angles, "base_angles"),
         platform_angles=angles(spec.platform_angles, "platform_angles"),
-        base_offset=reader.number(spec.base_offset, (*key, "base_offset"), angle=True,
-                                  degrees=True),
+        base_offset=reader.number(spec.base_offset, (*key, "base_offset"), angle=True),
         platform_offset=reader.number(spec.platform_offset, (*key, "platform_offset"),
-                                      angle=True, degrees=True),
+                                      angle=True),
         base_rpy=rpy(spec.base_rpy, "base_rpy"), platform_rpy=rpy(spec.platform_rpy,
                                                                   "platform_rpy"),
         actuated=spec.actuated, home=home,
