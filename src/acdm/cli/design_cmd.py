@@ -52,8 +52,8 @@ def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser],
               "       acdm design show RESULTS.db [options]",
         description="Which configurations of these modules do this task, and which are "
         "best? 'run' (the default) enumerates every distinct serial configuration (or "
-        "tree, with 'arms' in the inventory) of the INVENTORY, evaluates each against "
-        "the TASK (IK with restarts, static "
+        "tree, with 'arms', or parallel mechanism, with 'parallel', in the inventory) of "
+        "the INVENTORY, evaluates each against the TASK (IK with restarts, static "
         "torques with the payload, joint ranges, workspace box) on a Dask cluster and "
         "stores the results in RESULTS.db as they arrive; 'show' reads such a file.",
         epilog="examples:\n  acdm design examples/design-inventory.yaml "
