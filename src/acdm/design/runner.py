@@ -348,9 +348,11 @@ def run_search(inventory: Inventory, task: Task, db: str | os.PathLike[str], *,
                                 "are points (drop 'paths' from the task or 'arms' from the "
                                 "inventory)")
     if inventory.parallel is not None and (task.paths or task.workspace is not None
-                                           or task.collision_free):
+                                           or task.collision_free
+                                           or task.current is not None):
         raise NotSupportedError("a parallel inventory's targets are poses only: drop "
-                                "'paths', 'workspace' and 'collision_free' from the task")
+                                "'paths', 'workspace', 'collision_free' and 'current' "
+                                "from the task")
     space = SpaceSize(count(inventory, prune=False), count(inventory))
     store = _open(db, problem, resume, space)
     if store.meta("search") is not None:
