@@ -5,8 +5,9 @@ them: every leg a chain of modules (``leg_modules`` of them, ``×`` groups of 2 
 rotary modules where ``cross`` allows: universal and spherical joints), all legs of one
 candidate sharing the *pattern* (the kinds and ``×`` grouping, e.g. ``R · D · R`` or
 ``(R × R) · D · (R × R × R)``), each leg's actuated joint chosen by the ``actuated``
-rule; the platform (a frame or a module type), and an optional serial arm on it from
-the remaining stock. Leg ``i`` (in expression order) stands on base mount ``i`` and
+rule (``identical_legs``: all legs the same); the platform (a frame or a link module),
+and an optional serial arm on it from the remaining stock. Leg ``i`` (the ``i``-th by
+instance numbers, the printed expression sorts the legs) stands on base mount ``i`` and
 ends on platform mount ``i``.
 
 Duplicates removed by construction:
@@ -21,7 +22,7 @@ Duplicates removed by construction:
 
 ``tests/design/test_parallel_families.py`` checks this stream against a brute force that
 lists every ordered assembly with every surface and tells mechanisms apart by the legs'
-kinematic signatures and the arrangement's rotation.
+and the arm's kinematic signatures and the arrangement's rotation.
 
 >>> from acdm.design.inventory import load_inventory
 >>> inv = load_inventory({"modules": {"Type3": 6, "Linear150": 3}, "surfaces": [1],
