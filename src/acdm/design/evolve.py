@@ -65,7 +65,7 @@ from acdm.design.runner import (
 from acdm.design.space import AnyCandidate, count, from_key
 from acdm.design.store import Store
 from acdm.design.task import Task
-from acdm.errors import FileError
+from acdm.errors import FileError, NotSupportedError
 
 __all__ = ["EvolveSettings", "run_evolution"]
 
@@ -280,6 +280,9 @@ def run_evolution(inventory: Inventory, task: Task, db: str | os.PathLike[str],
 
     say = report or (lambda _line: None)
     t0 = time.perf_counter()
+    if inventory.parallel is not None:
+        raise NotSupportedError("the evolutionary search's genome is a serial chain or a "
+                                "tree; search parallel mechanisms exhaustively")
     problem = Problem.of(inventory, task)
     space = SpaceSize(count(inventory, prune=False), count(inventory))
     store = _open(db, problem, resume, space)

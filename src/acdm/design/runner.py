@@ -130,10 +130,13 @@ def signature_of(problem: Problem, kit: Kit | None, c: AnyCandidate) -> str:
     """The kinematic signature of ``c`` (on its numeric chain when ``kit``, the
     inventory's :func:`acdm.design.numeric.numeric_kit`, is not ``None``: the same
     signature); a candidate whose robot cannot be built gets one of its own."""
+    from acdm.design.parallel_families import ParallelCandidate
     from acdm.design.trees import TreeCandidate, tree_signature
     from acdm.reconfig.signature import features_signature
 
     try:
+        if isinstance(c, ParallelCandidate):  # deduplicated by construction
+            return "parallel:" + c.key
         if isinstance(c, TreeCandidate):
             return tree_signature(build_robot(problem.inventory, c))
         if kit is not None:
@@ -147,7 +150,12 @@ def evaluate_batch(problem: Problem, batch: Sequence[AnyCandidate]
                    ) -> tuple[list[Evaluation], float]:
     """Evaluations of a batch and the seconds it took."""
     t0 = time.perf_counter()
-    out = evaluate_many(problem, batch)
+    if problem.inventory.parallel is not None:  # closed chains: one robot each
+        from acdm.design.parallel_eval import evaluate_parallel
+
+        out = [evaluate_parallel(problem, c) for c in batch]  # type: ignore[arg-type]
+    else:
+        out = evaluate_many(problem, batch)  # type: ignore[arg-type]
     return out, time.perf_counter() - t0
 
 
@@ -346,6 +354,12 @@ def run_search(inventory: Inventory, task: Task, db: str | os.PathLike[str], *,
         raise NotSupportedError("paths are checked on serial chains only; a tree's targets "
                                 "are points (drop 'paths' from the task or 'arms' from the "
                                 "inventory)")
+    if inventory.parallel is not None and (task.paths or task.workspace is not None
+                                           or task.collision_free
+                                           or task.current is not None):
+        raise NotSupportedError("a parallel inventory's targets are poses only: drop "
+                                "'paths', 'workspace', 'collision_free' and 'current' "
+                                "from the task")
     space = SpaceSize(count(inventory, prune=False), count(inventory))
     store = _open(db, problem, resume, space)
     if store.meta("search") is not None:
