@@ -49,16 +49,14 @@ from pydantic import Field, StrictInt, StrictStr
 from acdm.catalog import Catalog, ModuleType
 from acdm.catalog.symmetry import surface_classes
 from acdm.catalog.user import load_named_catalogs
-from acdm.design._files import Number, Reader, Strict, read_document
+from acdm.design._files import PoseSpec as _PoseSpec
+from acdm.design._files import RangeSpec as _Range
+from acdm.design._files import Reader, Strict, read_document
+from acdm.design.parallel_spec import ParallelSpec, ParallelSpecModel, check_parallel
 from acdm.documents.paths import AllowPaths
 from acdm.errors import AcdmError, FileError
 
 __all__ = ["CatalogText", "Inventory", "Stock", "load_inventory", "surface_classes"]
-
-class _Range(Strict):
-    min: StrictInt = Field(ge=0)
-    max: StrictInt = Field(ge=0)
-
 
 class _StockSpec(Strict):
     count: StrictInt = Field(ge=0)
@@ -68,15 +66,6 @@ class _StockSpec(Strict):
 class _BaseSpec(Strict):
     type: StrictStr
     surface: StrictInt | None = None
-
-
-def _zeros() -> list[Number]:
-    return [0, 0, 0]
-
-
-class _PoseSpec(Strict):
-    xyz: list[Number] = Field(default_factory=_zeros, min_length=3, max_length=3)
-    rpy: list[Number] = Field(default_factory=_zeros, min_length=3, max_length=3)
 
 
 class _UnitsSpec(Strict):
@@ -98,6 +87,7 @@ class _InventorySpec(Strict):
     arms: StrictInt = Field(default=1, ge=1, le=4)
     trunk: StrictInt | _Range | None = None
     arm_modules: StrictInt | _Range | None = None
+    parallel: ParallelSpecModel | None = None
 
 
 @dataclass(frozen=True)
@@ -171,6 +161,7 @@ class Inventory:
             trunk (:mod:`acdm.design.trees`).
         trunk_modules: A tree's trunk module count ``(min, max)``, or ``None``.
         arm_modules: Each arm's module count ``(min, max)``, or ``None``.
+        parallel: Parallel mechanisms (:mod:`acdm.design.parallel_spec`), or ``None``.
     """
 
     name: str
@@ -187,6 +178,7 @@ class Inventory:
     arms: int = 1
     trunk_modules: tuple[int, int] | None = None
     arm_modules: tuple[int, int] | None = None
+    parallel: ParallelSpec | None = None
 
     def index(self, type_name: str) -> int:
         """Position of ``type_name`` in :attr:`stock`."""
@@ -325,13 +317,21 @@ def load_inventory(source: str | os.PathLike[str] | Mapping[str, Any], *,
         if trunk[0] < 1 or arm[0] < 1:
             reader.fail("a tree's trunk and arms have at least one module each",
                         ("trunk",) if trunk[0] < 1 else ("arm_modules",))
+    par = None
+    if spec.parallel is not None:
+        if spec.arms > 1:
+            reader.fail("'parallel' and 'arms' cannot be combined: a parallel inventory's "
+                        "arm is 'parallel.arm_modules'", ("parallel",))
+        par = check_parallel(reader, spec.parallel, {s.type: s.kind for s in stock})
     inv = Inventory(name=spec.name, path=doc.path, length_unit=unit, stock=stock,
                     base=_base(reader, spec, stock), dof=dof, modules=modules,
                     tool_surface=spec.tool_surface, tool=tool, catalogs=texts,
-                    arms=spec.arms, trunk_modules=trunk, arm_modules=arm)
+                    arms=spec.arms, trunk_modules=trunk, arm_modules=arm, parallel=par)
     parts: tuple[object, ...] = (inv.stock, inv.base, inv.dof, inv.modules, inv.tool_surface,
                                  inv.tool, inv.length_unit, [c.digest for c in texts])
     if inv.arms > 1:  # (serial inventories keep the digest they always had)
         parts = (*parts, inv.arms, inv.trunk_modules, inv.arm_modules)
+    if par is not None:
+        parts = (*parts, par)
     digest = hashlib.sha256(repr(parts).encode()).hexdigest()
     return replace(inv, digest=digest)
