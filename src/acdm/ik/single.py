@@ -35,6 +35,8 @@ from acdm.ik.context import BranchContext, IKContext
 from acdm.ik.options import ROTATION_TOL, IKOptions, make_options
 from acdm.ik.ranges import lattice
 from acdm.ik.result import IKResult
+from acdm.ik.result import trusted as _trusted
+from acdm.ik.revision import REVISION
 from acdm.ik.seeds import distance_weights
 from acdm.ik.solver import IKSolver
 from acdm.kinematics.compiled import compiled_model
@@ -46,8 +48,7 @@ __all__ = ["cached_options", "ikine_fast", "ikine_plain"]
 Array = NDArray[np.float64]
 _F64 = np.dtype(np.float64)
 _ACTIVE = backend.ACTIVE
-_new = object.__new__
-_setattr = object.__setattr__
+_empty = np.empty
 #: Calls kept per context before the cache is emptied.
 MAX_CALLS = 256
 
@@ -80,7 +81,8 @@ def _options(tol: float, restarts: int, max_iterations: int, seed: int,
 class _Call:
     """One kind of call: the options, the branch, and everything the kernel reads packed
     in ``data`` (:func:`acdm.ik.kernels.pose_kernel.solve_pose`), with the kernels,
-    solver class and solver constants it was built for (a call is rebuilt when any of
+    solver class and count of changes to the solver constants
+    (:data:`acdm.ik.revision.REVISION`) it was built for (a call is rebuilt when any of
     them changes)."""
 
     options: IKOptions
@@ -90,20 +92,21 @@ class _Call:
     kernel: Any
     kernels: object
     solver_class: type[IKSolver]
-    consts: tuple[Any, ...]
+    revision: int
 
     def current(self) -> bool:
         """Whether the kernels, the method's solver class and the constants are still
         those the call was built for."""
         return (self.kernels is backend.ACTIVE[0]
                 and self.solver_class is SOLVERS.get(self.options.method)
-                and self.consts == fast_ik.constants())
+                and self.revision == REVISION[0])
 
 
 def _build(ik: IKContext, options: IKOptions, has_q0: bool,
            end_effector: str | int | None) -> _Call | None:
     """The call of these options on ``end_effector`` (``None``: the compiled path does
     not apply)."""
+    revision = REVISION[0]  # before the constants are read
     solver_class = SOLVERS.get(options.method)
     if solver_class is None or not fast_ik.can_compile(solver_class):
         return None
@@ -129,7 +132,7 @@ def _build(ik: IKContext, options: IKOptions, has_q0: bool,
         distance_weights(options.weights, ctx.length_scale), table.q.reshape(-1),
         table.features.reshape(-1)])
     return _Call(options, ctx, dof, np.ascontiguousarray(data, dtype=np.float64), _kernel(),
-                 backend.ACTIVE[0], solver_class, fast_ik.constants())
+                 backend.ACTIVE[0], solver_class, revision)
 
 
 def _remember(ik: IKContext, key: tuple[Any, ...], call: _Call) -> None:
@@ -168,7 +171,7 @@ def ikine_plain(ik: IKContext, T: ArrayLike, q0: ArrayLike | None, tol: object,
         return None
     key = (end_effector, tol, restarts, max_iterations, seed, method, q0 is None)
     call = ik.prepared.get(key)
-    if (call is None or call.kernels is not _ACTIVE[0] or call.consts != fast_ik.constants()
+    if (call is None or call.kernels is not _ACTIVE[0] or call.revision != REVISION[0]
             or call.solver_class is not SOLVERS.get(method)):  # type: ignore[call-overload]
         options = cached_options(mask=None, tol=tol, restarts=restarts,
                                  max_iterations=max_iterations, seed=seed,
@@ -181,36 +184,37 @@ def ikine_plain(ik: IKContext, T: ArrayLike, q0: ArrayLike | None, tol: object,
 
 
 def _run(call: _Call, ik: IKContext, T: ArrayLike, q0: ArrayLike | None) -> IKResult | None:
-    if q0 is None:
-        start = call.data  # not read
-    elif (type(q0) is np.ndarray and q0.dtype is _F64 and q0.ndim == 1
-          and q0.flags.c_contiguous):
-        start = q0
-    else:
-        start = np.ascontiguousarray(check_q(ik.model, q0))
-        if start.ndim != 1:
-            return None
-    dof = call.dof
-    out = np.empty(dof + 6)
-    try:
-        call.kernel(call.data, T, start, out)
-    except TypeError:  # not a C-ordered float64 2-D array: the general path
-        return None
-    err_pos, err_rot, status, converged, iterations, restarts = out[dof:].tolist()
-    if status == 0.0:
-        result = _new(IKResult)
-        _setattr(result, "__dict__", {
-            "q": out[:dof], "success": True, "iterations": int(iterations),
-            "restarts": int(restarts), "err_pos": err_pos, "err_rot": err_rot,
-            "reason": "converged"})  # IKResult.trusted, inlined
-        return result
+    q = _empty(call.dof)
+    try:  # the kernel's signature checks the types (a TypeError for others)
+        err_pos, err_rot, status, converged, iterations, restarts = call.kernel(
+            call.data, T, call.data if q0 is None else q0, q)  # q0 None: data, not read
+    except TypeError:
+        return _converted(call, ik, T, q0)
+    if status == 0:
+        return _trusted(q, True, iterations, restarts, err_pos, err_rot, "converged")
     if status >= 2:
         return None
-    return _failure(call, ik, T, out[:dof], converged, iterations, restarts)
+    return _failure(call, ik, T, q, converged, iterations, restarts)
 
 
-def _failure(call: _Call, ik: IKContext, T: ArrayLike, q: Array, converged: float,
-             iterations: float, restarts: float) -> IKResult | None:
+def _converted(call: _Call, ik: IKContext, T: ArrayLike, q0: ArrayLike | None
+               ) -> IKResult | None:
+    """:func:`_run` once the kernel refused an argument's type: ``q0`` made a new float
+    vector (from a list, integers, a strided or read-only view; a malformed one raises
+    the general path's error); ``None`` (the general path) when the target is not an
+    aligned, writeable, C-ordered float64 array, the type the kernel takes."""
+    if q0 is None or not (type(T) is np.ndarray and T.dtype == _F64 and T.ndim == 2
+                          and T.flags.c_contiguous and T.flags.aligned
+                          and T.flags.writeable):
+        return None
+    start = np.array(check_q(ik.model, q0), dtype=np.float64)  # a new, C-ordered array
+    if start.ndim != 1:
+        return None
+    return _run(call, ik, T, start)  # both of the kernel's types now: no second refusal
+
+
+def _failure(call: _Call, ik: IKContext, T: ArrayLike, q: Array, converged: int,
+             iterations: int, restarts: int) -> IKResult | None:
     """A failed solve: a bound may prove the target out of reach (``None``: the general
     path then skips the solver and says so); else the general path's check words the
     reason."""
