@@ -28,7 +28,7 @@ import os
 import time
 from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from acdm.design.evaluate import Evaluation, Problem, build_robot, evaluate_many
 from acdm.design.inventory import Inventory
@@ -39,8 +39,11 @@ from acdm.design.store import Store
 from acdm.design.task import Task
 from acdm.errors import AcdmError, FileError, NotSupportedError
 
+if TYPE_CHECKING:
+    from acdm.design.numeric import Kit
+
 __all__ = ["PhaseStats", "RunSummary", "SpaceSize", "census_batch", "evaluate_batch",
-           "run_search"]
+           "run_search", "signature_of"]
 
 #: Environment of the embedded cluster's workers: one thread each, no nested pools.
 WORKER_ENV = {"OMP_NUM_THREADS": "1", "OPENBLAS_NUM_THREADS": "1", "MKL_NUM_THREADS": "1",
@@ -115,36 +118,59 @@ def census_batch(problem: Problem, batch: Sequence[AnyCandidate]
     """Signatures of a batch: ``[(index, key, signature)]`` and the seconds it took. A
     candidate whose robot cannot be built gets a signature of its own (its evaluation
     then records why)."""
+    from acdm.design.enumerate import Candidate
     from acdm.design.numeric import numeric_kit
     from acdm.design.signature import signatures
-    from acdm.design.trees import TreeCandidate, tree_signature
 
     t0 = time.perf_counter()
     kit = numeric_kit(problem.inventory)
     rows: list[tuple[int, str, str]] = []
-    numeric = []  # (row, features): signed together, on the numeric chains
+    numeric = []  # (row, features): serial chains signed together, on the numeric chains
     for c in batch:
-        try:  # on the numeric chain when the types allow (the same signature)
-            if isinstance(c, TreeCandidate):
-                sig = tree_signature(build_robot(problem.inventory, c))
-            elif kit is not None:
+        sig = ""
+        if kit is not None and isinstance(c, Candidate):
+            try:
                 numeric.append((len(rows), kit.features(c)))
-                sig = ""
-            else:
-                sig = mechanism_signature(build_robot(problem.inventory, c))
-        except AcdmError:
-            sig = "unbuildable:" + c.key
+            except AcdmError:
+                sig = "unbuildable:" + c.key
+        else:
+            sig = signature_of(problem, kit, c)
         rows.append((c.index, c.key, sig))
     for (row, _), sig in zip(numeric, signatures([f for _, f in numeric]), strict=True):
         rows[row] = (rows[row][0], rows[row][1], sig)
     return rows, time.perf_counter() - t0
 
 
+def signature_of(problem: Problem, kit: Kit | None, c: AnyCandidate) -> str:
+    """The kinematic signature of ``c`` (on its numeric chain when ``kit``, the
+    inventory's :func:`acdm.design.numeric.numeric_kit`, is not ``None``: the same
+    signature); a candidate whose robot cannot be built gets one of its own."""
+    from acdm.design.parallel_families import ParallelCandidate
+    from acdm.design.trees import TreeCandidate, tree_signature
+    from acdm.reconfig.signature import features_signature
+
+    try:
+        if isinstance(c, ParallelCandidate):  # deduplicated by construction
+            return "parallel:" + c.key
+        if isinstance(c, TreeCandidate):
+            return tree_signature(build_robot(problem.inventory, c))
+        if kit is not None:
+            return features_signature(kit.features(c))
+        return mechanism_signature(build_robot(problem.inventory, c))
+    except AcdmError:
+        return "unbuildable:" + c.key
+
+
 def evaluate_batch(problem: Problem, batch: Sequence[AnyCandidate]
                    ) -> tuple[list[Evaluation], float]:
     """Evaluations of a batch and the seconds it took."""
     t0 = time.perf_counter()
-    out = evaluate_many(problem, batch)
+    if problem.inventory.parallel is not None:  # closed chains: one robot each
+        from acdm.design.parallel_eval import evaluate_parallel
+
+        out = [evaluate_parallel(problem, c) for c in batch]  # type: ignore[arg-type]
+    else:
+        out = evaluate_many(problem, batch)  # type: ignore[arg-type]
     return out, time.perf_counter() - t0
 
 
@@ -354,6 +380,12 @@ def run_search(inventory: Inventory, task: Task, db: str | os.PathLike[str], *,
         raise NotSupportedError("paths are checked on serial chains only; a tree's targets "
                                 "are points (drop 'paths' from the task or 'arms' from the "
                                 "inventory)")
+    if inventory.parallel is not None and (task.paths or task.workspace is not None
+                                           or task.collision_free
+                                           or task.current is not None):
+        raise NotSupportedError("a parallel inventory's targets are poses only: drop "
+                                "'paths', 'workspace', 'collision_free' and 'current' "
+                                "from the task")
     space = SpaceSize(count(inventory, prune=False), count(inventory))
     store = _open(db, problem, resume, space)
     if store.meta("search") is not None:
