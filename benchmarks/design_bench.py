@@ -5,15 +5,17 @@
     python benchmarks/design_bench.py --before /path/to/old/src   # + before/after ratio
 
 0. Before / after (with ``--before SRC``, the ``src`` folder of an older checkout): the
-   README example (6,240 candidates) searched in one process by each version in turn,
-   in subprocesses of this run, three times each; candidates (census + evaluation) per
-   second on one core, the best of each, their ratio, and the load average beside
-   every figure (the machine is shared).
+   README example (6,240 candidates) searched by each version in turn, in subprocesses
+   of this run — in one process (``--repeats`` times each) and on the embedded cluster
+   of 2 workers (once each); candidates (census + evaluation) per second, the best of
+   each, their ratio, and the load average beside every figure (the machine is
+   shared).
 
 Both parts use the embedded Dask cluster (one single-threaded worker process per core).
 
-1. Scaling: the same search (the paper's six joints, no link, base module fixed: 960
-   candidates; the example task ``examples/design-task.yaml``) with 1 and 2 workers;
+1. Scaling: the same search (the paper's six joints and one link, 6 DOF, base module
+   fixed: 26,880 candidates; the example task ``examples/design-task.yaml``) with 1 and
+   2 workers;
    candidates evaluated per second in each phase, the ratio, and the scheduling
    overhead (1 − worker compute time / (workers × wall time)).
 2. Big search: 5- and 6-DOF arms from the six joints and one link, every surface code:
@@ -39,8 +41,9 @@ from acdm.design.inventory import load_inventory  # noqa: E402
 from acdm.design.runner import RunSummary, run_search  # noqa: E402
 from acdm.design.task import load_task  # noqa: E402
 
-SCALING = {"name": "six-joints", "modules": {"Type1": 2, "Type2": 2, "Type3": 2}, "dof": 6,
-           "base": {"type": "Type1"}, "tool": {"xyz": [0, 0, 50]}}
+SCALING = {"name": "six-joints-one-link", "modules": {"Type1": 2, "Type2": 2, "Type3": 2,
+                                                     "Link100": 1},
+           "dof": 6, "base": {"type": "Type1"}, "tool": {"xyz": [0, 0, 50]}}
 #: A search of more than a million candidates: the paper's six joints and two links
 #: (surfaces 1-4), 6 DOF, the tool on a 50 mm flange; three points with 5 kg.
 MILLION = {"name": "six-joints-two-links", "modules": {
@@ -58,8 +61,13 @@ w = int(sys.argv[4]) if len(sys.argv) > 4 else 0
 s = (run_search(inv, task, sys.argv[3], workers=w) if w
      else run_search(inv, task, sys.argv[3], single_process=True))
 wall = time.perf_counter() - t0
-print(json.dumps({"wall": wall, "enumerated": s.space.enumerated, "distinct": s.space.distinct,
-                  "feasible": s.feasible}))
+t0 = time.perf_counter()  # the same search again: imports and kernels already loaded
+s2 = (run_search(inv, task, sys.argv[3] + ".2", workers=w) if w
+      else run_search(inv, task, sys.argv[3] + ".2", single_process=True))
+wall2 = time.perf_counter() - t0
+assert s2.feasible == s.feasible
+print(json.dumps({"wall": wall, "wall2": wall2, "enumerated": s.space.enumerated,
+                  "distinct": s.space.distinct, "feasible": s.feasible}))
 """
 
 
@@ -69,21 +77,21 @@ def load() -> str:
     return f"{a:.2f} / {b:.2f} / {c:.2f}"
 
 
-def before_after(before_src: str, folder: Path, repeats: int = 3, workers: int = 0
-                 ) -> list[str]:
+def before_after(before_src: str, folder: Path, repeats: int = 3, workers: int = 0,
+                 before_label: str = "") -> list[str]:
     """Part 0 (module docstring): lines of the results file (``workers``: on the embedded
     cluster of that many workers instead of one process)."""
     import json
     import subprocess
 
-    runs: dict[str, list[tuple[float, str]]] = {"before": [], "after": []}
+    runs: dict[str, list[tuple[float, str, float]]] = {"before": [], "after": []}
     info: dict[str, Any] = {}
     src = {"before": before_src, "after": str(HERE.parent / "src")}
     env = dict(os.environ, OMP_NUM_THREADS="1", OPENBLAS_NUM_THREADS="1",
                NUMBA_NUM_THREADS="1")
     for r in range(repeats):
         for label in ("before", "after"):
-            db = folder / f"ba-{label}-{r}.db"
+            db = folder / f"ba-{label}-{workers}-{r}.db"
             at = load()
             out = subprocess.run(
                 [sys.executable, "-c", _ONE_PROCESS, str(EXAMPLES / "design-inventory.yaml"),
@@ -92,12 +100,16 @@ def before_after(before_src: str, folder: Path, repeats: int = 3, workers: int =
                 check=True)
             got = json.loads(out.stdout.strip().splitlines()[-1])
             rate = got["enumerated"] / got["wall"]
-            runs[label].append((rate, at))
+            warm = got["enumerated"] / got["wall2"]
+            runs[label].append((rate, at, warm))
             info[label] = got
             print(f"  {label}: {got['enumerated']} candidates in {got['wall']:.1f} s, "
-                  f"{rate:.1f}/s (load {at}); feasible {got['feasible']}", flush=True)
+                  f"{rate:.1f}/s, again {warm:.1f}/s (load {at}); feasible "
+                  f"{got['feasible']}", flush=True)
     best = {k: max(v) for k, v in runs.items()}
     ratio = best["after"][0] / best["before"][0]
+    best_warm = {k: max(r[2] for r in v) for k, v in runs.items()}
+    ratio_warm = best_warm["after"] / best_warm["before"]
     where = f"{workers} workers" if workers else "one core"
     lines = [f"## Before and after, {where} (the README example)", "",
              f"The README example ({info['after']['enumerated']:,} candidates, "
@@ -105,14 +117,37 @@ def before_after(before_src: str, folder: Path, repeats: int = 3, workers: int =
              f"{f'on {workers} workers' if workers else 'in one process'} "
              "(census and evaluation), the version before this change and this one taking "
              f"turns, {repeats} runs each in this run; load average (1 / 5 / 15 min) when "
-             "each run started.", "",
-             "| version | run | candidates/s | load average | feasible |", "|---|---|---|---|---|"]
+             "each run started. *Whole run*: a fresh Python process, from the search call "
+             "to its end (every import of the search's modules and the compiled kernels' "
+             "loading from numba's cache included); *again*: the same search once more in "
+             "that process (what a longer search runs at).", "",
+             "| version | run | candidates/s, whole run | candidates/s, again | "
+             "load average | feasible |", "|---|---|---|---|---|---|"]
     for label in ("before", "after"):
-        for k, (rate, at) in enumerate(runs[label], start=1):
-            lines.append(f"| {label} | {k} | {rate:.1f} | {at} | {info[label]['feasible']} |")
-    lines += ["", f"Ratio (best after / best before): **{ratio:.1f}×** candidates per second"
-              + (" per core." if not workers else f" on {workers} workers."), ""]
+        for k, (rate, at, warm) in enumerate(runs[label], start=1):
+            lines.append(f"| {label} | {k} | {rate:.1f} | {warm:.1f} | {at} | "
+                         f"{info[label]['feasible']} |")
+    where_ratio = " per core" if not workers else f" on {workers} workers"
+    lines += ["", f"Ratio (best after / best before){where_ratio}: **{ratio:.1f}×** "
+              f"(whole runs), **{ratio_warm:.1f}×** (again).", "",
+              f"Before: {before_label or before_src}; after: this tree ({_commit()})."
+              + (" The whole runs include starting the embedded cluster and the workers' "
+                 "imports." if workers else ""), ""]
     return lines
+
+
+def _commit() -> str:
+    """The checkout's commit (and whether it has changes)."""
+    import subprocess
+
+    try:
+        head = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=HERE, check=True,
+                              capture_output=True, text=True).stdout.strip()
+        dirty = subprocess.run(["git", "status", "--porcelain", "--", "src"], cwd=HERE,
+                               check=True, capture_output=True, text=True).stdout.strip()
+    except (OSError, subprocess.CalledProcessError):
+        return "unknown commit"
+    return f"{head}{' with changes' if dirty else ''}"
 
 
 #: The big search's task: three points of the example task, 5 kg, 20 % margin, a
@@ -155,14 +190,30 @@ def million(folder: Path) -> list[str]:
     wall = time.perf_counter() - t0
     print(f"  {wall:.0f} s; {phase_line(big, 'census')}; {phase_line(big, 'evaluate')}; "
           f"feasible {big.feasible}; load {at} → {load()}", flush=True)
+    target = 30 * 60
     return ["## A search of more than 1,000,000 candidates on 2 cores", "",
             "Inventory: the paper's six joints and two Link100 (surfaces 1–4), 6 DOF; "
             "task: three points of the example task, 5 kg, 20 % margin, 4 IK restarts.", "",
             f"- assemblies: {big.space.raw:,}; enumerated (symmetric surfaces merged): "
             f"{big.space.enumerated:,}; distinct mechanisms: {big.space.distinct:,}",
             f"- {phase_line(big, 'census')}", f"- {phase_line(big, 'evaluate')}",
-            f"- feasible: {big.feasible:,}; wall time **{wall:.0f} s ({wall / 60:.1f} min)**",
+            f"- feasible: {big.feasible:,}; wall time **{wall:.0f} s ({wall / 60:.1f} min)** "
+            f"— the target is ≤ {target // 60} min: "
+            f"{'met' if wall <= target else 'not met'}",
             f"- load average (1 / 5 / 15 min) at the start: {at}; at the end: {load()}", ""]
+
+
+def kept_million() -> list[str]:
+    """The million search's section of the results file as it is."""
+    text = (HERE / "DESIGN_RESULTS.md").read_text("utf-8")
+    head = "## A search of more than 1,000,000 candidates on 2 cores"
+    if head not in text:
+        raise SystemExit("--keep-million: the results file has no million section")
+    part = text[text.index(head):]
+    nxt = part.find("\n## ", 1)
+    kept = (part if nxt < 0 else part[:nxt + 1]).rstrip("\n").splitlines()
+    return [*kept, "", "(This section is kept from an earlier run of this script "
+            "(`--keep-million`).)", ""]
 
 
 def main() -> int:
@@ -170,9 +221,11 @@ def main() -> int:
     ap.add_argument("--quick", action="store_true", help="scaling on a small space only")
     ap.add_argument("--skip-big", action="store_true", help="do not run the big search")
     ap.add_argument("--before", metavar="SRC", help="src folder of the version to compare")
-    ap.add_argument("--before-workers", type=int, default=0, metavar="N",
-                    help="before/after on the embedded cluster of N workers (default: one "
-                    "process)")
+    ap.add_argument("--before-label", default="", metavar="TEXT",
+                    help="what the --before tree is (for the results file)")
+    ap.add_argument("--keep-million", action="store_true",
+                    help="do not run the million search: keep its section of the results "
+                    "file (from an earlier run of this script on the same tree)")
     ap.add_argument("--only-million", action="store_true",
                     help="run only the search of more than a million candidates")
     ap.add_argument("--repeats", type=int, default=2,
@@ -181,13 +234,24 @@ def main() -> int:
     args = ap.parse_args()
     out: list[str] = ["# acdm design benchmark", "",
                       f"Machine: {platform.processor() or platform.machine()}, "
-                      f"{os.cpu_count()} cores, Python {platform.python_version()}.", ""]
+                      f"{os.cpu_count()} cores, Python {platform.python_version()}; "
+                      f"written by `benchmarks/design_bench.py` on "
+                      f"{time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())} "
+                      f"(load average at the start {load()}; the machine is shared with "
+                      "other work, so every figure carries the load beside it or is the "
+                      "best of several runs).", ""]
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(tmp)
         if args.before:
             print("before / after on one core", flush=True)
-            out += before_after(args.before, folder, workers=args.before_workers)
-        if args.only_million or not (args.quick or args.skip_big):
+            out += before_after(args.before, folder, repeats=args.repeats,
+                                before_label=args.before_label)
+            print("before / after on 2 workers", flush=True)
+            out += before_after(args.before, folder, repeats=1, workers=2,
+                                before_label=args.before_label)
+        if args.keep_million:
+            out += kept_million()
+        elif args.only_million or not (args.quick or args.skip_big):
             out += million(folder)
         if args.only_million:
             print("\n".join(out))

@@ -118,11 +118,26 @@ def census_batch(problem: Problem, batch: Sequence[AnyCandidate]
     """Signatures of a batch: ``[(index, key, signature)]`` and the seconds it took. A
     candidate whose robot cannot be built gets a signature of its own (its evaluation
     then records why)."""
+    from acdm.design.enumerate import Candidate
     from acdm.design.numeric import numeric_kit
+    from acdm.design.signature import signatures
 
     t0 = time.perf_counter()
     kit = numeric_kit(problem.inventory)
-    rows = [(c.index, c.key, signature_of(problem, kit, c)) for c in batch]
+    rows: list[tuple[int, str, str]] = []
+    numeric = []  # (row, features): serial chains signed together, on the numeric chains
+    for c in batch:
+        sig = ""
+        if kit is not None and isinstance(c, Candidate):
+            try:
+                numeric.append((len(rows), kit.features(c)))
+            except AcdmError:
+                sig = "unbuildable:" + c.key
+        else:
+            sig = signature_of(problem, kit, c)
+        rows.append((c.index, c.key, sig))
+    for (row, _), sig in zip(numeric, signatures([f for _, f in numeric]), strict=True):
+        rows[row] = (rows[row][0], rows[row][1], sig)
     return rows, time.perf_counter() - t0
 
 
@@ -170,7 +185,10 @@ class _Sizer:
         if count <= 0:
             return
         x = max(seconds / count, 1e-6)
-        self.per_item = x if self.per_item is None else 0.7 * self.per_item + 0.3 * x
+        if self.per_item is None or x < 0.25 * self.per_item:
+            self.per_item = x  # the first batches paid once-only costs (imports)
+        else:
+            self.per_item = 0.7 * self.per_item + 0.3 * x
 
     def size(self, remaining: int) -> int:
         if self.per_item is None:
@@ -286,6 +304,14 @@ def _distributed() -> Any:
     return importlib.import_module("distributed")
 
 
+def _warm_up() -> None:
+    """Import what the batch functions import lazily (and the compiled kernels they load),
+    so that the first batches' times measure the work."""
+    importlib.import_module("acdm.design.fast")
+    importlib.import_module("acdm.design.checks")
+    importlib.import_module("acdm.design.signature")
+
+
 def _client(scheduler: str | None, workers: int | None) -> tuple[Any, Any, int]:
     dd = _distributed()
     if scheduler:
@@ -374,6 +400,7 @@ def run_search(inventory: Inventory, task: Task, db: str | os.PathLike[str], *,
         n = 1
         if not single_process:
             client, cluster, n = _client(scheduler, workers)
+            client.run(_warm_up)  # every worker loads what the batches use, at once
         pool = _Pool(client, n)
         phases = {}
         if store.meta("census_complete") != "1":
