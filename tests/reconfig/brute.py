@@ -149,8 +149,14 @@ def moves(s: State, costs: dict[str, float], limit: int) -> Iterator[tuple[float
                     yield costs["attach"], state(r2, b2)
 
 
-def distance(a: Node, b: Node, costs: dict[str, float], *, cap: float, limit: int) -> float:
-    """The cheapest cost from robot ``a`` to robot ``b`` (``inf`` if above ``cap``).
+class TooLarge(Exception):
+    """The search visited more than its ``max_states``."""
+
+
+def distance(a: Node, b: Node, costs: dict[str, float], *, cap: float, limit: int,
+             max_states: int | None = None) -> float:
+    """The cheapest cost from robot ``a`` to robot ``b`` (``inf`` if above ``cap``);
+    raises :class:`TooLarge` after visiting ``max_states`` states (when given).
 
     Bidirectional Dijkstra: forward from A; backward from B with the reversed operations
     (the reverse of a detach is an attach, so the backward search swaps their costs). The
@@ -172,6 +178,8 @@ def distance(a: Node, b: Node, costs: dict[str, float], *, cap: float, limit: in
         d, _, s = heapq.heappop(heaps[k])
         if d > dist[k].get(s, float("inf")):
             continue
+        if max_states is not None and len(dist[0]) + len(dist[1]) > max_states:
+            raise TooLarge(len(dist[0]) + len(dist[1]))
         for c, t in moves(s, sides[k][1], limit):
             nd = d + c
             if nd < dist[k].get(t, float("inf")) - 1e-12 and nd <= cap + 1e-9:

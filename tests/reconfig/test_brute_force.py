@@ -6,7 +6,7 @@ from __future__ import annotations
 from typing import Any
 
 import pytest
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
 import acdm
@@ -69,19 +69,31 @@ def check_plan(plan: Any, b: Node) -> None:
 @settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(a=trees(), b=trees(), which=st.integers(0, len(COSTS) - 1))
 def test_cost_equals_the_brute_force_search(a: Node, b: Node, which: int) -> None:
+    _check(a, b, which)
+
+
+def _check(a: Node, b: Node, which: int, max_states: int | None = None) -> None:
     costs = COSTS[which]
     plan = acdm.reconfiguration(brute.robot_mapping(a, "a"), brute.robot_mapping(b, "b"),
                                 costs=costs)
     assert plan.cost == sum(op.cost for op in plan.operations)
     limit = max(brute.size(a), brute.size(b)) + 1
-    assert brute.distance(a, b, costs, cap=plan.cost, limit=limit) == plan.cost
+    assert brute.distance(a, b, costs, cap=plan.cost, limit=limit,
+                          max_states=max_states) == plan.cost
     check_plan(plan, b)
 
 
 @settings(max_examples=6, deadline=None)
 @given(a=trees(most=5), b=trees(most=5), which=st.integers(0, len(COSTS) - 1))
 def test_cost_equals_the_brute_force_search_five_modules(a: Node, b: Node, which: int) -> None:
-    test_cost_equals_the_brute_force_search.hypothesis.inner_test(a, b, which)  # type: ignore[attr-defined]
+    """As above on robots of up to five modules, where the brute force's search can grow
+    past minutes (its states grow exponentially with the plan's cost): pairs whose
+    search would visit more than 100,000 states are discarded (a count, not a time, so
+    the examples kept do not depend on the machine)."""
+    try:
+        _check(a, b, which, max_states=100_000)
+    except brute.TooLarge:
+        assume(False)
 
 
 @settings(max_examples=40, deadline=None)
