@@ -11,9 +11,9 @@ from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
 from acdm.design.inventory import Inventory, load_inventory
+from acdm.design.tree_count import count_trees
 from acdm.design.trees import (
     TreeCandidate,
-    count_trees,
     enumerate_trees,
     tree_from_key,
     tree_signature,

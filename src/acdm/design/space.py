@@ -27,7 +27,8 @@ from acdm.design.parallel_families import (
     enumerate_parallel,
     parallel_from_key,
 )
-from acdm.design.trees import TreeCandidate, count_trees, enumerate_trees, tree_from_key
+from acdm.design.tree_count import count_trees
+from acdm.design.trees import TreeCandidate, enumerate_trees, tree_from_key
 
 __all__ = ["AnyCandidate", "count", "from_key", "stream"]
 
