@@ -58,14 +58,26 @@ def is_valid(inv: Inventory, c: Candidate) -> bool:
                for p, (s, code) in enumerate(zip(stocks, c.surfaces, strict=True)))
 
 
-def _canonical_surface(inv: Inventory, stock: int, position: int, length: int, code: int,
-                       rng: Rng) -> int:
+def _first_surface(inv: Inventory, stock: int, position: int, length: int, code: int
+                   ) -> int | None:
+    """``code`` in canonical form (its class's representative) where the position
+    allows it, else ``None``."""
     allowed = surface_choices(inv, stock, position, length)
     if code in allowed:
         return code
-    for cls in inv.stock[stock].classes:  # the representative of the code's class
+    for cls in inv.stock[stock].classes:
         if code in cls and cls[0] in allowed:
-            return cls[0]
+            return int(cls[0])
+    return None
+
+
+def _canonical_surface(inv: Inventory, stock: int, position: int, length: int, code: int,
+                       rng: Rng) -> int:
+    """:func:`_first_surface`, or an allowed code drawn at random where it gives none."""
+    fixed = _first_surface(inv, stock, position, length, code)
+    if fixed is not None:
+        return fixed
+    allowed = surface_choices(inv, stock, position, length)
     return int(allowed[int(rng.integers(len(allowed)))])
 
 
@@ -270,16 +282,3 @@ def neighbours(inv: Inventory, c: Candidate) -> list[Candidate]:
         if cand.key != c.key and is_valid(inv, cand):
             out.setdefault(cand.key, cand)
     return list(out.values())
-
-
-def _first_surface(inv: Inventory, stock: int, position: int, length: int, code: int
-                   ) -> int | None:
-    """``code`` in canonical form (its class's representative) where the position
-    allows it, else ``None``."""
-    allowed = surface_choices(inv, stock, position, length)
-    if code in allowed:
-        return code
-    for cls in inv.stock[stock].classes:
-        if code in cls and cls[0] in allowed:
-            return int(cls[0])
-    return None
