@@ -46,6 +46,8 @@ from pymoo.core.sampling import Sampling
 from pymoo.core.termination import NoTermination
 from pymoo.problems.static import StaticProblem
 
+from acdm.design.cluster import Pool, close_all
+from acdm.design.cluster import client as open_client
 from acdm.design.evaluate import Evaluation, Problem
 from acdm.design.genome import cross, mutate, neighbours, random_candidate
 from acdm.design.inventory import Inventory
@@ -55,10 +57,7 @@ from acdm.design.runner import (
     PhaseStats,
     RunSummary,
     SpaceSize,
-    _client,
     _open,
-    _Pool,
-    close_all,
     evaluate_batch,
     signature_of,
 )
@@ -162,7 +161,7 @@ class _Evaluator:
     Designs are numbered in the order they are first asked for in this run, so a
     resumed run (which replays the same generations) gives them the same numbers."""
 
-    def __init__(self, problem: Problem, store: Store, pool: _Pool, batch: int,
+    def __init__(self, problem: Problem, store: Store, pool: Pool, batch: int,
                  progress: Callable[[int], None]) -> None:
         self.problem, self.store, self.pool, self.batch = problem, store, pool, batch
         self.progress = progress
@@ -298,10 +297,10 @@ def run_evolution(inventory: Inventory, task: Task, db: str | os.PathLike[str],
             f"symmetric surfaces; evolutionary search ({settings.describe()})")
         n = 1
         if not single_process:
-            client, cluster, n = _client(scheduler, workers)
+            client, cluster, n = open_client(scheduler, workers)
         bar = tqdm(total=settings.evaluations, desc="evolve", unit="design",
                    disable=not progress, dynamic_ncols=True)
-        ev = _Evaluator(problem, store, _Pool(client, n), batch, bar.update)
+        ev = _Evaluator(problem, store, Pool(client, n), batch, bar.update)
         bar.update(len(ev.stored))
         if ev.stored:
             say(f"already evaluated: {len(ev.stored)} (replaying the stored generations)")

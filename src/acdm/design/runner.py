@@ -21,15 +21,14 @@ continues a file whose run was interrupted, re-evaluating nothing it holds.
 
 from __future__ import annotations
 
-import importlib
-import logging
-import math
 import os
 import time
 from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
 
+from acdm.design.cluster import WORKER_ENV, Pool, Sizer, batches, close_all
+from acdm.design.cluster import client as open_client
 from acdm.design.evaluate import Evaluation, Problem, build_robot, evaluate_many
 from acdm.design.inventory import Inventory
 from acdm.design.report import template_json
@@ -42,13 +41,8 @@ from acdm.errors import AcdmError, FileError, NotSupportedError
 if TYPE_CHECKING:
     from acdm.design.numeric import Kit
 
-__all__ = ["PhaseStats", "RunSummary", "SpaceSize", "census_batch", "evaluate_batch",
-           "run_search", "signature_of"]
-
-#: Environment of the embedded cluster's workers: one thread each, no nested pools.
-WORKER_ENV = {"OMP_NUM_THREADS": "1", "OPENBLAS_NUM_THREADS": "1", "MKL_NUM_THREADS": "1",
-              "NUMBA_NUM_THREADS": "1"}
-
+__all__ = ["WORKER_ENV", "PhaseStats", "RunSummary", "SpaceSize", "census_batch",
+           "close_all", "evaluate_batch", "run_search", "signature_of"]
 
 @dataclass(frozen=True)
 class SpaceSize:
@@ -174,75 +168,6 @@ def evaluate_batch(problem: Problem, batch: Sequence[AnyCandidate]
     return out, time.perf_counter() - t0
 
 
-class _Sizer:
-    """Batch sizes that make a batch take about ``target`` seconds."""
-
-    def __init__(self, target: float, workers: int, first: int = 4) -> None:
-        self.target, self.workers, self.first = target, workers, first
-        self.per_item: float | None = None
-
-    def update(self, count: int, seconds: float) -> None:
-        if count <= 0:
-            return
-        x = max(seconds / count, 1e-6)
-        if self.per_item is None or x < 0.25 * self.per_item:
-            self.per_item = x  # the first batches paid once-only costs (imports)
-        else:
-            self.per_item = 0.7 * self.per_item + 0.3 * x
-
-    def size(self, remaining: int) -> int:
-        if self.per_item is None:
-            return self.first
-        n = int(self.target / self.per_item)
-        n = min(n, math.ceil(remaining / (2 * self.workers)))  # even out the tail
-        return max(1, min(n, 50_000))
-
-
-def _batches(items: Iterator[AnyCandidate], sizer: _Sizer, total: int
-             ) -> Iterator[list[AnyCandidate]]:
-    sent = 0
-    while True:
-        batch = []
-        for c in items:
-            batch.append(c)
-            if len(batch) >= sizer.size(total - sent):
-                break
-        if not batch:
-            return
-        sent += len(batch)
-        yield batch
-
-
-class _Pool:
-    """Runs batch functions in this process, or on a Dask client."""
-
-    def __init__(self, client: Any | None, workers: int) -> None:
-        self.client, self.workers = client, workers
-
-    def run(self, fn: Callable[[Problem, Sequence[AnyCandidate]], tuple[list[Any], float]],
-            problem: Problem, batches: Iterator[list[AnyCandidate]],
-            on_result: Callable[[list[Any], float], None]) -> None:
-        if self.client is None:
-            for batch in batches:
-                on_result(*fn(problem, batch))
-            return
-        client = self.client
-        as_completed = _distributed().as_completed
-
-        def submit(batch: list[AnyCandidate]) -> Any:
-            return client.submit(fn, problem, batch, pure=False, retries=3)
-
-        first = [submit(b) for _, b in zip(range(3 * self.workers), batches, strict=False)]
-        queue = as_completed(first)
-        for future in queue:
-            result, seconds = future.result()
-            future.release()
-            on_result(result, seconds)
-            nxt = next(batches, None)
-            if nxt is not None:
-                queue.add(submit(nxt))
-
-
 def _open(db: str | os.PathLike[str], problem: Problem, resume: bool, space: SpaceSize
           ) -> Store:
     existed = os.path.exists(db) and os.path.getsize(db) > 0
@@ -290,47 +215,13 @@ def _pending_evaluations(store: Store) -> Iterator[AnyCandidate]:
         after = page[-1][0]
 
 
-def close_all(store: Store, client: Any | None, cluster: Any | None) -> None:
-    """Close the results file, then the Dask client and the embedded cluster, if any."""
-    store.close()
-    if client is not None:
-        client.close()
-    if cluster is not None:
-        cluster.close()
-
-
-def _distributed() -> Any:
-    """The ``distributed`` package (imported only when a cluster is used)."""
-    return importlib.import_module("distributed")
-
-
-def _warm_up() -> None:
-    """Import what the batch functions import lazily (and the compiled kernels they load),
-    so that the first batches' times measure the work."""
-    importlib.import_module("acdm.design.fast")
-    importlib.import_module("acdm.design.checks")
-    importlib.import_module("acdm.design.signature")
-
-
-def _client(scheduler: str | None, workers: int | None) -> tuple[Any, Any, int]:
-    dd = _distributed()
-    if scheduler:
-        client = dd.Client(scheduler, timeout="30s")
-        return client, None, max(1, sum(client.nthreads().values()))
-    n = workers or os.cpu_count() or 1
-    cluster = dd.LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
-                           host="127.0.0.1", dashboard_address=None,
-                           silence_logs=logging.ERROR, env=WORKER_ENV)
-    return dd.Client(cluster), cluster, n
-
-
-def _phase(name: str, pool: _Pool, fn: Any, problem: Problem, items: Iterator[AnyCandidate],
+def _phase(name: str, pool: Pool, fn: Any, problem: Problem, items: Iterator[AnyCandidate],
            total: int, batch_seconds: float, progress: bool,
            store_fn: Callable[[list[Any]], None]) -> PhaseStats:
     from tqdm import tqdm
 
     stats = PhaseStats(name, workers=pool.workers)
-    sizer = _Sizer(batch_seconds, pool.workers)
+    sizer = Sizer(batch_seconds, pool.workers)
     bar = tqdm(total=total, desc=name, unit="cand", disable=not progress, smoothing=0.1,
                dynamic_ncols=True)
     t0 = time.perf_counter()
@@ -344,7 +235,7 @@ def _phase(name: str, pool: _Pool, fn: Any, problem: Problem, items: Iterator[An
         bar.update(len(result))
 
     try:
-        pool.run(fn, problem, _batches(items, sizer, total), on_result)
+        pool.run(fn, problem, batches(items, sizer, total), on_result)
     finally:
         bar.close()
     stats.seconds = time.perf_counter() - t0
@@ -399,9 +290,8 @@ def run_search(inventory: Inventory, task: Task, db: str | os.PathLike[str], *,
             "symmetric surfaces")
         n = 1
         if not single_process:
-            client, cluster, n = _client(scheduler, workers)
-            client.run(_warm_up)  # every worker loads what the batches use, at once
-        pool = _Pool(client, n)
+            client, cluster, n = open_client(scheduler, workers)
+        pool = Pool(client, n)
         phases = {}
         if store.meta("census_complete") != "1":
             todo = space.enumerated - store.census_count()
