@@ -28,3 +28,10 @@ def pytest_configure(config: pytest.Config) -> None:
     from acdm.cli.kernel_notice import compile_all
 
     compile_all(sys.stderr)
+
+
+def pytest_sessionfinish(session: pytest.Session, exitstatus: int) -> None:
+    """No process a test started outlives the suite (:mod:`tests.processes`)."""
+    from tests.processes import stop_all
+
+    stop_all()

@@ -4,23 +4,21 @@ from __future__ import annotations
 
 import json
 import re
-import signal
 import subprocess
 import sys
-import time
 import urllib.request
 
 from tests.cli.conftest import run_cli
+from tests.processes import started, stop
 from tests.web.conftest import PAPER, paper_mapping
 
 ENTRY = "from acdm.cli.main import entry; entry()"
 
 
 def test_serve_prints_its_address_and_serves_the_file() -> None:
-    proc = subprocess.Popen([sys.executable, "-c", ENTRY, "serve", str(PAPER), "--port", "0",
-                             "--no-warm-up"], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                            text=True)
-    try:
+    with started([sys.executable, "-c", ENTRY, "serve", str(PAPER), "--port", "0",
+                  "--no-warm-up"], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                 text=True) as proc:
         assert proc.stdout is not None
         line = proc.stdout.readline()  # the first line is the address
         match = re.match(r"acdm serve: http://127\.0\.0\.1:(\d+)/", line)
@@ -30,15 +28,8 @@ def test_serve_prints_its_address_and_serves_the_file() -> None:
             assert json.load(response)["robot"] == paper_mapping()
         with urllib.request.urlopen(url + "/", timeout=10) as response:
             assert b"acdm configurator" in response.read()
-    finally:
-        proc.send_signal(signal.SIGINT)
-        deadline = time.monotonic() + 15
-        while proc.poll() is None and time.monotonic() < deadline:
-            time.sleep(0.1)
-        if proc.poll() is None:
-            proc.kill()
-        proc.wait(timeout=10)
-    assert proc.returncode == 0
+        code = stop(proc, grace=60.0)  # Ctrl+C: a clean exit, even on a loaded machine
+    assert code == 0
 
 
 def test_serve_reports_a_bad_file() -> None:
@@ -72,17 +63,13 @@ def test_an_address_in_use_is_one_line_and_exit_code_2() -> None:
 
 
 def test_binding_every_address_warns() -> None:
-    proc = subprocess.Popen([sys.executable, "-c", ENTRY, "serve", "--host", "0.0.0.0",
-                             "--port", "0", "--no-warm-up"], stdout=subprocess.PIPE,
-                            stderr=subprocess.PIPE, text=True)
-    try:
+    with started([sys.executable, "-c", ENTRY, "serve", "--host", "0.0.0.0", "--port", "0",
+                  "--no-warm-up"], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                 text=True) as proc:
         assert proc.stderr is not None
         warning = proc.stderr.readline()
         assert warning.startswith("acdm serve: warning: listening on 0.0.0.0")
         assert "other machines" in warning and "--allow-host" in warning
-    finally:
-        proc.send_signal(signal.SIGINT)
-        proc.wait(timeout=15)
 
 
 def test_without_a_file_the_page_starts_with_the_default_example() -> None:

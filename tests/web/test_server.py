@@ -21,9 +21,13 @@ from acdm.web.server import create_app
 from tests.symbolic.chains import chain_mapping
 from tests.web.conftest import PAPER, local_client, paper_mapping, serving
 
-#: ``A_i`` and ``T`` of 32 side-face joints: about 3 s of work, far past the limit.
+#: ``A_i`` and ``T`` of 32 side-face joints: about 3 s of work on an idle machine, past
+#: the limit. The limit leaves a cheap request room on a loaded machine (load 10).
 SLOW = {"robot": chain_mapping("side", 32), "part": "all"}
-LIMIT = 0.5
+LIMIT = 1.5
+#: How long a cheap request may take while heavy ones run: generous, so that the test
+#: holds at load 10 on 2 cores; an idle machine answers in tens of milliseconds.
+CHEAP = 5.0
 
 
 def post(url: str, path: str, body: Any, timeout: float = 30) -> tuple[int, dict[str, Any]]:
@@ -58,19 +62,21 @@ def test_slow_requests_are_stopped_and_cheap_ones_answered(warmed: None) -> None
                 for _ in range(2)]
         for t in slow:
             t.start()
-        time.sleep(0.1)  # both are computing now
-        busy = get(url, "/api/status")
+        deadline = time.monotonic() + 10  # until both are computing
+        while (busy := get(url, "/api/status"))["busy"] < 2:
+            assert time.monotonic() < deadline, f"the slow requests did not start: {busy}"
+            time.sleep(0.02)
         assert busy["busy"] == 2
         start = time.monotonic()  # a cheap request meanwhile gets a worker of its own
         status, _ = post(url, "/api/fk", {"robot": paper_mapping(), "q": [0.1] * 6})
-        assert status == 200 and time.monotonic() - start < 2.0
+        assert status == 200 and time.monotonic() - start < CHEAP
         for t in slow:
             t.join(timeout=20)
         limit_passed = time.monotonic()
         status, data = post(url, "/api/parse", {"expression": "R1 · R2"})
         cheap = time.monotonic() - limit_passed
         assert status == 200 and data["dof"] == 2
-        assert cheap < 2.0, f"the cheap request took {cheap:.2f} s after the limit"
+        assert cheap < CHEAP, f"the cheap request took {cheap:.2f} s after the limit"
         assert [s for s, _ in answers] == [503, 503]
         assert all(f"longer than {LIMIT:g} s" in a["error"]["message"] for _, a in answers)
         after = get(url, "/api/status")

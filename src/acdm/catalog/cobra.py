@@ -29,7 +29,7 @@ How a CoBRA module becomes a :class:`~acdm.catalog.types.ModuleType`
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -41,6 +41,7 @@ from acdm.catalog.cobra_schema import (
     BodySpec,
     BoxParameters,
     CobraFileSpec,
+    ConnectorSpec,
     CylinderParameters,
     GeometrySpec,
     JointSpec,
@@ -187,9 +188,11 @@ def _mount(spec: ModuleSpec) -> tuple[int, int]:
     """(body index, connector index) of the module's mount connector."""
     found = [(b, c, con) for b, body in enumerate(spec.bodies)
              for c, con in enumerate(body.connectors)]
-    for rule in (lambda con: con.type == "base",
-                 lambda con: _GENDER.get(con.gender, con.gender) == "f",
-                 lambda con: True):
+    rules: tuple[Callable[[ConnectorSpec], bool], ...] = (
+        lambda con: con.type == "base",
+        lambda con: _GENDER.get(con.gender, con.gender) == "f",
+        lambda con: True)
+    for rule in rules:
         for b, c, con in found:
             if rule(con):
                 return b, c

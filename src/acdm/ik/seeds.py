@@ -81,7 +81,7 @@ def distance_weights(weights: tuple[float, ...], length_scale: float) -> Array:
     return out
 
 
-def nearest(table: StartTable, targets: Array, factors: Array) -> Array:
+def nearest(table: StartTable, targets: Array, factors: Array) -> NDArray[np.intp]:
     """``(N,)`` index of the entry nearest each target ``(N, 4, 4)``: the smallest
     ``Σ_k factors[k] · (t_k − f_k)²`` (the first of equal ones), summed over ``k`` in
     order."""
@@ -90,5 +90,5 @@ def nearest(table: StartTable, targets: Array, factors: Array) -> Array:
     for k in range(12):
         diff = t[:, k, None] - table.features[k][None, :]
         d += factors[k] * (diff * diff)
-    out: Array = np.argmin(d, axis=1)
+    out: NDArray[np.intp] = np.argmin(d, axis=1)
     return out

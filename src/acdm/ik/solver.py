@@ -90,7 +90,8 @@ class IKProblem:
     def row_scale(self) -> Array:
         """``(6,)`` factors giving the weighted, dimensionless error rows."""
         units = np.array([1.0 / self.length_scale] * 3 + [1.0] * 3)
-        return units * np.sqrt(self.weights)
+        scale: Array = units * np.sqrt(self.weights)
+        return scale
 
     @property
     def joint_scale(self) -> Array:

@@ -129,7 +129,8 @@ class CompiledChain:
     @cached_property
     def revolute(self) -> NDArray[np.bool_]:
         """``(n,)`` True for R joints (else D)."""
-        return _frozen(self.kinds == KIND_R)
+        revolute: NDArray[np.bool_] = self.kinds == KIND_R
+        return _frozen(revolute)
 
     @property
     def joint_kinds(self) -> tuple[str, ...]:

@@ -56,7 +56,7 @@ def log_so3(R: ArrayLike) -> Array:
     """
     M = np.asarray(R, dtype=np.float64)
     c = min(1.0, max(-1.0, (float(np.trace(M)) - 1.0) / 2.0))
-    w = 0.5 * np.array([M[2, 1] - M[1, 2], M[0, 2] - M[2, 0], M[1, 0] - M[0, 1]])
+    w: Array = 0.5 * np.array([M[2, 1] - M[1, 2], M[0, 2] - M[2, 0], M[1, 0] - M[0, 1]])
     s = float(np.linalg.norm(w))
     theta = math.atan2(s, c)
     if c > 0.0 or s > 1e-6:

@@ -221,7 +221,8 @@ def _distance_legs(model: ClosedChainModel, closed: tuple[PrismaticLeg | None, .
 
 
 def _pose_newton(model: ClosedChainModel, closed: tuple[PrismaticLeg, ...], C: Array,
-                 rho2: Array, p: Array, R: Array, tol: float) -> tuple[Array, Array, Array]:
+                 rho2: Array, p: Array, R: Array, tol: float
+                 ) -> tuple[Array, Array, NDArray[np.bool_]]:
     """Batched Newton on ``|R B_i + p − a_i|² = ρ_i²`` (carrier frame): poses and
     whether each converged (distance error ≤ tol)."""
     a = np.array([c.a for c in closed])

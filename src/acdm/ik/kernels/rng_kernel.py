@@ -34,7 +34,8 @@ def _hashmix(value: np.uint64, h: NDArray[np.uint64]) -> np.uint64:
     value = (value ^ h[0]) & M32
     h[0] = (h[0] * MULT_A) & M32
     value = (value * h[0]) & M32
-    return value ^ (value >> S16)
+    mixed: np.uint64 = value ^ (value >> S16)
+    return mixed
 
 
 @jit(None)
