@@ -12,6 +12,7 @@ commands and compares, with the parts that change from run to run masked
 
     python tools/make_docs_examples.py            # rewrite the examples in place
     python tools/make_docs_examples.py --check    # exit 1 when one is out of date
+    python tools/make_docs_examples.py docs/ik.md # only the pages named
 """
 
 from __future__ import annotations
@@ -95,11 +96,17 @@ def fresh(block: str) -> str:
 
 def main(argv: list[str]) -> int:
     check = "--check" in argv
+    named = {(ROOT / a).resolve() for a in argv if not a.startswith("--")}
+    unknown = named - {p.resolve() for p in PAGES}
+    if unknown:
+        raise SystemExit(f"not a page with console examples: {sorted(map(str, unknown))}")
     from acdm.cli.kernel_notice import compile_all
 
     compile_all(sys.stderr)  # the examples show an installation past its first run
     stale = []
     for page in PAGES:
+        if named and page.resolve() not in named:
+            continue
         text = page.read_text(encoding="utf-8")
         new = BLOCK.sub(lambda m: "```console\n" + fresh(m.group(1)) + "```", text)
         if mask(new) != mask(text):

@@ -8,13 +8,15 @@
 
 from __future__ import annotations
 
-import os
-from collections.abc import Mapping, Sequence
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING
 
 from acdm.algebra.parser import parse
 
 if TYPE_CHECKING:
+    import os
+    from collections.abc import Mapping, Sequence
+    from typing import Any
+
     from acdm.catalog.types import Catalog
     from acdm.reconfig.api import Reconfiguration
     from acdm.robots.closed import ParallelRobot
@@ -99,3 +101,9 @@ def __getattr__(name: str) -> Any:
 
         return ParallelRobot
     raise AttributeError(f"module 'acdm' has no attribute {name!r}")
+
+
+def __dir__() -> list[str]:
+    """The public names (``dir(acdm)``): the API of :data:`__all__`, not the helpers this
+    module imports."""
+    return sorted(__all__)

@@ -203,6 +203,8 @@ class FileError(AcdmError, ValueError):
             where += f":{self.line}"
             if self.column is not None:
                 where += f":{self.column}"
+        if not self.key_path:  # the whole file: no key path to name
+            return f"{where}: {shorten(self.message, MESSAGE_WIDTH)}"
         return f"{where}: {self.dotted}: {shorten(self.message, MESSAGE_WIDTH)}"
 
     def __reduce__(self):  # type: ignore[no-untyped-def]

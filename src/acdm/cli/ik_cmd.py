@@ -47,7 +47,8 @@ def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser],
     p.add_argument("--quat-order", choices=QUAT_ORDERS, default="wxyz",
                    help="order of --quat: scalar first (wxyz, default) or last (xyzw)")
     p.add_argument("--matrix", metavar="M", help="4×4 pose, 16 numbers row by row")
-    p.add_argument("--q0", metavar="VALUES", help="start joint values (default: random)")
+    p.add_argument("--q0", metavar="VALUES", help="start joint values (default: the "
+                   "nearest entry of the robot's table of 256 starts, then random restarts)")
     p.add_argument("--seed", type=int, default=0, help="seed of the random starts (default 0)")
     p.add_argument("--restarts", type=int, default=DEFAULT_RESTARTS,
                    help="restarts after the first attempt, spread over the joint ranges "
@@ -110,7 +111,7 @@ def run(args: argparse.Namespace, out: Output) -> int:
     unit = robot.units.length
     shown = [math.degrees(v) if k == "R" else v for v, k in zip(result.q, kinds, strict=True)]
     data: dict[str, Any] = {
-        "success": result.success, "reason": result.reason,
+        "success": result.success, "reason": option_words(result.reason),
         "q": result.q.tolist(), "q_deg": shown, "joint_names": list(robot.joint_names),
         "joint_kinds": list(kinds), "err_pos": _finite(result.err_pos),
         "err_rot": _finite(result.err_rot), "iterations": result.iterations,
@@ -131,7 +132,8 @@ def run(args: argparse.Namespace, out: Output) -> int:
             target = [f"target position ({unit}): "
                       + " ".join(numeric(v, 6) for v in T[:3, 3]) + " (position only)"]
         if not result.success:  # no table: the joint values of a failure are no result
-            return "\n".join([f"IK FAILED: {result.reason}", f"best attempt: {errors}",
+            return "\n".join([f"IK FAILED: {option_words(result.reason)}",
+                              f"best attempt: {errors}",
                               effort, *target])
         rows = [[n, k, numeric(v, 9), numeric(d, 6) + (" °" if k == "R" else f" {unit}")]
                 for n, k, v, d in zip(robot.joint_names, kinds, result.q, shown, strict=True)]
@@ -141,3 +143,20 @@ def run(args: argparse.Namespace, out: Output) -> int:
 
     out.emit(data, text)
     return EXIT_OK if result.success else EXIT_FAILED
+
+
+#: The IK's advice names its library arguments; on the command line they are options.
+_OPTION_WORDS = (("try more restarts (restarts=", "try more --restarts ("),
+                 ("a start q0 near", "a start --q0 near"), ("a looser tol", "a looser --tol"))
+
+
+def option_words(reason: str) -> str:
+    """``reason`` with the IK's advice in the command line's option names.
+
+    >>> option_words("try more restarts (restarts=100 now), a start q0 near a solution, "
+    ...              "or a looser tol")
+    'try more --restarts (100 now), a start --q0 near a solution, or a looser --tol'
+    """
+    for library, option in _OPTION_WORDS:
+        reason = reason.replace(library, option)
+    return reason

@@ -15,6 +15,7 @@ import contextlib
 import importlib
 import json
 import os
+import re
 import sys
 import warnings
 from collections.abc import Sequence
@@ -131,13 +132,48 @@ def _command_parser(parser: argparse.ArgumentParser, name: str | None
     return parser
 
 
+#: A long option as typed (``--joints`` or ``--q=...``), never a value such as ``-0.5 0``.
+_LONG_OPTION = re.compile(r"^--[A-Za-z][\w-]*(=.*)?$")
+
+
+#: Names people type for the joint values, which the commands call ``--q``.
+_JOINT_WORDS = frozenset({"--joints", "--joint", "--angles", "--qs", "--config"})
+
+
 def _parse(parser: argparse.ArgumentParser, arguments: list[str]) -> argparse.Namespace:
-    """Parse; an option the command does not have is reported with that command's usage."""
-    args, extras = parser.parse_known_args(arguments)
+    """Parse; an option the command does not have is reported with that command's usage
+    (before a missing required option: a mistyped ``--joints`` is the user's real error,
+    not the ``--q`` it left out), with the closest option names."""
+    try:
+        args, extras = parser.parse_known_args(arguments)
+    except UsageError:
+        command = _command_parser(parser, _chosen_command(arguments))
+        _refuse_unknown(command, [a for a in arguments if _LONG_OPTION.match(a)])
+        raise
     if extras:
-        _command_parser(parser, getattr(args, "command", None)).error(
-            f"unrecognized arguments: {' '.join(extras)}")
+        _refuse_unknown(_command_parser(parser, getattr(args, "command", None)), extras)
     return args
+
+
+def _refuse_unknown(command: argparse.ArgumentParser, given: list[str]) -> None:
+    """A usage error naming the options of ``given`` that ``command`` lacks (and the
+    closest ones it has); nothing if it has them all."""
+    import difflib
+
+    known = [o for action in command._actions for o in action.option_strings]
+    unknown = [g for g in given if g.split("=", 1)[0] not in known]
+    if not unknown:
+        return
+    hints = []
+    for option in unknown:
+        name = option.split("=", 1)[0]
+        close = difflib.get_close_matches(name, known, n=2, cutoff=0.75)
+        if not close and name in _JOINT_WORDS and "--q" in known:
+            close = ["--q"]  # the joint values
+        if close:
+            hints.append(f"{option}: did you mean {' or '.join(close)}?")
+    message = f"unrecognized arguments: {' '.join(unknown)}"
+    command.error(message + (f" ({'; '.join(hints)})" if hints else ""))
 
 
 class _Warnings:

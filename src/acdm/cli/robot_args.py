@@ -18,7 +18,7 @@ from acdm.robots.serial import Robot
 
 def add_robot_argument(p: argparse.ArgumentParser) -> None:
     """The positional robot file."""
-    p.add_argument("file", help="robot file (.yaml, .yml or .json)")
+    p.add_argument("file", help="robot file (.yaml, .yml or .json) or a URDF (.urdf)")
 
 
 def add_end_effector_option(p: argparse.ArgumentParser) -> None:

@@ -10,7 +10,7 @@ it starts on, so errors can say where the fault is.
 >>> parse_xml("<robot>", "bad.urdf")
 Traceback (most recent call last):
 ...
-acdm.errors.UrdfError: bad.urdf:1:8: <root>: malformed XML: no element found
+acdm.errors.UrdfError: bad.urdf:1:8: malformed XML: no element found
 """
 
 from __future__ import annotations
