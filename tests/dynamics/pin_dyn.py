@@ -89,6 +89,23 @@ class PinRobot:
         data = self.model.createData()
         return self._back(pin.computeGeneralizedGravity(self.model, data, self._q(q)))
 
+    def mass_matrix(self, q: np.ndarray) -> np.ndarray:
+        """pinocchio's CRBA, in acdm's joint order and units (``q̈`` per robot unit)."""
+        data = self.model.createData()
+        M = pin.crba(self.model, data, self._q(q))
+        M = np.triu(M) + np.triu(M, 1).T  # crba fills the upper triangle
+        idx = [self.model.joints[self.joint_ids[j]].idx_v for j in range(len(self.joint_ids))]
+        return np.asarray(M[np.ix_(idx, idx)] * self.scale[None, :])
+
+    def accel(self, q: np.ndarray, qd: np.ndarray, tau: np.ndarray) -> np.ndarray:
+        """pinocchio's ABA, ``q̈`` in acdm's units."""
+        data = self.model.createData()
+        full = np.zeros(self.model.nv)
+        for j, jid in self.joint_ids.items():
+            full[self.model.joints[jid].idx_v] = tau[j]
+        qdd = pin.aba(self.model, data, self._q(q), self._q(qd), full)
+        return self._back(qdd) / self.scale
+
 
 def build(bm: BodyModel, bodies: tuple[Body, ...], gravity: np.ndarray) -> PinRobot:
     m = bm.metres

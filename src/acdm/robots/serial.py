@@ -171,6 +171,23 @@ class Robot(RobotBase):
 
         return generate_fk(self.symbolic(end_effector=end_effector))
 
+    @property
+    def n(self) -> int:
+        """The number of joints, ``len(q)`` (RTB ``n``; = :attr:`dof`)."""
+        return self.dof
+
+    @property
+    def qz(self) -> NDArray[np.float64]:
+        """The zero pose ``q = 0`` (RTB ``qz``), the D-H table's home."""
+        return np.zeros(self.dof)
+
+    @property
+    def qr(self) -> NDArray[np.float64]:
+        """A ready pose (RTB ``qr``): the middle of every joint's range (``q = 0`` where
+        ranges are symmetric). RTB's arms define theirs by hand; acdm's is derived."""
+        lower, upper = self.qlim
+        return np.asarray(0.5 * (lower + upper), dtype=np.float64)
+
     def home(self) -> NDArray[np.float64]:
         """The tool pose at ``q = 0`` (with the joint offsets of the D-H table)."""
         return self.fkine(np.zeros(self.dof), None if self.model.is_serial else 0)
@@ -204,6 +221,20 @@ class Robot(RobotBase):
         check_ranges(self.range_check, q, check_limits)
         tau = rne(self.bodies, q, qd, qdd, payload=payload, gravity=gravity)
         return tau
+
+    def inertia(self, q: ArrayLike, *, payload: Payloads = None) -> NDArray[np.float64]:
+        """Joint-space inertia matrix ``M(q)`` (RTB ``inertia``): ``(dof, dof)`` or
+        ``(N, dof, dof)``, mapping ``q̈`` (rad/s², unit/s²) to N·m / N."""
+        from acdm.dynamics.mass import inertia
+
+        return inertia(self.bodies, q, payload=payload)
+
+    def accel(self, q: ArrayLike, qd: ArrayLike, tau: ArrayLike, *, payload: Payloads = None,
+              gravity: ArrayLike | None = None) -> NDArray[np.float64]:
+        """Forward dynamics (RTB ``accel``): ``q̈ = M(q)⁻¹ (τ − h(q, q̇))``."""
+        from acdm.dynamics.mass import accel
+
+        return accel(self.bodies, q, qd, tau, payload=payload, gravity=gravity)
 
     def torque_report(self, q: ArrayLike, *, payload: Payloads = None,
                       gravity: ArrayLike | None = None, check_limits: CheckLimits = "warn"
