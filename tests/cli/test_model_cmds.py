@@ -158,3 +158,20 @@ def test_model_writes_the_A_i_before_T_is_computed(monkeypatch: pytest.MonkeyPat
     assert code == 0 and len(seen) == 1
     assert "A_6 (R6) =" in seen[0] and "T = A_1" not in seen[0]
     assert "T = A_1 ⋯ A_6, entry by entry:" in out.getvalue()
+
+
+def test_model_json_gives_numbers_with_units_in_the_keys() -> None:
+    import json
+
+    data = json.loads(run_cli("model", "examples/paper-6dof.yaml", "--format", "json").out)
+    first = data["modules"][0]
+    assert first["mass_kg"] == 13.0 and first["type"] == "Type1"
+    (joint,) = first["joints"]
+    assert joint == {"name": "R1", "kind": "R", "rated_Nm": 580.0, "peak_Nm": 1300.0,
+                     "max_speed_rad_s": pytest.approx(35 * 2 * 3.141592653589793 / 60),
+                     "lower_rad": pytest.approx(-2 * 3.141592653589793),
+                     "upper_rad": pytest.approx(2 * 3.141592653589793), "known": True}
+    improv = json.loads(run_cli("model", "examples/improv-6dof.yaml", "--format", "json").out)
+    pb = next(m for m in improv["modules"] if m["instance"] == "N2")
+    assert [j["name"] for j in pb["joints"]] == ["N2.1", "N2.2"]
+    assert all(j["rated_Nm"] is None and j["peak_Nm"] > 0 for j in pb["joints"])

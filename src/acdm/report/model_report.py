@@ -63,6 +63,34 @@ _MODULE_HEAD = ["instance", "kind", "type", "mass kg", "rated", "peak", "max spe
                 "kinematics"]
 
 
+def _joint_record(lim: JointLimit, length_unit: str) -> dict[str, Any]:
+    """One joint's limits as numbers, each key naming its unit (``None``: unknown)."""
+    if lim.kind == "R":
+        effort, speed, position = "Nm", "rad_s", "rad"
+    else:
+        effort, speed, position = "N", f"{length_unit}_s", length_unit
+    return {"name": lim.name, "kind": lim.kind, f"rated_{effort}": lim.rated_effort,
+            f"peak_{effort}": lim.peak_effort, f"max_speed_{speed}": lim.max_speed,
+            f"lower_{position}": lim.lower, f"upper_{position}": lim.upper,
+            "known": lim.known}
+
+
+def _module_records(robot: Robot) -> list[dict[str, Any]]:
+    """The modules table as JSON data: numbers as numbers, units in the keys."""
+    limits = {lim.name: lim for lim in robot.limits}
+    out = []
+    for inst in robot.instances:
+        mt = inst.module_type
+        out.append({
+            "instance": inst.name, "kind": inst.kind.value,
+            "type": mt.name if mt is not None else None,
+            "mass_kg": float(mt.mass.mass_kg) if mt is not None else None,
+            "kinematics": "explicit D-H" if inst.dh is not None else "catalog geometry",
+            "joints": [_joint_record(limits[n], robot.units.length) for n in inst.joint_names
+                       if n in limits]})
+    return out
+
+
 def _symbolic(robot: Robot, ee: int) -> SymbolicModel:
     return robot.symbolic(end_effector=ee if len(robot.end_effectors) > 1 else None)
 
@@ -94,7 +122,7 @@ def model_data(robot: Robot, *, expanded: bool = False) -> dict[str, Any]:
                        "latex": to_latex(robot.expression)},
         "dof": robot.dof, "units": {"length": robot.units.length, "angle": "rad"},
         "joints": list(robot.joint_names),
-        "modules": [dict(zip(_MODULE_HEAD, row, strict=True)) for row in _module_rows(robot)],
+        "modules": _module_records(robot),
         "end_effectors": [],
     }
     for ee, name in enumerate(robot.end_effectors):
