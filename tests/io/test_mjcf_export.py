@@ -95,12 +95,22 @@ def test_the_tree_writer_refuses_a_closed_chain() -> None:
         to_mjcf(description)
 
 
-def test_moving_body_without_mass_is_refused() -> None:
+def test_a_kinematics_only_robot_exports_with_token_masses_that_mujoco_loads() -> None:
+    """A D-H-only instance has no mass: the MJCF gives it MuJoCo's token bound mass (a
+    kinematics-only model, said in the file), MuJoCo loads it, and its FK is acdm's."""
+    mujoco = pytest.importorskip("mujoco")
     robot = acdm.load({"name": "bare", "expression": "R1 · R2",
                        "modules": {"R1": {"kind": "R", "dh": {"d": 100}},
                                    "R2": {"type": "Type3", "dh": {"a": 100}}}})
-    with pytest.raises(NotSupportedError, match="R1 has no module type"):
-        robot.to_mjcf()
+    text = robot.to_mjcf()
+    assert 'boundmass="1e-06"' in text and "kinematics only" in text
+    model = mujoco.MjModel.from_xml_string(text)
+    data = mujoco.MjData(model)
+    q = np.array([0.4, -1.1])
+    data.qpos[:] = q
+    mujoco.mj_kinematics(model, data)
+    tool = data.site("tool")
+    assert np.allclose(tool.xpos * 1000, robot.fkine(q)[:3, 3], atol=1e-9)
 
 
 def test_meshes_are_written_beside_the_mjcf_and_placed_as_in_acdm(tmp_path: Path) -> None:

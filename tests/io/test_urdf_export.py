@@ -185,3 +185,16 @@ def test_closed_chain_is_refused_with_a_clear_error() -> None:
                        r".*export it to MJCF instead"):
         robot.to_urdf()
     assert "<equality>" in robot.to_mjcf()
+
+
+def test_unknown_limits_are_never_written_as_zero() -> None:
+    """A D-H-only robot's ratings are unknown: the URDF says 1e12 (what acdm's import
+    reads back as unknown), never 0, which pinocchio reads as a joint that cannot move."""
+    from acdm.io.urdf_import import UNRATED
+
+    robot = acdm.load({"name": "bare", "expression": "R1 · R2",
+                       "modules": {"R1": {"kind": "R", "dh": {"d": 100}},
+                                   "R2": {"kind": "R", "dh": {"a": 100}}}})
+    text = robot.to_urdf()
+    assert 'effort="0"' not in text and 'velocity="0"' not in text
+    assert text.count(f'effort="{UNRATED:.0f}"') == 2

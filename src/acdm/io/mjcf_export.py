@@ -16,8 +16,12 @@ See :mod:`acdm.io.export_tree` for frames, masses, boxes and limits. MuJoCo spec
   Meshes are ``<asset><mesh>`` files in ``meshes/`` beside the MJCF
   (:func:`acdm.io.mjcf_files.write_mjcf` writes them), scaled to metres.
 - Tool frames are sites (``tool``, or ``tool_R4`` … for a tree).
-- A moving body without a module type gets no inertial; MuJoCo then refuses the model,
-  so the export refuses it first, with a clear :class:`~acdm.errors.NotSupportedError`.
+- Kinematics only: an instance without a module type (a D-H-only robot) has no mass.
+  Its body gets no inertial, and the compiler's ``boundmass="1e-06"`` and
+  ``boundinertia="1e-12"`` give it a token one (said in a comment in the file), so
+  MuJoCo loads the model for kinematics; its dynamics mean nothing. A typed module
+  whose bodies are all massless is refused (:class:`~acdm.errors.NotSupportedError`):
+  that is a catalog's omission, not a kinematics-only robot.
 - Closed chains are written by :mod:`acdm.io.mjcf_closed` (a spanning tree of bodies
   and ``<equality><weld>`` loop closures); :func:`to_mjcf` takes trees only.
 """
@@ -173,7 +177,8 @@ def to_mjcf(description: RobotDescription, model: KinematicModel | None = None) 
         model: Its kinematic model (built from ``description`` when not given).
 
     Raises:
-        NotSupportedError: a closed chain, or a moving instance without a module type.
+        NotSupportedError: a closed chain, or a moving body whose module type gives it
+            no mass.
 
     >>> import acdm
     >>> robot = acdm.load({"name": "r", "expression": "R1 · L2",
@@ -183,8 +188,9 @@ def to_mjcf(description: RobotDescription, model: KinematicModel | None = None) 
     """
     check_tree_shaped(description, "MJCF")
     tree = robot_tree(description, model)
+    typeless = any(inst.module_type is None for inst in description.instances)
     root = mjcf_document(tree, f"{description.name}: {description.expression}",
-                         description.units.length)
+                         description.units.length, massless=typeless)
     return mjcf_text(root)
 
 

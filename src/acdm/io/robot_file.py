@@ -4,6 +4,7 @@ A robot file::
 
     name: paper-6dof
     units: {length: mm, angle: rad}      # optional; default mm and rad
+    convention: modified                 # optional: the dh values' D-H convention
     catalogs: [my-modules.yaml]          # optional user catalogs, relative to this file
     expression: "R1 · R2 · R3 · R4 · R5 · R6"
     modules:
@@ -64,6 +65,7 @@ from acdm.documents.yamlsource import Document, load_document
 from acdm.errors import AcdmError, ParseError, RobotFileError
 from acdm.exact import Real
 from acdm.io.obstacles import ObstacleSpec, read_number, read_obstacles
+from acdm.io.standard_dh import standard_bindings
 
 __all__ = ["load_description"]
 
@@ -139,6 +141,7 @@ class _RobotSpec(_Strict):
     name: StrictStr = Field(min_length=1)
     description: StrictStr = ""
     units: _UnitsSpec = Field(default_factory=_UnitsSpec)
+    convention: Literal["modified", "standard"] = "modified"
     catalogs: list[StrictStr] = Field(default_factory=list)
     expression: StrictStr
     modules: dict[StrictStr, _BindingSpec]
@@ -287,13 +290,16 @@ def load_description(source: str | os.PathLike[str] | Mapping[str, object], *,
         raise reader.fail(f"invalid expression:\n{exc}", ("expression",)) from None
     catalog = _catalog(spec, doc, allow_paths)
     bindings = {name: reader.full_binding(name, b, catalog) for name, b in spec.modules.items()}
+    tool = reader.pose(spec.tool, "tool")
+    if spec.convention == "standard":
+        bindings, tool = standard_bindings(expression, bindings, tool, reader.fail)
     home, homes = reader.homes(spec.platform_home)
     obstacles = read_obstacles(
         spec.obstacles, real=lambda v, k, a: reader.real(v, k, angle=a), fail=reader.fail,
         folder=_folder(doc), unit=units.length)
     try:
         return describe(spec.name, expression, bindings, catalog, units=units,
-                        base=reader.pose(spec.base, "base"), tool=reader.pose(spec.tool, "tool"),
+                        base=reader.pose(spec.base, "base"), tool=tool,
                         attachments=spec.attach,
                         branches={n: reader.anchors(n, b) for n, b in spec.branches.items()},
                         actuated=tuple(spec.actuated),

@@ -24,6 +24,7 @@ from acdm.catalog.boxes import type_colours
 from acdm.errors import NotSupportedError
 from acdm.io.export_tree import ExportLink, ExportTree, export_tree, matrix_to_rpy
 from acdm.io.mesh_export import MESH_DIR, mesh_name, write_meshes
+from acdm.io.urdf_import import UNRATED
 from acdm.kinematics.limits import joint_limits
 from acdm.kinematics.model import build_model
 
@@ -115,8 +116,11 @@ def _joint(root: ET.Element, link: ExportLink, parent: ExportLink) -> None:
     _origin(el, link.origin)
     if link.kind != "fixed":
         ET.SubElement(el, "axis", xyz=fmts(link.axis))
+        # URDF requires both; an unknown one (0 in the tree) is written as UNRATED,
+        # which acdm's import reads back as unknown, never as 0 (pinocchio and MuJoCo
+        # take 0 as "cannot move").
         ET.SubElement(el, "limit", lower=fmt(link.lower), upper=fmt(link.upper),
-                      effort=fmt(link.effort), velocity=fmt(link.velocity))
+                      effort=fmt(link.effort or UNRATED), velocity=fmt(link.velocity or UNRATED))
 
 
 def _comment(text: str) -> ET.Comment:  # type: ignore[valid-type]
