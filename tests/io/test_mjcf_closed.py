@@ -146,3 +146,23 @@ def test_every_example_exports_and_loads_in_mujoco(path: Path, tmp_path: Path) -
           if int(data.efc_type[i]) == int(mujoco.mjtConstraint.mjCNSTR_EQUALITY)]
     assert len(eq) == 6 * model.neq and model.neq == len(robot.model.arcs) - len(robot.platforms)
     assert float(np.abs(data.efc_pos[eq]).max()) <= 1e-9
+
+
+@pytest.mark.parametrize("name", ["stewart-6ups", "planar-3rpr", "delta"])
+def test_mujoco_steps_a_second_from_the_assembled_keyframe(name: str) -> None:
+    """The MJCF's keyframe ``assembled`` closes every weld, and MuJoCo steps 1 s from
+    it without a warning or a non-finite value (from ``qpos0`` the Stewart platform's
+    welds pulled it apart at once: "Nan, Inf or huge value in QACC" at 0.014 s)."""
+    robot = _load(name)
+    model = mujoco.MjModel.from_xml_string(robot.to_mjcf())
+    data = mujoco.MjData(model)
+    assert model.nkey == 1 and model.key(0).name == "assembled"
+    mujoco.mj_resetDataKeyframe(model, data, 0)
+    mujoco.mj_fwdPosition(model, data)
+    eq = data.efc_type == mujoco.mjtConstraint.mjCNSTR_EQUALITY
+    assert float(np.abs(data.efc_pos[eq]).max()) <= 1e-9
+    for _ in range(round(1.0 / model.opt.timestep)):
+        mujoco.mj_step(model, data)
+    assert all(w.number == 0 for w in data.warning)
+    assert np.isfinite(data.qpos).all() and np.isfinite(data.qacc).all()
+    assert data.time == pytest.approx(1.0)

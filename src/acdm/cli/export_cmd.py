@@ -58,9 +58,11 @@ def run(args: argparse.Namespace, out: Output) -> int:
         return EXIT_OK
     written: dict[str, str] = {}
     meshes: list[str] = []
-    for kind in texts:  # with the mesh files beside each (meshes/)
-        writer = write_urdf if kind == "urdf" else write_mjcf
-        files = writer(robot.description, getattr(args, kind))
+    for kind, text in texts.items():  # with the mesh files beside each (meshes/)
+        if kind == "urdf":
+            files = write_urdf(robot.description, args.urdf)
+        else:  # the text made above: a closed chain's has its assembled keyframe
+            files = write_mjcf(robot.description, args.mjcf, text=text)
         written[kind] = files[0]
         meshes += [f for f in files[1:] if f not in meshes]
     data = {"robot": robot.name, "files": written, "meshes": meshes, "length_unit": "m",

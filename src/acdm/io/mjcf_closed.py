@@ -25,9 +25,10 @@ series, nested in legs or in tree branches) is written as:
   so such a model is written kinematics-only: ``<compiler boundmass="1e-06"
   boundinertia="1e-12">`` with a comment saying so.
 
-The model's ``qpos0`` (every joint at 0) does not close the loops in general; set
-``qpos`` to an assembled configuration (e.g. ``ParallelRobot.fkine(...).q``, written by
-joint name) before simulating.
+The model's ``qpos0`` (every joint at 0) does not close the loops in general; the robot's
+export (:meth:`ParallelRobot.to_mjcf`) writes its reference assembly as the keyframe
+``assembled``, where every weld holds: start a simulation there
+(``mujoco.mj_resetDataKeyframe(model, data, 0)``).
 """
 
 from __future__ import annotations
@@ -36,7 +37,7 @@ import xml.etree.ElementTree as ET
 from typing import TYPE_CHECKING
 
 import numpy as np
-from numpy.typing import NDArray
+from numpy.typing import ArrayLike, NDArray
 
 from acdm.io.export_tree import ExportTree, export_tree
 from acdm.io.mjcf_export import _place, mjcf_document, mjcf_text
@@ -69,12 +70,20 @@ def _si(M: Array, metres: float) -> Array:
     return out
 
 
-def closed_to_mjcf(desc: RobotDescription, m: ClosedChainModel | None = None) -> str:
+def closed_to_mjcf(desc: RobotDescription, m: ClosedChainModel | None = None,
+                   assembled: ArrayLike | None = None) -> str:
     """A closed-chain robot as MJCF text (metres, kg, rad), loops closed by welds.
 
     Args:
         desc: The robot.
         m: Its closed-chain model (built from ``desc`` when not given).
+        assembled: An assembled full joint vector (rad / robot length unit, in
+            ``desc.joint_names`` order; default: the reference assembly,
+            :meth:`acdm.parallel.mechanism.ClosedChain.home`), written as the keyframe
+            ``assembled`` (in metres): MuJoCo starts there with every weld satisfied
+            (``mj_resetDataKeyframe(model, data, 0)``); ``qpos0`` need not close the
+            loops, and stepping from it makes the welds pull the bodies together at once.
+            No keyframe (a comment says why) when the reference does not assemble.
 
     Raises:
         ModelError: the model cannot be built.
@@ -143,7 +152,31 @@ def closed_to_mjcf(desc: RobotDescription, m: ClosedChainModel | None = None) ->
     root = mjcf_document(links, f"{desc.name}: {desc.expression} (closed chain)",
                          m.length_unit, actuated=actuated, massless=True,
                          extra=equality)
+    if assembled is None:
+        from acdm.parallel.mechanism import ClosedChain
+
+        home = ClosedChain(desc).home()
+        assembled = home.q if home.success else None
+    if assembled is None:
+        root.append(ET.Comment(" no keyframe: the reference configuration does not "
+                               "assemble "))
+    else:
+        _keyframe(root, desc, np.asarray(assembled, dtype=np.float64), metres)
     return mjcf_text(root)
+
+
+def _keyframe(root: ET.Element, desc: RobotDescription, q: Array, metres: float) -> None:
+    """``<keyframe><key name="assembled" qpos=...>``: ``q`` (full, acdm's joint order and
+    units) in MuJoCo's ``qpos`` order, which is the joints' order in the document (bodies
+    depth first), prismatic values in metres."""
+    kinds = {lim.name: lim.kind for lim in joint_limits(desc)}
+    value = dict(zip(desc.joint_names, q, strict=True))
+    qpos = [value[n] * (metres if kinds[n] == "D" else 1.0)
+            for n in (j.get("name", "") for j in root.iter("joint"))]
+    keyframe = ET.Element("keyframe")
+    ET.SubElement(keyframe, "key", name="assembled", qpos=" ".join(f"{v:.17g}" for v in qpos))
+    # MuJoCo reads <keyframe> after <actuator> as well as before it; keep it last
+    root.append(keyframe)
 
 
 def _site_slot(body: ET.Element) -> int:

@@ -27,10 +27,11 @@ __all__ = ["write_mjcf"]
 
 
 def write_mjcf(description: RobotDescription, path: str | os.PathLike[str],
-               model: KinematicModel | None = None) -> list[str]:
+               model: KinematicModel | None = None, *, text: str | None = None) -> list[str]:
     """Write a robot's MJCF to ``path`` and its meshes beside it (``meshes/``); return
     the files written. A closed chain is written through :mod:`acdm.io.mjcf_closed`
-    (``model`` is then ignored)."""
+    (``model`` is then ignored). ``text``: the MJCF already made (``robot.to_mjcf()``,
+    which adds a closed chain's assembled keyframe); only the meshes are then found."""
     from acdm.algebra.structure import closes_loops
 
     target = Path(path)
@@ -39,8 +40,10 @@ def write_mjcf(description: RobotDescription, path: str | os.PathLike[str],
         from acdm.parallel.build import build_closed_model
 
         closed = build_closed_model(description)
-        text, tree = closed_to_mjcf(description, closed), closed_tree(description, closed)[0]
+        tree = closed_tree(description, closed)[0]
+        text = closed_to_mjcf(description, closed) if text is None else text
     else:
-        text, tree = to_mjcf(description, model), robot_tree(description, model)
+        tree = robot_tree(description, model)
+        text = to_mjcf(description, model) if text is None else text
     target.write_text(text, encoding="utf-8")
     return [str(target), *write_meshes(mesh_sources(tree), target.parent / MESH_DIR)]

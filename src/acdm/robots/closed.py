@@ -208,11 +208,12 @@ class ParallelRobot(RobotBase):
 
     def to_mjcf(self) -> str:
         """MJCF text for MuJoCo: a spanning tree of bodies with every loop it cuts
-        closed by an ``<equality><weld>`` constraint, motors on the actuated joints
-        (metres, kg, rad; see :mod:`acdm.io.mjcf_closed`)."""
+        closed by an ``<equality><weld>`` constraint, motors on the actuated joints, the
+        reference assembly as the keyframe ``assembled`` (metres, kg, rad; see
+        :mod:`acdm.io.mjcf_closed`)."""
         from acdm.io.mjcf_closed import closed_to_mjcf
 
-        return closed_to_mjcf(self.description, self.model)
+        return closed_to_mjcf(self.description, self.model, assembled=self.home().q)
 
     def __str__(self) -> str:
         return (f"{self.name}: {self.expression} (closed chain, {len(self.legs)} legs, "
