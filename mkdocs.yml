@@ -20,6 +20,7 @@ plugins:
         python:
           paths: [src]
           options:
+            extensions: [docs/hooks/sphinx_roles.py:SphinxRoles]
             docstring_style: google
             show_source: false
             show_root_heading: true

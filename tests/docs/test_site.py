@@ -23,6 +23,14 @@ def test_mkdocs_build_strict(tmp_path: Path) -> None:
     assert done.returncode == 0, done.stdout[-3000:] + done.stderr[-3000:]
     api = (tmp_path / "api" / "index.html").read_text(encoding="utf-8")
     assert "fkine" in api and "JointLimitError" in api  # the docstrings are in
+    # the docstrings' Sphinx roles are links or code (docs/hooks/sphinx_roles.py), never
+    # raw markup, and their doctests code blocks, not nested block quotes
+    import re
+
+    raw = re.findall(r":(?:class|func|meth|attr|mod|data|exc):`", api)
+    assert not raw, f"{len(raw)} raw Sphinx roles in the API reference"
+    assert api.count('class="autorefs autorefs-internal"') >= 50
+    assert "<blockquote>" not in api and '<span class="gp">&gt;&gt;&gt; </span>' in api
     shutil.rmtree(tmp_path)
 
 
