@@ -2,12 +2,11 @@
 
 A fresh install has nothing in numba's cache. This step gives every command an empty
 ``NUMBA_CACHE_DIR`` (a new temporary directory) and times, wall clock, as a user
-would see them: the first ``acdm ik`` (which starts the background compile of the
-kernels, :mod:`acdm.cli.kernel_notice`, and answers with the numpy kernels), the
-first ``acdm fk`` right after it (the compile still under way), how long the
-background compile takes to finish, and then ``acdm ik`` again (the compiled kernels
-loaded from the cache). It waits for the compile (at most ``WAIT`` seconds) and ends
-the background processes it started if they are still at work then.
+would see them: the first ``acdm ik`` (the kernels are not built: it says so and
+answers with the numpy kernels, :mod:`acdm.cli.kernel_notice`), the first ``acdm fk``
+right after it, ``acdm warm-up`` (the compile of every kernel group, in parallel
+processes, waited for), and then ``acdm ik`` again (the compiled kernels loaded from the
+cache). Anything still running at the end is stopped.
 """
 
 from __future__ import annotations
@@ -68,13 +67,10 @@ def cold_start_rows() -> list[Row]:
         env = {k: v for k, v in os.environ.items() if k != "ACDM_KERNELS"}
         env["NUMBA_CACHE_DIR"] = str(cache)
         load0 = os.getloadavg()[0]
-        t_start = time.perf_counter()
         try:
             t_ik, notice = _run(env, IK)
             t_fk, fk_notice = _run(env, FK)
-            while not _compiled(env) and time.perf_counter() - t_start < WAIT:
-                time.sleep(0.5)
-            t_compile = time.perf_counter() - t_start
+            t_compile, _ = _run(env, ["warm-up"])
             finished = _compiled(env)
             t_warm, warm_notice = _run(env, IK)
         finally:
@@ -85,11 +81,10 @@ def cold_start_rows() -> list[Row]:
         Row("cold start: first `acdm ik` with an empty numba cache (wall)", f"{t_ik:.2f} s",
             "—", None, f"≤ {LIMIT:g} s", t_ik <= LIMIT,
             f"stderr's first line: “{notice}”; {load}"),
-        Row("cold start: first `acdm fk` right after it, the compile under way (wall)",
+        Row("cold start: first `acdm fk` right after it (wall)",
             f"{t_fk:.2f} s", "—", None, f"≤ {LIMIT:g} s", t_fk <= LIMIT,
             f"stderr's first line: “{fk_notice}”"),
-        Row("cold start: the background compile of every kernel group, from the first "
-            "command until all are in the cache (wall)",
+        Row("cold start: `acdm warm-up`, the compile of every kernel group (wall)",
             f"{t_compile:.1f} s" if finished else f"> {WAIT:g} s", "—", None, "—", None,
             "one process per group (kinematics, IK, collision) on the machine's cores"),
         Row("cold start: `acdm ik` once the kernels are compiled (wall)", f"{t_warm:.2f} s",

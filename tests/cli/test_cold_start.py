@@ -1,5 +1,6 @@
-"""The first command after installing: the kernels compile in the background, the
-command says so in one line and answers right away with the numpy kernels.
+"""The first command after installing: the kernels are not built, the command says so in
+one line (naming ``acdm warm-up``), answers with the numpy kernels and leaves nothing
+running; ``acdm warm-up --background`` starts the compile because the user asked.
 
 The subprocess gets an empty NUMBA_CACHE_DIR, so nothing compiled is found (numba
 uses that directory, not a cache next to the source: tests/kinematics/kernels/
@@ -39,35 +40,47 @@ def _stop_background(cache: Path) -> None:
                 os.kill(int(pid), signal.SIGTERM)
 
 
-def test_first_ik_says_it_compiles_and_answers_right(tmp_path: Path) -> None:
+def test_first_ik_says_the_kernels_are_not_built_and_leaves_nothing_running(
+        tmp_path: Path) -> None:
+    cache = tmp_path / "numba-cache"
+    env = {k: v for k, v in os.environ.items() if k != "ACDM_KERNELS"}
+    env["NUMBA_CACHE_DIR"] = str(cache)
+    first = _acdm(env, "ik", str(EXAMPLES / "paper-6dof.yaml"), "--xyz", "300 100 900",
+                  "--rpy", "0 1.2 0.4", "--format", "json")
+    assert first.returncode == 0, first.stderr
+    notice = first.stderr.splitlines()
+    assert notice[0].startswith("the compiled kernels are not built yet")
+    assert "numpy kernels" in notice[0] and "`acdm warm-up`" in notice[0]
+    data = json.loads(first.stdout)
+    assert data["success"] and data["reason"] == "converged"
+    pose, target = np.array(data["pose"]), np.array(data["target"])
+    assert np.linalg.norm(pose[:3, 3] - target[:3, 3]) <= 1e-6
+    assert np.abs(pose[:3, :3] - target[:3, :3]).max() <= 1e-6
+    assert not list(cache.glob("acdm/*-background.json")), "a compile was started unasked"
+    second = _acdm(env, "fk", str(EXAMPLES / "paper-6dof.yaml"), "--q",
+                   "0, 0.2, pi/2, 0, 0, 0")
+    assert second.returncode == 0 and "tool pose" in second.stdout
+    assert second.stderr.startswith("the compiled kernels are not built yet")
+
+
+def test_warm_up_in_the_background_is_started_when_asked(tmp_path: Path) -> None:
     cache = tmp_path / "numba-cache"
     env = {k: v for k, v in os.environ.items() if k != "ACDM_KERNELS"}
     env["NUMBA_CACHE_DIR"] = str(cache)
     try:
-        first = _acdm(env, "ik", str(EXAMPLES / "paper-6dof.yaml"), "--xyz", "300 100 900",
-                      "--rpy", "0 1.2 0.4", "--format", "json")
-        assert first.returncode == 0, first.stderr
-        notice = first.stderr.splitlines()
-        assert notice[0].startswith("compiling the kernels once, about ")
-        assert "background" in notice[0] and "numpy kernels" in notice[0]
-        data = json.loads(first.stdout)
-        assert data["success"] and data["reason"] == "converged"
-        pose, target = np.array(data["pose"]), np.array(data["target"])
-        assert np.linalg.norm(pose[:3, 3] - target[:3, 3]) <= 1e-6
-        assert np.abs(pose[:3, :3] - target[:3, :3]).max() <= 1e-6
+        started = _acdm(env, "warm-up", "--background", "--format", "json")
+        assert started.returncode == 0, started.stderr
+        data = json.loads(started.stdout)
+        assert data["background"] and data["groups"] == 3
         state = list(cache.glob("acdm/*-background.json"))
         assert len(state) == 1 and json.loads(state[0].read_text())["pids"]
-        # a second command: it says how far the compile is, or nothing once it is done
-        # (on an idle machine the compile can finish between the two commands)
-        second = _acdm(env, "fk", str(EXAMPLES / "paper-6dof.yaml"), "--q",
-                       "0, 0.2, pi/2, 0, 0, 0")
-        assert second.returncode == 0, second.stderr
-        assert "tool pose" in second.stdout
-        if second.stderr:
-            line = second.stderr.splitlines()[0]
-            assert line.startswith("the kernels are compiling in the background"), line
+        # a command meanwhile says how far the compile is, or nothing once it is done
+        later = _acdm(env, "fk", str(EXAMPLES / "paper-6dof.yaml"), "--q", "0 0 0 0 0 0")
+        assert later.returncode == 0, later.stderr
+        if later.stderr:
+            assert later.stderr.startswith("the kernels are compiling in the background")
         else:
-            assert _all_compiled(cache), list(cache.rglob("*.json"))
+            assert _all_compiled(cache)
     finally:
         _stop_background(cache)
 

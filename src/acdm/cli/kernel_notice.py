@@ -1,15 +1,15 @@
-"""The first command after installing acdm: the kernels compile once, in the background.
+"""Before a command runs: the compiled kernels if they are built, else the numpy ones.
 
-Compiling acdm's numba kernels takes about 20 s (:mod:`acdm.kinematics.kernels.warm`);
-a command that had to wait for it would look hung. So, when the kernels are not in
-numba's cache yet, the first command (any command) starts one background process per
-kernel group, says so in one line on standard error ("compiling the kernels once,
-about N s"), and answers with the numpy kernels (the same results; slower only on
-large batches). Commands run while the compile is under way say how far it is; once it
-is done, commands load the compiled kernels from the cache. ``acdm design``, whose
-searches are long, waits for the compile instead, with a progress bar on a terminal
-(a line every few seconds otherwise). ``ACDM_KERNELS=numpy`` or ``numba`` skips all of
-this (the kernels asked for are used, compiled in the foreground if need be).
+Compiling acdm's numba kernels takes about 20 s of CPU (:mod:`acdm.kinematics.kernels.warm`,
+three groups compiled in parallel processes). Nothing is compiled behind the user's back
+and nothing is left running after a command: until the kernels are built, a command says
+so in one line on standard error and answers with the numpy kernels (the same results;
+slower on large batches); ``acdm warm-up`` builds them, in the foreground with a progress
+bar, or with ``--background`` in processes that outlive it because the user asked.
+``acdm design`` and ``acdm simulate``, whose work is long, build them first themselves
+(a progress bar on a terminal, a line every few seconds otherwise); an interrupted build
+is stopped with its command. ``ACDM_KERNELS=numpy`` or ``numba`` skips all of this (the
+kernels asked for are used, compiled in the foreground if need be).
 """
 
 from __future__ import annotations
@@ -22,10 +22,10 @@ from typing import TextIO
 
 from acdm.kinematics.kernels import backend, warm
 
-__all__ = ["WAITING_COMMANDS", "compile_all", "groups", "prepare"]
+__all__ = ["WAITING_COMMANDS", "build", "compile_all", "groups", "prepare"]
 
-#: Commands that wait for the compile rather than run on the numpy kernels.
-WAITING_COMMANDS = frozenset({"design"})
+#: Commands that build the kernels first rather than run on the numpy kernels.
+WAITING_COMMANDS = frozenset({"design", "simulate"})
 POLL = 0.25
 
 
@@ -50,52 +50,55 @@ def _so_far(p: warm.Progress) -> str:
 def prepare(command: str, err: TextIO) -> Callable[[], None] | None:
     """Before ``command`` runs: choose the kernels (see the module docstring). Returns
     what to call when the command has finished (``None`` when nothing is to be said)."""
-    if os.environ.get("ACDM_KERNELS", "").strip().lower() in ("numpy", "numba"):
+    if command == "warm-up" or os.environ.get("ACDM_KERNELS", "").strip().lower() in (
+            "numpy", "numba"):
         return None
     if importlib.util.find_spec("numba") is None:
         return None
     every = groups()
     if warm.is_compiled(every):
         return None
-    before = warm.progress(every)
-    try:
-        now = warm.start(every)
-    except OSError as exc:  # no cache directory we may write: compile in the foreground
-        err.write(f"compiling the kernels once, about {_seconds(before.expected)} "
-                  f"(cannot start it in the background: {exc})\n")
+    now = warm.progress(every)
+    if command in WAITING_COMMANDS:
+        err.write(f"building the compiled kernels first, about {_seconds(now.expected)} "
+                  "(once; `acdm warm-up` does it ahead)\n")
+        err.flush()
+        try:
+            build(every, err)
+        except OSError as exc:  # no cache directory we may write: compile in the foreground
+            err.write(f"(cannot compile in parallel processes: {exc}; compiling here)\n")
         return None
-    if before.running:
+    if now.running:
         err.write(f"the kernels are compiling in the background ({now.done} of {now.total} "
                   f"groups ready, {_so_far(now)}); this command uses the numpy kernels\n")
     else:
-        err.write(f"compiling the kernels once, about {_seconds(now.expected)}, in "
-                  f"{now.total - now.done} background processes; until they are ready "
-                  "acdm answers with its numpy kernels (the same results)\n")
+        err.write("the compiled kernels are not built yet, so this command uses the numpy "
+                  "kernels (the same results, slower on large batches); `acdm warm-up` "
+                  f"builds them once, about {_seconds(now.expected)}\n")
     err.flush()
-    if command in WAITING_COMMANDS:
-        _wait(every, err)
-        return None
     backend.select("numpy")
-
-    def finish() -> None:
-        p = warm.progress(every)
-        if p.done < p.total:
-            state = "compiling" if p.running else "stopped before it finished"
-            err.write(f"(kernels {state}: {p.done} of {p.total} groups ready after "
-                      f"{_seconds(p.elapsed)}; later commands use them once all are)\n")
-
-    return finish
+    return None
 
 
 def compile_all(err: TextIO) -> None:
-    """Compile every kernel group now (in parallel background processes, waited for,
-    progress on ``err``) unless they are compiled: what a test run or a docs build does
-    first, so that the commands it runs print no first-run notice."""
+    """Compile every kernel group now (in parallel processes, waited for, progress on
+    ``err``) unless they are compiled: what ``acdm warm-up``, a test run or a docs build
+    does first, so that the commands it runs print no notice."""
     every = groups()
     if importlib.util.find_spec("numba") is None or warm.is_compiled(every):
         return
+    build(every, err)
+
+
+def build(every: tuple[warm.Group, ...], err: TextIO) -> None:
+    """Start the compile of ``every`` and wait for it (:func:`_wait`); interrupted, its
+    processes are stopped too, so nothing outlives the command."""
     warm.start(every)
-    _wait(every, err)
+    try:
+        _wait(every, err)
+    except BaseException:
+        warm.stop(every)
+        raise
 
 
 def _wait(every: tuple[warm.Group, ...], err: TextIO) -> None:

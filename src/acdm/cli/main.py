@@ -56,8 +56,9 @@ COMMAND_SUMMARIES = {
     "design": "search the best configurations of a module inventory for a task",
     "diff": "the build plan from robot A to robot B (reconfiguration)",
     "serve": "web configurator on a local port",
+    "warm-up": "build the compiled kernels now (once per installation)",
 }
-COMMANDS = tuple(f"{name}_cmd" for name in COMMAND_SUMMARIES)
+COMMANDS = tuple(f"{name.replace('-', '_')}_cmd" for name in COMMAND_SUMMARIES)
 
 
 def _chosen_command(argv: Sequence[str]) -> str | None:
@@ -117,7 +118,8 @@ def build_parser(argv: Sequence[str] | None = None) -> argparse.ArgumentParser:
     chosen = None if argv is None else _chosen_command(argv)
     for name, summary in COMMAND_SUMMARIES.items():
         if argv is None or name == chosen:
-            importlib.import_module(f"acdm.cli.{name}_cmd").add_parser(sub, command_options())
+            module = importlib.import_module(f"acdm.cli.{name.replace('-', '_')}_cmd")
+            module.add_parser(sub, command_options())
         else:
             sub.add_parser(name, help=summary)
     return parser

@@ -1,4 +1,4 @@
-"""Compiling the kernels once, ahead of their first use, in background processes.
+"""Compiling the kernels once, ahead of their first use, in parallel processes.
 
 numba compiles a kernel the first time its module is imported after installing acdm
 (``cache=True``, see :mod:`acdm.kinematics.kernels.jit`) and loads it from its cache
@@ -6,8 +6,8 @@ later: about 20 s of compiling for all of acdm's kernels, about 1 s of loading. 
 module keeps track of which *groups* of kernel modules (a layer's kernels: the
 kinematics group here, the IK group in :mod:`acdm.ik.kernels`, the collision group
 in :mod:`acdm.collision.kernel_group`) are compiled, and
-compiles groups in background processes, one per group, so that a command can answer
-with the numpy kernels meanwhile (:mod:`acdm.cli.kernel_notice`).
+compiles groups in processes of their own, one per group, in parallel (``acdm warm-up``
+waits for them, or leaves them at work with ``--background``; :mod:`acdm.cli.kernel_notice`).
 
 What is recorded, per group, in a small JSON file under the cache directory
 (``$NUMBA_CACHE_DIR/acdm``, else ``$XDG_CACHE_HOME/acdm`` or ``~/.cache/acdm``): the
@@ -201,6 +201,18 @@ def start(groups: Sequence[Group]) -> Progress:
             pids.append(proc.pid)
     _write(_state(key), {"pids": pids, "started": time.time()})
     return progress(groups)
+
+
+def stop(groups: Sequence[Group]) -> None:
+    """End the compile processes :func:`start` began (each in a session of its own, so
+    its whole group), e.g. when the command waiting for them is interrupted."""
+    import signal
+
+    state = _read(_state(fingerprint())) or {}
+    for pid in state.get("pids", []):  # type: ignore[attr-defined]
+        if isinstance(pid, int) and _alive(pid):
+            with contextlib.suppress(ProcessLookupError, PermissionError):
+                os.killpg(pid, signal.SIGTERM)
 
 
 def _write(path: Path, data: dict[str, object]) -> None:
