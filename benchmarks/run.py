@@ -1,6 +1,7 @@
 """acdm against pinocchio and the Robotics Toolbox on the paper's robot.
 
-    python benchmarks/run.py            # full run: prints the table, writes RESULTS.md
+    python benchmarks/run.py            # full run: prints the table, writes results-latest.md
+    python benchmarks/run.py --output benchmarks/RESULTS.md   # ... or the tracked record
     python benchmarks/run.py --quick    # a smoke test: smaller sizes, writes nothing
 
 Peers come from the optional extra ``pip install acdm[bench]`` (pinocchio, as ``pin``,
@@ -386,7 +387,10 @@ def memory(robot: acdm.Robot, n: int) -> list[Row]:
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--quick", action="store_true", help="small sizes; write nothing")
-    ap.add_argument("--output", type=Path, default=HERE / "RESULTS.md")
+    ap.add_argument("--output", type=Path, default=HERE / "results-latest.md",
+                    help="where the full run's table goes (default: benchmarks/"
+                    "results-latest.md, untracked; give benchmarks/RESULTS.md to update "
+                    "the tracked record)")
     ap.add_argument("--only", nargs="+", metavar="STEP", help="run only these steps (batched-fk "
                     "single-calls ik batch-ik start-up memory symbolic collisions "
                     "cold-start); writes nothing")
