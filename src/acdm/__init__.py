@@ -26,7 +26,8 @@ __all__ = ["ParallelRobot", "Robot", "import_urdf", "load", "load_catalog", "par
 
 
 def load(source: str | os.PathLike[str] | Mapping[str, Any], *,
-         allow_paths: Sequence[str | os.PathLike[str]] = ()) -> Robot | ParallelRobot:
+         allow_paths: Sequence[str | os.PathLike[str]] = (),
+         strict: bool = False) -> Robot | ParallelRobot:
     """Load a robot from a robot file (YAML/JSON path, YAML text), a mapping, or a URDF
     file (see :func:`acdm.robots.dispatch.load`, the one place that decides).
 
@@ -37,28 +38,43 @@ def load(source: str | os.PathLike[str] | Mapping[str, Any], *,
     :class:`~acdm.robots.closed.ParallelRobot` when the expression closes loops
     (``B · (C1 + … + Ck) · P``).
 
+    A module type with physically inconsistent data (IMPROV's ``L5``) is used as given
+    with a :class:`~acdm.errors.ModuleDataWarning`; ``strict=True`` (the command line's
+    ``--strict``) refuses it.
+
     Raises:
-        RobotFileError: invalid content, with the key path and line.
+        RobotFileError: invalid content, with the key path and line (and, if ``strict``,
+            a module type with physically inconsistent data).
         CatalogError: an invalid user catalog named by the file.
     """
     from acdm.robots.dispatch import load as load_robot
 
-    return load_robot(source, allow_paths=allow_paths)
+    if not strict:
+        return load_robot(source, allow_paths=allow_paths)
+    import warnings
+
+    from acdm.errors import ModuleDataWarning
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", ModuleDataWarning)
+        return load_robot(source, allow_paths=allow_paths)
 
 
 def load_catalog(source: str | os.PathLike[str] | Mapping[str, Any], *,
-                 base: Catalog | None = None) -> Catalog:
+                 base: Catalog | None = None, strict: bool = False) -> Catalog:
     """Read a module catalog: an acdm catalog file (YAML or JSON) or a CoBRA / Timor
     module database (``modules.json``), told apart by content, merged over ``base``
     (default: the built-in catalog; ``Catalog()`` for the file's types alone). See
-    :func:`acdm.catalog.user.load_catalog`.
+    :func:`acdm.catalog.user.load_catalog`. A module with physically inconsistent data
+    (IMPROV's ``L5``: an inertia breaking the triangle inequality) is kept as given
+    (``ModuleType.defect``); ``strict=True`` refuses it.
 
     Raises:
         CatalogError: invalid content, with the key path (and line).
     """
     from acdm.catalog.user import load_catalog as load_file
 
-    return load_file(source, base=base)
+    return load_file(source, base=base, strict=strict)
 
 
 def import_urdf(source: str | os.PathLike[str], *, text: str | None = None,

@@ -256,6 +256,16 @@ class JointLimitWarning(AcdmWarning):
         self.detail = detail
 
 
+class ModuleDataWarning(AcdmWarning):
+    """Physically inconsistent data of a module database, used as given: the data is
+    the vendor's and a user cannot fix it (IMPROV's ``L5``: an inertia whose principal
+    moments break the triangle inequality). The message names the module, the numbers
+    and where they are. ``--strict`` on the command line, ``strict=True`` of
+    :func:`acdm.load` and :func:`acdm.load_catalog`, or
+    ``warnings.simplefilter("error", ModuleDataWarning)`` make it an error
+    (:class:`CatalogError` / :class:`RobotFileError` with the key path)."""
+
+
 class UrdfError(FileError):
     """A URDF or MJCF file (XML) that cannot be read: malformed XML, a missing or
     duplicate element, a cyclic tree, a zero axis, a value that is not a finite
@@ -266,4 +276,5 @@ class TableError(FileError):
     """A D-H table file (CSV or YAML) that cannot be read."""
 
 
-__all__ += ["JointLimitError", "JointLimitWarning", "TableError", "UrdfError"]
+__all__ += ["JointLimitError", "JointLimitWarning", "ModuleDataWarning", "TableError",
+            "UrdfError"]

@@ -16,7 +16,7 @@ import pytest
 import acdm
 from acdm.algebra.ast import Kind
 from acdm.catalog import Catalog, load_catalog
-from acdm.errors import CatalogError, RobotFileError
+from acdm.errors import CatalogError, ModuleDataWarning, RobotFileError
 
 ROOT = Path(__file__).resolve().parents[2]
 IMPROV = ROOT / "examples" / "modules" / "improv" / "modules.json"
@@ -62,15 +62,20 @@ def test_improv_database_is_read() -> None:
     assert meshes and all(s.mesh is not None and s.mesh.endswith(".wrl") for s in meshes)
 
 
-def test_improv_l5_has_a_non_physical_inertia_and_cannot_be_used() -> None:
+def test_improv_l5_has_a_non_physical_inertia_used_as_given() -> None:
     # The real database's L5: principal moments 0.000328, 0.000328, 0.000743 break the
-    # triangle inequality. The rest of the database stays usable; L5 is refused.
+    # triangle inequality. The module is used as given, with a warning; strict refuses.
     cat = load_catalog(IMPROV, base=Catalog())
     assert "modules.14.bodies.0.inertia" in cat["L5"].defect
     assert [t.name for t in cat if t.defect] == ["L5"]
+    robot_file = {"name": "x", "catalogs": [str(IMPROV)], "expression": "L1 · L2",
+                  "modules": {"L1": {"type": "base"}, "L2": {"type": "L5"}}}
+    with pytest.warns(ModuleDataWarning, match="triangle inequality") as said:
+        robot = acdm.load(robot_file)
+    assert "modules.L2.type" in str(said[0].message) and "'L5'" in str(said[0].message)
+    assert robot.description.instances[1].module_type == cat["L5"]
     with pytest.raises(RobotFileError) as info:
-        acdm.load({"name": "x", "catalogs": [str(IMPROV)], "expression": "L1 · L2",
-                   "modules": {"L1": {"type": "base"}, "L2": {"type": "L5"}}})
+        acdm.load(robot_file, strict=True)
     assert "L5" in info.value.message and "triangle inequality" in info.value.message
     assert info.value.key_path == ("modules", "L2", "type")
 
@@ -118,6 +123,12 @@ def error_of(path: Path) -> CatalogError:
     with pytest.raises(CatalogError) as info:
         load_catalog(path, base=Catalog())
     assert info.value.path == str(path)
+    return info.value
+
+
+def error_of_strict(path: Path) -> CatalogError:
+    with pytest.raises(CatalogError) as info:
+        load_catalog(path, base=Catalog(), strict=True)
     return info.value
 
 
@@ -175,11 +186,16 @@ def test_non_physical_inertia(primitives: tuple[Path, dict[str, Any]], inertia: 
     cat = load_catalog(write(folder, data), base=Catalog())
     defect = cat["I shaped link 0.08-0.08-30"].defect
     assert words in defect and "modules.5.bodies.0.inertia" in defect
+    robot_file = {"name": "x", "catalogs": [str(folder / "modules.json")],
+                  "expression": "L1 · L2",
+                  "modules": {"L1": {"type": "Base"},
+                              "L2": {"type": "I shaped link 0.08-0.08-30"}}}
+    with pytest.warns(ModuleDataWarning, match=words):
+        acdm.load(robot_file)
     with pytest.raises(RobotFileError, match=words):
-        acdm.load({"name": "x", "catalogs": [str(folder / "modules.json")],
-                   "expression": "L1 · L2",
-                   "modules": {"L1": {"type": "Base"},
-                               "L2": {"type": "I shaped link 0.08-0.08-30"}}})
+        acdm.load(robot_file, strict=True)
+    err = error_of_strict(folder / "modules.json")
+    assert words in err.message and err.key_path == ("modules", 5, "bodies", 0, "inertia")
 
 
 def test_massless_body_with_inertia(primitives: tuple[Path, dict[str, Any]]) -> None:

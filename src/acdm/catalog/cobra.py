@@ -20,7 +20,10 @@ How a CoBRA module becomes a :class:`~acdm.catalog.types.ModuleType`
   (z out of the module), which is the next module's mount frame.
 - **Bodies.** Every body keeps its mass, centre of mass, inertia and its visual and
   collision geometry, posed in the module frame and attached after the joints that
-  lie between it and the mount.
+  lie between it and the mount. An inertia that is not a rigid body's (not positive
+  definite, or breaking the triangle inequality) is used as given and recorded in
+  ``ModuleType.defect`` (a warning where a robot uses the type; refused if strict).
+- **Poses.** Every pose is a rigid transform (:mod:`.cobra_schema`).
 - Lengths stay in metres (the type's length unit is ``m``); a robot converts them to
   its own unit. Joint limits, velocity, peak torque, acceleration, gear ratio, motor
   inertia and friction are carried over; an infinite value means unknown/unlimited.
@@ -117,20 +120,43 @@ def _inverse(T: Array) -> Array:
 
 
 def _check_inertia(body: BodySpec, fail: _Fail, at: KeyPath) -> Array:
+    """The body's inertia (kg·m², body frame); errors for what no reading can use (not
+    symmetric, or an inertia on a massless body)."""
     inertia = np.array(body.inertia, dtype=np.float64)
     scale = max(1.0, float(np.abs(inertia).max()))
     if not np.allclose(inertia, inertia.T, atol=1e-12 * scale, rtol=0.0):
         raise fail("the inertia matrix is not symmetric", (*at, "inertia"))
-    if body.mass == 0:
-        if np.any(inertia != 0):
-            raise fail("a massless body (mass 0) cannot have an inertia", (*at, "inertia"))
-        return inertia
-    moments = np.linalg.eigvalsh((inertia + inertia.T) / 2)
-    tol = 1e-9 * max(float(np.abs(moments).max()), 1e-300)
-    if moments[0] <= 0 or moments[0] + moments[1] < moments[2] - tol:
-        raise fail("not the inertia of a body: it must be positive definite with principal "
-                   "moments obeying the triangle inequality", (*at, "inertia"))
+    if body.mass == 0 and np.any(inertia != 0):
+        raise fail("a massless body (mass 0) cannot have an inertia", (*at, "inertia"))
     return inertia
+
+
+def _inertia_problem(body: BodySpec, inertia: Array) -> str:
+    """What is not physical about a body's inertia (``""``: nothing): it must be
+    positive definite with principal moments obeying the triangle inequality
+    (I3 <= I1 + I2, to within 1e-9 relative). A diagonal inertia is shown by its
+    axes (``Izz 0.000743 > Ixx + Iyy = 0.000656``), another by its principal moments."""
+    if body.mass == 0:
+        return ""
+    diagonal = not np.any(inertia - np.diag(np.diag(inertia)))
+    if diagonal:
+        named = sorted(zip(np.diag(inertia), ("Ixx", "Iyy", "Izz"), strict=True))
+        moments = np.array([v for v, _ in named])
+        names = [n for _, n in named]
+    else:
+        moments = np.linalg.eigvalsh((inertia + inertia.T) / 2)
+        names = ["I1", "I2", "I3"]
+    tol = 1e-9 * max(float(np.abs(moments).max()), 1e-300)
+    shown = ", ".join(f"{n} {v:.6g}" for n, v in zip(names, moments, strict=True))
+    kind = "" if diagonal else "principal moments "
+    if moments[0] <= 0:
+        return (f"the inertia is not positive definite ({kind}{shown} kg·m²; each must be "
+                "positive)")
+    if moments[0] + moments[1] < moments[2] - tol:
+        return (f"the inertia is no rigid body's, it breaks the triangle inequality: "
+                f"{kind}{names[2]} {moments[2]:.6g} > {names[0]} + {names[1]} = {moments[0]:.6g} "
+                f"+ {moments[1]:.6g} = {moments[0] + moments[1]:.6g} kg·m²")
+    return ""
 
 
 @dataclass
@@ -142,6 +168,7 @@ class _Module:
     fail: _Fail
     folder: Path
     source: str
+    strict: bool = False
 
     def shapes(self, items: Sequence[GeometrySpec], T: Array, at: KeyPath) -> tuple[Shape, ...]:
         out = []
@@ -365,19 +392,18 @@ def _module_type(m: _Module) -> ModuleType:
                        "is not after the same joints as the others); acdm needs a module's "
                        "joints in one chain from the mount", (*at, "bodies", k))
     bodies = []
-    defect = ""
+    defects = []
     for k, body in enumerate(spec.bodies):
         where = (*at, "bodies", k)
-        try:
-            inertia = _check_inertia(body, fail, where)
-        except CatalogError as exc:
-            if "massless" in exc.message or "symmetric" in exc.message:
-                raise
-            # Real databases have such modules (IMPROV's L5): the rest stays usable, a
-            # robot using this one is refused with this message (acdm check and acdm
-            # catalog list it as unusable).
-            defect = defect or str(exc)
-            inertia = np.array(body.inertia, dtype=np.float64)
+        inertia = _check_inertia(body, fail, where)
+        problem = _inertia_problem(body, inertia)
+        if problem:
+            # Real databases have such modules (IMPROV's L5). The data is the vendor's:
+            # used as given, with a warning where a robot uses it (an error if strict).
+            error = fail(f"module {name!r}, body {body.ID!r}: {problem}", (*where, "inertia"))
+            if m.strict:
+                raise error
+            defects.append(str(error))
         T = frames[k]
         collision = m.shapes(body.collision, T, (*where, "collision"))
         # A body without visual geometry is drawn as its collision geometry (as Timor).
@@ -428,11 +454,11 @@ def _module_type(m: _Module) -> ModuleType:
         description=f"CoBRA module {spec.header.ID} ({name})",
         source=f"CoBRA module database {m.source}, module ID {spec.header.ID}",
         joints=tuple(joints), bodies=tuple(bodies), connectors=tuple(connectors),
-        notes=tuple(notes), defect=defect)
+        notes=tuple(notes), defect="; ".join(defects))
 
 
 def catalog_from_cobra(data: Mapping[str, object], *, folder: str | Path, source: str,
-                       locate: object = None) -> Catalog:
+                       locate: object = None, strict: bool = False) -> Catalog:
     """The module types of a CoBRA module database (already read as data).
 
     Args:
@@ -441,6 +467,9 @@ def catalog_from_cobra(data: Mapping[str, object], *, folder: str | Path, source
             is read.
         source: What to call it in messages (its path).
         locate: ``Document.locate`` of the file, for line numbers in errors.
+        strict: Refuse physically inconsistent data (an inertia breaking the triangle
+            inequality); by default such a module is kept as given, its
+            ``ModuleType.defect`` says what is wrong and a robot using it warns.
 
     Raises:
         CatalogError: With the key path (``modules.3.joints.0.type``) of the problem.
@@ -456,7 +485,13 @@ def catalog_from_cobra(data: Mapping[str, object], *, folder: str | Path, source
     except pydantic.ValidationError as exc:
         doc = Document(data, source, getattr(getattr(locate, "__self__", None), "locations",
                                              {}))
-        raise_validation_error(doc, exc, CatalogError, model=CobraFileSpec)
+        try:
+            raise_validation_error(doc, exc, CatalogError, model=CobraFileSpec)
+        except CatalogError as err:
+            if err.key_path[-1:] == ("pose",) and "missing" in err.message:
+                raise fail("a connector needs its pose: the 4×4 rigid transform of the "
+                           "connector in its body's frame", err.key_path) from None
+            raise
     ids: dict[str, int] = {}
     for i, mod in enumerate(spec.modules):
         if mod.header.ID in ids:
@@ -472,6 +507,7 @@ def catalog_from_cobra(data: Mapping[str, object], *, folder: str | Path, source
             raise fail(f"module name {mod.header.name!r} is ambiguous: modules with IDs "
                        f"{', '.join(same)} share it; acdm names types after modules, so "
                        "rename one", ("modules", i, "header", "name"))
-    types = tuple(_module_type(_Module(mod, ("modules", i), fail, Path(folder), source))
+    types = tuple(_module_type(_Module(mod, ("modules", i), fail, Path(folder), source,
+                                       strict))
                   for i, mod in enumerate(spec.modules))
     return Catalog(types)

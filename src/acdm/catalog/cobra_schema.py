@@ -19,7 +19,13 @@ The format (https://cobra.cps.cit.tum.de, as read by Timor's ``ModulesDB``)::
           "gearRatio": 160, "motorInertia": 5.2e-05,
           "frictionCoulomb": 7.14, "frictionViscous": 15.68}]}]}
 
-``T`` is a 4×4 homogeneous transform (rows), SI units (m, kg, kg·m², rad, N·m).
+``T`` is a 4×4 homogeneous transform (rows) of a rigid motion: its rotation part
+orthonormal with determinant +1 and its last row ``0 0 0 1``, each to within
+:data:`RIGID_TOLERANCE` (as CoBRA's pose schema requires and Timor checks); a scaled,
+mirrored or sheared matrix is refused, never turned into some rotation. A connector
+must give its ``pose``; a joint's ``poseParent`` / ``poseChild`` and a geometry's
+``pose`` default to the identity (CoBRA's schema default, as Timor reads them). SI
+units (m, kg, kg·m², rad, N·m); numbers up to 1e30 in magnitude.
 A geometry ``G`` is ``{"type": "box" | "cylinder" | "sphere" | "mesh" | "empty",
 "parameters": {...}, "pose": T}`` with ``x, y, z`` (box sizes), ``r, z`` (cylinder
 radius and length), ``r`` (sphere) or ``file, scale`` (mesh, relative to the
@@ -33,31 +39,42 @@ from __future__ import annotations
 import math
 from typing import Annotated, Any, Literal
 
+import numpy as np
 from pydantic import BeforeValidator, ConfigDict, Field, field_validator
 
 from acdm.catalog.fields import StrictModel, field_error
+from acdm.exact.bounds import input_problem
 
-__all__ = ["INFINITE_KEYS", "BodySpec", "CobraFileSpec", "ConnectorSpec", "GeometrySpec",
-           "JointSpec", "ModuleSpec"]
+__all__ = ["INFINITE_KEYS", "RIGID_TOLERANCE", "BodySpec", "CobraFileSpec", "ConnectorSpec",
+           "GeometrySpec", "JointSpec", "ModuleSpec"]
 
 #: Keys whose value may be ``Infinity`` (unlimited); everywhere else numbers are finite.
 INFINITE_KEYS = frozenset({"positionLower", "positionUpper", "peakTorque", "velocity",
                            "acceleration"})
 
 
+#: How far a pose may be from a rigid transform: every entry of ``R·Rᵀ − I``, the
+#: determinant's distance from 1 and the last row's from ``0 0 0 1`` at most this
+#: (Timor's tolerance; rotations written with 16 digits are within 1e-15).
+RIGID_TOLERANCE = 1e-9
+
+
 def _finite(value: object) -> float:
     if isinstance(value, bool) or not isinstance(value, int | float):
         raise field_error(f"expected a number, got {value!r}")
-    number = float(value)
-    if not math.isfinite(number):
+    if isinstance(value, float) and not math.isfinite(value):
         raise field_error(f"expected a finite number, got {value!r}")
-    return number
+    problem = input_problem(value)  # exact for integers: no float overflow
+    if problem is not None:
+        raise field_error(f"expected a number, {problem}")
+    return float(value)
 
 
 def _number(value: object) -> float:
-    if isinstance(value, bool) or not isinstance(value, int | float) or math.isnan(value):
-        raise field_error(f"expected a number, got {value!r}")
-    return float(value)
+    """A finite number, or ``Infinity`` / ``-Infinity`` (unlimited)."""
+    if isinstance(value, float) and math.isinf(value):
+        return value
+    return _finite(value)
 
 
 def _matrix(rows: int, cols: int) -> Any:
@@ -68,6 +85,38 @@ def _matrix(rows: int, cols: int) -> Any:
                               f"{cols} numbers)")
         return tuple(tuple(_finite(v) for v in row) for row in value)
     return read
+
+
+def _shown(values: np.ndarray) -> str:
+    return " ".join(f"{v:.6g}" for v in values)
+
+
+def _rigid(value: object) -> tuple[tuple[float, ...], ...]:
+    """A 4×4 matrix that is a rigid transform (:data:`RIGID_TOLERANCE`), else an error
+    that says what it is instead (scaled, mirrored, not orthonormal, bad last row)."""
+    rows: tuple[tuple[float, ...], ...] = _matrix(4, 4)(value)
+    T = np.array(rows, dtype=np.float64)
+    R, tol = T[:3, :3], RIGID_TOLERANCE
+    if np.abs(T[3] - (0.0, 0.0, 0.0, 1.0)).max() > tol:
+        raise field_error(f"not a rigid transform: the last row must be 0 0 0 1, got "
+                          f"{_shown(T[3])}")
+    det = float(np.linalg.det(R))
+    off = float(np.abs(R @ R.T - np.eye(3)).max())
+    if off <= tol and abs(det - 1.0) <= tol:
+        return rows
+    scale = abs(det) ** (1 / 3)
+    scaled = scale > 0 and float(np.abs(R @ R.T / scale**2 - np.eye(3)).max()) <= tol
+    if det < 0:
+        what = (f"a mirror image (determinant {det:.6g}): a rotation has determinant +1"
+                + (f" (and it is scaled by {scale:.6g})" if abs(scale - 1) > tol else ""))
+    elif scaled:
+        what = f"a rotation scaled by {scale:.6g} (determinant {det:.6g})"
+    else:
+        what = (f"not orthonormal (R·Rᵀ differs from the identity by up to {off:.3g}, "
+                f"determinant {det:.6g})")
+    raise field_error(f"not a rigid transform: its rotation part (the upper-left 3×3) is "
+                      f"{what}; allowed: an orthonormal rotation with determinant +1, to "
+                      f"within {tol:g}")
 
 
 def _vector(n: int) -> Any:
@@ -94,7 +143,7 @@ def _as_list(value: object) -> object:
 Finite = Annotated[float, BeforeValidator(_finite)]
 Number = Annotated[float, BeforeValidator(_number)]
 Text = Annotated[str, BeforeValidator(_text)]
-Matrix4 = Annotated[tuple[tuple[float, ...], ...], BeforeValidator(_matrix(4, 4))]
+RigidPose = Annotated[tuple[tuple[float, ...], ...], BeforeValidator(_rigid)]
 Matrix3 = Annotated[tuple[tuple[float, ...], ...], BeforeValidator(_matrix(3, 3))]
 Vector3 = Annotated[tuple[float, ...], BeforeValidator(_vector(3))]
 _IDENTITY = ((1.0, 0.0, 0.0, 0.0), (0.0, 1.0, 0.0, 0.0), (0.0, 0.0, 1.0, 0.0),
@@ -151,14 +200,14 @@ class GeometrySpec(StrictModel):
 
     type: Literal["box", "cylinder", "sphere", "mesh", "empty"]
     parameters: dict[str, Any] = Field(default_factory=dict)
-    pose: Matrix4 = _IDENTITY
+    pose: RigidPose = _IDENTITY
 
 
 class ConnectorSpec(StrictModel):
     """A connector: where another module's connector can be joined."""
 
     ID: Text
-    pose: Matrix4 = _IDENTITY
+    pose: RigidPose  # required: Timor reads a missing pose as NaN; the identity is a guess
     gender: Literal["f", "m", "h", "female", "male", "hermaphroditic"] = "h"
     type: Annotated[str, Field(strict=True)] = ""
     size: Finite | list[Finite] | None = None
@@ -204,8 +253,8 @@ class JointSpec(StrictModel):
     child: Text
     type: Literal["revolute", "continuous", "prismatic", "fixed"]
     passive: bool = False
-    poseParent: Matrix4 = _IDENTITY
-    poseChild: Matrix4 = _IDENTITY
+    poseParent: RigidPose = _IDENTITY
+    poseChild: RigidPose = _IDENTITY
     limits: LimitsSpec = Field(default_factory=LimitsSpec)
     gearRatio: Finite = 1.0
     motorInertia: Finite = 0.0

@@ -180,7 +180,8 @@ def folder_of(source: object) -> Path:
     return Path.cwd()
 
 
-def catalog_from_document(doc: Document, *, folder: Path | None = None) -> Catalog:
+def catalog_from_document(doc: Document, *, folder: Path | None = None,
+                          strict: bool = False) -> Catalog:
     """Validate ``doc`` against the catalog schema (acdm's own, or a CoBRA module
     database, told apart by content) and build its (unmerged) catalog.
 
@@ -188,6 +189,8 @@ def catalog_from_document(doc: Document, *, folder: Path | None = None) -> Catal
         doc: The document.
         folder: Where its mesh files are (and the only place files are read from);
             default: the document's folder, or the current directory.
+        strict: Refuse physically inconsistent module data (a CoBRA module's inertia
+            breaking the triangle inequality) instead of keeping it as given.
 
     Raises:
         CatalogError: With the key path and line of the first problem.
@@ -198,7 +201,8 @@ def catalog_from_document(doc: Document, *, folder: Path | None = None) -> Catal
         from acdm.catalog.cobra import catalog_from_cobra
 
         assert isinstance(doc.data, Mapping)
-        return catalog_from_cobra(doc.data, folder=folder, source=doc.path, locate=doc.locate)
+        return catalog_from_cobra(doc.data, folder=folder, source=doc.path, locate=doc.locate,
+                                  strict=strict)
     try:
         spec = CatalogFileSpec.model_validate(doc.data)
     except pydantic.ValidationError as exc:

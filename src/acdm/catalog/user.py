@@ -33,6 +33,7 @@ def load_catalog(
     *,
     base: Catalog | None = None,
     name: str | None = None,
+    strict: bool = False,
 ) -> Catalog:
     """Read a user catalog and merge it over ``base``.
 
@@ -45,12 +46,17 @@ def load_catalog(
             :meth:`Catalog.merged_over`); ``None`` means the built-in catalog. Pass
             ``Catalog()`` to get the file's types alone.
         name: What to call the source in messages.
+        strict: Refuse physically inconsistent data (a CoBRA module whose inertia breaks
+            the triangle inequality, such as IMPROV's ``L5``); by default the module is
+            kept as given, ``ModuleType.defect`` says what is wrong, and a robot using
+            it warns (:class:`~acdm.errors.ModuleDataWarning`).
 
     Returns:
         The merged catalog.
 
     Raises:
-        CatalogError: With file, key path and line, for any invalid content.
+        CatalogError: With file, key path and line, for any invalid content (and, if
+            ``strict``, for physically inconsistent data).
 
     >>> cat = load_catalog({"modules": {"Tiny": {"kind": "L", "envelope": [40, 40, 50],
     ...                     "layout": "box", "mass": 0.2}}})
@@ -61,9 +67,10 @@ def load_catalog(
                                            and os.path.isfile(source)):
         path = os.path.abspath(os.fspath(source))
         st = os.stat(path)
-        catalog = _read_file(path, name or os.fspath(source), st.st_mtime_ns, st.st_size)
+        catalog = _read_file(path, name or os.fspath(source), st.st_mtime_ns, st.st_size,
+                             strict)
     else:
-        catalog = _read(source, name)
+        catalog = _read(source, name, strict)
     return catalog.merged_over(builtin_catalog() if base is None else base)
 
 
@@ -112,17 +119,18 @@ def load_named_catalogs(names: Sequence[str], naming_file: str | None, allow_pat
     return catalog, texts
 
 
-def _read(source: str | os.PathLike[str] | Mapping[str, Any], name: str | None) -> Catalog:
+def _read(source: str | os.PathLike[str] | Mapping[str, Any], name: str | None,
+          strict: bool = False) -> Catalog:
     from acdm.catalog.cobra_schema import INFINITE_KEYS
 
     doc = load_document(source, error=CatalogError, name=name, infinite_keys=INFINITE_KEYS)
-    return catalog_from_document(doc, folder=folder_of(source))
+    return catalog_from_document(doc, folder=folder_of(source), strict=strict)
 
 
 @functools.lru_cache(maxsize=32)
-def _read_file(path: str, name: str | None, mtime: int, size: int) -> Catalog:
+def _read_file(path: str, name: str | None, mtime: int, size: int, strict: bool) -> Catalog:
     """A catalog file read once per content version (the pure-Python YAML composer that
     locates keys takes about a second for a 50 kB module database). A catalog file's
     warnings (a non-unit joint axis) come on the first read only."""
     del mtime, size  # part of the cache key only
-    return _read(path, name)
+    return _read(path, name, strict)

@@ -4,7 +4,8 @@ The kind is told by the file: a ``.urdf`` (or ``.xml``) file is a URDF; a ``.csv
 a D-H table; a YAML/JSON file is a robot file when it has ``expression``, a design task
 when it has ``targets``, a D-H table when it has ``joints``, a design inventory when its
 ``modules`` are counts (or it has ``dof``/``module_count``), and a module catalog when
-its ``modules`` are module types.
+its ``modules`` are module types, or a list of modules with a ``header`` (a CoBRA /
+Timor module database, :mod:`acdm.cli.check_catalog`).
 """
 
 from __future__ import annotations
@@ -16,8 +17,9 @@ from typing import Any
 
 import numpy as np
 
-from acdm.catalog import builtin_catalog, load_catalog
 from acdm.catalog.cobra_schema import INFINITE_KEYS
+from acdm.catalog.loader import is_cobra
+from acdm.cli.check_catalog import check_catalog
 from acdm.cli.closed_chain import check_data
 from acdm.cli.common import EXIT_OK, Output, add_progress_option, show_progress
 from acdm.cli.robot_args import add_collision_options, collision_robot, load_robot
@@ -71,6 +73,8 @@ def file_kind(path: str) -> str:
         return "task"
     if "joints" in data:
         return "dh-table"
+    if is_cobra(data):
+        return "catalog"
     modules = data.get("modules")
     if isinstance(modules, Mapping):
         counts = all(isinstance(v, int) or (isinstance(v, Mapping) and "count" in v)
@@ -79,7 +83,8 @@ def file_kind(path: str) -> str:
             return "inventory"
         return "catalog"
     raise FileError("not a file acdm reads: a robot file has 'expression', a module "
-                    "catalog or a design inventory has 'modules', a design task has "
+                    "catalog or a design inventory has 'modules' (a CoBRA module database: "
+                    "a list of modules with a 'header'), a design task has "
                     "'targets', a D-H table has 'joints' (or is a .csv file), a URDF is a "
                     ".urdf file", path=doc.path)
 
@@ -134,17 +139,8 @@ def _survey_text(found: CollisionSurvey, home: bool) -> str:
     return "\n".join(lines)
 
 
-def _catalog(args: argparse.Namespace, out: Output) -> tuple[dict[str, Any], str]:
-    catalog = load_catalog(args.file)
-    builtin = builtin_catalog()
-    user = [name for name in catalog.names if name not in builtin.names or
-            catalog[name] != builtin[name]]
-    unusable = {t.name: t.defect for t in catalog if t.defect}
-    text = "\n".join([
-        f"ok: catalog {args.file}: {len(user)} user module type(s): {', '.join(user)}",
-        f"  merged over the built-in catalog: {len(catalog.names)} types in all",
-        *(f"  unusable: {name}: {why}" for name, why in unusable.items())])
-    return {"types": list(catalog.names), "user_types": user, "unusable": unusable}, text
+def _catalog(args: argparse.Namespace, _: Output) -> tuple[dict[str, Any], str]:
+    return check_catalog(args)
 
 
 def _inventory(args: argparse.Namespace, _: Output) -> tuple[dict[str, Any], str]:

@@ -154,8 +154,9 @@ def add_global_options(p: argparse.ArgumentParser, *, suppress: bool = False) ->
     default: Any = argparse.SUPPRESS if suppress else None
     p.add_argument("--strict", action="store_true",
                    default=argparse.SUPPRESS if suppress else False,
-                   help="refuse joint values outside the modules' ranges (default: warn "
-                   "once and compute)")
+                   help="refuse joint values outside the modules' ranges and physically "
+                   "inconsistent module data, e.g. an inertia breaking the triangle "
+                   "inequality (default: warn once and compute)")
     p.add_argument("--allow-path", metavar="DIR", action="append", default=default,
                    help="a folder (besides the robot file's own) where files it names "
                    "(catalogs) may be; repeat for several")

@@ -1,7 +1,8 @@
 """Entry point of the ``acdm`` command.
 
 Every command takes ``--format text|json``, ``--strict`` (joint values outside the
-modules' ranges are an error, not a warning said once) and ``--allow-path DIR``; errors
+modules' ranges and physically inconsistent module data are an error, not a warning said
+once) and ``--allow-path DIR``; errors
 and warnings go to standard error, without a traceback unless ``--debug`` is given, as
 JSON objects with ``--format json`` (see :mod:`acdm.cli.common`). A bad option prints
 the usage of the command it was given to. Exit codes: 0 success, 1 a computation that
@@ -32,7 +33,13 @@ from acdm.cli.common import (
     report_warning,
 )
 from acdm.cli.number_words import join_number_words
-from acdm.errors import AcdmError, AcdmWarning, JointLimitError, JointLimitWarning
+from acdm.errors import (
+    AcdmError,
+    AcdmWarning,
+    JointLimitError,
+    JointLimitWarning,
+    ModuleDataWarning,
+)
 
 #: Every command: name → one-line summary for ``acdm --help``. The command's module is
 #: ``acdm.cli.<name>_cmd``; only the module of the command being run is imported, so
@@ -171,12 +178,13 @@ class _Warnings:
 
 def _run(args: argparse.Namespace, out: Output, stderr: TextIO) -> int:
     """Run the command with warnings said once; ``--strict`` makes joint values outside
-    their ranges an error."""
+    their ranges and physically inconsistent module data errors."""
     said = _Warnings(stderr, args.format)
     with warnings.catch_warnings():
         warnings.simplefilter("always", AcdmWarning)
         if getattr(args, "strict", False):
             warnings.simplefilter("error", JointLimitWarning)
+            warnings.simplefilter("error", ModuleDataWarning)
         if not getattr(args, "debug", False):
             warnings.showwarning = said.show
         try:

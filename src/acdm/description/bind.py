@@ -5,6 +5,7 @@
 from __future__ import annotations
 
 import math
+import warnings
 from collections.abc import Mapping
 
 from acdm.algebra.ast import Cross, Expr, Kind, Parallel, Serial, Term, iter_nodes
@@ -19,9 +20,23 @@ from acdm.description.types import (
     RobotDescription,
     Units,
 )
-from acdm.errors import CatalogError, RobotFileError
+from acdm.errors import CatalogError, ModuleDataWarning, RobotFileError
 
 __all__ = ["describe"]
+
+
+def _warn_data(module_type: ModuleType, path: str, key_path: tuple[str, ...]) -> None:
+    """Physically inconsistent data of a module database: the vendor's, used as given
+    with a warning; an error when warnings of its kind are errors (strict)."""
+    message = (f"module type {module_type.name!r} has physically inconsistent data, used "
+               f"as given: {module_type.defect}")
+    try:
+        warnings.warn(ModuleDataWarning(f"{path}: {'.'.join(key_path)}: {message} "
+                                        "(--strict or strict=True refuses it)"),
+                      stacklevel=2)
+    except ModuleDataWarning:
+        raise RobotFileError(message.replace(", used as given", "") + " (strict)",
+                             path=path, key_path=key_path) from None
 
 
 def _resolve(term: Term, binding: Binding, catalog: Catalog, path: str) -> Instance:
@@ -37,8 +52,7 @@ def _resolve(term: Term, binding: Binding, catalog: Catalog, path: str) -> Insta
             f"instance {term.name} needs a module 'type' (one of: {', '.join(catalog.names)}) "
             "or explicit 'dh' parameters", path=path, key_path=where)
     if module_type is not None and module_type.defect:
-        raise RobotFileError(f"module type {module_type.name!r} cannot be used: "
-                             f"{module_type.defect}", path=path, key_path=(*where, "type"))
+        _warn_data(module_type, path, (*where, "type"))
     kind = term.kind
     if module_type is not None and module_type.kind is Kind.N:
         _check_multi_joint(term, binding, module_type, path)

@@ -15,6 +15,10 @@ See :mod:`acdm.io.export_tree` for frames, masses, boxes and limits. MuJoCo spec
   :mod:`acdm.collision`) but do collide with a scene's geoms of ``conaffinity="1"``.
   Meshes are ``<asset><mesh>`` files in ``meshes/`` beside the MJCF
   (:func:`acdm.io.mjcf_files.write_mjcf` writes them), scaled to metres.
+- An inertia that breaks the triangle inequality (a module database's own, e.g.
+  IMPROV's ``L5``; acdm uses it as given with a warning) is written as given, with
+  ``<compiler balanceinertia="true">`` and a comment: MuJoCo refuses such a body
+  otherwise, and with it replaces that inertia by the mean of its diagonal.
 - Tool frames are sites (``tool``, or ``tool_R4`` … for a tree).
 - A moving body without a module type gets no inertial; MuJoCo then refuses the model,
   so the export refuses it first, with a clear :class:`~acdm.errors.NotSupportedError`.
@@ -193,6 +197,13 @@ def mjcf_text(root: ET.Element) -> str:
     return xml_text(root) + "\n"
 
 
+def _unbalanced(inertia: tuple[tuple[float, float, float], ...]) -> bool:
+    """Whether MuJoCo would refuse ``inertia``: principal moments A <= B <= C with
+    A + B < C (no tolerance: balanceinertia changes nothing where the rule holds)."""
+    a, b, c = np.linalg.eigvalsh(np.array(inertia, dtype=np.float64))
+    return bool(a + b < c)
+
+
 def mjcf_document(tree: ExportTree, title: str, unit: str, *,
                   actuated: frozenset[str] | None = None, massless: bool = False,
                   extra: Callable[[ET.Element], None] | None = None,
@@ -219,6 +230,11 @@ def mjcf_document(tree: ExportTree, title: str, unit: str, *,
                                "mass; boundmass/boundinertia give them a token one "))
         compiler.set("boundmass", "1e-06")
         compiler.set("boundinertia", "1e-12")
+    if any(link.mass > 0 and _unbalanced(link.inertia) for link in tree.links):
+        root.append(ET.Comment(" an inertia below breaks the triangle inequality (a module "
+                               "database's, written as given): balanceinertia makes MuJoCo "
+                               "accept it, replacing it by the mean of its diagonal "))
+        compiler.set("balanceinertia", "true")
     ET.SubElement(root, "option", gravity=fmts((GRAVITY[0], GRAVITY[1], GRAVITY[2])))
     names = [s.module_type for link in tree.links for s in link.shapes if s.module_type]
     colours = type_colours(names)
