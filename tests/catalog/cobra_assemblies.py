@@ -23,8 +23,6 @@ ROOT = Path(__file__).resolve().parents[2]
 IMPROV = ROOT / "examples" / "modules" / "improv" / "modules.json"
 PRIMITIVES = ROOT / "examples" / "modules" / "geometric-primitives" / "modules.json"
 ROT_X_PI = np.diag([1.0, -1.0, -1.0, 1.0])
-#: IMPROV's L5 has a non-physical inertia: acdm refuses it (tests/catalog/test_cobra.py).
-UNUSABLE = {"L5"}
 
 
 def _inv(T: np.ndarray) -> np.ndarray:
@@ -95,7 +93,7 @@ def random_assembly(modules: list[Module], rng: np.random.Generator,
     """A base module, then random modules whose mount fits, up to ``length`` modules
     (shorter when nothing fits the last output; joint modules weighted 3:1 over links).
     Random connector choice where a module has several outputs that fit something."""
-    usable = [m for m in modules if m.name not in UNUSABLE]
+    usable = modules  # IMPROV's L5 too: its non-physical inertia is used as given
     bases = [m for m in usable if m.mount()["type"] == "base"]
     chain = [bases[int(rng.integers(len(bases)))]]
     codes: list[int] = []
@@ -118,6 +116,14 @@ def random_assembly(modules: list[Module], rng: np.random.Generator,
         code, nxt = found[int(rng.choice(len(found), p=weights / weights.sum()))]
         codes.append(code)
         chain.append(nxt)
+
+
+def l5_assembly() -> Assembly:
+    """IMPROV's base · PB21 · L1 · PB22 · L5 · PB23: L5 (an inertia that breaks the
+    triangle inequality) carries the wrist."""
+    modules = {m.name: m for m in read(IMPROV)}
+    names = ("base", "PB21", "L1", "PB22", "L5", "PB23")
+    return Assembly(tuple(modules[n] for n in names), (1,) * len(names))
 
 
 def pinocchio_model(assembly: Assembly) -> tuple[Any, list[int]]:

@@ -141,3 +141,30 @@ def test_meshes_are_written_beside_the_mjcf_and_placed_as_in_acdm(tmp_path: Path
             # MuJoCo keeps re-centred mesh vertices in single precision (~1e-8 m here).
             np.testing.assert_allclose(theirs.min(axis=0), ours.min(axis=0), atol=1e-6)
             np.testing.assert_allclose(theirs.max(axis=0), ours.max(axis=0), atol=1e-6)
+
+
+def test_an_inertia_that_breaks_the_triangle_inequality_is_written_as_given(
+        tmp_path: Path) -> None:
+    """IMPROV's L5 (Izz > Ixx + Iyy, used as given with a warning): the MJCF keeps its
+    numbers and asks MuJoCo to balance it (MuJoCo refuses it otherwise)."""
+    import xml.etree.ElementTree as ET
+
+    from tests.catalog.test_cobra_inertia import l5_robot
+
+    robot, _ = l5_robot()
+    path = tmp_path / "l5.xml"
+    write_mjcf(robot.description, path, robot.model)
+    root = ET.parse(path).getroot()
+    assert root.find("compiler").get("balanceinertia") == "true"  # type: ignore[union-attr]
+    inertias = [e.get("fullinertia") for e in root.iter("inertial")]
+    assert "0.000328 0.000328 0.000743 0 0 0" in inertias
+    model = mujoco.MjModel.from_xml_path(str(path))
+    assert model.nq == robot.dof
+    # Without balanceinertia MuJoCo refuses the same file; robots without such an
+    # inertia do not get it.
+    path.write_text(path.read_text().replace(' balanceinertia="true"', ""))
+    with pytest.raises(ValueError, match="A \\+ B >= C"):
+        mujoco.MjModel.from_xml_path(str(path))
+    arm = acdm.load(Path(__file__).resolve().parents[2] / "examples" / "improv-6dof.yaml")
+    write_mjcf(arm.description, tmp_path / "arm.xml", arm.model)
+    assert "balanceinertia" not in (tmp_path / "arm.xml").read_text()

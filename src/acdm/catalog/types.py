@@ -263,9 +263,11 @@ class ModuleType:
             ``None``), for the join checks; ``()`` for acdm's own types.
         notes: What the source says that acdm keeps but does not use, and choices made
             while reading it.
-        defect: Why the type cannot be used (``""``: it can): a module database may
-            hold a module with a non-physical inertia; the rest of the database stays
-            usable, and a robot that uses this type is refused with this message.
+        defect: What is physically inconsistent in the type's data (``""``: nothing),
+            with where it is: a module database may hold a module whose inertia is no
+            rigid body's (IMPROV's ``L5``). The data is the vendor's and is used as
+            given; a robot that uses the type warns with this message
+            (:class:`~acdm.errors.ModuleDataWarning`), and is refused when strict.
     """
 
     name: str

@@ -43,7 +43,7 @@ def _joint_cells(j: Joint, unit: str) -> tuple[str, str, str]:
 def _row(mt: ModuleType) -> list[str]:
     size = "×".join(f"{v:g}" for v in mt.envelope) + f" {mt.length_unit}"
     surfaces = ",".join(map(str, mt.surface_codes))
-    name = mt.name + (" (unusable)" if mt.defect else "")
+    name = mt.name + (" (!)" if mt.defect else "")
     if not mt.joints:
         return [name, mt.kind.value, size, f"{mt.mass.mass_kg:g}", "-", "-", "-", "-",
                 surfaces]
@@ -63,7 +63,7 @@ def format_type(mt: ModuleType) -> str:
              f"  {mt.description}" if mt.description else "",
              f"  source: {mt.source}" if mt.source else ""]
     if mt.defect:
-        lines.append(f"  UNUSABLE: {mt.defect}")
+        lines.append(f"  warning: {mt.defect} (used as given; --strict refuses)")
     for k, j in enumerate(mt.joints, start=1):
         rng, speed, effort = _joint_cells(j, mt.length_unit)
         axis = ", ".join(f"{float(v):.6g}" for v in j.axis)
@@ -94,19 +94,23 @@ def format_type(mt: ModuleType) -> str:
 
 
 def format_catalog(catalog: Catalog) -> str:
-    """The catalog as an aligned text table."""
+    """The catalog as an aligned text table; ``(!)`` marks a type with physically
+    inconsistent data (used as given), explained below the table."""
     head = ["type", "kind", "envelope", "mass kg", "rated / peak", "max speed", "range",
             "ratios", "surfaces"]
     rows = [head] + [_row(mt) for mt in catalog]
     widths = [max(len(r[i]) for r in rows) for i in range(len(head))]
     lines = ["  ".join(c.ljust(w) for c, w in zip(r, widths, strict=True)).rstrip() for r in rows]
     lines.insert(1, "  ".join("-" * w for w in widths))
+    lines.extend(f"(!) {mt.name}: {mt.defect} (used as given; --strict refuses)"
+                 for mt in catalog if mt.defect)
     return "\n".join(lines)
 
 
 def run(args: argparse.Namespace, out: Output) -> int:
     """Print the catalog."""
-    catalog = load_catalog(args.catalog) if args.catalog else builtin_catalog()
+    catalog = (load_catalog(args.catalog, strict=bool(getattr(args, "strict", False)))
+               if args.catalog else builtin_catalog())
     if args.show is not None:
         mt = catalog[args.show]
         out.emit(type_record(mt), lambda: format_type(mt))
