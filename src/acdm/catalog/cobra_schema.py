@@ -292,6 +292,17 @@ class HeaderSpec(StrictModel):
     ID: Text
     name: Text
 
+    @field_validator("name")
+    @classmethod
+    def _usable_name(cls, value: str) -> str:
+        # The name is the module type's: robot files, inventories and lookups write it
+        # (spaces inside are fine, "Revolute Joint"); YAML would strip outer spaces.
+        if value != value.strip() or not value.isprintable():
+            raise field_error(f"a module name may not begin or end with spaces or hold "
+                              f"control characters (a robot file could not name it), got "
+                              f"{value!r}")
+        return value
+
 
 class ModuleSpec(StrictModel):
     """One module."""

@@ -434,8 +434,9 @@ class Catalog:
         except (KeyError, TypeError):
             close = difflib.get_close_matches(str(name), self.names, n=1)
             hint = f"; did you mean {close[0]!r}?" if close else ""
+            shown = ", ".join(n if n.isidentifier() else repr(n) for n in self.names)
             raise CatalogError(f"unknown module type {name!r}{hint} (valid names: "
-                               f"{', '.join(self.names) or 'none'})", path="<catalog>",
+                               f"{shown or 'none'})", path="<catalog>",
                                key_path=("modules", str(name))) from None
 
     def __contains__(self, name: object) -> bool:
