@@ -10,9 +10,12 @@ at 100 random q; acdm's tool frame is the last module's free connector.
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pinocchio as pin
 import pytest
+import yaml
 
 import acdm
 from acdm.kinematics.forward import fkine_segments
@@ -82,9 +85,58 @@ def test_fk_of_every_module_frame_equals_pinocchio(path: object, seed: int) -> N
     assert kinds >= ({"L", "N"} if path == IMPROV else {"L", "R", "D"})
 
 
+def _halves(surface2: dict[str, object]) -> dict[str, object]:
+    """PB21 cut in two single-joint types: Half1 ends at PB21's second body's frame
+    (0, 0.1013, 0.1013) m, z along axis 2; Half2's output surface is ``surface2``."""
+    joint = {"range": [-2.9671, 2.9671], "max_speed": 1.2566, "rated_torque": 75.504,
+             "peak_torque": 75.504}
+    return {"units": {"length": "m"}, "modules": {
+        "Half1": {"kind": "R", "envelope": [0.18, 0.18, 0.2], "mass": 1.0, "joint": joint,
+                  "surfaces": {1: {"xyz": [0, 0.1013, 0.10129999999999965],
+                                   "rpy": ["-pi/2", 0, 0]}}},
+        "Half2": {"kind": "R", "envelope": [0.18, 0.18, 0.2], "mass": 1.0, "joint": joint,
+                  "surfaces": {1: surface2}}}}
+
+
+def _halves_robot(catalog: dict[str, object], op: str, tmp: Path) -> Robot:
+    path = tmp / f"halves-{len(list(tmp.iterdir()))}.yaml"
+    path.write_text(yaml.safe_dump(catalog))
+    robot = acdm.load({"name": "halves", "units": {"length": "m"}, "catalogs": [str(path)],
+                       "expression": f"R1 {op} R2",
+                       "modules": {"R1": {"type": "Half1"}, "R2": {"type": "Half2"}}})
+    assert isinstance(robot, Robot)
+    return robot
+
+
+def test_which_cut_of_a_powerball_is_r_x_r_and_which_is_r_dot_r(tmp_path: Path) -> None:
+    """Cut at PB21's second body (the natural CoBRA cut: Half2's output is the distal
+    connector, which is that body's frame), the equivalent is R1 · R2: same FK; its
+    D-H table keeps frame 2 on that body (d2 = 0.1013 m) where PB21's puts it where
+    the axes meet (d2 = 0, the 0.1013 m in the tool). R1 × R2 of the same halves
+    moves Half2 to the point where the axes meet: 0.1013 m off. The cut of
+    test_a_powerball_is_the_papers_cross_product (Half2's surface given from that
+    point) is R1 × R2, and R1 · R2 of it is 0.1013 m off."""
+    ball = acdm.load({"name": "pb", "units": {"length": "m"}, "catalogs": [str(IMPROV)],
+                      "expression": "N1", "modules": {"N1": {"type": "PB21"}}})
+    q = np.random.default_rng(4).uniform(-2.9, 2.9, (200, 2))
+    natural = _halves({"xyz": [0, 0, 0]})
+    dot = _halves_robot(natural, "·", tmp_path)
+    np.testing.assert_allclose(dot.fkine(q), ball.fkine(q), rtol=0, atol=1e-12)
+    d2 = [float(row.d) for row in dot.dh_table().rows]
+    assert d2 == pytest.approx([0.1013, 0.1013], abs=1e-12)
+    assert [float(row.d) for row in ball.dh_table().rows] == pytest.approx([0.1013, 0.0],
+                                                                           abs=1e-12)
+    off = np.abs(_halves_robot(natural, "×", tmp_path).fkine(q) - ball.fkine(q)).max()
+    assert off == pytest.approx(0.1013, abs=1e-3)
+    from_centre = _halves({"xyz": [0, 0, 0.1013]})
+    off = np.abs(_halves_robot(from_centre, "·", tmp_path).fkine(q) - ball.fkine(q)).max()
+    assert off == pytest.approx(0.1013, abs=1e-3)
+
+
 def test_a_powerball_is_the_papers_cross_product() -> None:
     """PB21 (one module, two joints whose axes meet) gives the same model as the
-    paper's R × R of two single-joint modules cut from it."""
+    paper's R × R of two single-joint modules cut from it, Half2's output surface
+    given from the point where the axes meet (0.1013 m up its axis)."""
     catalog = {"units": {"length": "m"}, "modules": {
         "Half1": {"kind": "R", "envelope": [0.18, 0.18, 0.2], "mass": 1.0,
                   "joint": {"range": [-2.9671, 2.9671], "max_speed": 1.2566,
