@@ -74,7 +74,8 @@ def _set(data: dict[str, Any], row: int, col: int, value: float) -> None:
      "not orthonormal"),
     (lambda d: _set(d, 3, 2, 0.5), "the last row must be 0 0 0 1, got 0 0 0.5 1"),
     (lambda d: _set(d, 3, 3, 2.0), "the last row must be 0 0 0 1"),
-    (lambda d: _set(d, 0, 0, _connector(d)["pose"][0][0] + 1e-6), "not orthonormal"),
+    (lambda d: _set(d, 0, 0, _connector(d)["pose"][0][0] + 1e-6),
+     "as if its entries were rounded"),
     (lambda d: _connector(d).pop("pose"), "a connector needs its pose"),
 ], ids=["scaled", "mirrored", "sheared", "last-row", "last-row-scale", "1e-6-off",
         "missing"])

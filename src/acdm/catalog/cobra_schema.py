@@ -21,7 +21,8 @@ The format (https://cobra.cps.cit.tum.de, as read by Timor's ``ModulesDB``)::
 
 ``T`` is a 4×4 homogeneous transform (rows) of a rigid motion: its rotation part
 orthonormal with determinant +1 and its last row ``0 0 0 1``, each to within
-:data:`RIGID_TOLERANCE` (as CoBRA's pose schema requires and Timor checks); a scaled,
+:data:`RIGID_TOLERANCE` (the invariants of CoBRA's pose schema, with the tolerance of
+Timor's ``assert_is_homogeneous_transformation``); a scaled,
 mirrored or sheared matrix is refused, never turned into some rotation. A connector
 must give its ``pose``; a joint's ``poseParent`` / ``poseChild`` and a geometry's
 ``pose`` default to the identity (CoBRA's schema default, as Timor reads them). SI
@@ -114,6 +115,8 @@ def _rigid(value: object) -> tuple[tuple[float, ...], ...]:
     else:
         what = (f"not orthonormal (R·Rᵀ differs from the identity by up to {off:.3g}, "
                 f"determinant {det:.6g})")
+        if off <= 1e-4:  # e.g. cos 45° written 0.7071
+            what += ", as if its entries were rounded: write them with 12 or more digits"
     raise field_error(f"not a rigid transform: its rotation part (the upper-left 3×3) is "
                       f"{what}; allowed: an orthonormal rotation with determinant +1, to "
                       f"within {tol:g}")
