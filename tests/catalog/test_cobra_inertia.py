@@ -19,9 +19,14 @@ from typing import Any
 import numpy as np
 import pinocchio as pin
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from scipy.spatial.transform import Rotation
 
 import acdm
 from acdm.catalog import Catalog, load_catalog
+from acdm.catalog.cobra_inertia import inertia_problem
+from acdm.catalog.cobra_schema import BodySpec
 from acdm.errors import CatalogError, ModuleDataWarning, RobotFileError
 from acdm.robot import Robot
 from tests.catalog.cobra_assemblies import IMPROV, l5_assembly, pinocchio_model
@@ -114,3 +119,22 @@ def test_with_l5s_inertia_made_physical_strict_loads_and_fk_is_the_same(
     np.testing.assert_array_equal(fixed.fkine(q), as_given.fkine(q))
     tau = np.ones_like(q)
     assert np.abs(fixed.rne(q, tau, tau) - as_given.rne(q, tau, tau)).max() > 1e-6
+
+
+@settings(max_examples=40, deadline=None)
+@given(st.integers(0, 2**32 - 1))
+def test_the_check_does_not_depend_on_the_axes(seed: int) -> None:
+    """L5's inertia turned into any axes is still refused, by its principal moments; a
+    box's inertia (any sizes, any axes) passes."""
+    rng = np.random.default_rng(seed)
+    R = Rotation.random(random_state=rng).as_matrix()
+    turned = R @ np.diag(FILE_MOMENTS) @ R.T
+    body = BodySpec.model_validate({"ID": "b", "mass": 0.17, "r_com": [0, 0, 0],
+                                    "inertia": ((turned + turned.T) / 2).tolist()})
+    problem = inertia_problem(body, np.array(body.inertia))
+    assert "triangle inequality" in problem and "0.000743" in problem
+    x, y, z = rng.uniform(0.01, 1.0, 3)
+    box = R @ np.diag([y**2 + z**2, x**2 + z**2, x**2 + y**2]) / 12 @ R.T
+    body = BodySpec.model_validate({"ID": "b", "mass": 1.0, "r_com": [0, 0, 0],
+                                    "inertia": ((box + box.T) / 2).tolist()})
+    assert inertia_problem(body, np.array(body.inertia)) == ""

@@ -40,6 +40,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from acdm.algebra.ast import Kind
+from acdm.catalog.cobra_inertia import check_inertia, inertia_problem
 from acdm.catalog.cobra_schema import (
     BodySpec,
     BoxParameters,
@@ -117,46 +118,6 @@ def _inverse(T: Array) -> Array:
     out[:3, :3] = T[:3, :3].T
     out[:3, 3] = -T[:3, :3].T @ T[:3, 3]
     return out
-
-
-def _check_inertia(body: BodySpec, fail: _Fail, at: KeyPath) -> Array:
-    """The body's inertia (kg·m², body frame); errors for what no reading can use (not
-    symmetric, or an inertia on a massless body)."""
-    inertia = np.array(body.inertia, dtype=np.float64)
-    scale = max(1.0, float(np.abs(inertia).max()))
-    if not np.allclose(inertia, inertia.T, atol=1e-12 * scale, rtol=0.0):
-        raise fail("the inertia matrix is not symmetric", (*at, "inertia"))
-    if body.mass == 0 and np.any(inertia != 0):
-        raise fail("a massless body (mass 0) cannot have an inertia", (*at, "inertia"))
-    return inertia
-
-
-def _inertia_problem(body: BodySpec, inertia: Array) -> str:
-    """What is not physical about a body's inertia (``""``: nothing): it must be
-    positive definite with principal moments obeying the triangle inequality
-    (I3 <= I1 + I2, to within 1e-9 relative). A diagonal inertia is shown by its
-    axes (``Izz 0.000743 > Ixx + Iyy = 0.000656``), another by its principal moments."""
-    if body.mass == 0:
-        return ""
-    diagonal = not np.any(inertia - np.diag(np.diag(inertia)))
-    if diagonal:
-        named = sorted(zip(np.diag(inertia), ("Ixx", "Iyy", "Izz"), strict=True))
-        moments = np.array([v for v, _ in named])
-        names = [n for _, n in named]
-    else:
-        moments = np.linalg.eigvalsh((inertia + inertia.T) / 2)
-        names = ["I1", "I2", "I3"]
-    tol = 1e-9 * max(float(np.abs(moments).max()), 1e-300)
-    shown = ", ".join(f"{n} {v:.6g}" for n, v in zip(names, moments, strict=True))
-    kind = "" if diagonal else "principal moments "
-    if moments[0] <= 0:
-        return (f"the inertia is not positive definite ({kind}{shown} kg·m²; each must be "
-                "positive)")
-    if moments[0] + moments[1] < moments[2] - tol:
-        return (f"the inertia is no rigid body's, it breaks the triangle inequality: "
-                f"{kind}{names[2]} {moments[2]:.6g} > {names[0]} + {names[1]} = {moments[0]:.6g} "
-                f"+ {moments[1]:.6g} = {moments[0] + moments[1]:.6g} kg·m²")
-    return ""
 
 
 @dataclass
@@ -395,8 +356,8 @@ def _module_type(m: _Module) -> ModuleType:
     defects = []
     for k, body in enumerate(spec.bodies):
         where = (*at, "bodies", k)
-        inertia = _check_inertia(body, fail, where)
-        problem = _inertia_problem(body, inertia)
+        inertia = check_inertia(body, fail, where)
+        problem = inertia_problem(body, inertia)
         if problem:
             # Real databases have such modules (IMPROV's L5). The data is the vendor's:
             # used as given, with a warning where a robot uses it (an error if strict).
