@@ -263,7 +263,15 @@ class ModuleDataWarning(AcdmWarning):
     and where they are. ``--strict`` on the command line, ``strict=True`` of
     :func:`acdm.load` and :func:`acdm.load_catalog`, or
     ``warnings.simplefilter("error", ModuleDataWarning)`` make it an error
-    (:class:`CatalogError` / :class:`RobotFileError` with the key path)."""
+    (:class:`CatalogError` / :class:`RobotFileError` with the key path).
+
+    Attributes:
+        module: The module type's name (the command line says each module's once).
+    """
+
+    def __init__(self, message: str, module: str = "") -> None:
+        super().__init__(message)
+        self.module = module
 
 
 class UrdfError(FileError):

@@ -99,3 +99,25 @@ def test_a_robot_with_l5_warns_and_strict_refuses(tmp_path: Path) -> None:
     strict = run_cli("fk", str(robot), "--q", "0 1 0 1 0 0", "--strict", *allow)
     assert strict.code == 2
     assert "modules.L5.type" in strict.err and "(strict)" in strict.err
+
+
+def test_each_module_with_inconsistent_data_is_said_once(tmp_path: Path) -> None:
+    folder = tmp_path / "db"
+    shutil.copytree(PRIMITIVES.parent, folder)
+    data = json.loads(PRIMITIVES.read_text())
+    for m in data["modules"]:
+        if m["header"]["name"] in ("I shaped link 0.08-0.08-15", "I shaped link 0.08-0.08-30"):
+            m["bodies"][0]["inertia"] = [[1e-4, 0, 0], [0, 1e-4, 0], [0, 0, 5e-4]]
+    (folder / "modules.json").write_text(json.dumps(data, indent=1))
+    (folder / "arm.yaml").write_text(
+        "name: arm\ncatalogs: [modules.json]\nexpression: L1 · R2 · L3 · L4 · L5 · L6\n"
+        "modules: {L1: {type: Base}, R2: {type: Revolute Joint},"
+        " L3: {type: I shaped link 0.08-0.08-15}, L4: {type: I shaped link 0.08-0.08-15},"
+        " L5: {type: I shaped link 0.08-0.08-30}, L6: {type: Demo EEF}}\n")
+    res = run_cli("fk", str(folder / "arm.yaml"), "--q", "0.3")
+    assert res.code == 0, res.err
+    said = [line for line in res.err.splitlines() if "triangle inequality" in line]
+    assert len(said) == 2
+    assert "'I shaped link 0.08-0.08-15'" in said[0]
+    assert "'I shaped link 0.08-0.08-30'" in said[1]
+    assert "(1 more ModuleDataWarning of I shaped link 0.08-0.08-15 in this run)" in res.err

@@ -148,7 +148,8 @@ def _parse(parser: argparse.ArgumentParser, arguments: list[str]) -> argparse.Na
 
 
 class _Warnings:
-    """The warnings of one command run: each kind said once, with how often it recurred."""
+    """The warnings of one command run: each kind said once (a module's inconsistent
+    data once per module), with how often it recurred."""
 
     def __init__(self, stderr: TextIO, fmt: str) -> None:
         self.stderr = stderr
@@ -160,6 +161,8 @@ class _Warnings:
         if not issubclass(category, AcdmWarning):
             return  # other libraries' notes are not the user's business (see --debug)
         key = category.__name__
+        if isinstance(message, ModuleDataWarning):
+            key += f" of {message.module}"
         self.counts[key] = self.counts.get(key, 0) + 1
         if self.counts[key] > 1:
             return
@@ -167,13 +170,13 @@ class _Warnings:
             text = message.detail + "; shown anyway (--strict refuses)"
         else:
             text = str(message)
-        report_warning(text, self.stderr, fmt=self.fmt, kind=key)
+        report_warning(text, self.stderr, fmt=self.fmt, kind=category.__name__)
 
     def finish(self) -> None:
         for key, count in self.counts.items():
             if count > 1:
                 report_warning(f"({count - 1} more {key} in this run)", self.stderr,
-                               fmt=self.fmt, kind=key)
+                               fmt=self.fmt, kind=key.split(" ", 1)[0])
 
 
 def _run(args: argparse.Namespace, out: Output, stderr: TextIO) -> int:

@@ -32,8 +32,8 @@ def _warn_data(module_type: ModuleType, path: str, key_path: tuple[str, ...]) ->
                f"as given: {module_type.defect}")
     try:
         warnings.warn(ModuleDataWarning(f"{path}: {'.'.join(key_path)}: {message} "
-                                        "(--strict or strict=True refuses it)"),
-                      stacklevel=2)
+                                        "(--strict or strict=True refuses it)",
+                                        module_type.name), stacklevel=2)
     except ModuleDataWarning:
         raise RobotFileError(message.replace(", used as given", "") + " (strict)",
                              path=path, key_path=key_path) from None
