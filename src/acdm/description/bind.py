@@ -28,15 +28,15 @@ __all__ = ["describe"]
 def _warn_data(module_type: ModuleType, path: str, key_path: tuple[str, ...]) -> None:
     """Physically inconsistent data of a module database: the vendor's, used as given
     with a warning; an error when warnings of its kind are errors (strict)."""
-    message = (f"module type {module_type.name!r} has physically inconsistent data, used "
-               f"as given: {module_type.defect}")
+    what = f"module type {module_type.name!r} has physically inconsistent data"
     try:
-        warnings.warn(ModuleDataWarning(f"{path}: {'.'.join(key_path)}: {message} "
-                                        "(--strict or strict=True refuses it)",
-                                        module_type.name), stacklevel=2)
+        warnings.warn(ModuleDataWarning(f"{path}: {'.'.join(key_path)}: {what}, used as "
+                                        f"given: {module_type.defect} (--strict or "
+                                        "strict=True refuses it)", module_type.name),
+                      stacklevel=2)
     except ModuleDataWarning:
-        raise RobotFileError(message.replace(", used as given", "") + " (strict)",
-                             path=path, key_path=key_path) from None
+        raise RobotFileError(f"{what}: {module_type.defect} (strict)", path=path,
+                             key_path=key_path) from None
 
 
 def _resolve(term: Term, binding: Binding, catalog: Catalog, path: str) -> Instance:
