@@ -258,6 +258,24 @@ class JointLimitWarning(AcdmWarning):
         self.detail = detail
 
 
+class ModuleDataWarning(AcdmWarning):
+    """Physically inconsistent data of a module database, used as given: the data is
+    the vendor's and a user cannot fix it (IMPROV's ``L5``: an inertia whose principal
+    moments break the triangle inequality). The message names the module, the numbers
+    and where they are. ``--strict`` on the command line, ``strict=True`` of
+    :func:`acdm.load` and :func:`acdm.load_catalog`, or
+    ``warnings.simplefilter("error", ModuleDataWarning)`` make it an error
+    (:class:`CatalogError` / :class:`RobotFileError` with the key path).
+
+    Attributes:
+        module: The module type's name (the command line says each module's once).
+    """
+
+    def __init__(self, message: str, module: str = "") -> None:
+        super().__init__(message)
+        self.module = module
+
+
 class UrdfError(FileError):
     """A URDF or MJCF file (XML) that cannot be read: malformed XML, a missing or
     duplicate element, a cyclic tree, a zero axis, a value that is not a finite
@@ -268,4 +286,5 @@ class TableError(FileError):
     """A D-H table file (CSV or YAML) that cannot be read."""
 
 
-__all__ += ["JointLimitError", "JointLimitWarning", "TableError", "UrdfError"]
+__all__ += ["JointLimitError", "JointLimitWarning", "ModuleDataWarning", "TableError",
+            "UrdfError"]

@@ -20,7 +20,10 @@ How a CoBRA module becomes a :class:`~acdm.catalog.types.ModuleType`
   (z out of the module), which is the next module's mount frame.
 - **Bodies.** Every body keeps its mass, centre of mass, inertia and its visual and
   collision geometry, posed in the module frame and attached after the joints that
-  lie between it and the mount.
+  lie between it and the mount. An inertia that is not a rigid body's (not positive
+  definite, or breaking the triangle inequality) is used as given and recorded in
+  ``ModuleType.defect`` (a warning where a robot uses the type; refused if strict).
+- **Poses.** Every pose is a rigid transform (:mod:`.cobra_schema`).
 - Lengths stay in metres (the type's length unit is ``m``); a robot converts them to
   its own unit. Joint limits, velocity, peak torque, acceleration, gear ratio, motor
   inertia and friction are carried over; an infinite value means unknown/unlimited.
@@ -37,6 +40,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from acdm.algebra.ast import Kind
+from acdm.catalog.cobra_inertia import check_inertia, inertia_problem
 from acdm.catalog.cobra_schema import (
     BodySpec,
     BoxParameters,
@@ -116,23 +120,6 @@ def _inverse(T: Array) -> Array:
     return out
 
 
-def _check_inertia(body: BodySpec, fail: _Fail, at: KeyPath) -> Array:
-    inertia = np.array(body.inertia, dtype=np.float64)
-    scale = max(1.0, float(np.abs(inertia).max()))
-    if not np.allclose(inertia, inertia.T, atol=1e-12 * scale, rtol=0.0):
-        raise fail("the inertia matrix is not symmetric", (*at, "inertia"))
-    if body.mass == 0:
-        if np.any(inertia != 0):
-            raise fail("a massless body (mass 0) cannot have an inertia", (*at, "inertia"))
-        return inertia
-    moments = np.linalg.eigvalsh((inertia + inertia.T) / 2)
-    tol = 1e-9 * max(float(np.abs(moments).max()), 1e-300)
-    if moments[0] <= 0 or moments[0] + moments[1] < moments[2] - tol:
-        raise fail("not the inertia of a body: it must be positive definite with principal "
-                   "moments obeying the triangle inequality", (*at, "inertia"))
-    return inertia
-
-
 @dataclass
 class _Module:
     """Working state while one module is converted."""
@@ -142,6 +129,7 @@ class _Module:
     fail: _Fail
     folder: Path
     source: str
+    strict: bool = False
 
     def shapes(self, items: Sequence[GeometrySpec], T: Array, at: KeyPath) -> tuple[Shape, ...]:
         out = []
@@ -365,19 +353,18 @@ def _module_type(m: _Module) -> ModuleType:
                        "is not after the same joints as the others); acdm needs a module's "
                        "joints in one chain from the mount", (*at, "bodies", k))
     bodies = []
-    defect = ""
+    defects = []
     for k, body in enumerate(spec.bodies):
         where = (*at, "bodies", k)
-        try:
-            inertia = _check_inertia(body, fail, where)
-        except CatalogError as exc:
-            if "massless" in exc.message or "symmetric" in exc.message:
-                raise
-            # Real databases have such modules (IMPROV's L5): the rest stays usable, a
-            # robot using this one is refused with this message (acdm check and acdm
-            # catalog list it as unusable).
-            defect = defect or str(exc)
-            inertia = np.array(body.inertia, dtype=np.float64)
+        inertia = check_inertia(body, fail, where)
+        problem = inertia_problem(body, inertia)
+        if problem:
+            # Real databases have such modules (IMPROV's L5). The data is the vendor's:
+            # used as given, with a warning where a robot uses it (an error if strict).
+            error = fail(f"module {name!r}, body {body.ID!r}: {problem}", (*where, "inertia"))
+            if m.strict:
+                raise error
+            defects.append(str(error))
         T = frames[k]
         collision = m.shapes(body.collision, T, (*where, "collision"))
         # A body without visual geometry is drawn as its collision geometry (as Timor).
@@ -428,11 +415,11 @@ def _module_type(m: _Module) -> ModuleType:
         description=f"CoBRA module {spec.header.ID} ({name})",
         source=f"CoBRA module database {m.source}, module ID {spec.header.ID}",
         joints=tuple(joints), bodies=tuple(bodies), connectors=tuple(connectors),
-        notes=tuple(notes), defect=defect)
+        notes=tuple(notes), defect="; ".join(defects))
 
 
 def catalog_from_cobra(data: Mapping[str, object], *, folder: str | Path, source: str,
-                       locate: object = None) -> Catalog:
+                       locate: object = None, strict: bool = False) -> Catalog:
     """The module types of a CoBRA module database (already read as data).
 
     Args:
@@ -441,6 +428,9 @@ def catalog_from_cobra(data: Mapping[str, object], *, folder: str | Path, source
             is read.
         source: What to call it in messages (its path).
         locate: ``Document.locate`` of the file, for line numbers in errors.
+        strict: Refuse physically inconsistent data (an inertia breaking the triangle
+            inequality); by default such a module is kept as given, its
+            ``ModuleType.defect`` says what is wrong and a robot using it warns.
 
     Raises:
         CatalogError: With the key path (``modules.3.joints.0.type``) of the problem.
@@ -456,7 +446,13 @@ def catalog_from_cobra(data: Mapping[str, object], *, folder: str | Path, source
     except pydantic.ValidationError as exc:
         doc = Document(data, source, getattr(getattr(locate, "__self__", None), "locations",
                                              {}))
-        raise_validation_error(doc, exc, CatalogError, model=CobraFileSpec)
+        try:
+            raise_validation_error(doc, exc, CatalogError, model=CobraFileSpec)
+        except CatalogError as err:
+            if err.key_path[-1:] == ("pose",) and "missing" in err.message:
+                raise fail("a connector needs its pose: the 4×4 rigid transform of the "
+                           "connector in its body's frame", err.key_path) from None
+            raise
     ids: dict[str, int] = {}
     for i, mod in enumerate(spec.modules):
         if mod.header.ID in ids:
@@ -472,6 +468,7 @@ def catalog_from_cobra(data: Mapping[str, object], *, folder: str | Path, source
             raise fail(f"module name {mod.header.name!r} is ambiguous: modules with IDs "
                        f"{', '.join(same)} share it; acdm names types after modules, so "
                        "rename one", ("modules", i, "header", "name"))
-    types = tuple(_module_type(_Module(mod, ("modules", i), fail, Path(folder), source))
+    types = tuple(_module_type(_Module(mod, ("modules", i), fail, Path(folder), source,
+                                       strict))
                   for i, mod in enumerate(spec.modules))
     return Catalog(types)

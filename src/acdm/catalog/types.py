@@ -263,9 +263,11 @@ class ModuleType:
             ``None``), for the join checks; ``()`` for acdm's own types.
         notes: What the source says that acdm keeps but does not use, and choices made
             while reading it.
-        defect: Why the type cannot be used (``""``: it can): a module database may
-            hold a module with a non-physical inertia; the rest of the database stays
-            usable, and a robot that uses this type is refused with this message.
+        defect: What is physically inconsistent in the type's data (``""``: nothing),
+            with where it is: a module database may hold a module whose inertia is no
+            rigid body's (IMPROV's ``L5``). The data is the vendor's and is used as
+            given; a robot that uses the type warns with this message
+            (:class:`~acdm.errors.ModuleDataWarning`), and is refused when strict.
     """
 
     name: str
@@ -432,8 +434,9 @@ class Catalog:
         except (KeyError, TypeError):
             close = difflib.get_close_matches(str(name), self.names, n=1)
             hint = f"; did you mean {close[0]!r}?" if close else ""
+            shown = ", ".join(n if n.isidentifier() else repr(n) for n in self.names)
             raise CatalogError(f"unknown module type {name!r}{hint} (valid names: "
-                               f"{', '.join(self.names) or 'none'})", path="<catalog>",
+                               f"{shown or 'none'})", path="<catalog>",
                                key_path=("modules", str(name))) from None
 
     def __contains__(self, name: object) -> bool:

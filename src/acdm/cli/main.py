@@ -1,7 +1,8 @@
 """Entry point of the ``acdm`` command.
 
 Every command takes ``--format text|json``, ``--strict`` (joint values outside the
-modules' ranges are an error, not a warning said once) and ``--allow-path DIR``; errors
+modules' ranges and physically inconsistent module data are an error, not a warning said
+once) and ``--allow-path DIR``; errors
 and warnings go to standard error, without a traceback unless ``--debug`` is given, as
 JSON objects with ``--format json`` (see :mod:`acdm.cli.common`). A bad option prints
 the usage of the command it was given to. Exit codes: 0 success, 1 a computation that
@@ -33,7 +34,13 @@ from acdm.cli.common import (
     report_warning,
 )
 from acdm.cli.number_words import join_number_words
-from acdm.errors import AcdmError, AcdmWarning, JointLimitError, JointLimitWarning
+from acdm.errors import (
+    AcdmError,
+    AcdmWarning,
+    JointLimitError,
+    JointLimitWarning,
+    ModuleDataWarning,
+)
 
 #: Every command: name → one-line summary for ``acdm --help``. The command's module is
 #: ``acdm.cli.<name>_cmd``; only the module of the command being run is imported, so
@@ -179,7 +186,8 @@ def _refuse_unknown(command: argparse.ArgumentParser, given: list[str]) -> None:
 
 
 class _Warnings:
-    """The warnings of one command run: each kind said once, with how often it recurred."""
+    """The warnings of one command run: each kind said once (a module's inconsistent
+    data once per module), with how often it recurred."""
 
     def __init__(self, stderr: TextIO, fmt: str) -> None:
         self.stderr = stderr
@@ -191,6 +199,8 @@ class _Warnings:
         if not issubclass(category, AcdmWarning):
             return  # other libraries' notes are not the user's business (see --debug)
         key = category.__name__
+        if isinstance(message, ModuleDataWarning):
+            key += f" of {message.module}"
         self.counts[key] = self.counts.get(key, 0) + 1
         if self.counts[key] > 1:
             return
@@ -198,23 +208,24 @@ class _Warnings:
             text = message.detail + "; shown anyway (--strict refuses)"
         else:
             text = str(message)
-        report_warning(text, self.stderr, fmt=self.fmt, kind=key)
+        report_warning(text, self.stderr, fmt=self.fmt, kind=category.__name__)
 
     def finish(self) -> None:
         for key, count in self.counts.items():
             if count > 1:
                 report_warning(f"({count - 1} more {key} in this run)", self.stderr,
-                               fmt=self.fmt, kind=key)
+                               fmt=self.fmt, kind=key.split(" ", 1)[0])
 
 
 def _run(args: argparse.Namespace, out: Output, stderr: TextIO) -> int:
     """Run the command with warnings said once; ``--strict`` makes joint values outside
-    their ranges an error."""
+    their ranges and physically inconsistent module data errors."""
     said = _Warnings(stderr, args.format)
     with warnings.catch_warnings():
         warnings.simplefilter("always", AcdmWarning)
         if getattr(args, "strict", False):
             warnings.simplefilter("error", JointLimitWarning)
+            warnings.simplefilter("error", ModuleDataWarning)
         if not getattr(args, "debug", False):
             warnings.showwarning = said.show
         try:
