@@ -1,8 +1,18 @@
-"""Motion: joint-space and Cartesian trajectories, their simulation and CSV output."""
+"""Motion: joint-space and Cartesian trajectories, their simulation and CSV output;
+collision-free joint paths (OMPL), their time-optimal timing (toppra) and task costs."""
 
 from acdm.motion.cartesian import CartesianPath, ctraj, interpolate_poses, slerp
+from acdm.motion.costs import CostFunction, CostTerm, MotionSamples, parse_cost
+from acdm.motion.drives import drive_torques
+from acdm.motion.limits import LimitCheck, MotionLimits, check_motion
+from acdm.motion.planning import NoPathError, PlannedPath, plan_path, plan_through
 from acdm.motion.simulate import SimulationResult, simulate
+from acdm.motion.timing import TimedTrajectory, TimingError, time_parameterise
 from acdm.motion.trajectory import JointTrajectory, jtraj, quintic, trapezoid
 
-__all__ = ["CartesianPath", "JointTrajectory", "SimulationResult", "ctraj",
-           "interpolate_poses", "jtraj", "quintic", "simulate", "slerp", "trapezoid"]
+__all__ = ["CartesianPath", "CostFunction", "CostTerm", "JointTrajectory", "LimitCheck",
+           "MotionLimits", "MotionSamples", "NoPathError", "PlannedPath",
+           "SimulationResult", "TimedTrajectory", "TimingError", "check_motion", "ctraj",
+           "drive_torques", "interpolate_poses", "jtraj", "parse_cost", "plan_path",
+           "plan_through", "quintic", "simulate", "slerp", "time_parameterise",
+           "trapezoid"]
