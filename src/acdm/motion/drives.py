@@ -18,14 +18,63 @@ gyroscopic torques are left out, as in Timor.
 
 from __future__ import annotations
 
+import math
+from dataclasses import dataclass
+
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from acdm.description import RobotDescription
 from acdm.errors import ModelError
 
-__all__ = ["drive_torques"]
+__all__ = ["Drives", "drive_torques", "drives_of"]
 
 F64 = NDArray[np.float64]
+
+
+@dataclass(frozen=True, eq=False)
+class Drives:
+    """The drive data of every joint, in joint order (defaults where the module type
+    gives none: gear ratio 1, no rotor inertia, no friction, acceleration ``inf``).
+
+    Attributes:
+        gear_ratio: ``(dof,)`` input over output speed.
+        motor_inertia: ``(dof,)`` rotor inertia, kg·m².
+        coulomb: ``(dof,)`` Coulomb friction, N·m (N); ``viscous``: N·m·s/rad (N·s/unit).
+        max_acceleration: ``(dof,)`` rad/s² (robot length unit/s²), ``inf`` if unknown.
+    """
+
+    gear_ratio: F64
+    motor_inertia: F64
+    coulomb: F64
+    viscous: F64
+    max_acceleration: F64
+
+    def torques(self, tau_link: ArrayLike, dq: ArrayLike, ddq: ArrayLike) -> F64:
+        """:func:`drive_torques` with these drives."""
+        return drive_torques(tau_link, dq, ddq, gear_ratio=self.gear_ratio,
+                             motor_inertia=self.motor_inertia, coulomb=self.coulomb,
+                             viscous=self.viscous)
+
+
+def drives_of(description: RobotDescription) -> Drives:
+    """The drives of a robot's joints from its module types (CoBRA databases give them;
+    the built-in catalog does not), lengths in the robot's unit."""
+    rows: list[tuple[float, float, float, float, float]] = []
+    unit = description.units.length
+    for inst in description.instances:
+        if not inst.is_joint:
+            continue
+        mt = inst.module_type
+        if mt is None or not mt.joints:
+            rows.append((1.0, 0.0, 0.0, 0.0, math.inf))
+            continue
+        for j in mt.in_length_unit(unit).joints:
+            rows.append((j.gear_ratio or 1.0, j.motor_inertia_kgm2 or 0.0,
+                         j.friction_coulomb or 0.0, j.friction_viscous or 0.0,
+                         math.inf if j.max_acceleration is None else j.max_acceleration))
+    table = np.array(rows, dtype=np.float64).reshape(-1, 5)
+    return Drives(*(table[:, k].copy() for k in range(5)))
 
 
 def drive_torques(tau_link: ArrayLike, dq: ArrayLike, ddq: ArrayLike, *,
