@@ -6,6 +6,7 @@ waypoints, straight between them (:class:`~acdm.motion.planning.PlannedPath`'s
 ``waypoints``) — and times them one after the other, at rest at the end of every segment
 (a goal), optionally pausing there. Each segment becomes a geometric path:
 
+- ``"straight"``: a segment of two waypoints is the straight line between them;
 - ``"spline"``: a cubic spline through the waypoints (toppra's ``SplineInterpolator``,
   chord-length parameter). A spline leaves the straight lines between waypoints, so it
   is used only when ``is_free`` is given and every configuration along it (no further
@@ -63,7 +64,8 @@ class Segment:
     """How one segment (goal to goal) was timed.
 
     Attributes:
-        path: ``"spline"`` or ``"corners"`` (see the module's description).
+        path: ``"straight"``, ``"spline"`` or ``"corners"`` (see the module's
+            description).
         pieces: Number of pieces timed separately (at rest between them).
         start: Index of the segment's first sample; ``end`` of its last (at the goal,
             before any pause).
@@ -229,9 +231,9 @@ def _pieces(waypoints: F64, limits: MotionLimits, is_free: IsFree | None,
     keep = np.concatenate([[True], np.any(np.diff(waypoints, axis=0) != 0, axis=1)])
     w = waypoints[keep]
     if len(w) < 2:
-        return "corners", []
+        return "straight", []
     if len(w) == 2 or is_free is None:
-        return ("spline" if len(w) == 2 else "corners"), [w[i:i + 2] for i in range(len(w) - 1)]
+        return ("straight" if len(w) == 2 else "corners"), [w[i:i + 2] for i in range(len(w) - 1)]
     for _ in range(3):
         if _spline_free(w, limits, is_free, max_step):
             return "spline", [w]

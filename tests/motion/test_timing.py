@@ -1,0 +1,155 @@
+"""Time-optimal timing (toppra) of joint paths: every sample within the joint speed,
+acceleration and torque limits (torques by acdm's RNEA, recomputed here), on the time
+grid, at rest at the goals, not slower than a conservative trapezoid."""
+
+from __future__ import annotations
+
+import itertools
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import acdm
+from acdm.dynamics import rne
+from acdm.errors import ModelError
+from acdm.motion.drives import drives_of
+from acdm.motion.limits import MotionLimits, check_motion
+from acdm.motion.timing import TimingError, time_parameterise
+
+ROOT = Path(__file__).resolve().parents[2]
+ROBOT = acdm.load(ROOT / "examples" / "improv-6dof.yaml")
+BODIES = ROBOT.bodies
+DRIVES = drives_of(ROBOT.description)
+LIMITS = MotionLimits.from_joint_limits(ROBOT.limits, acceleration=DRIVES.max_acceleration)
+DT = 0.01
+PATH = np.array([[0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                 [1.0, 0.5, -0.5, 1.0, 0.3, 0.2],
+                 [1.5, 1.0, 0.2, 0.0, -0.3, 0.8]])
+
+
+def tau(q: np.ndarray, dq: np.ndarray, ddq: np.ndarray) -> np.ndarray:
+    return np.asarray(rne(BODIES, q, dq, ddq))
+
+
+def trapezoid_time(waypoints: np.ndarray, limits: MotionLimits) -> float:
+    """Stop at every waypoint; per straight piece the slowest joint's trapezoid (or
+    triangle) at its speed and acceleration limits."""
+    total = 0.0
+    for a, b in itertools.pairwise(waypoints):
+        d, v, acc = np.abs(b - a), limits.velocity, limits.acceleration
+        full = d >= v**2 / acc
+        times = np.where(full, d / v + v / acc, 2 * np.sqrt(d / acc))
+        total += float(times.max())
+    return total
+
+
+def assert_within(tr, limits: MotionLimits) -> None:  # type: ignore[no-untyped-def]
+    """Every sample, torques recomputed by the robot's own RNEA."""
+    torques = ROBOT.rne(tr.q, tr.dq, tr.ddq)
+    assert np.allclose(torques, tr.tau)
+    assert np.all(np.abs(tr.dq) <= limits.velocity * (1 + 1e-9))
+    assert np.all(np.abs(tr.ddq) <= limits.acceleration * (1 + 1e-9))
+    assert np.all(np.abs(torques) <= limits.torque * (1 + 1e-9))
+    assert np.all(tr.q >= limits.lower) and np.all(tr.q <= limits.upper)
+    assert np.allclose(np.diff(tr.t), tr.dt) and tr.t[0] == 0.0
+
+
+def test_corners_within_every_limit_and_no_slower_than_a_trapezoid() -> None:
+    tr = time_parameterise([PATH], LIMITS, DT, tau=tau)
+    assert_within(tr, LIMITS)
+    assert tr.segments[0].path == "corners" and tr.segments[0].pieces == 2
+    assert np.allclose(tr.q[0], PATH[0]) and np.allclose(tr.q[-1], PATH[-1])
+    assert np.allclose(tr.dq[[0, -1]], 0.0)
+    # the corner is a sample at rest
+    corner = np.flatnonzero(np.all(np.isclose(tr.q, PATH[1], atol=1e-12), axis=1))
+    assert corner.size and np.allclose(tr.dq[corner], 0.0)
+    assert tr.duration <= trapezoid_time(PATH, LIMITS) + 2 * DT
+    assert tr.check.ok and tr.check.ratios["dq"] > 0.95   # time-optimal: at a limit
+
+
+def test_samples_are_one_motion() -> None:
+    """Speeds are the derivative of the positions, accelerations that of the speeds."""
+    tr = time_parameterise([PATH], LIMITS, DT, tau=tau, is_free=lambda q: True)
+    assert tr.segments[0].path == "spline"
+    fd = np.gradient(tr.q, DT, axis=0)
+    assert np.max(np.abs(fd - tr.dq)[1:-1]) < 0.03 * LIMITS.velocity.max()
+    position = tr.q[0] + np.cumsum((tr.dq[1:] + tr.dq[:-1]) / 2 * DT, axis=0)
+    assert np.allclose(position[-1], tr.q[-1], atol=5e-3)
+
+
+def test_torque_limits_bind() -> None:
+    """With torque limits below what the fastest motion needs (70 % of its peak torques,
+    above what holding the arm needs), the motion is slower and still within them at
+    every sample."""
+    fast = time_parameterise([PATH[:2]], LIMITS, DT, tau=tau)
+    line = np.linspace(PATH[0], PATH[1], 50)
+    static = np.abs(tau(line, np.zeros_like(line), np.zeros_like(line))).max(axis=0)
+    peak = np.abs(fast.tau).max(axis=0)
+    weak = MotionLimits(LIMITS.lower, LIMITS.upper, LIMITS.velocity, LIMITS.acceleration,
+                        np.maximum(0.7 * peak, 1.1 * static + 0.01))
+    assert np.any(peak > weak.torque)
+    slow = time_parameterise([PATH[:2]], weak, DT, tau=tau)
+    assert_within(slow, weak)
+    assert slow.check.kind == "tau" and slow.check.worst > 0.9
+    assert slow.duration > fast.duration
+
+
+def test_goals_in_order_with_pauses() -> None:
+    back = PATH[::-1]
+    tr = time_parameterise([PATH[:2], PATH[1:], back], LIMITS, DT, tau=tau, pauses=0.25)
+    assert_within(tr, LIMITS)
+    assert len(tr.segments) == 3
+    for seg, goal in zip(tr.segments, (PATH[1], PATH[2], PATH[0]), strict=True):
+        assert np.allclose(tr.q[seg.end], goal) and np.allclose(tr.dq[seg.end], 0.0)
+        held = tr.q[seg.end:seg.end + 26]
+        assert np.allclose(held, goal) and np.allclose(tr.dq[seg.end:seg.end + 26], 0.0)
+    times = tr.goal_times
+    assert times[0] < times[1] < times[2] == pytest.approx(tr.duration - 0.25)
+    assert all(abs(t / DT - round(t / DT)) < 1e-9 for t in times)
+
+
+def test_spline_that_leaves_the_free_space_falls_back_to_corners() -> None:
+    """``is_free`` that only allows the straight lines between waypoints: the spline is
+    refused (also when densified), the motion stops at the corner instead."""
+    def on_lines(q: np.ndarray) -> bool:
+        for a, b in itertools.pairwise(PATH):
+            s = np.clip(np.dot(q - a, b - a) / np.dot(b - a, b - a), 0, 1)
+            if np.linalg.norm(q - (a + s * (b - a))) < 1e-9:
+                return True
+        return False
+
+    tr = time_parameterise([PATH], LIMITS, DT, is_free=on_lines)
+    assert tr.segments[0].path == "corners" and tr.tau is None
+    assert all(on_lines(q) for q in tr.q[::7])
+
+
+def test_gravity_beyond_the_torque_limits_is_a_clear_failure() -> None:
+    weak = LIMITS.scaled(torque=0.01)
+    with pytest.raises(TimingError, match="no motion within the limits"):
+        time_parameterise([[[0.0, 1.2, 0, 0, 0, 0], [0.5, 1.2, 0, 0, 0, 0]]], weak, DT,
+                          tau=tau)
+
+
+def test_bad_arguments() -> None:
+    with pytest.raises(ModelError, match="dt must be a positive"):
+        time_parameterise([PATH], LIMITS, 0.0)
+    with pytest.raises(ModelError, match="segment 1 starts at"):
+        time_parameterise([PATH[:2], PATH[:2]], LIMITS, DT)
+    with pytest.raises(ModelError, match="segment 0 must be K >= 2 rows of 6"):
+        time_parameterise([PATH[:, :3]], LIMITS, DT)
+    with pytest.raises(ModelError, match="pauses must be"):
+        time_parameterise([PATH], LIMITS, DT, pauses=-1.0)
+    with pytest.raises(ModelError, match="lower < upper"):
+        MotionLimits.of([0.0], [0.0])
+    with pytest.raises(ModelError, match="velocity limits must be positive"):
+        MotionLimits.of([0.0], [1.0], velocity=[0.0])
+
+
+def test_check_motion_reports_the_worst_sample() -> None:
+    limits = MotionLimits.of([-1, -1], [1, 1], velocity=[1, 2], torque=[10, 10])
+    check = check_motion(limits, [[0, 0], [0, 0]], [[0.5, 1.0], [0.2, 3.0]],
+                         [[0, 0], [0, 0]], [[1, 1], [9, 2]])
+    assert (check.kind, check.sample, check.joint) == ("dq", 1, 1)
+    assert check.worst == 1.5 and not check.ok
+    assert check.ratios["tau"] == 0.9 and check.ratios["ddq"] == 0.0
