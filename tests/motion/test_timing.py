@@ -103,7 +103,10 @@ def test_goals_in_order_with_pauses() -> None:
     for seg, goal in zip(tr.segments, (PATH[1], PATH[2], PATH[0]), strict=True):
         assert np.allclose(tr.q[seg.end], goal) and np.allclose(tr.dq[seg.end], 0.0)
         held = tr.q[seg.end:seg.end + 26]
-        assert np.allclose(held, goal) and np.allclose(tr.dq[seg.end:seg.end + 26], 0.0)
+        # exactly at rest, as Timor's Pause goal checks (q equal, dq and ddq all zero)
+        assert np.array_equal(held, np.repeat(held[:1], 26, axis=0))
+        assert not tr.dq[seg.end:seg.end + 26].any() and not tr.ddq[seg.end:seg.end + 26].any()
+        assert np.allclose(held[0], goal, rtol=0, atol=1e-12)
     times = tr.goal_times
     assert times[0] < times[1] < times[2] == pytest.approx(tr.duration - 0.25)
     assert all(abs(t / DT - round(t / DT)) < 1e-9 for t in times)

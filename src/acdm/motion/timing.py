@@ -20,7 +20,9 @@ output), at rest at both ends, within the joint velocity, acceleration and torqu
 (torques by the caller's inverse dynamics ``tau(q, dq, ddq)``, gravity included, called on
 ``(N, dof)`` batches; acdm's :func:`acdm.dynamics.rne` with a body model is one). Its
 duration is rounded up to a whole number of time steps by slowing it uniformly
-(``t → t·T/T'``), and it is sampled at every step. toppra meets the limits at its grid
+(``t → t·T/T'``), and it is sampled at every step. The samples at rest (the start, every
+goal, every stop at a corner, every pause) have ``q̇ = q̈ = 0`` exactly and ``q`` exactly
+the waypoint, which is what Timor's ``Pause`` goal asks of them. toppra meets the limits at its grid
 points; the samples between may exceed them slightly, so every sample is checked
 (:func:`acdm.motion.limits.check_motion`) and a piece that exceeds a limit is timed again
 with that limit lowered by the excess (up to :data:`RETRIES` times).
@@ -193,6 +195,9 @@ def _time_piece(ta: Any, waypoints: F64, limits: MotionLimits, dt: float,
         check = check_motion(limits, q, dq, ddq, torques)
         over = {kind: r for kind, r in check.ratios.items() if kind != "q" and r > 1 + RTOL}
         if not over:
+            # at rest at both ends: q̈ = 0 there too (the arrival's deceleration was
+            # checked above), as a CoBRA pause starting here needs (q̇ = q̈ = 0)
+            ddq[0], ddq[-1] = 0.0, 0.0
             return q, dq, ddq, torques, attempt
         use = use.scaled(*(1 / over.get(kind, 1.0) * (0.999 if kind in over else 1.0)
                            for kind in ("dq", "ddq", "tau")))
