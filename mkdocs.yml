@@ -39,7 +39,9 @@ nav:
       - Jacobians, singularities, IK: ik.md
       - Parallel and hybrid robots: parallel.md
       - Closed chains in depth: closed-chains.md
-  - Joint level and motion: dynamics.md
+  - Joint level and motion:
+      - Joints and simulation: dynamics.md
+      - Paths, timing and task costs: planning.md
   - Interoperability: interop.md
   - Pictures: pictures.md
   - Web configurator: web.md
