@@ -47,14 +47,17 @@ def test_goals_around_a_pillar_planned_timed_and_costed() -> None:
 
     dt = 0.01
     motion = time_parameterise([p.waypoints for p in paths], limits, dt, tau=torques,
-                               is_free=free, pauses=0.1)
+                               drives=drives, is_free=free, pauses=0.1)
     assert motion.check.ok
     for seg, goal in zip(motion.segments, goals[1:], strict=True):
         assert np.allclose(motion.q[seg.end], goal)
     # the sampled motion, and the straight joint steps between its samples, miss the pillar
     assert all(segment_is_free(a, b, free_real, 2e-3)
                for a, b in zip(motion.q[:-1], motion.q[1:], strict=True))
+    assert motion.tau is not None and motion.tau_drive is not None
     tau_drive = drives.torques(motion.tau, motion.dq, motion.ddq)
+    assert np.allclose(tau_drive, motion.tau_drive)
+    assert np.all(np.abs(tau_drive) <= limits.torque)
     samples = MotionSamples(t=motion.t, q=motion.q, dq=motion.dq, tau_link=motion.tau,
                             tau_drive=tau_drive, joints=robot.dof,
                             modules=len(robot.description.instances))

@@ -91,7 +91,7 @@ def test_torque_limits_bind() -> None:
     assert np.any(peak > weak.torque)
     slow = time_parameterise([PATH[:2]], weak, DT, tau=tau)
     assert_within(slow, weak)
-    assert slow.check.kind == "tau" and slow.check.worst > 0.9
+    assert slow.check.ratios["tau"] > 0.9
     assert slow.duration > fast.duration
 
 
@@ -156,3 +156,21 @@ def test_check_motion_reports_the_worst_sample() -> None:
     assert (check.kind, check.sample, check.joint) == ("dq", 1, 1)
     assert check.worst == 1.5 and not check.ok
     assert check.ratios["tau"] == 0.9 and check.ratios["ddq"] == 0.0
+
+
+def test_drive_torques_within_the_limits() -> None:
+    """With ``drives``, the limits hold for the drive torques (rotor inertia and
+    friction added: what Timor checks). Here a motion timed on the link-side torques
+    would need more than the drives have; the motion timed with them does not."""
+    weak = LIMITS.scaled(torque=0.36)
+    link_only = time_parameterise([PATH[:2]], weak, DT, tau=tau)
+    needed = DRIVES.torques(link_only.tau, link_only.dq, link_only.ddq)
+    assert np.any(np.abs(needed) > weak.torque)
+    tr = time_parameterise([PATH[:2]], weak, DT, tau=tau, drives=DRIVES)
+    drive = DRIVES.torques(ROBOT.rne(tr.q, tr.dq, tr.ddq), tr.dq, tr.ddq)
+    assert np.allclose(drive, tr.tau_drive)
+    assert np.all(np.abs(drive) <= weak.torque * (1 + 1e-9))
+    assert tr.check.ratios["tau"] > 0.9
+    assert tr.duration > link_only.duration
+    with pytest.raises(ModelError, match="drives= needs"):
+        time_parameterise([PATH[:2]], weak, DT, drives=DRIVES)

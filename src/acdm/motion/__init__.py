@@ -3,16 +3,16 @@ collision-free joint paths (OMPL), their time-optimal timing (toppra) and task c
 
 from acdm.motion.cartesian import CartesianPath, ctraj, interpolate_poses, slerp
 from acdm.motion.costs import CostFunction, CostTerm, MotionSamples, parse_cost
-from acdm.motion.drives import drive_torques
+from acdm.motion.drives import Drives, drive_torques, drives_of
 from acdm.motion.limits import LimitCheck, MotionLimits, check_motion
 from acdm.motion.planning import NoPathError, PlannedPath, plan_path, plan_through
 from acdm.motion.simulate import SimulationResult, simulate
 from acdm.motion.timing import TimedTrajectory, TimingError, time_parameterise
 from acdm.motion.trajectory import JointTrajectory, jtraj, quintic, trapezoid
 
-__all__ = ["CartesianPath", "CostFunction", "CostTerm", "JointTrajectory", "LimitCheck",
+__all__ = ["CartesianPath", "CostFunction", "CostTerm", "Drives", "JointTrajectory", "LimitCheck",
            "MotionLimits", "MotionSamples", "NoPathError", "PlannedPath",
            "SimulationResult", "TimedTrajectory", "TimingError", "check_motion", "ctraj",
-           "drive_torques", "interpolate_poses", "jtraj", "parse_cost", "plan_path",
+           "drive_torques", "drives_of", "interpolate_poses", "jtraj", "parse_cost", "plan_path",
            "plan_through", "quintic", "simulate", "slerp", "time_parameterise",
            "trapezoid"]

@@ -40,7 +40,9 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from acdm.errors import ModelError, NotSupportedError
+from acdm.motion.drives import Drives
 from acdm.motion.limits import RTOL, LimitCheck, MotionLimits, check_motion
+from acdm.motion.torque_constraint import friction_bound, torque_constraint
 
 __all__ = ["RETRIES", "Segment", "TimedTrajectory", "TimingError", "time_parameterise"]
 
@@ -91,6 +93,8 @@ class TimedTrajectory:
         dq: ``(N, dof)`` joint speeds (per s); ``ddq``: accelerations (per s²).
         tau: ``(N, dof)`` torques (N·m / N) by the inverse dynamics given, ``None``
             without one.
+        tau_drive: ``(N, dof)`` drive torques (rotor inertia and friction added), with
+            ``drives``; else ``None``.
         dt: The time step, s.
         segments: How each segment was timed, in order.
         check: The samples against every limit (:attr:`LimitCheck.ok` is true).
@@ -101,6 +105,7 @@ class TimedTrajectory:
     dq: F64
     ddq: F64
     tau: F64 | None
+    tau_drive: F64 | None
     dt: float
     segments: tuple[Segment, ...]
     check: LimitCheck
@@ -124,32 +129,6 @@ def _toppra() -> Any:
                                 f"({error})") from None
 
 
-def _torque_constraint(ta: Any, tau: TorqueFn, limit: F64) -> Any:
-    """toppra's joint torque constraint with its coefficients computed from three batched
-    calls of ``tau`` instead of three calls per grid point (toppra's own loop calls
-    ``inv_dyn`` once per point, which costs milliseconds each for acdm's RNEA); the
-    coefficients are toppra's own: ``c = τ(q, 0, 0)``, ``a = τ(q, 0, q') − c``,
-    ``b = τ(q, q', q'') − c``."""
-    base = ta.constraint.JointTorqueConstraint
-    colloc = importlib.import_module("toppra.constraint.linear_constraint")
-
-    class Batched(base):  # type: ignore[misc, valid-type]
-        def compute_constraint_params(self, path: Any, gridpoints: F64) -> Any:
-            p, ps, pss = path.eval(gridpoints), path.evald(gridpoints), path.evaldd(gridpoints)
-            zero = np.zeros_like(p)
-            c = np.asarray(tau(p, zero, zero), dtype=np.float64)
-            a = np.asarray(tau(p, zero, ps), dtype=np.float64) - c
-            b = np.asarray(tau(p, ps, pss), dtype=np.float64) - c
-            dof = p.shape[1]
-            F = np.vstack([np.eye(dof), -np.eye(dof)])
-            g = np.concatenate([self.tau_lim[:, 1], -self.tau_lim[:, 0]])
-            return colloc.canlinear_colloc_to_interpolate(a, b, c, F, g, None, None,
-                                                          gridpoints, identical=True)
-
-    return Batched(tau, np.stack([-limit, limit], axis=1), np.zeros(limit.size),
-                   discretization_scheme=ta.constraint.DiscretizationType.Interpolation)
-
-
 def _sym(limit: F64) -> F64:
     finite = np.where(np.isfinite(limit), limit, _HUGE)
     return np.stack([-finite, finite], axis=1)
@@ -160,21 +139,69 @@ def _chord(waypoints: F64) -> F64:
                                                              axis=1))])
 
 
+@dataclass(frozen=True)
+class _Dynamics:
+    """The inverse dynamics of a timing: ``rigid`` for toppra's coefficients (link side,
+    plus rotor inertia with drives: both linear in ``q̈``), ``total`` for the check."""
+
+    tau: TorqueFn
+    drives: Drives | None
+
+    def rigid(self, q: F64, dq: F64, ddq: F64) -> F64:
+        out = np.asarray(self.tau(q, dq, ddq), dtype=np.float64)
+        if self.drives is not None:
+            out = out + ddq * self.drives.gear_ratio**2 * self.drives.motor_inertia
+        return out
+
+    def total(self, q: F64, dq: F64, ddq: F64) -> tuple[F64, F64 | None]:
+        """Link-side and drive torques (``None`` without drives)."""
+        link = np.asarray(self.tau(q, dq, ddq), dtype=np.float64)
+        if self.drives is None:
+            return link, None
+        return link, self.drives.torques(link, dq, ddq)
+
+
+def _solve(ta: Any, path: Any, use: MotionLimits, dyn: _Dynamics | None) -> Any:
+    """toppra's time-optimal motion along ``path`` (``None`` if there is none)."""
+    constraints = [ta.constraint.JointVelocityConstraint(_sym(use.velocity)),
+                   ta.constraint.JointAccelerationConstraint(_sym(use.acceleration))]
+    if dyn is None or not np.any(np.isfinite(use.torque)):
+        solver = ta.algorithm.TOPPRA(constraints, path, parametrizer="ParametrizeConstAccel")
+        return solver.compute_trajectory(0.0, 0.0)
+    limit = np.where(np.isfinite(use.torque), use.torque, _HUGE)
+    torque = [torque_constraint(dyn.rigid, limit)]
+    drives = dyn.drives
+    if drives is None or not (np.any(drives.coulomb) or np.any(drives.viscous)):
+        solver = ta.algorithm.TOPPRA(constraints + torque, path,
+                                     parametrizer="ParametrizeConstAccel")
+        return solver.compute_trajectory(0.0, 0.0)
+    bound = friction_bound(drives.coulomb, drives.viscous, None, None)
+    solver = ta.algorithm.TOPPRA(constraints + torque + [
+        torque_constraint(dyn.rigid, limit, bound)], path, parametrizer="ParametrizeConstAccel")
+    traj = solver.compute_trajectory(0.0, 0.0)
+    if traj is None or not np.any(drives.viscous):
+        return traj
+    data = solver.problem_data
+    bound = friction_bound(drives.coulomb, drives.viscous, np.asarray(data.gridpoints),
+                           np.asarray(data.sd_vec))
+    solver = ta.algorithm.TOPPRA(constraints + torque + [
+        torque_constraint(dyn.rigid, limit, bound)], path, gridpoints=data.gridpoints,
+        parametrizer="ParametrizeConstAccel")
+    return solver.compute_trajectory(0.0, 0.0)
+
+
+Piece = tuple[F64, F64, F64, F64 | None, F64 | None, int]
+
+
 def _time_piece(ta: Any, waypoints: F64, limits: MotionLimits, dt: float,
-                tau: TorqueFn | None) -> tuple[F64, F64, F64, F64 | None, int]:
-    """Samples ``(q, dq, ddq, tau)`` of one piece from rest to rest (first and last
-    sample included) and the retries it took."""
+                dyn: _Dynamics | None) -> Piece:
+    """Samples ``(q, dq, ddq, tau, tau_drive)`` of one piece from rest to rest (first and
+    last sample included) and the retries it took."""
     s = _chord(waypoints)
     path = ta.SplineInterpolator(s / s[-1], waypoints)
     use = limits
     for attempt in range(RETRIES + 1):
-        constraints = [ta.constraint.JointVelocityConstraint(_sym(use.velocity)),
-                       ta.constraint.JointAccelerationConstraint(_sym(use.acceleration))]
-        if tau is not None and np.any(np.isfinite(use.torque)):
-            constraints.append(_torque_constraint(ta, tau, np.where(
-                np.isfinite(use.torque), use.torque, _HUGE)))
-        solver = ta.algorithm.TOPPRA(constraints, path, parametrizer="ParametrizeConstAccel")
-        traj = solver.compute_trajectory(0.0, 0.0)
+        traj = _solve(ta, path, use, dyn)
         if traj is None:
             raise TimingError("toppra found no motion within the limits along the path "
                               f"from {waypoints[0].tolist()} to {waypoints[-1].tolist()} "
@@ -191,14 +218,14 @@ def _time_piece(ta: Any, waypoints: F64, limits: MotionLimits, dt: float,
         dq = np.asarray(traj(local, 1), dtype=np.float64) * k
         ddq = np.asarray(traj(local, 2), dtype=np.float64) * k * k
         q[0], q[-1], dq[0], dq[-1] = waypoints[0], waypoints[-1], 0.0, 0.0
-        torques = None if tau is None else np.asarray(tau(q, dq, ddq), dtype=np.float64)
-        check = check_motion(limits, q, dq, ddq, torques)
+        link, drive = (None, None) if dyn is None else dyn.total(q, dq, ddq)
+        check = check_motion(limits, q, dq, ddq, drive if drive is not None else link)
         over = {kind: r for kind, r in check.ratios.items() if kind != "q" and r > 1 + RTOL}
         if not over:
             # at rest at both ends: q̈ = 0 there too (the arrival's deceleration was
             # checked above), as a CoBRA pause starting here needs (q̇ = q̈ = 0)
             ddq[0], ddq[-1] = 0.0, 0.0
-            return q, dq, ddq, torques, attempt
+            return q, dq, ddq, link, drive, attempt
         use = use.scaled(*(1 / over.get(kind, 1.0) * (0.999 if kind in over else 1.0)
                            for kind in ("dq", "ddq", "tau")))
     raise TimingError(f"samples exceed the limits after {RETRIES} retries (worst "
@@ -248,7 +275,8 @@ def _pieces(waypoints: F64, limits: MotionLimits, is_free: IsFree | None,
 
 
 def time_parameterise(segments: Sequence[ArrayLike], limits: MotionLimits, dt: float, *,
-                      tau: TorqueFn | None = None, is_free: IsFree | None = None,
+                      tau: TorqueFn | None = None, drives: Drives | None = None,
+                      is_free: IsFree | None = None,
                       max_step: float = 0.01,
                       pauses: float | Sequence[float] = 0.0) -> TimedTrajectory:
     """Time ``segments`` one after the other, at rest at each segment's end.
@@ -260,6 +288,9 @@ def time_parameterise(segments: Sequence[ArrayLike], limits: MotionLimits, dt: f
         dt: The time step, s (a CoBRA task's ``timeStepSize``).
         tau: Inverse dynamics ``tau(q, dq, ddq) -> (N, dof)`` on ``(N, dof)`` arrays, for
             the torque limits (``None``: torques neither limited nor reported).
+        drives: With ``tau``: the torque limits hold for the drive torques
+            (:class:`acdm.motion.drives.Drives`: ``tau`` plus rotor inertia and friction,
+            what Timor checks), not the link-side ones.
         is_free: ``is_free(q) -> bool``; when given, a segment with corners may be
             smoothed into a spline that is checked free at ``max_step``.
         max_step: Largest joint step between checked configurations (rad / unit).
@@ -289,7 +320,10 @@ def time_parameterise(segments: Sequence[ArrayLike], limits: MotionLimits, dt: f
         if i and not np.allclose(w[0], segs[i - 1][-1], rtol=0, atol=1e-9):
             raise ModelError(f"segment {i} starts at {w[0].tolist()}, not where segment "
                              f"{i - 1} ends ({segs[i - 1][-1].tolist()})")
+    if drives is not None and tau is None:
+        raise ModelError("drives= needs the inverse dynamics tau=")
     ta = _toppra()
+    dyn = None if tau is None else _Dynamics(tau, drives)
     parts: list[tuple[F64, F64, F64, F64 | None]] = [
         (segs[0][:1], np.zeros((1, limits.dof)), np.zeros((1, limits.dof)), None)]
     done: list[Segment] = []
@@ -298,7 +332,7 @@ def time_parameterise(segments: Sequence[ArrayLike], limits: MotionLimits, dt: f
         kind, pieces = _pieces(w, limits, is_free, max_step)
         start, retries = count - 1, 0
         for piece in pieces:
-            q, dq, ddq, torques, r = _time_piece(ta, piece, limits, dt, tau)
+            q, dq, ddq, _, _, r = _time_piece(ta, piece, limits, dt, dyn)
             retries += r
             parts.append((q[1:], dq[1:], ddq[1:], None))
             count += len(q) - 1
@@ -311,10 +345,10 @@ def time_parameterise(segments: Sequence[ArrayLike], limits: MotionLimits, dt: f
     q = np.concatenate([p[0] for p in parts])
     dq = np.concatenate([p[1] for p in parts])
     ddq = np.concatenate([p[2] for p in parts])
-    torques = None if tau is None else np.asarray(tau(q, dq, ddq), dtype=np.float64)
-    check = check_motion(limits, q, dq, ddq, torques)
+    link, drive = (None, None) if dyn is None else dyn.total(q, dq, ddq)
+    check = check_motion(limits, q, dq, ddq, drive if drive is not None else link)
     if not check.ok:
         raise TimingError(f"sample {check.sample} exceeds the {check.kind} limit of joint "
                           f"{check.joint} ({check.worst:.6g} of it)")
     times: F64 = np.arange(len(q), dtype=np.float64) * float(dt)
-    return TimedTrajectory(times, q, dq, ddq, torques, float(dt), tuple(done), check)
+    return TimedTrajectory(times, q, dq, ddq, link, drive, float(dt), tuple(done), check)
