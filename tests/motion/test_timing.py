@@ -9,6 +9,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 import acdm
 from acdm.dynamics import rne
@@ -33,14 +35,16 @@ def tau(q: np.ndarray, dq: np.ndarray, ddq: np.ndarray) -> np.ndarray:
 
 
 def trapezoid_time(waypoints: np.ndarray, limits: MotionLimits) -> float:
-    """Stop at every waypoint; per straight piece the slowest joint's trapezoid (or
-    triangle) at its speed and acceleration limits."""
+    """Stop at every waypoint; along each straight piece ``q = a + s·(b − a)`` a
+    trapezoid (or triangle) in ``s`` whose speed and acceleration are the largest every
+    joint allows — all joints synchronised, which is the fastest motion along a line."""
     total = 0.0
     for a, b in itertools.pairwise(waypoints):
-        d, v, acc = np.abs(b - a), limits.velocity, limits.acceleration
-        full = d >= v**2 / acc
-        times = np.where(full, d / v + v / acc, 2 * np.sqrt(d / acc))
-        total += float(times.max())
+        d = np.abs(b - a)
+        moving = d > 0
+        v = float(np.min(limits.velocity[moving] / d[moving]))
+        acc = float(np.min(limits.acceleration[moving] / d[moving]))
+        total += 1 / v + v / acc if v * v / acc <= 1 else 2 * np.sqrt(1 / acc)
     return total
 
 
@@ -174,3 +178,55 @@ def test_drive_torques_within_the_limits() -> None:
     assert tr.duration > link_only.duration
     with pytest.raises(ModelError, match="drives= needs"):
         time_parameterise([PATH[:2]], weak, DT, drives=DRIVES)
+
+
+def test_spline_checked_by_segment_free() -> None:
+    """With ``segment_free``, the spline's chords are checked by it: refused -> corners."""
+    chords: list[float] = []
+
+    def refuse(a: np.ndarray, b: np.ndarray) -> bool:
+        chords.append(float(np.abs(b - a).max()))
+        return False
+
+    tr = time_parameterise([PATH], LIMITS, DT, is_free=lambda q: True, segment_free=refuse,
+                           max_step=0.05)
+    assert tr.segments[0].path == "corners" and chords and max(chords) <= 0.05
+    ok = time_parameterise([PATH], LIMITS, DT, is_free=lambda q: True,
+                           segment_free=lambda a, b: True)
+    assert ok.segments[0].path == "spline"
+
+
+@settings(max_examples=20)
+@given(st.lists(st.floats(-2.5, 2.5), min_size=4, max_size=4),
+       st.lists(st.floats(-2.5, 2.5), min_size=4, max_size=4),
+       st.floats(0.2, 3.0), st.floats(0.5, 10.0), st.sampled_from([0.004, 0.01, 0.05]))
+def test_straight_moves_within_limits(a: list[float], b: list[float], v: float, acc: float,
+                                      dt: float) -> None:
+    """Any straight move of a 2-joint toy: on the grid, within the limits at every
+    sample, from rest to rest, and within 1 % (plus one step) of the fastest motion along
+    a line, the synchronised trapezoid (toppra's grid costs a few tenths of a percent)."""
+    qa, qb = np.array(a[:2]), np.array(b[:2])
+    if np.abs(qb - qa).max() < 1e-3:
+        return
+    limits = MotionLimits.of([-3, -3], [3, 3], velocity=[v, 2 * v], acceleration=[acc, acc])
+    tr = time_parameterise([np.stack([qa, qb])], limits, dt)
+    assert tr.check.ok
+    assert np.all(np.abs(tr.dq) <= limits.velocity * (1 + 1e-9))
+    assert np.all(np.abs(tr.ddq) <= limits.acceleration * (1 + 1e-9))
+    assert np.allclose(tr.q[[0, -1]], [qa, qb], rtol=0, atol=1e-12)
+    assert not tr.dq[[0, -1]].any()
+    assert tr.duration <= 1.01 * trapezoid_time(np.stack([qa, qb]), limits) + dt
+
+
+def test_a_piece_over_a_limit_is_timed_again(monkeypatch: pytest.MonkeyPatch) -> None:
+    """toppra's samples come within 0.5 % of the speed limit; demanding 0.5 % of margin
+    makes every piece go over once, and the retry lowers the limit by the excess."""
+    import acdm.motion.timing as timing
+
+    monkeypatch.setattr(timing, "RTOL", -0.005)
+    tr = time_parameterise([PATH], LIMITS, DT)
+    assert all(seg.retries >= 1 for seg in tr.segments)
+    assert tr.check.ratios["dq"] <= 0.995 and tr.check.ratios["ddq"] <= 0.995
+    monkeypatch.setattr(timing, "RETRIES", 0)
+    with pytest.raises(TimingError, match="after 0 retries"):
+        time_parameterise([PATH], LIMITS, DT)

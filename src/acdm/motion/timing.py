@@ -31,6 +31,7 @@ with that limit lowered by the excess (up to :data:`RETRIES` times).
 from __future__ import annotations
 
 import importlib
+import itertools
 import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
@@ -49,6 +50,7 @@ __all__ = ["RETRIES", "Segment", "TimedTrajectory", "TimingError", "time_paramet
 F64 = NDArray[np.float64]
 TorqueFn = Callable[[F64, F64, F64], F64]
 IsFree = Callable[[F64], bool]
+SegmentFree = Callable[[F64, F64], bool]
 
 #: How often a piece is timed again with lowered limits when a sample exceeds one.
 RETRIES = 6
@@ -161,31 +163,44 @@ class _Dynamics:
         return link, self.drives.torques(link, dq, ddq)
 
 
+def _gridpoints(ta: Any, path: Any) -> F64:
+    """toppra's grid for ``path`` (``s ∈ [0, 1]``), refined geometrically towards both
+    ends: a motion from rest speeds up within the first grid interval, and a ramp
+    shorter than one interval (a fast joint with a low speed limit) would otherwise be
+    stretched over it, costing up to a few percent of the duration."""
+    grid = np.asarray(ta.interpolator.propose_gridpoints(path), dtype=np.float64)
+    ends = np.geomspace(1e-5, grid[1], 12)[:-1]
+    out: F64 = np.unique(np.concatenate([grid, ends, 1.0 - ends]))
+    return out
+
+
 def _solve(ta: Any, path: Any, use: MotionLimits, dyn: _Dynamics | None) -> Any:
     """toppra's time-optimal motion along ``path`` (``None`` if there is none)."""
+    grid = _gridpoints(ta, path)
     constraints = [ta.constraint.JointVelocityConstraint(_sym(use.velocity)),
                    ta.constraint.JointAccelerationConstraint(_sym(use.acceleration))]
     if dyn is None or not np.any(np.isfinite(use.torque)):
-        solver = ta.algorithm.TOPPRA(constraints, path, parametrizer="ParametrizeConstAccel")
+        solver = ta.algorithm.TOPPRA(constraints, path, gridpoints=grid,
+                                     parametrizer="ParametrizeConstAccel")
         return solver.compute_trajectory(0.0, 0.0)
     limit = np.where(np.isfinite(use.torque), use.torque, _HUGE)
     torque = [torque_constraint(dyn.rigid, limit)]
     drives = dyn.drives
     if drives is None or not (np.any(drives.coulomb) or np.any(drives.viscous)):
-        solver = ta.algorithm.TOPPRA(constraints + torque, path,
+        solver = ta.algorithm.TOPPRA(constraints + torque, path, gridpoints=grid,
                                      parametrizer="ParametrizeConstAccel")
         return solver.compute_trajectory(0.0, 0.0)
     bound = friction_bound(drives.coulomb, drives.viscous, None, None)
     solver = ta.algorithm.TOPPRA(constraints + torque + [
-        torque_constraint(dyn.rigid, limit, bound)], path, parametrizer="ParametrizeConstAccel")
+        torque_constraint(dyn.rigid, limit, bound)], path, gridpoints=grid,
+        parametrizer="ParametrizeConstAccel")
     traj = solver.compute_trajectory(0.0, 0.0)
     if traj is None or not np.any(drives.viscous):
         return traj
     data = solver.problem_data
-    bound = friction_bound(drives.coulomb, drives.viscous, np.asarray(data.gridpoints),
-                           np.asarray(data.sd_vec))
+    bound = friction_bound(drives.coulomb, drives.viscous, grid, np.asarray(data.sd_vec))
     solver = ta.algorithm.TOPPRA(constraints + torque + [
-        torque_constraint(dyn.rigid, limit, bound)], path, gridpoints=data.gridpoints,
+        torque_constraint(dyn.rigid, limit, bound)], path, gridpoints=grid,
         parametrizer="ParametrizeConstAccel")
     return solver.compute_trajectory(0.0, 0.0)
 
@@ -226,7 +241,8 @@ def _time_piece(ta: Any, waypoints: F64, limits: MotionLimits, dt: float,
             # checked above), as a CoBRA pause starting here needs (q̇ = q̈ = 0)
             ddq[0], ddq[-1] = 0.0, 0.0
             return q, dq, ddq, link, drive, attempt
-        use = use.scaled(*(1 / over.get(kind, 1.0) * (0.999 if kind in over else 1.0)
+        # lower each limit gone over by its excess over what is allowed, and a little
+        use = use.scaled(*((1 + RTOL) / over[kind] * 0.999 if kind in over else 1.0
                            for kind in ("dq", "ddq", "tau")))
     raise TimingError(f"samples exceed the limits after {RETRIES} retries (worst "
                       f"{check.kind} at {check.worst:.4g} of its limit) along the path from "
@@ -234,7 +250,7 @@ def _time_piece(ta: Any, waypoints: F64, limits: MotionLimits, dt: float,
 
 
 def _spline_free(waypoints: F64, limits: MotionLimits, is_free: IsFree,
-                 max_step: float) -> bool:
+                 segment_free: SegmentFree | None, max_step: float) -> bool:
     """Whether the cubic spline through ``waypoints`` stays free and in range."""
     from scipy.interpolate import CubicSpline
 
@@ -248,6 +264,8 @@ def _spline_free(waypoints: F64, limits: MotionLimits, is_free: IsFree,
         n *= 2
     if np.any(q < limits.lower) or np.any(q > limits.upper):
         return False
+    if segment_free is not None:   # the chords between points max_step apart
+        return all(segment_free(a, b) for a, b in itertools.pairwise(q))
     return all(is_free(row) for row in q)
 
 
@@ -259,7 +277,7 @@ def _densified(waypoints: F64) -> F64:
 
 
 def _pieces(waypoints: F64, limits: MotionLimits, is_free: IsFree | None,
-            max_step: float) -> tuple[str, list[F64]]:
+            segment_free: SegmentFree | None, max_step: float) -> tuple[str, list[F64]]:
     keep = np.concatenate([[True], np.any(np.diff(waypoints, axis=0) != 0, axis=1)])
     w = waypoints[keep]
     if len(w) < 2:
@@ -267,7 +285,7 @@ def _pieces(waypoints: F64, limits: MotionLimits, is_free: IsFree | None,
     if len(w) == 2 or is_free is None:
         return ("straight" if len(w) == 2 else "corners"), [w[i:i + 2] for i in range(len(w) - 1)]
     for _ in range(3):
-        if _spline_free(w, limits, is_free, max_step):
+        if _spline_free(w, limits, is_free, segment_free, max_step):
             return "spline", [w]
         w = _densified(w)
     w = waypoints[keep]
@@ -277,6 +295,7 @@ def _pieces(waypoints: F64, limits: MotionLimits, is_free: IsFree | None,
 def time_parameterise(segments: Sequence[ArrayLike], limits: MotionLimits, dt: float, *,
                       tau: TorqueFn | None = None, drives: Drives | None = None,
                       is_free: IsFree | None = None,
+                      segment_free: SegmentFree | None = None,
                       max_step: float = 0.01,
                       pauses: float | Sequence[float] = 0.0) -> TimedTrajectory:
     """Time ``segments`` one after the other, at rest at each segment's end.
@@ -293,6 +312,8 @@ def time_parameterise(segments: Sequence[ArrayLike], limits: MotionLimits, dt: f
             what Timor checks), not the link-side ones.
         is_free: ``is_free(q) -> bool``; when given, a segment with corners may be
             smoothed into a spline that is checked free at ``max_step``.
+        segment_free: ``segment_free(qa, qb) -> bool`` (a swept check); with
+            ``is_free``, the spline is checked by it on chords ``max_step`` long instead.
         max_step: Largest joint step between checked configurations (rad / unit).
         pauses: Seconds to stand still at the end of each segment (one for all, or one
             per segment), rounded up to whole time steps.
@@ -329,7 +350,7 @@ def time_parameterise(segments: Sequence[ArrayLike], limits: MotionLimits, dt: f
     done: list[Segment] = []
     count = 1
     for i, w in enumerate(segs):
-        kind, pieces = _pieces(w, limits, is_free, max_step)
+        kind, pieces = _pieces(w, limits, is_free, segment_free, max_step)
         start, retries = count - 1, 0
         for piece in pieces:
             q, dq, ddq, _, _, r = _time_piece(ta, piece, limits, dt, dyn)
