@@ -13,7 +13,7 @@ from acdm.description.obstacles import Obstacle
 from acdm.dynamics import rne
 from acdm.motion import MotionLimits, MotionSamples, parse_cost, plan_through, time_parameterise
 from acdm.motion.drives import drives_of
-from acdm.motion.planning import segment_is_free
+from acdm.motion.planning import collision_free, segment_is_free
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -28,11 +28,7 @@ def test_goals_around_a_pillar_planned_timed_and_costed() -> None:
     grown = robot.collision_model((_pillar(15.0),))
     real = robot.collision_model((_pillar(0.0),))
 
-    def free(q: np.ndarray) -> bool:
-        return not grown.collides_one(np.ascontiguousarray(q, dtype=np.float64))
-
-    def free_real(q: np.ndarray) -> bool:
-        return not real.collides_one(np.ascontiguousarray(q, dtype=np.float64))
+    free, free_real = collision_free(grown), collision_free(real)
 
     goals = np.array([[-1.2, 1.2, 0.0, 0.8, 0.0, 0.5], [1.2, 1.2, 0.0, 0.8, 0.0, 0.5],
                       [0.0, 0.3, 0.0, 0.3, 0.0, 0.0]])

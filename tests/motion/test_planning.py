@@ -16,7 +16,13 @@ import acdm
 from acdm.catalog.parts import Shape, translation
 from acdm.description.obstacles import Obstacle
 from acdm.errors import ModelError
-from acdm.motion.planning import NoPathError, plan_path, plan_through, segment_is_free
+from acdm.motion.planning import (
+    NoPathError,
+    collision_free,
+    plan_path,
+    plan_through,
+    segment_is_free,
+)
 
 ROOT = Path(__file__).resolve().parents[2]
 BOX2 = ([-np.pi, -np.pi], [np.pi, np.pi])
@@ -152,11 +158,7 @@ def test_improv_arm_around_a_pillar() -> None:
     grown = robot.collision_model((_improv_box(15.0),))
     real = robot.collision_model((_improv_box(0.0),))
 
-    def free(q: np.ndarray) -> bool:
-        return not grown.collides_one(np.ascontiguousarray(q, dtype=np.float64))
-
-    def free_real(q: np.ndarray) -> bool:
-        return not real.collides_one(np.ascontiguousarray(q, dtype=np.float64))
+    free, free_real = collision_free(grown), collision_free(real)
 
     qa = np.array([-1.2, 1.2, 0.0, 0.8, 0.0, 0.5])
     qb = np.array([1.2, 1.2, 0.0, 0.8, 0.0, 0.5])

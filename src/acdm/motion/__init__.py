@@ -5,14 +5,14 @@ from acdm.motion.cartesian import CartesianPath, ctraj, interpolate_poses, slerp
 from acdm.motion.costs import CostFunction, CostTerm, MotionSamples, parse_cost
 from acdm.motion.drives import Drives, drive_torques, drives_of
 from acdm.motion.limits import LimitCheck, MotionLimits, check_motion
-from acdm.motion.planning import NoPathError, PlannedPath, plan_path, plan_through
+from acdm.motion.planning import NoPathError, PlannedPath, collision_free, plan_path, plan_through
 from acdm.motion.simulate import SimulationResult, simulate
 from acdm.motion.timing import TimedTrajectory, TimingError, time_parameterise
 from acdm.motion.trajectory import JointTrajectory, jtraj, quintic, trapezoid
 
 __all__ = ["CartesianPath", "CostFunction", "CostTerm", "Drives", "JointTrajectory", "LimitCheck",
            "MotionLimits", "MotionSamples", "NoPathError", "PlannedPath",
-           "SimulationResult", "TimedTrajectory", "TimingError", "check_motion", "ctraj",
+           "SimulationResult", "TimedTrajectory", "TimingError", "check_motion", "collision_free", "ctraj",
            "drive_torques", "drives_of", "interpolate_poses", "jtraj", "parse_cost", "plan_path",
            "plan_through", "quintic", "simulate", "slerp", "time_parameterise",
            "trapezoid"]

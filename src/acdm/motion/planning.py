@@ -42,15 +42,18 @@ import math
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from acdm.errors import ModelError, NotSupportedError
 
-__all__ = ["PLANNERS", "NoPathError", "PlannedPath", "plan_path", "plan_through",
-           "segment_is_free"]
+if TYPE_CHECKING:
+    from acdm.collision import CollisionModel
+
+__all__ = ["PLANNERS", "NoPathError", "PlannedPath", "collision_free", "plan_path",
+           "plan_through", "segment_is_free"]
 
 F64 = NDArray[np.float64]
 IsFree = Callable[[F64], bool]
@@ -130,6 +133,16 @@ def segment_is_free(qa: ArrayLike, qb: ArrayLike, is_free: IsFree,
         return False
     order = _bisection_order(n)
     return all(is_free(a + (b - a) * (k / n)) for k in order)
+
+
+def collision_free(model: CollisionModel) -> IsFree:
+    """``is_free`` of a collision model (``robot.collision_model(obstacles)``): no self
+    collision (the model's adjacent rule) and no obstacle hit at ``q``."""
+
+    def free(q: F64) -> bool:
+        return not model.collides_one(np.ascontiguousarray(q, dtype=np.float64))
+
+    return free
 
 
 def _bisection_order(n: int) -> list[int]:
