@@ -11,8 +11,7 @@ from acdm.motion.timing import TimedTrajectory, TimingError, time_parameterise
 from acdm.motion.trajectory import JointTrajectory, jtraj, quintic, trapezoid
 
 __all__ = ["CartesianPath", "CostFunction", "CostTerm", "Drives", "JointTrajectory", "LimitCheck",
-           "MotionLimits", "MotionSamples", "NoPathError", "PlannedPath",
-           "SimulationResult", "TimedTrajectory", "TimingError", "check_motion", "collision_free", "ctraj",
+           "MotionLimits", "MotionSamples", "NoPathError", "PlannedPath", "SimulationResult",
+           "TimedTrajectory", "TimingError", "check_motion", "collision_free", "ctraj",
            "drive_torques", "drives_of", "interpolate_poses", "jtraj", "parse_cost", "plan_path",
-           "plan_through", "quintic", "simulate", "slerp", "time_parameterise",
-           "trapezoid"]
+           "plan_through", "quintic", "simulate", "slerp", "time_parameterise", "trapezoid"]
