@@ -230,3 +230,9 @@ def test_a_piece_over_a_limit_is_timed_again(monkeypatch: pytest.MonkeyPatch) ->
     monkeypatch.setattr(timing, "RETRIES", 0)
     with pytest.raises(TimingError, match="after 0 retries"):
         time_parameterise([PATH], LIMITS, DT)
+
+
+def test_joints_without_speed_or_acceleration_limits() -> None:
+    limits = MotionLimits.of([-1, -1], [1, 1], velocity=[1.0, np.inf])
+    with pytest.raises(ModelError, match=r"joint\(s\) \[1\] have neither"):
+        time_parameterise([[[0, 0], [0.5, 0.5]]], limits, DT)

@@ -212,8 +212,7 @@ def _time_piece(ta: Any, waypoints: F64, limits: MotionLimits, dt: float,
                 dyn: _Dynamics | None) -> Piece:
     """Samples ``(q, dq, ddq, tau, tau_drive)`` of one piece from rest to rest (first and
     last sample included) and the retries it took."""
-    s = _chord(waypoints)
-    path = ta.SplineInterpolator(s / s[-1], waypoints)
+    path = _spline_path(ta, waypoints)
     use = limits
     for attempt in range(RETRIES + 1):
         traj = _solve(ta, path, use, dyn)
@@ -249,19 +248,25 @@ def _time_piece(ta: Any, waypoints: F64, limits: MotionLimits, dt: float,
                       f"{waypoints[0].tolist()} to {waypoints[-1].tolist()}")
 
 
-def _spline_free(waypoints: F64, limits: MotionLimits, is_free: IsFree,
-                 segment_free: SegmentFree | None, max_step: float) -> bool:
-    """Whether the cubic spline through ``waypoints`` stays free and in range."""
-    from scipy.interpolate import CubicSpline
-
+def _spline_path(ta: Any, waypoints: F64) -> Any:
+    """toppra's cubic spline through ``waypoints``, ``s ∈ [0, 1]`` by chord length."""
     s = _chord(waypoints)
-    spline = CubicSpline(s / s[-1], waypoints)
-    n = max(2, math.ceil(s[-1] / max_step) * 2)
-    while True:
-        q = spline(np.linspace(0.0, 1.0, n + 1))
-        if float(np.max(np.abs(np.diff(q, axis=0)))) <= max_step or n > 1_000_000:
-            break
+    return ta.SplineInterpolator(s / s[-1], waypoints)
+
+
+def _spline_free(ta: Any, waypoints: F64, limits: MotionLimits, is_free: IsFree,
+                 segment_free: SegmentFree | None, max_step: float) -> bool:
+    """Whether the spline that will be timed stays free and in range, checked at
+    configurations at most ``max_step`` apart (``False`` when it would take more than a
+    million)."""
+    path = _spline_path(ta, waypoints)
+    n = max(2, math.ceil(_chord(waypoints)[-1] / max_step) * 2)
+    q = np.asarray(path(np.linspace(0.0, 1.0, n + 1)), dtype=np.float64)
+    while float(np.max(np.abs(np.diff(q, axis=0)))) > max_step:
         n *= 2
+        if n > 1_000_000:
+            return False
+        q = np.asarray(path(np.linspace(0.0, 1.0, n + 1)), dtype=np.float64)
     if np.any(q < limits.lower) or np.any(q > limits.upper):
         return False
     if segment_free is not None:   # the chords between points max_step apart
@@ -276,7 +281,7 @@ def _densified(waypoints: F64) -> F64:
     return out
 
 
-def _pieces(waypoints: F64, limits: MotionLimits, is_free: IsFree | None,
+def _pieces(ta: Any, waypoints: F64, limits: MotionLimits, is_free: IsFree | None,
             segment_free: SegmentFree | None, max_step: float) -> tuple[str, list[F64]]:
     keep = np.concatenate([[True], np.any(np.diff(waypoints, axis=0) != 0, axis=1)])
     w = waypoints[keep]
@@ -285,7 +290,7 @@ def _pieces(waypoints: F64, limits: MotionLimits, is_free: IsFree | None,
     if len(w) == 2 or is_free is None:
         return ("straight" if len(w) == 2 else "corners"), [w[i:i + 2] for i in range(len(w) - 1)]
     for _ in range(3):
-        if _spline_free(w, limits, is_free, segment_free, max_step):
+        if _spline_free(ta, w, limits, is_free, segment_free, max_step):
             return "spline", [w]
         w = _densified(w)
     w = waypoints[keep]
@@ -343,6 +348,11 @@ def time_parameterise(segments: Sequence[ArrayLike], limits: MotionLimits, dt: f
                              f"{i - 1} ends ({segs[i - 1][-1].tolist()})")
     if drives is not None and tau is None:
         raise ModelError("drives= needs the inverse dynamics tau=")
+    unlimited = np.flatnonzero(~(np.isfinite(limits.velocity)
+                                 | np.isfinite(limits.acceleration)))
+    if unlimited.size:
+        raise ModelError(f"joint(s) {unlimited.tolist()} have neither a speed nor an "
+                         "acceleration limit: a time-optimal motion would be instantaneous")
     ta = _toppra()
     dyn = None if tau is None else _Dynamics(tau, drives)
     parts: list[tuple[F64, F64, F64, F64 | None]] = [
@@ -350,7 +360,7 @@ def time_parameterise(segments: Sequence[ArrayLike], limits: MotionLimits, dt: f
     done: list[Segment] = []
     count = 1
     for i, w in enumerate(segs):
-        kind, pieces = _pieces(w, limits, is_free, segment_free, max_step)
+        kind, pieces = _pieces(ta, w, limits, is_free, segment_free, max_step)
         start, retries = count - 1, 0
         for piece in pieces:
             q, dq, ddq, _, _, r = _time_piece(ta, piece, limits, dt, dyn)
