@@ -32,7 +32,7 @@ def test_quintic(q0: np.ndarray, q1: np.ndarray) -> None:
     assert np.all(tr.qd[[0, -1]] == 0) and np.all(tr.qdd[[0, -1]] == 0)
     ratio = np.abs(tr.qd) / VMAX
     assert ratio.max() <= 1 + 1e-12
-    if np.any(q0 != q1):
+    if np.any(np.abs(q1 - q0) >= np.finfo(np.float64).tiny):  # a subnormal move is none
         # the slowest joint reaches its limit: the peak at T/2 is at most half a sample
         # spacing e = 1/(2(N−1)) (in τ) from a sample, where ṡ ≥ (15/8)(1 − 8e²)
         assert ratio.max() >= 1 - 2 / (len(tr) - 1) ** 2 - 1e-12
@@ -60,7 +60,7 @@ def test_trapezoidal(q0: np.ndarray, q1: np.ndarray, accel: float | None) -> Non
     assert np.all(np.abs(tr.qdd) <= amax * (1 + 1e-9))
     lo, hi = np.minimum(q0, q1), np.maximum(q0, q1)
     assert np.all(tr.q >= lo - 1e-9) and np.all(tr.q <= hi + 1e-9)
-    if np.any(q0 != q1):
+    if np.any(np.abs(q1 - q0) >= np.finfo(np.float64).tiny):  # a subnormal move is none
         assert tr.duration == pytest.approx(ROBOT.fastest_time(q0, q1, "trapezoidal", accel))
         dt = np.diff(tr.t).max()  # q̇ piecewise linear: exact but where q̈ jumps
         _derivative_consistent(tr, 1e-12 + dt**2 * np.abs(tr.qdd).max() / 2)
@@ -122,3 +122,14 @@ def test_displacement_joint_units() -> None:
 def test_jtraj_function_directly() -> None:
     tr = jtraj(ROBOT.limits, np.zeros(6), np.full(6, 0.5), rate=50, duration=2.0)
     assert tr.duration == 2.0 and len(tr) == 101
+
+
+@pytest.mark.parametrize("profile", ["quintic", "trapezoidal"])
+def test_a_subnormal_move_is_no_move(profile: str) -> None:
+    """A joint move below the smallest normal float (2.2e-308) has too few significant
+    bits to time; it does not move (it used to give 0-s times or 4 % too much
+    acceleration from rounding)."""
+    q1 = np.array([0.0, 0.0, 0.0, 0.0, 0.0, 5e-324])
+    tr = ROBOT.jtraj(np.zeros(6), q1, profile=profile, accel=1.125)
+    assert tr.duration == 0.0 and len(tr) == 1
+    assert ROBOT.fastest_time(np.zeros(6), q1, profile) == 0.0

@@ -83,6 +83,9 @@ def _delta(limits: Sequence[JointLimit], q0: ArrayLike, q1: ArrayLike) -> F64:
         raise ModelError(f"start and goal must be {n} finite joint values each, got shapes "
                          f"{a.shape} and {b.shape}")
     delta: F64 = np.abs(b - a)
+    # a subnormal move (below 2.2e-308) has too few significant bits for any timing
+    # formula (its square roots underflow to 0): it does not move
+    delta[delta < np.finfo(np.float64).tiny] = 0.0
     return delta
 
 

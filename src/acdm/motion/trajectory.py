@@ -179,6 +179,7 @@ def jtraj(limits: Sequence[JointLimit], q0: ArrayLike, q1: ArrayLike, *,
     if not (math.isfinite(T) and T >= 0):
         raise ModelError(f"duration must be a finite number of seconds >= 0, got {duration!r}")
     delta = b - a
+    delta[np.abs(delta) < np.finfo(np.float64).tiny] = 0.0   # subnormal: no move (speed.py)
     if T == 0 and np.any(delta != 0):
         raise ModelError("a duration of 0 s cannot move the joints; give a positive duration")
     t = sample_times(T, rate)
