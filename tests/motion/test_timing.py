@@ -236,3 +236,13 @@ def test_joints_without_speed_or_acceleration_limits() -> None:
     limits = MotionLimits.of([-1, -1], [1, 1], velocity=[1.0, np.inf])
     with pytest.raises(ModelError, match=r"joint\(s\) \[1\] have neither"):
         time_parameterise([[[0, 0], [0.5, 0.5]]], limits, DT)
+
+
+def test_spline_leaving_the_joint_range_is_refused() -> None:
+    """The spline through these waypoints overshoots joint 0's upper limit (to about
+    1.065 > 1): the motion takes the corners and stays in range."""
+    waypoints = np.array([[0.0, 0.0], [0.99, 0.1], [0.0, 1.5]])
+    limits = MotionLimits.of([-1, -1], [1, 2], velocity=[1, 1], acceleration=[2, 2])
+    tr = time_parameterise([waypoints], limits, DT, is_free=lambda q: True)
+    assert tr.segments[0].path == "corners"
+    assert tr.q[:, 0].max() == pytest.approx(0.99)
