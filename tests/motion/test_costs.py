@@ -114,3 +114,15 @@ def test_descriptor_round_trip(terms: list[tuple[str, float]]) -> None:
 def test_drive_torques_shapes() -> None:
     with pytest.raises(ModelError, match="one shape"):
         drive_torques(np.zeros((2, 3)), np.zeros((2, 3)), np.zeros((3, 3)))
+
+
+@given(st.one_of(st.text(max_size=30), st.text(
+    alphabet=st.sampled_from(list("cyqDistmehEnrgJ_0123456789.,+-* eE()")), max_size=30)))
+def test_any_text_parses_or_is_a_parse_error(text: str) -> None:
+    """Whatever the text, a cost function or a ParseError with a column in the text."""
+    try:
+        cost = parse_cost(text)
+    except ParseError as error:
+        assert error.column is not None and 1 <= error.column <= len(text) + 1
+    else:
+        assert all(t.name in COSTS for t in cost.terms)
