@@ -21,8 +21,8 @@ Randomness: OMPL's global seed is set from ``seed`` before the planner's objects
 made, so a search that ends before its time budget repeats exactly for the same seed
 (RRT-Connect, RRT and KPIECE1 stop at their first path). A search stopped by the budget
 depends on the machine's speed, RRT* and BIT* search until the budget ends, and PRM
-looks for a path in a second thread (OMPL cannot make those repeatable). The seed is global: plan in one thread at a time.
-OMPL is imported when first needed (``pip install ompl``).
+looks for a path in a second thread (OMPL cannot make those repeatable). The seed is
+global: plan in one thread at a time. OMPL is imported when first needed (``pip install ompl``).
 
 A discrete check can cut an obstacle's corner by up to about ``max_step`` between two
 checked configurations; plan against obstacles grown by that much (here the wall is grown
