@@ -48,7 +48,7 @@ def test_user_catalog_is_carried(tmp_path: Path) -> None:
     ("modules:\n  Type9: 2\n", ":2:3: modules.Type9", "did you mean 'Type3'"),
     ("modules:\n  Type1: {count: 2, surfaces: [7]}\n", ":2:", "valid codes: 1, 2, 3, 4, 5"),
     ("modules:\n  Type1: -1\n", ":2:", "count must be ≥ 0"),
-    ("modules: {Type1: 2}\ndof: 3\n", ":2:", "has 2 joint modules but dof asks for at least 3"),
+    ("modules: {Type1: 2}\ndof: 3\n", ":2:", "has 2 joints but dof asks for at least 3"),
     ("modules: {Type1: 2}\ndof: {min: 2, max: 1}\n", ":2:", "min 2 is greater than max 1"),
     ("modules: {Type1: 2}\nbase: Type2\n", ":2:", "not in the inventory's modules"),
     ("modules: {Type1: 2}\nbase: {type: Type1, surface: 9}\n", ":2:", "base surface 9"),

@@ -193,7 +193,7 @@ def _show(args: argparse.Namespace, out: Output, db: str,
         results = store.results()
         stages = store.stage_counts()
         meta = {k: store.meta(k) for k in ("inventory", "task", "raw", "enumerated",
-                                           "census_complete", "complete")}
+                                           "census_complete", "complete", "skipped")}
         distinct = store.distinct_count()
         template = json.loads(store.meta("robot_template") or "{}")
     ranked = rank(results, objectives)
@@ -205,13 +205,15 @@ def _show(args: argparse.Namespace, out: Output, db: str,
         written = [str(p) for p in write_robots(ranked, args.robots, args.best, template,
                                                 objectives)]
     front = sum(1 for layer, _ in ranked if layer == 0)
+    skipped = [line for line in (meta["skipped"] or "").split("\n") if line]
     data = {"inventory": meta["inventory"], "task": meta["task"],
             "space": {"raw": int(meta["raw"] or 0), "enumerated": int(meta["enumerated"] or 0),
                       "distinct": distinct},
             "complete": meta["complete"] == "1", "evaluated": len(results),
             "feasible": len(ranked), "pareto_front": front, "stages": stages,
             "objectives": objectives, "ranked": ranked_rows(ranked, objectives, top),
-            "robot_files": written, "pareto_plot": args.pareto if ranked else None}
+            "robot_files": written, "pareto_plot": args.pareto if ranked else None,
+            "skipped": skipped}
     if run_info is not None:
         data["run"] = run_info
 
@@ -221,7 +223,8 @@ def _show(args: argparse.Namespace, out: Output, db: str,
                  f"{len(results)} evaluated{'' if data['complete'] else ' (incomplete)'}, "
                  f"{len(ranked)} feasible, {front} on the Pareto front",
                  "rejections: " + (", ".join(f"{s} {n}" for s, n in stages.items()
-                                             if s != "ok") or "none"), ""]
+                                             if s != "ok") or "none"),
+                 *(f"skipped: {line}" for line in skipped), ""]
         lines.append(ranked_table(ranked, objectives, top))
         if args.pareto and ranked:
             lines.append(f"\nPareto plot: {args.pareto}")

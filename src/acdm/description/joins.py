@@ -24,7 +24,14 @@ from acdm.algebra.ast import Cross, Expr, Parallel, Serial, Term, iter_nodes
 from acdm.catalog.parts import Connector
 from acdm.errors import RobotFileError
 
-__all__ = ["check_joins", "join_problem", "joins"]
+__all__ = ["check_joins", "fits", "join_problem", "joins"]
+
+
+def fits(out: Connector | None, mount: Connector | None) -> bool:
+    """Whether a module whose mount connector is ``mount`` may be joined to connector
+    ``out`` of another: ``True`` when either side has no connector data (acdm's own
+    types), else :meth:`Connector.joins` (the rule of the module docstring)."""
+    return out is None or mount is None or out.joins(mount)
 
 def join_problem(left: str, out: Connector, right: str, mount: Connector) -> str | None:
     """Why connector ``out`` of instance ``left`` cannot take ``mount`` of ``right``
@@ -76,7 +83,7 @@ def check_joins(expression: Expr, by_name: Mapping[str, object], attach: Mapping
             continue
         out = ta.connector(ta.default_surface if code is None else code)
         mount = tb.connector(None)
-        if out is None or mount is None:
+        if out is None or mount is None or fits(out, mount):
             continue
         problem = join_problem(carrier.name, out, term.name, mount)
         if problem is not None:

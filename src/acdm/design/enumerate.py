@@ -30,10 +30,13 @@ from functools import cache, cached_property
 from typing import TYPE_CHECKING, Any
 
 from acdm.algebra import Kind, Term, serial, to_ascii
+from acdm.catalog.parts import Connector
+from acdm.design.fit import dof_feasible, fits_after
 from acdm.design.inventory import Inventory
+from acdm.design.keys import bound_text, split_key
 
-__all__ = ["Candidate", "Modules", "candidate_from_key", "count_space", "enumerate_candidates",
-           "surface_choices"]
+__all__ = ["Candidate", "Modules", "candidate_dof", "candidate_from_key", "count_space",
+           "enumerate_candidates", "surface_choices"]
 
 
 class Modules:
@@ -60,7 +63,15 @@ class Modules:
 
     @property
     def dof(self) -> int:
-        """Number of joints."""
+        """Number of joints (of R, D and L modules; a candidate with ``N`` modules needs
+        its inventory: :func:`candidate_dof`).
+
+        Raises:
+            ValueError: The candidate has a module of several joints (``N``).
+        """
+        if "N" in self.kinds:
+            raise ValueError("the number of joints of an N module is in its type: use "
+                             "candidate_dof(inventory, candidate)")
         return sum(1 for k in self.kinds if k != "L")
 
     @property
@@ -112,8 +123,7 @@ class Candidate(Modules):
     @cached_property
     def key(self) -> str:
         """The expression plus the module types: the candidate's identity."""
-        bound = " ".join(f"{n}={t}" for n, t in zip(self.names, self.types, strict=True))
-        return f"{self.expression} | {bound}"
+        return f"{self.expression} | {bound_text(self.names, self.types)}"
 
 
     def robot_mapping(self, length_unit: str = "mm", *, tool: Mapping[str, Any] | None = None,
@@ -131,21 +141,26 @@ class Candidate(Modules):
         return self._robot_data(length_unit, tool, catalogs, name, description, {})
 
 
+def candidate_dof(inv: Inventory, candidate: Modules) -> int:
+    """The number of joints of ``candidate``'s modules (``N`` types count theirs)."""
+    return sum(inv.stock[inv.index(t)].dof for t in candidate.types)
+
+
 def candidate_from_key(key: str, index: int = -1) -> Candidate:
     """Rebuild a candidate from its :attr:`Candidate.key` (serial keys only).
 
     >>> candidate_from_key("R1_2 * L2_1 | R1=Type1 L2=Link100").surfaces
     (2, 1)
     """
-    expression, _, bound = key.partition(" | ")
+    expression, bound, _ = split_key(key)
     terms = [t.strip() for t in expression.split("*")]
-    types = tuple(item.split("=", 1)[1] for item in bound.split())
+    types = tuple(t for _, t in bound)
     kinds = tuple(t[0] for t in terms)
     surfaces = tuple(int(t.split("_", 1)[1]) for t in terms)
     if len(types) != len(terms):
         raise ValueError(f"not a candidate key: {key!r}")
     out = Candidate(index, types, kinds, surfaces)
-    if key == f"{' * '.join(terms)} | {' '.join(bound.split())}":  # as the key writes it
+    if key == f"{' * '.join(terms)} | {bound_text(out.names, types)}":  # as the key writes it
         out.__dict__.update(key=key, expression=expression)
     return out
 
@@ -162,20 +177,15 @@ def surface_choices(inv: Inventory, stock: int, position: int, length: int, prun
     return item.representatives if prune else item.surfaces
 
 
-def _feasible(inv: Inventory, left: tuple[int, ...], dof: int, positions_left: int) -> bool:
-    """Whether ``positions_left`` more modules can bring ``dof`` into range."""
-    joints = sum(c for c, s in zip(left, inv.stock, strict=True) if s.is_joint)
-    links = sum(c for c, s in zip(left, inv.stock, strict=True) if not s.is_joint)
-    lo, hi = inv.dof
-    if dof > hi or dof + min(joints, positions_left) < lo:
-        return False
-    return links + min(joints, hi - dof) >= positions_left
-
-
-def _allowed(inv: Inventory, position: int) -> range | tuple[int, ...]:
+def _allowed(inv: Inventory, position: int, out: Connector | None
+             ) -> Iterator[int]:
+    """Inventory modules that may stand at ``position`` after connector ``out``."""
     if position == 0 and inv.base is not None:
-        return (inv.base[0],)
-    return range(len(inv.stock))
+        yield inv.base[0]
+        return
+    for s in range(len(inv.stock)):
+        if fits_after(inv, out, s):
+            yield s
 
 
 def _walk(inv: Inventory, length: int, prune: bool) -> Iterator[tuple[tuple[int, int], ...]]:
@@ -183,23 +193,24 @@ def _walk(inv: Inventory, length: int, prune: bool) -> Iterator[tuple[tuple[int,
     left = [s.count for s in inv.stock]
     chain: list[tuple[int, int]] = []
 
-    def visit(position: int, dof: int) -> Iterator[tuple[tuple[int, int], ...]]:
+    def visit(position: int, dof: int, out: Connector | None
+              ) -> Iterator[tuple[tuple[int, int], ...]]:
         if position == length:
             yield tuple(chain)
             return
-        for s in _allowed(inv, position):
+        for s in _allowed(inv, position, out):
             if left[s] == 0:
                 continue
             left[s] -= 1
-            d = dof + (1 if inv.stock[s].is_joint else 0)
-            if _feasible(inv, tuple(left), d, length - position - 1):
+            d = dof + inv.stock[s].dof
+            if dof_feasible(inv, tuple(left), d, length - position - 1):
                 for code in surface_choices(inv, s, position, length, prune):
                     chain.append((s, code))
-                    yield from visit(position + 1, d)
+                    yield from visit(position + 1, d, inv.stock[s].output(code))
                     chain.pop()
             left[s] += 1
 
-    yield from visit(0, 0)
+    yield from visit(0, 0, None)
 
 
 def enumerate_candidates(inv: Inventory, *, prune: bool = True) -> Iterator[Candidate]:
@@ -225,19 +236,24 @@ def count_space(inv: Inventory, *, prune: bool = True) -> int:
     for length in range(inv.modules[0], inv.modules[1] + 1):
 
         @cache
-        def ways(position: int, left: tuple[int, ...], dof: int, n: int = length) -> int:
+        def ways(position: int, left: tuple[int, ...], dof: int, out: Connector | None,
+                 n: int = length) -> int:
             if position == n:
                 return 1
             count = 0
-            for s in _allowed(inv, position):
+            for s in _allowed(inv, position, out):
                 if left[s] == 0:
                     continue
                 rest = (*left[:s], left[s] - 1, *left[s + 1:])
-                d = dof + (1 if inv.stock[s].is_joint else 0)
-                if _feasible(inv, rest, d, n - position - 1):
-                    count += len(surface_choices(inv, s, position, n, prune)) * ways(position + 1,
-                                                                            rest, d)
+                d = dof + inv.stock[s].dof
+                if dof_feasible(inv, rest, d, n - position - 1):
+                    codes = surface_choices(inv, s, position, n, prune)
+                    if not inv.stock[s].outputs:  # no connectors: every code alike
+                        count += len(codes) * ways(position + 1, rest, d, None)
+                        continue
+                    for code in codes:
+                        count += ways(position + 1, rest, d, inv.stock[s].output(code))
             return count
 
-        total += ways(0, tuple(s.count for s in inv.stock), 0)
+        total += ways(0, tuple(s.count for s in inv.stock), 0, None)
     return total

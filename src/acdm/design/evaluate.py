@@ -15,11 +15,13 @@ the candidate's robot file data → :func:`acdm.io.robot_file.load_description` 
 A feasible candidate of a task with a ``current`` robot also gets ``changes``: the cost of
 the cheapest build plan from that robot (:func:`acdm.reconfiguration`).
 
-Stages: ``model`` (the robot cannot be built), ``ratings`` (a joint's ratings are
-unknown), ``reach`` (a target beyond the reach bound), ``ik`` (not reached), ``limits``,
-``torque``, ``workspace``, ``collision`` (with ``collision_free``: a module touches
-another or an obstacle), ``motion`` (a path's speeds or torques); ``ok`` for a feasible
-candidate.
+A joint whose rated torque is unknown (CoBRA module databases give peak torques only)
+is left out of the torque check and of ``torque_margin`` (:mod:`acdm.design.ratings`).
+
+Stages: ``model`` (the robot cannot be built), ``reach`` (a target beyond the reach
+bound), ``ik`` (not reached), ``limits``, ``torque``, ``workspace``, ``collision``
+(with ``collision_free``: a module touches another or an obstacle), ``motion`` (a
+path's speeds or torques); ``ok`` for a feasible candidate.
 """
 
 from __future__ import annotations
@@ -34,8 +36,9 @@ import numpy as np
 from numpy.typing import NDArray
 
 from acdm.design.build import build_robot, catalog_paths
-from acdm.design.enumerate import Candidate
+from acdm.design.enumerate import Candidate, candidate_dof
 from acdm.design.inventory import Inventory
+from acdm.design.ratings import known_margin, worst_known
 from acdm.design.starts import start
 from acdm.design.task import Task
 from acdm.design.trees import TreeCandidate
@@ -135,6 +138,7 @@ class _Checker:
 
         self.robot, self.task = robot, task
         self.lower, self.upper = robot.qlim
+        # NaN: unknown (the torque check is skipped for that joint: design/ratings.py)
         self.rated = np.array([lim.rated_effort or np.nan for lim in robot.limits])
         self.payload = Payload(task.payload_kg, task.payload_com) if task.payload_kg else None
         self.unit = robot.units.length
@@ -218,16 +222,12 @@ def evaluate(problem: Problem, candidate: Candidate | TreeCandidate) -> Evaluati
     base: dict[str, Any] = {"key": candidate.key, "index": candidate.index,
                             "expression": candidate.expression,
                             "types": candidate.types, "modules": candidate.modules,
-                            "dof": candidate.dof, "mass": round(mass, 9)}
+                            "dof": candidate_dof(inv, candidate), "mass": round(mass, 9)}
     try:
         robot = build_robot(inv, candidate)
         checker = _Checker(robot, task)
     except AcdmError as exc:
         return _reject(base, "model", f"the robot cannot be built: {exc}", t0)
-    unknown = [lim.name for lim in robot.limits if lim.rated_effort is None]
-    if unknown:
-        return _reject(base, "ratings", f"the rated torque of {', '.join(unknown)} is "
-                       "unknown, so the torque check cannot be made", t0)
     n = len(task.targets)
     solution: dict[int, Array] = {}
     ratios: dict[int, Array] = {}
@@ -260,8 +260,8 @@ def evaluate(problem: Problem, candidate: Candidate | TreeCandidate) -> Evaluati
                                [checker.arm.get(i) for i, _ in solved])
         for (i, q), row in zip(solved, ratio, strict=True):
             target = task.targets[i]
-            worst = int(np.argmax(row))
-            if row[worst] > allowed * (1 + 1e-9):
+            worst = worst_known(row)
+            if worst >= 0 and row[worst] > allowed * (1 + 1e-9):
                 lim = robot.limits[worst]
                 unit = "N·m" if lim.kind == "R" else "N"
                 why[i] = ("torque", f"at {target.name}, joint {lim.name} needs "
@@ -295,10 +295,10 @@ def evaluate(problem: Problem, candidate: Candidate | TreeCandidate) -> Evaluati
     if stage:
         return _reject(base, stage, reason, t0)
     manip = np.array([robot.manipulability(Q[i], checker.arm.get(i)) for i in range(n)])
-    margin = 1.0 - float(np.max(np.stack([ratios[i] for i in range(n)])))
+    margin = known_margin(np.stack([ratios[i] for i in range(n)]))
     return Evaluation(**base, feasible=True, stage="ok", reason="",
                       manipulability=round(float(np.min(manip)), 12),
-                      torque_margin=round(margin, 12),
+                      torque_margin=margin,
                       solutions=tuple(tuple(round(float(v), 12) for v in q) for q in Q),
                       seconds=time.perf_counter() - t0, **extra)
 
@@ -307,7 +307,8 @@ def _base_fields(problem: Problem, candidate: Candidate | TreeCandidate) -> dict
     inv = problem.inventory
     mass = sum(inv.stock[inv.index(t)].mass for t in candidate.types)
     return {"key": candidate.key, "index": candidate.index, "expression": candidate.expression,
-            "types": candidate.types, "modules": candidate.modules, "dof": candidate.dof,
+            "types": candidate.types, "modules": candidate.modules,
+            "dof": candidate_dof(inv, candidate),
             "mass": round(mass, 9)}
 
 

@@ -53,6 +53,7 @@ from acdm.design.genome import cross, mutate, neighbours, random_candidate
 from acdm.design.inventory import Inventory
 from acdm.design.numeric import numeric_kit
 from acdm.design.pareto import costs, pareto_layers
+from acdm.design.ratings import check_ratings
 from acdm.design.runner import (
     PhaseStats,
     RunSummary,
@@ -282,6 +283,9 @@ def run_evolution(inventory: Inventory, task: Task, db: str | os.PathLike[str],
     if inventory.parallel is not None:
         raise NotSupportedError("the evolutionary search's genome is a serial chain or a "
                                 "tree; search parallel mechanisms exhaustively")
+    check_ratings(inventory, task)
+    for note in inventory.notes:
+        say(note)
     problem = Problem.of(inventory, task)
     space = SpaceSize(count(inventory, prune=False), count(inventory))
     store = _open(db, problem, resume, space)

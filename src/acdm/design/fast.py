@@ -28,6 +28,7 @@ from numpy.typing import NDArray
 from acdm.design.enumerate import Candidate
 from acdm.design.kernels import IKBatch, solve_chains
 from acdm.design.numeric import NumericChain, numeric_kit
+from acdm.design.ratings import known_margin, worst_known
 from acdm.design.stacked import Stack, shape_key
 from acdm.dynamics.bodies import as_gravity
 from acdm.ik.batch import no_solution
@@ -173,12 +174,6 @@ def evaluate_chains(problem: Any, candidates: Sequence[Candidate],
     chains = [kit.chain(c) for c in candidates]
     marked = _may_be_beyond(chains, problem)
     for k, (c, chain) in enumerate(zip(candidates, chains, strict=True)):
-        if np.isnan(chain.rated).any():
-            unknown = [name for name, r in zip(_joint_names(c), chain.rated, strict=True)
-                       if np.isnan(r)]
-            out[k] = {"stage": "ratings", "reason": f"the rated torque of "
-                      f"{', '.join(unknown)} is unknown, so the torque check cannot be made"}
-            continue
         st = _State(c, chain, n)
         if marked[k]:
             st.why.update(_beyond(chain, problem))
@@ -304,8 +299,8 @@ def _decide(ctx: _Context, st: _State, i: int, x: Array, row: Array,
     ``|τ| / rated``; ``box``: the points of the workspace box and which are outside."""
     task, chain = ctx.task, st.chain
     target = task.targets[i]
-    worst = int(np.argmax(row))
-    if row[worst] > ctx.allowed * (1 + 1e-9):
+    worst = worst_known(row)
+    if worst >= 0 and row[worst] > ctx.allowed * (1 + 1e-9):
         r = chain.rated[worst]
         u = "N·m" if chain.kinds[worst] == 0 else "N"
         names = _joint_names(st.candidate)
@@ -350,9 +345,9 @@ def _record(problem: Any, st: _State, checks: Checks) -> dict[str, Any]:
     _, J = fk_jacobian_batch(chain.consts, chain.kinds, np.arange(chain.dof), Q, True)
     assert J is not None
     manip = np.atleast_1d(manipulability(J, chain.length_scale))
-    margin = 1.0 - float(np.max(np.stack([st.ratio[i] for i in range(n)])))
+    margin = known_margin(np.stack([st.ratio[i] for i in range(n)]))
     return {"stage": "ok", "reason": "", "manipulability": round(float(np.min(manip)), 12),
-            "torque_margin": round(margin, 12),
+            "torque_margin": margin,
             "solutions": tuple(tuple(round(float(v), 12) for v in q) for q in Q), **extra}
 
 

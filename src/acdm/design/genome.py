@@ -23,7 +23,8 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from acdm.design.enumerate import Candidate, surface_choices
+from acdm.design.enumerate import Candidate, candidate_dof, surface_choices
+from acdm.design.fit import dof_feasible, fits_after
 from acdm.design.inventory import Inventory
 
 __all__ = ["cross", "is_valid", "make", "mutate", "neighbours", "random_candidate", "repair"]
@@ -48,14 +49,32 @@ def is_valid(inv: Inventory, c: Candidate) -> bool:
     n = len(stocks)
     if not inv.modules[0] <= n <= inv.modules[1]:
         return False
-    if not inv.dof[0] <= c.dof <= inv.dof[1]:
+    if not inv.dof[0] <= candidate_dof(inv, c) <= inv.dof[1]:
         return False
     if any(stocks.count(i) > s.count for i, s in enumerate(inv.stock)):
         return False
     if inv.base is not None and (not stocks or stocks[0] != inv.base[0]):
         return False
+    if any(not fits_after(inv, inv.stock[a].output(code), b)
+           for a, code, b in zip(stocks, c.surfaces, stocks[1:], strict=False)):
+        return False
     return all(code in surface_choices(inv, s, p, n)
                for p, (s, code) in enumerate(zip(stocks, c.surfaces, strict=True)))
+
+
+def _fitting(inv: Inventory, stocks: Sequence[int], codes: list[int]) -> list[int]:
+    """``codes`` with each misfit join's surface replaced by the first allowed one whose
+    connector fits the next module (unchanged where none does, or all fit)."""
+    n = len(stocks)
+    for p in range(n - 1):
+        st, nxt = inv.stock[stocks[p]], stocks[p + 1]
+        if fits_after(inv, st.output(codes[p]), nxt):
+            continue
+        good = [c for c in surface_choices(inv, stocks[p], p, n)
+                if fits_after(inv, st.output(c), nxt)]
+        if good:
+            codes[p] = int(good[0])
+    return codes
 
 
 def _first_surface(inv: Inventory, stock: int, position: int, length: int, code: int
@@ -112,7 +131,7 @@ def repair(inv: Inventory, stocks: Sequence[int], surfaces: Sequence[int], rng: 
             else:
                 s[p] = repl
             continue
-        dof = sum(1 for v in s if joint[v])
+        dof = sum(inv.stock[v].dof for v in s)
         first = 1 if inv.base is not None else 0
         if dof > inv.dof[1] or len(s) > inv.modules[1]:
             pos = [p for p in range(first, len(s)) if joint[s[p]] or dof <= inv.dof[1]]
@@ -141,7 +160,7 @@ def repair(inv: Inventory, stocks: Sequence[int], surfaces: Sequence[int], rng: 
             continue
         n = len(s)
         codes = [_canonical_surface(inv, v, p, n, codes[p], rng) for p, v in enumerate(s)]
-        c = make(inv, s, codes)
+        c = make(inv, s, _fitting(inv, s, codes))
         if is_valid(inv, c):
             return c
         break
@@ -151,7 +170,6 @@ def repair(inv: Inventory, stocks: Sequence[int], surfaces: Sequence[int], rng: 
 def random_candidate(inv: Inventory, rng: Rng) -> Candidate:
     """A valid candidate drawn at random: a module count, then modules one at a time
     among those that can still complete a valid chain, then a surface per module."""
-    joint = [st.is_joint for st in inv.stock]
     for _ in range(1000):
         n = int(rng.integers(inv.modules[0], inv.modules[1] + 1))
         left = [st.count for st in inv.stock]
@@ -163,17 +181,15 @@ def random_candidate(inv: Inventory, rng: Rng) -> Candidate:
                 options = [inv.base[0]]
             else:
                 options = []
+                before = surface_choices(inv, s[-1], p - 1, n) if s else ()
                 for i, v in enumerate(left):
                     if v <= 0:
                         continue
-                    d = dof + joint[i]
-                    rest = n - p - 1
-                    joints_left = sum(c for k, c in enumerate(left) if joint[k]) - joint[i]
-                    links_left = sum(c for k, c in enumerate(left) if not joint[k]) - (
-                        not joint[i])
-                    if d > inv.dof[1] or d + min(joints_left, rest) < inv.dof[0]:
+                    rest = tuple(c - (k == i) for k, c in enumerate(left))
+                    if not dof_feasible(inv, rest, dof + inv.stock[i].dof, n - p - 1):
                         continue
-                    if links_left + min(joints_left, inv.dof[1] - d) < rest:
+                    if s and not any(fits_after(inv, inv.stock[s[-1]].output(c), i)
+                                     for c in before):
                         continue
                     options.append(i)
             pick = _pick(rng, options)
@@ -182,12 +198,13 @@ def random_candidate(inv: Inventory, rng: Rng) -> Candidate:
                 break
             s.append(pick)
             left[pick] -= 1
-            dof += joint[pick]
+            dof += inv.stock[pick].dof
         if not ok:
             continue
         codes = []
         for p, v in enumerate(s):
-            allowed = surface_choices(inv, v, p, n)
+            allowed = [c for c in surface_choices(inv, v, p, n)
+                       if p == n - 1 or fits_after(inv, inv.stock[v].output(c), s[p + 1])]
             codes.append(int(allowed[int(rng.integers(len(allowed)))]))
         c = make(inv, s, codes)
         if is_valid(inv, c):

@@ -5,6 +5,7 @@ An inventory file (YAML or JSON)::
     name: paper-modules
     units: {length: mm}              # the robots' length unit (default mm)
     catalogs: [my-modules.yaml]      # optional user catalogs, relative to this file
+    count: 1                         # optional: every type of the catalogs, 1 of each
     modules:                         # type: count, or type: {count, surfaces}
       Type1: 2
       Type2: {count: 2, surfaces: [1, 2]}
@@ -20,7 +21,14 @@ An inventory file (YAML or JSON)::
     arm_modules: {min: 1, max: 3}    # trees: each arm's module count
 
 Each module of the inventory can be used at most ``count`` times; the base module is
-one of them. A surface code is the surface of a module the *next* module is joined to
+one of them. With a top-level ``count: N``, every module type of the catalog files (a
+CoBRA module database: ``catalogs: [modules/improv/modules.json]``) is in the inventory
+N times, except those ``modules`` lists (their own count; 0 leaves one out); a type the
+database holds but acdm cannot use (:attr:`acdm.catalog.ModuleType.defect`) is left out
+with a note (:attr:`Inventory.notes`). A type with several joints (``N``, e.g. a
+PowerBall) is one module of the chain, its joints counted in ``dof``. Where the types
+carry connectors (CoBRA), only joins whose connectors fit are enumerated
+(:mod:`acdm.design.fit`). A surface code is the surface of a module the *next* module is joined to
 (``R^x_y``); the last module's is where the tool is (its default surface unless
 ``tool_surface: any``).
 
@@ -46,7 +54,8 @@ from typing import Any, Literal
 
 from pydantic import Field, StrictInt, StrictStr
 
-from acdm.catalog import Catalog, ModuleType
+from acdm.catalog import Catalog, ModuleType, load_catalog
+from acdm.catalog.parts import Connector
 from acdm.catalog.symmetry import surface_classes
 from acdm.catalog.user import load_named_catalogs
 from acdm.design._files import PoseSpec as _PoseSpec
@@ -77,7 +86,8 @@ class _InventorySpec(Strict):
     description: StrictStr = ""
     units: _UnitsSpec = Field(default_factory=_UnitsSpec)
     catalogs: list[StrictStr] = Field(default_factory=list)
-    modules: dict[StrictStr, StrictInt | _StockSpec] = Field(min_length=1)
+    count: StrictInt | None = Field(default=None, ge=0)
+    modules: dict[StrictStr, StrictInt | _StockSpec] = Field(default_factory=dict)
     surfaces: list[StrictInt] | None = None
     base: StrictStr | _BaseSpec | None = None
     dof: StrictInt | _Range | None = None
@@ -103,6 +113,12 @@ class Stock:
         classes: The symmetry classes of :attr:`surfaces` (each ascending, the first
             code represents the class), in order of their first code.
         mass: Mass of one module, kg.
+        joints: Number of joints (0 for a link, 1 for R and D, ≥ 2 for an ``N`` type).
+        mount: The connector the previous module is joined to (CoBRA modules), or
+            ``None`` (acdm's own types: every join fits).
+        outputs: Surface code → the connector there (CoBRA modules; empty otherwise).
+        unrated: A joint of the type has no rated torque (CoBRA databases give peak
+            torques only): checks against it are skipped (:mod:`acdm.design.ratings`).
     """
 
     type: str
@@ -112,6 +128,21 @@ class Stock:
     default_surface: int
     classes: tuple[tuple[int, ...], ...]
     mass: float
+    # (not in the repr: the inventory digest of acdm's own types stays what it was; a
+    # CoBRA module's joints and connectors are in its catalog file's digest)
+    joints: int = field(default=-1, repr=False)
+    mount: Connector | None = field(default=None, repr=False)
+    outputs: tuple[tuple[int, Connector], ...] = field(default=(), repr=False)
+    unrated: bool = field(default=False, repr=False)
+
+    @property
+    def dof(self) -> int:
+        """Number of joints of one module."""
+        return self.joints if self.joints >= 0 else int(self.kind != "L")
+
+    def output(self, code: int) -> Connector | None:
+        """The connector of surface ``code``, or ``None`` without connector data."""
+        return next((c for k, c in self.outputs if k == code), None)
 
     @property
     def representatives(self) -> tuple[int, ...]:
@@ -162,6 +193,7 @@ class Inventory:
         trunk_modules: A tree's trunk module count ``(min, max)``, or ``None``.
         arm_modules: Each arm's module count ``(min, max)``, or ``None``.
         parallel: Parallel mechanisms (:mod:`acdm.design.parallel_spec`), or ``None``.
+        notes: What reading it decided (module types left out of ``count``).
     """
 
     name: str
@@ -179,6 +211,7 @@ class Inventory:
     trunk_modules: tuple[int, int] | None = None
     arm_modules: tuple[int, int] | None = None
     parallel: ParallelSpec | None = None
+    notes: tuple[str, ...] = field(default=(), compare=False)
 
     def index(self, type_name: str) -> int:
         """Position of ``type_name`` in :attr:`stock`."""
@@ -221,19 +254,47 @@ def _module_type(reader: Reader, catalog: Catalog, name: str, key_path: tuple[st
         reader.fail(message, key_path)
 
 
-def _stock(reader: Reader, catalog: Catalog, spec: _InventorySpec, unit: str
-           ) -> tuple[Stock, ...]:
-    out = []
+def _listed(reader: Reader, catalog: Catalog, spec: _InventorySpec,
+            texts: tuple[CatalogText, ...]) -> tuple[dict[str, int | _StockSpec], list[str]]:
+    """The modules the inventory uses: with ``count``, every type of its catalog files
+    (not the built-in ones) that count each, unless ``modules`` says otherwise; a type
+    that cannot be used (:attr:`ModuleType.defect`) is then left out with a note."""
+    if spec.count is None:
+        if not spec.modules:
+            reader.fail("the inventory names no modules: add 'modules: {TYPE: COUNT}', or "
+                        "'count: N' for N of every module type of its catalogs",
+                        ("modules",))
+        return dict(spec.modules), []
+    if not texts:
+        reader.fail("'count' gives every module type of the inventory's catalog files a "
+                    "count, but it names none: add 'catalogs: [modules.json]'", ("count",))
+    listed: dict[str, int | _StockSpec] = {}
+    notes = []
+    for text in texts:
+        for name in load_catalog(text.path, base=Catalog()).names:
+            if name in spec.modules or name in listed:
+                continue
+            if catalog[name].defect:
+                notes.append(f"module type {name!r} is left out: {catalog[name].defect}")
+                continue
+            listed[name] = spec.count
     for name, value in spec.modules.items():
+        if name not in listed:
+            listed[name] = value
+    return listed, notes
+
+
+def _stock(reader: Reader, catalog: Catalog, listed: Mapping[str, int | _StockSpec],
+           spec: _InventorySpec, unit: str) -> tuple[Stock, ...]:
+    out = []
+    for name, value in listed.items():
         mt = _module_type(reader, catalog, name, ("modules", name)).in_length_unit(unit)
-        if mt.dof > 1 or mt.defect:
-            reader.fail(f"module type {name!r} " + (
-                f"cannot be used: {mt.defect}" if mt.defect else
-                f"has {mt.dof} joints; the design search enumerates modules with at most "
-                "one joint"), ("modules", name))
         if isinstance(value, int) and value < 0:
             reader.fail(f"count must be ≥ 0, got {value}", ("modules", name))
         item = _StockSpec(count=value) if isinstance(value, int) else value
+        if mt.defect and item.count > 0:
+            reader.fail(f"module type {name!r} cannot be used: {mt.defect}",
+                        ("modules", name))
         wanted = item.surfaces if item.surfaces is not None else spec.surfaces
         key = ("modules", name, "surfaces") if item.surfaces is not None else ("surfaces",)
         valid = mt.surface_codes
@@ -248,9 +309,13 @@ def _stock(reader: Reader, catalog: Catalog, spec: _InventorySpec, unit: str
             if not codes:
                 reader.fail(f"none of the surface codes {sorted(wanted)} exists on module "
                             f"type {name!r} (valid codes: {', '.join(map(str, valid))})", key)
+        outputs = tuple((c, con) for c in codes if (con := mt.connector(c)) is not None)
         out.append(Stock(type=name, kind=mt.kind.value, count=item.count, surfaces=codes,
                          default_surface=mt.default_surface,
-                         classes=surface_classes(mt, codes), mass=mt.mass.mass_kg))
+                         classes=surface_classes(mt, codes), mass=mt.mass.mass_kg,
+                         joints=mt.dof if mt.kind.value == "N" else -1,
+                         mount=mt.connector(None), outputs=outputs,
+                         unrated=any(j.rated_effort is None for j in mt.joints)))
     return tuple(out)
 
 
@@ -289,15 +354,17 @@ def load_inventory(source: str | os.PathLike[str] | Mapping[str, Any], *,
     reader = Reader(doc)
     unit = spec.units.length
     catalog, texts = _catalogs(reader, spec.catalogs, allow_paths)
-    stock = _stock(reader, catalog, spec, unit)
+    listed, notes = _listed(reader, catalog, spec, texts)
+    stock = _stock(reader, catalog, listed, spec, unit)
     total = sum(s.count for s in stock)
-    joints = sum(s.count for s in stock if s.is_joint)
+    joints = sum(s.count * s.dof for s in stock)
     dof = _range(reader, spec.dof, "dof", (1, joints))
-    modules = _range(reader, spec.module_count, "module_count", (max(1, dof[0]), total))
+    fewest = 1 if any(s.dof > 1 for s in stock) else max(1, dof[0])
+    modules = _range(reader, spec.module_count, "module_count", (fewest, total))
     if modules[0] < 1:
         reader.fail("module_count must allow at least 1 module", ("module_count",))
     if dof[0] > joints:
-        reader.fail(f"the inventory has {joints} joint modules but dof asks for at least "
+        reader.fail(f"the inventory has {joints} joints but dof asks for at least "
                     f"{dof[0]}", ("dof",))
     if modules[0] > total:
         reader.fail(f"the inventory has {total} modules but module_count asks for at least "
@@ -311,6 +378,12 @@ def load_inventory(source: str | os.PathLike[str] | Mapping[str, Any], *,
     if spec.arms == 1 and (spec.trunk is not None or spec.arm_modules is not None):
         reader.fail("'trunk' and 'arm_modules' are for trees: add 'arms: 2' (or more)",
                     ("trunk",) if spec.trunk is not None else ("arm_modules",))
+    multi = [s.type for s in stock if s.kind == "N" and s.count > 0]
+    if multi and (spec.arms > 1 or spec.parallel is not None):
+        reader.fail(f"module type {multi[0]!r} has several joints: such modules are "
+                    "enumerated in serial chains only (drop "
+                    f"{'arms' if spec.arms > 1 else 'parallel'!r} or the module)",
+                    ("arms",) if spec.arms > 1 else ("parallel",))
     if spec.arms > 1:
         trunk = _range(reader, spec.trunk, "trunk", (1, max(1, modules[1] - spec.arms)))
         arm = _range(reader, spec.arm_modules, "arm_modules", (1, modules[1]))
@@ -326,7 +399,8 @@ def load_inventory(source: str | os.PathLike[str] | Mapping[str, Any], *,
     inv = Inventory(name=spec.name, path=doc.path, length_unit=unit, stock=stock,
                     base=_base(reader, spec, stock), dof=dof, modules=modules,
                     tool_surface=spec.tool_surface, tool=tool, catalogs=texts,
-                    arms=spec.arms, trunk_modules=trunk, arm_modules=arm, parallel=par)
+                    arms=spec.arms, trunk_modules=trunk, arm_modules=arm, parallel=par,
+                    notes=tuple(notes))
     parts: tuple[object, ...] = (inv.stock, inv.base, inv.dof, inv.modules, inv.tool_surface,
                                  inv.tool, inv.length_unit, [c.digest for c in texts])
     if inv.arms > 1:  # (serial inventories keep the digest they always had)

@@ -46,6 +46,7 @@ from typing import Any
 
 from acdm.algebra import Kind, Term, cross, parallel, serial, to_ascii
 from acdm.design.inventory import Inventory
+from acdm.design.keys import bound_text, split_key
 from acdm.design.parallel_spec import Pose6
 from acdm.design.trees import PartModules, _chains
 
@@ -138,7 +139,7 @@ class ParallelCandidate(PartModules):
     @cached_property
     def key(self) -> str:
         """Expression, types and the mechanism's data (JSON): its identity."""
-        bound = " ".join(f"{n}={t}" for n, t in zip(self.names, self.types, strict=True))
+        bound = bound_text(self.names, self.types)
         data = {"legs": self.legs, "platform": self.platform, "arm": self.arm,
                 "base": self.base, "top": self.top, "act": self.act, "home": self.home}
         return f"{self.expression} | {bound} | parallel {json.dumps(data, separators=(',', ':'))}"
@@ -164,7 +165,7 @@ class ParallelCandidate(PartModules):
 
 def parallel_from_key(key: str, index: int = -1) -> ParallelCandidate:
     """Rebuild a candidate from its :attr:`ParallelCandidate.key`."""
-    data = json.loads(key.rpartition(" | parallel ")[2])
+    data = json.loads(split_key(key)[2].removeprefix("parallel "))
 
     def tup(x: Any) -> Any:
         return tuple(tup(v) for v in x) if isinstance(x, list) else x

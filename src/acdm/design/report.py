@@ -14,6 +14,7 @@ from pathlib import Path
 from typing import Any
 
 from acdm.design.evaluate import Evaluation
+from acdm.design.keys import split_key
 from acdm.design.space import from_key
 from acdm.design.task import OBJECTIVES
 from acdm.io.robot_writer import dump_yaml
@@ -64,7 +65,8 @@ def ranked_table(ranked: Ranked, objectives: Sequence[str], top: int | None = 10
     for r, (layer, e) in enumerate(ranked[:top] if top else ranked, start=1):
         types = ", ".join(f"{n}={t}" for n, t in zip(
             from_key(e.key).names, e.types, strict=True))
-        attach = e.key.partition(" | attach ")[2]  # a tree's arms: on which surfaces
+        tail = split_key(e.key)[2]  # a tree's arms: on which surfaces
+        attach = tail.removeprefix("attach ") if tail.startswith("attach ") else ""
         rows.append([str(r), "*" if layer == 0 else str(layer),
                      *(_fmt(n, e.objective(n)) for n in objectives),
                      f"{e.expression}   [{types}]" + (f"  attach {attach}" if attach else "")])

@@ -31,6 +31,7 @@ from acdm.design.cluster import WORKER_ENV, Pool, Sizer, batches, close_all
 from acdm.design.cluster import client as open_client
 from acdm.design.evaluate import Evaluation, Problem, build_robot, evaluate_many
 from acdm.design.inventory import Inventory
+from acdm.design.ratings import check_ratings, skipped_checks
 from acdm.design.report import template_json
 from acdm.design.signature import mechanism_signature
 from acdm.design.space import AnyCandidate, count, from_key, stream
@@ -187,6 +188,7 @@ def _open(db: str | os.PathLike[str], problem: Problem, resume: bool, space: Spa
                        task=problem.task.name, raw=space.raw, enumerated=space.enumerated,
                        objectives=",".join(problem.task.objectives),
                        length_unit=problem.inventory.length_unit, census_complete=0,
+                       skipped="\n".join(skipped_checks(problem.inventory, problem.task)),
                        robot_template=template_json(
                            problem.inventory.length_unit, problem.inventory.tool,
                            [c.path for c in problem.inventory.catalogs]))
@@ -262,10 +264,15 @@ def run_search(inventory: Inventory, task: Task, db: str | os.PathLike[str], *,
         report: Called with one line of text for each stage (e.g. the space size).
 
     Raises:
-        FileError: ``db`` holds another search, or holds one and ``resume`` is False.
+        FileError: ``db`` holds another search, or holds one and ``resume`` is False;
+            the task asks for a margin on a rating the modules do not give
+            (:func:`acdm.design.ratings.check_ratings`).
     """
     say = report or (lambda _line: None)
     t0 = time.perf_counter()
+    check_ratings(inventory, task)
+    for note in inventory.notes:
+        say(note)
     problem = Problem.of(inventory, task)
     if inventory.arms > 1 and task.paths:
         raise NotSupportedError("paths are checked on serial chains only; a tree's targets "

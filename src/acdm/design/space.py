@@ -21,6 +21,7 @@ from collections.abc import Iterator
 
 from acdm.design.enumerate import Candidate, candidate_from_key, count_space, enumerate_candidates
 from acdm.design.inventory import Inventory
+from acdm.design.keys import split_key
 from acdm.design.parallel_families import (
     ParallelCandidate,
     count_parallel,
@@ -47,9 +48,11 @@ def stream(inv: Inventory) -> Iterator[AnyCandidate]:
 
 def from_key(key: str, index: int = -1) -> AnyCandidate:
     """The candidate of a stored key (a tree's key names its attach surfaces)."""
-    if " | parallel " in key:
+    tail = split_key(key)[2]
+    if tail.startswith("parallel "):
         return parallel_from_key(key, index)
-    return tree_from_key(key, index) if " | attach " in key else candidate_from_key(key, index)
+    return tree_from_key(key, index) if tail.startswith("attach ") else candidate_from_key(
+        key, index)
 
 
 def count(inv: Inventory, *, prune: bool = True) -> int:

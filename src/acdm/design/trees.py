@@ -37,6 +37,7 @@ import numpy as np
 from acdm.algebra import Kind, Term, parallel, serial, to_ascii
 from acdm.design.enumerate import Modules
 from acdm.design.inventory import Inventory
+from acdm.design.keys import bound_text, split_key
 from acdm.kinematics.chain import fk_all
 from acdm.reconfig.signature import ChainFeatures, features_signature
 
@@ -132,7 +133,7 @@ class TreeCandidate(PartModules):
     @cached_property
     def key(self) -> str:
         """Expression, types and attach surfaces: the candidate's identity."""
-        bound = " ".join(f"{n}={t}" for n, t in zip(self.names, self.types, strict=True))
+        bound = bound_text(self.names, self.types)
         attach = " ".join(f"{h}={c}" for h, c in zip(self.arm_heads, self.attach, strict=True))
         return f"{self.expression} | {bound} | attach {attach}"
 
@@ -150,8 +151,8 @@ def tree_from_key(key: str, index: int = -1) -> TreeCandidate:
     from acdm.algebra import parse
     from acdm.algebra.ast import Parallel, Serial
 
-    expression, bound, attach = key.split(" | ")
-    types = dict(item.split("=", 1) for item in bound.split())
+    expression, bound, attach = split_key(key)
+    types = dict(bound)
     codes = {h: int(c) for h, c in (item.split("=") for item in attach.split()[1:])}
     expr = parse(expression)
     assert isinstance(expr, Serial) and isinstance(expr.items[-1], Parallel)
