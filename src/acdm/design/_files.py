@@ -103,21 +103,24 @@ class Reader:
 
 
 def read_document(source: str | os.PathLike[str] | Mapping[str, Any], model: type[Strict],
-                  what: str, required: str) -> tuple[Document, Any]:
+                  what: str, required: str | tuple[str, ...]) -> tuple[Document, Any]:
     """Load ``source`` and validate it against ``model``.
 
     Args:
         source: A path, YAML text or a mapping.
         model: The pydantic schema.
         what: What the file is, for messages (``"inventory"``).
-        required: A key every such file has; its absence suggests the wrong file.
+        required: A key every such file has (or one of several keys); its absence
+            suggests the wrong file.
 
     Raises:
         FileError: With the file, key path and line of the first problem.
     """
     doc = load_document(source, error=FileError)
-    if not isinstance(doc.data, Mapping) or required not in doc.data:
-        raise FileError(f"a design {what} file needs a {required!r} key (is this the right "
+    keys = (required,) if isinstance(required, str) else required
+    if not isinstance(doc.data, Mapping) or not any(k in doc.data for k in keys):
+        which = " or ".join(repr(k) for k in keys)
+        raise FileError(f"a design {what} file needs a {which} key (is this the right "
                         "file?)", path=doc.path)
     try:
         spec = model.model_validate(doc.data)

@@ -350,7 +350,7 @@ def load_inventory(source: str | os.PathLike[str] | Mapping[str, Any], *,
         FileError: Anything invalid, with the file, key path and line.
         CatalogError: An invalid user catalog the inventory names.
     """
-    doc, spec = read_document(source, _InventorySpec, "inventory", "modules")
+    doc, spec = read_document(source, _InventorySpec, "inventory", ("modules", "count"))
     reader = Reader(doc)
     unit = spec.units.length
     catalog, texts = _catalogs(reader, spec.catalogs, allow_paths)
