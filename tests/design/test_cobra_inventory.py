@@ -233,3 +233,17 @@ def test_count_lists_every_database_type() -> None:
     assert {s.type: s.count for s in inv.stock}["PB21"] == 1
     with pytest.raises(FileError, match="names none"):
         load_inventory({"count": 1, "dof": 1})
+
+
+def test_evolutionary_search_over_powerballs(tmp_path: Path) -> None:
+    from acdm.design.evolve import EvolveSettings, run_evolution
+
+    inv, task_file = _improv(tmp_path)
+    db = tmp_path / "evolve.db"
+    summary = run_evolution(inv, load_task(task_file), db, EvolveSettings(
+        population=8, generations=4, evaluations=24, seed=0), single_process=True)
+    assert summary.feasible > 0
+    with Store(db, readonly=True) as store:
+        results = store.results()
+    keys = {c.key for c in enumerate_candidates(inv)}
+    assert results and all(e.key in keys and e.dof == 4 for e in results)

@@ -33,6 +33,7 @@ def fits(out: Connector | None, mount: Connector | None) -> bool:
     types), else :meth:`Connector.joins` (the rule of the module docstring)."""
     return out is None or mount is None or out.joins(mount)
 
+
 def join_problem(left: str, out: Connector, right: str, mount: Connector) -> str | None:
     """Why connector ``out`` of instance ``left`` cannot take ``mount`` of ``right``
     (``None`` when it can)."""

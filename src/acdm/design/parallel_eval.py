@@ -20,9 +20,10 @@ which is the platform's frame — plus the inventory's ``tool`` — when there i
 
 Objectives: ``modules``, ``mass``, ``torque_margin`` as for serial chains;
 ``manipulability`` is the worst type II singularity measure over the targets (0 at a
-singularity, ≤ 1). ``model`` and ``ratings`` reject as for serial candidates. Paths,
-workspace boxes and collision checks are not made for parallel candidates (the search
-refuses a task that asks for them).
+singularity, ≤ 1). ``model`` rejects as for serial candidates; an actuator of unknown
+rating is left out of the torque check (:mod:`acdm.design.ratings`). Paths, workspace
+boxes and collision checks are not made for parallel candidates (the search refuses a
+task that asks for them).
 """
 
 from __future__ import annotations
@@ -79,10 +80,9 @@ def evaluate_parallel(problem: Problem, candidate: ParallelCandidate) -> Evaluat
     except AcdmError as exc:
         return reject("model", f"the robot cannot be built: {exc}")
     limits = {lim.name: lim for lim in robot.limits}
-    unknown = [n for n in robot.actuated if limits[n].rated_effort is None]
-    if unknown:
-        return reject("ratings", f"the rated force/torque of {', '.join(unknown)} is unknown, "
-                      "so the actuator check cannot be made")
+    # an actuator of unknown rated force/torque is left out of the check and the margin
+    # (design/ratings.py; a task asking for a margin on it was refused before the search)
+    rated_known = any(limits[n].rated_effort is not None for n in robot.actuated)
     unit = robot.units.length
     expected = candidate.dof
     try:
@@ -133,5 +133,6 @@ def evaluate_parallel(problem: Problem, candidate: ParallelCandidate) -> Evaluat
         measures.append(float(sing.measure_ii))
     return Evaluation(**base, feasible=True, stage="ok", reason="",
                       manipulability=round(float(np.min(measures)), 12),
-                      torque_margin=round(1.0 - worst, 12), solutions=tuple(solutions),
+                      torque_margin=round(1.0 - worst, 12) if rated_known else None,
+                      solutions=tuple(solutions),
                       seconds=time.perf_counter() - t0)
