@@ -239,11 +239,16 @@ def test_evolutionary_search_over_powerballs(tmp_path: Path) -> None:
     from acdm.design.evolve import EvolveSettings, run_evolution
 
     inv, task_file = _improv(tmp_path)
+    task = load_task(task_file)
+    run_search(inv, task, tmp_path / "all.db", single_process=True)
+    with Store(tmp_path / "all.db", readonly=True) as store:
+        exhaustive = {e.key: e.stage for e in store.results()}
     db = tmp_path / "evolve.db"
-    summary = run_evolution(inv, load_task(task_file), db, EvolveSettings(
-        population=8, generations=4, evaluations=24, seed=0), single_process=True)
-    assert summary.feasible > 0
+    summary = run_evolution(inv, task, db, EvolveSettings(
+        population=8, generations=10, evaluations=40, seed=0), single_process=True)
     with Store(db, readonly=True) as store:
         results = store.results()
     keys = {c.key for c in enumerate_candidates(inv)}
     assert results and all(e.key in keys and e.dof == 4 for e in results)
+    assert all(exhaustive[e.key] == e.stage for e in results if e.key in exhaustive)
+    assert summary.feasible > 0

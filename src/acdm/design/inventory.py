@@ -272,7 +272,10 @@ def _listed(reader: Reader, catalog: Catalog, spec: _InventorySpec,
     notes = []
     for text in texts:
         for name in load_catalog(text.path, base=Catalog()).names:
-            if name in spec.modules or name in listed:
+            if name in listed:
+                continue
+            if name in spec.modules:  # in the database's order, with its own count
+                listed[name] = spec.modules[name]
                 continue
             if catalog[name].defect:
                 notes.append(f"module type {name!r} is left out: {catalog[name].defect}")
