@@ -252,3 +252,10 @@ def test_evolutionary_search_over_powerballs(tmp_path: Path) -> None:
     assert results and all(e.key in keys and e.dof == 4 for e in results)
     assert all(exhaustive[e.key] == e.stage for e in results if e.key in exhaustive)
     assert summary.feasible > 0
+
+
+def test_check_reads_an_inventory_of_count_only(tmp_path: Path) -> None:
+    inv, _ = _files(tmp_path, {"catalogs": ["modules/improv/modules.json"], "count": 1,
+                               "dof": 2, "module_count": 2}, PRIM_TASK)
+    r = run_cli("check", str(inv))
+    assert r.code == 0 and "ok: design inventory" in r.out and "1× PB21" in r.out, r.err

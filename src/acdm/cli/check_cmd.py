@@ -27,7 +27,7 @@ from acdm.errors import FileError
 from acdm.robots.closed import ParallelRobot
 
 KINDS = ("robot", "catalog", "inventory", "task", "dh-table", "urdf")
-_INVENTORY_KEYS = ("dof", "module_count", "tool_surface", "base")
+_INVENTORY_KEYS = ("dof", "module_count", "tool_surface", "base", "count")
 
 
 def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser],
@@ -72,6 +72,8 @@ def file_kind(path: str) -> str:
     if "joints" in data:
         return "dh-table"
     modules = data.get("modules")
+    if modules is None and "count" in data:  # every type of its catalogs, N of each
+        return "inventory"
     if isinstance(modules, Mapping):
         counts = all(isinstance(v, int) or (isinstance(v, Mapping) and "count" in v)
                      for v in modules.values())
@@ -160,7 +162,8 @@ def _inventory(args: argparse.Namespace, _: Output) -> tuple[dict[str, Any], str
             + (f"\n  trees of {inv.arms} arms" if inv.arms > 1 else "")
             + (f"\n  parallel mechanisms of {', '.join(map(str, inv.parallel.legs))} legs, "
                f"{inv.parallel.leg_modules[0]}..{inv.parallel.leg_modules[1]} modules each"
-               if inv.parallel is not None else ""))
+               if inv.parallel is not None else "")
+            + "".join(f"\n  note: {note}" for note in inv.notes))
     return {"name": inv.name, "stock": stock, "dof": list(inv.dof),
             "module_count": list(inv.modules), "length_unit": inv.length_unit}, text
 
