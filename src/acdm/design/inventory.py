@@ -315,11 +315,28 @@ def _stock(reader: Reader, catalog: Catalog, listed: Mapping[str, int | _StockSp
         outputs = tuple((c, con) for c in codes if (con := mt.connector(c)) is not None)
         out.append(Stock(type=name, kind=mt.kind.value, count=item.count, surfaces=codes,
                          default_surface=mt.default_surface,
-                         classes=surface_classes(mt, codes), mass=mt.mass.mass_kg,
+                         classes=_by_connector(surface_classes(mt, codes), mt),
+                         mass=mt.mass.mass_kg,
                          joints=mt.dof if mt.kind.value == "N" else -1,
                          mount=mt.connector(None), outputs=outputs,
                          unrated=any(j.rated_effort is None for j in mt.joints)))
     return tuple(out)
+
+
+def _by_connector(classes: tuple[tuple[int, ...], ...], mt: ModuleType
+                  ) -> tuple[tuple[int, ...], ...]:
+    """The symmetry classes split where their surfaces' connectors differ (type, size,
+    gender): such surfaces take different modules, so one cannot stand for the other.
+    Unchanged for types without connectors."""
+    out: list[tuple[int, ...]] = []
+    for cls in classes:
+        groups: dict[object, list[int]] = {}
+        for code in cls:
+            c = mt.connector(code)
+            groups.setdefault(None if c is None else (c.type, c.size, c.gender),
+                              []).append(code)
+        out.extend(tuple(g) for g in groups.values())
+    return tuple(sorted(out))
 
 
 def _base(reader: Reader, spec: _InventorySpec, stock: tuple[Stock, ...]
