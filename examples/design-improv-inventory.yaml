@@ -9,8 +9,8 @@ units: {length: mm}
 catalogs: [modules/improv/modules.json]
 count: 1                     # every module type of the database, once
 modules:
-  L5: 0                      # its inertia is not physical (principal moments break the
-                             # triangle inequality): left out
+  L5: 0                      # its inertia is not physical (a warning, used as given);
+                             # left out here to keep the example small
   PB24: 0                    # a twin of PB21 and PB22, and the angled brackets L8 and
   L8: 0                      # L9: left out to keep the example small
   L9: 0

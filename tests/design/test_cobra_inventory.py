@@ -259,3 +259,23 @@ def test_check_reads_an_inventory_of_count_only(tmp_path: Path) -> None:
                                "dof": 2, "module_count": 2}, PRIM_TASK)
     r = run_cli("check", str(inv))
     assert r.code == 0 and "ok: design inventory" in r.out and "1× PB21" in r.out, r.err
+
+
+def test_a_module_with_inconsistent_data_is_used_with_a_warning() -> None:
+    """IMPROV's L5 (an inertia breaking the triangle inequality) is the vendor's data:
+    in an inventory it is used as given with a ModuleDataWarning, as in a robot file;
+    with such warnings as errors (--strict) the inventory is refused at its key."""
+    import warnings
+
+    from acdm.errors import FileError, ModuleDataWarning
+
+    spec = {"catalogs": [IMPROV], "count": 1, "base": "base", "dof": {"min": 4, "max": 6},
+            "module_count": {"min": 4, "max": 7}}
+    with pytest.warns(ModuleDataWarning, match=r"'L5' has physically inconsistent data"):
+        inv = load_inventory(spec)
+    assert "L5" in {s.type for s in inv.stock}
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", ModuleDataWarning)
+        with pytest.raises(FileError, match="--strict") as info:
+            load_inventory(spec)
+    assert info.value.key_path == ("modules", "L5")

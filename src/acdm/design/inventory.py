@@ -23,9 +23,10 @@ An inventory file (YAML or JSON)::
 Each module of the inventory can be used at most ``count`` times; the base module is
 one of them. With a top-level ``count: N``, every module type of the catalog files (a
 CoBRA module database: ``catalogs: [modules/improv/modules.json]``) is in the inventory
-N times, except those ``modules`` lists (their own count; 0 leaves one out); a type the
-database holds but acdm cannot use (:attr:`acdm.catalog.ModuleType.defect`) is left out
-with a note (:attr:`Inventory.notes`). A type with several joints (``N``, e.g. a
+N times, except those ``modules`` lists (their own count; 0 leaves one out); a type
+whose data is physically inconsistent (:attr:`acdm.catalog.ModuleType.defect`, IMPROV's
+L5) is used as given with a :class:`~acdm.errors.ModuleDataWarning` (an error with
+``--strict``). A type with several joints (``N``, e.g. a
 PowerBall) is one module of the chain, its joints counted in ``dof``. Where the types
 carry connectors (CoBRA), only joins whose connectors fit are enumerated
 (:mod:`acdm.design.fit`). A surface code is the surface of a module the *next* module is joined to
@@ -48,6 +49,7 @@ from __future__ import annotations
 
 import hashlib
 import os
+import warnings
 from collections.abc import Mapping
 from dataclasses import dataclass, field, replace
 from typing import Any, Literal
@@ -63,7 +65,7 @@ from acdm.design._files import RangeSpec as _Range
 from acdm.design._files import Reader, Strict, read_document
 from acdm.design.parallel_spec import ParallelSpec, ParallelSpecModel, check_parallel
 from acdm.documents.paths import AllowPaths
-from acdm.errors import AcdmError, FileError
+from acdm.errors import AcdmError, FileError, ModuleDataWarning
 
 __all__ = ["CatalogText", "Inventory", "Stock", "load_inventory", "surface_classes"]
 
@@ -258,7 +260,8 @@ def _listed(reader: Reader, catalog: Catalog, spec: _InventorySpec,
             texts: tuple[CatalogText, ...]) -> tuple[dict[str, int | _StockSpec], list[str]]:
     """The modules the inventory uses: with ``count``, every type of its catalog files
     (not the built-in ones) that count each, unless ``modules`` says otherwise; a type
-    that cannot be used (:attr:`ModuleType.defect`) is then left out with a note."""
+    with physically inconsistent data (:attr:`ModuleType.defect`) is used as given, with
+    a warning (:func:`_warn_data`)."""
     if spec.count is None:
         if not spec.modules:
             reader.fail("the inventory names no modules: add 'modules: {TYPE: COUNT}', or "
@@ -277,14 +280,26 @@ def _listed(reader: Reader, catalog: Catalog, spec: _InventorySpec,
             if name in spec.modules:  # in the database's order, with its own count
                 listed[name] = spec.modules[name]
                 continue
-            if catalog[name].defect:
-                notes.append(f"module type {name!r} is left out: {catalog[name].defect}")
-                continue
             listed[name] = spec.count
     for name, value in spec.modules.items():
         if name not in listed:
             listed[name] = value
     return listed, notes
+
+
+def _warn_data(reader: Reader, name: str, defect: str) -> None:
+    """A database's physically inconsistent module (IMPROV's L5): the vendor's data,
+    used as given with a warning (as a robot file's use of it is,
+    :class:`~acdm.errors.ModuleDataWarning`); an error when such warnings are errors
+    (``--strict``)."""
+    try:
+        warnings.warn(ModuleDataWarning(
+            f"module type {name!r} has physically inconsistent data, used as given: "
+            f"{defect} (--strict refuses it; 'modules: {{{name}: 0}}' leaves it out)", name),
+            stacklevel=3)
+    except ModuleDataWarning:
+        reader.fail(f"module type {name!r} has physically inconsistent data: {defect} "
+                    f"(--strict; 'modules: {{{name}: 0}}' leaves it out)", ("modules", name))
 
 
 def _stock(reader: Reader, catalog: Catalog, listed: Mapping[str, int | _StockSpec],
@@ -296,8 +311,7 @@ def _stock(reader: Reader, catalog: Catalog, listed: Mapping[str, int | _StockSp
             reader.fail(f"count must be ≥ 0, got {value}", ("modules", name))
         item = _StockSpec(count=value) if isinstance(value, int) else value
         if mt.defect and item.count > 0:
-            reader.fail(f"module type {name!r} cannot be used: {mt.defect}",
-                        ("modules", name))
+            _warn_data(reader, name, mt.defect)
         wanted = item.surfaces if item.surfaces is not None else spec.surfaces
         key = ("modules", name, "surfaces") if item.surfaces is not None else ("surfaces",)
         valid = mt.surface_codes
