@@ -97,6 +97,9 @@ def reconfiguration(a: Any, b: Any, *, costs: Any = None) -> Reconfiguration:
         RobotFileError: A robot file is invalid (with the key path and line).
         ModelError: A bad cost.
     """
+    import os
+    from collections.abc import Mapping
+
     from acdm.io.robot_file import load_description
     from acdm.reconfig.api import reconfiguration as _plan
 

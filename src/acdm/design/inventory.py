@@ -272,7 +272,7 @@ def _listed(reader: Reader, catalog: Catalog, spec: _InventorySpec,
         reader.fail("'count' gives every module type of the inventory's catalog files a "
                     "count, but it names none: add 'catalogs: [modules.json]'", ("count",))
     listed: dict[str, int | _StockSpec] = {}
-    notes = []
+    notes: list[str] = []
     for text in texts:
         for name in load_catalog(text.path, base=Catalog()).names:
             if name in listed:
