@@ -93,3 +93,26 @@ def test_bad_files(tmp_path: Path) -> None:
     r = run_cli("design", str(bad), str(bad), "-o", str(tmp_path / "r.db"))
     assert r.code == 2 and "inv.yaml:2:3: modules.Tpye1: unknown module type" in r.err
     assert "Traceback" not in r.err
+
+
+def test_a_used_results_file_needs_resume_or_overwrite_and_no_wal_is_left(
+        search: tuple[Path, dict], tmp_path: Path) -> None:
+    """A run closes its SQLite file out of WAL mode (no ``-wal``/``-shm`` beside it); a
+    second run into the same file is refused naming --resume and --overwrite, and
+    --overwrite replaces it."""
+    db, first = search
+    folder = db.parent
+    assert not (folder / "r.db-wal").exists() and not (folder / "r.db-shm").exists()
+    shown = run_cli("design", "show", str(db))  # a reader leaves nothing behind either
+    assert shown.code == 0 and not (folder / "r.db-shm").exists()
+    target = tmp_path / "again.db"
+    target.write_bytes(db.read_bytes())
+    argv = ["design", str(folder / "inv.yaml"), str(folder / "task.yaml"), "-o", str(target),
+            "--single-process", "--no-progress"]
+    refused = run_cli(*argv)
+    assert refused.code == 2 and "--resume" in refused.err and "--overwrite" in refused.err
+    again = run_cli(*argv, "--overwrite", "--format", "json")
+    assert again.code == 0, again.err
+    assert json.loads(again.out)["evaluated"] == first["evaluated"]
+    both = run_cli(*argv, "--overwrite", "--resume")
+    assert both.code == 2 and "give one of them" in both.err

@@ -3,7 +3,7 @@
 Two forms::
 
     acdm design [run] INVENTORY TASK -o results.db [--scheduler tcp://HOST:PORT]
-                [--workers N] [--single-process] [--resume] [--top N]
+                [--workers N] [--single-process] [--resume | --overwrite] [--top N]
                 [--pareto plot.png] [--robots DIR] [--best K] [--no-progress]
                 [--search evolve --population N --generations N --evaluations N --seed N]
     acdm design show results.db [--top N] [--pareto plot.png] [--robots DIR] [--best K]
@@ -72,6 +72,8 @@ def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser],
                    help="evaluate in this process, without Dask")
     p.add_argument("--resume", action="store_true",
                    help="continue an interrupted run stored in the results file")
+    p.add_argument("--overwrite", action="store_true",
+                   help="replace a results file that already holds a search")
     p.add_argument("--batch-seconds", type=float, default=1.0, metavar="S",
                    help="aimed-for duration of one batch of work on a worker (default 1)")
     add_progress_option(p)
@@ -120,6 +122,9 @@ def run(args: argparse.Namespace, out: Output) -> int:
         return _usage(out, "--workers must be ≥ 1")
     if args.batch_seconds <= 0:
         return _usage(out, "--batch-seconds must be > 0")
+    if args.overwrite and args.resume:
+        return _usage(out, "--overwrite replaces the results file and --resume continues "
+                      "it: give one of them")
     if min(args.population, args.generations, args.evaluations) < 1 or args.seed < 0:
         return _usage(out, "--population, --generations and --evaluations must be ≥ 1 and "
                       "--seed ≥ 0")
@@ -139,6 +144,10 @@ def _run(args: argparse.Namespace, out: Output, inventory_file: str, task_file: 
         out.stderr.write(f"acdm design: {line}\n")
         out.stderr.flush()
 
+    if args.overwrite:  # only once the inventory and the task have been read
+        from acdm.design.store import remove_store
+
+        remove_store(args.output)
     progress = show_progress(args, out)
     try:
         if args.search == "evolve":

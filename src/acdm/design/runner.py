@@ -177,7 +177,8 @@ def _open(db: str | os.PathLike[str], problem: Problem, resume: bool, space: Spa
         if not resume:
             store.close()
             raise FileError("the results file already holds a search; pass --resume to "
-                            "continue it, or choose another file", path=os.fspath(db))
+                            "continue it, --overwrite to replace it, or choose another file",
+                            path=os.fspath(db))
         if store.meta("problem") != problem.digest:
             other = f"{store.meta('inventory')!r} × {store.meta('task')!r}"
             store.close()

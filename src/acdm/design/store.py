@@ -22,6 +22,7 @@ leaves every batch it had stored, and a resumed run skips exactly those.
 
 from __future__ import annotations
 
+import contextlib
 import json
 import os
 import sqlite3
@@ -31,7 +32,7 @@ from typing import Any
 
 from acdm.design.evaluate import Evaluation
 
-__all__ = ["Store"]
+__all__ = ["Store", "remove_store"]
 
 _SCHEMA = """
 CREATE TABLE IF NOT EXISTS meta (name TEXT PRIMARY KEY, value TEXT NOT NULL);
@@ -77,6 +78,13 @@ def _evaluation(row: Sequence[Any]) -> Evaluation:
         **{k: None if d[k] is None else float(d[k]) for k in _ADDED})
 
 
+def remove_store(path: str | os.PathLike[str]) -> None:
+    """Delete a results file and its write-ahead log files, if there are any."""
+    for suffix in ("", "-wal", "-shm"):
+        with contextlib.suppress(FileNotFoundError):
+            os.remove(os.fspath(path) + suffix)
+
+
 class Store:
     """A results file (see the module docstring). Use as a context manager.
 
@@ -87,6 +95,7 @@ class Store:
 
     def __init__(self, path: str | os.PathLike[str], *, readonly: bool = False) -> None:
         self.path = os.fspath(path)
+        self.readonly = readonly
         if readonly:
             self.conn = sqlite3.connect(f"file:{self.path}?mode=ro", uri=True)
         else:
@@ -108,7 +117,13 @@ class Store:
         self.close()
 
     def close(self) -> None:
-        """Close the file."""
+        """Close the file. A writer checkpoints the write-ahead log into the file and
+        leaves WAL mode, so that no ``-wal``/``-shm`` files stay beside it (a reader
+        opening the closed file finds one file)."""
+        if not self.readonly:
+            with contextlib.suppress(sqlite3.Error):  # another connection holds it open
+                self.conn.execute("PRAGMA wal_checkpoint(TRUNCATE)")
+                self.conn.execute("PRAGMA journal_mode=DELETE")
         self.conn.close()
 
     # -- meta ---------------------------------------------------------------------------
