@@ -63,6 +63,10 @@ _CLI_WORDS = (
     (re.compile(r"\(acdm\.load\(\.\.\., allow_paths=\[DIR\]\); command line: "
                 r"--allow-path DIR\)"), "(--allow-path DIR)"),
     (re.compile(r"\(import with mimic='free', CLI --mimic free, "), "(import with --mimic free, "),
+    # the IK's advice when no solution was found
+    (re.compile(r"try more restarts \(restarts=(\d+) now\)"), r"try more --restarts (\1 now)"),
+    (re.compile(r"a start q0 near"), "a start --q0 near"),
+    (re.compile(r"a looser tol\b"), "a looser --tol"),
 )
 
 

@@ -11,7 +11,7 @@ import re
 from typing import Any
 
 from acdm.cli.closed_chain import run_ik
-from acdm.cli.common import EXIT_FAILED, EXIT_OK, Output
+from acdm.cli.common import EXIT_FAILED, EXIT_OK, Output, cli_message
 from acdm.cli.robot_args import (
     add_end_effector_option,
     add_robot_argument,
@@ -111,7 +111,7 @@ def run(args: argparse.Namespace, out: Output) -> int:
     unit = robot.units.length
     shown = [math.degrees(v) if k == "R" else v for v, k in zip(result.q, kinds, strict=True)]
     data: dict[str, Any] = {
-        "success": result.success, "reason": option_words(result.reason),
+        "success": result.success, "reason": cli_message(result.reason),
         "q": result.q.tolist(), "q_deg": shown, "joint_names": list(robot.joint_names),
         "joint_kinds": list(kinds), "err_pos": _finite(result.err_pos),
         "err_rot": _finite(result.err_rot), "iterations": result.iterations,
@@ -132,7 +132,7 @@ def run(args: argparse.Namespace, out: Output) -> int:
             target = [f"target position ({unit}): "
                       + " ".join(numeric(v, 6) for v in T[:3, 3]) + " (position only)"]
         if not result.success:  # no table: the joint values of a failure are no result
-            return "\n".join([f"IK FAILED: {option_words(result.reason)}",
+            return "\n".join([f"IK FAILED: {cli_message(result.reason)}",
                               f"best attempt: {errors}",
                               effort, *target])
         rows = [[n, k, numeric(v, 9), numeric(d, 6) + (" °" if k == "R" else f" {unit}")]
@@ -144,19 +144,3 @@ def run(args: argparse.Namespace, out: Output) -> int:
     out.emit(data, text)
     return EXIT_OK if result.success else EXIT_FAILED
 
-
-#: The IK's advice names its library arguments; on the command line they are options.
-_OPTION_WORDS = (("try more restarts (restarts=", "try more --restarts ("),
-                 ("a start q0 near", "a start --q0 near"), ("a looser tol", "a looser --tol"))
-
-
-def option_words(reason: str) -> str:
-    """``reason`` with the IK's advice in the command line's option names.
-
-    >>> option_words("try more restarts (restarts=100 now), a start q0 near a solution, "
-    ...              "or a looser tol")
-    'try more --restarts (100 now), a start --q0 near a solution, or a looser --tol'
-    """
-    for library, option in _OPTION_WORDS:
-        reason = reason.replace(library, option)
-    return reason
