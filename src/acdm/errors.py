@@ -222,6 +222,11 @@ class RobotFileError(FileError):
     """A robot description (file or mapping) that is not valid."""
 
 
+class TaskFileError(FileError):
+    """A CoBRA task or solution file (or mapping) that is not valid, or that asks for
+    something acdm cannot honour (the message says which and what would be valid)."""
+
+
 class ModelError(AcdmError):
     """A robot that cannot be turned into a kinematic model, or a computation on it
     that was given inputs of the wrong shape or kind."""
@@ -266,4 +271,4 @@ class TableError(FileError):
     """A D-H table file (CSV or YAML) that cannot be read."""
 
 
-__all__ += ["JointLimitError", "JointLimitWarning", "TableError", "UrdfError"]
+__all__ += ["JointLimitError", "JointLimitWarning", "TableError", "TaskFileError", "UrdfError"]
