@@ -35,9 +35,19 @@ from acdm.documents import load_document, raise_validation_error
 from acdm.documents.yamlsource import Document
 from acdm.errors import CatalogError, TaskFileError
 from acdm.tasks import model as m
-from acdm.tasks.schema import (BaseSpec, EndEffectorSpec, FlagSpec, FollowSpec, JointSpec,
-                               OrderSpec, PauseSpec, PoseGoalSpec, ReturnToSpec,
-                               TaskFileSpec, TolerancedPoseSpec)
+from acdm.tasks.schema import (
+    BaseSpec,
+    EndEffectorSpec,
+    FlagSpec,
+    FollowSpec,
+    JointSpec,
+    OrderSpec,
+    PauseSpec,
+    PoseGoalSpec,
+    ReturnToSpec,
+    TaskFileSpec,
+    TolerancedPoseSpec,
+)
 from acdm.tasks.tolerance import PROJECTIONS, UNSUPPORTED_PROJECTIONS, Projection, ToleratedPose
 
 __all__ = ["is_task", "read_task", "task_from_document"]
@@ -208,8 +218,12 @@ class _Reader:
 
     def shapes(self, items: Sequence[GeometrySpec], folder: Path, at: KeyPath
                ) -> tuple[m.ObstacleShape, ...]:
-        from acdm.catalog.cobra_schema import (BoxParameters, CylinderParameters,
-                                               MeshParameters, SphereParameters)
+        from acdm.catalog.cobra_schema import (
+            BoxParameters,
+            CylinderParameters,
+            MeshParameters,
+            SphereParameters,
+        )
         from acdm.catalog.meshes import mesh_path
         from acdm.tasks.schema import rigid_problem
 

@@ -1,0 +1,167 @@
+"""A CoBRA assembly (module IDs of a module database and their connections) as an acdm
+robot.
+
+The module database is read as an acdm catalog (:func:`acdm.load_catalog`; acdm names a
+type after its module's header ``name``, a solution names modules by header ``ID``: the
+map between them is read from the same file). The instances must form one chain from
+the base: instance ``i``'s connector joined to instance ``j``'s *mount* connector (the
+connector acdm mounts a module by, :mod:`acdm.catalog.cobra`); the expression written is
+``L1_y · N2_y · … · L7`` with ``y`` the surface code of each joining connector (term
+letters by kind: ``L`` links, ``R``/``D`` one joint, ``N`` several). Branching
+assemblies and modules mounted by another connector are refused (the error names the
+connection). The robot is built in metres, CoBRA's unit, so q, poses, speeds and
+torques need no conversion; its base frame is the first module's mount connector,
+which the solution's base pose places in the world (as Timor's base placement).
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Mapping
+from functools import lru_cache
+from pathlib import Path
+
+from acdm.catalog.types import Catalog, ModuleType
+from acdm.errors import TaskFileError
+from acdm.robots.serial import Robot
+from acdm.tasks.solution import Assembly
+
+__all__ = ["ModuleSet", "assembly_expression", "build_robot", "load_module_set"]
+
+
+class ModuleSet:
+    """A module database as a catalog, with its module IDs.
+
+    Attributes:
+        path: The database file.
+        catalog: Its types (not merged over the built-in ones).
+        names: Module ID → type name.
+    """
+
+    def __init__(self, path: str, catalog: Catalog, names: Mapping[str, str]) -> None:
+        self.path = path
+        self.catalog = catalog
+        self.names = dict(names)
+
+    def type_of(self, module_id: str, key_path: tuple[str | int, ...]) -> ModuleType:
+        """The type of module ``module_id`` (TaskFileError at ``key_path`` if unknown)."""
+        if module_id not in self.names:
+            known = ", ".join(sorted(self.names, key=lambda s: (len(s), s)))
+            raise TaskFileError(f"module {module_id!r} is not in the module set "
+                                f"{self.path!r}; its modules: {known}", key_path=key_path)
+        return self.catalog[self.names[module_id]]
+
+
+@lru_cache(maxsize=8)
+def _load(path: str, mtime: float) -> ModuleSet:
+    import acdm
+    from acdm.documents import load_document
+    from acdm.errors import CatalogError
+
+    catalog = acdm.load_catalog(path, base=Catalog())
+    doc = load_document(path, error=CatalogError, infinite_keys=frozenset({
+        "positionLower", "positionUpper", "peakTorque", "velocity", "acceleration"}))
+    assert isinstance(doc.data, Mapping)
+    names = {str(mod["header"]["ID"]): str(mod["header"]["name"])
+             for mod in doc.data["modules"]}
+    return ModuleSet(path, catalog, names)
+
+
+def load_module_set(path: str | os.PathLike[str]) -> ModuleSet:
+    """Read a CoBRA module database (``modules.json``), once per file version.
+
+    Raises:
+        CatalogError: An invalid database, with the key path.
+    """
+    resolved = str(Path(path).resolve())
+    return _load(resolved, os.path.getmtime(resolved))
+
+
+def _chain(assembly: Assembly, modules: ModuleSet) -> list[tuple[int, int | None]]:
+    """``(instance, surface code it carries the next one on)`` from the base out."""
+    n = len(assembly.module_order)
+    types = [modules.type_of(mid, ("moduleOrder", i))
+             for i, mid in enumerate(assembly.module_order)]
+    first = 0
+    if assembly.base_connection:
+        if len(assembly.base_connection) > 1:
+            raise TaskFileError("an assembly with several bases is not supported",
+                                key_path=("baseConnection",))
+        first, connector, _ = assembly.base_connection[0]
+        mount = types[first].connectors[0].id if types[first].connectors else None
+        if not 0 <= first < n or connector != mount:
+            raise TaskFileError(f"the base must carry instance {first}'s mount connector "
+                                f"({mount!r}); got {connector!r}",
+                                key_path=("baseConnection", 0))
+    if assembly.module_connection is None:
+        return [(i, None) for i in range(n)]
+    nxt: dict[int, tuple[int, int | None]] = {}
+    for k, (i, ci, j, cj) in enumerate(assembly.module_connection):
+        at = ("moduleConnection", k)
+        if not (0 <= i < n and 0 <= j < n):
+            raise TaskFileError(f"instance index out of range 0…{n - 1}", key_path=at)
+        for parent, cp, child, cc in ((i, ci, j, cj), (j, cj, i, ci)):
+            mount = types[child].connectors[0].id if types[child].connectors else None
+            if cc == mount:
+                code = next((c.code for c in types[parent].connectors if c.id == cp), -1)
+                if code is None or code == -1:
+                    raise TaskFileError(f"instance {parent} ({types[parent].name}) has no "
+                                        f"free connector {cp!r}", key_path=at)
+                if parent in nxt:
+                    raise TaskFileError("branching assemblies are not supported (instance "
+                                        f"{parent} carries two modules)", key_path=at)
+                nxt[parent] = (child, code)
+                break
+        else:
+            raise TaskFileError(f"neither {ci!r} nor {cj!r} is the mount connector of the "
+                                "other instance; acdm mounts a module by its mount "
+                                "connector only", key_path=at)
+    chain: list[tuple[int, int | None]] = []
+    here: int | None = first
+    while here is not None:
+        if any(here == c for c, _ in chain):
+            raise TaskFileError("the connections form a loop", key_path=("moduleConnection",))
+        child = nxt.get(here)
+        chain.append((here, None if child is None else child[1]))
+        here = None if child is None else child[0]
+    if len(chain) != n:
+        raise TaskFileError(f"the connections join {len(chain)} of the {n} instances into "
+                            "one chain from the base; acdm needs all", key_path=(
+                                "moduleConnection",))
+    return chain
+
+
+def assembly_expression(assembly: Assembly, modules: ModuleSet
+                        ) -> tuple[str, dict[str, str]]:
+    """The acdm expression of ``assembly`` and its bindings ``{term: type name}``."""
+    terms, bindings = [], {}
+    for pos, (i, code) in enumerate(_chain(assembly, modules), start=1):
+        t = modules.type_of(assembly.module_order[i], ("moduleOrder", i))
+        letter = str(t.kind.value if hasattr(t.kind, "value") else t.kind)
+        name = f"{letter}{pos}"
+        bindings[name] = t.name
+        terms.append(name if code is None else f"{name}_{code}")
+    return " · ".join(terms), bindings
+
+
+def build_robot(assembly: Assembly, modules: ModuleSet) -> Robot:
+    """The acdm robot (serial, metres) of ``assembly``.
+
+    Raises:
+        TaskFileError: An unknown module, or an assembly acdm cannot build (see the
+            module docstring), with the key path in the solution.
+    """
+    import acdm
+    from acdm.description.bind import describe
+    from acdm.description.types import Binding, Units
+    from acdm.errors import AcdmError
+
+    expression, bindings = assembly_expression(assembly, modules)
+    try:
+        description = describe("cobra-assembly", acdm.parse(expression),
+                               {k: Binding(type=v) for k, v in bindings.items()},
+                               modules.catalog, units=Units(length="m"))
+    except AcdmError as exc:
+        raise TaskFileError(f"the assembly {expression} cannot be built: {exc}",
+                            key_path=("moduleOrder",)) from None
+    return Robot(description)
