@@ -18,6 +18,7 @@ import numpy as np
 
 from acdm.catalog import builtin_catalog, load_catalog
 from acdm.catalog.cobra_schema import INFINITE_KEYS
+from acdm.cli import check_task
 from acdm.cli.closed_chain import check_data
 from acdm.cli.common import EXIT_OK, Output, add_progress_option, show_progress
 from acdm.cli.robot_args import add_collision_options, collision_robot, load_robot
@@ -26,7 +27,7 @@ from acdm.documents.yamlsource import load_document
 from acdm.errors import FileError
 from acdm.robots.closed import ParallelRobot
 
-KINDS = ("robot", "catalog", "inventory", "task", "dh-table", "urdf")
+KINDS = ("robot", "catalog", "inventory", "task", "dh-table", "urdf", "cobra-task")
 _INVENTORY_KEYS = ("dof", "module_count", "tool_surface", "base")
 
 
@@ -48,6 +49,7 @@ def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser],
     p.add_argument("--samples", type=int, default=100_000, metavar="N",
                    help="configurations to sample with --collisions (default 100000)")
     p.add_argument("--seed", type=int, default=0, help="random seed of the samples")
+    check_task.add_options(p)
     add_progress_option(p)
     p.set_defaults(run=run)
 
@@ -67,6 +69,8 @@ def file_kind(path: str) -> str:
     data = doc.data if isinstance(doc.data, Mapping) else {}
     if "expression" in data:
         return "robot"
+    if check_task.is_cobra_task(data):
+        return "cobra-task"
     if "targets" in data:
         return "task"
     if "joints" in data:
@@ -87,6 +91,11 @@ def file_kind(path: str) -> str:
 def run(args: argparse.Namespace, out: Output) -> int:
     """Check ``args.file`` and print what it holds."""
     kind = args.kind or file_kind(args.file)
+    if kind == "cobra-task" or getattr(args, "solution", None) is not None:
+        if kind != "cobra-task":
+            raise FileError(f"--solution needs a CoBRA task file; {args.file} is a {kind} "
+                            "file", path=args.file)
+        return check_task.run(args, out)  # CoBRA tasks and solutions: acdm.cli.check_task
     data, text = _CHECKS[kind](args, out)
     out.emit({"valid": True, "kind": kind, **data}, lambda: text)
     return EXIT_OK

@@ -1,0 +1,125 @@
+"""``acdm check TASK.json [--solution SOLUTION.json]``: validate a CoBRA task, or judge a
+CoBRA solution against it as Timor 1.1.1 does (see docs/tasks.md).
+
+Exit 0 when the task (and the solution) is valid, 1 when the solution is not, 2 for bad
+input. With ``--format json`` a judged solution prints exactly
+``{"valid": …, "cost": …, "failures": [{"kind": …, "goal": …, "t": …}]}``.
+"""
+
+from __future__ import annotations
+
+import argparse
+from collections.abc import Mapping
+from pathlib import Path
+from typing import Any
+
+from acdm.cli.common import EXIT_FAILED, EXIT_OK, Output
+from acdm.errors import TaskFileError
+
+__all__ = ["add_options", "find_module_set", "is_cobra_task", "run"]
+
+#: Folder names under ``examples/modules/`` of the module sets that ship with acdm.
+KNOWN_SETS = {"IMPROV": "improv", "geometric_primitive_modules": "geometric-primitives"}
+
+
+def add_options(p: argparse.ArgumentParser) -> None:
+    """The options of ``acdm check`` for CoBRA tasks."""
+    p.add_argument("--solution", metavar="FILE", default=None,
+                   help="CoBRA tasks: judge this CoBRA solution against the task (exit 1 "
+                   "when it is not valid)")
+    p.add_argument("--modules", metavar="FILE", default=None,
+                   help="CoBRA solutions: the module database (modules.json) of the "
+                   "solution's moduleSet (default: examples/modules/<set>/ for the sets "
+                   "acdm ships, IMPROV and geometric_primitive_modules)")
+
+
+def is_cobra_task(data: object) -> bool:
+    """Whether a document's data is a CoBRA task (see :func:`acdm.tasks.reader.is_task`)."""
+    from acdm.tasks.reader import is_task
+
+    return is_task(data)
+
+
+def find_module_set(name: str, near: list[Path]) -> Path:
+    """The ``modules.json`` of the shipped module set ``name``, looked for under
+    ``examples/modules/`` in the folders ``near`` (and their parents) and in acdm's
+    source checkout.
+
+    Raises:
+        TaskFileError: None found (the message says to give ``--modules FILE``).
+    """
+    folder = KNOWN_SETS.get(name)
+    if folder is not None:
+        import acdm
+
+        roots = [*near, Path.cwd(), Path(acdm.__file__).resolve().parents[2]]
+        for root in roots:
+            for base in (root, *root.parents):
+                candidate = base / "examples" / "modules" / folder / "modules.json"
+                if candidate.is_file():
+                    return candidate
+    raise TaskFileError(f"the module set {name!r} was not found; give its module database "
+                        "with --modules FILE (modules.json)", key_path=("moduleSet",))
+
+
+def run(args: argparse.Namespace, out: Output) -> int:
+    """Validate the task ``args.file``; with ``--solution``, judge the solution."""
+    from acdm.tasks.reader import read_task
+
+    task = read_task(args.file)
+    if args.solution is None:
+        data = _task_data(task)
+        out.emit({"valid": True, "kind": "cobra-task", **data}, lambda: _task_text(task))
+        return EXIT_OK
+    verdict = _judge(task, args)
+    result = verdict.to_json()
+    out.emit(result, lambda: _verdict_text(task.id, args.solution, result))
+    return EXIT_OK if verdict.valid else EXIT_FAILED
+
+
+def _judge(task: Any, args: argparse.Namespace) -> Any:
+    from acdm.tasks.assembly import build_robot, load_module_set
+    from acdm.tasks.judge import judge
+    from acdm.tasks.solution import read_solution
+
+    solution = read_solution(args.solution)
+    if solution.task_id != task.id:
+        raise TaskFileError(f"the solution is for task {solution.task_id!r}, not "
+                            f"{task.id!r}", path=args.solution, key_path=("taskID",))
+    try:
+        db = Path(args.modules) if args.modules else find_module_set(
+            solution.assembly.module_set,
+            [Path(args.solution).resolve().parent, Path(args.file).resolve().parent])
+        robot = build_robot(solution.assembly, load_module_set(db))
+    except TaskFileError as exc:
+        if exc.path != "<mapping>":
+            raise
+        raise TaskFileError(exc.message, path=args.solution, key_path=exc.key_path) from None
+    return judge(task, solution, robot)
+
+
+def _task_data(task: Any) -> dict[str, Any]:
+    return {"id": task.id, "goals": [{"id": g.id, "type": type(g).__name__}
+                                     for g in task.goals],
+            "constraints": [type(c).__name__ for c in task.constraints],
+            "obstacles": [o.id for o in task.obstacles]}
+
+
+def _task_text(task: Any) -> str:
+    goals = ", ".join(f"{g.id} ({type(g).__name__.lower()})" for g in task.goals) or "none"
+    constraints = ", ".join(type(c).__name__ for c in task.constraints) or "none"
+    return (f"ok: CoBRA task {task.id!r}: goals {goals}\n  constraints: {constraints}\n"
+            f"  obstacles: {len(task.obstacles)}; time step {task.header.time_step:g} s, "
+            f"gravity {list(task.header.gravity)} m/s²")
+
+
+def _verdict_text(task_id: str, solution: str, result: Mapping[str, Any]) -> str:
+    head = (f"{'valid' if result['valid'] else 'NOT valid'}: solution {solution} for task "
+            f"{task_id!r}, cost {result['cost']:.10g}")
+    lines = [head]
+    for f in result["failures"]:
+        where = [] if f["goal"] is None else [f"goal {f['goal']}"]
+        if f["t"] is not None:
+            where.append(f"t = {f['t']:g} s")
+        lines.append(f"  {f['kind']}" + (f" ({', '.join(where)})" if where else ""))
+    return "\n".join(lines)
