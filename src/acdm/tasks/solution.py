@@ -35,6 +35,10 @@ Array = NDArray[np.float64]
 #: Keys of a solution that acdm keeps and writes back but does not use.
 META_KEYS = ("version", "author", "email", "affiliation", "publication", "date",
              "computationTime", "processorName", "notes", "tags")
+#: Their values (as JSON text) for a solution a solver made.
+DEFAULT_META: tuple[tuple[str, str], ...] = tuple(
+    (k, json.dumps(v)) for k, v in zip(META_KEYS, (
+        "2022", [""], [""], [""], "", "2022-01-01", -1.0, "", "", []), strict=True))
 
 
 @dataclass(frozen=True)
@@ -116,7 +120,8 @@ class Solution:
         base_pose: The robot base's pose in the world (4×4, m).
         trajectory: How it moves.
         cost: The cost the file states (``None``: not given).
-        meta: The other keys (version, author, date, …) with their values as JSON text.
+        meta: The other keys (:data:`META_KEYS`: version, author, date, …) with their
+            values as JSON text (default: :data:`DEFAULT_META`).
     """
 
     task_id: str
@@ -125,7 +130,7 @@ class Solution:
     base_pose: Matrix
     trajectory: Trajectory
     cost: float | None = None
-    meta: tuple[tuple[str, str], ...] = field(default=())
+    meta: tuple[tuple[str, str], ...] = field(default=DEFAULT_META)
 
 
 # -- the file's structure ---------------------------------------------------------------
@@ -254,10 +259,7 @@ def read_solution(source: str | os.PathLike[str] | Mapping[str, Any]) -> Solutio
 def solution_data(solution: Solution) -> dict[str, Any]:
     """The solution as CoBRA JSON data (keys as Timor 1.1.1 writes them; defaults for
     the metadata a solver left out)."""
-    meta: dict[str, Any] = {"version": "2022", "author": [""], "email": [""],
-                            "affiliation": [""], "publication": "", "date": "2022-01-01",
-                            "computationTime": -1.0, "processorName": "", "notes": "",
-                            "tags": []}
+    meta: dict[str, Any] = {k: json.loads(v) for k, v in DEFAULT_META}
     if solution.cost is None:
         raise TaskFileError("a solution is written with its cost: judge it first "
                             "(acdm.tasks.judge) and give Solution(cost=verdict.cost)",
@@ -269,7 +271,8 @@ def solution_data(solution: Solution) -> dict[str, Any]:
         trajectory["dq"] = [list(r) for r in tr.dq]
     if tr.ddq is not None:
         trajectory["ddq"] = [list(r) for r in tr.ddq]
-    trajectory["goal2time"] = dict(tr.goal2time)
+    if tr.goal2time:  # as Timor: no key when no goal has a time
+        trajectory["goal2time"] = dict(tr.goal2time)
     a = solution.assembly
     data: dict[str, Any] = {"taskID": solution.task_id,
                             "cost": solution.cost,

@@ -1,0 +1,28 @@
+"""The frozen CoBRA data (tests/data/cobra, made by tools/make_cobra_verdicts.py)."""
+
+from __future__ import annotations
+
+import json
+from functools import cache
+from pathlib import Path
+from typing import Any
+
+ROOT = Path(__file__).resolve().parents[2]
+DATA = ROOT / "tests" / "data" / "cobra"
+IMPROV = ROOT / "examples" / "modules" / "improv" / "modules.json"
+
+
+@cache
+def verdicts() -> list[dict[str, Any]]:
+    """Timor 1.1.1's verdicts, one per case."""
+    cases: list[dict[str, Any]] = json.loads((DATA / "verdicts.json").read_text())["cases"]
+    return cases
+
+
+@cache
+def robot_for(module_order: tuple[str, ...]) -> Any:
+    """The IMPROV robot of a module order (built once per test session)."""
+    from acdm.tasks.assembly import build_robot, load_module_set
+    from acdm.tasks.solution import Assembly
+
+    return build_robot(Assembly("IMPROV", module_order), load_module_set(IMPROV))
