@@ -33,7 +33,7 @@ LAYERS: tuple[tuple[str, tuple[str, ...]], ...] = (
     ("formats", ("acdm.io",)),
     ("robots", ("acdm.robots", "acdm.robot")),
     ("pictures and reports", ("acdm.viz", "acdm.report")),
-    ("applications", ("acdm.design", "acdm.web", "acdm.cli", "acdm")),
+    ("applications", ("acdm.tasks", "acdm.design", "acdm.web", "acdm.cli", "acdm")),
 )
 
 ORDER: tuple[str, ...] = tuple(p for _, packages in LAYERS for p in packages)

@@ -13,8 +13,14 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from acdm.errors import TaskFileError
-from acdm.tasks.solution import (Assembly, Solution, Trajectory, read_solution,
-                                 solution_data, write_solution)
+from acdm.tasks.solution import (
+    Assembly,
+    Solution,
+    Trajectory,
+    read_solution,
+    solution_data,
+    write_solution,
+)
 from tests.tasks.conftest import DATA, verdicts
 
 
@@ -42,7 +48,7 @@ def test_a_solver_solution_round_trips(tmp_path: Path) -> None:
     back = read_solution(path)
     assert back.trajectory == sol.trajectory and back.assembly == sol.assembly
     assert back.cost == 0.4 and back.task_id == "acdm/goals"
-    tt, qq, dq, ddq = back.trajectory.arrays()
+    _tt, _qq, dq, ddq = back.trajectory.arrays()
     assert np.allclose(dq, 1.0) and np.allclose(ddq, 0.0)  # gradients, as Timor
     with pytest.raises(TaskFileError, match="judge it first"):
         solution_data(Solution(sol.task_id, "", sol.assembly, sol.base_pose, sol.trajectory))

@@ -10,10 +10,10 @@ from typing import Any
 
 import pytest
 
+from acdm.robots.serial import Robot
 from acdm.tasks.assembly import build_robot, load_module_set
 from acdm.tasks.judge import Verdict, judge
 from acdm.tasks.reader import read_task
-from acdm.robots.serial import Robot
 from acdm.tasks.solution import Assembly, read_solution
 from tests.tasks.conftest import DATA, IMPROV, verdicts
 

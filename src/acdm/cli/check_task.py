@@ -50,9 +50,7 @@ def find_module_set(name: str, near: list[Path]) -> Path:
     """
     folder = KNOWN_SETS.get(name)
     if folder is not None:
-        import acdm
-
-        roots = [*near, Path.cwd(), Path(acdm.__file__).resolve().parents[2]]
+        roots = [*near, Path.cwd(), Path(__file__).resolve().parents[3]]
         for root in roots:
             for base in (root, *root.parents):
                 candidate = base / "examples" / "modules" / folder / "modules.json"

@@ -54,11 +54,11 @@ class ModuleSet:
 
 @lru_cache(maxsize=8)
 def _load(path: str, mtime: float) -> ModuleSet:
-    import acdm
+    from acdm.catalog.user import load_catalog
     from acdm.documents import load_document
     from acdm.errors import CatalogError
 
-    catalog = acdm.load_catalog(path, base=Catalog())
+    catalog = load_catalog(path, base=Catalog())
     doc = load_document(path, error=CatalogError, infinite_keys=frozenset({
         "positionLower", "positionUpper", "peakTorque", "velocity", "acceleration"}))
     assert isinstance(doc.data, Mapping)
@@ -121,9 +121,9 @@ def _chain(assembly: Assembly, modules: ModuleSet) -> list[tuple[int, int | None
     while here is not None:
         if any(here == c for c, _ in chain):
             raise TaskFileError("the connections form a loop", key_path=("moduleConnection",))
-        child = nxt.get(here)
-        chain.append((here, None if child is None else child[1]))
-        here = None if child is None else child[0]
+        link = nxt.get(here)
+        chain.append((here, None if link is None else link[1]))
+        here = None if link is None else link[0]
     if len(chain) != n:
         raise TaskFileError(f"the connections join {len(chain)} of the {n} instances into "
                             "one chain from the base; acdm needs all", key_path=(
@@ -151,14 +151,14 @@ def build_robot(assembly: Assembly, modules: ModuleSet) -> Robot:
         TaskFileError: An unknown module, or an assembly acdm cannot build (see the
             module docstring), with the key path in the solution.
     """
-    import acdm
+    from acdm.algebra.parser import parse
     from acdm.description.bind import describe
     from acdm.description.types import Binding, Units
     from acdm.errors import AcdmError
 
     expression, bindings = assembly_expression(assembly, modules)
     try:
-        description = describe("cobra-assembly", acdm.parse(expression),
+        description = describe("cobra-assembly", parse(expression),
                                {k: Binding(type=v) for k, v in bindings.items()},
                                modules.catalog, units=Units(length="m"))
     except AcdmError as exc:

@@ -89,7 +89,7 @@ def _local(c: m.LocalConstraint, mo: Motion, upto: int) -> list[tuple[str, float
                   "ddq": lambda: np.abs(mo.ddq) > r["ddq"],
                   "tau": lambda: np.abs(mo.torques) > r["tau"]}
         for part in c.parts:
-            t = _first(checks[part]().any(axis=1), mo.t, upto)
+            t = _first(np.asarray(checks[part]().any(axis=1), dtype=bool), mo.t, upto)
             if t is not None:
                 out.append((part, t))
     elif isinstance(c, m.SelfCollisionFree | m.CollisionFree):

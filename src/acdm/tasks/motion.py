@@ -15,7 +15,7 @@ from functools import cached_property
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from acdm.catalog.parts import Shape
+from acdm.catalog.parts import Shape, as_matrix4
 from acdm.description.obstacles import Obstacle
 from acdm.errors import TaskFileError
 from acdm.robots.serial import Robot
@@ -62,7 +62,8 @@ def obstacles_in_base(task: m.Task, base: Array) -> tuple[Obstacle, ...]:
     for o in task.obstacles:
         for k, s in enumerate(o.collision):
             pose = to_base @ np.array(s.pose, dtype=np.float64)
-            out.append(Obstacle(f"{o.id}.{k}", Shape(s.kind, s.size, pose, mesh=s.mesh), "m"))
+            out.append(Obstacle(f"{o.id}.{k}", Shape(s.kind, s.size, as_matrix4(pose),
+                                                     mesh=s.mesh), "m"))
     return tuple(out)
 
 
@@ -110,11 +111,12 @@ class Motion:
     def tool(self) -> Array:
         """``(N, 4, 4)`` tool poses in the world."""
         T = self.robot.fkine(self.q, check_limits="ignore")
-        return np.einsum("ij,njk->nik", self.base, np.asarray(T).reshape(-1, 4, 4))
+        return np.asarray(np.einsum("ij,njk->nik", self.base, np.asarray(T).reshape(-1, 4, 4)),
+                          dtype=np.float64)
 
     def tool_at(self, i: int) -> Array:
         """The tool pose at step ``i`` (world)."""
-        return self.tool[i]
+        return np.asarray(self.tool[i], dtype=np.float64)
 
     @cached_property
     def twist(self) -> Array:

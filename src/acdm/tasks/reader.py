@@ -174,9 +174,10 @@ class _Reader:
         if isinstance(c, FlagSpec):
             if c.type == "validAssembly":
                 return None  # Timor: always true (acdm builds only valid assemblies)
-            flag = {"selfCollisionFree": m.SelfCollisionFree(),
-                    "collisionFree": m.CollisionFree(),
-                    "allGoalsFulfilled": m.AllGoalsFulfilled()}[c.type]
+            flags: dict[str, m.Constraint] = {"selfCollisionFree": m.SelfCollisionFree(),
+                                              "collisionFree": m.CollisionFree(),
+                                              "allGoalsFulfilled": m.AllGoalsFulfilled()}
+            flag = flags[c.type]
             if local and isinstance(flag, m.AllGoalsFulfilled):
                 raise self.fail("allGoalsFulfilled is a task constraint, not a goal's",
                                 (*at, "type"))

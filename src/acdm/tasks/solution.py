@@ -100,11 +100,13 @@ class Trajectory:
         if self.dq is not None:
             dq = np.array(self.dq, dtype=np.float64).reshape(q.shape)
         else:
-            dq = np.gradient(q, t, axis=0) if len(t) > 1 else np.zeros_like(q)
+            dq = (np.asarray(np.gradient(q, t, axis=0), dtype=np.float64) if len(t) > 1
+                  else np.zeros_like(q))
         if self.ddq is not None:
             ddq = np.array(self.ddq, dtype=np.float64).reshape(q.shape)
         else:
-            ddq = np.gradient(dq, t, axis=0) if len(t) > 1 else np.zeros_like(q)
+            ddq = (np.asarray(np.gradient(dq, t, axis=0), dtype=np.float64) if len(t) > 1
+                   else np.zeros_like(q))
         return t, q, dq, ddq
 
 
