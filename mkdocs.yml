@@ -43,6 +43,7 @@ nav:
   - Interoperability: interop.md
   - Pictures: pictures.md
   - Web configurator: web.md
+  - CoBRA tasks and solutions: tasks.md
   - Design search: design.md
   - Reconfiguration: reconfiguration.md
   - Command line: cli.md
