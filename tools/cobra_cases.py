@@ -149,6 +149,12 @@ def build(mk: Any, robot: Any, ik: Any, motion: Any) -> None:
     _sample_cases(mk, robot, ik, motion)
 
 
+def coarse(motion: Any) -> Any:
+    """``motion`` sampled every 0.05 s (tasks without a pause goal need no finer steps;
+    it keeps the data small)."""
+    return lambda points, durations: motion(points, durations, 0.05)
+
+
 def _hold(q: np.ndarray) -> np.ndarray:
     return q.copy()
 
@@ -196,6 +202,7 @@ def _own_cases(mk: Any, motion: Any, self_hit: Any) -> None:
     mk.case("goals_ddq_unlimited", "acdm/goals", EYE, t, q, dq, ddq, g2t, "linkMechEnergy",
             True)
 
+    _fine, motion = motion, coarse(motion)
     nominal = _shift(0.5, 0.5, 0.0)
     t, q, dq, ddq, r = motion([QS, QA], [2.0])
     for name, base, ok in (("base_valid", nominal @ _shift(0.005, -0.005, 0.0), True),
@@ -261,6 +268,7 @@ def _rot_z(a: float) -> np.ndarray:
 
 
 def _sample_cases(mk: Any, robot: Any, ik: Any, motion: Any) -> None:
+    fine, motion = motion, coarse(motion)
     # simple/Empty: no goals
     t, q, dq, ddq, _ = motion([QS, QS], [1.0])
     mk.case("empty_valid", "simple/Empty", EYE, t, q, dq, ddq, {}, "numJ", True)
@@ -294,7 +302,7 @@ def _sample_cases(mk: Any, robot: Any, ik: Any, motion: Any) -> None:
             "cyc", False)
     # a fast small oscillation of the shoulder before the motion: the rotor inertia
     # (gear² · I_m · ddq) alone is 67 N·m at 50 rad/s², with |dq| = 1 rad/s
-    body = motion(pts, durations(pts))
+    body = fine(pts, durations(pts))
     t, q, dq, ddq, g2t_w = prepend(wiggle(QS, 1, 0.02, 50.0, 63), body,
                                    {"1": body[4][1], "2": body[4][2]})
     mk.case("ptp1_tau_limit", "simple/PTP_1", base, t, q, dq, ddq, g2t_w, "mechEnergy", False)

@@ -50,10 +50,10 @@ def robot(base: np.ndarray):  # type: ignore[no-untyped-def]
     return assembly
 
 
-def quintic(q0: np.ndarray, q1: np.ndarray, duration: float
+def quintic(q0: np.ndarray, q1: np.ndarray, duration: float, dt: float = DT
             ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Rest-to-rest quintic from q0 to q1, sampled every DT after t = 0 (end included)."""
-    s = np.arange(1, round(duration / DT) + 1) * DT / duration
+    """Rest-to-rest quintic from q0 to q1, sampled every dt after t = 0 (end included)."""
+    s = np.arange(1, round(duration / dt) + 1) * dt / duration
     d = q1 - q0
     pos = 10 * s**3 - 15 * s**4 + 6 * s**5
     vel = (30 * s**2 - 60 * s**3 + 30 * s**4) / duration
@@ -66,19 +66,19 @@ def quintic(q0: np.ndarray, q1: np.ndarray, duration: float
     return q, dq, ddq
 
 
-def motion(points: list[np.ndarray], durations: list[float]
+def motion(points: list[np.ndarray], durations: list[float], dt: float = DT
            ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, list[float]]:
     """Quintic segments through ``points`` (a duration 0 holds the point for one step);
     returns t, q, dq, ddq and the time each point is reached."""
     qs, dqs, ddqs, reached = [points[0][None]], [np.zeros((1, 6))], [np.zeros((1, 6))], [0.0]
     for a, b, T in zip(points[:-1], points[1:], durations, strict=True):
-        q, dq, ddq = quintic(a, b, T)
+        q, dq, ddq = quintic(a, b, T, dt)
         qs.append(q)
         dqs.append(dq)
         ddqs.append(ddq)
         reached.append(round(reached[-1] + T, 10))
     q = np.vstack(qs)
-    t = np.arange(q.shape[0]) * DT
+    t = np.round(np.arange(q.shape[0]) * dt, 10)
     return t, q, np.vstack(dqs), np.vstack(ddqs), reached
 
 

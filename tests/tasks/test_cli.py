@@ -18,7 +18,7 @@ def test_a_valid_solution_exits_0() -> None:
     task, solution = _case("ptp3_valid")
     run = run_cli("check", task, "--solution", solution)
     assert run.code == 0, run.err
-    assert run.out.startswith("valid: solution") and "cost 139.23" in run.out
+    assert run.out.startswith("valid: solution") and "cost 238.65" in run.out
 
 
 def test_an_invalid_solution_exits_1_with_exactly_the_json_verdict() -> None:
