@@ -340,3 +340,30 @@ def _sample_cases(mk: Any, robot: Any, ik: Any, motion: Any) -> None:
     t, q, dq, ddq, r = motion(pts_m, durations(pts_m))
     mk.case("ptp3_machine_hit", "simple/PTP_3", EYE, t, q, dq, ddq,
             {"1": r[1], "2": r[3], "3": r[4]}, "effort", False)
+    _traj_cases(mk, robot, ik)
+
+
+def _traj_cases(mk: Any, robot: Any, ik: Any) -> None:
+    """simple/traj_1: follow 1000 poses along a 0.5 m line (1 mm, 0.001 rad), untimed.
+    The motion visits every third pose (0.5 mm apart at most from any pose)."""
+    base = _shift(-0.25, 0.1, 0.0)
+    arm = robot(base)
+    xs = np.linspace(0.0, -0.5, 1000)[::3]
+    xs = np.append(xs, -0.5) if xs[-1] != -0.5 else xs
+    tight = {"r_sph": [0.0, 1e-6], "Theta_R": [0.0, 1e-6]}
+    qs = [ik(arm, _shift(xs[0], 0.5, 0.5), tight, np.zeros(6))]
+    for x in xs[1:]:
+        qs.append(ik(arm, _shift(x, 0.5, 0.5), tight, qs[-1]))
+    q = np.array(qs)
+    t = np.round(np.arange(q.shape[0]) * 0.01, 10)
+    dq = np.gradient(q, t, axis=0)
+    ddq = np.gradient(dq, t, axis=0)
+    mk.case("traj_valid", "simple/traj_1", base, t, q, dq, ddq, {"1": float(t[-1])}, "qDist",
+            True)
+    # a path missed (a gap in the motion) cannot be frozen: Timor 1.1.1 fails with a
+    # TypeError computing the torques of a task whose untimed follow goal is missed
+    # (Follow.get_time_range_goal with no duration); the same motion 5 times faster
+    # still follows the path but over the joint speed limit
+    fast = np.round(t / 5, 10)
+    mk.case("traj_fast", "simple/traj_1", base, fast, q, dq * 5, ddq * 25,
+            {"1": float(fast[-1])}, "qDist", False)

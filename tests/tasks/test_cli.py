@@ -16,9 +16,10 @@ def _case(name: str) -> tuple[str, str]:
 
 def test_a_valid_solution_exits_0() -> None:
     task, solution = _case("ptp3_valid")
+    cost = next(c for c in verdicts() if c["case"] == "ptp3_valid")["cost"]
     run = run_cli("check", task, "--solution", solution)
     assert run.code == 0, run.err
-    assert run.out.startswith("valid: solution") and "cost 238.65" in run.out
+    assert run.out.startswith("valid: solution") and f"cost {cost:.10g}" in run.out
 
 
 def test_an_invalid_solution_exits_1_with_exactly_the_json_verdict() -> None:
