@@ -36,3 +36,22 @@ def test_evaluate_a_candidate_and_accept_an_ik_solution() -> None:
     assert not bad.valid
     assert {f.kind for f in bad.failures} == {"base_placement", "goal"}
     assert bad.to_json()["failures"][0].keys() == {"kind", "goal", "t"}
+
+
+def test_a_gap_in_a_followed_path_misses_the_goal() -> None:
+    # Timor 1.1.1 cannot judge this (a TypeError in its torques), so it is not frozen:
+    # the motion of the frozen valid traj_1 solution with a 24 cm gap
+    from acdm.tasks.solution import read_solution
+
+    task = read_task(DATA / "simple" / "traj_1.json")
+    sol = read_solution(DATA / "solutions" / "traj_valid.json")
+    t, q, dq, ddq = sol.trajectory.arrays()
+    keep = np.r_[0:120, 200:q.shape[0]]
+    tk = np.arange(keep.shape[0]) * 0.01
+    robot = robot_for(sol.assembly.module_order)
+    whole = evaluate(task, robot, np.array(sol.base_pose), sol.trajectory, "qDist")
+    assert whole.valid and whole.achieved == ("1",)
+    gap = Trajectory.of(tk, q[keep], dq[keep], ddq[keep], goal2time={"1": float(tk[-1])})
+    verdict = evaluate(task, robot, np.array(sol.base_pose), gap, "qDist")
+    assert not verdict.valid and verdict.achieved == ()
+    assert [(f.kind, f.goal) for f in verdict.failures] == [("goal", "1")]
