@@ -47,6 +47,7 @@ RNG = np.random.default_rng(20261225)
 def robot(base: np.ndarray):  # type: ignore[no-untyped-def]
     assembly = ModuleAssembly.from_serial_modules(DB, ARM)
     assembly.robot.set_base_placement(Transformation(base))
+    assembly.robot._rng = np.random.default_rng(1)  # Timor's IK restarts: reproducible
     return assembly
 
 
@@ -123,6 +124,8 @@ class Maker:
         # the file holds 6 decimals (keeps the data small); Timor judges the file as
         # written, read back
         data = sol.to_json_data()
+        # Timor lists the connections in set order (varies with the hash seed): sorted
+        data["moduleConnection"] = sorted(map(list, data["moduleConnection"]))
         tr = data["trajectory"]
         tr["t"] = np.round(np.asarray(tr["t"]), 10).tolist()
         for key in ("q", "dq", "ddq"):

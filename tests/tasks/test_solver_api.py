@@ -45,7 +45,7 @@ def test_a_gap_in_a_followed_path_misses_the_goal() -> None:
 
     task = read_task(DATA / "simple" / "traj_1.json")
     sol = read_solution(DATA / "solutions" / "traj_valid.json")
-    t, q, dq, ddq = sol.trajectory.arrays()
+    _, q, dq, ddq = sol.trajectory.arrays()
     keep = np.r_[0:120, 200:q.shape[0]]
     tk = np.arange(keep.shape[0]) * 0.01
     robot = robot_for(sol.assembly.module_order)
