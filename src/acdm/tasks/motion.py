@@ -153,8 +153,12 @@ class Motion:
         obstacles = obstacles_in_base(self.task, self.base)
         if not obstacles:
             return self.self_collisions
-        hits = np.asarray(self.robot.in_collision(self.q, obstacles=obstacles),
-                          dtype=bool).reshape(-1)
+        # a model of its own, not the robot's cache: a solver tries many base poses, and
+        # the robot keeps one model per obstacle set
+        from acdm.collision import collision_model
+
+        cm = collision_model(self.robot.description, self.robot.model, obstacles)
+        hits = np.asarray(cm.collides(cm.q_array(self.q)), dtype=bool).reshape(-1)
         if _base_hits(self.robot, obstacles):
             hits[:] = True
         return hits
