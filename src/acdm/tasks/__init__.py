@@ -1,7 +1,21 @@
-"""CoBRA tasks and solutions: read tasks, read and write solutions, judge a solution
-against a task as Timor 1.1.1 does (see docs/tasks.md).
+"""CoBRA tasks and solutions: read tasks, read and write solutions, and judge a solution
+against its task with the verdict of Timor 1.1.1 (see docs/tasks.md).
 
->>> from acdm.tasks import read_task  # doctest: +SKIP
+>>> from acdm.tasks import read_task
+>>> task = read_task("tests/data/cobra/simple/PTP_1.json")
+>>> [g.id for g in task.goals], task.header.gravity
+(['1', '2'], (0.0, 0.0, -9.81))
 """
 
 from __future__ import annotations
+
+from acdm.tasks.assembly import ModuleSet, build_robot, load_module_set
+from acdm.tasks.judge import Failure, Verdict, evaluate, judge
+from acdm.tasks.model import Task
+from acdm.tasks.reader import read_task
+from acdm.tasks.solution import Assembly, Solution, Trajectory, read_solution, write_solution
+from acdm.tasks.tolerance import Projection, ToleratedPose
+
+__all__ = ["Assembly", "Failure", "ModuleSet", "Projection", "Solution", "Task",
+           "ToleratedPose", "Trajectory", "Verdict", "build_robot", "evaluate", "judge",
+           "load_module_set", "read_solution", "read_task", "write_solution"]
