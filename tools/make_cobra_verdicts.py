@@ -136,6 +136,10 @@ class Maker:
         sol = SolutionTrajectory.from_json_file(path, {task.id: task})
         data["cost"] = float(sol.cost)  # the cost Timor computes for the file's motion
         path.write_text(json.dumps(data, separators=(",", ":")) + "\n", encoding="utf-8")
+        self.record(name, task_id, path, sol, expect_valid)
+
+    def record(self, name: str, task_id: str, path: Path, sol: SolutionTrajectory,
+               expect_valid: bool) -> None:
         valid = bool(sol.valid)
         failed_constraints = sorted({type(c).__name__ for c in sol.failed_constraints})
         failed_goals = sorted(g.id for g in sol.failed_goals)
@@ -147,8 +151,9 @@ class Maker:
             raise SystemExit(f"{name}: Timor says valid={valid} ({failed_constraints}, "
                              f"{failed_goals}); the case is wrong")
         self.records.append({"case": name, "task": f"{task_id}.json",
-                             "solution": f"solutions/{name}.json", "valid": valid,
-                             "cost": float(sol.cost), "cost_function": cost,
+                             "solution": path.relative_to(DATA).as_posix(), "valid": valid,
+                             "cost": float(sol.cost),
+                             "cost_function": sol.cost_function.descriptor(),
                              "failed_constraints": failed_constraints,
                              "failed_goals": failed_goals, "joint_parts": joint_parts,
                              "mass": float(sol.robot.mass)})
@@ -167,6 +172,13 @@ def main() -> None:
     import cobra_cases
 
     cobra_cases.build(mk, robot, ik, motion)
+    # solutions acdm wrote (tests/tasks/test_solution.py checks acdm writes them so):
+    # Timor loads and judges them too
+    for path in sorted((DATA / "acdm-written").glob("*.json")):
+        content = json.loads(path.read_text(encoding="utf-8"))
+        task = mk.task(content["taskID"])
+        sol = SolutionTrajectory.from_json_file(path, {task.id: task})
+        mk.record(f"acdm_written_{path.stem}", content["taskID"], path, sol, True)
     mk.write()
 
 

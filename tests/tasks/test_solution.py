@@ -96,3 +96,23 @@ def test_every_frozen_solution_reads() -> None:
     for case in verdicts():
         sol = read_solution(DATA / case["solution"])
         assert sol.assembly.module_set == "IMPROV" and len(sol.trajectory.t) > 1
+
+
+@pytest.mark.parametrize("name", ["ptp3_valid", "goals_valid"])
+def test_timor_loads_what_acdm_writes(tmp_path: Path, name: str) -> None:
+    """tests/data/cobra/acdm-written/ holds acdm's writing of solver-made solutions (no
+    connections, default metadata); tools/make_cobra_verdicts.py has Timor load and
+    judge them (their verdicts are in verdicts.json, checked by test_verdicts.py)."""
+    from dataclasses import replace
+
+    from acdm.tasks.solution import DEFAULT_META
+
+    source = read_solution(DATA / "solutions" / f"{name}.json")
+    solver_made = replace(source, meta=DEFAULT_META, assembly=replace(
+        source.assembly, module_connection=None, base_connection=None))
+    path = tmp_path / "s.json"
+    write_solution(solver_made, path)
+    frozen = DATA / "acdm-written" / f"{name}.json"
+    assert path.read_text() == frozen.read_text()
+    case = next(c for c in verdicts() if c["case"] == f"acdm_written_{name}")
+    assert case["valid"] is True and case["solution"] == f"acdm-written/{name}.json"

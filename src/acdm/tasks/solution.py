@@ -289,8 +289,25 @@ def solution_data(solution: Solution) -> dict[str, Any]:
     return data
 
 
+def _compact(value: Any) -> str:
+    """JSON of ``value`` with the trajectory's rows one per line."""
+    if isinstance(value, dict) and "q" in value:
+        parts = []
+        for k, v in value.items():
+            if isinstance(v, list) and v and isinstance(v[0], list):
+                rows = ",\n  ".join(json.dumps(r, allow_nan=False) for r in v)
+                parts.append(f" {json.dumps(k)}: [\n  {rows}]")
+            else:
+                parts.append(f" {json.dumps(k)}: {json.dumps(v, allow_nan=False)}")
+        return "{\n" + ",\n".join(parts) + "}"
+    return json.dumps(value, allow_nan=False)
+
+
 def write_solution(solution: Solution, path: str | os.PathLike[str]) -> None:
-    """Write ``solution`` as a CoBRA JSON file (see :func:`solution_data`)."""
-    text = json.dumps(solution_data(solution), indent=1, allow_nan=False)
+    """Write ``solution`` as a CoBRA JSON file (see :func:`solution_data`): one key per
+    line, each row of numbers on one line."""
+    data = solution_data(solution)
+    lines = [f"{json.dumps(k)}: {_compact(v)}" for k, v in data.items()]
+    text = "{\n" + ",\n".join(lines) + "\n}"
     with open(path, "w", encoding="utf-8") as f:
         f.write(text + "\n")
