@@ -163,3 +163,18 @@ def test_nothing_is_dropped_the_empty_constraint_and_valid_assembly(tmp_path: Pa
     path.write_text(json.dumps(data))
     assert read_task(path).constraints == read_task(DATA / "simple" / "PTP_1.json").constraints
     assert np.allclose(read_task(path).goals[0].pose.matrix()[:3, 3], (1, 1, 3))  # type: ignore[union-attr]
+
+
+def test_a_task_as_timor_writes_it(tmp_path: Path) -> None:
+    # Task.to_json_data: "frames": {}, every goal with "constraints": [], and
+    # "toleranceFrame" per projection
+    data = _ptp1()
+    data["frames"] = {}
+    for goal in data["goals"]:
+        goal["constraints"] = []
+        goal["goalPose"]["toleranceFrame"] = ["nominal", "nominal"]
+    path = tmp_path / "PTP_1.json"
+    path.write_text(json.dumps(data))
+    assert read_task(path).goals == read_task(DATA / "simple" / "PTP_1.json").goals
+    data["frames"] = {"table": {"transformation": np.eye(4).tolist()}}
+    assert _refused(tmp_path, data).key_path == ("frames",)

@@ -257,7 +257,8 @@ class TaskFileSpec(StrictModel):
     """A whole task file."""
 
     header: HeaderSpec
-    frames: list[Any] = Field(default_factory=list, max_length=0)
+    frames: Annotated[list[Any], Field(max_length=0)] | Annotated[
+        dict[str, Any], Field(max_length=0)] = Field(default_factory=list)  # Timor writes {}
     obstacles: list[ObstacleSpec] = Field(default_factory=list)
     objects: list[Any] = Field(default_factory=list, max_length=0)
     constraints: list[ConstraintSpec] = Field(default_factory=list)
