@@ -80,6 +80,8 @@ def _data() -> dict[str, Any]:
     (lambda d: d["trajectory"]["t"].__setitem__(3, 0.0), ("trajectory",)),
     (lambda d: d["trajectory"]["goal2time"].update({"1": 99.0}), ("trajectory",)),
     (lambda d: d.update(speed=3), ("speed",)),
+    (lambda d: d.update(costFunction="cyc,speed"), ("costFunction",)),
+    (lambda d: d.update(costFunction="cyc_fast"), ("costFunction",)),
 ])
 def test_bad_solutions_are_refused(tmp_path: Path, edit: Any, key_path: tuple[Any, ...]
                                    ) -> None:

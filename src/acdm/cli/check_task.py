@@ -89,11 +89,11 @@ def _judge(task: Any, args: argparse.Namespace) -> Any:
             solution.assembly.module_set,
             [Path(args.solution).resolve().parent, Path(args.file).resolve().parent])
         robot = build_robot(solution.assembly, load_module_set(db))
+        return judge(task, solution, robot)
     except TaskFileError as exc:
         if exc.path != "<mapping>":
             raise
         raise TaskFileError(exc.message, path=args.solution, key_path=exc.key_path) from None
-    return judge(task, solution, robot)
 
 
 def _task_data(task: Any) -> dict[str, Any]:

@@ -244,6 +244,14 @@ def read_solution(source: str | os.PathLike[str] | Mapping[str, Any]) -> Solutio
         spec = SolutionFileSpec.model_validate(doc.data)
     except pydantic.ValidationError as exc:
         raise_validation_error(doc, exc, TaskFileError, model=SolutionFileSpec)
+    from acdm.tasks.costs import parse_cost_function
+
+    try:
+        parse_cost_function(spec.costFunction)
+    except TaskFileError as exc:
+        line, column = doc.locate(("costFunction",))
+        raise TaskFileError(exc.message, path=doc.path, key_path=("costFunction",),
+                            line=line, column=column) from None
     tr = spec.trajectory
     trajectory = Trajectory(
         tr.times(), tuple(tr.q), None if tr.dq is None else tuple(tr.dq),
