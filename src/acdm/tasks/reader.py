@@ -145,8 +145,8 @@ class _Reader:
                 self._poses(value, (*at, k))
 
     def _projection(self, name: object, at: KeyPath) -> None:
-        if name in PROJECTIONS:
-            return
+        if not isinstance(name, str) or name in PROJECTIONS:
+            return  # not a string: pydantic says so
         valid = ", ".join(PROJECTIONS)
         if name in UNSUPPORTED_PROJECTIONS:
             hint = " (use phi_cyl or phi_sph)" if name == "phi" else ""
@@ -161,6 +161,7 @@ class _Reader:
         out = []
         for k, (name, (lo, hi), frame) in enumerate(zip(
                 spec.toleranceProjection, spec.tolerance, frames, strict=True)):
+            self._projection(name, (*at, "toleranceProjection", k))
             low, high = PROJECTIONS[name]
             if lo < low or hi > high:
                 raise self.fail(f"the tolerance of {name!r} must lie in [{low}, {high}], got "
