@@ -11,8 +11,9 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from acdm.errors import TaskFileError
+from acdm.tasks.model import Task
 from acdm.tasks.reader import read_task
-from acdm.tasks.solution import read_solution
+from acdm.tasks.solution import Solution, read_solution
 from tests.tasks.conftest import DATA
 
 values = st.one_of(st.none(), st.booleans(), st.integers(-5, 5), st.floats(-1e3, 1e3),
@@ -61,9 +62,11 @@ SOLUTION_PATHS = _paths(SOLUTION)
 def test_a_mutated_task(where: tuple[int, tuple[Any, ...]], value: Any, drop: bool) -> None:
     data = _mutate(TASKS[where[0]], where[1], value, drop)
     try:
-        read_task(data if isinstance(data, dict) else {"header": data})
-    except TaskFileError:
-        pass
+        task = read_task(data if isinstance(data, dict) else {"header": data})
+    except TaskFileError as exc:
+        assert exc.message and exc.path == "<mapping>"
+    else:
+        assert isinstance(task, Task) and task.id
 
 
 @settings(max_examples=100)
@@ -71,6 +74,8 @@ def test_a_mutated_task(where: tuple[int, tuple[Any, ...]], value: Any, drop: bo
 def test_a_mutated_solution(path: tuple[Any, ...], value: Any, drop: bool) -> None:
     data = _mutate(SOLUTION, path, value, drop)
     try:
-        read_solution(data if isinstance(data, dict) else {"taskID": data})
-    except TaskFileError:
-        pass
+        solution = read_solution(data if isinstance(data, dict) else {"taskID": data})
+    except TaskFileError as exc:
+        assert exc.message and exc.path == "<mapping>"
+    else:
+        assert isinstance(solution, Solution) and solution.trajectory.t
