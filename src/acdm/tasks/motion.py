@@ -18,6 +18,7 @@ from numpy.typing import ArrayLike, NDArray
 from acdm.catalog.parts import Shape, as_matrix4
 from acdm.description.obstacles import Obstacle
 from acdm.errors import TaskFileError
+from acdm.motion.drives import drive_torques
 from acdm.robots.serial import Robot
 from acdm.tasks import model as m
 
@@ -139,8 +140,9 @@ class Motion:
         ``gear² · I_m · ddq`` and friction ``viscous · dq + coulomb · sin(atan(100·dq))``
         (Timor's model)."""
         r = self.ratings
-        return (self.link_torques() + self.ddq * r["gear"] ** 2 * r["rotor"]
-                + r["viscous"] * self.dq + r["coulomb"] * np.sin(np.arctan(100 * self.dq)))
+        return drive_torques(self.link_torques(), self.dq, self.ddq, gear_ratio=r["gear"],
+                             motor_inertia=r["rotor"], coulomb=r["coulomb"],
+                             viscous=r["viscous"])
 
     @cached_property
     def self_collisions(self) -> NDArray[np.bool_]:
