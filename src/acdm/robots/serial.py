@@ -353,7 +353,9 @@ class Robot(RobotBase):
               obstacles: Sequence[Obstacle] = (), attempts: int = 20) -> IKResult:
         """Inverse kinematics of one ``(4, 4)`` target (see :func:`acdm.ik.api.ikine`).
 
-        With ``collision_free``, up to ``attempts`` solves from new random starts until a
+        ``tol`` is in the robot's length unit for position (the default 1e-6 is 1 nm for
+        a mm robot, 1 µm for a metre robot) and rad for rotation; ``(tol_pos, tol_rot)``
+        sets them apart. With ``collision_free``, up to ``attempts`` solves from new random starts until a
         solution is free of collisions with itself and ``obstacles`` (and the robot
         file's); ``reason`` says when none is (:mod:`acdm.collision.ik`)."""
         if not collision_free:  # the one-call path, arguments by position
