@@ -3,9 +3,11 @@
 For three robots (IMPROV, geometric primitives, the paper's robot with its envelope
 shapes) at 1,000 random configurations: the URDF is written with its meshes, pinocchio
 builds its model and collision geometry from it, the pairs are pinocchio's
-``addAllCollisionPairs`` minus those of joints at most one joint apart in pinocchio's
-own joint tree (the same adjacent rule), and the colliding pairs must be the same,
-pair for pair, configuration for configuration.
+``addAllCollisionPairs`` minus those the module database's rule leaves out, in
+pinocchio's own joint tree (``rigid_via_joint``: those at most one joint apart;
+``via_joint``: also those one joint apart in one module),
+and the colliding pairs must be the same, pair for pair, configuration for
+configuration, with the same requests.
 """
 
 from __future__ import annotations
@@ -64,9 +66,13 @@ def test_colliding_pairs_equal_pinocchio(name: str, tmp_path: Path) -> None:
     parents = list(model.parents)
     geom.addAllCollisionPairs()
     everything = [(int(p.first), int(p.second)) for p in geom.collisionPairs]
+    (rule,) = {inst.module_type.ignore_collisions for inst in robot.description.instances
+               if inst.module_type}
     for a, b in everything:  # (the bindings' pair proxies move when the vector changes)
         ja, jb = geom.geometryObjects[a].parentJoint, geom.geometryObjects[b].parentJoint
-        if joint_distance(parents, ja, jb) <= 1:
+        d = joint_distance(parents, ja, jb)
+        one_module = acdm_name[a].split(":")[0] == acdm_name[b].split(":")[0]
+        if d == 0 or (d == 1 and (rule == "rigid_via_joint" or one_module)):
             geom.removeCollisionPair(pin.CollisionPair(a, b))
     theirs_pairs = {frozenset((acdm_name[p.first], acdm_name[p.second]))
                     for p in geom.collisionPairs}
@@ -75,18 +81,23 @@ def test_colliding_pairs_equal_pinocchio(name: str, tmp_path: Path) -> None:
     assert ours_pairs == theirs_pairs and len(ours_pairs) == cm.pairs.shape[0] > 10
 
     data, gdata = model.createData(), pin.GeometryData(geom)
-    # The same requests as acdm's: touching within CONTACT_TOLERANCE_M is no collision;
-    # and no GJK warm start (pinocchio's requests start from the previous call's
-    # result; at this seed that gives one false negative on the paper robot, R1's and
-    # R6's housings 30 mm into each other, found by a fresh GeometryData and by coal).
+    # The same requests as acdm's (acdm.collision.geometry.coal_request): primitives
+    # touching within CONTACT_TOLERANCE_M are no collision; a pair with a mesh is asked
+    # with contact computation (pinocchio's default request asks without, and coal
+    # 3.0.3 then misses shape-mesh penetrations: tests/collision/test_meshes.py); and no
+    # GJK warm start (pinocchio's requests start from the previous call's result; at
+    # this seed that gives one false negative on the paper robot, R1's and R6's
+    # housings 30 mm into each other, found by a fresh GeometryData and by coal).
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", DeprecationWarning)
         for k, request in enumerate(gdata.collisionRequests):
             request.enable_cached_gjk_guess = False
             pair = geom.collisionPairs[k]
-            if not any(isinstance(geom.geometryObjects[g].geometry, pin.hppfcl.BVHModelBase)
-                       for g in (pair.first, pair.second)):
-                request.security_margin = -CONTACT_TOLERANCE_M  # (none on meshes)
+            if any(isinstance(geom.geometryObjects[g].geometry, pin.hppfcl.BVHModelBase)
+                   for g in (pair.first, pair.second)):
+                request.enable_contact = True  # (and no negative margin on meshes)
+            else:
+                request.security_margin = -CONTACT_TOLERANCE_M
     index = [model.joints[model.getJointId(n)].idx_q for n in robot.joint_names]
     scale = np.array([1.0 if lim.kind == "R" else 1e-3 for lim in robot.limits])
     lo, hi = robot.qlim

@@ -68,8 +68,9 @@ def test_obstacles_from_the_file_and_from_the_call() -> None:
     hits = [c for c in robot.collisions(home, obstacles=[sphere("ball", 30, tuple(tool))])
             if c.colliding]
     assert hits and all(c.b == "obstacle:ball" and c.distance < 0 for c in hits)
-    # In the robot file (its own length unit), and shapes fixed to the base never collide
-    # with an obstacle (a robot standing on its table).
+    # In the robot file (its own length unit); shapes fixed to the base are checked
+    # against obstacles too: standing on the table touches it (no collision), sinking
+    # into it is one.
     on_file = acdm.load({"name": "three", "expression": "R1 · R2 · R3", "units": {"length": "m"},
                          "modules": {f"R{k}": {"type": "Type3"} for k in (1, 2, 3)},
                          "obstacles": [{"name": "table", "shape": "box",
@@ -78,10 +79,17 @@ def test_obstacles_from_the_file_and_from_the_call() -> None:
                                         "pose": {"xyz": (tool / 1000).tolist()}}]})
     assert isinstance(on_file, Robot)
     cm = on_file.collision_model()
-    assert ("R1:housing", "obstacle:table") not in cm.pair_names
+    assert ("R1:housing", "obstacle:table") in cm.pair_names
     assert ("R1:head", "obstacle:table") in cm.pair_names
     assert on_file.in_collision(home)
     assert {c.b for c in on_file.collisions(home) if c.colliding} == {"obstacle:ball"}
+    table = [c for c in on_file.collisions(home) if c.a == "R1:housing"
+             and c.b == "obstacle:table"]
+    assert len(table) == 1 and abs(table[0].distance) < 1e-9  # touching
+    sunk = Obstacle("slab", Shape("box", (1000.0, 1000.0, 20.0), translation(0, 0, -9)), "mm")
+    assert robot.in_collision(home, obstacles=[sunk])  # 1 mm into the base's housing
+    hits = {(c.a, c.b) for c in robot.collisions(home, obstacles=[sunk]) if c.colliding}
+    assert ("R1:housing", "obstacle:slab") in hits
 
 
 def test_obstacle_files(tmp_path: Path) -> None:
@@ -137,7 +145,7 @@ def test_the_compiled_decisions_are_coals(seed: int) -> None:
         T[:3, :3], T[:3, 3] = R, rng.uniform(-250, 250, 3) + np.array([0.0, 0.0, 150.0])
         obstacles.append(Obstacle(f"o{k}", Shape(kind, dims, T), "mm"))  # type: ignore[arg-type]
     cm = robot.collision_model(obstacles)
-    assert cm.pairs.shape[0] == 2 * 12  # the moving sphere and box against each obstacle
+    assert cm.pairs.shape[0] == 3 * 12  # the housing, the moving sphere and box: each obstacle
     Q = rng.uniform(-3, 3, (400, 1))
     ours = cm.pair_collisions(Q)
     flags = cm.candidates(Q)

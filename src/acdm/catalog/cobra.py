@@ -24,13 +24,15 @@ How a CoBRA module becomes a :class:`~acdm.catalog.types.ModuleType`
 - Lengths stay in metres (the type's length unit is ``m``); a robot converts them to
   its own unit. Joint limits, velocity, peak torque, acceleration, gear ratio, motor
   inertia and friction are carried over; an infinite value means unknown/unlimited.
+- **Collision pairs.** The database's ``ignore_collisions`` (Timor's, default
+  ``via_joint``) goes to every type (:mod:`acdm.collision.pairs`).
 """
 
 from __future__ import annotations
 
 import math
 from collections.abc import Callable, Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
@@ -472,6 +474,7 @@ def catalog_from_cobra(data: Mapping[str, object], *, folder: str | Path, source
             raise fail(f"module name {mod.header.name!r} is ambiguous: modules with IDs "
                        f"{', '.join(same)} share it; acdm names types after modules, so "
                        "rename one", ("modules", i, "header", "name"))
-    types = tuple(_module_type(_Module(mod, ("modules", i), fail, Path(folder), source))
+    types = tuple(replace(_module_type(_Module(mod, ("modules", i), fail, Path(folder), source)),
+                          ignore_collisions=spec.ignore_collisions)
                   for i, mod in enumerate(spec.modules))
     return Catalog(types)

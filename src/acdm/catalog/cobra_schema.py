@@ -253,8 +253,15 @@ class ModuleSpec(StrictModel):
 
 
 class CobraFileSpec(StrictModel):
-    """A whole module database; top-level keys besides ``modules`` are kept as notes."""
+    """A whole module database; top-level keys besides ``modules`` and
+    ``ignore_collisions`` are kept as notes.
+
+    ``ignore_collisions`` (not in the 2022 schema; Timor reads it from the top level of
+    ``modules.json``, default ``via_joint``) says which pairs of bodies are never checked
+    for collisions (:mod:`acdm.collision.pairs`).
+    """
 
     model_config = ConfigDict(extra="allow", frozen=True)
 
     modules: list[ModuleSpec] = Field(min_length=1)
+    ignore_collisions: Literal["rigid", "via_joint", "rigid_via_joint"] = "via_joint"

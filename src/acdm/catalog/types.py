@@ -263,6 +263,10 @@ class ModuleType:
             ``None``), for the join checks; ``()`` for acdm's own types.
         notes: What the source says that acdm keeps but does not use, and choices made
             while reading it.
+        ignore_collisions: Which pairs of its bodies and its neighbours' are never
+            checked for collisions: ``rigid_via_joint`` (acdm's adjacent rule, the
+            default), ``via_joint`` or ``rigid`` (a CoBRA database's
+            ``ignore_collisions``; :mod:`acdm.collision.pairs`).
         defect: Why the type cannot be used (``""``: it can): a module database may
             hold a module with a non-physical inertia; the rest of the database stays
             usable, and a robot that uses this type is refused with this message.
@@ -287,6 +291,7 @@ class ModuleType:
     connectors: tuple[Connector, ...] = ()
     notes: tuple[str, ...] = ()
     defect: str = ""
+    ignore_collisions: str = "rigid_via_joint"
     _by_code: dict[int, Pose] = field(init=False, repr=False, compare=False)
     _in_unit: dict[str, ModuleType] = field(init=False, repr=False, compare=False)
 
@@ -295,6 +300,9 @@ class ModuleType:
         if not isinstance(self.kind, Kind):
             raise _fail(f"module kind must be R, D, L or N, got {self.kind!r}", name)
         metres_per(self.length_unit)
+        if self.ignore_collisions not in ("rigid", "via_joint", "rigid_via_joint"):
+            raise _fail("ignore_collisions must be rigid, via_joint or rigid_via_joint, got "
+                        f"{self.ignore_collisions!r}", name)
         if len(self.envelope) != 3 or not all(math.isfinite(s) and s > 0 for s in self.envelope):
             raise _fail(f"envelope needs 3 positive sizes, got {self.envelope!r}", name)
         object.__setattr__(self, "joints", self._checked_joints())

@@ -24,7 +24,34 @@ import numpy as np
 from acdm.catalog.meshes import read_mesh
 from acdm.catalog.parts import Shape
 
-__all__ = ["bounding_box", "coal_geometry"]
+__all__ = ["CONTACT_TOLERANCE_M", "bounding_box", "coal_geometry", "coal_request"]
+
+#: Primitives that touch, or overlap by at most this (m), are not in collision: modules
+#: stacked face to face (a box layout does that) touch everywhere. A pair with a mesh
+#: collides when it touches (coal takes no negative margin on a mesh; see
+#: :func:`coal_request`).
+CONTACT_TOLERANCE_M = 1e-6
+
+
+def coal_request(mesh: bool) -> Any:
+    """coal's collision request for a pair (``mesh``: one of the two is a mesh).
+
+    - Two primitives: no contacts, security margin ``-CONTACT_TOLERANCE_M`` (touching or
+      overlapping by at most 1 µm is no collision).
+    - A pair with a mesh: **with** contact computation and margin 0 (coal refuses a
+      negative margin on a mesh). coal 3.0.3 without contacts misses shape–triangle
+      penetrations (a cylinder 1 µm into a face of the IMPROV L2 mesh: 165 of 1,000
+      random poses missed, 23 of 150 in the test); with contacts it finds them all
+      (``tests/collision/test_meshes.py``). Such a pair collides when the shapes touch or
+      overlap; coal's GJK tolerance can also count a gap of about 1 µm as touching.
+    """
+    import coal
+
+    if mesh:
+        return coal.CollisionRequest(coal.CollisionRequestFlag.CONTACT, 1)
+    request = coal.CollisionRequest(coal.CollisionRequestFlag.NO_REQUEST, 1)
+    request.security_margin = -CONTACT_TOLERANCE_M
+    return request
 
 
 def coal_geometry(shape: Shape, metres: float) -> Any:

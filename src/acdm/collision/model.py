@@ -1,14 +1,17 @@
 """Collision checks of a robot with itself and its obstacles.
 
-Which pairs are checked (the *adjacent rule*, CoBRA's ``rigid_via_joint``): every
-collision shape belongs to a rigid link (:mod:`acdm.kinematics.shapes`: the last joint
-that moves it, or the base). Two robot shapes are checked only when **at least two
-joints** lie between their links; pairs on one rigid link (a module and the modules
-screwed to it, a joint module's housing and the previous module's head) and pairs one
-joint apart (the two halves of a joint; modules joined at a connector with one joint
-between them) cannot collide by construction and are never checked. Every robot shape
-that is not fixed to the base is checked against every obstacle (shapes fixed to the
-base cannot move relative to the obstacles: a robot standing on its table touches it).
+Which pairs are checked (:mod:`acdm.collision.pairs`): the rule of the module
+database (``ignore_collisions``, Timor's: ``rigid``, ``via_joint`` or
+``rigid_via_joint``); acdm's own catalogs take the *adjacent rule* (CoBRA's
+``rigid_via_joint``): every collision shape belongs to a rigid link
+(:mod:`acdm.kinematics.shapes`: the last joint that moves it, or the base), and two
+robot shapes are checked only when **at least two joints** lie between their links;
+pairs on one rigid link (a module and the modules screwed to it, a joint module's
+housing and the previous module's head) and pairs one joint apart (the two halves of a
+joint; modules joined at a connector with one joint between them) are never checked.
+Every robot shape, those fixed to the base included, is checked against every obstacle
+(as Timor does): a base that stands on its table touches it, which is no collision for
+primitives (the touching rule below), but a base placed into an obstacle is one.
 
 How (coal is the engine of record; ``docs/module-sets.md``):
 
@@ -18,12 +21,13 @@ How (coal is the engine of record; ``docs/module-sets.md``):
    boxes, two spheres or a box and a sphere that overlap by more than the margin by
    the exact tests of those primitives collide; on all cores for large batches.
 2. Every other pair (near contact, cylinders, meshes) goes to ``coal``
-   (``ComputeCollision`` with pinocchio's default request — no contacts, no warm start —
-   but a security margin of ``-CONTACT_TOLERANCE_M``: primitives that touch, or overlap
-   by at most 1 µm, are not in collision; coal takes no negative margin on meshes), in
-   metres; ``in_collision`` stops at a
-   configuration's first collision. :meth:`CollisionModel.contacts` asks coal about
-   every pair.
+   (``ComputeCollision``, no warm start, in metres) with the request of
+   :func:`acdm.collision.geometry.coal_request`: two primitives that touch, or overlap by
+   at most 1 µm, are not in collision (no contacts, security margin
+   ``-CONTACT_TOLERANCE_M``); a pair with a mesh is asked with contact computation
+   (without, coal 3.0.3 misses shape–mesh penetrations) and collides when it touches;
+   ``in_collision`` stops at a configuration's first collision.
+   :meth:`CollisionModel.contacts` asks coal about every pair.
 
 So the answer is coal's, pair for pair, as pinocchio's ``computeCollisions`` on the
 exported URDF with the same requests (tested at 1,000 configurations of three robots).
@@ -39,7 +43,8 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from acdm.collision.geometry import bounding_box, coal_geometry
+from acdm.collision.geometry import CONTACT_TOLERANCE_M, bounding_box, coal_geometry, coal_request
+from acdm.collision.pairs import robot_pairs
 from acdm.description import RobotDescription
 from acdm.description.obstacles import Obstacle
 from acdm.errors import ModelError
@@ -55,11 +60,6 @@ Array = NDArray[np.float64]
 #: Pairs whose bounding boxes are further apart than this (m) skip coal, and so do
 #: boxes and spheres that overlap by more.
 MARGIN_M = 1e-5
-#: Shapes that touch, or overlap by at most this (m), are not in collision: modules
-#: stacked face to face (a box layout does that) touch everywhere (coal's
-#: ``security_margin`` is set to minus this; coal takes no negative margin on meshes, so
-#: a pair with a mesh collides when it touches).
-CONTACT_TOLERANCE_M = 1e-6
 #: Batches at least this large run on all cores.
 PARALLEL_MIN = 2048
 
@@ -71,8 +71,8 @@ class Contact:
     Attributes:
         a: First shape (``R2:head``, a CoBRA body ``N4:22_body_2``).
         b: Second shape, or an obstacle (``obstacle:table``).
-        colliding: Whether coal finds them in collision (overlapping by more than
-            :data:`CONTACT_TOLERANCE_M`).
+        colliding: Whether coal finds them in collision (two primitives overlapping by
+            more than :data:`CONTACT_TOLERANCE_M`; a pair with a mesh touching).
         distance: Their distance (robot length unit; coal's signed distance, negative
             when they penetrate).
     """
@@ -159,14 +159,11 @@ class CollisionModel:
         self.c = np.array([b[0] for b in boxes], dtype=np.float64).reshape(-1, 3)
         self.e = np.array([b[1] for b in boxes], dtype=np.float64).reshape(-1, 3)
         n_robot = len(robot)
-        pairs = []
-        for i in range(len(self.names)):
-            for j in range(i + 1, len(self.names)):
-                if j >= n_robot:  # an obstacle
-                    if i < n_robot and robot[i].link >= 0:
-                        pairs.append((i, j))
-                elif self.shapes.joints_between(robot[i].link, robot[j].link) >= 2:
-                    pairs.append((i, j))
+        modes = {inst.name: (inst.module_type.ignore_collisions if inst.module_type
+                             else "rigid_via_joint") for inst in description.instances}
+        pairs = robot_pairs(self.shapes, robot, modes)
+        pairs += [(i, j) for j in range(n_robot, len(self.names)) for i in range(n_robot)]
+        pairs.sort()
         self.pairs = np.array(pairs, dtype=np.int64).reshape(-1, 2)
         self.pa = np.ascontiguousarray(self.pairs[:, 0])
         self.pb = np.ascontiguousarray(self.pairs[:, 1])
@@ -206,12 +203,9 @@ class CollisionModel:
             import coal
 
             geometries = [coal_geometry(s, self.metres) for s in self._shapes]
-            touching = coal.CollisionRequest(coal.CollisionRequestFlag.NO_REQUEST, 1)
-            touching.security_margin = -CONTACT_TOLERANCE_M
-            plain = coal.CollisionRequest(coal.CollisionRequestFlag.NO_REQUEST, 1)
-            # coal takes no negative margin on a mesh: a pair with one collides on touch.
             meshes = [s.kind == "mesh" for s in self._shapes]
-            self._requests = [plain if meshes[i] or meshes[j] else touching
+            primitives, with_mesh = coal_request(False), coal_request(True)
+            self._requests = [with_mesh if meshes[i] or meshes[j] else primitives
                               for i, j in self.pairs]
             self._result = coal.CollisionResult()
             self._collide = [coal.ComputeCollision(geometries[i], geometries[j])
