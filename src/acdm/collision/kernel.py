@@ -39,6 +39,10 @@ import numpy as np
 from numba import types
 from numpy.typing import NDArray
 
+from acdm.collision.gjk import shapes_apart, shapes_overlap
+from acdm.collision.obb import EPS as _EPS
+from acdm.collision.obb import separated as _separated
+from acdm.collision.parts import ConvexParts
 from acdm.kinematics.kernels.fk_kernel import compose, turn
 from acdm.kinematics.kernels.jit import BOOL, F1, F2, F3, I1, jit, jit_inline
 from acdm.kinematics.kernels.trig import cos_sin
@@ -48,8 +52,6 @@ __all__ = ["KIND_BOX", "KIND_OTHER", "KIND_SPHERE", "broad_phase", "joint_frames
 
 Array = NDArray[np.float64]
 IntArray = NDArray[np.int64]
-#: Added to every |rotation entry| of the OBB test (Ericson's epsilon).
-_EPS = 1e-9
 #: Shape kind codes of the exact tests (every other shape is left to coal).
 KIND_BOX, KIND_SPHERE, KIND_OTHER = 0, 1, 2
 U2 = types.uint8[:, ::1]
@@ -106,67 +108,6 @@ def _centre(W: Array, k: int, c: Array) -> tuple[float, float, float]:
 
 
 @jit_inline
-def _separated(W: Array, a: int, b: int, dx: float, dy: float, dz: float, A0: float,
-               A1: float, A2: float, eb0: float, eb1: float, eb2: float, margin: float,
-               eps: float) -> bool:
-    """The separating-axis test of two boxes (half sizes ``A`` and ``eb``, axes the
-    rotations of shapes ``a`` and ``b`` in ``W``, centres ``d`` apart): True when one of
-    the 15 axes shows a gap larger than ``margin``. With ``eps > 0`` (Ericson's guard
-    against near-parallel edges) a True is certain; with ``eps = 0`` and no axis
-    separating, the boxes certainly intersect."""
-    # R_ij = A_i · B_j (columns of the two rotations), Q_ij = |R_ij| + eps; t = d in A.
-    a0, a1, a2, a4, a5, a6, a8, a9, a10 = (W[a, 0], W[a, 1], W[a, 2], W[a, 4], W[a, 5],
-                                           W[a, 6], W[a, 8], W[a, 9], W[a, 10])
-    b0, b1, b2, b4, b5, b6, b8, b9, b10 = (W[b, 0], W[b, 1], W[b, 2], W[b, 4], W[b, 5],
-                                           W[b, 6], W[b, 8], W[b, 9], W[b, 10])
-    R00, R01, R02 = a0 * b0 + a4 * b4 + a8 * b8, a0 * b1 + a4 * b5 + a8 * b9, \
-        a0 * b2 + a4 * b6 + a8 * b10
-    R10, R11, R12 = a1 * b0 + a5 * b4 + a9 * b8, a1 * b1 + a5 * b5 + a9 * b9, \
-        a1 * b2 + a5 * b6 + a9 * b10
-    R20, R21, R22 = a2 * b0 + a6 * b4 + a10 * b8, a2 * b1 + a6 * b5 + a10 * b9, \
-        a2 * b2 + a6 * b6 + a10 * b10
-    Q00, Q01, Q02 = abs(R00) + eps, abs(R01) + eps, abs(R02) + eps
-    Q10, Q11, Q12 = abs(R10) + eps, abs(R11) + eps, abs(R12) + eps
-    Q20, Q21, Q22 = abs(R20) + eps, abs(R21) + eps, abs(R22) + eps
-    t0 = a0 * dx + a4 * dy + a8 * dz
-    t1 = a1 * dx + a5 * dy + a9 * dz
-    t2 = a2 * dx + a6 * dy + a10 * dz
-    # A's axes, then B's.
-    if abs(t0) > A0 + eb0 * Q00 + eb1 * Q01 + eb2 * Q02 + margin:
-        return True
-    if abs(t1) > A1 + eb0 * Q10 + eb1 * Q11 + eb2 * Q12 + margin:
-        return True
-    if abs(t2) > A2 + eb0 * Q20 + eb1 * Q21 + eb2 * Q22 + margin:
-        return True
-    if abs(t0 * R00 + t1 * R10 + t2 * R20) > A0 * Q00 + A1 * Q10 + A2 * Q20 + eb0 + margin:
-        return True
-    if abs(t0 * R01 + t1 * R11 + t2 * R21) > A0 * Q01 + A1 * Q11 + A2 * Q21 + eb1 + margin:
-        return True
-    if abs(t0 * R02 + t1 * R12 + t2 * R22) > A0 * Q02 + A1 * Q12 + A2 * Q22 + eb2 + margin:
-        return True
-    # The nine edge-edge axes A_i × B_j (not unit: a gap along them is at least as
-    # large in space, so a separation found here is real).
-    if abs(t2 * R10 - t1 * R20) > A1 * Q20 + A2 * Q10 + eb1 * Q02 + eb2 * Q01 + margin:
-        return True
-    if abs(t2 * R11 - t1 * R21) > A1 * Q21 + A2 * Q11 + eb0 * Q02 + eb2 * Q00 + margin:
-        return True
-    if abs(t2 * R12 - t1 * R22) > A1 * Q22 + A2 * Q12 + eb0 * Q01 + eb1 * Q00 + margin:
-        return True
-    if abs(t0 * R20 - t2 * R00) > A0 * Q20 + A2 * Q00 + eb1 * Q12 + eb2 * Q11 + margin:
-        return True
-    if abs(t0 * R21 - t2 * R01) > A0 * Q21 + A2 * Q01 + eb0 * Q12 + eb2 * Q10 + margin:
-        return True
-    if abs(t0 * R22 - t2 * R02) > A0 * Q22 + A2 * Q02 + eb0 * Q11 + eb1 * Q10 + margin:
-        return True
-    if abs(t1 * R00 - t0 * R10) > A0 * Q10 + A1 * Q00 + eb1 * Q22 + eb2 * Q21 + margin:
-        return True
-    if abs(t1 * R01 - t0 * R11) > A0 * Q11 + A1 * Q01 + eb0 * Q22 + eb2 * Q20 + margin:
-        return True
-    return bool(abs(t1 * R02 - t0 * R12) > A0 * Q12 + A1 * Q02 + eb0 * Q21 + eb1 * Q20
-                + margin)
-
-
-@jit_inline
 def _box_sphere(W: Array, box: int, centre: tuple[float, float, float], e: Array,
                 sx: float, sy: float, sz: float) -> float:
     """Distance from the sphere centre ``s`` to box ``box`` (0 inside)."""
@@ -220,23 +161,31 @@ def _status(W: Array, a: int, b: int, c: Array, e: Array, kind: IntArray,
 
 
 def pack(parent: IntArray, kind: IntArray, C: Array, link: IntArray, G: Array, c: Array,
-         e: Array, shape_kind: IntArray, pa: IntArray, pb: IntArray,
-         margin: float) -> tuple[IntArray, Array]:
+         e: Array, shape_kind: IntArray, pa: IntArray, pb: IntArray, margin: float,
+         parts: ConvexParts) -> tuple[IntArray, Array]:
     """The data of a collision model in the two vectors the kernels take (a numba call
-    costs a fraction of a microsecond per argument): ``ints = [J, S, P, parent, kind,
-    link, shape kind, pa, pb]`` and ``floats = [margin, C (J×12), G (S×12), c (S×3),
-    e (S×3)]``.
+    costs a fraction of a microsecond per argument): ``ints = [J, S, P, NP, NV, parent,
+    kind, link, shape kind, pa, pb, part starts, part kinds, the parts' vertex starts and
+    neighbours]`` and
+    ``floats = [margin, C (J×12), G (S×12), c (S×3), e (S×3), part dims (NP×3), part
+    boxes (NP×6), vertices (NV×3)]`` (``parts``: :mod:`acdm.collision.parts`).
 
+    >>> from acdm.catalog.parts import Shape, translation
+    >>> from acdm.collision.parts import convex_parts
+    >>> parts = convex_parts([Shape("box", (1.0, 1.0, 1.0), translation(0, 0, 0))] * 2)
     >>> ints, floats = pack(np.array([-1]), np.array([0]), np.zeros((1, 12)),
     ...     np.array([0, -1]), np.zeros((2, 12)), np.zeros((2, 3)), np.ones((2, 3)),
-    ...     np.array([0, 0]), np.array([0]), np.array([1]), 1e-2)
+    ...     np.array([0, 0]), np.array([0]), np.array([1]), 1e-2, parts)
     >>> ints.tolist(), floats.shape
-    ([1, 2, 1, -1, 0, 0, -1, 0, 0, 0, 1], (49,))
+    ([1, 2, 1, 2, 0, -1, 0, 0, -1, 0, 0, 0, 1, 0, 1, 2, 0, 0, 0, 0, 0, 4], (67,))
     """
     J, S, P = parent.shape[0], link.shape[0], pa.shape[0]
-    ints = np.concatenate([[J, S, P], parent, kind, link, shape_kind, pa, pb]).astype(np.int64)
+    NP, NV = parts.kind.shape[0], parts.verts.shape[0]
+    ints = np.concatenate([[J, S, P, NP, NV], parent, kind, link, shape_kind, pa, pb,
+                           parts.start, parts.kind, parts.vint()]).astype(np.int64)
     floats = np.concatenate([[margin], C.reshape(-1), G.reshape(-1), c.reshape(-1),
-                             e.reshape(-1)]).astype(np.float64)
+                             e.reshape(-1), parts.dims.reshape(-1), parts.box.reshape(-1),
+                             parts.verts.reshape(-1)]).astype(np.float64)
     return np.ascontiguousarray(ints), np.ascontiguousarray(floats)
 
 
@@ -245,7 +194,7 @@ def _unpack(ints: IntArray, floats: Array) -> tuple[IntArray, IntArray, IntArray
                                                      IntArray, IntArray, Array, Array, Array,
                                                      Array, float]:
     J, S, P = ints[0], ints[1], ints[2]
-    o = 3
+    o = 5
     parent, kind = ints[o:o + J], ints[o + J:o + 2 * J]
     o += 2 * J
     link, shape_kind = ints[o:o + S], ints[o + S:o + 2 * S]
@@ -261,14 +210,62 @@ def _unpack(ints: IntArray, floats: Array) -> tuple[IntArray, IntArray, IntArray
     return parent, kind, link, shape_kind, pa, pb, C, G, c, e, floats[0]
 
 
-@jit(BOOL(I1, F1, F2, U2))
-def broad_phase(ints: IntArray, floats: Array, q: Array, out: NDArray[np.uint8]) -> bool:
+@jit_inline
+def _unpack_parts(ints: IntArray, floats: Array) -> tuple[IntArray, IntArray, IntArray,
+                                                           Array, Array, Array]:
+    """The convex parts (:mod:`acdm.collision.parts`) from the packed vectors."""
+    J, S, P, NP, NV = ints[0], ints[1], ints[2], ints[3], ints[4]
+    o = 5 + 2 * J + 2 * S + 2 * P
+    pstart = ints[o:o + S + 1]
+    o += S + 1
+    pkind = ints[o:o + NP]
+    vint = ints[o + NP:]
+    f = 1 + 12 * J + 18 * S
+    pdims = floats[f:f + 3 * NP].reshape((NP, 3))
+    f += 3 * NP
+    pbox = floats[f:f + 6 * NP].reshape((NP, 6))
+    f += 6 * NP
+    verts = floats[f:f + 3 * NV].reshape((NV, 3))
+    return pstart, pkind, vint, pdims, pbox, verts
+
+
+@jit_inline
+def _decide(W: Array, a: int, b: int, ints: IntArray, floats: Array, margin: float,
+            work: Array, keep: IntArray) -> int:
+    """The status of a pair the box tests left open, by GJK on the convex parts
+    (:mod:`acdm.collision.gjk`): 0 when every part pair is more than ``margin`` apart,
+    2 when two primitives shrunk by ``margin`` still overlap, else 1 (coal)."""
+    pstart, pkind, vint, pdims, pbox, verts = _unpack_parts(ints, floats)
+    if shapes_apart(W, a, b, pstart, pkind, pdims, pbox, vint, verts, margin, work, keep):
+        return 0
+    if shapes_overlap(W, a, b, pstart, pkind, pdims, vint, verts, margin, work, keep):
+        return 2
+    return 1
+
+
+@jit_inline
+def _pair_status(W: Array, a: int, b: int, c: Array, e: Array, kind: IntArray, margin: float,
+                 ints: IntArray, floats: Array, work: Array, keep: IntArray) -> int:
+    """:func:`_status`, then :func:`_decide` for an open pair with a cylinder or mesh
+    (``work``, ``keep``: :func:`acdm.collision.gjk.gjk`'s work arrays)."""
+    status = _status(W, a, b, c, e, kind, margin)
+    if status == 1 and (kind[a] == KIND_OTHER or kind[b] == KIND_OTHER):
+        return _decide(W, a, b, ints, floats, margin, work, keep)
+    return status
+
+
+@jit(BOOL(I1, F1, F2, U2, BOOL))
+def broad_phase(ints: IntArray, floats: Array, q: Array, out: NDArray[np.uint8],
+                first: bool) -> bool:
     """For every row of ``q`` ``(N, J)`` and pair ``k``: ``out[n, k]`` is the pair's
-    :func:`_status` (0 apart, 1 for coal, 2 colliding; ``out`` ``(N, P)`` uint8), the
-    model's data as :func:`pack` made it. False when ``q`` holds a non-finite value."""
+    status (0 apart, 1 for coal, 2 colliding; ``out`` ``(N, P)`` uint8, zeros on entry),
+    the model's data as :func:`pack` made it; ``first``: a row stops at its first
+    certain collision (the later pairs stay 0). False when ``q`` holds a non-finite
+    value."""
     parent, kind, link, shape_kind, pa, pb, C, G, c, e, margin = _unpack(ints, floats)
     J, S = parent.shape[0], link.shape[0]
     P = np.empty((max(J, 1), 12))
+    work, keep = np.empty((8, 3)), np.empty(4, dtype=np.int64)
     W = np.empty((S, 12))
     for n in range(q.shape[0]):
         for j in range(J):
@@ -277,7 +274,11 @@ def broad_phase(ints: IntArray, floats: Array, q: Array, out: NDArray[np.uint8])
         joint_frames(parent, kind, C, q[n], P)
         _place(P, link, G, W)
         for k in range(pa.shape[0]):
-            out[n, k] = _status(W, pa[k], pb[k], c, e, shape_kind, margin)
+            status = _pair_status(W, pa[k], pb[k], c, e, shape_kind, margin, ints, floats,
+                                  work, keep)
+            out[n, k] = status
+            if first and status == 2:
+                break
     return True
 
 
@@ -292,11 +293,13 @@ def one_pass(ints: IntArray, floats: Array, q: Array, W: Array, todo: IntArray) 
         if not math.isfinite(q[j]):
             return -2
     P = np.empty((max(J, 1), 12))
+    work, keep = np.empty((8, 3)), np.empty(4, dtype=np.int64)
     joint_frames(parent, kind, C, q, P)
     _place(P, link, G, W)
     count = 0
     for k in range(pa.shape[0]):
-        status = _status(W, pa[k], pb[k], c, e, shape_kind, margin)
+        status = _pair_status(W, pa[k], pb[k], c, e, shape_kind, margin, ints, floats, work,
+                              keep)
         if status == 2:
             return -1
         if status == 1:

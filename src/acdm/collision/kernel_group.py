@@ -13,4 +13,4 @@ __all__ = ["GROUP"]
 
 #: The compiled broad phase of :mod:`acdm.collision.kernel` (it also compiles the
 #: forward-kinematics kernels it calls).
-GROUP = Group("collision", ("acdm.collision.kernel",), 8.0)
+GROUP = Group("collision", ("acdm.collision.kernel",), 20.0)

@@ -45,6 +45,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from acdm.collision.geometry import CONTACT_TOLERANCE_M, bounding_box, coal_geometry, coal_request
 from acdm.collision.pairs import robot_pairs
+from acdm.collision.parts import convex_parts
 from acdm.description import RobotDescription
 from acdm.description.obstacles import Obstacle
 from acdm.errors import ModelError
@@ -168,9 +169,10 @@ class CollisionModel:
         self.pa = np.ascontiguousarray(self.pairs[:, 0])
         self.pb = np.ascontiguousarray(self.pairs[:, 1])
         self.margin = MARGIN_M / self.metres
+        self.parts = convex_parts(shapes)
         self.ints, self.floats = pack(self.parent, self.kind, self.C, self.link, self.G,
                                       self.c, self.e, self.shape_kind, self.pa, self.pb,
-                                      self.margin)
+                                      self.margin, self.parts)
         self._shapes = shapes
         self._coal: list[Any] | None = None
         self._buffers = threading.local()  # the single call's work arrays, per thread
@@ -226,15 +228,16 @@ class CollisionModel:
                              f"batch of shape (N, {self.dof}), got shape {np.shape(q)}")
         return np.ascontiguousarray(arr)
 
-    def candidates(self, q: Array) -> NDArray[np.uint8]:
+    def candidates(self, q: Array, first: bool = False) -> NDArray[np.uint8]:
         """``(N, P)``: each pair's status (:mod:`acdm.collision.kernel`): 0 certainly
-        apart, 2 certainly colliding, 1 for coal to decide."""
+        apart, 2 certainly colliding, 1 for coal to decide (``first``: each row stops at
+        its first certain collision, the later pairs left 0)."""
         broad_phase = _kernel().broad_phase
 
         out = np.zeros((q.shape[0], self.pairs.shape[0]), dtype=np.uint8)
 
         def work(a: int, b: int) -> bool:
-            return bool(broad_phase(self.ints, self.floats, q[a:b], out[a:b]))
+            return bool(broad_phase(self.ints, self.floats, q[a:b], out[a:b], first))
 
         n = q.shape[0]
         threads = available_threads() if n >= PARALLEL_MIN else 1
@@ -261,7 +264,7 @@ class CollisionModel:
     def collides(self, q: Array, flags: NDArray[np.uint8] | None = None) -> NDArray[np.bool_]:
         """``(N,)``: whether each row of ``q`` has a colliding pair (each row stops at its
         first collision; coal decides what the compiled tests leave open)."""
-        flags = self.candidates(q) if flags is None else flags
+        flags = self.candidates(q, first=True) if flags is None else flags
         hit = (flags == 2).any(axis=1)
         open_rows = ~hit & (flags == 1).any(axis=1)
         if open_rows.any():
