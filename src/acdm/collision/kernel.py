@@ -48,7 +48,7 @@ from acdm.kinematics.kernels.jit import BOOL, F1, F2, F3, I1, jit, jit_inline
 from acdm.kinematics.kernels.trig import cos_sin
 
 __all__ = ["KIND_BOX", "KIND_OTHER", "KIND_SPHERE", "broad_phase", "joint_frames", "one_pass",
-           "pack", "shape_poses"]
+           "pack", "place", "shape_poses", "unpack", "unpack_parts"]
 
 Array = NDArray[np.float64]
 IntArray = NDArray[np.int64]
@@ -85,7 +85,7 @@ def joint_frames(parent: IntArray, kind: IntArray, C: Array, q: Array, P: Array)
 
 
 @jit(None)
-def _place(P: Array, link: IntArray, G: Array, W: Array) -> None:
+def place(P: Array, link: IntArray, G: Array, W: Array) -> None:
     """World poses ``W`` ``(S, 12)`` of the shapes from the joint frames ``P``."""
     for k in range(link.shape[0]):
         j = link[k]
@@ -190,7 +190,7 @@ def pack(parent: IntArray, kind: IntArray, C: Array, link: IntArray, G: Array, c
 
 
 @jit_inline
-def _unpack(ints: IntArray, floats: Array) -> tuple[IntArray, IntArray, IntArray, IntArray,
+def unpack(ints: IntArray, floats: Array) -> tuple[IntArray, IntArray, IntArray, IntArray,
                                                      IntArray, IntArray, Array, Array, Array,
                                                      Array, float]:
     J, S, P = ints[0], ints[1], ints[2]
@@ -211,7 +211,7 @@ def _unpack(ints: IntArray, floats: Array) -> tuple[IntArray, IntArray, IntArray
 
 
 @jit_inline
-def _unpack_parts(ints: IntArray, floats: Array) -> tuple[IntArray, IntArray, IntArray,
+def unpack_parts(ints: IntArray, floats: Array) -> tuple[IntArray, IntArray, IntArray,
                                                            Array, Array, Array]:
     """The convex parts (:mod:`acdm.collision.parts`) from the packed vectors."""
     J, S, P, NP, NV = ints[0], ints[1], ints[2], ints[3], ints[4]
@@ -235,7 +235,7 @@ def _decide(W: Array, a: int, b: int, ints: IntArray, floats: Array, margin: flo
     """The status of a pair the box tests left open, by GJK on the convex parts
     (:mod:`acdm.collision.gjk`): 0 when every part pair is more than ``margin`` apart,
     2 when two primitives shrunk by ``margin`` still overlap, else 1 (coal)."""
-    pstart, pkind, vint, pdims, pbox, verts = _unpack_parts(ints, floats)
+    pstart, pkind, vint, pdims, pbox, verts = unpack_parts(ints, floats)
     if shapes_apart(W, a, b, pstart, pkind, pdims, pbox, vint, verts, margin, work, keep):
         return 0
     if shapes_overlap(W, a, b, pstart, pkind, pdims, vint, verts, margin, work, keep):
@@ -262,7 +262,7 @@ def broad_phase(ints: IntArray, floats: Array, q: Array, out: NDArray[np.uint8],
     the model's data as :func:`pack` made it; ``first``: a row stops at its first
     certain collision (the later pairs stay 0). False when ``q`` holds a non-finite
     value."""
-    parent, kind, link, shape_kind, pa, pb, C, G, c, e, margin = _unpack(ints, floats)
+    parent, kind, link, shape_kind, pa, pb, C, G, c, e, margin = unpack(ints, floats)
     J, S = parent.shape[0], link.shape[0]
     P = np.empty((max(J, 1), 12))
     work, keep = np.empty((8, 3)), np.empty(4, dtype=np.int64)
@@ -272,7 +272,7 @@ def broad_phase(ints: IntArray, floats: Array, q: Array, out: NDArray[np.uint8],
             if not math.isfinite(q[n, j]):
                 return False
         joint_frames(parent, kind, C, q[n], P)
-        _place(P, link, G, W)
+        place(P, link, G, W)
         for k in range(pa.shape[0]):
             status = _pair_status(W, pa[k], pb[k], c, e, shape_kind, margin, ints, floats,
                                   work, keep)
@@ -287,7 +287,7 @@ def one_pass(ints: IntArray, floats: Array, q: Array, W: Array, todo: IntArray) 
     """One joint vector ``q`` ``(J,)``: shape poses into ``W`` ``(S, 12)`` and the pairs
     coal must decide into ``todo``; returns their number, ``-1`` when a pair certainly
     collides (the rest is then skipped), ``-2`` for a non-finite ``q``."""
-    parent, kind, link, shape_kind, pa, pb, C, G, c, e, margin = _unpack(ints, floats)
+    parent, kind, link, shape_kind, pa, pb, C, G, c, e, margin = unpack(ints, floats)
     J = parent.shape[0]
     for j in range(J):
         if not math.isfinite(q[j]):
@@ -295,7 +295,7 @@ def one_pass(ints: IntArray, floats: Array, q: Array, W: Array, todo: IntArray) 
     P = np.empty((max(J, 1), 12))
     work, keep = np.empty((8, 3)), np.empty(4, dtype=np.int64)
     joint_frames(parent, kind, C, q, P)
-    _place(P, link, G, W)
+    place(P, link, G, W)
     count = 0
     for k in range(pa.shape[0]):
         status = _pair_status(W, pa[k], pb[k], c, e, shape_kind, margin, ints, floats, work,
@@ -312,7 +312,7 @@ def one_pass(ints: IntArray, floats: Array, q: Array, W: Array, todo: IntArray) 
 def shape_poses(ints: IntArray, floats: Array, q: Array, out: Array) -> bool:
     """World poses (3×4 row-major) of every shape for every row of ``q``: ``out``
     ``(N, S, 12)``. False when ``q`` holds a non-finite value."""
-    parent, kind, link, _, _, _, C, G, _, _, _ = _unpack(ints, floats)
+    parent, kind, link, _, _, _, C, G, _, _, _ = unpack(ints, floats)
     J = parent.shape[0]
     P = np.empty((max(J, 1), 12))
     for n in range(q.shape[0]):
@@ -320,5 +320,5 @@ def shape_poses(ints: IntArray, floats: Array, q: Array, out: Array) -> bool:
             if not math.isfinite(q[n, j]):
                 return False
         joint_frames(parent, kind, C, q[n], P)
-        _place(P, link, G, out[n])
+        place(P, link, G, out[n])
     return True

@@ -35,6 +35,7 @@ exported URDF with the same requests (tested at 1,000 configurations of three ro
 
 from __future__ import annotations
 
+import math
 import threading
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -174,6 +175,11 @@ class CollisionModel:
                                       self.c, self.e, self.shape_kind, self.pa, self.pb,
                                       self.margin, self.parts)
         self._shapes = shapes
+        # How far each shape reaches from its link frame's origin (the path check).
+        Gm = self.G.reshape(-1, 3, 4)
+        self.rho = np.ascontiguousarray(
+            np.linalg.norm(np.einsum("kij,kj->ki", Gm[:, :, :3], self.c) + Gm[:, :, 3], axis=1)
+            + np.linalg.norm(self.e, axis=1))
         self._coal: list[Any] | None = None
         self._buffers = threading.local()  # the single call's work arrays, per thread
 
@@ -302,6 +308,42 @@ class CollisionModel:
             if collide[k](ti, tj, requests[k], result):
                 return True
         return False
+
+    def segment_free(self, qa: ArrayLike, qb: ArrayLike, *, clearance: float | None = None,
+                     max_steps: int = 100_000) -> bool:
+        """Whether the straight joint-space segment ``qa → qb`` is free of collisions
+        (:mod:`acdm.collision.segment`).
+
+        Sound: True only when both ends are collision-free and every moving checked
+        pair stays more than ``clearance`` apart at every point of the segment (a
+        mesh: the hulls of its pieces), so a True is never wrong; a False may be
+        conservative (a pair closer than ``clearance``, more than ``max_steps``
+        distance evaluations).
+
+        Args:
+            qa: Start ``(dof,)``.
+            qb: End ``(dof,)``.
+            clearance: The distance kept (robot length unit; default
+                :data:`MARGIN_M`, 10 µm).
+            max_steps: Most distance evaluations of a pair (together).
+        """
+        a, b = self.q_array(qa), self.q_array(qb)
+        if a.shape[0] != 1 or b.shape[0] != 1:
+            raise ModelError(f"segment_free takes two joint vectors of shape ({self.dof},), "
+                             f"got {np.shape(qa)} and {np.shape(qb)}")
+        gap = self.margin if clearance is None else float(clearance)
+        if not (math.isfinite(gap) and gap > 0):
+            raise ModelError(f"clearance must be a positive length, got {clearance!r}")
+        if self.collides_one(a[0]) or self.collides_one(b[0]):
+            return False
+        from acdm.collision.segment import FREE, NOT_FINITE, segment
+
+        where = np.zeros(1)
+        outcome = segment(self.ints, self.floats, self.rho, a[0], b[0], gap, int(max_steps),
+                          where)
+        if outcome == NOT_FINITE:
+            raise ModelError("joint values must be finite")
+        return bool(outcome == FREE)
 
     def pair_collisions(self, q: Array) -> NDArray[np.bool_]:
         """``(N, P)``: whether each checked pair collides at each row of ``q``."""
