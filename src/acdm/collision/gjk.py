@@ -46,13 +46,15 @@ _ITERATIONS = 64
 
 @jit_inline
 def _support(W: Array, k: int, kind: int, d0: float, d1: float, d2: float, erode: float,
-             verts: Array, vint: IntArray, nb: int, hint: int, dx: float, dy: float,
-             dz: float) -> tuple[float, float, float, int]:
+             verts: Array, vint: IntArray, nb: int, hint: int, seed: int, dx: float,
+             dy: float, dz: float) -> tuple[float, float, float, int]:
     """The point of a part of shape ``k`` (sizes ``d``, shrunk by ``erode``) farthest
     along the world direction ``d``, in world coordinates, and for a hull its vertex.
 
     A hull's support is found by climbing its edges from vertex ``hint`` (vertex ``u``'s
-    neighbours are ``vint[vint[nb + u]:vint[nb + u + 1]]``, :func:`gjk`): a linear
+    neighbours are ``vint[vint[nb + u]:vint[nb + u + 1]]``, :func:`gjk`), or, when
+    ``hint < 0``, from the vertex farthest along the shape-frame axis nearest to the
+    direction (``vint[seed:seed + 6]``: along +x, −x, +y, −y, +z, −z): a linear
     function's local maximum on the edge graph of a convex polytope is its maximum, so
     the climb ends at an exact support vertex.
     """
@@ -81,6 +83,14 @@ def _support(W: Array, k: int, kind: int, d0: float, d1: float, d2: float, erode
             sx, sy = r, 0.0
     else:
         cur = hint
+        if cur < 0:
+            ax, ay, az = abs(lx), abs(ly), abs(lz)
+            if ax >= ay and ax >= az:
+                cur = vint[seed + (0 if lx >= 0 else 1)]
+            elif ay >= az:
+                cur = vint[seed + (2 if ly >= 0 else 3)]
+            else:
+                cur = vint[seed + (4 if lz >= 0 else 5)]
         best = verts[cur, 0] * lx + verts[cur, 1] * ly + verts[cur, 2] * lz
         moved = True
         while moved:
@@ -237,37 +247,40 @@ def gjk(W: Array, a: int, b: int, pa: int, pb: int, kind: IntArray, dims: Array,
     ka, kb = kind[pa], kind[pb]
     a0, a1, a2 = dims[pa, 0], dims[pa, 1], dims[pa, 2]
     b0, b1, b2 = dims[pb, 0], dims[pb, 1], dims[pb, 2]
-    # A hull's vertices are verts[vint[p]:vint[p + 1]] (p < NP); the neighbours of vertex u
-    # are vint[vint[NP + 1 + u]:vint[NP + 2 + u]] (convex_parts' packing, offsets into
-    # vint). ``ha``/``hb``: where the climbs start (their last support vertices).
-    nb = kind.shape[0] + 1
-    ha, hb = vint[pa], vint[pb]
+    # A hull's vertices are verts[vint[p]:vint[p + 1]] (p < NP), its six seed vertices
+    # vint[NP + 1 + 6 p:NP + 7 + 6 p]; the neighbours of vertex u are
+    # vint[vint[7 NP + 1 + u]:vint[7 NP + 2 + u]] (ConvexParts.vint, offsets into vint).
+    # ``ha``/``hb``: where the climbs start (-1: at a seed; then the last support).
+    NP = kind.shape[0]
+    nb = 7 * NP + 1
+    ha, hb = -1, -1
+    sa, sb = NP + 1 + 6 * pa, NP + 1 + 6 * pb
     Y, G, r = work[0:4], work[4:7], work[7]
     dx, dy, dz = start
     if dx == 0.0 and dy == 0.0 and dz == 0.0:
         dx = 1.0
-    sx, sy, sz, ha = _support(W, a, ka, a0, a1, a2, erode, verts, vint, nb, ha, -dx, -dy, -dz)
-    tx, ty, tz, hb = _support(W, b, kb, b0, b1, b2, erode, verts, vint, nb, hb, dx, dy, dz)
+    sx, sy, sz, ha = _support(W, a, ka, a0, a1, a2, erode, verts, vint, nb, ha, sa, -dx, -dy, -dz)
+    tx, ty, tz, hb = _support(W, b, kb, b0, b1, b2, erode, verts, vint, nb, hb, sb, dx, dy, dz)
     vx, vy, vz = sx - tx, sy - ty, sz - tz
     Y[0, 0], Y[0, 1], Y[0, 2] = vx, vy, vz
     n = 1
     lower = -math.inf
     for _ in range(_ITERATIONS):
         vv = vx * vx + vy * vy + vz * vz
+        nv = math.sqrt(vv)
+        if nv <= below:
+            return lower, NEAR
         if vv <= 1e-30:
             return lower, UNKNOWN  # the origin on the simplex: touching, or nearly
-        sx, sy, sz, ha = _support(W, a, ka, a0, a1, a2, erode, verts, vint, nb, ha, -vx, -vy,
+        sx, sy, sz, ha = _support(W, a, ka, a0, a1, a2, erode, verts, vint, nb, ha, sa, -vx, -vy,
                                   -vz)
-        tx, ty, tz, hb = _support(W, b, kb, b0, b1, b2, erode, verts, vint, nb, hb, vx, vy, vz)
+        tx, ty, tz, hb = _support(W, b, kb, b0, b1, b2, erode, verts, vint, nb, hb, sb, vx, vy, vz)
         wx, wy, wz = sx - tx, sy - ty, sz - tz
-        nv = math.sqrt(vv)
         bound = (vx * wx + vy * wy + vz * wz) / nv
         if bound > lower:
             lower = bound
         if lower > threshold:
             return lower, APART
-        if nv <= below:
-            return lower, NEAR
         if nv - lower <= tolerance:
             return lower, CONVERGED
         for i in range(n):  # no progress: w is already a vertex
@@ -278,6 +291,8 @@ def gjk(W: Array, a: int, b: int, pa: int, pb: int, kind: IntArray, dims: Array,
         if n == 4 and _inside(Y):
             return lower, OVERLAP
         vx, vy, vz, n = _closest(Y, n, keep, G, r)
+        if n == 4:  # the origin in the tetrahedron within rounding, not certainly
+            return lower, UNKNOWN
     return lower, UNKNOWN
 
 
@@ -318,9 +333,11 @@ def shapes_apart(W: Array, a: int, b: int, pstart: IntArray, kind: IntArray, dim
 def shapes_overlap(W: Array, a: int, b: int, pstart: IntArray, kind: IntArray,
                    dims: Array, vint: IntArray, verts: Array, erode: float, work: Array,
                    keep: IntArray) -> bool:
-    """Whether two single-part primitives certainly overlap by more than ``2·erode``
-    (their parts shrunk by ``erode`` overlap: then a ball of radius ``erode`` lies in
-    both, and separating them takes a move of at least ``2·erode``)."""
+    """Whether two single-part primitives certainly penetrate by at least ``erode``:
+    their parts shrunk by ``erode`` are at most ``erode`` apart (points ``x``, ``y`` of
+    the shrunk parts, ``|x − y| = d``: the balls of radius ``erode`` around them lie in
+    the parts, and separating two such balls takes a move of ``2·erode − d``), or
+    overlap."""
     pa, pb = pstart[a], pstart[b]
     if pstart[a + 1] != pa + 1 or pstart[b + 1] != pb + 1:
         return False
@@ -331,9 +348,9 @@ def shapes_overlap(W: Array, a: int, b: int, pstart: IntArray, kind: IntArray,
                 kind[p] == PART_BOX and dims[p, 2] <= erode):
             return False
     start = (W[b, 3] - W[a, 3], W[b, 7] - W[a, 7], W[b, 11] - W[a, 11])
-    _, outcome = gjk(W, a, b, pa, pb, kind, dims, vint, verts, erode, 0.0, -1.0,
+    _, outcome = gjk(W, a, b, pa, pb, kind, dims, vint, verts, erode, erode, erode,
                      1e-3 * erode, start, work, keep)
-    return bool(outcome == OVERLAP)
+    return bool(outcome == OVERLAP or outcome == NEAR)
 
 
 @jit(None)

@@ -176,8 +176,8 @@ def pack(parent: IntArray, kind: IntArray, C: Array, link: IntArray, G: Array, c
     >>> ints, floats = pack(np.array([-1]), np.array([0]), np.zeros((1, 12)),
     ...     np.array([0, -1]), np.zeros((2, 12)), np.zeros((2, 3)), np.ones((2, 3)),
     ...     np.array([0, 0]), np.array([0]), np.array([1]), 1e-2, parts)
-    >>> ints.tolist(), floats.shape
-    ([1, 2, 1, 2, 0, -1, 0, 0, -1, 0, 0, 0, 1, 0, 1, 2, 0, 0, 0, 0, 0, 4], (67,))
+    >>> ints[:16].tolist(), ints[16:].tolist() == [0] * 17 + [16], floats.shape
+    ([1, 2, 1, 2, 0, -1, 0, 0, -1, 0, 0, 0, 1, 0, 1, 2], True, (67,))
     """
     J, S, P = parent.shape[0], link.shape[0], pa.shape[0]
     NP, NV = parts.kind.shape[0], parts.verts.shape[0]

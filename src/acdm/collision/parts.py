@@ -47,6 +47,8 @@ class ConvexParts:
             ``nbrs[nstart[u]:nstart[u + 1]]`` (indices into ``verts``; every other
             vertex of a flat piece).
         nbrs: The neighbours.
+        seeds: ``(P, 6)``: each hull's vertices farthest along +x, −x, +y, −y, +z, −z of
+            its shape's frame (where support searches start; 0 for primitives).
     """
 
     start: IntArray
@@ -57,13 +59,15 @@ class ConvexParts:
     verts: Array
     nstart: IntArray
     nbrs: IntArray
+    seeds: IntArray
 
     def vint(self) -> IntArray:
-        """``vstart``, then ``nstart`` and ``nbrs`` with ``nstart`` as offsets into this
-        one vector (what :func:`acdm.collision.gjk.gjk` takes)."""
-        head = self.vstart.shape[0] + self.nstart.shape[0]
+        """``vstart``, ``seeds``, then ``nstart`` and ``nbrs`` with ``nstart`` as offsets
+        into this one vector (what :func:`acdm.collision.gjk.gjk` takes)."""
+        head = self.vstart.shape[0] + self.seeds.size + self.nstart.shape[0]
         return np.ascontiguousarray(np.concatenate(
-            [self.vstart, self.nstart + head, self.nbrs]).astype(np.int64))
+            [self.vstart, self.seeds.reshape(-1), self.nstart + head, self.nbrs]
+        ).astype(np.int64))
 
 
 def _pieces(vertices: Array, faces: NDArray[np.int64]) -> list[Array]:
@@ -110,6 +114,7 @@ def convex_parts(shapes: Sequence[Shape]) -> ConvexParts:
     verts: list[Array] = []
     nstart: list[int] = [0]
     nbrs: list[int] = []
+    seeds: list[list[int]] = []
     for shape in shapes:
         d = shape.dims
         if shape.kind == "box":
@@ -118,16 +123,19 @@ def convex_parts(shapes: Sequence[Shape]) -> ConvexParts:
             dims.append(half)
             box.append((0.0, 0.0, 0.0, *half))
             vstart.append(vstart[-1])
+            seeds.append([0] * 6)
         elif shape.kind == "sphere":
             kind.append(PART_SPHERE)
             dims.append((d[0], 0.0, 0.0))
             box.append((0.0, 0.0, 0.0, d[0], d[0], d[0]))
             vstart.append(vstart[-1])
+            seeds.append([0] * 6)
         elif shape.kind == "cylinder":
             kind.append(PART_CYLINDER)
             dims.append((d[0], d[1] / 2, 0.0))
             box.append((0.0, 0.0, 0.0, d[0], d[0], d[1] / 2))
             vstart.append(vstart[-1])
+            seeds.append([0] * 6)
         else:
             assert shape.mesh is not None
             mesh = read_mesh(shape.mesh)
@@ -141,6 +149,8 @@ def convex_parts(shapes: Sequence[Shape]) -> ConvexParts:
                 dims.append((0.0, 0.0, 0.0))
                 box.append((*map(float, (lo + hi) / 2), *map(float, (hi - lo) / 2)))
                 verts.append(hull)
+                seeds.append([vstart[-1] + int(f(hull[:, axis])) for axis in range(3)
+                              for f in (np.argmax, np.argmin)])
                 vstart.append(vstart[-1] + hull.shape[0])
         start.append(len(kind))
     return ConvexParts(
@@ -149,4 +159,5 @@ def convex_parts(shapes: Sequence[Shape]) -> ConvexParts:
         np.array(box, dtype=np.float64).reshape(-1, 6),
         np.array(vstart, dtype=np.int64),
         np.ascontiguousarray(np.concatenate(verts) if verts else np.zeros((0, 3))),
-        np.array(nstart, dtype=np.int64), np.array(nbrs, dtype=np.int64))
+        np.array(nstart, dtype=np.int64), np.array(nbrs, dtype=np.int64),
+        np.array(seeds, dtype=np.int64).reshape(-1, 6))
