@@ -350,7 +350,7 @@ def shapes_overlap(W: Array, a: int, b: int, pstart: IntArray, kind: IntArray,
     start = (W[b, 3] - W[a, 3], W[b, 7] - W[a, 7], W[b, 11] - W[a, 11])
     _, outcome = gjk(W, a, b, pa, pb, kind, dims, vint, verts, erode, erode, erode,
                      1e-3 * erode, start, work, keep)
-    return bool(outcome == OVERLAP or outcome == NEAR)
+    return bool(outcome == OVERLAP or outcome == NEAR)  # noqa: SIM109 (plain compares for numba)
 
 
 @jit(None)
