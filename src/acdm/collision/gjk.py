@@ -19,6 +19,8 @@ rounding of the simplex step:
 
 Written by hand (coal has no batch or numba interface): the broad phase calls it for
 every pair its bounding boxes leave open, and the path check for distance bounds.
+:func:`gjk` is inlined into its three callers: a compiled call with its seven array
+arguments costs about 0.1 µs, more than a whole GJK on two primitives.
 """
 
 from __future__ import annotations
@@ -224,7 +226,7 @@ def _project(Y: Array, keep: IntArray, m: int, G: Array,
     return True, px, py, pz
 
 
-@jit(None)
+@jit_inline
 def gjk(W: Array, a: int, b: int, pa: int, pb: int, kind: IntArray, dims: Array,
         vint: IntArray, verts: Array, erode: float, threshold: float, below: float,
         tolerance: float, start: tuple[float, float, float], work: Array,
