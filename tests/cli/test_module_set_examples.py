@@ -69,7 +69,12 @@ def test_check_collisions(example: tuple[str, acdm.Robot]) -> None:
     data = json.loads(ok("check", path, "--collisions", "--samples", "3000", "--seed", "2",
                          "--no-progress", "--format", "json"))
     c = data["collisions"]
-    assert c["samples"] == 3000 and 0 <= c["share"] < 1 and c["home_in_collision"] is False
+    assert c["samples"] == 3000 and 0 <= c["share"] < 1
+    # At home the primitives arm collides under its database's rule (Timor's default
+    # via_joint: the I and L links 40 mm into each other across R7; Timor 1.1.1 finds the
+    # same four pairs); the IMPROV arm is free.
+    home = robot.in_collision(np.zeros(robot.dof))
+    assert c["home_in_collision"] is home and home == ("primitives" in path)
     Q = np.random.default_rng(2).uniform(*robot.qlim, (3000, robot.dof))
     assert c["colliding"] == int(robot.in_collision(Q).sum())
 
