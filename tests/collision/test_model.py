@@ -241,3 +241,25 @@ def test_closed_chains_are_refused() -> None:
     robot = acdm.load(EXAMPLES / "five-bar.yaml")
     with pytest.raises(NotSupportedError, match="serial robots and trees"):
         collision_robot(argparse.Namespace(obstacles=None), robot)
+
+
+def test_a_box_into_the_base_housing_collides_at_every_q() -> None:
+    """The IMPROV arm's PB21 housing (N2:21_body_1, a cylinder fixed to the base) with a
+    box 1 mm into its side: every configuration collides (as in Timor); 1 mm away, that
+    pair never does."""
+    robot = acdm.load(EXAMPLES / "improv-6dof.yaml")
+    assert isinstance(robot, Robot)
+    cm = robot.collision_model()
+    k = cm.names.index("N2:21_body_1")
+    assert cm.link[k] == -1 and cm._shapes[k].kind == "cylinder"
+    W = cm.poses(cm.q_array(np.zeros(robot.dof)))[0, k].reshape(3, 4)
+    radius = cm._shapes[k].dims[0]
+    Q = np.random.default_rng(8).uniform(*robot.qlim, (300, robot.dof))
+    for gap, expected in ((-1.0, True), (1.0, False)):
+        centre = W[:, 3] + W[:, 0] * (radius + 25.0 + gap)  # a 50 mm box beside it
+        box = Obstacle("box", Shape("box", (50.0, 50.0, 20.0), translation(*centre)), "mm")
+        with_box = robot.collision_model([box])
+        column = with_box.pair_names.index(("N2:21_body_1", "obstacle:box"))
+        assert (with_box.pair_collisions(Q)[:, column] == expected).all()
+        if expected:
+            assert robot.in_collision(Q, obstacles=[box]).all()
