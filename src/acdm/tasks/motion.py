@@ -9,7 +9,6 @@ q in rad (m for prismatic joints), t in s, torques in N·m.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
 from functools import cached_property
 
 import numpy as np
@@ -160,38 +159,6 @@ class Motion:
         from acdm.collision import collision_model
 
         cm = collision_model(self.robot.description, self.robot.model, obstacles)
-        hits = np.asarray(cm.collides(cm.q_array(self.q)), dtype=bool).reshape(-1)
-        if _base_hits(self.robot, obstacles):
-            hits[:] = True
-        return hits
+        # the model checks every robot shape against the obstacles, the base's too
+        return np.asarray(cm.collides(cm.q_array(self.q)), dtype=bool).reshape(-1)
 
-
-def _base_hits(robot: Robot, obstacles: Sequence[Obstacle]) -> bool:
-    """Whether a collision shape fixed to the base touches an obstacle. acdm's collision
-    model leaves the base out of obstacle pairs; CoBRA (Timor) checks every robot body
-    against obstacles, so the base's static shapes are checked here once, with coal."""
-    import coal
-
-    from acdm.collision.geometry import coal_geometry
-    from acdm.kinematics.chain import fk_all
-
-    model = robot.model
-    base_shapes = [s for s in robot.shape_model.collision() if s.link == -1]
-    if not base_shapes:
-        return False
-    request = coal.CollisionRequest()
-    result = coal.CollisionResult()
-
-    def transform(T: Array) -> object:
-        return coal.Transform3s(np.asfortranarray(T[:3, :3]), T[:3, 3])
-
-    for s in base_shapes:
-        frame = fk_all(model.chain(s.branch), np.zeros(len(model.joints(s.branch))))[s.frame]
-        T = np.asarray(frame, dtype=np.float64) @ s.shape.matrix()
-        g = coal_geometry(s.shape, 1.0)
-        for o in obstacles:
-            result.clear()
-            if coal.collide(g, transform(T), coal_geometry(o.shape, 1.0),
-                            transform(o.shape.matrix()), request, result):
-                return True
-    return False
