@@ -40,13 +40,23 @@ def main() -> None:
             if a != b:
                 down[a] += 1
     n = len(LAYERS)
-    fig, ax = plt.subplots(figsize=(11, 0.62 * n + 1.2))
-    ax.set_xlim(0, 11)
+
+    def label_of(package: str) -> str:
+        return f"{package.removeprefix('acdm.') or 'acdm'} {sizes[package]:,}"
+
+    def box(label: str) -> float:
+        return 0.085 * len(label) + 0.15
+
+    row = max(sum(box(label_of(p)) + 0.1 for p in packages if sizes[p])
+              for _, packages in LAYERS)
+    W = max(11.0, 2.9 + row + 0.9)  # wide enough for the fullest layer and its arrow
+    fig, ax = plt.subplots(figsize=(W, 0.62 * n + 1.2))
+    ax.set_xlim(0, W)
     ax.set_ylim(-0.4, n)
     ax.axis("off")
     for i, (layer, packages) in enumerate(LAYERS):
         y = i
-        ax.add_patch(FancyBboxPatch((0.2, y + 0.08), 10.6, 0.74, boxstyle="round,pad=0.02",
+        ax.add_patch(FancyBboxPatch((0.2, y + 0.08), W - 0.4, 0.74, boxstyle="round,pad=0.02",
                                     fc=plt.cm.Blues(0.15 + 0.5 * i / n), ec="#345", lw=0.8))
         ax.text(0.35, y + 0.45, f"{i + 1}  {layer}", va="center", fontsize=10,
                 fontweight="bold", color="#123")
@@ -54,16 +64,17 @@ def main() -> None:
         for package in packages:
             if not sizes[package]:
                 continue  # listed for work in progress, not in the tree yet
-            label = f"{package.removeprefix('acdm.') or 'acdm'} {sizes[package]:,}"
-            width = 0.085 * len(label) + 0.15
+            label = label_of(package)
+            width = box(label)
             ax.add_patch(FancyBboxPatch((x, y + 0.2), width, 0.5, boxstyle="round,pad=0.02",
                                         fc="white", ec="#567", lw=0.6))
             ax.text(x + width / 2, y + 0.45, label, ha="center", va="center", fontsize=7.5)
             x += width + 0.1
         if down[i]:
-            ax.add_patch(FancyArrowPatch((10.25, y + 0.62), (10.25, y + 0.02), arrowstyle="-|>",
+            ax.add_patch(FancyArrowPatch((W - 0.75, y + 0.62), (W - 0.75, y + 0.02),
+                                         arrowstyle="-|>",
                                          mutation_scale=9, color="#933", lw=1.0))
-            ax.text(10.38, y + 0.42, f"{down[i]}", fontsize=7.5, color="#933", va="center")
+            ax.text(W - 0.62, y + 0.42, f"{down[i]}", fontsize=7.5, color="#933", va="center")
     total = sum(down.values())
     ax.set_title(f"acdm: {n} layers, {len(graph)} modules, {sum(map(len, graph.values()))} "
                  f"imports, {total} of them into lower layers (red: per layer), none upwards; "
