@@ -21,10 +21,12 @@ from acdm.web.server import create_app
 from tests.symbolic.chains import chain_mapping
 from tests.web.conftest import PAPER, local_client, paper_mapping, serving
 
-#: ``A_i`` and ``T`` of 32 side-face joints: about 3 s of work on an idle machine, past
-#: the limit. The limit leaves a cheap request room on a loaded machine (load 10).
-SLOW = {"robot": chain_mapping("side", 32), "part": "all"}
-LIMIT = 1.5
+#: ``A_i`` and ``T`` of 64 side-face joints: 2.6 s of work on an idle machine (more under
+#: load), past the limit; the limit leaves a cheap request room on a loaded machine.
+SLOW = {"robot": chain_mapping("side", 64), "part": "all"}
+LIMIT = 1.0
+#: The server's caps, raised for SLOW (modules, joints and symbolic models).
+BIG = {"modules": 64, "dof": 64, "symbolic_dof": 64}
 #: How long a cheap request may take while heavy ones run: generous, so that the test
 #: holds at load 10 on 2 cores; an idle machine answers in tens of milliseconds.
 CHEAP = 5.0
@@ -55,7 +57,7 @@ def alive(pid: int) -> bool:
 
 
 def test_slow_requests_are_stopped_and_cheap_ones_answered(warmed: None) -> None:
-    with serving(PAPER, Limits(seconds=LIMIT)) as url:
+    with serving(PAPER, Limits(seconds=LIMIT, **BIG)) as url:
         before = get(url, "/api/status")
         answers: list[tuple[int, dict[str, Any]]] = []
         slow = [threading.Thread(target=lambda: answers.append(post(url, "/api/symbolic", SLOW)))
@@ -86,7 +88,7 @@ def test_slow_requests_are_stopped_and_cheap_ones_answered(warmed: None) -> None
 
 
 def test_a_client_that_leaves_stops_its_computation(warmed: None) -> None:
-    with serving(PAPER, Limits(seconds=30.0)) as url:
+    with serving(PAPER, Limits(seconds=30.0, **BIG)) as url:
         host, port = url.removeprefix("http://").split(":")
         body = json.dumps(SLOW).encode()
         before = get(url, "/api/status")

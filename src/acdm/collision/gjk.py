@@ -31,6 +31,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from acdm.collision.obb import EPS, separated
+from acdm.collision.part_kinds import PART_BOX, PART_CYLINDER, PART_HULL, PART_SPHERE
 from acdm.kinematics.kernels.jit import jit, jit_inline
 
 __all__ = ["APART", "CONVERGED", "NEAR", "OVERLAP", "PART_BOX", "PART_CYLINDER", "PART_HULL",
@@ -38,9 +39,6 @@ __all__ = ["APART", "CONVERGED", "NEAR", "OVERLAP", "PART_BOX", "PART_CYLINDER",
 
 Array = NDArray[np.float64]
 IntArray = NDArray[np.int64]
-#: Part kinds: box (half sizes), sphere (radius), cylinder (radius, half length along
-#: z), the convex hull of vertices.
-PART_BOX, PART_SPHERE, PART_CYLINDER, PART_HULL = 0, 1, 2, 3
 #: Outcomes of :func:`gjk`.
 APART, CONVERGED, OVERLAP, UNKNOWN, NEAR = 0, 1, 2, 3, 4
 _ITERATIONS = 64

@@ -22,7 +22,7 @@ from numpy.typing import NDArray
 
 from acdm.catalog.meshes import read_mesh
 from acdm.catalog.parts import Shape
-from acdm.collision.gjk import PART_BOX, PART_CYLINDER, PART_HULL, PART_SPHERE
+from acdm.collision.part_kinds import PART_BOX, PART_CYLINDER, PART_HULL, PART_SPHERE
 
 __all__ = ["ConvexParts", "convex_parts"]
 

@@ -89,7 +89,8 @@ def _kernel_files() -> list[Path]:
     """Every source file of a kernel group (what numba compiles)."""
     folders = [ROOT / "kinematics" / "kernels", ROOT / "ik" / "kernels"]
     return [p for f in folders for p in sorted(f.glob("*.py"))] + [
-        ROOT / "collision" / name for name in ("kernel.py", "gjk.py", "obb.py", "segment.py")]
+        ROOT / "collision" / name
+        for name in ("kernel.py", "gjk.py", "obb.py", "segment.py", "part_kinds.py")]
 
 
 def cache_root() -> Path:
