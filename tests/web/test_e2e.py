@@ -27,6 +27,7 @@ import yaml
 
 import acdm
 from acdm.io.export_tree import matrix_to_rpy
+from acdm.web.api import Limits
 from tests.kinematics.paper import table2
 from tests.web.conftest import EXAMPLES, PAPER, paper_mapping, serving
 
@@ -64,7 +65,8 @@ def server(browser: Any, warmed: None) -> Iterator[str]:
     """The page of the paper's robot, served after the browser started and stopped before
     it closes: the server's worker processes are forked from this process, so they hold
     the pipe to Playwright's driver, which would not exit while they live."""
-    with serving(PAPER) as url:
+    # the caps raised to 64 joints for test_symbolic_progress_and_cancel's long chain
+    with serving(PAPER, Limits(seconds=60.0, modules=64, dof=64, symbolic_dof=64)) as url:
         yield url
 
 
@@ -429,7 +431,9 @@ def test_symbolic_progress_and_cancel(desktop: Page, server: str) -> None:
         "(el) => el.scrollWidth > el.clientWidth")  # (it is wider than the box)
     from tests.symbolic.chains import chain_mapping
 
-    long = yaml.safe_dump(chain_mapping("side", 32), allow_unicode=True)
+    # 64 joints: T takes 2.6 s on an idle machine, so the cancel lands while it runs (32
+    # joints finished in about 1 s, before the cancel, on a quiet machine)
+    long = yaml.safe_dump(chain_mapping("side", 64), allow_unicode=True)
     desktop.drop_file("long.yaml", long)
     killed = desktop.request.get(server + "/api/status").json()["killed"]
     desktop.locator("#sym-show").click()
