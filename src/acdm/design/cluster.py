@@ -129,9 +129,13 @@ def client(scheduler: str | None, workers: int | None) -> tuple[Any, Any, int]:
         remote.run(warm_up)
         return remote, None, max(1, sum(remote.nthreads().values()))
     n = workers or os.cpu_count() or 1
+    # CRITICAL: the embedded cluster's own comm errors (a worker's heartbeat that meets a
+    # closed stream on a loaded machine, logged by distributed.worker at ERROR with a
+    # traceback) are Dask's to recover from, and were printed in the middle of acdm's
+    # output; a run that really fails raises in the client, and acdm reports it.
     cluster = dd.LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
                               host="127.0.0.1", dashboard_address=None,
-                              silence_logs=logging.ERROR, env=WORKER_ENV)
+                              silence_logs=logging.CRITICAL, env=WORKER_ENV)
     local = dd.Client(cluster)
     local.run(warm_up)
     return local, cluster, n
