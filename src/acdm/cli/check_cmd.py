@@ -168,8 +168,7 @@ def _inventory(args: argparse.Namespace, _: Output) -> tuple[dict[str, Any], str
             + (f"\n  trees of {inv.arms} arms" if inv.arms > 1 else "")
             + (f"\n  parallel mechanisms of {', '.join(map(str, inv.parallel.legs))} legs, "
                f"{inv.parallel.leg_modules[0]}..{inv.parallel.leg_modules[1]} modules each"
-               if inv.parallel is not None else "")
-            + "".join(f"\n  note: {note}" for note in inv.notes))
+               if inv.parallel is not None else ""))
     return {"name": inv.name, "stock": stock, "dof": list(inv.dof),
             "module_count": list(inv.modules), "length_unit": inv.length_unit}, text
 

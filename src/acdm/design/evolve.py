@@ -284,8 +284,6 @@ def run_evolution(inventory: Inventory, task: Task, db: str | os.PathLike[str],
         raise NotSupportedError("the evolutionary search's genome is a serial chain or a "
                                 "tree; search parallel mechanisms exhaustively")
     check_ratings(inventory, task)
-    for note in inventory.notes:
-        say(note)
     problem = Problem.of(inventory, task)
     space = SpaceSize(count(inventory, prune=False), count(inventory))
     store = _open(db, problem, resume, space)

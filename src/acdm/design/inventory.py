@@ -195,7 +195,6 @@ class Inventory:
         trunk_modules: A tree's trunk module count ``(min, max)``, or ``None``.
         arm_modules: Each arm's module count ``(min, max)``, or ``None``.
         parallel: Parallel mechanisms (:mod:`acdm.design.parallel_spec`), or ``None``.
-        notes: What reading it decided (module types left out of ``count``).
     """
 
     name: str
@@ -213,7 +212,6 @@ class Inventory:
     trunk_modules: tuple[int, int] | None = None
     arm_modules: tuple[int, int] | None = None
     parallel: ParallelSpec | None = None
-    notes: tuple[str, ...] = field(default=(), compare=False)
 
     def index(self, type_name: str) -> int:
         """Position of ``type_name`` in :attr:`stock`."""
@@ -257,7 +255,7 @@ def _module_type(reader: Reader, catalog: Catalog, name: str, key_path: tuple[st
 
 
 def _listed(reader: Reader, catalog: Catalog, spec: _InventorySpec,
-            texts: tuple[CatalogText, ...]) -> tuple[dict[str, int | _StockSpec], list[str]]:
+            texts: tuple[CatalogText, ...]) -> dict[str, int | _StockSpec]:
     """The modules the inventory uses: with ``count``, every type of its catalog files
     (not the built-in ones) that count each, unless ``modules`` says otherwise; a type
     with physically inconsistent data (:attr:`ModuleType.defect`) is used as given, with
@@ -267,12 +265,11 @@ def _listed(reader: Reader, catalog: Catalog, spec: _InventorySpec,
             reader.fail("the inventory names no modules: add 'modules: {TYPE: COUNT}', or "
                         "'count: N' for N of every module type of its catalogs",
                         ("modules",))
-        return dict(spec.modules), []
+        return dict(spec.modules)
     if not texts:
         reader.fail("'count' gives every module type of the inventory's catalog files a "
                     "count, but it names none: add 'catalogs: [modules.json]'", ("count",))
     listed: dict[str, int | _StockSpec] = {}
-    notes: list[str] = []
     for text in texts:
         for name in load_catalog(text.path, base=Catalog()).names:
             if name in listed:
@@ -284,7 +281,7 @@ def _listed(reader: Reader, catalog: Catalog, spec: _InventorySpec,
     for name, value in spec.modules.items():
         if name not in listed:
             listed[name] = value
-    return listed, notes
+    return listed
 
 
 def _warn_data(reader: Reader, name: str, defect: str) -> None:
@@ -388,7 +385,7 @@ def load_inventory(source: str | os.PathLike[str] | Mapping[str, Any], *,
     reader = Reader(doc)
     unit = spec.units.length
     catalog, texts = _catalogs(reader, spec.catalogs, allow_paths)
-    listed, notes = _listed(reader, catalog, spec, texts)
+    listed = _listed(reader, catalog, spec, texts)
     stock = _stock(reader, catalog, listed, spec, unit)
     total = sum(s.count for s in stock)
     joints = sum(s.count * s.dof for s in stock)
@@ -433,8 +430,7 @@ def load_inventory(source: str | os.PathLike[str] | Mapping[str, Any], *,
     inv = Inventory(name=spec.name, path=doc.path, length_unit=unit, stock=stock,
                     base=_base(reader, spec, stock), dof=dof, modules=modules,
                     tool_surface=spec.tool_surface, tool=tool, catalogs=texts,
-                    arms=spec.arms, trunk_modules=trunk, arm_modules=arm, parallel=par,
-                    notes=tuple(notes))
+                    arms=spec.arms, trunk_modules=trunk, arm_modules=arm, parallel=par)
     parts: tuple[object, ...] = (inv.stock, inv.base, inv.dof, inv.modules, inv.tool_surface,
                                  inv.tool, inv.length_unit, [c.digest for c in texts])
     if inv.arms > 1:  # (serial inventories keep the digest they always had)

@@ -272,8 +272,6 @@ def run_search(inventory: Inventory, task: Task, db: str | os.PathLike[str], *,
     say = report or (lambda _line: None)
     t0 = time.perf_counter()
     check_ratings(inventory, task)
-    for note in inventory.notes:
-        say(note)
     problem = Problem.of(inventory, task)
     if inventory.arms > 1 and task.paths:
         raise NotSupportedError("paths are checked on serial chains only; a tree's targets "
