@@ -17,7 +17,6 @@ from __future__ import annotations
 import importlib.util
 import os
 import time
-from collections.abc import Callable
 from typing import TextIO
 
 from acdm.kinematics.kernels import backend, warm
@@ -47,17 +46,17 @@ def _so_far(p: warm.Progress) -> str:
     return f"{_seconds(p.elapsed)} so far, about {_seconds(p.expected)} on an idle machine"
 
 
-def prepare(command: str, err: TextIO) -> Callable[[], None] | None:
-    """Before ``command`` runs: choose the kernels (see the module docstring). Returns
-    what to call when the command has finished (``None`` when nothing is to be said)."""
+def prepare(command: str, err: TextIO) -> None:
+    """Before ``command`` runs: choose the kernels (see the module docstring); nothing is
+    left to say after it, since nothing runs in the background unasked."""
     if command == "warm-up" or os.environ.get("ACDM_KERNELS", "").strip().lower() in (
             "numpy", "numba"):
-        return None
+        return
     if importlib.util.find_spec("numba") is None:
-        return None
+        return
     every = groups()
     if warm.is_compiled(every):
-        return None
+        return
     now = warm.progress(every)
     if command in WAITING_COMMANDS:
         err.write(f"building the compiled kernels first, about {_seconds(now.expected)} "
@@ -67,7 +66,7 @@ def prepare(command: str, err: TextIO) -> Callable[[], None] | None:
             build(every, err)
         except OSError as exc:  # no cache directory we may write: compile in the foreground
             err.write(f"(cannot compile in parallel processes: {exc}; compiling here)\n")
-        return None
+        return
     if now.running:
         err.write(f"the kernels are compiling in the background ({now.done} of {now.total} "
                   f"groups ready, {_so_far(now)}); this command uses the numpy kernels\n")
@@ -77,7 +76,6 @@ def prepare(command: str, err: TextIO) -> Callable[[], None] | None:
                   f"builds them once, about {_seconds(now.expected)}\n")
     err.flush()
     backend.select("numpy")
-    return None
 
 
 def compile_all(err: TextIO) -> None:

@@ -268,16 +268,12 @@ def main(argv: Sequence[str] | None = None, *, stdin: TextIO | None = None,
         return exit_.code if isinstance(exit_.code, int) else EXIT_USAGE
     args.stdin = stdin or sys.stdin
     out = Output(format=args.format, stdout=stdout, stderr=stderr)
-    finish = None
     if first_use:
         from acdm.cli.kernel_notice import prepare
 
-        finish = prepare(args.command, stderr)
+        prepare(args.command, stderr)
     try:
-        code = _run(args, out, stderr)
-        if finish is not None:
-            finish()
-        return code
+        return _run(args, out, stderr)
     except BrokenPipeError:  # the reader went away (``acdm model ... | head``): say nothing
         with contextlib.suppress(OSError, ValueError):  # Python's advice: stdout to devnull
             os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
