@@ -23,11 +23,11 @@ CHAIN = ((0, "base_out", 1, "21_proximal_connector"),
 def test_ids_connections_and_the_expression() -> None:
     modules = load_module_set(IMPROV)
     plain, bindings = assembly_expression(Assembly("IMPROV", ARM), modules)
-    assert plain == "L1 · N2 · L3 · N4 · L5 · N6 · L7"
+    assert plain == "L1 · N2 · L3 · N4 · L5 · N6 · L7_1"  # the tool on its eef connector
     assert bindings == {"L1": "base", "N2": "PB21", "L3": "L1", "N4": "PB22", "L5": "L2",
                         "N6": "PB23", "L7": "L11"}
     wired, _ = assembly_expression(Assembly("IMPROV", ARM, CHAIN, ((0, "base", 0),)), modules)
-    assert wired == "L1_1 · N2_1 · L3_1 · N4_1 · L5_1 · N6_1 · L7"
+    assert wired == "L1_1 · N2_1 · L3_1 · N4_1 · L5_1 · N6_1 · L7_1"
     a = build_robot(Assembly("IMPROV", ARM), modules)
     b = build_robot(Assembly("IMPROV", ARM, CHAIN), modules)
     q = np.array([0.3, 0.5, -0.2, 1.0, 0.4, -0.7])

@@ -18,10 +18,6 @@ from acdm.errors import TaskFileError
 
 __all__ = ["add_options", "find_module_set", "is_cobra_task", "run"]
 
-#: Folder names under ``examples/modules/`` of the module sets that ship with acdm.
-KNOWN_SETS = {"IMPROV": "improv", "geometric_primitive_modules": "geometric-primitives"}
-
-
 def add_options(p: argparse.ArgumentParser) -> None:
     """The options of ``acdm check`` for CoBRA tasks."""
     p.add_argument("--solution", metavar="FILE", default=None,
@@ -48,6 +44,8 @@ def find_module_set(name: str, near: list[Path]) -> Path:
     Raises:
         TaskFileError: None found (the message says to give ``--modules FILE``).
     """
+    from acdm.tasks.assembly import KNOWN_SETS
+
     folder = KNOWN_SETS.get(name)
     if folder is not None:
         roots = [*near, Path.cwd(), Path(__file__).resolve().parents[3]]

@@ -7,6 +7,8 @@ Two forms::
                 [--pareto plot.png] [--robots DIR] [--best K] [--no-progress]
                 [--search evolve --population N --generations N --evaluations N --seed N]
     acdm design show results.db [--top N] [--pareto plot.png] [--robots DIR] [--best K]
+    acdm design INVENTORY COBRA-TASK.json --solution OUT.json [--cost cyc]
+                [--time-limit S] [--seed N] [--workers N] [--single-process]
 
 ``run`` enumerates, deduplicates and evaluates every configuration (on an embedded
 Dask cluster using every core, or on the cluster ``--scheduler`` names) and stores the
@@ -31,6 +33,8 @@ from acdm.cli.common import (
     add_progress_option,
     show_progress,
 )
+from acdm.cli.design_task import add_options as add_task_options
+from acdm.cli.design_task import is_cobra_task_file, run_task_design
 from acdm.errors import FileError
 
 __all__ = ["add_parser", "run"]
@@ -39,6 +43,7 @@ __all__ = ["add_parser", "run"]
 EXIT_INTERRUPTED = 130
 
 _USAGE = ("usage: acdm design [run] INVENTORY TASK -o RESULTS.db [options]\n"
+          "       acdm design INVENTORY COBRA-TASK.json --solution OUT.json [options]\n"
           "       acdm design show RESULTS.db [--top N] [--pareto PNG] [--robots DIR]\n")
 
 
@@ -49,17 +54,22 @@ def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser],
         "design", parents=[common], help="search module configurations for a task",
         formatter_class=argparse.RawDescriptionHelpFormatter,
         usage="acdm design [run] INVENTORY TASK -o RESULTS.db [options]\n"
+              "       acdm design INVENTORY COBRA-TASK.json --solution OUT.json [options]\n"
               "       acdm design show RESULTS.db [options]",
         description="Which configurations of these modules do this task, and which are "
         "best? 'run' (the default) enumerates every distinct serial configuration (or "
         "tree, with 'arms', or parallel mechanism, with 'parallel', in the inventory) of "
         "the INVENTORY, evaluates each against the TASK (IK with restarts, static "
         "torques with the payload, joint ranges, workspace box) on a Dask cluster and "
-        "stores the results in RESULTS.db as they arrive; 'show' reads such a file.",
+        "stores the results in RESULTS.db as they arrive; 'show' reads such a file. With a "
+        "CoBRA task (JSON) it finds the whole solution — assembly, base pose, motion — of "
+        "lowest cost and writes it with --solution.",
         epilog="examples:\n  acdm design examples/design-inventory.yaml "
         "examples/design-task.yaml -o results.db\n"
         "  acdm design inv.yaml task.yaml -o results.db --scheduler tcp://10.0.0.5:8786\n"
-        "  acdm design show results.db --top 5 --pareto front.png --robots best/")
+        "  acdm design show results.db --top 5 --pareto front.png --robots best/\n"
+        "  acdm design examples/improv-6dof-inventory.yaml examples/cobra/PTP_3.json "
+        "--solution ptp3.json")
     p.add_argument("words", nargs="+", metavar="ARG",
                    help="[run] INVENTORY TASK, or show RESULTS.db")
     p.add_argument("-o", "--output", metavar="RESULTS.db", help="results file (run)")
@@ -87,13 +97,14 @@ def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser],
     p.add_argument("--evaluations", type=int, default=2000, metavar="N",
                    help="evolve: most designs evaluated (default 2000)")
     p.add_argument("--seed", type=int, default=0, metavar="N",
-                   help="evolve: seed of the algorithm (default 0)")
+                   help="evolve, CoBRA tasks: seed of the search (default 0)")
     p.add_argument("--top", type=int, default=10, metavar="N",
                    help="rows of the ranked table (default 10; 0: all)")
     p.add_argument("--pareto", metavar="PNG", help="write a plot of the Pareto front")
     p.add_argument("--robots", metavar="DIR", help="write the best designs as robot files")
     p.add_argument("--best", type=int, default=5, metavar="K",
                    help="how many robot files --robots writes (default 5)")
+    add_task_options(p)
     p.set_defaults(run=run)
 
 
@@ -116,6 +127,16 @@ def run(args: argparse.Namespace, out: Output) -> int:
         return _show(args, out, words[0])
     if len(words) != 2:
         return _usage(out, "'run' takes an INVENTORY and a TASK file")
+    if is_cobra_task_file(words[1]):
+        if args.time_limit <= 0 or (args.workers is not None and args.workers < 1):
+            return _usage(out, "--time-limit must be > 0 and --workers ≥ 1")
+        if args.search != "exhaustive" or args.resume or args.output:
+            return _usage(out, "a CoBRA task is designed for without a results file "
+                          "(-o, --resume) or --search evolve; give --solution OUT.json")
+        return run_task_design(args, out, words[0], words[1])
+    if args.solution:
+        return _usage(out, "--solution writes a CoBRA solution: the TASK must be a CoBRA "
+                      "task (JSON with header and goals)")
     if not args.output:
         return _usage(out, "give the results file with -o RESULTS.db")
     if args.workers is not None and args.workers < 1:

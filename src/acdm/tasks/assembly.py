@@ -6,8 +6,10 @@ type after its module's header ``name``, a solution names modules by header ``ID
 map between them is read from the same file). The instances must form one chain from
 the base: instance ``i``'s connector joined to instance ``j``'s *mount* connector (the
 connector acdm mounts a module by, :mod:`acdm.catalog.cobra`); the expression written is
-``L1_y · N2_y · … · L7`` with ``y`` the surface code of each joining connector (term
-letters by kind: ``L`` links, ``R``/``D`` one joint, ``N`` several). Branching
+``L1_y · N2_y · … · L7_y`` with ``y`` the surface code of each joining connector and,
+on the last module, of its end-effector connector (type ``eef``, where Timor puts the
+tool; the module's default surface if it has none) (term letters by kind: ``L`` links,
+``R``/``D`` one joint, ``N`` several). Branching
 assemblies and modules mounted by another connector are refused (the error names the
 connection). The robot is built in metres, CoBRA's unit, so q, poses, speeds and
 torques need no conversion; its base frame is the first module's mount connector,
@@ -26,7 +28,19 @@ from acdm.errors import TaskFileError
 from acdm.robots.serial import Robot
 from acdm.tasks.solution import Assembly
 
-__all__ = ["ModuleSet", "assembly_expression", "build_robot", "load_module_set"]
+__all__ = ["KNOWN_SETS", "ModuleSet", "assembly_expression", "build_robot", "load_module_set",
+           "set_name"]
+
+#: Module sets that ship with acdm: the name CoBRA and Timor know each by → its folder
+#: under ``examples/modules/``.
+KNOWN_SETS = {"IMPROV": "improv", "geometric_primitive_modules": "geometric-primitives"}
+
+
+def set_name(path: str | os.PathLike[str]) -> str:
+    """The name a solution gives the module database at ``path`` (``moduleSet``): the
+    CoBRA name of a shipped set (by its folder), else the folder's name."""
+    folder = Path(path).resolve().parent.name
+    return next((name for name, f in KNOWN_SETS.items() if f == folder), folder)
 
 
 class ModuleSet:
@@ -140,6 +154,8 @@ def assembly_expression(assembly: Assembly, modules: ModuleSet
         letter = str(t.kind.value if hasattr(t.kind, "value") else t.kind)
         name = f"{letter}{pos}"
         bindings[name] = t.name
+        if code is None:  # the last module carries the tool on its end effector, if any
+            code = next((c.code for c in t.connectors if c.type == "eef"), None)
         terms.append(name if code is None else f"{name}_{code}")
     return " · ".join(terms), bindings
 
