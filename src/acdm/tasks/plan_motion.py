@@ -54,9 +54,8 @@ __all__ = ["GoalPlanner", "PlannedMotion", "PlanningFailed", "goal_sequence"]
 
 Array = NDArray[np.float64]
 
-#: Largest joint jump (rad / m, max over joints) between IK solutions of neighbouring
-#: poses of a follow goal before the path counts as broken (a branch switch).
-FOLLOW_JUMP = 0.35
+#: A follow goal with more poses than this is a dense path (IK continues pose to pose).
+DENSE_PATH = 50
 
 
 class PlanningFailed(ModelError):
@@ -176,22 +175,47 @@ class GoalPlanner:
         return tr.q, tr.dq, tr.ddq, ends
 
     def _follow_configs(self, goal: m.Follow, near: Array | None) -> list[Array]:
-        qs: list[Array] = []
+        """IK along a follow goal's poses. A dense path (more than
+        :data:`DENSE_PATH` poses): each pose's IK continues from the previous pose's
+        solution. A short one: several branches per pose, and the sequence whose
+        fastest joint step (per second of the goal's times) is least (dynamic
+        programming over the branches)."""
+        dense = len(goal.poses) > DENSE_PATH
+        options: list[list[Array]] = []
         for k, pose in enumerate(goal.poses):
-            prev = qs[-1] if qs else near
-            options = self.goal_options(pose, prev, count=1 if qs else 4)
-            if not options:
+            prev = options[-1][0] if options else near
+            found = self.goal_options(pose, prev, count=1 if dense and options else 6)
+            if not found:
                 raise PlanningFailed(f"goal {goal.id}: pose {k} of its path is not "
                                      "reachable collision-free")
-            q = options[0]
-            if qs and float(np.max(np.abs(q - qs[-1]))) > FOLLOW_JUMP:
-                raise PlanningFailed(f"goal {goal.id}: the IK solutions of poses {k - 1} "
-                                     f"and {k} lie on different branches")
-            if qs and not self.segment_free(qs[-1], q):
+            options.append(found)
+        qs = [o[0] for o in options] if dense else self._smoothest(goal, options, near)
+        for k in range(1, len(qs)):
+            if not self.segment_free(qs[k - 1], qs[k]):
                 raise PlanningFailed(f"goal {goal.id}: the path collides between poses "
                                      f"{k - 1} and {k}")
-            qs.append(q)
         return qs
+
+    @staticmethod
+    def _smoothest(goal: m.Follow, options: list[list[Array]], near: Array | None
+                   ) -> list[Array]:
+        gaps = (np.diff(goal.times) if goal.times is not None
+                else np.ones(len(options) - 1))
+        start = near if near is not None else options[0][0]
+        cost = [float(np.max(np.abs(q - start))) * 1e-3 for q in options[0]]
+        back: list[list[int]] = []
+        for k in range(1, len(options)):
+            step = [[max(cost[i], float(np.max(np.abs(q - p))) / max(float(gaps[k - 1]),
+                                                                     1e-9))
+                     for i, p in enumerate(options[k - 1])] for q in options[k]]
+            back.append([int(np.argmin(row)) for row in step])
+            cost = [min(row) for row in step]
+        j = int(np.argmin(cost))
+        picked = [j]
+        for b in reversed(back):
+            j = b[j]
+            picked.append(j)
+        return [options[k][i] for k, i in enumerate(reversed(picked))]
 
     def _timed_follow(self, goal: m.Follow, qs: list[Array]) -> tuple[Array, Array, Array]:
         from scipy.interpolate import CubicSpline
@@ -207,6 +231,17 @@ class GoalPlanner:
         q, dq, ddq = (np.asarray(spline(grid, k), dtype=np.float64) for k in range(3))
         q[steps.astype(int)] = np.array(qs)
         dq[[0, -1]], ddq[[0, -1]] = 0.0, 0.0
+        tau = self.drives.torques(self.tau(q, dq, ddq), dq, ddq)
+        for what, values, limit in (("faster", dq, self.limits.velocity),
+                                    ("more torque", tau, self.limits.torque)):
+            over = np.abs(values) > limit
+            if over.any():
+                joint = int(np.flatnonzero(over.any(axis=0))[0])
+                raise PlanningFailed(
+                    f"goal {goal.id}: passing its poses at the times given needs joint "
+                    f"{joint} {what} than its limit "
+                    f"({float(np.max(np.abs(values[:, joint]))):.3g} > "
+                    f"{float(limit[joint]):.3g})")
         return q, dq, ddq
 
     # -- the whole motion ------------------------------------------------------------
