@@ -69,7 +69,8 @@ def test_the_search_solves_and_ranks_by_the_cost(small: Inventory) -> None:
     best = result.best
     assert best is not None and best.solution is not None
     valid = [f for f in result.found if f.solution is not None]
-    costs = [f.cost for f in valid]
+    costs = [f.cost for f in valid if f.cost is not None]
+    assert len(costs) == len(valid)
     assert costs == sorted(costs)  # ranked by the cost, valid ones first
     assert all(f.solution is None for f in result.found[len(valid):])
     modules = _module_set(small)
