@@ -49,8 +49,9 @@ if TYPE_CHECKING:
 
     from acdm.robot import Robot
 
-__all__ = ["MESH_FACES", "VIEWS", "RobotScene", "draw_scene", "label_spot", "plot_robot",
-           "robot_scene", "save_robot_gif", "save_robot_plot", "shape_faces", "term_label"]
+__all__ = ["MESH_FACES", "VIEWS", "RobotScene", "draw_scene", "file_metadata", "label_spot",
+           "plot_robot", "robot_scene", "save_robot_gif", "save_robot_plot", "shape_faces",
+           "term_label"]
 
 #: Most triangles a mesh is drawn with (its file may have many more).
 MESH_FACES = 1500
@@ -353,11 +354,11 @@ def save_robot_plot(robot: Robot, path: str | Path, q: ArrayLike | None = None, 
         raise ModelError(f"picture file {str(target)!r} must end in .png, .svg or .pdf")
     fig = plot_robot(robot, q, views=views, frames=frames, labels=labels, title=title, dpi=dpi)
     target.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(target, dpi=dpi, metadata=_metadata(target))
+    fig.savefig(target, dpi=dpi, metadata=file_metadata(target))
     return target
 
 
-def _metadata(target: Path) -> dict[str, Any]:
+def file_metadata(target: Path) -> dict[str, Any]:
     """Metadata without dates, so that the same picture gives the same bytes."""
     suffix = target.suffix.lower()
     if suffix == ".svg":
