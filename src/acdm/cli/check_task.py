@@ -10,16 +10,11 @@ from __future__ import annotations
 
 import argparse
 from collections.abc import Mapping
-from pathlib import Path
 from typing import Any
 
 from acdm.cli.common import EXIT_FAILED, EXIT_OK, Output
-from acdm.errors import TaskFileError
 
-__all__ = ["add_options", "find_module_set", "is_cobra_task", "run"]
-
-#: Folder names under ``examples/modules/`` of the module sets that ship with acdm.
-KNOWN_SETS = {"IMPROV": "improv", "geometric_primitive_modules": "geometric-primitives"}
+__all__ = ["add_options", "is_cobra_task", "run"]
 
 
 def add_options(p: argparse.ArgumentParser) -> None:
@@ -40,26 +35,6 @@ def is_cobra_task(data: object) -> bool:
     return is_task(data)
 
 
-def find_module_set(name: str, near: list[Path]) -> Path:
-    """The ``modules.json`` of the shipped module set ``name``, looked for under
-    ``examples/modules/`` in the folders ``near`` (and their parents) and in acdm's
-    source checkout.
-
-    Raises:
-        TaskFileError: None found (the message says to give ``--modules FILE``).
-    """
-    folder = KNOWN_SETS.get(name)
-    if folder is not None:
-        roots = [*near, Path.cwd(), Path(__file__).resolve().parents[3]]
-        for root in roots:
-            for base in (root, *root.parents):
-                candidate = base / "examples" / "modules" / folder / "modules.json"
-                if candidate.is_file():
-                    return candidate
-    raise TaskFileError(f"the module set {name!r} was not found; give its module database "
-                        "with --modules FILE (modules.json)", key_path=("moduleSet",))
-
-
 def run(args: argparse.Namespace, out: Output) -> int:
     """Validate the task ``args.file``; with ``--solution``, judge the solution."""
     from acdm.tasks.reader import read_task
@@ -69,31 +44,12 @@ def run(args: argparse.Namespace, out: Output) -> int:
         data = _task_data(task)
         out.emit({"valid": True, "kind": "cobra-task", **data}, lambda: _task_text(task))
         return EXIT_OK
-    verdict = _judge(task, args)
+    from acdm.cli.solution_load import judged_solution
+
+    verdict = judged_solution(task, args.solution, args.modules, args.file).verdict
     result = verdict.to_json()
     out.emit(result, lambda: _verdict_text(task.id, args.solution, result))
     return EXIT_OK if verdict.valid else EXIT_FAILED
-
-
-def _judge(task: Any, args: argparse.Namespace) -> Any:
-    from acdm.tasks.assembly import build_robot, load_module_set
-    from acdm.tasks.judge import judge
-    from acdm.tasks.solution import read_solution
-
-    solution = read_solution(args.solution)
-    if solution.task_id != task.id:
-        raise TaskFileError(f"the solution is for task {solution.task_id!r}, not "
-                            f"{task.id!r}", path=args.solution, key_path=("taskID",))
-    try:
-        db = Path(args.modules) if args.modules else find_module_set(
-            solution.assembly.module_set,
-            [Path(args.solution).resolve().parent, Path(args.file).resolve().parent])
-        robot = build_robot(solution.assembly, load_module_set(db))
-        return judge(task, solution, robot)
-    except TaskFileError as exc:
-        if exc.path != "<mapping>":
-            raise
-        raise TaskFileError(exc.message, path=args.solution, key_path=exc.key_path) from None
 
 
 def _task_data(task: Any) -> dict[str, Any]:
