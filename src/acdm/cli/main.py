@@ -59,7 +59,7 @@ COMMAND_SUMMARIES = {
     "import": "URDF or D-H table → acdm robot file",
     "plot": "a 3D picture of the robot (PNG, SVG)",
     "workspace": "sampled reachable workspace, volume and manipulability",
-    "animate": "animated GIF through joint waypoints",
+    "animate": "animated GIF through joint waypoints or of a CoBRA solution",
     "design": "search the best configurations of a module inventory for a task",
     "diff": "the build plan from robot A to robot B (reconfiguration)",
     "serve": "web configurator on a local port",
