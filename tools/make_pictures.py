@@ -2,7 +2,8 @@
 
 Every picture is drawn with the library (acdm.viz) from the example robot files, so it
 shows what ``acdm plot`` and ``acdm workspace`` give; the Pareto front is that of the
-design search of docs/design.md. Each PNG is kept below 300 KB.
+design search of docs/design.md; the CoBRA solution is ``acdm animate --still``'s. Each
+PNG is kept below 300 KB.
 """
 
 from __future__ import annotations
@@ -57,6 +58,20 @@ def main() -> None:
         ws = sample_workspace(robot, samples, colour_samples=5_000, progress=True)
         _check(save_workspace_plot(robot, ws, OUT / f"workspace-{stem}.png", dpi=70))
     _check(design_pareto(OUT / "design-pareto.png"))
+    _check(solution_still(OUT / "ptp3-solution.png"))
+
+
+def solution_still(target: Path) -> Path:
+    """The still of docs/tasks.md "Seeing a solution": PTP_3 (the CNC machine) with the
+    IMPROV solution of tests/data/cobra."""
+    from acdm.cli.main import main as acdm_main
+
+    data = ROOT / "tests" / "data" / "cobra"
+    code = acdm_main(["animate", str(data / "simple" / "PTP_3.json"), "--solution",
+                      str(data / "solutions" / "ptp3_valid.json"), "--still", str(target)])
+    if code != 0:
+        sys.exit(f"acdm animate for {target.name} failed ({code})")
+    return target
 
 
 def design_pareto(target: Path) -> Path:

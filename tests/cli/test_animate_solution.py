@@ -133,6 +133,7 @@ def test_a_solution_that_does_not_fit_is_one_error_line(tmp_path: Path, edit: An
     (["--still", "m.png", "--path", "0 0 0 0 0 0; 1 0 0 0 0 0", "-o", "m.gif"],
      "--still goes with --solution"),
     (["--solution", PTP3_VALID, "-o", "m.gif", "--size", "big"], "WIDTHxHEIGHT"),
+    (["-o", "m.gif"], "needs --path WAYPOINTS and -o FILE.gif (or --solution"),
 ])
 def test_bad_options_exit_2(tmp_path: Path, monkeypatch: pytest.MonkeyPatch,
                             extra: list[str], message: str) -> None:
