@@ -26,3 +26,19 @@ def robot_for(module_order: tuple[str, ...]) -> Any:
     from acdm.tasks.solution import Assembly
 
     return build_robot(Assembly("IMPROV", module_order), load_module_set(IMPROV))
+
+
+#: The IMPROV 6-DOF arm (base · PB21 · L1 · PB22 · L2 · PB23 · L11) of the frozen cases.
+ARM = ("1", "21", "4", "22", "5", "23", "101")
+
+
+@cache
+def solved(name: str) -> Any:
+    """acdm's solver (:func:`acdm.tasks.solve.solve`, seed 0) on the task
+    ``tests/data/cobra/<name>.json`` with :data:`ARM` (each task solved once per test
+    session)."""
+    from acdm.tasks.reader import read_task
+    from acdm.tasks.solution import Assembly
+    from acdm.tasks.solve import solve
+
+    return solve(read_task(DATA / f"{name}.json"), robot_for(ARM), Assembly("IMPROV", ARM))

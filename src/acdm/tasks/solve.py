@@ -85,10 +85,13 @@ def check_supported(task: m.Task) -> None:
     for gi, g in enumerate(task.goals):
         found += [(("goals", gi, "constraints", ci), c) for ci, c in enumerate(g.constraints)]
     for key_path, c in found:
-        if isinstance(c, m.EndEffector) and (c.v_min > 0 or c.o_min > 0):
-            raise TaskFileError("acdm's solver stops at every goal, so it cannot keep "
-                                "a lowest end-effector speed above 0",
-                                key_path=(*key_path, "velocity"))
+        if not isinstance(c, m.EndEffector):
+            continue
+        for key, lowest in (("v_min", c.v_min), ("o_min", c.o_min)):
+            if lowest > 0:
+                raise TaskFileError(f"acdm's solver stops at every goal, so it cannot keep "
+                                    f"a lowest end-effector speed ({key}) above 0",
+                                    path=task.path, key_path=(*key_path, key))
 
 
 def _goal_points(task: m.Task) -> Array:
