@@ -9,8 +9,9 @@ checked with :meth:`~acdm.tasks.tolerance.ToleratedPose.accepts`).
 Proposals are drawn per projection family, in the frame the projections use:
 
 - translation: ``x``/``y``/``z`` intervals, or a cylinder (``r_cyl``, ``phi_cyl``, ``z``)
-  or a sphere (``r_sph``, ``theta``, ``phi_sph``), each unbounded side clipped to
-  :data:`FREE_SPAN` (m);
+  or a sphere (``r_sph``, ``theta``, ``phi_sph``), each interval clipped to
+  ``±``:data:`FREE_SPAN` (m; an interval lying wholly beyond: its first
+  ``2·FREE_SPAN`` from the end nearer the nominal);
 - rotation: ``N_x``/``N_y``/``N_z`` intervals, or a rotation vector of angle up to the
   ``Theta_R`` bound; none of these: the nominal rotation (the tolerance leaves rotation
   free; :func:`orientation_free` tells a solver to solve IK for position only).
@@ -61,7 +62,11 @@ def _bounds(pose: ToleratedPose, name: str, default: tuple[float, float]
 
 
 def _clip(lo: float, hi: float, span: float = FREE_SPAN) -> tuple[float, float]:
-    return max(lo, -span), min(hi, span)
+    """The part of ``[lo, hi]`` within ``±span``; an interval lying wholly beyond it: its
+    first ``2·span`` from the end nearer 0."""
+    if max(lo, -span) <= min(hi, span):
+        return max(lo, -span), min(hi, span)
+    return (lo, min(hi, lo + 2 * span)) if lo > span else (max(lo, hi - 2 * span), hi)
 
 
 def _pick(lo: float, hi: float, u: float) -> float:
@@ -73,8 +78,7 @@ def _translation(pose: ToleratedPose, u: Array) -> Array:
     names = {p.name for p in pose.projections}
     z = _clip(*_bounds(pose, "z", (-math.inf, math.inf)))
     if names & {"r_sph", "theta", "phi_sph"}:
-        r = _bounds(pose, "r_sph", (0.0, FREE_SPAN))
-        r = (r[0], min(r[1], FREE_SPAN))
+        r = _clip(*_bounds(pose, "r_sph", (0.0, math.inf)))
         th = _bounds(pose, "theta", (0.0, math.pi))
         ph = _bounds(pose, "phi_sph", (-math.pi, math.pi))
         ph = (max(ph[0], _bounds(pose, "phi_cyl", ph)[0]),
@@ -83,8 +87,7 @@ def _translation(pose: ToleratedPose, u: Array) -> Array:
         return np.array([rr * math.sin(t) * math.cos(f), rr * math.sin(t) * math.sin(f),
                          rr * math.cos(t)])
     if names & {"r_cyl", "phi_cyl"}:
-        r = _bounds(pose, "r_cyl", (0.0, FREE_SPAN))
-        r = (r[0], min(r[1], FREE_SPAN))
+        r = _clip(*_bounds(pose, "r_cyl", (0.0, math.inf)))
         ph = _bounds(pose, "phi_cyl", (-math.pi, math.pi))
         rr, f = _pick(*r, u[0]), _pick(*ph, u[1])
         return np.array([rr * math.cos(f), rr * math.sin(f), _pick(*z, u[2])])
