@@ -13,6 +13,11 @@ outside its tolerance, goals out of order, an end-effector speed limit. Each sol
 written by Timor (``SolutionTrajectory.to_json_data``) to tests/data/cobra/solutions/,
 and Timor's verdict (valid, cost, the failed constraints and goals) is recorded. Cases
 are kept away from the borders (every margin checked below is at least 1e-3).
+
+It also judges every file acdm wrote in tests/data/cobra/acdm-written/ (solver-made
+solutions, among them acdm's own solver's, ``solve_*.json`` by
+tools/make_acdm_solutions.py: run that first, with acdm's environment), each expected
+valid (it stops if Timor finds one invalid).
 """
 
 from __future__ import annotations
@@ -172,8 +177,8 @@ def main() -> None:
     import cobra_cases
 
     cobra_cases.build(mk, robot, ik, motion)
-    # solutions acdm wrote (tests/tasks/test_solution.py checks acdm writes them so):
-    # Timor loads and judges them too
+    # solutions acdm wrote (tests/tasks/test_solution.py checks acdm writes them so;
+    # solve_*.json: acdm's solver, tools/make_acdm_solutions.py): Timor judges them too
     for path in sorted((DATA / "acdm-written").glob("*.json")):
         content = json.loads(path.read_text(encoding="utf-8"))
         task = mk.task(content["taskID"])

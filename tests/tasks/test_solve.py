@@ -22,7 +22,7 @@ from acdm.tasks.judge import judge
 from acdm.tasks.reader import read_task
 from acdm.tasks.solution import Assembly, Solution, read_solution, write_solution
 from acdm.tasks.solve import check_supported, solve
-from tests.tasks.conftest import ARM, DATA, robot_for, solved
+from tests.tasks.conftest import ARM, DATA, robot_for, solved, verdicts
 
 #: The sample tasks the arm can do (simple/PTP_1 it cannot: see below).
 SOLVABLE = ("simple/Empty", "simple/PTP_3", "simple/traj_1", "acdm/base", "acdm/floor",
@@ -155,3 +155,30 @@ def test_a_lowest_speed_of_zero_is_supported(tmp_path: Path) -> None:
     check_supported(_speed_task(tmp_path, lambda d: d["constraints"][1].update(v_min=0.0)))
     check_supported(read_task(DATA / "acdm" / "speed.json"))
 
+
+
+# -- Timor's verdict on the solver's files (tools/make_acdm_solutions.py) ---------------
+
+def _solver_files() -> list[Path]:
+    """The solver's frozen files (tools/make_acdm_solutions.py), each judged by Timor in
+    verdicts.json (tools/make_cobra_verdicts.py)."""
+    return sorted((DATA / "acdm-written").glob("solve_*.json"))
+
+
+def test_every_solvable_task_has_a_frozen_solver_file() -> None:
+    tasks = {read_solution(p).task_id for p in _solver_files()}
+    assert tasks == set(SOLVABLE)
+
+
+@pytest.mark.parametrize("path", _solver_files(), ids=lambda p: p.stem)
+def test_timor_judged_the_solver_file_valid_and_acdm_agrees(path: Path) -> None:
+    name = path.relative_to(DATA).as_posix()
+    case = next(c for c in verdicts() if c["solution"] == name)
+    assert case["valid"] is True and not case["failed_goals"]
+    solution = read_solution(path)
+    assert case["task"] == f"{solution.task_id}.json"
+    verdict = judge(read_task(DATA / case["task"]), solution, robot_for(ARM))
+    assert verdict.valid, verdict.failures
+    assert solution.cost is not None
+    assert math.isclose(verdict.cost, case["cost"], rel_tol=1e-9, abs_tol=1e-12)
+    assert math.isclose(solution.cost, case["cost"], rel_tol=1e-9, abs_tol=1e-12)
