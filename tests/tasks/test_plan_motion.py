@@ -4,6 +4,7 @@ at a sample time, at rest at every ``at`` and ``reach`` goal."""
 
 from __future__ import annotations
 
+import re
 from dataclasses import replace
 
 import numpy as np
@@ -103,3 +104,17 @@ def test_an_unreachable_goal_fails_naming_it() -> None:
     task = read_task(DATA / "simple" / "PTP_1.json")  # beyond this arm, as placed
     with pytest.raises(PlanningFailed, match=r"^goal 1: "):
         GoalPlanner(task, robot_for(ARM), np.eye(4), seed=0).plan()
+
+
+@pytest.mark.parametrize("name", ["acdm/goals", "simple/PTP_3"])
+def test_a_motion_too_heavy_to_time_fails_naming_its_goals(name: str) -> None:
+    """Gravity 30 times Earth's: no timing keeps the torques (the reason names the
+    goals whose segments were being timed: in PTP_3 the last run of reach goals)."""
+    task = read_task(DATA / f"{name}.json")
+    heavy = replace(task, header=replace(task.header, gravity=(0.0, 0.0, -300.0)))
+    with pytest.raises(PlanningFailed) as info:
+        GoalPlanner(heavy, robot_for(ARM), np.eye(4), seed=1).plan()
+    named = re.match(r"goals? ([^:]+): ", str(info.value))
+    assert named, info.value
+    assert set(named.group(1).split(", ")) <= {g.id for g in task.goals}
+    assert "torque" in str(info.value)

@@ -246,11 +246,18 @@ class GoalPlanner:
         owners: list[str] = []
         offset = 0
 
-        def flush() -> None:
+        def flush(follow: str = "") -> None:
+            """Time the run of segments since the last flush (``follow``: the follow
+            goal whose lead-in ends it)."""
             nonlocal offset, run, pauses, owners
             if not run:
                 return
-            q, dq, ddq, ends = self._timed(run, pauses)
+            try:
+                q, dq, ddq, ends = self._timed(run, pauses)
+            except TimingError as exc:
+                named = [gid for gid in (*owners, follow) if gid]
+                raise PlanningFailed(f"goal{'s' if len(named) > 1 else ''} "
+                                     f"{', '.join(named)}: {exc}") from None
             for gid, end in zip(owners, ends, strict=True):
                 claims.append((gid, offset + end))
             blocks.append((q, dq, ddq))
@@ -264,7 +271,7 @@ class GoalPlanner:
                     if not options:
                         raise PlanningFailed(f"goal {goal.id}: not reachable "
                                              "collision-free from this base")
-                    target, waypoints = self._reach(options, here, index)
+                    target, waypoints = self._reach(options, here, index, goal.id)
                     run.append(waypoints)
                     pauses.append(0.0)
                 elif isinstance(goal, m.Pause):
@@ -281,7 +288,7 @@ class GoalPlanner:
                     run.append(self.path(here, qs[0], index))
                     pauses.append(0.0)
                     owners.append("")  # the lead-in claims no goal
-                    flush()
+                    flush(goal.id)
                     q, dq, ddq = (self._timed_follow(goal, qs) if goal.times is not None
                                   else self._timed([np.array(qs)], [0.0])[:3])
                     blocks.append((q, dq, ddq))
@@ -295,10 +302,7 @@ class GoalPlanner:
             owners.append(goal.id)
             here = target
             at_time[goal.id] = here
-        try:
-            flush()
-        except TimingError as exc:
-            raise PlanningFailed(str(exc)) from None
+        flush()
         if sum(len(b[0]) for b in blocks) < 2:  # at least two samples: stand still
             still = np.stack([here, here])
             blocks.append((still, np.zeros_like(still), np.zeros_like(still)))
@@ -308,7 +312,7 @@ class GoalPlanner:
         t = np.arange(len(q), dtype=np.float64) * self.dt
         return PlannedMotion(t, q, dq, ddq, {gid: float(t[i]) for gid, i in claims if gid})
 
-    def _reach(self, options: list[Array], here: Array, index: int
+    def _reach(self, options: list[Array], here: Array, index: int, goal: str
                ) -> tuple[Array, Array]:
         """The first option with a path from ``here`` (nearest first)."""
         last: Exception | None = None
@@ -317,4 +321,5 @@ class GoalPlanner:
                 return q, self.path(here, q, index)
             except NoPathError as exc:
                 last = exc
-        raise PlanningFailed(f"no path to any of {len(options)} configurations: {last}")
+        raise PlanningFailed(f"goal {goal}: no path to any of {len(options)} "
+                             f"configurations: {last}")
