@@ -58,7 +58,7 @@ def _schema_validator() -> Any:
     """The 2022 solution schema with the two deviations Timor 1.1.1's own files make
     (string task IDs, as the 2022 tasks have; module sets outside its 2020 list, such
     as IMPROV): tests/data/cobra/solutions/ (Timor's writing) break it only there."""
-    jsonschema = pytest.importorskip("jsonschema")
+    import jsonschema  # a test extra
     from referencing import Registry, Resource
 
     schema = json.loads((SCHEMATA / "SolutionSchema.json").read_text(encoding="utf-8"))
