@@ -128,3 +128,17 @@ def test_dask_finds_what_one_process_finds(small: Inventory) -> None:
     assert there.workers == 2
     assert [(f.candidate.index, f.cost) for f in there.found] == [
         (f.candidate.index, f.cost) for f in here.found]
+
+
+def test_the_example_solution_is_valid_with_the_cost_the_readme_states() -> None:
+    task = read_task(ROOT / "examples" / "cobra" / "simple" / "PTP_3.json")
+    solution = read_solution(ROOT / "examples" / "cobra" / "ptp3-solution.json")
+    robot = build_robot(solution.assembly, _module_set(load_inventory(
+        ROOT / "examples" / "improv-6dof-inventory.yaml")))
+    verdict = judge(task, solution, robot)
+    assert verdict.valid and verdict.cost == solution.cost
+    readme = (ROOT / "README.md").read_text(encoding="utf-8")
+    assert f"in **{verdict.cost:.2f} s**" in readme
+    names = " · ".join(robot.description.instances[i].module_type.name  # type: ignore[union-attr]
+                       for i in range(len(solution.assembly.module_order)))
+    assert f"`{names}`" in readme
