@@ -64,7 +64,7 @@ def test_the_search_solves_and_ranks_by_the_cost(small: Inventory) -> None:
     task = read_task(TASKS / "acdm" / "goals.json")
     result = search_task(small, task, cost_function="cyc", time_limit=300,
                          single_process=True)
-    assert result.enumerated == result.screened == 40
+    assert result.screened == 40 and result.complete
     assert 0 < result.reachable <= 40 and result.solved == result.reachable
     best = result.best
     assert best is not None and best.solution is not None
@@ -142,3 +142,17 @@ def test_the_example_solution_is_valid_with_the_cost_the_readme_states() -> None
     names = " · ".join(robot.description.instances[i].module_type.name  # type: ignore[union-attr]
                        for i in range(len(solution.assembly.module_order)))
     assert f"`{names}`" in readme
+
+
+def test_a_space_of_millions_is_screened_until_the_time_limit(tmp_path: Path) -> None:
+    import time
+
+    whole = tmp_path / "whole.yaml"  # every IMPROV module once: 144 million chains
+    whole.write_text(f"name: whole\nunits: {{length: m}}\ncatalogs: [{IMPROV / 'modules.json'}]\n"
+                     "count: 1\nmodules: {L5: 0}\nbase: base\ndof: 6\n")
+    inventory = load_inventory(whole, allow_paths=[str(IMPROV)])
+    t0 = time.monotonic()
+    result = search_task(inventory, read_task(TASKS / "acdm" / "base.json"),
+                         time_limit=4.0, single_process=True)
+    assert time.monotonic() - t0 < 60  # streamed: nothing lists the space first
+    assert not result.complete and 0 < result.screened < 10_000

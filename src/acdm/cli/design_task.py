@@ -51,9 +51,10 @@ def _row(rank: int, f: Any) -> dict[str, Any]:
 
 
 def _text(result: Any, rows: list[dict[str, Any]], cost: str, written: str | None) -> str:
-    lines = [f"{result.enumerated} candidates with an end effector, {result.screened} "
-             f"screened, {result.reachable} reach every goal pose, {result.solved} solved "
-             f"in {result.seconds:.1f} s on {result.workers} worker(s)"]
+    every = "" if result.complete else " (not all: the time limit came first)"
+    lines = [f"{result.screened} candidates ending in an end effector screened{every}, "
+             f"{result.reachable} reach every goal pose, {result.solved} solved in "
+             f"{result.seconds:.1f} s on {result.workers} worker(s)"]
     valid = [r for r in rows if r["valid"]]
     lines.append(f"{len(valid)} valid solution(s), ranked by {cost}:")
     for r in valid[:10]:
@@ -95,8 +96,8 @@ def run_task_design(args: argparse.Namespace, out: Output, inventory_file: str,
     if best is not None and best.solution is not None and args.solution:
         write_solution(best.solution, args.solution)
         written = args.solution
-    out.emit({"task": task.id, "cost_function": args.cost, "enumerated": result.enumerated,
-              "screened": result.screened, "reachable": result.reachable,
+    out.emit({"task": task.id, "cost_function": args.cost, "screened": result.screened,
+              "complete": result.complete, "reachable": result.reachable,
               "solved": result.solved, "seconds": round(result.seconds, 3),
               "solution": written, "results": rows},
              lambda: _text(result, rows, args.cost, written))

@@ -24,7 +24,7 @@ The result holds the best :class:`~acdm.tasks.solution.Solution` (write it with
 from __future__ import annotations
 
 import time
-from collections.abc import Callable, Iterator, Sequence
+from collections.abc import Callable, Iterable, Iterator
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -43,6 +43,9 @@ __all__ = ["Found", "Screened", "TaskJob", "TaskSearchResult", "assembly_of",
            "screen_candidate", "search_task", "solve_candidate"]
 
 Report = Callable[[str], None]
+
+#: Share of the time limit the screen may take; solving has the rest (at least).
+SCREEN_SHARE = 0.5
 
 
 @dataclass(frozen=True)
@@ -91,14 +94,15 @@ class TaskSearchResult:
     """The outcome of :func:`search_task`.
 
     Attributes:
-        enumerated: Candidates with an end effector; ``screened``: of them screened in
-            time; ``reachable``: that passed the screen; ``solved``: attempted.
+        screened: Candidates ending in an end effector that were screened;
+            ``complete``: whether that is all of them (else the time limit came first);
+            ``reachable``: that passed the screen; ``solved``: attempted.
         found: Every attempt, valid ones first by cost.
         seconds: Wall time; ``workers``: processes used.
     """
 
-    enumerated: int
     screened: int
+    complete: bool
     reachable: int
     solved: int
     found: tuple[Found, ...] = field(default=())
@@ -179,38 +183,43 @@ def _candidates(inventory: Inventory, modules: ModuleSet) -> Iterator[Candidate]
 class _Runner:
     """Runs a phase's function over items, on Dask or here, until a deadline."""
 
-    def __init__(self, client: Any | None, workers: int, deadline: float, job: TaskJob
-                 ) -> None:
-        self.client, self.workers, self.deadline, self.job = client, workers, deadline, job
+    def __init__(self, client: Any | None, workers: int, job: TaskJob) -> None:
+        self.client, self.workers, self.job = client, workers, job
         # sent to every worker once, for both phases (hash=False: a key of its own)
         self.shared = None if client is None else client.scatter(job, broadcast=True,
                                                                  hash=False)
 
-    def map(self, fn: Callable[[TaskJob, Candidate], Any], items: Sequence[Candidate],
-            bar: Any) -> list[Any]:
+    def map(self, fn: Callable[[TaskJob, Candidate], Any], items: Iterable[Candidate],
+            bar: Any, deadline: float) -> tuple[list[Any], bool]:
+        """The results in completion order, and whether every item was done."""
         out: list[Any] = []
+        pending = iter(items)
         if self.client is None:
-            for c in items:
-                if time.monotonic() > self.deadline:
-                    break
+            for c in pending:
                 out.append(fn(self.job, c))
                 bar.update(1)
-            return out
+                if time.monotonic() > deadline:
+                    return out, next(pending, None) is None
+            return out, True
         from distributed import as_completed
 
-        scattered = self.shared
-        pending = iter(items)
-        first = [self.client.submit(fn, scattered, c, pure=False)
+        first = [self.client.submit(fn, self.shared, c, pure=False)
                  for _, c in zip(range(2 * self.workers), pending, strict=False)]
         running = as_completed(first)  # type: ignore[no-untyped-call]
+        complete = True
         for future in running:
             out.append(future.result())
             bar.update(1)
+            if not complete:
+                continue
+            if time.monotonic() > deadline:
+                complete = next(pending, None) is None
+                continue
             nxt = next(pending, None)
-            if nxt is not None and time.monotonic() < self.deadline:
-                running.add(self.client.submit(fn, scattered, nxt,  # type: ignore[no-untyped-call]
+            if nxt is not None:
+                running.add(self.client.submit(fn, self.shared, nxt,  # type: ignore[no-untyped-call]
                                                pure=False))
-        return out
+        return out, complete
 
 
 def search_task(inventory: Inventory, task: m.Task, *, cost_function: str = "cyc",
@@ -243,8 +252,6 @@ def search_task(inventory: Inventory, task: m.Task, *, cost_function: str = "cyc
     check_supported(task)
     say = report or (lambda line: None)
     modules = _module_set(inventory)
-    candidates = list(_candidates(inventory, modules))
-    say(f"{len(candidates)} candidates end in an end effector")
     job = TaskJob(inventory, task, cost_function, seed)
     client = cluster = None
     n = 1
@@ -253,16 +260,20 @@ def search_task(inventory: Inventory, task: m.Task, *, cost_function: str = "cyc
 
         client, cluster, n = open_client(scheduler, workers)
     try:
-        runner = _Runner(client, n, t0 + time_limit, job)
-        with tqdm(total=len(candidates), desc="screen", unit="design",
-                  disable=not progress) as bar:
-            screened: list[Screened] = runner.map(screen_candidate, candidates, bar)
+        runner = _Runner(client, n, job)
+        # the screen may take at most SCREEN_SHARE of the time limit, the solving the rest
+        with tqdm(desc="screen", unit="design", disable=not progress) as bar:
+            screened, complete = runner.map(screen_candidate,
+                                            _candidates(inventory, modules), bar,
+                                            t0 + SCREEN_SHARE * time_limit)
         ok = sorted((s for s in screened if s.missed == 0),
                     key=lambda s: (s.distance, s.candidate.modules, s.candidate.index))
-        say(f"screened {len(screened)} in {time.monotonic() - t0:.1f} s: {len(ok)} reach "
-            "every goal pose")
+        say(f"screened {len(screened)}{'' if complete else ' (time limit: not all)'} "
+            f"candidates ending in an end effector in {time.monotonic() - t0:.1f} s: "
+            f"{len(ok)} reach every goal pose")
         with tqdm(total=len(ok), desc="solve", unit="design", disable=not progress) as bar:
-            found: list[Found] = runner.map(solve_candidate, [s.candidate for s in ok], bar)
+            found, _ = runner.map(solve_candidate, [s.candidate for s in ok], bar,
+                                  t0 + time_limit)
     finally:
         if client is not None:
             client.close()
@@ -270,5 +281,5 @@ def search_task(inventory: Inventory, task: m.Task, *, cost_function: str = "cyc
             cluster.close()
     found.sort(key=lambda f: (f.cost is None, f.cost if f.cost is not None else 0.0,
                               f.candidate.index))
-    return TaskSearchResult(len(candidates), len(screened), len(ok), len(found),
-                            tuple(found), time.monotonic() - t0, n)
+    return TaskSearchResult(len(screened), complete, len(ok), len(found), tuple(found),
+                            time.monotonic() - t0, n)
