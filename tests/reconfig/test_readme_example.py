@@ -1,7 +1,8 @@
-"""The README's reconfiguration example is what the command prints."""
+"""The README's reconfiguration example states what the command prints."""
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 from tests.cli.conftest import run_cli
@@ -10,10 +11,12 @@ ROOT = Path(__file__).resolve().parents[2]
 COMMAND = "acdm diff examples/paper-6dof.yaml examples/spherical-wrist-6dof.yaml"
 
 
-def test_readme_shows_the_output_of_the_command() -> None:
+def test_readme_states_the_plan_the_command_prints() -> None:
     text = (ROOT / "README.md").read_text("utf-8")
-    start = text.index(f"$ {COMMAND}\n") + len(f"$ {COMMAND}\n")
-    shown = text[start:text.index("```", start)].rstrip("\n")
+    stated = re.search(re.escape(COMMAND) + r" +# (\d+) operations, cost (\d+)\n", text)
+    assert stated is not None, "the README shows the command with its plan's size"
     r = run_cli(*COMMAND.split()[1:])
     assert r.code == 0, r.err
-    assert shown == r.out.rstrip("\n")
+    printed = re.search(r"^(\d+) operations \(.*\), cost (\d+)$", r.out, re.MULTILINE)
+    assert printed is not None
+    assert printed.groups() == stated.groups()

@@ -145,12 +145,12 @@ def _ends_in_tool(candidate: Candidate, modules: ModuleSet) -> bool:
 
 def screen_candidate(job: TaskJob, candidate: Candidate) -> Screened:
     """Phase 1: IK for the goal poses from up to four base poses."""
-    from acdm.tasks.solve import _score, base_candidates
+    from acdm.tasks.solve import base_candidates, score_base
 
     modules = _module_set(job.inventory)
     robot = build_robot(assembly_of(candidate, modules), modules)
     rng = np.random.default_rng(job.seed + candidate.index)
-    best = min(_score(job.task, robot, b, rng)
+    best = min(score_base(job.task, robot, b, rng, give_up=True)
                for b in base_candidates(job.task, robot, rng, 2)[:4])
     return Screened(candidate, best[0], best[1])
 
@@ -168,6 +168,21 @@ def solve_candidate(job: TaskJob, candidate: Candidate) -> Found:
     cost = None if attempt.solution is None else attempt.solution.cost
     return Found(candidate, assembly, cost, attempt.reason, attempt.seconds,
                  attempt.solution)
+
+
+def _warm(job: TaskJob, candidate: Candidate) -> None:
+    """Load in this process what both phases use: the kernels of IK, collisions
+    (discrete and swept) and inverse dynamics, the module set and the task's meshes."""
+    from acdm.tasks.plan_motion import GoalPlanner
+
+    screen_candidate(job, candidate)
+    modules = _module_set(job.inventory)
+    robot = build_robot(assembly_of(candidate, modules), modules)
+    planner = GoalPlanner(job.task, robot, np.eye(4), seed=job.seed)
+    q = np.zeros(robot.dof)
+    planner.free(q)
+    planner.segment_free(q, q + 1e-3)
+    planner.tau(q[None], q[None], q[None])
 
 
 def _candidates(inventory: Inventory, modules: ModuleSet) -> Iterator[Candidate]:
@@ -188,6 +203,15 @@ class _Runner:
         # sent to every worker once, for both phases (hash=False: a key of its own)
         self.shared = None if client is None else client.scatter(job, broadcast=True,
                                                                  hash=False)
+
+    def warm(self, candidate: Candidate) -> None:
+        """Screen and solve ``candidate`` once in every process, results dropped: what
+        the phases use (kernels, the module set, the task's meshes) is loaded before the
+        time limit starts."""
+        if self.client is None:
+            _warm(self.job, candidate)
+        else:
+            self.client.run(_warm, self.job, candidate)
 
     def map(self, fn: Callable[[TaskJob, Candidate], Any], items: Iterable[Candidate],
             bar: Any, deadline: float) -> tuple[list[Any], bool]:
@@ -261,6 +285,11 @@ def search_task(inventory: Inventory, task: m.Task, *, cost_function: str = "cyc
         client, cluster, n = open_client(scheduler, workers)
     try:
         runner = _Runner(client, n, job)
+        first = next(_candidates(inventory, modules), None)
+        if first is not None:  # every process loads and compiles what it uses, untimed
+            runner.warm(first)
+        say(f"{n} worker(s) ready in {time.monotonic() - t0:.1f} s")
+        t0 = time.monotonic()  # the time limit is the search's, after the start-up
         # the screen may take at most SCREEN_SHARE of the time limit, the solving the rest
         with tqdm(desc="screen", unit="design", disable=not progress) as bar:
             screened, complete = runner.map(screen_candidate,

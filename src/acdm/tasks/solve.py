@@ -45,7 +45,7 @@ from acdm.tasks.solution import DEFAULT_META, Assembly, Solution, Trajectory
 from acdm.tasks.targets import candidate_poses
 from acdm.tasks.tolerance import ToleratedPose
 
-__all__ = ["SLOWER", "Attempt", "base_candidates", "check_supported", "solve"]
+__all__ = ["SLOWER", "Attempt", "base_candidates", "check_supported", "score_base", "solve"]
 
 Array = NDArray[np.float64]
 Progress = Callable[[str], None]
@@ -146,9 +146,11 @@ def base_candidates(task: m.Task, robot: Robot, rng: np.random.Generator, count:
     return out
 
 
-def _score(task: m.Task, robot: Robot, base: Array, rng: np.random.Generator
-           ) -> tuple[int, float]:
-    """(goal poses IK misses, joint distance through the goals): lower is better."""
+def score_base(task: m.Task, robot: Robot, base: Array, rng: np.random.Generator, *,
+               give_up: bool = False) -> tuple[int, float]:
+    """How good a base pose is: ``(goal poses IK misses, joint distance through the
+    goals)``, lower is better (IK without collision checks: a quick, optimistic test).
+    ``give_up``: stop at the first miss (then ``(1, inf)``)."""
     missed, distance, here = 0, 0.0, None
     for g in goal_sequence(task):
         poses = ([g.pose] if isinstance(g, m.At | m.Reach)
@@ -158,6 +160,8 @@ def _score(task: m.Task, robot: Robot, base: Array, rng: np.random.Generator
             found = configurations(robot, base, pose, lambda q: True, rng, near=here,
                                    count=1, targets=2, starts=2, restarts=10)
             if not found:
+                if give_up:
+                    return 1, float("inf")
                 missed += 1
                 continue
             if here is not None:
@@ -218,7 +222,7 @@ def solve(task: m.Task, robot: Robot, assembly: Assembly, *, cost_function: str 
     check_supported(task)
     rng = np.random.default_rng(seed)
     candidates = base_candidates(task, robot, rng, bases)
-    scored = sorted(((_score(task, robot, b, rng), i) for i, b in enumerate(candidates)),
+    scored = sorted(((score_base(task, robot, b, rng), i) for i, b in enumerate(candidates)),
                     key=lambda s: s[0])
     best: tuple[Verdict, Trajectory, Array] | None = None
     last: Verdict | None = None
