@@ -1,6 +1,8 @@
-"""The first command after installing: the kernels are not built, the command says so in
-one line (naming ``acdm warm-up``), answers with the numpy kernels and leaves nothing
-running; ``acdm warm-up --background`` starts the compile because the user asked.
+"""The first command after installing: a one-shot command (``fk``, ``ik`` of one target,
+…) answers with the numpy kernels and says nothing; one that samples says the kernels
+are not built in one line (naming ``acdm warm-up``), answers with the numpy kernels and
+leaves nothing running; ``acdm warm-up --background`` starts the compile because the
+user asked.
 
 The subprocess gets an empty NUMBA_CACHE_DIR, so nothing compiled is found (numba
 uses that directory, not a cache next to the source: tests/kinematics/kernels/
@@ -40,27 +42,31 @@ def _stop_background(cache: Path) -> None:
                 os.kill(int(pid), signal.SIGTERM)
 
 
-def test_first_ik_says_the_kernels_are_not_built_and_leaves_nothing_running(
+def test_one_shot_commands_use_numpy_and_others_say_the_kernels_are_not_built(
         tmp_path: Path) -> None:
     cache = tmp_path / "numba-cache"
     env = {k: v for k, v in os.environ.items() if k != "ACDM_KERNELS"}
     env["NUMBA_CACHE_DIR"] = str(cache)
+    # one target: the numpy kernels, faster than loading numba, and nothing to say
     first = _acdm(env, "ik", str(EXAMPLES / "paper-6dof.yaml"), "--xyz", "300 100 900",
                   "--rpy", "0 1.2 0.4", "--format", "json")
     assert first.returncode == 0, first.stderr
-    notice = first.stderr.splitlines()
-    assert notice[0].startswith("the compiled kernels are not built yet")
-    assert "numpy kernels" in notice[0] and "`acdm warm-up`" in notice[0]
+    assert first.stderr == ""
     data = json.loads(first.stdout)
     assert data["success"] and data["reason"] == "converged"
     pose, target = np.array(data["pose"]), np.array(data["target"])
     assert np.linalg.norm(pose[:3, 3] - target[:3, 3]) <= 1e-6
     assert np.abs(pose[:3, :3] - target[:3, :3]).max() <= 1e-6
     assert not list(cache.glob("acdm/*-background.json")), "a compile was started unasked"
-    second = _acdm(env, "fk", str(EXAMPLES / "paper-6dof.yaml"), "--q",
-                   "0, 0.2, pi/2, 0, 0, 0")
-    assert second.returncode == 0 and "tool pose" in second.stdout
-    assert second.stderr.startswith("the compiled kernels are not built yet")
+    # sampling the joint space: the kernels would help, so the command says they are not
+    # built, answers with numpy and starts nothing
+    second = _acdm(env, "workspace", str(EXAMPLES / "paper-6dof.yaml"), "--samples",
+                   "2000", "--format", "json")
+    assert second.returncode == 0, second.stderr
+    notice = second.stderr.splitlines()
+    assert notice[0].startswith("the compiled kernels are not built yet")
+    assert "numpy kernels" in notice[0] and "`acdm warm-up`" in notice[0]
+    assert not list(cache.glob("acdm/*-background.json")), "a compile was started unasked"
 
 
 def test_warm_up_in_the_background_is_started_when_asked(tmp_path: Path) -> None:
@@ -75,7 +81,8 @@ def test_warm_up_in_the_background_is_started_when_asked(tmp_path: Path) -> None
         state = list(cache.glob("acdm/*-background.json"))
         assert len(state) == 1 and json.loads(state[0].read_text())["pids"]
         # a command meanwhile says how far the compile is, or nothing once it is done
-        later = _acdm(env, "fk", str(EXAMPLES / "paper-6dof.yaml"), "--q", "0 0 0 0 0 0")
+        later = _acdm(env, "workspace", str(EXAMPLES / "paper-6dof.yaml"), "--samples",
+                      "2000", "--format", "json")
         assert later.returncode == 0, later.stderr
         if later.stderr:
             assert later.stderr.startswith("the kernels are compiling in the background")

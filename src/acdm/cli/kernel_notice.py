@@ -21,10 +21,18 @@ from typing import TextIO
 
 from acdm.kinematics.kernels import backend, warm
 
-__all__ = ["WAITING_COMMANDS", "build", "compile_all", "groups", "prepare"]
+__all__ = ["ONE_SHOT_COMMANDS", "WAITING_COMMANDS", "build", "compile_all", "groups",
+           "one_shot", "prepare"]
 
 #: Commands that build the kernels first rather than run on the numpy kernels.
 WAITING_COMMANDS = frozenset({"design", "simulate"})
+#: Commands that compute a handful of poses, solves or torques: the numpy kernels answer
+#: them in microseconds, while loading numba and its cached kernels costs about 0.8 s of
+#: CPU, so they use numpy whether the kernels are built or not (``acdm fk`` 1.4 → 0.7 s
+#: of CPU on the paper robot). ``ik --collision-free`` and ``check --collisions`` sample
+#: many configurations and are not among them.
+ONE_SHOT_COMMANDS = frozenset({"fk", "dh", "model", "parse", "catalog", "torque", "ik",
+                               "diff", "export", "import"})
 POLL = 0.25
 
 
@@ -46,11 +54,21 @@ def _so_far(p: warm.Progress) -> str:
     return f"{_seconds(p.elapsed)} so far, about {_seconds(p.expected)} on an idle machine"
 
 
-def prepare(command: str, err: TextIO) -> None:
+def one_shot(command: str, options: object = None) -> bool:
+    """Whether ``command`` (with its parsed ``options``) is one of
+    :data:`ONE_SHOT_COMMANDS` and asks for no sampling."""
+    return command in ONE_SHOT_COMMANDS and not (
+        getattr(options, "collision_free", False) or getattr(options, "collisions", None))
+
+
+def prepare(command: str, err: TextIO, options: object = None) -> None:
     """Before ``command`` runs: choose the kernels (see the module docstring); nothing is
     left to say after it, since nothing runs in the background unasked."""
     if command == "warm-up" or os.environ.get("ACDM_KERNELS", "").strip().lower() in (
             "numpy", "numba"):
+        return
+    if one_shot(command, options):
+        backend.select("numpy")
         return
     if importlib.util.find_spec("numba") is None:
         return

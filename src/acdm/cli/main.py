@@ -271,7 +271,7 @@ def main(argv: Sequence[str] | None = None, *, stdin: TextIO | None = None,
     if first_use:
         from acdm.cli.kernel_notice import prepare
 
-        prepare(args.command, stderr)
+        prepare(args.command, stderr, args)
     try:
         return _run(args, out, stderr)
     except BrokenPipeError:  # the reader went away (``acdm model ... | head``): say nothing
