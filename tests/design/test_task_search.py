@@ -156,3 +156,15 @@ def test_a_space_of_millions_is_screened_until_the_time_limit(tmp_path: Path) ->
                          time_limit=4.0, single_process=True)
     assert time.monotonic() - t0 < 60  # streamed: nothing lists the space first
     assert not result.complete and 0 < result.screened < 10_000
+
+
+def test_an_inventory_of_acdm_catalogs_is_refused_for_a_cobra_task(tmp_path: Path) -> None:
+    catalog = ROOT / "examples" / "catalog-user.yaml"
+    inventory = tmp_path / "inventory.yaml"
+    inventory.write_text(f"name: t\ncatalogs: [{catalog}]\ncount: 1\ndof: 2\n")
+    run = run_cli("design", str(inventory), str(TASKS / "simple" / "Empty.json"),
+                  "--solution", str(tmp_path / "s.json"), "--single-process",
+                  "--allow-path", str(catalog.parent))
+    assert run.code == 2
+    assert "not a CoBRA module database" in run.err and "Traceback" not in run.err
+    assert not (tmp_path / "s.json").exists()

@@ -68,14 +68,19 @@ class ModuleSet:
 
 @lru_cache(maxsize=8)
 def _load(path: str, mtime: float) -> ModuleSet:
+    from acdm.catalog.loader import is_cobra
     from acdm.catalog.user import load_catalog
     from acdm.documents import load_document
     from acdm.errors import CatalogError
 
-    catalog = load_catalog(path, base=Catalog())
     doc = load_document(path, error=CatalogError, infinite_keys=frozenset({
         "positionLower", "positionUpper", "peakTorque", "velocity", "acceleration"}))
+    if not is_cobra(doc.data):
+        raise CatalogError("not a CoBRA module database (a 'modules' list whose entries "
+                           "have a 'header' with ID and name): CoBRA solutions and tasks "
+                           "are made of a CoBRA module set's modules", path=path)
     assert isinstance(doc.data, Mapping)
+    catalog = load_catalog(path, base=Catalog())
     names = {str(mod["header"]["ID"]): str(mod["header"]["name"])
              for mod in doc.data["modules"]}
     return ModuleSet(path, catalog, names)
@@ -85,7 +90,8 @@ def load_module_set(path: str | os.PathLike[str]) -> ModuleSet:
     """Read a CoBRA module database (``modules.json``), once per file version.
 
     Raises:
-        CatalogError: An invalid database, with the key path.
+        CatalogError: An invalid database, with the key path, or a file that is not a
+            CoBRA database (an acdm catalog).
     """
     resolved = str(Path(path).resolve())
     return _load(resolved, os.path.getmtime(resolved))
