@@ -11,8 +11,8 @@ import contextlib
 import math
 import os
 import signal
-from collections.abc import Iterator
-from typing import Any
+from collections.abc import Callable, Iterator
+from typing import Any, TypeVar
 
 from hypothesis import HealthCheck, settings
 
@@ -24,7 +24,10 @@ SCALE = max(0.01, float(os.environ.get("ACDM_FUZZ_SCALE", "1") or 1))
 EXAMPLE_SECONDS = 20.0
 
 
-def fuzz(examples: int) -> Any:
+_Test = TypeVar("_Test", bound=Callable[..., Any])
+
+
+def fuzz(examples: int) -> Callable[[_Test], _Test]:
     """Hypothesis settings for a fuzz test of ``examples`` examples (times :data:`SCALE`)."""
     return settings(max_examples=max(1, int(examples * SCALE)), deadline=None,
                     suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much,

@@ -116,7 +116,8 @@ def write(folder: Path, data: dict[str, Any]) -> Path:
 
 
 def module(data: dict[str, Any], name: str) -> dict[str, Any]:
-    return next(m for m in data["modules"] if m["header"]["name"] == name)
+    found: dict[str, Any] = next(m for m in data["modules"] if m["header"]["name"] == name)
+    return found
 
 
 def error_of(path: Path) -> CatalogError:
@@ -257,7 +258,14 @@ def test_mesh_outside_the_folder_is_never_read(primitives: tuple[Path, dict[str,
                       else str(file))
         return real_open(file, *args, **kwargs)
 
+    real_os_open = os.open
+
+    def watch_os(file: Any, *args: Any, **kwargs: Any) -> Any:
+        opened.append(os.path.realpath(file))
+        return real_os_open(file, *args, **kwargs)
+
     monkeypatch.setattr(builtins, "open", watch)
+    monkeypatch.setattr(os, "open", watch_os)  # how acdm.documents.files opens
     err = error_of(path)
     assert err.key_path == ("modules", 2, "bodies", 0, "visual", 0, "parameters", "file")
     assert "outside" in err.message or "relative" in err.message

@@ -4,10 +4,15 @@ A mesh is named relative to its catalog's folder and must stay inside it
 (:func:`mesh_path`): no absolute paths, no ``..`` out of the folder, no symbolic link
 that leads out, no URLs. Nothing outside the folder is ever opened.
 
-Reading (:func:`read_mesh`, cached per file):
+Reading (:func:`read_mesh`, cached per file; the formats in
+:mod:`~acdm.catalog.mesh_formats`), bounded: a file larger than :data:`MAX_MESH_BYTES`
+(:data:`MAX_TEXT_MESH_BYTES` for the text formats) is refused before it is read,
+vertices and triangles are counted while it is read and refused past
+:data:`MAX_VERTICES` and :data:`MAX_TRIANGLES`; only regular files are opened
+(:func:`acdm.documents.files.open_regular`).
 
-- STL, OBJ and PLY through ``trimesh`` (a maintained library), unprocessed (the
-  triangles as the file has them).
+- STL (binary and ASCII) and OBJ by acdm's own readers, PLY through ``trimesh`` after
+  its header's counts are checked; the triangles as the file has them.
 - VRML 2 (``.wrl``): the convex decompositions of the CoBRA databases (IMPROV's
   collision meshes, written by *bounding-mesh*) are ``Shape { geometry
   IndexedFaceSet { coord Coordinate { point [...] } coordIndex [...] } }`` lists. No
@@ -33,24 +38,23 @@ from __future__ import annotations
 
 import functools
 import os
-import re
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 from numpy.typing import NDArray
 
-from acdm.errors import CatalogError
+from acdm.catalog.mesh_formats import read_obj, read_ply, read_stl, read_wrl
+from acdm.catalog.mesh_text import MAX_MESH_BYTES, MAX_TEXT_MESH_BYTES, MAX_TRIANGLES, MAX_VERTICES
+from acdm.documents.files import open_regular
+from acdm.errors import CatalogError, quote
+from acdm.exact import MAX_INPUT
 
-__all__ = ["MAX_MESH_BYTES", "MAX_TRIANGLES", "MESH_SUFFIXES", "MeshData", "display_mesh",
-           "mesh_path", "read_mesh"]
+__all__ = ["MAX_MESH_BYTES", "MAX_TEXT_MESH_BYTES", "MAX_TRIANGLES", "MAX_VERTICES",
+           "MESH_SUFFIXES", "MeshData", "display_mesh", "mesh_path", "read_mesh"]
 
 #: File endings a mesh may have.
 MESH_SUFFIXES = (".stl", ".obj", ".ply", ".wrl")
-#: Largest mesh file read (bytes).
-MAX_MESH_BYTES = 64 * 2**20
-#: Most triangles in one mesh.
-MAX_TRIANGLES = 2_000_000
 
 
 @dataclass(frozen=True, eq=False)
@@ -88,18 +92,22 @@ def mesh_path(folder: str | os.PathLike[str], name: str,
         raise fail("a mesh needs a file name")
     if "://" in name or name.startswith(("/", "\\")) or os.path.isabs(name) or (
             len(name) > 1 and name[1] == ":"):
-        raise fail(f"mesh file {name!r} must be a path relative to the catalog's folder "
-                   "(no absolute paths or URLs)")
+        raise fail(f"mesh file {quote(name)} must be a path relative to the catalog's "
+                   "folder (no absolute paths or URLs)")
     root = Path(folder).resolve()
     target = (root / name).resolve()
     if target != root and root not in target.parents:
-        raise fail(f"mesh file {name!r} lies outside the catalog's folder {str(root)!r}; "
-                   "only files inside it are read")
+        raise fail(f"mesh file {quote(name)} lies outside the catalog's folder "
+                   f"{quote(str(root), 200)}; only files inside it are read")
     if target.suffix.lower() not in MESH_SUFFIXES:
-        raise fail(f"mesh file {name!r}: unsupported type {target.suffix or '(none)'!r}; "
-                   f"valid: {', '.join(MESH_SUFFIXES)}")
+        raise fail(f"mesh file {quote(name)}: unsupported type "
+                   f"{quote(target.suffix or '(none)')}; valid: {', '.join(MESH_SUFFIXES)}")
+    if target.exists() and not target.is_file():
+        raise fail(f"mesh file {quote(name)} is not a regular file (a folder, FIFO, device "
+                   "or socket); acdm reads regular files only")
     if not target.is_file():
-        raise fail(f"mesh file {name!r} does not exist (looked for {str(target)!r})")
+        raise fail(f"mesh file {quote(name)} does not exist (looked for "
+                   f"{quote(str(target), 200)})")
     return str(target)
 
 
@@ -118,96 +126,33 @@ def read_mesh(path: str) -> MeshData:
 def _read(path: str, size: int, mtime: int) -> MeshData:
     del mtime  # part of the cache key only
     if size > MAX_MESH_BYTES:
-        raise CatalogError(f"mesh file larger than {MAX_MESH_BYTES} bytes", path=path)
-    if path.lower().endswith(".wrl"):
-        vertices, faces = _read_wrl(path)
-    else:
-        vertices, faces = _read_trimesh(path)
+        raise CatalogError(f"mesh file of {size} bytes, larger than the {MAX_MESH_BYTES} "
+                           "bytes acdm reads", path=path)
+    suffix = os.path.splitext(path)[1].lower()
+    with open_regular(path, error=CatalogError) as stream:
+        if suffix == ".wrl":
+            vertices, faces = read_wrl(stream.read(MAX_TEXT_MESH_BYTES + 1), path)
+        elif suffix == ".obj":
+            vertices, faces = read_obj(stream, size, path)
+        elif suffix == ".ply":
+            vertices, faces = read_ply(stream, size, path)
+        else:
+            vertices, faces = read_stl(stream, size, path)
     if faces.shape[0] == 0:
         raise CatalogError("the mesh has no triangles", path=path)
-    if faces.shape[0] > MAX_TRIANGLES:
-        raise CatalogError(f"the mesh has more than {MAX_TRIANGLES} triangles", path=path)
     if faces.min() < 0 or faces.max() >= vertices.shape[0]:
         raise CatalogError("the mesh's faces name vertices it does not have", path=path)
     if not np.all(np.isfinite(vertices)):
         raise CatalogError("the mesh has non-finite vertex coordinates", path=path)
+    if vertices.size and float(np.abs(vertices).max()) > MAX_INPUT:
+        raise CatalogError(f"the mesh has a vertex coordinate of magnitude "
+                           f"{float(np.abs(vertices).max()):.3g}; at most {MAX_INPUT:g} is "
+                           "read", path=path)
     v = vertices.astype(np.float32).astype(np.float64)
     v.flags.writeable = False
     f = faces.astype(np.int64)
     f.flags.writeable = False
     return MeshData(v, f, path)
-
-
-def _read_trimesh(path: str) -> tuple[NDArray[np.float64], NDArray[np.int64]]:
-    import trimesh
-
-    try:
-        mesh = trimesh.load(path, force="mesh", process=False)
-    except Exception as exc:  # trimesh raises many kinds of errors
-        raise CatalogError(f"cannot read the mesh: {exc}", path=path) from None
-    vertices = np.asarray(getattr(mesh, "vertices", np.zeros((0, 3))), dtype=np.float64)
-    faces = np.asarray(getattr(mesh, "faces", np.zeros((0, 3))), dtype=np.int64)
-    return vertices.reshape(-1, 3), faces.reshape(-1, 3)
-
-
-_WRL_HEADER = "#VRML V2.0 utf8"
-_WRL_REFUSED = re.compile(r"\b(Transform|USE|DEF|Inline|PROTO|EXTERNPROTO|Group|Box|Sphere|"
-                          r"Cylinder|Cone|ElevationGrid|Extrusion)\b")
-_WRL_SHAPE = re.compile(
-    r"geometry\s+IndexedFaceSet\s*\{(?P<body>[^{}]*?coord\s+Coordinate\s*\{\s*point\s*"
-    r"\[(?P<points>[^\]]*)\]\s*\}[^{}]*?coordIndex\s*\[(?P<index>[^\]]*)\][^{}]*)\}")
-
-
-def _numbers(text: str, what: str, path: str) -> NDArray[np.float64]:
-    items = text.replace(",", " ").split()
-    try:
-        return np.array([float(v) for v in items], dtype=np.float64)
-    except ValueError:
-        raise CatalogError(f"VRML {what}: not a list of numbers", path=path) from None
-
-
-def _read_wrl(path: str) -> tuple[NDArray[np.float64], NDArray[np.int64]]:
-    with open(path, encoding="utf-8", errors="strict") as stream:
-        text = stream.read()
-    if not text.startswith(_WRL_HEADER):
-        raise CatalogError(f"not a VRML 2 file (it must start with {_WRL_HEADER!r})", path=path)
-    body = re.sub(r"#[^\n]*", " ", text)
-    refused = _WRL_REFUSED.search(body)
-    if refused:
-        raise CatalogError(f"VRML node {refused.group(1)!r} is not supported; acdm reads "
-                           "lists of Shape {geometry IndexedFaceSet {...}} only", path=path)
-    shapes = list(_WRL_SHAPE.finditer(body))
-    if not shapes or body.count("IndexedFaceSet") != len(shapes):
-        raise CatalogError("VRML file without readable IndexedFaceSet shapes (each needs "
-                           "coord Coordinate { point [...] } and coordIndex [...])", path=path)
-    vertices: list[NDArray[np.float64]] = []
-    faces: list[NDArray[np.int64]] = []
-    offset = 0
-    for shape in shapes:
-        points = _numbers(shape.group("points"), "point", path)
-        if points.size % 3:
-            raise CatalogError("VRML point list is not a list of x y z triples", path=path)
-        pts = points.reshape(-1, 3)
-        index = _numbers(shape.group("index"), "coordIndex", path)
-        if not np.all(index == np.round(index)):
-            raise CatalogError("VRML coordIndex holds non-integers", path=path)
-        polygon: list[int] = []
-        for i in [*index.astype(np.int64).tolist(), -1]:
-            if i >= 0:
-                polygon.append(i)
-                continue
-            if 0 < len(polygon) < 3:
-                raise CatalogError("VRML face with fewer than 3 vertices", path=path)
-            faces.extend(np.array([[polygon[0], polygon[k], polygon[k + 1]]], dtype=np.int64)
-                         + offset for k in range(1, len(polygon) - 1))  # a fan
-            if polygon and max(polygon) >= len(pts):
-                raise CatalogError("VRML coordIndex names a point that does not exist",
-                                   path=path)
-            polygon = []
-        vertices.append(pts)
-        offset += len(pts)
-    return np.concatenate(vertices), (np.concatenate(faces) if faces
-                                      else np.zeros((0, 3), dtype=np.int64))
 
 
 def display_mesh(path: str, max_faces: int = 1500) -> MeshData:

@@ -18,6 +18,7 @@ from typing import Any
 from acdm.catalog.builtin import builtin_catalog
 from acdm.catalog.loader import catalog_from_document, folder_of
 from acdm.catalog.types import Catalog
+from acdm.documents.files import read_limited
 from acdm.documents.paths import AllowPaths, named_file
 from acdm.documents.yamlsource import MAX_BYTES, load_document
 from acdm.errors import CatalogError, FileError, quote
@@ -106,8 +107,7 @@ def load_named_catalogs(names: Sequence[str], naming_file: str | None, allow_pat
         line, column = locate(key_path)
         file = named_file(name, naming_file, allow_paths, key_path=key_path, error=error,
                           line=line, column=column, confine=confine)
-        with open(file, "rb") as stream:
-            raw = stream.read(MAX_BYTES + 1)
+        raw = read_limited(file, MAX_BYTES, error=error)
         text = raw.decode("utf-8", errors="replace")
         if not _MODULES_KEY.search(text):
             raise error(f"{quote(name)} is not a catalog file: a catalog has a top-level "

@@ -66,7 +66,15 @@ def named_file(name: str, naming_file: str | os.PathLike[str] | None, allow_path
     folder = (Path.cwd() if naming_file is None
               else Path(os.path.abspath(naming_file)).parent).resolve()
     target = Path(name) if os.path.isabs(name) else folder / name
-    resolved = target.resolve()
+    try:
+        resolved = target.resolve()
+        regular = resolved.is_file()
+        exists = regular or resolved.exists()
+    except (OSError, ValueError) as exc:  # a name too long for the system, a NUL byte
+        reason = (exc.strerror if isinstance(exc, OSError) and exc.strerror else
+                  "not a valid file name")
+        raise error(f"{quote(name)}: {reason.lower()}", path=where, key_path=key_path,
+                    line=line, column=column) from None
     allowed = [folder, *(Path(p).resolve() for p in allow_paths)]
     if confine and not any(_inside(resolved, root) for root in allowed):
         owner = "the file" if naming_file else "the current directory"
@@ -76,8 +84,8 @@ def named_file(name: str, naming_file: str | os.PathLike[str] | None, allow_path
             "that folder or below, unless you allow its folder (acdm.load(..., "
             "allow_paths=[DIR]); command line: --allow-path DIR)", path=where,
             key_path=key_path, line=line, column=column)
-    if not resolved.is_file():
-        what = "does not exist" if not resolved.exists() else "is not a regular file"
+    if not regular:
+        what = "does not exist" if not exists else "is not a regular file"
         raise error(f"{quote(name)} {what} ({quote(str(resolved), 80)})", path=where,
                     key_path=key_path, line=line, column=column)
     return resolved

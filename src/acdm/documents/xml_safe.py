@@ -27,10 +27,23 @@ from defusedxml.ElementTree import DefusedXMLParser
 from acdm.errors import UrdfError, quote
 from acdm.exact import input_problem
 
-__all__ = ["MAX_XML_BYTES", "XmlDocument", "parse_xml"]
+__all__ = ["MAX_XML_BYTES", "MAX_XML_ELEMENTS", "XmlDocument", "parse_xml"]
 
 #: Largest XML text read (bytes): far above any robot description, far below trouble.
 MAX_XML_BYTES = 64 * 1024 * 1024
+#: Most elements in one document, counted while it is parsed: a URDF link with its
+#: inertial, visual and collision parts and its joint has about 20, so this admits
+#: 10,000 such links.
+MAX_XML_ELEMENTS = 200_000
+
+
+class _TooManyElements(Exception):
+    """Raised by the tree builder to stop the parser at the element over the limit."""
+
+    def __init__(self, line: int, column: int) -> None:
+        super().__init__(line, column)
+        self.line = line
+        self.column = column
 
 
 class _LineBuilder(ET.TreeBuilder):
@@ -40,11 +53,17 @@ class _LineBuilder(ET.TreeBuilder):
         super().__init__()
         self.lines: dict[int, int] = {}
         self.parser: Any = None
+        self.count = 0
 
     def start(self, tag: Any, attrs: Any) -> ET.Element:
+        self.count += 1
+        expat = self.parser.parser if self.parser is not None else None
+        if self.count > MAX_XML_ELEMENTS:
+            raise _TooManyElements(int(getattr(expat, "CurrentLineNumber", 0)),
+                                   int(getattr(expat, "CurrentColumnNumber", -1)) + 1)
         element = super().start(tag, attrs)
-        if self.parser is not None:
-            self.lines[id(element)] = int(self.parser.parser.CurrentLineNumber)
+        if expat is not None:
+            self.lines[id(element)] = int(expat.CurrentLineNumber)
         return element
 
 
@@ -116,7 +135,8 @@ def parse_xml(text: str | bytes, path: str = "<string>") -> XmlDocument:
 
     Raises:
         UrdfError: malformed XML (with line and column), a document type declaration
-            or entity (refused), or a text longer than :data:`MAX_XML_BYTES`.
+            or entity (refused), a text longer than :data:`MAX_XML_BYTES`, or more
+            than :data:`MAX_XML_ELEMENTS` elements (refused at the first one over).
     """
     data = text.encode("utf-8") if isinstance(text, str) else text
     if len(data) > MAX_XML_BYTES:
@@ -134,6 +154,10 @@ def parse_xml(text: str | bytes, path: str = "<string>") -> XmlDocument:
         message = str(exc).split(":")[0]
         raise UrdfError(f"malformed XML: {message}", path=path, line=line,
                         column=column + 1) from None
+    except _TooManyElements as exc:
+        raise UrdfError(f"more than {MAX_XML_ELEMENTS} XML elements; a robot description "
+                        "needs far fewer", path=path, line=exc.line or None,
+                        column=exc.column or None) from None
     except DefusedXmlException as exc:
         raise UrdfError(f"refused: the XML has a document type declaration or entities "
                         f"({type(exc).__name__}); robot descriptions need neither",

@@ -32,6 +32,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from acdm.documents.compose import MAX_ALIASES, MAX_DEPTH, MAX_NODES, compose_text
+from acdm.documents.files import read_limited
 from acdm.errors import FileError, quote
 
 __all__ = ["MAX_ALIASES", "MAX_BYTES", "MAX_DEPTH", "MAX_NODES", "Document", "load_document"]
@@ -182,17 +183,7 @@ def _check_size(data: object, path: str, error: type[FileError]) -> None:
 
 
 def _read(path: str, error: type[FileError]) -> str:
-    try:
-        with open(path, "rb") as stream:
-            raw = stream.read(MAX_BYTES + 1)
-    except FileNotFoundError:
-        raise error(f"file not found: {path!r}", path=path) from None
-    except IsADirectoryError:
-        raise error(f"is a directory, not a file: {path!r}", path=path) from None
-    except OSError as exc:
-        raise error(f"cannot read the file: {exc.strerror or exc}", path=path) from None
-    if len(raw) > MAX_BYTES:
-        raise error(f"file larger than {MAX_BYTES} bytes", path=path)
+    raw = read_limited(path, MAX_BYTES, error=error)
     try:
         return raw.decode("utf-8-sig")
     except UnicodeDecodeError as exc:

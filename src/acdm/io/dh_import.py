@@ -40,8 +40,9 @@ from typing import Any
 from acdm.algebra.ast import Kind, Term, serial
 from acdm.catalog import Catalog, Pose, builtin_catalog
 from acdm.description import Binding, DHParams, RobotDescription, Units, describe
-from acdm.documents.yamlsource import load_document
-from acdm.errors import AcdmError, ParseError, TableError
+from acdm.documents.files import read_limited
+from acdm.documents.yamlsource import MAX_BYTES, load_document
+from acdm.errors import AcdmError, ParseError, TableError, shorten
 from acdm.exact import Real, input_problem, parse_input
 
 __all__ = ["CONVENTIONS", "DHRow", "dh_description", "import_dh_table", "read_dh_table",
@@ -158,10 +159,12 @@ def read_dh_table(source: str | os.PathLike[str], *, text: str | None = None,
     path = str(source)
     suffix = Path(path).suffix.lower()
     if text is None:
+        raw = read_limited(source, MAX_BYTES, error=TableError)
         try:
-            text = Path(source).read_text(encoding="utf-8")
-        except (OSError, UnicodeDecodeError) as exc:
-            raise TableError(f"cannot read the file: {exc}", path=path) from None
+            text = raw.decode("utf-8")
+        except UnicodeDecodeError as exc:
+            raise TableError(f"not UTF-8 text (byte 0x{raw[exc.start]:02x} at offset "
+                             f"{exc.start})", path=shorten(path, 200)) from None
     if suffix == ".csv":
         rows = _read_csv(text, path, angle_unit == "deg")
         return DHTable(tuple(rows), None, Units(length_unit, angle_unit))

@@ -16,7 +16,8 @@ from pathlib import Path
 
 import numpy as np
 
-from acdm.documents.xml_safe import XmlDocument, parse_xml
+from acdm.documents.files import read_limited
+from acdm.documents.xml_safe import MAX_XML_BYTES, XmlDocument, parse_xml
 from acdm.errors import NotSupportedError, UrdfError, quote, shorten
 
 __all__ = ["UrdfJoint", "UrdfLink", "UrdfModel", "read_urdf"]
@@ -261,11 +262,7 @@ def read_urdf(source: str | os.PathLike[str], *, text: str | None = None) -> Urd
     """
     path = str(source)
     if text is None:
-        try:
-            data = Path(source).read_bytes()
-        except OSError as exc:
-            raise UrdfError(f"cannot read the file: {exc.strerror}", path=path) from None
-        doc = parse_xml(data, path)
+        doc = parse_xml(read_limited(source, MAX_XML_BYTES, error=UrdfError), path)
     else:
         doc = parse_xml(text, path)
     root = doc.root
