@@ -12,7 +12,7 @@ import numpy as np
 
 from acdm.cli.common import EXIT_OK, Output, add_progress_option, show_progress
 from acdm.cli.robot_args import load_serial, parse_q
-from acdm.errors import ModelError
+from acdm.errors import ModelError, quote
 
 
 def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser],
@@ -63,15 +63,15 @@ def _size(text: str) -> tuple[int, int]:
         width, height = (int(v) for v in parts)
     except ValueError:
         raise argparse.ArgumentTypeError(
-            f"expected WIDTHxHEIGHT in pixels, e.g. 640x480, got {text!r}") from None
+            f"expected WIDTHxHEIGHT in pixels, e.g. 640x480, got {quote(text)}") from None
     if width < 100 or height < 100 or width > 4000 or height > 4000:
-        raise argparse.ArgumentTypeError(f"sizes from 100 to 4000 pixels, got {text!r}")
+        raise argparse.ArgumentTypeError(f"sizes from 100 to 4000 pixels, got {quote(text)}")
     return width, height
 
 
 def _check_suffix(path: str | None, allowed: tuple[str, ...], option: str) -> None:
     if path is not None and Path(path).suffix.lower() not in allowed:
-        raise ModelError(f"{option} {path!r} must end in {' or '.join(allowed)}")
+        raise ModelError(f"{option} {quote(path)} must end in {' or '.join(allowed)}")
 
 
 def run(args: argparse.Namespace, out: Output) -> int:

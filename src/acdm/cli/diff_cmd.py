@@ -11,7 +11,7 @@ from __future__ import annotations
 import argparse
 
 from acdm.cli.common import EXIT_OK, Output
-from acdm.errors import ModelError
+from acdm.errors import ModelError, quote
 
 __all__ = ["add_parser", "run"]
 
@@ -45,7 +45,7 @@ def _costs(items: list[str]) -> dict[str, float]:
         except ValueError:
             sep = ""
         if not sep:
-            raise ModelError(f"--cost takes OP=VALUE (e.g. swap=3), got {item!r}")
+            raise ModelError(f"--cost takes OP=VALUE (e.g. swap=3), got {quote(item)}")
     return out
 
 

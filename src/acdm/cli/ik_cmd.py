@@ -20,7 +20,7 @@ from acdm.cli.robot_args import (
     parse_q,
 )
 from acdm.description.obstacles import Obstacle
-from acdm.errors import ModelError
+from acdm.errors import ModelError, quote
 from acdm.ik.options import DEFAULT_MAX_ITERATIONS, DEFAULT_RESTARTS
 from acdm.io.pose_input import QUAT_ORDERS, parse_numbers, pose_from_text
 from acdm.report.formatting import numeric, pose_text, table
@@ -75,7 +75,7 @@ def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser],
 def _tolerance(text: str) -> tuple[float, float]:
     count = len(re.findall(r"[^\s,;]+", text))
     if count not in (1, 2):
-        raise ModelError(f"--tol needs 1 or 2 numbers (position, rotation), got {text!r}")
+        raise ModelError(f"--tol needs 1 or 2 numbers (position, rotation), got {quote(text)}")
     values = parse_numbers(text, count, "--tol")
     return (values[0], values[-1])
 

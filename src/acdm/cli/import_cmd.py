@@ -13,7 +13,7 @@ from pathlib import Path
 from typing import Any
 
 from acdm.cli.common import EXIT_OK, Output
-from acdm.errors import ModelError
+from acdm.errors import ModelError, quote
 
 
 def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser],
@@ -70,7 +70,7 @@ def _table(args: argparse.Namespace) -> dict[str, Any]:
                                   angle_unit="deg" if args.deg else "rad")
     target = Path(args.output)
     if target.suffix.lower() not in (".yaml", ".yml"):
-        raise ModelError(f"-o {args.output!r}: a D-H table is written as a robot file; give "
+        raise ModelError(f"-o {quote(args.output)}: a D-H table is written as a robot file; give "
                          "a .yaml path")
     target.parent.mkdir(parents=True, exist_ok=True)
     convention = args.convention or "as the file says"
@@ -89,7 +89,7 @@ def run(args: argparse.Namespace, out: Output) -> int:
     elif suffix in (".csv", ".yaml", ".yml"):
         data = _table(args)
     else:
-        raise ModelError(f"{args.source!r}: give a .urdf file or a D-H table (.csv, .yaml)")
+        raise ModelError(f"{quote(args.source)}: give a .urdf file or a D-H table (.csv, .yaml)")
 
     def text() -> str:
         lines = [f"{data['robot']}: {data['expression']} ({data['dof']} DOF)"]

@@ -9,7 +9,7 @@ import math
 from acdm.dynamics.bodies import GRAVITY, Payload
 from acdm.dynamics.payload import MaxPayload, parse_mass
 from acdm.dynamics.ratings import RatingReport
-from acdm.errors import ModelError
+from acdm.errors import ModelError, quote, shorten
 from acdm.exact import parse_input
 from acdm.report.formatting import numeric, table
 from acdm.robots.closed import ParallelRobot
@@ -33,13 +33,14 @@ def vector3(text: str, what: str) -> tuple[float, float, float]:
     """Three numbers from ``"0, 0, 50"`` or ``"0 0 50"`` (safe number reader)."""
     items = [t for t in text.replace(",", " ").split() if t]
     if len(items) != 3:
-        raise ModelError(f"{what} needs 3 numbers (x y z), got {len(items)}: {text!r}")
+        raise ModelError(f"{what} needs 3 numbers (x y z), got {len(items)}: {quote(text)}")
     values = []
     for i, item in enumerate(items):
         try:
             values.append(float(parse_input(item)))
         except Exception as exc:  # ParseError: say which value
-            raise ModelError(f"{what} value {i + 1} ({item!r}) is not a number: {exc}") from None
+            raise ModelError(f"{what} value {i + 1} ({quote(item)}) is not a number: "
+                             f"{shorten(str(exc), 200)}") from None
     return values[0], values[1], values[2]
 
 

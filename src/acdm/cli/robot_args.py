@@ -9,7 +9,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from acdm.description.obstacles import Obstacle
-from acdm.errors import ModelError, NotSupportedError
+from acdm.errors import ModelError, NotSupportedError, quote, shorten
 from acdm.exact import parse_input
 from acdm.robots.closed import ParallelRobot
 from acdm.robots.dispatch import load
@@ -56,13 +56,14 @@ def parse_q(text: str, dof: int, *, degrees: bool, kinds: tuple[str, ...]) -> ND
     items = [t for t in text.replace(",", " ").split() if t]
     if len(items) != dof:
         raise ModelError(f"--q needs {dof} joint values (one per joint), got {len(items)}: "
-                         f"{text!r}")
+                         f"{quote(text)}")
     values = []
     for i, item in enumerate(items):
         try:
             v = float(parse_input(item, angle=kinds[i] == "R"))
         except Exception as exc:  # ParseError: report which value
-            raise ModelError(f"--q value {i + 1} ({item!r}) is not a number: {exc}") from None
+            raise ModelError(f"--q value {i + 1} ({quote(item)}) is not a number: "
+                             f"{shorten(str(exc), 200)}") from None
         if degrees and kinds[i] == "R" and not item.endswith(("deg", "°", "rad")):
             v = math.radians(v)
         values.append(v)

@@ -9,7 +9,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from acdm.errors import TaskFileError
+from acdm.errors import TaskFileError, quote
 
 if TYPE_CHECKING:
     from acdm.robots.serial import Robot
@@ -38,7 +38,7 @@ def find_module_set(name: str, near: list[Path]) -> Path:
                 candidate = base / "examples" / "modules" / folder / "modules.json"
                 if candidate.is_file():
                     return candidate
-    raise TaskFileError(f"the module set {name!r} was not found; give its module database "
+    raise TaskFileError(f"the module set {quote(name)} was not found; give its module database "
                         "with --modules FILE (modules.json)", key_path=("moduleSet",))
 
 
@@ -73,8 +73,8 @@ def judged_solution(task: Task, solution_file: str, modules_file: str | None,
 
     solution = read_solution(solution_file)
     if solution.task_id != task.id:
-        raise TaskFileError(f"the solution is for task {solution.task_id!r}, not "
-                            f"{task.id!r}", path=solution_file, key_path=("taskID",))
+        raise TaskFileError(f"the solution is for task {quote(solution.task_id)}, not "
+                            f"{quote(task.id)}", path=solution_file, key_path=("taskID",))
     try:
         db = Path(modules_file) if modules_file else find_module_set(
             solution.assembly.module_set,

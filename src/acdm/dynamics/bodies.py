@@ -35,7 +35,8 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from acdm.description import Instance, RobotDescription
-from acdm.errors import ModelError
+from acdm.errors import ModelError, quote
+from acdm.exact import MAX_INPUT
 from acdm.kinematics.model import KinematicModel, Segment, length_factor
 from acdm.kinematics.shapes import segment_bodies
 from acdm.kinematics.steps import MDH, Prismatic, Revolute, Step, joint_kind
@@ -110,7 +111,7 @@ class Payload:
     >>> Payload(-1.0)
     Traceback (most recent call last):
     ...
-    acdm.errors.ModelError: payload mass must be a finite number of kg >= 0, got -1.0
+    acdm.errors.ModelError: payload mass must be a finite number of kg from 0 to 1e+30, got -1.0
     """
 
     mass: float
@@ -118,13 +119,18 @@ class Payload:
     end_effector: str | int | None = None
 
     def __post_init__(self) -> None:
-        mass = float(self.mass)
-        if not (math.isfinite(mass) and mass >= 0):
-            raise ModelError(f"payload mass must be a finite number of kg >= 0, got {self.mass!r}")
-        com = tuple(float(v) for v in self.com)
-        if len(com) != 3 or not all(math.isfinite(v) for v in com):
-            raise ModelError(f"payload centre must be 3 finite numbers (tool frame), "
-                             f"got {self.com!r}")
+        try:
+            mass = float(self.mass)
+            com = tuple(float(v) for v in self.com)
+        except (TypeError, ValueError, OverflowError):
+            raise ModelError(f"payload mass and centre must be numbers, got {quote(self.mass)} "
+                             f"and {quote(self.com)}") from None
+        if not (math.isfinite(mass) and 0 <= mass <= MAX_INPUT):
+            raise ModelError(f"payload mass must be a finite number of kg from 0 to "
+                             f"{MAX_INPUT:g}, got {quote(self.mass)}")
+        if len(com) != 3 or not all(math.isfinite(v) and abs(v) <= MAX_INPUT for v in com):
+            raise ModelError(f"payload centre must be 3 finite numbers of magnitude at most "
+                             f"{MAX_INPUT:g} (tool frame), got {quote(self.com)}")
         object.__setattr__(self, "mass", mass)
         object.__setattr__(self, "com", com)
 
@@ -283,7 +289,11 @@ def _own_bodies(inst: Instance, seg: Segment, where: tuple[int, int], frames: tu
 
 def as_gravity(gravity: ArrayLike | None) -> NDArray[np.float64]:
     """Gravity as a float ``(3,)`` array, m/s² in the base frame (default :data:`GRAVITY`)."""
-    g = np.asarray(GRAVITY if gravity is None else gravity, dtype=np.float64)
-    if g.shape != (3,) or not np.all(np.isfinite(g)):
-        raise ModelError(f"gravity must be 3 finite numbers (m/s², base frame), got {gravity!r}")
+    try:
+        g = np.asarray(GRAVITY if gravity is None else gravity, dtype=np.float64)
+    except (TypeError, ValueError, OverflowError):
+        g = np.full(1, np.nan)
+    if g.shape != (3,) or not np.all(np.isfinite(g)) or np.abs(g).max() > MAX_INPUT:
+        raise ModelError(f"gravity must be 3 finite numbers of magnitude at most "
+                         f"{MAX_INPUT:g} (m/s², base frame), got {quote(gravity)}")
     return g

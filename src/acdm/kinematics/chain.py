@@ -24,7 +24,8 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from acdm.errors import ModelError
+from acdm.errors import ModelError, quote, shorten
+from acdm.exact import MAX_INPUT
 from acdm.kinematics.backend import NUMPY, SYMPY, Backend
 from acdm.kinematics.steps import STEP_TYPES, JointKind, Step, joint_kind, step_matrix
 
@@ -99,8 +100,12 @@ def check_joint_values(chain: Chain, q: ArrayLike) -> NDArray[np.float64]:
         if raw.dtype.kind not in "iufO":
             raise TypeError(f"dtype {raw.dtype}")
         arr = raw.astype(np.float64)
+    except OverflowError:
+        raise ModelError("joint values must be finite numbers; one is too large for a "
+                         f"float (at most {MAX_INPUT:g} in magnitude is accepted)") from None
     except (TypeError, ValueError) as exc:
-        raise ModelError(f"joint values must be real numbers ({exc}), got {q!r}") from None
+        raise ModelError(f"joint values must be real numbers ({shorten(str(exc))}), got "
+                         f"{quote(q)}") from None
     if arr.ndim == 1 and arr.shape[0] != dof:
         raise ModelError(f"expected {dof} joint values, got {arr.shape[0]}")
     if arr.ndim == 2 and arr.shape[1] != dof:

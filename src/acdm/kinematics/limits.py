@@ -240,6 +240,9 @@ def check_ranges(check: RangeCheck, q: ArrayLike, mode: CheckLimits, *,
                 return
     try:
         arr = np.asarray(q, dtype=np.float64)
+    except OverflowError:
+        raise ModelError("joint values must be finite numbers; one is too large for a float "
+                         f"(at most {MAX_INPUT:g} in magnitude is accepted)") from None
     except (TypeError, ValueError):
         return  # text, ragged lists: the computation reports them
     if arr.ndim not in (1, 2) or arr.shape[-1] != len(lower) or not np.isfinite(arr).all():
