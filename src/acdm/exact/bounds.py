@@ -41,6 +41,8 @@ def input_problem(value: Real | float | int | Fraction) -> str | None:
         size = abs(value.rational) + 4 * abs(value.pi)
         shown = f"{float(value):.6g}" if size < 10**300 else "a number above 1e300"
     elif isinstance(value, float):
+        if -MAX_INPUT < value < MAX_INPUT:  # the common case, exact: no float below
+            return None                     # 1e30 exceeds 10**30
         if value != value or value in (float("inf"), float("-inf")):
             return f"the non-finite number {value} is not allowed"
         size, shown = Fraction(abs(value)), f"{value:.6g}"

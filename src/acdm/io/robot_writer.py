@@ -20,7 +20,8 @@ from acdm.algebra.ast import Kind
 from acdm.algebra.structure import loop_structure
 from acdm.catalog.types import ModuleType, Pose
 from acdm.description import RobotDescription
-from acdm.errors import NotSupportedError
+from acdm.documents.yamlsource import MAX_BYTES, MAX_NODES, load_document
+from acdm.errors import FileError, NotSupportedError
 from acdm.exact import Real
 
 __all__ = ["WrittenFiles", "catalog_mapping", "dump_yaml", "exact_value", "physical_inertia",
@@ -196,11 +197,15 @@ def _closed_chain(description: RobotDescription) -> dict[str, Any]:
     return out
 
 
+#: libyaml's emitter where PyYAML has it (the same text, ten times faster).
+_DUMPER: Any = getattr(yaml, "CSafeDumper", yaml.SafeDumper)
+
+
 def dump_yaml(data: Mapping[str, Any], header: Sequence[str] = ()) -> str:
     """YAML text with ``#`` header lines (deterministic; keys in the given order)."""
     lines = [f"# {line}".rstrip() for line in header]
-    body = yaml.safe_dump(dict(data), sort_keys=False, allow_unicode=True, width=100,
-                          default_flow_style=None)
+    body = yaml.dump(dict(data), Dumper=_DUMPER, sort_keys=False, allow_unicode=True,
+                     width=100, default_flow_style=None)
     return "\n".join([*lines, body]) if lines else body
 
 
@@ -225,7 +230,51 @@ def write_robot_files(description: RobotDescription, types: Sequence[ModuleType]
     unit = description.units.length
     notes: list[str] = []
     catalog = catalog_mapping(types, unit, notes)
-    catalog_file.write_text(dump_yaml(catalog, header), encoding="utf-8")
-    robot_file.write_text(dump_yaml(robot_mapping(description, [catalog_file.name]), header),
-                          encoding="utf-8")
+    values = _values(catalog)
+    if values > MAX_NODES:  # refused before the (slow) text is made
+        raise NotSupportedError(
+            f"a robot of {len(description.instances)} modules makes {catalog_file.name} "
+            f"too large for acdm to read back ({values} values, more than the {MAX_NODES} "
+            "acdm reads a file); nothing was written. The limits are in "
+            "docs/input-safety.md")
+    texts = {catalog_file: dump_yaml(catalog, header),
+             robot_file: dump_yaml(robot_mapping(description, [catalog_file.name]), header)}
+    for file, text in texts.items():
+        _readable(text, file, len(description.instances))
+    for file, text in texts.items():
+        file.write_text(text, encoding="utf-8")
     return WrittenFiles(robot_file, catalog_file, tuple(notes))
+
+
+def _values(data: object) -> int:
+    """How many values the YAML reader counts in ``data`` (keys, items, containers)."""
+    count, stack = 0, [data]
+    while stack:
+        value = stack.pop()
+        count += 1
+        if isinstance(value, Mapping):
+            count += len(value)
+            stack.extend(value.values())
+        elif isinstance(value, list | tuple):
+            stack.extend(value)
+    return count
+
+
+def _readable(text: str, file: Path, modules: int) -> None:
+    """Refuse to write ``text`` when acdm's own reader would refuse it.
+
+    Raises:
+        NotSupportedError: the text is over a limit of :mod:`acdm.documents` (bytes,
+            values, nesting); nothing is written.
+    """
+    problem = (f"{len(text.encode())} bytes, more than the {MAX_BYTES} acdm reads"
+               if len(text.encode()) > MAX_BYTES else None)
+    if problem is None:
+        try:
+            load_document(text, name=file.name)
+        except FileError as exc:
+            problem = exc.message
+    if problem is not None:
+        raise NotSupportedError(
+            f"a robot of {modules} modules makes {file.name} too large for acdm to read "
+            f"back ({problem}); nothing was written. The limits are in docs/input-safety.md")

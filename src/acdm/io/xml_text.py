@@ -5,7 +5,9 @@ robot whose bodies nest more deeply than Python's recursion limit (an MJCF chain
 1,500 modules nests 1,500 ``<body>`` elements) could not be written. This writes the
 same text as ``ET.indent(root, space)`` followed by ``ET.tostring(root,
 encoding="unicode")`` with an explicit stack (hand-written for that reason; the escaping
-rules are ElementTree's).
+rules are ElementTree's), except that indentation stops growing at
+:data:`MAX_INDENT_LEVEL` levels: the text of a chain of ``n`` nested bodies stays
+linear in ``n`` (a 5,000-body MJCF chain indented in full was 100 MB of spaces).
 
 >>> root = ET.Element("a", name='x"y')
 >>> _ = ET.SubElement(ET.SubElement(root, "b"), "c", v="1")
@@ -23,7 +25,10 @@ from __future__ import annotations
 
 import xml.etree.ElementTree as ET
 
-__all__ = ["xml_text"]
+__all__ = ["MAX_INDENT_LEVEL", "xml_text"]
+
+#: Deepest indentation written; deeper elements are indented as deep as this.
+MAX_INDENT_LEVEL = 32
 
 _ATTRIBUTE = str.maketrans({"&": "&amp;", "<": "&lt;", ">": "&gt;", '"': "&quot;",
                             "\r": "&#13;", "\n": "&#10;", "\t": "&#09;"})
@@ -43,10 +48,10 @@ def xml_text(root: ET.Element, space: str = "  ") -> str:
     while stack:
         element, level, closing = stack.pop()
         if closing:
-            out.append(f"\n{space * level}</{element.tag}>")
+            out.append(f"\n{space * min(level, MAX_INDENT_LEVEL)}</{element.tag}>")
             continue
         if level:
-            out.append(f"\n{space * level}")
+            out.append(f"\n{space * min(level, MAX_INDENT_LEVEL)}")
         if element.tag is ET.Comment:  # type: ignore[comparison-overlap]
             out.append(f"<!--{element.text or ''}-->")
             continue
