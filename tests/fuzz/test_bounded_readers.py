@@ -108,6 +108,14 @@ def test_binary_stl_counts_are_checked_before_reading(tmp_path: Path) -> None:
     refused(lambda: read_mesh(str(many)), CatalogError, f"more than {MAX_TRIANGLES} tri")
 
 
+def test_ply_header_counts_are_checked_before_reading(tmp_path: Path) -> None:
+    path = tmp_path / "many.ply"
+    path.write_bytes(b"ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty "
+                     b"float x\nelement face 99999999999\nproperty list uchar int "
+                     b"vertex_indices\nend_header\n" + b"\0" * 1000)
+    refused(lambda: read_mesh(str(path)), CatalogError, f"more than {MAX_TRIANGLES} tri")
+
+
 def test_an_obj_face_flood_is_refused_while_read(tmp_path: Path) -> None:
     path = tmp_path / "faces.obj"
     path.write_bytes(b"v 0 0 0\nv 1 0 0\nv 0 1 0\n" + b"f 1 2 3\n" * (MAX_TRIANGLES + 10))

@@ -1,4 +1,4 @@
-"""Fuzzing the mesh readers (STL ASCII and binary, OBJ, VRML): a damaged file is read
+"""Fuzzing the mesh readers (STL ASCII and binary, OBJ, VRML, PLY): a damaged file is read
 as a valid mesh (finite vertices, faces that name them) or refused with a
 CatalogError, in bounded time; floods of vertices, faces and indices are refused."""
 
@@ -26,6 +26,9 @@ STL_ASCII = ("solid t\nfacet normal 0 0 1\n outer loop\n  vertex 0 0 0\n  vertex
              "  vertex 0 0 1\n  vertex 1 0 1\n  vertex 0 1 1\n endloop\nendfacet\nendsolid t\n")
 OBJ = ("# t\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nvn 0 0 1\nf 1 2 3\nf 1/1/1 3/1/1 4/1/1\n"
        "f -4 -3 -1\n")
+PLY = ("ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+       "property float z\nelement face 2\nproperty list uchar int vertex_indices\nend_header\n"
+       "0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 1 2\n3 0 2 3\n")
 STL_BINARY = (b"\0" * 80 + struct.pack("<I", 2)
               + (struct.pack("<12fH", 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0)) * 2)
 FOLDER = Path(tempfile.mkdtemp(prefix="acdm-fuzz-meshes-"))
@@ -47,7 +50,8 @@ def read_or_refuse(data: bytes, suffix: str) -> None:
 
 
 @fuzz(40)
-@given(st.sampled_from([(STL_ASCII, ".stl"), (OBJ, ".obj"), (WRL, ".wrl")]).flatmap(
+@given(st.sampled_from([(STL_ASCII, ".stl"), (OBJ, ".obj"), (WRL, ".wrl"),
+                        (PLY, ".ply")]).flatmap(
     lambda seed: st.tuples(edited_text(seed[0]), st.just(seed[1]))))
 def test_edited_text_meshes(case: tuple[str, str]) -> None:
     text, suffix = case

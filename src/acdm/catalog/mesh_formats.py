@@ -22,6 +22,7 @@ Every reader returns ``(vertices (n, 3) float64, faces (m, 3) int64)``; the call
 
 from __future__ import annotations
 
+import io
 import re
 from typing import BinaryIO
 
@@ -195,8 +196,9 @@ def read_ply(stream: BinaryIO, size: int, path: str) -> Arrays:
     if re.search(rb"format\s+ascii", header[:end]):
         check_text_size(size, "ASCII PLY file", path)
     stream.seek(0)
+    body = io.BytesIO(stream.read())  # a stream of its own: no file name to resolve
     try:
-        mesh = trimesh.load(stream, file_type="ply", force="mesh", process=False)
+        mesh = trimesh.load(body, file_type="ply", force="mesh", process=False)
     except Exception as exc:  # trimesh raises many kinds of errors
         raise CatalogError(f"cannot read the PLY mesh: {str(exc)[:120]}", path=path) from None
     v = np.asarray(getattr(mesh, "vertices", np.zeros((0, 3))), dtype=np.float64)
