@@ -23,7 +23,7 @@ import pytest
 
 import acdm
 from acdm.catalog import load_catalog
-from acdm.catalog.mesh_text import MAX_TEXT_MESH_BYTES, MAX_TRIANGLES
+from acdm.catalog.mesh_text import MAX_TEXT_MESH_BYTES, MAX_TRIANGLES, MAX_VERTICES
 from acdm.catalog.meshes import read_mesh
 from acdm.documents import load_document
 from acdm.documents.xml_safe import MAX_XML_ELEMENTS
@@ -114,6 +114,18 @@ def test_ply_header_counts_are_checked_before_reading(tmp_path: Path) -> None:
                      b"float x\nelement face 99999999999\nproperty list uchar int "
                      b"vertex_indices\nend_header\n" + b"\0" * 1000)
     refused(lambda: read_mesh(str(path)), CatalogError, f"more than {MAX_TRIANGLES} tri")
+
+
+def test_an_ascii_ply_at_the_limits_is_read_within_bounds(tmp_path: Path) -> None:
+    vertices, faces = MAX_VERTICES - 1000, MAX_TRIANGLES - 1000
+    path = tmp_path / "big.ply"
+    path.write_bytes(b"ply\nformat ascii 1.0\nelement vertex %d\nproperty float x\nproperty "
+                     b"float y\nproperty float z\nelement face %d\nproperty list uchar int "
+                     b"vertex_indices\nend_header\n" % (vertices, faces)
+                     + b"0.125 0.5 0.75\n" * vertices + b"3 0 1 2\n" * faces)
+    with bounded():
+        mesh = read_mesh(str(path))
+    assert mesh.vertices.shape == (vertices, 3) and mesh.faces.shape == (faces, 3)
 
 
 def test_an_obj_face_flood_is_refused_while_read(tmp_path: Path) -> None:

@@ -6,8 +6,7 @@
   counted per chunk, numbers parsed by numpy.
 - VRML 2 (``.wrl``): the subset the CoBRA databases use (see
   :mod:`~acdm.catalog.meshes`), number lists parsed in chunks and counted.
-- PLY: the header's element counts are checked, then ``trimesh`` reads the body from
-  the open file (no other file is opened).
+- PLY: :mod:`~acdm.catalog.mesh_ply`.
 
 Every reader returns ``(vertices (n, 3) float64, faces (m, 3) int64)``; the caller
 (:func:`acdm.catalog.meshes.read_mesh`) checks the indices and finite values.
@@ -22,7 +21,6 @@ Every reader returns ``(vertices (n, 3) float64, faces (m, 3) int64)``; the call
 
 from __future__ import annotations
 
-import io
 import re
 from typing import BinaryIO
 
@@ -40,7 +38,7 @@ from acdm.catalog.mesh_text import (
 )
 from acdm.errors import CatalogError
 
-__all__ = ["fan", "read_obj", "read_ply", "read_stl", "read_wrl"]
+__all__ = ["fan", "read_obj", "read_stl", "read_wrl"]
 
 Arrays = tuple[NDArray[np.float64], NDArray[np.int64]]
 _STL_WORDS = (b"endfacet", b"endloop", b"facet", b"normal", b"outer", b"loop", b"vertex")
@@ -179,31 +177,6 @@ def _obj_faces(rows: list[bytes], counts: NDArray[np.int64], base: NDArray[np.in
     index = np.full(raw.size + len(rows), -1, dtype=np.int64)
     index[np.arange(raw.size) + at] = absolute
     return fan(index, path)
-
-
-def read_ply(stream: BinaryIO, size: int, path: str) -> Arrays:
-    """A PLY file: header counts checked first, the body read by ``trimesh``."""
-    import trimesh
-
-    header = stream.read(65536)
-    end = header.find(b"end_header")
-    if not header.startswith(b"ply") or end < 0:
-        raise CatalogError("not a PLY file (no 'ply' ... 'end_header' header in the first "
-                           "64 KiB)", path=path)
-    counts = dict(re.findall(rb"element\s+(\w+)\s+(\d{1,12})", header[:end]))
-    vertices, faces = int(counts.get(b"vertex", 0)), int(counts.get(b"face", 0))
-    Budget(path).add(vertices, faces)
-    if re.search(rb"format\s+ascii", header[:end]):
-        check_text_size(size, "ASCII PLY file", path)
-    stream.seek(0)
-    body = io.BytesIO(stream.read())  # a stream of its own: no file name to resolve
-    try:
-        mesh = trimesh.load(body, file_type="ply", force="mesh", process=False)
-    except Exception as exc:  # trimesh raises many kinds of errors
-        raise CatalogError(f"cannot read the PLY mesh: {str(exc)[:120]}", path=path) from None
-    v = np.asarray(getattr(mesh, "vertices", np.zeros((0, 3))), dtype=np.float64)
-    f = np.asarray(getattr(mesh, "faces", np.zeros((0, 3))), dtype=np.int64)
-    return v.reshape(-1, 3), f.reshape(-1, 3)
 
 
 def _list(body: bytes, start: int, end: int, limit: int, what: str, path: str

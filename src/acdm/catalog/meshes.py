@@ -11,8 +11,8 @@ vertices and triangles are counted while it is read and refused past
 :data:`MAX_VERTICES` and :data:`MAX_TRIANGLES`; only regular files are opened
 (:func:`acdm.documents.files.open_regular`).
 
-- STL (binary and ASCII) and OBJ by acdm's own readers, PLY through ``trimesh`` after
-  its header's counts are checked; the triangles as the file has them.
+- STL (binary and ASCII), OBJ and PLY by acdm's own readers (numpy, no Python loop
+  per number); the triangles as the file has them.
 - VRML 2 (``.wrl``): the convex decompositions of the CoBRA databases (IMPROV's
   collision meshes, written by *bounding-mesh*) are ``Shape { geometry
   IndexedFaceSet { coord Coordinate { point [...] } coordIndex [...] } }`` lists. No
@@ -44,7 +44,8 @@ from pathlib import Path
 import numpy as np
 from numpy.typing import NDArray
 
-from acdm.catalog.mesh_formats import read_obj, read_ply, read_stl, read_wrl
+from acdm.catalog.mesh_formats import read_obj, read_stl, read_wrl
+from acdm.catalog.mesh_ply import read_ply
 from acdm.catalog.mesh_text import MAX_MESH_BYTES, MAX_TEXT_MESH_BYTES, MAX_TRIANGLES, MAX_VERTICES
 from acdm.documents.files import open_regular
 from acdm.errors import CatalogError, quote
