@@ -10,6 +10,7 @@ from acdm.cli.robot_args import add_robot_argument, load_robot
 from acdm.errors import ModelError
 from acdm.io.mjcf_files import write_mjcf
 from acdm.io.urdf_export import write_urdf
+from acdm.robots.serial import Robot
 
 
 def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser],
@@ -58,11 +59,12 @@ def run(args: argparse.Namespace, out: Output) -> int:
         return EXIT_OK
     written: dict[str, str] = {}
     meshes: list[str] = []
+    model = robot.model if isinstance(robot, Robot) else None  # built once, not per file
     for kind, text in texts.items():  # with the mesh files beside each (meshes/)
         if kind == "urdf":
-            files = write_urdf(robot.description, args.urdf)
+            files = write_urdf(robot.description, args.urdf, model)
         else:  # the text made above: a closed chain's has its assembled keyframe
-            files = write_mjcf(robot.description, args.mjcf, text=text)
+            files = write_mjcf(robot.description, args.mjcf, model, text=text)
         written[kind] = files[0]
         meshes += [f for f in files[1:] if f not in meshes]
     data = {"robot": robot.name, "files": written, "meshes": meshes, "length_unit": "m",
