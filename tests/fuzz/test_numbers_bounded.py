@@ -5,14 +5,17 @@ argument echoed."""
 from __future__ import annotations
 
 import warnings
+from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
 import pytest
 
 import acdm
+from acdm.catalog import load_catalog
 from acdm.dynamics.bodies import Payload
-from acdm.errors import ModelError
+from acdm.errors import AcdmError, ModelError
+from acdm.io.dh_import import read_dh_table
 from tests.cli.conftest import run_cli
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
@@ -66,3 +69,14 @@ def test_cli_torque_refuses_a_huge_payload_instead_of_printing_nan() -> None:
 def test_cli_q_errors_quote_an_excerpt(q: str) -> None:
     run = run_cli("fk", PAPER, "--q", q)
     assert run.code == 2 and len(run.err) < 400, run.err[:500]
+
+
+@pytest.mark.parametrize("read", [
+    lambda: load_catalog("units: {length: " + "x" * 5000 + "}\nmodules: {}\n"),
+    lambda: read_dh_table("t.csv", text="alpha,a,d,theta,kind\n0,0,0,0," + "Q" * 5000 + "\n"),
+    lambda: read_dh_table("t.csv", text="alpha,a,d,theta,kind\n0,0," + "9" * 5000 + ",0,R\n"),
+])
+def test_reader_errors_quote_an_excerpt(read: Callable[[], object]) -> None:
+    with pytest.raises(AcdmError) as info:
+        read()
+    assert len(str(info.value)) < 400, str(info.value)[:600]

@@ -65,7 +65,7 @@ from acdm.catalog.parts import (
     combine_inertias,
 )
 from acdm.catalog.types import Catalog, Joint, ModuleType, Pose
-from acdm.errors import CatalogError
+from acdm.errors import CatalogError, quote
 from acdm.exact import Real
 
 __all__ = ["ROT_X_PI", "catalog_from_cobra"]
@@ -198,12 +198,13 @@ def _tree(m: _Module, root: int) -> tuple[list[tuple[int, int, bool]], dict[int,
     for j, joint in enumerate(spec.joints):
         for end in ("parent", "child"):
             if getattr(joint, end) not in ids:
-                raise fail(f"joint {joint.ID!r} names {end} body {getattr(joint, end)!r}, "
+                raise fail(f"joint {quote(joint.ID)} names {end} body "
+                           f"{quote(getattr(joint, end))}, "
                            f"which the module does not have (bodies: {', '.join(ids)})",
                            (*m.at, "joints", j, end))
         p, c = ids[joint.parent], ids[joint.child]
         if p == c:
-            raise fail(f"joint {joint.ID!r} joins body {joint.parent!r} to itself",
+            raise fail(f"joint {quote(joint.ID)} joins body {quote(joint.parent)} to itself",
                        (*m.at, "joints", j, "child"))
         edges[p].append((j, c, False))
         edges[c].append((j, p, True))
@@ -216,16 +217,16 @@ def _tree(m: _Module, root: int) -> tuple[list[tuple[int, int, bool]], dict[int,
             if parent_joint.get(b) == j:
                 continue
             if other in parent_joint:
-                raise fail(f"the joints of module {spec.header.name!r} form a loop (joint "
-                           f"{spec.joints[j].ID!r}); a module's bodies must form a tree",
+                raise fail(f"the joints of module {quote(spec.header.name)} form a loop (joint "
+                           f"{quote(spec.joints[j].ID)}); a module's bodies must form a tree",
                            (*m.at, "joints", j))
             parent_joint[other] = j
             order.append((j, other, rev))
             stack.append(other)
     missing = [b.ID for k, b in enumerate(spec.bodies) if k not in parent_joint]
     if missing:
-        raise fail(f"body {missing[0]!r} is joined to no other body of module "
-                   f"{spec.header.name!r} (each body needs a joint path to the mount body "
+        raise fail(f"body {quote(missing[0])} is joined to no other body of module "
+                   f"{quote(spec.header.name)} (each body needs a joint path to the mount body "
                    f"{spec.bodies[root].ID!r})", (*m.at, "bodies",
                                                  [b.ID for b in spec.bodies].index(missing[0])))
     return order, parent_joint
@@ -253,7 +254,7 @@ def _joint(spec: JointSpec, frame: Array, reverse: bool, fail: _Fail, at: KeyPat
     for what, value in (("peakTorque", lim.peakTorque), ("velocity", lim.velocity),
                         ("acceleration", lim.acceleration)):
         if value <= 0:
-            raise fail(f"{what} must be positive, got {value!r}", (*at, "limits", what))
+            raise fail(f"{what} must be positive, got {quote(value)}", (*at, "limits", what))
     frame, axis = _tidy(frame), np.array(_tidy_values(axis))
     return Joint(tuple(Real.of(float(v)) for v in axis),  # type: ignore[arg-type]
                  tuple(Real.of(float(v)) for v in frame[:3, 3]),  # type: ignore[arg-type]
@@ -313,18 +314,18 @@ def _module_type(m: _Module) -> ModuleType:
                       ("joints", [j.ID for j in spec.joints])):
         for k, ident in enumerate(ids):
             if ident in ids[:k]:
-                raise fail(f"module {name!r} has two {what} with ID {ident!r}",
+                raise fail(f"module {quote(name)} has two {what} with ID {quote(ident)}",
                            (*at, what, k, "ID"))
     cons = [(b, c, con) for b, body in enumerate(spec.bodies)
             for c, con in enumerate(body.connectors)]
     seen_c: set[str] = set()
     for b, c, con in cons:
         if con.ID in seen_c:
-            raise fail(f"module {name!r} has two connectors with ID {con.ID!r}",
+            raise fail(f"module {quote(name)} has two connectors with ID {quote(con.ID)}",
                        (*at, "bodies", b, "connectors", c, "ID"))
         seen_c.add(con.ID)
     if len(cons) < 2:
-        raise fail(f"module {name!r} needs a mount connector and at least one more (the "
+        raise fail(f"module {quote(name)} needs a mount connector and at least one more (the "
                    "surface the next module is joined to)", (*at, "bodies"))
     mb, mc = _mount(spec)
     mount = spec.bodies[mb].connectors[mc]
@@ -351,7 +352,8 @@ def _module_type(m: _Module) -> ModuleType:
     longest = max(path_of.values(), key=len)
     for k, path in path_of.items():
         if path != longest[:len(path)]:
-            raise fail(f"the joints of module {name!r} branch (body {spec.bodies[k].ID!r} "
+            raise fail(f"the joints of module {quote(name)} branch (body "
+                       f"{quote(spec.bodies[k].ID)} "
                        "is not after the same joints as the others); acdm needs a module's "
                        "joints in one chain from the mount", (*at, "bodies", k))
     bodies = []
@@ -363,7 +365,8 @@ def _module_type(m: _Module) -> ModuleType:
         if problem:
             # Real databases have such modules (IMPROV's L5). The data is the vendor's:
             # used as given, with a warning where a robot uses it (an error if strict).
-            error = fail(f"module {name!r}, body {body.ID!r}: {problem}", (*where, "inertia"))
+            error = fail(f"module {quote(name)}, body {quote(body.ID)}: {problem}",
+                         (*where, "inertia"))
             if m.strict:
                 raise error
             defects.append(str(error))
@@ -396,7 +399,7 @@ def _module_type(m: _Module) -> ModuleType:
             continue
         surfaces.append((code, Pose.from_matrix(_tidy(pose))))
     if not surfaces:
-        raise fail(f"module {name!r} has no connector after its last joint for the next "
+        raise fail(f"module {quote(name)} has no connector after its last joint for the next "
                    "module", (*at, "bodies"))
     usable = {s for s, _ in surfaces}
     males = [c.code for c in connectors[1:] if c.gender == "m" and c.code in usable]
@@ -458,7 +461,7 @@ def catalog_from_cobra(data: Mapping[str, object], *, folder: str | Path, source
     ids: dict[str, int] = {}
     for i, mod in enumerate(spec.modules):
         if mod.header.ID in ids:
-            raise fail(f"two modules have ID {mod.header.ID!r} (modules {ids[mod.header.ID]} "
+            raise fail(f"two modules have ID {quote(mod.header.ID)} (modules {ids[mod.header.ID]} "
                        f"and {i})", ("modules", i, "header", "ID"))
         ids[mod.header.ID] = i
     by_name: dict[str, list[str]] = {}
@@ -467,7 +470,7 @@ def catalog_from_cobra(data: Mapping[str, object], *, folder: str | Path, source
     for i, mod in enumerate(spec.modules):
         same = by_name[mod.header.name]
         if len(same) > 1:
-            raise fail(f"module name {mod.header.name!r} is ambiguous: modules with IDs "
+            raise fail(f"module name {quote(mod.header.name)} is ambiguous: modules with IDs "
                        f"{', '.join(same)} share it; acdm names types after modules, so "
                        "rename one", ("modules", i, "header", "name"))
     types = tuple(replace(_module_type(_Module(mod, ("modules", i), fail, Path(folder),

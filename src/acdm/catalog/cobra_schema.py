@@ -44,6 +44,7 @@ import numpy as np
 from pydantic import BeforeValidator, ConfigDict, Field, field_validator
 
 from acdm.catalog.fields import StrictModel, field_error
+from acdm.errors import quote
 from acdm.exact.bounds import input_problem
 
 __all__ = ["INFINITE_KEYS", "RIGID_TOLERANCE", "BodySpec", "CobraFileSpec", "ConnectorSpec",
@@ -62,9 +63,9 @@ RIGID_TOLERANCE = 1e-9
 
 def _finite(value: object) -> float:
     if isinstance(value, bool) or not isinstance(value, int | float):
-        raise field_error(f"expected a number, got {value!r}")
+        raise field_error(f"expected a number, got {quote(value)}")
     if isinstance(value, float) and not math.isfinite(value):
-        raise field_error(f"expected a finite number, got {value!r}")
+        raise field_error(f"expected a finite number, got {quote(value)}")
     problem = input_problem(value)  # exact for integers: no float overflow
     if problem is not None:
         raise field_error(f"expected a number, {problem}")
@@ -132,7 +133,7 @@ def _vector(n: int) -> Any:
 
 def _text(value: object) -> str:
     if isinstance(value, bool) or not isinstance(value, str | int):
-        raise field_error(f"expected a text or an integer ID, got {value!r}")
+        raise field_error(f"expected a text or an integer ID, got {quote(value)}")
     text = str(value)
     if not text.strip():
         raise field_error("an ID or name may not be empty")
@@ -158,7 +159,7 @@ class _Positive(StrictModel):
     @classmethod
     def _positive(cls, value: object) -> object:
         if isinstance(value, float) and not value > 0:
-            raise field_error(f"must be a positive length (m), got {value!r}")
+            raise field_error(f"must be a positive length (m), got {quote(value)}")
         return value
 
 
@@ -194,7 +195,7 @@ class MeshParameters(StrictModel):
     def _positive_scale(cls, value: float | tuple[float, ...]) -> float | tuple[float, ...]:
         values = value if isinstance(value, tuple) else (value,)
         if not all(v > 0 for v in values):
-            raise field_error(f"mesh scale must be positive, got {value!r}")
+            raise field_error(f"mesh scale must be positive, got {quote(value)}")
         return value
 
 
@@ -234,7 +235,7 @@ class BodySpec(StrictModel):
     @classmethod
     def _mass(cls, value: float) -> float:
         if value < 0:
-            raise field_error(f"mass must be >= 0 kg, got {value!r}")
+            raise field_error(f"mass must be >= 0 kg, got {quote(value)}")
         return value
 
 
@@ -276,14 +277,14 @@ class JointSpec(StrictModel):
     @classmethod
     def _ratio(cls, value: float) -> float:
         if value <= 0:
-            raise field_error(f"gear ratio must be positive, got {value!r}")
+            raise field_error(f"gear ratio must be positive, got {quote(value)}")
         return value
 
     @field_validator("motorInertia", "frictionCoulomb", "frictionViscous")
     @classmethod
     def _non_negative(cls, value: float) -> float:
         if value < 0:
-            raise field_error(f"must be >= 0, got {value!r}")
+            raise field_error(f"must be >= 0, got {quote(value)}")
         return value
 
 

@@ -26,7 +26,7 @@ from pydantic import BaseModel, ConfigDict, PlainValidator
 from pydantic_core import PydanticCustomError
 
 from acdm.catalog.types import LENGTH_UNITS, Pose, Vec3, metres_per
-from acdm.errors import ParseError
+from acdm.errors import ParseError, quote
 from acdm.exact import Real, input_problem, parse_input
 
 __all__ = [
@@ -87,7 +87,7 @@ def read_exact(value: object, *, angle: bool = False, what: str = "a number") ->
     if isinstance(value, Real):
         return value
     if isinstance(value, float) and not math.isfinite(value):
-        raise field_error(f"expected {what}, got the non-finite {value!r}")
+        raise field_error(f"expected {what}, got the non-finite {quote(value)}")
     if isinstance(value, int | Fraction | float) and not isinstance(value, bool):
         problem = input_problem(value)
         if problem is not None:
@@ -172,14 +172,14 @@ def _ordered(read: Callable[[object], Real]) -> Callable[[object], tuple[Real, .
 def _positive_float(value: object) -> float:
     number = read_float(value, what="a positive number")
     if number <= 0:
-        raise field_error(f"must be a positive number, got {number!r}")
+        raise field_error(f"must be a positive number, got {quote(number)}")
     return number
 
 
 def _non_negative_float(value: object) -> float:
     number = read_float(value, what="a number ≥ 0")
     if number < 0:
-        raise field_error(f"must be a number ≥ 0, got {number!r}")
+        raise field_error(f"must be a number ≥ 0, got {quote(number)}")
     return number
 
 
@@ -217,12 +217,12 @@ def _rotary_speed(value: object) -> float:
     if isinstance(value, str) and (m := _SPEED.fullmatch(value)):
         number, unit = m.group(1), m.group(2)
         if unit not in _ROTARY_UNITS:
-            raise field_error(f"{unit!r} is a linear speed; a rotary speed takes rpm, "
+            raise field_error(f"{quote(unit)} is a linear speed; a rotary speed takes rpm, "
                               "rad/s or deg/s")
     speed = float(read_exact(number, what="a speed (rpm, rad/s or deg/s; bare: rad/s)")
                   * _ROTARY_UNITS[unit])
     if speed <= 0:
-        raise field_error(f"a speed must be positive, got {value!r}")
+        raise field_error(f"a speed must be positive, got {quote(value)}")
     return speed
 
 
@@ -251,11 +251,11 @@ def _linear_speed(value: object) -> LinearSpeed:
     if isinstance(value, str) and (m := _SPEED.fullmatch(value)):
         number, unit = m.group(1), m.group(2)
         if unit.removesuffix("/s") not in LENGTH_UNITS:
-            raise field_error(f"{unit!r} is a rotary speed; a linear speed takes mm/s, "
+            raise field_error(f"{quote(unit)} is a rotary speed; a linear speed takes mm/s, "
                               "cm/s or m/s (bare: length unit per second)")
     speed = float(read_exact(number, what="a speed (mm/s, cm/s or m/s; bare: length unit/s)"))
     if speed <= 0:
-        raise field_error(f"a speed must be positive, got {value!r}")
+        raise field_error(f"a speed must be positive, got {quote(value)}")
     return LinearSpeed(speed, unit)
 
 

@@ -36,7 +36,7 @@ from acdm.catalog.mesh_text import (
     chunks,
     numbers,
 )
-from acdm.errors import CatalogError
+from acdm.errors import CatalogError, quote
 
 __all__ = ["fan", "read_obj", "read_stl", "read_wrl"]
 
@@ -213,13 +213,13 @@ def read_wrl(data: bytes, path: str) -> Arrays:
     check_text_size(len(data), "VRML file", path)
     if not data.startswith(_WRL_HEADER):
         raise CatalogError(f"not a VRML 2 file (it must start with "
-                           f"{_WRL_HEADER.decode()!r})", path=path, line=1)
+                           f"{quote(_WRL_HEADER.decode())})", path=path, line=1)
     body = re.sub(rb"#[^\n]*", b" ", data)
     del data
     for word in _WRL_REFUSED:
         found = re.search(rb"\b" + word + rb"\b", body) if word in body else None
         if found:
-            raise CatalogError(f"VRML node {word.decode()!r} is not supported; acdm reads "
+            raise CatalogError(f"VRML node {quote(word.decode())} is not supported; acdm reads "
                                "lists of Shape {geometry IndexedFaceSet {...}} only", path=path,
                                line=body.count(b"\n", 0, found.start()) + 1)
     shapes = list(_WRL_SHAPE.finditer(body))

@@ -27,7 +27,7 @@ from typing import TYPE_CHECKING, Literal
 import numpy as np
 
 from acdm.catalog.units import metres_per
-from acdm.errors import CatalogError
+from acdm.errors import CatalogError, quote
 
 if TYPE_CHECKING:
     import numpy.typing as npt
@@ -124,7 +124,7 @@ class MassProperties:
 
     def __post_init__(self) -> None:
         if not (math.isfinite(self.mass_kg) and self.mass_kg >= 0):
-            raise _fail(f"mass must be a finite number of kg >= 0, got {self.mass_kg!r}")
+            raise _fail(f"mass must be a finite number of kg >= 0, got {quote(self.mass_kg)}")
         if len(self.com) != 3 or len(self.inertia_kgm2) != 6 or not all(
                 math.isfinite(v) for v in (*self.com, *self.inertia_kgm2)):
             raise _fail("com needs 3 finite numbers and inertia 6 (ixx iyy izz ixy ixz iyz)")
@@ -171,13 +171,13 @@ class Shape:
 
     def __post_init__(self) -> None:
         if self.kind not in SHAPE_KINDS:
-            raise _fail(f"unknown shape {self.kind!r}; valid shapes: "
+            raise _fail(f"unknown shape {quote(self.kind)}; valid shapes: "
                         f"{', '.join(SHAPE_KINDS)}")
         dims = tuple(float(v) for v in self.dims)
         if len(dims) != SHAPE_KINDS[self.kind] or not all(
                 math.isfinite(v) and v > 0 for v in dims):
             raise _fail(f"a {self.kind} needs {SHAPE_KINDS[self.kind]} positive sizes, got "
-                        f"{self.dims!r}")
+                        f"{quote(self.dims)}")
         if (self.mesh is None) != (self.kind != "mesh"):
             raise _fail("a mesh shape needs its file, and only a mesh has one")
         object.__setattr__(self, "dims", dims)
@@ -224,7 +224,8 @@ class ModuleBody:
 
     def __post_init__(self) -> None:
         if isinstance(self.joint, bool) or not isinstance(self.joint, int) or self.joint < 0:
-            raise _fail(f"body {self.name!r}: joint must be an integer >= 0, got {self.joint!r}")
+            raise _fail(f"body {quote(self.name)}: joint must be an integer >= 0, got "
+                        f"{quote(self.joint)}")
         object.__setattr__(self, "visual", tuple(self.visual))
         object.__setattr__(self, "collision", tuple(self.collision))
 

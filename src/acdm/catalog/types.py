@@ -23,7 +23,7 @@ from typing import TYPE_CHECKING
 from acdm.algebra.ast import Kind
 from acdm.catalog.parts import Connector, MassProperties, ModuleBody
 from acdm.catalog.units import LENGTH_UNITS, metres_per
-from acdm.errors import CatalogError
+from acdm.errors import CatalogError, quote
 from acdm.exact import Real, RealLike
 
 if TYPE_CHECKING:
@@ -202,16 +202,16 @@ class Joint:
         if self.lower > self.upper:
             raise _fail(f"joint range lower limit {self.lower} > upper limit {self.upper}")
         if self.kind is not None and self.kind not in (Kind.R, Kind.D):
-            raise _fail(f"a joint is R or D, got kind {self.kind!r}")
+            raise _fail(f"a joint is R or D, got kind {quote(self.kind)}")
         for what in ("max_speed", "rated_effort", "peak_effort", "max_acceleration",
                      "gear_ratio"):
             value = getattr(self, what)
             if value is not None and not (math.isfinite(value) and value > 0):
-                raise _fail(f"joint {what} must be a positive number, got {value!r}")
+                raise _fail(f"joint {what} must be a positive number, got {quote(value)}")
         for what in ("motor_inertia_kgm2", "friction_coulomb", "friction_viscous"):
             value = getattr(self, what)
             if value is not None and not (math.isfinite(value) and value >= 0):
-                raise _fail(f"joint {what} must be a number >= 0, got {value!r}")
+                raise _fail(f"joint {what} must be a number >= 0, got {quote(value)}")
         if (self.peak_effort is not None and self.rated_effort is not None
                 and self.peak_effort < self.rated_effort):
             raise _fail("joint peak effort is below the rated effort")
@@ -300,13 +300,13 @@ class ModuleType:
     def __post_init__(self) -> None:
         name = self.name
         if not isinstance(self.kind, Kind):
-            raise _fail(f"module kind must be R, D, L or N, got {self.kind!r}", name)
+            raise _fail(f"module kind must be R, D, L or N, got {quote(self.kind)}", name)
         metres_per(self.length_unit)
         if self.ignore_collisions not in ("rigid", "via_joint", "rigid_via_joint"):
             raise _fail("ignore_collisions must be rigid, via_joint or rigid_via_joint, got "
-                        f"{self.ignore_collisions!r}", name)
+                        f"{quote(self.ignore_collisions)}", name)
         if len(self.envelope) != 3 or not all(math.isfinite(s) and s > 0 for s in self.envelope):
-            raise _fail(f"envelope needs 3 positive sizes, got {self.envelope!r}", name)
+            raise _fail(f"envelope needs 3 positive sizes, got {quote(self.envelope)}", name)
         object.__setattr__(self, "joints", self._checked_joints())
         surfaces = tuple(sorted(self.surfaces, key=lambda item: item[0]))
         codes = [code for code, _ in surfaces]
@@ -318,7 +318,7 @@ class ModuleType:
                         f"codes {', '.join(map(str, codes))}", name)
         for body in self.bodies:
             if body.joint > len(self.joints):
-                raise _fail(f"body {body.name!r} is after joint {body.joint}, but the module "
+                raise _fail(f"body {quote(body.name)} is after joint {body.joint}, but the module "
                             f"has {len(self.joints)} joint(s)", name)
         object.__setattr__(self, "surfaces", surfaces)
         object.__setattr__(self, "_by_code", dict(surfaces))
@@ -372,7 +372,7 @@ class ModuleType:
             return self._by_code[code]
         except (KeyError, TypeError):
             raise CatalogError(
-                f"module type {self.name!r} has no surface {code!r}; valid codes: "
+                f"module type {quote(self.name)} has no surface {quote(code)}; valid codes: "
                 f"{', '.join(map(str, self.surface_codes))}",
                 path="<catalog>", key_path=("modules", self.name, "surfaces")) from None
 
@@ -426,7 +426,7 @@ class Catalog:
         by_name: dict[str, ModuleType] = {}
         for t in self.types:
             if t.name in by_name:
-                raise CatalogError(f"module type {t.name!r} defined twice", path="<catalog>",
+                raise CatalogError(f"module type {quote(t.name)} defined twice", path="<catalog>",
                                    key_path=("modules", t.name))
             by_name[t.name] = t
         object.__setattr__(self, "_by_name", by_name)
@@ -443,7 +443,7 @@ class Catalog:
             close = difflib.get_close_matches(str(name), self.names, n=1)
             hint = f"; did you mean {close[0]!r}?" if close else ""
             shown = ", ".join(n if n.isidentifier() else repr(n) for n in self.names)
-            raise CatalogError(f"unknown module type {name!r}{hint} (valid names: "
+            raise CatalogError(f"unknown module type {quote(name)}{hint} (valid names: "
                                f"{shown or 'none'})", path="<catalog>",
                                key_path=("modules", str(name))) from None
 

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from fractions import Fraction
 
-from acdm.errors import CatalogError
+from acdm.errors import CatalogError, quote
 
 __all__ = ["LENGTH_UNITS", "metres_per"]
 
@@ -22,5 +22,5 @@ def metres_per(unit: str) -> Fraction:
     try:
         return LENGTH_UNITS[unit]
     except KeyError:
-        raise CatalogError(f"unknown length unit {unit!r}; valid units: mm, cm, m",
+        raise CatalogError(f"unknown length unit {quote(unit)}; valid units: mm, cm, m",
                            path="<catalog>") from None

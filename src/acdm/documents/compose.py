@@ -366,11 +366,11 @@ def compose_text(text: str, path: str, error: type[FileError], json_mode: bool =
                     line=line, column=column) from None
     except yaml.reader.ReaderError as exc:
         line, column = _position(text, exc.position)
-        raise error(f"character {chr(exc.character)!r} is not allowed in YAML", path=path,
+        raise error(f"character {quote(chr(exc.character))} is not allowed in YAML", path=path,
                     line=line, column=column) from None
     except UnicodeEncodeError as exc:  # a lone surrogate in a str given as YAML text
         line, column = _position(text, exc.start)
-        raise error(f"character {text[exc.start]!r} is not allowed in YAML", path=path,
+        raise error(f"character {quote(text[exc.start])} is not allowed in YAML", path=path,
                     line=line, column=column) from None
     except yaml.YAMLError as exc:  # pragma: no cover - every PyYAML error is one of the above
         raise error(f"invalid YAML: {quote(str(exc), 200)}", path=path) from None

@@ -25,7 +25,7 @@ import os
 import stat
 from typing import BinaryIO
 
-from acdm.errors import FileError, shorten
+from acdm.errors import FileError, quote, shorten
 
 __all__ = ["open_regular", "read_limited"]
 
@@ -55,9 +55,9 @@ def open_regular(path: str | os.PathLike[str], *, error: type[FileError] = FileE
     try:
         fd = os.open(path, os.O_RDONLY | os.O_NONBLOCK | getattr(os, "O_CLOEXEC", 0))
     except FileNotFoundError:
-        raise error(f"file not found: {where!r}", path=where) from None
+        raise error(f"file not found: {quote(where)}", path=where) from None
     except IsADirectoryError:
-        raise error(f"is a directory, not a file: {where!r}", path=where) from None
+        raise error(f"is a directory, not a file: {quote(where)}", path=where) from None
     except OSError as exc:
         reason = ("the file name is longer than the system allows"
                   if exc.errno == errno.ENAMETOOLONG else exc.strerror or type(exc).__name__)
@@ -66,7 +66,7 @@ def open_regular(path: str | os.PathLike[str], *, error: type[FileError] = FileE
     if not stat.S_ISREG(mode):
         os.close(fd)
         if stat.S_ISDIR(mode):
-            raise error(f"is a directory, not a file: {where!r}", path=where)
+            raise error(f"is a directory, not a file: {quote(where)}", path=where)
         raise error(f"not a regular file ({_kind(mode)}); acdm reads regular files only",
                     path=where)
     os.set_blocking(fd, True)

@@ -97,7 +97,7 @@ class XmlDocument:
         text = element.get(attr)
         if text is None:
             if default is None:
-                raise self.fail(f"missing attribute {attr!r}", key_path, element)
+                raise self.fail(f"missing attribute {quote(attr)}", key_path, element)
             return default
         return self.to_float(text.strip(), key_path, element)
 
@@ -108,7 +108,7 @@ class XmlDocument:
         text = element.get(attr)
         if text is None:
             if default is None:
-                raise self.fail(f"missing attribute {attr!r}", key_path, element)
+                raise self.fail(f"missing attribute {quote(attr)}", key_path, element)
             return tuple(default)
         items = text.split()
         if len(items) != count:

@@ -182,7 +182,7 @@ class BodyModel:
             (payload,) if isinstance(payload, Payload) else tuple(payload))
         for item in items:
             if not isinstance(item, Payload):
-                raise ModelError(f"a payload must be a Payload, got {item!r}")
+                raise ModelError(f"a payload must be a Payload, got {quote(item)}")
         return (*self.bodies, *(self.payload_body(p) for p in items if p.mass > 0))
 
 

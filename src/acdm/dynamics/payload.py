@@ -25,7 +25,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from acdm.dynamics.bodies import BodyModel
 from acdm.dynamics.gravity import gravload, payload_gravload
-from acdm.errors import ModelError
+from acdm.errors import ModelError, quote
 from acdm.kinematics.limits import JointLimit
 
 __all__ = ["ZERO_PER_KG", "MaxPayload", "capacity", "max_payload", "parse_mass"]
@@ -53,12 +53,12 @@ optional unit kg or g, e.g. '5kg', '5 kg', '500 g' or '5' (kg)
     """
     match = _MASS.match(text) if isinstance(text, str) and len(text) <= 64 else None
     if match is None:
-        raise ModelError(f"payload mass {text!r} is not valid: write a number >= 0 with an "
+        raise ModelError(f"payload mass {quote(text)} is not valid: write a number >= 0 with an "
                          "optional unit kg or g, e.g. '5kg', '5 kg', '500 g' or '5' (kg)")
     value = float(match.group(1) + (f"e{match.group(2)}" if match.group(2) else ""))
     value = value / 1000 if match.group(3) == "g" else value
     if not math.isfinite(value):
-        raise ModelError(f"payload mass {text!r} is too large")
+        raise ModelError(f"payload mass {quote(text)} is too large")
     return value
 
 
@@ -166,7 +166,7 @@ def max_payload(bm: BodyModel, limits: Sequence[JointLimit], q: ArrayLike,
     ('R1', 69.8, True)
     """
     if len(com) != 3:
-        raise ModelError(f"payload centre must be 3 numbers (tool frame), got {com!r}")
+        raise ModelError(f"payload centre must be 3 numbers (tool frame), got {quote(com)}")
     centre = (float(com[0]), float(com[1]), float(com[2]))
     qa = np.atleast_2d(np.asarray(q, dtype=np.float64))
     tau0 = np.atleast_2d(gravload(bm, qa, gravity=gravity))

@@ -27,7 +27,7 @@ from typing import Literal
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from acdm.errors import ModelError
+from acdm.errors import ModelError, quote
 from acdm.kinematics.jacobian import jacob0
 from acdm.kinematics.limits import JointLimit
 from acdm.kinematics.model import KinematicModel
@@ -70,7 +70,7 @@ def accel_limits(limits: Sequence[JointLimit], accel: ArrayLike | None = None) -
         return speed_limits(limits) / DEFAULT_RAMP_S
     a = np.broadcast_to(np.asarray(accel, dtype=np.float64), (len(limits),)).copy()
     if not np.all(a > 0):
-        raise ModelError(f"acceleration limits must be positive, got {accel!r}")
+        raise ModelError(f"acceleration limits must be positive, got {quote(accel)}")
     return a
 
 
@@ -92,7 +92,7 @@ def _delta(limits: Sequence[JointLimit], q0: ArrayLike, q1: ArrayLike) -> F64:
 def check_profile(profile: str) -> Profile:
     """``profile`` if it is a known profile name, else a clear error."""
     if profile not in PROFILES:
-        raise ModelError(f"unknown profile {profile!r}; valid: {', '.join(PROFILES)}")
+        raise ModelError(f"unknown profile {quote(profile)}; valid: {', '.join(PROFILES)}")
     return profile
 
 

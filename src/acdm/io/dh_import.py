@@ -42,7 +42,7 @@ from acdm.catalog import Catalog, Pose, builtin_catalog
 from acdm.description import Binding, DHParams, RobotDescription, Units, describe
 from acdm.documents.files import read_limited
 from acdm.documents.yamlsource import MAX_BYTES, load_document
-from acdm.errors import AcdmError, ParseError, TableError, shorten
+from acdm.errors import AcdmError, ParseError, TableError, quote, shorten
 from acdm.exact import Real, input_problem, parse_input
 
 __all__ = ["CONVENTIONS", "DHRow", "dh_description", "import_dh_table", "read_dh_table",
@@ -84,7 +84,7 @@ def standard_to_modified(rows: Sequence[DHRow]) -> tuple[tuple[DHRow, ...], Pose
 def _real(text: object, where: tuple[str | int, ...], path: str, line: int | None,
           angle: bool, degrees: bool) -> Real:
     if isinstance(text, bool) or text is None:
-        raise TableError(f"{text!r} is not a number", path=path, key_path=where, line=line)
+        raise TableError(f"{quote(text)} is not a number", path=path, key_path=where, line=line)
     try:
         if isinstance(text, int | float):
             problem = input_problem(text)
@@ -98,7 +98,7 @@ def _real(text: object, where: tuple[str | int, ...], path: str, line: int | Non
             explicit = s.endswith(("deg", "°", "rad"))
     except (ParseError, ValueError, TypeError) as exc:
         detail = exc.message if isinstance(exc, ParseError) else str(exc)
-        raise TableError(f"{text!r}: {detail}", path=path, key_path=where, line=line) from None
+        raise TableError(f"{quote(text)}: {detail}", path=path, key_path=where, line=line) from None
     if angle and degrees and not explicit and value.is_rational:
         from fractions import Fraction
 
@@ -111,7 +111,7 @@ def _row(raw: Mapping[str, object], index: int, path: str, line: int | None,
     where: tuple[str | int, ...] = ("joints", index)
     kind_text = str(raw.get("type") or "R").strip().upper()
     if kind_text not in ("R", "D"):
-        raise TableError(f"joint type {kind_text!r} must be R or D", path=path,
+        raise TableError(f"joint type {quote(kind_text)} must be R or D", path=path,
                          key_path=(*where, "type"), line=line)
     values = {k: _real(raw.get(k, 0), (*where, k), path, line, k in ("alpha", "theta"),
                        degrees) for k in ("alpha", "a", "d", "theta")}
@@ -131,7 +131,7 @@ def _read_csv(text: str, path: str, degrees: bool) -> list[DHRow]:
     header = [h.strip().lower() for h in rows[0]]
     unknown = [h for h in header if h not in _COLUMNS]
     if unknown:
-        raise TableError(f"unknown column {unknown[0]!r}; columns: type, alpha, a, d, theta, "
+        raise TableError(f"unknown column {quote(unknown[0])}; columns: type, alpha, a, d, theta, "
                          "module", path=path, key_path=("header",), line=lines[0][0])
     keys = [_COLUMNS[h] for h in header]
     out = []
@@ -176,11 +176,11 @@ def read_dh_table(source: str | os.PathLike[str], *, text: str | None = None,
     units = Units(str(units_raw.get("length", length_unit)), str(units_raw.get("angle",
                                                                                angle_unit)))
     if units.length not in ("mm", "cm", "m") or units.angle not in ("rad", "deg"):
-        raise TableError(f"units {units_raw!r}: length mm, cm or m; angle rad or deg",
+        raise TableError(f"units {quote(units_raw)}: length mm, cm or m; angle rad or deg",
                          path=path, key_path=("units",))
     convention = data.get("convention")
     if convention is not None and convention not in CONVENTIONS:
-        raise TableError(f"convention {convention!r} must be standard or modified", path=path,
+        raise TableError(f"convention {quote(convention)} must be standard or modified", path=path,
                          key_path=("convention",), line=doc.locate(("convention",))[0])
     rows = []
     for k, raw in enumerate(data["joints"]):
@@ -190,7 +190,8 @@ def read_dh_table(source: str | os.PathLike[str], *, text: str | None = None,
                              path=path, key_path=("joints", k), line=line)
         extra = [key for key in raw if key not in ("type", "alpha", "a", "d", "theta", "module")]
         if extra:
-            raise TableError(f"unknown key {extra[0]!r}; keys: type, alpha, a, d, theta, module",
+            raise TableError(f"unknown key {quote(extra[0])}; keys: type, alpha, a, d, theta, "
+                             "module",
                              path=path, key_path=("joints", k, str(extra[0])), line=line)
         rows.append(_row(raw, k, path, line, units.angle == "deg"))
     return DHTable(tuple(rows), convention, units)
@@ -200,7 +201,7 @@ def dh_description(name: str, rows: Sequence[DHRow], convention: str, units: Uni
                    catalog: Catalog | None = None, path: str = "<table>") -> RobotDescription:
     """A robot description from D-H rows (``R1 · R2 · …`` with explicit ``dh``)."""
     if convention not in CONVENTIONS:
-        raise TableError(f"convention {convention!r} must be standard or modified", path=path)
+        raise TableError(f"convention {quote(convention)} must be standard or modified", path=path)
     if not rows:
         raise TableError("the table has no joints", path=path)
     tool = None
@@ -241,7 +242,8 @@ def import_dh_table(source: str | os.PathLike[str], *, convention: str | None = 
     table = read_dh_table(source, text=text, length_unit=length_unit, angle_unit=angle_unit)
     path = str(source)
     if convention is not None and table.convention is not None and convention != table.convention:
-        raise TableError(f"the file says convention {table.convention!r} but {convention!r} "
+        raise TableError(f"the file says convention {quote(table.convention)} but "
+                         f"{quote(convention)} "
                          "was asked for", path=path, key_path=("convention",))
     chosen = convention or table.convention
     if chosen is None:

@@ -41,7 +41,7 @@ from acdm.catalog.types import Pose
 from acdm.description.obstacles import Obstacle
 from acdm.documents.validation import raise_validation_error
 from acdm.documents.yamlsource import Document, load_document
-from acdm.errors import CatalogError, FileError, ParseError, RobotFileError
+from acdm.errors import CatalogError, FileError, ParseError, RobotFileError, quote
 from acdm.exact import Real, input_problem, parse_input
 
 __all__ = ["ObstacleSpec", "load_obstacles", "read_obstacles"]
@@ -110,7 +110,7 @@ def read_obstacles(specs: Sequence[ObstacleSpec], *, real: Real_,
         def positive(value: Number, where: KeyPath) -> float:
             number = float(real(value, where, False))
             if not number > 0:
-                raise fail(f"must be a positive length, got {value!r}", where)
+                raise fail(f"must be a positive length, got {quote(value)}", where)
             return number
 
         xyz = [real(v, (*at, "pose", "xyz", i), False) for i, v in enumerate(spec.pose.xyz)]
@@ -140,7 +140,7 @@ def read_obstacles(specs: Sequence[ObstacleSpec], *, real: Real_,
     names = [o.name for o in out]
     for k, name in enumerate(names):
         if name in names[:k]:
-            raise fail(f"two obstacles are called {name!r}", (*key, k, "name"))
+            raise fail(f"two obstacles are called {quote(name)}", (*key, k, "name"))
     return tuple(out)
 
 

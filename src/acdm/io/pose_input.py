@@ -33,7 +33,7 @@ import warnings
 import numpy as np
 from numpy.typing import NDArray
 
-from acdm.errors import AcdmWarning, ModelError, ParseError
+from acdm.errors import AcdmWarning, ModelError, ParseError, quote
 from acdm.exact import parse_input
 from acdm.kinematics.transforms import rpy as rpy_matrix
 
@@ -81,7 +81,7 @@ def parse_numbers(text: str, count: int, what: str, *, angle: bool = False,
         raise ModelError(f"{what} must be text, got {type(text).__name__}")
     tokens = list(_TOKEN.finditer(text))
     if len(tokens) != count:
-        raise ParseError(f"{what} needs {count} numbers, got {len(tokens)}: {text!r}",
+        raise ParseError(f"{what} needs {count} numbers, got {len(tokens)}: {quote(text)}",
                          expected=(f"{count} numbers separated by spaces or commas",))
     values = []
     for k, m in enumerate(tokens):
@@ -89,7 +89,7 @@ def parse_numbers(text: str, count: int, what: str, *, angle: bool = False,
         try:
             v = float(parse_input(item, angle=angle))
         except ParseError as exc:
-            raise ParseError(f"{what} value {k + 1} ({item!r}) is not a number: {exc.message}",
+            raise ParseError(f"{what} value {k + 1} ({quote(item)}) is not a number: {exc.message}",
                              source=text, line=1, column=m.start() + 1 + (exc.column or 1) - 1,
                              expected=exc.expected) from None
         if angle and degrees and not _UNIT.search(item):
@@ -109,7 +109,7 @@ def quaternion_matrix(quat: list[float], order: str = "wxyz") -> NDArray[np.floa
     """
     if order not in QUAT_ORDERS:
         raise ModelError(f"quaternion order must be one of {', '.join(QUAT_ORDERS)}, got "
-                         f"{order!r}")
+                         f"{quote(order)}")
     if len(quat) != 4:
         raise ModelError(f"a quaternion has 4 numbers, got {len(quat)}")
     w, x, y, z = quat if order == "wxyz" else (quat[3], quat[0], quat[1], quat[2])

@@ -62,7 +62,7 @@ from acdm.description import (
 from acdm.documents.paths import AllowPaths
 from acdm.documents.validation import raise_validation_error
 from acdm.documents.yamlsource import Document, load_document
-from acdm.errors import AcdmError, ParseError, RobotFileError
+from acdm.errors import AcdmError, ParseError, RobotFileError, quote
 from acdm.exact import Real
 from acdm.io.obstacles import ObstacleSpec, read_number, read_obstacles
 from acdm.io.standard_dh import standard_bindings
@@ -119,7 +119,7 @@ def _anchor_value(value: object) -> object:
                                                        and not isinstance(value, bool)):
         return value
     raise ValueError(f"expected a surface code (an integer) or an anchor pose "
-                     f"{{xyz: [x, y, z], rpy: [r, p, y]}}, got {value!r}")
+                     f"{{xyz: [x, y, z], rpy: [r, p, y]}}, got {quote(value)}")
 
 
 _Anchor = Annotated[

@@ -241,7 +241,7 @@ def urdf_to_robot(model: UrdfModel, *, mimic: str = "error") -> UrdfImport:
             independent joint (and says so in the notes).
     """
     if mimic not in ("error", "free"):
-        raise ModelError(f"mimic must be 'error' or 'free', got {mimic!r}")
+        raise ModelError(f"mimic must be 'error' or 'free', got {quote(mimic)}")
     conv = _Converter(model, mimic)
     expression = conv.place(model.root)
     catalog = Catalog(tuple(conv.types))

@@ -28,7 +28,7 @@ from typing import Any, Protocol, TypeGuard, runtime_checkable
 
 import numpy as np
 
-from acdm.errors import ModelError
+from acdm.errors import ModelError, quote
 
 __all__ = ["NUMPY", "SYMPY", "Backend", "ExactLike", "NumpyBackend", "Scalar", "SympyBackend",
            "is_scalar"]
@@ -106,7 +106,7 @@ def is_scalar(x: object) -> TypeGuard[Scalar]:
 
 def _check_number(x: object) -> None:
     if not is_scalar(x):
-        raise ModelError(f"expected a number (int, Fraction, float or exact value), got {x!r}")
+        raise ModelError(f"expected a number (int, Fraction, float or exact value), got {quote(x)}")
 
 
 class NumpyBackend:
@@ -191,7 +191,7 @@ class SympyBackend:
             return sympy.Float(x)
         value = x.to_sympy()
         if not isinstance(value, sympy.Basic):
-            raise ModelError(f"{x!r}.to_sympy() did not return a sympy object")
+            raise ModelError(f"{quote(x)}.to_sympy() did not return a sympy object")
         return value
 
     def cos(self, x: Any) -> Any:

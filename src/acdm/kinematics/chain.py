@@ -44,12 +44,12 @@ class Chain:
 
     def __post_init__(self) -> None:
         if isinstance(self.steps, str | bytes) or not isinstance(self.steps, Sequence):
-            raise ModelError(f"Chain.steps must be a sequence of steps, got {self.steps!r}")
+            raise ModelError(f"Chain.steps must be a sequence of steps, got {quote(self.steps)}")
         steps = tuple(self.steps)
         for i, step in enumerate(steps):
             if not isinstance(step, STEP_TYPES):
                 valid = ", ".join(t.__name__ for t in STEP_TYPES)
-                raise ModelError(f"Chain.steps[{i}] is not a step: {step!r} (valid: {valid})")
+                raise ModelError(f"Chain.steps[{i}] is not a step: {quote(step)} (valid: {valid})")
         object.__setattr__(self, "steps", steps)
 
     @property

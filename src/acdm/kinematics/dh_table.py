@@ -15,7 +15,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from acdm.errors import ModelError
+from acdm.errors import ModelError, quote
 from acdm.kinematics import dh_format
 from acdm.kinematics.chain import Chain
 from acdm.kinematics.steps import MDH, FixedMatrix, JointKind, Step
@@ -54,12 +54,12 @@ class MDHRow:
         for name in ("alpha", "a", "theta", "d"):
             value = getattr(self, name)
             if isinstance(value, bool) or not isinstance(value, int | float):
-                raise ModelError(f"MDHRow.{name} must be a float, got {value!r}")
+                raise ModelError(f"MDHRow.{name} must be a float, got {quote(value)}")
             if not math.isfinite(value):
-                raise ModelError(f"MDHRow.{name} must be finite, got {value!r}")
+                raise ModelError(f"MDHRow.{name} must be finite, got {quote(value)}")
             object.__setattr__(self, name, float(value))
         if self.kind not in ("R", "D"):
-            raise ModelError(f"MDHRow.kind must be 'R' or 'D', got {self.kind!r}")
+            raise ModelError(f"MDHRow.kind must be 'R' or 'D', got {quote(self.kind)}")
 
     def to_step(self) -> MDH:
         """The row as a chain step."""

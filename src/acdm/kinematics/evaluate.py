@@ -23,6 +23,7 @@ from typing import Any, cast
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from acdm.errors import quote
 from acdm.kinematics.compiled import CACHE, CompiledChain, compiled_model
 from acdm.kinematics.joint_values import check_q
 from acdm.kinematics.kernels import backend
@@ -41,7 +42,7 @@ def _branch(model: KinematicModel, end_effector: str | int | None) -> CompiledCh
     b = arrays.default if end_effector is None else arrays.branch(end_effector)
     if b is None:
         model.branch(end_effector)  # raises the error that names the valid choices
-        raise AssertionError(f"internal: no arrays for end effector {end_effector!r}")
+        raise AssertionError(f"internal: no arrays for end effector {quote(end_effector)}")
     return b
 
 

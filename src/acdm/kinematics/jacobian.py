@@ -24,7 +24,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from acdm.errors import ModelError
+from acdm.errors import ModelError, quote
 from acdm.kinematics.chain import Chain, check_joint_values, fk_all
 from acdm.kinematics.forward import check_q
 from acdm.kinematics.model import KinematicModel
@@ -170,15 +170,15 @@ def point_jacobian(model: KinematicModel, q: ArrayLike, segment_index: int, fram
     """
     arr = check_q(model, q)
     if isinstance(segment_index, bool) or not 0 <= int(segment_index) < len(model.segments):
-        raise ModelError(f"segment_index {segment_index!r} out of range "
+        raise ModelError(f"segment_index {quote(segment_index)} out of range "
                          f"0..{len(model.segments) - 1}")
     seg = model.segments[segment_index]
     if isinstance(frame_step, bool) or not 0 <= int(frame_step) <= len(seg.steps):
-        raise ModelError(f"frame_step {frame_step!r} out of range 0..{len(seg.steps)} "
+        raise ModelError(f"frame_step {quote(frame_step)} out of range 0..{len(seg.steps)} "
                          f"for segment {seg.instance}")
     pt = np.asarray(point, dtype=np.float64)
     if pt.shape != (3,) or not np.all(np.isfinite(pt)):
-        raise ModelError(f"point must be 3 finite numbers, got {point!r}")
+        raise ModelError(f"point must be 3 finite numbers, got {quote(point)}")
     b = next(i for i, br in enumerate(model.branches) if segment_index in br.segments)
     branch = model.branches[b]
     k = len(model.base) + int(frame_step)

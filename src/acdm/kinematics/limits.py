@@ -150,7 +150,7 @@ class RangeCheck:
         found = self.gates.get(mode)
         if found is None:
             check_ranges(self, (), mode)  # raises the error that names the modes
-            raise AssertionError(f"internal: no range gate for {mode!r}")
+            raise AssertionError(f"internal: no range gate for {quote(mode)}")
         return found
 
     @cached_property

@@ -34,7 +34,7 @@ from fractions import Fraction
 from acdm.algebra.ast import Cross, Expr, Kind, Parallel, Serial, Term
 from acdm.catalog.types import ModuleType, Pose, metres_per
 from acdm.description import Instance, RobotDescription
-from acdm.errors import NotSupportedError
+from acdm.errors import NotSupportedError, quote
 from acdm.exact import Real
 from acdm.kinematics.chain import Chain
 from acdm.kinematics.steps import MDH, Fixed, Prismatic, Revolute, Step
@@ -127,7 +127,7 @@ class KinematicModel:
             if b.name == end_effector:
                 return b
         names = ", ".join(b.name for b in self.branches)
-        raise NotSupportedError(f"no end effector {end_effector!r}; end effectors: {names}")
+        raise NotSupportedError(f"no end effector {quote(end_effector)}; end effectors: {names}")
 
     def chain(self, end_effector: str | int | None = None, *, with_tool: bool = True) -> Chain:
         """The serial chain base → end effector (base transform, segments, tool)."""

@@ -37,7 +37,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from acdm.errors import ModelError
+from acdm.errors import ModelError, quote
 
 __all__ = ["RANK_TOL", "SingularityReport", "manipulability", "scaled", "singularity_report"]
 
@@ -59,7 +59,7 @@ def scaled(J: ArrayLike, length_scale: float) -> Array:
     if not np.all(np.isfinite(arr)):
         raise ModelError("the Jacobian has entries that are not finite")
     if not (np.isfinite(length_scale) and length_scale > 0):
-        raise ModelError(f"length_scale must be positive, got {length_scale!r}")
+        raise ModelError(f"length_scale must be positive, got {quote(length_scale)}")
     out = arr.copy()
     out[..., :3, :] /= length_scale
     return out
@@ -127,7 +127,7 @@ def singularity_report(J: ArrayLike, length_scale: float = 1.0,
         ModelError: a batch or a malformed Jacobian, or a bad ``tol``.
     """
     if not (0 < tol < 1):
-        raise ModelError(f"tol must be between 0 and 1, got {tol!r}")
+        raise ModelError(f"tol must be between 0 and 1, got {quote(tol)}")
     Js = scaled(J, length_scale)
     if Js.ndim != 2:
         raise ModelError(f"singularity_report takes one (6, n) Jacobian, got {Js.shape}")

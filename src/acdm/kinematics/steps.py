@@ -20,7 +20,7 @@ from typing import Any, Literal, TypeAlias
 import numpy as np
 from numpy.typing import ArrayLike
 
-from acdm.errors import ModelError
+from acdm.errors import ModelError, quote
 from acdm.kinematics.backend import NUMPY, Backend, Scalar, is_scalar
 from acdm.kinematics.transforms import is_rotation, mdh, pose, rot_axis, trans
 
@@ -47,15 +47,15 @@ def _scalar(value: object, what: str) -> Scalar:
     if isinstance(value, np.floating | np.integer):
         value = value.item()
     if not is_scalar(value):
-        raise ModelError(f"{what} must be a number, got {value!r}")
+        raise ModelError(f"{what} must be a number, got {quote(value)}")
     if not math.isfinite(float(value)):
-        raise ModelError(f"{what} must be finite, got {value!r}")
+        raise ModelError(f"{what} must be finite, got {quote(value)}")
     return value
 
 
 def _vec3(value: object, what: str) -> Vec3:
     if isinstance(value, str) or not isinstance(value, Sequence | np.ndarray):
-        raise ModelError(f"{what} must be 3 numbers, got {value!r}")
+        raise ModelError(f"{what} must be 3 numbers, got {quote(value)}")
     items = list(value)
     if len(items) != 3:
         raise ModelError(f"{what} must be 3 numbers, got {len(items)}")
@@ -67,7 +67,7 @@ def _unit_axis(value: object, what: str) -> Vec3:
     axis = _vec3(value, what)
     norm = math.sqrt(sum(float(v) ** 2 for v in axis))
     if abs(norm - 1.0) > AXIS_TOL:
-        raise ModelError(f"{what} must be a unit vector, got {axis!r} with norm {norm:.12g}")
+        raise ModelError(f"{what} must be a unit vector, got {quote(axis)} with norm {norm:.12g}")
     return axis
 
 
@@ -97,7 +97,7 @@ class FixedMatrix:
             M = np.array(self.matrix, dtype=np.float64)
         except (TypeError, ValueError):
             raise ModelError(
-                f"FixedMatrix.matrix must be 4×4 numbers, got {self.matrix!r}") from None
+                f"FixedMatrix.matrix must be 4×4 numbers, got {quote(self.matrix)}") from None
         if M.shape != (4, 4) or not np.all(np.isfinite(M)):
             raise ModelError(f"FixedMatrix.matrix must be 4×4 finite numbers, got shape {M.shape}")
         if not np.array_equal(M[3], [0.0, 0.0, 0.0, 1.0]) or not is_rotation(M, tol=1e-9):
@@ -155,7 +155,7 @@ class MDH:
         for name in ("alpha", "a", "theta", "d"):
             object.__setattr__(self, name, _scalar(getattr(self, name), f"MDH.{name}"))
         if self.joint not in ("R", "D", None):
-            raise ModelError(f"MDH.joint must be 'R', 'D' or None, got {self.joint!r}")
+            raise ModelError(f"MDH.joint must be 'R', 'D' or None, got {quote(self.joint)}")
 
 
 Step: TypeAlias = Fixed | FixedMatrix | Revolute | Prismatic | MDH
@@ -219,4 +219,4 @@ def step_matrix(step: Step, q: Any, backend: Backend = NUMPY) -> Any:
             d = d + b.const(q)
         return mdh(step.alpha, step.a, theta, d, b)
     valid = ", ".join(t.__name__ for t in STEP_TYPES)
-    raise ModelError(f"not a chain step: {step!r} (valid: {valid})")
+    raise ModelError(f"not a chain step: {quote(step)} (valid: {valid})")

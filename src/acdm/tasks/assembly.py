@@ -24,7 +24,7 @@ from functools import lru_cache
 from pathlib import Path
 
 from acdm.catalog.types import Catalog, ModuleType
-from acdm.errors import TaskFileError
+from acdm.errors import TaskFileError, quote
 from acdm.robots.serial import Robot
 from acdm.tasks.solution import Assembly
 
@@ -61,8 +61,8 @@ class ModuleSet:
         """The type of module ``module_id`` (TaskFileError at ``key_path`` if unknown)."""
         if module_id not in self.names:
             known = ", ".join(sorted(self.names, key=lambda s: (len(s), s)))
-            raise TaskFileError(f"module {module_id!r} is not in the module set "
-                                f"{self.path!r}; its modules: {known}", key_path=key_path)
+            raise TaskFileError(f"module {quote(module_id)} is not in the module set "
+                                f"{quote(self.path)}; its modules: {known}", key_path=key_path)
         return self.catalog[self.names[module_id]]
 
 
@@ -105,7 +105,7 @@ def _chain(assembly: Assembly, modules: ModuleSet) -> list[tuple[int, int | None
         mount = types[first].connectors[0].id if types[first].connectors else None
         if not 0 <= first < n or connector != mount:
             raise TaskFileError(f"the base must carry instance {first}'s mount connector "
-                                f"({mount!r}); got {connector!r}",
+                                f"({quote(mount)}); got {quote(connector)}",
                                 key_path=("baseConnection", 0))
     if assembly.module_connection is None:
         return [(i, None) for i in range(n)]
@@ -120,14 +120,15 @@ def _chain(assembly: Assembly, modules: ModuleSet) -> list[tuple[int, int | None
                 code = next((c.code for c in types[parent].connectors if c.id == cp), -1)
                 if code is None or code == -1:
                     raise TaskFileError(f"instance {parent} ({types[parent].name}) has no "
-                                        f"free connector {cp!r}", key_path=at)
+                                        f"free connector {quote(cp)}", key_path=at)
                 if parent in nxt:
                     raise TaskFileError("branching assemblies are not supported (instance "
                                         f"{parent} carries two modules)", key_path=at)
                 nxt[parent] = (child, code)
                 break
         else:
-            raise TaskFileError(f"neither {ci!r} nor {cj!r} is the mount connector of the "
+            raise TaskFileError(f"neither {quote(ci)} nor {quote(cj)} is the mount connector of "
+                                "the "
                                 "other instance; acdm mounts a module by its mount "
                                 "connector only", key_path=at)
     chain: list[tuple[int, int | None]] = []

@@ -8,7 +8,7 @@ computed whether or not the solution is valid.
 
 from __future__ import annotations
 
-from acdm.errors import ParseError, TaskFileError
+from acdm.errors import ParseError, TaskFileError, quote
 from acdm.motion.costs import COSTS, CostFunction, MotionSamples, parse_cost
 from acdm.tasks.motion import Motion
 
@@ -28,7 +28,7 @@ def parse_cost_function(descriptor: str) -> CostFunction:
     try:
         return parse_cost(descriptor)
     except ParseError as exc:
-        raise TaskFileError(f"cost function {descriptor!r}: {exc.message}",
+        raise TaskFileError(f"cost function {quote(descriptor)}: {exc.message}",
                             key_path=("costFunction",)) from None
 
 

@@ -33,7 +33,7 @@ import pydantic
 from acdm.catalog.cobra_schema import GeometrySpec
 from acdm.documents import load_document, raise_validation_error
 from acdm.documents.yamlsource import Document
-from acdm.errors import CatalogError, TaskFileError
+from acdm.errors import CatalogError, TaskFileError, quote
 from acdm.tasks import model as m
 from acdm.tasks.schema import (
     BaseSpec,
@@ -102,7 +102,7 @@ class _Reader:
         kind = goal["type"]
         if kind not in GOAL_TYPES:
             raise self.fail(
-                f"goal type {kind!r} is not supported; supported: {', '.join(GOAL_TYPES)} "
+                f"goal type {quote(kind)} is not supported; supported: {', '.join(GOAL_TYPES)} "
                 "(pick, place, leave and cover are drafts of the 2022 schema that Timor "
                 "1.1.1 does not evaluate either)", (*at, "type"))
         for key in ("externalForce", "externalTorque"):
@@ -123,7 +123,7 @@ class _Reader:
             if isinstance(c, Mapping) and "type" in c and c["type"] not in CONSTRAINT_TYPES:
                 extra = (" (Timor 1.1.1 does not implement it)"
                          if c["type"] == "goalsBySameRobot" else "")
-                raise self.fail(f"constraint type {c['type']!r} is not supported{extra}; "
+                raise self.fail(f"constraint type {quote(c['type'])} is not supported{extra}; "
                                 f"supported: {', '.join(CONSTRAINT_TYPES)}",
                                 (*at, k, "type"))
 
@@ -133,7 +133,7 @@ class _Reader:
             if "nominal" in node:
                 parent = node.get("nominalParent", "world")
                 if parent != "world":
-                    raise self.fail(f"nominalParent {parent!r}: named frames are not "
+                    raise self.fail(f"nominalParent {quote(parent)}: named frames are not "
                                     "supported; give the nominal pose in the world frame",
                                     (*at, "nominalParent"))
                 for k, name in enumerate(_items(node.get("toleranceProjection"))):
@@ -150,9 +150,9 @@ class _Reader:
         valid = ", ".join(PROJECTIONS)
         if name in UNSUPPORTED_PROJECTIONS:
             hint = " (use phi_cyl or phi_sph)" if name == "phi" else ""
-            raise self.fail(f"tolerance projection {name!r} is in the 2022 schema but not "
+            raise self.fail(f"tolerance projection {quote(name)} is in the 2022 schema but not "
                             f"evaluated by Timor 1.1.1 nor acdm{hint}; supported: {valid}", at)
-        raise self.fail(f"unknown tolerance projection {name!r}; valid: {valid}", at)
+        raise self.fail(f"unknown tolerance projection {quote(name)}; valid: {valid}", at)
 
     # -- pass 3: build ---------------------------------------------------------------
 
@@ -164,7 +164,7 @@ class _Reader:
             self._projection(name, (*at, "toleranceProjection", k))
             low, high = PROJECTIONS[name]
             if lo < low or hi > high:
-                raise self.fail(f"the tolerance of {name!r} must lie in [{low}, {high}], got "
+                raise self.fail(f"the tolerance of {quote(name)} must lie in [{low}, {high}], got "
                                 f"[{lo}, {hi}]", (*at, "tolerance", k))
             out.append(Projection(name, lo, hi, frame))
         return ToleratedPose(spec.nominal, tuple(out))
@@ -310,17 +310,17 @@ def task_from_document(doc: Document) -> m.Task:
     seen: set[str] = set()
     for i, g in enumerate(goals):
         if g.id in seen:
-            raise r.fail(f"two goals have the ID {g.id!r}", ("goals", i, "ID"))
+            raise r.fail(f"two goals have the ID {quote(g.id)}", ("goals", i, "ID"))
         seen.add(g.id)
     for i, g in enumerate(goals):
         if isinstance(g, m.ReturnTo) and g.target is not None and g.target not in seen:
-            raise r.fail(f"returnToGoal {g.target!r} names no goal; goals: "
+            raise r.fail(f"returnToGoal {quote(g.target)} names no goal; goals: "
                          f"{', '.join(sorted(seen))}", ("goals", i, "returnToGoal"))
     for k, c in enumerate(constraints):
         if isinstance(c, m.GoalOrder):
             for j, gid in enumerate(c.order):
                 if gid not in seen:
-                    raise r.fail(f"goal {gid!r} of the order names no goal",
+                    raise r.fail(f"goal {quote(gid)} of the order names no goal",
                                  ("constraints", k, "order", j))
     if sum(isinstance(c, m.BasePlacement) for c in constraints) > 1:
         raise r.fail("a task has at most one basePlacement constraint", ("constraints",))

@@ -26,6 +26,7 @@ from pydantic import BeforeValidator, Field, field_validator, model_validator
 
 from acdm.catalog.cobra_schema import Finite, GeometrySpec, Text
 from acdm.catalog.fields import StrictModel, field_error
+from acdm.errors import quote
 
 __all__ = ["ConstraintSpec", "GoalSpec", "HeaderSpec", "ObstacleSpec", "Pose",
            "TaskFileSpec", "TolerancedPoseSpec", "rigid_problem"]
@@ -82,7 +83,7 @@ def _interval(value: object) -> tuple[float, float]:
 
 def _number(value: object) -> float:
     if isinstance(value, bool) or not isinstance(value, int | float) or math.isnan(value):
-        raise field_error(f"expected a number, got {value!r}")
+        raise field_error(f"expected a number, got {quote(value)}")
     return float(value)
 
 

@@ -23,7 +23,7 @@ from pydantic import BeforeValidator, Field, model_validator
 
 from acdm.catalog.fields import StrictModel, field_error
 from acdm.documents import load_document, raise_validation_error
-from acdm.errors import TaskFileError
+from acdm.errors import TaskFileError, quote
 from acdm.tasks.schema import Pose
 
 __all__ = ["Assembly", "Solution", "Trajectory", "is_solution", "read_solution",
@@ -140,7 +140,7 @@ class Solution:
 def _number(value: object) -> float:
     if isinstance(value, bool) or not isinstance(value, int | float) or not math.isfinite(
             value):
-        raise field_error(f"expected a finite number, got {value!r}")
+        raise field_error(f"expected a finite number, got {quote(value)}")
     return float(value)
 
 
@@ -152,7 +152,7 @@ def _vector(value: object) -> tuple[float, ...]:
 
 def _id(value: object) -> str:
     if isinstance(value, bool) or not isinstance(value, str | int) or value == "":
-        raise field_error(f"expected an ID (a string or an integer), got {value!r}")
+        raise field_error(f"expected an ID (a string or an integer), got {quote(value)}")
     return str(value)
 
 
@@ -190,7 +190,7 @@ class TrajectorySpec(StrictModel):
                 raise field_error(f"{key} must have the shape of q ({n} × {dof})")
         for goal, at in self.goal2time.items():
             if not t[0] - 1e-9 <= at <= t[-1] + 1e-9:
-                raise field_error(f"goal {goal!r} at t = {at} lies outside the trajectory "
+                raise field_error(f"goal {quote(goal)} at t = {at} lies outside the trajectory "
                                   f"[{t[0]}, {t[-1]}]")
         return self
 

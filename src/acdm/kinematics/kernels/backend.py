@@ -19,7 +19,7 @@ from dataclasses import dataclass
 from types import ModuleType
 from typing import Any
 
-from acdm.errors import AcdmError
+from acdm.errors import AcdmError, quote
 
 __all__ = ["ACTIVE", "PARALLEL_MIN", "Kernels", "active", "numba_available", "select"]
 
@@ -89,7 +89,7 @@ def select(name: str = "auto") -> Kernels:
         AcdmError: an unknown name, or ``"numba"`` where numba does not import.
     """
     if name not in ("auto", "numba", "numpy"):
-        raise AcdmError(f"unknown kernels {name!r}; valid: auto, numba, numpy")
+        raise AcdmError(f"unknown kernels {quote(name)}; valid: auto, numba, numpy")
     if name == "numba" and not numba_available():
         raise AcdmError("numba is not installed (pip install numba); use 'numpy' or 'auto'")
     chosen = _numpy() if name == "numpy" or not numba_available() else _numba()
