@@ -61,9 +61,9 @@ def refused(read: Callable[[], Any], error: type[Exception], match: str) -> Exce
 
 
 def test_a_wrl_coord_index_flood_is_refused_while_read(tmp_path: Path) -> None:
-    path = tmp_path / "flood.wrl"  # the 7 million indices, within the text limit
+    path = tmp_path / "flood.wrl"  # refused at the chunk past 2 million numbers
     path.write_bytes(WRL_HEAD + b"0 0 0, 1 0 0, 0 1 0 ] } coordIndex [ "
-                     + b"0,1,2,-1," * 3_000_000 + b"] } }\n")
+                     + b"0,1,2,-1," * 600_000 + b"] } }\n")
     error = refused(lambda: read_mesh(str(path)), CatalogError, "refused while reading")
     assert "coordIndex" in str(error) and ":2:" in str(error)
 
@@ -130,7 +130,8 @@ def test_an_ascii_ply_at_the_limits_is_read_within_bounds(tmp_path: Path) -> Non
 
 def test_an_obj_face_flood_is_refused_while_read(tmp_path: Path) -> None:
     path = tmp_path / "faces.obj"
-    path.write_bytes(b"v 0 0 0\nv 1 0 0\nv 0 1 0\n" + b"f 1 2 3\n" * (MAX_TRIANGLES + 10))
+    path.write_bytes(b"v 0 0 0\nv 1 0 0\nv 0 1 0\n"  # 3 triangles a line
+                     + b"f 1 2 3 1 2\n" * (MAX_TRIANGLES // 3 + 10))
     error = refused(lambda: read_mesh(str(path)), CatalogError, "triangles")
     assert isinstance(error, CatalogError) and error.line is not None
 
@@ -141,7 +142,7 @@ def test_a_module_set_with_a_flooded_collision_mesh_is_refused(tmp_path: Path) -
     shutil.copy(EXAMPLES / "improv-6dof.yaml", tmp_path)
     wrl = tmp_path / "modules/improv/STLfiles/convexDecompose/L11.stl.wrl"
     wrl.write_bytes(WRL_HEAD + b"0 0 0, 1 0 0, 0 1 0 ] } coordIndex [ "
-                    + b"0, 1, 2, -1, " * 1_750_000 + b"] } }\n")
+                    + b"0, 1, 2, -1, " * 600_000 + b"] } }\n")
     error = refused(lambda: acdm.load(tmp_path / "improv-6dof.yaml"), CatalogError,
                     "coordIndex with more than")
     assert "L11.stl.wrl" in str(error)
@@ -149,7 +150,7 @@ def test_a_module_set_with_a_flooded_collision_mesh_is_refused(tmp_path: Path) -
 
 def test_an_xml_element_flood_is_refused_while_parsed(tmp_path: Path) -> None:
     path = tmp_path / "flood.urdf"
-    path.write_bytes(b'<robot name="m"><link name="base"/>' + b"<a/>" * 4_000_000
+    path.write_bytes(b'<robot name="m"><link name="base"/>' + b"<a/>" * 1_000_000
                      + b"</robot>")
     error = refused(lambda: read_urdf(path), UrdfError, f"more than {MAX_XML_ELEMENTS}")
     assert isinstance(error, UrdfError) and error.line == 1 and error.column is not None
