@@ -150,7 +150,7 @@ class RangeCheck:
         found = self.gates.get(mode)
         if found is None:
             check_ranges(self, (), mode)  # raises the error that names the modes
-            raise AssertionError(f"internal: no range gate for {mode!r}")
+            raise AssertionError(f"internal: no range gate for {quote(mode)}")
         return found
 
     @cached_property
@@ -240,6 +240,9 @@ def check_ranges(check: RangeCheck, q: ArrayLike, mode: CheckLimits, *,
                 return
     try:
         arr = np.asarray(q, dtype=np.float64)
+    except OverflowError:
+        raise ModelError("joint values must be finite numbers; one is too large for a float "
+                         f"(at most {MAX_INPUT:g} in magnitude is accepted)") from None
     except (TypeError, ValueError):
         return  # text, ragged lists: the computation reports them
     if arr.ndim not in (1, 2) or arr.shape[-1] != len(lower) or not np.isfinite(arr).all():
