@@ -42,6 +42,9 @@ class Limits:
         joints: Most joints of a closed chain, passive ones included (a Stewart platform
             has 36 for its 6 actuated ones).
         seconds: Longest computation of one request (its worker process is then killed).
+        json_depth: Deepest nesting of a request body (a robot file may nest 64 levels;
+            the body's ``robot`` is one level down).
+        json_keys: Most keys in a request body, all objects together.
     """
 
     body_bytes: int = 64 * 1024
@@ -51,6 +54,8 @@ class Limits:
     symbolic_dof: int = 32
     joints: int = 64
     seconds: float = 20.0
+    json_depth: int = 65
+    json_keys: int = 10_000
 
 
 @dataclass(frozen=True)

@@ -29,8 +29,9 @@ DEFAULT_EXAMPLE_Q: tuple[float, ...] = (0.6, 0.7, 0.0, 1.2, 0.0, 0.8)
 
 def _robot_files(folder: Path) -> dict[str, Path]:
     """Name (file stem) → file of each robot file in ``folder``, sorted by name (read
-    again only when a file changed)."""
-    files = sorted(folder.glob("*.yaml"), key=lambda f: f.stem)
+    again only when a file changed). Only regular files count: a FIFO, a device or a
+    folder named ``*.yaml`` is skipped (opening a FIFO would wait for a writer forever)."""
+    files = sorted((f for f in folder.glob("*.yaml") if f.is_file()), key=lambda f: f.stem)
     return dict(_scan(tuple(files), tuple(f.stat().st_mtime_ns for f in files)))
 
 

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import ipaddress
 import json
+import re
 from collections.abc import Awaitable, Callable, Iterable, MutableMapping
 from typing import Any
 
@@ -23,16 +24,38 @@ ASGIApp = Callable[[Scope, Callable[[], Awaitable[Message]],
 LOCAL_NAMES = ("localhost", "127.0.0.1", "::1")
 
 
-def host_of(header: str) -> str:
-    """The host of a ``Host`` header, lower case, without the port or IPv6 brackets.
+#: ``host[:port]`` of RFC 9110 §7.2: a name (letters, digits, ``-``, ``.``, ``_``), an
+#: IPv4 address or a bracketed IPv6 address, then optionally ``:`` and a decimal port.
+_HOST = re.compile(r"(?:\[(?P<ip6>[0-9a-f:.]+)\]|(?P<name>[a-z0-9._-]+))(?::(?P<port>[0-9]{1,5}))?")
+
+
+def host_of(header: str) -> str | None:
+    """The host of a ``Host`` header, lower case, without the port or IPv6 brackets;
+    ``None`` for a header that is not ``host[:port]`` (``localhost:1@evil.com``,
+    ``[::1]evil.com``, ``localhost:abc``: each is refused).
 
     >>> host_of("LocalHost:8765"), host_of("[::1]:80"), host_of("127.0.0.1")
     ('localhost', '::1', '127.0.0.1')
+    >>> host_of("localhost:1@evil.com") is None, host_of("[::1]evil.com") is None
+    (True, True)
     """
-    text = header.strip().lower()
-    if text.startswith("["):
-        return text[1:text.find("]")] if "]" in text else text
-    return text.rsplit(":", 1)[0] if text.count(":") == 1 else text
+    match = _HOST.fullmatch(header.strip().lower())
+    if match is None or (match["port"] is not None and int(match["port"]) > 65535):
+        return None
+    if match["ip6"] is not None:
+        try:
+            return str(ipaddress.IPv6Address(match["ip6"]))
+        except ValueError:
+            return None
+    return match["name"]
+
+
+def _allowed(name: str) -> str:
+    """A name of the allow-list as :func:`host_of` gives it (IPv6 addresses bare)."""
+    text = name.strip().lower()
+    if ":" in text.strip("[]"):  # an IPv6 address, bracketed or not
+        return host_of(f"[{text.strip('[]')}]") or text
+    return host_of(text) or text
 
 
 def is_loopback(host: str) -> bool:
@@ -52,7 +75,7 @@ def is_loopback(host: str) -> bool:
 def host_guard(app: ASGIApp, hosts: Iterable[str]) -> ASGIApp:
     """ASGI middleware: refuse (400, JSON) an HTTP request whose ``Host`` is not one of
     ``hosts`` (compared without the port)."""
-    allowed = {host_of(h) for h in hosts}
+    allowed = {_allowed(h) for h in hosts}
     shown = ", ".join(sorted(allowed))
 
     async def guarded(scope: Scope, receive: Callable[[], Awaitable[Message]],
@@ -61,7 +84,8 @@ def host_guard(app: ASGIApp, hosts: Iterable[str]) -> ASGIApp:
             await app(scope, receive, send)
             return
         header = dict(scope.get("headers", [])).get(b"host", b"").decode("latin-1")
-        if host_of(header) in allowed:
+        host = host_of(header)
+        if host is not None and host in allowed:
             await app(scope, receive, send)
             return
         message = (f"this server answers requests to {shown} only, not to "

@@ -3,8 +3,10 @@
 FastAPI is used because it derives the OpenAPI schema (``/openapi.json``, browsable at
 ``/docs``) from the request models of :mod:`acdm.web.schemas`. Bounds on every request:
 
-- the body is at most :attr:`Limits.body_bytes` (413), valid JSON (400) and free of
-  ``NaN``/``Infinity``/overflowing numbers (400), checked before any route runs;
+- the body is at most :attr:`Limits.body_bytes` (413), valid JSON (400), free of
+  ``NaN``/``Infinity``/overflowing numbers and of duplicate keys, at most
+  :attr:`Limits.json_depth` levels deep with at most :attr:`Limits.json_keys` keys
+  (400), checked before any route runs (:mod:`acdm.web.bodies`);
 - the ``Host`` header names this server (:mod:`acdm.web.hosts`; 400 otherwise);
 - fields are validated (422) and acdm errors are 422 with the message, line/column or
   key path; numbers that overflow in a computation are 422 too;
@@ -16,7 +18,6 @@ FastAPI is used because it derives the OpenAPI schema (``/openapi.json``, browsa
 from __future__ import annotations
 
 import json
-import math
 from collections.abc import AsyncIterator, Awaitable, Callable, MutableMapping
 from contextlib import asynccontextmanager
 from dataclasses import asdict
@@ -30,6 +31,7 @@ from fastapi.staticfiles import StaticFiles
 
 from acdm.errors import AcdmError
 from acdm.web import api, jobs
+from acdm.web.bodies import BadBody, check_body
 from acdm.web.hosts import host_guard
 from acdm.web.schemas import (
     DiffRequest,
@@ -53,17 +55,6 @@ Send = Callable[[Message], Awaitable[None]]
 ASGIApp = Callable[[Scope, Receive, Send], Awaitable[None]]
 
 
-def _no_constants(name: str) -> float:
-    raise ValueError(f"{name} is not a valid number here; send finite numbers only")
-
-
-def _finite(text: str) -> float:
-    value = float(text)
-    if not math.isfinite(value):
-        raise ValueError(f"the number {text[:30]} overflows; send finite numbers only")
-    return value
-
-
 async def _reply(send: Send, status: int, message: str) -> None:
     body = json.dumps({"error": {"type": "BadRequest", "message": message}}).encode()
     await send({"type": "http.response.start", "status": status,
@@ -72,8 +63,10 @@ async def _reply(send: Send, status: int, message: str) -> None:
     await send({"type": "http.response.body", "body": body})
 
 
-def body_guard(app: ASGIApp, limit: int) -> ASGIApp:
-    """ASGI middleware: bound the body, check it is finite JSON, then pass it on."""
+def body_guard(app: ASGIApp, limit: int, depth: int = 64, keys: int = 10_000) -> ASGIApp:
+    """ASGI middleware: bound the body, check it (:func:`acdm.web.bodies.check_body`:
+    finite JSON, no duplicate keys, at most ``depth`` levels and ``keys`` keys), then
+    pass it on."""
 
     async def guarded(scope: Scope, receive: Receive, send: Send) -> None:
         if scope["type"] != "http" or scope["method"] not in ("POST", "PUT", "PATCH"):
@@ -101,17 +94,9 @@ def body_guard(app: ASGIApp, limit: int) -> ASGIApp:
             more = message.get("more_body", False)
         body = b"".join(chunks)
         try:
-            json.loads(body.decode("utf-8"), parse_constant=_no_constants,
-                       parse_float=_finite)
-        except UnicodeDecodeError:
-            await _reply(send, 400, "the request body is not UTF-8 text")
-            return
-        except json.JSONDecodeError as error:
-            await _reply(send, 400, f"malformed JSON at line {error.lineno}, column "
-                         f"{error.colno}: {error.msg}")
-            return
-        except (ValueError, RecursionError) as error:
-            await _reply(send, 400, f"bad JSON: {error}")
+            check_body(body, depth, keys)
+        except BadBody as error:
+            await _reply(send, 400, str(error))
             return
         sent = False
 
@@ -260,4 +245,5 @@ def create_app(config: api.WebConfig | None = None) -> Any:
 
     static = resources.files("acdm.web") / "dist"  # built by web/build.mjs
     app.mount("/", StaticFiles(directory=str(static), html=True), name="static")
-    return host_guard(body_guard(app, cfg.limits.body_bytes), cfg.hosts)
+    return host_guard(body_guard(app, cfg.limits.body_bytes, cfg.limits.json_depth,
+                                 cfg.limits.json_keys), cfg.hosts)
