@@ -20,6 +20,7 @@ from starlette.testclient import TestClient
 
 from acdm.cli.serve_cmd import initial_state
 from acdm.web.api import Limits, WebConfig, warm_up
+from acdm.web.connections import server_config
 from acdm.web.examples import example_catalogs
 from acdm.web.server import create_app
 
@@ -58,13 +59,13 @@ def client(warmed: None) -> Iterator[TestClient]:
 def serving(file: Path, limits: Limits | None = None) -> Iterator[str]:
     """A real uvicorn server of ``file`` on 127.0.0.1 and a free port, stopped at the end."""
     robot, catalogs = initial_state(str(file), [])
-    app = create_app(WebConfig(catalogs=tuple(catalogs), initial=robot,
-                               limits=limits or Limits(seconds=60.0), examples=EXAMPLES,
-                               known_catalogs=example_catalogs(EXAMPLES)))
+    lim = limits or Limits(seconds=60.0)
+    app = create_app(WebConfig(catalogs=tuple(catalogs), initial=robot, limits=lim,
+                               examples=EXAMPLES, known_catalogs=example_catalogs(EXAMPLES)))
     sock = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
     sock.bind(("127.0.0.1", 0))
     port = sock.getsockname()[1]
-    server = uvicorn.Server(uvicorn.Config(app, log_level="warning"))
+    server = uvicorn.Server(server_config(app, lim, log_level="warning"))
     thread = threading.Thread(target=server.run, kwargs={"sockets": [sock]}, daemon=True)
     thread.start()
     deadline = time.monotonic() + 30

@@ -130,6 +130,7 @@ def run(args: argparse.Namespace, out: Output) -> int:
         import uvicorn
 
         from acdm.web.api import warm_up
+        from acdm.web.connections import server_config
         from acdm.web.hosts import is_loopback
         from acdm.web.server import create_app
     except ImportError as error:
@@ -152,8 +153,7 @@ def run(args: argparse.Namespace, out: Output) -> int:
                          "first run)…\n")
         warm_up()
     app = create_app(cfg)
-    config = uvicorn.Config(app, log_level="warning")
-    server = uvicorn.Server(config)
+    server = uvicorn.Server(server_config(app, cfg.limits, log_level="warning"))
     original = server.startup
 
     async def startup(sockets: Any = None) -> None:

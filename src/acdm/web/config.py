@@ -45,6 +45,16 @@ class Limits:
         json_depth: Deepest nesting of a request body (a robot file may nest 64 levels;
             the body's ``robot`` is one level down).
         json_keys: Most keys in a request body, all objects together.
+        header_seconds: Longest wait for a request's headers (from the connection, or
+            from the previous response on a kept-alive one): then 408 and closed.
+        body_seconds: Longest wait for a request's whole body: then 408.
+        connections_per_client: Most connections open from one IP address (the next is
+            answered 503 and closed).
+        connections: Most connections open in all.
+        queue_seconds: Longest wait of a heavy request for a worker: then 503 with
+            ``Retry-After``.
+        quick_seconds: Time limit of the quick endpoints (parse, FK, catalog,
+            examples), which run in a lane of their own.
     """
 
     body_bytes: int = 64 * 1024
@@ -56,6 +66,12 @@ class Limits:
     seconds: float = 20.0
     json_depth: int = 65
     json_keys: int = 10_000
+    header_seconds: float = 10.0
+    body_seconds: float = 10.0
+    connections_per_client: int = 32
+    connections: int = 1000
+    queue_seconds: float = 5.0
+    quick_seconds: float = 5.0
 
 
 @dataclass(frozen=True)

@@ -12,11 +12,17 @@ FastAPI is used because it derives the OpenAPI schema (``/openapi.json``, browsa
   key path; numbers that overflow in a computation are 422 too;
 - every computation runs in a worker process (:mod:`acdm.web.workers`) and is answered
   with 503 after :attr:`Limits.seconds`: the worker is killed then (and when the client
-  goes away, e.g. the page's *cancel*), so a slow request never holds the server.
+  goes away, e.g. the page's *cancel*), so a slow request never holds the server;
+- quick endpoints (:data:`QUICK`) have a lane of workers of their own (limit
+  :attr:`Limits.quick_seconds`); a heavy request waits at most
+  :attr:`Limits.queue_seconds` for a worker, then is 503 with ``Retry-After``;
+- connections: :mod:`acdm.web.connections` (header and body deadlines, connections per
+  client).
 """
 
 from __future__ import annotations
 
+import asyncio
 import json
 from collections.abc import AsyncIterator, Awaitable, Callable, MutableMapping
 from contextlib import asynccontextmanager
@@ -44,9 +50,13 @@ from acdm.web.schemas import (
     SymbolicRequest,
     TorqueRequest,
 )
-from acdm.web.workers import Failure, Job, TimedOut, WorkerPool, error_data
+from acdm.web.workers import Busy, Failure, Job, TimedOut, WorkerPool, error_data
 
-__all__ = ["create_app"]
+__all__ = ["QUICK", "create_app"]
+
+#: The jobs of the quick lane: bounded by :attr:`Limits.quick_seconds`, never queued
+#: behind the heavy ones.
+QUICK = frozenset({jobs.parse, jobs.fk, jobs.catalog, jobs.examples, jobs.example})
 
 Scope = MutableMapping[str, Any]
 Message = MutableMapping[str, Any]
@@ -63,10 +73,12 @@ async def _reply(send: Send, status: int, message: str) -> None:
     await send({"type": "http.response.body", "body": body})
 
 
-def body_guard(app: ASGIApp, limit: int, depth: int = 64, keys: int = 10_000) -> ASGIApp:
+def body_guard(app: ASGIApp, limit: int, depth: int = 64, keys: int = 10_000,
+               seconds: float = 10.0) -> ASGIApp:
     """ASGI middleware: bound the body, check it (:func:`acdm.web.bodies.check_body`:
     finite JSON, no duplicate keys, at most ``depth`` levels and ``keys`` keys), then
-    pass it on."""
+    pass it on. A body not complete within ``seconds`` is answered 408 (uvicorn has no
+    such deadline)."""
 
     async def guarded(scope: Scope, receive: Receive, send: Send) -> None:
         if scope["type"] != "http" or scope["method"] not in ("POST", "PUT", "PATCH"):
@@ -81,8 +93,15 @@ def body_guard(app: ASGIApp, limit: int, depth: int = 64, keys: int = 10_000) ->
         chunks: list[bytes] = []
         size = 0
         more = True
+        deadline = asyncio.get_running_loop().time() + seconds
         while more:
-            message = await receive()
+            try:
+                message = await asyncio.wait_for(
+                    receive(), deadline - asyncio.get_running_loop().time())
+            except TimeoutError:
+                await _reply(send, 408, f"the request body did not arrive within "
+                             f"{seconds:g} s")
+                return
             if message["type"] == "http.disconnect":
                 return
             chunk = message.get("body", b"")
@@ -118,15 +137,24 @@ def create_app(config: api.WebConfig | None = None) -> Any:
     The worker processes start with the application (its lifespan) and stop with it.
     """
     cfg = config or api.WebConfig()
-    pool = WorkerPool(cfg, size=cfg.workers, max_size=2 * cfg.workers)
+    lim = cfg.limits
+    # Two lanes: the quick endpoints (parse, FK, catalog, examples) have workers of their
+    # own, so that they answer at once however many heavy requests (a closed chain's
+    # assembly, a symbolic model) keep the heavy lane busy; the heavy lane's workers run
+    # niced, yielding the cores to the quick lane and to this process.
+    heavy = WorkerPool(cfg, size=cfg.workers, max_size=2 * cfg.workers, nice=5,
+                       waiting=2 * cfg.workers)
+    quick = WorkerPool(cfg, size=1, max_size=2, waiting=64)
 
     @asynccontextmanager
     async def lifespan(_: FastAPI) -> AsyncIterator[None]:
-        pool.start()
+        heavy.start()
+        quick.start()
         try:
             yield
         finally:
-            pool.close()
+            heavy.close()
+            quick.close()
 
     app = FastAPI(title="acdm web configurator", version="1", lifespan=lifespan,
                   description="JSON endpoints over the acdm library. Lengths in the robot's "
@@ -135,12 +163,20 @@ def create_app(config: api.WebConfig | None = None) -> Any:
     async def run(request: Request, fn: Job, *args: Any) -> Response:
         robot = args[0] if args and isinstance(args[0], dict) else None
         key = None if robot is None else json.dumps(robot, sort_keys=True)
+        fast = fn in QUICK
+        pool, seconds = (quick, lim.quick_seconds) if fast else (heavy, lim.seconds)
+        wait = lim.quick_seconds if fast else lim.queue_seconds
         try:
-            text = await pool.run(fn, args, cfg.limits.seconds, request.is_disconnected, key)
+            text = await pool.run(fn, args, seconds, request.is_disconnected, key, wait)
+        except Busy:
+            return JSONResponse({"error": {"type": "Busy", "message":
+                                           "every worker of the server is busy; try again "
+                                           f"in {lim.queue_seconds:g} s"}}, status_code=503,
+                                headers={"retry-after": str(max(1, round(wait)))})
         except TimedOut:
             return JSONResponse({"error": {"type": "Timeout", "message":
                                            f"the computation took longer than "
-                                           f"{cfg.limits.seconds:g} s and was stopped; try a "
+                                           f"{seconds:g} s and was stopped; try a "
                                            "smaller robot"}}, status_code=503)
         except Failure as failure:
             return JSONResponse({"error": failure.error}, status_code=failure.status)
@@ -241,9 +277,14 @@ def create_app(config: api.WebConfig | None = None) -> Any:
 
     @app.get("/api/status", summary="The worker processes: how many, busy, killed, pids")
     async def status() -> dict[str, Any]:
-        return pool.stats()
+        lanes = {"quick": quick.stats(), "heavy": heavy.stats()}
+        total = {k: sum(lane[k] for lane in lanes.values())
+                 for k in ("workers", "busy", "killed")}
+        return {**total, "pids": [p for lane in lanes.values() for p in lane["pids"]],
+                "lanes": lanes}
 
     static = resources.files("acdm.web") / "dist"  # built by web/build.mjs
     app.mount("/", StaticFiles(directory=str(static), html=True), name="static")
-    return host_guard(body_guard(app, cfg.limits.body_bytes, cfg.limits.json_depth,
-                                 cfg.limits.json_keys), cfg.hosts)
+    lim = cfg.limits
+    return host_guard(body_guard(app, lim.body_bytes, lim.json_depth, lim.json_keys,
+                                 lim.body_seconds), cfg.hosts)

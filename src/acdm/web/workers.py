@@ -35,7 +35,7 @@ from multiprocessing.connection import Connection
 from multiprocessing.process import BaseProcess
 from typing import Any
 
-__all__ = ["Failure", "Job", "TimedOut", "WorkerPool", "error_data"]
+__all__ = ["Busy", "Failure", "Job", "TimedOut", "WorkerPool", "error_data"]
 
 #: A job function: ``fn(config, *args)`` → JSON-ready data.
 Job = Callable[..., Any]
@@ -45,6 +45,10 @@ _NUMERIC = (OverflowError, FloatingPointError, ZeroDivisionError)
 
 class TimedOut(Exception):
     """A job that ran past its time limit (its worker was killed)."""
+
+
+class Busy(Exception):
+    """No worker came free within the wait allowed (the job was not started)."""
 
 
 @dataclass(frozen=True)
@@ -130,13 +134,18 @@ def _drop_inherited_sockets(keep: int) -> None:
         os.close(null)
 
 
-def _serve(config: Any, conn: Connection, inherited: list[int]) -> None:
+def _serve(config: Any, conn: Connection, inherited: list[int], nice: int = 0) -> None:
     """A worker's loop: read a job, send its answer; end when the server goes.
 
     ``inherited``: the server's ends of the other workers' pipes, which a forked worker
-    holds copies of; closed, so that each worker's pipe closes with its own ends."""
+    holds copies of; closed, so that each worker's pipe closes with its own ends.
+    ``nice``: added to the worker's scheduling niceness (a heavy lane's workers yield
+    the cores to the quick lane and the server's own process)."""
     import os
 
+    if nice and hasattr(os, "nice"):
+        with contextlib.suppress(OSError):
+            os.nice(nice)
     for fd in inherited:
         with contextlib.suppress(OSError):
             os.close(fd)
@@ -156,12 +165,13 @@ def _serve(config: Any, conn: Connection, inherited: list[int]) -> None:
 class _Worker:
     """One worker process and the server's end of its pipe."""
 
-    def __init__(self, context: Any, config: Any, others: list[_Worker]) -> None:
+    def __init__(self, context: Any, config: Any, others: list[_Worker], nice: int = 0
+                 ) -> None:
         mine, theirs = context.Pipe(duplex=True)
         inherited = [mine.fileno()] + [w.conn.fileno() for w in others] \
             if context.get_start_method() == "fork" else []
         self.process: BaseProcess = context.Process(
-            target=_serve, args=(config, theirs, inherited), daemon=True,
+            target=_serve, args=(config, theirs, inherited, nice), daemon=True,
             name="acdm-web-worker")
         self.process.start()
         theirs.close()  # the server keeps its end only: a dead worker is then an EOF
@@ -187,9 +197,12 @@ class WorkerPool:
         config: Passed to every job as its first argument.
         size: Workers kept ready.
         max_size: Most workers at once (more are forked while all are busy).
+        nice: Niceness added to the workers (see :func:`_serve`).
+        waiting: Most jobs waiting for a worker; a job past them is :class:`Busy` at once.
     """
 
-    def __init__(self, config: Any, size: int = 2, max_size: int = 4) -> None:
+    def __init__(self, config: Any, size: int = 2, max_size: int = 4, nice: int = 0,
+                 waiting: int = 1000) -> None:
         method = "fork" if sys.platform.startswith("linux") else "spawn"
         self._context = multiprocessing.get_context(method)
         self._config = config
@@ -199,6 +212,7 @@ class WorkerPool:
         self._freed: asyncio.Condition | None = None
         self._threads: ThreadPoolExecutor | None = None
         self.killed = 0
+        self._nice, self._max_waiting, self._waiting = nice, waiting, 0
 
     def start(self) -> None:
         """Start the ready workers (also done on the first job)."""
@@ -209,7 +223,7 @@ class WorkerPool:
             self._add()
 
     def _add(self) -> _Worker:
-        worker = _Worker(self._context, self._config, self._all)
+        worker = _Worker(self._context, self._config, self._all, self._nice)
         self._all.append(worker)
         self._idle.append(worker)
         return worker
@@ -228,10 +242,15 @@ class WorkerPool:
                 self.start()
             if not self._idle and len(self._all) < self._max:
                 self._add()
+            if not self._idle and self._waiting >= self._max_waiting:
+                raise Busy("queue")
+            self._waiting += 1
             try:
                 await asyncio.wait_for(self._freed.wait_for(lambda: bool(self._idle)), seconds)
             except TimeoutError:
-                raise TimedOut("busy") from None
+                raise Busy("wait") from None
+            finally:
+                self._waiting -= 1
             # The worker that last served the same robot has it built (and cached).
             same = [w for w in self._idle if key is not None and w.key == key]
             worker = same[0] if same else self._idle[-1]
@@ -253,23 +272,25 @@ class WorkerPool:
 
     async def run(self, fn: Job, args: tuple[Any, ...], seconds: float,
                   gone: Callable[[], Awaitable[bool]] | None = None,
-                  key: str | None = None) -> str:
+                  key: str | None = None, wait: float | None = None) -> str:
         """Run ``fn(config, *args)`` in a worker; its answer as JSON text.
 
         Args:
             fn: The job function (module level).
             args: Its arguments after the config (picklable).
-            seconds: Time limit of the computation (and of the wait for a worker).
+            seconds: Time limit of the computation.
             gone: Polled while the job runs: True when the client went away (the job is
                 then stopped).
             key: What the job is about (e.g. its robot): an idle worker that last ran a job
                 of the same key is preferred, since it holds that robot built.
+            wait: Longest wait for a worker (default ``seconds``).
 
         Raises:
+            Busy: No worker came free within ``wait``, or too many jobs wait already.
             TimedOut: Past ``seconds`` (the worker was killed), or the client went away.
             Failure: The job failed (status and error data).
         """
-        worker = await self._take(seconds, key)
+        worker = await self._take(seconds if wait is None else wait, key)
         assert self._threads is not None
         loop = asyncio.get_running_loop()
         reply = loop.run_in_executor(self._threads, worker.exchange, (fn, args))
