@@ -20,7 +20,7 @@ from acdm.design.space import AnyCandidate
 from acdm.design.store import Store
 
 __all__ = ["WORKER_ENV", "Pool", "Sizer", "batches", "client", "close_all", "distributed",
-           "warm_up"]
+           "prepare", "warm_up"]
 
 
 #: Environment of the embedded cluster's workers: one thread each, no nested pools.
@@ -119,14 +119,29 @@ def warm_up() -> None:
     importlib.import_module("acdm.design.signature")
 
 
-def client(scheduler: str | None, workers: int | None) -> tuple[Any, Any, int]:
+def prepare(client: Any, fn: Callable[[], None] = warm_up) -> None:
+    """Run ``fn`` (:func:`warm_up`) on every worker of ``client``.
+
+    A worker lost meanwhile (Dask answers for it with ``CommClosedError``: "Stream is
+    closed", an ``OSError``) is skipped: the warm-up only saves time, its nanny starts
+    another worker, and a batch on a lost worker is retried on another (``retries``).
+    An error of ``fn`` itself (a worker without acdm installed) is raised."""
+    answers = client.run(fn, on_error="return")
+    for answer in answers.values():
+        if isinstance(answer, BaseException) and not isinstance(answer, OSError):
+            raise answer
+
+
+def client(scheduler: str | None, workers: int | None,
+           warm: Callable[[], None] = warm_up) -> tuple[Any, Any, int]:
     """A Dask client on ``scheduler``, or on an embedded cluster of ``workers`` processes
     (default: one a core): ``(client, cluster or None, workers)``. Every worker loads what
-    the batches use at once (:func:`warm_up`)."""
+    the batches use at once (``warm``, :func:`prepare`: a worker lost then is no
+    error)."""
     dd = distributed()
     if scheduler:
         remote = dd.Client(scheduler, timeout="30s")
-        remote.run(warm_up)
+        prepare(remote, warm)
         return remote, None, max(1, sum(remote.nthreads().values()))
     n = workers or os.cpu_count() or 1
     # CRITICAL: the embedded cluster's own comm errors (a worker's heartbeat that meets a
@@ -137,5 +152,5 @@ def client(scheduler: str | None, workers: int | None) -> tuple[Any, Any, int]:
                               host="127.0.0.1", dashboard_address=None,
                               silence_logs=logging.CRITICAL, env=WORKER_ENV)
     local = dd.Client(cluster)
-    local.run(warm_up)
+    prepare(local, warm)
     return local, cluster, n
