@@ -11,6 +11,7 @@ import json
 import os
 import re
 import socket
+import struct
 import subprocess
 import sys
 import threading
@@ -22,7 +23,7 @@ from typing import Any
 import pytest
 
 from acdm.web.api import Limits
-from tests.processes import started
+from tests.processes import started, stop
 from tests.symbolic.chains import chain_mapping
 from tests.web.conftest import PAPER, serving
 from tests.web.test_server import post
@@ -84,6 +85,11 @@ def test_serve_holds_against_slowloris_and_heavy_requests() -> None:
         cap = Limits().connections_per_client
         sockets = half_open(port, cap + 10)
         try:
+            for _ in range(50):  # clients past the cap that leave at once (reset)
+                s = socket.create_connection(("127.0.0.1", port), source_address=(ATTACKER, 0))
+                s.sendall(b"GET / HTTP/1.1\r\n")
+                s.setsockopt(socket.SOL_SOCKET, socket.SO_LINGER, struct.pack("ii", 1, 0))
+                s.close()
             refused = [answer(s, 0.5) for s in sockets[cap:]]
             assert all(r.startswith(b"HTTP/1.1 503") and b"retry-after" in r
                        and b"connections open already" in r for r in refused), refused[:1]
@@ -111,6 +117,10 @@ def test_serve_holds_against_slowloris_and_heavy_requests() -> None:
         finally:
             for s in sockets:
                 s.close()
+        stop(proc)
+        assert proc.stderr is not None
+        log = proc.stderr.read()
+        assert "Traceback" not in log and "Exception" not in log, log[-2000:]
 
 
 def test_headers_and_bodies_that_never_finish_are_cut() -> None:

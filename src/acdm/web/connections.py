@@ -79,8 +79,12 @@ def guarded_protocol(limits: Limits) -> type[asyncio.Protocol]:
             self._refused = True
             self.transport.write(raw_reply(503, "Service Unavailable", message,
                                            retry=limits.header_seconds))
-            if self.transport.can_write_eof():
-                self.transport.write_eof()
+            try:
+                if self.transport.can_write_eof():
+                    self.transport.write_eof()
+            except OSError:  # the client is gone already
+                self.transport.close()
+                return
             self.loop.call_later(1.0, self.transport.close)
 
         def _too_slow(self) -> None:
