@@ -3,20 +3,27 @@
 FastAPI is used because it derives the OpenAPI schema (``/openapi.json``, browsable at
 ``/docs``) from the request models of :mod:`acdm.web.schemas`. Bounds on every request:
 
-- the body is at most :attr:`Limits.body_bytes` (413), valid JSON (400) and free of
-  ``NaN``/``Infinity``/overflowing numbers (400), checked before any route runs;
+- the body is at most :attr:`Limits.body_bytes` (413), valid JSON (400), free of
+  ``NaN``/``Infinity``/overflowing numbers and of duplicate keys, at most
+  :attr:`Limits.json_depth` levels deep with at most :attr:`Limits.json_keys` keys
+  (400), checked before any route runs (:mod:`acdm.web.bodies`);
 - the ``Host`` header names this server (:mod:`acdm.web.hosts`; 400 otherwise);
 - fields are validated (422) and acdm errors are 422 with the message, line/column or
   key path; numbers that overflow in a computation are 422 too;
 - every computation runs in a worker process (:mod:`acdm.web.workers`) and is answered
   with 503 after :attr:`Limits.seconds`: the worker is killed then (and when the client
-  goes away, e.g. the page's *cancel*), so a slow request never holds the server.
+  goes away, e.g. the page's *cancel*), so a slow request never holds the server;
+- quick endpoints (:data:`QUICK`) have a lane of workers of their own (limit
+  :attr:`Limits.quick_seconds`); a heavy request waits at most
+  :attr:`Limits.queue_seconds` for a worker, then is 503 with ``Retry-After``;
+- connections: :mod:`acdm.web.connections` (header and body deadlines, connections per
+  client).
 """
 
 from __future__ import annotations
 
+import asyncio
 import json
-import math
 from collections.abc import AsyncIterator, Awaitable, Callable, MutableMapping
 from contextlib import asynccontextmanager
 from dataclasses import asdict
@@ -30,6 +37,7 @@ from fastapi.staticfiles import StaticFiles
 
 from acdm.errors import AcdmError
 from acdm.web import api, jobs
+from acdm.web.bodies import BadBody, check_body
 from acdm.web.hosts import host_guard
 from acdm.web.schemas import (
     DiffRequest,
@@ -42,26 +50,19 @@ from acdm.web.schemas import (
     SymbolicRequest,
     TorqueRequest,
 )
-from acdm.web.workers import Failure, Job, TimedOut, WorkerPool, error_data
+from acdm.web.workers import Busy, Failure, Job, TimedOut, WorkerPool, error_data
 
-__all__ = ["create_app"]
+__all__ = ["QUICK", "create_app"]
+
+#: The jobs of the quick lane: bounded by :attr:`Limits.quick_seconds`, never queued
+#: behind the heavy ones.
+QUICK = frozenset({jobs.parse, jobs.fk, jobs.catalog, jobs.examples, jobs.example})
 
 Scope = MutableMapping[str, Any]
 Message = MutableMapping[str, Any]
 Receive = Callable[[], Awaitable[Message]]
 Send = Callable[[Message], Awaitable[None]]
 ASGIApp = Callable[[Scope, Receive, Send], Awaitable[None]]
-
-
-def _no_constants(name: str) -> float:
-    raise ValueError(f"{name} is not a valid number here; send finite numbers only")
-
-
-def _finite(text: str) -> float:
-    value = float(text)
-    if not math.isfinite(value):
-        raise ValueError(f"the number {text[:30]} overflows; send finite numbers only")
-    return value
 
 
 async def _reply(send: Send, status: int, message: str) -> None:
@@ -72,8 +73,12 @@ async def _reply(send: Send, status: int, message: str) -> None:
     await send({"type": "http.response.body", "body": body})
 
 
-def body_guard(app: ASGIApp, limit: int) -> ASGIApp:
-    """ASGI middleware: bound the body, check it is finite JSON, then pass it on."""
+def body_guard(app: ASGIApp, limit: int, depth: int = 64, keys: int = 10_000,
+               seconds: float = 10.0) -> ASGIApp:
+    """ASGI middleware: bound the body, check it (:func:`acdm.web.bodies.check_body`:
+    finite JSON, no duplicate keys, at most ``depth`` levels and ``keys`` keys), then
+    pass it on. A body not complete within ``seconds`` is answered 408 (uvicorn has no
+    such deadline)."""
 
     async def guarded(scope: Scope, receive: Receive, send: Send) -> None:
         if scope["type"] != "http" or scope["method"] not in ("POST", "PUT", "PATCH"):
@@ -88,8 +93,15 @@ def body_guard(app: ASGIApp, limit: int) -> ASGIApp:
         chunks: list[bytes] = []
         size = 0
         more = True
+        deadline = asyncio.get_running_loop().time() + seconds
         while more:
-            message = await receive()
+            try:
+                message = await asyncio.wait_for(
+                    receive(), deadline - asyncio.get_running_loop().time())
+            except TimeoutError:
+                await _reply(send, 408, f"the request body did not arrive within "
+                             f"{seconds:g} s")
+                return
             if message["type"] == "http.disconnect":
                 return
             chunk = message.get("body", b"")
@@ -101,17 +113,9 @@ def body_guard(app: ASGIApp, limit: int) -> ASGIApp:
             more = message.get("more_body", False)
         body = b"".join(chunks)
         try:
-            json.loads(body.decode("utf-8"), parse_constant=_no_constants,
-                       parse_float=_finite)
-        except UnicodeDecodeError:
-            await _reply(send, 400, "the request body is not UTF-8 text")
-            return
-        except json.JSONDecodeError as error:
-            await _reply(send, 400, f"malformed JSON at line {error.lineno}, column "
-                         f"{error.colno}: {error.msg}")
-            return
-        except (ValueError, RecursionError) as error:
-            await _reply(send, 400, f"bad JSON: {error}")
+            check_body(body, depth, keys)
+        except BadBody as error:
+            await _reply(send, 400, str(error))
             return
         sent = False
 
@@ -133,15 +137,24 @@ def create_app(config: api.WebConfig | None = None) -> Any:
     The worker processes start with the application (its lifespan) and stop with it.
     """
     cfg = config or api.WebConfig()
-    pool = WorkerPool(cfg, size=cfg.workers, max_size=2 * cfg.workers)
+    lim = cfg.limits
+    # Two lanes: the quick endpoints (parse, FK, catalog, examples) have workers of their
+    # own, so that they answer at once however many heavy requests (a closed chain's
+    # assembly, a symbolic model) keep the heavy lane busy; the heavy lane's workers run
+    # niced, yielding the cores to the quick lane and to this process.
+    heavy = WorkerPool(cfg, size=cfg.workers, max_size=2 * cfg.workers, nice=5,
+                       waiting=2 * cfg.workers)
+    quick = WorkerPool(cfg, size=1, max_size=2, waiting=64)
 
     @asynccontextmanager
     async def lifespan(_: FastAPI) -> AsyncIterator[None]:
-        pool.start()
+        heavy.start()
+        quick.start()
         try:
             yield
         finally:
-            pool.close()
+            heavy.close()
+            quick.close()
 
     app = FastAPI(title="acdm web configurator", version="1", lifespan=lifespan,
                   description="JSON endpoints over the acdm library. Lengths in the robot's "
@@ -150,12 +163,20 @@ def create_app(config: api.WebConfig | None = None) -> Any:
     async def run(request: Request, fn: Job, *args: Any) -> Response:
         robot = args[0] if args and isinstance(args[0], dict) else None
         key = None if robot is None else json.dumps(robot, sort_keys=True)
+        fast = fn in QUICK
+        pool, seconds = (quick, lim.quick_seconds) if fast else (heavy, lim.seconds)
+        wait = lim.quick_seconds if fast else lim.queue_seconds
         try:
-            text = await pool.run(fn, args, cfg.limits.seconds, request.is_disconnected, key)
+            text = await pool.run(fn, args, seconds, request.is_disconnected, key, wait)
+        except Busy:
+            return JSONResponse({"error": {"type": "Busy", "message":
+                                           "every worker of the server is busy; try again "
+                                           f"in {lim.queue_seconds:g} s"}}, status_code=503,
+                                headers={"retry-after": str(max(1, round(wait)))})
         except TimedOut:
             return JSONResponse({"error": {"type": "Timeout", "message":
                                            f"the computation took longer than "
-                                           f"{cfg.limits.seconds:g} s and was stopped; try a "
+                                           f"{seconds:g} s and was stopped; try a "
                                            "smaller robot"}}, status_code=503)
         except Failure as failure:
             return JSONResponse({"error": failure.error}, status_code=failure.status)
@@ -256,8 +277,14 @@ def create_app(config: api.WebConfig | None = None) -> Any:
 
     @app.get("/api/status", summary="The worker processes: how many, busy, killed, pids")
     async def status() -> dict[str, Any]:
-        return pool.stats()
+        lanes = {"quick": quick.stats(), "heavy": heavy.stats()}
+        total = {k: sum(lane[k] for lane in lanes.values())
+                 for k in ("workers", "busy", "killed")}
+        return {**total, "pids": [p for lane in lanes.values() for p in lane["pids"]],
+                "lanes": lanes}
 
     static = resources.files("acdm.web") / "dist"  # built by web/build.mjs
     app.mount("/", StaticFiles(directory=str(static), html=True), name="static")
-    return host_guard(body_guard(app, cfg.limits.body_bytes), cfg.hosts)
+    lim = cfg.limits
+    return host_guard(body_guard(app, lim.body_bytes, lim.json_depth, lim.json_keys,
+                                 lim.body_seconds), cfg.hosts)
