@@ -52,6 +52,7 @@ import datetime
 import itertools
 import json
 import logging
+import signal
 import sys
 import time
 import types
@@ -69,6 +70,21 @@ IK_RETRIES = 2
 SPEEDS = (1.0, 0.5, 0.25, 0.125)
 #: Constraint class names a slower motion can cure.
 SPEED_FAILURES = {"JointLimits", "EndEffector"}
+
+
+class OutOfTime(Exception):
+    """The budget is spent (raised in the fitness function only)."""
+
+
+_IN_FITNESS = False
+
+
+def _alarm(_signum: int, _frame: Any) -> None:
+    """At the deadline: interrupt the fitness evaluation under way (Timor's IK callbacks
+    cannot break its loops: ``chain_callbacks`` turns BREAK into FALSE); later ones return
+    at once, and the GA stops at the end of the generation."""
+    if _IN_FITNESS:
+        raise OutOfTime
 
 
 def _quiet() -> None:
@@ -157,13 +173,24 @@ class Search:
         return self.deadline - time.perf_counter()
 
     # -- the GA's fitness --------------------------------------------------------------
-    def fitness(self, assembly: Any, _ga: Any, _index: int) -> float:
+    def fitness(self, assembly: Any, ga: Any, index: int) -> float:
+        """The GA's fitness; interrupted at the deadline (see :func:`_alarm`)."""
+        if self.left() <= 0:
+            return -1.0
+        global _IN_FITNESS
+        _IN_FITNESS = True
+        try:
+            return self._fitness(assembly)
+        except OutOfTime:
+            return -1.0
+        finally:
+            _IN_FITNESS = False
+
+    def _fitness(self, assembly: Any) -> float:
         from timor.configuration_search.AssemblyFilter import (
             IntermediateFilterResults,
         )
 
-        if self.left() <= 0:
-            return -1.0
         self.evaluated += 1
         robot = assembly.robot
         robot.set_base_placement(self.base)
@@ -350,7 +377,11 @@ class Search:
                                     date=datetime.date.today())
             sol = SolutionTrajectory(trajectory, header, self.task, assembly,
                                      self.cost_function, self.base)
-            if sol.valid:
+            try:
+                valid = bool(sol.valid)
+            except (IndexError, ValueError):  # Timor's dynamics fail on 0-DOF robots
+                return "judge failed"
+            if valid:
                 cost = float(sol.cost)
                 now = time.perf_counter() - START
                 if self.t_first is None:
@@ -370,6 +401,8 @@ def search(args: argparse.Namespace) -> dict[str, Any]:
 
     task = _load_task(Path(args.task))
     run = Search(task, args.budget, args.seed, args.cost)
+    signal.signal(signal.SIGALRM, _alarm)
+    signal.setitimer(signal.ITIMER_REAL, max(run.left(), 1e-3))
     ga = GA(run.db, rng=np.random.default_rng(args.seed))
     np.random.seed(args.seed)  # pygad's and Timor's own draws from the global generator
     hp = {"num_generations": 100000}
@@ -383,6 +416,7 @@ def search(args: argparse.Namespace) -> dict[str, Any]:
         error = str(exc)
     else:
         error = ""
+    signal.setitimer(signal.ITIMER_REAL, 0)
     seconds = time.perf_counter() - START
     if run.best is not None and args.solution:
         data = run.best.to_json_data()
