@@ -12,9 +12,17 @@ Per task, one after the other (never both at once on the shared cores):
   assemblies with its default filters, its IK and a simple joint motion (that file says
   exactly what it does and does not do).
 * **acdm**: ``acdm design INVENTORY TASK --solution OUT.json --cost cyc --time-limit B
-  --seed N`` (:func:`run_acdm`; INVENTORY is ``benchmarks/cobra-improv-inventory.yaml``,
-  every IMPROV module type up to 10 times, the base plate first, as Timor's GA searches).
-  Exit 0 and a written OUT.json count as "found".
+  --seed N`` (:func:`run_acdm`). Exit 0 and a written OUT.json count as "found".
+
+Both search the module types INVENTORY (``--inventory``, default
+``examples/improv-6dof-inventory.yaml``) lists with a count above 0, at most as many
+modules as its ``module_count`` allows: acdm as the inventory says (counts, DOF), Timor's
+GA over the IMPROV database cut to those types (``--modules``) with that many genes
+(``--genes``; repeats and any DOF allowed, a superset of acdm's space). acdm's design
+enumerates every candidate before it screens them, so the inventory must stay small
+(the whole database at one of each type, 4–6 joints, up to 7 modules, is 157 056
+candidates); ``--timor-full`` also runs Timor on the whole database with its default
+12 genes (a table of its own, Timor only).
 
 Each written solution is then judged by Timor (``timor_task_search.py judge``): *solved*
 means Timor calls the file valid; the cost is Timor's cycle time of that file. Seconds
@@ -49,7 +57,7 @@ DATA = ROOT / "tests" / "data" / "cobra"
 TASKS = ("simple/Empty", "simple/PTP_1", "simple/PTP_3", "simple/traj_1",
          "acdm/base", "acdm/floor", "acdm/goals", "acdm/obstacle", "acdm/speed")
 TIMOR_SCRIPT = ROOT / "benchmarks" / "timor_task_search.py"
-INVENTORY = ROOT / "benchmarks" / "cobra-improv-inventory.yaml"
+INVENTORY = ROOT / "examples" / "improv-6dof-inventory.yaml"
 TIMOR_PYTHON = Path.home() / ".cache" / "timor-venv" / "bin" / "python"
 COST = "cyc"
 
@@ -125,10 +133,34 @@ def _judged(run: Run, timor: str, task: Path, solution: Path) -> Run:
     return run
 
 
-def run_timor(timor: str, task: Path, budget: float, seed: int, out: Path) -> Run:
-    """Timor's search (its own environment) on ``task``, its solution judged by Timor."""
+@dataclass(frozen=True)
+class Space:
+    """The module types both sides search (IMPROV names) and the most modules."""
+
+    types: tuple[str, ...]
+    most: int
+
+
+def space_of(inventory: Path) -> Space:
+    """The search space an acdm inventory allows, for Timor's GA."""
+    import warnings
+
+    from acdm.design.inventory import load_inventory
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # L5's inertia note: Timor uses it as given too
+        inv = load_inventory(inventory, allow_paths=[ROOT / "examples" / "modules" / "improv"])
+    return Space(tuple(s.type for s in inv.stock if s.count > 0), inv.modules[1])
+
+
+def run_timor(timor: str, task: Path, budget: float, seed: int, out: Path,
+              space: Space | None = None) -> Run:
+    """Timor's search (its own environment) on ``task``, its solution judged by Timor;
+    ``space`` cuts the database to those types and genes (``None``: all, 12 genes)."""
     cmd = [timor, str(TIMOR_SCRIPT), "search", str(task), "--budget", str(budget),
            "--seed", str(seed), "--cost", COST, "--solution", str(out)]
+    if space is not None:
+        cmd += ["--modules", ",".join(space.types), "--genes", str(space.most)]
     t = _timed(cmd, timeout=2 * budget + 120)
     if t.returncode is None:
         return Run("timeout", seconds=t.seconds, cpu=t.cpu, note="killed at 2 × budget + 120 s")
@@ -169,8 +201,7 @@ def run_acdm(acdm: list[str], timor: str, task: Path, budget: float, seed: int,
     """acdm's side: ``acdm design INVENTORY TASK --solution OUT`` in the same budget, its
     solution judged by Timor."""
     cmd = [*acdm, "design", str(inventory), str(task), "--solution", str(out),
-           "--cost", COST, "--time-limit", str(budget), "--seed", str(seed),
-           "--allow-path", str(ROOT / "examples" / "modules" / "improv")]
+           "--cost", COST, "--time-limit", str(budget), "--seed", str(seed)]
     if out.exists():
         out.unlink()
     t = _timed(cmd, timeout=2 * budget + 120)
@@ -209,77 +240,126 @@ def machine() -> dict[str, str]:
             "load": " ".join(f"{x:.2f}" for x in os.getloadavg())}
 
 
-def _cell(run: Run) -> tuple[str, str, str, str]:
+#: Wall seconds past the budget that still count as within it (process exit, writing).
+GRACE = 2.0
+
+
+def over(run: Run, budget: float) -> bool:
+    """Whether the run took longer than the budget (plus :data:`GRACE`)."""
+    return run.seconds is not None and run.seconds > budget + GRACE
+
+
+def _cell(run: Run, budget: float = float("inf")) -> tuple[str, str, str, str]:
     if run.status == "not run":
         return "not run", "–", "–", "–"
     solved = "yes" if run.solved else "no"
     cost = f"{run.cost:.2f}" if run.cost is not None else "–"
     secs = f"{run.seconds:.1f}" if run.seconds is not None else "–"
+    if over(run, budget):
+        secs += " †"
     cpu = f"{run.cpu:.1f}" if run.cpu is not None else "–"
     return solved, cost, secs, cpu
 
 
+def _timor_detail(run: Run) -> str:
+    d = run.details
+    text = run.status
+    if d:
+        text += (f"; {d.get('assemblies')} assemblies evaluated in {d.get('generations')} GA "
+                 f"generations, {d.get('passed_filters')} passed the filters, "
+                 f"{d.get('motions')} motions judged")
+        if d.get("t_first") is not None:
+            text += (f"; first valid after {d['t_first']:.1f} s, best after "
+                     f"{d['t_best']:.1f} s, assembly {' '.join(d['modules'])}")
+        if d.get("error"):
+            text += f"; the GA stopped: {d['error']}"
+    if run.note:
+        text += f"; {run.note}"
+    return text
+
+
+def _share(runs: list[Run], budget: float) -> str:
+    solved = sum(r.solved for r in runs)
+    text = f"solved {solved} of {len(runs)} ({100 * solved / len(runs):.0f} %)"
+    late = sum(r.solved and over(r, budget) for r in runs)
+    if late:
+        text += f", {solved - late} of them within the budget"
+    return text
+
+
 def report(rows: dict[str, dict[str, Run]], args: argparse.Namespace, info: dict[str, str],
-           started: str) -> str:
+           started: str, space: Space) -> str:
     tasks = list(rows)
+    inventory = Path(args.inventory).resolve()
+    shown = inventory.relative_to(ROOT) if inventory.is_relative_to(ROOT) else inventory
     lines = [
         "# CoBRA search benchmark: acdm design against Timor 1.1.1's own search",
         "",
         "Issue #26: on the CoBRA sample tasks, the share solved and the cost (cycle time, "
         "`cyc`, s) of the best solution each side finds in the same time budget on this "
         "machine, both solutions judged by Timor 1.1.1 (`SolutionTrajectory.valid`, its cost "
-        "of the file as written). Measured numbers only.",
+        "of the file as written). Measured numbers only, one run per task and side.",
         "",
         f"- Date: {started}; budget {args.budget:g} s per task and side; seed {args.seed}",
         f"- Machine: {info['cpu']}, {info['cores']} cores (shared with other work; load "
         f"average at the start {info['load']}), {info['system']}, Python {info['python']}",
         f"- acdm commit {info['commit']}; Timor 1.1.1 (timor-python) in its own venv",
-        f"- Module set: IMPROV (Timor `ModulesDB.from_name(\"IMPROV\")`; acdm "
-        f"`{INVENTORY.relative_to(ROOT)}` on `examples/modules/improv/modules.json`, the "
-        "same database)",
+        f"- Module set: IMPROV, the types `{shown}` lists ({', '.join(space.types)}), at "
+        f"most {space.most} modules. acdm: that inventory as it is "
+        "(`examples/modules/improv/modules.json`); Timor: `ModulesDB.from_name(\"IMPROV\")` "
+        f"cut to those types, GA with {space.most} genes (repeats and any DOF allowed)",
         "- Tasks: `tests/data/cobra/simple/{Empty,PTP_1,PTP_3,traj_1}.json`, "
         "`tests/data/cobra/acdm/*.json`",
+        "- Seconds: wall clock of the search process (start, imports, loading included); "
+        "CPU: user + system seconds of its process tree (acdm's design runs a Dask cluster "
+        "with a worker per core; Timor's GA runs in one process)",
         "",
         "| task | Timor solved | Timor cyc | Timor s | Timor CPU s | acdm solved | acdm cyc "
         "| acdm s | acdm CPU s |",
         "|---|---|---|---|---|---|---|---|---|",
     ]
     for task in tasks:
-        t, a = _cell(rows[task]["timor"]), _cell(rows[task]["acdm"])
+        t, a = _cell(rows[task]["timor"], args.budget), _cell(rows[task]["acdm"], args.budget)
         lines.append(f"| {task} | {' | '.join(t)} | {' | '.join(a)} |")
-    for side in ("timor", "acdm"):
-        runs = [rows[t][side] for t in tasks]
-        if all(r.status == "not run" for r in runs):
-            continue
-        solved = sum(r.solved for r in runs)
-        lines.append("")
-        lines.append(f"**{'Timor' if side == 'timor' else 'acdm'}**: solved {solved} of "
-                     f"{len(runs)} ({100 * solved / len(runs):.0f} %).")
+    timor_runs = [rows[t]["timor"] for t in tasks]
     acdm_runs = [rows[t]["acdm"] for t in tasks]
-    if any(r.status == "not run" for r in acdm_runs):
-        lines += ["", "**acdm: not run.** " + next(r.note for r in acdm_runs
-                                                   if r.status == "not run")]
+    lines.append("")
+    late = [r for t in tasks for r in rows[t].values() if over(r, args.budget)]
+    if late:
+        lines += [f"† past the budget by more than {GRACE:g} s (the search finishes the "
+                  "attempts under way at its time limit; a solution found then is still "
+                  "counted above).", ""]
+    if any(r.status != "not run" for r in timor_runs):
+        lines.append(f"**Timor**: {_share(timor_runs, args.budget)}.")
+    if all(r.status != "not run" for r in acdm_runs):
+        lines.append(f"**acdm**: {_share(acdm_runs, args.budget)}.")
+    else:
+        lines.append("**acdm: not run.** " + next(r.note for r in acdm_runs
+                                                  if r.status == "not run"))
     both = [t for t in tasks if rows[t]["timor"].solved and rows[t]["acdm"].solved]
     if both:
-        lines += ["", "Solved by both: " + ", ".join(
+        lines += ["", "Solved by both (cycle time): " + ", ".join(
             f"{t} (Timor {rows[t]['timor'].cost:.2f} s, acdm {rows[t]['acdm'].cost:.2f} s)"
             for t in both) + "."]
+    full = [rows[t]["timor_full"] for t in tasks if "timor_full" in rows[t]]
+    if full:
+        lines += ["", "## Timor on the whole IMPROV database", "",
+                  "Timor's GA with its defaults (all 16 module types, 12 genes), the same "
+                  "budget; no acdm column (acdm's design enumerates every candidate first; "
+                  "this space is far too large for that).", "",
+                  "| task | solved | cyc | s | CPU s |", "|---|---|---|---|---|"]
+        for task in tasks:
+            if "timor_full" in rows[task]:
+                lines.append(f"| {task} | "
+                             f"{' | '.join(_cell(rows[task]['timor_full'], args.budget))} |")
+        lines += ["", f"**Timor, whole database**: {_share(full, args.budget)}."]
     lines += ["", "## Per task", ""]
     for task in tasks:
-        tr, ar = rows[task]["timor"], rows[task]["acdm"]
-        d = tr.details
-        text = f"- **{task}** — Timor: {tr.status}"
-        if d:
-            text += (f"; {d.get('assemblies')} assemblies evaluated in {d.get('generations')}"
-                     f" GA generations, {d.get('passed_filters')} passed the filters, "
-                     f"{d.get('motions')} motions judged")
-            if d.get("t_first") is not None:
-                text += (f"; first valid after {d['t_first']:.1f} s, best after "
-                         f"{d['t_best']:.1f} s, assembly {' '.join(d['modules'])}")
-            if d.get("error"):
-                text += f"; the GA stopped: {d['error']}"
-        if tr.note:
-            text += f"; {tr.note}"
+        r = rows[task]
+        text = f"- **{task}** — Timor: {_timor_detail(r['timor'])}"
+        if "timor_full" in r:
+            text += f". Timor, whole database: {_timor_detail(r['timor_full'])}"
+        ar = r["acdm"]
         text += f". acdm: {ar.status}"
         if ar.details.get("modules"):
             text += f", assembly {' '.join(map(str, ar.details['modules']))}"
@@ -293,23 +373,29 @@ def report(rows: dict[str, dict[str, Run]], args: argparse.Namespace, info: dict
 
 TIMOR_SIDE = """**Timor** (`benchmarks/timor_task_search.py`; Timor ships no task solver, only
 search parts, and this pipeline uses nothing else): its genetic algorithm
-(`timor.configuration_search.GA`, pygad, default hyperparameters: 20 individuals, 12
-genes) over IMPROV assemblies, stopped by the budget. Fitness of an assembly: the base
-at the task's nominal base pose (identity when the task has none; no base-pose search),
-Timor's default filters (`AssemblyFilter.default_filters`: module length where Timor can
-compute it, IK ignoring self-collisions, IK with the task's constraints and obstacles),
-then a motion: the filters' goal configurations (and two more sets, IK chained goal to
-goal), `greedy_ik_trajectory` for follow goals, rest-to-rest quintic joint segments
-(Timor's `jtraj`) as long as the joint velocity limits need, slowed 2×, 4×, 8× while
-only a joint or end-effector limit fails; judged by `SolutionTrajectory`, the valid one
-of lowest cost kept. **Not included**: collision-aware motion planning (segments are
-straight in joint space, only checked), time-optimal timing (no TOPP), base-pose
-search inside a `basePlacement` tolerance or without one, IK that aims inside a
-tolerance rather than at the nominal pose."""
+(`timor.configuration_search.GA`, pygad, default hyperparameters but the genes: 20
+individuals) over IMPROV assemblies, stopped by the budget. Fitness of an assembly: the
+base at the task's nominal base pose (identity when the task has none; no base-pose
+search), Timor's default filters (`AssemblyFilter.default_filters`: module length where
+Timor can compute it, IK ignoring self-collisions, IK with the task's constraints and
+obstacles), then a motion: the filters' goal configurations (and two more sets, IK
+chained goal to goal), `greedy_ik_trajectory` for follow goals, rest-to-rest quintic
+joint segments (Timor's `jtraj`) as long as the joint velocity limits need, slowed 2×,
+4×, 8× while only a joint or end-effector limit fails; judged by `SolutionTrajectory`,
+the valid one of lowest cost kept. **Not included**: collision-aware motion planning
+(segments are straight in joint space, only checked), time-optimal timing (no TOPP),
+base-pose search (inside a `basePlacement` tolerance, or anywhere when the task has
+none), IK that aims inside a tolerance rather than at the nominal pose (Timor's IK
+converges to the nominal pose)."""
 
 ACDM_SIDE = """**acdm** (`acdm design INVENTORY TASK --solution OUT --cost cyc --time-limit B
---seed N`): searches assemblies of the inventory, base pose and motion, and writes the
-best valid CoBRA solution; its own verdict is not used here, Timor judges the file."""
+--seed N`, `acdm.design.task_search`): enumerates every serial candidate of the
+inventory that ends in an end effector, screens each by IK for the goal poses from a few
+base poses the task accepts, then solves the survivors best-screened first with
+`acdm.tasks.solve` (base poses inside the tolerance, IK inside the goals' tolerances,
+OMPL paths checked continuously against collisions, TOPP-RA timing within the joint
+limits), judged by acdm's own judge, until the time limit; writes the valid solution of
+lowest cost. Its verdict is not used here: Timor judges the file."""
 
 RERUN = """cd /work/wt-h-bench   # or any checkout of acdm
 PYTHONPATH=$PWD/src /tmp/fresh/.venv/bin/python benchmarks/cobra_search_bench.py \\
@@ -326,7 +412,10 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--timor", default=str(TIMOR_PYTHON), help="Timor's Python")
     parser.add_argument("--acdm-command", help="how to start acdm's CLI (default: the "
                         "acdm script next to this Python)")
-    parser.add_argument("--inventory", default=str(INVENTORY))
+    parser.add_argument("--inventory", default=str(INVENTORY),
+                        help="acdm's inventory; Timor searches the same module types")
+    parser.add_argument("--timor-full", action="store_true",
+                        help="also Timor on the whole IMPROV database (12 genes)")
     parser.add_argument("--skip-acdm", action="store_true", help="Timor's side only")
     parser.add_argument("--skip-timor", action="store_true", help="acdm's side only")
     parser.add_argument("--no-warmup", action="store_true")
@@ -337,6 +426,8 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
     started = datetime.datetime.now().strftime("%Y-%m-%d %H:%M")
     info = machine()
+    inventory = Path(args.inventory).resolve()
+    space = space_of(inventory)
     acdm = acdm_command(args.acdm_command)
     why_not = "skipped (--skip-acdm)" if args.skip_acdm else acdm_ready(acdm)
     folder = Path(args.keep) if args.keep else Path(tempfile.mkdtemp(prefix="cobra-bench-"))
@@ -344,24 +435,27 @@ def main(argv: list[str] | None = None) -> int:
     if not args.no_warmup:
         warm = DATA / "simple" / "Empty.json"
         if not args.skip_timor:
-            run_timor(args.timor, warm, 5.0, args.seed, folder / "warmup-timor.json")
+            run_timor(args.timor, warm, 5.0, args.seed, folder / "warmup-timor.json", space)
         if not why_not:
             run_acdm(acdm, args.timor, warm, 5.0, args.seed, folder / "warmup-acdm.json",
-                     Path(args.inventory))
+                     inventory)
     rows: dict[str, dict[str, Run]] = {}
     for name in args.tasks:
         task = DATA / f"{name}.json"
         stem = name.replace("/", "-")
-        timor = (Run("not run", note="skipped (--skip-timor)") if args.skip_timor else
-                 run_timor(args.timor, task, args.budget, args.seed,
-                           folder / f"timor-{stem}.json"))
-        acdm_run = (Run("not run", note=why_not) if why_not else
-                    run_acdm(acdm, args.timor, task, args.budget, args.seed,
-                             folder / f"acdm-{stem}.json", Path(args.inventory)))
-        rows[name] = {"timor": timor, "acdm": acdm_run}
-        print(f"{name:16s} Timor {_cell(timor)} {timor.note}  acdm {_cell(acdm_run)} "
-              f"{acdm_run.note}", flush=True)
-    text = report(rows, args, info, started)
+        row = {"timor": Run("not run", note="skipped (--skip-timor)") if args.skip_timor else
+               run_timor(args.timor, task, args.budget, args.seed,
+                         folder / f"timor-{stem}.json", space),
+               "acdm": Run("not run", note=why_not) if why_not else
+               run_acdm(acdm, args.timor, task, args.budget, args.seed,
+                        folder / f"acdm-{stem}.json", inventory)}
+        if args.timor_full:
+            row["timor_full"] = run_timor(args.timor, task, args.budget, args.seed,
+                                          folder / f"timor-full-{stem}.json")
+        rows[name] = row
+        print(f"{name:16s} " + "  ".join(f"{side} {_cell(r)} {r.note}"
+                                         for side, r in row.items()), flush=True)
+    text = report(rows, args, info, started, space)
     if args.out == "-":
         print(text)
     else:
@@ -369,6 +463,7 @@ def main(argv: list[str] | None = None) -> int:
         print(f"wrote {args.out}")
     if args.json:
         raw = {"started": started, "budget": args.budget, "seed": args.seed, "machine": info,
+               "space": asdict(space),
                "rows": {t: {s: asdict(r) for s, r in sides.items()} for t, sides in rows.items()}}
         Path(args.json).write_text(json.dumps(raw, indent=1) + "\n", encoding="utf-8")
     return 0

@@ -131,7 +131,8 @@ def _goal_order(task: Any) -> list[Any]:
 class Search:
     """One run: the GA's fitness function, the motion builder and the best solution."""
 
-    def __init__(self, task: Any, budget: float, seed: int, cost: str) -> None:
+    def __init__(self, task: Any, budget: float, seed: int, cost: str,
+                 modules: tuple[str, ...] = ()) -> None:
         from timor.configuration_search.AssemblyFilter import (
             AssemblyModuleLengthFilter,
             InverseKinematicsSolvable,
@@ -145,6 +146,13 @@ class Search:
         self.rng = np.random.default_rng(seed)
         self.cost_function = CostFunctions.CostFunctionBase.from_descriptor(cost)
         self.db = ModulesDB.from_name("IMPROV")
+        if modules:  # the same database, only these module types (by name)
+            names = {m.name for m in self.db}
+            if set(modules) - names:
+                raise SystemExit(f"not in IMPROV: {sorted(set(modules) - names)}")
+            # keep the database's model settings (IMPROV: ignore_collisions rigid_via_joint)
+            self.db = ModulesDB([m for m in self.db if m.name in modules], name=self.db.name,
+                                **self.db._model_generation_kwargs)
         self.base = _base_pose(task)
         self.dt = float(task.header.timeStepSize)
         self.goals = _goal_order(task)
@@ -400,12 +408,15 @@ def search(args: argparse.Namespace) -> dict[str, Any]:
     from timor.configuration_search.GA import GA
 
     task = _load_task(Path(args.task))
-    run = Search(task, args.budget, args.seed, args.cost)
+    modules = tuple(args.modules.split(",")) if args.modules else ()
+    run = Search(task, args.budget, args.seed, args.cost, modules)
     signal.signal(signal.SIGALRM, _alarm)
     signal.setitimer(signal.ITIMER_REAL, max(run.left(), 1e-3))
     ga = GA(run.db, rng=np.random.default_rng(args.seed))
     np.random.seed(args.seed)  # pygad's and Timor's own draws from the global generator
-    hp = {"num_generations": 100000}
+    hp: dict[str, Any] = {"num_generations": 100000}
+    if args.genes:
+        hp["num_genes"] = args.genes
     generations = 0
     try:
         instance = ga.optimize(run.fitness, hp=hp, progress_bar=False, debug_logging_frequency=None,
@@ -429,6 +440,8 @@ def search(args: argparse.Namespace) -> dict[str, Any]:
             "modules": list(run.best_modules), "assemblies": run.evaluated,
             "passed_filters": run.passed_filters, "motions": run.motions,
             "generations": generations, "length_filter": run.length_filter,
+            "module_types": sorted(m.name for m in run.db),
+            "genes": int(args.genes or GA.hp_default["num_genes"]),
             "error": error}
 
 
@@ -456,6 +469,10 @@ def main(argv: list[str] | None = None) -> int:
     s.add_argument("--seed", type=int, default=0)
     s.add_argument("--cost", default="cyc", help="CoBRA cost descriptor (default cyc)")
     s.add_argument("--solution", help="write the best valid solution here")
+    s.add_argument("--modules", help="only these IMPROV module types, by name, comma "
+                   "separated (default: the whole database)")
+    s.add_argument("--genes", type=int, help="the GA's genes: most modules of an assembly, "
+                   "base and end effector included (default Timor's, 12)")
     j = sub.add_parser("judge")
     j.add_argument("task")
     j.add_argument("solution")
