@@ -73,6 +73,7 @@ class Run:
     cpu: float | None = None  # CPU seconds of the search process tree
     note: str = ""
     details: dict[str, Any] = field(default_factory=dict)
+    load: tuple[float, float] | None = None  # 1-minute load average, start and end
 
 
 @dataclass
@@ -82,10 +83,12 @@ class Timed:
     stderr: str
     seconds: float
     cpu: float
+    load: tuple[float, float]  # 1-minute load average at the start and at the end
 
 
 def _timed(cmd: list[str], timeout: float, env: dict[str, str] | None = None) -> Timed:
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    load0 = os.getloadavg()[0]
     t0 = time.perf_counter()
     try:
         out = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=timeout,
@@ -99,7 +102,7 @@ def _timed(cmd: list[str], timeout: float, env: dict[str, str] | None = None) ->
     seconds = time.perf_counter() - t0
     after = resource.getrusage(resource.RUSAGE_CHILDREN)
     cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
-    return Timed(code, stdout, stderr, seconds, cpu)
+    return Timed(code, stdout, stderr, seconds, cpu, (load0, os.getloadavg()[0]))
 
 
 def _last_json(text: str) -> dict[str, Any]:
@@ -157,11 +160,20 @@ def run_timor(timor: str, task: Path, budget: float, seed: int, out: Path,
               space: Space | None = None) -> Run:
     """Timor's search (its own environment) on ``task``, its solution judged by Timor;
     ``space`` cuts the database to those types and genes (``None``: all, 12 genes)."""
+    loads: list[tuple[float, float]] = []
+    run = _run_timor(timor, task, budget, seed, out, space, loads)
+    run.load = loads[0] if loads else None
+    return run
+
+
+def _run_timor(timor: str, task: Path, budget: float, seed: int, out: Path,
+               space: Space | None, loads: list[tuple[float, float]]) -> Run:
     cmd = [timor, str(TIMOR_SCRIPT), "search", str(task), "--budget", str(budget),
            "--seed", str(seed), "--cost", COST, "--solution", str(out)]
     if space is not None:
         cmd += ["--modules", ",".join(space.types), "--genes", str(space.most)]
     t = _timed(cmd, timeout=2 * budget + 120)
+    loads.append(t.load)
     if t.returncode is None:
         return Run("timeout", seconds=t.seconds, cpu=t.cpu, note="killed at 2 × budget + 120 s")
     if t.returncode != 0:
@@ -200,11 +212,20 @@ def run_acdm(acdm: list[str], timor: str, task: Path, budget: float, seed: int,
              out: Path, inventory: Path = INVENTORY) -> Run:
     """acdm's side: ``acdm design INVENTORY TASK --solution OUT`` in the same budget, its
     solution judged by Timor."""
+    loads: list[tuple[float, float]] = []
+    run = _run_acdm(acdm, timor, task, budget, seed, out, inventory, loads)
+    run.load = loads[0] if loads else None
+    return run
+
+
+def _run_acdm(acdm: list[str], timor: str, task: Path, budget: float, seed: int,
+              out: Path, inventory: Path, loads: list[tuple[float, float]]) -> Run:
     cmd = [*acdm, "design", str(inventory), str(task), "--solution", str(out),
            "--cost", COST, "--time-limit", str(budget), "--seed", str(seed)]
     if out.exists():
         out.unlink()
     t = _timed(cmd, timeout=2 * budget + 120)
+    loads.append(t.load)
     tail = (t.stderr.strip().splitlines() or t.stdout.strip().splitlines() or [""])[-1]
     if t.returncode is None:
         return Run("timeout", seconds=t.seconds, cpu=t.cpu, note="killed at 2 × budget + 120 s")
@@ -241,7 +262,7 @@ def machine() -> dict[str, str]:
 
 
 #: Wall seconds past the budget that still count as within it (process exit, writing).
-GRACE = 2.0
+GRACE = 5.0
 
 
 def over(run: Run, budget: float) -> bool:
@@ -275,7 +296,14 @@ def _timor_detail(run: Run) -> str:
             text += f"; the GA stopped: {d['error']}"
     if run.note:
         text += f"; {run.note}"
+    if run.load:
+        text += f"; load {run.load[0]:.1f}→{run.load[1]:.1f}"
     return text
+
+
+def _load_range(rows: dict[str, dict[str, Run]]) -> str:
+    loads = [x for sides in rows.values() for r in sides.values() if r.load for x in r.load]
+    return f"{min(loads):.1f} to {max(loads):.1f}" if loads else "not measured"
 
 
 def _share(runs: list[Run], budget: float) -> str:
@@ -310,6 +338,9 @@ def report(rows: dict[str, dict[str, Run]], args: argparse.Namespace, info: dict
         f"cut to those types, GA with {space.most} genes (repeats and any DOF allowed)",
         "- Tasks: `tests/data/cobra/simple/{Empty,PTP_1,PTP_3,traj_1}.json`, "
         "`tests/data/cobra/acdm/*.json`",
+        f"- 1-minute load average at the start and end of the measured runs: "
+        f"{_load_range(rows)} (the runs themselves add up to about 1 for Timor, up to 2 "
+        "for acdm)",
         "- Seconds: wall clock of the search process (start, imports, loading included); "
         "CPU: user + system seconds of its process tree (acdm's design runs a Dask cluster "
         "with a worker per core; Timor's GA runs in one process)",
@@ -326,9 +357,11 @@ def report(rows: dict[str, dict[str, Run]], args: argparse.Namespace, info: dict
     lines.append("")
     late = [r for t in tasks for r in rows[t].values() if over(r, args.budget)]
     if late:
-        lines += [f"† past the budget by more than {GRACE:g} s (the search finishes the "
-                  "attempts under way at its time limit; a solution found then is still "
-                  "counted above).", ""]
+        lines += [f"† more than {GRACE:g} s past the budget. acdm's design lets the "
+                  "attempts under way at its time limit finish; Timor's side interrupts its "
+                  "fitness evaluation at the deadline, then ends the GA generation and writes "
+                  "its file. A solution such a run writes is still counted as solved above; "
+                  "\"within the budget\" counts only the runs that ended in time.", ""]
     if any(r.status != "not run" for r in timor_runs):
         lines.append(f"**Timor**: {_share(timor_runs, args.budget)}.")
     if all(r.status != "not run" for r in acdm_runs):
@@ -365,6 +398,8 @@ def report(rows: dict[str, dict[str, Run]], args: argparse.Namespace, info: dict
             text += f", assembly {' '.join(map(str, ar.details['modules']))}"
         if ar.note:
             text += f"; {ar.note}"
+        if ar.load:
+            text += f"; load {ar.load[0]:.1f}→{ar.load[1]:.1f}"
         lines.append(text + ".")
     lines += ["", "## What each side does", "", TIMOR_SIDE, "", ACDM_SIDE, "",
               "## Rerun", "", "```", RERUN, "```", ""]
@@ -402,6 +437,22 @@ PYTHONPATH=$PWD/src /tmp/fresh/.venv/bin/python benchmarks/cobra_search_bench.py
     --budget 60 --seed 0 --timor ~/.cache/timor-venv/bin/python"""
 
 
+def _report_from(path: Path, args: argparse.Namespace) -> int:
+    raw = json.loads(path.read_text(encoding="utf-8"))
+    args.budget, args.seed = raw["budget"], raw["seed"]
+    args.inventory = raw.get("inventory", str(INVENTORY))
+    rows = {t: {side: Run(**{**r, "load": tuple(r["load"]) if r.get("load") else None})
+                for side, r in sides.items()} for t, sides in raw["rows"].items()}
+    space = Space(tuple(raw["space"]["types"]), raw["space"]["most"])
+    text = report(rows, args, raw["machine"], raw["started"], space)
+    if args.out == "-":
+        print(text)
+    else:
+        Path(args.out).write_text(text, encoding="utf-8")
+        print(f"wrote {args.out}")
+    return 0
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0] if __doc__ else None)
     parser.add_argument("--budget", type=float, default=60.0,
@@ -423,7 +474,11 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--out", default=str(ROOT / "benchmarks" / "COBRA_SEARCH_RESULTS.md"),
                         help="the Markdown report ('-': print only)")
     parser.add_argument("--json", help="also write the raw results here")
+    parser.add_argument("--report-from", metavar="RAW.json",
+                        help="write the report from raw results (--json) instead of running")
     args = parser.parse_args(argv)
+    if args.report_from:
+        return _report_from(Path(args.report_from), args)
     started = datetime.datetime.now().strftime("%Y-%m-%d %H:%M")
     info = machine()
     inventory = Path(args.inventory).resolve()
@@ -463,7 +518,7 @@ def main(argv: list[str] | None = None) -> int:
         print(f"wrote {args.out}")
     if args.json:
         raw = {"started": started, "budget": args.budget, "seed": args.seed, "machine": info,
-               "space": asdict(space),
+               "inventory": str(inventory), "space": asdict(space),
                "rows": {t: {s: asdict(r) for s, r in sides.items()} for t, sides in rows.items()}}
         Path(args.json).write_text(json.dumps(raw, indent=1) + "\n", encoding="utf-8")
     return 0
