@@ -365,10 +365,10 @@ def report(rows: dict[str, dict[str, Run]], args: argparse.Namespace, info: dict
     if any(r.status != "not run" for r in timor_runs):
         lines.append(f"**Timor**: {_share(timor_runs, args.budget)}.")
     if all(r.status != "not run" for r in acdm_runs):
-        lines.append(f"**acdm**: {_share(acdm_runs, args.budget)}.")
+        lines += ["", f"**acdm**: {_share(acdm_runs, args.budget)}."]
     else:
-        lines.append("**acdm: not run.** " + next(r.note for r in acdm_runs
-                                                  if r.status == "not run"))
+        lines += ["", "**acdm: not run.** " + next(r.note for r in acdm_runs
+                                                   if r.status == "not run")]
     both = [t for t in tasks if rows[t]["timor"].solved and rows[t]["acdm"].solved]
     if both:
         lines += ["", "Solved by both (cycle time): " + ", ".join(
@@ -432,15 +432,18 @@ OMPL paths checked continuously against collisions, TOPP-RA timing within the jo
 limits), judged by acdm's own judge, until the time limit; writes the valid solution of
 lowest cost. Its verdict is not used here: Timor judges the file."""
 
-RERUN = """cd /work/wt-h-bench   # or any checkout of acdm
-PYTHONPATH=$PWD/src /tmp/fresh/.venv/bin/python benchmarks/cobra_search_bench.py \\
-    --budget 60 --seed 0 --timor ~/.cache/timor-venv/bin/python"""
+RERUN = """# from a checkout of acdm, in acdm's environment (Timor in its own venv); about
+# 35 min with --timor-full (--budget S per task and side, --tasks to pick some)
+PYTHONPATH=$PWD/src python benchmarks/cobra_search_bench.py --budget 60 --seed 0 \\
+    --timor-full --timor ~/.cache/timor-venv/bin/python --json raw.json
+# the report again from raw.json (wording changes, no rerun):
+PYTHONPATH=$PWD/src python benchmarks/cobra_search_bench.py --report-from raw.json"""
 
 
 def _report_from(path: Path, args: argparse.Namespace) -> int:
     raw = json.loads(path.read_text(encoding="utf-8"))
     args.budget, args.seed = raw["budget"], raw["seed"]
-    args.inventory = raw.get("inventory", str(INVENTORY))
+    args.inventory = str(ROOT / raw.get("inventory", str(INVENTORY)))
     rows = {t: {side: Run(**{**r, "load": tuple(r["load"]) if r.get("load") else None})
                 for side, r in sides.items()} for t, sides in raw["rows"].items()}
     space = Space(tuple(raw["space"]["types"]), raw["space"]["most"])
@@ -518,7 +521,9 @@ def main(argv: list[str] | None = None) -> int:
         print(f"wrote {args.out}")
     if args.json:
         raw = {"started": started, "budget": args.budget, "seed": args.seed, "machine": info,
-               "inventory": str(inventory), "space": asdict(space),
+               "inventory": (str(inventory.relative_to(ROOT))
+                             if inventory.is_relative_to(ROOT) else str(inventory)),
+               "space": asdict(space),
                "rows": {t: {s: asdict(r) for s, r in sides.items()} for t, sides in rows.items()}}
         Path(args.json).write_text(json.dumps(raw, indent=1) + "\n", encoding="utf-8")
     return 0
