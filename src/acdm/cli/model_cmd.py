@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import argparse
 from pathlib import Path
+from typing import TYPE_CHECKING, Any
 
 from acdm.cli.closed_chain import open_mobility, run_model
 from acdm.cli.common import EXIT_OK, Output, add_progress_option, show_progress
@@ -15,6 +16,10 @@ from acdm.cli.robot_args import add_robot_argument, load_robot
 from acdm.report import model_data, model_report
 from acdm.report.model_report import model_report_parts
 from acdm.robots.closed import ParallelRobot
+
+if TYPE_CHECKING:
+    from acdm.ik.closed.structure import ChainStructure
+    from acdm.robots.serial import Robot
 
 
 def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser],
@@ -41,20 +46,39 @@ def run(args: argparse.Namespace, out: Output) -> int:
     if isinstance(robot, ParallelRobot):  # closed chains: acdm.cli.closed_chain
         return run_model(robot, args, out)
     mobility, mobility_text = open_mobility(robot)
+    structures = _ik_structures(robot)
     progress = show_progress(args, out)
     if out.format == "json":
         for ee in range(len(robot.end_effectors)):  # T first, with the progress bar
             robot.symbolic(end_effector=ee if len(robot.end_effectors) > 1 else None
                            ).factored(progress=progress)
-        out.emit({**model_data(robot, expanded=args.expanded), "mobility": mobility},
+        out.emit({**model_data(robot, expanded=args.expanded), "mobility": mobility,
+                  "ik_structure": {name: _structure_data(s) for name, s in structures}},
                  lambda: "")
     else:
         for part in model_report_parts(robot, expanded=args.expanded, progress=progress):
             out.stdout.write(part)
             out.stdout.flush()
         out.stdout.write("\n" + mobility_text.rstrip("\n") + "\n")
+        for name, structure in structures:
+            lead = f"{name}: " if len(structures) > 1 else ""
+            out.stdout.write(f"{lead}{structure}\n")
     for fmt, target in (("markdown", args.markdown), ("latex", args.latex)):
         if target:
             Path(target).write_text(model_report(robot, fmt, expanded=args.expanded),
                                     encoding="utf-8")
     return EXIT_OK
+
+
+def _ik_structures(robot: Robot) -> list[tuple[str, ChainStructure]]:
+    """The IK structure of every end effector's chain."""
+    return [(name, robot.ik_structure(name)) for name in robot.end_effectors]
+
+
+def _structure_data(s: ChainStructure) -> dict[str, Any]:
+    """:class:`~acdm.ik.closed.structure.ChainStructure` as JSON data."""
+    return {"family": s.family, "reversed": s.reversed, "kinds": s.kinds,
+            "parallel": [list(p) for p in s.parallel],
+            "intersecting": [list(p) for p in s.intersecting],
+            "spherical_wrist": s.spherical_wrist, "spherical_shoulder": s.spherical_shoulder,
+            "exact": s.exact}

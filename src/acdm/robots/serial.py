@@ -32,6 +32,8 @@ if TYPE_CHECKING:
     from acdm.dynamics.payload import MaxPayload
     from acdm.dynamics.ratings import RatingReport
     from acdm.dynamics.speed import Profile, ToolSpeedBound
+    from acdm.ik.closed.solutions import IKSolutions
+    from acdm.ik.closed.structure import ChainStructure
     from acdm.ik.context import IKContext
     from acdm.ik.result import IKBatchResult, IKResult
     from acdm.kinematics.dh import MDHTable
@@ -398,6 +400,29 @@ class Robot(RobotBase):
             end_effector=end_effector, max_iterations=max_iterations, method=method,
             workers=workers)
         return result
+
+    def ik_structure(self, end_effector: str | int | None = None) -> ChainStructure:
+        """Which joint axes intersect or are parallel, the spherical wrist, and the
+        IK-Geo family of the chain to ``end_effector`` (exact for exact models; see
+        :mod:`acdm.ik.closed.structure`). Built once per end effector."""
+        from acdm.ik.closed.structure import chain_structure
+
+        name = self.model.branch(end_effector).name
+        key = ("structure", name)
+        found = self.ik_context.prepared.get(key)
+        if found is None:
+            found = self.ik_context.prepared[key] = chain_structure(self.model.chain(name))
+        structure: ChainStructure = found
+        return structure
+
+    def ikine_all(self, T: ArrayLike, q0: ArrayLike | None = None, *,
+                  end_effector: str | int | None = None) -> IKSolutions:
+        """Every solution of one ``(4, 4)`` target, nearest to ``q0`` first: closed
+        form for the families that have one here, else the union of numeric solves
+        (see :func:`acdm.ik.closed.every.ikine_all`)."""
+        from acdm.ik.closed.every import ikine_all
+
+        return ikine_all(self.ik_context, T, q0, end_effector=end_effector)
 
     @cached_property
     def ik_context(self) -> IKContext:

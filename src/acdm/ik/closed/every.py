@@ -1,0 +1,211 @@
+"""``ikine_all``: every solution of one target, closed form where the family has one.
+
+Flow: the chain's axes and family are derived once per end effector (cached on the
+:class:`~acdm.ik.context.IKContext`). A family with a closed form here (spherical wrist
+with 2 ∥ 3 or 1 ∩ 2; 2 ∥ 3 ∥ 4 with 5 ∩ 6; either read from the tool back) gives up
+to 8 angle sets in ``(−π, π]``; the joint ranges then act as geometry: each angle
+takes every whole-turn shift that lands in its range, and a set with an angle that
+lands in none is dropped. Every solution is checked by the compiled forward
+kinematics; ``exact`` needs every subproblem solved and the pose within ``tol`` of
+the reach. Any other chain gets the union of numeric solves from many starts
+(``method="numeric"``, ``exact`` False). Solutions come sorted by distance to ``q0``.
+"""
+
+from __future__ import annotations
+
+import itertools
+from typing import Any
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from acdm.errors import ModelError
+from acdm.ik.closed.screws import ScrewChain, screw_chain
+from acdm.ik.closed.solutions import IKSolutions
+from acdm.ik.closed.spherical import spherical_ik
+from acdm.ik.closed.structure import Family, family_of
+from acdm.ik.closed.three_parallel import three_parallel_ik
+from acdm.ik.closed.wrist import Candidate
+from acdm.ik.context import IKContext, as_context
+from acdm.ik.error import rotation_vector
+from acdm.kinematics import evaluate
+
+__all__ = ["CLOSED_FAMILIES", "EXACT_TOL", "closed_form", "ikine_all", "prepared_chain"]
+
+Array = NDArray[np.float64]
+
+EXACT_TOL = 1e-9
+"""A solution is exact when its pose is within ``EXACT_TOL`` × reach and rad."""
+
+CLOSED_FAMILIES: tuple[Family, ...] = (
+    "spherical + two parallel", "spherical + two intersecting",
+    "three parallel + two intersecting")
+"""The families solved in closed form here (the others: numeric union)."""
+
+MAX_TURN_COMBINATIONS = 4096
+"""At most this many whole-turn variants of one angle set (ranges wider than 2π)."""
+
+
+def prepared_chain(ik: IKContext, name: str) -> tuple[ScrewChain, Family, bool]:
+    """The axes of end effector ``name``'s chain, its family and whether the closed
+    form reads it from the tool back (then the axes are the reversed chain's); cached
+    on ``ik``."""
+    key = ("closed form", name)
+    found = ik.prepared.get(key)
+    if found is None:
+        s = screw_chain(ik.model.chain(name))
+        family = family_of(s)
+        reverse = False
+        if family not in CLOSED_FAMILIES and family != "not 6R":
+            back = family_of(s.reversed())
+            if back in CLOSED_FAMILIES:
+                s, family, reverse = s.reversed(), back, True
+        found = ik.prepared[key] = (s, family, reverse)
+    return found
+
+
+def closed_form(s: ScrewChain, family: Family, T: Array, free: Array) -> list[Candidate]:
+    """The closed-form angle sets of ``family`` for the target ``T`` (``[]`` for a
+    family without one here)."""
+    if family == "spherical + two parallel":
+        return spherical_ik(s, T, True, free)
+    if family == "spherical + two intersecting":
+        return spherical_ik(s, T, False, free)
+    if family == "three parallel + two intersecting":
+        return three_parallel_ik(s, T, free)
+    return []
+
+
+def _turns(q: Array, lower: Array, upper: Array, revolute: NDArray[np.bool_]
+           ) -> list[Array]:
+    """Every whole-turn shift of ``q``'s rotary angles inside the ranges."""
+    options = []
+    for v, lo, hi, r in zip(q, lower, upper, revolute, strict=True):
+        if not r:
+            options.append([v] if lo <= v <= hi else [])
+            continue
+        first = np.ceil((lo - v) / (2 * np.pi) - 1e-12)
+        last = np.floor((hi - v) / (2 * np.pi) + 1e-12)
+        values = [float(np.clip(v + 2 * np.pi * n, lo, hi))
+                  for n in np.arange(first, last + 1)]
+        options.append(values)
+    count = int(np.prod([len(o) for o in options]))
+    if count == 0:
+        return []
+    if count > MAX_TURN_COMBINATIONS:
+        raise ModelError(f"joint ranges allow {count} whole-turn variants of one solution "
+                         f"(more than {MAX_TURN_COMBINATIONS}); narrow the ranges")
+    return [np.array(c) for c in itertools.product(*options)]
+
+
+def _numeric(ik: IKContext, T: Array, name: str, starts: int, seed: int
+             ) -> tuple[Array, NDArray[np.bool_]]:
+    from acdm.ik.api import ikine_batch
+
+    b = ik.branch(name)
+    rng = np.random.default_rng(seed)
+    q0 = rng.uniform(ik.qlim[0], ik.qlim[1], (starts, ik.dof))
+    r = ikine_batch(ik, np.broadcast_to(T, (starts, 4, 4)).copy(), q0, restarts=2,
+                    seed=seed, end_effector=name, workers=1)
+    q = r.q[r.success][:, list(b.joints)]
+    return q, np.zeros(len(q), dtype=bool)
+
+
+def _unique(q: Array, exact: NDArray[np.bool_], singular: NDArray[np.bool_], tol: float
+            ) -> tuple[Array, NDArray[np.bool_], NDArray[np.bool_]]:
+    keep: list[int] = []
+    for i in np.argsort(~exact, kind="stable"):  # exact ones first
+        if all(np.max(np.abs(q[i] - q[j])) > tol for j in keep):
+            keep.append(int(i))
+    keep.sort()
+    return q[keep], exact[keep], singular[keep]
+
+
+def ikine_all(robot: IKContext | Any, T: ArrayLike, q0: ArrayLike | None = None, *,
+              end_effector: str | int | None = None, tol: float = EXACT_TOL,
+              starts: int = 64, seed: int = 0) -> IKSolutions:
+    """Every joint vector that puts the tool at pose ``T``, nearest to ``q0`` first.
+
+    Args:
+        robot: An :class:`~acdm.ik.context.IKContext`, or a robot.
+        T: ``(4, 4)`` target tool pose in the base frame (length unit).
+        q0: ``(dof,)`` joint values to sort by (Euclidean distance) and to take for a
+            free angle at a singular pose; ``None``: zeros. For a tree, the joints off
+            the branch keep ``q0``'s values.
+        end_effector: For a tree, the end effector's name or index.
+        tol: Relative tolerance of ``exact`` (position: ``tol`` × reach; rotation: rad).
+        starts: Numeric starts for a family without a closed form here.
+        seed: Seed of those starts.
+
+    Returns:
+        An :class:`~acdm.ik.closed.solutions.IKSolutions` (possibly empty).
+
+    Raises:
+        ModelError: ``T`` not a finite ``(4, 4)``, or ``q0`` of the wrong shape.
+
+    >>> import acdm
+    >>> robot = acdm.load("examples/spherical-wrist-6dof.yaml")
+    >>> T = robot.fkine([0.1, 0.2, 0.3, 0.4, 0.5, 0.6])
+    >>> s = ikine_all(robot, T)
+    >>> s.family, s.method, bool(s.exact.all()), len(s) >= 1
+    ('spherical + two parallel', 'closed form', True, True)
+    """
+    ik = as_context(robot)
+    target = np.asarray(T, dtype=np.float64)
+    if target.shape != (4, 4) or not np.all(np.isfinite(target)):
+        raise ModelError(f"T must be a finite (4, 4) pose, got shape {target.shape}")
+    full0 = np.zeros(ik.dof) if q0 is None else np.asarray(q0, dtype=np.float64)
+    if full0.shape != (ik.dof,) or not np.all(np.isfinite(full0)):
+        raise ModelError(f"q0 must be {ik.dof} finite joint values, got shape {full0.shape}")
+    b = ik.branch(end_effector)
+    joints = list(b.joints)
+    s, family, reverse = prepared_chain(ik, b.end_effector)
+    revolute = ik.revolute[joints]
+    local0 = full0[joints]
+    candidates: list[Candidate] = []
+    if family in CLOSED_FAMILIES:
+        if reverse:
+            Ti = np.asarray(np.linalg.inv(target), dtype=np.float64)
+            candidates = [(-q[::-1], e, d) for q, e, d in
+                          closed_form(s, family, Ti, -local0[::-1])]
+        else:
+            candidates = closed_form(s, family, target, local0)
+        method = "closed form"
+    else:
+        method = "numeric"
+    rows, exact, singular = [], [], []
+    if method == "closed form":
+        for q, e, d in candidates:
+            for shifted in _turns(q, b.lower, b.upper, revolute):
+                rows.append(shifted)
+                exact.append(e)
+                singular.append(d)
+        qs = np.array(rows).reshape(-1, len(joints))
+        ex = np.array(exact, dtype=bool)
+        sg = np.array(singular, dtype=bool)
+    else:
+        qs, ex = _numeric(ik, target, b.end_effector, starts, seed)
+        sg = np.zeros(len(qs), dtype=bool)
+    full = np.tile(full0, (len(qs), 1))
+    full[:, joints] = qs
+    if len(full):
+        F = evaluate.fkine(ik.model, np.ascontiguousarray(full), b.end_effector)
+        err_pos = np.linalg.norm(F[:, :3, 3] - target[:3, 3], axis=1)
+        err_rot = np.linalg.norm(
+            rotation_vector(target[None, :3, :3] @ np.swapaxes(F[:, :3, :3], 1, 2)), axis=1)
+    else:
+        err_pos = err_rot = np.zeros(0)
+    scale = b.length_scale
+    if method == "closed form":
+        ex = ex & (err_pos <= tol * scale) & (err_rot <= tol)
+    else:  # keep the solves that met the numeric tolerance, merge repeats
+        near = (err_pos <= 1e-6 * scale) & (err_rot <= 1e-6)
+        full, ex, sg, err_pos, err_rot = full[near], ex[near], sg[near], err_pos[near], \
+            err_rot[near]
+    order = np.argsort(np.linalg.norm(full - full0, axis=1), kind="stable")
+    full, ex, sg = full[order], ex[order], sg[order]
+    err_pos, err_rot = err_pos[order], err_rot[order]
+    dedupe_tol = 1e-9 if method == "closed form" else 1e-5
+    uq, uex, usg = _unique(full, ex, sg, dedupe_tol)
+    kept = [int(np.flatnonzero((full == row).all(axis=1))[0]) for row in uq]
+    return IKSolutions(uq, uex, usg, err_pos[kept], err_rot[kept], family, method, tol)

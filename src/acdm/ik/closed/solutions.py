@@ -1,0 +1,65 @@
+"""Every solution of one IK target: :class:`IKSolutions`."""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+__all__ = ["IKSolutions"]
+
+
+@dataclass(frozen=True, eq=False)
+class IKSolutions:
+    """The joint values that put the tool at one target, nearest to ``q0`` first.
+
+    Attributes:
+        q: ``(m, dof)`` solutions inside the joint ranges (rad for R, length unit for D).
+        exact: ``(m,)`` True for a solution of the equations (checked by forward
+            kinematics to :attr:`tol` of the reach); False for a least-squares
+            approximation (an unreachable target) or a numeric solve's answer.
+        singular: ``(m,)`` True where an angle was free (the wrist aligned, the wrist
+            centre over the base): that angle is ``q0``'s, and every value of it
+            (with a compensating other joint) is a solution too.
+        err_pos: ``(m,)`` position error of each solution (length unit).
+        err_rot: ``(m,)`` rotation error (rad).
+        family: The chain's IK-Geo family (:mod:`acdm.ik.closed.structure`).
+        method: ``"closed form"`` or ``"numeric"`` (the union of numeric solves from
+            many starts, for a family without a closed form here).
+        tol: The relative tolerance of :attr:`exact` (position: ``tol`` × reach).
+
+    >>> s = IKSolutions(np.zeros((1, 2)), np.array([True]), np.array([False]),
+    ...                 np.zeros(1), np.zeros(1), "not 6R", "numeric", 1e-9)
+    >>> len(s), s.count_exact
+    (1, 1)
+    """
+
+    q: NDArray[np.float64]
+    exact: NDArray[np.bool_]
+    singular: NDArray[np.bool_]
+    err_pos: NDArray[np.float64]
+    err_rot: NDArray[np.float64]
+    family: str
+    method: str
+    tol: float
+
+    def __len__(self) -> int:
+        return int(self.q.shape[0])
+
+    def __iter__(self) -> Iterator[NDArray[np.float64]]:
+        return iter(self.q)
+
+    @property
+    def count_exact(self) -> int:
+        """How many solutions are exact."""
+        return int(np.count_nonzero(self.exact))
+
+    def __str__(self) -> str:
+        rows = [f"{len(self)} IK solutions ({self.count_exact} exact; {self.family}, "
+                f"{self.method}):"]
+        for q, e, s in zip(self.q, self.exact, self.singular, strict=True):
+            flags = ("exact" if e else "approximate") + (", singular" if s else "")
+            rows.append(f"  {np.round(q, 9).tolist()} ({flags})")
+        return "\n".join(rows)
