@@ -193,3 +193,14 @@ def test_other_families_get_the_union_of_numeric_solves() -> None:
         assert np.linalg.norm(arm.robot.fkine(x)[:3, 3] - T[:3, 3]) <= 1e-6 * 2000
     with pytest.raises(Exception, match="finite"):
         ikine_all(arm.ik, np.full((4, 4), np.nan))
+
+
+def test_a_spherical_shoulder_is_solved_from_the_tool_back() -> None:
+    # axes 1, 2, 3 meet and 4 ∥ 5 (tests/ik/closed/test_structure.py's arm)
+    rows = [(0.0, 0.0, 300.0, 0.0), (1.2, 0.0, 0.0, 0.4), (-1.0, 0.0, 150.0, 0.0),
+            (0.9, 250.0, 40.0, 0.3), (0.0, 300.0, -30.0, 0.0), (1.4, 200.0, 10.0, 0.0)]
+    robot = dh_robot("shoulder", rows)
+    ik = full_range(robot)
+    rng = np.random.default_rng(8)
+    counts = [check_solutions(robot, ik, rng.uniform(-PI, PI, 6)) for _ in range(10)]
+    assert max(counts) >= 4
