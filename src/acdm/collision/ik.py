@@ -6,6 +6,9 @@ attempt starts from the caller's ``q0``. The first converged solution that is no
 collision is returned; when every attempt converges into a collision, or none
 converges, the result says so in ``reason`` (``success`` False), keeping the best
 configuration found (a converged one when there was one).
+
+For a chain with a closed form, :func:`first_free` first tries every solution
+(``Robot.ikine_all``), nearest to ``q0`` first.
 """
 
 from __future__ import annotations
@@ -16,9 +19,34 @@ from dataclasses import replace
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from acdm.ik.closed.solutions import IKSolutions
 from acdm.ik.result import IKResult
 
-__all__ = ["collision_free"]
+__all__ = ["collision_free", "first_free"]
+
+
+def first_free(solutions: IKSolutions, collides: Callable[[NDArray[np.float64]], bool],
+               tol_pos: float, tol_rot: float) -> IKResult | None:
+    """The first exact solution (nearest ``q0`` first) within the tolerances that is not
+    in collision; ``None`` when there is none.
+
+    >>> s = IKSolutions(np.array([[0.0], [1.0]]), np.array([True, True]),
+    ...                 np.array([False, False]), np.zeros(2), np.zeros(2), "not 6R",
+    ...                 "closed form", 1e-9)
+    >>> first_free(s, lambda q: bool(q[0] < 0.5), 1e-6, 1e-6).q.tolist()
+    [1.0]
+    """
+    n = len(solutions)
+    for i in range(n):
+        q = solutions.q[i]
+        ok = (solutions.exact[i] and solutions.err_pos[i] <= tol_pos
+              and solutions.err_rot[i] <= tol_rot)
+        if ok and not collides(q):
+            return IKResult(q.copy(), True, 0, 0, float(solutions.err_pos[i]),
+                            float(solutions.err_rot[i]),
+                            f"converged, collision-free (closed form: solution {i + 1} of "
+                            f"{n}, nearest to q0 first)")
+    return None
 
 
 def collision_free(solve: Callable[[ArrayLike | None, int | None], IKResult],

@@ -357,10 +357,11 @@ class Robot(RobotBase):
 
         ``tol`` is in the robot's length unit for position (the default 1e-6 is 1 nm for
         a mm robot, 1 µm for a metre robot) and rad for rotation; ``(tol_pos, tol_rot)``
-        sets them apart. With ``collision_free``, up to ``attempts`` solves from new
-        random starts until a solution is free of collisions with itself and
-        ``obstacles`` (and the robot file's); ``reason`` says when none is
-        (:mod:`acdm.collision.ik`)."""
+        sets them apart. With ``collision_free``, a chain with a closed form tries its
+        every solution first (:meth:`ikine_all`, nearest to ``q0`` first); then up to
+        ``attempts`` solves from new random starts until a solution is free of
+        collisions with itself and ``obstacles`` (and the robot file's); ``reason`` says
+        when none is (:mod:`acdm.collision.ik`)."""
         if not collision_free:  # the one-call path, arguments by position
             if mask is None:  # ikine_args' first step, one Python frame fewer
                 fast: IKResult | None = _ikine_plain(self.ik_context, T, q0, tol,
@@ -384,9 +385,22 @@ class Robot(RobotBase):
             return found
 
         from acdm.collision.ik import collision_free as free
+        from acdm.collision.ik import first_free
+        from acdm.ik.closed.every import CLOSED_FAMILIES, prepared_chain
 
         cm = self.collision_model(obstacles)
-        return free(solve, lambda q: bool(cm.collides(cm.q_array(q))[0]), q0, seed, attempts)
+
+        def collides(q: NDArray[np.float64]) -> bool:
+            return bool(cm.collides(cm.q_array(q))[0])
+
+        name = self.model.branch(end_effector).name
+        if mask is None and prepared_chain(self.ik_context, name)[1] in CLOSED_FAMILIES:
+            tp, tr = tol if isinstance(tol, tuple) else (tol, tol)
+            found = first_free(self.ikine_all(T, q0, end_effector=end_effector), collides,
+                               tp, tr)
+            if found is not None:
+                return found
+        return free(solve, collides, q0, seed, attempts)
 
     def ikine_batch(self, targets: ArrayLike, q0: ArrayLike | None = None, *,
                     mask: ArrayLike | None = None, restarts: int = 100, seed: int | None = 0,

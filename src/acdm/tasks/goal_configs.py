@@ -6,8 +6,10 @@ places it in the task's world. A configuration is kept when it lies within the j
 ranges, the tolerance accepts the tool pose ``B · fkine(q)`` (the judge's own test) and
 ``free(q)`` holds (no collision, as the caller decides). Where the tolerance leaves the
 rotation free (:func:`~acdm.tasks.targets.orientation_free`) IK solves for the position
-only. Several IK starts give several branches (elbow up and down, …), sorted by their
-joint distance to ``near``.
+only. For a full pose on a chain with a closed form (:mod:`acdm.ik.closed`) every
+solution of each aimed-at pose is a candidate (``Robot.ikine_all``: every branch, elbow
+up and down, wrist flipped); otherwise several IK starts give several branches. They
+come sorted by their joint distance to ``near``.
 """
 
 from __future__ import annotations
@@ -17,6 +19,7 @@ from collections.abc import Callable
 import numpy as np
 from numpy.typing import NDArray
 
+from acdm.ik.closed.every import CLOSED_FAMILIES, prepared_chain
 from acdm.robots.serial import Robot
 from acdm.tasks.targets import candidate_poses, orientation_free
 from acdm.tasks.tolerance import ToleratedPose
@@ -65,21 +68,44 @@ def configurations(robot: Robot, base: Array, pose: ToleratedPose, free: IsFree,
     lo, hi = np.maximum(lo, -2 * np.pi), np.minimum(hi, 2 * np.pi)
     first = np.zeros(robot.dof) if near is None else np.asarray(near, dtype=np.float64)
     found: list[Array] = []
+    closed = mask is None and prepared_chain(
+        robot.ik_context, robot.end_effectors[0])[1] in CLOSED_FAMILIES
     for T in candidate_poses(pose, rng, targets):
-        for k in range(starts):
-            q0 = first if k == 0 else rng.uniform(lo, hi)
-            result = robot.ikine(to_base @ T, q0, mask=mask, restarts=restarts,
-                                 seed=int(rng.integers(1 << 31)))
-            if not result.success:
-                continue
-            q = np.ascontiguousarray(result.q, dtype=np.float64)
-            if any(float(np.max(np.abs(q - f))) < SAME_BRANCH for f in found):
-                continue
-            if not pose.accepts(base @ robot.fkine(q, check_limits="ignore")):
-                continue
-            if free(q):
-                found.append(q)
+        before = len(found)
+        if closed:
+            every = robot.ikine_all(to_base @ T, first)
+            _keep(robot, every.q[every.exact], base, pose, free, found)
+        if len(found) == before:  # numeric starts, also where every closed-form one
+            # failed (a singular pose: its free angle may take other values)
+            _keep(robot, _numeric(robot, to_base @ T, first, mask, lo, hi, rng, starts,
+                                  restarts), base, pose, free, found)
         if len(found) >= count:
             break
     found.sort(key=lambda q: float(np.linalg.norm(q - first)))
     return found[:count]
+
+
+def _numeric(robot: Robot, T: Array, first: Array, mask: Array | None, lo: Array, hi: Array,
+             rng: np.random.Generator, starts: int, restarts: int) -> list[Array]:
+    """The solutions of numeric IK from ``first`` and ``starts − 1`` random starts."""
+    out = []
+    for k in range(starts):
+        q0 = first if k == 0 else rng.uniform(lo, hi)
+        result = robot.ikine(T, q0, mask=mask, restarts=restarts,
+                             seed=int(rng.integers(1 << 31)))
+        if result.success:
+            out.append(result.q)
+    return out
+
+
+def _keep(robot: Robot, solved: Array | list[Array], base: Array, pose: ToleratedPose,
+          free: IsFree, found: list[Array]) -> None:
+    """Append to ``found`` each of ``solved`` that is a new branch, accepted and free."""
+    for q in solved:
+        q = np.ascontiguousarray(q, dtype=np.float64)
+        if any(float(np.max(np.abs(q - f))) < SAME_BRANCH for f in found):
+            continue
+        if not pose.accepts(base @ robot.fkine(q, check_limits="ignore")):
+            continue
+        if free(q):
+            found.append(q)

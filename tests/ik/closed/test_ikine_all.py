@@ -204,3 +204,32 @@ def test_a_spherical_shoulder_is_solved_from_the_tool_back() -> None:
     rng = np.random.default_rng(8)
     counts = [check_solutions(robot, ik, rng.uniform(-PI, PI, 6)) for _ in range(10)]
     assert max(counts) >= 4
+
+
+def test_collision_free_ik_tries_every_solution_first() -> None:
+    import acdm
+    from acdm.catalog.parts import Shape, translation
+    from acdm.description.obstacles import Obstacle
+
+    robot = acdm.load("examples/improv-6dof.yaml")
+    assert isinstance(robot, Robot)
+    lo, hi = robot.qlim
+    Q = np.random.default_rng(1).uniform(lo, hi, (20, 6))
+    checked = 0
+    for q in Q:
+        T = robot.fkine(q)
+        frames = robot.fkine_all(q)
+        # a ball at the elbow of q's solution: the other branches may pass it by
+        ball = Obstacle("ball", Shape("sphere", (40.0,), translation(*frames[3][:3, 3])), "mm")
+        every = robot.ikine_all(T, q)
+        exact = every.q[every.exact]
+        hits = np.array([robot.in_collision(x, obstacles=[ball]) for x in exact])
+        if hits.all() or not hits.any():
+            continue
+        expected = exact[np.flatnonzero(~hits)[0]]  # the free one nearest to q
+        free = robot.ikine(T, q0=q, collision_free=True, obstacles=[ball])
+        assert free.success and "closed form" in free.reason
+        assert np.array_equal(free.q, expected)
+        assert not robot.in_collision(free.q, obstacles=[ball])
+        checked += 1
+    assert checked >= 3
