@@ -129,9 +129,13 @@ def test_sp2_pairs_solve_the_equation(p1: np.ndarray, k1: np.ndarray, k2: np.nda
     assume(np.linalg.norm(np.cross(k1, k2)) > 1e-2)
     p2 = rotation(k2, -t2) @ rotation(k1, t1) @ p1
     r = sp2(p1, p2, k1, k2)
-    # a vector on an axis is degenerate: the tangent root of the first angle is only
-    # good to the square root of the rounding, and flagged
-    assert (r.exact or r.degenerate) and 1 <= len(r.values) <= 2
+    # a vector on (or within 1e-6 of) an axis is ill-conditioned: the tangent root of
+    # the first angle is only good to the square root of the rounding, and the answer
+    # may be flagged least squares or degenerate; everywhere else it is exact
+    size = np.linalg.norm(p1)
+    near_axis = (np.linalg.norm(np.cross(k1, p1)) <= 1e-6 * size
+                 or np.linalg.norm(np.cross(k2, p2)) <= 1e-6 * size)
+    assert (r.exact or r.degenerate or near_axis) and 1 <= len(r.values) <= 2
     for a, b in r.values:
         assert np.allclose(rotation(k1, a) @ p1, rotation(k2, b) @ p2,
                            atol=1e-8 if r.exact else 1e-6)

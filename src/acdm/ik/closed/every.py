@@ -14,6 +14,7 @@ the reach. Any other chain gets the union of numeric solves from many starts
 from __future__ import annotations
 
 import itertools
+import math
 from typing import Any
 
 import numpy as np
@@ -78,23 +79,28 @@ def closed_form(s: ScrewChain, family: Family, T: Array, free: Array) -> list[Ca
 
 def _turns(q: Array, lower: Array, upper: Array, revolute: NDArray[np.bool_]
            ) -> list[Array]:
-    """Every whole-turn shift of ``q``'s rotary angles inside the ranges."""
-    options = []
-    for v, lo, hi, r in zip(q, lower, upper, revolute, strict=True):
+    """Every whole-turn shift of ``q``'s rotary angles inside the ranges (plain floats:
+    this runs for every solution)."""
+    options: list[list[float]] = []
+    count = 1
+    turn = 2 * math.pi
+    for v, lo, hi, r in zip(q.tolist(), lower.tolist(), upper.tolist(), revolute.tolist(),
+                            strict=True):
         if not r:
-            options.append([v] if lo <= v <= hi else [])
-            continue
-        first = np.ceil((lo - v) / (2 * np.pi) - 1e-12)
-        last = np.floor((hi - v) / (2 * np.pi) + 1e-12)
-        values = [float(np.clip(v + 2 * np.pi * n, lo, hi))
-                  for n in np.arange(first, last + 1)]
+            values = [v] if lo <= v <= hi else []
+        else:
+            first = math.ceil((lo - v) / turn - 1e-12)
+            last = math.floor((hi - v) / turn + 1e-12)
+            values = [min(max(v + turn * n, lo), hi) for n in range(first, last + 1)]
+        if not values:
+            return []
+        count *= len(values)
         options.append(values)
-    count = int(np.prod([len(o) for o in options]))
-    if count == 0:
-        return []
     if count > MAX_TURN_COMBINATIONS:
         raise ModelError(f"joint ranges allow {count} whole-turn variants of one solution "
                          f"(more than {MAX_TURN_COMBINATIONS}); narrow the ranges")
+    if count == 1:
+        return [np.array([o[0] for o in options])]
     return [np.array(c) for c in itertools.product(*options)]
 
 
@@ -111,14 +117,15 @@ def _numeric(ik: IKContext, T: Array, name: str, starts: int, seed: int
     return q, np.zeros(len(q), dtype=bool)
 
 
-def _unique(q: Array, exact: NDArray[np.bool_], singular: NDArray[np.bool_], tol: float
-            ) -> tuple[Array, NDArray[np.bool_], NDArray[np.bool_]]:
+def _unique(q: Array, exact: NDArray[np.bool_], tol: float) -> list[int]:
+    """Indices (ascending) of the rows of ``q`` kept when rows within ``tol`` (max over
+    joints) are one solution: an exact row before an approximate one, else the first."""
     keep: list[int] = []
-    for i in np.argsort(~exact, kind="stable"):  # exact ones first
-        if all(np.max(np.abs(q[i] - q[j])) > tol for j in keep):
-            keep.append(int(i))
+    for i in np.argsort(~exact, kind="stable").tolist():  # exact ones first
+        if not keep or bool(np.all(np.max(np.abs(q[keep] - q[i]), axis=1) > tol)):
+            keep.append(i)
     keep.sort()
-    return q[keep], exact[keep], singular[keep]
+    return keep
 
 
 def ikine_all(robot: IKContext | Any, T: ArrayLike, q0: ArrayLike | None = None, *,
@@ -206,6 +213,6 @@ def ikine_all(robot: IKContext | Any, T: ArrayLike, q0: ArrayLike | None = None,
     full, ex, sg = full[order], ex[order], sg[order]
     err_pos, err_rot = err_pos[order], err_rot[order]
     dedupe_tol = 1e-9 if method == "closed form" else 1e-5
-    uq, uex, usg = _unique(full, ex, sg, dedupe_tol)
-    kept = [int(np.flatnonzero((full == row).all(axis=1))[0]) for row in uq]
-    return IKSolutions(uq, uex, usg, err_pos[kept], err_rot[kept], family, method, tol)
+    kept = _unique(full, ex, dedupe_tol)
+    return IKSolutions(full[kept], ex[kept], sg[kept], err_pos[kept], err_rot[kept], family,
+                       method, tol)

@@ -15,6 +15,7 @@ subproblem solvers and IK-Geo read; it is derived once from a chain's frames.
 from __future__ import annotations
 
 import itertools
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -23,7 +24,7 @@ from numpy.typing import NDArray
 from acdm.kinematics.chain import Chain, fk_all
 from acdm.kinematics.jacobian import chain_axes
 
-__all__ = ["ScrewChain", "rotation", "screw_chain"]
+__all__ = ["ScrewChain", "cross", "norm", "rotation", "screw_chain"]
 
 Array = NDArray[np.float64]
 
@@ -87,14 +88,36 @@ class ScrewChain:
         return out
 
 
+def cross(a: Array, b: Array) -> Array:
+    """``a × b`` of two ``(3,)`` vectors (several times faster than ``np.cross`` on
+    one pair, which the subproblems call in their inner loops).
+
+    >>> cross(np.array([1.0, 0, 0]), np.array([0.0, 1, 0])).tolist()
+    [0.0, 0.0, 1.0]
+    """
+    a0, a1, a2 = a
+    b0, b1, b2 = b
+    return np.array([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0])
+
+
+def norm(a: Array) -> float:
+    """Euclidean length of a ``(3,)`` vector (``math.hypot``: no overflow, no
+    underflow of the squares).
+
+    >>> norm(np.array([3.0, 4.0, 0.0]))
+    5.0
+    """
+    return math.hypot(float(a[0]), float(a[1]), float(a[2]))
+
+
 def rotation(k: Array, theta: float) -> Array:
     """``(3, 3)`` rotation by ``theta`` (rad) about the unit vector ``k`` (Rodrigues).
 
     >>> rotation(np.array([0.0, 0.0, 1.0]), np.pi / 2).round(12).tolist()[0]
     [0.0, -1.0, 0.0]
     """
-    c, s = np.cos(theta), np.sin(theta)
-    x, y, z = k
+    c, s = math.cos(theta), math.sin(theta)
+    x, y, z = float(k[0]), float(k[1]), float(k[2])
     C = 1.0 - c
     return np.array([[c + x * x * C, x * y * C - z * s, x * z * C + y * s],
                      [y * x * C + z * s, c + y * y * C, y * z * C - x * s],

@@ -20,7 +20,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
-from acdm.ik.closed.screws import ScrewChain, rotation
+from acdm.ik.closed.screws import ScrewChain, norm, rotation
 from acdm.ik.closed.subproblems import Angles, sp1, sp2, sp3, sp4
 from acdm.ik.closed.wrist import Candidate, meeting_point, tool_point, wrist_angles
 
@@ -33,7 +33,7 @@ def _arm_intersecting(s: ScrewChain, c: Array, ct: Array, free: Array
                       ) -> list[tuple[float, float, float, bool, bool]]:
     h, o = s.axes, s.points
     r = meeting_point(h[0], o[0], h[1], o[1])
-    third = sp3(c - o[2], r - o[2], h[2], float(np.linalg.norm(ct - r)), free[2])
+    third = sp3(c - o[2], r - o[2], h[2], float(norm(ct - r)), free[2])
     out = []
     for q3 in third.values:
         c3 = o[2] + rotation(h[2], q3) @ (c - o[2])
@@ -53,7 +53,7 @@ def _arm_parallel(s: ScrewChain, c: Array, ct: Array, free: Array
     for t1 in first.values:
         y = o[0] + rotation(h[0], t1) @ (ct - o[0])
         f = o[1] + float(k @ (y - o[1])) * k
-        third = sp3(c - o[2], f - o[2], h[2], float(np.linalg.norm(y - f)), free[2])
+        third = sp3(c - o[2], f - o[2], h[2], float(norm(y - f)), free[2])
         for q3 in third.values:
             c3 = o[2] + rotation(h[2], q3) @ (c - o[2])
             second = sp1(c3 - o[1], y - o[1], h[1], free[1])

@@ -25,7 +25,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from acdm.ik.closed.screws import rotation
+from acdm.ik.closed.screws import cross, norm, rotation
 
 __all__ = ["REL_TOL", "Angles", "Pair", "sp1", "sp2", "sp3", "sp4"]
 
@@ -87,11 +87,11 @@ def sp4(h: Array, p: Array, k: Array, d: float, free: float = 0.0,
     kp = float(k @ p)
     perp = p - kp * k
     A = float(h @ perp)
-    B = float(h @ np.cross(k, p))
+    B = float(h @ cross(k, p))
     C = float(h @ k) * kp
     rho = math.hypot(A, B)
     rhs = d - C
-    scale = REL_TOL * (float(np.linalg.norm(h)) * float(np.linalg.norm(p)) + abs(d) + size)
+    scale = REL_TOL * (float(norm(h)) * float(norm(p)) + abs(d) + size)
     if rho <= scale:  # h · rot p does not depend on θ
         return Angles((_wrap(free),), abs(rhs) <= scale, True)
     phi = math.atan2(B, A)
@@ -117,12 +117,12 @@ def sp1(p1: Array, p2: Array, k: Array, free: float = 0.0) -> Angles:
     """
     a = p1 - float(k @ p1) * k
     b = p2 - float(k @ p2) * k
-    na, nb = float(np.linalg.norm(a)), float(np.linalg.norm(b))
-    scale = REL_TOL * max(float(np.linalg.norm(p1)), float(np.linalg.norm(p2)), 1e-300)
+    na, nb = float(norm(a)), float(norm(b))
+    scale = REL_TOL * max(float(norm(p1)), float(norm(p2)), 1e-300)
     ok = abs(na - nb) <= scale and abs(float(k @ p1) - float(k @ p2)) <= scale
     if na <= scale or nb <= scale:
         return Angles((_wrap(free),), ok, True)
-    theta = math.atan2(float(k @ np.cross(a, b)), float(a @ b))
+    theta = math.atan2(float(k @ cross(a, b)), float(a @ b))
     return Angles((theta,), ok)
 
 

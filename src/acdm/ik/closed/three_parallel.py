@@ -21,7 +21,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
-from acdm.ik.closed.screws import ScrewChain, rotation
+from acdm.ik.closed.screws import ScrewChain, norm, rotation
 from acdm.ik.closed.subproblems import sp1, sp3, sp4
 from acdm.ik.closed.wrist import Candidate, meeting_point, perpendicular, tool_point
 
@@ -65,7 +65,7 @@ def three_parallel_ik(s: ScrewChain, T: Array, free: Array) -> list[Candidate]:
             x4 = wt - rotation(h[0], q1) @ B @ (w - o[3])  # where o4 must be
             y = o[0] + rotation(h[0], t1) @ (x4 - o[0])
             f = o[1] + float(k @ (y - o[1])) * k
-            third = sp3(o[3] - o[2], f - o[2], k, float(np.linalg.norm(y - f)), free[2])
+            third = sp3(o[3] - o[2], f - o[2], k, float(norm(y - f)), free[2])
             for q3 in third.values:
                 p3 = o[2] + rotation(k, q3) @ (o[3] - o[2])
                 second = sp1(p3 - o[1], y - o[1], k, free[1])

@@ -14,7 +14,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
-from acdm.ik.closed.screws import rotation
+from acdm.ik.closed.screws import cross, norm, rotation
 from acdm.ik.closed.subproblems import sp1, sp2
 
 __all__ = ["Candidate", "meeting_point", "perpendicular", "tool_point", "wrist_angles"]
@@ -34,8 +34,8 @@ def perpendicular(k: Array, hint: Array) -> Array:
     """
     for v in (hint, np.array([1.0, 0.0, 0.0]), np.array([0.0, 1.0, 0.0])):
         w = v - float(k @ v) * k
-        n = float(np.linalg.norm(w))
-        if n > 0.1 * float(np.linalg.norm(v)):
+        n = float(norm(w))
+        if n > 0.1 * float(norm(v)):
             out: Array = w / n
             return out
     raise AssertionError("unreachable: x or y is ⊥ enough to any unit k")
@@ -49,8 +49,8 @@ def meeting_point(h1: Array, o1: Array, h2: Array, o2: Array) -> Array:
     ...               np.array([2.0, 5, 0])).tolist()
     [2.0, 0.0, 0.0]
     """
-    n = np.cross(h1, h2)
-    t = float(np.cross(o2 - o1, h2) @ n) / float(n @ n)
+    n = cross(h1, h2)
+    t = float(cross(o2 - o1, h2) @ n) / float(n @ n)
     out: Array = o1 + t * h1
     return out
 
