@@ -27,6 +27,17 @@ RECIPES: dict[str, tuple[tuple[int, ...], tuple[int, ...], tuple[int, ...]]] = {
 }
 
 
+H = np.pi / 2
+#: Puma 560 (Craig's modified D-H, mm) and UR10 (the UR5 layout with UR10's lengths):
+#: rows ``(alpha, a, d, theta)``.
+CLASSIC_ROWS: dict[str, list[tuple[float, float, float, float]]] = {
+    "puma-560": [(0.0, 0.0, 0.0, 0.0), (-H, 0.0, 0.0, 0.0), (0.0, 431.8, 149.09, 0.0),
+                 (-H, 20.32, 433.07, 0.0), (H, 0.0, 0.0, 0.0), (-H, 0.0, 0.0, 0.0)],
+    "ur10": [(0.0, 0.0, 127.3, 0.0), (H, 0.0, 0.0, 0.0), (0.0, -612.0, 0.0, 0.0),
+             (0.0, -572.3, 163.941, 0.0), (H, 0.0, 115.7, 0.0), (-H, 0.0, 92.2, 0.0)],
+}
+
+
 def random_rows(family: str, rng: np.random.Generator) -> list[tuple[float, float, float, float]]:
     """Six D-H rows ``(alpha, a, d, theta)`` (mm, rad) of an arm of ``family``."""
     zero_alpha, zero_a, zero_d = RECIPES[family]

@@ -15,7 +15,7 @@ from acdm.ik.closed.wrist import meeting_point
 from acdm.ik.context import IKContext
 from acdm.robot import Robot
 from tests.ik.arms import arms
-from tests.ik.closed.families import random_arm
+from tests.ik.closed.families import CLASSIC_ROWS, dh_robot, random_arm
 
 ik_geo = pytest.importorskip("ik_geo")
 PI = np.pi
@@ -73,3 +73,8 @@ def test_random_arms_agree_with_ik_geo(family: str) -> None:
 @pytest.mark.parametrize("name", ["ur5-like", "kuka-like", "abb-like", "fanuc-like"])
 def test_classic_arms_agree_with_ik_geo(name: str) -> None:
     assert compare(arms()[name].robot, 20, 1) > 40
+
+
+@pytest.mark.parametrize("name", sorted(CLASSIC_ROWS))
+def test_puma_560_and_ur10_agree_with_ik_geo(name: str) -> None:
+    assert compare(dh_robot(name, CLASSIC_ROWS[name]), 20, 2) > 60

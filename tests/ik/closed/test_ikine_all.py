@@ -15,7 +15,7 @@ from acdm.ik.closed.every import CLOSED_FAMILIES, ikine_all
 from acdm.ik.context import IKContext
 from acdm.robot import Robot
 from tests.ik.arms import arms
-from tests.ik.closed.families import dh_robot, random_arm
+from tests.ik.closed.families import CLASSIC_ROWS, dh_robot, random_arm
 
 PI = np.pi
 
@@ -66,6 +66,15 @@ def test_classic_arms(name: str) -> None:
     rng = np.random.default_rng(5)
     for _ in range(10):
         check_solutions(arm.robot, ik, rng.uniform(-PI, PI, 6))
+
+
+@pytest.mark.parametrize("name", sorted(CLASSIC_ROWS))
+def test_puma_560_and_ur10(name: str) -> None:
+    robot = dh_robot(name, CLASSIC_ROWS[name])
+    ik = full_range(robot)
+    rng = np.random.default_rng(6)
+    counts = [check_solutions(robot, ik, rng.uniform(-PI, PI, 6)) for _ in range(10)]
+    assert max(counts) == 8
 
 
 def test_the_improv_arm_and_the_wrist_written_as_a_cross() -> None:
