@@ -14,8 +14,10 @@ cluster (or in this process):
 2. **Solve** the rest, best screened first (fewest goals missed, then the shortest
    joint distance through the goals, then fewest modules), with
    :func:`acdm.tasks.solve.solve`: base pose, IK, OMPL paths, TOPP-RA timing, judged by
-   acdm's judge (Timor's verdict). Solving stops at the time limit; the valid
-   solutions are ranked by the cost.
+   acdm's judge (Timor's verdict). No candidate is started after the time limit, and an
+   attempt under way plans no further base pose after it (the one being planned
+   finishes, so a run may end a few seconds late); the valid solutions are ranked by
+   the cost.
 
 The result holds the best :class:`~acdm.tasks.solution.Solution` (write it with
 :func:`acdm.tasks.write_solution`) and a row per solved candidate.
@@ -155,8 +157,10 @@ def screen_candidate(job: TaskJob, candidate: Candidate) -> Screened:
     return Screened(candidate, best[0], best[1])
 
 
-def solve_candidate(job: TaskJob, candidate: Candidate) -> Found:
-    """Phase 2: the whole solution (:func:`acdm.tasks.solve.solve`)."""
+def solve_candidate(job: TaskJob, candidate: Candidate, deadline: float | None = None
+                    ) -> Found:
+    """Phase 2: the whole solution (:func:`acdm.tasks.solve.solve`); after ``deadline``
+    (``time.time()``) it plans no further base pose."""
     from acdm.tasks.solve import solve
 
     modules = _module_set(job.inventory)
@@ -164,7 +168,7 @@ def solve_candidate(job: TaskJob, candidate: Candidate) -> Found:
     robot = build_robot(assembly, modules)
     attempt = solve(job.task, robot, assembly, cost_function=job.cost_function,
                     seed=job.seed + candidate.index, bases=8, full=2,
-                    plan_budget=job.plan_budget)
+                    plan_budget=job.plan_budget, deadline=deadline)
     cost = None if attempt.solution is None else attempt.solution.cost
     return Found(candidate, assembly, cost, attempt.reason, attempt.seconds,
                  attempt.solution)
@@ -213,21 +217,22 @@ class _Runner:
         else:
             self.client.run(_warm, self.job, candidate)
 
-    def map(self, fn: Callable[[TaskJob, Candidate], Any], items: Iterable[Candidate],
-            bar: Any, deadline: float) -> tuple[list[Any], bool]:
-        """The results in completion order, and whether every item was done."""
+    def map(self, fn: Callable[..., Any], items: Iterable[Candidate], bar: Any,
+            deadline: float, *extra: Any) -> tuple[list[Any], bool]:
+        """The results of ``fn(job, item, *extra)`` in completion order, and whether every
+        item was done (none is started after ``deadline``, ``time.monotonic()``)."""
         out: list[Any] = []
         pending = iter(items)
         if self.client is None:
             for c in pending:
-                out.append(fn(self.job, c))
+                out.append(fn(self.job, c, *extra))
                 bar.update(1)
                 if time.monotonic() > deadline:
                     return out, next(pending, None) is None
             return out, True
         from distributed import as_completed
 
-        first = [self.client.submit(fn, self.shared, c, pure=False)
+        first = [self.client.submit(fn, self.shared, c, *extra, pure=False)
                  for _, c in zip(range(2 * self.workers), pending, strict=False)]
         running = as_completed(first)  # type: ignore[no-untyped-call]
         complete = True
@@ -241,8 +246,8 @@ class _Runner:
                 continue
             nxt = next(pending, None)
             if nxt is not None:
-                running.add(self.client.submit(fn, self.shared, nxt,  # type: ignore[no-untyped-call]
-                                               pure=False))
+                running.add(self.client.submit(  # type: ignore[no-untyped-call]
+                    fn, self.shared, nxt, *extra, pure=False))
         return out, complete
 
 
@@ -301,8 +306,9 @@ def search_task(inventory: Inventory, task: m.Task, *, cost_function: str = "cyc
             f"candidates ending in an end effector in {time.monotonic() - t0:.1f} s: "
             f"{len(ok)} reach every goal pose")
         with tqdm(total=len(ok), desc="solve", unit="design", disable=not progress) as bar:
+            left = time_limit - (time.monotonic() - t0)
             found, _ = runner.map(solve_candidate, [s.candidate for s in ok], bar,
-                                  t0 + time_limit)
+                                  t0 + time_limit, time.time() + left)
     finally:
         if client is not None:
             client.close()

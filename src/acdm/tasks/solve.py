@@ -204,7 +204,7 @@ def _plan_and_judge(task: m.Task, robot: Robot, base: Array, cost_function: str,
 
 def solve(task: m.Task, robot: Robot, assembly: Assembly, *, cost_function: str = "cyc",
           seed: int = 0, bases: int = 12, full: int = 3, plan_budget: float = 2.0,
-          progress: Progress | None = None) -> Attempt:
+          progress: Progress | None = None, deadline: float | None = None) -> Attempt:
     """A valid solution of ``task`` with ``robot`` (built from ``assembly``, metres).
 
     Args:
@@ -217,6 +217,8 @@ def solve(task: m.Task, robot: Robot, assembly: Assembly, *, cost_function: str 
         bases: Base poses scored; ``full``: how many of the best are planned and judged.
         plan_budget: Seconds OMPL may search per segment.
         progress: Called with a line of text at each step.
+        deadline: A time (``time.time()``, s) after which no further base pose is
+            planned (the valid solution found so far is returned).
     """
     t0 = time.perf_counter()
     check_supported(task)
@@ -228,7 +230,8 @@ def solve(task: m.Task, robot: Robot, assembly: Assembly, *, cost_function: str 
     last: Verdict | None = None
     reason, tried = "no base pose reaches every goal", 0
     for (missed, _), i in scored[:full]:
-        if missed and best is None and tried:
+        if (missed and best is None and tried) or (
+                deadline is not None and tried and time.time() > deadline):
             break
         base = candidates[i]
         tried += 1
