@@ -2,7 +2,10 @@
 
 from __future__ import annotations
 
+import io
 import json
+
+import pytest
 
 from tests.cli.conftest import EXAMPLES, run_cli
 
@@ -139,3 +142,22 @@ def test_help_imports_no_command_module() -> None:
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                          check=True, timeout=120).stdout
     assert out.strip() == "[]"
+
+
+def test_a_lost_cluster_is_a_failed_computation_not_bad_input(
+        monkeypatch: pytest.MonkeyPatch) -> None:
+    from distributed.comm.core import CommClosedError
+
+    import acdm.cli.parse_cmd as parse_cmd
+
+    def lost(*_: object) -> int:
+        raise CommClosedError("in <TCP (closed)>: Stream is closed")
+
+    monkeypatch.setattr(parse_cmd, "run", lost)
+    from acdm.cli.main import main
+
+    err = io.StringIO()
+    assert main(["parse", "R1 * R2"], stdout=io.StringIO(), stderr=err) == 1
+    assert "Stream is closed" in err.getvalue()
+    missing = io.StringIO()
+    assert main(["check", "no-such-file.yaml"], stdout=io.StringIO(), stderr=missing) == 2

@@ -14,7 +14,8 @@ Two forms::
 Dask cluster using every core, or on the cluster ``--scheduler`` names) and stores the
 results in the SQLite file as they arrive; ``--resume`` continues an interrupted run.
 ``show`` reads a results file. Exit codes: 0 done (some configuration is feasible),
-1 done but no configuration is feasible, 2 bad input or usage, 130 interrupted (Ctrl-C;
+1 done but no configuration is feasible (or the Dask cluster failed: a lost scheduler is
+a failed computation, not bad input), 2 bad input or usage, 130 interrupted (Ctrl-C;
 what was stored is kept).
 """
 

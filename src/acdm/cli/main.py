@@ -287,8 +287,11 @@ def main(argv: Sequence[str] | None = None, *, stdin: TextIO | None = None,
     except (OSError, UnicodeDecodeError) as error:
         if args.debug:
             raise
-        report_error(error, stderr, fmt=args.format, code=EXIT_USAGE)
-        return EXIT_USAGE
+        # a file that cannot be read is bad input (2); a Dask cluster's lost connection
+        # (distributed's CommClosedError is an OSError) is a computation that failed (1)
+        code = EXIT_FAILED if _from_cluster(error) else EXIT_USAGE
+        report_error(error, stderr, fmt=args.format, code=code)
+        return code
     except Exception as error:  # last resort: a bug in acdm, still no bare traceback
         if args.debug:
             raise
@@ -298,6 +301,11 @@ def main(argv: Sequence[str] | None = None, *, stdin: TextIO | None = None,
             stderr.write(f"acdm: internal error: {type(error).__name__}: {error}\n"
                          "run again with --debug for a traceback, and please report it\n")
         return EXIT_FAILED
+
+
+def _from_cluster(error: BaseException) -> bool:
+    """Whether ``error`` comes from Dask's distributed (or the tornado under it)."""
+    return type(error).__module__.split(".")[0] in ("distributed", "tornado")
 
 
 def entry() -> None:
