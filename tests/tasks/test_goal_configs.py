@@ -12,7 +12,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from scipy.spatial.transform import Rotation
 
-from acdm.tasks.goal_configs import SAME_BRANCH, configurations, inverse
+from acdm.kinematics.transforms import inv_transform
+from acdm.tasks.goal_configs import SAME_BRANCH, configurations
 from acdm.tasks.tolerance import Projection, ToleratedPose
 from tests.tasks.conftest import ARM, robot_for
 
@@ -106,9 +107,9 @@ def test_nothing_out_of_reach() -> None:
 @settings(max_examples=50, deadline=None)
 @given(st.lists(st.floats(-3, 3), min_size=3, max_size=3),
        st.lists(st.floats(-2, 2), min_size=3, max_size=3))
-def test_inverse(rotvec: list[float], position: list[float]) -> None:
+def test_the_base_inverse_the_goal_ik_uses(rotvec: list[float], position: list[float]) -> None:
     T = np.eye(4)
     T[:3, :3] = Rotation.from_rotvec(rotvec).as_matrix()
     T[:3, 3] = position
-    assert np.allclose(inverse(T) @ T, np.eye(4), atol=1e-12)
-    assert np.allclose(T @ inverse(T), np.eye(4), atol=1e-12)
+    assert np.allclose(inv_transform(T) @ T, np.eye(4), atol=1e-12)
+    assert np.allclose(T @ inv_transform(T), np.eye(4), atol=1e-12)

@@ -19,6 +19,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from acdm.cli.common import EXIT_OK, Output, show_progress
+from acdm.kinematics.transforms import inv_transform
 
 if TYPE_CHECKING:
     from acdm.cli.solution_load import JudgedSolution
@@ -36,13 +37,6 @@ DEFAULT_STILL_SIZE = (1000, 620)
 FOLLOW_TRIADS = 5
 
 
-def _inverse(T: Array) -> Array:
-    out = np.eye(4)
-    out[:3, :3] = T[:3, :3].T
-    out[:3, 3] = -T[:3, :3].T @ T[:3, 3]
-    return out
-
-
 def solution_world(task: Task, base: Array) -> World:
     """The task's obstacles and goal poses in the base frame of a robot at ``base``
     (4×4 world ← base, m): ``at``/``reach`` goals as triads, a ``follow`` goal's poses
@@ -51,7 +45,7 @@ def solution_world(task: Task, base: Array) -> World:
     from acdm.tasks.motion import obstacles_in_base
     from acdm.viz.world_scene import World
 
-    to_base = _inverse(base)
+    to_base = inv_transform(base)
     triads: list[tuple[str, Array]] = []
     paths: list[Array] = []
     for g in task.goals:

@@ -55,6 +55,7 @@ from acdm.kinematics.compiled import compiled_model
 from acdm.kinematics.kernels.threads import available_threads, run_chunks
 from acdm.kinematics.model import KinematicModel, length_factor
 from acdm.kinematics.shapes import ShapeModel, shape_model
+from acdm.kinematics.transforms import inv_transform
 
 __all__ = ["CONTACT_TOLERANCE_M", "MARGIN_M", "CollisionModel", "Contact", "collision_model"]
 
@@ -88,13 +89,6 @@ class Contact:
 def _rows(T: Array) -> Array:
     """``(…, 4, 4)`` → ``(…, 12)``: the top three rows."""
     return np.ascontiguousarray(T[..., :3, :].reshape(*T.shape[:-2], 12))
-
-
-def _inverse(T: Array) -> Array:
-    out = np.eye(4)
-    out[:3, :3] = T[:3, :3].T
-    out[:3, 3] = -T[:3, :3].T @ T[:3, 3]
-    return out
 
 
 def _kernel() -> Any:
@@ -145,7 +139,7 @@ class CollisionModel:
             if s.link >= 0:
                 F = np.eye(4)
                 F[:3, :] = P0[s.link].reshape(3, 4)
-                world = _inverse(F) @ world
+                world = inv_transform(F) @ world
             G.append(world)
             link.append(s.link)
         for o in extra:

@@ -20,11 +20,12 @@ import numpy as np
 from numpy.typing import NDArray
 
 from acdm.ik.closed.every import CLOSED_FAMILIES, prepared_chain
+from acdm.kinematics.transforms import inv_transform
 from acdm.robots.serial import Robot
 from acdm.tasks.targets import candidate_poses, orientation_free
 from acdm.tasks.tolerance import ToleratedPose
 
-__all__ = ["configurations", "inverse"]
+__all__ = ["configurations"]
 
 Array = NDArray[np.float64]
 IsFree = Callable[[Array], bool]
@@ -32,14 +33,6 @@ IsFree = Callable[[Array], bool]
 #: Two configurations closer than this (rad / m, max over joints) are the same branch.
 SAME_BRANCH = 1e-3
 _POSITION_ONLY = np.array([1, 1, 1, 0, 0, 0], dtype=np.float64)
-
-
-def inverse(T: Array) -> Array:
-    """The inverse of a rigid transform (4×4)."""
-    out = np.eye(4)
-    out[:3, :3] = T[:3, :3].T
-    out[:3, 3] = -T[:3, :3].T @ T[:3, 3]
-    return out
 
 
 def configurations(robot: Robot, base: Array, pose: ToleratedPose, free: IsFree,
@@ -62,7 +55,7 @@ def configurations(robot: Robot, base: Array, pose: ToleratedPose, free: IsFree,
         starts: IK starts per target (``near`` first, then random ones in range).
         restarts: The IK's own restarts per start.
     """
-    to_base = inverse(base)
+    to_base = inv_transform(base)
     mask = _POSITION_ONLY if orientation_free(pose) else None
     lo, hi = (np.asarray(v, dtype=np.float64) for v in robot.qlim)
     lo, hi = np.maximum(lo, -2 * np.pi), np.minimum(hi, 2 * np.pi)

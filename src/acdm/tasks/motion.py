@@ -17,6 +17,7 @@ from numpy.typing import ArrayLike, NDArray
 from acdm.catalog.parts import Shape, as_matrix4
 from acdm.description.obstacles import Obstacle
 from acdm.errors import TaskFileError
+from acdm.kinematics.transforms import inv_transform
 from acdm.motion.drives import drive_torques
 from acdm.robots.serial import Robot
 from acdm.tasks import model as m
@@ -24,13 +25,6 @@ from acdm.tasks import model as m
 __all__ = ["Motion", "joint_ratings", "obstacles_in_base"]
 
 Array = NDArray[np.float64]
-
-
-def _inverse(T: Array) -> Array:
-    out = np.eye(4)
-    out[:3, :3] = T[:3, :3].T
-    out[:3, 3] = -T[:3, :3].T @ T[:3, 3]
-    return out
 
 
 def joint_ratings(robot: Robot) -> dict[str, Array]:
@@ -57,7 +51,7 @@ def joint_ratings(robot: Robot) -> dict[str, Array]:
 
 def obstacles_in_base(task: m.Task, base: Array) -> tuple[Obstacle, ...]:
     """The task's collision geometries as acdm obstacles in the robot's base frame (m)."""
-    to_base = _inverse(base)
+    to_base = inv_transform(base)
     out = []
     for o in task.obstacles:
         for k, s in enumerate(o.collision):

@@ -39,6 +39,8 @@ from typing import Literal
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from acdm.kinematics.transforms import inv_transform
+
 __all__ = ["PROJECTIONS", "UNSUPPORTED_PROJECTIONS", "Projection", "ToleratedPose"]
 
 Array = NDArray[np.float64]
@@ -148,11 +150,7 @@ class ToleratedPose:
 
     def deviation(self, T: ArrayLike) -> Array:
         """``nominal⁻¹ · T`` (4×4), the deviation in the nominal pose's axes."""
-        N = self.matrix()
-        Ni = np.eye(4)
-        Ni[:3, :3] = N[:3, :3].T
-        Ni[:3, 3] = -N[:3, :3].T @ N[:3, 3]
-        return Ni @ np.asarray(T, dtype=np.float64)
+        return inv_transform(self.matrix()) @ np.asarray(T, dtype=np.float64)
 
     def values(self, T: ArrayLike) -> tuple[float, ...]:
         """Every projection of ``T``'s deviation, in the order of :attr:`projections`."""
