@@ -74,3 +74,16 @@ def brute_force(inv: Inventory) -> Iterator[Candidate]:
 
 def signature(inv: Inventory, c: Candidate) -> str:
     return mechanism_signature(build_robot(inv, c))
+
+
+def two_worker_cluster() -> Iterator[Any]:
+    """An embedded Dask cluster of two single-threaded worker processes on 127.0.0.1,
+    with acdm's worker environment (for module-scoped fixtures)."""
+    import distributed
+
+    from acdm.design.cluster import WORKER_ENV
+
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,  # type: ignore[no-untyped-call]
+                                  host="127.0.0.1", dashboard_address=None,
+                                  env=WORKER_ENV) as c:
+        yield c

@@ -18,10 +18,10 @@ import pytest
 import yaml
 
 from acdm.design.evaluate import Evaluation
-from acdm.design.runner import WORKER_ENV, run_search
+from acdm.design.runner import run_search
 from acdm.design.store import Store
 from acdm.errors import FileError
-from tests.design.helpers import SEARCH_INVENTORY, SEARCH_TASK, search_problem
+from tests.design.helpers import SEARCH_INVENTORY, SEARCH_TASK, search_problem, two_worker_cluster
 
 distributed = pytest.importorskip("distributed")
 
@@ -58,10 +58,7 @@ def reference(tmp_path_factory: pytest.TempPathFactory) -> list[Evaluation]:
 
 @pytest.fixture(scope="module")
 def cluster() -> Iterator[object]:
-    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
-                                  host="127.0.0.1", dashboard_address=None,
-                                  env=WORKER_ENV) as c:
-        yield c
+    yield from two_worker_cluster()
 
 
 def test_reference_has_feasible_and_rejected(reference: list[Evaluation]) -> None:

@@ -13,19 +13,16 @@ import pytest
 
 from acdm.design import cluster as cluster_module
 from acdm.design import runner
-from acdm.design.runner import WORKER_ENV, run_search
+from acdm.design.runner import run_search
 from acdm.design.store import Store
-from tests.design.helpers import search_problem
+from tests.design.helpers import search_problem, two_worker_cluster
 
 distributed = pytest.importorskip("distributed")
 
 
 @pytest.fixture(scope="module")
 def local_cluster() -> Iterator[Any]:
-    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
-                                  host="127.0.0.1", dashboard_address=None,
-                                  env=WORKER_ENV) as c:
-        yield c
+    yield from two_worker_cluster()
 
 
 def test_an_error_of_the_warm_up_itself_is_raised(local_cluster: Any) -> None:
