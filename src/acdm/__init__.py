@@ -10,18 +10,17 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
-from acdm.algebra.parser import parse
-
 if TYPE_CHECKING:
     import os
     from collections.abc import Mapping, Sequence
     from typing import Any
 
+    from acdm.algebra.parser import parse
     from acdm.catalog.types import Catalog
     from acdm.reconfig.api import Reconfiguration
     from acdm.robots.closed import ParallelRobot
-    from acdm.robots.dispatch import UrdfRobot
     from acdm.robots.serial import Robot
+    from acdm.robots.urdf_robot import UrdfRobot
 
 __all__ = ["ParallelRobot", "Robot", "import_urdf", "load", "load_catalog", "parse",
            "reconfiguration"]
@@ -82,8 +81,8 @@ def load_catalog(source: str | os.PathLike[str] | Mapping[str, Any], *,
 def import_urdf(source: str | os.PathLike[str], *, text: str | None = None,
                 mimic: str = "error") -> UrdfRobot:
     """Read a URDF file into an acdm robot, with the link and joint maps and the notes of
-    the import (see :func:`acdm.robots.dispatch.import_urdf`)."""
-    from acdm.robots.dispatch import import_urdf as import_robot
+    the import (see :func:`acdm.robots.urdf_robot.import_urdf`)."""
+    from acdm.robots.urdf_robot import import_urdf as import_robot
 
     return import_robot(source, text=text, mimic=mimic)
 
@@ -110,7 +109,11 @@ def reconfiguration(a: Any, b: Any, *, costs: Any = None) -> Reconfiguration:
 
 
 def __getattr__(name: str) -> Any:
-    # Lazy: ``import acdm`` stays fast; numpy, pydantic and sympy load on first use.
+    # Lazy: ``import acdm`` stays fast; lark, numpy, pydantic and sympy load on first use.
+    if name == "parse":
+        from acdm.algebra.parser import parse
+
+        return parse
     if name == "Robot":
         from acdm.robots.serial import Robot
 

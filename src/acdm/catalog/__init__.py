@@ -8,9 +8,20 @@
 
 from __future__ import annotations
 
-from acdm.catalog.builtin import builtin_catalog
-from acdm.catalog.types import Catalog, Joint, MassProperties, ModuleType, Pose
-from acdm.catalog.user import load_catalog
+from typing import TYPE_CHECKING
+
+from acdm.lazy import lazy_exports
+
+if TYPE_CHECKING:
+    from acdm.catalog.builtin import builtin_catalog
+    from acdm.catalog.types import Catalog, Joint, MassProperties, ModuleType, Pose
+    from acdm.catalog.user import load_catalog
+else:  # the names load their module on first use (acdm.lazy)
+    __getattr__, __dir__ = lazy_exports(__name__, {
+        "acdm.catalog.builtin": ["builtin_catalog"],
+        "acdm.catalog.types": ["Catalog", "Joint", "MassProperties", "ModuleType", "Pose"],
+        "acdm.catalog.user": ["load_catalog"],
+    })
 
 __all__ = [
     "Catalog",

@@ -5,7 +5,6 @@ from __future__ import annotations
 import argparse
 from typing import TYPE_CHECKING, Any
 
-from acdm.cli.closed_chain import run_fk
 from acdm.cli.common import EXIT_OK, Output
 from acdm.cli.robot_args import (
     add_collision_options,
@@ -17,7 +16,7 @@ from acdm.cli.robot_args import (
 )
 from acdm.kinematics.forward import fkine_segments
 from acdm.report.formatting import pose_text
-from acdm.robots.closed import ParallelRobot
+from acdm.robots.serial import Robot
 
 if TYPE_CHECKING:  # importing acdm.collision at run time would load its kernels
     from acdm.collision import Contact
@@ -49,7 +48,9 @@ def run(args: argparse.Namespace, out: Output) -> int:
     robot = load_robot(args)
     if args.collisions:
         robot, obstacles = collision_robot(args, robot)
-    if isinstance(robot, ParallelRobot):  # closed chains: acdm.cli.closed_chain
+    if not isinstance(robot, Robot):  # closed chains: acdm.cli.closed_chain
+        from acdm.cli.closed_chain import run_fk
+
         return run_fk(robot, args, out)
     kinds = tuple(lim.kind for lim in robot.limits)
     q = parse_q(args.q, robot.dof, degrees=args.deg, kinds=kinds)

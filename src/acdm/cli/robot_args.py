@@ -4,16 +4,19 @@ from __future__ import annotations
 
 import argparse
 import math
+from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import NDArray
 
-from acdm.description.obstacles import Obstacle
 from acdm.errors import ModelError, NotSupportedError, quote, shorten
 from acdm.exact import parse_input
-from acdm.robots.closed import ParallelRobot
 from acdm.robots.dispatch import load
 from acdm.robots.serial import Robot
+
+if TYPE_CHECKING:  # the closed-chain package loads only for a closed chain
+    from acdm.description.obstacles import Obstacle
+    from acdm.robots.closed import ParallelRobot
 
 
 def add_robot_argument(p: argparse.ArgumentParser) -> None:
@@ -31,7 +34,7 @@ def load_robot(args: argparse.Namespace) -> Robot | ParallelRobot:
     """The robot named by ``args.file``, as :func:`acdm.load` decides: a
     :class:`~acdm.robots.closed.ParallelRobot` when it closes loops; the catalogs it names
     may also be in the folders of ``--allow-path``."""
-    return load(args.file, allow_paths=getattr(args, "allow_path", None) or ())
+    return load(args.file, allow_paths=getattr(args, "allow_path", None) or (), cache=True)
 
 
 def load_serial(args: argparse.Namespace) -> Robot:
@@ -42,7 +45,7 @@ def load_serial(args: argparse.Namespace) -> Robot:
         NotSupportedError: a closed chain, naming the commands that take one.
     """
     robot = load_robot(args)
-    if isinstance(robot, ParallelRobot):
+    if not isinstance(robot, Robot):  # a ParallelRobot
         raise NotSupportedError(
             f"acdm {args.command} works on serial robots and trees; {robot.name} is a closed "
             f"chain ({robot.expression}). For closed chains use acdm model, check, fk, ik or "
@@ -85,7 +88,7 @@ def collision_robot(args: argparse.Namespace, robot: Robot | ParallelRobot
     Raises:
         NotSupportedError: a closed chain.
     """
-    if isinstance(robot, ParallelRobot):
+    if not isinstance(robot, Robot):  # a ParallelRobot
         raise NotSupportedError(
             f"collision checks work on serial robots and trees; {robot.name} is a closed "
             f"chain ({robot.expression})")

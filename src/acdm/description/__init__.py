@@ -21,18 +21,30 @@ the actuated joints and an optional nominal platform pose.
 
 from __future__ import annotations
 
-from acdm.description.bind import describe
-from acdm.description.types import (
-    ANGLE_UNITS,
-    LENGTH_UNITS,
-    Binding,
-    BranchAnchors,
-    ConeLimit,
-    DHParams,
-    Instance,
-    RobotDescription,
-    Units,
-)
+from typing import TYPE_CHECKING
+
+from acdm.lazy import lazy_exports
+
+if TYPE_CHECKING:
+    from acdm.description.bind import describe
+    from acdm.description.types import (
+        ANGLE_UNITS,
+        LENGTH_UNITS,
+        Binding,
+        BranchAnchors,
+        ConeLimit,
+        DHParams,
+        Instance,
+        RobotDescription,
+        Units,
+    )
+else:  # the names load their module on first use (acdm.lazy)
+    __getattr__, __dir__ = lazy_exports(__name__, {
+        "acdm.description.bind": ["describe"],
+        "acdm.description.types": ["ANGLE_UNITS", "Binding", "BranchAnchors", "ConeLimit",
+                                   "DHParams", "Instance", "LENGTH_UNITS", "RobotDescription",
+                                   "Units"],
+    })
 
 __all__ = ["ANGLE_UNITS", "LENGTH_UNITS", "Binding", "BranchAnchors", "ConeLimit", "DHParams",
            "Instance", "RobotDescription", "Units", "describe"]

@@ -21,14 +21,30 @@ configurations work, and which are best?
 
 from __future__ import annotations
 
-from acdm.design.enumerate import Candidate, count_space, enumerate_candidates
-from acdm.design.evaluate import Evaluation, Problem, evaluate
-from acdm.design.inventory import Inventory, load_inventory
-from acdm.design.pareto import rank
-from acdm.design.runner import RunSummary, SpaceSize, run_search
-from acdm.design.signature import mechanism_signature
-from acdm.design.store import Store
-from acdm.design.task import Task, load_task
+from typing import TYPE_CHECKING
+
+from acdm.lazy import lazy_exports
+
+if TYPE_CHECKING:
+    from acdm.design.enumerate import Candidate, count_space, enumerate_candidates
+    from acdm.design.evaluate import Evaluation, Problem, evaluate
+    from acdm.design.inventory import Inventory, load_inventory
+    from acdm.design.pareto import rank
+    from acdm.design.runner import RunSummary, SpaceSize, run_search
+    from acdm.design.signature import mechanism_signature
+    from acdm.design.store import Store
+    from acdm.design.task import Task, load_task
+else:  # the names load their module on first use (acdm.lazy)
+    __getattr__, __dir__ = lazy_exports(__name__, {
+        "acdm.design.enumerate": ["Candidate", "count_space", "enumerate_candidates"],
+        "acdm.design.evaluate": ["Evaluation", "Problem", "evaluate"],
+        "acdm.design.inventory": ["Inventory", "load_inventory"],
+        "acdm.design.pareto": ["rank"],
+        "acdm.design.runner": ["RunSummary", "SpaceSize", "run_search"],
+        "acdm.design.signature": ["mechanism_signature"],
+        "acdm.design.store": ["Store"],
+        "acdm.design.task": ["Task", "load_task"],
+    })
 
 __all__ = [
     "Candidate",

@@ -9,7 +9,17 @@ here knows what the documents mean; that is the business of the layers above.
 
 from __future__ import annotations
 
-from acdm.documents.validation import raise_validation_error
-from acdm.documents.yamlsource import Document, load_document
+from typing import TYPE_CHECKING
+
+from acdm.lazy import lazy_exports
+
+if TYPE_CHECKING:
+    from acdm.documents.validation import raise_validation_error
+    from acdm.documents.yamlsource import Document, load_document
+else:  # the names load their module on first use (acdm.lazy)
+    __getattr__, __dir__ = lazy_exports(__name__, {
+        "acdm.documents.validation": ["raise_validation_error"],
+        "acdm.documents.yamlsource": ["Document", "load_document"],
+    })
 
 __all__ = ["Document", "load_document", "raise_validation_error"]

@@ -20,14 +20,40 @@ acdm.errors.FileError: ...f.yaml: not a regular file (a FIFO); acdm reads regula
 
 from __future__ import annotations
 
+import contextlib
+import contextvars
 import errno
 import os
 import stat
+from collections.abc import Iterator
 from typing import BinaryIO
 
 from acdm.errors import FileError, quote, shorten
 
-__all__ = ["open_regular", "read_limited"]
+__all__ = ["open_regular", "read_limited", "recording_reads"]
+
+_reads: contextvars.ContextVar[list[str] | None] = contextvars.ContextVar("reads", default=None)
+
+
+@contextlib.contextmanager
+def recording_reads() -> Iterator[list[str]]:
+    """Within the block, the absolute path of every file opened by :func:`open_regular`
+    (:mod:`acdm.io.robot_cache` keeps them with a robot file's entry).
+
+    >>> import tempfile, os
+    >>> f = os.path.join(tempfile.mkdtemp(), "a.yaml")
+    >>> _ = open(f, "w").write("a: 1")
+    >>> with recording_reads() as reads:
+    ...     _ = read_limited(f, 100)
+    >>> reads == [os.path.abspath(f)]
+    True
+    """
+    reads: list[str] = []
+    token = _reads.set(reads)
+    try:
+        yield reads
+    finally:
+        _reads.reset(token)
 
 _KINDS = ((stat.S_ISFIFO, "a FIFO"), (stat.S_ISCHR, "a character device"),
           (stat.S_ISBLK, "a block device"), (stat.S_ISSOCK, "a socket"))
@@ -70,6 +96,9 @@ def open_regular(path: str | os.PathLike[str], *, error: type[FileError] = FileE
         raise error(f"not a regular file ({_kind(mode)}); acdm reads regular files only",
                     path=where)
     os.set_blocking(fd, True)
+    reads = _reads.get()
+    if reads is not None:
+        reads.append(os.path.abspath(path))
     return os.fdopen(fd, "rb")
 
 

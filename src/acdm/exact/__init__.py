@@ -17,10 +17,20 @@ True
 from __future__ import annotations
 
 from fractions import Fraction  # noqa: F401 - the doctests above use it
+from typing import TYPE_CHECKING
 
-from acdm.exact.bounds import MAX_INPUT, input_problem, parse_input
-from acdm.exact.reader import MAX_LENGTH, parse_real
-from acdm.exact.real import MAX_DEPTH, Real, RealLike
+from acdm.lazy import lazy_exports
+
+if TYPE_CHECKING:
+    from acdm.exact.bounds import MAX_INPUT, input_problem, parse_input
+    from acdm.exact.reader import MAX_LENGTH, parse_real
+    from acdm.exact.real import MAX_DEPTH, Real, RealLike
+else:  # the names load their module on first use (acdm.lazy)
+    __getattr__, __dir__ = lazy_exports(__name__, {
+        "acdm.exact.bounds": ["MAX_INPUT", "input_problem", "parse_input"],
+        "acdm.exact.reader": ["MAX_LENGTH", "parse_real"],
+        "acdm.exact.real": ["MAX_DEPTH", "Real", "RealLike"],
+    })
 
 __all__ = ["MAX_DEPTH", "MAX_INPUT", "MAX_LENGTH", "Real", "RealLike", "input_problem",
            "parse_input", "parse_real"]

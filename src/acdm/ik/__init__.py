@@ -8,10 +8,22 @@
 - :mod:`acdm.ik.api`: :func:`ikine` and :func:`ikine_batch` (behind ``Robot.ikine``).
 """
 
-from acdm.ik.api import ikine, ikine_batch
-from acdm.ik.lm import DampedLeastSquares, LevenbergMarquardt
-from acdm.ik.result import IKBatchResult, IKResult
-from acdm.ik.solver import IKProblem, IKSolver
+from typing import TYPE_CHECKING
+
+from acdm.lazy import lazy_exports
+
+if TYPE_CHECKING:
+    from acdm.ik.api import ikine, ikine_batch
+    from acdm.ik.lm import DampedLeastSquares, LevenbergMarquardt
+    from acdm.ik.result import IKBatchResult, IKResult
+    from acdm.ik.solver import IKProblem, IKSolver
+else:  # the names load their module on first use (acdm.lazy)
+    __getattr__, __dir__ = lazy_exports(__name__, {
+        "acdm.ik.api": ["ikine", "ikine_batch"],
+        "acdm.ik.lm": ["DampedLeastSquares", "LevenbergMarquardt"],
+        "acdm.ik.result": ["IKBatchResult", "IKResult"],
+        "acdm.ik.solver": ["IKProblem", "IKSolver"],
+    })
 
 __all__ = [
     "DampedLeastSquares",

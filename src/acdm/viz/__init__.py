@@ -1,6 +1,16 @@
 """Pictures of motions: joint plots (PNG) and an animated stick figure (GIF)."""
 
-from acdm.viz.animation import animate
-from acdm.viz.joint_plots import plot_joints
+from typing import TYPE_CHECKING
+
+from acdm.lazy import lazy_exports
+
+if TYPE_CHECKING:
+    from acdm.viz.animation import animate
+    from acdm.viz.joint_plots import plot_joints
+else:  # the names load their module on first use (acdm.lazy)
+    __getattr__, __dir__ = lazy_exports(__name__, {
+        "acdm.viz.animation": ["animate"],
+        "acdm.viz.joint_plots": ["plot_joints"],
+    })
 
 __all__ = ["animate", "plot_joints"]

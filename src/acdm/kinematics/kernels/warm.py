@@ -13,11 +13,11 @@ What is recorded, per group, in a small JSON file under the cache directory
 (``$NUMBA_CACHE_DIR/acdm``, else ``$XDG_CACHE_HOME/acdm`` or ``~/.cache/acdm``): the
 numba cache index files its entry points were written to. The file's name carries a
 fingerprint of everything that makes numba's cache valid or stale: this installation
-of acdm (its path), the Python and numba versions, ``NUMBA_CACHE_DIR``, and the size and
-time of every kernel source file. A group counts as compiled when its record exists
-for the current fingerprint and every index file it names still exists, so a cleared
-numba cache or an edited kernel is noticed. Nothing here imports numba or a kernel
-module, except :func:`compile_group` (what the background processes run).
+of acdm (its path), the Python version, the installed numba (its package file),
+``NUMBA_CACHE_DIR``, and the size and time of every kernel source file. A group counts
+as compiled when its record exists for the current fingerprint and every index file it
+names still exists, so a cleared numba cache or an edited kernel is noticed. Nothing
+here imports numba or a kernel module, except :func:`compile_group` (what the background processes run).
 
 >>> GROUP.name, len(fingerprint())
 ('kinematics', 16)
@@ -28,6 +28,7 @@ from __future__ import annotations
 import contextlib
 import hashlib
 import importlib
+import importlib.util
 import json
 import os
 import subprocess
@@ -35,7 +36,6 @@ import sys
 import time
 from collections.abc import Sequence
 from dataclasses import dataclass
-from importlib import metadata
 from pathlib import Path
 from typing import TextIO
 
@@ -104,16 +104,26 @@ def cache_root() -> Path:
 
 def fingerprint() -> str:
     """What numba's cache validity depends on, hashed (see the module docstring)."""
-    try:
-        numba_version = metadata.version("numba")
-    except metadata.PackageNotFoundError:
-        numba_version = "-"
-    parts = [str(ROOT), sys.version, numba_version,
+    parts = [str(ROOT), sys.version, _numba_stamp(),
              os.environ.get("NUMBA_CACHE_DIR", "")]
     for path in _kernel_files():
         st = path.stat()
         parts.append(f"{path.name}:{st.st_size}:{st.st_mtime_ns}")
     return hashlib.sha256("\n".join(parts).encode()).hexdigest()[:16]
+
+
+def _numba_stamp() -> str:
+    """The installed numba, by its package file's place, size and time: another release
+    rewrites it. (``importlib.metadata.version`` would cost 30–100 ms of CPU per command,
+    the email parser it imports included.)"""
+    spec = importlib.util.find_spec("numba")
+    if spec is None or spec.origin is None:
+        return "-"
+    try:
+        st = os.stat(spec.origin)
+    except OSError:
+        return "-"
+    return f"{spec.origin}:{st.st_size}:{st.st_mtime_ns}"
 
 
 def _record(group: Group, key: str) -> Path:
