@@ -21,7 +21,7 @@ DOC = ROOT / "docs" / "architecture.md"
 #: import the packages before it in this list, never one after it). A module belongs to
 #: the longest prefix listed. Kept equal to the table in docs/architecture.md (tested).
 LAYERS: tuple[tuple[str, tuple[str, ...]], ...] = (
-    ("errors", ("acdm.errors",)),
+    ("errors", ("acdm.errors", "acdm.lazy")),
     ("numbers", ("acdm.exact",)),
     ("language", ("acdm.algebra",)),
     ("documents", ("acdm.documents",)),

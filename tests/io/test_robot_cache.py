@@ -87,7 +87,7 @@ def test_a_missing_catalog_is_the_readers_error_not_a_stale_entry(cache: Path,
                                                                   robot: Path) -> None:
     cached_description(str(robot))
     (robot.parent / "parts.yaml").unlink()
-    with pytest.raises(RobotFileError, match="parts.yaml"):
+    with pytest.raises(RobotFileError, match=r"parts\.yaml"):
         cached_description(str(robot))
 
 

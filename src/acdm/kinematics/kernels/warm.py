@@ -17,7 +17,8 @@ of acdm (its path), the Python version, the installed numba (its package file),
 ``NUMBA_CACHE_DIR``, and the size and time of every kernel source file. A group counts
 as compiled when its record exists for the current fingerprint and every index file it
 names still exists, so a cleared numba cache or an edited kernel is noticed. Nothing
-here imports numba or a kernel module, except :func:`compile_group` (what the background processes run).
+here imports numba or a kernel module, except :func:`compile_group` (what the
+background processes run).
 
 >>> GROUP.name, len(fingerprint())
 ('kinematics', 16)
