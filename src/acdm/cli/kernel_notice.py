@@ -1,6 +1,6 @@
 """Before a command runs: the compiled kernels if they are built, else the numpy ones.
 
-Compiling acdm's numba kernels takes about 20 s of CPU (:mod:`acdm.kinematics.kernels.warm`,
+Compiling acdm's numba kernels takes about 150 s of CPU (:mod:`acdm.kinematics.kernels.warm`,
 three groups compiled in parallel processes). Nothing is compiled behind the user's back
 and nothing is left running after a command: until the kernels are built, a command says
 so in one line on standard error and answers with the numpy kernels (the same results;

@@ -20,4 +20,4 @@ from acdm.kinematics.kernels.warm import Group
 __all__ = ["GROUP"]
 
 #: The IK kernels, compiled together (:mod:`acdm.kinematics.kernels.warm`).
-GROUP = Group("ik", ("acdm.ik.kernels.lm_kernel", "acdm.ik.kernels.pose_kernel"), 15.0)
+GROUP = Group("ik", ("acdm.ik.kernels.lm_kernel", "acdm.ik.kernels.pose_kernel"), 35.0)

@@ -2,12 +2,13 @@
 
 numba compiles a kernel the first time its module is imported after installing acdm
 (``cache=True``, see :mod:`acdm.kinematics.kernels.jit`) and loads it from its cache
-later: about 20 s of compiling for all of acdm's kernels, about 1 s of loading. This
-module keeps track of which *groups* of kernel modules (a layer's kernels: the
-kinematics group here, the IK group in :mod:`acdm.ik.kernels`, the collision group
-in :mod:`acdm.collision.kernel_group`) are compiled, and
-compiles groups in processes of their own, one per group, in parallel (``acdm warm-up``
-waits for them, or leaves them at work with ``--background``; :mod:`acdm.cli.kernel_notice`).
+later: about 150 s of CPU compiling all of acdm's kernels (measured at load 12:
+kinematics 7 s, IK 60 s, collision 86 s), about 1 s of loading. This module keeps
+track of which *groups* of kernel modules (a layer's kernels: the kinematics group
+here, the IK group in :mod:`acdm.ik.kernels`, the collision group in
+:mod:`acdm.collision.kernel_group`) are compiled, and compiles groups in processes of
+their own, one per group, in parallel (``acdm warm-up`` waits for them, or leaves them
+at work with ``--background``; :mod:`acdm.cli.kernel_notice`).
 
 What is recorded, per group, in a small JSON file under the cache directory
 (``$NUMBA_CACHE_DIR/acdm``, else ``$XDG_CACHE_HOME/acdm`` or ``~/.cache/acdm``): the
