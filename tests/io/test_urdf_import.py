@@ -82,19 +82,23 @@ def test_urdf_to_acdm_to_urdf_round_trip() -> None:
     path = _ur5()
     result = import_urdf(path)
     robot = Robot(result.description)
-    # world, base_link, then base_link carries the arm and a fixed frame: a tree
-    text = str(robot.expression)
-    assert text.startswith("L⁰ · L¹ · (") and "R² · R³ · R⁴" in text
+    # world, base_link, the arm and ee_link; the ROS-Industrial frames base (beside the
+    # arm on base_link) and tool0 (beside ee_link) are frames: a serial chain
+    assert str(robot.expression) == "L⁰ · L¹ · R² · R³ · R⁴ · R⁵ · R⁶ · R⁷ · L⁸"
+    assert {f.name for f in result.frames} == {"base", "tool0"}
     again = pin.buildModelFromXML(robot.to_urdf())
     original = pin.buildModelFromUrdf(str(path))
+    assert list(again.names) == list(original.names)  # the URDF's joint names, in order
     d0, d1 = original.createData(), again.createData()
+    bodies = [f.name for f in original.frames if f.type == pin.BODY]
+    assert sorted(bodies) == sorted(f.name for f in again.frames if f.type == pin.BODY)
     for q in random_q(robot, 200, seed=6):
-        pin.framesForwardKinematics(original, d0, _pin_q(original, [result.joints[j] for j in
-                                                                    robot.joint_names], q))
-        pin.framesForwardKinematics(again, d1, _pin_q(again, list(robot.joint_names), q))
-        for inst, link in result.links.items():
+        qp = _pin_q(original, [result.joints[j] for j in robot.joint_names], q)
+        pin.framesForwardKinematics(original, d0, qp)
+        pin.framesForwardKinematics(again, d1, qp)
+        for link in bodies:
             a = d0.oMf[original.getFrameId(link, pin.BODY)].homogeneous
-            b = d1.oMf[again.getFrameId(f"{inst}_link", pin.BODY)].homogeneous
+            b = d1.oMf[again.getFrameId(link, pin.BODY)].homogeneous
             assert np.abs(a - b).max() <= 1e-12
     masses = {original.names[i]: original.inertias[i].mass for i in range(1, original.njoints)}
     assert masses["shoulder_pan_joint"] == pytest.approx(3.7)

@@ -1,7 +1,9 @@
 """``acdm import SOURCE -o OUT``: URDF files and D-H tables become acdm robot files.
 
-- ``acdm import robot.urdf -o out/``: writes ``out/<name>.yaml`` (robot) and
-  ``out/<name>-catalog.yaml`` (one explicit-geometry module type per URDF link).
+- ``acdm import robot.urdf -o out/ [--package-path DIR]``: writes ``out/<name>.yaml``
+  (robot, with the URDF's joint and link names and frames) and
+  ``out/<name>-catalog.yaml`` (one explicit-geometry module type per URDF link), and
+  copies the meshes it keeps into ``out/meshes/``.
 - ``acdm import table.csv --convention standard|modified -o robot.yaml``: a D-H table
   (CSV or YAML) becomes a robot file with explicit modified D-H parameters.
 """
@@ -35,6 +37,9 @@ def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser],
     p.add_argument("--name", help="robot name (default: from the file)")
     p.add_argument("--mimic", choices=("error", "free"), default="error",
                    help="URDF mimic joints: refuse (default) or import as independent joints")
+    p.add_argument("--package-path", action="append", default=[], metavar="DIR",
+                   help="folder to look up a URDF's package:// meshes in (repeatable; "
+                   "searched before ROS_PACKAGE_PATH)")
     p.set_defaults(run=run)
 
 
@@ -44,7 +49,7 @@ def _urdf(args: argparse.Namespace) -> dict[str, Any]:
     from acdm.io.robot_writer import write_robot_files
     from acdm.io.urdf_import import import_urdf
 
-    result = import_urdf(args.source, mimic=args.mimic)
+    result = import_urdf(args.source, mimic=args.mimic, package_paths=args.package_path)
     description = result.description
     if args.name:
         description = replace(description, name=args.name)
@@ -58,6 +63,11 @@ def _urdf(args: argparse.Namespace) -> dict[str, Any]:
                                                "catalog": str(files.catalog)},
             "instances": {inst: {"urdf_joint": result.joints[inst], "urdf_link": link}
                           for inst, link in result.links.items()},
+            "frames": {f.name: {"parent": f.parent, "urdf_joint": f.joint}
+                       for f in result.frames},
+            "meshes": [str(m) for m in files.meshes],
+            "dropped": [{"urdf_link": d.link, "use": d.role, "file": d.what, "reason": d.reason}
+                        for d in result.dropped],
             "notes": [*result.notes, *files.notes]}
 
 
@@ -94,6 +104,9 @@ def run(args: argparse.Namespace, out: Output) -> int:
     def text() -> str:
         lines = [f"{data['robot']}: {data['expression']} ({data['dof']} DOF)"]
         lines += [f"wrote {kind}: {path}" for kind, path in data["files"].items()]
+        if data.get("meshes"):
+            lines.append(f"copied {len(data['meshes'])} mesh file(s) into "
+                         f"{Path(data['meshes'][0]).parent}")
         lines += [f"note: {n}" for n in data["notes"]]
         return "\n".join(lines)
 

@@ -22,6 +22,7 @@ the actuated joints and an optional nominal platform pose.
 from __future__ import annotations
 
 from acdm.description.bind import describe
+from acdm.description.names import NamedFrame, PartNames
 from acdm.description.types import (
     ANGLE_UNITS,
     LENGTH_UNITS,
@@ -35,4 +36,4 @@ from acdm.description.types import (
 )
 
 __all__ = ["ANGLE_UNITS", "LENGTH_UNITS", "Binding", "BranchAnchors", "ConeLimit", "DHParams",
-           "Instance", "RobotDescription", "Units", "describe"]
+           "Instance", "NamedFrame", "PartNames", "RobotDescription", "Units", "describe"]

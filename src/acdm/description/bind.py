@@ -6,12 +6,13 @@ from __future__ import annotations
 
 import math
 import warnings
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 
 from acdm.algebra.ast import Cross, Expr, Kind, Parallel, Serial, Term, iter_nodes
 from acdm.catalog.types import Catalog, ModuleType, Pose
 from acdm.description.closed_chain import check_closed_chain
 from acdm.description.joins import check_joins
+from acdm.description.names import NamedFrame, PartNames, check_names
 from acdm.description.obstacles import Obstacle
 from acdm.description.types import (
     Binding,
@@ -177,6 +178,8 @@ def describe(
     obstacles: tuple[Obstacle, ...] = (),
     platform_homes: Mapping[str, Pose] | None = None,
     path: str = "<mapping>",
+    names: Mapping[str, PartNames] | None = None,
+    frames: Sequence[NamedFrame] = (),
 ) -> RobotDescription:
     """Bind every instance of ``expression`` and check the bindings.
 
@@ -191,21 +194,22 @@ def describe(
     ``branches``, ``actuated``, ``platform_home`` and ``platform_homes`` describe a
     closed chain; they are checked by
     :func:`acdm.description.closed_chain.check_closed_chain`. A ``cone`` limit must
-    start a ``×`` group.
+    start a ``×`` group. ``names`` and ``frames`` (the exports' names, fixed frames) are
+    checked by :func:`acdm.description.names.check_names`.
     """
     terms = expression.terms()
-    names = [t.name for t in terms]
-    missing = [n for n in names if n not in bindings]
+    term_names = [t.name for t in terms]
+    missing = [n for n in term_names if n not in bindings]
     if missing:
         raise RobotFileError(
             f"instance(s) {', '.join(missing)} of the expression have no binding under "
             f"'modules'; add e.g. '{missing[0]}: {{type: ...}}'", path=path,
             key_path=("modules",))
-    unused = [n for n in bindings if n not in names]
+    unused = [n for n in bindings if n not in term_names]
     if unused:
         raise RobotFileError(
             f"binding {unused[0]!r} is not an instance of the expression "
-            f"(instances: {', '.join(names)})", path=path, key_path=("modules", unused[0]))
+            f"(instances: {', '.join(term_names)})", path=path, key_path=("modules", unused[0]))
     instances = tuple(_resolve(t, bindings[t.name], catalog, path) for t in terms)
     by_name = {inst.name: inst for inst in instances}
     for node in iter_nodes(expression):
@@ -241,6 +245,7 @@ def describe(
             key_path=("modules", multi[0]))
 
     _check_cones(expression, by_name, path)
+    check_names(names or {}, frames, {i.name: i.dof for i in instances}, path)
     anchors = dict(branches or {})
     homes = dict(platform_homes or {})
     check_closed_chain(expression, by_name, anchors, actuated, platform_home, attach, path,
@@ -252,7 +257,10 @@ def describe(
                             actuated=tuple(actuated), platform_home=platform_home,
                             obstacles=tuple(o.in_length_unit((units or Units()).length)
                                             for o in obstacles),
-                            platform_homes=tuple(sorted(homes.items())))
+                            platform_homes=tuple(sorted(homes.items())),
+                            names=tuple((n, p) for n, p in (names or {}).items()
+                                        if p != PartNames()),
+                            frames=tuple(frames))
 
 
 def _check_cones(expression: Expr, by_name: Mapping[str, Instance], path: str) -> None:

@@ -10,6 +10,7 @@ from dataclasses import dataclass, field
 
 from acdm.algebra.ast import Expr, Kind, Term
 from acdm.catalog.types import Catalog, ModuleType, Pose
+from acdm.description.names import NamedFrame, PartNames
 from acdm.description.obstacles import Obstacle
 from acdm.errors import RobotFileError
 from acdm.exact import Real
@@ -172,6 +173,10 @@ class RobotDescription:
     Closed chains add ``branches`` (leg anchors), ``actuated`` (driven joints),
     ``platform_home`` (nominal pose of the main platform) and ``platform_homes``
     (nominal poses of named platforms), see :mod:`acdm.description.closed_chain`.
+    ``names`` (instance → :class:`~acdm.description.names.PartNames`) and ``frames``
+    (:class:`~acdm.description.names.NamedFrame`) are what the URDF and MJCF exports
+    name and add (a URDF's own names, kept on import), see
+    :mod:`acdm.description.names`.
     """
 
     name: str
@@ -187,6 +192,8 @@ class RobotDescription:
     platform_home: Pose | None = None
     obstacles: tuple[Obstacle, ...] = ()
     platform_homes: tuple[tuple[str, Pose], ...] = ()
+    names: tuple[tuple[str, PartNames], ...] = ()
+    frames: tuple[NamedFrame, ...] = ()
 
     @property
     def dof(self) -> int:

@@ -34,6 +34,7 @@ How a module instance becomes a link (docs/interop.md, "Export"):
 
 from __future__ import annotations
 
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, replace
 from typing import Any
 
@@ -42,7 +43,8 @@ from numpy.typing import NDArray
 
 from acdm.catalog.parts import combine_inertias
 from acdm.catalog.types import matrix_to_rpy
-from acdm.description import Instance
+from acdm.description import Instance, NamedFrame, PartNames
+from acdm.errors import ModelError
 from acdm.kinematics.limits import JointLimit
 from acdm.kinematics.model import KinematicModel, Segment, length_factor
 from acdm.kinematics.shapes import PlacedShape, segment_bodies, shape_model
@@ -175,7 +177,9 @@ def _unit(axis: NDArray[np.float64]) -> tuple[float, float, float]:
 
 
 def export_tree(name: str, model: KinematicModel, instances: tuple[Instance, ...],
-                limits: tuple[JointLimit, ...]) -> ExportTree:
+                limits: tuple[JointLimit, ...], *,
+                names: Mapping[str, PartNames] | None = None,
+                frames: Sequence[NamedFrame] = ()) -> ExportTree:
     """The link tree of a robot (see the module docstring).
 
     Args:
@@ -183,7 +187,14 @@ def export_tree(name: str, model: KinematicModel, instances: tuple[Instance, ...
         model: Its kinematic model (trees and serial chains).
         instances: Its instances (module types give masses and shapes).
         limits: Its :class:`~acdm.kinematics.limits.JointLimit` per joint, in ``q`` order.
+        names: Joint and link names kept for instances (a URDF's own, see
+            :mod:`acdm.description.names`); the others get the derived names.
+        frames: Fixed frames, written as links on fixed joints after the instances'.
+
+    Raises:
+        ModelError: two links or two joints would get the same name.
     """
+    named = dict(names or {})
     metres = float(length_factor(model.length_unit, "m"))
     by_name = {inst.name: inst for inst in instances}
     placed: dict[int, list[PlacedShape]] = {}
@@ -212,8 +223,10 @@ def export_tree(name: str, model: KinematicModel, instances: tuple[Instance, ...
         after[index] = to_module @ _chain(rest, metres)
         kind = "fixed" if k is None else (
             "revolute" if joint_kind(seg.steps[k]) == "R" else "prismatic")
-        link = ExportLink(f"{seg.name}_link", seg.name, link_of[seg.parent], origin,
-                          kind, axis, module_type="" if mt is None else mt.name)
+        part = named.get(seg.instance, PartNames())
+        link = ExportLink(part.link or f"{seg.name}_link", part.joint or seg.name,
+                          link_of[seg.parent], origin, kind, axis,
+                          module_type="" if mt is None else mt.name)
         if seg.joint is not None:
             lim = limits[seg.joint]
             scale = 1.0 if kind == "revolute" else metres
@@ -221,9 +234,13 @@ def export_tree(name: str, model: KinematicModel, instances: tuple[Instance, ...
                            velocity=(lim.max_speed or 0.0) * scale,
                            effort=lim.peak_effort or 0.0, rated=lim.rated_effort or 0.0,
                            known=lim.known, joint_index=seg.joint)
-        links.append(link)
-        me = link_of[index] = len(links) - 1
-        shapes[me], masses[me] = [], []
+        if index == 0 and _is_root(seg, k, part, origin):
+            links[0] = replace(links[0], name=link.name, module_type=link.module_type)
+            me = link_of[index] = 0  # the robot's base frame is this named link
+        else:
+            links.append(link)
+            me = link_of[index] = len(links) - 1
+            shapes[me], masses[me] = [], []
         parent = link_of[seg.parent]
         fixed_to = (me, to_module) if k is None else (parent, mount)
         for s in placed.get(index, []):
@@ -233,15 +250,47 @@ def export_tree(name: str, model: KinematicModel, instances: tuple[Instance, ...
             masses[target].append(item)
     for i, link in enumerate(links):
         links[i] = replace(link, shapes=tuple(shapes.get(i, ())), **_inertial(masses.get(i, [])))
+    last_of = {seg.instance: index for index, seg in enumerate(model.segments)}
+    for frame in frames:
+        pose = frame.pose.as_matrix()
+        pose[:3, 3] *= metres
+        parent = link_of[last_of[frame.parent]] if frame.parent in last_of else next(
+            i for i, link in enumerate(links) if link.name == frame.parent)
+        links.append(ExportLink(frame.name, frame.joint, parent, pose))
     tools = []
     tool = _chain(model.tool, metres)
     for branch in model.branches:
         last = branch.segments[-1]
+        end = after[last] @ tool
+        if named.get(model.segments[last].instance, PartNames()).link and np.array_equal(
+                end, np.eye(4)):
+            continue  # the end effector is a named link (a URDF's tool0): no tool link
         tool_name = "tool" if model.is_serial else f"tool_{branch.name}"
-        links.append(ExportLink(tool_name, f"{tool_name}_joint", link_of[last],
-                                after[last] @ tool))
+        links.append(ExportLink(tool_name, f"{tool_name}_joint", link_of[last], end))
         tools.append(tool_name)
+    _unique(links)
     return ExportTree(name=name, links=tuple(links), tools=tuple(tools))
+
+
+def _is_root(seg: Segment, k: int | None, part: PartNames, origin: NDArray[np.float64]) -> bool:
+    """Whether the first segment is the tree's root link itself: a named link at the
+    robot's base frame (a URDF's root link), not a link on a fixed joint below it."""
+    return (seg.parent is None and k is None and part.link is not None
+            and np.array_equal(origin, np.eye(4)))
+
+
+def _unique(links: list[ExportLink]) -> None:
+    """Refuse two links or two joints of one name (kept names can meet derived ones)."""
+    for what, values in (("link", [link.name for link in links]),
+                         ("joint", [link.joint for link in links[1:]])):
+        seen: set[str] = set()
+        for value in values:
+            if value in seen:
+                raise ModelError(
+                    f"two {what}s of the export would be called {value!r}: a name kept for "
+                    "one instance (robot file key 'names' or 'frames') is the name of "
+                    f"another {what}; rename one of them")
+            seen.add(value)
 
 
 def _shape(s: PlacedShape, T: NDArray[np.float64], metres: float) -> ExportShape:

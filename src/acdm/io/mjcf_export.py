@@ -43,7 +43,7 @@ from numpy.typing import NDArray
 from acdm.catalog.boxes import type_colours
 from acdm.dynamics.bodies import GRAVITY
 from acdm.errors import NotSupportedError
-from acdm.io.export_tree import ExportTree
+from acdm.io.export_tree import ExportLink, ExportTree
 from acdm.io.mesh_export import MESH_DIR, mesh_name
 from acdm.io.urdf_export import check_tree_shaped, fmt, fmts, robot_tree
 from acdm.io.xml_text import xml_text
@@ -100,6 +100,7 @@ def _bodies(world: ET.Element, tree: ExportTree, children: dict[int, list[int]],
             massless: bool) -> None:
     """The ``<body>`` elements of every link under ``world`` (an explicit stack: chains
     of any length)."""
+    _geoms(world, tree.links[0])
     stack = [(world, child) for child in reversed(children[0])]
     while stack:
         parent, index = stack.pop()
@@ -135,6 +136,13 @@ def _body(parent: ET.Element, tree: ExportTree, index: int,
         raise NotSupportedError(
             f"{link.joint} {why}: MuJoCo needs a mass and inertia for every moving body; "
             "bind it to a module type (for its mass) to export MJCF")
+    _geoms(body, link)
+    return body
+
+
+def _geoms(body: ET.Element, link: ExportLink) -> None:
+    """The link's shapes as ``<geom>`` elements of ``body`` (its body, or the world for
+    the root link: the robot's base and the first module's housing)."""
     for item in link.shapes:
         geom = ET.SubElement(body, "geom", name=f"{item.role}:{item.name}:{len(body)}",
                              type=item.kind)
@@ -158,7 +166,6 @@ def _body(parent: ET.Element, tree: ExportTree, index: int,
             geom.set("group", "1")
         if item.module_type:
             geom.set("material", item.module_type)
-    return body
 
 
 def _rigid_mass(tree: ExportTree, index: int, children: dict[int, list[int]]) -> float:

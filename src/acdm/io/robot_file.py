@@ -17,6 +17,10 @@ A robot file::
                                              # surface 3 of the module before the sum
     obstacles: [{shape: box, size: [800, 800, 20], pose: {xyz: [600, 0, -10]}}]
                                              # optional (acdm.io.obstacles), base frame
+    names: {R1: {joint: joint_a1, link: link_1}}   # optional: URDF/MJCF names on export
+    frames: {base: {parent: L0, joint: base_link-base, xyz: [0, 0, 0]}}
+                                             # optional: fixed frames, exported as links
+                                             # (acdm.description.names)
 
 A closed chain (``B · (C1 + … + Ck) · P``) adds ``actuated: [D2, ...]``,
 ``branches: {R1: {base: 3 | {xyz, rpy}, platform: 2 | {xyz, rpy}}}`` and
@@ -55,6 +59,8 @@ from acdm.description import (
     BranchAnchors,
     ConeLimit,
     DHParams,
+    NamedFrame,
+    PartNames,
     RobotDescription,
     Units,
     describe,
@@ -132,6 +138,18 @@ class _BranchSpec(_Strict):
     platform: _Anchor | None = None
 
 
+class _NamesSpec(_Strict):
+    joint: StrictStr | None = None
+    link: StrictStr | None = None
+
+
+class _FrameSpec(_Strict):
+    parent: StrictStr
+    joint: StrictStr
+    xyz: Triple = Field(default_factory=_zeros)
+    rpy: Triple = Field(default_factory=_zeros)
+
+
 class _UnitsSpec(_Strict):
     length: Literal["mm", "cm", "m"] = "mm"
     angle: Literal["rad", "deg"] = "rad"
@@ -152,6 +170,8 @@ class _RobotSpec(_Strict):
     actuated: list[StrictStr] = Field(default_factory=list)
     platform_home: _PoseSpec | dict[StrictStr, _PoseSpec] | None = None
     obstacles: list[ObstacleSpec] = Field(default_factory=list)
+    names: dict[StrictStr, _NamesSpec] = Field(default_factory=dict)
+    frames: dict[StrictStr, _FrameSpec] = Field(default_factory=dict)
 
 
 def _is_pose(value: object) -> bool:
@@ -236,6 +256,15 @@ class _Reader:
         pair, cone = self.limits(name, spec, catalog)
         return Binding(type=b.type, kind=b.kind, dh=b.dh, range=pair, cone=cone)
 
+    def frames(self, specs: Mapping[str, _FrameSpec]) -> list[NamedFrame]:
+        """``frames``: fixed frames by name, poses in the robot's units."""
+        out = []
+        for name, spec in specs.items():
+            pose = self.pose(_PoseSpec(xyz=spec.xyz, rpy=spec.rpy), ("frames", name))
+            assert pose is not None
+            out.append(NamedFrame(name=name, parent=spec.parent, joint=spec.joint, pose=pose))
+        return out
+
     def anchors(self, name: str, spec: _BranchSpec) -> BranchAnchors:
         """A leg's anchors: surface codes stay ints, poses become exact poses."""
         ends: list[Pose | int | None] = []
@@ -304,7 +333,10 @@ def load_description(source: str | os.PathLike[str] | Mapping[str, object], *,
                         branches={n: reader.anchors(n, b) for n, b in spec.branches.items()},
                         actuated=tuple(spec.actuated),
                         platform_home=home, platform_homes=homes,
-                        obstacles=obstacles, path=doc.path)
+                        obstacles=obstacles, path=doc.path,
+                        names={n: PartNames(joint=v.joint, link=v.link)
+                               for n, v in spec.names.items()},
+                        frames=reader.frames(spec.frames))
     except RobotFileError as exc:
         if exc.line is None:
             raise reader.fail(exc.message, exc.key_path) from None

@@ -7,6 +7,10 @@ value as text the safe reader parses (``pi/2``, ``1/3``). Output is deterministi
 
 from __future__ import annotations
 
+import hashlib
+import os
+import re
+import shutil
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from fractions import Fraction
@@ -18,14 +22,16 @@ import yaml
 
 from acdm.algebra.ast import Kind
 from acdm.algebra.structure import loop_structure
-from acdm.catalog.types import ModuleType, Pose
+from acdm.catalog.layout import envelope_bodies
+from acdm.catalog.types import ModuleType, Pose, matrix_to_rpy
 from acdm.description import RobotDescription
 from acdm.documents.yamlsource import MAX_BYTES, MAX_NODES, load_document
 from acdm.errors import FileError, NotSupportedError
 from acdm.exact import Real
+from acdm.io.mesh_export import MESH_DIR
 
-__all__ = ["WrittenFiles", "catalog_mapping", "dump_yaml", "exact_value", "physical_inertia",
-           "robot_mapping", "write_robot_files"]
+__all__ = ["WrittenFiles", "catalog_mapping", "dump_yaml", "exact_value", "mesh_files",
+           "physical_inertia", "robot_mapping", "write_robot_files"]
 
 
 def exact_value(value: Real | Fraction | int | float) -> float | int | str:
@@ -85,7 +91,38 @@ def _pose(pose: Pose) -> dict[str, Any]:
     return {"xyz": _vec(pose.xyz), "rpy": _vec(pose.rpy)}
 
 
-def _module(mt: ModuleType, notes: list[str]) -> dict[str, Any]:
+def _geometry(mt: ModuleType, meshes: Mapping[str, str]) -> list[dict[str, Any]]:
+    """The ``geometry:`` list of a type's bodies (``meshes``: source file → its name
+    relative to the catalog file); ``[]`` when the bodies are the envelope's boxes (what
+    the catalog reader makes of a type without ``geometry``)."""
+    if not mt.bodies or mt.bodies == envelope_bodies(mt.kind, mt.envelope):
+        return []
+    out = []
+    for body in mt.bodies:
+        for shape in dict.fromkeys((*body.visual, *body.collision)):
+            use = ("both" if shape in body.visual and shape in body.collision
+                   else "visual" if shape in body.visual else "collision")
+            M = shape.matrix()
+            item: dict[str, Any] = {"shape": shape.kind}
+            if shape.kind == "box":
+                item["size"] = list(shape.dims)
+            elif shape.kind in ("cylinder", "sphere"):
+                item["radius"] = shape.dims[0]
+                if shape.kind == "cylinder":
+                    item["length"] = shape.dims[1]
+            else:
+                assert shape.mesh is not None
+                item["file"] = meshes[shape.mesh]
+                item["scale"] = list(shape.dims)
+            item["pose"] = {"xyz": [float(v) for v in M[:3, 3]],
+                            "rpy": list(matrix_to_rpy(M[:3, :3]))}
+            item["moving"] = body.joint > 0
+            item["use"] = use
+            out.append(item)
+    return out
+
+
+def _module(mt: ModuleType, notes: list[str], meshes: Mapping[str, str]) -> dict[str, Any]:
     if mt.kind is Kind.N or mt.connectors:
         raise NotSupportedError(
             f"module type {mt.name} comes from a CoBRA module database; name that database "
@@ -126,17 +163,49 @@ def _module(mt: ModuleType, notes: list[str]) -> dict[str, Any]:
         out["voltage"] = mt.voltage_v
     if mt.interfaces:
         out["interfaces"] = list(mt.interfaces)
+    geometry = _geometry(mt, meshes)
+    if geometry:
+        out["geometry"] = geometry
     return out
 
 
 def catalog_mapping(types: Sequence[ModuleType], length_unit: str,
-                    notes: list[str] | None = None) -> dict[str, Any]:
+                    notes: list[str] | None = None,
+                    meshes: Mapping[str, str] | None = None) -> dict[str, Any]:
     """A catalog file's content for ``types`` (all in ``length_unit``); inertias a
     catalog file cannot hold are replaced by :func:`physical_inertia` and reported in
-    ``notes``."""
+    ``notes``. ``meshes``: each mesh file of the types → the name the catalog file gives
+    it (relative to its folder; default: the file's name)."""
     sink: list[str] = [] if notes is None else notes
+    names = dict(meshes or {})
+    for mt in types:
+        for mesh in mesh_files([mt]):
+            names.setdefault(mesh, os.path.basename(mesh))
     return {"units": {"length": length_unit},
-            "modules": {mt.name: _module(mt.in_length_unit(length_unit), sink) for mt in types}}
+            "modules": {mt.name: _module(mt.in_length_unit(length_unit), sink, names)
+                        for mt in types}}
+
+
+def mesh_files(types: Sequence[ModuleType]) -> list[str]:
+    """The mesh files of the types' shapes, each once, in order."""
+    return list(dict.fromkeys(s.mesh for mt in types for b in mt.bodies
+                              for s in (*b.visual, *b.collision) if s.mesh is not None))
+
+
+def _copy_meshes(types: Sequence[ModuleType], folder: Path) -> dict[str, str]:
+    """Copy the types' mesh files into ``folder/meshes`` (as they are: the same bytes
+    and format); return each source's name relative to ``folder``. Names keep the
+    file's name and add a short hash of its path (two files of one name never meet)."""
+    out = {}
+    for source in mesh_files(types):
+        stem, suffix = os.path.splitext(os.path.basename(source))
+        safe = re.sub(r"[^A-Za-z0-9_.\-]", "_", stem)
+        digest = hashlib.sha1(source.encode("utf-8")).hexdigest()[:8]
+        name = f"{MESH_DIR}/{safe}-{digest}{suffix.lower()}"
+        (folder / MESH_DIR).mkdir(parents=True, exist_ok=True)
+        shutil.copyfile(source, folder / name)
+        out[source] = name
+    return out
 
 
 def robot_mapping(description: RobotDescription, catalogs: Sequence[str] = ()) -> dict[str, Any]:
@@ -169,6 +238,12 @@ def robot_mapping(description: RobotDescription, catalogs: Sequence[str] = ()) -
     if description.attachments:
         out["attach"] = dict(description.attachments)
     out.update(_closed_chain(description))
+    if description.names:
+        out["names"] = {inst: {k: v for k, v in (("joint", p.joint), ("link", p.link))
+                               if v is not None} for inst, p in description.names}
+    if description.frames:
+        out["frames"] = {f.name: {"parent": f.parent, "joint": f.joint, **_pose(f.pose)}
+                         for f in description.frames}
     return out
 
 
@@ -216,12 +291,15 @@ class WrittenFiles:
     robot: Path
     catalog: Path
     notes: tuple[str, ...]
+    meshes: tuple[Path, ...] = ()
 
 
 def write_robot_files(description: RobotDescription, types: Sequence[ModuleType],
                       out_dir: str | Path, *, header: Sequence[str] = ()) -> WrittenFiles:
     """Write ``<name>.yaml`` (robot) and ``<name>-catalog.yaml`` (its module types) into
-    ``out_dir`` (created if needed); the robot file names the catalog relatively."""
+    ``out_dir`` (created if needed); the robot file names the catalog relatively. The
+    types' mesh files are copied into ``out_dir/meshes`` (the catalog names them
+    there: a catalog reads meshes from its own folder only)."""
     folder = Path(out_dir)
     folder.mkdir(parents=True, exist_ok=True)
     stem = "".join(c if c.isalnum() or c in "-_" else "_" for c in description.name) or "robot"
@@ -229,7 +307,8 @@ def write_robot_files(description: RobotDescription, types: Sequence[ModuleType]
     robot_file = folder / f"{stem}.yaml"
     unit = description.units.length
     notes: list[str] = []
-    catalog = catalog_mapping(types, unit, notes)
+    meshes = _copy_meshes(types, folder) if mesh_files(types) else {}
+    catalog = catalog_mapping(types, unit, notes, meshes)
     values = _values(catalog)
     if values > MAX_NODES:  # refused before the (slow) text is made
         raise NotSupportedError(
@@ -243,7 +322,8 @@ def write_robot_files(description: RobotDescription, types: Sequence[ModuleType]
         _readable(text, file, len(description.instances))
     for file, text in texts.items():
         file.write_text(text, encoding="utf-8")
-    return WrittenFiles(robot_file, catalog_file, tuple(notes))
+    return WrittenFiles(robot_file, catalog_file, tuple(notes),
+                        tuple(folder / name for name in meshes.values()))
 
 
 def _values(data: object) -> int:

@@ -71,7 +71,8 @@ def robot_tree(description: RobotDescription, model: KinematicModel | None = Non
     """The robot's :class:`~acdm.io.export_tree.ExportTree` (``model``: its kinematic
     model, built from ``description`` when not given)."""
     return export_tree(description.name, build_model(description) if model is None else model,
-                       description.instances, joint_limits(description))
+                       description.instances, joint_limits(description),
+                       names=dict(description.names), frames=description.frames)
 
 
 def _origin(parent: ET.Element, T: NDArray[np.float64]) -> None:

@@ -33,15 +33,19 @@ from __future__ import annotations
 
 import os
 import re
+from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
 
 from acdm.algebra.ast import MAX_DEPTH, Expr, Kind, Term, parallel, serial
 from acdm.catalog.types import Catalog, Joint, MassProperties, ModuleType, Pose
-from acdm.description import Binding, RobotDescription, Units, describe
+from acdm.description import Binding, NamedFrame, PartNames, RobotDescription, Units, describe
 from acdm.errors import ModelError, NestingDepthError, NotSupportedError, UrdfError, quote
 from acdm.exact import Real
+from acdm.io.ros_packages import MeshFinder, package_roots
+from acdm.io.urdf_frames import frame_joints
 from acdm.io.urdf_read import UrdfJoint, UrdfLink, UrdfModel, read_urdf
+from acdm.io.urdf_shapes import Dropped, dropped_notes, link_bodies
 
 __all__ = ["DEFAULT_SIZE_M", "MASSLESS_KG", "UNRATED", "UrdfImport", "import_urdf",
            "urdf_to_robot"]
@@ -68,6 +72,9 @@ class UrdfImport:
         links: Instance name → URDF link name.
         joints: Instance name → URDF joint name (``""`` for the root ``L0``).
         notes: What was filled in or changed, one sentence each.
+        frames: The URDF links taken as frames (also in ``description.frames``).
+        meshes: The mesh files kept (absolute paths).
+        dropped: The shapes that could not be kept, with the reason (also in ``notes``).
     """
 
     description: RobotDescription
@@ -75,6 +82,9 @@ class UrdfImport:
     links: dict[str, str]
     joints: dict[str, str]
     notes: tuple[str, ...]
+    frames: tuple[NamedFrame, ...] = ()
+    meshes: tuple[str, ...] = ()
+    dropped: tuple[Dropped, ...] = ()
 
     def __getattr__(self, name: str) -> Any:
         if name == "robot":  # the field of earlier versions
@@ -107,14 +117,20 @@ def _real3(values: tuple[float, ...]) -> tuple[Real, Real, Real]:
 
 
 class _Converter:
-    def __init__(self, model: UrdfModel, mimic: str) -> None:
+    def __init__(self, model: UrdfModel, mimic: str, finder: MeshFinder) -> None:
         self.model = model
         self.mimic = mimic
+        self.finder = finder
         self.links = {link.name: link for link in model.links}
+        self.frame_joints, frame_notes = frame_joints(model)
+        framed = {j.name for j in self.frame_joints}
         self.children: dict[str, list[UrdfJoint]] = {}
         for j in model.joints:
-            self.children.setdefault(j.parent, []).append(j)
-        self.notes: list[str] = []
+            if j.name not in framed:
+                self.children.setdefault(j.parent, []).append(j)
+        self.notes: list[str] = list(frame_notes)
+        self.names: dict[str, PartNames] = {}
+        self.dropped: list[Dropped] = []
         self.types: list[ModuleType] = []
         self.taken: set[str] = set()
         self.bindings: dict[str, Binding] = {}
@@ -161,6 +177,7 @@ class _Converter:
         name = term.name
         self.link_of[name] = link_name
         self.joint_of[name] = "" if via is None else via.name
+        self.names[name] = PartNames(joint=None if via is None else via.name, link=link_name)
         kids = self.children.get(link_name, [])
         if kids:
             surfaces = tuple((k + 1, Pose(_real3(j.xyz), _real3(j.rpy)))
@@ -174,7 +191,8 @@ class _Converter:
             length_unit="m", envelope=size, joint=None if via is None else self.joint(via),
             surfaces=surfaces, default_surface=1, mass=self.mass(link, size),
             description=f"URDF {what} -> link {quote(link_name)}",
-            source=f"imported from {os.path.basename(self.model.path)}")
+            source=f"imported from {os.path.basename(self.model.path)}",
+            bodies=link_bodies(link, kind is not Kind.L, self.finder, self.dropped))
         self.types.append(mt)
         self.bindings[name] = Binding(type=mt.name)
         return term, kids
@@ -232,33 +250,49 @@ class _Converter:
         return ratings[0], ratings[1]
 
 
-def urdf_to_robot(model: UrdfModel, *, mimic: str = "error") -> UrdfImport:
+def urdf_to_robot(model: UrdfModel, *, mimic: str = "error",
+                  finder: MeshFinder | None = None) -> UrdfImport:
     """Convert a read URDF into an acdm robot (see the module docstring).
 
     Args:
         model: The URDF as read by :func:`~acdm.io.urdf_read.read_urdf`.
         mimic: ``"error"`` refuses mimic joints; ``"free"`` imports each as an
             independent joint (and says so in the notes).
+        finder: Resolves mesh file names (default: relative to the URDF's path, packages
+            from ``ROS_PACKAGE_PATH``).
     """
     if mimic not in ("error", "free"):
         raise ModelError(f"mimic must be 'error' or 'free', got {quote(mimic)}")
-    conv = _Converter(model, mimic)
+    conv = _Converter(model, mimic, finder or MeshFinder(model.path, package_roots()))
     expression = conv.place(model.root)
     catalog = Catalog(tuple(conv.types))
+    instance = {link: inst for inst, link in conv.link_of.items()}
+    frames = tuple(NamedFrame(name=j.child, parent=instance.get(j.parent, j.parent),
+                              joint=j.name, pose=Pose(_real3(j.xyz), _real3(j.rpy)))
+                   for j in conv.frame_joints)
     description = describe(model.name, expression, conv.bindings, catalog,
                            units=Units(length="m", angle="rad"), attachments=conv.attach,
-                           path=model.path)
-    if not conv.notes:
-        notes: tuple[str, ...] = ()
-    else:
-        notes = tuple(dict.fromkeys(conv.notes))
+                           path=model.path, names=conv.names, frames=frames)
+    notes = tuple(dict.fromkeys([*conv.notes, *dropped_notes(conv.dropped)]))
+    meshes = tuple(dict.fromkeys(s.mesh for mt in conv.types for b in mt.bodies
+                                 for s in (*b.visual, *b.collision) if s.mesh is not None))
     return UrdfImport(description=description, catalog=catalog, links=conv.link_of,
-                      joints=conv.joint_of, notes=notes)
+                      joints=conv.joint_of, notes=notes, frames=frames, meshes=meshes,
+                      dropped=tuple(conv.dropped))
 
 
 def import_urdf(source: str | os.PathLike[str], *, text: str | None = None,
-                mimic: str = "error") -> UrdfImport:
+                mimic: str = "error",
+                package_paths: Sequence[str | os.PathLike[str]] = ()) -> UrdfImport:
     """Read a URDF file (or ``text``) and convert it to an acdm robot.
+
+    Args:
+        source: The URDF file (with ``text``: the name used in messages, and the
+            folder relative mesh paths are resolved from).
+        text: The URDF's text, instead of reading ``source``.
+        mimic: ``"error"`` or ``"free"`` (see :func:`urdf_to_robot`).
+        package_paths: Folders ``package://`` URIs are looked up in, before those of
+            ``ROS_PACKAGE_PATH`` (:mod:`acdm.io.ros_packages`).
 
     Raises:
         UrdfError: malformed or cyclic file, zero axis, a value that is not finite, a
@@ -281,5 +315,5 @@ def import_urdf(source: str | os.PathLike[str], *, text: str | None = None,
     >>> acdm.Robot(result.description).fkine([0.0])[:3, 3].tolist()
     [0.0, 0.0, 1.0]
     """
-    return urdf_to_robot(read_urdf(source, text=text), mimic=mimic)
-
+    finder = MeshFinder(source, package_roots(package_paths))
+    return urdf_to_robot(read_urdf(source, text=text), mimic=mimic, finder=finder)

@@ -1,9 +1,11 @@
 """Reading URDF files into plain data, safely and with clear errors.
 
-Only what the kinematic and mass model needs is read: links (inertial; the size of
-the first visual or collision box, cylinder or sphere) and joints (type, origin,
-parent, child, axis, limit, mimic). Everything else (meshes, materials, gazebo and
-transmission tags) is ignored. Errors are :class:`~acdm.errors.UrdfError` with the
+Only what the kinematic and mass model and the shapes need is read: links (inertial;
+every visual and collision box, cylinder, sphere and mesh with its origin; the size of
+the first box, cylinder or sphere) and joints (type, origin, parent, child, axis,
+limit, mimic). Everything else (materials, gazebo and transmission tags) is ignored;
+mesh file names are kept as written (``package://`` URIs are resolved by
+:mod:`acdm.io.ros_packages`). Errors are :class:`~acdm.errors.UrdfError` with the
 element's line and a key path such as ``joint[elbow].axis``.
 """
 
@@ -20,10 +22,32 @@ from acdm.documents.files import read_limited
 from acdm.documents.xml_safe import MAX_XML_BYTES, XmlDocument, parse_xml
 from acdm.errors import NotSupportedError, UrdfError, quote, shorten
 
-__all__ = ["UrdfJoint", "UrdfLink", "UrdfModel", "read_urdf"]
+__all__ = ["UrdfGeometry", "UrdfJoint", "UrdfLink", "UrdfModel", "read_urdf"]
 
 JOINT_TYPES = ("revolute", "continuous", "prismatic", "fixed")
 UNSUPPORTED_TYPES = ("floating", "planar")
+
+
+@dataclass(frozen=True)
+class UrdfGeometry:
+    """One ``<visual>`` or ``<collision>`` of a link.
+
+    Attributes:
+        role: ``"visual"`` or ``"collision"``.
+        kind: ``"box"``, ``"cylinder"``, ``"sphere"`` or ``"mesh"``.
+        dims: box sizes, ``(radius, length)``, ``(radius,)`` (m), or a mesh's ``scale``.
+        xyz, rpy: Its origin in the link frame (m, rad).
+        filename: A mesh's file name as written (``package://…``, a path), else ``""``.
+        line: Line of the element.
+    """
+
+    role: str
+    kind: str
+    dims: tuple[float, ...]
+    xyz: tuple[float, float, float]
+    rpy: tuple[float, float, float]
+    filename: str
+    line: int | None
 
 
 @dataclass(frozen=True)
@@ -37,6 +61,8 @@ class UrdfLink:
         inertia: ``(ixx, iyy, izz, ixy, ixz, iyz)`` about the COM in link axes, kg·m².
         size: Bounding sizes of its first box, cylinder or sphere (m), or ``None``.
         line: Line of the element.
+        shapes: Its visual and collision geometry, in file order.
+        inertial: Whether it has an ``<inertial>`` element.
     """
 
     name: str
@@ -45,6 +71,8 @@ class UrdfLink:
     inertia: tuple[float, float, float, float, float, float]
     size: tuple[float, float, float] | None
     line: int | None
+    shapes: tuple[UrdfGeometry, ...] = ()
+    inertial: bool = False
 
 
 @dataclass(frozen=True)
@@ -136,6 +164,38 @@ def _size(doc: XmlDocument, el: ET.Element, where: tuple[str, ...]
     return None
 
 
+def _shapes(doc: XmlDocument, el: ET.Element, where: tuple[str, ...]
+            ) -> tuple[UrdfGeometry, ...]:
+    out = []
+    for tag in ("visual", "collision"):
+        for k, shape in enumerate(el.findall(tag)):
+            geometry = shape.find("geometry")
+            items = [] if geometry is None else [g for g in geometry if isinstance(g.tag, str)]
+            if not items:
+                continue
+            item = items[0]
+            key = (*where, f"{tag}[{k}]", str(item.tag))
+            xyz, rpy = _origin(doc, shape.find("origin"), (*where, f"{tag}[{k}]"))
+            dims: tuple[float, ...]
+            filename = ""
+            if item.tag == "box":
+                dims = doc.numbers(item, "size", 3, key)
+            elif item.tag == "cylinder":
+                dims = (doc.number(item, "radius", key), doc.number(item, "length", key))
+            elif item.tag == "sphere":
+                dims = (doc.number(item, "radius", key),)
+            elif item.tag == "mesh":
+                filename = item.get("filename", "")
+                if not filename.strip():
+                    raise doc.fail("a <mesh> needs a filename", key, item)
+                dims = doc.numbers(item, "scale", 3, key, (1.0, 1.0, 1.0))
+            else:
+                continue  # capsule and other extensions: not URDF
+            out.append(UrdfGeometry(tag, str(item.tag), dims, (xyz[0], xyz[1], xyz[2]),
+                                    (rpy[0], rpy[1], rpy[2]), filename, doc.line(item)))
+    return tuple(out)
+
+
 def _link(doc: XmlDocument, el: ET.Element, name: str) -> UrdfLink:
     where = (f"link[{name}]",)
     inertial = el.find("inertial")
@@ -161,7 +221,8 @@ def _link(doc: XmlDocument, el: ET.Element, name: str) -> UrdfLink:
             inertia = (float(M[0, 0]), float(M[1, 1]), float(M[2, 2]), float(M[0, 1]),
                        float(M[0, 2]), float(M[1, 2]))
         com = (xyz[0], xyz[1], xyz[2])
-    return UrdfLink(name, mass, com, inertia, _size(doc, el, where), doc.line(el))
+    return UrdfLink(name, mass, com, inertia, _size(doc, el, where), doc.line(el),
+                    _shapes(doc, el, where), inertial is not None)
 
 
 def _joint(doc: XmlDocument, el: ET.Element, name: str) -> UrdfJoint:
