@@ -135,3 +135,27 @@ def test_a_robot_file_without_names_exports_the_derived_names(tmp_path: Path) ->
     links, joints = _names(acdm.load(tmp_path / "bare.yaml").to_urdf())
     assert {"base_link", "R1_link", "L4_link", "tool"} <= links and "link_1" not in links
     assert {"R1", "R2", "R3"} <= joints
+
+
+ROUNDED = """<robot name="rounded">
+  <link name="a"/><link name="b"/><link name="c"/><link name="d"/>
+  <joint name="j1" type="revolute"><parent link="a"/><child link="b"/><origin xyz="0 0 0.4"/>
+    <axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+  <joint name="j2" type="revolute"><parent link="b"/><child link="c"/>
+    <origin xyz="0.0014 0 0" rpy="1.5708 0 1.5708"/>
+    <axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+  <joint name="j3" type="revolute"><parent link="c"/><child link="d"/><origin xyz="0.455 0 0"/>
+    <axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+</robot>"""
+
+
+def test_rounded_angles_give_a_snapped_dh_table_and_a_note() -> None:
+    result = import_urdf("rounded.urdf", text=ROUNDED)
+    (note,) = [n for n in result.notes if n.startswith("derived D-H table")]
+    assert "a_1 = 5.142487145e-09 to 0" in note and "FK differs" in note
+    table = Robot(result.description).dh_table()
+    assert table.rows[1].a == 0.0 and table.notes and note.endswith(table.notes[0])
+    # the robot itself is the URDF's, unchanged: the exact table has the tiny value
+    from acdm.kinematics.dh import derive_mdh
+    exact = derive_mdh(Robot(result.description).model.chain(), "m")
+    assert exact.rows[1].a == pytest.approx(5.142487e-9, rel=1e-6)

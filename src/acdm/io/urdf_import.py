@@ -273,12 +273,31 @@ def urdf_to_robot(model: UrdfModel, *, mimic: str = "error",
     description = describe(model.name, expression, conv.bindings, catalog,
                            units=Units(length="m", angle="rad"), attachments=conv.attach,
                            path=model.path, names=conv.names, frames=frames)
-    notes = tuple(dict.fromkeys([*conv.notes, *dropped_notes(conv.dropped)]))
+    notes = tuple(dict.fromkeys([*conv.notes, *dropped_notes(conv.dropped),
+                                 *_dh_notes(description)]))
     meshes = tuple(dict.fromkeys(s.mesh for mt in conv.types for b in mt.bodies
                                  for s in (*b.visual, *b.collision) if s.mesh is not None))
     return UrdfImport(description=description, catalog=catalog, links=conv.link_of,
                       joints=conv.joint_of, notes=notes, frames=frames, meshes=meshes,
                       dropped=tuple(conv.dropped))
+
+
+def _dh_notes(description: RobotDescription) -> list[str]:
+    """What the derived D-H tables (``acdm dh``) of the robot snap, per end effector."""
+    from acdm.kinematics.dh import derive_mdh
+    from acdm.kinematics.dh_snap import snap_near
+    from acdm.kinematics.model import build_model
+
+    model = build_model(description)
+    out = []
+    for k, branch in enumerate(model.branches):
+        try:
+            table = snap_near(derive_mdh(model.chain(k), "m"))
+        except ModelError:  # an ill-conditioned chain: acdm dh says why, when asked
+            continue
+        where = "" if model.is_serial else f" of end effector {branch.name}"
+        out += [f"derived D-H table{where}: {n}" for n in table.notes]
+    return out
 
 
 def import_urdf(source: str | os.PathLike[str], *, text: str | None = None,

@@ -33,6 +33,9 @@ class MDHTable(Protocol):
     @property
     def length_unit(self) -> str: ...
 
+    @property
+    def notes(self) -> tuple[str, ...]: ...
+
 CONVENTION = ("modified (Craig) D-H: A_i = RotX(alpha_{i-1}) TransX(a_{i-1}) RotZ(theta_i) "
               "TransZ(d_i); q_i adds to theta_i (R) or d_i (D); T = base A_1 ... A_n tool")
 
@@ -81,7 +84,8 @@ def to_text(table: MDHTable) -> str:
     rows = [_header(table), *_cells(table)]
     widths = [max(len(r[k]) for r in rows) for k in range(len(rows[0]))]
     lines = ["  ".join(c.ljust(w) for c, w in zip(r, widths, strict=True)).rstrip() for r in rows]
-    return "\n".join([*lines, *_extras(table)]) + "\n"
+    notes = [f"note: {n}" for n in table.notes]
+    return "\n".join([*lines, *_extras(table), *notes]) + "\n"
 
 
 def to_markdown(table: MDHTable) -> str:
@@ -114,8 +118,9 @@ def to_latex(table: MDHTable) -> str:
 
 
 def to_dict(table: MDHTable) -> dict[str, Any]:
-    """Convention, units, rows (``alpha``, ``a``, ``d``, ``theta``, ``joint``), base, tool."""
-    return {
+    """Convention, units, rows (``alpha``, ``a``, ``d``, ``theta``, ``joint``), base, tool
+    (and ``notes``, when the table has any)."""
+    out = {
         "convention": CONVENTION,
         "length_unit": table.length_unit,
         "angle_unit": "rad",
@@ -124,6 +129,9 @@ def to_dict(table: MDHTable) -> dict[str, Any]:
         "base": table.base.tolist(),
         "tool": table.tool.tolist(),
     }
+    if table.notes:  # only when something was snapped (acdm.kinematics.dh_snap)
+        out["notes"] = list(table.notes)
+    return out
 
 
 def to_json(table: MDHTable) -> str:

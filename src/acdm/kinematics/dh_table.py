@@ -75,12 +75,15 @@ class MDHTable:
         base: 4×4 pose of frame 0 in the chain's base (world) frame (read-only array).
         tool: 4×4 pose of the tool (chain end) frame in frame n (read-only array).
         length_unit: Unit of ``a``, ``d`` and the translations of ``base`` and ``tool``.
+        notes: What was changed while deriving it (values snapped to 0, ±π/2, ±π,
+            :mod:`acdm.kinematics.dh_snap`), one sentence each; not compared.
     """
 
     rows: tuple[MDHRow, ...]
     base: NDArray[np.float64]
     tool: NDArray[np.float64]
     length_unit: str = "mm"
+    notes: tuple[str, ...] = ()
 
     def __post_init__(self) -> None:
         rows = tuple(self.rows)

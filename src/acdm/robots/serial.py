@@ -135,11 +135,14 @@ class Robot(RobotBase):
         """The modified (Craig) D-H table, with base and tool transforms.
 
         Derived from the joint axes at ``q = 0`` (common normals); for a robot entered
-        with explicit D-H parameters this gives that table back.
+        with explicit D-H parameters this gives that table back. Values within 1e-8 of
+        0, ±π/2, ±π are snapped to them, as the table's ``notes`` say
+        (:func:`acdm.kinematics.dh_snap.snap_near`).
         """
         from acdm.kinematics.dh import derive_mdh
+        from acdm.kinematics.dh_snap import snap_near
 
-        return derive_mdh(self.model.chain(end_effector), self.units.length)
+        return snap_near(derive_mdh(self.model.chain(end_effector), self.units.length))
 
     def symbolic(self, *, simplify: bool = True,
                  end_effector: str | int | None = None) -> SymbolicModel:
