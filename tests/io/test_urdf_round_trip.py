@@ -76,7 +76,7 @@ def test_mjcf_has_the_names_and_a_geom_per_kept_shape(tmp_path: Path) -> None:
     assert model.ngeom == 6
     assert model.nmesh == 4 and len(files) == 1 + 4
     bodies = {model.body(i).name for i in range(1, model.nbody)}
-    assert bodies == {"link_1", "link_2", "link_3", "tool0", "base", "flange"}
+    assert bodies == {"base_link", "link_1", "link_2", "link_3", "tool0", "base", "flange"}
     joints = {model.joint(i).name for i in range(model.njnt)}
     assert joints == {"joint_a1", "joint_a2", "joint_a3"}
     data = mujoco.MjData(model)

@@ -126,11 +126,15 @@ class ExportLink:
 
 @dataclass(frozen=True)
 class ExportTree:
-    """The links of a robot in parent-before-child order (index 0 is the root)."""
+    """The links of a robot in parent-before-child order (index 0 is the root).
+
+    ``root_is_link``: the root is a named link of the robot (a URDF's root link, kept),
+    not acdm's ``base_link``; MJCF then writes it as a body too."""
 
     name: str
     links: tuple[ExportLink, ...]
     tools: tuple[str, ...]
+    root_is_link: bool = False
 
 
 def _m(step: Step, q: float | None, metres: float) -> NDArray[np.float64]:
@@ -269,7 +273,8 @@ def export_tree(name: str, model: KinematicModel, instances: tuple[Instance, ...
         links.append(ExportLink(tool_name, f"{tool_name}_joint", link_of[last], end))
         tools.append(tool_name)
     _unique(links)
-    return ExportTree(name=name, links=tuple(links), tools=tuple(tools))
+    return ExportTree(name=name, links=tuple(links), tools=tuple(tools),
+                      root_is_link=link_of.get(0) == 0)
 
 
 def _is_root(seg: Segment, k: int | None, part: PartNames, origin: NDArray[np.float64]) -> bool:

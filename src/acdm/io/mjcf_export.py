@@ -100,7 +100,10 @@ def _bodies(world: ET.Element, tree: ExportTree, children: dict[int, list[int]],
             massless: bool) -> None:
     """The ``<body>`` elements of every link under ``world`` (an explicit stack: chains
     of any length)."""
-    _geoms(world, tree.links[0])
+    if tree.root_is_link:  # a URDF's root link: a body (fixed in the world) of its name
+        world = _body(world, tree, 0, children, massless) or world
+    else:  # acdm's base_link is the world: its shapes are the world's geoms
+        _geoms(world, tree.links[0])
     stack = [(world, child) for child in reversed(children[0])]
     while stack:
         parent, index = stack.pop()
