@@ -10,7 +10,7 @@ import pytest
 
 from tests.cli.conftest import run_cli
 
-DATA = Path(__file__).resolve().parents[1] / "io" / "data" / "ros"
+DATA = Path(__file__).resolve().parents[2] / "examples" / "ros"
 URDF = DATA / "tiny_arm_description" / "urdf" / "tiny_arm.urdf"
 NAMES = re.compile(r'<(link|joint) name="([^"]*)"')
 

@@ -9,7 +9,7 @@ import pytest
 
 from acdm.io.ros_packages import MeshFinder, package_roots
 
-DATA = Path(__file__).resolve().parent / "data" / "ros"
+DATA = Path(__file__).resolve().parents[2] / "examples" / "ros"
 PKG = DATA / "tiny_arm_description"
 URDF = PKG / "urdf" / "tiny_arm.urdf"
 

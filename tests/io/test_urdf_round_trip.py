@@ -1,6 +1,6 @@
 """A ROS URDF through acdm and back: names, package:// meshes, frames (issues 30, 31).
 
-The fixture ``data/ros/tiny_arm_description`` is a small ROS package in the
+The fixture ``examples/ros/tiny_arm_description`` is a small ROS package in the
 ROS-Industrial layout (KUKA-style names, STL meshes by ``package://`` and by a relative
 path, a COLLADA mesh and a mesh of a missing package)."""
 
@@ -21,7 +21,7 @@ from acdm.robot import Robot
 
 pin = pytest.importorskip("pinocchio")
 
-DATA = Path(__file__).resolve().parent / "data" / "ros"
+DATA = Path(__file__).resolve().parents[2] / "examples" / "ros"
 URDF = DATA / "tiny_arm_description" / "urdf" / "tiny_arm.urdf"
 NAMES = re.compile(r'<(link|joint) name="([^"]*)"')
 

@@ -1,12 +1,13 @@
-"""Writes the STL meshes of the tiny_arm_description test package (run once; the files
-are committed): boxes and a cylinder of a few centimetres, in metres, as a ROS
-package's meshes are."""
+"""Writes the STL meshes of the example ROS package examples/ros/tiny_arm_description
+(run once; the files are committed): boxes and a cylinder of a few centimetres, in
+metres, as a ROS package's meshes are."""
 
 from pathlib import Path
 
 import trimesh
 
-HERE = Path(__file__).resolve().parent / "tiny_arm_description" / "meshes"
+HERE = (Path(__file__).resolve().parents[1] / "examples" / "ros" / "tiny_arm_description"
+        / "meshes")
 
 if __name__ == "__main__":
     HERE.mkdir(parents=True, exist_ok=True)
