@@ -122,7 +122,8 @@ def test_ros_industrial_frames_are_not_end_effectors() -> None:
     assert frames == {"base": ("L0", "base_link-base"), "flange": ("R3", "joint_a3-flange")}
     assert any("'base' (on 'base_link')" in n and "frames, not end effectors" in n
                for n in result.notes)
-    assert any("'tool0' (on 'link_3') is the end effector" in n for n in result.notes)
+    assert any("'tool0' stays the end effector of the frames 'flange', 'tool0' on 'link_3'" in n
+               for n in result.notes)
 
 
 def test_a_robot_file_without_names_exports_the_derived_names(tmp_path: Path) -> None:

@@ -6,6 +6,11 @@ How a module instance becomes a link (docs/interop.md, "Export"):
 - Every instance is one link, named after it (``R1`` → link ``R1_link``, joint ``R1``);
   the tree's root is the link ``base_link``, the robot's base frame (the world frame
   before the robot file's ``base`` transform, which goes into the first joints).
+- Names kept for an instance (robot file key ``names``, a URDF's own names on import,
+  :mod:`acdm.description.names`) replace these. A first instance that is a link with a
+  kept link name, at the base frame itself (no ``base`` transform), *is* the root (a
+  URDF's root link: no ``base_link`` is added). Fixed frames (key ``frames``) are links
+  on fixed joints after the instances'. Two links or joints of one name are refused.
 - A joint instance's link frame is its moving module frame, moved to the joint
   axis: for a catalog module, the frame after the joint step translated to the axis
   point (``joint.point``; the built-in modules have it at the origin); for an explicit
@@ -27,7 +32,9 @@ How a module instance becomes a link (docs/interop.md, "Export"):
 - Joint limits: range and speed from the module ratings; effort is the **peak** torque
   (force), the most the joint can give; an instance without a module type has unknown
   ratings (written as 0, with a comment).
-- Each end effector gets a fixed ``tool`` link (``tool_R4`` for a tree) at its tool frame.
+- Each end effector gets a fixed ``tool`` link (``tool_R4`` for a tree) at its tool frame,
+  except where its last instance has a kept link name and the tool frame is that
+  link's frame (a URDF's ``tool0``): that link is the tool frame.
 - A closed chain has no tree of links: URDF refuses it (:class:`NotSupportedError`);
   MJCF writes a spanning tree with weld constraints (:mod:`acdm.io.mjcf_closed`).
 """

@@ -9,6 +9,9 @@ See :mod:`acdm.io.export_tree` for frames, masses, boxes and limits. MuJoCo spec
   effort) and a ``<motor>`` actuator limited to ± the peak effort. MuJoCo has no joint
   speed limit: the modules' maximum speeds are kept as ``<custom>`` numerics
   ``max_speed_R1`` (rad/s or m/s).
+- The root link ``base_link`` is the world (its shapes, the first module's housing, are
+  geoms of ``<worldbody>``); a kept root link name (a URDF's, see
+  :mod:`acdm.io.export_tree`) is a body of that name fixed in the world.
 - Shapes: the link's visual geoms (``contype="0" conaffinity="0"``, group 1) and
   collision geoms (``contype="1" conaffinity="0"``, group 3): the modules never collide
   with each other in MuJoCo (acdm's own checks use the adjacent rule,

@@ -38,11 +38,11 @@ _NAME = re.compile(rb"<name>\s*([^<\s]+)\s*</name>")
 def package_roots(package_paths: Sequence[str | os.PathLike[str]] = (),
                   environ: Mapping[str, str] | None = None) -> tuple[Path, ...]:
     """The folders packages are looked up in: ``package_paths``, then the entries of
-    ``ROS_PACKAGE_PATH`` (of ``environ``, default the process environment)."""
+    ``ROS_PACKAGE_PATH`` (of ``environ``, default the process environment), as given."""
     env = os.environ if environ is None else environ
     extra = [p for p in env.get("ROS_PACKAGE_PATH", "").split(os.pathsep) if p.strip()]
-    roots = [Path(p).expanduser().resolve() for p in (*package_paths, *extra)]
-    return tuple(dict.fromkeys(roots))
+    roots = [Path(p).expanduser() for p in (*package_paths, *extra)]
+    return tuple(dict.fromkeys(roots))  # as given: messages show them so
 
 
 def _package_name(folder: Path) -> str | None:
@@ -72,7 +72,7 @@ class MeshFinder:
     def __init__(self, urdf: str | os.PathLike[str] | None, roots: Sequence[Path]) -> None:
         self.roots = tuple(roots)
         self.folder = None if urdf is None else Path(urdf).resolve().parent
-        self.allowed = list(self.roots)
+        self.allowed = [r.resolve() for r in self.roots]
         if self.folder is not None:
             self.allowed.append(self.folder)
             own = next((p for p in (self.folder, *self.folder.parents)

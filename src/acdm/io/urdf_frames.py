@@ -59,17 +59,18 @@ def frame_joints(model: UrdfModel) -> tuple[list[UrdfJoint], list[str]]:
         if len(plain_kids) == len(kids):  # only frames here: one is the end effector
             keep = next((j for end in PREFERRED_ENDS for j in kids if end in holds[j.child]),
                         kids[0])
-            chosen.append(f"{keep.child!r} (on {name!r}) is the end effector of the frames "
-                          f"{', '.join(repr(j.child) for j in kids)}")
+            chosen.append(f"{keep.child!r} stays the end effector of the frames "
+                          f"{', '.join(repr(j.child) for j in kids)} on {name!r}")
             plain_kids = [j for j in kids if j is not keep]
         frames.extend(plain_kids)
         inside.update(*(holds[j.child] for j in plain_kids))
     if frames:
-        shown = ", ".join(f"{j.child!r} (on {j.parent!r})" for j in frames)
-        notes.append(f"fixed links without joints, mass or geometry below them beside other "
-                     f"links are frames, not end effectors: {shown}; kept as named frames "
-                     "(robot file key 'frames', exported again)")
-    notes += [f"of several frames on one link, {c}" for c in chosen]
+        shown = ", ".join(f"{j.child!r} (on {j.parent!r})" for j in frames[:8])
+        more = f" and {len(frames) - 8} more" if len(frames) > 8 else ""
+        notes.append(f"{shown}{more}: frames, not end effectors (fixed links beside other "
+                     "links, with no joint, mass or geometry of their own or below them); "
+                     "kept as named frames (robot file key 'frames', exported again)")
+    notes += chosen
     return _closed(frames, children), notes
 
 

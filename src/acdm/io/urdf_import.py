@@ -18,6 +18,21 @@ How (docs/interop.md, "Import"):
   robot is then built through the normal path (:func:`acdm.description.describe` and
   :class:`~acdm.robot.Robot`), so every algorithm works on it.
 - Lengths are metres (the robot's length unit is ``m``).
+- **Names** are kept: every instance's URDF joint and link name go into the
+  description's ``names`` (robot file key ``names``), and the URDF and MJCF exports use
+  them again (:mod:`acdm.io.export_tree`), so controller and MoveIt configurations
+  still match.
+- **Frames**: fixed links without joints, mass or geometry below them, beside other
+  links (ROS-Industrial's ``base``, ``flange``, ``tool0``), are named frames, not
+  instances, so they are no end effectors (:mod:`acdm.io.urdf_frames`; said in the
+  notes); the exports write them again.
+- **Shapes**: every visual and collision box, cylinder, sphere and mesh becomes a shape
+  of the link's module type (:mod:`acdm.io.urdf_shapes`); ``package://`` meshes are
+  looked up in ``package_paths`` and ``ROS_PACKAGE_PATH``
+  (:mod:`acdm.io.ros_packages`). A mesh that cannot be kept (not found, COLLADA, not
+  readable) is dropped with a note saying which and why.
+- The derived D-H tables snap values within 1e-8 of 0, ±π/2, ±π (rounded numbers such as
+  ``1.5708``); the notes say so (:mod:`acdm.kinematics.dh_snap`).
 - What acdm needs but a URDF may lack is filled in and reported in
   :attr:`UrdfImport.notes`: a continuous joint gets the range ±2π; an effort or
   velocity of 0 (or none) becomes :data:`UNRATED` (unknown, effectively unlimited; a
