@@ -62,3 +62,10 @@ def test_check_and_load_of_the_urdf_use_ros_package_path(monkeypatch: pytest.Mon
     assert "frames, not end effectors" in result.out
     assert "'missing_description' was not found" in result.out
     assert "'tiny_arm_description' was not found" not in result.out
+
+
+def test_check_takes_package_paths_too(monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.delenv("ROS_PACKAGE_PATH", raising=False)
+    assert "'tiny_arm_description' was not found" in run_cli("check", str(URDF)).out
+    result = run_cli("check", str(URDF), "--package-path", str(DATA))
+    assert result.code == 0 and "'tiny_arm_description' was not found" not in result.out

@@ -46,6 +46,9 @@ def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser],
                    help="what the file is (default: told by its suffix and keys)")
     p.add_argument("--convention", choices=("standard", "modified"), default=None,
                    help="D-H tables: the convention, when the table does not say")
+    p.add_argument("--package-path", action="append", default=[], metavar="DIR",
+                   help="URDF files: folder to look up package:// meshes in (repeatable; "
+                   "before ROS_PACKAGE_PATH)")
     add_collision_options(p, "robot files: also sample the joint space and report the share "
                           "of configurations in collision (itself, or an obstacle)")
     p.add_argument("--samples", type=int, default=100_000, metavar="N",
@@ -198,7 +201,7 @@ def _dh_table(args: argparse.Namespace, _: Output) -> tuple[dict[str, Any], str]
 def _urdf(args: argparse.Namespace, _: Output) -> tuple[dict[str, Any], str]:
     from acdm.io.urdf_import import import_urdf
 
-    result = import_urdf(args.file, mimic="free")
+    result = import_urdf(args.file, mimic="free", package_paths=args.package_path)
     d = result.description
     notes = "".join(f"\n  note: {n}" for n in result.notes)
     text = (f"ok: URDF {args.file}: robot {d.name!r}, {d.dof} joints, "
