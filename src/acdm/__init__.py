@@ -80,12 +80,14 @@ def load_catalog(source: str | os.PathLike[str] | Mapping[str, Any], *,
 
 
 def import_urdf(source: str | os.PathLike[str], *, text: str | None = None,
-                mimic: str = "error") -> UrdfRobot:
+                mimic: str = "error",
+                package_paths: Sequence[str | os.PathLike[str]] = ()) -> UrdfRobot:
     """Read a URDF file into an acdm robot, with the link and joint maps and the notes of
-    the import (see :func:`acdm.robots.dispatch.import_urdf`)."""
+    the import; ``package_paths``: folders for ``package://`` meshes, before
+    ``ROS_PACKAGE_PATH`` (see :func:`acdm.robots.dispatch.import_urdf`)."""
     from acdm.robots.dispatch import import_urdf as import_robot
 
-    return import_robot(source, text=text, mimic=mimic)
+    return import_robot(source, text=text, mimic=mimic, package_paths=package_paths)
 
 
 def reconfiguration(a: Any, b: Any, *, costs: Any = None) -> Reconfiguration:

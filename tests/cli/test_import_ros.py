@@ -69,3 +69,4 @@ def test_check_takes_package_paths_too(monkeypatch: pytest.MonkeyPatch) -> None:
     assert "'tiny_arm_description' was not found" in run_cli("check", str(URDF)).out
     result = run_cli("check", str(URDF), "--package-path", str(DATA))
     assert result.code == 0 and "'tiny_arm_description' was not found" not in result.out
+    assert "3 joints, 5 links and 2 frame(s)" in result.out

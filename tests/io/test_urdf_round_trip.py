@@ -160,3 +160,9 @@ def test_rounded_angles_give_a_snapped_dh_table_and_a_note() -> None:
     from acdm.kinematics.dh import derive_mdh
     exact = derive_mdh(Robot(result.description).model.chain(), "m")
     assert exact.rows[1].a == pytest.approx(5.142487e-9, rel=1e-6)
+
+
+def test_the_package_api_takes_package_paths() -> None:
+    found = acdm.import_urdf(URDF, package_paths=[DATA])
+    assert found.robot is not None and len(found.meshes) == 4
+    assert found.robot.description.names == import_urdf(URDF).description.names

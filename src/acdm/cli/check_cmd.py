@@ -204,9 +204,11 @@ def _urdf(args: argparse.Namespace, _: Output) -> tuple[dict[str, Any], str]:
     result = import_urdf(args.file, mimic="free", package_paths=args.package_path)
     d = result.description
     notes = "".join(f"\n  note: {n}" for n in result.notes)
+    frames = f" and {len(result.frames)} frame(s)" if result.frames else ""
     text = (f"ok: URDF {args.file}: robot {d.name!r}, {d.dof} joints, "
-            f"{len(result.links)} links{notes}")
+            f"{len(result.links)} links{frames}{notes}")
     return {"name": d.name, "dof": d.dof, "links": len(result.links),
+            "frames": [f.name for f in result.frames],
             "expression": str(d.expression), "notes": list(result.notes)}, text
 
 

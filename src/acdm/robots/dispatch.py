@@ -38,7 +38,8 @@ class UrdfRobot(UrdfImport):
 
 
 def import_urdf(source: str | os.PathLike[str], *, text: str | None = None,
-                mimic: str = "error") -> UrdfRobot:
+                mimic: str = "error",
+                package_paths: Sequence[str | os.PathLike[str]] = ()) -> UrdfRobot:
     """Read a URDF file (or ``text``) into an acdm robot and what the import found (see
     :func:`acdm.io.urdf_import.import_urdf` for the rules and errors).
 
@@ -50,7 +51,7 @@ def import_urdf(source: str | os.PathLike[str], *, text: str | None = None,
     >>> result.robot.joint_names, result.joints["R1"]
     (('R1',), 'j')
     """
-    found = read_urdf_robot(source, text=text, mimic=mimic)
+    found = read_urdf_robot(source, text=text, mimic=mimic, package_paths=package_paths)
     return UrdfRobot(**{f.name: getattr(found, f.name) for f in fields(UrdfImport)})
 
 
