@@ -56,3 +56,8 @@ def test_relative_and_file_paths_inside_the_urdfs_package_resolve() -> None:
     uri = (PKG / "meshes" / "link_2.stl").as_uri()
     assert finder.find(uri)[0] == str(PKG / "meshes" / "link_2.stl")
     assert "needs the URDF's own folder" in MeshFinder(None, ()).find("m.stl")[1]
+
+
+def test_a_triple_slash_package_uri_is_read_as_pinocchio_reads_it() -> None:
+    finder = MeshFinder(URDF, package_roots([DATA], environ={}))
+    assert finder.find("package:///tiny_arm_description/meshes/base.stl")[0] is not None

@@ -166,3 +166,11 @@ def test_the_package_api_takes_package_paths() -> None:
     found = acdm.import_urdf(URDF, package_paths=[DATA])
     assert found.robot is not None and len(found.meshes) == 4
     assert found.robot.description.names == import_urdf(URDF).description.names
+
+
+def test_a_mirrored_mesh_is_dropped_with_a_note() -> None:
+    text = URDF.read_text(encoding="utf-8").replace(
+        'link_1.stl"/>', 'link_1.stl" scale="1 -1 1"/>')
+    result = import_urdf(URDF, text=text, package_paths=[DATA])
+    (d,) = [d for d in result.dropped if d.link == "link_1"]
+    assert d.role == "visual" and "mirrors or flattens it" in d.reason

@@ -111,7 +111,7 @@ class MeshFinder:
         """``(absolute path, "")`` of the mesh ``filename``, or ``(None, why not)``."""
         text = filename.strip()
         if text.startswith("package://"):
-            rest = unquote(text[len("package://"):])
+            rest = unquote(text[len("package://"):]).lstrip("/")  # package:///pkg/… too
             pkg, _, inner = rest.partition("/")
             if not pkg or not inner:
                 return None, "the package:// URI names no package and file"

@@ -10,7 +10,8 @@ Meshes are found by :class:`~acdm.io.ros_packages.MeshFinder` and read once (bou
 :func:`acdm.catalog.meshes.read_mesh`) to know they load. One that cannot be used is
 dropped and reported (:class:`Dropped`, one note per reason listing the files):
 not found, outside the folders acdm reads, a format acdm does not read (COLLADA
-``.dae``: convert it, e.g. to STL), or a file that does not read as a mesh.
+``.dae``: convert it, e.g. to STL), a file that does not read as a mesh, or a negative
+(mirroring) scale (acdm's shapes take positive scales only).
 """
 
 from __future__ import annotations
@@ -77,6 +78,9 @@ def link_bodies(link: UrdfLink, moving: bool, finder: MeshFinder,
                                tuple(Real.of(v) for v in g.rpy)).as_matrix())  # type: ignore[arg-type]
         if g.kind == "mesh":
             path, why = _reason_for_mesh(g, finder)
+            if path is not None and min(g.dims) <= 0:
+                path, why = None, (f"its scale {list(g.dims)} mirrors or flattens it; acdm "
+                                   "takes positive scales only (mirror the file itself)")
             if path is None:
                 dropped.append(Dropped(link.name, g.role, g.filename, why))
                 continue
