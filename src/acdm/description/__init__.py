@@ -27,6 +27,7 @@ from acdm.lazy import lazy_exports
 
 if TYPE_CHECKING:
     from acdm.description.bind import describe
+    from acdm.description.names import NamedFrame, PartNames
     from acdm.description.types import (
         ANGLE_UNITS,
         LENGTH_UNITS,
@@ -41,10 +42,11 @@ if TYPE_CHECKING:
 else:  # the names load their module on first use (acdm.lazy)
     __getattr__, __dir__ = lazy_exports(__name__, {
         "acdm.description.bind": ["describe"],
+        "acdm.description.names": ["NamedFrame", "PartNames"],
         "acdm.description.types": ["ANGLE_UNITS", "Binding", "BranchAnchors", "ConeLimit",
                                    "DHParams", "Instance", "LENGTH_UNITS", "RobotDescription",
                                    "Units"],
     })
 
 __all__ = ["ANGLE_UNITS", "LENGTH_UNITS", "Binding", "BranchAnchors", "ConeLimit", "DHParams",
-           "Instance", "RobotDescription", "Units", "describe"]
+           "Instance", "NamedFrame", "PartNames", "RobotDescription", "Units", "describe"]
