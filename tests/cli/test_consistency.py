@@ -65,9 +65,9 @@ def test_workspace_volume_has_one_unit() -> None:
     text = run_cli("workspace", PAPER, "--samples", "2000")
     data = json.loads(run_cli("workspace", PAPER, "--samples", "2000", "--format",
                               "json").out)
-    assert data["volume"]["unit"] == "m^3"
+    assert data["volume"]["value_m3"] > 0
     shown = next(line for line in text.out.splitlines() if line.startswith("volume:"))
-    assert f"{data['volume']['value']:.4g} " in shown and shown.endswith("m³")
+    assert f"{data['volume']['value_m3']:.4g} " in shown and shown.endswith("m³")
 
 
 def test_failed_ik_prints_no_result_table_and_position_only_no_rotation() -> None:

@@ -38,7 +38,7 @@ def test_run_reports_the_space_and_the_ranking(search: tuple[Path, dict]) -> Non
     assert data["feasible"] == len(data["ranked"]) or len(data["ranked"]) == 10
     assert data["feasible"] > 0 and data["ranked"][0]["rank"] == 1
     assert data["ranked"][0]["on_front"] and set(data["ranked"][0]["objectives"]) == {
-        "modules", "mass", "manipulability", "torque_margin"}
+        "modules", "mass_kg", "manipulability", "torque_margin"}
     assert sum(data["stages"].values()) == data["evaluated"]
     assert data["run"]["phases"]["evaluate"]["candidates"] == data["evaluated"]
 

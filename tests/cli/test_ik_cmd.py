@@ -27,7 +27,7 @@ def test_home_pose_from_the_paper() -> None:
     np.testing.assert_allclose(T[:3, 3], [0, -111, 1394], atol=1e-6)
     np.testing.assert_allclose(T[:3, :3], np.eye(3), atol=1e-6)
     np.testing.assert_allclose(data["q_deg"], np.degrees(data["q"]))
-    assert data["err_pos"] <= 1e-6 and data["err_rot"] <= 1e-6
+    assert data["err_pos"] <= 1e-6 and data["err_rot_rad"] <= 1e-6
 
 
 def test_text_output_lists_joints_in_rad_and_deg() -> None:

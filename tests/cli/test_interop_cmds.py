@@ -91,8 +91,8 @@ def test_workspace_json_and_picture(tmp_path: Path) -> None:
                      "-o", str(png), "--format", "json", "--no-progress")
     assert result.code == 0, result.err
     data = json.loads(result.out)
-    assert data["samples"] == 20000 and data["volume"]["value"] > 0
-    assert data["volume"]["uncertainty"] > 0 and data["file"] == str(png)
+    assert data["samples"] == 20000 and data["volume"]["value_m3"] > 0
+    assert data["volume"]["uncertainty_m3"] > 0 and data["file"] == str(png)
     assert png.is_file()
     text = run_cli("workspace", str(EXAMPLES / "scara-4dof.yaml"), "--samples", "5000",
                    "--no-progress")

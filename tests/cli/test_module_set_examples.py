@@ -92,7 +92,8 @@ def test_ik_torque(example: tuple[str, acdm.Robot]) -> None:
     assert got["success"] != robot.in_collision(np.array(got["q"]))
     torque = json.loads(ok("torque", path, "--q", q_text(robot), "--format", "json"))
     assert len(torque["joints"]) == robot.dof
-    np.testing.assert_allclose([j["torque"] for j in torque["joints"]],
+    np.testing.assert_allclose([j["torque_Nm" if j["kind"] == "R" else "force_N"]
+                                for j in torque["joints"]],
                                robot.gravload(np.array([float(v) for v in
                                                         q_text(robot).split()])),
                                rtol=1e-9, atol=1e-9)

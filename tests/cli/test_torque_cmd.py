@@ -47,14 +47,14 @@ def test_json_fields_and_consistency() -> None:
     joints = data["joints"]
     assert [j["name"] for j in joints] == ["R1", "R2", "R3", "R4", "R5", "R6"]
     for j in joints:
-        assert j["margin"] == pytest.approx(j["rated"] - abs(j["torque"]))
-        assert (j["status"] == "ok") == (abs(j["torque"]) <= j["rated"])
+        assert j["margin_Nm"] == pytest.approx(j["rated_Nm"] - abs(j["torque_Nm"]))
+        assert (j["status"] == "ok") == (abs(j["torque_Nm"]) <= j["rated_Nm"])
     cap = data["max_payload"]["R6"]
     assert cap["rated_kg"] < 60 < cap["peak_kg"] or cap["peak_kg"] < 60
     again = json.loads(run_cli("torque", PAPER, "--q", POSE, "--deg", "--payload",
                                f"{cap['rated_kg']!r}", "--format", "json").out)
     limiting = next(j for j in again["joints"] if j["name"] == cap["rated_joint"])
-    assert abs(limiting["torque"]) == pytest.approx(limiting["rated"], rel=1e-9)
+    assert abs(limiting["torque_Nm"]) == pytest.approx(limiting["rated_Nm"], rel=1e-9)
 
 
 def test_tree_needs_ee_for_a_payload() -> None:

@@ -139,12 +139,15 @@ def test_torque_of_a_closed_chain_against_its_ratings(tmp_path: Path) -> None:
     r = robot("stewart-6ups")
     assert data["actuated"] == list(r.actuated) and len(data["q"]) == len(r.joint_names)
     forces = {j["name"]: j for j in data["joints"]}
-    assert all(forces[n]["torque"] == 0.0 for n in r.passive)  # passive joints carry none
+    def effort(j: dict) -> float:  # the unit is in the key: N·m for R, N for D
+        return j["torque_Nm"] if j["kind"] == "R" else j["force_N"]
+
+    assert all(effort(forces[n]) == 0.0 for n in r.passive)  # passive joints carry none
     legs = [forces[n] for n in r.actuated]
     from acdm.catalog import builtin_catalog
 
     rated = builtin_catalog()["Linear300"].joint.rated_effort  # type: ignore[union-attr]
-    assert all(j["rated"] == rated and j["status"] == "ok" and j["torque"] > 0 for j in legs)
+    assert all(j["rated_N"] == rated and j["status"] == "ok" and effort(j) > 0 for j in legs)
     cap = data["max_payload"]["L37"]
     assert cap["rated_kg"] > 5 and cap["rated_joint"] in r.actuated
     heavy = run_cli("torque", file, "--q", q, "--payload", f"{cap['rated_kg'] * 1.01!r}")

@@ -29,8 +29,8 @@ def test_an_invalid_solution_exits_1_with_exactly_the_json_verdict() -> None:
     data = json.loads(run.out)
     assert list(data) == ["valid", "cost", "failures"]
     assert data["valid"] is False
-    assert data["failures"][0] == {"kind": "tau", "goal": None, "t": 0.02}
-    assert all(list(f) == ["kind", "goal", "t"] for f in data["failures"])
+    assert data["failures"][0] == {"kind": "tau", "goal": None, "t_s": 0.02}
+    assert all(list(f) == ["kind", "goal", "t_s"] for f in data["failures"])
     text = run_cli("check", task, "--solution", solution)
     assert text.code == 1 and "NOT valid" in text.out and "tau (t = 0.02 s)" in text.out
 

@@ -41,7 +41,7 @@ def test_scara_volume_matches_its_annulus() -> None:
     annulus = np.pi * (r.max() ** 2 - r.min() ** 2) * height
     assert abs(ws.estimate.volume - annulus) < 2 * ws.estimate.uncertainty
     s = ws.summary()
-    assert s["samples"] == 200_000 and s["volume"]["unit"] == "m^3"
+    assert s["samples"] == 200_000 and s["volume"]["value_m3"] > 0
     assert s["manipulability"]["samples"] == 2000 and s["manipulability"]["min"] >= 0
 
 

@@ -3,7 +3,8 @@ CoBRA solution against it as Timor 1.1.1 does (see docs/tasks.md).
 
 Exit 0 when the task (and the solution) is valid, 1 when the solution is not, 2 for bad
 input. With ``--format json`` a judged solution prints exactly
-``{"valid": …, "cost": …, "failures": [{"kind": …, "goal": …, "t": …}]}``.
+``{"valid": …, "cost": …, "failures": [{"kind": …, "goal": …, "t_s": …}]}`` (the
+judge's :meth:`~acdm.tasks.judge.Verdict.to_json` with the time's unit in its key).
 """
 
 from __future__ import annotations
@@ -48,6 +49,8 @@ def run(args: argparse.Namespace, out: Output) -> int:
 
     verdict = judged_solution(task, args.solution, args.modules, args.file).verdict
     result = verdict.to_json()
+    result["failures"] = [{"kind": f["kind"], "goal": f["goal"], "t_s": f["t"]}
+                          for f in result["failures"]]
     out.emit(result, lambda: _verdict_text(task.id, args.solution, result))
     return EXIT_OK if verdict.valid else EXIT_FAILED
 
@@ -73,7 +76,7 @@ def _verdict_text(task_id: str, solution: str, result: Mapping[str, Any]) -> str
     lines = [head]
     for f in result["failures"]:
         where = [] if f["goal"] is None else [f"goal {f['goal']}"]
-        if f["t"] is not None:
-            where.append(f"t = {f['t']:g} s")
+        if f["t_s"] is not None:
+            where.append(f"t = {f['t_s']:g} s")
         lines.append(f"  {f['kind']}" + (f" ({', '.join(where)})" if where else ""))
     return "\n".join(lines)

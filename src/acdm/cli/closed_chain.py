@@ -49,7 +49,7 @@ def run_fk(robot: ParallelRobot, args: argparse.Namespace, out: Output) -> int:
         "q_actuated": q.tolist(), "joint_names": list(robot.joint_names), "q": res.q.tolist(),
         "passive": dict(res.passive), "length_unit": unit, "platform": res.platform.tolist(),
         "tool": {k: v.tolist() for k, v in tool.items()}, "residual": res.residual,
-        "residual_position": res.residual_position, "residual_rotation": res.residual_rotation,
+        "residual_position": res.residual_position, "residual_rotation_rad": res.residual_rotation,
         "starts": res.starts, "search": res.search,
         "modes": [{"platform": m.platform.tolist(), "q": m.q.tolist(), "residual": m.residual}
                   for m in res.modes],
@@ -128,7 +128,7 @@ def run_ik(robot: ParallelRobot, args: argparse.Namespace, out: Output, T: np.nd
         "residual": res.residual, "length_unit": unit,
         "legs": [{"leg": s.leg, "success": s.success, "method": s.method, "reason": s.reason,
                   "err_pos": s.err_pos if math.isfinite(s.err_pos) else None,
-                  "err_rot": s.err_rot if math.isfinite(s.err_rot) else None}
+                  "err_rot_rad": s.err_rot if math.isfinite(s.err_rot) else None}
                  for s in res.legs],
     }
 

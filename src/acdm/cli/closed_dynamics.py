@@ -63,7 +63,8 @@ def run_torque(robot: ParallelRobot, args: argparse.Namespace, out: Output) -> i
         "robot": robot.name, "q_actuated": q_act.tolist(), "actuated": list(robot.actuated),
         "q": fk.q.tolist(), "length_unit": robot.units.length,
         "payload": {"mass_kg": payload.mass, "com": list(payload.com), "end_effector": ee},
-        "gravity": list(gravity), **report.to_dict(), "max_payload": {ee: cap.to_dict()}}
+        "gravity_m_s2": list(gravity), **report.to_dict(units_in_keys=True),
+        "max_payload": {ee: cap.to_dict()}}
 
     def text() -> str:
         head = (f"assembled at q_actuated = {q_act.tolist()} ({', '.join(robot.actuated)}); "

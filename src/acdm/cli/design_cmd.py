@@ -197,15 +197,24 @@ def _run(args: argparse.Namespace, out: Output, inventory_file: str, task_file: 
                 f"{phase.overhead:.1%})")
     return _show(args, out, args.output, run_info={
         "workers": summary.workers, "seconds": summary.seconds,
-        "phases": {k: {"candidates": v.candidates, "seconds": v.seconds, "rate": v.rate,
+        "phases": {k: {"candidates": v.candidates, "seconds": v.seconds,
+                       "rate_per_s": v.rate,
                        "batches": v.batches, "overhead": v.overhead}
                    for k, v in summary.phases.items()}})
+
+
+def _units_in_keys(row: dict[str, Any], units: dict[str, str]) -> dict[str, Any]:
+    """A ranked row with each objective's unit in its key (``mass_kg``, ``cycle_time_s``;
+    unitless ones keep their name)."""
+    values = row["objectives"]
+    named = {f"{n}_{units[n]}" if units.get(n) else n: v for n, v in values.items()}
+    return {**row, "objectives": named}
 
 
 def _show(args: argparse.Namespace, out: Output, db: str,
           run_info: dict[str, Any] | None = None) -> int:
     from acdm.design.pareto import rank
-    from acdm.design.report import plot_pareto, ranked_rows, ranked_table, write_robots
+    from acdm.design.report import UNITS, plot_pareto, ranked_rows, ranked_table, write_robots
     from acdm.design.store import Store
 
     if not Path(db).is_file():
@@ -242,7 +251,8 @@ def _show(args: argparse.Namespace, out: Output, db: str,
                       "distinct": distinct},
             "complete": meta["complete"] == "1", "evaluated": len(results),
             "feasible": len(ranked), "pareto_front": front, "stages": stages,
-            "objectives": objectives, "ranked": ranked_rows(ranked, objectives, top),
+            "objectives": objectives,
+            "ranked": [_units_in_keys(row, UNITS) for row in ranked_rows(ranked, objectives, top)],
             "robot_files": written, "pareto_plot": args.pareto if ranked else None,
             "skipped": skipped}
     if run_info is not None:

@@ -112,9 +112,11 @@ def run(args: argparse.Namespace, out: Output) -> int:
     shown = [math.degrees(v) if k == "R" else v for v, k in zip(result.q, kinds, strict=True)]
     data: dict[str, Any] = {
         "success": result.success, "reason": cli_message(result.reason),
-        "q": result.q.tolist(), "q_deg": shown, "joint_names": list(robot.joint_names),
+        "q": result.q.tolist(),
+        "q_deg": [d if k == "R" else None for d, k in zip(shown, kinds, strict=True)],
+        "joint_names": list(robot.joint_names),
         "joint_kinds": list(kinds), "err_pos": _finite(result.err_pos),
-        "err_rot": _finite(result.err_rot), "iterations": result.iterations,
+        "err_rot_rad": _finite(result.err_rot), "iterations": result.iterations,
         "restarts": result.restarts, "mask": list(mask), "length_unit": unit,
         "end_effector": args.ee or robot.end_effectors[0],
         "target": T.tolist() if rotation_given else None, "target_xyz": T[:3, 3].tolist(),

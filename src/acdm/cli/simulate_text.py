@@ -26,8 +26,8 @@ def summary_text(robot: Robot | ParallelRobot, res: SimulationResult, files: lis
         unit = "N·m" if kind_j == "R" else "N"
         def pct(v: float | None) -> str:
             return "?" if v is None else f"{100 * v:.1f}%"
-        rows.append([j["name"], "?" if j["peak_torque"] is None
-                     else f"{numeric(j['peak_torque'], 4)} {unit}",
+        effort = j["peak_torque_Nm" if kind_j == "R" else "peak_force_N"]
+        rows.append([j["name"], "?" if effort is None else f"{numeric(effort, 4)} {unit}",
                      pct(j["peak_torque_ratio"]), pct(j["peak_peak_ratio"]),
                      pct(j["peak_speed_ratio"])])
     lines.append(table(["joint", "peak |τ|", "of rated", "of peak", "peak speed of limit"],
@@ -44,7 +44,7 @@ def summary_text(robot: Robot | ParallelRobot, res: SimulationResult, files: lis
                      f"{res.torque_limit} torques")
     else:
         first = s["first_failure"]
-        t = "?" if first["t"] is None else f"{first['t']:.4g} s"
+        t = "?" if first["t_s"] is None else f"{first['t_s']:.4g} s"
         lines.append(f"verdict: FAIL at sample {first['sample']} (t = {t}): "
                      f"{'; '.join(first['reasons'])} ({s['failing_samples']} of "
                      f"{s['samples']} samples fail)")

@@ -65,7 +65,7 @@ def run(args: argparse.Namespace, out: Output) -> int:
         "robot": robot.name, "q": q.tolist(), "length_unit": robot.units.length,
         "payload": {"mass_kg": payload.mass, "com": list(payload.com),
                     "end_effector": payload.end_effector},
-        "gravity": list(gravity), **report.to_dict(),
+        "gravity_m_s2": list(gravity), **report.to_dict(units_in_keys=True),
         "max_payload": {ee: cap.to_dict() for ee, cap in caps.items()}}
     out.emit(data, lambda: report_text(robot, report, caps, payload, q.tolist()))
     return EXIT_OK if report.ok else EXIT_FAILED

@@ -17,8 +17,8 @@ def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser],
                        description="Sample joint vectors uniformly in the joint ranges, map "
                        "them with batched forward kinematics, estimate the workspace volume "
                        "(voxel occupancy, midpoint of interior and occupied voxels, ± half the "
-                       "boundary) and draw the point cloud and two cross-sections coloured by "
-                       "manipulability, with the numbers beside them.")
+                       "boundary) and draw three orthogonal views (top, front, side) with "
+                       "sections coloured by manipulability, with the numbers beside them.")
     add_robot_argument(p)
     p.add_argument("-o", "--output", metavar="FILE",
                    help="picture to write (.png, .svg or .pdf); omit for numbers only")

@@ -76,8 +76,18 @@ class JointRating:
             return "ok"
         return "over rated" if t <= self.peak * (1 + RATING_RTOL) else "over peak"
 
-    def to_dict(self) -> dict[str, Any]:
-        """JSON-ready fields."""
+    def to_dict(self, *, units_in_keys: bool = False) -> dict[str, Any]:
+        """JSON-ready fields: ``torque``, ``rated``, ``peak``, ``margin`` with their
+        ``unit`` beside (what the web page reads), or with ``units_in_keys`` the unit in
+        each key (``torque_Nm``, ``rated_Nm``, … for R; ``force_N``, ``rated_N``, … for
+        D; what ``acdm torque --format json`` writes)."""
+        if units_in_keys:
+            u = "Nm" if self.kind == "R" else "N"
+            return {"name": self.name, "kind": self.kind,
+                    ("torque_Nm" if self.kind == "R" else "force_N"): self.torque,
+                    f"rated_{u}": self.rated, f"peak_{u}": self.peak,
+                    f"margin_{u}": self.margin, "margin_fraction": self.margin_fraction,
+                    "status": self.status}
         return {"name": self.name, "kind": self.kind, "unit": self.unit,
                 "torque": self.torque, "rated": self.rated, "peak": self.peak,
                 "margin": self.margin, "margin_fraction": self.margin_fraction,
@@ -114,10 +124,11 @@ class RatingReport:
         """Names of the joints whose ratings are unknown."""
         return tuple(j.name for j in self.joints if j.status == "unknown")
 
-    def to_dict(self) -> dict[str, Any]:
-        """JSON-ready fields."""
+    def to_dict(self, *, units_in_keys: bool = False) -> dict[str, Any]:
+        """JSON-ready fields (``units_in_keys``: see :meth:`JointRating.to_dict`)."""
         return {"ok": self.ok, "within_peak": self.within_peak, "failing": list(self.failing),
-                "unknown": list(self.unknown), "joints": [j.to_dict() for j in self.joints]}
+                "unknown": list(self.unknown),
+                "joints": [j.to_dict(units_in_keys=units_in_keys) for j in self.joints]}
 
 
 def check_ratings(torques: ArrayLike, limits: Sequence[JointLimit]) -> RatingReport:

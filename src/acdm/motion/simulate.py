@@ -156,7 +156,7 @@ class SimulationResult:
         if bad.size == 0:
             if self.ik_failed_at is None:
                 return None
-            return {"sample": self.ik_failed_at, "t": self.ik_time, "joints": [],
+            return {"sample": self.ik_failed_at, "t_s": self.ik_time, "joints": [],
                     "reasons": [f"{self.solver} failed: {self.ik_reason}"]}
         k = int(bad[0])
         reasons, joints = [], []
@@ -173,11 +173,13 @@ class SimulationResult:
             if why:
                 joints.append(name)
                 reasons.extend(why)
-        return {"sample": k, "t": float(self.trajectory.t[k]), "joints": joints,
+        return {"sample": k, "t_s": float(self.trajectory.t[k]), "joints": joints,
                 "reasons": reasons}
 
     def summary(self) -> dict[str, Any]:
-        """JSON-ready summary: duration, per-joint peaks, verdict, first failure."""
+        """JSON-ready summary: duration, per-joint peaks, verdict, first failure; units in
+        the keys (a joint's peak effort is ``peak_torque_Nm`` for R, ``peak_force_N`` for
+        D; ratios have none)."""
         def peak(values: F64) -> list[float | None]:
             if values.shape[0] == 0:
                 return [None] * len(self.names)
@@ -187,12 +189,14 @@ class SimulationResult:
             "duration_s": self.trajectory.duration if len(self.trajectory) else 0.0,
             "samples": len(self.trajectory), "profile": self.trajectory.profile,
             "torque_limit": self.torque_limit,
-            "joints": [{"name": n, "peak_torque_ratio": r, "peak_peak_ratio": p,
-                        "peak_speed_ratio": v, "peak_torque": t}
-                       for n, r, p, v, t in zip(self.names, peak(self.torque_ratio),
-                                                peak(self.peak_ratio),
-                                                peak(self.speed_ratio),
-                                                peak(np.abs(self.tau)), strict=True)],
+            "joints": [{"name": n, "kind": k, "peak_torque_ratio": r, "peak_peak_ratio": p,
+                        "peak_speed_ratio": v,
+                        ("peak_torque_Nm" if k == "R" else "peak_force_N"): t}
+                       for n, k, r, p, v, t in zip(self.names, self.kinds,
+                                                   peak(self.torque_ratio),
+                                                   peak(self.peak_ratio),
+                                                   peak(self.speed_ratio),
+                                                   peak(np.abs(self.tau)), strict=True)],
             "failing_samples": int(self.failing.sum()),
             "unknown": list(self.unknown),
             "verdict": "ok" if self.ok else "fail",

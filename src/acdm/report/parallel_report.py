@@ -47,19 +47,28 @@ def mobility_lines(mob: Mobility) -> list[str]:
     return lines
 
 
-def _legs(robot: ParallelRobot) -> list[list[str]]:
-    rows = []
+def _leg_records(robot: ParallelRobot) -> list[dict[str, Any]]:
+    """Each leg as JSON data: joints as a list of labels, ``dof`` a number, ``actuated``
+    a list of names, ``ik`` ``"closed form"`` or ``"numeric"``."""
+    records = []
     m = robot.model
     forms = robot.mechanism.closed_forms
     for arc, closed in zip(m.arcs, forms, strict=True):
-        joints = " ".join(g.label for g in arc.groups) or "(rigid)"
         names = [t.name for t in arc.leg.terms()] if arc.leg is not None else \
             [robot.joint_names[j] for j in arc.local_joints]
-        act = [n for n in names if n in robot.actuated]
-        rows.append([arc.name, "" if arc.leg is None else to_unicode(arc.leg),
-                     m.platforms[arc.target], joints, str(sum(g.dof for g in arc.groups)),
-                     ", ".join(act) or "-", "closed form" if closed is not None else "numeric"])
-    return rows
+        records.append({
+            "leg": arc.name, "expression": None if arc.leg is None else to_unicode(arc.leg),
+            "platform": m.platforms[arc.target], "joints": [g.label for g in arc.groups],
+            "dof": sum(g.dof for g in arc.groups),
+            "actuated": [n for n in names if n in robot.actuated],
+            "ik": "closed form" if closed is not None else "numeric"})
+    return records
+
+
+def _legs(robot: ParallelRobot) -> list[list[str]]:
+    return [[r["leg"], r["expression"] or "", r["platform"], " ".join(r["joints"]) or "(rigid)",
+             str(r["dof"]), ", ".join(r["actuated"]) or "-", r["ik"]]
+            for r in _leg_records(robot)]
 
 
 _LEG_HEAD = ["leg", "expression", "platform", "joints", "DOF", "actuated", "IK"]
@@ -99,8 +108,10 @@ def parallel_model_data(robot: ParallelRobot) -> dict[str, Any]:
         "dof": robot.dof, "joints": list(robot.joint_names), "actuated": list(robot.actuated),
         "passive": list(robot.passive), "platform": robot.platform,
         "platforms": list(robot.platforms), "end_effectors": list(robot.end_effectors),
-        "legs": [dict(zip(_LEG_HEAD, row, strict=True)) for row in _legs(robot)],
-        "modules": [dict(zip(_MODULE_HEAD, row, strict=True)) for row in _modules(robot)],
+        "legs": _leg_records(robot),
+        "modules": [{**dict(zip(_MODULE_HEAD, row, strict=True)),
+                     "type": None if row[2] == "(none)" else row[2],
+                     "joint": None if row[5] == "-" else row[5]} for row in _modules(robot)],
         "mobility": mobility_data(robot.mobility()),
         "reference": {"assembled": home.success, "q": home.q.tolist(),
                       "q_actuated": home.q_actuated.tolist(), "platform": home.platform.tolist(),

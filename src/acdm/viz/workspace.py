@@ -35,11 +35,28 @@ if TYPE_CHECKING:
 
     from acdm.robot import Robot
 
-__all__ = ["SAMPLES_PER_VOXEL", "VolumeEstimate", "Workspace", "plot_workspace",
-           "sample_workspace", "save_workspace_plot", "summary_text", "voxel_volume"]
+__all__ = ["SAMPLES_PER_VOXEL", "SECTIONS", "VolumeEstimate", "Workspace", "plot_workspace",
+           "sample_workspace", "save_workspace_plot", "snap", "summary_text", "voxel_volume"]
 
 #: Average samples per occupied voxel aimed at when the voxel size is chosen.
 SAMPLES_PER_VOXEL = 8.0
+
+#: Each section (the view it is drawn in) and the axis across its plane.
+SECTIONS = {"xy": 2, "xz": 1, "yz": 0}
+
+
+def snap(value: float, scale: float) -> float:
+    """``value`` rounded to a round number at the precision of ``scale`` (> 0): the
+    nearest multiple of the power of ten at or below ``scale / 2``, so a centre a
+    few µm off zero is 0 and the plane moves by at most a quarter of ``scale``.
+
+    >>> snap(5.405e-06, 24.0), snap(-119.7, 24.0), snap(0.3377, 0.05)
+    (0.0, -120.0, 0.34)
+    """
+    if not (math.isfinite(scale) and scale > 0):
+        return value
+    step = 10.0 ** math.floor(math.log10(scale / 2))
+    return round(round(value / step) * step, 12) + 0.0
 
 
 @dataclass(frozen=True)
@@ -101,15 +118,18 @@ class Workspace:
 
     Attributes:
         positions: Tool positions ``(N, 3)`` (length unit).
-        colour_index: Indices of the samples coloured by manipulability (the 3D cloud
-            and the two cross-sections).
+        colour_index: Indices of the samples coloured by manipulability: ``"cloud"``
+            (a subset of all) and the three sections ``"xy"``, ``"xz"``, ``"yz"``.
         manipulability: Manipulability of those samples.
         estimate: Volume estimate with all samples.
         half_estimate: The same with the first half of the samples.
         samples: N.
         end_effector: Its name.
         unit: Length unit.
-        sections: For each cross-section (x–z, x–y): the position of its plane.
+        sections: The position (length unit) of each section's plane: ``"xy"`` at this
+            z, ``"xz"`` at this y, ``"yz"`` at this x; near the workspace's centre,
+            rounded to a round number (:func:`snap`).
+        slab: Half the thickness of every section's slab (length unit).
     """
 
     positions: NDArray[np.float64]
@@ -120,10 +140,12 @@ class Workspace:
     samples: int
     end_effector: str
     unit: str
-    sections: tuple[float, float]
+    sections: dict[str, float]
+    slab: float
 
     def summary(self) -> dict[str, Any]:
-        """The numbers, for JSON (and the text panel)."""
+        """The numbers, for JSON (and the text panel): volumes in m³ (``value_m3``), lengths
+        (``voxel_edge``, ``bounding_box``, ``reach``) in ``length_unit``."""
         p = self.positions
         reach = float(np.linalg.norm(p, axis=1).max())
         m = self.manipulability["cloud"]
@@ -132,10 +154,10 @@ class Workspace:
         m3 = _CUBIC_METRES[u]  # one unit for the volume, in text and JSON alike: m³
         return {
             "end_effector": self.end_effector, "samples": self.samples, "length_unit": u,
-            "volume": {"value": e.volume * m3, "uncertainty": e.uncertainty * m3, "unit": "m^3",
+            "volume": {"value_m3": e.volume * m3, "uncertainty_m3": e.uncertainty * m3,
                        "method": "voxel occupancy, midpoint of [interior, occupied] voxels",
-                       "voxel": e.voxel, "occupied_voxels": e.occupied,
-                       "boundary_voxels": e.boundary, "half_samples_value": h.volume * m3},
+                       "voxel_edge": e.voxel, "occupied_voxels": e.occupied,
+                       "boundary_voxels": e.boundary, "half_samples_m3": h.volume * m3},
             "bounding_box": {"min": p.min(axis=0).tolist(), "max": p.max(axis=0).tolist()},
             "reach": reach,
             "manipulability": {"samples": int(m.size), "min": float(m.min()),
@@ -177,10 +199,10 @@ def sample_workspace(robot: Robot, samples: int = 1_000_000, *,
         bar.update(n)
     bar.close()
     voxel = _choose_voxel(out)
-    centre = (out.max(axis=0) + out.min(axis=0)) / 2
     slab = 0.05 * float(np.ptp(out, axis=0).max())
+    centre = [snap(float(c), slab) for c in (out.max(axis=0) + out.min(axis=0)) / 2]
     picks = {"cloud": np.arange(min(colour_samples, samples))}
-    for key, axis in (("xz", 1), ("xy", 2)):
+    for key, axis in SECTIONS.items():
         inside = np.flatnonzero(np.abs(out[:, axis] - centre[axis]) < slab)
         picks[key] = inside[: 3 * colour_samples]
     manip = {}
@@ -188,7 +210,7 @@ def sample_workspace(robot: Robot, samples: int = 1_000_000, *,
         manip[key] = _manipulability(robot, ee, lo, hi, seed, batch, index)
     return Workspace(out, picks, manip, voxel_volume(out, voxel),
                      voxel_volume(out[: samples // 2], voxel * 2 ** (1 / 3)), samples, name,
-                     robot.units.length, (float(centre[1]), float(centre[2])))
+                     robot.units.length, {k: centre[a] for k, a in SECTIONS.items()}, slab)
 
 
 def _manipulability(robot: Robot, ee: str | int | None, lo: NDArray[np.float64],
@@ -215,9 +237,9 @@ def summary_text(ws: Workspace) -> str:
     return "\n".join([
         f"end effector: {ws.end_effector}",
         f"samples: {ws.samples:,}",
-        f"volume: {v['value'] * scale:.4g} ± {v['uncertainty'] * scale:.2g} {cu}",
-        f"  (half the samples: {v['half_samples_value'] * scale:.4g} {cu})",
-        f"voxel: {v['voxel']:.4g} {u}, {v['occupied_voxels']:,} occupied,",
+        f"volume: {v['value_m3'] * scale:.4g} ± {v['uncertainty_m3'] * scale:.2g} {cu}",
+        f"  (half the samples: {v['half_samples_m3'] * scale:.4g} {cu})",
+        f"voxel: {v['voxel_edge']:.4g} {u}, {v['occupied_voxels']:,} occupied,",
         f"  {v['boundary_voxels']:,} on the boundary",
         f"reach: {s['reach']:.4g} {u}",
         f"x: {lo[0]:.4g} … {hi[0]:.4g} {u}",
@@ -230,53 +252,65 @@ def summary_text(ws: Workspace) -> str:
 
 def plot_workspace(robot: Robot, ws: Workspace, *, title: str | None = None,
                    dpi: int = 100) -> Figure:
-    """A figure: the point cloud (3D), two cross-sections (x–z at y ≈ centre, x–y at
-    z ≈ centre, slabs of 10 % of the extent) coloured by manipulability, and a text
-    panel with the numbers."""
+    """A figure for a report: three orthogonal views as in a technical drawing — the top
+    view (x–y) above the front view (x–z), the side view (y–z) beside it, each axis
+    over the same range in every view — each with every sampled position projected in
+    grey and a section through the centre (a slab of ±5 % of the extent, its plane at
+    a round position) coloured by manipulability; axes in the robot's length unit at
+    equal scale; the numbers and the colour scale beside them."""
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
 
-    fig = Figure(figsize=(12, 8.2), dpi=dpi)
+    fig = Figure(figsize=(11, 9), dpi=dpi)
     FigureCanvasAgg(fig)
-    pts = ws.positions[ws.colour_index["cloud"]]
-    m = ws.manipulability["cloud"]
-    vmax = float(np.quantile(m, 0.97)) or 1.0
-    u = ws.unit
-    ax = fig.add_subplot(2, 2, 1, projection="3d")
-    sc = ax.scatter(pts[:, 0], pts[:, 1], pts[:, 2], c=m, s=0.6, cmap="viridis", vmin=0,
-                    vmax=vmax, linewidths=0, rasterized=True)
-    span = np.ptp(ws.positions, axis=0)
-    ax.set_box_aspect(tuple(float(max(s, 0.3 * span.max())) for s in span))
-    ax.set_proj_type("ortho")
-    ax.view_init(elev=22, azim=-55)
-    for name, axis in (("x", ax.xaxis), ("y", ax.yaxis), ("z", ax.zaxis)):
-        axis.set_label_text(f"{name} [{u}]", fontsize=7)
-    ax.tick_params(labelsize=6)
-    ax.set_title(f"{len(pts):,} of {ws.samples:,} samples", fontsize=9)
-    for k, (i, j, cut, key, label) in enumerate(((0, 2, 1, "xz", "x–z section"),
-                                                 (0, 1, 2, "xy", "x–y section"))):
-        sub = fig.add_subplot(2, 2, 3 + k)
-        cloud = ws.positions[ws.colour_index[key]]
-        sub.scatter(cloud[:, i], cloud[:, j], c=ws.manipulability[key], s=0.8, cmap="viridis",
-                    vmin=0, vmax=vmax, linewidths=0, rasterized=True)
-        sub.set_aspect("equal")
-        names = "xyz"
-        sub.set_xlabel(f"{names[i]} [{u}]", fontsize=8)
-        sub.set_ylabel(f"{names[j]} [{u}]", fontsize=8)
-        sub.tick_params(labelsize=7)
-        sub.set_title(f"{label}: {names[cut]} = {ws.sections[k]:.4g} {u} ± 5 % of the extent "
-                      f"({len(cloud):,} samples)", fontsize=9)
-    panel = fig.add_subplot(2, 2, 2)
+    u, names = ws.unit, "xyz"
+    vmax = float(np.quantile(ws.manipulability["cloud"], 0.97)) or 1.0
+    grey = ws.positions[ws.colour_index["cloud"]]
+    grid = fig.add_gridspec(2, 2, width_ratios=_spans(ws, (0, 1)),
+                            height_ratios=_spans(ws, (1, 2)))
+    top, front, side = (fig.add_subplot(grid[r, c]) for r, c in ((0, 0), (1, 0), (1, 1)))
+    lo, hi = ws.positions.min(axis=0), ws.positions.max(axis=0)
+    pad = 0.04 * float(np.max(hi - lo) or 1.0)
+    limits = [(float(a) - pad, float(b) + pad) for a, b in zip(lo, hi, strict=True)]
+    sc = None
+    for ax, key, (i, j), view in ((top, "xy", (0, 1), "top view"),
+                                  (front, "xz", (0, 2), "front view"),
+                                  (side, "yz", (1, 2), "side view")):
+        ax.scatter(grey[:, i], grey[:, j], s=0.5, c="0.82", linewidths=0, rasterized=True)
+        cut = ws.positions[ws.colour_index[key]]
+        sc = ax.scatter(cut[:, i], cut[:, j], c=ws.manipulability[key], s=0.8,
+                        cmap="viridis", vmin=0, vmax=vmax, linewidths=0, rasterized=True)
+        ax.set_xlim(*limits[i])  # the same x (y, z) range in every view that shows it
+        ax.set_ylim(*limits[j])
+        ax.set_aspect("equal", adjustable="box")
+        ax.set_xlabel(f"{names[i]} [{u}]", fontsize=9)
+        ax.set_ylabel(f"{names[j]} [{u}]", fontsize=9)
+        ax.tick_params(labelsize=8)
+        ax.grid(True, linewidth=0.3, alpha=0.5)
+        across = names[SECTIONS[key]]
+        ax.set_title(f"{view} ({names[i]}–{names[j]}): section {across} = "
+                     f"{ws.sections[key]:g} ± {ws.slab:.3g} {u}", fontsize=9)
+    panel = fig.add_subplot(grid[0, 1])
     panel.axis("off")
-    panel.text(0.02, 0.98, summary_text(ws), va="top", ha="left", family="monospace", fontsize=9,
-               transform=panel.transAxes)
-    cbar = fig.colorbar(sc, ax=panel, location="bottom", fraction=0.08, pad=0.02, shrink=0.8)
-    cbar.set_label("manipulability (Yoshikawa, reach-normalised)", fontsize=8)
+    panel.text(0.04, 0.98, summary_text(ws) + "\n\ngrey: every position projected;\n"
+               "colour: the section's samples", va="top", ha="left", family="monospace",
+               fontsize=8.5, transform=panel.transAxes)
+    assert sc is not None
+    cbar = fig.colorbar(sc, ax=panel, location="bottom", fraction=0.07, pad=0.02, shrink=0.9)
+    cbar.set_label("manipulability (Yoshikawa)", fontsize=8)
     cbar.ax.tick_params(labelsize=7)
     fig.suptitle(title if title is not None else f"workspace of {robot.name}:  "
-                 f"{robot.expression}", fontsize=11)
-    fig.subplots_adjust(left=0.06, right=0.97, bottom=0.07, top=0.92, wspace=0.2, hspace=0.28)
+                 f"{robot.expression}  ({ws.samples:,} samples)", fontsize=11)
+    fig.subplots_adjust(left=0.08, right=0.97, bottom=0.06, top=0.93, wspace=0.25, hspace=0.25)
     return fig
+
+
+def _spans(ws: Workspace, axes: tuple[int, int]) -> list[float]:
+    """Relative sizes of two panels along a figure direction, from the workspace's
+    extents on ``axes`` (each at least a third of the other, so no panel vanishes)."""
+    span = np.ptp(ws.positions, axis=0)
+    a, b = (float(span[k]) or 1.0 for k in axes)
+    return [max(a, b / 3), max(b, a / 3)]
 
 
 def save_workspace_plot(robot: Robot, ws: Workspace, path: str | Path, *, dpi: int = 100
