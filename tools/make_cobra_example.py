@@ -9,6 +9,7 @@ tools/make_cobra_example.py; a few minutes on 2 cores).
 
 The search is seeded (``--seed 0``) and solves every candidate that passes the screen
 well inside its time limit, so the same solution comes out on any machine.
+``--pictures-only`` skips step 1 and draws the solution file as it is.
 """
 
 from __future__ import annotations
@@ -24,10 +25,17 @@ IMAGES = ROOT / "docs" / "images"
 
 
 def main() -> None:
-    from acdm.cli.main import main as acdm_main
-
     task = EXAMPLES / "cobra" / "simple" / "PTP_3.json"
     solution = EXAMPLES / "cobra" / "ptp3-solution.json"
+    if "--pictures-only" not in sys.argv[1:]:
+        design(task, solution)
+    pictures(task, solution)
+
+
+def design(task: Path, solution: Path) -> None:
+    """Step 1: the search, writing ``solution``."""
+    from acdm.cli.main import main as acdm_main
+
     with tempfile.TemporaryDirectory() as folder:
         report = Path(folder) / "report.json"
         with report.open("w", encoding="utf-8") as out:
@@ -40,8 +48,14 @@ def main() -> None:
         best = json.loads(report.read_text())["results"][0]
     print(f"{solution.relative_to(ROOT)}: cost {best['cost']} s, modules "
           f"{' '.join(best['modules'])}")
+
+
+def pictures(task: Path, solution: Path) -> None:
+    """Step 2: the GIF (640×480 pixels, ticks readable at that size) and the still."""
+    from acdm.cli.main import main as acdm_main
+
     for output in (["-o", str(IMAGES / "cobra-ptp3.gif"), "--frames", "40", "--size",
-                    "360x270"], ["--still", str(IMAGES / "cobra-ptp3.png")]):
+                    "640x480"], ["--still", str(IMAGES / "cobra-ptp3.png")]):
         code = acdm_main(["animate", str(task), "--solution", str(solution), *output])
         if code != 0:
             sys.exit(f"acdm animate failed ({code})")

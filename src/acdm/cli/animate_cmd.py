@@ -46,7 +46,7 @@ def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser],
                    help="with --solution: also (or only) one picture (.png, .svg, .pdf): the "
                    "robot at each goal's time, ghosted, with cycle time, cost and goals met")
     p.add_argument("--size", type=_size, default=None, metavar="WxH",
-                   help="with --solution: picture size in pixels (default: 480x480 for the "
+                   help="with --solution: picture size in pixels (default: 640x640 for the "
                    "GIF, 1000x620 for the still)")
     p.add_argument("--view", choices=("iso", "front", "side", "top"), default="iso",
                    help="view (default: iso)")

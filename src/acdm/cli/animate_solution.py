@@ -31,7 +31,7 @@ __all__ = ["DEFAULT_GIF_SIZE", "DEFAULT_STILL_SIZE", "run_solution", "summary_li
 Array = NDArray[np.float64]
 
 #: Picture sizes (width, height) in pixels when ``--size`` is not given.
-DEFAULT_GIF_SIZE = (480, 480)
+DEFAULT_GIF_SIZE = (640, 640)
 DEFAULT_STILL_SIZE = (1000, 620)
 #: The most triads drawn along one followed path (its first and last pose included).
 FOLLOW_TRIADS = 5

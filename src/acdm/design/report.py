@@ -11,7 +11,7 @@ import json
 import os
 from collections.abc import Mapping, Sequence
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from acdm.design.evaluate import Evaluation
 from acdm.design.keys import split_key
@@ -19,7 +19,10 @@ from acdm.design.space import from_key
 from acdm.design.task import OBJECTIVES
 from acdm.io.robot_writer import dump_yaml
 
-__all__ = ["UNITS", "plot_pareto", "ranked_rows", "ranked_table", "template_json",
+if TYPE_CHECKING:
+    from matplotlib.figure import Figure
+
+__all__ = ["UNITS", "pareto_figure", "plot_pareto", "ranked_rows", "ranked_table", "template_json",
            "write_robots"]
 
 #: Display unit of each objective.
@@ -79,16 +82,28 @@ def ranked_table(ranked: Ranked, objectives: Sequence[str], top: int | None = 10
 
 def plot_pareto(ranked: Ranked, objectives: Sequence[str], path: str | os.PathLike[str],
                 *, title: str = "", labels: int = 30) -> Path:
-    """A PNG of the feasible designs over each pair of objectives: the Pareto front in
-    colour, each front design labelled with its rank (up to ``labels`` of them), the
-    others grey. With one objective, the values by rank.
+    """A PNG of :func:`pareto_figure`.
 
     Returns:
         The path written.
     """
+    fig = pareto_figure(ranked, objectives, title=title, labels=labels)
+    out = Path(path)
+    fig.savefig(out, format="png")
+    return out
+
+
+def pareto_figure(ranked: Ranked, objectives: Sequence[str], *, title: str = "",
+                  labels: int = 30) -> Figure:
+    """The feasible designs over each pair of objectives: the Pareto front in colour,
+    each front design labelled with its rank (up to ``labels`` of them; designs at the
+    same point share one label, ``4–7``; labels never overlap, :mod:`acdm.viz.labels`),
+    the others grey. With one objective, the values by rank."""
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
     from matplotlib.ticker import MaxNLocator
+
+    from acdm.viz.labels import place_labels
 
     names = list(objectives)
     pairs = [(a, b) for i, a in enumerate(names) for b in names[i + 1:]] or [(names[0], "")]
@@ -99,6 +114,7 @@ def plot_pareto(ranked: Ranked, objectives: Sequence[str], path: str | os.PathLi
     ranks = {id(e): r for r, (_, e) in enumerate(ranked, start=1)}
     front = [e for layer, e in ranked if layer == 0]
     rest = [e for layer, e in ranked if layer != 0]
+    placed: list[tuple[Any, list[float], list[float], list[Evaluation]]] = []
     for k, (a, b) in enumerate(pairs):
         ax = fig.add_subplot(rows, cols, k + 1)
 
@@ -115,12 +131,9 @@ def plot_pareto(ranked: Ranked, objectives: Sequence[str], path: str | os.PathLi
         fx, fy = xy(front)
         ax.scatter(fx, fy, s=36, c="tab:red", edgecolors="k", linewidths=0.5,
                    label="Pareto front", zorder=2)
-        for e, x, y in sorted(zip(front, fx, fy, strict=True),
-                              key=lambda t: ranks[id(t[0])])[:labels]:
-            ax.annotate(str(ranks[id(e)]), (x, y), textcoords="offset points", xytext=(4, 4),
-                        fontsize=8)
-        ax.set_xlabel("rank" if not b else f"{a} ({OBJECTIVES[a]})")
-        ax.set_ylabel(f"{a} ({OBJECTIVES[a]})" if not b else f"{b} ({OBJECTIVES[b]})")
+        placed.append((ax, fx, fy, front))
+        ax.set_xlabel("rank" if not b else _axis_label(a))
+        ax.set_ylabel(_axis_label(a) if not b else _axis_label(b))
         for axis, name in ((ax.xaxis, a if b else "modules"), (ax.yaxis, b or a)):
             if name in ("modules", "dof"):
                 axis.set_major_locator(MaxNLocator(integer=True))
@@ -131,9 +144,31 @@ def plot_pareto(ranked: Ranked, objectives: Sequence[str], path: str | os.PathLi
     fig.suptitle(title or f"design search: {len(front)} on the Pareto front, "
                  f"{len(ranked)} feasible (numbers: rank)")
     fig.tight_layout()
-    out = Path(path)
-    fig.savefig(out, format="png")
-    return out
+    for ax, fx, fy, items in placed:  # once the layout is final, so the boxes are
+        spots: dict[tuple[float, float], list[int]] = {}
+        for e, x, y in sorted(zip(items, fx, fy, strict=True),
+                              key=lambda t: ranks[id(t[0])])[:labels]:
+            spots.setdefault((x, y), []).append(ranks[id(e)])
+        place_labels(ax, list(spots), [_ranks_text(r) for r in spots.values()], gid="rank")
+    return fig
+
+
+def _axis_label(name: str) -> str:
+    """``mass [kg] (min)``: the objective, its unit and its sense."""
+    unit = f" [{UNITS[name]}]" if UNITS.get(name) else ""
+    return f"{name}{unit} ({OBJECTIVES[name]})"
+
+
+def _ranks_text(ranks: Sequence[int]) -> str:
+    """``4–7`` for a run of ranks, else ``1, 3``.
+
+    >>> _ranks_text([4, 5, 6, 7]), _ranks_text([1, 3]), _ranks_text([2])
+    ('4–7', '1, 3', '2')
+    """
+    r = sorted(ranks)
+    if len(r) > 2 and r[-1] - r[0] == len(r) - 1:
+        return f"{r[0]}–{r[-1]}"
+    return ", ".join(str(v) for v in r)
 
 
 def write_robots(ranked: Ranked, folder: str | os.PathLike[str], count: int,

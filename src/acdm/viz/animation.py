@@ -10,7 +10,7 @@ tool point of every end effector, and the whole tool path as a faint line. At mo
 from __future__ import annotations
 
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -23,7 +23,7 @@ from acdm.robots.closed import ParallelRobot
 if TYPE_CHECKING:
     from acdm.robot import Robot
 
-__all__ = ["MAX_FRAMES", "animate", "frame_indices"]
+__all__ = ["GIF_DPI", "GIF_SIZE_IN", "MAX_FRAMES", "animate", "frame_indices", "gif_axes"]
 
 #: Default (and recommended) largest number of frames.
 MAX_FRAMES = 60
@@ -73,8 +73,26 @@ def _skeleton(robot: Robot | ParallelRobot, qa: NDArray[np.float64], picks: list
     return origins, tools, pairs, lasts
 
 
+#: A GIF's size (inches) and resolution: 6.4 in at 100 dpi is 640 pixels square.
+GIF_SIZE_IN = 6.4
+GIF_DPI = 100
+
+
+def gif_axes(ax: Any) -> None:
+    """Ticks and axis titles of an animation's 3D axes at a size that a GIF of
+    :data:`GIF_SIZE_IN` inches still shows readably: 8 pt (11 px at 100 dpi), at most
+    four ticks per axis so their numbers do not crowd."""
+    from matplotlib.ticker import MaxNLocator
+
+    for axis in (ax.xaxis, ax.yaxis, ax.zaxis):
+        if axis.get_ticklocs().size:  # a view's hidden axis keeps no ticks
+            axis.set_major_locator(MaxNLocator(4))
+        axis.label.set_fontsize(9)
+    ax.tick_params(labelsize=8, pad=1)
+
+
 def animate(robot: Robot | ParallelRobot, t: ArrayLike, q: ArrayLike, path: str | Path, *,
-            max_frames: int = MAX_FRAMES, size_in: float = 4.0, dpi: int = 80,
+            max_frames: int = MAX_FRAMES, size_in: float = GIF_SIZE_IN, dpi: int = GIF_DPI,
             progress: bool = False, title: str = "") -> Path:
     """Write a GIF of the robot at joint values ``q`` ``(N, dof)`` at times ``t`` ``(N,)``.
 
@@ -85,7 +103,7 @@ def animate(robot: Robot | ParallelRobot, t: ArrayLike, q: ArrayLike, path: str 
         path: Output file (``.gif``); parent directories are created.
         max_frames: Most frames drawn.
         size_in: Figure size (inches, square).
-        dpi: Resolution (the GIF is ``size_in·dpi`` pixels square).
+        dpi: Resolution (the GIF is ``size_in·dpi`` pixels square, 640 by default).
         progress: Show a progress bar (stderr).
         title: Title above the time stamp (default: the robot's name).
     """
@@ -118,8 +136,8 @@ def animate(robot: Robot | ParallelRobot, t: ArrayLike, q: ArrayLike, path: str 
     ax.set_zlim(centre[2] - half, centre[2] + half)
     ax.set_box_aspect((1, 1, 1))
     for axis, name in zip("xyz", ("set_xlabel", "set_ylabel", "set_zlabel"), strict=True):
-        getattr(ax, name)(f"{axis} [{unit}]", fontsize=7)
-    ax.tick_params(labelsize=6)
+        getattr(ax, name)(f"{axis} [{unit}]")
+    gif_axes(ax)
     for b in range(tools.shape[1]):  # the whole tool path, faint
         ax.plot(tools[:, b, 0], tools[:, b, 1], tools[:, b, 2], color="C1", linewidth=0.8,
                 alpha=0.4)
@@ -137,6 +155,6 @@ def animate(robot: Robot | ParallelRobot, t: ArrayLike, q: ArrayLike, path: str 
                 tip = np.stack([pts[last], tools[k, b]])
                 line.set_data_3d(tip[:, 0], tip[:, 1], tip[:, 2])
             joints.set_data_3d(pts[:, 0], pts[:, 1], pts[:, 2])
-            ax.set_title(f"{title or robot.name}   t = {times[k]:.2f} s", fontsize=9)
+            ax.set_title(f"{title or robot.name}   t = {times[k]:.2f} s", fontsize=11)
             writer.grab_frame()
     return target

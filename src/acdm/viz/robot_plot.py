@@ -24,7 +24,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, cast
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -43,13 +43,16 @@ from acdm.errors import ModelError
 from acdm.kinematics.chain import fk_all
 from acdm.kinematics.shapes import PlacedShape
 from acdm.kinematics.steps import MDH, Prismatic, Revolute, joint_kind
+from acdm.viz.animation import GIF_DPI, GIF_SIZE_IN, gif_axes
 
 if TYPE_CHECKING:
     from matplotlib.figure import Figure
 
     from acdm.robot import Robot
+    from acdm.robots.base import RobotBase
 
-__all__ = ["MESH_FACES", "VIEWS", "RobotScene", "draw_scene", "file_metadata", "label_spot",
+__all__ = ["MESH_FACES", "VIEWS", "RobotScene", "draw_labels", "draw_scene", "file_metadata",
+           "fit_axis_labels", "label_spot",
            "plot_robot", "robot_scene", "save_robot_gif", "save_robot_plot", "shape_faces",
            "term_label"]
 
@@ -257,6 +260,10 @@ def _cylinder(ax: Any, centre: NDArray[np.float64], axis: NDArray[np.float64], r
                                          alpha=0.95), autolim=False)
 
 
+#: The zoom of a 3D axes' box (matplotlib's ``set_box_aspect``).
+ZOOM = 0.95
+
+
 def draw_scene(ax: Any, scene: RobotScene, *, frames: bool = True, labels: bool = True,
                unit: str = "mm", view: str = "iso",
                bounds: NDArray[np.float64] | None = None) -> None:
@@ -284,12 +291,6 @@ def draw_scene(ax: Any, scene: RobotScene, *, frames: bool = True, labels: bool 
             for i, c in enumerate(("tab:red", "tab:green", "tab:blue")):
                 tip = F[:3, 3] + length * F[:3, i]
                 ax.plot(*zip(F[:3, 3], tip, strict=True), color=c, linewidth=1.0)
-    if labels:
-        offset = 0.06 * scene.scale
-        for pos, text in scene.labels:
-            ax.text(pos[0] + offset, pos[1] + offset, pos[2], text, fontsize=8, zorder=10,
-                    bbox={"boxstyle": "round,pad=0.15", "fc": "white", "ec": "none",
-                          "alpha": 0.7})
     pts = scene.points() if bounds is None else np.asarray(bounds)
     lo, hi = pts.min(axis=0), pts.max(axis=0)
     pad = 0.06 * scene.scale
@@ -300,7 +301,7 @@ def draw_scene(ax: Any, scene: RobotScene, *, frames: bool = True, labels: bool 
     ax.set_xlim(lo[0], hi[0])
     ax.set_ylim(lo[1], hi[1])
     ax.set_zlim(lo[2], hi[2])
-    ax.set_box_aspect(tuple(float(v) for v in (hi - lo)), zoom=0.95)
+    ax.set_box_aspect(tuple(float(v) for v in (hi - lo)), zoom=ZOOM)
     elev, azim = VIEWS[view]
     ax.view_init(elev=elev, azim=azim)
     ax.set_proj_type("ortho")
@@ -317,12 +318,48 @@ def draw_scene(ax: Any, scene: RobotScene, *, frames: bool = True, labels: bool 
         ax.set_xticks([])
         ax.set_xlabel("")
     ax.set_title(view, fontsize=9)
+    if labels:
+        draw_labels(ax, scene)
 
 
-def plot_robot(robot: Robot, q: ArrayLike | None = None, *, views: Sequence[str] = ("iso",),
-               frames: bool = True, labels: bool = True, title: str | None = None,
-               size_in: float = 4.5, dpi: int = 150) -> Figure:
-    """A figure of ``robot`` at ``q`` with one 3D subplot per view."""
+def draw_labels(ax: Any, scene: RobotScene) -> None:
+    """The scene's labels on its 3D axes (limits and view already set), placed in the
+    picture so that none covers another (:func:`acdm.viz.labels.place_labels`)."""
+    from acdm.viz.labels import place_labels, projected
+
+    if scene.labels:
+        place_labels(ax, projected(ax, [p for p, _ in scene.labels]),
+                     [t for _, t in scene.labels], fontsize=8, gid="module-label")
+
+
+def fit_axis_labels(fig: Any, *, tries: int = 4) -> None:
+    """Shrink each 3D axes of ``fig`` until its x, y and z axis titles lie inside the
+    figure (a flat robot's box pushes the z title off the side)."""
+    renderer = fig.canvas.get_renderer()
+    for ax in fig.axes:
+        if not hasattr(ax, "zaxis"):
+            continue
+        zoom = ZOOM
+        for _ in range(tries):
+            fig.canvas.draw()
+            if all(_inside(a.label.get_window_extent(renderer), fig.bbox)
+                   for a in (ax.xaxis, ax.yaxis, ax.zaxis) if a.label.get_text()):
+                break
+            zoom *= 0.88  # the box's proportions stay; set_box_aspect normalises them
+            ax.set_box_aspect(ax.get_box_aspect(), zoom=zoom)
+
+
+def _inside(box: Any, frame: Any) -> bool:
+    return bool(box.x0 >= frame.x0 and box.x1 <= frame.x1 and box.y0 >= frame.y0
+                and box.y1 <= frame.y1)
+
+
+def plot_robot(robot: Robot | RobotBase, q: ArrayLike | None = None, *,
+               views: Sequence[str] = ("iso",), frames: bool = True, labels: bool = True,
+               title: str | None = None, size_in: float = 4.5, dpi: int = 150,
+               scene: RobotScene | None = None) -> Figure:
+    """A figure of ``robot`` at ``q`` with one 3D subplot per view (``scene``: draw
+    this scene instead of :func:`robot_scene`'s, e.g. a closed chain's)."""
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
 
@@ -330,7 +367,8 @@ def plot_robot(robot: Robot, q: ArrayLike | None = None, *, views: Sequence[str]
     if bad or not views:
         raise ModelError(f"unknown view {bad[0] if bad else '(none)'!r}; views: "
                          f"{', '.join(VIEWS)}")
-    scene = robot_scene(robot, q)
+    if scene is None:
+        scene = robot_scene(cast("Robot", robot), q)
     n = len(views)
     cols = n if n < 4 else 2
     rows = (n + cols - 1) // cols
@@ -338,10 +376,14 @@ def plot_robot(robot: Robot, q: ArrayLike | None = None, *, views: Sequence[str]
     FigureCanvasAgg(fig)
     for i, view in enumerate(views):
         ax = fig.add_subplot(rows, cols, i + 1, projection="3d")
-        draw_scene(ax, scene, frames=frames, labels=labels, unit=robot.units.length, view=view)
+        draw_scene(ax, scene, frames=frames, labels=False, unit=robot.units.length, view=view)
     fig.suptitle(title if title is not None else f"{robot.name}:  {robot.expression}",
                  fontsize=10)
     fig.subplots_adjust(left=0.02, right=0.97, bottom=0.07, top=0.9, wspace=0.08, hspace=0.12)
+    fit_axis_labels(fig)
+    if labels:  # once the axes are final, where the labels land is known
+        for ax in fig.axes:
+            draw_labels(ax, scene)
     return fig
 
 
@@ -369,11 +411,14 @@ def file_metadata(target: Path) -> dict[str, Any]:
 
 
 def save_robot_gif(robot: Robot, t: ArrayLike, q: ArrayLike, path: str | Path, *,
-                   max_frames: int = 60, view: str = "iso", size_in: float = 4.5,
-                   dpi: int = 80, labels: bool = False, progress: bool | None = False) -> Path:
+                   max_frames: int = 60, view: str = "iso", size_in: float = GIF_SIZE_IN,
+                   dpi: int = GIF_DPI, labels: bool = False, progress: bool | None = False
+                   ) -> Path:
     """An animated GIF of the robot (module boxes, as :func:`plot_robot`) moving through
     joint values ``q`` ``(N, dof)`` at times ``t`` ``(N,)`` s; at most ``max_frames``
-    evenly spread frames, played at about real time; fixed limits over the motion."""
+    evenly spread frames, played at about real time; fixed limits over the motion.
+    ``size_in · dpi`` pixels square (640 by default), ticks at a readable size
+    (:func:`gif_axes`)."""
     from matplotlib.animation import PillowWriter
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
@@ -408,6 +453,7 @@ def save_robot_gif(robot: Robot, t: ArrayLike, q: ArrayLike, path: str | Path, *
             ax.cla()
             draw_scene(ax, sc, frames=False, labels=labels, unit=robot.units.length, view=view,
                        bounds=bounds)
-            ax.set_title(f"{robot.name}   t = {times[k]:.2f} s", fontsize=9)
+            gif_axes(ax)
+            ax.set_title(f"{robot.name}   t = {times[k]:.2f} s", fontsize=11)
             writer.grab_frame()
     return target

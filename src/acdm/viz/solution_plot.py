@@ -122,7 +122,7 @@ def _suffix(path: str | Path, allowed: tuple[str, ...], what: str) -> Path:
 
 def save_solution_gif(robot: Robot, t: ArrayLike, q: ArrayLike, path: str | Path, *,
                       world: World | None = None, title: str = "", frames: int = 60,
-                      size_px: tuple[int, int] = (480, 480), view: str = "iso",
+                      size_px: tuple[int, int] = (640, 640), view: str = "iso",
                       progress: bool | None = False) -> Path:
     """An animated GIF of ``robot`` following ``(t, q)`` among ``world``'s obstacles and
     goals.
@@ -146,6 +146,8 @@ def save_solution_gif(robot: Robot, t: ArrayLike, q: ArrayLike, path: str | Path
     from matplotlib.animation import PillowWriter
     from tqdm import tqdm
 
+    from acdm.viz.animation import gif_axes
+
     times, qa = _motion(robot, t, q)
     if frames < 2:
         raise ModelError(f"an animation needs at least 2 frames, got {frames}")
@@ -163,9 +165,10 @@ def save_solution_gif(robot: Robot, t: ArrayLike, q: ArrayLike, path: str | Path
                               disable=None if progress is None else not progress):
             ax.cla()
             lay.draw(ax, [(scene, ROBOT_ALPHA)], view)
+            gif_axes(ax)
             ax.set_title("")
             fig.suptitle(f"{title}\nt = {tk:.2f} s of {times[-1]:.2f} s".lstrip("\n"),
-                         fontsize=9, y=0.98)
+                         fontsize=10, y=0.98)
             writer.grab_frame()
     return target
 
