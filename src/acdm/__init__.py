@@ -126,3 +126,20 @@ def __dir__() -> list[str]:
     """The public names (``dir(acdm)``): the API of :data:`__all__`, not the helpers this
     module imports."""
     return sorted(__all__)
+
+
+def _plot(robot: Any, q: Any = None, **options: Any) -> Any:
+    """``Robot.plot``'s drawing: :func:`acdm.viz.plot.plot`, imported when first used.
+    The package above both layers wires them (:mod:`acdm.robots.drawing`)."""
+    from acdm.viz.plot import plot
+
+    return plot(robot, q, **options)
+
+
+def _register_plot() -> None:
+    from acdm.robots.drawing import set_plotter
+
+    set_plotter(_plot)
+
+
+_register_plot()

@@ -4,9 +4,9 @@
 chains and trees) and :class:`~acdm.robots.closed.ParallelRobot` (closed chains): the
 description and what is read off it (name, expression, units, instances, joint names,
 joint limits), the output frame of every instance (:meth:`fkine_all`) and the exports
-(:meth:`to_urdf`, :meth:`to_mjcf`). Reports (:mod:`acdm.report`) take either kind;
-the pictures of :mod:`acdm.viz` draw serial robots and trees only so far (a picture of
-a closed chain would be drawn from :meth:`fkine_all` of an assembly).
+(:meth:`to_urdf`, :meth:`to_mjcf`), and a picture (:meth:`plot`, drawn by
+:func:`acdm.viz.plot.plot` through the hook of :mod:`acdm.robots.drawing`, since this
+layer sits below the pictures). Reports (:mod:`acdm.report`) take either kind.
 
 Where the two contracts differ, and why:
 
@@ -30,7 +30,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from functools import cached_property
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -38,6 +38,9 @@ from numpy.typing import ArrayLike, NDArray
 from acdm.algebra.ast import Expr
 from acdm.description import Instance, RobotDescription, Units
 from acdm.kinematics.limits import JointLimit, RangeCheck, joint_limits
+
+if TYPE_CHECKING:
+    from matplotlib.figure import Figure
 
 __all__ = ["RobotBase"]
 
@@ -116,6 +119,24 @@ class RobotBase:
     def to_mjcf(self) -> str:
         """The robot as MJCF (MuJoCo) text (SI units)."""
         raise NotImplementedError
+
+    def plot(self, q: ArrayLike | None = None, **options: Any) -> Figure:
+        """A matplotlib figure of the robot at ``q``, as the Robotics Toolbox's
+        ``robot.plot(q)`` (not shown: ``fig.savefig("robot.png")``).
+
+        ``q``: every joint of a serial robot (default zeros), the actuated joints of a
+        closed chain (default its reference assembly). ``options``: ``views``
+        (``("iso", "front", "side", "top")``), ``frames``, ``labels``, ``title``,
+        ``dpi`` (see :func:`acdm.viz.plot.plot`).
+
+        The drawing lives in :mod:`acdm.viz`, a layer above this one; :mod:`acdm`
+        registers it (:mod:`acdm.robots.drawing`), so this module imports nothing of
+        it and ``import acdm`` loads no matplotlib.
+        """
+        from acdm.robots.drawing import plotter
+
+        figure: Figure = plotter()(self, q, **options)
+        return figure
 
     def __getstate__(self) -> dict[str, Any]:
         return {"description": self.description}  # what is derived is rebuilt
