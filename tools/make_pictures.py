@@ -55,8 +55,8 @@ def main() -> None:
                                views=views, dpi=100))
     for stem, samples in WORKSPACES:
         robot = acdm.load(EXAMPLES / f"{stem}.yaml")
-        ws = sample_workspace(robot, samples, colour_samples=5_000, progress=True)
-        _check(save_workspace_plot(robot, ws, OUT / f"workspace-{stem}.png", dpi=70))
+        ws = sample_workspace(robot, samples, colour_samples=4_000, progress=True)
+        _check(save_workspace_plot(robot, ws, OUT / f"workspace-{stem}.png", dpi=64))
     _check(design_pareto(OUT / "design-pareto.png"))
     _check(solution_still(OUT / "ptp3-solution.png"))
 

@@ -23,6 +23,8 @@ COMMANDS: tuple[tuple[str, tuple[str, ...]], ...] = (
     ("check", ("check", str(EXAMPLES / "design-inventory.yaml"))),
     ("catalog", ("catalog",)),
     ("catalog", ("catalog", "--show", "Type1")),
+    ("catalog", ("catalog", "--catalog", str(EXAMPLES / "modules" / "improv" / "modules.json"))),
+    ("catalog", ("catalog", "--catalog", str(EXAMPLES / "catalog-user.yaml"))),
     ("model", ("model", PAPER, "--no-progress")),
     ("model", ("model", str(EXAMPLES / "five-bar.yaml"), "--no-progress")),
     ("dh", ("dh", PAPER)),

@@ -17,8 +17,10 @@ from tests.cli.json_outputs import COMMANDS, PAPER, design_commands, run_json  #
 
 SCHEMAS = Path(__file__).resolve().parents[2] / "docs" / "schemas"
 #: Keys whose strings are meant as text even when they look like numbers: the catalog's
-#: exact values, symbolic matrices and offsets, expressions.
-_TEXT_KEYS = {"exact", "matrix", "T", "A", "offsets", "symbols", "expression", "key"}
+#: exact values, symbolic matrices and offsets, expressions, names and IDs (a CoBRA
+#: module's body "1").
+_TEXT_KEYS = {"exact", "matrix", "T", "A", "offsets", "symbols", "expression", "key",
+              "name", "body", "id", "instance", "joint", "module", "parent"}
 _NUMBER = re.compile(r"^\s*[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?\s*(kg|N·m|N|mm|m|rad|s)?\s*$")
 
 
