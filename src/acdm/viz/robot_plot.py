@@ -334,19 +334,19 @@ def draw_labels(ax: Any, scene: RobotScene) -> None:
 
 def fit_axis_labels(fig: Any, *, tries: int = 4) -> None:
     """Shrink each 3D axes of ``fig`` until its x, y and z axis titles lie inside the
-    figure (a flat robot's box pushes the z title off the side)."""
+    figure (a flat robot's box pushes the z title off the side); one draw per try."""
     renderer = fig.canvas.get_renderer()
-    for ax in fig.axes:
-        if not hasattr(ax, "zaxis"):
-            continue
-        zoom = ZOOM
-        for _ in range(tries):
-            fig.canvas.draw()
-            if all(_inside(a.label.get_window_extent(renderer), fig.bbox)
-                   for a in (ax.xaxis, ax.yaxis, ax.zaxis) if a.label.get_text()):
-                break
-            zoom *= 0.88  # the box's proportions stay; set_box_aspect normalises them
-            ax.set_box_aspect(ax.get_box_aspect(), zoom=zoom)
+    zoom = {id(ax): ZOOM for ax in fig.axes if hasattr(ax, "zaxis")}
+    for _ in range(tries):
+        fig.draw_without_rendering()  # lays out the axes and their titles, paints nothing
+        outside = [ax for ax in fig.axes if id(ax) in zoom and not all(
+            _inside(a.label.get_window_extent(renderer), fig.bbox)
+            for a in (ax.xaxis, ax.yaxis, ax.zaxis) if a.label.get_text())]
+        if not outside:
+            return
+        for ax in outside:
+            zoom[id(ax)] *= 0.88  # the box's proportions stay; set_box_aspect normalises
+            ax.set_box_aspect(ax.get_box_aspect(), zoom=zoom[id(ax)])
 
 
 def _inside(box: Any, frame: Any) -> bool:
