@@ -8,7 +8,7 @@ a few dozen labels (ranks on a Pareto plot, module names on a robot) only need t
 first free spot of a short list, which is deterministic and fast.
 
 Every placed text has the ``gid`` given (default ``"label"``), so tests and callers can
-find them again.
+find them again. :func:`fit_axis_titles` keeps a 3D axes' titles inside its figure.
 """
 
 from __future__ import annotations
@@ -20,7 +20,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike
 
-__all__ = ["overlaps", "place_labels", "projected"]
+__all__ = ["fit_axis_titles", "overlaps", "place_labels", "projected"]
 
 #: Distances (points) of the candidate spots from the point, nearest first.
 RADII = (5.0, 11.0, 18.0, 27.0, 38.0, 52.0)
@@ -103,6 +103,29 @@ def overlaps(artists: Sequence[Any], renderer: Any, *, margin: float = 0.0
     return [(i, j) for i in range(len(boxes)) for j in range(i + 1, len(boxes))
             if min(boxes[i].x1, boxes[j].x1) - max(boxes[i].x0, boxes[j].x0) > margin
             and min(boxes[i].y1, boxes[j].y1) - max(boxes[i].y0, boxes[j].y0) > margin]
+
+
+def fit_axis_titles(fig: Any, *, zoom: float = 1.0, tries: int = 4) -> None:
+    """Shrink each 3D axes of ``fig`` (its box drawn at ``zoom``) until its x, y and z
+    axis titles lie inside the figure (a flat robot's box pushes the z title off the
+    side); one layout, without painting, per try."""
+    renderer = fig.canvas.get_renderer()
+    zooms = {id(ax): zoom for ax in fig.axes if hasattr(ax, "zaxis")}
+    for _ in range(tries):
+        fig.draw_without_rendering()  # lays out the axes and their titles, paints nothing
+        outside = [ax for ax in fig.axes if id(ax) in zooms and not all(
+            _inside(a.label.get_window_extent(renderer), fig.bbox)
+            for a in (ax.xaxis, ax.yaxis, ax.zaxis) if a.label.get_text())]
+        if not outside:
+            return
+        for ax in outside:
+            zooms[id(ax)] *= 0.88  # the box's proportions stay; set_box_aspect normalises
+            ax.set_box_aspect(ax.get_box_aspect(), zoom=zooms[id(ax)])
+
+
+def _inside(box: Any, frame: Any) -> bool:
+    return bool(box.x0 >= frame.x0 and box.x1 <= frame.x1 and box.y0 >= frame.y0
+                and box.y1 <= frame.y1)
 
 
 def _text_extent(art: Any, renderer: Any) -> Any:

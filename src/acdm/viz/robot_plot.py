@@ -44,6 +44,7 @@ from acdm.kinematics.chain import fk_all
 from acdm.kinematics.shapes import PlacedShape
 from acdm.kinematics.steps import MDH, Prismatic, Revolute, joint_kind
 from acdm.viz.animation import GIF_DPI, GIF_SIZE_IN, gif_axes
+from acdm.viz.labels import fit_axis_titles
 
 if TYPE_CHECKING:
     from matplotlib.figure import Figure
@@ -52,7 +53,7 @@ if TYPE_CHECKING:
     from acdm.robots.base import RobotBase
 
 __all__ = ["MESH_FACES", "VIEWS", "RobotScene", "draw_labels", "draw_scene", "file_metadata",
-           "fit_axis_labels", "label_spot",
+           "label_spot",
            "plot_robot", "robot_scene", "save_robot_gif", "save_robot_plot", "shape_faces",
            "term_label"]
 
@@ -332,28 +333,6 @@ def draw_labels(ax: Any, scene: RobotScene) -> None:
                      [t for _, t in scene.labels], fontsize=8, gid="module-label")
 
 
-def fit_axis_labels(fig: Any, *, tries: int = 4) -> None:
-    """Shrink each 3D axes of ``fig`` until its x, y and z axis titles lie inside the
-    figure (a flat robot's box pushes the z title off the side); one draw per try."""
-    renderer = fig.canvas.get_renderer()
-    zoom = {id(ax): ZOOM for ax in fig.axes if hasattr(ax, "zaxis")}
-    for _ in range(tries):
-        fig.draw_without_rendering()  # lays out the axes and their titles, paints nothing
-        outside = [ax for ax in fig.axes if id(ax) in zoom and not all(
-            _inside(a.label.get_window_extent(renderer), fig.bbox)
-            for a in (ax.xaxis, ax.yaxis, ax.zaxis) if a.label.get_text())]
-        if not outside:
-            return
-        for ax in outside:
-            zoom[id(ax)] *= 0.88  # the box's proportions stay; set_box_aspect normalises
-            ax.set_box_aspect(ax.get_box_aspect(), zoom=zoom[id(ax)])
-
-
-def _inside(box: Any, frame: Any) -> bool:
-    return bool(box.x0 >= frame.x0 and box.x1 <= frame.x1 and box.y0 >= frame.y0
-                and box.y1 <= frame.y1)
-
-
 def plot_robot(robot: Robot | RobotBase, q: ArrayLike | None = None, *,
                views: Sequence[str] = ("iso",), frames: bool = True, labels: bool = True,
                title: str | None = None, size_in: float = 4.5, dpi: int = 150,
@@ -380,7 +359,7 @@ def plot_robot(robot: Robot | RobotBase, q: ArrayLike | None = None, *,
     fig.suptitle(title if title is not None else f"{robot.name}:  {robot.expression}",
                  fontsize=10)
     fig.subplots_adjust(left=0.02, right=0.97, bottom=0.07, top=0.9, wspace=0.08, hspace=0.12)
-    fit_axis_labels(fig)
+    fit_axis_titles(fig, zoom=ZOOM)
     if labels:  # once the axes are final, where the labels land is known
         for ax in fig.axes:
             draw_labels(ax, scene)
