@@ -46,10 +46,17 @@ def _check(name: str, data: Any) -> None:
     assert not _numeric_strings(data), _numeric_strings(data)[:5]
 
 
-def test_every_schema_is_valid_and_used() -> None:
+#: Commands without a schema: the server (no JSON on standard output) and the kernel
+#: build (``{"compiled", "groups", "seconds"}``, docs/cli.md; its run compiles numba).
+_NO_SCHEMA = {"serve", "warm-up"}
+
+
+def test_every_command_has_a_valid_schema_that_is_tested() -> None:
+    from acdm.cli.main import COMMAND_SUMMARIES
+
     names = {p.name.removesuffix(".schema.json") for p in SCHEMAS.glob("*.schema.json")}
-    used = {name for name, _ in COMMANDS} | {"design", "error"}
-    assert names == used
+    assert names == {name for name, _ in COMMANDS} | {"design", "error"}
+    assert set(COMMAND_SUMMARIES) - _NO_SCHEMA == names - {"error"}
     for name in names:
         _validator(name)
 
