@@ -28,6 +28,16 @@ EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 PAPER = EXAMPLES / "paper-6dof.yaml"
 
 
+def zip_member(content: bytes, suffix: str) -> str:
+    """The text of the one member of a zip whose name ends with ``suffix``."""
+    import io
+    import zipfile
+
+    with zipfile.ZipFile(io.BytesIO(content)) as archive:
+        (name,) = [n for n in archive.namelist() if n.endswith(suffix)]
+        return archive.read(name).decode("utf-8")
+
+
 def paper_mapping() -> dict[str, Any]:
     data: dict[str, Any] = yaml.safe_load(PAPER.read_text(encoding="utf-8"))
     return data

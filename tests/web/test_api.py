@@ -19,7 +19,7 @@ from acdm.web.api import Limits, WebConfig
 from acdm.web.server import create_app
 from tests.kinematics.paper import table2
 from tests.symbolic.chains import chain_mapping
-from tests.web.conftest import EXAMPLES, local_client, paper_mapping
+from tests.web.conftest import EXAMPLES, local_client, paper_mapping, zip_member
 
 
 def paper_robot() -> Robot:
@@ -187,8 +187,11 @@ def test_exports(client: TestClient) -> None:
     again = Robot(load_description(yaml.safe_load(r.text)))
     q = np.array([0.1, 0.2, 0.3, 0.4, 0.5, 0.6])
     assert np.allclose(again.fkine(q), robot.fkine(q))
-    assert post(client, "/api/export/urdf", {"robot": paper_mapping()}).text == robot.to_urdf()
-    assert post(client, "/api/export/mjcf", {"robot": paper_mapping()}).text == robot.to_mjcf()
+    urdf = post(client, "/api/export/urdf", {"robot": paper_mapping()})
+    assert urdf.headers["content-type"] == "application/zip"
+    assert zip_member(urdf.content, ".urdf") == robot.to_urdf()
+    mjcf = post(client, "/api/export/mjcf", {"robot": paper_mapping()})
+    assert zip_member(mjcf.content, ".xml") == robot.to_mjcf()
     report = post(client, "/api/export/report", {"robot": paper_mapping()})
     assert report.headers["content-type"].startswith("text/markdown")
     assert "paper-6dof" in report.text
@@ -202,8 +205,8 @@ def test_exports_of_closed_chains(client: TestClient, name: str) -> None:
     mapping = yaml.safe_load((EXAMPLES / f"{name}.yaml").read_text(encoding="utf-8"))
     robot = acdm.load(EXAMPLES / f"{name}.yaml")
     assert isinstance(robot, ParallelRobot)
-    mjcf = post(client, "/api/export/mjcf", {"robot": mapping})
-    assert mjcf.status_code == 200 and mjcf.text == robot.to_mjcf() and "<weld" in mjcf.text
+    mjcf = zip_member(post(client, "/api/export/mjcf", {"robot": mapping}).content, ".xml")
+    assert mjcf == robot.to_mjcf() and "<weld" in mjcf
     again = acdm.load(yaml.safe_load(post(client, "/api/export/robot", {"robot": mapping}).text))
     assert isinstance(again, ParallelRobot) and again.actuated == robot.actuated
     assert np.abs(again.home().platform - robot.home().platform).max() <= 1e-9
@@ -287,7 +290,7 @@ def test_bad_robots_are_422(client: TestClient, robot: dict[str, Any], words: st
 def test_download_name_is_safe(client: TestClient) -> None:
     r = post(client, "/api/export/urdf", {"robot": with_modules(name='a"b\nc é/..')})
     assert r.status_code == 200
-    assert r.headers["content-disposition"] == 'attachment; filename="a_b_c.urdf"'
+    assert r.headers["content-disposition"] == 'attachment; filename="a_b_c-urdf.zip"'
 
 
 def test_wrong_q_length_is_422(client: TestClient) -> None:

@@ -15,7 +15,7 @@ from starlette.testclient import TestClient
 import acdm
 from acdm.io.export_tree import matrix_to_rpy
 from acdm.robots.closed import ParallelRobot
-from tests.web.conftest import EXAMPLES
+from tests.web.conftest import EXAMPLES, zip_member
 
 
 def mapping(name: str) -> dict[str, Any]:
@@ -104,7 +104,9 @@ def test_closed_fk_and_ik_agree_with_the_library(client: TestClient) -> None:
 def test_closed_chain_mjcf_and_urdf_refusal(client: TestClient) -> None:
     robot = acdm.load(EXAMPLES / "five-bar.yaml")
     mjcf = client.post("/api/export/mjcf", json={"robot": mapping("five-bar")})
-    assert mjcf.status_code == 200 and mjcf.text == robot.to_mjcf() and "<weld" in mjcf.text
+    assert mjcf.status_code == 200
+    text = zip_member(mjcf.content, ".xml")
+    assert text == robot.to_mjcf() and "<weld" in text
     urdf = client.post("/api/export/urdf", json={"robot": mapping("five-bar")})
     assert urdf.status_code == 422 and "URDF" in urdf.json()["error"]["message"]
 

@@ -8,7 +8,6 @@ serialises. Lengths are in the robot's length unit, angles in rad, torques in NÂ
 
 from __future__ import annotations
 
-import re
 from collections.abc import Mapping, Sequence
 from typing import Any
 
@@ -23,10 +22,8 @@ from acdm.dynamics.bodies import Payload
 from acdm.errors import ModelError, ParseError
 from acdm.io.export_tree import matrix_to_rpy
 from acdm.io.mesh_export import mesh_name
-from acdm.io.robot_writer import dump_yaml, robot_mapping
 from acdm.kinematics.shapes import PlacedShape
 from acdm.kinematics.transforms import pose
-from acdm.report import model_report
 from acdm.robots.closed import ParallelRobot
 from acdm.robots.dispatch import load
 from acdm.robots.serial import Robot
@@ -37,7 +34,6 @@ from acdm.web.config import (
     WebConfig,
     any_robot_from,
     catalog_data,
-    catalog_files,
     end_effector_of,
     robot_from,
 )
@@ -49,9 +45,7 @@ __all__ = [
     "WebConfig",
     "any_robot_from",
     "catalog_data",
-    "catalog_files",
     "diff_data",
-    "export",
     "fk_data",
     "ik_data",
     "mesh_data",
@@ -301,36 +295,3 @@ def warm_up() -> None:
     assert isinstance(robot, Robot)
     q = np.full(robot.dof, 0.1)
     robot.ikine(robot.fkine(q), q0=np.zeros(robot.dof), restarts=0)
-
-
-EXPORTS = {"robot": ("robot.yaml", "application/yaml"), "urdf": ("robot.urdf", "application/xml"),
-           "mjcf": ("robot.xml", "application/xml"), "report": ("report.md", "text/markdown")}
-
-
-def export(robot: Robot | ParallelRobot, fmt: str, config: WebConfig,
-           catalogs: Sequence[object] = ()) -> tuple[str, str, str]:
-    """``(text, file name, media type)`` of the robot file, URDF, MJCF or the report.
-
-    The robot file names the catalog files it needs by their full paths (the server's
-    and the example ``catalogs`` the robot named). A closed chain exports its robot
-    file, MJCF (welds closing its loops) and report; URDF refuses it with the reason
-    (it holds trees only).
-    """
-    name, media = EXPORTS[fmt]
-    stem = re.sub(r"[^A-Za-z0-9._-]+", "_", robot.name)[:80].strip("._") or "robot"
-    filename = name.replace("robot", stem, 1) if name.startswith("robot") else f"{stem}-{name}"
-    if fmt == "robot":
-        files = [str(f) for f in catalog_files(config, catalogs)]
-        text = dump_yaml(robot_mapping(robot.description, files),
-                         header=("Written by the acdm web configurator",))
-    elif fmt == "urdf":
-        text = robot.to_urdf()
-    elif fmt == "mjcf":
-        text = robot.to_mjcf()
-    elif isinstance(robot, ParallelRobot):
-        from acdm.report.parallel_report import parallel_model_report
-
-        text = parallel_model_report(robot, "markdown")
-    else:
-        text = model_report(robot, "markdown")
-    return text, filename, media

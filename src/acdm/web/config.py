@@ -25,7 +25,7 @@ from acdm.robots.dispatch import load
 from acdm.robots.serial import Robot
 
 __all__ = ["Limits", "WebConfig", "any_robot_from", "catalog_data", "catalog_files",
-           "end_effector_of", "robot_from", "user_catalog"]
+           "end_effector_of", "portable_catalogs", "robot_from", "user_catalog"]
 
 
 @dataclass(frozen=True)
@@ -103,23 +103,40 @@ class WebConfig:
     workers: int = 2
 
 
+def portable_catalogs(config: WebConfig) -> dict[str, Path]:
+    """Every catalog the server offers by the relative name a downloaded robot file
+    gives it: the examples' catalogs by their names in the examples folder
+    (:attr:`WebConfig.known_catalogs`), each ``--catalog`` file that is not one of them
+    by its file name (by its last two path parts when two share a name)."""
+    out = dict(config.known_catalogs)
+    taken = {p.resolve() for p in out.values()}
+    for path in config.catalogs:
+        if path.resolve() in taken:
+            continue
+        name = path.name if path.name not in out else "/".join(path.parts[-2:])
+        out.setdefault(name, path)
+        taken.add(path.resolve())
+    return out
+
+
 def catalog_files(config: WebConfig, names: Sequence[object] = ()) -> list[Path]:
     """The server's catalog files, then those of ``names`` (a robot's ``catalogs``),
-    each of which must be one of :attr:`WebConfig.known_catalogs`.
+    each of which must be one of :func:`portable_catalogs`.
 
     Raises:
         RobotFileError: A name the server does not offer (with the key path).
     """
     files = list(config.catalogs)
+    offered = portable_catalogs(config)
     for i, name in enumerate(names):
-        if not isinstance(name, str) or name not in config.known_catalogs:
-            known = ", ".join(sorted(config.known_catalogs)) or "none"
+        if not isinstance(name, str) or name not in offered:
+            known = ", ".join(sorted(offered)) or "none"
             raise RobotFileError(
                 f"the page cannot name the catalog file {str(name)[:80]!r}; it may name the "
                 f"examples' catalogs ({known}); for another, start the server with "
                 "'acdm serve --catalog FILE'", key_path=("catalogs", i))
-        if config.known_catalogs[name] not in files:
-            files.append(config.known_catalogs[name])
+        if offered[name].resolve() not in {f.resolve() for f in files}:
+            files.append(offered[name])
     return files
 
 

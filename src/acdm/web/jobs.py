@@ -117,10 +117,16 @@ def ik(cfg: WebConfig, robot: Robot, xyz: Sequence[float], rpy: Sequence[float],
 
 
 def export(cfg: WebConfig, robot: Robot, fmt: str) -> dict[str, Any]:
-    """``POST /api/export/{fmt}``: the file's text, name and media type."""
-    text, name, media = api.export(any_robot_from(robot, cfg), fmt, cfg,
-                                   robot.get("catalogs", []) or [])
-    return {"text": text, "name": name, "media": media}
+    """``POST /api/export/{fmt}``: the file's content (base64), name and media type
+    (:mod:`acdm.web.downloads`)."""
+    import base64
+
+    from acdm.web.downloads import export as make
+
+    content, name, media = make(any_robot_from(robot, cfg), fmt, cfg,
+                                robot.get("catalogs", []) or [])
+    return {"base64": base64.b64encode(content).decode("ascii"), "name": name,
+            "media": media}
 
 
 def diff(cfg: WebConfig, robot: Robot, target: Robot,

@@ -23,6 +23,7 @@ FastAPI is used because it derives the OpenAPI schema (``/openapi.json``, browsa
 from __future__ import annotations
 
 import asyncio
+import base64
 import json
 from collections.abc import AsyncIterator, Awaitable, Callable, MutableMapping
 from contextlib import asynccontextmanager
@@ -264,15 +265,17 @@ def create_app(config: api.WebConfig | None = None) -> Any:
         return await run(request, jobs.ik, req.robot, req.target.xyz, req.target.rpy,
                          req.q0, req.q_full, req.end_effector)
 
-    @app.post("/api/export/{fmt}", summary="Download: robot file, URDF, MJCF or report",
+    @app.post("/api/export/{fmt}", summary="Download: robot file (alone or zipped with its "
+              "catalogs), URDF or MJCF zipped with their meshes, or the report",
               response_class=Response)
-    async def export(request: Request, fmt: Literal["robot", "urdf", "mjcf", "report"],
+    async def export(request: Request,
+                     fmt: Literal["robot", "bundle", "urdf", "mjcf", "report"],
                      req: RobotRequest) -> Response:
         answer = await run(request, jobs.export, req.robot, fmt)
         if answer.status_code != 200:
             return answer
         data = json.loads(bytes(answer.body))
-        return Response(data["text"], media_type=data["media"], headers={
+        return Response(base64.b64decode(data["base64"]), media_type=data["media"], headers={
             "content-disposition": f'attachment; filename="{data["name"]}"'})
 
     @app.get("/api/status", summary="The worker processes: how many, busy, killed, pids")
