@@ -104,10 +104,13 @@ def test_scene_is_robot_scene(client: TestClient) -> None:
     q = [0.1, 0.2, 0.3, 0.4, 0.5, 0.6]
     data = post(client, "/api/scene", {"robot": mapping, "q": q}).json()
     scene = robot_scene(Robot(load_description(mapping)), np.array(q))
-    assert len(data["polygons"]) == len(scene.polygons) > 0
-    for got, (corners, _) in zip(data["polygons"], scene.polygons, strict=True):
-        assert np.allclose(got["corners"], corners)
+    # the page draws the shapes themselves: their polygons are not sent beside them
+    assert scene.polygons and data["shapes"] and data["polygons"] == []
     assert len(data["axes"]) == 6 and len(data["frames"]) == len(scene.frames)
+    for got, F in zip(data["frames"], scene.frames, strict=True):
+        assert np.allclose(got, F)
+    for got, (p, text) in zip(data["labels"], scene.labels, strict=True):
+        assert got["text"] == text and np.allclose(got["position"], p)
 
 
 def test_tree_robot_has_every_end_effector(client: TestClient) -> None:

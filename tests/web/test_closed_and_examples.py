@@ -154,7 +154,8 @@ def test_every_example_opens_in_the_page(client: TestClient, name: str) -> None:
     assert bound <= {t["name"] for t in types}
     model = ok(client.post("/api/model", json={"robot": robot}))
     scene = ok(client.post("/api/scene", json={"robot": robot}))
-    assert model["name"] == robot["name"] and (scene["polygons"] or scene["sticks"])
+    assert model["name"] == robot["name"]
+    assert scene["shapes"] or scene["polygons"] or scene["sticks"]
 
 
 def test_a_robot_file_opened_in_the_page(client: TestClient) -> None:

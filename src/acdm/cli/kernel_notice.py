@@ -64,7 +64,9 @@ def one_shot(command: str, options: object = None) -> bool:
 def prepare(command: str, err: TextIO, options: object = None) -> None:
     """Before ``command`` runs: choose the kernels (see the module docstring); nothing is
     left to say after it, since nothing runs in the background unasked."""
-    if command == "warm-up" or os.environ.get("ACDM_KERNELS", "").strip().lower() in (
+    # ``acdm serve`` chooses per request itself (acdm.web.kernels: numpy until its
+    # background compile is done)
+    if command in ("warm-up", "serve") or os.environ.get("ACDM_KERNELS", "").strip().lower() in (
             "numpy", "numba"):
         return
     if one_shot(command, options):

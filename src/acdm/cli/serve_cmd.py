@@ -36,7 +36,9 @@ def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser],
                    "FILE's folder; without FILE ./examples or the examples of the source "
                    "checkout)")
     p.add_argument("--no-warm-up", action="store_true",
-                   help="skip compiling the FK/IK kernels before serving")
+                   help="do not compile the kernels in the background (the page then "
+                   "uses the numpy kernels, without collision checks, until `acdm "
+                   "warm-up` has built them)")
     p.set_defaults(run=run)
 
 
@@ -129,9 +131,9 @@ def run(args: argparse.Namespace, out: Output) -> int:
     try:
         import uvicorn
 
-        from acdm.web.api import warm_up
         from acdm.web.connections import server_config
         from acdm.web.hosts import is_loopback
+        from acdm.web.kernels import start_compile
         from acdm.web.server import create_app
     except ImportError as error:
         out.stderr.write(f"acdm serve needs the 'web' extra: pip install 'acdm[web]' "
@@ -148,10 +150,9 @@ def run(args: argparse.Namespace, out: Output) -> int:
         out.stderr.write(f"acdm serve: warning: listening on {args.host}, so other machines "
                          "can reach the page, which has no login; it answers requests to "
                          f"{', '.join(cfg.hosts)} (add names with --allow-host)\n")
-    if not args.no_warm_up:
-        out.stderr.write("acdm serve: preparing the compiled kernels (slow only on the "
-                         "first run)…\n")
-        warm_up()
+    if not args.no_warm_up and start_compile():
+        out.stderr.write("acdm serve: compiling the kernels in the background (once, about "
+                         "a minute); the page answers with the numpy kernels meanwhile\n")
     app = create_app(cfg)
     server = uvicorn.Server(server_config(app, cfg.limits, log_level="warning"))
     original = server.startup

@@ -21,6 +21,7 @@ What is drawn (docs/pictures.md):
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -104,8 +105,11 @@ def term_label(name: str, surface: int | None) -> str:
     return f"${kind}^{{{number}}}{sub}$" if number else f"${kind}{sub}$"
 
 
-def robot_scene(robot: Robot, q: ArrayLike | None = None) -> RobotScene:
-    """The scene of ``robot`` at joint values ``q`` (default: zeros)."""
+def robot_scene(robot: Robot, q: ArrayLike | None = None, *, faces: bool = True
+                ) -> RobotScene:
+    """The scene of ``robot`` at joint values ``q`` (default: zeros). ``faces=False``
+    leaves out the module shapes' polygons (a view that draws the shapes themselves,
+    the web page); everything else, the labels' places too, is the same."""
     qa = np.zeros(robot.dof) if q is None else np.asarray(q, dtype=np.float64)
     if qa.shape != (robot.dof,) or not np.all(np.isfinite(qa)):
         raise ModelError(f"a picture needs {robot.dof} finite joint values, got shape {qa.shape}")
@@ -142,10 +146,15 @@ def robot_scene(robot: Robot, q: ArrayLike | None = None) -> RobotScene:
         for placed in drawn:
             T = chains[placed.branch][placed.frame] @ placed.shape.matrix()
             shade = colour if placed.moving or not inst.is_joint else _darker(colour)
-            faces = shape_faces(placed.shape, T)
-            scene.polygons += [(face, shade) for face in faces]
-            centres.setdefault(seg.instance, []).append(np.concatenate(faces).mean(axis=0))
-        if drawn and mt is not None and inst.dh is None and mt.kind.value == "D" \
+            if faces or placed.shape.kind != "mesh":
+                polygons = shape_faces(placed.shape, T)
+                centre = np.concatenate(polygons).mean(axis=0)
+                if faces:
+                    scene.polygons += [(face, shade) for face in polygons]
+            else:  # the same point: the mean of the corners, moved with the shape
+                centre = T[:3, :3] @ _mesh_centre(placed.shape) + T[:3, 3]
+            centres.setdefault(seg.instance, []).append(centre)
+        if faces and drawn and mt is not None and inst.dh is None and mt.kind.value == "D" \
                 and has_box_layout(mt):
             for part in module_parts(mt, unit, jq):  # the rail of a linear axis
                 if part.role == "rail":
@@ -183,6 +192,21 @@ def robot_scene(robot: Robot, q: ArrayLike | None = None) -> RobotScene:
 
 def _darker(colour: tuple[float, float, float]) -> tuple[float, float, float]:
     return (0.75 * colour[0], 0.75 * colour[1], 0.75 * colour[2])
+
+
+def _mesh_centre(shape: Shape) -> NDArray[np.float64]:
+    """The mean of a mesh shape's triangle corners (as :func:`shape_faces` draws them)
+    in the shape's own frame."""
+    assert shape.mesh is not None
+    return _corner_mean(shape.mesh, tuple(float(v) for v in shape.dims))
+
+
+@functools.lru_cache(maxsize=256)
+def _corner_mean(mesh_file: str, dims: tuple[float, ...]) -> NDArray[np.float64]:
+    mesh = display_mesh(mesh_file, MESH_FACES)
+    mean: NDArray[np.float64] = (mesh.vertices[mesh.faces] * np.array(dims)).reshape(
+        -1, 3).mean(axis=0)
+    return mean
 
 
 def shape_faces(shape: Shape, T: NDArray[np.float64]) -> list[NDArray[np.float64]]:

@@ -16,19 +16,15 @@ from numpy.typing import NDArray
 
 from acdm.algebra import parse, to_latex, to_unicode
 from acdm.algebra.ast import Term, iter_nodes
-from acdm.catalog.boxes import type_colours
-from acdm.catalog.meshes import display_mesh
 from acdm.dynamics.bodies import Payload
 from acdm.errors import ModelError, ParseError
 from acdm.io.export_tree import matrix_to_rpy
-from acdm.io.mesh_export import mesh_name
-from acdm.kinematics.shapes import PlacedShape
 from acdm.kinematics.transforms import pose
 from acdm.robots.closed import ParallelRobot
 from acdm.robots.dispatch import load
 from acdm.robots.serial import Robot
 from acdm.symbolic.latex import factors_latex, matrix_latex
-from acdm.viz.robot_plot import RobotScene, robot_scene
+from acdm.web import scene
 from acdm.web.config import (
     Limits,
     WebConfig,
@@ -37,6 +33,7 @@ from acdm.web.config import (
     end_effector_of,
     robot_from,
 )
+from acdm.web.scene import meshes_of, scene_lists, shape_records
 from acdm.web.workers import error_data
 
 __all__ = [
@@ -47,6 +44,7 @@ __all__ = [
     "catalog_data",
     "diff_data",
     "fk_data",
+    "geometry_data",
     "ik_data",
     "mesh_data",
     "meshes_of",
@@ -147,78 +145,23 @@ def fk_data(robot: Robot, q: Sequence[float] | None) -> dict[str, Any]:
     return {"q": qa.tolist(), "length_unit": robot.units.length, "tool": _tools(robot, qa)}
 
 
-def _rgb(colour: Sequence[float]) -> list[float]:
-    return [float(c) for c in colour]
-
-
-def scene_lists(s: RobotScene) -> dict[str, Any]:
-    """A :class:`~acdm.viz.robot_plot.RobotScene` as JSON lists (each stick, cylinder
-    and label with the ``instance`` it belongs to)."""
-    return {
-        "scale": s.scale,
-        "polygons": [{"corners": p.tolist(), "colour": _rgb(c)} for p, c in s.polygons],
-        "sticks": [{"points": p.tolist(), "colour": _rgb(c), "instance": n}
-                   for (p, c), n in zip(s.sticks, s.owners["sticks"], strict=True)],
-        "cylinders": [{"centre": c.tolist(), "axis": a.tolist(), "radius": r,
-                       "half_length": h, "colour": _rgb(col), "square": sq, "instance": n}
-                      for (c, a, r, h, col, sq), n in zip(s.cylinders, s.owners["cylinders"],
-                                                          strict=True)],
-        "axes": [a.tolist() for a in s.axes], "frames": [f.tolist() for f in s.frames],
-        "labels": [{"position": p.tolist(), "text": t, "instance": n}
-                   for (p, t), n in zip(s.labels, s.owners["labels"], strict=True)],
-        "tools": [t.tolist() for t in s.tools],
-    }
-
-
-def shape_records(shapes: Sequence[PlacedShape], poses: NDArray[np.float64]
-                  ) -> list[dict[str, Any]]:
-    """Module shapes as JSON: name, instance, type, kind, sizes, world pose, colour (by
-    type) and the mesh's id in :func:`mesh_data`."""
-    colours = type_colours([sh.module_type for sh in shapes])
-    return [{"name": sh.name, "instance": sh.instance, "type": sh.module_type,
-             "kind": sh.shape.kind, "dims": list(sh.shape.dims), "pose": T.tolist(),
-             "moving": sh.moving, "link": sh.link, "colour": _rgb(colours[sh.module_type]),
-             "mesh": None if sh.shape.mesh is None else mesh_name(sh.shape.mesh)}
-            for sh, T in zip(shapes, poses, strict=True)]
-
-
-def scene_data(robot: Robot, q: Sequence[float] | None) -> dict[str, Any]:
-    """The 3D scene of :func:`acdm.viz.robot_plot.robot_scene` (the same geometry as the
-    pictures, as polygons) plus the tool poses, at ``q``; and the module shapes
-    themselves (``shapes``: instance, kind, sizes, world pose, the mesh's id in
-    :func:`mesh_data`) with the colliding pairs (``collisions``, :mod:`acdm.collision`)."""
+def scene_data(robot: Robot, q: Sequence[float] | None, poses_only: bool = False,
+               floor: bool = False) -> dict[str, Any]:
+    """The 3D scene at ``q`` (:func:`acdm.web.scene.scene_data`): the module shapes
+    with their world poses (or only the poses, ``poses_only``), joint axes, frames,
+    labels, the colliding pairs (with the floor when ``floor``) and the tool poses."""
     qa = _q(robot, q)
-    s = robot_scene(robot, qa)
-    shapes = robot.shape_model.visual()
-    poses = (robot.shape_model.world_poses(robot.model, qa, shapes) if shapes
-             else np.zeros((0, 4, 4)))
-    cm = robot.collision_model()
-    hits = cm.pair_collisions(qa[None, :])[0] if cm.pairs.shape[0] else np.zeros(0, bool)
-    return {
-        "shapes": shape_records(shapes, poses),
-        "collisions": {"in_collision": bool(hits.any()), "checked": True,
-                       "colliding": [list(cm.pair_names[k]) for k in np.flatnonzero(hits)]},
-        "length_unit": robot.units.length, **scene_lists(s),
-        "q": qa.tolist(), "tool": _tools(robot, qa),
-    }
+    return scene.scene_data(robot, qa, _tools(robot, qa), poses_only, floor)
+
+
+def geometry_data(robot: Robot) -> dict[str, Any]:
+    """The robot's visual shapes once (:func:`acdm.web.scene.geometry_data`)."""
+    return scene.geometry_data(robot.shape_model.visual())
 
 
 def mesh_data(robot: Robot) -> dict[str, Any]:
-    """The meshes of the robot's visual shapes (:func:`meshes_of`)."""
+    """The meshes of the robot's visual shapes (:func:`acdm.web.scene.meshes_of`)."""
     return meshes_of(robot.shape_model.visual())
-
-
-def meshes_of(shapes: Sequence[PlacedShape]) -> dict[str, Any]:
-    """The meshes of ``shapes`` by the id :func:`scene_data` names them with: vertices
-    (in the mesh file's units; a shape's ``dims`` scale them to the robot's length unit)
-    and triangles, simplified to at most 1,500 for the page."""
-    out: dict[str, Any] = {}
-    for sh in shapes:
-        if sh.shape.mesh is not None and mesh_name(sh.shape.mesh) not in out:
-            mesh = display_mesh(sh.shape.mesh)
-            out[mesh_name(sh.shape.mesh)] = {"vertices": mesh.vertices.tolist(),
-                                             "faces": mesh.faces.tolist()}
-    return {"meshes": out}
 
 
 def symbolic_data(robot: Robot, end_effector: str | None, limits: Limits,

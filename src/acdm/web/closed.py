@@ -25,10 +25,12 @@ from acdm.kinematics.transforms import pose
 from acdm.parallel.results import ParallelFKResult
 from acdm.robots.closed import ParallelRobot
 from acdm.viz.closed_scene import closed_scene
-from acdm.web.api import meshes_of, scene_lists, shape_records
+from acdm.web.scene import geometry_data as shapes_geometry
+from acdm.web.scene import meshes_of, scene_lists, shape_records
 
 __all__ = [
     "fk_data",
+    "geometry_data",
     "ik_data",
     "mesh_data",
     "mobility_data",
@@ -116,13 +118,16 @@ def _assemble(robot: ParallelRobot, q: Array | None, q_full: Array | None,
 
 
 def scene_data(robot: ParallelRobot, q: Sequence[float] | None,
-               q_full: Sequence[float] | None, search: bool, mode: int | None
-               ) -> dict[str, Any]:
+               q_full: Sequence[float] | None, search: bool, mode: int | None,
+               poses_only: bool = False) -> dict[str, Any]:
     """The scene at the actuated values ``q`` (default: the reference assembly),
     assembled from ``q_full`` (the assembly shown) or, with ``search``, every assembly
     mode found; ``mode`` picks one of them. ``assembly`` tells which modes were found
     and the full ``q`` drawn; when the loops cannot be closed, ``assembly.success`` is
-    False with the reason and the scene is of ``q_full`` (or of the reference)."""
+    False with the reason and the scene is of ``q_full`` (or of the reference).
+    ``poses_only``: the shapes' world poses (``shape_poses``, the order of
+    :func:`geometry_data`) instead of the shapes. The collisions of a closed chain are
+    not checked (``checked`` False)."""
     qa = _vector(q, robot.dof, "q", robot.actuated)
     qf = _vector(q_full, len(robot.joint_names), "q_full", robot.joint_names)
     fk = _assemble(robot, qa, qf, search)
@@ -135,9 +140,19 @@ def scene_data(robot: ParallelRobot, q: Sequence[float] | None,
     mech = robot.mechanism
     platform, tools = mech.poses(mech.assembly(shown))
     idx = [robot.joint_names.index(n) for n in robot.actuated]
+    shapes = _shapes(robot, shown)
+    drawn: dict[str, Any] = ({"shape_poses": [r["pose"] for r in shapes]} if poses_only
+                             else {"shapes": shapes})
+    lists = scene_lists(s)
+    if shapes:  # the same shapes as polygons: never drawn beside them
+        lists["polygons"] = []
+    if poses_only:
+        del lists["polygons"]
     return {
-        **scene_lists(s), "shapes": _shapes(robot, shown),
-        "collisions": {"in_collision": False, "colliding": [], "checked": False},
+        **lists, **drawn,
+        "collisions": {"in_collision": False, "colliding": [], "pairs": [], "checked": False,
+                       "floor": False, "reason": "collisions of closed chains are not "
+                       "checked"},
         "length_unit": robot.units.length, "q": shown[idx].tolist(),
         "tool": {ee: _pose(T) for ee, T in tools.items()},
         "assembly": {"success": bool(fk.success), "reason": fk.reason, "q": shown.tolist(),
@@ -166,6 +181,11 @@ def _shapes(robot: ParallelRobot, q: Array) -> list[dict[str, Any]]:
     if not visual:
         return []
     return shape_records(visual, shapes.world_poses(tree, q, visual))
+
+
+def geometry_data(robot: ParallelRobot) -> dict[str, Any]:
+    """The module shapes once (:func:`acdm.web.scene.geometry_data`)."""
+    return shapes_geometry(_shape_tree(robot)[1].visual())
 
 
 def mesh_data(robot: ParallelRobot) -> dict[str, Any]:

@@ -16,7 +16,8 @@ from typing import Any
 from acdm.documents.yamlsource import load_document
 from acdm.errors import AcdmError, RobotFileError
 
-__all__ = ["DEFAULT_EXAMPLE", "DEFAULT_EXAMPLE_Q", "example_catalogs", "example_pose",
+__all__ = ["DEFAULT_EXAMPLE", "DEFAULT_EXAMPLE_Q", "EXAMPLE_POSES", "example_catalogs",
+           "example_pose",
            "list_examples", "read_example"]
 
 #: The example shown first when ``acdm serve`` is given no file: an arm of real modules
@@ -89,9 +90,21 @@ def read_example(folder: Path | None, name: str) -> dict[str, Any]:
     return data
 
 
+#: The joint values (rad; mm for a D joint) an example is first shown at, where zeros
+#: would show its modules in collision (tested: each opens collision-free).
+EXAMPLE_POSES: dict[str, tuple[float, ...]] = {
+    DEFAULT_EXAMPLE: DEFAULT_EXAMPLE_Q,
+    # at zeros both arms fold into the torso (9 pairs); elbows bent apart
+    "torso-two-arms": (0.0, 0.0, 1.0, 0.0, 0.0, -1.0, 0.0),
+    # at zeros the wrist's distal part touches the link after it; the slide half out
+    "primitives-5dof": (0.0, 30.0, 0.0, -0.5, 0.0),
+}
+
+
 def example_pose(name: str) -> list[float] | None:
     """The joint values an example is first shown at (``None``: zeros)."""
-    return list(DEFAULT_EXAMPLE_Q) if name == DEFAULT_EXAMPLE else None
+    q = EXAMPLE_POSES.get(name)
+    return None if q is None else list(q)
 
 
 def _name(folder: Path, catalog: str) -> str:

@@ -17,7 +17,8 @@ from acdm.web import api, closed
 from acdm.web.api import WebConfig, any_robot_from
 from acdm.web.examples import example_pose, list_examples, read_example
 
-__all__ = ["catalog", "diff", "example", "examples", "export", "fk", "ik", "meshes", "model",
+__all__ = ["catalog", "diff", "example", "examples", "export", "fk", "geometry", "ik", "mesh",
+           "meshes", "model",
            "open_file", "parse", "scene", "symbolic", "torque"]
 
 Robot = Mapping[str, Any]
@@ -64,12 +65,27 @@ def model(cfg: WebConfig, robot: Robot) -> dict[str, Any]:
 
 
 def scene(cfg: WebConfig, robot: Robot, q: Sequence[float] | None,
-          q_full: Sequence[float] | None, search: bool, mode: int | None) -> dict[str, Any]:
+          q_full: Sequence[float] | None, search: bool, mode: int | None,
+          poses_only: bool = False, floor: bool = False) -> dict[str, Any]:
     """``POST /api/scene``."""
     r = any_robot_from(robot, cfg)
     if isinstance(r, ParallelRobot):
-        return closed.scene_data(r, q, q_full, search, mode)
-    return api.scene_data(r, q)
+        return closed.scene_data(r, q, q_full, search, mode, poses_only)
+    return api.scene_data(r, q, poses_only, floor)
+
+
+def geometry(cfg: WebConfig, robot: Robot) -> dict[str, Any]:
+    """``POST /api/geometry``: the robot's shapes once, each mesh's URL."""
+    r = any_robot_from(robot, cfg)
+    return closed.geometry_data(r) if isinstance(r, ParallelRobot) else api.geometry_data(r)
+
+
+def mesh(cfg: WebConfig, mesh_id: str) -> dict[str, Any]:
+    """``GET /api/mesh/{id}``: one mesh of the catalogs the server offers."""
+    from acdm.web.config import portable_catalogs, user_catalog
+    from acdm.web.scene import mesh_by_id
+
+    return mesh_by_id(user_catalog(cfg, list(portable_catalogs(cfg))), mesh_id)
 
 
 def meshes(cfg: WebConfig, robot: Robot) -> dict[str, Any]:

@@ -45,10 +45,14 @@ class PoseRequest(RobotRequest):
 
 class SceneRequest(PoseRequest):
     """A pose request; for a closed chain also ``search`` (seek every assembly mode
-    with random starts) and ``mode`` (which of the modes found to draw, from 0)."""
+    with random starts) and ``mode`` (which of the modes found to draw, from 0).
+    ``poses_only``: the shapes' world poses alone (their geometry comes once from
+    ``/api/geometry``); ``floor``: check the shapes against the floor too."""
 
     search: bool = False
     mode: Annotated[int, Field(ge=0, le=1000)] | None = None
+    poses_only: bool = False
+    floor: bool = False
 
 
 class OpenRequest(_Strict):

@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import asyncio
 import base64
+import hashlib
 import json
 from collections.abc import AsyncIterator, Awaitable, Callable, MutableMapping
 from contextlib import asynccontextmanager
@@ -31,13 +32,15 @@ from dataclasses import asdict
 from importlib import resources
 from typing import Annotated, Any, Literal
 
-from fastapi import FastAPI, Query, Request
+from fastapi import FastAPI, Path, Query, Request
 from fastapi.exceptions import RequestValidationError
 from fastapi.responses import JSONResponse, Response
 from fastapi.staticfiles import StaticFiles
+from starlette.middleware.gzip import GZipMiddleware
+from starlette.types import Scope as StarletteScope
 
 from acdm.errors import AcdmError
-from acdm.web import api, jobs
+from acdm.web import api, jobs, kernels
 from acdm.web.bodies import BadBody, check_body
 from acdm.web.hosts import host_guard
 from acdm.web.schemas import (
@@ -130,6 +133,26 @@ def body_guard(app: ASGIApp, limit: int, depth: int = 64, keys: int = 10_000,
         await app(scope, replay, send)
 
     return guarded
+
+
+#: How long a browser may keep a mesh without asking again (s); the ETag answers later.
+MESH_MAX_AGE = 86400
+#: How long a browser may keep the page's fonts without asking again (s).
+FONT_MAX_AGE = 7 * 86400
+
+
+class CachedStatic(StaticFiles):
+    """The page's files with ``Cache-Control``: the fonts for a week, the rest
+    ``no-cache`` (asked again each time, answered 304 by their ``ETag`` when unchanged:
+    their names carry no hash, so a new version must not be kept)."""
+
+    async def get_response(self, path: str, scope: StarletteScope) -> Response:
+        response: Response = await super().get_response(path, scope)
+        if response.status_code in (200, 304):
+            response.headers["cache-control"] = (
+                f"public, max-age={FONT_MAX_AGE}" if path.startswith("fonts/")
+                else "no-cache")
+        return response
 
 
 def create_app(config: api.WebConfig | None = None) -> Any:
@@ -245,7 +268,28 @@ def create_app(config: api.WebConfig | None = None) -> Any:
               "tool pose at q; a closed chain's assembly")
     async def scene(request: Request, req: SceneRequest) -> Response:
         return await run(request, jobs.scene, req.robot, req.q, req.q_full, req.search,
-                         req.mode)
+                         req.mode, req.poses_only, req.floor)
+
+    @app.post("/api/geometry", summary="The robot's shapes once (no poses), each mesh's URL")
+    async def geometry(request: Request, req: RobotRequest) -> Response:
+        return await run(request, jobs.geometry, req.robot)
+
+    @app.get("/api/mesh/{mesh_id}", summary="One mesh by id: vertices and triangles "
+             "(cacheable: ETag, Cache-Control)")
+    async def mesh(request: Request, mesh_id: Annotated[str, Path(
+            max_length=200, pattern=r"^[A-Za-z0-9_.\-]+$")]) -> Response:
+        answer = await run(request, jobs.mesh, mesh_id)
+        if answer.status_code == 422:  # no such mesh
+            return Response(bytes(answer.body), status_code=404,
+                            media_type="application/json")
+        if answer.status_code != 200:
+            return answer
+        body = bytes(answer.body)
+        tag = '"' + hashlib.sha1(body).hexdigest() + '"'
+        headers = {"etag": tag, "cache-control": f"public, max-age={MESH_MAX_AGE}"}
+        if tag in request.headers.get("if-none-match", ""):
+            return Response(status_code=304, headers=headers)
+        return Response(body, media_type="application/json", headers=headers)
 
     @app.post("/api/meshes", summary="The robot's meshes: vertices and triangles by id")
     async def meshes(request: Request, req: RobotRequest) -> Response:
@@ -278,16 +322,18 @@ def create_app(config: api.WebConfig | None = None) -> Any:
         return Response(base64.b64decode(data["base64"]), media_type=data["media"], headers={
             "content-disposition": f'attachment; filename="{data["name"]}"'})
 
-    @app.get("/api/status", summary="The worker processes: how many, busy, killed, pids")
+    @app.get("/api/status", summary="The worker processes (how many, busy, killed, pids) "
+             "and the compiled kernels' state")
     async def status() -> dict[str, Any]:
         lanes = {"quick": quick.stats(), "heavy": heavy.stats()}
         total = {k: sum(lane[k] for lane in lanes.values())
                  for k in ("workers", "busy", "killed")}
         return {**total, "pids": [p for lane in lanes.values() for p in lane["pids"]],
-                "lanes": lanes}
+                "lanes": lanes, "kernels": kernels.status()}
 
     static = resources.files("acdm.web") / "dist"  # built by web/build.mjs
-    app.mount("/", StaticFiles(directory=str(static), html=True), name="static")
+    app.mount("/", CachedStatic(directory=str(static), html=True), name="static")
+    app.add_middleware(GZipMiddleware, minimum_size=1000)
     lim = cfg.limits
     return host_guard(body_guard(app, lim.body_bytes, lim.json_depth, lim.json_keys,
                                  lim.body_seconds), cfg.hosts)

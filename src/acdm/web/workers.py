@@ -88,6 +88,9 @@ def _answer(config: Any, fn: Job, args: tuple[Any, ...]) -> tuple[str, Any]:
     from acdm.errors import AcdmError
 
     try:
+        from acdm.web.kernels import choose
+
+        choose()  # numpy kernels until the background compile is done
         with warnings.catch_warnings(), np.errstate(all="ignore"):
             warnings.simplefilter("ignore", RuntimeWarning)  # overflow: checked below
             result = fn(config, *args)
