@@ -34,6 +34,7 @@ from acdm.web.config import (
     robot_from,
 )
 from acdm.web.scene import meshes_of, scene_lists, shape_records
+from acdm.web.wording import IK_MASKS, ik_reason
 from acdm.web.workers import error_data
 
 __all__ = [
@@ -204,18 +205,26 @@ def torque_data(robot: Robot, q: Sequence[float] | None, mass: float,
 
 
 def ik_data(robot: Robot, xyz: Sequence[float], rpy: Sequence[float],
-            q0: Sequence[float] | None, end_effector: str | None) -> dict[str, Any]:
+            q0: Sequence[float] | None, end_effector: str | None,
+            orientation: str = "full") -> dict[str, Any]:
     """IK of a target pose (position in length unit, roll-pitch-yaw in rad), with the
-    solver's own verdict and the pose actually reached."""
+    solver's own verdict (its advice in the page's words, :func:`acdm.web.wording.
+    ik_reason`) and the pose actually reached. ``orientation``: ``full``, ``ignore``
+    (the position only) or ``free-yaw`` (the turn about the world z free)."""
     T = np.asarray(pose(list(xyz), list(rpy)), dtype=np.float64)
     ee = end_effector_of(robot, end_effector)
-    result = robot.ikine(T, q0=_q(robot, q0), end_effector=ee)
+    mask = IK_MASKS[orientation]
+    result = robot.ikine(T, q0=_q(robot, q0), end_effector=ee,
+                         mask=None if mask is None else list(mask))
     q = np.asarray(result.q, dtype=np.float64)
+    reason = ik_reason(result.reason, bool(result.success), robot.dof, orientation)
+    summary = str(result).replace(result.reason, reason) if result.reason else str(result)
     return {"success": bool(result.success), "q": q.tolist(),
             "err_pos": float(result.err_pos), "err_rot": float(result.err_rot),
             "iterations": int(result.iterations), "restarts": int(result.restarts),
-            "reason": result.reason, "target": T.tolist(), "end_effector": ee,
-            "reached": _pose(robot.fkine(q, ee)), "summary": str(result)}
+            "reason": reason, "target": T.tolist(), "end_effector": ee,
+            "orientation": orientation, "reached": _pose(robot.fkine(q, ee)),
+            "summary": summary}
 
 
 #: The robot shown when ``acdm serve`` is given no file and finds no example folder (else

@@ -27,6 +27,7 @@ from acdm.robots.closed import ParallelRobot
 from acdm.viz.closed_scene import closed_scene
 from acdm.web.scene import geometry_data as shapes_geometry
 from acdm.web.scene import meshes_of, scene_lists, shape_records
+from acdm.web.wording import IK_MASKS
 
 __all__ = [
     "fk_data",
@@ -207,13 +208,16 @@ def fk_data(robot: ParallelRobot, q: Sequence[float] | None,
 
 
 def ik_data(robot: ParallelRobot, xyz: Sequence[float], rpy: Sequence[float],
-            q_full: Sequence[float] | None, end_effector: str | None) -> dict[str, Any]:
+            q_full: Sequence[float] | None, end_effector: str | None,
+            orientation: str = "full") -> dict[str, Any]:
     """IK of a tool pose (position in length unit, roll-pitch-yaw in rad) from the
-    assembly ``q_full``: every joint, the actuated ones as ``q``."""
+    assembly ``q_full``: every joint, the actuated ones as ``q``; ``orientation`` as
+    for a serial robot (:data:`acdm.web.wording.IK_MASKS`)."""
     T = np.asarray(pose(list(xyz), list(rpy)), dtype=np.float64)
     qf = _vector(q_full, len(robot.joint_names), "q_full", robot.joint_names)
     ee = end_effector if len(robot.end_effectors) > 1 else None
-    r = robot.ikine(T, end_effector=ee, q0=qf)
+    mask = IK_MASKS[orientation]
+    r = robot.ikine(T, end_effector=ee, q0=qf, mask=None if mask is None else list(mask))
     reached = None
     if r.success:
         mech = robot.mechanism

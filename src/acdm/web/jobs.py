@@ -124,12 +124,12 @@ def torque(cfg: WebConfig, robot: Robot, q: Sequence[float] | None, payload_kg: 
 
 def ik(cfg: WebConfig, robot: Robot, xyz: Sequence[float], rpy: Sequence[float],
        q0: Sequence[float] | None, q_full: Sequence[float] | None,
-       end_effector: str | None) -> dict[str, Any]:
+       end_effector: str | None, orientation: str = "full") -> dict[str, Any]:
     """``POST /api/ik``."""
     r = any_robot_from(robot, cfg)
     if isinstance(r, ParallelRobot):
-        return closed.ik_data(r, xyz, rpy, q_full, end_effector)
-    return api.ik_data(r, xyz, rpy, q0, end_effector)
+        return closed.ik_data(r, xyz, rpy, q_full, end_effector, orientation)
+    return api.ik_data(r, xyz, rpy, q0, end_effector, orientation)
 
 
 def export(cfg: WebConfig, robot: Robot, fmt: str) -> dict[str, Any]:

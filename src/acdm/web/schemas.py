@@ -5,13 +5,27 @@ from __future__ import annotations
 
 from typing import Annotated, Any, Literal
 
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, BeforeValidator, ConfigDict, Field
 
 __all__ = ["DiffRequest", "IKRequest", "OpenRequest", "ParseRequest", "PoseRequest",
            "RobotRequest", "SceneRequest", "SymbolicRequest", "Target", "TorqueRequest"]
 
+def _number(value: Any) -> Any:
+    """A number typed into a field, as text too: ``"273,0"`` (a decimal comma),
+    ``" 1.5e2 "``; a comma is read as the decimal point only when the text has no
+    point (``"1,234.5"`` is refused rather than guessed)."""
+    if isinstance(value, str):
+        text = value.strip().replace("\u2212", "-")  # the minus sign of a typeset number
+        if "," in text and "." not in text and text.count(",") == 1:
+            text = text.replace(",", ".")
+        return text
+    return value
+
+
 #: A finite float (NaN and ±inf are refused).
 Finite = Annotated[float, Field(allow_inf_nan=False)]
+#: A finite float that may arrive as text with a decimal comma (a typed field).
+Typed = Annotated[float, BeforeValidator(_number), Field(allow_inf_nan=False)]
 #: A joint vector (rad for R joints, the robot's length unit for D joints).
 JointVector = Annotated[list[Finite], Field(max_length=64)]
 Vec3 = Annotated[list[Finite], Field(min_length=3, max_length=3)]
@@ -80,21 +94,28 @@ class TorqueRequest(PoseRequest):
     end_effector: Annotated[str, Field(max_length=100)] | None = None
 
 
-class Target(_Strict):
-    """A tool pose: position (length unit) and roll-pitch-yaw (rad, ``RotZ·RotY·RotX``)."""
+TypedVec3 = Annotated[list[Typed], Field(min_length=3, max_length=3)]
 
-    xyz: Vec3
-    rpy: Vec3 = Field(default_factory=lambda: [0.0, 0.0, 0.0])
+
+class Target(_Strict):
+    """A tool pose: position (length unit) and roll-pitch-yaw (rad, ``RotZ·RotY·RotX``);
+    each number may be text as typed, with a decimal comma (``"273,0"``)."""
+
+    xyz: TypedVec3
+    rpy: TypedVec3 = Field(default_factory=lambda: [0.0, 0.0, 0.0])
 
 
 class IKRequest(RobotRequest):
     """A robot, a target tool pose and the start ``q0`` (zeros when omitted); for a
-    closed chain the assembly to start from, ``q_full``."""
+    closed chain the assembly to start from, ``q_full``. ``orientation``: ``full`` (the
+    whole pose), ``ignore`` (the position only) or ``free-yaw`` (the position and the
+    tool's tilt; the turn about the world z is free)."""
 
     target: Target
     q0: JointVector | None = None
     q_full: JointVector | None = None
     end_effector: Annotated[str, Field(max_length=100)] | None = None
+    orientation: Literal["full", "ignore", "free-yaw"] = "full"
 
 
 class DiffRequest(RobotRequest):

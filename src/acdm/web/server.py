@@ -307,7 +307,7 @@ def create_app(config: api.WebConfig | None = None) -> Any:
     @app.post("/api/ik", summary="Inverse kinematics of a target pose")
     async def ik(request: Request, req: IKRequest) -> Response:
         return await run(request, jobs.ik, req.robot, req.target.xyz, req.target.rpy,
-                         req.q0, req.q_full, req.end_effector)
+                         req.q0, req.q_full, req.end_effector, req.orientation)
 
     @app.post("/api/export/{fmt}", summary="Download: robot file (alone or zipped with its "
               "catalogs), URDF or MJCF zipped with their meshes, or the report",
