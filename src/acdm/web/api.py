@@ -23,8 +23,9 @@ from acdm.kinematics.transforms import pose
 from acdm.robots.closed import ParallelRobot
 from acdm.robots.dispatch import load
 from acdm.robots.serial import Robot
-from acdm.symbolic.latex import factors_latex, matrix_latex
+from acdm.symbolic.latex import matrix_latex
 from acdm.web import scene
+from acdm.web.checks import torque_verdict
 from acdm.web.config import (
     Limits,
     WebConfig,
@@ -34,7 +35,7 @@ from acdm.web.config import (
     robot_from,
 )
 from acdm.web.scene import meshes_of, scene_lists, shape_records
-from acdm.web.wording import IK_MASKS, ik_reason
+from acdm.web.wording import IK_MASKS, clean, ik_reason, snap_matrix
 from acdm.web.workers import error_data
 
 __all__ = [
@@ -94,8 +95,11 @@ def _ees(robot: Robot) -> list[str | None]:
 
 
 def _pose(T: NDArray[np.float64]) -> dict[str, Any]:
-    return {"matrix": T.tolist(), "xyz": T[:3, 3].tolist(),
-            "rpy": [float(v) for v in matrix_to_rpy(T[:3, :3])]}
+    """A pose as JSON; rounding noise and negative zeros are 0 (no "-0.00" reading)."""
+    scale = max(1.0, float(np.abs(T[:3, 3]).max()))
+    M = [[clean(v, scale if j == 3 else 1.0) for j, v in enumerate(row)] for row in T]
+    return {"matrix": M, "xyz": [M[0][3], M[1][3], M[2][3]],
+            "rpy": [clean(v) for v in matrix_to_rpy(T[:3, :3])]}
 
 
 def _tools(robot: Robot, q: NDArray[np.float64]) -> dict[str, dict[str, Any]]:
@@ -181,14 +185,17 @@ def symbolic_data(robot: Robot, end_effector: str | None, limits: Limits,
     eqs: list[dict[str, Any]] = []
     out: dict[str, Any] = {"end_effector": ee or robot.end_effectors[0], "equations": eqs,
                            "symbols": [str(s) for s in model.symbols]}
+    # numbers shown as the short decimals they are within 1e-12 of (a module set's
+    # rounding noise, 747999999999997/10¹³ → 374/5): acdm.web.wording.snap_decimal
     if part != "T":
-        eqs += [{"name": f"A_{{{i}}}", "instance": name, "latex": matrix_latex(A)}
+        eqs += [{"name": f"A_{{{i}}}", "instance": name, "latex": matrix_latex(snap_matrix(A))}
                 for i, (name, A) in enumerate(zip(model.names, model.A, strict=True), start=1)]
     if part != "A":
-        eqs.append({"name": "T", "instance": None, "latex": factors_latex(model)})
+        eqs.append({"name": "T", "instance": None, "latex": " ".join(
+            matrix_latex(snap_matrix(f.matrix)) for f in model.factors)})
         out["form"] = "matrix" if len(model.factors) == 1 else "factored"
         out["factors"] = [{"name": f"F_{{{k}}}", "product": f.latex,
-                           "latex": matrix_latex(f.matrix)}
+                           "latex": matrix_latex(snap_matrix(f.matrix))}
                           for k, f in enumerate(model.factors, start=1)]
     return out
 
@@ -199,9 +206,11 @@ def torque_data(robot: Robot, q: Sequence[float] | None, mass: float,
     qa = _q(robot, q)
     payload = Payload(mass, (float(com[0]), float(com[1]), float(com[2])),
                       end_effector_of(robot, end_effector))
-    report = robot.torque_report(qa, payload=payload)
-    return {"q": qa.tolist(), "payload": {"mass_kg": mass, "com": list(com)},
-            **report.to_dict()}
+    report = robot.torque_report(qa, payload=payload).to_dict()
+    for joint in report["joints"]:
+        joint["torque"] = clean(joint["torque"])
+    return {"q": qa.tolist(), "payload": {"mass_kg": mass, "com": list(com)}, **report,
+            **torque_verdict(report["joints"])}
 
 
 def ik_data(robot: Robot, xyz: Sequence[float], rpy: Sequence[float],

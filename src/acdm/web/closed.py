@@ -22,7 +22,8 @@ from acdm.io.export_tree import matrix_to_rpy
 from acdm.kinematics.model import KinematicModel
 from acdm.kinematics.shapes import ShapeModel, shape_model
 from acdm.kinematics.transforms import pose
-from acdm.parallel.results import ParallelFKResult
+from acdm.parallel.mobility import Mobility
+from acdm.parallel.results import AssemblyMode, ParallelFKResult
 from acdm.robots.closed import ParallelRobot
 from acdm.viz.closed_scene import closed_scene
 from acdm.web.scene import geometry_data as shapes_geometry
@@ -35,6 +36,8 @@ __all__ = [
     "ik_data",
     "mesh_data",
     "mobility_data",
+    "mobility_line",
+    "mode_names",
     "model_data",
     "scene_data",
     "symbolic_data",
@@ -66,12 +69,59 @@ def mobility_data(robot: ParallelRobot) -> dict[str, Any]:
     formula) and the rank of the constraint Jacobian, and the note on them."""
     m = robot.mobility()
     g = m.grubler
-    return {"mobility": m.mobility, "note": m.note,
+    return {"mobility": m.mobility, "note": m.note, "line": mobility_line(m),
             "grubler": {"mobility": g.mobility, "formula": g.formula(), "space": g.space,
                         "loops": g.loops},
             "rank": None if m.rank is None else {"mobility": m.rank.mobility,
                                                  "rank": m.rank.rank,
                                                  "locked": m.rank.locked}}
+
+
+def mobility_line(m: Mobility) -> str:
+    """One sentence on the mobility that agrees with itself: the mobility shown and,
+    when the Grübler–Kutzbach count differs from it, why (the rank of the constraint
+    Jacobian at the assembly counts dependent loop equations once; the count cannot)."""
+    g = m.grubler
+    if m.rank is None:
+        return f"Mobility {m.mobility} by the Grübler–Kutzbach count: {g.formula()}"
+    if g.mobility == m.rank.mobility:
+        return (f"Mobility {m.mobility}: the Grübler–Kutzbach count ({g.formula()}) and "
+                "the rank of the constraint Jacobian agree")
+    return (f"Mobility {m.rank.mobility} by the rank of the constraint Jacobian at the "
+            f"assembly; the Grübler–Kutzbach count gives {g.mobility} ({g.formula()}), "
+            "which misses that some loop equations are dependent (a special geometry, "
+            "such as parallelograms)")
+
+
+def _short(v: float) -> str:
+    text = f"{v:.1f}"
+    return "0.0" if text == "-0.0" else text
+
+
+def mode_names(modes: Sequence[AssemblyMode], unit: str, passive: Sequence[str],
+               shown: Sequence[Array]) -> list[str]:
+    """A distinct name for each assembly mode: its number and what tells it apart —
+    the platform coordinates that differ between the modes (lengths in ``unit``,
+    angles in degrees; ``Mode 1: yaw 20.0°``), else the passive joints that do
+    (``passive``: their names; ``shown``: each mode's values of them, rad)."""
+    if len(modes) < 2:
+        return [f"Mode {k + 1}" for k in range(len(modes))]
+    values = np.array([[*m.platform[:3, 3], *np.degrees(matrix_to_rpy(m.platform[:3, :3]))]
+                       for m in modes])
+    labels = ["x", "y", "z", "roll", "pitch", "yaw"]
+    units = [unit] * 3 + ["°"] * 3
+    differ = [i for i in range(6) if np.ptp(values[:, i]) > 0.05]
+    names = []
+    for k, row in enumerate(values):
+        parts = [f"{labels[i]} {_short(row[i])}{'' if units[i] == '°' else ' '}{units[i]}"
+                 for i in differ]
+        names.append(f"Mode {k + 1}" + (f": {', '.join(parts)}" if parts else ""))
+    if len(set(names)) < len(names):  # the same platform pose: the legs differ
+        q = np.array(shown)
+        cols = [i for i, _ in enumerate(passive) if np.ptp(np.degrees(q[:, i])) > 0.05]
+        names = [f"Mode {k + 1}: " + ", ".join(f"{passive[i]} {_short(np.degrees(q[k, i]))}°"
+                                               for i in cols[:3]) for k in range(len(q))]
+    return names
 
 
 def model_data(robot: ParallelRobot) -> dict[str, Any]:
@@ -161,9 +211,17 @@ def scene_data(robot: ParallelRobot, q: Sequence[float] | None,
                      "platform": _pose(platform),
                      "passive": {n: float(shown[robot.joint_names.index(n)])
                                  for n in robot.passive},
-                     "modes": [{"platform": _pose(m.platform), "residual": float(m.residual)}
-                               for m in modes]},
+                     "modes": [{"platform": _pose(m.platform), "residual": float(m.residual),
+                                "name": name}
+                               for m, name in zip(modes, _mode_names(robot, modes),
+                                                  strict=True)]},
     }
+
+
+def _mode_names(robot: ParallelRobot, modes: Sequence[AssemblyMode]) -> list[str]:
+    idx = [robot.joint_names.index(n) for n in robot.passive]
+    return mode_names(modes, robot.units.length, list(robot.passive),
+                      [np.asarray(m.q, dtype=np.float64)[idx] for m in modes])
 
 
 def _shape_tree(robot: ParallelRobot) -> tuple[KinematicModel, ShapeModel]:

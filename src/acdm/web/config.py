@@ -172,17 +172,25 @@ def _robot(key: str) -> Robot | ParallelRobot:
     return load(json.loads(key))
 
 
-def any_robot_from(mapping: Mapping[str, Any], config: WebConfig) -> Robot | ParallelRobot:
+def any_robot_from(mapping: Mapping[str, Any], config: WebConfig, edited: bool = True
+                   ) -> Robot | ParallelRobot:
     """Build (or reuse) the robot of a robot-file mapping sent by the page: a serial
     robot, a tree or a closed chain.
 
     The page cannot name files: ``catalogs`` is set here to the server's own list and
-    the example catalogs the mapping names (:func:`catalog_files`).
+    the example catalogs the mapping names (:func:`catalog_files`). ``edited``: the
+    mapping is the page's edit of a robot, so entries naming instances its expression
+    no longer has are dropped (:func:`acdm.web.edits.drop_removed`); ``False`` reads
+    it strictly, as a file.
 
     Raises:
         RobotFileError: For a bad mapping (with the key path), an unknown catalog or
             one over the request limits.
     """
+    if edited:
+        from acdm.web.edits import drop_removed
+
+        mapping = drop_removed(mapping)[0]
     names = mapping.get("catalogs", [])
     if not isinstance(names, list):
         raise RobotFileError("catalogs must be a list of catalog names",

@@ -54,14 +54,18 @@ def open_file(cfg: WebConfig, text: str, name: str) -> dict[str, Any]:
     if not isinstance(doc.data, dict) or "expression" not in doc.data:
         raise RobotFileError("this is not a robot file: it needs 'expression' and "
                              "'modules' keys", path=name or "the file")
-    any_robot_from(doc.data, cfg)
+    any_robot_from(doc.data, cfg, edited=False)
     return {"robot": doc.data}
 
 
 def model(cfg: WebConfig, robot: Robot) -> dict[str, Any]:
-    """``POST /api/model``."""
+    """``POST /api/model``; ``edits``: what an edit of the expression took with it
+    (:func:`acdm.web.edits.drop_removed`)."""
+    from acdm.web.edits import drop_removed
+
     r = any_robot_from(robot, cfg)
-    return closed.model_data(r) if isinstance(r, ParallelRobot) else api.model_data(r)
+    data = closed.model_data(r) if isinstance(r, ParallelRobot) else api.model_data(r)
+    return {**data, "edits": drop_removed(robot)[1]}
 
 
 def scene(cfg: WebConfig, robot: Robot, q: Sequence[float] | None,

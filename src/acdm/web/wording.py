@@ -10,8 +10,11 @@ rewrite what the page shows; the numbers and the verdicts stay the library's.
 from __future__ import annotations
 
 import re
+from collections.abc import Sequence
+from typing import Any
 
-__all__ = ["IK_MASKS", "ik_reason", "structural_message"]
+__all__ = ["IK_CHOICES", "IK_MASKS", "clean", "ik_reason", "key_words", "page_message",
+           "snap_decimal", "snap_matrix"]
 
 #: The page's IK orientation choices → the mask of :func:`acdm.ik.api.ikine`
 #: (``x y z ωx ωy ωz``, base frame); ``None``: the whole pose.
@@ -49,11 +52,77 @@ def ik_reason(reason: str, success: bool, dof: int, orientation: str) -> str:
     return "; ".join([text, *advice])
 
 
-def structural_message(message: str, key_path: tuple[object, ...] | list[object]) -> str:
-    """A robot error without the file's key path in front (``branches.R7.joints: …``):
-    the page shows an expression, not a file. The rest of the message is kept."""
-    if key_path:
-        where = ".".join(str(k) for k in key_path)
-        if message.startswith(f"{where}: "):
-            return message[len(where) + 2:]
-    return message
+#: A robot file's top-level keys in the page's words (what its panels call them).
+_KEYS = {"expression": "the expression", "modules": "the bindings",
+         "branches": "the legs", "actuated": "the actuated joints",
+         "attach": "the attachments", "platform_home": "the platform's home pose",
+         "base": "the base pose", "tool": "the tool pose", "units": "the units",
+         "catalogs": "the catalogs", "name": "the robot's name",
+         "obstacles": "the obstacles", "convention": "the D-H convention"}
+
+
+def key_words(key_path: Sequence[object]) -> str:
+    """Where in a robot an error is, in the page's words rather than a file's key path
+    (``branches.R7.platform`` → ``the leg starting at R7``, ``modules.R2.type`` →
+    ``R2's binding``); ``""`` for an empty path.
+
+    >>> key_words(("branches", "R7", "platform")), key_words(("modules", "R2", "type"))
+    ('the leg starting at R7', "R2's binding")
+    """
+    if not key_path:
+        return ""
+    head, rest = str(key_path[0]), list(key_path[1:])
+    if rest and isinstance(rest[0], str):
+        if head == "branches":
+            return f"the leg starting at {rest[0]}"
+        if head == "modules":
+            return f"{rest[0]}'s binding"
+        if head == "attach":
+            return f"where {rest[0]} is attached"
+    return _KEYS.get(head, head)
+
+
+_NO_BINDING = re.compile(r"instance\(s\) (?P<names>.+?) of the expression have no binding "
+                         r"under 'modules'; add e\.g\. .*$")
+
+
+def page_message(message: str) -> str:
+    """A robot error's message with the robot file's syntax replaced by the page's
+    controls (a missing binding is chosen in *Bindings*, not added under ``modules``)."""
+    return _NO_BINDING.sub(lambda m: f"{m['names']} of the expression have no module type "
+                           "yet: choose one for each in Bindings", message)
+
+
+def clean(value: float, scale: float = 1.0) -> float:
+    """``value`` with rounding noise and the sign of zero removed: 0.0 for
+    ``|value| <= 1e-12 · scale`` (a reading of −0.00 means nothing).
+
+    >>> clean(-1e-17), clean(-0.0), clean(-2.5)
+    (0.0, 0.0, -2.5)
+    """
+    v = float(value)
+    return 0.0 if abs(v) <= 1e-12 * scale else v
+
+
+def snap_decimal(value: object) -> object:
+    """A sympy rational with a long denominator shown as the short decimal it is
+    within 1e-12 (relative) of — rounding noise of a module set's numbers
+    (``747999999999997/10¹³`` → ``74.8`` = ``374/5``); any other value as it is."""
+    import sympy
+
+    if not isinstance(value, sympy.Rational) or value.q <= 10**6:
+        return value
+    f = float(value)
+    for digits in range(1, 13):
+        short = sympy.Rational(f"{f:.{digits}g}")
+        if abs(float(short) - f) <= 1e-12 * max(1.0, abs(f)):
+            return short
+    return value
+
+
+def snap_matrix(M: Any) -> Any:
+    """:func:`snap_decimal` applied to every number of a sympy matrix."""
+    import sympy
+
+    swaps = {r: snap_decimal(r) for r in M.atoms(sympy.Rational)}
+    return M.xreplace({k: v for k, v in swaps.items() if v is not k})

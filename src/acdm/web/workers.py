@@ -63,7 +63,9 @@ def error_data(error: Exception) -> dict[str, Any]:
     """An acdm error as JSON: type, message, and where (line/column/expected, key path).
 
     A file error's message is given without the ``<mapping>`` stand-in for a file name
-    (the page sends data, not a file), its key path in front (``modules.R1.type: …``).
+    (the page sends data, not a file), with where it is in the page's words in front
+    (``R1's binding: …``, :func:`acdm.web.wording.key_words`; ``key_path`` keeps the
+    file's key path).
     """
     from acdm.errors import FileError, ParseError
 
@@ -72,8 +74,11 @@ def error_data(error: Exception) -> dict[str, Any]:
         data.update(message=error.message, detail=str(error), line=error.line,
                     column=error.column, text=error.text, expected=list(error.expected))
     elif isinstance(error, FileError) and error.path in ("<mapping>", "<string>"):
-        where = ".".join(str(k) for k in error.key_path)
-        data["message"] = f"{where}: {error.message}" if where else error.message
+        from acdm.web.wording import key_words, page_message
+
+        where = key_words(error.key_path)  # the page shows no file, so no key path
+        text = page_message(error.message)
+        data["message"] = f"{where}: {text}" if where else text
     for key in ("key_path", "line", "column"):
         value = getattr(error, key, None)
         if value is not None and key not in data:
