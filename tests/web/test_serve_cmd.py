@@ -90,3 +90,16 @@ def test_without_a_file_the_page_starts_with_the_default_example() -> None:
                                             host="0.0.0.0", allow_host=[]))
     assert started.initial == paper_mapping() and started.initial_q is None
     assert started.examples == PAPER.resolve().parent and "0.0.0.0" not in started.hosts
+
+
+def test_an_example_file_opens_at_its_pose() -> None:
+    import argparse
+
+    from acdm.cli.serve_cmd import web_config
+    from acdm.web.examples import EXAMPLE_POSES
+    from tests.web.conftest import EXAMPLES
+
+    cfg = web_config(argparse.Namespace(file=str(EXAMPLES / "torso-two-arms.yaml"),
+                                        catalog=[], examples=None, host="127.0.0.1",
+                                        allow_host=[]))
+    assert cfg.initial_q == EXAMPLE_POSES["torso-two-arms"]

@@ -94,6 +94,9 @@ def web_config(args: argparse.Namespace) -> Any:
     robot, catalogs = initial_state(args.file, args.catalog)
     folder = examples_folder(args.file, args.examples)
     q = None
+    if args.file is not None and folder is not None \
+            and Path(args.file).resolve() == folder / f"{Path(args.file).stem}.yaml":
+        q = example_pose(Path(args.file).stem)  # an example opens at its own pose
     if args.file is None and DEFAULT_EXAMPLE in {e["name"] for e in list_examples(folder)}:
         robot, q = read_example(folder, DEFAULT_EXAMPLE), example_pose(DEFAULT_EXAMPLE)
     bound = () if args.host in ("0.0.0.0", "::", "") else (args.host,)
@@ -133,7 +136,7 @@ def run(args: argparse.Namespace, out: Output) -> int:
 
         from acdm.web.connections import server_config
         from acdm.web.hosts import is_loopback
-        from acdm.web.kernels import start_compile
+        from acdm.web.kernels import start_compile, stop_compile
         from acdm.web.server import create_app
     except ImportError as error:
         out.stderr.write(f"acdm serve needs the 'web' extra: pip install 'acdm[web]' "
@@ -150,7 +153,8 @@ def run(args: argparse.Namespace, out: Output) -> int:
         out.stderr.write(f"acdm serve: warning: listening on {args.host}, so other machines "
                          "can reach the page, which has no login; it answers requests to "
                          f"{', '.join(cfg.hosts)} (add names with --allow-host)\n")
-    if not args.no_warm_up and start_compile():
+    compiling = not args.no_warm_up and start_compile()
+    if compiling:
         out.stderr.write("acdm serve: compiling the kernels in the background (once, about "
                          "a minute); the page answers with the numpy kernels meanwhile\n")
     app = create_app(cfg)
@@ -166,7 +170,11 @@ def run(args: argparse.Namespace, out: Output) -> int:
                 out.stdout.flush()
 
     server.startup = startup  # type: ignore[method-assign]
-    with sock, contextlib.suppress(KeyboardInterrupt):  # uvicorn stops, then re-raises
-        server.run(sockets=[sock])
+    try:
+        with sock, contextlib.suppress(KeyboardInterrupt):  # uvicorn stops, then re-raises
+            server.run(sockets=[sock])
+    finally:
+        if compiling:  # nothing this command started outlives it
+            stop_compile()
     out.stdout.write("acdm serve: stopped\n")
     return EXIT_OK
