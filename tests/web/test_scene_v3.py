@@ -37,7 +37,7 @@ def test_geometry_once_and_poses_per_update(client: TestClient) -> None:
     slim = client.post("/api/scene", json={"robot": robot, "q": IMPROV_Q, "poses_only": True})
     f, s = full.json(), slim.json()
     assert f["polygons"] == []  # the shapes are sent: never their polygons too
-    assert "shapes" not in s and "polygons" not in s
+    assert "shapes" not in s and s["polygons"] == []
     assert [r["name"] for r in f["shapes"]] == [r["name"] for r in geometry["shapes"]]
     assert np.allclose(s["shape_poses"], [r["pose"] for r in f["shapes"]])
     assert s["labels"] == f["labels"] and s["axes"] == f["axes"] and s["tool"] == f["tool"]
@@ -46,6 +46,15 @@ def test_geometry_once_and_poses_per_update(client: TestClient) -> None:
                                              "poses_only": True},
                          headers={"accept-encoding": "gzip"})
     assert zipped.headers["content-encoding"] == "gzip"
+
+
+@pytest.mark.parametrize("name", ["delta", "stewart-6ups"])
+def test_a_drawing_without_shapes_keeps_its_polygons(client: TestClient, name: str) -> None:
+    robot = example(client, name)
+    full = client.post("/api/scene", json={"robot": robot}).json()
+    slim = client.post("/api/scene", json={"robot": robot, "poses_only": True}).json()
+    assert not full["shapes"] and slim["shape_poses"] == []
+    assert slim["polygons"] == full["polygons"] and full["polygons"]
 
 
 def test_label_places_are_those_of_the_picture(client: TestClient) -> None:

@@ -197,8 +197,6 @@ def scene_data(robot: ParallelRobot, q: Sequence[float] | None,
     lists = scene_lists(s)
     if shapes:  # the same shapes as polygons: never drawn beside them
         lists["polygons"] = []
-    if poses_only:
-        del lists["polygons"]
     return {
         **lists, **drawn,
         "collisions": {"in_collision": False, "colliding": [], "pairs": [], "checked": False,

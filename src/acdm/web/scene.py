@@ -147,7 +147,6 @@ def scene_data(robot: Robot, q: Array, tools: Mapping[str, Any], poses_only: boo
                            "collisions": collision_data(robot, q, floor),
                            "q": q.tolist(), "tool": dict(tools)}
     if poses_only:
-        del out["polygons"]
         out["shape_poses"] = poses.tolist()
     else:
         out["shapes"] = shape_records(shapes, poses)
