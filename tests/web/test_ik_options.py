@@ -95,3 +95,15 @@ def test_six_joint_advice_names_no_choice() -> None:
     assert not any(w in text.split(")", 1)[1] for w in SOLVER_WORDS)
     out = "target position is out of reach: 900 mm from the first joint axis"
     assert ik_reason(out, False, 6, "full") == out  # a proof of no reach stays as it is
+
+
+def test_payload_typed_with_a_decimal_comma(client: TestClient) -> None:
+    robot = example(client, "arm-6dof")
+    typed = client.post("/api/torque", json={"robot": robot, "payload_kg": "1,5",
+                                              "com": ["0", "0", "12,5"]}).json()
+    plain = client.post("/api/torque", json={"robot": robot, "payload_kg": 1.5,
+                                              "com": [0, 0, 12.5]}).json()
+    assert typed["payload"] == plain["payload"] == {"mass_kg": 1.5, "com": [0.0, 0.0, 12.5]}
+    assert [j["torque"] for j in typed["joints"]] == [j["torque"] for j in plain["joints"]]
+    bad = client.post("/api/torque", json={"robot": robot, "payload_kg": "-1"})
+    assert bad.status_code == 422

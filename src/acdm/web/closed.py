@@ -242,7 +242,8 @@ def _shapes(robot: ParallelRobot, q: Array) -> list[dict[str, Any]]:
 
 def geometry_data(robot: ParallelRobot) -> dict[str, Any]:
     """The module shapes once (:func:`acdm.web.scene.geometry_data`)."""
-    return shapes_geometry(_shape_tree(robot)[1].visual())
+    # collisions (the floor's too) are not checked for closed chains
+    return {**shapes_geometry(_shape_tree(robot)[1].visual()), "floor": False}
 
 
 def mesh_data(robot: ParallelRobot) -> dict[str, Any]:

@@ -26,9 +26,9 @@ def _number(value: Any) -> Any:
 Finite = Annotated[float, Field(allow_inf_nan=False)]
 #: A finite float that may arrive as text with a decimal comma (a typed field).
 Typed = Annotated[float, BeforeValidator(_number), Field(allow_inf_nan=False)]
+TypedVec3 = Annotated[list[Typed], Field(min_length=3, max_length=3)]
 #: A joint vector (rad for R joints, the robot's length unit for D joints).
 JointVector = Annotated[list[Finite], Field(max_length=64)]
-Vec3 = Annotated[list[Finite], Field(min_length=3, max_length=3)]
 
 
 class _Strict(BaseModel):
@@ -87,14 +87,12 @@ class SymbolicRequest(RobotRequest):
 
 class TorqueRequest(PoseRequest):
     """Joint-level check at ``q`` with a payload at the tool (``com`` in the tool frame,
-    length unit)."""
+    length unit); the payload's numbers may be text with a decimal comma."""
 
-    payload_kg: Annotated[float, Field(ge=0, le=1e5, allow_inf_nan=False)] = 0.0
-    com: Vec3 = Field(default_factory=lambda: [0.0, 0.0, 0.0])
+    payload_kg: Annotated[float, BeforeValidator(_number),
+                          Field(ge=0, le=1e5, allow_inf_nan=False)] = 0.0
+    com: TypedVec3 = Field(default_factory=lambda: [0.0, 0.0, 0.0])
     end_effector: Annotated[str, Field(max_length=100)] | None = None
-
-
-TypedVec3 = Annotated[list[Typed], Field(min_length=3, max_length=3)]
 
 
 class Target(_Strict):
