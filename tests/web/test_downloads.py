@@ -130,3 +130,21 @@ def test_closed_chain_mjcf_zip_loads(client: TestClient, tmp_path: Path) -> None
     (tmp_path / "five-bar.xml").write_text(text)
     model = mujoco.MjModel.from_xml_path(str(tmp_path / "five-bar.xml"))
     assert model.neq >= 1  # the weld closing the loop
+
+
+@pytest.mark.parametrize("name", [e.stem for e in sorted(EXAMPLES.glob("*.yaml"))
+                                  if "expression:" in e.read_text(encoding="utf-8")])
+def test_every_example_download_reopens(client: TestClient, name: str) -> None:
+    robot = example(client, name)
+    text = download(client, "robot", robot).decode()
+    assert str(EXAMPLES) not in text
+    assert not any(os.path.isabs(c) for c in yaml.safe_load(text).get("catalogs", []))
+    opened = client.post("/api/open", json={"text": text, "name": f"{name}.yaml"})
+    assert opened.status_code == 200, opened.text
+    a = client.post("/api/model", json={"robot": robot}).json()
+    b = client.post("/api/model", json={"robot": opened.json()["robot"]}).json()
+    assert (a["canonical"], a["dof"], a["joints"]) == (b["canonical"], b["dof"], b["joints"])
+    fa = client.post("/api/fk", json={"robot": robot}).json()["tool"]
+    fb = client.post("/api/fk", json={"robot": opened.json()["robot"]}).json()["tool"]
+    for ee in fa:
+        assert np.allclose(fa[ee]["matrix"], fb[ee]["matrix"], atol=1e-9)
