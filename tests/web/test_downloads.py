@@ -148,3 +148,18 @@ def test_every_example_download_reopens(client: TestClient, name: str) -> None:
     fb = client.post("/api/fk", json={"robot": opened.json()["robot"]}).json()["tool"]
     for ee in fa:
         assert np.allclose(fa[ee]["matrix"], fb[ee]["matrix"], atol=1e-9)
+
+
+def test_a_user_catalog_robot_round_trips(client: TestClient, tmp_path: Path) -> None:
+    # the server's --catalog file (catalog-user.yaml) defines Type4
+    robot = {"name": "mine", "units": {"length": "mm"}, "expression": "R1 · R2",
+             "modules": {"R1": {"type": "Type4"}, "R2": {"type": "Type1"}}}
+    text = download(client, "robot", robot).decode()
+    assert yaml.safe_load(text)["catalogs"] == ["catalog-user.yaml"]
+    assert client.post("/api/open", json={"text": text, "name": "mine.yaml"}).status_code == 200
+    with zipfile.ZipFile(io.BytesIO(download(client, "bundle", robot))) as archive:
+        assert sorted(archive.namelist()) == ["catalog-user.yaml", "mine.yaml"]
+        archive.extractall(tmp_path)
+    again = acdm.load(tmp_path / "mine.yaml")
+    assert isinstance(again, Robot) and again.instances[0].module_type is not None
+    assert again.instances[0].module_type.name == "Type4"
