@@ -18,6 +18,10 @@ FastAPI is used because it derives the OpenAPI schema (``/openapi.json``, browsa
   :attr:`Limits.queue_seconds` for a worker, then is 503 with ``Retry-After``;
 - connections: :mod:`acdm.web.connections` (header and body deadlines, connections per
   client).
+
+Answers of 1 KB or more are gzip-compressed for clients that accept it; meshes
+(``/api/mesh/{id}``) carry an ``ETag`` and ``Cache-Control``, the page's files
+``Cache-Control`` (:class:`CachedStatic`).
 """
 
 from __future__ import annotations
