@@ -103,3 +103,40 @@ def test_an_example_file_opens_at_its_pose() -> None:
                                         catalog=[], examples=None, host="127.0.0.1",
                                         allow_host=[]))
     assert cfg.initial_q == EXAMPLE_POSES["torso-two-arms"]
+
+
+def test_a_cold_cache_answers_at_once_with_the_numpy_kernels(tmp_path: object) -> None:
+    # an empty numba cache, no compile: every answer must come from the numpy kernels
+    # (a kernel compiled in the foreground would take far past the limit on this page)
+    import os
+    import time
+    from pathlib import Path
+
+    from tests.web.conftest import EXAMPLES
+
+    cache = Path(str(tmp_path))
+    env = {**os.environ, "NUMBA_CACHE_DIR": str(cache / "numba"),
+           "XDG_CACHE_HOME": str(cache / "xdg")}
+    env.pop("ACDM_KERNELS", None)
+    with started([sys.executable, "-c", ENTRY, "serve", "--examples", str(EXAMPLES),
+                  "--port", "0", "--no-warm-up"], stdout=subprocess.PIPE,
+                 stderr=subprocess.PIPE, text=True, env=env) as proc:
+        assert proc.stdout is not None
+        match = re.match(r"acdm serve: http://127\.0\.0\.1:(\d+)/", proc.stdout.readline())
+        assert match
+        url = f"http://127.0.0.1:{match.group(1)}"
+        with urllib.request.urlopen(url + "/api/status", timeout=10) as response:
+            assert json.load(response)["kernels"]["state"] == "numpy"
+        with urllib.request.urlopen(url + "/api/initial", timeout=10) as response:
+            initial = json.load(response)
+        body = json.dumps({"robot": initial["robot"], "q": initial["q"]}).encode()
+        request = urllib.request.Request(url + "/api/scene", data=body,
+                                         headers={"content-type": "application/json"})
+        t0 = time.monotonic()
+        with urllib.request.urlopen(request, timeout=60) as response:
+            scene = json.load(response)
+        took = time.monotonic() - t0
+        assert scene["shapes"] and scene["collisions"]["checked"] is False
+        assert took < 20.0, f"the first scene took {took:.1f} s"
+        assert stop(proc, grace=60.0) == 0
+    assert not list((cache / "numba").rglob("*.nbi"))  # nothing was compiled
