@@ -153,3 +153,11 @@ def test_scene_waits_for_no_compile(monkeypatch: pytest.MonkeyPatch) -> None:
     c = scene.collision_data(robot, np.zeros(7), floor=True)
     assert c["checked"] is False and c["colliding"] == [] and "compiled" in c["reason"]
     json.dumps(c)
+
+
+def test_a_robot_files_obstacle_is_named(client: TestClient) -> None:
+    robot = example(client, "arm-6dof")
+    robot["obstacles"] = [{"name": "table", "shape": "box", "size": [2000, 2000, 100],
+                           "pose": {"xyz": [0, 0, 300]}}]
+    c = client.post("/api/scene", json={"robot": robot}).json()["collisions"]
+    assert c["in_collision"] and any(p["b_label"] == "the obstacle table" for p in c["pairs"])

@@ -128,7 +128,8 @@ def collision_data(robot: Robot, q: Array, floor: bool = False) -> dict[str, Any
         robot_side = a if b.startswith("obstacle:") else b
         if f"obstacle:{FLOOR}" in (a, b) and links.get(robot_side, -1) == -1:
             continue  # the base stands on the floor
-        la, lb = labels.get(a, a), labels.get(b, b)
+        la, lb = (labels.get(n) or f"the obstacle {n.removeprefix('obstacle:')}"
+                  for n in (a, b))
         a, b = (FLOOR if n == f"obstacle:{FLOOR}" else n for n in (a, b))
         colliding.append([a, b])
         pairs.append({"a": a, "b": b, "a_label": la, "b_label": lb, "text": f"{la} touches {lb}"})
