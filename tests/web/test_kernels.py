@@ -41,3 +41,15 @@ def test_status_counts_the_groups(monkeypatch: pytest.MonkeyPatch) -> None:
     s = kernels.status()
     assert s["total"] == len(kernels.groups()) == 3 and 0 <= s["done"] <= 3
     assert s["state"] in ("ready", "compiling", "numpy")
+
+
+def test_loading_waits_for_the_compile(monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.delenv("ACDM_KERNELS", raising=False)
+    monkeypatch.setattr(kernels, "_compiled", lambda: False)
+    loaded: list[str] = []
+    monkeypatch.setattr(kernels.warm, "load", lambda group, err=None: loaded.append(group.name))
+    assert kernels.load_compiled() == "numpy" and loaded == []
+    monkeypatch.setattr(kernels, "_compiled", lambda: True)
+    monkeypatch.setattr(kernels.backend, "active", lambda: None)
+    assert kernels.load_compiled() == "numba"
+    assert loaded == ["kinematics", "ik", "collision"]

@@ -17,11 +17,19 @@ from acdm.web import api, closed
 from acdm.web.api import WebConfig, any_robot_from
 from acdm.web.examples import example_pose, list_examples, read_example
 
-__all__ = ["catalog", "diff", "example", "examples", "export", "fk", "geometry", "ik", "mesh",
-           "meshes", "model",
+__all__ = ["catalog", "diff", "example", "examples", "export", "fk", "geometry", "ik",
+           "load_kernels", "mesh", "meshes", "model",
            "open_file", "parse", "scene", "symbolic", "torque"]
 
 Robot = Mapping[str, Any]
+
+
+def load_kernels(cfg: WebConfig) -> dict[str, Any]:
+    """Load the compiled kernels in this worker (once they are built: see
+    :mod:`acdm.web.kernels`): FK, IK and the collision check's."""
+    from acdm.web.kernels import load_compiled
+
+    return {"kernels": load_compiled()}
 
 
 def parse(cfg: WebConfig, expression: str) -> dict[str, Any]:

@@ -20,7 +20,8 @@ from typing import Any
 
 from acdm.kinematics.kernels import backend, warm
 
-__all__ = ["choose", "collisions_ready", "groups", "start_compile", "status"]
+__all__ = ["choose", "collisions_ready", "groups", "load_compiled", "start_compile",
+           "status", "stop_compile"]
 
 #: How long a "not compiled yet" answer is trusted before the records are read again (s).
 RECHECK = 1.0
@@ -86,6 +87,17 @@ def choose() -> str:
     if not backend.ACTIVE or backend.ACTIVE[0].name != "numpy":
         backend.select("numpy")
     return "numpy"
+
+
+def load_compiled() -> str:
+    """Load the compiled kernels here now if they are built (else nothing): FK, IK and
+    the collision check's; the name of the kernels in use."""
+    name = choose()
+    if name == "numba":
+        backend.active()
+        for group in groups():
+            warm.load(group)  # built: loaded from numba's cache
+    return name
 
 
 def collisions_ready() -> bool:

@@ -174,13 +174,28 @@ def create_app(config: api.WebConfig | None = None) -> Any:
                        waiting=2 * cfg.workers)
     quick = WorkerPool(cfg, size=1, max_size=2, waiting=64)
 
+    async def switch_when_compiled() -> None:
+        """While the kernels compile in the background: once they are built, let each
+        ready worker load them (a job of its own), so that no user's request pays it."""
+        while kernels.status()["state"] == "compiling":
+            await asyncio.sleep(2.0)
+        if kernels.status()["state"] != "ready":
+            return
+        for pool, size in ((quick, 1), (heavy, cfg.workers)):
+            await asyncio.gather(*(pool.run(jobs.load_kernels, (), lim.seconds)
+                                   for _ in range(size)), return_exceptions=True)
+
     @asynccontextmanager
     async def lifespan(_: FastAPI) -> AsyncIterator[None]:
         heavy.start()
         quick.start()
+        follow = (asyncio.create_task(switch_when_compiled())
+                  if kernels.status()["state"] == "compiling" else None)
         try:
             yield
         finally:
+            if follow is not None:
+                follow.cancel()
             heavy.close()
             quick.close()
 
