@@ -6,6 +6,7 @@ from __future__ import annotations
 import pytest
 
 from acdm.kinematics.kernels import backend
+from acdm.robots.serial import Robot
 from acdm.web import kernels
 
 
@@ -53,3 +54,17 @@ def test_loading_waits_for_the_compile(monkeypatch: pytest.MonkeyPatch) -> None:
     monkeypatch.setattr(kernels.backend, "active", lambda: None)
     assert kernels.load_compiled() == "numba"
     assert loaded == ["kinematics", "ik", "collision"]
+
+
+def test_the_load_job_builds_the_first_robots_collision_model(
+        monkeypatch: pytest.MonkeyPatch, warmed: None) -> None:
+    from acdm.web import jobs
+    from acdm.web.api import WebConfig
+    from acdm.web.config import any_robot_from
+    from tests.web.conftest import paper_mapping
+
+    cfg = WebConfig(initial=paper_mapping())
+    monkeypatch.setattr(kernels, "load_compiled", lambda: "numba")
+    assert jobs.load_kernels(cfg) == {"kernels": "numba"}
+    robot = any_robot_from(cfg.initial, cfg)  # the same robot, cached
+    assert isinstance(robot, Robot) and () in robot._collision_models

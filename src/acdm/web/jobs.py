@@ -26,10 +26,21 @@ Robot = Mapping[str, Any]
 
 def load_kernels(cfg: WebConfig) -> dict[str, Any]:
     """Load the compiled kernels in this worker (once they are built: see
-    :mod:`acdm.web.kernels`): FK, IK and the collision check's."""
+    :mod:`acdm.web.kernels`): FK, IK and the collision check's, and build the first
+    robot's collision model (the first page's first checked scene)."""
+    from acdm.errors import AcdmError
+    from acdm.robots.serial import Robot as SerialRobot
     from acdm.web.kernels import load_compiled
 
-    return {"kernels": load_compiled()}
+    name = load_compiled()
+    if name == "numba" and cfg.initial:
+        try:
+            r = any_robot_from(cfg.initial, cfg)
+        except AcdmError:  # reported to the page when it asks for it
+            return {"kernels": name}
+        if isinstance(r, SerialRobot):
+            r.collision_model()
+    return {"kernels": name}
 
 
 def parse(cfg: WebConfig, expression: str) -> dict[str, Any]:
