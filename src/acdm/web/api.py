@@ -8,7 +8,6 @@ serialises. Lengths are in the robot's length unit, angles in rad, torques in N�
 
 from __future__ import annotations
 
-import re
 from collections.abc import Mapping, Sequence
 from typing import Any
 
@@ -17,30 +16,26 @@ from numpy.typing import NDArray
 
 from acdm.algebra import parse, to_latex, to_unicode
 from acdm.algebra.ast import Term, iter_nodes
-from acdm.catalog.boxes import type_colours
-from acdm.catalog.meshes import display_mesh
 from acdm.dynamics.bodies import Payload
 from acdm.errors import ModelError, ParseError
 from acdm.io.export_tree import matrix_to_rpy
-from acdm.io.mesh_export import mesh_name
-from acdm.io.robot_writer import dump_yaml, robot_mapping
-from acdm.kinematics.shapes import PlacedShape
 from acdm.kinematics.transforms import pose
-from acdm.report import model_report
 from acdm.robots.closed import ParallelRobot
 from acdm.robots.dispatch import load
 from acdm.robots.serial import Robot
-from acdm.symbolic.latex import factors_latex, matrix_latex
-from acdm.viz.robot_plot import RobotScene, robot_scene
+from acdm.symbolic.latex import matrix_latex
+from acdm.web import scene
+from acdm.web.checks import torque_verdict
 from acdm.web.config import (
     Limits,
     WebConfig,
     any_robot_from,
     catalog_data,
-    catalog_files,
     end_effector_of,
     robot_from,
 )
+from acdm.web.scene import meshes_of, scene_lists, shape_records
+from acdm.web.wording import IK_MASKS, clean, ik_reason, snap_matrix
 from acdm.web.workers import error_data
 
 __all__ = [
@@ -49,10 +44,9 @@ __all__ = [
     "WebConfig",
     "any_robot_from",
     "catalog_data",
-    "catalog_files",
     "diff_data",
-    "export",
     "fk_data",
+    "geometry_data",
     "ik_data",
     "mesh_data",
     "meshes_of",
@@ -101,8 +95,11 @@ def _ees(robot: Robot) -> list[str | None]:
 
 
 def _pose(T: NDArray[np.float64]) -> dict[str, Any]:
-    return {"matrix": T.tolist(), "xyz": T[:3, 3].tolist(),
-            "rpy": [float(v) for v in matrix_to_rpy(T[:3, :3])]}
+    """A pose as JSON; rounding noise and negative zeros are 0 (no "-0.00" reading)."""
+    scale = max(1.0, float(np.abs(T[:3, 3]).max()))
+    M = [[clean(v, scale if j == 3 else 1.0) for j, v in enumerate(row)] for row in T]
+    return {"matrix": M, "xyz": [M[0][3], M[1][3], M[2][3]],
+            "rpy": [clean(v) for v in matrix_to_rpy(T[:3, :3])]}
 
 
 def _tools(robot: Robot, q: NDArray[np.float64]) -> dict[str, dict[str, Any]]:
@@ -153,78 +150,23 @@ def fk_data(robot: Robot, q: Sequence[float] | None) -> dict[str, Any]:
     return {"q": qa.tolist(), "length_unit": robot.units.length, "tool": _tools(robot, qa)}
 
 
-def _rgb(colour: Sequence[float]) -> list[float]:
-    return [float(c) for c in colour]
-
-
-def scene_lists(s: RobotScene) -> dict[str, Any]:
-    """A :class:`~acdm.viz.robot_plot.RobotScene` as JSON lists (each stick, cylinder
-    and label with the ``instance`` it belongs to)."""
-    return {
-        "scale": s.scale,
-        "polygons": [{"corners": p.tolist(), "colour": _rgb(c)} for p, c in s.polygons],
-        "sticks": [{"points": p.tolist(), "colour": _rgb(c), "instance": n}
-                   for (p, c), n in zip(s.sticks, s.owners["sticks"], strict=True)],
-        "cylinders": [{"centre": c.tolist(), "axis": a.tolist(), "radius": r,
-                       "half_length": h, "colour": _rgb(col), "square": sq, "instance": n}
-                      for (c, a, r, h, col, sq), n in zip(s.cylinders, s.owners["cylinders"],
-                                                          strict=True)],
-        "axes": [a.tolist() for a in s.axes], "frames": [f.tolist() for f in s.frames],
-        "labels": [{"position": p.tolist(), "text": t, "instance": n}
-                   for (p, t), n in zip(s.labels, s.owners["labels"], strict=True)],
-        "tools": [t.tolist() for t in s.tools],
-    }
-
-
-def shape_records(shapes: Sequence[PlacedShape], poses: NDArray[np.float64]
-                  ) -> list[dict[str, Any]]:
-    """Module shapes as JSON: name, instance, type, kind, sizes, world pose, colour (by
-    type) and the mesh's id in :func:`mesh_data`."""
-    colours = type_colours([sh.module_type for sh in shapes])
-    return [{"name": sh.name, "instance": sh.instance, "type": sh.module_type,
-             "kind": sh.shape.kind, "dims": list(sh.shape.dims), "pose": T.tolist(),
-             "moving": sh.moving, "link": sh.link, "colour": _rgb(colours[sh.module_type]),
-             "mesh": None if sh.shape.mesh is None else mesh_name(sh.shape.mesh)}
-            for sh, T in zip(shapes, poses, strict=True)]
-
-
-def scene_data(robot: Robot, q: Sequence[float] | None) -> dict[str, Any]:
-    """The 3D scene of :func:`acdm.viz.robot_plot.robot_scene` (the same geometry as the
-    pictures, as polygons) plus the tool poses, at ``q``; and the module shapes
-    themselves (``shapes``: instance, kind, sizes, world pose, the mesh's id in
-    :func:`mesh_data`) with the colliding pairs (``collisions``, :mod:`acdm.collision`)."""
+def scene_data(robot: Robot, q: Sequence[float] | None, poses_only: bool = False,
+               floor: bool = False) -> dict[str, Any]:
+    """The 3D scene at ``q`` (:func:`acdm.web.scene.scene_data`): the module shapes
+    with their world poses (or only the poses, ``poses_only``), joint axes, frames,
+    labels, the colliding pairs (with the floor when ``floor``) and the tool poses."""
     qa = _q(robot, q)
-    s = robot_scene(robot, qa)
-    shapes = robot.shape_model.visual()
-    poses = (robot.shape_model.world_poses(robot.model, qa, shapes) if shapes
-             else np.zeros((0, 4, 4)))
-    cm = robot.collision_model()
-    hits = cm.pair_collisions(qa[None, :])[0] if cm.pairs.shape[0] else np.zeros(0, bool)
-    return {
-        "shapes": shape_records(shapes, poses),
-        "collisions": {"in_collision": bool(hits.any()), "checked": True,
-                       "colliding": [list(cm.pair_names[k]) for k in np.flatnonzero(hits)]},
-        "length_unit": robot.units.length, **scene_lists(s),
-        "q": qa.tolist(), "tool": _tools(robot, qa),
-    }
+    return scene.scene_data(robot, qa, _tools(robot, qa), poses_only, floor)
+
+
+def geometry_data(robot: Robot) -> dict[str, Any]:
+    """The robot's visual shapes once (:func:`acdm.web.scene.geometry_data`)."""
+    return scene.geometry_data(robot.shape_model.visual())
 
 
 def mesh_data(robot: Robot) -> dict[str, Any]:
-    """The meshes of the robot's visual shapes (:func:`meshes_of`)."""
+    """The meshes of the robot's visual shapes (:func:`acdm.web.scene.meshes_of`)."""
     return meshes_of(robot.shape_model.visual())
-
-
-def meshes_of(shapes: Sequence[PlacedShape]) -> dict[str, Any]:
-    """The meshes of ``shapes`` by the id :func:`scene_data` names them with: vertices
-    (in the mesh file's units; a shape's ``dims`` scale them to the robot's length unit)
-    and triangles, simplified to at most 1,500 for the page."""
-    out: dict[str, Any] = {}
-    for sh in shapes:
-        if sh.shape.mesh is not None and mesh_name(sh.shape.mesh) not in out:
-            mesh = display_mesh(sh.shape.mesh)
-            out[mesh_name(sh.shape.mesh)] = {"vertices": mesh.vertices.tolist(),
-                                             "faces": mesh.faces.tolist()}
-    return {"meshes": out}
 
 
 def symbolic_data(robot: Robot, end_effector: str | None, limits: Limits,
@@ -243,14 +185,17 @@ def symbolic_data(robot: Robot, end_effector: str | None, limits: Limits,
     eqs: list[dict[str, Any]] = []
     out: dict[str, Any] = {"end_effector": ee or robot.end_effectors[0], "equations": eqs,
                            "symbols": [str(s) for s in model.symbols]}
+    # numbers shown as the short decimals they are within 1e-12 of (a module set's
+    # rounding noise, 747999999999997/10¹³ → 374/5): acdm.web.wording.snap_decimal
     if part != "T":
-        eqs += [{"name": f"A_{{{i}}}", "instance": name, "latex": matrix_latex(A)}
+        eqs += [{"name": f"A_{{{i}}}", "instance": name, "latex": matrix_latex(snap_matrix(A))}
                 for i, (name, A) in enumerate(zip(model.names, model.A, strict=True), start=1)]
     if part != "A":
-        eqs.append({"name": "T", "instance": None, "latex": factors_latex(model)})
+        eqs.append({"name": "T", "instance": None, "latex": " ".join(
+            matrix_latex(snap_matrix(f.matrix)) for f in model.factors)})
         out["form"] = "matrix" if len(model.factors) == 1 else "factored"
         out["factors"] = [{"name": f"F_{{{k}}}", "product": f.latex,
-                           "latex": matrix_latex(f.matrix)}
+                           "latex": matrix_latex(snap_matrix(f.matrix))}
                           for k, f in enumerate(model.factors, start=1)]
     return out
 
@@ -261,24 +206,34 @@ def torque_data(robot: Robot, q: Sequence[float] | None, mass: float,
     qa = _q(robot, q)
     payload = Payload(mass, (float(com[0]), float(com[1]), float(com[2])),
                       end_effector_of(robot, end_effector))
-    report = robot.torque_report(qa, payload=payload)
-    return {"q": qa.tolist(), "payload": {"mass_kg": mass, "com": list(com)},
-            **report.to_dict()}
+    report = robot.torque_report(qa, payload=payload).to_dict()
+    for joint in report["joints"]:
+        joint["torque"] = clean(joint["torque"])
+    return {"q": qa.tolist(), "payload": {"mass_kg": mass, "com": list(com)}, **report,
+            **torque_verdict(report["joints"])}
 
 
 def ik_data(robot: Robot, xyz: Sequence[float], rpy: Sequence[float],
-            q0: Sequence[float] | None, end_effector: str | None) -> dict[str, Any]:
+            q0: Sequence[float] | None, end_effector: str | None,
+            orientation: str = "full") -> dict[str, Any]:
     """IK of a target pose (position in length unit, roll-pitch-yaw in rad), with the
-    solver's own verdict and the pose actually reached."""
+    solver's own verdict (its advice in the page's words, :func:`acdm.web.wording.
+    ik_reason`) and the pose actually reached. ``orientation``: ``full``, ``ignore``
+    (the position only) or ``free-yaw`` (the turn about the world z free)."""
     T = np.asarray(pose(list(xyz), list(rpy)), dtype=np.float64)
     ee = end_effector_of(robot, end_effector)
-    result = robot.ikine(T, q0=_q(robot, q0), end_effector=ee)
+    mask = IK_MASKS[orientation]
+    result = robot.ikine(T, q0=_q(robot, q0), end_effector=ee,
+                         mask=None if mask is None else list(mask))
     q = np.asarray(result.q, dtype=np.float64)
+    reason = ik_reason(result.reason, bool(result.success), robot.dof, orientation)
+    summary = str(result).replace(result.reason, reason) if result.reason else str(result)
     return {"success": bool(result.success), "q": q.tolist(),
             "err_pos": float(result.err_pos), "err_rot": float(result.err_rot),
             "iterations": int(result.iterations), "restarts": int(result.restarts),
-            "reason": result.reason, "target": T.tolist(), "end_effector": ee,
-            "reached": _pose(robot.fkine(q, ee)), "summary": str(result)}
+            "reason": reason, "target": T.tolist(), "end_effector": ee,
+            "orientation": orientation, "reached": _pose(robot.fkine(q, ee)),
+            "summary": summary}
 
 
 #: The robot shown when ``acdm serve`` is given no file and finds no example folder (else
@@ -301,36 +256,3 @@ def warm_up() -> None:
     assert isinstance(robot, Robot)
     q = np.full(robot.dof, 0.1)
     robot.ikine(robot.fkine(q), q0=np.zeros(robot.dof), restarts=0)
-
-
-EXPORTS = {"robot": ("robot.yaml", "application/yaml"), "urdf": ("robot.urdf", "application/xml"),
-           "mjcf": ("robot.xml", "application/xml"), "report": ("report.md", "text/markdown")}
-
-
-def export(robot: Robot | ParallelRobot, fmt: str, config: WebConfig,
-           catalogs: Sequence[object] = ()) -> tuple[str, str, str]:
-    """``(text, file name, media type)`` of the robot file, URDF, MJCF or the report.
-
-    The robot file names the catalog files it needs by their full paths (the server's
-    and the example ``catalogs`` the robot named). A closed chain exports its robot
-    file, MJCF (welds closing its loops) and report; URDF refuses it with the reason
-    (it holds trees only).
-    """
-    name, media = EXPORTS[fmt]
-    stem = re.sub(r"[^A-Za-z0-9._-]+", "_", robot.name)[:80].strip("._") or "robot"
-    filename = name.replace("robot", stem, 1) if name.startswith("robot") else f"{stem}-{name}"
-    if fmt == "robot":
-        files = [str(f) for f in catalog_files(config, catalogs)]
-        text = dump_yaml(robot_mapping(robot.description, files),
-                         header=("Written by the acdm web configurator",))
-    elif fmt == "urdf":
-        text = robot.to_urdf()
-    elif fmt == "mjcf":
-        text = robot.to_mjcf()
-    elif isinstance(robot, ParallelRobot):
-        from acdm.report.parallel_report import parallel_model_report
-
-        text = parallel_model_report(robot, "markdown")
-    else:
-        text = model_report(robot, "markdown")
-    return text, filename, media

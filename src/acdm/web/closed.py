@@ -22,16 +22,22 @@ from acdm.io.export_tree import matrix_to_rpy
 from acdm.kinematics.model import KinematicModel
 from acdm.kinematics.shapes import ShapeModel, shape_model
 from acdm.kinematics.transforms import pose
-from acdm.parallel.results import ParallelFKResult
+from acdm.parallel.mobility import Mobility
+from acdm.parallel.results import AssemblyMode, ParallelFKResult
 from acdm.robots.closed import ParallelRobot
 from acdm.viz.closed_scene import closed_scene
-from acdm.web.api import meshes_of, scene_lists, shape_records
+from acdm.web.scene import geometry_data as shapes_geometry
+from acdm.web.scene import meshes_of, scene_lists, shape_records
+from acdm.web.wording import IK_MASKS
 
 __all__ = [
     "fk_data",
+    "geometry_data",
     "ik_data",
     "mesh_data",
     "mobility_data",
+    "mobility_line",
+    "mode_names",
     "model_data",
     "scene_data",
     "symbolic_data",
@@ -63,12 +69,59 @@ def mobility_data(robot: ParallelRobot) -> dict[str, Any]:
     formula) and the rank of the constraint Jacobian, and the note on them."""
     m = robot.mobility()
     g = m.grubler
-    return {"mobility": m.mobility, "note": m.note,
+    return {"mobility": m.mobility, "note": m.note, "line": mobility_line(m),
             "grubler": {"mobility": g.mobility, "formula": g.formula(), "space": g.space,
                         "loops": g.loops},
             "rank": None if m.rank is None else {"mobility": m.rank.mobility,
                                                  "rank": m.rank.rank,
                                                  "locked": m.rank.locked}}
+
+
+def mobility_line(m: Mobility) -> str:
+    """One sentence on the mobility that agrees with itself: the mobility shown and,
+    when the Grübler–Kutzbach count differs from it, why (the rank of the constraint
+    Jacobian at the assembly counts dependent loop equations once; the count cannot)."""
+    g = m.grubler
+    if m.rank is None:
+        return f"Mobility {m.mobility} by the Grübler–Kutzbach count: {g.formula()}"
+    if g.mobility == m.rank.mobility:
+        return (f"Mobility {m.mobility}: the Grübler–Kutzbach count ({g.formula()}) and "
+                "the rank of the constraint Jacobian agree")
+    return (f"Mobility {m.rank.mobility} by the rank of the constraint Jacobian at the "
+            f"assembly; the Grübler–Kutzbach count gives {g.mobility} ({g.formula()}), "
+            "which misses that some loop equations are dependent (a special geometry, "
+            "such as parallelograms)")
+
+
+def _short(v: float) -> str:
+    text = f"{v:.1f}"
+    return "0.0" if text == "-0.0" else text
+
+
+def mode_names(modes: Sequence[AssemblyMode], unit: str, passive: Sequence[str],
+               shown: Sequence[Array]) -> list[str]:
+    """A distinct name for each assembly mode: its number and what tells it apart —
+    the platform coordinates that differ between the modes (lengths in ``unit``,
+    angles in degrees; ``Mode 1: yaw 20.0°``), else the passive joints that do
+    (``passive``: their names; ``shown``: each mode's values of them, rad)."""
+    if len(modes) < 2:
+        return [f"Mode {k + 1}" for k in range(len(modes))]
+    values = np.array([[*m.platform[:3, 3], *np.degrees(matrix_to_rpy(m.platform[:3, :3]))]
+                       for m in modes])
+    labels = ["x", "y", "z", "roll", "pitch", "yaw"]
+    units = [unit] * 3 + ["°"] * 3
+    differ = [i for i in range(6) if np.ptp(values[:, i]) > 0.05]
+    names = []
+    for k, row in enumerate(values):
+        parts = [f"{labels[i]} {_short(row[i])}{'' if units[i] == '°' else ' '}{units[i]}"
+                 for i in differ]
+        names.append(f"Mode {k + 1}" + (f": {', '.join(parts)}" if parts else ""))
+    if len(set(names)) < len(names):  # the same platform pose: the legs differ
+        q = np.array(shown)
+        cols = [i for i, _ in enumerate(passive) if np.ptp(np.degrees(q[:, i])) > 0.05]
+        names = [f"Mode {k + 1}: " + ", ".join(f"{passive[i]} {_short(np.degrees(q[k, i]))}°"
+                                               for i in cols[:3]) for k in range(len(q))]
+    return names
 
 
 def model_data(robot: ParallelRobot) -> dict[str, Any]:
@@ -116,13 +169,16 @@ def _assemble(robot: ParallelRobot, q: Array | None, q_full: Array | None,
 
 
 def scene_data(robot: ParallelRobot, q: Sequence[float] | None,
-               q_full: Sequence[float] | None, search: bool, mode: int | None
-               ) -> dict[str, Any]:
+               q_full: Sequence[float] | None, search: bool, mode: int | None,
+               poses_only: bool = False) -> dict[str, Any]:
     """The scene at the actuated values ``q`` (default: the reference assembly),
     assembled from ``q_full`` (the assembly shown) or, with ``search``, every assembly
     mode found; ``mode`` picks one of them. ``assembly`` tells which modes were found
     and the full ``q`` drawn; when the loops cannot be closed, ``assembly.success`` is
-    False with the reason and the scene is of ``q_full`` (or of the reference)."""
+    False with the reason and the scene is of ``q_full`` (or of the reference).
+    ``poses_only``: the shapes' world poses (``shape_poses``, the order of
+    :func:`geometry_data`) instead of the shapes. The collisions of a closed chain are
+    not checked (``checked`` False)."""
     qa = _vector(q, robot.dof, "q", robot.actuated)
     qf = _vector(q_full, len(robot.joint_names), "q_full", robot.joint_names)
     fk = _assemble(robot, qa, qf, search)
@@ -135,9 +191,17 @@ def scene_data(robot: ParallelRobot, q: Sequence[float] | None,
     mech = robot.mechanism
     platform, tools = mech.poses(mech.assembly(shown))
     idx = [robot.joint_names.index(n) for n in robot.actuated]
+    shapes = _shapes(robot, shown)
+    drawn: dict[str, Any] = ({"shape_poses": [r["pose"] for r in shapes]} if poses_only
+                             else {"shapes": shapes})
+    lists = scene_lists(s)
+    if shapes:  # the same shapes as polygons: never drawn beside them
+        lists["polygons"] = []
     return {
-        **scene_lists(s), "shapes": _shapes(robot, shown),
-        "collisions": {"in_collision": False, "colliding": [], "checked": False},
+        **lists, **drawn,
+        "collisions": {"in_collision": False, "colliding": [], "pairs": [], "checked": False,
+                       "floor": False, "reason": "collisions of closed chains are not "
+                       "checked"},
         "length_unit": robot.units.length, "q": shown[idx].tolist(),
         "tool": {ee: _pose(T) for ee, T in tools.items()},
         "assembly": {"success": bool(fk.success), "reason": fk.reason, "q": shown.tolist(),
@@ -145,9 +209,17 @@ def scene_data(robot: ParallelRobot, q: Sequence[float] | None,
                      "platform": _pose(platform),
                      "passive": {n: float(shown[robot.joint_names.index(n)])
                                  for n in robot.passive},
-                     "modes": [{"platform": _pose(m.platform), "residual": float(m.residual)}
-                               for m in modes]},
+                     "modes": [{"platform": _pose(m.platform), "residual": float(m.residual),
+                                "name": name}
+                               for m, name in zip(modes, _mode_names(robot, modes),
+                                                  strict=True)]},
     }
+
+
+def _mode_names(robot: ParallelRobot, modes: Sequence[AssemblyMode]) -> list[str]:
+    idx = [robot.joint_names.index(n) for n in robot.passive]
+    return mode_names(modes, robot.units.length, list(robot.passive),
+                      [np.asarray(m.q, dtype=np.float64)[idx] for m in modes])
 
 
 def _shape_tree(robot: ParallelRobot) -> tuple[KinematicModel, ShapeModel]:
@@ -166,6 +238,12 @@ def _shapes(robot: ParallelRobot, q: Array) -> list[dict[str, Any]]:
     if not visual:
         return []
     return shape_records(visual, shapes.world_poses(tree, q, visual))
+
+
+def geometry_data(robot: ParallelRobot) -> dict[str, Any]:
+    """The module shapes once (:func:`acdm.web.scene.geometry_data`)."""
+    # collisions (the floor's too) are not checked for closed chains
+    return {**shapes_geometry(_shape_tree(robot)[1].visual()), "floor": False}
 
 
 def mesh_data(robot: ParallelRobot) -> dict[str, Any]:
@@ -187,13 +265,16 @@ def fk_data(robot: ParallelRobot, q: Sequence[float] | None,
 
 
 def ik_data(robot: ParallelRobot, xyz: Sequence[float], rpy: Sequence[float],
-            q_full: Sequence[float] | None, end_effector: str | None) -> dict[str, Any]:
+            q_full: Sequence[float] | None, end_effector: str | None,
+            orientation: str = "full") -> dict[str, Any]:
     """IK of a tool pose (position in length unit, roll-pitch-yaw in rad) from the
-    assembly ``q_full``: every joint, the actuated ones as ``q``."""
+    assembly ``q_full``: every joint, the actuated ones as ``q``; ``orientation`` as
+    for a serial robot (:data:`acdm.web.wording.IK_MASKS`)."""
     T = np.asarray(pose(list(xyz), list(rpy)), dtype=np.float64)
     qf = _vector(q_full, len(robot.joint_names), "q_full", robot.joint_names)
     ee = end_effector if len(robot.end_effectors) > 1 else None
-    r = robot.ikine(T, end_effector=ee, q0=qf)
+    mask = IK_MASKS[orientation]
+    r = robot.ikine(T, end_effector=ee, q0=qf, mask=None if mask is None else list(mask))
     reached = None
     if r.success:
         mech = robot.mechanism

@@ -17,10 +17,30 @@ from acdm.web import api, closed
 from acdm.web.api import WebConfig, any_robot_from
 from acdm.web.examples import example_pose, list_examples, read_example
 
-__all__ = ["catalog", "diff", "example", "examples", "export", "fk", "ik", "meshes", "model",
+__all__ = ["catalog", "diff", "example", "examples", "export", "fk", "geometry", "ik",
+           "load_kernels", "mesh", "meshes", "model",
            "open_file", "parse", "scene", "symbolic", "torque"]
 
 Robot = Mapping[str, Any]
+
+
+def load_kernels(cfg: WebConfig) -> dict[str, Any]:
+    """Load the compiled kernels in this worker (once they are built: see
+    :mod:`acdm.web.kernels`): FK, IK and the collision check's, and build the first
+    robot's collision model (the first page's first checked scene)."""
+    from acdm.errors import AcdmError
+    from acdm.robots.serial import Robot as SerialRobot
+    from acdm.web.kernels import load_compiled
+
+    name = load_compiled()
+    if name == "numba" and cfg.initial:
+        try:
+            r = any_robot_from(cfg.initial, cfg)
+        except AcdmError:  # reported to the page when it asks for it
+            return {"kernels": name}
+        if isinstance(r, SerialRobot):
+            r.collision_model()
+    return {"kernels": name}
 
 
 def parse(cfg: WebConfig, expression: str) -> dict[str, Any]:
@@ -53,23 +73,42 @@ def open_file(cfg: WebConfig, text: str, name: str) -> dict[str, Any]:
     if not isinstance(doc.data, dict) or "expression" not in doc.data:
         raise RobotFileError("this is not a robot file: it needs 'expression' and "
                              "'modules' keys", path=name or "the file")
-    any_robot_from(doc.data, cfg)
+    any_robot_from(doc.data, cfg, edited=False)
     return {"robot": doc.data}
 
 
 def model(cfg: WebConfig, robot: Robot) -> dict[str, Any]:
-    """``POST /api/model``."""
+    """``POST /api/model``; ``edits``: what an edit of the expression took with it
+    (:func:`acdm.web.edits.drop_removed`)."""
+    from acdm.web.edits import drop_removed
+
     r = any_robot_from(robot, cfg)
-    return closed.model_data(r) if isinstance(r, ParallelRobot) else api.model_data(r)
+    data = closed.model_data(r) if isinstance(r, ParallelRobot) else api.model_data(r)
+    return {**data, "edits": drop_removed(robot)[1]}
 
 
 def scene(cfg: WebConfig, robot: Robot, q: Sequence[float] | None,
-          q_full: Sequence[float] | None, search: bool, mode: int | None) -> dict[str, Any]:
+          q_full: Sequence[float] | None, search: bool, mode: int | None,
+          poses_only: bool = False, floor: bool = False) -> dict[str, Any]:
     """``POST /api/scene``."""
     r = any_robot_from(robot, cfg)
     if isinstance(r, ParallelRobot):
-        return closed.scene_data(r, q, q_full, search, mode)
-    return api.scene_data(r, q)
+        return closed.scene_data(r, q, q_full, search, mode, poses_only)
+    return api.scene_data(r, q, poses_only, floor)
+
+
+def geometry(cfg: WebConfig, robot: Robot) -> dict[str, Any]:
+    """``POST /api/geometry``: the robot's shapes once, each mesh's URL."""
+    r = any_robot_from(robot, cfg)
+    return closed.geometry_data(r) if isinstance(r, ParallelRobot) else api.geometry_data(r)
+
+
+def mesh(cfg: WebConfig, mesh_id: str) -> dict[str, Any]:
+    """``GET /api/mesh/{id}``: one mesh of the catalogs the server offers."""
+    from acdm.web.config import portable_catalogs, user_catalog
+    from acdm.web.scene import mesh_by_id
+
+    return mesh_by_id(user_catalog(cfg, list(portable_catalogs(cfg))), mesh_id)
 
 
 def meshes(cfg: WebConfig, robot: Robot) -> dict[str, Any]:
@@ -108,19 +147,25 @@ def torque(cfg: WebConfig, robot: Robot, q: Sequence[float] | None, payload_kg: 
 
 def ik(cfg: WebConfig, robot: Robot, xyz: Sequence[float], rpy: Sequence[float],
        q0: Sequence[float] | None, q_full: Sequence[float] | None,
-       end_effector: str | None) -> dict[str, Any]:
+       end_effector: str | None, orientation: str = "full") -> dict[str, Any]:
     """``POST /api/ik``."""
     r = any_robot_from(robot, cfg)
     if isinstance(r, ParallelRobot):
-        return closed.ik_data(r, xyz, rpy, q_full, end_effector)
-    return api.ik_data(r, xyz, rpy, q0, end_effector)
+        return closed.ik_data(r, xyz, rpy, q_full, end_effector, orientation)
+    return api.ik_data(r, xyz, rpy, q0, end_effector, orientation)
 
 
 def export(cfg: WebConfig, robot: Robot, fmt: str) -> dict[str, Any]:
-    """``POST /api/export/{fmt}``: the file's text, name and media type."""
-    text, name, media = api.export(any_robot_from(robot, cfg), fmt, cfg,
-                                   robot.get("catalogs", []) or [])
-    return {"text": text, "name": name, "media": media}
+    """``POST /api/export/{fmt}``: the file's content (base64), name and media type
+    (:mod:`acdm.web.downloads`)."""
+    import base64
+
+    from acdm.web.downloads import export as make
+
+    content, name, media = make(any_robot_from(robot, cfg), fmt, cfg,
+                                robot.get("catalogs", []) or [])
+    return {"base64": base64.b64encode(content).decode("ascii"), "name": name,
+            "media": media}
 
 
 def diff(cfg: WebConfig, robot: Robot, target: Robot,
