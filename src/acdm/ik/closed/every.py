@@ -13,19 +13,22 @@ the reach. Any other chain gets the union of numeric solves from many starts
 
 from __future__ import annotations
 
-import itertools
-import math
+from collections.abc import Mapping
 from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from acdm.errors import ModelError
+from acdm.ik.closed.dispatch import (
+    CLOSED_FAMILIES,
+    closed_form,
+    unique_rows,
+    whole_turns,
+)
 from acdm.ik.closed.screws import ScrewChain, screw_chain
 from acdm.ik.closed.solutions import IKSolutions
-from acdm.ik.closed.spherical import spherical_ik
 from acdm.ik.closed.structure import Family, family_of
-from acdm.ik.closed.three_parallel import three_parallel_ik
 from acdm.ik.closed.wrist import Candidate
 from acdm.ik.context import IKContext, as_context
 from acdm.ik.error import rotation_vector
@@ -37,15 +40,6 @@ Array = NDArray[np.float64]
 
 EXACT_TOL = 1e-9
 """A solution is exact when its pose is within ``EXACT_TOL`` × reach and rad."""
-
-CLOSED_FAMILIES: tuple[Family, ...] = (
-    "spherical + two parallel", "spherical + two intersecting",
-    "three parallel + two intersecting")
-"""The families solved in closed form here (the others: numeric union)."""
-
-MAX_TURN_COMBINATIONS = 4096
-"""At most this many whole-turn variants of one angle set (ranges wider than 2π)."""
-
 
 def prepared_chain(ik: IKContext, name: str) -> tuple[ScrewChain, Family, bool]:
     """The axes of end effector ``name``'s chain, its family and whether the closed
@@ -65,45 +59,6 @@ def prepared_chain(ik: IKContext, name: str) -> tuple[ScrewChain, Family, bool]:
     return found
 
 
-def closed_form(s: ScrewChain, family: Family, T: Array, free: Array) -> list[Candidate]:
-    """The closed-form angle sets of ``family`` for the target ``T`` (``[]`` for a
-    family without one here)."""
-    if family == "spherical + two parallel":
-        return spherical_ik(s, T, True, free)
-    if family == "spherical + two intersecting":
-        return spherical_ik(s, T, False, free)
-    if family == "three parallel + two intersecting":
-        return three_parallel_ik(s, T, free)
-    return []
-
-
-def _turns(q: Array, lower: Array, upper: Array, revolute: NDArray[np.bool_]
-           ) -> list[Array]:
-    """Every whole-turn shift of ``q``'s rotary angles inside the ranges (plain floats:
-    this runs for every solution)."""
-    options: list[list[float]] = []
-    count = 1
-    turn = 2 * math.pi
-    for v, lo, hi, r in zip(q.tolist(), lower.tolist(), upper.tolist(), revolute.tolist(),
-                            strict=True):
-        if not r:
-            values = [v] if lo <= v <= hi else []
-        else:
-            first = math.ceil((lo - v) / turn - 1e-12)
-            last = math.floor((hi - v) / turn + 1e-12)
-            values = [min(max(v + turn * n, lo), hi) for n in range(first, last + 1)]
-        if not values:
-            return []
-        count *= len(values)
-        options.append(values)
-    if count > MAX_TURN_COMBINATIONS:
-        raise ModelError(f"joint ranges allow {count} whole-turn variants of one solution "
-                         f"(more than {MAX_TURN_COMBINATIONS}); narrow the ranges")
-    if count == 1:
-        return [np.array([o[0] for o in options])]
-    return [np.array(c) for c in itertools.product(*options)]
-
-
 def _numeric(ik: IKContext, T: Array, name: str, starts: int, seed: int
              ) -> tuple[Array, NDArray[np.bool_]]:
     from acdm.ik.api import ikine_batch
@@ -117,20 +72,11 @@ def _numeric(ik: IKContext, T: Array, name: str, starts: int, seed: int
     return q, np.zeros(len(q), dtype=bool)
 
 
-def _unique(q: Array, exact: NDArray[np.bool_], tol: float) -> list[int]:
-    """Indices (ascending) of the rows of ``q`` kept when rows within ``tol`` (max over
-    joints) are one solution: an exact row before an approximate one, else the first."""
-    keep: list[int] = []
-    for i in np.argsort(~exact, kind="stable").tolist():  # exact ones first
-        if not keep or bool(np.all(np.max(np.abs(q[keep] - q[i]), axis=1) > tol)):
-            keep.append(i)
-    keep.sort()
-    return keep
-
-
 def ikine_all(robot: IKContext | Any, T: ArrayLike, q0: ArrayLike | None = None, *,
               end_effector: str | int | None = None, tol: float = EXACT_TOL,
-              starts: int = 64, seed: int = 0) -> IKSolutions:
+              starts: int = 64, seed: int = 0, mask: ArrayLike | None = None,
+              pointing: bool = False, fixed: Mapping[int, float] | None = None
+              ) -> IKSolutions:
     """Every joint vector that puts the tool at pose ``T``, nearest to ``q0`` first.
 
     Args:
@@ -143,12 +89,20 @@ def ikine_all(robot: IKContext | Any, T: ArrayLike, q0: ArrayLike | None = None,
         tol: Relative tolerance of ``exact`` (position: ``tol`` × reach; rotation: rad).
         starts: Numeric starts for a family without a closed form here.
         seed: Seed of those starts.
+        mask: Robotics Toolbox's task weights ``x y z ωx ωy ωz``: ``None`` or all
+            positive for the pose, ``[1, 1, 1, 0, 0, 0]`` for the tool position only.
+        pointing: The tool position and the tool's z axis (``T[:3, 2]``), the roll
+            about it free: a 5-DOF task.
+        fixed: Joints held at given values (index into ``q`` → value): IKFast's free
+            parameters, the redundant joints of an arm with more joints than the task
+            (:mod:`acdm.ik.closed.partial`).
 
     Returns:
         An :class:`~acdm.ik.closed.solutions.IKSolutions` (possibly empty).
 
     Raises:
-        ModelError: ``T`` not a finite ``(4, 4)``, or ``q0`` of the wrong shape.
+        ModelError: ``T`` not a finite ``(4, 4)``, ``q0`` of the wrong shape, a bad
+            ``mask`` or ``fixed``, or a task with more free joints than dimensions.
 
     >>> import acdm
     >>> robot = acdm.load("examples/spherical-wrist-6dof.yaml")
@@ -157,6 +111,11 @@ def ikine_all(robot: IKContext | Any, T: ArrayLike, q0: ArrayLike | None = None,
     >>> s.family, s.method, bool(s.exact.all()), len(s) >= 1
     ('spherical + two parallel', 'closed form', True, True)
     """
+    if mask is not None or pointing or fixed:
+        from acdm.ik.closed.partial import task_solutions
+
+        return task_solutions(robot, T, q0, mask=mask, pointing=pointing, fixed=fixed,
+                              end_effector=end_effector, tol=tol, starts=starts, seed=seed)
     ik = as_context(robot)
     target = np.asarray(T, dtype=np.float64)
     if target.shape != (4, 4) or not np.all(np.isfinite(target)):
@@ -183,7 +142,7 @@ def ikine_all(robot: IKContext | Any, T: ArrayLike, q0: ArrayLike | None = None,
     rows, exact, singular = [], [], []
     if method == "closed form":
         for q, e, d in candidates:
-            for shifted in _turns(q, b.lower, b.upper, revolute):
+            for shifted in whole_turns(q, b.lower, b.upper, revolute):
                 rows.append(shifted)
                 exact.append(e)
                 singular.append(d)
@@ -213,6 +172,6 @@ def ikine_all(robot: IKContext | Any, T: ArrayLike, q0: ArrayLike | None = None,
     full, ex, sg = full[order], ex[order], sg[order]
     err_pos, err_rot = err_pos[order], err_rot[order]
     dedupe_tol = 1e-9 if method == "closed form" else 1e-5
-    kept = _unique(full, ex, dedupe_tol)
+    kept = unique_rows(full, ex, dedupe_tol)
     return IKSolutions(full[kept], ex[kept], sg[kept], err_pos[kept], err_rot[kept], family,
                        method, tol)

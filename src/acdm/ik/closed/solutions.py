@@ -29,6 +29,11 @@ class IKSolutions:
         method: ``"closed form"`` or ``"numeric"`` (the union of numeric solves from
             many starts, for a family without a closed form here).
         tol: The relative tolerance of :attr:`exact` (position: ``tol`` × reach).
+        task: ``"pose"``, ``"position"`` (``err_rot`` is 0) or ``"pointing"`` (the tool
+            point and z axis; ``err_rot`` is the angle between the z axes).
+        idle: Joints (indices into ``q``) the task does not see (a spherical wrist
+            for the position of its centre, the roll of a pointing task): they keep
+            ``q0``'s values (within range), and any value of them is a solution too.
 
     >>> s = IKSolutions(np.zeros((1, 2)), np.array([True]), np.array([False]),
     ...                 np.zeros(1), np.zeros(1), "not 6R", "numeric", 1e-9)
@@ -44,6 +49,8 @@ class IKSolutions:
     family: str
     method: str
     tol: float
+    task: str = "pose"
+    idle: tuple[int, ...] = ()
 
     def __len__(self) -> int:
         return int(self.q.shape[0])
@@ -57,8 +64,10 @@ class IKSolutions:
         return int(np.count_nonzero(self.exact))
 
     def __str__(self) -> str:
-        rows = [f"{len(self)} IK solutions ({self.count_exact} exact; {self.family}, "
-                f"{self.method}):"]
+        what = "" if self.task == "pose" else f"{self.task} task, "
+        free = f"; joints {list(self.idle)} free" if self.idle else ""
+        rows = [f"{len(self)} IK solutions ({self.count_exact} exact; {what}{self.family}, "
+                f"{self.method}{free}):"]
         for q, e, s in zip(self.q, self.exact, self.singular, strict=True):
             flags = ("exact" if e else "approximate") + (", singular" if s else "")
             rows.append(f"  {np.round(q, 9).tolist()} ({flags})")
