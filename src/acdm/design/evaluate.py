@@ -208,6 +208,60 @@ class _Checker:
         return ""
 
 
+def _verdict(checker: _Checker, i: int, q: Array, row: Array) -> tuple[str, str] | None:
+    """Why the solution ``q`` of target ``i`` (``row``: its ``|τ| / rated``) fails the
+    torque, workspace or collision check, or ``None``."""
+    task, robot = checker.task, checker.robot
+    target = task.targets[i]
+    allowed = 1.0 - task.torque_margin
+    worst = worst_known(row)
+    if worst >= 0 and row[worst] > allowed * (1 + 1e-9):
+        lim = robot.limits[worst]
+        unit = "N·m" if lim.kind == "R" else "N"
+        return ("torque", f"at {target.name}, joint {lim.name} needs "
+                f"{row[worst] * checker.rated[worst]:.4g} {unit}, more than "
+                f"{allowed * checker.rated[worst]:.4g} {unit} (rated "
+                f"{checker.rated[worst]:.4g} {unit} less the "
+                f"{task.torque_margin:.0%} margin)")
+    box = checker.outside(q)
+    if box:
+        return ("workspace", f"at {target.name}, {box}")
+    if task.collision_free:
+        from acdm.design.checks import collision_reason
+
+        hit = collision_reason(robot, q, task.obstacles)
+        if hit:
+            return ("collision", f"at {target.name}, {hit}")
+    return None
+
+
+def _other_solutions(checker: _Checker, reached: list[tuple[int, Array]],
+                     solution: dict[int, Array], ratios: dict[int, Array],
+                     why: dict[int, tuple[str, str]], settled: set[int]) -> None:
+    """Every other solution of the targets whose solution failed a check, where the
+    robot has a closed form for them (:mod:`acdm.design.branches`), nearest first."""
+    from acdm.design.branches import RETRY_STAGES, robot_solutions
+
+    for i, x in reached:
+        if i in solution or i in settled or why.get(i, ("", ""))[0] not in RETRY_STAGES:
+            continue
+        found = robot_solutions(checker.robot, checker.task.targets[i], x)
+        if found is None:
+            continue
+        rest, complete = found
+        if complete:
+            settled.add(i)
+        first = why[i]
+        for q in rest:
+            row = checker.torque(q[None])[0]
+            if _verdict(checker, i, q, row) is None:
+                solution[i], ratios[i] = q, row
+                break
+        else:
+            why[i] = (first[0], f"{first[1]} (and at each of the {len(rest)} other IK "
+                      "solutions)")
+
+
 def _reject(base: dict[str, Any], stage: str, reason: str, t0: float) -> Evaluation:
     return Evaluation(**base, feasible=False, stage=stage, reason=reason,
                       seconds=time.perf_counter() - t0)
@@ -232,15 +286,15 @@ def evaluate(problem: Problem, candidate: Candidate | TreeCandidate) -> Evaluati
     solution: dict[int, Array] = {}
     ratios: dict[int, Array] = {}
     why: dict[int, tuple[str, str]] = {}
-    allowed = 1.0 - task.torque_margin
+    settled: set[int] = set()  # every solution tried (acdm.design.branches)
     for attempt in range(task.ik.attempts):
         # a target the IK did not reach (with its restarts) is not tried again; other
         # seeds are for targets whose solution failed the torque or workspace check
-        pending = [i for i in range(n) if i not in solution and not (
+        pending = [i for i in range(n) if i not in solution and i not in settled and not (
             i in why and why[i][0] in ("reach", "ik"))]
         if not pending:
             break
-        solved = []
+        solved, reached = [], []
         for i, r in zip(pending, checker.solve(pending, task.ik.seed + attempt), strict=True):
             target = task.targets[i]
             if not r.success:
@@ -249,39 +303,24 @@ def evaluate(problem: Problem, candidate: Candidate | TreeCandidate) -> Evaluati
                     why[i] = (stage, f"{target.name} at {_vec(target.pose[:3, 3])} "
                               f"{checker.unit} was not reached: {r.reason}")
                 continue
+            reached.append((i, r.q))
             if np.any(r.q < checker.lower - _TOL) or np.any(r.q > checker.upper + _TOL):
                 why[i] = ("limits", f"the IK solution for {target.name} leaves the joint "
                           "ranges")
                 continue
             solved.append((i, r.q))
-        if not solved:
-            continue
-        ratio = checker.torque(np.stack([q for _, q in solved]),
-                               [checker.arm.get(i) for i, _ in solved])
-        for (i, q), row in zip(solved, ratio, strict=True):
-            target = task.targets[i]
-            worst = worst_known(row)
-            if worst >= 0 and row[worst] > allowed * (1 + 1e-9):
-                lim = robot.limits[worst]
-                unit = "N·m" if lim.kind == "R" else "N"
-                why[i] = ("torque", f"at {target.name}, joint {lim.name} needs "
-                          f"{row[worst] * checker.rated[worst]:.4g} {unit}, more than "
-                          f"{allowed * checker.rated[worst]:.4g} {unit} (rated "
-                          f"{checker.rated[worst]:.4g} {unit} less the "
-                          f"{task.torque_margin:.0%} margin)")
-                continue
-            box = checker.outside(q)
-            if box:
-                why[i] = ("workspace", f"at {target.name}, {box}")
-                continue
-            if task.collision_free:
-                from acdm.design.checks import collision_reason
-
-                hit = collision_reason(robot, q, task.obstacles)
-                if hit:
-                    why[i] = ("collision", f"at {target.name}, {hit}")
-                    continue
-            solution[i], ratios[i] = q, row
+        if solved:
+            ratio = checker.torque(np.stack([q for _, q in solved]),
+                                   [checker.arm.get(i) for i, _ in solved])
+            for (i, q), row in zip(solved, ratio, strict=True):
+                failed = _verdict(checker, i, q, row)
+                if failed:
+                    why[i] = failed
+                else:
+                    solution[i], ratios[i] = q, row
+        if task.ik.every_solution and len(checker.arms) == 1 and not any(
+                stage in ("reach", "ik") for stage, _ in why.values()):
+            _other_solutions(checker, reached, solution, ratios, why, settled)
     missing = [i for i in range(n) if i not in solution]
     if missing:
         stage, reason = why[missing[0]]

@@ -25,6 +25,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
+from acdm.design.branches import RETRY_STAGES, chain_solutions
 from acdm.design.enumerate import Candidate
 from acdm.design.kernels import IKBatch, solve_chains
 from acdm.design.numeric import NumericChain, numeric_kit
@@ -92,6 +93,7 @@ class _State:
         self.solution: dict[int, Array] = {}
         self.ratio: dict[int, Array] = {}
         self.why: dict[int, tuple[str, str]] = {}
+        self.settled: set[int] = set()  # every solution tried (acdm.design.branches)
         self.n = n
         self.done = False
 
@@ -99,7 +101,7 @@ class _State:
         """Targets to solve (again); none once one cannot be reached at all."""
         if any(stage in ("reach", "ik") for stage, _ in self.why.values()):
             return []
-        return [i for i in range(self.n) if i not in self.solution]
+        return [i for i in range(self.n) if i not in self.solution and i not in self.settled]
 
 
 def _beyond(chain: NumericChain, problem: Any) -> dict[int, tuple[str, str]]:
@@ -199,6 +201,8 @@ def evaluate_chains(problem: Any, candidates: Sequence[Candidate],
         solved = [(st, i, x) for row, (_, st) in enumerate(active)
                   for i, x in _reached(ctx, st, q[row], stats[row], errors[row], todo[row])]
         _statics(ctx, solved, checks)
+        if task.ik.every_solution:
+            _other_solutions(ctx, [st for _, st in active], q, checks)
     for k, st in states:
         out[k] = _record(problem, st, checks)
     return [o if o is not None else {} for o in out]
@@ -324,6 +328,34 @@ def _decide(ctx: _Context, st: _State, i: int, x: Array, row: Array,
             st.why[i] = ("collision", f"at {target.name}, {reason}")
             return
     st.solution[i], st.ratio[i] = x, row
+
+
+def _other_solutions(ctx: _Context, states: list[_State], q: Array, checks: Checks) -> None:
+    """Targets whose solution failed a check, on chains with a closed form for them:
+    every other solution, nearest first, until one passes; the target is settled when
+    those were all its solutions (:mod:`acdm.design.branches`). ``q``: this attempt's
+    solutions, one row per state."""
+    for row, st in enumerate(states):
+        if st.pending() == []:
+            continue
+        for i in range(st.n):
+            if i in st.solution or i in st.settled or i not in st.why or \
+                    st.why[i][0] not in RETRY_STAGES:
+                continue
+            found = chain_solutions(st.chain, ctx.task.targets[i], q[row, i, :st.chain.dof])
+            if found is None:
+                continue
+            rest, complete = found
+            if complete:
+                st.settled.add(i)
+            first = st.why[i]
+            for x in rest:
+                _statics(ctx, [(st, i, x)], checks)
+                if i in st.solution:
+                    break
+            else:
+                st.why[i] = (first[0], f"{first[1]} (and at each of the {len(rest)} other "
+                             "IK solutions)")
 
 
 def _record(problem: Any, st: _State, checks: Checks) -> dict[str, Any]:

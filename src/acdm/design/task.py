@@ -14,7 +14,7 @@ A task file (YAML or JSON)::
     workspace: {min: [-1500, -1500, 0], max: [1500, 1500, 2000]}  # optional free box
     objectives: [modules, mass, manipulability, torque_margin]
     current: robot.yaml                   # the robot assembled now (for ``changes``)
-    ik: {restarts: 10, seed: 0, max_iterations: 100, attempts: 3}
+    ik: {restarts: 10, seed: 0, max_iterations: 100, attempts: 3, every_solution: true}
     gravity: [0, 0, -9.80665]             # m/s², base frame (optional)
     collision_free: true                  # no self-collision, no obstacle touched
     obstacles:                            # the cell (robot base frame, this file's units)
@@ -64,7 +64,7 @@ from typing import Any, Literal
 
 import numpy as np
 from numpy.typing import NDArray
-from pydantic import Field, StrictFloat, StrictInt, StrictStr
+from pydantic import Field, StrictBool, StrictFloat, StrictInt, StrictStr
 
 from acdm.catalog.types import metres_per
 from acdm.description import RobotDescription
@@ -128,6 +128,7 @@ class _IK(Strict):
     seed: StrictInt = Field(default=0, ge=0)
     max_iterations: StrictInt = Field(default=100, ge=1, le=10_000)
     attempts: StrictInt = Field(default=3, ge=1, le=100)
+    every_solution: StrictBool = True
 
 
 class _Units(Strict):
@@ -198,12 +199,16 @@ class PathGoal:
 class IKSettings:
     """IK options of the search: ``restarts`` and ``max_iterations`` per solve, the
     ``seed``, and how many solves (``attempts``, with different seeds) may be tried per
-    target to find a solution that also meets the torque and workspace checks."""
+    target to find a solution that also meets the torque and workspace checks;
+    ``every_solution``: where the chain has a closed form for a target
+    (:mod:`acdm.design.branches`), a solution that fails a check is followed by every
+    other one, instead of further solves."""
 
     restarts: int = 10
     seed: int = 0
     max_iterations: int = 100
     attempts: int = 3
+    every_solution: bool = True
 
 
 @dataclass(frozen=True)
@@ -384,7 +389,7 @@ def load_task(source: str | os.PathLike[str] | Mapping[str, Any], *,
                 payload_com=com, torque_margin=float(spec.torque_margin), workspace=box,
                 objectives=tuple(spec.objectives),
                 ik=IKSettings(spec.ik.restarts, spec.ik.seed, spec.ik.max_iterations,
-                              spec.ik.attempts),
+                              spec.ik.attempts, spec.ik.every_solution),
                 gravity=gravity, current=current, collision_free=spec.collision_free,
                 obstacles=obstacles, paths=paths)
     from acdm.io.robot_writer import robot_mapping
