@@ -8,13 +8,15 @@ import dataclasses
 from typing import Any
 
 import numpy as np
+import pytest
 
-from acdm.design.branches import chain_solutions, robot_solutions
+from acdm.design.branches import chain_solutions, held, robot_solutions
 from acdm.design.enumerate import enumerate_candidates
 from acdm.design.evaluate import Problem, build_robot, evaluate, evaluate_many
 from acdm.design.inventory import load_inventory
 from acdm.design.numeric import numeric_kit
 from acdm.design.task import load_task
+from acdm.errors import AcdmError
 from tests.design.helpers import SEARCH_INVENTORY
 
 
@@ -116,3 +118,16 @@ def test_chain_solutions_are_the_robot_solutions() -> None:
         if compared == 5:
             break
     assert compared == 5 and nones == 3
+
+
+def test_the_task_option_and_the_held_joints() -> None:
+    base = {"targets": [{"xyz": [300, 0, 300]}]}
+    assert load_task(base).ik.every_solution is True
+    assert load_task({**base, "ik": {"every_solution": False}}).ik.every_solution is False
+    with pytest.raises(AcdmError, match="every_solution"):
+        load_task({**base, "ik": {"every_solution": "no"}})
+    lo, hi = -np.ones(6), np.ones(6)
+    x = np.array([0.1, 0.2, 0.3, 0.4, 0.5, 0.6])
+    assert held("position", x, lo, hi) == {3: 0.4, 4: 0.5, 5: 0.6}
+    assert held("pose", x, lo, hi) == {}
+    assert held("position", x, lo, np.full(6, 0.45)) is None  # a held joint out of range

@@ -280,21 +280,29 @@ def _statics(ctx: _Context, solved: list[tuple[_State, int, Array]], checks: Che
     groups: dict[tuple[bytes, int, int], list[int]] = {}
     for r, (st, _, _) in enumerate(solved):
         groups.setdefault(shape_key(st.chain), []).append(r)
-    task = ctx.task
     for rows in groups.values():
-        stack = Stack([solved[r][0].chain for r in rows], np.stack([solved[r][2]
-                                                                   for r in rows]))
-        tau = stack.gravload(ctx.gravity, task.payload_kg, ctx.com)
-        ratio = np.abs(tau) / np.stack([solved[r][0].chain.rated for r in rows])
-        outside = None
-        if ctx.box is not None:
-            points = stack.box_points()
-            bad = np.any((points < ctx.box[0]) | (points > ctx.box[1]), axis=2)
-            outside = (points, bad)
+        chains = [solved[r][0].chain for r in rows]
+        ratio, outside = _loads(ctx, chains, np.stack([solved[r][2] for r in rows]))
         for k, r in enumerate(rows):
             st, i, x = solved[r]
             _decide(ctx, st, i, x, ratio[k], None if outside is None else
                     (outside[0][k], outside[1][k]), checks)
+
+
+def _loads(ctx: _Context, chains: list[NumericChain], Q: Array
+           ) -> tuple[Array, tuple[Array, NDArray[np.bool_]] | None]:
+    """``|τ| / rated`` of each row of ``Q`` on its chain (one shape), and the workspace
+    box's points with which are outside (``None`` without a box)."""
+    task = ctx.task
+    stack = Stack(chains, Q)
+    tau = stack.gravload(ctx.gravity, task.payload_kg, ctx.com)
+    ratio: Array = np.abs(tau) / np.stack([ch.rated for ch in chains])
+    outside = None
+    if ctx.box is not None:
+        points = stack.box_points()
+        bad = np.any((points < ctx.box[0]) | (points > ctx.box[1]), axis=2)
+        outside = (points, bad)
+    return ratio, outside
 
 
 def _decide(ctx: _Context, st: _State, i: int, x: Array, row: Array,
@@ -349,8 +357,11 @@ def _other_solutions(ctx: _Context, states: list[_State], q: Array, checks: Chec
             if complete:
                 st.settled.add(i)
             first = st.why[i]
-            for x in rest:
-                _statics(ctx, [(st, i, x)], checks)
+            ratio, outside = _loads(ctx, [st.chain] * len(rest), rest) if len(rest) else (
+                rest, None)
+            for k, x in enumerate(rest):
+                _decide(ctx, st, i, x, ratio[k], None if outside is None else
+                        (outside[0][k], outside[1][k]), checks)
                 if i in st.solution:
                     break
             else:

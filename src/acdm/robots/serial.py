@@ -10,7 +10,7 @@ differ: :mod:`acdm.robots.base`).
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from functools import cached_property
 from typing import TYPE_CHECKING, Any
@@ -430,13 +430,18 @@ class Robot(RobotBase):
         return structure
 
     def ikine_all(self, T: ArrayLike, q0: ArrayLike | None = None, *,
-                  end_effector: str | int | None = None) -> IKSolutions:
+                  end_effector: str | int | None = None, mask: ArrayLike | None = None,
+                  pointing: bool = False, fixed: Mapping[int, float] | None = None
+                  ) -> IKSolutions:
         """Every solution of one ``(4, 4)`` target, nearest to ``q0`` first: closed
-        form for the families that have one here, else the union of numeric solves
-        (see :func:`acdm.ik.closed.every.ikine_all`)."""
+        form for the families that have one here, else the union of numeric solves;
+        ``mask`` ``[1, 1, 1, 0, 0, 0]``: the position only; ``pointing``: the position
+        and the tool's z axis; ``fixed``: joints held (index → value), e.g. a 7R arm's
+        redundant one (see :func:`acdm.ik.closed.every.ikine_all`)."""
         from acdm.ik.closed.every import ikine_all
 
-        return ikine_all(self.ik_context, T, q0, end_effector=end_effector)
+        return ikine_all(self.ik_context, T, q0, end_effector=end_effector, mask=mask,
+                         pointing=pointing, fixed=fixed)
 
     @cached_property
     def ik_context(self) -> IKContext:

@@ -15,7 +15,6 @@ from typing import Literal, TypeAlias
 
 import numpy as np
 from numpy.typing import NDArray
-from scipy.optimize import least_squares
 
 from acdm.ik.closed.screws import ScrewChain, cross, rotation
 
@@ -73,6 +72,8 @@ def numeric_union(s: ScrewChain, T: Array, kind: TaskKind, lower: Array, upper: 
     Returns:
         The solutions whose residual fell below 1e-10 (relative), unsorted, repeats kept.
     """
+    from scipy.optimize import least_squares  # (imported here: 0.3–3 s, rarely needed)
+
     scale = s.length_scale
     pt, Rt = T[:3, 3], T[:3, :3]
 
