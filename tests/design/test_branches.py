@@ -5,6 +5,7 @@ evaluation paths; the numeric chain's solutions are the robot's."""
 from __future__ import annotations
 
 import dataclasses
+import functools
 from typing import Any
 
 import numpy as np
@@ -25,6 +26,7 @@ def _points(robot: Any, q: np.ndarray) -> np.ndarray:
     return np.vstack([robot.fkine_all(q)[:, :3, 3], robot.fkine(q)[None, :3, 3]])
 
 
+@functools.cache
 def _setting() -> tuple[Any, Any, dict[str, Any], np.ndarray]:
     """A 3R candidate, a position target, and a box that holds one of the target's
     other solutions but not the solution the numeric IK returns (found by search)."""
@@ -61,7 +63,7 @@ def _setting() -> tuple[Any, Any, dict[str, Any], np.ndarray]:
 
 def test_a_target_reached_only_by_another_solution_is_feasible() -> None:
     inv, c, task, _ = _setting()
-    on = load_task(task)
+    on = load_task(dict(task))
     off = dataclasses.replace(on, ik=dataclasses.replace(on.ik, every_solution=False))
     before = evaluate(Problem.of(inv, off), c)
     assert not before.feasible and before.stage == "workspace"  # the first solution only
@@ -131,3 +133,25 @@ def test_the_task_option_and_the_held_joints() -> None:
     assert held("position", x, lo, hi) == {3: 0.4, 4: 0.5, 5: 0.6}
     assert held("pose", x, lo, hi) == {}
     assert held("position", x, lo, np.full(6, 0.45)) is None  # a held joint out of range
+
+
+def test_readme_example_arms_saved_by_another_arm_branch() -> None:
+    """On the README example (6R arms, position targets: a continuum of solutions), two
+    candidates rejected on their first solution (the box at 'right low', a torque at
+    'front') are feasible on another arm branch of the same wrist, on both paths."""
+    import itertools
+
+    inv = load_inventory("examples/design-inventory.yaml")
+    on = load_task("examples/design-task.yaml")
+    off = dataclasses.replace(on, ik=dataclasses.replace(on.ik, every_solution=False))
+    candidates = list(itertools.islice(enumerate_candidates(inv), 402))
+    for k, stage in ((205, "workspace"), (401, "torque")):
+        c = candidates[k]
+        assert evaluate_many(Problem.of(inv, off), [c])[0].stage == stage
+        fast = evaluate_many(Problem.of(inv, on), [c])[0]
+        robot = evaluate(Problem.of(inv, on), c)
+        assert fast.feasible and robot.feasible and fast.identical(robot)
+        built = build_robot(inv, c)
+        for q, target in zip(fast.solutions, on.targets, strict=True):
+            err = np.linalg.norm(built.fkine(np.array(q))[:3, 3] - target.pose[:3, 3])
+            assert err <= target.tol_position

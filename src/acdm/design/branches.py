@@ -120,8 +120,7 @@ def robot_solutions(robot: Any, target: Any, x: Array) -> tuple[Array, bool] | N
         return None
     mask = (1, 1, 1, 0, 0, 0) if target.position_only else None
     try:
-        s = ikine_all(robot.ik_context, target.pose, x, mask=mask, fixed=fixed) if (
-            mask or fixed) else ikine_all(robot.ik_context, target.pose, x)
+        s = ikine_all(robot.ik_context, target.pose, x, mask=mask, fixed=fixed or None)
     except ModelError:
         return None
     if s.method != "closed form":
