@@ -21,6 +21,7 @@ Ranges, the forward-kinematics check and the order are those of ``ikine_all``.
 from __future__ import annotations
 
 from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -74,6 +75,7 @@ def task_kind(mask: ArrayLike | None, pointing: bool) -> TaskKind:
                      "task: pointing=True)")
 
 
+@dataclass(frozen=True, eq=False)
 class Plan:
     """How one chain solves one kind of task (computed once per chain and task).
 
@@ -86,14 +88,20 @@ class Plan:
         family: What the structure reading found (e.g. ``"position: 1 ∩ 2"``).
         closed: Whether a closed form applies (else the numeric union).
         reverse: For a pose: the closed form reads the chain from the tool back.
-        pose_family: For a pose: the IK-Geo family of :attr:`chain` as solved.
     """
 
-    def __init__(self, chain: ScrewChain, solved: list[int], idle: list[int],
-                 kind: TaskKind, family: str, closed: bool, reverse: bool) -> None:
-        self.chain, self.solved, self.idle = chain, solved, idle
-        self.kind, self.family, self.closed, self.reverse = kind, family, closed, reverse
-        self.pose_family: Family = family if family in FAMILIES else "not 6R"
+    chain: ScrewChain
+    solved: list[int]
+    idle: list[int]
+    kind: TaskKind
+    family: str
+    closed: bool
+    reverse: bool
+
+    @property
+    def pose_family(self) -> Family:
+        """For a pose: the IK-Geo family of :attr:`chain` as solved (else ``"not 6R"``)."""
+        return self.family if self.family in FAMILIES else "not 6R"
 
 
 def plan(s: ScrewChain, kind: TaskKind, fixed: Mapping[int, float],
