@@ -21,7 +21,9 @@ ik_geo = pytest.importorskip("ik_geo")
 PI = np.pi
 NAMES = {"spherical + two parallel": "spherical_two_parallel",
          "spherical + two intersecting": "spherical_two_intersecting",
-         "three parallel + two intersecting": "three_parallel_two_intersecting"}
+         "spherical": "spherical",
+         "three parallel + two intersecting": "three_parallel_two_intersecting",
+         "three parallel": "three_parallel"}
 
 
 def ik_geo_robot(s: ScrewChain, family: str) -> Any:

@@ -21,6 +21,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from acdm.errors import ModelError
+from acdm.ik.closed.quartic_families import spherical_general_ik, three_parallel_general_ik
 from acdm.ik.closed.screws import ScrewChain, screw_chain
 from acdm.ik.closed.solutions import IKSolutions
 from acdm.ik.closed.spherical import spherical_ik
@@ -39,8 +40,8 @@ EXACT_TOL = 1e-9
 """A solution is exact when its pose is within ``EXACT_TOL`` × reach and rad."""
 
 CLOSED_FAMILIES: tuple[Family, ...] = (
-    "spherical + two parallel", "spherical + two intersecting",
-    "three parallel + two intersecting")
+    "spherical + two parallel", "spherical + two intersecting", "spherical",
+    "three parallel + two intersecting", "three parallel")
 """The families solved in closed form here (the others: numeric union)."""
 
 MAX_TURN_COMBINATIONS = 4096
@@ -74,6 +75,10 @@ def closed_form(s: ScrewChain, family: Family, T: Array, free: Array) -> list[Ca
         return spherical_ik(s, T, False, free)
     if family == "three parallel + two intersecting":
         return three_parallel_ik(s, T, free)
+    if family == "spherical":
+        return spherical_general_ik(s, T, free)
+    if family == "three parallel":
+        return three_parallel_general_ik(s, T, free)
     return []
 
 

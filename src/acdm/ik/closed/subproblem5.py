@@ -57,7 +57,8 @@ def _coefficients(h: Array, k: Array, p: Array, scale: float) -> tuple[float, fl
 
 
 def sp5(p0: Array, p1: Array, p2: Array, p3: Array, k1: Array, k2: Array, k3: Array,
-        least_squares: bool = True, free: float = 0.0) -> tuple[Array, int, bool, bool]:
+        least_squares: bool = True, free1: float = 0.0, free2: float = 0.0
+        ) -> tuple[Array, int, bool, bool]:
     """Subproblem 5 (see the module docstring).
 
     Args:
@@ -65,7 +66,8 @@ def sp5(p0: Array, p1: Array, p2: Array, p3: Array, k1: Array, k2: Array, k3: Ar
         k1, k2, k3: ``(3,)`` unit axes.
         least_squares: Without an exact solution, return the least-squares one of the
             two equations (else none).
-        free: The angle taken where one is free (rad).
+        free1, free2: ``θ1`` where the pairs ``(θ1, θ3)`` form a family, ``θ2`` where
+            ``w`` lies on ``k2`` (rad).
 
     Returns:
         ``(angles, n, exact, degenerate)``: ``angles[:n]`` (``(4, 3)``, rows
@@ -86,7 +88,7 @@ def sp5(p0: Array, p1: Array, p2: Array, p3: Array, k1: Array, k2: Array, k3: Ar
     for i in range(3):
         sq += p2[i] * p2[i] + p3[i] * p3[i] - p0[i] * p0[i] - p1[i] * p1[i]
     d[1] = sq - c - g
-    pairs, n, exact, degenerate = two_circles(A, d, least_squares, free)
+    pairs, n, exact, degenerate = two_circles(A, d, least_squares, free1)
     out = np.zeros((4, 3))
     size = 0.0
     for i in range(3):
@@ -102,7 +104,7 @@ def sp5(p0: Array, p1: Array, p2: Array, p3: Array, k1: Array, k2: Array, k3: Ar
         b0, b1, b2 = v[0] - kv * k2[0], v[1] - kv * k2[1], v[2] - kv * k2[2]
         na, nb = math.hypot(a0, a1, a2), math.hypot(b0, b1, b2)
         if min(na, nb) <= SOLVE_TOL * (size + 1e-300):
-            t2 = free
+            t2 = free2
             degenerate = True
         else:
             cross = (k2[0] * (a1 * b2 - a2 * b1) + k2[1] * (a2 * b0 - a0 * b2)
