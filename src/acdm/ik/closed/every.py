@@ -23,6 +23,7 @@ from numpy.typing import ArrayLike, NDArray
 from acdm.errors import ModelError
 from acdm.ik.closed.quartic_families import spherical_general_ik, three_parallel_general_ik
 from acdm.ik.closed.screws import ScrewChain, screw_chain
+from acdm.ik.closed.search_families import search_ik
 from acdm.ik.closed.solutions import IKSolutions
 from acdm.ik.closed.spherical import spherical_ik
 from acdm.ik.closed.structure import Family, family_of
@@ -32,7 +33,8 @@ from acdm.ik.context import IKContext, as_context
 from acdm.ik.error import rotation_vector
 from acdm.kinematics import evaluate
 
-__all__ = ["CLOSED_FAMILIES", "EXACT_TOL", "closed_form", "ikine_all", "prepared_chain"]
+__all__ = ["CLOSED_FAMILIES", "EXACT_TOL", "SEARCH_FAMILIES", "closed_form", "ikine_all",
+           "prepared_chain"]
 
 Array = NDArray[np.float64]
 
@@ -42,7 +44,11 @@ EXACT_TOL = 1e-9
 CLOSED_FAMILIES: tuple[Family, ...] = (
     "spherical + two parallel", "spherical + two intersecting", "spherical",
     "three parallel + two intersecting", "three parallel")
-"""The families solved in closed form here (the others: numeric union)."""
+"""The families solved in closed form here."""
+
+SEARCH_FAMILIES: tuple[Family, ...] = ("two parallel", "two intersecting", "general 6R")
+"""The families solved by IK-Geo's 1D/2D searches (:mod:`acdm.ik.closed.search_families`;
+prismatic chains, ``"not 6R"``: the numeric union)."""
 
 MAX_TURN_COMBINATIONS = 4096
 """At most this many whole-turn variants of one angle set (ranges wider than 2π)."""
@@ -183,10 +189,12 @@ def ikine_all(robot: IKContext | Any, T: ArrayLike, q0: ArrayLike | None = None,
         else:
             candidates = closed_form(s, family, target, local0)
         method = "closed form"
+    elif family in SEARCH_FAMILIES:
+        candidates, method = search_ik(s, target, local0), "search"
     else:
         method = "numeric"
     rows, exact, singular = [], [], []
-    if method == "closed form":
+    if method != "numeric":
         for q, e, d in candidates:
             for shifted in _turns(q, b.lower, b.upper, revolute):
                 rows.append(shifted)
@@ -208,7 +216,7 @@ def ikine_all(robot: IKContext | Any, T: ArrayLike, q0: ArrayLike | None = None,
     else:
         err_pos = err_rot = np.zeros(0)
     scale = b.length_scale
-    if method == "closed form":
+    if method != "numeric":
         ex = ex & (err_pos <= tol * scale) & (err_rot <= tol)
     else:  # keep the solves that met the numeric tolerance, merge repeats
         near = (err_pos <= 1e-6 * scale) & (err_rot <= 1e-6)
@@ -217,7 +225,7 @@ def ikine_all(robot: IKContext | Any, T: ArrayLike, q0: ArrayLike | None = None,
     order = np.argsort(np.linalg.norm(full - full0, axis=1), kind="stable")
     full, ex, sg = full[order], ex[order], sg[order]
     err_pos, err_rot = err_pos[order], err_rot[order]
-    dedupe_tol = 1e-9 if method == "closed form" else 1e-5
+    dedupe_tol = {"closed form": 1e-9, "search": 1e-7}.get(method, 1e-5)
     kept = _unique(full, ex, dedupe_tol)
     return IKSolutions(full[kept], ex[kept], sg[kept], err_pos[kept], err_rot[kept], family,
                        method, tol)

@@ -17,7 +17,8 @@ rot(h3, q3)(c − o3))``: subproblem 5 (≤ 4), then the wrist
 subproblem 6 in ``(−q1, q5)`` (≤ 4). Then ``q6`` by subproblem 1
 (``rot(h6, −q6) rot(h5, −q5) k = Rᵀ rot(h1, q1) k``), the sum ``θ = q2 + q3 + q4`` by
 subproblem 1, and ``q2, q3`` by the planar two-link problem of the point ``o4``
-(subproblems 3 and 1, ≤ 2); ``q4 = θ − q2 − q3``. Up to 8 solutions for each family.
+(subproblems 3 and 1, ≤ 2); ``q4 = θ − q2 − q3`` (signs flipped for an axis that
+points against ``k``). Up to 8 solutions for each family.
 """
 
 from __future__ import annotations
@@ -105,12 +106,14 @@ def three_parallel_general_ik(s: ScrewChain, T: Array, free: Array) -> list[Cand
         x4 = tool_point(T, s.M, o[5] + R6.T @ (y0 - o[5]))
         y = o[0] + R1.T @ (x4 - o[0])
         f = o[1] + float(k @ (y - o[1])) * k
-        third = sp3(o[3] - o[2], f - o[2], k, float(norm(y - f)), float(free[2]))
+        third = sp3(o[3] - o[2], f - o[2], h[2], float(norm(y - f)), float(free[2]))
         for q3 in third.values:
-            p3 = o[2] + rotation(k, q3) @ (o[3] - o[2])
+            p3 = o[2] + rotation(h[2], q3) @ (o[3] - o[2])
             second = sp1(p3 - o[1], y - o[1], k, float(free[1]))
             q2 = second.values[0]
-            q = np.array([_wrap(q1), q2, q3, _wrap(theta - q2 - q3), q5, _wrap(q6)])
+            # θ = q2 + σ3 q3 + σ4 q4 where h3 = σ3 k, h4 = σ4 k (anti-parallel axes)
+            q4 = (theta - q2 - float(h[2] @ k) * q3) * float(h[3] @ k)
+            q = np.array([_wrap(q1), q2, q3, _wrap(q4), q5, _wrap(q6)])
             ok = exact and sixth.exact and third.exact and second.exact
             flat = degenerate or sixth.degenerate or third.degenerate or second.degenerate
             out.append((q, ok, flat))

@@ -1,0 +1,256 @@
+"""Sampled searches over one or two free joint angles, IK-Geo's way for the families
+without a closed form (Elias & Wen, *IK-Geo*, 2022/2024).
+
+A family's *error function* takes the free angle(s), solves the remaining joints by
+subproblems (up to 4 *branches*, each with its partial solution, a row of angles), and
+returns for each branch a number that is 0 exactly at a solution of the whole IK
+(signed, for the 1D search; a 2-vector, for the 2D search). Written by hand: IK-Geo's
+searches are not a library; the loops are over preallocated float arrays so that numba
+can compile them with the error functions.
+
+*1D* (:func:`search_1d`): ``samples`` angles evenly over ``[−π, π)``; a branch at one
+sample is linked to the branch of the next sample whose partial solution is nearest
+(within :data:`LINK_TOL` rad, summed over its angles); a sign change along a link is a
+root, refined by the Illinois method (regula falsi) with the branch followed the same
+way, until the bracket is below 1e-14 rad. Where two branches end (or start) between
+two samples (a fold of the subproblem's solutions) with errors of opposite sign, a
+root lies on the fold; it is reported for the caller to polish. A root where the
+error only touches 0 (no sign change; a nearly tangent root) or a pair of roots closer
+than one sample step can be missed.
+
+*2D* (:func:`search_2d`): a ``samples × samples`` grid; every local minimum of a
+branch's error norm (against the linked branches of its 8 neighbours) starts Newton's
+method on the 2-vector error (finite-difference Jacobian, the branch followed); the
+converged ones are roots. Two roots within one grid cell can merge into one minimum.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+
+import numpy as np
+from numpy.typing import NDArray
+
+__all__ = ["LINK_TOL", "Root", "search_1d", "search_2d"]
+
+Array = NDArray[np.float64]
+
+LINK_TOL = 1.0
+"""Branches of neighbouring samples are one branch when their partial solutions differ
+by at most this (rad, summed over the angles)."""
+
+#: One root: the free angle(s), the branch's partial solution, the error there.
+Root = tuple[Array, Array, float]
+ErrorFunction = Callable[[float, Array, Array], int]
+ErrorFunction2 = Callable[[float, float, Array, Array], int]
+
+
+def _wrap(x: float) -> float:
+    return math.atan2(math.sin(x), math.cos(x))
+
+
+def _distance(a: Array, b: Array) -> float:
+    total = 0.0
+    for i in range(a.shape[0]):
+        total += abs(_wrap(a[i] - b[i]))
+    return total
+
+
+def _nearest(partials: Array, n: int, ref: Array) -> tuple[int, float]:
+    best, dist = -1, math.inf
+    for c in range(n):
+        g = _distance(partials[c], ref)
+        if g < dist:
+            best, dist = c, g
+    return best, dist
+
+
+def _follow(err: ErrorFunction, x: float, ref: Array, e: Array, p: Array
+            ) -> tuple[float, Array, bool]:
+    """The error at ``x`` of the branch nearest ``ref``; False when there is none."""
+    n = err(x, e, p)
+    c, dist = _nearest(p, n, ref)
+    if c < 0 or dist > LINK_TOL:
+        return 0.0, ref, False
+    return float(e[c]), p[c].copy(), True
+
+
+def _refine(err: ErrorFunction, a: float, b: float, fa: float, fb: float, pa: Array,
+            pb: Array) -> Root | None:
+    """Illinois regula falsi on ``[a, b]`` (``fa · fb < 0``), the branch followed."""
+    e = np.zeros(4)
+    p = np.zeros((4, pa.shape[0]))
+    side = 0
+    x, px = a, pa
+    for _ in range(100):
+        x = (a * fb - b * fa) / (fb - fa)
+        if not (min(a, b) < x < max(a, b)):
+            x = 0.5 * (a + b)
+        t = (x - a) / (b - a)
+        ref = pa + t * np.array([_wrap(v) for v in (pb - pa)])
+        fx, px, ok = _follow(err, x, ref, e, p)
+        if not ok:
+            return None
+        if fx == 0.0 or abs(b - a) < 1e-14:
+            break
+        if fx * fb < 0:
+            a, fa, pa = b, fb, pb
+            b, fb, pb = x, fx, px
+            side = 0
+        else:
+            b, fb, pb = x, fx, px
+            fa = fa * 0.5 if side == 1 else fa  # Illinois: halve the retained end
+            side = 1
+    return np.array([_wrap(x)]), px, abs(float(fx))
+
+
+def search_1d(err: ErrorFunction, width: int, samples: int
+              ) -> tuple[list[Root], Root | None, list[Root]]:
+    """Every sign change of the error along the linked branches, refined.
+
+    Args:
+        err: ``err(x, e, p) -> n``: writes the branches' errors at the angle ``x`` into
+            ``e[:n]`` (``(4,)``) and their partial solutions into ``p[:n]``
+            (``(4, width)``).
+        width: Angles in a partial solution.
+        samples: Samples over ``[−π, π)``.
+
+    Returns:
+        The refined roots; the sample of smallest ``|error|`` (the least-squares
+        answer when there is no root; ``None`` when no sample had a branch); and the
+        *folds*: two branches that end (or start) between two samples with errors of
+        opposite sign meet there, with a root on the way from one to the other that
+        the sign test along one branch cannot see; each is given as the sample of the
+        branch with the smaller ``|error|``, for the caller to polish.
+    """
+    xs = np.linspace(-math.pi, math.pi, samples, endpoint=False)
+    E = np.zeros((samples, 4))
+    P = np.zeros((samples, 4, width))
+    counts = np.zeros(samples, dtype=np.int64)
+    best: Root | None = None
+    for i in range(samples):
+        counts[i] = err(float(xs[i]), E[i], P[i])
+        for b in range(counts[i]):
+            if best is None or abs(E[i, b]) < best[2]:
+                best = (np.array([xs[i]]), P[i, b].copy(), abs(float(E[i, b])))
+    roots: list[Root] = []
+    folds: list[Root] = []
+    for i in range(samples):
+        j = (i + 1) % samples
+        xj = float(xs[j]) + (2 * math.pi if j == 0 else 0.0)
+        ends = []
+        for b in range(counts[i]):
+            c, dist = _nearest(P[j], int(counts[j]), P[i, b])
+            if c < 0 or dist > LINK_TOL:
+                ends.append(b)
+                continue
+            fa, fb = float(E[i, b]), float(E[j, c])
+            if fa == 0.0:
+                roots.append((np.array([xs[i]]), P[i, b].copy(), 0.0))
+            elif fa * fb < 0:
+                root = _refine(err, float(xs[i]), xj, fa, fb, P[i, b], P[j, c])
+                if root is not None:
+                    roots.append(root)
+        starts = []
+        for c in range(counts[j]):
+            back, dist = _nearest(P[i], int(counts[i]), P[j, c])
+            if back < 0 or dist > LINK_TOL:
+                starts.append(c)
+        for k, group in ((i, ends), (j, starts)):
+            for u in range(len(group)):
+                for v in range(u + 1, len(group)):
+                    a, b = group[u], group[v]
+                    if E[k, a] * E[k, b] < 0:
+                        m = a if abs(E[k, a]) <= abs(E[k, b]) else b
+                        folds.append((np.array([xs[k]]), P[k, m].copy(), abs(float(E[k, m]))))
+    return roots, best, folds
+
+
+def _newton_2d(err: ErrorFunction2, x: Array, ref: Array, width: int, tol: float
+               ) -> Root | None:
+    e = np.zeros((4, 2))
+    p = np.zeros((4, width))
+    h = 1e-7
+
+    def at(x1: float, x2: float, r: Array) -> tuple[Array, Array] | None:
+        n = err(x1, x2, e, p)
+        c, dist = _nearest(p, n, r)
+        if c < 0 or dist > LINK_TOL:
+            return None
+        return e[c].copy(), p[c].copy()
+
+    here = at(float(x[0]), float(x[1]), ref)
+    if here is None:
+        return None
+    f, part = here
+    for _ in range(30):
+        if math.hypot(f[0], f[1]) <= tol:
+            return np.array([_wrap(x[0]), _wrap(x[1])]), part, math.hypot(f[0], f[1])
+        d1 = at(float(x[0]) + h, float(x[1]), part)
+        d2 = at(float(x[0]), float(x[1]) + h, part)
+        if d1 is None or d2 is None:
+            return None
+        j11, j21 = (d1[0][0] - f[0]) / h, (d1[0][1] - f[1]) / h
+        j12, j22 = (d2[0][0] - f[0]) / h, (d2[0][1] - f[1]) / h
+        det = j11 * j22 - j12 * j21
+        if det == 0.0 or not math.isfinite(det):
+            return None
+        s1 = -(j22 * f[0] - j12 * f[1]) / det
+        s2 = -(-j21 * f[0] + j11 * f[1]) / det
+        size = math.hypot(s1, s2)
+        if size > 0.2:  # stay near the grid's minimum
+            s1, s2 = 0.2 * s1 / size, 0.2 * s2 / size
+        nxt = at(float(x[0]) + s1, float(x[1]) + s2, part)
+        if nxt is None:
+            return None
+        x = np.array([x[0] + s1, x[1] + s2])
+        f, part = nxt
+    if math.hypot(f[0], f[1]) <= tol:
+        return np.array([_wrap(x[0]), _wrap(x[1])]), part, math.hypot(f[0], f[1])
+    return None
+
+
+def search_2d(err: ErrorFunction2, width: int, samples: int, tol: float
+              ) -> tuple[list[Root], Root | None]:
+    """Newton from every local minimum of the linked branches' error norms.
+
+    Args:
+        err: ``err(x1, x2, e, p) -> n``: the branches' 2-vector errors into ``e[:n]``
+            (``(4, 2)``) and partial solutions into ``p[:n]`` (``(4, width)``).
+        width: Angles in a partial solution.
+        samples: Grid points per angle over ``[−π, π)``.
+        tol: A root's error norm is at most this.
+
+    Returns:
+        The converged roots, and the grid point of smallest error norm.
+    """
+    xs = np.linspace(-math.pi, math.pi, samples, endpoint=False)
+    E = np.zeros((samples, samples, 4, 2))
+    P = np.zeros((samples, samples, 4, width))
+    counts = np.zeros((samples, samples), dtype=np.int64)
+    for i in range(samples):
+        for j in range(samples):
+            counts[i, j] = err(float(xs[i]), float(xs[j]), E[i, j], P[i, j])
+    S = np.hypot(E[..., 0], E[..., 1])
+    best: Root | None = None
+    roots: list[Root] = []
+    for i in range(samples):
+        for j in range(samples):
+            for b in range(counts[i, j]):
+                s = S[i, j, b]
+                if best is None or s < best[2]:
+                    best = (np.array([xs[i], xs[j]]), P[i, j, b].copy(), float(s))
+                minimum = True
+                for di in (-1, 0, 1):
+                    for dj in (-1, 0, 1):
+                        if (di or dj) and minimum:
+                            ii, jj = (i + di) % samples, (j + dj) % samples
+                            c, dist = _nearest(P[ii, jj], int(counts[ii, jj]), P[i, j, b])
+                            if c >= 0 and dist <= LINK_TOL and S[ii, jj, c] < s:
+                                minimum = False
+                if minimum:
+                    root = _newton_2d(err, np.array([xs[i], xs[j]]), P[i, j, b], width, tol)
+                    if root is not None:
+                        roots.append(root)
+    return roots, best
