@@ -2,7 +2,8 @@
 families and on classic arms: each exact solution's pose equals the target to 1e-9 of
 the reach, the generating joint values are among the solutions, nothing a union of
 numeric solves finds is missed, ranges act as geometry, singular poses are flagged
-with finite values, and the numeric fallback serves the other families."""
+with finite values, and the numeric fallback serves chains that are not six R joints
+(the search families: test_search_families.py)."""
 
 from __future__ import annotations
 
@@ -193,13 +194,13 @@ def test_unreachable_targets_give_finite_least_squares_answers() -> None:
     assert np.all(np.isfinite(s.err_pos)) and s.err_pos.min() > 1000.0
 
 
-def test_other_families_get_the_union_of_numeric_solves() -> None:
-    arm = arms()["paper-pi"]  # two parallel: no closed form here
-    q = np.array([0.3, 0.2, -0.5, 0.4, 0.6, -0.2])
+def test_chains_without_closed_form_or_search_get_the_union_of_numeric_solves() -> None:
+    arm = arms()["stanford-like"]  # a prismatic joint: "not 6R"
+    q = np.array([0.3, 0.2, 500.0, 0.4, 0.6, -0.2])
     T = arm.robot.fkine(q)
     s = ikine_all(arm.ik, T, q)
-    assert s.method == "numeric" and s.family == "two parallel" and not s.exact.any()
-    assert len(s) >= 2 and min(np.max(np.abs(x - q)) for x in s.q) <= 1e-5
+    assert s.method == "numeric" and s.family == "not 6R" and not s.exact.any()
+    assert len(s) >= 1 and min(np.max(np.abs(x - q)) for x in s.q) <= 1e-5
     for x in s.q:
         assert np.linalg.norm(arm.robot.fkine(x)[:3, 3] - T[:3, 3]) <= 1e-6 * 2000
     with pytest.raises(Exception, match="finite"):

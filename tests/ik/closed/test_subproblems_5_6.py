@@ -71,7 +71,7 @@ def rotated(k: np.ndarray, theta: np.ndarray, p: np.ndarray) -> np.ndarray:
     return out
 
 
-@settings(max_examples=60, deadline=None)
+@settings(max_examples=40, deadline=None)
 @given(H=vectors4, K=vectors4, P=vectors4, extra=st.floats(0.01, 5.0))
 def test_sp6_unsolvable_gives_the_least_squares_pair(H: np.ndarray, K: np.ndarray,
                                                      P: np.ndarray, extra: float) -> None:

@@ -14,7 +14,8 @@ sample is linked to the branch of the next sample whose partial solution is near
 root, refined by the Illinois method (regula falsi) with the branch followed the same
 way, until the bracket is below 1e-14 rad. Where two branches end (or start) between
 two samples (a fold of the subproblem's solutions) with errors of opposite sign, a
-root lies on the fold; it is reported for the caller to polish. A root where the
+root lies between them: the fold is found by bisection on the branch count and the
+root refined on the branch whose error changes sign. A root where the
 error only touches 0 (no sign change; a nearly tangent root) or a pair of roots closer
 than one sample step can be missed.
 
@@ -39,6 +40,10 @@ Array = NDArray[np.float64]
 LINK_TOL = 1.0
 """Branches of neighbouring samples are one branch when their partial solutions differ
 by at most this (rad, summed over the angles)."""
+
+TOUCH_TOL = 1e-2
+"""A local minimum of a branch's ``|error|`` below this (without a sign change) is a
+candidate nearly tangent root."""
 
 #: One root: the free angle(s), the branch's partial solution, the error there.
 Root = tuple[Array, Array, float]
@@ -105,6 +110,35 @@ def _refine(err: ErrorFunction, a: float, b: float, fa: float, fb: float, pa: Ar
     return np.array([_wrap(x)]), px, abs(float(fx))
 
 
+def _fold_root(err: ErrorFunction, inside: float, outside: float, pa: Array, pb: Array,
+               fa: float, fb: float, count: int) -> Root | None:
+    """The root between two branches that meet at a fold between ``inside`` (where
+    they exist, errors ``fa``, ``fb`` of opposite sign) and ``outside``: the fold by
+    bisection on the branch count, then the root on the branch whose error differs in
+    sign from the common error at the fold (Illinois)."""
+    e = np.zeros(4)
+    p = np.zeros((4, pa.shape[0]))
+    a, b = inside, outside
+    for _ in range(60):
+        m = 0.5 * (a + b)
+        if m in (a, b):
+            break
+        if err(m, e, p) >= count:
+            a = m
+        else:
+            b = m
+    ref = 0.5 * (pa + pb)
+    ff, pf, ok = _follow(err, a, ref, e, p)
+    if not ok:
+        return None
+    if ff == 0.0:
+        return np.array([_wrap(a)]), pf, 0.0
+    for f_in, p_in in ((fa, pa), (fb, pb)):
+        if f_in * ff < 0:
+            return _refine(err, inside, a, f_in, ff, p_in, pf)
+    return None
+
+
 def search_1d(err: ErrorFunction, width: int, samples: int
               ) -> tuple[list[Root], Root | None, list[Root]]:
     """Every sign change of the error along the linked branches, refined.
@@ -117,12 +151,14 @@ def search_1d(err: ErrorFunction, width: int, samples: int
         samples: Samples over ``[−π, π)``.
 
     Returns:
-        The refined roots; the sample of smallest ``|error|`` (the least-squares
-        answer when there is no root; ``None`` when no sample had a branch); and the
-        *folds*: two branches that end (or start) between two samples with errors of
-        opposite sign meet there, with a root on the way from one to the other that
-        the sign test along one branch cannot see; each is given as the sample of the
-        branch with the smaller ``|error|``, for the caller to polish.
+        The refined roots, with those on folds (two branches that end, or start,
+        between two samples with errors of opposite sign: the error passes 0 on the
+        way from one to the other, which the sign test along one branch cannot see);
+        the sample of smallest ``|error|`` (the least-squares answer when there is
+        no root; ``None`` when no sample had a branch); and the *touches*: samples
+        where a branch's ``|error|`` is a local minimum below :data:`TOUCH_TOL`
+        without a sign change (a nearly tangent root, e.g. at a singular target), for
+        the caller to polish.
     """
     xs = np.linspace(-math.pi, math.pi, samples, endpoint=False)
     E = np.zeros((samples, 4))
@@ -135,7 +171,6 @@ def search_1d(err: ErrorFunction, width: int, samples: int
             if best is None or abs(E[i, b]) < best[2]:
                 best = (np.array([xs[i]]), P[i, b].copy(), abs(float(E[i, b])))
     roots: list[Root] = []
-    folds: list[Root] = []
     for i in range(samples):
         j = (i + 1) % samples
         xj = float(xs[j]) + (2 * math.pi if j == 0 else 0.0)
@@ -157,14 +192,40 @@ def search_1d(err: ErrorFunction, width: int, samples: int
             back, dist = _nearest(P[i], int(counts[i]), P[j, c])
             if back < 0 or dist > LINK_TOL:
                 starts.append(c)
-        for k, group in ((i, ends), (j, starts)):
-            for u in range(len(group)):
-                for v in range(u + 1, len(group)):
-                    a, b = group[u], group[v]
-                    if E[k, a] * E[k, b] < 0:
-                        m = a if abs(E[k, a]) <= abs(E[k, b]) else b
-                        folds.append((np.array([xs[k]]), P[k, m].copy(), abs(float(E[k, m]))))
-    return roots, best, folds
+        for k, group, inside, outside in ((i, ends, float(xs[i]), xj),
+                                          (j, starts, xj, float(xs[i]))):
+            used = [False] * len(group)
+            for u in range(len(group)):  # pair each ending branch with its nearest
+                if used[u]:
+                    continue
+                partner, near = -1, math.inf
+                for v in range(len(group)):
+                    g = _distance(P[k, group[u]], P[k, group[v]])
+                    if v != u and not used[v] and g < near:
+                        partner, near = v, g
+                if partner < 0:
+                    continue
+                used[u] = used[partner] = True
+                a, b = group[u], group[partner]
+                if E[k, a] * E[k, b] < 0:
+                    root = _fold_root(err, inside, outside, P[k, a], P[k, b],
+                                      float(E[k, a]), float(E[k, b]), int(counts[k]))
+                    if root is not None:
+                        roots.append(root)
+    touches: list[Root] = []
+    for i in range(samples):
+        for b in range(counts[i]):
+            f = abs(float(E[i, b]))
+            if f > TOUCH_TOL:
+                continue
+            low = True
+            for j in ((i - 1) % samples, (i + 1) % samples):
+                c, dist = _nearest(P[j], int(counts[j]), P[i, b])
+                if c >= 0 and dist <= LINK_TOL and (abs(E[j, c]) < f or E[j, c] * E[i, b] < 0):
+                    low = False
+            if low:
+                touches.append((np.array([xs[i]]), P[i, b].copy(), f))
+    return roots, best, touches
 
 
 def _newton_2d(err: ErrorFunction2, x: Array, ref: Array, width: int, tol: float

@@ -21,7 +21,9 @@ A chain with its parallel pair at 4, 5 or its meeting pair at 1, 2 is solved fro
 tool back; any other 6R chain by the 2D search, which serves every 6R chain.
 
 Exact and approximate: the search returns every refined root whose error is within
-:data:`ROOT_TOL` (relative); ``ikine_all`` then flags a solution exact when its forward
+:data:`ROOT_TOL` (relative), and every nearly tangent root (a small local minimum of
+the error without a sign change) that Gauss–Newton on the whole chain (:func:`polish`)
+takes onto the target; ``ikine_all`` then flags a solution exact when its forward
 kinematics meets the target to ``EXACT_TOL`` of the reach (and rad). Without any root
 (an unreachable target) the sample of least error is returned, flagged approximate.
 Sample densities: :data:`SAMPLES_1D` angles (1D) and :data:`SAMPLES_2D` squared (2D).
@@ -249,10 +251,11 @@ def singular(s: ScrewChain, q: Array) -> bool:
     return bool(np.linalg.svd(J, compute_uv=False)[-1] <= SINGULAR_TOL)
 
 
-def polish(s: ScrewChain, T: Array, q: Array, iterations: int = 25) -> tuple[Array, bool]:
-    """Gauss–Newton on the whole chain's pose error from ``q`` (for roots on a fold,
-    which the search brackets but cannot refine along one branch); True when the pose
-    meets ``T`` to 1e-13 of the length scale and 1e-13 rad."""
+def polish(s: ScrewChain, T: Array, q: Array, iterations: int = 40) -> tuple[Array, bool]:
+    """Gauss–Newton on the whole chain's pose error from ``q`` (for nearly tangent
+    roots, which have no sign change to refine; the tests also polish ik_geo's
+    unrefined roots with it); True when the pose meets ``T`` to 1e-13 of the length
+    scale and 1e-13 rad."""
     q = q.copy()
     err = np.zeros(6)
     for _ in range(iterations):
@@ -267,24 +270,28 @@ def polish(s: ScrewChain, T: Array, q: Array, iterations: int = 25) -> tuple[Arr
                 and np.linalg.norm(err[3:]) <= 1e-13):
             return q, True
         step = np.linalg.lstsq(J, err, rcond=None)[0]
-        if not np.all(np.isfinite(step)) or np.linalg.norm(step) > 1.0:
+        if not np.all(np.isfinite(step)):
             return q, False
-        q += step
+        size = float(np.linalg.norm(step))
+        q += step if size <= 0.5 else step * (0.5 / size)
     return q, False
 
 
 def _finish(s: ScrewChain, T: Array, roots: list[Root], best: Root | None,
-            folds: list[Root], complete: Callable[[Array, Array], Array]
+            touches: list[Root], complete: Callable[[Array, Array], Array]
             ) -> list[tuple[Array, bool]]:
-    """The completed roots; the fold roots polished; the least-error sample (flagged
-    approximate) when there is neither."""
+    """The completed roots; the touches (nearly tangent roots) polished on the whole
+    chain and kept where that meets the target; the least-error sample, polished
+    when it can be, else flagged approximate, when there is nothing else."""
     out = [(complete(x, part), err <= ROOT_TOL) for x, part, err in roots]
-    for x, part, _ in folds:
+    for x, part, _ in touches:
         q, ok = polish(s, T, complete(x, part))
         if ok:
             out.append((q, True))
     if not out and best is not None:
-        out.append((complete(best[0], best[1]), False))
+        q0 = complete(best[0], best[1])
+        q, ok = polish(s, T, q0)
+        out.append((q, True) if ok else (q0, False))
     return out
 
 
@@ -306,7 +313,8 @@ def search_ik(s: ScrewChain, T: Array, free: Array, samples: int | None = None
         continuum of solutions); angles in ``(−π, π]``.
     """
     kind, back = search_kind(s)
-    chain, target = (s.reversed(), np.linalg.inv(T)) if back else (s, T)
+    chain = s.reversed() if back else s
+    target: Array = np.asarray(np.linalg.inv(T) if back else T, dtype=np.float64)
     if kind == "2 ∥ 3":
         found = _two_parallel(chain, target, samples or SAMPLES_1D)
     elif kind == "5 ∩ 6":

@@ -23,7 +23,8 @@ preallocated arrays so that numba can compile these functions unchanged):
 Both blocks singular (rank ≤ 1 each): the equations split into one equation per
 angle (subproblem 4 twice, up to 4 pairs), or, when they are one equation, a family
 of pairs (``degenerate``; ``θ1`` takes the given free angle). No exact pair: the
-least-squares pair (the smallest ``|A x − d|`` from a 24 × 24 grid and Gauss–Newton),
+least-squares pair (the smallest ``|A x − d|``: Levenberg–Marquardt from the best
+point of each row and column of a 24 × 24 grid),
 flagged inexact, unless ``least_squares`` is False (then none). Nothing returns NaN.
 
 >>> z, x, y = np.array([0.0, 0, 1]), np.array([1.0, 0, 0]), np.array([0.0, 1, 0])
@@ -133,8 +134,8 @@ def quartic_real_roots(c: Array, out: Array) -> int:
 
 
 def _trig_eval(a: Array, theta: float) -> float:
-    return (a[0] + a[1] * math.cos(theta) + a[2] * math.sin(theta)
-            + a[3] * math.cos(2.0 * theta) + a[4] * math.sin(2.0 * theta))
+    return float(a[0] + a[1] * math.cos(theta) + a[2] * math.sin(theta)
+                 + a[3] * math.cos(2.0 * theta) + a[4] * math.sin(2.0 * theta))
 
 
 def trig_roots(a: Array, out: Array) -> int:
@@ -348,25 +349,37 @@ def two_circles(A: Array, d: Array, least_squares: bool = True, free: float = 0.
 
 
 def _least_squares(A: Array, d: Array, pairs: Array) -> Array:
-    """The pair of smallest ``|A x − d|``: the best of a 24 × 24 grid, then
-    Levenberg–Marquardt steps, each kept only when it lowers the residual."""
-    best, b1, b2 = math.inf, 0.0, 0.0
+    """The pair of smallest ``|A x − d|``: Levenberg–Marquardt (each step kept only when
+    it lowers the residual) from the best point of each row and of each column of a
+    24 × 24 grid (so that an angle the residual hardly depends on does not hide the
+    other's minima), the best end."""
+    cost = np.zeros((24, 24))
     for i in range(24):
         t1 = -math.pi + (i + 0.5) * math.pi / 12.0
         for j in range(24):
             t2 = -math.pi + (j + 0.5) * math.pi / 12.0
             e1, e2 = _residual(A, d, t1, t2)
-            if e1 * e1 + e2 * e2 < best:
-                best, b1, b2 = e1 * e1 + e2 * e2, t1, t2
-    lam = 1e-3 * float(np.sum(A * A)) + 1e-300
-    for _ in range(60):
-        n1, n2 = _newton(A, d, b1, b2, 1, lam)
-        e1, e2 = _residual(A, d, n1, n2)
-        if e1 * e1 + e2 * e2 < best:
-            best, b1, b2 = e1 * e1 + e2 * e2, n1, n2
-            lam *= 0.3
+            cost[i, j] = e1 * e1 + e2 * e2
+    best, b1, b2 = math.inf, 0.0, 0.0
+    for start in range(48):
+        if start < 24:
+            i, j = start, int(np.argmin(cost[start]))
         else:
-            lam *= 10.0
+            i, j = int(np.argmin(cost[:, start - 24])), start - 24
+        c = cost[i, j]
+        s1 = -math.pi + (i + 0.5) * math.pi / 12.0
+        s2 = -math.pi + (j + 0.5) * math.pi / 12.0
+        lam = 1e-3 * float(np.sum(A * A)) + 1e-300
+        for _ in range(60):
+            n1, n2 = _newton(A, d, s1, s2, 1, lam)
+            e1, e2 = _residual(A, d, n1, n2)
+            if e1 * e1 + e2 * e2 < c:
+                c, s1, s2 = e1 * e1 + e2 * e2, n1, n2
+                lam *= 0.3
+            else:
+                lam *= 10.0
+        if c < best:
+            best, b1, b2 = c, s1, s2
     pairs[0, 0], pairs[0, 1] = b1, b2
     return pairs
 
