@@ -5,8 +5,12 @@
 - :mod:`acdm.ik.closed.structure`: which axes intersect or are parallel and the IK-Geo
   family of the chain;
 - :mod:`acdm.ik.closed.subproblems`: Paden–Kahan subproblems 1–4;
-- :mod:`acdm.ik.closed.spherical` and :mod:`acdm.ik.closed.three_parallel`: the
-  closed-form families;
+  :mod:`acdm.ik.closed.subproblem5` and :mod:`acdm.ik.closed.subproblem6`: IK-Geo's
+  subproblems 5 and 6 (a quartic);
+- :mod:`acdm.ik.closed.spherical`, :mod:`acdm.ik.closed.three_parallel` and
+  :mod:`acdm.ik.closed.quartic_families`: the closed-form families;
+- :mod:`acdm.ik.closed.search` and :mod:`acdm.ik.closed.search_families`: IK-Geo's
+  1D/2D searches for the other 6R families;
 - :mod:`acdm.ik.closed.every`: :func:`~acdm.ik.closed.every.ikine_all`, behind
   ``Robot.ikine_all``.
 """

@@ -7,8 +7,11 @@ to 8 angle sets in ``(−π, π]``; the joint ranges then act as geometry: each 
 takes every whole-turn shift that lands in its range, and a set with an angle that
 lands in none is dropped. Every solution is checked by the compiled forward
 kinematics; ``exact`` needs every subproblem solved and the pose within ``tol`` of
-the reach. Any other chain gets the union of numeric solves from many starts
-(``method="numeric"``, ``exact`` False). Solutions come sorted by distance to ``q0``.
+the reach. The families "spherical" and "three parallel" have closed forms by
+subproblems 5 and 6; "two parallel", "two intersecting" and "general 6R" are solved
+by IK-Geo's sampled searches (``method="search"``, same check). Any other chain gets
+the union of numeric solves from many starts (``method="numeric"``, ``exact``
+False). Solutions come sorted by distance to ``q0``.
 """
 
 from __future__ import annotations

@@ -26,8 +26,11 @@ class IKSolutions:
         err_pos: ``(m,)`` position error of each solution (length unit).
         err_rot: ``(m,)`` rotation error (rad).
         family: The chain's IK-Geo family (:mod:`acdm.ik.closed.structure`).
-        method: ``"closed form"`` or ``"numeric"`` (the union of numeric solves from
-            many starts, for a family without a closed form here).
+        method: ``"closed form"``, ``"search"`` (IK-Geo's 1D/2D search over free
+            angles, :mod:`acdm.ik.closed.search_families`: a refined root is exact
+            when its forward kinematics meets the target to :attr:`tol`) or
+            ``"numeric"`` (the union of numeric solves from many starts, for a chain
+            that is not six R joints).
         tol: The relative tolerance of :attr:`exact` (position: ``tol`` × reach).
 
     >>> s = IKSolutions(np.zeros((1, 2)), np.array([True]), np.array([False]),
