@@ -18,7 +18,12 @@ subproblem 6 in ``(−q1, q5)`` (≤ 4). Then ``q6`` by subproblem 1
 (``rot(h6, −q6) rot(h5, −q5) k = Rᵀ rot(h1, q1) k``), the sum ``θ = q2 + q3 + q4`` by
 subproblem 1, and ``q2, q3`` by the planar two-link problem of the point ``o4``
 (subproblems 3 and 1, ≤ 2); ``q4 = θ − q2 − q3`` (signs flipped for an axis that
-points against ``k``). Up to 8 solutions for each family.
+points against ``k``).
+
+A candidate that misses the equations (a double root at a singular target, known to
+about 1e-8) is polished on the whole chain and kept as exact where that meets the
+target; the others are the least-squares answers of an unreachable target. Up to 8
+solutions for each family.
 """
 
 from __future__ import annotations
@@ -29,6 +34,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from acdm.ik.closed.screws import ScrewChain, norm, rotation
+from acdm.ik.closed.search_families import polish, singular
 from acdm.ik.closed.subproblem5 import sp5
 from acdm.ik.closed.subproblem6 import sp6
 from acdm.ik.closed.subproblems import sp1, sp3
@@ -38,9 +44,31 @@ __all__ = ["spherical_general_ik", "three_parallel_general_ik"]
 
 Array = NDArray[np.float64]
 
+ALIGNED = 1e-6
+"""Axis 6 counts as parallel to the three parallel axes (``q6`` free) when the sine of
+their angle is at most this."""
+
 
 def _wrap(x: float) -> float:
     return math.atan2(math.sin(x), math.cos(x))
+
+
+def _repaired(s: ScrewChain, T: Array, found: list[Candidate]) -> list[Candidate]:
+    """Candidates that missed the equations polished on the whole chain
+    (:func:`~acdm.ik.closed.search_families.polish`): at a singular target the quartic
+    has a double root, known only to about 1e-8, and the joints after it inherit that
+    error; kept as exact where the polish meets the target, flagged singular where the
+    Jacobian there loses rank."""
+    out: list[Candidate] = []
+    for q, exact, degenerate in found:
+        if not exact:
+            x, ok = polish(s, T, q)
+            if ok:
+                x = np.array([_wrap(v) for v in x])
+                out.append((x, True, degenerate or singular(s, x)))
+                continue
+        out.append((q, exact, degenerate))
+    return out
 
 
 def spherical_general_ik(s: ScrewChain, T: Array, free: Array) -> list[Candidate]:
@@ -68,7 +96,7 @@ def spherical_general_ik(s: ScrewChain, T: Array, free: Array) -> list[Candidate
                                                          float(free[3])):
             q = np.array([_wrap(q1), q2, q3, wrist[0], wrist[1], wrist[2]])
             out.append((q, exact and w_exact, degenerate or w_degenerate))
-    return out
+    return _repaired(s, T, out)
 
 
 def three_parallel_general_ik(s: ScrewChain, T: Array, free: Array) -> list[Candidate]:
@@ -96,8 +124,15 @@ def three_parallel_general_ik(s: ScrewChain, T: Array, free: Array) -> list[Cand
     for m in range(n):
         q1, q5 = -pairs[m, 0], pairs[m, 1]
         R1, R5 = rotation(h[0], q1), rotation(h[4], q5)
-        sixth = sp1(R5.T @ k, R.T @ (R1 @ k), h[5], -float(free[5]))
-        q6 = -sixth.values[0]
+        a = R5.T @ k
+        if float(norm(a - float(a @ h[5]) * h[5])) <= ALIGNED:
+            # axis 6 ∥ k (the wrist aligned): q6 is free, only q4 + q6 counts; q5 is
+            # a double root known to ~1e-8, so this is decided before subproblem 1
+            # would see a direction of rounding noise
+            q6, six_ok, six_free = float(free[5]), True, True
+        else:
+            sixth = sp1(a, R.T @ (R1 @ k), h[5], -float(free[5]))
+            q6, six_ok, six_free = -sixth.values[0], sixth.exact, sixth.degenerate
         R6 = rotation(h[5], q6)
         B = R1.T @ R @ R6.T @ R5.T  # rot(k, q2 + q3 + q4)
         theta = sp1(v, B @ v, k).values[0]
@@ -114,7 +149,7 @@ def three_parallel_general_ik(s: ScrewChain, T: Array, free: Array) -> list[Cand
             # θ = q2 + σ3 q3 + σ4 q4 where h3 = σ3 k, h4 = σ4 k (anti-parallel axes)
             q4 = (theta - q2 - float(h[2] @ k) * q3) * float(h[3] @ k)
             q = np.array([_wrap(q1), q2, q3, _wrap(q4), q5, _wrap(q6)])
-            ok = exact and sixth.exact and third.exact and second.exact
-            flat = degenerate or sixth.degenerate or third.degenerate or second.degenerate
+            ok = exact and six_ok and third.exact and second.exact
+            flat = degenerate or six_free or third.degenerate or second.degenerate
             out.append((q, ok, flat))
-    return out
+    return _repaired(s, T, out)

@@ -82,16 +82,19 @@ def _cubic_largest(a: float, b: float, c: float) -> complex:
 
 
 def _polish(c: Array, t: float) -> float:
-    """Newton steps on ``c[0] t⁴ + … + c[4]`` from ``t`` (kept when they do not diverge)."""
-    for _ in range(4):
-        f = (((c[0] * t + c[1]) * t + c[2]) * t + c[3]) * t + c[4]
+    """Newton steps on ``c[0] t⁴ + … + c[4]`` from ``t``, each kept only when it lowers
+    ``|f|`` (near a double root that rounding made a complex pair, plain Newton on the
+    real line would jump away from the pair's real part)."""
+    f = (((c[0] * t + c[1]) * t + c[2]) * t + c[3]) * t + c[4]
+    for _ in range(6):
         g = ((4.0 * c[0] * t + 3.0 * c[1]) * t + 2.0 * c[2]) * t + c[3]
         if g == 0.0:
             break
-        step = f / g
-        if not math.isfinite(step) or abs(step) > 1.0 + abs(t):
+        nxt = t - f / g
+        fn = (((c[0] * nxt + c[1]) * nxt + c[2]) * nxt + c[3]) * nxt + c[4]
+        if not abs(fn) < abs(f):
             break
-        t -= step
+        t, f = nxt, fn
     return t
 
 
