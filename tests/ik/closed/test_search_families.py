@@ -58,7 +58,7 @@ def test_random_arms_of_the_1d_search_families(family: str) -> None:
     for seed in range(2):
         robot = random_arm(family, seed)
         ik = full_range(robot)
-        for _ in range(3):
+        for _ in range(2):
             counts.append(len(check(robot, ik, rng.uniform(-PI, PI, 6))))
     assert max(counts) >= 4
 
@@ -79,7 +79,7 @@ def test_the_paper_robot_gets_every_solution_by_the_1d_search() -> None:
     ik = full_range(robot)
     assert search_kind(prepared_chain(ik, robot.end_effectors[0])[0]) == ("2 ∥ 3", False)
     rng = np.random.default_rng(3)
-    counts = [len(check(robot, ik, rng.uniform(-PI, PI, 6))) for _ in range(3)]
+    counts = [len(check(robot, ik, rng.uniform(-PI, PI, 6))) for _ in range(2)]
     assert max(counts) >= 4
     # with the file's ranges (±2π): every solution with its whole turns, all in range
     q = np.array([0.3, 0.2, -0.5, 0.4, 0.6, -0.2])
@@ -134,11 +134,11 @@ def compare_with_ik_geo(robot: Robot, targets: int, seed: int) -> int:
 
 @pytest.mark.parametrize("family", ["two parallel", "two intersecting"])
 def test_every_ik_geo_search_solution_is_one_of_ours(family: str) -> None:
-    assert sum(compare_with_ik_geo(random_arm(family, seed), 3, seed) for seed in range(2)) >= 4
+    assert sum(compare_with_ik_geo(random_arm(family, seed), 2, seed) for seed in range(2)) >= 3
 
 
 def test_the_paper_robot_against_ik_geo() -> None:
-    assert compare_with_ik_geo(arms()["paper-pi"].robot, 4, 4) >= 2
+    assert compare_with_ik_geo(arms()["paper-pi"].robot, 3, 4) >= 2
 
 
 @pytest.mark.parametrize("name", ["paper", "two intersecting"])

@@ -200,13 +200,17 @@ def _residual(A: Array, d: Array, t1: float, t2: float) -> tuple[float, float]:
 def _newton(A: Array, d: Array, t1: float, t2: float, steps: int, damping: float
             ) -> tuple[float, float]:
     """Gauss–Newton (Levenberg-damped when ``damping > 0``) on ``A x(θ) = d``."""
+    a00, a01, a02, a03 = float(A[0, 0]), float(A[0, 1]), float(A[0, 2]), float(A[0, 3])
+    a10, a11, a12, a13 = float(A[1, 0]), float(A[1, 1]), float(A[1, 2]), float(A[1, 3])
+    d0, d1_ = float(d[0]), float(d[1])
     for _ in range(steps):
-        r1, r2 = _residual(A, d, t1, t2)
         c1, s1, c2, s2 = math.cos(t1), math.sin(t1), math.cos(t2), math.sin(t2)
-        j11 = -A[0, 0] * s1 + A[0, 1] * c1
-        j12 = -A[0, 2] * s2 + A[0, 3] * c2
-        j21 = -A[1, 0] * s1 + A[1, 1] * c1
-        j22 = -A[1, 2] * s2 + A[1, 3] * c2
+        r1 = a00 * c1 + a01 * s1 + a02 * c2 + a03 * s2 - d0
+        r2 = a10 * c1 + a11 * s1 + a12 * c2 + a13 * s2 - d1_
+        j11 = -a00 * s1 + a01 * c1
+        j12 = -a02 * s2 + a03 * c2
+        j21 = -a10 * s1 + a11 * c1
+        j22 = -a12 * s2 + a13 * c2
         # (JᵀJ + λ I) δ = −Jᵀ r
         n11 = j11 * j11 + j21 * j21 + damping
         n12 = j11 * j12 + j21 * j22
@@ -216,12 +220,12 @@ def _newton(A: Array, d: Array, t1: float, t2: float, steps: int, damping: float
         det = n11 * n22 - n12 * n12
         if not det > 1e-300 or not math.isfinite(det):
             break
-        d1 = -(n22 * g1 - n12 * g2) / det
-        d2 = -(-n12 * g1 + n11 * g2) / det
-        if not (math.isfinite(d1) and math.isfinite(d2)):
+        e1 = -(n22 * g1 - n12 * g2) / det
+        e2 = -(-n12 * g1 + n11 * g2) / det
+        if not (math.isfinite(e1) and math.isfinite(e2)):
             break
-        t1, t2 = t1 + d1, t2 + d2
-        if abs(d1) + abs(d2) < 1e-15:
+        t1, t2 = t1 + e1, t2 + e2
+        if abs(e1) + abs(e2) < 1e-15:
             break
     return math.atan2(math.sin(t1), math.cos(t1)), math.atan2(math.sin(t2), math.cos(t2))
 
