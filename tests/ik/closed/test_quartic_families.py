@@ -10,7 +10,7 @@ import pytest
 
 from acdm.ik.closed.every import ikine_all
 from acdm.ik.context import IKContext
-from tests.ik.closed.families import dh_robot, random_rows
+from tests.ik.closed.families import dh_robot, random_arm, random_rows
 
 PI = np.pi
 
@@ -60,3 +60,22 @@ def test_the_wrist_aligned_is_finite_exact_and_flagged(family: str) -> None:
             assert np.abs(F[:3, :3] - T[:3, :3]).max() <= 1e-9
         # the generating q lies on the continuum of solutions; the one found is near it
         assert min(gap(x, q) for x in s.q[s.exact]) <= 1e-5
+
+
+@pytest.mark.parametrize("family", ["spherical", "three parallel"])
+def test_no_solution_a_union_of_numeric_solves_finds_is_missed(family: str) -> None:
+    for seed in range(2):
+        robot = random_arm(family, seed)
+        ik = IKContext(robot.model, np.array([[-PI] * 6, [PI] * 6]))
+        rng = np.random.default_rng(99 + seed)
+        T = robot.fkine(rng.uniform(-PI, PI, 6))
+        s = ikine_all(ik, T)
+        starts = rng.uniform(-PI, PI, (150, 6))
+        r = robot.ikine_batch(np.broadcast_to(T, (150, 4, 4)).copy(), starts, restarts=0,
+                              workers=1)
+        found = r.q[r.success]
+        assert len(found) > 20
+        for x in found:
+            assert min(gap(x, y) for y in s.q[s.exact]) <= 1e-5
+        distinct = {tuple(np.round(np.angle(np.exp(1j * x)), 4)) for x in found}
+        assert len(distinct) <= s.count_exact

@@ -68,7 +68,17 @@ def test_a_general_6r_arm_by_the_2d_search() -> None:
     ik = full_range(robot)
     s0 = prepared_chain(ik, robot.end_effectors[0])[0]
     assert search_kind(s0) == ("general", False)
-    assert len(check(robot, ik, np.random.default_rng(1).uniform(-PI, PI, 6))) >= 2
+    q = np.random.default_rng(1).uniform(-PI, PI, 6)
+    ours = check(robot, ik, q)
+    assert len(ours) >= 2
+    # every solution a union of 100 numeric solves finds is one of them
+    starts = np.random.default_rng(2).uniform(-PI, PI, (100, 6))
+    T = robot.fkine(q)
+    r = robot.ikine_batch(np.broadcast_to(T, (100, 4, 4)).copy(), starts, restarts=0,
+                          workers=1)
+    assert r.success.sum() > 10
+    for x in r.q[r.success]:
+        assert min(gap(x, y) for y in ours) <= 1e-5
 
 
 def test_the_paper_robot_gets_every_solution_by_the_1d_search() -> None:
