@@ -47,8 +47,13 @@ candidate nearly tangent root."""
 
 #: One root: the free angle(s), the branch's partial solution, the error there.
 Root = tuple[Array, Array, float]
-ErrorFunction = Callable[[float, Array, Array], int]
-ErrorFunction2 = Callable[[float, float, Array, Array], int]
+Args = tuple[Array, ...]
+#: ``err(x, args, e, p) -> n`` (1D) and ``err(x1, x2, args, e, p) -> n`` (2D): a plain
+#: function of its arguments (no closure), so that numba can compile it with the search.
+ErrorFunction = Callable[[float, Args, Array, Array], int]
+_FAILED: Root = (np.zeros(0), np.zeros(0), math.inf)
+"""A refinement that lost its branch (an error of ``inf``: no Optional, for numba)."""
+ErrorFunction2 = Callable[[float, float, Args, Array, Array], int]
 
 
 def _wrap(x: float) -> float:
@@ -71,19 +76,20 @@ def _nearest(partials: Array, n: int, ref: Array) -> tuple[int, float]:
     return best, dist
 
 
-def _follow(err: ErrorFunction, x: float, ref: Array, e: Array, p: Array
+def _follow(err: ErrorFunction, args: Args, x: float, ref: Array, e: Array, p: Array
             ) -> tuple[float, Array, bool]:
     """The error at ``x`` of the branch nearest ``ref``; False when there is none."""
-    n = err(x, e, p)
+    n = err(x, args, e, p)
     c, dist = _nearest(p, n, ref)
     if c < 0 or dist > LINK_TOL:
         return 0.0, ref, False
     return float(e[c]), p[c].copy(), True
 
 
-def _refine(err: ErrorFunction, a: float, b: float, fa: float, fb: float, pa: Array,
-            pb: Array) -> Root | None:
-    """Illinois regula falsi on ``[a, b]`` (``fa · fb < 0``), the branch followed."""
+def _refine(err: ErrorFunction, args: Args, a: float, b: float, fa: float, fb: float, pa: Array,
+            pb: Array) -> Root:
+    """Illinois regula falsi on ``[a, b]`` (``fa · fb < 0``), the branch followed
+    (:data:`_FAILED` when the branch is lost)."""
     e = np.zeros(4)
     p = np.zeros((4, pa.shape[0]))
     side = 0
@@ -93,10 +99,12 @@ def _refine(err: ErrorFunction, a: float, b: float, fa: float, fb: float, pa: Ar
         if not (min(a, b) < x < max(a, b)):
             x = 0.5 * (a + b)
         t = (x - a) / (b - a)
-        ref = pa + t * np.array([_wrap(v) for v in (pb - pa)])
-        fx, px, ok = _follow(err, x, ref, e, p)
+        ref = pa.copy()
+        for m in range(ref.shape[0]):
+            ref[m] += t * _wrap(pb[m] - pa[m])
+        fx, px, ok = _follow(err, args, x, ref, e, p)
         if not ok:
-            return None
+            return _FAILED
         if fx == 0.0 or abs(b - a) < 1e-14:
             break
         if fx * fb < 0:
@@ -110,8 +118,8 @@ def _refine(err: ErrorFunction, a: float, b: float, fa: float, fb: float, pa: Ar
     return np.array([_wrap(x)]), px, abs(float(fx))
 
 
-def _fold_root(err: ErrorFunction, inside: float, outside: float, pa: Array, pb: Array,
-               fa: float, fb: float, count: int) -> Root | None:
+def _fold_root(err: ErrorFunction, args: Args, inside: float, outside: float, pa: Array, pb: Array,
+               fa: float, fb: float, count: int) -> Root:
     """The root between two branches that meet at a fold between ``inside`` (where
     they exist, errors ``fa``, ``fb`` of opposite sign) and ``outside``: the fold by
     bisection on the branch count, then the root on the branch whose error differs in
@@ -123,30 +131,31 @@ def _fold_root(err: ErrorFunction, inside: float, outside: float, pa: Array, pb:
         m = 0.5 * (a + b)
         if m in (a, b):
             break
-        if err(m, e, p) >= count:
+        if err(m, args, e, p) >= count:
             a = m
         else:
             b = m
     ref = 0.5 * (pa + pb)
-    ff, pf, ok = _follow(err, a, ref, e, p)
+    ff, pf, ok = _follow(err, args, a, ref, e, p)
     if not ok:
-        return None
+        return _FAILED
     if ff == 0.0:
         return np.array([_wrap(a)]), pf, 0.0
     for f_in, p_in in ((fa, pa), (fb, pb)):
         if f_in * ff < 0:
-            return _refine(err, inside, a, f_in, ff, p_in, pf)
-    return None
+            return _refine(err, args, inside, a, f_in, ff, p_in, pf)
+    return _FAILED
 
 
-def search_1d(err: ErrorFunction, width: int, samples: int
-              ) -> tuple[list[Root], Root | None, list[Root]]:
+def search_1d(err: ErrorFunction, args: Args, width: int, samples: int
+              ) -> tuple[list[Root], Root, list[Root]]:
     """Every sign change of the error along the linked branches, refined.
 
     Args:
-        err: ``err(x, e, p) -> n``: writes the branches' errors at the angle ``x`` into
+        err: ``err(x, args, e, p) -> n``: writes the branches' errors at the angle ``x`` into
             ``e[:n]`` (``(4,)``) and their partial solutions into ``p[:n]``
             (``(4, width)``).
+        args: The error function's data.
         width: Angles in a partial solution.
         samples: Samples over ``[−π, π)``.
 
@@ -155,20 +164,20 @@ def search_1d(err: ErrorFunction, width: int, samples: int
         between two samples with errors of opposite sign: the error passes 0 on the
         way from one to the other, which the sign test along one branch cannot see);
         the sample of smallest ``|error|`` (the least-squares answer when there is
-        no root; ``None`` when no sample had a branch); and the *touches*: samples
+        no root; its error is ``inf`` when no sample had a branch); and the *touches*: samples
         where a branch's ``|error|`` is a local minimum below :data:`TOUCH_TOL`
         without a sign change (a nearly tangent root, e.g. at a singular target), for
         the caller to polish.
     """
-    xs = np.linspace(-math.pi, math.pi, samples, endpoint=False)
+    xs = -math.pi + (2.0 * math.pi / samples) * np.arange(samples)
     E = np.zeros((samples, 4))
     P = np.zeros((samples, 4, width))
     counts = np.zeros(samples, dtype=np.int64)
-    best: Root | None = None
+    best = (np.zeros(1), np.zeros(width), math.inf)
     for i in range(samples):
-        counts[i] = err(float(xs[i]), E[i], P[i])
+        counts[i] = err(float(xs[i]), args, E[i], P[i])
         for b in range(counts[i]):
-            if best is None or abs(E[i, b]) < best[2]:
+            if abs(E[i, b]) < best[2]:
                 best = (np.array([xs[i]]), P[i, b].copy(), abs(float(E[i, b])))
     roots: list[Root] = []
     for i in range(samples):
@@ -184,8 +193,8 @@ def search_1d(err: ErrorFunction, width: int, samples: int
             if fa == 0.0:
                 roots.append((np.array([xs[i]]), P[i, b].copy(), 0.0))
             elif fa * fb < 0:
-                root = _refine(err, float(xs[i]), xj, fa, fb, P[i, b], P[j, c])
-                if root is not None:
+                root = _refine(err, args, float(xs[i]), xj, fa, fb, P[i, b], P[j, c])
+                if math.isfinite(root[2]):
                     roots.append(root)
         starts = []
         for c in range(counts[j]):
@@ -208,9 +217,9 @@ def search_1d(err: ErrorFunction, width: int, samples: int
                 used[u] = used[partner] = True
                 a, b = group[u], group[partner]
                 if E[k, a] * E[k, b] < 0:
-                    root = _fold_root(err, inside, outside, P[k, a], P[k, b],
+                    root = _fold_root(err, args, inside, outside, P[k, a], P[k, b],
                                       float(E[k, a]), float(E[k, b]), int(counts[k]))
-                    if root is not None:
+                    if math.isfinite(root[2]):
                         roots.append(root)
     touches: list[Root] = []
     for i in range(samples):
@@ -228,79 +237,80 @@ def search_1d(err: ErrorFunction, width: int, samples: int
     return roots, best, touches
 
 
-def _newton_2d(err: ErrorFunction2, x: Array, ref: Array, width: int, tol: float
-               ) -> Root | None:
+def _at(err: ErrorFunction2, args: Args, x1: float, x2: float, ref: Array, e: Array,
+        p: Array) -> tuple[Array, Array, bool]:
+    """The 2D error at ``(x1, x2)`` of the branch nearest ``ref``; False when none."""
+    n = err(x1, x2, args, e, p)
+    c, dist = _nearest(p, n, ref)
+    if c < 0 or dist > LINK_TOL:
+        return e[0].copy(), ref, False
+    return e[c].copy(), p[c].copy(), True
+
+
+def _newton_2d(err: ErrorFunction2, args: Args, x: Array, ref: Array, width: int,
+               tol: float) -> Root:
     e = np.zeros((4, 2))
     p = np.zeros((4, width))
     h = 1e-7
-
-    def at(x1: float, x2: float, r: Array) -> tuple[Array, Array] | None:
-        n = err(x1, x2, e, p)
-        c, dist = _nearest(p, n, r)
-        if c < 0 or dist > LINK_TOL:
-            return None
-        return e[c].copy(), p[c].copy()
-
-    here = at(float(x[0]), float(x[1]), ref)
-    if here is None:
-        return None
-    f, part = here
+    f, part, ok = _at(err, args, float(x[0]), float(x[1]), ref, e, p)
+    if not ok:
+        return _FAILED
     for _ in range(30):
         if math.hypot(f[0], f[1]) <= tol:
             return np.array([_wrap(x[0]), _wrap(x[1])]), part, math.hypot(f[0], f[1])
-        d1 = at(float(x[0]) + h, float(x[1]), part)
-        d2 = at(float(x[0]), float(x[1]) + h, part)
-        if d1 is None or d2 is None:
-            return None
-        j11, j21 = (d1[0][0] - f[0]) / h, (d1[0][1] - f[1]) / h
-        j12, j22 = (d2[0][0] - f[0]) / h, (d2[0][1] - f[1]) / h
+        f1, _, ok1 = _at(err, args, float(x[0]) + h, float(x[1]), part, e, p)
+        f2, _, ok2 = _at(err, args, float(x[0]), float(x[1]) + h, part, e, p)
+        if not (ok1 and ok2):
+            return _FAILED
+        j11, j21 = (f1[0] - f[0]) / h, (f1[1] - f[1]) / h
+        j12, j22 = (f2[0] - f[0]) / h, (f2[1] - f[1]) / h
         det = j11 * j22 - j12 * j21
         if det == 0.0 or not math.isfinite(det):
-            return None
+            return _FAILED
         s1 = -(j22 * f[0] - j12 * f[1]) / det
         s2 = -(-j21 * f[0] + j11 * f[1]) / det
         size = math.hypot(s1, s2)
         if size > 0.2:  # stay near the grid's minimum
             s1, s2 = 0.2 * s1 / size, 0.2 * s2 / size
-        nxt = at(float(x[0]) + s1, float(x[1]) + s2, part)
-        if nxt is None:
-            return None
+        f, part, ok = _at(err, args, float(x[0]) + s1, float(x[1]) + s2, part, e, p)
+        if not ok:
+            return _FAILED
         x = np.array([x[0] + s1, x[1] + s2])
-        f, part = nxt
     if math.hypot(f[0], f[1]) <= tol:
         return np.array([_wrap(x[0]), _wrap(x[1])]), part, math.hypot(f[0], f[1])
-    return None
+    return _FAILED
 
 
-def search_2d(err: ErrorFunction2, width: int, samples: int, tol: float
-              ) -> tuple[list[Root], Root | None]:
+def search_2d(err: ErrorFunction2, args: Args, width: int, samples: int, tol: float
+              ) -> tuple[list[Root], Root]:
     """Newton from every local minimum of the linked branches' error norms.
 
     Args:
-        err: ``err(x1, x2, e, p) -> n``: the branches' 2-vector errors into ``e[:n]``
+        err: ``err(x1, x2, args, e, p) -> n``: the branches' 2-vector errors into ``e[:n]``
             (``(4, 2)``) and partial solutions into ``p[:n]`` (``(4, width)``).
         width: Angles in a partial solution.
         samples: Grid points per angle over ``[−π, π)``.
         tol: A root's error norm is at most this.
 
     Returns:
-        The converged roots, and the grid point of smallest error norm.
+        The converged roots, and the grid point of smallest error norm (``inf`` when
+        no grid point had a branch).
     """
-    xs = np.linspace(-math.pi, math.pi, samples, endpoint=False)
+    xs = -math.pi + (2.0 * math.pi / samples) * np.arange(samples)
     E = np.zeros((samples, samples, 4, 2))
     P = np.zeros((samples, samples, 4, width))
     counts = np.zeros((samples, samples), dtype=np.int64)
     for i in range(samples):
         for j in range(samples):
-            counts[i, j] = err(float(xs[i]), float(xs[j]), E[i, j], P[i, j])
+            counts[i, j] = err(float(xs[i]), float(xs[j]), args, E[i, j], P[i, j])
     S = np.hypot(E[..., 0], E[..., 1])
-    best: Root | None = None
+    best = (np.zeros(2), np.zeros(width), math.inf)
     roots: list[Root] = []
     for i in range(samples):
         for j in range(samples):
             for b in range(counts[i, j]):
                 s = S[i, j, b]
-                if best is None or s < best[2]:
+                if s < best[2]:
                     best = (np.array([xs[i], xs[j]]), P[i, j, b].copy(), float(s))
                 minimum = True
                 for di in (-1, 0, 1):
@@ -311,7 +321,8 @@ def search_2d(err: ErrorFunction2, width: int, samples: int, tol: float
                             if c >= 0 and dist <= LINK_TOL and S[ii, jj, c] < s:
                                 minimum = False
                 if minimum:
-                    root = _newton_2d(err, np.array([xs[i], xs[j]]), P[i, j, b], width, tol)
-                    if root is not None:
+                    root = _newton_2d(err, args, np.array([xs[i], xs[j]]), P[i, j, b], width,
+                                      tol)
+                    if math.isfinite(root[2]):
                         roots.append(root)
     return roots, best

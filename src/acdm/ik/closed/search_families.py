@@ -43,8 +43,8 @@ from acdm.ik.closed.subproblem5 import rotate, sp5
 from acdm.ik.closed.subproblem6 import sp6
 from acdm.ik.closed.wrist import Candidate, meeting_point, perpendicular, tool_point
 
-__all__ = ["ROOT_TOL", "SAMPLES_1D", "SAMPLES_2D", "polish", "search_ik", "search_kind",
-           "singular"]
+__all__ = ["ROOT_TOL", "SAMPLES_1D", "SAMPLES_2D", "general_error", "polish", "search_ik",
+           "search_kind", "singular", "two_intersecting_error", "two_parallel_error"]
 
 Array = NDArray[np.float64]
 
@@ -107,40 +107,54 @@ def search_kind(s: ScrewChain) -> tuple[str, bool]:
     return "general", False
 
 
+def _rot_chain(h: Array, first: int, q: Array) -> Array:
+    """``rot(h[first], q[0]) rot(h[first + 1], q[1]) ···``."""
+    out = np.eye(3)
+    for i in range(q.shape[0]):
+        out = out @ _rot(h[first + i], float(q[i]))
+    return out
+
+
+def two_parallel_error(q1: float, args: tuple[Array, ...], e: Array, part: Array) -> int:
+    """The 2 ∥ 3 search's branches at ``q1``: errors into ``e``, ``(q4, q6, q2 + q3)``
+    into ``part``. ``args``: ``(h, R, p16, V, K, P, c)`` with ``V`` the rows ``p1 … p5``,
+    ``K, P`` subproblem 6's fixed axes and vectors, ``c = (|p2|, length scale)``."""
+    h, R, p16, V, K, P, c = args
+    k = h[1]
+    R1 = _rot(h[0], q1)
+    w = R1.T @ p16
+    hv = R.T @ (R1 @ k)
+    H = np.empty((4, 3))
+    H[0], H[1], H[2], H[3] = hv, k, hv, k
+    pairs, n, _, _ = sp6(H, K, P, float(k @ (w - V[0] - V[1] - V[2])), 0.0, False)
+    for m in range(n):
+        q6, q4 = -pairs[m, 0], pairs[m, 1]
+        a = rotate(h[3], q4, h[4])
+        b = R1.T @ (R @ rotate(h[5], -q6, h[4]))
+        t23 = _angle(k, a, b)
+        v = (w - V[0] - rotate(k, t23, V[2] + rotate(h[3], q4, V[3]))
+             - R1.T @ (R @ rotate(h[5], -q6, V[4])))
+        e[m] = (float(np.linalg.norm(v)) - c[0]) / c[1]
+        part[m, 0], part[m, 1], part[m, 2] = q4, q6, t23
+    return n
+
+
 def _two_parallel(s: ScrewChain, T: Array, samples: int) -> list[tuple[Array, bool]]:
     h, o = s.axes, s.points
     k = h[1]
     R = T[:3, :3] @ s.M[:3, :3].T
     p16 = tool_point(T, s.M, o[5]) - o[0]
-    p1, p2, p3, p4, p5 = o[1] - o[0], o[2] - o[1], o[3] - o[2], o[4] - o[3], o[5] - o[4]
-    n2 = float(np.linalg.norm(p2))
+    V = o[1:] - o[:-1]  # p1 … p5
     K = np.array([h[5], h[3], h[5], h[3]])
-    P = np.array([p5, p4, h[4], -h[4]])
-    H = np.zeros((4, 3))
-
-    def branches(q1: float, e: Array, part: Array) -> int:
-        R1 = _rot(h[0], q1)
-        w = R1.T @ p16
-        hv = R.T @ (R1 @ k)
-        H[0], H[1], H[2], H[3] = hv, k, hv, k
-        pairs, n, _, _ = sp6(H, K, P, float(k @ (w - p1 - p2 - p3)), 0.0, False)
-        for m in range(n):
-            q6, q4 = -pairs[m, 0], pairs[m, 1]
-            a = rotate(h[3], q4, h[4])
-            b = R1.T @ (R @ rotate(h[5], -q6, h[4]))
-            t23 = _angle(k, a, b)
-            v = (w - p1 - rotate(k, t23, p3 + rotate(h[3], q4, p4))
-                 - R1.T @ (R @ rotate(h[5], -q6, p5)))
-            e[m] = (float(np.linalg.norm(v)) - n2) / s.length_scale
-            part[m, 0], part[m, 1], part[m, 2] = q4, q6, t23
-        return n
+    P = np.array([V[4], V[3], h[4], -h[4]])
+    args = (h, R, p16, V, K, P, np.array([float(np.linalg.norm(V[1])), s.length_scale]))
 
     def complete(x: Array, part: Array) -> Array:
         q1, (q4, q6, t23) = float(x[0]), part
         R1, R4, R6 = _rot(h[0], q1), _rot(h[3], q4), _rot(h[5], q6)
         w = R1.T @ p16
-        v = w - p1 - rotate(k, t23, p3 + R4 @ p4) - R1.T @ (R @ (R6.T @ p5))
-        q2 = _angle(k, p2, v)
+        v = w - V[0] - rotate(k, t23, V[2] + R4 @ V[3]) - R1.T @ (R @ (R6.T @ V[4]))
+        q2 = _angle(k, V[1], v)
         R5 = R4.T @ _rot(k, t23).T @ R1.T @ R @ R6.T
         u = perpendicular(h[4], h[3])
         q5 = _angle(h[4], u, R5 @ u)
@@ -148,7 +162,24 @@ def _two_parallel(s: ScrewChain, T: Array, samples: int) -> list[tuple[Array, bo
         q3 = math.remainder((t23 - q2) * float(h[2] @ k), 2 * math.pi)
         return np.array([q1, q2, q3, q4, q5, q6])
 
-    return _finish(s, T, *search_1d(branches, 3, samples), complete)
+    return _finish(s, T, *search_1d(two_parallel_error, args, 3, samples), complete)
+
+
+def two_intersecting_error(q4: float, args: tuple[Array, ...], e: Array, part: Array
+                           ) -> int:
+    """The 5 ∩ 6 search's branches at ``q4``: errors into ``e``, ``(q1, q2, q3)`` into
+    ``part``. ``args``: ``(h, o, w, p0, p1, p2, Rh6)`` with ``w`` the meeting point of
+    axes 5 and 6 and subproblem 5's fixed vectors."""
+    h, o, w, p0, p1, p2, Rh6 = args
+    h56 = float(h[4] @ h[5])
+    p3 = (o[3] - o[2]) + rotate(h[3], q4, w - o[3])
+    angles, n, _, _ = sp5(p0, p1, p2, p3, h[0], h[1], h[2], False)
+    q = np.empty(4)
+    for m in range(n):
+        q[0], q[1], q[2], q[3] = -angles[m, 0], angles[m, 1], angles[m, 2], q4
+        e[m] = float(h[4] @ (_rot_chain(h, 0, q).T @ Rh6)) - h56
+        part[m] = q[:3]
+    return n
 
 
 def _two_intersecting(s: ScrewChain, T: Array, samples: int) -> list[tuple[Array, bool]]:
@@ -156,69 +187,53 @@ def _two_intersecting(s: ScrewChain, T: Array, samples: int) -> list[tuple[Array
     R = T[:3, :3] @ s.M[:3, :3].T
     w = meeting_point(h[4], o[4], h[5], o[5])
     wt = tool_point(T, s.M, w)
-    p0, p1, p2 = o[0] - o[1], wt - o[0], o[2] - o[1]
-    Rh6 = R @ h[5]
-    h56 = float(h[4] @ h[5])
-
-    def rot04(q: Array, q4: float) -> Array:
-        out: Array = _rot(h[0], q[0]) @ _rot(h[1], q[1]) @ _rot(h[2], q[2]) @ _rot(h[3], q4)
-        return out
-
-    def branches(q4: float, e: Array, part: Array) -> int:
-        p3 = (o[3] - o[2]) + rotate(h[3], q4, w - o[3])
-        angles, n, _, _ = sp5(p0, p1, p2, p3, h[0], h[1], h[2], False)
-        for m in range(n):
-            q = np.array([-angles[m, 0], angles[m, 1], angles[m, 2]])
-            e[m] = float(h[4] @ (rot04(q, q4).T @ Rh6)) - h56
-            part[m] = q
-        return n
+    args = (h, o, w, o[0] - o[1], wt - o[0], o[2] - o[1], R @ h[5])
 
     def complete(x: Array, part: Array) -> Array:
         q4 = float(x[0])
-        Rr = rot04(part, q4).T @ R  # rot5 rot6
+        Rr = _rot_chain(h, 0, np.array([part[0], part[1], part[2], q4])).T @ R  # rot5 rot6
         q5 = _angle(h[4], h[5], Rr @ h[5])
         u = perpendicular(h[5], h[4])
         q6 = _angle(h[5], u, _rot(h[4], q5).T @ Rr @ u)
         return np.array([part[0], part[1], part[2], q4, q5, q6])
 
-    return _finish(s, T, *search_1d(branches, 3, samples), complete)
+    return _finish(s, T, *search_1d(two_intersecting_error, args, 3, samples), complete)
+
+
+def general_error(q1: float, q2: float, args: tuple[Array, ...], e: Array, part: Array
+                  ) -> int:
+    """The 2D search's branches at ``(q1, q2)``: 2-vector errors into ``e``, ``(q3, q4,
+    q5)`` into ``part``. ``args``: ``(h, p16, V, Rh6, a, b)`` with ``V`` the rows
+    ``p1 … p5`` and ``a, b`` two directions ⊥ ``h6``."""
+    h, p16, V, Rh6, a, b = args
+    y = rotate(h[1], -q2, rotate(h[0], -q1, p16) - V[0]) - V[1]
+    angles, n, _, _ = sp5(-V[2], y, V[3], V[4], h[2], h[3], h[4], False)
+    count = 0
+    q = np.empty(5)
+    for m in range(n):
+        q[0], q[1], q[2], q[3], q[4] = q1, q2, -angles[m, 0], angles[m, 1], angles[m, 2]
+        u = _rot_chain(h, 0, q).T @ Rh6
+        if float(u @ h[5]) <= 0.0:  # the wrong side: R05 h6 = −R h6
+            continue
+        e[count, 0], e[count, 1] = float(a @ u), float(b @ u)
+        part[count] = q[2:]
+        count += 1
+    return count
 
 
 def _general(s: ScrewChain, T: Array, samples: int) -> list[tuple[Array, bool]]:
     h, o = s.axes, s.points
     R = T[:3, :3] @ s.M[:3, :3].T
     p16 = tool_point(T, s.M, o[5]) - o[0]
-    p1, p2, p3, p4, p5 = o[1] - o[0], o[2] - o[1], o[3] - o[2], o[4] - o[3], o[5] - o[4]
-    Rh6 = R @ h[5]
     a = perpendicular(h[5], h[4])
-    b = np.cross(h[5], a)
-
-    def rot05(q1: float, q2: float, q: Array) -> Array:
-        out: Array = (_rot(h[0], q1) @ _rot(h[1], q2) @ _rot(h[2], q[0]) @ _rot(h[3], q[1])
-                      @ _rot(h[4], q[2]))
-        return out
-
-    def branches(q1: float, q2: float, e: Array, part: Array) -> int:
-        y = rotate(h[1], -q2, rotate(h[0], -q1, p16) - p1) - p2
-        angles, n, _, _ = sp5(-p3, y, p4, p5, h[2], h[3], h[4], False)
-        count = 0
-        for m in range(n):
-            q = np.array([-angles[m, 0], angles[m, 1], angles[m, 2]])
-            u = rot05(q1, q2, q).T @ Rh6
-            if float(u @ h[5]) <= 0.0:  # the wrong side: R05 h6 = −R h6
-                continue
-            e[count, 0], e[count, 1] = float(a @ u), float(b @ u)
-            part[count] = q
-            count += 1
-        return count
+    args = (h, p16, o[1:] - o[:-1], R @ h[5], a, np.cross(h[5], a))
 
     def complete(x: Array, part: Array) -> Array:
-        q1, q2 = float(x[0]), float(x[1])
-        Rr = rot05(q1, q2, part).T @ R  # rot6
-        q6 = _angle(h[5], a, Rr @ a)
-        return np.array([q1, q2, part[0], part[1], part[2], q6])
+        q = np.array([x[0], x[1], part[0], part[1], part[2]])
+        Rr = _rot_chain(h, 0, q).T @ R  # rot6
+        return np.array([*q, _angle(h[5], a, Rr @ a)])
 
-    roots, best = search_2d(branches, 3, samples, ROOT_TOL)
+    roots, best = search_2d(general_error, args, 3, samples, ROOT_TOL)
     return _finish(s, T, roots, best, [], complete)
 
 
@@ -277,18 +292,18 @@ def polish(s: ScrewChain, T: Array, q: Array, iterations: int = 40) -> tuple[Arr
     return q, False
 
 
-def _finish(s: ScrewChain, T: Array, roots: list[Root], best: Root | None,
-            touches: list[Root], complete: Callable[[Array, Array], Array]
-            ) -> list[tuple[Array, bool]]:
-    """The completed roots; the touches (nearly tangent roots) polished on the whole
-    chain and kept where that meets the target; the least-error sample, polished
-    when it can be, else flagged approximate, when there is nothing else."""
-    out = [(complete(x, part), err <= ROOT_TOL) for x, part, err in roots]
+def _finish(s: ScrewChain, T: Array, roots: list[Root], best: Root, touches: list[Root],
+            complete: Callable[[Array, Array], Array]) -> list[tuple[Array, bool]]:
+    """The completed roots whose error met :data:`ROOT_TOL`; the touches (nearly tangent
+    roots) polished on the whole chain and kept where that meets the target; when there
+    is neither, the least-error sample, polished when it can be, else flagged
+    approximate."""
+    out = [(complete(x, part), True) for x, part, err in roots if err <= ROOT_TOL]
     for x, part, _ in touches:
         q, ok = polish(s, T, complete(x, part))
         if ok:
             out.append((q, True))
-    if not out and best is not None:
+    if not out and math.isfinite(best[2]):
         q0 = complete(best[0], best[1])
         q, ok = polish(s, T, q0)
         out.append((q, True) if ok else (q0, False))

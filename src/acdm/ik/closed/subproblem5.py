@@ -102,7 +102,8 @@ def sp5(p0: Array, p1: Array, p2: Array, p3: Array, k1: Array, k2: Array, k3: Ar
         kw = k2[0] * w[0] + k2[1] * w[1] + k2[2] * w[2]
         a0, a1, a2 = w[0] - kw * k2[0], w[1] - kw * k2[1], w[2] - kw * k2[2]
         b0, b1, b2 = v[0] - kv * k2[0], v[1] - kv * k2[1], v[2] - kv * k2[2]
-        na, nb = math.hypot(a0, a1, a2), math.hypot(b0, b1, b2)
+        na = math.hypot(math.hypot(a0, a1), a2)  # numba: two-argument hypot only
+        nb = math.hypot(math.hypot(b0, b1), b2)
         if min(na, nb) <= SOLVE_TOL * (size + 1e-300):
             t2 = free2
             degenerate = True
