@@ -79,3 +79,13 @@ def test_no_solution_a_union_of_numeric_solves_finds_is_missed(family: str) -> N
             assert min(gap(x, y) for y in s.q[s.exact]) <= 1e-5
         distinct = {tuple(np.round(np.angle(np.exp(1j * x)), 4)) for x in found}
         assert len(distinct) <= s.count_exact
+
+
+@pytest.mark.parametrize("family", ["spherical", "three parallel"])
+def test_an_unreachable_target_gives_finite_least_squares_answers(family: str) -> None:
+    robot = random_arm(family, 0)
+    T = robot.fkine(np.zeros(6))
+    T[:3, 3] *= 50.0  # far outside the workspace
+    s = ikine_all(IKContext(robot.model, np.array([[-PI] * 6, [PI] * 6])), T)
+    assert len(s) > 0 and not s.exact.any() and np.all(np.isfinite(s.q))
+    assert np.all(np.isfinite(s.err_pos)) and s.err_pos.min() > 1000.0

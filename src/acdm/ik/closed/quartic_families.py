@@ -53,6 +53,18 @@ def _wrap(x: float) -> float:
     return math.atan2(math.sin(x), math.cos(x))
 
 
+NEAR = 1e-4
+"""A candidate that missed is polished only when its pose is within this × the length
+scale (and rad) of the target: a least-squares answer to an unreachable target is
+not, and polishing it would only cost time."""
+
+
+def _near(s: ScrewChain, T: Array, q: Array) -> bool:
+    F = s.fk(q)
+    return bool(float(norm(F[:3, 3] - T[:3, 3])) <= NEAR * s.length_scale
+                and float(np.abs(F[:3, :3] - T[:3, :3]).max()) <= NEAR)
+
+
 def _repaired(s: ScrewChain, T: Array, found: list[Candidate]) -> list[Candidate]:
     """Candidates that missed the equations polished on the whole chain
     (:func:`~acdm.ik.closed.search_families.polish`): at a singular target the quartic
@@ -61,7 +73,7 @@ def _repaired(s: ScrewChain, T: Array, found: list[Candidate]) -> list[Candidate
     Jacobian there loses rank."""
     out: list[Candidate] = []
     for q, exact, degenerate in found:
-        if not exact:
+        if not exact and _near(s, T, q):
             x, ok = polish(s, T, q)
             if ok:
                 x = np.array([_wrap(v) for v in x])
