@@ -5,8 +5,12 @@
 - :mod:`acdm.ik.closed.structure`: which axes intersect or are parallel and the IK-Geo
   family of the chain;
 - :mod:`acdm.ik.closed.subproblems`: Paden–Kahan subproblems 1–4;
-- :mod:`acdm.ik.closed.spherical` and :mod:`acdm.ik.closed.three_parallel`: the
-  closed-form families;
+  :mod:`acdm.ik.closed.subproblem5` and :mod:`acdm.ik.closed.subproblem6`: IK-Geo's
+  subproblems 5 and 6 (a quartic);
+- :mod:`acdm.ik.closed.spherical`, :mod:`acdm.ik.closed.three_parallel` and
+  :mod:`acdm.ik.closed.quartic_families`: the closed-form families;
+- :mod:`acdm.ik.closed.search` and :mod:`acdm.ik.closed.search_families`: IK-Geo's
+  1D/2D searches for the other 6R families;
 - :mod:`acdm.ik.closed.dispatch`: family → closed form, whole turns into the ranges;
 - :mod:`acdm.ik.closed.position` (three R joints to a point) and
   :mod:`acdm.ik.closed.pointing` (five R joints to a point and a tool axis);

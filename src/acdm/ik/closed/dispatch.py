@@ -15,6 +15,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from acdm.errors import ModelError
+from acdm.ik.closed.quartic_families import spherical_general_ik, three_parallel_general_ik
 from acdm.ik.closed.screws import ScrewChain
 from acdm.ik.closed.spherical import spherical_ik
 from acdm.ik.closed.structure import Family
@@ -27,9 +28,10 @@ __all__ = ["CLOSED_FAMILIES", "MAX_TURN_COMBINATIONS", "closed_form", "unique_ro
 Array = NDArray[np.float64]
 
 CLOSED_FAMILIES: tuple[Family, ...] = (
-    "spherical + two parallel", "spherical + two intersecting",
-    "three parallel + two intersecting")
-"""The families solved in closed form here (the others: numeric union)."""
+    "spherical + two parallel", "spherical + two intersecting", "spherical",
+    "three parallel + two intersecting", "three parallel")
+"""The families solved in closed form here (the others: IK-Geo's searches, or the
+numeric union)."""
 
 MAX_TURN_COMBINATIONS = 4096
 """At most this many whole-turn variants of one angle set (ranges wider than 2π)."""
@@ -44,6 +46,10 @@ def closed_form(s: ScrewChain, family: Family, T: Array, free: Array) -> list[Ca
         return spherical_ik(s, T, False, free)
     if family == "three parallel + two intersecting":
         return three_parallel_ik(s, T, free)
+    if family == "spherical":
+        return spherical_general_ik(s, T, free)
+    if family == "three parallel":
+        return three_parallel_general_ik(s, T, free)
     return []
 
 

@@ -7,8 +7,11 @@ to 8 angle sets in ``(−π, π]``; the joint ranges then act as geometry: each 
 takes every whole-turn shift that lands in its range, and a set with an angle that
 lands in none is dropped. Every solution is checked by the compiled forward
 kinematics; ``exact`` needs every subproblem solved and the pose within ``tol`` of
-the reach. Any other chain gets the union of numeric solves from many starts
-(``method="numeric"``, ``exact`` False). Solutions come sorted by distance to ``q0``.
+the reach. The families "spherical" and "three parallel" have closed forms by
+subproblems 5 and 6; "two parallel", "two intersecting" and "general 6R" are solved
+by IK-Geo's sampled searches (``method="search"``, same check). Any other chain gets
+the union of numeric solves from many starts (``method="numeric"``, ``exact``
+False). Solutions come sorted by distance to ``q0``.
 """
 
 from __future__ import annotations
@@ -27,6 +30,7 @@ from acdm.ik.closed.dispatch import (
     whole_turns,
 )
 from acdm.ik.closed.screws import ScrewChain, screw_chain
+from acdm.ik.closed.search_families import search_ik
 from acdm.ik.closed.solutions import IKSolutions
 from acdm.ik.closed.structure import Family, family_of
 from acdm.ik.closed.wrist import Candidate
@@ -34,12 +38,18 @@ from acdm.ik.context import IKContext, as_context
 from acdm.ik.error import rotation_vector
 from acdm.kinematics import evaluate
 
-__all__ = ["CLOSED_FAMILIES", "EXACT_TOL", "closed_form", "ikine_all", "prepared_chain"]
+__all__ = ["CLOSED_FAMILIES", "EXACT_TOL", "SEARCH_FAMILIES", "closed_form", "ikine_all",
+           "prepared_chain"]
 
 Array = NDArray[np.float64]
 
 EXACT_TOL = 1e-9
 """A solution is exact when its pose is within ``EXACT_TOL`` × reach and rad."""
+
+SEARCH_FAMILIES: tuple[Family, ...] = ("two parallel", "two intersecting", "general 6R")
+"""The families solved by IK-Geo's 1D/2D searches (:mod:`acdm.ik.closed.search_families`;
+prismatic chains, ``"not 6R"``: the numeric union)."""
+
 
 def prepared_chain(ik: IKContext, name: str) -> tuple[ScrewChain, Family, bool]:
     """The axes of end effector ``name``'s chain, its family and whether the closed
@@ -137,10 +147,12 @@ def ikine_all(robot: IKContext | Any, T: ArrayLike, q0: ArrayLike | None = None,
         else:
             candidates = closed_form(s, family, target, local0)
         method = "closed form"
+    elif family in SEARCH_FAMILIES:
+        candidates, method = search_ik(s, target, local0), "search"
     else:
         method = "numeric"
     rows, exact, singular = [], [], []
-    if method == "closed form":
+    if method != "numeric":
         for q, e, d in candidates:
             for shifted in whole_turns(q, b.lower, b.upper, revolute):
                 rows.append(shifted)
@@ -162,7 +174,7 @@ def ikine_all(robot: IKContext | Any, T: ArrayLike, q0: ArrayLike | None = None,
     else:
         err_pos = err_rot = np.zeros(0)
     scale = b.length_scale
-    if method == "closed form":
+    if method != "numeric":
         ex = ex & (err_pos <= tol * scale) & (err_rot <= tol)
     else:  # keep the solves that met the numeric tolerance, merge repeats
         near = (err_pos <= 1e-6 * scale) & (err_rot <= 1e-6)
@@ -171,7 +183,7 @@ def ikine_all(robot: IKContext | Any, T: ArrayLike, q0: ArrayLike | None = None,
     order = np.argsort(np.linalg.norm(full - full0, axis=1), kind="stable")
     full, ex, sg = full[order], ex[order], sg[order]
     err_pos, err_rot = err_pos[order], err_rot[order]
-    dedupe_tol = 1e-9 if method == "closed form" else 1e-5
+    dedupe_tol = {"closed form": 1e-9, "search": 1e-7}.get(method, 1e-5)
     kept = unique_rows(full, ex, dedupe_tol)
     return IKSolutions(full[kept], ex[kept], sg[kept], err_pos[kept], err_rot[kept], family,
                        method, tol)

@@ -1,0 +1,328 @@
+"""Sampled searches over one or two free joint angles, IK-Geo's way for the families
+without a closed form (Elias & Wen, *IK-Geo*, 2022/2024).
+
+A family's *error function* takes the free angle(s), solves the remaining joints by
+subproblems (up to 4 *branches*, each with its partial solution, a row of angles), and
+returns for each branch a number that is 0 exactly at a solution of the whole IK
+(signed, for the 1D search; a 2-vector, for the 2D search). Written by hand: IK-Geo's
+searches are not a library; the loops are over preallocated float arrays so that numba
+can compile them with the error functions.
+
+*1D* (:func:`search_1d`): ``samples`` angles evenly over ``[−π, π)``; a branch at one
+sample is linked to the branch of the next sample whose partial solution is nearest
+(within :data:`LINK_TOL` rad, summed over its angles); a sign change along a link is a
+root, refined by the Illinois method (regula falsi) with the branch followed the same
+way, until the bracket is below 1e-14 rad. Where two branches end (or start) between
+two samples (a fold of the subproblem's solutions) with errors of opposite sign, a
+root lies between them: the fold is found by bisection on the branch count and the
+root refined on the branch whose error changes sign. A root where the
+error only touches 0 (no sign change; a nearly tangent root) or a pair of roots closer
+than one sample step can be missed.
+
+*2D* (:func:`search_2d`): a ``samples × samples`` grid; every local minimum of a
+branch's error norm (against the linked branches of its 8 neighbours) starts Newton's
+method on the 2-vector error (finite-difference Jacobian, the branch followed); the
+converged ones are roots. Two roots within one grid cell can merge into one minimum.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+
+import numpy as np
+from numpy.typing import NDArray
+
+__all__ = ["LINK_TOL", "Root", "search_1d", "search_2d"]
+
+Array = NDArray[np.float64]
+
+LINK_TOL = 1.0
+"""Branches of neighbouring samples are one branch when their partial solutions differ
+by at most this (rad, summed over the angles)."""
+
+TOUCH_TOL = 1e-2
+"""A local minimum of a branch's ``|error|`` below this (without a sign change) is a
+candidate nearly tangent root."""
+
+#: One root: the free angle(s), the branch's partial solution, the error there.
+Root = tuple[Array, Array, float]
+Args = tuple[Array, ...]
+#: ``err(x, args, e, p) -> n`` (1D) and ``err(x1, x2, args, e, p) -> n`` (2D): a plain
+#: function of its arguments (no closure), so that numba can compile it with the search.
+ErrorFunction = Callable[[float, Args, Array, Array], int]
+_FAILED: Root = (np.zeros(0), np.zeros(0), math.inf)
+"""A refinement that lost its branch (an error of ``inf``: no Optional, for numba)."""
+ErrorFunction2 = Callable[[float, float, Args, Array, Array], int]
+
+
+def _wrap(x: float) -> float:
+    return math.atan2(math.sin(x), math.cos(x))
+
+
+def _distance(a: Array, b: Array) -> float:
+    total = 0.0
+    for i in range(a.shape[0]):
+        total += abs(_wrap(a[i] - b[i]))
+    return total
+
+
+def _nearest(partials: Array, n: int, ref: Array) -> tuple[int, float]:
+    best, dist = -1, math.inf
+    for c in range(n):
+        g = _distance(partials[c], ref)
+        if g < dist:
+            best, dist = c, g
+    return best, dist
+
+
+def _follow(err: ErrorFunction, args: Args, x: float, ref: Array, e: Array, p: Array
+            ) -> tuple[float, Array, bool]:
+    """The error at ``x`` of the branch nearest ``ref``; False when there is none."""
+    n = err(x, args, e, p)
+    c, dist = _nearest(p, n, ref)
+    if c < 0 or dist > LINK_TOL:
+        return 0.0, ref, False
+    return float(e[c]), p[c].copy(), True
+
+
+def _refine(err: ErrorFunction, args: Args, a: float, b: float, fa: float, fb: float, pa: Array,
+            pb: Array) -> Root:
+    """Illinois regula falsi on ``[a, b]`` (``fa · fb < 0``), the branch followed
+    (:data:`_FAILED` when the branch is lost)."""
+    e = np.zeros(4)
+    p = np.zeros((4, pa.shape[0]))
+    side = 0
+    x, px = a, pa
+    for _ in range(100):
+        x = (a * fb - b * fa) / (fb - fa)
+        if not (min(a, b) < x < max(a, b)):
+            x = 0.5 * (a + b)
+        t = (x - a) / (b - a)
+        ref = pa.copy()
+        for m in range(ref.shape[0]):
+            ref[m] += t * _wrap(pb[m] - pa[m])
+        fx, px, ok = _follow(err, args, x, ref, e, p)
+        if not ok:
+            return _FAILED
+        if fx == 0.0 or abs(b - a) < 1e-14:
+            break
+        if fx * fb < 0:
+            a, fa, pa = b, fb, pb
+            b, fb, pb = x, fx, px
+            side = 0
+        else:
+            b, fb, pb = x, fx, px
+            fa = fa * 0.5 if side == 1 else fa  # Illinois: halve the retained end
+            side = 1
+    return np.array([_wrap(x)]), px, abs(float(fx))
+
+
+def _fold_root(err: ErrorFunction, args: Args, inside: float, outside: float, pa: Array, pb: Array,
+               fa: float, fb: float, count: int) -> Root:
+    """The root between two branches that meet at a fold between ``inside`` (where
+    they exist, errors ``fa``, ``fb`` of opposite sign) and ``outside``: the fold by
+    bisection on the branch count, then the root on the branch whose error differs in
+    sign from the common error at the fold (Illinois)."""
+    e = np.zeros(4)
+    p = np.zeros((4, pa.shape[0]))
+    a, b = inside, outside
+    for _ in range(60):
+        m = 0.5 * (a + b)
+        if m in (a, b):
+            break
+        if err(m, args, e, p) >= count:
+            a = m
+        else:
+            b = m
+    ref = 0.5 * (pa + pb)
+    ff, pf, ok = _follow(err, args, a, ref, e, p)
+    if not ok:
+        return _FAILED
+    if ff == 0.0:
+        return np.array([_wrap(a)]), pf, 0.0
+    for f_in, p_in in ((fa, pa), (fb, pb)):
+        if f_in * ff < 0:
+            return _refine(err, args, inside, a, f_in, ff, p_in, pf)
+    return _FAILED
+
+
+def search_1d(err: ErrorFunction, args: Args, width: int, samples: int
+              ) -> tuple[list[Root], Root, list[Root]]:
+    """Every sign change of the error along the linked branches, refined.
+
+    Args:
+        err: ``err(x, args, e, p) -> n``: writes the branches' errors at the angle ``x`` into
+            ``e[:n]`` (``(4,)``) and their partial solutions into ``p[:n]``
+            (``(4, width)``).
+        args: The error function's data.
+        width: Angles in a partial solution.
+        samples: Samples over ``[−π, π)``.
+
+    Returns:
+        The refined roots, with those on folds (two branches that end, or start,
+        between two samples with errors of opposite sign: the error passes 0 on the
+        way from one to the other, which the sign test along one branch cannot see);
+        the sample of smallest ``|error|`` (the least-squares answer when there is
+        no root; its error is ``inf`` when no sample had a branch); and the *touches*: samples
+        where a branch's ``|error|`` is a local minimum below :data:`TOUCH_TOL`
+        without a sign change (a nearly tangent root, e.g. at a singular target), for
+        the caller to polish.
+    """
+    xs = -math.pi + (2.0 * math.pi / samples) * np.arange(samples)
+    E = np.zeros((samples, 4))
+    P = np.zeros((samples, 4, width))
+    counts = np.zeros(samples, dtype=np.int64)
+    best = (np.zeros(1), np.zeros(width), math.inf)
+    for i in range(samples):
+        counts[i] = err(float(xs[i]), args, E[i], P[i])
+        for b in range(counts[i]):
+            if abs(E[i, b]) < best[2]:
+                best = (np.array([xs[i]]), P[i, b].copy(), abs(float(E[i, b])))
+    roots: list[Root] = []
+    for i in range(samples):
+        j = (i + 1) % samples
+        xj = float(xs[j]) + (2 * math.pi if j == 0 else 0.0)
+        ends = []
+        for b in range(counts[i]):
+            c, dist = _nearest(P[j], int(counts[j]), P[i, b])
+            if c < 0 or dist > LINK_TOL:
+                ends.append(b)
+                continue
+            fa, fb = float(E[i, b]), float(E[j, c])
+            if fa == 0.0:
+                roots.append((np.array([xs[i]]), P[i, b].copy(), 0.0))
+            elif fa * fb < 0:
+                root = _refine(err, args, float(xs[i]), xj, fa, fb, P[i, b], P[j, c])
+                if math.isfinite(root[2]):
+                    roots.append(root)
+        starts = []
+        for c in range(counts[j]):
+            back, dist = _nearest(P[i], int(counts[i]), P[j, c])
+            if back < 0 or dist > LINK_TOL:
+                starts.append(c)
+        for k, group, inside, outside in ((i, ends, float(xs[i]), xj),
+                                          (j, starts, xj, float(xs[i]))):
+            used = [False] * len(group)
+            for u in range(len(group)):  # pair each ending branch with its nearest
+                if used[u]:
+                    continue
+                partner, near = -1, math.inf
+                for v in range(len(group)):
+                    g = _distance(P[k, group[u]], P[k, group[v]])
+                    if v != u and not used[v] and g < near:
+                        partner, near = v, g
+                if partner < 0:
+                    continue
+                used[u] = used[partner] = True
+                a, b = group[u], group[partner]
+                if E[k, a] * E[k, b] < 0:
+                    root = _fold_root(err, args, inside, outside, P[k, a], P[k, b],
+                                      float(E[k, a]), float(E[k, b]), int(counts[k]))
+                    if math.isfinite(root[2]):
+                        roots.append(root)
+    touches: list[Root] = []
+    for i in range(samples):
+        for b in range(counts[i]):
+            f = abs(float(E[i, b]))
+            if f > TOUCH_TOL:
+                continue
+            low = True
+            for j in ((i - 1) % samples, (i + 1) % samples):
+                c, dist = _nearest(P[j], int(counts[j]), P[i, b])
+                if c >= 0 and dist <= LINK_TOL and (abs(E[j, c]) < f or E[j, c] * E[i, b] < 0):
+                    low = False
+            if low:
+                touches.append((np.array([xs[i]]), P[i, b].copy(), f))
+    return roots, best, touches
+
+
+def _at(err: ErrorFunction2, args: Args, x1: float, x2: float, ref: Array, e: Array,
+        p: Array) -> tuple[Array, Array, bool]:
+    """The 2D error at ``(x1, x2)`` of the branch nearest ``ref``; False when none."""
+    n = err(x1, x2, args, e, p)
+    c, dist = _nearest(p, n, ref)
+    if c < 0 or dist > LINK_TOL:
+        return e[0].copy(), ref, False
+    return e[c].copy(), p[c].copy(), True
+
+
+def _newton_2d(err: ErrorFunction2, args: Args, x: Array, ref: Array, width: int,
+               tol: float) -> Root:
+    e = np.zeros((4, 2))
+    p = np.zeros((4, width))
+    h = 1e-7
+    f, part, ok = _at(err, args, float(x[0]), float(x[1]), ref, e, p)
+    if not ok:
+        return _FAILED
+    for _ in range(30):
+        if math.hypot(f[0], f[1]) <= tol:
+            return np.array([_wrap(x[0]), _wrap(x[1])]), part, math.hypot(f[0], f[1])
+        f1, _, ok1 = _at(err, args, float(x[0]) + h, float(x[1]), part, e, p)
+        f2, _, ok2 = _at(err, args, float(x[0]), float(x[1]) + h, part, e, p)
+        if not (ok1 and ok2):
+            return _FAILED
+        j11, j21 = (f1[0] - f[0]) / h, (f1[1] - f[1]) / h
+        j12, j22 = (f2[0] - f[0]) / h, (f2[1] - f[1]) / h
+        det = j11 * j22 - j12 * j21
+        if det == 0.0 or not math.isfinite(det):
+            return _FAILED
+        s1 = -(j22 * f[0] - j12 * f[1]) / det
+        s2 = -(-j21 * f[0] + j11 * f[1]) / det
+        size = math.hypot(s1, s2)
+        if size > 0.2:  # stay near the grid's minimum
+            s1, s2 = 0.2 * s1 / size, 0.2 * s2 / size
+        f, part, ok = _at(err, args, float(x[0]) + s1, float(x[1]) + s2, part, e, p)
+        if not ok:
+            return _FAILED
+        x = np.array([x[0] + s1, x[1] + s2])
+    if math.hypot(f[0], f[1]) <= tol:
+        return np.array([_wrap(x[0]), _wrap(x[1])]), part, math.hypot(f[0], f[1])
+    return _FAILED
+
+
+def search_2d(err: ErrorFunction2, args: Args, width: int, samples: int, tol: float
+              ) -> tuple[list[Root], Root]:
+    """Newton from every local minimum of the linked branches' error norms.
+
+    Args:
+        err: ``err(x1, x2, args, e, p) -> n``: the branches' 2-vector errors into ``e[:n]``
+            (``(4, 2)``) and partial solutions into ``p[:n]`` (``(4, width)``).
+        width: Angles in a partial solution.
+        samples: Grid points per angle over ``[−π, π)``.
+        tol: A root's error norm is at most this.
+
+    Returns:
+        The converged roots, and the grid point of smallest error norm (``inf`` when
+        no grid point had a branch).
+    """
+    xs = -math.pi + (2.0 * math.pi / samples) * np.arange(samples)
+    E = np.zeros((samples, samples, 4, 2))
+    P = np.zeros((samples, samples, 4, width))
+    counts = np.zeros((samples, samples), dtype=np.int64)
+    for i in range(samples):
+        for j in range(samples):
+            counts[i, j] = err(float(xs[i]), float(xs[j]), args, E[i, j], P[i, j])
+    S = np.hypot(E[..., 0], E[..., 1])
+    best = (np.zeros(2), np.zeros(width), math.inf)
+    roots: list[Root] = []
+    for i in range(samples):
+        for j in range(samples):
+            for b in range(counts[i, j]):
+                s = S[i, j, b]
+                if s < best[2]:
+                    best = (np.array([xs[i], xs[j]]), P[i, j, b].copy(), float(s))
+                minimum = True
+                for di in (-1, 0, 1):
+                    for dj in (-1, 0, 1):
+                        if (di or dj) and minimum:
+                            ii, jj = (i + di) % samples, (j + dj) % samples
+                            c, dist = _nearest(P[ii, jj], int(counts[ii, jj]), P[i, j, b])
+                            if c >= 0 and dist <= LINK_TOL and S[ii, jj, c] < s:
+                                minimum = False
+                if minimum:
+                    root = _newton_2d(err, args, np.array([xs[i], xs[j]]), P[i, j, b], width,
+                                      tol)
+                    if math.isfinite(root[2]):
+                        roots.append(root)
+    return roots, best
