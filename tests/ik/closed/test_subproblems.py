@@ -9,7 +9,7 @@ from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
 from acdm.ik.closed.screws import rotation
-from acdm.ik.closed.subproblems import sp1, sp2, sp3, sp4
+from acdm.ik.closed.subproblems import REL_TOL, sp1, sp2, sp3, sp4
 
 # tiny coordinates become 0: their squares underflow, and so would the test's scales
 coordinate = st.floats(-2.0, 2.0, allow_nan=False).map(lambda x: 0.0 if abs(x) < 1e-6 else x)
@@ -114,7 +114,12 @@ def test_sp3_angles_give_the_distance(p1: np.ndarray, p2: np.ndarray, k: np.ndar
     r = sp3(p1, p2, k, d)
     assert r.exact
     for t in r.values:
-        assert abs(np.linalg.norm(rotation(k, t) @ p1 - p2) - d) <= 1e-7 * (1 + d)
+        got = np.linalg.norm(rotation(k, t) @ p1 - p2)
+        if r.degenerate:  # every θ solves the squared-distance equation to its tolerance
+            size = p1 @ p1 + p2 @ p2 + d * d
+            assert abs(got**2 - d**2) <= 2 * REL_TOL * size
+        else:
+            assert abs(got - d) <= 1e-7 * (1 + d)
     dist = np.linalg.norm(rotated(k, GRID[::10], p1) - p2, axis=1)
     slope = np.abs(np.gradient(dist, GRID[::10]))[np.argmin(np.abs(GRID[::10] - theta))]
     if not r.degenerate and slope > 1e-2:

@@ -92,8 +92,10 @@ def sp4(h: Array, p: Array, k: Array, d: float, free: float = 0.0,
     rho = math.hypot(A, B)
     rhs = d - C
     scale = REL_TOL * (float(norm(h)) * float(norm(p)) + abs(d) + size)
-    if rho <= scale:  # h · rot p does not depend on θ
-        return Angles((_wrap(free),), abs(rhs) <= scale, True)
+    if rho + abs(rhs) <= scale:  # every θ solves it within the tolerance
+        return Angles((_wrap(free),), True, True)
+    if rho == 0.0:  # h · rot p does not depend on θ, and misses d
+        return Angles((_wrap(free),), False, True)
     phi = math.atan2(B, A)
     ratio = rhs / rho
     if abs(ratio) < 1.0:
@@ -130,6 +132,9 @@ def sp3(p1: Array, p2: Array, k: Array, d: float, free: float = 0.0) -> Angles:
     """Subproblem 3: every θ with ``|rot(k, θ) p1 − p2| = d`` (``d ≥ 0``).
 
     It is subproblem 4 with ``h = p2``: ``p2 · rot(k, θ) p1 = (|p1|² + |p2|² − d²) / 2``.
+    So it is *degenerate* when every θ solves that equation of squared distances to
+    :data:`REL_TOL`; with ``p1`` or ``p2`` within about ``sqrt(REL_TOL)`` of the axis,
+    the distance itself is then only known to about ``sqrt(REL_TOL · |p|²)``.
 
     >>> k = np.array([0.0, 0.0, 1.0])
     >>> [round(t, 12) for t in sp3(np.array([1.0, 0, 0]), np.array([2.0, 0, 0]), k, 1.0).values]
