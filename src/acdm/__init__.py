@@ -88,14 +88,15 @@ def import_urdf(source: str | os.PathLike[str], *, text: str | None = None,
     return import_robot(source, text=text, mimic=mimic)
 
 
-def reconfiguration(a: Any, b: Any, *, costs: Any = None) -> Reconfiguration:
+def reconfiguration(a: Any, b: Any, *, costs: Any = None, collisions: bool = True,
+                    inventory: Any = None) -> Reconfiguration:
     """The cheapest build plan from robot ``a`` to robot ``b`` (robots, descriptions, robot
     files, YAML text or mappings): see :func:`acdm.reconfig.api.reconfiguration` and
     docs/reconfiguration.md.
 
     Raises:
         RobotFileError: A robot file is invalid (with the key path and line).
-        ModelError: A bad cost.
+        ModelError: A bad cost, or an inventory that lacks modules B needs.
     """
     import os
     from collections.abc import Mapping
@@ -106,7 +107,7 @@ def reconfiguration(a: Any, b: Any, *, costs: Any = None) -> Reconfiguration:
     def read(x: Any) -> Any:
         return load_description(x) if isinstance(x, str | os.PathLike | Mapping) else x
 
-    return _plan(read(a), read(b), costs=costs)
+    return _plan(read(a), read(b), costs=costs, collisions=collisions, inventory=inventory)
 
 
 def __getattr__(name: str) -> Any:

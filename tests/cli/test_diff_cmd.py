@@ -48,3 +48,25 @@ def test_acdm_check_accepts_every_step(tmp_path: Path) -> None:
 def test_missing_file_is_usage_error() -> None:
     r = run_cli("diff", PAPER, "no-such.yaml")
     assert r.code == 2 and "no-such.yaml" in r.err
+
+
+def test_pictures_and_the_inventory(tmp_path: Path) -> None:
+    a, b = tmp_path / "a.yaml", tmp_path / "b.yaml"
+    a.write_text("name: a\nexpression: R1 * R2\nmodules: {R1: {type: Type2}, R2: {type: Type2}}\n")
+    b.write_text("name: b\nexpression: R3 * R1 * R2\n"
+                 "modules: {R1: {type: Type2}, R2: {type: Type2}, R3: {type: Type3}}\n")
+    folder = tmp_path / "pics"
+    r = run_cli("diff", str(a), str(b), "--format", "json", "--pictures", str(folder))
+    assert r.code == 0, r.err
+    data = json.loads(r.out)
+    names = sorted(Path(p).name for p in data["pictures"])
+    assert names == ["step-00-before.png", "step-01.png", "step-02.png", "step-03.png",
+                     "step-04-after.png", "strip.png"]
+    assert all((folder / n).read_bytes()[:4] == b"\x89PNG" for n in names)
+    bench = run_cli("diff", str(a), str(b), "--bench-only")
+    assert bench.code == 2 and "Type3" in bench.err
+    inv = tmp_path / "inv.yaml"
+    inv.write_text("name: spare\nunits: {length: mm}\nmodules: {Type3: 1}\n")
+    r = run_cli("diff", str(a), str(b), "--inventory", str(inv))
+    assert r.code == 0, r.err
+    assert "from the inventory" in r.out

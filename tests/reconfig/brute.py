@@ -4,12 +4,14 @@ A state is the robot (trees of modules standing on the base) and the sub-assembl
 aside on the bench; spare single modules are the inventory and are not part of the
 state. Operations, as docs/reconfiguration.md defines them:
 
-- detach: undo any connector, on the robot or on the bench (not the last one on the
-  base); what lies beyond goes to the bench in one piece;
-- attach: mount a bench piece or a spare module (any type of the pool) on any module of
-  the robot or the bench, on any surface, or on the base;
-- turn: move a connector to another surface of the same module (free between two
-  surfaces of one symmetry class);
+- detach: undo any connector, on the robot or on the bench (the one on the base too:
+  the robot may be empty for a while); what lies beyond goes to the bench in one piece;
+- attach: mount a bench piece or a spare module (any type of the pool) on a free
+  surface of any module of the robot or the bench, or on the base when it is empty —
+  a mount holds one module at a time;
+- turn: move connectors to other surfaces of the same module (free between two
+  surfaces of one symmetry class); the modules on one module may trade surfaces in
+  one move (each costs its turn: the technician holds one while the other moves);
 - swap: exchange any module for one of another type, its connectors kept.
 
 The search ends when the robot is B and the bench is empty (leftovers taken apart).
@@ -90,9 +92,8 @@ def moves(s: State, costs: dict[str, float], limit: int) -> Iterator[tuple[float
         tree = trees(where)[i]
         for path in paths(tree):
             n = get(tree, path)
-            parent = get(tree, path[:-1]) if path else None
             # detach
-            if path or (where == "robot" and len(robot) > 1):
+            if path or where == "robot":
                 rest = put(tree, path, None)
                 r2, b2 = list(robot), list(bench)
                 (r2 if where == "robot" else b2).pop(i)
@@ -100,17 +101,19 @@ def moves(s: State, costs: dict[str, float], limit: int) -> Iterator[tuple[float
                     (r2 if where == "robot" else b2).append(rest)
                 b2.append(node(n[0], 0, n[2]))
                 yield costs["detach"], state(r2, b2)
-            # turn
-            if path:
-                assert parent is not None
-                for code in CODES:
-                    if code != n[1]:
-                        c = 0.0 if code in cls(parent[0], n[1]) else costs["turn"]
-                        r2, b2 = list(robot), list(bench)
-                        new = put(tree, path, node(n[0], code, n[2]))
-                        assert new is not None
-                        (r2 if where == "robot" else b2)[i] = new
-                        yield c, state(r2, b2)
+            # turn: the modules on n move to other free surfaces, or trade surfaces
+            kids = n[2]
+            for codes in itertools.permutations(CODES, len(kids)):
+                if all(code == k[1] for code, k in zip(codes, kids, strict=True)):
+                    continue
+                c = sum(0.0 if code in cls(n[0], k[1]) else costs["turn"]
+                        for code, k in zip(codes, kids, strict=True) if code != k[1])
+                r2, b2 = list(robot), list(bench)
+                new = put(tree, path, node(n[0], n[1], [node(k[0], code, k[2]) for code, k
+                                                       in zip(codes, kids, strict=True)]))
+                assert new is not None
+                (r2 if where == "robot" else b2)[i] = new
+                yield c, state(r2, b2)
             # swap
             for t in KIND:
                 if t != n[0]:
@@ -127,7 +130,8 @@ def moves(s: State, costs: dict[str, float], limit: int) -> Iterator[tuple[float
         if in_robot + size(piece) > limit:
             continue
         b_rest = [p for j, p in enumerate(bench) if not (src == "bench" and j == k)]
-        yield costs["attach"], state([*robot, piece], b_rest)
+        if not robot:
+            yield costs["attach"], state([piece], b_rest)
         for where, i in places:
             if where == "bench" and src == "bench" and i == k:
                 continue
@@ -135,6 +139,8 @@ def moves(s: State, costs: dict[str, float], limit: int) -> Iterator[tuple[float
             for path in paths(tree):
                 target = get(tree, path)
                 for code in CODES:
+                    if any(k[1] == code for k in target[2]):
+                        continue  # taken
                     grown = node(target[0], target[1],
                                  [*target[2], node(piece[0], code, piece[2])])
                     new = put(tree, path, grown)

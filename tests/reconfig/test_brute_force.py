@@ -1,10 +1,14 @@
-"""The plan's cost equals a brute-force search over operation sequences (tests/reconfig/
-brute.py), on random small robots (serial chains and trees, up to 5 modules each)."""
+"""The plan's cost equals a brute-force search over physically valid operation sequences
+(tests/reconfig/brute.py: a mount holds one module at a time), on random small robots
+(serial chains and trees, up to 5 modules each); every intermediate robot and bench
+piece holds one module per mount and its collision check at rest is what acdm.load(...)
+.in_collision(q = 0) of the piece, written as a robot file and read again, says."""
 
 from __future__ import annotations
 
 from typing import Any
 
+import numpy as np
 import pytest
 from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
@@ -57,11 +61,39 @@ def node_of(a: Assembly) -> Node:
     return build(roots[0].child, 0)
 
 
+def one_per_mount(n: Node) -> bool:
+    """Whether no module of the tree ``n`` carries two modules on one surface."""
+    codes = [k[1] for k in n[2]]
+    return len(codes) == len(set(codes)) and all(one_per_mount(k) for k in n[2])
+
+
+def rest_collides(description: Any) -> bool:
+    """Self-collision at q = 0 of a robot written as a robot file and read again."""
+    robot = acdm.load(file_mapping(description))
+    return bool(robot.in_collision(np.zeros(robot.dof)))
+
+
 def check_plan(plan: Any, b: Node) -> None:
-    """Every step's robot loads back from a robot file and builds; the last is B."""
+    """Every step's robot and bench piece loads back from a robot file, builds, holds one
+    module per mount and collides at rest as reported; the last robot is B."""
     for step in plan.steps:
-        again = acdm.load(file_mapping(step.robot))
-        check_description(again.description)
+        rest = {r.where: r for r in step.rest}
+        states = [("robot", step.robot)] if step.robot is not None else []
+        states += [("bench: " + " · ".join(names), d) for names, d in step.bench]
+        assert len(rest) == len(states)
+        for where, d in states:
+            assert d is not None  # trees of these types are always writable
+            again = acdm.load(file_mapping(d))
+            check_description(again.description)
+            assert one_per_mount(node_of(assembly_of(again.description)))
+            assert rest[where].checked
+            assert rest[where].colliding == rest_collides(d), where
+        # the robot stands on one mount: at most one module on the base
+        if step.robot is not None:
+            assert len(assembly_of(step.robot).children(None)) == 1
+    # the states between two robots free at rest are free at rest too
+    if not rest_collides(plan.source) and not rest_collides(plan.target):
+        assert not any(r.colliding for step in plan.steps for r in step.rest)
     final = assembly_of(plan.steps[-1].robot) if plan.steps else assembly_of(plan.source)
     assert brute.canonical(node_of(final)) == brute.canonical(b)
 
@@ -73,6 +105,7 @@ def test_cost_equals_the_brute_force_search(a: Node, b: Node, which: int) -> Non
 
 
 def _check(a: Node, b: Node, which: int, max_states: int | None = None) -> None:
+    assume(one_per_mount(a) and one_per_mount(b))
     costs = COSTS[which]
     plan = acdm.reconfiguration(brute.robot_mapping(a, "a"), brute.robot_mapping(b, "b"),
                                 costs=costs)
@@ -99,6 +132,7 @@ def test_cost_equals_the_brute_force_search_five_modules(a: Node, b: Node, which
 @settings(max_examples=40, deadline=None)
 @given(a=trees(), b=trees())
 def test_symmetric_where_the_costs_are(a: Node, b: Node) -> None:
+    assume(one_per_mount(a) and one_per_mount(b))
     ma, mb = brute.robot_mapping(a, "a"), brute.robot_mapping(b, "b")
     forth, back = acdm.reconfiguration(ma, mb), acdm.reconfiguration(mb, ma)
     assert forth.costs.symmetric

@@ -128,7 +128,8 @@ def after_targets(problem: Any, robot: Any, Q: Array) -> tuple[str, str, dict[st
     if task.current is not None:
         from acdm.reconfig.api import reconfiguration
 
-        extra["changes"] = reconfiguration(task.current, robot.description).cost
+        extra["changes"] = reconfiguration(task.current, robot.description,
+                                           collisions=False).cost
     return "", "", extra
 
 

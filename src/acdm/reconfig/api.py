@@ -21,6 +21,7 @@ from acdm.reconfig.assembly import Assembly, assembly_of
 from acdm.reconfig.costs import OPERATIONS, Costs
 from acdm.reconfig.matching import match
 from acdm.reconfig.plan import Operation, Step, order_operations
+from acdm.reconfig.safety import REST
 
 __all__ = ["Reconfiguration", "RobotLike", "reconfiguration", "robot_description"]
 
@@ -87,7 +88,15 @@ class Reconfiguration:
             "costs": {k: getattr(self.costs, k) for k in OPERATIONS},
             "same_mechanism": self.same_mechanism, "reason": self.reason,
             "notes": list(self.notes), "names": dict(self.names),
-            "steps": [{"step": k, "robot": str(s.robot.expression),
+            "rest_pose": REST,
+            "steps": [{"step": k,
+                       "robot": None if s.robot is None else str(s.robot.expression),
+                       "bench": [{"modules": list(names),
+                                  "expression": None if d is None else str(d.expression)}
+                                 for names, d in s.bench],
+                       "rest": [{"where": r.where, "checked": r.checked,
+                                 "colliding": [list(p) for p in r.pairs], "reason": r.reason}
+                                for r in s.rest],
                        "operations": [{"kind": op.kind, "module": op.module,
                                        "parent": op.parent, "cost": op.cost,
                                        "on_robot": op.on_robot, "piece": list(op.piece),
@@ -97,7 +106,8 @@ class Reconfiguration:
         }
 
     def text(self) -> str:
-        """The plan in words, one numbered step a line (robot after each step)."""
+        """The plan in words: one numbered action a line, the robot (and the bench) after
+        each step, and what collides at rest (:data:`acdm.reconfig.safety.REST`)."""
         head = (f"{self.source.name}: {self.source.expression}\n"
                 f"  → {self.target.name}: {self.target.expression}")
         if not self.steps:
@@ -105,10 +115,22 @@ class Reconfiguration:
         else:
             counts = ", ".join(f"{n} {k}" for k, n in self.counts().items() if n)
             lines = [head, f"{len(self.operations)} operations ({counts}), cost {self.cost:g}"]
-            for k, s in enumerate(self.steps, start=1):
-                ops = "; then ".join(op.text for op in s.operations)
-                lines.append(f"{k:2d}. {ops}")
-                lines.append(f"    robot: {s.robot.expression}")
+            k = 0
+            for s in self.steps:
+                for i, op in enumerate(s.operations):
+                    k += 1
+                    held = " (hold the part until the next action is done)" \
+                        if i < len(s.operations) - 1 else ""
+                    lines.append(f"{k:2d}. {op.text}{held}")
+                robot = "nothing on the base" if s.robot is None else str(s.robot.expression)
+                lines.append(f"    robot: {robot}")
+                if s.bench:
+                    lines.append("    bench: " + "; ".join(
+                        " · ".join(names) if d is None else str(d.expression)
+                        for names, d in s.bench))
+                lines += [f"    at rest ({REST}) {r.where}: "
+                          + ", ".join(f"{a} – {b}" for a, b in r.pairs) + " collide"
+                          for r in s.rest if r.colliding]
         lines += [f"note: {n}" for n in self.notes]
         return "\n".join(lines)
 
@@ -144,7 +166,8 @@ def _notes(a: Assembly, b: Assembly, names: Mapping[str, str]) -> tuple[str, ...
 
 
 def reconfiguration(a: RobotLike, b: RobotLike, *, costs: Costs | Mapping[str, float] | None
-                    = None) -> Reconfiguration:
+                    = None, collisions: bool = True,
+                    inventory: Mapping[str, int] | None = None) -> Reconfiguration:
     """The cheapest plan that turns robot ``a`` into robot ``b`` (docs/reconfiguration.md).
 
     Args:
@@ -153,22 +176,28 @@ def reconfiguration(a: RobotLike, b: RobotLike, *, costs: Costs | Mapping[str, f
         b: The robot wanted.
         costs: Cost of each operation (:class:`~acdm.reconfig.costs.Costs` or a mapping
             such as ``{"swap": 3}``; defaults detach 1, attach 1, turn 1, swap 2).
+        collisions: Check the robot and every bench piece after each step for
+            self-collision at rest (:data:`acdm.reconfig.safety.REST`); ``False`` leaves
+            :attr:`Step.rest` empty (the cost does not depend on it).
+        inventory: How many modules of each type (a type name, or the kind letter of a
+            module without a type) there are besides A's own; ``{}``: A's modules only;
+            ``None`` (default): an unlimited stock.
 
     Returns:
         The plan; every intermediate robot is checked.
 
     Raises:
-        ModelError: A bad cost.
+        ModelError: A bad cost, or an inventory that lacks modules B needs.
     """
     c = costs if isinstance(costs, Costs) else Costs.of(costs)
     da, db = robot_description(a), robot_description(b)
     aa, ab = assembly_of(da), assembly_of(db)
-    m = match(aa, ab, c)
+    m = match(aa, ab, c, inventory)
     if m.cost > 0 and _same_signature(da, db):
         return Reconfiguration(da, db, (), 0.0, c, True,
                                "the same mechanism (equal kinematic signatures: the joint "
                                "axes, masses, junctions and tool coincide up to joint offsets)")
-    steps, names = order_operations(aa, ab, m, c)
+    steps, names = order_operations(aa, ab, m, c, collisions=collisions)
     cost = float(sum(op.cost for s in steps for op in s.operations))
     same = cost == 0 or _same_signature(da, db)
     reason = "the same assembly up to the algebra (instance names, default and symmetric " \

@@ -17,10 +17,18 @@ distance: an edit distance deletes a node by promoting its children for free and
 keeps ancestors in order, which no connector operation does. It is solved exactly
 as a small integer program (HiGHS, through :func:`scipy.optimize.milp`), a few
 milliseconds for robots of tens of modules.
+
+Among plans of equal cost the program prefers, in this order, the plan that takes the
+fewest modules from the inventory (a technician uses the modules at hand first), the
+one with the fewest operations, and the one whose modules keep their names (weights
+far below any cost, so the cost stays the minimum). With an ``inventory`` (how many
+modules of each type are there besides A's; ``{}``: only A's own) the plan takes no
+more than that.
 """
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass
 
 import numpy as np
@@ -32,9 +40,11 @@ from acdm.errors import ModelError
 from acdm.reconfig.assembly import Assembly, Join, Module
 from acdm.reconfig.costs import Costs
 
-__all__ = ["Matching", "join_cost", "match", "surface_class"]
+__all__ = ["Matching", "inventory_needs", "join_cost", "match", "stock_key", "surface_class"]
 
-_TIE = 1e-7  # prefers, among equal plans, modules that keep their names
+# tie-breaks among equal plans (module docstring), as fractions of the smallest
+# positive cost: fewer inventory modules, then fewer operations, then kept names
+_TIE_INVENTORY, _TIE_OPERATIONS, _TIE_NAMES = 1e-4, 1e-6, 1e-8
 
 
 @dataclass(frozen=True)
@@ -91,13 +101,50 @@ def _swap(ma: Module, mb: Module, costs: Costs) -> float:
     return 0.0 if ma.identity == mb.identity else costs.swap
 
 
-def match(a: Assembly, b: Assembly, costs: Costs) -> Matching:
-    """The cheapest way to keep parts of ``a`` in ``b`` (module docstring)."""
+def stock_key(m: Module) -> str:
+    """The name of ``m``'s stock in an inventory: its type, or its kind letter (a module
+    without a type)."""
+    return m.type or m.kind.value
+
+
+def inventory_needs(a: Assembly, b: Assembly) -> dict[str, int]:
+    """The fewest modules of each stock that B needs besides A's own."""
+    need: dict[str, int] = {}
+    for m in b.modules:
+        need[stock_key(m)] = need.get(stock_key(m), 0) + 1
+    for m in a.modules:
+        if stock_key(m) in need:
+            need[stock_key(m)] -= 1
+    return {k: n for k, n in need.items() if n > 0}
+
+
+def _check_inventory(a: Assembly, b: Assembly, inventory: Mapping[str, int]) -> None:
+    for key, n in inventory_needs(a, b).items():
+        have = int(inventory.get(key, 0))
+        if have < n:
+            raise ModelError(
+                f"robot B needs {n} more module(s) of {key} than robot A has, and the "
+                f"inventory has {have}; add {key}: {n} to the inventory (or drop the "
+                "inventory to take modules from an unlimited stock)")
+
+
+def match(a: Assembly, b: Assembly, costs: Costs, inventory: Mapping[str, int] | None = None
+          ) -> Matching:
+    """The cheapest way to keep parts of ``a`` in ``b`` (module docstring).
+
+    Raises:
+        ModelError: ``inventory`` lacks modules B needs.
+    """
+    if inventory is not None:
+        _check_inventory(a, b, inventory)
     na, nb = len(a.modules), len(b.modules)
     ia = {m.name: k for k, m in enumerate(a.modules)}
     ib = {m.name: k for k, m in enumerate(b.modules)}
     nx = na * nb
-    weights = [_swap(ma, mb, costs) - (_TIE if ma.name == mb.name else 0.0)
+    positive = [v for v in (costs.detach, costs.attach, costs.turn, costs.swap) if v > 0]
+    scale = min(positive, default=1.0) / (na + nb + 1)
+    weights = [_swap(ma, mb, costs) + (scale * _TIE_OPERATIONS if _swap(ma, mb, costs) else 0)
+               - (scale * _TIE_NAMES if ma.name == mb.name else 0.0)
                for ma in a.modules for mb in b.modules]
     pairs: list[tuple[int, int, float]] = []  # (join of A, join of B, keep cost)
     for s, ja in enumerate(a.joins):
@@ -105,9 +152,25 @@ def match(a: Assembly, b: Assembly, costs: Costs) -> Matching:
             c = join_cost(ja, jb, a, b, costs)
             if c is not None:
                 pairs.append((s, t, c))
-    n = nx + len(pairs)
-    objective = np.array(weights + [c - costs.detach - costs.attach for _, _, c in pairs])
+    # one variable per stock: the modules of it taken from the inventory
+    stocks = sorted({stock_key(m) for m in b.modules})
+    n = nx + len(pairs) + len(stocks)
+    objective = np.array(
+        weights + [c - costs.detach - costs.attach
+                   + scale * _TIE_OPERATIONS * ((1 if c > 0 else 0) - 2) for _, _, c in pairs]
+        + [scale * _TIE_INVENTORY] * len(stocks))
     rows: list[tuple[dict[int, float], float, float]] = []
+    # taken ≥ |B of the stock| − |A of the stock| + |A of the stock played by another|
+    count_a = {k: sum(1 for m in a.modules if stock_key(m) == k) for k in stocks}
+    count_b = {k: sum(1 for m in b.modules if stock_key(m) == k) for k in stocks}
+    for s_k, key in enumerate(stocks):
+        coefs = {nx + len(pairs) + s_k: -1.0}
+        for i, ma in enumerate(a.modules):
+            if stock_key(ma) == key:
+                for j, mb in enumerate(b.modules):
+                    if stock_key(mb) != key:
+                        coefs[i * nb + j] = 1.0
+        rows.append((coefs, -np.inf, float(count_a[key] - count_b[key])))
     for i in range(na):
         rows.append(({i * nb + j: 1.0 for j in range(nb)}, -np.inf, 1.0))
     for j in range(nb):
@@ -122,7 +185,11 @@ def match(a: Assembly, b: Assembly, costs: Costs) -> Matching:
     for r, (coefs, _, _) in enumerate(rows):
         for col, v in coefs.items():
             A[r, col] = v
-    res = milp(objective, integrality=np.ones(n), bounds=Bounds(0, 1),
+    upper = np.ones(n)
+    for s_k, key in enumerate(stocks):
+        upper[nx + len(pairs) + s_k] = count_b[key] if inventory is None else min(
+            count_b[key], int(inventory.get(key, 0)))
+    res = milp(objective, integrality=np.ones(n), bounds=Bounds(0, upper),
                constraints=LinearConstraint(A.tocsr(), [lo for _, lo, _ in rows],
                                             [hi for _, _, hi in rows]),
                options={"mip_rel_gap": 0.0, "presolve": True})

@@ -29,6 +29,7 @@ from acdm.reconfig.check import is_robot
 from acdm.reconfig.costs import Costs
 from acdm.reconfig.matching import Matching, surface_class
 from acdm.reconfig.rebuild import term_name
+from acdm.reconfig.safety import RestCheck, bench_pieces, mount, overfull, rest_check
 
 __all__ = ["Operation", "Step", "order_operations"]
 
@@ -63,10 +64,23 @@ class Operation:
 
 @dataclass(frozen=True)
 class Step:
-    """Operations done together, and the robot after them (checked)."""
+    """Operations done together, and the state after them (checked:
+    :mod:`acdm.reconfig.safety`).
+
+    Attributes:
+        operations: One operation, or several done while the technician holds a part
+            (a loop opened, a module taken off its mount while another moves there).
+        robot: What stands on the base after the step, or ``None`` when nothing does.
+        bench: The pieces of two or more modules set aside: their modules and their
+            description standing on their first module (``None``: not writable).
+        rest: The self-collision check at rest (:data:`acdm.reconfig.safety.REST`) of
+            the robot and of each bench piece.
+    """
 
     operations: tuple[Operation, ...]
-    robot: RobotDescription
+    robot: RobotDescription | None
+    bench: tuple[tuple[tuple[str, ...], RobotDescription | None], ...] = ()
+    rest: tuple[RestCheck, ...] = ()
 
 
 def _place(at: int | Pose | None, style: str, onto: int | Pose | None, parent: str | None
@@ -142,8 +156,10 @@ def _merged(a: Catalog | None, b: Catalog | None) -> Catalog | None:
 
 
 class _Planner:
-    def __init__(self, a: Assembly, b: Assembly, m: Matching, costs: Costs) -> None:
+    def __init__(self, a: Assembly, b: Assembly, m: Matching, costs: Costs, *,
+                 collisions: bool = True) -> None:
         self.a, self.b, self.m, self.costs = a, b, m, costs
+        self.collisions = collisions
         self.state = _State(a, b)
         self.names: dict[str, str] = {}      # B name -> working name
         self.sources: dict[str, str] = {}    # working name -> inventory / leftovers
@@ -164,9 +180,7 @@ class _Planner:
         for mb in b.modules:
             if mb.name in self.names:
                 continue
-            swapped = any(q == mb.name for _, q in self.m.modules)
-            reuse = None if swapped else next(
-                (s for s in spare if s.identity == mb.identity), None)
+            reuse = next((s for s in spare if s.identity == mb.identity), None)
             if reuse is not None:
                 spare.remove(reuse)
                 self.names[mb.name] = reuse.name
@@ -229,10 +243,11 @@ class _Planner:
         if old in s.tool:
             s.tool[new_name] = s.tool.pop(old)
         parent = next((j.parent for j in s.joins if j.child == new_name), None)
+        source = self.sources.get(new_name, "inventory")
         text = (f"swap {s.a.module(old).describe()} for {mb.type or mb.kind.value} "
-                f"(now {new_name}, from the inventory)")
+                f"(now {new_name}, from the {source})")
         return Operation("swap", new_name, parent, self.costs.swap, text, on, old=old,
-                         source="inventory")
+                         source=source)
 
     def attach(self, jb: Join) -> Operation:
         s = self.state
@@ -268,18 +283,35 @@ class _Planner:
     def operations(self) -> list[tuple[str, tuple[Hashable, ...]]]:
         kept_a = {ja for ja, _, _ in self.m.kept}
         kept_b = {jb for _, jb, _ in self.m.kept}
-        # a module leaves the base only once another stands there: the robot stays whole
+        # a mount holds one module at a time: what leaves a mount (the base included)
+        # leaves before anything arrives there
         gone = [j for j in self.a.joins if j not in kept_a]
         new = [j for j in self.b.joins if j not in kept_b]
         ops: list[tuple[str, tuple[Hashable, ...]]] = []
         ops += [("detach", (j,)) for j in gone if j.parent is not None]
-        ops += [("turn", (ja, jb)) for ja, jb, turned in self.m.kept if turned]
+        ops += [("turn", (ja, jb)) for ja, jb in self._turn_order()]
+        # (a spare module swapped in elsewhere leaves the base first)
+        ops += [("detach", (j,)) for j in gone if j.parent is None]
         ops += [("swap", (pa, self.b.module(pb))) for pa, pb in self.m.modules
                 if self.a.module(pa).identity != self.b.module(pb).identity]
         ops += [("attach", (j,)) for j in new if j.parent is None]
-        ops += [("detach", (j,)) for j in gone if j.parent is None]
         ops += [("attach", (j,)) for j in new if j.parent is not None]
         return ops
+
+    def _turn_order(self) -> list[tuple[Join, Join]]:
+        """The turns, each after the turn that frees its new mount (a cycle of turns
+        that trade mounts is done in one step, the first module held)."""
+        turns = [(ja, jb) for ja, jb, turned in self.m.kept if turned]
+        out: list[tuple[Join, Join]] = []
+        pending = list(turns)
+        while pending:
+            occupied = {mount(ja) for ja, _ in pending}
+            ready = [t for t in pending if (t[0].parent, mount(t[1])[1]) not in occupied
+                     or mount(t[0]) == (t[0].parent, mount(t[1])[1])]
+            pick = ready[0] if ready else pending[0]
+            out.append(pick)
+            pending.remove(pick)
+        return out
 
     def _free_turns(self, final: bool) -> None:
         """Kept joins on surfaces of one symmetry class: re-seated at no cost (the joint
@@ -296,7 +328,10 @@ class _Planner:
                 both = surface_class(self.a, self.a.module(ja.parent), ja.at) & \
                     surface_class(self.b, self.b.module(jb.parent), jb.at)
                 code = jb.at if jb.at in both else min(both)
-            s.joins[s.joins.index(cur)] = replace(cur, at=code)
+            moved = replace(cur, at=code)
+            if not final and any(mount(j) == mount(moved) for j in s.joins if j != cur):
+                continue  # that surface is taken: the last step re-seats it
+            s.joins[s.joins.index(cur)] = moved
 
     def run(self) -> list[Step]:
         steps: list[Step] = []
@@ -327,14 +362,38 @@ class _Planner:
             if last:
                 self.state.tool = {self.names[n]: c for n, c in self.b.tool}
                 self._free_turns(final=True)
-            robot = is_robot(self.state.robot(f"{self.b.name}-step-{len(steps) + 1}", last))
-            if robot is not None:
-                steps.append(Step(tuple(held), robot))
+            step = self._step(tuple(held), f"{self.b.name}-step-{len(steps) + 1}", last)
+            if step is not None:
+                steps.append(step)
                 held = []
         if held:
             raise ModelError("the plan ends with a robot that is not valid; this is a bug "
                              f"(last operations: {'; '.join(o.text for o in held)})")
         return steps
+
+    def _step(self, ops: tuple[Operation, ...], name: str, final: bool) -> Step | None:
+        """The step after ``ops`` when the state is physically valid
+        (:mod:`acdm.reconfig.safety`), else ``None`` (the next operation joins it)."""
+        s = self.state
+        if overfull(s.joins):
+            return None
+        assembly = s.robot(name, final)
+        robot = None
+        if assembly.modules:
+            robot = is_robot(assembly)
+            if robot is None:
+                return None
+        on = s.on_robot()
+        bench = bench_pieces(s.modules, s.joins, on, assembly)
+        rest: list[RestCheck] = []
+        if self.collisions:
+            if robot is not None:
+                rest.append(rest_check(robot))
+            for names, piece in bench:
+                where = "bench: " + " · ".join(names)
+                rest.append(rest_check(piece, where) if piece is not None else RestCheck(
+                    where, False, reason="a piece the algebra cannot write"))
+        return Step(ops, robot, tuple(bench), tuple(rest))
 
     def _current(self, j: Join) -> Join:
         ends = tuple(None if n is None else self.renamed.get(n, n) for n in (j.parent, j.child))
@@ -344,9 +403,9 @@ class _Planner:
         raise ModelError(f"join {j.parent} → {j.child} is not in the assembly")  # pragma: no cover
 
 
-def order_operations(a: Assembly, b: Assembly, m: Matching, costs: Costs
-                     ) -> tuple[list[Step], dict[str, str]]:
+def order_operations(a: Assembly, b: Assembly, m: Matching, costs: Costs, *,
+                     collisions: bool = True) -> tuple[list[Step], dict[str, str]]:
     """The steps that turn ``a`` into ``b`` (module docstring) and the working name of
-    each module of ``b``."""
-    planner = _Planner(a, b, m, costs)
+    each module of ``b`` (``collisions``: check each state at rest)."""
+    planner = _Planner(a, b, m, costs, collisions=collisions)
     return planner.run(), planner.names

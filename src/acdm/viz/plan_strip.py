@@ -23,7 +23,9 @@ if TYPE_CHECKING:
 __all__ = ["save_plan_strip"]
 
 
-def _scene(description: RobotDescription) -> RobotScene | None:
+def _scene(description: RobotDescription | None) -> RobotScene | None:
+    if description is None:  # nothing on the base
+        return None
     try:
         return robot_scene(Robot(description))
     except AcdmError:  # a closed chain (or a model the picture cannot draw)
@@ -39,7 +41,8 @@ def save_plan_strip(plan: Reconfiguration, path: str | Path, *, columns: int = 4
     target = Path(path)
     if target.suffix.lower() not in (".png", ".svg"):
         raise ModelError(f"picture file {str(target)!r} must end in .png or .svg")
-    panels: list[tuple[str, RobotDescription]] = [("before: " + plan.source.name, plan.source)]
+    panels: list[tuple[str, RobotDescription | None]] = [
+        ("before: " + plan.source.name, plan.source)]
     for k, step in enumerate(plan.steps, start=1):
         what = "; ".join(op.text for op in step.operations)
         panels.append((f"{k}. {what}", step.robot))
@@ -59,12 +62,13 @@ def save_plan_strip(plan: Reconfiguration, path: str | Path, *, columns: int = 4
         ax = fig.add_subplot(rows, cols, i + 1, projection="3d")
         if scene is None:
             ax.set_axis_off()
-            ax.text2D(0.5, 0.5, "closed chain\n(not drawn)", ha="center", va="center",
+            ax.text2D(0.5, 0.5, "nothing on the base" if d is None else
+                      "closed chain\n(not drawn)", ha="center", va="center",
                       transform=ax.transAxes)
         else:
             draw_scene(ax, scene, frames=False, labels=True, unit=unit, bounds=bounds)
-        ax.set_title("\n".join(textwrap.wrap(title, 38)[:4]) + f"\n{d.expression}",
-                     fontsize=7)
+        ax.set_title("\n".join(textwrap.wrap(title, 38)[:4])
+                     + ("" if d is None else f"\n{d.expression}"), fontsize=7)
     counts = ", ".join(f"{n} {k}" for k, n in plan.counts().items() if n) or "no operation"
     fig.suptitle(f"{plan.source.name} → {plan.target.name}: {counts}, cost {plan.cost:g}",
                  fontsize=10)
