@@ -35,7 +35,7 @@ def test_paper_robot_to_the_spherical_wrist() -> None:
     plan = acdm.reconfiguration(PAPER, WRIST)
     assert plan.cost == 8.0 and not plan.same_mechanism
     assert plan.counts() == {"detach": 1, "turn": 5, "swap": 0, "attach": 2}
-    assert str(plan.steps[-1].robot.expression) == "R¹₂ · R²₄ · L⁷₂ · R³₄ · (R⁴₂ × R⁵₃ × R⁶₁)"
+    assert str(plan.steps[-1].robot.expression) == "R¹₂ · R²₄ · L⁷₂ · R³₄ · (R⁴₂ × R⁵₃ × R⁶)"
     assert mechanism_signature(plan.steps[-1].robot) == mechanism_signature(plan.target)
     loaded_back(plan)
     back = acdm.reconfiguration(WRIST, PAPER)

@@ -21,15 +21,16 @@ from __future__ import annotations
 from collections.abc import Hashable
 from dataclasses import dataclass, replace
 
-from acdm.catalog.types import Catalog, Pose
+from acdm.catalog.types import Catalog
 from acdm.description import RobotDescription
 from acdm.errors import ModelError
-from acdm.reconfig.assembly import CROSS, LOOP, SERIAL, Assembly, Join, Module
+from acdm.reconfig.assembly import LOOP, Assembly, Join, Module
 from acdm.reconfig.check import is_robot
 from acdm.reconfig.costs import Costs
 from acdm.reconfig.matching import Matching, surface_class
 from acdm.reconfig.rebuild import term_name
 from acdm.reconfig.safety import RestCheck, bench_pieces, mount, overfull, rest_check
+from acdm.reconfig.words import place, turn_text
 
 __all__ = ["Operation", "Step", "order_operations"]
 
@@ -81,26 +82,6 @@ class Step:
     robot: RobotDescription | None
     bench: tuple[tuple[tuple[str, ...], RobotDescription | None], ...] = ()
     rest: tuple[RestCheck, ...] = ()
-
-
-def _place(at: int | Pose | None, style: str, onto: int | Pose | None, parent: str | None
-           ) -> str:
-    where = ("the base" if parent is None else parent) if at is None else (
-        f"surface {at} of {parent or 'the base'}" if isinstance(at, int)
-        else f"the anchor {_pose(at)} on {parent or 'the base'}")
-    how = {SERIAL: "", CROSS: " (× : axes through one point)", LOOP: " (platform"}[style]
-    if style == LOOP:
-        how += "" if onto is None else (f" surface {onto}" if isinstance(onto, int)
-                                        else f" anchor {_pose(onto)}")
-        how += ")"
-    return where + how
-
-
-def _pose(p: Pose) -> str:
-    xyz = ", ".join(f"{float(v):g}" for v in p.xyz)
-    if all(float(v) == 0 for v in p.rpy):
-        return f"({xyz})"
-    return f"({xyz}; rpy " + ", ".join(f"{float(v):.4g}" for v in p.rpy) + ")"
 
 
 class _State:
@@ -205,7 +186,7 @@ class _Planner:
         piece = tuple(n for n in s.modules if n in robot and n not in after) if on \
             else s.piece(j.child)
         what = " · ".join(piece) if len(piece) > 1 else j.child
-        where = _place(j.at, j.style, j.onto, j.parent)
+        where = place(j.at, j.style, j.onto, j.parent)
         if on and not piece:
             text = f"open the loop: undo the connector of {j.child} on {where} (hold it)"
         else:
@@ -220,13 +201,9 @@ class _Planner:
         child = s.modules[ja.child]
         dh = self.b.module(jb.child).dh
         on = ja.child in s.on_robot()
-        old = _place(ja.at, ja.style, ja.onto, ja.parent)
-        now = _place(jb.at, jb.style, jb.onto, ja.parent)
+        text = turn_text(ja, jb, child.dh, dh, self.a.units.length)
         if child.dh != dh:
             s.modules[ja.child] = replace(child, dh=dh)
-            old += " (by its D-H parameters)" if child.dh is not None else ""
-            now += " (by its D-H parameters)" if dh is not None else ""
-        text = f"turn {ja.child} from {old} to {now}"
         return Operation("turn", ja.child, ja.parent, self.costs.turn,
                          text if on else f"on the bench, {text}", on)
 
@@ -270,11 +247,11 @@ class _Planner:
         if closing:
             return Operation("attach", child, parent, self.costs.attach,
                              f"close the loop: join {child} to "
-                             f"{_place(jb.at, jb.style, jb.onto, parent)}", True, ())
+                             f"{place(jb.at, jb.style, jb.onto, parent)}", True, ())
         what = " · ".join(piece) if len(piece) > 1 else child
         label = f"{what} ({mb.type or mb.kind.value}, from the {source})" if source != "bench" \
             else f"{what} (set aside)"
-        text = f"attach {label} to {_place(jb.at, jb.style, jb.onto, parent)}"
+        text = f"attach {label} to {place(jb.at, jb.style, jb.onto, parent)}"
         return Operation("attach", child, parent, self.costs.attach, text,
                          parent is None or parent in s.on_robot(), piece, source=source)
 

@@ -10,7 +10,7 @@ chain hanging from the platform, a module carrying a ``×`` group and a branch).
 >>> d = acdm.load("examples/torso-two-arms.yaml").description
 >>> r = describe_assembly(assembly_of(d))
 >>> str(r.expression), r.attachments
-('R¹₁ · L⁸₃ · (R²₂ · R³₂ · R⁴₁ + R⁵₂ · R⁶₂ · R⁷₁)', (('R5', 5),))
+('R¹ · L⁸₃ · (R²₂ · R³₂ · R⁴ + R⁵₂ · R⁶₂ · R⁷)', (('R5', 5),))
 """
 
 from __future__ import annotations
@@ -53,8 +53,16 @@ class _Writer:
         return Counter(j.at for j in kids).most_common(1)[0][0]  # type: ignore[return-value]
 
     def term(self, name: str) -> Term:
+        """The term of ``name``; its surface code only where it means something (not the
+        type's default surface, which the expression gives when the code is left out)."""
         kind, position = term_name(name)
-        return Term(kind, position, self.surface(name))
+        code = self.surface(name)
+        m = self.a.module(name)
+        catalog = self.a.catalog or builtin_catalog()
+        if code is not None and m.dh is None and m.type is not None \
+                and m.type in catalog.names and catalog[m.type].default_surface == code:
+            code = None
+        return Term(kind, position, code)
 
     def group(self, name: str) -> tuple[Expr, str]:
         """The module (and any ``×`` group it starts); the name of the group's last."""
