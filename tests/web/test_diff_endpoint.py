@@ -25,7 +25,7 @@ def test_diff_gives_the_plan_of_the_library(client: TestClient) -> None:
     assert data["cost"] == plan.cost == 8.0
     assert data["operations"] == plan.counts()
     assert [s["robot"] for s in data["steps"]] == [str(s.robot.expression) for s in plan.steps]
-    assert data["steps"][-1]["robot"] == "R¹₂ · R²₄ · L⁷₂ · R³₄ · (R⁴₂ × R⁵₃ × R⁶₁)"
+    assert data["steps"][-1]["robot"] == "R¹₂ · R²₄ · L⁷₂ · R³₄ · (R⁴₂ × R⁵₃ × R⁶)"
 
 
 def test_diff_takes_costs_and_reports_bad_ones(client: TestClient) -> None:
