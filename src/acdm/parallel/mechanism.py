@@ -290,7 +290,7 @@ class ClosedChain:
 
     def ikine(self, T: ArrayLike, *, frame: str = "tool", end_effector: str | None = None,
               q0: ArrayLike | None = None, mask: ArrayLike | None = None, tol: float = 1e-9,
-              restarts: int = 8, seed: int = 0) -> ParallelIKResult:
+              restarts: int = 8, seed: int = 0, mode: str = "start") -> ParallelIKResult:
         """Inverse kinematics: a pose → actuated and passive joints (per leg).
 
         Args:
@@ -307,20 +307,26 @@ class ClosedChain:
             tol: Tolerance (length unit and rad).
             restarts: Random restarts per leg (or of the coupled solve).
             seed: Seed of the random restarts.
+            mode: ``"start"`` (default): the solution is in the assembly mode of ``q0``
+                (else of the reference assembly), confirmed by the forward kinematics
+                of the returned actuated values followed from there
+                (:mod:`acdm.parallel.mode_track`); ``"any"``: any mode.
 
         Returns:
             A :class:`~acdm.parallel.results.ParallelIKResult`; ``success`` False with the
-            reason (e.g. which leg cannot reach, or a joint limit) when the pose is out
-            of reach.
+            reason (e.g. which leg cannot reach, a joint limit, only another assembly
+            mode) when the pose is out of reach.
         """
         from acdm.parallel.solve_ik import ikine
 
         if frame not in ("tool", "platform"):
             raise ModelError(f"frame must be 'tool' or 'platform', got {frame!r}")
+        if mode not in ("start", "any"):
+            raise ModelError(f"mode must be 'start' or 'any', got {mode!r}")
         target = _pose(T, "T")
         start = self.reference.q if q0 is None else _vector(q0, self.model.n_joints, "q0")
         return ikine(self.model, self.closed_forms, target, frame, end_effector, start, mask,
-                     tol, restarts, np.random.default_rng(seed), self.limits)
+                     tol, restarts, np.random.default_rng(seed), self.limits, mode)
 
     def fkine_all(self, q: ArrayLike) -> Array:
         """Base frame and the output frame of every instance, ``(n + 1, 4, 4)``, for an

@@ -9,12 +9,23 @@
   every free joint and every platform pose together (:mod:`acdm.parallel.hybrid`), from
   ``q0`` then random restarts, until a solution within the joint limits is found.
 
+Every success of the coupled solve is confirmed in the assembly mode of the start
+(``q0``, else the reference assembly; :mod:`acdm.parallel.mode_track`): the forward
+kinematics of the returned actuated values, followed from the start, must put the
+platforms where the solution has them. A solution in another mode is replaced by one
+found by following the target from the start's tool pose in small steps (each solved
+from the one before, so the start's mode is kept); when that fails too the answer is
+``success=False`` saying so. ``mode="any"`` accepts any mode. (A target that fixes
+every platform pose leaves no mode to choose: the per-leg IK is exact.)
+
 The serial joints that carry a closed sum (an arm before it, the joints between two
 stages) are not solved for: they stay at ``q0`` and place the sum's carrier. Serial
 joints on the tool's chain after the platforms are solved for.
 """
 
 from __future__ import annotations
+
+from dataclasses import replace
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -24,9 +35,11 @@ from acdm.ik.newton import levenberg_marquardt
 from acdm.kinematics.chain import Chain
 from acdm.kinematics.compiled import CompiledChain
 from acdm.parallel.constraints import LoopState, loop_equations
+from acdm.parallel.geometry import pose_error
 from acdm.parallel.hybrid import ToolProblem
 from acdm.parallel.ik import LegSolution, PrismaticLeg, platform_ik
 from acdm.parallel.limits import Limits
+from acdm.parallel.mode_track import STEPS, same_mode, track_fk
 from acdm.parallel.model import ClosedChainModel
 from acdm.parallel.results import ParallelIKResult
 
@@ -48,7 +61,16 @@ def _mask(mask: ArrayLike | None) -> Array:
 
 
 def carrying_joints(m: ClosedChainModel) -> tuple[int, ...]:
-    """The serial joints that carry a closed sum (on the path to some leg's carrier)."""
+    """Every success of the coupled solve is confirmed in the assembly mode of the start
+(``q0``, else the reference assembly; :mod:`acdm.parallel.mode_track`): the forward
+kinematics of the returned actuated values, followed from the start, must put the
+platforms where the solution has them. A solution in another mode is replaced by one
+found by following the target from the start's tool pose in small steps (each solved
+from the one before, so the start's mode is kept); when that fails too the answer is
+``success=False`` saying so. ``mode="any"`` accepts any mode. (A target that fixes
+every platform pose leaves no mode to choose: the per-leg IK is exact.)
+
+The serial joints that carry a closed sum (on the path to some leg's carrier)."""
     out: set[int] = set()
     for arc in m.arcs:
         n = arc.carrier_chain().dof
@@ -122,12 +144,78 @@ def _coupled(m: ClosedChainModel, target: Array, root: int, chain: Chain,
                    out.converged)
 
 
+def _in_mode(m: ClosedChainModel, q0: Array, r: ParallelIKResult) -> bool:
+    a = track_fk(m, q0, m.platform_poses(q0), r.q_actuated)
+    X = np.array([r.platforms[n] for n in m.platforms])
+    return a is not None and same_mode(m, a, X)
+
+
+def _tracked(m: ClosedChainModel, target: Array, root: int, chain: Chain,
+             tail_joints: tuple[int, ...], q0: Array, mask: Array, tol: float,
+             limits: Limits | None) -> ParallelIKResult | None:
+    """The target followed from the start's tool pose in :data:`STEPS` steps, each
+    solved from the one before (so the start's assembly mode is kept); ``None`` when a
+    step does not converge or the end breaks a limit."""
+    from scipy.spatial.transform import Rotation
+
+    held = set(carrying_joints(m))
+    free = tuple(dict.fromkeys([*m.leg_joints, *(j for j in tail_joints if j not in held)]))
+    compiled = CompiledChain.of(chain)
+    X0 = m.platform_poses(q0)
+    T0 = m.root_pose(X0, root) @ compiled.end(q0[list(tail_joints)])
+    step = pose_error(target, T0)
+    state = LoopState(q0.copy(), X0)
+    for s in range(1, STEPS + 1):
+        T = np.eye(4)
+        T[:3, 3] = T0[:3, 3] + step[:3] * (s / STEPS)
+        T[:3, :3] = Rotation.from_rotvec(step[3:] * (s / STEPS)).as_matrix() @ T0[:3, :3]
+        problem = ToolProblem(m, root, compiled, tail_joints, free, target if s == STEPS
+                              else T, mask)
+        out = levenberg_marquardt(problem.evaluate, problem.retract, state, tol=tol)
+        if not out.converged:
+            return None
+        state = LoopState(m.wrap_near(out.state.q, q0, free), out.state.X)
+    if limits is not None:
+        state = LoopState(limits.wrap(state.q, free), state.X)
+        if limits.violations(state.q):
+            return None
+    return _result(m, state.q, state.X, _leg_report(m, state, tol), out.error, "solved", True)
+
+
 def ikine(m: ClosedChainModel, closed: tuple[PrismaticLeg | None, ...], target: Array,
           frame: str, end_effector: str | None, q0: Array, mask: ArrayLike | None, tol: float,
           restarts: int, rng: np.random.Generator,
-          limits: Limits | None = None) -> ParallelIKResult:
+          limits: Limits | None = None, mode: str = "start") -> ParallelIKResult:
     """See :meth:`acdm.parallel.mechanism.ClosedChain.ikine` (arguments already checked;
-    ``closed``: each arc's closed-form data)."""
+    ``closed``: each arc's closed-form data; ``mode``: ``"start"`` or ``"any"``)."""
+    r, coupled = _solve(m, closed, target, frame, end_effector, q0, mask, tol, restarts, rng,
+                        limits)
+    # a target that fixes every platform pose (the per-leg IK) leaves no mode to choose
+    if not r.success or not coupled or mode == "any" or _in_mode(m, q0, r):
+        return r
+    tail_joints: tuple[int, ...] = ()
+    if frame == "platform":
+        root, chain = m.main, Chain(())
+    else:
+        ee = m.end_effector(end_effector)
+        root, chain, tail_joints = ee.root, ee.chain, ee.joints
+    again = _tracked(m, target, root, chain, tail_joints, q0, _mask(mask), tol, limits)
+    if again is not None and _in_mode(m, q0, again):
+        return again
+    tilt = np.degrees(np.linalg.norm(pose_error(r.platform, m.platform_poses(q0)[m.main])[3:]))
+    return replace(r, success=False, reason=(
+        "the target is reached only in another assembly mode than the start's (the platform "
+        f"turned {tilt:.3g}° from the start's; the forward kinematics of these actuated "
+        "values, followed from the start, does not reach the target); pass q0 in the mode "
+        "wanted, or mode='any'"))
+
+
+def _solve(m: ClosedChainModel, closed: tuple[PrismaticLeg | None, ...], target: Array,
+           frame: str, end_effector: str | None, q0: Array, mask: ArrayLike | None,
+           tol: float, restarts: int, rng: np.random.Generator,
+           limits: Limits | None = None) -> tuple[ParallelIKResult, bool]:
+    """The solution, and whether it came from the coupled solve (every joint and
+    platform together) rather than the per-leg IK of a fixed platform pose."""
     weights = _mask(mask)
     tail_joints: tuple[int, ...] = ()
     if frame == "platform":
@@ -140,7 +228,7 @@ def ikine(m: ClosedChainModel, closed: tuple[PrismaticLeg | None, ...], target: 
     single = m.n_platforms == 1 and all(a.simple for a in m.arcs)
     if moving or not np.all(weights > 0) or root != m.main or not single:
         return _coupled(m, target, root, chain, tail_joints, q0, weights, tol, restarts, rng,
-                        limits)
+                        limits), True
     X = m.platform_poses(q0)
     tail = CompiledChain.of(chain).end(q0[list(tail_joints)])
     X[m.main] = target @ np.linalg.inv(tail)
@@ -149,4 +237,4 @@ def ikine(m: ClosedChainModel, closed: tuple[PrismaticLeg | None, ...], target: 
     success = all(s.success for s in legs)
     residual = max((max(s.err_pos, s.err_rot) for s in legs), default=0.0)
     reason = "solved" if success else "; ".join(s.reason for s in legs if not s.success)
-    return _result(m, q, X, legs, residual, reason, success)
+    return _result(m, q, X, legs, residual, reason, success), False

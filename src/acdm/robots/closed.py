@@ -124,11 +124,14 @@ class ParallelRobot(RobotBase):
 
     def ikine(self, T: ArrayLike, *, frame: str = "tool", end_effector: str | None = None,
               q0: ArrayLike | None = None, mask: ArrayLike | None = None, tol: float = 1e-9,
-              restarts: int = 8, seed: int = 0) -> ParallelIKResult:
-        """Inverse kinematics: a pose → actuated and passive joints, per leg (see
+              restarts: int = 8, seed: int = 0, mode: str = "start") -> ParallelIKResult:
+        """Inverse kinematics: a pose → actuated and passive joints, per leg, in the
+        assembly mode of ``q0`` (else of the reference assembly; ``mode="any"``: any),
+        every success confirmed by the forward kinematics of the actuated values (see
         :meth:`acdm.parallel.mechanism.ClosedChain.ikine`)."""
         return self.mechanism.ikine(T, frame=frame, end_effector=end_effector, q0=q0,
-                                    mask=mask, tol=tol, restarts=restarts, seed=seed)
+                                    mask=mask, tol=tol, restarts=restarts, seed=seed,
+                                    mode=mode)
 
     @property
     def dynamics(self) -> ClosedDynamics:
