@@ -45,12 +45,17 @@ class DHParams:
         a: ``a_{i-1}``, robot length unit.
         d: ``d_i``, robot length unit (offset of the variable for a D instance).
         theta: ``theta_i``, rad (offset of the variable for an R instance).
+        flip: The joint moves the other way: about (or along) ``−z_i``, the frame
+            ``i`` and the next rows as written (``dh: {flip: true}``, for tables such as
+            Kinova's Jaco that give a joint's axis pointing down). The same robot as
+            ``alpha + π, θ → −θ, d → −d`` and ``π`` added to the next row's ``alpha``.
     """
 
     alpha: Real
     a: Real
     d: Real
     theta: Real
+    flip: bool = False
 
 
 @dataclass(frozen=True)

@@ -82,6 +82,7 @@ class _DHSpec(_Strict):
     a: Number = 0
     d: Number = 0
     theta: Number = 0
+    flip: bool = False
 
 
 def _z_axis() -> list[Number]:
@@ -226,6 +227,7 @@ class _Reader:
                 a=self.real(spec.dh.a, (*where, "a"), angle=False),
                 d=self.real(spec.dh.d, (*where, "d"), angle=False),
                 theta=self.real(spec.dh.theta, (*where, "theta"), angle=True),
+                flip=spec.dh.flip,
             )
         kind = Kind(spec.kind) if spec.kind is not None else None
         return Binding(type=spec.type, kind=kind, dh=dh)

@@ -156,6 +156,8 @@ def robot_mapping(description: RobotDescription, catalogs: Sequence[str] = ()) -
         if inst.dh is not None:
             binding["dh"] = {"alpha": exact_value(inst.dh.alpha), "a": exact_value(inst.dh.a),
                              "d": exact_value(inst.dh.d), "theta": exact_value(inst.dh.theta)}
+            if inst.dh.flip:
+                binding["dh"]["flip"] = True
         if inst.range is not None:
             binding["range"] = _vec(inst.range)
         if inst.cone is not None:

@@ -57,8 +57,10 @@ def standard_bindings(expression: Expr, bindings: Mapping[str, Binding], tool: P
     modified, flange = standard_to_modified(rows)
     out = dict(bindings)
     for name, row in zip(names, modified, strict=True):
+        old = bindings[name].dh
         out[name] = replace(bindings[name], dh=DHParams(alpha=row.alpha, a=row.a, d=row.d,
-                                                        theta=row.theta))
+                                                        theta=row.theta,
+                                                        flip=old is not None and old.flip))
     return out, _then(flange, tool)
 
 

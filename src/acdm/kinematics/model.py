@@ -185,6 +185,10 @@ class _Builder:
         if inst.dh is not None:
             dh = inst.dh
             joint = {Kind.R: "R", Kind.D: "D"}.get(inst.kind)
+            if dh.flip and joint is not None:  # the joint about (along) −z, after the row
+                down = (Real(0), Real(0), Real(-1))
+                move: Step = Revolute(axis=down) if joint == "R" else Prismatic(axis=down)
+                return [MDH(dh.alpha, dh.a, dh.theta, dh.d, joint=None), move]
             return [MDH(dh.alpha, dh.a, dh.theta, dh.d, joint=joint)]  # type: ignore[arg-type]
         mt = self.module_type(inst)
         assert mt is not None
