@@ -105,7 +105,10 @@ def test_example_user_catalog() -> None:
     ("    kind: R\n", "", "modules.Type4", 3, "'kind' is missing"),
     ("    mass: 18.0\n", "    mas: 18.0\n", "modules.Type4.mas", 17,
      "unknown key 'mas'; did you mean 'mass'?"),
-    ("    mass: 18.0\n", "", "modules.Type4.mass", 3, "required key is missing"),
+    # the mass may be left out (kinematics only, tests/catalog/test_kinematics_only.py);
+    # the geometry may not
+    ("    envelope: [180, 180, 360]\n", "", "modules.Type4.envelope", 3,
+     "required key is missing"),
     ("max_speed: 30 rpm", "max_speed: 30 m/s", "modules.Type4.joint.max_speed", 14,
      "linear speed"),
     ("max_speed: 30 rpm", "max_speed: 0 rpm", "modules.Type4.joint.max_speed", 14,

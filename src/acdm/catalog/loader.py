@@ -73,13 +73,15 @@ def _joint(spec: _Spec, doc: Document, key_path: tuple[str | int, ...], unit: st
         return None
     j = spec.joint
     axis = _unit_axis(j.axis, doc, (*key_path, "joint", "axis"))
-    lower, upper = j.range
     if isinstance(spec, RotaryModuleSpec):
         rj = spec.joint
+        lower, upper = rj.range
         return Joint(axis, j.point, lower, upper, rj.max_speed, rj.rated_torque, rj.peak_torque)
     lj = spec.joint
-    return Joint(axis, j.point, lower, upper, lj.max_speed.per_second(unit), lj.rated_force,
-                 lj.peak_force)
+    lower, upper = lj.range if lj.range is not None else (Real(0), spec.envelope[2])
+    return Joint(axis, j.point, lower, upper,
+                 None if lj.max_speed is None else lj.max_speed.per_second(unit),
+                 lj.rated_force, lj.peak_force)
 
 
 def _degrees(angle: Real) -> float:
@@ -132,16 +134,17 @@ def _module_type(name: str, spec: _Spec, unit: str, doc: Document, folder: Path)
     surfaces: dict[int, Pose] = dict(box_layout(spec.envelope)) if spec.layout == "box" else {}
     surfaces.update({code: pose.to_pose() for code, pose in (spec.surfaces or {}).items()})
     envelope = (float(spec.envelope[0]), float(spec.envelope[1]), float(spec.envelope[2]))
-    mass = MassProperties.uniform_box(spec.mass, envelope, unit)
+    known = spec.mass is not None  # a kinematics-only type: mass unknown (0 kg, flagged)
+    mass = MassProperties.uniform_box(spec.mass or 0.0, envelope, unit)
     if spec.com is not None or spec.inertia is not None:
         com = mass.com if spec.com is None else (
             float(spec.com[0]), float(spec.com[1]), float(spec.com[2]))
-        mass = MassProperties(spec.mass, com, spec.inertia or mass.inertia_kgm2)
+        mass = MassProperties(spec.mass or 0.0, com, spec.inertia or mass.inertia_kgm2)
     try:
         return ModuleType(
             name=name, kind=Kind(spec.kind), length_unit=unit, envelope=envelope,
             joint=_joint(spec, doc, key_path, unit), surfaces=tuple(surfaces.items()),
-            default_surface=spec.default_surface, mass=mass,
+            default_surface=spec.default_surface, mass=mass, mass_known=known,
             reduction_ratios=spec.reduction_ratios, voltage_v=spec.voltage,
             interfaces=spec.interfaces,
             repeatability_deg=None if spec.repeatability is None

@@ -20,6 +20,10 @@ A catalog file::
           rated_torque: 900          # R: N·m  (D: rated_force, peak_force in N)
           peak_torque: 2000
         mass: 18.0                   # kg
+        # Kinematics only: kind and geometry (envelope, layout/surfaces) are all a type
+        # needs. Left out: the joint (axis z through the origin), its range ([-pi, pi];
+        # D: [0, the envelope's z size]), speed, torques or forces and the mass are
+        # unknown, and the analyses that need them say so (as for CoBRA modules).
         com: [0, 0, 180]             # optional (length unit); default the geometric centre
         inertia: [ixx, iyy, izz, ixy, ixz, iyz]   # optional, kg·m² about the COM;
                                      # default a uniform solid box of the envelope
@@ -35,6 +39,7 @@ A catalog file::
 
 from __future__ import annotations
 
+from fractions import Fraction
 from typing import Annotated, Literal
 
 import numpy as np
@@ -105,13 +110,17 @@ def _not_below(peak: float, info: ValidationInfo, rated: str) -> float:
     return peak
 
 
-class RotaryJointSpec(_JointSpec):
-    """The joint of an R module: ``range`` in rad, torques in N·m."""
+_HALF_TURN = (Real(pi=Fraction(-1)), Real(pi=Fraction(1)))
 
-    range: AngleRangeField
-    max_speed: RotarySpeedField
-    rated_torque: PositiveFloat
-    peak_torque: PositiveFloat
+
+class RotaryJointSpec(_JointSpec):
+    """The joint of an R module: ``range`` in rad (default ``[-pi, pi]``), torques in
+    N·m; speed and torques unknown (``None``) unless given (kinematics-only types)."""
+
+    range: AngleRangeField = _HALF_TURN
+    max_speed: RotarySpeedField | None = None
+    rated_torque: PositiveFloat | None = None
+    peak_torque: PositiveFloat | None = None
 
     @field_validator("peak_torque")
     @classmethod
@@ -120,12 +129,13 @@ class RotaryJointSpec(_JointSpec):
 
 
 class LinearJointSpec(_JointSpec):
-    """The joint of a D module: ``range`` (stroke) in the length unit, forces in N."""
+    """The joint of a D module: ``range`` (stroke) in the length unit (default ``[0,
+    z size of the envelope]``), forces in N; speed and forces unknown unless given."""
 
-    range: LengthRangeField
-    max_speed: LinearSpeedField
-    rated_force: PositiveFloat
-    peak_force: PositiveFloat
+    range: LengthRangeField | None = None
+    max_speed: LinearSpeedField | None = None
+    rated_force: PositiveFloat | None = None
+    peak_force: PositiveFloat | None = None
 
     @field_validator("peak_force")
     @classmethod
@@ -138,7 +148,7 @@ class _ModuleSpec(StrictModel):
     layout: Literal["box"] | None = None
     surfaces: dict[SurfaceCodeField, PoseSpec] | None = None
     default_surface: SurfaceCodeField = 1
-    mass: PositiveFloat
+    mass: PositiveFloat | None = None
     com: LengthVec3 | None = None
     inertia: tuple[FiniteFloat, FiniteFloat, FiniteFloat, FiniteFloat, FiniteFloat,
                    FiniteFloat] | None = None
@@ -194,14 +204,14 @@ class RotaryModuleSpec(_ModuleSpec):
     """A rotary joint module (kind R)."""
 
     kind: Literal["R"]
-    joint: RotaryJointSpec
+    joint: RotaryJointSpec = RotaryJointSpec()
 
 
 class LinearModuleSpec(_ModuleSpec):
     """A displacement (prismatic) joint module (kind D)."""
 
     kind: Literal["D"]
-    joint: LinearJointSpec
+    joint: LinearJointSpec = LinearJointSpec()
 
 
 class LinkModuleSpec(_ModuleSpec):

@@ -272,6 +272,8 @@ class ModuleType:
             rigid body's (IMPROV's ``L5``). The data is the vendor's and is used as
             given; a robot that uses the type warns with this message
             (:class:`~acdm.errors.ModuleDataWarning`), and is refused when strict.
+        mass_known: Whether :attr:`mass` was given (``False``: a kinematics-only type,
+            :attr:`mass` is 0 kg and dynamics refuse it, saying so).
     """
 
     name: str
@@ -294,6 +296,7 @@ class ModuleType:
     notes: tuple[str, ...] = ()
     defect: str = ""
     ignore_collisions: str = "rigid_via_joint"
+    mass_known: bool = True
     _by_code: dict[int, Pose] = field(init=False, repr=False, compare=False)
     _in_unit: dict[str, ModuleType] = field(init=False, repr=False, compare=False)
 

@@ -254,6 +254,11 @@ def body_model(description: RobotDescription, model: KinematicModel) -> BodyMode
                                           (before, tuple(path_joints))))
                 continue
             mass = mt.mass
+            if not mt.mass_known:
+                raise ModelError(
+                    f"{inst.name}: the mass of type {mt.name} is unknown (a kinematics-only "
+                    "catalog type); give it 'mass:' (kg, and optionally 'com:' and "
+                    "'inertia:') in its catalog for dynamics, torques and payloads")
             if inst.dh is not None:
                 com = (0.0, 0.0, 0.0)
             else:

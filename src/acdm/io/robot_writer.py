@@ -100,26 +100,28 @@ def _module(mt: ModuleType, notes: list[str]) -> dict[str, Any]:
     out["default_surface"] = mt.default_surface
     if mt.joint is not None:
         j = mt.joint
-        if j.max_speed is None or j.rated_effort is None or j.peak_effort is None:
-            raise NotSupportedError(
-                f"module type {mt.name} has unknown joint ratings (speed, rated or peak "
-                "effort), which an acdm catalog file cannot hold")
+        # unknown ratings are left out: the catalog file reads them as unknown
         joint: dict[str, Any] = {"axis": _vec(j.axis), "point": _vec(j.point),
-                                 "range": [exact_value(j.lower), exact_value(j.upper)],
-                                 "max_speed": float(j.max_speed)}
+                                 "range": [exact_value(j.lower), exact_value(j.upper)]}
+        if j.max_speed is not None:
+            joint["max_speed"] = float(j.max_speed)
         word = "torque" if mt.kind is Kind.R else "force"
-        joint[f"rated_{word}"] = float(j.rated_effort)
-        joint[f"peak_{word}"] = float(j.peak_effort)
+        if j.rated_effort is not None:
+            joint[f"rated_{word}"] = float(j.rated_effort)
+        if j.peak_effort is not None:
+            joint[f"peak_{word}"] = float(j.peak_effort)
         out["joint"] = joint
-    out["mass"] = float(mt.mass.mass_kg)
-    out["com"] = [float(v) for v in mt.mass.com]
-    inertia = tuple(float(v) for v in mt.mass.inertia_kgm2)
-    fixed = physical_inertia(inertia)
-    if fixed is not None:
-        notes.append(f"module type {mt.name}: inertia {list(inertia)} is not that of a body; "
-                     f"written to the catalog file as the nearest physical one {list(fixed)}")
-        inertia = fixed
-    out["inertia"] = list(inertia)
+    if mt.mass_known:  # an unknown mass stays unknown (a kinematics-only type)
+        out["mass"] = float(mt.mass.mass_kg)
+        out["com"] = [float(v) for v in mt.mass.com]
+        inertia = tuple(float(v) for v in mt.mass.inertia_kgm2)
+        fixed = physical_inertia(inertia)
+        if fixed is not None:
+            notes.append(f"module type {mt.name}: inertia {list(inertia)} is not that of a "
+                         f"body; written to the catalog file as the nearest physical one "
+                         f"{list(fixed)}")
+            inertia = fixed
+        out["inertia"] = list(inertia)
     if mt.reduction_ratios:
         out["reduction_ratios"] = list(mt.reduction_ratios)
     if mt.voltage_v is not None:
