@@ -36,6 +36,10 @@ def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser],
                    help="write T multiplied out in one matrix (default: a product of "
                    "simplified factors when that is smaller; the size of T in one matrix "
                    "grows geometrically with the number of joints)")
+    p.add_argument("--notation", choices=("paper", "short", "sympy"), default="paper",
+                   help="how sines and cosines of the joint angles are written in the "
+                   "matrices (text, Markdown and LaTeX): paper sθ1 cθ23 (default), short "
+                   "s1 c23, or sympy sin(theta_1)")
     add_progress_option(p)
     p.set_defaults(run=run)
 
@@ -56,7 +60,8 @@ def run(args: argparse.Namespace, out: Output) -> int:
                   "ik_structure": {name: _structure_data(s) for name, s in structures}},
                  lambda: "")
     else:
-        for part in model_report_parts(robot, expanded=args.expanded, progress=progress):
+        for part in model_report_parts(robot, expanded=args.expanded, progress=progress,
+                                       notation=args.notation):
             out.stdout.write(part)
             out.stdout.flush()
         out.stdout.write("\n" + mobility_text.rstrip("\n") + "\n")
@@ -65,8 +70,8 @@ def run(args: argparse.Namespace, out: Output) -> int:
             out.stdout.write(f"{lead}{structure}\n")
     for fmt, target in (("markdown", args.markdown), ("latex", args.latex)):
         if target:
-            Path(target).write_text(model_report(robot, fmt, expanded=args.expanded),
-                                    encoding="utf-8")
+            Path(target).write_text(model_report(robot, fmt, expanded=args.expanded,
+                                                 notation=args.notation), encoding="utf-8")
     return EXIT_OK
 
 

@@ -10,12 +10,20 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 _TRIG = re.compile(r"\b(cos|sin)\(theta_(\d+)\)")
+_TRIG_SUM = re.compile(r"\b(cos|sin)\(((?:theta_\d+ \+ )+theta_\d+)\)")
 _THETA = re.compile(r"\btheta_(\d+)")
 
 
-def symbolic_text(expr: Any) -> str:
-    """A sympy expression as compact text: ``cos(theta_1)`` → ``cθ1``, ``theta_2`` → ``θ2``."""
-    text = _TRIG.sub(lambda m: f"{m.group(1)[0]}θ{m.group(2)}", str(expr))
+def symbolic_text(expr: Any, notation: str = "paper") -> str:
+    """A sympy expression as compact text: ``cos(theta_1)`` → ``cθ1`` (``paper``) or
+    ``c1`` (``short``), ``sin(theta_2 + theta_3)`` → ``sθ23`` or ``s23``, ``theta_2`` →
+    ``θ2``; ``sympy``: as sympy writes it (:data:`acdm.symbolic.latex.NOTATIONS`)."""
+    if notation == "sympy":
+        return str(expr)
+    mark = "θ" if notation == "paper" else ""
+    text = _TRIG_SUM.sub(lambda m: f"{m.group(1)[0]}{mark}"
+                         + "".join(_THETA.findall(m.group(2))), str(expr))
+    text = _TRIG.sub(lambda m: f"{m.group(1)[0]}{mark}{m.group(2)}", text)
     return _THETA.sub(r"θ\1", text)
 
 
@@ -26,10 +34,10 @@ def grid(rows: Sequence[Sequence[str]], indent: str = "  ") -> str:
                      + "]" for r in rows)
 
 
-def symbolic_matrix_text(M: Any, indent: str = "  ") -> str:
-    """A sympy matrix in brackets, entries in compact text."""
-    return grid([[symbolic_text(M[i, j]) for j in range(M.cols)] for i in range(M.rows)],
-                indent)
+def symbolic_matrix_text(M: Any, indent: str = "  ", notation: str = "paper") -> str:
+    """A sympy matrix in brackets, entries in compact text (:func:`symbolic_text`)."""
+    return grid([[symbolic_text(M[i, j], notation) for j in range(M.cols)]
+                 for i in range(M.rows)], indent)
 
 
 def numeric(v: float, digits: int = 6) -> str:

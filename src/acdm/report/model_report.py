@@ -17,11 +17,12 @@ from typing import Any
 import numpy as np
 
 from acdm.algebra.printers import to_ascii, to_latex, to_unicode
+from acdm.errors import ModelError
 from acdm.kinematics.limits import JointLimit
 from acdm.report.formatting import pose_text, symbolic_matrix_text, symbolic_text, table
 from acdm.robot import Robot
 from acdm.symbolic.factored import Factor
-from acdm.symbolic.latex import matrix_latex
+from acdm.symbolic.latex import NOTATIONS, expr_latex, matrix_latex
 from acdm.symbolic.model import SymbolicModel
 
 __all__ = ["model_data", "model_report", "model_report_parts"]
@@ -146,30 +147,33 @@ def model_data(robot: Robot, *, expanded: bool = False) -> dict[str, Any]:
     return data
 
 
-def _entries(name: str, M: Any) -> list[str]:
-    return [f"  {name}[{r + 1},{c + 1}] = {symbolic_text(M[r, c])}"
+def _entries(name: str, M: Any, notation: str = "paper") -> list[str]:
+    return [f"  {name}[{r + 1},{c + 1}] = {symbolic_text(M[r, c], notation)}"
             for r in range(3) for c in range(4)]
 
 
-def _t_text(sym: SymbolicModel, title: str, expanded: bool, progress: bool | None
-            ) -> list[str]:
+def _t_text(sym: SymbolicModel, title: str, expanded: bool, progress: bool | None,
+            notation: str = "paper") -> list[str]:
     factors = _factors(sym, expanded, progress)
     product = f"A_1 ⋯ A_{len(sym.A)}"
     if len(factors) == 1:
-        return ["", f"T = {product}{title}, entry by entry:", *_entries("T", factors[0].matrix)]
+        return ["", f"T = {product}{title}, entry by entry:",
+                *_entries("T", factors[0].matrix, notation)]
     names = " · ".join(f"F_{k}" for k in range(1, len(factors) + 1))
     out = ["", f"T = {product} = {names}{title}: a product of {len(factors)} factors, each "
            "multiplied out and simplified (--expanded writes T in one matrix)"]
     for k, f in enumerate(factors, start=1):
-        out += ["", f"F_{k} = {f.text}, entry by entry:", *_entries(f"F_{k}", f.matrix)]
+        out += ["", f"F_{k} = {f.text}, entry by entry:", *_entries(f"F_{k}", f.matrix, notation)]
     return out
 
 
 def model_report_parts(robot: Robot, *, expanded: bool = False,
-                       progress: bool | None = False) -> Iterator[str]:
+                       progress: bool | None = False, notation: str = "paper"
+                       ) -> Iterator[str]:
     """The text report in pieces, each as soon as it is computed: the configuration,
     modules, D-H table and ``A_i`` first, then ``T`` (the part that takes time, with a
-    progress bar on standard error when ``progress``) and the home pose."""
+    progress bar on standard error when ``progress``) and the home pose; sines and
+    cosines in ``notation`` (:data:`acdm.symbolic.latex.NOTATIONS`)."""
     yield "\n".join([
         f"robot {robot.name}: {robot.dof} DOF, lengths in {robot.units.length}, angles in rad",
         "", "configuration (ACDM):", f"  {to_unicode(robot.expression)}",
@@ -182,20 +186,21 @@ def model_report_parts(robot: Robot, *, expanded: bool = False,
         out = ["", f"modified D-H table{title}:", robot.dh_table(key).to_text()]
         out += ["", f"transforms A_i (θ_i: joint angle with its D-H offset){title}:"]
         for i, (n, A) in enumerate(zip(sym.names, sym.A, strict=True), start=1):
-            out += [f"A_{i} ({n}) =", symbolic_matrix_text(A)]
+            out += [f"A_{i} ({n}) =", symbolic_matrix_text(A, notation=notation)]
         yield "\n".join(out) + "\n"
-        out = _t_text(sym, title, expanded, progress)
+        out = _t_text(sym, title, expanded, progress, notation)
         out += ["", f"home pose (q = 0){title}:",
                 pose_text(robot.fkine(np.zeros(robot.dof), key))]
         yield "\n".join(out) + "\n"
 
 
-def _equations(robot: Robot, ee: int, display: tuple[str, str], expanded: bool) -> list[str]:
+def _equations(robot: Robot, ee: int, display: tuple[str, str], expanded: bool,
+               notation: str = "paper") -> list[str]:
     sym = _symbolic(robot, ee)
     lo, hi = display
     lines = []
     for i, A in enumerate(sym.A, start=1):
-        lines += [lo, f"A_{{{i}}} = {matrix_latex(A)}", hi]
+        lines += [lo, f"A_{{{i}}} = {matrix_latex(A, notation=notation)}", hi]
     product = " ".join(f"A_{{{i}}}" for i in range(1, len(sym.A) + 1))
     factors = _factors(sym, expanded)
     if len(factors) == 1:
@@ -209,17 +214,12 @@ def _equations(robot: Robot, ee: int, display: tuple[str, str], expanded: bool) 
             lines += [lo, f"{name} = {f.latex}", hi]
         for r in range(3):
             for c in range(4):
-                lines += [lo, f"{name}_{{{r + 1}{c + 1}}} = {_latex(f.matrix[r, c])}", hi]
+                entry = expr_latex(f.matrix[r, c], notation)
+                lines += [lo, f"{name}_{{{r + 1}{c + 1}}} = {entry}", hi]
     return lines
 
 
-def _latex(expr: Any) -> str:
-    import sympy
-
-    return str(sympy.latex(expr))
-
-
-def _markdown(robot: Robot, expanded: bool) -> str:
+def _markdown(robot: Robot, expanded: bool, notation: str = "paper") -> str:
     out = [f"# {robot.name}", "",
            f"{robot.dof} DOF; lengths in {robot.units.length}, angles in rad.",
            "", "## Configuration", "", f"$$ {to_latex(robot.expression)} $$", "",
@@ -231,13 +231,13 @@ def _markdown(robot: Robot, expanded: bool) -> str:
         suffix = f" — end effector {name}" if key is not None else ""
         out += ["", f"## Modified D-H table{suffix}", "", robot.dh_table(key).to_markdown(), "",
                 f"## Transforms{suffix}", "", "θ_i is the joint angle with its D-H offset.", ""]
-        out += _equations(robot, ee, ("$$", "$$"), expanded)
+        out += _equations(robot, ee, ("$$", "$$"), expanded, notation)
         out += ["", f"## Home pose (q = 0){suffix}", "", "```",
                 pose_text(robot.fkine(np.zeros(robot.dof), key)), "```"]
     return "\n".join(out) + "\n"
 
 
-def _latex_document(robot: Robot, expanded: bool) -> str:
+def _latex_document(robot: Robot, expanded: bool, notation: str = "paper") -> str:
     out = [r"\documentclass{article}", r"\usepackage{amsmath}",
            r"\usepackage[margin=2cm]{geometry}",
            r"\begin{document}", rf"\section*{{{robot.name}}}",
@@ -248,16 +248,22 @@ def _latex_document(robot: Robot, expanded: bool) -> str:
         suffix = f" (end effector {name})" if key is not None else ""
         out += [rf"\subsection*{{Modified D-H table{suffix}}}", robot.dh_table(key).to_latex(),
                 rf"\subsection*{{Transforms{suffix}}}"]
-        out += _equations(robot, ee, (r"\begin{equation}", r"\end{equation}"), expanded)
+        out += _equations(robot, ee, (r"\begin{equation}", r"\end{equation}"), expanded,
+                          notation)
     out.append(r"\end{document}")
     return "\n".join(out) + "\n"
 
 
-def model_report(robot: Robot, fmt: str = "text", *, expanded: bool = False) -> str:
+def model_report(robot: Robot, fmt: str = "text", *, expanded: bool = False,
+                 notation: str = "paper") -> str:
     """The model report as ``"text"``, ``"markdown"`` or ``"latex"`` (``expanded``: ``T``
-    in one matrix, see :attr:`SymbolicModel.T`)."""
+    in one matrix, see :attr:`SymbolicModel.T`; ``notation``: how sines and cosines of
+    the joint angles are written, ``paper`` ``sθ1``, ``short`` ``s1`` or ``sympy``,
+    :data:`acdm.symbolic.latex.NOTATIONS`)."""
+    if notation not in NOTATIONS:
+        raise ModelError(f"notation must be one of {', '.join(NOTATIONS)}, got {notation!r}")
     if fmt == "markdown":
-        return _markdown(robot, expanded)
+        return _markdown(robot, expanded, notation)
     if fmt == "latex":
-        return _latex_document(robot, expanded)
-    return "".join(model_report_parts(robot, expanded=expanded))
+        return _latex_document(robot, expanded, notation)
+    return "".join(model_report_parts(robot, expanded=expanded, notation=notation))
