@@ -55,7 +55,7 @@ def test_siblings_that_trade_surfaces_turn_in_one_step() -> None:
     plan = acdm.reconfiguration(a, b)
     assert plan.counts() == {"detach": 0, "turn": 2, "swap": 0, "attach": 0}
     assert len(plan.steps) == 1 and len(plan.steps[0].operations) == 2
-    assert "hold the part" in plan.text()
+    assert "actions 1–2 in one go, holding the loose part" in plan.text()
     assert not overfull(assembly_of(plan.steps[0].robot))
 
 

@@ -117,11 +117,12 @@ class Reconfiguration:
             lines = [head, f"{len(self.operations)} operations ({counts}), cost {self.cost:g}"]
             k = 0
             for s in self.steps:
-                for i, op in enumerate(s.operations):
+                if len(s.operations) > 1:
+                    lines.append(f"    actions {k + 1}–{k + len(s.operations)} in one go, "
+                                 "holding the loose part until the last is done:")
+                for op in s.operations:
                     k += 1
-                    held = " (hold the part until the next action is done)" \
-                        if i < len(s.operations) - 1 else ""
-                    lines.append(f"{k:2d}. {op.text}{held}")
+                    lines.append(f"{k:2d}. {op.text}")
                 robot = "nothing on the base" if s.robot is None else str(s.robot.expression)
                 lines.append(f"    robot: {robot}")
                 if s.bench:

@@ -79,15 +79,24 @@ def turn_text(ja: Join, jb: Join, dh_old: DHParams | None, dh_new: DHParams | No
     """A turn in words: the surface it moves to, the joint type it becomes, the D-H
     values it changes — only what changes."""
     parts = []
-    if (ja.at, ja.onto) != (jb.at, jb.onto):
-        parts.append(f"turn {ja.child} from {place(ja.at, SERIAL, ja.onto, ja.parent)} to "
-                     f"{place(jb.at, SERIAL, jb.onto, ja.parent)}")
-    if ja.style != jb.style:
+    if ja.at != jb.at:
+        parts.append(f"turn {ja.child} from {place(ja.at, SERIAL, None, ja.parent)} to "
+                     f"{place(jb.at, SERIAL, None, ja.parent)}")
+    if ja.style != jb.style and LOOP in (ja.style, jb.style):
+        parts.append(f"seat {ja.child} on {place(jb.at, jb.style, jb.onto, ja.parent)}"
+                     if jb.style == LOOP else
+                     f"mount {ja.child} on {place(jb.at, jb.style, None, ja.parent)}, no "
+                     "longer as a platform")
+    elif ja.style != jb.style:
         parts.append(f"make the joint between {ja.parent or 'the base'} and {ja.child} "
                      + _style(jb.style))
+    elif ja.onto != jb.onto:
+        parts.append(f"move {ja.child}'s seat to {place(jb.at, jb.style, jb.onto, ja.parent)}")
     if dh_old != dh_new:
         where = place(jb.at, jb.style, jb.onto, ja.parent)
-        if dh_old is not None and dh_new is not None:
+        if dh_old is not None and dh_new is not None and parts:
+            parts[-1] += f", per its new D-H parameters ({dh_change(dh_old, dh_new, unit)})"
+        elif dh_old is not None and dh_new is not None:
             parts.append(f"re-mount {ja.child} on {where} per its new D-H parameters "
                          f"({dh_change(dh_old, dh_new, unit)})")
         elif dh_new is not None:
