@@ -1,7 +1,7 @@
 """Before a command runs: the compiled kernels if they are built, else the numpy ones.
 
 Compiling acdm's numba kernels takes about 20 s of CPU (:mod:`acdm.kinematics.kernels.warm`,
-three groups compiled in parallel processes). Nothing is compiled behind the user's back
+four groups compiled in parallel processes). Nothing is compiled behind the user's back
 and nothing is left running after a command: until the kernels are built, a command says
 so in one line on standard error and answers with the numpy kernels (the same results;
 slower on large batches); ``acdm warm-up`` builds them, in the foreground with a progress
@@ -39,9 +39,10 @@ POLL = 0.25
 def groups() -> tuple[warm.Group, ...]:
     """Every kernel group (compiled in parallel, one process each)."""
     from acdm.collision.kernel_group import GROUP as COLLISION_GROUP
+    from acdm.ik.kernels import CLOSED_GROUP
     from acdm.ik.kernels import GROUP as IK_GROUP
 
-    return (warm.GROUP, IK_GROUP, COLLISION_GROUP)
+    return (warm.GROUP, IK_GROUP, CLOSED_GROUP, COLLISION_GROUP)
 
 
 def _seconds(x: float) -> str:

@@ -15,36 +15,74 @@ from __future__ import annotations
 
 import itertools
 import math
-from typing import Any
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Any, Literal
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from acdm.errors import ModelError
+from acdm.ik.closed import compiled
 from acdm.ik.closed.screws import ScrewChain, screw_chain
 from acdm.ik.closed.solutions import IKSolutions
 from acdm.ik.closed.spherical import spherical_ik
-from acdm.ik.closed.structure import Family, family_of
+from acdm.ik.closed.structure import ChainStructure, Family, chain_structure, family_of
 from acdm.ik.closed.three_parallel import three_parallel_ik
 from acdm.ik.closed.wrist import Candidate
 from acdm.ik.context import IKContext, as_context
 from acdm.ik.error import rotation_vector
 from acdm.kinematics import evaluate
+from acdm.kinematics.kernels import backend
 
-__all__ = ["CLOSED_FAMILIES", "EXACT_TOL", "closed_form", "ikine_all", "prepared_chain"]
+__all__ = ["CLOSED", "CLOSED_FAMILIES", "EXACT_TOL", "ClosedForm", "closed_form", "ikine_all",
+           "ikine_all_batch",
+           "prepared_chain", "prepared_structure"]
 
 Array = NDArray[np.float64]
+_ACTIVE = backend.ACTIVE
 
 EXACT_TOL = 1e-9
 """A solution is exact when its pose is within ``EXACT_TOL`` × reach and rad."""
 
-CLOSED_FAMILIES: tuple[Family, ...] = (
-    "spherical + two parallel", "spherical + two intersecting",
-    "three parallel + two intersecting")
-"""The families solved in closed form here (the others: numeric union)."""
-
 MAX_TURN_COMBINATIONS = 4096
 """At most this many whole-turn variants of one angle set (ranges wider than 2π)."""
+
+Solver = Callable[[ScrewChain, Array, Array], list[Candidate]]
+
+
+@dataclass(frozen=True)
+class ClosedForm:
+    """How one family is solved in closed form.
+
+    Attributes:
+        solve: ``solve(chain, T, free)``: every angle set ``(q, exact, degenerate)`` of
+            the target ``T`` (numpy; the reference).
+        kernel: The family's code in :mod:`acdm.ik.kernels.closed_kernel` (the compiled
+            path, :mod:`acdm.ik.closed.compiled`), 0 for none (numpy only).
+    """
+
+    solve: Solver
+    kernel: int = 0
+
+
+def _spherical_parallel(s: ScrewChain, T: Array, free: Array) -> list[Candidate]:
+    return spherical_ik(s, T, True, free)
+
+
+def _spherical_intersecting(s: ScrewChain, T: Array, free: Array) -> list[Candidate]:
+    return spherical_ik(s, T, False, free)
+
+
+#: The families solved in closed form here, and how (the dispatch table).
+CLOSED: dict[Family, ClosedForm] = {
+    "spherical + two parallel": ClosedForm(_spherical_parallel, 1),
+    "spherical + two intersecting": ClosedForm(_spherical_intersecting, 2),
+    "three parallel + two intersecting": ClosedForm(three_parallel_ik, 3),
+}
+
+CLOSED_FAMILIES: tuple[Family, ...] = tuple(CLOSED)
+"""The families solved in closed form here (the others: numeric union)."""
 
 
 def prepared_chain(ik: IKContext, name: str) -> tuple[ScrewChain, Family, bool]:
@@ -57,24 +95,29 @@ def prepared_chain(ik: IKContext, name: str) -> tuple[ScrewChain, Family, bool]:
         s = screw_chain(ik.model.chain(name))
         family = family_of(s)
         reverse = False
-        if family not in CLOSED_FAMILIES and family != "not 6R":
+        if family not in CLOSED and family != "not 6R":
             back = family_of(s.reversed())
-            if back in CLOSED_FAMILIES:
+            if back in CLOSED:
                 s, family, reverse = s.reversed(), back, True
         found = ik.prepared[key] = (s, family, reverse)
+    return found
+
+
+def prepared_structure(ik: IKContext, name: str) -> ChainStructure:
+    """The :class:`~acdm.ik.closed.structure.ChainStructure` of end effector ``name``'s
+    chain (exact for exact models), cached on ``ik`` (behind ``Robot.ik_structure``)."""
+    key = ("structure", name)
+    found: ChainStructure | None = ik.prepared.get(key)
+    if found is None:
+        found = ik.prepared[key] = chain_structure(ik.model.chain(name))
     return found
 
 
 def closed_form(s: ScrewChain, family: Family, T: Array, free: Array) -> list[Candidate]:
     """The closed-form angle sets of ``family`` for the target ``T`` (``[]`` for a
     family without one here)."""
-    if family == "spherical + two parallel":
-        return spherical_ik(s, T, True, free)
-    if family == "spherical + two intersecting":
-        return spherical_ik(s, T, False, free)
-    if family == "three parallel + two intersecting":
-        return three_parallel_ik(s, T, free)
-    return []
+    form = CLOSED.get(family)
+    return [] if form is None else form.solve(s, T, free)
 
 
 def _turns(q: Array, lower: Array, upper: Array, revolute: NDArray[np.bool_]
@@ -97,8 +140,7 @@ def _turns(q: Array, lower: Array, upper: Array, revolute: NDArray[np.bool_]
         count *= len(values)
         options.append(values)
     if count > MAX_TURN_COMBINATIONS:
-        raise ModelError(f"joint ranges allow {count} whole-turn variants of one solution "
-                         f"(more than {MAX_TURN_COMBINATIONS}); narrow the ranges")
+        raise compiled.too_many_turns(count, MAX_TURN_COMBINATIONS)
     if count == 1:
         return [np.array([o[0] for o in options])]
     return [np.array(c) for c in itertools.product(*options)]
@@ -126,6 +168,21 @@ def _unique(q: Array, exact: NDArray[np.bool_], tol: float) -> list[int]:
             keep.append(i)
     keep.sort()
     return keep
+
+
+def _closed_call(ik: IKContext, end_effector: str | int | None
+                 ) -> compiled.ClosedCall | Literal[False]:
+    """The compiled call of ``end_effector``'s chain, or False when its family has no
+    kernel; cached on ``ik`` by the argument itself (the lookup of the fast path)."""
+    b = ik.branch(end_effector)
+    s, family, reverse = prepared_chain(ik, b.end_effector)
+    form = CLOSED.get(family)
+    found: compiled.ClosedCall | Literal[False] = False
+    if form is not None and form.kernel:
+        found = compiled.closed_call(ik, b, s, family, reverse, form.kernel,
+                                     MAX_TURN_COMBINATIONS)
+    ik.prepared[("closed all", end_effector)] = found
+    return found
 
 
 def ikine_all(robot: IKContext | Any, T: ArrayLike, q0: ArrayLike | None = None, *,
@@ -157,7 +214,14 @@ def ikine_all(robot: IKContext | Any, T: ArrayLike, q0: ArrayLike | None = None,
     >>> s.family, s.method, bool(s.exact.all()), len(s) >= 1
     ('spherical + two parallel', 'closed form', True, True)
     """
-    ik = as_context(robot)
+    ik = robot if type(robot) is IKContext else as_context(robot)
+    call = ik.prepared.get(("closed all", end_effector))
+    if call is None:
+        call = _closed_call(ik, end_effector)
+    if call and _ACTIVE and _ACTIVE[0].name == "numba":  # the compiled path, unconverted
+        fast = compiled.compiled_all(call, T, call.zeros if q0 is None else q0, tol)
+        if fast is not None:
+            return fast
     target = np.asarray(T, dtype=np.float64)
     if target.shape != (4, 4) or not np.all(np.isfinite(target)):
         raise ModelError(f"T must be a finite (4, 4) pose, got shape {target.shape}")
@@ -167,10 +231,16 @@ def ikine_all(robot: IKContext | Any, T: ArrayLike, q0: ArrayLike | None = None,
     b = ik.branch(end_effector)
     joints = list(b.joints)
     s, family, reverse = prepared_chain(ik, b.end_effector)
+    form = CLOSED.get(family)
+    if call and compiled.active():
+        found = compiled.compiled_all(call, np.ascontiguousarray(target),
+                                      np.ascontiguousarray(full0), float(tol))
+        assert found is not None  # the arguments are checked and converted
+        return found
     revolute = ik.revolute[joints]
     local0 = full0[joints]
     candidates: list[Candidate] = []
-    if family in CLOSED_FAMILIES:
+    if form is not None:
         if reverse:
             Ti = np.asarray(np.linalg.inv(target), dtype=np.float64)
             candidates = [(-q[::-1], e, d) for q, e, d in
@@ -216,3 +286,46 @@ def ikine_all(robot: IKContext | Any, T: ArrayLike, q0: ArrayLike | None = None,
     kept = _unique(full, ex, dedupe_tol)
     return IKSolutions(full[kept], ex[kept], sg[kept], err_pos[kept], err_rot[kept], family,
                        method, tol)
+
+
+def ikine_all_batch(robot: IKContext | Any, targets: ArrayLike, q0: ArrayLike | None = None,
+                    *, end_effector: str | int | None = None, tol: float = EXACT_TOL,
+                    threads: int | None = None) -> list[IKSolutions]:
+    """:func:`ikine_all` of each of ``N`` targets (compiled, threads sharing the batch,
+    where the chain has a kernel and the compiled kernels are active; else one call per
+    target).
+
+    Args:
+        robot: An :class:`~acdm.ik.context.IKContext`, or a robot.
+        targets: ``(N, 4, 4)`` target tool poses (length unit).
+        q0: ``(N, dof)`` or ``(dof,)`` joint values per target (see :func:`ikine_all`);
+            ``None``: zeros.
+        end_effector: For a tree, the end effector's name or index.
+        tol: Relative tolerance of ``exact``.
+        threads: Threads for a large batch (``None``: every core,
+            :func:`acdm.kinematics.kernels.threads.available_threads`).
+
+    Returns:
+        ``N`` :class:`~acdm.ik.closed.solutions.IKSolutions`, in the order of ``targets``.
+
+    Raises:
+        ModelError: targets not finite ``(N, 4, 4)``, or ``q0`` of the wrong shape.
+    """
+    ik = robot if type(robot) is IKContext else as_context(robot)
+    T = np.ascontiguousarray(targets, dtype=np.float64)
+    if T.ndim != 3 or T.shape[1:] != (4, 4) or not np.all(np.isfinite(T)):
+        raise ModelError(f"targets must be finite (N, 4, 4) poses, got shape {T.shape}")
+    starts = np.zeros((len(T), ik.dof)) if q0 is None else np.asarray(q0, dtype=np.float64)
+    if starts.shape == (ik.dof,):
+        starts = np.broadcast_to(starts, (len(T), ik.dof))
+    if starts.shape != (len(T), ik.dof) or not np.all(np.isfinite(starts)):
+        raise ModelError(f"q0 must be ({len(T)}, {ik.dof}) finite joint values, got shape "
+                         f"{starts.shape}")
+    call = ik.prepared.get(("closed all", end_effector))
+    if call is None:
+        call = _closed_call(ik, end_effector)
+    if call and compiled.active():
+        return compiled.compiled_batch(call, T, np.ascontiguousarray(starts), float(tol),
+                                       threads)
+    return [ikine_all(ik, t, s, end_effector=end_effector, tol=tol)
+            for t, s in zip(T, starts, strict=True)]

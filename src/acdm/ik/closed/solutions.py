@@ -8,7 +8,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-__all__ = ["IKSolutions"]
+__all__ = ["IKSolutions", "solutions"]
 
 
 @dataclass(frozen=True, eq=False)
@@ -63,3 +63,24 @@ class IKSolutions:
             flags = ("exact" if e else "approximate") + (", singular" if s else "")
             rows.append(f"  {np.round(q, 9).tolist()} ({flags})")
         return "\n".join(rows)
+
+
+def solutions(q: NDArray[np.float64], exact: NDArray[np.bool_], singular: NDArray[np.bool_],
+              err_pos: NDArray[np.float64], err_rot: NDArray[np.float64], family: str,
+              method: str, tol: float) -> IKSolutions:
+    """An :class:`IKSolutions` of values of the right types, built without the frozen
+    dataclass ``__init__`` (its eight ``object.__setattr__`` calls cost about as much as
+    the compiled closed form); the object is the same.
+
+    >>> s = solutions(np.zeros((1, 2)), np.array([True]), np.array([False]), np.zeros(1),
+    ...               np.zeros(1), "not 6R", "numeric", 1e-9)
+    >>> len(s), s.method, type(s).__name__
+    (1, 'numeric', 'IKSolutions')
+    """
+    out = _new(IKSolutions)
+    out.__dict__.update(q=q, exact=exact, singular=singular, err_pos=err_pos,
+                        err_rot=err_rot, family=family, method=method, tol=tol)
+    return out
+
+
+_new = object.__new__

@@ -33,6 +33,7 @@ from numpy.typing import NDArray
 from acdm.ik.kernels.linalg_kernel import damped, lu_solve6, normal
 from acdm.ik.kernels.ranges_kernel import FULL, TURN, lattice_point, nearest, turned, wrap
 from acdm.ik.kernels.rng_kernel import random_into
+from acdm.ik.kernels.rotation_kernel import rotation_vector_into as _rotation_vector
 from acdm.ik.kernels.scratch import mat, vec
 from acdm.kinematics.kernels.jacobian_kernel import fk_jacobian
 from acdm.kinematics.kernels.jit import F1, F2, F3, I1, I2, U1, jit, jit_inline
@@ -45,32 +46,6 @@ CFG_SIZE = 8
 Array = NDArray[np.float64]
 IntArray = NDArray[np.int64]
 UArray = NDArray[np.uint64]
-
-
-@jit_inline
-def _rotation_vector(M: Array, out: Array) -> None:
-    """``out[3:6]`` = rotation vector of the 3×3 ``M``
-    (:func:`acdm.ik.error.rotation_vector`)."""
-    a0, a1, a2 = M[2, 1] - M[1, 2], M[0, 2] - M[2, 0], M[1, 0] - M[0, 1]
-    s2 = math.sqrt(a0 * a0 + a1 * a1 + a2 * a2)
-    c2 = M[0, 0] + M[1, 1] + M[2, 2] - 1.0
-    theta = math.atan2(s2, c2)
-    factor = theta / s2 if s2 > 1e-300 else 0.5
-    out[3], out[4], out[5] = a0 * factor, a1 * factor, a2 * factor
-    if c2 < -1.0:  # θ > 2π/3: the axis from the symmetric part
-        cf = min(max(c2 / 2.0, -1.0), 1.0)
-        i = 0
-        best = M[0, 0] - cf
-        for k in range(1, 3):
-            if M[k, k] - cf > best:
-                best, i = M[k, k] - cf, k
-        col0 = 0.5 * (M[0, i] + M[i, 0]) - (cf if i == 0 else 0.0)
-        col1 = 0.5 * (M[1, i] + M[i, 1]) - (cf if i == 1 else 0.0)
-        col2 = 0.5 * (M[2, i] + M[i, 2]) - (cf if i == 2 else 0.0)
-        norm = math.sqrt(col0 * col0 + col1 * col1 + col2 * col2)
-        k0, k1, k2 = col0 / norm, col1 / norm, col2 / norm
-        sign = -1.0 if k0 * a0 + k1 * a1 + k2 * a2 < 0 else 1.0
-        out[3], out[4], out[5] = k0 * sign * theta, k1 * sign * theta, k2 * sign * theta
 
 
 @jit_inline

@@ -1,0 +1,174 @@
+"""The closed forms run as compiled code (:mod:`acdm.ik.kernels.closed_kernel`).
+
+:func:`compiled_all` gives the same :class:`~acdm.ik.closed.solutions.IKSolutions` as the
+numpy path of :func:`acdm.ik.closed.every.ikine_all` (the same solutions in the same
+order and flags; values equal to rounding), or ``None`` when it does not apply: numba
+not the active backend (:mod:`acdm.kinematics.kernels.backend`; the one-shot commands
+of the CLI use numpy, :mod:`acdm.cli.kernel_notice`), or a family without a kernel.
+The kernels belong to the warm-up group :data:`acdm.ik.kernels.CLOSED_GROUP`; they
+are compiled by ``acdm warm-up`` or, the first time they are used, once (saying so).
+
+What a chain's kernel reads is packed once per end effector into one array
+(:class:`ClosedCall`, cached on the :class:`~acdm.ik.context.IKContext`), so that a call
+costs a dictionary lookup, the compiled call and the result's arrays.
+:func:`compiled_batch` solves many targets, threads sharing them.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from acdm.errors import ModelError
+from acdm.ik.closed.screws import ScrewChain
+from acdm.ik.closed.solutions import IKSolutions, solutions
+from acdm.ik.closed.subproblems import REL_TOL
+from acdm.ik.context import BranchContext, IKContext
+from acdm.kinematics.compiled import compiled_model
+from acdm.kinematics.kernels import backend
+from acdm.kinematics.kernels.threads import run_chunks
+
+__all__ = ["BATCH_ROWS", "ClosedCall", "active", "closed_call", "compiled_all",
+           "compiled_batch", "too_many_turns"]
+
+Array = NDArray[np.float64]
+IntArray = NDArray[np.int64]
+
+#: Rows kept per target in a batch (a target with more is solved again on its own).
+BATCH_ROWS = 16
+#: Targets per thread chunk of a batch.
+CHUNK = 256
+
+
+@dataclass(frozen=True, eq=False)
+class ClosedCall:
+    """One chain's packed data (:mod:`acdm.ik.kernels.closed_kernel`) and the most rows
+    one target can give (8 angle sets × the whole-turn variants the ranges allow).
+
+    Attributes:
+        data: The kernel's ``data``.
+        rows: Rows of the output (8 × the whole-turn variants of the widest ranges,
+            at most 8 × ``max_turns``).
+        family: The chain's family.
+        dof: The robot's DOF.
+        zeros: ``(dof,)`` zeros, the ``q0`` of a call without one (never written).
+    """
+
+    data: Array
+    rows: int
+    family: str
+    dof: int
+    zeros: Array
+
+
+def active() -> bool:
+    """Whether the compiled kernels are the active backend."""
+    K = backend.ACTIVE[0] if backend.ACTIVE else backend.active()
+    return K.name == "numba"
+
+
+def too_many_turns(count: int, most: int) -> ModelError:
+    """The error of an angle set with ``count`` whole-turn variants (as the numpy path)."""
+    return ModelError(f"joint ranges allow {count} whole-turn variants of one solution "
+                      f"(more than {most}); narrow the ranges")
+
+
+def closed_call(ik: IKContext, b: BranchContext, s: ScrewChain, family: str, reverse: bool,
+                code: int, max_turns: int) -> ClosedCall:
+    """The packed call of ``b``'s chain (cached on ``ik``)."""
+    key = ("closed kernel", b.end_effector)
+    found: ClosedCall | None = ik.prepared.get(key)
+    if found is not None:
+        return found
+    joints = np.array(b.joints, dtype=np.float64)
+    revolute = ik.revolute[list(b.joints)].astype(np.float64)
+    fparams = compiled_model(ik.model).branch(b.end_effector)
+    assert fparams is not None
+    width = np.where(revolute > 0, np.floor((b.upper - b.lower) / (2 * np.pi) + 2e-12) + 1,
+                     1)
+    rows = int(8 * min(float(np.prod(np.minimum(width, max_turns))), max_turns))
+    head = [code, float(reverse), ik.dof, len(b.joints), b.length_scale, REL_TOL,
+            max_turns, rows]
+    data = np.concatenate([head, s.axes.reshape(-1), s.points.reshape(-1),
+                           s.M.reshape(-1), joints, revolute, b.lower, b.upper,
+                           fparams.params]).astype(np.float64)
+    call = ClosedCall(np.ascontiguousarray(data), rows, family, ik.dof, np.zeros(ik.dof))
+    ik.prepared[key] = call
+    return call
+
+
+_KERNELS: list[Any] = []
+
+
+def _kernels() -> Any:
+    if not _KERNELS:
+        from acdm.ik.kernels import CLOSED_GROUP
+        from acdm.kinematics.kernels import warm
+
+        warm.load(CLOSED_GROUP)  # compiles once (saying so), else loads from numba's cache
+        from acdm.ik.kernels import closed_kernel
+
+        _KERNELS.append(closed_kernel)
+    return _KERNELS[0]
+
+
+def _solutions(call: ClosedCall, out: Array, flags: IntArray, m: int, tol: float
+               ) -> IKSolutions:
+    block = out[:m]
+    dof = call.dof
+    f = flags[:m]
+    return solutions(block[:, :dof].copy(), (f & 1) == 1, (f & 2) == 2,
+                     block[:, dof].copy(), block[:, dof + 1].copy(), call.family,
+                     "closed form", tol)
+
+
+def compiled_all(call: ClosedCall, T: Array, q0: Array, tol: float) -> IKSolutions | None:
+    """Every solution of ``T`` ``(4, 4)`` from ``q0`` ``(dof,)`` by the compiled kernel;
+    ``None`` for arguments the kernel does not take (not float64 C-ordered arrays, a
+    ``T`` or ``q0`` of the wrong shape or not finite: the caller checks them).
+
+    Raises:
+        ModelError: an angle set with more whole-turn variants than allowed.
+    """
+    try:
+        m, q, err, bits = _kernels().closed_all(call.data, T, q0, tol)
+    except TypeError:
+        return None
+    if m < 0:
+        if m < -call.data[6]:
+            raise too_many_turns(-m, int(call.data[6]))
+        return None
+    return solutions(q, bits[0], bits[1], err[0], err[1], call.family, "closed form", tol)
+
+
+def compiled_batch(call: ClosedCall, T: Array, q0: Array, tol: float,
+                   threads: int | None = None) -> list[IKSolutions]:
+    """:func:`compiled_all` of each of ``T`` ``(N, 4, 4)`` from ``q0`` ``(N, dof)``,
+    threads sharing the batch (:func:`acdm.kinematics.kernels.threads.run_chunks`)."""
+    N = T.shape[0]
+    rows = min(call.rows, BATCH_ROWS)
+    out = np.empty((N, rows, call.dof + 2))
+    flags = np.empty((N, rows), dtype=np.int64)
+    counts = np.empty(N, dtype=np.int64)
+    batch = _kernels().closed_batch
+
+    def part(a: int, b: int) -> bool:
+        return bool(batch(call.data, T[a:b], q0[a:b], tol, out[a:b], flags[a:b],
+                          counts[a:b]))
+
+    run_chunks(part, N, CHUNK, 1 if N < 2 * CHUNK else threads)
+    found = []
+    for i in range(N):
+        m = int(counts[i])
+        if m == -1:  # more rows than a batch keeps: on its own
+            one = compiled_all(call, T[i], q0[i], tol)
+            assert one is not None
+            found.append(one)
+            continue
+        if m < 0:
+            raise too_many_turns(-m, int(call.data[6]))
+        found.append(_solutions(call, out[i], flags[i], m, tol))
+    return found

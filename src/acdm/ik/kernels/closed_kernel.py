@@ -1,0 +1,277 @@
+"""Every closed-form IK solution of one target (or a batch) in one compiled call: the
+closed form, the joint ranges as geometry, the check by forward kinematics, the order
+by distance to ``q0`` and the merge of repeats of :func:`acdm.ik.closed.every.ikine_all`,
+step for step (the numpy path of that function is the reference; the two agree to
+rounding, tested).
+
+``data`` packs one chain (built by :mod:`acdm.ik.closed.compiled`)::
+
+    0 family (FAMILY_* codes), 1 reversed (1.0: the chain is read from the tool back),
+    2 dof (the full joint vector), 3 n (the branch's joints, 6), 4 length scale,
+    5 relative tolerance of the subproblems, 6 most whole-turn variants of one set,
+    7 most rows of one target; 8 axes (18), 26 points (18), 44 tool pose at q = 0 (16, row-major);
+    60 the branch's columns in q (n), then R flags (n), lower (n), upper (n) limits;
+    then the compiled chain's packed parameters (forward kinematics of the full q).
+
+Rows (``out`` ``(cap, dof + 2)``): the full joint vector, the position error
+(length unit) and the rotation error (rad); ``flags`` bit 0 exact, bit 1 singular.
+:func:`closed_batch` writes the number of rows per target, ``-1`` when they would not
+fit in ``cap``, or ``−count`` when one angle set has ``count`` > ``data[6]`` whole-turn
+variants; :func:`closed_all` returns arrays of the right size.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import numba
+import numpy as np
+from numpy.typing import NDArray
+
+from acdm.ik.kernels.family_kernel import spherical, three_parallel
+from acdm.ik.kernels.rotation_kernel import rotation_vector_into
+from acdm.kinematics.kernels.fk_kernel import pose_cs
+from acdm.kinematics.kernels.jit import BOOL, F1, F2, F3, I1, I2, jit
+from acdm.kinematics.kernels.trig import cos_sin
+
+__all__ = ["FAMILY_SPHERICAL_INTERSECTING", "FAMILY_SPHERICAL_PARALLEL",
+           "FAMILY_THREE_PARALLEL", "HEADER", "closed_all", "closed_batch"]
+
+Array = NDArray[np.float64]
+IntArray = NDArray[np.int64]
+
+#: Family codes of ``data[0]``.
+FAMILY_SPHERICAL_PARALLEL, FAMILY_SPHERICAL_INTERSECTING, FAMILY_THREE_PARALLEL = 1, 2, 3
+#: Where the branch's columns start in ``data``.
+HEADER = 60
+_TURN = 2.0 * math.pi
+_I64 = np.int64
+_types: Any = numba.types
+
+
+@jit(None)
+def _candidates(data: Array, T: Array, q0: Array, q: Array, flags: IntArray) -> int:
+    """The family's angle sets (branch joints, chain order) into ``q`` ``(8, n)``."""
+    n = int(data[3])
+    family = int(data[0])
+    free = np.empty(n)
+    for j in range(n):
+        free[j] = q0[int(data[HEADER + j])]
+    target = T
+    if data[1] != 0.0:  # read from the tool back: T⁻¹, angles −q reversed
+        target = np.eye(4)
+        for r in range(3):
+            for c in range(3):
+                target[r, c] = T[c, r]
+        for r in range(3):
+            target[r, 3] = -(T[0, r] * T[0, 3] + T[1, r] * T[1, 3] + T[2, r] * T[2, 3])
+        back = free.copy()
+        for j in range(n):
+            free[j] = -back[n - 1 - j]
+    rel = data[5]
+    if family == FAMILY_THREE_PARALLEL:
+        count = three_parallel(data, target, free, rel, q, flags)
+    else:
+        count = spherical(data, target, family == FAMILY_SPHERICAL_PARALLEL, free, rel, q,
+                          flags)
+    if data[1] != 0.0:
+        for i in range(count):
+            row = q[i].copy()
+            for j in range(n):
+                q[i, j] = -row[n - 1 - j]
+    return count
+
+
+@jit(None)
+def _error(data: Array, T: Array, full: Array, pose: Array, M: Array, e: Array, c: Array,
+           s: Array) -> tuple[float, float]:
+    """Position and rotation error of the full joint vector ``full`` at ``T`` (``c``,
+    ``s``: scratch of the chain's length)."""
+    params = data[HEADER + 4 * int(data[3]):]
+    n = int(params[0])
+    for j in range(n):
+        c[j], s[j] = cos_sin(full[int(params[2 + n + j])])
+    pose_cs(params, full, c, s, pose)
+    dx, dy, dz = pose[0, 3] - T[0, 3], pose[1, 3] - T[1, 3], pose[2, 3] - T[2, 3]
+    for r in range(3):
+        for c in range(3):
+            M[r, c] = T[r, 0] * pose[c, 0] + T[r, 1] * pose[c, 1] + T[r, 2] * pose[c, 2]
+    rotation_vector_into(M, e)
+    return (math.sqrt(dx * dx + dy * dy + dz * dz),
+            math.sqrt(e[3] * e[3] + e[4] * e[4] + e[5] * e[5]))
+
+
+@jit(None)
+def _expand(data: Array, T: Array, q0: Array, tol: float, cand: Array, cflags: IntArray,
+            count: int, out: Array, flags: IntArray) -> int:
+    """Every whole-turn variant inside the ranges of each angle set, checked by forward
+    kinematics, into ``out`` in the order of the numpy path; returns the rows (or the
+    error codes of :func:`closed_all`)."""
+    n, dof = int(data[3]), int(data[2])
+    scale_pos = tol * data[4]
+    lower, upper = HEADER + 2 * n, HEADER + 3 * n
+    firsts = np.empty(n, dtype=_I64)
+    sizes = np.empty(n, dtype=_I64)
+    pose, M, e = np.empty((4, 4)), np.empty((3, 3)), np.empty(6)
+    full = np.empty(dof)
+    chain = int(data[HEADER + 4 * n])
+    cs, sn = np.empty(chain), np.empty(chain)
+    rows = 0
+    for c in range(count):
+        total = 1
+        for j in range(n):
+            v, lo, hi = cand[c, j], data[lower + j], data[upper + j]
+            if data[HEADER + n + j] == 0.0:  # D
+                firsts[j], sizes[j] = 0, (1 if lo <= v <= hi else 0)
+            else:
+                first = math.ceil((lo - v) / _TURN - 1e-12)
+                last = math.floor((hi - v) / _TURN + 1e-12)
+                firsts[j], sizes[j] = first, max(last - first + 1, 0)
+            total *= sizes[j]
+            if total == 0:
+                break
+        if total == 0:
+            continue
+        if total > data[6]:
+            return -total
+        if rows + total > out.shape[0]:
+            return -1
+        for t in range(total):
+            for k in range(dof):
+                full[k] = q0[k]
+            rest = t
+            for j in range(n - 1, -1, -1):
+                index = rest % sizes[j]
+                rest //= sizes[j]
+                v = cand[c, j]
+                if data[HEADER + n + j] != 0.0:
+                    v = min(max(v + _TURN * (firsts[j] + index), data[lower + j]),
+                            data[upper + j])
+                full[int(data[HEADER + j])] = v
+            err_pos, err_rot = _error(data, T, full, pose, M, e, cs, sn)
+            for k in range(dof):
+                out[rows, k] = full[k]
+            out[rows, dof], out[rows, dof + 1] = err_pos, err_rot
+            exact = (cflags[c] & 1) == 1 and err_pos <= scale_pos and err_rot <= tol
+            flags[rows] = int(exact) + (cflags[c] & 2)
+            rows += 1
+    return rows
+
+
+@jit(None)
+def _order(dof: int, q0: Array, out: Array, flags: IntArray, rows: int) -> int:
+    """Sort the rows by distance to ``q0`` (stable), merge rows within 1e-9 rad of one
+    another (an exact one before an approximate one, else the first) and keep the
+    survivors in order; returns how many."""
+    dist = np.empty(rows)
+    for i in range(rows):
+        s = 0.0
+        for k in range(dof):
+            d = out[i, k] - q0[k]
+            s += d * d
+        dist[i] = math.sqrt(s)
+    order = np.empty(rows, dtype=_I64)
+    for i in range(rows):  # stable insertion sort: a handful of rows
+        j = i
+        while j > 0 and dist[order[j - 1]] > dist[i]:
+            order[j] = order[j - 1]
+            j -= 1
+        order[j] = i
+    block = out[:rows].copy()
+    fl = flags[:rows].copy()
+    for i in range(rows):
+        out[i] = block[order[i]]
+        flags[i] = fl[order[i]]
+    keep = np.zeros(rows, dtype=np.bool_)
+    kept = np.empty(rows, dtype=_I64)
+    count = 0
+    for stage in range(2):  # exact rows first, then approximate ones
+        for i in range(rows):
+            if (flags[i] & 1) != (1 - stage):
+                continue
+            alone = True
+            for m in range(count):
+                far = False
+                for k in range(dof):
+                    if abs(out[kept[m], k] - out[i, k]) > 1e-9:
+                        far = True
+                        break
+                if not far:
+                    alone = False
+                    break
+            if alone:
+                keep[i] = True
+                kept[count] = i
+                count += 1
+    at = 0
+    for i in range(rows):
+        if keep[i]:
+            if at != i:
+                out[at] = out[i]
+                flags[at] = flags[i]
+            at += 1
+    return at
+
+
+@jit(None)
+def _all(data: Array, T: Array, q0: Array, tol: float, out: Array, flags: IntArray) -> int:
+    cand = np.empty((8, int(data[3])))
+    cflags = np.empty(8, dtype=_I64)
+    count = _candidates(data, T, q0, cand, cflags)
+    rows = _expand(data, T, q0, tol, cand, cflags, count, out, flags)
+    if rows <= 0:
+        return rows
+    return _order(int(data[2]), q0, out, flags, rows)
+
+
+@jit(_types.Tuple((_types.int64, F2, F2, _types.boolean[:, ::1]))(F1, F2, F1, _types.float64))
+def closed_all(data: Array, T: Array, q0: Array, tol: float
+               ) -> tuple[int, Array, Array, NDArray[np.bool_]]:
+    """Every solution of the target ``T`` ``(4, 4)`` from ``q0`` ``(dof,)`` (the
+    off-branch joints, the free angles, the order), ``tol`` the relative tolerance of
+    exact: ``(m, q (m, dof), errors (2, m), flags (2, m))`` (position then rotation
+    errors; exact then singular), or a status ``m < 0`` with empty arrays: the codes
+    of the module docstring, ``-2`` for a ``T`` that is not a finite ``(4, 4)`` and
+    ``-3`` for a ``q0`` not of ``dof`` finite values."""
+    dof = int(data[2])
+    status = 0
+    if T.shape[0] != 4 or T.shape[1] != 4:
+        status = -2
+    else:
+        for r in range(4):
+            for c in range(4):
+                if not math.isfinite(T[r, c]):
+                    status = -2
+    if status == 0 and q0.shape[0] != dof:
+        status = -3
+    elif status == 0:
+        for k in range(dof):
+            if not math.isfinite(q0[k]):
+                status = -3
+    m = status
+    cap = int(data[7]) if status == 0 else 0
+    out = np.empty((cap, dof + 2))
+    flags = np.empty(cap, dtype=_I64)
+    if status == 0:
+        m = _all(data, T, q0, tol, out, flags)
+    rows = max(m, 0)
+    q = np.empty((rows, dof))
+    err = np.empty((2, rows))
+    bits = np.empty((2, rows), dtype=np.bool_)
+    for i in range(rows):
+        for k in range(dof):
+            q[i, k] = out[i, k]
+        err[0, i], err[1, i] = out[i, dof], out[i, dof + 1]
+        bits[0, i], bits[1, i] = (flags[i] & 1) == 1, (flags[i] & 2) == 2
+    return m, q, err, bits
+
+
+@jit(BOOL(F1, F3, F2, _types.float64, F3, I2, I1))
+def closed_batch(data: Array, T: Array, q0: Array, tol: float, out: Array, flags: IntArray,
+                 counts: IntArray) -> bool:
+    """:func:`closed_all` of each target ``T[i]`` from ``q0[i]`` into ``out[i]``,
+    ``flags[i]``, ``counts[i]`` (threads share a batch by slices, the GIL released)."""
+    for i in range(T.shape[0]):
+        counts[i] = _all(data, T[i], q0[i], tol, out[i], flags[i])
+    return True

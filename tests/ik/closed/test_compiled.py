@@ -1,0 +1,132 @@
+"""The compiled closed forms (acdm.ik.closed.compiled, acdm.ik.kernels.closed_kernel)
+against the numpy path of ikine_all: the same solutions in the same order with the
+same flags (values to rounding) on random arms of every family with a kernel, the
+classic arms, a chain solved from the tool back, vendor ranges wider than 2π, singular
+and unreachable targets; the batch equals one call per target; bad input gives the
+numpy path's errors."""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from contextlib import contextmanager
+
+import numpy as np
+import pytest
+
+from acdm.errors import ModelError
+from acdm.ik.closed import compiled
+from acdm.ik.closed.every import CLOSED, ikine_all, ikine_all_batch
+from acdm.ik.closed.solutions import IKSolutions
+from acdm.ik.context import IKContext
+from acdm.kinematics.kernels import backend
+from tests.ik.arms import arms
+from tests.ik.closed.families import CLASSIC_ROWS, dh_robot, random_arm
+
+PI = np.pi
+KERNEL_FAMILIES = [f for f, form in CLOSED.items() if form.kernel]
+
+
+@contextmanager
+def kernels(name: str) -> Iterator[None]:
+    before = backend.active().name
+    backend.select(name)
+    try:
+        yield
+    finally:
+        backend.select(before)
+
+
+def same(a: IKSolutions, b: IKSolutions) -> None:
+    assert (a.family, a.method, a.tol) == (b.family, b.method, b.tol)
+    assert len(a) == len(b)
+    assert np.array_equal(a.exact, b.exact) and np.array_equal(a.singular, b.singular)
+    assert np.allclose(a.q, b.q, rtol=0, atol=1e-9)
+    scale = max(1.0, float(np.max(np.abs(a.err_pos), initial=0.0)))
+    assert np.allclose(a.err_pos, b.err_pos, rtol=1e-6, atol=1e-9 * scale)
+    assert np.allclose(a.err_rot, b.err_rot, rtol=1e-6, atol=1e-9)
+
+
+def compare(ik: IKContext, targets: list[np.ndarray], starts: list[np.ndarray]) -> int:
+    with kernels("numba"):
+        fast = [ikine_all(ik, T, q) for T, q in zip(targets, starts, strict=True)]
+        assert all(s.method == "closed form" for s in fast)
+        batch = ikine_all_batch(ik, np.array(targets), np.array(starts))
+    with kernels("numpy"):
+        slow = [ikine_all(ik, T, q) for T, q in zip(targets, starts, strict=True)]
+    for a, b, c in zip(fast, slow, batch, strict=True):
+        same(a, b)
+        same(c, a)
+        assert np.array_equal(c.q, a.q)
+    return sum(s.count_exact for s in fast)
+
+
+def full(robot: object) -> IKContext:
+    model = robot.model  # type: ignore[attr-defined]
+    return IKContext(model, np.array([[-PI] * 6, [PI] * 6]))
+
+
+@pytest.mark.parametrize("family", KERNEL_FAMILIES)
+def test_random_arms_match_the_numpy_path(family: str) -> None:
+    rng = np.random.default_rng(11)
+    for seed in range(3):
+        robot = random_arm(family, seed)
+        q = rng.uniform(-PI, PI, (12, 6))
+        assert compare(full(robot), list(robot.fkine(q)), list(rng.uniform(-1, 1, (12, 6)))) > 0
+
+
+@pytest.mark.parametrize("name", [*CLASSIC_ROWS, "ur5-like", "kuka-like", "abb-like",
+                                  "fanuc-like"])
+def test_classic_arms_with_their_ranges_match(name: str) -> None:
+    robot = dh_robot(name, CLASSIC_ROWS[name]) if name in CLASSIC_ROWS else arms()[name].robot
+    ik = full(robot) if name in CLASSIC_ROWS else arms()[name].ik  # vendor ranges, ±350°
+    rng = np.random.default_rng(5)
+    lo, hi = ik.qlim
+    q = rng.uniform(np.maximum(lo, -PI), np.minimum(hi, PI), (10, 6))
+    compare(ik, list(robot.fkine(q)), list(q + rng.normal(0, 0.2, q.shape)))
+
+
+def test_tool_back_singular_and_unreachable_targets_match() -> None:
+    rows = [(0.0, 0.0, 300.0, 0.0), (1.2, 0.0, 0.0, 0.4), (-1.0, 0.0, 150.0, 0.0),
+            (0.9, 250.0, 40.0, 0.3), (0.0, 300.0, -30.0, 0.0), (1.4, 200.0, 10.0, 0.0)]
+    shoulder = dh_robot("shoulder", rows)  # solved from the tool back
+    rng = np.random.default_rng(9)
+    compare(full(shoulder), list(shoulder.fkine(rng.uniform(-PI, PI, (8, 6)))),
+            list(rng.uniform(-1, 1, (8, 6))))
+    for name, q in (("kuka-like", [0.3, -0.8, 0.5, 0.7, 0.0, -0.4]),  # wrist aligned
+                    ("ur5-like", [0.2, -1.0, 1.2, 0.4, 0.0, 0.3])):
+        arm = arms()[name]
+        T = arm.robot.fkine(np.array(q))
+        far = T.copy()
+        far[:3, 3] *= 50.0
+        compare(full(arm.robot), [T, far], [np.array(q), np.zeros(6)])
+        with kernels("numba"):
+            s = ikine_all(full(arm.robot), T, np.array(q))
+        assert s.singular.any() and np.all(np.isfinite(s.q))
+
+
+def test_bad_input_gives_the_numpy_paths_errors() -> None:
+    arm = arms()["ur5-like"]
+    ik = full(arm.robot)
+    T = arm.robot.fkine(np.full(6, 0.3))
+    with kernels("numba"):
+        listed = ikine_all(ik, T.tolist(), [0.3] * 6)  # converted, then compiled
+        assert listed.method == "closed form" and len(listed) > 0
+        for bad_T, bad_q, match in ((np.full((4, 4), np.nan), None, "finite"),
+                                    (T[:3], None, "finite"), (T, np.zeros(5), "q0")):
+            with pytest.raises(ModelError, match=match):
+                ikine_all(ik, bad_T, bad_q)
+    wide = IKContext(arm.model, np.array([[-9 * PI] * 6, [9 * PI] * 6]))
+    messages = []
+    for name in ("numba", "numpy"):
+        with kernels(name), pytest.raises(ModelError, match="whole-turn") as info:
+            ikine_all(wide, T)
+        messages.append(str(info.value))
+    assert messages[0] == messages[1]
+
+
+def test_the_numpy_backend_does_not_load_the_kernels() -> None:
+    arm = arms()["ur5-like"]
+    with kernels("numpy"):
+        assert not compiled.active()
+        s = ikine_all(full(arm.robot), arm.robot.fkine(np.full(6, 0.2)))
+    assert s.method == "closed form" and s.count_exact == 8
