@@ -24,6 +24,7 @@ from acdm.kinematics import evaluate, forward
 from acdm.kinematics.limits import CheckLimits, check_ranges
 from acdm.kinematics.model import KinematicModel, build_model
 from acdm.robots.base import RobotBase
+from acdm.robots.ik_methods import IKMethods
 
 if TYPE_CHECKING:
     from acdm.collision import CollisionModel, Contact
@@ -32,13 +33,8 @@ if TYPE_CHECKING:
     from acdm.dynamics.payload import MaxPayload
     from acdm.dynamics.ratings import RatingReport
     from acdm.dynamics.speed import Profile, ToolSpeedBound
-    from acdm.ik.closed.solutions import IKSolutions
-    from acdm.ik.closed.structure import ChainStructure
-    from acdm.ik.context import IKContext
-    from acdm.ik.result import IKBatchResult, IKResult
     from acdm.kinematics.dh import MDHTable
     from acdm.kinematics.shapes import ShapeModel
-    from acdm.kinematics.singularity import SingularityReport
     from acdm.motion.cartesian import CartesianPath
     from acdm.motion.simulate import SimulationResult
     from acdm.motion.trajectory import JointTrajectory
@@ -46,31 +42,8 @@ if TYPE_CHECKING:
 
 __all__ = ["Robot"]
 
-_IK_API: list[Any] = []
-
-
-def _ik_api() -> Any:
-    """:mod:`acdm.ik.api`, imported on first use (``import acdm`` stays light; a
-    function-level import would cost more than half a microsecond on every IK call)."""
-    if not _IK_API:
-        from acdm.ik import api
-
-        _IK_API.append(api)
-    return _IK_API[0]
-
-
-def _ikine_plain(*args: Any) -> Any:
-    """:func:`acdm.ik.single.ikine_plain`, imported on first use; the name is then bound
-    to it, so that a call costs one global lookup (the hot path of ``Robot.ikine``)."""
-    global _ikine_plain
-    from acdm.ik.single import ikine_plain
-
-    _ikine_plain = ikine_plain
-    return ikine_plain(*args)
-
-
 @dataclass(frozen=True)
-class Robot(RobotBase):
+class Robot(RobotBase, IKMethods):
     """A serial or tree modular robot described by an ACDM expression.
 
     Attributes:
@@ -305,7 +278,7 @@ class Robot(RobotBase):
                         torque_limit=torque_limit,  # type: ignore[arg-type]
                         end_effector=end_effector)
 
-    # -- differential kinematics and IK (acdm.kinematics.jacobian, singularity, acdm.ik) --
+    # -- differential kinematics (acdm.kinematics.jacobian); IK and singularities: IKMethods --
 
     def jacob0(self, q: ArrayLike, end_effector: str | int | None = None, *,
                check_limits: CheckLimits = "warn") -> NDArray[np.float64]:
@@ -323,129 +296,6 @@ class Robot(RobotBase):
         check_ranges(self.range_check, q, check_limits)
         J = jacobe(self.model, q, end_effector)
         return J
-
-    def manipulability(self, q: ArrayLike,
-                       end_effector: str | int | None = None) -> NDArray[np.float64] | float:
-        """Yoshikawa manipulability at ``q`` (float, or ``(N,)``), linear rows divided by
-        the reach (see :mod:`acdm.kinematics.singularity`)."""
-        from acdm.kinematics.singularity import manipulability
-
-        ctx = self.ik_context.branch(end_effector)
-        return manipulability(self.jacob0(q, end_effector)[..., list(ctx.joints)],
-                              ctx.length_scale)
-
-    def singularities(self, q: ArrayLike,
-                      end_effector: str | int | None = None) -> SingularityReport:
-        """Rank, manipulability, condition, null motions and lost directions at ``q``
-        (the branch's joints only; linear rows divided by the reach)."""
-        from acdm.kinematics.singularity import singularity_report
-
-        ctx = self.ik_context.branch(end_effector)
-        J = self.jacob0(q, end_effector)
-        if J.ndim != 2:
-            from acdm.errors import ModelError
-
-            raise ModelError(f"singularities() takes one q of shape ({self.dof},)")
-        return singularity_report(J[:, list(ctx.joints)], ctx.length_scale)
-
-    def ikine(self, T: ArrayLike, q0: ArrayLike | None = None, *,
-              mask: ArrayLike | None = None, restarts: int = 100, seed: int | None = 0,
-              tol: float | tuple[float, float] = 1e-6, end_effector: str | int | None = None,
-              max_iterations: int = 100, method: str = "lm", collision_free: bool = False,
-              obstacles: Sequence[Obstacle] = (), attempts: int = 20) -> IKResult:
-        """Inverse kinematics of one ``(4, 4)`` target (see :func:`acdm.ik.api.ikine`).
-
-        ``tol`` is in the robot's length unit for position (the default 1e-6 is 1 nm for
-        a mm robot, 1 µm for a metre robot) and rad for rotation; ``(tol_pos, tol_rot)``
-        sets them apart. With ``collision_free``, a chain with a closed form tries its
-        every solution first (:meth:`ikine_all`, nearest to ``q0`` first); then up to
-        ``attempts`` solves from new random starts until a solution is free of
-        collisions with itself and ``obstacles`` (and the robot file's); ``reason`` says
-        when none is (:mod:`acdm.collision.ik`)."""
-        if not collision_free:  # the one-call path, arguments by position
-            if mask is None:  # ikine_args' first step, one Python frame fewer
-                fast: IKResult | None = _ikine_plain(self.ik_context, T, q0, tol,
-                                                     restarts, max_iterations, seed,
-                                                     method, end_effector)
-                if fast is not None:
-                    return fast
-            result: IKResult = _ik_api().ikine_args(self.ik_context, T, q0, mask, restarts,
-                                                    seed, tol, end_effector, max_iterations,
-                                                    method)
-            return result
-
-        def solve(start: ArrayLike | None, attempt_seed: int | None) -> IKResult:
-            if start is None and (attempt_seed is None or attempt_seed != seed):
-                # a later attempt: a new random start (without q0 the first attempt
-                # would start from the same table entry, acdm.ik.seeds)
-                start = np.random.default_rng(attempt_seed).uniform(*self.qlim)
-            found: IKResult = _ik_api().ikine_args(self.ik_context, T, start, mask, restarts,
-                                                   attempt_seed, tol, end_effector,
-                                                   max_iterations, method)
-            return found
-
-        from acdm.collision.ik import collision_free as free
-        from acdm.collision.ik import first_free
-        from acdm.ik.closed.every import CLOSED_FAMILIES, prepared_chain
-
-        cm = self.collision_model(obstacles)
-
-        def collides(q: NDArray[np.float64]) -> bool:
-            return bool(cm.collides(cm.q_array(q))[0])
-
-        name = self.model.branch(end_effector).name
-        if mask is None and prepared_chain(self.ik_context, name)[1] in CLOSED_FAMILIES:
-            tp, tr = tol if isinstance(tol, tuple) else (tol, tol)
-            found = first_free(self.ikine_all(T, q0, end_effector=end_effector), collides,
-                               tp, tr)
-            if found is not None:
-                return found
-        return free(solve, collides, q0, seed, attempts)
-
-    def ikine_batch(self, targets: ArrayLike, q0: ArrayLike | None = None, *,
-                    mask: ArrayLike | None = None, restarts: int = 100, seed: int | None = 0,
-                    tol: float | tuple[float, float] = 1e-6,
-                    end_effector: str | int | None = None, max_iterations: int = 100,
-                    method: str = "lm", workers: int | None = None) -> IKBatchResult:
-        """Inverse kinematics of ``(N, 4, 4)`` targets, vectorised and on several cores
-        for large batches (see :func:`acdm.ik.api.ikine_batch`)."""
-        result: IKBatchResult = _ik_api().ikine_batch(
-            self.ik_context, targets, q0, mask=mask, restarts=restarts, seed=seed, tol=tol,
-            end_effector=end_effector, max_iterations=max_iterations, method=method,
-            workers=workers)
-        return result
-
-    def ik_structure(self, end_effector: str | int | None = None) -> ChainStructure:
-        """Which joint axes intersect or are parallel, the spherical wrist, and the
-        IK-Geo family of the chain to ``end_effector`` (exact for exact models; see
-        :mod:`acdm.ik.closed.structure`). Built once per end effector."""
-        from acdm.ik.closed.structure import chain_structure
-
-        name = self.model.branch(end_effector).name
-        key = ("structure", name)
-        found = self.ik_context.prepared.get(key)
-        if found is None:
-            found = self.ik_context.prepared[key] = chain_structure(self.model.chain(name))
-        structure: ChainStructure = found
-        return structure
-
-    def ikine_all(self, T: ArrayLike, q0: ArrayLike | None = None, *,
-                  end_effector: str | int | None = None) -> IKSolutions:
-        """Every solution of one ``(4, 4)`` target, nearest to ``q0`` first: closed
-        form for the families that have one here, else the union of numeric solves
-        (see :func:`acdm.ik.closed.every.ikine_all`)."""
-        from acdm.ik.closed.every import ikine_all
-
-        return ikine_all(self.ik_context, T, q0, end_effector=end_effector)
-
-    @cached_property
-    def ik_context(self) -> IKContext:
-        """What inverse kinematics needs of this robot (model, joint ranges) with its
-        per-end-effector caches (:class:`~acdm.ik.context.IKContext`); built once, not
-        pickled. Pass it to :mod:`acdm.ik`'s functions directly to skip the facade."""
-        from acdm.ik.context import IKContext
-
-        return IKContext(self.model, self.qlim)
 
     # -- shapes and collision checks (acdm.kinematics.shapes, acdm.collision; coal) --
 

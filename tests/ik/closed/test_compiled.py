@@ -36,14 +36,25 @@ def kernels(name: str) -> Iterator[None]:
         backend.select(before)
 
 
-def same(a: IKSolutions, b: IKSolutions) -> None:
+def same(a: IKSolutions, b: IKSolutions, q0: np.ndarray | None = None) -> None:
+    """The same solutions in the same order; rows at the same distance from ``q0``
+    (a wrist flip at a singular pose) may swap, their order decided by rounding."""
     assert (a.family, a.method, a.tol) == (b.family, b.method, b.tol)
     assert len(a) == len(b)
-    assert np.array_equal(a.exact, b.exact) and np.array_equal(a.singular, b.singular)
-    assert np.allclose(a.q, b.q, rtol=0, atol=1e-9)
+    order = np.arange(len(b))
+    if q0 is not None and len(a):
+        da, db = np.linalg.norm(a.q - q0, axis=1), np.linalg.norm(b.q - q0, axis=1)
+        assert np.allclose(da, db, rtol=0, atol=1e-9)
+        for i in range(len(a)):  # the row of b, among those as far from q0, equal to a's
+            ties = np.where(np.abs(db - da[i]) <= 1e-9)[0]
+            gaps = np.max(np.abs(b.q[ties] - a.q[i]), axis=1)
+            order[i] = ties[int(np.argmin(gaps))]
+    b_q, b_exact, b_singular = b.q[order], b.exact[order], b.singular[order]
+    assert np.array_equal(a.exact, b_exact) and np.array_equal(a.singular, b_singular)
+    assert np.allclose(a.q, b_q, rtol=0, atol=1e-9)
     scale = max(1.0, float(np.max(np.abs(a.err_pos), initial=0.0)))
-    assert np.allclose(a.err_pos, b.err_pos, rtol=1e-6, atol=1e-9 * scale)
-    assert np.allclose(a.err_rot, b.err_rot, rtol=1e-6, atol=1e-9)
+    assert np.allclose(a.err_pos, b.err_pos[order], rtol=1e-6, atol=1e-9 * scale)
+    assert np.allclose(a.err_rot, b.err_rot[order], rtol=1e-6, atol=1e-9)
 
 
 def compare(ik: IKContext, targets: list[np.ndarray], starts: list[np.ndarray]) -> int:
@@ -53,8 +64,8 @@ def compare(ik: IKContext, targets: list[np.ndarray], starts: list[np.ndarray]) 
         batch = ikine_all_batch(ik, np.array(targets), np.array(starts))
     with kernels("numpy"):
         slow = [ikine_all(ik, T, q) for T, q in zip(targets, starts, strict=True)]
-    for a, b, c in zip(fast, slow, batch, strict=True):
-        same(a, b)
+    for a, b, c, q0 in zip(fast, slow, batch, starts, strict=True):
+        same(a, b, q0)
         same(c, a)
         assert np.array_equal(c.q, a.q)
     return sum(s.count_exact for s in fast)

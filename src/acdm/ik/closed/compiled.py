@@ -125,7 +125,7 @@ def _solutions(call: ClosedCall, out: Array, flags: IntArray, m: int, tol: float
                      "closed form", tol)
 
 
-def compiled_all(call: ClosedCall, T: Array, q0: Array, tol: float) -> IKSolutions | None:
+def compiled_all(call: ClosedCall, T: Any, q0: Any, tol: float) -> IKSolutions | None:
     """Every solution of ``T`` ``(4, 4)`` from ``q0`` ``(dof,)`` by the compiled kernel;
     ``None`` for arguments the kernel does not take (not float64 C-ordered arrays, a
     ``T`` or ``q0`` of the wrong shape or not finite: the caller checks them).

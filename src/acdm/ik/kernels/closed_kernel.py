@@ -95,8 +95,8 @@ def _error(data: Array, T: Array, full: Array, pose: Array, M: Array, e: Array, 
     pose_cs(params, full, c, s, pose)
     dx, dy, dz = pose[0, 3] - T[0, 3], pose[1, 3] - T[1, 3], pose[2, 3] - T[2, 3]
     for r in range(3):
-        for c in range(3):
-            M[r, c] = T[r, 0] * pose[c, 0] + T[r, 1] * pose[c, 1] + T[r, 2] * pose[c, 2]
+        for k in range(3):
+            M[r, k] = T[r, 0] * pose[k, 0] + T[r, 1] * pose[k, 1] + T[r, 2] * pose[k, 2]
     rotation_vector_into(M, e)
     return (math.sqrt(dx * dx + dy * dy + dz * dz),
             math.sqrt(e[3] * e[3] + e[4] * e[4] + e[5] * e[5]))

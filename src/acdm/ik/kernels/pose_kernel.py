@@ -29,8 +29,9 @@ import numba
 import numpy as np
 from numpy.typing import NDArray
 
-from acdm.ik.kernels.lm_kernel import CFG_SIZE, _rotation_vector, scratch_size, solve_in
+from acdm.ik.kernels.lm_kernel import CFG_SIZE, scratch_size, solve_in
 from acdm.ik.kernels.ranges_kernel import wrap
+from acdm.ik.kernels.rotation_kernel import rotation_vector_into as _rotation_vector
 from acdm.ik.kernels.scratch import ivec, mat, uvec, vec
 from acdm.kinematics.kernels.fk_kernel import pose_cs
 from acdm.kinematics.kernels.jit import F1, F2, jit, jit_inline
