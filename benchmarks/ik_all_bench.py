@@ -1,10 +1,20 @@
 """Every IK solution of one target (issue 27): acdm's closed forms against ik_geo.
 
-Times, per target (median of 7 rounds over 200 random reachable targets, one process,
-one thread): ``ikine_all`` (every solution, checked by forward kinematics, ranges as
-geometry), ik_geo's ``get_ik`` on the same axes (every solution, no check), and
-acdm's numeric ``ikine`` (one solution). Run: ``python benchmarks/ik_all_bench.py``
-(needs ik_geo, a test extra).
+Per target, in one process and the same run (median of 7 rounds over 200 random
+reachable targets; each round times acdm and ik_geo back to back, so that the load
+of a shared machine hits both alike):
+
+- ``ikine_all``: every solution, compiled (numba), checked by forward kinematics,
+  ranges as geometry, sorted by distance to ``q0`` (here: zeros), repeats merged;
+- ``ikine_all`` on the numpy path (the reference; what the one-shot CLI commands run);
+- ``ikine_all_batch``: the 200 targets in one call, compiled, on every core
+  (per target);
+- ik_geo 1.0.3's ``get_ik`` on the same axes (every solution, no check; the rotation
+  and position passed as lists, its fastest input);
+- acdm's ``ikine`` (one solution: the closed form first for these families) and the
+  numeric solver alone (``ikine`` on a chain without a closed form takes that path).
+
+Run: ``python benchmarks/ik_all_bench.py`` (needs ik_geo, a test extra).
 """
 
 from __future__ import annotations
@@ -12,7 +22,9 @@ from __future__ import annotations
 import statistics
 import sys
 import time
+from collections.abc import Callable, Sequence
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -22,20 +34,19 @@ sys.path[:0] = [str(ROOT / "src"), str(ROOT)]
 from tests.ik.arms import arms  # noqa: E402
 from tests.ik.closed.test_against_ik_geo import ik_geo_robot  # noqa: E402
 
-from acdm.ik.closed.every import ikine_all, prepared_chain  # noqa: E402
+from acdm.ik.closed.every import ikine_all, ikine_all_batch, prepared_chain  # noqa: E402
 from acdm.ik.context import IKContext  # noqa: E402
+from acdm.ik.single import ikine_plain  # noqa: E402
+from acdm.kinematics.kernels import backend  # noqa: E402
 
 ROUNDS, TARGETS = 7, 200
 
 
-def _per_target(run: object, items: list[object]) -> float:
-    times = []
-    for _ in range(ROUNDS):
-        t0 = time.perf_counter()
-        for x in items:
-            run(x)  # type: ignore[operator]
-        times.append((time.perf_counter() - t0) / len(items))
-    return statistics.median(times)
+def _round(run: Callable[[Any], object], items: Sequence[Any]) -> float:
+    t0 = time.perf_counter()
+    for x in items:
+        run(x)
+    return (time.perf_counter() - t0) / len(items)
 
 
 def _row(name: str) -> str:
@@ -45,21 +56,42 @@ def _row(name: str) -> str:
     geo = ik_geo_robot(s, family)
     rng = np.random.default_rng(0)
     targets = [arm.robot.fkine(rng.uniform(-np.pi, np.pi, 6)) for _ in range(TARGETS)]
-    geo_in = [((T[:3, :3] @ s.M[:3, :3].T).T.copy(), T[:3, 3].copy()) for T in targets]
+    stack = np.array(targets)
+    geo_in = [((T[:3, :3] @ s.M[:3, :3].T).T.tolist(), T[:3, 3].tolist()) for T in targets]
+    backend.select("numba")
     count = np.mean([ikine_all(ik, T).count_exact for T in targets])
-    ours = _per_target(lambda T: ikine_all(ik, T), targets)
-    theirs = _per_target(lambda a: geo.get_ik(*a), geo_in)  # type: ignore[misc]
-    numeric = _per_target(lambda T: arm.robot.ikine(T), targets[:50])
-    return (f"| {name} | {family} | {count:.1f} | {ours * 1e6:.0f} µs | "
-            f"{theirs * 1e6:.1f} µs | {ours / theirs:.0f}× | {numeric * 1e6:.0f} µs |")
+    robot = arm.robot
+    ikine_batch = ikine_all_batch(ik, stack)  # warm
+    assert len(ikine_batch) == TARGETS
+    rows: dict[str, list[float]] = {k: [] for k in ("ours", "geo", "batch", "one", "num")}
+    for _ in range(ROUNDS):
+        rows["ours"].append(_round(lambda T: ikine_all(ik, T), targets))
+        rows["geo"].append(_round(lambda a: geo.get_ik(*a), geo_in))
+        t0 = time.perf_counter()
+        ikine_all_batch(ik, stack)
+        rows["batch"].append((time.perf_counter() - t0) / TARGETS)
+        rows["one"].append(_round(lambda T: robot.ikine(T), targets))
+        rows["num"].append(_round(lambda T: ikine_plain(robot.ik_context, T, None, 1e-6, 100,
+                                                        100, 0, "lm", None), targets))
+    med = {k: statistics.median(v) for k, v in rows.items()}
+    backend.select("numpy")
+    numpy_path = statistics.median(_round(lambda T: ikine_all(ik, T), targets[:40])
+                                   for _ in range(3))
+    backend.select("numba")
+    us = {k: v * 1e6 for k, v in med.items()}
+    return (f"| {name} | {family} | {count:.1f} | {us['ours']:.1f} µs | {us['geo']:.1f} µs | "
+            f"{med['ours'] / med['geo']:.2f}× | {us['batch']:.1f} µs "
+            f"({med['batch'] / med['geo']:.2f}×) | {numpy_path * 1e6:.0f} µs | "
+            f"{us['one']:.1f} µs | {us['num']:.1f} µs |")
 
 
 def main() -> None:
-    print("| arm | family | solutions / target | acdm ikine_all | ik_geo get_ik | ratio | "
-          "acdm ikine (one, numeric) |")
-    print("|---|---|---|---|---|---|---|")
-    for name in ("ur5-like", "kuka-like"):
-        print(_row(name))
+    print("| arm | family | solutions / target | acdm ikine_all (compiled) | ik_geo get_ik | "
+          "ratio | acdm ikine_all_batch, per target | acdm ikine_all (numpy path) | "
+          "acdm ikine (one; closed form first) | acdm numeric solve (one) |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
+    for name in ("ur5-like", "kuka-like", "abb-like"):
+        print(_row(name), flush=True)
 
 
 if __name__ == "__main__":

@@ -31,12 +31,14 @@ from acdm.kinematics.compiled import compiled_model
 from acdm.kinematics.kernels import backend
 from acdm.kinematics.kernels.threads import run_chunks
 
-__all__ = ["BATCH_ROWS", "ClosedCall", "active", "closed_call", "compiled_all",
+__all__ = ["BATCH_ROWS", "HEADER", "ClosedCall", "active", "closed_call", "compiled_all",
            "compiled_batch", "too_many_turns"]
 
 Array = NDArray[np.float64]
 IntArray = NDArray[np.int64]
 
+#: Where the branch's columns start in a call's data (:mod:`acdm.ik.kernels.closed_kernel`).
+HEADER = 60
 #: Rows kept per target in a batch (a target with more is solved again on its own).
 BATCH_ROWS = 16
 #: Targets per thread chunk of a batch.

@@ -18,11 +18,11 @@ from __future__ import annotations
 from typing import Any
 
 import numpy as np
-from numpy.typing import ArrayLike
+from numpy.typing import ArrayLike, NDArray
 
-from acdm.errors import ModelError
 from acdm.ik.closed import compiled
-from acdm.ik.closed.every import EXACT_TOL, _closed_call, ikine_all
+from acdm.ik.closed.compiled import HEADER
+from acdm.ik.closed.every import _closed_call, ikine_all
 from acdm.ik.context import IKContext
 from acdm.ik.result import IKResult, trusted
 from acdm.kinematics.kernels import backend
@@ -31,6 +31,7 @@ __all__ = ["closed_first"]
 
 _ACTIVE = backend.ACTIVE
 _F64 = np.dtype(np.float64)
+_TURN = 2 * np.pi
 
 
 def closed_first(ik: IKContext, T: ArrayLike, q0: ArrayLike | None, tol_pos: float,
@@ -55,25 +56,75 @@ def closed_first(ik: IKContext, T: ArrayLike, q0: ArrayLike | None, tol_pos: flo
     call: compiled.ClosedCall | bool | None = ik.prepared.get(("closed all", end_effector))
     if call is None:
         call = _closed_call(ik, end_effector)
-    if not call:
+    if not isinstance(call, compiled.ClosedCall):
         return None
-    assert isinstance(call, compiled.ClosedCall)
-    found = None
+    wrapped = _wrapped(ik)
+    start = call.zeros if q0 is None else q0
     if _ACTIVE and _ACTIVE[0].name == "numba":
-        found = compiled.compiled_all(call, T, call.zeros if q0 is None else q0, EXACT_TOL)
-    if found is None:
-        if not _plain(T, q0, ik.dof):
-            return None
+        fast = wrapped.prepared.get(("closed all", end_effector))
+        if fast is None:
+            fast = _closed_call(wrapped, end_effector)
+        assert fast  # the same chain, the same family
+        q = np.empty(ik.dof)
         try:
-            found = ikine_all(ik, T, q0, end_effector=end_effector)
-        except ModelError:  # too many whole turns: the numeric solver copes
+            status, err_pos, err_rot = compiled._kernels().closed_nearest(
+                fast.data, T, start, tol_pos, tol_rot, _limits(ik, call), q)
+        except TypeError:  # not float64 arrays: converted below
+            status = -2
+        if status == 1:
+            return trusted(q, True, 0, 0, err_pos, err_rot, "converged")
+        if status == 0 or status < -3:
             return None
-    err_pos, err_rot = found.err_pos, found.err_rot
-    for i in range(len(found)):
-        if err_pos[i] <= tol_pos and err_rot[i] <= tol_rot:
-            return trusted(found.q[i].copy(), True, 0, 0, float(err_pos[i]),
-                           float(err_rot[i]), "converged")
-    return None
+    if not _plain(T, q0, ik.dof):
+        return None
+    found = ikine_all(wrapped, T, start, end_effector=end_effector)
+    ok = (found.err_pos <= tol_pos) & (found.err_rot <= tol_rot)
+    if not ok.any():
+        return None
+    b = ik.branch(end_effector)
+    joints = list(b.joints)
+    rotary = ik.revolute[joints]
+    q = found.q[ok]
+    v = q[:, joints]
+    target = np.asarray(start, dtype=_F64)[joints]
+    # the whole turn of each rotary angle nearest to q0 inside its range (the distance
+    # is a sum over joints, so the nearest variant is the nearest turn of each angle)
+    first = np.ceil((b.lower - v) / _TURN - 1e-12)
+    last = np.floor((b.upper - v) / _TURN + 1e-12)
+    turns = np.clip(np.rint((target - v) / _TURN), first, last)
+    shifted = np.where(rotary, np.clip(v + _TURN * turns, b.lower, b.upper), v)
+    inside = np.all(np.where(rotary, first <= last, (v >= b.lower) & (v <= b.upper)), axis=1)
+    if not inside.any():
+        return None
+    q[:, joints] = shifted
+    distance = np.where(inside, np.sum((q - np.asarray(start, dtype=_F64)) ** 2, axis=1),
+                        np.inf)
+    i = int(np.argmin(distance))  # the first of equals, as the kernel
+    return trusted(q[i].copy(), True, 0, 0, float(found.err_pos[ok][i]),
+                   float(found.err_rot[ok][i]), "converged")
+
+
+def _limits(ik: IKContext, call: compiled.ClosedCall) -> NDArray[np.float64]:
+    """The branch's real limits, lower then upper (cached with the call)."""
+    key = ("closed first: limits", id(call))
+    found: NDArray[np.float64] | None = ik.prepared.get(key)
+    if found is None:
+        n = int(call.data[3])
+        found = ik.prepared[key] = np.ascontiguousarray(call.data[HEADER + 2 * n:
+                                                                  HEADER + 4 * n])
+    return found
+
+
+def _wrapped(ik: IKContext) -> IKContext:
+    """``ik`` with every rotary range ``[−π, π]`` (cached on ``ik``): each angle set
+    once, its whole turns chosen afterwards (a range of ±2π would otherwise give 64
+    variants of each set, all checked)."""
+    found: IKContext | None = ik.prepared.get("closed first: wrapped context")
+    if found is None:
+        qlim = np.array(ik.qlim)
+        qlim[0, ik.revolute], qlim[1, ik.revolute] = -np.pi, np.pi
+        found = ik.prepared["closed first: wrapped context"] = IKContext(ik.model, qlim)
+    return found
 
 
 def _plain(T: Any, q0: Any, dof: int) -> bool:

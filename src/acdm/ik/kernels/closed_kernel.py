@@ -36,7 +36,7 @@ from acdm.kinematics.kernels.jit import BOOL, F1, F2, F3, I1, I2, jit
 from acdm.kinematics.kernels.trig import cos_sin
 
 __all__ = ["FAMILY_SPHERICAL_INTERSECTING", "FAMILY_SPHERICAL_PARALLEL",
-           "FAMILY_THREE_PARALLEL", "HEADER", "closed_all", "closed_batch"]
+           "FAMILY_THREE_PARALLEL", "HEADER", "closed_all", "closed_batch", "closed_nearest"]
 
 Array = NDArray[np.float64]
 IntArray = NDArray[np.int64]
@@ -275,3 +275,53 @@ def closed_batch(data: Array, T: Array, q0: Array, tol: float, out: Array, flags
     for i in range(T.shape[0]):
         counts[i] = _all(data, T[i], q0[i], tol, out[i], flags[i])
     return True
+
+
+@jit(_types.Tuple((_types.int64, _types.float64, _types.float64))(
+    F1, F2, F1, _types.float64, _types.float64, F1, F1))
+def closed_nearest(data: Array, T: Array, q0: Array, tol_pos: float, tol_rot: float,
+                   limits: Array, q: Array) -> tuple[int, float, float]:
+    """The answer of ``ikine``'s closed form (:mod:`acdm.ik.closed.first`): of the
+    solutions of :func:`closed_all` (``data`` with the rotary ranges ``[−π, π]``) within
+    ``tol_pos`` (length unit) and ``tol_rot`` (rad), each rotary angle at its whole turn
+    nearest to ``q0`` inside the real ranges ``limits`` (the branch's lower then upper
+    limits), the one nearest to ``q0`` into ``q`` ``(dof,)``. Returns ``(1, err_pos,
+    err_rot)`` when there is one, ``(0, …)`` when none, or a status of
+    :func:`closed_all` below 0."""
+    m, rows, err, _ = closed_all(data, T, q0, 1e-9)
+    if m <= 0:
+        return m, 0.0, 0.0
+    n, dof = int(data[3]), int(data[2])
+    best, best_pos, best_rot = math.inf, 0.0, 0.0
+    trial = np.empty(dof)
+    for i in range(m):
+        if not (err[0, i] <= tol_pos and err[1, i] <= tol_rot):
+            continue
+        for k in range(dof):
+            trial[k] = rows[i, k]
+        inside = True
+        for j in range(n):
+            col = int(data[HEADER + j])
+            v, lo, hi = trial[col], limits[j], limits[n + j]
+            if data[HEADER + n + j] == 0.0:  # D
+                inside = lo <= v <= hi
+            else:
+                first = math.ceil((lo - v) / _TURN - 1e-12)
+                last = math.floor((hi - v) / _TURN + 1e-12)
+                if first > last:
+                    inside = False
+                else:
+                    turns = min(max(float(np.rint((q0[col] - v) / _TURN)), first), last)
+                    trial[col] = min(max(v + _TURN * turns, lo), hi)
+            if not inside:
+                break
+        if not inside:
+            continue
+        d = 0.0
+        for k in range(dof):
+            d += (trial[k] - q0[k]) * (trial[k] - q0[k])
+        if d < best:
+            best, best_pos, best_rot = d, err[0, i], err[1, i]
+            for k in range(dof):
+                q[k] = trial[k]
+    return (1 if best < math.inf else 0), best_pos, best_rot
