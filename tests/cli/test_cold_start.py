@@ -23,6 +23,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from acdm.cli.kernel_notice import groups
+
 pytest.importorskip("numba")
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
@@ -77,7 +79,7 @@ def test_warm_up_in_the_background_is_started_when_asked(tmp_path: Path) -> None
         started = _acdm(env, "warm-up", "--background", "--format", "json")
         assert started.returncode == 0, started.stderr
         data = json.loads(started.stdout)
-        assert data["background"] and data["groups"] == 3
+        assert data["background"] and data["groups"] == len(groups())  # ik-closed: 4
         state = list(cache.glob("acdm/*-background.json"))
         assert len(state) == 1 and json.loads(state[0].read_text())["pids"]
         # a command meanwhile says how far the compile is, or nothing once it is done

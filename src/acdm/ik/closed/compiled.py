@@ -41,8 +41,8 @@ IntArray = NDArray[np.int64]
 HEADER = 60
 #: Rows kept per target in a batch (a target with more is solved again on its own).
 BATCH_ROWS = 16
-#: Targets per thread chunk of a batch.
-CHUNK = 256
+#: Targets per thread chunk of a batch (threads share batches of at least two chunks).
+CHUNK = 64
 
 
 @dataclass(frozen=True, eq=False)
@@ -117,16 +117,6 @@ def _kernels() -> Any:
     return _KERNELS[0]
 
 
-def _solutions(call: ClosedCall, out: Array, flags: IntArray, m: int, tol: float
-               ) -> IKSolutions:
-    block = out[:m]
-    dof = call.dof
-    f = flags[:m]
-    return solutions(block[:, :dof].copy(), (f & 1) == 1, (f & 2) == 2,
-                     block[:, dof].copy(), block[:, dof + 1].copy(), call.family,
-                     "closed form", tol)
-
-
 def compiled_all(call: ClosedCall, T: Any, q0: Any, tol: float) -> IKSolutions | None:
     """Every solution of ``T`` ``(4, 4)`` from ``q0`` ``(dof,)`` by the compiled kernel;
     ``None`` for arguments the kernel does not take (not float64 C-ordered arrays, a
@@ -163,6 +153,8 @@ def compiled_batch(call: ClosedCall, T: Array, q0: Array, tol: float,
 
     run_chunks(part, N, CHUNK, 1 if N < 2 * CHUNK else threads)
     found = []
+    exact, singular = (flags & 1) == 1, (flags & 2) == 2
+    dof = call.dof
     for i in range(N):
         m = int(counts[i])
         if m == -1:  # more rows than a batch keeps: on its own
@@ -172,5 +164,7 @@ def compiled_batch(call: ClosedCall, T: Array, q0: Array, tol: float,
             continue
         if m < 0:
             raise too_many_turns(-m, int(call.data[6]))
-        found.append(_solutions(call, out[i], flags[i], m, tol))
+        block = out[i, :m]  # views of the batch's arrays, one block per target
+        found.append(solutions(block[:, :dof], exact[i, :m], singular[i, :m], block[:, dof],
+                               block[:, dof + 1], call.family, "closed form", tol))
     return found
