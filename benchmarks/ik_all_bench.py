@@ -1,8 +1,9 @@
 """Every IK solution of one target (issue 27): acdm's closed forms against ik_geo.
 
-Per target, in one process and the same run (median of 7 rounds over 200 random
-reachable targets; each round times acdm and ik_geo back to back, so that the load
-of a shared machine hits both alike):
+Per target, in one process and the same run (the best of 11 rounds over 200 random
+reachable targets; each round times acdm and ik_geo back to back, and the best round
+of each is the figure least disturbed by the other work of a shared machine; the
+median is printed too):
 
 - ``ikine_all``: every solution, compiled (numba), checked by forward kinematics,
   ranges as geometry, sorted by distance to ``q0`` (here: zeros), repeats merged;
@@ -39,7 +40,7 @@ from acdm.ik.context import IKContext  # noqa: E402
 from acdm.ik.single import ikine_plain  # noqa: E402
 from acdm.kinematics.kernels import backend  # noqa: E402
 
-ROUNDS, TARGETS = 7, 200
+ROUNDS, TARGETS = 11, 200
 
 
 def _round(run: Callable[[Any], object], items: Sequence[Any]) -> float:
@@ -73,23 +74,24 @@ def _row(name: str) -> str:
         rows["one"].append(_round(lambda T: robot.ikine(T), targets))
         rows["num"].append(_round(lambda T: ikine_plain(robot.ik_context, T, None, 1e-6, 100,
                                                         100, 0, "lm", None), targets))
-    med = {k: statistics.median(v) for k, v in rows.items()}
+    med = {k: min(v) for k, v in rows.items()}
+    mid = {k: statistics.median(v) * 1e6 for k, v in rows.items()}
     backend.select("numpy")
-    numpy_path = statistics.median(_round(lambda T: ikine_all(ik, T), targets[:40])
-                                   for _ in range(3))
+    numpy_path = min(_round(lambda T: ikine_all(ik, T), targets[:40]) for _ in range(3))
     backend.select("numba")
     us = {k: v * 1e6 for k, v in med.items()}
     return (f"| {name} | {family} | {count:.1f} | {us['ours']:.1f} µs | {us['geo']:.1f} µs | "
             f"{med['ours'] / med['geo']:.2f}× | {us['batch']:.1f} µs "
             f"({med['batch'] / med['geo']:.2f}×) | {numpy_path * 1e6:.0f} µs | "
-            f"{us['one']:.1f} µs | {us['num']:.1f} µs |")
+            f"{us['one']:.1f} µs | {us['num']:.1f} µs | {mid['ours']:.1f} / {mid['geo']:.1f} µs |")
 
 
 def main() -> None:
     print("| arm | family | solutions / target | acdm ikine_all (compiled) | ik_geo get_ik | "
           "ratio | acdm ikine_all_batch, per target | acdm ikine_all (numpy path) | "
-          "acdm ikine (one; closed form first) | acdm numeric solve (one) |")
-    print("|---|---|---|---|---|---|---|---|---|---|")
+          "acdm ikine (one; closed form first) | acdm numeric solve (one) | "
+          "medians: ikine_all / ik_geo |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
     for name in ("ur5-like", "kuka-like", "abb-like"):
         print(_row(name), flush=True)
 
