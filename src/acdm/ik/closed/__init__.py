@@ -17,6 +17,8 @@
 - :mod:`acdm.ik.closed.reduce` (joints held fixed, joints a task does not see),
   :mod:`acdm.ik.closed.partial` (the position / pointing / fixed-joint task forms) and
   :mod:`acdm.ik.closed.fallback` (their numeric union);
-- :mod:`acdm.ik.closed.every`: :func:`~acdm.ik.closed.every.ikine_all`, behind
-  ``Robot.ikine_all``.
+- :mod:`acdm.ik.closed.every`: :func:`~acdm.ik.closed.every.ikine_all` and
+  :func:`~acdm.ik.closed.every.ikine_all_batch`, behind ``Robot.ikine_all``;
+- :mod:`acdm.ik.closed.compiled`: the same, compiled (the warm-up group ``ik-closed``);
+- :mod:`acdm.ik.closed.first`: ``Robot.ikine``'s closed form first.
 """

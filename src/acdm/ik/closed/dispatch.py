@@ -10,6 +10,8 @@ from __future__ import annotations
 
 import itertools
 import math
+from collections.abc import Callable
+from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import NDArray
@@ -22,35 +24,59 @@ from acdm.ik.closed.structure import Family
 from acdm.ik.closed.three_parallel import three_parallel_ik
 from acdm.ik.closed.wrist import Candidate
 
-__all__ = ["CLOSED_FAMILIES", "MAX_TURN_COMBINATIONS", "closed_form", "unique_rows",
-           "whole_turns"]
+__all__ = ["CLOSED", "CLOSED_FAMILIES", "MAX_TURN_COMBINATIONS", "ClosedForm", "closed_form",
+           "unique_rows", "whole_turns"]
 
 Array = NDArray[np.float64]
 
-CLOSED_FAMILIES: tuple[Family, ...] = (
-    "spherical + two parallel", "spherical + two intersecting", "spherical",
-    "three parallel + two intersecting", "three parallel")
-"""The families solved in closed form here (the others: IK-Geo's searches, or the
-numeric union)."""
-
 MAX_TURN_COMBINATIONS = 4096
 """At most this many whole-turn variants of one angle set (ranges wider than 2π)."""
+
+Solver = Callable[[ScrewChain, Array, Array], list[Candidate]]
+
+
+@dataclass(frozen=True)
+class ClosedForm:
+    """How one family is solved in closed form.
+
+    Attributes:
+        solve: ``solve(chain, T, free)``: every angle set ``(q, exact, degenerate)`` of
+            the target ``T`` (numpy; the reference).
+        kernel: The family's code in :mod:`acdm.ik.kernels.closed_kernel` (the compiled
+            path, :mod:`acdm.ik.closed.compiled`), 0 for none (numpy only).
+    """
+
+    solve: Solver
+    kernel: int = 0
+
+
+def _spherical_parallel(s: ScrewChain, T: Array, free: Array) -> list[Candidate]:
+    return spherical_ik(s, T, True, free)
+
+
+def _spherical_intersecting(s: ScrewChain, T: Array, free: Array) -> list[Candidate]:
+    return spherical_ik(s, T, False, free)
+
+
+#: The families solved in closed form here, and how (the dispatch table).
+CLOSED: dict[Family, ClosedForm] = {
+    "spherical + two parallel": ClosedForm(_spherical_parallel, 1),
+    "spherical + two intersecting": ClosedForm(_spherical_intersecting, 2),
+    "spherical": ClosedForm(spherical_general_ik),
+    "three parallel + two intersecting": ClosedForm(three_parallel_ik, 3),
+    "three parallel": ClosedForm(three_parallel_general_ik),
+}
+
+CLOSED_FAMILIES: tuple[Family, ...] = tuple(CLOSED)
+"""The families solved in closed form here (the others: IK-Geo's searches, or the
+numeric union)."""
 
 
 def closed_form(s: ScrewChain, family: Family, T: Array, free: Array) -> list[Candidate]:
     """The closed-form angle sets of ``family`` for the target ``T`` (``[]`` for a
     family without one here)."""
-    if family == "spherical + two parallel":
-        return spherical_ik(s, T, True, free)
-    if family == "spherical + two intersecting":
-        return spherical_ik(s, T, False, free)
-    if family == "three parallel + two intersecting":
-        return three_parallel_ik(s, T, free)
-    if family == "spherical":
-        return spherical_general_ik(s, T, free)
-    if family == "three parallel":
-        return three_parallel_general_ik(s, T, free)
-    return []
+    form = CLOSED.get(family)
+    return [] if form is None else form.solve(s, T, free)
 
 
 def whole_turns(q: Array, lower: Array, upper: Array, revolute: NDArray[np.bool_]
