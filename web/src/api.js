@@ -39,7 +39,9 @@ export async function call(path, body, { signal } = {}) {
       throw new Refused(data.error, res.status);
     }
     const type = res.headers.get("content-type") || "";
-    return type.startsWith("application/json") ? await res.json() : { text: await res.text(), headers: res.headers };
+    if (type.startsWith("application/json")) return await res.json();
+    if (type.startsWith("text/") || type.includes("xml") || type.includes("yaml")) return { text: await res.text(), headers: res.headers };
+    return { blob: await res.blob(), headers: res.headers };  // a zip
   } finally {
     busy(-1);
   }

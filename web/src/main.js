@@ -8,8 +8,11 @@ import { busy, call, later, Refused } from "./api.js";
 import {
   angleFromShown, angleText, angleValue, canonicalHtml, escapeHtml, jointFromShown, lengthText, units,
 } from "./format.js";
+import { colourFunction } from "./colours.js";
+import { History } from "./history.js";
 import {
-  describe, poseText, renderBindings, renderCatalog, renderDH, renderLegend, renderSliders, renderTorque, setSliders,
+  collisionText, describe, parseNumber, poseText, renderBindings, renderCatalog, renderDH, renderLegend, renderSliders,
+  renderTorque, setSliders,
 } from "./panels.js";
 import { View } from "./view3d.js";
 
@@ -19,7 +22,7 @@ const copy = (x) => JSON.parse(JSON.stringify(x));
 const state = {
   robot: null,      // the robot shown (last valid), a robot-file mapping
   loaded: null,     // the robot as loaded (example, file, start): reset and the diff
-  history: [],      // robots before each change (undo)
+  history: new History(),  // committed edits: undo and redo
   bindings: {},     // bindings seen since the robot was loaded, by instance name
   types: [],
   model: null,
@@ -31,7 +34,12 @@ const state = {
   ee: null,
   mode: 0,
   stale: false,
+  example: "",      // the example loaded last (the menu's committed value)
+  geometry: null,   // the shapes of /api/geometry for state.robot (servers that offer it)
+  colourOf: null,   // the colours of the robot's module types
 };
+// What the server offers beyond the v2 endpoints (read from its OpenAPI schema at start).
+const caps = { geometry: false, orientation: false, floor: false };
 let view = null;
 
 function status(text, bad = false) {
@@ -121,12 +129,26 @@ async function onExpression() {
     }
   }
   state.terms = res.terms;
-  await tryRobot({ ...state.robot, expression: text, modules }, { record: true, parsed: res });
+  if (await tryRobot({ ...state.robot, expression: text, modules }, { parsed: res })) scheduleCommit();
+}
+
+// ---------- undo: one step per committed edit ----------
+// Typing commits when it pauses for a second or the editor loses focus; a binding, an
+// undo, a reset commits at once; loading a robot starts a new history.
+const commitTimer = { id: null };
+function scheduleCommit() {
+  if (commitTimer.id !== null) clearTimeout(commitTimer.id);
+  commitTimer.id = setTimeout(commit, 1000);
+}
+function commit() {
+  if (commitTimer.id !== null) { clearTimeout(commitTimer.id); commitTimer.id = null; }
+  if (state.robot) state.history.commit(state.robot);
+  updateButtons();
 }
 
 // ---------- a robot change: checked by the server, then shown (or refused) ----------
 let modelSeq = 0;
-async function tryRobot(robot, { record = true, parsed = null, q = null } = {}) {
+async function tryRobot(robot, { parsed = null, q = null } = {}) {
   const seq = ++modelSeq;
   let model;
   try {
@@ -140,10 +162,9 @@ async function tryRobot(robot, { record = true, parsed = null, q = null } = {}) 
     return false;
   }
   if (seq !== modelSeq) return false;
-  if (record && state.robot && JSON.stringify(state.robot) !== JSON.stringify(robot)) {
-    state.history.push(copy(state.robot));
-  }
+  const changed = !state.robot || JSON.stringify(state.robot) !== JSON.stringify(robot);
   state.robot = robot;
+  if (changed) state.geometry = null;
   showError("");
   setStale("");
   if (parsed) state.terms = parsed.terms;
@@ -157,11 +178,12 @@ function onBinding(name, type) {
   modules[name] = { ...modules[name], type };
   if (!type) delete modules[name].type;
   state.bindings[name] = modules[name];
-  tryRobot({ ...state.robot, modules });
+  tryRobot({ ...state.robot, modules }).then((ok) => { if (ok) commit(); });
 }
 
 function updateButtons() {
-  $("undo").disabled = state.history.length === 0;
+  $("undo").disabled = !state.history.canUndo(state.robot);
+  $("redo").disabled = !state.history.canRedo();
   $("reset").disabled = !state.loaded || JSON.stringify(state.loaded) === JSON.stringify(state.robot);
   const edited = state.loaded && JSON.stringify(state.loaded) !== JSON.stringify(state.robot);
   $("diff-summary").textContent = edited
@@ -217,6 +239,7 @@ async function showModel(model, q) {
   $("downloads").querySelector('[data-fmt="urdf"]').disabled = closed;
   $("downloads").querySelector('[data-fmt="urdf"]').title = closed ? "URDF holds kinematic trees only; a closed chain exports to MJCF" : "";
   if (closed) showMobility(model);
+  if (!sameJoints) $("ik-orientation").value = !closed && model.dof < 6 ? "ignore" : "full";
   $("symbolic").innerHTML = "";
   $("sym-status").textContent = "";
   $("sym-show").innerHTML = closed ? "Show the loop equations" : "Show A<sub>i</sub> and T";
@@ -231,34 +254,128 @@ function showMobility(model) {
   $("mobility").title = m.note;
 }
 
-// ---------- 3D scene ----------
+// ---------- 3D scene: one request at a time, the latest joint values win ----------
+// perf: the joint inputs not yet drawn; each one's time from the input to the frame that
+// shows it is a performance measure "acdm:slider-redraw" (read by the browser tests).
+const perf = { seq: 0, inputs: [], drawn: 0 };
 let sceneBusy = false, sceneAgain = null;
+const busyTimer = { id: null, poll: null };
+
+function viewState(text, { bad = false, busy: working = false, retry = false } = {}) {
+  const box = $("view-state");
+  box.hidden = !text;
+  $("view-state-text").textContent = text;
+  box.className = `view-state${bad ? " bad" : ""}${working ? " busy" : ""}`;
+  box.dataset.state = bad ? "failed" : working ? "busy" : "";
+  $("view-retry").hidden = !retry;
+}
+
+function startBusy() {
+  $("view").setAttribute("aria-busy", "true");
+  if (busyTimer.id !== null) return;
+  busyTimer.id = setTimeout(() => {
+    if ($("view-state").dataset.state !== "failed") viewState("updating the view…", { busy: true });
+    busyTimer.poll = setInterval(showKernels, 1000);
+  }, 250);
+}
+
+function stopBusy() {
+  $("view").removeAttribute("aria-busy");
+  clearTimeout(busyTimer.id);
+  clearInterval(busyTimer.poll);
+  busyTimer.id = null;
+  busyTimer.poll = null;
+  if ($("view-state").dataset.state === "busy") viewState("");
+}
+
+// A slow first answer: the server may be compiling its kernels (a cold start) – say so.
+async function showKernels() {
+  try {
+    const res = await fetch("/api/status");
+    const k = res.ok ? (await res.json()).kernels : null;
+    if (k && k.state === "compiling" && $("view-state").dataset.state === "busy") {
+      viewState(`updating the view… (the server is compiling its kernels, ${k.done} of ${k.total} done, ` +
+        `${Math.round(k.elapsed)} s of about ${Math.round(k.expected)} s; answers meanwhile come from numpy)`, { busy: true });
+    }
+  } catch (e) { /* the status is a courtesy: the scene request reports its own failure */ }
+}
+
+function sceneFailed(text) {
+  $("view-panel").dataset.current = "false";
+  viewState(`Not current: the view shows the robot before the last change, because ${text}.`, { bad: true, retry: true });
+}
+
+function sceneCurrent() {
+  $("view-panel").dataset.current = "true";
+  if ($("view-state").dataset.state === "failed") viewState("");
+}
+
+// The shapes of the robot once (servers with /api/geometry), with their meshes fetched
+// once each (cacheable GETs); then each scene request asks for the poses only.
+async function geometryOf(robot) {
+  if (!caps.geometry) return null;
+  if (state.geometry && state.geometry.robot === robot) return state.geometry;
+  const g = await call("/api/geometry", { robot });
+  const ids = Object.keys(g.meshes || {}).filter((id) => !state.meshes[id]);
+  const got = await Promise.all(ids.map((id) => call(g.meshes[id])));
+  ids.forEach((id, k) => { state.meshes[id] = got[k]; });
+  state.geometry = { robot, shapes: g.shapes, floor: Boolean(g.floor) };
+  return state.geometry;
+}
+
 async function refreshScene(options = {}) {
   if (sceneBusy) { sceneAgain = { ...(sceneAgain || {}), ...options }; return; }
   sceneBusy = true;
   const robot = state.robot;
   const closed = state.model.kind === "closed chain";
-  const body = { robot, q: state.q };
-  if (closed) Object.assign(body, { q_full: state.qFull, search: Boolean(options.search), mode: options.mode ?? null });
+  const covered = perf.seq;
+  const t0 = performance.now();
+  startBusy();
   try {
+    const geometry = await geometryOf(robot);
+    const body = { robot, q: state.q };
+    if (geometry) body.poses_only = true;
+    if (caps.floor && $("check-floor").checked) body.floor = true;
+    if (closed) Object.assign(body, { q_full: state.qFull, search: Boolean(options.search), mode: options.mode ?? null });
     const s = await call("/api/scene", body);
     if (robot !== state.robot) return;
-    const missing = (s.shapes || []).some((sh) => sh.mesh && !state.meshes[sh.mesh]);
-    if (missing) state.meshes = { ...state.meshes, ...(await call("/api/meshes", { robot })).meshes };
+    const t1 = performance.now();
+    if (geometry) s.shapes = geometry.shapes.map((sh, k) => ({ ...sh, pose: s.shape_poses[k] }));
+    else if ((s.shapes || []).some((sh) => sh.mesh && !state.meshes[sh.mesh])) {
+      state.meshes = { ...state.meshes, ...(await call("/api/meshes", { robot })).meshes };
+    }
     if (closed) takeAssembly(s);
     state.scene = s;
-    view.draw(s, state.meshes);
+    if (!state.colourOf || state.colourOf.model !== state.model) {
+      state.colourOf = colourFunction(s, state.model, state.types.map((t) => t.name));
+      state.colourOf.model = state.model;
+    }
+    const how = view.draw(s, state.meshes, state.colourOf);
+    performance.measure(`acdm:scene-request`, { start: t0, end: t1 });
+    performance.measure(`acdm:scene-draw-${how}`, { start: t1, end: performance.now() });
+    perf.drawn = Math.max(perf.drawn, covered);
     showTool(s);
-    renderLegend(s, state.model);
-    const clash = s.collisions && s.collisions.colliding || [];
-    $("collisions").textContent = clash.length ? `In collision: ${clash.map((p) => p.join(" with ")).join("; ")} (drawn in red)` : "";
-    $("collisions").className = clash.length ? "bad" : "";
+    renderLegend(s, state.model, state.colourOf);
+    const clash = collisionText(s.collisions);
+    const unchecked = s.collisions && s.collisions.checked === false;
+    $("collisions").textContent = clash ? `In collision: ${clash} (outlined in red)`
+      : unchecked ? `Collisions not checked yet${s.collisions.reason ? ` (${s.collisions.reason})` : ""}.` : "";
+    $("collisions").className = clash ? "bad" : "";
     $("description").textContent = describe(state.model, s, state.ee);
+    sceneCurrent();
   } catch (e) {
-    status(message(e), true);
+    if (robot === state.robot) sceneFailed(message(e));
   } finally {
     sceneBusy = false;
+    stopBusy();
     if (sceneAgain) { const again = sceneAgain; sceneAgain = null; refreshScene(again); }
+  }
+}
+
+function rendered() {
+  const now = performance.now();
+  while (perf.inputs.length && perf.inputs[0].seq <= perf.drawn) {
+    performance.measure("acdm:slider-redraw", { start: perf.inputs.shift().t, end: now });
   }
 }
 
@@ -293,10 +410,15 @@ function showTool(s) {
   state.tool = tool;
 }
 
+// Joint input: the values taken at once, the scene asked for once per frame (the request
+// in flight first; refreshScene keeps only the latest values that wait).
+let sliderFrame = 0;
 function onSlider(i, v) {
   state.q[i] = v;
-  refreshScene();
-  scheduleTorque();
+  perf.inputs.push({ seq: ++perf.seq, t: performance.now() });
+  if (sliderFrame) return;
+  busy(1);
+  sliderFrame = requestAnimationFrame(() => { sliderFrame = 0; busy(-1); refreshScene(); scheduleTorque(); });
 }
 
 // ---------- hover: a term, its binding row, its slider, its label and its shapes ----------
@@ -352,7 +474,7 @@ function ikValues() {
     const el = $(`ik-${k}`);
     const text = el.value.trim();
     const kept = el.dataset.exact !== undefined && el.dataset.shown === el.value;
-    const v = kept ? (i < 3 ? Number(el.dataset.exact) : angleValue(Number(el.dataset.exact))) : Number(text);
+    const v = kept ? (i < 3 ? Number(el.dataset.exact) : angleValue(Number(el.dataset.exact))) : parseNumber(text);
     const ok = text !== "" && Number.isFinite(v);
     el.setAttribute("aria-invalid", ok ? "false" : "true");
     if (!ok) bad.push(k);
@@ -361,10 +483,12 @@ function ikValues() {
   return { values, bad };
 }
 function placeTarget() {
-  const xyz = ["x", "y", "z"].map((k) => Number($(`ik-${k}`).value));
+  const xyz = ["x", "y", "z"].map((k) => parseNumber($(`ik-${k}`).value));
   if (xyz.every(Number.isFinite)) view.placeTarget(xyz);
 }
+let solving = false;
 async function solveIK() {
+  if (solving) return;  // no double submit
   const out = $("ik-result");
   delete out.dataset.success;
   const { values, bad } = ikValues();
@@ -378,9 +502,16 @@ async function solveIK() {
   out.textContent = "solving…";
   out.className = "";
   const closed = state.model.kind === "closed chain";
+  const button = $("ik-solve");
+  solving = true;
+  button.setAttribute("aria-disabled", "true");
+  button.textContent = "Solving…";
+  $("ik").setAttribute("aria-busy", "true");
   try {
-    const r = await call("/api/ik", { robot: state.robot, target: { xyz, rpy }, q0: closed ? null : state.q,
-      q_full: closed ? state.qFull : null, end_effector: state.ee });
+    const request = { robot: state.robot, target: { xyz, rpy }, q0: closed ? null : state.q,
+      q_full: closed ? state.qFull : null, end_effector: state.ee };
+    if (caps.orientation && !closed && $("ik-orientation").value !== "full") request.orientation = $("ik-orientation").value;
+    const r = await call("/api/ik", request);
     out.dataset.success = String(r.success);
     out.className = r.success ? "ok" : "bad";
     if (closed) {
@@ -401,6 +532,11 @@ async function solveIK() {
     out.dataset.success = "false";
     out.className = "bad";
     out.textContent = message(e);
+  } finally {
+    solving = false;
+    button.removeAttribute("aria-disabled");
+    button.textContent = "Solve";
+    $("ik").removeAttribute("aria-busy");
   }
 }
 
@@ -451,20 +587,23 @@ async function showSymbolic() {
 }
 
 // ---------- downloads, open, examples, undo, reset, diff ----------
-async function download(fmtName) {
+async function download(fmtName, where = "downloads-error") {
+  const err = $(where);
   try {
     const r = await call(`/api/export/${fmtName}`, { robot: state.robot });
     const name = /filename="([^"]+)"/.exec(r.headers.get("content-disposition") || "")?.[1] || fmtName;
     const a = document.createElement("a");
-    a.href = URL.createObjectURL(new Blob([r.text], { type: r.headers.get("content-type") || "text/plain" }));
+    a.href = URL.createObjectURL(r.blob || new Blob([r.text], { type: r.headers.get("content-type") || "text/plain" }));
     a.download = name;
     document.body.appendChild(a);
     a.click();
     a.remove();
     setTimeout(() => URL.revokeObjectURL(a.href), 1000);
+    if (err) err.textContent = "";
     status(`downloaded ${name}`);
   } catch (e) {
-    status(message(e), true);
+    if (err) err.textContent = `${fmtName}: ${message(e)}`;
+    else status(message(e), true);
   }
 }
 
@@ -483,9 +622,10 @@ async function loadRobot(robot, q = null, label = "") {
     $("expr").value = robot.expression || "";
     $("backdrop").textContent = "";
     view.fresh = true;
-    const ok = await tryRobot(copy(robot), { record: true, parsed: parsed.ok ? parsed : null, q });
+    const ok = await tryRobot(copy(robot), { parsed: parsed.ok ? parsed : null, q });
     if (ok) {
       state.loaded = copy(robot);
+      state.history.start(state.robot);
       updateButtons();
       targetFromTool();
       if (label) status(`${label}: ${$("status").textContent}`);
@@ -517,8 +657,10 @@ async function pickExample(name) {
   try {
     const data = await call(`/api/examples/${encodeURIComponent(name)}`);
     await loadRobot(data.robot, data.q, `example ${name}`);
+    state.example = name;
   } catch (e) {
     status(message(e), true);
+    $("example").value = state.example;
   }
 }
 
@@ -526,20 +668,28 @@ async function restore(robot) {
   $("expr").value = robot.expression;
   state.bindings = { ...state.bindings, ...copy(robot.modules || {}) };
   const parsed = await call("/api/parse", { expression: robot.expression });
-  await tryRobot(copy(robot), { record: false, parsed: parsed.ok ? parsed : null });
+  await tryRobot(copy(robot), { parsed: parsed.ok ? parsed : null });
 }
 
 async function undo() {
-  const robot = state.history.pop();
+  if (commitTimer.id !== null) { clearTimeout(commitTimer.id); commitTimer.id = null; }
+  const robot = state.history.undo(state.robot);
+  if (robot) await restore(robot);
+  updateButtons();
+}
+
+async function redo() {
+  commit();
+  const robot = state.history.redo();
   if (robot) await restore(robot);
   updateButtons();
 }
 
 async function reset() {
   if (!state.loaded) return;
-  state.history.push(copy(state.robot));
+  commit();
   await restore(state.loaded);
-  updateButtons();
+  commit();
 }
 
 async function showDiff() {
@@ -574,9 +724,43 @@ function setAngleUnit(unit) {
   if (state.scene) { showTool(state.scene); $("description").textContent = describe(state.model, state.scene, state.ee); }
 }
 
+// The example menu: a pointer's choice opens at once; arrow keys (or typing) only move
+// the choice, which opens on Enter or when the menu loses focus; Escape goes back.
+function wireExampleMenu() {
+  const menu = $("example");
+  let keyed = false;
+  const open = () => { keyed = false; if (menu.value && menu.value !== state.example) pickExample(menu.value); };
+  menu.addEventListener("keydown", (e) => {
+    if (e.key === "Enter") { e.preventDefault(); open(); } else if (e.key === "Escape") { keyed = false; menu.value = state.example; } else if (e.key !== "Tab" && !e.ctrlKey && !e.metaKey) keyed = true;
+  });
+  menu.addEventListener("change", () => { if (!keyed) pickExample(menu.value); });
+  menu.addEventListener("blur", () => { if (keyed) open(); });
+}
+
+function setOrbit(on) {
+  view.setOrbit(on);
+  $("orbit").setAttribute("aria-pressed", String(on));
+}
+
+// What the server offers beyond the v2 endpoints: its OpenAPI schema names them.
+async function readCapabilities() {
+  try {
+    const res = await fetch("/openapi.json");
+    if (!res.ok) return;
+    const api = await res.json();
+    const props = (name) => (api.components?.schemas?.[name]?.properties) || {};
+    caps.geometry = Boolean(api.paths?.["/api/geometry"]);
+    caps.orientation = "orientation" in props("IKRequest");
+    caps.floor = "floor" in props("SceneRequest");
+  } catch (e) { /* an older server: the v2 endpoints only */ }
+  $("ik-orientation-box").hidden = !caps.orientation;
+  $("floor-box").hidden = !caps.floor;
+}
+
 // ---------- start ----------
 function wire() {
   $("expr").addEventListener("input", () => { $("backdrop").textContent = ""; later(parseTimer, onExpression, 250); });
+  $("expr").addEventListener("blur", () => { if (commitTimer.id !== null) commit(); });
   $("expr").addEventListener("scroll", () => { $("backdrop").scrollTop = $("expr").scrollTop; });
   $("payload").addEventListener("input", scheduleTorque);
   $("ik-current").addEventListener("click", targetFromTool);
@@ -585,10 +769,31 @@ function wire() {
   $("sym-show").addEventListener("click", showSymbolic);
   $("sym-cancel").addEventListener("click", () => symbolicAbort && symbolicAbort.abort());
   document.querySelectorAll("#downloads button").forEach((b) => b.addEventListener("click", () => download(b.dataset.fmt)));
-  $("save-robot").addEventListener("click", () => download("robot"));
-  $("example").addEventListener("change", () => pickExample($("example").value));
+  $("save-robot").addEventListener("click", () => download("robot", null));
+  wireExampleMenu();
   $("open-file").addEventListener("change", () => { openFile($("open-file").files[0]); $("open-file").value = ""; });
   $("undo").addEventListener("click", undo);
+  $("redo").addEventListener("click", redo);
+  document.addEventListener("keydown", (e) => {
+    if (!(e.ctrlKey || e.metaKey) || e.altKey) return;
+    const key = e.key.toLowerCase();
+    if (key !== "z" && key !== "y") return;
+    if (e.target instanceof HTMLInputElement && e.target.type === "text") return;  // a field's own undo
+    e.preventDefault();
+    if (key === "y" || e.shiftKey) redo(); else undo();
+  });
+  $("view-retry").addEventListener("click", () => refreshScene());
+  $("orbit").addEventListener("click", () => setOrbit(!view.orbiting));
+  $("view").addEventListener("keydown", (e) => {
+    const f = e.shiftKey ? 3 : 1;
+    const turn = { ArrowLeft: [-5, 0], ArrowRight: [5, 0], ArrowUp: [0, 5], ArrowDown: [0, -5] }[e.key];
+    if (turn) view.orbit(turn[0] * f, turn[1] * f);
+    else if (e.key === "+" || e.key === "=") view.orbit(0, 0, 0.9);
+    else if (e.key === "-" || e.key === "_") view.orbit(0, 0, 1 / 0.9);
+    else if (e.key === "0" || e.key === "Home") view.resetView();
+    else return;
+    e.preventDefault();
+  });
   $("reset").addEventListener("click", reset);
   $("diff-show").addEventListener("click", showDiff);
   $("fit-view").addEventListener("click", () => view.fit());
@@ -623,11 +828,15 @@ function wire() {
 async function start() {
   view = new View($("view"), {
     onHover: (name) => setHot(name),
+    onRendered: rendered,
     onTargetMoved: (p) => {
       exact($("ik-x"), lengthText(p.x), p.x); exact($("ik-y"), lengthText(p.y), p.y); exact($("ik-z"), lengthText(p.z), p.z);
     },
   });
   wire();
+  setOrbit(!window.matchMedia("(max-width: 767px)").matches);
+  $("check-floor").addEventListener("change", () => refreshScene());
+  await readCapabilities();
   setAngleUnit("deg");
   const init = await call("/api/initial");
   $("expr").maxLength = init.limits.expression_chars;
@@ -637,7 +846,10 @@ async function start() {
       list.examples.map((e) => `<option value="${escapeHtml(e.name)}" title="${escapeHtml(e.title)}">${escapeHtml(e.name)}</option>`).join("");
   }
   await loadRobot(init.robot, init.q);
-  if ([...$("example").options].some((o) => o.value === init.robot.name)) $("example").value = init.robot.name;
+  if ([...$("example").options].some((o) => o.value === init.robot.name)) {
+    $("example").value = init.robot.name;
+    state.example = init.robot.name;
+  }
   document.body.dataset.ready = "true";
 }
 start().catch((e) => status(message(e), true));

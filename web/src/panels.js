@@ -1,7 +1,8 @@
 // The page's tables and lists, drawn from the server's answers (no computation here).
 import {
-  angleText, angleUnit, escapeHtml, jointShown, jointText, jointUnit, lengthText, termHtml, units,
+  angleText, angleUnit, escapeHtml, jointFromShown, jointShown, jointText, jointUnit, lengthText, termHtml, units,
 } from "./format.js";
+import { CLASH_RGB } from "./colours.js";
 
 const $ = (id) => document.getElementById(id);
 
@@ -136,11 +137,23 @@ export function renderTorque(r) {
       `<td title="${j.torque}">${Math.abs(j.torque) < 5e-3 ? "0.00" : j.torque.toFixed(2)} ${u}</td><td>${rated}</td><td>${peak}</td>` +
       `<td>${bad ? "✗ " : ""}${escapeHtml(j.status)}</td></tr>`;
   }
-  html += `</tbody></table><p>${r.ok ? "all joints within their rated load" : `over rated: ${r.failing.map(escapeHtml).join(", ")}`}</p>`;
+  html += `</tbody></table><p>${!r.ok ? `over rated: ${r.failing.map(escapeHtml).join(", ")}`
+    : r.joints.every((j) => j.rated == null && j.peak == null) ? "no joint has a known rating: the loads are not checked"
+      : r.joints.some((j) => j.rated == null) ? "the joints with a known rating are within it" : "all joints within their rated load"}</p>`;
   $("torque").innerHTML = html;
 }
 
-// A slider per joint (label, range, value with its unit; full value on hover).
+// A slider per joint with a field for a typed value (label, range, value, unit). Arrow
+// keys step by 1° or 1 mm (Shift: 10), Page keys by 10; the field takes a decimal comma.
+const MM = { mm: 1, cm: 0.1, m: 0.001, in: 1 / 25.4 };
+export function jointStep(j) { return j.kind === "D" ? MM[units.length] ?? 1 : Math.PI / 180; }
+
+export function parseNumber(text) {
+  const t = String(text).trim().replace(/\u2212/g, "-");
+  if (!/^[-+]?(\d+([.,]\d*)?|[.,]\d+)([eE][-+]?\d+)?$/.test(t)) return NaN;
+  return Number(t.replace(",", "."));
+}
+
 export function renderSliders(joints, q, onInput, onHover) {
   const box = $("sliders");
   box.innerHTML = "";
@@ -151,16 +164,58 @@ export function renderSliders(joints, q, onInput, onHover) {
     const id = `joint-${i}`;
     const unit = jointUnit(j.kind);
     row.innerHTML = `<label for="${id}">${escapeHtml(j.name)}</label>` +
-      `<input id="${id}" type="range" data-joint="${i}" step="any">` +
-      `<output for="${id}"></output>` +
-      `<span class="range">${jointText(j.kind, j.lower)} to ${jointText(j.kind, j.upper)} ${unit}${j.known ? "" : " (range not given by the module)"}</span>`;
-    const input = row.querySelector("input");
+      `<input id="${id}" type="range" data-joint="${i}" step="any" aria-describedby="${id}-range">` +
+      `<input id="${id}-value" class="joint-value" type="text" inputmode="decimal" autocomplete="off" spellcheck="false" ` +
+      `data-joint-value="${i}" aria-label="${escapeHtml(j.name)} value (${escapeHtml(unit)})" aria-describedby="${id}-range ${id}-error">` +
+      `<span class="joint-unit" aria-hidden="true">${escapeHtml(unit)}</span>` +
+      `<span class="range" id="${id}-range">${jointText(j.kind, j.lower)} to ${jointText(j.kind, j.upper)} ${unit}${j.known ? "" : " (range not given by the module)"}</span>` +
+      `<p class="error joint-error" id="${id}-error" aria-live="polite"></p>`;
+    const input = row.querySelector("input[type=range]");
+    const field = row.querySelector(".joint-value");
+    const error = row.querySelector(".joint-error");
     input.min = String(j.lower);
     input.max = String(j.upper);
-    input.step = String((j.upper - j.lower) / 2000);
     input.value = String(q[i]);
+    row.dataset.q = String(q[i]);
     showSlider(row, j, q[i]);
-    input.addEventListener("input", () => { showSlider(row, j, Number(input.value)); onInput(i, Number(input.value)); });
+    const set = (v) => {
+      const c = Math.min(Math.max(v, j.lower), j.upper);
+      input.value = String(c);
+      row.dataset.q = String(c);
+      showSlider(row, j, c);
+      onInput(i, c);
+    };
+    input.addEventListener("input", () => { row.dataset.q = input.value; showSlider(row, j, Number(input.value)); onInput(i, Number(input.value)); });
+    const step = (e, v) => {
+      const keys = { ArrowUp: 1, ArrowRight: 1, ArrowDown: -1, ArrowLeft: -1, PageUp: 10, PageDown: -10 };
+      if (e.target === field && (e.key === "ArrowLeft" || e.key === "ArrowRight")) return;  // the caret
+      if (e.key in keys) {
+        e.preventDefault();
+        set(v + keys[e.key] * (e.shiftKey ? 10 : 1) * jointStep(j));
+      } else if (e.target === input && (e.key === "Home" || e.key === "End")) {
+        e.preventDefault();
+        set(e.key === "Home" ? j.lower : j.upper);
+      }
+    };
+    input.addEventListener("keydown", (e) => step(e, Number(row.dataset.q)));
+    field.addEventListener("keydown", (e) => {
+      if (e.key === "Enter") { e.preventDefault(); commit(); return; }
+      step(e, Number(row.dataset.q));
+    });
+    const commit = () => {
+      if (field.value === field.dataset.shown) return;
+      const v = parseNumber(field.value);
+      if (!Number.isFinite(v)) {
+        field.setAttribute("aria-invalid", "true");
+        error.textContent = `${j.name}: give a number in ${unit} (${jointText(j.kind, j.lower)} to ${jointText(j.kind, j.upper)})`;
+        return;
+      }
+      const inside = jointFromShown(j.kind, v);
+      const c = Math.min(Math.max(inside, j.lower), j.upper);
+      error.textContent = c !== inside ? `${j.name}: ${field.value.trim()} ${unit} is outside its range; set to ${jointText(j.kind, c)} ${unit}` : "";
+      set(c);
+    };
+    field.addEventListener("change", commit);
     row.addEventListener("pointerenter", () => onHover(row.dataset.instance));
     row.addEventListener("pointerleave", () => onHover(null));
     box.appendChild(row);
@@ -168,35 +223,41 @@ export function renderSliders(joints, q, onInput, onHover) {
 }
 
 export function showSlider(row, j, v) {
-  const text = `${jointText(j.kind, v)} ${jointUnit(j.kind)}`;
-  const out = row.querySelector("output");
-  out.textContent = text;
-  out.title = String(v);
-  row.querySelector("input").setAttribute("aria-valuetext", text);
+  const text = jointText(j.kind, v);
+  const field = row.querySelector(".joint-value");
+  field.removeAttribute("aria-invalid");
+  if (row.querySelector(".joint-error").textContent && document.activeElement !== field) row.querySelector(".joint-error").textContent = "";
+  field.value = text;
+  field.dataset.shown = text;
+  field.title = String(v);
+  row.querySelector("input[type=range]").setAttribute("aria-valuetext", `${text} ${jointUnit(j.kind)}`);
 }
 
 export function setSliders(joints, q) {
   document.querySelectorAll("#sliders .slider").forEach((row, i) => {
-    row.querySelector("input").value = String(q[i]);
+    row.querySelector("input[type=range]").value = String(q[i]);
+    row.dataset.q = String(q[i]);
     showSlider(row, joints[i], q[i]);
   });
 }
 
-// Colours by module type (shapes) and by kind (modules drawn as sticks).
-export function renderLegend(scene, model) {
+// Colours by module type (shapes) and by kind (modules drawn as sticks); the collision
+// outline's colour when something collides.
+export function renderLegend(scene, model, colourOf) {
   const entries = new Map();
   const kindName = { R: "rotary joint", D: "displacement joint", L: "link", N: "module" };
   const byName = Object.fromEntries((model.instances || []).map((i) => [i.name, i]));
-  for (const sh of scene.shapes || []) if (!entries.has(sh.type)) entries.set(sh.type, sh.colour);
+  for (const sh of scene.shapes || []) if (!entries.has(sh.type)) entries.set(sh.type, colourOf(sh));
   for (const st of [...scene.sticks, ...scene.cylinders]) {
     const inst = byName[st.instance];
     if (!inst || (scene.shapes || []).some((sh) => sh.instance === st.instance)) continue;
     const label = inst.type ? inst.type : `${kindName[inst.kind] || inst.kind} (D-H)`;
-    if (!entries.has(label)) entries.set(label, st.colour);
+    if (!entries.has(label)) entries.set(label, colourOf(st));
   }
   if ((scene.polygons || []).length && !(scene.shapes || []).length && model.kind === "closed chain") {
     entries.set("base and platform", scene.polygons[0].colour);
   }
+  if ((scene.collisions?.colliding || []).length) entries.set("in collision (outline)", CLASH_RGB);
   const ul = $("legend");
   ul.innerHTML = "";
   for (const [label, c] of entries) {
@@ -226,9 +287,17 @@ export function describe(model, scene, ee) {
     text += ` ${model.legs.length} legs join the base to the platform ${model.platform}; mobility ${model.mobility.mobility}.`;
   }
   if (tool) text += ` The tool ${poseText(ee, tool)}.`;
-  const clash = scene.collisions?.colliding || [];
-  if (clash.length) text += ` In collision: ${clash.map((p) => p.join(" with ")).join("; ")}.`;
+  const clash = collisionText(scene.collisions);
+  if (clash) text += ` In collision: ${clash}.`;
   return text;
 }
 
 export function shownJoint(kind, v) { return jointShown(kind, v); }
+
+// What collides, in the user's words where the server gives them (pairs[].text), else by
+// the shapes' names; "" when nothing does.
+export function collisionText(c) {
+  if (!c) return "";
+  if (Array.isArray(c.pairs) && c.pairs.length) return c.pairs.map((p) => p.text || `${p.a_label} with ${p.b_label}`).join("; ");
+  return (c.colliding || []).map((p) => p.join(" with ")).join("; ");
+}

@@ -1,34 +1,57 @@
 // The 3D view: the robot as the server's scene gives it (module shapes and meshes, or
 // sticks and joint bodies for modules without geometry), a ground grid, world axes,
 // frames, labels with raised position numbers and lowered surface codes, the IK target,
-// fit and reset of the camera, hover and highlight by instance, collisions in red.
+// fit and reset of the camera (also by keyboard), hover and highlight by instance,
+// collisions outlined in a colour no module type uses.
+//
+// The objects of a robot (geometries, materials, meshes, lines) are built once, when the
+// scene's structure changes (another robot); a scene of the same robot at other joint
+// values only moves them (matrices and vertex positions), so that a slider's update costs
+// no shader compilation and no GPU allocation.
 import * as THREE from "three";
 import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
 import { TransformControls } from "three/examples/jsm/controls/TransformControls.js";
 import { CSS2DObject, CSS2DRenderer } from "three/examples/jsm/renderers/CSS2DRenderer.js";
+import { CLASH_RGB } from "./colours.js";
 import { parseLabel, termHtml } from "./format.js";
+import { separateLabels } from "./labels.js";
 
 const HOME_DIRECTION = new THREE.Vector3(1.1, -1.6, 0.8).normalize();
 const HOT = new THREE.Color(0x8a6d00);
-const CLASH = new THREE.Color(0xc00000);
+const CLASH = new THREE.Color(CLASH_RGB[0], CLASH_RGB[1], CLASH_RGB[2]);
+const CLASH_GLOW = CLASH.clone().multiplyScalar(0.45);
+const BLACK = new THREE.Color(0, 0, 0);
+const UP = new THREE.Vector3(0, 1, 0);
 
 export class View {
-  constructor(box, { onHover, onTargetMoved }) {
+  constructor(box, { onHover, onTargetMoved, onRendered }) {
     this.box = box;
     this.onHover = onHover;
     this.onTargetMoved = onTargetMoved;
-    this.meshCache = new Map();
+    this.onRendered = onRendered || (() => {});
+    this.meshCache = new Map();   // mesh id and scale → BufferGeometry (kept for the page's life)
+    this.lineMats = new Map();    // colour → LineBasicMaterial (shared, never disposed)
+    this.matPool = [];            // MeshLambertMaterials reused across robots
+    this.matUsed = 0;
+    this.unitRod = { round: new THREE.CylinderGeometry(1, 1, 1, 14), square: new THREE.CylinderGeometry(1, 1, 1, 4) };
+    this.outlineMat = new THREE.MeshBasicMaterial({ color: CLASH, side: THREE.BackSide });
     this.owned = new Map(); // instance → [materials]
     this.pickable = [];
+    this.parts = null;      // what draw() built: shapes, polygons, rods, lines
+    this.signature = "";
+    this.labelSignature = "";
     this.hot = null;
     this.scale = 1000;
+    this.gridStep = 0;
     this.fresh = true;
+    this.renders = 0;
     this.renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
     this.renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
     box.appendChild(this.renderer.domElement);
     this.renderer.domElement.setAttribute("aria-hidden", "true");
     this.labels = new CSS2DRenderer();
     Object.assign(this.labels.domElement.style, { position: "absolute", top: "0", left: "0", pointerEvents: "none" });
+    this.labels.domElement.setAttribute("aria-hidden", "true");
     box.appendChild(this.labels.domElement);
     this.scene = new THREE.Scene();
     this.scene.background = new THREE.Color(0xf4f5f7);
@@ -44,7 +67,8 @@ export class View {
     this.world = new THREE.Group();   // grid and axes
     this.robot = new THREE.Group();
     this.frames = new THREE.Group();
-    this.scene.add(this.world, this.robot, this.frames);
+    this.labelGroup = new THREE.Group();
+    this.scene.add(this.world, this.robot, this.frames, this.labelGroup);
     this.controls = new OrbitControls(this.camera, this.renderer.domElement);
     this.controls.addEventListener("change", () => this.render());
     this.target = new THREE.Mesh(new THREE.SphereGeometry(1, 16, 12), new THREE.MeshBasicMaterial({ color: 0xffcc00 }));
@@ -52,13 +76,14 @@ export class View {
     this.dragger = new TransformControls(this.camera, this.renderer.domElement);
     this.dragger.attach(this.target);
     this.dragger.setSize(0.6);
-    this.dragger.addEventListener("dragging-changed", (e) => { this.controls.enabled = !e.value; });
+    this.dragger.addEventListener("dragging-changed", (e) => { this.controls.enabled = !e.value && this.orbiting; });
     this.dragger.addEventListener("objectChange", () => this.onTargetMoved(this.target.position));
     this.dragger.addEventListener("change", () => this.render());
     this.scene.add(this.dragger.getHelper ? this.dragger.getHelper() : this.dragger);
     this.raycaster = new THREE.Raycaster();
     this.renderer.domElement.addEventListener("pointermove", (e) => this.pick(e));
     this.renderer.domElement.addEventListener("pointerleave", () => this.onHover(null));
+    this.setOrbit(true);
     const resize = () => {
       const w = Math.max(box.clientWidth, 1), h = Math.max(box.clientHeight, 1);
       this.renderer.setSize(w, h);
@@ -71,14 +96,33 @@ export class View {
     resize();
   }
 
+  // Whether dragging on the view orbits the camera (else a swipe scrolls the page: the
+  // phone's default, with an explicit toggle).
+  setOrbit(on) {
+    this.orbiting = on;
+    this.controls.enabled = on;
+    this.dragger.enabled = on;
+    this.box.style.touchAction = on ? "none" : "pan-x pan-y pinch-zoom";
+    this.box.dataset.orbit = String(on);
+  }
+
   // Drawn on demand (a change of scene, camera, size or target), not in a loop: the page
   // stays idle when nothing moves.
   render() {
     if (this.frame) return;
     this.frame = requestAnimationFrame(() => {
       this.frame = 0;
+      const t0 = performance.now();
       this.renderer.render(this.scene, this.camera);
       this.labels.render(this.scene, this.camera);
+      if (this.labels.domElement.style.display !== "none") separateLabels(this.labels.domElement);
+      performance.measure("acdm:render", { start: t0, end: performance.now() });
+      this.renders += 1;
+      const c = this.camera.position;
+      this.box.dataset.camera = [c.x, c.y, c.z].map((v) => v.toPrecision(6)).join(" ");
+      this.box.dataset.programs = String(this.renderer.info.programs.length);  // compiled shaders
+      this.box.dataset.renders = String(this.renders);
+      this.onRendered();
     });
   }
 
@@ -90,42 +134,139 @@ export class View {
   }
 
   // ---- drawing ----------------------------------------------------------------
-  draw(s, meshes) {
-    this.dispose(this.robot);
-    this.dispose(this.frames);
-    this.owned = new Map();
-    this.pickable = [];
+  // Build the objects when the structure changed, else move them; returns "built" or "moved".
+  draw(s, meshes, colourOf) {
+    const shapes = s.shapes || [];
+    const signature = JSON.stringify([
+      shapes.map((sh) => [sh.name, sh.kind, sh.dims, sh.mesh && Boolean(meshes[sh.mesh]), sh.type, sh.moving]),
+      shapes.length ? [] : s.polygons.map((p) => p.corners.length),
+      s.sticks.map((st) => [st.instance, st.points.length]),
+      s.cylinders.map((c) => [c.instance, c.square]),
+      s.axes.length, s.tools.length, s.frames.length]);
+    let how = "moved";
     this.scale = s.scale;
-    const clash = new Set((s.collisions?.colliding || []).flat());
-    for (const sh of s.shapes || []) this.addShape(sh, meshes, clash.has(sh.name));
-    // the shapes drawn in red, for the tests and for assistive tools
-    this.box.dataset.clashing = (s.shapes || []).filter((sh) => clash.has(sh.name)).map((sh) => sh.name).sort().join(" ");
-    if (!(s.shapes || []).length) for (const p of s.polygons) this.addPolygon(p);
-    for (const st of s.sticks) {
-      for (let i = 0; i + 1 < st.points.length; i++) {
-        this.rod(v3(st.points[i]), v3(st.points[i + 1]), s.scale * 0.008, st.colour, st.instance);
-      }
+    if (signature !== this.signature || this.colourKey !== colourOf.key) {
+      this.build(s, meshes, colourOf);
+      this.signature = signature;
+      this.colourKey = colourOf.key;
+      how = "built";
     }
-    for (const c of s.cylinders) {
-      const centre = v3(c.centre), axis = v3(c.axis);
-      this.rod(centre.clone().addScaledVector(axis, -c.half_length), centre.clone().addScaledVector(axis, c.half_length),
-        c.radius, c.colour, c.instance, c.square);
+    this.move(s);
+    const labelSignature = JSON.stringify(s.labels.map((l) => [l.text, l.instance]));
+    if (labelSignature !== this.labelSignature) {
+      this.clearLabels();
+      for (const l of s.labels) this.addLabel(l);
+      this.labelSignature = labelSignature;
     }
-    for (const a of s.axes) this.robot.add(line([v3(a[0]), v3(a[1])], 0x000000, s.scale));
-    for (const t of s.tools) this.robot.add(line([v3(t[0]), v3(t[1])], 0x333333));
-    const L = s.scale * 0.07;
-    for (const F of s.frames) {
-      const o = v3([F[0][3], F[1][3], F[2][3]]);
-      [0xd62728, 0x2ca02c, 0x1f77b4].forEach((col, i) => {
-        this.frames.add(line([o, o.clone().add(v3([F[0][i], F[1][i], F[2][i]]).multiplyScalar(L))], col));
-      });
-    }
-    for (const l of s.labels) this.addLabel(l);
+    s.labels.forEach((l, k) => {
+      const obj = this.labelGroup.children[k];
+      obj.position.copy(v3(l.position)).add(new THREE.Vector3(this.scale * 0.04, 0, this.scale * 0.02));
+    });
+    this.setClashing(new Set((s.collisions?.colliding || []).flat()));
     this.target.scale.setScalar(s.scale * 0.015);
-    this.drawWorld(s.scale);
+    const step = niceStep(s.scale / 5);
+    if (step !== this.gridStep) this.drawWorld(step);
     if (this.fresh) { this.resetView(); this.fresh = false; }
     this.highlight(this.hot);
     this.render();
+    return how;
+  }
+
+  build(s, meshes, colourOf) {
+    this.clear(this.robot);
+    this.clear(this.frames);
+    this.matUsed = 0;
+    this.owned = new Map();
+    this.pickable = [];
+    const parts = { shapes: [], polygons: [], rods: [], axes: [], tools: [], frames: null };
+    this.parts = parts;
+    for (const sh of s.shapes || []) parts.shapes.push(this.addShape(sh, meshes, colourOf));
+    if (!(s.shapes || []).length) for (const p of s.polygons) parts.polygons.push(this.addPolygon(p));
+    for (const st of s.sticks) {
+      for (let i = 0; i + 1 < st.points.length; i++) parts.rods.push(this.rod(colourOf(st), st.instance, false));
+    }
+    for (const c of s.cylinders) parts.rods.push(this.rod(colourOf(c), c.instance, c.square));
+    for (const a of s.axes) parts.axes.push(this.addLine(this.robot, 2, 0x000000, true));
+    for (const t of s.tools) parts.tools.push(this.addLine(this.robot, 2, 0x333333));
+    if (s.frames.length) {
+      const g = new THREE.BufferGeometry();
+      g.setAttribute("position", new THREE.BufferAttribute(new Float32Array(s.frames.length * 18), 3));
+      const colours = new Float32Array(s.frames.length * 18);
+      const rgb = [[0.84, 0.15, 0.16], [0.17, 0.63, 0.17], [0.12, 0.47, 0.71]];
+      for (let f = 0; f < s.frames.length; f++) {
+        for (let i = 0; i < 3; i++) for (let e = 0; e < 2; e++) colours.set(rgb[i], f * 18 + i * 6 + e * 3);
+      }
+      g.setAttribute("color", new THREE.BufferAttribute(colours, 3));
+      if (!this.frameMat) this.frameMat = new THREE.LineBasicMaterial({ vertexColors: true });
+      parts.frames = new THREE.LineSegments(g, this.frameMat);
+      parts.frames.frustumCulled = false;
+      this.frames.add(parts.frames);
+    }
+  }
+
+  move(s) {
+    const p = this.parts;
+    this.scale = s.scale;
+    (s.shapes || []).forEach((sh, k) => {
+      const part = p.shapes[k];
+      if (!part) return;
+      part.mesh.matrix.copy(matrix4(sh.pose));
+      if (part.edges) part.edges.matrix.copy(part.mesh.matrix);
+      part.outline.matrix.multiplyMatrices(part.mesh.matrix, part.grow);
+      part.mesh.matrixWorldNeedsUpdate = true;
+    });
+    if (!(s.shapes || []).length) {
+      s.polygons.forEach((poly, k) => {
+        const part = p.polygons[k];
+        const c = poly.corners, pos = part.mesh.geometry.attributes.position;
+        let n = 0;
+        for (let j = 1; j + 1 < c.length; j++) for (const v of [c[0], c[j], c[j + 1]]) pos.setXYZ(n++, v[0], v[1], v[2]);
+        pos.needsUpdate = true;
+        part.mesh.geometry.computeVertexNormals();
+        part.mesh.geometry.computeBoundingSphere();
+        setPoints(part.ring, [...c, c[0]]);
+      });
+    }
+    let r = 0;
+    for (const st of s.sticks) {
+      for (let i = 0; i + 1 < st.points.length; i++) placeRod(p.rods[r++], v3(st.points[i]), v3(st.points[i + 1]), s.scale * 0.008);
+    }
+    for (const c of s.cylinders) {
+      const centre = v3(c.centre), axis = v3(c.axis);
+      placeRod(p.rods[r++], centre.clone().addScaledVector(axis, -c.half_length), centre.clone().addScaledVector(axis, c.half_length), c.radius);
+    }
+    s.axes.forEach((a, k) => {
+      setPoints(p.axes[k], a);
+      p.axes[k].material.dashSize = s.scale * 0.01;
+      p.axes[k].material.gapSize = s.scale * 0.006;
+      p.axes[k].computeLineDistances();
+    });
+    s.tools.forEach((t, k) => setPoints(p.tools[k], t));
+    if (p.frames) {
+      const pos = p.frames.geometry.attributes.position;
+      const L = s.scale * 0.07;
+      s.frames.forEach((F, f) => {
+        for (let i = 0; i < 3; i++) {
+          pos.setXYZ(f * 6 + i * 2, F[0][3], F[1][3], F[2][3]);
+          pos.setXYZ(f * 6 + i * 2 + 1, F[0][3] + L * F[0][i], F[1][3] + L * F[1][i], F[2][3] + L * F[2][i]);
+        }
+      });
+      pos.needsUpdate = true;
+    }
+  }
+
+  // The colliding shapes: their outline shown and their faces tinted (whatever the
+  // module's colour, which is never this one); the names for the tests and assistive tools.
+  setClashing(clash) {
+    const names = [];
+    for (const part of this.parts.shapes) {
+      if (!part) continue;
+      const on = clash.has(part.name);
+      part.outline.visible = on;
+      part.material.userData.base = on ? CLASH_GLOW : BLACK;
+      if (on) names.push(part.name);
+    }
+    this.box.dataset.clashing = names.sort().join(" ");
   }
 
   own(instance, material, object) {
@@ -136,92 +277,130 @@ export class View {
     this.pickable.push(object);
   }
 
-  material(colour, clash, opacity = 1) {
-    const m = new THREE.MeshLambertMaterial({ color: new THREE.Color(colour[0], colour[1], colour[2]), side: THREE.DoubleSide });
-    if (opacity < 1) { m.transparent = true; m.opacity = opacity; }
-    if (clash) {  // red whatever the module's colour
-      m.color = CLASH.clone();
-      m.emissive = new THREE.Color(0x500000);
-      m.userData.base = m.emissive.clone();
-    } else m.userData.base = new THREE.Color(0, 0, 0);
+  material(colour, opacity = 1) {
+    let m = this.matPool[this.matUsed];
+    if (!m) {
+      m = new THREE.MeshLambertMaterial({ side: THREE.DoubleSide });
+      this.matPool.push(m);
+    }
+    this.matUsed += 1;
+    m.color.setRGB(colour[0], colour[1], colour[2]);
+    m.emissive.setRGB(0, 0, 0);
+    m.userData.base = BLACK;
+    if (m.transparent !== opacity < 1) { m.transparent = opacity < 1; m.needsUpdate = true; }
+    m.opacity = opacity;
     return m;
   }
 
-  addShape(sh, meshes, clash) {
+  lineMaterial(colour, dashed = false) {
+    const key = `${colour}|${dashed}`;
+    if (!this.lineMats.has(key)) {
+      this.lineMats.set(key, dashed ? new THREE.LineDashedMaterial({ color: colour, dashSize: 10, gapSize: 6 })
+        : new THREE.LineBasicMaterial({ color: colour }));
+    }
+    return this.lineMats.get(key);
+  }
+
+  addLine(group, n, colour, dashed = false) {
+    const g = new THREE.BufferGeometry();
+    g.setAttribute("position", new THREE.BufferAttribute(new Float32Array(n * 3), 3));
+    // a dashed material is shared; each axis keeps its own (scale-dependent) copy
+    const mat = dashed ? this.lineMaterial(colour, true).clone() : this.lineMaterial(colour);
+    const l = new THREE.Line(g, mat);
+    l.frustumCulled = false;
+    group.add(l);
+    return l;
+  }
+
+  addShape(sh, meshes, colourOf) {
     const d = sh.dims;
     let g;
-    if (sh.kind === "box") g = new THREE.BoxGeometry(d[0], d[1], d[2]);
-    else if (sh.kind === "cylinder") g = new THREE.CylinderGeometry(d[0], d[0], d[1], 24).rotateX(Math.PI / 2);
-    else if (sh.kind === "sphere") g = new THREE.SphereGeometry(d[0], 20, 14);
+    if (sh.kind === "box") g = cached(this.meshCache, `box|${d}`, () => new THREE.BoxGeometry(d[0], d[1], d[2]));
+    else if (sh.kind === "cylinder") g = cached(this.meshCache, `cyl|${d}`, () => new THREE.CylinderGeometry(d[0], d[0], d[1], 24).rotateX(Math.PI / 2));
+    else if (sh.kind === "sphere") g = cached(this.meshCache, `sph|${d}`, () => new THREE.SphereGeometry(d[0], 20, 14));
     else if (sh.kind === "mesh" && sh.mesh && meshes[sh.mesh]) {
-      const key = `${sh.mesh}|${d.join(",")}`;
-      if (!this.meshCache.has(key)) {
+      g = cached(this.meshCache, `${sh.mesh}|${d.join(",")}`, () => {
         const m = meshes[sh.mesh];
         const geo = new THREE.BufferGeometry();
         geo.setAttribute("position", new THREE.Float32BufferAttribute(m.vertices.flat(), 3));
         geo.setIndex(m.faces.flat());
         geo.scale(d[0], d[1], d[2]);
         geo.computeVertexNormals();
-        geo.userData.cached = true;
-        this.meshCache.set(key, geo);
-      }
-      g = this.meshCache.get(key);
-    } else return;
-    const shade = sh.moving ? sh.colour : sh.colour.map((c) => 0.75 * c);
-    const mat = this.material(shade, clash);
+        return geo;
+      });
+    } else return null;
+    const base = colourOf(sh);
+    const shade = sh.moving ? base : base.map((c) => 0.75 * c);
+    const mat = this.material(shade);
     const mesh = new THREE.Mesh(g, mat);
     mesh.matrixAutoUpdate = false;
-    mesh.matrix.copy(matrix4(sh.pose));
     this.robot.add(mesh);
     this.own(sh.instance, mat, mesh);
+    // the outline: the shape's back faces, grown about its centre by a fixed width
+    if (!g.boundingSphere) g.computeBoundingSphere();
+    const { center, radius } = g.boundingSphere;
+    const k = 1 + Math.max(this.scaleHint(), 1e-9) * 0.012 / Math.max(radius, 1e-9);
+    const grow = new THREE.Matrix4().makeTranslation(center.x, center.y, center.z)
+      .multiply(new THREE.Matrix4().makeScale(k, k, k))
+      .multiply(new THREE.Matrix4().makeTranslation(-center.x, -center.y, -center.z));
+    const outline = new THREE.Mesh(g, this.outlineMat);
+    outline.matrixAutoUpdate = false;
+    outline.visible = false;
+    outline.userData.outline = sh.name;
+    this.robot.add(outline);
+    let edges = null;
     if (sh.kind === "box") {
-      const edges = new THREE.LineSegments(new THREE.EdgesGeometry(g), new THREE.LineBasicMaterial({ color: 0x222222 }));
+      const eg = cached(this.meshCache, `edges|${d}`, () => new THREE.EdgesGeometry(g));
+      edges = new THREE.LineSegments(eg, this.lineMaterial(0x222222));
       edges.matrixAutoUpdate = false;
-      edges.matrix.copy(mesh.matrix);
       this.robot.add(edges);
     }
+    return { name: sh.name, mesh, edges, outline, grow, material: mat };
   }
+
+  scaleHint() { return this.scale; }
 
   addPolygon(p) {
-    const c = p.corners, pos = [];
-    for (let k = 1; k + 1 < c.length; k++) pos.push(...c[0], ...c[k], ...c[k + 1]);
+    const c = p.corners;
     const g = new THREE.BufferGeometry();
-    g.setAttribute("position", new THREE.Float32BufferAttribute(pos, 3));
-    g.computeVertexNormals();
-    this.robot.add(new THREE.Mesh(g, this.material(p.colour, false, 0.55)));
-    const ring = [...c, c[0]].map(v3);
-    this.robot.add(line(ring, 0x333333));
+    g.setAttribute("position", new THREE.BufferAttribute(new Float32Array((c.length - 2) * 9), 3));
+    const mesh = new THREE.Mesh(g, this.material(p.colour, 0.55));
+    mesh.frustumCulled = false;
+    this.robot.add(mesh);
+    const ring = this.addLine(this.robot, c.length + 1, 0x333333);
+    return { mesh, ring };
   }
 
-  rod(a, b, radius, colour, instance, square = false) {
-    const dir = new THREE.Vector3().subVectors(b, a);
-    const len = dir.length();
-    if (len < 1e-9) return;
-    const g = new THREE.CylinderGeometry(radius, radius, len, square ? 4 : 14);
-    const mat = this.material(colour, false);
-    const mesh = new THREE.Mesh(g, mat);
-    mesh.position.copy(a).addScaledVector(dir, 0.5);
-    mesh.quaternion.setFromUnitVectors(new THREE.Vector3(0, 1, 0), dir.normalize());
+  rod(colour, instance, square) {
+    const mat = this.material(colour);
+    const mesh = new THREE.Mesh(square ? this.unitRod.square : this.unitRod.round, mat);
     this.robot.add(mesh);
     this.own(instance, mat, mesh);
+    return mesh;
   }
 
   addLabel(l) {
     const { name, surface } = parseLabel(l.text);
     const div = document.createElement("div");
-    div.className = "label3d";
-    div.dataset.instance = l.instance || name;
-    div.innerHTML = termHtml(name, surface);
-    div.addEventListener("pointerenter", () => this.onHover(div.dataset.instance));
-    div.addEventListener("pointerleave", () => this.onHover(null));
-    const obj = new CSS2DObject(div);
-    obj.position.copy(v3(l.position)).add(new THREE.Vector3(this.scale * 0.04, 0, this.scale * 0.02));
-    this.robot.add(obj);
+    div.className = "label3d-anchor";
+    const inner = document.createElement("div");
+    inner.className = "label3d";
+    inner.dataset.instance = l.instance || name;
+    inner.innerHTML = termHtml(name, surface);
+    inner.addEventListener("pointerenter", () => this.onHover(inner.dataset.instance));
+    inner.addEventListener("pointerleave", () => this.onHover(null));
+    div.appendChild(inner);
+    this.labelGroup.add(new CSS2DObject(div));
   }
 
-  drawWorld(scale) {
+  clearLabels() {
+    for (const o of this.labelGroup.children) if (o.element && o.element.parentNode) o.element.parentNode.removeChild(o.element);
+    this.labelGroup.clear();
+  }
+
+  drawWorld(step) {
     this.dispose(this.world);
-    const step = niceStep(scale / 5);
+    this.gridStep = step;
     const size = step * 20;
     const grid = new THREE.GridHelper(size, 20, 0x8c959e, 0xc9cfd4);
     grid.rotation.x = Math.PI / 2;  // the x-y plane (z up)
@@ -229,9 +408,8 @@ export class View {
     const L = step * 2;
     [[1, 0, 0, 0xd62728, "x"], [0, 1, 0, 0x2ca02c, "y"], [0, 0, 1, 0x1f77b4, "z"]].forEach(([x, y, z, col, name]) => {
       const tip = new THREE.Vector3(x, y, z).multiplyScalar(L);
-      const l = line([new THREE.Vector3(), tip], col);
-      l.material.linewidth = 2;
-      this.world.add(l);
+      const g = new THREE.BufferGeometry().setFromPoints([new THREE.Vector3(), tip]);
+      this.world.add(new THREE.Line(g, this.lineMaterial(col)));
       const div = document.createElement("div");
       div.className = "axis3d";
       div.textContent = name;
@@ -242,10 +420,20 @@ export class View {
     this.world.userData.step = step;
   }
 
+  // Remove a group's objects; geometries are disposed unless cached or shared, materials
+  // never (they are pooled or shared, so their shader programs stay compiled).
+  clear(group) {
+    const shared = new Set([...this.meshCache.values(), this.unitRod.round, this.unitRod.square]);
+    group.traverse((o) => {
+      if (o.geometry && !shared.has(o.geometry)) o.geometry.dispose();
+      if (o.element && o.element.parentNode) o.element.parentNode.removeChild(o.element);
+    });
+    group.clear();
+  }
+
   dispose(group) {
     group.traverse((o) => {
-      if (o.geometry && !o.geometry.userData.cached) o.geometry.dispose();
-      if (o.material) o.material.dispose();
+      if (o.geometry) o.geometry.dispose();
       if (o.element && o.element.parentNode) o.element.parentNode.removeChild(o.element);
     });
     group.clear();
@@ -272,6 +460,21 @@ export class View {
 
   resetView() { this.fit(HOME_DIRECTION.clone()); }
 
+  // The camera by keyboard: orbit by `degrees` about the vertical and across, zoom by a factor.
+  orbit(azimuthDeg, polarDeg, zoom = 1) {
+    const t = this.controls.target;
+    const offset = this.camera.position.clone().sub(t);
+    const sph = new THREE.Spherical().setFromVector3(new THREE.Vector3(offset.x, offset.z, -offset.y));
+    sph.theta += THREE.MathUtils.degToRad(azimuthDeg);
+    sph.phi = THREE.MathUtils.clamp(sph.phi - THREE.MathUtils.degToRad(polarDeg), 0.02, Math.PI - 0.02);
+    sph.radius *= zoom;
+    const v = new THREE.Vector3().setFromSpherical(sph);
+    this.camera.position.set(t.x + v.x, t.y - v.z, t.z + v.y);
+    this.camera.lookAt(t);
+    this.controls.update();
+    this.render();
+  }
+
   // ---- hover and highlight ----------------------------------------------------
   pick(e) {
     const r = this.renderer.domElement.getBoundingClientRect();
@@ -295,22 +498,35 @@ export class View {
   placeTarget(xyz) { this.target.position.set(xyz[0], xyz[1], xyz[2]); this.render(); }
 }
 
+function cached(map, key, make) {
+  if (!map.has(key)) map.set(key, make());
+  return map.get(key);
+}
+
 function v3(p) { return new THREE.Vector3(p[0], p[1], p[2]); }
+
+// A unit rod (radius 1, length 1 along y) placed from a to b with a radius.
+function placeRod(mesh, a, b, radius) {
+  const dir = new THREE.Vector3().subVectors(b, a);
+  const len = dir.length();
+  mesh.visible = len > 1e-9;
+  if (!mesh.visible) return;
+  mesh.position.copy(a).addScaledVector(dir, 0.5);
+  mesh.quaternion.setFromUnitVectors(UP, dir.multiplyScalar(1 / len));
+  mesh.scale.set(radius, len, radius);
+}
+
+function setPoints(line, points) {
+  const pos = line.geometry.attributes.position;
+  points.forEach((p, i) => pos.setXYZ(i, p[0], p[1], p[2]));
+  pos.needsUpdate = true;
+}
 
 function matrix4(T) {
   const m = new THREE.Matrix4();
   m.set(T[0][0], T[0][1], T[0][2], T[0][3], T[1][0], T[1][1], T[1][2], T[1][3],
     T[2][0], T[2][1], T[2][2], T[2][3], T[3][0], T[3][1], T[3][2], T[3][3]);
   return m;
-}
-
-function line(points, colour, dashScale = 0) {
-  const g = new THREE.BufferGeometry().setFromPoints(points);
-  const m = dashScale ? new THREE.LineDashedMaterial({ color: colour, dashSize: dashScale * 0.01, gapSize: dashScale * 0.006 })
-    : new THREE.LineBasicMaterial({ color: colour });
-  const l = new THREE.Line(g, m);
-  if (dashScale) l.computeLineDistances();
-  return l;
 }
 
 function niceStep(x) {
