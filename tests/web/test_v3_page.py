@@ -23,7 +23,7 @@ import pytest
 
 import acdm
 from tests.web.conftest import EXAMPLES, PAPER, serving
-from tests.web.test_e2e import AXE, CHROMIUM, FLAGS, Page, sync_api
+from tests.web.test_e2e import AXE, CHROMIUM, FLAGS, Page, sync_api, target_fields
 
 pytestmark = pytest.mark.filterwarnings("ignore::DeprecationWarning")
 
@@ -194,13 +194,14 @@ def test_busy_failure_retry_and_one_solve(page: Page) -> None:
     page.idle()
     assert page.locator("#view-state").is_hidden()
     # Solve: one request however often it is pressed while it runs; a decimal comma
-    page.locator("#ik-current").click()
-    page.locator("#ik-x").fill(page.locator("#ik-x").input_value().replace(".", ","))
+    T = acdm.load(PAPER).fkine(np.array([0.3, 0.5, -0.4, 0.2, 0.6, -0.2]))
+    target_fields(page, T)
+    page.locator("#ik-x").fill(f"{T[0, 3]:.9f}".replace(".", ","))
     page.locator("#ik-solve").click()
     assert page.get_attribute("#ik-solve", "aria-disabled") == "true"
     assert page.text("#ik-solve") == "Solving…"
-    page.locator("#ik-solve").click()
-    page.locator("#ik-solve").click()
+    page.locator("#ik-solve").click(force=True)  # as a user clicks again, whatever it says
+    page.locator("#ik-solve").click(force=True)
     page.wait_for_selector("#ik-result[data-success]")
     page.idle()
     assert page.evaluate("window.__calls['/api/ik']") == 1
@@ -239,6 +240,7 @@ def test_busy_failure_retry_and_one_solve(page: Page) -> None:
 
 # -- point 6: collisions outlined in a colour no module type uses; stable type colours ----
 
+# pixels of the collision colour (219, 0, 0) in the view (the target gizmo's red is 255, 0, 0)
 RED_PIXELS = """() => {
   const src = document.querySelector('#view canvas');
   const c = document.createElement('canvas');
@@ -247,7 +249,9 @@ RED_PIXELS = """() => {
   g.drawImage(src, 0, 0);
   const d = g.getImageData(0, 0, c.width, c.height).data;
   let n = 0;
-  for (let i = 0; i < d.length; i += 4) if (d[i] > 180 && d[i + 1] < 40 && d[i + 2] < 40) n++;
+  for (let i = 0; i < d.length; i += 4) {
+    if (Math.abs(d[i] - 219) < 10 && d[i + 1] < 12 && d[i + 2] < 12) n++;
+  }
   return n;
 }"""
 
@@ -331,7 +335,7 @@ def test_undo_redo_one_step_per_edit(page: Page) -> None:
 
 FOCUSABLE = """() => [...document.querySelectorAll(
     'a[href], button, input, select, textarea, summary, [tabindex]:not([tabindex="-1"])')]
-  .filter((el) => !el.disabled && el.type !== 'file' && el.offsetParent !== null
+  .filter((el) => !el.disabled && (el.offsetParent !== null || el.type === 'file')
     && !el.closest('details:not([open]) > :not(summary)') && !el.classList.contains('skip'))"""
 
 
@@ -357,7 +361,8 @@ def test_tab_order_targets_keyboard_camera_and_menu(page: Page) -> None:
             assert yb > ya - 6 or (abs(yb - ya) <= 6 and xb >= xa), (a, b, ya, yb)
     # targets of 24 × 24 px or more (a wrapped checkbox's target is its label)
     small = page.evaluate(f"""() => ({FOCUSABLE})().map((el) => {{
-        const t = el.closest('label') || el;
+        const t = el.closest('label')
+          || document.querySelector(`label.button[for="${{el.id}}"]`) || el;
         const r = t.getBoundingClientRect();
         return [el.id || el.outerHTML.slice(0, 60), r.width, r.height]; }})
         .filter(([, w, h]) => w < 24 || h < 24)""")

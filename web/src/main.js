@@ -759,7 +759,11 @@ async function readCapabilities() {
 
 // ---------- start ----------
 function wire() {
-  $("expr").addEventListener("input", () => { $("backdrop").textContent = ""; later(parseTimer, onExpression, 250); });
+  $("expr").addEventListener("input", () => {
+    $("backdrop").textContent = "";
+    later(parseTimer, onExpression, 250);
+    if (commitTimer.id !== null) scheduleCommit();  // a commit waits for typing to pause
+  });
   $("expr").addEventListener("blur", () => { if (commitTimer.id !== null) commit(); });
   $("expr").addEventListener("scroll", () => { $("backdrop").scrollTop = $("expr").scrollTop; });
   $("payload").addEventListener("input", scheduleTorque);

@@ -18,7 +18,8 @@ import { separateLabels } from "./labels.js";
 
 const HOME_DIRECTION = new THREE.Vector3(1.1, -1.6, 0.8).normalize();
 const HOT = new THREE.Color(0x8a6d00);
-const CLASH = new THREE.Color(CLASH_RGB[0], CLASH_RGB[1], CLASH_RGB[2]);
+// colours are given in sRGB (as the legend's swatches show them)
+const CLASH = new THREE.Color().setRGB(CLASH_RGB[0], CLASH_RGB[1], CLASH_RGB[2], THREE.SRGBColorSpace);
 const CLASH_GLOW = CLASH.clone().multiplyScalar(0.45);
 const BLACK = new THREE.Color(0, 0, 0);
 const UP = new THREE.Vector3(0, 1, 0);
@@ -284,7 +285,7 @@ export class View {
       this.matPool.push(m);
     }
     this.matUsed += 1;
-    m.color.setRGB(colour[0], colour[1], colour[2]);
+    m.color.setRGB(colour[0], colour[1], colour[2], THREE.SRGBColorSpace);
     m.emissive.setRGB(0, 0, 0);
     m.userData.base = BLACK;
     if (m.transparent !== opacity < 1) { m.transparent = opacity < 1; m.needsUpdate = true; }
