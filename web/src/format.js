@@ -8,8 +8,14 @@ function clean(v) {
   return Math.abs(v) < 1e-12 ? 0 : v;
 }
 
+// "-0.00" is shown as "0.00": a value that rounds to zero has no sign.
+function fixed(v, digits) {
+  const t = clean(v).toFixed(digits);
+  return /^-0(\.0*)?$/.test(t) ? t.slice(1) : t;
+}
+
 export function lengthText(v) {
-  return clean(v).toFixed(LENGTH_DIGITS[units.length] ?? 4);
+  return fixed(v, LENGTH_DIGITS[units.length] ?? 4);
 }
 
 export function angleValue(rad) {
@@ -21,7 +27,7 @@ export function angleFromShown(v) {
 }
 
 export function angleText(rad) {
-  return clean(angleValue(rad)).toFixed(units.angle === "deg" ? 2 : 4);
+  return fixed(angleValue(rad), units.angle === "deg" ? 2 : 4);
 }
 
 export function angleUnit() {

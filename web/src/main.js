@@ -359,7 +359,7 @@ async function refreshScene(options = {}) {
     const clash = collisionText(s.collisions);
     const unchecked = s.collisions && s.collisions.checked === false;
     $("collisions").textContent = clash ? `In collision: ${clash} (outlined in red)`
-      : unchecked ? `Collisions not checked yet${s.collisions.reason ? ` (${s.collisions.reason})` : ""}.` : "";
+      : unchecked ? `Collisions not checked${s.collisions.reason ? ` (${s.collisions.reason})` : " for this robot"}.` : "";
     $("collisions").className = clash ? "bad" : "";
     $("description").textContent = describe(state.model, s, state.ee);
     sceneCurrent();
@@ -839,6 +839,13 @@ async function start() {
   });
   wire();
   setOrbit(!window.matchMedia("(max-width: 767px)").matches);
+  // On the phone the sticky view covers the top of the page: what gets the focus scrolls
+  // to below it, not under it.
+  new ResizeObserver(() => {
+    const panel = $("view-panel");
+    const covers = panel.getBoundingClientRect().width > 0.9 * window.innerWidth;
+    document.documentElement.style.scrollPaddingTop = covers ? `${panel.offsetHeight + 8}px` : "";
+  }).observe($("view-panel"));
   $("check-floor").addEventListener("change", () => refreshScene());
   await readCapabilities();
   setAngleUnit("deg");
