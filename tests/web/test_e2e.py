@@ -152,6 +152,7 @@ class Page:
 
     def fits_the_phone(self) -> None:
         if self.size == "phone":
+            self.pg.evaluate("window.scrollTo(0, 0)")  # (the view is sticky when scrolled)
             tops = [self.pg.locator(f"#{p}-panel").bounding_box()["y"]
                     for p in ("view", "motion", "edit", "analysis")]
             assert tops == sorted(tops), tops  # one column, the 3D view first
