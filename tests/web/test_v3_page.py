@@ -150,9 +150,10 @@ def test_joint_feedback_view_in_sight_and_steps(page: Page, example: str) -> Non
     built = measures(page, "acdm:scene-draw-built")
     frame = measures(page, "acdm:render")
     renders = int(page.get_attribute("#view", "data-renders")) - renders0
-    print(f"\n[{page.size} {example}] slider → redraw {summary(redraw)}; scene request "
-          f"{summary(request)}; draw (objects moved) {summary(moved)}; render (WebGL and "
-          f"labels) {summary(frame)}; "
+    api = page.get_attribute("body", "data-api")
+    print(f"\n[{page.size} {example}, {api} server] slider → redraw {summary(redraw)}; "
+          f"scene request {summary(request)}; draw (objects moved) {summary(moved)}; "
+          f"render (WebGL and labels) {summary(frame)}; "
           f"{len(moved) / (ms / 1000):.1f} redraws/s while dragging "
           f"({renders} frames in {ms:.0f} ms)")
     assert len(redraw) == 120 and moved and not built  # every input drawn, objects reused
@@ -422,4 +423,31 @@ def test_closed_chain_labels_do_not_overlap(page: Page, name: str) -> None:
                 and rects[i][1] < rects[j][3] - 0.5 and rects[j][1] < rects[i][3] - 0.5]
     assert not overlaps, overlaps
     page.shot(f"v3-labels-{name}")
+    page.clean()
+
+
+# -- point 8: IK of a robot of fewer than 6 joints -----------------------------------------
+
+def test_ik_position_only_for_a_4_joint_arm(page: Page) -> None:
+    """With a server that offers the IK orientation options (v3), a 4-joint SCARA solves a
+    40 mm move of its tool by aiming at the position only (the default under 6 joints);
+    with an older server the choice is not shown."""
+    page.example("scara-4dof")
+    box = page.locator("#ik-orientation-box")
+    if page.get_attribute("body", "data-api") != "v3":
+        assert box.is_hidden()
+        page.clean()
+        return
+    assert box.is_visible() and page.locator("#ik-orientation").input_value() == "ignore"
+    page.locator("#ik-current").click()
+    start = page.tool()[0]
+    x = page.locator("#ik-x")
+    x.fill(f"{start[0] - 40:.4f}".replace(".", ","))  # a decimal comma
+    page.locator("#ik-solve").click()
+    page.wait_for_selector("#ik-result[data-success]")
+    page.idle()
+    assert page.text("#ik-result").startswith("solved"), page.text("#ik-result")
+    assert np.allclose(page.tool()[0], start - [40, 0, 0], atol=1e-3)
+    page.shot("v3-ik-position-only")
+    axe_clean(page, "IK options")
     page.clean()

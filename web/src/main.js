@@ -753,6 +753,7 @@ async function readCapabilities() {
     caps.orientation = "orientation" in props("IKRequest");
     caps.floor = "floor" in props("SceneRequest");
   } catch (e) { /* an older server: the v2 endpoints only */ }
+  document.body.dataset.api = caps.geometry ? "v3" : "v2";  // (for the tests' reports)
   $("ik-orientation-box").hidden = !caps.orientation;
   $("floor-box").hidden = !caps.floor;
 }
