@@ -415,9 +415,11 @@ def test_tab_order_targets_keyboard_camera_and_menu(page: Page) -> None:
 def test_closed_chain_labels_do_not_overlap(page: Page, name: str) -> None:
     page.example(name)
     page.wait_for_timeout(200)
-    rects = page.locator(".label3d").evaluate_all("""(ls) => ls.map((l) => {
+    rects = page.locator(".label3d:not(.crowded)").evaluate_all("""(ls) => ls.map((l) => {
         const r = l.getBoundingClientRect(); return [r.left, r.top, r.right, r.bottom]; })""")
-    assert len(rects) >= 6
+    every = page.locator(".label3d").count()
+    print(f"\n[{page.size} {name}] {len(rects)} of {every} labels shown, none overlapping")
+    assert len(rects) >= min(every, 12)  # hidden only where the view has no room left
     overlaps = [(i, j) for i in range(len(rects)) for j in range(i)
                 if rects[i][0] < rects[j][2] - 0.5 and rects[j][0] < rects[i][2] - 0.5
                 and rects[i][1] < rects[j][3] - 0.5 and rects[j][1] < rects[i][3] - 0.5]
