@@ -184,14 +184,14 @@ SLOW = """() => {
 
 def test_busy_failure_retry_and_one_solve(page: Page) -> None:
     page.evaluate(SLOW)
-    page.evaluate("window.__slow['/api/scene'] = 1200; window.__slow['/api/ik'] = 1200")
+    page.evaluate("window.__slow['/api/scene'] = 3000; window.__slow['/api/ik'] = 1200")
     page.locator("#sliders input[data-joint='1']").evaluate(
         "(el) => { el.value = '0.5'; el.dispatchEvent(new Event('input')); }")
     page.wait_for_selector("#view-state[data-state=busy]")
     assert "updating" in page.text("#view-state")
     assert page.get_attribute("#view", "aria-busy") == "true"
-    axe_clean(page, "busy")
     page.shot("v3-busy")
+    axe_clean(page, "busy")
     page.idle()
     assert page.locator("#view-state").is_hidden()
     # Solve: one request however often it is pressed while it runs; a decimal comma
