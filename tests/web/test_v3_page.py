@@ -432,8 +432,8 @@ def test_closed_chain_labels_do_not_overlap(page: Page, name: str) -> None:
 
 def test_ik_position_only_for_a_4_joint_arm(page: Page) -> None:
     """With a server that offers the IK orientation options (v3), a 4-joint SCARA solves a
-    40 mm move of its tool by aiming at the position only (the default under 6 joints);
-    with an older server the choice is not shown."""
+    40 mm move of its tool by aiming at the position only (*Position only*, the default
+    under 6 joints); with an older server the choice is not shown."""
     page.example("scara-4dof")
     box = page.locator("#ik-orientation-box")
     if page.get_attribute("body", "data-api") != "v3":

@@ -162,6 +162,7 @@ async function tryRobot(robot, { parsed = null, q = null } = {}) {
     return false;
   }
   if (seq !== modelSeq) return false;
+  $("edits").textContent = (model.edits || []).length ? `Also changed with this edit: ${model.edits.join("; ")}.` : "";
   const changed = !state.robot || JSON.stringify(state.robot) !== JSON.stringify(robot);
   state.robot = robot;
   if (changed) state.geometry = null;
@@ -250,7 +251,10 @@ async function showModel(model, q) {
 function showMobility(model) {
   const m = model.mobility;
   const rank = m.rank ? `rank of the constraint Jacobian: ${m.rank.mobility}` : "rank: no assembly found";
-  $("mobility").textContent = `Mobility ${m.mobility} — Grübler–Kutzbach: ${m.grubler.formula}; ${rank}.`;
+  // the server's own sentence (v3) where the two counts differ: it says why
+  const disagree = m.line && m.grubler && m.grubler.mobility !== m.mobility;
+  $("mobility").textContent = `Mobility ${m.mobility} — Grübler–Kutzbach: ${m.grubler.formula}; ${rank}.` +
+    (disagree ? ` ${m.line}` : "");
   $("mobility").title = m.note;
 }
 
@@ -395,7 +399,8 @@ function takeAssembly(s) {
   out.textContent = `assembled (${a.modes.length} assembly mode${a.modes.length === 1 ? "" : "s"} found)`;
   out.className = "";
   const select = $("mode");
-  select.innerHTML = a.modes.map((m, k) => `<option value="${k}">${k + 1}: platform at (${m.platform.xyz.map(lengthText).join(", ")}) ${units.length}</option>`).join("");
+  select.innerHTML = a.modes.map((m, k) => `<option value="${k}">${m.name ? escapeHtml(m.name)
+    : `${k + 1}: platform at (${m.platform.xyz.map(lengthText).join(", ")}) ${units.length}`}</option>`).join("");
   select.value = String(a.mode ?? 0);
 }
 

@@ -137,7 +137,7 @@ export function renderTorque(r) {
       `<td title="${j.torque}">${Math.abs(j.torque) < 5e-3 ? "0.00" : j.torque.toFixed(2)} ${u}</td><td>${rated}</td><td>${peak}</td>` +
       `<td>${bad ? "✗ " : ""}${escapeHtml(j.status)}</td></tr>`;
   }
-  html += `</tbody></table><p>${!r.ok ? `over rated: ${r.failing.map(escapeHtml).join(", ")}`
+  html += `</tbody></table><p>${r.verdict ? escapeHtml(r.verdict) : !r.ok ? `over rated: ${r.failing.map(escapeHtml).join(", ")}`
     : r.joints.every((j) => j.rated == null && j.peak == null) ? "no joint has a known rating: the loads are not checked"
       : r.joints.some((j) => j.rated == null) ? "the joints with a known rating are within it" : "all joints within their rated load"}</p>`;
   $("torque").innerHTML = html;
