@@ -197,6 +197,20 @@ def target_fields(page: Page, T: np.ndarray, degrees: bool = True) -> None:
         page.locator(f"#ik-{key}").fill(f"{value:.9f}")
 
 
+def downloaded(download: Any, name: str, fmt: str) -> str:
+    """The text of a download named ``name``: the file itself, or (servers that export
+    URDF and MJCF as zips with their meshes) the zip ``NAME-fmt.zip``'s member ``name``."""
+    import zipfile
+
+    path = Path(download.path())
+    if not zipfile.is_zipfile(path):
+        assert download.suggested_filename == name
+        return path.read_text("utf-8")
+    assert download.suggested_filename == f"{Path(name).stem}-{fmt}.zip"
+    with zipfile.ZipFile(path) as archive:
+        return archive.read(name).decode("utf-8")
+
+
 def solve(page: Page) -> str:
     page.locator("#ik-solve").click()
     page.wait_for_selector("#ik-result[data-success]")
@@ -288,8 +302,7 @@ def test_edit_slide_solve_export(page: Page) -> None:
                         ("report", "-report.md")):
         with page.expect_download() as info:
             page.locator(f"#downloads button[data-fmt={fmt}]").click()
-        assert info.value.suggested_filename == f"paper-6dof{suffix}"
-        text = Path(info.value.path()).read_text("utf-8")
+        text = downloaded(info.value, f"paper-6dof{suffix}", fmt)
         if fmt == "robot":
             again = acdm.load(yaml.safe_load(text))
             assert np.allclose(again.fkine(q), robot.fkine(q))
@@ -324,7 +337,7 @@ def test_closed_chains(page: Page, name: str, mobility: int) -> None:
     assert page.locator("#downloads button[data-fmt=urdf]").is_disabled()
     with page.expect_download() as info:
         page.locator("#downloads button[data-fmt=mjcf]").click()
-    assert "<weld" in Path(info.value.path()).read_text("utf-8")
+    assert "<weld" in downloaded(info.value, f"{name}.xml", "mjcf")
     page.fits_the_phone()
     page.clean()
 
