@@ -525,6 +525,8 @@ def test_readme_screenshot(browser: Any, server: str) -> None:
         p.example("improv-6dof")
         p.locator("#payload").fill("2")
         p.idle()
+        p.locator("#payload").blur()
+        p.evaluate("window.scrollTo(0, 0)")  # (filling the payload scrolled to it)
         p.wait_for_timeout(300)
         shot = p.shot("readme")
         if os.environ.get("ACDM_UPDATE_SCREENSHOT") == "1":
