@@ -152,6 +152,7 @@ class Page:
 
     def fits_the_phone(self) -> None:
         if self.size == "phone":
+            self.pg.evaluate("window.scrollTo(0, 0)")  # (the view is sticky when scrolled)
             tops = [self.pg.locator(f"#{p}-panel").bounding_box()["y"]
                     for p in ("view", "motion", "edit", "analysis")]
             assert tops == sorted(tops), tops  # one column, the 3D view first
@@ -194,6 +195,20 @@ def target_fields(page: Page, T: np.ndarray, degrees: bool = True) -> None:
     values = [*T[:3, 3], *(np.degrees(rpy) if degrees else rpy)]
     for key, value in zip(("x", "y", "z", "roll", "pitch", "yaw"), values, strict=True):
         page.locator(f"#ik-{key}").fill(f"{value:.9f}")
+
+
+def downloaded(download: Any, name: str, fmt: str) -> str:
+    """The text of a download named ``name``: the file itself, or (servers that export
+    URDF and MJCF as zips with their meshes) the zip ``NAME-fmt.zip``'s member ``name``."""
+    import zipfile
+
+    path = Path(download.path())
+    if not zipfile.is_zipfile(path):
+        assert download.suggested_filename == name
+        return path.read_text("utf-8")
+    assert download.suggested_filename == f"{Path(name).stem}-{fmt}.zip"
+    with zipfile.ZipFile(path) as archive:
+        return archive.read(name).decode("utf-8")
 
 
 def solve(page: Page) -> str:
@@ -287,8 +302,7 @@ def test_edit_slide_solve_export(page: Page) -> None:
                         ("report", "-report.md")):
         with page.expect_download() as info:
             page.locator(f"#downloads button[data-fmt={fmt}]").click()
-        assert info.value.suggested_filename == f"paper-6dof{suffix}"
-        text = Path(info.value.path()).read_text("utf-8")
+        text = downloaded(info.value, f"paper-6dof{suffix}", fmt)
         if fmt == "robot":
             again = acdm.load(yaml.safe_load(text))
             assert np.allclose(again.fkine(q), robot.fkine(q))
@@ -323,7 +337,7 @@ def test_closed_chains(page: Page, name: str, mobility: int) -> None:
     assert page.locator("#downloads button[data-fmt=urdf]").is_disabled()
     with page.expect_download() as info:
         page.locator("#downloads button[data-fmt=mjcf]").click()
-    assert "<weld" in Path(info.value.path()).read_text("utf-8")
+    assert "<weld" in downloaded(info.value, f"{name}.xml", "mjcf")
     page.fits_the_phone()
     page.clean()
 
@@ -511,6 +525,8 @@ def test_readme_screenshot(browser: Any, server: str) -> None:
         p.example("improv-6dof")
         p.locator("#payload").fill("2")
         p.idle()
+        p.locator("#payload").blur()
+        p.evaluate("window.scrollTo(0, 0)")  # (filling the payload scrolled to it)
         p.wait_for_timeout(300)
         shot = p.shot("readme")
         if os.environ.get("ACDM_UPDATE_SCREENSHOT") == "1":
