@@ -194,3 +194,24 @@ def test_a_command_on_a_kept_file_imports_no_file_reader(tmp_path: Path, robot: 
     first = {line.split("|")[-1].strip() for line in runs[0].stderr.splitlines()
              if line.startswith("import time:")}
     assert {"pydantic", "lark"} <= first
+
+
+def test_other_libraries_warnings_follow_the_callers_filters(
+        cache: Path, robot: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    real = robot_file.load_description
+
+    def deprecated(*args: object, **kwargs: object) -> object:
+        warnings.warn("an old API", DeprecationWarning, stacklevel=1)
+        return real(*args, **kwargs)  # type: ignore[arg-type]
+
+    monkeypatch.setattr(robot_file, "load_description", deprecated)
+    with warnings.catch_warnings(record=True) as said:
+        warnings.simplefilter("ignore", DeprecationWarning)
+        cached_description(str(robot))
+    assert not said and len(list(cache.glob("*.pickle"))) == 1  # hidden, and kept
+    robot.write_text(ROBOT.replace("R1 · R2", "R2 · R1"))
+    with warnings.catch_warnings(record=True) as said:
+        warnings.simplefilter("always", DeprecationWarning)
+        cached_description(str(robot))
+    assert [str(w.message) for w in said] == ["an old API"]
+    assert len(list(cache.glob("*.pickle"))) == 1  # shown, so that reading is not kept

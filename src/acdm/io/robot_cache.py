@@ -14,8 +14,9 @@ the entry is still true:
   through :func:`acdm.documents.files.recording_reads`) with a BLAKE2 digest of its
   bytes; one changed, moved or missing file makes the entry stale, and the file is read
   afresh;
-- the warnings the reading gave are kept and given again on every use; where the
-  caller's filters make a warning an error (``--strict``, ``strict=True``), the cache
+- acdm's warnings of the reading are kept and given again on every use (a reading that
+  gave another library's warning is not kept); where the caller's filters make one of
+  acdm's warnings an error (``--strict``, ``strict=True``), the cache
   is not used at all, so such a file is refused exactly as without it.
 
 Entries live in ``$ACDM_CACHE_DIR``, else ``$XDG_CACHE_HOME/acdm/robots``, else
@@ -45,6 +46,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from acdm.documents.files import recording_reads
+from acdm.errors import AcdmWarning, JointLimitWarning, ModuleDataWarning
 
 if TYPE_CHECKING:
     from acdm.description.types import RobotDescription
@@ -93,7 +95,7 @@ def cached_description(path: str | os.PathLike[str], *,
     """
     folder = cache_dir()
     data = _file_bytes(path)
-    if folder is None or data is None or any(f[0] == "error" for f in warnings.filters):
+    if folder is None or data is None or _strict():
         return _read(path, allow_paths)
     key = _key(path, allow_paths, data)
     entry = _load(folder / f"{key}.pickle")
@@ -102,16 +104,33 @@ def cached_description(path: str | os.PathLike[str], *,
             warnings.warn(warning, stacklevel=2)
         return entry.description
     with recording_reads() as reads, warnings.catch_warnings(record=True) as caught:
-        warnings.simplefilter("always")
+        warnings.simplefilter("always", AcdmWarning)  # said on every use, so kept
         description = _read(path, allow_paths)
     warned = tuple(w.message if isinstance(w.message, Warning) else w.category(w.message)
                    for w in caught)
     for warning in warned:  # to the caller, as if not recorded
         warnings.warn(warning, stacklevel=2)
     digests = tuple((p, d) for p in dict.fromkeys(reads) if (d := _digest(p)) is not None)
-    if len(digests) == len(dict.fromkeys(reads)):  # every file still there: keep it
+    if len(digests) == len(dict.fromkeys(reads)) and all(
+            isinstance(w, AcdmWarning) for w in warned):  # every file there, acdm's words
         _store(folder, key, _Entry(FORMAT, digests, warned, description))
     return description
+
+
+def _strict() -> bool:
+    """Whether the caller's filters may make one of acdm's warnings an error (``--strict``,
+    ``strict=True``, ``-W error``): then the reading itself must see it. For each of
+    acdm's warning classes the first filter that applies decides, as in :mod:`warnings`;
+    a filter that names a message or a module may apply, so its "error" counts."""
+    for category in (ModuleDataWarning, JointLimitWarning, AcdmWarning):
+        for action, message, cls, module, _ in warnings.filters:
+            if not issubclass(category, cls):
+                continue
+            if action == "error":
+                return True
+            if message is None and module is None:
+                break  # this filter decides, and it is not "error"
+    return False
 
 
 def _read(path: str | os.PathLike[str], allow_paths: Sequence[str | os.PathLike[str]]
