@@ -41,13 +41,17 @@ WRL_HEAD = b"#VRML V2.0 utf8\nShape { geometry IndexedFaceSet { coord Coordinate
 
 @contextmanager
 def bounded() -> Iterator[None]:
-    """Assert that the block takes at most CPU_SECONDS of CPU and PEAK_BYTES traced."""
+    """Assert that the block takes at most CPU_SECONDS of CPU and PEAK_BYTES traced.
+
+    The CPU is this thread's (the readers run in the caller's thread): the process's
+    would also count threads that earlier tests of the same worker left running (a
+    server's background compile), which made this fail at 3.8 s for a 0.4 s reading."""
     tracemalloc.start()
-    start = time.process_time()
+    start = time.thread_time()
     try:
         yield
     finally:
-        cpu = time.process_time() - start
+        cpu = time.thread_time() - start
         peak = tracemalloc.get_traced_memory()[1]
         tracemalloc.stop()
     assert cpu < CPU_SECONDS, f"{cpu:.2f} CPU s"

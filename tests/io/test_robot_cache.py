@@ -213,5 +213,10 @@ def test_other_libraries_warnings_follow_the_callers_filters(
     with warnings.catch_warnings(record=True) as said:
         warnings.simplefilter("always", DeprecationWarning)
         cached_description(str(robot))
-    assert [str(w.message) for w in said] == ["an old API"]
-    assert len(list(cache.glob("*.pickle"))) == 1  # shown, so that reading is not kept
+    assert [str(w.message) for w in said] == ["an old API"]  # shown when it happens
+    assert len(list(cache.glob("*.pickle"))) == 2  # kept, without the library's warning
+    _no_reading(monkeypatch)
+    with warnings.catch_warnings(record=True) as said:
+        warnings.simplefilter("always")
+        cached_description(str(robot))
+    assert not said

@@ -14,9 +14,10 @@ the entry is still true:
   through :func:`acdm.documents.files.recording_reads`) with a BLAKE2 digest of its
   bytes; one changed, moved or missing file makes the entry stale, and the file is read
   afresh;
-- acdm's warnings of the reading are kept and given again on every use (a reading that
-  gave another library's warning is not kept); where the caller's filters make one of
-  acdm's warnings an error (``--strict``, ``strict=True``), the cache
+- acdm's warnings of the reading (what is wrong with the file) are kept and given again
+  on every use; another library's warnings, and any the garbage collector happened to
+  give meanwhile, are given once, when they happen; where the caller's filters make one
+  of acdm's warnings an error (``--strict``, ``strict=True``), the cache
   is not used at all, so such a file is refused exactly as without it.
 
 Entries live in ``$ACDM_CACHE_DIR``, else ``$XDG_CACHE_HOME/acdm/robots``, else
@@ -106,14 +107,14 @@ def cached_description(path: str | os.PathLike[str], *,
     with recording_reads() as reads, warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always", AcdmWarning)  # said on every use, so kept
         description = _read(path, allow_paths)
-    warned = tuple(w.message if isinstance(w.message, Warning) else w.category(w.message)
-                   for w in caught)
-    for warning in warned:  # to the caller, as if not recorded
+    said = [w.message if isinstance(w.message, Warning) else w.category(w.message)
+            for w in caught]
+    for warning in said:  # to the caller, as if not recorded
         warnings.warn(warning, stacklevel=2)
     digests = tuple((p, d) for p in dict.fromkeys(reads) if (d := _digest(p)) is not None)
-    if len(digests) == len(dict.fromkeys(reads)) and all(
-            isinstance(w, AcdmWarning) for w in warned):  # every file there, acdm's words
-        _store(folder, key, _Entry(FORMAT, digests, warned, description))
+    if len(digests) == len(dict.fromkeys(reads)):  # every file still there: keep it
+        kept = tuple(w for w in said if isinstance(w, AcdmWarning))  # about the file
+        _store(folder, key, _Entry(FORMAT, digests, kept, description))
     return description
 
 
