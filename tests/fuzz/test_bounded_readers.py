@@ -43,23 +43,34 @@ WRL_HEAD = b"#VRML V2.0 utf8\nShape { geometry IndexedFaceSet { coord Coordinate
 def bounded() -> Iterator[None]:
     """Assert that the block takes at most CPU_SECONDS of CPU and PEAK_BYTES traced.
 
-    The CPU is this thread's (the readers run in the caller's thread): the process's
-    would also count threads that earlier tests of the same worker left running (a
-    server's background compile), which made this fail at 3.8 s for a 0.4 s reading."""
-    tracemalloc.start()
+    The CPU is measured first, without tracemalloc (whose bookkeeping of every
+    allocation would be counted as the reader's: 2-3x on the XML flood), and only this
+    thread's (the readers run in the caller's thread); the memory in a second run of
+    the block, traced. So a block must be repeatable."""
     start = time.thread_time()
+    yield
+    cpu = time.thread_time() - start
+    assert cpu < CPU_SECONDS, f"{cpu:.2f} CPU s"
+
+
+@contextmanager
+def traced() -> Iterator[None]:
+    """Assert that the block allocates at most PEAK_BYTES at its peak (tracemalloc)."""
+    tracemalloc.start()
     try:
         yield
     finally:
-        cpu = time.thread_time() - start
         peak = tracemalloc.get_traced_memory()[1]
         tracemalloc.stop()
-    assert cpu < CPU_SECONDS, f"{cpu:.2f} CPU s"
     assert peak < PEAK_BYTES, f"{peak / 2**20:.0f} MB"
 
 
 def refused(read: Callable[[], Any], error: type[Exception], match: str) -> Exception:
-    with bounded(), pytest.raises(error, match=match) as info:
+    """The error of ``read``, which must refuse within CPU_SECONDS and PEAK_BYTES (each
+    measured in a run of its own)."""
+    with bounded(), pytest.raises(error, match=match):
+        read()
+    with traced(), pytest.raises(error, match=match) as info:
         read()
     return info.value
 
@@ -95,6 +106,8 @@ def test_an_ascii_stl_under_the_limit_is_read_within_bounds(tmp_path: Path) -> N
     path.write_bytes(b"solid big\n" + FACET * count + b"endsolid big\n")
     with bounded():
         mesh = read_mesh(str(path))
+    with traced():
+        read_mesh(str(path))
     assert mesh.faces.shape == (count, 3)
     assert np.allclose(mesh.vertices[:3], [[0.1, 0.2, 0.3], [1.5, 0.25, 0.5],
                                            [0.5, 1.125, 0.75]], atol=1e-7)
@@ -129,6 +142,8 @@ def test_an_ascii_ply_at_the_limits_is_read_within_bounds(tmp_path: Path) -> Non
                      + b"0.125 0.5 0.75\n" * vertices + b"3 0 1 2\n" * faces)
     with bounded():
         mesh = read_mesh(str(path))
+    with traced():
+        read_mesh(str(path))
     assert mesh.vertices.shape == (vertices, 3) and mesh.faces.shape == (faces, 3)
 
 

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import os
 import pickle
 import shutil
@@ -13,7 +14,7 @@ from pathlib import Path
 import pytest
 
 import acdm.io.robot_file as robot_file
-from acdm.errors import ModuleDataWarning, RobotFileError
+from acdm.errors import RobotFileError
 from acdm.io import robot_cache
 from acdm.io.robot_cache import cached_description
 
@@ -142,26 +143,51 @@ def test_a_folder_others_may_write_is_not_read(cache: Path, robot: Path,
     assert calls == [1]
 
 
-def test_warnings_are_given_on_every_use_and_strict_still_refuses(
-        cache: Path, tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
-    # IMPROV's L5 has a non-physical inertia: used as given with a warning.
+_WARNINGS_SCENARIO = """
+import json, sys, warnings
+import acdm.io.robot_file as robot_file
+from acdm.errors import ModuleDataWarning, RobotFileError
+from acdm.io.robot_cache import cached_description
+
+def warned():
+    with warnings.catch_warnings(record=True) as said:
+        warnings.simplefilter("always")
+        cached_description(sys.argv[1])
+    return [w.category.__name__ for w in said if "triangle inequality" in str(w.message)]
+
+out = {"first": warned(), "second": warned()}
+real = robot_file.load_description
+robot_file.load_description = lambda *a, **k: sys.exit("the robot file was read again")
+out["kept"] = warned()
+robot_file.load_description = real
+with warnings.catch_warnings():
+    warnings.simplefilter("error", ModuleDataWarning)
+    try:
+        cached_description(sys.argv[1])
+        out["strict"] = "accepted"
+    except RobotFileError as exc:
+        out["strict"] = exc.message
+print(json.dumps(out))
+"""
+
+
+def test_warnings_are_given_on_every_use_and_strict_still_refuses(cache: Path,
+                                                                  tmp_path: Path) -> None:
+    # IMPROV's L5 has a non-physical inertia: used as given with a warning. Run in a
+    # process of its own, as the command line uses the cache: the default warning
+    # filters, whatever earlier tests of a worker (and their threads) left behind.
     folder = tmp_path / "improv"
     shutil.copytree(EXAMPLES / "modules" / "improv", folder / "modules" / "improv")
     path = folder / "arm.yaml"
     path.write_text('name: x\ncatalogs: [modules/improv/modules.json]\n'
                     'expression: "L1 · L2"\nmodules:\n  L1: {type: base}\n  L2: {type: L5}\n')
-    for _ in range(2):
-        with pytest.warns(ModuleDataWarning, match="triangle inequality"):
-            cached_description(str(path))
-    _no_reading(monkeypatch)
-    with pytest.warns(ModuleDataWarning, match="triangle inequality"):
-        cached_description(str(path))  # from the entry
-    monkeypatch.undo()
-    monkeypatch.setenv("ACDM_CACHE_DIR", str(cache))
-    with warnings.catch_warnings():
-        warnings.simplefilter("error", ModuleDataWarning)
-        with pytest.raises(RobotFileError, match="L5"):
-            cached_description(str(path))
+    env = {**os.environ, "ACDM_CACHE_DIR": str(cache), "PYTHONPATH": str(ROOT / "src")}
+    run = subprocess.run([sys.executable, "-c", _WARNINGS_SCENARIO, str(path)], env=env,
+                         capture_output=True, text=True, timeout=120)
+    assert run.returncode == 0, run.stderr[-2000:]
+    out = json.loads(run.stdout)
+    assert out["first"] == out["second"] == out["kept"] == ["ModuleDataWarning"]
+    assert "L5" in out["strict"] and "triangle inequality" in out["strict"]
 
 
 @pytest.mark.parametrize("name", sorted(p.name for p in EXAMPLES.glob("*.yaml")
