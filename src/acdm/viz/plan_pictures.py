@@ -11,10 +11,7 @@ import textwrap
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-import numpy as np
-
-from acdm.viz.plan_strip import _scene, save_plan_strip
-from acdm.viz.robot_plot import draw_scene
+from acdm.viz.plan_strip import _common_bounds, _draw_panel, _scene, save_plan_strip
 
 if TYPE_CHECKING:
     from acdm.description import RobotDescription
@@ -43,24 +40,14 @@ def save_plan_pictures(plan: Reconfiguration, folder: str | Path, *, dpi: int = 
     panels.append((f"step-{len(plan.steps) + 1:02d}-after.png", f"after: {plan.target.name}",
                    plan.target))
     scenes = [_scene(d) for _, _, d in panels]
-    drawn = [s for s in scenes if s is not None]
-    bounds = None
-    if drawn:
-        pts = np.concatenate([s.points() for s in drawn])
-        bounds = np.stack([pts.min(axis=0), pts.max(axis=0)])
+    bounds = _common_bounds(scenes)
     unit = plan.source.units.length
     paths = []
     for (name, title, d), scene in zip(panels, scenes, strict=True):
         fig = Figure(figsize=(5.0, 5.4), dpi=dpi)
         FigureCanvasAgg(fig)
         ax = fig.add_subplot(1, 1, 1, projection="3d")
-        if scene is None:
-            ax.set_axis_off()
-            ax.text2D(0.5, 0.5, "nothing on the base" if d is None else
-                      "closed chain\n(not drawn)", ha="center", va="center",
-                      transform=ax.transAxes)
-        else:
-            draw_scene(ax, scene, frames=False, labels=True, unit=unit, bounds=bounds)
+        _draw_panel(ax, scene, d, unit, bounds)
         wrapped = "\n".join(w for line in title.split("\n") for w in textwrap.wrap(line, 60))
         ax.set_title(wrapped + ("" if d is None else f"\nrobot: {d.expression}"), fontsize=8)
         fig.subplots_adjust(left=0.02, right=0.98, bottom=0.03, top=0.85)
