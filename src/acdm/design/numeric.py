@@ -38,6 +38,7 @@ from numpy.typing import NDArray
 from acdm.catalog import Catalog, ModuleType, builtin_catalog, load_catalog
 from acdm.catalog.symmetry import FULL_TURN
 from acdm.catalog.types import Pose
+from acdm.errors import ModelError
 from acdm.kinematics.compiled import frame_to_z
 from acdm.kinematics.kernels.layout import KIND_D, KIND_R, pack
 from acdm.kinematics.kernels.numpy_kernels import chain_walk
@@ -114,6 +115,12 @@ class TypeData:
 
 
 def _type_data(mt: ModuleType) -> TypeData:
+    if not mt.mass_known:  # 0 kg would be a silent wrong answer for torques and masses
+        raise ModelError(
+            f"module type {mt.name!r}: its mass is unknown (a kinematics-only catalog "
+            "type), and the design search needs every module's mass (gravity torques, the "
+            "'mass' objective and the kinematic signature read it); give it 'mass:' (kg, "
+            "and optionally 'com:' and 'inertia:') in its catalog")
     surfaces = {code: Pose.as_matrix(pose) for code, pose in mt.surfaces}
     m = mt.mass
     ixx, iyy, izz, ixy, ixz, iyz = m.inertia_kgm2
