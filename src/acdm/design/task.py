@@ -60,16 +60,16 @@ import hashlib
 import os
 from collections.abc import Mapping
 from dataclasses import dataclass, field, replace
-from typing import Any, Literal
+from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
-from pydantic import Field, StrictBool, StrictFloat, StrictInt, StrictStr
 
 from acdm.catalog.types import metres_per
 from acdm.description import RobotDescription
 from acdm.description.obstacles import Obstacle
-from acdm.design._files import Number, Reader, Strict, read_document
+from acdm.design._files import Reader, read_document
+from acdm.design.task_schema import _TaskSpec, _Tolerance
 from acdm.documents.paths import AllowPaths, named_file
 from acdm.errors import AcdmError, FileError
 from acdm.kinematics.transforms import rpy as rpy_matrix
@@ -80,79 +80,6 @@ __all__ = ["OBJECTIVES", "IKSettings", "PathGoal", "Target", "Task", "load_task"
 OBJECTIVES: dict[str, str] = {"modules": "min", "dof": "min", "mass": "min",
                               "manipulability": "max", "torque_margin": "max",
                               "changes": "min", "cycle_time": "min", "energy": "min"}
-
-Triple = list[Number]
-Objective = Literal["modules", "dof", "mass", "manipulability", "torque_margin", "changes",
-                    "cycle_time", "energy"]
-
-
-def _zeros() -> list[Number]:
-    return [0, 0, 0]
-
-
-def _default_objectives() -> list[Objective]:
-    return ["modules", "mass", "manipulability", "torque_margin"]
-
-
-class _Tolerance(Strict):
-    position: StrictInt | StrictFloat | None = Field(default=None, gt=0)
-    rotation: Number | None = None
-
-
-class _TargetSpec(Strict):
-    xyz: Triple = Field(min_length=3, max_length=3)
-    rpy: Triple | None = Field(default=None, min_length=3, max_length=3)
-    tolerance: _Tolerance | None = None
-    name: StrictStr | None = None
-
-
-class _PathSpec(Strict):
-    name: StrictStr | None = None
-    through: list[StrictStr] = Field(min_length=2)
-    duration: StrictInt | StrictFloat | None = Field(default=None, gt=0)
-    cartesian: bool = False
-
-
-class _Payload(Strict):
-    mass: StrictInt | StrictFloat = Field(ge=0)
-    com: Triple = Field(default_factory=_zeros, min_length=3, max_length=3)
-
-
-class _Box(Strict):
-    min: Triple = Field(min_length=3, max_length=3)
-    max: Triple = Field(min_length=3, max_length=3)
-
-
-class _IK(Strict):
-    restarts: StrictInt = Field(default=10, ge=0, le=1000)
-    seed: StrictInt = Field(default=0, ge=0)
-    max_iterations: StrictInt = Field(default=100, ge=1, le=10_000)
-    attempts: StrictInt = Field(default=3, ge=1, le=100)
-    every_solution: StrictBool = True
-
-
-class _Units(Strict):
-    length: Literal["mm", "cm", "m"] = "mm"
-    angle: Literal["rad", "deg"] = "rad"
-
-
-class _TaskSpec(Strict):
-    name: StrictStr = "task"
-    description: StrictStr = ""
-    units: _Units = Field(default_factory=_Units)
-    targets: list[_TargetSpec] = Field(min_length=1)
-    tolerance: _Tolerance = Field(default_factory=_Tolerance)
-    payload: _Payload | None = None
-    torque_margin: StrictInt | StrictFloat = Field(default=0.0, ge=0, lt=1)
-    workspace: _Box | None = None
-    objectives: list[Objective] = Field(default_factory=_default_objectives, min_length=1)
-    ik: _IK = Field(default_factory=_IK)
-    gravity: Triple | None = Field(default=None, min_length=3, max_length=3)
-    current: StrictStr | None = None
-    collision_free: bool = False
-    obstacles: list[Any] | None = None
-    paths: list[_PathSpec] | None = None
-
 
 @dataclass(frozen=True)
 class Target:
