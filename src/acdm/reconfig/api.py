@@ -20,7 +20,8 @@ from acdm.errors import NotSupportedError
 from acdm.reconfig.assembly import Assembly, assembly_of
 from acdm.reconfig.costs import OPERATIONS, Costs
 from acdm.reconfig.matching import match
-from acdm.reconfig.plan import Operation, Step, order_operations
+from acdm.reconfig.plan import Operation, Step
+from acdm.reconfig.reorder import plan_steps
 from acdm.reconfig.safety import REST
 
 __all__ = ["Reconfiguration", "RobotLike", "reconfiguration", "robot_description"]
@@ -178,7 +179,9 @@ def reconfiguration(a: RobotLike, b: RobotLike, *, costs: Costs | Mapping[str, f
         costs: Cost of each operation (:class:`~acdm.reconfig.costs.Costs` or a mapping
             such as ``{"swap": 3}``; defaults detach 1, attach 1, turn 1, swap 2).
         collisions: Check the robot and every bench piece after each step for
-            self-collision at rest (:data:`acdm.reconfig.safety.REST`); ``False`` leaves
+            self-collision at rest (:data:`acdm.reconfig.safety.REST`), and when one
+            collides, do the same operations in an order whose states do not, if there
+            is one (:mod:`acdm.reconfig.reorder`; a note says so); ``False`` leaves
             :attr:`Step.rest` empty (the cost does not depend on it).
         inventory: How many modules of each type (a type name, or the kind letter of a
             module without a type) there are besides A's own; ``{}``: A's modules only;
@@ -198,10 +201,10 @@ def reconfiguration(a: RobotLike, b: RobotLike, *, costs: Costs | Mapping[str, f
         return Reconfiguration(da, db, (), 0.0, c, True,
                                "the same mechanism (equal kinematic signatures: the joint "
                                "axes, masses, junctions and tool coincide up to joint offsets)")
-    steps, names = order_operations(aa, ab, m, c, collisions=collisions)
+    steps, names, order_notes = plan_steps(aa, ab, m, c, collisions=collisions)
     cost = float(sum(op.cost for s in steps for op in s.operations))
     same = cost == 0 or _same_signature(da, db)
     reason = "the same assembly up to the algebra (instance names, default and symmetric " \
         "surface codes)" if cost == 0 else ""
     return Reconfiguration(da, db, tuple(steps), cost, c, same, reason,
-                           _notes(aa, ab, names), names)
+                           (*order_notes, *_notes(aa, ab, names)), names)

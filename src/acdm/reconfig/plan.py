@@ -310,12 +310,16 @@ class _Planner:
                 continue  # that surface is taken: the last step re-seats it
             s.joins[s.joins.index(cur)] = moved
 
-    def run(self) -> list[Step]:
+    def run(self, ops: list[tuple[str, tuple[Hashable, ...]]] | None = None, *,
+            complete: bool = True) -> list[Step]:
+        """The steps of ``ops`` (default: :meth:`operations`, in their order); with
+        ``complete=False`` the first operations of a plan only (the operations still held
+        at the end are left out, and the last step is not the target robot)."""
         steps: list[Step] = []
         held: list[Operation] = []
-        ops = self.operations()
+        ops = self.operations() if ops is None else ops
         self._free_turns(final=False)
-        if not ops:
+        if not ops and complete:
             self._free_turns(final=True)
         for k, (kind, args) in enumerate(ops):
             if kind == "turn":
@@ -335,7 +339,7 @@ class _Planner:
                 assert isinstance(args[0], Join)
                 op = self.attach(args[0])
             held.append(op)
-            last = k == len(ops) - 1
+            last = complete and k == len(ops) - 1
             if last:
                 self.state.tool = {self.names[n]: c for n, c in self.b.tool}
                 self._free_turns(final=True)
@@ -343,7 +347,7 @@ class _Planner:
             if step is not None:
                 steps.append(step)
                 held = []
-        if held:
+        if held and complete:
             raise ModelError("the plan ends with a robot that is not valid; this is a bug "
                              f"(last operations: {'; '.join(o.text for o in held)})")
         return steps
