@@ -63,6 +63,15 @@ def test_fk_equals_pinocchio_and_the_urdf_reader_on_the_published_urdf() -> None
     assert np.abs(ours - reference).max() <= 1e-12 * scale
     # stretched out, the tool is 0.1 + 2 x 0.325 m from J1's axis: the numbers are in
     assert np.linalg.norm(reference[0, :3, 3]) > 0.6
+    # every joint axis, where it is and which way it turns: the Jacobians (base frame)
+    model = pin.buildModelFromXML(URDF.read_text("utf-8"))
+    data = model.createData()
+    frame = model.getFrameId(TOOL_LINK)
+    for q in Q[:20]:
+        qp = np.ravel(np.column_stack([np.cos(q), np.sin(q)]))
+        J = pin.computeFrameJacobian(model, data, qp, frame, pin.LOCAL_WORLD_ALIGNED)
+        # pinocchio's continuous joints: one velocity per joint, as acdm's
+        assert np.abs(robot.jacob0(q) - J).max() <= 1e-12 * scale
     imported = acdm.import_urdf(URDF).robot
     assert imported.dof == 6
     assert np.abs(imported.fkine(Q) - reference).max() <= 1e-12 * scale
