@@ -72,3 +72,13 @@ def test_when_no_order_is_found_the_collision_is_reported(monkeypatch: pytest.Mo
     assert [op.module for op in plan.operations] == ["L2", "L3"]
     assert any("no order of the same operations within 0 tries" in n for n in plan.notes)
     assert "R1:housing – R4:head collide" in plan.text()
+
+
+@pytest.mark.parametrize("start", [(2, 3, 2, 1), (3, 4, 2, 1), (4, 5, 2, 1)])
+def test_every_state_between_two_free_robots_is_free_when_an_order_allows(
+        start: tuple[int, ...]) -> None:
+    # in each, one of the two turn orders folds R4's head into R1's housing
+    plan = acdm.reconfiguration(chain(start), B)
+    assert plan.cost == 2.0
+    assert any("reordered" in n for n in plan.notes)  # the fixed order collided
+    assert all(r.checked and not r.colliding for s in plan.steps for r in s.rest)
