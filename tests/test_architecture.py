@@ -32,7 +32,7 @@ LAYERS: tuple[tuple[str, tuple[str, ...]], ...] = (
                   "acdm.parallel", "acdm.motion", "acdm.reconfig")),
     ("formats", ("acdm.io",)),
     ("robots", ("acdm.robots", "acdm.robot")),
-    ("pictures and reports", ("acdm.viz", "acdm.report")),
+    ("pictures and reports", ("acdm.scene", "acdm.viz", "acdm.report")),
     ("applications", ("acdm.tasks", "acdm.design", "acdm.web", "acdm.cli", "acdm")),
 )
 

@@ -51,7 +51,7 @@ from acdm.kinematics.steps import MDH, Prismatic, Revolute, joint_kind, step_mat
 from acdm.kinematics.transforms import mdh, rotx, trans
 
 __all__ = ["CACHE", "KIND_D", "KIND_R", "CompiledChain", "CompiledModel", "compile_chain",
-           "compiled_model", "frame_to_z"]
+           "compiled_model", "frame_to_z", "step_offsets"]
 
 Array = NDArray[np.float64]
 IntArray = NDArray[np.int64]
@@ -210,24 +210,22 @@ def _compiled(consts: Array, kinds: IntArray, qindex: IntArray, dof: int,
                          dof=int(dof), params=pack(C, K, Q, int(dof)))
 
 
-def compile_chain(chain: Chain, qindex: tuple[int, ...] | None = None, dof: int | None = None,
-                  name: str = "") -> CompiledChain:
-    """Fold ``chain`` into a :class:`CompiledChain` (the one folding of a chain).
-
-    Args:
-        chain: The chain.
-        qindex: Column in the full ``q`` of each of the chain's joints (default
-            ``0 … n−1``).
-        dof: Length of the full ``q`` (default ``n``).
-        name: End-effector name to record.
-    """
+def _fold(chain: Chain) -> tuple[list[Array], list[int], list[int], list[Array]]:
+    """The one folding of ``chain``: the constants ``C_0 … C_n`` and joint kinds, and
+    for the frame after every step (``len(steps) + 1``, as
+    :func:`acdm.kinematics.chain.fk_all` indexes them) the joint it moves with (its
+    position on the compiled chain, ``-1`` before the first) and the constant transform
+    from that joint's moved frame (the frame just after its motion ``Z_k(q_k)``)."""
     consts: list[Array] = []
     kinds: list[int] = []
+    joint, offsets = [-1], [np.eye(4)]
     pending = np.eye(4)
     for step in chain.steps:
         kind = joint_kind(step)
         if kind is None:
             pending = pending @ np.asarray(step_matrix(step, None), dtype=np.float64)
+            joint.append(len(kinds) - 1)
+            offsets.append(pending)
             continue
         if isinstance(step, Revolute):
             point = np.array([float(v) for v in step.point])
@@ -248,12 +246,47 @@ def compile_chain(chain: Chain, qindex: tuple[int, ...] | None = None, dof: int 
         consts.append(pending @ before)
         kinds.append(KIND_R if kind == "R" else KIND_D)
         pending = np.asarray(after, dtype=np.float64)
+        joint.append(len(kinds) - 1)
+        offsets.append(pending)
     consts.append(pending)
+    return consts, kinds, joint, offsets
+
+
+def compile_chain(chain: Chain, qindex: tuple[int, ...] | None = None, dof: int | None = None,
+                  name: str = "") -> CompiledChain:
+    """Fold ``chain`` into a :class:`CompiledChain` (the one folding of a chain).
+
+    Args:
+        chain: The chain.
+        qindex: Column in the full ``q`` of each of the chain's joints (default
+            ``0 … n−1``).
+        dof: Length of the full ``q`` (default ``n``).
+        name: End-effector name to record.
+    """
+    consts, kinds, _, _ = _fold(chain)
     n = len(kinds)
     index = tuple(range(n)) if qindex is None else tuple(qindex)
     assert len(index) == n
     return _compiled(np.array(consts), np.array(kinds, dtype=np.int64),
                      np.array(index, dtype=np.int64), n if dof is None else int(dof), name)
+
+
+def step_offsets(chain: Chain) -> tuple[IntArray, Array]:
+    """Where the frame after every step of ``chain`` sits on its compiled chain (the same
+    folding as :func:`compile_chain`): ``(joint, offset)``, ``(len(steps) + 1,)`` and
+    ``(len(steps) + 1, 4, 4)``. Frame ``i`` is ``M_k · offset[i]`` with ``k =
+    joint[i]`` and ``M_k`` the frame just after joint ``k``'s motion (the frame before
+    it, :meth:`CompiledChain.frames`, times ``RotZ(q)`` or ``TransZ(q)``); for ``k =
+    -1`` it is ``offset[i]`` itself (the base side of the first joint).
+
+    >>> from acdm.kinematics.steps import Fixed
+    >>> joint, offset = step_offsets(Chain((Fixed(xyz=(1, 0, 0)), Revolute(),
+    ...                                     Fixed(xyz=(0, 2, 0)))))
+    >>> joint.tolist(), offset[3][:3, 3].tolist()
+    ([-1, -1, 0, 0], [0.0, 2.0, 0.0])
+    """
+    _, _, joint, offsets = _fold(chain)
+    return _frozen(np.array(joint, dtype=np.int64)), _frozen(np.array(offsets))
 
 
 @dataclass(frozen=True, eq=False)

@@ -5,7 +5,7 @@ hook of :mod:`acdm.robots.drawing`).
 A serial robot or tree is drawn at ``q`` (default: zeros) as :func:`~acdm.viz.robot_plot.
 plot_robot` draws it (module shapes, joint axes, frames, labels); a closed chain is
 assembled first from its actuated joint values (default: its reference assembly,
-:meth:`ParallelRobot.home`) and drawn as :func:`~acdm.viz.closed_scene.closed_scene`
+:meth:`ParallelRobot.home`) and drawn as :func:`~acdm.scene.closed.closed_scene`
 sees it. The figure has an Agg canvas and is not shown: ``fig.savefig(...)``, or in a
 notebook, display it.
 """
@@ -56,7 +56,7 @@ def plot(robot: Robot | ParallelRobot, q: ArrayLike | None = None, *,
     if not isinstance(robot, ParallelRobot):
         return plot_robot(robot, q, views=views, frames=frames, labels=labels, title=title,
                           dpi=dpi)
-    from acdm.viz.closed_scene import closed_scene
+    from acdm.scene.closed import closed_scene
 
     assembly = robot.home() if q is None else robot.fkine(q)
     if not assembly.success:

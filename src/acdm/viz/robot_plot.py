@@ -1,49 +1,28 @@
 """A 3D picture of a robot at a pose (matplotlib, Agg): module boxes, joint axes, frames.
 
-What is drawn (docs/pictures.md):
-
-- Each module with shapes (its type's visual geometry, :mod:`acdm.kinematics.shapes`)
-  is drawn as those shapes where the model puts them: boxes, cylinders and spheres as
-  polygons, meshes as triangles (decimated to at most :data:`MESH_FACES` for the
-  picture); coloured by module type, what is fixed to a joint module's mount darker.
-  The built-in modules are the boxes of their envelopes (housing and moving head; a
-  displacement joint also gets a thin rail of its stroke, as in
-  :mod:`acdm.catalog.boxes`).
-- Instances without shapes (no module type, or a type whose shapes are unknown, e.g.
-  imported from URDF) are drawn as sticks between consecutive frame origins plus a
-  cylinder along each joint axis (a square prism for a displacement joint).
-- Every joint axis as a dash-dotted line; optionally the frames (x red, y green, z blue)
-  of the base, every instance's output and the tools; labels with the ACDM names
-  (``R¹₂`` is written ``$R^{1}_{2}$``).
-- Several views (``iso``, ``front`` (looking along +y), ``side`` (along −x), ``top``) as
-  subplots, orthographic, equal aspect.
+What is drawn (docs/pictures.md) is the robot's scene (:func:`acdm.scene.robot.robot_scene`,
+the one the web page shows too): each module's shapes as polygons (meshes as triangles,
+at most :data:`MESH_FACES`), coloured by module type, what is fixed to a joint module's
+mount darker, a linear axis's rail; sticks and joint bodies for instances without shapes;
+every joint axis as a dash-dotted line; optionally the frames (x red, y green, z blue) of
+the base, every instance's output and the tools; labels with the ACDM names (``R¹₂`` is
+written ``$R^{1}_{2}$``). Several views (``iso``, ``front`` (looking along +y), ``side``
+(along −x), ``top``) as subplots, orthographic, equal aspect.
 """
 
 from __future__ import annotations
 
-import functools
 from collections.abc import Sequence
-from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, cast
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from acdm.catalog.boxes import (
-    KIND_COLOURS,
-    box_corners,
-    box_faces,
-    has_box_layout,
-    module_parts,
-    type_colours,
-)
-from acdm.catalog.meshes import display_mesh
-from acdm.catalog.parts import Shape
 from acdm.errors import ModelError
-from acdm.kinematics.chain import fk_all
-from acdm.kinematics.shapes import PlacedShape
-from acdm.kinematics.steps import MDH, Prismatic, Revolute, joint_kind
+from acdm.scene.faces import MESH_FACES, shape_faces
+from acdm.scene.model import RobotScene, label_spot, term_label
+from acdm.scene.robot import robot_scene
 from acdm.viz.animation import GIF_DPI, GIF_SIZE_IN, gif_axes
 from acdm.viz.labels import fit_axis_titles
 
@@ -54,216 +33,11 @@ if TYPE_CHECKING:
     from acdm.robots.base import RobotBase
 
 __all__ = ["MESH_FACES", "VIEWS", "RobotScene", "draw_labels", "draw_scene", "file_metadata",
-           "label_spot",
-           "plot_robot", "robot_scene", "save_robot_gif", "save_robot_plot", "shape_faces",
-           "term_label"]
-
-#: Most triangles a mesh is drawn with (its file may have many more).
-MESH_FACES = 1500
+           "label_spot", "plot_robot", "robot_scene", "save_robot_gif", "save_robot_plot",
+           "shape_faces", "term_label"]
 
 #: View name → (elevation, azimuth) in degrees.
 VIEWS = {"iso": (24.0, -52.0), "front": (0.0, -90.0), "side": (0.0, 0.0), "top": (90.0, -90.0)}
-
-
-@dataclass
-class RobotScene:
-    """Everything to draw, in the robot's length unit (base frame).
-
-    Attributes:
-        polygons: Faces ``(k, 3)`` of the module shapes with their RGB colour.
-        sticks: Polylines ``(k, 3)`` with colour (links of explicit-D-H instances).
-        cylinders: Joint bodies: (centre, unit axis, radius, half length, colour, square).
-        axes: Joint axis segments ``(2, 3)``.
-        frames: Frames ``(4, 4)`` to draw as triads.
-        labels: (position, text).
-        tools: Tool segments ``(2, 3)`` from the last module output to the tool frame.
-        scale: A length for sizes (the robot's extent).
-        owners: The instance each stick, cylinder and label belongs to (``"sticks"``,
-            ``"cylinders"``, ``"labels"``: one name per item, same order), for views
-            that link a drawn part to its term.
-    """
-
-    polygons: list[tuple[NDArray[np.float64], tuple[float, float, float]]]
-    sticks: list[tuple[NDArray[np.float64], tuple[float, float, float]]]
-    cylinders: list[tuple[NDArray[np.float64], NDArray[np.float64], float, float,
-                          tuple[float, float, float], bool]]
-    axes: list[NDArray[np.float64]]
-    frames: list[NDArray[np.float64]]
-    labels: list[tuple[NDArray[np.float64], str]]
-    tools: list[NDArray[np.float64]]
-    scale: float
-    owners: dict[str, list[str]] = field(
-        default_factory=lambda: {"sticks": [], "cylinders": [], "labels": []})
-
-    def points(self) -> NDArray[np.float64]:
-        """All points of the scene (for the view limits)."""
-        parts = [p for p, _ in self.polygons] + [s for s, _ in self.sticks] + self.axes
-        parts += [F[None, :3, 3] for F in self.frames] + self.tools
-        return np.concatenate(parts) if parts else np.zeros((1, 3))
-
-
-def term_label(name: str, surface: int | None) -> str:
-    """The label of a term in LaTeX: ``R1`` on surface 2 is ``$R^{1}_{2}$``."""
-    kind, number = name[0], name[1:]
-    sub = f"_{{{surface}}}" if surface is not None else ""
-    return f"${kind}^{{{number}}}{sub}$" if number else f"${kind}{sub}$"
-
-
-def robot_scene(robot: Robot, q: ArrayLike | None = None, *, faces: bool = True
-                ) -> RobotScene:
-    """The scene of ``robot`` at joint values ``q`` (default: zeros). ``faces=False``
-    leaves out the module shapes' polygons (a view that draws the shapes themselves,
-    the web page); everything else, the labels' places too, is the same."""
-    qa = np.zeros(robot.dof) if q is None else np.asarray(q, dtype=np.float64)
-    if qa.shape != (robot.dof,) or not np.all(np.isfinite(qa)):
-        raise ModelError(f"a picture needs {robot.dof} finite joint values, got shape {qa.shape}")
-    model = robot.model
-    by_name = {inst.name: inst for inst in robot.instances}
-    unit = robot.units.length
-    names = [i.module_type.name for i in robot.instances if i.module_type is not None]
-    colours = type_colours(names)
-    frames_of: dict[int, tuple[NDArray[np.float64], int]] = {}
-    chains = []
-    for b, branch in enumerate(model.branches):
-        F = fk_all(model.chain(b), qa[list(model.joints(b))])
-        chains.append(F)
-        k = len(model.base)
-        for index in branch.segments:
-            frames_of.setdefault(index, (F, k))
-            k += len(model.segments[index].steps)
-    origins = np.concatenate([F[:, :3, 3] for F in chains])
-    scale = max(float(np.ptp(origins, axis=0).max()), 1e-9)
-    scene = RobotScene([], [], [], [], [chains[0][0]], [], [], scale)
-    visual: dict[int, list[PlacedShape]] = {}
-    for placed in robot.shape_model.visual():
-        visual.setdefault(placed.segment, []).append(placed)
-    centres: dict[str, list[NDArray[np.float64]]] = {}
-    for index, seg in enumerate(model.segments):
-        F, k = frames_of[index]
-        inst = by_name[seg.instance]
-        mt = inst.module_type
-        colour = colours[mt.name] if mt is not None else KIND_COLOURS[inst.kind.value]
-        mount, end = F[k + seg.lead], F[k + len(seg.steps)]
-        scene.frames.append(end)
-        jq = 0.0 if seg.joint is None else float(qa[seg.joint])
-        drawn = visual.get(index, [])
-        for placed in drawn:
-            T = chains[placed.branch][placed.frame] @ placed.shape.matrix()
-            shade = colour if placed.moving or not inst.is_joint else _darker(colour)
-            if faces or placed.shape.kind != "mesh":
-                polygons = shape_faces(placed.shape, T)
-                centre = np.concatenate(polygons).mean(axis=0)
-                if faces:
-                    scene.polygons += [(face, shade) for face in polygons]
-            else:  # the same point: the mean of the corners, moved with the shape
-                centre = T[:3, :3] @ _mesh_centre(placed.shape) + T[:3, 3]
-            centres.setdefault(seg.instance, []).append(centre)
-        if faces and drawn and mt is not None and inst.dh is None and mt.kind.value == "D" \
-                and has_box_layout(mt):
-            for part in module_parts(mt, unit, jq):  # the rail of a linear axis
-                if part.role == "rail":
-                    corners = box_corners(part.size, mount, part.centre)
-                    scene.polygons += [(face, (0.3, 0.3, 0.3)) for face in box_faces(corners)]
-        if not drawn:
-            path = [F[k][:3, 3]] + [F[k + s + 1][:3, 3] for s in range(len(seg.steps))]
-            scene.sticks.append((np.array(path), colour))
-            scene.owners["sticks"].append(seg.instance)
-            centres.setdefault(seg.instance, []).append((path[0] + path[-1]) / 2)
-        for s, step in enumerate(seg.steps):
-            if joint_kind(step) is None:
-                continue
-            before, after = F[k + s], F[k + s + 1]
-            point, axis = _axis_in_world(step, before, after)
-            half = 0.045 * scale
-            scene.axes.append(np.array([point - 2.2 * half * axis, point + 2.2 * half * axis]))
-            if not drawn:
-                scene.cylinders.append((point, axis, 0.022 * scale, half, colour,
-                                        joint_kind(step) == "D"))
-                scene.owners["cylinders"].append(seg.instance)
-                centres[seg.instance][-1] = point
-        if seg.part <= 1:
-            where = np.mean(centres[seg.instance], axis=0)
-            scene.labels.append((label_spot(where, scene),
-                                 term_label(seg.instance, inst.term.surface)))
-            scene.owners["labels"].append(seg.instance)
-    for b, branch in enumerate(model.branches):
-        F = chains[b]
-        last = len(model.base) + sum(len(model.segments[i].steps) for i in branch.segments)
-        scene.tools.append(np.array([F[last][:3, 3], F[-1][:3, 3]]))
-        scene.frames.append(F[-1])
-    return scene
-
-
-def _darker(colour: tuple[float, float, float]) -> tuple[float, float, float]:
-    return (0.75 * colour[0], 0.75 * colour[1], 0.75 * colour[2])
-
-
-def _mesh_centre(shape: Shape) -> NDArray[np.float64]:
-    """The mean of a mesh shape's triangle corners (as :func:`shape_faces` draws them)
-    in the shape's own frame."""
-    assert shape.mesh is not None
-    return _corner_mean(shape.mesh, tuple(float(v) for v in shape.dims))
-
-
-@functools.lru_cache(maxsize=256)
-def _corner_mean(mesh_file: str, dims: tuple[float, ...]) -> NDArray[np.float64]:
-    mesh = display_mesh(mesh_file, MESH_FACES)
-    mean: NDArray[np.float64] = (mesh.vertices[mesh.faces] * np.array(dims)).reshape(
-        -1, 3).mean(axis=0)
-    return mean
-
-
-def shape_faces(shape: Shape, T: NDArray[np.float64]) -> list[NDArray[np.float64]]:
-    """The faces (each ``(k, 3)``, in the frame ``T`` is given in) of a shape posed at
-    ``T``: a box's six, a cylinder's sides and caps, a sphere's quads, a mesh's
-    triangles (simplified to at most :data:`MESH_FACES`,
-    :func:`acdm.catalog.meshes.display_mesh`)."""
-    d = shape.dims
-    if shape.kind == "box":
-        return box_faces(box_corners((d[0], d[1], d[2]), T, (0.0, 0.0, 0.0)))
-    if shape.kind == "cylinder":
-        a = np.linspace(0.0, 2 * np.pi, 17)
-        ring = np.stack([d[0] * np.cos(a), d[0] * np.sin(a), np.zeros_like(a)], axis=1)
-        lift = np.array([0.0, 0.0, d[1] / 2])
-        bottom, top = ring - lift, ring + lift
-        local = [np.array([bottom[i], bottom[i + 1], top[i + 1], top[i]]) for i in range(16)]
-        local += [bottom[:-1], top[:-1]]
-    elif shape.kind == "sphere":
-        lat, lon = np.linspace(0, np.pi, 7), np.linspace(0, 2 * np.pi, 13)
-        p = d[0] * np.stack([np.sin(lat)[:, None] * np.cos(lon), np.sin(lat)[:, None]
-                             * np.sin(lon), np.cos(lat)[:, None] * np.ones_like(lon)], axis=-1)
-        local = [np.array([p[i, j], p[i, j + 1], p[i + 1, j + 1], p[i + 1, j]])
-                 for i in range(6) for j in range(12)]
-    else:
-        assert shape.mesh is not None
-        mesh = display_mesh(shape.mesh, MESH_FACES)
-        tris = mesh.vertices[mesh.faces] * np.array(d)
-        return list(tris @ T[:3, :3].T + T[:3, 3])
-    return [face @ T[:3, :3].T + T[:3, 3] for face in local]
-
-
-def label_spot(pos: NDArray[np.float64], scene: RobotScene) -> NDArray[np.float64]:
-    """``pos`` moved up until no earlier label is closer than 5 % of the robot's size."""
-    out = np.array(pos, dtype=np.float64)
-    for _ in range(20):
-        if all(np.linalg.norm(out - p) >= 0.05 * scene.scale for p, _ in scene.labels):
-            break
-        out[2] += 0.06 * scene.scale
-    return out
-
-
-def _axis_in_world(step: Any, before: NDArray[np.float64], after: NDArray[np.float64]
-                   ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
-    """A point of the joint axis and its unit direction, in the base frame."""
-    if isinstance(step, Revolute):
-        p = np.array([float(v) for v in step.point])
-        a = np.array([float(v) for v in step.axis])
-        return before[:3, :3] @ p + before[:3, 3], before[:3, :3] @ (a / np.linalg.norm(a))
-    if isinstance(step, Prismatic):
-        a = np.array([float(v) for v in step.axis])
-        return after[:3, 3], before[:3, :3] @ (a / np.linalg.norm(a))
-    assert isinstance(step, MDH)
-    return after[:3, 3], after[:3, 2]
 
 
 def _cylinder(ax: Any, centre: NDArray[np.float64], axis: NDArray[np.float64], radius: float,

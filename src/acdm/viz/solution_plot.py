@@ -18,7 +18,8 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from acdm.errors import ModelError
-from acdm.viz.robot_plot import RobotScene, file_metadata
+from acdm.scene.model import RobotScene
+from acdm.viz.robot_plot import file_metadata
 from acdm.viz.world_scene import (
     ViewBox,
     World,
@@ -128,7 +129,7 @@ def save_solution_gif(robot: Robot, t: ArrayLike, q: ArrayLike, path: str | Path
     goals.
 
     Args:
-        robot: The robot (shapes as :func:`~acdm.viz.robot_plot.robot_scene` draws them).
+        robot: The robot (shapes as its scene, :func:`~acdm.scene.robot.robot_scene`, holds them).
         t: ``(N,)`` times, s, strictly increasing.
         q: ``(N, dof)`` joint values (rad; the robot's length unit for D joints).
         path: The ``.gif`` to write.

@@ -2,10 +2,10 @@
 
 What is drawn (docs/pictures.md, docs/tasks.md "Seeing a solution"):
 
-- the robot's shapes as :func:`acdm.viz.robot_plot.robot_scene` builds them (visual
+- the robot's shapes as its scene (:func:`acdm.scene.robot.robot_scene`) holds them (visual
   shapes or meshes, module boxes, sticks), moved to the world by the base pose;
 - every obstacle's shape (box, cylinder, sphere, mesh; a mesh decimated to at most
-  :data:`~acdm.viz.robot_plot.MESH_FACES` triangles) in :data:`OBSTACLE_COLOUR`,
+  :data:`~acdm.scene.faces.MESH_FACES` triangles) in :data:`OBSTACLE_COLOUR`,
   translucent;
 - each goal pose as a small triad (x red, y green, z blue) with its label;
 - the tool's path as a thin grey line.
@@ -29,8 +29,11 @@ from numpy.typing import ArrayLike, NDArray
 
 from acdm.description.obstacles import Obstacle
 from acdm.errors import ModelError
+from acdm.scene.faces import shape_faces
+from acdm.scene.model import RobotScene, SceneShape
+from acdm.scene.robot import robot_scene
 from acdm.viz.clip import clip_polygon
-from acdm.viz.robot_plot import RobotScene, draw_scene, robot_scene, shape_faces
+from acdm.viz.robot_plot import draw_scene
 
 if TYPE_CHECKING:
     from acdm.robot import Robot
@@ -93,8 +96,8 @@ class World:
 
 
 def robot_in_world(robot: Robot, q: ArrayLike, base: Array) -> RobotScene:
-    """The robot's scene at ``q`` (:func:`~acdm.viz.robot_plot.robot_scene`) with every
-    point moved by ``base`` (world ← base), joint axes and labels left out."""
+    """The robot's scene at ``q`` (:func:`~acdm.scene.robot.robot_scene`) with every
+    point and shape moved by ``base`` (world ← base), joint axes and labels left out."""
     scene = robot_scene(robot, q)
     R, p = base[:3, :3], base[:3, 3]
 
@@ -107,7 +110,8 @@ def robot_in_world(robot: Robot, q: ArrayLike, base: Array) -> RobotScene:
         cylinders=[(move(c[None, :])[0], R @ a, r, h, colour, sq)
                    for c, a, r, h, colour, sq in scene.cylinders],
         axes=[], frames=[], labels=[], tools=[move(s) for s in scene.tools],
-        scale=scene.scale)
+        scale=scene.scale,
+        shapes=[SceneShape(s.placed, base @ s.pose, s.colour) for s in scene.shapes])
 
 
 def tool_paths(robot: Robot, q: ArrayLike, base: Array) -> list[Array]:

@@ -25,7 +25,8 @@ from acdm.kinematics.transforms import pose
 from acdm.parallel.mobility import Mobility
 from acdm.parallel.results import AssemblyMode, ParallelFKResult
 from acdm.robots.closed import ParallelRobot
-from acdm.viz.closed_scene import closed_scene
+from acdm.scene.closed import closed_scene
+from acdm.scene.frames import shape_poses
 from acdm.web.scene import geometry_data as shapes_geometry
 from acdm.web.scene import meshes_of, scene_lists, shape_records
 from acdm.web.wording import IK_MASKS
@@ -237,7 +238,7 @@ def _shapes(robot: ParallelRobot, q: Array) -> list[dict[str, Any]]:
     visual = shapes.visual()
     if not visual:
         return []
-    return shape_records(visual, shapes.world_poses(tree, q, visual))
+    return shape_records(visual, shape_poses(tree, visual, q))
 
 
 def geometry_data(robot: ParallelRobot) -> dict[str, Any]:

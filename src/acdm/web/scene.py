@@ -3,9 +3,10 @@
 :func:`geometry_data` gives the robot's visual shapes once (kind, sizes, colour, mesh
 id, the label in the user's words); :func:`scene_data` gives, per slider move, the
 shapes' world poses (``poses_only``) or the shapes with their poses, plus the joint
-axes, frames, labels and tool segments of :func:`acdm.viz.robot_plot.robot_scene`
-(without the shapes' polygons, which the page never draws when it has the shapes) and
-the collisions (:func:`collision_data`). Meshes are served by id (:func:`mesh_by_id`),
+axes, frames, labels and tool segments: all of one scene,
+:func:`acdm.scene.robot.robot_scene` (the matplotlib picture's too; without the shapes'
+polygons, which the page never draws when it has the shapes), and the collisions
+(:func:`collision_data`). Meshes are served by id (:func:`mesh_by_id`),
 so the browser fetches and caches each once. Lengths in the robot's length unit.
 """
 
@@ -28,7 +29,8 @@ from acdm.errors import ModelError
 from acdm.io.mesh_export import mesh_name
 from acdm.kinematics.shapes import PlacedShape
 from acdm.robots.serial import Robot
-from acdm.viz.robot_plot import RobotScene, robot_scene
+from acdm.scene.model import RobotScene
+from acdm.scene.robot import robot_scene
 from acdm.web import kernels
 
 __all__ = ["FLOOR", "collision_data", "geometry_data", "mesh_by_id", "meshes_of",
@@ -80,7 +82,7 @@ def geometry_data(shapes: Sequence[PlacedShape]) -> dict[str, Any]:
 
 
 def scene_lists(s: RobotScene) -> dict[str, Any]:
-    """A :class:`~acdm.viz.robot_plot.RobotScene` as JSON lists (each stick, cylinder
+    """A :class:`~acdm.scene.model.RobotScene` as JSON lists (each stick, cylinder
     and label with the ``instance`` it belongs to)."""
     return {
         "scale": s.scale,
@@ -140,10 +142,8 @@ def collision_data(robot: Robot, q: Array, floor: bool = False) -> dict[str, Any
 def scene_data(robot: Robot, q: Array, tools: Mapping[str, Any], poses_only: bool = False,
                floor: bool = False) -> dict[str, Any]:
     """The scene at ``q`` (see the module docstring); ``tools``: the tool poses."""
-    shapes = robot.shape_model.visual()
-    poses = (robot.shape_model.world_poses(robot.model, q, shapes) if shapes
-             else np.zeros((0, 4, 4)))
-    s = robot_scene(robot, q, faces=not shapes)
+    s = robot_scene(robot, q, faces=False)
+    shapes, poses = [sh.placed for sh in s.shapes], s.shape_poses()
     out: dict[str, Any] = {**scene_lists(s), "length_unit": robot.units.length,
                            "collisions": collision_data(robot, q, floor),
                            "q": q.tolist(), "tool": dict(tools)}

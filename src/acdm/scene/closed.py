@@ -1,5 +1,6 @@
-"""The scene of a closed-chain robot at an assembly: what :func:`robot_scene` gives for a
-serial robot, drawn from the output frames of the instances.
+"""The scene of a closed-chain robot at an assembly: what
+:func:`acdm.scene.robot.robot_scene` gives for a serial robot, drawn from the output
+frames of the instances.
 
 A closed chain is drawn as a skeleton (its modules are placed by the loops, not along
 one chain):
@@ -27,7 +28,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from acdm.algebra.ast import Cross, Expr, Parallel, Serial, Term
 from acdm.catalog.boxes import KIND_COLOURS, type_colours
-from acdm.viz.robot_plot import RobotScene, label_spot, term_label
+from acdm.scene.model import RobotScene, label_spot, term_label
 
 if TYPE_CHECKING:
     from acdm.robots.closed import ParallelRobot

@@ -1,0 +1,154 @@
+"""The scene of a serial robot or tree at ``q``: what every renderer draws.
+
+- Each module with shapes (its type's visual geometry, :mod:`acdm.kinematics.shapes`)
+  as those shapes where the model puts them (:class:`~acdm.scene.model.SceneShape`:
+  world pose and colour, by module type, what is fixed to a joint module's mount
+  darker) and, when asked for, their faces (:func:`acdm.scene.faces.shape_faces`);
+  a displacement joint of a built-in module also gets a thin rail of its stroke, as in
+  :mod:`acdm.catalog.boxes`.
+- Instances without shapes (no module type, or a type whose shapes are unknown, e.g.
+  imported from URDF) as sticks between consecutive frame origins plus a joint body
+  along each joint axis (a square prism for a displacement joint).
+- Every joint axis as a segment; the frames of the base, every instance's output and
+  the tools; a label per instance with its ACDM name (``R¹₂`` is ``$R^{1}_{2}$``).
+
+Every pose comes from one evaluation of the compiled chains at ``q``
+(:func:`acdm.scene.frames.step_frames`). Lengths in the robot's length unit, base frame.
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from acdm.catalog.boxes import (
+    KIND_COLOURS,
+    box_corners,
+    box_faces,
+    has_box_layout,
+    module_parts,
+    type_colours,
+)
+from acdm.errors import ModelError
+from acdm.kinematics.shapes import PlacedShape
+from acdm.kinematics.steps import MDH, Prismatic, Revolute, joint_kind
+from acdm.scene.faces import shape_centre, shape_faces
+from acdm.scene.frames import step_frames
+from acdm.scene.model import RGB, RobotScene, SceneShape, label_spot, term_label
+
+if TYPE_CHECKING:
+    from acdm.robots.serial import Robot
+
+__all__ = ["RAIL_COLOUR", "robot_scene"]
+
+Array = NDArray[np.float64]
+
+#: The colour of a linear axis's rail.
+RAIL_COLOUR: RGB = (0.3, 0.3, 0.3)
+
+
+def robot_scene(robot: Robot, q: ArrayLike | None = None, *, faces: bool = True
+                ) -> RobotScene:
+    """The scene of ``robot`` at joint values ``q`` (default: zeros). ``faces=False``
+    leaves out the polygons (a view that draws the shapes themselves, the web page);
+    everything else, the shapes' poses and the labels' places too, is the same.
+
+    Raises:
+        ModelError: ``q`` is not ``robot.dof`` finite values.
+    """
+    qa = np.zeros(robot.dof) if q is None else np.asarray(q, dtype=np.float64)
+    if qa.shape != (robot.dof,) or not np.all(np.isfinite(qa)):
+        raise ModelError(f"a picture needs {robot.dof} finite joint values, got shape {qa.shape}")
+    model = robot.model
+    by_name = {inst.name: inst for inst in robot.instances}
+    colours = type_colours([i.module_type.name for i in robot.instances
+                            if i.module_type is not None])
+    chains = step_frames(model, qa)
+    frames_of: dict[int, tuple[Array, int]] = {}
+    for b, branch in enumerate(model.branches):
+        k = len(model.base)
+        for index in branch.segments:
+            frames_of.setdefault(index, (chains[b], k))
+            k += len(model.segments[index].steps)
+    origins = np.concatenate([F[:, :3, 3] for F in chains])
+    scene = RobotScene([], [], [], [], [chains[0][0]], [], [],
+                       max(float(np.ptp(origins, axis=0).max()), 1e-9))
+    visual: dict[int, list[PlacedShape]] = {}
+    for placed in robot.shape_model.visual():
+        visual.setdefault(placed.segment, []).append(placed)
+    centres: dict[str, list[Array]] = {}
+    for index, seg in enumerate(model.segments):
+        F, k = frames_of[index]
+        inst = by_name[seg.instance]
+        mt = inst.module_type
+        colour = colours[mt.name] if mt is not None else KIND_COLOURS[inst.kind.value]
+        scene.frames.append(F[k + len(seg.steps)])
+        drawn = visual.get(index, [])
+        for placed in drawn:
+            T = chains[placed.branch][placed.frame] @ placed.shape.matrix()
+            shade = colour if placed.moving or not inst.is_joint else _darker(colour)
+            scene.shapes.append(SceneShape(placed, T, shade))
+            if faces:
+                scene.polygons += [(face, shade) for face in shape_faces(placed.shape, T)]
+            centres.setdefault(seg.instance, []).append(shape_centre(placed.shape, T))
+        if faces and drawn and mt is not None and inst.dh is None and mt.kind.value == "D" \
+                and has_box_layout(mt):
+            jq = 0.0 if seg.joint is None else float(qa[seg.joint])
+            for part in module_parts(mt, robot.units.length, jq):  # a linear axis's rail
+                if part.role == "rail":
+                    corners = box_corners(part.size, F[k + seg.lead], part.centre)
+                    scene.polygons += [(face, RAIL_COLOUR) for face in box_faces(corners)]
+        if not drawn:
+            path = [F[k][:3, 3]] + [F[k + s + 1][:3, 3] for s in range(len(seg.steps))]
+            scene.sticks.append((np.array(path), colour))
+            scene.owners["sticks"].append(seg.instance)
+            centres.setdefault(seg.instance, []).append((path[0] + path[-1]) / 2)
+        _joint_marks(scene, seg.steps, F, k, None if drawn else colour, seg.instance, centres)
+        if seg.part <= 1:
+            where = np.mean(centres[seg.instance], axis=0)
+            scene.labels.append((label_spot(where, scene),
+                                 term_label(seg.instance, inst.term.surface)))
+            scene.owners["labels"].append(seg.instance)
+    for b, branch in enumerate(model.branches):
+        F = chains[b]
+        last = len(model.base) + sum(len(model.segments[i].steps) for i in branch.segments)
+        scene.tools.append(np.array([F[last][:3, 3], F[-1][:3, 3]]))
+        scene.frames.append(F[-1])
+    return scene
+
+
+def _joint_marks(scene: RobotScene, steps: tuple[Any, ...], F: Array, k: int,
+                 body: RGB | None, instance: str, centres: dict[str, list[Array]]) -> None:
+    """The axis of each joint step of a segment whose steps start at frame ``k`` of
+    ``F``, and its joint body in colour ``body`` (``None``: the module's shapes are
+    drawn instead; a drawn joint body is where the instance's label goes)."""
+    for s, step in enumerate(steps):
+        kind = joint_kind(step)
+        if kind is None:
+            continue
+        point, axis = _axis_in_world(step, F[k + s], F[k + s + 1])
+        half = 0.045 * scene.scale
+        scene.axes.append(np.array([point - 2.2 * half * axis, point + 2.2 * half * axis]))
+        if body is not None:
+            scene.cylinders.append((point, axis, 0.022 * scene.scale, half, body, kind == "D"))
+            scene.owners["cylinders"].append(instance)
+            centres[instance][-1] = point
+
+
+def _darker(colour: RGB) -> RGB:
+    return (0.75 * colour[0], 0.75 * colour[1], 0.75 * colour[2])
+
+
+def _axis_in_world(step: Any, before: Array, after: Array) -> tuple[Array, Array]:
+    """A point of the joint axis and its unit direction, in the base frame."""
+    if isinstance(step, Revolute):
+        p = np.array([float(v) for v in step.point])
+        a = np.array([float(v) for v in step.axis])
+        return before[:3, :3] @ p + before[:3, 3], before[:3, :3] @ (a / np.linalg.norm(a))
+    if isinstance(step, Prismatic):
+        a = np.array([float(v) for v in step.axis])
+        return after[:3, 3], before[:3, :3] @ (a / np.linalg.norm(a))
+    assert isinstance(step, MDH)
+    return after[:3, 3], after[:3, 2]
