@@ -10,8 +10,8 @@ import pytest
 
 import acdm
 from acdm.robots.serial import Robot
-from acdm.scene.faces import shape_faces
-from acdm.scene.robot import RAIL_COLOUR
+from acdm.scene.model import RAIL_COLOUR
+from acdm.viz.faces import shape_faces
 from acdm.viz.robot_plot import robot_scene
 from acdm.web import api
 
@@ -56,6 +56,10 @@ def test_picture_and_page_show_the_same_shapes_in_the_same_poses(name: str) -> N
                           [label["position"] for label in page["labels"]])
     assert np.array_equal(picture.axes, page["axes"])
     assert np.array_equal(picture.frames, page["frames"])
+    kernels = api.fk_data(robot, q.tolist())["tool"]  # the FK kernels' tool poses
+    assert list(page["tool"]) == list(kernels) == list(robot.end_effectors)
+    for ee, tool in page["tool"].items():
+        assert np.abs(np.subtract(tool["matrix"], kernels[ee]["matrix"])).max() <= 1e-12
     slim = api.scene_data(robot, q.tolist(), poses_only=True)
     assert np.array_equal(slim["shape_poses"], [r["pose"] for r in page["shapes"]])
 

@@ -135,4 +135,5 @@ def closed_scene(robot: ParallelRobot, q: ArrayLike) -> RobotScene:
     for ee, T in tools.items():
         scene.tools.append(np.array([last.get(ee, T[:3, 3]), T[:3, 3]]))
         scene.frames.append(T)
+        scene.ends[ee] = T
     return scene

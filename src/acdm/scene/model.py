@@ -16,10 +16,18 @@ from numpy.typing import NDArray
 
 from acdm.kinematics.shapes import PlacedShape
 
-__all__ = ["RGB", "RobotScene", "SceneShape", "label_spot", "term_label"]
+__all__ = ["MESH_FACES", "RAIL_COLOUR", "RGB", "RobotScene", "SceneShape", "label_spot",
+           "term_label"]
 
 #: A colour: red, green, blue in 0–1.
 RGB = tuple[float, float, float]
+
+#: Most triangles a mesh is displayed with, by every renderer (its file may have many
+#: more; :func:`acdm.catalog.meshes.display_mesh`).
+MESH_FACES = 1500
+
+#: The colour of a linear axis's rail.
+RAIL_COLOUR: RGB = (0.3, 0.3, 0.3)
 
 
 @dataclass(frozen=True, eq=False)
@@ -43,8 +51,9 @@ class RobotScene:
     """Everything to draw, in the robot's length unit (base frame).
 
     Attributes:
-        polygons: Faces ``(k, 3)`` with their RGB colour: the shapes' faces (when the
-            scene was built with them), a linear axis's rail, a closed chain's plates.
+        polygons: Faces ``(k, 3)`` with their RGB colour: a closed chain's plates, and
+            the faces of the shapes and rails where a picture added them
+            (:func:`acdm.viz.faces.scene_faces`).
         sticks: Polylines ``(k, 3)`` with colour (links of explicit-D-H instances).
         cylinders: Joint bodies: (centre, unit axis, radius, half length, colour, square).
         axes: Joint axis segments ``(2, 3)``.
@@ -57,6 +66,10 @@ class RobotScene:
             that link a drawn part to its term.
         shapes: The visual shapes with their poses (expression order, as
             :meth:`acdm.kinematics.shapes.ShapeModel.visual`).
+        rails: The rail of each linear axis of a built-in module, drawn beside its
+            shapes: (box size ``(3,)``, pose ``(4, 4)`` of the box's centre).
+        ends: Each end effector's tool frame ``(4, 4)`` by name (the compiled FK's
+            tool pose).
     """
 
     polygons: list[tuple[NDArray[np.float64], RGB]]
@@ -70,6 +83,9 @@ class RobotScene:
     owners: dict[str, list[str]] = field(
         default_factory=lambda: {"sticks": [], "cylinders": [], "labels": []})
     shapes: list[SceneShape] = field(default_factory=list)
+    rails: list[tuple[tuple[float, float, float], NDArray[np.float64]]] = field(
+        default_factory=list)
+    ends: dict[str, NDArray[np.float64]] = field(default_factory=dict)
 
     def points(self) -> NDArray[np.float64]:
         """All points of the scene's polygons, sticks, axes, frames and tools (for the

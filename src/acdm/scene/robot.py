@@ -3,14 +3,15 @@
 - Each module with shapes (its type's visual geometry, :mod:`acdm.kinematics.shapes`)
   as those shapes where the model puts them (:class:`~acdm.scene.model.SceneShape`:
   world pose and colour, by module type, what is fixed to a joint module's mount
-  darker) and, when asked for, their faces (:func:`acdm.scene.faces.shape_faces`);
-  a displacement joint of a built-in module also gets a thin rail of its stroke, as in
-  :mod:`acdm.catalog.boxes`.
+  darker); a displacement joint of a built-in module also gets a thin rail of its
+  stroke, as in :mod:`acdm.catalog.boxes`. A renderer draws the shapes its own way (the
+  pictures as faces, :mod:`acdm.viz.faces`; the page from their records).
 - Instances without shapes (no module type, or a type whose shapes are unknown, e.g.
   imported from URDF) as sticks between consecutive frame origins plus a joint body
   along each joint axis (a square prism for a displacement joint).
 - Every joint axis as a segment; the frames of the base, every instance's output and
-  the tools; a label per instance with its ACDM name (``R¹₂`` is ``$R^{1}_{2}$``).
+  the tools (and each tool frame by end effector); a label per instance with its ACDM
+  name (``R¹₂`` is ``$R^{1}_{2}$``), placed by the mean of its shapes' centres.
 
 Every pose comes from one evaluation of the compiled chains at ``q``
 (:func:`acdm.scene.frames.step_frames`). Lengths in the robot's length unit, base frame.
@@ -18,6 +19,7 @@ Every pose comes from one evaluation of the compiled chains at ``q``
 
 from __future__ import annotations
 
+import functools
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -25,35 +27,29 @@ from numpy.typing import ArrayLike, NDArray
 
 from acdm.catalog.boxes import (
     KIND_COLOURS,
-    box_corners,
-    box_faces,
     has_box_layout,
     module_parts,
     type_colours,
 )
+from acdm.catalog.meshes import display_mesh
+from acdm.catalog.parts import Shape
 from acdm.errors import ModelError
 from acdm.kinematics.shapes import PlacedShape
 from acdm.kinematics.steps import MDH, Prismatic, Revolute, joint_kind
-from acdm.scene.faces import shape_centre, shape_faces
 from acdm.scene.frames import step_frames
-from acdm.scene.model import RGB, RobotScene, SceneShape, label_spot, term_label
+from acdm.scene.model import MESH_FACES, RGB, RobotScene, SceneShape, label_spot, term_label
 
 if TYPE_CHECKING:
     from acdm.robots.serial import Robot
 
-__all__ = ["RAIL_COLOUR", "robot_scene"]
+__all__ = ["robot_scene", "shape_centre"]
 
 Array = NDArray[np.float64]
 
-#: The colour of a linear axis's rail.
-RAIL_COLOUR: RGB = (0.3, 0.3, 0.3)
 
-
-def robot_scene(robot: Robot, q: ArrayLike | None = None, *, faces: bool = True
-                ) -> RobotScene:
-    """The scene of ``robot`` at joint values ``q`` (default: zeros). ``faces=False``
-    leaves out the polygons (a view that draws the shapes themselves, the web page);
-    everything else, the shapes' poses and the labels' places too, is the same.
+def robot_scene(robot: Robot, q: ArrayLike | None = None) -> RobotScene:
+    """The scene of ``robot`` at joint values ``q`` (default: zeros; rad for R, length
+    unit for D), see the module docstring.
 
     Raises:
         ModelError: ``q`` is not ``robot.dof`` finite values.
@@ -62,10 +58,13 @@ def robot_scene(robot: Robot, q: ArrayLike | None = None, *, faces: bool = True
     if qa.shape != (robot.dof,) or not np.all(np.isfinite(qa)):
         raise ModelError(f"a picture needs {robot.dof} finite joint values, got shape {qa.shape}")
     model = robot.model
+    chains = step_frames(model, qa)
+    visual: dict[int, list[PlacedShape]] = {}
+    for placed in robot.shape_model.visual():
+        visual.setdefault(placed.segment, []).append(placed)
     by_name = {inst.name: inst for inst in robot.instances}
     colours = type_colours([i.module_type.name for i in robot.instances
                             if i.module_type is not None])
-    chains = step_frames(model, qa)
     frames_of: dict[int, tuple[Array, int]] = {}
     for b, branch in enumerate(model.branches):
         k = len(model.base)
@@ -75,9 +74,6 @@ def robot_scene(robot: Robot, q: ArrayLike | None = None, *, faces: bool = True
     origins = np.concatenate([F[:, :3, 3] for F in chains])
     scene = RobotScene([], [], [], [], [chains[0][0]], [], [],
                        max(float(np.ptp(origins, axis=0).max()), 1e-9))
-    visual: dict[int, list[PlacedShape]] = {}
-    for placed in robot.shape_model.visual():
-        visual.setdefault(placed.segment, []).append(placed)
     centres: dict[str, list[Array]] = {}
     for index, seg in enumerate(model.segments):
         F, k = frames_of[index]
@@ -90,16 +86,16 @@ def robot_scene(robot: Robot, q: ArrayLike | None = None, *, faces: bool = True
             T = chains[placed.branch][placed.frame] @ placed.shape.matrix()
             shade = colour if placed.moving or not inst.is_joint else _darker(colour)
             scene.shapes.append(SceneShape(placed, T, shade))
-            if faces:
-                scene.polygons += [(face, shade) for face in shape_faces(placed.shape, T)]
             centres.setdefault(seg.instance, []).append(shape_centre(placed.shape, T))
-        if faces and drawn and mt is not None and inst.dh is None and mt.kind.value == "D" \
+        if drawn and mt is not None and inst.dh is None and mt.kind.value == "D" \
                 and has_box_layout(mt):
             jq = 0.0 if seg.joint is None else float(qa[seg.joint])
             for part in module_parts(mt, robot.units.length, jq):  # a linear axis's rail
                 if part.role == "rail":
-                    corners = box_corners(part.size, F[k + seg.lead], part.centre)
-                    scene.polygons += [(face, RAIL_COLOUR) for face in box_faces(corners)]
+                    mount = F[k + seg.lead]
+                    centre = mount.copy()  # the mount frame moved to the box's centre
+                    centre[:3, 3] = mount[:3, :3] @ np.array(part.centre) + mount[:3, 3]
+                    scene.rails.append((part.size, centre))
         if not drawn:
             path = [F[k][:3, 3]] + [F[k + s + 1][:3, 3] for s in range(len(seg.steps))]
             scene.sticks.append((np.array(path), colour))
@@ -116,7 +112,28 @@ def robot_scene(robot: Robot, q: ArrayLike | None = None, *, faces: bool = True
         last = len(model.base) + sum(len(model.segments[i].steps) for i in branch.segments)
         scene.tools.append(np.array([F[last][:3, 3], F[-1][:3, 3]]))
         scene.frames.append(F[-1])
+        scene.ends[branch.name] = F[-1]
     return scene
+
+
+def shape_centre(shape: Shape, T: Array) -> Array:
+    """The point a shape's label is placed by, posed at ``T``: a primitive's centre; for
+    a mesh the mean of the corners of its displayed triangles (as many as
+    :data:`~acdm.scene.model.MESH_FACES`)."""
+    if shape.kind != "mesh":
+        centre: Array = np.asarray(T[:3, 3], dtype=np.float64).copy()
+        return centre
+    assert shape.mesh is not None
+    local = _corner_mean(shape.mesh, tuple(float(v) for v in shape.dims))
+    moved: Array = T[:3, :3] @ local + T[:3, 3]
+    return moved
+
+
+@functools.lru_cache(maxsize=256)
+def _corner_mean(mesh_file: str, dims: tuple[float, ...]) -> Array:
+    mesh = display_mesh(mesh_file, MESH_FACES)
+    mean: Array = (mesh.vertices[mesh.faces] * np.array(dims)).reshape(-1, 3).mean(axis=0)
+    return mean
 
 
 def _joint_marks(scene: RobotScene, steps: tuple[Any, ...], F: Array, k: int,

@@ -15,8 +15,7 @@ import numpy as np
 from acdm.errors import AcdmError, ModelError
 from acdm.robots.serial import Robot
 from acdm.scene.model import RobotScene
-from acdm.scene.robot import robot_scene
-from acdm.viz.robot_plot import draw_scene
+from acdm.viz.robot_plot import draw_scene, robot_scene
 
 if TYPE_CHECKING:
     from acdm.description import RobotDescription

@@ -20,10 +20,10 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from acdm.errors import ModelError
-from acdm.scene.faces import MESH_FACES, shape_faces
-from acdm.scene.model import RobotScene, label_spot, term_label
-from acdm.scene.robot import robot_scene
+from acdm.scene.model import MESH_FACES, RobotScene, label_spot, term_label
+from acdm.scene.robot import robot_scene as posed_scene
 from acdm.viz.animation import GIF_DPI, GIF_SIZE_IN, gif_axes
+from acdm.viz.faces import scene_faces, shape_faces
 from acdm.viz.labels import fit_axis_titles
 
 if TYPE_CHECKING:
@@ -35,6 +35,21 @@ if TYPE_CHECKING:
 __all__ = ["MESH_FACES", "VIEWS", "RobotScene", "draw_labels", "draw_scene", "file_metadata",
            "label_spot", "plot_robot", "robot_scene", "save_robot_gif", "save_robot_plot",
            "shape_faces", "term_label"]
+
+def robot_scene(robot: Robot, q: ArrayLike | None = None, *, faces: bool = True
+                ) -> RobotScene:
+    """The robot's scene at ``q`` (:func:`acdm.scene.robot.robot_scene`, the page's
+    too) with its shapes' and rails' faces as polygons, what the picture draws
+    (``faces=False``: without them).
+
+    Raises:
+        ModelError: ``q`` is not ``robot.dof`` finite values.
+    """
+    scene = posed_scene(robot, q)
+    if faces:
+        scene.polygons += scene_faces(scene)
+    return scene
+
 
 #: View name → (elevation, azimuth) in degrees.
 VIEWS = {"iso": (24.0, -52.0), "front": (0.0, -90.0), "side": (0.0, 0.0), "top": (90.0, -90.0)}

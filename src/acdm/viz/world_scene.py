@@ -29,11 +29,10 @@ from numpy.typing import ArrayLike, NDArray
 
 from acdm.description.obstacles import Obstacle
 from acdm.errors import ModelError
-from acdm.scene.faces import shape_faces
 from acdm.scene.model import RobotScene, SceneShape
-from acdm.scene.robot import robot_scene
 from acdm.viz.clip import clip_polygon
-from acdm.viz.robot_plot import draw_scene
+from acdm.viz.faces import shape_faces
+from acdm.viz.robot_plot import draw_scene, robot_scene
 
 if TYPE_CHECKING:
     from acdm.robot import Robot

@@ -156,7 +156,7 @@ def scene_data(robot: Robot, q: Sequence[float] | None, poses_only: bool = False
     with their world poses (or only the poses, ``poses_only``), joint axes, frames,
     labels, the colliding pairs (with the floor when ``floor``) and the tool poses."""
     qa = _q(robot, q)
-    return scene.scene_data(robot, qa, _tools(robot, qa), poses_only, floor)
+    return scene.scene_data(robot, qa, _pose, poses_only, floor)
 
 
 def geometry_data(robot: Robot) -> dict[str, Any]:

@@ -3,16 +3,15 @@
 :func:`geometry_data` gives the robot's visual shapes once (kind, sizes, colour, mesh
 id, the label in the user's words); :func:`scene_data` gives, per slider move, the
 shapes' world poses (``poses_only``) or the shapes with their poses, plus the joint
-axes, frames, labels and tool segments: all of one scene,
-:func:`acdm.scene.robot.robot_scene` (the matplotlib picture's too; without the shapes'
-polygons, which the page never draws when it has the shapes), and the collisions
-(:func:`collision_data`). Meshes are served by id (:func:`mesh_by_id`),
+axes, frames, labels, tool segments and tool poses: all of one scene,
+:func:`acdm.scene.robot.robot_scene` (the one the matplotlib picture draws), and the
+collisions (:func:`collision_data`). Meshes are served by id (:func:`mesh_by_id`),
 so the browser fetches and caches each once. Lengths in the robot's length unit.
 """
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Sequence
 from functools import lru_cache
 from typing import Any
 
@@ -118,8 +117,8 @@ def collision_data(robot: Robot, q: Array, floor: bool = False) -> dict[str, Any
         return {"in_collision": False, "checked": False, "floor": False, "colliding": [],
                 "pairs": [], "reason": "the collision check starts once the server's "
                 "compiled kernels are built (see the progress line)"}
-    cm: CollisionModel = robot.collision_model(
-        (floor_obstacle(robot.units.length),) if floor else ())
+    obstacles = (floor_obstacle(robot.units.length),) if floor else ()
+    cm: CollisionModel = robot.collision_model(obstacles)
     hits = cm.pair_collisions(q[None, :])[0] if cm.pairs.shape[0] else np.zeros(0, bool)
     labels = {sh.name: shape_label(sh) for sh in cm.shapes.collision()}
     links = {sh.name: sh.link for sh in cm.shapes.collision()}
@@ -139,14 +138,16 @@ def collision_data(robot: Robot, q: Array, floor: bool = False) -> dict[str, Any
             "colliding": colliding, "pairs": pairs}
 
 
-def scene_data(robot: Robot, q: Array, tools: Mapping[str, Any], poses_only: bool = False,
-               floor: bool = False) -> dict[str, Any]:
-    """The scene at ``q`` (see the module docstring); ``tools``: the tool poses."""
-    s = robot_scene(robot, q, faces=False)
+def scene_data(robot: Robot, q: Array, pose: Callable[[Array], dict[str, Any]],
+               poses_only: bool = False, floor: bool = False) -> dict[str, Any]:
+    """The scene at ``q`` (see the module docstring); ``pose`` writes each end
+    effector's tool pose (the scene's, from the compiled chains) as JSON."""
+    s = robot_scene(robot, q)
     shapes, poses = [sh.placed for sh in s.shapes], s.shape_poses()
     out: dict[str, Any] = {**scene_lists(s), "length_unit": robot.units.length,
                            "collisions": collision_data(robot, q, floor),
-                           "q": q.tolist(), "tool": dict(tools)}
+                           "q": q.tolist(),
+                           "tool": {name: pose(T) for name, T in s.ends.items()}}
     if poses_only:
         out["shape_poses"] = poses.tolist()
     else:

@@ -1,13 +1,12 @@
-"""The faces of a shape, as the pictures draw it, and the point its label is placed by.
+"""The faces of a scene's shapes, as the matplotlib pictures draw them (the web page
+draws the shapes themselves).
 
 Boxes have their six faces, cylinders 16 sides and two caps, spheres 6 × 12 quads,
-meshes their triangles simplified to at most :data:`MESH_FACES`
+meshes their triangles simplified to at most :data:`~acdm.scene.model.MESH_FACES`
 (:func:`acdm.catalog.meshes.display_mesh`, the same simplification the web page draws).
 """
 
 from __future__ import annotations
-
-import functools
 
 import numpy as np
 from numpy.typing import NDArray
@@ -15,13 +14,11 @@ from numpy.typing import NDArray
 from acdm.catalog.boxes import box_corners, box_faces
 from acdm.catalog.meshes import display_mesh
 from acdm.catalog.parts import Shape
+from acdm.scene.model import MESH_FACES, RAIL_COLOUR, RGB, RobotScene
 
-__all__ = ["MESH_FACES", "shape_centre", "shape_faces"]
+__all__ = ["scene_faces", "shape_faces"]
 
 Array = NDArray[np.float64]
-
-#: Most triangles a mesh is drawn with (its file may have many more).
-MESH_FACES = 1500
 
 
 def shape_faces(shape: Shape, T: Array) -> list[Array]:
@@ -53,21 +50,10 @@ def shape_faces(shape: Shape, T: Array) -> list[Array]:
     return [face @ T[:3, :3].T + T[:3, 3] for face in local]
 
 
-def shape_centre(shape: Shape, T: Array) -> Array:
-    """The mean of the corners of :func:`shape_faces` (the point a label is placed
-    by), without building the faces: a primitive's centre, for a mesh the mean of its
-    drawn triangles' corners, moved by ``T``."""
-    if shape.kind != "mesh":
-        centre: Array = np.asarray(T[:3, 3], dtype=np.float64).copy()
-        return centre
-    assert shape.mesh is not None
-    local = _corner_mean(shape.mesh, tuple(float(v) for v in shape.dims))
-    moved: Array = T[:3, :3] @ local + T[:3, 3]
-    return moved
-
-
-@functools.lru_cache(maxsize=256)
-def _corner_mean(mesh_file: str, dims: tuple[float, ...]) -> Array:
-    mesh = display_mesh(mesh_file, MESH_FACES)
-    mean: Array = (mesh.vertices[mesh.faces] * np.array(dims)).reshape(-1, 3).mean(axis=0)
-    return mean
+def scene_faces(scene: RobotScene) -> list[tuple[Array, RGB]]:
+    """The faces of a scene's shapes at their poses, each with its shape's colour, then
+    those of its extra boxes (a linear axis's rail, :attr:`RobotScene.rails`)."""
+    out = [(face, s.colour) for s in scene.shapes for face in shape_faces(s.placed.shape, s.pose)]
+    for size, pose in scene.rails:
+        out += [(face, RAIL_COLOUR) for face in box_faces(box_corners(size, pose, (0.0, 0.0, 0.0)))]
+    return out
