@@ -14,7 +14,10 @@ one chain):
 - a joint body (cylinder; a square prism for a displacement joint) and a dash-dotted
   axis on each joint of an instance with explicit D-H parameters, whose output frame's
   z axis is the joint axis (modified D-H); for a catalog module the stick alone;
-- frames: the base, the platform and each tool; labels with the ACDM names.
+- frames: the base, the platform and each tool; labels with the ACDM names;
+- the visual shapes of the instances with module types, placed on the closed chain's
+  spanning tree (:func:`closed_shapes`) and posed at the assembly from its compiled
+  chains (:func:`acdm.scene.frames.shape_poses`).
 
 Lengths in the robot's length unit, base frame.
 """
@@ -28,12 +31,15 @@ from numpy.typing import ArrayLike, NDArray
 
 from acdm.algebra.ast import Cross, Expr, Parallel, Serial, Term
 from acdm.catalog.boxes import KIND_COLOURS, type_colours
-from acdm.scene.model import RobotScene, label_spot, term_label
+from acdm.kinematics.model import KinematicModel
+from acdm.kinematics.shapes import PlacedShape, shape_model
+from acdm.scene.frames import shape_poses
+from acdm.scene.model import RobotScene, SceneShape, darker, label_spot, term_label
 
 if TYPE_CHECKING:
     from acdm.robots.closed import ParallelRobot
 
-__all__ = ["closed_scene", "joins"]
+__all__ = ["closed_scene", "closed_shapes", "joins"]
 
 Array = NDArray[np.float64]
 PLATE = (0.55, 0.62, 0.72)
@@ -136,4 +142,22 @@ def closed_scene(robot: ParallelRobot, q: ArrayLike) -> RobotScene:
         scene.tools.append(np.array([last.get(ee, T[:3, 3]), T[:3, 3]]))
         scene.frames.append(T)
         scene.ends[ee] = T
+    tree, visual = closed_shapes(robot)
+    if visual:
+        poses = shape_poses(tree, visual, np.asarray(q, dtype=np.float64))
+        for placed, T in zip(visual, poses, strict=True):
+            shade = colour(placed.instance)
+            if not placed.moving and insts[placed.instance].is_joint:
+                shade = darker(shade)
+            scene.shapes.append(SceneShape(placed, T, shade))
     return scene
+
+
+def closed_shapes(robot: ParallelRobot) -> tuple[KinematicModel, tuple[PlacedShape, ...]]:
+    """The closed chain's spanning tree (:mod:`acdm.parallel.spanning`: its joint vector
+    is the robot's full one) and the visual shapes of the instances with module types
+    placed on it."""
+    from acdm.parallel.spanning import spanning_tree
+
+    tree = spanning_tree(robot.model).model
+    return tree, shape_model(robot.description, tree).visual()

@@ -16,8 +16,8 @@ from numpy.typing import NDArray
 
 from acdm.kinematics.shapes import PlacedShape
 
-__all__ = ["MESH_FACES", "RAIL_COLOUR", "RGB", "RobotScene", "SceneShape", "label_spot",
-           "term_label"]
+__all__ = ["MESH_FACES", "RAIL_COLOUR", "RGB", "RobotScene", "SceneShape", "darker",
+           "label_spot", "term_label"]
 
 #: A colour: red, green, blue in 0–1.
 RGB = tuple[float, float, float]
@@ -98,6 +98,11 @@ class RobotScene:
         """``(S, 4, 4)`` the poses of :attr:`shapes`."""
         return (np.array([s.pose for s in self.shapes]) if self.shapes
                 else np.zeros((0, 4, 4)))
+
+
+def darker(colour: RGB) -> RGB:
+    """The colour of what is fixed to a joint module's mount (its housing)."""
+    return (0.75 * colour[0], 0.75 * colour[1], 0.75 * colour[2])
 
 
 def term_label(name: str, surface: int | None) -> str:

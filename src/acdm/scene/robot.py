@@ -37,7 +37,15 @@ from acdm.errors import ModelError
 from acdm.kinematics.shapes import PlacedShape
 from acdm.kinematics.steps import MDH, Prismatic, Revolute, joint_kind
 from acdm.scene.frames import step_frames
-from acdm.scene.model import MESH_FACES, RGB, RobotScene, SceneShape, label_spot, term_label
+from acdm.scene.model import (
+    MESH_FACES,
+    RGB,
+    RobotScene,
+    SceneShape,
+    darker,
+    label_spot,
+    term_label,
+)
 
 if TYPE_CHECKING:
     from acdm.robots.serial import Robot
@@ -84,7 +92,7 @@ def robot_scene(robot: Robot, q: ArrayLike | None = None) -> RobotScene:
         drawn = visual.get(index, [])
         for placed in drawn:
             T = chains[placed.branch][placed.frame] @ placed.shape.matrix()
-            shade = colour if placed.moving or not inst.is_joint else _darker(colour)
+            shade = colour if placed.moving or not inst.is_joint else darker(colour)
             scene.shapes.append(SceneShape(placed, T, shade))
             centres.setdefault(seg.instance, []).append(shape_centre(placed.shape, T))
         if drawn and mt is not None and inst.dh is None and mt.kind.value == "D" \
@@ -152,10 +160,6 @@ def _joint_marks(scene: RobotScene, steps: tuple[Any, ...], F: Array, k: int,
             scene.cylinders.append((point, axis, 0.022 * scene.scale, half, body, kind == "D"))
             scene.owners["cylinders"].append(instance)
             centres[instance][-1] = point
-
-
-def _darker(colour: RGB) -> RGB:
-    return (0.75 * colour[0], 0.75 * colour[1], 0.75 * colour[2])
 
 
 def _axis_in_world(step: Any, before: Array, after: Array) -> tuple[Array, Array]:

@@ -57,10 +57,13 @@ def plot(robot: Robot | ParallelRobot, q: ArrayLike | None = None, *,
         return plot_robot(robot, q, views=views, frames=frames, labels=labels, title=title,
                           dpi=dpi)
     from acdm.scene.closed import closed_scene
+    from acdm.viz.faces import scene_faces
 
     assembly = robot.home() if q is None else robot.fkine(q)
     if not assembly.success:
         raise ModelError(f"{robot.name} cannot be assembled at these actuated values: "
                          f"{assembly.reason}")
+    scene = closed_scene(robot, assembly.q)
+    scene.polygons += scene_faces(scene)  # the module shapes, where it has any
     return plot_robot(robot, None, views=views, frames=frames, labels=labels, title=title,
-                      dpi=dpi, scene=closed_scene(robot, assembly.q))
+                      dpi=dpi, scene=scene)

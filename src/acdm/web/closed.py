@@ -19,14 +19,11 @@ from numpy.typing import NDArray
 from acdm.algebra import to_latex, to_unicode
 from acdm.errors import ModelError
 from acdm.io.export_tree import matrix_to_rpy
-from acdm.kinematics.model import KinematicModel
-from acdm.kinematics.shapes import ShapeModel, shape_model
 from acdm.kinematics.transforms import pose
 from acdm.parallel.mobility import Mobility
 from acdm.parallel.results import AssemblyMode, ParallelFKResult
 from acdm.robots.closed import ParallelRobot
-from acdm.scene.closed import closed_scene
-from acdm.scene.frames import shape_poses
+from acdm.scene.closed import closed_scene, closed_shapes
 from acdm.web.scene import geometry_data as shapes_geometry
 from acdm.web.scene import meshes_of, scene_lists, shape_records
 from acdm.web.wording import IK_MASKS
@@ -192,7 +189,8 @@ def scene_data(robot: ParallelRobot, q: Sequence[float] | None,
     mech = robot.mechanism
     platform, tools = mech.poses(mech.assembly(shown))
     idx = [robot.joint_names.index(n) for n in robot.actuated]
-    shapes = _shapes(robot, shown)
+    shapes = (shape_records([sh.placed for sh in s.shapes], s.shape_poses()) if s.shapes
+              else [])
     drawn: dict[str, Any] = ({"shape_poses": [r["pose"] for r in shapes]} if poses_only
                              else {"shapes": shapes})
     lists = scene_lists(s)
@@ -223,33 +221,15 @@ def _mode_names(robot: ParallelRobot, modes: Sequence[AssemblyMode]) -> list[str
                       [np.asarray(m.q, dtype=np.float64)[idx] for m in modes])
 
 
-def _shape_tree(robot: ParallelRobot) -> tuple[KinematicModel, ShapeModel]:
-    """The spanning tree (:mod:`acdm.parallel.spanning`) and the module shapes (of
-    instances with module types) placed on it."""
-    from acdm.parallel.spanning import spanning_tree
-
-    tree = spanning_tree(robot.model).model
-    return tree, shape_model(robot.description, tree)
-
-
-def _shapes(robot: ParallelRobot, q: Array) -> list[dict[str, Any]]:
-    """The module shapes at the assembled ``q``."""
-    tree, shapes = _shape_tree(robot)
-    visual = shapes.visual()
-    if not visual:
-        return []
-    return shape_records(visual, shape_poses(tree, visual, q))
-
-
 def geometry_data(robot: ParallelRobot) -> dict[str, Any]:
     """The module shapes once (:func:`acdm.web.scene.geometry_data`)."""
     # collisions (the floor's too) are not checked for closed chains
-    return {**shapes_geometry(_shape_tree(robot)[1].visual()), "floor": False}
+    return {**shapes_geometry(closed_shapes(robot)[1]), "floor": False}
 
 
 def mesh_data(robot: ParallelRobot) -> dict[str, Any]:
     """The meshes of the module shapes (:func:`acdm.web.api.mesh_data`)."""
-    return meshes_of(_shape_tree(robot)[1].visual())
+    return meshes_of(closed_shapes(robot)[1])
 
 
 def fk_data(robot: ParallelRobot, q: Sequence[float] | None,
