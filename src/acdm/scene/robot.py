@@ -33,6 +33,7 @@ from acdm.catalog.boxes import (
 )
 from acdm.catalog.meshes import display_mesh
 from acdm.catalog.parts import Shape
+from acdm.catalog.types import ModuleType
 from acdm.errors import ModelError
 from acdm.kinematics.shapes import PlacedShape
 from acdm.kinematics.steps import MDH, Prismatic, Revolute, joint_kind
@@ -64,7 +65,7 @@ def robot_scene(robot: Robot, q: ArrayLike | None = None) -> RobotScene:
     """
     qa = np.zeros(robot.dof) if q is None else np.asarray(q, dtype=np.float64)
     if qa.shape != (robot.dof,) or not np.all(np.isfinite(qa)):
-        raise ModelError(f"a picture needs {robot.dof} finite joint values, got shape {qa.shape}")
+        raise ModelError(f"a scene needs {robot.dof} finite joint values, got shape {qa.shape}")
     model = robot.model
     chains = step_frames(model, qa)
     visual: dict[int, list[PlacedShape]] = {}
@@ -98,12 +99,7 @@ def robot_scene(robot: Robot, q: ArrayLike | None = None) -> RobotScene:
         if drawn and mt is not None and inst.dh is None and mt.kind.value == "D" \
                 and has_box_layout(mt):
             jq = 0.0 if seg.joint is None else float(qa[seg.joint])
-            for part in module_parts(mt, robot.units.length, jq):  # a linear axis's rail
-                if part.role == "rail":
-                    mount = F[k + seg.lead]
-                    centre = mount.copy()  # the mount frame moved to the box's centre
-                    centre[:3, 3] = mount[:3, :3] @ np.array(part.centre) + mount[:3, 3]
-                    scene.rails.append((part.size, centre))
+            scene.rails += _rails(mt, robot.units.length, jq, F[k + seg.lead])
         if not drawn:
             path = [F[k][:3, 3]] + [F[k + s + 1][:3, 3] for s in range(len(seg.steps))]
             scene.sticks.append((np.array(path), colour))
@@ -142,6 +138,19 @@ def _corner_mean(mesh_file: str, dims: tuple[float, ...]) -> Array:
     mesh = display_mesh(mesh_file, MESH_FACES)
     mean: Array = (mesh.vertices[mesh.faces] * np.array(dims)).reshape(-1, 3).mean(axis=0)
     return mean
+
+
+def _rails(mt: ModuleType, unit: str, q: float, mount: Array
+           ) -> list[tuple[tuple[float, float, float], Array]]:
+    """The rail of a built-in linear axis of type ``mt`` at its joint value ``q`` (length
+    ``unit``): its size and the pose of its centre (the ``mount`` frame moved there)."""
+    out = []
+    for part in module_parts(mt, unit, q):
+        if part.role == "rail":
+            centre = mount.copy()
+            centre[:3, 3] = mount[:3, :3] @ np.array(part.centre) + mount[:3, 3]
+            out.append((part.size, centre))
+    return out
 
 
 def _joint_marks(scene: RobotScene, steps: tuple[Any, ...], F: Array, k: int,
