@@ -3,8 +3,9 @@ around them (sticks, joint bodies, axes, frames, labels, tool segments).
 
 A :class:`RobotScene` is built by :func:`acdm.scene.robot.robot_scene` (serial robots
 and trees) or :func:`acdm.scene.closed.closed_scene` (closed chains) and read by every
-renderer: the matplotlib pictures draw its polygons and marks, the web page sends its
-shapes' poses and its marks as JSON. Lengths in the robot's length unit, base frame.
+renderer: the matplotlib pictures draw its shapes as faces (:mod:`acdm.viz.faces`)
+with its polygons and marks, the web page sends its shapes' poses and its marks as
+JSON (:mod:`acdm.web.scene`). Lengths in the robot's length unit, base frame.
 """
 
 from __future__ import annotations

@@ -28,7 +28,7 @@ from acdm.errors import ModelError
 from acdm.io.mesh_export import mesh_name
 from acdm.kinematics.shapes import PlacedShape
 from acdm.robots.serial import Robot
-from acdm.scene.model import RobotScene
+from acdm.scene.model import MESH_FACES, RobotScene
 from acdm.scene.robot import robot_scene
 from acdm.web import kernels
 
@@ -158,7 +158,8 @@ def scene_data(robot: Robot, q: Array, pose: Callable[[Array], dict[str, Any]],
 def meshes_of(shapes: Sequence[PlacedShape]) -> dict[str, Any]:
     """The meshes of ``shapes`` by the id the scenes name them with: vertices (in the
     mesh file's units; a shape's ``dims`` scale them to the robot's length unit) and
-    triangles, simplified to at most 1,500 for the page."""
+    triangles, simplified to at most :data:`~acdm.scene.model.MESH_FACES` (as the
+    pictures draw them)."""
     out: dict[str, Any] = {}
     for sh in shapes:
         if sh.shape.mesh is not None and mesh_name(sh.shape.mesh) not in out:
@@ -167,7 +168,7 @@ def meshes_of(shapes: Sequence[PlacedShape]) -> dict[str, Any]:
 
 
 def _mesh(source: str) -> dict[str, Any]:
-    mesh = display_mesh(source)
+    mesh = display_mesh(source, MESH_FACES)
     return {"vertices": mesh.vertices.tolist(), "faces": mesh.faces.tolist()}
 
 
