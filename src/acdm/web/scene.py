@@ -3,15 +3,15 @@
 :func:`geometry_data` gives the robot's visual shapes once (kind, sizes, colour, mesh
 id, the label in the user's words); :func:`scene_data` gives, per slider move, the
 shapes' world poses (``poses_only``) or the shapes with their poses, plus the joint
-axes, frames, labels and tool segments of :func:`acdm.viz.robot_plot.robot_scene`
-(without the shapes' polygons, which the page never draws when it has the shapes) and
-the collisions (:func:`collision_data`). Meshes are served by id (:func:`mesh_by_id`),
+axes, frames, labels, tool segments and tool poses: all of one scene,
+:func:`acdm.scene.robot.robot_scene` (the one the matplotlib picture draws), and the
+collisions (:func:`collision_data`). Meshes are served by id (:func:`mesh_by_id`),
 so the browser fetches and caches each once. Lengths in the robot's length unit.
 """
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Sequence
 from functools import lru_cache
 from typing import Any
 
@@ -28,7 +28,8 @@ from acdm.errors import ModelError
 from acdm.io.mesh_export import mesh_name
 from acdm.kinematics.shapes import PlacedShape
 from acdm.robots.serial import Robot
-from acdm.viz.robot_plot import RobotScene, robot_scene
+from acdm.scene.model import MESH_FACES, RobotScene
+from acdm.scene.robot import robot_scene
 from acdm.web import kernels
 
 __all__ = ["FLOOR", "collision_data", "geometry_data", "mesh_by_id", "meshes_of",
@@ -80,7 +81,7 @@ def geometry_data(shapes: Sequence[PlacedShape]) -> dict[str, Any]:
 
 
 def scene_lists(s: RobotScene) -> dict[str, Any]:
-    """A :class:`~acdm.viz.robot_plot.RobotScene` as JSON lists (each stick, cylinder
+    """A :class:`~acdm.scene.model.RobotScene` as JSON lists (each stick, cylinder
     and label with the ``instance`` it belongs to)."""
     return {
         "scale": s.scale,
@@ -116,8 +117,8 @@ def collision_data(robot: Robot, q: Array, floor: bool = False) -> dict[str, Any
         return {"in_collision": False, "checked": False, "floor": False, "colliding": [],
                 "pairs": [], "reason": "the collision check starts once the server's "
                 "compiled kernels are built (see the progress line)"}
-    cm: CollisionModel = robot.collision_model(
-        (floor_obstacle(robot.units.length),) if floor else ())
+    obstacles = (floor_obstacle(robot.units.length),) if floor else ()
+    cm: CollisionModel = robot.collision_model(obstacles)
     hits = cm.pair_collisions(q[None, :])[0] if cm.pairs.shape[0] else np.zeros(0, bool)
     labels = {sh.name: shape_label(sh) for sh in cm.shapes.collision()}
     links = {sh.name: sh.link for sh in cm.shapes.collision()}
@@ -137,16 +138,16 @@ def collision_data(robot: Robot, q: Array, floor: bool = False) -> dict[str, Any
             "colliding": colliding, "pairs": pairs}
 
 
-def scene_data(robot: Robot, q: Array, tools: Mapping[str, Any], poses_only: bool = False,
-               floor: bool = False) -> dict[str, Any]:
-    """The scene at ``q`` (see the module docstring); ``tools``: the tool poses."""
-    shapes = robot.shape_model.visual()
-    poses = (robot.shape_model.world_poses(robot.model, q, shapes) if shapes
-             else np.zeros((0, 4, 4)))
-    s = robot_scene(robot, q, faces=not shapes)
+def scene_data(robot: Robot, q: Array, pose: Callable[[Array], dict[str, Any]],
+               poses_only: bool = False, floor: bool = False) -> dict[str, Any]:
+    """The scene at ``q`` (see the module docstring); ``pose`` writes each end
+    effector's tool pose (the scene's, from the compiled chains) as JSON."""
+    s = robot_scene(robot, q)
+    shapes, poses = [sh.placed for sh in s.shapes], s.shape_poses()
     out: dict[str, Any] = {**scene_lists(s), "length_unit": robot.units.length,
                            "collisions": collision_data(robot, q, floor),
-                           "q": q.tolist(), "tool": dict(tools)}
+                           "q": q.tolist(),
+                           "tool": {name: pose(T) for name, T in s.ends.items()}}
     if poses_only:
         out["shape_poses"] = poses.tolist()
     else:
@@ -157,7 +158,8 @@ def scene_data(robot: Robot, q: Array, tools: Mapping[str, Any], poses_only: boo
 def meshes_of(shapes: Sequence[PlacedShape]) -> dict[str, Any]:
     """The meshes of ``shapes`` by the id the scenes name them with: vertices (in the
     mesh file's units; a shape's ``dims`` scale them to the robot's length unit) and
-    triangles, simplified to at most 1,500 for the page."""
+    triangles, simplified to at most :data:`~acdm.scene.model.MESH_FACES` (as the
+    pictures draw them)."""
     out: dict[str, Any] = {}
     for sh in shapes:
         if sh.shape.mesh is not None and mesh_name(sh.shape.mesh) not in out:
@@ -166,7 +168,7 @@ def meshes_of(shapes: Sequence[PlacedShape]) -> dict[str, Any]:
 
 
 def _mesh(source: str) -> dict[str, Any]:
-    mesh = display_mesh(source)
+    mesh = display_mesh(source, MESH_FACES)
     return {"vertices": mesh.vertices.tolist(), "faces": mesh.faces.tolist()}
 
 
