@@ -120,16 +120,27 @@ def test_position_finds_every_numeric_solution() -> None:
 
 
 def test_no_closed_form_falls_back_flagged_approximate() -> None:
-    # three skew axes that neither meet nor are parallel: a quartic, numeric
+    # three skew axes that neither meet nor are parallel: subproblem 5 (a quartic;
+    # acdm.ik.closed.position3r, tested further in test_position_forms.py)
     rows = [(0.0, 0.0, 300.0, 0.0), (1.0, 120.0, 40.0, 0.3), (0.7, 350.0, 50.0, 0.0)]
-    robot = dh_robot("skew", rows, tool=(80.0, 0.0, 60.0))
-    ik = full_range(robot)
+    skew = dh_robot("skew", rows, tool=(80.0, 0.0, 60.0))
     q = np.array([0.4, -0.7, 1.1])
+    s = ikine_all(full_range(skew), skew.fkine(q), q, mask=[1, 1, 1, 0, 0, 0])
+    assert s.method == "closed form" and s.family == "position: general 3R (subproblem 5)"
+    assert s.exact.all() and min(angle_gap(x, q) for x in s.q) <= 1e-7
+    # R D R with skew R axes: no closed form here, the numeric union
+    modules = {"R1": {"dh": {"d": 300.0}}, "D2": {"dh": {"alpha": 1.0, "a": 120.0}},
+               "R3": {"dh": {"alpha": 0.7, "a": 350.0, "d": 50.0}}}
+    robot = Robot(load_description({"name": "rdr", "units": {"length": "mm"},
+                                    "expression": "R1 · D2 · R3", "modules": modules,
+                                    "tool": {"xyz": [80.0, 0.0, 60.0]}}))
+    ik = IKContext(robot.model, np.array([[-PI, -500.0, -PI], [PI, 500.0, PI]]))
+    q = np.array([0.4, 70.0, 1.1])
     T = robot.fkine(q)
     s = ikine_all(ik, T, q, mask=[1, 1, 1, 0, 0, 0], starts=24)
     assert s.method == "numeric" and s.family == "position: no closed form"
     assert not s.exact.any() and len(s) >= 1
-    assert min(angle_gap(x, q) for x in s.q) <= 1e-6
+    assert min(np.abs(x - q).max() for x in s.q) <= 1e-6
     for x in s.q:
         assert np.linalg.norm(robot.fkine(x)[:3, 3] - T[:3, 3]) <= 1e-6 * 800
 
@@ -186,11 +197,14 @@ def test_pointing_numbers() -> None:
     s6 = screw_chain(robot.model.chain(robot.end_effectors[0]))
     for x in numeric_union(s6, T, "pointing", -PI * np.ones(5), PI * np.ones(5), 40, 2):
         assert min(angle_gap(x, y) for y in s.q) <= 1e-6
-    # an offset tool (its axis misses the wrist centre): the numeric union
+    # an offset tool (its axis misses the wrist centre, crosses axis 5): the tool axis
+    # as a sixth joint makes a "two parallel" 6R chain, IK-Geo's 1D search
+    # (acdm.ik.closed.pointing5, tested further in test_pointing_forms.py)
     off = tool_robot("5R off", ROWS_5R, OFF_5R)
     ik_off = full_range(off)
-    s_off = ikine_all(ik_off, off.fkine(q), q, pointing=True, starts=16)
-    assert s_off.method == "numeric" and not s_off.exact.any()
+    s_off = ikine_all(ik_off, off.fkine(q), q, pointing=True)
+    assert s_off.method == "search" and s_off.exact.all() and s_off.count_exact == 8
+    assert s_off.family == "pointing: the tool axis as joint 6: two parallel"
     with pytest.raises(ModelError, match="either mask or pointing"):
         ikine_all(ik, T, mask=[1, 1, 1, 0, 0, 0], pointing=True)
     with pytest.raises(ModelError, match="position only"):

@@ -11,7 +11,9 @@ dimensions (pose 6, position 3, pointing 5; more is an infinite family: a
 
 - pose, six R joints of a family with a closed form: :func:`~acdm.ik.closed.dispatch.closed_form`;
 - position, three R joints: :func:`~acdm.ik.closed.position.position_ik`;
-- pointing, five R joints: :func:`~acdm.ik.closed.pointing.pointing_ik`;
+- pointing, five R joints: :func:`~acdm.ik.closed.pointing.pointing_ik` (axes 4 ∩ 5 on
+  the tool axis), else :func:`~acdm.ik.closed.pointing5.pointing6_ik` (the tool axis as
+  a sixth joint: a 6R family's closed form or search);
 - anything else: the union of least-squares solves from many starts
   (:mod:`acdm.ik.closed.fallback`), ``method="numeric"``, never flagged exact.
 
@@ -22,7 +24,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, Literal
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -31,6 +33,7 @@ from acdm.errors import ModelError
 from acdm.ik.closed.dispatch import CLOSED_FAMILIES, closed_form, unique_rows, whole_turns
 from acdm.ik.closed.fallback import TaskKind, numeric_union
 from acdm.ik.closed.pointing import pointing_ik, pointing_structure
+from acdm.ik.closed.pointing5 import pointing6_ik, pointing6_structure
 from acdm.ik.closed.position import position_ik, position_structure
 from acdm.ik.closed.reduce import fix_joints, idle_tail
 from acdm.ik.closed.screws import ScrewChain, screw_chain
@@ -87,7 +90,11 @@ class Plan:
         kind: The task.
         family: What the structure reading found (e.g. ``"position: 1 ∩ 2"``).
         closed: Whether a closed form applies (else the numeric union).
-        reverse: For a pose: the closed form reads the chain from the tool back.
+        reverse: For a pose, or a pointing task as a 6R pose: the closed form reads
+            the chain from the tool back.
+        method: ``"closed form"``, ``"search"`` (IK-Geo's searches) or ``"numeric"``.
+        six: For a pointing task solved with the tool axis as a sixth joint: that
+            6R chain's family (else ``""``).
     """
 
     chain: ScrewChain
@@ -97,6 +104,8 @@ class Plan:
     family: str
     closed: bool
     reverse: bool
+    method: str = "closed form"
+    six: Family | Literal[""] = ""
 
     @property
     def pose_family(self) -> Family:
@@ -125,7 +134,7 @@ def plan(s: ScrewChain, kind: TaskKind, fixed: Mapping[int, float],
             f"a {kind} task fixes {need} joints, but {len(solved)} joints move the tool "
             f"(joints {ids}, indices into q): its solutions form a continuum; hold "
             f"{len(solved) - need} of them with fixed={{index: value, ...}}")
-    allr = bool(np.all(chain.revolute))
+    six: Family | Literal[""] = ""
     if kind == "pose":
         family: str = family_of(chain)
         reverse = False
@@ -135,14 +144,20 @@ def plan(s: ScrewChain, kind: TaskKind, fixed: Mapping[int, float],
                 chain, family, reverse = chain.reversed(), back, True
         closed = family in CLOSED_FAMILIES
     elif kind == "position":
-        how = position_structure(chain) if len(solved) == 3 and allr else None
+        how = position_structure(chain) if len(solved) == 3 else None
         family, closed, reverse = f"position: {how or 'no closed form'}", how is not None, \
             False
     else:
-        how = pointing_structure(chain) if len(solved) == 5 and allr else None
-        family, closed, reverse = f"pointing: {how or 'no closed form'}", how is not None, \
-            False
-    return Plan(chain, solved, idle, kind, family, closed, reverse)
+        how = pointing_structure(chain) if len(solved) == 5 else None
+        reverse = False
+        found = pointing6_structure(chain) if how is None and len(solved) == 5 else None
+        if found is not None:
+            six, reverse = found
+            how = f"the tool axis as joint 6: {six}" + (" (from the tool back)" * reverse)
+        family, closed = f"pointing: {how or 'no closed form'}", how is not None
+    method = "numeric" if not closed else (
+        "closed form" if not six or six in CLOSED_FAMILIES else "search")
+    return Plan(chain, solved, idle, kind, family, closed, reverse, method, six)
 
 
 def _candidates(p: Plan, T: Array, free: Array) -> list[Candidate]:
@@ -150,6 +165,8 @@ def _candidates(p: Plan, T: Array, free: Array) -> list[Candidate]:
     if p.kind == "position":
         return position_ik(s, s.M[:3, 3], T[:3, 3], free)
     if p.kind == "pointing":
+        if p.six:
+            return pointing6_ik(s, p.six, p.reverse, T[:3, 3], T[:3, 2], free)
         return pointing_ik(s, T[:3, 3], T[:3, 2], free)
     if p.reverse:
         Ti = np.asarray(np.linalg.inv(T), dtype=np.float64)
@@ -206,9 +223,11 @@ def task_errors(F: Array, T: Array, kind: TaskKind) -> tuple[Array, Array]:
 def finish(Q: Array, exact: NDArray[np.bool_], singular: NDArray[np.bool_],
            fk: Callable[[Array], Array], T: Array, kind: TaskKind, scale: float,
            q0: Array, tol: float, family: str, closed: bool,
-           idle: tuple[int, ...] = ()) -> IKSolutions:
+           idle: tuple[int, ...] = (), method: str | None = None) -> IKSolutions:
     """The checked, sorted, de-duplicated :class:`IKSolutions` of candidate rows ``Q``
-    (``fk``: rows → ``(m, 4, 4)`` poses)."""
+    (``fk``: rows → ``(m, 4, 4)`` poses; ``method``: the name given, by default
+    ``"closed form"`` or ``"numeric"`` by ``closed``)."""
+    method = method or ("closed form" if closed else "numeric")
     if len(Q):
         err_pos, err_rot = task_errors(fk(np.ascontiguousarray(Q)), T, kind)
     else:
@@ -222,9 +241,9 @@ def finish(Q: Array, exact: NDArray[np.bool_], singular: NDArray[np.bool_],
     order = np.argsort(np.linalg.norm(Q - q0, axis=1), kind="stable")
     Q, exact, singular = Q[order], exact[order], singular[order]
     err_pos, err_rot = err_pos[order], err_rot[order]
-    kept = unique_rows(Q, exact, 1e-9 if closed else 1e-5)
+    kept = unique_rows(Q, exact, {"closed form": 1e-9, "search": 1e-7}.get(method, 1e-5))
     return IKSolutions(Q[kept], exact[kept], singular[kept], err_pos[kept], err_rot[kept],
-                       family, "closed form" if closed else "numeric", tol, kind, idle)
+                       family, method, tol, kind, idle)
 
 
 def _fixed_positions(fixed: Mapping[Any, Any], joints: list[int], lower: Array,
@@ -296,4 +315,4 @@ def task_solutions(robot: IKContext | Any, T: ArrayLike, q0: ArrayLike | None = 
         return out
 
     return finish(full, exact, singular, fk, target, kind, b.length_scale, full0, tol,
-                  p.family, p.closed, tuple(joints[j] for j in p.idle))
+                  p.family, p.closed, tuple(joints[j] for j in p.idle), p.method)

@@ -42,7 +42,7 @@ Array = NDArray[np.float64]
 
 def _centre(s: ScrewChain) -> Array | None:
     """The meeting point of axes 4 and 5 when the tool axis passes through it."""
-    if s.dof != 5 or not bool(np.all(s.revolute)) or not _meet(s, 3, 4):
+    if s.dof != 5 or not bool(s.revolute[3] and s.revolute[4]) or not _meet(s, 3, 4):
         return None
     c = meeting_point(s.axes[3], s.points[3], s.axes[4], s.points[4])
     p, n = s.M[:3, 3], s.M[:3, 2]
@@ -52,8 +52,9 @@ def _centre(s: ScrewChain) -> Array | None:
 
 
 def pointing_structure(s: ScrewChain) -> str | None:
-    """How :func:`pointing_ik` solves ``s`` (five R joints), or ``None`` when it has
-    no closed form here."""
+    """How :func:`pointing_ik` solves ``s`` (five joints, the last two R; the first
+    three R or D as :func:`~acdm.ik.closed.position.position_structure` takes them), or
+    ``None`` when it has no closed form here."""
     c = _centre(s)
     arm = position_structure(s) if c is not None else None
     return None if arm is None else f"{arm}; 4 ∩ 5 on the tool axis"
@@ -80,7 +81,9 @@ def pointing_ik(s: ScrewChain, pt: Array, nt: Array, free: Array) -> list[Candid
     h = s.axes
     out: list[Candidate] = []
     for arm, a_exact, a_degenerate in position_ik(s, c, ct, free[:3]):
-        R03 = rotation(h[0], arm[0]) @ rotation(h[1], arm[1]) @ rotation(h[2], arm[2])
+        R03 = np.eye(3)
+        for j in range(3):  # a D joint (the position forms with slides) turns nothing
+            R03 = R03 @ rotation(h[j], arm[j]) if s.revolute[j] else R03
         # rot(h4, q4) rot(h5, q5) n0 = R03ᵀ nt  ⇔  rot(h4, −q4) R03ᵀ nt = rot(h5, q5) n0
         pairs = sp2(R03.T @ nt, n0, h[3], h[4], -free[3])
         for t4, q5 in pairs.values:

@@ -15,8 +15,10 @@ Read off the axes (1-based, at ``q = 0``; the first pair that holds is used):
           by 3 (distance to axis 1), ``q1`` by 1
 ========= ===========================================================================
 
-At most 4 solutions. A chain with none of these (three skew, non-meeting axes: a
-quartic) has no closed form here (:func:`position_structure` gives ``None``).
+At most 4 solutions. Three skew axes with none of these relations: subproblem 5, a
+quartic, at most 4 (:mod:`acdm.ik.closed.position3r`). With prismatic joints: a
+Cartesian, cylindrical, Stanford- or SCARA-type arrangement
+(:mod:`acdm.ik.closed.position_prismatic`).
 
 >>> from acdm.kinematics.chain import Chain
 >>> from acdm.kinematics.steps import Fixed, Revolute
@@ -36,6 +38,12 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
+from acdm.ik.closed.position3r import GENERAL_3R, general_3r_ik
+from acdm.ik.closed.position_prismatic import (
+    PRISMATIC_CASES,
+    prismatic_position_ik,
+    prismatic_structure,
+)
 from acdm.ik.closed.screws import ScrewChain, norm, rotation
 from acdm.ik.closed.structure import _meet, _parallel
 from acdm.ik.closed.subproblems import sp1, sp2, sp3, sp4
@@ -45,15 +53,18 @@ __all__ = ["POSITION_CASES", "position_ik", "position_structure"]
 
 Array = NDArray[np.float64]
 
-POSITION_CASES = ("1 ∩ 2", "2 ∥ 3", "2 ∩ 3", "1 ∥ 2")
+POSITION_CASES = ("1 ∩ 2", "2 ∥ 3", "2 ∩ 3", "1 ∥ 2", GENERAL_3R)
 """The axis relations of three R joints solved here, in the order they are tried."""
 
 
 def position_structure(s: ScrewChain) -> str | None:
     """The relation :func:`position_ik` uses for the first three joints of ``s`` (all
-    R), or ``None`` when it has none of :data:`POSITION_CASES`."""
-    if s.dof < 3 or not bool(np.all(s.revolute[:3])):
+    R), or of :data:`~acdm.ik.closed.position_prismatic.PRISMATIC_CASES` (with D
+    joints), or ``None``."""
+    if s.dof < 3:
         return None
+    if not bool(np.all(s.revolute[:3])):  # prismatic joints among them
+        return prismatic_structure(s)
     if _meet(s, 0, 1):
         return "1 ∩ 2"
     if _parallel(s.axes, 1, 2):
@@ -62,7 +73,7 @@ def position_structure(s: ScrewChain) -> str | None:
         return "2 ∩ 3"
     if _parallel(s.axes, 0, 1):
         return "1 ∥ 2"
-    return None
+    return GENERAL_3R
 
 
 def _point(h: Array, o: Array, q: float, x: Array) -> Array:
@@ -119,6 +130,10 @@ def position_ik(s: ScrewChain, p0: Array, pt: Array, free: Array) -> list[Candid
             for t2, q3 in pairs.values:
                 out.append((np.array([-t1, -t2, q3]), first.exact and pairs.exact,
                             first.degenerate or pairs.degenerate))
+    elif case == GENERAL_3R:
+        out = general_3r_ik(s, p0, pt, free)
+    elif case in PRISMATIC_CASES:
+        out = prismatic_position_ik(s, case, p0, pt, free)
     elif case == "1 ∥ 2":
         k = h[0]
         third = sp4(k, p0 - o[2], h[2], float(k @ (pt - o[2])), free[2])
