@@ -3,7 +3,9 @@
     PYTHONPATH=src python tools/make_classic_arm_unions.py
 
 For each arm of ``examples/arms/`` (the Kinova Gen3 with joint 3, 0-based index 2,
-held at 0.4 rad) and a few targets made from random joint values in the file's ranges,
+held at 0.4 rad) and the two IMPROV arms of search families
+(``examples/improv-two-*``), and a few targets made from random joint values in the
+file's ranges,
 it runs acdm's numeric solver (``acdm.ik.api.ikine_batch``: damped least squares, one
 attempt per start, no restarts) from 10,000 random starts drawn uniformly in the
 ranges, keeps the converged ones (``success``: the pose within 1e-6 mm and rad) and
@@ -28,7 +30,11 @@ from acdm.robot import Robot
 
 ROOT = Path(__file__).resolve().parents[1]
 OUT = ROOT / "tests" / "ik" / "closed" / "data" / "classic_arm_unions.json"
-ARMS = ["abb-irb6640", "staubli-tx2-60", "fanuc-crx-10ia", "kinova-gen3"]
+#: The arms (robot files under examples/).
+ARMS = {"abb-irb6640": "arms/abb-irb6640.yaml", "staubli-tx2-60": "arms/staubli-tx2-60.yaml",
+        "fanuc-crx-10ia": "arms/fanuc-crx-10ia.yaml", "kinova-gen3": "arms/kinova-gen3.yaml",
+        "improv-two-parallel": "improv-two-parallel.yaml",
+        "improv-two-intersecting": "improv-two-intersecting.yaml"}
 STARTS = 10_000
 TARGETS = 3
 #: The Gen3's held joint (0-based index into q) and its value (rad).
@@ -65,8 +71,8 @@ def union(robot: Robot, limits: np.ndarray, q: np.ndarray, seed: int) -> dict[st
 def main() -> None:
     out: dict[str, object] = {"starts": STARTS, "gen3_fixed": list(GEN3_FIXED), "arms": {}}
     arms: dict[str, object] = {}
-    for k, name in enumerate(ARMS):
-        robot = acdm.load(ROOT / "examples" / "arms" / f"{name}.yaml")
+    for k, (name, path) in enumerate(ARMS.items()):
+        robot = acdm.load(ROOT / "examples" / path)
         assert isinstance(robot, Robot)
         lo, hi = (np.array(v, dtype=np.float64) for v in robot.qlim)
         if name == "kinova-gen3":

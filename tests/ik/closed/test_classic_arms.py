@@ -1,5 +1,6 @@
 """The classic arms of examples/arms/ (ABB IRB 6640, Stäubli TX2-60, FANUC CRX-10iA,
-Kinova Gen3 with a joint held), written from their published data: the family each
+Kinova Gen3 with a joint held), written from their published data, and two IMPROV
+assemblies of the search families (examples/improv-two-*.yaml): the family each
 reports, every solution's pose, the solution set against ik_geo's and against the
 union of 10,000 numeric solves per target (frozen by tools/make_classic_arm_unions.py),
 and singular targets (the wrist aligned, the wrist centre over axis 1)."""
@@ -29,12 +30,18 @@ PI = np.pi
 FAMILIES = {"abb-irb6640": "spherical + two parallel",
             "staubli-tx2-60": "spherical + two parallel",
             "fanuc-crx-10ia": "two parallel",
-            "kinova-gen3": "not 6R"}
+            "kinova-gen3": "not 6R",
+            "improv-two-parallel": "two parallel",
+            "improv-two-intersecting": "two intersecting"}
 GEN3_FIXED = {2: 0.4}
 
 
+def path(name: str) -> Path:
+    return (ARMS.parent if name.startswith("improv") else ARMS) / f"{name}.yaml"
+
+
 def load(name: str) -> Robot:
-    robot = acdm.load(ARMS / f"{name}.yaml")
+    robot = acdm.load(path(name))
     assert isinstance(robot, Robot)
     return robot
 
@@ -64,7 +71,7 @@ def assert_poses(robot: Robot, s, T: np.ndarray) -> None:  # type: ignore[no-unt
 
 @pytest.mark.parametrize("name", sorted(FAMILIES))
 def test_acdm_model_reports_the_family(name: str) -> None:
-    run = run_cli("model", str(ARMS / f"{name}.yaml"))
+    run = run_cli("model", str(path(name)))
     assert run.code == 0
     assert f"IK family: {FAMILIES[name]} (" in run.out
     assert load(name).ik_structure().family == FAMILIES[name]
@@ -152,6 +159,17 @@ CRX_MISSES = ("known defect: on the CRX, subproblem 6 of the 2 ∥ 3 search has 
               "only in two windows of q1 about 6° wide (104 of 3,601 samples), each "
               "holding 4 roots; the 1D search's 1° samples miss most of them (target 0 "
               "of seed 9: 1 of 8 found)")
+
+
+def test_an_improv_search_arm_against_ik_geos_search() -> None:
+    """ik_geo's searches return unrefined roots, and fewer: each of them, polished, is
+    one of acdm's within 1e-7 rad (the other way round: the frozen numeric union).
+    (improv-two-parallel is not compared: ik_geo 1.0.3's two_parallel solver panics on
+    it, a Rust ``Option::unwrap()`` on ``None``, pyo3's PanicException.)"""
+    pytest.importorskip("ik_geo")
+    from tests.ik.closed.test_search_families import compare_with_ik_geo
+
+    assert compare_with_ik_geo(load("improv-two-intersecting"), 2, 10) >= 1
 
 
 @pytest.mark.xfail(strict=True, reason=CRX_MISSES)

@@ -23,8 +23,9 @@ form, :mod:`acdm.ik.closed.pointing`):
   an offset wrist): *two parallel* (with 2 ∥ 3) or *two intersecting*, the 1D
   search; anything else 6R: the 2D search.
 
-Solutions of the augmented chain where its sixth angle was free (the tool axis in line
-with axis 5 or 4: the roll is then not unique) are flagged degenerate.
+Solutions of the augmented chain where an angle was free (the tool axis in line with
+axis 4 or 5: that joint and the roll turn alike) are flagged degenerate; the free
+angle is then taken so that the real joints keep ``free``'s values where they can.
 
 >>> from acdm.kinematics.chain import Chain
 >>> from acdm.kinematics.steps import Fixed, Revolute
@@ -117,7 +118,12 @@ def pointing6_ik(s: ScrewChain, family: Family, reverse: bool, pt: Array, nt: Ar
     """
     a = augmented(s)
     T = _pose(pt, nt)
-    free6 = np.append(free, 0.0)
+    # the sixth angle that ``free`` would need (the roll from its pose to T's), so that
+    # where an angle is free (axis 4 or 5 in line with the tool axis) the real joints
+    # keep ``free``'s values and the roll takes up the rest
+    F0 = s.fk(np.asarray(free, dtype=np.float64))
+    roll = F0[:3, :3].T @ T[:3, :3]
+    free6 = np.append(free, float(np.arctan2(roll[1, 0], roll[0, 0])))
     if family in CLOSED_FAMILIES:
         if reverse:
             Ti = np.asarray(np.linalg.inv(T), dtype=np.float64)
