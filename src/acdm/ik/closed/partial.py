@@ -89,7 +89,8 @@ class Plan:
         idle: Positions of the joints the task does not see (they keep ``q0``).
         kind: The task.
         family: What the structure reading found (e.g. ``"position: 1 ∩ 2"``).
-        closed: Whether a closed form applies (else the numeric union).
+        closed: Whether a closed form applies (else IK-Geo's search, :attr:`method`
+            ``"search"``, or the numeric union).
         reverse: For a pose, or a pointing task as a 6R pose: the closed form reads
             the chain from the tool back.
         method: ``"closed form"``, ``"search"`` (IK-Geo's searches) or ``"numeric"``.
@@ -154,9 +155,9 @@ def plan(s: ScrewChain, kind: TaskKind, fixed: Mapping[int, float],
         if found is not None:
             six, reverse = found
             how = f"the tool axis as joint 6: {six}" + (" (from the tool back)" * reverse)
-        family, closed = f"pointing: {how or 'no closed form'}", how is not None
-    method = "numeric" if not closed else (
-        "closed form" if not six or six in CLOSED_FAMILIES else "search")
+        family = f"pointing: {how or 'no closed form'}"
+        closed = how is not None and (not six or six in CLOSED_FAMILIES)
+    method = "closed form" if closed else ("search" if six else "numeric")
     return Plan(chain, solved, idle, kind, family, closed, reverse, method, six)
 
 
@@ -185,7 +186,7 @@ def solve_plan(p: Plan, T: Array, local0: Array, fixed: Mapping[int, float], low
         base[j] = v
     sv = p.solved
     rows, exact, singular = [], [], []
-    if p.closed:
+    if p.method != "numeric":
         for q, e, d in _candidates(p, T, local0[sv]):
             for shifted in whole_turns(q, lower[sv], upper[sv], revolute[sv]):
                 row = base.copy()
@@ -315,4 +316,5 @@ def task_solutions(robot: IKContext | Any, T: ArrayLike, q0: ArrayLike | None = 
         return out
 
     return finish(full, exact, singular, fk, target, kind, b.length_scale, full0, tol,
-                  p.family, p.closed, tuple(joints[j] for j in p.idle), p.method)
+                  p.family, p.method != "numeric", tuple(joints[j] for j in p.idle),
+                  p.method)
