@@ -252,3 +252,25 @@ def test_the_irb6640_wrist_centre_over_axis_1_is_finite_and_flagged() -> None:
     q[2] = brentq(x, -0.5, 1.2, xtol=1e-15)
     assert np.linalg.norm(wrist_centre(robot, q, 200.0)[:2]) < 1e-9
     assert_singular(robot, "abb-irb6640", q)
+
+
+def test_the_gen3_wrist_centre_over_axis_1_is_finite_and_flagged() -> None:
+    """The Gen3 (joint 3 held) with its wrist centre (167.4 mm back along the flange
+    axis) on axis 1, found by moving joints 2 and 4: joint 1 is then free."""
+    from scipy.optimize import fsolve
+
+    robot = load("kinova-gen3")
+    q = np.array([0.3, 0.5, 0.4, 0.9, 0.2, 0.7, -0.4])
+
+    def off_axis(v: np.ndarray) -> np.ndarray:
+        q[1], q[3] = v
+        out: np.ndarray = wrist_centre(robot, q, 167.4)[:2]  # axis 1 is the base z axis
+        return out
+
+    q[1], q[3] = fsolve(off_axis, [0.5, 0.9], xtol=1e-14)
+    assert np.linalg.norm(off_axis(q[[1, 3]])) < 1e-9
+    T = robot.fkine(q)
+    s = robot.ikine_all(T, q, fixed=GEN3_FIXED)
+    assert s.singular.any() and np.all(np.isfinite(s.q)) and np.all(np.isfinite(s.err_pos))
+    assert_poses(robot, s, T)
+    assert min(gap(x, q) for x in s.q[s.exact]) <= 1e-6
