@@ -155,12 +155,6 @@ def test_the_closed_arms_agree_with_ik_geo(name: str) -> None:
     assert compared >= 60
 
 
-CRX_MISSES = ("known defect: on the CRX, subproblem 6 of the 2 ∥ 3 search has solutions "
-              "only in two windows of q1 about 6° wide (104 of 3,601 samples), each "
-              "holding 4 roots; the 1D search's 1° samples miss most of them (target 0 "
-              "of seed 9: 1 of 8 found)")
-
-
 def test_an_improv_search_arm_against_ik_geos_search() -> None:
     """ik_geo's searches return unrefined roots, and fewer: each of them, polished, is
     one of acdm's within 1e-7 rad (the other way round: the frozen numeric union).
@@ -172,7 +166,6 @@ def test_an_improv_search_arm_against_ik_geos_search() -> None:
     assert compare_with_ik_geo(load("improv-two-intersecting"), 2, 10) >= 1
 
 
-@pytest.mark.xfail(strict=True, reason=CRX_MISSES)
 def test_the_crx_against_ik_geos_search() -> None:
     """ik_geo's 2 ∥ 3 search returns unrefined roots, and fewer: each of them, polished,
     is one of acdm's within 1e-7 rad (the other way round is the numeric union's test)."""
@@ -182,8 +175,12 @@ def test_the_crx_against_ik_geos_search() -> None:
     assert compare_with_ik_geo(load("fanuc-crx-10ia"), 3, 9) >= 3
 
 
-@pytest.mark.xfail(strict=True, reason=CRX_MISSES)
 def test_the_crx_search_finds_every_numeric_solution() -> None:
+    """The CRX's subproblem 6 has solutions only in windows of q1 a few degrees wide,
+    each holding up to 4 roots (two on one branch between a sample and the fold), and
+    its partial solutions move faster than the links follow: the 1D search found 1 of
+    these 8 before it refined the steps whose ends do not link
+    (acdm.ik.closed.search._refined)."""
     robot = load("fanuc-crx-10ia")
     ik = IKContext(robot.model, np.array([[-PI] * 6, [PI] * 6]))
     T = robot.fkine(np.random.default_rng(9).uniform(-PI, PI, 6))
@@ -274,3 +271,25 @@ def test_the_gen3_wrist_centre_over_axis_1_is_finite_and_flagged() -> None:
     assert s.singular.any() and np.all(np.isfinite(s.q)) and np.all(np.isfinite(s.err_pos))
     assert_poses(robot, s, T)
     assert min(gap(x, q) for x in s.q[s.exact]) <= 1e-6
+
+
+def test_the_paper_robot_target_the_unrefined_search_missed() -> None:
+    """The paper robot (±π) on a target where the 1D search without refinement of its
+    unlinked steps found 1 of 8 solutions: now all of them, the same set as a union
+    of 500 numeric solves."""
+    robot = acdm.load(ROOT / "examples" / "paper-6dof.yaml")
+    assert isinstance(robot, Robot)
+    ik = IKContext(robot.model, np.array([[-PI] * 6, [PI] * 6]))
+    T = robot.fkine(np.random.default_rng(3).uniform(-PI, PI, (4, 6))[3])
+    s = ikine_all(ik, T)
+    ours = s.q[s.exact]
+    starts = np.random.default_rng(4).uniform(-PI, PI, (500, 6))
+    r = robot.ikine_batch(np.broadcast_to(T, (500, 4, 4)).copy(), starts, restarts=0,
+                          workers=1)
+    found = r.q[r.success]
+    assert len(found) > 50
+    for x in found:
+        assert min(gap(x, y) for y in ours) <= 1e-6
+    for y in ours:
+        assert min(gap(x, y) for x in found) <= 1e-6
+    assert len({tuple(np.round(np.angle(np.exp(1j * y)), 6)) for y in ours}) == 8

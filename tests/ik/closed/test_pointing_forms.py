@@ -47,15 +47,13 @@ def solve(robot: Robot, ik: IKContext, q: np.ndarray) -> tuple[Any, np.ndarray, 
 
 
 UNIONS_FILE = Path(__file__).parent / "data" / "pointing_unions.json"
-SEARCH_MISSES = ("known limit of the 1D search (acdm.ik.closed.search): the offset "
-                 "wrist's roots cluster within one 1° sample of q1 (frozen target 0: 8 "
-                 "roots at q1 = −61.3…−61.1° and 144.2…145.6°, 1 found; the first random "
-                 "target of seed 11: two 0.4° apart, 6 of 8 found)")
+SEARCH_MISSES = ("known limit of the 1D search (acdm.ik.closed.search): on this target "
+                 "4 of the 8 roots lie in a window of q1 0.2° wide (−61.3…−61.1°) where "
+                 "subproblem 6 has solutions, between two 1° samples that have none, so "
+                 "the search never sees it (4 of 8 found)")
 
 
-@pytest.mark.parametrize("name", [
-    *(n for n in ARMS if n != "offset wrist"),
-    pytest.param("offset wrist", marks=pytest.mark.xfail(strict=True, reason=SEARCH_MISSES))])
+@pytest.mark.parametrize("name", list(ARMS))
 def test_the_family_and_every_solution(name: str) -> None:
     robot, ik = arm(name)
     _, _, family = ARMS[name]

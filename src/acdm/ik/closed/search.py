@@ -13,9 +13,16 @@ sample is linked to the branch of the next sample whose partial solution is near
 (within :data:`LINK_TOL` rad, summed over its angles); a sign change along a link is a
 root, refined by the Illinois method (regula falsi) with the branch followed the same
 way, until the bracket is below 1e-14 rad. Where two branches end (or start) between
-two samples (a fold of the subproblem's solutions) with errors of opposite sign, a
-root lies between them: the fold is found by bisection on the branch count and the
-root refined on the branch whose error changes sign. A root where the
+two samples (a fold of the subproblem's solutions), the fold is found by bisection on
+the branch count and each of the two branches whose error differs in sign between the
+sample and the fold has a root there, refined on that branch (errors of opposite sign
+at the sample: one root; of the same sign: none or two). Before that, every step whose
+ends do not link (the branch count changes, or a branch has no partner within
+:data:`LINK_TOL`: a fold, or partial solutions that move faster than the links
+follow) is split into :data:`REFINE_SPLIT` steps, twice (:data:`REFINE_LEVELS`), so
+that the links, signs and folds are read on 1/256° steps there (FANUC's CRX-10iA: its
+branches exist only in windows of ``q1`` a few degrees wide, each with up to 4 roots;
+1 of 8 found without this). A root where the
 error only touches 0 (no sign change; a nearly tangent root) or a pair of roots closer
 than one sample step can be missed.
 
@@ -33,13 +40,20 @@ from collections.abc import Callable
 import numpy as np
 from numpy.typing import NDArray
 
-__all__ = ["LINK_TOL", "Root", "search_1d", "search_2d"]
+__all__ = ["LINK_TOL", "REFINE_LEVELS", "REFINE_SPLIT", "TOUCH_TOL", "Root", "search_1d",
+           "search_2d"]
 
 Array = NDArray[np.float64]
 
 LINK_TOL = 1.0
 """Branches of neighbouring samples are one branch when their partial solutions differ
 by at most this (rad, summed over the angles)."""
+
+REFINE_LEVELS = 2
+"""Times the 1D search subdivides the steps whose ends do not link (:func:`_refined`)."""
+
+REFINE_SPLIT = 16
+"""Each such step is split into this many (1° → 1/16° → 1/256° near folds)."""
 
 TOUCH_TOL = 1e-2
 """A local minimum of a branch's ``|error|`` below this (without a sign change) is a
@@ -118,12 +132,15 @@ def _refine(err: ErrorFunction, args: Args, a: float, b: float, fa: float, fb: f
     return np.array([_wrap(x)]), px, abs(float(fx))
 
 
-def _fold_root(err: ErrorFunction, args: Args, inside: float, outside: float, pa: Array, pb: Array,
-               fa: float, fb: float, count: int) -> Root:
-    """The root between two branches that meet at a fold between ``inside`` (where
-    they exist, errors ``fa``, ``fb`` of opposite sign) and ``outside``: the fold by
-    bisection on the branch count, then the root on the branch whose error differs in
-    sign from the common error at the fold (Illinois)."""
+def _fold_roots(err: ErrorFunction, args: Args, inside: float, outside: float, pa: Array,
+                pb: Array, fa: float, fb: float, count: int) -> list[Root]:
+    """The roots between ``inside`` and a fold where two branches (errors ``fa``, ``fb``
+    at ``inside``) meet, before ``outside``: the fold by bisection on the branch count,
+    then on each branch whose error at ``inside`` differs in sign from its error at
+    the fold, its root (Illinois). Opposite signs at ``inside`` give one root; equal
+    signs none or two (both branches cross 0 between the fold and ``inside``: e.g. the
+    FANUC CRX, whose branches live in windows of ``q1`` a few samples wide), which the
+    signs at the samples alone do not show."""
     e = np.zeros(4)
     p = np.zeros((4, pa.shape[0]))
     a, b = inside, outside
@@ -135,16 +152,59 @@ def _fold_root(err: ErrorFunction, args: Args, inside: float, outside: float, pa
             a = m
         else:
             b = m
-    ref = 0.5 * (pa + pb)
-    ff, pf, ok = _follow(err, args, a, ref, e, p)
-    if not ok:
-        return _FAILED
-    if ff == 0.0:
-        return np.array([_wrap(a)]), pf, 0.0
+    out: list[Root] = []
     for f_in, p_in in ((fa, pa), (fb, pb)):
-        if f_in * ff < 0:
-            return _refine(err, args, inside, a, f_in, ff, p_in, pf)
-    return _FAILED
+        ff, pf, ok = _follow(err, args, a, p_in, e, p)
+        if not ok:
+            continue
+        if ff == 0.0:
+            out.append((np.array([_wrap(a)]), pf, 0.0))
+        elif f_in * ff < 0:
+            root = _refine(err, args, inside, a, f_in, ff, p_in, pf)
+            if math.isfinite(root[2]):
+                out.append(root)
+    return out
+
+
+def _unlinked(P: Array, counts: NDArray[np.int64], i: int, j: int) -> bool:
+    """Whether samples ``i`` and ``j`` differ in their branch count or a branch of
+    either has no partner within :data:`LINK_TOL` in the other."""
+    if counts[i] != counts[j]:
+        return True
+    for a, b in ((i, j), (j, i)):
+        for c in range(counts[a]):
+            m, dist = _nearest(P[b], int(counts[b]), P[a, c])
+            if m < 0 or dist > LINK_TOL:
+                return True
+    return False
+
+
+def _refined(err: ErrorFunction, args: Args, xs: Array, E: Array, P: Array,
+             counts: NDArray[np.int64]) -> tuple[Array, Array, Array, NDArray[np.int64]]:
+    """The samples with :data:`REFINE_SPLIT` − 1 more inside every step whose ends are
+    :func:`_unlinked` (a fold, or partial solutions that move faster than the links
+    follow), evaluated; the others kept."""
+    n = xs.shape[0]
+    flagged = [_unlinked(P, counts, i, (i + 1) % n) for i in range(n)]
+    extra = REFINE_SPLIT - 1
+    size = n + extra * sum(flagged)
+    if size == n:
+        return xs, E, P, counts
+    xs2 = np.zeros(size)
+    E2 = np.zeros((size, 4))
+    P2 = np.zeros((size, 4, P.shape[2]))
+    c2 = np.zeros(size, dtype=np.int64)
+    k = 0
+    for i in range(n):
+        xs2[k], E2[k], P2[k], c2[k] = xs[i], E[i], P[i], counts[i]
+        k += 1
+        if flagged[i]:
+            step = ((float(xs[(i + 1) % n]) - float(xs[i])) % (2.0 * math.pi)) / REFINE_SPLIT
+            for s in range(1, REFINE_SPLIT):
+                xs2[k] = _wrap(float(xs[i]) + s * step)
+                c2[k] = err(float(xs2[k]), args, E2[k], P2[k])
+                k += 1
+    return xs2, E2, P2, c2
 
 
 def search_1d(err: ErrorFunction, args: Args, width: int, samples: int
@@ -173,9 +233,13 @@ def search_1d(err: ErrorFunction, args: Args, width: int, samples: int
     E = np.zeros((samples, 4))
     P = np.zeros((samples, 4, width))
     counts = np.zeros(samples, dtype=np.int64)
-    best = (np.zeros(1), np.zeros(width), math.inf)
     for i in range(samples):
         counts[i] = err(float(xs[i]), args, E[i], P[i])
+    for _ in range(REFINE_LEVELS):
+        xs, E, P, counts = _refined(err, args, xs, E, P, counts)
+    samples = xs.shape[0]
+    best = (np.zeros(1), np.zeros(width), math.inf)
+    for i in range(samples):
         for b in range(counts[i]):
             if abs(E[i, b]) < best[2]:
                 best = (np.array([xs[i]]), P[i, b].copy(), abs(float(E[i, b])))
@@ -216,11 +280,8 @@ def search_1d(err: ErrorFunction, args: Args, width: int, samples: int
                     continue
                 used[u] = used[partner] = True
                 a, b = group[u], group[partner]
-                if E[k, a] * E[k, b] < 0:
-                    root = _fold_root(err, args, inside, outside, P[k, a], P[k, b],
-                                      float(E[k, a]), float(E[k, b]), int(counts[k]))
-                    if math.isfinite(root[2]):
-                        roots.append(root)
+                roots.extend(_fold_roots(err, args, inside, outside, P[k, a], P[k, b],
+                                         float(E[k, a]), float(E[k, b]), int(counts[k])))
     touches: list[Root] = []
     for i in range(samples):
         for b in range(counts[i]):

@@ -38,7 +38,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from acdm.ik.closed.screws import ScrewChain
-from acdm.ik.closed.search import Root, search_1d, search_2d
+from acdm.ik.closed.search import TOUCH_TOL, Root, search_1d, search_2d
 from acdm.ik.closed.subproblem5 import rotate, sp5
 from acdm.ik.closed.subproblem6 import sp6
 from acdm.ik.closed.wrist import Candidate, meeting_point, perpendicular, tool_point
@@ -295,10 +295,14 @@ def polish(s: ScrewChain, T: Array, q: Array, iterations: int = 40) -> tuple[Arr
 def _finish(s: ScrewChain, T: Array, roots: list[Root], best: Root, touches: list[Root],
             complete: Callable[[Array, Array], Array]) -> list[tuple[Array, bool]]:
     """The completed roots whose error met :data:`ROOT_TOL`; the touches (nearly tangent
-    roots) polished on the whole chain and kept where that meets the target; when there
+    roots) and the roots that stopped short of :data:`ROOT_TOL` (next to a fold)
+    polished on the whole chain and kept where that meets the target; when there
     is neither, the least-error sample, polished when it can be, else flagged
     approximate."""
     out = [(complete(x, part), True) for x, part, err in roots if err <= ROOT_TOL]
+    # a root refined next to a fold, where the error's slope is unbounded, can stop a
+    # little above ROOT_TOL: polished like a touch
+    touches = touches + [r for r in roots if ROOT_TOL < r[2] <= TOUCH_TOL]
     for x, part, _ in touches:
         q, ok = polish(s, T, complete(x, part))
         if ok:
