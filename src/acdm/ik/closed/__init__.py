@@ -12,8 +12,11 @@
 - :mod:`acdm.ik.closed.search` and :mod:`acdm.ik.closed.search_families`: IK-Geo's
   1D/2D searches for the other 6R families;
 - :mod:`acdm.ik.closed.dispatch`: family → closed form, whole turns into the ranges;
-- :mod:`acdm.ik.closed.position` (three R joints to a point) and
-  :mod:`acdm.ik.closed.pointing` (five R joints to a point and a tool axis);
+- :mod:`acdm.ik.closed.position` (three R joints to a point; skew axes by subproblem 5
+  in :mod:`acdm.ik.closed.position3r`, joints with slides in
+  :mod:`acdm.ik.closed.position_prismatic`), :mod:`acdm.ik.closed.pointing` (five
+  joints to a point and a tool axis, axes 4 ∩ 5 on it) and
+  :mod:`acdm.ik.closed.pointing5` (five R joints with the tool axis as a sixth joint);
 - :mod:`acdm.ik.closed.reduce` (joints held fixed, joints a task does not see),
   :mod:`acdm.ik.closed.partial` (the position / pointing / fixed-joint task forms) and
   :mod:`acdm.ik.closed.fallback` (their numeric union);
