@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 from acdm.errors import ModelError
@@ -171,6 +171,7 @@ def test_spherical_wrist_centre_leaves_the_wrist_free() -> None:
 
 @settings(max_examples=25, deadline=None)
 @given(st.lists(st.floats(-3.1, 3.1), min_size=5, max_size=5))
+@example([0.0, 0.5, 1.5, 0.0, 1.02e-9])  # the wrist aligned to 1e-9 rad (hypothesis found it)
 def test_pointing_5r_property(q: list[float]) -> None:
     robot = _POINTING.setdefault("robot", tool_robot("5R", ROWS_5R, TOOL_5R))
     assert isinstance(robot, Robot)
@@ -181,7 +182,11 @@ def test_pointing_5r_property(q: list[float]) -> None:
     s = ikine_all(ik, T, x, pointing=True)
     assert s.method == "closed form" and s.task == "pointing" and distinct(s.q) <= 8
     assert_meets(robot, ik, s, T, "pointing")
-    assert min(angle_gap(y, x) for y in s.q[s.exact]) <= 1e-6
+    # With the wrist near aligned (q5 near 0 or pi) the tool axis fixes q4 only to about
+    # (pose tolerance) / |sin q5|: there the solution must still meet the pose (above),
+    # and the other four joints must come back; q4 is compared elsewhere.
+    cols = [0, 1, 2, 3, 4] if abs(np.sin(x[4])) > 1e-4 else [0, 1, 2, 4]
+    assert min(angle_gap(y[cols], x[cols]) for y in s.q[s.exact]) <= 1e-6
 
 
 _POINTING: dict[str, object] = {}
