@@ -1,12 +1,12 @@
 # Design search over a CoBRA module database: the IMPROV modules (TUM; from
-# timor-python, MIT licence: examples/modules/LICENSE-timor). 'count: 1' puts every
+# timor-python, MIT licence: src/acdm/catalog/sets/LICENSE-timor). 'count: 1' puts every
 # module type of the database in the inventory once; 'modules' overrides that per type.
 # Each PowerBall (PB21 ... PB24) is one module with two joints (a term N in the
 # expressions); joins are enumerated only where the connectors fit (the eef links end
 # a chain: nothing takes their connector).
 name: improv-modules
 units: {length: mm}
-catalogs: [modules/improv/modules.json]
+catalogs: [acdm:improv]
 count: 1                     # every module type of the database, once
 modules:
   L5: 0                      # its inertia is not physical (a warning, used as given);

@@ -1,9 +1,9 @@
 # Design search over the geometric-primitives module database (from timor-python, MIT
-# licence: examples/modules/LICENSE-timor); its module names have spaces. The figures
+# licence: src/acdm/catalog/sets/LICENSE-timor); its module names have spaces. The figures
 # of issue #26 in docs/design.md were measured with this file and
 # examples/design-primitives-task.yaml.
 name: primitives
-catalogs: [modules/geometric-primitives/modules.json]
+catalogs: [acdm:geometric-primitives]
 count: 1                     # every module type of the database, once ...
 modules:
   Revolute Joint: 3          # ... but three revolute joints

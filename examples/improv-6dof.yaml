@@ -1,11 +1,11 @@
 # A 6-DOF arm of the IMPROV module set (TUM; CoBRA module database from timor-python,
-# MIT licence: examples/modules/LICENSE-timor), written in the ACDM algebra. Each
+# MIT licence: src/acdm/catalog/sets/LICENSE-timor), written in the ACDM algebra. Each
 # PowerBall (PB21, PB22, PB23) is one module with two intersecting revolute axes, so it
 # is one generic term N with two joint variables (N2.1, N2.2, ...). Lengths of the
 # database are in metres; this robot computes in mm. At q = 0 the arm stands upright.
 name: improv-6dof
 units: {length: mm}
-catalogs: [modules/improv/modules.json]
+catalogs: [acdm:improv]
 expression: "L1 · N2 · L3 · N4 · L5 · N6 · L7"
 modules:
   L1: {type: base}     # the base plate: its base connector faces the robot

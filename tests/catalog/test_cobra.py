@@ -19,8 +19,8 @@ from acdm.catalog import Catalog, load_catalog
 from acdm.errors import CatalogError, ModuleDataWarning, RobotFileError
 
 ROOT = Path(__file__).resolve().parents[2]
-IMPROV = ROOT / "examples" / "modules" / "improv" / "modules.json"
-PRIMITIVES = ROOT / "examples" / "modules" / "geometric-primitives" / "modules.json"
+IMPROV = ROOT / "src" / "acdm" / "catalog" / "sets" / "improv" / "modules.json"
+PRIMITIVES = ROOT / "src" / "acdm" / "catalog" / "sets" / "geometric-primitives" / "modules.json"
 
 
 def improv() -> Catalog:

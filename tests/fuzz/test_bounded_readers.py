@@ -158,7 +158,9 @@ def test_an_obj_face_flood_is_refused_while_read(tmp_path: Path) -> None:
 def test_a_module_set_with_a_flooded_collision_mesh_is_refused(tmp_path: Path) -> None:
     """The issue's repro: IMPROV with a flooded convex decomposition, `acdm check`."""
     shutil.copytree(EXAMPLES / "modules" / "improv", tmp_path / "modules" / "improv")
-    shutil.copy(EXAMPLES / "improv-6dof.yaml", tmp_path)
+    (tmp_path / "improv-6dof.yaml").write_text(  # the copy, not the shipped set
+        (EXAMPLES / "improv-6dof.yaml").read_text(encoding="utf-8").replace(
+            "acdm:improv", "modules/improv/modules.json"), encoding="utf-8")
     wrl = tmp_path / "modules/improv/STLfiles/convexDecompose/L11.stl.wrl"
     wrl.write_bytes(WRL_HEAD + b"0 0 0, 1 0 0, 0 1 0 ] } coordIndex [ "
                     + b"0, 1, 2, -1, " * 600_000 + b"] } }\n")

@@ -19,6 +19,7 @@ import yaml
 from starlette.testclient import TestClient
 
 import acdm
+from acdm.catalog.portable import shipped_sets
 from acdm.robots.serial import Robot
 from acdm.web.api import WebConfig
 from acdm.web.config import portable_catalogs
@@ -45,7 +46,7 @@ def test_robot_file_names_no_server_path(client: TestClient) -> None:
     assert "catalogs" not in yaml.safe_load(text)
     assert str(EXAMPLES) not in text and str(Path.home()) not in text
     improv = download(client, "robot", example(client, "improv-6dof")).decode()
-    assert yaml.safe_load(improv)["catalogs"] == ["modules/improv/modules.json"]
+    assert yaml.safe_load(improv)["catalogs"] == ["acdm:improv"]  # a shipped set
     assert str(EXAMPLES) not in improv
 
 
@@ -64,7 +65,8 @@ def test_robot_file_reopens_in_the_page(client: TestClient) -> None:
 
 def test_user_catalog_is_named_by_its_file_name(tmp_path: Path) -> None:
     cfg = WebConfig(catalogs=(EXAMPLES / "catalog-user.yaml",))
-    assert portable_catalogs(cfg) == {"catalog-user.yaml": EXAMPLES / "catalog-user.yaml"}
+    assert portable_catalogs(cfg) == {"catalog-user.yaml": EXAMPLES / "catalog-user.yaml",
+                                      **shipped_sets()}
 
 
 @pytest.mark.parametrize("name", ["improv-6dof", "arm-6dof", "five-bar"])

@@ -83,7 +83,7 @@ def test_without_a_file_the_page_starts_with_the_default_example() -> None:
                               allow_host=["robots.local"])
     cfg = web_config(args)
     assert cfg.initial["name"] == "improv-6dof" and cfg.initial_q == DEFAULT_EXAMPLE_Q
-    assert cfg.examples == EXAMPLES.resolve() and "modules/improv/modules.json" in \
+    assert cfg.examples == EXAMPLES.resolve() and "acdm:improv" in \
         cfg.known_catalogs
     assert cfg.hosts == ("localhost", "127.0.0.1", "::1", "127.0.0.1", "robots.local")
     started = web_config(argparse.Namespace(file=str(PAPER), catalog=[], examples=None,

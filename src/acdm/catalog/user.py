@@ -17,6 +17,7 @@ from typing import Any
 
 from acdm.catalog.builtin import builtin_catalog
 from acdm.catalog.loader import catalog_from_document, folder_of
+from acdm.catalog.portable import is_portable, shipped_set
 from acdm.catalog.types import Catalog
 from acdm.documents.files import read_limited
 from acdm.documents.paths import AllowPaths, named_file
@@ -81,8 +82,10 @@ def load_named_catalogs(names: Sequence[str], naming_file: str | None, allow_pat
     """The catalogs a robot file or design inventory names (``catalogs: [...]``), merged
     in order over the built-in catalog, and each file's resolved path and text.
 
-    Each name must be a file in the naming file's folder or below, or in ``allow_paths``
-    (:func:`acdm.documents.paths.named_file`). A file without a top-level ``modules``
+    Each name is a module set that ships with acdm, by its portable name
+    (``acdm:improv``, :mod:`acdm.catalog.portable`), or a file in the naming file's
+    folder or below, or in ``allow_paths`` (:func:`acdm.documents.paths.named_file`).
+    A file without a top-level ``modules``
     key is not a catalog and is refused without showing anything of its content (it
     could be any file: a password file, an environment).
 
@@ -97,7 +100,7 @@ def load_named_catalogs(names: Sequence[str], naming_file: str | None, allow_pat
 
     Raises:
         FileError: (``error``) a name outside the allowed folders, missing, or not a
-            catalog.
+            catalog; a portable name of no shipped set (the message lists them).
         CatalogError: An invalid catalog.
     """
     catalog = builtin_catalog()
@@ -105,8 +108,12 @@ def load_named_catalogs(names: Sequence[str], naming_file: str | None, allow_pat
     for i, name in enumerate(names):
         key_path = ("catalogs", i)
         line, column = locate(key_path)
-        file = named_file(name, naming_file, allow_paths, key_path=key_path, error=error,
-                          line=line, column=column, confine=confine)
+        if is_portable(name):  # from the installed package, wherever the naming file is
+            file = shipped_set(name, path=naming_file or "<mapping>", key_path=key_path,
+                               line=line, column=column, error=error)
+        else:
+            file = named_file(name, naming_file, allow_paths, key_path=key_path, error=error,
+                              line=line, column=column, confine=confine)
         raw = read_limited(file, MAX_BYTES, error=error)
         text = raw.decode("utf-8", errors="replace")
         if not _MODULES_KEY.search(text):

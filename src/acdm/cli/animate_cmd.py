@@ -40,8 +40,8 @@ def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser],
                    "check; its verdict and cost in the title)")
     p.add_argument("--modules", metavar="FILE", default=None,
                    help="with --solution: the module database (modules.json) of the "
-                   "solution's moduleSet (default: examples/modules/<set>/ for IMPROV "
-                   "and geometric_primitive_modules)")
+                   "solution's moduleSet (default: acdm's own copy for the sets it ships, "
+                   "IMPROV and geometric_primitive_modules)")
     p.add_argument("--still", metavar="FILE", default=None,
                    help="with --solution: also (or only) one picture (.png, .svg, .pdf): the "
                    "robot at each goal's time, ghosted, with cycle time, cost and goals met")

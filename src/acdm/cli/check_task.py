@@ -25,8 +25,8 @@ def add_options(p: argparse.ArgumentParser) -> None:
                    "when it is not valid)")
     p.add_argument("--modules", metavar="FILE", default=None,
                    help="CoBRA solutions: the module database (modules.json) of the "
-                   "solution's moduleSet (default: examples/modules/<set>/ for the sets "
-                   "acdm ships, IMPROV and geometric_primitive_modules)")
+                   "solution's moduleSet (default: acdm's own copy for the sets it "
+                   "ships, IMPROV and geometric_primitive_modules)")
 
 
 def is_cobra_task(data: object) -> bool:

@@ -44,6 +44,7 @@ def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser],
 
 def initial_state(file: str | None, catalogs: list[str]) -> tuple[dict[str, Any], list[Path]]:
     """The robot mapping to show first and the catalog files (absolute), checked."""
+    from acdm.catalog.portable import is_portable, shipped_set
     from acdm.io.robot_file import load_description
 
     paths = [Path(c).resolve() for c in catalogs]
@@ -56,7 +57,8 @@ def initial_state(file: str | None, catalogs: list[str]) -> tuple[dict[str, Any]
         with open(file, encoding="utf-8") as handle:
             robot = yaml.safe_load(handle)
         base = Path(file).resolve().parent
-        paths = [(base / c) if not os.path.isabs(c) else Path(c)
+        paths = [shipped_set(c, path=file) if is_portable(c)
+                 else (base / c) if not os.path.isabs(c) else Path(c)
                  for c in robot.pop("catalogs", [])] + paths
     for path in paths:
         if not path.is_file():

@@ -21,16 +21,20 @@ __all__ = ["JudgedSolution", "find_module_set", "judged_solution"]
 
 
 def find_module_set(name: str, near: list[Path]) -> Path:
-    """The ``modules.json`` of the shipped module set ``name``, looked for under
-    ``examples/modules/`` in the folders ``near`` (and their parents) and in acdm's
-    source checkout.
+    """The ``modules.json`` of the shipped module set ``name``: from the installed
+    package (:mod:`acdm.catalog.portable`), else looked for under ``examples/modules/``
+    in the folders ``near`` (and their parents) and in acdm's source checkout.
 
     Raises:
         TaskFileError: None found (the message says to give ``--modules FILE``).
     """
+    from acdm.catalog.portable import SETS, shipped_sets
     from acdm.tasks.assembly import KNOWN_SETS
 
     folder = KNOWN_SETS.get(name)
+    packaged = {f: shipped_sets()[n] for n, f in SETS.items()}
+    if folder in packaged and packaged[folder].is_file():
+        return packaged[folder]
     if folder is not None:
         roots = [*near, Path.cwd(), Path(__file__).resolve().parents[3]]
         for root in roots:

@@ -13,6 +13,7 @@ from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
+from acdm.catalog.portable import portable_name
 from acdm.design.evaluate import Evaluation
 from acdm.design.keys import split_key
 from acdm.design.space import from_key
@@ -187,6 +188,9 @@ def write_robots(ranked: Ranked, folder: str | os.PathLike[str], count: int,
     out_dir.mkdir(parents=True, exist_ok=True)
     catalogs = []
     for c in template.get("catalogs", []):
+        if (portable := portable_name(c)) is not None:  # a shipped set opens anywhere
+            catalogs.append(portable)
+            continue
         try:
             catalogs.append(os.path.relpath(c, out_dir.resolve()))
         except ValueError:  # another drive (Windows)

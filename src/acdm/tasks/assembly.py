@@ -32,7 +32,8 @@ __all__ = ["KNOWN_SETS", "ModuleSet", "assembly_expression", "build_robot", "loa
            "set_name"]
 
 #: Module sets that ship with acdm: the name CoBRA and Timor know each by → its folder
-#: under ``examples/modules/``.
+#: under ``acdm/catalog/sets/`` (:mod:`acdm.catalog.portable`; ``examples/modules/``
+#: in a source checkout).
 KNOWN_SETS = {"IMPROV": "improv", "geometric_primitive_modules": "geometric-primitives"}
 
 

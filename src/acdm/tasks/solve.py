@@ -16,7 +16,7 @@ that stops at its goals cannot keep it).
 
 >>> from acdm.tasks import load_module_set, build_robot, read_task, Assembly
 >>> task = read_task("tests/data/cobra/simple/Empty.json")
->>> modules = load_module_set("examples/modules/improv/modules.json")
+>>> modules = load_module_set("src/acdm/catalog/sets/improv/modules.json")
 >>> arm = Assembly("IMPROV", ("1", "21", "4", "22", "5", "23", "101"))
 >>> attempt = solve(task, build_robot(arm, modules), arm, cost_function="cyc")
 >>> attempt.verdict.valid, attempt.solution.cost

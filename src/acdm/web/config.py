@@ -17,6 +17,7 @@ from pathlib import Path
 from typing import Any
 
 from acdm.catalog import builtin_catalog, load_catalog
+from acdm.catalog.portable import shipped_sets
 from acdm.catalog.records import type_record
 from acdm.catalog.types import Catalog
 from acdm.errors import ModelError, NotSupportedError, RobotFileError
@@ -104,12 +105,18 @@ class WebConfig:
 
 
 def portable_catalogs(config: WebConfig) -> dict[str, Path]:
-    """Every catalog the server offers by the relative name a downloaded robot file
-    gives it: the examples' catalogs by their names in the examples folder
-    (:attr:`WebConfig.known_catalogs`), each ``--catalog`` file that is not one of them
+    """Every catalog the server offers by the name a downloaded robot file gives it:
+    the module sets that ship with acdm by their portable names (``acdm:improv``,
+    :mod:`acdm.catalog.portable`; they open on any machine with acdm), the other
+    catalogs of the examples by their names in the examples folder
+    (:attr:`WebConfig.known_catalogs`), each ``--catalog`` file that is none of them
     by its file name (by its last two path parts when two share a name)."""
-    out = dict(config.known_catalogs)
+    out = shipped_sets()
     taken = {p.resolve() for p in out.values()}
+    for name, path in config.known_catalogs.items():
+        if path.resolve() not in taken:
+            out[name] = path
+            taken.add(path.resolve())
     for path in config.catalogs:
         if path.resolve() in taken:
             continue
@@ -133,7 +140,7 @@ def catalog_files(config: WebConfig, names: Sequence[object] = ()) -> list[Path]
             known = ", ".join(sorted(offered)) or "none"
             raise RobotFileError(
                 f"the page cannot name the catalog file {str(name)[:80]!r}; it may name the "
-                f"examples' catalogs ({known}); for another, start the server with "
+                f"catalogs the server offers ({known}); for another, start the server with "
                 "'acdm serve --catalog FILE'", key_path=("catalogs", i))
         if offered[name].resolve() not in {f.resolve() for f in files}:
             files.append(offered[name])

@@ -2,12 +2,15 @@
 catalogs, URDF and MJCF zips with their meshes, and the report.
 
 A robot file from the page names its catalogs portably: only the catalogs whose module
-types the robot binds, each by a relative name (an example catalog by its name in the
-examples folder, ``modules/improv/modules.json``; a ``--catalog`` file by its file
-name, :func:`portable_catalogs`), never a path of the server. The page opens such a
-file again as it is (the server knows those names); any ``acdm`` command opens it where
-the catalogs lie beside it, which the bundle zip (:func:`bundle_zip`) provides: the
-robot file, each catalog at its name, and every file the catalog refers to (meshes).
+types the robot binds, never a path of the server (:func:`portable_catalogs`). A module
+set that ships with acdm is named by its portable name (``acdm:improv``,
+:mod:`acdm.catalog.portable`): the plain robot file then opens alone, in the page and
+in every ``acdm`` command on any machine with acdm installed. Any other catalog is named
+by a relative name (an example catalog by its name in the examples folder; a
+``--catalog`` file by its file name); the page opens such a file again as it is (the
+server knows those names), and any ``acdm`` command opens it where the catalogs lie
+beside it, which the bundle zip (:func:`bundle_zip`) provides: the robot file, each
+such catalog at its name, and every file the catalog refers to (meshes).
 """
 
 from __future__ import annotations
@@ -22,6 +25,7 @@ from functools import lru_cache
 from pathlib import Path
 
 from acdm.catalog import builtin_catalog, load_catalog
+from acdm.catalog.portable import is_portable
 from acdm.io.robot_writer import dump_yaml, robot_mapping
 from acdm.report import model_report
 from acdm.robots.closed import ParallelRobot
@@ -76,9 +80,9 @@ def robot_file(robot: AnyRobot, config: WebConfig, catalogs: Sequence[object] = 
     names = _names(config)
     used = [(names[f.resolve()], f) for f in used_catalogs(robot, catalog_files(config, catalogs))]
     header = ["Written by the acdm web configurator."]
-    if used:
-        header.append("It needs its catalogs beside it: "
-                      + ", ".join(name for name, _ in used)
+    beside = [name for name, _ in used if not is_portable(name)]
+    if beside:
+        header.append("It needs its catalogs beside it: " + ", ".join(beside)
                       + " (the page's 'robot file with catalogs' zip has them).")
     text = dump_yaml(robot_mapping(robot.description, [name for name, _ in used]),
                      header=header)
@@ -110,10 +114,14 @@ def _zip(entries: Mapping[str, Path | bytes]) -> bytes:
 def bundle_zip(robot: AnyRobot, config: WebConfig, catalogs: Sequence[object] = ()
                ) -> bytes:
     """A zip of the robot file (``NAME.yaml``), each catalog it names at that name and
-    every file the catalogs refer to, at the same place relative to its catalog."""
+    every file the catalogs refer to, at the same place relative to its catalog (a
+    module set that ships with acdm, named ``acdm:...``, comes from the installed
+    package instead)."""
     text, used = robot_file(robot, config, catalogs)
     entries: dict[str, Path | bytes] = {f"{_stem(robot)}.yaml": text.encode("utf-8")}
     for name, file in used:
+        if is_portable(name):
+            continue
         entries[name] = file
         folder = Path(os.path.dirname(name))
         for extra in _catalog_files(file):

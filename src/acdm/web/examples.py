@@ -2,8 +2,9 @@
 
 A robot file is a YAML file with an ``expression`` key (catalogs, design inventories and
 tasks in the same folder are skipped). An example's ``catalogs`` are kept by name
-(relative to the folder); the server lets a robot name exactly those catalogs
-(:attr:`acdm.web.api.WebConfig.known_catalogs`), never another file.
+(relative to the folder, or a shipped set's portable name, ``acdm:improv``); the server
+lets a robot name exactly those catalogs (:attr:`acdm.web.api.WebConfig.known_catalogs`)
+and the shipped sets, never another file.
 """
 
 from __future__ import annotations
@@ -13,6 +14,7 @@ from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
+from acdm.catalog.portable import is_portable, shipped_sets
 from acdm.documents.yamlsource import load_document
 from acdm.errors import AcdmError, RobotFileError
 
@@ -108,6 +110,8 @@ def example_pose(name: str) -> list[float] | None:
 
 
 def _name(folder: Path, catalog: str) -> str:
+    if is_portable(catalog):  # a shipped set keeps its portable name (acdm:improv)
+        return catalog
     path = Path(catalog) if os.path.isabs(catalog) else folder / catalog
     try:
         return path.resolve().relative_to(folder.resolve()).as_posix()
@@ -125,7 +129,10 @@ def example_catalogs(folder: Path | None) -> dict[str, Path]:
         data = load_document(file, error=RobotFileError).data
         assert isinstance(data, dict)
         for catalog in data.get("catalogs", []) or []:
-            if isinstance(catalog, str):
+            if is_portable(catalog):
+                if catalog in shipped_sets():
+                    out[catalog] = shipped_sets()[catalog]
+            elif isinstance(catalog, str):
                 path = Path(catalog) if os.path.isabs(catalog) else file.parent / catalog
                 if path.is_file():
                     out[_name(file.parent, catalog)] = path.resolve()
