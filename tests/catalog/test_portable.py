@@ -161,3 +161,24 @@ def test_a_design_writes_a_shipped_set_by_its_portable_name(tmp_path: Path) -> N
     assert "catalogs: ['acdm:improv']" in written.read_text(encoding="utf-8")
     robot = acdm.load(written)  # alone in its folder
     assert isinstance(robot, Robot) and robot.dof == 2
+
+
+def test_a_link_to_the_shipped_sets_may_be_followed_and_no_other(tmp_path: Path) -> None:
+    # as examples/modules in a source checkout: a link out of the robot file's folder
+    folder = tmp_path / "robots"
+    folder.mkdir()
+    (folder / "modules").symlink_to(portable.sets_folder(), target_is_directory=True)
+    file = folder / "robot.yaml"
+    file.write_text(ROBOT.replace("acdm:improv", "modules/improv/modules.json"),
+                    encoding="utf-8")
+    linked = acdm.load(file)
+    assert isinstance(linked, Robot) and linked.dof == 2
+    # a link to any other catalog outside the folder is still refused
+    outside = tmp_path / "outside"
+    shutil.copytree(portable.sets_folder() / "improv", outside / "improv")
+    (folder / "other").symlink_to(outside, target_is_directory=True)
+    file.write_text(ROBOT.replace("acdm:improv", "other/improv/modules.json"),
+                    encoding="utf-8")
+    with pytest.raises(RobotFileError, match="outside the folder") as caught:
+        acdm.load(file)
+    assert caught.value.key_path == ("catalogs", 0) and caught.value.line == 3

@@ -17,7 +17,7 @@ from typing import Any
 
 from acdm.catalog.builtin import builtin_catalog
 from acdm.catalog.loader import catalog_from_document, folder_of
-from acdm.catalog.portable import is_portable, shipped_set
+from acdm.catalog.portable import is_portable, portable_name, shipped_set
 from acdm.catalog.types import Catalog
 from acdm.documents.files import read_limited
 from acdm.documents.paths import AllowPaths, named_file
@@ -84,8 +84,9 @@ def load_named_catalogs(names: Sequence[str], naming_file: str | None, allow_pat
 
     Each name is a module set that ships with acdm, by its portable name
     (``acdm:improv``, :mod:`acdm.catalog.portable`), or a file in the naming file's
-    folder or below, or in ``allow_paths`` (:func:`acdm.documents.paths.named_file`).
-    A file without a top-level ``modules``
+    folder or below, or in ``allow_paths`` (:func:`acdm.documents.paths.named_file`), or
+    a path to a shipped set's database (through a link such as a source checkout's
+    ``examples/modules/``). A file without a top-level ``modules``
     key is not a catalog and is refused without showing anything of its content (it
     could be any file: a password file, an environment).
 
@@ -112,8 +113,9 @@ def load_named_catalogs(names: Sequence[str], naming_file: str | None, allow_pat
             file = shipped_set(name, path=naming_file or "<mapping>", key_path=key_path,
                                line=line, column=column, error=error)
         else:
-            file = named_file(name, naming_file, allow_paths, key_path=key_path, error=error,
-                              line=line, column=column, confine=confine)
+            file = _shipped_by_path(name, naming_file) or named_file(
+                name, naming_file, allow_paths, key_path=key_path, error=error, line=line,
+                column=column, confine=confine)
         raw = read_limited(file, MAX_BYTES, error=error)
         text = raw.decode("utf-8", errors="replace")
         if not _MODULES_KEY.search(text):
@@ -124,6 +126,20 @@ def load_named_catalogs(names: Sequence[str], naming_file: str | None, allow_pat
         catalog = load_catalog(file, base=catalog)
         texts.append((file, text))
     return catalog, texts
+
+
+def _shipped_by_path(name: str, naming_file: str | None) -> Path | None:
+    """The shipped set's database that the path ``name`` resolves to, or ``None``.
+
+    A shipped set is acdm's own package data, so a link to it (a source checkout's
+    ``examples/modules/``) may be followed out of the naming file's folder; any other
+    file is checked by :func:`~acdm.documents.paths.named_file`."""
+    folder = Path.cwd() if naming_file is None else Path(os.path.abspath(naming_file)).parent
+    try:
+        resolved = (Path(name) if os.path.isabs(name) else folder / name).resolve()
+    except (OSError, ValueError):  # named_file gives the error
+        return None
+    return resolved if portable_name(resolved) is not None and resolved.is_file() else None
 
 
 def _read(source: str | os.PathLike[str] | Mapping[str, Any], name: str | None,
