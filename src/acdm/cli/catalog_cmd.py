@@ -19,7 +19,8 @@ def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser],
                        "Types 1-3, the 100 mm link, linear axes), merged with a user catalog "
                        "file if given.")
     p.add_argument("--catalog", metavar="FILE", help="a user catalog (YAML or JSON) or a "
-                   "CoBRA / Timor module database (modules.json)")
+                   "CoBRA / Timor module database (modules.json), or a module set that "
+                   "ships with acdm by its name (acdm:improv, acdm:geometric-primitives)")
     p.add_argument("--show", metavar="TYPE", help="one type in full: joints, bodies and "
                    "shapes, connectors, and what acdm keeps but does not use")
     p.set_defaults(run=run)
@@ -109,8 +110,12 @@ def format_catalog(catalog: Catalog) -> str:
 
 def run(args: argparse.Namespace, out: Output) -> int:
     """Print the catalog."""
-    catalog = (load_catalog(args.catalog, strict=bool(getattr(args, "strict", False)))
-               if args.catalog else builtin_catalog())
+    from acdm.catalog.portable import is_portable, shipped_set
+
+    source = (shipped_set(args.catalog, path="--catalog") if is_portable(args.catalog)
+              else args.catalog)
+    catalog = (load_catalog(source, strict=bool(getattr(args, "strict", False)))
+               if source else builtin_catalog())
     if args.show is not None:
         mt = catalog[args.show]
         out.emit(type_record(mt), lambda: format_type(mt))

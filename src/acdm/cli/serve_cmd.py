@@ -30,7 +30,8 @@ def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser],
                    help="a host name the page may be opened with besides localhost and the "
                    "bound address (repeatable; e.g. this machine's name on the network)")
     p.add_argument("--catalog", action="append", default=[], metavar="FILE",
-                   help="a user catalog file (repeatable)")
+                   help="a user catalog file, or a module set that ships with acdm by its "
+                   "name (acdm:improv; repeatable)")
     p.add_argument("--examples", metavar="DIR", default=None,
                    help="folder of the robot files the page's example menu offers (default: "
                    "FILE's folder; without FILE ./examples or the examples of the source "
@@ -47,7 +48,8 @@ def initial_state(file: str | None, catalogs: list[str]) -> tuple[dict[str, Any]
     from acdm.catalog.portable import is_portable, shipped_set
     from acdm.io.robot_file import load_description
 
-    paths = [Path(c).resolve() for c in catalogs]
+    paths = [shipped_set(c, path="--catalog") if is_portable(c) else Path(c).resolve()
+             for c in catalogs]
     if file is None:
         from acdm.web.api import DEFAULT_ROBOT
 
