@@ -6,7 +6,7 @@
 # family, solved by the 1D search.
 name: improv-two-intersecting
 units: {length: mm}
-catalogs: [modules/improv/modules.json]
+catalogs: [acdm:improv]
 expression: "L1 · N2 · L3 · N4 · L5 · N6 · L7"
 modules:
   L1: {type: base}     # the base plate
