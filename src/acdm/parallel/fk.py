@@ -43,6 +43,7 @@ from acdm.parallel.model import ClosedChainModel
 __all__ = [
     "Assembly",
     "distinct",
+    "finish",
     "fk_starts",
     "forward",
     "random_start",
@@ -167,13 +168,23 @@ def forward(model: ClosedChainModel, q_given: Array, starts: Sequence[tuple[Arra
         start[actuated] = q_given[actuated]
         a = solve(model, start, model.follow(start, q, X), passive, tol=tol,
                   max_iterations=max_iterations)
-        qa = model.wrap_near(a.q, near, passive)
-        bad: tuple[str, ...] = ()
-        if limits is not None:
-            qa = limits.wrap(qa, passive)
-            bad = limits.violations(qa) if a.converged else ()
-        out.append(Assembly(qa, a.X, a.err_pos, a.err_rot, a.converged, a.iterations, bad))
+        out.append(finish(model, a, near, limits))
     return out
+
+
+def finish(model: ClosedChainModel, a: Assembly, near: Array, limits: Limits | None
+           ) -> Assembly:
+    """A solution of the forward kinematics as :func:`forward` returns it: passive
+    angles within π of ``near`` (whole turns removed), then moved by whole turns into
+    their ranges where that lands inside; the limits it breaks recorded (converged
+    solutions only)."""
+    passive = model.passive_joints
+    qa = model.wrap_near(a.q, near, passive)
+    bad: tuple[str, ...] = ()
+    if limits is not None:
+        qa = limits.wrap(qa, passive)
+        bad = limits.violations(qa) if a.converged else ()
+    return Assembly(qa, a.X, a.err_pos, a.err_rot, a.converged, a.iterations, bad)
 
 
 def random_start(model: ClosedChainModel, q_given: Array, reference: Assembly, k: int,

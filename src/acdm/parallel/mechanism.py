@@ -247,12 +247,16 @@ class ClosedChain:
         if q0 is not None:
             start = _vector(q0, m.n_joints, "q0")
             starts.insert(0, (start, m.platform_poses(start)))
-        solutions = pfk.forward(m, q, starts, tol=tol, max_iterations=max_iterations,
-                                limits=self.limits)
         search = "starts"
-        if modes == "all":
+        if modes != "all":
+            solutions = pfk.forward(m, q, starts, tol=tol, max_iterations=max_iterations,
+                                    limits=self.limits)
+        else:  # the same starts, solved in one batch
+            from acdm.parallel.batch import forward_batch
             from acdm.parallel.modes import all_modes
 
+            solutions = forward_batch(m, q, starts, tol=tol, max_iterations=max_iterations,
+                                      limits=self.limits)
             extra, search = all_modes(m, self.closed_forms, self.reference, self.limits, q,
                                       tol=tol, rng=rng)
             solutions.extend(extra)

@@ -1,197 +1,63 @@
 """Every real assembly mode of a closed chain (``fkine(..., modes="all")``).
 
+By the mechanism's structure (never its name):
+
 - **Planar 3-RPR** (one closed sum of three simple ``R · D · R`` legs in one plane, the
-  D joints actuated): Gosselin's univariate polynomial, exact. In the plane of the
-  legs, with the origin at the first base joint ``a_1`` and the platform's pose written
-  as the position ``t`` of its first joint ``b_1`` and its rotation ``φ``, leg ``i``
-  closes when ``|t + R(φ) β_i − α_i|² = ρ_i² − h_i²`` (``α_i``, ``β_i`` the joints in
-  plane coordinates, ``h_i`` their constant offset along the normal, ``ρ_i`` the centre
-  distance the actuated length gives). Subtracting the first equation from the others
-  leaves two equations linear in ``t``; Cramer's rule gives ``t = N(φ) / D(φ)``, and the
-  first equation becomes ``|N|² + (h_1² − ρ_1²) D² = 0``, of degree 4 in ``cos φ,
-  sin φ``. With ``τ = tan(φ/2)`` (times ``(1 + τ²)⁴``) that is a polynomial of degree 8
-  in ``τ`` with the factor ``1 + τ²`` (the spurious roots ``τ = ±i`` of the
-  substitution); dividing it out leaves Gosselin's sextic. Its real roots (and
-  ``φ = π`` when the degree drops) are every assembly mode: at most six.
+  D joints actuated): Gosselin's univariate sextic (:mod:`acdm.parallel.sextic`), exact.
 - **Distance legs** (one closed sum whose legs are all simple prismatic legs of six
   joints, e.g. UPS: each leg only fixes the distance of its two centres, the D joints
   actuated): Newton in the platform's six pose coordinates alone, vectorised over
   batches of 512 random poses (positions within the mechanism's size of the reference,
   orientations uniform), until two batches in a row find no new mode.
-- **Anything else**: forward kinematics from batches of 64 random starts
-  (:func:`acdm.parallel.fk.random_start`) until two batches in a row find no new mode.
+- **Anything else**: the loop-closure Newton of :func:`acdm.parallel.fk.forward` from
+  batches of :data:`BATCH` random starts (:func:`acdm.parallel.batch.random_starts`),
+  every batch solved at once (:mod:`acdm.parallel.batch`), until two batches in a row
+  find no new mode.
 
-Every candidate is completed to a full configuration (the passive joints of each leg
-for the given actuated values) and polished by the loop-closure Newton of
-:func:`acdm.parallel.fk.forward`, so every mode returned closes the loops to ``tol``;
-the joint limits sort them into valid and rejected ones.
+The legs of a pose found by the first two are completed leg by leg with the platform
+held (one batch per leg: the reference's passive joints and random ones as starts),
+then everything is polished by the loop-closure Newton, so every mode returned closes
+the loops to ``tol``; the joint limits sort them into valid and rejected ones. Of the
+solutions with one platform pose (e.g. the two angle sets of a spherical joint), one
+within the limits is kept when there is one.
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
-from dataclasses import dataclass
 
 import numpy as np
-from numpy.polynomial import polynomial as P
 from numpy.typing import NDArray
 from scipy.spatial.transform import Rotation
 
 from acdm.ik.damped import damped_solve
-from acdm.parallel.fk import Assembly, distinct, forward, random_start, same_pose
+from acdm.parallel.batch import (
+    BatchOutcome,
+    BatchProblem,
+    assembly,
+    close_all,
+    random_starts,
+    solve_batch,
+)
+from acdm.parallel.fk import Assembly, forward
+from acdm.parallel.geometry import log_so3_batch
 from acdm.parallel.ik import PrismaticLeg, solve_leg
 from acdm.parallel.limits import Limits
-from acdm.parallel.mobility import space_of
 from acdm.parallel.model import ClosedChainModel
+from acdm.parallel.sextic import PlanarRPR, planar_rpr, sextic
 
-__all__ = ["PlanarRPR", "all_modes", "planar_rpr", "sextic"]
+__all__ = ["BATCH", "MAX_BATCHES", "PlanarRPR", "all_modes", "planar_rpr", "sextic"]
 
 Array = NDArray[np.float64]
 
 MAX_BATCHES = 20
 """Most batches of random starts before the search gives up on saturation."""
 
+BATCH = 64
+"""Random joint-space starts per batch."""
 
-@dataclass(frozen=True, eq=False)
-class PlanarRPR:
-    """A planar 3-RPR in plane coordinates (see the module docstring).
-
-    Attributes:
-        arcs: Its three arcs.
-        legs: Their closed-form data.
-        carrier: The carrier frame (base frame) for the given serial joints.
-        origin: ``a_1`` in the carrier frame.
-        basis: ``(3, 3)`` rows ``e1, e2, n`` (plane axes and normal, carrier frame).
-        alpha: ``(3, 2)`` base joints in plane coordinates.
-        beta: ``(3, 2)`` platform joints relative to ``b_1``, plane coordinates, at the
-            reference pose.
-        h2: ``(3,)`` squared offsets of ``b_i − a_i`` along the normal.
-        reference: The reference platform pose in the carrier frame.
-        b1: ``b_1`` at the reference pose, carrier frame.
-    """
-
-    arcs: tuple[int, int, int]
-    legs: tuple[PrismaticLeg, PrismaticLeg, PrismaticLeg]
-    carrier: Array
-    origin: Array
-    basis: Array
-    alpha: Array
-    beta: Array
-    h2: Array
-    reference: Array
-    b1: Array
-
-    def poses(self, rho2: Array) -> tuple[Array, list[Array]]:
-        """The sextic's coefficients (low degree first) and the platform poses (base
-        frame) of its real roots, for squared centre distances ``rho2``."""
-        return _poses(self, rho2)
-
-
-def _lin(a: float, b: float, d: float) -> Array:
-    """``a + b cos φ + d sin φ`` times ``1 + τ²``, as a polynomial in ``τ``."""
-    return np.array([a + b, 2 * d, a - b])
-
-
-def sextic(alpha: Array, beta: Array, k: Array) -> tuple[Array, Array, Array, Array]:
-    """Gosselin's polynomial of a planar 3-RPR.
-
-    Args:
-        alpha: ``(3, 2)`` base joints, ``alpha[0] = 0``.
-        beta: ``(3, 2)`` platform joints at ``φ = 0`` relative to the first, ``beta[0] = 0``.
-        k: ``(3,)`` ``ρ_i² − h_i²``.
-
-    Returns:
-        The sextic's coefficients (low degree first), and ``N_x``, ``N_y``, ``D`` (each
-        times ``(1 + τ²)²``) with ``t = N / D``.
-    """
-    rows, rhs = [], []
-    for i in (1, 2):
-        (bx, by), (ax, ay) = beta[i], alpha[i]
-        rows.append((2 * _lin(-ax, bx, -by), 2 * _lin(-ay, by, bx)))
-        uu = _lin(bx * bx + by * by + ax * ax + ay * ay, -2 * (ax * bx + ay * by),
-                  -2 * (ay * bx - ax * by))
-        rhs.append(_lin(float(k[i] - k[0]), 0.0, 0.0) - uu)
-    (m00, m01), (m10, m11) = rows
-    D = P.polysub(P.polymul(m00, m11), P.polymul(m01, m10))
-    Nx = P.polysub(P.polymul(m11, rhs[0]), P.polymul(m01, rhs[1]))
-    Ny = P.polysub(P.polymul(m00, rhs[1]), P.polymul(m10, rhs[0]))
-    octic = P.polysub(P.polyadd(P.polymul(Nx, Nx), P.polymul(Ny, Ny)),
-                      float(k[0]) * P.polymul(D, D))
-    six, _ = P.polydiv(octic, np.array([1.0, 0.0, 1.0]))
-    return (np.asarray(six, dtype=np.float64), np.asarray(Nx, dtype=np.float64),
-            np.asarray(Ny, dtype=np.float64), np.asarray(D, dtype=np.float64))
-
-
-def _poses(s: PlanarRPR, rho2: Array) -> tuple[Array, list[Array]]:
-    k = rho2 - s.h2
-    six, Nx, Ny, D = sextic(s.alpha, s.beta, k)
-    top = float(np.max(np.abs(six)))
-    roots = np.roots(six[::-1]) if top > 0 else np.array([])
-    phis = [2 * math.atan(float(r.real)) for r in roots
-            if abs(r.imag) <= 1e-7 * (1 + abs(r))]
-    if abs(six[-1]) <= 1e-12 * top:
-        phis.append(math.pi)  # τ = ∞: the degree dropped
-    out = []
-    for phi in phis:
-        tau = math.tan(phi / 2) if abs(phi) < math.pi - 1e-12 else None
-        if tau is None:  # the limits of N/D as τ → ∞: their leading coefficients
-            d, nx, ny = D[-1], Nx[-1], Ny[-1]
-        else:
-            d, nx, ny = (float(P.polyval(tau, c)) for c in (D, Nx, Ny))
-        if abs(d) < 1e-12 * max(1.0, float(np.max(np.abs(D)))):
-            continue  # the legs' equations are dependent there: left to the polish
-        t = np.array([nx / d, ny / d])
-        out.append(_pose(s, phi, t))
-    return six, out
-
-
-def _pose(s: PlanarRPR, phi: float, t: Array) -> Array:
-    """The platform pose (base frame) turned by ``phi`` about the normal with ``b_1`` at
-    ``t`` (plane coordinates), from the reference pose."""
-    e1, e2, n = s.basis
-    c, sn = math.cos(phi), math.sin(phi)
-    R2 = np.outer(e1, e1) * c + np.outer(e2, e1) * sn - np.outer(e1, e2) * sn \
-        + np.outer(e2, e2) * c + np.outer(n, n)
-    target = s.origin + t[0] * e1 + t[1] * e2 + n * float(n @ (s.b1 - s.origin))
-    M = np.eye(4)
-    M[:3, :3] = R2
-    M[:3, 3] = target - R2 @ s.b1
-    return np.asarray(s.carrier @ M @ s.reference, dtype=np.float64)
-
-
-def planar_rpr(model: ClosedChainModel, closed: tuple[PrismaticLeg | None, ...],
-               reference: Assembly, q: Array) -> PlanarRPR | None:
-    """The plane data of a planar 3-RPR (the carrier placed by the serial joints of
-    ``q``), or ``None`` when the mechanism is not one."""
-    arcs = model.arcs
-    if model.n_platforms != 1 or len(arcs) != 3 or any(c is None for c in closed):
-        return None
-    if any(not a.simple or a.local.joint_kinds != ("R", "D", "R") for a in arcs):
-        return None
-    legs = tuple(c for c in closed if c is not None)
-    d_joints = {leg.joint for leg in legs}
-    loop_actuated = {j for j in model.actuated_joints if model.loop[j]}
-    if loop_actuated != d_joints or space_of(model, reference.q, reference.X)[0] != "planar":
-        return None
-    C_ref = model.carrier(reference.q, reference.X, 0)
-    Y = np.linalg.inv(C_ref) @ reference.X[0]
-    z, _ = arcs[0].local.axis_lines(reference.q[list(arcs[0].local_joints)])
-    n = z[0] / np.linalg.norm(z[0])
-    e1 = np.cross(n, [1.0, 0.0, 0.0] if abs(n[0]) < 0.9 else [0.0, 1.0, 0.0])
-    e1 /= np.linalg.norm(e1)
-    e2 = np.cross(n, e1)
-    basis = np.array([e1, e2, n])
-    a = np.array([leg.a for leg in legs])
-    b = np.array([(Y @ arc.anchor_matrix @ np.append(leg.b, 1.0))[:3]
-                  for arc, leg in zip(arcs, legs, strict=True)])
-    origin = a[0]
-    alpha = (a - origin) @ basis[:2].T
-    beta = (b - b[0]) @ basis[:2].T
-    h2 = ((b - a) @ n) ** 2
-    return PlanarRPR((0, 1, 2), (legs[0], legs[1], legs[2]),
-                     model.carrier(q, model.follow(q, reference.q, reference.X), 0), origin,
-                     basis, alpha, beta, h2, Y, b[0])
+TRIES = 8
+"""Starts per leg when a platform pose is completed (the reference's, then random)."""
 
 
 def _complete(model: ClosedChainModel, closed: tuple[PrismaticLeg | None, ...],
@@ -243,14 +109,123 @@ def _pose_newton(model: ClosedChainModel, closed: tuple[PrismaticLeg, ...], C: A
     return p, R, ok
 
 
-def _saturate(batch: Callable[[list[Assembly]], list[Assembly]],
-              model: ClosedChainModel) -> list[Assembly]:
-    """Run ``batch(known)`` (new assemblies) until two batches in a row add no mode."""
+
+def _matches(X: Array, Y: Array, scale: float) -> NDArray[np.bool_]:
+    """Which rows of ``X`` ``(n, P, 4, 4)`` have every platform where ``Y`` ``(P, 4, 4)``
+    has it (1e-6 of the scale, 1e-6 rad: :func:`acdm.parallel.fk.same_pose`)."""
+    ok = np.ones(len(X), dtype=bool)
+    for p in range(Y.shape[0]):
+        ok &= np.linalg.norm(X[:, p, :3, 3] - Y[p, :3, 3], axis=1) <= 1e-6 * scale
+        R = X[:, p, :3, :3] @ Y[p, :3, :3].T
+        ok &= np.linalg.norm(log_so3_batch(R), axis=1) <= 1e-6
+    return ok
+
+
+def _merge(found: list[Assembly], model: ClosedChainModel, out: BatchOutcome, near: Array,
+           limits: Limits) -> bool:
+    """Add the converged rows of ``out`` with new platform poses to ``found`` (one
+    within the limits per pose when there is one; a known pose outside them is
+    replaced by such a row); whether a new pose was added."""
+    pending = np.nonzero(out.converged)[0]
+    added = False
+    while len(pending):
+        same = _matches(out.X[pending], out.X[pending[0]], model.scale)
+        members, pending = pending[same], pending[~same]
+        known = [k for k, a in enumerate(found) if _matches(out.X[members[:1]], a.X,
+                                                            model.scale)[0]]
+        if known and not found[known[0]].violations:
+            continue
+        best = None
+        for i in members:
+            a = assembly(model, out, int(i), near, limits)
+            if best is None:
+                best = a
+            if not a.violations:
+                best = a
+                break
+        assert best is not None
+        if not known:
+            found.append(best)
+            added = True
+        elif not best.violations:
+            found[known[0]] = best
+    return added
+
+
+def _joint_search(model: ClosedChainModel, reference: Assembly, limits: Limits,
+                  q_given: Array, tol: float, rng: np.random.Generator) -> list[Assembly]:
+    problem = BatchProblem(model, model.passive_joints, tuple(range(model.n_platforms)))
     found: list[Assembly] = []
     quiet = 0
+    for b in range(MAX_BATCHES):
+        q0, X0 = random_starts(model, q_given, reference.q, BATCH, rng, offset=b * BATCH)
+        out = solve_batch(problem, q0, X0, tol=tol)
+        quiet = 0 if _merge(found, model, out, reference.q, limits) else quiet + 1
+        if quiet >= 2:
+            break
+    return found
+
+
+def complete(model: ClosedChainModel, closed: tuple[PrismaticLeg | None, ...],
+             reference: Assembly, q_given: Array, poses: list[Array], limits: Limits,
+             tol: float, rng: np.random.Generator) -> list[Assembly]:
+    """The full configurations of main-platform poses (base frame; every leg simple,
+    one platform), polished (module docstring)."""
+    if not poses:
+        return []
+    M = len(poses)
+    act = list(model.actuated_joints)
+    q = np.tile(reference.q, (M * TRIES, 1))
+    q[:, act] = q_given[act]
+    X = np.repeat(np.array(poses), TRIES, axis=0)
+    rand = np.arange(M * TRIES) % TRIES != 0
+    for j in model.passive_joints:
+        if model.joint_kinds[j] == "R":
+            q[rand, j] = rng.uniform(-math.pi, math.pi, int(rand.sum()))
+    held = np.zeros(M, dtype=bool)
+    qm = q[::TRIES].copy()
+    for a, arc in enumerate(model.arcs):
+        free = tuple(j for j in arc.local_joints if not model.actuated_flags[j])
+        if not free:
+            continue
+        out = solve_batch(BatchProblem(model, free, (), (a,)), q, X, tol=tol)
+        ok = out.converged.reshape(M, TRIES)
+        first = np.argmax(ok, axis=1)
+        held |= ~ok.any(axis=1)
+        qm[:, list(free)] = out.q.reshape(M, TRIES, -1)[np.arange(M), first][:, list(free)]
+    result = close_all(model, qm, X[::TRIES], tol=tol)
+    modes = []
+    for m in range(M):
+        if held[m] or not result.converged[m]:  # the leg-by-leg numeric IK instead
+            modes.append(_complete(model, closed, reference, q_given, poses[m][0], limits,
+                                   tol, rng))
+        else:
+            modes.append(assembly(model, result, m, reference.q, limits))
+    return modes
+
+
+def _pose_search(model: ClosedChainModel, closed: tuple[PrismaticLeg, ...],
+                 reference: Assembly, q_given: Array, tol: float,
+                 rng: np.random.Generator) -> list[Array]:
+    C = model.carrier(q_given, model.follow(q_given, reference.q, reference.X), 0)
+    rho2 = np.array([c.distance2(float(q_given[c.joint])) for c in closed])
+    centre = (np.linalg.inv(C) @ reference.X[model.main])[:3, 3]
+    found: list[Array] = []
+    quiet = 0
     for _ in range(MAX_BATCHES):
+        n = 512
+        p0 = centre + rng.uniform(-1.0, 1.0, (n, 3)) * model.scale
+        R0 = Rotation.random(n, random_state=rng).as_matrix()  # uniform orientations
+        p, R, ok = _pose_newton(model, closed, C, rho2, p0, R0, tol)
+        Y = np.tile(np.eye(4), (int(ok.sum()), 1, 1))
+        Y[:, :3, :3], Y[:, :3, 3] = R[ok], p[ok]
+        X = (C @ Y)[:, None]
         before = len(found)
-        found = list(distinct([*found, *batch(found)], model))
+        for F in found:
+            X = X[~_matches(X, F, model.scale)]
+        while len(X):
+            found.append(X[0])
+            X = X[~_matches(X, X[0], model.scale)]
         quiet = quiet + 1 if len(found) == before else 0
         if quiet >= 2:
             break
@@ -266,33 +241,11 @@ def all_modes(model: ClosedChainModel, closed: tuple[PrismaticLeg | None, ...],
     if rpr is not None:
         rho2 = np.array([leg.distance2(float(q_given[leg.joint])) for leg in rpr.legs])
         _, poses = rpr.poses(rho2)
-        return [_complete(model, closed, reference, q_given, X, limits, tol, rng)
-                for X in poses], "sextic"
+        return complete(model, closed, reference, q_given, [X[None] for X in poses], limits,
+                        tol, rng), "sextic"
     if _distance_legs(model, closed):
         legs = tuple(c for c in closed if c is not None)
-        C = model.carrier(q_given, model.follow(q_given, reference.q, reference.X), 0)
-        rho2 = np.array([c.distance2(float(q_given[c.joint])) for c in legs])
-        centre = (np.linalg.inv(C) @ reference.X[model.main])[:3, 3]
-
-        def pose_batch(known: list[Assembly]) -> list[Assembly]:
-            n = 512
-            p0 = centre + rng.uniform(-1.0, 1.0, (n, 3)) * model.scale
-            R0 = Rotation.random(n, random_state=rng).as_matrix()  # uniform orientations
-            p, R, ok = _pose_newton(model, legs, C, rho2, p0, R0, tol)
-            out: list[Assembly] = []
-            for pk, Rk in zip(p[ok], R[ok], strict=True):
-                Y = np.eye(4)
-                Y[:3, :3], Y[:3, 3] = Rk, pk
-                X = (C @ Y)[None]
-                if any(same_pose(X, a.X[[model.main]], model.scale) for a in [*known, *out]):
-                    continue
-                out.append(_complete(model, closed, reference, q_given, X[0], limits, tol, rng))
-            return out
-
-        return _saturate(pose_batch, model), "multi-start"
-
-    def joint_batch(known: list[Assembly]) -> list[Assembly]:
-        starts = [random_start(model, q_given, reference, k, rng) for k in range(64)]
-        return forward(model, q_given, starts, tol=tol, limits=limits)
-
-    return _saturate(joint_batch, model), "multi-start"
+        poses = _pose_search(model, legs, reference, q_given, tol, rng)
+        return complete(model, closed, reference, q_given, poses, limits, tol, rng), \
+            "multi-start"
+    return _joint_search(model, reference, limits, q_given, tol, rng), "multi-start"
