@@ -36,6 +36,7 @@ from acdm.parallel.batch import (
     BatchProblem,
     assembly,
     close_all,
+    platform_poses,
     random_starts,
     solve_batch,
 )
@@ -152,6 +153,28 @@ def _merge(found: list[Assembly], model: ClosedChainModel, out: BatchOutcome, ne
     return added
 
 
+def _inner_first(model: ClosedChainModel, q: Array, X: Array, offset: int
+                 ) -> tuple[Array, Array]:
+    """Random starts of a mechanism with several platforms (nested or stacked sums)
+    with the loops of every platform but the main one closed first (a few loose
+    steps), the main platform then put where its ``k``-th leg puts it: more of them
+    converge (the Delta with parallelograms: 25 of 64 rather than 14)."""
+    inner = tuple(p for p in range(model.n_platforms) if p != model.main)
+    if not inner:
+        return q, X
+    arcs = tuple(a for a, arc in enumerate(model.arcs) if arc.target in inner)
+    free = tuple(sorted({j for a in arcs for j in model.arcs[a].joints
+                         if not model.actuated_flags[j]}))
+    first = solve_batch(BatchProblem(model, free, inner, arcs), q, X, tol=1e-6 * model.scale,
+                        max_iterations=30)
+    k = np.arange(offset, offset + len(q))
+    choice = np.stack([np.array(model.arcs_of(p))[k % len(model.arcs_of(p))]
+                       for p in range(model.n_platforms)], axis=1)
+    X2 = platform_poses(model, first.q, choice)
+    X2[:, list(inner)] = first.X[:, list(inner)]
+    return first.q, X2
+
+
 def _joint_search(model: ClosedChainModel, reference: Assembly, limits: Limits,
                   q_given: Array, tol: float, rng: np.random.Generator) -> list[Assembly]:
     problem = BatchProblem(model, model.passive_joints, tuple(range(model.n_platforms)))
@@ -159,6 +182,7 @@ def _joint_search(model: ClosedChainModel, reference: Assembly, limits: Limits,
     quiet = 0
     for b in range(MAX_BATCHES):
         q0, X0 = random_starts(model, q_given, reference.q, BATCH, rng, offset=b * BATCH)
+        q0, X0 = _inner_first(model, q0, X0, b * BATCH)
         out = solve_batch(problem, q0, X0, tol=tol)
         quiet = 0 if _merge(found, model, out, reference.q, limits) else quiet + 1
         if quiet >= 2:
@@ -169,8 +193,8 @@ def _joint_search(model: ClosedChainModel, reference: Assembly, limits: Limits,
 def complete(model: ClosedChainModel, closed: tuple[PrismaticLeg | None, ...],
              reference: Assembly, q_given: Array, poses: list[Array], limits: Limits,
              tol: float, rng: np.random.Generator) -> list[Assembly]:
-    """The full configurations of main-platform poses (base frame; every leg simple,
-    one platform), polished (module docstring)."""
+    """The full configurations of platform poses (``(P, 4, 4)`` each, base frame; every
+    leg simple), polished (module docstring)."""
     if not poses:
         return []
     M = len(poses)
@@ -196,9 +220,13 @@ def complete(model: ClosedChainModel, closed: tuple[PrismaticLeg | None, ...],
     result = close_all(model, qm, X[::TRIES], tol=tol)
     modes = []
     for m in range(M):
-        if held[m] or not result.converged[m]:  # the leg-by-leg numeric IK instead
+        if (held[m] or not result.converged[m]) and model.n_platforms == 1:
+            # the leg-by-leg numeric IK instead
             modes.append(_complete(model, closed, reference, q_given, poses[m][0], limits,
                                    tol, rng))
+        elif held[m] or not result.converged[m]:  # the loop closure from that start
+            modes.append(forward(model, q_given, [(qm[m], poses[m])], tol=tol,
+                                 limits=limits)[0])
         else:
             modes.append(assembly(model, result, m, reference.q, limits))
     return modes
@@ -232,6 +260,35 @@ def _pose_search(model: ClosedChainModel, closed: tuple[PrismaticLeg, ...],
     return found
 
 
+def _stages(model: ClosedChainModel, closed: tuple[PrismaticLeg | None, ...],
+            reference: Assembly, q_given: Array) -> list[Array] | None:
+    """Every platform's poses ``(P, 4, 4)`` of a mechanism whose closed sums are all
+    planar 3-RPRs stacked on one another (each on the base or on a platform): the
+    product of the stages' modes, each stage's from its own sextic in its carrier frame
+    (a stage's modes relative to its carrier do not depend on the modes below it);
+    ``None`` for any other mechanism."""
+    if model.n_platforms < 2:
+        return None
+    rprs = [planar_rpr(model, closed, reference, q_given, p) for p in range(model.n_platforms)]
+    if any(s is None for s in rprs):
+        return None
+    combos = [model.follow(q_given, reference.q, reference.X)]
+    for piece in model.pieces[1:]:  # a stage after the one it stands on
+        p = piece.root
+        s = rprs[p]
+        assert s is not None
+        relative = s.relative(s.distances2(q_given))
+        out = []
+        for X in combos:
+            C = model.carrier(q_given, X, s.arcs[0])
+            for Y in relative:
+                X2 = X.copy()
+                X2[p] = C @ Y
+                out.append(X2)
+        combos = out
+    return combos
+
+
 def all_modes(model: ClosedChainModel, closed: tuple[PrismaticLeg | None, ...],
               reference: Assembly, limits: Limits, q_given: Array, *, tol: float,
               rng: np.random.Generator) -> tuple[list[Assembly], str]:
@@ -239,10 +296,12 @@ def all_modes(model: ClosedChainModel, closed: tuple[PrismaticLeg | None, ...],
     docstring), and how they were found (``"sextic"`` or ``"multi-start"``)."""
     rpr = planar_rpr(model, closed, reference, q_given)
     if rpr is not None:
-        rho2 = np.array([leg.distance2(float(q_given[leg.joint])) for leg in rpr.legs])
-        _, poses = rpr.poses(rho2)
+        _, poses = rpr.poses(rpr.distances2(q_given))
         return complete(model, closed, reference, q_given, [X[None] for X in poses], limits,
                         tol, rng), "sextic"
+    stages = _stages(model, closed, reference, q_given)
+    if stages is not None:
+        return complete(model, closed, reference, q_given, stages, limits, tol, rng), "sextic"
     if _distance_legs(model, closed):
         legs = tuple(c for c in closed if c is not None)
         poses = _pose_search(model, legs, reference, q_given, tol, rng)

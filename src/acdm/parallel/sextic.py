@@ -66,7 +66,17 @@ class PlanarRPR:
     def poses(self, rho2: Array) -> tuple[Array, list[Array]]:
         """The sextic's coefficients (low degree first) and the platform poses (base
         frame) of its real roots, for squared centre distances ``rho2``."""
-        return _poses(self, rho2)
+        six, rel = _poses(self, rho2)
+        return six, [np.asarray(self.carrier @ Y, dtype=np.float64) for Y in rel]
+
+    def relative(self, rho2: Array) -> list[Array]:
+        """The platform poses of the real roots in the carrier frame (its legs' frame
+        before the sum), for squared centre distances ``rho2``."""
+        return _poses(self, rho2)[1]
+
+    def distances2(self, q: Array) -> Array:
+        """The squared centre distances ``(3,)`` the actuated lengths of ``q`` give."""
+        return np.array([leg.distance2(float(q[leg.joint])) for leg in self.legs])
 
 
 def _lin(a: float, b: float, d: float) -> Array:
@@ -128,8 +138,8 @@ def _poses(s: PlanarRPR, rho2: Array) -> tuple[Array, list[Array]]:
 
 
 def _pose(s: PlanarRPR, phi: float, t: Array) -> Array:
-    """The platform pose (base frame) turned by ``phi`` about the normal with ``b_1`` at
-    ``t`` (plane coordinates), from the reference pose."""
+    """The platform pose (carrier frame) turned by ``phi`` about the normal with ``b_1``
+    at ``t`` (plane coordinates), from the reference pose."""
     e1, e2, n = s.basis
     c, sn = math.cos(phi), math.sin(phi)
     R2 = np.outer(e1, e1) * c + np.outer(e2, e1) * sn - np.outer(e1, e2) * sn \
@@ -138,25 +148,39 @@ def _pose(s: PlanarRPR, phi: float, t: Array) -> Array:
     M = np.eye(4)
     M[:3, :3] = R2
     M[:3, 3] = target - R2 @ s.b1
-    return np.asarray(s.carrier @ M @ s.reference, dtype=np.float64)
+    return np.asarray(M @ s.reference, dtype=np.float64)
 
 
 def planar_rpr(model: ClosedChainModel, closed: tuple[PrismaticLeg | None, ...],
-               reference: Assembly, q: Array) -> PlanarRPR | None:
+               reference: Assembly, q: Array, platform: int | None = None
+               ) -> PlanarRPR | None:
     """The plane data of a planar 3-RPR (the carrier placed by the serial joints of
-    ``q``), or ``None`` when the mechanism is not one."""
-    arcs = model.arcs
-    if model.n_platforms != 1 or len(arcs) != 3 or any(c is None for c in closed):
+    ``q`` and the reference's platforms), or ``None`` when the mechanism is not one;
+    ``platform``: the closed sum of that platform only (a stage of stacked sums; by
+    default the mechanism must have one platform)."""
+    if platform is None:
+        if model.n_platforms != 1:
+            return None
+        platform = 0
+    index = model.arcs_of(platform)
+    arcs = [model.arcs[a] for a in index]
+    mine = [closed[a] for a in index]
+    if len(arcs) != 3 or any(c is None for c in mine):
         return None
     if any(not a.simple or a.local.joint_kinds != ("R", "D", "R") for a in arcs):
         return None
-    legs = tuple(c for c in closed if c is not None)
-    d_joints = {leg.joint for leg in legs}
-    loop_actuated = {j for j in model.actuated_joints if model.loop[j]}
-    if loop_actuated != d_joints or space_of(model, reference.q, reference.X)[0] != "planar":
+    if len({a.root for a in arcs}) != 1:
         return None
-    C_ref = model.carrier(reference.q, reference.X, 0)
-    Y = np.linalg.inv(C_ref) @ reference.X[0]
+    legs = tuple(c for c in mine if c is not None)
+    d_joints = {leg.joint for leg in legs}
+    joints = {j for a in arcs for j in a.local_joints}
+    actuated = {j for j in model.actuated_joints if j in joints}
+    if actuated != d_joints or \
+            space_of(model, reference.q, reference.X, joints)[0] != "planar":
+        return None
+    a0 = index[0]
+    C_ref = model.carrier(reference.q, reference.X, a0)
+    Y = np.linalg.inv(C_ref) @ reference.X[platform]
     z, _ = arcs[0].local.axis_lines(reference.q[list(arcs[0].local_joints)])
     n = z[0] / np.linalg.norm(z[0])
     e1 = np.cross(n, [1.0, 0.0, 0.0] if abs(n[0]) < 0.9 else [0.0, 1.0, 0.0])
@@ -170,6 +194,6 @@ def planar_rpr(model: ClosedChainModel, closed: tuple[PrismaticLeg | None, ...],
     alpha = (a - origin) @ basis[:2].T
     beta = (b - b[0]) @ basis[:2].T
     h2 = ((b - a) @ n) ** 2
-    return PlanarRPR((0, 1, 2), (legs[0], legs[1], legs[2]),
-                     model.carrier(q, model.follow(q, reference.q, reference.X), 0), origin,
+    return PlanarRPR((index[0], index[1], index[2]), (legs[0], legs[1], legs[2]),
+                     model.carrier(q, model.follow(q, reference.q, reference.X), a0), origin,
                      basis, alpha, beta, h2, Y, b[0])
