@@ -48,8 +48,13 @@ def upu_wrist(base: float = 200.0, platform: float = 100.0, height: float = 300.
             "platform_home": {"xyz": [0, 0, height]}, "modules": modules}
 
 
-def test_every_success_is_in_the_reference_mode_and_confirmed_by_fk() -> None:
-    robot = acdm.load(upu_wrist())
+@pytest.fixture(scope="module")
+def robot() -> Any:
+    """The 3-UPU with a wrist, loaded once (its reference assembly solved once)."""
+    return acdm.load(upu_wrist())
+
+
+def test_every_success_is_in_the_reference_mode_and_confirmed_by_fk(robot: Any) -> None:
     m = robot.mechanism.model
     ref = robot.mechanism.reference
     ee = m.end_effectors[0]
@@ -77,13 +82,14 @@ def test_every_success_is_in_the_reference_mode_and_confirmed_by_fk() -> None:
         # (the modes differ by 10-400 mm; 1e-5 of the scale is 2 µm)
         assert np.linalg.norm(tool[:3, 3] - target[:3, 3]) <= 1e-5 * m.scale
         assert np.allclose(tool[:3, :3], target[:3, :3], atol=1e-5)
-        # and the robot's own fkine, started from the solution, gives the target
-        fk = robot.fkine(ik.q_actuated, q0=ik.q)
+        # and the robot's own fkine, started from the solution, gives the target (its
+        # answer is the first start's mode when that start closes: no random starts needed)
+        fk = robot.fkine(ik.q_actuated, q0=ik.q, seeds=0)
+        assert fk.success
         assert np.allclose(fk.tool[ee.name], target, atol=1e-6 * m.scale)
     assert solved >= tried // 2
 
 
-def test_a_bad_mode_is_a_clear_error() -> None:
-    robot = acdm.load(upu_wrist())
+def test_a_bad_mode_is_a_clear_error(robot: Any) -> None:
     with pytest.raises(ModelError, match="mode must be 'start' or 'any'"):
         robot.ikine(np.eye(4), mode="elbow")

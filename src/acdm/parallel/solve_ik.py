@@ -61,21 +61,29 @@ def _mask(mask: ArrayLike | None) -> Array:
 
 
 def carrying_joints(m: ClosedChainModel) -> tuple[int, ...]:
-    """Every success of the coupled solve is confirmed in the assembly mode of the start
-(``q0``, else the reference assembly; :mod:`acdm.parallel.mode_track`): the forward
-kinematics of the returned actuated values, followed from the start, must put the
-platforms where the solution has them. A solution in another mode is replaced by one
-found by following the target from the start's tool pose in small steps (each solved
-from the one before, so the start's mode is kept); when that fails too the answer is
-``success=False`` saying so. ``mode="any"`` accepts any mode. (A target that fixes
-every platform pose leaves no mode to choose: the per-leg IK is exact.)
-
-The serial joints that carry a closed sum (on the path to some leg's carrier)."""
+    """The serial joints that carry a closed sum (on the path to some leg's carrier)."""
     out: set[int] = set()
     for arc in m.arcs:
         n = arc.carrier_chain().dof
         out.update(j for j in arc.joints[:n] if not m.loop[j])
     return tuple(sorted(out))
+
+
+def _target_chain(m: ClosedChainModel, frame: str, end_effector: str | None
+                  ) -> tuple[int, Chain, tuple[int, ...]]:
+    """Where a target hangs: the root platform, the chain from it to the target frame and
+    that chain's joints (none for the platform frame itself)."""
+    if frame == "platform":
+        return m.main, Chain(()), ()
+    ee = m.end_effector(end_effector)
+    return ee.root, ee.chain, ee.joints
+
+
+def _free_joints(m: ClosedChainModel, tail_joints: tuple[int, ...]) -> tuple[int, ...]:
+    """The joints the coupled solve moves: every loop joint and the tool chain's joints
+    that carry no closed sum."""
+    held = set(carrying_joints(m))
+    return tuple(dict.fromkeys([*m.leg_joints, *(j for j in tail_joints if j not in held)]))
 
 
 def _result(m: ClosedChainModel, q: Array, X: Array, legs: tuple[LegSolution, ...],
@@ -102,8 +110,7 @@ def _leg_report(m: ClosedChainModel, state: LoopState, tol: float) -> tuple[LegS
 def _coupled(m: ClosedChainModel, target: Array, root: int, chain: Chain,
              tail_joints: tuple[int, ...], q0: Array, mask: Array, tol: float, restarts: int,
              rng: np.random.Generator, limits: Limits | None) -> ParallelIKResult:
-    held = set(carrying_joints(m))
-    free = tuple(dict.fromkeys([*m.leg_joints, *(j for j in tail_joints if j not in held)]))
+    free = _free_joints(m, tail_joints)
     problem = ToolProblem(m, root, CompiledChain.of(chain), tail_joints, free, target, mask)
     best = None
     out_of_range = ""
@@ -158,8 +165,7 @@ def _tracked(m: ClosedChainModel, target: Array, root: int, chain: Chain,
     step does not converge or the end breaks a limit."""
     from scipy.spatial.transform import Rotation
 
-    held = set(carrying_joints(m))
-    free = tuple(dict.fromkeys([*m.leg_joints, *(j for j in tail_joints if j not in held)]))
+    free = _free_joints(m, tail_joints)
     compiled = CompiledChain.of(chain)
     X0 = m.platform_poses(q0)
     T0 = m.root_pose(X0, root) @ compiled.end(q0[list(tail_joints)])
@@ -193,12 +199,7 @@ def ikine(m: ClosedChainModel, closed: tuple[PrismaticLeg | None, ...], target: 
     # a target that fixes every platform pose (the per-leg IK) leaves no mode to choose
     if not r.success or not coupled or mode == "any" or _in_mode(m, q0, r):
         return r
-    tail_joints: tuple[int, ...] = ()
-    if frame == "platform":
-        root, chain = m.main, Chain(())
-    else:
-        ee = m.end_effector(end_effector)
-        root, chain, tail_joints = ee.root, ee.chain, ee.joints
+    root, chain, tail_joints = _target_chain(m, frame, end_effector)
     again = _tracked(m, target, root, chain, tail_joints, q0, _mask(mask), tol, limits)
     if again is not None and _in_mode(m, q0, again):
         return again
@@ -217,12 +218,7 @@ def _solve(m: ClosedChainModel, closed: tuple[PrismaticLeg | None, ...], target:
     """The solution, and whether it came from the coupled solve (every joint and
     platform together) rather than the per-leg IK of a fixed platform pose."""
     weights = _mask(mask)
-    tail_joints: tuple[int, ...] = ()
-    if frame == "platform":
-        root, chain = m.main, Chain(())
-    else:
-        ee = m.end_effector(end_effector)
-        root, chain, tail_joints = ee.root, ee.chain, ee.joints
+    root, chain, tail_joints = _target_chain(m, frame, end_effector)
     held = set(carrying_joints(m))
     moving = [j for j in tail_joints if j not in held]
     single = m.n_platforms == 1 and all(a.simple for a in m.arcs)
