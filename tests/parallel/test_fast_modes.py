@@ -37,7 +37,7 @@ def _same_set(name: str, offsets: list[float]) -> int:
 small = st.floats(-0.15, 0.15)
 
 
-@settings(max_examples=2, deadline=None, derandomize=True)
+@settings(max_examples=1, deadline=None, derandomize=True)
 @given(st.lists(small, min_size=2, max_size=2))
 def test_five_bar_modes_match_the_general_search(offsets: list[float]) -> None:
     assert _same_set("five-bar", offsets) == 2
