@@ -56,3 +56,13 @@ def test_stacked_3rpr_stage_product_matches_the_general_search(offsets: list[flo
     assert r.fkine(r.mechanism.reference.q[list(r.mechanism.model.actuated_joints)],
                    modes="all").search == "sextic"
     assert _same_set("stacked-3rpr", offsets) >= 2
+
+
+@settings(max_examples=1, deadline=None, derandomize=True)
+@given(st.lists(small, min_size=2, max_size=2), st.lists(st.floats(-5.0, 5.0), min_size=2,
+                                                          max_size=2))
+def test_arm_parallel_wrist_valid_and_rejected_modes_match(arm: list[float],
+                                                           legs: list[float]) -> None:
+    # the arm's two joints and the wrist's two legs; modes outside the U joint's cone
+    # are rejected, those within kept
+    assert _same_set("arm-parallel-wrist", [*arm, *legs]) >= 2

@@ -185,7 +185,9 @@ class BatchProblem:
             rows = slice(6 * i, 6 * i + 6)
             r[:, rows] = pose_error_batch(E, G)
             local, unknown = self._cols[a]
-            if len(local):
+            if len(local) and arc.root == BASE:  # the base frame: no turn
+                J[:, rows, unknown] = Ja[:, :, local]
+            elif len(local):
                 R = Xr[:, :3, :3]
                 Jl = Ja[:, :, local]
                 J[:, 6 * i:6 * i + 3, unknown] = R @ Jl[:, :3]
@@ -200,7 +202,9 @@ class BatchProblem:
         err_pos = np.max(np.linalg.norm(res[:, :, :3], axis=2), axis=1)
         err_rot = np.max(np.linalg.norm(res[:, :, 3:], axis=2), axis=1)
         row = np.tile([1.0 / L] * 3 + [1.0] * 3, k)
-        return r * row, J * row[:, None] * self._col, err_pos, err_rot
+        r *= row
+        J *= row[:, None] * self._col
+        return r, J, err_pos, err_rot
 
     def retract(self, q: Array, X: Array, dx: Array) -> tuple[Array, Array]:
         """The rows moved by scaled steps ``dx`` ``(N, size)``."""
