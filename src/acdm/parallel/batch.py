@@ -22,6 +22,7 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
+from typing import Protocol
 
 import numpy as np
 from numpy.typing import NDArray
@@ -35,8 +36,9 @@ from acdm.parallel.geometry import pose_error_batch, skew_batch
 from acdm.parallel.limits import Limits
 from acdm.parallel.model import BASE, ClosedChainModel
 
-__all__ = ["BatchOutcome", "BatchProblem", "arc_ends", "close_all", "forward_batch",
-           "platform_poses", "random_starts", "solve_batch"]
+__all__ = ["BatchOutcome", "BatchProblem", "Problem", "arc_ends", "close_all",
+           "forward_batch", "platform_poses", "random_joints", "random_starts", "solve_batch",
+           "twist_block"]
 
 Array = NDArray[np.float64]
 Mask = NDArray[np.bool_]
@@ -83,12 +85,11 @@ def platform_poses(model: ClosedChainModel, q: Array, choice: Array | None = Non
     return X
 
 
-def random_starts(model: ClosedChainModel, q_given: Array, q_reference: Array, n: int,
-                  rng: np.random.Generator, offset: int = 0) -> tuple[Array, Array]:
-    """:func:`acdm.parallel.fk.random_start` for ``n`` rows: passive R joints uniform in
-    [−π, π], passive D joints the reference's plus a normal spread of 0.2 of the scale,
-    the actuated ones from ``q_given``; every platform where its ``k``-th leg
-    (cyclically, ``k = offset …``) puts it."""
+def random_joints(model: ClosedChainModel, q_given: Array, q_reference: Array, n: int,
+                  rng: np.random.Generator) -> Array:
+    """``n`` random joint vectors ``(n, n_joints)``: passive R joints uniform in [−π, π],
+    passive D joints the reference's plus a normal spread of 0.2 of the scale, the
+    actuated ones from ``q_given``."""
     q = np.tile(q_reference, (n, 1))
     act = list(model.actuated_joints)
     q[:, act] = q_given[act]
@@ -97,6 +98,16 @@ def random_starts(model: ClosedChainModel, q_given: Array, q_reference: Array, n
             q[:, j] = rng.uniform(-math.pi, math.pi, n)
         else:
             q[:, j] += rng.normal(0.0, 0.2 * model.scale, n)
+    return q
+
+
+def random_starts(model: ClosedChainModel, q_given: Array, q_reference: Array, n: int,
+                  rng: np.random.Generator, offset: int = 0) -> tuple[Array, Array]:
+    """:func:`acdm.parallel.fk.random_start` for ``n`` rows: passive R joints uniform in
+    [−π, π], passive D joints the reference's plus a normal spread of 0.2 of the scale,
+    the actuated ones from ``q_given``; every platform where its ``k``-th leg
+    (cyclically, ``k = offset …``) puts it."""
+    q = random_joints(model, q_given, q_reference, n, rng)
     k = np.arange(offset, offset + n)
     choice = np.stack([np.array(model.arcs_of(p))[k % len(model.arcs_of(p))]
                        for p in range(model.n_platforms)], axis=1)
@@ -122,6 +133,24 @@ class BatchOutcome:
     err_rot: Array
     iterations: NDArray[np.int64]
     converged: Mask
+
+
+class Problem(Protocol):
+    """What :func:`solve_batch` solves: scaled residuals and Jacobians of a batch, and
+    the retraction of a batch of scaled steps."""
+
+    @property
+    def size(self) -> int:
+        """Number of scaled unknowns."""
+        ...
+
+    def evaluate(self, q: Array, X: Array) -> tuple[Array, Array, Array, Array]:
+        """Residuals, Jacobians, largest position and rotation errors."""
+        ...
+
+    def retract(self, q: Array, X: Array, dx: Array) -> tuple[Array, Array]:
+        """The rows moved by the steps."""
+        ...
 
 
 @dataclass(frozen=True, eq=False)
@@ -194,10 +223,10 @@ class BatchProblem:
                 J[:, 6 * i + 3:6 * i + 6, unknown] = R @ Jl[:, 3:]
             if arc.target in xcol:
                 c = xcol[arc.target]
-                J[:, rows, c:c + 6] -= _twist_block(G[:, :3, 3] - Xt[:, :3, 3])
+                J[:, rows, c:c + 6] -= twist_block(G[:, :3, 3] - Xt[:, :3, 3])
             if arc.root != BASE and arc.root in xcol:
                 c = xcol[arc.root]
-                J[:, rows, c:c + 6] += _twist_block(E[:, :3, 3] - Xr[:, :3, 3])
+                J[:, rows, c:c + 6] += twist_block(E[:, :3, 3] - Xr[:, :3, 3])
         res = r.reshape(N, k, 6)
         err_pos = np.max(np.linalg.norm(res[:, :, :3], axis=2), axis=1)
         err_rot = np.max(np.linalg.norm(res[:, :, 3:], axis=2), axis=1)
@@ -220,14 +249,14 @@ class BatchProblem:
         return q2, X2
 
 
-def _twist_block(d: Array) -> Array:
+def twist_block(d: Array) -> Array:
     """``[I, −[d]×; 0, I]`` for each row of ``d`` ``(N, 3)``: ``(N, 6, 6)``."""
     out = np.tile(np.eye(6), (len(d), 1, 1))
     out[:, :3, 3:] = -skew_batch(d)
     return out
 
 
-def solve_batch(problem: BatchProblem, q: Array, X: Array, *, tol: float,
+def solve_batch(problem: Problem, q: Array, X: Array, *, tol: float,
                 max_iterations: int = 100) -> BatchOutcome:
     """Damped Newton from every row of ``(q, X)`` (see the module docstring)."""
     q, X = np.array(q, dtype=np.float64), np.array(X, dtype=np.float64)

@@ -36,10 +36,10 @@ from acdm.parallel.batch import (
     BatchProblem,
     assembly,
     close_all,
-    platform_poses,
-    random_starts,
+    random_joints,
     solve_batch,
 )
+from acdm.parallel.batch_tree import TreeProblem
 from acdm.parallel.fk import Assembly, forward
 from acdm.parallel.geometry import log_so3_batch
 from acdm.parallel.ik import PrismaticLeg, solve_leg
@@ -47,15 +47,24 @@ from acdm.parallel.limits import Limits
 from acdm.parallel.model import ClosedChainModel
 from acdm.parallel.sextic import PlanarRPR, planar_rpr, sextic
 
-__all__ = ["BATCH", "MAX_BATCHES", "PlanarRPR", "all_modes", "planar_rpr", "sextic"]
+__all__ = ["BATCH", "MAX_BATCHES", "MAX_STARTS", "QUIET", "PlanarRPR", "all_modes",
+           "planar_rpr", "sextic"]
 
 Array = NDArray[np.float64]
 
 MAX_BATCHES = 20
-"""Most batches of random starts before the search gives up on saturation."""
+"""Most batches of random poses (distance legs) before the search gives up on
+saturation."""
 
-BATCH = 64
-"""Random joint-space starts per batch."""
+BATCH = 256
+"""Random joint-space starts solved together (larger batches cost less per start)."""
+
+QUIET = 128
+"""The joint-space search stops when this many starts in a row, in start order, found
+no new mode (two of the earlier batches of 64)."""
+
+MAX_STARTS = 1280
+"""Most joint-space starts before the search gives up on saturation."""
 
 TRIES = 8
 """Starts per leg when a platform pose is completed (the reference's, then random)."""
@@ -123,17 +132,17 @@ def _matches(X: Array, Y: Array, scale: float) -> NDArray[np.bool_]:
 
 
 def _merge(found: list[Assembly], model: ClosedChainModel, out: BatchOutcome, near: Array,
-           limits: Limits) -> bool:
+           limits: Limits) -> int:
     """Add the converged rows of ``out`` with new platform poses to ``found`` (one
     within the limits per pose when there is one; a known pose outside them is
-    replaced by such a row); whether a new pose was added."""
+    replaced by such a row); the row where the last new pose first appears (−1: none)."""
     pending = np.nonzero(out.converged)[0]
-    added = False
+    added = -1
     while len(pending):
         same = _matches(out.X[pending], out.X[pending[0]], model.scale)
         members, pending = pending[same], pending[~same]
-        known = [k for k, a in enumerate(found) if _matches(out.X[members[:1]], a.X,
-                                                            model.scale)[0]]
+        known = list(np.nonzero(_matches(np.array([a.X for a in found]), out.X[members[0]],
+                                         model.scale))[0]) if found else []
         if known and not found[known[0]].violations:
             continue
         best = None
@@ -147,46 +156,45 @@ def _merge(found: list[Assembly], model: ClosedChainModel, out: BatchOutcome, ne
         assert best is not None
         if not known:
             found.append(best)
-            added = True
+            added = max(added, int(members[0]))
         elif not best.violations:
             found[known[0]] = best
     return added
 
 
-def _inner_first(model: ClosedChainModel, q: Array, X: Array, offset: int
-                 ) -> tuple[Array, Array]:
-    """Random starts of a mechanism with several platforms (nested or stacked sums)
-    with the loops of every platform but the main one closed first (a few loose
-    steps), the main platform then put where its ``k``-th leg puts it: more of them
-    converge (the Delta with parallelograms: 25 of 64 rather than 14)."""
-    inner = tuple(p for p in range(model.n_platforms) if p != model.main)
-    if not inner:
-        return q, X
-    arcs = tuple(a for a, arc in enumerate(model.arcs) if arc.target in inner)
-    free = tuple(sorted({j for a in arcs for j in model.arcs[a].joints
+def _inner_first(model: ClosedChainModel, q: Array) -> Array:
+    """Random starts of a mechanism with several platforms (nested or stacked sums) with
+    the loops of every platform but the main one closed first (a few loose steps): more
+    of them converge (the Delta with parallelograms: about half rather than a sixth)."""
+    inner = {p for p in range(model.n_platforms) if p != model.main}
+    mine = [a for a, arc in enumerate(model.arcs) if arc.target in inner]
+    arcs = tuple(a for a in mine if a not in model.hangs)
+    if not arcs:
+        return q
+    free = tuple(sorted({j for a in mine for j in model.arcs[a].joints
                          if not model.actuated_flags[j]}))
-    first = solve_batch(BatchProblem(model, free, inner, arcs), q, X, tol=1e-6 * model.scale,
+    problem = TreeProblem(model, free, arcs)
+    first = solve_batch(problem, q, problem.starts(q), tol=1e-6 * model.scale,
                         max_iterations=30)
-    k = np.arange(offset, offset + len(q))
-    choice = np.stack([np.array(model.arcs_of(p))[k % len(model.arcs_of(p))]
-                       for p in range(model.n_platforms)], axis=1)
-    X2 = platform_poses(model, first.q, choice)
-    X2[:, list(inner)] = first.X[:, list(inner)]
-    return first.q, X2
+    return first.q
 
 
 def _joint_search(model: ClosedChainModel, reference: Assembly, limits: Limits,
                   q_given: Array, tol: float, rng: np.random.Generator) -> list[Assembly]:
-    problem = BatchProblem(model, model.passive_joints, tuple(range(model.n_platforms)))
+    problem = TreeProblem(model, model.passive_joints)
     found: list[Assembly] = []
-    quiet = 0
-    for b in range(MAX_BATCHES):
-        q0, X0 = random_starts(model, q_given, reference.q, BATCH, rng, offset=b * BATCH)
-        q0, X0 = _inner_first(model, q0, X0, b * BATCH)
-        out = solve_batch(problem, q0, X0, tol=tol)
-        quiet = 0 if _merge(found, model, out, reference.q, limits) else quiet + 1
-        if quiet >= 2:
+    done = last = 0  # starts solved; starts up to the last new mode
+    n = BATCH
+    while done < MAX_STARTS:
+        q0 = random_joints(model, q_given, reference.q, n, rng)
+        q0 = _inner_first(model, q0)
+        out = solve_batch(problem, q0, problem.starts(q0), tol=tol)
+        k = _merge(found, model, out, reference.q, limits)
+        last = done + k + 1 if k >= 0 else last
+        done += n
+        if done - last >= QUIET:
             break
+        n = max(QUIET - (done - last), BATCH // 4)  # enough to end the quiet run
     return found
 
 
