@@ -44,6 +44,7 @@ from acdm.parallel.fk import Assembly, forward
 from acdm.parallel.geometry import log_so3_batch
 from acdm.parallel.ik import PrismaticLeg, solve_leg
 from acdm.parallel.limits import Limits
+from acdm.parallel.mode_product import missing_combinations
 from acdm.parallel.model import ClosedChainModel
 from acdm.parallel.sextic import PlanarRPR, planar_rpr, sextic
 
@@ -195,6 +196,9 @@ def _joint_search(model: ClosedChainModel, reference: Assembly, limits: Limits,
         if done - last >= QUIET:
             break
         n = max(QUIET - (done - last), BATCH // 4)  # enough to end the quiet run
+    extra = missing_combinations(model, found, tol=tol)
+    if extra is not None:
+        _merge(found, model, extra, reference.q, limits)
     return found
 
 
