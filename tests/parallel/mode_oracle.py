@@ -1,7 +1,10 @@
-"""The general mode search as it was before the batched one (the reference the fast
-paths are compared with): ``fkine``'s ordinary starts, then batches of 64 random
-joint-space starts, each solved alone by :func:`acdm.parallel.fk.forward`, until two
-batches in a row find no new mode."""
+"""The general mode search as it was before the fast paths (the reference they are
+compared with): ``fkine``'s ordinary starts, then batches of 64 random joint-space
+starts in the full coordinates (joints and every platform pose), until two batches in a
+row find no new mode. Each batch is solved by
+:func:`acdm.parallel.batch.forward_batch`, which gives :func:`acdm.parallel.fk.forward`'s
+solutions start by start (``tests/parallel/test_batch.py``) ten times faster; the
+``one_by_one`` flag runs ``forward`` itself."""
 
 from __future__ import annotations
 
@@ -9,12 +12,13 @@ import numpy as np
 from numpy.typing import NDArray
 
 from acdm.parallel import fk as pfk
+from acdm.parallel.batch import forward_batch
 
 Array = NDArray[np.float64]
 
 
-def oracle_modes(robot: object, q_act: Array, seed: int = 0, max_batches: int = 20
-                 ) -> tuple[pfk.Assembly, ...]:
+def oracle_modes(robot: object, q_act: Array, seed: int = 0, max_batches: int = 20,
+                 one_by_one: bool = False) -> tuple[pfk.Assembly, ...]:
     """Every distinct mode (valid and rejected) the old search finds."""
     mech = robot.mechanism  # type: ignore[attr-defined]
     m = mech.model
@@ -28,7 +32,8 @@ def oracle_modes(robot: object, q_act: Array, seed: int = 0, max_batches: int = 
     for _ in range(max_batches):
         before = len(found)
         batch = [pfk.random_start(m, q, mech.reference, k, rng) for k in range(64)]
-        found = list(pfk.distinct([*found, *pfk.forward(m, q, batch, limits=mech.limits)], m))
+        solve = pfk.forward if one_by_one else forward_batch
+        found = list(pfk.distinct([*found, *solve(m, q, batch, limits=mech.limits)], m))
         quiet = quiet + 1 if len(found) == before else 0
         if quiet >= 2:
             break

@@ -37,13 +37,13 @@ def _same_set(name: str, offsets: list[float]) -> int:
 small = st.floats(-0.15, 0.15)
 
 
-@settings(max_examples=1, deadline=None, derandomize=True)
+@settings(max_examples=2, deadline=None, derandomize=True)
 @given(st.lists(small, min_size=2, max_size=2))
 def test_five_bar_modes_match_the_general_search(offsets: list[float]) -> None:
     assert _same_set("five-bar", offsets) == 2
 
 
-@settings(max_examples=1, deadline=None, derandomize=True)
+@settings(max_examples=2, deadline=None, derandomize=True)
 @given(st.lists(small, min_size=3, max_size=3))
 def test_delta_modes_match_the_general_search(offsets: list[float]) -> None:
     assert _same_set("delta", offsets) >= 2
@@ -58,7 +58,7 @@ def test_stacked_3rpr_stage_product_matches_the_general_search(offsets: list[flo
     assert _same_set("stacked-3rpr", offsets) >= 2
 
 
-@settings(max_examples=1, deadline=None, derandomize=True)
+@settings(max_examples=2, deadline=None, derandomize=True)
 @given(st.lists(small, min_size=2, max_size=2), st.lists(st.floats(-5.0, 5.0), min_size=2,
                                                           max_size=2))
 def test_arm_parallel_wrist_valid_and_rejected_modes_match(arm: list[float],
@@ -66,3 +66,11 @@ def test_arm_parallel_wrist_valid_and_rejected_modes_match(arm: list[float],
     # the arm's two joints and the wrist's two legs; modes outside the U joint's cone
     # are rejected, those within kept
     assert _same_set("arm-parallel-wrist", [*arm, *legs]) >= 2
+
+
+@settings(max_examples=1, deadline=None, derandomize=True)
+@given(st.lists(small, min_size=3, max_size=3))
+def test_delta_with_parallelograms_leg_product_matches_the_general_search(
+        offsets: list[float]) -> None:
+    # 2 platform positions x 2^3 wrist-bar flips, 14 of them outside the joint ranges
+    assert _same_set("delta-parallelograms", offsets) == 16

@@ -4,17 +4,21 @@ By the mechanism's structure (never its name):
 
 - **Planar 3-RPR** (one closed sum of three simple ``R · D · R`` legs in one plane, the
   D joints actuated): Gosselin's univariate sextic (:mod:`acdm.parallel.sextic`), exact.
+- **Stacked planar 3-RPRs** (every closed sum one, each on the base or a platform): the
+  product of the stages' modes, each stage's sextic in its carrier frame.
 - **Distance legs** (one closed sum whose legs are all simple prismatic legs of six
   joints, e.g. UPS: each leg only fixes the distance of its two centres, the D joints
   actuated): Newton in the platform's six pose coordinates alone, vectorised over
   batches of 512 random poses (positions within the mechanism's size of the reference,
   orientations uniform), until two batches in a row find no new mode.
-- **Anything else**: the loop-closure Newton of :func:`acdm.parallel.fk.forward` from
-  batches of :data:`BATCH` random starts (:func:`acdm.parallel.batch.random_starts`),
-  every batch solved at once (:mod:`acdm.parallel.batch`), until two batches in a row
-  find no new mode.
+- **Anything else**: random joint-space starts (:func:`acdm.parallel.batch.random_joints`),
+  :data:`BATCH` at a time, each batch one damped Newton in the spanning tree's
+  coordinates (:mod:`acdm.parallel.batch_tree`), until :data:`QUIET` starts in a row find
+  no new mode (at most :data:`MAX_STARTS`); with several platforms each start first
+  closes the loops of all but the main one. Then the combinations of independent legs'
+  configurations not met are added (:mod:`acdm.parallel.mode_product`).
 
-The legs of a pose found by the first two are completed leg by leg with the platform
+The legs of a pose found by the first three are completed leg by leg with the platform
 held (one batch per leg: the reference's passive joints and random ones as starts),
 then everything is polished by the loop-closure Newton, so every mode returned closes
 the loops to ``tol``; the joint limits sort them into valid and rejected ones. Of the
