@@ -152,6 +152,10 @@ class Problem(Protocol):
         """The rows moved by the steps."""
         ...
 
+    def poses(self, q: Array, X: Array) -> Array:
+        """The platform poses of the rows where the solver stops."""
+        ...
+
 
 @dataclass(frozen=True, eq=False)
 class BatchProblem:
@@ -248,6 +252,10 @@ class BatchProblem:
             X2[:, p, :3, 3] = X[:, p, :3, 3] + xi[:, :3]
         return q2, X2
 
+    def poses(self, q: Array, X: Array) -> Array:
+        """The platform poses: the unknowns themselves."""
+        return X
+
 
 def twist_block(d: Array) -> Array:
     """``[I, −[d]×; 0, I]`` for each row of ``d`` ``(N, 3)``: ``(N, 6, 6)``."""
@@ -264,7 +272,7 @@ def solve_batch(problem: Problem, q: Array, X: Array, *, tol: float,
     r, J, ep, er = problem.evaluate(q, X)
     iterations = np.zeros(N, dtype=np.int64)
     if problem.size == 0 or N == 0:
-        return BatchOutcome(q, X, ep, er, iterations, np.maximum(ep, er) <= tol)
+        return BatchOutcome(q, problem.poses(q, X), ep, er, iterations, np.maximum(ep, er) <= tol)
     cost = np.einsum("ij,ij->i", r, r)
     scale = 1.0 + np.max(np.einsum("nij,nij->nj", J, J), axis=1)
     mu = 1e-8 * scale
@@ -301,7 +309,7 @@ def solve_batch(problem: Problem, q: Array, X: Array, *, tol: float,
         rej = rej[~done]
         mu[rej] *= 10.0
         running[rej[mu[rej] > 1e12 * scale[rej]]] = False  # stalled: a local minimum
-    return BatchOutcome(q, X, ep, er, iterations, np.maximum(ep, er) <= tol)
+    return BatchOutcome(q, problem.poses(q, X), ep, er, iterations, np.maximum(ep, er) <= tol)
 
 
 def close_all(model: ClosedChainModel, q: Array, X: Array, *, tol: float,

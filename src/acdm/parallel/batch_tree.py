@@ -24,13 +24,21 @@ from dataclasses import dataclass, field
 import numpy as np
 from numpy.typing import NDArray
 
-from acdm.parallel.batch import arc_ends, platform_poses, twist_block
+from acdm.parallel.batch import arc_ends, platform_poses
 from acdm.parallel.geometry import pose_error_batch, skew_batch
 from acdm.parallel.model import BASE, ClosedChainModel
 
 __all__ = ["TreeProblem"]
 
 Array = NDArray[np.float64]
+
+
+def _shift(d: Array, xi: Array) -> Array:
+    """``[I, −[d]×; 0, I] · ξ`` for each row (``d`` ``(N, 3)``, ``ξ`` ``(N, 6, n)``): the
+    twist's velocity moved by ``d`` (``v − d × ω``)."""
+    out = xi.copy()
+    out[:, :3] -= skew_batch(d) @ xi[:, 3:]
+    return out
 
 
 @dataclass(frozen=True, eq=False)
@@ -94,22 +102,23 @@ class TreeProblem:
 
     def evaluate(self, q: Array, X: Array) -> tuple[Array, Array, Array, Array]:
         """Scaled residuals ``(N, 6k)``, Jacobians ``(N, 6k, size)`` and the unscaled
-        largest position and rotation errors ``(N,)`` each; ``X`` must be the tree's
-        platform poses of ``q`` (:meth:`starts`)."""
+        largest position and rotation errors ``(N,)`` each (``X`` is not read: the
+        platforms are the tree's, :meth:`poses`)."""
         m = self.model
         N, k = len(q), len(self._chosen)
         eye = np.broadcast_to(np.eye(4), (N, 4, 4))
         xi: dict[int, Array] = {}
-        for piece in m.pieces[1:]:  # the platforms' twists, down the tree
+        X = np.empty((N, m.n_platforms, 4, 4))
+        for piece in m.pieces[1:]:  # the platforms and their twists, down the tree
             p = piece.root
             h = m.hangs[p]
             arc = m.arcs[h]
             Xr = eye if arc.root == BASE else X[:, arc.root]
             E, JR = self._jac(q, h, Xr)
-            Z = JR.copy()
-            Z[:, :3] -= skew_batch(X[:, p, :3, 3] - E[:, :3, 3]) @ JR[:, 3:]
+            X[:, p] = E @ np.linalg.inv(arc.anchor_matrix)
+            Z = _shift(X[:, p, :3, 3] - E[:, :3, 3], JR)
             if arc.root != BASE:
-                Z += twist_block(X[:, p, :3, 3] - Xr[:, :3, 3]) @ xi[arc.root]
+                Z += _shift(X[:, p, :3, 3] - Xr[:, :3, 3], xi[arc.root])
             xi[p] = Z
         r = np.empty((N, 6 * k))
         J = np.empty((N, 6 * k, self.size))
@@ -120,9 +129,9 @@ class TreeProblem:
             E, block = self._jac(q, a, Xr)
             G = Xt @ arc.anchor_matrix
             r[:, 6 * i:6 * i + 6] = pose_error_batch(E, G)
-            block -= twist_block(G[:, :3, 3] - Xt[:, :3, 3]) @ xi[arc.target]
+            block -= _shift(G[:, :3, 3] - Xt[:, :3, 3], xi[arc.target])
             if arc.root != BASE:
-                block += twist_block(E[:, :3, 3] - Xr[:, :3, 3]) @ xi[arc.root]
+                block += _shift(E[:, :3, 3] - Xr[:, :3, 3], xi[arc.root])
             J[:, 6 * i:6 * i + 6] = block
         res = r.reshape(N, k, 6)
         err_pos = np.max(np.linalg.norm(res[:, :, :3], axis=2), axis=1, initial=0.0)
@@ -133,7 +142,12 @@ class TreeProblem:
         return r, J, err_pos, err_rot
 
     def retract(self, q: Array, X: Array, dx: Array) -> tuple[Array, Array]:
-        """The rows moved by scaled steps ``dx`` ``(N, size)``; the platforms follow."""
+        """The rows moved by scaled steps ``dx`` ``(N, size)`` (the platforms are left
+        as they were: :meth:`poses` gives them)."""
         q2 = q.copy()
         q2[:, list(self.free)] += dx * self._col
-        return q2, platform_poses(self.model, q2)
+        return q2, X
+
+    def poses(self, q: Array, X: Array) -> Array:
+        """The platform poses of joint vectors ``q``: the tree's."""
+        return platform_poses(self.model, q)
