@@ -39,3 +39,21 @@ def test_missing_combinations_are_rebuilt_exactly() -> None:
         eq = loop_equations(m, qi, Xi)
         assert max(eq.err_pos, eq.err_rot) <= 1e-9
     assert missing_combinations(m, found, tol=1e-9) is None  # nothing missing
+
+
+def test_factors_are_the_platform_positions_and_each_legs_wrist_bar_flips() -> None:
+    from acdm.parallel.mode_product import Factors
+
+    r = robot("delta-parallelograms")
+    mech = r.mechanism
+    m = mech.model
+    found = modes._joint_search(m, mech.reference, mech.limits, mech.reference.q.copy(),
+                                1e-9, np.random.default_rng(1))
+    factors = Factors.of(m)
+    assert factors is not None and Factors.of(robot("five-bar").mechanism.model) is None
+    news = [factors.add(a.X) for a in found]
+    assert news[0] and sum(news) <= 1 + 3 + 1 + 3  # each new mode brings a factor or none
+    assert not any(factors.add(a.X) for a in found)  # all known now
+    assert len(factors.seen) == 2  # two platform positions
+    for _, configs in factors.seen:
+        assert [len(c) for c in configs] == [2, 2, 2]  # each wrist bar: as is, or flipped

@@ -16,6 +16,7 @@ mode and are left out.
 from __future__ import annotations
 
 import itertools
+from dataclasses import dataclass, field
 
 import numpy as np
 from numpy.typing import NDArray
@@ -24,7 +25,7 @@ from acdm.parallel.batch import BatchOutcome, close_all
 from acdm.parallel.fk import Assembly, same_pose
 from acdm.parallel.model import BASE, ClosedChainModel
 
-__all__ = ["components", "missing_combinations"]
+__all__ = ["Factors", "components", "missing_combinations"]
 
 Array = NDArray[np.float64]
 
@@ -65,6 +66,48 @@ def components(model: ClosedChainModel) -> list[tuple[tuple[int, ...], tuple[int
                              if not model.actuated_flags[j]})
             out.append((tuple(joints), tuple(platforms)))
     return out or None
+
+
+@dataclass(eq=False)
+class Factors:
+    """The factors of the leg product met so far: the main-platform poses and, for each,
+    every component's configurations (its platforms' poses). The joint-space search
+    stops when no new factor appears for a while: the combinations follow from them
+    (:func:`missing_combinations`).
+
+    Attributes:
+        model: The closed-chain model.
+        parts: Its components (:func:`components`).
+        seen: Per main-platform pose: the pose ``(1, 4, 4)`` and per component the
+            configurations met.
+    """
+
+    model: ClosedChainModel
+    parts: list[tuple[tuple[int, ...], tuple[int, ...]]]
+    seen: list[tuple[Array, list[list[Array]]]] = field(default_factory=list)
+
+    @classmethod
+    def of(cls, model: ClosedChainModel) -> Factors | None:
+        """The factors of a mechanism that splits into components, else ``None``."""
+        parts = components(model)
+        return None if parts is None else cls(model, parts)
+
+    def add(self, X: Array) -> bool:
+        """Record the platform poses ``X`` ``(P, 4, 4)`` of a mode; whether it brought
+        a new factor (a new main-platform pose, or a component's new configuration)."""
+        m = self.model
+        main = X[[m.main]]
+        configs = [X[list(platforms)] for _, platforms in self.parts]
+        for pose, known in self.seen:
+            if same_pose(main, pose, m.scale):
+                new = False
+                for c, mine in zip(configs, known, strict=True):
+                    if not any(same_pose(c, k, m.scale) for k in mine):
+                        mine.append(c)
+                        new = True
+                return new
+        self.seen.append((main, [[c] for c in configs]))
+        return True
 
 
 def _configs(model: ClosedChainModel, modes: list[Assembly], platforms: tuple[int, ...]

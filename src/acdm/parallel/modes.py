@@ -48,7 +48,7 @@ from acdm.parallel.fk import Assembly, forward
 from acdm.parallel.geometry import log_so3_batch
 from acdm.parallel.ik import PrismaticLeg, solve_leg
 from acdm.parallel.limits import Limits
-from acdm.parallel.mode_product import missing_combinations
+from acdm.parallel.mode_product import Factors, missing_combinations
 from acdm.parallel.model import ClosedChainModel
 from acdm.parallel.sextic import PlanarRPR, planar_rpr, sextic
 
@@ -137,15 +137,18 @@ def _matches(X: Array, Y: Array, scale: float) -> NDArray[np.bool_]:
 
 
 def _merge(found: list[Assembly], model: ClosedChainModel, out: BatchOutcome, near: Array,
-           limits: Limits) -> int:
+           limits: Limits, factors: Factors | None = None) -> int:
     """Add the converged rows of ``out`` with new platform poses to ``found`` (one
     within the limits per pose when there is one; a known pose outside them is
-    replaced by such a row); the row where the last new pose first appears (−1: none)."""
+    replaced by such a row); the row where the last new pose first appears (−1: none),
+    or with ``factors``, the last new factor of the leg product."""
     pending = np.nonzero(out.converged)[0]
     added = -1
     while len(pending):
         same = _matches(out.X[pending], out.X[pending[0]], model.scale)
         members, pending = pending[same], pending[~same]
+        if factors is not None and factors.add(out.X[members[0]]):
+            added = max(added, int(members[0]))
         known = list(np.nonzero(_matches(np.array([a.X for a in found]), out.X[members[0]],
                                          model.scale))[0]) if found else []
         if known and not found[known[0]].violations:
@@ -161,7 +164,8 @@ def _merge(found: list[Assembly], model: ClosedChainModel, out: BatchOutcome, ne
         assert best is not None
         if not known:
             found.append(best)
-            added = max(added, int(members[0]))
+            if factors is None:
+                added = max(added, int(members[0]))
         elif not best.violations:
             found[known[0]] = best
     return added
@@ -187,6 +191,7 @@ def _inner_first(model: ClosedChainModel, q: Array) -> Array:
 def _joint_search(model: ClosedChainModel, reference: Assembly, limits: Limits,
                   q_given: Array, tol: float, rng: np.random.Generator) -> list[Assembly]:
     problem = TreeProblem(model, model.passive_joints)
+    factors = Factors.of(model)  # the leg product's: the search saturates those
     found: list[Assembly] = []
     done = last = 0  # starts solved; starts up to the last new mode
     n = BATCH
@@ -194,7 +199,7 @@ def _joint_search(model: ClosedChainModel, reference: Assembly, limits: Limits,
         q0 = random_joints(model, q_given, reference.q, n, rng)
         q0 = _inner_first(model, q0)
         out = solve_batch(problem, q0, problem.starts(q0), tol=tol)
-        k = _merge(found, model, out, reference.q, limits)
+        k = _merge(found, model, out, reference.q, limits, factors)
         last = done + k + 1 if k >= 0 else last
         done += n
         if done - last >= QUIET:
