@@ -135,13 +135,13 @@ def test_stewart_platform_modes_match_an_independent_multi_start_count() -> None
         assert min(np.abs(mode.platform - T).max() for T in independent) <= 1e-6
 
 
-def test_other_mechanisms_search_joint_space_until_saturation() -> None:
+def test_the_five_bar_modes_are_its_circle_circle_points() -> None:
     from tests.parallel.helpers import five_bar_points
 
     r = robot("five-bar")
     res = r.fkine([1.2, 1.9], modes="all")
     points = five_bar_points(1.2, 1.9)
-    assert res.search == "multi-start" and len(res.modes) == len(points) == 2
+    assert res.search == "circle-circle" and len(res.modes) == len(points) == 2
     for mode in res.modes:
         assert _loop_residual(r, mode) <= 1e-9
         assert min(np.abs(mode.platform[:2, 3] - p).max() for p in points) <= 1e-9

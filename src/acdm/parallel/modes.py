@@ -51,6 +51,8 @@ from acdm.parallel.limits import Limits
 from acdm.parallel.mode_product import Factors, missing_combinations
 from acdm.parallel.model import ClosedChainModel
 from acdm.parallel.sextic import PlanarRPR, planar_rpr, sextic
+from acdm.parallel.triangle import Triangle, triangle
+from acdm.parallel.triangle import starts as tri_starts
 
 __all__ = ["BATCH", "MAX_BATCHES", "MAX_STARTS", "QUIET", "PlanarRPR", "all_modes",
            "planar_rpr", "sextic"]
@@ -310,11 +312,28 @@ def _stages(model: ClosedChainModel, closed: tuple[PrismaticLeg | None, ...],
     return combos
 
 
+def _circle_circle(model: ClosedChainModel, tri: Triangle, reference: Assembly,
+                   limits: Limits, q_given: Array, tol: float) -> list[Assembly] | None:
+    """The modes of a planar loop with three passive R joints (:mod:`acdm.parallel.triangle`),
+    polished; ``None`` when one does not close (then the general search runs)."""
+    cands = tri_starts(model, tri, reference, q_given)
+    if not cands:
+        return []
+    out = close_all(model, np.array([c[0] for c in cands]), np.array([c[1] for c in cands]),
+                    tol=tol)
+    if not out.converged.all():
+        return None
+    found: list[Assembly] = []
+    _merge(found, model, out, reference.q, limits)
+    return found
+
+
 def all_modes(model: ClosedChainModel, closed: tuple[PrismaticLeg | None, ...],
               reference: Assembly, limits: Limits, q_given: Array, *, tol: float,
               rng: np.random.Generator) -> tuple[list[Assembly], str]:
     """Every real assembly mode for the actuated values of ``q_given`` (see the module
-    docstring), and how they were found (``"sextic"`` or ``"multi-start"``)."""
+    docstring), and how they were found (``"sextic"``, ``"circle-circle"`` or
+    ``"multi-start"``)."""
     rpr = planar_rpr(model, closed, reference, q_given)
     if rpr is not None:
         _, poses = rpr.poses(rpr.distances2(q_given))
@@ -323,6 +342,11 @@ def all_modes(model: ClosedChainModel, closed: tuple[PrismaticLeg | None, ...],
     stages = _stages(model, closed, reference, q_given)
     if stages is not None:
         return complete(model, closed, reference, q_given, stages, limits, tol, rng), "sextic"
+    tri = triangle(model, reference)
+    if tri is not None:
+        found = _circle_circle(model, tri, reference, limits, q_given, tol)
+        if found is not None:
+            return found, "circle-circle"
     if _distance_legs(model, closed):
         legs = tuple(c for c in closed if c is not None)
         poses = _pose_search(model, legs, reference, q_given, tol, rng)
