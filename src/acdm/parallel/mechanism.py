@@ -220,9 +220,10 @@ class ClosedChain:
                 (else the reference assembly) first, with the other modes the starts
                 met. ``"all"``: every real assembly mode (:mod:`acdm.parallel.modes`:
                 the exact polynomial of a planar 3-RPR or of each stage of stacked
-                ones, else batches of random starts until no new mode appears; every
-                start solved in one batch, :mod:`acdm.parallel.batch`); the answer is
-                still the one nearest ``q0`` or the reference.
+                ones, a circle–circle intersection for a five-bar-like loop, else
+                batches of random starts until no new mode appears, completed as
+                products of independent legs); the answer is still the one nearest
+                ``q0`` or the reference.
 
         Returns:
             A :class:`~acdm.parallel.results.ParallelFKResult`; ``success`` False with a

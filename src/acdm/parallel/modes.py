@@ -6,6 +6,8 @@ By the mechanism's structure (never its name):
   D joints actuated): Gosselin's univariate sextic (:mod:`acdm.parallel.sextic`), exact.
 - **Stacked planar 3-RPRs** (every closed sum one, each on the base or a platform): the
   product of the stages' modes, each stage's sextic in its carrier frame.
+- **A planar loop with three passive R joints** (e.g. the five-bar): a circle–circle
+  intersection (:mod:`acdm.parallel.triangle`), exact.
 - **Distance legs** (one closed sum whose legs are all simple prismatic legs of six
   joints, e.g. UPS: each leg only fixes the distance of its two centres, the D joints
   actuated): Newton in the platform's six pose coordinates alone, vectorised over
@@ -18,7 +20,7 @@ By the mechanism's structure (never its name):
   closes the loops of all but the main one. Then the combinations of independent legs'
   configurations not met are added (:mod:`acdm.parallel.mode_product`).
 
-The legs of a pose found by the first three are completed leg by leg with the platform
+The legs of a pose found by a polynomial or the pose search are completed leg by leg with the platform
 held (one batch per leg: the reference's passive joints and random ones as starts),
 then everything is polished by the loop-closure Newton, so every mode returned closes
 the loops to ``tol``; the joint limits sort them into valid and rejected ones. Of the
