@@ -20,8 +20,9 @@ By the mechanism's structure (never its name):
   closes the loops of all but the main one. Then the combinations of independent legs'
   configurations not met are added (:mod:`acdm.parallel.mode_product`).
 
-The legs of a pose found by a polynomial or the pose search are completed leg by leg with the platform
-held (one batch per leg: the reference's passive joints and random ones as starts),
+The legs of a pose found by a polynomial or the pose search are completed leg by leg
+with the platform held (one batch per leg: the reference's passive joints and random
+ones as starts),
 then everything is polished by the loop-closure Newton, so every mode returned closes
 the loops to ``tol``; the joint limits sort them into valid and rejected ones. Of the
 solutions with one platform pose (e.g. the two angle sets of a spherical joint), one
