@@ -71,7 +71,9 @@ class ParallelFKResult:
             one's).
         search: How the modes were sought: ``"starts"`` (the starts given), or with
             ``modes="all"`` ``"sextic"`` (every real root of the planar 3-RPR's
-            polynomial) or ``"multi-start"`` (random starts until no new mode appears).
+            polynomial, of each stage's for stacked ones), ``"circle-circle"`` (a planar
+            loop with three passive R joints) or ``"multi-start"`` (random starts until
+            no new mode appears).
     """
 
     success: bool
