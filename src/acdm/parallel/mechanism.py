@@ -219,9 +219,11 @@ class ClosedChain:
             modes: ``"nearest"`` (default): the answer is the mode reached from ``q0``
                 (else the reference assembly) first, with the other modes the starts
                 met. ``"all"``: every real assembly mode (:mod:`acdm.parallel.modes`:
-                the exact polynomial of a planar 3-RPR, else random starts until no
-                new mode appears); the answer is still the one nearest ``q0`` or the
-                reference.
+                the exact polynomial of a planar 3-RPR or of each stage of stacked
+                ones, a circle–circle intersection for a five-bar-like loop, else
+                batches of random starts until no new mode appears, completed as
+                products of independent legs); the answer is still the one nearest
+                ``q0`` or the reference.
 
         Returns:
             A :class:`~acdm.parallel.results.ParallelFKResult`; ``success`` False with a
@@ -247,12 +249,16 @@ class ClosedChain:
         if q0 is not None:
             start = _vector(q0, m.n_joints, "q0")
             starts.insert(0, (start, m.platform_poses(start)))
-        solutions = pfk.forward(m, q, starts, tol=tol, max_iterations=max_iterations,
-                                limits=self.limits)
         search = "starts"
-        if modes == "all":
+        if modes != "all":
+            solutions = pfk.forward(m, q, starts, tol=tol, max_iterations=max_iterations,
+                                    limits=self.limits)
+        else:  # the same starts, solved in one batch
+            from acdm.parallel.batch import forward_batch
             from acdm.parallel.modes import all_modes
 
+            solutions = forward_batch(m, q, starts, tol=tol, max_iterations=max_iterations,
+                                      limits=self.limits)
             extra, search = all_modes(m, self.closed_forms, self.reference, self.limits, q,
                                       tol=tol, rng=rng)
             solutions.extend(extra)
