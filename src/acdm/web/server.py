@@ -47,6 +47,7 @@ from acdm.errors import AcdmError
 from acdm.web import api, jobs, kernels
 from acdm.web.bodies import BadBody, check_body
 from acdm.web.hosts import host_guard
+from acdm.web.ik_solutions import solutions_job
 from acdm.web.schemas import (
     DiffRequest,
     IKRequest,
@@ -327,6 +328,12 @@ def create_app(config: api.WebConfig | None = None) -> Any:
     async def ik(request: Request, req: IKRequest) -> Response:
         return await run(request, jobs.ik, req.robot, req.target.xyz, req.target.rpy,
                          req.q0, req.q_full, req.end_effector, req.orientation)
+
+    @app.post("/api/ik/solutions", summary="Every IK solution of a target pose, one per "
+              "branch, named (elbow up/down, …), nearest to q0 first")
+    async def ik_solutions(request: Request, req: IKRequest) -> Response:
+        return await run(request, solutions_job, req.robot, req.target.xyz, req.target.rpy,
+                         req.q0, req.end_effector, req.orientation)
 
     @app.post("/api/export/{fmt}", summary="Download: robot file (alone or zipped with its "
               "catalogs), URDF or MJCF zipped with their meshes, or the report",
