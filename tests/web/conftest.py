@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import socket
 import threading
 import time
@@ -26,6 +27,12 @@ from acdm.web.server import create_app
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 PAPER = EXAMPLES / "paper-6dof.yaml"
+#: The browser of the page's tests (Debian's Chromium; ``ACDM_CHROMIUM`` to change it).
+CHROMIUM = os.environ.get("ACDM_CHROMIUM", "/usr/bin/chromium")
+#: Its flags: headless software WebGL, no network of its own.
+FLAGS = ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+         "--disable-background-networking", "--disable-component-update", "--disable-sync",
+         "--use-gl=swiftshader", "--enable-unsafe-swiftshader"]
 
 
 def zip_member(content: bytes, suffix: str) -> str:
@@ -95,3 +102,23 @@ def live_server(warmed: None) -> Iterator[str]:
     """The page of the paper's robot on a live server."""
     with serving(PAPER) as url:
         yield url
+
+
+@pytest.fixture(scope="module")
+def browser() -> Iterator[Any]:
+    """One headless Chromium for a module's tests, without a network of its own; skipped
+    with the reason when Chromium or the playwright package is missing (.ci/run installs
+    both). A module's live server must start after it (a ``server`` fixture that takes
+    ``browser``): the server's worker processes are forked from this process and hold the
+    pipe to Playwright's driver, which would not exit while they live."""
+    if not (os.path.isfile(CHROMIUM) and os.access(CHROMIUM, os.X_OK)):
+        pytest.skip(f"no Chromium at {CHROMIUM} (apt-get install chromium; .ci/run does)")
+    sync_api = pytest.importorskip("playwright.sync_api",
+                                   reason="the playwright package is not installed")
+    with sync_api.sync_playwright() as p:
+        b = p.chromium.launch(executable_path=CHROMIUM, headless=True, args=FLAGS,
+                              timeout=60_000)
+        try:
+            yield b
+        finally:
+            b.close()

@@ -29,16 +29,12 @@ import acdm
 from acdm.io.export_tree import matrix_to_rpy
 from acdm.web.api import Limits
 from tests.kinematics.paper import table2
-from tests.web.conftest import EXAMPLES, PAPER, paper_mapping, serving
+from tests.web.conftest import CHROMIUM, EXAMPLES, PAPER, paper_mapping, serving
 
-CHROMIUM = os.environ.get("ACDM_CHROMIUM", "/usr/bin/chromium")
 HERE = Path(__file__).resolve().parent
 ARTIFACTS = Path(os.environ.get("ACDM_E2E_ARTIFACTS", HERE / "artifacts"))
 AXE = HERE / "vendor" / "axe-core" / "axe.min.js"
 SCREENSHOT = HERE.parents[1] / "docs" / "images" / "web.png"
-FLAGS = ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
-         "--disable-background-networking", "--disable-component-update", "--disable-sync",
-         "--use-gl=swiftshader", "--enable-unsafe-swiftshader"]
 SIZES = {"desktop": (1280, 800), "phone": (390, 844)}
 
 if not (os.path.isfile(CHROMIUM) and os.access(CHROMIUM, os.X_OK)):
@@ -46,18 +42,6 @@ if not (os.path.isfile(CHROMIUM) and os.access(CHROMIUM, os.X_OK)):
                 allow_module_level=True)
 sync_api = pytest.importorskip("playwright.sync_api",
                                reason="the playwright package is not installed")
-
-
-@pytest.fixture(scope="module")
-def browser() -> Iterator[Any]:
-    """One headless Chromium for every test, without a network of its own."""
-    with sync_api.sync_playwright() as p:
-        b = p.chromium.launch(executable_path=CHROMIUM, headless=True, args=FLAGS,
-                              timeout=60_000)
-        try:
-            yield b
-        finally:
-            b.close()
 
 
 @pytest.fixture(scope="module")

@@ -23,20 +23,9 @@ import pytest
 
 import acdm
 from tests.web.conftest import EXAMPLES, PAPER, serving
-from tests.web.test_e2e import AXE, CHROMIUM, FLAGS, Page, sync_api, target_fields
+from tests.web.test_e2e import AXE, Page, target_fields
 
 pytestmark = pytest.mark.filterwarnings("ignore::DeprecationWarning")
-
-
-@pytest.fixture(scope="module")
-def browser() -> Iterator[Any]:
-    with sync_api.sync_playwright() as p:
-        b = p.chromium.launch(executable_path=CHROMIUM, headless=True, args=FLAGS,
-                              timeout=60_000)
-        try:
-            yield b
-        finally:
-            b.close()
 
 
 @pytest.fixture(scope="module")

@@ -10,6 +10,7 @@ import {
 } from "./format.js";
 import { colourFunction } from "./colours.js";
 import { History } from "./history.js";
+import { hideSolutions, markShown, showSolutions } from "./ik-picker.js";
 import {
   collisionText, describe, parseNumber, poseText, renderBindings, renderCatalog, renderDH, renderLegend, renderSliders,
   renderTorque, setSliders,
@@ -39,7 +40,7 @@ const state = {
   colourOf: null,   // the colours of the robot's module types
 };
 // What the server offers beyond the v2 endpoints (read from its OpenAPI schema at start).
-const caps = { geometry: false, orientation: false, floor: false };
+const caps = { geometry: false, orientation: false, floor: false, solutions: false };
 let view = null;
 
 function status(text, bad = false) {
@@ -241,6 +242,7 @@ async function showModel(model, q) {
   $("downloads").querySelector('[data-fmt="urdf"]').title = closed ? "URDF holds kinematic trees only; a closed chain exports to MJCF" : "";
   if (closed) showMobility(model);
   if (!sameJoints) $("ik-orientation").value = !closed && model.dof < 6 ? "ignore" : "full";
+  if (!sameJoints || previous.canonical !== model.canonical) hideSolutions();
   $("symbolic").innerHTML = "";
   $("sym-status").textContent = "";
   $("sym-show").innerHTML = closed ? "Show the loop equations" : "Show A<sub>i</sub> and T";
@@ -420,6 +422,7 @@ function showTool(s) {
 let sliderFrame = 0;
 function onSlider(i, v) {
   state.q[i] = v;
+  markShown(state.q);
   perf.inputs.push({ seq: ++perf.seq, t: performance.now() });
   if (sliderFrame) return;
   busy(1);
@@ -491,11 +494,32 @@ function placeTarget() {
   const xyz = ["x", "y", "z"].map((k) => parseNumber($(`ik-${k}`).value));
   if (xyz.every(Number.isFinite)) view.placeTarget(xyz);
 }
+// Every solution of the target just solved (the start: the pose before the solve).
+async function listSolutions(request) {
+  const box = $("ik-solutions-error");
+  box.textContent = "";
+  try {
+    const data = await call("/api/ik/solutions", request);
+    showSolutions(data, pickSolution);
+    markShown(state.q);
+  } catch (e) {
+    hideSolutions();
+    box.textContent = `every solution: ${message(e)}`;
+  }
+}
+async function pickSolution(q) {
+  state.q = q;
+  setSliders(state.model.joints, state.q);
+  await refreshScene();
+  refreshTorque();
+}
 let solving = false;
 async function solveIK() {
   if (solving) return;  // no double submit
   const out = $("ik-result");
   delete out.dataset.success;
+  hideSolutions();
+  $("ik-solutions-error").textContent = "";
   const { values, bad } = ikValues();
   if (bad.length) {
     out.dataset.success = "false";
@@ -532,6 +556,9 @@ async function solveIK() {
       setSliders(state.model.joints, state.q);
       await refreshScene();
       if (!closed) refreshTorque();
+    }
+    if (caps.solutions && !closed && ["full", "ignore"].includes(request.orientation || "full")) {
+      await listSolutions(request);
     }
   } catch (e) {
     out.dataset.success = "false";
@@ -757,6 +784,7 @@ async function readCapabilities() {
     caps.geometry = Boolean(api.paths?.["/api/geometry"]);
     caps.orientation = "orientation" in props("IKRequest");
     caps.floor = "floor" in props("SceneRequest");
+    caps.solutions = Boolean(api.paths?.["/api/ik/solutions"]);
   } catch (e) { /* an older server: the v2 endpoints only */ }
   document.body.dataset.api = caps.geometry ? "v3" : "v2";  // (for the tests' reports)
   $("ik-orientation-box").hidden = !caps.orientation;
