@@ -11,6 +11,8 @@ import {
 import { colourFunction } from "./colours.js";
 import { History } from "./history.js";
 import { hideSolutions, markShown, showSolutions } from "./ik-picker.js";
+import { Palette, renderParts } from "./palette.js";
+import { decodeShare, encodeShare } from "./share.js";
 import {
   collisionText, describe, parseNumber, poseText, renderBindings, renderCatalog, renderDH, renderLegend, renderSliders,
   renderTorque, setSliders,
@@ -42,6 +44,7 @@ const state = {
 // What the server offers beyond the v2 endpoints (read from its OpenAPI schema at start).
 const caps = { geometry: false, orientation: false, floor: false, solutions: false };
 let view = null;
+let palette = null;
 
 function status(text, bad = false) {
   const s = $("status");
@@ -175,6 +178,36 @@ async function tryRobot(robot, { parsed = null, q = null } = {}) {
   return true;
 }
 
+// A palette tap: the expression grew by one term, bound to the type chosen; one undo step.
+async function onPaletteAdd(text, name, type) {
+  state.bindings[name] = { type };
+  $("backdrop").textContent = "";
+  busy(1);
+  try {
+    await onExpression();
+    commit();
+  } finally {
+    busy(-1);
+  }
+}
+
+// The share link: the robot and its joint values in the URL's fragment (share.js).
+async function share() {
+  if (!state.robot) return;
+  const note = $("share-note");
+  const fragment = await encodeShare(state.robot, state.q);
+  history.replaceState(null, "", `#${fragment}`);
+  $("share-box").hidden = false;
+  $("share-url").value = location.href;
+  try {
+    await navigator.clipboard.writeText(location.href);
+    note.textContent = "copied; the address bar holds it too";
+  } catch (e) {
+    note.textContent = "the address bar holds it; copy it from there or from this field";
+  }
+  $("share-url").select();
+}
+
 function onBinding(name, type) {
   const modules = { ...state.robot.modules };
   modules[name] = { ...modules[name], type };
@@ -213,6 +246,8 @@ async function showModel(model, q) {
   }
   const terms = state.terms || model.instances.map((i) => ({ name: i.name, kind: i.kind }));
   renderBindings(terms, state.robot.modules, state.types, onBinding, setHot);
+  renderParts(model, state.types);
+  palette.markFit();
   const sameJoints = previous && previous.kind === model.kind &&
     previous.joints.map((j) => j.name).join() === model.joints.map((j) => j.name).join();
   if (q && q.length === model.joints.length) state.q = q.slice();
@@ -647,6 +682,7 @@ async function loadRobot(robot, q = null, label = "") {
       call("/api/parse", { expression: robot.expression || "" })]);
     state.types = cat.types;
     renderCatalog(state.types);
+    palette.render();
     state.bindings = copy(robot.modules || {});  // bindings start again with each robot
     state.terms = null;
     state.meshes = {};
@@ -799,6 +835,8 @@ function wire() {
     if (commitTimer.id !== null) scheduleCommit();  // a commit waits for typing to pause
   });
   $("expr").addEventListener("blur", () => { if (commitTimer.id !== null) commit(); });
+  $("expr").addEventListener("focus", () => { $("expr").dataset.touched = "true"; });
+  $("share").addEventListener("click", () => share().catch((e) => status(message(e), true)));
   $("expr").addEventListener("scroll", () => { $("backdrop").scrollTop = $("expr").scrollTop; });
   $("payload").addEventListener("input", scheduleTorque);
   $("ik-current").addEventListener("click", targetFromTool);
@@ -871,6 +909,7 @@ async function start() {
       exact($("ik-x"), lengthText(p.x), p.x); exact($("ik-y"), lengthText(p.y), p.y); exact($("ik-z"), lengthText(p.z), p.z);
     },
   });
+  palette = new Palette(state, onPaletteAdd);
   wire();
   setOrbit(!window.matchMedia("(max-width: 767px)").matches);
   // On the phone the sticky view covers the top of the page: what gets the focus scrolls
@@ -890,10 +929,24 @@ async function start() {
     $("example").innerHTML = '<option value="">(choose an example)</option>' +
       list.examples.map((e) => `<option value="${escapeHtml(e.name)}" title="${escapeHtml(e.title)}">${escapeHtml(e.name)}</option>`).join("");
   }
-  await loadRobot(init.robot, init.q);
-  if ([...$("example").options].some((o) => o.value === init.robot.name)) {
-    $("example").value = init.robot.name;
-    state.example = init.robot.name;
+  // a share link opens its robot; a damaged one (or a robot the server refuses) says so
+  // and the page shows its first robot
+  let shared = null, damaged = "";
+  try {
+    shared = await decodeShare(location.hash);
+  } catch (e) {
+    damaged = e.message;
+  }
+  if (shared) await loadRobot(shared.robot, shared.q, "opened the share link");
+  if (!shared || !state.robot) {
+    const refused = shared ? $("status").textContent : "";
+    await loadRobot(init.robot, init.q);
+    if (refused) status(`the share link's robot: ${refused}; shown instead: ${$("status").textContent}`, true);
+    if (damaged) status(`${damaged} (${$("status").textContent})`, true);
+    if ([...$("example").options].some((o) => o.value === init.robot.name)) {
+      $("example").value = init.robot.name;
+      state.example = init.robot.name;
+    }
   }
   document.body.dataset.ready = "true";
 }
