@@ -57,12 +57,12 @@ def server(browser: Any, warmed: None) -> Iterator[str]:
 class Page:
     """A fresh page of the live server at one size, with what went wrong recorded."""
 
-    def __init__(self, browser: Any, url: str, size: str) -> None:
+    def __init__(self, browser: Any, url: str, size: str, *, touch: bool = False) -> None:
         w, h = SIZES[size]
         self.size = size
         self.url = url
         self.context = browser.new_context(viewport={"width": w, "height": h},
-                                           accept_downloads=True)
+                                           accept_downloads=True, has_touch=touch)
         self.pg = self.context.new_page()
         self.pg.set_default_timeout(30_000)
         self.console: list[str] = []

@@ -214,3 +214,44 @@ def test_a_share_link_holds_the_robot_and_survives_reload(page: Page) -> None:
     assert expression(page) == "R1 · R2 · R3 · R4 · R5 · R6"  # the paper's robot
     axe_clean(page, "damaged share link")
     page.clean()
+
+
+# -- the phone: one finger scrolls, two fingers orbit --------------------------------------
+
+def touches(cdp: Any, kind: str, points: list[tuple[float, float]]) -> None:
+    cdp.send("Input.dispatchTouchEvent", {
+        "type": kind, "touchPoints": [{"x": x, "y": y, "id": k} for k, (x, y) in
+                                      enumerate(points)]})
+
+
+def test_two_fingers_orbit_one_finger_scrolls(browser: Any, server: str) -> None:
+    page = Page(browser, server, "phone", touch=True)
+    try:
+        assert page.get_attribute("#orbit", "aria-pressed") == "false"  # the phone's default
+        assert page.locator("#view").evaluate("(el) => el.style.touchAction") == "pan-x pan-y"
+        cdp = page.context.new_cdp_session(page.pg)
+        box = page.locator("#view").bounding_box()
+        cx, cy = box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
+        camera, scroll = page.get_attribute("#view", "data-camera"), page.evaluate("scrollY")
+        # two fingers dragged sideways: the camera turns, the page stays
+        touches(cdp, "touchStart", [(cx - 40, cy), (cx + 40, cy)])
+        for k in range(1, 11):
+            touches(cdp, "touchMove", [(cx - 40 + 8 * k, cy), (cx + 40 + 8 * k, cy)])
+        touches(cdp, "touchEnd", [])
+        page.wait_for_timeout(200)
+        assert int(page.get_attribute("#view", "data-touch-orbits") or 0) >= 5
+        turned = page.get_attribute("#view", "data-camera")
+        assert turned != camera
+        assert page.evaluate("scrollY") == scroll
+        # one finger swiped up: the page scrolls, the camera stays
+        touches(cdp, "touchStart", [(cx, cy + 60)])
+        for k in range(1, 16):
+            touches(cdp, "touchMove", [(cx, cy + 60 - 12 * k)])
+        touches(cdp, "touchEnd", [])
+        page.wait_for_function(f"scrollY > {scroll}")
+        page.wait_for_timeout(200)
+        assert page.get_attribute("#view", "data-camera") == turned
+        page.shot("tools-two-finger-orbit")
+        page.clean()
+    finally:
+        page.close()

@@ -17,6 +17,7 @@ import {
   collisionText, describe, parseNumber, poseText, renderBindings, renderCatalog, renderDH, renderLegend, renderSliders,
   renderTorque, setSliders,
 } from "./panels.js";
+import { twoFingerOrbit } from "./touch-orbit.js";
 import { View } from "./view3d.js";
 
 const $ = (id) => document.getElementById(id);
@@ -909,6 +910,7 @@ async function start() {
       exact($("ik-x"), lengthText(p.x), p.x); exact($("ik-y"), lengthText(p.y), p.y); exact($("ik-z"), lengthText(p.z), p.z);
     },
   });
+  twoFingerOrbit($("view"), view);
   palette = new Palette(state, onPaletteAdd);
   wire();
   setOrbit(!window.matchMedia("(max-width: 767px)").matches);

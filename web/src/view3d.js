@@ -97,13 +97,14 @@ export class View {
     resize();
   }
 
-  // Whether dragging on the view orbits the camera (else a swipe scrolls the page: the
-  // phone's default, with an explicit toggle).
+  // Whether dragging on the view orbits the camera (else a swipe scrolls the page and
+  // two fingers orbit: the phone's default, with an explicit toggle).
   setOrbit(on) {
     this.orbiting = on;
     this.controls.enabled = on;
     this.dragger.enabled = on;
-    this.box.style.touchAction = on ? "none" : "pan-x pan-y pinch-zoom";
+    // off: one finger pans the page, two fingers are the page's (touch-orbit.js)
+    this.box.style.touchAction = on ? "none" : "pan-x pan-y";
     this.box.dataset.orbit = String(on);
   }
 
