@@ -7,15 +7,19 @@ an "elbow up" elbow lies higher than the "elbow down" one of the same shoulder a
 
 from __future__ import annotations
 
+from functools import lru_cache
 from typing import Any
 
 import numpy as np
 import pytest
 import yaml
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from starlette.testclient import TestClient
 
 import acdm
 from acdm.io.export_tree import matrix_to_rpy
+from acdm.web.ik_solutions import solutions_data
 from tests.web.conftest import EXAMPLES
 
 ARMS = ["paper-6dof", "spherical-wrist-6dof", "improv-6dof"]
@@ -142,3 +146,37 @@ def test_an_unreachable_target_lists_approximations(client: TestClient) -> None:
     data = client.post("/api/ik/solutions", json=body).json()
     assert data["solutions"] and not any(s["exact"] for s in data["solutions"])
     assert all(s["err_pos"] > 1e4 for s in data["solutions"])
+
+
+@lru_cache(maxsize=1)
+def improv() -> Any:
+    return acdm.load(EXAMPLES / "improv-6dof.yaml")
+
+
+angle = st.floats(-2.5, 2.5, allow_nan=False)
+bent = st.floats(0.3, 2.5).flatmap(lambda a: st.sampled_from([a, -a]))
+
+
+@settings(max_examples=8, deadline=None)
+@given(q1=angle, q2=bent, q3=bent, q4=angle, q5=bent, q6=angle)
+def test_every_branch_of_a_random_target_has_its_own_name(
+        q1: float, q2: float, q3: float, q4: float, q5: float, q6: float) -> None:
+    """IMPROV arm (closed form), away from the singularities: every listed branch meets
+    the target and the names tell the branches apart; the generating pose is listed."""
+    robot = improv()
+    q = np.array([q1, q2, q3, q4, q5, q6])
+    T = robot.fkine(q, check_limits="ignore")
+    data = solutions_data(robot, T[:3, 3].tolist(), list(matrix_to_rpy(T[:3, :3])),
+                          [0.0] * 6, None)
+    sols = data["solutions"]
+    reach = robot.ik_context.branch().length_scale
+    for s in sols:
+        F = robot.fkine(np.array(s["q"]))
+        assert np.linalg.norm(F[:3, 3] - T[:3, 3]) <= 1e-8 * reach
+    names = [s["name"] for s in sols]
+    assert len(set(names)) == len(names)
+    assert not any(n.startswith("solution") or "(" in n for n in names)
+    in_range = np.all((q >= robot.ik_context.qlim[0]) & (q <= robot.ik_context.qlim[1]))
+    if in_range:
+        w = np.array([wrapped(s["q"]) for s in sols])
+        assert min(np.abs(wrapped(w - q)).max(axis=1)) < 1e-7
