@@ -164,6 +164,7 @@ export function updateButtons() {
   if (!edited) $("diff-steps").innerHTML = "";
 }
 
+// ---------- undo, redo and reset: a committed robot shown again ----------
 async function restore(robot) {
   $("expr").value = robot.expression;
   state.bindings = { ...state.bindings, ...copy(robot.modules || {}) };

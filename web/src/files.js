@@ -9,7 +9,7 @@ import { copy, message, page, state, status } from "./state.js";
 
 const $ = (id) => document.getElementById(id);
 
-// ---------- downloads, open, examples, undo, reset, diff ----------
+// ---------- downloads ----------
 export async function download(fmtName, where = "downloads-error") {
   const err = $(where);
   try {
@@ -30,6 +30,7 @@ export async function download(fmtName, where = "downloads-error") {
   }
 }
 
+// ---------- a robot loaded: an example, a file, the start, a share link ----------
 export async function loadRobot(robot, q = null, label = "") {
   busy(1);
   try {
