@@ -133,7 +133,9 @@ def test_position_only_and_refusals(client: TestClient) -> None:
     r = client.post("/api/ik/solutions", json={**body, "orientation": "free-yaw"})
     assert r.status_code == 422 and "Free yaw" in r.json()["error"]["message"]
     r = client.post("/api/ik/solutions", json={**body, "orientation": "ignore"})
-    assert r.status_code == 422 and "fixed" in r.json()["error"]["message"]  # 6 joints, 3 dims
+    data = r.json()  # 6 joints, 3 dimensions: a continuum, said in the page's words
+    assert r.status_code == 200 and data["continuum"] and data["solutions"] == []
+    assert "continuum" in data["note"] and "fixed" not in data["note"]
     r = client.post("/api/ik/solutions", json={**body, "q0": [0.0] * 5})
     assert r.status_code == 422 and "6 joints" in r.json()["error"]["message"]
     closed = yaml.safe_load((EXAMPLES / "five-bar.yaml").read_text("utf-8"))
@@ -180,3 +182,20 @@ def test_every_branch_of_a_random_target_has_its_own_name(
     if in_range:
         w = np.array([wrapped(s["q"]) for s in sols])
         assert min(np.abs(wrapped(w - q)).max(axis=1)) < 1e-7
+
+
+def test_a_tree_lists_the_solutions_of_each_end_effector(client: TestClient) -> None:
+    robot = acdm.load(EXAMPLES / "torso-two-arms.yaml")
+    q = np.clip(np.full(robot.dof, 0.4), robot.ik_context.qlim[0], robot.ik_context.qlim[1])
+    for ee in robot.end_effectors:
+        T = robot.fkine(q, ee)
+        body = {"robot": mapping("torso-two-arms"), "end_effector": ee, "q0": q.tolist(),
+                "target": {"xyz": T[:3, 3].tolist(), "rpy": list(matrix_to_rpy(T[:3, :3]))}}
+        data = client.post("/api/ik/solutions", json=body).json()
+        assert data["end_effector"] == ee and data["solutions"], data
+        reach = robot.ik_context.branch(ee).length_scale
+        for s in data["solutions"]:
+            F = robot.fkine(np.array(s["q"]), ee)
+            assert np.linalg.norm(F[:3, 3] - T[:3, 3]) <= 1e-6 * reach, (ee, s)
+        if data["method"] == "numeric":
+            assert "numeric" in data["note"]

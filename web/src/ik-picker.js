@@ -20,8 +20,9 @@ export function showSolutions(data, onPick) {
   const sols = data.solutions;
   const exact = sols.filter((s) => s.exact).length;
   const turns = data.rows > data.branches ? ` (${data.rows} with the whole turns the joint ranges allow; each listed at the turn nearest the pose before the solve)` : "";
-  $("ik-solutions-note").textContent = sols.length
-    ? `${data.branches} solution${data.branches === 1 ? "" : "s"}${turns}, ${exact} exact, nearest first; ${data.family}, ${data.method}.`
+  $("ik-solutions-note").textContent = data.continuum ? `${data.note}.` : sols.length
+    ? `${data.branches} solution${data.branches === 1 ? "" : "s"}${turns}, ${exact} exact, nearest first; ${data.family}, ${data.method}` +
+      `${data.note ? `: ${data.note}` : ""}.`
     : "no solution of this target.";
   sols.forEach((s, k) => {
     const li = document.createElement("li");
@@ -31,7 +32,10 @@ export function showSolutions(data, onPick) {
     b.dataset.index = String(k);
     b.dataset.q = JSON.stringify(s.q);
     b.setAttribute("aria-pressed", "false");
-    const how = s.exact ? "exact" : `least squares, ${s.err_pos.toExponential(1)} ${units.length} off`;
+    // a numeric solve met its tolerance (not flagged exact); a closed form's or a
+    // search's non-exact row is a least-squares approximation (an unreachable target)
+    const off = `${s.err_pos.toExponential(1)} ${units.length} off`;
+    const how = s.exact ? "exact" : data.method === "numeric" ? `numeric solve, ${off}` : `least squares, ${off}`;
     const away = units.angle === "deg" ? `${angleValue(s.distance).toFixed(0)}°` : `${s.distance.toFixed(2)} rad`;
     b.innerHTML = `<span class="solution-name">${k + 1}. ${escapeHtml(s.name)}</span> ` +
       `<span class="solution-how">${escapeHtml(how)}${s.singular ? ", singular" : ""}; ${away} from the start</span>`;

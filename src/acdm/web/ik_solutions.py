@@ -211,10 +211,13 @@ def solutions_data(robot: Robot, xyz: Sequence[float], rpy: Sequence[float],
     solve's answer), ``singular``, ``err_pos`` (length unit), ``err_rot`` (rad) and
     ``distance`` (``|q − q0|``, rad and length unit mixed as in ``q``).
 
+    ``continuum`` is True (and the list empty, ``note`` saying why) for a task with
+    more free joints than dimensions (a position on a 6-DOF arm); ``note`` also says
+    when the solutions are numeric solves (a sample, not necessarily all).
+
     Raises:
         NotSupportedError: ``free-yaw``.
-        ModelError: ``q0`` of the wrong length; a task with more free joints than
-            dimensions (the message of :func:`acdm.ik.closed.every.ikine_all`).
+        ModelError: ``q0`` of the wrong length.
     """
     if orientation not in ("full", "ignore"):
         raise NotSupportedError(
@@ -227,7 +230,22 @@ def solutions_data(robot: Robot, xyz: Sequence[float], rpy: Sequence[float],
     ee = end_effector_of(robot, end_effector)
     start = np.zeros(robot.dof) if q0 is None else np.asarray(q0, dtype=np.float64)
     mask = [1.0, 1.0, 1.0, 0.0, 0.0, 0.0] if orientation == "ignore" else None
-    found = robot.ikine_all(T, start, end_effector=ee, mask=mask)
+    try:
+        found = robot.ikine_all(T, start, end_effector=ee, mask=mask)
+    except ModelError as error:
+        # a task with more free joints than dimensions (ikine_all's own check; its
+        # advice names the `fixed` argument, which the page does not have)
+        if "continuum" not in str(error):
+            raise
+        return {"solutions": [], "rows": 0, "branches": 0, "continuum": True,
+                "note": (f"'{IK_CHOICES[orientation]}' leaves this robot more joints than "
+                         "the task has dimensions: its solutions form a continuum, with no "
+                         "list of them; Solve gives the one nearest the current pose"
+                         + ("" if orientation == "full" else f", '{IK_CHOICES['full']}' "
+                            "may have a list")),
+                "family": None, "method": None, "task": None, "idle": [],
+                "end_effector": ee or robot.end_effectors[0], "orientation": orientation,
+                "target": T.tolist(), "q0": start.tolist()}
     ik = robot.ik_context
     b = ik.branch(ee)
     joints = list(b.joints)
@@ -243,7 +261,11 @@ def solutions_data(robot: Robot, xyz: Sequence[float], rpy: Sequence[float],
                "err_rot": clean(float(found.err_rot[k])),
                "distance": float(np.linalg.norm(row - start))}
               for k, row, name in zip(keep, rows, names, strict=True)]
-    return {"solutions": listed, "rows": len(found),
+    note = None
+    if found.method == "numeric":
+        note = ("found by numeric solves from many starts (no closed form or search for "
+                "this chain): a sample, not necessarily every solution")
+    return {"solutions": listed, "rows": len(found), "continuum": False, "note": note,
             "branches": len(distinct_branches(found.q, revolute)) if len(found) else 0,
             "family": found.family, "method": found.method, "task": found.task,
             "idle": list(found.idle), "end_effector": ee or robot.end_effectors[0],
