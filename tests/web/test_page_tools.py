@@ -205,6 +205,18 @@ def test_a_share_link_holds_the_robot_and_survives_reload(page: Page) -> None:
     assert page.locator("#bind-R8").input_value() == "Type3"
     assert "share link" in page.text("#status")
     page.shot("tools-share-reloaded")
+    # once shared, the address follows the robot: an edit, then a reload, shows the edit
+    page.select_option("#palette-type", "Link100")
+    page.locator("#palette-add").click()
+    page.idle()
+    page.wait_for_function("location.hash.length > 10")
+    page.wait_for_timeout(200)
+    edited = expression(page)
+    assert edited.endswith("R8 · L9")
+    page.reload()
+    page.wait_for_selector("body[data-ready=true]")
+    page.idle()
+    assert expression(page) == edited
     # a damaged link: said so, and the first robot shown
     page.goto(page.url.split("#")[0] + "#robot=AAAA-not-deflate")
     page.reload()

@@ -6,6 +6,7 @@ import { escapeHtml } from "./format.js";
 import { showModel } from "./model.js";
 import { renderBindings } from "./panels.js";
 import { setHot } from "./scene.js";
+import { followShare } from "./share.js";
 import { copy, message, state, status } from "./state.js";
 
 const $ = (id) => document.getElementById(id);
@@ -161,6 +162,7 @@ export function updateButtons() {
     ? "The robot differs from the one loaded: show the build plan to see how to reassemble it."
     : "This is the robot as loaded. Edit it: the build plan from the loaded robot to the edited one is shown here.";
   $("diff-show").disabled = !edited;
+  followShare(state.robot, state.q);
   if (!edited) $("diff-steps").innerHTML = "";
 }
 

@@ -2,7 +2,7 @@
 // page's URL fragment, `#robot=<base64url of the deflate-raw compressed UTF-8 JSON>`
 // (CompressionStream; no server state: the fragment is never sent to the server). The
 // page opens such a link with that robot, read like any robot the page sends: the
-// server builds and checks it.
+// server builds and checks it; once shared, the fragment follows the robot's changes.
 
 const PREFIX = "robot=";
 
@@ -45,4 +45,16 @@ export async function decodeShare(hash) {
   }
   const q = Array.isArray(data.q) && data.q.every((v) => typeof v === "number" && Number.isFinite(v)) ? data.q : null;
   return { robot: data.robot, q };
+}
+
+// Once shared, the address follows the robot: each change of the robot shown (an edit,
+// an undo, a robot loaded) writes its link over the fragment, so that a reload shows the
+// robot as it is now. An address without a share link is left alone.
+let following = Promise.resolve();
+export function followShare(robot, q) {
+  if (!robot || !location.hash.startsWith(`#${PREFIX}`)) return following;
+  following = following.then(async () => {
+    history.replaceState(null, "", `#${await encodeShare(robot, q)}`);
+  }).catch(() => {});
+  return following;
 }
