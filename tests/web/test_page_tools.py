@@ -178,6 +178,12 @@ def test_the_palette_follows_cobra_connectors(page: Page) -> None:
     page.locator("#expr").evaluate(f"(el) => el.setSelectionRange({at}, {at})")
     page.locator("#expr").dispatch_event("keyup")
     assert page.get_attribute("#palette-fit", "data-fits") == "true"
+    # explicit D-H modules have no module type: their mass is unknown, the total a bound
+    page.example("arm-parallel-wrist")
+    n = len(acdm.load(EXAMPLES / "arm-parallel-wrist.yaml").instances)
+    assert parts(page) == {"(no module type)": (n, "unknown")}
+    assert page.get_attribute("#parts-total", "data-unknown") == str(n)
+    assert "at least 0 kg" in page.text("#parts-total")
     page.clean()
 
 
