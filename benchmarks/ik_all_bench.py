@@ -7,6 +7,8 @@ median is printed too):
 
 - ``ikine_all``: every solution, compiled (numba), checked by forward kinematics,
   ranges as geometry, sorted by distance to ``q0`` (here: zeros), repeats merged;
+- ``ClosedSolver.solve_into`` (:func:`acdm.ik.closed.every.closed_solver`): the angle
+  sets alone, into a preallocated array — ik_geo's job (no ranges, no check, no order);
 - ``ikine_all`` on the numpy path (the reference; what the one-shot CLI commands run);
 - ``ikine_all_batch``: the 200 targets in one call, compiled, on every core
   (per target);
@@ -35,7 +37,12 @@ sys.path[:0] = [str(ROOT / "src"), str(ROOT)]
 from tests.ik.arms import arms  # noqa: E402
 from tests.ik.closed.test_against_ik_geo import ik_geo_robot  # noqa: E402
 
-from acdm.ik.closed.every import ikine_all, ikine_all_batch, prepared_chain  # noqa: E402
+from acdm.ik.closed.every import (  # noqa: E402
+    closed_solver,
+    ikine_all,
+    ikine_all_batch,
+    prepared_chain,
+)
 from acdm.ik.context import IKContext  # noqa: E402
 from acdm.ik.single import ikine_plain  # noqa: E402
 from acdm.kinematics.kernels import backend  # noqa: E402
@@ -64,10 +71,16 @@ def _row(name: str) -> str:
     robot = arm.robot
     ikine_batch = ikine_all_batch(ik, stack)  # warm
     assert len(ikine_batch) == TARGETS
-    rows: dict[str, list[float]] = {k: [] for k in ("ours", "geo", "batch", "one", "num")}
+    solver = closed_solver(ik)
+    assert solver is not None
+    out = solver.buffer()
+    into = solver.solve_into
+    rows: dict[str, list[float]] = {k: [] for k in ("ours", "geo", "into", "batch", "one",
+                                                    "num")}
     for _ in range(ROUNDS):
         rows["ours"].append(_round(lambda T: ikine_all(ik, T), targets))
         rows["geo"].append(_round(lambda a: geo.get_ik(*a), geo_in))
+        rows["into"].append(_round(lambda T: into(T, out), targets))
         t0 = time.perf_counter()
         ikine_all_batch(ik, stack)
         rows["batch"].append((time.perf_counter() - t0) / TARGETS)
@@ -81,17 +94,20 @@ def _row(name: str) -> str:
     backend.select("numba")
     us = {k: v * 1e6 for k, v in med.items()}
     return (f"| {name} | {family} | {count:.1f} | {us['ours']:.1f} µs | {us['geo']:.1f} µs | "
-            f"{med['ours'] / med['geo']:.2f}× | {us['batch']:.1f} µs "
+            f"{med['ours'] / med['geo']:.2f}× | {us['into']:.2f} µs "
+            f"({med['into'] / med['geo']:.2f}×) | {us['batch']:.1f} µs "
             f"({med['batch'] / med['geo']:.2f}×) | {numpy_path * 1e6:.0f} µs | "
-            f"{us['one']:.1f} µs | {us['num']:.1f} µs | {mid['ours']:.1f} / {mid['geo']:.1f} µs |")
+            f"{us['one']:.1f} µs | {us['num']:.1f} µs | {mid['ours']:.1f} / {mid['into']:.2f} / "
+            f"{mid['geo']:.1f} µs |")
 
 
 def main() -> None:
     print("| arm | family | solutions / target | acdm ikine_all (compiled) | ik_geo get_ik | "
-          "ratio | acdm ikine_all_batch, per target | acdm ikine_all (numpy path) | "
+          "ratio | acdm solve_into (angle sets only, preallocated) | "
+          "acdm ikine_all_batch, per target | acdm ikine_all (numpy path) | "
           "acdm ikine (one; closed form first) | acdm numeric solve (one) | "
-          "medians: ikine_all / ik_geo |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|")
+          "medians: ikine_all / solve_into / ik_geo |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
     for name in ("ur5-like", "kuka-like", "abb-like"):
         print(_row(name), flush=True)
 

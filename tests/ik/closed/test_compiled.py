@@ -141,3 +141,34 @@ def test_the_numpy_backend_does_not_load_the_kernels() -> None:
         assert not compiled.active()
         s = ikine_all(full(arm.robot), arm.robot.fkine(np.full(6, 0.2)))
     assert s.method == "closed form" and s.count_exact == 8
+
+
+@pytest.mark.parametrize("family", KERNEL_FAMILIES)
+def test_the_low_level_solver_writes_the_closed_forms_angle_sets(family: str) -> None:
+    from acdm.ik.closed.every import closed_form, closed_solver, prepared_chain
+
+    robot = random_arm(family, 1)
+    ik = full(robot)
+    s, fam, reverse = prepared_chain(ik, ik.branch(None).end_effector)
+    rng = np.random.default_rng(3)
+    with kernels("numba"):
+        solver = closed_solver(ik)
+        assert solver is not None
+        out = solver.buffer()
+        for q in rng.uniform(-PI, PI, (6, 6)):
+            T = robot.fkine(q)
+            m = solver.solve_into(T, out)
+            target, free = (np.linalg.inv(T), np.zeros(6)) if reverse else (T, np.zeros(6))
+            ref = [(x[::-1] * -1 if reverse else x, e, d)
+                   for x, e, d in closed_form(s, fam, target, free)]
+            assert m == len(ref) and m >= 1
+            for row, (x, e, d) in zip(out[:m], ref, strict=True):
+                assert np.allclose(row[:6], x, rtol=0, atol=1e-9)
+                assert int(row[6]) == int(e) + 2 * int(d)
+            assert np.min(np.max(np.abs(out[:m, :6] - q), axis=1)) < 1e-8  # q is among them
+        with pytest.raises(ModelError, match="out must be"):
+            solver.solve_into(T, np.empty((4, 7)))
+        with pytest.raises(ModelError, match="finite"):
+            solver.solve_into(np.full((4, 4), np.nan), out)
+    with kernels("numpy"):
+        assert closed_solver(ik) is None

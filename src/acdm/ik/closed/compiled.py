@@ -12,6 +12,8 @@ What a chain's kernel reads is packed once per end effector into one array
 (:class:`ClosedCall`, cached on the :class:`~acdm.ik.context.IKContext`), so that a call
 costs a dictionary lookup, the compiled call and the result's arrays.
 :func:`compiled_batch` solves many targets, threads sharing them.
+:class:`ClosedSolver` is the low-level call: the angle sets alone (IK-Geo's answer)
+into an array the caller keeps.
 """
 
 from __future__ import annotations
@@ -31,8 +33,8 @@ from acdm.kinematics.compiled import compiled_model
 from acdm.kinematics.kernels import backend
 from acdm.kinematics.kernels.threads import run_chunks
 
-__all__ = ["BATCH_ROWS", "HEADER", "ClosedCall", "active", "closed_call", "compiled_all",
-           "compiled_batch", "too_many_turns"]
+__all__ = ["BATCH_ROWS", "HEADER", "ClosedCall", "ClosedSolver", "active", "closed_call",
+           "compiled_all", "compiled_batch", "too_many_turns"]
 
 Array = NDArray[np.float64]
 IntArray = NDArray[np.int64]
@@ -134,6 +136,62 @@ def compiled_all(call: ClosedCall, T: Any, q0: Any, tol: float) -> IKSolutions |
             raise too_many_turns(-m, int(call.data[6]))
         return None
     return solutions(q, bits[0], bits[1], err[0], err[1], call.family, "closed form", tol)
+
+
+@dataclass(frozen=True, eq=False)
+class ClosedSolver:
+    """The compiled closed form of one chain at its lowest level (from
+    :func:`acdm.ik.closed.every.closed_solver`): every angle set of a target in
+    ``(−π, π]``, least-squares ones of an unreachable target included, written into an
+    array the caller allocated once — no ranges, no check by forward kinematics, no
+    order, no result object (what IK-Geo's ``get_ik`` returns; ``ikine_all`` adds the
+    rest). Rows: the chain's ``n`` angles (rad, chain order), then the flags as a float
+    (bit 0 every subproblem exact, bit 1 an angle free).
+
+    Attributes:
+        call: The chain's packed data.
+        kernel: :func:`acdm.ik.kernels.closed_kernel.closed_into`.
+
+    >>> import acdm
+    >>> from acdm.ik.closed.every import closed_solver
+    >>> robot = acdm.load("examples/spherical-wrist-6dof.yaml")
+    >>> solver = closed_solver(robot)
+    >>> out = solver.buffer()
+    >>> m = solver.solve_into(robot.fkine([0.1, 0.2, 0.3, 0.4, 0.5, 0.6]), out)
+    >>> m, bool(np.abs(out[:m, :6] - [0.1, 0.2, 0.3, 0.4, 0.5, 0.6]).max(axis=1).min() < 1e-9)
+    (8, True)
+    """
+
+    call: ClosedCall
+    kernel: Any
+
+    def buffer(self) -> Array:
+        """A new ``(8, n + 1)`` output array."""
+        return np.empty((8, int(self.call.data[3]) + 1))
+
+    def solve_into(self, T: Array, out: Array, q0: Array | None = None) -> int:
+        """The angle sets of the target ``T`` ``(4, 4)`` (length unit) into ``out``
+        (:meth:`buffer`); ``q0`` ``(dof,)``: the values of free angles (``None``: zeros).
+        Returns how many rows were written (at most 8).
+
+        Raises:
+            TypeError: ``T``, ``out`` or ``q0`` not float64 C-ordered arrays (not converted:
+                this call is for loops that keep their arrays).
+            ModelError: ``T`` not a finite ``(4, 4)``, ``q0`` not ``dof`` finite values,
+                ``out`` smaller than ``(8, n + 1)``.
+        """
+        m: int = self.kernel(self.call.data, T, self.call.zeros if q0 is None else q0, out)
+        if m < 0:
+            what = {-2: "T must be a finite (4, 4) pose",
+                    -3: f"q0 must be {self.call.dof} finite joint values",
+                    -4: f"out must be at least (8, {int(self.call.data[3]) + 1})"}[m]
+            raise ModelError(what)
+        return m
+
+
+def compiled_solver(call: ClosedCall) -> ClosedSolver:
+    """The :class:`ClosedSolver` of ``call`` (loads the kernels)."""
+    return ClosedSolver(call, _kernels().closed_into)
 
 
 def compiled_batch(call: ClosedCall, T: Array, q0: Array, tol: float,

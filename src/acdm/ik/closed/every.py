@@ -44,7 +44,8 @@ from acdm.kinematics import evaluate
 from acdm.kinematics.kernels import backend
 
 __all__ = ["CLOSED", "CLOSED_FAMILIES", "EXACT_TOL", "SEARCH_FAMILIES", "ClosedForm",
-           "closed_form", "ikine_all", "ikine_all_batch", "prepared_chain", "prepared_structure"]
+           "closed_form", "closed_solver", "ikine_all", "ikine_all_batch", "prepared_chain",
+           "prepared_structure"]
 
 Array = NDArray[np.float64]
 _ACTIVE = backend.ACTIVE
@@ -110,6 +111,21 @@ def _closed_call(ik: IKContext, end_effector: str | int | None
                                      MAX_TURN_COMBINATIONS)
     ik.prepared[("closed all", end_effector)] = found
     return found
+
+
+def closed_solver(robot: IKContext | Any, end_effector: str | int | None = None
+                  ) -> compiled.ClosedSolver | None:
+    """The low-level compiled closed form of ``end_effector``'s chain
+    (:class:`~acdm.ik.closed.compiled.ClosedSolver`: the angle sets of a target into a
+    preallocated array), or ``None`` when the compiled kernels are not the active
+    backend or the chain's family has no kernel."""
+    ik = robot if type(robot) is IKContext else as_context(robot)
+    call = ik.prepared.get(("closed all", end_effector))
+    if call is None:
+        call = _closed_call(ik, end_effector)
+    if not call or not compiled.active():
+        return None
+    return compiled.compiled_solver(call)
 
 
 def ikine_all(robot: IKContext | Any, T: ArrayLike, q0: ArrayLike | None = None, *,

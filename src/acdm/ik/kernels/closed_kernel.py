@@ -30,13 +30,13 @@ import numpy as np
 from numpy.typing import NDArray
 
 from acdm.ik.kernels.family_kernel import spherical, three_parallel
-from acdm.ik.kernels.rotation_kernel import rotation_vector_into
 from acdm.kinematics.kernels.fk_kernel import pose_cs
-from acdm.kinematics.kernels.jit import BOOL, F1, F2, F3, I1, I2, jit
+from acdm.kinematics.kernels.jit import BOOL, F1, F2, F3, I1, I2, jit, jit_inline
 from acdm.kinematics.kernels.trig import cos_sin
 
 __all__ = ["FAMILY_SPHERICAL_INTERSECTING", "FAMILY_SPHERICAL_PARALLEL",
-           "FAMILY_THREE_PARALLEL", "HEADER", "closed_all", "closed_batch", "closed_nearest"]
+           "FAMILY_THREE_PARALLEL", "FIRST_ROWS", "HEADER", "closed_all", "closed_batch",
+           "closed_into", "closed_nearest"]
 
 Array = NDArray[np.float64]
 IntArray = NDArray[np.int64]
@@ -45,6 +45,10 @@ IntArray = NDArray[np.int64]
 FAMILY_SPHERICAL_PARALLEL, FAMILY_SPHERICAL_INTERSECTING, FAMILY_THREE_PARALLEL = 1, 2, 3
 #: Where the branch's columns start in ``data``.
 HEADER = 60
+#: Rows :func:`closed_all` first makes room for (8 angle sets and a few whole-turn
+#: variants; a target with more is solved again with room for ``data[7]``: allocating
+#: the 8 × 64 rows of ranges of ±2π on every call cost about 1 µs).
+FIRST_ROWS = 16
 _TURN = 2.0 * math.pi
 _I64 = np.int64
 _types: Any = numba.types
@@ -83,23 +87,32 @@ def _candidates(data: Array, T: Array, q0: Array, q: Array, flags: IntArray) -> 
     return count
 
 
-@jit(None)
-def _error(data: Array, T: Array, full: Array, pose: Array, M: Array, e: Array, c: Array,
-           s: Array) -> tuple[float, float]:
+@jit_inline
+def _error(data: Array, T: Array, full: Array, pose: Array, c: Array, s: Array
+           ) -> tuple[float, float]:
     """Position and rotation error of the full joint vector ``full`` at ``T`` (``c``,
-    ``s``: scratch of the chain's length)."""
+    ``s``: scratch of the chain's length). The rotation error is the angle of
+    ``R_T R_poseᵀ``, the length of its rotation vector
+    (:func:`acdm.ik.error.rotation_vector`): ``atan2`` of the skew part's length and
+    ``trace − 1``, accurate as an angle everywhere (the vector's axis is not needed)."""
     params = data[HEADER + 4 * int(data[3]):]
     n = int(params[0])
     for j in range(n):
         c[j], s[j] = cos_sin(full[int(params[2 + n + j])])
     pose_cs(params, full, c, s, pose)
     dx, dy, dz = pose[0, 3] - T[0, 3], pose[1, 3] - T[1, 3], pose[2, 3] - T[2, 3]
-    for r in range(3):
-        for k in range(3):
-            M[r, k] = T[r, 0] * pose[k, 0] + T[r, 1] * pose[k, 1] + T[r, 2] * pose[k, 2]
-    rotation_vector_into(M, e)
-    return (math.sqrt(dx * dx + dy * dy + dz * dz),
-            math.sqrt(e[3] * e[3] + e[4] * e[4] + e[5] * e[5]))
+    m00 = T[0, 0] * pose[0, 0] + T[0, 1] * pose[0, 1] + T[0, 2] * pose[0, 2]
+    m11 = T[1, 0] * pose[1, 0] + T[1, 1] * pose[1, 1] + T[1, 2] * pose[1, 2]
+    m22 = T[2, 0] * pose[2, 0] + T[2, 1] * pose[2, 1] + T[2, 2] * pose[2, 2]
+    m01 = T[0, 0] * pose[1, 0] + T[0, 1] * pose[1, 1] + T[0, 2] * pose[1, 2]
+    m10 = T[1, 0] * pose[0, 0] + T[1, 1] * pose[0, 1] + T[1, 2] * pose[0, 2]
+    m02 = T[0, 0] * pose[2, 0] + T[0, 1] * pose[2, 1] + T[0, 2] * pose[2, 2]
+    m20 = T[2, 0] * pose[0, 0] + T[2, 1] * pose[0, 1] + T[2, 2] * pose[0, 2]
+    m12 = T[1, 0] * pose[2, 0] + T[1, 1] * pose[2, 1] + T[1, 2] * pose[2, 2]
+    m21 = T[2, 0] * pose[1, 0] + T[2, 1] * pose[1, 1] + T[2, 2] * pose[1, 2]
+    a0, a1, a2 = m21 - m12, m02 - m20, m10 - m01
+    angle = math.atan2(math.sqrt(a0 * a0 + a1 * a1 + a2 * a2), m00 + m11 + m22 - 1.0)
+    return math.sqrt(dx * dx + dy * dy + dz * dz), angle
 
 
 @jit(None)
@@ -113,7 +126,7 @@ def _expand(data: Array, T: Array, q0: Array, tol: float, cand: Array, cflags: I
     lower, upper = HEADER + 2 * n, HEADER + 3 * n
     firsts = np.empty(n, dtype=_I64)
     sizes = np.empty(n, dtype=_I64)
-    pose, M, e = np.empty((4, 4)), np.empty((3, 3)), np.empty(6)
+    pose = np.empty((4, 4))
     full = np.empty(dof)
     chain = int(data[HEADER + 4 * n])
     cs, sn = np.empty(chain), np.empty(chain)
@@ -149,7 +162,7 @@ def _expand(data: Array, T: Array, q0: Array, tol: float, cand: Array, cflags: I
                     v = min(max(v + _TURN * (firsts[j] + index), data[lower + j]),
                             data[upper + j])
                 full[int(data[HEADER + j])] = v
-            err_pos, err_rot = _error(data, T, full, pose, M, e, cs, sn)
+            err_pos, err_rot = _error(data, T, full, pose, cs, sn)
             for k in range(dof):
                 out[rows, k] = full[k]
             out[rows, dof], out[rows, dof + 1] = err_pos, err_rot
@@ -225,6 +238,49 @@ def _all(data: Array, T: Array, q0: Array, tol: float, out: Array, flags: IntArr
     return _order(int(data[2]), q0, out, flags, rows)
 
 
+@jit_inline
+def _status(data: Array, T: Array, q0: Array) -> int:
+    """0, or ``-2`` for a ``T`` that is not a finite ``(4, 4)``, ``-3`` for a ``q0`` not
+    of ``dof`` finite values."""
+    if T.shape[0] != 4 or T.shape[1] != 4:
+        return -2
+    for r in range(4):
+        for c in range(4):
+            if not math.isfinite(T[r, c]):
+                return -2
+    if q0.shape[0] != int(data[2]):
+        return -3
+    for k in range(q0.shape[0]):
+        if not math.isfinite(q0[k]):
+            return -3
+    return 0
+
+
+@jit(_types.int64(F1, F2, F1, F2))
+def closed_into(data: Array, T: Array, q0: Array, out: Array) -> int:
+    """The family's angle sets of the target ``T`` ``(4, 4)`` alone — IK-Geo's answer:
+    every solution in ``(−π, π]``, least-squares ones of an unreachable target
+    included, no ranges, no check by forward kinematics, no order — into the caller's
+    ``out`` ``(≥ 8, n + 1)``: row ``i`` the branch's ``n`` angles (chain order), then
+    its flags as a float (bit 0 every subproblem exact, bit 1 an angle free, taken
+    from ``q0`` ``(dof,)``). Returns the number of rows, or ``-2``/``-3`` (bad ``T``/
+    ``q0``, :func:`closed_all`) or ``-4`` (``out`` too small)."""
+    status = _status(data, T, q0)
+    n = int(data[3])
+    if status != 0:
+        return status
+    if out.shape[0] < 8 or out.shape[1] < n + 1:
+        return -4
+    cand = np.empty((8, n))
+    cflags = np.empty(8, dtype=_I64)
+    count = _candidates(data, T, q0, cand, cflags)
+    for i in range(count):
+        for j in range(n):
+            out[i, j] = cand[i, j]
+        out[i, n] = float(cflags[i])
+    return count
+
+
 @jit(_types.Tuple((_types.int64, F2, F2, _types.boolean[:, ::1]))(F1, F2, F1, _types.float64))
 def closed_all(data: Array, T: Array, q0: Array, tol: float
                ) -> tuple[int, Array, Array, NDArray[np.bool_]]:
@@ -235,26 +291,17 @@ def closed_all(data: Array, T: Array, q0: Array, tol: float
     of the module docstring, ``-2`` for a ``T`` that is not a finite ``(4, 4)`` and
     ``-3`` for a ``q0`` not of ``dof`` finite values."""
     dof = int(data[2])
-    status = 0
-    if T.shape[0] != 4 or T.shape[1] != 4:
-        status = -2
-    else:
-        for r in range(4):
-            for c in range(4):
-                if not math.isfinite(T[r, c]):
-                    status = -2
-    if status == 0 and q0.shape[0] != dof:
-        status = -3
-    elif status == 0:
-        for k in range(dof):
-            if not math.isfinite(q0[k]):
-                status = -3
+    status = _status(data, T, q0)
     m = status
-    cap = int(data[7]) if status == 0 else 0
+    cap = min(int(data[7]), FIRST_ROWS) if status == 0 else 0
     out = np.empty((cap, dof + 2))
     flags = np.empty(cap, dtype=_I64)
     if status == 0:
         m = _all(data, T, q0, tol, out, flags)
+        if m == -1 and cap < int(data[7]):  # more rows than the first try holds
+            out = np.empty((int(data[7]), dof + 2))
+            flags = np.empty(int(data[7]), dtype=_I64)
+            m = _all(data, T, q0, tol, out, flags)
     rows = max(m, 0)
     q = np.empty((rows, dof))
     err = np.empty((2, rows))

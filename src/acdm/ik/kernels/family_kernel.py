@@ -98,35 +98,54 @@ def _wrist(h4: V, h5: V, h6: V, R: R, free4: float, rel: float, q1: float, q2: f
     return at
 
 
+@jit_inline
+def _elbow(h0: V, t1: float, x: V, o0: V, o1: V, o2: V, h1: V, h2: V, p: V, free1: float,
+           free2: float, rel: float) -> tuple[int, float, float, int, float, float, int]:
+    """Joints 2 ∥ 3 of a planar two-link arm: with joint 1 at ``−t1``, the angles
+    ``(q2, q3)`` that put the point ``p`` of link 3 at ``x`` (subproblem 3 for ``q3``,
+    then 1 for ``q2``, :func:`acdm.ik.closed.spherical.spherical_ik` and
+    :func:`acdm.ik.closed.three_parallel.three_parallel_ik`): ``(count, q2, q3, flags)``
+    of each of the ≤ 2 (flags: bit 0 exact, bit 1 degenerate)."""
+    y = add(o0, matvec(rotation(h0, t1), sub(x, o0)))
+    f = add(o1, scale(h1, dot(h1, sub(y, o1))))
+    n3, v0, v1, e3, d3 = sp3(sub(p, o2), sub(f, o2), h2, norm(sub(y, f)), free2, rel)
+    q2a, q2b, fa, fb = 0.0, 0.0, 0, 0
+    for j in range(n3):
+        q3 = v0 if j == 0 else v1
+        p3 = add(o2, matvec(rotation(h2, q3), sub(p, o2)))
+        q2, e2, d2 = sp1(sub(p3, o1), sub(y, o1), h1, free1, rel)
+        bits = int(e3 and e2) + 2 * int(d3 or d2)
+        if j == 0:
+            q2a, fa = q2, bits
+        else:
+            q2b, fb = q2, bits
+    return n3, q2a, v0, fa, q2b, v1, fb
+
+
 @jit(None)
 def spherical(data: Array, T: Array, parallel: bool, free: Array, rel: float, q: Array,
               flags: IntArray) -> int:
     """Six R joints with axes 4–6 meeting and 2 ∥ 3 (``parallel``) or 1 ∩ 2
-    (:func:`acdm.ik.closed.spherical.spherical_ik`)."""
+    (:func:`acdm.ik.closed.spherical.spherical_ik`); each arm solution's wrist angles
+    are written as soon as it is found (the same order as the numpy path's)."""
     h0, h1, h2 = vector(data, AXES), vector(data, AXES + 3), vector(data, AXES + 6)
-    h3, h4, h5 = vector(data, AXES + 9), vector(data, AXES + 12), vector(data, AXES + 15)
+    h3, h4 = vector(data, AXES + 9), vector(data, AXES + 12)
     o0, o1, o2 = vector(data, POINTS), vector(data, POINTS + 3), vector(data, POINTS + 6)
     o3, o4 = vector(data, POINTS + 9), vector(data, POINTS + 12)
     c = meeting_point(h3, o3, h4, o4)
     ct = _tool(data, T, c)
     R06 = _rotation_06(data, T)
-    arms = np.empty((4, 3))
-    arm_flags = np.empty(4, dtype=np.int64)
-    count = 0
+    at = 0
     if parallel:
         n1, u0, u1, e1, d1 = sp4(h1, sub(ct, o0), h0, dot(h1, sub(c, o0)), -free[0], 0.0, rel)
         for i in range(n1):
             t1 = u0 if i == 0 else u1
-            y = add(o0, matvec(rotation(h0, t1), sub(ct, o0)))
-            f = add(o1, scale(h1, dot(h1, sub(y, o1))))
-            n3, v0, v1, e3, d3 = sp3(sub(c, o2), sub(f, o2), h2, norm(sub(y, f)), free[2], rel)
+            n3, q2a, q3a, fa, q2b, q3b, fb = _elbow(h0, t1, ct, o0, o1, o2, h1, h2, c,
+                                                    free[1], free[2], rel)
             for j in range(n3):
-                q3 = v0 if j == 0 else v1
-                c3 = add(o2, matvec(rotation(h2, q3), sub(c, o2)))
-                q2, e2, d2 = sp1(sub(c3, o1), sub(y, o1), h1, free[1], rel)
-                arms[count, 0], arms[count, 1], arms[count, 2] = -t1, q2, q3
-                arm_flags[count] = int(e1 and e3 and e2) + 2 * int(d1 or d3 or d2)
-                count += 1
+                q2, q3, bits = (q2a, q3a, fa) if j == 0 else (q2b, q3b, fb)
+                at = _arm_wrist(data, T, R06, -t1, q2, q3, (bits & 1) == 1 and e1,
+                                (bits & 2) == 2 or d1, free[3], rel, q, flags, at)
     else:
         r = meeting_point(h0, o0, h1, o1)
         n3, v0, v1, e3, d3 = sp3(sub(c, o2), sub(r, o2), h2, norm(sub(ct, r)), free[2], rel)
@@ -136,16 +155,22 @@ def spherical(data: Array, T: Array, parallel: bool, free: Array, rel: float, q:
             n2, a0, b0, a1, b1, e2, d2 = sp2(sub(ct, r), sub(c3, r), h0, h1, -free[0], rel)
             for i in range(n2):
                 t1, q2 = (a0, b0) if i == 0 else (a1, b1)
-                arms[count, 0], arms[count, 1], arms[count, 2] = -t1, q2, q3
-                arm_flags[count] = int(e3 and e2) + 2 * int(d3 or d2)
-                count += 1
-    at = 0
-    for a in range(count):
-        q1, q2, q3 = arms[a, 0], arms[a, 1], arms[a, 2]
-        R03 = matmul(matmul(rotation(h0, q1), rotation(h1, q2)), rotation(h2, q3))
-        at = _wrist(h3, h4, h5, matmul(transpose(R03), R06), free[3], rel, q1, q2, q3,
-                    (arm_flags[a] & 1) == 1, (arm_flags[a] & 2) == 2, q, flags, at)
+                at = _arm_wrist(data, T, R06, -t1, q2, q3, e3 and e2, d3 or d2, free[3],
+                                rel, q, flags, at)
     return at
+
+
+@jit(None)
+def _arm_wrist(data: Array, T: Array, R06: R, q1: float, q2: float, q3: float, exact: bool,
+               degenerate: bool, free4: float, rel: float, q: Array, flags: IntArray,
+               at: int) -> int:
+    """The wrist's angle sets after the arm's ``(q1, q2, q3)`` (axes 1–3 from ``data``)
+    into rows ``at…``; returns the next free row."""
+    h0, h1, h2 = vector(data, AXES), vector(data, AXES + 3), vector(data, AXES + 6)
+    R03 = matmul(matmul(rotation(h0, q1), rotation(h1, q2)), rotation(h2, q3))
+    return _wrist(vector(data, AXES + 9), vector(data, AXES + 12), vector(data, AXES + 15),
+                  matmul(transpose(R03), R06), free4, rel, q1, q2, q3, exact, degenerate,
+                  q, flags, at)
 
 
 @jit(None)
@@ -175,16 +200,13 @@ def three_parallel(data: Array, T: Array, free: Array, rel: float, q: Array,
             B = matmul(matmul(A, rotation(h5, -q6)), rotation(h4, -q5))
             theta = sp1(v, matvec(B, v), k, 0.0, rel)[0]
             x4 = sub(wt, matvec(rotation(h0, q1), matvec(B, sub(w, o3))))
-            y = add(o0, matvec(rotation(h0, t1), sub(x4, o0)))
-            f = add(o1, scale(k, dot(k, sub(y, o1))))
-            n3, v0, v1, e3, d3 = sp3(sub(o3, o2), sub(f, o2), k, norm(sub(y, f)), free[2], rel)
+            n3, q2a, q3a, fa, q2b, q3b, fb = _elbow(h0, t1, x4, o0, o1, o2, k, k, o3,
+                                                    free[1], free[2], rel)
             for m in range(n3):
-                q3 = v0 if m == 0 else v1
-                p3 = add(o2, matvec(rotation(k, q3), sub(o3, o2)))
-                q2, e2, d2 = sp1(sub(p3, o1), sub(y, o1), k, free[1], rel)
+                q2, q3, bits = (q2a, q3a, fa) if m == 0 else (q2b, q3b, fb)
                 q[at, 0], q[at, 1], q[at, 2] = q1, q2, q3
                 q[at, 3], q[at, 4], q[at, 5] = wrap(theta - q2 - q3), q5, q6
-                flags[at] = (int(e1 and e5 and e6 and e3 and e2)
-                             + 2 * int(d1 or d5 or d6 or d3 or d2))
+                flags[at] = (int(e1 and e5 and e6 and (bits & 1) == 1)
+                             + 2 * int(d1 or d5 or d6 or (bits & 2) == 2))
                 at += 1
     return at
