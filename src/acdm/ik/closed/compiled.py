@@ -25,6 +25,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from acdm.errors import ModelError
+from acdm.ik.closed.quartic_families import NEAR
 from acdm.ik.closed.screws import ScrewChain
 from acdm.ik.closed.solutions import IKSolutions, solutions
 from acdm.ik.closed.subproblems import REL_TOL
@@ -34,7 +35,7 @@ from acdm.kinematics.kernels import backend
 from acdm.kinematics.kernels.threads import run_chunks
 
 __all__ = ["BATCH_ROWS", "HEADER", "ClosedCall", "ClosedSolver", "active", "closed_call",
-           "compiled_all", "compiled_batch", "too_many_turns"]
+           "compiled_all", "compiled_batch", "compiled_solver", "too_many_turns"]
 
 Array = NDArray[np.float64]
 IntArray = NDArray[np.int64]
@@ -43,6 +44,8 @@ IntArray = NDArray[np.int64]
 HEADER = 60
 #: Rows kept per target in a batch (a target with more is solved again on its own).
 BATCH_ROWS = 16
+#: :data:`acdm.ik.kernels.closed_kernel.POLISH` (the kernels are imported only when used).
+POLISH = -5
 #: Targets per thread chunk of a batch (threads share batches of at least two chunks).
 CHUNK = 64
 
@@ -98,7 +101,7 @@ def closed_call(ik: IKContext, b: BranchContext, s: ScrewChain, family: str, rev
             max_turns, rows]
     data = np.concatenate([head, s.axes.reshape(-1), s.points.reshape(-1),
                            s.M.reshape(-1), joints, revolute, b.lower, b.upper,
-                           fparams.params]).astype(np.float64)
+                           fparams.params, [NEAR * s.length_scale]]).astype(np.float64)
     call = ClosedCall(np.ascontiguousarray(data), rows, family, ik.dof, np.zeros(ik.dof))
     ik.prepared[key] = call
     return call
@@ -122,7 +125,9 @@ def _kernels() -> Any:
 def compiled_all(call: ClosedCall, T: Any, q0: Any, tol: float) -> IKSolutions | None:
     """Every solution of ``T`` ``(4, 4)`` from ``q0`` ``(dof,)`` by the compiled kernel;
     ``None`` for arguments the kernel does not take (not float64 C-ordered arrays, a
-    ``T`` or ``q0`` of the wrong shape or not finite: the caller checks them).
+    ``T`` or ``q0`` of the wrong shape or not finite: the caller checks them) and for a
+    target the numpy path must solve (a quartic family's candidate to polish,
+    :data:`acdm.ik.kernels.closed_kernel.POLISH`).
 
     Raises:
         ModelError: an angle set with more whole-turn variants than allowed.
@@ -195,9 +200,10 @@ def compiled_solver(call: ClosedCall) -> ClosedSolver:
 
 
 def compiled_batch(call: ClosedCall, T: Array, q0: Array, tol: float,
-                   threads: int | None = None) -> list[IKSolutions]:
+                   threads: int | None = None) -> list[IKSolutions | None]:
     """:func:`compiled_all` of each of ``T`` ``(N, 4, 4)`` from ``q0`` ``(N, dof)``,
-    threads sharing the batch (:func:`acdm.kinematics.kernels.threads.run_chunks`)."""
+    threads sharing the batch (:func:`acdm.kinematics.kernels.threads.run_chunks`);
+    ``None`` where the numpy path must solve the target."""
     N = T.shape[0]
     rows = min(call.rows, BATCH_ROWS)
     out = np.empty((N, rows, call.dof + 2))
@@ -210,15 +216,13 @@ def compiled_batch(call: ClosedCall, T: Array, q0: Array, tol: float,
                           counts[a:b]))
 
     run_chunks(part, N, CHUNK, 1 if N < 2 * CHUNK else threads)
-    found = []
+    found: list[IKSolutions | None] = []
     exact, singular = (flags & 1) == 1, (flags & 2) == 2
     dof = call.dof
     for i in range(N):
         m = int(counts[i])
-        if m == -1:  # more rows than a batch keeps: on its own
-            one = compiled_all(call, T[i], q0[i], tol)
-            assert one is not None
-            found.append(one)
+        if m == -1 or m == POLISH:  # more rows than a batch keeps: on its own
+            found.append(compiled_all(call, T[i], q0[i], tol))
             continue
         if m < 0:
             raise too_many_turns(-m, int(call.data[6]))

@@ -62,9 +62,9 @@ def _spherical_intersecting(s: ScrewChain, T: Array, free: Array) -> list[Candid
 CLOSED: dict[Family, ClosedForm] = {
     "spherical + two parallel": ClosedForm(_spherical_parallel, 1),
     "spherical + two intersecting": ClosedForm(_spherical_intersecting, 2),
-    "spherical": ClosedForm(spherical_general_ik),
+    "spherical": ClosedForm(spherical_general_ik, 4),
     "three parallel + two intersecting": ClosedForm(three_parallel_ik, 3),
-    "three parallel": ClosedForm(three_parallel_general_ik),
+    "three parallel": ClosedForm(three_parallel_general_ik, 5),
 }
 
 CLOSED_FAMILIES: tuple[Family, ...] = tuple(CLOSED)

@@ -193,8 +193,8 @@ def ikine_all(robot: IKContext | Any, T: ArrayLike, q0: ArrayLike | None = None,
     if call and compiled.active():
         found = compiled.compiled_all(call, np.ascontiguousarray(target),
                                       np.ascontiguousarray(full0), float(tol))
-        assert found is not None  # the arguments are checked and converted
-        return found
+        if found is not None:  # None: a candidate to polish, on the numpy path below
+            return found
     revolute = ik.revolute[joints]
     local0 = full0[joints]
     candidates: list[Candidate] = []
@@ -285,7 +285,9 @@ def ikine_all_batch(robot: IKContext | Any, targets: ArrayLike, q0: ArrayLike | 
     if call is None:
         call = _closed_call(ik, end_effector)
     if call and compiled.active():
-        return compiled.compiled_batch(call, T, np.ascontiguousarray(starts), float(tol),
-                                       threads)
+        found = compiled.compiled_batch(call, T, np.ascontiguousarray(starts), float(tol),
+                                        threads)
+        return [ikine_all(ik, t, s, end_effector=end_effector, tol=tol) if f is None else f
+                for f, t, s in zip(found, T, starts, strict=True)]
     return [ikine_all(ik, t, s, end_effector=end_effector, tol=tol)
             for t, s in zip(T, starts, strict=True)]

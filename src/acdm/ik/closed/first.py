@@ -73,8 +73,8 @@ def closed_first(ik: IKContext, T: ArrayLike, q0: ArrayLike | None, tol_pos: flo
             status = -2
         if status == 1:
             return trusted(q, True, 0, 0, err_pos, err_rot, "converged")
-        if status == 0 or status < -3:
-            return None
+        if status == 0 or (status < -3 and status != compiled.POLISH):
+            return None  # POLISH: a candidate to polish, by the numpy path below
     if not _plain(T, q0, ik.dof):
         return None
     found = ikine_all(wrapped, T, start, end_effector=end_effector)

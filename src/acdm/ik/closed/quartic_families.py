@@ -38,7 +38,7 @@ from acdm.ik.closed.search_families import polish, singular
 from acdm.ik.closed.subproblem5 import sp5
 from acdm.ik.closed.subproblem6 import sp6
 from acdm.ik.closed.subproblems import sp1, sp3
-from acdm.ik.closed.wrist import Candidate, meeting_point, perpendicular, tool_point, wrist_angles
+from acdm.ik.closed.wrist import Candidate, meeting_point, perpendicular, tool_point, with_wrist
 
 __all__ = ["spherical_general_ik", "three_parallel_general_ik"]
 
@@ -97,18 +97,11 @@ def spherical_general_ik(s: ScrewChain, T: Array, free: Array) -> list[Candidate
     h, o = s.axes, s.points
     c = meeting_point(h[3], o[3], h[4], o[4])
     ct = tool_point(T, s.M, c)
-    arms, n, exact, degenerate = sp5(o[0] - o[1], ct - o[0], o[2] - o[1], c - o[2], h[0], h[1],
-                                     h[2], True, -float(free[0]), float(free[1]))
-    R06 = T[:3, :3] @ s.M[:3, :3].T
-    out: list[Candidate] = []
-    for m in range(n):
-        q1, q2, q3 = -arms[m, 0], arms[m, 1], arms[m, 2]
-        R03 = rotation(h[0], q1) @ rotation(h[1], q2) @ rotation(h[2], q3)
-        for wrist, w_exact, w_degenerate in wrist_angles(h[3], h[4], h[5], R03.T @ R06,
-                                                         float(free[3])):
-            q = np.array([_wrap(q1), q2, q3, wrist[0], wrist[1], wrist[2]])
-            out.append((q, exact and w_exact, degenerate or w_degenerate))
-    return _repaired(s, T, out)
+    found, n, exact, degenerate = sp5(o[0] - o[1], ct - o[0], o[2] - o[1], c - o[2], h[0],
+                                      h[1], h[2], True, -float(free[0]), float(free[1]))
+    arms = [(_wrap(-found[m, 0]), float(found[m, 1]), float(found[m, 2]), exact, degenerate)
+            for m in range(n)]
+    return _repaired(s, T, with_wrist(s, T, arms, float(free[3])))
 
 
 def three_parallel_general_ik(s: ScrewChain, T: Array, free: Array) -> list[Candidate]:

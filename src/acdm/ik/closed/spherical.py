@@ -22,19 +22,18 @@ from numpy.typing import NDArray
 
 from acdm.ik.closed.screws import ScrewChain, norm, rotation
 from acdm.ik.closed.subproblems import Angles, sp1, sp2, sp3, sp4
-from acdm.ik.closed.wrist import Candidate, meeting_point, tool_point, wrist_angles
+from acdm.ik.closed.wrist import Arm, Candidate, meeting_point, tool_point, with_wrist
 
 __all__ = ["spherical_ik"]
 
 Array = NDArray[np.float64]
 
 
-def _arm_intersecting(s: ScrewChain, c: Array, ct: Array, free: Array
-                      ) -> list[tuple[float, float, float, bool, bool]]:
+def _arm_intersecting(s: ScrewChain, c: Array, ct: Array, free: Array) -> list[Arm]:
     h, o = s.axes, s.points
     r = meeting_point(h[0], o[0], h[1], o[1])
     third = sp3(c - o[2], r - o[2], h[2], float(norm(ct - r)), free[2])
-    out = []
+    out: list[Arm] = []
     for q3 in third.values:
         c3 = o[2] + rotation(h[2], q3) @ (c - o[2])
         pairs = sp2(ct - r, c3 - r, h[0], h[1], -free[0])
@@ -44,12 +43,11 @@ def _arm_intersecting(s: ScrewChain, c: Array, ct: Array, free: Array
     return out
 
 
-def _arm_parallel(s: ScrewChain, c: Array, ct: Array, free: Array
-                  ) -> list[tuple[float, float, float, bool, bool]]:
+def _arm_parallel(s: ScrewChain, c: Array, ct: Array, free: Array) -> list[Arm]:
     h, o = s.axes, s.points
     k = h[1]
     first: Angles = sp4(k, ct - o[0], h[0], float(k @ (c - o[0])), -free[0])
-    out = []
+    out: list[Arm] = []
     for t1 in first.values:
         y = o[0] + rotation(h[0], t1) @ (ct - o[0])
         f = o[1] + float(k @ (y - o[1])) * k
@@ -80,12 +78,4 @@ def spherical_ik(s: ScrewChain, T: Array, parallel: bool, free: Array) -> list[C
     c = meeting_point(h[3], o[3], h[4], o[4])
     ct = tool_point(T, s.M, c)
     arms = (_arm_parallel if parallel else _arm_intersecting)(s, c, ct, free)
-    R06 = T[:3, :3] @ s.M[:3, :3].T  # rot(h1, q1) ··· rot(h6, q6)
-    out: list[Candidate] = []
-    for q1, q2, q3, exact, degenerate in arms:
-        R03 = rotation(h[0], q1) @ rotation(h[1], q2) @ rotation(h[2], q3)
-        for wrist, w_exact, w_degenerate in wrist_angles(h[3], h[4], h[5], R03.T @ R06,
-                                                         float(free[3])):
-            q = np.concatenate(([q1, q2, q3], wrist))
-            out.append((q, exact and w_exact, degenerate or w_degenerate))
-    return out
+    return with_wrist(s, T, arms, float(free[3]))

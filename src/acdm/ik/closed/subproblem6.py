@@ -20,7 +20,8 @@ preallocated arrays so that numba can compile these functions unchanged):
    closed form (Ferrari, complex arithmetic), its real roots polished by Newton;
 3. ``θ2`` from ``x2``, then both angles polished by Newton on the two equations.
 
-Both blocks singular (rank ≤ 1 each): the equations split into one equation per
+Both blocks singular (rank ≤ 1 each; :mod:`acdm.ik.closed.subproblem6_degenerate`): the
+equations split into one equation per
 angle (subproblem 4 twice, up to 4 pairs), or, when they are one equation, a family
 of pairs (``degenerate``; ``θ1`` takes the given free angle). No exact pair: the
 least-squares pair (the smallest ``|A x − d|``: Levenberg–Marquardt from the best
@@ -41,6 +42,8 @@ import math
 
 import numpy as np
 from numpy.typing import NDArray
+
+from acdm.ik.closed.subproblem6_degenerate import least_squares_pair, newton, residual, split
 
 __all__ = ["QUARTIC_IMAG_TOL", "SOLVE_TOL", "quartic_real_roots", "sp6", "trig_coefficients",
            "two_circles"]
@@ -191,98 +194,6 @@ def trig_coefficients(A: Array, d: Array, swap: bool) -> tuple[Array, float]:
     return a, D
 
 
-def _residual(A: Array, d: Array, t1: float, t2: float) -> tuple[float, float]:
-    c1, s1, c2, s2 = math.cos(t1), math.sin(t1), math.cos(t2), math.sin(t2)
-    return (A[0, 0] * c1 + A[0, 1] * s1 + A[0, 2] * c2 + A[0, 3] * s2 - d[0],
-            A[1, 0] * c1 + A[1, 1] * s1 + A[1, 2] * c2 + A[1, 3] * s2 - d[1])
-
-
-def _newton(A: Array, d: Array, t1: float, t2: float, steps: int, damping: float
-            ) -> tuple[float, float]:
-    """Gauss–Newton (Levenberg-damped when ``damping > 0``) on ``A x(θ) = d``."""
-    a00, a01, a02, a03 = float(A[0, 0]), float(A[0, 1]), float(A[0, 2]), float(A[0, 3])
-    a10, a11, a12, a13 = float(A[1, 0]), float(A[1, 1]), float(A[1, 2]), float(A[1, 3])
-    d0, d1_ = float(d[0]), float(d[1])
-    for _ in range(steps):
-        c1, s1, c2, s2 = math.cos(t1), math.sin(t1), math.cos(t2), math.sin(t2)
-        r1 = a00 * c1 + a01 * s1 + a02 * c2 + a03 * s2 - d0
-        r2 = a10 * c1 + a11 * s1 + a12 * c2 + a13 * s2 - d1_
-        j11 = -a00 * s1 + a01 * c1
-        j12 = -a02 * s2 + a03 * c2
-        j21 = -a10 * s1 + a11 * c1
-        j22 = -a12 * s2 + a13 * c2
-        # (JᵀJ + λ I) δ = −Jᵀ r
-        n11 = j11 * j11 + j21 * j21 + damping
-        n12 = j11 * j12 + j21 * j22
-        n22 = j12 * j12 + j22 * j22 + damping
-        g1 = j11 * r1 + j21 * r2
-        g2 = j12 * r1 + j22 * r2
-        det = n11 * n22 - n12 * n12
-        if not det > 1e-300 or not math.isfinite(det):
-            break
-        e1 = -(n22 * g1 - n12 * g2) / det
-        e2 = -(-n12 * g1 + n11 * g2) / det
-        if not (math.isfinite(e1) and math.isfinite(e2)):
-            break
-        t1, t2 = t1 + e1, t2 + e2
-        if abs(e1) + abs(e2) < 1e-15:
-            break
-    return math.atan2(math.sin(t1), math.cos(t1)), math.atan2(math.sin(t2), math.cos(t2))
-
-
-def _one_angle(a: float, b: float, v: float, out: Array) -> int:
-    """Every θ with ``a cos θ + b sin θ = v`` into ``out`` (the nearest θ when none)."""
-    rho = math.hypot(a, b)
-    phi = math.atan2(b, a)
-    if rho == 0.0:
-        out[0] = 0.0
-        return 1
-    ratio = v / rho
-    if abs(ratio) < 1.0:
-        delta = math.acos(ratio)
-        out[0], out[1] = phi + delta, phi - delta
-        return 2
-    out[0] = phi if ratio > 0 else phi + math.pi
-    return 1
-
-
-def _split(A: Array, d: Array, free: float, pairs: Array) -> tuple[int, bool]:
-    """Both blocks of rank ≤ 1: ``u1 (v1 · x1) + u2 (v2 · x2) = d``. Returns the number
-    of pairs written and whether the equations leave a family (degenerate)."""
-    u = np.zeros((2, 2))
-    v = np.zeros((2, 2))
-    for side in range(2):
-        c = 2 * side
-        col0, col1 = math.hypot(A[0, c], A[1, c]), math.hypot(A[0, c + 1], A[1, c + 1])
-        k = c if col0 >= col1 else c + 1
-        size = max(col0, col1)
-        if size > 0.0:
-            u[side, 0], u[side, 1] = A[0, k] / size, A[1, k] / size
-            v[side, 0] = u[side, 0] * A[0, c] + u[side, 1] * A[1, c]
-            v[side, 1] = u[side, 0] * A[0, c + 1] + u[side, 1] * A[1, c + 1]
-    det = u[0, 0] * u[1, 1] - u[0, 1] * u[1, 0]
-    t1s, t2s = np.zeros(2), np.zeros(2)
-    if abs(det) > 1e-6:  # independent directions: one equation per angle
-        alpha = (d[0] * u[1, 1] - d[1] * u[1, 0]) / det
-        beta = (u[0, 0] * d[1] - u[0, 1] * d[0]) / det
-        n1 = _one_angle(v[0, 0], v[0, 1], alpha, t1s)
-        n2 = _one_angle(v[1, 0], v[1, 1], beta, t2s)
-        n = 0
-        for i in range(n1):
-            for j in range(n2):
-                pairs[n, 0], pairs[n, 1] = t1s[i], t2s[j]
-                n += 1
-        return n, False
-    # one direction u: (v1 · x1) + (v2 · x2) (u1 · u2) = u1 · d, θ1 free
-    w = u[0] if abs(u[0, 0]) + abs(u[0, 1]) > 0 else u[1]
-    s = w[0] * u[1, 0] + w[1] * u[1, 1]
-    rhs = w[0] * d[0] + w[1] * d[1] - (v[0, 0] * math.cos(free) + v[0, 1] * math.sin(free))
-    n2 = _one_angle(s * v[1, 0], s * v[1, 1], rhs, t2s)
-    for j in range(n2):
-        pairs[j, 0], pairs[j, 1] = free, t2s[j]
-    return n2, True
-
-
 def two_circles(A: Array, d: Array, least_squares: bool = True, free: float = 0.0
                 ) -> tuple[Array, int, bool, bool]:
     """Every ``(θ1, θ2)`` with ``A [cos θ1, sin θ1, cos θ2, sin θ2] = d``.
@@ -310,7 +221,7 @@ def two_circles(A: Array, d: Array, least_squares: bool = True, free: float = 0.
     degenerate = False
     cand = np.zeros((4, 2))
     if max(r1, r2) <= RANK_TOL:
-        n, degenerate = _split(A, d, free, cand)
+        n, degenerate = split(A, d, free, cand)
     else:
         swap = r1 > r2  # keep the angle whose block is worse; eliminate the better one
         a, D = trig_coefficients(A, d, swap)
@@ -337,8 +248,8 @@ def two_circles(A: Array, d: Array, least_squares: bool = True, free: float = 0.
     for m in range(n):
         t1, t2 = cand[m, 0], cand[m, 1]
         if not degenerate:
-            t1, t2 = _newton(A, d, t1, t2, 6, 0.0)
-        e1, e2 = _residual(A, d, t1, t2)
+            t1, t2 = newton(A, d, t1, t2, 6, 0.0)
+        e1, e2 = residual(A, d, t1, t2)
         if abs(e1) + abs(e2) > tol:
             continue
         duplicate = False
@@ -352,43 +263,7 @@ def two_circles(A: Array, d: Array, least_squares: bool = True, free: float = 0.
             count += 1
     if count > 0 or not least_squares:
         return pairs, count, count > 0, degenerate
-    return _least_squares(A, d, pairs), 1, False, degenerate
-
-
-def _least_squares(A: Array, d: Array, pairs: Array) -> Array:
-    """The pair of smallest ``|A x − d|``: Levenberg–Marquardt (each step kept only when
-    it lowers the residual) from the best point of each row and of each column of a
-    24 × 24 grid (so that an angle the residual hardly depends on does not hide the
-    other's minima), the best end."""
-    cost = np.zeros((24, 24))
-    for i in range(24):
-        t1 = -math.pi + (i + 0.5) * math.pi / 12.0
-        for j in range(24):
-            t2 = -math.pi + (j + 0.5) * math.pi / 12.0
-            e1, e2 = _residual(A, d, t1, t2)
-            cost[i, j] = e1 * e1 + e2 * e2
-    best, b1, b2 = math.inf, 0.0, 0.0
-    for start in range(48):
-        if start < 24:
-            i, j = start, int(np.argmin(cost[start]))
-        else:
-            i, j = int(np.argmin(cost[:, start - 24])), start - 24
-        c = cost[i, j]
-        s1 = -math.pi + (i + 0.5) * math.pi / 12.0
-        s2 = -math.pi + (j + 0.5) * math.pi / 12.0
-        lam = 1e-3 * float(np.sum(A * A)) + 1e-300
-        for _ in range(60):
-            n1, n2 = _newton(A, d, s1, s2, 1, lam)
-            e1, e2 = _residual(A, d, n1, n2)
-            if e1 * e1 + e2 * e2 < c:
-                c, s1, s2 = e1 * e1 + e2 * e2, n1, n2
-                lam *= 0.3
-            else:
-                lam *= 10.0
-        if c < best:
-            best, b1, b2 = c, s1, s2
-    pairs[0, 0], pairs[0, 1] = b1, b2
-    return pairs
+    return least_squares_pair(A, d, pairs), 1, False, degenerate
 
 
 def _row(h: Array, k: Array, p: Array) -> tuple[float, float, float]:

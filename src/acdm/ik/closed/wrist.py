@@ -14,16 +14,19 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
-from acdm.ik.closed.screws import cross, norm, rotation
+from acdm.ik.closed.screws import ScrewChain, cross, norm, rotation
 from acdm.ik.closed.subproblems import sp1, sp2
 
-__all__ = ["Candidate", "meeting_point", "perpendicular", "tool_point", "wrist_angles"]
+__all__ = ["Arm", "Candidate", "meeting_point", "perpendicular", "tool_point", "with_wrist",
+           "wrist_angles"]
 
 Array = NDArray[np.float64]
 
 #: One solution of a closed form: ``q``, whether every subproblem was solved exactly,
 #: and whether an angle was free (a singular pose; that angle is the given free one).
 Candidate = tuple[Array, bool, bool]
+#: One solution of the first three joints: ``(q1, q2, q3, exact, degenerate)``.
+Arm = tuple[float, float, float, bool, bool]
 
 
 def perpendicular(k: Array, hint: Array) -> Array:
@@ -80,4 +83,22 @@ def wrist_angles(h4: Array, h5: Array, h6: Array, R: Array, free4: float
         last = sp1(v, w, h6)
         out.append((np.array([q4, q5, last.values[0]]), pairs.exact and last.exact,
                     pairs.degenerate or last.degenerate))
+    return out
+
+
+def with_wrist(s: ScrewChain, T: Array, arms: list[Arm], free4: float) -> list[Candidate]:
+    """Every solution of a chain whose axes 4–6 meet, after each solution of its first
+    three joints: the wrist makes ``R03ᵀ · R_T · R_Mᵀ`` (:func:`wrist_angles`), in the
+    order of ``arms``, flags combined (shared by
+    :func:`acdm.ik.closed.spherical.spherical_ik` and
+    :func:`acdm.ik.closed.quartic_families.spherical_general_ik`)."""
+    h = s.axes
+    R06 = T[:3, :3] @ s.M[:3, :3].T  # rot(h1, q1) ··· rot(h6, q6)
+    out: list[Candidate] = []
+    for q1, q2, q3, exact, degenerate in arms:
+        R03 = rotation(h[0], q1) @ rotation(h[1], q2) @ rotation(h[2], q3)
+        for wrist, w_exact, w_degenerate in wrist_angles(h[3], h[4], h[5], R03.T @ R06,
+                                                         free4):
+            out.append((np.concatenate(([q1, q2, q3], wrist)), exact and w_exact,
+                        degenerate or w_degenerate))
     return out

@@ -11,13 +11,16 @@ rounding, tested).
     5 relative tolerance of the subproblems, 6 most whole-turn variants of one set,
     7 most rows of one target; 8 axes (18), 26 points (18), 44 tool pose at q = 0 (16, row-major);
     60 the branch's columns in q (n), then R flags (n), lower (n), upper (n) limits;
-    then the compiled chain's packed parameters (forward kinematics of the full q).
+    then the compiled chain's packed parameters (forward kinematics of the full q);
+    last, the distance (length unit) within which a quartic family's missed candidate
+    is near the target (:data:`POLISH`).
 
 Rows (``out`` ``(cap, dof + 2)``): the full joint vector, the position error
 (length unit) and the rotation error (rad); ``flags`` bit 0 exact, bit 1 singular.
 :func:`closed_batch` writes the number of rows per target, ``-1`` when they would not
 fit in ``cap``, or ``−count`` when one angle set has ``count`` > ``data[6]`` whole-turn
-variants; :func:`closed_all` returns arrays of the right size.
+variants, or :data:`POLISH` (the numpy path must solve the target); :func:`closed_all`
+returns arrays of the right size.
 """
 
 from __future__ import annotations
@@ -30,19 +33,30 @@ import numpy as np
 from numpy.typing import NDArray
 
 from acdm.ik.kernels.family_kernel import spherical, three_parallel
+from acdm.ik.kernels.quartic_family_kernel import spherical_general, three_parallel_general
 from acdm.kinematics.kernels.fk_kernel import pose_cs
 from acdm.kinematics.kernels.jit import BOOL, F1, F2, F3, I1, I2, jit, jit_inline
 from acdm.kinematics.kernels.trig import cos_sin
 
-__all__ = ["FAMILY_SPHERICAL_INTERSECTING", "FAMILY_SPHERICAL_PARALLEL",
-           "FAMILY_THREE_PARALLEL", "FIRST_ROWS", "HEADER", "closed_all", "closed_batch",
-           "closed_into", "closed_nearest"]
+__all__ = ["FAMILY_SPHERICAL", "FAMILY_SPHERICAL_INTERSECTING", "FAMILY_SPHERICAL_PARALLEL",
+           "FAMILY_THREE_PARALLEL", "FAMILY_THREE_PARALLEL_GENERAL", "FIRST_ROWS", "HEADER",
+           "POLISH", "closed_all", "closed_batch", "closed_into", "closed_nearest"]
 
 Array = NDArray[np.float64]
 IntArray = NDArray[np.int64]
 
 #: Family codes of ``data[0]``.
 FAMILY_SPHERICAL_PARALLEL, FAMILY_SPHERICAL_INTERSECTING, FAMILY_THREE_PARALLEL = 1, 2, 3
+#: The quartic families (subproblems 5 and 6).
+FAMILY_SPHERICAL, FAMILY_THREE_PARALLEL_GENERAL = 4, 5
+#: Status of a target the numpy path must solve: a quartic family's candidate missed
+#: the equations near the target (a double root; the reference polishes it).
+POLISH = -5
+#: A missed candidate is near the target (and polished by the reference,
+#: :data:`acdm.ik.closed.quartic_families.NEAR`) within ``data[-1]`` (length unit) and
+#: within 1e-4 in every rotation entry; the kernel hands over any within this angle
+#: (rad), which holds whenever the entries are (|ΔR|max ≥ √2/3 · angle, small angles).
+NEAR_ANGLE = 3e-4
 #: Where the branch's columns start in ``data``.
 HEADER = 60
 #: Rows :func:`closed_all` first makes room for (8 angle sets and a few whole-turn
@@ -76,6 +90,10 @@ def _candidates(data: Array, T: Array, q0: Array, q: Array, flags: IntArray) -> 
     rel = data[5]
     if family == FAMILY_THREE_PARALLEL:
         count = three_parallel(data, target, free, rel, q, flags)
+    elif family == FAMILY_SPHERICAL:
+        count = spherical_general(data, target, free, rel, q, flags)
+    elif family == FAMILY_THREE_PARALLEL_GENERAL:
+        count = three_parallel_general(data, target, free, rel, q, flags)
     else:
         count = spherical(data, target, family == FAMILY_SPHERICAL_PARALLEL, free, rel, q,
                           flags)
@@ -120,7 +138,7 @@ def _expand(data: Array, T: Array, q0: Array, tol: float, cand: Array, cflags: I
             count: int, out: Array, flags: IntArray) -> int:
     """Every whole-turn variant inside the ranges of each angle set, checked by forward
     kinematics, into ``out`` in the order of the numpy path; returns the rows (or the
-    error codes of :func:`closed_all`)."""
+    error codes of :func:`closed_all`, or :data:`POLISH`)."""
     n, dof = int(data[3]), int(data[2])
     scale_pos = tol * data[4]
     lower, upper = HEADER + 2 * n, HEADER + 3 * n
@@ -131,7 +149,16 @@ def _expand(data: Array, T: Array, q0: Array, tol: float, cand: Array, cflags: I
     chain = int(data[HEADER + 4 * n])
     cs, sn = np.empty(chain), np.empty(chain)
     rows = 0
+    quartic = data[0] >= FAMILY_SPHERICAL
     for c in range(count):
+        if quartic and (cflags[c] & 1) == 0:  # near the target: the reference polishes
+            for k in range(dof):
+                full[k] = q0[k]
+            for j in range(n):
+                full[int(data[HEADER + j])] = cand[c, j]
+            err_pos, err_rot = _error(data, T, full, pose, cs, sn)
+            if err_pos <= data[data.shape[0] - 1] and err_rot <= NEAR_ANGLE:
+                return POLISH
         total = 1
         for j in range(n):
             v, lo, hi = cand[c, j], data[lower + j], data[upper + j]

@@ -36,7 +36,8 @@ from acdm.ik.kernels.subproblem_kernel import (
 )
 from acdm.kinematics.kernels.jit import jit, jit_inline
 
-__all__ = ["AXES", "POINTS", "TOOL", "spherical", "three_parallel", "vector"]
+__all__ = ["AXES", "POINTS", "TOOL", "arm_wrist", "rotation_06", "spherical", "three_parallel",
+           "tool", "vector"]
 
 Array = NDArray[np.float64]
 IntArray = NDArray[np.int64]
@@ -53,7 +54,7 @@ def vector(data: Array, at: int) -> V:
 
 
 @jit_inline
-def _tool(data: Array, T: Array, x: V) -> V:
+def tool(data: Array, T: Array, x: V) -> V:
     """Where the point ``x`` of the last link is when the tool is at ``T``: ``T M⁻¹ x``
     (:func:`acdm.ik.closed.wrist.tool_point`)."""
     d = sub(x, (data[TOOL + 3], data[TOOL + 7], data[TOOL + 11]))
@@ -66,7 +67,7 @@ def _tool(data: Array, T: Array, x: V) -> V:
 
 
 @jit_inline
-def _rotation_06(data: Array, T: Array) -> R:
+def rotation_06(data: Array, T: Array) -> R:
     """``R_T · R_Mᵀ``: the rotation the six joints make."""
     RT = ((T[0, 0], T[0, 1], T[0, 2]), (T[1, 0], T[1, 1], T[1, 2]),
           (T[2, 0], T[2, 1], T[2, 2]))
@@ -133,8 +134,8 @@ def spherical(data: Array, T: Array, parallel: bool, free: Array, rel: float, q:
     o0, o1, o2 = vector(data, POINTS), vector(data, POINTS + 3), vector(data, POINTS + 6)
     o3, o4 = vector(data, POINTS + 9), vector(data, POINTS + 12)
     c = meeting_point(h3, o3, h4, o4)
-    ct = _tool(data, T, c)
-    R06 = _rotation_06(data, T)
+    ct = tool(data, T, c)
+    R06 = rotation_06(data, T)
     at = 0
     if parallel:
         n1, u0, u1, e1, d1 = sp4(h1, sub(ct, o0), h0, dot(h1, sub(c, o0)), -free[0], 0.0, rel)
@@ -144,7 +145,7 @@ def spherical(data: Array, T: Array, parallel: bool, free: Array, rel: float, q:
                                                     free[1], free[2], rel)
             for j in range(n3):
                 q2, q3, bits = (q2a, q3a, fa) if j == 0 else (q2b, q3b, fb)
-                at = _arm_wrist(data, T, R06, -t1, q2, q3, (bits & 1) == 1 and e1,
+                at = arm_wrist(data, T, R06, -t1, q2, q3, (bits & 1) == 1 and e1,
                                 (bits & 2) == 2 or d1, free[3], rel, q, flags, at)
     else:
         r = meeting_point(h0, o0, h1, o1)
@@ -155,13 +156,13 @@ def spherical(data: Array, T: Array, parallel: bool, free: Array, rel: float, q:
             n2, a0, b0, a1, b1, e2, d2 = sp2(sub(ct, r), sub(c3, r), h0, h1, -free[0], rel)
             for i in range(n2):
                 t1, q2 = (a0, b0) if i == 0 else (a1, b1)
-                at = _arm_wrist(data, T, R06, -t1, q2, q3, e3 and e2, d3 or d2, free[3],
+                at = arm_wrist(data, T, R06, -t1, q2, q3, e3 and e2, d3 or d2, free[3],
                                 rel, q, flags, at)
     return at
 
 
 @jit(None)
-def _arm_wrist(data: Array, T: Array, R06: R, q1: float, q2: float, q3: float, exact: bool,
+def arm_wrist(data: Array, T: Array, R06: R, q1: float, q2: float, q3: float, exact: bool,
                degenerate: bool, free4: float, rel: float, q: Array, flags: IntArray,
                at: int) -> int:
     """The wrist's angle sets after the arm's ``(q1, q2, q3)`` (axes 1–3 from ``data``)
@@ -183,8 +184,8 @@ def three_parallel(data: Array, T: Array, free: Array, rel: float, q: Array,
     o0, o1, o2 = vector(data, POINTS), vector(data, POINTS + 3), vector(data, POINTS + 6)
     o3, o4, o5 = vector(data, POINTS + 9), vector(data, POINTS + 12), vector(data, POINTS + 15)
     w = meeting_point(h4, o4, h5, o5)
-    wt = _tool(data, T, w)
-    Rt = _rotation_06(data, T)
+    wt = tool(data, T, w)
+    Rt = rotation_06(data, T)
     v = perpendicular(k, h0)
     at = 0
     n1, u0, u1, e1, d1 = sp4(k, sub(wt, o0), h0, dot(k, sub(w, o0)), -free[0], 0.0, rel)
