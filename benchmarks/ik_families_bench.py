@@ -5,8 +5,10 @@ For each family a random arm of tests/ik/closed/families.py (seed 0) and the pap
 robot (±π); per target: the median ``time.perf_counter`` time of ``ikine_all`` (every
 solution, checked by forward kinematics) and of ik_geo's ``get_ik`` on the same axes,
 and the mean number of exact solutions of each (ik_geo's counted when its pose is
-within 1e-9 of the reach). Plain Python (not compiled). Run:
-``python benchmarks/ik_families_bench.py`` (needs ik_geo, a test extra).
+within 1e-9 of the reach). The quartic families run compiled (numba, the default
+backend) and on the numpy path (the reference); the searches are plain Python. Run:
+``python benchmarks/ik_families_bench.py [quartic]`` (needs ik_geo, a test extra;
+``quartic``: the two quartic families' rows only).
 """
 
 from __future__ import annotations
@@ -30,6 +32,7 @@ from tests.ik.closed.test_search_families import geo_robot  # noqa: E402
 from acdm.ik.closed.every import ikine_all, prepared_chain  # noqa: E402
 from acdm.ik.closed.search_families import search_kind  # noqa: E402
 from acdm.ik.context import IKContext  # noqa: E402
+from acdm.kinematics.kernels import backend  # noqa: E402
 from acdm.robot import Robot  # noqa: E402
 
 #: (row name, robot, targets timed)
@@ -67,7 +70,16 @@ def _row(name: str, robot: Robot, count: int) -> str:
     targets = [robot.fkine(rng.uniform(-np.pi, np.pi, 6)) for _ in range(count)]
     frames = [np.linalg.inv(T) if back else T for T in targets]
     geo_in = [((F[:3, :3] @ c.M[:3, :3].T).T.copy(), F[:3, 3].copy()) for F in frames]
+    compiled = "—"
+    if family in ("spherical", "three parallel"):
+        backend.select("numba")
+        ikine_all(ik, targets[0])  # loads the kernels
+        fast = _median(lambda T: ikine_all(ik, T), targets * 10, 7)
+        ratio = fast / _median(lambda a: geo.get_ik(*a), geo_in, 50)
+        compiled = f"{fast * 1e6:.1f} µs ({ratio:.1f}× ik_geo)"
+        backend.select("numpy")
     ours = _median(lambda T: ikine_all(ik, T), targets, 3 if count < 10 else 5)
+    backend.select("numba")
     theirs = _median(lambda a: geo.get_ik(*a), geo_in, 50)
     n_ours = np.mean([ikine_all(ik, T).count_exact for T in targets])
     reach = ik.branch().length_scale
@@ -81,15 +93,16 @@ def _row(name: str, robot: Robot, count: int) -> str:
 
     n_geo = np.mean([sum(exact(T, q) for q, _ in geo.get_ik(*a))
                      for T, a in zip(targets, geo_in, strict=True)])
-    return (f"| {name} | {family} | {n_ours:.1f} | {ours * 1e3:.1f} ms | {n_geo:.1f} | "
-            f"{theirs * 1e6:.0f} µs |")
+    return (f"| {name} | {family} | {n_ours:.1f} | {compiled} | {ours * 1e3:.1f} ms | "
+            f"{n_geo:.1f} | {theirs * 1e6:.1f} µs |")
 
 
 def main() -> None:
-    print("| arm | family | acdm exact / target | acdm ikine_all | ik_geo exact / target "
-          "| ik_geo get_ik |")
-    print("|---|---|---|---|---|---|")
-    for name, make, count in CASES:
+    print("| arm | family | acdm exact / target | acdm ikine_all compiled | acdm ikine_all "
+          "numpy path / plain Python | ik_geo exact / target | ik_geo get_ik |")
+    print("|---|---|---|---|---|---|---|")
+    quartic = sys.argv[1:] == ["quartic"]
+    for name, make, count in CASES[:2] if quartic else CASES:
         print(_row(name, make(), count), flush=True)
 
 

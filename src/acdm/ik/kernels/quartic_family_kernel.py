@@ -19,6 +19,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
+from acdm.ik.kernels import subproblem_kernel as _sk
 from acdm.ik.kernels.family_kernel import AXES, POINTS, arm_wrist, rotation_06, tool, vector
 from acdm.ik.kernels.quartic_kernel import sp5, sp6
 from acdm.ik.kernels.subproblem_kernel import (
@@ -29,10 +30,7 @@ from acdm.ik.kernels.subproblem_kernel import (
     meeting_point,
     norm,
     perpendicular,
-    rotation,
     scale,
-    sp1,
-    sp3,
     sub,
     transpose,
     wrap,
@@ -47,6 +45,12 @@ V = Any
 
 #: :data:`acdm.ik.closed.quartic_families.ALIGNED` (tested equal).
 ALIGNED = 1e-6
+
+# Subproblems 1 and 3 and the rotation called, not inlined: numba's inlining (at its own
+# IR level) of the many calls below cost most of these kernels' compile time.
+sp1: Any = jit(None)(_sk.sp1.py_func)
+sp3: Any = jit(None)(_sk.sp3.py_func)
+rotation: Any = jit(None)(_sk.rotation.py_func)
 
 
 @jit_inline

@@ -20,10 +20,10 @@ from typing import Any
 from acdm.ik.closed import subproblem5, subproblem6, subproblem6_degenerate
 from acdm.kinematics.kernels.jit import jit
 
-__all__ = ["sp5", "sp6", "two_circles"]
+__all__ = ["compiled_from", "rotate", "sp5", "sp6", "two_circles"]
 
 
-def _compiled(modules: tuple[types.ModuleType, ...], names: tuple[str, ...],
+def compiled_from(modules: tuple[types.ModuleType, ...], names: tuple[str, ...],
               extra: dict[str, Any]) -> dict[str, Callable[..., Any]]:
     """The functions ``names`` of ``modules`` compiled (lazily) with shared globals: the
     modules' own, the compiled functions in place of the Python ones, and ``extra``."""
@@ -41,13 +41,14 @@ def _compiled(modules: tuple[types.ModuleType, ...], names: tuple[str, ...],
     return out
 
 
-_SIX = _compiled((subproblem6_degenerate, subproblem6),
+_SIX = compiled_from((subproblem6_degenerate, subproblem6),
                  ("_cubic_largest", "_polish", "quartic_real_roots", "_trig_eval",
                   "trig_roots", "trig_coefficients", "residual", "newton", "_one_angle",
                   "split", "least_squares_pair", "two_circles", "_row", "sp6"), {})
-_FIVE = _compiled((subproblem5,), ("rotate", "_coefficients", "sp5"),
+_FIVE = compiled_from((subproblem5,), ("rotate", "_coefficients", "sp5"),
                   {"two_circles": _SIX["two_circles"]})
 
 two_circles = _SIX["two_circles"]
 sp6 = _SIX["sp6"]
 sp5 = _FIVE["sp5"]
+rotate = _FIVE["rotate"]
