@@ -14,7 +14,7 @@ path (status :data:`acdm.ik.kernels.closed_kernel.POLISH`).
 
 from __future__ import annotations
 
-from typing import Any
+from typing import Any, cast
 
 import numpy as np
 from numpy.typing import NDArray
@@ -48,9 +48,9 @@ ALIGNED = 1e-6
 
 # Subproblems 1 and 3 and the rotation called, not inlined: numba's inlining (at its own
 # IR level) of the many calls below cost most of these kernels' compile time.
-sp1: Any = jit(None)(_sk.sp1.py_func)
-sp3: Any = jit(None)(_sk.sp3.py_func)
-rotation: Any = jit(None)(_sk.rotation.py_func)
+sp1: Any = jit(None)(cast(Any, _sk.sp1).py_func)
+sp3: Any = jit(None)(cast(Any, _sk.sp3).py_func)
+rotation: Any = jit(None)(cast(Any, _sk.rotation).py_func)
 
 
 @jit_inline
