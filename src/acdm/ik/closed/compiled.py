@@ -12,6 +12,8 @@ What a chain's kernel reads is packed once per end effector into one array
 (:class:`ClosedCall`, cached on the :class:`~acdm.ik.context.IKContext`), so that a call
 costs a dictionary lookup, the compiled call and the result's arrays.
 :func:`compiled_batch` solves many targets, threads sharing them.
+:class:`ClosedSolver` is the low-level call: the angle sets alone (IK-Geo's answer)
+into an array the caller keeps.
 """
 
 from __future__ import annotations
@@ -23,6 +25,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from acdm.errors import ModelError
+from acdm.ik.closed.quartic_families import NEAR
 from acdm.ik.closed.screws import ScrewChain
 from acdm.ik.closed.solutions import IKSolutions, solutions
 from acdm.ik.closed.subproblems import REL_TOL
@@ -31,8 +34,8 @@ from acdm.kinematics.compiled import compiled_model
 from acdm.kinematics.kernels import backend
 from acdm.kinematics.kernels.threads import run_chunks
 
-__all__ = ["BATCH_ROWS", "HEADER", "ClosedCall", "active", "closed_call", "compiled_all",
-           "compiled_batch", "too_many_turns"]
+__all__ = ["BATCH_ROWS", "HEADER", "ClosedCall", "ClosedSolver", "active", "closed_call",
+           "compiled_all", "compiled_batch", "compiled_solver", "too_many_turns"]
 
 Array = NDArray[np.float64]
 IntArray = NDArray[np.int64]
@@ -41,6 +44,8 @@ IntArray = NDArray[np.int64]
 HEADER = 60
 #: Rows kept per target in a batch (a target with more is solved again on its own).
 BATCH_ROWS = 16
+#: :data:`acdm.ik.kernels.closed_kernel.POLISH` (the kernels are imported only when used).
+POLISH = -5
 #: Targets per thread chunk of a batch (threads share batches of at least two chunks).
 CHUNK = 64
 
@@ -96,7 +101,7 @@ def closed_call(ik: IKContext, b: BranchContext, s: ScrewChain, family: str, rev
             max_turns, rows]
     data = np.concatenate([head, s.axes.reshape(-1), s.points.reshape(-1),
                            s.M.reshape(-1), joints, revolute, b.lower, b.upper,
-                           fparams.params]).astype(np.float64)
+                           fparams.params, [NEAR * s.length_scale]]).astype(np.float64)
     call = ClosedCall(np.ascontiguousarray(data), rows, family, ik.dof, np.zeros(ik.dof))
     ik.prepared[key] = call
     return call
@@ -120,7 +125,9 @@ def _kernels() -> Any:
 def compiled_all(call: ClosedCall, T: Any, q0: Any, tol: float) -> IKSolutions | None:
     """Every solution of ``T`` ``(4, 4)`` from ``q0`` ``(dof,)`` by the compiled kernel;
     ``None`` for arguments the kernel does not take (not float64 C-ordered arrays, a
-    ``T`` or ``q0`` of the wrong shape or not finite: the caller checks them).
+    ``T`` or ``q0`` of the wrong shape or not finite: the caller checks them) and for a
+    target the numpy path must solve (a quartic family's candidate to polish,
+    :data:`acdm.ik.kernels.closed_kernel.POLISH`).
 
     Raises:
         ModelError: an angle set with more whole-turn variants than allowed.
@@ -136,10 +143,67 @@ def compiled_all(call: ClosedCall, T: Any, q0: Any, tol: float) -> IKSolutions |
     return solutions(q, bits[0], bits[1], err[0], err[1], call.family, "closed form", tol)
 
 
+@dataclass(frozen=True, eq=False)
+class ClosedSolver:
+    """The compiled closed form of one chain at its lowest level (from
+    :func:`acdm.ik.closed.every.closed_solver`): every angle set of a target in
+    ``(−π, π]``, least-squares ones of an unreachable target included, written into an
+    array the caller allocated once — no ranges, no check by forward kinematics, no
+    order, no result object (what IK-Geo's ``get_ik`` returns; ``ikine_all`` adds the
+    rest). Rows: the chain's ``n`` angles (rad, chain order), then the flags as a float
+    (bit 0 every subproblem exact, bit 1 an angle free).
+
+    Attributes:
+        call: The chain's packed data.
+        kernel: :func:`acdm.ik.kernels.closed_kernel.closed_into`.
+
+    >>> import acdm
+    >>> from acdm.ik.closed.every import closed_solver
+    >>> robot = acdm.load("examples/spherical-wrist-6dof.yaml")
+    >>> solver = closed_solver(robot)
+    >>> out = solver.buffer()
+    >>> m = solver.solve_into(robot.fkine([0.1, 0.2, 0.3, 0.4, 0.5, 0.6]), out)
+    >>> m, bool(np.abs(out[:m, :6] - [0.1, 0.2, 0.3, 0.4, 0.5, 0.6]).max(axis=1).min() < 1e-9)
+    (8, True)
+    """
+
+    call: ClosedCall
+    kernel: Any
+
+    def buffer(self) -> Array:
+        """A new ``(8, n + 1)`` output array."""
+        return np.empty((8, int(self.call.data[3]) + 1))
+
+    def solve_into(self, T: Array, out: Array, q0: Array | None = None) -> int:
+        """The angle sets of the target ``T`` ``(4, 4)`` (length unit) into ``out``
+        (:meth:`buffer`); ``q0`` ``(dof,)``: the values of free angles (``None``: zeros).
+        Returns how many rows were written (at most 8).
+
+        Raises:
+            TypeError: ``T``, ``out`` or ``q0`` not float64 C-ordered arrays (not converted:
+                this call is for loops that keep their arrays).
+            ModelError: ``T`` not a finite ``(4, 4)``, ``q0`` not ``dof`` finite values,
+                ``out`` smaller than ``(8, n + 1)``.
+        """
+        m: int = self.kernel(self.call.data, T, self.call.zeros if q0 is None else q0, out)
+        if m < 0:
+            what = {-2: "T must be a finite (4, 4) pose",
+                    -3: f"q0 must be {self.call.dof} finite joint values",
+                    -4: f"out must be at least (8, {int(self.call.data[3]) + 1})"}[m]
+            raise ModelError(what)
+        return m
+
+
+def compiled_solver(call: ClosedCall) -> ClosedSolver:
+    """The :class:`ClosedSolver` of ``call`` (loads the kernels)."""
+    return ClosedSolver(call, _kernels().closed_into)
+
+
 def compiled_batch(call: ClosedCall, T: Array, q0: Array, tol: float,
-                   threads: int | None = None) -> list[IKSolutions]:
+                   threads: int | None = None) -> list[IKSolutions | None]:
     """:func:`compiled_all` of each of ``T`` ``(N, 4, 4)`` from ``q0`` ``(N, dof)``,
-    threads sharing the batch (:func:`acdm.kinematics.kernels.threads.run_chunks`)."""
+    threads sharing the batch (:func:`acdm.kinematics.kernels.threads.run_chunks`);
+    ``None`` where the numpy path must solve the target."""
     N = T.shape[0]
     rows = min(call.rows, BATCH_ROWS)
     out = np.empty((N, rows, call.dof + 2))
@@ -152,15 +216,13 @@ def compiled_batch(call: ClosedCall, T: Array, q0: Array, tol: float,
                           counts[a:b]))
 
     run_chunks(part, N, CHUNK, 1 if N < 2 * CHUNK else threads)
-    found = []
+    found: list[IKSolutions | None] = []
     exact, singular = (flags & 1) == 1, (flags & 2) == 2
     dof = call.dof
     for i in range(N):
         m = int(counts[i])
-        if m == -1:  # more rows than a batch keeps: on its own
-            one = compiled_all(call, T[i], q0[i], tol)
-            assert one is not None
-            found.append(one)
+        if m == -1 or m == POLISH:  # more rows than a batch keeps: on its own
+            found.append(compiled_all(call, T[i], q0[i], tol))
             continue
         if m < 0:
             raise too_many_turns(-m, int(call.data[6]))

@@ -44,7 +44,8 @@ from acdm.kinematics import evaluate
 from acdm.kinematics.kernels import backend
 
 __all__ = ["CLOSED", "CLOSED_FAMILIES", "EXACT_TOL", "SEARCH_FAMILIES", "ClosedForm",
-           "closed_form", "ikine_all", "ikine_all_batch", "prepared_chain", "prepared_structure"]
+           "closed_form", "closed_solver", "ikine_all", "ikine_all_batch", "prepared_chain",
+           "prepared_structure"]
 
 Array = NDArray[np.float64]
 _ACTIVE = backend.ACTIVE
@@ -112,6 +113,21 @@ def _closed_call(ik: IKContext, end_effector: str | int | None
     return found
 
 
+def closed_solver(robot: IKContext | Any, end_effector: str | int | None = None
+                  ) -> compiled.ClosedSolver | None:
+    """The low-level compiled closed form of ``end_effector``'s chain
+    (:class:`~acdm.ik.closed.compiled.ClosedSolver`: the angle sets of a target into a
+    preallocated array), or ``None`` when the compiled kernels are not the active
+    backend or the chain's family has no kernel."""
+    ik = robot if type(robot) is IKContext else as_context(robot)
+    call = ik.prepared.get(("closed all", end_effector))
+    if call is None:
+        call = _closed_call(ik, end_effector)
+    if not call or not compiled.active():
+        return None
+    return compiled.compiled_solver(call)
+
+
 def ikine_all(robot: IKContext | Any, T: ArrayLike, q0: ArrayLike | None = None, *,
               end_effector: str | int | None = None, tol: float = EXACT_TOL,
               starts: int = 64, seed: int = 0, mask: ArrayLike | None = None,
@@ -177,8 +193,8 @@ def ikine_all(robot: IKContext | Any, T: ArrayLike, q0: ArrayLike | None = None,
     if call and compiled.active():
         found = compiled.compiled_all(call, np.ascontiguousarray(target),
                                       np.ascontiguousarray(full0), float(tol))
-        assert found is not None  # the arguments are checked and converted
-        return found
+        if found is not None:  # None: a candidate to polish, on the numpy path below
+            return found
     revolute = ik.revolute[joints]
     local0 = full0[joints]
     candidates: list[Candidate] = []
@@ -269,7 +285,9 @@ def ikine_all_batch(robot: IKContext | Any, targets: ArrayLike, q0: ArrayLike | 
     if call is None:
         call = _closed_call(ik, end_effector)
     if call and compiled.active():
-        return compiled.compiled_batch(call, T, np.ascontiguousarray(starts), float(tol),
-                                       threads)
+        found = compiled.compiled_batch(call, T, np.ascontiguousarray(starts), float(tol),
+                                        threads)
+        return [ikine_all(ik, t, s, end_effector=end_effector, tol=tol) if f is None else f
+                for f, t, s in zip(found, T, starts, strict=True)]
     return [ikine_all(ik, t, s, end_effector=end_effector, tol=tol)
             for t, s in zip(T, starts, strict=True)]
