@@ -1,6 +1,10 @@
 """Freeze the union of 10,000 numeric IK solves per target on the classic arms.
 
-    PYTHONPATH=src python tools/make_classic_arm_unions.py
+    PYTHONPATH=src python tools/make_classic_arm_unions.py [ARM ...]
+
+With arm names (keys of :data:`ARMS`), only their entries are made again and the
+others are kept from the existing file (each arm's targets and starts come from its
+own seeds, so an entry does not depend on which others are made).
 
 For each arm of ``examples/arms/`` (the Kinova Gen3 with joint 3, 0-based index 2,
 held at 0.4 rad) and the two IMPROV arms of search families
@@ -19,6 +23,7 @@ per arm, the generating joint values of each target, the distinct solutions foun
 from __future__ import annotations
 
 import json
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -68,10 +73,17 @@ def union(robot: Robot, limits: np.ndarray, q: np.ndarray, seed: int) -> dict[st
             "solutions": distinct(r.q[r.success])}
 
 
-def main() -> None:
+def main(only: list[str]) -> None:
+    unknown = sorted(set(only) - set(ARMS))
+    if unknown:
+        raise SystemExit(f"unknown arms {unknown}; the arms are {sorted(ARMS)}")
     out: dict[str, object] = {"starts": STARTS, "gen3_fixed": list(GEN3_FIXED), "arms": {}}
     arms: dict[str, object] = {}
+    if only:
+        arms = dict(json.loads(OUT.read_text(encoding="utf-8"))["arms"])
     for k, (name, path) in enumerate(ARMS.items()):
+        if only and name not in only:
+            continue
         robot = acdm.load(ROOT / "examples" / path)
         assert isinstance(robot, Robot)
         lo, hi = (np.array(v, dtype=np.float64) for v in robot.qlim)
@@ -85,9 +97,9 @@ def main() -> None:
             rows.append(union(robot, np.array([lo, hi]), q, 1000 * k + t))
             print(name, t, rows[-1]["converged"], len(rows[-1]["solutions"]))  # type: ignore[arg-type]
         arms[name] = rows
-    out["arms"] = arms
+    out["arms"] = {name: arms[name] for name in ARMS}
     OUT.write_text(json.dumps(out, indent=1) + "\n", encoding="utf-8")
 
 
 if __name__ == "__main__":
-    main()
+    main(sys.argv[1:])

@@ -293,3 +293,18 @@ def test_the_paper_robot_target_the_unrefined_search_missed() -> None:
     for y in ours:
         assert min(gap(x, y) for x in found) <= 1e-6
     assert len({tuple(np.round(np.angle(np.exp(1j * y)), 6)) for y in ours}) == 8
+
+
+def test_the_crx_faceplate_and_coupled_joint_3() -> None:
+    """At q = 0 the CRX's tool frame is FANUC's faceplate frame: 540 mm up the upper
+    arm, the forearm and the 160 mm flange along x, the 150 mm offset along −y, z out of
+    the faceplate (+x, away from the wrist). q3 is J2 + J3: its range holds every sum of
+    the data sheet's J2 (±180°) and J3 (±285°) ranges."""
+    robot = load("fanuc-crx-10ia")
+    T = robot.fkine(np.zeros(6))
+    assert np.allclose(T[:3, 3], [700.0, -150.0, 540.0], atol=1e-9)
+    assert np.allclose(T[:3, 2], [1.0, 0.0, 0.0], atol=1e-12)
+    lo, hi = np.asarray(robot.qlim)
+    j2, j3 = np.deg2rad(180.0), np.deg2rad(285.0)
+    assert lo[1] <= -j2 and hi[1] >= j2
+    assert lo[2] <= -(j2 + j3) + 1e-12 and hi[2] >= j2 + j3 - 1e-12
