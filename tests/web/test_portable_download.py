@@ -76,3 +76,28 @@ def test_bundle_holds_no_copy_of_a_shipped_set(client: TestClient) -> None:
     robot = client.get("/api/examples/improv-6dof").json()["robot"]
     with zipfile.ZipFile(io.BytesIO(_download(client, "bundle", robot))) as archive:
         assert archive.namelist() == ["improv-6dof.yaml"]
+
+
+@pytest.mark.parametrize(("name", "portable", "q"), CASES)
+def test_files_written_before_the_portable_names_still_open(client: TestClient, name: str,
+                                                            portable: str,
+                                                            q: list[float]) -> None:
+    """A robot file the page wrote before the portable names named the set relative to
+    the examples folder (``modules/improv/modules.json``): the page opens it as the
+    same set, and its FK is that of the example."""
+    robot: dict[str, Any] = client.get(f"/api/examples/{name}").json()["robot"]
+    assert robot["catalogs"] == [portable]
+    folder = portable.removeprefix("acdm:")
+    old = {**robot, "catalogs": [f"modules/{folder}/modules.json"]}
+    text = yaml.safe_dump(old, sort_keys=False)
+    opened = client.post("/api/open", json={"text": text, "name": f"{name}.yaml"})
+    assert opened.status_code == 200, opened.text
+    a = client.post("/api/fk", json={"robot": robot, "q": q}).json()["tool"]
+    b = client.post("/api/fk", json={"robot": old, "q": q}).json()["tool"]
+    assert a.keys() == b.keys() and a
+    for ee in a:
+        assert np.allclose(a[ee]["matrix"], b[ee]["matrix"], atol=1e-9)
+    # any other example-relative name is still refused, with the names it may use
+    bad = client.post("/api/fk", json={"robot": {**robot, "catalogs": ["modules/x.json"]},
+                                       "q": q})
+    assert bad.status_code >= 400 and "modules/improv/modules.json" in bad.text

@@ -26,8 +26,8 @@ from pathlib import Path
 
 from acdm.errors import CatalogError, FileError, quote
 
-__all__ = ["PREFIX", "SETS", "is_portable", "portable_name", "sets_folder", "shipped_set",
-           "shipped_sets"]
+__all__ = ["LEGACY_NAMES", "PREFIX", "SETS", "is_portable", "portable_name", "sets_folder",
+           "shipped_set", "shipped_sets"]
 
 #: What starts a portable name.
 PREFIX = "acdm:"
@@ -36,6 +36,11 @@ PREFIX = "acdm:"
 #: folder's ``modules.json``; the meshes lie beside it). Both are CoBRA / Timor module
 #: databases from the ``timor-python`` 1.1.1 sources (MIT licence: ``sets/LICENSE-timor``).
 SETS = {"acdm:improv": "improv", "acdm:geometric-primitives": "geometric-primitives"}
+
+#: The names robot files gave the shipped sets before the portable names (relative to
+#: the examples folder, as the page wrote them: ``modules/improv/modules.json``) → the
+#: portable name; the page still opens such files as the same set.
+LEGACY_NAMES = {f"modules/{folder}/modules.json": name for name, folder in SETS.items()}
 
 
 def sets_folder() -> Path:

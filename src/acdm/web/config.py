@@ -17,7 +17,7 @@ from pathlib import Path
 from typing import Any
 
 from acdm.catalog import builtin_catalog, load_catalog
-from acdm.catalog.portable import shipped_sets
+from acdm.catalog.portable import LEGACY_NAMES, shipped_sets
 from acdm.catalog.records import type_record
 from acdm.catalog.types import Catalog
 from acdm.errors import ModelError, NotSupportedError, RobotFileError
@@ -110,9 +110,13 @@ def portable_catalogs(config: WebConfig) -> dict[str, Path]:
     :mod:`acdm.catalog.portable`; they open on any machine with acdm), the other
     catalogs of the examples by their names in the examples folder
     (:attr:`WebConfig.known_catalogs`), each ``--catalog`` file that is none of them
-    by its file name (by its last two path parts when two share a name)."""
+    by its file name (by its last two path parts when two share a name). The names
+    files written before the portable names gave the shipped sets
+    (``modules/improv/modules.json``, :data:`~acdm.catalog.portable.LEGACY_NAMES`)
+    stay aliases of those sets."""
     out = shipped_sets()
     taken = {p.resolve() for p in out.values()}
+    out.update({old: out[new] for old, new in LEGACY_NAMES.items()})
     for name, path in config.known_catalogs.items():
         if path.resolve() not in taken:
             out[name] = path
