@@ -182,3 +182,28 @@ def test_a_link_to_the_shipped_sets_may_be_followed_and_no_other(tmp_path: Path)
     with pytest.raises(RobotFileError, match="outside the folder") as caught:
         acdm.load(file)
     assert caught.value.key_path == ("catalogs", 0) and caught.value.line == 3
+
+
+def test_every_reader_takes_a_portable_name_and_refuses_a_missing_file(
+        tmp_path: Path) -> None:
+    """``acdm.load_catalog`` and ``load_module_set`` resolve ``acdm:NAME`` like robot
+    files do (the one resolver, ``catalog_source``); a file that does not exist or an
+    unknown name is a :class:`~acdm.errors.FileError` naming it and the valid sets,
+    never a raw ``OSError`` or a reading of the name as YAML text."""
+    from acdm.catalog.portable import catalog_source
+    from acdm.catalog.types import Catalog
+    from acdm.errors import CatalogError
+    from acdm.tasks.assembly import KNOWN_SETS, load_module_set
+
+    assert "L1" in acdm.load_catalog("acdm:improv", base=Catalog())
+    assert load_module_set("acdm:improv").path == str(shipped_set("acdm:improv").resolve())
+    assert catalog_source("acdm:improv") == shipped_set("acdm:improv")
+    assert set(KNOWN_SETS.values()) == set(SETS.values())  # one table
+    missing = str(tmp_path / "none.json")
+    for call in (acdm.load_catalog, load_module_set):
+        for bad, says in ((missing, "no such file"), ("acdm:nope", "not a module set")):
+            with pytest.raises(CatalogError) as err:
+                call(bad)
+            assert says in str(err.value) and "acdm:improv" in str(err.value)
+            assert not isinstance(err.value, OSError)
+

@@ -68,3 +68,22 @@ def test_bad_input_exits_2(tmp_path: Path) -> None:
     wrong.write_text(json.dumps(sol))
     run = run_cli("check", task, "--solution", str(wrong), "--modules", improv)
     assert run.code == 2 and "module '999'" in run.err and "moduleOrder.3" in run.err
+
+
+def test_modules_takes_a_portable_name_and_a_missing_file_is_a_clear_error(
+        tmp_path: Path) -> None:
+    """``--modules acdm:improv`` is the shipped IMPROV set; an unknown portable name and
+    a file that does not exist are one-line errors naming --modules and the valid
+    sets, not tracebacks."""
+    task, solution = _case("ptp3_valid")
+    sol = json.loads(Path(solution).read_text())
+    sol["moduleSet"] = "Unknown"  # so the database must come from --modules
+    wrong = tmp_path / "s.json"
+    wrong.write_text(json.dumps(sol))
+    run = run_cli("check", task, "--solution", str(wrong), "--modules", "acdm:improv")
+    assert run.code == 0, run.err
+    for bad, says in (("acdm:nope", "not a module set that ships"),
+                      (str(tmp_path / "none.json"), "no such file")):
+        run = run_cli("check", task, "--solution", str(wrong), "--modules", bad)
+        assert run.code == 2 and says in run.err and "--modules" in run.err, run.err
+        assert "acdm:improv" in run.err and "Traceback" not in run.err

@@ -26,8 +26,8 @@ from pathlib import Path
 
 from acdm.errors import CatalogError, FileError, quote
 
-__all__ = ["LEGACY_NAMES", "PREFIX", "SETS", "is_portable", "portable_name", "sets_folder",
-           "shipped_set", "shipped_sets"]
+__all__ = ["COBRA_NAMES", "LEGACY_NAMES", "PREFIX", "SETS", "catalog_source", "is_portable",
+           "portable_name", "sets_folder", "shipped_set", "shipped_sets"]
 
 #: What starts a portable name.
 PREFIX = "acdm:"
@@ -35,7 +35,14 @@ PREFIX = "acdm:"
 #: Portable name → the set's folder under ``acdm/catalog/sets/`` (its database is the
 #: folder's ``modules.json``; the meshes lie beside it). Both are CoBRA / Timor module
 #: databases from the ``timor-python`` 1.1.1 sources (MIT licence: ``sets/LICENSE-timor``).
-SETS = {"acdm:improv": "improv", "acdm:geometric-primitives": "geometric-primitives"}
+#: (portable name, folder, the name CoBRA and Timor know the set by: a solution's
+#: ``moduleSet``), the one table the others derive from.
+_TABLE = (("acdm:improv", "improv", "IMPROV"),
+          ("acdm:geometric-primitives", "geometric-primitives", "geometric_primitive_modules"))
+SETS = {name: folder for name, folder, _ in _TABLE}
+
+#: Portable name → the set's CoBRA name (``IMPROV``).
+COBRA_NAMES = {name: cobra for name, _, cobra in _TABLE}
 
 #: The names robot files gave the shipped sets before the portable names (relative to
 #: the examples folder, as the page wrote them: ``modules/improv/modules.json``) → the
@@ -95,6 +102,45 @@ def shipped_set(name: str, *, path: str | None = None,
         raise error(f"the module set {quote(name)} is missing from this installation of acdm "
                     f"({quote(str(file), 80)}); reinstall acdm", path=where,
                     key_path=key_path, line=line, column=column)
+    return file
+
+
+def catalog_source(source: str | os.PathLike[str], *, path: str | None = None,
+                   key_path: Sequence[str | int] = (), line: int | None = None,
+                   column: int | None = None, error: type[FileError] = CatalogError) -> Path:
+    """The catalog file ``source`` names, the one resolver of every place a user names a
+    catalog or module database (``acdm.load_catalog``, ``load_module_set``, ``--catalog``,
+    ``--modules``): a portable name (``acdm:improv``) is the shipped set's
+    ``modules.json``, anything else a path, which must be a readable file.
+
+    Args:
+        source: The portable name or the path, as given.
+        path: Where it is given (a file, or an option such as ``"--modules"``) for the
+            error; ``None``: the source itself.
+        key_path: Where the name is in that file.
+        line: Its line, where known.
+        column: Its column, where known.
+        error: The :class:`~acdm.errors.FileError` subclass to raise.
+
+    Raises:
+        FileError: (of class ``error``) an unknown portable name (listing the valid
+            ones), a set missing from the installation, or a path that is no readable
+            file (what the system said, and that a portable name would do).
+    """
+    text = os.fspath(source)
+    if is_portable(text):
+        return shipped_set(text, path=path or text, key_path=key_path, line=line,
+                           column=column, error=error)
+    file = Path(text)
+    try:
+        with file.open("rb"):
+            pass
+    except OSError as exc:
+        what = "is a folder" if file.is_dir() else (exc.strerror or type(exc).__name__).lower()
+        raise error(f"cannot read the catalog {quote(text, 80)}: {what}; give a catalog or "
+                    "module database file (.yaml, .yml, .json) or the name of a set that "
+                    f"ships with acdm ({', '.join(sorted(SETS))})", path=path or text,
+                    key_path=key_path, line=line, column=column) from None
     return file
 
 

@@ -17,7 +17,7 @@ from typing import Any
 
 from acdm.catalog.builtin import builtin_catalog
 from acdm.catalog.loader import catalog_from_document, folder_of
-from acdm.catalog.portable import is_portable, portable_name, shipped_set
+from acdm.catalog.portable import catalog_source, is_portable, portable_name, shipped_set
 from acdm.catalog.types import Catalog
 from acdm.documents.files import read_limited
 from acdm.documents.paths import AllowPaths, named_file
@@ -25,6 +25,10 @@ from acdm.documents.yamlsource import MAX_BYTES, load_document
 from acdm.errors import CatalogError, FileError, quote
 
 __all__ = ["load_catalog", "load_named_catalogs"]
+
+#: A one-line source that names a catalog file rather than holding YAML text (no
+#: ``key: value``, no flow collection; ends in a catalog file's suffix).
+_FILE_NAME = re.compile(r"(?!.*:\s)[^\n{}\[\]]*\.(?:json|ya?ml)", re.IGNORECASE)
 
 #: A top-level ``modules`` key, in YAML (at the start of a line) or JSON.
 _MODULES_KEY = re.compile(r'^["\']?modules["\']?[ \t]*:|"modules"\s*:', re.MULTILINE)
@@ -65,8 +69,12 @@ def load_catalog(
     >>> cat["Tiny"].surface().xyz, "Type1" in cat
     ((Real('0'), Real('0'), Real('50')), True)
     """
+    if isinstance(source, str) and "\n" not in source and (
+            is_portable(source) or _FILE_NAME.fullmatch(source.strip())):
+        source = catalog_source(source)  # a shipped set's name, or a file that must exist
     if isinstance(source, os.PathLike) or (isinstance(source, str) and "\n" not in source
                                            and os.path.isfile(source)):
+        source = catalog_source(source)  # a clear error where the file cannot be read
         path = os.path.abspath(os.fspath(source))
         st = os.stat(path)
         catalog = _read_file(path, name or os.fspath(source), st.st_mtime_ns, st.st_size,

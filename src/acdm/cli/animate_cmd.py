@@ -38,9 +38,10 @@ def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser],
     p.add_argument("--solution", metavar="FILE", default=None,
                    help="a CoBRA solution of the task FILE: animate it (judged as by acdm "
                    "check; its verdict and cost in the title)")
-    p.add_argument("--modules", metavar="FILE", default=None,
-                   help="with --solution: the module database (modules.json) of the "
-                   "solution's moduleSet (default: acdm's own copy for the sets it ships, "
+    p.add_argument("--modules", metavar="FILE|acdm:NAME", default=None,
+                   help="with --solution: the module database (modules.json, or a "
+                   "shipped set: acdm:improv) of the solution's moduleSet (default: acdm's "
+                   "own copy for the sets it ships, "
                    "IMPROV and geometric_primitive_modules)")
     p.add_argument("--still", metavar="FILE", default=None,
                    help="with --solution: also (or only) one picture (.png, .svg, .pdf): the "

@@ -23,9 +23,10 @@ def add_options(p: argparse.ArgumentParser) -> None:
     p.add_argument("--solution", metavar="FILE", default=None,
                    help="CoBRA tasks: judge this CoBRA solution against the task (exit 1 "
                    "when it is not valid)")
-    p.add_argument("--modules", metavar="FILE", default=None,
-                   help="CoBRA solutions: the module database (modules.json) of the "
-                   "solution's moduleSet (default: acdm's own copy for the sets it "
+    p.add_argument("--modules", metavar="FILE|acdm:NAME", default=None,
+                   help="CoBRA solutions: the module database (modules.json, or a "
+                   "shipped set: acdm:improv) of the solution's moduleSet (default: acdm's "
+                   "own copy for the sets it "
                    "ships, IMPROV and geometric_primitive_modules)")
 
 

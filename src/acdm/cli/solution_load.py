@@ -71,6 +71,7 @@ def judged_solution(task: Task, solution_file: str, modules_file: str | None,
         TaskFileError: A solution for another task, an unknown module, a trajectory
             whose joint count is not the robot's, …: with the solution's file name.
     """
+    from acdm.catalog.portable import catalog_source
     from acdm.tasks.assembly import build_robot, load_module_set
     from acdm.tasks.judge import judge
     from acdm.tasks.solution import read_solution
@@ -80,7 +81,8 @@ def judged_solution(task: Task, solution_file: str, modules_file: str | None,
         raise TaskFileError(f"the solution is for task {quote(solution.task_id)}, not "
                             f"{quote(task.id)}", path=solution_file, key_path=("taskID",))
     try:
-        db = Path(modules_file) if modules_file else find_module_set(
+        db = catalog_source(modules_file, path="--modules", error=TaskFileError) \
+            if modules_file else find_module_set(
             solution.assembly.module_set,
             [Path(solution_file).resolve().parent, Path(task_file).resolve().parent])
         robot = build_robot(solution.assembly, load_module_set(db))

@@ -23,6 +23,7 @@ from collections.abc import Mapping
 from functools import lru_cache
 from pathlib import Path
 
+from acdm.catalog.portable import COBRA_NAMES, SETS, catalog_source
 from acdm.catalog.types import Catalog, ModuleType
 from acdm.errors import TaskFileError, quote
 from acdm.robots.serial import Robot
@@ -34,7 +35,7 @@ __all__ = ["KNOWN_SETS", "ModuleSet", "assembly_expression", "build_robot", "loa
 #: Module sets that ship with acdm: the name CoBRA and Timor know each by → its folder
 #: under ``acdm/catalog/sets/`` (:mod:`acdm.catalog.portable`; ``examples/modules/``
 #: in a source checkout).
-KNOWN_SETS = {"IMPROV": "improv", "geometric_primitive_modules": "geometric-primitives"}
+KNOWN_SETS = {cobra: SETS[name] for name, cobra in COBRA_NAMES.items()}
 
 
 def set_name(path: str | os.PathLike[str]) -> str:
@@ -88,13 +89,15 @@ def _load(path: str, mtime: float) -> ModuleSet:
 
 
 def load_module_set(path: str | os.PathLike[str]) -> ModuleSet:
-    """Read a CoBRA module database (``modules.json``), once per file version.
+    """Read a CoBRA module database (``modules.json``, or a shipped set by its portable
+    name, ``acdm:improv``), once per file version.
 
     Raises:
-        CatalogError: An invalid database, with the key path, or a file that is not a
-            CoBRA database (an acdm catalog).
+        CatalogError: An invalid database, with the key path, a file that is not a
+            CoBRA database (an acdm catalog), an unknown portable name or a file that
+            cannot be read.
     """
-    resolved = str(Path(path).resolve())
+    resolved = str(catalog_source(path).resolve())
     return _load(resolved, os.path.getmtime(resolved))
 
 
