@@ -207,3 +207,34 @@ def test_every_reader_takes_a_portable_name_and_refuses_a_missing_file(
             assert says in str(err.value) and "acdm:improv" in str(err.value)
             assert not isinstance(err.value, OSError)
 
+
+def test_a_zip_imported_install_extracts_the_sets_or_says_to_install_unzipped(
+        tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """From a zip archive the package's folder is no path on disk: the sets are
+    extracted to a real folder (Python ≥ 3.12), or the error says acdm must be
+    installed unzipped (3.11, whose ``as_file`` cannot extract a folder) — never a
+    path that points nowhere."""
+    import sys
+    import types
+    import zipfile
+    from importlib import resources
+
+    from acdm.errors import CatalogError
+
+    archive = tmp_path / "acdm.zip"
+    with zipfile.ZipFile(archive, "w") as z:
+        for file in sorted((portable.sets_folder() / "improv").rglob("*")):
+            if file.is_file():
+                name = file.relative_to(portable.sets_folder()).as_posix()
+                z.write(file, f"acdm/catalog/sets/{name}")
+    root = zipfile.Path(archive, "acdm/catalog/")
+    fake = types.SimpleNamespace(files=lambda _: root, as_file=resources.as_file)
+    monkeypatch.setattr(portable, "resources", fake)
+    monkeypatch.setattr(portable, "_extracted", None)
+    if sys.version_info >= (3, 12):
+        folder = portable.sets_folder()
+        assert (folder / "improv" / "modules.json").is_file()
+        assert shipped_set("acdm:improv") == folder / "improv" / "modules.json"
+    else:
+        with pytest.raises(CatalogError, match="installed as plain files, not imported"):
+            shipped_set("acdm:improv")

@@ -19,6 +19,8 @@ unknown name is refused with the list of the valid ones.
 
 from __future__ import annotations
 
+import atexit
+import contextlib
 import os
 from collections.abc import Sequence
 from importlib import resources
@@ -53,13 +55,36 @@ LEGACY_NAMES = {f"modules/{folder}/modules.json": name for name, folder in SETS.
 def sets_folder() -> Path:
     """The folder of the shipped sets in the installed package.
 
-    acdm installs as plain files (the wheel is not zip-imported), so the resource is a
-    real folder whose files the catalog reader opens by path (meshes by relative name);
-    were it not, the path would not exist and :func:`shipped_set` says the set is
-    missing from the installation.
+    The catalog reader opens a set's files by path (meshes by relative name), so the
+    resource must be a real folder. An ordinary install is plain files; from a
+    zip-imported install the folder is extracted once to a temporary folder
+    (:func:`importlib.resources.as_file`, which extracts folders from Python 3.12 on,
+    removed at exit).
+
+    Raises:
+        CatalogError: The folder cannot be made a real one (a zip-imported acdm on
+            Python 3.11): the message says to install acdm unzipped.
     """
+    global _extracted
     folder = resources.files("acdm.catalog") / "sets"
-    return folder if isinstance(folder, Path) else Path(str(folder))
+    if isinstance(folder, Path):
+        return folder
+    if _extracted is None:
+        try:
+            _extracted = _kept.enter_context(resources.as_file(folder))
+        except (OSError, TypeError, ValueError):
+            raise CatalogError("the module sets that ship with acdm (acdm:improv, ...) need "
+                               "acdm installed as plain files, not imported from a zip "
+                               "archive: install acdm with pip (unzipped), or name the set's "
+                               "modules.json by its path", path="acdm:") from None
+    return _extracted
+
+
+#: A set folder extracted from a zip-imported install (see :func:`sets_folder`), kept
+#: until exit.
+_extracted: Path | None = None
+_kept = contextlib.ExitStack()
+atexit.register(_kept.close)
 
 
 def shipped_sets() -> dict[str, Path]:
