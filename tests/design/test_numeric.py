@@ -11,7 +11,7 @@ import pytest
 from acdm.design.enumerate import enumerate_candidates
 from acdm.design.inventory import load_inventory
 from acdm.design.numeric import numeric_kit
-from acdm.errors import ModelError
+from acdm.errors import CatalogError
 
 CATALOG = """units: {length: mm}
 modules:
@@ -29,12 +29,17 @@ def _inventory(tmp_path: Path, mass: str) -> object:
 
 
 def test_an_unknown_mass_is_refused_naming_the_type_and_the_key(tmp_path: Path) -> None:
+    """The error names the catalog file that defines the type, ``modules.J`` and its
+    line (3: after ``units`` and ``modules:``)."""
     inv = _inventory(tmp_path, "")
-    with pytest.raises(ModelError) as err:
+    with pytest.raises(CatalogError) as err:
         numeric_kit(inv)  # type: ignore[arg-type]
     text = str(err.value)
     assert "'J'" in text and "mass is unknown" in text and "'mass:'" in text
     assert "'B'" not in text  # B gives its mass
+    assert err.value.path == str(tmp_path / "cat.yaml")
+    assert err.value.key_path == ("modules", "J") and err.value.line == 3
+    assert "cat.yaml" in text and "3" in text
 
 
 def test_a_given_mass_is_used(tmp_path: Path) -> None:

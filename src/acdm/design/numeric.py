@@ -37,7 +37,7 @@ from numpy.typing import NDArray
 
 from acdm.catalog import Catalog
 from acdm.catalog.types import Pose
-from acdm.design.numeric_types import TypeData, inventory_catalog, type_data
+from acdm.design.numeric_types import TypeData, inventory_catalog, inventory_type_data
 from acdm.kinematics.kernels.layout import KIND_D, KIND_R, pack
 from acdm.kinematics.kernels.numpy_kernels import chain_walk
 from acdm.reconfig.signature import ChainFeatures, features_signature
@@ -220,8 +220,7 @@ class Kit:
     def __init__(self, inventory: Inventory, catalog: Catalog | None = None) -> None:
         catalog = catalog or inventory_catalog(inventory)
         self.unit = inventory.length_unit
-        self.types = {s.type: type_data(catalog[s.type].in_length_unit(self.unit))
-                      for s in inventory.stock}
+        self.types = inventory_type_data(inventory, catalog)
         self.tool = None if inventory.tool is None else Pose.as_matrix(Pose(
             tuple(float(v) for v in inventory.tool["xyz"]),  # type: ignore[arg-type]
             tuple(float(v) for v in inventory.tool["rpy"])))  # type: ignore[arg-type]

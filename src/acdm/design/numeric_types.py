@@ -17,13 +17,13 @@ from numpy.typing import NDArray
 from acdm.catalog import Catalog, ModuleType, builtin_catalog, load_catalog
 from acdm.catalog.symmetry import FULL_TURN
 from acdm.catalog.types import Pose
-from acdm.errors import ModelError
+from acdm.errors import CatalogError, ModelError
 from acdm.kinematics.compiled import frame_to_z
 
 if TYPE_CHECKING:
     from acdm.design.inventory import Inventory
 
-__all__ = ["TypeData", "inventory_catalog", "type_data"]
+__all__ = ["TypeData", "inventory_catalog", "inventory_type_data", "type_data"]
 
 Array = NDArray[np.float64]
 
@@ -134,3 +134,43 @@ def inventory_catalog(inventory: Inventory) -> Catalog:
     for path in catalog_paths(inventory):
         catalog = load_catalog(path, base=catalog)
     return catalog
+
+
+def inventory_type_data(inventory: Inventory, catalog: Catalog) -> dict[str, TypeData]:
+    """:func:`type_data` of every type of the inventory's stock, in the inventory's
+    length unit.
+
+    Raises:
+        CatalogError: A type whose mass is unknown, naming the catalog file that defines
+            it, its key path ``modules.<type>`` and line (a type of no user catalog: the
+            inventory).
+    """
+    out = {}
+    for s in inventory.stock:
+        mt = catalog[s.type]
+        if not mt.mass_known:
+            raise _unknown_mass(inventory, mt)
+        out[s.type] = type_data(mt.in_length_unit(inventory.length_unit))
+    return out
+
+
+def _unknown_mass(inventory: Inventory, mt: ModuleType) -> CatalogError:
+    """The error of :func:`type_data` for ``mt``, where the last catalog that defines it
+    (the one that wins the merge) gives it."""
+    from acdm.documents import load_document
+
+    try:
+        type_data(mt)
+    except ModelError as exc:
+        message = exc.args[0] if exc.args else str(exc)
+    else:  # pragma: no cover - called only for a type whose mass is unknown
+        raise AssertionError(mt.name)
+    for cat in reversed(inventory.catalogs):
+        doc = load_document(cat.text, error=CatalogError, name=cat.path)
+        modules = doc.data.get("modules") if isinstance(doc.data, dict) else None
+        if isinstance(modules, dict) and mt.name in modules:
+            line, column = doc.locate(("modules", mt.name))
+            return CatalogError(message, path=cat.path, key_path=("modules", mt.name),
+                                line=line, column=column)
+    return CatalogError(message, path=inventory.path,
+                        key_path=("modules", mt.name))
