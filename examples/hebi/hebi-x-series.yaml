@@ -3,8 +3,9 @@
 # urdf/actuator.xacro (input interface to output: 0.045 m for X8, 0.031 m for X5; the
 # joint turns the output about z), urdf/bracket.xacro (OUTPUT_INTERFACE origins) and
 # urdf/link.xacro (a tube of extension e and twist t ends at (e, -0.02 sin t,
-# 0.02 (1 + cos t)), turned by t about x). Envelopes are outlines for drawing only
-# (approximate; not in those files). Masses and ratings are left out (unknown).
+# 0.02 (1 + cos t)), turned by t about x). Envelopes are approximate boxes (not in
+# those files); they are the collision geometry too, so collision checks with them are
+# approximate. Masses and ratings are left out (unknown).
 units: {length: m}
 modules:
   X8-9:  {kind: R, envelope: [0.11, 0.076, 0.045], surfaces: {1: {xyz: [0, 0, 0.045]}}}
