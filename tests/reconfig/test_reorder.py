@@ -5,6 +5,7 @@ order and says so; otherwise the collisions are reported as before."""
 from __future__ import annotations
 
 from collections import Counter
+from types import SimpleNamespace
 from typing import Any
 
 import pytest
@@ -70,8 +71,36 @@ def test_when_no_order_is_found_the_collision_is_reported(monkeypatch: pytest.Mo
     monkeypatch.setattr(reorder, "BUDGET", 0)
     plan = acdm.reconfiguration(A, B)
     assert [op.module for op in plan.operations] == ["L2", "L3"]
-    assert any("no order of the same operations within 0 tries" in n for n in plan.notes)
+    assert any("no order of the same operations within 0 tries avoids it (the search "
+               "stopped there" in n for n in plan.notes)
     assert "R1:housing – R4:head collide" in plan.text()
+
+
+def test_the_search_stops_at_its_time_budget(monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setattr(reorder, "SECONDS", 0.0)
+    plan = acdm.reconfiguration(A, B)
+    assert [op.module for op in plan.operations] == ["L2", "L3"]
+    assert any("within 0 s avoids it (the search stopped there; 0 orders tried)" in n
+               for n in plan.notes)
+
+
+def test_when_every_order_collides_the_note_says_so(monkeypatch: pytest.MonkeyPatch
+                                                    ) -> None:
+    """Every state the search checks collides (a rest check that always says so): it
+    tries every order and the note says none avoids the collision, not a budget."""
+    calls = []
+
+    def colliding(d: object, where: str) -> Any:
+        calls.append(where)
+        return SimpleNamespace(colliding=True)
+
+    monkeypatch.setattr(reorder, "rest_check", colliding)
+    plan = acdm.reconfiguration(A, B)
+    assert [op.module for op in plan.operations] == ["L2", "L3"]
+    assert calls  # the search did check states
+    notes = [n for n in plan.notes if "no order" in n]
+    assert len(notes) == 1 and "no order of these operations avoids it (all were tried)" \
+        in notes[0] and "tries" not in notes[0].split(";")[1]
 
 
 @pytest.mark.parametrize("start", [(2, 3, 2, 1), (3, 4, 2, 1), (4, 5, 2, 1)])

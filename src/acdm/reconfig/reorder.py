@@ -9,9 +9,10 @@ order when none of its states collides at rest; otherwise it searches the orders
 same operations, depth first with the fixed order's preferences (so the plan found is
 the fixed one wherever it can be), for one whose every state before the target robot
 is free at rest and that holds no more operations in one go than the fixed order. The
-search is bounded (:data:`BUDGET` partial orders); the plan says in a note what it
-reordered, or that no order within the bound avoids the collision (the collisions are
-then reported as before). The target robot's own collisions cannot be avoided by an
+search is bounded (:data:`BUDGET` partial orders and :data:`SECONDS` of time: a rest
+check takes some 65 ms); the plan says in a note what it reordered, that no order of
+the operations avoids the collision (every order was tried), or that none found within
+the bound does (the search stopped there); the collisions are then reported as before. The target robot's own collisions cannot be avoided by an
 order and do not count.
 
 The next cheapest plan (other operations, a higher cost) is not searched.
@@ -19,6 +20,7 @@ The next cheapest plan (other operations, a higher cost) is not searched.
 
 from __future__ import annotations
 
+import time
 from collections.abc import Hashable
 
 from acdm.description import RobotDescription
@@ -29,10 +31,13 @@ from acdm.reconfig.matching import Matching
 from acdm.reconfig.plan import Step, _Planner
 from acdm.reconfig.safety import REST, RestCheck, rest_check
 
-__all__ = ["BUDGET", "plan_steps"]
+__all__ = ["BUDGET", "SECONDS", "plan_steps"]
 
 #: The most partial orders the search tries before it keeps the fixed order.
 BUDGET = 300
+
+#: The longest the search runs (s, wall clock) before it keeps the fixed order.
+SECONDS = 10.0
 
 Op = tuple[str, tuple[Hashable, ...]]
 
@@ -55,6 +60,10 @@ class _Search:
         self.a, self.b, self.m, self.costs = a, b, m, costs
         self.ops, self.held_limit = ops, held_limit
         self.tried = 0
+        self.deadline = time.monotonic() + SECONDS
+        #: Why the search stopped short of every order: ``"tries"``, ``"time"`` or
+        #: ``None`` (it did not: an order was found, or none exists).
+        self.stopped: str | None = None
         self.cache: dict[str, bool] = {}
 
     def _free(self, d: RobotDescription | None, where: str) -> bool:
@@ -93,6 +102,10 @@ class _Search:
             if i in order:
                 continue
             if self.tried >= BUDGET:
+                self.stopped = "tries"
+                return None
+            if time.monotonic() >= self.deadline:
+                self.stopped = "time"
                 return None
             self.tried += 1
             result = self._prefix([*order, i])
@@ -121,9 +134,12 @@ def plan_steps(a: Assembly, b: Assembly, m: Matching, costs: Costs, *,
     search = _Search(a, b, m, costs, ops, _held(steps))
     order = search.find([])
     if order is None or order == list(range(len(ops))):
-        return steps, planner.names, (
-            f"in this order {what}; no order of the same operations within "
-            f"{BUDGET} tries avoids it",)
+        bound = {"tries": f"within {BUDGET} tries", "time": f"within {SECONDS:g} s"}
+        why = (f"no order of these operations avoids it (all were tried)"
+               if search.stopped is None else
+               f"no order of the same operations {bound[search.stopped]} avoids it (the "
+               f"search stopped there; {search.tried} orders tried)")
+        return steps, planner.names, (f"in this order {what}; {why}",)
     better = _Planner(a, b, m, costs, collisions=True)
     new_steps = better.run([ops[i] for i in order])
     if _colliding(new_steps):  # pragma: no cover - the search checked every state
