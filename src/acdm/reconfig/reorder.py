@@ -135,7 +135,7 @@ def plan_steps(a: Assembly, b: Assembly, m: Matching, costs: Costs, *,
     order = search.find([])
     if order is None or order == list(range(len(ops))):
         bound = {"tries": f"within {BUDGET} tries", "time": f"within {SECONDS:g} s"}
-        why = (f"no order of these operations avoids it (all were tried)"
+        why = ("no order of these operations avoids it (all were tried)"
                if search.stopped is None else
                f"no order of the same operations {bound[search.stopped]} avoids it (the "
                f"search stopped there; {search.tried} orders tried)")
