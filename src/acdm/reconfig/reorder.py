@@ -12,8 +12,8 @@ is free at rest and that holds no more operations in one go than the fixed order
 search is bounded (:data:`BUDGET` partial orders and :data:`SECONDS` of time: a rest
 check takes some 65 ms); the plan says in a note what it reordered, that no order of
 the operations avoids the collision (every order was tried), or that none found within
-the bound does (the search stopped there); the collisions are then reported as before. The target robot's own collisions cannot be avoided by an
-order and do not count.
+the bound does (the search stopped there); the collisions are then reported as before.
+The target robot's own collisions cannot be avoided by an order and do not count.
 
 The next cheapest plan (other operations, a higher cost) is not searched.
 """
