@@ -18,6 +18,7 @@ from acdm.ik.closed.every import ikine_all
 from acdm.ik.closed.fallback import numeric_union
 from acdm.ik.closed.partial import task_errors
 from acdm.ik.closed.position3r import general_3r_ik
+from acdm.ik.closed.position_prismatic import negated, prismatic_position_ik
 from acdm.ik.closed.screws import screw_chain
 from acdm.ik.context import IKContext
 from acdm.io.robot_file import load_description
@@ -190,3 +191,27 @@ def test_a_5_dof_arm_with_a_slide_points_its_tool() -> None:
         assert_union(robot, ik, q, exact, "pointing", 60, [0, 1, 2, 3, 4])
         counts.append(len(exact))
     assert max(counts) == 4  # two for the arm, two for the wrist
+
+
+@given(st.floats(-PI, PI, allow_nan=False))
+def test_joint_1_turned_back_stays_in_the_half_open_turn(t: float) -> None:
+    """The slides' forms solve joint 1 turned the other way; ``−t`` is written in
+    (−π, π] (``t = π`` gives π, not −π) and is ``−t`` modulo a whole turn."""
+    v = negated(t)
+    assert -PI < v <= PI
+    assert abs(np.angle(np.exp(1j * (v + t)))) <= 1e-12
+    if t == PI:
+        assert v == PI
+
+
+def test_joint_1_at_a_half_turn_is_reported_in_range() -> None:
+    """Targets made with q1 = ±π: every solution's q1 is in (−π, π]."""
+    for case in ("R D D", "R R D, 1 ∩ 2"):
+        rows, tool, q = PRISMATIC[case]
+        robot = robot_of(rows, {"xyz": tool})
+        c = screw_chain(robot.model.chain(robot.end_effectors[0]))
+        for q1 in (PI, -PI, np.nextafter(PI, 0.0)):
+            T = robot.fkine(np.array([q1, *q[1:]]))
+            sols = prismatic_position_ik(c, case, c.M[:3, 3], T[:3, 3], np.zeros(3))
+            assert sols, case
+            assert all(-PI < float(x[0]) <= PI for x, _, _ in sols), (case, sols)

@@ -49,12 +49,19 @@ from acdm.ik.closed.structure import ANGLE_TOL, LENGTH_TOL, _meet, _parallel
 from acdm.ik.closed.subproblems import REL_TOL, sp1, sp2, sp3, sp4
 from acdm.ik.closed.wrist import Candidate, meeting_point
 
-__all__ = ["PRISMATIC_CASES", "prismatic_position_ik", "prismatic_structure"]
+__all__ = ["PRISMATIC_CASES", "negated", "prismatic_position_ik", "prismatic_structure"]
 
 Array = NDArray[np.float64]
 
 PRISMATIC_CASES = ("D D D", "R D D", "R R D, 1 ∩ 2", "R R D, 1 ∥ 2")
 """The arrangements of three joints with a D joint solved here."""
+
+
+def negated(t: float) -> float:
+    """``−t`` in ``(−π, π]`` (rad): the subproblems solve joint 1 turned the other way,
+    and ``−π`` (from ``t = π``) is written ``π``, as :mod:`.position3r` does."""
+    v = float(np.remainder(-t + np.pi, 2 * np.pi) - np.pi)
+    return math.pi if v <= -math.pi else v
 
 
 def prismatic_structure(s: ScrewChain) -> str | None:
@@ -130,7 +137,7 @@ def prismatic_position_ik(s: ScrewChain, case: str, p0: Array, pt: Array, free: 
         for t1 in first.values:
             y = o[0] + rotation(h[0], t1) @ (pt - o[0])  # the target, joint 1 undone
             x, exact, flat = _linear(h[1:3].T, y - p0, free[1:], scale)
-            out.append((np.array([-t1, x[0], x[1]]), first.exact and exact,
+            out.append((np.array([negated(t1), x[0], x[1]]), first.exact and exact,
                         first.degenerate or flat))
     elif case == "R R D, 1 ∩ 2":
         r = meeting_point(h[0], o[0], h[1], o[1])
@@ -141,7 +148,8 @@ def prismatic_position_ik(s: ScrewChain, case: str, p0: Array, pt: Array, free: 
         for d in roots:
             pairs = sp2(pt - r, w + d * u, h[0], h[1], -float(free[0]))
             for t1, q2 in pairs.values:
-                out.append((np.array([-t1, q2, d]), ok and pairs.exact, pairs.degenerate))
+                out.append((np.array([negated(t1), q2, d]), ok and pairs.exact,
+                            pairs.degenerate))
     elif case == "R R D, 1 ∥ 2":
         k = h[0]
         d = float(k @ (pt - p0)) / float(k @ h[2])
