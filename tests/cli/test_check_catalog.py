@@ -121,3 +121,18 @@ def test_each_module_with_inconsistent_data_is_said_once(tmp_path: Path) -> None
     assert "'I shaped link 0.08-0.08-15'" in said[0]
     assert "'I shaped link 0.08-0.08-30'" in said[1]
     assert "(1 more ModuleDataWarning of I shaped link 0.08-0.08-15 in this run)" in res.err
+
+
+def test_catalog_takes_a_portable_name_and_names_a_missing_file(tmp_path: Path) -> None:
+    """``--catalog acdm:improv`` is the shipped set (as its path is); a file that does not
+    exist is a one-line error naming --catalog, the file and the shipped sets."""
+    by_name = run_cli("catalog", "--catalog", "acdm:improv", "--format", "json")
+    by_path = run_cli("catalog", "--catalog", str(IMPROV), "--format", "json")
+    assert by_name.code == 0 and by_path.code == 0
+    a, b = json.loads(by_name.out)["types"], json.loads(by_path.out)["types"]
+    assert [t["name"] for t in a] == [t["name"] for t in b] and "L5" in {t["name"] for t in a}
+    missing = str(tmp_path / "none.yaml")
+    res = run_cli("catalog", "--catalog", missing)
+    assert res.code == 2 and "--catalog" in res.err and "none.yaml" in res.err
+    assert "no such file" in res.err and "acdm:improv" in res.err
+    assert "Traceback" not in res.err

@@ -110,10 +110,9 @@ def format_catalog(catalog: Catalog) -> str:
 
 def run(args: argparse.Namespace, out: Output) -> int:
     """Print the catalog."""
-    from acdm.catalog.portable import is_portable, shipped_set
+    from acdm.catalog.portable import catalog_source
 
-    source = (shipped_set(args.catalog, path="--catalog") if is_portable(args.catalog)
-              else args.catalog)
+    source = catalog_source(args.catalog, path="--catalog") if args.catalog else None
     catalog = (load_catalog(source, strict=bool(getattr(args, "strict", False)))
                if source else builtin_catalog())
     if args.show is not None:

@@ -45,11 +45,10 @@ def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser],
 
 def initial_state(file: str | None, catalogs: list[str]) -> tuple[dict[str, Any], list[Path]]:
     """The robot mapping to show first and the catalog files (absolute), checked."""
-    from acdm.catalog.portable import is_portable, shipped_set
+    from acdm.catalog.portable import catalog_source, is_portable, shipped_set
     from acdm.io.robot_file import load_description
 
-    paths = [shipped_set(c, path="--catalog") if is_portable(c) else Path(c).resolve()
-             for c in catalogs]
+    paths = [catalog_source(c, path="--catalog").resolve() for c in catalogs]
     if file is None:
         from acdm.web.api import DEFAULT_ROBOT
 
