@@ -92,6 +92,9 @@ def test_files_written_before_the_portable_names_still_open(client: TestClient, 
     text = yaml.safe_dump(old, sort_keys=False)
     opened = client.post("/api/open", json={"text": text, "name": f"{name}.yaml"})
     assert opened.status_code == 200, opened.text
+    # downloaded again, it names the set portably
+    again = yaml.safe_load(_download(client, "robot", opened.json()["robot"]).decode())
+    assert again["catalogs"] == [portable]
     a = client.post("/api/fk", json={"robot": robot, "q": q}).json()["tool"]
     b = client.post("/api/fk", json={"robot": old, "q": q}).json()["tool"]
     assert a.keys() == b.keys() and a
@@ -100,4 +103,4 @@ def test_files_written_before_the_portable_names_still_open(client: TestClient, 
     # any other example-relative name is still refused, with the names it may use
     bad = client.post("/api/fk", json={"robot": {**robot, "catalogs": ["modules/x.json"]},
                                        "q": q})
-    assert bad.status_code >= 400 and "modules/improv/modules.json" in bad.text
+    assert bad.status_code >= 400 and "acdm:improv" in bad.text

@@ -110,13 +110,9 @@ def portable_catalogs(config: WebConfig) -> dict[str, Path]:
     :mod:`acdm.catalog.portable`; they open on any machine with acdm), the other
     catalogs of the examples by their names in the examples folder
     (:attr:`WebConfig.known_catalogs`), each ``--catalog`` file that is none of them
-    by its file name (by its last two path parts when two share a name). The names
-    files written before the portable names gave the shipped sets
-    (``modules/improv/modules.json``, :data:`~acdm.catalog.portable.LEGACY_NAMES`)
-    stay aliases of those sets."""
+    by its file name (by its last two path parts when two share a name)."""
     out = shipped_sets()
     taken = {p.resolve() for p in out.values()}
-    out.update({old: out[new] for old, new in LEGACY_NAMES.items()})
     for name, path in config.known_catalogs.items():
         if path.resolve() not in taken:
             out[name] = path
@@ -132,14 +128,17 @@ def portable_catalogs(config: WebConfig) -> dict[str, Path]:
 
 def catalog_files(config: WebConfig, names: Sequence[object] = ()) -> list[Path]:
     """The server's catalog files, then those of ``names`` (a robot's ``catalogs``),
-    each of which must be one of :func:`portable_catalogs`.
+    each of which must be one of :func:`portable_catalogs`, or a name files written
+    before the portable names gave a shipped set (``modules/improv/modules.json``,
+    :data:`~acdm.catalog.portable.LEGACY_NAMES`): an alias of that set.
 
     Raises:
         RobotFileError: A name the server does not offer (with the key path).
     """
     files = list(config.catalogs)
     offered = portable_catalogs(config)
-    for i, name in enumerate(names):
+    for i, given in enumerate(names):
+        name = LEGACY_NAMES.get(given, given) if isinstance(given, str) else given
         if not isinstance(name, str) or name not in offered:
             known = ", ".join(sorted(offered)) or "none"
             raise RobotFileError(
