@@ -182,3 +182,59 @@ def test_a_link_to_the_shipped_sets_may_be_followed_and_no_other(tmp_path: Path)
     with pytest.raises(RobotFileError, match="outside the folder") as caught:
         acdm.load(file)
     assert caught.value.key_path == ("catalogs", 0) and caught.value.line == 3
+
+
+def test_every_reader_takes_a_portable_name_and_refuses_a_missing_file(
+        tmp_path: Path) -> None:
+    """``acdm.load_catalog`` and ``load_module_set`` resolve ``acdm:NAME`` like robot
+    files do (the one resolver, ``catalog_source``); a file that does not exist or an
+    unknown name is a :class:`~acdm.errors.FileError` naming it and the valid sets,
+    never a raw ``OSError`` or a reading of the name as YAML text."""
+    from acdm.catalog.portable import catalog_source
+    from acdm.catalog.types import Catalog
+    from acdm.errors import CatalogError
+    from acdm.tasks.assembly import KNOWN_SETS, load_module_set
+
+    assert "L1" in acdm.load_catalog("acdm:improv", base=Catalog())
+    assert load_module_set("acdm:improv").path == str(shipped_set("acdm:improv").resolve())
+    assert catalog_source("acdm:improv") == shipped_set("acdm:improv")
+    assert set(KNOWN_SETS.values()) == set(SETS.values())  # one table
+    missing = str(tmp_path / "none.json")
+    for call in (acdm.load_catalog, load_module_set):
+        for bad, says in ((missing, "no such file"), ("acdm:nope", "not a module set")):
+            with pytest.raises(CatalogError) as err:
+                call(bad)
+            assert says in str(err.value) and "acdm:improv" in str(err.value)
+            assert not isinstance(err.value, OSError)
+
+
+def test_a_zip_imported_install_extracts_the_sets_or_says_to_install_unzipped(
+        tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """From a zip archive the package's folder is no path on disk: the sets are
+    extracted to a real folder (Python ≥ 3.12), or the error says acdm must be
+    installed unzipped (3.11, whose ``as_file`` cannot extract a folder) — never a
+    path that points nowhere."""
+    import sys
+    import types
+    import zipfile
+    from importlib import resources
+
+    from acdm.errors import CatalogError
+
+    archive = tmp_path / "acdm.zip"
+    with zipfile.ZipFile(archive, "w") as z:
+        for file in sorted((portable.sets_folder() / "improv").rglob("*")):
+            if file.is_file():
+                name = file.relative_to(portable.sets_folder()).as_posix()
+                z.write(file, f"acdm/catalog/sets/{name}")
+    root = zipfile.Path(archive, "acdm/catalog/")
+    fake = types.SimpleNamespace(files=lambda _: root, as_file=resources.as_file)
+    monkeypatch.setattr(portable, "resources", fake)
+    monkeypatch.setattr(portable, "_extracted", None)
+    if sys.version_info >= (3, 12):
+        folder = portable.sets_folder()
+        assert (folder / "improv" / "modules.json").is_file()
+        assert shipped_set("acdm:improv") == folder / "improv" / "modules.json"
+    else:
+        with pytest.raises(CatalogError, match="installed as plain files, not imported"):
+            shipped_set("acdm:improv")

@@ -19,6 +19,8 @@ unknown name is refused with the list of the valid ones.
 
 from __future__ import annotations
 
+import atexit
+import contextlib
 import os
 from collections.abc import Sequence
 from importlib import resources
@@ -26,8 +28,8 @@ from pathlib import Path
 
 from acdm.errors import CatalogError, FileError, quote
 
-__all__ = ["PREFIX", "SETS", "is_portable", "portable_name", "sets_folder", "shipped_set",
-           "shipped_sets"]
+__all__ = ["COBRA_NAMES", "LEGACY_NAMES", "PREFIX", "SETS", "catalog_source", "is_portable",
+           "portable_name", "sets_folder", "shipped_set", "shipped_sets"]
 
 #: What starts a portable name.
 PREFIX = "acdm:"
@@ -35,19 +37,54 @@ PREFIX = "acdm:"
 #: Portable name → the set's folder under ``acdm/catalog/sets/`` (its database is the
 #: folder's ``modules.json``; the meshes lie beside it). Both are CoBRA / Timor module
 #: databases from the ``timor-python`` 1.1.1 sources (MIT licence: ``sets/LICENSE-timor``).
-SETS = {"acdm:improv": "improv", "acdm:geometric-primitives": "geometric-primitives"}
+#: (portable name, folder, the name CoBRA and Timor know the set by: a solution's
+#: ``moduleSet``), the one table the others derive from.
+_TABLE = (("acdm:improv", "improv", "IMPROV"),
+          ("acdm:geometric-primitives", "geometric-primitives", "geometric_primitive_modules"))
+SETS = {name: folder for name, folder, _ in _TABLE}
+
+#: Portable name → the set's CoBRA name (``IMPROV``).
+COBRA_NAMES = {name: cobra for name, _, cobra in _TABLE}
+
+#: The names robot files gave the shipped sets before the portable names (relative to
+#: the examples folder, as the page wrote them: ``modules/improv/modules.json``) → the
+#: portable name; the page still opens such files as the same set.
+LEGACY_NAMES = {f"modules/{folder}/modules.json": name for name, folder in SETS.items()}
 
 
 def sets_folder() -> Path:
     """The folder of the shipped sets in the installed package.
 
-    acdm installs as plain files (the wheel is not zip-imported), so the resource is a
-    real folder whose files the catalog reader opens by path (meshes by relative name);
-    were it not, the path would not exist and :func:`shipped_set` says the set is
-    missing from the installation.
+    The catalog reader opens a set's files by path (meshes by relative name), so the
+    resource must be a real folder. An ordinary install is plain files; from a
+    zip-imported install the folder is extracted once to a temporary folder
+    (:func:`importlib.resources.as_file`, which extracts folders from Python 3.12 on,
+    removed at exit).
+
+    Raises:
+        CatalogError: The folder cannot be made a real one (a zip-imported acdm on
+            Python 3.11): the message says to install acdm unzipped.
     """
+    global _extracted
     folder = resources.files("acdm.catalog") / "sets"
-    return folder if isinstance(folder, Path) else Path(str(folder))
+    if isinstance(folder, Path):
+        return folder
+    if _extracted is None:
+        try:
+            _extracted = _kept.enter_context(resources.as_file(folder))
+        except (OSError, TypeError, ValueError):
+            raise CatalogError("the module sets that ship with acdm (acdm:improv, ...) need "
+                               "acdm installed as plain files, not imported from a zip "
+                               "archive: install acdm with pip (unzipped), or name the set's "
+                               "modules.json by its path", path="acdm:") from None
+    return _extracted
+
+
+#: A set folder extracted from a zip-imported install (see :func:`sets_folder`), kept
+#: until exit.
+_extracted: Path | None = None
+_kept = contextlib.ExitStack()
+atexit.register(_kept.close)
 
 
 def shipped_sets() -> dict[str, Path]:
@@ -90,6 +127,45 @@ def shipped_set(name: str, *, path: str | None = None,
         raise error(f"the module set {quote(name)} is missing from this installation of acdm "
                     f"({quote(str(file), 80)}); reinstall acdm", path=where,
                     key_path=key_path, line=line, column=column)
+    return file
+
+
+def catalog_source(source: str | os.PathLike[str], *, path: str | None = None,
+                   key_path: Sequence[str | int] = (), line: int | None = None,
+                   column: int | None = None, error: type[FileError] = CatalogError) -> Path:
+    """The catalog file ``source`` names, the one resolver of every place a user names a
+    catalog or module database (``acdm.load_catalog``, ``load_module_set``, ``--catalog``,
+    ``--modules``): a portable name (``acdm:improv``) is the shipped set's
+    ``modules.json``, anything else a path, which must be a readable file.
+
+    Args:
+        source: The portable name or the path, as given.
+        path: Where it is given (a file, or an option such as ``"--modules"``) for the
+            error; ``None``: the source itself.
+        key_path: Where the name is in that file.
+        line: Its line, where known.
+        column: Its column, where known.
+        error: The :class:`~acdm.errors.FileError` subclass to raise.
+
+    Raises:
+        FileError: (of class ``error``) an unknown portable name (listing the valid
+            ones), a set missing from the installation, or a path that is no readable
+            file (what the system said, and that a portable name would do).
+    """
+    text = os.fspath(source)
+    if is_portable(text):
+        return shipped_set(text, path=path or text, key_path=key_path, line=line,
+                           column=column, error=error)
+    file = Path(text)
+    try:
+        with file.open("rb"):
+            pass
+    except OSError as exc:
+        what = "is a folder" if file.is_dir() else (exc.strerror or type(exc).__name__).lower()
+        raise error(f"cannot read the catalog {quote(text, 80)}: {what}; give a catalog or "
+                    "module database file (.yaml, .yml, .json) or the name of a set that "
+                    f"ships with acdm ({', '.join(sorted(SETS))})", path=path or text,
+                    key_path=key_path, line=line, column=column) from None
     return file
 
 

@@ -17,7 +17,7 @@ from pathlib import Path
 from typing import Any
 
 from acdm.catalog import builtin_catalog, load_catalog
-from acdm.catalog.portable import shipped_sets
+from acdm.catalog.portable import LEGACY_NAMES, shipped_sets
 from acdm.catalog.records import type_record
 from acdm.catalog.types import Catalog
 from acdm.errors import ModelError, NotSupportedError, RobotFileError
@@ -128,14 +128,17 @@ def portable_catalogs(config: WebConfig) -> dict[str, Path]:
 
 def catalog_files(config: WebConfig, names: Sequence[object] = ()) -> list[Path]:
     """The server's catalog files, then those of ``names`` (a robot's ``catalogs``),
-    each of which must be one of :func:`portable_catalogs`.
+    each of which must be one of :func:`portable_catalogs`, or a name files written
+    before the portable names gave a shipped set (``modules/improv/modules.json``,
+    :data:`~acdm.catalog.portable.LEGACY_NAMES`): an alias of that set.
 
     Raises:
         RobotFileError: A name the server does not offer (with the key path).
     """
     files = list(config.catalogs)
     offered = portable_catalogs(config)
-    for i, name in enumerate(names):
+    for i, given in enumerate(names):
+        name = LEGACY_NAMES.get(given, given) if isinstance(given, str) else given
         if not isinstance(name, str) or name not in offered:
             known = ", ".join(sorted(offered)) or "none"
             raise RobotFileError(
