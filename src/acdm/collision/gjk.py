@@ -19,8 +19,9 @@ rounding of the simplex step:
 
 Written by hand (coal has no batch or numba interface): the broad phase calls it for
 every pair its bounding boxes leave open, and the path check for distance bounds.
-:func:`gjk` is inlined into its three callers: a compiled call with its seven array
-arguments costs about 0.1 µs, more than a whole GJK on two primitives.
+:func:`gjk` is one compiled function its three callers share (inlined into each, it
+tripled the collision kernels' compile time, issue 31; the call costs no measurable time
+in ``in_collision``), with the support function inlined at its two call sites.
 """
 
 from __future__ import annotations
@@ -32,7 +33,7 @@ from numpy.typing import NDArray
 
 from acdm.collision.obb import EPS, separated
 from acdm.collision.part_kinds import PART_BOX, PART_CYLINDER, PART_HULL, PART_SPHERE
-from acdm.kinematics.kernels.jit import jit, jit_inline
+from acdm.kinematics.kernels.jit import jit, jit_callee, jit_inline
 
 __all__ = ["APART", "CONVERGED", "NEAR", "OVERLAP", "PART_BOX", "PART_CYLINDER", "PART_HULL",
            "PART_SPHERE", "UNKNOWN", "gjk"]
@@ -106,7 +107,7 @@ def _support(W: Array, k: int, kind: int, d0: float, d1: float, d2: float, erode
             W[k, 8] * sx + W[k, 9] * sy + W[k, 10] * sz + W[k, 11], cur)
 
 
-@jit(None)
+@jit_callee
 def _inside(Y: Array) -> bool:
     """Whether the origin lies strictly inside the tetrahedron ``Y[0:4]``."""
     ax, ay, az = Y[1, 0] - Y[0, 0], Y[1, 1] - Y[0, 1], Y[1, 2] - Y[0, 2]
@@ -124,7 +125,7 @@ def _inside(Y: Array) -> bool:
     return bool(u > eps and v > eps and w > eps and u + v + w < 1.0 - eps)
 
 
-@jit(None)
+@jit_callee
 def _closest(Y: Array, n: int, keep: IntArray, G: Array,
              r: Array) -> tuple[float, float, float, int]:
     """The point of the simplex ``Y[0:n]`` closest to the origin, by every face's
@@ -224,7 +225,7 @@ def _project(Y: Array, keep: IntArray, m: int, G: Array,
     return True, px, py, pz
 
 
-@jit_inline
+@jit_callee
 def gjk(W: Array, a: int, b: int, pa: int, pb: int, kind: IntArray, dims: Array,
         vint: IntArray, verts: Array, erode: float, threshold: float, below: float,
         tolerance: float, start: tuple[float, float, float], work: Array,
@@ -256,26 +257,31 @@ def gjk(W: Array, a: int, b: int, pa: int, pb: int, kind: IntArray, dims: Array,
     ha, hb = -1, -1
     sa, sb = NP + 1 + 6 * pa, NP + 1 + 6 * pb
     Y, G, r = work[0:4], work[4:7], work[7]
-    dx, dy, dz = start
-    if dx == 0.0 and dy == 0.0 and dz == 0.0:
-        dx = 1.0
-    sx, sy, sz, ha = _support(W, a, ka, a0, a1, a2, erode, verts, vint, nb, ha, sa, -dx, -dy, -dz)
-    tx, ty, tz, hb = _support(W, b, kb, b0, b1, b2, erode, verts, vint, nb, hb, sb, dx, dy, dz)
-    vx, vy, vz = sx - tx, sy - ty, sz - tz
-    Y[0, 0], Y[0, 1], Y[0, 2] = vx, vy, vz
-    n = 1
+    vx, vy, vz = start  # the search direction; then the simplex's point nearest 0
+    if vx == 0.0 and vy == 0.0 and vz == 0.0:
+        vx = 1.0
+    n = 0
     lower = -math.inf
-    for _ in range(_ITERATIONS):
-        vv = vx * vx + vy * vy + vz * vz
-        nv = math.sqrt(vv)
-        if nv <= below:
-            return lower, NEAR
-        if vv <= 1e-30:
-            return lower, UNKNOWN  # the origin on the simplex: touching, or nearly
+    nv = 0.0
+    # The first pass only finds the first support point (n = 0), so that _support has
+    # two call sites, not four: each inlined copy costs compile time.
+    for _ in range(_ITERATIONS + 1):
+        if n > 0:
+            vv = vx * vx + vy * vy + vz * vz
+            nv = math.sqrt(vv)
+            if nv <= below:
+                return lower, NEAR
+            if vv <= 1e-30:
+                return lower, UNKNOWN  # the origin on the simplex: touching, or nearly
         sx, sy, sz, ha = _support(W, a, ka, a0, a1, a2, erode, verts, vint, nb, ha, sa, -vx, -vy,
                                   -vz)
         tx, ty, tz, hb = _support(W, b, kb, b0, b1, b2, erode, verts, vint, nb, hb, sb, vx, vy, vz)
         wx, wy, wz = sx - tx, sy - ty, sz - tz
+        if n == 0:
+            vx, vy, vz = wx, wy, wz
+            Y[0, 0], Y[0, 1], Y[0, 2] = vx, vy, vz
+            n = 1
+            continue
         bound = (vx * wx + vy * wy + vz * wz) / nv
         if bound > lower:
             lower = bound

@@ -44,7 +44,7 @@ from acdm.collision.obb import EPS as _EPS
 from acdm.collision.obb import separated as _separated
 from acdm.collision.parts import ConvexParts
 from acdm.kinematics.kernels.fk_kernel import compose, turn
-from acdm.kinematics.kernels.jit import BOOL, F1, F2, F3, I1, jit, jit_inline
+from acdm.kinematics.kernels.jit import BOOL, F1, F2, F3, I1, jit, jit_callee, jit_inline
 from acdm.kinematics.kernels.trig import cos_sin
 
 __all__ = ["KIND_BOX", "KIND_OTHER", "KIND_SPHERE", "broad_phase", "joint_frames", "one_pass",
@@ -84,7 +84,7 @@ def joint_frames(parent: IntArray, kind: IntArray, C: Array, q: Array, P: Array)
         P[j, 8], P[j, 9], P[j, 10], P[j, 11] = r20, r21, r22, pz
 
 
-@jit(None)
+@jit_callee
 def place(P: Array, link: IntArray, G: Array, W: Array) -> None:
     """World poses ``W`` ``(S, 12)`` of the shapes from the joint frames ``P``."""
     for k in range(link.shape[0]):
@@ -243,7 +243,7 @@ def _decide(W: Array, a: int, b: int, ints: IntArray, floats: Array, margin: flo
     return 1
 
 
-@jit_inline
+@jit_callee
 def _pair_status(W: Array, a: int, b: int, c: Array, e: Array, kind: IntArray, margin: float,
                  ints: IntArray, floats: Array, work: Array, keep: IntArray) -> int:
     """:func:`_status`, then :func:`_decide` for an open pair with a cylinder or mesh

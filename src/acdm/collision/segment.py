@@ -41,7 +41,7 @@ from numpy.typing import NDArray
 
 from acdm.collision.gjk import distance_bound
 from acdm.collision.kernel import joint_frames, place, unpack, unpack_parts
-from acdm.kinematics.kernels.jit import F1, I1, jit
+from acdm.kinematics.kernels.jit import F1, I1, jit, jit_callee
 
 __all__ = ["FREE", "NEAR", "NOT_FINITE", "STEPS", "segment"]
 
@@ -51,7 +51,7 @@ IntArray = NDArray[np.int64]
 FREE, NEAR, STEPS, NOT_FINITE = 1, 0, -1, -2
 
 
-@jit(None)
+@jit_callee
 def _speeds(parent: IntArray, kind: IntArray, C: Array, link: IntArray, rho: Array,
             qa: Array, qb: Array, out: Array) -> None:
     """Each shape's speed bound ``L`` (module docstring) into ``out`` ``(S,)``."""

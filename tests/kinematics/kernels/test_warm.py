@@ -8,6 +8,7 @@ import json
 import os
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import pytest
@@ -65,3 +66,33 @@ def test_numba_writes_its_cache_under_numba_cache_dir_not_next_to_the_source(
                    check=True, cwd=source)
     assert list((tmp_path / "cache").rglob("tiny.f-*.nbi"))
     assert not list(source.rglob("*.nbi"))
+
+
+def test_an_ended_child_not_yet_reaped_is_not_alive() -> None:
+    proc = subprocess.Popen([sys.executable, "-c", "pass"])
+    try:
+        for _ in range(200):  # until it has ended (a zombie: not waited for yet)
+            if warm._alive(proc.pid) is False:
+                break
+            time.sleep(0.05)
+        assert not warm._alive(proc.pid)
+    finally:
+        proc.wait()
+
+
+def test_the_other_groups_wait_for_the_kinematics_group(cache: Path,
+                                                         monkeypatch: pytest.MonkeyPatch) -> None:
+    started: list[list[str]] = []
+
+    class Fake:
+        def __init__(self, cmd: list[str], **_: object) -> None:
+            started.append(cmd)
+            self.pid = 1000 + len(started)
+
+    monkeypatch.setattr(warm.subprocess, "Popen", Fake)
+    other = warm.Group("other", ("acdm.kinematics.kernels.trig",), 1.0)
+    warm.start([other, warm.GROUP])
+    names = [cmd[3] for cmd in started]
+    assert names == ["kinematics", "other"]
+    assert started[0][5] == "0" and started[1][5] == "1001"  # other waits for pid 1001
+    warm.wait_for(0)  # nothing to wait for: returns at once

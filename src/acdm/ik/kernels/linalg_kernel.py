@@ -11,14 +11,14 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
-from acdm.kinematics.kernels.jit import jit, jit_inline
+from acdm.kinematics.kernels.jit import jit_callee, jit_inline
 
 __all__ = ["damped", "lu_solve", "lu_solve6", "normal"]
 
 Array = NDArray[np.float64]
 
 
-@jit(None)
+@jit_callee
 def lu_solve(A: Array, b: Array) -> None:
     """Solve ``A x = b`` in place (``b`` becomes ``x``) by LU with partial pivoting."""
     m = A.shape[0]
@@ -71,7 +71,7 @@ def lu_solve6(A: Array, b: Array) -> None:
         b[c] = s / A[c, c]
 
 
-@jit(None)
+@jit_callee
 def damped(J: Array, e: Array, scale: Array, js: Array, lam: float, free: Array,
             dq: Array, W: Array, w: Array, H: Array) -> None:
     """``dq = S(J̃ᵀJ̃ + λI)⁻¹J̃ᵀẽ`` (task space ``SJ̃ᵀ(J̃J̃ᵀ + λI)⁻¹ẽ`` for n > 6) on the
@@ -115,7 +115,7 @@ def damped(J: Array, e: Array, scale: Array, js: Array, lam: float, free: Array,
         dq[a] = g * js[a]
 
 
-@jit_inline
+@jit_callee
 def normal(J: Array, e: Array, scale: Array, js: Array, W: Array, w: Array, N: Array,
             g: Array) -> None:
     """The current point's normal equations, 6×6 whatever n: ``W = J̃`` (zero columns

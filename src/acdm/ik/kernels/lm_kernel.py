@@ -17,10 +17,13 @@ factors, ``jscale`` the joint-space column factors
 (:attr:`acdm.ik.solver.IKProblem.joint_scale`), ``alpha`` the increments of the start
 points' sequence (:func:`acdm.ik.ranges.lattice`), ``table_q``, ``features`` and
 ``factors`` the table of first starts (:mod:`acdm.ik.seeds`); a joint is rotary where the packed
-``params`` say so (:mod:`acdm.kinematics.kernels.layout`). The hot helpers are inlined
-into the solver's loop, which copies arrays rather than swapping them: on the small
-arrays of one target, passing arrays between compiled functions and counting their
-references costs as much as the arithmetic.
+``params`` say so (:mod:`acdm.kinematics.kernels.layout`). The small hot helpers are
+inlined into the solver's loop (by LLVM, :func:`~acdm.kinematics.kernels.jit.jit_inline`),
+which copies arrays rather than swapping them: on the small arrays of one target,
+passing arrays between compiled functions and counting their references costs as much as
+the arithmetic. :func:`solve_in` is the solver; :func:`solve_batch` and
+:func:`acdm.ik.kernels.pose_kernel.solve_pose` call it directly (each compiled caller
+compiles its callees' code again, so no wrapper sits between them; issue 31).
 """
 
 from __future__ import annotations
@@ -36,7 +39,7 @@ from acdm.ik.kernels.rng_kernel import random_into
 from acdm.ik.kernels.rotation_kernel import rotation_vector_into as _rotation_vector
 from acdm.ik.kernels.scratch import mat, vec
 from acdm.kinematics.kernels.jacobian_kernel import fk_jacobian
-from acdm.kinematics.kernels.jit import F1, F2, F3, I1, I2, U1, jit, jit_inline
+from acdm.kinematics.kernels.jit import F1, F2, F3, I1, I2, U1, jit, jit_callee, jit_inline
 
 __all__ = ["CFG_SIZE", "scratch_size", "solve_batch", "solve_in", "solve_target"]
 
@@ -48,7 +51,7 @@ IntArray = NDArray[np.int64]
 UArray = NDArray[np.uint64]
 
 
-@jit_inline
+@jit_callee
 def _evaluate(params: Array, target: Array, scale: Array, q: Array, T: Array, J: Array,
               e: Array, M: Array) -> float:
     """Pose, Jacobian, error ``e`` and cost ``½|e·scale|²`` at ``q``."""
@@ -156,7 +159,7 @@ def scratch_size(n: int, entries: int) -> int:
     return 25 * n + 7 * mx + m * m + 137 + entries
 
 
-@jit(None)
+@jit_callee
 def solve_target(params: Array, lower: Array, upper: Array, scale: Array, jscale: Array,
                  weights: Array, alpha: Array, table_q: Array, features: Array,
                  factors: Array, cfg: Array, icfg: IntArray, ent: UArray, target: Array,
@@ -171,7 +174,7 @@ def solve_target(params: Array, lower: Array, upper: Array, scale: Array, jscale
              factors, cfg, icfg, ent, target, q0, index, q_out, stats)
 
 
-@jit(None)
+@jit_callee
 def solve_in(work: Array, params: Array, lower: Array, upper: Array, scale: Array,
              jscale: Array, weights: Array, alpha: Array, table_q: Array, features: Array,
              factors: Array, cfg: Array, icfg: IntArray, ent: UArray, target: Array,
@@ -281,6 +284,7 @@ def solve_batch(params: Array, lower: Array, upper: Array, scale: Array, jscale:
     """Every target in turn (``q0`` ``(N, n)``, read only when ``icfg[4]``)."""
     ent = np.empty(words.shape[0] + 1, dtype=np.uint64)
     ent[:words.shape[0]] = words
+    work = np.empty(scratch_size(q0.shape[1], features.shape[1]))
     for i in range(targets.shape[0]):
-        solve_target(params, lower, upper, scale, jscale, weights, alpha, table_q, features,
-                     factors, cfg, icfg, ent, targets[i], q0[i], indices[i], q_out[i], stats[i])
+        solve_in(work, params, lower, upper, scale, jscale, weights, alpha, table_q, features,
+                 factors, cfg, icfg, ent, targets[i], q0[i], indices[i], q_out[i], stats[i])

@@ -93,13 +93,44 @@ def _status(target: Array, q0: Array, has_q0: bool, dof: int, extra: Array, cfg:
     return 0
 
 
-@jit(None)
-def _solve(block: Array, data: Array, target: Array, q0: Array, q: Array
-           ) -> tuple[float, float, int, int, int, int]:
-    """:func:`solve_pose` once the shapes are checked, every array seen through views
-    without reference counts (:mod:`acdm.ik.kernels.scratch`; the caller holds
-    ``block``, ``data``, ``target``, ``q0`` and ``q``)."""
+@jit(_RESULT(F1, F2, F1, F1))
+def solve_pose(data: Array, target: Array, q0: Array, q: Array
+               ) -> tuple[float, float, int, int, int, int]:
+    """Solve one target (see the module docstring); four arguments, as each costs time
+    to pass.
+
+    Args:
+        data: :data:`HEADER`, then the branch's limits ``lower, upper`` (n each), the
+            robot's limits ``qlo, qhi`` and joint kinds (1 rotary, 0 prismatic; dof
+            each), the branch's columns in the full q and the increments of the start
+            sequence (n each), ``length_scale, reach, origin (3), rotation tolerance``,
+            the settings ``cfg`` of :func:`acdm.ik.kernels.lm_kernel.solve_target`, the 6
+            mask weights, ``icfg`` (5), the seed's words, the packed parameters of
+            the branch alone (``ikp``) and of the branch in the full model
+            (``fparams``), and the table of first starts (:mod:`acdm.ik.seeds`): the
+            12 distance factors, the joint vectors (``(m, n)``, row-major) and the
+            features (``(12, m)``).
+        target: ``(4, 4)``.
+        q0: ``(dof,)`` the full start (read when ``icfg[4]``).
+        q: ``(dof,)`` gets the answer (or the best point found).
+
+    Returns:
+        ``err_pos, err_rot``, the status, converged (0/1), iterations, restarts (a
+        tuple costs less to return than the entries of an array to read).
+    """
     n, dof, nw, m = int(data[0]), int(data[1]), int(data[2]), int(data[5])
+    inf = math.inf
+    if target.shape[0] != 4 or target.shape[1] != 4:
+        return inf, inf, 2, 0, 0, 0
+    if q.shape[0] != dof or (int(data[HEADER + 4 * n + 3 * dof + 16 + CFG_SIZE])
+                             and q0.shape[0] != dof):
+        return inf, inf, 4, 0, 0, 0  # has_q0 (icfg[4]) and a q0 of the wrong length
+    # one block: icfg and the solver's stats (8 int64), the seed's words (nw + 1
+    # uint64), then the float scratch; every array below is a view of it (or of an
+    # argument) without reference counts (acdm.ik.kernels.scratch). One function, not
+    # a checking one calling a solving one: each compiled caller compiles its callees'
+    # code again.
+    block = np.empty(9 + nw + 6 * n + _SCRATCH + scratch_size(n, m))
     icfg, stats, ent = ivec(block, 0, 5), ivec(block, 5, 3), uvec(block, 8, nw + 1)
     work = vec(block, 9 + nw, block.shape[0] - 9 - nw)
     target = mat(target, 0, 4, 4)
@@ -174,41 +205,3 @@ def _solve(block: Array, data: Array, target: Array, q0: Array, q: Array
             inside = False
     ok = inside and err_pos <= cfg[0] and err_rot <= cfg[1]
     return err_pos, err_rot, 0 if ok else 1, stats[0], stats[1], stats[2]
-
-
-@jit(_RESULT(F1, F2, F1, F1))
-def solve_pose(data: Array, target: Array, q0: Array, q: Array
-               ) -> tuple[float, float, int, int, int, int]:
-    """Solve one target (see the module docstring); four arguments, as each costs time
-    to pass.
-
-    Args:
-        data: :data:`HEADER`, then the branch's limits ``lower, upper`` (n each), the
-            robot's limits ``qlo, qhi`` and joint kinds (1 rotary, 0 prismatic; dof
-            each), the branch's columns in the full q and the increments of the start
-            sequence (n each), ``length_scale, reach, origin (3), rotation tolerance``,
-            the settings ``cfg`` of :func:`acdm.ik.kernels.lm_kernel.solve_target`, the 6
-            mask weights, ``icfg`` (5), the seed's words, the packed parameters of
-            the branch alone (``ikp``) and of the branch in the full model
-            (``fparams``), and the table of first starts (:mod:`acdm.ik.seeds`): the
-            12 distance factors, the joint vectors (``(m, n)``, row-major) and the
-            features (``(12, m)``).
-        target: ``(4, 4)``.
-        q0: ``(dof,)`` the full start (read when ``icfg[4]``).
-        q: ``(dof,)`` gets the answer (or the best point found).
-
-    Returns:
-        ``err_pos, err_rot``, the status, converged (0/1), iterations, restarts (a
-        tuple costs less to return than the entries of an array to read).
-    """
-    n, dof, nw, m = int(data[0]), int(data[1]), int(data[2]), int(data[5])
-    inf = math.inf
-    if target.shape[0] != 4 or target.shape[1] != 4:
-        return inf, inf, 2, 0, 0, 0
-    if q.shape[0] != dof or (int(data[HEADER + 4 * n + 3 * dof + 16 + CFG_SIZE])
-                             and q0.shape[0] != dof):
-        return inf, inf, 4, 0, 0, 0  # has_q0 (icfg[4]) and a q0 of the wrong length
-    # one block: icfg and the solver's stats (8 int64), the seed's words (nw + 1
-    # uint64), then the float scratch
-    work = np.empty(9 + nw + 6 * n + _SCRATCH + scratch_size(n, m))
-    return _solve(work, data, target, q0, q)

@@ -13,7 +13,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from acdm.ik.ranges import FULL, TURN
-from acdm.kinematics.kernels.jit import jit, jit_inline
+from acdm.kinematics.kernels.jit import jit, jit_callee, jit_inline
 
 __all__ = ["FULL", "TURN", "lattice_point", "nearest", "turned", "wrap"]
 
@@ -51,7 +51,7 @@ def lattice_point(phi: Array, k: int, alpha: Array, lower: Array, upper: Array,
         out[j] = lower[j] + (upper[j] - lower[j]) * u
 
 
-@jit(None)
+@jit_callee
 def nearest(features: Array, factors: Array, target: Array, d: Array) -> int:
     """:func:`acdm.ik.seeds.nearest` for one target ``(4, 4)``: the index of the entry
     (a column of ``features`` ``(12, M)``) nearest it (``d``: scratch of ``M``)."""

@@ -15,7 +15,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
-from acdm.kinematics.kernels.jit import jit
+from acdm.kinematics.kernels.jit import jit, jit_callee
 
 __all__ = ["pcg64_seed", "random_into"]
 
@@ -29,7 +29,7 @@ S16, S32, S11, S58, S64M = U64(16), U64(32), U64(11), U64(58), U64(63)
 POOL = 4
 
 
-@jit(None)
+@jit_callee
 def _hashmix(value: np.uint64, h: NDArray[np.uint64]) -> np.uint64:
     value = (value ^ h[0]) & M32
     h[0] = (h[0] * MULT_A) & M32
@@ -38,13 +38,13 @@ def _hashmix(value: np.uint64, h: NDArray[np.uint64]) -> np.uint64:
     return mixed
 
 
-@jit(None)
+@jit_callee
 def _mix(x: np.uint64, y: np.uint64) -> np.uint64:
     r = ((MIX_L * x) - (MIX_R * y)) & M32
     return r ^ (r >> S16)
 
 
-@jit(None)
+@jit_callee
 def _mul64(a: np.uint64, b: np.uint64) -> tuple[np.uint64, np.uint64]:
     """Full product ``a · b`` as ``(high, low)`` 64-bit halves."""
     a0, a1 = a & M32, a >> S32
@@ -55,7 +55,7 @@ def _mul64(a: np.uint64, b: np.uint64) -> tuple[np.uint64, np.uint64]:
     return high, (mid << S32) | (p00 & M32)
 
 
-@jit(None)
+@jit_callee
 def _step(st: NDArray[np.uint64]) -> None:
     """``state ← state · MULT + inc`` (mod 2¹²⁸); ``st`` = state hi, lo, inc hi, lo."""
     hi, lo = _mul64(st[1], MUL_LO)
@@ -66,7 +66,7 @@ def _step(st: NDArray[np.uint64]) -> None:
     st[1] = lo2
 
 
-@jit(None)
+@jit_callee
 def pcg64_seed(words: NDArray[np.uint64], st: NDArray[np.uint64]) -> None:
     """``st`` (4 uint64: state hi, lo, inc hi, lo) of ``PCG64(SeedSequence(entropy))``
     for the entropy given as 32-bit words (``words``)."""
@@ -104,7 +104,7 @@ def pcg64_seed(words: NDArray[np.uint64], st: NDArray[np.uint64]) -> None:
     _step(st)
 
 
-@jit(None)
+@jit_callee
 def _next_double(st: NDArray[np.uint64]) -> float:
     _step(st)
     x = st[0] ^ st[1]

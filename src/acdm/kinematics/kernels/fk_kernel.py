@@ -24,7 +24,7 @@ import math
 import numpy as np
 from numpy.typing import NDArray
 
-from acdm.kinematics.kernels.jit import BOOL, F1, F2, F3, jit, jit_inline
+from acdm.kinematics.kernels.jit import BOOL, F1, F2, F3, jit, jit_callee, jit_inline
 from acdm.kinematics.kernels.trig import cos_sin, cos_sin_into
 
 __all__ = ["BLOCK", "compose", "fk_batch", "fk_one", "fk_pose", "fk_rows", "pose_cs", "q_ok",
@@ -97,7 +97,7 @@ def turn(r00: float, r01: float, r10: float, r11: float, r20: float, r21: float,
             cs * r11 - sn * r10, cs * r20 + sn * r21, cs * r21 - sn * r20)
 
 
-@jit(None)
+@jit_callee
 def pose_cs(params: Array, q: Array, c: Array, s: Array, out: Array) -> None:
     """The end pose for one joint vector ``q`` ``(dof,)`` into ``out`` ``(4, 4)``, with
     ``c[j], s[j]`` the cosine and sine of R joint ``j`` (chain order)."""
@@ -125,7 +125,7 @@ def pose_cs(params: Array, q: Array, c: Array, s: Array, out: Array) -> None:
     out[3, 0], out[3, 1], out[3, 2], out[3, 3] = 0.0, 0.0, 0.0, 1.0
 
 
-@jit(None)
+@jit_callee
 def fk_pose(params: Array, q: Array, out: Array) -> None:
     """The end pose for one joint vector ``q`` ``(dof,)`` into ``out`` ``(4, 4)``."""
     n = int(params[0])
@@ -135,7 +135,7 @@ def fk_pose(params: Array, q: Array, out: Array) -> None:
     pose_cs(params, q, c, s, out)
 
 
-@jit(None)
+@jit_callee
 def fk_rows(params: Array, q: Array, out: Array, start: int, stop: int) -> None:
     """Poses of rows ``start…stop−1``, the block's poses side by side (one array per
     pose entry) so that every step runs as one vectorised loop over the block, the

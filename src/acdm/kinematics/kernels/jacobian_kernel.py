@@ -13,7 +13,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from acdm.kinematics.kernels.fk_kernel import compose, q_ok, rows_ok, turn
-from acdm.kinematics.kernels.jit import BOOL, F1, F2, F3, jit
+from acdm.kinematics.kernels.jit import BOOL, F1, F2, F3, jit, jit_callee
 from acdm.kinematics.kernels.trig import cos_sin
 
 __all__ = ["fk_jacobian", "jac_batch", "jac_one"]
@@ -21,7 +21,7 @@ __all__ = ["fk_jacobian", "jac_batch", "jac_one"]
 Array = NDArray[np.float64]
 
 
-@jit(None)
+@jit_callee
 def fk_jacobian(params: Array, q: Array, T: Array, J: Array) -> None:
     """Pose ``T`` ``(4, 4)`` and Jacobian ``J`` ``(6, dof)`` at ``q`` ``(dof,)``."""
     n = int(params[0])

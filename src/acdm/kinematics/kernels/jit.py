@@ -5,7 +5,9 @@ source (``__pycache__``) or, where that folder is read-only (a system-wide insta
 to numba's user-wide cache (``$NUMBA_CACHE_DIR`` if set, else ``~/.cache/numba``), so
 later processes load it instead of compiling. Entry points carry explicit signatures
 (float64/int64, C order): they compile once, for every robot, and an argument of
-another type raises ``TypeError`` instead of compiling a new version.
+another type raises ``TypeError`` instead of compiling a new version. Every decorator
+sets ``forceinline`` itself (numba would otherwise take it from the function being
+compiled when a helper is first compiled as its callee).
 """
 
 from __future__ import annotations
@@ -16,7 +18,7 @@ from typing import Any, TypeVar, cast
 import numba
 from numba import types
 
-__all__ = ["BOOL", "F1", "F2", "F3", "I1", "I2", "U1", "jit", "jit_inline"]
+__all__ = ["BOOL", "F1", "F2", "F3", "I1", "I2", "U1", "jit", "jit_callee", "jit_inline"]
 
 F = TypeVar("F", bound=Callable[..., Any])
 
@@ -31,6 +33,8 @@ I2: Any = types.int64[:, ::1]
 U1: Any = types.uint64[::1]
 
 _OPTIONS: dict[str, Any] = {"cache": True, "nogil": True, "error_model": "numpy"}
+_CALLEE: dict[str, Any] = {"forceinline": False, "no_cpython_wrapper": True,
+                           "no_cfunc_wrapper": True, **_OPTIONS}
 
 
 def jit(signature: Any) -> Callable[[F], F]:
@@ -38,13 +42,24 @@ def jit(signature: Any) -> Callable[[F], F]:
     helpers called only from other kernels)."""
     def wrap(fn: F) -> F:
         if signature is None:
-            return cast(F, numba.njit(**_OPTIONS)(fn))
-        return cast(F, numba.njit(signature, **_OPTIONS)(fn))
+            return cast(F, numba.njit(forceinline=False, **_OPTIONS)(fn))
+        return cast(F, numba.njit(signature, forceinline=False, **_OPTIONS)(fn))
 
     return wrap
 
 
 def jit_inline(fn: F) -> F:
-    """:func:`jit` inlined into its callers at numba's level (so that loops calling it
-    can be vectorised)."""
-    return cast(F, numba.njit(inline="always", **_OPTIONS)(fn))
+    """:func:`jit` ``(None)`` always inlined into its callers by LLVM (``forceinline``:
+    the ``alwaysinline`` attribute), so that loops calling it can be vectorised.
+
+    Not numba's ``inline="always"``, which types the function's body again at every call
+    site: that cost most of the kernels' first compile (issue 31: 310 → 53 s of CPU with
+    the other changes of :mod:`acdm.kinematics.kernels.warm`), for the same machine code."""
+    return cast(F, numba.njit(forceinline=True, **_OPTIONS)(fn))
+
+
+def jit_callee(fn: F) -> F:
+    """:func:`jit` ``(None)`` for a function that only other kernels call: no wrappers to
+    call it from Python or C are built (they cost compile time, in the function's own
+    compile and again in every caller that links its code)."""
+    return cast(F, numba.njit(**_CALLEE)(fn))

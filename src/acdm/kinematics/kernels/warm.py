@@ -2,13 +2,23 @@
 
 numba compiles a kernel the first time its module is imported after installing acdm
 (``cache=True``, see :mod:`acdm.kinematics.kernels.jit`) and loads it from its cache
-later: about 150 s of CPU compiling all of acdm's kernels (measured at load 12:
-kinematics 7 s, IK 60 s, collision 86 s), about 1 s of loading. This module keeps
-track of which *groups* of kernel modules (a layer's kernels: the kinematics group
-here, the IK group in :mod:`acdm.ik.kernels`, the collision group in
-:mod:`acdm.collision.kernel_group`) are compiled, and compiles groups in processes of
-their own, one per group, in parallel (``acdm warm-up`` waits for them, or leaves them
-at work with ``--background``; :mod:`acdm.cli.kernel_notice`).
+later (about 1 s). Compiling all of acdm's kernels takes about 55 s of CPU
+(2026-12-25, load 8–13, each group's CPU time with the kinematics kernels already
+compiled; before → after issue 31): kinematics 9.8 → 4.1 s, IK 75 → 18 s, collision
+85 → 15 s, the closed forms (``ik-closed``) 140 → 16 s; in all 310 → 53 s. What the
+time went into, and what cut it: numba typed every ``inline="always"`` helper again at
+each of its call sites (the collision group's GJK support function twelve times, the
+closed forms' subproblems dozens of times); the helpers are now compiled once each and
+inlined by LLVM instead (:func:`~acdm.kinematics.kernels.jit.jit_inline`); a compiled
+caller optimises and compiles its callees' code again, so the solvers are called from
+one entry point each rather than through chains of wrappers, and helpers that only
+kernels call get no Python wrapper (:func:`~acdm.kinematics.kernels.jit.jit_callee`).
+This module keeps track of which *groups* of kernel modules (a layer's kernels: the
+kinematics group here, the IK and closed-form groups in :mod:`acdm.ik.kernels`, the
+collision group in :mod:`acdm.collision.kernel_group`) are compiled, and compiles groups
+in processes of their own, one per group, in parallel once the kinematics group (whose
+kernels the others call) is done (``acdm warm-up`` waits for them, or leaves them at
+work with ``--background``; :mod:`acdm.cli.kernel_notice`).
 
 What is recorded, per group, in a small JSON file under the cache directory
 (``$NUMBA_CACHE_DIR/acdm``, else ``$XDG_CACHE_HOME/acdm`` or ``~/.cache/acdm``): the
@@ -65,7 +75,7 @@ class Group:
 
 #: The kinematics layer's kernels (forward kinematics, Jacobians).
 GROUP = Group("kinematics", ("acdm.kinematics.kernels.fk_kernel",
-                             "acdm.kinematics.kernels.jacobian_kernel"), 5.0)
+                             "acdm.kinematics.kernels.jacobian_kernel"), 4.0)
 
 
 @dataclass(frozen=True)
@@ -158,13 +168,19 @@ def is_compiled(groups: Sequence[Group], key: str | None = None) -> bool:
 
 
 def _alive(pid: int) -> bool:
+    """Whether process ``pid`` runs (an ended child its parent has not reaped yet, a
+    zombie, does not)."""
     try:
         os.kill(pid, 0)
     except ProcessLookupError:
         return False
     except PermissionError:  # pragma: no cover - someone else's process
         return True
-    return True
+    try:
+        with open(f"/proc/{pid}/stat", encoding="ascii") as f:
+            return f.read().rsplit(")", 1)[1].split()[0] != "Z"
+    except (OSError, IndexError):  # no /proc (macOS): as os.kill says
+        return True
 
 
 def progress(groups: Sequence[Group]) -> Progress:
@@ -181,13 +197,18 @@ def progress(groups: Sequence[Group]) -> Progress:
 
 
 def expected(groups: Sequence[Group]) -> float:
-    """About how long compiling ``groups`` in parallel takes: the slowest group's last
-    measured time (its nominal figure before a first measurement)."""
-    times = []
+    """About how long compiling ``groups`` takes: the kinematics group's last measured
+    time (when it is among them) plus the slowest other group's, as the others run in
+    parallel after it (each group's nominal figure before a first measurement)."""
+    first, times = 0.0, []
     for g in groups:
         seconds = (_read(cache_root() / f"last-{g.name}.json") or {}).get("seconds")
-        times.append(float(seconds) if isinstance(seconds, int | float) else g.seconds)
-    return max(times, default=0.0)
+        value = float(seconds) if isinstance(seconds, int | float) else g.seconds
+        if g.name == GROUP.name:
+            first = value
+        else:
+            times.append(value)
+    return first + max(times, default=0.0)
 
 
 def start(groups: Sequence[Group]) -> Progress:
@@ -203,15 +224,20 @@ def start(groups: Sequence[Group]) -> Progress:
     pids = []
     env = dict(os.environ)
     env.pop("ACDM_KERNELS", None)
+    # Every other group's kernels call the kinematics kernels: they wait for that group
+    # (its process's pid passed on), so that none compiles them a second time.
+    first = sorted((g for g in groups if not is_compiled([g], key)),
+                   key=lambda g: g.name != GROUP.name)
+    after = 0
     with open(root / f"{key}-background.log", "a", encoding="utf-8") as log:
-        for group in groups:
-            if is_compiled([group], key):
-                continue
+        for group in first:
             cmd = [sys.executable, "-m", "acdm.kinematics.kernels.warm", group.name,
-                   str(group.seconds), *group.modules]
+                   str(group.seconds), str(after), *group.modules]
             proc = subprocess.Popen(cmd, stdin=subprocess.DEVNULL, stdout=log, stderr=log,
                                     env=env, start_new_session=True, close_fds=True)
             pids.append(proc.pid)
+            if group.name == GROUP.name:
+                after = proc.pid
     _write(_state(key), {"pids": pids, "started": time.time()})
     return progress(groups)
 
@@ -275,11 +301,21 @@ def load(group: Group, err: TextIO | None = None) -> None:
             importlib.import_module(name)
 
 
+def wait_for(pid: int, limit: float = 600.0) -> None:
+    """Wait until the kinematics group is compiled, its compiling process ``pid`` (0:
+    none) has ended, or ``limit`` seconds have passed."""
+    end = time.monotonic() + limit
+    while pid > 0 and _alive(pid) and not is_compiled([GROUP]) and time.monotonic() < end:
+        time.sleep(0.1)
+
+
 def main(argv: list[str] | None = None) -> int:
-    """``python -m acdm.kinematics.kernels.warm NAME SECONDS MODULE...``: compile one
-    group (what :func:`start` runs)."""
+    """``python -m acdm.kinematics.kernels.warm NAME SECONDS AFTER MODULE...``: compile
+    one group (what :func:`start` runs), once process ``AFTER`` (``0``: none), the
+    kinematics group's compile, has finished."""
     args = sys.argv[1:] if argv is None else argv
-    group = Group(args[0], tuple(args[2:]), float(args[1]))
+    group = Group(args[0], tuple(args[3:]), float(args[1]))
+    wait_for(int(args[2]))
     seconds = compile_group(group)
     print(f"compiled the {group.name} kernels in {seconds:.1f} s", flush=True)
     return 0
