@@ -2,10 +2,13 @@
 
 numba compiles a kernel the first time its module is imported after installing acdm
 (``cache=True``, see :mod:`acdm.kinematics.kernels.jit`) and loads it from its cache
-later (about 1 s). Compiling all of acdm's kernels takes about 55 s of CPU
-(2026-12-25, load 8–13, each group's CPU time with the kinematics kernels already
-compiled; before → after issue 31): kinematics 9.8 → 4.1 s, IK 75 → 18 s, collision
-85 → 15 s, the closed forms (``ik-closed``) 140 → 16 s; in all 310 → 53 s. What the
+later (about 1 s). Compiling all of acdm's kernels took, before → after issue 31
+(2026-12-25, a 2-core machine at load 8–13; CPU time of the compile itself, numba's own
+import left out, each group after the kinematics group): kinematics 9.8 → 4.1 s, IK
+75 → 18 s, collision 85 → 15 s, the closed forms (``ik-closed``) 140 → 16 s; in all
+310 → 53 s. ``acdm warm-up`` itself (four processes, each importing numba and compiling
+numba's own helpers again, three of them at once) took 99 s of CPU and 164 s of wall
+time at load 13 (kinematics 7, IK 34, collision 28, closed forms 29 s). What the
 time went into, and what cut it: numba typed every ``inline="always"`` helper again at
 each of its call sites (the collision group's GJK support function twelve times, the
 closed forms' subproblems dozens of times); the helpers are now compiled once each and
