@@ -21,7 +21,8 @@ Written by hand (coal has no batch or numba interface): the broad phase calls it
 every pair its bounding boxes leave open, and the path check for distance bounds.
 :func:`gjk` is one compiled function its three callers share (inlined into each, it
 tripled the collision kernels' compile time, issue 31; the call costs no measurable time
-in ``in_collision``), with the support function inlined at its two call sites.
+in ``in_collision``), with the support function inlined at its two call sites (four
+before: each inlined copy is typed again by numba).
 """
 
 from __future__ import annotations
@@ -33,7 +34,7 @@ from numpy.typing import NDArray
 
 from acdm.collision.obb import EPS, separated
 from acdm.collision.part_kinds import PART_BOX, PART_CYLINDER, PART_HULL, PART_SPHERE
-from acdm.kinematics.kernels.jit import jit, jit_callee, jit_inline
+from acdm.kinematics.kernels.jit import jit, jit_callee, jit_numba_inline
 
 __all__ = ["APART", "CONVERGED", "NEAR", "OVERLAP", "PART_BOX", "PART_CYLINDER", "PART_HULL",
            "PART_SPHERE", "UNKNOWN", "gjk"]
@@ -45,7 +46,7 @@ APART, CONVERGED, OVERLAP, UNKNOWN, NEAR = 0, 1, 2, 3, 4
 _ITERATIONS = 64
 
 
-@jit_inline
+@jit_numba_inline
 def _support(W: Array, k: int, kind: int, d0: float, d1: float, d2: float, erode: float,
              verts: Array, vint: IntArray, nb: int, hint: int, seed: int, dx: float,
              dy: float, dz: float) -> tuple[float, float, float, int]:
@@ -162,7 +163,7 @@ def _closest(Y: Array, n: int, keep: IntArray, G: Array,
     return bx, by, bz, m
 
 
-@jit_inline
+@jit_numba_inline
 def _project(Y: Array, keep: IntArray, m: int, G: Array,
              r: Array) -> tuple[bool, float, float, float]:
     """The projection of the origin on the affine hull of ``Y[keep[0:m]]``, and whether
@@ -302,7 +303,7 @@ def gjk(W: Array, a: int, b: int, pa: int, pb: int, kind: IntArray, dims: Array,
     return lower, UNKNOWN
 
 
-@jit_inline
+@jit_numba_inline
 def _at(W: Array, k: int, box: Array, p: int, i: int) -> float:
     """Coordinate ``i`` of the world position of part ``p``'s box centre (shape ``k``)."""
     return float(W[k, 4 * i] * box[p, 0] + W[k, 4 * i + 1] * box[p, 1]

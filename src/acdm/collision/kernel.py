@@ -44,7 +44,17 @@ from acdm.collision.obb import EPS as _EPS
 from acdm.collision.obb import separated as _separated
 from acdm.collision.parts import ConvexParts
 from acdm.kinematics.kernels.fk_kernel import compose, turn
-from acdm.kinematics.kernels.jit import BOOL, F1, F2, F3, I1, jit, jit_callee, jit_inline
+from acdm.kinematics.kernels.jit import (
+    BOOL,
+    F1,
+    F2,
+    F3,
+    I1,
+    jit,
+    jit_callee,
+    jit_inline,
+    jit_numba_inline,
+)
 from acdm.kinematics.kernels.trig import cos_sin
 
 __all__ = ["KIND_BOX", "KIND_OTHER", "KIND_SPHERE", "broad_phase", "joint_frames", "one_pass",
@@ -99,7 +109,7 @@ def place(P: Array, link: IntArray, G: Array, W: Array) -> None:
                 P[j, 8], P[j, 9], P[j, 10], P[j, 11], G[k])
 
 
-@jit_inline
+@jit_numba_inline
 def _centre(W: Array, k: int, c: Array) -> tuple[float, float, float]:
     """World position of shape ``k``'s bounding-box centre."""
     return (W[k, 0] * c[k, 0] + W[k, 1] * c[k, 1] + W[k, 2] * c[k, 2] + W[k, 3],
@@ -107,7 +117,7 @@ def _centre(W: Array, k: int, c: Array) -> tuple[float, float, float]:
             W[k, 8] * c[k, 0] + W[k, 9] * c[k, 1] + W[k, 10] * c[k, 2] + W[k, 11])
 
 
-@jit_inline
+@jit_numba_inline
 def _box_sphere(W: Array, box: int, centre: tuple[float, float, float], e: Array,
                 sx: float, sy: float, sz: float) -> float:
     """Distance from the sphere centre ``s`` to box ``box`` (0 inside)."""
@@ -123,7 +133,7 @@ def _box_sphere(W: Array, box: int, centre: tuple[float, float, float], e: Array
     return math.sqrt(out)
 
 
-@jit_inline
+@jit_numba_inline
 def _status(W: Array, a: int, b: int, c: Array, e: Array, kind: IntArray,
             margin: float) -> int:
     """0: shapes ``a`` and ``b`` are certainly more than ``margin`` apart (bounding
@@ -189,7 +199,7 @@ def pack(parent: IntArray, kind: IntArray, C: Array, link: IntArray, G: Array, c
     return np.ascontiguousarray(ints), np.ascontiguousarray(floats)
 
 
-@jit_inline
+@jit_numba_inline
 def unpack(ints: IntArray, floats: Array) -> tuple[IntArray, IntArray, IntArray, IntArray,
                                                      IntArray, IntArray, Array, Array, Array,
                                                      Array, float]:
@@ -210,7 +220,7 @@ def unpack(ints: IntArray, floats: Array) -> tuple[IntArray, IntArray, IntArray,
     return parent, kind, link, shape_kind, pa, pb, C, G, c, e, floats[0]
 
 
-@jit_inline
+@jit_numba_inline
 def unpack_parts(ints: IntArray, floats: Array) -> tuple[IntArray, IntArray, IntArray,
                                                            Array, Array, Array]:
     """The convex parts (:mod:`acdm.collision.parts`) from the packed vectors."""
@@ -229,7 +239,7 @@ def unpack_parts(ints: IntArray, floats: Array) -> tuple[IntArray, IntArray, Int
     return pstart, pkind, vint, pdims, pbox, verts
 
 
-@jit_inline
+@jit_numba_inline
 def _decide(W: Array, a: int, b: int, ints: IntArray, floats: Array, margin: float,
             work: Array, keep: IntArray) -> int:
     """The status of a pair the box tests left open, by GJK on the convex parts
@@ -243,7 +253,7 @@ def _decide(W: Array, a: int, b: int, ints: IntArray, floats: Array, margin: flo
     return 1
 
 
-@jit_callee
+@jit_inline
 def _pair_status(W: Array, a: int, b: int, c: Array, e: Array, kind: IntArray, margin: float,
                  ints: IntArray, floats: Array, work: Array, keep: IntArray) -> int:
     """:func:`_status`, then :func:`_decide` for an open pair with a cylinder or mesh

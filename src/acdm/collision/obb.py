@@ -9,7 +9,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
-from acdm.kinematics.kernels.jit import jit_callee
+from acdm.kinematics.kernels.jit import jit_numba_inline
 
 __all__ = ["EPS", "separated"]
 
@@ -18,7 +18,7 @@ Array = NDArray[np.float64]
 EPS = 1e-9
 
 
-@jit_callee
+@jit_numba_inline
 def separated(W: Array, a: int, b: int, dx: float, dy: float, dz: float, A0: float,
                A1: float, A2: float, eb0: float, eb1: float, eb2: float, margin: float,
                eps: float) -> bool:

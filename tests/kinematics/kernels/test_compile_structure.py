@@ -1,8 +1,10 @@
 """What keeps the kernels' first compile short (issue 31; the figures are in the docstring of
-acdm.kinematics.kernels.warm): no kernel is inlined at numba's level (numba types an
+acdm.kinematics.kernels.warm): kernels are not inlined at numba's level (numba types an
 inlined body again at every call site; LLVM inlines instead, ``forceinline``), every entry
 point is compiled for exactly one signature, and the helpers only kernels call have no
-Python wrapper to build. Timings are not asserted (they depend on the machine)."""
+Python wrapper to build. (A few small helpers of the collision tests are the exception
+to the first rule, see acdm.kinematics.kernels.jit.jit_numba_inline.) Timings are not
+asserted (they depend on the machine)."""
 
 from __future__ import annotations
 
@@ -33,11 +35,17 @@ def _dispatchers() -> list[tuple[str, Any]]:
     return out
 
 
-def test_no_kernel_is_inlined_at_numbas_level() -> None:
+def test_only_the_collision_tests_small_helpers_are_inlined_at_numbas_level() -> None:
     found = _dispatchers()
     assert len(found) > 50  # the groups' kernels and helpers were found
-    inlined = [n for n, d in found if d.targetoptions.get("inline", "never") != "never"]
-    assert inlined == []
+    inlined = {n for n, d in found if d.targetoptions.get("inline", "never") != "never"}
+    # measurably faster numba-inlined than LLVM-inlined (acdm.kinematics.kernels.jit)
+    assert inlined <= {f"acdm.collision.{n}" for n in (
+        "gjk._support", "gjk._project", "gjk._at", "obb.separated", "kernel._centre",
+        "kernel._box_sphere", "kernel._status", "kernel.unpack", "kernel.unpack_parts",
+        "kernel._decide")}
+    # the GJK its three callers share is compiled once
+    assert "acdm.collision.gjk.gjk" not in inlined
 
 
 def test_every_entry_point_has_exactly_one_signature() -> None:

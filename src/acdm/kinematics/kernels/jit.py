@@ -18,7 +18,8 @@ from typing import Any, TypeVar, cast
 import numba
 from numba import types
 
-__all__ = ["BOOL", "F1", "F2", "F3", "I1", "I2", "U1", "jit", "jit_callee", "jit_inline"]
+__all__ = ["BOOL", "F1", "F2", "F3", "I1", "I2", "U1", "jit", "jit_callee", "jit_inline",
+           "jit_numba_inline"]
 
 F = TypeVar("F", bound=Callable[..., Any])
 
@@ -63,3 +64,11 @@ def jit_callee(fn: F) -> F:
     call it from Python or C are built (they cost compile time, in the function's own
     compile and again in every caller that links its code)."""
     return cast(F, numba.njit(**_CALLEE)(fn))
+
+
+def jit_numba_inline(fn: F) -> F:
+    """:func:`jit` inlined at numba's level (``inline="always"``: typed again at each call
+    site, costly to compile), for the few helpers where that is measurably faster than
+    :func:`jit_inline`: the collision tests' per-pair helpers (with them LLVM-inlined,
+    ``in_collision`` took 17–20 % longer on the paper's robot, issue 31)."""
+    return cast(F, numba.njit(inline="always", **_OPTIONS)(fn))
