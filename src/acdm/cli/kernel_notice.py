@@ -1,6 +1,6 @@
 """Before a command runs: the compiled kernels if they are built, else the numpy ones.
 
-Compiling acdm's numba kernels takes about 55–100 s of CPU
+Compiling acdm's numba kernels takes about 90 s of CPU
 (:mod:`acdm.kinematics.kernels.warm`: four groups, the kinematics group first, then the
 others in parallel processes). Nothing is compiled behind the user's back and nothing is
 left running after a command: until the kernels are built, a command says

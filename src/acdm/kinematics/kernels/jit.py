@@ -54,7 +54,7 @@ def jit_inline(fn: F) -> F:
     the ``alwaysinline`` attribute), so that loops calling it can be vectorised.
 
     Not numba's ``inline="always"``, which types the function's body again at every call
-    site: that cost most of the kernels' first compile (issue 31: 310 → 53 s of CPU with
+    site: that cost most of the kernels' first compile (issue 31: 310 → 66 s of CPU with
     the other changes of :mod:`acdm.kinematics.kernels.warm`), for code as fast."""
     return cast(F, numba.njit(forceinline=True, **_OPTIONS)(fn))
 
