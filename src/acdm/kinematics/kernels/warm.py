@@ -9,14 +9,15 @@ kinematics 9.8 → 4.1 s, IK 75 → 18 s, collision 85 → 28 s, the closed form
 (``ik-closed``) 140 → 16 s; in all 310 → 66 s. As ``acdm warm-up`` runs them, one
 process per group (each starting Python and numba, loading the kinematics kernels from
 the cache), after: 88 s of CPU at load 4–6 (kinematics 8, IK 31, collision 27, closed
-forms 21 s). What the time went into, and what cut it: numba typed every ``inline="always"`` helper again at
-each of its call sites (the collision group's GJK support function twelve times, the
-closed forms' subproblems dozens of times); the helpers are now compiled once each and
-inlined by LLVM instead (:func:`~acdm.kinematics.kernels.jit.jit_inline`); a compiled
-caller optimises and compiles its callees' code again, so the solvers are called from
-one entry point each rather than through chains of wrappers, and helpers that only
-kernels call get no Python wrapper (:func:`~acdm.kinematics.kernels.jit.jit_callee`).
-The collision tests' per-pair helpers stay inlined by numba, measurably faster there
+forms 21 s). What the time went into, and what cut it: numba typed every
+``inline="always"`` helper again at each of its call sites (the collision group's GJK
+support function twelve times, the closed forms' subproblems dozens of times); the
+helpers are now compiled once each and inlined by LLVM instead
+(:func:`~acdm.kinematics.kernels.jit.jit_inline`); a compiled caller optimises and
+compiles its callees' code again, so the solvers are called from one entry point each
+rather than through chains of wrappers, and helpers that only kernels call get no
+Python wrapper (:func:`~acdm.kinematics.kernels.jit.jit_callee`). The collision tests'
+per-pair helpers stay inlined by numba, measurably faster there
 (:func:`~acdm.kinematics.kernels.jit.jit_numba_inline`).
 This module keeps track of which *groups* of kernel modules (a layer's kernels: the
 kinematics group here, the IK and closed-form groups in :mod:`acdm.ik.kernels`, the
