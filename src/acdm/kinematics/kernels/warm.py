@@ -8,11 +8,11 @@ process, numba's own import left out, each group after the kinematics group):
 kinematics 9.8 → 4.1 s, IK 75 → 18 s, collision 85 → 28 s, the closed forms
 (``ik-closed``) 140 → 16 s; in all 310 → 66 s. As ``acdm warm-up`` runs them, one
 process per group (each starting Python and numba, loading the kinematics kernels from
-the cache), after: 88 s of CPU at load 4–6 (kinematics 8, IK 31, collision 27, closed
-forms 21 s). What the time went into, and what cut it: numba typed every
-``inline="always"`` helper again at each of its call sites (the collision group's GJK
-support function twelve times, the closed forms' subproblems dozens of times); the
-helpers are now compiled once each and inlined by LLVM instead
+the cache), measured at load 4–8: 287 → 88 s of CPU (kinematics 8.9 → 8.1 s, IK 59 → 31 s,
+collision 88 → 27 s, closed forms 131 → 21 s). What the time went into, and what cut
+it: numba typed every ``inline="always"`` helper again at each of its call sites (the
+collision group's GJK support function twelve times, the closed forms' subproblems
+dozens of times); the helpers are now compiled once each and inlined by LLVM instead
 (:func:`~acdm.kinematics.kernels.jit.jit_inline`); a compiled caller optimises and
 compiles its callees' code again, so the solvers are called from one entry point each
 rather than through chains of wrappers, and helpers that only kernels call get no
