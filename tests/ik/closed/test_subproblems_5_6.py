@@ -6,7 +6,7 @@ and degenerate inputs stay finite and flagged."""
 from __future__ import annotations
 
 import numpy as np
-from hypothesis import assume, given, settings
+from hypothesis import assume, example, given, settings
 from hypothesis import strategies as st
 
 from acdm.ik.closed.screws import rotation
@@ -73,6 +73,10 @@ def rotated(k: np.ndarray, theta: np.ndarray, p: np.ndarray) -> np.ndarray:
 
 @settings(max_examples=40, deadline=None)
 @given(H=vectors4, K=vectors4, P=vectors4, extra=st.floats(0.01, 5.0))
+@example(  # hypothesis found it: both angles at the crest, the residual 1 (Gauss–Newton crawled)
+    H=np.array([[0.0, 0, 2], [0, 0, 0.5], [0, 0, 0], [0, 0, 0]]),
+    K=np.array([[0.0, 1, 0], [0, 1, 0], [0, 0, 1], [0, 0, 1]]),
+    P=np.array([[0.0, 0, 2], [0, 0, 0.25], [0, 0, 0], [0, 0, 0]]), extra=1.0)
 def test_sp6_unsolvable_gives_the_least_squares_pair(H: np.ndarray, K: np.ndarray,
                                                      P: np.ndarray, extra: float) -> None:
     K = np.array([unit(k) for k in K])

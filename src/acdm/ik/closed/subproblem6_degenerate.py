@@ -13,7 +13,7 @@ import math
 import numpy as np
 from numpy.typing import NDArray
 
-__all__ = ["least_squares_pair", "newton", "residual", "split"]
+__all__ = ["cost_step", "least_squares_pair", "newton", "residual", "split"]
 
 Array = NDArray[np.float64]
 
@@ -55,6 +55,35 @@ def newton(A: Array, d: Array, t1: float, t2: float, steps: int, damping: float
         if abs(e1) + abs(e2) < 1e-15:
             break
     return math.atan2(math.sin(t1), math.cos(t1)), math.atan2(math.sin(t2), math.cos(t2))
+
+
+def cost_step(A: Array, d: Array, t1: float, t2: float, damping: float
+              ) -> tuple[float, float]:
+    """One damped Newton step on the cost ``|A x(θ) − d|² / 2`` with its exact Hessian
+    ``JᵀJ + Σ rᵢ ∇²rᵢ`` (``∇²rᵢ`` is diagonal: ``−(a cos θ + b sin θ)`` per angle).
+    Gauss–Newton's ``JᵀJ`` alone vanishes where a residual that stays large is flattest
+    (both angles at a crest of their cosines), and there it crawls; the full Hessian
+    converges quadratically to the minimum. ``damping`` is added to the diagonal; a step
+    of a Hessian that is not positive definite is not taken (the angles come back)."""
+    c1, s1, c2, s2 = math.cos(t1), math.sin(t1), math.cos(t2), math.sin(t2)
+    r1 = A[0, 0] * c1 + A[0, 1] * s1 + A[0, 2] * c2 + A[0, 3] * s2 - d[0]
+    r2 = A[1, 0] * c1 + A[1, 1] * s1 + A[1, 2] * c2 + A[1, 3] * s2 - d[1]
+    j11, j12 = -A[0, 0] * s1 + A[0, 1] * c1, -A[0, 2] * s2 + A[0, 3] * c2
+    j21, j22 = -A[1, 0] * s1 + A[1, 1] * c1, -A[1, 2] * s2 + A[1, 3] * c2
+    h11 = (j11 * j11 + j21 * j21 - r1 * (A[0, 0] * c1 + A[0, 1] * s1)
+           - r2 * (A[1, 0] * c1 + A[1, 1] * s1) + damping)
+    h22 = (j12 * j12 + j22 * j22 - r1 * (A[0, 2] * c2 + A[0, 3] * s2)
+           - r2 * (A[1, 2] * c2 + A[1, 3] * s2) + damping)
+    h12 = j11 * j12 + j21 * j22
+    g1, g2 = j11 * r1 + j21 * r2, j12 * r1 + j22 * r2
+    det = h11 * h22 - h12 * h12
+    if not (h11 > 0.0 and det > 1e-300 and math.isfinite(det)):
+        return t1, t2
+    e1 = -(h22 * g1 - h12 * g2) / det
+    e2 = -(-h12 * g1 + h11 * g2) / det
+    if not (math.isfinite(e1) and math.isfinite(e2)):
+        return t1, t2
+    return t1 + e1, t2 + e2
 
 
 def _one_angle(a: float, b: float, v: float, out: Array) -> int:
@@ -142,5 +171,18 @@ def least_squares_pair(A: Array, d: Array, pairs: Array) -> Array:
                 lam *= 10.0
         if c < best:
             best, b1, b2 = c, s1, s2
-    pairs[0, 0], pairs[0, 1] = b1, b2
+    # the best end polished by Newton on the cost itself (see cost_step)
+    c, lam = best, 0.0
+    for _ in range(30):
+        n1, n2 = cost_step(A, d, b1, b2, lam)
+        e1, e2 = residual(A, d, n1, n2)
+        if e1 * e1 + e2 * e2 < c:
+            c, b1, b2 = e1 * e1 + e2 * e2, n1, n2
+            lam *= 0.3
+        else:
+            lam = max(10.0 * lam, 1e-12 * float(np.sum(A * A)) + 1e-300)
+            if lam > 1e12:
+                break
+    pairs[0, 0] = math.atan2(math.sin(b1), math.cos(b1))
+    pairs[0, 1] = math.atan2(math.sin(b2), math.cos(b2))
     return pairs

@@ -43,7 +43,8 @@ def compiled_from(modules: tuple[types.ModuleType, ...], names: tuple[str, ...],
 
 _SIX = compiled_from((subproblem6_degenerate, subproblem6),
                  ("_cubic_largest", "_polish", "quartic_real_roots", "_trig_eval",
-                  "trig_roots", "trig_coefficients", "residual", "newton", "_one_angle",
+                  "trig_roots", "trig_coefficients", "residual", "newton", "cost_step",
+                  "_one_angle",
                   "split", "least_squares_pair", "two_circles", "_row", "sp6"), {})
 _FIVE = compiled_from((subproblem5,), ("rotate", "_coefficients", "sp5"),
                   {"two_circles": _SIX["two_circles"]})
