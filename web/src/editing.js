@@ -7,7 +7,7 @@ import { showModel } from "./model.js";
 import { renderBindings } from "./panels.js";
 import { setHot } from "./scene.js";
 import { followShare } from "./share.js";
-import { copy, message, state, status } from "./state.js";
+import { copy, message, page, state, status } from "./state.js";
 
 const $ = (id) => document.getElementById(id);
 
@@ -152,6 +152,7 @@ export function onBinding(name, type) {
   state.bindings[name] = modules[name];
   tryRobot({ ...state.robot, modules }).then((ok) => { if (ok) commit(); });
 }
+page.onBinding = onBinding;
 
 export function updateButtons() {
   $("undo").disabled = !state.history.canUndo(state.robot);

@@ -1,6 +1,5 @@
 // The model of the robot shown: status, canonical form, bindings, parts list, sliders,
 // D-H tables, a closed chain's mobility; then its scene and joint-level check.
-import { onBinding } from "./editing.js";
 import { canonicalHtml, escapeHtml, units } from "./format.js";
 import { hideSolutions } from "./ik-picker.js";
 import { renderParts } from "./palette.js";
@@ -28,7 +27,8 @@ export async function showModel(model, q) {
     span.addEventListener("pointerleave", () => setHot(null));
   }
   const terms = state.terms || model.instances.map((i) => ({ name: i.name, kind: i.kind }));
-  renderBindings(terms, state.robot.modules, state.types, onBinding, setHot);
+  renderBindings(terms, state.robot.modules, state.types,
+    (name, type) => page.onBinding(name, type), setHot);
   renderParts(model, state.types);
   page.palette.markFit();
   const sameJoints = previous && previous.kind === model.kind &&

@@ -27,8 +27,10 @@ export const state = {
 };
 // What the server offers beyond the v2 endpoints (read from its OpenAPI schema at start).
 export const caps = { geometry: false, orientation: false, floor: false, solutions: false };
-// The page's parts built at start: the 3D view (view3d.js) and the palette (palette.js).
-export const page = { view: null, palette: null };
+// The page's parts built at start: the 3D view (view3d.js) and the palette (palette.js),
+// and the handler of a changed module binding (editing.js sets it; model.js calls it, so
+// that the two modules do not import each other).
+export const page = { view: null, palette: null, onBinding: null };
 
 export function status(text, bad = false) {
   const s = $("status");
