@@ -35,7 +35,7 @@ from numpy.typing import NDArray
 from acdm.ik.kernels.family_kernel import spherical, three_parallel
 from acdm.ik.kernels.quartic_family_kernel import spherical_general, three_parallel_general
 from acdm.kinematics.kernels.fk_kernel import pose_cs
-from acdm.kinematics.kernels.jit import BOOL, F1, F2, F3, I1, I2, jit, jit_inline
+from acdm.kinematics.kernels.jit import BOOL, F1, F2, F3, I1, I2, jit, jit_callee, jit_inline
 from acdm.kinematics.kernels.trig import cos_sin
 
 __all__ = ["FAMILY_SPHERICAL", "FAMILY_SPHERICAL_INTERSECTING", "FAMILY_SPHERICAL_PARALLEL",
@@ -68,7 +68,7 @@ _I64 = np.int64
 _types: Any = numba.types
 
 
-@jit(None)
+@jit_callee
 def _candidates(data: Array, T: Array, q0: Array, q: Array, flags: IntArray) -> int:
     """The family's angle sets (branch joints, chain order) into ``q`` ``(8, n)``."""
     n = int(data[3])
@@ -133,7 +133,7 @@ def _error(data: Array, T: Array, full: Array, pose: Array, c: Array, s: Array
     return math.sqrt(dx * dx + dy * dy + dz * dz), angle
 
 
-@jit(None)
+@jit_callee
 def _expand(data: Array, T: Array, q0: Array, tol: float, cand: Array, cflags: IntArray,
             count: int, out: Array, flags: IntArray) -> int:
     """Every whole-turn variant inside the ranges of each angle set, checked by forward
@@ -199,7 +199,7 @@ def _expand(data: Array, T: Array, q0: Array, tol: float, cand: Array, cflags: I
     return rows
 
 
-@jit(None)
+@jit_callee
 def _order(dof: int, q0: Array, out: Array, flags: IntArray, rows: int) -> int:
     """Sort the rows by distance to ``q0`` (stable), merge rows within 1e-9 rad of one
     another (an exact one before an approximate one, else the first) and keep the
@@ -254,7 +254,7 @@ def _order(dof: int, q0: Array, out: Array, flags: IntArray, rows: int) -> int:
     return at
 
 
-@jit(None)
+@jit_callee
 def _all(data: Array, T: Array, q0: Array, tol: float, out: Array, flags: IntArray) -> int:
     cand = np.empty((8, int(data[3])))
     cflags = np.empty(8, dtype=_I64)

@@ -34,7 +34,7 @@ from acdm.ik.kernels.subproblem_kernel import (
     transpose,
     wrap,
 )
-from acdm.kinematics.kernels.jit import jit, jit_inline
+from acdm.kinematics.kernels.jit import jit_callee, jit_inline
 
 __all__ = ["AXES", "POINTS", "TOOL", "arm_wrist", "rotation_06", "spherical", "three_parallel",
            "tool", "vector"]
@@ -77,7 +77,7 @@ def rotation_06(data: Array, T: Array) -> R:
     return matmul(RT, RMt)
 
 
-@jit(None)
+@jit_callee
 def _wrist(h4: V, h5: V, h6: V, R: R, free4: float, rel: float, q1: float, q2: float,
            q3: float, exact: bool, degenerate: bool, q: Array, flags: IntArray,
            at: int) -> int:
@@ -123,7 +123,7 @@ def _elbow(h0: V, t1: float, x: V, o0: V, o1: V, o2: V, h1: V, h2: V, p: V, free
     return n3, q2a, v0, fa, q2b, v1, fb
 
 
-@jit(None)
+@jit_callee
 def spherical(data: Array, T: Array, parallel: bool, free: Array, rel: float, q: Array,
               flags: IntArray) -> int:
     """Six R joints with axes 4–6 meeting and 2 ∥ 3 (``parallel``) or 1 ∩ 2
@@ -136,7 +136,7 @@ def spherical(data: Array, T: Array, parallel: bool, free: Array, rel: float, q:
     c = meeting_point(h3, o3, h4, o4)
     ct = tool(data, T, c)
     R06 = rotation_06(data, T)
-    at = 0
+    at = int(np.int64(0))  # int64, not Literal[int](0): arm_wrist compiled once
     if parallel:
         n1, u0, u1, e1, d1 = sp4(h1, sub(ct, o0), h0, dot(h1, sub(c, o0)), -free[0], 0.0, rel)
         for i in range(n1):
@@ -161,7 +161,7 @@ def spherical(data: Array, T: Array, parallel: bool, free: Array, rel: float, q:
     return at
 
 
-@jit(None)
+@jit_callee
 def arm_wrist(data: Array, T: Array, R06: R, q1: float, q2: float, q3: float, exact: bool,
                degenerate: bool, free4: float, rel: float, q: Array, flags: IntArray,
                at: int) -> int:
@@ -174,7 +174,7 @@ def arm_wrist(data: Array, T: Array, R06: R, q1: float, q2: float, q3: float, ex
                   q, flags, at)
 
 
-@jit(None)
+@jit_callee
 def three_parallel(data: Array, T: Array, free: Array, rel: float, q: Array,
                    flags: IntArray) -> int:
     """Six R joints with 2 ∥ 3 ∥ 4 and 5 ∩ 6

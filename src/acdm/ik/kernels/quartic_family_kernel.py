@@ -14,12 +14,11 @@ path (status :data:`acdm.ik.kernels.closed_kernel.POLISH`).
 
 from __future__ import annotations
 
-from typing import Any, cast
+from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
 
-from acdm.ik.kernels import subproblem_kernel as _sk
 from acdm.ik.kernels.family_kernel import AXES, POINTS, arm_wrist, rotation_06, tool, vector
 from acdm.ik.kernels.quartic_kernel import sp5, sp6
 from acdm.ik.kernels.subproblem_kernel import (
@@ -30,12 +29,15 @@ from acdm.ik.kernels.subproblem_kernel import (
     meeting_point,
     norm,
     perpendicular,
+    rotation,
     scale,
+    sp1,
+    sp3,
     sub,
     transpose,
     wrap,
 )
-from acdm.kinematics.kernels.jit import jit, jit_inline
+from acdm.kinematics.kernels.jit import jit_callee, jit_inline
 
 __all__ = ["ALIGNED", "spherical_general", "three_parallel_general"]
 
@@ -46,19 +48,15 @@ V = Any
 #: :data:`acdm.ik.closed.quartic_families.ALIGNED` (tested equal).
 ALIGNED = 1e-6
 
-# Subproblems 1 and 3 and the rotation called, not inlined: numba's inlining (at its own
-# IR level) of the many calls below cost most of these kernels' compile time.
-sp1: Any = jit(None)(cast(Any, _sk.sp1).py_func)
-sp3: Any = jit(None)(cast(Any, _sk.sp3).py_func)
-rotation: Any = jit(None)(cast(Any, _sk.rotation).py_func)
-
 
 @jit_inline
-def _put(rows: Array, i: int, v: V) -> None:
-    rows[i, 0], rows[i, 1], rows[i, 2] = v[0], v[1], v[2]
+def _put(row: Array, v: V) -> None:
+    """The 3-tuple ``v`` into the row ``row`` ``(3,)`` (a row of a C-order array: one
+    signature, whatever row and whichever tuple)."""
+    row[0], row[1], row[2] = v[0], v[1], v[2]
 
 
-@jit(None)
+@jit_callee
 def spherical_general(data: Array, T: Array, free: Array, rel: float, q: Array,
                       flags: IntArray) -> int:
     """Six R joints with axes 4–6 meeting, nothing else assumed: subproblem 5 for the
@@ -70,22 +68,22 @@ def spherical_general(data: Array, T: Array, free: Array, rel: float, q: Array,
     ct = tool(data, T, c)
     R06 = rotation_06(data, T)
     v = np.empty((7, 3))  # p0 … p3, k1 … k3 of subproblem 5
-    _put(v, 0, sub(o0, o1))
-    _put(v, 1, sub(ct, o0))
-    _put(v, 2, sub(o2, o1))
-    _put(v, 3, sub(c, o2))
+    _put(v[0], sub(o0, o1))
+    _put(v[1], sub(ct, o0))
+    _put(v[2], sub(o2, o1))
+    _put(v[3], sub(c, o2))
     for i in range(3):
-        _put(v, 4 + i, vector(data, AXES + 3 * i))
+        _put(v[4 + i], vector(data, AXES + 3 * i))
     arms, n, exact, degenerate = sp5(v[0], v[1], v[2], v[3], v[4], v[5], v[6], True,
                                      -free[0], free[1])
-    at = 0
+    at = int(np.int64(0))  # int64, not Literal[int](0): arm_wrist compiled once
     for m in range(n):
         at = arm_wrist(data, T, R06, wrap(-arms[m, 0]), arms[m, 1], arms[m, 2], exact,
                        degenerate, free[3], rel, q, flags, at)
     return at
 
 
-@jit(None)
+@jit_callee
 def three_parallel_general(data: Array, T: Array, free: Array, rel: float, q: Array,
                            flags: IntArray) -> int:
     """Six R joints with 2 ∥ 3 ∥ 4, nothing else assumed: subproblem 6 in ``(−q1, q5)``,
@@ -98,12 +96,12 @@ def three_parallel_general(data: Array, T: Array, free: Array, rel: float, q: Ar
     p = sub(tool(data, T, o5), o0)
     H, K, P = np.empty((4, 3)), np.empty((4, 3)), np.empty((4, 3))
     for i in range(4):
-        _put(H, i, k)
-        _put(K, i, h0 if i % 2 == 0 else h4)
-    _put(P, 0, p)
-    _put(P, 1, sub(o4, o5))
-    _put(P, 2, matvec(R, h5))
-    _put(P, 3, scale(h5, -1.0))
+        _put(H[i], k)
+        _put(K[i], h0 if i % 2 == 0 else h4)
+    _put(P[0], p)
+    _put(P[1], sub(o4, o5))
+    _put(P[2], matvec(R, h5))
+    _put(P[3], scale(h5, -1.0))
     pairs, n, exact, degenerate = sp6(H, K, P, dot(k, sub(o4, o0)), 0.0, True, -free[0])
     v = perpendicular(k, h0)
     sigma3, sigma4 = dot(h2, k), dot(h3, k)
