@@ -9,7 +9,13 @@ kinematics 9.8 → 4.1 s, IK 75 → 18 s, collision 85 → 28 s, the closed form
 (``ik-closed``) 140 → 16 s; in all 310 → 66 s. As ``acdm warm-up`` runs them, one
 process per group (each starting Python and numba, loading the kinematics kernels from
 the cache), measured at load 4–8: 287 → 88 s of CPU (kinematics 8.9 → 8.1 s, IK 59 → 31 s,
-collision 88 → 27 s, closed forms 131 → 21 s). What the time went into, and what cut
+collision 88 → 27 s, closed forms 131 → 21 s). The closed forms' group has since come to
+include the quartic families (subproblems 5 and 6, :mod:`acdm.ik.kernels.quartic_kernel`,
+compiled from the reference code): about 43 s in its warm-up process (all four: about
+94 s) and 48–55 s compiled in one process at load 3–7 (the same before and after giving
+its helpers no wrappers and one signature each, 2026-12-25: the change is below the
+noise of a loaded machine; the cost is the quartic code, machine-compiled again in each
+of its callers). What the time went into, and what cut
 it: numba typed every ``inline="always"`` helper again at each of its call sites (the
 collision group's GJK support function twelve times, the closed forms' subproblems
 dozens of times); the helpers are now compiled once each and inlined by LLVM instead
