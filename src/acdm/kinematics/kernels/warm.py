@@ -12,16 +12,16 @@ the cache), measured at load 4–8: 287 → 88 s of CPU (kinematics 8.9 → 8.1 
 collision 88 → 27 s, closed forms 131 → 21 s). The closed forms' group has since come to
 include the quartic families (subproblems 5 and 6, :mod:`acdm.ik.kernels.quartic_kernel`,
 compiled from the reference code): about 43 s in its warm-up process (all four: about
-94 s) and 48–55 s compiled in one process at load 3–7 (the same before and after giving
-its helpers no wrappers and one signature each, 2026-12-25: the change is below the
-noise of a loaded machine; the cost is the quartic code, machine-compiled again in each
-of its callers). What the time went into, and what cut
-it: numba typed every ``inline="always"`` helper again at each of its call sites (the
-collision group's GJK support function twelve times, the closed forms' subproblems
-dozens of times); the helpers are now compiled once each and inlined by LLVM instead
-(:func:`~acdm.kinematics.kernels.jit.jit_inline`); a compiled caller optimises and
-compiles its callees' code again, so the solvers are called from one entry point each
-rather than through chains of wrappers, and helpers that only kernels call get no
+94 s) and about 37 s compiled in one process at load 2–4 (giving its helpers no
+wrappers and one signature each, 2026-12-25, took 41 → 39 s and 38 → 34 s in two pairs
+of runs back to back; at load 3–7 either took 48–55 s). What remains is the quartic code
+itself, optimised and machine-compiled again in each of its callers. What the time went
+into, and what cut it: numba typed every ``inline="always"`` helper again at each of its
+call sites (the collision group's GJK support function twelve times, the closed forms'
+subproblems dozens of times); the helpers are now compiled once each and inlined by LLVM
+instead (:func:`~acdm.kinematics.kernels.jit.jit_inline`); a compiled caller optimises
+and compiles its callees' code again, so the solvers are called from one entry point
+each rather than through chains of wrappers, and helpers that only kernels call get no
 Python wrapper (:func:`~acdm.kinematics.kernels.jit.jit_callee`). The collision tests'
 per-pair helpers stay inlined by numba, measurably faster there
 (:func:`~acdm.kinematics.kernels.jit.jit_numba_inline`).
