@@ -10,6 +10,7 @@ from __future__ import annotations
 import functools
 import os
 import shutil
+import signal
 import struct
 import time
 import tracemalloc
@@ -51,6 +52,22 @@ def bounded() -> Iterator[None]:
     yield
     cpu = time.thread_time() - start
     assert cpu < CPU_SECONDS, f"{cpu:.2f} CPU s"
+
+
+@contextmanager
+def no_hang(seconds: int = 30) -> Iterator[None]:
+    """Fail (instead of hanging the suite) when the block blocks for ``seconds`` of wall
+    time: a reader that opens a FIFO nobody writes waits forever, and SIGALRM's
+    exception interrupts that open (PEP 475)."""
+    def stop(signum: int, frame: object) -> None:
+        raise AssertionError(f"blocked for {seconds} s: the reader opened a FIFO")
+    previous = signal.signal(signal.SIGALRM, stop)
+    signal.alarm(seconds)
+    try:
+        yield
+    finally:
+        signal.alarm(0)
+        signal.signal(signal.SIGALRM, previous)
 
 
 @contextmanager
@@ -188,7 +205,8 @@ def test_fifos_are_refused_before_reading(tmp_path: Path, read: Callable[[Path],
                                           ) -> None:
     for name in ("f.yaml", "f.urdf", "f.csv"):
         os.mkfifo(tmp_path / name)  # nobody writes: a reader that opens it would block
-    with bounded(), pytest.raises((FileError, TableError), match="not a regular file"):
+    with no_hang(), bounded(), pytest.raises((FileError, TableError),
+                                             match="not a regular file"):
         read(tmp_path)
 
 
@@ -197,13 +215,13 @@ def test_a_fifo_named_as_a_catalog_or_a_mesh_is_refused(tmp_path: Path) -> None:
     robot = tmp_path / "robot.yaml"
     robot.write_text("name: r\ncatalogs: [modules.yaml]\nexpression: R1\n"
                      "modules: {R1: {type: revolute}}\n")
-    with bounded(), pytest.raises(RobotFileError, match="not a regular file"):
+    with no_hang(), bounded(), pytest.raises(RobotFileError, match="not a regular file"):
         acdm.load(robot)
     shutil.copytree(EXAMPLES / "modules" / "improv", tmp_path / "improv")
     mesh = tmp_path / "improv/STLfiles/L11.stl"
     mesh.unlink()
     os.mkfifo(mesh)
-    with bounded(), pytest.raises(CatalogError, match="not a regular file"):
+    with no_hang(), bounded(), pytest.raises(CatalogError, match="not a regular file"):
         load_catalog(tmp_path / "improv" / "modules.json")
 
 

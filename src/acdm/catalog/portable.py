@@ -22,6 +22,7 @@ from __future__ import annotations
 import atexit
 import contextlib
 import os
+import stat
 from collections.abc import Sequence
 from importlib import resources
 from pathlib import Path
@@ -157,15 +158,23 @@ def catalog_source(source: str | os.PathLike[str], *, path: str | None = None,
         return shipped_set(text, path=path or text, key_path=key_path, line=line,
                            column=column, error=error)
     file = Path(text)
+    what = None
     try:
-        with file.open("rb"):
-            pass
+        mode = os.stat(file).st_mode
+        if stat.S_ISDIR(mode):
+            what = "is a folder"
+        elif not stat.S_ISREG(mode):  # a FIFO would block the probe below: never opened
+            what = "is not a regular file (a FIFO, device or socket); acdm reads regular files"
+        else:
+            with file.open("rb"):
+                pass
     except OSError as exc:
-        what = "is a folder" if file.is_dir() else (exc.strerror or type(exc).__name__).lower()
+        what = (exc.strerror or type(exc).__name__).lower()
+    if what is not None:
         raise error(f"cannot read the catalog {quote(text, 80)}: {what}; give a catalog or "
                     "module database file (.yaml, .yml, .json) or the name of a set that "
                     f"ships with acdm ({', '.join(sorted(SETS))})", path=path or text,
-                    key_path=key_path, line=line, column=column) from None
+                    key_path=key_path, line=line, column=column)
     return file
 
 
