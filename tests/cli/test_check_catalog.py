@@ -136,3 +136,7 @@ def test_catalog_takes_a_portable_name_and_names_a_missing_file(tmp_path: Path) 
     assert res.code == 2 and "--catalog" in res.err and "none.yaml" in res.err
     assert "no such file" in res.err and "acdm:improv" in res.err
     assert "Traceback" not in res.err
+    # a long path keeps its end, the file's own name (its start is cut)
+    deep = tmp_path / ("d" * 150) / "lost.yaml"
+    res = run_cli("catalog", "--catalog", str(deep))
+    assert res.code == 2 and "lost.yaml'" in res.err and "…" in res.err

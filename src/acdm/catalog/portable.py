@@ -131,6 +131,12 @@ def shipped_set(name: str, *, path: str | None = None,
     return file
 
 
+def _path_text(text: str, width: int = 100) -> str:
+    """A path quoted for a message, its start cut when it is long (the file's own name,
+    at the end, is what tells the user which file)."""
+    return repr(text) if len(text) <= width else "…" + repr(text[-(width - 1):])
+
+
 def catalog_source(source: str | os.PathLike[str], *, path: str | None = None,
                    key_path: Sequence[str | int] = (), line: int | None = None,
                    column: int | None = None, error: type[FileError] = CatalogError) -> Path:
@@ -171,7 +177,7 @@ def catalog_source(source: str | os.PathLike[str], *, path: str | None = None,
     except OSError as exc:
         what = (exc.strerror or type(exc).__name__).lower()
     if what is not None:
-        raise error(f"cannot read the catalog {quote(text, 80)}: {what}; give a catalog or "
+        raise error(f"cannot read the catalog {_path_text(text)}: {what}; give a catalog or "
                     "module database file (.yaml, .yml, .json) or the name of a set that "
                     f"ships with acdm ({', '.join(sorted(SETS))})", path=path or text,
                     key_path=key_path, line=line, column=column)
