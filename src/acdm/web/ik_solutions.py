@@ -41,7 +41,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from acdm.errors import ModelError, NotSupportedError
-from acdm.ik.closed.screws import ScrewChain, rotation, screw_chain
+from acdm.ik.closed.screws import ScrewChain, screw_chain
 from acdm.ik.closed.structure import ChainStructure
 from acdm.kinematics.transforms import pose
 from acdm.robots.serial import Robot
@@ -64,20 +64,8 @@ _SAME = 1e-6
 def _axes_at(s: ScrewChain, q: Array) -> tuple[Array, Array, Array]:
     """World axes ``(n, 3)``, a point on each ``(n, 3)`` and the tool point ``(3,)`` at
     ``q`` (the product of exponentials of :class:`ScrewChain`)."""
-    T = np.eye(4)
-    axes, points = np.empty_like(s.axes), np.empty_like(s.points)
-    for i, (h, p, r, v) in enumerate(zip(s.axes, s.points, s.revolute, q, strict=True)):
-        axes[i] = T[:3, :3] @ h
-        points[i] = T[:3, :3] @ p + T[:3, 3]
-        G = np.eye(4)
-        if r:
-            G[:3, :3] = rotation(h, float(v))
-            G[:3, 3] = p - G[:3, :3] @ p
-        else:
-            G[:3, 3] = h * v
-        T = T @ G
-    tool = (T @ s.M)[:3, 3]
-    return axes, points, tool
+    axes, points, T = s.placed(q)
+    return axes, points, T[:3, 3]
 
 
 def _nearest_on(p: Array, h: Array, p2: Array, h2: Array) -> Array:

@@ -75,8 +75,17 @@ class ScrewChain:
     def fk(self, q: Array) -> Array:
         """``(4, 4)`` tool pose at ``q`` (the product of exponentials; a check of the
         form, not the robot's FK path)."""
+        return self.placed(q)[2]
+
+    def placed(self, q: Array) -> tuple[Array, Array, Array]:
+        """The chain at ``q`` by the product of exponentials: the joints' world axes
+        ``(n, 3)``, a point on each ``(n, 3)`` and the ``(4, 4)`` tool pose."""
         T = np.eye(4)
-        for h, p, r, v in zip(self.axes, self.points, self.revolute, q, strict=True):
+        axes, points = np.empty_like(self.axes), np.empty_like(self.points)
+        for i, (h, p, r, v) in enumerate(zip(self.axes, self.points, self.revolute, q,
+                                             strict=True)):
+            axes[i] = T[:3, :3] @ h
+            points[i] = T[:3, :3] @ p + T[:3, 3]
             G = np.eye(4)
             if r:
                 G[:3, :3] = rotation(h, float(v))
@@ -84,8 +93,8 @@ class ScrewChain:
             else:
                 G[:3, 3] = h * v
             T = T @ G
-        out: Array = T @ self.M
-        return out
+        tool: Array = T @ self.M
+        return axes, points, tool
 
 
 def cross(a: Array, b: Array) -> Array:
