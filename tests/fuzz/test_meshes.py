@@ -4,7 +4,9 @@ CatalogError, in bounded time; floods of vertices, faces and indices are refused
 
 from __future__ import annotations
 
+import atexit
 import itertools
+import shutil
 import struct
 import tempfile
 from pathlib import Path
@@ -32,6 +34,7 @@ PLY = ("ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty floa
 STL_BINARY = (b"\0" * 80 + struct.pack("<I", 2)
               + (struct.pack("<12fH", 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0)) * 2)
 FOLDER = Path(tempfile.mkdtemp(prefix="acdm-fuzz-meshes-"))
+atexit.register(shutil.rmtree, FOLDER, ignore_errors=True)  # one per xdist worker
 _names = itertools.count()
 
 
