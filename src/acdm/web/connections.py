@@ -19,12 +19,21 @@ closed; a client (an IP address) with :attr:`Limits.connections_per_client` open
 connections has the next one answered 503 and closed at once, as has any connection
 past :attr:`Limits.connections`. The body's own deadline is the body guard's
 (:func:`acdm.web.server.body_guard`).
+
+Every connection is set ``TCP_NODELAY`` (:func:`no_delay`): uvicorn writes a response's
+headers and its body as two packets, and with Nagle's algorithm on, the body waits for
+the client's ACK of the headers, which a client delays by up to 40 ms on a kept-alive
+connection. asyncio sets it only for a listening socket made with ``IPPROTO_TCP`` as its
+protocol number; one made as ``socket.socket(AF_INET, SOCK_STREAM)`` (protocol 0) got
+every answer after the first 40 ms late (the page's pose updates: 44 ms for 1 ms of work).
 """
 
 from __future__ import annotations
 
 import asyncio
+import contextlib
 import json
+import socket
 from collections import Counter
 from typing import Any
 
@@ -34,7 +43,16 @@ from uvicorn.protocols.http.h11_impl import H11Protocol
 
 from acdm.web.config import Limits
 
-__all__ = ["guarded_protocol", "raw_reply", "server_config"]
+__all__ = ["guarded_protocol", "no_delay", "raw_reply", "server_config"]
+
+
+def no_delay(transport: asyncio.BaseTransport) -> None:
+    """Switch Nagle's algorithm off for ``transport``'s TCP socket (see the module
+    docstring); nothing for other sockets (a Unix socket) or a socket already gone."""
+    sock = transport.get_extra_info("socket")
+    if sock is not None and sock.family in (socket.AF_INET, socket.AF_INET6):
+        with contextlib.suppress(OSError):
+            sock.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)
 
 
 def raw_reply(status: int, reason: str, message: str, retry: float | None = None) -> bytes:
@@ -61,6 +79,7 @@ def guarded_protocol(limits: Limits) -> type[asyncio.Protocol]:
 
         def connection_made(self, transport: asyncio.Transport) -> None:  # type: ignore[override]
             super().connection_made(transport)
+            no_delay(transport)
             self._peer = self.client[0] if self.client else ""
             open_by_client[self._peer] += 1
             if open_by_client[self._peer] > limits.connections_per_client:
