@@ -194,3 +194,42 @@ def test_forked_workers_hold_no_socket_of_the_server() -> None:
         pool.close()
         for s in (client, accepted, listener):
             s.close()
+
+
+def _timing(header: str) -> dict[str, str]:
+    """``Server-Timing`` as name → its ``dur`` (or its ``desc``)."""
+    out = {}
+    for entry in header.split(","):
+        name, _, params = entry.strip().partition(";")
+        key, _, value = params.partition("=")
+        out[name] = value
+        assert key in ("dur", "desc"), entry
+    return out
+
+
+def test_pose_updates_have_a_lane_of_their_own_and_say_where_their_time_went(
+        warmed: None) -> None:
+    """A pose update (a scene with ``poses_only``) is answered by the pose lane, whose
+    worker is not niced (the heavy lane's are), and every worker's answer carries its
+    ``Server-Timing``: read, wait, job and hop, in ms, and the lane."""
+    app = create_app(WebConfig(initial=paper_mapping(), limits=Limits(seconds=60.0)))
+    robot = paper_mapping()
+    with local_client(app) as c:
+        scene = c.post("/api/scene", json={"robot": robot, "q": [0.1] * 6,
+                                           "poses_only": True})
+        full = c.post("/api/scene", json={"robot": robot, "q": [0.1] * 6})
+        parsed = c.post("/api/parse", json={"expression": "R1 · R2"})
+        lanes = c.get("/api/status").json()["lanes"]
+        (pose_pid,) = lanes["poses"]["pids"]
+        mine = os.getpriority(os.PRIO_PROCESS, 0)
+        assert os.getpriority(os.PRIO_PROCESS, pose_pid) == mine
+        assert lanes["heavy"]["pids"]
+        assert all(os.getpriority(os.PRIO_PROCESS, p) > mine for p in lanes["heavy"]["pids"])
+    assert scene.status_code == full.status_code == parsed.status_code == 200
+    timings = [_timing(r.headers["server-timing"]) for r in (scene, full, parsed)]
+    assert [t["lane"] for t in timings] == ["poses", "heavy", "quick"]
+    for t in timings:
+        durations = [float(t[k]) for k in ("read", "wait", "job", "hop")]
+        assert all(d >= 0 for d in durations) and float(t["job"]) > 0
+        assert sum(durations) < 60_000
+    assert "shape_poses" in scene.json() and "shapes" in full.json()

@@ -167,16 +167,15 @@ export function showTool(s) {
   state.tool = tool;
 }
 
-// Joint input: the values taken at once, the scene asked for once per frame (the request
-// in flight first; refreshScene keeps only the latest values that wait).
-let sliderFrame = 0;
+// Joint input: the values taken and the scene asked for at once (not at the next frame:
+// that was up to a frame more per move); while a request is in flight, refreshScene
+// keeps only the latest values, sent when it is answered.
 export function onSlider(i, v) {
   state.q[i] = v;
   markShown(state.q);
   perf.inputs.push({ seq: ++perf.seq, t: performance.now() });
-  if (sliderFrame) return;
-  busy(1);
-  sliderFrame = requestAnimationFrame(() => { sliderFrame = 0; busy(-1); refreshScene(); scheduleTorque(); });
+  refreshScene();
+  scheduleTorque();
 }
 
 // ---------- hover: a term, its binding row, its slider, its label and its shapes ----------

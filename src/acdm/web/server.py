@@ -16,6 +16,10 @@ FastAPI is used because it derives the OpenAPI schema (``/openapi.json``, browsa
 - quick endpoints (:data:`QUICK`) have a lane of workers of their own (limit
   :attr:`Limits.quick_seconds`); a heavy request waits at most
   :attr:`Limits.queue_seconds` for a worker, then is 503 with ``Retry-After``;
+- the page's pose updates (a scene with ``poses_only``, no assembly-mode search) have a
+  lane of their own too, not niced (the heavy lane's workers are): a slider drag is
+  answered by a worker that holds the robot built, without queueing behind heavy
+  requests or yielding to the other processes of a busy machine;
 - connections: :mod:`acdm.web.connections` (header and body deadlines, connections per
   client).
 
@@ -59,9 +63,9 @@ from acdm.web.schemas import (
     SymbolicRequest,
     TorqueRequest,
 )
-from acdm.web.workers import Busy, Failure, Job, TimedOut, WorkerPool, error_data
+from acdm.web.workers import Busy, Failure, Job, TimedOut, Timing, WorkerPool, error_data
 
-__all__ = ["QUICK", "create_app"]
+__all__ = ["ARRIVED", "QUICK", "create_app", "server_timing"]
 
 #: The jobs of the quick lane: bounded by :attr:`Limits.quick_seconds`, never queued
 #: behind the heavy ones.
@@ -82,6 +86,27 @@ async def _reply(send: Send, status: int, message: str) -> None:
     await send({"type": "http.response.body", "body": body})
 
 
+#: The scope key of the time (the event loop's clock, s) a request came in.
+ARRIVED = "acdm.arrived"
+
+
+def server_timing(read: float, timing: Timing, lane: str) -> str:
+    """The ``Server-Timing`` header of an answer: ``read`` (from the request's arrival to
+    its route: the body read and checked, the fields validated), ``wait`` (for a
+    worker), ``job`` (the computation and its JSON in the worker) and ``hop`` (the
+    rest of the round trip to the worker), in ms as the header wants, and the ``lane``
+    of workers that answered (``quick``, ``poses`` or ``heavy``). The page's Resource
+    Timing entries carry them (``serverTiming``); the browser tests split a request's
+    time with them.
+
+    >>> server_timing(0.0005, Timing(wait=0.0, job=0.0012, hop=0.0003), "poses")
+    'read;dur=0.500, wait;dur=0.000, job;dur=1.200, hop;dur=0.300, lane;desc=poses'
+    """
+    parts = (("read", read), ("wait", timing.wait), ("job", timing.job), ("hop", timing.hop))
+    return ", ".join([f"{name};dur={1000 * value:.3f}" for name, value in parts]
+                     + [f"lane;desc={lane}"])
+
+
 def body_guard(app: ASGIApp, limit: int, depth: int = 64, keys: int = 10_000,
                seconds: float = 10.0) -> ASGIApp:
     """ASGI middleware: bound the body, check it (:func:`acdm.web.bodies.check_body`:
@@ -90,6 +115,8 @@ def body_guard(app: ASGIApp, limit: int, depth: int = 64, keys: int = 10_000,
     such deadline)."""
 
     async def guarded(scope: Scope, receive: Receive, send: Send) -> None:
+        if scope["type"] == "http":  # the read stage of Server-Timing starts here
+            scope[ARRIVED] = asyncio.get_running_loop().time()
         if scope["type"] != "http" or scope["method"] not in ("POST", "PUT", "PATCH"):
             await app(scope, receive, send)
             return
@@ -174,6 +201,7 @@ def create_app(config: api.WebConfig | None = None) -> Any:
     heavy = WorkerPool(cfg, size=cfg.workers, max_size=2 * cfg.workers, nice=5,
                        waiting=2 * cfg.workers)
     quick = WorkerPool(cfg, size=1, max_size=2, waiting=64)
+    poses = WorkerPool(cfg, size=1, max_size=2, waiting=64)
 
     async def switch_when_compiled() -> None:
         """While the kernels compile in the background: once they are built, let each
@@ -182,7 +210,7 @@ def create_app(config: api.WebConfig | None = None) -> Any:
             await asyncio.sleep(2.0)
         if kernels.status()["state"] != "ready":
             return
-        for pool, size in ((quick, 1), (heavy, cfg.workers)):
+        for pool, size in ((quick, 1), (poses, 1), (heavy, cfg.workers)):
             await asyncio.gather(*(pool.run(jobs.load_kernels, (), lim.seconds)
                                    for _ in range(size)), return_exceptions=True)
 
@@ -190,6 +218,7 @@ def create_app(config: api.WebConfig | None = None) -> Any:
     async def lifespan(_: FastAPI) -> AsyncIterator[None]:
         heavy.start()
         quick.start()
+        poses.start()
         follow = (asyncio.create_task(switch_when_compiled())
                   if kernels.status()["state"] == "compiling" else None)
         try:
@@ -199,19 +228,27 @@ def create_app(config: api.WebConfig | None = None) -> Any:
                 follow.cancel()
             heavy.close()
             quick.close()
+            poses.close()
 
     app = FastAPI(title="acdm web configurator", version="1", lifespan=lifespan,
                   description="JSON endpoints over the acdm library. Lengths in the robot's "
                   "length unit, angles in rad, torques in N·m (forces N), masses kg.")
 
-    async def run(request: Request, fn: Job, *args: Any) -> Response:
+    async def run(request: Request, fn: Job, *args: Any, pose: bool = False) -> Response:
+        """``fn(cfg, *args)`` in a worker of its lane (``pose``: the pose lane)."""
         robot = args[0] if args and isinstance(args[0], dict) else None
         key = None if robot is None else json.dumps(robot, sort_keys=True)
         fast = fn in QUICK
         pool, seconds = (quick, lim.quick_seconds) if fast else (heavy, lim.seconds)
         wait = lim.quick_seconds if fast else lim.queue_seconds
+        lane = "quick" if fast else "heavy"
+        if pose:
+            pool, lane = poses, "poses"
+        loop = asyncio.get_running_loop()
+        read = loop.time() - request.scope.get(ARRIVED, loop.time())
         try:
-            text = await pool.run(fn, args, seconds, request.is_disconnected, key, wait)
+            text, timing = await pool.run_timed(fn, args, seconds, request.is_disconnected,
+                                                key, wait)
         except Busy:
             return JSONResponse({"error": {"type": "Busy", "message":
                                            "every worker of the server is busy; try again "
@@ -224,7 +261,8 @@ def create_app(config: api.WebConfig | None = None) -> Any:
                                            "smaller robot"}}, status_code=503)
         except Failure as failure:
             return JSONResponse({"error": failure.error}, status_code=failure.status)
-        return Response(text, media_type="application/json")
+        return Response(text, media_type="application/json",
+                        headers={"server-timing": server_timing(read, timing, lane)})
 
     @app.exception_handler(AcdmError)
     async def acdm_error(_: Request, error: AcdmError) -> JSONResponse:
@@ -288,7 +326,8 @@ def create_app(config: api.WebConfig | None = None) -> Any:
               "tool pose at q; a closed chain's assembly")
     async def scene(request: Request, req: SceneRequest) -> Response:
         return await run(request, jobs.scene, req.robot, req.q, req.q_full, req.search,
-                         req.mode, req.poses_only, req.floor)
+                         req.mode, req.poses_only, req.floor,
+                         pose=req.poses_only and not req.search)
 
     @app.post("/api/geometry", summary="The robot's shapes once (no poses), each mesh's URL")
     async def geometry(request: Request, req: RobotRequest) -> Response:
@@ -351,7 +390,7 @@ def create_app(config: api.WebConfig | None = None) -> Any:
     @app.get("/api/status", summary="The worker processes (how many, busy, killed, pids) "
              "and the compiled kernels' state")
     async def status() -> dict[str, Any]:
-        lanes = {"quick": quick.stats(), "heavy": heavy.stats()}
+        lanes = {"quick": quick.stats(), "poses": poses.stats(), "heavy": heavy.stats()}
         total = {k: sum(lane[k] for lane in lanes.values())
                  for k in ("workers", "busy", "killed")}
         return {**total, "pids": [p for lane in lanes.values() for p in lane["pids"]],

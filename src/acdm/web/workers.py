@@ -35,7 +35,7 @@ from multiprocessing.connection import Connection
 from multiprocessing.process import BaseProcess
 from typing import Any
 
-__all__ = ["Busy", "Failure", "Job", "TimedOut", "WorkerPool", "error_data"]
+__all__ = ["Busy", "Failure", "Job", "TimedOut", "Timing", "WorkerPool", "error_data"]
 
 #: A job function: ``fn(config, *args)`` → JSON-ready data.
 Job = Callable[..., Any]
@@ -57,6 +57,22 @@ class Failure(Exception):
 
     status: int
     error: dict[str, Any]
+
+
+@dataclass(frozen=True)
+class Timing:
+    """Where a job's time went, in seconds (the ``Server-Timing`` of its answer).
+
+    Attributes:
+        wait: Waiting for a free worker.
+        job: The job in the worker: its computation and the JSON of its answer.
+        hop: The rest of the round trip to the worker and back (the pipe, pickling,
+            the threads and processes waking up).
+    """
+
+    wait: float
+    job: float
+    hop: float
 
 
 def error_data(error: Exception) -> dict[str, Any]:
@@ -86,8 +102,17 @@ def error_data(error: Exception) -> dict[str, Any]:
     return data
 
 
-def _answer(config: Any, fn: Job, args: tuple[Any, ...]) -> tuple[str, Any]:
-    """Run one job: ``("ok", json text)`` or ``(status, error data)``."""
+def _answer(config: Any, fn: Job, args: tuple[Any, ...]) -> tuple[str, Any, float]:
+    """Run one job: ``("ok", json text, seconds)`` or ``(status, error data, seconds)``;
+    ``seconds``: the job's time in the worker (its computation and JSON)."""
+    import time
+
+    started = time.perf_counter()
+    status, data = _outcome(config, fn, args)
+    return status, data, time.perf_counter() - started
+
+
+def _outcome(config: Any, fn: Job, args: tuple[Any, ...]) -> tuple[str, Any]:
     import numpy as np
 
     from acdm.errors import AcdmError
@@ -186,9 +211,9 @@ class _Worker:
         self.conn: Connection = mine
         self.key: str | None = None  # what the last job was about (its robot)
 
-    def exchange(self, job: tuple[Job, tuple[Any, ...]]) -> tuple[str, Any]:
+    def exchange(self, job: tuple[Job, tuple[Any, ...]]) -> tuple[str, Any, float]:
         self.conn.send(job)
-        answer: tuple[str, Any] = self.conn.recv()
+        answer: tuple[str, Any, float] = self.conn.recv()
         return answer
 
     def kill(self) -> None:
@@ -281,7 +306,17 @@ class WorkerPool:
     async def run(self, fn: Job, args: tuple[Any, ...], seconds: float,
                   gone: Callable[[], Awaitable[bool]] | None = None,
                   key: str | None = None, wait: float | None = None) -> str:
-        """Run ``fn(config, *args)`` in a worker; its answer as JSON text.
+        """Run ``fn(config, *args)`` in a worker; its answer as JSON text
+        (:meth:`run_timed` without the timing)."""
+        text, _ = await self.run_timed(fn, args, seconds, gone, key, wait)
+        return text
+
+    async def run_timed(self, fn: Job, args: tuple[Any, ...], seconds: float,
+                        gone: Callable[[], Awaitable[bool]] | None = None,
+                        key: str | None = None, wait: float | None = None
+                        ) -> tuple[str, Timing]:
+        """Run ``fn(config, *args)`` in a worker; its answer as JSON text, and where
+        the time went.
 
         Args:
             fn: The job function (module level).
@@ -298,9 +333,11 @@ class WorkerPool:
             TimedOut: Past ``seconds`` (the worker was killed), or the client went away.
             Failure: The job failed (status and error data).
         """
-        worker = await self._take(seconds if wait is None else wait, key)
-        assert self._threads is not None
         loop = asyncio.get_running_loop()
+        asked = loop.time()
+        worker = await self._take(seconds if wait is None else wait, key)
+        taken = loop.time()
+        assert self._threads is not None
         reply = loop.run_in_executor(self._threads, worker.exchange, (fn, args))
         deadline = loop.time() + seconds
         dead = True
@@ -315,7 +352,7 @@ class WorkerPool:
                 if gone is not None and await gone():
                     raise TimedOut("gone")
             try:
-                status, data = reply.result()
+                status, data, job = reply.result()
             except (EOFError, OSError):
                 raise Failure(503, {"type": "WorkerLost", "message":
                                     "the computation stopped unexpectedly (the server may be "
@@ -330,7 +367,8 @@ class WorkerPool:
         if status != "ok":
             raise Failure(int(status), data)
         text: str = data
-        return text
+        back = loop.time()
+        return text, Timing(wait=taken - asked, job=job, hop=max(0.0, back - taken - job))
 
     def close(self) -> None:
         """Stop every worker."""
