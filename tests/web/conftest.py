@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import os
-import socket
 import threading
 import time
 from collections.abc import Iterator
@@ -19,7 +18,7 @@ import uvicorn
 import yaml
 from starlette.testclient import TestClient
 
-from acdm.cli.serve_cmd import initial_state
+from acdm.cli.serve_cmd import initial_state, listening_socket
 from acdm.web.api import Limits, WebConfig, warm_up
 from acdm.web.connections import server_config
 from acdm.web.examples import example_catalogs
@@ -79,8 +78,7 @@ def serving(file: Path, limits: Limits | None = None) -> Iterator[str]:
     lim = limits or Limits(seconds=60.0)
     app = create_app(WebConfig(catalogs=tuple(catalogs), initial=robot, limits=lim,
                                examples=EXAMPLES, known_catalogs=example_catalogs(EXAMPLES)))
-    sock = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
-    sock.bind(("127.0.0.1", 0))
+    sock = listening_socket("127.0.0.1", 0)  # as acdm serve binds its socket
     port = sock.getsockname()[1]
     server = uvicorn.Server(server_config(app, lim, log_level="warning"))
     thread = threading.Thread(target=server.run, kwargs={"sockets": [sock]}, daemon=True)
@@ -122,3 +120,25 @@ def browser() -> Iterator[Any]:
             yield b
         finally:
             b.close()
+
+
+@pytest.fixture(scope="module")
+def server(browser: Any, warmed: None) -> Iterator[str]:
+    """The page of the paper's robot on a live server, one per test module: started after
+    the module's browser and stopped before it closes (see :func:`browser`). A module
+    may define its own (``test_e2e.py``'s raises the caps)."""
+    with serving(PAPER) as url:
+        yield url
+
+
+@pytest.fixture(params=["desktop", "phone"])
+def page(request: pytest.FixtureRequest, browser: Any, server: str) -> Iterator[Any]:
+    """A fresh page of ``server`` at 1280×800 (``desktop``) and at 390×844 (``phone``):
+    the ``Page`` of :mod:`tests.web.test_e2e`, closed at the end."""
+    from tests.web.test_e2e import Page  # (it imports this module)
+
+    p = Page(browser, server, request.param)
+    try:
+        yield p
+    finally:
+        p.close()

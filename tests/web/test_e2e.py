@@ -155,15 +155,6 @@ class Page:
         self.context.close()
 
 
-@pytest.fixture(params=list(SIZES))
-def page(request: pytest.FixtureRequest, browser: Any, server: str) -> Iterator[Page]:
-    p = Page(browser, server, request.param)
-    try:
-        yield p
-    finally:
-        p.close()
-
-
 @pytest.fixture()
 def desktop(browser: Any, server: str) -> Iterator[Page]:
     """For the flows that do not depend on the page's size."""

@@ -7,35 +7,19 @@ against the library and runs axe in the new state. Screenshots:
 from __future__ import annotations
 
 import json
-from collections.abc import Iterator
 from typing import Any
 
 import numpy as np
 import pytest
 
 import acdm
-from tests.web.conftest import EXAMPLES, PAPER, serving
+from tests.web.conftest import EXAMPLES, PAPER
 from tests.web.test_e2e import Page, target_fields
 from tests.web.test_v3_page import axe_clean, q_shown
 
 pytestmark = pytest.mark.filterwarnings("ignore::DeprecationWarning")
 
 Q = np.array([0.3, -0.5, 0.8, 1.1, -0.7, 2.0])
-
-
-@pytest.fixture(scope="module")
-def server(browser: Any, warmed: None) -> Iterator[str]:
-    with serving(PAPER) as url:
-        yield url
-
-
-@pytest.fixture(params=["desktop", "phone"])
-def page(request: pytest.FixtureRequest, browser: Any, server: str) -> Iterator[Page]:
-    p = Page(browser, server, request.param)
-    try:
-        yield p
-    finally:
-        p.close()
 
 
 def sliders(page: Page) -> list[str]:

@@ -15,32 +15,16 @@ import itertools
 import json
 import math
 import statistics
-from collections.abc import Iterator
 from typing import Any
 
 import numpy as np
 import pytest
 
 import acdm
-from tests.web.conftest import EXAMPLES, PAPER, serving
+from tests.web.conftest import EXAMPLES, PAPER
 from tests.web.test_e2e import AXE, Page, target_fields
 
 pytestmark = pytest.mark.filterwarnings("ignore::DeprecationWarning")
-
-
-@pytest.fixture(scope="module")
-def server(browser: Any, warmed: None) -> Iterator[str]:
-    with serving(PAPER) as url:
-        yield url
-
-
-@pytest.fixture(params=["desktop", "phone"])
-def page(request: pytest.FixtureRequest, browser: Any, server: str) -> Iterator[Page]:
-    p = Page(browser, server, request.param)
-    try:
-        yield p
-    finally:
-        p.close()
 
 
 def axe_clean(page: Page, state: str) -> None:

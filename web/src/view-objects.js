@@ -33,6 +33,9 @@ export class Drawing {
       this.signature = signature;
       this.colourKey = colourOf.key;
       how = "built";
+      // every material's shader now, the hidden collision outline's too: else the first
+      // move into a collision compiled one in the middle of a drag
+      this.renderer.compile(this.scene, this.camera);
     }
     this.move(s);
     const labelSignature = JSON.stringify(s.labels.map((l) => [l.text, l.instance]));
