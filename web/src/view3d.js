@@ -43,8 +43,13 @@ export class View extends Drawing {
     this.gridStep = 0;
     this.fresh = true;
     this.renders = 0;
-    this.renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+    // Multisampling only on a GPU: a software rasterizer (SwiftShader, llvmpipe: a
+    // browser without GPU access) spent most of each frame's CPU on it (an IMPROV arm:
+    // 54 ms a frame with it, 20 ms without), which every slider move waits for.
+    const software = softwareGL();
+    this.renderer = new THREE.WebGLRenderer({ antialias: !software, preserveDrawingBuffer: true });
     this.renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
+    box.dataset.gl = software ? "software" : "gpu";
     box.appendChild(this.renderer.domElement);
     this.renderer.domElement.setAttribute("aria-hidden", "true");
     this.labels = new CSS2DRenderer();
@@ -189,4 +194,19 @@ export class View extends Drawing {
   }
 
   placeTarget(xyz) { this.target.position.set(xyz[0], xyz[1], xyz[2]); this.render(); }
+}
+
+// Whether WebGL draws with a software rasterizer (the renderer's name, where the browser
+// gives it; a browser that hides it counts as a GPU).
+function softwareGL() {
+  try {
+    const gl = document.createElement("canvas").getContext("webgl2") || document.createElement("canvas").getContext("webgl");
+    if (!gl) return false;
+    const info = gl.getExtension("WEBGL_debug_renderer_info");
+    const name = String(gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER));
+    gl.getExtension("WEBGL_lose_context")?.loseContext();  // a context less held
+    return /swiftshader|llvmpipe|softpipe|software/i.test(name);
+  } catch (e) {
+    return false;
+  }
 }
