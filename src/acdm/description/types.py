@@ -7,6 +7,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 from dataclasses import dataclass, field
+from functools import cached_property
 
 from acdm.algebra.ast import Expr, Kind, Term
 from acdm.catalog.types import Catalog, ModuleType, Pose
@@ -200,13 +201,15 @@ class RobotDescription:
     names: tuple[tuple[str, PartNames], ...] = ()
     frames: tuple[NamedFrame, ...] = ()
 
-    @property
+    # Computed once per description (it is frozen): a closed chain's pose update asked
+    # for them some 200 times (a third of a Stewart platform's scene).
+    @cached_property
     def dof(self) -> int:
         """Number of joint variables (one per R and D instance, the joint count of a
         module with several joints)."""
         return sum(inst.dof for inst in self.instances)
 
-    @property
+    @cached_property
     def joint_names(self) -> tuple[str, ...]:
         """Names of the joint variables, in expression order (``("R1", "R2", ...)``;
         ``N2.1``, ``N2.2`` for the joints of a module with several)."""

@@ -116,8 +116,11 @@ def term_label(name: str, surface: int | None) -> str:
 def label_spot(pos: NDArray[np.float64], scene: RobotScene) -> NDArray[np.float64]:
     """``pos`` moved up until no earlier label is closer than 5 % of the robot's size."""
     out = np.array(pos, dtype=np.float64)
-    for _ in range(20):
-        if all(np.linalg.norm(out - p) >= 0.05 * scene.scale for p, _ in scene.labels):
+    if not scene.labels:
+        return out
+    earlier = np.array([p for p, _ in scene.labels], dtype=np.float64)
+    for _ in range(20):  # (all distances at once: a Stewart platform has some 40 labels)
+        if np.all(np.linalg.norm(earlier - out, axis=1) >= 0.05 * scene.scale):
             break
         out[2] += 0.06 * scene.scale
     return out

@@ -13,6 +13,7 @@ words. A file opened as it is (``/api/open``) is read strictly.
 from __future__ import annotations
 
 from collections.abc import Mapping
+from functools import lru_cache
 from typing import Any
 
 from acdm.algebra import parse
@@ -22,17 +23,25 @@ from acdm.errors import AcdmError
 __all__ = ["drop_removed"]
 
 
+@lru_cache(maxsize=64)
+def _term_names(text: str) -> frozenset[str] | None:
+    """The instance names of expression ``text``, or ``None`` when it does not parse.
+    Kept for the latest expressions: every request of the page (each pose update)
+    sends its robot, and parsing it again was a few ms each time."""
+    try:
+        return frozenset(n.name for n in iter_nodes(parse(text)) if isinstance(n, Term))
+    except (AcdmError, RecursionError):
+        return None
+
+
 def drop_removed(mapping: Mapping[str, Any]) -> tuple[dict[str, Any], list[str]]:
     """The robot mapping without the entries that name instances its expression no
     longer has, and a note for each kind dropped. A mapping whose expression does not
     parse is returned as it is (the parse error is the one to show)."""
     out = dict(mapping)
     text = mapping.get("expression")
-    if not isinstance(text, str):
-        return out, []
-    try:
-        names = {n.name for n in iter_nodes(parse(text)) if isinstance(n, Term)}
-    except (AcdmError, RecursionError):
+    names = _term_names(text) if isinstance(text, str) else None
+    if names is None:
         return out, []
     notes = []
     branches = mapping.get("branches")
