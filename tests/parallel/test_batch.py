@@ -41,3 +41,15 @@ def test_random_starts_put_the_platforms_where_a_leg_puts_them() -> None:
     for i in range(5):
         choice = tuple(m.arcs_of(p)[(1 + i) % len(m.arcs_of(p))] for p in range(m.n_platforms))
         assert np.allclose(X[i], m.platform_poses(q[i], choice), atol=1e-9)
+
+
+@pytest.mark.parametrize("name", ["five-bar", "delta"])
+def test_arc_columns_pair_each_arc_joint_with_its_unknown(name: str) -> None:
+    m = robot(name).mechanism.model
+    free = tuple(j for j in range(m.n_joints) if j not in set(m.actuated_joints))[::-1]
+    cols = batch.arc_columns(m, free)
+    assert len(cols) == len(m.arcs)
+    for arc, (local, unknown) in zip(m.arcs, cols, strict=True):
+        assert local.dtype == np.int64 and unknown.dtype == np.int64
+        assert [arc.joints[k] for k in local] == [free[u] for u in unknown]
+        assert sorted(arc.joints[k] for k in local) == sorted(set(arc.joints) & set(free))

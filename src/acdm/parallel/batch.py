@@ -36,7 +36,7 @@ from acdm.parallel.geometry import pose_error_batch, skew_batch
 from acdm.parallel.limits import Limits
 from acdm.parallel.model import BASE, ClosedChainModel
 
-__all__ = ["BatchOutcome", "BatchProblem", "Problem", "arc_ends", "close_all",
+__all__ = ["BatchOutcome", "BatchProblem", "Problem", "arc_columns", "arc_ends", "close_all",
            "forward_batch", "platform_poses", "random_joints", "random_starts", "solve_batch",
            "twist_block"]
 
@@ -65,6 +65,20 @@ def arc_ends(model: ClosedChainModel, q: Array, a: int, jacobian: bool = True
         T[bad], J_np[bad] = np.nan, np.nan
         J = J_np if jacobian else None
     return T, J
+
+
+def arc_columns(model: ClosedChainModel, free: Sequence[int]
+                ) -> list[tuple[NDArray[np.int64], NDArray[np.int64]]]:
+    """For each arc of ``model``, its joints among ``free``: the columns they have in
+    the arc's own Jacobian and the columns of the unknowns (their places in ``free``),
+    as two equal-length index arrays (empty for an arc with no free joint)."""
+    where = {j: i for i, j in enumerate(free)}
+    cols = []
+    for arc in model.arcs:
+        pairs = [(k, where[j]) for k, j in enumerate(arc.joints) if j in where]
+        cols.append((np.array([p[0] for p in pairs], dtype=np.int64),
+                     np.array([p[1] for p in pairs], dtype=np.int64)))
+    return cols
 
 
 def platform_poses(model: ClosedChainModel, q: Array, choice: Array | None = None) -> Array:
@@ -182,13 +196,7 @@ class BatchProblem:
         col = [L if m.joint_kinds[j] == "D" else 1.0 for j in self.free]
         col += [L, L, L, 1.0, 1.0, 1.0] * len(self.platforms)
         object.__setattr__(self, "_col", np.array(col))
-        where = {j: i for i, j in enumerate(self.free)}
-        cols = []
-        for arc in m.arcs:  # each arc's free joints: (local column, unknown column)
-            pairs = [(k, where[j]) for k, j in enumerate(arc.joints) if j in where]
-            cols.append((np.array([p[0] for p in pairs], dtype=np.int64),
-                         np.array([p[1] for p in pairs], dtype=np.int64)))
-        object.__setattr__(self, "_cols", cols)
+        object.__setattr__(self, "_cols", arc_columns(m, self.free))
 
     @property
     def size(self) -> int:

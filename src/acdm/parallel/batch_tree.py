@@ -24,7 +24,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from numpy.typing import NDArray
 
-from acdm.parallel.batch import arc_ends, platform_poses
+from acdm.parallel.batch import arc_columns, arc_ends, platform_poses
 from acdm.parallel.geometry import pose_error_batch, skew_batch
 from acdm.parallel.model import BASE, ClosedChainModel
 
@@ -65,13 +65,7 @@ class TreeProblem:
         L = m.scale
         object.__setattr__(self, "_col", np.array(
             [L if m.joint_kinds[j] == "D" else 1.0 for j in self.free]))
-        where = {j: i for i, j in enumerate(self.free)}
-        cols = []
-        for arc in m.arcs:  # each arc's free joints: (local column, unknown column)
-            pairs = [(k, where[j]) for k, j in enumerate(arc.joints) if j in where]
-            cols.append((np.array([p[0] for p in pairs], dtype=np.int64),
-                         np.array([p[1] for p in pairs], dtype=np.int64)))
-        object.__setattr__(self, "_cols", cols)
+        object.__setattr__(self, "_cols", arc_columns(m, self.free))
         hanging = set(m.hangs)
         chosen = tuple(a for a in range(len(m.arcs)) if a not in hanging) \
             if self.arcs is None else tuple(self.arcs)
