@@ -26,8 +26,9 @@ How (coal is the engine of record; ``docs/module-sets.md``):
    at most 1 µm, are not in collision (no contacts, security margin
    ``-CONTACT_TOLERANCE_M``); a pair with a mesh is asked with contact computation
    (without, coal 3.0.3 misses shape–mesh penetrations) and collides when it touches;
-   ``in_collision`` stops at a configuration's first collision.
-   :meth:`CollisionModel.contacts` asks coal about every pair.
+   ``in_collision`` stops at a configuration's first collision
+   (:mod:`acdm.collision.narrow`). :meth:`CollisionModel.contacts` asks coal about every
+   pair.
 
 So the answer is coal's, pair for pair, as pinocchio's ``computeCollisions`` on the
 exported URDF with the same requests (tested at 1,000 configurations of three robots).
@@ -38,13 +39,13 @@ from __future__ import annotations
 import math
 import threading
 from collections.abc import Sequence
-from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from acdm.collision.geometry import CONTACT_TOLERANCE_M, bounding_box, coal_geometry, coal_request
+from acdm.collision.geometry import CONTACT_TOLERANCE_M, bounding_box
+from acdm.collision.narrow import CoalPairs, Contact
 from acdm.collision.pairs import robot_pairs
 from acdm.collision.parts import convex_parts
 from acdm.description import RobotDescription
@@ -65,25 +66,6 @@ Array = NDArray[np.float64]
 MARGIN_M = 1e-5
 #: Batches at least this large run on all cores.
 PARALLEL_MIN = 2048
-
-
-@dataclass(frozen=True)
-class Contact:
-    """One checked pair at one configuration.
-
-    Attributes:
-        a: First shape (``R2:head``, a CoBRA body ``N4:22_body_2``).
-        b: Second shape, or an obstacle (``obstacle:table``).
-        colliding: Whether coal finds them in collision (two primitives overlapping by
-            more than :data:`CONTACT_TOLERANCE_M`; a pair with a mesh touching).
-        distance: Their distance (robot length unit; coal's signed distance, negative
-            when they penetrate).
-    """
-
-    a: str
-    b: str
-    colliding: bool
-    distance: float
 
 
 def _rows(T: Array) -> Array:
@@ -174,7 +156,7 @@ class CollisionModel:
         self.rho = np.ascontiguousarray(
             np.linalg.norm(np.einsum("kij,kj->ki", Gm[:, :, :3], self.c) + Gm[:, :, 3], axis=1)
             + np.linalg.norm(self.e, axis=1))
-        self._coal: list[Any] | None = None
+        self._coal: CoalPairs | None = None
         self._buffers = threading.local()  # the single call's work arrays, per thread
 
     @staticmethod
@@ -200,21 +182,15 @@ class CollisionModel:
         """The checked pairs by shape name."""
         return tuple((self.names[i], self.names[j]) for i, j in self.pairs)
 
-    def _geometry(self) -> list[Any]:
+    def _narrow_phase(self) -> CoalPairs:
+        """The coal side (:mod:`acdm.collision.narrow`), built on first use."""
         if self._coal is None:
-            import coal
-
-            geometries = [coal_geometry(s, self.metres) for s in self._shapes]
-            meshes = [s.kind == "mesh" for s in self._shapes]
-            primitives, with_mesh = coal_request(False), coal_request(True)
-            self._requests = [with_mesh if meshes[i] or meshes[j] else primitives
-                              for i, j in self.pairs]
-            self._result = coal.CollisionResult()
-            self._collide = [coal.ComputeCollision(geometries[i], geometries[j])
-                             for i, j in self.pairs]
-            self._tf = [coal.Transform3s() for _ in geometries]
-            self._coal = geometries
+            self._coal = CoalPairs(self._shapes, self.pairs, self.metres)
         return self._coal
+
+    def _geometry(self) -> list[Any]:
+        """The coal geometries of the shapes (metres)."""
+        return self._narrow_phase().geometries
 
     def q_array(self, q: ArrayLike) -> Array:
         """``q`` as a C-contiguous float64 ``(N, dof)`` batch; a clear error otherwise."""
@@ -255,12 +231,6 @@ class CollisionModel:
             raise ModelError("joint values must be finite")
         return out
 
-    def _set(self, k: int, W: Array) -> Any:
-        T = self._tf[k]
-        T.setRotation(np.asfortranarray(W[:, :3]))
-        T.setTranslation(W[:, 3] * self.metres)
-        return T
-
     def collides(self, q: Array, flags: NDArray[np.uint8] | None = None) -> NDArray[np.bool_]:
         """``(N,)``: whether each row of ``q`` has a colliding pair (each row stops at its
         first collision; coal decides what the compiled tests leave open)."""
@@ -287,21 +257,7 @@ class CollisionModel:
             return True
         if count == 0:
             return False
-        self._geometry()
-        requests, result, tf, collide = self._requests, self._result, self._tf, self._collide
-        metres = self.metres
-        for k in todo[:count].tolist():
-            i, j = self.pa[k], self.pb[k]
-            ti, tj = tf[i], tf[j]
-            Wi, Wj = W[i].reshape(3, 4), W[j].reshape(3, 4)
-            ti.setRotation(np.asfortranarray(Wi[:, :3]))
-            ti.setTranslation(Wi[:, 3] * metres)
-            tj.setRotation(np.asfortranarray(Wj[:, :3]))
-            tj.setTranslation(Wj[:, 3] * metres)
-            result.clear()
-            if collide[k](ti, tj, requests[k], result):
-                return True
-        return False
+        return self._narrow_phase().first_hit(W, todo[:count].tolist())
 
     def segment_free(self, qa: ArrayLike, qb: ArrayLike, *, clearance: float | None = None,
                      max_steps: int = 100_000) -> bool:
@@ -351,51 +307,17 @@ class CollisionModel:
         rows, pairs = np.nonzero(flags == 1)  # row-major: each row's pairs together
         if rows.size == 0:
             return hit
-        self._geometry()
         unique, position = np.unique(rows, return_inverse=True)
         W = self.poses(np.ascontiguousarray(q[unique])).reshape(unique.size, -1, 3, 4)
-        # Rotations stored transposed, so that each [r, s].T is a Fortran-ordered 3×3:
-        # the layout coal's bindings take without a copy (a few tenths of a µs a call).
-        Rt = np.ascontiguousarray(W[..., :3].transpose(0, 1, 3, 2))
-        t = np.ascontiguousarray(W[..., 3] * self.metres)
-        requests, result, tf = self._requests, self._result, self._tf
-        collide, pa, pb = self._collide, self.pa.tolist(), self.pb.tolist()
-        done = -1
-        for row, r, k in zip(rows.tolist(), position.tolist(), pairs.tolist(), strict=True):
-            if row == done:
-                continue
-            i, j = pa[k], pb[k]
-            ti, tj = tf[i], tf[j]
-            ti.setRotation(Rt[r, i].T)
-            ti.setTranslation(t[r, i])
-            tj.setRotation(Rt[r, j].T)
-            tj.setTranslation(t[r, j])
-            result.clear()
-            if collide[k](ti, tj, requests[k], result):
-                hit[row, k] = True
-                if first:
-                    done = row
+        self._narrow_phase().decide(W, rows.tolist(), position.tolist(), pairs.tolist(), hit,
+                                    first)
         return hit
 
     def contacts(self, q: Array) -> tuple[Contact, ...]:
         """Every checked pair at one configuration ``q`` ``(dof,)``, closest first, with
         coal's collision answer and distance."""
-        import coal
-
-        self._geometry()
-        arr = self.q_array(q)
-        W = self.poses(arr).reshape(-1, 3, 4)
-        request = coal.DistanceRequest()
-        out = []
-        for k, (i, j) in enumerate(self.pairs):
-            ta, tb = self._set(i, W[i]), self._set(j, W[j])
-            result = coal.CollisionResult()
-            colliding = bool(self._collide[k](ta, tb, self._requests[k], result))
-            dist = coal.DistanceResult()
-            coal.distance(self._coal[i], ta, self._coal[j], tb, request, dist)  # type: ignore[index]
-            out.append(Contact(self.names[i], self.names[j], colliding,
-                               float(dist.min_distance) / self.metres))
-        return tuple(sorted(out, key=lambda c: (not c.colliding, c.distance)))
+        W = self.poses(self.q_array(q)).reshape(-1, 3, 4)
+        return self._narrow_phase().contacts(W, self.names)
 
 
 def collision_model(description: RobotDescription, model: KinematicModel,
