@@ -17,7 +17,6 @@ candidates that got that far only.
 
 from __future__ import annotations
 
-import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Any
@@ -30,13 +29,11 @@ from acdm.design.enumerate import Candidate
 from acdm.design.kernels import IKBatch, solve_chains
 from acdm.design.numeric import NumericChain, numeric_kit
 from acdm.design.ratings import known_margin, worst_known
+from acdm.design.reach import beyond_reach, may_be_beyond, point_text
 from acdm.design.stacked import Stack, shape_key
 from acdm.dynamics.bodies import as_gravity
 from acdm.ik.batch import no_solution
-from acdm.ik.bounds import chain_bounds, out_of_reach
 from acdm.ik.options import make_options
-from acdm.kinematics.compiled import CompiledChain
-from acdm.kinematics.kernels.layout import KIND_R, unpack
 from acdm.kinematics.kernels.numpy_kernels import fk_jacobian_batch
 from acdm.kinematics.singularity import manipulability
 
@@ -44,10 +41,6 @@ __all__ = ["Checks", "evaluate_chains", "task_batch"]
 
 Array = NDArray[np.float64]
 _TOL = 1e-9
-
-
-def _vec(v: Array) -> str:
-    return "(" + ", ".join(f"{x:.4g}" for x in v) + ")"
 
 
 _BATCHES: dict[str, IKBatch] = {}
@@ -104,63 +97,6 @@ class _State:
         return [i for i in range(self.n) if i not in self.solution and i not in self.settled]
 
 
-def _beyond(chain: NumericChain, problem: Any) -> dict[int, tuple[str, str]]:
-    """Targets provably out of reach, with the IK's reason (the bounds the IK checks,
-    :func:`acdm.ik.bounds.out_of_reach`, on the chain with its ranges)."""
-    out = {}
-    unit = problem.inventory.length_unit
-    consts, kinds, qindex, dof = unpack(chain.params)
-    kernel = CompiledChain("", consts, kinds, qindex, dof, chain.params)
-    bounds = chain_bounds(kernel, chain.lower, chain.upper)
-    for i, t in enumerate(problem.task.targets):
-        why = out_of_reach(bounds, t.pose[None], tuple(float(m) for m in t.mask),
-                           t.tol_position, t.tol_rotation, unit)[0]
-        if why:
-            stage = "reach" if "farther than the reach bound" in why else "ik"
-            out[i] = (stage, f"{t.name} at {_vec(t.pose[:3, 3])} {unit} was not reached: "
-                      f"{why}")
-    return out
-
-
-def _may_be_beyond(chains: Sequence[NumericChain], problem: Any) -> NDArray[np.bool_]:
-    """``(C,)``: whether a bound of :func:`_beyond` may exclude a target of each chain,
-    for all chains at once, with a margin (a chain not marked has no target out of
-    reach; the marked ones go through :func:`_beyond`, the IK's own test).
-
-    The reach bound is tested on the distances with a relative margin of ``1e-7``; the
-    parallel-axes bounds apply only when every rotary axis at ``q = 0`` is parallel to
-    the first (``|cos| ≥ 1 − 1e-6`` here, where the IK asks ``|sin| ≤ 1e-12``)."""
-    targets = problem.task.targets
-    C = len(chains)
-    if not C or not targets:
-        return np.zeros(C, dtype=bool)
-    P = np.stack([t.pose[:3, 3] for t in targets])
-    weighed = np.array([all(m > 0 for m in t.mask[:3]) for t in targets])
-    tol = np.array([t.tol_position for t in targets])
-    origin = np.stack([ch.consts[0, :3, 3] for ch in chains])
-    reach = np.array([ch.reach for ch in chains])
-    dist = np.linalg.norm(P[None] - origin[:, None], axis=-1)
-    limit = reach[:, None] * (1 + 1e-9) + tol[None] - 1e-7 * np.maximum(reach, 1.0)[:, None]
-    out: NDArray[np.bool_] = np.any(weighed[None] & (dist > limit), axis=1)
-    groups: dict[bytes, list[int]] = {}
-    for k, ch in enumerate(chains):
-        groups.setdefault(ch.kinds.tobytes(), []).append(k)
-    for rows in groups.values():
-        kinds = chains[rows[0]].kinds
-        rot = np.flatnonzero(kinds == KIND_R)
-        if rot.size == 0:
-            continue
-        consts = np.stack([chains[k].consts for k in rows])
-        R = consts[:, 0, :3, :3]
-        z = np.empty((len(rows), kinds.shape[0], 3))
-        for j in range(kinds.shape[0]):  # the axes at q = 0 (no joint moves a frame)
-            z[:, j] = R[:, :, 2]
-            R = R @ consts[:, j + 1, :3, :3]
-        cos = np.einsum("ck,cjk->cj", z[:, rot[0]], z[:, rot])
-        out[rows] |= np.all(np.abs(cos) >= 1 - 1e-6, axis=1)
-    return out
-
-
 def evaluate_chains(problem: Any, candidates: Sequence[Candidate],
                     checks: Checks | None = None) -> list[dict[str, Any]]:
     """Evaluate serial candidates (module docstring); one dict per candidate with the
@@ -174,11 +110,11 @@ def evaluate_chains(problem: Any, candidates: Sequence[Candidate],
     states = []
     out: list[dict[str, Any] | None] = [None] * len(candidates)
     chains = [kit.chain(c) for c in candidates]
-    marked = _may_be_beyond(chains, problem)
+    marked = may_be_beyond(chains, problem)
     for k, (c, chain) in enumerate(zip(candidates, chains, strict=True)):
         st = _State(c, chain, n)
         if marked[k]:
-            st.why.update(_beyond(chain, problem))
+            st.why.update(beyond_reach(chain, problem))
         if st.why:  # a target out of reach: nothing to solve
             out[k] = _record(problem, st, checks)
             continue
@@ -218,7 +154,7 @@ class _Context:
         self.gravity = as_gravity(task.gravity)
         self.com = np.array(task.payload_com)
         self.allowed = 1.0 - task.torque_margin
-        self.label = [f"{t.name} at {_vec(t.pose[:3, 3])} {unit} was not reached: "
+        self.label = [f"{t.name} at {point_text(t.pose[:3, 3])} {unit} was not reached: "
                       for t in task.targets]
         self.options = [make_options(tol=(t.tol_position, t.tol_rotation),
                                      restarts=task.ik.restarts) for t in task.targets]
@@ -323,7 +259,7 @@ def _decide(ctx: _Context, st: _State, i: int, x: Array, row: Array,
         return
     if box is not None and box[1].any():
         at = int(np.argmax(box[1])) - 1  # -1 the base, k module k's output, M the tool
-        where = f"{_vec(box[0][at + 1])} {ctx.unit}"
+        where = f"{point_text(box[0][at + 1])} {ctx.unit}"
         names_all = st.candidate.names
         what = ("the base" if at < 0 else "the tool" if at == len(names_all) else
                 f"the output frame of {names_all[at]}")
@@ -393,9 +329,3 @@ def _record(problem: Any, st: _State, checks: Checks) -> dict[str, Any]:
             "torque_margin": margin,
             "solutions": tuple(tuple(round(float(v), 12) for v in q) for q in Q), **extra}
 
-
-def timed(fn: Callable[[], list[dict[str, Any]]]) -> tuple[list[dict[str, Any]], float]:
-    """``fn()`` and the seconds it took."""
-    t0 = time.perf_counter()
-    out = fn()
-    return out, time.perf_counter() - t0
