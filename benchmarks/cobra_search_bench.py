@@ -148,11 +148,12 @@ def space_of(inventory: Path) -> Space:
     """The search space an acdm inventory allows, for Timor's GA."""
     import warnings
 
+    from acdm.catalog.portable import sets_folder
     from acdm.design.inventory import load_inventory
 
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")  # L5's inertia note: Timor uses it as given too
-        inv = load_inventory(inventory, allow_paths=[ROOT / "examples" / "modules" / "improv"])
+        inv = load_inventory(inventory, allow_paths=[sets_folder() / "improv"])
     return Space(tuple(s.type for s in inv.stock if s.count > 0), inv.modules[1])
 
 
@@ -334,7 +335,8 @@ def report(rows: dict[str, dict[str, Run]], args: argparse.Namespace, info: dict
         f"- acdm commit {info['commit']}; Timor 1.1.1 (timor-python) in its own venv",
         f"- Module set: IMPROV, the types `{shown}` lists ({', '.join(space.types)}), at "
         f"most {space.most} modules. acdm: that inventory as it is "
-        "(`examples/modules/improv/modules.json`); Timor: `ModulesDB.from_name(\"IMPROV\")` "
+        "(`acdm:improv`, `src/acdm/catalog/sets/improv/modules.json`); "
+        "Timor: `ModulesDB.from_name(\"IMPROV\")` "
         f"cut to those types, GA with {space.most} genes (repeats and any DOF allowed)",
         "- Tasks: `tests/data/cobra/simple/{Empty,PTP_1,PTP_3,traj_1}.json`, "
         "`tests/data/cobra/acdm/*.json`",

@@ -20,6 +20,9 @@ from pathlib import Path
 import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
+#: The shipped module sets in the source tree (not through the examples/modules link,
+#: which a checkout without symbolic links lacks; Timor's venv cannot import acdm).
+SETS = ROOT / "src" / "acdm" / "catalog" / "sets"
 CHAIN = ["1", "21", "4", "22", "5", "23", "101"]
 
 
@@ -27,7 +30,7 @@ def main(path: str) -> int:
     logging.disable(logging.WARNING)
     from timor.Module import ModuleAssembly, ModulesDB
 
-    db = ModulesDB.from_json_file(ROOT / "examples" / "modules" / "improv" / "modules.json")
+    db = ModulesDB.from_json_file(SETS / "improv" / "modules.json")
     robot = ModuleAssembly.from_serial_modules(db, CHAIN).robot
     Q = np.load(path)
     answers = [bool(robot.has_self_collision(q)) for q in Q]

@@ -24,6 +24,7 @@ from pathlib import Path
 
 import numpy as np
 
+from acdm.catalog.portable import shipped_set
 from acdm.tasks import (
     Assembly,
     Solution,
@@ -59,8 +60,7 @@ def rounded(trajectory: Trajectory) -> Trajectory:
 
 
 def main() -> None:
-    robot = build_robot(ARM, load_module_set(ROOT / "examples" / "modules" / "improv"
-                                             / "modules.json"))
+    robot = build_robot(ARM, load_module_set(shipped_set("acdm:improv")))
     OUT.mkdir(parents=True, exist_ok=True)
     for name, cost_function in TASKS.items():
         task = read_task(DATA / f"{name}.json")

@@ -5,11 +5,12 @@ Run in Timor's own venv (timor-python 1.1.1; acdm never imports Timor):
     ~/.cache/timor-venv/bin/python tools/make_cost_refs.py
 
 It builds the arm of ``examples/improv-6dof.yaml`` (CoBRA modules 1, 21, 4, 22, 5, 23,
-101 of ``examples/modules/improv/modules.json``) in Timor, times two motions given by
-formula on a fixed time grid, and writes to ``tests/data/motion_cost_refs.json``: the
-samples (``t``, ``q``, ``dq``, ``ddq``), Timor's torques with and without rotor inertia
-and friction (``robot.id``, gravity ``(0, 0, -9.81)``), and what Timor's cost functions
-(``timor.task.CostFunctions``) give on a ``SolutionTrajectory`` of them.
+101 of ``acdm:improv``, ``src/acdm/catalog/sets/improv/modules.json``) in Timor, times
+two motions given by formula on a fixed time grid, and writes to
+``tests/data/motion_cost_refs.json``: the samples (``t``, ``q``, ``dq``, ``ddq``),
+Timor's torques with and without rotor inertia and friction (``robot.id``, gravity
+``(0, 0, -9.81)``), and what Timor's cost functions (``timor.task.CostFunctions``) give
+on a ``SolutionTrajectory`` of them.
 """
 
 from __future__ import annotations
@@ -23,7 +24,9 @@ from timor.task import CostFunctions, Solution, Task
 from timor.utilities.trajectory import Trajectory
 
 ROOT = Path(__file__).resolve().parents[1]
-DB = ROOT / "examples" / "modules" / "improv"
+#: acdm:improv in the source tree (not through the examples/modules link, which a
+#: checkout without symbolic links lacks; Timor's venv cannot import acdm).
+DB = ROOT / "src" / "acdm" / "catalog" / "sets" / "improv"
 OUT = ROOT / "tests" / "data" / "motion_cost_refs.json"
 CHAIN = ["1", "21", "4", "22", "5", "23", "101"]
 DESCRIPTORS = ["cyc", "mechEnergy", "linkMechEnergy", "qDist", "effort", "mass", "numJ",

@@ -20,6 +20,7 @@ from __future__ import annotations
 import os
 import re
 import shlex
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -82,9 +83,14 @@ def render(block: str, folder: Path) -> str:
 
 
 def scratch() -> tempfile.TemporaryDirectory[str]:
-    """A folder where ``examples`` is the repository's."""
+    """A folder where ``examples`` is the repository's: a link to it, or a copy where
+    links cannot be made (Windows without the privilege)."""
     folder = tempfile.TemporaryDirectory(prefix="acdm-docs-")
-    os.symlink(ROOT / "examples", Path(folder.name) / "examples")
+    try:
+        os.symlink(ROOT / "examples", Path(folder.name) / "examples",
+                   target_is_directory=True)
+    except OSError:
+        shutil.copytree(ROOT / "examples", Path(folder.name) / "examples")
     return folder
 
 

@@ -22,6 +22,9 @@ import sys
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
+#: The shipped module sets in the source tree (not through the examples/modules link,
+#: which a checkout without symbolic links lacks; Timor's venv cannot import acdm).
+SETS = ROOT / "src" / "acdm" / "catalog" / "sets"
 OUT = ROOT / "tests" / "collision" / "data" / "timor_pairs.json"
 #: Example file, database folder, module IDs of the chain, instance names (the
 #: example's expression order).
@@ -63,7 +66,7 @@ def main() -> int:
     out: dict[str, object] = {"timor": timor.__version__ if hasattr(timor, "__version__")
                               else "timor-python", "robots": {}}
     for name, (folder, chain, instances) in ROBOTS.items():
-        db = ModulesDB.from_json_file(ROOT / "examples" / "modules" / folder / "modules.json")
+        db = ModulesDB.from_json_file(SETS / folder / "modules.json")
         assembly = ModuleAssembly.from_serial_modules(db, chain)
         # Timor names repeated modules J2, J2-1, J2-2, ...: its internal IDs, in order.
         ids = list(assembly.internal_module_ids)

@@ -19,9 +19,9 @@ from typing import Any
 
 import numpy as np
 
+from tests.sets import IMPROV
+
 ROOT = Path(__file__).resolve().parents[2]
-IMPROV = ROOT / "examples" / "modules" / "improv" / "modules.json"
-PRIMITIVES = ROOT / "examples" / "modules" / "geometric-primitives" / "modules.json"
 ROT_X_PI = np.diag([1.0, -1.0, -1.0, 1.0])
 
 

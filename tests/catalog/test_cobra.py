@@ -17,6 +17,7 @@ import acdm
 from acdm.algebra.ast import Kind
 from acdm.catalog import Catalog, load_catalog
 from acdm.errors import CatalogError, ModuleDataWarning, RobotFileError
+from tests.sets import IMPROV_DIR
 
 ROOT = Path(__file__).resolve().parents[2]
 IMPROV = ROOT / "src" / "acdm" / "catalog" / "sets" / "improv" / "modules.json"
@@ -246,7 +247,7 @@ def test_mesh_outside_the_folder_is_never_read(primitives: tuple[Path, dict[str,
                                                ) -> None:
     folder, data = primitives
     outside = folder.parent / "outside.stl"
-    shutil.copy(ROOT / "examples" / "modules" / "improv" / "STLfiles" / "L1.stl", outside)
+    shutil.copy(IMPROV_DIR / "STLfiles" / "L1.stl", outside)
     (folder / "link").symlink_to(folder.parent)  # a link inside that leads out
     _with_mesh(data, name)
     path = write(folder, data)
@@ -276,7 +277,7 @@ def test_mesh_outside_the_folder_is_never_read(primitives: tuple[Path, dict[str,
 def test_a_good_mesh_inside_the_folder(primitives: tuple[Path, dict[str, Any]]) -> None:
     folder, data = primitives
     (folder / "meshes").mkdir()
-    shutil.copy(ROOT / "examples" / "modules" / "improv" / "STLfiles" / "L1.stl",
+    shutil.copy(IMPROV_DIR / "STLfiles" / "L1.stl",
                 folder / "meshes" / "base.stl")
     _with_mesh(data, "meshes/base.stl")
     cat = load_catalog(write(folder, data), base=Catalog())

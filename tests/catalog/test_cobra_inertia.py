@@ -29,8 +29,9 @@ from acdm.catalog.cobra_inertia import inertia_problem
 from acdm.catalog.cobra_schema import BodySpec
 from acdm.errors import CatalogError, ModuleDataWarning, RobotFileError
 from acdm.robot import Robot
-from tests.catalog.cobra_assemblies import IMPROV, l5_assembly, pinocchio_model
+from tests.catalog.cobra_assemblies import l5_assembly, pinocchio_model
 from tests.dynamics.pin_dyn import build
+from tests.sets import IMPROV
 
 FILE_MOMENTS = [0.000328, 0.000328, 0.000743]  # L5's body, as IMPROV's file has them
 

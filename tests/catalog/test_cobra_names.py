@@ -13,9 +13,9 @@ import pytest
 import acdm
 from acdm.catalog import Catalog, load_catalog
 from acdm.errors import CatalogError, RobotFileError
+from tests.sets import PRIMITIVES
 
 ROOT = Path(__file__).resolve().parents[2]
-PRIMITIVES = ROOT / "examples" / "modules" / "geometric-primitives" / "modules.json"
 
 
 def test_every_spaced_name_binds_in_a_yaml_robot_file(tmp_path: Path) -> None:

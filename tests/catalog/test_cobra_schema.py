@@ -18,9 +18,10 @@ from scipy.spatial.transform import Rotation
 from acdm.catalog import Catalog, load_catalog
 from acdm.catalog.cobra_schema import RIGID_TOLERANCE, ConnectorSpec
 from acdm.errors import CatalogError
+from tests.sets import IMPROV_DIR
 
 ROOT = Path(__file__).resolve().parents[2]
-IMPROV = ROOT / "examples" / "modules" / "improv"
+IMPROV = IMPROV_DIR
 Mutation = Callable[[dict[str, Any]], None]
 
 

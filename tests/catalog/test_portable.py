@@ -57,11 +57,16 @@ def test_package_data_globs_cover_every_shipped_file() -> None:
 
 
 def test_examples_modules_is_the_package_folder() -> None:
-    # the source checkout keeps examples/modules/ as a link to the packaged sets (the
-    # files are in git once)
+    # the source checkout keeps examples/modules/ as a link to the packaged sets, for
+    # users (the files are in git once; no test or tool goes through it:
+    # tests/test_set_paths.py); a checkout without links (Windows by default) has the
+    # link's target as the text of a plain file
     link = ROOT / "examples" / "modules"
-    assert link.is_symlink()
-    assert link.resolve() == (ROOT / "src" / "acdm" / "catalog" / "sets").resolve()
+    if link.is_symlink():
+        assert link.resolve() == (ROOT / "src" / "acdm" / "catalog" / "sets").resolve()
+    else:
+        assert link.is_file()
+        assert link.read_text(encoding="utf-8").strip() == "../src/acdm/catalog/sets"
 
 
 def test_a_robot_file_alone_opens_with_a_portable_name(tmp_path: Path) -> None:

@@ -13,6 +13,7 @@ from typing import Any
 import yaml
 
 from tests.cli.conftest import EXAMPLES, run_cli
+from tests.sets import IMPROV
 
 PAPER = str(EXAMPLES / "paper-6dof.yaml")
 STEWART = str(EXAMPLES / "stewart-6ups.yaml")
@@ -23,7 +24,7 @@ COMMANDS: tuple[tuple[str, tuple[str, ...]], ...] = (
     ("check", ("check", str(EXAMPLES / "design-inventory.yaml"))),
     ("catalog", ("catalog",)),
     ("catalog", ("catalog", "--show", "Type1")),
-    ("catalog", ("catalog", "--catalog", str(EXAMPLES / "modules" / "improv" / "modules.json"))),
+    ("catalog", ("catalog", "--catalog", str(IMPROV))),
     ("catalog", ("catalog", "--catalog", str(EXAMPLES / "catalog-user.yaml"))),
     ("model", ("model", PAPER, "--no-progress")),
     ("model", ("model", str(EXAMPLES / "five-bar.yaml"), "--no-progress")),

@@ -14,10 +14,10 @@ from PIL import Image
 
 from acdm.viz.world_scene import OBSTACLE_ALPHA, OBSTACLE_COLOUR
 from tests.cli.conftest import run_cli
+from tests.sets import IMPROV
 
 ROOT = Path(__file__).resolve().parents[2]
 DATA = ROOT / "tests" / "data" / "cobra"
-IMPROV = ROOT / "examples" / "modules" / "improv" / "modules.json"
 PTP3 = str(DATA / "simple" / "PTP_3.json")
 PTP3_VALID = str(DATA / "solutions" / "ptp3_valid.json")
 OBSTACLE = DATA / "acdm" / "obstacle.json"

@@ -10,10 +10,9 @@ from pathlib import Path
 
 import numpy as np
 
-from tests.cli.conftest import EXAMPLES, run_cli
+from tests.cli.conftest import run_cli
+from tests.sets import IMPROV, PRIMITIVES
 
-IMPROV = EXAMPLES / "modules" / "improv" / "modules.json"
-PRIMITIVES = EXAMPLES / "modules" / "geometric-primitives" / "modules.json"
 L5_NUMBERS = "Izz 0.000743 > Ixx + Iyy = 0.000328 + 0.000328 = 0.000656 kg·m²"
 
 

@@ -12,6 +12,7 @@ import pytest
 
 import acdm
 from tests.cli.conftest import EXAMPLES, run_cli
+from tests.sets import IMPROV, PRIMITIVES
 
 FILES = ["improv-6dof.yaml", "primitives-5dof.yaml"]
 
@@ -45,8 +46,7 @@ def test_model_check_catalog_dh(example: tuple[str, acdm.Robot]) -> None:
     assert len(table["rows"]) == robot.dof
     catalog = robot.description.instances[1].module_type
     assert catalog is not None
-    shown = json.loads(ok("catalog", "--catalog", str(Path(path).parent / "modules" / (
-        "improv" if "improv" in path else "geometric-primitives") / "modules.json"),
+    shown = json.loads(ok("catalog", "--catalog", str(IMPROV if "improv" in path else PRIMITIVES),
         "--show", catalog.name, "--format", "json"))
     assert shown["name"] == catalog.name and shown["bodies"] and shown["connectors"]
 

@@ -12,10 +12,11 @@ from acdm.catalog.parts import Shape, translation
 from acdm.collision.geometry import coal_geometry
 from acdm.collision.gjk import distance_bound, shapes_apart, shapes_overlap
 from acdm.collision.parts import convex_parts
+from tests.sets import IMPROV_DIR
 
-from .test_meshes import EXAMPLES, rotation
+from .test_meshes import rotation
 
-L2 = str(EXAMPLES / "modules" / "improv" / "STLfiles" / "convexDecompose" / "L2.stl.wrl")
+L2 = str(IMPROV_DIR / "STLfiles" / "convexDecompose" / "L2.stl.wrl")
 
 
 def random_shape(rng: np.random.Generator, kind: str) -> Shape:

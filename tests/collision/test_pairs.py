@@ -19,6 +19,7 @@ from acdm.collision.model import collision_model
 from acdm.collision.pairs import MODES, checked
 from acdm.errors import CatalogError
 from acdm.robot import Robot
+from tests.sets import PRIMITIVES_DIR
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 TIMOR = json.loads((Path(__file__).parent / "data" / "timor_pairs.json").read_text())
@@ -71,7 +72,7 @@ def test_mixed_rules_check_a_pair_either_checks() -> None:
 def test_a_bad_rule_in_a_database_is_a_clear_error(tmp_path: Path) -> None:
     from acdm.catalog.cobra import catalog_from_cobra
 
-    folder = EXAMPLES / "modules" / "geometric-primitives"
+    folder = PRIMITIVES_DIR
     data = json.loads((folder / "modules.json").read_text())
     data["ignore_collisions"] = "never"
     with pytest.raises(CatalogError) as info:

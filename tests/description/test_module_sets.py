@@ -11,10 +11,11 @@ import pytest
 
 import acdm
 from acdm.errors import RobotFileError
+from tests import sets
 
 ROOT = Path(__file__).resolve().parents[2]
-IMPROV = str(ROOT / "examples" / "modules" / "improv" / "modules.json")
-PRIMITIVES = ROOT / "examples" / "modules" / "geometric-primitives" / "modules.json"
+IMPROV = str(sets.IMPROV)
+PRIMITIVES = sets.PRIMITIVES
 
 
 def improv(expression: str, modules: dict[str, Any], **more: Any) -> acdm.Robot:

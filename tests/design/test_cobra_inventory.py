@@ -35,9 +35,10 @@ from acdm.design.task import load_task
 from acdm.errors import FileError
 from acdm.io.robot_file import load_description
 from tests.cli.conftest import run_cli
+from tests.sets import SETS
 
 ROOT = Path(__file__).resolve().parents[2]
-MODULES = ROOT / "examples" / "modules"
+MODULES = SETS
 IMPROV = str(MODULES / "improv" / "modules.json")
 PRIMITIVES = str(MODULES / "geometric-primitives" / "modules.json")
 

@@ -16,9 +16,10 @@ from acdm.errors import NotSupportedError, TaskFileError
 from acdm.tasks import build_robot, judge, read_solution, read_task
 from acdm.tasks.assembly import assembly_expression
 from tests.cli.conftest import run_cli
+from tests.sets import IMPROV_DIR
 
 ROOT = Path(__file__).resolve().parents[2]
-IMPROV = ROOT / "examples" / "modules" / "improv"
+IMPROV = IMPROV_DIR
 TASKS = ROOT / "tests" / "data" / "cobra"
 
 #: Three equal PowerBalls, two links in the gaps, two end effectors: 40 candidates.

@@ -31,6 +31,7 @@ from acdm.documents.xml_safe import MAX_XML_ELEMENTS
 from acdm.errors import CatalogError, FileError, RobotFileError, TableError, UrdfError
 from acdm.io.dh_import import read_dh_table
 from acdm.io.urdf_read import read_urdf
+from tests.sets import IMPROV_DIR
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 CPU_SECONDS = 3.0
@@ -174,7 +175,7 @@ def test_an_obj_face_flood_is_refused_while_read(tmp_path: Path) -> None:
 
 def test_a_module_set_with_a_flooded_collision_mesh_is_refused(tmp_path: Path) -> None:
     """The issue's repro: IMPROV with a flooded convex decomposition, `acdm check`."""
-    shutil.copytree(EXAMPLES / "modules" / "improv", tmp_path / "modules" / "improv")
+    shutil.copytree(IMPROV_DIR, tmp_path / "modules" / "improv")
     (tmp_path / "improv-6dof.yaml").write_text(  # the copy, not the shipped set
         (EXAMPLES / "improv-6dof.yaml").read_text(encoding="utf-8").replace(
             "acdm:improv", "modules/improv/modules.json"), encoding="utf-8")
@@ -217,7 +218,7 @@ def test_a_fifo_named_as_a_catalog_or_a_mesh_is_refused(tmp_path: Path) -> None:
                      "modules: {R1: {type: revolute}}\n")
     with no_hang(), bounded(), pytest.raises(RobotFileError, match="not a regular file"):
         acdm.load(robot)
-    shutil.copytree(EXAMPLES / "modules" / "improv", tmp_path / "improv")
+    shutil.copytree(IMPROV_DIR, tmp_path / "improv")
     mesh = tmp_path / "improv/STLfiles/L11.stl"
     mesh.unlink()
     os.mkfifo(mesh)

@@ -16,11 +16,12 @@ from hypothesis import strategies as st
 from acdm.catalog.meshes import read_mesh
 from acdm.errors import CatalogError
 from tests.fuzzing import fuzz, time_limit
+from tests.sets import IMPROV_DIR
 
 from .mutations import edited_text
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
-WRL = (EXAMPLES / "modules/improv/STLfiles/convexDecompose/L3.stl.wrl").read_text()
+WRL = (IMPROV_DIR / "STLfiles" / "convexDecompose" / "L3.stl.wrl").read_text()
 STL_ASCII = ("solid t\nfacet normal 0 0 1\n outer loop\n  vertex 0 0 0\n  vertex 1 0 0\n"
              "  vertex 0 1 0\n endloop\nendfacet\nfacet normal 0 0 1\n outer loop\n"
              "  vertex 0 0 1\n  vertex 1 0 1\n  vertex 0 1 1\n endloop\nendfacet\nendsolid t\n")

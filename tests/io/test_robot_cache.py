@@ -17,6 +17,7 @@ import acdm.io.robot_file as robot_file
 from acdm.errors import RobotFileError
 from acdm.io import robot_cache
 from acdm.io.robot_cache import cached_description
+from tests.sets import IMPROV_DIR
 
 ROOT = Path(__file__).resolve().parents[2]
 EXAMPLES = ROOT / "examples"
@@ -177,7 +178,7 @@ def test_warnings_are_given_on_every_use_and_strict_still_refuses(cache: Path,
     # process of its own, as the command line uses the cache: the default warning
     # filters, whatever earlier tests of a worker (and their threads) left behind.
     folder = tmp_path / "improv"
-    shutil.copytree(EXAMPLES / "modules" / "improv", folder / "modules" / "improv")
+    shutil.copytree(IMPROV_DIR, folder / "modules" / "improv")
     path = folder / "arm.yaml"
     path.write_text('name: x\ncatalogs: [modules/improv/modules.json]\n'
                     'expression: "L1 · L2"\nmodules:\n  L1: {type: base}\n  L2: {type: L5}\n')

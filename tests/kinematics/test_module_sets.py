@@ -21,13 +21,12 @@ import acdm
 from acdm.kinematics.forward import fkine_segments
 from acdm.robot import Robot
 from tests.catalog.cobra_assemblies import (
-    IMPROV,
-    PRIMITIVES,
     Assembly,
     pinocchio_model,
     random_assembly,
     read,
 )
+from tests.sets import IMPROV, PRIMITIVES
 
 N_ASSEMBLIES = 30
 N_Q = 100

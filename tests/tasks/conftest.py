@@ -7,9 +7,10 @@ from functools import cache
 from pathlib import Path
 from typing import Any
 
+from tests.sets import IMPROV
+
 ROOT = Path(__file__).resolve().parents[2]
 DATA = ROOT / "tests" / "data" / "cobra"
-IMPROV = ROOT / "examples" / "modules" / "improv" / "modules.json"
 
 
 @cache

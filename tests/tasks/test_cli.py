@@ -6,6 +6,7 @@ import json
 from pathlib import Path
 
 from tests.cli.conftest import run_cli
+from tests.sets import IMPROV
 from tests.tasks.conftest import DATA, verdicts
 
 
@@ -60,8 +61,7 @@ def test_bad_input_exits_2(tmp_path: Path) -> None:
     wrong.write_text(json.dumps(sol))
     run = run_cli("check", task, "--solution", str(wrong))
     assert run.code == 2 and "--modules" in run.err
-    improv = str(Path(__file__).resolve().parents[2] / "examples" / "modules" / "improv"
-                 / "modules.json")
+    improv = str(IMPROV)
     run = run_cli("check", task, "--solution", str(wrong), "--modules", improv)
     assert run.code == 0, run.err
     sol["moduleOrder"][3] = "999"
