@@ -170,10 +170,17 @@ class _Evaluator:
         self.stored: dict[str, Evaluation] = {e.key: e for e in store.results()}
         self.seen: dict[str, str] = {}          # signature → key, in this run
         self.signature_of: dict[str, str] = {}  # key → signature
+        self._signatures: dict[str, str] = {}  # key → signature, of every genome met
+        self.neighbours: dict[str, list[AnyCandidate]] = {}  # key → its neighbours
         self.stats = PhaseStats("evaluate", workers=pool.workers)
 
     def signature(self, c: AnyCandidate) -> str:
-        return signature_of(self.problem, self.kit, c)
+        """The kinematic signature of ``c``, computed once per key in a run (the local
+        search meets the same neighbours of the front generation after generation)."""
+        sig = self._signatures.get(c.key)
+        if sig is None:
+            sig = self._signatures[c.key] = signature_of(self.problem, self.kit, c)
+        return sig
 
     @property
     def evaluated(self) -> int:
@@ -245,7 +252,10 @@ def _local(inv: Inventory, genome: Genome, ev: _Evaluator, objectives: tuple[str
         front = [e for e in done if VIOLATION.get(e.stage, 10.0) == least]
     pools = []
     for i in rng.permutation(len(front)):
-        options = genome.neighbours(inv, from_key(front[int(i)].key, -1))
+        key = front[int(i)].key
+        options = ev.neighbours.get(key)
+        if options is None:  # a design stays on the front for generations: once each
+            options = ev.neighbours[key] = genome.neighbours(inv, from_key(key, -1))
         pools.append([options[int(j)] for j in rng.permutation(len(options))])
     out: list[AnyCandidate] = []
     taken: set[str] = set()
