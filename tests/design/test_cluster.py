@@ -16,15 +16,14 @@ from pathlib import Path
 
 import pytest
 
-from acdm.design.inventory import load_inventory
-from acdm.design.runner import WORKER_ENV, run_search
+from acdm.design.evaluate import Evaluation
+from acdm.design.runner import WORKER_ENV
 from acdm.design.store import Store
-from acdm.design.task import load_task
+from tests.design.conftest import README_INVENTORY, README_TASK
 
 pytest.importorskip("distributed")
 
-EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
-INVENTORY, TASK = EXAMPLES / "design-inventory.yaml", EXAMPLES / "design-task.yaml"
+INVENTORY, TASK = README_INVENTORY, README_TASK
 
 
 def _free_port() -> int:
@@ -90,10 +89,10 @@ def cluster(tmp_path: Path) -> Iterator[tuple[str, list[subprocess.Popen[bytes]]
 
 
 def test_search_on_a_real_cluster_survives_a_killed_worker(
-        tmp_path: Path, cluster: tuple[str, list[subprocess.Popen[bytes]]]) -> None:
+        tmp_path: Path, exhaustive: list[Evaluation],
+        cluster: tuple[str, list[subprocess.Popen[bytes]]]) -> None:
     address, procs = cluster
-    reference = tmp_path / "single.db"
-    run_search(load_inventory(INVENTORY), load_task(TASK), reference, single_process=True)
+    ref = exhaustive  # the single-process run of the same search (tests/design/conftest.py)
     db = tmp_path / "cluster.db"
     code = "import sys; from acdm.cli.main import main; sys.exit(main())"
     search = subprocess.Popen(
@@ -107,8 +106,6 @@ def test_search_on_a_real_cluster_survives_a_killed_worker(
     os.killpg(procs[1].pid, signal.SIGKILL)  # one worker, mid-run
     out, err = search.communicate(timeout=300)
     assert search.returncode == 0, err.decode()
-    with Store(reference, readonly=True) as s:
-        ref = s.results()
     assert 200 <= at_kill < len(ref), "the worker was not killed mid-run"
     assert procs[1].wait(10) == -signal.SIGKILL
     with Store(db, readonly=True) as s:

@@ -15,7 +15,6 @@ from acdm.design.evolve import EvolveSettings, run_evolution
 from acdm.design.genome import cross, is_valid, mutate, neighbours, random_candidate
 from acdm.design.inventory import load_inventory
 from acdm.design.pareto import costs
-from acdm.design.runner import run_search
 from acdm.design.store import Store
 from acdm.design.task import load_task
 from acdm.errors import FileError
@@ -63,14 +62,6 @@ def test_neighbours_are_enumerated_candidates_one_change_away(name: str) -> None
 def _results(db: Path) -> list[Evaluation]:
     with Store(db, readonly=True) as s:
         return s.results()
-
-
-@pytest.fixture(scope="module")
-def exhaustive(tmp_path_factory: pytest.TempPathFactory) -> list[Evaluation]:
-    db = tmp_path_factory.mktemp("exhaustive") / "all.db"
-    run_search(load_inventory(EXAMPLES / "design-inventory.yaml"),
-               load_task(EXAMPLES / "design-task.yaml"), db, single_process=True)
-    return _results(db)
 
 
 @pytest.mark.parametrize("seed", range(6))
