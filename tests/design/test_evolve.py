@@ -169,3 +169,35 @@ def test_a_space_too_large_to_enumerate(tmp_path: Path, seed: int) -> None:
         return float(HV(ref_point=np.full(z.shape[1], 1.1))(z)) if len(found) else 0.0
 
     assert hypervolume(ours) >= 2 * hypervolume(drawn)
+
+
+def test_the_evaluator_computes_each_signature_once(tmp_path: Path,
+                                                    monkeypatch: pytest.MonkeyPatch) -> None:
+    """The run's signature cache gives what :func:`acdm.design.runner.signature_of`
+    gives, and asks it once per key (genomes met again, as the local search meets the
+    front's neighbours, are not recomputed)."""
+    import acdm.design.evolve as evolve
+    from acdm.design.cluster import Pool
+    from acdm.design.evaluate import Problem
+    from acdm.design.runner import signature_of
+
+    inv = load_inventory(SMALL["two-links-tool-offset"])
+    problem = Problem.of(inv, load_task({"name": "t", "targets": [{"xyz": [100, 0, 100]}]}))
+    calls: list[str] = []
+
+    def counted(p: Problem, kit: object, c: object) -> str:
+        calls.append(c.key)  # type: ignore[attr-defined]
+        return signature_of(p, kit, c)  # type: ignore[arg-type]
+
+    monkeypatch.setattr(evolve, "signature_of", counted)
+    with Store(tmp_path / "s.db") as store:
+        ev = evolve._Evaluator(problem, store, Pool(None, 1), 8, lambda n: None)
+        rng = np.random.default_rng(2)
+        genomes = [random_candidate(inv, rng) for _ in range(40)]
+        first = [ev.signature(c) for c in genomes]
+        again = [ev.signature(c) for c in reversed(genomes)]
+    assert again == first[::-1]
+    assert sorted(calls) == sorted({c.key for c in genomes}) and len(set(calls)) > 3
+    kit = ev.kit
+    assert first == [signature_of(problem, kit, c) for c in genomes]
+    assert len(set(first)) > 1
