@@ -27,6 +27,16 @@ def test_check_reads_the_database_the_docs_name() -> None:
     assert "L5" in warning and L5_NUMBERS in warning and "modules.14.bodies.0.inertia" in warning
 
 
+def test_check_takes_a_shipped_sets_name() -> None:
+    # Before: "<string>:1:1: the top level must be a mapping" (the name read as YAML text).
+    named = run_cli("check", "acdm:improv", "--format", "json")
+    by_path = run_cli("check", str(IMPROV), "--format", "json")
+    assert named.code == 0, named.err
+    assert json.loads(named.out) == json.loads(by_path.out)
+    wrong = run_cli("check", "acdm:nope")
+    assert wrong.code == 2 and "acdm:geometric-primitives, acdm:improv" in wrong.err
+
+
 def test_check_as_json_lists_every_module() -> None:
     res = run_cli("check", str(IMPROV), "--format", "json")
     assert res.code == 0, res.err

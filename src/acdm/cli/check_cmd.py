@@ -19,6 +19,7 @@ import numpy as np
 
 from acdm.catalog.cobra_schema import INFINITE_KEYS
 from acdm.catalog.loader import is_cobra
+from acdm.catalog.portable import is_portable, shipped_set
 from acdm.cli import check_task
 from acdm.cli.check_catalog import check_catalog
 from acdm.cli.closed_chain import check_data
@@ -41,7 +42,8 @@ def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser],
                        "inventory or task, a D-H table or a URDF file, each against its "
                        "own schema (the kind is told by the file; --kind names it). Exit 0 "
                        "when valid, 2 with the key path and line of the first fault.")
-    p.add_argument("file", help="the file (.yaml, .yml, .json, .csv or .urdf)")
+    p.add_argument("file", help="the file (.yaml, .yml, .json, .csv or .urdf), or the name "
+                   "of a module set that ships with acdm (acdm:improv)")
     p.add_argument("--kind", choices=KINDS, default=None,
                    help="what the file is (default: told by its suffix and keys)")
     p.add_argument("--convention", choices=("standard", "modified"), default=None,
@@ -101,6 +103,8 @@ def file_kind(path: str) -> str:
 
 def run(args: argparse.Namespace, out: Output) -> int:
     """Check ``args.file`` and print what it holds."""
+    if is_portable(args.file) and not Path(args.file).exists():  # a shipped set's name
+        args.file = str(shipped_set(args.file, path=args.file, error=FileError))
     kind = args.kind or file_kind(args.file)
     if kind == "cobra-task" or getattr(args, "solution", None) is not None:
         if kind != "cobra-task":
