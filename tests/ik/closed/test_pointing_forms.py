@@ -47,10 +47,6 @@ def solve(robot: Robot, ik: IKContext, q: np.ndarray) -> tuple[Any, np.ndarray, 
 
 
 UNIONS_FILE = Path(__file__).parent / "data" / "pointing_unions.json"
-SEARCH_MISSES = ("known limit of the 1D search (acdm.ik.closed.search): on this target "
-                 "4 of the 8 roots lie in a window of q1 0.2° wide (−61.3…−61.1°) where "
-                 "subproblem 6 has solutions, between two 1° samples that have none, so "
-                 "the search never sees it (4 of 8 found)")
 
 
 @pytest.mark.parametrize("name", list(ARMS))
@@ -79,19 +75,12 @@ def test_the_family_and_every_solution(name: str) -> None:
 
 
 def frozen_cases() -> list[Any]:
-    """(arm, target index) of the frozen unions; the search's known miss marked."""
+    """(arm, target index, row) of the frozen unions (the offset wrist's target 0: 4 of
+    its 8 roots lie within 0.2° of ``q1``, where the partial solutions swing by 2.6 rad:
+    the 1D search refines such steps, acdm.ik.closed.search.FAST_TOL)."""
     data = json.loads(UNIONS_FILE.read_text(encoding="utf-8"))["arms"]
-    out = []
-    for name, rows in data.items():
-        for i in range(len(rows)):
-            marks = [pytest.mark.xfail(strict=True, reason=SEARCH_MISSES)] if (
-                name, i) in MISSED else []
-            out.append(pytest.param(name, i, rows[i], marks=marks, id=f"{name}-{i}"))
-    return out
-
-
-#: The frozen targets on which the search is known to miss solutions (strict xfail).
-MISSED: set[tuple[str, int]] = {("offset wrist", 0)}
+    return [pytest.param(name, i, rows[i], id=f"{name}-{i}")
+            for name, rows in data.items() for i in range(len(rows))]
 
 
 @pytest.mark.parametrize(("name", "index", "row"), frozen_cases())

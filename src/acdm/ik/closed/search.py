@@ -17,14 +17,21 @@ two samples (a fold of the subproblem's solutions), the fold is found by bisecti
 the branch count and each of the two branches whose error differs in sign between the
 sample and the fold has a root there, refined on that branch (errors of opposite sign
 at the sample: one root; of the same sign: none or two). Before that, every step whose
-ends do not link (the branch count changes, or a branch has no partner within
-:data:`LINK_TOL`: a fold, or partial solutions that move faster than the links
-follow) is split into :data:`REFINE_SPLIT` steps, twice (:data:`REFINE_LEVELS`), so
-that the links, signs and folds are read on 1/256° steps there (FANUC's CRX-10iA: its
+ends do not link closely (the branch count changes, or a branch has no partner within
+:data:`FAST_TOL`: a fold, or partial solutions that move fast, where the links can
+join the wrong branches and the error can dip through 0 and back within one step)
+is split into :data:`REFINE_SPLIT` steps, twice (:data:`REFINE_LEVELS`), so that the
+links, signs and folds are read on 1/256° steps there (FANUC's CRX-10iA: its
 branches exist only in windows of ``q1`` a few degrees wide, each with up to 4 roots;
-1 of 8 found without this). A root where the
-error only touches 0 (no sign change; a nearly tangent root) or a pair of roots closer
-than one sample step can be missed.
+1 of 8 found without this; the offset-wrist 5R's pointing: 4 of its 8 roots within
+0.2° where the partials swing by 2.6 rad, none found without it). Every local minimum
+of a branch's ``|error|`` at a sample (its linked neighbours higher, of the same
+sign) is then searched by golden sections (:func:`_dip`) until the error changes
+sign (two roots, one either side, refined as above) or the bracket is below
+:data:`DIP_TOL`; a minimum that stays below :data:`TOUCH_TOL` is a *touch* (a nearly
+tangent root) for the caller to polish. What can still be missed: a root where the
+error only touches 0 more closely than the polish reaches, and two roots within one
+step of a branch whose error has more than one local minimum there.
 
 *2D* (:func:`search_2d`): a ``samples × samples`` grid; every local minimum of a
 branch's error norm (against the linked branches of its 8 neighbours) starts Newton's
@@ -40,8 +47,8 @@ from collections.abc import Callable
 import numpy as np
 from numpy.typing import NDArray
 
-__all__ = ["LINK_TOL", "REFINE_LEVELS", "REFINE_SPLIT", "TOUCH_TOL", "Root", "search_1d",
-           "search_2d"]
+__all__ = ["DIP_TOL", "FAST_TOL", "GOLD", "LINK_TOL", "REFINE_LEVELS", "REFINE_SPLIT",
+           "TOUCH_TOL", "Root", "search_1d", "search_2d"]
 
 Array = NDArray[np.float64]
 
@@ -49,11 +56,25 @@ LINK_TOL = 1.0
 """Branches of neighbouring samples are one branch when their partial solutions differ
 by at most this (rad, summed over the angles)."""
 
+FAST_TOL = 0.25
+"""A step where a branch's partial solution moves farther than this (rad, summed over
+its angles) is refined (:func:`_refined`): the partials swing fast where the error can
+dip through 0 and back within one step (the offset-wrist 5R's pointing: by 2.6 rad
+within 0.3° of ``q1``), and the links of neighbouring samples can then join different
+branches."""
+
 REFINE_LEVELS = 2
 """Times the 1D search subdivides the steps whose ends do not link (:func:`_refined`)."""
 
 REFINE_SPLIT = 16
 """Each such step is split into this many (1° → 1/16° → 1/256° near folds)."""
+
+DIP_TOL = 1e-9
+"""The golden-section search of a branch's local minimum (:func:`_dip`) stops at a
+bracket this wide (rad)."""
+
+GOLD = 0.3819660112501051
+"""``2 − φ``: the golden section of a bracket."""
 
 TOUCH_TOL = 1e-2
 """A local minimum of a branch's ``|error|`` below this (without a sign change) is a
@@ -166,6 +187,50 @@ def _fold_roots(err: ErrorFunction, args: Args, inside: float, outside: float, p
     return out
 
 
+def _dip(err: ErrorFunction, args: Args, a: float, x: float, b: float, fa: float,
+         fx: float, fb: float, pa: Array, px: Array, pb: Array) -> tuple[list[Root], Root]:
+    """A branch's local minimum of ``|error|`` at the sample ``x`` between the samples
+    ``a < x < b`` (errors ``fa``, ``fx``, ``fb`` of one sign, ``|fx|`` the least),
+    searched by golden sections on the branch (followed from the least point so far)
+    until the error changes sign or the bracket is below :data:`DIP_TOL`: a narrow dip
+    between samples can hold two roots that the samples' signs do not show (the
+    offset-wrist 5R's pointing: two pairs of roots within 0.2° of ``q1``). Returns the
+    two roots on either side of a point of the other sign (Illinois, :func:`_refine`),
+    or none and the least point found (its error ``inf`` when the branch was lost)."""
+    e = np.zeros(4)
+    p = np.zeros((4, px.shape[0]))
+    sign = 1.0 if fx > 0 else -1.0
+    ga, gx, gb = sign * fa, sign * fx, sign * fb  # all > 0, gx the least
+    while b - a > DIP_TOL:
+        # the golden section of the larger side (2 − φ of it, from x)
+        u = x - GOLD * (x - a) if x - a > b - x else x + GOLD * (b - x)
+        fu, pu, ok = _follow(err, args, u, px, e, p)
+        if not ok:
+            return [], _FAILED
+        gu = sign * fu
+        if gu <= 0.0:  # a point of the other sign: a root on either side of it
+            if fu == 0.0:
+                return [(np.array([_wrap(u)]), pu, 0.0)], _FAILED
+            out: list[Root] = []
+            for lo, hi, flo, fhi, plo, phi in ((a, u, sign * ga, fu, pa, pu),
+                                                (u, b, fu, sign * gb, pu, pb)):
+                root = _refine(err, args, lo, hi, flo, fhi, plo, phi)
+                if math.isfinite(root[2]):
+                    out.append(root)
+            return out, _FAILED
+        if gu < gx:  # u the least: the bracket closes on u
+            if u < x:
+                b, gb, pb = x, gx, px
+            else:
+                a, ga, pa = x, gx, px
+            x, gx, px = u, gu, pu
+        elif u < x:
+            a, ga, pa = u, gu, pu
+        else:
+            b, gb, pb = u, gu, pu
+    return [], (np.array([_wrap(x)]), px, gx)
+
+
 def _unlinked(P: Array, counts: NDArray[np.int64], i: int, j: int) -> bool:
     """Whether samples ``i`` and ``j`` differ in their branch count or a branch of
     either has no partner within :data:`LINK_TOL` in the other."""
@@ -174,7 +239,7 @@ def _unlinked(P: Array, counts: NDArray[np.int64], i: int, j: int) -> bool:
     for a, b in ((i, j), (j, i)):
         for c in range(counts[a]):
             m, dist = _nearest(P[b], int(counts[b]), P[a, c])
-            if m < 0 or dist > LINK_TOL:
+            if m < 0 or dist > FAST_TOL:
                 return True
     return False
 
@@ -286,15 +351,28 @@ def search_1d(err: ErrorFunction, args: Args, width: int, samples: int
     for i in range(samples):
         for b in range(counts[i]):
             f = abs(float(E[i, b]))
-            if f > TOUCH_TOL:
-                continue
-            low = True
-            for j in ((i - 1) % samples, (i + 1) % samples):
+            low, ends = True, [-1, -1]
+            for side, j in enumerate(((i - 1) % samples, (i + 1) % samples)):
                 c, dist = _nearest(P[j], int(counts[j]), P[i, b])
-                if c >= 0 and dist <= LINK_TOL and (abs(E[j, c]) < f or E[j, c] * E[i, b] < 0):
-                    low = False
-            if low:
-                touches.append((np.array([xs[i]]), P[i, b].copy(), f))
+                if c >= 0 and dist <= LINK_TOL:
+                    ends[side] = c
+                    if abs(E[j, c]) < f or E[j, c] * E[i, b] < 0:
+                        low = False
+            if not low or f == 0.0:
+                continue
+            if ends[0] < 0 or ends[1] < 0:  # no bracket to search: the sample itself
+                if f <= TOUCH_TOL:
+                    touches.append((np.array([xs[i]]), P[i, b].copy(), f))
+                continue
+            before, after = (i - 1) % samples, (i + 1) % samples
+            xa = float(xs[i]) - (float(xs[i]) - float(xs[before])) % (2.0 * math.pi)
+            xb = float(xs[i]) + (float(xs[after]) - float(xs[i])) % (2.0 * math.pi)
+            found, dip = _dip(err, args, xa, float(xs[i]), xb, float(E[before, ends[0]]),
+                              float(E[i, b]), float(E[after, ends[1]]), P[before, ends[0]],
+                              P[i, b], P[after, ends[1]])
+            roots.extend(found)
+            if not found and math.isfinite(dip[2]) and dip[2] <= TOUCH_TOL:
+                touches.append(dip)
     return roots, best, touches
 
 
