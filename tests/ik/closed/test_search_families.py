@@ -186,3 +186,31 @@ def test_an_unreachable_target_gives_one_finite_approximate_answer() -> None:
     s = ikine_all(full_range(robot), T)
     assert len(s) >= 1 and not s.exact.any() and np.all(np.isfinite(s.q))
     assert np.all(np.isfinite(s.err_pos)) and s.err_pos.min() > 1000.0
+
+
+def test_a_dip_between_two_samples_gives_its_two_roots() -> None:
+    """An error that dips through 0 and back between two samples (a core 1e-3 rad wide
+    on a shallow dip two samples wide: no sign change at any sample) gives both roots,
+    refined (the 1D search's golden sections, acdm.ik.closed.search._dip)."""
+    from acdm.ik.closed.search import search_1d
+
+    step = 2 * PI / 360
+    x0, core, broad = -PI + (195 + 0.4) * step, 1e-3, 2 * step  # 0.4 of a step past a sample
+
+    def f(x: float) -> float:
+        d = float(np.angle(np.exp(1j * (x - x0))))
+        return float(0.5 + 0.3 * np.cos(x) - 0.1 * np.exp(-(d / broad) ** 2)
+                     - np.exp(-(d / core) ** 2))
+
+    def err(x: float, args: tuple[np.ndarray, ...], e: np.ndarray, p: np.ndarray) -> int:
+        e[0], p[0] = f(x), 0.0
+        return 1
+
+    samples = -PI + step * np.arange(360)
+    assert min(f(x) for x in samples) >= 0.2  # the samples see no root
+    roots, _, touches = search_1d(err, (), 1, 360)
+    xs = sorted(float(x[0]) for x, _, e in roots)
+    assert len(xs) == 2 and x0 - 3 * core < xs[0] < x0 < xs[1] < x0 + 3 * core
+    for x in xs:  # a sign change within 1e-13 rad (the error's slope there: ~1e3)
+        assert f(x - 1e-13) * f(x + 1e-13) <= 0.0
+    assert touches == []

@@ -47,7 +47,7 @@ from collections.abc import Callable
 import numpy as np
 from numpy.typing import NDArray
 
-__all__ = ["DIP_TOL", "FAST_TOL", "GOLD", "LINK_TOL", "REFINE_LEVELS", "REFINE_SPLIT",
+__all__ = ["DIP_TOL", "FAST_TOL", "FOLD_TOL", "GOLD", "LINK_TOL", "REFINE_LEVELS", "REFINE_SPLIT",
            "TOUCH_TOL", "Root", "search_1d", "search_2d"]
 
 Array = NDArray[np.float64]
@@ -56,7 +56,7 @@ LINK_TOL = 1.0
 """Branches of neighbouring samples are one branch when their partial solutions differ
 by at most this (rad, summed over the angles)."""
 
-FAST_TOL = 0.25
+FAST_TOL = 0.5
 """A step where a branch's partial solution moves farther than this (rad, summed over
 its angles) is refined (:func:`_refined`): the partials swing fast where the error can
 dip through 0 and back within one step (the offset-wrist 5R's pointing: by 2.6 rad
@@ -72,6 +72,10 @@ REFINE_SPLIT = 16
 DIP_TOL = 1e-9
 """The golden-section search of a branch's local minimum (:func:`_dip`) stops at a
 bracket this wide (rad)."""
+
+FOLD_TOL = 1e-12
+"""The bisection for a fold (:func:`_fold_roots`) stops at a bracket this wide (rad):
+about 26 halvings of a 1/256° step rather than 50 to the last bit."""
 
 GOLD = 0.3819660112501051
 """``2 − φ``: the golden section of a bracket."""
@@ -167,7 +171,7 @@ def _fold_roots(err: ErrorFunction, args: Args, inside: float, outside: float, p
     a, b = inside, outside
     for _ in range(60):
         m = 0.5 * (a + b)
-        if m in (a, b):
+        if m in (a, b) or abs(b - a) <= FOLD_TOL:
             break
         if err(m, args, e, p) >= count:
             a = m

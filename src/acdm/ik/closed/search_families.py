@@ -39,6 +39,7 @@ from numpy.typing import NDArray
 
 from acdm.ik.closed.screws import ScrewChain
 from acdm.ik.closed.search import TOUCH_TOL, Root, search_1d, search_2d
+from acdm.ik.closed.search_compiled import TWO_INTERSECTING, TWO_PARALLEL, compiled_1d
 from acdm.ik.closed.subproblem5 import rotate, sp5
 from acdm.ik.closed.subproblem6 import sp6
 from acdm.ik.closed.wrist import Candidate, meeting_point, perpendicular, tool_point
@@ -139,6 +140,17 @@ def two_parallel_error(q1: float, args: tuple[Array, ...], e: Array, part: Array
     return n
 
 
+def _search_1d(kind: int, args: tuple[Array, ...], samples: int
+               ) -> tuple[list[Root], Root, list[Root]]:
+    """The 1D search ``kind``: compiled where the compiled kernels are active
+    (:mod:`acdm.ik.closed.search_compiled`), else the numpy reference."""
+    found = compiled_1d(kind, args, samples)
+    if found is not None:
+        return found
+    err = two_parallel_error if kind == TWO_PARALLEL else two_intersecting_error
+    return search_1d(err, args, 3, samples)
+
+
 def _two_parallel(s: ScrewChain, T: Array, samples: int) -> list[tuple[Array, bool]]:
     h, o = s.axes, s.points
     k = h[1]
@@ -162,7 +174,7 @@ def _two_parallel(s: ScrewChain, T: Array, samples: int) -> list[tuple[Array, bo
         q3 = math.remainder((t23 - q2) * float(h[2] @ k), 2 * math.pi)
         return np.array([q1, q2, q3, q4, q5, q6])
 
-    return _finish(s, T, *search_1d(two_parallel_error, args, 3, samples), complete)
+    return _finish(s, T, *_search_1d(TWO_PARALLEL, args, samples), complete)
 
 
 def two_intersecting_error(q4: float, args: tuple[Array, ...], e: Array, part: Array
@@ -197,7 +209,7 @@ def _two_intersecting(s: ScrewChain, T: Array, samples: int) -> list[tuple[Array
         q6 = _angle(h[5], u, _rot(h[4], q5).T @ Rr @ u)
         return np.array([part[0], part[1], part[2], q4, q5, q6])
 
-    return _finish(s, T, *search_1d(two_intersecting_error, args, 3, samples), complete)
+    return _finish(s, T, *_search_1d(TWO_INTERSECTING, args, samples), complete)
 
 
 def general_error(q1: float, q2: float, args: tuple[Array, ...], e: Array, part: Array
