@@ -13,9 +13,14 @@ import math
 import numpy as np
 from numpy.typing import NDArray
 
-__all__ = ["cost_step", "least_squares_pair", "newton", "residual", "split"]
+__all__ = ["STATIONARY_STEPS", "cost_step", "least_squares_pair", "newton", "residual",
+           "split"]
 
 Array = NDArray[np.float64]
+
+STATIONARY_STEPS = 8
+"""Newton steps on the gradient at most, polishing the least-squares pair
+(:func:`_stationary`)."""
 
 
 def residual(A: Array, d: Array, t1: float, t2: float) -> tuple[float, float]:
@@ -183,6 +188,32 @@ def least_squares_pair(A: Array, d: Array, pairs: Array) -> Array:
             lam = max(10.0 * lam, 1e-12 * float(np.sum(A * A)) + 1e-300)
             if lam > 1e12:
                 break
+    # then Newton on the gradient (cost_step undamped), each step kept while the
+    # gradient shrinks. Why: once the angles are within about √ε of the minimum, a
+    # step that lowers the cost cannot be told from one that does not (the cost is
+    # flat to second order: 1e-8 rad moves it by 1e-16 of itself), so the loop above
+    # stops anywhere in a band about 1e-8 rad wide, and two evaluations that differ by
+    # one rounding (numba's libm and CPython's) stop at different places in it. The
+    # gradient vanishes linearly there, and Newton on it converges to the minimum
+    # itself, the same from anywhere in the band. (Written out here rather than as a
+    # helper: acdm.ik.kernels.quartic_kernel compiles this function's own code.)
+    g, p1, p2 = math.inf, b1, b2
+    for step in range(STATIONARY_STEPS + 1):
+        c1, s1, c2, s2 = math.cos(b1), math.sin(b1), math.cos(b2), math.sin(b2)
+        e1, e2 = residual(A, d, b1, b2)
+        g1 = (-A[0, 0] * s1 + A[0, 1] * c1) * e1 + (-A[1, 0] * s1 + A[1, 1] * c1) * e2
+        g2 = (-A[0, 2] * s2 + A[0, 3] * c2) * e1 + (-A[1, 2] * s2 + A[1, 3] * c2) * e2
+        size = abs(g1) + abs(g2)
+        if not size < g:  # the last step did not shrink the gradient: undone
+            b1, b2 = p1, p2
+            break
+        g = size
+        if size == 0.0 or step == STATIONARY_STEPS:
+            break
+        n1, n2 = cost_step(A, d, b1, b2, 0.0)
+        if abs(n1 - b1) + abs(n2 - b2) > 1e-4:  # not near a minimum: the point kept
+            break
+        p1, p2, b1, b2 = b1, b2, n1, n2
     pairs[0, 0] = math.atan2(math.sin(b1), math.cos(b1))
     pairs[0, 1] = math.atan2(math.sin(b2), math.cos(b2))
     return pairs
