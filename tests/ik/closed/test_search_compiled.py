@@ -132,12 +132,17 @@ def test_ikine_all_uses_the_compiled_search(compiled: None) -> None:
     assert np.abs(s.q[0] - ref.q[0]).max() <= 1e-9
 
 
-def test_the_narrow_window_is_found_compiled(compiled: None) -> None:
+@pytest.mark.parametrize("backend", ["numba", "numpy"])
+def test_the_narrow_window_is_found_either_way(compiled: None, backend: str) -> None:
+    """The offset-wrist 5R's pointing target 0: 4 of its 8 roots within 0.2° of q1
+    (acdm.ik.closed.search.FAST_TOL), compiled and in the numpy reference."""
     import json
 
     from tests.ik.closed.test_pointing_forms import UNIONS_FILE, arm, solve
 
     row = json.loads(UNIONS_FILE.read_text(encoding="utf-8"))["arms"]["offset wrist"][0]
     robot, ik = arm("offset wrist")
-    _, exact, _ = solve(robot, ik, np.array(row["q"]))
+    with kernels(backend):
+        _, exact, _ = solve(robot, ik, np.array(row["q"]))
+    assert len(row["solutions"]) == 8
     both_ways(list(exact), [np.array(x) for x in row["solutions"]], 1e-6)

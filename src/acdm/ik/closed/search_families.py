@@ -264,9 +264,8 @@ def _pose_and_jacobian(s: ScrewChain, q: Array) -> tuple[Array, Array]:
         G = G @ E
     F = G @ s.M
     J = np.zeros((6, 6))
-    for i in range(6):
-        J[:3, i] = np.cross(axes[i], F[:3, 3] - points[i])
-        J[3:, i] = axes[i]
+    J[:3] = np.cross(axes, F[:3, 3] - points).T  # one call for the six columns
+    J[3:] = axes.T
     return F, J
 
 

@@ -4,8 +4,10 @@ the compiled error functions of :mod:`acdm.ik.kernels.search_errors`, which it c
 the family's number (one entry point, :func:`search_1d`, for both families).
 
 Written by hand as the reference is (no library has IK-Geo's searches); where the
-reference builds lists, this writes rows into preallocated arrays, and where it
-returns a failed root (``inf``), this returns a flag.
+reference builds lists, this writes rows into preallocated arrays. The reference's
+tolerances (:data:`~acdm.ik.closed.search.FAST_TOL` and the others) are frozen into the
+compiled code, and numba's cache does not notice an edit of the reference alone: after
+changing one, delete this folder's ``__pycache__/*.nb[ic]``.
 """
 
 from __future__ import annotations
