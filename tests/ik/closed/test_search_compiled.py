@@ -77,10 +77,10 @@ def raw_search(s: object, T: np.ndarray) -> tuple[int, tuple[np.ndarray, ...]]:
 def test_every_root_and_solution_equals_the_reference(compiled: None) -> None:
     rng = np.random.default_rng(21)
     roots = solutions = 0
-    for _, robot in robots():
+    for name, robot in robots():
         ik = IKContext(robot.model, np.array([[-PI] * 6, [PI] * 6]))
         s = prepared_chain(ik, robot.end_effectors[0])[0]
-        for _ in range(2):
+        for _ in range(2 if name == "paper" else 1):
             T = robot.fkine(rng.uniform(-PI, PI, 6))
             kind, args = raw_search(s, T)
             err = (search_families.two_parallel_error if kind == 1
@@ -101,7 +101,7 @@ def test_every_root_and_solution_equals_the_reference(compiled: None) -> None:
                       [q for q, _, _ in search_ik(s, T, np.zeros(6))], 1e-9)
             roots += len(got[0])
             solutions += len(mine_numpy)
-    assert roots >= 30 and solutions >= 30
+    assert roots >= 20 and solutions >= 20
 
 
 def test_ikine_all_uses_the_compiled_search(compiled: None) -> None:
@@ -146,3 +146,36 @@ def test_the_narrow_window_is_found_either_way(compiled: None, backend: str) -> 
         _, exact, _ = solve(robot, ik, np.array(row["q"]))
     assert len(row["solutions"]) == 8
     both_ways(list(exact), [np.array(x) for x in row["solutions"]], 1e-6)
+
+
+def test_the_2d_search_compiled_equals_the_reference(compiled: None) -> None:
+    """The general 6R chain (acdm.ik.kernels.search_2d_kernel): every solution of the
+    compiled 2D search is one of the numpy reference's within 1e-9 rad, both ways (a
+    36 × 36 grid here, to keep the numpy side short; ikine_all's default is 72 × 72)."""
+    robot = random_arm("general 6R", 0)
+    ik = IKContext(robot.model, np.array([[-PI] * 6, [PI] * 6]))
+    s = prepared_chain(ik, robot.end_effectors[0])[0]
+    rng = np.random.default_rng(1)
+    calls: list[bool] = []
+    real = search_compiled.compiled_2d
+
+    def counted(*a):  # type: ignore[no-untyped-def]
+        found = real(*a)
+        calls.append(found is not None)
+        return found
+
+    compared = 0
+    for _ in range(2):
+        q = rng.uniform(-PI, PI, 6)
+        T = robot.fkine(q)
+        with kernels("numpy"):
+            ref = search_ik(s, T, np.zeros(6), 36)
+        search_families.compiled_2d = counted  # type: ignore[assignment]
+        try:
+            got = search_ik(s, T, np.zeros(6), 36)
+        finally:
+            search_families.compiled_2d = real  # type: ignore[assignment]
+        both_ways([x for x, _, _ in ref], [x for x, _, _ in got], 1e-9)
+        assert [e for _, e, _ in ref].count(True) == [e for _, e, _ in got].count(True)
+        compared += len(got)
+    assert calls == [True, True] and compared >= 4

@@ -1,4 +1,5 @@
-"""The 1D searches run as compiled code (:mod:`acdm.ik.kernels.search_1d_kernel`).
+"""The 1D and 2D searches run as compiled code (:mod:`acdm.ik.kernels.search_1d_kernel`,
+:mod:`acdm.ik.kernels.search_2d_kernel`; :func:`compiled_2d` as :func:`compiled_1d`).
 
 :func:`compiled_1d` gives what :func:`acdm.ik.closed.search.search_1d` gives (the same
 roots, least-error sample and touches, values equal to rounding), or ``None`` when the
@@ -18,7 +19,8 @@ from numpy.typing import NDArray
 from acdm.ik.closed.search import Root
 from acdm.kinematics.kernels import backend
 
-__all__ = ["BLOCKS", "TWO_INTERSECTING", "TWO_PARALLEL", "active", "compiled_1d", "pack_1d"]
+__all__ = ["BLOCKS", "TWO_INTERSECTING", "TWO_PARALLEL", "active", "compiled_1d", "compiled_2d",
+           "pack_1d", "pack_2d"]
 
 Array = NDArray[np.float64]
 
@@ -36,6 +38,7 @@ BLOCKS: dict[int, tuple[tuple[int, int], ...]] = {
 }
 
 _KERNELS: list[Any] = []
+_KERNELS_2D: list[Any] = []
 
 
 def active() -> bool:
@@ -54,6 +57,48 @@ def _kernel() -> Any:
 
         _KERNELS.append(search_1d_kernel)
     return _KERNELS[0]
+
+
+def _kernel_2d() -> Any:
+    if not _KERNELS_2D:
+        _kernel()  # the group loaded (or compiled) once
+        from acdm.ik.kernels import search_2d_kernel
+
+        _KERNELS_2D.append(search_2d_kernel)
+    return _KERNELS_2D[0]
+
+
+def pack_2d(args: tuple[Array, ...]) -> Array:
+    """The 2D error function's arguments ``(h, p16, V, R h6, a, b)`` packed into the
+    kernel's ``(6, 6, 3)`` array (:mod:`acdm.ik.kernels.search_2d_kernel`)."""
+    h, p16, V, Rh6, a, b = args
+    D = np.zeros((6, 6, 3))
+    D[0] = h
+    D[1, :5] = V
+    D[2, 0], D[2, 1], D[2, 2], D[2, 3], D[2, 4] = p16, Rh6, a, b, -V[2]
+    return D
+
+
+def compiled_2d(args: tuple[Array, ...], samples: int, tol: float
+                ) -> tuple[list[Root], Root] | None:
+    """:func:`acdm.ik.closed.search.search_2d` of the general 6R chain (``args``: the
+    numpy error function's) by the compiled kernel; ``None`` when it does not apply."""
+    if not active():
+        return None
+    K = _kernel_2d()
+    out = np.empty((K.ROWS, 4 + K.WIDTH))
+    m = int(K.search_2d(pack_2d(args), samples, float(tol), out))
+    if m < 0:
+        return None
+    roots: list[Root] = []
+    best: Root = (np.zeros(2), np.zeros(K.WIDTH), np.inf)
+    for row in out[:m]:
+        found: Root = (row[1:3].copy(), row[4:].copy(), float(row[3]))
+        if row[0] == K.ROOT:
+            roots.append(found)
+        else:
+            best = found
+    return roots, best
 
 
 def pack_1d(kind: int, args: tuple[Array, ...]) -> Array:

@@ -39,7 +39,12 @@ from numpy.typing import NDArray
 
 from acdm.ik.closed.screws import ScrewChain
 from acdm.ik.closed.search import TOUCH_TOL, Root, search_1d, search_2d
-from acdm.ik.closed.search_compiled import TWO_INTERSECTING, TWO_PARALLEL, compiled_1d
+from acdm.ik.closed.search_compiled import (
+    TWO_INTERSECTING,
+    TWO_PARALLEL,
+    compiled_1d,
+    compiled_2d,
+)
 from acdm.ik.closed.subproblem5 import rotate, sp5
 from acdm.ik.closed.subproblem6 import sp6
 from acdm.ik.closed.wrist import Candidate, meeting_point, perpendicular, tool_point
@@ -245,7 +250,9 @@ def _general(s: ScrewChain, T: Array, samples: int) -> list[tuple[Array, bool]]:
         Rr = _rot_chain(h, 0, q).T @ R  # rot6
         return np.array([*q, _angle(h[5], a, Rr @ a)])
 
-    roots, best = search_2d(general_error, args, 3, samples, ROOT_TOL)
+    found = compiled_2d(args, samples, ROOT_TOL)
+    roots, best = search_2d(general_error, args, 3, samples, ROOT_TOL) if found is None \
+        else found
     return _finish(s, T, roots, best, [], complete)
 
 

@@ -29,4 +29,5 @@ GROUP = Group("ik", ("acdm.ik.kernels.lm_kernel", "acdm.ik.kernels.pose_kernel")
 #: The closed-form IK kernels (:mod:`acdm.ik.closed.compiled`), compiled in a process of
 #: their own by the warm-up.
 CLOSED_GROUP = Group("ik-closed", ("acdm.ik.kernels.closed_kernel",
-                                   "acdm.ik.kernels.search_1d_kernel"), 16.0)
+                                   "acdm.ik.kernels.search_1d_kernel",
+                                   "acdm.ik.kernels.search_2d_kernel"), 16.0)

@@ -31,7 +31,7 @@ from acdm.ik.closed.search import (
 from acdm.ik.kernels.search_errors import family_error
 from acdm.kinematics.kernels.jit import F2, F3, jit, jit_callee, jit_inline
 
-__all__ = ["BEST", "ROOT", "ROWS", "TOUCH", "WIDTH", "search_1d"]
+__all__ = ["BEST", "ROOT", "ROWS", "TOUCH", "WIDTH", "nearest", "search_1d"]
 
 Array = NDArray[np.float64]
 IntArray = NDArray[np.int64]
@@ -58,7 +58,9 @@ def _distance(a: Array, b: Array) -> float:
 
 
 @jit_callee
-def _nearest(partials: Array, n: int, ref: Array) -> tuple[int, float]:
+def nearest(partials: Array, n: int, ref: Array) -> tuple[int, float]:
+    """The row of ``partials[:n]`` nearest ``ref`` (summed wrapped differences) and its
+    distance; ``(-1, inf)`` for none."""
     best, dist = -1, math.inf
     for c in range(n):
         g = _distance(partials[c], ref)
@@ -71,7 +73,7 @@ def _nearest(partials: Array, n: int, ref: Array) -> tuple[int, float]:
 def _follow(kind: int, D: Array, x: float, ref: Array, e: Array, p: Array
             ) -> tuple[float, Array, bool]:
     n = family_error(kind, x, D, e, p)
-    c, dist = _nearest(p, n, ref)
+    c, dist = nearest(p, n, ref)
     if c < 0 or dist > LINK_TOL:
         return 0.0, ref, False
     return e[c], p[c].copy(), True
@@ -197,7 +199,7 @@ def _unlinked(P: Array, counts: IntArray, i: int, j: int) -> bool:
     for side in range(2):
         a, b = (i, j) if side == 0 else (j, i)
         for c in range(counts[a]):
-            m, dist = _nearest(P[b], counts[b], P[a, c])
+            m, dist = nearest(P[b], counts[b], P[a, c])
             if m < 0 or dist > FAST_TOL:
                 return True
     return False
@@ -245,7 +247,7 @@ def _sample_roots(kind: int, D: Array, xs: Array, E: Array, P: Array, counts: In
         xj = xs[j] + (2 * math.pi if j == 0 else 0.0)
         n_ends = 0
         for b in range(counts[i]):
-            c, dist = _nearest(P[j], counts[j], P[i, b])
+            c, dist = nearest(P[j], counts[j], P[i, b])
             if c < 0 or dist > LINK_TOL:
                 ends[n_ends] = b
                 n_ends += 1
@@ -259,7 +261,7 @@ def _sample_roots(kind: int, D: Array, xs: Array, E: Array, P: Array, counts: In
                     at = _put(out, at, ROOT, x, px, err)
         n_starts = 0
         for c in range(counts[j]):
-            back, dist = _nearest(P[i], counts[i], P[j, c])
+            back, dist = nearest(P[i], counts[i], P[j, c])
             if back < 0 or dist > LINK_TOL:
                 starts[n_starts] = c
                 n_starts += 1
@@ -299,7 +301,7 @@ def _dips(kind: int, D: Array, xs: Array, E: Array, P: Array, counts: IntArray, 
             end0, end1 = -1, -1
             for side in range(2):
                 j = (i - 1) % samples if side == 0 else (i + 1) % samples
-                c, dist = _nearest(P[j], counts[j], P[i, b])
+                c, dist = nearest(P[j], counts[j], P[i, b])
                 if c >= 0 and dist <= LINK_TOL:
                     if side == 0:
                         end0 = c
