@@ -1,6 +1,6 @@
 """The 1D searches (two parallel, two intersecting) compiled against the numpy
 reference: the search kernel's time per target, ``ikine_all``'s compiled and numpy
-(docs/ik.md, "The 1D search compiled").
+(docs/ik.md, "The searches compiled").
 
     PYTHONPATH=src:. python benchmarks/search_1d_bench.py
 """

@@ -10,7 +10,8 @@
 - :mod:`acdm.ik.closed.spherical`, :mod:`acdm.ik.closed.three_parallel` and
   :mod:`acdm.ik.closed.quartic_families`: the closed-form families;
 - :mod:`acdm.ik.closed.search` and :mod:`acdm.ik.closed.search_families`: IK-Geo's
-  1D/2D searches for the other 6R families;
+  1D/2D searches for the other 6R families (compiled by
+  :mod:`acdm.ik.closed.search_compiled` where the compiled kernels are active);
 - :mod:`acdm.ik.closed.dispatch`: family → closed form, whole turns into the ranges;
 - :mod:`acdm.ik.closed.position` (three R joints to a point; skew axes by subproblem 5
   in :mod:`acdm.ik.closed.position3r`, joints with slides in

@@ -10,7 +10,10 @@
   bit;
 - :mod:`~acdm.ik.kernels.closed_kernel` (with :mod:`~acdm.ik.kernels.family_kernel` and
   :mod:`~acdm.ik.kernels.subproblem_kernel`): every closed-form solution of a target
-  (:mod:`acdm.ik.closed.compiled`), a group of its own (:data:`CLOSED_GROUP`).
+  (:mod:`acdm.ik.closed.compiled`), a group of its own (:data:`CLOSED_GROUP`), with
+  IK-Geo's 1D and 2D searches (:mod:`~acdm.ik.kernels.search_1d_kernel`,
+  :mod:`~acdm.ik.kernels.search_errors`, :mod:`~acdm.ik.kernels.search_2d_kernel`;
+  :mod:`acdm.ik.closed.search_compiled`).
 
 They run on a compiled chain's packed parameters (:mod:`acdm.kinematics.kernels.layout`)
 and reuse the kinematics kernels of :mod:`acdm.kinematics.kernels`. :data:`GROUP` and
