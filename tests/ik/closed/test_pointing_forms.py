@@ -60,7 +60,7 @@ def test_the_family_and_every_solution(name: str) -> None:
     assert p.method == ("search" if name == "offset wrist" else "closed form")
     rng = np.random.default_rng(11)
     counts = []
-    for k in range(1 if name == "offset wrist" else 4):  # the search: 1–3 s a target
+    for k in range(4):  # the search compiled: milliseconds a target (numpy: ~0.5 s)
         q = rng.uniform(-PI, PI, 5)
         s, exact, T = solve(robot, ik, q)
         assert s.method == p.method and len(exact) <= 8
