@@ -10,7 +10,7 @@ import pytest
 
 from acdm.catalog.parts import Shape, translation
 from acdm.collision.geometry import coal_geometry
-from acdm.collision.gjk import distance_bound, shapes_apart, shapes_overlap
+from acdm.collision.gjk import probe
 from acdm.collision.parts import convex_parts
 
 from .test_meshes import EXAMPLES, rotation
@@ -52,12 +52,8 @@ def test_bounds_and_decisions_agree_with_coal(kinds: tuple[str, str]) -> None:
                           coal.DistanceResult()) * 1e3  # mm
         request = coal.CollisionRequest(coal.CollisionRequestFlag.CONTACT, 1)
         hit = coal.collide(geoms[0], tf[0], geoms[1], tf[1], request, coal.CollisionResult())
-        lower = distance_bound(W, 0, 1, parts.start, parts.kind, parts.dims, parts.box, vint,
-                               parts.verts, 1e-6, work, keep)
-        apart = shapes_apart(W, 0, 1, parts.start, parts.kind, parts.dims, parts.box, vint,
-                             parts.verts, margin, work, keep)
-        overlap = shapes_overlap(W, 0, 1, parts.start, parts.kind, parts.dims, vint,
-                                 parts.verts, margin, work, keep)
+        lower, apart, overlap = probe(W, 0, 1, parts.start, parts.kind, parts.dims,
+                                      parts.box, vint, parts.verts, margin, 1e-6, work, keep)
         mesh = "mesh" in kinds
         if d > 0:  # a lower bound (a mesh's hulls hold its triangles: lower still)
             assert lower <= d * (1 + 1e-6) + 1e-6  # (coal's own GJK tolerance)

@@ -37,7 +37,8 @@ from acdm.collision.part_kinds import PART_BOX, PART_CYLINDER, PART_HULL, PART_S
 from acdm.kinematics.kernels.jit import jit, jit_callee, jit_numba_inline
 
 __all__ = ["APART", "CONVERGED", "NEAR", "OVERLAP", "PART_BOX", "PART_CYLINDER", "PART_HULL",
-           "PART_SPHERE", "UNKNOWN", "gjk"]
+           "PART_SPHERE", "UNKNOWN", "distance_bound", "gjk", "probe", "shapes_apart",
+           "shapes_overlap"]
 
 Array = NDArray[np.float64]
 IntArray = NDArray[np.int64]
@@ -304,13 +305,14 @@ def gjk(W: Array, a: int, b: int, pa: int, pb: int, kind: IntArray, dims: Array,
 
 
 @jit_numba_inline
-def _at(W: Array, k: int, box: Array, p: int, i: int) -> float:
-    """Coordinate ``i`` of the world position of part ``p``'s box centre (shape ``k``)."""
-    return float(W[k, 4 * i] * box[p, 0] + W[k, 4 * i + 1] * box[p, 1]
-                 + W[k, 4 * i + 2] * box[p, 2] + W[k, 4 * i + 3])
+def _at(W: Array, k: int, box: Array, p: int) -> tuple[float, float, float]:
+    """The world position of part ``p``'s box centre (shape ``k``)."""
+    return (W[k, 0] * box[p, 0] + W[k, 1] * box[p, 1] + W[k, 2] * box[p, 2] + W[k, 3],
+            W[k, 4] * box[p, 0] + W[k, 5] * box[p, 1] + W[k, 6] * box[p, 2] + W[k, 7],
+            W[k, 8] * box[p, 0] + W[k, 9] * box[p, 1] + W[k, 10] * box[p, 2] + W[k, 11])
 
 
-@jit(None)
+@jit_callee
 def shapes_apart(W: Array, a: int, b: int, pstart: IntArray, kind: IntArray, dims: Array,
                  box: Array, vint: IntArray, verts: Array, margin: float, work: Array,
                  keep: IntArray) -> bool:
@@ -321,9 +323,9 @@ def shapes_apart(W: Array, a: int, b: int, pstart: IntArray, kind: IntArray, dim
     tol = 1e-3 * margin
     single = pstart[a + 1] - pstart[a] == 1 and pstart[b + 1] - pstart[b] == 1
     for pa in range(pstart[a], pstart[a + 1]):
-        ax, ay, az = _at(W, a, box, pa, 0), _at(W, a, box, pa, 1), _at(W, a, box, pa, 2)
+        ax, ay, az = _at(W, a, box, pa)
         for pb in range(pstart[b], pstart[b + 1]):
-            bx, by, bz = _at(W, b, box, pb, 0), _at(W, b, box, pb, 1), _at(W, b, box, pb, 2)
+            bx, by, bz = _at(W, b, box, pb)
             # (one part each: the caller's test of the shapes' boxes was this one)
             if not single and separated(W, a, b, bx - ax, by - ay, bz - az, box[pa, 3],
                                         box[pa, 4], box[pa, 5], box[pb, 3], box[pb, 4],
@@ -336,7 +338,7 @@ def shapes_apart(W: Array, a: int, b: int, pstart: IntArray, kind: IntArray, dim
     return True
 
 
-@jit(None)
+@jit_callee
 def shapes_overlap(W: Array, a: int, b: int, pstart: IntArray, kind: IntArray,
                    dims: Array, vint: IntArray, verts: Array, erode: float, work: Array,
                    keep: IntArray) -> bool:
@@ -360,7 +362,7 @@ def shapes_overlap(W: Array, a: int, b: int, pstart: IntArray, kind: IntArray,
     return bool(outcome == OVERLAP or outcome == NEAR)  # noqa: SIM109 (plain compares for numba)
 
 
-@jit(None)
+@jit_callee
 def distance_bound(W: Array, a: int, b: int, pstart: IntArray, kind: IntArray, dims: Array,
                    box: Array, vint: IntArray, verts: Array, tolerance: float,
                    work: Array, keep: IntArray) -> float:
@@ -369,14 +371,27 @@ def distance_bound(W: Array, a: int, b: int, pstart: IntArray, kind: IntArray, d
     it; ``≤ 0`` when they may touch."""
     out = math.inf
     for pa in range(pstart[a], pstart[a + 1]):
+        ax, ay, az = _at(W, a, box, pa)
         for pb in range(pstart[b], pstart[b + 1]):
-            start = (_at(W, b, box, pb, 0) - _at(W, a, box, pa, 0),
-                     _at(W, b, box, pb, 1) - _at(W, a, box, pa, 1),
-                     _at(W, b, box, pb, 2) - _at(W, a, box, pa, 2))
+            bx, by, bz = _at(W, b, box, pb)
             lower, outcome = gjk(W, a, b, pa, pb, kind, dims, vint, verts, 0.0, math.inf,
-                                 -1.0, tolerance, start, work, keep)
+                                 -1.0, tolerance, (bx - ax, by - ay, bz - az), work, keep)
             if outcome == OVERLAP:
                 return 0.0
             if lower < out:
                 out = lower
     return out
+
+
+@jit(None)
+def probe(W: Array, a: int, b: int, pstart: IntArray, kind: IntArray, dims: Array,
+          box: Array, vint: IntArray, verts: Array, margin: float, tolerance: float,
+          work: Array, keep: IntArray) -> tuple[float, bool, bool]:
+    """:func:`distance_bound` (within ``tolerance``), :func:`shapes_apart` and
+    :func:`shapes_overlap` (both with ``margin``) of shapes ``a`` and ``b``, callable from
+    Python (the three have no Python wrappers: building them cost compile time in every
+    warm-up). For tests: compiled on its first call, in no kernel group."""
+    return (distance_bound(W, a, b, pstart, kind, dims, box, vint, verts, tolerance, work,
+                           keep),
+            shapes_apart(W, a, b, pstart, kind, dims, box, vint, verts, margin, work, keep),
+            shapes_overlap(W, a, b, pstart, kind, dims, vint, verts, margin, work, keep))

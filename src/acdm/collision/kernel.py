@@ -52,7 +52,7 @@ from acdm.kinematics.kernels.jit import (
     I1,
     jit,
     jit_callee,
-    jit_inline,
+    jit_inline_callee,
     jit_numba_inline,
 )
 from acdm.kinematics.kernels.trig import cos_sin
@@ -110,14 +110,6 @@ def place(P: Array, link: IntArray, G: Array, W: Array) -> None:
 
 
 @jit_numba_inline
-def _centre(W: Array, k: int, c: Array) -> tuple[float, float, float]:
-    """World position of shape ``k``'s bounding-box centre."""
-    return (W[k, 0] * c[k, 0] + W[k, 1] * c[k, 1] + W[k, 2] * c[k, 2] + W[k, 3],
-            W[k, 4] * c[k, 0] + W[k, 5] * c[k, 1] + W[k, 6] * c[k, 2] + W[k, 7],
-            W[k, 8] * c[k, 0] + W[k, 9] * c[k, 1] + W[k, 10] * c[k, 2] + W[k, 11])
-
-
-@jit_numba_inline
 def _box_sphere(W: Array, box: int, centre: tuple[float, float, float], e: Array,
                 sx: float, sy: float, sz: float) -> float:
     """Distance from the sphere centre ``s`` to box ``box`` (0 inside)."""
@@ -139,9 +131,19 @@ def _status(W: Array, a: int, b: int, c: Array, e: Array, kind: IntArray,
     """0: shapes ``a`` and ``b`` are certainly more than ``margin`` apart (bounding
     spheres, then the bounding boxes' 15 axes); 2: they certainly overlap by more than
     ``margin`` (exact tests of two boxes, two spheres, a box and a sphere); 1: coal
-    decides (near contact, cylinders, meshes)."""
-    ax, ay, az = _centre(W, a, c)
-    bx, by, bz = _centre(W, b, c)
+    decides (near contact, cylinders, meshes).
+
+    Each helper numba inlines has one call site here (the separating-axis test runs in
+    a loop of two passes rather than at two sites): numba types the caller again for
+    every site it inlines, which cost most of the collision kernels' compile (issue 31).
+    """
+    # the bounding-box centres in the world
+    ax = W[a, 0] * c[a, 0] + W[a, 1] * c[a, 1] + W[a, 2] * c[a, 2] + W[a, 3]
+    ay = W[a, 4] * c[a, 0] + W[a, 5] * c[a, 1] + W[a, 6] * c[a, 2] + W[a, 7]
+    az = W[a, 8] * c[a, 0] + W[a, 9] * c[a, 1] + W[a, 10] * c[a, 2] + W[a, 11]
+    bx = W[b, 0] * c[b, 0] + W[b, 1] * c[b, 1] + W[b, 2] * c[b, 2] + W[b, 3]
+    by = W[b, 4] * c[b, 0] + W[b, 5] * c[b, 1] + W[b, 6] * c[b, 2] + W[b, 7]
+    bz = W[b, 8] * c[b, 0] + W[b, 9] * c[b, 1] + W[b, 10] * c[b, 2] + W[b, 11]
     dx, dy, dz = bx - ax, by - ay, bz - az
     dist = math.sqrt(dx * dx + dy * dy + dz * dz)
     ka, kb = kind[a], kind[b]
@@ -153,21 +155,32 @@ def _status(W: Array, a: int, b: int, c: Array, e: Array, kind: IntArray,
         return 0
     if ka == KIND_SPHERE and kb == KIND_SPHERE:
         return 2 if dist < ra + rb - margin else 1
-    if _separated(W, a, b, dx, dy, dz, e[a, 0], e[a, 1], e[a, 2], e[b, 0], e[b, 1], e[b, 2],
-                  margin, _EPS):
-        return 0
-    if ka == KIND_BOX and kb == KIND_BOX:
+    # Pass 0: the boxes with the margin (a separating axis: apart). Pass 1, two boxes
+    # only: the boxes shrunk by the margin, no epsilon (no separating axis: they
+    # intersect).
+    s0, s1, s2, u0, u1, u2 = e[a, 0], e[a, 1], e[a, 2], e[b, 0], e[b, 1], e[b, 2]
+    gap, eps = margin, _EPS
+    for shrunk in range(2):
+        apart = _separated(W, a, b, dx, dy, dz, s0, s1, s2, u0, u1, u2, gap, eps)
+        if shrunk == 1:
+            return 1 if apart else 2
+        if apart:
+            return 0
+        if not (ka == KIND_BOX and kb == KIND_BOX):
+            break
         s0, s1, s2 = e[a, 0] - margin, e[a, 1] - margin, e[a, 2] - margin
         u0, u1, u2 = e[b, 0] - margin, e[b, 1] - margin, e[b, 2] - margin
-        if min(s0, s1, s2, u0, u1, u2) > 0.0 and not _separated(
-                W, a, b, dx, dy, dz, s0, s1, s2, u0, u1, u2, 0.0, 0.0):
-            return 2  # the boxes shrunk by the margin intersect
-        return 1
+        if not min(s0, s1, s2, u0, u1, u2) > 0.0:
+            return 1
+        gap, eps = 0.0, 0.0
+    # a box and a sphere
     if ka == KIND_BOX and kb == KIND_SPHERE:
-        return 2 if _box_sphere(W, a, (ax, ay, az), e, bx, by, bz) < rb - margin else 1
-    if ka == KIND_SPHERE and kb == KIND_BOX:
-        return 2 if _box_sphere(W, b, (bx, by, bz), e, ax, ay, az) < ra - margin else 1
-    return 1
+        box, cx, cy, cz, sx, sy, sz, r = a, ax, ay, az, bx, by, bz, rb
+    elif ka == KIND_SPHERE and kb == KIND_BOX:
+        box, cx, cy, cz, sx, sy, sz, r = b, bx, by, bz, ax, ay, az, ra
+    else:
+        return 1
+    return 2 if _box_sphere(W, box, (cx, cy, cz), e, sx, sy, sz) < r - margin else 1
 
 
 def pack(parent: IntArray, kind: IntArray, C: Array, link: IntArray, G: Array, c: Array,
@@ -253,7 +266,7 @@ def _decide(W: Array, a: int, b: int, ints: IntArray, floats: Array, margin: flo
     return 1
 
 
-@jit_inline
+@jit_inline_callee
 def _pair_status(W: Array, a: int, b: int, c: Array, e: Array, kind: IntArray, margin: float,
                  ints: IntArray, floats: Array, work: Array, keep: IntArray) -> int:
     """:func:`_status`, then :func:`_decide` for an open pair with a cylinder or mesh

@@ -60,3 +60,16 @@ def test_the_helpers_of_the_ik_solver_have_no_python_wrapper() -> None:
     for helper in (lm_kernel.solve_in, lm_kernel._evaluate, linalg_kernel.normal):
         assert helper.targetoptions.get("no_cpython_wrapper") is True
     assert lm_kernel.solve_batch.targetoptions.get("no_cpython_wrapper") is not True
+
+
+def test_the_collision_helpers_are_compiled_once() -> None:
+    # A helper typed for other argument types is compiled again whole (a literal
+    # constant argument does it to a helper numba does not inline). Counted in numba's
+    # cache index (what was compiled, in whichever process) and in this process.
+    found = dict(_dispatchers())
+    shared = ["acdm.collision.gjk." + n for n in (
+        "gjk", "_closest", "_inside", "shapes_apart", "shapes_overlap", "distance_bound")]
+    shared.append("acdm.collision.kernel._pair_status")
+    compiled = {n: max(len(found[n]._cache._cache_file._load_index()),
+                       len(found[n].signatures)) for n in shared}
+    assert compiled == dict.fromkeys(shared, 1)

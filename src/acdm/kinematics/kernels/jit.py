@@ -19,7 +19,7 @@ import numba
 from numba import types
 
 __all__ = ["BOOL", "F1", "F2", "F3", "I1", "I2", "U1", "jit", "jit_callee", "jit_inline",
-           "jit_numba_inline"]
+           "jit_inline_callee", "jit_numba_inline"]
 
 F = TypeVar("F", bound=Callable[..., Any])
 
@@ -64,6 +64,12 @@ def jit_callee(fn: F) -> F:
     call it from Python or C are built (they cost compile time, in the function's own
     compile and again in every caller that links its code)."""
     return cast(F, numba.njit(**_CALLEE)(fn))
+
+
+def jit_inline_callee(fn: F) -> F:
+    """:func:`jit_inline` for a function that only other kernels call: inlined by LLVM,
+    and without the wrappers :func:`jit_callee` leaves out."""
+    return cast(F, numba.njit(**{**_CALLEE, "forceinline": True})(fn))
 
 
 def jit_numba_inline(fn: F) -> F:
