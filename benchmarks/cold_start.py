@@ -5,8 +5,8 @@ A fresh install has nothing in numba's cache. This step gives every command an e
 would see them: the first ``acdm ik`` (the kernels are not built: it says so and
 answers with the numpy kernels, :mod:`acdm.cli.kernel_notice`), the first ``acdm fk``
 right after it, ``acdm warm-up`` (the compile of every kernel group, in parallel
-processes, waited for), and then ``acdm ik`` again (the compiled kernels loaded from the
-cache). Anything still running at the end is stopped.
+processes, at most one per core, waited for), and then ``acdm ik`` again (the compiled
+kernels loaded from the cache). Anything still running at the end is stopped.
 """
 
 from __future__ import annotations
@@ -86,7 +86,7 @@ def cold_start_rows() -> list[Row]:
             f"stderr's first line: “{fk_notice}”"),
         Row("cold start: `acdm warm-up`, the compile of every kernel group (wall)",
             f"{t_compile:.1f} s" if finished else f"> {WAIT:g} s", "—", None, "—", None,
-            "one process per group (kinematics, IK, collision) on the machine's cores"),
+            "the kernel groups in at most one process per core (kinematics first)"),
         Row("cold start: `acdm ik` once the kernels are compiled (wall)", f"{t_warm:.2f} s",
             "—", None, "—", None,
             f"stderr: “{warm_notice}”" if warm_notice else "nothing on stderr"),

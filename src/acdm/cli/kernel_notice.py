@@ -38,12 +38,14 @@ POLL = 0.25
 
 
 def groups() -> tuple[warm.Group, ...]:
-    """Every kernel group (compiled in parallel, one process each)."""
+    """Every kernel group (compiled in at most one process per core,
+    :func:`acdm.kinematics.kernels.warm.plan`)."""
     from acdm.collision.kernel_group import GROUP as COLLISION_GROUP
+    from acdm.design.kernel_group import GROUP as DESIGN_GROUP
     from acdm.ik.kernels import CLOSED_GROUP
     from acdm.ik.kernels import GROUP as IK_GROUP
 
-    return (warm.GROUP, IK_GROUP, CLOSED_GROUP, COLLISION_GROUP)
+    return (warm.GROUP, IK_GROUP, CLOSED_GROUP, COLLISION_GROUP, DESIGN_GROUP)
 
 
 def _seconds(x: float) -> str:
@@ -119,6 +121,8 @@ def build(every: tuple[warm.Group, ...], err: TextIO) -> None:
     except BaseException:
         warm.stop(every)
         raise
+    finally:
+        warm.reap(every)
 
 
 def _wait(every: tuple[warm.Group, ...], err: TextIO) -> None:

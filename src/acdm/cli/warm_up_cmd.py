@@ -2,9 +2,9 @@
 
 Until they are built, commands answer with the numpy kernels and say so
 (:mod:`acdm.cli.kernel_notice`); nothing compiles unasked. This command compiles the
-three kernel groups in parallel processes and waits for them (a progress bar on a
-terminal); ``--background`` starts them and returns at once, the processes outliving the
-command because the user asked for that.
+kernel groups in at most one process per core (:func:`acdm.kinematics.kernels.warm.plan`)
+and waits for them (a progress bar on a terminal); ``--background`` starts them and
+returns at once, the processes outliving the command because the user asked for that.
 """
 
 from __future__ import annotations

@@ -1,7 +1,7 @@
 """Inverse kinematics of many candidates at many targets in one compiled call.
 
 The design search solves the same few targets on thousands of different chains. One
-call of :func:`solve_many` runs :func:`acdm.ik.kernels.lm_kernel.solve_target` (the IK
+call of :func:`solve_many` runs :func:`acdm.ik.kernels.lm_kernel.solve_in` (the IK
 of :mod:`acdm.ik`: Levenberg–Marquardt with random restarts, the same steps, stall tests
 and draws) for every (candidate, target) pair that is asked for; with ``stop`` set, a
 candidate's remaining targets are skipped once one fails (a design must reach them
@@ -22,7 +22,7 @@ from numpy.typing import NDArray
 from acdm.design.starts import start
 from acdm.ik import lm
 from acdm.ik.compiled import seed_words, settings
-from acdm.ik.kernels.lm_kernel import _evaluate, solve_target
+from acdm.ik.kernels.lm_kernel import _evaluate, scratch_size, solve_in
 from acdm.ik.ranges import lattice
 from acdm.ik.seeds import start_table
 from acdm.kinematics.compiled import CompiledChain
@@ -80,16 +80,28 @@ def solve_many(params: Array, poff: IntArray, lower: Array, upper: Array, jscale
     C = poff.shape[0] - 1
     T = targets.shape[0]
     scale = np.empty(6)
-    n_max = q_out.shape[2]
-    T4, J6, e6, M3 = np.empty((4, 4)), np.empty((6, n_max)), np.empty(6), np.empty((3, 3))
+    T4, e6, M3 = np.empty((4, 4)), np.empty(6), np.empty((3, 3))
     ent = np.empty(words.shape[0] + 1, dtype=np.uint64)  # the seed and the draw index
     ent[:words.shape[0]] = words
     factors = np.empty(12)
     for c in range(C):
         a, b = loff[c], loff[c + 1]
         n = b - a
-        table_q = tables[toff[c]:toff[c + 1], :n]
-        feats = features[:, toff[c]:toff[c + 1]]
+        # C-contiguous copies (slices of 2-D arrays are not), and the solver called
+        # itself rather than through solve_target: the IK group's compiled solver is
+        # then used as it is, not typed and compiled again for other array types, and
+        # its code is linked once (issue 31: this kernel's compile after the IK group's,
+        # 20 → 9 s of CPU at load 8)
+        rows = toff[c + 1] - toff[c]
+        table_q, feats = np.empty((rows, n)), np.empty((features.shape[0], rows))
+        for r in range(rows):
+            for k in range(n):
+                table_q[r, k] = tables[toff[c] + r, k]
+        for k in range(features.shape[0]):
+            for r in range(rows):
+                feats[k, r] = features[k, toff[c] + r]
+        work = np.empty(scratch_size(n, rows))
+        J6 = np.empty((6, n))
         failed = False
         for t in range(T):
             stats[c, t, 0], stats[c, t, 1], stats[c, t, 2] = -1, 0, 0
@@ -103,15 +115,15 @@ def solve_many(params: Array, poff: IntArray, lower: Array, upper: Array, jscale
                     rot += weights[t, k] / 3.0
             for k in range(12):  # acdm.ik.seeds.distance_weights
                 factors[k] = weights[t, k] / (length[c] * length[c]) if k < 3 else rot
-            solve_target(params[poff[c]:poff[c + 1]], lower[a:b], upper[a:b], scale,
-                         jscale[a:b], weights[t], alpha[a:b], table_q, feats,
-                         factors, cfg[t], icfg, ent, targets[t], q0[c, t, :n],
-                         index[c, t], q_out[c, t, :n], stats[c, t])
+            solve_in(work, params[poff[c]:poff[c + 1]], lower[a:b], upper[a:b], scale,
+                     jscale[a:b], weights[t], alpha[a:b], table_q, feats, factors, cfg[t],
+                     icfg, ent, targets[t], q0[c, t, :n], index[c, t], q_out[c, t, :n],
+                     stats[c, t])
             if stats[c, t, 0] == 0:
                 # as acdm.ik decides success on the returned point: within tolerance
                 # (not the solver's tighter stopping test) is reached
                 _evaluate(params[poff[c]:poff[c + 1]], targets[t], scale, q_out[c, t, :n],
-                          T4, J6[:, :n], e6, M3)
+                          T4, J6, e6, M3)
                 ep, er = 0.0, 0.0
                 for k in range(3):
                     if weights[t, k] > 0:

@@ -90,9 +90,56 @@ def test_the_other_groups_wait_for_the_kinematics_group(cache: Path,
             self.pid = 1000 + len(started)
 
     monkeypatch.setattr(warm.subprocess, "Popen", Fake)
+    monkeypatch.setattr(warm, "workers", lambda: 2)
     other = warm.Group("other", ("acdm.kinematics.kernels.trig",), 1.0)
-    warm.start([other, warm.GROUP])
-    names = [cmd[3] for cmd in started]
-    assert names == ["kinematics", "other"]
-    assert started[0][5] == "0" and started[1][5] == "1001"  # other waits for pid 1001
+    third = warm.Group("third", ("acdm.kinematics.kernels.layout",), 5.0)
+    warm.start([other, warm.GROUP, third])
+    # two cores: two processes, the kinematics group first in the first; the longer
+    # group there after it, the other in a process that waits for pid 1001
+    assert [cmd[3:] for cmd in started] == [
+        ["0", warm._spec(warm.GROUP), warm._spec(third)], ["1001", warm._spec(other)]]
     warm.wait_for(0)  # nothing to wait for: returns at once
+
+
+def test_one_core_compiles_every_group_in_one_process(cache: Path,
+                                                      monkeypatch: pytest.MonkeyPatch) -> None:
+    groups = [warm.GROUP, warm.Group("a", ("x",), 3.0), warm.Group("b", ("y",), 9.0)]
+    assert [[g.name for g in p] for p in warm.plan(groups, 1)] == [["kinematics", "b", "a"]]
+    monkeypatch.setattr(warm, "workers", lambda: 1)
+    assert warm.expected(groups) == pytest.approx(warm.GROUP.seconds + 12.0)
+
+
+def test_a_group_runs_after_the_group_it_names_in_the_same_process(cache: Path) -> None:
+    first = warm.Group("first", ("x",), 2.0)
+    later = warm.Group("later", ("y",), 1.0, after="first")
+    big = warm.Group("big", ("z",), 2.5)
+    for order in ([later, big, first, warm.GROUP], [warm.GROUP, first, later, big]):
+        plan = [[g.name for g in p] for p in warm.plan(order, 2)]
+        assert sorted(plan) == [["first", "later"], ["kinematics", "big"]] or sorted(plan) == [
+            ["big"], ["kinematics", "first", "later"]]
+        assert any(p[-2:] == ["first", "later"] for p in plan)
+    # without the group it names, it is placed like any other
+    assert warm.plan([later], 4) == [[later]]
+    # many cores: no more processes than chains (the kinematics group in the first)
+    assert len(warm.plan([warm.GROUP, first, later, big], 8)) == 2
+
+
+def test_a_group_spec_round_trips() -> None:
+    group = warm.Group("ik", ("acdm.a", "acdm.b"), 18.5)
+    assert warm._parse(warm._spec(group)) == group
+
+
+def test_ended_compile_processes_are_reaped(cache: Path) -> None:
+    group = warm.Group("test", ("acdm.kinematics.kernels.trig",), 1.0)
+    proc = subprocess.Popen([sys.executable, "-c", "pass"])
+    state = cache / "acdm" / f"{warm.fingerprint()}-background.json"
+    state.parent.mkdir()
+    state.write_text(json.dumps({"pids": [proc.pid, 1], "started": 0.0}))  # 1: not ours
+    for _ in range(200):  # until it has ended (a zombie until reaped)
+        if not warm._alive(proc.pid):
+            break
+        time.sleep(0.05)
+    warm.reap([group])
+    with pytest.raises(ChildProcessError):  # reaped: no such child any more
+        os.waitpid(proc.pid, os.WNOHANG)
+    proc.returncode = 0  # (for Popen's own bookkeeping)

@@ -27,10 +27,14 @@ per-pair helpers stay inlined by numba, measurably faster there
 (:func:`~acdm.kinematics.kernels.jit.jit_numba_inline`).
 This module keeps track of which *groups* of kernel modules (a layer's kernels: the
 kinematics group here, the IK and closed-form groups in :mod:`acdm.ik.kernels`, the
-collision group in :mod:`acdm.collision.kernel_group`) are compiled, and compiles groups
-in processes of their own, one per group, in parallel once the kinematics group (whose
-kernels the others call) is done (``acdm warm-up`` waits for them, or leaves them at
-work with ``--background``; :mod:`acdm.cli.kernel_notice`).
+collision group in :mod:`acdm.collision.kernel_group`, the design search's kernel in
+:mod:`acdm.design.kernel_group`) are compiled, and compiles them in at most one process
+per core (:func:`plan`: the kinematics group first, whose kernels the others call, the
+design group after the IK group whose solver it calls, the rest spread so that the
+processes finish together; ``acdm warm-up`` waits for them, or leaves them at work with
+``--background``; :mod:`acdm.cli.kernel_notice`). One process per group, as before,
+paid Python's and numba's start and the load of the kinematics kernels in every one of
+them (2–4 s of CPU each).
 
 What is recorded, per group, in a small JSON file under the cache directory
 (``$NUMBA_CACHE_DIR/acdm``, else ``$XDG_CACHE_HOME/acdm`` or ``~/.cache/acdm``): the
@@ -63,8 +67,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import TextIO
 
-__all__ = ["GROUP", "Group", "Progress", "compile_group", "is_compiled", "load", "progress",
-           "start"]
+__all__ = ["GROUP", "Group", "Progress", "compile_group", "expected", "is_compiled", "load",
+           "plan", "progress", "reap", "start", "stop", "workers"]
 
 ROOT = Path(__file__).resolve().parents[2]  # the acdm package
 
@@ -78,11 +82,15 @@ class Group:
         modules: Module names; importing them compiles their entry points.
         seconds: About how long compiling them takes on one core of an idle machine
             (the figure the notice shows before a first measurement exists).
+        after: The group, other than the kinematics group, whose kernels these call
+            (``""``: none): compiled before them in the same process when both are
+            asked for, so that neither process compiles them a second time.
     """
 
     name: str
     modules: tuple[str, ...]
     seconds: float
+    after: str = ""
 
 
 #: The kinematics layer's kernels (forward kinematics, Jacobians).
@@ -114,7 +122,8 @@ def _kernel_files() -> list[Path]:
     folders = [ROOT / "kinematics" / "kernels", ROOT / "ik" / "kernels"]
     return [p for f in folders for p in sorted(f.glob("*.py"))] + [
         ROOT / "collision" / name
-        for name in ("kernel.py", "gjk.py", "obb.py", "segment.py", "part_kinds.py")]
+        for name in ("kernel.py", "gjk.py", "obb.py", "segment.py", "part_kinds.py")] + [
+        ROOT / "design" / "kernels.py"]
 
 
 def cache_root() -> Path:
@@ -208,25 +217,76 @@ def progress(groups: Sequence[Group]) -> Progress:
     return Progress(done, len(groups), running, max(elapsed, 0.0), expected(groups))
 
 
+def _estimate(group: Group) -> float:
+    """The group's last measured compile time, else its nominal figure."""
+    seconds = (_read(cache_root() / f"last-{group.name}.json") or {}).get("seconds")
+    return float(seconds) if isinstance(seconds, int | float) else group.seconds
+
+
+def workers() -> int:
+    """How many compile processes run at once: the cores this process may use."""
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except AttributeError:  # pragma: no cover - not Linux
+        return max(1, os.cpu_count() or 1)
+
+
+def plan(groups: Sequence[Group], processes: int) -> list[list[Group]]:
+    """Which groups each compile process compiles, in order, for at most ``processes``
+    processes: the kinematics group first in the first process (the others wait for
+    it: they call its kernels), a group after the one it names in ``after`` (same
+    process), and otherwise the longest chains first, each to the process that is
+    free first (by :func:`_estimate`). Fewer processes than groups save each one's
+    start (Python, numba, the kinematics kernels loaded from the cache: 2–4 s of CPU
+    each, issue 31); more than the cores would only share them.
+
+    >>> a, b = Group("a", (), 9.0), Group("b", (), 5.0, after="a")
+    >>> [[g.name for g in p] for p in plan([GROUP, a, b, Group("c", (), 6.0)], 2)]
+    [['kinematics', 'a', 'b'], ['c']]
+    """
+    names = {g.name for g in groups}
+    chains: dict[str, list[Group]] = {}
+    root: dict[str, str] = {}
+    pending = [g for g in groups if g.name != GROUP.name]
+    while pending:  # each group joins the chain of the group it comes after
+        later = []
+        for g in pending:
+            if g.after in names and g.after != GROUP.name and g.after not in root:
+                later.append(g)  # that group is not placed yet
+                continue
+            top = root.get(g.after, g.name)
+            root[g.name] = top
+            chains.setdefault(top, []).append(g)
+        if len(later) == len(pending):  # a cycle of ``after``: each on its own
+            for g in later:
+                root[g.name] = g.name
+                chains.setdefault(g.name, []).append(g)
+            later = []
+        pending = later
+    first = [g for g in groups if g.name == GROUP.name]
+    start = sum(_estimate(g) for g in first)
+    out: list[list[Group]] = [list(first)] + [[] for _ in range(max(1, processes) - 1)]
+    load = [start] * len(out)  # the others start once the kinematics group is done
+    for chain in sorted(chains.values(), key=lambda c: -sum(_estimate(g) for g in c)):
+        i = min(range(len(out)), key=lambda k: (load[k], k))
+        out[i].extend(chain)
+        load[i] += sum(_estimate(g) for g in chain)
+    return [p for p in out if p]
+
+
 def expected(groups: Sequence[Group]) -> float:
-    """About how long compiling ``groups`` takes: the kinematics group's last measured
-    time (when it is among them) plus the slowest other group's, as the others run in
-    parallel after it (each group's nominal figure before a first measurement)."""
-    first, times = 0.0, []
-    for g in groups:
-        seconds = (_read(cache_root() / f"last-{g.name}.json") or {}).get("seconds")
-        value = float(seconds) if isinstance(seconds, int | float) else g.seconds
-        if g.name == GROUP.name:
-            first = value
-        else:
-            times.append(value)
-    return first + max(times, default=0.0)
+    """About how long compiling ``groups`` takes, in seconds, as :func:`start` runs
+    them (:func:`plan`): the kinematics group, then the busiest process's groups."""
+    first = sum(_estimate(g) for g in groups if g.name == GROUP.name)
+    return first + max((sum(_estimate(g) for g in p if g.name != GROUP.name)
+                        for p in plan(groups, workers())), default=0.0)
 
 
 def start(groups: Sequence[Group]) -> Progress:
-    """Start one background process per group not compiled yet (none when a compile is
-    already under way) and return the progress. The processes outlive the caller
-    (their own session, output to a log file next to the records)."""
+    """Start the compile of the groups not compiled yet (nothing when a compile is
+    already under way), in at most one process per core (:func:`plan`), and return the
+    progress. The processes outlive the caller (their own session, output to a log file
+    next to the records)."""
     now = progress(groups)
     if now.running or now.done == now.total:
         return now
@@ -236,22 +296,33 @@ def start(groups: Sequence[Group]) -> Progress:
     pids = []
     env = dict(os.environ)
     env.pop("ACDM_KERNELS", None)
-    # Every other group's kernels call the kinematics kernels: they wait for that group
-    # (its process's pid passed on), so that none compiles them a second time.
-    first = sorted((g for g in groups if not is_compiled([g], key)),
-                   key=lambda g: g.name != GROUP.name)
+    # Every other group's kernels call the kinematics kernels: a process without that
+    # group waits for the one compiling it (its pid passed on), so that none compiles
+    # them a second time.
+    todo = [g for g in groups if not is_compiled([g], key)]
     after = 0
     with open(root / f"{key}-background.log", "a", encoding="utf-8") as log:
-        for group in first:
-            cmd = [sys.executable, "-m", "acdm.kinematics.kernels.warm", group.name,
-                   str(group.seconds), str(after), *group.modules]
+        for chain in plan(todo, workers()):
+            cmd = [sys.executable, "-m", "acdm.kinematics.kernels.warm",
+                   str(0 if chain[0].name == GROUP.name else after),
+                   *(_spec(g) for g in chain)]
             proc = subprocess.Popen(cmd, stdin=subprocess.DEVNULL, stdout=log, stderr=log,
                                     env=env, start_new_session=True, close_fds=True)
             pids.append(proc.pid)
-            if group.name == GROUP.name:
+            if chain[0].name == GROUP.name:
                 after = proc.pid
     _write(_state(key), {"pids": pids, "started": time.time()})
     return progress(groups)
+
+
+def _spec(group: Group) -> str:
+    """A group as one command-line argument: ``NAME=SECONDS=MODULE,MODULE...``."""
+    return f"{group.name}={group.seconds}={','.join(group.modules)}"
+
+
+def _parse(spec: str) -> Group:
+    name, seconds, modules = spec.split("=", 2)
+    return Group(name, tuple(m for m in modules.split(",") if m), float(seconds))
 
 
 def stop(groups: Sequence[Group]) -> None:
@@ -264,6 +335,17 @@ def stop(groups: Sequence[Group]) -> None:
         if isinstance(pid, int) and _alive(pid):
             with contextlib.suppress(ProcessLookupError, PermissionError):
                 os.killpg(pid, signal.SIGTERM)
+
+
+def reap(groups: Sequence[Group]) -> None:
+    """Collect the compile processes this process started that have ended (so none is
+    left a zombie, and their CPU time counts as this process's children's, as
+    ``/usr/bin/time`` reports it); the others are left alone."""
+    state = _read(_state(fingerprint())) or {}
+    for pid in state.get("pids", []):  # type: ignore[attr-defined]
+        if isinstance(pid, int):
+            with contextlib.suppress(ChildProcessError, OSError):  # not ours, or reaped
+                os.waitpid(pid, os.WNOHANG)
 
 
 def _write(path: Path, data: dict[str, object]) -> None:
@@ -322,14 +404,15 @@ def wait_for(pid: int, limit: float = 600.0) -> None:
 
 
 def main(argv: list[str] | None = None) -> int:
-    """``python -m acdm.kinematics.kernels.warm NAME SECONDS AFTER MODULE...``: compile
-    one group (what :func:`start` runs), once process ``AFTER`` (``0``: none), the
-    kinematics group's compile, has finished."""
+    """``python -m acdm.kinematics.kernels.warm AFTER NAME=SECONDS=MODULE,... ...``:
+    compile the groups given, in order (what :func:`start` runs), once process ``AFTER``
+    (``0``: none), the kinematics group's compile, has finished."""
     args = sys.argv[1:] if argv is None else argv
-    group = Group(args[0], tuple(args[3:]), float(args[1]))
-    wait_for(int(args[2]))
-    seconds = compile_group(group)
-    print(f"compiled the {group.name} kernels in {seconds:.1f} s", flush=True)
+    wait_for(int(args[0]))
+    for spec in args[1:]:
+        group = _parse(spec)
+        seconds = compile_group(group)
+        print(f"compiled the {group.name} kernels in {seconds:.1f} s", flush=True)
     return 0
 
 
