@@ -14,4 +14,4 @@ __all__ = ["GROUP"]
 #: The compiled broad phase of :mod:`acdm.collision.kernel` and the path check of
 #: :mod:`acdm.collision.segment` (they also compile the forward-kinematics kernels and
 #: the GJK of :mod:`acdm.collision.gjk` they call).
-GROUP = Group("collision", ("acdm.collision.kernel", "acdm.collision.segment"), 28.0)
+GROUP = Group("collision", ("acdm.collision.kernel", "acdm.collision.segment"), 22.0)

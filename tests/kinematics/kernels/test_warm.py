@@ -94,11 +94,23 @@ def test_the_other_groups_wait_for_the_kinematics_group(cache: Path,
     other = warm.Group("other", ("acdm.kinematics.kernels.trig",), 1.0)
     third = warm.Group("third", ("acdm.kinematics.kernels.layout",), 5.0)
     warm.start([other, warm.GROUP, third])
-    # two cores: two processes, the kinematics group first in the first; the longer
-    # group there after it, the other in a process that waits for pid 1001
-    assert [cmd[3:] for cmd in started] == [
-        ["0", warm._spec(warm.GROUP), warm._spec(third)], ["1001", warm._spec(other)]]
+    # two cores: two processes; the first compiles the kinematics group, then both take
+    # the other groups, the longest first; the second waits for pid 1001 before that
+    units = [warm._spec(third), warm._spec(other)]
+    assert [cmd[3:] for cmd in started] == [["0", warm._spec(warm.GROUP), *units],
+                                            ["1001", *units]]
     warm.wait_for(0)  # nothing to wait for: returns at once
+
+
+def test_a_compile_process_skips_the_chains_another_has_taken(cache: Path) -> None:
+    taken = warm.Group("taken", ("acdm.kinematics.kernels.layout",), 1.0)
+    free = warm.Group("free", ("acdm.kinematics.kernels.layout",), 1.0)
+    later = warm.Group("later", ("acdm.kinematics.kernels.layout",), 1.0, after="free")
+    cache.joinpath("acdm").mkdir()
+    assert warm._claim("taken")  # another process's
+    assert warm.main(["0", warm._spec(taken), f"{warm._spec(free)};{warm._spec(later)}"]) == 0
+    assert warm.is_compiled([free, later]) and not warm.is_compiled([taken])
+    assert not warm._claim("free")  # taken by the run above
 
 
 def test_one_core_compiles_every_group_in_one_process(cache: Path,

@@ -67,8 +67,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import TextIO
 
-__all__ = ["GROUP", "Group", "Progress", "compile_group", "expected", "is_compiled", "load",
-           "plan", "progress", "reap", "start", "stop", "workers"]
+__all__ = ["GROUP", "Group", "Progress", "chains", "compile_group", "expected", "is_compiled",
+           "load", "plan", "progress", "reap", "start", "stop", "workers"]
 
 ROOT = Path(__file__).resolve().parents[2]  # the acdm package
 
@@ -231,21 +231,17 @@ def workers() -> int:
         return max(1, os.cpu_count() or 1)
 
 
-def plan(groups: Sequence[Group], processes: int) -> list[list[Group]]:
-    """Which groups each compile process compiles, in order, for at most ``processes``
-    processes: the kinematics group first in the first process (the others wait for
-    it: they call its kernels), a group after the one it names in ``after`` (same
-    process), and otherwise the longest chains first, each to the process that is
-    free first (by :func:`_estimate`). Fewer processes than groups save each one's
-    start (Python, numba, the kinematics kernels loaded from the cache: 2–4 s of CPU
-    each, issue 31); more than the cores would only share them.
+def chains(groups: Sequence[Group]) -> list[list[Group]]:
+    """The groups other than the kinematics group as chains compiled one after the other
+    in one process: a group after the one it names in ``after`` (when that is among
+    them), the others each on its own; the longest chain first (by :func:`_estimate`).
 
     >>> a, b = Group("a", (), 9.0), Group("b", (), 5.0, after="a")
-    >>> [[g.name for g in p] for p in plan([GROUP, a, b, Group("c", (), 6.0)], 2)]
-    [['kinematics', 'a', 'b'], ['c']]
+    >>> [[g.name for g in c] for c in chains([b, GROUP, Group("c", (), 6.0), a])]
+    [['a', 'b'], ['c']]
     """
     names = {g.name for g in groups}
-    chains: dict[str, list[Group]] = {}
+    out: dict[str, list[Group]] = {}
     root: dict[str, str] = {}
     pending = [g for g in groups if g.name != GROUP.name]
     while pending:  # each group joins the chain of the group it comes after
@@ -256,18 +252,34 @@ def plan(groups: Sequence[Group], processes: int) -> list[list[Group]]:
                 continue
             top = root.get(g.after, g.name)
             root[g.name] = top
-            chains.setdefault(top, []).append(g)
+            out.setdefault(top, []).append(g)
         if len(later) == len(pending):  # a cycle of ``after``: each on its own
             for g in later:
                 root[g.name] = g.name
-                chains.setdefault(g.name, []).append(g)
+                out.setdefault(g.name, []).append(g)
             later = []
         pending = later
+    return sorted(out.values(), key=lambda c: -sum(_estimate(g) for g in c))
+
+
+def plan(groups: Sequence[Group], processes: int) -> list[list[Group]]:
+    """Which groups each of at most ``processes`` compile processes compiles, in order,
+    as :func:`start`'s processes share them out when the estimates (:func:`_estimate`)
+    hold: the kinematics group first in the first process (the others wait for it:
+    they call its kernels), then each of the :func:`chains`, longest first, to the
+    process that is free first. Fewer processes than groups save each one's start
+    (Python, numba, the kinematics kernels loaded from the cache: 2–4 s of CPU each,
+    issue 31); more than the cores would only share them.
+
+    >>> a, b = Group("a", (), 9.0), Group("b", (), 5.0, after="a")
+    >>> [[g.name for g in p] for p in plan([GROUP, a, b, Group("c", (), 6.0)], 2)]
+    [['kinematics', 'a', 'b'], ['c']]
+    """
     first = [g for g in groups if g.name == GROUP.name]
     start = sum(_estimate(g) for g in first)
     out: list[list[Group]] = [list(first)] + [[] for _ in range(max(1, processes) - 1)]
     load = [start] * len(out)  # the others start once the kinematics group is done
-    for chain in sorted(chains.values(), key=lambda c: -sum(_estimate(g) for g in c)):
+    for chain in chains(groups):
         i = min(range(len(out)), key=lambda k: (load[k], k))
         out[i].extend(chain)
         load[i] += sum(_estimate(g) for g in chain)
@@ -284,35 +296,54 @@ def expected(groups: Sequence[Group]) -> float:
 
 def start(groups: Sequence[Group]) -> Progress:
     """Start the compile of the groups not compiled yet (nothing when a compile is
-    already under way), in at most one process per core (:func:`plan`), and return the
-    progress. The processes outlive the caller (their own session, output to a log file
-    next to the records)."""
+    already under way) in at most one process per core, and return the progress.
+
+    The first process compiles the kinematics group; then every process takes the next
+    of the :func:`chains` no process has taken yet (a claim file each), longest first,
+    so the processes finish about together even when the estimates are off (:func:`plan`
+    is what that gives when they hold). The processes outlive the caller (their own
+    session, output to a log file next to the records)."""
     now = progress(groups)
     if now.running or now.done == now.total:
         return now
     key = fingerprint()
     root = cache_root()
     root.mkdir(parents=True, exist_ok=True)
+    for claim in root.glob(f"{key}-claim-*"):  # of an earlier compile, ended
+        with contextlib.suppress(OSError):
+            claim.unlink()
     pids = []
     env = dict(os.environ)
     env.pop("ACDM_KERNELS", None)
-    # Every other group's kernels call the kinematics kernels: a process without that
-    # group waits for the one compiling it (its pid passed on), so that none compiles
-    # them a second time.
     todo = [g for g in groups if not is_compiled([g], key)]
+    units = [";".join(_spec(g) for g in c) for c in chains(todo)]
+    first = [_spec(g) for g in todo if g.name == GROUP.name]
+    # Every other group's kernels call the kinematics kernels: the other processes wait
+    # for the first one's compile of them (its pid passed on), so that none compiles
+    # them a second time.
     after = 0
     with open(root / f"{key}-background.log", "a", encoding="utf-8") as log:
-        for chain in plan(todo, workers()):
-            cmd = [sys.executable, "-m", "acdm.kinematics.kernels.warm",
-                   str(0 if chain[0].name == GROUP.name else after),
-                   *(_spec(g) for g in chain)]
+        for k in range(len(plan(todo, workers()))):
+            cmd = [sys.executable, "-m", "acdm.kinematics.kernels.warm", str(after),
+                   *(first if k == 0 else []), *units]
             proc = subprocess.Popen(cmd, stdin=subprocess.DEVNULL, stdout=log, stderr=log,
                                     env=env, start_new_session=True, close_fds=True)
             pids.append(proc.pid)
-            if chain[0].name == GROUP.name:
+            if k == 0 and first:
                 after = proc.pid
     _write(_state(key), {"pids": pids, "started": time.time()})
     return progress(groups)
+
+
+def _claim(unit: str) -> bool:
+    """Take the chain whose first group is ``unit`` for this process (False: another
+    process has)."""
+    path = cache_root() / f"{fingerprint()}-claim-{unit}"
+    try:
+        os.close(os.open(path, os.O_CREAT | os.O_EXCL | os.O_WRONLY))
+    except FileExistsError:
+        return False
+    return True
 
 
 def _spec(group: Group) -> str:
@@ -404,15 +435,23 @@ def wait_for(pid: int, limit: float = 600.0) -> None:
 
 
 def main(argv: list[str] | None = None) -> int:
-    """``python -m acdm.kinematics.kernels.warm AFTER NAME=SECONDS=MODULE,... ...``:
-    compile the groups given, in order (what :func:`start` runs), once process ``AFTER``
-    (``0``: none), the kinematics group's compile, has finished."""
+    """``python -m acdm.kinematics.kernels.warm AFTER CHAIN...``, a chain being groups
+    ``NAME=SECONDS=MODULE,...`` joined by ``;``: compile every chain no other process
+    has taken (what :func:`start` runs), the kinematics group's at once, the others
+    once process ``AFTER`` (``0``: none), the kinematics group's compile, has
+    finished."""
     args = sys.argv[1:] if argv is None else argv
-    wait_for(int(args[0]))
-    for spec in args[1:]:
-        group = _parse(spec)
-        seconds = compile_group(group)
-        print(f"compiled the {group.name} kernels in {seconds:.1f} s", flush=True)
+    waited = False
+    for unit in args[1:]:
+        chain = [_parse(spec) for spec in unit.split(";")]
+        if chain[0].name != GROUP.name and not waited:
+            wait_for(int(args[0]))
+            waited = True
+        if not _claim(chain[0].name):
+            continue
+        for group in chain:
+            seconds = compile_group(group)
+            print(f"compiled the {group.name} kernels in {seconds:.1f} s", flush=True)
     return 0
 
 
