@@ -1,8 +1,8 @@
 """Before a command runs: the compiled kernels if they are built, else the numpy ones.
 
-Compiling acdm's numba kernels takes about 90 s of CPU
-(:mod:`acdm.kinematics.kernels.warm`: four groups, the kinematics group first, then the
-others in parallel processes). Nothing is compiled behind the user's back and nothing is
+Compiling acdm's numba kernels takes about 110 s of CPU on a loaded 2-core machine
+(:mod:`acdm.kinematics.kernels.warm`: five groups, the kinematics group first, then the
+others shared out among at most one process per core). Nothing is compiled behind the user's back and nothing is
 left running after a command: until the kernels are built, a command says
 so in one line on standard error and answers with the numpy kernels (the same results;
 slower on large batches); ``acdm warm-up`` builds them, in the foreground with a progress

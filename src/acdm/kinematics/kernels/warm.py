@@ -24,7 +24,21 @@ and compiles its callees' code again, so the solvers are called from one entry p
 each rather than through chains of wrappers, and helpers that only kernels call get no
 Python wrapper (:func:`~acdm.kinematics.kernels.jit.jit_callee`). The collision tests'
 per-pair helpers stay inlined by numba, measurably faster there
-(:func:`~acdm.kinematics.kernels.jit.jit_numba_inline`).
+(:func:`~acdm.kinematics.kernels.jit.jit_numba_inline`), but at one call site each
+(numba types and lowers an inlined body again at every site; the separating-axis test
+alone costs 0.7–1.2 s of CPU per copy), and the helpers only kernels call have no
+Python wrappers: the collision group 27–31 → 22–23 s in its warm-up process (two pairs
+of runs back to back, load 4–8; about 5 s of it LLVM's optimisation and machine code of
+each compiled function with its callees linked in, the rest numba's typing and
+lowering). The design search's kernel
+(:mod:`acdm.design.kernel_group`) called the IK solver with other array types than the
+IK group compiled it for, so the whole solver was typed and compiled a second time, on
+the first ``acdm design``: 20 → 9 s of CPU compiled alone after the IK group (load 8),
+4–5 s in the warm-up process after it. The warm-up's five
+groups in two processes, measured with an empty ``NUMBA_CACHE_DIR`` (all processes'
+CPU, ``/usr/bin/time`` with the children reaped), back to back with the four groups in
+four processes before: 116–131 → 112–113 s of CPU at load 5–8, the design kernel
+included (before, it compiled later, on the first design run).
 This module keeps track of which *groups* of kernel modules (a layer's kernels: the
 kinematics group here, the IK and closed-form groups in :mod:`acdm.ik.kernels`, the
 collision group in :mod:`acdm.collision.kernel_group`, the design search's kernel in
