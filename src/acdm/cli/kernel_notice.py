@@ -2,11 +2,11 @@
 
 Compiling acdm's numba kernels takes about 110 s of CPU on a loaded 2-core machine
 (:mod:`acdm.kinematics.kernels.warm`: five groups, the kinematics group first, then the
-others shared out among at most one process per core). Nothing is compiled behind the user's back and nothing is
-left running after a command: until the kernels are built, a command says
-so in one line on standard error and answers with the numpy kernels (the same results;
-slower on large batches); ``acdm warm-up`` builds them, in the foreground with a progress
-bar, or with ``--background`` in processes that outlive it because the user asked.
+others shared out among at most one process per core). Nothing is compiled behind the
+user's back and nothing is left running after a command: until the kernels are built, a
+command says so in one line on standard error and answers with the numpy kernels (the
+same results; slower on large batches); ``acdm warm-up`` builds them, in the foreground
+with a progress bar, or with ``--background`` in processes that outlive it because the user asked.
 ``acdm design`` and ``acdm simulate``, whose work is long, build them first themselves
 (a progress bar on a terminal, a line every few seconds otherwise); an interrupted build
 is stopped with its command. ``ACDM_KERNELS=numpy`` or ``numba`` skips all of this (the
