@@ -1,12 +1,12 @@
 """Before a command runs: the compiled kernels if they are built, else the numpy ones.
 
-Compiling acdm's numba kernels takes about 90 s of CPU
-(:mod:`acdm.kinematics.kernels.warm`: four groups, the kinematics group first, then the
-others in parallel processes). Nothing is compiled behind the user's back and nothing is
-left running after a command: until the kernels are built, a command says
-so in one line on standard error and answers with the numpy kernels (the same results;
-slower on large batches); ``acdm warm-up`` builds them, in the foreground with a progress
-bar, or with ``--background`` in processes that outlive it because the user asked.
+Compiling acdm's numba kernels takes about 110 s of CPU on a loaded 2-core machine
+(:mod:`acdm.kinematics.kernels.warm`: five groups, the kinematics group first, then the
+others shared out among at most one process per core). Nothing is compiled behind the
+user's back and nothing is left running after a command: until the kernels are built, a
+command says so in one line on standard error and answers with the numpy kernels (the
+same results; slower on large batches); ``acdm warm-up`` builds them, in the foreground
+with a progress bar, or with ``--background`` in processes that outlive it because the user asked.
 ``acdm design`` and ``acdm simulate``, whose work is long, build them first themselves
 (a progress bar on a terminal, a line every few seconds otherwise); an interrupted build
 is stopped with its command. ``ACDM_KERNELS=numpy`` or ``numba`` skips all of this (the
@@ -38,12 +38,14 @@ POLL = 0.25
 
 
 def groups() -> tuple[warm.Group, ...]:
-    """Every kernel group (compiled in parallel, one process each)."""
+    """Every kernel group (compiled in at most one process per core,
+    :func:`acdm.kinematics.kernels.warm.plan`)."""
     from acdm.collision.kernel_group import GROUP as COLLISION_GROUP
+    from acdm.design.kernel_group import GROUP as DESIGN_GROUP
     from acdm.ik.kernels import CLOSED_GROUP
     from acdm.ik.kernels import GROUP as IK_GROUP
 
-    return (warm.GROUP, IK_GROUP, CLOSED_GROUP, COLLISION_GROUP)
+    return (warm.GROUP, IK_GROUP, CLOSED_GROUP, COLLISION_GROUP, DESIGN_GROUP)
 
 
 def _seconds(x: float) -> str:
@@ -119,6 +121,8 @@ def build(every: tuple[warm.Group, ...], err: TextIO) -> None:
     except BaseException:
         warm.stop(every)
         raise
+    finally:
+        warm.reap(every)
 
 
 def _wait(every: tuple[warm.Group, ...], err: TextIO) -> None:

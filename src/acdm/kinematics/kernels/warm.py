@@ -24,13 +24,31 @@ and compiles its callees' code again, so the solvers are called from one entry p
 each rather than through chains of wrappers, and helpers that only kernels call get no
 Python wrapper (:func:`~acdm.kinematics.kernels.jit.jit_callee`). The collision tests'
 per-pair helpers stay inlined by numba, measurably faster there
-(:func:`~acdm.kinematics.kernels.jit.jit_numba_inline`).
+(:func:`~acdm.kinematics.kernels.jit.jit_numba_inline`), but at one call site each
+(numba types and lowers an inlined body again at every site; the separating-axis test
+alone costs 0.7–1.2 s of CPU per copy), and the helpers only kernels call have no
+Python wrappers: the collision group 27–31 → 22–23 s in its warm-up process (two pairs
+of runs back to back, load 4–8; about 5 s of it LLVM's optimisation and machine code of
+each compiled function with its callees linked in, the rest numba's typing and
+lowering). The design search's kernel
+(:mod:`acdm.design.kernel_group`) called the IK solver with other array types than the
+IK group compiled it for, so the whole solver was typed and compiled a second time, on
+the first ``acdm design``: 20 → 9 s of CPU compiled alone after the IK group (load 8),
+4–5 s in the warm-up process after it. The warm-up's five
+groups in two processes, measured with an empty ``NUMBA_CACHE_DIR`` (all processes'
+CPU, ``/usr/bin/time`` with the children reaped), back to back with the four groups in
+four processes before: 116–131 → 112–113 s of CPU at load 5–8, the design kernel
+included (before, it compiled later, on the first design run).
 This module keeps track of which *groups* of kernel modules (a layer's kernels: the
 kinematics group here, the IK and closed-form groups in :mod:`acdm.ik.kernels`, the
-collision group in :mod:`acdm.collision.kernel_group`) are compiled, and compiles groups
-in processes of their own, one per group, in parallel once the kinematics group (whose
-kernels the others call) is done (``acdm warm-up`` waits for them, or leaves them at
-work with ``--background``; :mod:`acdm.cli.kernel_notice`).
+collision group in :mod:`acdm.collision.kernel_group`, the design search's kernel in
+:mod:`acdm.design.kernel_group`) are compiled, and compiles them in at most one process
+per core (:func:`plan`: the kinematics group first, whose kernels the others call, the
+design group after the IK group whose solver it calls, the rest spread so that the
+processes finish together; ``acdm warm-up`` waits for them, or leaves them at work with
+``--background``; :mod:`acdm.cli.kernel_notice`). One process per group, as before,
+paid Python's and numba's start and the load of the kinematics kernels in every one of
+them (2–4 s of CPU each).
 
 What is recorded, per group, in a small JSON file under the cache directory
 (``$NUMBA_CACHE_DIR/acdm``, else ``$XDG_CACHE_HOME/acdm`` or ``~/.cache/acdm``): the
@@ -63,8 +81,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import TextIO
 
-__all__ = ["GROUP", "Group", "Progress", "compile_group", "is_compiled", "load", "progress",
-           "start"]
+__all__ = ["GROUP", "Group", "Progress", "chains", "compile_group", "expected", "is_compiled",
+           "load", "plan", "progress", "reap", "start", "stop", "workers"]
 
 ROOT = Path(__file__).resolve().parents[2]  # the acdm package
 
@@ -78,11 +96,15 @@ class Group:
         modules: Module names; importing them compiles their entry points.
         seconds: About how long compiling them takes on one core of an idle machine
             (the figure the notice shows before a first measurement exists).
+        after: The group, other than the kinematics group, whose kernels these call
+            (``""``: none): compiled before them in the same process when both are
+            asked for, so that neither process compiles them a second time.
     """
 
     name: str
     modules: tuple[str, ...]
     seconds: float
+    after: str = ""
 
 
 #: The kinematics layer's kernels (forward kinematics, Jacobians).
@@ -114,7 +136,8 @@ def _kernel_files() -> list[Path]:
     folders = [ROOT / "kinematics" / "kernels", ROOT / "ik" / "kernels"]
     return [p for f in folders for p in sorted(f.glob("*.py"))] + [
         ROOT / "collision" / name
-        for name in ("kernel.py", "gjk.py", "obb.py", "segment.py", "part_kinds.py")]
+        for name in ("kernel.py", "gjk.py", "obb.py", "segment.py", "part_kinds.py")] + [
+        ROOT / "design" / "kernels.py"]
 
 
 def cache_root() -> Path:
@@ -208,50 +231,143 @@ def progress(groups: Sequence[Group]) -> Progress:
     return Progress(done, len(groups), running, max(elapsed, 0.0), expected(groups))
 
 
+def _estimate(group: Group) -> float:
+    """The group's last measured compile time, else its nominal figure."""
+    seconds = (_read(cache_root() / f"last-{group.name}.json") or {}).get("seconds")
+    return float(seconds) if isinstance(seconds, int | float) else group.seconds
+
+
+def workers() -> int:
+    """How many compile processes run at once: the cores this process may use."""
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except AttributeError:  # pragma: no cover - not Linux
+        return max(1, os.cpu_count() or 1)
+
+
+def chains(groups: Sequence[Group]) -> list[list[Group]]:
+    """The groups other than the kinematics group as chains compiled one after the other
+    in one process: a group after the one it names in ``after`` (when that is among
+    them), the others each on its own; the longest chain first (by :func:`_estimate`).
+
+    >>> a, b = Group("a", (), 9.0), Group("b", (), 5.0, after="a")
+    >>> [[g.name for g in c] for c in chains([b, GROUP, Group("c", (), 6.0), a])]
+    [['a', 'b'], ['c']]
+    """
+    names = {g.name for g in groups}
+    out: dict[str, list[Group]] = {}
+    root: dict[str, str] = {}
+    pending = [g for g in groups if g.name != GROUP.name]
+    while pending:  # each group joins the chain of the group it comes after
+        later = []
+        for g in pending:
+            if g.after in names and g.after != GROUP.name and g.after not in root:
+                later.append(g)  # that group is not placed yet
+                continue
+            top = root.get(g.after, g.name)
+            root[g.name] = top
+            out.setdefault(top, []).append(g)
+        if len(later) == len(pending):  # a cycle of ``after``: each on its own
+            for g in later:
+                root[g.name] = g.name
+                out.setdefault(g.name, []).append(g)
+            later = []
+        pending = later
+    return sorted(out.values(), key=lambda c: -sum(_estimate(g) for g in c))
+
+
+def plan(groups: Sequence[Group], processes: int) -> list[list[Group]]:
+    """Which groups each of at most ``processes`` compile processes compiles, in order,
+    as :func:`start`'s processes share them out when the estimates (:func:`_estimate`)
+    hold: the kinematics group first in the first process (the others wait for it:
+    they call its kernels), then each of the :func:`chains`, longest first, to the
+    process that is free first. Fewer processes than groups save each one's start
+    (Python, numba, the kinematics kernels loaded from the cache: 2–4 s of CPU each,
+    issue 31); more than the cores would only share them.
+
+    >>> a, b = Group("a", (), 9.0), Group("b", (), 5.0, after="a")
+    >>> [[g.name for g in p] for p in plan([GROUP, a, b, Group("c", (), 6.0)], 2)]
+    [['kinematics', 'a', 'b'], ['c']]
+    """
+    first = [g for g in groups if g.name == GROUP.name]
+    start = sum(_estimate(g) for g in first)
+    out: list[list[Group]] = [list(first)] + [[] for _ in range(max(1, processes) - 1)]
+    load = [start] * len(out)  # the others start once the kinematics group is done
+    for chain in chains(groups):
+        i = min(range(len(out)), key=lambda k: (load[k], k))
+        out[i].extend(chain)
+        load[i] += sum(_estimate(g) for g in chain)
+    return [p for p in out if p]
+
+
 def expected(groups: Sequence[Group]) -> float:
-    """About how long compiling ``groups`` takes: the kinematics group's last measured
-    time (when it is among them) plus the slowest other group's, as the others run in
-    parallel after it (each group's nominal figure before a first measurement)."""
-    first, times = 0.0, []
-    for g in groups:
-        seconds = (_read(cache_root() / f"last-{g.name}.json") or {}).get("seconds")
-        value = float(seconds) if isinstance(seconds, int | float) else g.seconds
-        if g.name == GROUP.name:
-            first = value
-        else:
-            times.append(value)
-    return first + max(times, default=0.0)
+    """About how long compiling ``groups`` takes, in seconds, as :func:`start` runs
+    them (:func:`plan`): the kinematics group, then the busiest process's groups."""
+    first = sum(_estimate(g) for g in groups if g.name == GROUP.name)
+    return first + max((sum(_estimate(g) for g in p if g.name != GROUP.name)
+                        for p in plan(groups, workers())), default=0.0)
 
 
 def start(groups: Sequence[Group]) -> Progress:
-    """Start one background process per group not compiled yet (none when a compile is
-    already under way) and return the progress. The processes outlive the caller
-    (their own session, output to a log file next to the records)."""
+    """Start the compile of the groups not compiled yet (nothing when a compile is
+    already under way) in at most one process per core, and return the progress.
+
+    The first process compiles the kinematics group; then every process takes the next
+    of the :func:`chains` no process has taken yet (a claim file each), longest first,
+    so the processes finish about together even when the estimates are off (:func:`plan`
+    is what that gives when they hold). The processes outlive the caller (their own
+    session, output to a log file next to the records)."""
     now = progress(groups)
     if now.running or now.done == now.total:
         return now
     key = fingerprint()
     root = cache_root()
     root.mkdir(parents=True, exist_ok=True)
+    for claim in root.glob(f"{key}-claim-*"):  # of an earlier compile, ended
+        with contextlib.suppress(OSError):
+            claim.unlink()
     pids = []
     env = dict(os.environ)
     env.pop("ACDM_KERNELS", None)
-    # Every other group's kernels call the kinematics kernels: they wait for that group
-    # (its process's pid passed on), so that none compiles them a second time.
-    first = sorted((g for g in groups if not is_compiled([g], key)),
-                   key=lambda g: g.name != GROUP.name)
+    todo = [g for g in groups if not is_compiled([g], key)]
+    units = [";".join(_spec(g) for g in c) for c in chains(todo)]
+    first = [_spec(g) for g in todo if g.name == GROUP.name]
+    # Every other group's kernels call the kinematics kernels: the other processes wait
+    # for the first one's compile of them (its pid passed on), so that none compiles
+    # them a second time.
     after = 0
     with open(root / f"{key}-background.log", "a", encoding="utf-8") as log:
-        for group in first:
-            cmd = [sys.executable, "-m", "acdm.kinematics.kernels.warm", group.name,
-                   str(group.seconds), str(after), *group.modules]
+        for k in range(len(plan(todo, workers()))):
+            cmd = [sys.executable, "-m", "acdm.kinematics.kernels.warm", str(after),
+                   *(first if k == 0 else []), *units]
             proc = subprocess.Popen(cmd, stdin=subprocess.DEVNULL, stdout=log, stderr=log,
                                     env=env, start_new_session=True, close_fds=True)
             pids.append(proc.pid)
-            if group.name == GROUP.name:
+            if k == 0 and first:
                 after = proc.pid
     _write(_state(key), {"pids": pids, "started": time.time()})
     return progress(groups)
+
+
+def _claim(unit: str) -> bool:
+    """Take the chain whose first group is ``unit`` for this process (False: another
+    process has)."""
+    path = cache_root() / f"{fingerprint()}-claim-{unit}"
+    try:
+        os.close(os.open(path, os.O_CREAT | os.O_EXCL | os.O_WRONLY))
+    except FileExistsError:
+        return False
+    return True
+
+
+def _spec(group: Group) -> str:
+    """A group as one command-line argument: ``NAME=SECONDS=MODULE,MODULE...``."""
+    return f"{group.name}={group.seconds}={','.join(group.modules)}"
+
+
+def _parse(spec: str) -> Group:
+    name, seconds, modules = spec.split("=", 2)
+    return Group(name, tuple(m for m in modules.split(",") if m), float(seconds))
 
 
 def stop(groups: Sequence[Group]) -> None:
@@ -264,6 +380,17 @@ def stop(groups: Sequence[Group]) -> None:
         if isinstance(pid, int) and _alive(pid):
             with contextlib.suppress(ProcessLookupError, PermissionError):
                 os.killpg(pid, signal.SIGTERM)
+
+
+def reap(groups: Sequence[Group]) -> None:
+    """Collect the compile processes this process started that have ended (so none is
+    left a zombie, and their CPU time counts as this process's children's, as
+    ``/usr/bin/time`` reports it); the others are left alone."""
+    state = _read(_state(fingerprint())) or {}
+    for pid in state.get("pids", []):  # type: ignore[attr-defined]
+        if isinstance(pid, int):
+            with contextlib.suppress(ChildProcessError, OSError):  # not ours, or reaped
+                os.waitpid(pid, os.WNOHANG)
 
 
 def _write(path: Path, data: dict[str, object]) -> None:
@@ -322,14 +449,23 @@ def wait_for(pid: int, limit: float = 600.0) -> None:
 
 
 def main(argv: list[str] | None = None) -> int:
-    """``python -m acdm.kinematics.kernels.warm NAME SECONDS AFTER MODULE...``: compile
-    one group (what :func:`start` runs), once process ``AFTER`` (``0``: none), the
-    kinematics group's compile, has finished."""
+    """``python -m acdm.kinematics.kernels.warm AFTER CHAIN...``, a chain being groups
+    ``NAME=SECONDS=MODULE,...`` joined by ``;``: compile every chain no other process
+    has taken (what :func:`start` runs), the kinematics group's at once, the others
+    once process ``AFTER`` (``0``: none), the kinematics group's compile, has
+    finished."""
     args = sys.argv[1:] if argv is None else argv
-    group = Group(args[0], tuple(args[3:]), float(args[1]))
-    wait_for(int(args[2]))
-    seconds = compile_group(group)
-    print(f"compiled the {group.name} kernels in {seconds:.1f} s", flush=True)
+    waited = False
+    for unit in args[1:]:
+        chain = [_parse(spec) for spec in unit.split(";")]
+        if chain[0].name != GROUP.name and not waited:
+            wait_for(int(args[0]))
+            waited = True
+        if not _claim(chain[0].name):
+            continue
+        for group in chain:
+            seconds = compile_group(group)
+            print(f"compiled the {group.name} kernels in {seconds:.1f} s", flush=True)
     return 0
 
 
