@@ -29,7 +29,7 @@ from typing import Any
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from tests.web.conftest import CHROMIUM, EXAMPLES, FLAGS, PAPER, serving  # noqa: E402
+from tests.web.conftest import CHROMIUM, EXAMPLES, FLAGS, PAPER, SOFTWARE_FLAGS, serving  # noqa: E402
 from tests.web.redraw_measure import drag, table  # noqa: E402
 from tests.web.test_e2e import Page  # noqa: E402
 
@@ -44,7 +44,7 @@ def run(browser_kind: str, names: list[str] | None, moves: int) -> tuple[str, li
     from acdm.web.api import warm_up
 
     warm_up()
-    flags = FLAGS if browser_kind == "software" else GPU_PROCESS
+    flags = SOFTWARE_FLAGS if browser_kind == "software" else FLAGS
     out: list[str] = []
     medians: list[float] = []
     with sync_playwright() as p:
@@ -75,12 +75,6 @@ def run(browser_kind: str, names: list[str] | None, moves: int) -> tuple[str, li
             browser.close()
     return "\n".join(out), medians
 
-
-#: Chromium with its GPU process (WebGL and compositing there, on SwiftShader through
-#: ANGLE): the page's main thread does not read every frame back as it does with
-#: ``--disable-gpu``'s software compositing.
-GPU_PROCESS = [f for f in FLAGS if f not in ("--disable-gpu", "--use-gl=swiftshader")] + [
-    "--use-angle=swiftshader", "--use-gl=angle", "--ignore-gpu-blocklist"]
 
 #: The WebGL renderer the page gets and whether compositing is the GPU's.
 RENDERER = """() => {

@@ -28,10 +28,18 @@ EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 PAPER = EXAMPLES / "paper-6dof.yaml"
 #: The browser of the page's tests (Debian's Chromium; ``ACDM_CHROMIUM`` to change it).
 CHROMIUM = os.environ.get("ACDM_CHROMIUM", "/usr/bin/chromium")
-#: Its flags: headless software WebGL, no network of its own.
-FLAGS = ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
-         "--disable-background-networking", "--disable-component-update", "--disable-sync",
-         "--use-gl=swiftshader", "--enable-unsafe-swiftshader"]
+#: Flags of every launch: no network of its own.
+_COMMON = ["--no-sandbox", "--disable-quic", "--no-first-run",
+           "--disable-background-networking", "--disable-component-update", "--disable-sync",
+           "--enable-unsafe-swiftshader"]
+#: Its flags: headless WebGL on SwiftShader (through ANGLE) in Chromium's GPU process,
+#: which composites too. With ``--disable-gpu`` (:data:`SOFTWARE_FLAGS`) the compositing
+#: is software and the main thread reads every canvas frame back (ReadPixels waiting for
+#: SwiftShader): a slider move's page wait 100-200 ms instead of 11-17 ms (issue #28,
+#: ``benchmarks/redraw_bench.py``).
+FLAGS = [*_COMMON, "--use-angle=swiftshader", "--use-gl=angle", "--ignore-gpu-blocklist"]
+#: The former flags: software compositing, WebGL on SwiftShader in the renderer.
+SOFTWARE_FLAGS = [*_COMMON, "--disable-gpu", "--use-gl=swiftshader"]
 
 
 def zip_member(content: bytes, suffix: str) -> str:

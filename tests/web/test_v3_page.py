@@ -313,6 +313,14 @@ FOCUSABLE = """() => [...document.querySelectorAll(
     && !el.closest('details:not([open]) > :not(summary)') && !el.classList.contains('skip'))"""
 
 
+def camera_after(page: Page, before: str | None) -> str:
+    """The view's camera once a frame has drawn it other than ``before``."""
+    page.wait_for_function("(c) => document.querySelector('#view').dataset.camera !== c",
+                           arg=before, timeout=5_000)
+    value: str = page.get_attribute("#view", "data-camera")
+    return value
+
+
 def test_tab_order_targets_keyboard_camera_and_menu(page: Page) -> None:
     # the tab order is the order on the screen (rows top to bottom; on the phone one column)
     page.evaluate("window.scrollTo(0, 0)")
@@ -344,16 +352,17 @@ def test_tab_order_targets_keyboard_camera_and_menu(page: Page) -> None:
     # the camera by keyboard
     page.locator("#view").focus()
     camera = page.get_attribute("#view", "data-camera")
+    # (the camera is written at the frame drawn: waited for, not a fixed time, which a
+    # loaded machine's frames can exceed)
     page.keyboard.press("ArrowLeft")
-    page.wait_for_timeout(100)
-    turned = page.get_attribute("#view", "data-camera")
+    turned = camera_after(page, camera)
     assert turned != camera
     page.keyboard.press("+")
-    page.wait_for_timeout(100)
-    closer = [float(v) for v in page.get_attribute("#view", "data-camera").split()]
+    closer = [float(v) for v in camera_after(page, turned).split()]
     assert np.linalg.norm(closer) < np.linalg.norm([float(v) for v in turned.split()])
     page.keyboard.press("0")
-    page.wait_for_timeout(100)
+    page.wait_for_function("(c) => document.querySelector('#view').dataset.camera === c",
+                           arg=camera, timeout=5_000)
     assert page.get_attribute("#view", "data-camera") == camera
     # the example menu: arrows choose, Enter opens (one load)
     loads: list[str] = []
