@@ -57,12 +57,14 @@ def server(browser: Any, warmed: None) -> Iterator[str]:
 class Page:
     """A fresh page of the live server at one size, with what went wrong recorded."""
 
-    def __init__(self, browser: Any, url: str, size: str, *, touch: bool = False) -> None:
+    def __init__(self, browser: Any, url: str, size: str, *, touch: bool = False,
+                 scale: float = 1.0) -> None:
         w, h = SIZES[size]
         self.size = size
         self.url = url
         self.context = browser.new_context(viewport={"width": w, "height": h},
-                                           accept_downloads=True, has_touch=touch)
+                                           accept_downloads=True, has_touch=touch,
+                                           device_scale_factor=scale)
         self.pg = self.context.new_page()
         self.pg.set_default_timeout(30_000)
         self.console: list[str] = []

@@ -16,7 +16,7 @@ import pytest
 
 from acdm.web.examples import list_examples
 from tests.web.conftest import EXAMPLES
-from tests.web.redraw_measure import drag
+from tests.web.redraw_measure import DRAG, FRAMES, drag
 from tests.web.test_e2e import SIZES, Page
 
 pytestmark = pytest.mark.filterwarnings("ignore::DeprecationWarning")
@@ -40,5 +40,44 @@ def test_slider_redraw_of_every_example(browser: Any, server: str) -> None:
             for name in names:
                 row = drag(page, name, MOVES)
                 assert row["n"] == MOVES and row["redraw"] > 0, (size, row)
+    finally:
+        page.close()
+
+
+CANVAS = "(() => { const c = document.querySelector('#view canvas'); " \
+    "return [c.width, c.clientWidth]; })()"
+# One slider input and, synchronously after it, the canvas and the view's draft flag.
+MOVE = """(() => {
+  const el = document.querySelector("#sliders input[data-joint='1']");
+  el.value = String(Number(el.value) + 0.01 * (Number(el.max) - Number(el.min)));
+  el.dispatchEvent(new Event("input"));
+  const c = document.querySelector("#view canvas");
+  return [c.width, c.clientWidth, document.querySelector("#view").dataset.draft];
+})()"""
+
+
+def test_a_drag_draws_at_one_pixel_per_css_pixel_until_the_slider_rests(
+        browser: Any, server: str) -> None:
+    """On a screen of pixel ratio 2 the view is drawn at 2 device pixels per CSS pixel,
+    while a slider is dragged at 1 (a quarter of the pixels to shade), and at 2 again
+    once it rests; a key's step is not a drag."""
+    page = Page(browser, server, "phone", scale=2.0)
+    try:
+        page.example("paper-6dof")
+        page.evaluate(FRAMES)
+        width, css = page.evaluate(CANVAS)
+        assert width == 2 * css and page.get_attribute("#view", "data-draft") is None
+        page.evaluate(DRAG, ["#sliders input[data-joint='1']", 3])
+        # at the input itself (no timer can have run in between): drawn at ratio 1
+        assert page.evaluate(MOVE) == [css, css, "true"]
+        page.wait_for_selector("#view:not([data-draft])", state="attached")
+        page.idle()
+        page.evaluate(FRAMES)
+        assert page.evaluate(CANVAS) == [2 * css, css]  # at rest: full resolution
+        page.locator("#sliders input[data-joint='2']").press("ArrowUp")
+        page.idle()
+        assert page.get_attribute("#view", "data-draft") is None  # a key: full resolution
+        assert page.evaluate(CANVAS) == [2 * css, css]
+        page.clean()
     finally:
         page.close()

@@ -185,7 +185,7 @@ export function renderSliders(joints, q, onInput, onHover) {
       showSlider(row, j, c);
       onInput(i, c);
     };
-    input.addEventListener("input", () => { row.dataset.q = input.value; showSlider(row, j, Number(input.value)); onInput(i, Number(input.value)); });
+    input.addEventListener("input", () => { row.dataset.q = input.value; showSlider(row, j, Number(input.value)); onInput(i, Number(input.value), true); });
     const step = (e, v) => {
       const keys = { ArrowUp: 1, ArrowRight: 1, ArrowDown: -1, ArrowLeft: -1, PageUp: 10, PageDown: -10 };
       if (e.target === field && (e.key === "ArrowLeft" || e.key === "ArrowRight")) return;  // the caret

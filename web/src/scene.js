@@ -170,7 +170,10 @@ export function showTool(s) {
 // Joint input: the values taken and the scene asked for at once (not at the next frame:
 // that was up to a frame more per move); while a request is in flight, refreshScene
 // keeps only the latest values, sent when it is answered.
-export function onSlider(i, v) {
+// `dragging`: the value comes from a slider's drag (drawn at a lower resolution until
+// it rests, view3d.js's moving), not from a key or a typed value.
+export function onSlider(i, v, dragging = false) {
+  if (dragging) page.view.moving();
   state.q[i] = v;
   markShown(state.q);
   perf.inputs.push({ seq: ++perf.seq, t: performance.now() });

@@ -17,6 +17,7 @@ import { Drawing } from "./view-objects.js";
 
 const HOME_DIRECTION = new THREE.Vector3(1.1, -1.6, 0.8).normalize();
 const HOT = new THREE.Color(0x8a6d00);
+const SETTLE_MS = 200;  // full resolution this long after a slider's last move
 // colours are given in sRGB (as the legend's swatches show them)
 const CLASH = new THREE.Color().setRGB(CLASH_RGB[0], CLASH_RGB[1], CLASH_RGB[2], THREE.SRGBColorSpace);
 
@@ -48,7 +49,9 @@ export class View extends Drawing {
     // 54 ms a frame with it, 20 ms without), which every slider move waits for.
     const software = softwareGL();
     this.renderer = new THREE.WebGLRenderer({ antialias: !software, preserveDrawingBuffer: true });
-    this.renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
+    this.fullRatio = Math.min(window.devicePixelRatio || 1, 2);
+    this.renderer.setPixelRatio(this.fullRatio);
+    this.settleTimer = 0;
     box.dataset.gl = software ? "software" : "gpu";
     box.appendChild(this.renderer.domElement);
     this.renderer.domElement.setAttribute("aria-hidden", "true");
@@ -128,6 +131,27 @@ export class View extends Drawing {
       this.box.dataset.renders = String(this.renders);
       this.onRendered();
     });
+  }
+
+  // A slider being dragged: frames drawn at one pixel per CSS pixel (a phone's pixel
+  // ratio of 2 is 4 times the pixels to shade), full resolution again SETTLE_MS after
+  // the last move (one frame more). `#view[data-draft]` says which is drawn.
+  moving() {
+    const draft = Math.min(this.fullRatio, 1);
+    if (this.renderer.getPixelRatio() !== draft) {
+      this.renderer.setPixelRatio(draft);  // resizes the canvas: drawn again below
+      this.box.dataset.draft = "true";
+      this.render();
+    }
+    clearTimeout(this.settleTimer);
+    this.settleTimer = setTimeout(() => {
+      this.settleTimer = 0;
+      delete this.box.dataset.draft;
+      if (this.renderer.getPixelRatio() !== this.fullRatio) {
+        this.renderer.setPixelRatio(this.fullRatio);
+        this.render();
+      }
+    }, SETTLE_MS);
   }
 
   setVisible({ labels, frames, grid }) {
