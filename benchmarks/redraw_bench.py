@@ -37,7 +37,8 @@ DOCS = ROOT / "docs" / "web.md"
 MARKERS = ("<!-- redraw-bench -->", "<!-- /redraw-bench -->")
 
 
-def run(browser_kind: str, names: list[str] | None, moves: int) -> tuple[str, list[float]]:
+def run(browser_kind: str, names: list[str] | None, moves: int,
+        scale: float = 1.0) -> tuple[str, list[float]]:
     """The table of both sizes and the medians of slider → redraw over the examples."""
     from playwright.sync_api import sync_playwright
 
@@ -54,7 +55,7 @@ def run(browser_kind: str, names: list[str] | None, moves: int) -> tuple[str, li
         try:
             with serving(PAPER) as url:
                 for size in ("desktop", "phone"):
-                    page = Page(browser, url, size)
+                    page = Page(browser, url, size, scale=scale)
                     try:
                         gl = page.evaluate(RENDERER)
                         offered: list[str] = page.locator("#example option").evaluate_all(
@@ -66,8 +67,8 @@ def run(browser_kind: str, names: list[str] | None, moves: int) -> tuple[str, li
                             print(f"{size} {name}: {rows[-1]['redraw']:.0f} ms",
                                   file=sys.stderr)
                         w, h = page.evaluate("[innerWidth, innerHeight]")
-                        out.append(table(rows, f"{size} ({w}×{h}), WebGL: {gl}",
-                                         (before, os.getloadavg()[0])))
+                        title = f"{size} ({w}×{h}, pixel ratio {scale:g}), WebGL: {gl}"
+                        out.append(table(rows, title, (before, os.getloadavg()[0])))
                         medians.append(statistics.median(r["redraw"] for r in rows))
                     finally:
                         page.close()
@@ -101,6 +102,8 @@ def main(argv: list[str] | None = None) -> None:
                          "(software compositing: every frame read back)")
     ap.add_argument("--example", action="append", help="only these examples (repeatable)")
     ap.add_argument("--moves", type=int, default=30, help="slider inputs per example")
+    ap.add_argument("--scale", type=float, default=1.0,
+                    help="the screen's pixel ratio (a phone's is 2-3; a drag draws at 1)")
     ap.add_argument("--out", type=Path, help="also write the table to this file")
     ap.add_argument("--write-docs", action="store_true",
                     help="put the table into docs/web.md between its redraw-bench markers")
@@ -111,7 +114,7 @@ def main(argv: list[str] | None = None) -> None:
         if bad:
             ap.error(f"unknown example(s) {bad}; known: {sorted(known)}")
     t0 = time.monotonic()
-    text, medians = run(args.browser, args.example, args.moves)
+    text, medians = run(args.browser, args.example, args.moves, args.scale)
     text += (f"\nMedian over the examples: desktop {medians[0]:.0f} ms, phone "
              f"{medians[1]:.0f} ms ({args.browser}, {args.moves} inputs each; the run took "
              f"{time.monotonic() - t0:.0f} s).\n")
