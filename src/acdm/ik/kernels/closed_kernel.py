@@ -33,9 +33,10 @@ import numpy as np
 from numpy.typing import NDArray
 
 from acdm.ik.kernels.family_kernel import spherical, three_parallel
+from acdm.ik.kernels.linked import jit_helper, jit_linked
 from acdm.ik.kernels.quartic_family_kernel import spherical_general, three_parallel_general
 from acdm.kinematics.kernels.fk_kernel import pose_cs
-from acdm.kinematics.kernels.jit import BOOL, F1, F2, F3, I1, I2, jit, jit_callee, jit_inline
+from acdm.kinematics.kernels.jit import BOOL, F1, F2, F3, I1, I2, jit
 from acdm.kinematics.kernels.trig import cos_sin
 
 __all__ = ["FAMILY_SPHERICAL", "FAMILY_SPHERICAL_INTERSECTING", "FAMILY_SPHERICAL_PARALLEL",
@@ -66,9 +67,10 @@ FIRST_ROWS = 16
 _TURN = 2.0 * math.pi
 _I64 = np.int64
 _types: Any = numba.types
+_I, _F = _types.int64, _types.float64
 
 
-@jit_callee
+@jit_linked(_I(F1, F2, F1, F2, I1))
 def _candidates(data: Array, T: Array, q0: Array, q: Array, flags: IntArray) -> int:
     """The family's angle sets (branch joints, chain order) into ``q`` ``(8, n)``."""
     n = int(data[3])
@@ -78,7 +80,8 @@ def _candidates(data: Array, T: Array, q0: Array, q: Array, flags: IntArray) -> 
         free[j] = q0[int(data[HEADER + j])]
     target = T
     if data[1] != 0.0:  # read from the tool back: T⁻¹, angles −q reversed
-        target = np.eye(4)
+        target = np.empty((4, 4))
+        target[3, 0], target[3, 1], target[3, 2], target[3, 3] = 0.0, 0.0, 0.0, 1.0
         for r in range(3):
             for c in range(3):
                 target[r, c] = T[c, r]
@@ -97,15 +100,15 @@ def _candidates(data: Array, T: Array, q0: Array, q: Array, flags: IntArray) -> 
     else:
         count = spherical(data, target, family == FAMILY_SPHERICAL_PARALLEL, free, rel, q,
                           flags)
-    if data[1] != 0.0:
+    if data[1] != 0.0:  # −q reversed, in place (a copy of each row cost an allocation)
         for i in range(count):
-            row = q[i].copy()
-            for j in range(n):
-                q[i, j] = -row[n - 1 - j]
+            for j in range((n + 1) // 2):
+                a, b = q[i, j], q[i, n - 1 - j]
+                q[i, j], q[i, n - 1 - j] = -b, -a
     return count
 
 
-@jit_inline
+@jit_helper
 def _error(data: Array, T: Array, full: Array, pose: Array, c: Array, s: Array
            ) -> tuple[float, float]:
     """Position and rotation error of the full joint vector ``full`` at ``T`` (``c``,
@@ -133,7 +136,7 @@ def _error(data: Array, T: Array, full: Array, pose: Array, c: Array, s: Array
     return math.sqrt(dx * dx + dy * dy + dz * dz), angle
 
 
-@jit_callee
+@jit_linked(_I(F1, F2, F1, _F, F2, I1, _I, F2, I1))
 def _expand(data: Array, T: Array, q0: Array, tol: float, cand: Array, cflags: IntArray,
             count: int, out: Array, flags: IntArray) -> int:
     """Every whole-turn variant inside the ranges of each angle set, checked by forward
@@ -199,7 +202,7 @@ def _expand(data: Array, T: Array, q0: Array, tol: float, cand: Array, cflags: I
     return rows
 
 
-@jit_callee
+@jit_linked(_I(_I, F1, F2, I1, _I))
 def _order(dof: int, q0: Array, out: Array, flags: IntArray, rows: int) -> int:
     """Sort the rows by distance to ``q0`` (stable), merge rows within 1e-9 rad of one
     another (an exact one before an approximate one, else the first) and keep the
@@ -220,8 +223,10 @@ def _order(dof: int, q0: Array, out: Array, flags: IntArray, rows: int) -> int:
         order[j] = i
     block = out[:rows].copy()
     fl = flags[:rows].copy()
+    width = out.shape[1]
     for i in range(rows):
-        out[i] = block[order[i]]
+        for k in range(width):
+            out[i, k] = block[order[i], k]
         flags[i] = fl[order[i]]
     keep = np.zeros(rows, dtype=np.bool_)
     kept = np.empty(rows, dtype=_I64)
@@ -248,14 +253,17 @@ def _order(dof: int, q0: Array, out: Array, flags: IntArray, rows: int) -> int:
     for i in range(rows):
         if keep[i]:
             if at != i:
-                out[at] = out[i]
+                for k in range(width):
+                    out[at, k] = out[i, k]
                 flags[at] = flags[i]
             at += 1
     return at
 
 
-@jit_callee
+@jit_linked(_I(F1, F2, F1, _F, F2, I1))
 def _all(data: Array, T: Array, q0: Array, tol: float, out: Array, flags: IntArray) -> int:
+    """Every solution of ``T`` into ``out`` and ``flags``: the rows, or a status
+    (the module docstring)."""
     cand = np.empty((8, int(data[3])))
     cflags = np.empty(8, dtype=_I64)
     count = _candidates(data, T, q0, cand, cflags)
@@ -265,7 +273,7 @@ def _all(data: Array, T: Array, q0: Array, tol: float, out: Array, flags: IntArr
     return _order(int(data[2]), q0, out, flags, rows)
 
 
-@jit_inline
+@jit_helper
 def _status(data: Array, T: Array, q0: Array) -> int:
     """0, or ``-2`` for a ``T`` that is not a finite ``(4, 4)``, ``-3`` for a ``q0`` not
     of ``dof`` finite values."""
@@ -283,6 +291,25 @@ def _status(data: Array, T: Array, q0: Array) -> int:
     return 0
 
 
+@jit_linked(_types.Tuple((_I, F2, I1))(F1, F2, F1, _F))
+def _rows(data: Array, T: Array, q0: Array, tol: float) -> tuple[int, Array, IntArray]:
+    """:func:`_all` into arrays of its own (room for :data:`FIRST_ROWS` rows first, for
+    ``data[7]`` when they do not fit): ``(m, out, flags)``, ``m`` the rows or a status."""
+    dof = int(data[2])
+    status = _status(data, T, q0)
+    m = status
+    cap = min(int(data[7]), FIRST_ROWS) if status == 0 else 0
+    out = np.empty((cap, dof + 2))
+    flags = np.empty(cap, dtype=_I64)
+    if status == 0:
+        m = _all(data, T, q0, tol, out, flags)
+        if m == -1 and cap < int(data[7]):  # more rows than the first try holds
+            out = np.empty((int(data[7]), dof + 2))
+            flags = np.empty(int(data[7]), dtype=_I64)
+            m = _all(data, T, q0, tol, out, flags)
+    return m, out, flags
+
+
 @jit(_types.int64(F1, F2, F1, F2))
 def closed_into(data: Array, T: Array, q0: Array, out: Array) -> int:
     """The family's angle sets of the target ``T`` ``(4, 4)`` alone — IK-Geo's answer:
@@ -298,12 +325,10 @@ def closed_into(data: Array, T: Array, q0: Array, out: Array) -> int:
         return status
     if out.shape[0] < 8 or out.shape[1] < n + 1:
         return -4
-    cand = np.empty((8, n))
     cflags = np.empty(8, dtype=_I64)
-    count = _candidates(data, T, q0, cand, cflags)
+    # the solvers write columns 0 … n − 1 of their rows: straight into out
+    count = _candidates(data, T, q0, out, cflags)
     for i in range(count):
-        for j in range(n):
-            out[i, j] = cand[i, j]
         out[i, n] = float(cflags[i])
     return count
 
@@ -318,17 +343,7 @@ def closed_all(data: Array, T: Array, q0: Array, tol: float
     of the module docstring, ``-2`` for a ``T`` that is not a finite ``(4, 4)`` and
     ``-3`` for a ``q0`` not of ``dof`` finite values."""
     dof = int(data[2])
-    status = _status(data, T, q0)
-    m = status
-    cap = min(int(data[7]), FIRST_ROWS) if status == 0 else 0
-    out = np.empty((cap, dof + 2))
-    flags = np.empty(cap, dtype=_I64)
-    if status == 0:
-        m = _all(data, T, q0, tol, out, flags)
-        if m == -1 and cap < int(data[7]):  # more rows than the first try holds
-            out = np.empty((int(data[7]), dof + 2))
-            flags = np.empty(int(data[7]), dtype=_I64)
-            m = _all(data, T, q0, tol, out, flags)
+    m, out, flags = _rows(data, T, q0, tol)
     rows = max(m, 0)
     q = np.empty((rows, dof))
     err = np.empty((2, rows))
@@ -362,14 +377,15 @@ def closed_nearest(data: Array, T: Array, q0: Array, tol_pos: float, tol_rot: fl
     limits), the one nearest to ``q0`` into ``q`` ``(dof,)``. Returns ``(1, err_pos,
     err_rot)`` when there is one, ``(0, …)`` when none, or a status of
     :func:`closed_all` below 0."""
-    m, rows, err, _ = closed_all(data, T, q0, 1e-9)
+    m, rows, _ = _rows(data, T, q0, 1e-9)
     if m <= 0:
         return m, 0.0, 0.0
     n, dof = int(data[3]), int(data[2])
     best, best_pos, best_rot = math.inf, 0.0, 0.0
     trial = np.empty(dof)
     for i in range(m):
-        if not (err[0, i] <= tol_pos and err[1, i] <= tol_rot):
+        err_pos, err_rot = rows[i, dof], rows[i, dof + 1]
+        if not (err_pos <= tol_pos and err_rot <= tol_rot):
             continue
         for k in range(dof):
             trial[k] = rows[i, k]
@@ -395,7 +411,7 @@ def closed_nearest(data: Array, T: Array, q0: Array, tol_pos: float, tol_rot: fl
         for k in range(dof):
             d += (trial[k] - q0[k]) * (trial[k] - q0[k])
         if d < best:
-            best, best_pos, best_rot = d, err[0, i], err[1, i]
+            best, best_pos, best_rot = d, err_pos, err_rot
             for k in range(dof):
                 q[k] = trial[k]
     return (1 if best < math.inf else 0), best_pos, best_rot

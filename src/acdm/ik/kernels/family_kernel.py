@@ -13,9 +13,11 @@ from __future__ import annotations
 
 from typing import Any
 
+import numba
 import numpy as np
 from numpy.typing import NDArray
 
+from acdm.ik.kernels.linked import jit_helper, jit_linked
 from acdm.ik.kernels.subproblem_kernel import (
     add,
     dot,
@@ -34,10 +36,10 @@ from acdm.ik.kernels.subproblem_kernel import (
     transpose,
     wrap,
 )
-from acdm.kinematics.kernels.jit import jit_callee, jit_inline
+from acdm.kinematics.kernels.jit import jit_callee
 
-__all__ = ["AXES", "POINTS", "TOOL", "arm_wrist", "rotation_06", "spherical", "three_parallel",
-           "tool", "vector"]
+__all__ = ["AXES", "FAMILY", "POINTS", "TOOL", "arm_wrist", "rotation_06", "spherical",
+           "spherical_frame", "three_parallel", "tool", "vector"]
 
 Array = NDArray[np.float64]
 IntArray = NDArray[np.int64]
@@ -47,13 +49,20 @@ R = Any
 #: Offsets in ``data``: 6 axes, 6 points (3 each), the tool pose at ``q = 0`` (16).
 AXES, POINTS, TOOL = 8, 26, 44
 
+_t: Any = numba.types
+_F1, _F2, _I1 = _t.float64[::1], _t.float64[:, ::1], _t.int64[::1]
+_V3 = _t.UniTuple(_t.float64, 3)
+#: The signature of a family's solver ``(data, T, free, rel, q, flags) -> rows``; each is
+#: compiled once and called by symbol (:mod:`acdm.ik.kernels.linked`).
+FAMILY: Any = _t.int64(_F1, _F2, _F1, _t.float64, _F2, _I1)
 
-@jit_inline
+
+@jit_helper
 def vector(data: Array, at: int) -> V:
     return (data[at], data[at + 1], data[at + 2])
 
 
-@jit_inline
+@jit_helper
 def tool(data: Array, T: Array, x: V) -> V:
     """Where the point ``x`` of the last link is when the tool is at ``T``: ``T M⁻¹ x``
     (:func:`acdm.ik.closed.wrist.tool_point`)."""
@@ -66,7 +75,7 @@ def tool(data: Array, T: Array, x: V) -> V:
             T[2, 0] * local[0] + T[2, 1] * local[1] + T[2, 2] * local[2] + T[2, 3])
 
 
-@jit_inline
+@jit_helper
 def rotation_06(data: Array, T: Array) -> R:
     """``R_T · R_Mᵀ``: the rotation the six joints make."""
     RT = ((T[0, 0], T[0, 1], T[0, 2]), (T[1, 0], T[1, 1], T[1, 2]),
@@ -99,7 +108,21 @@ def _wrist(h4: V, h5: V, h6: V, R: R, free4: float, rel: float, q1: float, q2: f
     return at
 
 
-@jit_inline
+@jit_linked(_t.int64(_F1, _F2, _t.UniTuple(_V3, 3), _t.float64, _t.float64, _t.float64,
+                     _t.boolean, _t.boolean, _t.float64, _t.float64, _F2, _I1, _t.int64))
+def arm_wrist(data: Array, T: Array, R06: R, q1: float, q2: float, q3: float, exact: bool,
+              degenerate: bool, free4: float, rel: float, q: Array, flags: IntArray,
+              at: int) -> int:
+    """The wrist's angle sets after the arm's ``(q1, q2, q3)`` (axes 1–3 from ``data``)
+    into rows ``at…``; returns the next free row."""
+    h0, h1, h2 = vector(data, AXES), vector(data, AXES + 3), vector(data, AXES + 6)
+    R03 = matmul(matmul(rotation(h0, q1), rotation(h1, q2)), rotation(h2, q3))
+    return _wrist(vector(data, AXES + 9), vector(data, AXES + 12), vector(data, AXES + 15),
+                  matmul(transpose(R03), R06), free4, rel, q1, q2, q3, exact, degenerate,
+                  q, flags, at)
+
+
+@jit_helper
 def _elbow(h0: V, t1: float, x: V, o0: V, o1: V, o2: V, h1: V, h2: V, p: V, free1: float,
            free2: float, rel: float) -> tuple[int, float, float, int, float, float, int]:
     """Joints 2 ∥ 3 of a planar two-link arm: with joint 1 at ``−t1``, the angles
@@ -123,20 +146,25 @@ def _elbow(h0: V, t1: float, x: V, o0: V, o1: V, o2: V, h1: V, h2: V, p: V, free
     return n3, q2a, v0, fa, q2b, v1, fb
 
 
-@jit_callee
+@jit_helper
+def spherical_frame(data: Array, T: Array) -> tuple[V, V, R]:
+    """The wrist centre ``c`` (where axes 4 and 5 meet, at ``q = 0``), where it is with
+    the tool at ``T`` and the rotation the six joints make (:func:`rotation_06`)."""
+    c = meeting_point(vector(data, AXES + 9), vector(data, POINTS + 9),
+                      vector(data, AXES + 12), vector(data, POINTS + 12))
+    return c, tool(data, T, c), rotation_06(data, T)
+
+
+@jit_linked(_t.int64(_F1, _F2, _t.boolean, _F1, _t.float64, _F2, _I1))
 def spherical(data: Array, T: Array, parallel: bool, free: Array, rel: float, q: Array,
               flags: IntArray) -> int:
     """Six R joints with axes 4–6 meeting and 2 ∥ 3 (``parallel``) or 1 ∩ 2
     (:func:`acdm.ik.closed.spherical.spherical_ik`); each arm solution's wrist angles
     are written as soon as it is found (the same order as the numpy path's)."""
     h0, h1, h2 = vector(data, AXES), vector(data, AXES + 3), vector(data, AXES + 6)
-    h3, h4 = vector(data, AXES + 9), vector(data, AXES + 12)
     o0, o1, o2 = vector(data, POINTS), vector(data, POINTS + 3), vector(data, POINTS + 6)
-    o3, o4 = vector(data, POINTS + 9), vector(data, POINTS + 12)
-    c = meeting_point(h3, o3, h4, o4)
-    ct = tool(data, T, c)
-    R06 = rotation_06(data, T)
-    at = int(np.int64(0))  # int64, not Literal[int](0): arm_wrist compiled once
+    c, ct, R06 = spherical_frame(data, T)
+    at = 0
     if parallel:
         n1, u0, u1, e1, d1 = sp4(h1, sub(ct, o0), h0, dot(h1, sub(c, o0)), -free[0], 0.0, rel)
         for i in range(n1):
@@ -146,7 +174,7 @@ def spherical(data: Array, T: Array, parallel: bool, free: Array, rel: float, q:
             for j in range(n3):
                 q2, q3, bits = (q2a, q3a, fa) if j == 0 else (q2b, q3b, fb)
                 at = arm_wrist(data, T, R06, -t1, q2, q3, (bits & 1) == 1 and e1,
-                                (bits & 2) == 2 or d1, free[3], rel, q, flags, at)
+                               (bits & 2) == 2 or d1, free[3], rel, q, flags, at)
     else:
         r = meeting_point(h0, o0, h1, o1)
         n3, v0, v1, e3, d3 = sp3(sub(c, o2), sub(r, o2), h2, norm(sub(ct, r)), free[2], rel)
@@ -157,24 +185,11 @@ def spherical(data: Array, T: Array, parallel: bool, free: Array, rel: float, q:
             for i in range(n2):
                 t1, q2 = (a0, b0) if i == 0 else (a1, b1)
                 at = arm_wrist(data, T, R06, -t1, q2, q3, e3 and e2, d3 or d2, free[3],
-                                rel, q, flags, at)
+                               rel, q, flags, at)
     return at
 
 
-@jit_callee
-def arm_wrist(data: Array, T: Array, R06: R, q1: float, q2: float, q3: float, exact: bool,
-               degenerate: bool, free4: float, rel: float, q: Array, flags: IntArray,
-               at: int) -> int:
-    """The wrist's angle sets after the arm's ``(q1, q2, q3)`` (axes 1–3 from ``data``)
-    into rows ``at…``; returns the next free row."""
-    h0, h1, h2 = vector(data, AXES), vector(data, AXES + 3), vector(data, AXES + 6)
-    R03 = matmul(matmul(rotation(h0, q1), rotation(h1, q2)), rotation(h2, q3))
-    return _wrist(vector(data, AXES + 9), vector(data, AXES + 12), vector(data, AXES + 15),
-                  matmul(transpose(R03), R06), free4, rel, q1, q2, q3, exact, degenerate,
-                  q, flags, at)
-
-
-@jit_callee
+@jit_linked(FAMILY)
 def three_parallel(data: Array, T: Array, free: Array, rel: float, q: Array,
                    flags: IntArray) -> int:
     """Six R joints with 2 ∥ 3 ∥ 4 and 5 ∩ 6

@@ -11,7 +11,8 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
-from acdm.kinematics.kernels.jit import jit_callee, jit_inline
+from acdm.ik.kernels.linked import jit_helper
+from acdm.kinematics.kernels.jit import jit_callee
 
 __all__ = ["damped", "lu_solve", "lu_solve6", "normal"]
 
@@ -44,7 +45,7 @@ def lu_solve(A: Array, b: Array) -> None:
         b[c] = s / A[c, c]
 
 
-@jit_inline
+@jit_helper
 def lu_solve6(A: Array, b: Array) -> None:
     """:func:`lu_solve` for 6×6 (fixed bounds: the compiler unrolls the loops). A smaller
     system padded with zero rows and columns, λ on the diagonal and 0 on the right gives

@@ -30,18 +30,21 @@ from __future__ import annotations
 
 import math
 
+import numba
 import numpy as np
 from numpy.typing import NDArray
 
 from acdm.ik.kernels.linalg_kernel import damped, lu_solve6, normal
+from acdm.ik.kernels.linked import jit_helper, jit_linked
 from acdm.ik.kernels.ranges_kernel import FULL, TURN, lattice_point, nearest, turned, wrap
 from acdm.ik.kernels.rng_kernel import random_into
 from acdm.ik.kernels.rotation_kernel import rotation_vector_into as _rotation_vector
 from acdm.ik.kernels.scratch import mat, vec
 from acdm.kinematics.kernels.jacobian_kernel import fk_jacobian
-from acdm.kinematics.kernels.jit import F1, F2, F3, I1, I2, U1, jit, jit_callee, jit_inline
+from acdm.kinematics.kernels.jit import F1, F2, F3, I1, I2, U1, jit, jit_callee
 
-__all__ = ["CFG_SIZE", "scratch_size", "solve_batch", "solve_in", "solve_target"]
+__all__ = ["CFG_SIZE", "scratch_size", "solve_batch", "solve_in", "solve_in_linked",
+           "solve_target"]
 
 #: Entries of ``cfg`` (see the module docstring).
 CFG_SIZE = 8
@@ -49,6 +52,7 @@ CFG_SIZE = 8
 Array = NDArray[np.float64]
 IntArray = NDArray[np.int64]
 UArray = NDArray[np.uint64]
+_none, _int64 = numba.types.none, numba.types.int64
 
 
 @jit_callee
@@ -68,7 +72,7 @@ def _evaluate(params: Array, target: Array, scale: Array, q: Array, T: Array, J:
     return 0.5 * E
 
 
-@jit_inline
+@jit_helper
 def _converged(e: Array, weights: Array, cfg: Array) -> bool:
     ep = 0.0
     er = 0.0
@@ -80,7 +84,7 @@ def _converged(e: Array, weights: Array, cfg: Array) -> bool:
     return bool(math.sqrt(ep) <= cfg[2] * cfg[0] and math.sqrt(er) <= cfg[2] * cfg[1])
 
 
-@jit_inline
+@jit_helper
 def _stationary(g: Array, w: Array, cfg: Array) -> bool:
     """``|J̃ᵀẽ| ≤ STATIONARY·|ẽ|`` (``g = J̃ᵀẽ`` and ``w = ẽ`` from
     :func:`~acdm.ik.kernels.linalg_kernel.normal`)."""
@@ -93,7 +97,7 @@ def _stationary(g: Array, w: Array, cfg: Array) -> bool:
     return bool(math.sqrt(g2) <= cfg[3] * math.sqrt(w2))
 
 
-@jit_inline
+@jit_helper
 def _dls_step(J: Array, e: Array, scale: Array, js: Array, lam: float, q: Array,
               lower: Array, upper: Array, rev: Array, free: Array, dq: Array, out: Array,
               W: Array, w: Array, N: Array, g: Array, H: Array, Wb: Array, wb: Array,
@@ -134,13 +138,13 @@ def _dls_step(J: Array, e: Array, scale: Array, js: Array, lam: float, q: Array,
         out[j] = wrap(q[j] + dq[j], lower[j], upper[j], rev[j] > 0)
 
 
-@jit_inline
+@jit_helper
 def _copy(dst: Array, src: Array) -> None:
     for j in range(src.shape[0]):
         dst[j] = src[j]
 
 
-@jit_inline
+@jit_helper
 def _damping(method: int, f: float, cfg: Array) -> float:
     """λ at cost ``f``: :func:`acdm.ik.lm.error_damping` for LM, the fixed λ for DLS."""
     if method != 0:
@@ -151,7 +155,7 @@ def _damping(method: int, f: float, cfg: Array) -> float:
     return float(min(max(lam, cfg[6]), cfg[7]))
 
 
-@jit_inline
+@jit_helper
 def scratch_size(n: int, entries: int) -> int:
     """Entries of the scratch block of :func:`solve_in` for ``n`` joints and a table of
     ``entries`` starts."""
@@ -174,8 +178,7 @@ def solve_target(params: Array, lower: Array, upper: Array, scale: Array, jscale
              factors, cfg, icfg, ent, target, q0, index, q_out, stats)
 
 
-@jit_callee
-def solve_in(work: Array, params: Array, lower: Array, upper: Array, scale: Array,
+def _solve_in(work: Array, params: Array, lower: Array, upper: Array, scale: Array,
              jscale: Array, weights: Array, alpha: Array, table_q: Array, features: Array,
              factors: Array, cfg: Array, icfg: IntArray, ent: UArray, target: Array,
              q0: Array, index: int, q_out: Array, stats: IntArray) -> None:
@@ -276,6 +279,16 @@ def solve_in(work: Array, params: Array, lower: Array, upper: Array, scale: Arra
     stats[0], stats[1], stats[2] = (1 if done else 0), iterations, attempt
 
 
+#: The solver for other kernels (any array layouts: the design kernels pass slices).
+solve_in = jit_callee(_solve_in)
+#: The solver compiled once for C-ordered arrays and called by symbol
+#: (:mod:`acdm.ik.kernels.linked`) from :func:`solve_batch` and
+#: :func:`acdm.ik.kernels.pose_kernel.solve_pose`.
+solve_in_linked = jit_linked(
+    _none(F1, F1, F1, F1, F1, F1, F1, F1, F2, F2, F1, F1, I1, U1, F2, F1, _int64, F1, I1),
+    name="solve_in_linked")(_solve_in)
+
+
 @jit((F1, F1, F1, F1, F1, F1, F1, F2, F2, F1, F1, I1, U1, F3, F2, I1, F2, I2))
 def solve_batch(params: Array, lower: Array, upper: Array, scale: Array, jscale: Array,
                 weights: Array, alpha: Array, table_q: Array, features: Array,
@@ -283,8 +296,10 @@ def solve_batch(params: Array, lower: Array, upper: Array, scale: Array, jscale:
                 q0: Array, indices: IntArray, q_out: Array, stats: IntArray) -> None:
     """Every target in turn (``q0`` ``(N, n)``, read only when ``icfg[4]``)."""
     ent = np.empty(words.shape[0] + 1, dtype=np.uint64)
-    ent[:words.shape[0]] = words
+    for k in range(words.shape[0]):  # a loop: a slice assignment compiles numpy's checks
+        ent[k] = words[k]
     work = np.empty(scratch_size(q0.shape[1], features.shape[1]))
     for i in range(targets.shape[0]):
-        solve_in(work, params, lower, upper, scale, jscale, weights, alpha, table_q, features,
-                 factors, cfg, icfg, ent, targets[i], q0[i], indices[i], q_out[i], stats[i])
+        solve_in_linked(work, params, lower, upper, scale, jscale, weights, alpha, table_q,
+                        features, factors, cfg, icfg, ent, targets[i], q0[i], indices[i],
+                        q_out[i], stats[i])

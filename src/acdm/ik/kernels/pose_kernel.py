@@ -29,12 +29,13 @@ import numba
 import numpy as np
 from numpy.typing import NDArray
 
-from acdm.ik.kernels.lm_kernel import CFG_SIZE, scratch_size, solve_in
+from acdm.ik.kernels.linked import jit_helper
+from acdm.ik.kernels.lm_kernel import CFG_SIZE, scratch_size, solve_in_linked
 from acdm.ik.kernels.ranges_kernel import wrap
 from acdm.ik.kernels.rotation_kernel import rotation_vector_into as _rotation_vector
 from acdm.ik.kernels.scratch import ivec, mat, uvec, vec
 from acdm.kinematics.kernels.fk_kernel import pose_cs
-from acdm.kinematics.kernels.jit import F1, F2, jit, jit_inline
+from acdm.kinematics.kernels.jit import F1, F2, jit
 from acdm.kinematics.kernels.trig import cos_sin
 
 __all__ = ["HEADER", "solve_pose"]
@@ -55,7 +56,7 @@ _RESULT = _types.Tuple((_F, _F, _I, _I, _I, _I))
 _SCRATCH = 37
 
 
-@jit_inline
+@jit_helper
 def _is_rigid(T: Array, tol: float) -> bool:
     for r in range(4):
         for c in range(4):
@@ -75,7 +76,7 @@ def _is_rigid(T: Array, tol: float) -> bool:
     return bool(det > 0)
 
 
-@jit_inline
+@jit_helper
 def _status(target: Array, q0: Array, has_q0: bool, dof: int, extra: Array, cfg: Array,
             w: Array) -> int:
     """0 when the call may go on, else the status 2, 3 or 4 of the module docstring
@@ -177,9 +178,9 @@ def solve_pose(data: Array, target: Array, q0: Array, q: Array
     for k in range(6):
         scale[k] = (1.0 / extra[0] if k < 3 else 1.0) * math.sqrt(weights[k])
     index = icfg[4] * 0  # target 0, as an int64 variable (a literal would compile anew)
-    solve_in(vec(work, o, work.shape[0] - o), ikp, lower, upper, scale, jscale, weights,
-             alpha, table_q, features, factors, cfg, icfg, ent, target, start, index, qb,
-             stats)
+    solve_in_linked(vec(work, o, work.shape[0] - o), ikp, lower, upper, scale, jscale,
+                    weights, alpha, table_q, features, factors, cfg, icfg, ent, target, start,
+                    index, qb, stats)
     turn = 2 * np.pi
     for j in range(n):
         moved = qb[j] + np.rint((centre[j] - qb[j]) / turn) * turn

@@ -19,14 +19,23 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from acdm.ik.kernels.family_kernel import AXES, POINTS, arm_wrist, rotation_06, tool, vector
-from acdm.ik.kernels.quartic_kernel import sp5, sp6
+from acdm.ik.kernels.family_kernel import (
+    AXES,
+    FAMILY,
+    POINTS,
+    arm_wrist,
+    rotation_06,
+    spherical_frame,
+    tool,
+    vector,
+)
+from acdm.ik.kernels.linked import jit_helper, jit_linked
+from acdm.ik.kernels.quartic_kernel import SP5, SP6
 from acdm.ik.kernels.subproblem_kernel import (
     add,
     dot,
     matmul,
     matvec,
-    meeting_point,
     norm,
     perpendicular,
     rotation,
@@ -37,7 +46,6 @@ from acdm.ik.kernels.subproblem_kernel import (
     transpose,
     wrap,
 )
-from acdm.kinematics.kernels.jit import jit_callee, jit_inline
 
 __all__ = ["ALIGNED", "spherical_general", "three_parallel_general"]
 
@@ -49,24 +57,20 @@ V = Any
 ALIGNED = 1e-6
 
 
-@jit_inline
+@jit_helper
 def _put(row: Array, v: V) -> None:
     """The 3-tuple ``v`` into the row ``row`` ``(3,)`` (a row of a C-order array: one
     signature, whatever row and whichever tuple)."""
     row[0], row[1], row[2] = v[0], v[1], v[2]
 
 
-@jit_callee
+@jit_linked(FAMILY)
 def spherical_general(data: Array, T: Array, free: Array, rel: float, q: Array,
                       flags: IntArray) -> int:
     """Six R joints with axes 4–6 meeting, nothing else assumed: subproblem 5 for the
     arm, then the wrist."""
-    h3, h4 = vector(data, AXES + 9), vector(data, AXES + 12)
     o0, o1, o2 = vector(data, POINTS), vector(data, POINTS + 3), vector(data, POINTS + 6)
-    o3, o4 = vector(data, POINTS + 9), vector(data, POINTS + 12)
-    c = meeting_point(h3, o3, h4, o4)
-    ct = tool(data, T, c)
-    R06 = rotation_06(data, T)
+    c, ct, R06 = spherical_frame(data, T)
     v = np.empty((7, 3))  # p0 … p3, k1 … k3 of subproblem 5
     _put(v[0], sub(o0, o1))
     _put(v[1], sub(ct, o0))
@@ -74,16 +78,16 @@ def spherical_general(data: Array, T: Array, free: Array, rel: float, q: Array,
     _put(v[3], sub(c, o2))
     for i in range(3):
         _put(v[4 + i], vector(data, AXES + 3 * i))
-    arms, n, exact, degenerate = sp5(v[0], v[1], v[2], v[3], v[4], v[5], v[6], True,
+    arms, n, exact, degenerate = SP5(v[0], v[1], v[2], v[3], v[4], v[5], v[6], True,
                                      -free[0], free[1])
-    at = int(np.int64(0))  # int64, not Literal[int](0): arm_wrist compiled once
+    at = 0
     for m in range(n):
         at = arm_wrist(data, T, R06, wrap(-arms[m, 0]), arms[m, 1], arms[m, 2], exact,
                        degenerate, free[3], rel, q, flags, at)
     return at
 
 
-@jit_callee
+@jit_linked(FAMILY)
 def three_parallel_general(data: Array, T: Array, free: Array, rel: float, q: Array,
                            flags: IntArray) -> int:
     """Six R joints with 2 ∥ 3 ∥ 4, nothing else assumed: subproblem 6 in ``(−q1, q5)``,
@@ -102,7 +106,7 @@ def three_parallel_general(data: Array, T: Array, free: Array, rel: float, q: Ar
     _put(P[1], sub(o4, o5))
     _put(P[2], matvec(R, h5))
     _put(P[3], scale(h5, -1.0))
-    pairs, n, exact, degenerate = sp6(H, K, P, dot(k, sub(o4, o0)), 0.0, True, -free[0])
+    pairs, n, exact, degenerate = SP6(H, K, P, dot(k, sub(o4, o0)), 0.0, True, -free[0])
     v = perpendicular(k, h0)
     sigma3, sigma4 = dot(h2, k), dot(h3, k)
     at = 0

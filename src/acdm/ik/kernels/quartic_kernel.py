@@ -21,32 +21,54 @@ import types
 from collections.abc import Callable
 from typing import Any
 
+import numba
+
 from acdm.ik.closed import subproblem5, subproblem6, subproblem6_degenerate
+from acdm.ik.kernels.linked import jit_linked
 from acdm.kinematics.kernels.jit import jit, jit_callee
 
-__all__ = ["compiled_from", "sp5", "sp6", "two_circles"]
+__all__ = ["SP5", "SP6", "compiled_from", "sp5", "sp6", "two_circles"]
+
+_t: Any = numba.types
+_F1, _F2, _B, _F, _I = _t.float64[::1], _t.float64[:, ::1], _t.boolean, _t.float64, _t.int64
+_PAIRS = _t.Tuple((_F2, _I, _B, _B))
+
+
+def _copy(fn: Any, space: dict[str, Any], qualname: str) -> Any:
+    copy = types.FunctionType(fn.__code__, space, fn.__name__, fn.__defaults__)
+    copy.__qualname__ = qualname
+    copy.__module__ = fn.__module__
+    return copy
 
 
 def compiled_from(modules: tuple[types.ModuleType, ...], names: tuple[str, ...],
-                  extra: dict[str, Any], python: tuple[str, ...] = ()
-                  ) -> dict[str, Callable[..., Any]]:
-    """The functions ``names`` of ``modules`` compiled (lazily) with shared globals: the
-    modules' own, the compiled functions in place of the Python ones, and ``extra``.
-    Those named in ``python`` can be called from Python; the others only from kernels
-    (no wrappers)."""
+                  extra: dict[str, Any], python: tuple[str, ...] = (),
+                  linked: tuple[tuple[str, Any], ...] = ()
+                  ) -> tuple[dict[str, Any], dict[str, Callable[..., Any]]]:
+    """The functions ``names`` of ``modules`` compiled with shared globals: the modules'
+    own, the compiled functions in place of the Python ones, and ``extra``: ``(for
+    kernels, for Python)``. Those ``linked`` (name and signature, in the order they
+    call one another: a function first, then its callers) are compiled once each, at
+    once, and called by symbol (:mod:`acdm.ik.kernels.linked`); the others lazily, as
+    their callers' code, without wrappers. Those named in ``python`` can also be
+    called from Python: a copy compiled lazily when called so (for the tests)."""
     space: dict[str, Any] = {}
     for module in modules:
         space.update(vars(module))
     space.update(extra)
-    out: dict[str, Callable[..., Any]] = {}
+    callable_: dict[str, Callable[..., Any]] = {}
+    source = {name: next(vars(m)[name] for m in modules if name in vars(m)) for name in names}
+    signatures = dict(linked)
     for name in names:
-        fn = next(vars(m)[name] for m in modules if name in vars(m))
-        copy = types.FunctionType(fn.__code__, space, name, fn.__defaults__)
-        copy.__qualname__ = fn.__qualname__
-        copy.__module__ = fn.__module__
-        compile_ = jit(None) if name in python else jit_callee
-        out[name] = space[name] = compile_(copy)
-    return out
+        fn = source[name]
+        if name in python:
+            callable_[name] = jit(None)(_copy(fn, space, fn.__qualname__))
+        if name not in signatures:
+            space[name] = jit_callee(_copy(fn, space, fn.__qualname__))
+    for name, signature in linked:  # own cache files: the Python copy has the name
+        fn = source[name]
+        space[name] = jit_linked(signature)(_copy(fn, space, fn.__qualname__ + "_linked"))
+    return {name: space[name] for name in names}, callable_
 
 
 _SIX = compiled_from((subproblem6_degenerate, subproblem6),
@@ -54,10 +76,19 @@ _SIX = compiled_from((subproblem6_degenerate, subproblem6),
                       "trig_roots", "trig_coefficients", "residual", "newton", "cost_step",
                       "_one_angle",
                       "split", "least_squares_pair", "two_circles", "_row", "sp6"), {},
-                     ("two_circles", "sp6"))
+                     ("two_circles", "sp6"),
+                     (("trig_roots", _I(_F1, _F1)),
+                      ("split", _t.Tuple((_I, _B))(_F2, _F1, _F, _F2)),
+                      ("least_squares_pair", _F2(_F2, _F1, _F2)),
+                      ("two_circles", _PAIRS(_F2, _F1, _B, _F)),
+                      ("sp6", _PAIRS(_F2, _F2, _F2, _F, _F, _B, _F))))
 _FIVE = compiled_from((subproblem5,), ("rotate", "_coefficients", "sp5"),
-                      {"two_circles": _SIX["two_circles"]}, ("sp5",))
+                      {"two_circles": _SIX[0]["two_circles"]}, ("sp5",),
+                      (("sp5", _PAIRS(_F1, _F1, _F1, _F1, _F1, _F1, _F1, _B, _F, _F)),))
 
-two_circles = _SIX["two_circles"]
-sp6 = _SIX["sp6"]
-sp5 = _FIVE["sp5"]
+#: Subproblems 5 and 6 for the kernels (called by symbol).
+SP5, SP6 = _FIVE[0]["sp5"], _SIX[0]["sp6"]
+#: The same, and :func:`two_circles`, callable from Python (compiled when so called).
+two_circles = _SIX[1]["two_circles"]
+sp6 = _SIX[1]["sp6"]
+sp5 = _FIVE[1]["sp5"]

@@ -12,8 +12,9 @@ import math
 import numpy as np
 from numpy.typing import NDArray
 
+from acdm.ik.kernels.linked import jit_helper
 from acdm.ik.ranges import FULL, TURN
-from acdm.kinematics.kernels.jit import jit, jit_callee, jit_inline
+from acdm.kinematics.kernels.jit import jit, jit_callee
 
 __all__ = ["FULL", "TURN", "lattice_point", "nearest", "turned", "wrap"]
 
@@ -21,7 +22,7 @@ Array = NDArray[np.float64]
 
 
 
-@jit_inline
+@jit_helper
 def turned(x: float, lo: float, hi: float, rev: bool) -> tuple[float, bool]:
     """``x`` moved by the fewest whole turns towards ``[lo, hi]``, and whether that
     brings a rotary value that was outside inside (``acdm.ik.ranges._turned``)."""
@@ -34,7 +35,7 @@ def turned(x: float, lo: float, hi: float, rev: bool) -> tuple[float, bool]:
     return moved, bool(rev and lo <= moved <= hi)
 
 
-@jit_inline
+@jit_helper
 def wrap(x: float, lo: float, hi: float, rev: bool) -> float:
     """:func:`acdm.ik.ranges.wrap` of one value."""
     moved, ok = turned(x, lo, hi, rev)

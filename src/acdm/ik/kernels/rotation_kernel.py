@@ -8,14 +8,14 @@ import math
 import numpy as np
 from numpy.typing import NDArray
 
-from acdm.kinematics.kernels.jit import jit_inline
+from acdm.ik.kernels.linked import jit_helper
 
 __all__ = ["rotation_vector_into"]
 
 Array = NDArray[np.float64]
 
 
-@jit_inline
+@jit_helper
 def rotation_vector_into(M: Array, out: Array) -> None:
     """``out[3:6]`` = rotation vector of the 3×3 ``M``
     (:func:`acdm.ik.error.rotation_vector`)."""

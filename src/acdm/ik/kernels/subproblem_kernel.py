@@ -17,7 +17,7 @@ from __future__ import annotations
 import math
 from typing import Any
 
-from acdm.kinematics.kernels.jit import jit_inline
+from acdm.ik.kernels.linked import jit_helper
 from acdm.kinematics.kernels.trig import cos_sin
 
 __all__ = ["add", "cross", "dot", "matmul", "matvec", "meeting_point", "norm",
@@ -28,32 +28,32 @@ V = Any  # a 3-tuple of floats (numba's UniTuple)
 R = Any  # a 3-tuple of rows
 
 
-@jit_inline
+@jit_helper
 def dot(a: V, b: V) -> float:
     return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]  # type: ignore[no-any-return]
 
 
-@jit_inline
+@jit_helper
 def cross(a: V, b: V) -> V:
     return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
 
 
-@jit_inline
+@jit_helper
 def add(a: V, b: V) -> V:
     return (a[0] + b[0], a[1] + b[1], a[2] + b[2])
 
 
-@jit_inline
+@jit_helper
 def sub(a: V, b: V) -> V:
     return (a[0] - b[0], a[1] - b[1], a[2] - b[2])
 
 
-@jit_inline
+@jit_helper
 def scale(a: V, s: float) -> V:
     return (a[0] * s, a[1] * s, a[2] * s)
 
 
-@jit_inline
+@jit_helper
 def norm(a: V) -> float:
     """Euclidean length (``sqrt`` of the squares: libm's ``hypot`` costs about 20 ns a
     call, most of a subproblem's time; the kernels' lengths are far from overflow,
@@ -61,24 +61,24 @@ def norm(a: V) -> float:
     return math.sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2])
 
 
-@jit_inline
+@jit_helper
 def matvec(M: R, v: V) -> V:
     return (dot(M[0], v), dot(M[1], v), dot(M[2], v))
 
 
-@jit_inline
+@jit_helper
 def transpose(M: R) -> R:
     return ((M[0][0], M[1][0], M[2][0]), (M[0][1], M[1][1], M[2][1]),
             (M[0][2], M[1][2], M[2][2]))
 
 
-@jit_inline
+@jit_helper
 def matmul(A: R, B: R) -> R:
     Bt = transpose(B)
     return (matvec(Bt, A[0]), matvec(Bt, A[1]), matvec(Bt, A[2]))
 
 
-@jit_inline
+@jit_helper
 def rotation(k: V, theta: float) -> R:
     """Rodrigues' rotation by ``theta`` about the unit ``k``
     (:func:`acdm.ik.closed.screws.rotation`)."""
@@ -90,7 +90,7 @@ def rotation(k: V, theta: float) -> R:
             (z * x * C - y * s, z * y * C + x * s, c + z * z * C))
 
 
-@jit_inline
+@jit_helper
 def wrap(theta: float) -> float:
     """``theta`` in ``(−π, π]`` (a whole turn added or taken off without trigonometry
     in the common case; ``atan2(sin, cos)`` beyond three half turns)."""
@@ -104,7 +104,7 @@ def wrap(theta: float) -> float:
     return math.atan2(s, c)
 
 
-@jit_inline
+@jit_helper
 def sp4(h: V, p: V, k: V, d: float, free: float, size: float, rel: float
         ) -> tuple[int, float, float, bool, bool]:
     """Every θ with ``h · rot(k, θ) p = d`` (:func:`acdm.ik.closed.subproblems.sp4`)."""
@@ -126,7 +126,7 @@ def sp4(h: V, p: V, k: V, d: float, free: float, size: float, rel: float
     return 1, wrap(phi if ratio > 0 else phi + math.pi), 0.0, near, False
 
 
-@jit_inline
+@jit_helper
 def sp1(p1: V, p2: V, k: V, free: float, rel: float) -> tuple[float, bool, bool]:
     """θ with ``rot(k, θ) p1 = p2``, least squares (:func:`~acdm.ik.closed.subproblems.sp1`)."""
     k1, k2 = dot(k, p1), dot(k, p2)
@@ -140,7 +140,7 @@ def sp1(p1: V, p2: V, k: V, free: float, rel: float) -> tuple[float, bool, bool]
     return math.atan2(dot(k, cross(a, b)), dot(a, b)), ok, False
 
 
-@jit_inline
+@jit_helper
 def sp3(p1: V, p2: V, k: V, d: float, free: float, rel: float
         ) -> tuple[int, float, float, bool, bool]:
     """Every θ with ``|rot(k, θ) p1 − p2| = d`` (subproblem 4 with ``h = p2``)."""
@@ -148,7 +148,7 @@ def sp3(p1: V, p2: V, k: V, d: float, free: float, rel: float
     return sp4(p2, p1, k, 0.5 * (a + b - d * d), free, 0.5 * (a + b + d * d), rel)
 
 
-@jit_inline
+@jit_helper
 def sp2(p1: V, p2: V, k1: V, k2: V, free: float, rel: float
         ) -> tuple[int, float, float, float, float, bool, bool]:
     """Every ``(θ1, θ2)`` with ``rot(k1, θ1) p1 = rot(k2, θ2) p2``
@@ -165,7 +165,7 @@ def sp2(p1: V, p2: V, k1: V, k2: V, free: float, rel: float
     return n, t0, s0, t1, s1, exact, degenerate
 
 
-@jit_inline
+@jit_helper
 def perpendicular(k: V, hint: V) -> V:
     """A unit vector ⊥ ``k`` (:func:`acdm.ik.closed.wrist.perpendicular`)."""
     for i in range(3):
@@ -177,7 +177,7 @@ def perpendicular(k: V, hint: V) -> V:
     return (1.0, 0.0, 0.0)  # unreachable: x or y is ⊥ enough to any unit k
 
 
-@jit_inline
+@jit_helper
 def meeting_point(h1: V, o1: V, h2: V, o2: V) -> V:
     """The point of line 1 nearest line 2 (:func:`acdm.ik.closed.wrist.meeting_point`)."""
     n = cross(h1, h2)

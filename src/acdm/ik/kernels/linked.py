@@ -1,0 +1,122 @@
+"""Kernels compiled once and called by symbol, not compiled again in every caller.
+
+numba links a compiled callee's LLVM code into each caller and optimises and
+machine-compiles it again there (``CPUCodeLibrary.finalize``), so a large solver called
+from four entry points, through a few levels of helpers, is compiled a dozen times: most
+of the closed forms' and the IK solver's first compile (issue 31). :func:`jit_linked`
+compiles a function for one signature (cached like every kernel), registers its machine
+code under a name of its own (``llvmlite.binding.add_symbol``, as numba does for its C
+helpers) and returns an intrinsic that calls it there: the callers declare the symbol
+and call it with numba's own calling convention (exceptions propagate, arrays are passed
+as numba passes them), so its code is compiled exactly once, whatever calls it.
+
+The name carries a hash of the signature, so that a caller loaded from numba's cache
+never calls a function of another signature (a caller compiled against an older one
+would not find its symbol). Hand-written, as numba offers no way to call a compiled
+function without linking its code (``cfunc`` takes C types only, not arrays); the
+machinery is numba's own (``call_conv.call_function``, as numba's ``call_internal``).
+A linked function cannot be inlined into its callers: meant for functions large enough
+that a call costs nothing next to their work.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import inspect
+import types
+from collections.abc import Callable
+from typing import Any, TypeVar, cast
+
+import numba
+from llvmlite import binding as ll  # type: ignore[import-untyped]
+from numba.core import cgutils
+from numba.extending import intrinsic
+
+__all__ = ["jit_helper", "jit_linked"]
+
+F = TypeVar("F", bound=Callable[..., Any])
+_cg: Any = cgutils  # untyped
+
+_OPTIONS: dict[str, Any] = {"cache": True, "nogil": True, "error_model": "numpy",
+                            "forceinline": False, "no_cpython_wrapper": True,
+                            "no_cfunc_wrapper": True}
+
+
+def jit_helper(fn: F) -> F:
+    """A small helper only kernels call: compiled lazily, always inlined by LLVM (as
+    :func:`~acdm.kinematics.kernels.jit.jit_inline`) and without the wrappers that let
+    Python or C call it. The wrappers cost more to compile than such a helper (30
+    helpers of tuple arithmetic: 4.6 s of CPU with them, 1.6 s without; issue 31)."""
+    return cast(F, numba.njit(**{**_OPTIONS, "forceinline": True})(fn))
+
+
+def _symbol(fn: Callable[..., Any], signature: Any) -> str:
+    digest = hashlib.sha256(str(signature).encode()).hexdigest()[:12]
+    return f"acdm.linked.{fn.__module__}.{fn.__qualname__}.{digest}"
+
+
+def jit_linked(signature: Any, name: str | None = None, cache: bool = True
+               ) -> Callable[[F], F]:
+    """Compile a function for ``signature`` (a numba signature with its return type) and
+    return the intrinsic that calls it by symbol (callable only from kernels; the
+    compiled dispatcher is its ``dispatcher`` attribute).
+
+    Args:
+        signature: The one signature (arguments given another type that numba can
+            convert, such as an int for a float, are converted).
+        name: Compile the function under this name (a copy of it, with its own cache
+            files: for a function also compiled otherwise, such as the IK solver the
+            design kernels call with other array layouts).
+        cache: Cache the machine code (``False`` for functions defined in tests).
+    """
+
+    def wrap(fn: F) -> F:
+        if name is not None:
+            copy = types.FunctionType(fn.__code__, fn.__globals__, name, fn.__defaults__)
+            copy.__qualname__ = name
+            copy.__module__ = fn.__module__
+            fn = cast(F, copy)
+        dispatcher = numba.njit(signature, **{**_OPTIONS, "cache": cache})(fn)
+        (sig,) = dispatcher.signatures
+        cres = dispatcher.overloads[sig]
+        symbol = _symbol(fn, cres.signature)
+        ll.add_symbol(symbol, cres.library.get_pointer_to_function(cres.fndesc.llvm_func_name))
+        restype, argtypes = cres.signature.return_type, cres.signature.args
+
+        def typed(typingctx: Any, args: tuple[Any, ...]) -> Any:
+            if len(args) != len(argtypes):
+                return None
+            for got, want in zip(args, argtypes, strict=True):
+                if got != want and typingctx.can_convert(got, want) is None:
+                    return None
+            call_sig = restype(*argtypes)
+
+            def codegen(context: Any, builder: Any, sig: Any, values: Any) -> Any:
+                values = [context.cast(builder, v, t, w)
+                          for v, t, w in zip(values, sig.args, argtypes, strict=True)]
+                fnty = context.call_conv.get_function_type(restype, argtypes)
+                callee = _cg.get_or_insert_function(builder.module, fnty, symbol)
+                status, result = context.call_conv.call_function(
+                    builder, callee, restype, argtypes, values)
+                with _cg.if_unlikely(builder, status.is_error):
+                    context.call_conv.return_status_propagate(builder, status)
+                return result
+
+            return call_sig, codegen
+
+        # numba's intrinsics take named parameters (no *args): the typing function is
+        # made with the function's own parameter names (identifiers of acdm's code)
+        names = ", ".join(inspect.signature(fn).parameters)
+        space: dict[str, Any] = {"typed": typed}
+        exec(f"def typer(typingctx, {names}):\n    return typed(typingctx, ({names},))\n",
+             space)
+        typer = space["typer"]
+        typer.__name__ = fn.__name__
+        typer.__qualname__ = fn.__qualname__
+        typer.__module__ = fn.__module__
+        linked = intrinsic(typer)
+        linked.dispatcher = dispatcher  # type: ignore[attr-defined]
+        linked.__doc__ = fn.__doc__
+        return cast(F, linked)
+
+    return wrap
