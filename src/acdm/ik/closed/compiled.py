@@ -170,6 +170,27 @@ class ClosedSolver:
     call: ClosedCall
     kernel: Any
 
+    def __post_init__(self) -> None:
+        # solve_into as a closure on the instance (it shadows the method below, which
+        # says what it does): no bound method to make and no attributes to look up
+        # per call, about 0.1 µs of a call of 2–3 µs (issue 27)
+        kernel, data, zeros, error = self.kernel, self.call.data, self.call.zeros, self._error
+
+        def solve_into(T: Array, out: Array, q0: Array | None = None) -> int:
+            m: int = kernel(data, T, zeros if q0 is None else q0, out)
+            if m < 0:
+                raise error(m)
+            return m
+
+        solve_into.__doc__ = ClosedSolver.solve_into.__doc__
+        object.__setattr__(self, "solve_into", solve_into)
+
+    def _error(self, m: int) -> ModelError:
+        what = {-2: "T must be a finite (4, 4) pose",
+                -3: f"q0 must be {self.call.dof} finite joint values",
+                -4: f"out must be at least (8, {int(self.call.data[3]) + 1})"}[m]
+        return ModelError(what)
+
     def buffer(self) -> Array:
         """A new ``(8, n + 1)`` output array."""
         return np.empty((8, int(self.call.data[3]) + 1))
@@ -187,10 +208,7 @@ class ClosedSolver:
         """
         m: int = self.kernel(self.call.data, T, self.call.zeros if q0 is None else q0, out)
         if m < 0:
-            what = {-2: "T must be a finite (4, 4) pose",
-                    -3: f"q0 must be {self.call.dof} finite joint values",
-                    -4: f"out must be at least (8, {int(self.call.data[3]) + 1})"}[m]
-            raise ModelError(what)
+            raise self._error(m)
         return m
 
 
