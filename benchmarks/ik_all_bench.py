@@ -3,7 +3,10 @@
 Per target, in one process and the same run (the best of 11 rounds over 200 random
 reachable targets; each round times acdm and ik_geo back to back, and the best round
 of each is the figure least disturbed by the other work of a shared machine; the
-median is printed too):
+median is printed too). Times are CPU time of this process (``time.process_time``):
+on a shared machine the wall clock counts the time other processes had the core,
+which inflated every figure 2–4× at load 7 (ik_geo's as much as acdm's); the batch's
+figure is the CPU time of all its threads per target:
 
 - ``ikine_all``: every solution, compiled (numba), checked by forward kinematics,
   ranges as geometry, sorted by distance to ``q0`` (here: zeros), repeats merged;
@@ -16,6 +19,10 @@ median is printed too):
   and position passed as lists, its fastest input);
 - acdm's ``ikine`` (one solution: the closed form first for these families) and the
   numeric solver alone (``ikine`` on a chain without a closed form takes that path).
+
+Rows: the three classic arms of tests/ik/arms.py, then one random arm of each other
+closed-form family (tests/ik/closed/families.py, seed 0; ``spherical`` and ``three
+parallel`` are the quartic families of subproblems 5 and 6).
 
 Run: ``python benchmarks/ik_all_bench.py`` (needs ik_geo, a test extra).
 """
@@ -35,6 +42,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path[:0] = [str(ROOT / "src"), str(ROOT)]
 
 from tests.ik.arms import arms  # noqa: E402
+from tests.ik.closed.families import random_arm  # noqa: E402
 from tests.ik.closed.test_against_ik_geo import ik_geo_robot  # noqa: E402
 
 from acdm.ik.closed.every import (  # noqa: E402
@@ -50,25 +58,28 @@ from acdm.kinematics.kernels import backend  # noqa: E402
 ROUNDS, TARGETS = 11, 200
 
 
+#: The random arms of the other families (tests/ik/closed/families.py, seed 0).
+FAMILIES = ("spherical + two intersecting", "spherical", "three parallel")
+_clock = time.process_time
+
+
 def _round(run: Callable[[Any], object], items: Sequence[Any]) -> float:
-    t0 = time.perf_counter()
+    t0 = _clock()
     for x in items:
         run(x)
-    return (time.perf_counter() - t0) / len(items)
+    return (_clock() - t0) / len(items)
 
 
-def _row(name: str) -> str:
-    arm = arms()[name]
-    ik = IKContext(arm.model, np.array([[-np.pi] * 6, [np.pi] * 6]))
-    s, family, _ = prepared_chain(ik, arm.robot.end_effectors[0])
+def _row(name: str, robot: Any) -> str:
+    ik = IKContext(robot.model, np.array([[-np.pi] * 6, [np.pi] * 6]))
+    s, family, _ = prepared_chain(ik, robot.end_effectors[0])
     geo = ik_geo_robot(s, family)
     rng = np.random.default_rng(0)
-    targets = [arm.robot.fkine(rng.uniform(-np.pi, np.pi, 6)) for _ in range(TARGETS)]
+    targets = [robot.fkine(rng.uniform(-np.pi, np.pi, 6)) for _ in range(TARGETS)]
     stack = np.array(targets)
     geo_in = [((T[:3, :3] @ s.M[:3, :3].T).T.tolist(), T[:3, 3].tolist()) for T in targets]
     backend.select("numba")
     count = np.mean([ikine_all(ik, T).count_exact for T in targets])
-    robot = arm.robot
     ikine_batch = ikine_all_batch(ik, stack)  # warm
     assert len(ikine_batch) == TARGETS
     solver = closed_solver(ik)
@@ -81,9 +92,9 @@ def _row(name: str) -> str:
         rows["ours"].append(_round(lambda T: ikine_all(ik, T), targets))
         rows["geo"].append(_round(lambda a: geo.get_ik(*a), geo_in))
         rows["into"].append(_round(lambda T: into(T, out), targets))
-        t0 = time.perf_counter()
+        t0 = _clock()
         ikine_all_batch(ik, stack)
-        rows["batch"].append((time.perf_counter() - t0) / TARGETS)
+        rows["batch"].append((_clock() - t0) / TARGETS)
         rows["one"].append(_round(lambda T: robot.ikine(T), targets))
         rows["num"].append(_round(lambda T: ikine_plain(robot.ik_context, T, None, 1e-6, 100,
                                                         100, 0, "lm", None), targets))
@@ -109,7 +120,9 @@ def main() -> None:
           "medians: ikine_all / solve_into / ik_geo |")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|")
     for name in ("ur5-like", "kuka-like", "abb-like"):
-        print(_row(name), flush=True)
+        print(_row(name, arms()[name].robot), flush=True)
+    for family in FAMILIES:
+        print(_row(f"random {family}", random_arm(family, 0)), flush=True)
 
 
 if __name__ == "__main__":

@@ -76,11 +76,13 @@ def test_the_large_kernels_are_linked() -> None:
         closed_kernel,
         family_kernel,
         lm_kernel,
+        order_kernel,
         quartic_family_kernel,
         quartic_kernel,
     )
 
-    for fn in (closed_kernel._candidates, closed_kernel._all, family_kernel.spherical,
+    for fn in (closed_kernel._candidates, closed_kernel._all, order_kernel.order,
+               family_kernel.spherical,
                family_kernel.three_parallel, family_kernel.arm_wrist,
                quartic_family_kernel.spherical_general,
                quartic_family_kernel.three_parallel_general, quartic_kernel.SP5,

@@ -24,8 +24,8 @@ from acdm.kinematics.kernels.warm import Group
 __all__ = ["CLOSED_GROUP", "GROUP"]
 
 #: The IK kernels, compiled together (:mod:`acdm.kinematics.kernels.warm`).
-GROUP = Group("ik", ("acdm.ik.kernels.lm_kernel", "acdm.ik.kernels.pose_kernel"), 18.0)
+GROUP = Group("ik", ("acdm.ik.kernels.lm_kernel", "acdm.ik.kernels.pose_kernel"), 10.0)
 
 #: The closed-form IK kernels (:mod:`acdm.ik.closed.compiled`), compiled in a process of
 #: their own by the warm-up.
-CLOSED_GROUP = Group("ik-closed", ("acdm.ik.kernels.closed_kernel",), 16.0)
+CLOSED_GROUP = Group("ik-closed", ("acdm.ik.kernels.closed_kernel",), 20.0)

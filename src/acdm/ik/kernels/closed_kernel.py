@@ -34,6 +34,7 @@ from numpy.typing import NDArray
 
 from acdm.ik.kernels.family_kernel import spherical, three_parallel
 from acdm.ik.kernels.linked import jit_helper, jit_linked
+from acdm.ik.kernels.order_kernel import order
 from acdm.ik.kernels.quartic_family_kernel import spherical_general, three_parallel_general
 from acdm.kinematics.kernels.fk_kernel import pose_cs
 from acdm.kinematics.kernels.jit import BOOL, F1, F2, F3, I1, I2, jit
@@ -202,64 +203,6 @@ def _expand(data: Array, T: Array, q0: Array, tol: float, cand: Array, cflags: I
     return rows
 
 
-@jit_linked(_I(_I, F1, F2, I1, _I))
-def _order(dof: int, q0: Array, out: Array, flags: IntArray, rows: int) -> int:
-    """Sort the rows by distance to ``q0`` (stable), merge rows within 1e-9 rad of one
-    another (an exact one before an approximate one, else the first) and keep the
-    survivors in order; returns how many."""
-    dist = np.empty(rows)
-    for i in range(rows):
-        s = 0.0
-        for k in range(dof):
-            d = out[i, k] - q0[k]
-            s += d * d
-        dist[i] = math.sqrt(s)
-    order = np.empty(rows, dtype=_I64)
-    for i in range(rows):  # stable insertion sort: a handful of rows
-        j = i
-        while j > 0 and dist[order[j - 1]] > dist[i]:
-            order[j] = order[j - 1]
-            j -= 1
-        order[j] = i
-    block = out[:rows].copy()
-    fl = flags[:rows].copy()
-    width = out.shape[1]
-    for i in range(rows):
-        for k in range(width):
-            out[i, k] = block[order[i], k]
-        flags[i] = fl[order[i]]
-    keep = np.zeros(rows, dtype=np.bool_)
-    kept = np.empty(rows, dtype=_I64)
-    count = 0
-    for stage in range(2):  # exact rows first, then approximate ones
-        for i in range(rows):
-            if (flags[i] & 1) != (1 - stage):
-                continue
-            alone = True
-            for m in range(count):
-                far = False
-                for k in range(dof):
-                    if abs(out[kept[m], k] - out[i, k]) > 1e-9:
-                        far = True
-                        break
-                if not far:
-                    alone = False
-                    break
-            if alone:
-                keep[i] = True
-                kept[count] = i
-                count += 1
-    at = 0
-    for i in range(rows):
-        if keep[i]:
-            if at != i:
-                for k in range(width):
-                    out[at, k] = out[i, k]
-                flags[at] = flags[i]
-            at += 1
-    return at
-
-
 @jit_linked(_I(F1, F2, F1, _F, F2, I1))
 def _all(data: Array, T: Array, q0: Array, tol: float, out: Array, flags: IntArray) -> int:
     """Every solution of ``T`` into ``out`` and ``flags``: the rows, or a status
@@ -270,7 +213,7 @@ def _all(data: Array, T: Array, q0: Array, tol: float, out: Array, flags: IntArr
     rows = _expand(data, T, q0, tol, cand, cflags, count, out, flags)
     if rows <= 0:
         return rows
-    return _order(int(data[2]), q0, out, flags, rows)
+    return order(int(data[2]), q0, out, flags, rows)
 
 
 @jit_helper

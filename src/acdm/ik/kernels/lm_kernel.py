@@ -22,8 +22,10 @@ inlined into the solver's loop (by LLVM, :func:`~acdm.kinematics.kernels.jit.jit
 which copies arrays rather than swapping them: on the small arrays of one target,
 passing arrays between compiled functions and counting their references costs as much as
 the arithmetic. :func:`solve_in` is the solver; :func:`solve_batch` and
-:func:`acdm.ik.kernels.pose_kernel.solve_pose` call it directly (each compiled caller
-compiles its callees' code again, so no wrapper sits between them; issue 31).
+:func:`acdm.ik.kernels.pose_kernel.solve_pose` call it compiled once and by symbol
+(:data:`solve_in_linked`, :mod:`acdm.ik.kernels.linked`: a compiled caller would
+otherwise compile its callees' code again; issue 31), the design kernels through
+:func:`solve_target`.
 """
 
 from __future__ import annotations

@@ -5,7 +5,7 @@ target (:mod:`acdm.ik.single`).
 Stages, as in :mod:`acdm.ik.batch`: the target must be a rigid transform
 (:func:`acdm.ik.options.check_targets`), within the reach bound (``_beyond_reach``);
 the start is ``q0`` brought into the ranges (:func:`acdm.ik.ranges.wrap`) or point 0 of
-the target's sequence; the solver runs (:func:`acdm.ik.kernels.lm_kernel.solve_target`);
+the target's sequence; the solver runs (:data:`acdm.ik.kernels.lm_kernel.solve_in_linked`);
 rotary answers move by whole turns next to the start (``_near``); success is decided on
 the returned ``q`` by the model's forward kinematics (the kernel behind
 :meth:`acdm.robot.Robot.fkine`) and the joint limits.

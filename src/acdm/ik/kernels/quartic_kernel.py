@@ -7,12 +7,14 @@ the functions it calls are the compiled ones (numba resolves a global call when 
 compiles), so there is one source for both paths and they agree to rounding (numba's
 ``cmath`` and libm against CPython's; tested to 1e-12).
 
-Compiled lazily, as callees of the quartic family kernels
-(:mod:`acdm.ik.kernels.quartic_family_kernel`); cached by numba next to the reference
-modules. Only :func:`sp5`, :func:`sp6` and :func:`two_circles` can be called from Python
-(the tests compare them with the reference); the helpers they call have no Python or C
-wrapper (:func:`~acdm.kinematics.kernels.jit.jit_callee`: the wrappers cost compile
-time, issue 31).
+Subproblems 5 and 6 (:data:`SP5`, :data:`SP6`) and their large parts (the quartic's
+trigonometric roots, the split and least-squares cases, the two circles) are compiled
+once each when this module is imported and called by symbol
+(:mod:`acdm.ik.kernels.linked`): linked into every caller instead, they were optimised
+and machine-compiled again a dozen times (issue 31). The small helpers are compiled as
+their callers' code, without wrappers. Cached by numba next to the reference modules.
+:func:`sp5`, :func:`sp6` and :func:`two_circles` are copies Python can call (compiled
+only when so called: the tests compare them with the reference).
 """
 
 from __future__ import annotations

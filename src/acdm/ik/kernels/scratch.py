@@ -14,7 +14,9 @@ The block must outlive its views: take them of an argument of the function (its 
 holds it) or of an array that stays in use after the views' last use. Views are
 ``float64[::1]`` and ``float64[:, ::1]`` (:func:`ivec`, :func:`uvec`: ``int64[::1]``,
 ``uint64[::1]`` of the same 8-byte entries), the types of ``np.empty`` arrays, so the
-kernels they are passed to compile once for both.
+kernels they are passed to compile once for both. Only kernels can call them (no
+Python wrappers: they cost more to compile than the views; tests/ik/kernels/test_scratch.py
+calls them through a kernel).
 """
 
 from __future__ import annotations
@@ -26,7 +28,7 @@ import numpy as np
 from numba.extending import intrinsic
 from numpy.typing import NDArray
 
-from acdm.kinematics.kernels.jit import jit_inline
+from acdm.ik.kernels.linked import jit_helper
 
 __all__ = ["ivec", "mat", "uvec", "vec"]
 
@@ -59,48 +61,25 @@ _int_address: Any = _address_intrinsic(_types.int64)
 _uint_address: Any = _address_intrinsic(_types.uint64)
 
 
-@jit_inline
+@jit_helper
 def vec(base: Array, offset: int, n: int) -> Array:
-    """``base[offset:offset + n]`` without a reference count (see the module docstring).
-
-    >>> import numpy as np
-    >>> from acdm.ik.kernels.scratch import vec
-    >>> base = np.arange(6.0)
-    >>> vec(base, 2, 3).tolist()
-    [2.0, 3.0, 4.0]
-    """
+    """``base[offset:offset + n]`` without a reference count (see the module docstring)."""
     return _carray(_address(base, offset), n)  # type: ignore[no-any-return]
 
 
-@jit_inline
+@jit_helper
 def mat(base: Array, offset: int, rows: int, cols: int) -> Array:
-    """``base[offset:offset + rows·cols].reshape(rows, cols)`` without a reference count.
-
-    >>> import numpy as np
-    >>> from acdm.ik.kernels.scratch import mat
-    >>> base = np.arange(8.0)
-    >>> mat(base, 2, 2, 3).tolist()
-    [[2.0, 3.0, 4.0], [5.0, 6.0, 7.0]]
-    """
+    """``base[offset:offset + rows·cols].reshape(rows, cols)`` without a reference count."""
     return _carray(_address(base, offset), (rows, cols))  # type: ignore[no-any-return]
 
 
-@jit_inline
+@jit_helper
 def ivec(base: Array, offset: int, n: int) -> NDArray[np.int64]:
-    """:func:`vec` as int64 (the block's float64 entries reinterpreted).
-
-    >>> import numpy as np
-    >>> from acdm.ik.kernels.scratch import ivec
-    >>> base = np.zeros(4)
-    >>> v = ivec(base, 1, 2)
-    >>> v[:] = 7
-    >>> v.tolist(), float(base[0])
-    ([7, 7], 0.0)
-    """
+    """:func:`vec` as int64 (the block's float64 entries reinterpreted)."""
     return _carray(_int_address(base, offset), n)  # type: ignore[no-any-return]
 
 
-@jit_inline
+@jit_helper
 def uvec(base: Array, offset: int, n: int) -> NDArray[np.uint64]:
     """:func:`vec` as uint64 (the block's float64 entries reinterpreted)."""
     return _carray(_uint_address(base, offset), n)  # type: ignore[no-any-return]

@@ -14,8 +14,12 @@ include the quartic families (subproblems 5 and 6, :mod:`acdm.ik.kernels.quartic
 compiled from the reference code): about 43 s in its warm-up process (all four: about
 94 s) and about 37 s compiled in one process at load 2–4 (giving its helpers no
 wrappers and one signature each, 2026-12-25, took 41 → 39 s and 38 → 34 s in two pairs
-of runs back to back; at load 3–7 either took 48–55 s). What remains is the quartic code
-itself, optimised and machine-compiled again in each of its callers. What the time went
+of runs back to back; at load 3–7 either took 48–55 s). That was the quartic code,
+optimised and machine-compiled again in each of its callers: numba links a callee's
+code into every caller. The IK groups' large functions are now compiled once each and
+called by symbol (:mod:`acdm.ik.kernels.linked`), their small helpers have no wrappers
+(branch ik-kernels, 2026-12-25, back to back at load 8–14, each group after the
+kinematics group: IK 33 → 18 s, closed forms 63 → 37 s; at load 7, 27 s). What the time went
 into, and what cut it: numba typed every ``inline="always"`` helper again at each of its
 call sites (the collision group's GJK support function twelve times, the closed forms'
 subproblems dozens of times); the helpers are now compiled once each and inlined by LLVM
