@@ -19,7 +19,7 @@ optimised and machine-compiled again in each of its callers: numba links a calle
 code into every caller. The IK groups' large functions are now compiled once each and
 called by symbol (:mod:`acdm.ik.kernels.linked`), their small helpers have no wrappers
 (branch ik-kernels, 2026-12-25, back to back at load 8–14, each group after the
-kinematics group: IK 33 → 18 s, closed forms 63 → 37 s; at load 7, 27 s). What the time went
+kinematics group: IK 33 → 18 s, closed forms 63 → 32 s; at load 7, 26 s). What the time went
 into, and what cut it: numba typed every ``inline="always"`` helper again at each of its
 call sites (the collision group's GJK support function twelve times, the closed forms'
 subproblems dozens of times); the helpers are now compiled once each and inlined by LLVM
