@@ -89,3 +89,18 @@ def test_the_large_kernels_are_linked() -> None:
                quartic_kernel.SP6, lm_kernel.solve_in_linked):
         assert len(fn.dispatcher.signatures) == 1
         assert fn.dispatcher.targetoptions.get("no_cpython_wrapper") is True
+
+
+def test_the_linked_kernels_and_their_callers_are_cached_under_every_source_file() -> None:
+    from acdm.ik.kernels import closed_kernel, lm_kernel, pose_kernel
+    from acdm.ik.kernels.linked import STAMP
+
+    names = {name for name, _, _ in STAMP}
+    assert {"closed_kernel.py", "family_kernel.py", "subproblem6.py", "fk_kernel.py"} <= names
+    for dispatcher in (closed_kernel.closed_into, closed_kernel.closed_batch,
+                       lm_kernel.solve_batch, pose_kernel.solve_pose,
+                       closed_kernel._candidates.dispatcher):
+        # numba's stamp of the function's own file, and every file's (an edited callee
+        # in another file compiles its callers again: they call it by its symbol)
+        assert dispatcher._cache._cache_file._source_stamp[1] == STAMP
+        assert not dispatcher._can_compile and len(dispatcher.signatures) == 1

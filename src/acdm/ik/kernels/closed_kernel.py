@@ -33,11 +33,11 @@ import numpy as np
 from numpy.typing import NDArray
 
 from acdm.ik.kernels.family_kernel import spherical, three_parallel
-from acdm.ik.kernels.linked import jit_helper, jit_linked
+from acdm.ik.kernels.linked import jit_entry, jit_helper, jit_linked
 from acdm.ik.kernels.order_kernel import order
 from acdm.ik.kernels.quartic_family_kernel import spherical_general, three_parallel_general
 from acdm.kinematics.kernels.fk_kernel import pose_cs
-from acdm.kinematics.kernels.jit import BOOL, F1, F2, F3, I1, I2, jit
+from acdm.kinematics.kernels.jit import BOOL, F1, F2, F3, I1, I2
 from acdm.kinematics.kernels.trig import cos_sin
 
 __all__ = ["FAMILY_SPHERICAL", "FAMILY_SPHERICAL_INTERSECTING", "FAMILY_SPHERICAL_PARALLEL",
@@ -253,7 +253,7 @@ def _rows(data: Array, T: Array, q0: Array, tol: float) -> tuple[int, Array, Int
     return m, out, flags
 
 
-@jit(_types.int64(F1, F2, F1, F2))
+@jit_entry(_types.int64(F1, F2, F1, F2))
 def closed_into(data: Array, T: Array, q0: Array, out: Array) -> int:
     """The family's angle sets of the target ``T`` ``(4, 4)`` alone — IK-Geo's answer:
     every solution in ``(−π, π]``, least-squares ones of an unreachable target
@@ -276,7 +276,7 @@ def closed_into(data: Array, T: Array, q0: Array, out: Array) -> int:
     return count
 
 
-@jit(_types.Tuple((_types.int64, F2, F2, _types.boolean[:, ::1]))(F1, F2, F1, _types.float64))
+@jit_entry(_types.Tuple((_types.int64, F2, F2, _types.boolean[:, ::1]))(F1, F2, F1, _types.float64))
 def closed_all(data: Array, T: Array, q0: Array, tol: float
                ) -> tuple[int, Array, Array, NDArray[np.bool_]]:
     """Every solution of the target ``T`` ``(4, 4)`` from ``q0`` ``(dof,)`` (the
@@ -299,7 +299,7 @@ def closed_all(data: Array, T: Array, q0: Array, tol: float
     return m, q, err, bits
 
 
-@jit(BOOL(F1, F3, F2, _types.float64, F3, I2, I1))
+@jit_entry(BOOL(F1, F3, F2, _types.float64, F3, I2, I1))
 def closed_batch(data: Array, T: Array, q0: Array, tol: float, out: Array, flags: IntArray,
                  counts: IntArray) -> bool:
     """:func:`closed_all` of each target ``T[i]`` from ``q0[i]`` into ``out[i]``,
@@ -309,7 +309,7 @@ def closed_batch(data: Array, T: Array, q0: Array, tol: float, out: Array, flags
     return True
 
 
-@jit(_types.Tuple((_types.int64, _types.float64, _types.float64))(
+@jit_entry(_types.Tuple((_types.int64, _types.float64, _types.float64))(
     F1, F2, F1, _types.float64, _types.float64, F1, F1))
 def closed_nearest(data: Array, T: Array, q0: Array, tol_pos: float, tol_rot: float,
                    limits: Array, q: Array) -> tuple[int, float, float]:

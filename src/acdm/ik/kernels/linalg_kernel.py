@@ -3,18 +3,16 @@ of the scaled Jacobian and their solution (:func:`acdm.ik.damped.damped_solve` a
 :func:`acdm.ik.lm.dls_step` for one target; see :mod:`acdm.ik.kernels.lm_kernel`).
 
 Small dense solves by LU with partial pivoting, written out: LAPACK's call overhead is
-larger than the whole 6×6 solve. :func:`damped` (a step with joints held at their
-range ends, rare) is compiled once and called by symbol (:mod:`acdm.ik.kernels.linked`).
+larger than the whole 6×6 solve.
 """
 
 from __future__ import annotations
 
-import numba
 import numpy as np
 from numpy.typing import NDArray
 
-from acdm.ik.kernels.linked import jit_helper, jit_linked
-from acdm.kinematics.kernels.jit import F1, F2, jit_callee
+from acdm.ik.kernels.linked import jit_helper
+from acdm.kinematics.kernels.jit import jit_callee
 
 __all__ = ["damped", "lu_solve", "lu_solve6", "normal"]
 
@@ -74,7 +72,7 @@ def lu_solve6(A: Array, b: Array) -> None:
         b[c] = s / A[c, c]
 
 
-@jit_linked(numba.types.none(F2, F1, F1, F1, numba.types.float64, F1, F1, F2, F1, F2))
+@jit_callee
 def damped(J: Array, e: Array, scale: Array, js: Array, lam: float, free: Array,
             dq: Array, W: Array, w: Array, H: Array) -> None:
     """``dq = S(J̃ᵀJ̃ + λI)⁻¹J̃ᵀẽ`` (task space ``SJ̃ᵀ(J̃J̃ᵀ + λI)⁻¹ẽ`` for n > 6) on the

@@ -10,9 +10,15 @@ helpers) and returns an intrinsic that calls it there: the callers declare the s
 and call it with numba's own calling convention (exceptions propagate, arrays are passed
 as numba passes them), so its code is compiled exactly once, whatever calls it.
 
-The name carries a hash of the signature, so that a caller loaded from numba's cache
-never calls a function of another signature (a caller compiled against an older one
-would not find its symbol). Hand-written, as numba offers no way to call a compiled
+A caller loaded from numba's cache calls whatever is registered under the name, so
+the name carries a hash of the signature and the callers must not outlive an edit of
+their callees: numba's cache of a function is valid while *its own* source file is
+unchanged, so a caller whose file was not edited would call a callee compiled anew
+with another signature (a symbol it cannot find: a crash, tested). :func:`jit_linked`
+and :func:`jit_entry` (the entry points calling linked functions) therefore cache
+under a stamp of every source file the IK kernels are compiled from (:data:`STAMP`):
+editing any of them compiles them all again, which numba's own stamp would not (it
+left a caller with its callee's old code). Hand-written, as numba offers no way to call a compiled
 function without linking its code (``cfunc`` takes C types only, not arrays); the
 machinery is numba's own (``call_conv.call_function``, as numba's ``call_internal``).
 A linked function cannot be inlined into its callers: meant for functions large enough
@@ -25,6 +31,7 @@ import hashlib
 import inspect
 import types
 from collections.abc import Callable
+from pathlib import Path
 from typing import Any, TypeVar, cast
 
 import numba
@@ -32,7 +39,7 @@ from llvmlite import binding as ll  # type: ignore[import-untyped]
 from numba.core import cgutils
 from numba.extending import intrinsic
 
-__all__ = ["jit_helper", "jit_linked"]
+__all__ = ["STAMP", "jit_entry", "jit_helper", "jit_linked"]
 
 F = TypeVar("F", bound=Callable[..., Any])
 _cg: Any = cgutils  # untyped
@@ -48,6 +55,43 @@ def jit_helper(fn: F) -> F:
     Python or C call it. The wrappers cost more to compile than such a helper (30
     helpers of tuple arithmetic: 4.6 s of CPU with them, 1.6 s without; issue 31)."""
     return cast(F, numba.njit(**{**_OPTIONS, "forceinline": True})(fn))
+
+
+def _sources() -> list[Path]:
+    ik = Path(__file__).resolve().parents[1]
+    closed = [ik / "closed" / f"{name}.py"
+              for name in ("subproblem5", "subproblem6", "subproblem6_degenerate")]
+    return (sorted((ik / "kernels").glob("*.py")) + closed
+            + sorted((ik.parent / "kinematics" / "kernels").glob("*.py")))
+
+
+#: Name, time and size of every source file of the IK kernels (this folder, the
+#: reference code of subproblems 5 and 6, the kinematics kernels they call).
+STAMP: tuple[tuple[str, int, int], ...] = tuple(
+    (p.name, p.stat().st_mtime_ns, p.stat().st_size) for p in _sources())
+
+
+def _compile(fn: Callable[..., Any], signature: Any, options: dict[str, Any]) -> Any:
+    """``numba.njit(signature, **options)(fn)``, cached under :data:`STAMP` as well as
+    numba's stamp of ``fn``'s own file."""
+    dispatcher = numba.njit(**options)(fn)
+    if options.get("cache"):  # the file numba's index records and checks on load
+        index = dispatcher._cache._cache_file
+        index._source_stamp = (index._source_stamp, STAMP)
+    dispatcher.compile(signature)
+    dispatcher.disable_compile()
+    return dispatcher
+
+
+def jit_entry(signature: Any) -> Callable[[F], F]:
+    """:func:`acdm.kinematics.kernels.jit.jit` for an entry point that calls linked
+    functions: cached under :data:`STAMP` too (the module docstring)."""
+    def wrap(fn: F) -> F:
+        return cast(F, _compile(fn, signature, {"cache": True, "nogil": True,
+                                                 "error_model": "numpy",
+                                                 "forceinline": False}))
+
+    return wrap
 
 
 def _symbol(fn: Callable[..., Any], signature: Any) -> str:
@@ -76,7 +120,7 @@ def jit_linked(signature: Any, name: str | None = None, cache: bool = True
             copy.__qualname__ = name
             copy.__module__ = fn.__module__
             fn = cast(F, copy)
-        dispatcher = numba.njit(signature, **{**_OPTIONS, "cache": cache})(fn)
+        dispatcher = _compile(fn, signature, {**_OPTIONS, "cache": cache})
         (sig,) = dispatcher.signatures
         cres = dispatcher.overloads[sig]
         symbol = _symbol(fn, cres.signature)

@@ -37,13 +37,13 @@ import numpy as np
 from numpy.typing import NDArray
 
 from acdm.ik.kernels.linalg_kernel import damped, lu_solve6, normal
-from acdm.ik.kernels.linked import jit_helper, jit_linked
+from acdm.ik.kernels.linked import jit_entry, jit_helper, jit_linked
 from acdm.ik.kernels.ranges_kernel import FULL, TURN, lattice_point, nearest, turned, wrap
 from acdm.ik.kernels.rng_kernel import random_into
 from acdm.ik.kernels.rotation_kernel import rotation_vector_into as _rotation_vector
 from acdm.ik.kernels.scratch import mat, vec
 from acdm.kinematics.kernels.jacobian_kernel import fk_jacobian
-from acdm.kinematics.kernels.jit import F1, F2, F3, I1, I2, U1, jit, jit_callee
+from acdm.kinematics.kernels.jit import F1, F2, F3, I1, I2, U1, jit_callee
 
 __all__ = ["CFG_SIZE", "scratch_size", "solve_batch", "solve_in", "solve_in_linked",
            "solve_target"]
@@ -291,7 +291,7 @@ solve_in_linked = jit_linked(
     name="solve_in_linked")(_solve_in)
 
 
-@jit((F1, F1, F1, F1, F1, F1, F1, F2, F2, F1, F1, I1, U1, F3, F2, I1, F2, I2))
+@jit_entry((F1, F1, F1, F1, F1, F1, F1, F2, F2, F1, F1, I1, U1, F3, F2, I1, F2, I2))
 def solve_batch(params: Array, lower: Array, upper: Array, scale: Array, jscale: Array,
                 weights: Array, alpha: Array, table_q: Array, features: Array,
                 factors: Array, cfg: Array, icfg: IntArray, words: UArray, targets: Array,

@@ -29,13 +29,13 @@ import numba
 import numpy as np
 from numpy.typing import NDArray
 
-from acdm.ik.kernels.linked import jit_helper
+from acdm.ik.kernels.linked import jit_entry, jit_helper
 from acdm.ik.kernels.lm_kernel import CFG_SIZE, scratch_size, solve_in_linked
 from acdm.ik.kernels.ranges_kernel import wrap
 from acdm.ik.kernels.rotation_kernel import rotation_vector_into as _rotation_vector
 from acdm.ik.kernels.scratch import ivec, mat, uvec, vec
 from acdm.kinematics.kernels.fk_kernel import pose_cs
-from acdm.kinematics.kernels.jit import F1, F2, jit
+from acdm.kinematics.kernels.jit import F1, F2
 from acdm.kinematics.kernels.trig import cos_sin
 
 __all__ = ["HEADER", "solve_pose"]
@@ -94,7 +94,7 @@ def _status(target: Array, q0: Array, has_q0: bool, dof: int, extra: Array, cfg:
     return 0
 
 
-@jit(_RESULT(F1, F2, F1, F1))
+@jit_entry(_RESULT(F1, F2, F1, F1))
 def solve_pose(data: Array, target: Array, q0: Array, q: Array
                ) -> tuple[float, float, int, int, int, int]:
     """Solve one target (see the module docstring); four arguments, as each costs time
