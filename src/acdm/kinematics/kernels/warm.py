@@ -18,8 +18,8 @@ of runs back to back; at load 3–7 either took 48–55 s). That was the quartic
 optimised and machine-compiled again in each of its callers: numba links a callee's
 code into every caller. The IK groups' large functions are now compiled once each and
 called by symbol (:mod:`acdm.ik.kernels.linked`), their small helpers have no wrappers
-(branch ik-kernels, 2026-12-25, back to back at load 8–14, each group after the
-kinematics group: IK 33 → 18 s, closed forms 63 → 32 s; at load 7, 26 s). What the time went
+(branch ik-kernels, 2026-12-25, two pairs of runs back to back at load 5–14, each
+group after the kinematics group: IK 31–33 → 18–21 s, closed forms 55–63 → 28–32 s). What the time went
 into, and what cut it: numba typed every ``inline="always"`` helper again at each of its
 call sites (the collision group's GJK support function twelve times, the closed forms'
 subproblems dozens of times); the helpers are now compiled once each and inlined by LLVM
