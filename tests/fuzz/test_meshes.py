@@ -4,7 +4,9 @@ CatalogError, in bounded time; floods of vertices, faces and indices are refused
 
 from __future__ import annotations
 
+import atexit
 import itertools
+import shutil
 import struct
 import tempfile
 from pathlib import Path
@@ -16,11 +18,12 @@ from hypothesis import strategies as st
 from acdm.catalog.meshes import read_mesh
 from acdm.errors import CatalogError
 from tests.fuzzing import fuzz, time_limit
+from tests.sets import IMPROV_DIR
 
 from .mutations import edited_text
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
-WRL = (EXAMPLES / "modules/improv/STLfiles/convexDecompose/L3.stl.wrl").read_text()
+WRL = (IMPROV_DIR / "STLfiles" / "convexDecompose" / "L3.stl.wrl").read_text()
 STL_ASCII = ("solid t\nfacet normal 0 0 1\n outer loop\n  vertex 0 0 0\n  vertex 1 0 0\n"
              "  vertex 0 1 0\n endloop\nendfacet\nfacet normal 0 0 1\n outer loop\n"
              "  vertex 0 0 1\n  vertex 1 0 1\n  vertex 0 1 1\n endloop\nendfacet\nendsolid t\n")
@@ -32,6 +35,7 @@ PLY = ("ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty floa
 STL_BINARY = (b"\0" * 80 + struct.pack("<I", 2)
               + (struct.pack("<12fH", 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0)) * 2)
 FOLDER = Path(tempfile.mkdtemp(prefix="acdm-fuzz-meshes-"))
+atexit.register(shutil.rmtree, FOLDER, ignore_errors=True)  # one per xdist worker
 _names = itertools.count()
 
 

@@ -10,7 +10,10 @@
   bit;
 - :mod:`~acdm.ik.kernels.closed_kernel` (with :mod:`~acdm.ik.kernels.family_kernel` and
   :mod:`~acdm.ik.kernels.subproblem_kernel`): every closed-form solution of a target
-  (:mod:`acdm.ik.closed.compiled`), a group of its own (:data:`CLOSED_GROUP`).
+  (:mod:`acdm.ik.closed.compiled`), a group of its own (:data:`CLOSED_GROUP`), with
+  IK-Geo's 1D and 2D searches (:mod:`~acdm.ik.kernels.search_1d_kernel`,
+  :mod:`~acdm.ik.kernels.search_errors`, :mod:`~acdm.ik.kernels.search_2d_kernel`;
+  :mod:`acdm.ik.closed.search_compiled`).
 
 They run on a compiled chain's packed parameters (:mod:`acdm.kinematics.kernels.layout`)
 and reuse the kinematics kernels of :mod:`acdm.kinematics.kernels`. :data:`GROUP` and
@@ -28,4 +31,6 @@ GROUP = Group("ik", ("acdm.ik.kernels.lm_kernel", "acdm.ik.kernels.pose_kernel")
 
 #: The closed-form IK kernels (:mod:`acdm.ik.closed.compiled`), compiled in a process of
 #: their own by the warm-up.
-CLOSED_GROUP = Group("ik-closed", ("acdm.ik.kernels.closed_kernel",), 20.0)
+CLOSED_GROUP = Group("ik-closed", ("acdm.ik.kernels.closed_kernel",
+                                   "acdm.ik.kernels.search_1d_kernel",
+                                   "acdm.ik.kernels.search_2d_kernel"), 24.0)

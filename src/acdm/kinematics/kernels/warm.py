@@ -19,15 +19,16 @@ optimised and machine-compiled again in each of its callers: numba links a calle
 code into every caller. The IK groups' large functions are now compiled once each and
 called by symbol (:mod:`acdm.ik.kernels.linked`), their small helpers have no wrappers
 (branch ik-kernels, 2026-12-25, two pairs of runs back to back at load 5–14, each
-group after the kinematics group: IK 31–33 → 18–21 s, closed forms 55–63 → 28–32 s). What the time went
-into, and what cut it: numba typed every ``inline="always"`` helper again at each of its
-call sites (the collision group's GJK support function twelve times, the closed forms'
-subproblems dozens of times); the helpers are now compiled once each and inlined by LLVM
-instead (:func:`~acdm.kinematics.kernels.jit.jit_inline`); a compiled caller optimises
-and compiles its callees' code again, so the solvers are called from one entry point
-each rather than through chains of wrappers, and helpers that only kernels call get no
-Python wrapper (:func:`~acdm.kinematics.kernels.jit.jit_callee`). The collision tests'
-per-pair helpers stay inlined by numba, measurably faster there
+group after the kinematics group: IK 31–33 → 18–21 s, closed forms 55–63 → 28–32 s).
+What the time went into, and what cut it: numba typed every ``inline="always"`` helper
+again at each of its call sites (the collision group's GJK support function twelve
+times, the closed forms' subproblems dozens of times); the helpers are now compiled once
+each and inlined by LLVM instead (:func:`~acdm.kinematics.kernels.jit.jit_inline`); a
+compiled caller optimises and compiles its callees' code again, so the solvers are
+called from one entry point each rather than through chains of wrappers, and helpers
+that only kernels call get no Python wrapper
+(:func:`~acdm.kinematics.kernels.jit.jit_callee`). The collision tests' per-pair helpers
+stay inlined by numba, measurably faster there
 (:func:`~acdm.kinematics.kernels.jit.jit_numba_inline`).
 This module keeps track of which *groups* of kernel modules (a layer's kernels: the
 kinematics group here, the IK and closed-form groups in :mod:`acdm.ik.kernels`, the
