@@ -33,4 +33,4 @@ GROUP = Group("ik", ("acdm.ik.kernels.lm_kernel", "acdm.ik.kernels.pose_kernel")
 #: their own by the warm-up.
 CLOSED_GROUP = Group("ik-closed", ("acdm.ik.kernels.closed_kernel",
                                    "acdm.ik.kernels.search_1d_kernel",
-                                   "acdm.ik.kernels.search_2d_kernel"), 24.0)
+                                   "acdm.ik.kernels.search_2d_kernel"), 30.0)
