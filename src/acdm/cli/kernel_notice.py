@@ -1,6 +1,6 @@
 """Before a command runs: the compiled kernels if they are built, else the numpy ones.
 
-Compiling acdm's numba kernels takes about 110 s of CPU on a loaded 2-core machine
+Compiling acdm's numba kernels takes about 125 s of CPU (70 s wall) on an idle 2-core machine
 (:mod:`acdm.kinematics.kernels.warm`: five groups, the kinematics group first, then the
 others shared out among at most one process per core). Nothing is compiled behind the
 user's back and nothing is left running after a command: until the kernels are built, a

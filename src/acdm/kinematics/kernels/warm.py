@@ -43,7 +43,10 @@ the first ``acdm design``: 20 → 9 s of CPU compiled alone after the IK group (
 groups in two processes, measured with an empty ``NUMBA_CACHE_DIR`` (all processes'
 CPU, ``/usr/bin/time`` with the children reaped), back to back with the four groups in
 four processes before: 116–131 → 112–113 s of CPU at load 5–8, the design kernel
-included (before, it compiled later, on the first design run).
+included (before, it compiled later, on the first design run). With the IK groups
+linked and the IK searches compiled (:mod:`acdm.ik.kernels.search_1d_kernel`, about 40 s
+of it), the whole warm-up took 124.5 s of CPU and 71 s wall at load 1.5, back to back
+with 137 s and 84 s before that day's changes (every process's CPU, children reaped).
 This module keeps track of which *groups* of kernel modules (a layer's kernels: the
 kinematics group here, the IK and closed-form groups in :mod:`acdm.ik.kernels`, the
 collision group in :mod:`acdm.collision.kernel_group`, the design search's kernel in
