@@ -38,7 +38,11 @@ _COMMON = ["--no-sandbox", "--disable-quic", "--no-first-run",
 #: SwiftShader): a slider move's page wait 100-200 ms instead of 11-17 ms (issue #28,
 #: ``benchmarks/redraw_bench.py``).
 FLAGS = [*_COMMON, "--use-angle=swiftshader", "--use-gl=angle", "--ignore-gpu-blocklist"]
-#: The former flags: software compositing, WebGL on SwiftShader in the renderer.
+#: Software compositing, WebGL on SwiftShader in the renderer: the flags of the page's
+#: functional tests, which draw no faster than they check (35-45 % less CPU than
+#: :data:`FLAGS` for the same tests: 57-62 s against 88-103 s for six of
+#: ``test_v3_page.py``'s, at load 6-7). A module that measures the redraw sets
+#: ``BROWSER_FLAGS = FLAGS`` (``test_redraw.py``).
 SOFTWARE_FLAGS = [*_COMMON, "--disable-gpu", "--use-gl=swiftshader"]
 
 
@@ -111,7 +115,7 @@ def live_server(warmed: None) -> Iterator[str]:
 
 
 @pytest.fixture(scope="module")
-def browser() -> Iterator[Any]:
+def browser(request: pytest.FixtureRequest) -> Iterator[Any]:
     """One headless Chromium for a module's tests, without a network of its own; skipped
     with the reason when Chromium or the playwright package is missing (.ci/run installs
     both). A module's live server must start after it (a ``server`` fixture that takes
@@ -122,7 +126,8 @@ def browser() -> Iterator[Any]:
     sync_api = pytest.importorskip("playwright.sync_api",
                                    reason="the playwright package is not installed")
     with sync_api.sync_playwright() as p:
-        b = p.chromium.launch(executable_path=CHROMIUM, headless=True, args=FLAGS,
+        flags = getattr(request.module, "BROWSER_FLAGS", SOFTWARE_FLAGS)
+        b = p.chromium.launch(executable_path=CHROMIUM, headless=True, args=flags,
                               timeout=60_000)
         try:
             yield b

@@ -66,7 +66,8 @@ class Page:
                                            accept_downloads=True, has_touch=touch,
                                            device_scale_factor=scale)
         self.pg = self.context.new_page()
-        self.pg.set_default_timeout(30_000)
+        # generous: a 64-joint robot dropped at load 13-18 took over 30 s to settle
+        self.pg.set_default_timeout(60_000)
         self.console: list[str] = []
         self.failed: list[str] = []
         self.pg.on("console", lambda m: self.console.append(m.text) if m.type == "error"

@@ -15,11 +15,15 @@ from typing import Any
 import pytest
 
 from acdm.web.examples import list_examples
-from tests.web.conftest import EXAMPLES
+from tests.web.conftest import EXAMPLES, FLAGS
 from tests.web.redraw_measure import DRAG, FRAMES, drag
 from tests.web.test_e2e import SIZES, Page
 
 pytestmark = pytest.mark.filterwarnings("ignore::DeprecationWarning")
+
+#: This module's browser composites in Chromium's GPU process, as a browser with a GPU
+#: does (the other browser tests use the cheaper software path, conftest.SOFTWARE_FLAGS).
+BROWSER_FLAGS = FLAGS
 
 #: Slider inputs per example: enough for inputs that overlap a request in flight.
 MOVES = 4
