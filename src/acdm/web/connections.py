@@ -18,7 +18,7 @@ connection (or of the previous response), else the connection is answered 408 an
 closed; a client (an IP address) with :attr:`Limits.connections_per_client` open
 connections has the next one answered 503 and closed at once, as has any connection
 past :attr:`Limits.connections`. The body's own deadline is the body guard's
-(:func:`acdm.web.server.body_guard`).
+(:func:`acdm.web.body_guard.body_guard`).
 
 Every connection is set ``TCP_NODELAY`` (:func:`no_delay`): uvicorn writes a response's
 headers and its body as two packets, and with Nagle's algorithm on, the body waits for

@@ -34,7 +34,7 @@ import asyncio
 import base64
 import hashlib
 import json
-from collections.abc import AsyncIterator, Awaitable, Callable, MutableMapping
+from collections.abc import AsyncIterator
 from contextlib import asynccontextmanager
 from dataclasses import asdict
 from importlib import resources
@@ -49,7 +49,7 @@ from starlette.types import Scope as StarletteScope
 
 from acdm.errors import AcdmError
 from acdm.web import api, jobs, kernels
-from acdm.web.bodies import BadBody, check_body
+from acdm.web.body_guard import ARRIVED, body_guard
 from acdm.web.hosts import host_guard
 from acdm.web.ik_solutions import solutions_job
 from acdm.web.schemas import (
@@ -65,30 +65,11 @@ from acdm.web.schemas import (
 )
 from acdm.web.workers import Busy, Failure, Job, TimedOut, Timing, WorkerPool, error_data
 
-__all__ = ["ARRIVED", "QUICK", "create_app", "server_timing"]
+__all__ = ["ARRIVED", "QUICK", "body_guard", "create_app", "server_timing"]
 
 #: The jobs of the quick lane: bounded by :attr:`Limits.quick_seconds`, never queued
 #: behind the heavy ones.
 QUICK = frozenset({jobs.parse, jobs.fk, jobs.catalog, jobs.examples, jobs.example})
-
-Scope = MutableMapping[str, Any]
-Message = MutableMapping[str, Any]
-Receive = Callable[[], Awaitable[Message]]
-Send = Callable[[Message], Awaitable[None]]
-ASGIApp = Callable[[Scope, Receive, Send], Awaitable[None]]
-
-
-async def _reply(send: Send, status: int, message: str) -> None:
-    body = json.dumps({"error": {"type": "BadRequest", "message": message}}).encode()
-    await send({"type": "http.response.start", "status": status,
-                "headers": [(b"content-type", b"application/json"),
-                            (b"content-length", str(len(body)).encode())]})
-    await send({"type": "http.response.body", "body": body})
-
-
-#: The scope key of the time (the event loop's clock, s) a request came in.
-ARRIVED = "acdm.arrived"
-
 
 def server_timing(read: float, timing: Timing, lane: str) -> str:
     """The ``Server-Timing`` header of an answer: ``read`` (from the request's arrival to
@@ -105,66 +86,6 @@ def server_timing(read: float, timing: Timing, lane: str) -> str:
     parts = (("read", read), ("wait", timing.wait), ("job", timing.job), ("hop", timing.hop))
     return ", ".join([f"{name};dur={1000 * value:.3f}" for name, value in parts]
                      + [f"lane;desc={lane}"])
-
-
-def body_guard(app: ASGIApp, limit: int, depth: int = 64, keys: int = 10_000,
-               seconds: float = 10.0) -> ASGIApp:
-    """ASGI middleware: bound the body, check it (:func:`acdm.web.bodies.check_body`:
-    finite JSON, no duplicate keys, at most ``depth`` levels and ``keys`` keys), then
-    pass it on. A body not complete within ``seconds`` is answered 408 (uvicorn has no
-    such deadline)."""
-
-    async def guarded(scope: Scope, receive: Receive, send: Send) -> None:
-        if scope["type"] == "http":  # the read stage of Server-Timing starts here
-            scope[ARRIVED] = asyncio.get_running_loop().time()
-        if scope["type"] != "http" or scope["method"] not in ("POST", "PUT", "PATCH"):
-            await app(scope, receive, send)
-            return
-        headers = dict(scope.get("headers", []))
-        declared = headers.get(b"content-length")
-        if declared is not None and declared.isdigit() and int(declared) > limit:
-            await _reply(send, 413, f"the request body is {int(declared)} bytes; at most "
-                         f"{limit} are accepted")
-            return
-        chunks: list[bytes] = []
-        size = 0
-        more = True
-        deadline = asyncio.get_running_loop().time() + seconds
-        while more:
-            try:
-                message = await asyncio.wait_for(
-                    receive(), deadline - asyncio.get_running_loop().time())
-            except TimeoutError:
-                await _reply(send, 408, f"the request body did not arrive within "
-                             f"{seconds:g} s")
-                return
-            if message["type"] == "http.disconnect":
-                return
-            chunk = message.get("body", b"")
-            size += len(chunk)
-            if size > limit:
-                await _reply(send, 413, f"the request body is over {limit} bytes")
-                return
-            chunks.append(chunk)
-            more = message.get("more_body", False)
-        body = b"".join(chunks)
-        try:
-            check_body(body, depth, keys)
-        except BadBody as error:
-            await _reply(send, 400, str(error))
-            return
-        sent = False
-
-        async def replay() -> Message:
-            nonlocal sent
-            if sent:
-                return await receive()
-            sent = True
-            return {"type": "http.request", "body": body, "more_body": False}
-
-        await app(scope, replay, send)
-
-    return guarded
 
 
 #: How long a browser may keep a mesh without asking again (s); the ETag answers later.
