@@ -28,8 +28,9 @@ from acdm.ik.closed.search import (
     REFINE_SPLIT,
     TOUCH_TOL,
 )
+from acdm.ik.kernels.linked import jit_entry
 from acdm.ik.kernels.search_errors import family_error
-from acdm.kinematics.kernels.jit import F2, F3, jit, jit_callee, jit_inline
+from acdm.kinematics.kernels.jit import F2, F3, jit_callee, jit_inline
 
 __all__ = ["BEST", "ROOT", "ROWS", "TOUCH", "WIDTH", "nearest", "search_1d"]
 
@@ -192,6 +193,26 @@ def _dip(kind: int, D: Array, a: float, x: float, b: float, fa: float, fx: float
     return at, _wrap(x), px, gx
 
 
+@jit_inline
+def _copy_row(e: Array, p: Array, e2: Array, p2: Array) -> None:
+    """``e2[:] = e``, ``p2[:] = p`` element by element (an array assigned to a slice
+    compiles numba's shape check and its message, string formatting included: about
+    5 s of CPU, issue 31)."""
+    for b in range(e.shape[0]):
+        e2[b] = e[b]
+        for m in range(p.shape[1]):
+            p2[b, m] = p[b, m]
+
+
+@jit_inline
+def _touch(touches: Array, n: int, x: float, err: float, part: Array) -> int:
+    """The row ``[x, err, part]`` at ``touches[n]``; ``n + 1``."""
+    touches[n, 0], touches[n, 1] = x, err
+    for m in range(WIDTH):
+        touches[n, 2 + m] = part[m]
+    return n + 1
+
+
 @jit_callee
 def _unlinked(P: Array, counts: IntArray, i: int, j: int) -> bool:
     if counts[i] != counts[j]:
@@ -223,7 +244,8 @@ def _refined(kind: int, D: Array, xs: Array, E: Array, P: Array, counts: IntArra
     c2 = np.zeros(size, dtype=np.int64)
     k = 0
     for i in range(n):
-        xs2[k], E2[k], P2[k], c2[k] = xs[i], E[i], P[i], counts[i]
+        xs2[k], c2[k] = xs[i], counts[i]
+        _copy_row(E[i], P[i], E2[k], P2[k])
         k += 1
         if flagged[i]:
             step = ((xs[(i + 1) % n] - xs[i]) % (2.0 * math.pi)) / REFINE_SPLIT
@@ -313,9 +335,7 @@ def _dips(kind: int, D: Array, xs: Array, E: Array, P: Array, counts: IntArray, 
                 continue
             if end0 < 0 or end1 < 0:
                 if f <= TOUCH_TOL:
-                    touches[n_touch, 0], touches[n_touch, 1] = xs[i], f
-                    touches[n_touch, 2:] = P[i, b]
-                    n_touch += 1
+                    n_touch = _touch(touches, n_touch, xs[i], f, P[i, b])
                 continue
             before, after = (i - 1) % samples, (i + 1) % samples
             xa = xs[i] - (xs[i] - xs[before]) % (2.0 * math.pi)
@@ -325,15 +345,13 @@ def _dips(kind: int, D: Array, xs: Array, E: Array, P: Array, counts: IntArray, 
                                 E[after, end1], P[before, end0], P[i, b], P[after, end1],
                                 out, at)
             if at == was and math.isfinite(g) and g <= TOUCH_TOL:
-                touches[n_touch, 0], touches[n_touch, 1] = x, g
-                touches[n_touch, 2:] = px
-                n_touch += 1
+                n_touch = _touch(touches, n_touch, x, g, px)
     for t in range(n_touch):
         at = _put(out, at, TOUCH, touches[t, 0], touches[t, 2:], touches[t, 1])
     return at
 
 
-@jit(types.int64(types.int64, F3, types.int64, F2))
+@jit_entry(types.int64(types.int64, F3, types.int64, F2))
 def search_1d(kind: int, D: Array, samples: int, out: Array) -> int:
     """Every root of the search ``kind`` (:mod:`acdm.ik.kernels.search_errors`) on the
     packed data ``D``, as :func:`acdm.ik.closed.search.search_1d`: rows ``[tag, x,

@@ -22,10 +22,11 @@ from numba import types
 from numpy.typing import NDArray
 
 from acdm.ik.closed.search import LINK_TOL
-from acdm.ik.kernels.quartic_kernel import sp5
+from acdm.ik.kernels.linked import jit_entry, jit_linked
+from acdm.ik.kernels.quartic_kernel import SP5
 from acdm.ik.kernels.search_1d_kernel import nearest
 from acdm.ik.kernels.subproblem_kernel import dot, matmul, matvec, rotation, sub, transpose
-from acdm.kinematics.kernels.jit import F2, F3, jit, jit_callee, jit_inline
+from acdm.kinematics.kernels.jit import F2, F3, jit_callee, jit_inline
 
 __all__ = ["BEST", "ROOT", "ROWS", "WIDTH", "general_error", "search_2d", "vec"]
 
@@ -47,9 +48,10 @@ def vec(a: Array) -> V:
     return (a[0], a[1], a[2])
 
 
-@jit_callee
+@jit_linked(types.int64(types.float64, types.float64, F3, F2, F2))
 def general_error(q1: float, q2: float, D: Array, e: Array, part: Array) -> int:
-    """:func:`acdm.ik.closed.search_families.general_error` on the packed ``D``."""
+    """:func:`acdm.ik.closed.search_families.general_error` on the packed ``D``
+    (compiled once and called by symbol, :mod:`acdm.ik.kernels.linked`)."""
     h0, h1 = vec(D[0, 0]), vec(D[0, 1])
     h2, h3, h4, h5 = vec(D[0, 2]), vec(D[0, 3]), vec(D[0, 4]), vec(D[0, 5])
     V0, V1 = vec(D[1, 0]), vec(D[1, 1])
@@ -60,7 +62,7 @@ def general_error(q1: float, q2: float, D: Array, e: Array, part: Array) -> int:
     y[0], y[1], y[2] = yv[0], yv[1], yv[2]
     ls = False
     zero = 0.0
-    angles, n, _, _ = sp5(D[2, 4], y, D[1, 3], D[1, 4], D[0, 2], D[0, 3], D[0, 4], ls, zero,
+    angles, n, _, _ = SP5(D[2, 4], y, D[1, 3], D[1, 4], D[0, 2], D[0, 3], D[0, 4], ls, zero,
                           zero)
     R12 = matmul(rotation(h0, q1), rotation(h1, q2))
     count = 0
@@ -138,7 +140,7 @@ def _put(out: Array, at: int, tag: float, x1: float, x2: float, part: Array, err
     return at + 1
 
 
-@jit(types.int64(F3, types.int64, types.float64, F2))
+@jit_entry(types.int64(F3, types.int64, types.float64, F2))
 def search_2d(D: Array, samples: int, tol: float, out: Array) -> int:
     """Newton from every local minimum of the linked branches' error norms, as
     :func:`acdm.ik.closed.search.search_2d`: rows ``[tag, x1, x2, |error|, partial …]``

@@ -21,9 +21,11 @@ import math
 from typing import Any
 
 import numpy as np
+from numba import types as _t
 from numpy.typing import NDArray
 
-from acdm.ik.kernels.quartic_kernel import sp5, sp6
+from acdm.ik.kernels.linked import jit_linked
+from acdm.ik.kernels.quartic_kernel import SP5, SP6
 from acdm.ik.kernels.subproblem_kernel import (
     add,
     cross,
@@ -36,7 +38,7 @@ from acdm.ik.kernels.subproblem_kernel import (
     sub,
     transpose,
 )
-from acdm.kinematics.kernels.jit import jit_callee, jit_inline
+from acdm.kinematics.kernels.jit import F1, F2, F3, jit_callee, jit_inline
 
 __all__ = ["TWO_INTERSECTING", "TWO_PARALLEL", "angle", "family_error", "row"]
 
@@ -88,7 +90,7 @@ def _two_parallel(q1: float, D: Array, e: Array, part: Array) -> int:
         H[i, 0], H[i, 1], H[i, 2] = v[0], v[1], v[2]
     ls = False
     zero = 0.0
-    pairs, n, _, _ = sp6(H, D[2], D[3], dot(k, sub(sub(sub(w, V0), V1), V2)), zero, ls,
+    pairs, n, _, _ = SP6(H, D[2], D[3], dot(k, sub(sub(sub(w, V0), V1), V2)), zero, ls,
                          zero)
     for m in range(n):
         q6, q4 = -pairs[m, 0], pairs[m, 1]
@@ -115,7 +117,7 @@ def _two_intersecting(q4: float, D: Array, e: Array, part: Array) -> int:
     p3[0], p3[1], p3[2] = d[0] + t[0], d[1] + t[1], d[2] + t[2]
     ls = False
     zero = 0.0
-    angles, n, _, _ = sp5(D[2, 1], D[2, 2], D[2, 3], p3, D[0, 0], D[0, 1], D[0, 2], ls,
+    angles, n, _, _ = SP5(D[2, 1], D[2, 2], D[2, 3], p3, D[0, 0], D[0, 1], D[0, 2], ls,
                           zero, zero)
     R4 = rotation(h3, q4)
     for m in range(n):
@@ -126,10 +128,13 @@ def _two_intersecting(q4: float, D: Array, e: Array, part: Array) -> int:
     return n  # type: ignore[no-any-return]
 
 
-@jit_callee
+@jit_linked(_t.int64(_t.int64, _t.float64, F3, F1, F2))
 def family_error(kind: int, x: float, D: Array, e: Array, part: Array) -> int:
     """The branches of the search ``kind`` at the free angle ``x``: their errors into
-    ``e[:n]``, partial solutions into ``part[:n]``; returns ``n`` (at most 4)."""
+    ``e[:n]``, partial solutions into ``part[:n]``; returns ``n`` (at most 4). Compiled
+    once and called by symbol (:mod:`acdm.ik.kernels.linked`): the search's helpers
+    call it from nine places, each of which compiled its code again when it was
+    linked in (issue 31)."""
     if kind == TWO_PARALLEL:
         return _two_parallel(x, D, e, part)
     return _two_intersecting(x, D, e, part)
