@@ -39,6 +39,8 @@ from llvmlite import binding as ll  # type: ignore[import-untyped]
 from numba.core import cgutils
 from numba.extending import intrinsic
 
+from acdm.kinematics.kernels.jit import plain
+
 __all__ = ["STAMP", "jit_entry", "jit_helper", "jit_linked"]
 
 F = TypeVar("F", bound=Callable[..., Any])
@@ -54,7 +56,7 @@ def jit_helper(fn: F) -> F:
     :func:`~acdm.kinematics.kernels.jit.jit_inline`) and without the wrappers that let
     Python or C call it. The wrappers cost more to compile than such a helper (30
     helpers of tuple arithmetic: 4.6 s of CPU with them, 1.6 s without; issue 31)."""
-    return cast(F, numba.njit(**{**_OPTIONS, "forceinline": True})(fn))
+    return cast(F, plain(numba.njit(**{**_OPTIONS, "forceinline": True})(fn)))
 
 
 def _sources() -> list[Path]:

@@ -19,7 +19,7 @@ import numba
 from numba import types
 
 __all__ = ["BOOL", "F1", "F2", "F3", "I1", "I2", "U1", "jit", "jit_callee", "jit_inline",
-           "jit_inline_callee", "jit_numba_inline"]
+           "jit_inline_callee", "jit_numba_inline", "plain"]
 
 F = TypeVar("F", bound=Callable[..., Any])
 
@@ -34,6 +34,25 @@ I2: Any = types.int64[:, ::1]
 U1: Any = types.uint64[::1]
 
 _OPTIONS: dict[str, Any] = {"cache": True, "nogil": True, "error_model": "numpy"}
+
+
+def plain(dispatcher: Any) -> Any:
+    """Make a lazily compiled ``dispatcher`` compile for its arguments' plain types
+    when a kernel calls it: numba types a constant argument as a literal
+    (``Literal[int](0)``) and compiled a helper again for every distinct constant it
+    was called with (a row reader of the IK searches seventeen times, the search's
+    fold-root helper twice for the ``0`` of its first call; issue 31). The literal is
+    converted at the call; the compiled code is the same, inlined or not, as the
+    constant is propagated once LLVM inlines the helper."""
+    template = type(dispatcher).get_call_template
+    unliteral: Any = types.unliteral  # untyped
+
+    def get_call_template(args: Any, kws: Any) -> Any:
+        return template(dispatcher, tuple(unliteral(a) for a in args),
+                        {k: unliteral(v) for k, v in kws.items()})
+
+    dispatcher.get_call_template = get_call_template
+    return dispatcher
 _CALLEE: dict[str, Any] = {"forceinline": False, "no_cpython_wrapper": True,
                            "no_cfunc_wrapper": True, **_OPTIONS}
 
@@ -43,7 +62,7 @@ def jit(signature: Any) -> Callable[[F], F]:
     helpers called only from other kernels)."""
     def wrap(fn: F) -> F:
         if signature is None:
-            return cast(F, numba.njit(forceinline=False, **_OPTIONS)(fn))
+            return cast(F, plain(numba.njit(forceinline=False, **_OPTIONS)(fn)))
         return cast(F, numba.njit(signature, forceinline=False, **_OPTIONS)(fn))
 
     return wrap
@@ -56,20 +75,20 @@ def jit_inline(fn: F) -> F:
     Not numba's ``inline="always"``, which types the function's body again at every call
     site: that cost most of the kernels' first compile (issue 31: 310 → 66 s of CPU with
     the other changes of :mod:`acdm.kinematics.kernels.warm`), for code as fast."""
-    return cast(F, numba.njit(forceinline=True, **_OPTIONS)(fn))
+    return cast(F, plain(numba.njit(forceinline=True, **_OPTIONS)(fn)))
 
 
 def jit_callee(fn: F) -> F:
     """:func:`jit` ``(None)`` for a function that only other kernels call: no wrappers to
     call it from Python or C are built (they cost compile time, in the function's own
     compile and again in every caller that links its code)."""
-    return cast(F, numba.njit(**_CALLEE)(fn))
+    return cast(F, plain(numba.njit(**_CALLEE)(fn)))
 
 
 def jit_inline_callee(fn: F) -> F:
     """:func:`jit_inline` for a function that only other kernels call: inlined by LLVM,
     and without the wrappers :func:`jit_callee` leaves out."""
-    return cast(F, numba.njit(**{**_CALLEE, "forceinline": True})(fn))
+    return cast(F, plain(numba.njit(**{**_CALLEE, "forceinline": True})(fn)))
 
 
 def jit_numba_inline(fn: F) -> F:
