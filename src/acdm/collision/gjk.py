@@ -34,7 +34,7 @@ from numpy.typing import NDArray
 
 from acdm.collision.obb import EPS, separated
 from acdm.collision.part_kinds import PART_BOX, PART_CYLINDER, PART_HULL, PART_SPHERE
-from acdm.kinematics.kernels.jit import jit, jit_callee, jit_numba_inline
+from acdm.kinematics.kernels.jit import jit, jit_callee, jit_inline_callee, jit_numba_inline
 
 __all__ = ["APART", "CONVERGED", "NEAR", "OVERLAP", "PART_BOX", "PART_CYLINDER", "PART_HULL",
            "PART_SPHERE", "UNKNOWN", "distance_bound", "gjk", "probe", "shapes_apart",
@@ -47,7 +47,7 @@ APART, CONVERGED, OVERLAP, UNKNOWN, NEAR = 0, 1, 2, 3, 4
 _ITERATIONS = 64
 
 
-@jit_numba_inline
+@jit_inline_callee
 def _support(W: Array, k: int, kind: int, d0: float, d1: float, d2: float, erode: float,
              verts: Array, vint: IntArray, nb: int, hint: int, seed: int, dx: float,
              dy: float, dz: float) -> tuple[float, float, float, int]:

@@ -57,8 +57,9 @@ from acdm.kinematics.kernels.jit import (
 )
 from acdm.kinematics.kernels.trig import cos_sin
 
-__all__ = ["KIND_BOX", "KIND_OTHER", "KIND_SPHERE", "broad_phase", "joint_frames", "one_pass",
-           "pack", "place", "shape_poses", "unpack", "unpack_parts"]
+__all__ = ["BATCH", "BATCH_FIRST", "KIND_BOX", "KIND_OTHER", "KIND_SPHERE", "ONE",
+           "joint_frames", "pack", "pairs_pass", "place", "shape_poses", "unpack",
+           "unpack_parts"]
 
 Array = NDArray[np.float64]
 IntArray = NDArray[np.int64]
@@ -212,7 +213,7 @@ def pack(parent: IntArray, kind: IntArray, C: Array, link: IntArray, G: Array, c
     return np.ascontiguousarray(ints), np.ascontiguousarray(floats)
 
 
-@jit_numba_inline
+@jit_inline_callee
 def unpack(ints: IntArray, floats: Array) -> tuple[IntArray, IntArray, IntArray, IntArray,
                                                      IntArray, IntArray, Array, Array, Array,
                                                      Array, float]:
@@ -233,7 +234,7 @@ def unpack(ints: IntArray, floats: Array) -> tuple[IntArray, IntArray, IntArray,
     return parent, kind, link, shape_kind, pa, pb, C, G, c, e, floats[0]
 
 
-@jit_numba_inline
+@jit_inline_callee
 def unpack_parts(ints: IntArray, floats: Array) -> tuple[IntArray, IntArray, IntArray,
                                                            Array, Array, Array]:
     """The convex parts (:mod:`acdm.collision.parts`) from the packed vectors."""
@@ -277,57 +278,56 @@ def _pair_status(W: Array, a: int, b: int, c: Array, e: Array, kind: IntArray, m
     return status
 
 
-@jit(BOOL(I1, F1, F2, U2, BOOL))
-def broad_phase(ints: IntArray, floats: Array, q: Array, out: NDArray[np.uint8],
-                first: bool) -> bool:
-    """For every row of ``q`` ``(N, J)`` and pair ``k``: ``out[n, k]`` is the pair's
-    status (0 apart, 1 for coal, 2 colliding; ``out`` ``(N, P)`` uint8, zeros on entry),
-    the model's data as :func:`pack` made it; ``first``: a row stops at its first
-    certain collision (the later pairs stay 0). False when ``q`` holds a non-finite
-    value."""
+#: Modes of :func:`pairs_pass`: every pair of every row, every row up to its first
+#: certain collision, one joint vector with the pairs for coal listed.
+BATCH, BATCH_FIRST, ONE = 0, 1, 2
+
+
+@jit(types.int64(I1, F1, F1, U2, types.int64, F2, I1))
+def pairs_pass(ints: IntArray, floats: Array, q: Array, out: NDArray[np.uint8], mode: int,
+               W: Array, todo: IntArray) -> int:
+    """The broad phase, the model's data as :func:`pack` made it, ``q`` the joint
+    vectors one after the other (``(N·J,)``), ``W`` ``(S, 12)`` the shapes' poses (work
+    array, or the output of :data:`ONE`). One entry point for both uses (each entry point
+    compiles the pair tests and GJK again; issue 31).
+
+    - :data:`BATCH`, :data:`BATCH_FIRST`: for every row ``n < N = out.shape[0]`` and pair
+      ``k``, ``out[n, k]`` the pair's status (0 apart, 1 for coal, 2 colliding; ``out``
+      ``(N, P)`` uint8, zeros on entry); :data:`BATCH_FIRST`: a row stops at its first
+      certain collision (the later pairs stay 0). Returns 0.
+    - :data:`ONE`: one joint vector (``N = 1``, ``out`` unused): the shape poses into
+      ``W`` and the pairs coal must decide into ``todo``; returns their number, ``-1``
+      when a pair certainly collides (the rest is then skipped).
+
+    Returns ``-2`` when a row (the rows before it done) holds a non-finite value."""
     parent, kind, link, shape_kind, pa, pb, C, G, c, e, margin = unpack(ints, floats)
-    J, S = parent.shape[0], link.shape[0]
+    J = parent.shape[0]
+    one = mode == ONE
+    first = mode == BATCH_FIRST
+    rows = 1 if one else out.shape[0]
     P = np.empty((max(J, 1), 12))
     work, keep = np.empty((8, 3)), np.empty(4, dtype=np.int64)
-    W = np.empty((S, 12))
-    for n in range(q.shape[0]):
+    count = 0
+    for n in range(rows):
+        qn = q[n * J:(n + 1) * J]
         for j in range(J):
-            if not math.isfinite(q[n, j]):
-                return False
-        joint_frames(parent, kind, C, q[n], P)
+            if not math.isfinite(qn[j]):
+                return -2
+        joint_frames(parent, kind, C, qn, P)
         place(P, link, G, W)
         for k in range(pa.shape[0]):
             status = _pair_status(W, pa[k], pb[k], c, e, shape_kind, margin, ints, floats,
                                   work, keep)
+            if one:
+                if status == 2:
+                    return -1
+                if status == 1:
+                    todo[count] = k
+                    count += 1
+                continue
             out[n, k] = status
             if first and status == 2:
                 break
-    return True
-
-
-@jit(types.int64(I1, F1, F1, F2, I1))
-def one_pass(ints: IntArray, floats: Array, q: Array, W: Array, todo: IntArray) -> int:
-    """One joint vector ``q`` ``(J,)``: shape poses into ``W`` ``(S, 12)`` and the pairs
-    coal must decide into ``todo``; returns their number, ``-1`` when a pair certainly
-    collides (the rest is then skipped), ``-2`` for a non-finite ``q``."""
-    parent, kind, link, shape_kind, pa, pb, C, G, c, e, margin = unpack(ints, floats)
-    J = parent.shape[0]
-    for j in range(J):
-        if not math.isfinite(q[j]):
-            return -2
-    P = np.empty((max(J, 1), 12))
-    work, keep = np.empty((8, 3)), np.empty(4, dtype=np.int64)
-    joint_frames(parent, kind, C, q, P)
-    place(P, link, G, W)
-    count = 0
-    for k in range(pa.shape[0]):
-        status = _pair_status(W, pa[k], pb[k], c, e, shape_kind, margin, ints, floats, work,
-                              keep)
-        if status == 2:
-            return -1
-        if status == 1:
-            todo[count] = k
-            count += 1
     return count
 
 

@@ -102,7 +102,10 @@ class CollisionModel:
         kernel = _kernel()
         joint_frames, pack = kernel.joint_frames, kernel.pack
         box, sphere, other = kernel.KIND_BOX, kernel.KIND_SPHERE, kernel.KIND_OTHER
-        self._one_pass = kernel.one_pass
+        self._pairs_pass = kernel.pairs_pass
+        self._one = kernel.ONE
+        self._no_out = np.zeros((0, 0), dtype=np.uint8)
+        self._no_todo = np.zeros(0, dtype=np.int64)
         self.unit = model.length_unit
         self.metres = float(length_factor(self.unit, "m"))
         self.dof = compiled_model(model).dof
@@ -208,12 +211,15 @@ class CollisionModel:
         """``(N, P)``: each pair's status (:mod:`acdm.collision.kernel`): 0 certainly
         apart, 2 certainly colliding, 1 for coal to decide (``first``: each row stops at
         its first certain collision, the later pairs left 0)."""
-        broad_phase = _kernel().broad_phase
+        kernel = _kernel()
+        pairs_pass, mode = kernel.pairs_pass, kernel.BATCH_FIRST if first else kernel.BATCH
 
         out = np.zeros((q.shape[0], self.pairs.shape[0]), dtype=np.uint8)
 
         def work(a: int, b: int) -> bool:
-            return bool(broad_phase(self.ints, self.floats, q[a:b], out[a:b], first))
+            W = np.empty((self.link.shape[0], 12))
+            return bool(pairs_pass(self.ints, self.floats, q[a:b].reshape(-1), out[a:b], mode,
+                                   W, self._no_todo) == 0)
 
         n = q.shape[0]
         threads = available_threads() if n >= PARALLEL_MIN else 1
@@ -250,7 +256,7 @@ class CollisionModel:
         except AttributeError:  # first call on this thread
             W = buffers.W = np.empty((self.link.shape[0], 12))
             todo = buffers.todo = np.empty(self.pairs.shape[0], dtype=np.int64)
-        count = self._one_pass(self.ints, self.floats, q, W, todo)
+        count = self._pairs_pass(self.ints, self.floats, q, self._no_out, self._one, W, todo)
         if count < 0:
             if count == -2:
                 raise ModelError("joint values must be finite")
