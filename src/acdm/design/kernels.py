@@ -1,8 +1,9 @@
 """Inverse kinematics of many candidates at many targets in one compiled call.
 
 The design search solves the same few targets on thousands of different chains. One
-call of :func:`solve_many` runs :func:`acdm.ik.kernels.lm_kernel.solve_in` (the IK
-of :mod:`acdm.ik`: Levenberg–Marquardt with random restarts, the same steps, stall tests
+call of :func:`solve_many` runs the IK group's compiled solver
+(:data:`acdm.ik.kernels.lm_kernel.solve_in_linked`, called by symbol, not compiled
+again here; the IK of :mod:`acdm.ik`: Levenberg–Marquardt with random restarts, the same steps, stall tests
 and draws) for every (candidate, target) pair that is asked for; with ``stop`` set, a
 candidate's remaining targets are skipped once one fails (a design must reach them
 all). Chains of any length share the call: their packed parameters and limits are
@@ -22,11 +23,12 @@ from numpy.typing import NDArray
 from acdm.design.starts import start
 from acdm.ik import lm
 from acdm.ik.compiled import seed_words, settings
-from acdm.ik.kernels.lm_kernel import _evaluate, scratch_size, solve_in
+from acdm.ik.kernels.linked import jit_entry
+from acdm.ik.kernels.lm_kernel import _evaluate, scratch_size, solve_in_linked
 from acdm.ik.ranges import lattice
 from acdm.ik.seeds import start_table
 from acdm.kinematics.compiled import CompiledChain
-from acdm.kinematics.kernels.jit import BOOL, F1, F2, F3, I1, I2, U1, jit
+from acdm.kinematics.kernels.jit import BOOL, F1, F2, F3, I1, I2, U1
 from acdm.kinematics.kernels.layout import unpack
 
 #: int64 arrays of 3 dimensions, C order (the per-pair statistics).
@@ -38,8 +40,8 @@ Array = NDArray[np.float64]
 IntArray = NDArray[np.int64]
 
 
-@jit((F1, I1, F1, F1, F1, F1, I1, F1, F2, I1, F2, F2, F2, I1, U1, F3, F3, I2, I2, BOOL, F3,
-      I3, F3))
+@jit_entry((F1, I1, F1, F1, F1, F1, I1, F1, F2, I1, F2, F2, F2, I1, U1, F3, F3, I2, I2, BOOL,
+            F3, I3, F3))
 def solve_many(params: Array, poff: IntArray, lower: Array, upper: Array, jscale: Array,
                alpha: Array, loff: IntArray, length: Array, tables: Array, toff: IntArray,
                features: Array, weights: Array, cfg: Array, icfg: IntArray,
@@ -82,16 +84,17 @@ def solve_many(params: Array, poff: IntArray, lower: Array, upper: Array, jscale
     scale = np.empty(6)
     T4, e6, M3 = np.empty((4, 4)), np.empty(6), np.empty((3, 3))
     ent = np.empty(words.shape[0] + 1, dtype=np.uint64)  # the seed and the draw index
-    ent[:words.shape[0]] = words
+    for k in range(words.shape[0]):  # a loop: a slice assignment compiles numpy's checks
+        ent[k] = words[k]
     factors = np.empty(12)
     for c in range(C):
         a, b = loff[c], loff[c + 1]
         n = b - a
         # C-contiguous copies (slices of 2-D arrays are not), and the solver called
         # itself rather than through solve_target: the IK group's compiled solver is
-        # then used as it is, not typed and compiled again for other array types, and
-        # its code is linked once (issue 31: this kernel's compile after the IK group's,
-        # 20 → 9 s of CPU at load 8)
+        # then used as it is, not typed and compiled again for other array types
+        # (issue 31: this kernel's compile after the IK group's, 20 → 9 s of CPU at
+        # load 8), and called by symbol, its code not compiled again here
         rows = toff[c + 1] - toff[c]
         table_q, feats = np.empty((rows, n)), np.empty((features.shape[0], rows))
         for r in range(rows):
@@ -115,7 +118,7 @@ def solve_many(params: Array, poff: IntArray, lower: Array, upper: Array, jscale
                     rot += weights[t, k] / 3.0
             for k in range(12):  # acdm.ik.seeds.distance_weights
                 factors[k] = weights[t, k] / (length[c] * length[c]) if k < 3 else rot
-            solve_in(work, params[poff[c]:poff[c + 1]], lower[a:b], upper[a:b], scale,
+            solve_in_linked(work, params[poff[c]:poff[c + 1]], lower[a:b], upper[a:b], scale,
                      jscale[a:b], weights[t], alpha[a:b], table_q, feats, factors, cfg[t],
                      icfg, ent, targets[t], q0[c, t, :n], index[c, t], q_out[c, t, :n],
                      stats[c, t])
