@@ -8,6 +8,11 @@ reference builds lists, this writes rows into preallocated arrays. The reference
 tolerances (:data:`~acdm.ik.closed.search.FAST_TOL` and the others) are frozen into the
 compiled code, and numba's cache does not notice an edit of the reference alone: after
 changing one, delete this folder's ``__pycache__/*.nb[ic]``.
+
+The search's larger steps (:func:`_refined`, :func:`_sample_roots`, :func:`_dips` and
+the refinements they share) are compiled once each and called by symbol
+(:mod:`acdm.ik.kernels.linked`), as is the error function: linked into each caller
+instead, the regula falsi was compiled again in six of them (issue 31).
 """
 
 from __future__ import annotations
@@ -28,7 +33,7 @@ from acdm.ik.closed.search import (
     REFINE_SPLIT,
     TOUCH_TOL,
 )
-from acdm.ik.kernels.linked import jit_entry
+from acdm.ik.kernels.linked import jit_entry, jit_linked
 from acdm.ik.kernels.search_errors import family_error
 from acdm.kinematics.kernels.jit import F2, F3, jit_callee, jit_inline
 
@@ -43,6 +48,8 @@ WIDTH = 3
 ROWS = 96
 #: The tags of the output's rows: a refined root, the least-error sample, a touch.
 ROOT, BEST, TOUCH = 0.0, 1.0, 2.0
+_T, _I, _F = types.Tuple, types.int64, types.float64
+_A1, _I1 = types.float64[::1], types.int64[::1]
 
 
 @jit_inline
@@ -80,7 +87,7 @@ def _follow(kind: int, D: Array, x: float, ref: Array, e: Array, p: Array
     return e[c], p[c].copy(), True
 
 
-@jit_callee
+@jit_linked(_T((_F, _A1, _F))(_I, F3, _F, _F, _F, _F, _A1, _A1))
 def _refine(kind: int, D: Array, a: float, b: float, fa: float, fb: float, pa: Array,
             pb: Array) -> tuple[float, Array, float]:
     """Illinois regula falsi (:func:`acdm.ik.closed.search._refine`); ``(x, partial,
@@ -123,7 +130,7 @@ def _put(out: Array, at: int, tag: float, x: float, part: Array, err: float) -> 
     return at + 1
 
 
-@jit_callee
+@jit_linked(_I(_I, F3, _F, _F, _A1, _A1, _F, _F, _I, F2, _I))
 def _fold_roots(kind: int, D: Array, inside: float, outside: float, pa: Array, pb: Array,
                 fa: float, fb: float, count: int, out: Array, at: int) -> int:
     """:func:`acdm.ik.closed.search._fold_roots`, the roots written into ``out``."""
@@ -152,7 +159,7 @@ def _fold_roots(kind: int, D: Array, inside: float, outside: float, pa: Array, p
     return at
 
 
-@jit_callee
+@jit_linked(_T((_I, _F, _A1, _F))(_I, F3, _F, _F, _F, _F, _F, _F, _A1, _A1, _A1, F2, _I))
 def _dip(kind: int, D: Array, a: float, x: float, b: float, fa: float, fx: float,
          fb: float, pa: Array, px: Array, pb: Array, out: Array, at: int
          ) -> tuple[int, float, Array, float]:
@@ -226,7 +233,7 @@ def _unlinked(P: Array, counts: IntArray, i: int, j: int) -> bool:
     return False
 
 
-@jit_callee
+@jit_linked(_T((_A1, F2, F3, _I1))(_I, F3, _A1, F2, F3, _I1))
 def _refined(kind: int, D: Array, xs: Array, E: Array, P: Array, counts: IntArray
              ) -> tuple[Array, Array, Array, IntArray]:
     """:func:`acdm.ik.closed.search._refined`."""
@@ -256,7 +263,7 @@ def _refined(kind: int, D: Array, xs: Array, E: Array, P: Array, counts: IntArra
     return xs2, E2, P2, c2
 
 
-@jit_callee
+@jit_linked(_I(_I, F3, _A1, F2, F3, _I1, F2, _I))
 def _sample_roots(kind: int, D: Array, xs: Array, E: Array, P: Array, counts: IntArray,
                   out: Array, at: int) -> int:
     """The sign changes along the links and the roots at folds (the main loop of
@@ -308,7 +315,7 @@ def _sample_roots(kind: int, D: Array, xs: Array, E: Array, P: Array, counts: In
     return at
 
 
-@jit_callee
+@jit_linked(_I(_I, F3, _A1, F2, F3, _I1, F2, _I))
 def _dips(kind: int, D: Array, xs: Array, E: Array, P: Array, counts: IntArray, out: Array,
           at: int) -> int:
     """The local minima: their roots, and the touches (the last loop of

@@ -93,7 +93,8 @@ def _wrap(x: float) -> float:
     return math.atan2(math.sin(x), math.cos(x))
 
 
-@jit_callee
+@jit_linked(types.Tuple((types.float64, types.float64, types.float64[::1], types.float64))(
+    F3, types.float64, types.float64, types.float64[::1], types.float64))
 def _newton(D: Array, x1: float, x2: float, ref: Array, tol: float
             ) -> tuple[float, float, Array, float]:
     """:func:`acdm.ik.closed.search._newton_2d`: ``(x1, x2, partial, |error|)``, the
