@@ -3,11 +3,11 @@
 The design search solves the same few targets on thousands of different chains. One
 call of :func:`solve_many` runs the IK group's compiled solver
 (:data:`acdm.ik.kernels.lm_kernel.solve_in_linked`, called by symbol, not compiled
-again here; the IK of :mod:`acdm.ik`: Levenberg–Marquardt with random restarts, the same steps, stall tests
-and draws) for every (candidate, target) pair that is asked for; with ``stop`` set, a
-candidate's remaining targets are skipped once one fails (a design must reach them
-all). Chains of any length share the call: their packed parameters and limits are
-concatenated, with offsets.
+again here; the IK of :mod:`acdm.ik`: Levenberg–Marquardt with random restarts, the
+same steps, stall tests and draws) for every (candidate, target) pair that is asked
+for; with ``stop`` set, a candidate's remaining targets are skipped once one fails (a
+design must reach them all). Chains of any length share the call: their packed
+parameters and limits are concatenated, with offsets.
 """
 
 from __future__ import annotations
