@@ -18,6 +18,7 @@ instead, the regula falsi was compiled again in six of them (issue 31).
 from __future__ import annotations
 
 import math
+from typing import Any
 
 import numpy as np
 from numba import types
@@ -48,8 +49,9 @@ WIDTH = 3
 ROWS = 96
 #: The tags of the output's rows: a refined root, the least-error sample, a touch.
 ROOT, BEST, TOUCH = 0.0, 1.0, 2.0
-_T, _I, _F = types.Tuple, types.int64, types.float64
-_A1, _I1 = types.float64[::1], types.int64[::1]
+_types: Any = types  # untyped
+_T, _I, _F = _types.Tuple, _types.int64, _types.float64
+_A1, _I1 = _types.float64[::1], _types.int64[::1]
 
 
 @jit_inline

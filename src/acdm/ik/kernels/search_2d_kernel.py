@@ -34,6 +34,8 @@ Array = NDArray[np.float64]
 IntArray = NDArray[np.int64]
 V = Any
 
+_types: Any = types  # untyped
+
 #: Angles in a partial solution (``q3, q4, q5``).
 WIDTH = 3
 #: Rows of the output: ``[tag, x1, x2, |error|, partial …]`` (more: the call fails).
@@ -93,8 +95,8 @@ def _wrap(x: float) -> float:
     return math.atan2(math.sin(x), math.cos(x))
 
 
-@jit_linked(types.Tuple((types.float64, types.float64, types.float64[::1], types.float64))(
-    F3, types.float64, types.float64, types.float64[::1], types.float64))
+@jit_linked(_types.Tuple((_types.float64, _types.float64, _types.float64[::1], _types.float64))(
+    F3, _types.float64, _types.float64, _types.float64[::1], _types.float64))
 def _newton(D: Array, x1: float, x2: float, ref: Array, tol: float
             ) -> tuple[float, float, Array, float]:
     """:func:`acdm.ik.closed.search._newton_2d`: ``(x1, x2, partial, |error|)``, the
