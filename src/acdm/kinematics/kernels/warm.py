@@ -47,6 +47,14 @@ included (before, it compiled later, on the first design run). With the IK group
 linked and the IK searches compiled (:mod:`acdm.ik.kernels.search_1d_kernel`, about 40 s
 of it), the whole warm-up took 124.5 s of CPU and 71 s wall at load 1.5, back to back
 with 137 s and 84 s before that day's changes (every process's CPU, children reaped).
+The searches then calling the linked subproblems 5 and 6 and error function, their
+larger steps compiled once each, no array assigned to a slice (that compiles numba's
+shape check with its string formatting, about 5 s), helpers compiled for plain
+argument types rather than once per literal constant (:func:`~acdm.kinematics.kernels.jit.plain`),
+one collision entry point and the design kernel calling the IK group's linked solver:
+91.6 → 71.7 s of CPU and 72 → 58 s wall at load 3 back to back (ik-closed 40.6 → 30.3 s,
+design 10.7 → 1.2 s), 100.6–112.1 → 77.3–81.6 s with the two warm-ups run at the same
+time at load 5–7.
 This module keeps track of which *groups* of kernel modules (a layer's kernels: the
 kinematics group here, the IK and closed-form groups in :mod:`acdm.ik.kernels`, the
 collision group in :mod:`acdm.collision.kernel_group`, the design search's kernel in
