@@ -8,11 +8,17 @@ reference builds lists, this writes rows into preallocated arrays. The reference
 tolerances (:data:`~acdm.ik.closed.search.FAST_TOL` and the others) are frozen into the
 compiled code, and numba's cache does not notice an edit of the reference alone: after
 changing one, delete this folder's ``__pycache__/*.nb[ic]``.
+
+The search's larger steps (:func:`_refined`, :func:`_sample_roots`, :func:`_dips` and
+the refinements they share) are compiled once each and called by symbol
+(:mod:`acdm.ik.kernels.linked`), as is the error function: linked into each caller
+instead, the regula falsi was compiled again in six of them (issue 31).
 """
 
 from __future__ import annotations
 
 import math
+from typing import Any
 
 import numpy as np
 from numba import types
@@ -28,8 +34,9 @@ from acdm.ik.closed.search import (
     REFINE_SPLIT,
     TOUCH_TOL,
 )
+from acdm.ik.kernels.linked import jit_entry, jit_linked
 from acdm.ik.kernels.search_errors import family_error
-from acdm.kinematics.kernels.jit import F2, F3, jit, jit_callee, jit_inline
+from acdm.kinematics.kernels.jit import F2, F3, jit_callee, jit_inline
 
 __all__ = ["BEST", "ROOT", "ROWS", "TOUCH", "WIDTH", "nearest", "search_1d"]
 
@@ -42,6 +49,9 @@ WIDTH = 3
 ROWS = 96
 #: The tags of the output's rows: a refined root, the least-error sample, a touch.
 ROOT, BEST, TOUCH = 0.0, 1.0, 2.0
+_types: Any = types  # untyped
+_T, _I, _F = _types.Tuple, _types.int64, _types.float64
+_A1, _I1 = _types.float64[::1], _types.int64[::1]
 
 
 @jit_inline
@@ -79,7 +89,7 @@ def _follow(kind: int, D: Array, x: float, ref: Array, e: Array, p: Array
     return e[c], p[c].copy(), True
 
 
-@jit_callee
+@jit_linked(_T((_F, _A1, _F))(_I, F3, _F, _F, _F, _F, _A1, _A1))
 def _refine(kind: int, D: Array, a: float, b: float, fa: float, fb: float, pa: Array,
             pb: Array) -> tuple[float, Array, float]:
     """Illinois regula falsi (:func:`acdm.ik.closed.search._refine`); ``(x, partial,
@@ -122,7 +132,7 @@ def _put(out: Array, at: int, tag: float, x: float, part: Array, err: float) -> 
     return at + 1
 
 
-@jit_callee
+@jit_linked(_I(_I, F3, _F, _F, _A1, _A1, _F, _F, _I, F2, _I))
 def _fold_roots(kind: int, D: Array, inside: float, outside: float, pa: Array, pb: Array,
                 fa: float, fb: float, count: int, out: Array, at: int) -> int:
     """:func:`acdm.ik.closed.search._fold_roots`, the roots written into ``out``."""
@@ -151,7 +161,7 @@ def _fold_roots(kind: int, D: Array, inside: float, outside: float, pa: Array, p
     return at
 
 
-@jit_callee
+@jit_linked(_T((_I, _F, _A1, _F))(_I, F3, _F, _F, _F, _F, _F, _F, _A1, _A1, _A1, F2, _I))
 def _dip(kind: int, D: Array, a: float, x: float, b: float, fa: float, fx: float,
          fb: float, pa: Array, px: Array, pb: Array, out: Array, at: int
          ) -> tuple[int, float, Array, float]:
@@ -192,6 +202,26 @@ def _dip(kind: int, D: Array, a: float, x: float, b: float, fa: float, fx: float
     return at, _wrap(x), px, gx
 
 
+@jit_inline
+def _copy_row(e: Array, p: Array, e2: Array, p2: Array) -> None:
+    """``e2[:] = e``, ``p2[:] = p`` element by element (an array assigned to a slice
+    compiles numba's shape check and its message, string formatting included: about
+    5 s of CPU, issue 31)."""
+    for b in range(e.shape[0]):
+        e2[b] = e[b]
+        for m in range(p.shape[1]):
+            p2[b, m] = p[b, m]
+
+
+@jit_inline
+def _touch(touches: Array, n: int, x: float, err: float, part: Array) -> int:
+    """The row ``[x, err, part]`` at ``touches[n]``; ``n + 1``."""
+    touches[n, 0], touches[n, 1] = x, err
+    for m in range(WIDTH):
+        touches[n, 2 + m] = part[m]
+    return n + 1
+
+
 @jit_callee
 def _unlinked(P: Array, counts: IntArray, i: int, j: int) -> bool:
     if counts[i] != counts[j]:
@@ -205,7 +235,7 @@ def _unlinked(P: Array, counts: IntArray, i: int, j: int) -> bool:
     return False
 
 
-@jit_callee
+@jit_linked(_T((_A1, F2, F3, _I1))(_I, F3, _A1, F2, F3, _I1))
 def _refined(kind: int, D: Array, xs: Array, E: Array, P: Array, counts: IntArray
              ) -> tuple[Array, Array, Array, IntArray]:
     """:func:`acdm.ik.closed.search._refined`."""
@@ -223,7 +253,8 @@ def _refined(kind: int, D: Array, xs: Array, E: Array, P: Array, counts: IntArra
     c2 = np.zeros(size, dtype=np.int64)
     k = 0
     for i in range(n):
-        xs2[k], E2[k], P2[k], c2[k] = xs[i], E[i], P[i], counts[i]
+        xs2[k], c2[k] = xs[i], counts[i]
+        _copy_row(E[i], P[i], E2[k], P2[k])
         k += 1
         if flagged[i]:
             step = ((xs[(i + 1) % n] - xs[i]) % (2.0 * math.pi)) / REFINE_SPLIT
@@ -234,7 +265,7 @@ def _refined(kind: int, D: Array, xs: Array, E: Array, P: Array, counts: IntArra
     return xs2, E2, P2, c2
 
 
-@jit_callee
+@jit_linked(_I(_I, F3, _A1, F2, F3, _I1, F2, _I))
 def _sample_roots(kind: int, D: Array, xs: Array, E: Array, P: Array, counts: IntArray,
                   out: Array, at: int) -> int:
     """The sign changes along the links and the roots at folds (the main loop of
@@ -286,7 +317,7 @@ def _sample_roots(kind: int, D: Array, xs: Array, E: Array, P: Array, counts: In
     return at
 
 
-@jit_callee
+@jit_linked(_I(_I, F3, _A1, F2, F3, _I1, F2, _I))
 def _dips(kind: int, D: Array, xs: Array, E: Array, P: Array, counts: IntArray, out: Array,
           at: int) -> int:
     """The local minima: their roots, and the touches (the last loop of
@@ -313,9 +344,7 @@ def _dips(kind: int, D: Array, xs: Array, E: Array, P: Array, counts: IntArray, 
                 continue
             if end0 < 0 or end1 < 0:
                 if f <= TOUCH_TOL:
-                    touches[n_touch, 0], touches[n_touch, 1] = xs[i], f
-                    touches[n_touch, 2:] = P[i, b]
-                    n_touch += 1
+                    n_touch = _touch(touches, n_touch, xs[i], f, P[i, b])
                 continue
             before, after = (i - 1) % samples, (i + 1) % samples
             xa = xs[i] - (xs[i] - xs[before]) % (2.0 * math.pi)
@@ -325,15 +354,13 @@ def _dips(kind: int, D: Array, xs: Array, E: Array, P: Array, counts: IntArray, 
                                 E[after, end1], P[before, end0], P[i, b], P[after, end1],
                                 out, at)
             if at == was and math.isfinite(g) and g <= TOUCH_TOL:
-                touches[n_touch, 0], touches[n_touch, 1] = x, g
-                touches[n_touch, 2:] = px
-                n_touch += 1
+                n_touch = _touch(touches, n_touch, x, g, px)
     for t in range(n_touch):
         at = _put(out, at, TOUCH, touches[t, 0], touches[t, 2:], touches[t, 1])
     return at
 
 
-@jit(types.int64(types.int64, F3, types.int64, F2))
+@jit_entry(types.int64(types.int64, F3, types.int64, F2))
 def search_1d(kind: int, D: Array, samples: int, out: Array) -> int:
     """Every root of the search ``kind`` (:mod:`acdm.ik.kernels.search_errors`) on the
     packed data ``D``, as :func:`acdm.ik.closed.search.search_1d`: rows ``[tag, x,
