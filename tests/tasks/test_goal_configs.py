@@ -113,3 +113,39 @@ def test_the_base_inverse_the_goal_ik_uses(rotvec: list[float], position: list[f
     T[:3, 3] = position
     assert np.allclose(inv_transform(T) @ T, np.eye(4), atol=1e-12)
     assert np.allclose(T @ inv_transform(T), np.eye(4), atol=1e-12)
+
+
+#: The IMPROV arm with the 350 mm link L1 as the forearm too (examples/
+#: improv-two-parallel.yaml): IK-Geo's "two parallel" family, solved by the 1D search.
+TWO_PARALLEL_ARM = ("1", "21", "4", "22", "4", "23", "101")
+
+
+def test_a_search_family_takes_every_search_solution() -> None:
+    """On a search family the candidates are ikine_all's exact search solutions (bit
+    for bit), nearest first, where the nearest ones are not free."""
+    from acdm.ik.closed.every import CLOSED_FAMILIES, SEARCH_FAMILIES
+
+    robot = robot_for(TWO_PARALLEL_ARM)
+    family = robot.ik_structure().family
+    assert family in SEARCH_FAMILIES and family not in CLOSED_FAMILIES
+    q_goal = np.array([0.4, 0.7, -0.3, 1.1, 0.2, 0.5])
+    base = _base(False)
+    T = base @ robot.fkine(q_goal, check_limits="ignore")
+    # a tight tolerance (1 µm, 1 µrad): the nominal pose is the first one aimed at
+    pose = ToleratedPose(tuple(tuple(float(v) for v in r) for r in T),
+                         (Projection("x", -1e-6, 1e-6), Projection("y", -1e-6, 1e-6),
+                          Projection("z", -1e-6, 1e-6), Projection("Theta_R", 0.0, 1e-6)))
+    every = robot.ikine_all(inv_transform(base) @ T, q_goal)
+    assert every.method == "search" and every.exact.sum() >= 3
+    exact = every.q[every.exact]
+    refused = exact[0]  # the nearest one (q_goal itself) is not free
+
+    def free(q: Array) -> bool:
+        return bool(np.max(np.abs(q - refused)) > 1e-6)
+
+    found = configurations(robot, base, pose, free, np.random.default_rng(0), near=q_goal,
+                           count=2, targets=1)
+    assert len(found) == 2
+    for q in found:
+        assert any(np.array_equal(q, x) for x in exact[1:])  # search solutions, exactly
+    assert np.array_equal(found[0], exact[1])

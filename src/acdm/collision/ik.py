@@ -7,8 +7,9 @@ collision is returned; when every attempt converges into a collision, or none
 converges, the result says so in ``reason`` (``success`` False), keeping the best
 configuration found (a converged one when there was one).
 
-For a chain with a closed form, :func:`first_free` first tries every solution
-(``Robot.ikine_all``), nearest to ``q0`` first.
+For a chain with a closed form or an IK-Geo search (``Robot.ikine_all``'s methods
+``"closed form"`` and ``"search"``), :func:`first_free` first tries every exact
+solution, nearest to ``q0`` first.
 """
 
 from __future__ import annotations
@@ -28,7 +29,7 @@ __all__ = ["collision_free", "first_free"]
 def first_free(solutions: IKSolutions, collides: Callable[[NDArray[np.float64]], bool],
                tol_pos: float, tol_rot: float) -> IKResult | None:
     """The first exact solution (nearest ``q0`` first) within the tolerances that is not
-    in collision; ``None`` when there is none.
+    in collision; ``None`` when there is none. ``reason`` names ``solutions.method``.
 
     >>> s = IKSolutions(np.array([[0.0], [1.0]]), np.array([True, True]),
     ...                 np.array([False, False]), np.zeros(2), np.zeros(2), "not 6R",
@@ -44,8 +45,8 @@ def first_free(solutions: IKSolutions, collides: Callable[[NDArray[np.float64]],
         if ok and not collides(q):
             return IKResult(q.copy(), True, 0, 0, float(solutions.err_pos[i]),
                             float(solutions.err_rot[i]),
-                            f"converged, collision-free (closed form: solution {i + 1} of "
-                            f"{n}, nearest to q0 first)")
+                            f"converged, collision-free ({solutions.method}: solution "
+                            f"{i + 1} of {n}, nearest to q0 first)")
     return None
 
 

@@ -1,18 +1,30 @@
 """Every IK solution of a target, for the design search's reach check.
 
 The search solves each target numerically (one solution per solve). Where the
-candidate's chain has a closed form for the target (:mod:`acdm.ik.closed`: six R
-joints of a closed family and a whole pose; three R joints and a position), a solution
-``x`` that fails a check (ranges, torques, the workspace box, collisions) is followed
-by every other solution of that target, nearest to ``x`` first: the target counts as
-reached when *any* of them passes, and settled (no further numeric solves) when
-they were all of its solutions. A chain with more joints than the target fixes
+candidate's chain has every solution of the target (:mod:`acdm.ik.closed`: six R
+joints and a whole pose, in closed form for the closed families and by IK-Geo's 1D/2D
+searches for the search families "two parallel", "two intersecting" and "general
+6R", where the chain has isolated solutions
+(:func:`~acdm.ik.closed.search_families.isolated`: not a chain whose Jacobian is rank
+deficient everywhere, as most of the README example's two-parallel candidates are;
+the search finds nothing there and can take seconds) and only where the search is
+compiled; three R joints and a position), a solution ``x`` that fails a check (ranges,
+torques, the workspace box, collisions) is followed by every other solution of that
+target, nearest to ``x`` first: the target counts as reached when *any* of them
+passes. Only exact solutions count (the forward kinematics meets the target to
+:data:`~acdm.ik.closed.every.EXACT_TOL` of the reach and rad; a search's least-squares
+sample of an unreachable target does not). A closed form's solutions are all of the
+target's: the target is then settled (no further numeric solves). A search samples
+its angle (1D: 360 samples, 2D: 72 × 72) and could miss a root between samples, so
+a target it leaves unsolved keeps the numeric attempts (``ik.attempts``), each failed
+one followed by the search again; the search (7 to 33 ms a target) runs only after a
+failed check, never up front. A chain with more joints than the target fixes
 (a position on a 6-DOF arm: a continuum of solutions) gets the solutions with the
 joints after the first 3 (6 for a pose) held at ``x``'s values — the other arm
 branches (elbow up/down, shoulder left/right) of ``x``'s wrist; the numeric attempts
-(``ik.attempts``) go on for it, each followed by its own arm branches. Such a target is
-then settled (no further numeric solves). Other targets keep the numeric attempts
-(``ik.attempts``). Tasks can turn this off (``ik: {every_solution: false}``).
+(``ik.attempts``) go on for it, each followed by its own arm branches. Other targets
+keep the numeric attempts (``ik.attempts``). Tasks can turn this off (``ik:
+{every_solution: false}``).
 
 Both evaluation paths use it: :mod:`acdm.design.fast` on numeric chains
 (:func:`chain_solutions`) and :func:`acdm.design.evaluate.evaluate` on robots
@@ -67,11 +79,12 @@ def _chain_plan(chain: NumericChain, kind: TaskKind, fixed: dict[int, float]
             p: Plan | None = plan(screws_of_kernel(chain.consts, chain.kinds), kind, fixed)
         except ModelError:  # more joints than the task fixes: a continuum
             p = None
+        every = p is not None and p.method != "numeric"  # closed form or search
         if fixed:  # the held values change the chain: not cached
-            return p if p is not None and p.closed else None
+            return p if every else None
         if len(_PLANS) > 4096:
             _PLANS.clear()
-        _PLANS[key] = p if p is not None and p.closed else None
+        _PLANS[key] = p if every else None
     return _PLANS[key]
 
 
@@ -87,8 +100,9 @@ def others(Q: Array, x: Array) -> Array:
 def chain_solutions(chain: NumericChain, target: Any, x: Array
                     ) -> tuple[Array, bool] | None:
     """Every exact solution of ``target`` on ``chain`` within its ranges, nearest to
-    ``x`` first, without ``x`` itself, and whether that is all of them (no joint held
-    at ``x``'s values); ``None`` where the chain has no closed form for the target."""
+    ``x`` first, without ``x`` itself, and whether that is all of them (a closed form,
+    no joint held at ``x``'s values); ``None`` where the chain has neither a closed
+    form nor a search for the target."""
     kind = _kind(target)
     fixed = held(kind, x, chain.lower, chain.upper)
     p = None if fixed is None else _chain_plan(chain, kind, fixed)
@@ -97,21 +111,25 @@ def chain_solutions(chain: NumericChain, target: Any, x: Array
     revolute = chain.kinds == KIND_R
     T = target.pose
     Q, exact, singular = solve_plan(p, T, x, fixed, chain.lower, chain.upper, revolute, 0,
-                                    0)
+                                    0, compiled_only=True)
     index = np.arange(chain.dof)
 
     def fk(rows: Array) -> Array:
         F: Array = fk_jacobian_batch(chain.consts, chain.kinds, index, rows, False)[0]
         return F
 
-    s = finish(Q, exact, singular, fk, T, kind, chain.length_scale, x, 1e-9, p.family, True)
-    return others(s.q[s.exact], x), not fixed
+    s = finish(Q, exact, singular, fk, T, kind, chain.length_scale, x, 1e-9, p.family, True,
+               method=p.method)
+    return others(s.q[s.exact], x), not fixed and p.closed
 
 
 def robot_solutions(robot: Any, target: Any, x: Array) -> tuple[Array, bool] | None:
     """:func:`chain_solutions` for a robot (one arm): ``ikine_all`` with the target's
-    mask; ``None`` without a closed form."""
-    from acdm.ik.closed.every import ikine_all
+    mask (:func:`~acdm.ik.closed.partial.task_solutions`, the search only where it is
+    compiled); ``None`` without a closed form or a search (``method`` ``"numeric"``)."""
+    from acdm.ik.closed.every import SEARCH_FAMILIES, ikine_all, prepared_chain
+    from acdm.ik.closed.partial import task_solutions
+    from acdm.ik.closed.search_families import isolated
 
     kind = _kind(target)
     lower, upper = robot.qlim
@@ -119,10 +137,20 @@ def robot_solutions(robot: Any, target: Any, x: Array) -> tuple[Array, bool] | N
     if fixed is None:
         return None
     mask = (1, 1, 1, 0, 0, 0) if target.position_only else None
+    ik = robot.ik_context
     try:
-        s = ikine_all(robot.ik_context, target.pose, x, mask=mask, fixed=fixed or None)
+        if mask is not None or fixed:  # what ikine_all(mask=, fixed=) calls
+            s = task_solutions(ik, target.pose, x, mask=mask, fixed=fixed,
+                               compiled_only=True)
+        elif (found := prepared_chain(ik, ik.branch(None).end_effector))[1] in \
+                SEARCH_FAMILIES:
+            if not isolated(found[0]):  # a continuum at every pose: nothing to search
+                return None
+            s = task_solutions(ik, target.pose, x, compiled_only=True)
+        else:
+            s = ikine_all(ik, target.pose, x)
     except ModelError:
         return None
-    if s.method != "closed form":
+    if s.method not in ("closed form", "search"):
         return None
-    return others(s.q[s.exact], x), not fixed
+    return others(s.q[s.exact], x), not fixed and s.method == "closed form"

@@ -239,7 +239,8 @@ def _other_solutions(checker: _Checker, reached: list[tuple[int, Array]],
                      solution: dict[int, Array], ratios: dict[int, Array],
                      why: dict[int, tuple[str, str]], settled: set[int]) -> None:
     """Every other solution of the targets whose solution failed a check, where the
-    robot has a closed form for them (:mod:`acdm.design.branches`), nearest first."""
+    robot has a closed form or a search for them (:mod:`acdm.design.branches`), nearest
+    first."""
     from acdm.design.branches import RETRY_STAGES, robot_solutions
 
     for i, x in reached:

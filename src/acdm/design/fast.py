@@ -275,9 +275,9 @@ def _decide(ctx: _Context, st: _State, i: int, x: Array, row: Array,
 
 
 def _other_solutions(ctx: _Context, states: list[_State], q: Array, checks: Checks) -> None:
-    """Targets whose solution failed a check, on chains with a closed form for them:
-    every other solution, nearest first, until one passes; the target is settled when
-    those were all its solutions (:mod:`acdm.design.branches`). ``q``: this attempt's
+    """Targets whose solution failed a check, on chains with a closed form or a search
+    for them: every other solution, nearest first, until one passes; the target is
+    settled when those were all its solutions (:mod:`acdm.design.branches`). ``q``: this attempt's
     solutions, one row per state."""
     for row, st in enumerate(states):
         if st.pending() == []:

@@ -1,9 +1,10 @@
 """The inverse-kinematics methods of :class:`~acdm.robots.serial.Robot` (a mixin):
 ``ikine`` (closed form first where the chain has one, then the numeric solver; the
-collision-free path), ``ikine_batch``, ``ikine_all``, ``ikine_all_batch``,
-``ik_structure``, the :class:`~acdm.ik.context.IKContext` they share, and the
-measures of singularity read on its branches (``manipulability``, ``singularities``). Each method
-delegates to :mod:`acdm.ik` (imported on first use, so that ``import acdm`` stays light).
+collision-free path, over every solution of a closed or search family first),
+``ikine_batch``, ``ikine_all``, ``ikine_all_batch``, ``ik_structure``, the
+:class:`~acdm.ik.context.IKContext` they share, and the measures of singularity read on
+its branches (``manipulability``, ``singularities``). Each method delegates to
+:mod:`acdm.ik` (imported on first use, so that ``import acdm`` stays light).
 """
 
 from __future__ import annotations
@@ -112,11 +113,16 @@ class IKMethods:
 
         ``tol`` is in the robot's length unit for position (the default 1e-6 is 1 nm for
         a mm robot, 1 µm for a metre robot) and rad for rotation; ``(tol_pos, tol_rot)``
-        sets them apart. With ``collision_free``, a chain with a closed form tries its
-        every solution first (:meth:`ikine_all`, nearest to ``q0`` first); then up to
-        ``attempts`` solves from new random starts until a solution is free of
-        collisions with itself and ``obstacles`` (and the robot file's); ``reason`` says
-        when none is (:mod:`acdm.collision.ik`)."""
+        sets them apart. With ``collision_free`` (and no ``mask``), a chain of a
+        closed family (``CLOSED_FAMILIES``) or of a search family (``SEARCH_FAMILIES``:
+        "two parallel", "two intersecting", "general 6R", IK-Geo's 1D/2D searches,
+        milliseconds a target; a chain with isolated solutions,
+        :func:`~acdm.ik.closed.search_families.isolated`) tries its every exact
+        solution first (:meth:`ikine_all`, nearest to ``q0`` first; ``reason`` names
+        the method, ``"closed form"`` or ``"search"``); then up to ``attempts``
+        solves from new random starts until a solution is free of collisions with
+        itself and ``obstacles`` (and the robot file's); ``reason`` says when none is
+        (:mod:`acdm.collision.ik`)."""
         if not collision_free:  # the one-call path, arguments by position
             if mask is None:  # ikine_args' first step, one Python frame fewer
                 closed = _closed_first(self, T, q0, tol, restarts, max_iterations, seed,
@@ -145,7 +151,7 @@ class IKMethods:
 
         from acdm.collision.ik import collision_free as free
         from acdm.collision.ik import first_free
-        from acdm.ik.closed.every import CLOSED_FAMILIES, prepared_chain
+        from acdm.ik.closed.every import CLOSED_FAMILIES, SEARCH_FAMILIES, prepared_chain
 
         cm = self.collision_model(obstacles)
 
@@ -153,7 +159,12 @@ class IKMethods:
             return bool(cm.collides(cm.q_array(q))[0])
 
         name = self.model.branch(end_effector).name
-        if mask is None and prepared_chain(self.ik_context, name)[1] in CLOSED_FAMILIES:
+        from acdm.ik.closed.search_families import isolated
+
+        chain, family, _ = prepared_chain(self.ik_context, name) if mask is None else (
+            None, "not 6R", False)
+        if family in CLOSED_FAMILIES or (family in SEARCH_FAMILIES and chain is not None
+                                         and isolated(chain)):
             tp, tr = tol if isinstance(tol, tuple) else (tol, tol)
             found = first_free(self.ikine_all(T, q0, end_effector=end_effector), collides,
                                tp, tr)

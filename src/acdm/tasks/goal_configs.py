@@ -6,9 +6,12 @@ places it in the task's world. A configuration is kept when it lies within the j
 ranges, the tolerance accepts the tool pose ``B · fkine(q)`` (the judge's own test) and
 ``free(q)`` holds (no collision, as the caller decides). Where the tolerance leaves the
 rotation free (:func:`~acdm.tasks.targets.orientation_free`) IK solves for the position
-only. For a full pose on a chain with a closed form (:mod:`acdm.ik.closed`) every
-solution of each aimed-at pose is a candidate (``Robot.ikine_all``: every branch, elbow
-up and down, wrist flipped); otherwise several IK starts give several branches. They
+only. For a full pose on a chain of a closed family or of a search family
+(:mod:`acdm.ik.closed`: ``CLOSED_FAMILIES``, and ``SEARCH_FAMILIES`` by IK-Geo's 1D/2D
+searches, milliseconds a pose, on a chain with isolated solutions:
+:func:`~acdm.ik.closed.search_families.isolated`) every exact solution of each aimed-at pose is a
+candidate (``Robot.ikine_all``: every branch, elbow up and down, wrist flipped);
+otherwise, and where none of them is kept, several IK starts give several branches. They
 come sorted by their joint distance to ``near``.
 """
 
@@ -19,7 +22,8 @@ from collections.abc import Callable
 import numpy as np
 from numpy.typing import NDArray
 
-from acdm.ik.closed.every import CLOSED_FAMILIES, prepared_chain
+from acdm.ik.closed.every import CLOSED_FAMILIES, SEARCH_FAMILIES, prepared_chain
+from acdm.ik.closed.search_families import isolated
 from acdm.kinematics.transforms import inv_transform
 from acdm.robots.serial import Robot
 from acdm.tasks.targets import candidate_poses, orientation_free
@@ -61,15 +65,19 @@ def configurations(robot: Robot, base: Array, pose: ToleratedPose, free: IsFree,
     lo, hi = np.maximum(lo, -2 * np.pi), np.minimum(hi, 2 * np.pi)
     first = np.zeros(robot.dof) if near is None else np.asarray(near, dtype=np.float64)
     found: list[Array] = []
-    closed = mask is None and prepared_chain(
-        robot.ik_context, robot.end_effectors[0])[1] in CLOSED_FAMILIES
+    every_solution = False
+    if mask is None:
+        chain, family, _ = prepared_chain(robot.ik_context, robot.end_effectors[0])
+        every_solution = family in CLOSED_FAMILIES or (family in SEARCH_FAMILIES
+                                                       and isolated(chain))
     for T in candidate_poses(pose, rng, targets):
         before = len(found)
-        if closed:
+        if every_solution:
             every = robot.ikine_all(to_base @ T, first)
             _keep(robot, every.q[every.exact], base, pose, free, found)
-        if len(found) == before:  # numeric starts, also where every closed-form one
-            # failed (a singular pose: its free angle may take other values)
+        if len(found) == before:  # numeric starts, also where every exact one failed
+            # (a singular pose: its free angle may take other values; a root a search
+            # missed between its samples)
             _keep(robot, _numeric(robot, to_base @ T, first, mask, lo, hi, rng, starts,
                                   restarts), base, pose, free, found)
         if len(found) >= count:

@@ -10,6 +10,10 @@ dimensions (pose 6, position 3, pointing 5; more is an infinite family: a
 :class:`~acdm.errors.ModelError` asks for joints to fix). Those joints are solved:
 
 - pose, six R joints of a family with a closed form: :func:`~acdm.ik.closed.dispatch.closed_form`;
+  of a search family (two parallel, two intersecting, general 6R) with isolated
+  solutions (:func:`~acdm.ik.closed.search_families.isolated`): IK-Geo's searches
+  (:func:`~acdm.ik.closed.search_families.search_ik`, ``method="search"``), as
+  ``ikine_all`` without a mask;
 - position, three R joints: :func:`~acdm.ik.closed.position.position_ik`;
 - pointing, five R joints: :func:`~acdm.ik.closed.pointing.pointing_ik` (axes 4 ∩ 5 on
   the tool axis), else :func:`~acdm.ik.closed.pointing5.pointing6_ik` (the tool axis as
@@ -33,10 +37,11 @@ from acdm.errors import ModelError
 from acdm.ik.closed.dispatch import CLOSED_FAMILIES, closed_form, unique_rows, whole_turns
 from acdm.ik.closed.fallback import TaskKind, numeric_union
 from acdm.ik.closed.pointing import pointing_ik, pointing_structure
-from acdm.ik.closed.pointing5 import pointing6_ik, pointing6_structure
+from acdm.ik.closed.pointing5 import SEARCHED, pointing6_ik, pointing6_structure
 from acdm.ik.closed.position import position_ik, position_structure
 from acdm.ik.closed.reduce import fix_joints, idle_tail
 from acdm.ik.closed.screws import ScrewChain, screw_chain
+from acdm.ik.closed.search_families import isolated, search_ik
 from acdm.ik.closed.solutions import IKSolutions
 from acdm.ik.closed.structure import FAMILIES, Family, family_of
 from acdm.ik.closed.wrist import Candidate
@@ -136,6 +141,7 @@ def plan(s: ScrewChain, kind: TaskKind, fixed: Mapping[int, float],
             f"(joints {ids}, indices into q): its solutions form a continuum; hold "
             f"{len(solved) - need} of them with fixed={{index: value, ...}}")
     six: Family | Literal[""] = ""
+    searched = False
     if kind == "pose":
         family: str = family_of(chain)
         reverse = False
@@ -144,6 +150,7 @@ def plan(s: ScrewChain, kind: TaskKind, fixed: Mapping[int, float],
             if back in CLOSED_FAMILIES:
                 chain, family, reverse = chain.reversed(), back, True
         closed = family in CLOSED_FAMILIES
+        searched = not closed and family in SEARCHED and isolated(chain)
     elif kind == "position":
         how = position_structure(chain) if len(solved) == 3 else None
         family, closed, reverse = f"position: {how or 'no closed form'}", how is not None, \
@@ -157,11 +164,11 @@ def plan(s: ScrewChain, kind: TaskKind, fixed: Mapping[int, float],
             how = f"the tool axis as joint 6: {six}" + (" (from the tool back)" * reverse)
         family = f"pointing: {how or 'no closed form'}"
         closed = how is not None and (not six or six in CLOSED_FAMILIES)
-    method = "closed form" if closed else ("search" if six else "numeric")
+    method = "closed form" if closed else ("search" if six or searched else "numeric")
     return Plan(chain, solved, idle, kind, family, closed, reverse, method, six)
 
 
-def _candidates(p: Plan, T: Array, free: Array) -> list[Candidate]:
+def _candidates(p: Plan, T: Array, free: Array, compiled_only: bool) -> list[Candidate]:
     s = p.chain
     if p.kind == "position":
         return position_ik(s, s.M[:3, 3], T[:3, 3], free)
@@ -169,6 +176,9 @@ def _candidates(p: Plan, T: Array, free: Array) -> list[Candidate]:
         if p.six:
             return pointing6_ik(s, p.six, p.reverse, T[:3, 3], T[:3, 2], free)
         return pointing_ik(s, T[:3, 3], T[:3, 2], free)
+    if p.method == "search":  # a pose of a search family (read from the base: reverse
+        # is only taken for a closed family)
+        return search_ik(s, T, free, compiled_only=compiled_only)
     if p.reverse:
         Ti = np.asarray(np.linalg.inv(T), dtype=np.float64)
         return [(-q[::-1], e, d) for q, e, d in closed_form(s, p.pose_family, Ti, -free[::-1])]
@@ -176,18 +186,21 @@ def _candidates(p: Plan, T: Array, free: Array) -> list[Candidate]:
 
 
 def solve_plan(p: Plan, T: Array, local0: Array, fixed: Mapping[int, float], lower: Array,
-               upper: Array, revolute: NDArray[np.bool_], starts: int, seed: int
+               upper: Array, revolute: NDArray[np.bool_], starts: int, seed: int, *,
+               compiled_only: bool = False
                ) -> tuple[Array, NDArray[np.bool_], NDArray[np.bool_]]:
     """Joint vectors of the whole branch (``(m, n)``: fixed joints at their values, idle
     ones at ``local0`` within range, the solved ones every whole turn in range), with
-    ``exact`` (the solver's claim, before the pose check) and ``singular`` flags."""
+    ``exact`` (the solver's claim, before the pose check) and ``singular`` flags;
+    ``compiled_only``: a pose search only where it is compiled
+    (:func:`~acdm.ik.closed.search_families.search_ik`)."""
     base = np.clip(local0, lower, upper)
     for j, v in fixed.items():
         base[j] = v
     sv = p.solved
     rows, exact, singular = [], [], []
     if p.method != "numeric":
-        for q, e, d in _candidates(p, T, local0[sv]):
+        for q, e, d in _candidates(p, T, local0[sv], compiled_only):
             for shifted in whole_turns(q, lower[sv], upper[sv], revolute[sv]):
                 row = base.copy()
                 row[sv] = shifted
@@ -273,10 +286,12 @@ def task_solutions(robot: IKContext | Any, T: ArrayLike, q0: ArrayLike | None = 
                    mask: ArrayLike | None = None, pointing: bool = False,
                    fixed: Mapping[int, float] | None = None,
                    end_effector: str | int | None = None, tol: float = 1e-9,
-                   starts: int = 64, seed: int = 0) -> IKSolutions:
+                   starts: int = 64, seed: int = 0, compiled_only: bool = False
+                   ) -> IKSolutions:
     """Every solution of a pose, position or pointing task with joints held fixed (the
     module docstring; the arguments of :func:`acdm.ik.closed.every.ikine_all`, which
-    calls this when ``mask``, ``pointing`` or ``fixed`` is given).
+    calls this when ``mask``, ``pointing`` or ``fixed`` is given; ``compiled_only``: a
+    pose search only where it is compiled, as :func:`solve_plan`).
 
     >>> import acdm
     >>> robot = acdm.load("examples/spherical-wrist-6dof.yaml")
@@ -307,7 +322,7 @@ def task_solutions(robot: IKContext | Any, T: ArrayLike, q0: ArrayLike | None = 
     local0 = full0[joints]
     revolute = ik.revolute[joints]
     Q, exact, singular = solve_plan(p, target, local0, local_fixed, b.lower, b.upper,
-                                    revolute, starts, seed)
+                                    revolute, starts, seed, compiled_only=compiled_only)
     full = np.tile(full0, (len(Q), 1))
     full[:, joints] = Q
 

@@ -49,8 +49,8 @@ from acdm.ik.closed.subproblem5 import rotate, sp5
 from acdm.ik.closed.subproblem6 import sp6
 from acdm.ik.closed.wrist import Candidate, meeting_point, perpendicular, tool_point
 
-__all__ = ["ROOT_TOL", "SAMPLES_1D", "SAMPLES_2D", "general_error", "polish", "search_ik",
-           "search_kind", "singular", "two_intersecting_error", "two_parallel_error"]
+__all__ = ["ROOT_TOL", "SAMPLES_1D", "SAMPLES_2D", "general_error", "isolated", "polish",
+           "search_ik", "search_kind", "singular", "two_intersecting_error", "two_parallel_error"]
 
 Array = NDArray[np.float64]
 
@@ -145,18 +145,26 @@ def two_parallel_error(q1: float, args: tuple[Array, ...], e: Array, part: Array
     return n
 
 
-def _search_1d(kind: int, args: tuple[Array, ...], samples: int
+class _NotCompiled(Exception):
+    """The compiled search did not answer (``compiled_only``: no numpy reference)."""
+
+
+def _search_1d(kind: int, args: tuple[Array, ...], samples: int, compiled_only: bool
                ) -> tuple[list[Root], Root, list[Root]]:
     """The 1D search ``kind``: compiled where the compiled kernels are active
-    (:mod:`acdm.ik.closed.search_compiled`), else the numpy reference."""
+    (:mod:`acdm.ik.closed.search_compiled`), else the numpy reference (unless
+    ``compiled_only``: then :class:`_NotCompiled`)."""
     found = compiled_1d(kind, args, samples)
     if found is not None:
         return found
+    if compiled_only:
+        raise _NotCompiled
     err = two_parallel_error if kind == TWO_PARALLEL else two_intersecting_error
     return search_1d(err, args, 3, samples)
 
 
-def _two_parallel(s: ScrewChain, T: Array, samples: int) -> list[tuple[Array, bool]]:
+def _two_parallel(s: ScrewChain, T: Array, samples: int, compiled_only: bool = False
+                  ) -> list[tuple[Array, bool]]:
     h, o = s.axes, s.points
     k = h[1]
     R = T[:3, :3] @ s.M[:3, :3].T
@@ -179,7 +187,8 @@ def _two_parallel(s: ScrewChain, T: Array, samples: int) -> list[tuple[Array, bo
         q3 = math.remainder((t23 - q2) * float(h[2] @ k), 2 * math.pi)
         return np.array([q1, q2, q3, q4, q5, q6])
 
-    return _finish(s, T, *_search_1d(TWO_PARALLEL, args, samples), complete)
+    return _finish(s, T, *_search_1d(TWO_PARALLEL, args, samples, compiled_only),
+                   complete)
 
 
 def two_intersecting_error(q4: float, args: tuple[Array, ...], e: Array, part: Array
@@ -199,7 +208,8 @@ def two_intersecting_error(q4: float, args: tuple[Array, ...], e: Array, part: A
     return n
 
 
-def _two_intersecting(s: ScrewChain, T: Array, samples: int) -> list[tuple[Array, bool]]:
+def _two_intersecting(s: ScrewChain, T: Array, samples: int, compiled_only: bool = False
+                      ) -> list[tuple[Array, bool]]:
     h, o = s.axes, s.points
     R = T[:3, :3] @ s.M[:3, :3].T
     w = meeting_point(h[4], o[4], h[5], o[5])
@@ -214,7 +224,8 @@ def _two_intersecting(s: ScrewChain, T: Array, samples: int) -> list[tuple[Array
         q6 = _angle(h[5], u, _rot(h[4], q5).T @ Rr @ u)
         return np.array([part[0], part[1], part[2], q4, q5, q6])
 
-    return _finish(s, T, *_search_1d(TWO_INTERSECTING, args, samples), complete)
+    return _finish(s, T, *_search_1d(TWO_INTERSECTING, args, samples, compiled_only),
+                   complete)
 
 
 def general_error(q1: float, q2: float, args: tuple[Array, ...], e: Array, part: Array
@@ -238,7 +249,8 @@ def general_error(q1: float, q2: float, args: tuple[Array, ...], e: Array, part:
     return count
 
 
-def _general(s: ScrewChain, T: Array, samples: int) -> list[tuple[Array, bool]]:
+def _general(s: ScrewChain, T: Array, samples: int, compiled_only: bool = False
+             ) -> list[tuple[Array, bool]]:
     h, o = s.axes, s.points
     R = T[:3, :3] @ s.M[:3, :3].T
     p16 = tool_point(T, s.M, o[5]) - o[0]
@@ -251,6 +263,8 @@ def _general(s: ScrewChain, T: Array, samples: int) -> list[tuple[Array, bool]]:
         return np.array([*q, _angle(h[5], a, Rr @ a)])
 
     found = compiled_2d(args, samples, ROOT_TOL)
+    if found is None and compiled_only:
+        raise _NotCompiled
     roots, best = search_2d(general_error, args, 3, samples, ROOT_TOL) if found is None \
         else found
     return _finish(s, T, roots, best, [], complete)
@@ -282,6 +296,25 @@ def singular(s: ScrewChain, q: Array) -> bool:
     J = _pose_and_jacobian(s, q)[1]
     J[:3] /= s.length_scale
     return bool(np.linalg.svd(J, compute_uv=False)[-1] <= SINGULAR_TOL)
+
+
+#: Two fixed joint vectors of no special value (rad): :func:`isolated` tests the rank there.
+_GENERIC = np.array([[0.3, -0.7, 1.1, 0.4, -1.3, 0.9], [-1.2, 0.5, -0.4, 2.1, 0.8, -0.6]])
+
+
+def isolated(s: ScrewChain) -> bool:
+    """Whether the 6R chain ``s`` has isolated solutions: its Jacobian has full rank
+    (smallest singular value above :data:`SINGULAR_TOL`, velocity rows per length
+    scale) at one of two fixed generic joint vectors. Otherwise it is rank deficient
+    everywhere (e.g. axes in only three directions, four of them parallel), every
+    reachable pose has a continuum of solutions, and the searches have no roots to
+    find (on such chains the compiled 1D search can take seconds)."""
+    for q in _GENERIC:
+        J = _pose_and_jacobian(s, q)[1]
+        J[:3] /= s.length_scale
+        if np.linalg.svd(J, compute_uv=False)[-1] > SINGULAR_TOL:
+            return True
+    return False
 
 
 def polish(s: ScrewChain, T: Array, q: Array, iterations: int = 40) -> tuple[Array, bool]:
@@ -332,8 +365,8 @@ def _finish(s: ScrewChain, T: Array, roots: list[Root], best: Root, touches: lis
     return out
 
 
-def search_ik(s: ScrewChain, T: Array, free: Array, samples: int | None = None
-              ) -> list[Candidate]:
+def search_ik(s: ScrewChain, T: Array, free: Array, samples: int | None = None, *,
+              compiled_only: bool = False) -> list[Candidate]:
     """Every solution the search finds for the tool pose ``T`` (module docstring).
 
     Args:
@@ -342,6 +375,10 @@ def search_ik(s: ScrewChain, T: Array, free: Array, samples: int | None = None
         free: ``(6,)`` unused (a search has no free angle to take; kept for the
             dispatch's signature).
         samples: Sample density (default :data:`SAMPLES_1D` or :data:`SAMPLES_2D`).
+        compiled_only: Only the compiled search (no solutions, ``[]``, where it does
+            not answer: the compiled kernels not active, or more rows than its output
+            holds, as on degenerate chains such as 4 ∥ 5 ∥ 6, where the numpy
+            reference can take seconds): the design search's reach check.
 
     Returns:
         ``(q, refined, singular)`` for each root: ``refined`` is True when the root's
@@ -352,12 +389,15 @@ def search_ik(s: ScrewChain, T: Array, free: Array, samples: int | None = None
     kind, back = search_kind(s)
     chain = s.reversed() if back else s
     target: Array = np.asarray(np.linalg.inv(T) if back else T, dtype=np.float64)
-    if kind == "2 ∥ 3":
-        found = _two_parallel(chain, target, samples or SAMPLES_1D)
-    elif kind == "5 ∩ 6":
-        found = _two_intersecting(chain, target, samples or SAMPLES_1D)
-    else:
-        found = _general(chain, target, samples or SAMPLES_2D)
+    try:
+        if kind == "2 ∥ 3":
+            found = _two_parallel(chain, target, samples or SAMPLES_1D, compiled_only)
+        elif kind == "5 ∩ 6":
+            found = _two_intersecting(chain, target, samples or SAMPLES_1D, compiled_only)
+        else:
+            found = _general(chain, target, samples or SAMPLES_2D, compiled_only)
+    except _NotCompiled:
+        return []
     out: list[Candidate] = []
     for q, ok in found:
         q = np.array([math.atan2(math.sin(v), math.cos(v)) for v in q])
