@@ -117,7 +117,7 @@ def test_chain_search_solutions_are_the_robot_solutions() -> None:
 
 
 def test_a_rank_deficient_search_chain_gets_no_search() -> None:
-    """Most two-parallel candidates of the README example have axes in three
+    """Many two-parallel candidates of the README example have axes in three
     directions only: a continuum of solutions at every pose. They get no search (it
     finds nothing there and can take seconds)."""
     inv = load_inventory(INVENTORY)

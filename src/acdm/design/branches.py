@@ -6,7 +6,7 @@ joints and a whole pose, in closed form for the closed families and by IK-Geo's 
 searches for the search families "two parallel", "two intersecting" and "general
 6R", where the chain has isolated solutions
 (:func:`~acdm.ik.closed.search_families.isolated`: not a chain whose Jacobian is rank
-deficient everywhere, as most of the README example's two-parallel candidates are;
+deficient everywhere, as many of the README example's two-parallel candidates are;
 the search finds nothing there and can take seconds) and only where the search is
 compiled; three R joints and a position), a solution ``x`` that fails a check (ranges,
 torques, the workspace box, collisions) is followed by every other solution of that

@@ -62,9 +62,10 @@ def raw_search(s: object, T: np.ndarray) -> tuple[int, tuple[np.ndarray, ...]]:
     seen: list[tuple[int, tuple[np.ndarray, ...]]] = []
     real = search_families._search_1d
 
-    def spy(kind: int, args: tuple[np.ndarray, ...], samples: int):  # type: ignore[no-untyped-def]
+    def spy(kind: int, args: tuple[np.ndarray, ...], samples: int,  # type: ignore[no-untyped-def]
+            *rest: bool):
         seen.append((kind, args))
-        return real(kind, args, samples)
+        return real(kind, args, samples, *rest)
 
     search_families._search_1d = spy  # type: ignore[assignment]
     try:
