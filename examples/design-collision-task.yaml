@@ -1,8 +1,9 @@
 # The README example's task in a real cell: the modules' collision shapes (their
 # envelope boxes) must touch neither each other nor the cell's obstacles at any
 # target. Many of the arms that reach every target fold back over themselves to do
-# so; the best collision-free design is another arm than the best one when
-# collisions are ignored (docs/images/design-collision.png shows both).
+# so; the best arm when collisions are ignored collides at one target, and stays
+# the best on another IK solution of that target (with `ik: {every_solution:
+# false}`, the first solution only, another arm is the best; docs/design.md).
 name: five-points-in-a-cell
 units: {length: mm, angle: rad}
 targets:

@@ -1,6 +1,8 @@
 """Draw docs/images/design-collision.png: the collision example's best design when
-collisions are ignored, and its best collision-free design, at the target where they
-differ, in the cell.
+collisions are ignored, and its best collision-free design, at the target where the
+first collides, in the cell. When they are the same arm (every IK solution is tried,
+``ik.every_solution``), the second panel shows the solution that the collision check
+took instead.
 
     python tools/draw_design_collision.py [OUT.png]
 
@@ -56,8 +58,10 @@ def main() -> int:
     why = collision_reason(robot_a, np.array(a.solutions[where]), task.obstacles)
     fig = Figure(figsize=(11, 5.6), dpi=130)
     FigureCanvasAgg(fig)
+    same = a.key == b.key
     panels = ((robot_a, a, f"best ignoring collisions: {why}"),
-              (robot_b, b, "best collision-free design"))
+              (robot_b, b, "best collision-free design: the same arm, another IK solution"
+               if same else "best collision-free design"))
     for k, (robot, e, title) in enumerate(panels):
         ax = fig.add_subplot(1, 2, k + 1, projection="3d")
         scene = robot_scene(robot, np.array(e.solutions[where]))
