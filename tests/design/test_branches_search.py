@@ -134,3 +134,21 @@ def test_a_rank_deficient_search_chain_gets_no_search() -> None:
     target = load_task(_pose_task(robot.fkine(x))).targets[0]
     assert chain_solutions(chain, target, x) is None
     assert robot_solutions(robot, target, x) is None
+
+
+def test_every_solution_of_a_rank_deficient_search_chain_is_numeric() -> None:
+    """``ikine_all`` on such a chain: the numeric solves (a sample of the continuum,
+    never flagged exact), each within the numeric tolerance, not an empty search."""
+    inv = load_inventory(INVENTORY)
+    c = next(itertools.islice(enumerate_candidates(inv), 12, None))
+    robot = build_robot(inv, c)
+    assert robot.ik_structure().family == "two parallel"
+    x = np.random.default_rng(1).uniform(-3, 3, 6)
+    T = robot.fkine(x)
+    s = robot.ikine_all(T, x)
+    assert s.method == "numeric" and len(s) >= 1 and not s.exact.any()
+    reach = robot.ik_context.branch(None).length_scale
+    for q in s.q:
+        F = robot.fkine(q)
+        assert np.linalg.norm(F[:3, 3] - T[:3, 3]) <= 1e-6 * reach
+        assert np.abs(F[:3, :3] - T[:3, :3]).max() <= 1e-5

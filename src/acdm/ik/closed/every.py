@@ -34,7 +34,7 @@ from acdm.ik.closed.dispatch import (
     whole_turns,
 )
 from acdm.ik.closed.screws import ScrewChain, screw_chain
-from acdm.ik.closed.search_families import search_ik
+from acdm.ik.closed.search_families import isolated, search_ik
 from acdm.ik.closed.solutions import IKSolutions
 from acdm.ik.closed.structure import ChainStructure, Family, chain_structure, family_of
 from acdm.ik.closed.wrist import Candidate
@@ -143,7 +143,9 @@ def ikine_all(robot: IKContext | Any, T: ArrayLike, q0: ArrayLike | None = None,
             the branch keep ``q0``'s values.
         end_effector: For a tree, the end effector's name or index.
         tol: Relative tolerance of ``exact`` (position: ``tol`` × reach; rotation: rad).
-        starts: Numeric starts for a family without a closed form here.
+        starts: Numeric starts for a family without a closed form here, and for a
+            search family whose solutions form a continuum (a Jacobian rank-deficient
+            at every pose, :func:`~acdm.ik.closed.search_families.isolated`).
         seed: Seed of those starts.
         mask: Robotics Toolbox's task weights ``x y z ωx ωy ωz``: ``None`` or all
             positive for the pose, ``[1, 1, 1, 0, 0, 0]`` for the tool position only.
@@ -206,9 +208,11 @@ def ikine_all(robot: IKContext | Any, T: ArrayLike, q0: ArrayLike | None = None,
         else:
             candidates = closed_form(s, family, target, local0)
         method = "closed form"
-    elif family in SEARCH_FAMILIES:
+    elif family in SEARCH_FAMILIES and isolated(s):
         candidates, method = search_ik(s, target, local0), "search"
-    else:
+    else:  # no closed form, or a chain whose solutions form a continuum at every pose
+        # (its Jacobian rank-deficient everywhere: the searches find no roots there and
+        # can take seconds): the numeric solves, never flagged exact
         method = "numeric"
     rows, exact, singular = [], [], []
     if method != "numeric":
