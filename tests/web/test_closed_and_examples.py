@@ -71,6 +71,29 @@ def test_closed_scene_follows_the_assembly_shown(client: TestClient) -> None:
     assert tuple(np.round(frames[names.index("R3") + 1][:3, 3], 6)) in sticks
 
 
+def test_a_move_past_the_assemblable_range_keeps_the_mode_shown(client: TestClient) -> None:
+    """stacked-3rpr moved past where it can be assembled (joint D5 +37.8 mm from home):
+    the move is answered from the assembly shown alone, the last assembly kept, the
+    reason says so; no search of every mode on a move (Find modes, ``search``, does
+    that, and finds none there either)."""
+    robot = acdm.load(EXAMPLES / "stacked-3rpr.yaml")
+    assert isinstance(robot, ParallelRobot)
+    home = robot.home()
+    q = home.q_actuated.copy()
+    q[1] += 50 * np.sin(16 / 4)
+    body = {"robot": mapping("stacked-3rpr"), "q": q.tolist(), "q_full": home.q.tolist()}
+    moved = ok(client.post("/api/scene", json=body))["assembly"]
+    assert not moved["success"] and "not from the assembly mode shown" in moved["reason"]
+    assert np.allclose(moved["q"], home.q)  # the last assembly is kept
+    assert not robot.fkine(q, seeds=0, q0=home.q).success
+    searched = ok(client.post("/api/scene", json={**body, "search": True}))["assembly"]
+    assert not searched["success"] and "mode shown" not in searched["reason"]
+    # a move within the range follows the mode shown
+    q[1] = home.q_actuated[1] + 50 * np.sin(8 / 4)
+    near = ok(client.post("/api/scene", json={**body, "q": q.tolist()}))["assembly"]
+    assert near["success"] and robot.fkine(q, seeds=0, q0=home.q).success
+
+
 def test_assembly_modes_are_found_and_selectable(client: TestClient) -> None:
     body = {"robot": mapping("five-bar"), "search": True}
     found = ok(client.post("/api/scene", json=body))["assembly"]

@@ -11,6 +11,7 @@ stays in its assembly mode. Lengths in the robot's length unit, angles in rad.
 from __future__ import annotations
 
 from collections.abc import Sequence
+from dataclasses import replace
 from typing import Any
 
 import numpy as np
@@ -146,9 +147,9 @@ def model_data(robot: ParallelRobot) -> dict[str, Any]:
 
 def _assemble(robot: ParallelRobot, q: Array | None, q_full: Array | None,
               search: bool) -> ParallelFKResult:
-    """FK at the actuated values ``q``: from the assembly ``q_full`` first (the same
-    assembly mode), with random starts too when ``search`` (every mode found) or when
-    continuity fails."""
+    """FK at the actuated values ``q``: from the assembly ``q_full`` (the same assembly
+    mode; when the loops do not close from it, the failure, saying so), with random
+    starts when ``search`` (every mode found) or when no assembly is given."""
     if q is None and q_full is None:
         home = robot.home()
         if not search:
@@ -163,6 +164,12 @@ def _assemble(robot: ParallelRobot, q: Array | None, q_full: Array | None,
         near = robot.fkine(q, seeds=0, q0=q_full)
         if near.success:
             return near
+        if q_full is not None:  # a move of the assembly shown: it never jumps to another
+            # mode (a mechanism cannot, without being taken apart), and the search of
+            # every mode is not run on each move (230-400 ms on stacked-3rpr, where a
+            # drag past the assemblable range answered every move with it)
+            return replace(near, reason=f"{near.reason}; not from the assembly mode shown "
+                           f"(Find modes searches every mode)")
     return robot.fkine(q, seeds=SEARCH_STARTS, q0=q_full)
 
 
