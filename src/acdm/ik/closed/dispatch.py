@@ -106,14 +106,55 @@ def whole_turns(q: Array, lower: Array, upper: Array, revolute: NDArray[np.bool_
     return [np.array(c) for c in itertools.product(*options)]
 
 
+#: Above this many rows :func:`unique_rows` finds the near pairs first.
+_FEW_ROWS = 64
+#: A fixed direction of no special value: the rows' projections on it are spread out
+#: (whole-turn variants, 2π apart in some joints, do not project onto one value).
+_SPREAD = np.sqrt(np.array([2.0, 3.0, 5.0, 7.0, 11.0, 13.0, 17.0, 19.0]))
+
+
 def unique_rows(q: Array, exact: NDArray[np.bool_], tol: float) -> list[int]:
     """Indices (ascending) of the rows of ``q`` kept when rows within ``tol`` (max over
-    joints) are one solution: an exact row before an approximate one, else the first."""
-    keep: list[int] = []
-    for i in np.argsort(~exact, kind="stable").tolist():  # exact ones first
-        if not keep or bool(np.all(np.max(np.abs(q[keep] - q[i]), axis=1) > tol)):
-            keep.append(i)
-    keep.sort()
-    return keep
+    joints) are one solution: an exact row before an approximate one, else the first.
+
+    A row is kept when no row kept before it is within ``tol``. For many rows (the
+    whole-turn variants of a singular pose's solutions: 112,552 rows for the paper
+    robot at ``q = 0``, ranges ±2π) the pairs within ``tol`` are found first, by a sweep
+    over the rows' projections on a fixed direction (two rows within ``tol`` in every
+    joint project within ``tol`` times the direction's 1-norm), so the work grows
+    with the rows, not their square; the rows kept are the same.
+
+    >>> q = np.array([[0.0, 1.0], [1e-12, 1.0], [0.5, 1.0]])
+    >>> unique_rows(q, np.array([False, True, True]), 1e-9)
+    [1, 2]
+    """
+    order = np.argsort(~exact, kind="stable").tolist()  # exact ones first
+    if len(q) <= _FEW_ROWS:
+        keep: list[int] = []
+        for i in order:
+            if not keep or bool(np.all(np.max(np.abs(q[keep] - q[i]), axis=1) > tol)):
+                keep.append(i)
+        keep.sort()
+        return keep
+    n, dof = q.shape
+    v = _SPREAD[:dof] / _SPREAD[:dof].sum() if dof <= len(_SPREAD) else np.full(dof, 1 / dof)
+    proj = q @ v
+    s = np.argsort(proj, kind="stable")
+    ps = proj[s]
+    ends = np.searchsorted(ps, ps + tol * (1 + 1e-9), side="right")
+    near: dict[int, list[int]] = {}
+    for p in np.nonzero(ends - np.arange(n) > 1)[0].tolist():
+        i = int(s[p])
+        js = s[p + 1:ends[p]]
+        for j in js[np.max(np.abs(q[js] - q[i]), axis=1) <= tol].tolist():
+            near.setdefault(i, []).append(j)
+            near.setdefault(j, []).append(i)
+    position = np.empty(n, dtype=np.int64)
+    position[order] = np.arange(n)
+    kept = np.ones(n, dtype=bool)
+    for i in sorted(near, key=lambda k: position[k]):  # the others are all kept
+        if any(kept[j] and position[j] < position[i] for j in near[i]):
+            kept[i] = False
+    return np.nonzero(kept)[0].tolist()
 
 
