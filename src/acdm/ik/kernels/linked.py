@@ -152,8 +152,13 @@ def jit_linked(signature: Any, name: str | None = None, cache: bool = True
 
         # numba's intrinsics take named parameters (no *args): the typing function is
         # made with the function's own parameter names (identifiers of acdm's code)
-        names = ", ".join(inspect.signature(fn).parameters)
+        params = list(inspect.signature(fn).parameters)
+        if not all(p.isidentifier() for p in params):
+            raise TypeError(f"{fn.__qualname__}: parameters must be plain names")
+        names = ", ".join(params)
         space: dict[str, Any] = {"typed": typed}
+        # safe: the text is built from the parameter names of a kernel function of
+        # acdm's own source (checked to be identifiers above), never from a user's file
         exec(f"def typer(typingctx, {names}):\n    return typed(typingctx, ({names},))\n",
              space)
         typer = space["typer"]
